@@ -1,0 +1,211 @@
+"""The Claim type, the registry, and the ways a claim is checked.
+
+Every checkable statement of the paper is a :class:`Claim`: an id, the paper
+reference (equation label), the statement, its assumptions, the method, the verdict
+it is expected to reach, and a check function returning :class:`Evidence`.
+
+Methods, strongest first
+    ``symbolic``      the residual is reduced to zero by rational normalisation
+                      (:func:`derivations.prove.is_zero`): a proof.
+    ``exact-sample``  the residual is evaluated at exact rational points; used only
+                      where the statement is about particular objects, not an identity.
+    ``numeric``       mpmath at 50 digits; used only where no closed form exists
+                      (integrals, transcendental equations), with the reason stated.
+
+Verdicts
+    ``holds``    the statement as printed is true.
+    ``erratum``  the printed form fails (a witness where its residual is non-zero) and
+                 the corrected form holds (by the claim's method).
+    ``fails``    the statement is wrong beyond a misprint (with the counterexample).
+    ``unproven`` the check could neither prove nor refute: always a defect.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import asdict, dataclass, field
+from typing import Callable, Mapping
+
+import mpmath
+
+from . import prove
+
+VERDICTS = ("holds", "erratum", "fails")
+METHODS = ("symbolic", "exact-sample", "numeric")
+
+
+@dataclass
+class Evidence:
+    verdict: str
+    method: str
+    detail: str = ""
+
+
+@dataclass
+class Claim:
+    id: str
+    paper_ref: str
+    section: str
+    statement: str
+    check: Callable[[], Evidence] = field(repr=False)
+    method: str = "symbolic"
+    expected: str = "holds"
+    assumptions: str = ""
+    printed: str | None = None
+    corrected: str | None = None
+    why_method: str | None = None
+
+    def __post_init__(self):
+        if self.method not in METHODS:
+            raise ValueError(f"claim {self.id}: unknown method {self.method!r}")
+        if self.expected not in VERDICTS:
+            raise ValueError(f"claim {self.id}: unknown expected verdict {self.expected!r}")
+        if self.expected == "erratum" and not (self.printed and self.corrected):
+            raise ValueError(f"claim {self.id}: an erratum records the printed and corrected forms")
+        if self.method != "symbolic" and not self.why_method:
+            raise ValueError(f"claim {self.id}: a {self.method} check says why symbolic is out of reach")
+
+
+@dataclass
+class Result:
+    id: str
+    paper_ref: str
+    section: str
+    statement: str
+    assumptions: str
+    method: str
+    verdict: str
+    expected: str
+    printed: str | None
+    corrected: str | None
+    detail: str
+    seconds: float
+    why_method: str | None = None
+
+    @property
+    def ok(self) -> bool:
+        return self.verdict == self.expected
+
+    def to_dict(self) -> dict:
+        d = asdict(self)
+        d["ok"] = self.ok
+        return d
+
+
+REGISTRY: dict[str, Claim] = {}
+
+
+def claim(id: str, paper_ref: str, section: str, statement: str, **meta):
+    """Decorator: register the decorated zero-argument check function as a claim."""
+    def deco(fn):
+        if id in REGISTRY:
+            raise ValueError(f"duplicate claim id {id}")
+        REGISTRY[id] = Claim(id=id, paper_ref=paper_ref, section=section, statement=statement,
+                             check=fn, **meta)
+        return fn
+    return deco
+
+
+# ---------------------------------------------------------------------- evidence builders
+def identity(*residuals, note: str = "", witness: Mapping | None = None, pointwise: bool = False) -> Evidence:
+    """Symbolic proof that every residual is identically zero.
+
+    ``pointwise=True`` (for rotation-covariant residuals of a generic position r(theta))
+    reduces at a generic point in a normalised frame (:func:`prove.at_generic_point`).
+    If normalisation does not reach zero and a witness is given, a non-zero value
+    there refutes the statement (verdict ``fails``); otherwise ``unproven``.
+    """
+    from .conventions import THETA
+    ok = prove.is_zero_at_point(list(residuals), THETA) if pointwise else prove.is_zero(list(residuals))
+    if ok:
+        how = "reduces to 0 at a generic point (normalised frame)" if pointwise else "residual reduces to 0"
+        return Evidence("holds", "symbolic", (note + "; " if note else "") + how)
+    if witness is not None:
+        bad, vals = prove.nonzero_at(list(residuals), witness)
+        if bad:
+            return Evidence("fails", "symbolic",
+                            f"residual at witness = {[prove.fmt_value(v) for v in vals]}; {note}")
+    return Evidence("unproven", "symbolic", "normalisation did not reach 0; " + note)
+
+
+def erratum(printed, corrected, witness: Mapping, note: str = "", pointwise: bool = False) -> Evidence:
+    """The printed residual is non-zero at ``witness``; the corrected residual is proven zero."""
+    printed = printed if isinstance(printed, (list, tuple)) else [printed]
+    corrected = corrected if isinstance(corrected, (list, tuple)) else [corrected]
+    bad, vals = prove.nonzero_at(printed, witness)
+    if not bad and prove.is_zero(printed):
+        return Evidence("holds", "symbolic", "the printed form is an identity after all")
+    if not bad:
+        return Evidence("unproven", "symbolic",
+                        f"printed form not refuted at the witness (values {vals}); {note}")
+    from .conventions import THETA
+    ok = prove.is_zero_at_point(corrected, THETA) if pointwise else prove.is_zero(corrected)
+    if not ok:
+        bad_c, vals_c = prove.nonzero_at(corrected, witness)
+        return Evidence("fails", "symbolic",
+                        f"printed residual {[prove.fmt_value(v) for v in vals]} and the corrected form "
+                        f"does not reduce to 0 either (at witness {[prove.fmt_value(v) for v in vals_c]})")
+    wit = ", ".join(f"{k}={v}" for k, v in witness.items())
+    return Evidence("erratum", "symbolic",
+                    f"printed residual at witness ({wit}) = {[prove.fmt_value(v) for v in vals]}; "
+                    f"corrected residual reduces to 0. {note}".strip())
+
+
+def counterexample(residuals, witness: Mapping, note: str = "") -> Evidence:
+    """The statement fails: some residual is non-zero at the witness."""
+    bad, vals = prove.nonzero_at(residuals, witness)
+    if bad:
+        return Evidence("fails", "exact-sample", f"residual = {[prove.fmt_value(v) for v in vals]}; {note}")
+    return Evidence("holds", "exact-sample", "no counterexample at the witness")
+
+
+def exact_samples(residual_fn: Callable, samples, note: str = "") -> Evidence:
+    """Evaluate an exact residual (sympy Rational arithmetic) at each sample; all must be 0."""
+    worst = None
+    for s in samples:
+        v = residual_fn(*s) if isinstance(s, tuple) else residual_fn(s)
+        vals = v if isinstance(v, (list, tuple)) else [v]
+        for x in vals:
+            if x != 0:
+                return Evidence("fails", "exact-sample", f"non-zero residual {x} at sample {s}; {note}")
+        worst = s
+    return Evidence("holds", "exact-sample", f"exactly 0 at {len(samples)} rational samples. {note}".strip())
+
+
+def numeric(residuals, scale=1, tol_digits: int = 40, note: str = "") -> Evidence:
+    """mpmath residuals (computed by the caller at >= 50 digits) below 10^-tol_digits * scale."""
+    worst = max(abs(mpmath.mpf(r) if not isinstance(r, mpmath.mpc) else r) for r in residuals)
+    tol = mpmath.mpf(10) ** (-tol_digits) * scale
+    if worst <= tol:
+        return Evidence("holds", "numeric",
+                        f"max |residual| = {mpmath.nstr(worst, 3)} <= {mpmath.nstr(tol, 3)} at 50 digits. {note}".strip())
+    return Evidence("fails", "numeric", f"max |residual| = {mpmath.nstr(worst, 5)}; {note}")
+
+
+# ---------------------------------------------------------------------- running
+def load_all() -> dict[str, Claim]:
+    """Import every claim module (registration happens at import)."""
+    from . import modules  # noqa: F401  (imports the paper's parts in order)
+    return REGISTRY
+
+
+def run_claim(c: Claim) -> Result:
+    t0 = time.perf_counter()
+    try:
+        with mpmath.workdps(prove.DPS):
+            ev = c.check()
+    except Exception as exc:  # a crashing check is a defect, reported as such
+        ev = Evidence("unproven", c.method, f"check raised {type(exc).__name__}: {exc}")
+    dt = time.perf_counter() - t0
+    detail = ev.detail
+    if ev.method != c.method and ev.verdict != "unproven":
+        detail = f"[method mismatch: declared {c.method}, check used {ev.method}] " + detail
+        ev.verdict = "unproven"
+    return Result(id=c.id, paper_ref=c.paper_ref, section=c.section, statement=c.statement,
+                  assumptions=c.assumptions, method=c.method, verdict=ev.verdict, expected=c.expected,
+                  printed=c.printed, corrected=c.corrected, detail=detail, seconds=dt,
+                  why_method=c.why_method)
+
+
+def run_all(select: Callable[[Claim], bool] | None = None) -> list[Result]:
+    claims = load_all()
+    return [run_claim(c) for c in claims.values() if select is None or select(c)]

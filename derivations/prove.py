@@ -1,0 +1,148 @@
+"""Deciding zero: rigorous symbolic normalisation, exact witnesses, high-precision numerics.
+
+``is_zero`` is a proof, not a sample: it brings the expression over one common
+denominator (``together``) and expands the numerator.  A numerator that expands to
+the zero polynomial in the generators (symbols, undefined functions and their
+derivatives, square roots as independent generators) proves the identity wherever
+the denominator is non-zero.  When that fails the expression may still be zero
+(for instance through an algebraic relation between square roots), so
+``is_zero`` falls back on ``cancel`` and ``radsimp`` (still normalisations, never
+``simplify``), and returns ``False`` only when none of them reaches 0.
+
+``evaluate`` substitutes a witness (explicit functions and exact rational values) to
+exhibit a counterexample, exactly when the result is rational and to 50 digits
+otherwise.
+"""
+from __future__ import annotations
+
+from typing import Iterable, Mapping
+
+import mpmath
+import sympy as sp
+
+DPS = 50
+#: a numeric value below this (relative to 1) at 50 digits is treated as zero
+NUMERIC_ZERO = mpmath.mpf(10) ** (-40)
+
+
+def _flatten(exprs):
+    if isinstance(exprs, (list, tuple)):
+        for e in exprs:
+            yield from _flatten(e)
+    elif isinstance(exprs, sp.MatrixBase):
+        yield from exprs
+    else:
+        yield sp.sympify(exprs)
+
+
+def is_zero(expr) -> bool:
+    """True when ``expr`` (or every entry of a list/matrix) is identically zero."""
+    return all(_is_zero_one(e) for e in _flatten(expr))
+
+
+def _is_zero_one(e) -> bool:
+    if e == 0:
+        return True
+    e = e.doit() if e.has(sp.Derivative, sp.Subs) else e
+    num, _den = sp.fraction(sp.together(e))
+    if sp.expand(num) == 0:
+        return True
+    if sp.cancel(num) == 0:
+        return True
+    if sp.expand(sp.radsimp(num)) == 0:
+        return True
+    return False
+
+
+def substitute(expr, witness: Mapping):
+    """Replace undefined functions (by sympy Lambdas) and symbols, then evaluate derivatives."""
+    funcs = {k: v for k, v in witness.items() if isinstance(k, sp.FunctionClass) or (
+        isinstance(k, type) and issubclass(k, sp.Function))}
+    syms = {k: v for k, v in witness.items() if k not in funcs}
+    e = sp.sympify(expr)
+    if funcs:
+        e = e.replace(lambda x: isinstance(x, sp.core.function.AppliedUndef) and type(x) in funcs,
+                      lambda x: funcs[type(x)](*x.args))
+        e = e.doit()
+    if syms:
+        e = e.subs(syms)
+    return e.doit()
+
+
+def evaluate(expr, witness: Mapping):
+    """Value of ``expr`` at the witness: exact if rational, else an mpmath number at 50 digits."""
+    e = substitute(expr, witness)
+    if e.free_symbols:
+        raise ValueError(f"witness leaves free symbols {sorted(map(str, e.free_symbols))}")
+    if e.is_Rational:
+        return e
+    with mpmath.workdps(DPS + 10):
+        return sp.N(e, DPS)
+
+
+def nonzero_at(exprs, witness: Mapping):
+    """(True, values) when some entry is demonstrably non-zero at the witness."""
+    vals = [evaluate(e, witness) for e in _flatten(exprs)]
+    found = False
+    for v in vals:
+        if isinstance(v, sp.Rational):
+            found |= v != 0
+        else:
+            found |= abs(complex(v)) > float(NUMERIC_ZERO)
+    return found, vals
+
+
+def fmt_value(v) -> str:
+    if isinstance(v, sp.Rational):
+        return str(v)
+    return sp.sstr(sp.N(v, 12))
+
+
+def jet(name: str, args: Iterable, order: int, coeffs: Mapping | None = None):
+    """A polynomial sum c_ij x^i y^j / (i! j!) up to total ``order`` (used as a witness)."""
+    x, y = args
+    out = 0
+    for i in range(order + 1):
+        for j in range(order + 1 - i):
+            c = (coeffs or {}).get((i, j), sp.Symbol(f"{name}_{i}{j}"))
+            out += c * x ** i * y ** j / (sp.factorial(i) * sp.factorial(j))
+    return out
+
+
+# ---------------------------------------------------------------------- pointwise reduction
+def jet_symbol(f, orders) -> sp.Symbol:
+    """The symbol standing for d^{i+j} f / d theta1^i d theta2^j at the point."""
+    i, j = orders
+    name = type(f).__name__
+    pos = (name == "x" and (i, j) == (1, 0)) or (name == "y" and (i, j) == (0, 1))
+    return sp.Symbol(f"{name}_{i}{j}", positive=True) if pos else sp.Symbol(f"{name}_{i}{j}", real=True)
+
+
+def at_generic_point(expr, theta, frame_funcs=("x", "y", "z")):
+    """Replace every derivative of the undefined functions by a jet symbol at one point.
+
+    For the position functions x, y, z the frame is normalised: a_1 = (x_10, 0, 0)
+    with x_10 > 0 and a_2 = (x_01, y_01, 0) with y_01 > 0.  Every rotation-covariant
+    identity (a vector or scalar built from r by derivatives, dot and cross products)
+    that vanishes for all jets in this frame vanishes in every frame, because any point
+    of any surface can be brought to it by a proper rotation (a half-turn about the
+    x-axis flips the sign of y_01).  All other functions keep fully generic jets.
+    """
+    e = sp.sympify(expr)
+    t1, t2 = theta
+
+    def order_of(dv):
+        c = dict(dv.variable_count)
+        return c.get(t1, 0), c.get(t2, 0)
+
+    e = e.replace(lambda x: isinstance(x, sp.Derivative) and isinstance(x.expr, sp.core.function.AppliedUndef),
+                  lambda x: jet_symbol(x.expr, order_of(x)))
+    e = e.replace(lambda x: isinstance(x, sp.core.function.AppliedUndef), lambda x: jet_symbol(x, (0, 0)))
+    zero = {sp.Symbol("y_10", real=True): 0, sp.Symbol("z_10", real=True): 0, sp.Symbol("z_01", real=True): 0}
+    if frame_funcs:
+        e = e.xreplace(zero)
+    return e
+
+
+def is_zero_at_point(exprs, theta, frame_funcs=("x", "y", "z")) -> bool:
+    return all(_is_zero_one(at_generic_point(e, theta, frame_funcs)) for e in _flatten(exprs))
