@@ -39,7 +39,10 @@ class Surface:
         base = [r.diff(t) for t in theta]
         a = sp.Matrix(2, 2, lambda i, j: base[i].dot(base[j]))
         N = base[0].cross(base[1])
-        sqrt_a = sp.sqrt(N.dot(N))
+        NN = N.dot(N)
+        if not NN.atoms(sp.core.function.AppliedUndef):
+            NN = sp.factor(NN)  # concrete surfaces: expose perfect squares under the root
+        sqrt_a = sp.sqrt(NN)
         b = sp.Matrix(2, 2, lambda i, j: N.dot(r.diff(theta[i], theta[j])) / sqrt_a)
         s = cls(a, b, theta, r=r, sqrt_a=sqrt_a)
         s.base = base

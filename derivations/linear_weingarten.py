@@ -1,0 +1,289 @@
+"""Section 'Linear Weingarten surface': (2), a_11 and a_22, (3), the product P, the
+diagonal curvature and twist, the K < 0 and K > 0 cases and Mohr's circle.
+
+Throughout, kappa_II is eliminated with (2): kappa_II = -(T kappa_I + p)/(2 S kappa_I + T).
+"""
+from __future__ import annotations
+
+import sympy as sp
+
+from . import generic
+from .claims import claim, counterexample, erratum, identity
+from .conventions import L, S, T, fun, kI, kII, p, th1, th2
+
+SEC = "Linear Weingarten surface"
+
+#: (2) solved for kappa_II
+KII = -(T * kI + p) / (2 * S * kI + T)
+H_of = (kI + KII) / 2
+K_of = kI * KII
+
+
+def on_lw(expr):
+    """Substitute the linear Weingarten relation (2) for kappa_II."""
+    return sp.sympify(expr).subs(kII, KII)
+
+
+def a11_lw(sign=1):
+    return sign * L / ((2 * S * kI + T) * (kI - kII))
+
+
+def a22_lw(sign=1):
+    return sign * L / ((2 * S * kII + T) * (kI - kII))
+
+
+#: a witness on a linear Weingarten surface: both factors positive (P = 7 > 0)
+W_SAME = {T: 3, S: 1, p: 1, kI: 1, L: 1}
+#: a witness where the factors have opposite signs (P = -3 < 0)
+W_OPP = {T: 1, S: 1, p: 2, kI: 1, L: 1}
+
+
+@claim("LW-2-principal", "(2), (D4)", SEC,
+       r"2TH+2SK+p = T(\kappa_I+\kappa_{II})+2S\kappa_I\kappa_{II}+p",
+       assumptions="H = (kI + kII)/2, K = kI kII")
+def _():
+    return identity(2 * T * (kI + kII) / 2 + 2 * S * kI * kII + p - (T * (kI + kII) + 2 * S * kI * kII + p))
+
+
+@claim("LW-2-kappa-II", "(2)", SEC,
+       r"\kappa_{II} = -\frac{T\kappa_I+p}{2S\kappa_I+T},\quad -\kappa_I+\kappa_{II} = -\frac{2S\kappa_I^2+2T\kappa_I+p}{2S\kappa_I+T}",
+       assumptions="2 S kI + T != 0")
+def _():
+    r1 = on_lw(T * (kI + kII) + 2 * S * kI * kII + p)
+    r2 = on_lw(-kI + kII) + (2 * S * kI ** 2 + 2 * T * kI + p) / (2 * S * kI + T)
+    return identity(r1, r2)
+
+
+@claim("LW-log-a11", "(1), (2)", SEC,
+       r"\log\sqrt{a_{11}} = -\int\frac{(2S\kappa_I+T)\,d\kappa_I}{2S\kappa_I^2+2T\kappa_I+p} = -\tfrac12\log(2S\kappa_I^2+2T\kappa_I+p)+\text{const}",
+       assumptions="the integrand of (1), 1/(-kI + kII), on a linear Weingarten surface")
+def _():
+    Q = 2 * S * kI ** 2 + 2 * T * kI + p
+    r1 = on_lw(1 / (-kI + kII)) + (2 * S * kI + T) / Q
+    r2 = sp.diff(-sp.log(Q) / 2, kI) + (2 * S * kI + T) / Q
+    return identity(r1, r2)
+
+
+@claim("LW-a11-a22", "(1), (2)", SEC,
+       r"a_{11} = \pm\frac{L}{2S\kappa_I^2+2T\kappa_I+p} = \pm\frac{L}{(2S\kappa_I+T)(\kappa_I-\kappa_{II})},\ "
+       r"a_{22} = \pm\frac{L}{(2S\kappa_{II}+T)(\kappa_I-\kappa_{II})}",
+       assumptions="kappa_I(theta) arbitrary, kappa_II from (2): a_11 and a_22 satisfy Eisenhart's (45)")
+def _():
+    Q = 2 * S * kI ** 2 + 2 * T * kI + p
+    r0 = on_lw(a11_lw() - L / Q)
+    kap = fun("kappa1")
+    sub = {kI: kap}
+    a11 = on_lw(a11_lw()).subs(sub)
+    a22 = on_lw(a22_lw()).subs(sub)
+    k2 = KII.subs(sub)
+    r1 = sp.diff(sp.log(a11), th2) / 2 - sp.diff(kap, th2) / (-kap + k2)
+    r2 = sp.diff(sp.log(a22), th1) / 2 - sp.diff(k2, th1) / (kap - k2)
+    return identity(r0, r1, r2)
+
+
+@claim("LW-3-denominator", "(3)", SEC,
+       r"(2S\kappa_{II}+T)(2S\kappa_I+T) = 2S(2SK+2TH)+T^2 = T^2-2Sp",
+       assumptions="first equality for all kappas; the second on a linear Weingarten surface (2)")
+def _():
+    P = (2 * S * kII + T) * (2 * S * kI + T)
+    H, K = (kI + kII) / 2, kI * kII
+    return identity(P - (2 * S * (2 * S * K + 2 * T * H) + T ** 2), on_lw(P) - (T ** 2 - 2 * S * p))
+
+
+@claim("LW-3-difference", "(3)", SEC,
+       r"a_{11}-a_{22} = \mp\frac{2SL}{(2S\kappa_{II}+T)(2S\kappa_I+T)} = \mp\frac{2SL}{T^2-2Sp} = \text{constant}",
+       expected="erratum",
+       printed=r"a_{11}-a_{22} = \pm\frac{2SL}{(2S\kappa_{II}+T)(2S\kappa_I+T)} = \pm\frac{SL}{2S(2SK+2TH)+T^2} = \pm\frac{SL}{T^2-2Sp}",
+       corrected=r"a_{11}-a_{22} = \mp\frac{2SL}{T^2-2Sp}\quad(\text{the factor 2 is lost between the first and second lines; "
+                 r"the conclusion 'constant' stands})",
+       assumptions="(2S kI + T) and (2S kII + T) of the same sign, a_11, a_22 with the same sign choice; the printed "
+                   "magnitude is tested squared so that neither sign rescues it; witness T=3, S=1, p=1, kI=1, L=1")
+def _():
+    diff = on_lw(a11_lw() - a22_lw())
+    printed = diff ** 2 - (S * L / (T ** 2 - 2 * S * p)) ** 2
+    corrected = diff + 2 * S * L / (T ** 2 - 2 * S * p)
+    return erratum(printed, corrected, W_SAME)
+
+
+@claim("LW-P-expanded", "(3), product P", SEC,
+       r"\mathcal{P} = (2S\kappa_I+T)(2S\kappa_{II}+T) = 4S^2K+4TSH+T^2",
+       expected="erratum",
+       printed=r"\mathcal{P} = (2S\kappa_I+T)(2S\kappa_{II}+T) = 4S^2K+8TSH+T^2",
+       corrected=r"\mathcal{P} = 4S^2K+4TSH+T^2\quad(2ST(\kappa_I+\kappa_{II}) = 4TSH)",
+       assumptions="any kappas; witness kI=1, kII=2, T=S=1")
+def _():
+    P = (2 * S * kI + T) * (2 * S * kII + T)
+    H, K = (kI + kII) / 2, kI * kII
+    return erratum(P - (4 * S ** 2 * K + 8 * T * S * H + T ** 2), P - (4 * S ** 2 * K + 4 * T * S * H + T ** 2),
+                   {kI: 1, kII: 2, T: 1, S: 1})
+
+
+@claim("LW-P-constant", "(3), product P", SEC,
+       r"\mathcal{P} = T^2-2Sp \text{ on a linear Weingarten surface: } \mathcal{P} \text{ is constant}",
+       expected="erratum",
+       printed=r"\mathcal{P} = 4TSH+T^2-2Sp",
+       corrected=r"\mathcal{P} = T^2-2Sp",
+       assumptions="linear Weingarten surface (2); witness T=3, S=1, p=1, kI=1")
+def _():
+    P = on_lw((2 * S * kI + T) * (2 * S * kII + T))
+    return erratum(P - on_lw(4 * T * S * (kI + kII) / 2 + T ** 2 - 2 * S * p), P - (T ** 2 - 2 * S * p), W_SAME)
+
+
+@claim("LW-P-third-form", "(3), product P", SEC,
+       r"\mathcal{P} = T^2-2Sp",
+       expected="erratum",
+       printed=r"\mathcal{P} = -4S^2K+T^2-4Sp",
+       corrected=r"\mathcal{P} = T^2-2Sp\quad(\text{eliminating } H \text{ instead of } K \text{ gives the same constant})",
+       assumptions="linear Weingarten surface (2); witness T=3, S=1, p=1, kI=1")
+def _():
+    P = on_lw((2 * S * kI + T) * (2 * S * kII + T))
+    return erratum(P - on_lw(-4 * S ** 2 * kI * kII + T ** 2 - 4 * S * p), P - (T ** 2 - 2 * S * p), W_SAME)
+
+
+@claim("LW-P-sign-rule", "(3)", SEC,
+       r"\mathcal{P}>0 \Rightarrow a_{11}-a_{22} = \text{const};\ \mathcal{P}<0 \Rightarrow a_{11}+a_{22} = \text{const}"
+       r"\ (\text{diagonals of the principal net form a Tchebychev net})",
+       assumptions="a_11 = s1 L/((2S kI+T)(kI-kII)) > 0, a_22 = s2 L/((2S kII+T)(kI-kII)) > 0 with s1, s2 the signs "
+                   "of the two factors, so s1 s2 = sign(P); then a_11 - s1 s2 a_22 = -2 s1 S L/(T^2 - 2Sp) for all four "
+                   "sign pairs")
+def _():
+    res = []
+    for s1 in (1, -1):
+        for s2 in (1, -1):
+            res.append(on_lw(a11_lw(s1) - s1 * s2 * a22_lw(s2)) + 2 * s1 * S * L / (T ** 2 - 2 * S * p))
+    return identity(*res)
+
+
+@claim("LW-3-sum", "(3), opposite signs", SEC,
+       r"a_{11}+a_{22} = \pm\frac{2SL}{T^2-2Sp} = \text{constant}",
+       expected="erratum",
+       printed=r"a_{11}+a_{22} = \pm\frac{SL}{T^2-2Sp}",
+       corrected=r"a_{11}+a_{22} = \mp\frac{2SL}{T^2-2Sp}",
+       assumptions="(2S kI + T) and (2S kII + T) of opposite signs; witness T=1, S=1, p=2, kI=1 (kII=-1), L=1")
+def _():
+    total = on_lw(a11_lw(1) + a22_lw(-1))
+    printed = total ** 2 - (S * L / (T ** 2 - 2 * S * p)) ** 2
+    corrected = total + 2 * S * L / (T ** 2 - 2 * S * p)
+    return erratum(printed, corrected, W_OPP)
+
+
+@claim("LW-S0-curvilinear-squares", "(3), S = 0", SEC,
+       r"S=0 \Rightarrow \mathcal{P}=T^2>0,\ a_{11}=a_{22}\ (\text{constant mean curvature, curvilinear squares})",
+       assumptions="S = 0, T != 0")
+def _():
+    P = (2 * S * kI + T) * (2 * S * kII + T)
+    return identity(P.subs(S, 0) - T ** 2, (a11_lw() - a22_lw()).subs(S, 0))
+
+
+@claim("LW-T0-constant-K", "(3), T = 0", SEC,
+       r"T=0:\ a_{11} = \pm\frac{L}{2S\kappa_I(\kappa_I-\kappa_{II})},\ a_{22} = \pm\frac{L}{2S\kappa_{II}(\kappa_I-\kappa_{II})},\ "
+       r"b_{11} = a_{11}\kappa_I = \pm\frac{L}{2S(\kappa_I-\kappa_{II})} = \pm b_{22}",
+       assumptions="T = 0 (constant Gaussian curvature K = -p/(2S)); b_ab = kappa a_ab in principal coordinates")
+def _():
+    a11, a22 = a11_lw().subs(T, 0), a22_lw().subs(T, 0)
+    b11, b22 = a11 * kI, a22 * kII
+    return identity(a11 - L / (2 * S * kI * (kI - kII)), a22 - L / (2 * S * kII * (kI - kII)),
+                    b11 - L / (2 * S * (kI - kII)), b11 - b22,
+                    on_lw(kI * kII).subs(T, 0) + p / (2 * S))
+
+
+def _diag_principal():
+    a11, a22 = fun("a11"), fun("a22")
+    b11, b22 = fun("b11"), fun("b22")
+    return a11, a22, b11, b22
+
+
+@claim("LW-diagonal-curvature", "(3), diagonal curvature", SEC,
+       r"\kappa = \frac{b_{\alpha\beta}d\theta^\alpha d\theta^\beta}{a_{\alpha\beta}d\theta^\alpha d\theta^\beta} = \frac{b_{11}+b_{22}}{a_{11}+a_{22}}",
+       assumptions="principal coordinates (a_12 = b_12 = 0), diagonal direction dtheta = (1, 1) (and (1, -1))")
+def _():
+    a11, a22, b11, b22 = _diag_principal()
+    res = []
+    for d in ((1, 1), (1, -1)):
+        num = b11 * d[0] ** 2 + b22 * d[1] ** 2
+        den = a11 * d[0] ** 2 + a22 * d[1] ** 2
+        res.append(num / den - (b11 + b22) / (a11 + a22))
+    return identity(*res)
+
+
+@claim("LW-diagonal-twist", "(3), diagonal twist", SEC,
+       r"\tau = \frac{b_{\alpha\lambda}a^{\lambda\mu}\epsilon_{\mu\beta}d\theta^\alpha d\theta^\beta}{a_{\alpha\beta}d\theta^\alpha d\theta^\beta}"
+       r" = \frac{(b_{11}a^{11}-b_{22}a^{22})\sqrt{a_{11}a_{22}}}{a_{11}+a_{22}} = \frac{(\kappa_I-\kappa_{II})\sqrt{a_{11}a_{22}}}{a_{11}+a_{22}}",
+       assumptions="principal coordinates, diagonal dtheta = (1, 1)")
+def _():
+    from .surface import Surface
+    a11, a22, b11, b22 = _diag_principal()
+    Sf = Surface.from_forms(sp.Matrix([[a11, 0], [0, a22]]), sp.Matrix([[b11, 0], [0, b22]]))
+    M = Sf.b * Sf.a_inv * Sf.eps_lower
+    d = sp.Matrix([1, 1])
+    tau = (d.T * M * d)[0, 0] / (d.T * Sf.a * d)[0, 0]
+    r1 = tau - (b11 / a11 - b22 / a22) * sp.sqrt(a11 * a22) / (a11 + a22)
+    return identity(r1)
+
+
+@claim("LW-diagonal-twist-constant-K", "(3), diagonal twist", SEC,
+       r"\tau = \frac{\kappa_I-\kappa_{II}}{\sqrt{|\kappa_{II}/\kappa_I|}+\sqrt{|\kappa_I/\kappa_{II}|}}",
+       assumptions="T = 0 (constant K, the paragraph it follows), where a_11/a_22 = |kII/kI|; shown for both sign "
+                   "cases with kI > kII.  For T != 0 the last form does not follow (a_11/a_22 = |(2S kII+T)/(2S kI+T)|)")
+def _():
+    m, d, Sp, Lp = sp.symbols("m d S_p L_p", positive=True)
+    res = []
+    # K > 0: kII = m > 0, kI = m + d; same signs
+    for k1, k2, s2 in ((m + d, m, 1), (m, -d, -1)):
+        a11 = Lp / (2 * Sp * k1 * (k1 - k2))
+        a22 = s2 * Lp / (2 * Sp * k2 * (k1 - k2))
+        tau = (k1 - k2) * sp.sqrt(a11 * a22) / (a11 + a22)
+        res.append(sp.radsimp(tau - (k1 - k2) / (sp.sqrt(sp.Abs(k2 / k1)) + sp.sqrt(sp.Abs(k1 / k2)))))
+    return identity(*res)
+
+
+@claim("LW-K-negative", "(3), K < 0", SEC,
+       r"K<0:\ a_{11}+a_{22} = \text{constant and } \kappa = 0\ (\text{asymptotic lines form a Tchebychev net})",
+       expected="erratum",
+       printed=r"\text{If } K \text{ is negative } a_{11}-a_{22} = \text{constant and } \kappa = 0",
+       corrected=r"K<0 \Rightarrow \mathcal{P} = 4S^2K < 0 \Rightarrow a_{11}+a_{22} = \text{constant},\ \kappa = 0",
+       assumptions="T = 0, so P = 4 S^2 K; a_11, a_22 > 0 force opposite sign choices.  The printed 'a11 - a22 "
+                   "constant' is refuted by its non-zero derivative along kI at the witness S=1, p=2 (K=-1), kI=2, L=1")
+def _():
+    a11, a22 = on_lw(a11_lw(1)).subs(T, 0), on_lw(a22_lw(-1)).subs(T, 0)
+    b11, b22 = a11 * kI, a22 * KII.subs(T, 0)
+    printed = sp.diff(a11 - a22, kI)
+    corrected = [sp.diff(a11 + a22, kI), (b11 + b22) / (a11 + a22)]
+    return erratum(printed, corrected, {S: 1, p: 2, kI: 2, L: 1})
+
+
+@claim("LW-K-positive", "(3), K > 0", SEC,
+       r"K>0:\ a_{11}-a_{22} = \text{constant},\ \kappa = \frac{2}{1/\kappa_I+1/\kappa_{II}} = \frac{K}{H},\ "
+       r"\tau = \frac{\sqrt{H^2-K}\sqrt{K}}{H},\ \frac{\kappa}{\tau} = \frac{\sqrt K}{\sqrt{H^2-K}}",
+       expected="erratum",
+       printed=r"\text{If } K \text{ is positive } a_{11}+a_{22} = \text{constant and } \kappa = \frac{K}{H},\ \tau = \frac{\sqrt{H^2-K}\sqrt K}{H}",
+       corrected=r"K>0 \Rightarrow \mathcal{P} = 4S^2K > 0 \Rightarrow a_{11}-a_{22} = \text{constant}"
+                 r"\ (\kappa,\ \tau,\ \kappa/\tau \text{ as printed})",
+       assumptions="T = 0, same sign choices; kappa and tau for kI > kII > 0 (H > 0).  The printed 'a11 + a22 "
+                   "constant' is refuted at S=1, p=-2 (K=1), kI=2, L=1")
+def _():
+    a11, a22 = on_lw(a11_lw(1)).subs(T, 0), on_lw(a22_lw(1)).subs(T, 0)
+    k2 = KII.subs(T, 0)
+    b11, b22 = a11 * kI, a22 * k2
+    printed = sp.diff(a11 + a22, kI)
+    kap = (b11 + b22) / (a11 + a22)
+    H, K = (kI + k2) / 2, kI * k2
+    corrected = [sp.diff(a11 - a22, kI), kap - 2 / (1 / kI + 1 / k2), kap - K / H]
+    # tau with positive curvatures: kII = m, kI = m + d
+    m, d = sp.symbols("m d", positive=True)
+    H2, K2 = (2 * m + d) / 2, m * (m + d)
+    kap2, tau2 = K2 / H2, d / (sp.sqrt(m / (m + d)) + sp.sqrt((m + d) / m))
+    corrected += [sp.radsimp(tau2 - sp.sqrt(H2 ** 2 - K2) * sp.sqrt(K2) / H2),
+                  sp.radsimp(kap2 / tau2 - sp.sqrt(K2) / sp.sqrt(H2 ** 2 - K2))]
+    return erratum(printed, corrected, {S: 1, p: -2, kI: 2, L: 1})
+
+
+@claim("LW-mohr-tangency", "(3), Mohr's circle", SEC,
+       r"(\kappa,\tau) = \big(\tfrac{K}{H}, \tfrac{\sqrt{H^2-K}\sqrt{K}}{H}\big) \text{ lies on Mohr's circle } (\kappa-H)^2+\tau^2 = H^2-K"
+       r"\text{ and the line through the origin is tangent there: } \kappa(\kappa-H)+\tau^2 = 0",
+       assumptions="K > 0, H^2 > K")
+def _():
+    H, K = sp.symbols("H K", positive=True)
+    kap = K / H
+    tau = sp.sqrt(H ** 2 - K) * sp.sqrt(K) / H
+    return identity((kap - H) ** 2 + tau ** 2 - (H ** 2 - K), kap * (kap - H) + tau ** 2)
