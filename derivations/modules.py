@@ -5,3 +5,4 @@ from . import linear_weingarten  # noqa: F401
 from . import membrane  # noqa: F401
 from . import appendix_c  # noqa: F401
 from . import springs  # noqa: F401
+from . import appendix_bdef  # noqa: F401

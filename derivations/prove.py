@@ -146,3 +146,22 @@ def at_generic_point(expr, theta, frame_funcs=("x", "y", "z")):
 
 def is_zero_at_point(exprs, theta, frame_funcs=("x", "y", "z")) -> bool:
     return all(_is_zero_one(at_generic_point(e, theta, frame_funcs)) for e in _flatten(exprs))
+
+
+def is_zero_trig(expr, angles) -> bool:
+    """Zero test for expressions rational in cos and sin of the given angles.
+
+    cos(t), sin(t) become symbols C, S; the numerator over a common denominator is
+    reduced exactly modulo S^2 + C^2 - 1 (polynomial remainder in S) for each angle.
+    """
+    e = sp.sympify(expr)
+    gens = {}
+    for t in angles:
+        C, Sv = sp.Symbol(f"C_{t}", real=True), sp.Symbol(f"S_{t}", real=True)
+        e = e.subs({sp.cos(t): C, sp.sin(t): Sv})
+        gens[t] = (C, Sv)
+    num, _ = sp.fraction(sp.together(e))
+    num = sp.expand(num)
+    for C, Sv in gens.values():
+        num = sp.expand(sp.rem(num, Sv ** 2 + C ** 2 - 1, Sv))
+    return num == 0
