@@ -6,3 +6,4 @@ from . import membrane  # noqa: F401
 from . import appendix_c  # noqa: F401
 from . import springs  # noqa: F401
 from . import appendix_bdef  # noqa: F401
+from . import discrete  # noqa: F401

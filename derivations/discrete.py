@@ -1,0 +1,205 @@
+"""Beyond the paper: the discrete forms the solver uses (section 'Numerical strategy' and
+Appendix D's fold forces), each checked as a claim of its own.
+
+(a) triangle force from an isotropic stress T = minus the gradient of T x area;
+(b) Schlafli's formula sum l_e d(theta_e) = 0 for a closed polyhedron, so that the gradient of
+    S sum l_e theta_e is a tension S theta_e along each edge;
+(c) a quadrilateral cell of zero-length springs has principal-stress product exactly q^2.
+"""
+from __future__ import annotations
+
+import random
+
+import mpmath
+import sympy as sp
+
+from .claims import claim, identity, numeric
+
+SEC = "Numerical strategy (discrete forms)"
+R2 = range(2)
+
+
+def vec(name):
+    return sp.Matrix(sp.symbols(f"{name}x {name}y {name}z", real=True))
+
+
+def triangle_area_gradient(xi, xj, xk):
+    """grad_{x_i} of the triangle's area: c x (x_k - x_j) / (2 |c|), c = (x_j - x_i) x (x_k - x_i)."""
+    c = (xj - xi).cross(xk - xi)
+    return c.cross(xk - xj) / (2 * sp.sqrt(c.dot(c)))
+
+
+@claim("discrete-spring-force", "Numerical strategy", SEC,
+       r"f_x = \frac{T}{L}\delta x,\ \dots:\ \text{the force } q(\mathbf{x}_j-\mathbf{x}_i) \text{ on node } i \text{ is } -\nabla_i\tfrac12 q|\mathbf{x}_j-\mathbf{x}_i|^2",
+       assumptions="a zero-length spring of constant tension coefficient q = T/L")
+def _():
+    xi, xj = vec("i"), vec("j")
+    q = sp.Symbol("q")
+    E = q * (xj - xi).dot(xj - xi) / 2
+    grad = sp.Matrix([sp.diff(E, c) for c in xi])
+    return identity(-grad - q * (xj - xi))
+
+
+@claim("discrete-triangle-force", "Numerical strategy, (a)", SEC,
+       r"\mathbf{f}_i = -T\nabla_i(\text{area}) = -\tfrac T2\,\mathbf{n}\times(\mathbf{x}_k-\mathbf{x}_j):\ "
+       r"\text{magnitude } \tfrac T2|\mathbf{x}_k-\mathbf{x}_j|, \text{ perpendicular to the opposite side, in the triangle's plane}",
+       assumptions="a flat triangle (x_i, x_j, x_k) with c = (x_j - x_i) x (x_k - x_i) != 0; the gradient of |c|^2 is "
+                   "checked as a polynomial identity; the forces sum to zero and have zero moment")
+def _():
+    xi, xj, xk = vec("i"), vec("j"), vec("k")
+    c = (xj - xi).cross(xk - xi)
+    cc = c.dot(c)
+    g_cc = sp.Matrix([sp.diff(cc, s) for s in xi])
+    e = xk - xj
+    ne = c.cross(e)                      # |c| (n x e)
+    r = [g_cc - 2 * ne,                  # grad |c|^2 = 2 c x e  =>  grad area = n x e / 2
+         sp.Matrix([ne.dot(e)]), sp.Matrix([ne.dot(c)]), sp.Matrix([ne.dot(ne) - cc * e.dot(e)])]
+    # c is the same for the three cyclic orders, so the three gradients share 1/(2|c|):
+    r.append((xk - xj).cross(xi - xj) - c)
+    g = [c.cross(xk - xj), c.cross(xi - xk), c.cross(xj - xi)]   # 2|c| grad_i, grad_j, grad_k
+    r.append(g[0] + g[1] + g[2])                                  # no net force
+    r.append(xi.cross(g[0]) + xj.cross(g[1]) + xk.cross(g[2]))    # no net moment
+    return identity(*r)
+
+
+@claim("discrete-pressure-lumping", "Numerical strategy, Appendix D", SEC,
+       r"\nabla_i V = \sum_{t\ni i}\tfrac16\mathbf{x}_j\times\mathbf{x}_k = \sum_{t\ni i}\tfrac13 A_t\mathbf{n}_t\ \text{on a closed surface:}"
+       r"\ \text{a pressure lumped as } pA_t\mathbf{n}_t/3 \text{ per node is exactly } p\nabla V",
+       assumptions="V = sum_t x_i . (x_j x x_k)/6 over consistently oriented triangles; per triangle "
+                   "x_j x x_k = c_t + x_i x (x_k - x_j), and the second terms telescope around a closed fan (shown for "
+                   "a fan of five triangles with generic vertices)")
+def _():
+    xi, xj, xk = vec("i"), vec("j"), vec("k")
+    Vt = xi.dot(xj.cross(xk)) / 6
+    grad = sp.Matrix([sp.diff(Vt, s) for s in xi])
+    c = (xj - xi).cross(xk - xi)
+    r1 = grad - xj.cross(xk) / 6
+    r2 = xj.cross(xk) - (c + xi.cross(xk - xj))
+    ring = [vec(f"m{t}") for t in range(5)]
+    fan = sum(((ring[t].cross(ring[(t + 1) % 5]) - (ring[t] - xi).cross(ring[(t + 1) % 5] - xi)) for t in range(5)),
+              sp.zeros(3, 1))
+    return identity(r1, r2, fan)
+
+
+def _edges(faces):
+    """Each undirected edge once: (i, j) as oriented in its first face, and its two faces."""
+    found = {}
+    for fi, f in enumerate(faces):
+        for m in range(3):
+            i, j = f[m], f[(m + 1) % 3]
+            key = tuple(sorted((i, j)))
+            if key in found:
+                found[key] = (found[key][0], found[key][1], found[key][2], fi)
+            else:
+                found[key] = (i, j, fi, None)
+    return list(found.values())
+
+
+def _edge_data(X, faces, edges):
+    """(i, j, phi, l, e) per edge: signed fold angle between outward normals, e = x_j - x_i."""
+    def normal(f):
+        a, b, c = (X[3 * i:3 * i + 3] for i in f)
+        u = [b[m] - a[m] for m in range(3)]
+        v = [c[m] - a[m] for m in range(3)]
+        return [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
+    out = []
+    for i, j, f1, f2 in edges:
+        n1, n2 = normal(faces[f1]), normal(faces[f2])
+        e = [X[3 * j + m] - X[3 * i + m] for m in range(3)]
+        le = mpmath.sqrt(sum(x * x for x in e))
+        cr = [n1[1] * n2[2] - n1[2] * n2[1], n1[2] * n2[0] - n1[0] * n2[2], n1[0] * n2[1] - n1[1] * n2[0]]
+        phi = mpmath.atan2(sum(cr[m] * e[m] for m in range(3)) / le, sum(n1[m] * n2[m] for m in range(3)))
+        out.append((i, j, phi, le, e))
+    return out
+
+
+def _polyhedra():
+    rnd = random.Random(20261214)
+    jitter = lambda: mpmath.mpf(rnd.randint(-200, 200)) / 1000  # noqa: E731
+    tet = ([[1, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]],
+           [(0, 1, 2), (0, 3, 1), (0, 2, 3), (1, 3, 2)])
+    octa = ([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]],
+            [(0, 2, 4), (2, 1, 4), (1, 3, 4), (3, 0, 4), (2, 0, 5), (1, 2, 5), (3, 1, 5), (0, 3, 5)])
+    out = []
+    for verts, faces in (tet, octa):
+        X = [mpmath.mpf(c) + jitter() for v in verts for c in v]
+        out.append((X, faces))
+    # a non-convex octahedron: one apex pushed inside the equator (still embedded)
+    X = [mpmath.mpf(c) + jitter() for v in octa[0] for c in v]
+    X[14] = mpmath.mpf("0.35")
+    out.append((X, octa[1]))
+    return out
+
+
+@claim("discrete-schlafli", "Appendix D (fold forces), (b)", SEC,
+       r"\sum_e l_e\,d\theta_e = 0 \text{ for a closed polyhedron (Schl\"afli), so } \nabla\big(S\sum_e l_e\theta_e\big) = S\sum_e\theta_e\nabla l_e:"
+       r"\ \text{a tension } S\theta_e \text{ along each edge}",
+       method="numeric",
+       why_method="the fold angles are arctangents of the vertex coordinates; a symbolic proof for a general closed "
+                  "polyhedron needs the vertex-cone argument, so the gradient identity is checked with mpmath at 50 digits "
+                  "(numerical differentiation at raised precision) on a perturbed tetrahedron, a perturbed octahedron and a "
+                  "non-convex octahedron with random rational vertices",
+       assumptions="theta_e the signed fold angle between outward normals of the faces at edge e")
+def _():
+    residuals = []
+    for X, faces in _polyhedra():
+        edges = _edges(faces)
+        data = _edge_data(X, faces, edges)
+        for coord in range(len(X)):
+            def f(t, coord=coord):
+                Y = list(X)
+                Y[coord] = t
+                return sum(le * phi for _, _, phi, le, _ in _edge_data(Y, faces, edges))
+            d_num = mpmath.diff(f, X[coord])
+            node, m = divmod(coord, 3)
+            d_len = mpmath.mpf(0)       # sum_e theta_e d l_e / d x_{node, m}
+            for i, j, phi, le, e in data:
+                if node == j:
+                    d_len += phi * e[m] / le
+                elif node == i:
+                    d_len -= phi * e[m] / le
+            residuals.append(d_num - d_len)
+    return numeric(residuals, tol_digits=35, note=f"{len(residuals)} partial derivatives on 3 polyhedra")
+
+
+@claim("discrete-fold-prism", "Appendix D (fold forces)", SEC,
+       r"\tfrac12\sum_e l_e\theta_e = \int H\,dA \text{ exactly for a prism inscribed in a cylinder (any number of sides)}",
+       assumptions="a regular n-gon prism of length l inscribed in a cylinder of radius R: n axial edges with fold angle "
+                   "2 pi/n; the cylinder has |H| = 1/(2R) and area 2 pi R l")
+def _():
+    n, l, R = sp.symbols("n l R", positive=True)
+    return identity(sp.Rational(1, 2) * n * l * (2 * sp.pi / n) - (1 / (2 * R)) * 2 * sp.pi * R * l)
+
+
+def quad_cell_stress(p0, p1, p2, p3, q):
+    """Membrane stress of a quadrilateral cell of zero-length springs (tension coefficient q).
+
+    a1, a2 are the cell's mid-line vectors (averages of opposite edges); the traction across
+    the mid-line along a2 is the average force q a1 of the two theta1-springs, and vice versa:
+    sigma = q (a1 a1^T + a2 a2^T) / |a1 x a2|.
+    """
+    a1 = ((p1 - p0) + (p2 - p3)) / 2
+    a2 = ((p3 - p0) + (p2 - p1)) / 2
+    c = a1.cross(a2)
+    return q * (a1 * a1.T + a2 * a2.T) / sp.sqrt(c.dot(c)), a1, a2, c
+
+
+@claim("discrete-zls-cell-product", "P = k^2, (c)", SEC,
+       r"\text{a quadrilateral cell of zero-length springs of tension coefficient } q\text{: } \sigma = \frac{q(\bar{\mathbf{a}}_1\bar{\mathbf{a}}_1+\bar{\mathbf{a}}_2\bar{\mathbf{a}}_2)}{|\bar{\mathbf{a}}_1\times\bar{\mathbf{a}}_2|}"
+       r" \text{ has } P = \sigma_I\sigma_{II} = q^2 \text{ exactly, whatever the deformation}",
+       assumptions="four arbitrary vertices in space (the cell may be skew); a1, a2 the mid-line vectors, generic; P is the product "
+                   "of the two non-zero eigenvalues, (tr^2 sigma - tr sigma^2)/2; the traction across each mid-line "
+                   "equals the mean force of the springs it cuts")
+def _():
+    # the identities involve the vertices only through the mid-line vectors, and every pair of vectors
+    # is the mid-line pair of some quadrilateral (take p0 = 0, p1 = a1, p3 = a2, p2 = a1 + a2 + d, any d)
+    a1, a2 = vec("u"), vec("v")
+    c = a1.cross(a2)
+    cc = c.dot(c)
+    Mm = a1 * a1.T + a2 * a2.T           # sigma = q M / |c|
+    # P = q^2 (tr^2 M - tr M^2) / (2 |c|^2): the bracket is 2 |a1 x a2|^2 (Lagrange)
+    r1 = (Mm.trace() ** 2 - (Mm * Mm).trace()) - 2 * cc
+    # traction across the theta2 mid-line: sigma (a2 x n) = q M (a2 x c)/|c|^2 = q a1
+    r2 = Mm * a2.cross(c) - a1 * cc
+    r3 = Mm * c.cross(a1) - a2 * cc
+    return identity(r1, r2, r3, Mm * c)
