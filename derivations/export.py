@@ -1,0 +1,212 @@
+"""Export the closed forms the solver and the tests use as generated Python source.
+
+``python -m derivations.export`` (or ``weingarten verify --export``) writes
+``weingarten/_generated/closed_forms.py``: plain ``math`` arithmetic, one ``@jit``
+function per closed form (numba ``cache=True``, compiled lazily on first call), a
+header naming the derivation modules it came from and the SHA-256 of the exported
+expressions.  Every expression's free symbols must be among the declared arguments.
+
+The expressions are taken from the derivation modules themselves (not retyped), so a
+claim and the generated code share one source.
+"""
+from __future__ import annotations
+
+import hashlib
+import textwrap
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import sympy as sp
+from sympy.printing.pycode import PythonCodePrinter
+
+OUT = Path(__file__).resolve().parent.parent / "weingarten" / "_generated" / "closed_forms.py"
+
+
+@dataclass
+class ClosedForm:
+    name: str
+    args: list            # sympy Symbols, in call order
+    exprs: list           # one or more expressions (a tuple is returned when several)
+    doc: str
+    claims: list = field(default_factory=list)   # claim ids that check it
+    arg_names: list | None = None
+
+    def __post_init__(self):
+        declared = set(self.args)
+        for e in self.exprs:
+            extra = sp.sympify(e).free_symbols - declared
+            if extra:
+                raise ValueError(f"closed form {self.name}: undeclared free symbols {sorted(map(str, extra))}")
+        if self.arg_names is None:
+            self.arg_names = [str(a) for a in self.args]
+
+
+class _Printer(PythonCodePrinter):
+    """math-module printer; integers as floats so numba sees float64 arithmetic."""
+
+    def _print_Integer(self, expr):
+        return f"{int(expr)}.0" if abs(int(expr)) < 2 ** 53 else super()._print_Integer(expr)
+
+    def _print_Rational(self, expr):
+        return f"({int(expr.p)}.0/{int(expr.q)}.0)"
+
+    def _print_Pow(self, expr, rational=False):
+        b, e = expr.as_base_exp()
+        if e.is_Integer and e > 0:
+            from sympy.printing.precedence import PRECEDENCE
+            return f"{self.parenthesize(b, PRECEDENCE['Pow'])}**{int(e)}"
+        if e.is_Integer and e < 0:
+            from sympy.printing.precedence import PRECEDENCE
+            return f"1.0/{self.parenthesize(b, PRECEDENCE['Pow'])}**{int(-e)}"
+        return super()._print_Pow(expr, rational=rational)
+
+
+def closed_forms() -> list[ClosedForm]:
+    """The registry of exported closed forms (built from the derivation modules)."""
+    from . import appendix_c, linear_weingarten as lw, springs
+    from .conventions import LEVI, S, T, U, V, W, kI, kII, p, th1, th2
+
+    a11, a12, a22 = sp.symbols("a11 a12 a22", real=True)
+    A11, A12, A22 = appendix_c.A11, appendix_c.A12, appendix_c.A22
+    k = springs.k
+    forms = []
+
+    # ---- zero-length springs (6) + isotropic stress (12): sigma^ab = T a^ab + k cal_A eps eps A
+    sig = [springs.c8_stress(springs.zls_phi)[i, j].subs({appendix_c.a12: a12, appendix_c.a11: a11,
+                                                           appendix_c.a22: a22}) for i, j in ((0, 0), (0, 1), (1, 1))]
+    forms.append(ClosedForm(
+        "zls_stress", [a11, a12, a22, A11, A12, A22, k, T], sig,
+        "Contravariant membrane stress (sigma^11, sigma^12, sigma^22) in N/m of a zero-length-spring membrane "
+        "with an added isotropic stress T: sigma^ab = T a^ab + (k/cal_A) O^ab (zls-stress, (6), (12)). "
+        "a_ab current metric, A_ab reference metric (dimensionless when theta is in metres), k in N/m.",
+        ["zls-stress", "zls-6-stress", "12-mean"]))
+    s11, s12, s22 = sp.symbols("s11 s12 s22", real=True)
+    am = sp.Matrix([[a11, a12], [a12, a22]])
+    sm = sp.Matrix([[s11, s12], [s12, s22]])
+    M = sum(am[i, j] * sm[i, j] for i in range(2) for j in range(2)) / 2
+    P = sm.det() * am.det()
+    forms.append(ClosedForm(
+        "stress_mean_product", [s11, s12, s22, a11, a12, a22], [M, P],
+        "Mean M = sigma^ab a_ab / 2 and product P = det(sigma^ab) det(a_ab) of the principal membrane stresses "
+        "(C9, C10), in N/m and N^2/m^2.", ["C9-mean-stress", "C9-product-stress"]))
+    Ms = sp.Symbol("M_s", real=True)
+    forms.append(ClosedForm(
+        "zls_product", [k, T, Ms], [k ** 2 + 2 * Ms * T + T ** 2],
+        "Product of principal stresses of zero-length springs (P_springs = k^2) plus an isotropic stress T: "
+        "P = k^2 + 2 M_springs T + T^2 ((12)); for T = 0 this is P = k^2.", ["12-product", "zls-P-equals-k2"]))
+
+    # ---- linear Weingarten surface (2), (3)
+    L = sp.Symbol("L", real=True)
+    forms.append(ClosedForm("lw_kappa_II", [kI, T, S, p], [lw.KII],
+                            "kappa_II on the linear Weingarten surface 2TH + 2SK + p = 0 given kappa_I (2).",
+                            ["LW-2-kappa-II"]))
+    forms.append(ClosedForm("lw_a11", [kI, T, S, p, L], [lw.on_lw(lw.a11_lw())],
+                            "a_11 = L/((2S kI + T)(kI - kII)) of principal-curvature coordinates on a linear Weingarten "
+                            "surface (sign choice +); take the absolute value for the metric.", ["LW-a11-a22"]))
+    forms.append(ClosedForm("lw_a22", [kI, T, S, p, L], [lw.on_lw(lw.a22_lw())],
+                            "a_22 = L/((2S kII + T)(kI - kII)) (sign choice +).", ["LW-a11-a22"]))
+    forms.append(ClosedForm("lw_P", [T, S, p], [T ** 2 - 2 * S * p],
+                            "P = (2S kI + T)(2S kII + T) = T^2 - 2Sp, constant on the surface (corrected (3)).",
+                            ["LW-P-constant", "LW-3-denominator"]))
+    forms.append(ClosedForm("lw_diagonal_constant", [T, S, p, L], [-2 * S * L / (T ** 2 - 2 * S * p)],
+                            "The constant a_11 - s1 s2 a_22 = -2 s1 S L/(T^2 - 2Sp) of (3) (corrected: factor 2), for "
+                            "s1 = +1: a_11 - a_22 when P > 0, a_11 + a_22 when P < 0.", ["LW-3-difference", "LW-P-sign-rule"]))
+
+    # ---- radial solution of (8)
+    R = springs.radial()
+    forms.append(ClosedForm("radial_position", [th1, th2, U, V, W], list(R),
+                            "Position (x, y, z) in m of the unloaded zero-length-spring surface of revolution: "
+                            "r = U cosh t2 + W sinh t2, z = V t2 ((8)); U, V, W in m.", ["unloaded-radial-solution"]))
+    forms.append(ClosedForm("radial_radius", [th2, U, W], [U * sp.cosh(th2) + W * sp.sinh(th2)],
+                            "Radius r(theta2) = U cosh theta2 + W sinh theta2 of the radial solution of (8), m.",
+                            ["unloaded-radial-solution"]))
+
+    # ---- rhombus shear (11), soap film T(z), Appendix D
+    l, Dd = sp.symbols("l D", positive=True)
+    forms.append(ClosedForm("rhombus_shear", [k, Dd, l], [k * Dd / (2 * l)],
+                            "Shear force f cos(lambda) = k D/(2 l) (N) on a node of a boundary parallel to the rhombi (11); "
+                            "k tension coefficient N/m, D = 2 l^2 cos(lambda) m^2, l spring length m.", ["unloaded-11-shear"]))
+    z, z0, T0, w = sp.symbols("z z0 T0 w", real=True)
+    forms.append(ClosedForm("soap_T", [z, T0, w, z0], [T0 + w * (z - z0)],
+                            "Isotropic stress T(z) = T0 + w (z - z0) of a soap film of uniform weight w (N/m^2) per unit "
+                            "area, T in N/m, z in m (T(z) = T0 + integral of w dz).", ["soap-T-of-z"]))
+    forms.append(ClosedForm("appD_principal_stresses", [kI, kII, T, S], [T + S * kII, T + S * kI],
+                            "Principal stresses (sigma_I, sigma_II) = (T + S kII, T + S kI) of the Appendix D membrane "
+                            "(D3), N/m; S in N.", ["D3-principal-stresses"]))
+    H, K = sp.symbols("H K", real=True)
+    forms.append(ClosedForm("lw_residual", [H, K, T, S, p], [2 * T * H + 2 * S * K + p],
+                            "Residual 2TH + 2SK + p of the linear Weingarten equation (2), (D4), N/m^2.",
+                            ["D4-normal-equilibrium"]))
+    Rs = sp.Symbol("R", positive=True)
+    # sphere with outward normal: H = -1/R, K = 1/R^2 (conventions)
+    forms.append(ClosedForm("sphere_pressure", [Rs, T, S], [sp.solve(2 * T * (-1 / Rs) + 2 * S / Rs ** 2 + p, p)[0]],
+                            "Pressure p (N/m^2) that holds a sphere of radius R (m) in equilibrium under (D4), with the "
+                            "outward normal (H = -1/R, K = 1/R^2): p = 2T/R - 2S/R^2.", ["D4-normal-equilibrium"]))
+
+    # ---- discrete: triangle area gradient (claim (a)) and quad cell product (claim (c))
+    xs = sp.symbols("xi yi zi xj yj zj xk yk zk", real=True)
+    xi, xj, xk = sp.Matrix(xs[0:3]), sp.Matrix(xs[3:6]), sp.Matrix(xs[6:9])
+    from .discrete import triangle_area_gradient
+    g = triangle_area_gradient(xi, xj, xk)
+    forms.append(ClosedForm("triangle_area_gradient", list(xs), list(g),
+                            "Gradient (m) of a triangle's area with respect to its first vertex x_i: "
+                            "c x (x_k - x_j)/(2|c|), c = (x_j - x_i) x (x_k - x_i). The isotropic-stress force on node i "
+                            "is -T times this (discrete-triangle-force).", ["discrete-triangle-force"]))
+    return forms
+
+
+def _function_source(cf: ClosedForm) -> str:
+    printer = _Printer({"fully_qualified_modules": True, "standard": "python3"})
+    subs, reduced = sp.cse([sp.sympify(e) for e in cf.exprs], symbols=sp.numbered_symbols("x"), optimizations="basic")
+    lines = [f"@jit", f"def {cf.name}({', '.join(cf.arg_names)}):"]
+    doc = textwrap.fill(cf.doc, width=96, initial_indent="    ", subsequent_indent="    ")
+    lines.append('    """' + doc.strip())
+    lines.append("")
+    lines.append(f"    Checked by: {', '.join(cf.claims)}.")
+    lines.append('    """')
+    for sym, val in subs:
+        lines.append(f"    {sym} = {printer.doprint(val)}")
+    outs = [printer.doprint(e) for e in reduced]
+    lines.append(f"    return {outs[0]}" if len(outs) == 1 else f"    return ({', '.join(outs)})")
+    return "\n".join(lines)
+
+
+def expressions_hash(forms) -> str:
+    h = hashlib.sha256()
+    for cf in forms:
+        h.update(cf.name.encode())
+        h.update(repr([str(a) for a in cf.args]).encode())
+        for e in cf.exprs:
+            h.update(sp.srepr(sp.sympify(e)).encode())
+    return h.hexdigest()
+
+
+def render(forms=None) -> str:
+    forms = forms if forms is not None else closed_forms()
+    modules = "derivations.springs, derivations.appendix_c, derivations.linear_weingarten, derivations.discrete"
+    head = [
+        '"""Closed forms of the paper, generated from the sympy derivations. DO NOT EDIT.',
+        "",
+        f"Generated by derivations/export.py from {modules}.",
+        f"Expressions SHA-256: {expressions_hash(forms)}",
+        "Regenerate with: python -m derivations.export",
+        '"""',
+        "import math  # noqa: F401",
+        "",
+        "from weingarten._numba import jit",
+        "",
+        f"__all__ = {[cf.name for cf in forms]!r}",
+        "",
+    ]
+    body = [_function_source(cf) for cf in forms]
+    return "\n".join(head) + "\n\n" + "\n\n\n".join(body) + "\n"
+
+
+def write(path: Path = OUT) -> Path:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(render())
+    return path
+
+
+if __name__ == "__main__":
+    print(f"wrote {write()}")

@@ -1,0 +1,38 @@
+"""Every claim of the paper is a test item: ``pytest -k codazzi`` runs the Codazzi claims."""
+import pytest
+
+from derivations.claims import VERDICTS, load_all, run_claim
+
+CLAIMS = load_all()
+
+
+@pytest.mark.parametrize("cid", list(CLAIMS), ids=list(CLAIMS))
+def test_claim(cid):
+    c = CLAIMS[cid]
+    r = run_claim(c)
+    assert r.verdict == c.expected, f"{cid}: {r.verdict} (expected {c.expected}): {r.detail}"
+    assert r.seconds < 10.0, f"{cid} took {r.seconds:.1f} s (limit 10 s per claim)"
+
+
+def test_registry_is_complete_and_well_formed():
+    assert len(CLAIMS) >= 60
+    labels = " ".join(c.paper_ref for c in CLAIMS.values())
+    # the paper's equation labels the foundation issue names must each be covered
+    for label in ["(A3)", "(A5)", "(A6)", "(A7)", "(A8)", "(A9)", "(A10)", "(A11)", "(A12)", "(A13)", "(A14)", "(A15)",
+                  "(1)", "(2)", "(3)", "(4)", "(5)", "(6)", "(7)", "(8)", "(9)", "(10)", "(11)", "(12)",
+                  "(B3)", "(B5)", "(B6)", "(B7)", "(B8)", "(B10)", "(B11)",
+                  "(C1)", "(C2)", "(C3)", "(C4)", "(C5)", "(C6)", "(C7)", "(C8)", "(C9)", "(C10)",
+                  "(D1)", "(D2)", "(D3)", "(D4)", "Appendix E", "Appendix F"]:
+        assert label in labels, f"no claim cites {label}"
+    for c in CLAIMS.values():
+        assert c.expected in VERDICTS
+        if c.expected == "erratum":
+            assert c.printed and c.corrected and c.printed != c.corrected
+        if c.method != "symbolic":
+            assert c.why_method
+
+
+def test_codazzi_equals_equilibrium_is_present():
+    ids = set(CLAIMS)
+    assert {"A12-codazzi-generic", "codazzi-is-equilibrium", "eps-eps-b-interchanged", "zls-P-equals-k2",
+            "LW-P-sign-rule", "discrete-zls-cell-product", "discrete-schlafli", "discrete-triangle-force"} <= ids

@@ -1,0 +1,80 @@
+"""The generated closed forms: current with the derivations, equal to the sympy expressions,
+compiled by numba with the project's flags."""
+import random
+
+import mpmath
+import pytest
+import sympy as sp
+
+from derivations import export
+from weingarten import closed_forms as gen
+from weingarten._numba import JIT_OPTIONS
+
+FORMS = export.closed_forms()
+
+
+def test_committed_file_is_current():
+    assert export.OUT.read_text() == export.render(FORMS), "generated file is stale: run `weingarten export`"
+
+
+def test_header_names_derivation_and_hash():
+    head = export.OUT.read_text().splitlines()[:6]
+    assert any("derivations/export.py" in h for h in head)
+    assert any(export.expressions_hash(FORMS) in h for h in head)
+
+
+def test_undeclared_symbols_are_rejected():
+    a, b = sp.symbols("a b")
+    with pytest.raises(ValueError, match="undeclared"):
+        export.ClosedForm("bad", [a], [a + b], "doc")
+
+
+def _sample(cf, rnd):
+    """Arguments in the regime where the form is defined (metrics positive definite etc.)."""
+    vals = {}
+    for s in cf.args:
+        vals[s] = sp.Rational(rnd.randint(1, 400), 97) * (1 if rnd.random() < 0.8 else -1)
+    names = [str(s) for s in cf.args]
+    if "a11" in names:  # positive definite current and reference metrics
+        for pre in ("a", "A"):
+            if f"{pre}11" in names:
+                s11, s12, s22 = (next(x for x in cf.args if str(x) == f"{pre}{ij}") for ij in ("11", "12", "22"))
+                vals[s11], vals[s22] = sp.Rational(rnd.randint(50, 300), 97), sp.Rational(rnd.randint(50, 300), 97)
+                vals[s12] = sp.Rational(rnd.randint(-40, 40), 97)
+    for s in cf.args:
+        if str(s) in ("R", "l", "D"):
+            vals[s] = abs(vals[s])
+    return vals
+
+
+@pytest.mark.parametrize("name", [cf.name for cf in FORMS])
+def test_generated_matches_sympy_at_random_points(name):
+    cf = next(f for f in FORMS if f.name == name)
+    fn = getattr(gen, name)
+    rnd = random.Random(hash(name) % 1000)
+    for _ in range(20):
+        vals = _sample(cf, rnd)
+        got = fn(*[float(vals[s]) for s in cf.args])
+        got = got if isinstance(got, tuple) else (got,)
+        with mpmath.workdps(50):
+            want = [sp.N(sp.sympify(e).subs(vals), 50) for e in cf.exprs]
+        for g, w in zip(got, want):
+            w = complex(w)
+            assert w.imag == 0
+            assert abs(g - w.real) <= 1e-12 * max(1.0, abs(w.real)), (name, vals, g, w)
+
+
+def test_generated_functions_are_numba_with_project_flags():
+    assert JIT_OPTIONS["cache"] is True and JIT_OPTIONS["fastmath"] is False
+    for cf in FORMS:
+        fn = getattr(gen, cf.name)
+        assert hasattr(fn, "py_func"), f"{cf.name} is not a numba dispatcher"
+        assert fn.targetoptions.get("fastmath", False) is False
+
+
+def test_zero_length_spring_product_is_k_squared_in_float64():
+    # the generated stress of (6) has P = k^2 for a strongly sheared, stretched metric
+    for a in [(2.0, 0.5, 3.0), (10.0, -9.0, 8.5), (1e-3, 0.0, 1e3)]:
+        s = gen.zls_stress(*a, 1.0, 0.0, 1.0, 2.5, 0.0)
+        M, P = gen.stress_mean_product(*s, *a)
+        assert abs(P - 6.25) < 1e-12 * 6.25

@@ -1,0 +1,161 @@
+"""Running the paper's claims and writing the verification report (``weingarten verify``).
+
+sympy and the derivations are imported here, lazily: ``import weingarten`` does not load them.
+"""
+from __future__ import annotations
+
+import html
+import json
+import time
+from collections import Counter
+from pathlib import Path
+
+from .environment import environment, footer_markdown
+
+REPORTS = Path("reports")
+
+
+def run(pattern: str | None = None, progress=None) -> list[dict]:
+    """Run every claim (or those whose id or reference contains ``pattern``); list of result dicts."""
+    from derivations.claims import load_all, run_claim
+    claims = load_all()
+    out = []
+    for c in claims.values():
+        if pattern and pattern.lower() not in (c.id + " " + c.paper_ref).lower():
+            continue
+        r = run_claim(c).to_dict()
+        out.append(r)
+        if progress:
+            progress(r)
+    return out
+
+
+def table(results: list[dict]) -> str:
+    rows = [f"{'id':42s} {'paper ref':28s} {'method':12s} {'verdict':9s} {'expected':9s} {'s':>6s}"]
+    for r in results:
+        flag = "" if r["ok"] else "  <-- MISMATCH"
+        rows.append(f"{r['id']:42s} {r['paper_ref'][:28]:28s} {r['method']:12s} {r['verdict']:9s} "
+                    f"{r['expected']:9s} {r['seconds']:6.2f}{flag}")
+    return "\n".join(rows)
+
+
+def summary(results: list[dict]) -> dict:
+    return {
+        "claims": len(results),
+        "by_verdict": dict(Counter(r["verdict"] for r in results)),
+        "by_method": dict(Counter(r["method"] for r in results)),
+        "mismatches": [r["id"] for r in results if not r["ok"]],
+        "seconds": round(sum(r["seconds"] for r in results), 2),
+        "slowest": max(results, key=lambda r: r["seconds"])["id"] if results else None,
+    }
+
+
+def write_json(results: list[dict], path: Path) -> Path:
+    keep = ("id", "paper_ref", "section", "statement", "assumptions", "method", "verdict", "expected", "ok",
+            "printed", "corrected", "detail", "seconds", "why_method")
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps([{k: r.get(k) for k in keep} for r in results], indent=1))
+    return path
+
+
+def _md_escape(s: str) -> str:
+    return (s or "").replace("|", "\\|").replace("\n", " ")
+
+
+def markdown(results: list[dict], env: dict) -> str:
+    s = summary(results)
+    out = ["# Verification of the paper's claims", "",
+           "Adiels & Williams, *Weingarten surfaces, the Codazzi equations and the membrane theory for the "
+           "formfinding of tension structures, shells and vaults*. Every checkable statement is a claim; "
+           "`weingarten verify` re-runs them all. Methods: **symbolic** (the residual is reduced to 0 by rational "
+           "normalisation: a proof), **exact-sample** (exact rational witnesses), **numeric** (mpmath at 50 digits, "
+           "used only where no closed form exists).", "",
+           f"**{s['claims']} claims** in {s['seconds']} s: "
+           + ", ".join(f"{v} {k}" for k, v in sorted(s["by_verdict"].items()))
+           + "; by method " + ", ".join(f"{v} {k}" for k, v in sorted(s["by_method"].items()))
+           + (f". **Mismatches with the expected verdict: {', '.join(s['mismatches'])}**" if s["mismatches"] else
+              ". Every claim reached its expected verdict."), ""]
+    errata = [r for r in results if r["verdict"] == "erratum"]
+    out += ["## Errata: printed and corrected forms", "",
+            "| id | reference | printed | corrected | evidence |", "|---|---|---|---|---|"]
+    for r in errata:
+        out.append(f"| `{r['id']}` | {_md_escape(r['paper_ref'])} | ${_md_escape(r['printed'])}$ | "
+                   f"${_md_escape(r['corrected'])}$ | {_md_escape(r['detail'])[:300]} |")
+    out.append("")
+    sections: dict[str, list] = {}
+    for r in results:
+        sections.setdefault(r["section"], []).append(r)
+    out += ["## All claims", ""]
+    for sec, rs in sections.items():
+        out += [f"### {sec}", "", "| id | reference | statement | method | verdict | s |", "|---|---|---|---|---|---|"]
+        for r in rs:
+            out.append(f"| `{r['id']}` | {_md_escape(r['paper_ref'])} | ${_md_escape(r['statement'])}$"
+                       + (f"<br>*assumptions:* {_md_escape(r['assumptions'])}" if r["assumptions"] else "")
+                       + (f"<br>*why {r['method']}:* {_md_escape(r['why_method'])}" if r.get("why_method") else "")
+                       + f" | {r['method']} | **{r['verdict']}** | {r['seconds']:.2f} |")
+        out.append("")
+    out.append(footer_markdown(env))
+    return "\n".join(out)
+
+
+_CSS = """body{font-family:system-ui,sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;color:#222}
+table{border-collapse:collapse;width:100%;margin:1em 0;font-size:14px}th,td{border:1px solid #ccc;padding:4px 6px;
+vertical-align:top;text-align:left}th{background:#f0f0f0}code.tex{font-family:ui-monospace,monospace;font-size:12px;
+color:#114;white-space:pre-wrap}.holds{color:#060}.erratum{color:#a50}.fails,.unproven{color:#b00;font-weight:bold}
+footer{margin-top:3em;font-size:12px;color:#555;border-top:1px solid #ccc;padding-top:.5em}"""
+
+
+def _tex(s: str | None) -> str:
+    return f'<code class="tex">{html.escape(s or "")}</code>'
+
+
+def html_page(results: list[dict], env: dict) -> str:
+    """A self-contained page (no network): formulas are shown as LaTeX source."""
+    s = summary(results)
+    e = html.escape
+    parts = [f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>Verification of the paper's claims</title>"
+             f"<style>{_CSS}</style></head><body>",
+             "<h1>Verification of the paper's claims</h1>",
+             "<p>Adiels &amp; Williams, <i>Weingarten surfaces, the Codazzi equations and the membrane theory for the "
+             "formfinding of tension structures, shells and vaults</i>. Formulas are shown as LaTeX source so the page "
+             "needs no network.</p>",
+             f"<p id='summary'><b>{s['claims']} claims</b> in {s['seconds']} s: "
+             + ", ".join(f"{v} {e(k)}" for k, v in sorted(s["by_verdict"].items()))
+             + "; by method " + ", ".join(f"{v} {e(k)}" for k, v in sorted(s["by_method"].items())) + ". "
+             + (f"<span class='fails'>Mismatches: {e(', '.join(s['mismatches']))}</span>" if s["mismatches"]
+                else "Every claim reached its expected verdict.") + "</p>",
+             "<h2 id='errata'>Errata: printed and corrected forms</h2><table><tr><th>id</th><th>reference</th>"
+             "<th>printed</th><th>corrected</th><th>evidence</th></tr>"]
+    for r in results:
+        if r["verdict"] == "erratum":
+            parts.append(f"<tr><td><code>{e(r['id'])}</code></td><td>{e(r['paper_ref'])}</td><td>{_tex(r['printed'])}</td>"
+                         f"<td>{_tex(r['corrected'])}</td><td>{e(r['detail'][:400])}</td></tr>")
+    parts.append("</table><h2 id='claims'>All claims</h2>")
+    sections: dict[str, list] = {}
+    for r in results:
+        sections.setdefault(r["section"], []).append(r)
+    for sec, rs in sections.items():
+        parts.append(f"<h3>{e(sec)}</h3><table><tr><th>id</th><th>reference</th><th>statement</th><th>method</th>"
+                     "<th>verdict</th><th>s</th></tr>")
+        for r in rs:
+            extra = (f"<br><i>assumptions:</i> {e(r['assumptions'])}" if r["assumptions"] else "")
+            extra += (f"<br><i>why {e(r['method'])}:</i> {e(r['why_method'])}" if r.get("why_method") else "")
+            parts.append(f"<tr><td><code>{e(r['id'])}</code></td><td>{e(r['paper_ref'])}</td>"
+                         f"<td>{_tex(r['statement'])}{extra}</td><td>{e(r['method'])}</td>"
+                         f"<td class='{e(r['verdict'])}'>{e(r['verdict'])}</td><td>{r['seconds']:.2f}</td></tr>")
+        parts.append("</table>")
+    foot = footer_markdown(env).replace("---\n", "").replace("*", "")
+    parts.append(f"<footer id='environment'>{e(foot)}</footer></body></html>")
+    return "\n".join(parts)
+
+
+def write_report(results: list[dict], outdir: Path = REPORTS) -> tuple[Path, Path]:
+    outdir = Path(outdir)
+    outdir.mkdir(parents=True, exist_ok=True)
+    env = environment()
+    md = outdir / "verification.md"
+    ht = outdir / "verification.html"
+    md.write_text(markdown(results, env))
+    ht.write_text(html_page(results, env))
+    return md, ht
