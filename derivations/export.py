@@ -121,6 +121,10 @@ def closed_forms() -> list[ClosedForm]:
                             "Radius r(theta2) = U cosh theta2 + W sinh theta2 of the radial solution of (8), m.",
                             ["unloaded-radial-solution"]))
 
+    forms.append(ClosedForm("radial_D", [U, V, W], [(U ** 2 - V ** 2 - W ** 2) / 2],
+                            "The constant D = (a_11 - a_22)/2 of (9) for the radial solution of (8) (a_12 = 0 there), m^2; "
+                            "D = 0 for the catenoid U = V, W = 0.", ["unloaded-radial-D", "unloaded-9"]))
+
     # ---- rhombus shear (11), soap film T(z), Appendix D
     l, Dd = sp.symbols("l D", positive=True)
     forms.append(ClosedForm("rhombus_shear", [k, Dd, l], [k * Dd / (2 * l)],

@@ -210,6 +210,25 @@ def _():
     return identity(*(R.diff(th1, 2) + R.diff(th2, 2)))
 
 
+@claim("unloaded-radial-D", "(8), (9)", SEC_U,
+       r"\text{the radial solution has } a_{12} = 0 \text{ and } \frac{a_{11}-a_{22}}{2} = D = \frac{U^2-V^2-W^2}{2} \text{ (constant, as (9) requires); } D = 0 \text{ for the catenoid}",
+       assumptions="a_11 = |r_{,1}|^2, a_22 = |r_{,2}|^2 with cos^2 + sin^2 = 1 and cosh^2 - sinh^2 = 1 applied by exact "
+                   "polynomial reduction")
+def _():
+    from .prove import is_zero_trig
+    from .claims import Evidence
+    R = radial()
+    Sf = Surface.from_forms(Surface.from_position(R).a)
+    E, c, s = sp.symbols("E c s", positive=True)
+    def red(e):
+        e = sp.sympify(e).rewrite(sp.exp).subs(sp.exp(th2), E).subs(sp.exp(-th2), 1 / E)
+        return e
+    r1 = red(Sf.a[0, 1])
+    r2 = red((Sf.a[0, 0] - Sf.a[1, 1]) / 2 - (U ** 2 - V ** 2 - W ** 2) / 2)
+    ok = is_zero_trig(r1, (th1,)) and is_zero_trig(r2, (th1,))
+    return Evidence("holds" if ok else "unproven", "symbolic", "reduces to 0" if ok else "did not reduce")
+
+
 @claim("unloaded-catenoid", "(8), catenoid", SEC_U,
        r"W=0,\ U=V:\ \text{the catenoid, a minimal surface } (H=0) \text{ in curvilinear squares } a_{11}=a_{22},\ a_{12}=0",
        assumptions="written with exponentials (cosh = (e^t + e^-t)/2) so that the identity is rational in e^theta2, "
