@@ -3,14 +3,18 @@ shells, vaults and tension structures (Adiels & Williams, 'Weingarten surfaces, 
 Codazzi equations and the membrane theory for the formfinding of tension structures,
 shells and vaults').
 
-The closed forms of the paper, derived and checked in ``derivations/``, are exported as
-numba-compilable functions in :mod:`weingarten.closed_forms`.  ``weingarten verify``
-runs every claim of the paper.
+- :class:`Net`, :func:`load_net`: nodes, zero-length springs, soap-film triangles, supports, loads.
+- :func:`relax`: dynamic relaxation (kinetic damping) with a kernel assembled per scene.
+- :func:`solve_linear`: the direct sparse solve of a springs-only net (force density method).
+- :mod:`weingarten.closed_forms`: the paper's closed forms, generated from ``derivations/``.
 """
 from __future__ import annotations
 
 __version__ = "0.1.0"
 
-from . import closed_forms  # noqa: F401,E402
+from . import closed_forms  # noqa: E402
+from .direct import solve_linear  # noqa: E402
+from .net import Net, StressLaw, load_net  # noqa: E402
+from .solve import Result, relax  # noqa: E402
 
-__all__ = ["closed_forms", "__version__"]
+__all__ = ["Net", "StressLaw", "load_net", "relax", "Result", "solve_linear", "closed_forms", "__version__"]

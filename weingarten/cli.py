@@ -2,6 +2,7 @@
 
     weingarten verify [-k PATTERN] [--json FILE] [--report] [--outdir DIR]
     weingarten export [--check]
+    weingarten relax --net IN.json --out OUT.json [--tol 1e-12] [--max-iterations N] [--damping kinetic|viscous]
 
 Exit status: 0 when every claim reaches its expected verdict (or the generated file is
 current), 1 otherwise, 2 for bad usage.  Errors are one line on stderr, never a traceback.
@@ -58,6 +59,35 @@ def _cmd_export(args) -> int:
     return 0
 
 
+def _cmd_relax(args) -> int:
+    import json
+    import os
+
+    import numpy as np
+
+    from .net import load_net
+    from .solve import relax
+    net = load_net(args.net)
+    r = relax(net, tol=args.tol, max_iterations=args.max_iterations, damping=args.damping)
+    print(r.summary())
+    if not r.converged:
+        print(f"weingarten relax: did not converge: {r.reason} (iteration {r.iterations}, residual "
+              f"{r.residual:.3e}, worst node {r.worst_node}); nothing written", file=sys.stderr)
+        return 1
+    out = {"format": "weingarten-result", "version": 1, "converged": r.converged, "reason": r.reason,
+           "iterations": r.iterations, "seconds": r.seconds, "residual": r.residual,
+           "reference_force": r.reference_force, "worst_node": r.worst_node,
+           "nodes": r.nodes.tolist(), "residuals": r.residuals.tolist(), "reactions": r.reactions.tolist(),
+           "spring_forces": r.spring_forces.tolist(), "spring_lengths": r.spring_lengths.tolist(),
+           "triangle_stress": r.triangle_stress.tolist(), "net": net.to_dict()}
+    path = Path(args.out)
+    tmp = path.with_name(path.name + f".tmp{os.getpid()}")
+    tmp.write_text(json.dumps(out))
+    tmp.replace(path)            # never a half-written file
+    print(f"wrote {path}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="weingarten", description=__doc__.split("\n\n")[0])
     sub = p.add_subparsers(dest="command", required=True)
@@ -71,6 +101,13 @@ def build_parser() -> argparse.ArgumentParser:
     e = sub.add_parser("export", help="regenerate weingarten/_generated/closed_forms.py from the derivations")
     e.add_argument("--check", action="store_true", help="only check that the committed file is current")
     e.set_defaults(func=_cmd_export)
+    r = sub.add_parser("relax", help="relax a net given as JSON and write the relaxed result")
+    r.add_argument("--net", required=True, help="input net (JSON, format weingarten-net)")
+    r.add_argument("--out", required=True, help="output file (JSON)")
+    r.add_argument("--tol", type=float, default=1e-10, help="residual / largest member force (default 1e-10)")
+    r.add_argument("--max-iterations", type=int, default=1_000_000)
+    r.add_argument("--damping", choices=("kinetic", "viscous"), default="kinetic")
+    r.set_defaults(func=_cmd_relax)
     return p
 
 
@@ -78,7 +115,7 @@ def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return args.func(args)
-    except (ValueError, OSError) as exc:
+    except (ValueError, OSError, TypeError) as exc:
         print(f"weingarten {args.command}: {exc}", file=sys.stderr)
         return 1
 

@@ -1,0 +1,144 @@
+"""relax() against independent references: the direct sparse solve, exact discrete solutions,
+the closed-form P = q^2, and Laplace's law for a pressurised soap film."""
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import weingarten as wg
+from weingarten.kernels.assemble import source
+from weingarten.measure import quad_cell_stress
+
+from .nets import delaunay, disk_film, grid, ring
+
+
+def size(net):
+    return np.ptp(net.nodes, axis=0).max()
+
+
+@pytest.mark.parametrize("n", [5, 20, 40])
+def test_grid_matches_direct_solve(n):
+    net, _ = grid(n)
+    r = wg.relax(net, tol=1e-12)
+    X, _ = wg.solve_linear(net)
+    assert r.converged, r.summary()
+    assert np.abs(r.nodes - X).max() < 1e-9 * size(net)
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_random_delaunay_six_decades_of_q_matches_direct_solve(seed):
+    net, _ = delaunay(150, seed=seed, q_decades=6)
+    assert net.q.max() / net.q.min() > 1e5
+    r = wg.relax(net, tol=1e-13)
+    X, _ = wg.solve_linear(net)
+    assert r.converged, r.summary()
+    assert np.abs(r.nodes - X).max() < 1e-9 * size(net)
+
+
+def test_viscous_damping_reaches_the_same_equilibrium():
+    net, _ = grid(12)
+    r = wg.relax(net, tol=1e-11, damping="viscous", viscous=0.1)
+    X, _ = wg.solve_linear(net)
+    assert r.converged and np.abs(r.nodes - X).max() < 1e-9 * size(net)
+
+
+@pytest.mark.parametrize("q1, q2", [(1.0, 1.0), (3.0, 0.5)])
+def test_ring_net_matches_exact_discrete_solution(q1, q2):
+    net, exact = ring(24, 10, q1, q2)
+    r = wg.relax(net, tol=1e-13)
+    assert r.converged, r.summary()
+    assert np.abs(r.nodes - exact).max() < 1e-10 * size(net)
+
+
+def test_cell_stress_product_is_q_squared_before_and_after_relaxation():
+    q = 2.5
+    net, quads = grid(15, q=q)
+    _, P0 = quad_cell_stress(net.nodes, quads, q)
+    r = wg.relax(net, tol=1e-12)
+    _, P1 = quad_cell_stress(r.nodes, quads, q)
+    rng = np.random.default_rng(0)
+    _, P2 = quad_cell_stress(r.nodes + 0.3 * rng.normal(size=r.nodes.shape), quads, q)   # any deformation
+    for P in (P0, P1, P2):
+        assert np.abs(P - q * q).max() < 1e-12 * q * q
+
+
+def test_result_is_in_equilibrium_globally():
+    net, _ = grid(10)
+    net.loads[55] = [0.0, 0.0, -0.3]
+    r = wg.relax(net, tol=1e-12)
+    total = r.reactions.sum(axis=0) + net.loads.sum(axis=0) + r.residuals.sum(axis=0)
+    assert np.abs(total).max() < 1e-12 * r.reference_force * net.n_nodes
+    assert np.allclose(r.spring_forces, net.q * r.spring_lengths)
+    assert len(r.history["residual"]) == r.iterations and r.history["residual"][-1] <= 1e-12
+
+
+def test_iteration_cap_stops_with_a_reason():
+    net, _ = grid(30)
+    r = wg.relax(net, tol=1e-12, max_iterations=20)
+    assert not r.converged and "iteration cap 20" in r.reason and r.iterations == 20
+    assert np.all(np.isfinite(r.nodes)) and 0 <= r.worst_node < net.n_nodes
+
+
+def test_callback_can_stop_the_run():
+    net, _ = grid(20)
+    seen = []
+    r = wg.relax(net, chunk=1, callback=lambda it, x, res: seen.append(it) or it >= 5)
+    assert r.reason == "stopped by callback" and seen[:5] == [1, 2, 3, 4, 5]
+
+
+def test_pressurised_soap_film_follows_laplace_law():
+    """A flat disk film of stress T under pressure p becomes a spherical cap of radius R = 2T/p;
+    the error in the cap height falls under refinement (second order expected)."""
+    T, p, a = 1.0, 0.8, 1.0
+    R = 2 * T / p
+    h_exact = R - np.sqrt(R * R - a * a)
+    errs = []
+    for rings in (4, 8):
+        nodes, tri, boundary = disk_film(rings, a)
+        net = wg.Net(nodes=nodes, triangles=tri, triangle_stress=T, triangle_pressure=p).fix(boundary)
+        net.nodes[:, 2] += 0.05 * (1 - np.linalg.norm(nodes[:, :2], axis=1) ** 2)   # start off the plane
+        r = wg.relax(net, tol=1e-11)
+        assert r.converged, r.summary()
+        errs.append(abs(r.nodes[0, 2] - h_exact))
+    assert errs[1] < errs[0] / 2.5, errs
+
+
+def test_springs_only_scene_compiles_no_triangle_code(tmp_path):
+    src = source(("springs",))
+    assert "triangle" not in src and "pressure" not in src and "weight" not in src
+    code = (
+        "import sys, numpy as np, weingarten as wg\n"
+        "sys.path.insert(0, %r)\n"
+        "from nets import grid\n"
+        "net, _ = grid(8)\n"
+        "r = wg.relax(net)\n"
+        "assert r.converged\n"
+        "assert 'weingarten.kernels.triangles' not in sys.modules, 'triangle kernels were imported'\n"
+        "from weingarten import closed_forms as cf\n"
+        "assert cf.triangle_area_gradient.signatures == [], 'triangle gradient was compiled'\n"
+        "print('ok', r.features)\n" % str(__import__('pathlib').Path(__file__).parent))
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert p.returncode == 0 and "ok ('springs',)" in p.stdout, p.stdout + p.stderr
+
+
+def test_cli_relax_round_trip_and_bad_input(tmp_path):
+    net, _ = grid(6)
+    inp = net.to_json(tmp_path / "in.json")
+    out = tmp_path / "out.json"
+    run = lambda *a: subprocess.run([sys.executable, "-m", "weingarten.cli", "relax", *a],  # noqa: E731
+                                    capture_output=True, text=True)
+    p = run("--net", str(inp), "--out", str(out), "--tol", "1e-12")
+    assert p.returncode == 0, p.stderr
+    d = json.loads(out.read_text())
+    X, _ = wg.solve_linear(net)
+    assert d["converged"] and np.abs(np.array(d["nodes"]) - X).max() < 1e-9
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"nodes": [[0, 0, 0], [1, 0, 0]], "springs": [[0, 1, -1]], "fixed": [0]}')
+    out2 = tmp_path / "out2.json"
+    p = run("--net", str(bad), "--out", str(out2))
+    assert p.returncode == 1 and "spring 0 has tension coefficient q = -1" in p.stderr
+    assert "Traceback" not in p.stderr and not out2.exists()
+    p = run("--net", str(inp), "--out", str(out2), "--max-iterations", "3")
+    assert p.returncode == 1 and "did not converge" in p.stderr and not out2.exists()

@@ -1,0 +1,54 @@
+"""Zero-length springs: constant tension coefficient q (N/m); force on i from spring i-j is q (x_j - x_i)."""
+from __future__ import annotations
+
+import numpy as np
+
+from .._numba import jit
+
+
+@jit
+def spring_forces(x, si, sj, q, f):
+    """Accumulate the spring forces into f (all (3n,) flat)."""
+    for e in range(si.shape[0]):
+        i3 = 3 * si[e]
+        j3 = 3 * sj[e]
+        qe = q[e]
+        for c in range(3):
+            d = qe * (x[j3 + c] - x[i3 + c])
+            f[i3 + c] += d
+            f[j3 + c] -= d
+
+
+@jit
+def spring_stiffness(si, sj, q, kd):
+    """Gershgorin row sums of the spring stiffness (exact Hessian q I per spring): 2q to each end node."""
+    for e in range(si.shape[0]):
+        kd[si[e]] += 2.0 * q[e]
+        kd[sj[e]] += 2.0 * q[e]
+
+
+@jit
+def spring_max_force(x, si, sj, q):
+    """Largest spring tension q L (N)."""
+    out = 0.0
+    for e in range(si.shape[0]):
+        i3 = 3 * si[e]
+        j3 = 3 * sj[e]
+        s = 0.0
+        for c in range(3):
+            d = x[j3 + c] - x[i3 + c]
+            s += d * d
+        t = q[e] * np.sqrt(s)
+        if t > out:
+            out = t
+    return out
+
+
+def spring_forces_ref(x, springs, q):
+    """numpy reference: (n, 3) forces for x of shape (n, 3)."""
+    x = np.asarray(x, float).reshape(-1, 3)
+    d = (x[springs[:, 1]] - x[springs[:, 0]]) * np.asarray(q)[:, None]
+    f = np.zeros_like(x)
+    np.add.at(f, springs[:, 0], d)
+    np.add.at(f, springs[:, 1], -d)
+    return f

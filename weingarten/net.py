@@ -1,0 +1,321 @@
+"""Net: nodes, elements, supports and loads; validation; JSON in and out.
+
+Units: positions in m, tension coefficients q in N/m, isotropic stress T in N/m, weight w
+and pressure p in N/m^2, nodal loads in N.
+
+JSON format (``"format": "weingarten-net"``, ``"version": 1``)::
+
+    {
+      "format": "weingarten-net", "version": 1,
+      "nodes": [[x, y, z], ...],
+      "springs": [[i, j, q], ...],                 zero-length springs, q > 0
+      "triangles": [[i, j, k], ...],               soap-film triangles
+      "triangle_stress": T or [T, ...],            isotropic stress per triangle (tension +)
+      "triangle_weight": w or [w, ...],            own weight per unit area (downwards, -z)
+      "triangle_pressure": p or [p, ...],          pressure along the triangle normal (x_j-x_i) x (x_k-x_i)
+      "stress_law": {"kind": "constant"}           or {"kind": "own-weight", "T0": .., "w": .., "z0": ..}:
+                                                   T(z) = T0 + w (z - z0) at the triangle's centroid
+      "fixed": [i, ...] or [[i, "xz"], ...],       fully fixed nodes, or fixed in some coordinates
+      "loads": [[i, fx, fy, fz], ...]              prescribed nodal forces
+    }
+"""
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+FORMAT = "weingarten-net"
+VERSION = 1
+
+# shape aliases (documentation): Nodes (n, 3) float64; Springs (m, 2) int64; Triangles (t, 3) int64
+
+
+def _as_float_array(name, a, shape_tail):
+    try:
+        arr = np.asarray(a, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"{name}: expected numbers, got {a!r:.80}") from exc
+    if arr.size == 0:
+        arr = arr.reshape((0,) + shape_tail)
+    if arr.ndim != 1 + len(shape_tail) or arr.shape[1:] != shape_tail:
+        raise ValueError(f"{name}: expected shape (n, {', '.join(map(str, shape_tail))}), got {arr.shape}")
+    return np.ascontiguousarray(arr)
+
+
+def _as_index_array(name, a, width):
+    arr = np.asarray(a)
+    if arr.size == 0:
+        return np.zeros((0, width), dtype=np.int64)
+    if arr.ndim != 2 or arr.shape[1] != width:
+        raise ValueError(f"{name}: expected shape (n, {width}), got {arr.shape}")
+    if not np.issubdtype(arr.dtype, np.integer):
+        if not np.all(np.isfinite(arr.astype(float))) or np.any(arr != np.round(arr)):
+            bad = int(np.argmax(~np.isfinite(arr.astype(float)) | (arr != np.round(arr))))
+            raise ValueError(f"{name}: element {bad // width} has a non-integer node index")
+    return np.ascontiguousarray(arr.astype(np.int64))
+
+
+def _per_element(name, value, count):
+    arr = np.asarray(value, dtype=np.float64)
+    if arr.ndim == 0:
+        return np.full(count, float(arr))
+    if arr.shape != (count,):
+        raise ValueError(f"{name}: expected one value or {count} values, got shape {arr.shape}")
+    return np.ascontiguousarray(arr)
+
+
+@dataclass
+class StressLaw:
+    """How a triangle's isotropic stress is set: constant, or T(z) = T0 + w (z - z0) (soap film under own weight)."""
+    kind: str = "constant"
+    T0: float = 0.0
+    w: float = 0.0
+    z0: float = 0.0
+
+    def __post_init__(self):
+        if self.kind not in ("constant", "own-weight"):
+            raise ValueError(f"stress_law: unknown kind {self.kind!r} (constant or own-weight)")
+        for n in ("T0", "w", "z0"):
+            v = float(getattr(self, n))
+            if not np.isfinite(v):
+                raise ValueError(f"stress_law: {n} is not finite ({v})")
+            setattr(self, n, v)
+
+
+@dataclass
+class Net:
+    """A form-finding model: nodes joined by zero-length springs and soap-film triangles."""
+    nodes: np.ndarray
+    springs: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), np.int64))
+    q: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    triangles: np.ndarray = field(default_factory=lambda: np.zeros((0, 3), np.int64))
+    triangle_stress: np.ndarray | float = 0.0
+    triangle_weight: np.ndarray | float = 0.0
+    triangle_pressure: np.ndarray | float = 0.0
+    stress_law: StressLaw = field(default_factory=StressLaw)
+    fixed: np.ndarray | None = None     # (n, 3) bool: True where the coordinate is held
+    loads: np.ndarray | None = None     # (n, 3) N
+
+    def __post_init__(self):
+        self.nodes = _as_float_array("nodes", self.nodes, (3,))
+        n = len(self.nodes)
+        self.springs = _as_index_array("springs", self.springs, 2)
+        self.q = _per_element("q", self.q if np.size(self.q) else np.zeros(len(self.springs)), len(self.springs))
+        self.triangles = _as_index_array("triangles", self.triangles, 3)
+        t = len(self.triangles)
+        self.triangle_stress = _per_element("triangle_stress", self.triangle_stress, t)
+        self.triangle_weight = _per_element("triangle_weight", self.triangle_weight, t)
+        self.triangle_pressure = _per_element("triangle_pressure", self.triangle_pressure, t)
+        if isinstance(self.stress_law, dict):
+            self.stress_law = StressLaw(**self.stress_law)
+        fx = np.zeros((n, 3), bool) if self.fixed is None else np.asarray(self.fixed, dtype=bool)
+        if fx.shape != (n, 3):
+            raise ValueError(f"fixed: expected a (n, 3) mask for {n} nodes, got shape {fx.shape}")
+        self.fixed = np.ascontiguousarray(fx)
+        ld = np.zeros((n, 3)) if self.loads is None else _as_float_array("loads", self.loads, (3,))
+        if ld.shape != (n, 3):
+            raise ValueError(f"loads: expected shape ({n}, 3), got {ld.shape}")
+        self.loads = ld
+
+    # ------------------------------------------------------------------ construction helpers
+    @property
+    def n_nodes(self) -> int:
+        return len(self.nodes)
+
+    def fix(self, nodes, coords: str = "xyz") -> "Net":
+        """Hold the given nodes in the given coordinates ('xyz', 'z', 'xy', ...)."""
+        cols = ["xyz".index(c) for c in coords]
+        idx = np.atleast_1d(np.asarray(nodes, dtype=np.int64))
+        self._check_nodes("fixed", idx)
+        for c in cols:
+            self.fixed[idx, c] = True
+        return self
+
+    def _check_nodes(self, what, idx):
+        bad = (idx < 0) | (idx >= self.n_nodes)
+        if np.any(bad):
+            raise ValueError(f"{what}: node {int(idx[np.argmax(bad)])} is out of range (the net has {self.n_nodes} nodes)")
+
+    @property
+    def features(self) -> tuple[str, ...]:
+        """The element groups and loads present: the solver compiles code for these only."""
+        f = []
+        if len(self.springs):
+            f.append("springs")
+        if len(self.triangles):
+            if np.any(self.triangle_stress != 0) or self.stress_law.kind == "own-weight":
+                f.append("own-weight-stress" if self.stress_law.kind == "own-weight" else "triangle-stress")
+            if np.any(self.triangle_weight != 0):
+                f.append("weight")
+            if np.any(self.triangle_pressure != 0):
+                f.append("pressure")
+        return tuple(f)
+
+    # ------------------------------------------------------------------ validation
+    def validate(self) -> "Net":
+        """Raise ValueError naming the element and what is wrong; return self when the net is sound."""
+        n = self.n_nodes
+        if n == 0:
+            raise ValueError("the net has no nodes")
+        bad = ~np.isfinite(self.nodes)
+        if bad.any():
+            i = int(np.argmax(bad.any(axis=1)))
+            raise ValueError(f"node {i} has a non-finite coordinate {self.nodes[i].tolist()}")
+        for name, el in (("spring", self.springs), ("triangle", self.triangles)):
+            if len(el):
+                out = (el < 0) | (el >= n)
+                if out.any():
+                    e = int(np.argmax(out.any(axis=1)))
+                    raise ValueError(f"{name} {e} refers to node {int(el[e][out[e]][0])} but the net has {n} nodes "
+                                     f"(0..{n - 1})")
+        if len(self.springs):
+            s = self.springs
+            self_loop = s[:, 0] == s[:, 1]
+            if self_loop.any():
+                e = int(np.argmax(self_loop))
+                raise ValueError(f"spring {e} joins node {int(s[e, 0])} to itself")
+            key = np.sort(s, axis=1)
+            order = np.lexsort((key[:, 1], key[:, 0]))
+            dup = np.all(key[order][1:] == key[order][:-1], axis=1)
+            if dup.any():
+                a, b = int(order[np.argmax(dup)]), int(order[np.argmax(dup) + 1])
+                raise ValueError(f"springs {min(a, b)} and {max(a, b)} both join nodes {tuple(int(v) for v in key[a])}")
+            if not np.all(np.isfinite(self.q)):
+                e = int(np.argmax(~np.isfinite(self.q)))
+                raise ValueError(f"spring {e} has a non-finite tension coefficient q = {self.q[e]}")
+            if np.any(self.q <= 0):
+                e = int(np.argmax(self.q <= 0))
+                raise ValueError(f"spring {e} has tension coefficient q = {self.q[e]} (zero-length springs need q > 0 N/m)")
+            L = np.linalg.norm(self.nodes[s[:, 1]] - self.nodes[s[:, 0]], axis=1)
+            if np.any(L == 0):
+                e = int(np.argmax(L == 0))
+                raise ValueError(f"spring {e} has zero length: nodes {int(s[e, 0])} and {int(s[e, 1])} coincide")
+        if len(self.triangles):
+            tr = self.triangles
+            rep = (tr[:, 0] == tr[:, 1]) | (tr[:, 1] == tr[:, 2]) | (tr[:, 0] == tr[:, 2])
+            if rep.any():
+                e = int(np.argmax(rep))
+                raise ValueError(f"triangle {e} repeats a node {tr[e].tolist()}")
+            for name in ("triangle_stress", "triangle_weight", "triangle_pressure"):
+                v = getattr(self, name)
+                if not np.all(np.isfinite(v)):
+                    e = int(np.argmax(~np.isfinite(v)))
+                    raise ValueError(f"triangle {e} has a non-finite {name.split('_')[1]} ({v[e]})")
+            x = self.nodes
+            c = np.cross(x[tr[:, 1]] - x[tr[:, 0]], x[tr[:, 2]] - x[tr[:, 0]])
+            area = 0.5 * np.linalg.norm(c, axis=1)
+            edges = np.stack([np.linalg.norm(x[tr[:, (m + 1) % 3]] - x[tr[:, m]], axis=1) for m in range(3)], axis=1)
+            lmax = edges.max(axis=1)
+            degenerate = area <= 1e-12 * np.maximum(lmax, np.finfo(float).tiny) ** 2
+            if degenerate.any():
+                e = int(np.argmax(degenerate))
+                raise ValueError(f"triangle {e} (nodes {tr[e].tolist()}) is degenerate: area {area[e]:.3g} m^2 for a "
+                                 f"longest side of {lmax[e]:.3g} m")
+        if not np.all(np.isfinite(self.loads)):
+            i = int(np.argmax(~np.isfinite(self.loads).all(axis=1)))
+            raise ValueError(f"node {i} has a non-finite load {self.loads[i].tolist()}")
+        self._check_support()
+        return self
+
+    def _check_support(self):
+        """Every connected part must have a support, in each free direction it moves in."""
+        from scipy.sparse import coo_matrix
+        from scipy.sparse.csgraph import connected_components
+        n = self.n_nodes
+        edges = [self.springs] if len(self.springs) else []
+        if len(self.triangles):
+            t = self.triangles
+            edges += [t[:, [0, 1]], t[:, [1, 2]], t[:, [2, 0]]]
+        if edges:
+            e = np.concatenate(edges)
+            g = coo_matrix((np.ones(len(e)), (e[:, 0], e[:, 1])), shape=(n, n))
+            ncomp, label = connected_components(g, directed=False)
+        else:
+            ncomp, label = n, np.arange(n)
+        for comp in range(ncomp):
+            members = np.flatnonzero(label == comp)
+            held = self.fixed[members]
+            for c in range(3):
+                if not held[:, c].any():
+                    free_all = not self.fixed[members].any()
+                    what = "nothing holds it" if free_all else f"nothing holds it in {'xyz'[c]}"
+                    head = members[:5].tolist()
+                    more = "" if len(members) <= 5 else f" and {len(members) - 5} more"
+                    raise ValueError(f"nodes {head}{more} form a part of the net that {what} (a mechanism): "
+                                     f"fix at least one of its nodes in {'xyz'[c]}")
+
+    # ------------------------------------------------------------------ JSON
+    def to_dict(self) -> dict:
+        d = {"format": FORMAT, "version": VERSION, "nodes": self.nodes.tolist()}
+        if len(self.springs):
+            d["springs"] = [[int(i), int(j), float(qq)] for (i, j), qq in zip(self.springs, self.q)]
+        if len(self.triangles):
+            d["triangles"] = self.triangles.tolist()
+            for name in ("triangle_stress", "triangle_weight", "triangle_pressure"):
+                v = getattr(self, name)
+                d[name] = float(v[0]) if len(v) and np.all(v == v[0]) else v.tolist()
+            if self.stress_law.kind != "constant":
+                d["stress_law"] = dict(kind=self.stress_law.kind, T0=self.stress_law.T0, w=self.stress_law.w,
+                                       z0=self.stress_law.z0)
+        fixed = []
+        for i in np.flatnonzero(self.fixed.any(axis=1)):
+            cols = "".join(c for c, f in zip("xyz", self.fixed[i]) if f)
+            fixed.append(int(i) if cols == "xyz" else [int(i), cols])
+        d["fixed"] = fixed
+        nz = np.flatnonzero(np.any(self.loads != 0, axis=1))
+        if len(nz):
+            d["loads"] = [[int(i), *map(float, self.loads[i])] for i in nz]
+        return d
+
+    def to_json(self, path) -> Path:
+        path = Path(path)
+        path.write_text(json.dumps(self.to_dict()))
+        return path
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "Net":
+        if not isinstance(d, dict):
+            raise ValueError(f"a net is a JSON object, got {type(d).__name__}")
+        if d.get("format", FORMAT) != FORMAT:
+            raise ValueError(f"format: expected {FORMAT!r}, got {d.get('format')!r}")
+        if int(d.get("version", VERSION)) > VERSION:
+            raise ValueError(f"version {d.get('version')} is newer than this library reads ({VERSION})")
+        if "nodes" not in d:
+            raise ValueError("missing key 'nodes'")
+        nodes = d["nodes"]
+        sp = d.get("springs", [])
+        try:
+            sp_arr = np.asarray(sp, dtype=float).reshape(-1, 3) if len(sp) else np.zeros((0, 3))
+        except (TypeError, ValueError) as exc:
+            raise ValueError("springs: expected [[i, j, q], ...]") from exc
+        net = cls(nodes=nodes, springs=sp_arr[:, :2], q=sp_arr[:, 2],
+                  triangles=d.get("triangles", np.zeros((0, 3))),
+                  triangle_stress=d.get("triangle_stress", 0.0), triangle_weight=d.get("triangle_weight", 0.0),
+                  triangle_pressure=d.get("triangle_pressure", 0.0),
+                  stress_law=StressLaw(**d["stress_law"]) if "stress_law" in d else StressLaw())
+        for item in d.get("fixed", []):
+            if isinstance(item, (list, tuple)):
+                if len(item) != 2 or not isinstance(item[1], str) or set(item[1]) - set("xyz"):
+                    raise ValueError(f"fixed: expected i or [i, 'xyz'], got {item!r}")
+                net.fix(int(item[0]), item[1])
+            else:
+                net.fix(int(item))
+        for item in d.get("loads", []):
+            if not isinstance(item, (list, tuple)) or len(item) != 4:
+                raise ValueError(f"loads: expected [i, fx, fy, fz], got {item!r}")
+            i = int(item[0])
+            net._check_nodes("loads", np.array([i]))
+            net.loads[i] += np.asarray(item[1:], dtype=float)
+        return net
+
+
+def load_net(path) -> Net:
+    """Read a net from a JSON file (ValueError with the reason when it is not a valid net)."""
+    try:
+        d = json.loads(Path(path).read_text())
+    except json.JSONDecodeError as exc:
+        raise ValueError(f"{path} is not JSON: {exc.msg} at line {exc.lineno}") from exc
+    return Net.from_dict(d)

@@ -1,0 +1,196 @@
+"""relax(): validate, pack, choose the scene's kernel, run dynamic relaxation, report.
+
+Three layers (as in stumpy): this public function validates the net and packs flat arrays;
+the generated ``@njit`` driver (:mod:`weingarten.kernels.assemble`) runs chunks of iterations;
+serial ``@njit`` kernels (:mod:`weingarten.kernels.springs`, ``.triangles``) compute forces.
+
+Convergence is on the residual: the largest out-of-balance force at a node (over its free
+coordinates), relative to the largest member force (spring tension, triangle nodal force or
+applied load), below ``tol``.  The run stops by itself and says why when it converges, reaches
+the iteration cap, diverges (non-finite values, or the residual growing a million-fold over its
+best) or stalls (the best residual not improving by 1 % over ``stall_window`` iterations).
+"""
+from __future__ import annotations
+
+import sys
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .kernels.assemble import driver
+from .net import Net
+
+
+@dataclass
+class Result:
+    """Relaxed positions and everything needed to check equilibrium (SI units).
+
+    nodes (n, 3) m; residuals (n, 3) N, the out-of-balance force at free coordinates (zero where
+    held); reactions (n, 3) N, the support forces at held coordinates; spring_forces (m,) N
+    tensions q L; spring_lengths (m,) m; triangle_stress (t,) N/m as last evaluated.
+    """
+    nodes: np.ndarray
+    residuals: np.ndarray
+    reactions: np.ndarray
+    spring_forces: np.ndarray
+    spring_lengths: np.ndarray
+    triangle_stress: np.ndarray
+    converged: bool
+    reason: str
+    iterations: int
+    seconds: float
+    residual: float                 # max residual / reference force
+    reference_force: float          # N
+    worst_node: int
+    resets: int
+    features: tuple
+    history: dict = field(default_factory=dict)
+
+    def summary(self) -> str:
+        state = "converged" if self.converged else "did not converge"
+        return (f"{state} ({self.reason}) after {self.iterations} iterations in {self.seconds:.3f} s: "
+                f"residual {self.residual:.3e} of the largest member force {self.reference_force:.4g} N, "
+                f"worst node {self.worst_node}")
+
+
+def _pack(net: Net):
+    s, t = net.springs, net.triangles
+    T = net.triangle_stress.copy()
+    law = np.array([net.stress_law.T0, net.stress_law.w, net.stress_law.z0])
+    return (np.ascontiguousarray(s[:, 0]), np.ascontiguousarray(s[:, 1]), net.q.copy(),
+            np.ascontiguousarray(t[:, 0]), np.ascontiguousarray(t[:, 1]), np.ascontiguousarray(t[:, 2]),
+            T, net.triangle_weight.copy(), net.triangle_pressure.copy(), law, net.loads.reshape(-1).copy())
+
+
+def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping: str = "kinetic",
+          viscous: float = 0.05, safety: float = 1.1, chunk: int = 256, callback=None,
+          stall_window: int | None = None, progress: bool | None = None, history_every: int = 1) -> Result:
+    """Relax ``net`` to equilibrium by dynamic relaxation.
+
+    tol            stop when max residual <= tol x largest member force (1e-10 default; 1e-13 reachable)
+    max_iterations iteration cap (stops with converged=False, reason 'iteration cap')
+    damping        'kinetic' (Barnes kinetic damping, default) or 'viscous' (coefficient ``viscous``)
+    safety         mass factor over the Gershgorin bound m = (dt^2/2) K (>= 1)
+    chunk          iterations per call of the compiled driver (callbacks and progress run between chunks)
+    callback       callback(iteration, x (n, 3), residual) -> True to stop; called after each chunk
+                   (chunk=1 for every iteration)
+    stall_window   iterations without a 1 % improvement of the best residual before 'stalled'
+                   (default max(5000, 50 sqrt(n)))
+    progress       tqdm bar; default: on when stderr is a terminal (shown once the run passes 2 s)
+    history_every  keep every k-th iteration in ``history`` (residual, kinetic energy, time)
+    """
+    if not isinstance(net, Net):
+        raise TypeError(f"relax() takes a weingarten.Net, got {type(net).__name__}")
+    if not (np.isfinite(tol) and tol > 0):
+        raise ValueError(f"tol must be a finite number > 0, got {tol}")
+    if not (np.isfinite(viscous) and 0 <= viscous < 1):
+        raise ValueError(f"viscous must be in [0, 1), got {viscous}")
+    if damping not in ("kinetic", "viscous"):
+        raise ValueError(f"damping must be 'kinetic' or 'viscous', got {damping!r}")
+    if not (safety >= 1.0):
+        raise ValueError(f"safety must be >= 1 (the masses must satisfy the stability bound), got {safety}")
+    if int(max_iterations) < 1 or int(chunk) < 1 or int(history_every) < 1:
+        raise ValueError("max_iterations, chunk and history_every must be positive integers")
+    net.validate()
+    t0 = time.perf_counter()
+    feats = net.features
+    drv = driver(feats)
+    args = _pack(net)
+    n = net.n_nodes
+    x = net.nodes.reshape(-1).copy()
+    v = np.zeros_like(x)
+    f = np.zeros_like(x)
+    m = np.zeros(n)
+    free = ~net.fixed.reshape(-1)
+    dt = 1.0
+    drv.masses(x, m, dt, safety, *args)
+    chunk = int(chunk)
+    stall_window = int(stall_window or max(5000, 50 * int(np.sqrt(n))))
+    hist_res = np.zeros(chunk)
+    hist_ke = np.zeros(chunk)
+    H = {"iteration": [], "residual": [], "kinetic_energy": [], "time": []}
+    ke_prev, restart = 0.0, True
+    it, resets = 0, 0
+    best, best_it = np.inf, 0
+    status, reason = 0, ""
+    res, worst = np.inf, 0
+    fref = max(drv.max_member_force(x, *args), np.finfo(float).tiny)
+    bar = None
+    want_bar = sys.stderr.isatty() if progress is None else bool(progress)
+    kinetic = damping == "kinetic"
+    while True:
+        n_iter = min(chunk, int(max_iterations) - it)
+        tol_abs = tol * fref
+        done, status, res, worst, ke_prev, restart, rs = drv.run(
+            x, v, f, m, free, dt, safety, n_iter, tol_abs, ke_prev, restart, kinetic, viscous,
+            hist_res, hist_ke, *args)
+        resets += rs
+        now = time.perf_counter() - t0
+        for k in range(done):
+            if (it + k) % history_every == 0:
+                H["iteration"].append(it + k)
+                H["residual"].append(hist_res[k] / fref)
+                H["kinetic_energy"].append(hist_ke[k])
+                H["time"].append(now)
+        it += done
+        fref = max(drv.max_member_force(x, *args), np.finfo(float).tiny)
+        rel = res / fref if np.isfinite(res) else np.inf
+        if status == 1 and res > tol * fref:
+            status = 0          # the reference force fell during the chunk: not yet converged
+        if status == 1:
+            reason = "converged"
+            break
+        if status == 2:
+            reason = "diverged: a force or position became non-finite"
+            break
+        if rel < best * 0.99:
+            best, best_it = rel, it
+        elif rel > 1e6 * best and it > chunk:
+            reason = f"diverged: residual {rel:.3e} grew a million-fold from its best {best:.3e}"
+            status = 2
+            break
+        if it - best_it > stall_window:
+            reason = f"stalled: best residual {best:.3e} not improved by 1 % in {stall_window} iterations"
+            status = 3
+            break
+        if it >= max_iterations:
+            reason = f"iteration cap {int(max_iterations)} reached"
+            status = 4
+            break
+        if want_bar and bar is None and now > 2.0:
+            from tqdm import tqdm
+            bar = tqdm(total=int(max_iterations), desc="relax", unit="it", leave=False)
+        if bar is not None:
+            bar.n = it
+            bar.set_postfix(residual=f"{rel:.2e}", refresh=False)
+            bar.refresh()
+        if callback is not None and callback(it, x.reshape(-1, 3).copy(), rel):
+            reason = "stopped by callback"
+            status = 5
+            break
+    if bar is not None:
+        bar.close()
+    # final state
+    drv.forces(x, f, *args)
+    fr = f.reshape(-1, 3)
+    held = net.fixed
+    residuals = np.where(held, 0.0, fr)
+    reactions = np.where(held, -fr, 0.0)
+    X = x.reshape(-1, 3).copy()
+    if net.springs.size:
+        L = np.linalg.norm(X[net.springs[:, 1]] - X[net.springs[:, 0]], axis=1)
+    else:
+        L = np.zeros(0)
+    res_final = float(np.sqrt((residuals ** 2).sum(axis=1)).max()) if n else 0.0
+    fref = max(drv.max_member_force(x, *args), np.finfo(float).tiny)
+    converged = status == 1 and np.all(np.isfinite(X))
+    if not np.all(np.isfinite(X)):
+        X = net.nodes.copy()  # never hand back NaN: the input geometry, with converged=False
+    worst_node = int(np.argmax(np.sqrt((residuals ** 2).sum(axis=1)))) if np.all(np.isfinite(residuals)) else int(worst)
+    return Result(nodes=X, residuals=np.nan_to_num(residuals, nan=np.inf), reactions=np.nan_to_num(reactions, nan=np.inf),
+                  spring_forces=net.q * L, spring_lengths=L, triangle_stress=args[6].copy(), converged=bool(converged),
+                  reason=reason, iterations=it, seconds=time.perf_counter() - t0,
+                  residual=res_final / fref if np.isfinite(res_final) else float("inf"), reference_force=float(fref),
+                  worst_node=worst_node, resets=int(resets), features=feats,
+                  history={k: np.asarray(vv) for k, vv in H.items()})
