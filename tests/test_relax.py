@@ -142,3 +142,24 @@ def test_cli_relax_round_trip_and_bad_input(tmp_path):
     assert "Traceback" not in p.stderr and not out2.exists()
     p = run("--net", str(inp), "--out", str(out2), "--max-iterations", "3")
     assert p.returncode == 1 and "did not converge" in p.stderr and not out2.exists()
+
+
+def _spring_triangle_net(n=9, **kw):
+    net0, quads = grid(n, saddle=False)
+    tri = np.concatenate([quads[:, [0, 1, 2]], quads[:, [0, 2, 3]]])
+    return wg.Net(nodes=net0.nodes, springs=net0.springs, q=net0.q, triangles=tri, fixed=net0.fixed, **kw)
+
+
+@pytest.mark.parametrize("kw", [
+    dict(triangle_stress=-0.2, triangle_weight=0.05),                                   # hanging, compression
+    dict(triangle_weight=0.05, stress_law=wg.StressLaw("own-weight", T0=-0.2, w=0.05)),  # T(z) law
+    dict(triangle_stress=0.3, triangle_pressure=0.05),                                  # pressurised cushion
+], ids=["hanging-compression", "own-weight-law", "pressure"])
+def test_nonlinear_nets_match_newton(kw):
+    from weingarten.newton import newton
+    net = _spring_triangle_net(**kw)
+    r = wg.relax(net, tol=1e-13)
+    rn = newton(net, tol=1e-13)
+    assert r.converged and rn.converged, (r.summary(), rn.summary())
+    assert np.abs(r.nodes - rn.nodes).max() < 1e-9 * size(net)
+    assert np.abs(r.nodes[:, 2]).max() > 1e-3          # the load really moved the net

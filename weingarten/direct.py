@@ -28,7 +28,7 @@ def laplacian(net: Net) -> sps.csr_matrix:
 
 def solve_linear(net: Net):
     """Exact equilibrium of a springs-only net with fixed loads: (positions (n, 3), seconds)."""
-    if net.features != ("springs",) and net.features != ():
+    if set(net.features) - {"springs", "loads"}:
         raise ValueError(f"solve_linear handles springs-only nets with fixed loads, not {net.features}")
     net.validate()
     t0 = time.perf_counter()

@@ -152,6 +152,8 @@ class Net:
                 f.append("weight")
             if np.any(self.triangle_pressure != 0):
                 f.append("pressure")
+        if np.any(self.loads != 0):
+            f.append("loads")
         return tuple(f)
 
     # ------------------------------------------------------------------ validation

@@ -102,9 +102,10 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
     v = np.zeros_like(x)
     f = np.zeros_like(x)
     m = np.zeros(n)
-    free = ~net.fixed.reshape(-1)
+    im = np.zeros(3 * n)
+    free = (~net.fixed.reshape(-1)).astype(np.float64)
     dt = 1.0
-    drv.masses(x, m, dt, safety, *args)
+    drv.masses(x, m, im, free, dt, safety, *args)
     chunk = int(chunk)
     stall_window = int(stall_window or max(5000, 50 * int(np.sqrt(n))))
     hist_res = np.zeros(chunk)
@@ -123,7 +124,7 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
         n_iter = min(chunk, int(max_iterations) - it)
         tol_abs = tol * fref
         done, status, res, worst, ke_prev, restart, rs = drv.run(
-            x, v, f, m, free, dt, safety, n_iter, tol_abs, ke_prev, restart, kinetic, viscous,
+            x, v, f, m, im, free, dt, safety, n_iter, tol_abs, ke_prev, restart, kinetic, viscous,
             hist_res, hist_ke, *args)
         resets += rs
         now = time.perf_counter() - t0

@@ -10,7 +10,7 @@ so numba's on-disk cache (``cache=True``) works across processes.
 The driver (``run``) is dynamic relaxation with kinetic damping (Barnes): leapfrog steps of
 dt = 1 with fictitious masses m_i = (dt^2/2) K_i / safety from a Gershgorin bound K_i of the
 stiffness at node i; when the kinetic energy falls, the peak is estimated at
-x* = x - dt v/2 + dt^2 f/(2m), the velocities are zeroed and the masses recomputed.  With
+x* = x - 1.5 dt v + dt^2 f/(2m) (Barnes), the velocities are zeroed and the masses recomputed.  With
 ``kinetic = False`` it is viscous damping v <- (1 - c) v + dt f/m.
 """
 from __future__ import annotations
@@ -21,7 +21,7 @@ import os
 import sys
 from pathlib import Path
 
-FEATURES = ("springs", "triangle-stress", "own-weight-stress", "weight", "pressure")
+FEATURES = ("springs", "triangle-stress", "own-weight-stress", "weight", "pressure", "loads")
 
 _IMPORTS = {
     "springs": "from weingarten.kernels.springs import spring_forces, spring_stiffness, spring_max_force",
@@ -54,17 +54,19 @@ FEATURES = {features!r}
 
 @jit
 def forces(x, f, {args}):
-    for a in range(f.shape[0]):
-        f[a] = loads[a]
+{init}
 {forces}
 
 
 @jit
-def masses(x, m, dt, safety, {args}):
+def masses(x, m, im, free, dt, safety, {args}):
+    """Nodal masses m_i = (dt^2/2) K_i safety from the Gershgorin bound K_i; im = free / m per coordinate."""
     kd = np.zeros(m.shape[0])
 {stiffness}
     for i in range(m.shape[0]):
         m[i] = 0.5 * dt * dt * kd[i] * safety if kd[i] > 0.0 else 1.0
+        for c in range(3):
+            im[3 * i + c] = free[3 * i + c] / m[i]
 
 
 @jit
@@ -95,63 +97,66 @@ def residual(f, free):
 
 
 @jit
-def run(x, v, f, m, free, dt, safety, n_iter, tol_abs, ke_prev, restart, kinetic, c_visc,
+def run(x, v, f, m, im, free, dt, safety, n_iter, tol_abs, ke_prev, restart, kinetic, c_visc,
         hist_res, hist_ke, {args}):
     """Up to n_iter steps. Returns (iterations done, status, residual, worst node, ke_prev, restart, resets).
 
+    One pass over the nodes per step computes the residual (largest |f| over free coordinates at a
+    node), the new velocities, the kinetic energy and the new positions; on convergence that step is
+    undone, on a kinetic-energy peak Barnes' correction x* = x - 1.5 dt v + dt^2 f/(2m) is applied.
     status: 0 chunk finished, 1 converged, 2 non-finite force or position."""
-    n3 = x.shape[0]
+    n = m.shape[0]
     status = 0
     res = 0.0
     worst = 0
     done = 0
     resets = 0
+    damp = 1.0 if kinetic else 1.0 - c_visc
     for it in range(n_iter):
         forces(x, f, {args})
-        res, worst = residual(f, free)
+        h = 0.5 if (restart and kinetic) else 1.0
+        restart = False
+        res2 = 0.0
+        worst = 0
+        ke = 0.0
+        for i in range(n):
+            s = 0.0
+            kv = 0.0
+            for c in range(3):
+                a = 3 * i + c
+                ia = im[a]                  # free[a] / m_i: zero at held coordinates
+                fa = f[a] if ia > 0.0 else 0.0
+                s += fa * fa
+                va = damp * v[a] + h * dt * fa * ia
+                v[a] = va
+                kv += va * va
+                x[a] += dt * va
+            ke += 0.5 * m[i] * kv
+            if s > res2:
+                res2 = s
+                worst = i
+        res = np.sqrt(res2)
         hist_res[it] = res
+        hist_ke[it] = ke
         done = it + 1
-        if not np.isfinite(res):
+        if not (np.isfinite(res) and np.isfinite(ke)):
             status = 2
             break
         if res <= tol_abs:
-            hist_ke[it] = ke_prev
+            for a in range(x.shape[0]):
+                x[a] -= dt * v[a]          # undo the step: x is where the residual was measured
             status = 1
             break
-        ke = 0.0
-        if kinetic:
-            h = 0.5 if restart else 1.0
-            restart = False
-            for a in range(n3):
-                if free[a]:
-                    va = v[a] + h * dt * f[a] / m[a // 3]
-                    v[a] = va
-                    ke += 0.5 * m[a // 3] * va * va
-            if ke < ke_prev:
-                for a in range(n3):
-                    if free[a]:
-                        x[a] += -0.5 * dt * v[a] + 0.5 * dt * dt * f[a] / m[a // 3]
-                        v[a] = 0.0
-                hist_ke[it] = ke
-                ke_prev = 0.0
-                restart = True
-                resets += 1
-                masses(x, m, dt, safety, {args})
-                continue
-            ke_prev = ke
+        if kinetic and ke < ke_prev:
+            for a in range(x.shape[0]):
+                x[a] += -1.5 * dt * v[a] + 0.5 * dt * dt * f[a] * im[a]
+                v[a] = 0.0
+            ke_prev = 0.0
+            restart = True
+            resets += 1
+            masses(x, m, im, free, dt, safety, {args})
         else:
-            for a in range(n3):
-                if free[a]:
-                    va = (1.0 - c_visc) * v[a] + dt * f[a] / m[a // 3]
-                    v[a] = va
-                    ke += 0.5 * m[a // 3] * va * va
-        for a in range(n3):
-            if free[a]:
-                x[a] += dt * v[a]
-        hist_ke[it] = ke
-        if not np.isfinite(ke):
-            status = 2
-            break
+            ke_prev = ke
     return done, status, res, worst, ke_prev, restart, resets
 '''
 
@@ -162,10 +167,12 @@ def source(features) -> str:
         raise ValueError(f"unknown element groups {sorted(unknown)}")
     features = tuple(f for f in FEATURES if f in features)
     tri = any(f in features for f in ("triangle-stress", "own-weight-stress", "weight", "pressure"))
-    imports = [_IMPORTS[f] for f in features]
+    imports = [_IMPORTS[f] for f in features if f in _IMPORTS]
     if tri:
         imports.append(_IMPORTS["triangles"])
-    forces = [_FORCES[f] for f in features] or ["    pass"]
+    forces = [_FORCES[f] for f in features if f in _FORCES] or ["    pass"]
+    init = ("    for a in range(f.shape[0]):\n        f[a] = loads[a]" if "loads" in features
+            else "    f[:] = 0.0")
     stiff, maxf = [], []
     if "springs" in features:
         stiff.append("    spring_stiffness(si, sj, q, kd)")
@@ -173,7 +180,7 @@ def source(features) -> str:
     if tri:
         stiff.append("    triangle_stiffness(x, ti, tj, tk, T, w, p, kd)")
         maxf.append("    mf = max(mf, triangle_max_force(x, ti, tj, tk, T, w, p))")
-    return _TEMPLATE.format(features=features, imports="\n".join(sorted(set(imports))), args=ARGS,
+    return _TEMPLATE.format(features=features, imports="\n".join(sorted(set(imports))), args=ARGS, init=init,
                             forces="\n".join(forces), stiffness="\n".join(stiff) or "    pass",
                             maxforce="\n".join(maxf) or "    pass")
 
