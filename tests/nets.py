@@ -81,3 +81,32 @@ def disk_film(n_rings, a=1.0):
     nodes = np.concatenate([pts, np.zeros((len(pts), 1))], 1)
     boundary = np.flatnonzero(np.isclose(np.linalg.norm(pts, axis=1), a))
     return nodes, tri, boundary
+
+
+def icosphere(subdivisions=1, R=1.0):
+    """A geodesic sphere: outward-oriented triangles (normals (x_j - x_i) x (x_k - x_i) point outward)."""
+    t = (1 + 5 ** 0.5) / 2
+    V = [[-1, t, 0], [1, t, 0], [-1, -t, 0], [1, -t, 0], [0, -1, t], [0, 1, t], [0, -1, -t], [0, 1, -t],
+         [t, 0, -1], [t, 0, 1], [-t, 0, -1], [-t, 0, 1]]
+    F = [[0, 11, 5], [0, 5, 1], [0, 1, 7], [0, 7, 10], [0, 10, 11], [1, 5, 9], [5, 11, 4], [11, 10, 2], [10, 7, 6],
+         [7, 1, 8], [3, 9, 4], [3, 4, 2], [3, 2, 6], [3, 6, 8], [3, 8, 9], [4, 9, 5], [2, 4, 11], [6, 2, 10],
+         [8, 6, 7], [9, 8, 1]]
+    V = [list(np.array(v) / np.linalg.norm(v)) for v in V]
+    for _ in range(subdivisions):
+        mid = {}
+
+        def m(a, b):
+            key = (min(a, b), max(a, b))
+            if key not in mid:
+                p = np.array(V[a]) + np.array(V[b])
+                V.append(list(p / np.linalg.norm(p)))
+                mid[key] = len(V) - 1
+            return mid[key]
+        F = [f for a, b, c in F for f in ([a, m(a, b), m(c, a)], [b, m(b, c), m(a, b)], [c, m(c, a), m(b, c)],
+                                          [m(a, b), m(b, c), m(c, a)])]
+    X = R * np.array(V)
+    F = np.array(F)
+    c = np.cross(X[F[:, 1]] - X[F[:, 0]], X[F[:, 2]] - X[F[:, 0]])
+    flip = np.einsum("ij,ij->i", c, X[F].mean(axis=1)) < 0
+    F[flip] = F[flip][:, [0, 2, 1]]
+    return X, F

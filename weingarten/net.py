@@ -16,7 +16,9 @@ JSON format (``"format": "weingarten-net"``, ``"version": 1``)::
       "stress_law": {"kind": "constant"}           or {"kind": "own-weight", "T0": .., "w": .., "z0": ..}:
                                                    T(z) = T0 + w (z - z0) at the triangle's centroid
       "fixed": [i, ...] or [[i, "xz"], ...],       fully fixed nodes, or fixed in some coordinates
-      "loads": [[i, fx, fy, fz], ...]              prescribed nodal forces
+      "loads": [[i, fx, fy, fz], ...],             prescribed nodal forces
+      "folds": [[i, j, k, l], ...],                Appendix D folds: edge i-j between triangles (i,j,k), (j,i,l)
+      "fold_S": S or [S, ...]                      tension S theta along each fold (N)
     }
 """
 from __future__ import annotations
@@ -98,6 +100,8 @@ class Net:
     stress_law: StressLaw = field(default_factory=StressLaw)
     fixed: np.ndarray | None = None     # (n, 3) bool: True where the coordinate is held
     loads: np.ndarray | None = None     # (n, 3) N
+    folds: np.ndarray = field(default_factory=lambda: np.zeros((0, 4), np.int64))
+    fold_S: np.ndarray | float = 0.0
 
     def __post_init__(self):
         self.nodes = _as_float_array("nodes", self.nodes, (3,))
@@ -119,6 +123,8 @@ class Net:
         if ld.shape != (n, 3):
             raise ValueError(f"loads: expected shape ({n}, 3), got {ld.shape}")
         self.loads = ld
+        self.folds = _as_index_array("folds", self.folds, 4)
+        self.fold_S = _per_element("fold_S", self.fold_S, len(self.folds))
 
     # ------------------------------------------------------------------ construction helpers
     @property
@@ -152,6 +158,8 @@ class Net:
                 f.append("weight")
             if np.any(self.triangle_pressure != 0):
                 f.append("pressure")
+        if len(self.folds) and np.any(self.fold_S != 0):
+            f.append("folds")
         if np.any(self.loads != 0):
             f.append("loads")
         return tuple(f)
@@ -166,7 +174,7 @@ class Net:
         if bad.any():
             i = int(np.argmax(bad.any(axis=1)))
             raise ValueError(f"node {i} has a non-finite coordinate {self.nodes[i].tolist()}")
-        for name, el in (("spring", self.springs), ("triangle", self.triangles)):
+        for name, el in (("spring", self.springs), ("triangle", self.triangles), ("fold", self.folds)):
             if len(el):
                 out = (el < 0) | (el >= n)
                 if out.any():
@@ -216,6 +224,25 @@ class Net:
                 e = int(np.argmax(degenerate))
                 raise ValueError(f"triangle {e} (nodes {tr[e].tolist()}) is degenerate: area {area[e]:.3g} m^2 for a "
                                  f"longest side of {lmax[e]:.3g} m")
+        if len(self.folds):
+            fo = self.folds
+            rep = np.array([len(set(r.tolist())) < 4 for r in fo])
+            if rep.any():
+                e = int(np.argmax(rep))
+                raise ValueError(f"fold {e} repeats a node {fo[e].tolist()} (a fold is [i, j, k, l], four distinct nodes)")
+            if not np.all(np.isfinite(self.fold_S)):
+                e = int(np.argmax(~np.isfinite(self.fold_S)))
+                raise ValueError(f"fold {e} has a non-finite S ({self.fold_S[e]})")
+            x = self.nodes
+            for tri_cols, which in (((0, 1, 2), "k"), ((1, 0, 3), "l")):
+                a, b, c = (x[fo[:, m]] for m in tri_cols)
+                area = 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1)
+                lmax = np.maximum.reduce([np.linalg.norm(b - a, axis=1), np.linalg.norm(c - b, axis=1),
+                                          np.linalg.norm(a - c, axis=1)])
+                bad = area <= 1e-12 * np.maximum(lmax, np.finfo(float).tiny) ** 2
+                if bad.any():
+                    e = int(np.argmax(bad))
+                    raise ValueError(f"fold {e} (nodes {fo[e].tolist()}): the triangle on the side of {which} is degenerate")
         if not np.all(np.isfinite(self.loads)):
             i = int(np.argmax(~np.isfinite(self.loads).all(axis=1)))
             raise ValueError(f"node {i} has a non-finite load {self.loads[i].tolist()}")
@@ -231,6 +258,9 @@ class Net:
         if len(self.triangles):
             t = self.triangles
             edges += [t[:, [0, 1]], t[:, [1, 2]], t[:, [2, 0]]]
+        if len(self.folds):
+            fo = self.folds
+            edges += [fo[:, [0, 1]], fo[:, [0, 2]], fo[:, [0, 3]]]
         if edges:
             e = np.concatenate(edges)
             g = coo_matrix((np.ones(len(e)), (e[:, 0], e[:, 1])), shape=(n, n))
@@ -267,6 +297,9 @@ class Net:
             cols = "".join(c for c, f in zip("xyz", self.fixed[i]) if f)
             fixed.append(int(i) if cols == "xyz" else [int(i), cols])
         d["fixed"] = fixed
+        if len(self.folds):
+            d["folds"] = self.folds.tolist()
+            d["fold_S"] = float(self.fold_S[0]) if np.all(self.fold_S == self.fold_S[0]) else self.fold_S.tolist()
         nz = np.flatnonzero(np.any(self.loads != 0, axis=1))
         if len(nz):
             d["loads"] = [[int(i), *map(float, self.loads[i])] for i in nz]
@@ -297,7 +330,8 @@ class Net:
                   triangles=d.get("triangles", np.zeros((0, 3))),
                   triangle_stress=d.get("triangle_stress", 0.0), triangle_weight=d.get("triangle_weight", 0.0),
                   triangle_pressure=d.get("triangle_pressure", 0.0),
-                  stress_law=StressLaw(**d["stress_law"]) if "stress_law" in d else StressLaw())
+                  stress_law=StressLaw(**d["stress_law"]) if "stress_law" in d else StressLaw(),
+                  folds=d.get("folds", np.zeros((0, 4))), fold_S=d.get("fold_S", 0.0))
         for item in d.get("fixed", []):
             if isinstance(item, (list, tuple)):
                 if len(item) != 2 or not isinstance(item[1], str) or set(item[1]) - set("xyz"):

@@ -38,15 +38,20 @@ def forces_ref(net: Net, X) -> np.ndarray:
         f += spring_forces_ref(X, net.springs, net.q)
     if len(net.triangles):
         f += triangle_forces_ref(X, net.triangles, _tri_stress(net, X), net.triangle_weight, net.triangle_pressure)
+    if len(net.folds):
+        from .kernels.folds import fold_forces_ref
+        f += fold_forces_ref(X, net.folds, net.fold_S)
     return f
 
 
 def _colouring(net: Net):
     """Greedy distance-2 colouring of the triangle graph's nodes (colour per node)."""
     n = net.n_nodes
-    t = net.triangles
-    rows = np.concatenate([t[:, a] for a in range(3) for b in range(3)])
-    cols = np.concatenate([t[:, b] for a in range(3) for b in range(3)])
+    groups = [net.triangles] if len(net.triangles) else []
+    if len(net.folds):
+        groups.append(net.folds)
+    rows = np.concatenate([g[:, a] for g in groups for a in range(g.shape[1]) for b in range(g.shape[1])])
+    cols = np.concatenate([g[:, b] for g in groups for a in range(g.shape[1]) for b in range(g.shape[1])])
     A = sps.csr_matrix((np.ones(len(rows)), (rows, cols)), shape=(n, n))
     A = ((A + sps.identity(n)) != 0).astype(np.int8)
     A2 = (A @ A).tocsr()
@@ -66,12 +71,12 @@ def jacobian(net: Net, X, h=None) -> sps.csr_matrix:
     J = sps.csr_matrix((3 * n, 3 * n))
     if len(net.springs):
         J = J - sps.kron(laplacian(net), sps.identity(3), format="csr")
-    if len(net.triangles):
+    if len(net.triangles) or len(net.folds):
         colour, A = _colouring(net)
         h = h or 1e-6 * max(np.ptp(X, axis=0).max(), 1e-300)
         tri_only = Net(nodes=X, triangles=net.triangles, triangle_stress=net.triangle_stress,
                        triangle_weight=net.triangle_weight, triangle_pressure=net.triangle_pressure,
-                       stress_law=net.stress_law)
+                       stress_law=net.stress_law, folds=net.folds, fold_S=net.fold_S)
         rows, cols, vals = [], [], []
         Acsr = A.tocsr()
         for c in range(colour.max() + 1):
@@ -126,6 +131,9 @@ def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load
             A = 0.5 * np.linalg.norm(np.cross(X[t[:, 1]] - X[t[:, 0]], X[t[:, 2]] - X[t[:, 0]]), axis=1)
             out = max(out, (np.abs(_tri_stress(net, X)) * L / 2).max(), (np.abs(net.triangle_weight) * A / 3).max(),
                       (np.abs(net.triangle_pressure) * A / 3).max())
+        if len(net.folds):
+            from .kernels.folds import fold_angle_ref
+            out = max(out, np.abs(net.fold_S * fold_angle_ref(X, net.folds)).max())
         return max(out, np.finfo(float).tiny)
 
     def resid(X):

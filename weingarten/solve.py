@@ -58,9 +58,11 @@ def _pack(net: Net):
     s, t = net.springs, net.triangles
     T = net.triangle_stress.copy()
     law = np.array([net.stress_law.T0, net.stress_law.w, net.stress_law.z0])
+    fo = net.folds
     return (np.ascontiguousarray(s[:, 0]), np.ascontiguousarray(s[:, 1]), net.q.copy(),
             np.ascontiguousarray(t[:, 0]), np.ascontiguousarray(t[:, 1]), np.ascontiguousarray(t[:, 2]),
-            T, net.triangle_weight.copy(), net.triangle_pressure.copy(), law, net.loads.reshape(-1).copy())
+            T, net.triangle_weight.copy(), net.triangle_pressure.copy(), law,
+            *(np.ascontiguousarray(fo[:, c]) for c in range(4)), net.fold_S.copy(), net.loads.reshape(-1).copy())
 
 
 def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping: str = "kinetic",

@@ -21,7 +21,7 @@ import os
 import sys
 from pathlib import Path
 
-FEATURES = ("springs", "triangle-stress", "own-weight-stress", "weight", "pressure", "loads")
+FEATURES = ("springs", "triangle-stress", "own-weight-stress", "weight", "pressure", "folds", "loads")
 
 _IMPORTS = {
     "springs": "from weingarten.kernels.springs import spring_forces, spring_stiffness, spring_max_force",
@@ -30,6 +30,7 @@ _IMPORTS = {
     "own-weight-stress": "from weingarten.kernels.triangles import triangle_stress_forces, own_weight_stress",
     "weight": "from weingarten.kernels.triangles import weight_forces",
     "pressure": "from weingarten.kernels.triangles import pressure_forces",
+    "folds": "from weingarten.kernels.folds import fold_forces, fold_stiffness, fold_max_force",
 }
 
 _FORCES = {
@@ -39,9 +40,10 @@ _FORCES = {
                          "    triangle_stress_forces(x, ti, tj, tk, T, f)",
     "weight": "    weight_forces(x, ti, tj, tk, w, f)",
     "pressure": "    pressure_forces(x, ti, tj, tk, p, f)",
+    "folds": "    fold_forces(x, fi, fj, fk, fl, S, f)",
 }
 
-ARGS = "si, sj, q, ti, tj, tk, T, w, p, law, loads"
+ARGS = "si, sj, q, ti, tj, tk, T, w, p, law, fi, fj, fk, fl, S, loads"
 
 _TEMPLATE = '''"""Generated relaxation driver for features {features}. DO NOT EDIT (weingarten.kernels.assemble)."""
 import numpy as np
@@ -180,6 +182,9 @@ def source(features) -> str:
     if tri:
         stiff.append("    triangle_stiffness(x, ti, tj, tk, T, w, p, kd)")
         maxf.append("    mf = max(mf, triangle_max_force(x, ti, tj, tk, T, w, p))")
+    if "folds" in features:
+        stiff.append("    fold_stiffness(x, fi, fj, fk, fl, S, kd)")
+        maxf.append("    mf = max(mf, fold_max_force(x, fi, fj, fk, fl, S))")
     return _TEMPLATE.format(features=features, imports="\n".join(sorted(set(imports))), args=ARGS, init=init,
                             forces="\n".join(forces), stiffness="\n".join(stiff) or "    pass",
                             maxforce="\n".join(maxf) or "    pass")

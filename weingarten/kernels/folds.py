@@ -1,0 +1,127 @@
+"""Fold elements (Appendix D): a tension S theta_e along each interior edge.
+
+A fold is [i, j, k, l]: the edge i-j shared by the triangles (i, j, k) and (j, i, l), both oriented
+so that their normals n1 = (x_j - x_i) x (x_k - x_i), n2 = (x_i - x_j) x (x_l - x_j) agree with the
+surface's normal.  theta_e is the signed fold angle between n1 and n2, positive where the surface
+bends towards its normal (the sign of b_ab, so that (1/2) sum l_e theta_e approximates the integral
+of H dA with the paper's H).  The force on node i is S theta_e (x_j - x_i)/l_e, the opposite on j:
+on a closed polyhedron this is exactly -grad(S sum_e l_e theta_e), by Schlafli's formula (claim
+discrete-schlafli), so folds with S, triangles with T and a pressure p relax towards the linear
+Weingarten surface 2TH + 2SK + p = 0.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .._numba import jit
+
+
+@jit
+def _fold_geometry(x, i3, j3, k3, l3):
+    ex, ey, ez = x[j3] - x[i3], x[j3 + 1] - x[i3 + 1], x[j3 + 2] - x[i3 + 2]
+    ax, ay, az = x[k3] - x[i3], x[k3 + 1] - x[i3 + 1], x[k3 + 2] - x[i3 + 2]
+    bx, by, bz = x[l3] - x[j3], x[l3 + 1] - x[j3 + 1], x[l3 + 2] - x[j3 + 2]
+    # n1 = e x a ; n2 = (-e) x b
+    n1x, n1y, n1z = ey * az - ez * ay, ez * ax - ex * az, ex * ay - ey * ax
+    n2x, n2y, n2z = -(ey * bz - ez * by), -(ez * bx - ex * bz), -(ex * by - ey * bx)
+    n1 = np.sqrt(n1x * n1x + n1y * n1y + n1z * n1z)
+    n2 = np.sqrt(n2x * n2x + n2y * n2y + n2z * n2z)
+    le = np.sqrt(ex * ex + ey * ey + ez * ez)
+    c = (n1x * n2x + n1y * n2y + n1z * n2z) / (n1 * n2)
+    cx, cy, cz = n1y * n2z - n1z * n2y, n1z * n2x - n1x * n2z, n1x * n2y - n1y * n2x
+    s = np.sqrt(cx * cx + cy * cy + cz * cz) / (n1 * n2)
+    # towards the normal: the far vertex l lies on the n1 side of triangle (i, j, k)
+    lx, ly, lz = x[l3] - x[i3], x[l3 + 1] - x[i3 + 1], x[l3 + 2] - x[i3 + 2]
+    if lx * n1x + ly * n1y + lz * n1z < 0.0:
+        s = -s
+    theta = np.arctan2(s, c)
+    return theta, le, ex, ey, ez, n1 / le, n2 / le   # heights of k and l over the edge
+
+
+@jit
+def fold_forces(x, fi, fj, fk, fl, S, f):
+    for e in range(fi.shape[0]):
+        i3, j3 = 3 * fi[e], 3 * fj[e]
+        theta, le, ex, ey, ez, hk, hl = _fold_geometry(x, i3, j3, 3 * fk[e], 3 * fl[e])
+        t = S[e] * theta / le
+        f[i3] += t * ex
+        f[i3 + 1] += t * ey
+        f[i3 + 2] += t * ez
+        f[j3] -= t * ex
+        f[j3 + 1] -= t * ey
+        f[j3 + 2] -= t * ez
+
+
+@jit
+def fold_angles(x, fi, fj, fk, fl, out):
+    for e in range(fi.shape[0]):
+        out[e] = _fold_geometry(x, 3 * fi[e], 3 * fj[e], 3 * fk[e], 3 * fl[e])[0]
+
+
+@jit
+def fold_stiffness(x, fi, fj, fk, fl, S, kd):
+    """Per-node bound: 2|S theta|/l (the edge tension) + |S| (1/h_k + 1/h_l) (the fold angle's gradient)."""
+    for e in range(fi.shape[0]):
+        theta, le, ex, ey, ez, hk, hl = _fold_geometry(x, 3 * fi[e], 3 * fj[e], 3 * fk[e], 3 * fl[e])
+        a = abs(S[e])
+        kk = 2.0 * abs(S[e] * theta) / le + a * (1.0 / hk + 1.0 / hl)
+        kd[fi[e]] += kk
+        kd[fj[e]] += kk
+        kd[fk[e]] += a / hk
+        kd[fl[e]] += a / hl
+
+
+@jit
+def fold_max_force(x, fi, fj, fk, fl, S):
+    out = 0.0
+    for e in range(fi.shape[0]):
+        theta = _fold_geometry(x, 3 * fi[e], 3 * fj[e], 3 * fk[e], 3 * fl[e])[0]
+        v = abs(S[e] * theta)
+        if v > out:
+            out = v
+    return out
+
+
+# ---------------------------------------------------------------------- reference and helpers
+def fold_angle_ref(X, folds):
+    X = np.asarray(X, float)
+    i, j, k, l = (folds[:, c] for c in range(4))
+    e = X[j] - X[i]
+    n1 = np.cross(e, X[k] - X[i])
+    n2 = np.cross(-e, X[l] - X[j])
+    n1u = n1 / np.linalg.norm(n1, axis=1)[:, None]
+    n2u = n2 / np.linalg.norm(n2, axis=1)[:, None]
+    s = np.linalg.norm(np.cross(n1u, n2u), axis=1) * np.sign(np.einsum("ij,ij->i", X[l] - X[i], n1) + 0.0)
+    s = np.where(s == 0, 0.0, s)
+    return np.arctan2(s, np.einsum("ij,ij->i", n1u, n2u))
+
+
+def fold_forces_ref(X, folds, S):
+    """numpy reference: (n, 3) forces S theta (x_j - x_i)/l on i, the opposite on j."""
+    X = np.asarray(X, float)
+    th = fold_angle_ref(X, folds)
+    i, j = folds[:, 0], folds[:, 1]
+    e = X[j] - X[i]
+    t = (np.asarray(S, float) * th / np.linalg.norm(e, axis=1))[:, None] * e
+    f = np.zeros_like(X)
+    np.add.at(f, i, t)
+    np.add.at(f, j, -t)
+    return f
+
+
+def folds_from_triangles(triangles) -> np.ndarray:
+    """Every interior edge of a consistently oriented triangulation as a fold [i, j, k, l].
+
+    Raises ValueError naming the edge when two triangles traverse an edge in the same direction
+    (inconsistent orientation) or when more than two triangles share it."""
+    tri = np.asarray(triangles, dtype=np.int64)
+    half = {}
+    for e, t in enumerate(tri):
+        for m in range(3):
+            a, b, c = int(t[m]), int(t[(m + 1) % 3]), int(t[(m + 2) % 3])
+            if (a, b) in half:
+                raise ValueError(f"triangles {half[(a, b)][1]} and {e} both run along edge {a}-{b} in the same "
+                                 f"direction: the triangles are not consistently oriented (or the edge is non-manifold)")
+            half[(a, b)] = (c, e)
+    out = [(a, b, c, half[(b, a)][0]) for (a, b), (c, _) in half.items() if a < b and (b, a) in half]
+    return np.array(out, dtype=np.int64).reshape(-1, 4)
