@@ -18,7 +18,11 @@ JSON format (``"format": "weingarten-net"``, ``"version": 1``)::
       "fixed": [i, ...] or [[i, "xz"], ...],       fully fixed nodes, or fixed in some coordinates
       "loads": [[i, fx, fy, fz], ...],             prescribed nodal forces
       "folds": [[i, j, k, l], ...],                Appendix D folds: edge i-j between triangles (i,j,k), (j,i,l)
-      "fold_S": S or [S, ...]                      tension S theta along each fold (N)
+      "fold_S": S or [S, ...],                     tension S theta along each fold (N)
+      "cables": [[i, j, T], ...],                  constant-tension cable segments (N), nodes slide along them
+      "slide": [{"node": i, "plane": [nx, ny, nz, d]}, {"node": i, "sphere": [cx, cy, cz, r]}, ...],
+      "volume": {"triangles": [[i, j, k], ...] or "all", "target": V0}
+                                                   prescribed enclosed volume (m^3); the pressure is its multiplier
     }
 """
 from __future__ import annotations
@@ -102,6 +106,13 @@ class Net:
     loads: np.ndarray | None = None     # (n, 3) N
     folds: np.ndarray = field(default_factory=lambda: np.zeros((0, 4), np.int64))
     fold_S: np.ndarray | float = 0.0
+    cables: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), np.int64))
+    cable_tension: np.ndarray | float = 0.0
+    slide_nodes: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
+    slide_kind: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))     # 0 plane, 1 sphere
+    slide_params: np.ndarray = field(default_factory=lambda: np.zeros((0, 4)))
+    volume_triangles: np.ndarray = field(default_factory=lambda: np.zeros((0, 3), np.int64))
+    volume_target: float | None = None
 
     def __post_init__(self):
         self.nodes = _as_float_array("nodes", self.nodes, (3,))
@@ -125,6 +136,12 @@ class Net:
         self.loads = ld
         self.folds = _as_index_array("folds", self.folds, 4)
         self.fold_S = _per_element("fold_S", self.fold_S, len(self.folds))
+        self.cables = _as_index_array("cables", self.cables, 2)
+        self.cable_tension = _per_element("cable_tension", self.cable_tension, len(self.cables))
+        self.slide_nodes = np.asarray(self.slide_nodes, dtype=np.int64).reshape(-1)
+        self.slide_kind = np.asarray(self.slide_kind, dtype=np.int64).reshape(-1)
+        self.slide_params = _as_float_array("slide_params", self.slide_params, (4,))
+        self.volume_triangles = _as_index_array("volume_triangles", self.volume_triangles, 3)
 
     # ------------------------------------------------------------------ construction helpers
     @property
@@ -138,6 +155,47 @@ class Net:
         self._check_nodes("fixed", idx)
         for c in cols:
             self.fixed[idx, c] = True
+        return self
+
+    def slide_on_plane(self, nodes, normal, point) -> "Net":
+        """Let the nodes slide on the plane through ``point`` with normal ``normal`` (Figure 16)."""
+        nrm = np.asarray(normal, float)
+        if nrm.shape != (3,) or not np.all(np.isfinite(nrm)) or np.linalg.norm(nrm) == 0:
+            raise ValueError(f"slide_on_plane: the normal must be a non-zero 3-vector, got {normal!r}")
+        nrm = nrm / np.linalg.norm(nrm)
+        d = float(nrm @ np.asarray(point, float))
+        return self._add_slide(nodes, 0, [*nrm, d])
+
+    def slide_on_sphere(self, nodes, centre, radius) -> "Net":
+        """Let the nodes slide on the sphere |x - centre| = radius."""
+        c = np.asarray(centre, float)
+        if c.shape != (3,) or not np.all(np.isfinite(c)) or not (np.isfinite(radius) and radius > 0):
+            raise ValueError(f"slide_on_sphere: need a finite centre and a radius > 0, got {centre!r}, {radius!r}")
+        return self._add_slide(nodes, 1, [*c, float(radius)])
+
+    def _add_slide(self, nodes, kind, params):
+        idx = np.atleast_1d(np.asarray(nodes, dtype=np.int64))
+        self._check_nodes("slide", idx)
+        self.slide_nodes = np.concatenate([self.slide_nodes, idx])
+        self.slide_kind = np.concatenate([self.slide_kind, np.full(len(idx), kind)])
+        self.slide_params = np.concatenate([self.slide_params, np.tile(params, (len(idx), 1))])
+        order = np.argsort(self.slide_nodes, kind="stable")
+        self.slide_nodes, self.slide_kind, self.slide_params = (self.slide_nodes[order], self.slide_kind[order],
+                                                                self.slide_params[order])
+        return self
+
+    def enclose_volume(self, triangles=None, target=None) -> "Net":
+        """Prescribe the volume enclosed by ``triangles`` (default: all, consistently oriented); the
+        pressure becomes its Lagrange multiplier. ``target`` defaults to the current volume (m^3)."""
+        tri = self.triangles if triangles is None else _as_index_array("volume triangles", triangles, 3)
+        if len(tri) == 0:
+            raise ValueError("enclose_volume: no triangles enclose the volume")
+        self.volume_triangles = tri
+        from .kernels.constraints import volume_ref
+        V = volume_ref(self.nodes, tri) if target is None else float(target)
+        if not np.isfinite(V) or V == 0:
+            raise ValueError(f"enclose_volume: the target volume must be finite and non-zero, got {V}")
+        self.volume_target = V
         return self
 
     def _check_nodes(self, what, idx):
@@ -160,6 +218,12 @@ class Net:
                 f.append("pressure")
         if len(self.folds) and np.any(self.fold_S != 0):
             f.append("folds")
+        if len(self.cables):
+            f.append("cables")
+        if len(self.slide_nodes):
+            f.append("slide")
+        if self.volume_target is not None:
+            f.append("volume")
         if np.any(self.loads != 0):
             f.append("loads")
         return tuple(f)
@@ -243,6 +307,37 @@ class Net:
                 if bad.any():
                     e = int(np.argmax(bad))
                     raise ValueError(f"fold {e} (nodes {fo[e].tolist()}): the triangle on the side of {which} is degenerate")
+        if len(self.cables):
+            c = self.cables
+            out = (c < 0) | (c >= n)
+            if out.any():
+                e = int(np.argmax(out.any(axis=1)))
+                raise ValueError(f"cable {e} refers to node {int(c[e][out[e]][0])} but the net has {n} nodes")
+            if np.any(c[:, 0] == c[:, 1]):
+                e = int(np.argmax(c[:, 0] == c[:, 1]))
+                raise ValueError(f"cable {e} joins node {int(c[e, 0])} to itself")
+            L = np.linalg.norm(self.nodes[c[:, 1]] - self.nodes[c[:, 0]], axis=1)
+            if np.any(L == 0):
+                e = int(np.argmax(L == 0))
+                raise ValueError(f"cable {e} has zero length: nodes {int(c[e, 0])} and {int(c[e, 1])} coincide")
+            if not np.all(np.isfinite(self.cable_tension)):
+                e = int(np.argmax(~np.isfinite(self.cable_tension)))
+                raise ValueError(f"cable {e} has a non-finite tension")
+        if len(self.slide_nodes):
+            size = max(np.ptp(self.nodes, axis=0).max(), 1.0)
+            for e, (i, kind, prm) in enumerate(zip(self.slide_nodes, self.slide_kind, self.slide_params)):
+                if self.fixed[i].any():
+                    raise ValueError(f"node {int(i)} is both fixed and sliding on a {'plane' if kind == 0 else 'sphere'}")
+                x = self.nodes[i]
+                gap = (prm[:3] @ x - prm[3]) if kind == 0 else (np.linalg.norm(x - prm[:3]) - prm[3])
+                if abs(gap) > 1e-9 * size:
+                    raise ValueError(f"node {int(i)} is {abs(gap):.3g} m off the {'plane' if kind == 0 else 'sphere'} "
+                                     f"it slides on (slide constraint {e}); place it on the surface")
+        if self.volume_target is not None:
+            vt = self.volume_triangles
+            out = (vt < 0) | (vt >= n)
+            if out.any():
+                raise ValueError(f"volume triangle {int(np.argmax(out.any(axis=1)))} refers to a node out of range")
         if not np.all(np.isfinite(self.loads)):
             i = int(np.argmax(~np.isfinite(self.loads).all(axis=1)))
             raise ValueError(f"node {i} has a non-finite load {self.loads[i].tolist()}")
@@ -261,23 +356,35 @@ class Net:
         if len(self.folds):
             fo = self.folds
             edges += [fo[:, [0, 1]], fo[:, [0, 2]], fo[:, [0, 3]]]
+        if len(self.cables):
+            edges.append(self.cables)
         if edges:
             e = np.concatenate(edges)
             g = coo_matrix((np.ones(len(e)), (e[:, 0], e[:, 1])), shape=(n, n))
             ncomp, label = connected_components(g, directed=False)
         else:
             ncomp, label = n, np.arange(n)
+        slide_dirs = {}
+        for i, kind, prm in zip(self.slide_nodes, self.slide_kind, self.slide_params):
+            d = prm[:3] if kind == 0 else (self.nodes[i] - prm[:3])
+            slide_dirs.setdefault(int(i), []).append(d / max(np.linalg.norm(d), np.finfo(float).tiny))
+        eye = np.eye(3)
         for comp in range(ncomp):
             members = np.flatnonzero(label == comp)
-            held = self.fixed[members]
-            for c in range(3):
-                if not held[:, c].any():
-                    free_all = not self.fixed[members].any()
-                    what = "nothing holds it" if free_all else f"nothing holds it in {'xyz'[c]}"
-                    head = members[:5].tolist()
-                    more = "" if len(members) <= 5 else f" and {len(members) - 5} more"
-                    raise ValueError(f"nodes {head}{more} form a part of the net that {what} (a mechanism): "
-                                     f"fix at least one of its nodes in {'xyz'[c]}")
+            dirs = [eye[c] for i in members for c in range(3) if self.fixed[i, c]]
+            dirs += [d for i in members for d in slide_dirs.get(int(i), [])]
+            head = members[:5].tolist()
+            more = "" if len(members) <= 5 else f" and {len(members) - 5} more"
+            if not dirs:
+                raise ValueError(f"nodes {head}{more} form a part of the net that nothing holds it (a mechanism): "
+                                 f"fix at least one of its nodes")
+            M = np.einsum("ki,kj->ij", np.array(dirs), np.array(dirs))
+            w_, vec = np.linalg.eigh(M)
+            if w_[0] <= 1e-12 * w_[-1]:
+                e = vec[:, 0]
+                where = "xyz"[int(np.argmax(np.abs(e)))] if np.abs(e).max() > 0.999 else f"direction {np.round(e, 3).tolist()}"
+                raise ValueError(f"nodes {head}{more} form a part of the net that nothing holds it in {where} (a mechanism): "
+                                 f"fix at least one of its nodes in {where}")
 
     # ------------------------------------------------------------------ JSON
     def to_dict(self) -> dict:
@@ -300,6 +407,13 @@ class Net:
         if len(self.folds):
             d["folds"] = self.folds.tolist()
             d["fold_S"] = float(self.fold_S[0]) if np.all(self.fold_S == self.fold_S[0]) else self.fold_S.tolist()
+        if len(self.cables):
+            d["cables"] = [[int(i), int(j), float(t)] for (i, j), t in zip(self.cables, self.cable_tension)]
+        if len(self.slide_nodes):
+            d["slide"] = [{"node": int(i), ("plane" if k == 0 else "sphere"): [float(v) for v in prm]}
+                          for i, k, prm in zip(self.slide_nodes, self.slide_kind, self.slide_params)]
+        if self.volume_target is not None:
+            d["volume"] = {"triangles": self.volume_triangles.tolist(), "target": float(self.volume_target)}
         nz = np.flatnonzero(np.any(self.loads != 0, axis=1))
         if len(nz):
             d["loads"] = [[int(i), *map(float, self.loads[i])] for i in nz]
@@ -339,6 +453,30 @@ class Net:
                 net.fix(int(item[0]), item[1])
             else:
                 net.fix(int(item))
+        cab = d.get("cables", [])
+        if len(cab):
+            try:
+                ca = np.asarray(cab, dtype=float).reshape(-1, 3)
+            except (TypeError, ValueError) as exc:
+                raise ValueError("cables: expected [[i, j, T], ...]") from exc
+            net.cables = _as_index_array("cables", ca[:, :2], 2)
+            net.cable_tension = ca[:, 2].copy()
+        for k, item in enumerate(d.get("slide", [])):
+            if not isinstance(item, dict) or "node" not in item or not ({"plane", "sphere"} & set(item)):
+                raise ValueError(f"slide {k}: expected {{'node': i, 'plane': [nx, ny, nz, d]}} or {{'node': i, 'sphere': [cx, cy, cz, r]}}")
+            if "plane" in item:
+                nx, ny, nz_, dd = (float(v) for v in item["plane"])
+                nrm = np.array([nx, ny, nz_])
+                net.slide_on_plane(int(item["node"]), nrm, nrm * dd / max(nrm @ nrm, np.finfo(float).tiny))
+            else:
+                cx, cy, cz, r = (float(v) for v in item["sphere"])
+                net.slide_on_sphere(int(item["node"]), [cx, cy, cz], r)
+        if "volume" in d:
+            vol = d["volume"]
+            if not isinstance(vol, dict):
+                raise ValueError("volume: expected {'triangles': [[i, j, k], ...] or 'all', 'target': V0}")
+            tri = vol.get("triangles", "all")
+            net.enclose_volume(None if tri == "all" else tri, vol.get("target"))
         for item in d.get("loads", []):
             if not isinstance(item, (list, tuple)) or len(item) != 4:
                 raise ValueError(f"loads: expected [i, fx, fy, fz], got {item!r}")

@@ -46,6 +46,7 @@ class Result:
     resets: int
     features: tuple
     history: dict = field(default_factory=dict)
+    pressure: float | None = None    # the volume constraint's multiplier (N/m^2), when a volume is prescribed
 
     def summary(self) -> str:
         state = "converged" if self.converged else "did not converge"
@@ -62,7 +63,13 @@ def _pack(net: Net):
     return (np.ascontiguousarray(s[:, 0]), np.ascontiguousarray(s[:, 1]), net.q.copy(),
             np.ascontiguousarray(t[:, 0]), np.ascontiguousarray(t[:, 1]), np.ascontiguousarray(t[:, 2]),
             T, net.triangle_weight.copy(), net.triangle_pressure.copy(), law,
-            *(np.ascontiguousarray(fo[:, c]) for c in range(4)), net.fold_S.copy(), net.loads.reshape(-1).copy())
+            *(np.ascontiguousarray(fo[:, c]) for c in range(4)), net.fold_S.copy(),
+            np.ascontiguousarray(net.cables[:, 0]), np.ascontiguousarray(net.cables[:, 1]), net.cable_tension.copy(),
+            net.slide_nodes.copy(), net.slide_kind.copy(), np.ascontiguousarray(net.slide_params.reshape(-1)),
+            *(np.ascontiguousarray(net.volume_triangles[:, c]) for c in range(3)),
+            np.array([net.volume_target if net.volume_target is not None else 0.0, 0.0]),
+            np.zeros(3 * net.n_nodes if net.volume_target is not None else 0),
+            net.loads.reshape(-1).copy())
 
 
 def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping: str = "kinetic",
@@ -174,12 +181,20 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
             break
     if bar is not None:
         bar.close()
-    # final state
+    # final state: total forces, then the constraint reactions removed from them
     drv.forces(x, f, *args)
+    f_total = f.copy()
+    pressure = None
+    if "slide" in feats:
+        from .kernels.constraints import slide_project_forces
+        slide_project_forces(x, args[18], args[19], args[20], f)
+    if "volume" in feats:
+        from .kernels.constraints import volume_project_forces
+        pressure = float(volume_project_forces(x, args[21], args[22], args[23], im, args[25], f))
     fr = f.reshape(-1, 3)
     held = net.fixed
     residuals = np.where(held, 0.0, fr)
-    reactions = np.where(held, -fr, 0.0)
+    reactions = np.where(held, -f_total.reshape(-1, 3), -(f_total - f).reshape(-1, 3))
     X = x.reshape(-1, 3).copy()
     if net.springs.size:
         L = np.linalg.norm(X[net.springs[:, 1]] - X[net.springs[:, 0]], axis=1)
@@ -196,4 +211,4 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
                   reason=reason, iterations=it, seconds=time.perf_counter() - t0,
                   residual=res_final / fref if np.isfinite(res_final) else float("inf"), reference_force=float(fref),
                   worst_node=worst_node, resets=int(resets), features=feats,
-                  history={k: np.asarray(vv) for k, vv in H.items()})
+                  history={k: np.asarray(vv) for k, vv in H.items()}, pressure=pressure)

@@ -21,7 +21,8 @@ import os
 import sys
 from pathlib import Path
 
-FEATURES = ("springs", "triangle-stress", "own-weight-stress", "weight", "pressure", "folds", "loads")
+FEATURES = ("springs", "triangle-stress", "own-weight-stress", "weight", "pressure", "folds", "cables", "loads",
+            "slide", "volume")
 
 _IMPORTS = {
     "springs": "from weingarten.kernels.springs import spring_forces, spring_stiffness, spring_max_force",
@@ -31,6 +32,9 @@ _IMPORTS = {
     "weight": "from weingarten.kernels.triangles import weight_forces",
     "pressure": "from weingarten.kernels.triangles import pressure_forces",
     "folds": "from weingarten.kernels.folds import fold_forces, fold_stiffness, fold_max_force",
+    "cables": "from weingarten.kernels.cables import cable_forces, cable_stiffness, cable_max_force",
+    "slide": "from weingarten.kernels.constraints import slide_project_forces, slide_correct",
+    "volume": "from weingarten.kernels.constraints import volume_project_forces, volume_correct",
 }
 
 _FORCES = {
@@ -41,9 +45,18 @@ _FORCES = {
     "weight": "    weight_forces(x, ti, tj, tk, w, f)",
     "pressure": "    pressure_forces(x, ti, tj, tk, p, f)",
     "folds": "    fold_forces(x, fi, fj, fk, fl, S, f)",
+    "cables": "    cable_forces(x, ci, cj, Tc, f)",
+}
+_PROJECT = {
+    "slide": "        slide_project_forces(x, kn, kt, kp, f)",
+    "volume": "        vol[1] = volume_project_forces(x, vi, vj, vk, im, g, f)",
+}
+_CORRECT = {
+    "slide": "            slide_correct(x, v, kn, kt, kp)",
+    "volume": "            volume_correct(x, v, vi, vj, vk, vol[0], im, g)",
 }
 
-ARGS = "si, sj, q, ti, tj, tk, T, w, p, law, fi, fj, fk, fl, S, loads"
+ARGS = "si, sj, q, ti, tj, tk, T, w, p, law, fi, fj, fk, fl, S, ci, cj, Tc, kn, kt, kp, vi, vj, vk, vol, g, loads"
 
 _TEMPLATE = '''"""Generated relaxation driver for features {features}. DO NOT EDIT (weingarten.kernels.assemble)."""
 import numpy as np
@@ -116,6 +129,7 @@ def run(x, v, f, m, im, free, dt, safety, n_iter, tol_abs, ke_prev, restart, kin
     damp = 1.0 if kinetic else 1.0 - c_visc
     for it in range(n_iter):
         forces(x, f, {args})
+{project}
         h = 0.5 if (restart and kinetic) else 1.0
         restart = False
         res2 = 0.0
@@ -159,6 +173,8 @@ def run(x, v, f, m, im, free, dt, safety, n_iter, tol_abs, ke_prev, restart, kin
             masses(x, m, im, free, dt, safety, {args})
         else:
             ke_prev = ke
+        if True:
+{correct}
     return done, status, res, worst, ke_prev, restart, resets
 '''
 
@@ -185,7 +201,13 @@ def source(features) -> str:
     if "folds" in features:
         stiff.append("    fold_stiffness(x, fi, fj, fk, fl, S, kd)")
         maxf.append("    mf = max(mf, fold_max_force(x, fi, fj, fk, fl, S))")
+    if "cables" in features:
+        stiff.append("    cable_stiffness(x, ci, cj, Tc, kd)")
+        maxf.append("    mf = max(mf, cable_max_force(Tc))")
+    project = "\n".join(_PROJECT[f] for f in features if f in _PROJECT) or "        pass"
+    correct = "\n".join(_CORRECT[f] for f in features if f in _CORRECT) or "            pass"
     return _TEMPLATE.format(features=features, imports="\n".join(sorted(set(imports))), args=ARGS, init=init,
+                            project=project, correct=correct,
                             forces="\n".join(forces), stiffness="\n".join(stiff) or "    pass",
                             maxforce="\n".join(maxf) or "    pass")
 

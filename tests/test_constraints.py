@@ -1,0 +1,114 @@
+"""Cables, sliding on planes and spheres, and the volume constraint, against exact references."""
+import numpy as np
+import pytest
+
+import weingarten as wg
+from weingarten.kernels.constraints import volume_ref
+from weingarten.kernels.folds import folds_from_triangles
+
+from .nets import grid, icosphere
+
+
+def test_constant_tension_cable_under_a_point_load():
+    a, T, P = 1.0, 2.0, 1.5
+    net = wg.Net(nodes=[[-a, 0, 0], [0.1, 0, 0.05], [a, 0, 0]], cables=[[0, 1], [1, 2]], cable_tension=T)
+    net.fix([0, 2])
+    net.loads[1] = [0, 0, -P]
+    r = wg.relax(net, tol=1e-13)
+    theta = np.arcsin(P / (2 * T))
+    assert r.converged, r.summary()
+    assert np.allclose(r.nodes[1], [0, 0, -a * np.tan(theta)], atol=1e-12)
+
+
+def _plane_sliding_net(R=np.eye(3)):
+    """Saddle grid: rows y = +-1 fixed, the other boundary nodes slide on the planes x = +-1."""
+    net, _ = grid(12)
+    X = net.nodes
+    edge_x = np.flatnonzero(np.isclose(np.abs(X[:, 0]), 1) & ~np.isclose(np.abs(X[:, 1]), 1))
+    fixed_rows = np.flatnonzero(np.isclose(np.abs(X[:, 1]), 1))
+    ref = wg.Net(nodes=X, springs=net.springs, q=net.q).fix(fixed_rows).fix(edge_x, "x")
+    slid = wg.Net(nodes=X @ R.T, springs=net.springs, q=net.q).fix(fixed_rows)
+    for sgn in (1, -1):
+        nodes = edge_x[np.isclose(X[edge_x, 0], sgn)]
+        slid.slide_on_plane(nodes, R @ [sgn, 0, 0], R @ [sgn, 0, 0])
+    return ref, slid
+
+
+@pytest.mark.parametrize("rotated", [False, True])
+def test_sliding_on_planes_equals_fixing_the_normal_coordinate(rotated):
+    th = 0.6
+    R = np.array([[np.cos(th), 0, np.sin(th)], [0, 1, 0], [-np.sin(th), 0, np.cos(th)]]) @ \
+        np.array([[1, 0, 0], [0, np.cos(0.3), -np.sin(0.3)], [0, np.sin(0.3), np.cos(0.3)]]) if rotated else np.eye(3)
+    ref, slid = _plane_sliding_net(R)
+    X, _ = wg.solve_linear(ref)
+    r = wg.relax(slid, tol=1e-13)
+    assert r.converged, r.summary()
+    assert np.abs(r.nodes - X @ R.T).max() < 1e-9
+    # the sliding nodes' reactions are along the plane normals
+    k = slid.slide_nodes
+    normals = slid.slide_params[:, :3]
+    tang = r.reactions[k] - np.einsum("ij,ij->i", r.reactions[k], normals)[:, None] * normals
+    assert np.abs(tang).max() < 1e-9 * r.reference_force
+
+
+def test_node_sliding_on_a_sphere_goes_to_the_closest_point():
+    c, rho, a = np.array([0.2, -0.1, 0.3]), 1.5, np.array([3.0, 2.0, -1.0])
+    start = c + rho * np.array([0.0, 0.0, 1.0])
+    net = wg.Net(nodes=[a, start], springs=[[0, 1]], q=[2.0]).fix(0).slide_on_sphere(1, c, rho)
+    r = wg.relax(net, tol=1e-13)
+    assert r.converged, r.summary()
+    assert np.allclose(r.nodes[1], c + rho * (a - c) / np.linalg.norm(a - c), atol=1e-10)
+
+
+@pytest.mark.parametrize("S", [0.0, 0.05])
+def test_bubble_at_prescribed_volume_satisfies_2TH_2SK_p(S):
+    """Triangles (T) and folds (S) enclosing a prescribed volume: a sphere whose radius and pressure
+    (the multiplier) satisfy 2TH + 2SK + p = 0 with H = -1/R, K = 1/R^2 (outward normal), i.e.
+    p = 2T/R - 2S/R^2; the error falls under refinement.
+
+    Refinement stops at two levels: from three subdivisions on, the pure isotropic-stress mesh degenerates
+    (zero in-plane stiffness lets triangles collapse; minimum area 7e-8 after 40000 iterations), a known
+    open problem of the solver recorded in issue 3's notes."""
+    T, R0 = 1.0, 1.0
+    errs = []
+    for sub in (1, 2):
+        X, F = icosphere(sub, R0)
+        V0 = volume_ref(X, F)
+        rng = np.random.default_rng(sub)
+        start = X * (1.0 + 0.05 * rng.random((len(X), 1)))     # 5 % off the sphere (inflated starts: see above)
+        net = wg.Net(nodes=start, triangles=F, triangle_stress=T)
+        if S:
+            net.folds, net.fold_S = folds_from_triangles(F), np.full(len(folds_from_triangles(F)), S)
+        net.fix(0)
+        net.enclose_volume(target=V0)
+        r = wg.relax(net, tol=1e-10, stall_window=20000)
+        assert r.converged, r.summary()
+        assert abs(volume_ref(r.nodes, F) - V0) < 1e-12 * V0
+        c = r.nodes.mean(axis=0)
+        R = np.linalg.norm(r.nodes - c, axis=1).mean()
+        p_theory = wg.closed_forms.sphere_pressure(R, T, S)
+        errs.append(abs(r.pressure - p_theory) / p_theory)
+    print(errs)
+    assert errs[1] < errs[0] / 3, errs        # second order expected: a factor 4 per halving of h
+
+
+def test_slide_validation_messages():
+    net = wg.Net(nodes=[[0, 0, 0], [1, 0, 0.5]], springs=[[0, 1]], q=[1.0]).fix(0)
+    with pytest.raises(ValueError, match=r"node 1 is 0.5 m off the plane"):
+        net.slide_on_plane(1, [0, 0, 1], [0, 0, 0]).validate()
+    net2 = wg.Net(nodes=[[0, 0, 0], [1, 0, 0]], springs=[[0, 1]], q=[1.0]).fix([0, 1])
+    with pytest.raises(ValueError, match=r"node 1 is both fixed and sliding"):
+        net2.slide_on_plane(1, [0, 0, 1], [0, 0, 0]).validate()
+    with pytest.raises(ValueError, match=r"normal must be a non-zero"):
+        net2.slide_on_plane(1, [0, 0, 0], [0, 0, 0])
+
+
+def test_constraints_round_trip_json(tmp_path):
+    X, F = icosphere(1)
+    net = wg.Net(nodes=X, triangles=F, triangle_stress=1.0, cables=[[0, 1]], cable_tension=0.5).fix(0)
+    net.enclose_volume(target=3.0)
+    net.slide_on_sphere(5, [0, 0, 0], 1.0)
+    back = wg.load_net(net.to_json(tmp_path / "c.json"))
+    assert back.volume_target == 3.0 and np.array_equal(back.volume_triangles, F)
+    assert np.array_equal(back.slide_nodes, [5]) and np.allclose(back.slide_params, [[0, 0, 0, 1.0]])
+    assert np.array_equal(back.cables, [[0, 1]]) and back.cable_tension.tolist() == [0.5]
