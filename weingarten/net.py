@@ -21,7 +21,10 @@ JSON format (``"format": "weingarten-net"``, ``"version": 1``)::
       "fold_S": S or [S, ...],                     tension S theta along each fold (N)
       "cables": [[i, j, T], ...],                  constant-tension cable segments (N), nodes slide along them
       "slide": [{"node": i, "plane": [nx, ny, nz, d]}, {"node": i, "sphere": [cx, cy, cz, r]}, ...],
-      "volume": {"triangles": [[i, j, k], ...] or "all", "target": V0}
+      "volume": {"triangles": [[i, j, k], ...] or "all", "target": V0},
+      "bars": [[i, j, L0], ...],                   length constraints (m), tension a multiplier
+      "bar_stiffness": kb or [kb, ...]             augmented-Lagrangian penalty (N/m), default 100 x max q;
+                                                   raised to 10 |t|/L0 as the multiplier t grows
                                                    prescribed enclosed volume (m^3); the pressure is its multiplier
     }
 """
@@ -113,6 +116,9 @@ class Net:
     slide_params: np.ndarray = field(default_factory=lambda: np.zeros((0, 4)))
     volume_triangles: np.ndarray = field(default_factory=lambda: np.zeros((0, 3), np.int64))
     volume_target: float | None = None
+    bars: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), np.int64))
+    bar_length: np.ndarray | float = 0.0
+    bar_stiffness: np.ndarray | float | None = None
 
     def __post_init__(self):
         self.nodes = _as_float_array("nodes", self.nodes, (3,))
@@ -142,6 +148,12 @@ class Net:
         self.slide_kind = np.asarray(self.slide_kind, dtype=np.int64).reshape(-1)
         self.slide_params = _as_float_array("slide_params", self.slide_params, (4,))
         self.volume_triangles = _as_index_array("volume_triangles", self.volume_triangles, 3)
+        self.bars = _as_index_array("bars", self.bars, 2)
+        self.bar_length = _per_element("bar_length", self.bar_length, len(self.bars))
+        if self.bar_stiffness is None:
+            kb = 100.0 * (self.q.max() if len(self.q) else 1.0)
+            self.bar_stiffness = np.full(len(self.bars), kb)
+        self.bar_stiffness = _per_element("bar_stiffness", self.bar_stiffness, len(self.bars))
 
     # ------------------------------------------------------------------ construction helpers
     @property
@@ -224,6 +236,8 @@ class Net:
             f.append("slide")
         if self.volume_target is not None:
             f.append("volume")
+        if len(self.bars):
+            f.append("bars")
         if np.any(self.loads != 0):
             f.append("loads")
         return tuple(f)
@@ -323,6 +337,33 @@ class Net:
             if not np.all(np.isfinite(self.cable_tension)):
                 e = int(np.argmax(~np.isfinite(self.cable_tension)))
                 raise ValueError(f"cable {e} has a non-finite tension")
+        if len(self.bars):
+            b = self.bars
+            out = (b < 0) | (b >= n)
+            if out.any():
+                e = int(np.argmax(out.any(axis=1)))
+                raise ValueError(f"bar {e} refers to node {int(b[e][out[e]][0])} but the net has {n} nodes")
+            if np.any(b[:, 0] == b[:, 1]):
+                e = int(np.argmax(b[:, 0] == b[:, 1]))
+                raise ValueError(f"bar {e} joins node {int(b[e, 0])} to itself")
+            bad = ~(np.isfinite(self.bar_length) & (self.bar_length > 0))
+            if bad.any():
+                e = int(np.argmax(bad))
+                raise ValueError(f"bar {e} has length L0 = {self.bar_length[e]} (a bar needs a length > 0 m)")
+            bad = ~(np.isfinite(self.bar_stiffness) & (self.bar_stiffness > 0))
+            if bad.any():
+                e = int(np.argmax(bad))
+                raise ValueError(f"bar {e} has penalty stiffness {self.bar_stiffness[e]} (needs > 0 N/m)")
+            L = np.linalg.norm(self.nodes[b[:, 1]] - self.nodes[b[:, 0]], axis=1)
+            if np.any(L == 0):
+                e = int(np.argmax(L == 0))
+                raise ValueError(f"bar {e} has zero current length: nodes {int(b[e, 0])} and {int(b[e, 1])} coincide")
+            both = self.fixed[b[:, 0]].all(axis=1) & self.fixed[b[:, 1]].all(axis=1)
+            off = both & (np.abs(L - self.bar_length) > 1e-9 * self.bar_length)
+            if off.any():
+                e = int(np.argmax(off))
+                raise ValueError(f"bar {e} joins the fixed nodes {int(b[e, 0])} and {int(b[e, 1])}, {L[e]:.6g} m apart, "
+                                 f"but must be {self.bar_length[e]:.6g} m long: the constraint cannot be met")
         if len(self.slide_nodes):
             size = max(np.ptp(self.nodes, axis=0).max(), 1.0)
             for e, (i, kind, prm) in enumerate(zip(self.slide_nodes, self.slide_kind, self.slide_params)):
@@ -358,6 +399,8 @@ class Net:
             edges += [fo[:, [0, 1]], fo[:, [0, 2]], fo[:, [0, 3]]]
         if len(self.cables):
             edges.append(self.cables)
+        if len(self.bars):
+            edges.append(self.bars)
         if edges:
             e = np.concatenate(edges)
             g = coo_matrix((np.ones(len(e)), (e[:, 0], e[:, 1])), shape=(n, n))
@@ -414,6 +457,9 @@ class Net:
                           for i, k, prm in zip(self.slide_nodes, self.slide_kind, self.slide_params)]
         if self.volume_target is not None:
             d["volume"] = {"triangles": self.volume_triangles.tolist(), "target": float(self.volume_target)}
+        if len(self.bars):
+            d["bars"] = [[int(i), int(j), float(L)] for (i, j), L in zip(self.bars, self.bar_length)]
+            d["bar_stiffness"] = self.bar_stiffness.tolist()
         nz = np.flatnonzero(np.any(self.loads != 0, axis=1))
         if len(nz):
             d["loads"] = [[int(i), *map(float, self.loads[i])] for i in nz]
@@ -471,6 +517,17 @@ class Net:
             else:
                 cx, cy, cz, r = (float(v) for v in item["sphere"])
                 net.slide_on_sphere(int(item["node"]), [cx, cy, cz], r)
+        bars = d.get("bars", [])
+        if len(bars):
+            try:
+                ba = np.asarray(bars, dtype=float).reshape(-1, 3)
+            except (TypeError, ValueError) as exc:
+                raise ValueError("bars: expected [[i, j, L0], ...]") from exc
+            net.bars = _as_index_array("bars", ba[:, :2], 2)
+            net.bar_length = ba[:, 2].copy()
+            kb = d.get("bar_stiffness")
+            net.bar_stiffness = _per_element("bar_stiffness", kb if kb is not None else
+                                             100.0 * (net.q.max() if len(net.q) else 1.0), len(net.bars))
         if "volume" in d:
             vol = d["volume"]
             if not isinstance(vol, dict):

@@ -18,8 +18,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .kernels.assemble import driver
+from collections import namedtuple
+
+from .kernels.assemble import ARGS, driver
 from .net import Net
+
+#: the flat arrays handed to the generated driver, named as its arguments
+Packed = namedtuple("Packed", [a.strip() for a in ARGS.split(",")])
 
 
 @dataclass
@@ -47,6 +52,8 @@ class Result:
     features: tuple
     history: dict = field(default_factory=dict)
     pressure: float | None = None    # the volume constraint's multiplier (N/m^2), when a volume is prescribed
+    bar_forces: np.ndarray | None = None    # bar tensions (N): multiplier + penalty at the final geometry
+    bar_lengths: np.ndarray | None = None
 
     def summary(self) -> str:
         state = "converged" if self.converged else "did not converge"
@@ -60,7 +67,7 @@ def _pack(net: Net):
     T = net.triangle_stress.copy()
     law = np.array([net.stress_law.T0, net.stress_law.w, net.stress_law.z0])
     fo = net.folds
-    return (np.ascontiguousarray(s[:, 0]), np.ascontiguousarray(s[:, 1]), net.q.copy(),
+    return Packed(np.ascontiguousarray(s[:, 0]), np.ascontiguousarray(s[:, 1]), net.q.copy(),
             np.ascontiguousarray(t[:, 0]), np.ascontiguousarray(t[:, 1]), np.ascontiguousarray(t[:, 2]),
             T, net.triangle_weight.copy(), net.triangle_pressure.copy(), law,
             *(np.ascontiguousarray(fo[:, c]) for c in range(4)), net.fold_S.copy(),
@@ -69,6 +76,8 @@ def _pack(net: Net):
             *(np.ascontiguousarray(net.volume_triangles[:, c]) for c in range(3)),
             np.array([net.volume_target if net.volume_target is not None else 0.0, 0.0]),
             np.zeros(3 * net.n_nodes if net.volume_target is not None else 0),
+            np.ascontiguousarray(net.bars[:, 0]), np.ascontiguousarray(net.bars[:, 1]), net.bar_length.copy(),
+            net.bar_stiffness.copy(), np.zeros(len(net.bars)),
             net.loads.reshape(-1).copy())
 
 
@@ -132,8 +141,8 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
     while True:
         n_iter = min(chunk, int(max_iterations) - it)
         tol_abs = tol * fref
-        done, status, res, worst, ke_prev, restart, rs = drv.run(
-            x, v, f, m, im, free, dt, safety, n_iter, tol_abs, ke_prev, restart, kinetic, viscous,
+        done, status, res, worst, ke_prev, restart, rs, outer = drv.run(
+            x, v, f, m, im, free, dt, safety, n_iter, tol_abs, tol, ke_prev, restart, kinetic, viscous,
             hist_res, hist_ke, *args)
         resets += rs
         now = time.perf_counter() - t0
@@ -154,7 +163,9 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
         if status == 2:
             reason = "diverged: a force or position became non-finite"
             break
-        if rel < best * 0.99:
+        if outer:
+            best, best_it = rel, it      # a multiplier update restarts the inner relaxation
+        elif rel < best * 0.99:
             best, best_it = rel, it
         elif rel > 1e6 * best and it > chunk:
             reason = f"diverged: residual {rel:.3e} grew a million-fold from its best {best:.3e}"
@@ -187,15 +198,19 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
     pressure = None
     if "slide" in feats:
         from .kernels.constraints import slide_project_forces
-        slide_project_forces(x, args[18], args[19], args[20], f)
+        slide_project_forces(x, args.kn, args.kt, args.kp, f)
     if "volume" in feats:
         from .kernels.constraints import volume_project_forces
-        pressure = float(volume_project_forces(x, args[21], args[22], args[23], im, args[25], f))
+        pressure = float(volume_project_forces(x, args.vi, args.vj, args.vk, im, args.g, f))
     fr = f.reshape(-1, 3)
     held = net.fixed
     residuals = np.where(held, 0.0, fr)
     reactions = np.where(held, -f_total.reshape(-1, 3), -(f_total - f).reshape(-1, 3))
     X = x.reshape(-1, 3).copy()
+    bar_f = bar_L = None
+    if len(net.bars):
+        bar_L = np.linalg.norm(X[net.bars[:, 1]] - X[net.bars[:, 0]], axis=1)
+        bar_f = args.tb + net.bar_stiffness * (bar_L - net.bar_length)
     if net.springs.size:
         L = np.linalg.norm(X[net.springs[:, 1]] - X[net.springs[:, 0]], axis=1)
     else:
@@ -207,8 +222,9 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
         X = net.nodes.copy()  # never hand back NaN: the input geometry, with converged=False
     worst_node = int(np.argmax(np.sqrt((residuals ** 2).sum(axis=1)))) if np.all(np.isfinite(residuals)) else int(worst)
     return Result(nodes=X, residuals=np.nan_to_num(residuals, nan=np.inf), reactions=np.nan_to_num(reactions, nan=np.inf),
-                  spring_forces=net.q * L, spring_lengths=L, triangle_stress=args[6].copy(), converged=bool(converged),
+                  spring_forces=net.q * L, spring_lengths=L, triangle_stress=args.T.copy(), converged=bool(converged),
                   reason=reason, iterations=it, seconds=time.perf_counter() - t0,
                   residual=res_final / fref if np.isfinite(res_final) else float("inf"), reference_force=float(fref),
                   worst_node=worst_node, resets=int(resets), features=feats,
-                  history={k: np.asarray(vv) for k, vv in H.items()}, pressure=pressure)
+                  history={k: np.asarray(vv) for k, vv in H.items()}, pressure=pressure,
+                  bar_forces=bar_f, bar_lengths=bar_L)

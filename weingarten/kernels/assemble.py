@@ -21,8 +21,8 @@ import os
 import sys
 from pathlib import Path
 
-FEATURES = ("springs", "triangle-stress", "own-weight-stress", "weight", "pressure", "folds", "cables", "loads",
-            "slide", "volume")
+FEATURES = ("springs", "triangle-stress", "own-weight-stress", "weight", "pressure", "folds", "cables", "bars",
+            "loads", "slide", "volume")
 
 _IMPORTS = {
     "springs": "from weingarten.kernels.springs import spring_forces, spring_stiffness, spring_max_force",
@@ -33,6 +33,7 @@ _IMPORTS = {
     "pressure": "from weingarten.kernels.triangles import pressure_forces",
     "folds": "from weingarten.kernels.folds import fold_forces, fold_stiffness, fold_max_force",
     "cables": "from weingarten.kernels.cables import cable_forces, cable_stiffness, cable_max_force",
+    "bars": "from weingarten.kernels.bars import bar_forces, bar_stiffness, bar_max_force, bar_update, bar_error",
     "slide": "from weingarten.kernels.constraints import slide_project_forces, slide_correct",
     "volume": "from weingarten.kernels.constraints import volume_project_forces, volume_correct",
 }
@@ -46,6 +47,7 @@ _FORCES = {
     "pressure": "    pressure_forces(x, ti, tj, tk, p, f)",
     "folds": "    fold_forces(x, fi, fj, fk, fl, S, f)",
     "cables": "    cable_forces(x, ci, cj, Tc, f)",
+    "bars": "    bar_forces(x, bi, bj, L0, kb, tb, f)",
 }
 _PROJECT = {
     "slide": "        slide_project_forces(x, kn, kt, kp, f)",
@@ -56,7 +58,8 @@ _CORRECT = {
     "volume": "            volume_correct(x, v, vi, vj, vk, vol[0], im, g)",
 }
 
-ARGS = "si, sj, q, ti, tj, tk, T, w, p, law, fi, fj, fk, fl, S, ci, cj, Tc, kn, kt, kp, vi, vj, vk, vol, g, loads"
+ARGS = ("si, sj, q, ti, tj, tk, T, w, p, law, fi, fj, fk, fl, S, ci, cj, Tc, kn, kt, kp, vi, vj, vk, vol, g, "
+        "bi, bj, L0, kb, tb, loads")
 
 _TEMPLATE = '''"""Generated relaxation driver for features {features}. DO NOT EDIT (weingarten.kernels.assemble)."""
 import numpy as np
@@ -112,9 +115,10 @@ def residual(f, free):
 
 
 @jit
-def run(x, v, f, m, im, free, dt, safety, n_iter, tol_abs, ke_prev, restart, kinetic, c_visc,
+def run(x, v, f, m, im, free, dt, safety, n_iter, tol_abs, tol_len, ke_prev, restart, kinetic, c_visc,
         hist_res, hist_ke, {args}):
-    """Up to n_iter steps. Returns (iterations done, status, residual, worst node, ke_prev, restart, resets).
+    """Up to n_iter steps. Returns (iterations done, status, residual, worst node, ke_prev, restart, resets,
+    outer multiplier updates).
 
     One pass over the nodes per step computes the residual (largest |f| over free coordinates at a
     node), the new velocities, the kinetic energy and the new positions; on convergence that step is
@@ -127,6 +131,7 @@ def run(x, v, f, m, im, free, dt, safety, n_iter, tol_abs, ke_prev, restart, kin
     done = 0
     resets = 0
     damp = 1.0 if kinetic else 1.0 - c_visc
+    outer = 0
     for it in range(n_iter):
         forces(x, f, {args})
 {project}
@@ -159,10 +164,13 @@ def run(x, v, f, m, im, free, dt, safety, n_iter, tol_abs, ke_prev, restart, kin
             status = 2
             break
         if res <= tol_abs:
-            for a in range(x.shape[0]):
-                x[a] -= dt * v[a]          # undo the step: x is where the residual was measured
-            status = 1
-            break
+            ok = True
+{check}
+            if ok:
+                for a in range(x.shape[0]):
+                    x[a] -= dt * v[a]      # undo the step: x is where the residual was measured
+                status = 1
+                break
         if kinetic and ke < ke_prev:
             for a in range(x.shape[0]):
                 x[a] += -1.5 * dt * v[a] + 0.5 * dt * dt * f[a] * im[a]
@@ -170,12 +178,13 @@ def run(x, v, f, m, im, free, dt, safety, n_iter, tol_abs, ke_prev, restart, kin
             ke_prev = 0.0
             restart = True
             resets += 1
+{on_reset}
             masses(x, m, im, free, dt, safety, {args})
         else:
             ke_prev = ke
         if True:
 {correct}
-    return done, status, res, worst, ke_prev, restart, resets
+    return done, status, res, worst, ke_prev, restart, resets, outer
 '''
 
 
@@ -204,10 +213,17 @@ def source(features) -> str:
     if "cables" in features:
         stiff.append("    cable_stiffness(x, ci, cj, Tc, kd)")
         maxf.append("    mf = max(mf, cable_max_force(Tc))")
+    if "bars" in features:
+        stiff.append("    bar_stiffness(x, bi, bj, L0, kb, tb, kd)")
+        maxf.append("    mf = max(mf, bar_max_force(x, bi, bj, L0, kb, tb))")
+    check = ("            if bar_error(x, bi, bj, L0) > tol_len:\n                ok = False\n"
+             "                bar_update(x, bi, bj, L0, kb, tb)\n                outer += 1\n"
+             f"                masses(x, m, im, free, dt, safety, {ARGS})" if "bars" in features else "            pass")
+    on_reset = "            pass"
     project = "\n".join(_PROJECT[f] for f in features if f in _PROJECT) or "        pass"
     correct = "\n".join(_CORRECT[f] for f in features if f in _CORRECT) or "            pass"
     return _TEMPLATE.format(features=features, imports="\n".join(sorted(set(imports))), args=ARGS, init=init,
-                            project=project, correct=correct,
+                            project=project, correct=correct, check=check, on_reset=on_reset,
                             forces="\n".join(forces), stiffness="\n".join(stiff) or "    pass",
                             maxforce="\n".join(maxf) or "    pass")
 
