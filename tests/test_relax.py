@@ -163,3 +163,27 @@ def test_nonlinear_nets_match_newton(kw):
     assert r.converged and rn.converged, (r.summary(), rn.summary())
     assert np.abs(r.nodes - rn.nodes).max() < 1e-9 * size(net)
     assert np.abs(r.nodes[:, 2]).max() > 1e-3          # the load really moved the net
+
+
+def test_divergence_stops_with_the_last_finite_state():
+    """A closed film under a pressure larger than its tension can hold (p = 4 > 2T/R = 2) inflates without bound."""
+    from .nets import icosphere
+    X, F = icosphere(1)
+    net = wg.Net(nodes=X, triangles=F, triangle_stress=1.0, triangle_pressure=4.0).fix(0)
+    r = wg.relax(net, tol=1e-10, max_iterations=200000)
+    assert not r.converged and r.reason.startswith("diverged"), r.reason
+    assert np.all(np.isfinite(r.nodes)) and np.isfinite(r.residual) and r.reference_force > 1e-3
+    assert 0 <= r.worst_node < net.n_nodes
+
+
+def test_stall_stops_with_a_reason():
+    """An inflated pure soap-film bubble at prescribed volume whose mesh degenerates (see test_constraints)."""
+    from weingarten.kernels.constraints import volume_ref
+    from .nets import icosphere
+    X, F = icosphere(3)
+    rng = np.random.default_rng(3)
+    net = wg.Net(nodes=X * (1.2 + 0.05 * rng.random((len(X), 1))), triangles=F, triangle_stress=1.0).fix(0)
+    net.enclose_volume(target=volume_ref(X, F))
+    r = wg.relax(net, tol=1e-10, stall_window=3000)
+    assert not r.converged and r.reason.startswith("stalled"), r.reason
+    assert np.all(np.isfinite(r.nodes)) and 0 <= r.worst_node < net.n_nodes

@@ -133,13 +133,17 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
     it, resets = 0, 0
     best, best_it = np.inf, 0
     status, reason = 0, ""
-    res, worst = np.inf, 0
+    res, worst = 0.0, 0
     fref = max(drv.max_member_force(x, *args), np.finfo(float).tiny)
     bar = None
     want_bar = sys.stderr.isatty() if progress is None else bool(progress)
     kinetic = damping == "kinetic"
+    x_good, it_good = x.copy(), 0
     while True:
         n_iter = min(chunk, int(max_iterations) - it)
+        if np.isfinite(res):
+            x_good[:] = x
+            it_good = it
         tol_abs = tol * fref
         done, status, res, worst, ke_prev, restart, rs, outer = drv.run(
             x, v, f, m, im, free, dt, safety, n_iter, tol_abs, tol, ke_prev, restart, kinetic, viscous,
@@ -161,7 +165,9 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
             reason = "converged"
             break
         if status == 2:
-            reason = "diverged: a force or position became non-finite"
+            reason = (f"diverged: a force or position became non-finite at iteration {it}; the result is the last "
+                      f"finite state (iteration {it_good})")
+            x[:] = x_good
             break
         if outer:
             best, best_it = rel, it      # a multiplier update restarts the inner relaxation
