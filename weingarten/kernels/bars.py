@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._numba import jit
+from ._common import add_axial
 
 
 @jit
@@ -23,13 +24,7 @@ def bar_forces(x, bi, bj, L0, kb, tb, f):
     for e in range(bi.shape[0]):
         i3, j3 = 3 * bi[e], 3 * bj[e]
         dx, dy, dz, L = _len(x, i3, j3)
-        t = (tb[e] + kb[e] * (L - L0[e])) / L
-        f[i3] += t * dx
-        f[i3 + 1] += t * dy
-        f[i3 + 2] += t * dz
-        f[j3] -= t * dx
-        f[j3 + 1] -= t * dy
-        f[j3 + 2] -= t * dz
+        add_axial(f, i3, j3, (tb[e] + kb[e] * (L - L0[e])) / L, dx, dy, dz)
 
 
 @jit

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._numba import jit
+from ._common import add_axial
 
 
 @jit
@@ -12,13 +13,7 @@ def cable_forces(x, ci, cj, Tc, f):
     for e in range(ci.shape[0]):
         i3, j3 = 3 * ci[e], 3 * cj[e]
         dx, dy, dz = x[j3] - x[i3], x[j3 + 1] - x[i3 + 1], x[j3 + 2] - x[i3 + 2]
-        t = Tc[e] / np.sqrt(dx * dx + dy * dy + dz * dz)
-        f[i3] += t * dx
-        f[i3 + 1] += t * dy
-        f[i3 + 2] += t * dz
-        f[j3] -= t * dx
-        f[j3 + 1] -= t * dy
-        f[j3 + 2] -= t * dz
+        add_axial(f, i3, j3, Tc[e] / np.sqrt(dx * dx + dy * dy + dz * dz), dx, dy, dz)
 
 
 @jit

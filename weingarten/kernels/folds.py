@@ -14,6 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._numba import jit
+from ._common import add_axial
 
 
 @jit
@@ -43,13 +44,7 @@ def fold_forces(x, fi, fj, fk, fl, S, f):
     for e in range(fi.shape[0]):
         i3, j3 = 3 * fi[e], 3 * fj[e]
         theta, le, ex, ey, ez, hk, hl = _fold_geometry(x, i3, j3, 3 * fk[e], 3 * fl[e])
-        t = S[e] * theta / le
-        f[i3] += t * ex
-        f[i3 + 1] += t * ey
-        f[i3 + 2] += t * ez
-        f[j3] -= t * ex
-        f[j3 + 1] -= t * ey
-        f[j3 + 2] -= t * ez
+        add_axial(f, i3, j3, S[e] * theta / le, ex, ey, ez)
 
 
 @jit

@@ -12,6 +12,7 @@ import numpy as np
 
 from .._generated.closed_forms import triangle_area_gradient
 from .._numba import jit
+from ._common import edge_lengths
 
 
 @jit
@@ -85,19 +86,7 @@ def triangle_stiffness(x, ti, tj, tk, T, w, p, kd):
     of the own-weight stress law dT/dz = w."""
     for e in range(ti.shape[0]):
         cx, cy, cz, A = _cross_area(x, ti, tj, tk, e)
-        i3, j3, k3 = 3 * ti[e], 3 * tj[e], 3 * tk[e]
-        l2 = 0.0
-        ls = 0.0
-        lmax = 0.0
-        for a3, b3 in ((i3, j3), (j3, k3), (k3, i3)):
-            s = 0.0
-            for c in range(3):
-                d = x[b3 + c] - x[a3 + c]
-                s += d * d
-            l2 += s
-            ls += np.sqrt(s)
-            if np.sqrt(s) > lmax:
-                lmax = np.sqrt(s)
+        l2, ls, lmax = edge_lengths(x, 3 * ti[e], 3 * tj[e], 3 * tk[e])
         kk = abs(T[e]) * l2 / (4.0 * A) + abs(p[e]) * ls / 3.0 + abs(w[e]) * lmax / 2.0
         kd[ti[e]] += kk
         kd[tj[e]] += kk
@@ -110,15 +99,7 @@ def triangle_max_force(x, ti, tj, tk, T, w, p):
     out = 0.0
     for e in range(ti.shape[0]):
         cx, cy, cz, A = _cross_area(x, ti, tj, tk, e)
-        i3, j3, k3 = 3 * ti[e], 3 * tj[e], 3 * tk[e]
-        lmax = 0.0
-        for a3, b3 in ((i3, j3), (j3, k3), (k3, i3)):
-            s = 0.0
-            for c in range(3):
-                d = x[b3 + c] - x[a3 + c]
-                s += d * d
-            if np.sqrt(s) > lmax:
-                lmax = np.sqrt(s)
+        lmax = edge_lengths(x, 3 * ti[e], 3 * tj[e], 3 * tk[e])[2]
         v = max(abs(T[e]) * lmax / 2.0, abs(w[e]) * A / 3.0, abs(p[e]) * A / 3.0)
         if v > out:
             out = v
