@@ -1,0 +1,19 @@
+"""The README's Python examples run as written."""
+import re
+from pathlib import Path
+
+import pytest
+
+BLOCKS = re.findall(r"```python\n(.*?)```", (Path(__file__).parent.parent / "README.md").read_text(), re.S)
+
+
+@pytest.mark.parametrize("code", BLOCKS, ids=[f"block{i}" for i in range(len(BLOCKS))])
+def test_readme_example_runs(code):
+    exec(compile(code, "README.md", "exec"), {})
+
+
+def test_readme_has_the_two_commands():
+    text = (Path(__file__).parent.parent / "README.md").read_text()
+    ci = (Path(__file__).parent.parent / ".ci" / "run").read_text()
+    assert 'pip install -e ".[test]" && weingarten verify --report' in text and "python -m pytest -q" in text
+    assert 'pip install -e ".[test]"' in ci and "weingarten verify --report" in ci and "python -m pytest -q" in ci
