@@ -4,17 +4,52 @@ cache=True so a warm cache makes a fresh process fast; fastmath off (IEEE semant
 the closed forms are compared with mpmath at 50 digits); nogil so a sweep may use
 threads; error_model='numpy' so a division by zero gives inf/nan (caught by the
 callers' checks) instead of raising inside compiled code.
+
+Cache invalidation: numba keys a function's disk cache on its own source file only, so a
+cached caller does not notice a change in a kernel it calls from another file (the generated
+drivers call the kernels, the kernels call the generated closed forms).  Every function
+decorated here therefore caches under ``<base>/weingarten-<hash>``, where the hash covers all
+of the package's compiled sources (kernels, generated closed forms, this file): any change
+gives a fresh cache.  ``<base>`` is ``$NUMBA_CACHE_DIR`` when set, else
+``~/.cache/weingarten/numba``.  The cache directory is set only while our functions are
+decorated; numba's global configuration is left as it was.
 """
 from __future__ import annotations
 
+import hashlib
+import os
+from pathlib import Path
+
 import numba
+from numba.core import config as _config
 
 JIT_OPTIONS = dict(cache=True, fastmath=False, nogil=True, error_model="numpy")
+
+_PKG = Path(__file__).resolve().parent
+
+
+def sources_hash() -> str:
+    h = hashlib.sha256()
+    files = sorted([_PKG / "_numba.py", *(_PKG / "kernels").glob("*.py"), *(_PKG / "_generated").glob("*.py")])
+    for f in files:
+        h.update(f.name.encode())
+        h.update(f.read_bytes())
+    return h.hexdigest()[:16]
+
+
+CACHE_DIR = str(Path(os.environ.get("NUMBA_CACHE_DIR") or Path.home() / ".cache" / "weingarten" / "numba")
+                / f"weingarten-{sources_hash()}")
 
 
 def jit(fn=None, **overrides):
     """``numba.njit`` with the project's options (usable bare or with overrides)."""
     opts = {**JIT_OPTIONS, **overrides}
-    if fn is None:
-        return lambda f: numba.njit(**opts)(f)
-    return numba.njit(**opts)(fn)
+
+    def deco(f):
+        old = _config.CACHE_DIR
+        _config.CACHE_DIR = CACHE_DIR
+        try:
+            return numba.njit(**opts)(f)
+        finally:
+            _config.CACHE_DIR = old
+    return deco if fn is None else deco(fn)

@@ -73,6 +73,7 @@ def _pack(net: Net):
             *(np.ascontiguousarray(fo[:, c]) for c in range(4)), net.fold_S.copy(),
             np.ascontiguousarray(net.cables[:, 0]), np.ascontiguousarray(net.cables[:, 1]), net.cable_tension.copy(),
             net.slide_nodes.copy(), net.slide_kind.copy(), np.ascontiguousarray(net.slide_params.reshape(-1)),
+            np.zeros(len(net.slide_nodes)),
             *(np.ascontiguousarray(net.volume_triangles[:, c]) for c in range(3)),
             np.array([net.volume_target if net.volume_target is not None else 0.0, 0.0]),
             np.zeros(3 * net.n_nodes if net.volume_target is not None else 0),
@@ -123,6 +124,10 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
     im = np.zeros(3 * n)
     free = (~net.fixed.reshape(-1)).astype(np.float64)
     dt = 1.0
+    if "slide" in feats:   # the constraint reactions enter the masses (curved constraints' geometric stiffness)
+        from .kernels.constraints import slide_project_forces
+        drv.forces(x, f, *args)
+        slide_project_forces(x, args.kn, args.kt, args.kp, args.kr, f.copy())
     drv.masses(x, m, im, free, dt, safety, *args)
     chunk = int(chunk)
     stall_window = int(stall_window or max(5000, 50 * int(np.sqrt(n))))
@@ -204,7 +209,7 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
     pressure = None
     if "slide" in feats:
         from .kernels.constraints import slide_project_forces
-        slide_project_forces(x, args.kn, args.kt, args.kp, f)
+        slide_project_forces(x, args.kn, args.kt, args.kp, args.kr, f)
     if "volume" in feats:
         from .kernels.constraints import volume_project_forces
         pressure = float(volume_project_forces(x, args.vi, args.vj, args.vk, im, args.g, f))

@@ -34,7 +34,7 @@ _IMPORTS = {
     "folds": "from weingarten.kernels.folds import fold_forces, fold_stiffness, fold_max_force",
     "cables": "from weingarten.kernels.cables import cable_forces, cable_stiffness, cable_max_force",
     "bars": "from weingarten.kernels.bars import bar_forces, bar_stiffness, bar_max_force, bar_update, bar_error",
-    "slide": "from weingarten.kernels.constraints import slide_project_forces, slide_correct",
+    "slide": "from weingarten.kernels.constraints import slide_project_forces, slide_correct, slide_stiffness",
     "volume": "from weingarten.kernels.constraints import volume_project_forces, volume_correct",
 }
 
@@ -50,7 +50,7 @@ _FORCES = {
     "bars": "    bar_forces(x, bi, bj, L0, kb, tb, f)",
 }
 _PROJECT = {
-    "slide": "        slide_project_forces(x, kn, kt, kp, f)",
+    "slide": "        slide_project_forces(x, kn, kt, kp, kr, f)",
     "volume": "        vol[1] = volume_project_forces(x, vi, vj, vk, im, g, f)",
 }
 _CORRECT = {
@@ -58,7 +58,7 @@ _CORRECT = {
     "volume": "            volume_correct(x, v, vi, vj, vk, vol[0], im, g)",
 }
 
-ARGS = ("si, sj, q, ti, tj, tk, T, w, p, law, fi, fj, fk, fl, S, ci, cj, Tc, kn, kt, kp, vi, vj, vk, vol, g, "
+ARGS = ("si, sj, q, ti, tj, tk, T, w, p, law, fi, fj, fk, fl, S, ci, cj, Tc, kn, kt, kp, kr, vi, vj, vk, vol, g, "
         "bi, bj, L0, kb, tb, loads")
 
 _TEMPLATE = '''"""Generated relaxation driver for features {features}. DO NOT EDIT (weingarten.kernels.assemble)."""
@@ -213,6 +213,8 @@ def source(features) -> str:
     if "cables" in features:
         stiff.append("    cable_stiffness(x, ci, cj, Tc, kd)")
         maxf.append("    mf = max(mf, cable_max_force(Tc))")
+    if "slide" in features:
+        stiff.append("    slide_stiffness(kn, kt, kp, kr, kd)")
     if "bars" in features:
         stiff.append("    bar_stiffness(x, bi, bj, L0, kb, tb, kd)")
         maxf.append("    mf = max(mf, bar_max_force(x, bi, bj, L0, kb, tb))")

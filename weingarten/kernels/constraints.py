@@ -29,8 +29,9 @@ def _normal(x, i3, t, kp, e):
 
 
 @jit
-def _project_vec(x, vec, kn, kt, kp, start, stop):
-    """Remove from vec[3i:3i+3] its components along the orthonormalised normals of constraints start..stop-1."""
+def _project_vec(x, vec, kn, kt, kp, start, stop, kr):
+    """Remove from vec[3i:3i+3] its components along the orthonormalised normals of constraints start..stop-1;
+    the removed magnitudes go to kr[start..stop-1] when kr has entries (the reactions)."""
     i3 = 3 * kn[start]
     u = np.zeros((3, 3))
     m = 0
@@ -50,21 +51,33 @@ def _project_vec(x, vec, kn, kt, kp, start, stop):
         vec[i3] -= d * u[a, 0]
         vec[i3 + 1] -= d * u[a, 1]
         vec[i3 + 2] -= d * u[a, 2]
+        if kr.shape[0] > 0 and start + a < stop:
+            kr[start + a] = abs(d)
 
 
 @jit
-def slide_project_forces(x, kn, kt, kp, f):
+def slide_project_forces(x, kn, kt, kp, kr, f):
+    """Remove the constraint-normal force components (storing their magnitudes, the reactions, in kr)."""
     e = 0
     k = kn.shape[0]
     while e < k:
         s = e
         while e < k and kn[e] == kn[s]:
             e += 1
-        _project_vec(x, f, kn, kt, kp, s, e)
+        _project_vec(x, f, kn, kt, kp, s, e, kr)
+
+
+@jit
+def slide_stiffness(kn, kt, kp, kr, kd):
+    """Geometric stiffness of a curved constraint: reaction / radius for a sphere (0 for a plane)."""
+    for e in range(kn.shape[0]):
+        if kt[e] == 1:
+            kd[kn[e]] += kr[e] / kp[4 * e + 3]
 
 
 @jit
 def slide_correct(x, v, kn, kt, kp):
+    kr_none = np.zeros(0)
     e = 0
     k = kn.shape[0]
     while e < k:
@@ -86,7 +99,7 @@ def slide_correct(x, v, kn, kt, kp):
                     x[i3] = kp[4 * c] + s_ * dx
                     x[i3 + 1] = kp[4 * c + 1] + s_ * dy
                     x[i3 + 2] = kp[4 * c + 2] + s_ * dz
-        _project_vec(x, v, kn, kt, kp, s, e)
+        _project_vec(x, v, kn, kt, kp, s, e, kr_none)
 
 
 @jit

@@ -21,10 +21,13 @@ def spring_forces(x, si, sj, q, f):
 
 @jit
 def spring_stiffness(si, sj, q, kd):
-    """Gershgorin row sums of the spring stiffness (exact Hessian q I per spring): 2q to each end node."""
+    """Stiffness q of each spring at both its end nodes (the driver's masses m = (dt^2/2) sum q x safety).
+
+    Leapfrog is stable when dt^2 lambda_max(M^-1 K) <= 4; the spring Hessian q [[I, -I], [-I, I]] has
+    Gershgorin row sum 2 sum q at a node, so m_i >= (dt^2/4) 2 sum q = (dt^2/2) sum q suffices."""
     for e in range(si.shape[0]):
-        kd[si[e]] += 2.0 * q[e]
-        kd[sj[e]] += 2.0 * q[e]
+        kd[si[e]] += q[e]
+        kd[sj[e]] += q[e]
 
 
 @jit
