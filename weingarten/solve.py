@@ -63,23 +63,25 @@ class Result:
 
 
 def _pack(net: Net):
+    """The driver's flat arrays. Read-only arrays are the net's own (no copy); the driver mutates only T
+    (own-weight law), the bar penalties kb and multipliers tb, the volume work arrays and kr, which are fresh."""
     s, t = net.springs, net.triangles
-    T = net.triangle_stress.copy()
     law = np.array([net.stress_law.T0, net.stress_law.w, net.stress_law.z0])
     fo = net.folds
-    return Packed(np.ascontiguousarray(s[:, 0]), np.ascontiguousarray(s[:, 1]), net.q.copy(),
-            np.ascontiguousarray(t[:, 0]), np.ascontiguousarray(t[:, 1]), np.ascontiguousarray(t[:, 2]),
-            T, net.triangle_weight.copy(), net.triangle_pressure.copy(), law,
-            *(np.ascontiguousarray(fo[:, c]) for c in range(4)), net.fold_S.copy(),
-            np.ascontiguousarray(net.cables[:, 0]), np.ascontiguousarray(net.cables[:, 1]), net.cable_tension.copy(),
-            net.slide_nodes.copy(), net.slide_kind.copy(), np.ascontiguousarray(net.slide_params.reshape(-1)),
-            np.zeros(len(net.slide_nodes)),
-            *(np.ascontiguousarray(net.volume_triangles[:, c]) for c in range(3)),
-            np.array([net.volume_target if net.volume_target is not None else 0.0, 0.0]),
-            np.zeros(3 * net.n_nodes if net.volume_target is not None else 0),
-            np.ascontiguousarray(net.bars[:, 0]), np.ascontiguousarray(net.bars[:, 1]), net.bar_length.copy(),
-            net.bar_stiffness.copy(), np.zeros(len(net.bars)),
-            net.loads.reshape(-1).copy())
+    c = np.ascontiguousarray
+    return Packed(c(s[:, 0]), c(s[:, 1]), c(net.q),
+                  c(t[:, 0]), c(t[:, 1]), c(t[:, 2]),
+                  net.triangle_stress.copy(), c(net.triangle_weight), c(net.triangle_pressure), law,
+                  *(c(fo[:, k]) for k in range(4)), c(net.fold_S),
+                  c(net.cables[:, 0]), c(net.cables[:, 1]), c(net.cable_tension),
+                  c(net.slide_nodes), c(net.slide_kind), c(net.slide_params.reshape(-1)),
+                  np.zeros(len(net.slide_nodes)),
+                  *(c(net.volume_triangles[:, k]) for k in range(3)),
+                  np.array([net.volume_target if net.volume_target is not None else 0.0, 0.0]),
+                  np.zeros(3 * net.n_nodes if net.volume_target is not None else 0),
+                  c(net.bars[:, 0]), c(net.bars[:, 1]), c(net.bar_length), net.bar_stiffness.copy(),
+                  np.zeros(len(net.bars)),
+                  c(net.loads.reshape(-1)))
 
 
 def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping: str = "kinetic",
