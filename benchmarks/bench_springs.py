@@ -34,6 +34,7 @@ times = []
 for _ in range(repeats):
     t0 = time.perf_counter(); r = wg.relax(net, tol=1e-10); times.append(time.perf_counter() - t0)
 best = min(times)
+rss_relax = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024   # peak before the direct solve
 tref = []
 for _ in range(max(1, repeats)):
     X, td = wg.solve_linear(net); tref.append(td)
@@ -41,7 +42,8 @@ err = float(np.abs(r.nodes - X).max())
 print(json.dumps(dict(n=n, nodes=net.n_nodes, springs=len(net.springs), iterations=r.iterations,
     converged=r.converged, residual=r.residual, seconds=best, first_call=first, process_first=process_first,
     ms_per_iteration=1e3 * best / r.iterations, spring_updates_per_s=len(net.springs) * r.iterations / best,
-    direct_seconds=min(tref), max_diff_vs_direct=err, peak_rss_mb=resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)))
+    direct_seconds=min(tref), max_diff_vs_direct=err, peak_rss_relax_mb=rss_relax,
+    peak_rss_mb=resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)))
 '''
 
 
@@ -67,7 +69,7 @@ def main(argv=None):
             row = run_child(n, a.repeats, cache)      # warm cache, fresh process
             row["cold_first_call_20x20"] = cold.get("first_call")
             rows.append(row)
-    hdr = f"{'grid':>7} {'nodes':>8} {'its':>6} {'ms/it':>7} {'M upd/s':>8} {'DR s':>7} {'direct s':>8} {'warm start s':>12} {'RSS MB':>7} {'|DR-direct|':>11}"
+    hdr = f"{'grid':>7} {'nodes':>8} {'its':>6} {'ms/it':>7} {'M upd/s':>8} {'DR s':>7} {'direct s':>8} {'warm start s':>12} {'RSS relax MB':>12} {'RSS+direct':>10} {'|DR-direct|':>11}"
     print(hdr)
     for r in rows:
         if "failed" in r:
@@ -75,7 +77,7 @@ def main(argv=None):
             continue
         print(f"{r['n']:>5}^2 {r['nodes']:>8} {r['iterations']:>6} {r['ms_per_iteration']:>7.2f} "
               f"{r['spring_updates_per_s'] / 1e6:>8.0f} {r['seconds']:>7.2f} {r['direct_seconds']:>8.2f} "
-              f"{r['process_first']:>12.2f} {r['peak_rss_mb']:>7.0f} {r['max_diff_vs_direct']:>11.1e}")
+              f"{r['process_first']:>12.2f} {r['peak_rss_relax_mb']:>12.0f} {r['peak_rss_mb']:>10.0f} {r['max_diff_vs_direct']:>11.1e}")
     print(f"cold compile (first relax, empty cache, 20^2 grid): {rows[0].get('cold_first_call_20x20', float('nan')):.2f} s")
     out = Path(a.out)
     out.parent.mkdir(parents=True, exist_ok=True)

@@ -69,3 +69,15 @@ def bar_error(x, bi, bj, L0):
         if v > out:
             out = v
     return out
+
+
+def bar_forces_ref(X, bars, L0, kb, tb):
+    """numpy reference: (n, 3) forces of bars with tension tb + kb (L - L0)."""
+    X = np.asarray(X, float)
+    d = X[bars[:, 1]] - X[bars[:, 0]]
+    L = np.linalg.norm(d, axis=1)
+    t = ((np.asarray(tb) + np.asarray(kb) * (L - np.asarray(L0))) / L)[:, None] * d
+    f = np.zeros_like(X)
+    np.add.at(f, bars[:, 0], t)
+    np.add.at(f, bars[:, 1], -t)
+    return f

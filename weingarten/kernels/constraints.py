@@ -158,3 +158,28 @@ def volume_correct(x, v, vi, vj, vk, V0, im, g):
 def volume_ref(X, tris):
     X = np.asarray(X, float)
     return float(np.einsum("ij,ij->i", X[tris[:, 0]], np.cross(X[tris[:, 1]], X[tris[:, 2]])).sum() / 6.0)
+
+
+def slide_project_ref(X, f, nodes, kinds, params):
+    """numpy reference: remove from f the components along the orthonormalised constraint normals (per node)."""
+    X, f = np.asarray(X, float), np.array(f, float)
+    for i in np.unique(nodes):
+        rows = np.flatnonzero(nodes == i)
+        N = []
+        for r in rows:
+            nrm = params[r, :3] if kinds[r] == 0 else (X[i] - params[r, :3]) / np.linalg.norm(X[i] - params[r, :3])
+            N.append(nrm)
+        Q, R = np.linalg.qr(np.array(N).T)
+        keep = np.abs(np.diag(R)) > 1e-12
+        Q = Q[:, keep]
+        f[i] -= Q @ (Q.T @ f[i])
+    return f
+
+
+def volume_gradient_ref(X, tris):
+    """numpy reference: grad of V = sum x_i . (x_j x x_k)/6."""
+    X = np.asarray(X, float)
+    g = np.zeros_like(X)
+    for a, b, c in ((0, 1, 2), (1, 2, 0), (2, 0, 1)):
+        np.add.at(g, tris[:, a], np.cross(X[tris[:, b]], X[tris[:, c]]) / 6)
+    return g

@@ -1,0 +1,64 @@
+"""Cables, bars, sliding and volume kernels against their numpy references (ordinary and degenerate)."""
+import numpy as np
+import pytest
+
+from weingarten.kernels import bars as kb
+from weingarten.kernels import cables as kc
+from weingarten.kernels import constraints as kk
+
+from .nets import icosphere
+
+RNG = np.random.default_rng(11)
+
+
+def test_cable_kernel_matches_reference():
+    X = RNG.normal(size=(30, 3))
+    c = np.array([[i, (i + 7) % 30] for i in range(30)])
+    T = RNG.normal(size=30)
+    f = np.zeros(90)
+    kc.cable_forces(X.ravel(), c[:, 0].copy(), c[:, 1].copy(), T, f)
+    assert np.abs(f.reshape(-1, 3) - kc.cable_forces_ref(X, c, T)).max() < 1e-13
+
+
+@pytest.mark.parametrize("stretch", [1.0, 1e-9])    # 1e-9: bars almost at their length (tiny differences)
+def test_bar_kernel_matches_reference(stretch):
+    X = RNG.normal(size=(30, 3))
+    b = np.array([[i, (i + 5) % 30] for i in range(30)])
+    L = np.linalg.norm(X[b[:, 1]] - X[b[:, 0]], axis=1)
+    L0 = L * (1 + stretch * RNG.normal(size=30) * 0.1)
+    k, t = RNG.uniform(1, 100, 30), RNG.normal(size=30)
+    f = np.zeros(90)
+    kb.bar_forces(X.ravel(), b[:, 0].copy(), b[:, 1].copy(), L0, k, t, f)
+    assert np.abs(f.reshape(-1, 3) - kb.bar_forces_ref(X, b, L0, k, t)).max() < 1e-12
+
+
+def test_slide_projection_matches_reference_with_two_constraints_per_node():
+    X = RNG.normal(size=(6, 3))
+    nodes = np.array([0, 1, 1, 3, 4, 4])
+    kinds = np.array([0, 0, 1, 1, 0, 0])
+    n1 = np.array([1.0, 2, 2]) / 3
+    params = np.array([[*n1, 0.0], [0, 0, 1, 0.0], [0.1, 0.2, 0.3, 1.0], [0, 0, 0, 2.0],
+                       [1, 0, 0, 0.0], [1, 1e-14, 0, 0.0]])   # the last pair: nearly parallel normals (degenerate)
+    params[5, :3] /= np.linalg.norm(params[5, :3])
+    f = RNG.normal(size=(6, 3))
+    ref = kk.slide_project_ref(X, f, nodes, kinds, params)
+    g = f.ravel().copy()
+    kk.slide_project_forces(X.ravel(), nodes, kinds, params.ravel().copy(), np.zeros(6), g)
+    assert np.abs(g.reshape(-1, 3) - ref).max() < 1e-12
+
+
+def test_volume_gradient_matches_reference_and_finite_differences():
+    X, F = icosphere(1)
+    X = X * (1 + 0.1 * RNG.random((len(X), 1)))
+    g = np.zeros(X.size)
+    im = np.ones(X.size)
+    V = kk.volume_and_gradient(X.ravel(), F[:, 0].copy(), F[:, 1].copy(), F[:, 2].copy(), im, g)
+    assert abs(V - kk.volume_ref(X, F)) < 1e-14 * V
+    ref = kk.volume_gradient_ref(X, F)
+    assert np.abs(g.reshape(-1, 3) - ref).max() < 1e-14
+    h = 1e-6
+    for a, c in [(0, 0), (5, 2), (17, 1)]:
+        d = np.zeros_like(X)
+        d[a, c] = h
+        fd = (kk.volume_ref(X + d, F) - kk.volume_ref(X - d, F)) / (2 * h)
+        assert abs(fd - ref[a, c]) < 1e-8
