@@ -187,3 +187,11 @@ def test_stall_stops_with_a_reason():
     r = wg.relax(net, tol=1e-10, stall_window=3000)
     assert not r.converged and r.reason.startswith("stalled"), r.reason
     assert np.all(np.isfinite(r.nodes)) and 0 <= r.worst_node < net.n_nodes
+
+
+def test_progress_bar_on_request_and_silent_otherwise(capsys):
+    net, _ = grid(40)
+    wg.relax(net, tol=1e-12, chunk=16, progress=True, progress_after=0.0)
+    assert "relax" in capsys.readouterr().err
+    wg.relax(net, tol=1e-12, chunk=16, progress=False)
+    assert capsys.readouterr().err == ""

@@ -79,7 +79,9 @@ def _cmd_relax(args) -> int:
            "reference_force": r.reference_force, "worst_node": r.worst_node,
            "nodes": r.nodes.tolist(), "residuals": r.residuals.tolist(), "reactions": r.reactions.tolist(),
            "spring_forces": r.spring_forces.tolist(), "spring_lengths": r.spring_lengths.tolist(),
-           "triangle_stress": r.triangle_stress.tolist(), "net": net.to_dict()}
+           "triangle_stress": r.triangle_stress.tolist(), "features": list(r.features),
+           "pressure": r.pressure, "bar_forces": None if r.bar_forces is None else r.bar_forces.tolist(),
+           "net": net.to_dict()}
     path = Path(args.out)
     tmp = path.with_name(path.name + f".tmp{os.getpid()}")
     tmp.write_text(json.dumps(out))

@@ -86,7 +86,8 @@ def _pack(net: Net):
 
 def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping: str = "kinetic",
           viscous: float = 0.05, safety: float = 1.1, chunk: int = 256, callback=None,
-          stall_window: int | None = None, progress: bool | None = None, history_every: int = 1) -> Result:
+          stall_window: int | None = None, progress: bool | None = None, history_every: int = 1,
+          progress_after: float = 2.0) -> Result:
     """Relax ``net`` to equilibrium by dynamic relaxation.
 
     tol            stop when max residual <= tol x largest member force (1e-10 default; 1e-13 reachable)
@@ -98,7 +99,8 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
                    (chunk=1 for every iteration)
     stall_window   iterations without a 1 % improvement of the best residual before 'stalled'
                    (default max(5000, 50 sqrt(n)))
-    progress       tqdm bar; default: on when stderr is a terminal (shown once the run passes 2 s)
+    progress       tqdm bar; default: on when stderr is a terminal (shown once the run passes
+                   ``progress_after`` seconds, 2 s by default); silent otherwise
     history_every  keep every k-th iteration in ``history`` (residual, kinetic energy, time)
     """
     if not isinstance(net, Net):
@@ -192,7 +194,7 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
             reason = f"iteration cap {int(max_iterations)} reached"
             status = 4
             break
-        if want_bar and bar is None and now > 2.0:
+        if want_bar and bar is None and now > progress_after:
             from tqdm import tqdm
             bar = tqdm(total=int(max_iterations), desc="relax", unit="it", leave=False)
         if bar is not None:
