@@ -195,3 +195,19 @@ def test_progress_bar_on_request_and_silent_otherwise(capsys):
     assert "relax" in capsys.readouterr().err
     wg.relax(net, tol=1e-12, chunk=16, progress=False)
     assert capsys.readouterr().err == ""
+
+
+def test_start_positions_reach_the_same_equilibrium_faster():
+    net, _ = grid(30)
+    X, _ = wg.solve_linear(net)
+    cold = wg.relax(net, tol=1e-12)
+    rng = np.random.default_rng(4)
+    warm = wg.relax(net, tol=1e-12, x0=X + 1e-6 * rng.normal(size=X.shape))
+    assert warm.converged and np.abs(warm.nodes - X).max() < 1e-9 * size(net)
+    assert warm.iterations < cold.iterations
+    with pytest.raises(ValueError, match="x0: expected shape"):
+        wg.relax(net, x0=X[:-1])
+    bad = X.copy()
+    bad[7, 1] = np.nan
+    with pytest.raises(ValueError, match="x0: node 7 has a non-finite"):
+        wg.relax(net, x0=bad)

@@ -87,7 +87,7 @@ def _pack(net: Net):
 def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping: str = "kinetic",
           viscous: float = 0.05, safety: float = 1.1, chunk: int = 256, callback=None,
           stall_window: int | None = None, progress: bool | None = None, history_every: int = 1,
-          progress_after: float = 2.0) -> Result:
+          progress_after: float = 2.0, x0=None) -> Result:
     """Relax ``net`` to equilibrium by dynamic relaxation.
 
     tol            stop when max residual <= tol x largest member force (1e-10 default; 1e-13 reachable)
@@ -102,6 +102,8 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
     progress       tqdm bar; default: on when stderr is a terminal (shown once the run passes
                    ``progress_after`` seconds, 2 s by default); silent otherwise
     history_every  keep every k-th iteration in ``history`` (residual, kinetic energy, time)
+    x0             start positions (n, 3) m instead of ``net.nodes`` (held coordinates are taken from the
+                   net); e.g. a solution interpolated from a coarser net, or a previous load step
     """
     if not isinstance(net, Net):
         raise TypeError(f"relax() takes a weingarten.Net, got {type(net).__name__}")
@@ -122,6 +124,13 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
     args = _pack(net)
     n = net.n_nodes
     x = net.nodes.reshape(-1).copy()
+    if x0 is not None:
+        X0 = np.asarray(x0, dtype=np.float64)
+        if X0.shape != net.nodes.shape:
+            raise ValueError(f"x0: expected shape {net.nodes.shape}, got {X0.shape}")
+        if not np.all(np.isfinite(X0)):
+            raise ValueError(f"x0: node {int(np.argmax(~np.isfinite(X0).all(axis=1)))} has a non-finite coordinate")
+        x = np.where(net.fixed, net.nodes, X0).reshape(-1).copy()
     v = np.zeros_like(x)
     f = np.zeros_like(x)
     m = np.zeros(n)
