@@ -1,11 +1,14 @@
 """Springs-only n x n grids (q = 1, saddle boundary): DR against the sparse direct solve.
 
+Sizes are odd (101, 301, 1001: one more row and column than the issue's 100, 300, 1000) so that the
+grids halve exactly for the nested relaxation column (weingarten.multilevel.relax_nested).
+
 Prints a table and writes reports/benchmarks/springs_grid.json.  Each size runs in a fresh
 process so that peak memory (ru_maxrss) and the cold and warm start are measured honestly:
   cold   first relax with an empty numba cache (compile time included)
   warm   first relax in a fresh process with a warm cache (the issue's goal (e): 1.5 s at 100^2)
   then   the minimum of several timed runs after one untimed warm-up.
-Usage: python benchmarks/bench_springs.py [--sizes 100 300 1000] [--repeats 3]
+Usage: python benchmarks/bench_springs.py [--sizes 101 301 1001] [--repeats 3]
 """
 from __future__ import annotations
 
@@ -34,6 +37,16 @@ times = []
 for _ in range(repeats):
     t0 = time.perf_counter(); r = wg.relax(net, tol=1e-10); times.append(time.perf_counter() - t0)
 best = min(times)
+from weingarten.multilevel import relax_nested, prolong_grid
+sizes = [n]
+while (sizes[-1] - 1) % 2 == 0 and sizes[-1] > 40:
+    sizes.append((sizes[-1] - 1) // 2 + 1)
+sizes = sizes[::-1]
+nets = [grid(s_)[0] for s_ in sizes[:-1]] + [net]
+pro = lambda k, X: prolong_grid(X, sizes[k - 1])
+relax_nested(nets, pro, tol=1e-10)
+nested = min(relax_nested(nets, pro, tol=1e-10).seconds for _ in range(max(1, repeats)))
+rn = relax_nested(nets, pro, tol=1e-10)
 rss_relax = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024   # peak before the direct solve
 tref = []
 for _ in range(max(1, repeats)):
@@ -43,6 +56,7 @@ print(json.dumps(dict(n=n, nodes=net.n_nodes, springs=len(net.springs), iteratio
     converged=r.converged, residual=r.residual, seconds=best, first_call=first, process_first=process_first,
     ms_per_iteration=1e3 * best / r.iterations, spring_updates_per_s=len(net.springs) * r.iterations / best,
     direct_seconds=min(tref), max_diff_vs_direct=err, peak_rss_relax_mb=rss_relax,
+    nested_seconds=nested, nested_levels=rn.history["levels"], nested_diff_vs_direct=float(np.abs(rn.nodes - X).max()),
     peak_rss_mb=resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)))
 '''
 
@@ -58,7 +72,7 @@ def run_child(n, repeats, cache_dir):
 
 def main(argv=None):
     ap = argparse.ArgumentParser()
-    ap.add_argument("--sizes", type=int, nargs="+", default=[100, 300])
+    ap.add_argument("--sizes", type=int, nargs="+", default=[101, 301])
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--out", default=str(ROOT / "reports" / "benchmarks" / "springs_grid.json"))
     a = ap.parse_args(argv)
@@ -69,14 +83,14 @@ def main(argv=None):
             row = run_child(n, a.repeats, cache)      # warm cache, fresh process
             row["cold_first_call_20x20"] = cold.get("first_call")
             rows.append(row)
-    hdr = f"{'grid':>7} {'nodes':>8} {'its':>6} {'ms/it':>7} {'M upd/s':>8} {'DR s':>7} {'direct s':>8} {'warm start s':>12} {'RSS relax MB':>12} {'RSS+direct':>10} {'|DR-direct|':>11}"
+    hdr = f"{'grid':>7} {'nodes':>8} {'its':>6} {'ms/it':>7} {'M upd/s':>8} {'DR s':>7} {'nested s':>8} {'direct s':>8} {'warm start s':>12} {'RSS relax MB':>12} {'RSS+direct':>10} {'|DR-direct|':>11}"
     print(hdr)
     for r in rows:
         if "failed" in r:
             print(f"{r['n']:>5}^2 FAILED: {r['failed']}")
             continue
         print(f"{r['n']:>5}^2 {r['nodes']:>8} {r['iterations']:>6} {r['ms_per_iteration']:>7.2f} "
-              f"{r['spring_updates_per_s'] / 1e6:>8.0f} {r['seconds']:>7.2f} {r['direct_seconds']:>8.2f} "
+              f"{r['spring_updates_per_s'] / 1e6:>8.0f} {r['seconds']:>7.2f} {r['nested_seconds']:>8.2f} {r['direct_seconds']:>8.2f} "
               f"{r['process_first']:>12.2f} {r['peak_rss_relax_mb']:>12.0f} {r['peak_rss_mb']:>10.0f} {r['max_diff_vs_direct']:>11.1e}")
     print(f"cold compile (first relax, empty cache, 20^2 grid): {rows[0].get('cold_first_call_20x20', float('nan')):.2f} s")
     out = Path(a.out)

@@ -211,3 +211,15 @@ def test_start_positions_reach_the_same_equilibrium_faster():
     bad[7, 1] = np.nan
     with pytest.raises(ValueError, match="x0: node 7 has a non-finite"):
         wg.relax(net, x0=bad)
+
+
+def test_nested_relaxation_reaches_the_direct_solution_with_fewer_fine_iterations():
+    from weingarten.multilevel import prolong_grid, relax_nested
+    sizes = [21, 41, 81]
+    nets = [grid(s)[0] for s in sizes]
+    r = relax_nested(nets, lambda k, X: prolong_grid(X, sizes[k - 1]), tol=1e-12)
+    X, _ = wg.solve_linear(nets[-1])
+    cold = wg.relax(nets[-1], tol=1e-12)
+    assert r.converged and np.abs(r.nodes - X).max() < 1e-9 * size(nets[-1])
+    # measured: 259 fine iterations against 475 from a cold start (0.55); 0.33 at 301^2 with tol 1e-10
+    assert r.history["levels"][-1][1] < 0.7 * cold.iterations
