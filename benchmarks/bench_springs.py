@@ -37,6 +37,13 @@ times = []
 for _ in range(repeats):
     t0 = time.perf_counter(); r = wg.relax(net, tol=1e-10); times.append(time.perf_counter() - t0)
 best = min(times)
+import tracemalloc
+tracemalloc.start()
+tracemalloc.reset_peak()
+base = tracemalloc.get_traced_memory()[0]
+r = wg.relax(net, tol=1e-10)
+traced_peak = tracemalloc.get_traced_memory()[1] - base       # numpy allocations of relax alone
+tracemalloc.stop()
 from weingarten.multilevel import relax_nested, prolong_grid
 sizes = [n]
 while (sizes[-1] - 1) % 2 == 0 and sizes[-1] > 40:
@@ -56,6 +63,8 @@ print(json.dumps(dict(n=n, nodes=net.n_nodes, springs=len(net.springs), iteratio
     converged=r.converged, residual=r.residual, seconds=best, first_call=first, process_first=process_first,
     ms_per_iteration=1e3 * best / r.iterations, spring_updates_per_s=len(net.springs) * r.iterations / best,
     direct_seconds=min(tref), max_diff_vs_direct=err, peak_rss_relax_mb=rss_relax,
+    relax_traced_peak_mb=traced_peak / 2**20,
+    bytes_per_node_plus_40_per_spring=(traced_peak - 40 * len(net.springs)) / net.n_nodes,
     nested_seconds=nested, nested_levels=rn.history["levels"], nested_diff_vs_direct=float(np.abs(rn.nodes - X).max()),
     peak_rss_mb=resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)))
 '''
@@ -92,6 +101,10 @@ def main(argv=None):
         print(f"{r['n']:>5}^2 {r['nodes']:>8} {r['iterations']:>6} {r['ms_per_iteration']:>7.2f} "
               f"{r['spring_updates_per_s'] / 1e6:>8.0f} {r['seconds']:>7.2f} {r['nested_seconds']:>8.2f} {r['direct_seconds']:>8.2f} "
               f"{r['process_first']:>12.2f} {r['peak_rss_relax_mb']:>12.0f} {r['peak_rss_mb']:>10.0f} {r['max_diff_vs_direct']:>11.1e}")
+    for r in rows:
+        if "failed" not in r:
+            print(f"{r['n']}^2: relax allocates at most {r['relax_traced_peak_mb']:.1f} MB (tracemalloc): "
+                  f"{r['bytes_per_node_plus_40_per_spring']:.0f} B per node beyond 40 B per spring")
     print(f"cold compile (first relax, empty cache, 20^2 grid): {rows[0].get('cold_first_call_20x20', float('nan')):.2f} s")
     out = Path(a.out)
     out.parent.mkdir(parents=True, exist_ok=True)
