@@ -14,13 +14,10 @@ import mpmath
 import sympy as sp
 
 from .claims import claim, identity, numeric
+from .conventions import vec_symbols as vec
 
 SEC = "Numerical strategy (discrete forms)"
 R2 = range(2)
-
-
-def vec(name):
-    return sp.Matrix(sp.symbols(f"{name}x {name}y {name}z", real=True))
 
 
 def triangle_area_gradient(xi, xj, xk):
@@ -169,19 +166,6 @@ def _():
 def _():
     n, l, R = sp.symbols("n l R", positive=True)
     return identity(sp.Rational(1, 2) * n * l * (2 * sp.pi / n) - (1 / (2 * R)) * 2 * sp.pi * R * l)
-
-
-def quad_cell_stress(p0, p1, p2, p3, q):
-    """Membrane stress of a quadrilateral cell of zero-length springs (tension coefficient q).
-
-    a1, a2 are the cell's mid-line vectors (averages of opposite edges); the traction across
-    the mid-line along a2 is the average force q a1 of the two theta1-springs, and vice versa:
-    sigma = q (a1 a1^T + a2 a2^T) / |a1 x a2|.
-    """
-    a1 = ((p1 - p0) + (p2 - p3)) / 2
-    a2 = ((p3 - p0) + (p2 - p1)) / 2
-    c = a1.cross(a2)
-    return q * (a1 * a1.T + a2 * a2.T) / sp.sqrt(c.dot(c)), a1, a2, c
 
 
 @claim("discrete-zls-cell-product", "P = k^2, (c)", SEC,

@@ -33,6 +33,11 @@ def c8_stress(phi_fn):
     return sp.Matrix(2, 2, lambda al, be: (dAphi * sym(a_inv[al, be]) + dphiB * sym(O[al, be])).subs(sub))
 
 
+def stress_6():
+    """(6): sigma^ab = k cal_A eps^al eps^bm A_lm (a_21 = a_12 set)."""
+    return sp.Matrix(2, 2, lambda al, be: sym(k * cA * sum(LEVI[al, l] * LEVI[be, m] / det_a * Am[l, m] for l in R2 for m in R2)))
+
+
 def mean_M(sig):
     return sum(sig[i, j] * sym(A4[i, j]) for i in R2 for j in R2) / 2
 
@@ -101,7 +106,7 @@ def _():
        r"T=0:\ \sigma^{\alpha\beta} = k\mathcal{A}\epsilon^{\alpha\lambda}\epsilon^{\beta\mu}A_{\lambda\mu}")
 def _():
     sig = c8_stress(lambda X, Y: k * Y / X)
-    rhs = sp.Matrix(2, 2, lambda al, be: sym(k * cA * sum(LEVI[al, l] * LEVI[be, m] / det_a * Am[l, m] for l in R2 for m in R2)))
+    rhs = stress_6()
     return identity(sig - rhs)
 
 
@@ -109,7 +114,7 @@ def _():
        r"T=0:\ P = k^2 \text{ however the membrane is deformed}",
        assumptions="any current metric a_ab and reference metric A_ab (positive definite); P of the stress (6)")
 def _():
-    sig = sp.Matrix(2, 2, lambda al, be: sym(k * cA * sum(LEVI[al, l] * LEVI[be, m] / det_a * Am[l, m] for l in R2 for m in R2)))
+    sig = stress_6()
     return identity(product_P(sig, sym(A4)) - k ** 2)
 
 
@@ -118,7 +123,7 @@ def _():
        assumptions="in the reference configuration")
 def _():
     sub = {A11: A4[0, 0], A12: A4[0, 1], A22: A4[1, 1]}
-    sig = sp.Matrix(2, 2, lambda al, be: sym(k * cA * sum(LEVI[al, l] * LEVI[be, m] / det_a * Am[l, m] for l in R2 for m in R2)))
+    sig = stress_6()
     return identity(sym(sig.subs(sub)) - k * sym(a_inv), sym(cA.subs(sub)) - 1)
 
 
@@ -128,7 +133,7 @@ def _():
 def _():
     A0 = sp.Symbol("A_0", positive=True)
     sub = {A11: A0, A22: A0, A12: 0}
-    sig = sp.Matrix(2, 2, lambda al, be: sym(k * cA * sum(LEVI[al, l] * LEVI[be, m] / det_a * Am[l, m] for l in R2 for m in R2))).subs(sub)
+    sig = stress_6().subs(sub)
     sa = sp.sqrt(sym(det_a))
     return identity(sig[0, 0] - k / sa, sig[1, 1] - k / sa, sig[0, 1],
                     sig[0, 0] - k * A0 / (sa * sp.sqrt(A0 * A0)))

@@ -13,9 +13,7 @@ SEC = "Weingarten surfaces"
 
 def _principal():
     S = generic.principal()
-    a11, a22 = S.a[0, 0], S.a[1, 1]
-    k1, k2 = S.b[0, 0] / a11, S.b[1, 1] / a22
-    return S, a11, a22, fun("kappa1"), fun("kappa2")
+    return S, S.a[0, 0], S.a[1, 1], fun("kappa1"), fun("kappa2")
 
 
 @claim("eisenhart-principal-codazzi", "(A13), Eisenhart art. 123", SEC,

@@ -54,8 +54,8 @@ _PROJECT = {
     "volume": "        vol[1] = volume_project_forces(x, vi, vj, vk, im, g, f)",
 }
 _CORRECT = {
-    "slide": "            slide_correct(x, v, kn, kt, kp)",
-    "volume": "            volume_correct(x, v, vi, vj, vk, vol[0], im, g)",
+    "slide": "        slide_correct(x, v, kn, kt, kp)",
+    "volume": "        volume_correct(x, v, vi, vj, vk, vol[0], im, g)",
 }
 
 ARGS = ("si, sj, q, ti, tj, tk, T, w, p, law, fi, fj, fk, fl, S, ci, cj, Tc, kn, kt, kp, kr, vi, vj, vk, vol, g, "
@@ -96,22 +96,6 @@ def max_member_force(x, {args}):
         if s > mf:
             mf = s
     return mf
-
-
-@jit
-def residual(f, free):
-    """Largest out-of-balance force (N) at a node, over its free coordinates, and that node."""
-    res = 0.0
-    worst = 0
-    for i in range(f.shape[0] // 3):
-        s = 0.0
-        for c in range(3):
-            if free[3 * i + c]:
-                s += f[3 * i + c] * f[3 * i + c]
-        if s > res:
-            res = s
-            worst = i
-    return np.sqrt(res), worst
 
 
 @jit
@@ -182,7 +166,6 @@ def run(x, v, f, m, im, free, dt, safety, n_iter, tol_abs, tol_len, ke_prev, res
             masses(x, m, im, free, dt, safety, {args})
         else:
             ke_prev = ke
-        if True:
 {correct}
     return done, status, res, worst, ke_prev, restart, resets, outer
 '''
@@ -223,7 +206,7 @@ def source(features) -> str:
              f"                masses(x, m, im, free, dt, safety, {ARGS})" if "bars" in features else "            pass")
     on_reset = "            pass"
     project = "\n".join(_PROJECT[f] for f in features if f in _PROJECT) or "        pass"
-    correct = "\n".join(_CORRECT[f] for f in features if f in _CORRECT) or "            pass"
+    correct = "\n".join(_CORRECT[f] for f in features if f in _CORRECT) or "        pass"
     return _TEMPLATE.format(features=features, imports="\n".join(sorted(set(imports))), args=ARGS, init=init,
                             project=project, correct=correct, check=check, on_reset=on_reset,
                             forces="\n".join(forces), stiffness="\n".join(stiff) or "    pass",
