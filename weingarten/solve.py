@@ -135,7 +135,7 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
     f = np.zeros_like(x)
     m = np.zeros(n)
     im = np.zeros(3 * n)
-    free = (~net.fixed.reshape(-1)).astype(np.float64)
+    free = (~net.fixed.reshape(-1)).view(np.uint8)   # 1 byte per coordinate
     dt = 1.0
     if "slide" in feats:   # the constraint reactions enter the masses (curved constraints' geometric stiffness)
         from .kernels.constraints import slide_project_forces
@@ -216,9 +216,10 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
             break
     if bar is not None:
         bar.close()
-    # final state: total forces, then the constraint reactions removed from them
+    # final state: total forces, then the constraint reactions removed from them (in place: the result
+    # arrays are the work arrays, so relax allocates little beyond its inputs; goal (f) of issue 3)
     drv.forces(x, f, *args)
-    f_total = f.copy()
+    reactions = -f.reshape(-1, 3)                 # at held coordinates: minus the total force
     pressure = None
     if "slide" in feats:
         from .kernels.constraints import slide_project_forces
@@ -226,26 +227,34 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
     if "volume" in feats:
         from .kernels.constraints import volume_project_forces
         pressure = float(volume_project_forces(x, args.vi, args.vj, args.vk, im, args.g, f))
-    fr = f.reshape(-1, 3)
     held = net.fixed
-    residuals = np.where(held, 0.0, fr)
-    reactions = np.where(held, -f_total.reshape(-1, 3), -(f_total - f).reshape(-1, 3))
-    X = x.reshape(-1, 3).copy()
+    residuals = f.reshape(-1, 3)
+    if "slide" in feats or "volume" in feats:   # free coordinates: the constraint force -(f_total - f)
+        np.add(reactions, residuals, out=reactions, where=~held)
+    else:
+        reactions[~held] = 0.0
+    residuals[held] = 0.0
+    X = x.reshape(-1, 3)
     bar_f = bar_L = None
     if len(net.bars):
         bar_L = np.linalg.norm(X[net.bars[:, 1]] - X[net.bars[:, 0]], axis=1)
         bar_f = args.tb + net.bar_stiffness * (bar_L - net.bar_length)
+    L = np.zeros(len(net.springs))
     if net.springs.size:
-        L = np.linalg.norm(X[net.springs[:, 1]] - X[net.springs[:, 0]], axis=1)
-    else:
-        L = np.zeros(0)
-    res_final = float(np.sqrt((residuals ** 2).sum(axis=1)).max()) if n else 0.0
+        from .kernels.springs import spring_lengths
+        spring_lengths(x, args.si, args.sj, L)
+    finite = bool(np.all(np.isfinite(x)))
+    np.nan_to_num(residuals, copy=False, nan=np.inf)
+    np.nan_to_num(reactions, copy=False, nan=np.inf)
+    rnorm = np.sqrt(np.einsum("ij,ij->i", residuals, residuals))
+    res_final = float(rnorm.max()) if n else 0.0
     fref = max(drv.max_member_force(x, *args), np.finfo(float).tiny)
-    converged = status == 1 and np.all(np.isfinite(X))
-    if not np.all(np.isfinite(X)):
+    converged = status == 1 and finite
+    if not finite:
         X = net.nodes.copy()  # never hand back NaN: the input geometry, with converged=False
-    worst_node = int(np.argmax(np.sqrt((residuals ** 2).sum(axis=1)))) if np.all(np.isfinite(residuals)) else int(worst)
-    return Result(nodes=X, residuals=np.nan_to_num(residuals, nan=np.inf), reactions=np.nan_to_num(reactions, nan=np.inf),
+    worst_node = int(np.argmax(rnorm)) if n and np.isfinite(res_final) else int(worst)
+    del x_good
+    return Result(nodes=X, residuals=residuals, reactions=reactions,
                   spring_forces=net.q * L, spring_lengths=L, triangle_stress=args.T.copy(), converged=bool(converged),
                   reason=reason, iterations=it, seconds=time.perf_counter() - t0,
                   residual=res_final / fref if np.isfinite(res_final) else float("inf"), reference_force=float(fref),

@@ -52,6 +52,19 @@ def spring_max_force(x, si, sj, q):
     return out
 
 
+@jit
+def spring_lengths(x, si, sj, out):
+    """Current length (m) of every spring into out (no per-spring temporaries)."""
+    for e in range(si.shape[0]):
+        i3 = 3 * si[e]
+        j3 = 3 * sj[e]
+        s = 0.0
+        for c in range(3):
+            d = x[j3 + c] - x[i3 + c]
+            s += d * d
+        out[e] = np.sqrt(s)
+
+
 def spring_forces_ref(x, springs, q):
     """numpy reference: (n, 3) forces for x of shape (n, 3)."""
     x = np.asarray(x, float).reshape(-1, 3)
