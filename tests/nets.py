@@ -3,6 +3,7 @@ import numpy as np
 from scipy.spatial import Delaunay
 
 from weingarten import Net
+from weingarten import nets as _nets
 
 
 def grid(n, saddle=True, q=1.0):
@@ -66,47 +67,12 @@ def ring(n_around, n_along, q1, q2, U=1.0, W=0.3, V=0.4):
 
 
 def disk_film(n_rings, a=1.0):
-    """A triangulated disk of radius a (concentric rings, 6 k nodes on ring k), boundary fixed."""
-    pts = [[0.0, 0.0]]
-    for k in range(1, n_rings + 1):
-        m = 6 * k
-        t = 2 * np.pi * np.arange(m) / m
-        pts += list(zip(a * k / n_rings * np.cos(t), a * k / n_rings * np.sin(t)))
-    pts = np.array(pts)
-    tri = Delaunay(pts).simplices
-    # orient all triangles counter-clockwise (normal +z)
-    p = pts[tri]
-    cr = (p[:, 1, 0] - p[:, 0, 0]) * (p[:, 2, 1] - p[:, 0, 1]) - (p[:, 1, 1] - p[:, 0, 1]) * (p[:, 2, 0] - p[:, 0, 0])
-    tri[cr < 0] = tri[cr < 0][:, [0, 2, 1]]
-    nodes = np.concatenate([pts, np.zeros((len(pts), 1))], 1)
-    boundary = np.flatnonzero(np.isclose(np.linalg.norm(pts, axis=1), a))
-    return nodes, tri, boundary
+    """A triangulated disk of radius a, boundary fixed: (nodes, triangles, boundary) of weingarten.nets.disk_film."""
+    m = _nets.disk_film(n_rings, a)
+    return m.nodes, m.triangles, m.boundary
 
 
 def icosphere(subdivisions=1, R=1.0):
-    """A geodesic sphere: outward-oriented triangles (normals (x_j - x_i) x (x_k - x_i) point outward)."""
-    t = (1 + 5 ** 0.5) / 2
-    V = [[-1, t, 0], [1, t, 0], [-1, -t, 0], [1, -t, 0], [0, -1, t], [0, 1, t], [0, -1, -t], [0, 1, -t],
-         [t, 0, -1], [t, 0, 1], [-t, 0, -1], [-t, 0, 1]]
-    F = [[0, 11, 5], [0, 5, 1], [0, 1, 7], [0, 7, 10], [0, 10, 11], [1, 5, 9], [5, 11, 4], [11, 10, 2], [10, 7, 6],
-         [7, 1, 8], [3, 9, 4], [3, 4, 2], [3, 2, 6], [3, 6, 8], [3, 8, 9], [4, 9, 5], [2, 4, 11], [6, 2, 10],
-         [8, 6, 7], [9, 8, 1]]
-    V = [list(np.array(v) / np.linalg.norm(v)) for v in V]
-    for _ in range(subdivisions):
-        mid = {}
-
-        def m(a, b):
-            key = (min(a, b), max(a, b))
-            if key not in mid:
-                p = np.array(V[a]) + np.array(V[b])
-                V.append(list(p / np.linalg.norm(p)))
-                mid[key] = len(V) - 1
-            return mid[key]
-        F = [f for a, b, c in F for f in ([a, m(a, b), m(c, a)], [b, m(b, c), m(a, b)], [c, m(c, a), m(b, c)],
-                                          [m(a, b), m(b, c), m(c, a)])]
-    X = R * np.array(V)
-    F = np.array(F)
-    c = np.cross(X[F[:, 1]] - X[F[:, 0]], X[F[:, 2]] - X[F[:, 0]])
-    flip = np.einsum("ij,ij->i", c, X[F].mean(axis=1)) < 0
-    F[flip] = F[flip][:, [0, 2, 1]]
-    return X, F
+    """(X, F) of weingarten.nets.icosphere: outward-oriented triangles."""
+    m = _nets.icosphere(subdivisions, R)
+    return m.nodes, m.triangles

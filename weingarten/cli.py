@@ -3,6 +3,8 @@
     weingarten verify [-k PATTERN] [--json FILE] [--report] [--outdir DIR]
     weingarten export [--check]
     weingarten relax --net IN.json --out OUT.json [--tol 1e-12] [--max-iterations N] [--damping kinetic|viscous]
+    weingarten relax SCENE [--set name=value ...] --out OUT.{json,obj,vtu} [--picture PIC.png]
+    weingarten scenes [-v]
 
 Exit status: 0 when every claim reaches its expected verdict (or the generated file is
 current), 1 otherwise, 2 for bad usage.  Errors are one line on stderr, never a traceback.
@@ -13,6 +15,8 @@ import argparse
 import sys
 import time
 from pathlib import Path
+
+import numpy as np
 
 
 def _cmd_verify(args) -> int:
@@ -59,34 +63,71 @@ def _cmd_export(args) -> int:
     return 0
 
 
+def _parse_sets(items):
+    out = {}
+    for it in items or ():
+        if "=" not in it:
+            raise ValueError(f"--set expects name=value, got {it!r}")
+        k, v = it.split("=", 1)
+        out[k.strip()] = v.strip()
+    return out
+
+
 def _cmd_relax(args) -> int:
-    import json
-    import os
-
-    import numpy as np
-
+    from . import output
+    opts = {"tol": args.tol, "max_iterations": args.max_iterations, "damping": args.damping}
+    if args.scene:
+        if args.net:
+            raise ValueError("give either a SCENE or --net, not both")
+        from . import scenes
+        sc = scenes.get(args.scene)
+        sets = _parse_sets(args.set)
+        opts = {k: v for k, v in opts.items() if v is not None}
+        run = scenes.run(sc.name, relax_options=opts, **sets)
+        print(run.table())
+        if run.result is not None and not run.result.converged:
+            r = run.result
+            print(f"weingarten relax: did not converge: {r.reason} (iteration {r.iterations}, residual "
+                  f"{r.residual:.3e}, worst node {r.worst_node}); nothing written", file=sys.stderr)
+            return 1
+        print(f"wrote {scenes.write(run, args.out)}")
+        if args.picture:
+            print("wrote " + " and ".join(map(str, scenes.picture(run, args.picture))))
+        if not run.ok:
+            print(f"weingarten relax: scene {sc.name}: a check failed: "
+                  + ", ".join(c.name for c in run.checks if not c.ok), file=sys.stderr)
+            return 1
+        return 0
+    if not args.net:
+        raise ValueError("give a SCENE (see `weingarten scenes`) or --net IN.json")
     from .net import load_net
     from .solve import relax
     net = load_net(args.net)
-    r = relax(net, tol=args.tol, max_iterations=args.max_iterations, damping=args.damping)
+    r = relax(net, tol=args.tol or 1e-10, max_iterations=args.max_iterations or 1_000_000,
+              damping=args.damping or "kinetic")
     print(r.summary())
     if not r.converged:
         print(f"weingarten relax: did not converge: {r.reason} (iteration {r.iterations}, residual "
               f"{r.residual:.3e}, worst node {r.worst_node}); nothing written", file=sys.stderr)
         return 1
-    out = {"format": "weingarten-result", "version": 1, "converged": r.converged, "reason": r.reason,
-           "iterations": r.iterations, "seconds": r.seconds, "residual": r.residual,
-           "reference_force": r.reference_force, "worst_node": r.worst_node,
-           "nodes": r.nodes.tolist(), "residuals": r.residuals.tolist(), "reactions": r.reactions.tolist(),
-           "spring_forces": r.spring_forces.tolist(), "spring_lengths": r.spring_lengths.tolist(),
-           "triangle_stress": r.triangle_stress.tolist(), "features": list(r.features),
-           "pressure": r.pressure, "bar_forces": None if r.bar_forces is None else r.bar_forces.tolist(),
-           "net": net.to_dict()}
-    path = Path(args.out)
-    tmp = path.with_name(path.name + f".tmp{os.getpid()}")
-    tmp.write_text(json.dumps(out))
-    tmp.replace(path)            # never a half-written file
+    if Path(args.out).suffix.lower() == ".json":
+        path = output.write(args.out, r.nodes, doc=output.result_dict(r, net))
+    else:
+        path = output.write(args.out, r.nodes, net.springs, net.triangles,
+                            {"residual": np.linalg.norm(r.residuals, axis=1)})
     print(f"wrote {path}")
+    return 0
+
+
+def _cmd_scenes(args) -> int:
+    from . import scenes
+    for name in scenes.names():
+        sc = scenes.get(name)
+        print(f"{name:20s} {sc.figure}   [oracle: {sc.oracle}]")
+        if args.verbose:
+            print(f"    {sc.summary}")
+            for k, prm in sc.params.items():
+                print(f"    --set {k}={prm.default!r:10} {prm.doc}")
     return 0
 
 
@@ -103,13 +144,20 @@ def build_parser() -> argparse.ArgumentParser:
     e = sub.add_parser("export", help="regenerate weingarten/_generated/closed_forms.py from the derivations")
     e.add_argument("--check", action="store_true", help="only check that the committed file is current")
     e.set_defaults(func=_cmd_export)
-    r = sub.add_parser("relax", help="relax a net given as JSON and write the relaxed result")
-    r.add_argument("--net", required=True, help="input net (JSON, format weingarten-net)")
-    r.add_argument("--out", required=True, help="output file (JSON)")
-    r.add_argument("--tol", type=float, default=1e-10, help="residual / largest member force (default 1e-10)")
-    r.add_argument("--max-iterations", type=int, default=1_000_000)
-    r.add_argument("--damping", choices=("kinetic", "viscous"), default="kinetic")
+    r = sub.add_parser("relax", help="relax a scene or a net given as JSON and write the relaxed result")
+    r.add_argument("scene", nargs="?", help="a scene name (see `weingarten scenes`)")
+    r.add_argument("--net", help="input net (JSON, format weingarten-net)")
+    r.add_argument("--set", action="append", metavar="NAME=VALUE", help="scene parameter (repeatable)")
+    r.add_argument("--out", required=True, help="output file: .json, .obj or .vtu")
+    r.add_argument("--picture", help="also draw the scene: PIC.png / PIC.svg (both without a suffix)")
+    r.add_argument("--tol", type=float, default=None, help="residual / largest member force (default 1e-10, "
+                   "or the scene's own)")
+    r.add_argument("--max-iterations", type=int, default=None)
+    r.add_argument("--damping", choices=("kinetic", "viscous"), default=None)
     r.set_defaults(func=_cmd_relax)
+    sc = sub.add_parser("scenes", help="list the paper's scenes and the figure each reproduces")
+    sc.add_argument("-v", "--verbose", action="store_true", help="also list each scene's parameters")
+    sc.set_defaults(func=_cmd_scenes)
     return p
 
 

@@ -1,13 +1,40 @@
-"""Discrete measurements on a relaxed net (more in later issues).
+"""Discrete measurements on a relaxed net, for holding it to the closed forms of ``derivations/``.
 
-``quad_cell_stress``: the membrane stress of each quadrilateral cell of zero-length springs,
-sigma = q (a1 a1 + a2 a2)/|a1 x a2| with a1, a2 the cell's mid-line vectors (claim
-discrete-zls-cell-product), and its principal-stress product P (N^2/m^2), which equals q^2 for
-any deformation.
+    quad_metric          a_11, a_22, a_12 of each quadrilateral cell of a coordinate net (per unit
+                         parameter step), and its diagonal lengths: (3), (9), (10)
+    quad_cell_stress     the membrane stress of each cell of zero-length springs and its principal
+                         stress product P (claim discrete-zls-cell-product: P = q^2)
+    triangle_stress      the homogenised membrane stress of triangles or patches of triangles from
+                         spring forces plus isotropic film stress: (12)
+    principal            principal values and directions of (c, 3, 3) tangent tensors; M and P
+    curvature            per-node mean and Gaussian curvature, principal curvatures and directions,
+                         from a quadric fitted over each node's two-ring (second order on smooth
+                         meshes); sign convention of derivations/: H = -1/R on a sphere with outward
+                         normal
+    weingarten_residual  2TH + 2SK + p (Appendix D)
+    direction_angle      angle between two tangent line fields (modulo pi)
+    trace_lines          streamlines of a tangent line field across a triangulated surface
+                         (principal-stress trajectories)
+
+Units: positions m, stresses N/m, curvatures 1/m.
 """
 from __future__ import annotations
 
 import numpy as np
+import scipy.sparse as sp
+
+
+def quad_metric(X, quads, h1: float = 1.0, h2: float = 1.0) -> dict:
+    """a_11, a_22, a_12 (m^2 per unit theta^2) at each cell of quads (c, 4) = (p0, p1, p2, p3),
+    p0-p1 and p3-p2 along theta1 (step h1), p0-p3 and p1-p2 along theta2 (step h2), from the cell's
+    mid-line vectors a1 = r_,1, a2 = r_,2 (second-order at the cell centre); diagonals d02, d13 (m)."""
+    X = np.asarray(X, float)
+    p0, p1, p2, p3 = (X[quads[:, k]] for k in range(4))
+    a1 = 0.5 * ((p1 - p0) + (p2 - p3)) / h1
+    a2 = 0.5 * ((p3 - p0) + (p2 - p1)) / h2
+    return {"a11": np.einsum("ij,ij->i", a1, a1), "a22": np.einsum("ij,ij->i", a2, a2),
+            "a12": np.einsum("ij,ij->i", a1, a2), "d02": np.linalg.norm(p2 - p0, axis=1),
+            "d13": np.linalg.norm(p3 - p1, axis=1), "a1": a1, "a2": a2}
 
 
 def quad_cell_stress(X, quads, q):
@@ -21,6 +48,225 @@ def quad_cell_stress(X, quads, q):
     cn = np.linalg.norm(c, axis=1)
     q = np.broadcast_to(np.asarray(q, float), (len(quads),))
     sig = q[:, None, None] * (a1[:, :, None] * a1[:, None, :] + a2[:, :, None] * a2[:, None, :]) / cn[:, None, None]
+    return sig, invariants(sig)[1]
+
+
+def invariants(sig):
+    """(M, P) of (c, 3, 3) tangent tensors: M = trace / 2 (the mean stress), P = the second invariant
+    (tr^2 - tr sigma^2)/2, the product of the two in-plane principal values."""
     tr = np.trace(sig, axis1=1, axis2=2)
     tr2 = np.einsum("cij,cji->c", sig, sig)
-    return sig, 0.5 * (tr * tr - tr2)
+    return 0.5 * tr, 0.5 * (tr * tr - tr2)
+
+
+def _triangle_normals(X, tris):
+    c = np.cross(X[tris[:, 1]] - X[tris[:, 0]], X[tris[:, 2]] - X[tris[:, 0]])
+    A = 0.5 * np.linalg.norm(c, axis=1)
+    return c / (2 * A[:, None]), A
+
+
+def triangle_stress(X, tris, springs=None, q=None, T=None, groups=None):
+    """Homogenised membrane stress (g, 3, 3) N/m of groups of triangles (default: each triangle alone).
+
+    sigma_G = [sum over springs e on the edges of G's triangles of (share of e in G) q_e l_e l_e
+               + sum_t T_t A_t (I - n_t n_t)] / sum_t A_t,
+    each spring shared equally among the triangles on its edge (springs that are no triangle's edge are
+    ignored).  groups: a list of triangle index arrays."""
+    X = np.asarray(X, float)
+    tris = np.asarray(tris, np.int64)
+    nt = len(tris)
+    n, A = _triangle_normals(X, tris)
+    per = np.zeros((nt, 3, 3))
+    if T is not None:
+        T = np.broadcast_to(np.asarray(T, float), (nt,))
+        per += (T * A)[:, None, None] * (np.eye(3)[None] - n[:, :, None] * n[:, None, :])
+    if springs is not None and len(springs):
+        springs = np.asarray(springs, np.int64)
+        q = np.broadcast_to(np.asarray(q, float), (len(springs),))
+        te = np.sort(np.concatenate([tris[:, [a, (a + 1) % 3]] for a in range(3)]), axis=1)
+        owner = np.tile(np.arange(nt), 3)
+        key = te[:, 0] * (len(X) + 1) + te[:, 1]
+        s = np.sort(springs, axis=1)
+        skey = s[:, 0] * (len(X) + 1) + s[:, 1]
+        order = np.argsort(skey)
+        pos = np.searchsorted(skey[order], key)
+        pos = np.minimum(pos, len(skey) - 1)
+        hit = skey[order][pos] == key
+        e_of = np.where(hit, order[pos], -1)
+        share = np.bincount(e_of[hit], minlength=len(springs)).astype(float)
+        l = X[springs[:, 1]] - X[springs[:, 0]]
+        ll = q[:, None, None] * l[:, :, None] * l[:, None, :]
+        for k in np.flatnonzero(hit):
+            e = e_of[k]
+            per[owner[k]] += ll[e] / share[e]
+    if groups is None:
+        return per / A[:, None, None]
+    return np.stack([per[g].sum(axis=0) / A[g].sum() for g in groups])
+
+
+def principal(sig, normals=None):
+    """Principal values (c, 2) (descending) and directions (c, 2, 3) of tangent tensors sigma (c, 3, 3);
+    the eigenvector of the smallest |eigenvalue| (the normal) is left out, or the given normals are."""
+    w, V = np.linalg.eigh(sig)
+    if normals is None:
+        drop = np.argmin(np.abs(w), axis=1)
+    else:
+        drop = np.argmax(np.abs(np.einsum("cij,ci->cj", V, normals)), axis=1)
+    keep = np.array([[k for k in range(3) if k != d] for d in drop])
+    vals = np.take_along_axis(w, keep, 1)
+    vecs = np.stack([V[np.arange(len(w)), :, keep[:, k]] for k in range(2)], 1)
+    o = np.argsort(-vals, axis=1)
+    return np.take_along_axis(vals, o, 1), np.take_along_axis(vecs, o[:, :, None], 1)
+
+
+def vertex_normals(X, tris):
+    """Area-weighted vertex normals (n, 3) (orientation from the triangles' (x_j-x_i) x (x_k-x_i))."""
+    c = np.cross(X[tris[:, 1]] - X[tris[:, 0]], X[tris[:, 2]] - X[tris[:, 0]])
+    N = np.zeros_like(X)
+    for k in range(3):
+        np.add.at(N, tris[:, k], c)
+    nn = np.linalg.norm(N, axis=1)
+    nn[nn == 0] = 1.0
+    return N / nn[:, None]
+
+
+def _rings(tris, n, rings):
+    e = np.concatenate([tris[:, [0, 1]], tris[:, [1, 2]], tris[:, [2, 0]]])
+    Adj = sp.coo_matrix((np.ones(2 * len(e)), (np.r_[e[:, 0], e[:, 1]], np.r_[e[:, 1], e[:, 0]])), shape=(n, n)).tocsr()
+    Adj.data[:] = 1.0
+    R = Adj.copy()
+    for _ in range(rings - 1):
+        R = R + R @ Adj
+    R = R.tocsr()
+    R.data[:] = 1.0
+    return R
+
+
+def curvature(X, tris, rings: int = 2, normals=None) -> dict:
+    """Per-node curvature from a quadric h = d u + e v + (A u^2 + 2 B u v + C v^2)/2 fitted by least squares
+    to the node's ``rings``-ring in its tangent frame (u, v, h), then the Monge-patch forms
+    I = [[1+d^2, de], [de, 1+e^2]], II = [[A, B], [B, C]]/sqrt(1+d^2+e^2):
+    H = tr(I^-1 II)/2, K = det II / det I, kappa1 >= kappa2 and their directions (unit, 3-D).
+
+    Returns dict H, K, k1, k2 (n,), d1, d2 (n, 3), normal (n, 3) and ok (n,) (False where the
+    neighbourhood has fewer than 6 nodes: H etc. are NaN there)."""
+    X = np.asarray(X, float)
+    tris = np.asarray(tris, np.int64)
+    n = len(X)
+    N = vertex_normals(X, tris) if normals is None else np.asarray(normals, float)
+    R = _rings(tris, n, rings)
+    out = {k: np.full(n, np.nan) for k in ("H", "K", "k1", "k2")}
+    out["d1"] = np.full((n, 3), np.nan)
+    out["d2"] = np.full((n, 3), np.nan)
+    out["normal"] = N
+    ok = np.zeros(n, bool)
+    for i in range(n):
+        nb = R.indices[R.indptr[i]:R.indptr[i + 1]]
+        nb = nb[nb != i]
+        if len(nb) < 6:
+            continue
+        nv = N[i]
+        t1 = np.cross(nv, [1.0, 0, 0] if abs(nv[0]) < 0.9 else [0, 1.0, 0])
+        t1 /= np.linalg.norm(t1)
+        t2 = np.cross(nv, t1)
+        D = X[nb] - X[i]
+        u, v, h = D @ t1, D @ t2, D @ nv
+        M = np.stack([u, v, 0.5 * u * u, u * v, 0.5 * v * v], 1)
+        scale = np.sqrt(np.mean(u * u + v * v))
+        Ms = M / np.array([scale, scale, scale ** 2, scale ** 2, scale ** 2])
+        coef, *_ = np.linalg.lstsq(Ms, h, rcond=None)
+        d, e, A, B, C = coef / np.array([scale, scale, scale ** 2, scale ** 2, scale ** 2])
+        W = np.sqrt(1 + d * d + e * e)
+        I = np.array([[1 + d * d, d * e], [d * e, 1 + e * e]])
+        II = np.array([[A, B], [B, C]]) / W
+        S = np.linalg.solve(I, II)
+        w, V = np.linalg.eig(S)
+        w, V = w.real, V.real
+        o = np.argsort(-w)
+        w, V = w[o], V[:, o]
+        ru, rv = t1 + d * nv, t2 + e * nv
+        dirs = [V[0, k] * ru + V[1, k] * rv for k in range(2)]
+        out["H"][i] = 0.5 * np.trace(S)
+        out["K"][i] = np.linalg.det(II) / np.linalg.det(I)
+        out["k1"][i], out["k2"][i] = w
+        out["d1"][i] = dirs[0] / np.linalg.norm(dirs[0])
+        out["d2"][i] = dirs[1] / np.linalg.norm(dirs[1])
+        ok[i] = True
+    out["ok"] = ok
+    return out
+
+
+def weingarten_residual(H, K, T, S, p):
+    """2TH + 2SK + p (N/m^2): zero on a linear Weingarten surface of Appendix D."""
+    return 2 * T * H + 2 * S * K + p
+
+
+def direction_angle(d, e, normals=None):
+    """Angle (rad, in [0, pi/2]) between tangent line fields d and e (c, 3) (sign-free)."""
+    d = np.asarray(d, float)
+    e = np.asarray(e, float)
+    c = np.abs(np.einsum("ij,ij->i", d, e)) / (np.linalg.norm(d, axis=1) * np.linalg.norm(e, axis=1))
+    return np.arccos(np.clip(c, 0.0, 1.0))
+
+
+def trace_lines(X, tris, field, seeds, max_steps: int = 10000):
+    """Streamlines of a line field across a triangulated surface (principal-stress trajectories).
+
+    field (t, 3): one tangent direction per triangle (sign-free); seeds: triangle indices to start in
+    (at their centroids).  A line crosses a triangle straight along the field (projected into the
+    triangle's plane), leaves it through an edge into the neighbour across that edge, keeps the sign that
+    continues its direction, and goes both ways from its seed.  Returns a list of (k, 3) polylines (m)."""
+    X = np.asarray(X, float)
+    tris = np.asarray(tris, np.int64)
+    nrm, _ = _triangle_normals(X, tris)
+    te = np.sort(np.concatenate([tris[:, [a, (a + 1) % 3]] for a in range(3)]), axis=1)
+    owner = np.tile(np.arange(len(tris)), 3)
+    side = np.repeat(np.arange(3), len(tris))
+    nbr = -np.ones((len(tris), 3), np.int64)
+    order = np.lexsort((te[:, 1], te[:, 0]))
+    ts, ow, sd = te[order], owner[order], side[order]
+    same = np.flatnonzero(np.all(ts[1:] == ts[:-1], axis=1))
+    nbr[ow[same], sd[same]] = ow[same + 1]
+    nbr[ow[same + 1], sd[same + 1]] = ow[same]
+
+    def walk(t, p, sgn):
+        pts = [p]
+        dprev = None
+        for _ in range(max_steps):
+            d = field[t] - np.dot(field[t], nrm[t]) * nrm[t]
+            nd = np.linalg.norm(d)
+            if nd == 0:
+                break
+            d = d / nd
+            if dprev is None:
+                d = sgn * d
+            elif np.dot(d, dprev) < 0:
+                d = -d
+            # exit through the edge where the ray p + s d meets it first (s > 0)
+            best, s_best = -1, np.inf
+            for a in range(3):
+                P, Q = X[tris[t, a]], X[tris[t, (a + 1) % 3]]
+                m = np.cross(nrm[t], Q - P)            # inward edge normal (ccw triangle)
+                den = np.dot(d, m)
+                if den < -1e-14:
+                    s = np.dot(P - p, m) / den
+                    if 1e-12 < s < s_best:
+                        best, s_best = a, s
+            diam = max(np.linalg.norm(X[tris[t, a]] - X[tris[t, (a + 1) % 3]]) for a in range(3))
+            if best < 0 or s_best > 2.0 * diam:     # no exit, or a grazing ray: stop rather than leave the surface
+                break
+            p = p + s_best * d
+            pts.append(p)
+            dprev = d
+            t = nbr[t, best]
+            if t < 0:
+                break
+        return pts
+
+    lines = []
+    for t0 in seeds:
+        c = X[tris[t0]].mean(axis=0)
+        fwd = walk(t0, c, 1.0)
+        bwd = walk(t0, c, -1.0)
+        lines.append(np.array(bwd[::-1] + fwd[1:]))
+    return lines

@@ -187,6 +187,8 @@ def source(features) -> str:
     if "springs" in features:
         stiff.append("    spring_stiffness(si, sj, q, kd)")
         maxf.append("    mf = max(mf, spring_max_force(x, si, sj, q))")
+    if "own-weight-stress" in features:   # the masses need the stress of the current positions
+        stiff.append("    own_weight_stress(x, ti, tj, tk, law[0], law[1], law[2], T)")
     if tri:
         stiff.append("    triangle_stiffness(x, ti, tj, tk, T, w, p, kd)")
         maxf.append("    mf = max(mf, triangle_max_force(x, ti, tj, tk, T, w, p))")

@@ -1,0 +1,179 @@
+"""The paper's scenes, each held to its oracle (weingarten.scenes), plus refinement studies that fit the
+observed order of convergence (log error against log h) and assert it against theory."""
+import json
+
+import numpy as np
+import pytest
+
+from weingarten import measure, nets, scenes
+from weingarten.cli import main
+
+
+@pytest.mark.parametrize("name", ["catenoid", "cone", "gabriel", "soap-weight", "weingarten-sphere"])
+def test_scene_meets_its_oracle(name):
+    run = scenes.run(name)
+    assert run.result is None or run.result.converged, run.result.summary()
+    assert run.ok, run.table()
+
+
+def test_gabriel_affine_motion_keeps_P_exactly():
+    """Zero-length springs are linear: an affine boundary motion moves every node affinely, so every
+    patch's P is unchanged to solver tolerance (not merely to the patch scatter)."""
+    run = scenes.run("gabriel", n_points=800, saddle=0.0)
+    assert run.ok, run.table()
+    assert run.checks[0].value < 1e-9
+
+
+def _order(name, param, values, err_of, h_of):
+    errs, hs = [], []
+    for v in values:
+        run = scenes.run(name, **{param: v})
+        assert run.result.converged, run.result.summary()
+        errs.append(err_of(run))
+        hs.append(h_of(run))
+    return scenes.observed_order(hs, errs), errs
+
+
+def test_catenoid_continuum_error_is_second_order():
+    """(8) discretised with q1/q2 = (h2/h1)^2: the discrete solution is a second-order approximation."""
+    def err(run):
+        return float(np.abs(run.result.nodes - run.setup.data["continuum"]).max())
+
+    def h(run):
+        return max(run.setup.data["h1"], run.setup.data["h2"])
+    errs, hs = [], []
+    for n_around, n_along in ((24, 9), (48, 17), (96, 33)):
+        run = scenes.run("catenoid", n_around=n_around, n_along=n_along)
+        errs.append(err(run))
+        hs.append(h(run))
+    order = scenes.observed_order(hs, errs)
+    assert 1.8 < order < 2.3, (order, errs)
+
+
+def test_soap_weight_sag_is_second_order():
+    order, errs = _order("soap-weight", "rings", (4, 8, 16),
+                         lambda r: abs(r.result.nodes[0, 2] - _sag(r)), lambda r: 1.0 / r.params["rings"])
+    assert 1.7 < order < 2.6, (order, errs)
+
+
+def _sag(run):
+    from weingarten.scenes.films import soap_weight_sag
+    p = run.params
+    return soap_weight_sag(p["a"], p["T0"], p["w"])
+
+
+def test_soap_weight_sag_oracle_matches_a_shallow_film_limit():
+    """The shooting oracle against an independent limit: for a light film (w a / T0 -> 0), 2T0 H = w gives
+    the shallow membrane T0 lap z = w, z = w (r^2 - a^2)/(4 T0), so z_c -> -w a^2 / (4 T0)."""
+    from weingarten.scenes.films import soap_weight_sag
+    w = 1e-4
+    assert soap_weight_sag(1.0, 1.0, w) == pytest.approx(-w / 4, rel=1e-3)
+
+
+def test_weingarten_sphere_pressure_error_falls_at_second_order():
+    errs = []
+    for sub in (1, 2):
+        run = scenes.run("weingarten-sphere", subdivisions=sub)
+        errs.append(run.checks[1].value)
+    assert errs[1] < errs[0] / 3, errs           # a factor 4 per halving of h expected
+
+
+def test_curvature_estimator_is_second_order_on_a_sphere_and_a_catenoid():
+    hs, eh = [], []
+    for s in (2, 3, 4):
+        m = nets.icosphere(s, 2.0)
+        c = measure.curvature(m.nodes, m.triangles)
+        eh.append(np.nanmax(np.abs(c["H"] + 0.5)))
+        hs.append(2.0 ** -s)
+        assert np.allclose(c["K"], 0.25, atol=0.05)
+    assert 1.8 < scenes.observed_order(hs, eh) < 2.3
+    errs = []
+    for n in (40, 80, 160):
+        r = nets.ring_net(n, n // 2 + 1, 1.0)
+        u, v = r.uv.T
+        X = np.stack([np.cosh(v) * np.cos(u), np.cosh(v) * np.sin(u), v], 1)
+        c = measure.curvature(X, r.triangles)
+        rows = np.arange(len(X)) // n
+        i = (rows >= 2) & (rows <= n // 2 - 2)
+        errs.append(np.nanmax(np.abs(c["K"][i] + 1 / np.cosh(v[i]) ** 4)))
+        # principal directions: along the parallels and meridians
+        par = np.stack([-np.sin(u[i]), np.cos(u[i]), 0 * u[i]], 1)
+        ang = measure.direction_angle(c["d1"][i], par)
+        assert np.max(np.minimum(ang, np.pi / 2 - ang)) < 0.05
+    assert 1.8 < scenes.observed_order([1 / 40, 1 / 80, 1 / 160], errs) < 2.3
+
+
+def test_quad_metric_of_an_exact_grid():
+    m = nets.quad_grid(5, 4, extent=((0, 4), (0, 6)))
+    met = measure.quad_metric(m.nodes, m.quads)
+    assert np.allclose(met["a11"], 1.0) and np.allclose(met["a22"], 4.0) and np.allclose(met["a12"], 0.0)
+    assert np.allclose(met["d02"], np.sqrt(5)) and np.allclose(met["d13"], np.sqrt(5))
+
+
+def test_triangle_stress_of_a_film_and_of_springs():
+    m = nets.triangular_net(6, 6, 1.0)
+    sig = measure.triangle_stress(m.nodes, m.triangles, T=2.0)
+    assert np.allclose(sig[:, :2, :2], 2.0 * np.eye(2)) and np.allclose(sig[:, 2], 0.0)
+    # an equilateral spring lattice: sum over a cell q l l / A = isotropic with M = sqrt(3) q (interior)
+    sig = measure.triangle_stress(m.nodes, m.triangles, m.edges, 1.0)
+    interior = np.all(np.isin(m.triangles, m.interior()), axis=1)
+    Mv, P = measure.invariants(sig[interior])
+    assert np.allclose(Mv, np.sqrt(3)) and np.allclose(P, 3.0)
+
+
+def test_nets_generators_topology():
+    m = nets.quad_grid(9, 9, holes=[lambda x, y: x ** 2 + y ** 2 < 0.2])
+    assert len(m.nodes) == 72 and m.quads.shape == (48, 4)
+    r = nets.quad_grid(9, 9, rotate45=True)
+    d = r.nodes[r.edges[:, 1]] - r.nodes[r.edges[:, 0]]
+    assert np.allclose(np.abs(d[:, 0]), np.abs(d[:, 1]))           # every spring at 45 degrees
+    h = nets.hexagonal_net(6, 5)
+    assert np.bincount(h.edges.ravel()).max() == 3
+    g = nets.gabriel_net(300, seed=2)
+    e, _ = nets.gabriel_edges(g.nodes[:, :2])
+    P = g.nodes[:, :2]
+    for i, j in e[:200]:                       # no point strictly inside the diametral circle
+        c, r2 = (P[i] + P[j]) / 2, np.sum((P[i] - P[j]) ** 2) / 4
+        d2 = np.sum((P - c) ** 2, axis=1)
+        d2[[i, j]] = np.inf
+        assert d2.min() >= r2 * (1 - 1e-12)
+
+
+def test_trace_lines_follow_a_uniform_field():
+    m = nets.quad_grid(11, 11)
+    field = np.tile([1.0, 0.0, 0.0], (len(m.triangles), 1))
+    L = measure.trace_lines(m.nodes, m.triangles, field, [len(m.triangles) // 2])[0]
+    assert np.allclose(L[:, 1], L[0, 1]) and L[:, 0].min() == pytest.approx(-1) and L[:, 0].max() == pytest.approx(1)
+
+
+def test_cli_scenes_and_outputs(tmp_path, capsys):
+    assert main(["scenes"]) == 0
+    assert "Figure 12" in capsys.readouterr().out
+    out = tmp_path / "cat.json"
+    assert main(["relax", "catenoid", "--set", "n_around=24", "--set", "n_along=9", "--out", str(out),
+                 "--picture", str(tmp_path / "cat")]) == 0
+    d = json.loads(out.read_text())
+    assert d["scene"]["ok"] and d["converged"] and len(d["fields"]["node"]["error"]) == len(d["nodes"])
+    assert (tmp_path / "cat.png").stat().st_size > 1000 and (tmp_path / "cat.svg").exists()
+    obj = tmp_path / "cat.obj"
+    assert main(["relax", "catenoid", "--set", "n_around=24", "--set", "n_along=9", "--out", str(obj)]) == 0
+    lines = obj.read_text().splitlines()
+    assert sum(l.startswith("v ") for l in lines) == 24 * 9 and any(l.startswith("l ") for l in lines)
+    vtu = tmp_path / "cat.vtu"
+    assert main(["relax", "catenoid", "--set", "n_around=24", "--set", "n_along=9", "--out", str(vtu)]) == 0
+    import meshio
+    mesh = meshio.read(vtu)
+    assert len(mesh.points) == 24 * 9 and "error" in mesh.point_data
+    capsys.readouterr()
+    assert main(["relax", "catenoid", "--set", "bogus=1", "--out", str(tmp_path / "x.json")]) == 1
+    assert "no parameter 'bogus'" in capsys.readouterr().err
+    assert main(["relax", "nope", "--out", str(tmp_path / "x.json")]) == 1
+    assert main(["relax", "catenoid", "--out", str(tmp_path / "x.stl")]) == 1
+    assert not (tmp_path / "x.json").exists() and not (tmp_path / "x.stl").exists()
+
+
+def test_pure_own_weight_film_masses_use_the_current_stress():
+    """Regression: the masses of a film whose stress follows T(z) were computed with T = 0 (the law is
+    evaluated in the force pass) and the run diverged at iteration 9."""
+    run = scenes.run("soap-weight", rings=4)
+    assert run.result.converged and run.result.iterations < 5000, run.result.summary()

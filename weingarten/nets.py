@@ -1,0 +1,282 @@
+"""Net generators: the topologies the paper's scenes are built from.
+
+Every generator returns a :class:`Mesh`: node positions (m), the edges that become springs, the
+cells used by the measurements (quadrilaterals of a coordinate net, triangles for curvature and soap
+film), the boundary nodes and, for coordinate nets, the surface coordinates (theta1, theta2) of each
+node and the family (0: a theta1 line, 1: a theta2 line) of each edge.
+
+    quad_grid         n1 x n2 grid of a rectangle in (theta1, theta2), with optional holes, optionally
+                      rotated by 45 degrees (the springs along the rectangle's diagonals, Figure 15)
+    triangular_net    equilateral triangles (three spring families)
+    hexagonal_net     the honeycomb (the dual of the triangular net)
+    gabriel_net       random points joined by their Gabriel graph (Figure 12)
+    ring_net          rings around a surface of revolution (the radial solution of (8))
+    disk_film         a triangulated disk (soap films)
+    icosphere         a geodesic sphere (closed films, Appendix D)
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.spatial import Delaunay
+
+from .net import Net
+
+
+@dataclass
+class Mesh:
+    """Topology and geometry of a generated net (shape aliases: Nodes (n, 3) m, Edges (e, 2) int)."""
+    nodes: np.ndarray
+    edges: np.ndarray
+    triangles: np.ndarray = field(default_factory=lambda: np.zeros((0, 3), np.int64))
+    quads: np.ndarray = field(default_factory=lambda: np.zeros((0, 4), np.int64))
+    boundary: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
+    uv: np.ndarray | None = None
+    family: np.ndarray | None = None
+
+    @property
+    def n_nodes(self) -> int:
+        return len(self.nodes)
+
+    def interior(self) -> np.ndarray:
+        mask = np.ones(self.n_nodes, bool)
+        mask[self.boundary] = False
+        return np.flatnonzero(mask)
+
+    def spring_net(self, q=1.0) -> Net:
+        """A Net of zero-length springs on the edges, q (N/m) scalar or per edge; nothing fixed yet."""
+        q = np.broadcast_to(np.asarray(q, float), (len(self.edges),)).copy()
+        return Net(nodes=self.nodes.copy(), springs=self.edges.copy(), q=q)
+
+
+def _compact(nodes, keep, edges, quads, tris, uv, family):
+    """Drop the nodes not in keep (and every element touching them); renumber."""
+    new = -np.ones(len(nodes), np.int64)
+    new[keep] = np.arange(int(keep.sum()))
+
+    def sel(a):
+        if len(a) == 0:
+            return a, np.zeros(0, bool)
+        ok = np.all(keep[a], axis=1)
+        return new[a[ok]], ok
+    e, ok = sel(edges)
+    q, _ = sel(quads)
+    t, _ = sel(tris)
+    return nodes[keep], e, q, t, (uv[keep] if uv is not None else None), (family[ok] if family is not None else None)
+
+
+def _boundary_from_edges(n, edges, cells):
+    """Nodes on an edge used by exactly one cell (cells: (c, k) polygons), or unused edges' nodes."""
+    k = cells.shape[1]
+    ce = np.concatenate([cells[:, [a, (a + 1) % k]] for a in range(k)])
+    ce = np.sort(ce, axis=1)
+    u, cnt = np.unique(ce, axis=0, return_counts=True)
+    b = np.unique(u[cnt == 1])
+    return b.astype(np.int64)
+
+
+def quad_grid(n1: int, n2: int, extent=((-1.0, 1.0), (-1.0, 1.0)), holes=(), rotate45: bool = False) -> Mesh:
+    """A grid of n1 x n2 nodes on the rectangle extent = ((x0, x1), (y0, y1)) (m), z = 0.
+
+    holes: callables hole(x, y) -> bool mask of points inside an opening; the nodes inside are removed
+    (with their springs and cells) and the rim of each opening joins the boundary.
+    rotate45: the same rectangle covered by a grid whose lines run at +-45 degrees (node spacing
+    h sqrt 2 along the lines for a grid of spacing h), the coordinate lines theta1 = (x + y)/sqrt 2,
+    theta2 = (y - x)/sqrt 2 (Figure 15's "spring grid rotated by 45 degrees")."""
+    if n1 < 2 or n2 < 2:
+        raise ValueError(f"quad_grid needs at least 2 x 2 nodes, got {n1} x {n2}")
+    (x0, x1), (y0, y1) = extent
+    if not rotate45:
+        xs, ys = np.linspace(x0, x1, n1), np.linspace(y0, y1, n2)
+        X, Y = np.meshgrid(xs, ys, indexing="ij")
+        idx = np.arange(n1 * n2).reshape(n1, n2)
+        e1 = np.stack([idx[:-1, :].ravel(), idx[1:, :].ravel()], 1)
+        e2 = np.stack([idx[:, :-1].ravel(), idx[:, 1:].ravel()], 1)
+        quads = np.stack([idx[:-1, :-1].ravel(), idx[1:, :-1].ravel(), idx[1:, 1:].ravel(),
+                          idx[:-1, 1:].ravel()], 1)
+        uv = np.stack([X.ravel(), Y.ravel()], 1)
+    else:
+        # the checkerboard lattice (i + j even) of spacing h; lines along (1, 1) and (-1, 1)
+        hx, hy = (x1 - x0) / (n1 - 1), (y1 - y0) / (n2 - 1)
+        I, J = np.meshgrid(np.arange(n1), np.arange(n2), indexing="ij")
+        on = (I + J) % 2 == 0
+        idx = -np.ones((n1, n2), np.int64)
+        idx[on] = np.arange(int(on.sum()))
+        X, Y = x0 + hx * I[on], y0 + hy * J[on]
+
+        def pairs(di, dj):
+            a = idx[max(0, -di):n1 - max(0, di), max(0, -dj):n2 - max(0, dj)]
+            b = idx[max(0, di):n1 - max(0, -di) or None, max(0, dj):n2 - max(0, -dj) or None]
+            m = (a >= 0) & (b >= 0)
+            return np.stack([a[m], b[m]], 1)
+        e1, e2 = pairs(1, 1), pairs(-1, 1)
+        q = []
+        for i in range(n1):
+            for j in range(n2):
+                if idx[i, j] < 0:
+                    continue
+                c = [(i, j), (i + 1, j + 1), (i, j + 2), (i - 1, j + 1)]
+                if all(0 <= a < n1 and 0 <= b < n2 for a, b in c):
+                    q.append([idx[a, b] for a, b in c])
+        quads = np.array(q, np.int64).reshape(-1, 4)
+        uv = np.stack([(X + Y) / np.sqrt(2), (Y - X) / np.sqrt(2)], 1)
+    nodes = np.stack([X.ravel(), Y.ravel(), np.zeros(X.size)], 1)
+    edges = np.concatenate([e1, e2]).astype(np.int64)
+    family = np.concatenate([np.zeros(len(e1), np.int64), np.ones(len(e2), np.int64)])
+    tris = np.concatenate([quads[:, [0, 1, 2]], quads[:, [0, 2, 3]]]) if len(quads) else np.zeros((0, 3), np.int64)
+    keep = np.ones(len(nodes), bool)
+    for hole in holes:
+        keep &= ~np.asarray(hole(nodes[:, 0], nodes[:, 1]), bool)
+    nodes, edges, quads, tris, uv, family = _compact(nodes, keep, edges, quads, tris, uv, family)
+    # drop springs that belong to no cell (dangling after a hole is cut)
+    if len(quads):
+        qe = np.sort(np.concatenate([quads[:, [a, (a + 1) % 4]] for a in range(4)]), axis=1)
+        qset = {tuple(r) for r in qe}
+        ok = np.array([tuple(r) in qset for r in np.sort(edges, axis=1)])
+        edges, family = edges[ok], family[ok]
+        used = np.zeros(len(nodes), bool)
+        used[edges.ravel()] = True
+        if not used.all():
+            nodes, edges, quads, tris, uv, family = _compact(nodes, used, edges, quads, tris, uv, family)
+    boundary = _boundary_from_edges(len(nodes), edges, quads) if len(quads) else np.arange(len(nodes))
+    return Mesh(nodes=nodes, edges=edges, triangles=tris, quads=quads, boundary=boundary, uv=uv, family=family)
+
+
+def _from_triangulation(pts, tris):
+    tris = np.asarray(tris, np.int64)
+    p = pts[tris]
+    cr = (p[:, 1, 0] - p[:, 0, 0]) * (p[:, 2, 1] - p[:, 0, 1]) - (p[:, 1, 1] - p[:, 0, 1]) * (p[:, 2, 0] - p[:, 0, 0])
+    tris[cr < 0] = tris[cr < 0][:, [0, 2, 1]]          # counter-clockwise: normals +z
+    e = np.unique(np.sort(np.concatenate([tris[:, [0, 1]], tris[:, [1, 2]], tris[:, [2, 0]]]), axis=1), axis=0)
+    nodes = np.concatenate([pts, np.zeros((len(pts), 1))], 1)
+    return nodes, e, tris
+
+
+def triangular_net(n1: int, n2: int, h: float = 1.0) -> Mesh:
+    """Equilateral triangles of side h (m): n1 nodes per row, n2 rows (rows offset by h/2)."""
+    if n1 < 2 or n2 < 2:
+        raise ValueError(f"triangular_net needs at least 2 x 2 nodes, got {n1} x {n2}")
+    I, J = np.meshgrid(np.arange(n1), np.arange(n2), indexing="ij")
+    pts = np.stack([h * (I + 0.5 * (J % 2)), h * np.sqrt(3) / 2 * J], -1).reshape(-1, 2)
+    nodes, e, tris = _from_triangulation(pts, Delaunay(pts).simplices)
+    # Delaunay of a lattice can add slivers on the hull: keep triangles with all sides ~ h
+    L = np.linalg.norm(nodes[tris] - nodes[np.roll(tris, 1, axis=1)], axis=2)
+    tris = tris[np.all(L < 1.01 * h, axis=1)]
+    e = np.unique(np.sort(np.concatenate([tris[:, [0, 1]], tris[:, [1, 2]], tris[:, [2, 0]]]), axis=1), axis=0)
+    return Mesh(nodes=nodes, edges=e, triangles=tris, boundary=_boundary_from_edges(len(nodes), e, tris))
+
+
+def hexagonal_net(n1: int, n2: int, h: float = 1.0) -> Mesh:
+    """A honeycomb of side h (m): the centroids of a triangular net's triangles, joined across its edges."""
+    t = triangular_net(n1, n2, h * np.sqrt(3))
+    c = t.nodes[t.triangles].mean(axis=1)
+    te = np.sort(np.concatenate([t.triangles[:, [a, (a + 1) % 3]] for a in range(3)]), axis=1)
+    owner = np.tile(np.arange(len(t.triangles)), 3)
+    order = np.lexsort((te[:, 1], te[:, 0]))
+    te, owner = te[order], owner[order]
+    same = np.all(te[1:] == te[:-1], axis=1)
+    edges = np.stack([owner[:-1][same], owner[1:][same]], 1).astype(np.int64)
+    deg = np.bincount(edges.ravel(), minlength=len(c))
+    return Mesh(nodes=c, edges=edges, boundary=np.flatnonzero(deg < 3))
+
+
+def gabriel_edges(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(Gabriel graph edges, Delaunay triangles) of 2-D points: a Delaunay edge is kept when no point
+    lies inside the circle on it as diameter, i.e. when the angles opposite it are all < 90 degrees."""
+    tri = Delaunay(pts).simplices
+    keep = {}
+    for t in tri:
+        for a in range(3):
+            i, j, k = t[a], t[(a + 1) % 3], t[(a + 2) % 3]
+            key = (min(i, j), max(i, j))
+            obtuse = np.dot(pts[i] - pts[k], pts[j] - pts[k]) <= 0.0     # angle at k >= 90 degrees
+            keep[key] = keep.get(key, True) and not obtuse
+    e = np.array(sorted(k for k, v in keep.items() if v), np.int64)
+    return e, tri
+
+
+def gabriel_net(n_points: int, seed: int = 0, extent=((0.0, 1.0), (0.0, 1.0)), boundary_per_side: int = 0) -> Mesh:
+    """Random points (uniform in extent, m) joined by their Gabriel graph (Figure 12).
+
+    boundary_per_side points are placed evenly on each side of the rectangle (so that the net has a
+    clean boundary to hold); default about sqrt(n_points)."""
+    rng = np.random.default_rng(seed)
+    (x0, x1), (y0, y1) = extent
+    m = boundary_per_side or max(4, int(np.sqrt(n_points)))
+    s = np.linspace(0, 1, m, endpoint=False)
+    side = np.concatenate([np.stack([x0 + (x1 - x0) * s, np.full(m, y0)], 1),
+                           np.stack([np.full(m, x1), y0 + (y1 - y0) * s], 1),
+                           np.stack([x1 - (x1 - x0) * s, np.full(m, y1)], 1),
+                           np.stack([np.full(m, x0), y1 - (y1 - y0) * s], 1)])
+    inner = np.stack([x0 + (x1 - x0) * (0.02 + 0.96 * rng.random(n_points)),
+                      y0 + (y1 - y0) * (0.02 + 0.96 * rng.random(n_points))], 1)
+    pts = np.concatenate([side, inner])
+    e, tri = gabriel_edges(pts)
+    nodes, _, tri = _from_triangulation(pts, tri)
+    return Mesh(nodes=nodes, edges=e, triangles=tri, boundary=np.arange(len(side)))
+
+
+def ring_net(n_around: int, n_along: int, theta2_max: float = 1.0) -> Mesh:
+    """Rings around the z axis: n_around nodes per ring, n_along rings at theta2 in
+    [-theta2_max, theta2_max] (theta1 = 2 pi k / n_around around); placed on the unit cylinder.
+    Family 0 edges run around (theta1 lines), family 1 along (theta2 lines); the first and last
+    rings are the boundary."""
+    if n_around < 3 or n_along < 3:
+        raise ValueError(f"ring_net needs n_around >= 3 and n_along >= 3, got {n_around}, {n_along}")
+    t1 = 2 * np.pi * np.arange(n_around) / n_around
+    t2 = np.linspace(-theta2_max, theta2_max, n_along)
+    T1, T2 = np.meshgrid(t1, t2)          # rows: rings
+    idx = np.arange(n_along * n_around).reshape(n_along, n_around)
+    around = np.stack([idx.ravel(), np.roll(idx, -1, axis=1).ravel()], 1)
+    along = np.stack([idx[:-1].ravel(), idx[1:].ravel()], 1)
+    quads = np.stack([idx[:-1].ravel(), np.roll(idx, -1, axis=1)[:-1].ravel(), np.roll(idx, -1, axis=1)[1:].ravel(),
+                      idx[1:].ravel()], 1)
+    nodes = np.stack([np.cos(T1).ravel(), np.sin(T1).ravel(), T2.ravel()], 1)
+    return Mesh(nodes=nodes, edges=np.concatenate([around, along]),
+                triangles=np.concatenate([quads[:, [0, 1, 2]], quads[:, [0, 2, 3]]]), quads=quads,
+                boundary=np.concatenate([idx[0], idx[-1]]), uv=np.stack([T1.ravel(), T2.ravel()], 1),
+                family=np.concatenate([np.zeros(len(around), np.int64), np.ones(len(along), np.int64)]))
+
+
+def disk_film(n_rings: int, a: float = 1.0) -> Mesh:
+    """A triangulated disk of radius a (m): concentric rings, 6 k nodes on ring k; z = 0."""
+    pts = [[0.0, 0.0]]
+    for k in range(1, n_rings + 1):
+        m = 6 * k
+        t = 2 * np.pi * np.arange(m) / m
+        pts += list(zip(a * k / n_rings * np.cos(t), a * k / n_rings * np.sin(t)))
+    pts = np.array(pts)
+    nodes, e, tri = _from_triangulation(pts, Delaunay(pts).simplices)
+    boundary = np.flatnonzero(np.isclose(np.linalg.norm(pts, axis=1), a))
+    return Mesh(nodes=nodes, edges=e, triangles=tri, boundary=boundary)
+
+
+def icosphere(subdivisions: int = 1, R: float = 1.0) -> Mesh:
+    """A geodesic sphere of radius R (m): outward-oriented triangles ((x_j - x_i) x (x_k - x_i) outward)."""
+    t = (1 + 5 ** 0.5) / 2
+    V = [[-1, t, 0], [1, t, 0], [-1, -t, 0], [1, -t, 0], [0, -1, t], [0, 1, t], [0, -1, -t], [0, 1, -t],
+         [t, 0, -1], [t, 0, 1], [-t, 0, -1], [-t, 0, 1]]
+    F = [[0, 11, 5], [0, 5, 1], [0, 1, 7], [0, 7, 10], [0, 10, 11], [1, 5, 9], [5, 11, 4], [11, 10, 2], [10, 7, 6],
+         [7, 1, 8], [3, 9, 4], [3, 4, 2], [3, 2, 6], [3, 6, 8], [3, 8, 9], [4, 9, 5], [2, 4, 11], [6, 2, 10],
+         [8, 6, 7], [9, 8, 1]]
+    V = [list(np.array(v) / np.linalg.norm(v)) for v in V]
+    for _ in range(subdivisions):
+        mid = {}
+
+        def m(a, b):
+            key = (min(a, b), max(a, b))
+            if key not in mid:
+                p = np.array(V[a]) + np.array(V[b])
+                V.append(list(p / np.linalg.norm(p)))
+                mid[key] = len(V) - 1
+            return mid[key]
+        F = [f for a, b, c in F for f in ([a, m(a, b), m(c, a)], [b, m(b, c), m(a, b)], [c, m(c, a), m(b, c)],
+                                          [m(a, b), m(b, c), m(c, a)])]
+    X = R * np.array(V)
+    F = np.array(F, np.int64)
+    c = np.cross(X[F[:, 1]] - X[F[:, 0]], X[F[:, 2]] - X[F[:, 0]])
+    flip = np.einsum("ij,ij->i", c, X[F].mean(axis=1)) < 0
+    F[flip] = F[flip][:, [0, 2, 1]]
+    e = np.unique(np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1), axis=0)
+    return Mesh(nodes=X, edges=e, triangles=F)

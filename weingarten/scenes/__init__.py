@@ -1,0 +1,231 @@
+"""The paper's scenes: each builds a net, relaxes it and holds the result to a closed form.
+
+A :class:`Scene` names the figure (or special case) it reproduces, declares its parameters
+(``--set name=value`` on the command line), builds a :class:`Setup` (the Net to relax plus what the
+oracle needs: the generated mesh, exact solutions, parameter steps) and measures the relaxed result
+against its oracle, returning :class:`Check` rows (measured value, limit, pass/fail, the oracle it is
+held to) and per-node / per-cell fields for output files and pictures.
+
+    from weingarten import scenes
+    run = scenes.run("catenoid", n_around=48)
+    print(run.table())
+
+Scenes that need no relaxation (``tchebychev-diagonals``: nets built by integrating the closed forms)
+return ``result = None``.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Callable
+
+import numpy as np
+
+from ..net import Net
+from ..nets import Mesh
+
+
+@dataclass(frozen=True)
+class Param:
+    default: float | int | str
+    doc: str
+
+    def parse(self, text):
+        if isinstance(self.default, bool):
+            return str(text).lower() in ("1", "true", "yes")
+        if isinstance(self.default, int):
+            return int(text)
+        if isinstance(self.default, float):
+            return float(text)
+        return str(text)
+
+
+@dataclass
+class Check:
+    name: str
+    value: float
+    limit: float
+    oracle: str
+    kind: str = "max"        # 'max': value <= limit; 'min': value >= limit; 'range': limit = (lo, hi)
+    ok: bool = field(init=False)
+
+    def __post_init__(self):
+        v = float(self.value)
+        if self.kind == "max":
+            self.ok = bool(np.isfinite(v) and v <= self.limit)
+        elif self.kind == "min":
+            self.ok = bool(np.isfinite(v) and v >= self.limit)
+        else:
+            lo, hi = self.limit
+            self.ok = bool(np.isfinite(v) and lo <= v <= hi)
+
+    def as_dict(self):
+        lim = list(self.limit) if isinstance(self.limit, tuple) else self.limit
+        return {"name": self.name, "value": float(self.value), "limit": lim, "kind": self.kind, "ok": self.ok,
+                "oracle": self.oracle}
+
+
+@dataclass
+class Setup:
+    net: Net | None
+    mesh: Mesh
+    data: dict = field(default_factory=dict)
+
+
+@dataclass
+class Scene:
+    name: str
+    figure: str
+    summary: str
+    params: dict
+    build: Callable
+    check: Callable
+    relax_options: dict = field(default_factory=dict)
+    oracle: str = ""
+
+    def resolve(self, overrides=None) -> dict:
+        p = {k: v.default for k, v in self.params.items()}
+        for k, v in (overrides or {}).items():
+            if k not in self.params:
+                raise ValueError(f"scene {self.name!r} has no parameter {k!r}; it has: {', '.join(self.params)}")
+            p[k] = self.params[k].parse(v) if isinstance(v, str) else type(self.params[k].default)(v)
+        return p
+
+
+@dataclass
+class SceneRun:
+    scene: Scene
+    params: dict
+    setup: Setup
+    result: object
+    checks: list
+    fields: dict
+    seconds: float
+
+    @property
+    def ok(self) -> bool:
+        return all(c.ok for c in self.checks) and (self.result is None or self.result.converged)
+
+    @property
+    def nodes(self):
+        return self.result.nodes if self.result is not None else self.setup.mesh.nodes
+
+    def table(self) -> str:
+        rows = [f"scene {self.scene.name} ({self.scene.figure}) "
+                + ", ".join(f"{k}={v}" for k, v in self.params.items())]
+        if self.result is not None:
+            rows.append("  " + self.result.summary())
+        for c in self.checks:
+            lim = f"[{c.limit[0]:.3g}, {c.limit[1]:.3g}]" if c.kind == "range" else \
+                f"{'<=' if c.kind == 'max' else '>='} {c.limit:.3g}"
+            rows.append(f"  {'ok  ' if c.ok else 'FAIL'} {c.name:38s} {c.value:11.4g} {lim:18s} {c.oracle}")
+        return "\n".join(rows)
+
+    def as_dict(self) -> dict:
+        d = {"scene": self.scene.name, "figure": self.scene.figure, "params": self.params, "ok": self.ok,
+             "seconds": self.seconds, "checks": [c.as_dict() for c in self.checks]}
+        if self.result is not None:
+            r = self.result
+            d["relax"] = {"converged": r.converged, "reason": r.reason, "iterations": r.iterations,
+                          "seconds": r.seconds, "residual": r.residual, "worst_node": r.worst_node}
+        return d
+
+
+REGISTRY: dict[str, Scene] = {}
+
+
+def register(scene: Scene) -> Scene:
+    if scene.name in REGISTRY:
+        raise ValueError(f"scene {scene.name!r} registered twice")
+    REGISTRY[scene.name] = scene
+    return scene
+
+
+def _load():
+    from . import catenoid, gabriel, films  # noqa: F401  (register)
+
+
+def get(name: str) -> Scene:
+    _load()
+    if name not in REGISTRY:
+        raise ValueError(f"unknown scene {name!r}; the scenes are: {', '.join(sorted(REGISTRY))}")
+    return REGISTRY[name]
+
+
+def names() -> list[str]:
+    _load()
+    return list(REGISTRY)
+
+
+def run(name: str, relax_options: dict | None = None, **overrides) -> SceneRun:
+    """Build, relax and measure one scene; overrides are scene parameters (see ``get(name).params``)."""
+    from ..solve import relax
+    sc = get(name)
+    p = sc.resolve(overrides)
+    t0 = time.perf_counter()
+    setup = sc.build(p)
+    result = None
+    if setup.net is not None:
+        opts = dict(sc.relax_options)
+        opts.update(relax_options or {})
+        opts.update(setup.data.get("relax_options", {}))
+        result = relax(setup.net, **opts)
+    checks, fields = sc.check(setup, result, p)
+    return SceneRun(sc, p, setup, result, checks, fields, time.perf_counter() - t0)
+
+
+def observed_order(h, err) -> float:
+    """Slope of log err against log h (least squares): the observed order of convergence."""
+    h, err = np.log(np.asarray(h, float)), np.log(np.asarray(err, float))
+    return float(np.polyfit(h, err, 1)[0])
+
+
+def _net_elements(run: SceneRun):
+    net = run.setup.net
+    springs = net.springs if net is not None else run.setup.mesh.edges
+    tris = net.triangles if net is not None and len(net.triangles) else run.setup.mesh.triangles
+    return springs, tris
+
+
+def write(run: SceneRun, path):
+    """Write a scene run to path (.json, .obj, .vtu): the relaxed nodes, the elements and the measured fields."""
+    from .. import output
+    springs, tris = _net_elements(run)
+    node = dict(run.fields.get("node", {}))
+    cell = {k: v for k, v in run.fields.get("cell", {}).items() if len(v) == len(tris)}
+    if run.result is not None:
+        node.setdefault("residual", np.linalg.norm(run.result.residuals, axis=1))
+        doc = output.result_dict(run.result, run.setup.net)
+    else:
+        doc = {"format": "weingarten-result", "version": 1}
+    doc["scene"] = run.as_dict()
+    return output.write(path, run.nodes, springs, tris, node, cell, doc)
+
+
+def trajectories(run: SceneRun, n_seeds: int = 24):
+    """Principal-stress trajectories (the major principal direction of each triangle's homogenised stress)
+    traced from n_seeds triangles spread over the net."""
+    from ..measure import principal, trace_lines, triangle_stress
+    springs, tris = _net_elements(run)
+    if not len(tris):
+        return []
+    net = run.setup.net
+    X = run.nodes
+    q = net.q if net is not None and len(net.springs) else None
+    sig = triangle_stress(X, tris, springs if q is not None else None, q)
+    vals, vecs = principal(sig)
+    seeds = np.linspace(0, len(tris) - 1, n_seeds).astype(int)
+    return trace_lines(X, tris, vecs[:, 0], seeds, max_steps=4 * int(np.sqrt(len(tris))) + 50)
+
+
+def picture(run: SceneRun, path, field: str | None = None, lines: bool = True):
+    """A picture of the relaxed scene (PNG and SVG) coloured by a measured field."""
+    from ..plot import picture as _pic
+    springs, tris = _net_elements(run)
+    fields = {**run.fields.get("cell", {}), **run.fields.get("node", {})}
+    if field is None and fields:
+        field = next(iter(fields))
+    f = fields.get(field) if field else None
+    tl = trajectories(run) if lines and len(springs) else []
+    return _pic(path, run.nodes, springs if len(springs) < 20000 else None, tris, f, field or "", tl,
+                title=f"{run.scene.name}: {run.scene.figure}")

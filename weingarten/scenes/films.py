@@ -1,0 +1,126 @@
+"""Soap-film scenes.
+
+``soap-weight``: a soap film of weight w (N/m^2, downwards) hanging from a horizontal ring of radius a;
+its isotropic stress follows T(z) = T0 + integral of w dz = T0 + w (z - z0) (tangential equilibrium,
+closed form soap_T) and its normal equilibrium is 2TH = w n.k (H from derivations' convention, n the
+upward film normal), measured at interior nodes with the quadric-fit curvature.
+
+``weingarten-sphere`` (Appendix D): a closed film of triangles (stress T) and folds (tension S theta)
+enclosing a prescribed volume V0 = 4/3 pi R0^3; the pressure is the volume's Lagrange multiplier.  The
+relaxed surface is a sphere whose radius and pressure satisfy 2TH + 2SK + p = 0, i.e.
+p = 2T/R - 2S/R^2 (closed form sphere_pressure, outward normal: H = -1/R, K = 1/R^2)."""
+from __future__ import annotations
+
+import numpy as np
+
+from .._generated.closed_forms import soap_T, sphere_pressure
+from ..kernels.folds import folds_from_triangles
+from ..measure import curvature, vertex_normals
+from ..net import Net, StressLaw
+from ..nets import disk_film, icosphere
+from . import Check, Param, Scene, Setup, register
+
+
+def soap_weight_sag(a, T0, w, rtol=1e-13):
+    """Height z_c (m) of the lowest point of the axisymmetric film of weight w hanging from a ring of
+    radius a at z = 0, the independent oracle of ``soap-weight``: the meridian (r(s), z(s), psi(s)) by arc
+    length from the centre solves r' = cos psi, z' = sin psi, T (psi' + sin psi / r) = w cos psi
+    (2TH = w n.k for a surface of revolution) with T = T0 + w z, psi'(0) = w/(2 T(z_c)); z_c is shot for
+    (scipy DOP853 at rtol 1e-13, brentq) so that z = 0 where r = a."""
+    from scipy.integrate import solve_ivp
+    from scipy.optimize import brentq
+
+    def rhs(s, y):
+        r, z, psi = y
+        return [np.cos(psi), np.sin(psi), w * np.cos(psi) / (T0 + w * z) - np.sin(psi) / r]
+
+    def shoot(zc):
+        k0, s0 = w / (2 * (T0 + w * zc)), 1e-7 * a
+        hit = lambda s, y: y[0] - a          # noqa: E731
+        hit.terminal = True
+        sol = solve_ivp(rhs, [s0, 10 * a], [s0, zc + 0.5 * k0 * s0 ** 2, k0 * s0], rtol=rtol, atol=1e-15 * a,
+                        events=hit, method="DOP853")
+        return sol.y_events[0][0][1]
+    lo = -0.999 * T0 / w if w > 0 else -a
+    return brentq(shoot, max(lo, -a), 0.0, xtol=1e-15 * a)
+
+
+def _build_soap(p):
+    m = disk_film(p["rings"], p["a"])
+    net = Net(nodes=m.nodes.copy(), triangles=m.triangles, triangle_weight=p["w"],
+              stress_law=StressLaw("own-weight", T0=p["T0"], w=p["w"], z0=0.0))
+    r = np.linalg.norm(m.nodes[:, :2], axis=1)
+    net.nodes[:, 2] = -0.05 * p["a"] * (1 - (r / p["a"]) ** 2)        # start off the plane
+    net.fix(m.boundary)
+    return Setup(net, m, {})
+
+
+def _check_soap(setup, result, p):
+    m = setup.mesh
+    X = result.nodes
+    c = curvature(X, m.triangles)
+    n = vertex_normals(X, m.triangles)          # counter-clockwise triangles: upward normal
+    T = soap_T(X[:, 2], p["T0"], p["w"], 0.0)
+    r = np.linalg.norm(m.nodes[:, :2], axis=1)
+    inner = r < p["a"] * (1 - 2.5 / p["rings"])       # the quadric fit is one-sided within two rings of the edge
+    res = 2 * T * c["H"] - p["w"] * n[:, 2]
+    Tc = soap_T(X[m.triangles][:, :, 2].mean(axis=1), p["T0"], p["w"], 0.0)
+    zc = soap_weight_sag(p["a"], p["T0"], p["w"])
+    checks = [
+        Check("|z_centre - z_c(ODE)| / a", abs(X[0, 2] - zc) / p["a"], 1e-3 / p["rings"] ** 2,
+              "axisymmetric 2TH = w n.k, T = T0 + w z, shot to 1e-13 (soap_weight_sag); O(h^2)"),
+        Check("max |T_t - T(z_t)| / T0", float(np.abs(result.triangle_stress - Tc).max()) / p["T0"], 1e-12,
+              "T(z) = T0 + w (z - z0) at the centroid (soap_T), re-evaluated as the nodes move"),
+        Check("max |2TH - w n.k| / w (interior)", float(np.nanmax(np.abs(res[inner]))) / p["w"], 0.1,
+              "normal equilibrium 2TH = w n.k at the nodes (quadric-fit H)"),
+        Check("sag / a", float(-X[:, 2].min()) / p["a"], 1e-3, "the film does hang (the test is not vacuous)", kind="min"),
+    ]
+    return checks, {"node": {"H": c["H"], "residual_2TH_wnk": np.where(inner, res, np.nan), "T": T}}
+
+
+register(Scene("soap-weight", "soap film under its own weight (T(z) = T0 + integral w dz)",
+               "a soap film hanging from a ring under its own weight",
+               {"rings": Param(8, "rings of the triangulated disk (6 k nodes on ring k)"),
+                "a": Param(1.0, "ring radius (m)"), "T0": Param(1.0, "stress at the ring height z0 = 0 (N/m)"),
+                "w": Param(0.5, "weight per unit area (N/m^2)")},
+               _build_soap, _check_soap, {"tol": 1e-11}, oracle="T = T0 + w z; 2TH = w n.k"))
+
+
+def _build_sphere(p):
+    m = icosphere(p["subdivisions"], p["R0"])
+    V0 = 4.0 / 3.0 * np.pi * p["R0"] ** 3
+    rng = np.random.default_rng(p["seed"])
+    start = m.nodes * (1.0 + 0.05 * rng.random((len(m.nodes), 1)))     # up to 5 % off the sphere, inflated
+    net = Net(nodes=start, triangles=m.triangles, triangle_stress=p["T"])
+    if p["S"]:
+        f = folds_from_triangles(m.triangles)
+        net.folds, net.fold_S = f, np.full(len(f), p["S"])
+    net.fix(0)
+    net.enclose_volume(target=V0)
+    return Setup(net, m, {"V0": V0, "relax_options": {"stall_window": 20000}})
+
+
+def _check_sphere(setup, result, p):
+    from ..kernels.constraints import volume_ref
+    X = result.nodes
+    c = X.mean(axis=0)
+    rad = np.linalg.norm(X - c, axis=1)
+    R = rad.mean()
+    pt = sphere_pressure(R, p["T"], p["S"])
+    V = volume_ref(X, setup.mesh.triangles)
+    checks = [
+        Check("|V - V0| / V0", abs(V - setup.data["V0"]) / setup.data["V0"], 1e-10, "the prescribed volume (constraint)"),
+        Check("|p - (2T/R - 2S/R^2)| / p", abs(result.pressure - pt) / abs(pt), 0.1 / 4 ** (p["subdivisions"] - 1),
+              "2TH + 2SK + p = 0 on a sphere (D4, sphere_pressure); O(h^2)"),
+        Check("(max - min radius) / R", float(rad.max() - rad.min()) / R, 0.05, "a sphere"),
+    ]
+    return checks, {"node": {"radius_error": rad - R}}
+
+
+register(Scene("weingarten-sphere", "Appendix D: 2TH + 2SK + p = 0, closed surface at prescribed volume",
+               "triangles (T) and folds (S) enclosing a prescribed volume relax to a sphere",
+               {"subdivisions": Param(2, "icosphere subdivisions (1, 2; from 3 the pure film mesh degenerates)"),
+                "R0": Param(1.0, "radius of the sphere of the prescribed volume (m)"),
+                "T": Param(1.0, "isotropic stress (N/m)"), "S": Param(0.05, "fold tension coefficient (N)"),
+                "seed": Param(1, "random start")},
+               _build_sphere, _check_sphere, {"tol": 1e-10}, oracle="2TH + 2SK + p = 0"))
