@@ -9,7 +9,8 @@ from weingarten import measure, nets, scenes
 from weingarten.cli import main
 
 
-@pytest.mark.parametrize("name", ["catenoid", "cone", "gabriel", "soap-weight", "weingarten-sphere"])
+@pytest.mark.parametrize("name", ["catenoid", "cone", "gabriel", "soap-weight", "weingarten-sphere",
+                                  "tchebychev-diagonals", "asymptotic-minimal", "principal-minimal"])
 def test_scene_meets_its_oracle(name):
     run = scenes.run(name)
     assert run.result is None or run.result.converged, run.result.summary()
@@ -177,3 +178,40 @@ def test_pure_own_weight_film_masses_use_the_current_stress():
     evaluated in the force pass) and the run diverged at iteration 9."""
     run = scenes.run("soap-weight", rings=4)
     assert run.result.converged and run.result.iterations < 5000, run.result.summary()
+
+
+@pytest.mark.parametrize("name", ["asymptotic-minimal", "principal-minimal"])
+def test_minimal_scenes_on_enneper_are_exact_and_second_order(name):
+    """Enneper's surface in curvature-line coordinates is a harmonic cubic: the spring grid relaxes onto it
+    exactly; the measured H (estimator error only) then falls at second order."""
+    hs, eh = [], []
+    for n in (21, 41, 81):
+        run = scenes.run(name, n=n, frame="enneper")
+        assert run.ok, run.table()
+        hs.append(run.setup.data["h"])
+        eh.append(run.checks[3].value)
+    assert 1.7 < scenes.observed_order(hs, eh) < 2.3, eh
+
+
+@pytest.mark.parametrize("name", ["asymptotic-minimal", "principal-minimal"])
+def test_minimal_scenes_with_cables_converge_under_refinement(name):
+    """The cable frames of Figures 13 and 15: a12, a11 - a22 and H in the central region fall under
+    refinement; the observed orders (0.4-0.9) are below the 2 of a smooth problem (the fixed corners)."""
+    hs, errs = [], []
+    for n in (21, 41, 81):
+        run = scenes.run(name, n=n)
+        assert run.ok, run.table()
+        hs.append(run.setup.data["h"])
+        errs.append([c.value for c in run.checks[:3]])
+    errs = np.array(errs)
+    for k in range(3):
+        assert np.all(np.diff(errs[:, k]) < 0), errs
+        assert scenes.observed_order(hs, errs[:, k]) > 0.3, errs
+
+
+def test_tchebychev_diagonals_errors_fall_at_second_order():
+    a = scenes.run("tchebychev-diagonals", n=21)
+    b = scenes.run("tchebychev-diagonals", n=41)
+    for ca, cb in zip(a.checks, b.checks):
+        if "closed form" in ca.name or "kappa_diag" in ca.name:
+            assert ca.value / cb.value > 3.0, (ca.name, ca.value, cb.value)   # h halves: a factor ~4

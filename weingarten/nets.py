@@ -130,7 +130,7 @@ def quad_grid(n1: int, n2: int, extent=((-1.0, 1.0), (-1.0, 1.0)), holes=(), rot
         keep &= ~np.asarray(hole(nodes[:, 0], nodes[:, 1]), bool)
     nodes, edges, quads, tris, uv, family = _compact(nodes, keep, edges, quads, tris, uv, family)
     # drop springs that belong to no cell (dangling after a hole is cut)
-    if len(quads):
+    if len(quads) and len(holes):
         qe = np.sort(np.concatenate([quads[:, [a, (a + 1) % 4]] for a in range(4)]), axis=1)
         qset = {tuple(r) for r in qe}
         ok = np.array([tuple(r) in qset for r in np.sort(edges, axis=1)])
@@ -140,6 +140,10 @@ def quad_grid(n1: int, n2: int, extent=((-1.0, 1.0), (-1.0, 1.0)), holes=(), rot
         if not used.all():
             nodes, edges, quads, tris, uv, family = _compact(nodes, used, edges, quads, tris, uv, family)
     boundary = _boundary_from_edges(len(nodes), edges, quads) if len(quads) else np.arange(len(nodes))
+    span = max(x1 - x0, y1 - y0)
+    on_side = ((np.abs(nodes[:, 0] - x0) < 1e-9 * span) | (np.abs(nodes[:, 0] - x1) < 1e-9 * span)
+               | (np.abs(nodes[:, 1] - y0) < 1e-9 * span) | (np.abs(nodes[:, 1] - y1) < 1e-9 * span))
+    boundary = np.union1d(boundary, np.flatnonzero(on_side)).astype(np.int64)
     return Mesh(nodes=nodes, edges=edges, triangles=tris, quads=quads, boundary=boundary, uv=uv, family=family)
 
 

@@ -142,7 +142,7 @@ def register(scene: Scene) -> Scene:
 
 
 def _load():
-    from . import catenoid, gabriel, films  # noqa: F401  (register)
+    from . import catenoid, gabriel, films, tchebychev, minimal  # noqa: F401  (register)
 
 
 def get(name: str) -> Scene:
@@ -182,7 +182,7 @@ def observed_order(h, err) -> float:
 
 def _net_elements(run: SceneRun):
     net = run.setup.net
-    springs = net.springs if net is not None else run.setup.mesh.edges
+    springs = np.concatenate([net.springs, net.cables, net.bars]) if net is not None else run.setup.mesh.edges
     tris = net.triangles if net is not None and len(net.triangles) else run.setup.mesh.triangles
     return springs, tris
 
@@ -212,7 +212,9 @@ def trajectories(run: SceneRun, n_seeds: int = 24):
     net = run.setup.net
     X = run.nodes
     q = net.q if net is not None and len(net.springs) else None
-    sig = triangle_stress(X, tris, springs if q is not None else None, q)
+    sig = triangle_stress(X, tris, net.springs if q is not None else None, q,
+                          T=run.result.triangle_stress if run.result is not None and len(net.triangles) == len(tris)
+                          and len(net.triangles) else None)
     vals, vecs = principal(sig)
     seeds = np.linspace(0, len(tris) - 1, n_seeds).astype(int)
     return trace_lines(X, tris, vecs[:, 0], seeds, max_steps=4 * int(np.sqrt(len(tris))) + 50)
