@@ -14,7 +14,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._generated.closed_forms import radial_D, radial_radius
+from .._generated.closed_forms import radial_D, radial_radius, rhombus_shear
+from ..nets import Mesh
 from ..measure import curvature, quad_metric
 from ..nets import ring_net
 from . import Check, Param, Scene, Setup, register
@@ -109,3 +110,102 @@ register(Scene("cone", "radial solution of (8), cone-like peak (U = 0)",
                {**PARAMS, "U": Param(0.0, PARAMS["U"].doc), "W": Param(1.0, PARAMS["W"].doc),
                 "n_along": Param(16, "rings (even: no ring at the peak theta2 = 0)")},
                build, check, OPTS, oracle="(8), (9)"))
+
+
+# --- rhombi (Figure 14) -----------------------------------------------------------------------------
+
+def _build_rhombi(p):
+    """Springs along the diagonals theta1 +- theta2 of the radial solution of (8) (equal spacings h, equal q):
+    a rhombus net of (10).  Nodes (k, j) with k + j even, theta1 = k h, theta2 = (j - (J - 1)/2) h."""
+    N, J = p["n_around"], p["n_along"]
+    if N % 2 or N < 8 or J < 4:
+        raise ValueError("rhombi: n_around must be even and >= 8, n_along >= 4")
+    h = 2 * np.pi / N
+    K, Jj = np.meshgrid(np.arange(N), np.arange(J), indexing="ij")
+    on = (K + Jj) % 2 == 0
+    idx = -np.ones((N, J), np.int64)
+    idx[on] = np.arange(int(on.sum()))
+    k, j = K[on], Jj[on]
+    t1, t2 = k * h, (j - (J - 1) / 2) * h
+    e = []
+    for dk, fam in ((1, 0), (-1, 1)):
+        a = idx[K[on], Jj[on]]
+        kk, jj = (K[on] + dk) % N, Jj[on] + 1
+        ok = jj < J
+        e.append((np.stack([a[ok], idx[kk[ok], jj[ok]]], 1), np.full(int(ok.sum()), fam)))
+    edges = np.concatenate([x for x, _ in e])
+    family = np.concatenate([f for _, f in e])
+    # exact discrete solution: r_{j+1} + r_{j-1} = 2 r_j / cos h
+    mu = np.arccosh(1.0 / np.cos(h))
+    s = np.arange(J) - (J - 1) / 2
+    tm = (J - 1) / 2 * h
+    r0, r1 = radial_radius(-tm, p["U"], p["W"]), radial_radius(tm, p["U"], p["W"])
+    M = np.array([[np.cosh(mu * s[0]), np.sinh(mu * s[0])], [np.cosh(mu * s[-1]), np.sinh(mu * s[-1])]])
+    al, be = np.linalg.solve(M, [r0, r1])
+    R = al * np.cosh(mu * s) + be * np.sinh(mu * s)
+    exact = np.stack([R[j] * np.cos(t1), R[j] * np.sin(t1), p["V"] * t2], 1)
+    rc = np.array([radial_radius(t, p["U"], p["W"]) for t in t2])
+    continuum = np.stack([rc * np.cos(t1), rc * np.sin(t1), p["V"] * t2], 1)
+    # cells: (k, j), (k+1, j+1), (k, j+2), (k-1, j+1)
+    quads = []
+    for a, (kk, jj) in enumerate(zip(k, j)):
+        if jj + 2 < J:
+            quads.append([idx[kk, jj], idx[(kk + 1) % N, jj + 1], idx[kk, jj + 2], idx[(kk - 1) % N, jj + 1]])
+    quads = np.array(quads, np.int64)
+    boundary = np.flatnonzero((j == 0) | (j == J - 1))
+    mesh = Mesh(nodes=continuum, edges=edges, quads=quads,
+                triangles=np.concatenate([quads[:, [0, 1, 2]], quads[:, [0, 2, 3]]]), boundary=boundary,
+                uv=np.stack([t1, t2], 1), family=family)
+    net = mesh.spring_net(p["q"])
+    start = continuum.copy()
+    inner = np.ones(len(start), bool)
+    inner[boundary] = False
+    start[inner, :2] *= 1.2
+    net.nodes[:] = start
+    net.fix(boundary)
+    return Setup(net, mesh, {"exact": exact, "continuum": continuum, "h": h, "j": j})
+
+
+def _check_rhombi(setup, result, p):
+    d, m = setup.data, setup.mesh
+    X = result.nodes
+    size = float(np.abs(d["continuum"]).max())
+    met = quad_metric(X, m.quads, 1.0, 1.0)          # per lattice step: a11 = l^2 of the cell's rhombus
+    Drh = 0.5 * (met["d02"] ** 2 - met["d13"] ** 2)  # half the difference of the squared diagonals (10)
+    h = d["h"]
+    # continuum: the steps h (r_1 + r_2) and h (r_2 - r_1) of the radial net give a12 = h^2 (a22 - a11) = -2 h^2 radial_D
+    a12c = -2 * h * h * radial_D(p["U"], p["V"], p["W"])
+    L = result.spring_lengths
+    cosl = met["a12"] / np.sqrt(met["a11"] * met["a22"])
+    l = np.sqrt(met["a11"])
+    shear_measured = p["q"] * l * cosl
+    shear_11 = rhombus_shear(p["q"], Drh, l)
+    checks = [
+        Check("|x - exact discrete| / size", float(np.abs(X - d["exact"]).max()) / size, 1e-8,
+              "exact solution of the discrete equations (r_{j+1} + r_{j-1} = 2 r_j / cos h)"),
+        Check("|x - continuum (8)| / size", float(np.abs(X - d["continuum"]).max()) / size, 0.2 * h * h,
+              "radial solution of (8) (O(h^2))"),
+        Check("max |a11 - a22| / a11", float(np.abs(met["a11"] - met["a22"]).max() / met["a11"].mean()), 0.5 * h * h,
+              "(10): a11 = a22 = l^2 (rhombi)"),
+        Check("max |a12 - D/2| / |D/2|, D from the diagonals", float(np.abs(met["a12"] - Drh / 2).max() / abs(Drh).mean() * 2),
+              1e-9, "(10) corrected: a12 = D/2 with D half the difference of the squared diagonals"),
+        Check("spread of a12 / |a12|", float(np.ptp(met["a12"]) / abs(met["a12"]).mean()), 5.0 * h * h,
+              "(10): a12 = D/2 constant over the net"),
+        Check("max |a12 + 2 h^2 D(8)| / |a12|", float(np.abs(met["a12"] - a12c).max() / abs(a12c)), 10.0 * h * h,
+              "(10) from (9) by the diagonals: a12 = h^2 (a22 - a11) of the radial net = -2 h^2 radial_D"),
+        Check("max |q l cos(lambda) - kD/(2l)| / (q l)", float(np.abs(shear_measured - shear_11).max() / (p["q"] * l).mean()),
+              0.5 * h * h, "(11): the shear force on a boundary parallel to the rhombi, f cos(lambda) = kD/(2l) "
+              "(rhombus_shear), with D of (10) from the diagonals"),
+        Check("max |spring length - l| / l", float(abs(np.ptp(L)) / L.mean()), 1e-3, "the spring lengths do vary "
+              "over the net (a11 = a22 = l^2 is not constant)", kind="min"),
+    ]
+    return checks, {"node": {"error": np.linalg.norm(X - d["continuum"], axis=1)}, "cell": {}}
+
+
+register(Scene("rhombi", "Figure 14", "springs along the diagonals of the radial net of (8): rhombi with a11 = a22 "
+               "and a12 = D/2 constant", {
+                   "U": Param(1.0, PARAMS["U"].doc), "V": Param(0.8, PARAMS["V"].doc), "W": Param(0.0, PARAMS["W"].doc),
+                   "n_around": Param(48, "lattice columns around (even; nodes on every other lattice point)"),
+                   "n_along": Param(17, "lattice rows along; theta2 spacing = the angular spacing 2 pi / n_around"),
+                   "q": Param(1.0, "tension coefficient of both spring families (N/m)")},
+               _build_rhombi, _check_rhombi, OPTS, oracle="(10), (11)"))

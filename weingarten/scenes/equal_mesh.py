@@ -1,0 +1,109 @@
+"""``equal-mesh``: a hanging equal-mesh (Tchebychev) net held by length constraints (bars of length L0
+whose tensions are Lagrange multipliers: 'if a cable is too long we increase the tension').
+
+The net of (n_x + 1) x (m + 1) nodes hangs under nodal loads P = w L0^2 between two horizontal support
+lines a span S apart (y = 0 and y = S, z = 0), its two end arches fixed on the exact solution: a
+cylindrical vault whose every cross-section is the discrete catenary of m equal links of length L0 under
+equal loads P.  That chain has a constant horizontal tension H and link k carries the vertical force
+V_k = V_0 - k P, V_0 = (m - 1) P / 2, so its link directions are
+(H, -V_k)/sqrt(H^2 + V_k^2); H solves sum_k L0 H / sqrt(H^2 + V_k^2) = S (mpmath, 50 digits): the
+independent oracle.  The theta1 links (along x) are horizontal and straight; between the fixed arches
+each row can only carry a constant self-stress; the net's cells are
+squares of side L0 (a Tchebychev net, sqrt(a11) = sqrt(a22) = L0) and each family carries force only
+along itself (sigma^12 = 0 in the net's coordinates)."""
+from __future__ import annotations
+
+import mpmath as mp
+import numpy as np
+
+from ..measure import quad_metric
+from ..net import Net
+from ..nets import quad_grid
+from . import Check, Param, Scene, Setup, register
+
+
+def discrete_catenary(m, L0, S, P, dps=50):
+    """(y, z) of the m + 1 nodes of a chain of m links of length L0 between (0, 0) and (S, 0) under loads P
+    at its m - 1 interior nodes, and the horizontal tension H (N); mpmath at dps digits."""
+    if not 0 < S < m * L0:
+        raise ValueError(f"equal-mesh: the span S = {S} m must be shorter than the chain m L0 = {m * L0} m")
+    with mp.workdps(dps):
+        L0m, Sm, Pm = mp.mpf(L0), mp.mpf(S), mp.mpf(P)
+        V = [Pm * (m - 1) / 2 - k * Pm for k in range(m)]
+
+        def span(H):
+            return mp.fsum(L0m * H / mp.sqrt(H * H + v * v) for v in V) - Sm
+        lo, hi = mp.mpf(10) ** -30 * Pm, Pm * m * m
+        H = mp.findroot(span, (lo, hi), solver="anderson")
+        y, z = [mp.mpf(0)], [mp.mpf(0)]
+        for v in V:
+            c = mp.sqrt(H * H + v * v)
+            y.append(y[-1] + L0m * H / c)
+            z.append(z[-1] - L0m * v / c)
+        return np.array([float(t) for t in y]), np.array([float(t) for t in z]), float(H)
+
+
+PARAMS = {
+    "n_x": Param(10, "links along the vault (x)"),
+    "m": Param(16, "links across the span (y)"),
+    "L0": Param(0.1, "link length (m)"),
+    "span_ratio": Param(0.7, "span S / (m L0)"),
+    "w": Param(10.0, "weight per unit area (N/m^2): nodal load P = w L0^2"),
+}
+
+
+def build(p):
+    nx, m, L0 = p["n_x"], p["m"], p["L0"]
+    S = p["span_ratio"] * m * L0
+    P = p["w"] * L0 * L0
+    y, z, H = discrete_catenary(m, L0, S, P)
+    mesh = quad_grid(nx + 1, m + 1, extent=((0.0, nx * L0), (0.0, m * L0)))
+    I = np.rint(mesh.nodes[:, 0] / L0).astype(int)
+    J = np.rint(mesh.nodes[:, 1] / L0).astype(int)
+    exact = np.stack([I * L0, y[J], z[J]], 1)
+    start = np.stack([I * L0, J * S / m, np.zeros(len(I))], 1)
+    ends = (I == 0) | (I == nx) | (J == 0) | (J == m)
+    start[ends] = exact[ends]
+    loads = np.zeros((len(I), 3))
+    loads[:, 2] = -P
+    net = Net(nodes=start, bars=mesh.edges, bar_length=L0, loads=loads, bar_stiffness=100.0 * P / L0)
+    net.fix(np.flatnonzero(ends))
+    return Setup(net, mesh, {"exact": exact, "H": H, "S": S, "P": P, "fam": mesh.family})
+
+
+def check(setup, result, p):
+    d, m = setup.data, setup.mesh
+    X = result.nodes
+    L0 = p["L0"]
+    met = quad_metric(X, m.quads)
+    t = result.bar_forces
+    fam = d["fam"]
+    free = ~setup.net.fixed.all(axis=1)
+    act = free[m.edges].any(axis=1)           # bars with a free end (fixed-fixed bars keep t = 0)
+    ys = act & (fam == 1)
+    Hmeas = np.abs(X[m.edges[ys, 1], 1] - X[m.edges[ys, 0], 1]) / L0 * t[ys]
+    xs = act & (fam == 0)
+    row = np.rint(m.nodes[m.edges[xs, 0], 1] / L0).astype(int)
+    tx = t[xs]
+    row_spread = max(float(np.ptp(tx[row == r])) for r in np.unique(row))
+    span = np.ptp(m.nodes[:, 1])
+    checks = [
+        Check("max |x - discrete catenary| / span", float(np.abs(X - d["exact"]).max()) / span, 1e-8,
+              "the exact discrete catenary of equal links under equal loads (mpmath, 50 digits)"),
+        Check("max |L - L0| / L0", float(np.abs(result.bar_lengths - L0).max()) / L0, 1e-8,
+              "the length constraints: sqrt(a11) = sqrt(a22) = L0 (a Tchebychev net)"),
+        Check("max |a12| / L0^2 (x links square to the y links)", float(np.abs(met["a12"]).max()) / L0 ** 2, 1e-7,
+              "the cells are squares of side L0"),
+        Check("max |H_link - H| / H", float(np.abs(Hmeas - d["H"]).max()) / d["H"], 1e-7,
+              "the chain's constant horizontal tension H (the multipliers of the y links)"),
+        Check("max spread of t_x along a row / H", row_spread / d["H"], 1e-7,
+              "the x links (straight, horizontal) carry one force per row: a self-stress between the fixed arches, "
+              "no share of the load (sigma^12 = 0: each family carries force only along itself)"),
+        Check("min t_y / H", float(t[ys].min()) / d["H"], 0.99, "the hanging net is in tension", kind="min"),
+    ]
+    return checks, {"node": {"error": np.linalg.norm(X - d["exact"], axis=1)}, "cell": {}}
+
+
+register(Scene("equal-mesh", "equal mesh (Tchebychev) net by length constraints", "a hanging equal-mesh net held "
+               "by length constraints whose tensions are Lagrange multipliers", PARAMS, build, check,
+               {"tol": 1e-11}, oracle="sqrt(a11) = sqrt(a22) = L0, sigma^12 = 0, discrete catenary"))
