@@ -10,7 +10,7 @@ from weingarten.cli import main
 
 
 @pytest.mark.parametrize("name", ["catenoid", "cone", "gabriel", "soap-weight", "weingarten-sphere",
-                                  "tchebychev-diagonals", "asymptotic-minimal", "principal-minimal", "rhombi", "equal-mesh"])
+                                  "tchebychev-diagonals", "asymptotic-minimal", "principal-minimal", "rhombi", "equal-mesh", "cable-net"])
 def test_scene_meets_its_oracle(name):
     run = scenes.run(name)
     assert run.result is None or run.result.converged, run.result.summary()
