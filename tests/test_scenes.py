@@ -10,7 +10,7 @@ from weingarten.cli import main
 
 
 @pytest.mark.parametrize("name", ["catenoid", "cone", "gabriel", "soap-weight", "weingarten-sphere",
-                                  "tchebychev-diagonals", "asymptotic-minimal", "principal-minimal", "rhombi", "equal-mesh", "cable-net"])
+                                  "tchebychev-diagonals", "asymptotic-minimal", "principal-minimal", "rhombi", "equal-mesh", "cable-net", "hanging-shell"])
 def test_scene_meets_its_oracle(name):
     run = scenes.run(name)
     assert run.result is None or run.result.converged, run.result.summary()
@@ -215,3 +215,15 @@ def test_tchebychev_diagonals_errors_fall_at_second_order():
     for ca, cb in zip(a.checks, b.checks):
         if "closed form" in ca.name or "kappa_diag" in ca.name:
             assert ca.value / cb.value > 3.0, (ca.name, ca.value, cb.value)   # h halves: a factor ~4
+
+
+@pytest.mark.parametrize("openings,beta", [(0, 0.0), (4, 0.0), (4, 1.0)])
+def test_hanging_shell_variants(openings, beta):
+    """Two and four openings (the default has two), constant and position-dependent tension coefficients."""
+    run = scenes.run("hanging-shell", openings=openings, beta=beta)
+    assert run.ok, run.table()
+
+
+def test_cable_net_with_a_point_load_matches_the_direct_solve():
+    run = scenes.run("cable-net", load=0.5)
+    assert run.ok, run.table()

@@ -205,8 +205,8 @@ def direction_angle(d, e, normals=None):
     """Angle (rad, in [0, pi/2]) between tangent line fields d and e (c, 3) (sign-free)."""
     d = np.asarray(d, float)
     e = np.asarray(e, float)
-    c = np.abs(np.einsum("ij,ij->i", d, e)) / (np.linalg.norm(d, axis=1) * np.linalg.norm(e, axis=1))
-    return np.arccos(np.clip(c, 0.0, 1.0))
+    # atan2(|d x e|, |d . e|): accurate at both 0 and pi/2 (arccos of the cosine loses half the digits near 0)
+    return np.arctan2(np.linalg.norm(np.cross(d, e), axis=1), np.abs(np.einsum("ij,ij->i", d, e)))
 
 
 def trace_lines(X, tris, field, seeds, max_steps: int = 10000):

@@ -1,0 +1,100 @@
+"""``hanging-shell`` (Figures 1-5): the inverted hanging model of a shell with openings: zero-length
+springs (q, tension) plus soap-film triangles whose isotropic stress T(z) = T0 + w (z - z0) (compression
+below the supports, increasing downwards) carries the tangential part of the own weight w, (12).
+
+A square plan [-1, 1]^2 of springs, its outer edge fixed at z = 0, with 0, 2 or 4 circular openings whose
+rims are free (the rim springs act as edge cables); q constant or growing towards the edges,
+q = q0 (1 + beta (x^2 + y^2)).  Each triangle of the split quadrilaterals carries T(z) and the weight w.
+
+Oracles: the Newton reference (a sparse-Jacobian Newton solve from the numpy reference kernels) to 1e-9
+of the size; with T_isotropic|_a a^ab + p^b = 0 the springs must carry no tangential load of their own
+(sigma_springs^ab|_a = 0, (12)): the tangential part of the springs' resultant at interior nodes is a
+small fraction of the nodal weight; the total stress sigma_springs + T a^ab has the principal directions of the springs'
+stress alone (T is isotropic), so the springs set the principal-stress trajectories; and the net
+principal stresses stay tensile (the limit on the isotropic compression)."""
+from __future__ import annotations
+
+import numpy as np
+
+from ..measure import direction_angle, principal, triangle_stress, vertex_normals
+from ..net import Net, StressLaw
+from ..nets import quad_grid
+from . import Check, Param, Scene, Setup, register
+
+OPENINGS = {
+    0: [],
+    2: [(-0.45, 0.0, 0.22), (0.45, 0.0, 0.22)],
+    4: [(-0.45, -0.45, 0.2), (0.45, -0.45, 0.2), (-0.45, 0.45, 0.2), (0.45, 0.45, 0.2)],
+}
+
+PARAMS = {
+    "n": Param(25, "grid nodes per side of the plan [-1, 1]^2"),
+    "openings": Param(2, "0, 2 or 4 circular openings with free rims"),
+    "q": Param(1.0, "tension coefficient q0 (N/m)"),
+    "beta": Param(0.0, "q = q0 (1 + beta (x^2 + y^2)): 0 for constant tension coefficients"),
+    "w": Param(0.4, "own weight per unit area (N/m^2)"),
+    "T0": Param(0.0, "film stress at the support level z0 = 0 (N/m)"),
+}
+
+
+def build(p):
+    if p["openings"] not in OPENINGS:
+        raise ValueError(f"hanging-shell: openings must be 0, 2 or 4, got {p['openings']}")
+    holes = [lambda x, y, c=c: (x - c[0]) ** 2 + (y - c[1]) ** 2 < c[2] ** 2 for c in OPENINGS[p["openings"]]]
+    m = quad_grid(p["n"], p["n"], holes=holes)
+    X = m.nodes
+    outer = np.flatnonzero(np.max(np.abs(X[:, :2]), axis=1) > 1 - 1e-9)
+    mid = 0.5 * (X[m.edges[:, 0]] + X[m.edges[:, 1]])
+    q = p["q"] * (1 + p["beta"] * (mid[:, 0] ** 2 + mid[:, 1] ** 2))
+    start = X.copy()
+    start[:, 2] = -0.1 * (1 - X[:, 0] ** 2) * (1 - X[:, 1] ** 2)
+    net = Net(nodes=start, springs=m.edges, q=q, triangles=m.triangles, triangle_weight=p["w"],
+              stress_law=StressLaw("own-weight", T0=p["T0"], w=p["w"], z0=0.0))
+    net.fix(outer)
+    return Setup(net, m, {"outer": outer, "h": 2.0 / (p["n"] - 1), "q_edges": q})
+
+
+def check(setup, result, p):
+    from ..kernels.springs import spring_forces_ref
+    from ..newton import newton
+    m, d = setup.mesh, setup.data
+    X = result.nodes
+    rn = newton(setup.net, tol=1e-13)
+    size = float(np.ptp(X, axis=0).max())
+    sig_s = triangle_stress(X, m.triangles, m.edges, d["q_edges"])
+    sig = triangle_stress(X, m.triangles, m.edges, d["q_edges"], T=result.triangle_stress)
+    nrm = np.cross(X[m.triangles[:, 1]] - X[m.triangles[:, 0]], X[m.triangles[:, 2]] - X[m.triangles[:, 0]])
+    nrm /= np.linalg.norm(nrm, axis=1)[:, None]
+    vs, ds = principal(sig_s, nrm)
+    vt, dt = principal(sig, nrm)
+    distinct = np.abs(vs[:, 0] - vs[:, 1]) > 1e-3 * np.abs(vs).max()     # eigenvectors well conditioned
+    ang = direction_angle(ds[:, 0], dt[:, 0])
+    # tangential resultant of the springs alone at interior nodes (two rings in from any boundary)
+    fs = spring_forces_ref(X, m.edges, d["q_edges"])
+    N = vertex_normals(X, m.triangles)
+    ft = fs - np.einsum("ij,ij->i", fs, N)[:, None] * N
+    nb = np.zeros(len(X), bool)
+    nb[m.boundary] = True
+    for _ in range(2):
+        nb[m.edges[nb[m.edges].any(axis=1)].ravel()] = True
+    qh = float(np.mean(d["q_edges"])) * d["h"]
+    wA = p["w"] * d["h"] ** 2
+    checks = [
+        Check("max |x - Newton| / size", float(np.abs(X - rn.nodes).max()) / size if rn.converged else np.inf, 1e-9,
+              "the Newton reference (sparse Jacobian, numpy reference kernels)"),
+        Check("max tangential spring resultant / (w h^2) (interior)", float(np.linalg.norm(ft[~nb], axis=1).max()) / wA,
+              1e-3, "(12): sigma_springs|_a = 0, the isotropic stress T(z) carries the tangential weight "
+              "(measured 1e-5 to 1.3e-4 of the nodal weight w h^2 for n = 13-49; not falling with h)"),
+        Check("max angle(principal dirs total, springs only) (rad)", float(ang[distinct].max()) if distinct.any() else 0.0,
+              1e-10, "T is isotropic: the springs alone set the principal-stress trajectories"),
+        Check("min net principal stress / q", float(vt[:, 1].min()) / p["q"], 0.0,
+              "the net principal stresses stay tensile (the limit on the isotropic compression)", kind="min"),
+        Check("min T (N/m), negative: compression", float(-result.triangle_stress.min()), 1e-3,
+              "the film is in compression, increasing downwards: T(z) = T0 + w z", kind="min"),
+    ]
+    return checks, {"cell": {"sigma_II": vt[:, 1], "T": result.triangle_stress}, "node": {"z": X[:, 2]}}
+
+
+register(Scene("hanging-shell", "Figures 1-5", "an inverted hanging shell with openings: springs in tension, "
+               "film triangles in compression T(z)", PARAMS, build, check, {"tol": 1e-12},
+               oracle="Newton; (12); tensile net principal stresses"))
