@@ -10,7 +10,7 @@ from weingarten.cli import main
 
 
 @pytest.mark.parametrize("name", ["catenoid", "cone", "gabriel", "soap-weight", "weingarten-sphere",
-                                  "tchebychev-diagonals", "asymptotic-minimal", "principal-minimal", "rhombi", "equal-mesh", "cable-net", "hanging-shell"])
+                                  "tchebychev-diagonals", "asymptotic-minimal", "principal-minimal", "rhombi", "equal-mesh", "cable-net", "hanging-shell", "hanging-bridge"])
 def test_scene_meets_its_oracle(name):
     run = scenes.run(name)
     assert run.result is None or run.result.converged, run.result.summary()
@@ -227,3 +227,30 @@ def test_hanging_shell_variants(openings, beta):
 def test_cable_net_with_a_point_load_matches_the_direct_solve():
     run = scenes.run("cable-net", load=0.5)
     assert run.ok, run.table()
+
+
+def test_hydrostatic_pressure_law_matches_newton_and_is_re_evaluated():
+    """The pressure law p(z) = p0 + gamma (z - z0) (kernel hydrostatic_pressure) against the numpy reference
+    forces of the Newton solve, and round-tripped through JSON."""
+    import weingarten as wg
+    run = scenes.run("hanging-bridge", n_span=11, n_width=5)
+    assert run.ok, run.table()
+    net2 = wg.Net.from_dict(json.loads(json.dumps(run.setup.net.to_dict())))
+    assert net2.pressure_law == run.setup.net.pressure_law and "hydrostatic-pressure" in net2.features
+    from weingarten.kernels.assemble import driver
+    from weingarten.newton import forces_ref
+    from weingarten.solve import _pack
+    drv = driver(net2.features)
+    args = _pack(net2)
+    x = run.result.nodes.reshape(-1).copy() * 1.1
+    f = np.zeros_like(x)
+    drv.forces(x, f, *args)
+    assert np.allclose(f.reshape(-1, 3), forces_ref(net2, x.reshape(-1, 3)), rtol=0, atol=1e-13)
+
+
+def test_hanging_bridge_beyond_the_compression_limit_stops_with_a_reason():
+    """w = 1.5 N/m^2: the film's compression exceeds the springs' tension (net principal stress < 0): no stable
+    equilibrium, and the relaxation stops by itself saying so."""
+    run = scenes.run("hanging-bridge", w=1.5, gamma=0.0)
+    assert not run.result.converged and "diverged" in run.result.reason
+    assert np.all(np.isfinite(run.result.nodes))

@@ -14,7 +14,7 @@ __version__ = "0.1.0"
 
 from . import closed_forms  # noqa: E402
 from .direct import solve_linear  # noqa: E402
-from .net import Net, StressLaw, load_net  # noqa: E402
+from .net import Net, PressureLaw, StressLaw, load_net  # noqa: E402
 from .solve import Result, relax  # noqa: E402
 
-__all__ = ["Net", "StressLaw", "load_net", "relax", "Result", "solve_linear", "closed_forms", "__version__"]
+__all__ = ["Net", "StressLaw", "PressureLaw", "load_net", "relax", "Result", "solve_linear", "closed_forms", "__version__"]

@@ -15,6 +15,8 @@ JSON format (``"format": "weingarten-net"``, ``"version": 1``)::
       "triangle_pressure": p or [p, ...],          pressure along the triangle normal (x_j-x_i) x (x_k-x_i)
       "stress_law": {"kind": "constant"}           or {"kind": "own-weight", "T0": .., "w": .., "z0": ..}:
                                                    T(z) = T0 + w (z - z0) at the triangle's centroid
+      "pressure_law": {"kind": "constant"}         or {"kind": "hydrostatic", "p0": .., "gamma": .., "z0": ..}:
+                                                   p(z) = p0 + gamma (z - z0) at the centroid (a fill, Figures 9-10)
       "fixed": [i, ...] or [[i, "xz"], ...],       fully fixed nodes, or fixed in some coordinates
       "loads": [[i, fx, fy, fz], ...],             prescribed nodal forces
       "folds": [[i, j, k, l], ...],                Appendix D folds: edge i-j between triangles (i,j,k), (j,i,l)
@@ -95,6 +97,25 @@ class StressLaw:
 
 
 @dataclass
+class PressureLaw:
+    """How a triangle's pressure is set: constant (triangle_pressure), or hydrostatic p(z) = p0 + gamma (z - z0)
+    at its centroid (N/m^2, along the triangle normal; gamma in N/m^3), re-evaluated as the nodes move."""
+    kind: str = "constant"
+    p0: float = 0.0
+    gamma: float = 0.0
+    z0: float = 0.0
+
+    def __post_init__(self):
+        if self.kind not in ("constant", "hydrostatic"):
+            raise ValueError(f"pressure_law: unknown kind {self.kind!r} (constant or hydrostatic)")
+        for n in ("p0", "gamma", "z0"):
+            v = float(getattr(self, n))
+            if not np.isfinite(v):
+                raise ValueError(f"pressure_law: {n} is not finite ({v})")
+            setattr(self, n, v)
+
+
+@dataclass
 class Net:
     """A form-finding model: nodes joined by zero-length springs and soap-film triangles."""
     nodes: np.ndarray
@@ -105,6 +126,7 @@ class Net:
     triangle_weight: np.ndarray | float = 0.0
     triangle_pressure: np.ndarray | float = 0.0
     stress_law: StressLaw = field(default_factory=StressLaw)
+    pressure_law: PressureLaw = field(default_factory=PressureLaw)
     fixed: np.ndarray | None = None     # (n, 3) bool: True where the coordinate is held
     loads: np.ndarray | None = None     # (n, 3) N
     folds: np.ndarray = field(default_factory=lambda: np.zeros((0, 4), np.int64))
@@ -132,6 +154,8 @@ class Net:
         self.triangle_pressure = _per_element("triangle_pressure", self.triangle_pressure, t)
         if isinstance(self.stress_law, dict):
             self.stress_law = StressLaw(**self.stress_law)
+        if isinstance(self.pressure_law, dict):
+            self.pressure_law = PressureLaw(**self.pressure_law)
         fx = np.zeros((n, 3), bool) if self.fixed is None else np.asarray(self.fixed, dtype=bool)
         if fx.shape != (n, 3):
             raise ValueError(f"fixed: expected a (n, 3) mask for {n} nodes, got shape {fx.shape}")
@@ -226,7 +250,9 @@ class Net:
                 f.append("own-weight-stress" if self.stress_law.kind == "own-weight" else "triangle-stress")
             if np.any(self.triangle_weight != 0):
                 f.append("weight")
-            if np.any(self.triangle_pressure != 0):
+            if self.pressure_law.kind == "hydrostatic":
+                f.append("hydrostatic-pressure")
+            elif np.any(self.triangle_pressure != 0):
                 f.append("pressure")
         if len(self.folds) and np.any(self.fold_S != 0):
             f.append("folds")
@@ -442,6 +468,9 @@ class Net:
             if self.stress_law.kind != "constant":
                 d["stress_law"] = dict(kind=self.stress_law.kind, T0=self.stress_law.T0, w=self.stress_law.w,
                                        z0=self.stress_law.z0)
+            if self.pressure_law.kind != "constant":
+                d["pressure_law"] = dict(kind=self.pressure_law.kind, p0=self.pressure_law.p0,
+                                         gamma=self.pressure_law.gamma, z0=self.pressure_law.z0)
         fixed = []
         for i in np.flatnonzero(self.fixed.any(axis=1)):
             cols = "".join(c for c, f in zip("xyz", self.fixed[i]) if f)
@@ -491,6 +520,7 @@ class Net:
                   triangle_stress=d.get("triangle_stress", 0.0), triangle_weight=d.get("triangle_weight", 0.0),
                   triangle_pressure=d.get("triangle_pressure", 0.0),
                   stress_law=StressLaw(**d["stress_law"]) if "stress_law" in d else StressLaw(),
+                  pressure_law=PressureLaw(**d["pressure_law"]) if "pressure_law" in d else PressureLaw(),
                   folds=d.get("folds", np.zeros((0, 4))), fold_S=d.get("fold_S", 0.0))
         for item in d.get("fixed", []):
             if isinstance(item, (list, tuple)):

@@ -31,13 +31,20 @@ def _tri_stress(net: Net, X):
     return net.triangle_stress
 
 
+def _tri_pressure(net: Net, X):
+    if net.pressure_law.kind == "hydrostatic":
+        zc = X[net.triangles, 2].mean(axis=1)
+        return net.pressure_law.p0 + net.pressure_law.gamma * (zc - net.pressure_law.z0)
+    return net.triangle_pressure
+
+
 def forces_ref(net: Net, X) -> np.ndarray:
     """Total nodal force (n, 3) N at positions X, from the numpy reference kernels."""
     f = net.loads.copy()
     if len(net.springs):
         f += spring_forces_ref(X, net.springs, net.q)
     if len(net.triangles):
-        f += triangle_forces_ref(X, net.triangles, _tri_stress(net, X), net.triangle_weight, net.triangle_pressure)
+        f += triangle_forces_ref(X, net.triangles, _tri_stress(net, X), net.triangle_weight, _tri_pressure(net, X))
     if len(net.folds):
         from .kernels.folds import fold_forces_ref
         f += fold_forces_ref(X, net.folds, net.fold_S)
@@ -76,7 +83,7 @@ def jacobian(net: Net, X, h=None) -> sps.csr_matrix:
         h = h or 1e-6 * max(np.ptp(X, axis=0).max(), 1e-300)
         tri_only = Net(nodes=X, triangles=net.triangles, triangle_stress=net.triangle_stress,
                        triangle_weight=net.triangle_weight, triangle_pressure=net.triangle_pressure,
-                       stress_law=net.stress_law, folds=net.folds, fold_S=net.fold_S)
+                       stress_law=net.stress_law, pressure_law=net.pressure_law, folds=net.folds, fold_S=net.fold_S)
         rows, cols, vals = [], [], []
         Acsr = A.tocsr()
         for c in range(colour.max() + 1):

@@ -64,14 +64,15 @@ class Result:
 
 def _pack(net: Net):
     """The driver's flat arrays. Read-only arrays are the net's own (no copy); the driver mutates only T
-    (own-weight law), the bar penalties kb and multipliers tb, the volume work arrays and kr, which are fresh."""
+    (own-weight law), p (hydrostatic law), the bar penalties kb and multipliers tb, the volume work arrays and kr, which are fresh."""
     s, t = net.springs, net.triangles
     law = np.array([net.stress_law.T0, net.stress_law.w, net.stress_law.z0])
+    plaw = np.array([net.pressure_law.p0, net.pressure_law.gamma, net.pressure_law.z0])
     fo = net.folds
     c = np.ascontiguousarray
     return Packed(c(s[:, 0]), c(s[:, 1]), c(net.q),
                   c(t[:, 0]), c(t[:, 1]), c(t[:, 2]),
-                  net.triangle_stress.copy(), c(net.triangle_weight), c(net.triangle_pressure), law,
+                  net.triangle_stress.copy(), c(net.triangle_weight), net.triangle_pressure.copy(), law, plaw,
                   *(c(fo[:, k]) for k in range(4)), c(net.fold_S),
                   c(net.cables[:, 0]), c(net.cables[:, 1]), c(net.cable_tension),
                   c(net.slide_nodes), c(net.slide_kind), c(net.slide_params.reshape(-1)),

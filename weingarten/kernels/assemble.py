@@ -21,7 +21,8 @@ import os
 import sys
 from pathlib import Path
 
-FEATURES = ("springs", "triangle-stress", "own-weight-stress", "weight", "pressure", "folds", "cables", "bars",
+FEATURES = ("springs", "triangle-stress", "own-weight-stress", "weight", "pressure", "hydrostatic-pressure", "folds",
+            "cables", "bars",
             "loads", "slide", "volume")
 
 _IMPORTS = {
@@ -31,6 +32,8 @@ _IMPORTS = {
     "own-weight-stress": "from weingarten.kernels.triangles import triangle_stress_forces, own_weight_stress",
     "weight": "from weingarten.kernels.triangles import weight_forces",
     "pressure": "from weingarten.kernels.triangles import pressure_forces",
+    "hydrostatic-pressure": "from weingarten.kernels.triangles import pressure_forces, hydrostatic_pressure, "
+                            "hydrostatic_stiffness",
     "folds": "from weingarten.kernels.folds import fold_forces, fold_stiffness, fold_max_force",
     "cables": "from weingarten.kernels.cables import cable_forces, cable_stiffness, cable_max_force",
     "bars": "from weingarten.kernels.bars import bar_forces, bar_stiffness, bar_max_force, bar_update, bar_error",
@@ -45,6 +48,8 @@ _FORCES = {
                          "    triangle_stress_forces(x, ti, tj, tk, T, f)",
     "weight": "    weight_forces(x, ti, tj, tk, w, f)",
     "pressure": "    pressure_forces(x, ti, tj, tk, p, f)",
+    "hydrostatic-pressure": "    hydrostatic_pressure(x, ti, tj, tk, plaw[0], plaw[1], plaw[2], p)\n"
+                            "    pressure_forces(x, ti, tj, tk, p, f)",
     "folds": "    fold_forces(x, fi, fj, fk, fl, S, f)",
     "cables": "    cable_forces(x, ci, cj, Tc, f)",
     "bars": "    bar_forces(x, bi, bj, L0, kb, tb, f)",
@@ -58,7 +63,7 @@ _CORRECT = {
     "volume": "        volume_correct(x, v, vi, vj, vk, vol[0], im, g)",
 }
 
-ARGS = ("si, sj, q, ti, tj, tk, T, w, p, law, fi, fj, fk, fl, S, ci, cj, Tc, kn, kt, kp, kr, vi, vj, vk, vol, g, "
+ARGS = ("si, sj, q, ti, tj, tk, T, w, p, law, plaw, fi, fj, fk, fl, S, ci, cj, Tc, kn, kt, kp, kr, vi, vj, vk, vol, g, "
         "bi, bj, L0, kb, tb, loads")
 
 _TEMPLATE = '''"""Generated relaxation driver for features {features}. DO NOT EDIT (weingarten.kernels.assemble)."""
@@ -176,7 +181,7 @@ def source(features) -> str:
     if unknown:
         raise ValueError(f"unknown element groups {sorted(unknown)}")
     features = tuple(f for f in FEATURES if f in features)
-    tri = any(f in features for f in ("triangle-stress", "own-weight-stress", "weight", "pressure"))
+    tri = any(f in features for f in ("triangle-stress", "own-weight-stress", "weight", "pressure", "hydrostatic-pressure"))
     imports = [_IMPORTS[f] for f in features if f in _IMPORTS]
     if tri:
         imports.append(_IMPORTS["triangles"])
@@ -189,6 +194,9 @@ def source(features) -> str:
         maxf.append("    mf = max(mf, spring_max_force(x, si, sj, q))")
     if "own-weight-stress" in features:   # the masses need the stress of the current positions
         stiff.append("    own_weight_stress(x, ti, tj, tk, law[0], law[1], law[2], T)")
+    if "hydrostatic-pressure" in features:   # ... and the pressure
+        stiff.append("    hydrostatic_pressure(x, ti, tj, tk, plaw[0], plaw[1], plaw[2], p)")
+        stiff.append("    hydrostatic_stiffness(x, ti, tj, tk, plaw[1], kd)")
     if tri:
         stiff.append("    triangle_stiffness(x, ti, tj, tk, T, w, p, kd)")
         maxf.append("    mf = max(mf, triangle_max_force(x, ti, tj, tk, T, w, p))")

@@ -30,6 +30,26 @@ def own_weight_stress(x, ti, tj, tk, T0, w, z0, T):
 
 
 @jit
+def hydrostatic_pressure(x, ti, tj, tk, p0, gamma, z0, p):
+    """p(z) = p0 + gamma (z - z0) at each triangle's centroid (a fill of unit weight gamma, N/m^3)."""
+    for e in range(ti.shape[0]):
+        zc = (x[3 * ti[e] + 2] + x[3 * tj[e] + 2] + x[3 * tk[e] + 2]) / 3.0
+        p[e] = p0 + gamma * (zc - z0)
+
+
+@jit
+def hydrostatic_stiffness(x, ti, tj, tk, gamma, kd):
+    """Stiffness of the law's dependence on height: d(p c/6)/dz_j = gamma c/18 for the three nodes j,
+    a row sum |gamma| A/3 at each node."""
+    for e in range(ti.shape[0]):
+        A = _cross_area(x, ti, tj, tk, e)[3]
+        kk = abs(gamma) * A / 3.0
+        kd[ti[e]] += kk
+        kd[tj[e]] += kk
+        kd[tk[e]] += kk
+
+
+@jit
 def triangle_stress_forces(x, ti, tj, tk, T, f):
     """Accumulate -T grad(area) on the three nodes of every triangle."""
     for e in range(ti.shape[0]):

@@ -11,13 +11,20 @@ of the size; with T_isotropic|_a a^ab + p^b = 0 the springs must carry no tangen
 (sigma_springs^ab|_a = 0, (12)): the tangential part of the springs' resultant at interior nodes is a
 small fraction of the nodal weight; the total stress sigma_springs + T a^ab has the principal directions of the springs'
 stress alone (T is isotropic), so the springs set the principal-stress trajectories; and the net
-principal stresses stay tensile (the limit on the isotropic compression)."""
+principal stresses stay tensile (the limit on the isotropic compression).
+
+``hanging-bridge`` (Figures 9-10): the inverted hanging model of a bridge vault: a strip of span L held at
+its two ends (the abutments, z = 0), free along its long sides (the rim springs act as edge cables),
+under its own weight (carried tangentially by T(z) as above) plus a hydrostatic pressure for the fill,
+p(z) = gamma (z - z0) along the upward normal (a fill of unit weight gamma over the datum z0 = 0 pushes the
+hanging model down the deeper it hangs).  The same oracles: the Newton reference, (12) and tensile net
+principal stresses.  A pressure is normal to the surface, so the tangential balance of (12) is unchanged."""
 from __future__ import annotations
 
 import numpy as np
 
 from ..measure import direction_angle, principal, triangle_stress, vertex_normals
-from ..net import Net, StressLaw
+from ..net import Net, PressureLaw, StressLaw
 from ..nets import quad_grid
 from . import Check, Param, Scene, Setup, register
 
@@ -82,7 +89,8 @@ def check(setup, result, p):
     checks = [
         Check("max |x - Newton| / size", float(np.abs(X - rn.nodes).max()) / size if rn.converged else np.inf, 1e-9,
               "the Newton reference (sparse Jacobian, numpy reference kernels)"),
-        Check("max tangential spring resultant / (w h^2) (interior)", float(np.linalg.norm(ft[~nb], axis=1).max()) / wA,
+        Check("max tangential spring resultant / (w h^2) (interior)",
+              float(np.linalg.norm(ft[~nb], axis=1).max()) / wA if (~nb).any() else 0.0,
               1e-3, "(12): sigma_springs|_a = 0, the isotropic stress T(z) carries the tangential weight "
               "(measured 1e-5 to 1.3e-4 of the nodal weight w h^2 for n = 13-49; not falling with h)"),
         Check("max angle(principal dirs total, springs only) (rad)", float(ang[distinct].max()) if distinct.any() else 0.0,
@@ -98,3 +106,41 @@ def check(setup, result, p):
 register(Scene("hanging-shell", "Figures 1-5", "an inverted hanging shell with openings: springs in tension, "
                "film triangles in compression T(z)", PARAMS, build, check, {"tol": 1e-12},
                oracle="Newton; (12); tensile net principal stresses"))
+
+
+def build_bridge(p):
+    L, W, n1, n2 = p["span"], p["width"], p["n_span"], p["n_width"]
+    m = quad_grid(n1, n2, extent=((-L / 2, L / 2), (-W / 2, W / 2)))
+    X = m.nodes
+    ends = np.flatnonzero(np.abs(np.abs(X[:, 0]) - L / 2) < 1e-9 * L)
+    start = X.copy()
+    start[:, 2] = -0.05 * L * (1 - (2 * X[:, 0] / L) ** 2)
+    net = Net(nodes=start, springs=m.edges, q=np.full(len(m.edges), p["q"]), triangles=m.triangles,
+              triangle_weight=p["w"], stress_law=StressLaw("own-weight", T0=p["T0"], w=p["w"], z0=0.0),
+              pressure_law=PressureLaw("hydrostatic", p0=0.0, gamma=p["gamma"], z0=0.0))
+    net.fix(ends)
+    return Setup(net, m, {"outer": ends, "h": max(L / (n1 - 1), W / (n2 - 1)), "q_edges": net.q})
+
+
+def check_bridge(setup, result, p):
+    checks, fields = check(setup, result, p)
+    from ..newton import _tri_pressure
+    pt = _tri_pressure(setup.net, result.nodes)
+    sag = float(-result.nodes[:, 2].min())
+    checks.append(Check("fill pressure at the crown / (gamma sag)", float(-pt.min()) / (p["gamma"] * sag)
+                        if p["gamma"] and sag > 0 else 1.0, 0.9, "p(z) = gamma (z - z0): the fill pushes hardest where the model hangs "
+        "deepest", kind="min"))
+    fields["cell"]["p"] = pt
+    return checks, fields
+
+
+register(Scene("hanging-bridge", "Figures 9-10", "the inverted hanging bridge: own weight plus a hydrostatic fill "
+               "pressure", {"span": Param(3.0, "distance between the abutments (m)"),
+                            "width": Param(1.0, "width of the vault (m)"),
+                            "n_span": Param(31, "nodes along the span"), "n_width": Param(11, "nodes across"),
+                            "q": Param(1.0, "tension coefficient (N/m)"),
+                            "w": Param(0.6, "own weight per unit area (N/m^2); from about 1 N/m^2 the net principal "
+                                       "stresses turn compressive and the relaxation diverges (no stable equilibrium)"),
+                            "gamma": Param(1.5, "unit weight of the fill (N/m^3)"),
+                            "T0": Param(0.0, "film stress at the abutments (N/m)")},
+               build_bridge, check_bridge, {"tol": 1e-12}, oracle="Newton; (12); tensile net principal stresses"))
