@@ -10,7 +10,7 @@ from weingarten.cli import main
 
 
 @pytest.mark.parametrize("name", ["catenoid", "cone", "gabriel", "soap-weight", "weingarten-sphere",
-                                  "tchebychev-diagonals", "asymptotic-minimal", "principal-minimal", "rhombi", "equal-mesh", "cable-net", "hanging-shell", "hanging-bridge"])
+                                  "tchebychev-diagonals", "asymptotic-minimal", "principal-minimal", "rhombi", "equal-mesh", "cable-net", "hanging-shell", "hanging-bridge", "weingarten-patch"])
 def test_scene_meets_its_oracle(name):
     run = scenes.run(name)
     assert run.result is None or run.result.converged, run.result.summary()
@@ -254,3 +254,17 @@ def test_hanging_bridge_beyond_the_compression_limit_stops_with_a_reason():
     run = scenes.run("hanging-bridge", w=1.5, gamma=0.0)
     assert not run.result.converged and "diverged" in run.result.reason
     assert np.all(np.isfinite(run.result.nodes))
+
+
+def test_weingarten_patch_residual_and_shape_fall_at_second_order():
+    """On an equilateral mesh the quadric-fit residual of 2TH + 2SK + p and the distance to the exact cap's
+    sphere both fall at the second order (measured 1.9-2.0)."""
+    hs, e_shape, e_res = [], [], []
+    for rings in (4, 8, 16):
+        run = scenes.run("weingarten-patch", rings=rings)
+        assert run.ok, run.table()
+        hs.append(run.setup.data["h"])
+        e_shape.append(run.checks[0].value)
+        e_res.append(run.checks[1].value)
+    assert 1.7 < scenes.observed_order(hs, e_shape) < 2.4, e_shape
+    assert 1.7 < scenes.observed_order(hs, e_res) < 2.4, e_res

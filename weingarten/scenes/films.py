@@ -124,3 +124,71 @@ register(Scene("weingarten-sphere", "Appendix D: 2TH + 2SK + p = 0, closed surfa
                 "T": Param(1.0, "isotropic stress (N/m)"), "S": Param(0.05, "fold tension coefficient (N)"),
                 "seed": Param(1, "random start")},
                _build_sphere, _check_sphere, {"tol": 1e-10}, oracle="2TH + 2SK + p = 0"))
+
+
+def cap_radius(T, S, p):
+    """Radius of the spherical cap solving 2TH + 2SK + p = 0 with H = -1/R, K = 1/R^2 (upward normal, the
+    cap bulging up): p R^2 - 2 T R + 2 S = 0, the root R = (T + sqrt(T^2 - 2Sp))/p that tends to Laplace's
+    2T/p as S -> 0 (needs T^2 - 2Sp > 0: the denominator of (3))."""
+    disc = T * T - 2 * S * p
+    if disc <= 0 or p == 0:
+        raise ValueError(f"weingarten-patch: no spherical cap for T^2 - 2Sp = {disc:.3g} (needs > 0) and p = {p}")
+    return (T + np.sqrt(disc)) / p
+
+
+def _build_patch(p):
+    """A square grid (split into triangles) clipped to the disk r < a, its rim nodes fixed on the cap."""
+    from ..nets import Mesh, _boundary_from_edges, _compact, triangular_net
+    a = p["a"]
+    h = a / p["rings"]
+    k = 2 * p["rings"] + 3
+    t = triangular_net(k, int(np.ceil(k * 2 / np.sqrt(3))) + 1, h)
+    X = t.nodes - t.nodes[np.argmin(np.linalg.norm(t.nodes - t.nodes.mean(axis=0), axis=1))]
+    keep = np.linalg.norm(X[:, :2], axis=1) <= a * (1 + 1e-9)
+    X, e, _, tri, _, _ = _compact(X, keep, t.edges, np.zeros((0, 4), np.int64), t.triangles, None, None)
+    m = Mesh(nodes=X, edges=e, triangles=tri, boundary=_boundary_from_edges(len(X), e, tri))
+    R = cap_radius(p["T"], p["S"], p["p"])
+    if R < a:
+        raise ValueError(f"weingarten-patch: the cap radius {R:.3g} m is smaller than the ring radius {a} m")
+    r2 = m.nodes[:, 0] ** 2 + m.nodes[:, 1] ** 2
+    cap = np.sqrt(R * R - r2) - np.sqrt(R * R - a * a)
+    net = Net(nodes=m.nodes.copy(), triangles=m.triangles, triangle_stress=p["T"], triangle_pressure=p["p"])
+    if p["S"]:
+        f = folds_from_triangles(m.triangles)
+        net.folds, net.fold_S = f, np.full(len(f), p["S"])
+    net.nodes[:, 2] = 0.5 * cap
+    net.nodes[m.boundary, 2] = cap[m.boundary]
+    net.fix(m.boundary)
+    centre = int(np.argmin(r2))
+    return Setup(net, m, {"R": R, "cap": cap, "centre": centre, "h": h,
+                          "centre_xyz": np.array([0.0, 0.0, -np.sqrt(R * R - a * a)])})
+
+
+def _check_patch(setup, result, p):
+    from .._generated.closed_forms import lw_residual
+    m, d = setup.mesh, setup.data
+    X = result.nodes
+    c = curvature(X, m.triangles)
+    nb = np.zeros(len(X), bool)
+    nb[m.boundary] = True
+    for _ in range(2):
+        nb[m.edges[nb[m.edges].any(axis=1)].ravel()] = True
+    inner = ~nb
+    res = np.array([lw_residual(H, K, p["T"], p["S"], p["p"]) for H, K in zip(c["H"], c["K"])])
+    h = d["h"]
+    checks = [
+        Check("max | |x - c| - R | / a", float(np.abs(np.linalg.norm(X - d["centre_xyz"], axis=1) - d["R"]).max()) / p["a"],
+              0.01 * h * h, "the sphere of the cap with p R^2 - 2TR + 2S = 0 (cap_radius), its rim held on it; O(h^2) "
+              "(the film's nodes also slide along the surface: distances to the sphere, not heights, are compared)"),
+        Check("max |2TH + 2SK + p| / p (interior)", float(np.nanmax(np.abs(res[inner]))) / p["p"], 0.3 * h * h,
+              "(D4): 2TH + 2SK + p = 0 at every interior node (lw_residual of the quadric-fit H, K); O(h^2)"),
+    ]
+    return checks, {"node": {"residual_D4": np.where(inner, res, np.nan), "H": c["H"]}}
+
+
+register(Scene("weingarten-patch", "Appendix D: 2TH + 2SK + p = 0 on an open patch",
+               "triangles (T), folds (S) and pressure (p) on a disk held on the cap at its rim relax to the cap",
+               {"rings": Param(8, "grid spacing a / rings"), "a": Param(1.0, "rim radius (m)"),
+                "T": Param(1.0, "isotropic stress (N/m)"), "S": Param(0.1, "fold tension coefficient (N)"),
+                "p": Param(0.8, "pressure (N/m^2)")},
+               _build_patch, _check_patch, {"tol": 1e-11}, oracle="2TH + 2SK + p = 0"))
