@@ -4,7 +4,7 @@
     weingarten export [--check]
     weingarten relax --net IN.json --out OUT.json [--tol 1e-12] [--max-iterations N] [--damping kinetic|viscous]
     weingarten relax SCENE [--set name=value ...] --out OUT.{json,obj,vtu} [--picture PIC.png]
-    weingarten scenes [-v]
+    weingarten scenes [-v] [--pictures DIR]
 
 Exit status: 0 when every claim reaches its expected verdict (or the generated file is
 current), 1 otherwise, 2 for bad usage.  Errors are one line on stderr, never a traceback.
@@ -121,6 +121,20 @@ def _cmd_relax(args) -> int:
 
 def _cmd_scenes(args) -> int:
     from . import scenes
+    if args.pictures:
+        out = Path(args.pictures)
+        out.mkdir(parents=True, exist_ok=True)
+        bad = []
+        for name in scenes.names():
+            run = scenes.run(name)
+            paths = scenes.picture(run, out / name)
+            print(f"{name:22s} {'ok' if run.ok else 'CHECK FAILED':12s} " + " ".join(str(p) for p in paths))
+            if not run.ok:
+                bad.append(name)
+        if bad:
+            print(f"weingarten scenes: checks failed in {', '.join(bad)}", file=sys.stderr)
+            return 1
+        return 0
     for name in scenes.names():
         sc = scenes.get(name)
         print(f"{name:20s} {sc.figure}   [oracle: {sc.oracle}]")
@@ -157,6 +171,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.set_defaults(func=_cmd_relax)
     sc = sub.add_parser("scenes", help="list the paper's scenes and the figure each reproduces")
     sc.add_argument("-v", "--verbose", action="store_true", help="also list each scene's parameters")
+    sc.add_argument("--pictures", metavar="DIR", help="run every scene and draw it into DIR (PNG and SVG)")
     sc.set_defaults(func=_cmd_scenes)
     return p
 

@@ -187,14 +187,41 @@ def _net_elements(run: SceneRun):
     return springs, tris
 
 
+def standard_fields(run: SceneRun) -> dict:
+    """Per-node residual, H, K and per-triangle principal stresses sigma_I >= sigma_II, M and P of the
+    homogenised stress (springs plus film), for output files."""
+    from ..measure import curvature, invariants, principal, triangle_stress
+    springs, tris = _net_elements(run)
+    node, cell = {}, {}
+    X = run.nodes
+    if run.result is not None:
+        node["residual"] = np.linalg.norm(run.result.residuals, axis=1)
+    if len(tris):
+        c = curvature(X, tris)
+        node["H"], node["K"] = c["H"], c["K"]
+        net = run.setup.net
+        use_s = net is not None and len(net.springs) > 0
+        use_t = net is not None and len(net.triangles) == len(tris) and len(net.triangles) > 0 and run.result is not None
+        if use_s or use_t:
+            sig = triangle_stress(X, tris, net.springs if use_s else None, net.q if use_s else None,
+                                  T=run.result.triangle_stress if use_t else None)
+            nrm = np.cross(X[tris[:, 1]] - X[tris[:, 0]], X[tris[:, 2]] - X[tris[:, 0]])
+            nrm /= np.linalg.norm(nrm, axis=1)[:, None]
+            vals, _ = principal(sig, nrm)
+            cell["sigma_I"], cell["sigma_II"] = vals[:, 0], vals[:, 1]
+            cell["M"], cell["P"] = invariants(sig)
+    return {"node": node, "cell": cell}
+
+
 def write(run: SceneRun, path):
-    """Write a scene run to path (.json, .obj, .vtu): the relaxed nodes, the elements and the measured fields."""
+    """Write a scene run to path (.json, .obj, .vtu): the relaxed nodes, the elements, the standard measured
+    fields (residual, H, K, principal stresses, M, P) and the scene's own fields."""
     from .. import output
     springs, tris = _net_elements(run)
-    node = dict(run.fields.get("node", {}))
-    cell = {k: v for k, v in run.fields.get("cell", {}).items() if len(v) == len(tris)}
+    std = standard_fields(run)
+    node = {**std["node"], **run.fields.get("node", {})}
+    cell = {**std["cell"], **{k: v for k, v in run.fields.get("cell", {}).items() if len(v) == len(tris)}}
     if run.result is not None:
-        node.setdefault("residual", np.linalg.norm(run.result.residuals, axis=1))
         doc = output.result_dict(run.result, run.setup.net)
     else:
         doc = {"format": "weingarten-result", "version": 1}
