@@ -1,0 +1,103 @@
+"""Springs-only n x n grids (q = 1, saddle boundary): weingarten against compas_dr at the same residual.
+
+compas_dr (the COMPAS dynamic relaxation, numpy + scipy, Runge-Kutta steps) stops when the 2-norm of its
+free residual vector falls below tol1; we set tol1 = target x the largest member force and then measure
+the residual it actually reached in our definition (the largest out-of-balance force at a node over the
+largest member force), and run weingarten.relax to that same residual.  Each run is timed once after an
+untimed warm-up on a small grid (so numba's compile time is not counted); compas_dr gets an iteration cap
+(a capped run is recorded with its residual, not dropped).  Needs the `bench` extra: pip install -e ".[bench]".
+
+Prints a table and writes reports/benchmarks/compas_dr.json.
+Usage: python benchmarks/bench_compas.py [--sizes 50 100 200] [--target 1e-6] [--kmax 200000]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "tests"))
+
+
+def residual_of(net, X):
+    """Our residual: largest |f| at a free node over the largest spring tension q L."""
+    f = np.zeros_like(X)
+    d = X[net.springs[:, 1]] - X[net.springs[:, 0]]
+    t = net.q[:, None] * d
+    np.add.at(f, net.springs[:, 0], t)
+    np.add.at(f, net.springs[:, 1], -t)
+    f[net.fixed] = 0.0
+    return float(np.linalg.norm(f, axis=1).max() / (net.q * np.linalg.norm(d, axis=1)).max())
+
+
+def run_compas(net, target, kmax):
+    from compas_dr.numdata import InputData
+    from compas_dr.solvers import dr_numpy
+    fixed = [int(i) for i in np.flatnonzero(net.fixed.all(axis=1))]
+    fmax = float((net.q * np.linalg.norm(net.nodes[net.springs[:, 1]] - net.nodes[net.springs[:, 0]], axis=1)).max())
+    data = InputData(vertices=net.nodes.tolist(), edges=[tuple(map(int, e)) for e in net.springs], fixed=fixed,
+                     loads=np.zeros((net.n_nodes, 3)).tolist(), qpre=net.q.tolist())
+    its = [0]
+
+    def cb(k, x, crit1, crit2, args):
+        its[0] = k + 1
+    t0 = time.perf_counter()
+    res = dr_numpy(data, kmax=kmax, tol1=target * fmax, tol2=0.0, callback=cb)
+    sec = time.perf_counter() - t0
+    X = np.asarray(res.xyz, float)
+    return {"seconds": sec, "iterations": its[0], "residual": residual_of(net, X), "capped": its[0] >= kmax}, X
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--sizes", type=int, nargs="+", default=[50, 100])
+    ap.add_argument("--target", type=float, default=1e-6)
+    ap.add_argument("--kmax", type=int, default=200000)
+    ap.add_argument("--out", default=str(ROOT / "reports" / "benchmarks" / "compas_dr.json"))
+    a = ap.parse_args(argv)
+    try:
+        import compas_dr  # noqa: F401
+    except ImportError:
+        print("compas_dr is not installed: pip install -e '.[bench]'", file=sys.stderr)
+        return 1
+    import weingarten as wg
+    from nets import grid
+    wg.relax(grid(10)[0], tol=1e-6)                 # warm-up: compile outside the timings
+    rows = []
+    for n in a.sizes:
+        net, _ = grid(n)
+        c, Xc = run_compas(net, a.target, a.kmax)
+        t0 = time.perf_counter()
+        r = wg.relax(net, tol=max(c["residual"], 1e-15))
+        ours = time.perf_counter() - t0
+        X, _ = wg.solve_linear(net)
+        rows.append({"n": n, "nodes": net.n_nodes, "springs": len(net.springs), "compas_dr": c,
+                     "weingarten": {"seconds": ours, "iterations": r.iterations, "residual": r.residual,
+                                    "converged": r.converged},
+                     "speedup": c["seconds"] / ours,
+                     "max_diff_compas_vs_direct": float(np.abs(Xc - X).max()),
+                     "max_diff_weingarten_vs_direct": float(np.abs(r.nodes - X).max())})
+    print(f"{'grid':>7} {'compas_dr s':>11} {'its':>7} {'residual':>9} {'weingarten s':>12} {'its':>6} "
+          f"{'residual':>9} {'speedup':>8}")
+    for row in rows:
+        c, w = row["compas_dr"], row["weingarten"]
+        print(f"{row['n']:>5}^2 {c['seconds']:>11.2f} {c['iterations']:>7}{'*' if c['capped'] else ' '}"
+              f"{c['residual']:>9.1e} {w['seconds']:>12.3f} {w['iterations']:>6} {w['residual']:>9.1e} "
+              f"{row['speedup']:>8.0f}")
+    print("* iteration cap reached")
+    from weingarten.environment import environment
+    out = Path(a.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps({"benchmark": "compas_dr", "target": a.target, "rows": rows,
+                               "environment": environment()}, indent=1))
+    print(f"wrote {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
