@@ -33,7 +33,8 @@ JSON format (``"format": "weingarten-net"``, ``"version": 1``)::
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
+from typing import ClassVar
 from pathlib import Path
 
 import numpy as np
@@ -78,41 +79,44 @@ def _per_element(name, value, count):
     return np.ascontiguousarray(arr)
 
 
+class _Law:
+    """A linear law of the centroid height: its kind is checked against KINDS and its parameters made finite floats."""
+    NAME: ClassVar[str] = ""
+    KINDS: ClassVar[tuple] = ()
+
+    def __post_init__(self):
+        if self.kind not in self.KINDS:
+            raise ValueError(f"{self.NAME}: unknown kind {self.kind!r} ({' or '.join(self.KINDS)})")
+        for f in fields(self):
+            if f.name == "kind":
+                continue
+            v = float(getattr(self, f.name))
+            if not np.isfinite(v):
+                raise ValueError(f"{self.NAME}: {f.name} is not finite ({v})")
+            setattr(self, f.name, v)
+
+
 @dataclass
-class StressLaw:
+class StressLaw(_Law):
     """How a triangle's isotropic stress is set: constant, or T(z) = T0 + w (z - z0) (soap film under own weight)."""
+    NAME: ClassVar[str] = "stress_law"
+    KINDS: ClassVar[tuple] = ("constant", "own-weight")
     kind: str = "constant"
     T0: float = 0.0
     w: float = 0.0
     z0: float = 0.0
 
-    def __post_init__(self):
-        if self.kind not in ("constant", "own-weight"):
-            raise ValueError(f"stress_law: unknown kind {self.kind!r} (constant or own-weight)")
-        for n in ("T0", "w", "z0"):
-            v = float(getattr(self, n))
-            if not np.isfinite(v):
-                raise ValueError(f"stress_law: {n} is not finite ({v})")
-            setattr(self, n, v)
-
 
 @dataclass
-class PressureLaw:
+class PressureLaw(_Law):
     """How a triangle's pressure is set: constant (triangle_pressure), or hydrostatic p(z) = p0 + gamma (z - z0)
     at its centroid (N/m^2, along the triangle normal; gamma in N/m^3), re-evaluated as the nodes move."""
+    NAME: ClassVar[str] = "pressure_law"
+    KINDS: ClassVar[tuple] = ("constant", "hydrostatic")
     kind: str = "constant"
     p0: float = 0.0
     gamma: float = 0.0
     z0: float = 0.0
-
-    def __post_init__(self):
-        if self.kind not in ("constant", "hydrostatic"):
-            raise ValueError(f"pressure_law: unknown kind {self.kind!r} (constant or hydrostatic)")
-        for n in ("p0", "gamma", "z0"):
-            v = float(getattr(self, n))
-            if not np.isfinite(v):
-                raise ValueError(f"pressure_law: {n} is not finite ({v})")
-            setattr(self, n, v)
 
 
 @dataclass

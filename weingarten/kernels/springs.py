@@ -7,6 +7,15 @@ from .._numba import jit
 
 
 @jit
+def _length(x, i3, j3):
+    s = 0.0
+    for c in range(3):
+        d = x[j3 + c] - x[i3 + c]
+        s += d * d
+    return np.sqrt(s)
+
+
+@jit
 def spring_forces(x, si, sj, q, f):
     """Accumulate the spring forces into f (all (3n,) flat)."""
     for e in range(si.shape[0]):
@@ -40,13 +49,7 @@ def spring_max_force(x, si, sj, q):
     """Largest spring tension q L (N)."""
     out = 0.0
     for e in range(si.shape[0]):
-        i3 = 3 * si[e]
-        j3 = 3 * sj[e]
-        s = 0.0
-        for c in range(3):
-            d = x[j3 + c] - x[i3 + c]
-            s += d * d
-        t = q[e] * np.sqrt(s)
+        t = q[e] * _length(x, 3 * si[e], 3 * sj[e])
         if t > out:
             out = t
     return out
@@ -56,13 +59,7 @@ def spring_max_force(x, si, sj, q):
 def spring_lengths(x, si, sj, out):
     """Current length (m) of every spring into out (no per-spring temporaries)."""
     for e in range(si.shape[0]):
-        i3 = 3 * si[e]
-        j3 = 3 * sj[e]
-        s = 0.0
-        for c in range(3):
-            d = x[j3 + c] - x[i3 + c]
-            s += d * d
-        out[e] = np.sqrt(s)
+        out[e] = _length(x, 3 * si[e], 3 * sj[e])
 
 
 def spring_forces_ref(x, springs, q):
