@@ -8,7 +8,8 @@ untimed warm-up on a small grid (so numba's compile time is not counted); compas
 (a capped run is recorded with its residual, not dropped).  Needs the `bench` extra: pip install -e ".[bench]".
 
 Prints a table and writes reports/benchmarks/compas_dr.json.
-Usage: python benchmarks/bench_compas.py [--sizes 50 100 200] [--target 1e-6] [--kmax 200000]
+Odd sizes (51, 101, 201) also get the nested relaxation (weingarten.multilevel) to the same residual.
+Usage: python benchmarks/bench_compas.py [--sizes 51 101 201] [--target 1e-6] [--kmax 200000]
 """
 from __future__ import annotations
 
@@ -55,7 +56,7 @@ def run_compas(net, target, kmax):
 
 def main(argv=None):
     ap = argparse.ArgumentParser()
-    ap.add_argument("--sizes", type=int, nargs="+", default=[50, 100])
+    ap.add_argument("--sizes", type=int, nargs="+", default=[51, 101])
     ap.add_argument("--target", type=float, default=1e-6)
     ap.add_argument("--kmax", type=int, default=200000)
     ap.add_argument("--out", default=str(ROOT / "reports" / "benchmarks" / "compas_dr.json"))
@@ -76,19 +77,32 @@ def main(argv=None):
         r = wg.relax(net, tol=max(c["residual"], 1e-15))
         ours = time.perf_counter() - t0
         X, _ = wg.solve_linear(net)
+        nested = None
+        if (n - 1) % 2 == 0:          # coarse-to-fine starts on the (2^k + 1)-halving hierarchy
+            from weingarten.multilevel import prolong_grid, relax_nested
+            sizes = [n]
+            while (sizes[-1] - 1) % 2 == 0 and sizes[-1] > 40:
+                sizes.append((sizes[-1] - 1) // 2 + 1)
+            sizes = sizes[::-1]
+            nets = [grid(s_)[0] for s_ in sizes[:-1]] + [net]
+            rn = relax_nested(nets, lambda k, Xc: prolong_grid(Xc, sizes[k - 1]), tol=max(c["residual"], 1e-15))
+            nested = {"seconds": rn.seconds, "residual": rn.residual, "converged": rn.converged,
+                      "levels": [s_ for s_ in sizes]}
         rows.append({"n": n, "nodes": net.n_nodes, "springs": len(net.springs), "compas_dr": c,
                      "weingarten": {"seconds": ours, "iterations": r.iterations, "residual": r.residual,
                                     "converged": r.converged},
-                     "speedup": c["seconds"] / ours,
+                     "speedup": c["seconds"] / ours, "nested": nested,
+                     "speedup_nested": c["seconds"] / nested["seconds"] if nested else None,
                      "max_diff_compas_vs_direct": float(np.abs(Xc - X).max()),
                      "max_diff_weingarten_vs_direct": float(np.abs(r.nodes - X).max())})
     print(f"{'grid':>7} {'compas_dr s':>11} {'its':>7} {'residual':>9} {'weingarten s':>12} {'its':>6} "
-          f"{'residual':>9} {'speedup':>8}")
+          f"{'residual':>9} {'speedup':>8} {'nested s':>9} {'speedup':>8}")
     for row in rows:
         c, w = row["compas_dr"], row["weingarten"]
         print(f"{row['n']:>5}^2 {c['seconds']:>11.2f} {c['iterations']:>7}{'*' if c['capped'] else ' '}"
               f"{c['residual']:>9.1e} {w['seconds']:>12.3f} {w['iterations']:>6} {w['residual']:>9.1e} "
-              f"{row['speedup']:>8.0f}")
+              f"{row['speedup']:>8.0f}" + (f" {row['nested']['seconds']:>9.3f} {row['speedup_nested']:>8.0f}"
+                                           if row["nested"] else ""))
     print("* iteration cap reached")
     from weingarten.environment import environment
     out = Path(a.out)
