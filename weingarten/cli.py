@@ -5,6 +5,7 @@
     weingarten relax --net IN.json --out OUT.json [--tol 1e-12] [--max-iterations N] [--damping kinetic|viscous]
     weingarten relax SCENE [--set name=value ...] --out OUT.{json,obj,vtu} [--picture PIC.png]
     weingarten scenes [-v] [--pictures DIR]
+    weingarten report [--quick] [--outdir reports] [--workers N] [--scheduler ADDRESS]
 
 Exit status: 0 when every claim reaches its expected verdict (or the generated file is
 current), 1 otherwise, 2 for bad usage.  Errors are one line on stderr, never a traceback.
@@ -145,6 +146,28 @@ def _cmd_scenes(args) -> int:
     return 0
 
 
+def _cmd_report(args) -> int:
+    from . import report
+    executor = None
+    if args.scheduler:
+        try:
+            from dask.distributed import Client
+        except ImportError as exc:
+            raise ValueError("--scheduler needs dask.distributed: pip install 'dask[distributed]'") from exc
+        executor = Client(args.scheduler).get_executor()
+    elif args.workers:
+        from .sweeps import default_executor
+        executor = default_executor(args.workers)
+    data = report.build(args.outdir, quick=args.quick, executor=executor, rerun_claims=args.rerun_claims)
+    bad = [r["scene"] for r in data["scenes"] if not r.get("ok")]
+    print(f"wrote {Path(args.outdir) / 'index.md'} and {Path(args.outdir) / 'index.html'} "
+          f"({data['mode']}, {data['seconds']:.0f} s)")
+    if bad:
+        print(f"weingarten report: scene checks failed: {', '.join(bad)}", file=sys.stderr)
+        return 1
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="weingarten", description=__doc__.split("\n\n")[0])
     sub = p.add_subparsers(dest="command", required=True)
@@ -173,6 +196,14 @@ def build_parser() -> argparse.ArgumentParser:
     sc.add_argument("-v", "--verbose", action="store_true", help="also list each scene's parameters")
     sc.add_argument("--pictures", metavar="DIR", help="run every scene and draw it into DIR (PNG and SVG)")
     sc.set_defaults(func=_cmd_scenes)
+    rp = sub.add_parser("report", help="write reports/index.md and index.html: claims, scenes, work-precision, "
+                        "convergence, stability, cost growth")
+    rp.add_argument("--quick", action="store_true", help="the reduced version (about 2 minutes; CI runs it)")
+    rp.add_argument("--outdir", default="reports")
+    rp.add_argument("--workers", type=int, help="process-pool size (default: the machine's cores)")
+    rp.add_argument("--scheduler", metavar="ADDRESS", help="run the sweeps on a dask.distributed cluster")
+    rp.add_argument("--rerun-claims", action="store_true", help="run the claims even if verification.json exists")
+    rp.set_defaults(func=_cmd_report)
     return p
 
 

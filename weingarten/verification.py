@@ -158,4 +158,5 @@ def write_report(results: list[dict], outdir: Path = REPORTS) -> tuple[Path, Pat
     ht = outdir / "verification.html"
     md.write_text(markdown(results, env))
     ht.write_text(html_page(results, env))
+    write_json(results, outdir / "verification.json")     # read by `weingarten report`
     return md, ht

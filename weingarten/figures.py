@@ -1,0 +1,99 @@
+"""Plots of sweep data (matplotlib, PNG): convergence under refinement, work-precision diagrams and cost
+growth.  Functions take the JSON-ready records of weingarten.sweeps and a path; failed runs are drawn as
+marked points (a cross at the top of the axis), never dropped."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+
+def _plt():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def convergence(studies: list[dict], path) -> Path:
+    """Log error against log h for every refinement study, with its fitted order in the legend."""
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(7, 5))
+    for st in studies:
+        pts = [p for p in st["points"] if p["ok"] and np.isfinite(p["error"]) and p["error"] > 0]
+        if len(pts) < 2:
+            continue
+        h = np.array([p["h"] for p in pts])
+        e = np.array([p["error"] for p in pts])
+        ax.loglog(h, e, "o-", label=f"{st['scene']} ({st['observed']:.2f}, theory {st['theory'] or '-'})")
+        bad = [p for p in st["points"] if not p["ok"]]
+        for b in bad:
+            ax.plot([b["h"]] if np.isfinite(b["h"]) else [], [e.max()], "rx")
+    ax.set_xlabel("mesh size h (scene units)")
+    ax.set_ylabel("error against the closed form")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7)
+    ax.set_title("Convergence under refinement: observed order (theory)")
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return path
+
+
+def work_precision(points: list[dict], scene: str, path, key: str = "iteration_error") -> Path:
+    """Error (key) against wall time, one line per (solver, mesh), log-log; failed runs marked x."""
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(7, 5))
+    pts = [p for p in points if p["scene"] == scene]
+    groups = {}
+    for p in pts:
+        groups.setdefault((p["solver"], p.get("nodes", 0)), []).append(p)
+    top = max([p.get(key, 0) or 0 for p in pts if p["ok"]] + [1e-16])
+    for (solver, nodes), g in sorted(groups.items()):
+        good = sorted([p for p in g if p["ok"] and p.get(key) is not None], key=lambda p: p["seconds"])
+        if good:
+            ax.loglog([p["seconds"] for p in good], [max(p[key], 1e-17) for p in good], "o-",
+                      label=f"{solver}, {nodes} nodes")
+        for p in g:
+            if not p["ok"] and "seconds" in p:
+                ax.plot([p["seconds"]], [top * 3], "rx")
+    ax.set_xlabel("wall time (s, min of repeats after a warm-up)")
+    ax.set_ylabel(key.replace("_", " ") + " (relative to the size)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7)
+    ax.set_title(f"{scene}: {key.replace('_', ' ')} against run time (x: failed)")
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return path
+
+
+def cost_growth(rows: list[dict], path) -> tuple[Path, dict]:
+    """Time and memory against nodes (springs grid benchmark), with fitted exponents."""
+    plt = _plt()
+    rows = [r for r in rows if "failed" not in r]
+    n = np.array([r["nodes"] for r in rows], float)
+    fits = {}
+    fig, ax = plt.subplots(figsize=(7, 5))
+    for key, label in (("seconds", "DR (kinetic)"), ("nested_seconds", "DR nested"), ("direct_seconds", "direct")):
+        t = np.array([r.get(key, np.nan) for r in rows], float)
+        ok = np.isfinite(t) & (t > 0)
+        if ok.sum() >= 2:
+            fits[key] = float(np.polyfit(np.log(n[ok]), np.log(t[ok]), 1)[0])
+            ax.loglog(n[ok], t[ok], "o-", label=f"{label} (exponent {fits[key]:.2f})")
+    mem = np.array([r.get("relax_traced_peak_mb", np.nan) for r in rows], float)
+    if np.isfinite(mem).sum() >= 2:
+        fits["memory"] = float(np.polyfit(np.log(n), np.log(mem), 1)[0])
+        ax.loglog(n, mem / 1e3, "s--", label=f"relax memory / 1000 MB (exponent {fits['memory']:.2f})")
+    ax.set_xlabel("nodes")
+    ax.set_ylabel("seconds")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title("Cost growth, springs-only n x n grids")
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return path, fits

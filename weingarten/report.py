@@ -1,0 +1,277 @@
+"""``weingarten report``: reports/index.md and reports/index.html, one page to read instead of the code.
+
+Sections: 1 claims (the verification summary and errata), 2 scenes (picture, oracle, measured checks),
+3 error against run time (work-precision diagrams: iteration error and discretisation error on separate
+axes), 4 convergence under refinement (observed orders against theory), 5 numerical stability on stiff and
+extreme cases, 6 cost growth (the springs-grid benchmark's data).  The sweeps run through an executor
+(weingarten.sweeps); their records go to reports/report-data.json, the figures to reports/figures/.  Every
+page ends with the environment footer.  ``quick`` is the reduced version CI runs.
+"""
+from __future__ import annotations
+
+import html
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+
+from . import figures, sweeps
+from .environment import environment, footer_markdown
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def _fmt(v, spec=".3g"):
+    if v is None:
+        return "-"
+    if isinstance(v, bool):
+        return "yes" if v else "**no**"
+    if isinstance(v, float):
+        return format(v, spec) if np.isfinite(v) else str(v)
+    return str(v)
+
+
+def claims_section(outdir: Path, rerun: bool):
+    """The verification results: reports/verification.json when present (written by `weingarten verify
+    --report`), otherwise the claims are run now."""
+    from . import verification
+    path = outdir / "verification.json"
+    if path.exists() and not rerun:
+        results = json.loads(path.read_text())
+    else:
+        results = verification.run()
+        verification.write_json(results, path)
+    return results, verification.summary(results)
+
+
+def build(outdir="reports", quick: bool = True, executor=None, progress=None, rerun_claims: bool = False) -> dict:
+    outdir = Path(outdir)
+    figdir = outdir / "figures"
+    figdir.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
+    mode = "quick" if quick else "full"
+    data = {"mode": mode}
+    results, summ = claims_section(outdir, rerun_claims)
+    data["claims"] = summ
+
+    from . import scenes
+    tasks = [("scene_point", {"scene": s, "picture_dir": str(figdir)}) for s in scenes.names()]
+    for sc, param, vq, vf, check, how, theory in sweeps.REFINEMENTS:
+        for v in (vq if quick else vf):
+            tasks.append(("refinement_point", {"scene": sc, "param": param, "value": v, "check": check, "how": how}))
+    for sc, (mq, mf, solvers) in sweeps.WORK_PRECISION.items():
+        for mesh in (mq if quick else mf):
+            for solver in solvers:
+                tols = (None,) if solver == "direct" else sweeps.TOLERANCES[mode]
+                for tol in tols:
+                    tasks.append(("work_precision_point", {"scene": sc, "params": mesh, "solver": solver,
+                                                           "tol": tol or 0.0, "repeats": 1 if quick else 3}))
+    for case in sweeps.STABILITY_CASES:
+        tasks.append(("stability_point", {"case": case}))
+    recs = sweeps.run_tasks(tasks, executor=executor, progress=progress, desc="report")
+    kinds = [t[0] for t in tasks]
+    scene_recs = [r for k, r in zip(kinds, recs) if k == "scene_point"]
+    ref_recs = [r for k, r in zip(kinds, recs) if k == "refinement_point"]
+    wp_recs = [r for k, r in zip(kinds, recs) if k == "work_precision_point"]
+    st_recs = [r for k, r in zip(kinds, recs) if k == "stability_point"]
+
+    studies = []
+    for sc, param, vq, vf, check, how, theory in sweeps.REFINEMENTS:
+        pts = [r for r in ref_recs if r["scene"] == sc]
+        good = [p for p in pts if p["ok"] and np.isfinite(p["error"]) and p["error"] > 0]
+        order = scenes.observed_order([p["h"] for p in good], [p["error"] for p in good]) if len(good) >= 2 else float("nan")
+        studies.append({"scene": sc, "param": param, "theory": theory, "observed": order, "points": pts,
+                        "measure": good[0]["measure"] if good else ""})
+    conv_png = figures.convergence(studies, figdir / "convergence.png")
+    wp_pngs = {}
+    for sc in sweeps.WORK_PRECISION:
+        wp_pngs[sc] = [figures.work_precision(wp_recs, sc, figdir / f"wp-{sc}-iteration.png", "iteration_error")]
+        if any("discretisation_error" in r for r in wp_recs if r["scene"] == sc):
+            wp_pngs[sc].append(figures.work_precision(wp_recs, sc, figdir / f"wp-{sc}-discretisation.png",
+                                                      "discretisation_error"))
+    bench_dir = outdir / "benchmarks" if (outdir / "benchmarks").exists() else ROOT / "reports" / "benchmarks"
+    bench_path = bench_dir / "springs_grid.json"
+    cost = None
+    if bench_path.exists():
+        rows = json.loads(bench_path.read_text())["rows"]
+        png, fits = figures.cost_growth(rows, figdir / "cost-growth.png")
+        cost = {"rows": rows, "fits": fits, "png": png}
+    compas_path = bench_dir / "compas_dr.json"
+    compas = json.loads(compas_path.read_text())["rows"] if compas_path.exists() else None
+
+    data.update(scenes=scene_recs, refinement=studies, work_precision=wp_recs, stability=st_recs,
+                cost_fits=cost["fits"] if cost else None, seconds=time.perf_counter() - t0)
+    env = environment()
+    data["environment"] = env
+    (outdir / "report-data.json").write_text(json.dumps(data, indent=1, default=str))
+    md = markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdir)
+    (outdir / "index.md").write_text(md)
+    (outdir / "index.html").write_text(to_html(md))
+    return data
+
+
+def _c(text) -> str:
+    """A Markdown table cell: pipes escaped."""
+    return str(text).replace("|", "\\|")
+
+
+def _rel(p, outdir):
+    return str(Path(p).resolve().relative_to(Path(outdir).resolve()))
+
+
+def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdir) -> str:
+    s = data["claims"]
+    out = ["# weingarten: the report", "",
+           "Adiels & Williams, *Weingarten surfaces, the Codazzi equations and the membrane theory for the formfinding "
+           "of tension structures, shells and vaults*: every claim checked, every scene relaxed and measured against "
+           f"its closed form, the solvers timed. Mode: **{data['mode']}** (built in {data['seconds']:.0f} s). "
+           "Details: [the verification report](verification.html) ([Markdown](verification.md)).", ""]
+    # 1 claims
+    out += ["## 1. Claims", "",
+            f"**{s['claims']} claims**: " + ", ".join(f"{v} {k}" for k, v in sorted(s["by_verdict"].items()))
+            + "; by method " + ", ".join(f"{v} {k}" for k, v in sorted(s["by_method"].items()))
+            + (". Mismatches with the expected verdict: **" + ", ".join(s["mismatches"]) + "**" if s["mismatches"]
+               else ". Every claim reached its expected verdict."), "",
+            "| erratum | reference | printed | corrected |", "|---|---|---|---|"]
+    for r in results:
+        if r["verdict"] == "erratum":
+            out.append(f"| `{r['id']}` | {_c(r['paper_ref'])} | ${_c(r['printed'] or '')}$ | ${_c(r['corrected'] or '')}$ |")
+    # 2 scenes
+    out += ["", "## 2. Scenes", "",
+            "Each scene reproduces a figure or a special case of the paper and is held to a closed form "
+            "(`weingarten scenes`, `weingarten relax SCENE`).", ""]
+    for r in data["scenes"]:
+        status = "all checks pass" if r.get("ok") else f"**FAILED** {r.get('reason', '')}"
+        out += [f"### {r['scene']} ({r.get('figure', '')})", ""]
+        if r.get("picture"):
+            out += [f"![{r['scene']}]({_rel(r['picture'], outdir)})", ""]
+        rl = r.get("relax")
+        out += [f"{r.get('summary', '')}. Oracle: {r.get('oracle', '')}. {status}"
+                + (f"; relaxed in {rl['iterations']} iterations, {rl['seconds']:.3f} s, residual {rl['residual']:.1e}"
+                   if rl else "; no relaxation (built from the closed forms)") + ".", "",
+                "| check | measured | limit | ok | oracle |", "|---|---|---|---|---|"]
+        for c in r.get("checks", []):
+            lim = f"[{c['limit'][0]:.3g}, {c['limit'][1]:.3g}]" if c["kind"] == "range" else \
+                (("<= " if c["kind"] == "max" else ">= ") + f"{c['limit']:.3g}")
+            out.append(f"| {_c(c['name'])} | {c['value']:.4g} | {lim} | {'yes' if c['ok'] else '**no**'} | "
+                       f"{_c(c['oracle'])} |")
+        out.append("")
+    # 3 work-precision
+    out += ["## 3. Error against run time", "",
+            "Work-precision: for each scene with an oracle, the error against the exact discrete solution (the "
+            "iteration error) and against the continuum closed form (the discretisation error), on separate "
+            "plots, against wall time as the stopping tolerance and the mesh vary, per solver. Timings: one "
+            "untimed warm-up (JIT compile excluded), then the minimum of the repeats. Failed runs are marked x "
+            "and listed.", ""]
+    for sc, pngs in wp_pngs.items():
+        out += [f"### {sc}", ""] + [f"![{sc}]({_rel(p, outdir)})" for p in pngs] + [""]
+        out += ["| solver | nodes | tol | s | iterations | iteration error | discretisation error | ok |",
+                "|---|---|---|---|---|---|---|---|"]
+        for r in data["work_precision"]:
+            if r["scene"] == sc:
+                out.append(f"| {r['solver']} | {r.get('nodes', '-')} | {_fmt(r['tol'], '.0e')} | "
+                           f"{_fmt(r.get('seconds'))} | {r.get('iterations', '-')} | {_fmt(r.get('iteration_error'))} | "
+                           f"{_fmt(r.get('discretisation_error'))} | {_fmt(r['ok'])}"
+                           + (f" {_c(r['reason'])}" if not r["ok"] else "") + " |")
+        out.append("")
+    if compas:
+        out += ["Against compas_dr (benchmarks/bench_compas.py, same net and residual):", "",
+                "| grid | compas_dr s | weingarten s | speedup | nested s | speedup |", "|---|---|---|---|---|---|"]
+        for r in compas:
+            nest = r.get("nested") or {}
+            out.append(f"| {r['n']}^2 | {r['compas_dr']['seconds']:.2f} | {r['weingarten']['seconds']:.3f} | "
+                       f"{r['speedup']:.0f} | {_fmt(nest.get('seconds'))} | {_fmt(r.get('speedup_nested'), '.0f')} |")
+        out.append("")
+    # 4 convergence
+    out += ["## 4. Convergence under refinement", "", f"![convergence]({_rel(conv_png, outdir)})", "",
+            "| scene | error measure | levels | observed order | theory |", "|---|---|---|---|---|"]
+    for st in studies:
+        lv = ", ".join(f"{p['param']}={p['value']}" + ("" if p["ok"] else " (failed)") for p in st["points"])
+        out.append(f"| {st['scene']} | {_c(st['measure'])} | {lv} | {_fmt(st['observed'], '.2f')} | "
+                   f"{_fmt(st['theory'], '.0f') if st['theory'] else 'see note'} |")
+    out += ["", "asymptotic-minimal: the cable frame's fixed corners limit the order (0.4-0.9 measured); the "
+            "exact Enneper frame of the same scene converges at 2 (tests/test_scenes.py).", ""]
+    # 5 stability
+    out += ["## 5. Numerical stability on stiff and extreme cases", "",
+            "| case | parameters | converged | iterations | s | error vs reference | worst node | reason |",
+            "|---|---|---|---|---|---|---|---|"]
+    for r in data["stability"]:
+        out.append(f"| {r['case']} | {_c(r.get('parameters', ''))} | {_fmt(r['ok'])} | {r.get('iterations', '-')} | "
+                   f"{_fmt(r.get('seconds'))} | {_fmt(r.get('error'))} ({r.get('reference', '')}) | "
+                   f"{r.get('worst_node', '-')} | {_c(r.get('reason', ''))} |")
+    out.append("")
+    # 6 cost growth
+    out += ["## 6. Cost growth", ""]
+    if cost:
+        out += [f"![cost growth]({_rel(cost['png'], outdir)})", "",
+                "Fitted exponents (time or memory against nodes): "
+                + ", ".join(f"{k} {v:.2f}" for k, v in cost["fits"].items()) + ".", "",
+                "| grid | nodes | DR s | nested s | direct s | ms/iteration | M spring-updates/s | relax MB |",
+                "|---|---|---|---|---|---|---|---|"]
+        for r in cost["rows"]:
+            if "failed" in r:
+                out.append(f"| {r['n']}^2 | failed: {r['failed']} | | | | | | |")
+                continue
+            out.append(f"| {r['n']}^2 | {r['nodes']} | {r['seconds']:.3f} | {r['nested_seconds']:.3f} | "
+                       f"{r['direct_seconds']:.3f} | {r['ms_per_iteration']:.2f} | {r['spring_updates_per_s'] / 1e6:.0f} | "
+                       f"{r['relax_traced_peak_mb']:.1f} |")
+    else:
+        out.append("No benchmark data: run `python benchmarks/bench_springs.py`.")
+    out += ["", footer_markdown(env)]
+    return "\n".join(out)
+
+
+_CSS = """body{font-family:system-ui,sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222}
+table{border-collapse:collapse;margin:1em 0;font-size:13px}th,td{border:1px solid #ccc;padding:3px 6px;text-align:left;
+vertical-align:top}th{background:#f0f0f0}img{max-width:100%}code{font-size:12px}
+footer{margin-top:3em;font-size:12px;color:#555;border-top:1px solid #ccc;padding-top:.5em}"""
+
+
+def to_html(md: str) -> str:
+    """A small Markdown-to-HTML conversion for this page's constructs (headings, tables, images, paragraphs);
+    formulas stay LaTeX source so the page needs no network."""
+    import re
+    e = html.escape
+    lines = md.split("\n")
+    out = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>weingarten: the report</title>"
+           f"<style>{_CSS}</style></head><body>"]
+    i = 0
+
+    def inline(t):
+        t = e(t)
+        t = re.sub(r"!\[([^\]]*)\]\(([^)]+)\)", r"<img alt='\1' src='\2'>", t)
+        t = re.sub(r"\[([^\]]*)\]\(([^)]+)\)", r"<a href='\2'>\1</a>", t)
+        t = re.sub(r"\*\*([^*]+)\*\*", r"<b>\1</b>", t)
+        t = re.sub(r"\*([^*]+)\*", r"<i>\1</i>", t)
+        t = re.sub(r"`([^`]+)`", r"<code>\1</code>", t)
+        return t
+    while i < len(lines):
+        ln = lines[i]
+        if ln.startswith("#"):
+            level = len(ln) - len(ln.lstrip("#"))
+            text = ln[level:].strip()
+            anchor = re.sub(r"[^a-z0-9]+", "-", text.lower()).strip("-")
+            out.append(f"<h{level} id='{anchor}'>{inline(text)}</h{level}>")
+        elif ln.startswith("|"):
+            rows = []
+            while i < len(lines) and lines[i].startswith("|"):
+                rows.append(lines[i])
+                i += 1
+            cells = [[c.strip().replace("\\|", "|") for c in re.split(r"(?<!\\)\|", r.strip()[1:-1])]
+                     for r in rows if not re.match(r"^\|[-| ]+\|$", r)]
+            out.append("<table>")
+            for k, row in enumerate(cells):
+                tag = "th" if k == 0 else "td"
+                out.append("<tr>" + "".join(f"<{tag}>{inline(c)}</{tag}>" for c in row) + "</tr>")
+            out.append("</table>")
+            continue
+        elif ln.startswith("---"):
+            foot = " ".join(lines[i + 1:]).strip()
+            out.append(f"<footer id='environment'>{inline(foot)}</footer>")
+            break
+        elif ln.strip():
+            out.append(f"<p>{inline(ln)}</p>")
+        i += 1
+    out.append("</body></html>")
+    return "\n".join(out)

@@ -1,0 +1,257 @@
+"""Sweeps behind the reports: scenes, refinement studies and work-precision points, as data.
+
+Every sweep is a list of tasks (a function name in this module and its keyword arguments) run through a
+``concurrent.futures.Executor``: a process pool on this machine's cores by default, or any executor the
+caller passes (a dask.distributed client's ``get_executor()`` for sweeps that outgrow one machine).  A task
+never raises: a failed or diverged run comes back as a record with ``ok = False`` and its reason, so the
+report can mark it instead of dropping it.  Results are plain dicts (JSON-ready); plotting is elsewhere
+(weingarten.figures).
+"""
+from __future__ import annotations
+
+import os
+import time
+import traceback
+from concurrent.futures import Executor, ProcessPoolExecutor
+
+import numpy as np
+
+# ------------------------------------------------------------------ the refinement studies (section 4)
+#: (scene, parameter, values (quick), values (full), check index giving the error, parameter -> h, theory order)
+REFINEMENTS = [
+    ("catenoid", "n_around", (24, 48), (24, 48, 96), "continuum", "h", 2.0),
+    ("rhombi", "n_around", (48, 96), (48, 96, 192), 1, "h", 2.0),
+    ("soap-weight", "rings", (4, 8), (4, 8, 16), 0, "rings", 2.0),
+    ("weingarten-sphere", "subdivisions", (1, 2), (1, 2), 1, "subdivisions", 2.0),
+    ("weingarten-patch", "rings", (4, 8), (4, 8, 16), 0, "h", 2.0),
+    ("tchebychev-diagonals", "n", (21, 41), (21, 41, 81), 5, "h", 2.0),
+    ("asymptotic-minimal", "n", (21, 41), (21, 41, 81), 0, "h", None),
+]
+
+
+def _h(run, how):
+    d, p = run.setup.data, run.params
+    if how == "h":
+        if "h" in d:
+            return float(d["h"])
+        if "built" in d:
+            return float(next(iter(d["built"].values()))[1]["h"])
+        return float(max(d["h1"], d["h2"]))
+    if how == "rings":
+        return 1.0 / p["rings"]
+    if how == "subdivisions":
+        return 2.0 ** -p["subdivisions"]
+    raise ValueError(how)
+
+
+def refinement_point(scene: str, param: str, value, check, how) -> dict:
+    """One level of a refinement study: the scene's error measure and its mesh size h."""
+    from . import scenes
+    t0 = time.perf_counter()
+    try:
+        extra = {"n_along": value // 3 + 1} if scene in ("catenoid", "rhombi") else {}
+        run = scenes.run(scene, **{param: value}, **extra)
+        if check == "continuum":
+            X = run.result.nodes
+            err = float(np.abs(X - run.setup.data["continuum"]).max() / np.abs(run.setup.data["continuum"]).max())
+            name = "|x - continuum (8)| / size"
+        else:
+            err, name = float(run.checks[check].value), run.checks[check].name
+        ok = run.result is None or run.result.converged
+        return {"scene": scene, "param": param, "value": value, "h": _h(run, how), "error": err, "measure": name,
+                "ok": bool(ok), "reason": "" if ok else run.result.reason, "seconds": time.perf_counter() - t0}
+    except Exception as exc:          # recorded, not dropped
+        return {"scene": scene, "param": param, "value": value, "h": float("nan"), "error": float("nan"),
+                "measure": "", "ok": False, "reason": f"{type(exc).__name__}: {exc}",
+                "seconds": time.perf_counter() - t0}
+
+
+def scene_point(scene: str, picture_dir: str | None = None) -> dict:
+    """A scene at its default parameters: the checks, the relaxation summary and a picture (PNG) in picture_dir."""
+    from . import scenes
+    t0 = time.perf_counter()
+    try:
+        run = scenes.run(scene)
+        d = run.as_dict()
+        d["oracle"] = run.scene.oracle
+        d["summary"] = run.scene.summary
+        if picture_dir:
+            from pathlib import Path
+            d["picture"] = str(scenes.picture(run, Path(picture_dir) / f"scene-{scene}.png")[0])
+        return d
+    except Exception as exc:
+        return {"scene": scene, "ok": False, "reason": f"{type(exc).__name__}: {exc}",
+                "trace": traceback.format_exc(limit=3), "seconds": time.perf_counter() - t0, "checks": []}
+
+
+# ------------------------------------------------------------------ work-precision (section 3)
+def _timed(fn, repeats):
+    fn()                                   # untimed warm-up (compiles, fills caches)
+    best, out = np.inf, None
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        out = fn()
+        best = min(best, time.perf_counter() - t0)
+    return best, out
+
+
+def work_precision_point(scene: str, params: dict, solver: str, tol: float, repeats: int = 3) -> dict:
+    """One (scene, mesh, solver, tolerance) point: wall time (min of repeats after a warm-up), the iteration
+    error against the exact discrete solution and the discretisation error against the continuum closed
+    form (when the scene has one).  solver: 'dr-kinetic', 'dr-viscous', 'newton', 'direct'."""
+    from . import scenes
+    from .direct import solve_linear
+    from .newton import newton
+    from .solve import relax
+    rec = {"scene": scene, "params": params, "solver": solver, "tol": tol, "ok": False, "reason": ""}
+    try:
+        sc = scenes.get(scene)
+        p = sc.resolve(params)
+        setup = sc.build(p)
+        net = setup.net
+        d = setup.data
+        if "exact" in d:
+            exact = d["exact"]
+        elif solver == "direct" or set(net.features) <= {"springs", "loads"}:
+            exact = solve_linear(net)[0]
+        else:
+            exact = newton(net, tol=1e-14).nodes
+        size = float(np.ptp(exact, axis=0).max())
+        if solver == "direct":
+            t, (X, _) = _timed(lambda: solve_linear(net), repeats)
+            rec.update(ok=True, iterations=1, residual=0.0)
+        elif solver == "newton":
+            t, r = _timed(lambda: newton(net, tol=tol), repeats)
+            X = r.nodes
+            rec.update(ok=bool(r.converged), iterations=r.iterations, residual=r.residual, reason=r.reason)
+        else:
+            kw = {"damping": "kinetic" if solver == "dr-kinetic" else "viscous"}
+            t, r = _timed(lambda: relax(net, tol=tol, max_iterations=200000, **kw), repeats)
+            X = r.nodes
+            rec.update(ok=bool(r.converged), iterations=r.iterations, residual=r.residual, reason=r.reason)
+        rec["seconds"] = t
+        rec["nodes"] = net.n_nodes
+        rec["iteration_error"] = float(np.abs(X - exact).max()) / size
+        if "continuum" in d:
+            rec["discretisation_error"] = float(np.abs(X - d["continuum"]).max()) / size
+    except Exception as exc:
+        rec["reason"] = f"{type(exc).__name__}: {exc}"
+    return rec
+
+
+WORK_PRECISION = {
+    # scene: (meshes (quick), meshes (full), solvers)
+    "catenoid": ([{"n_around": 48, "n_along": 17}], [{"n_around": 48, "n_along": 17}, {"n_around": 96, "n_along": 33},
+                                                      {"n_around": 192, "n_along": 65}],
+                 ("dr-kinetic", "dr-viscous", "direct")),
+    "hanging-shell": ([{"n": 25}], [{"n": 25}, {"n": 49}], ("dr-kinetic", "dr-viscous", "newton")),
+}
+TOLERANCES = {"quick": (1e-4, 1e-7, 1e-10), "full": (1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12)}
+
+
+# ------------------------------------------------------------------ running
+def default_executor(workers: int | None = None) -> Executor:
+    return ProcessPoolExecutor(max_workers=workers or os.cpu_count() or 1)
+
+
+def run_tasks(tasks, executor: Executor | None = None, progress: bool | None = None, desc: str = "sweep"):
+    """Run [(function name, kwargs), ...] through the executor; results in task order.  A progress bar
+    (tqdm) on a terminal."""
+    import sys
+    own = executor is None
+    ex = executor or default_executor()
+    try:
+        futs = [ex.submit(_call, name, kw) for name, kw in tasks]
+        show = sys.stderr.isatty() if progress is None else progress
+        if show:
+            from tqdm import tqdm
+            from concurrent.futures import as_completed
+            for _ in tqdm(as_completed(futs), total=len(futs), desc=desc, leave=False):
+                pass
+        return [f.result() for f in futs]
+    finally:
+        if own:
+            ex.shutdown()
+
+
+def _call(name, kw):
+    return globals()[name](**kw)
+
+
+# ------------------------------------------------------------------ stability on stiff and extreme cases (section 5)
+STABILITY_CASES = ("q-contrast-1e0", "q-contrast-1e6", "q-contrast-1e12", "size-contrast-1e4", "scale-1e-6",
+                   "scale-1e6", "near-degenerate-triangles", "compression-near-limit", "compression-beyond-limit")
+
+
+def stability_point(case: str) -> dict:
+    """One stiff or extreme case: converged?, iterations, time, error against an independent reference,
+    worst node.  Linear nets are held to the direct sparse solve, nonlinear ones to the Newton reference."""
+    from .direct import solve_linear
+    from .nets import quad_grid
+    from .newton import newton
+    from .solve import relax
+    rec = {"case": case, "ok": False, "reason": ""}
+    t0 = time.perf_counter()
+    try:
+        ref = "direct"
+        if case.startswith("q-contrast") or case.startswith("scale") or case == "size-contrast-1e4":
+            m = quad_grid(41, 41)
+            net = m.spring_net(1.0)
+            if case.startswith("q-contrast"):
+                dec = float(case.split("1e")[1])
+                rng = np.random.default_rng(0)
+                net.q = 10.0 ** rng.uniform(0, dec, len(net.q)) if dec else net.q
+                rec["parameters"] = f"q log-uniform over {dec:g} decades, 41 x 41 grid"
+            elif case.startswith("scale"):
+                s = float(case.split("-", 1)[1])
+                net.nodes *= s
+                rec["parameters"] = f"41 x 41 grid scaled to {s:g} m"
+            else:
+                # node spacing graded geometrically so the largest cell is 1e4 times the smallest
+                g = np.geomspace(1e-4, 1.0, 21)
+                xs = np.concatenate([-g[::-1], g]) / 1.0
+                xs = np.unique(np.round(xs, 15))
+                X, Y = np.meshgrid(xs, xs, indexing="ij")
+                n1 = len(xs)
+                m = quad_grid(n1, n1)
+                m.nodes[:, 0], m.nodes[:, 1] = X.ravel(), Y.ravel()
+                net = m.spring_net(1.0)
+                net.nodes[:] = m.nodes
+                rec["parameters"] = f"{n1} x {n1} grid graded 1e-4 .. 1 (element-size contrast 1e4)"
+            b = m.boundary
+            L = float(np.ptp(net.nodes[:, 0]))
+            net.nodes[b, 2] = (net.nodes[b, 0] ** 2 - net.nodes[b, 1] ** 2) / L
+            net.fix(b)
+            X_ref = solve_linear(net)[0]
+            r = relax(net, tol=1e-10, max_iterations=400000)
+        else:
+            from . import scenes
+            ref = "newton"
+            if case == "near-degenerate-triangles":
+                sc = scenes.get("hanging-shell")
+                setup = sc.build(sc.resolve({"n": 17, "openings": 0}))
+                net = setup.net
+                X0 = net.nodes.copy()
+                # squash one column of cells to 1e-3 of its width: triangles of aspect ratio ~1e3
+                xs = np.unique(np.round(X0[:, 0], 12))
+                k = len(xs) // 2
+                w = xs[k + 1] - xs[k]
+                move = np.isclose(X0[:, 0], xs[k + 1])
+                net.nodes[move, 0] = xs[k] + 1e-3 * w
+                rec["parameters"] = "hanging shell 17 x 17 with one column of cells 1e-3 as wide (aspect ratio 1e3)"
+            else:
+                sc = scenes.get("hanging-bridge")
+                w = 0.9 if case == "compression-near-limit" else 1.5
+                setup = sc.build(sc.resolve({"w": w, "gamma": 0.0}))
+                net = setup.net
+                rec["parameters"] = f"hanging bridge, own weight w = {w} N/m^2 (net principal stress -> 0 near 1)"
+            r = relax(net, tol=1e-10, max_iterations=200000)
+            rn = newton(net, tol=1e-12)
+            X_ref = rn.nodes if rn.converged else None
+        size = float(np.ptp(net.nodes, axis=0).max())
+        rec.update(ok=bool(r.converged), iterations=r.iterations, seconds=time.perf_counter() - t0,
+                   residual=r.residual, worst_node=r.worst_node, reason=r.reason, reference=ref,
+                   error=float(np.abs(r.nodes - X_ref).max()) / size if X_ref is not None else None)
+    except Exception as exc:
+        rec.update(reason=f"{type(exc).__name__}: {exc}", seconds=time.perf_counter() - t0)
+    return rec
