@@ -100,11 +100,14 @@ def closed_forms() -> list[ClosedForm]:
     forms.append(ClosedForm("lw_kappa_II", [kI, T, S, p], [lw.KII],
                             "kappa_II on the linear Weingarten surface 2TH + 2SK + p = 0 given kappa_I (2).",
                             ["LW-2-kappa-II"]))
-    forms.append(ClosedForm("lw_a11", [kI, T, S, p, L], [lw.on_lw(lw.a11_lw())],
-                            "a_11 = L/((2S kI + T)(kI - kII)) of principal-curvature coordinates on a linear Weingarten "
-                            "surface (sign choice +); take the absolute value for the metric.", ["LW-a11-a22"]))
-    forms.append(ClosedForm("lw_a22", [kI, T, S, p, L], [lw.on_lw(lw.a22_lw())],
-                            "a_22 = L/((2S kII + T)(kI - kII)) (sign choice +).", ["LW-a11-a22"]))
+    forms.append(ClosedForm("lw_a11", [kI, T, S, p, L], [lw.a11_stable()],
+                            "a_11 = L/((2S kI + T)(kI - kII)) = L/(2S kI^2 + 2T kI + p) of principal-curvature coordinates "
+                            "on a linear Weingarten surface (sign choice +); take the absolute value for the metric.",
+                            ["LW-a11-a22", "LW-a11-a22-stable"]))
+    forms.append(ClosedForm("lw_a22", [kI, T, S, p, L], [lw.a22_stable()],
+                            "a_22 = L/((2S kII + T)(kI - kII)) (sign choice +), evaluated as L (2S kI + T)^2/((T^2 - 2Sp) "
+                            "(2S kI^2 + 2T kI + p)) (no cancellation of T against 2S kII).",
+                            ["LW-a11-a22", "LW-a11-a22-stable"]))
     forms.append(ClosedForm("lw_P", [T, S, p], [T ** 2 - 2 * S * p],
                             "P = (2S kI + T)(2S kII + T) = T^2 - 2Sp, constant on the surface (corrected (3)).",
                             ["LW-P-constant", "LW-3-denominator"]))
@@ -113,13 +116,16 @@ def closed_forms() -> list[ClosedForm]:
                             "s1 = +1: a_11 - a_22 when P > 0, a_11 + a_22 when P < 0.", ["LW-3-difference", "LW-P-sign-rule"]))
 
     # ---- radial solution of (8)
-    R = springs.radial()
+    rs = springs.radial_radius_stable()
+    R = [rs * sp.cos(th1), rs * sp.sin(th1), V * th2]
     forms.append(ClosedForm("radial_position", [th1, th2, U, V, W], list(R),
                             "Position (x, y, z) in m of the unloaded zero-length-spring surface of revolution: "
-                            "r = U cosh t2 + W sinh t2, z = V t2 ((8)); U, V, W in m.", ["unloaded-radial-solution"]))
-    forms.append(ClosedForm("radial_radius", [th2, U, W], [U * sp.cosh(th2) + W * sp.sinh(th2)],
-                            "Radius r(theta2) = U cosh theta2 + W sinh theta2 of the radial solution of (8), m.",
-                            ["unloaded-radial-solution"]))
+                            "r = U cosh t2 + W sinh t2, z = V t2 ((8)); U, V, W in m; r evaluated as ((U + W) e^t2 + "
+                            "(U - W) e^-t2)/2.", ["unloaded-radial-solution", "unloaded-radial-stable-form"]))
+    forms.append(ClosedForm("radial_radius", [th2, U, W], [rs],
+                            "Radius r(theta2) = U cosh theta2 + W sinh theta2 of the radial solution of (8), m, evaluated "
+                            "as ((U + W) e^t2 + (U - W) e^-t2)/2 (no cancellation when W ~ -U).",
+                            ["unloaded-radial-solution", "unloaded-radial-stable-form"]))
 
     forms.append(ClosedForm("radial_D", [U, V, W], [(U ** 2 - V ** 2 - W ** 2) / 2],
                             "The constant D = (a_11 - a_22)/2 of (9) for the radial solution of (8) (a_12 = 0 there), m^2; "

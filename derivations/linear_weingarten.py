@@ -32,6 +32,17 @@ def a22_lw(sign=1):
     return sign * L / ((2 * S * kII + T) * (kI - kII))
 
 
+def a11_stable():
+    """a_11 = L/Q, Q = 2S kI^2 + 2T kI + p: the arrangement the generated code evaluates."""
+    return L / (2 * S * kI ** 2 + 2 * T * kI + p)
+
+
+def a22_stable():
+    """a_22 = L (2S kI + T)^2 / ((T^2 - 2Sp) Q), using 2S kII + T = (T^2 - 2Sp)/(2S kI + T): no cancellation of T
+    against 2S kII."""
+    return L * (2 * S * kI + T) ** 2 / ((T ** 2 - 2 * S * p) * (2 * S * kI ** 2 + 2 * T * kI + p))
+
+
 #: a witness on a linear Weingarten surface: both factors positive (P = 7 > 0)
 W_SAME = {T: 3, S: 1, p: 1, kI: 1, L: 1}
 #: a witness where the factors have opposite signs (P = -3 < 0)
@@ -287,3 +298,14 @@ def _():
     kap = K / H
     tau = sp.sqrt(H ** 2 - K) * sp.sqrt(K) / H
     return identity((kap - H) ** 2 + tau ** 2 - (H ** 2 - K), kap * (kap - H) + tau ** 2)
+
+
+@claim("LW-a11-a22-stable", "(1), (2), (3)", SEC,
+       r"a_{11} = \frac{L}{2S\kappa_I^2+2T\kappa_I+p},\ a_{22} = \frac{L\,(2S\kappa_I+T)^2}{(T^2-2Sp)(2S\kappa_I^2+2T\kappa_I+p)}"
+       r"\quad(2S\kappa_{II}+T = \frac{T^2-2Sp}{2S\kappa_I+T})",
+       assumptions="the sign choice + of LW-a11-a22 with kII from (2). These are the arrangements the generated code "
+                   "evaluates: the direct form of a_22 cancels T against 2S kII (float64 relative error 1.5e-10 at inputs "
+                   "scaled by 1e6, 2e5 times its condition number x eps; weingarten.numerics)")
+def _():
+    return identity(on_lw(a11_lw()) - a11_stable(), on_lw(a22_lw()) - a22_stable(),
+                    on_lw(2 * S * kII + T) - (T ** 2 - 2 * S * p) / (2 * S * kI + T))

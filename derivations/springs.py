@@ -215,6 +215,20 @@ def _():
     return identity(*(R.diff(th1, 2) + R.diff(th2, 2)))
 
 
+def radial_radius_stable(Uv=U, Wv=W):
+    """r(theta2) of the radial solution in the form the solver evaluates: no cancellation when W ~ -U."""
+    return ((Uv + Wv) * sp.exp(th2) + (Uv - Wv) * sp.exp(-th2)) / 2
+
+
+@claim("unloaded-radial-stable-form", "(8)", SEC_U,
+       r"U\cosh\theta^2+W\sinh\theta^2 = \tfrac12\big((U+W)e^{\theta^2}+(U-W)e^{-\theta^2}\big)",
+       assumptions="cosh and sinh by their exponential definitions. The right side is the arrangement the generated "
+                   "code evaluates: at W = -U, theta2 = 30 the left side loses every digit in float64 (relative error 1 "
+                   "against mpmath at 50 digits), the right side none (weingarten.numerics)")
+def _():
+    return identity((U * sp.cosh(th2) + W * sp.sinh(th2) - radial_radius_stable()).rewrite(sp.exp))
+
+
 @claim("unloaded-radial-D", "(8), (9)", SEC_U,
        r"\text{the radial solution has } a_{12} = 0 \text{ and } \frac{a_{11}-a_{22}}{2} = D = \frac{U^2-V^2-W^2}{2} \text{ (constant, as (9) requires); } D = 0 \text{ for the catenoid}",
        assumptions="a_11 = |r_{,1}|^2, a_22 = |r_{,2}|^2 with cos^2 + sin^2 = 1 and cosh^2 - sinh^2 = 1 applied by exact "

@@ -59,3 +59,35 @@ def test_sweeps_run_through_any_executor():
         recs = sweeps.run_tasks(tasks, executor=ex, progress=False)
     assert [r["case"] for r in recs] == ["scale-1e-6", "scale-1e6"] and all(r["ok"] for r in recs)
     assert all(r["error"] < 1e-9 for r in recs)
+
+
+def test_html_renders_in_headless_chromium_with_every_figure(built):
+    """Debian's chromium (.ci/run installs it when absent) renders the page; every section heading is in the
+    rendered DOM and every figure loaded (the page's load handler counts images with a natural width)."""
+    import subprocess
+    exe = shutil.which("chromium") or shutil.which("chromium-browser")
+    if exe is None:
+        pytest.skip("no chromium on this machine (.ci/run installs Debian's chromium when apt-get can)")
+    out, _ = built
+    page = (out / "index.html").resolve()
+    p = subprocess.run([exe, "--headless", "--no-sandbox", "--disable-gpu", "--allow-file-access-from-files",
+                        "--virtual-time-budget=10000", "--dump-dom", page.as_uri()],
+                       capture_output=True, text=True, timeout=120)
+    dom = p.stdout
+    assert "<h2" in dom, p.stderr[-500:]
+    for h in ("1. Claims", "2. Scenes", "3. Error against run time", "4. Convergence under refinement",
+              "5. Numerical stability on stiff and extreme cases", "6. Cost growth"):
+        assert h in dom, h
+    n = int(re.search(r'data-images="(\d+)"', dom).group(1))
+    loaded = int(re.search(r'data-images-loaded="(\d+)"', dom).group(1))
+    assert n > 10 and loaded == n, (loaded, n)
+
+
+def test_sweeps_run_on_a_dask_local_cluster():
+    """The --scheduler path: a dask.distributed client's executor runs the same tasks (a LocalCluster here)."""
+    distributed = pytest.importorskip("distributed", reason="dask.distributed is not installed (the test extra has it)")
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
+            distributed.Client(cluster) as client:
+        recs = sweeps.run_tasks([("stability_point", {"case": "scale-1e6"}), ("stability_point", {"case": "q-contrast-1e0"})],
+                                executor=client.get_executor(), progress=False)
+    assert [r["case"] for r in recs] == ["scale-1e6", "q-contrast-1e0"] and all(r["ok"] for r in recs), recs

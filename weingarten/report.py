@@ -100,6 +100,8 @@ def build(outdir="reports", quick: bool = True, executor=None, progress=None, re
     compas_path = bench_dir / "compas_dr.json"
     compas = json.loads(compas_path.read_text())["rows"] if compas_path.exists() else None
 
+    from .numerics import accuracy
+    data["numerics"] = accuracy()
     data.update(scenes=scene_recs, refinement=studies, work_precision=wp_recs, stability=st_recs,
                 cost_fits=cost["fits"] if cost else None, seconds=time.perf_counter() - t0)
     env = environment()
@@ -200,7 +202,22 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
         out.append(f"| {r['case']} | {_c(r.get('parameters', ''))} | {_fmt(r['ok'])} | {r.get('iterations', '-')} | "
                    f"{_fmt(r.get('seconds'))} | {_fmt(r.get('error'))} ({r.get('reference', '')}) | "
                    f"{r.get('worst_node', '-')} | {_c(r.get('reason', ''))} |")
-    out.append("")
+    out += ["", "### The closed forms in float64 against mpmath at 50 digits", "",
+            "Relative error of each generated closed form (as the solver evaluates it) at ordinary inputs, inputs "
+            "scaled by 1e-6 and 1e6, and near its singular or cancelling regime; cond is the condition number "
+            "sum |x_i df/dx_i| / |f| of the function itself, so an error up to about cond x 1.1e-16 is the inputs' own "
+            "sensitivity. Rows with an error above 1e-12 are listed (all points: report-data.json). Where a printed "
+            "arrangement lost more than its conditioning (a_22 of (3): 1.5e-10 at inputs x 1e6, 2e5 x cond x eps; "
+            "r of (8) at W = -U: every digit), the derivations give a rearrangement proven equal "
+            "(LW-a11-a22-stable, unloaded-radial-stable-form) and the generated code uses it.", "",
+            "| closed form | point | output | error | cond | error / (cond eps) | note |", "|---|---|---|---|---|---|---|"]
+    acc = data.get("numerics", [])
+    for r in acc:
+        if r.get("error") is None or r["error"] > 1e-12:
+            out.append(f"| {r['form']} | {_c(r['point'])} | {r['output']} | {_fmt(r.get('error'))} | "
+                       f"{_fmt(r.get('condition'))} | {_fmt(r.get('error_over_cond_eps'))} | {r.get('note', '')} |")
+    worst = max((r["error_over_cond_eps"] for r in acc if r.get("error_over_cond_eps") is not None), default=float("nan"))
+    out += ["", f"{len(acc)} points; the largest error / (cond eps) over all of them is {_fmt(worst)}.", ""]
     # 6 cost growth
     out += ["## 6. Cost growth", ""]
     if cost:
@@ -273,5 +290,9 @@ def to_html(md: str) -> str:
         elif ln.strip():
             out.append(f"<p>{inline(ln)}</p>")
         i += 1
+    # for headless checks: how many figures the browser actually loaded
+    out.append("<script>window.addEventListener('load',function(){var im=[].slice.call(document.images);"
+               "document.body.setAttribute('data-images',im.length);document.body.setAttribute('data-images-loaded',"
+               "im.filter(function(i){return i.complete&&i.naturalWidth>0;}).length);});</script>")
     out.append("</body></html>")
     return "\n".join(out)
