@@ -91,3 +91,13 @@ def test_sweeps_run_on_a_dask_local_cluster():
         recs = sweeps.run_tasks([("stability_point", {"case": "scale-1e6"}), ("stability_point", {"case": "q-contrast-1e0"})],
                                 executor=client.get_executor(), progress=False)
     assert [r["case"] for r in recs] == ["scale-1e6", "q-contrast-1e0"] and all(r["ok"] for r in recs), recs
+
+
+def test_weingarten_bench_runs_a_benchmark_and_writes_its_data(tmp_path, capsys):
+    """`weingarten bench` runs benchmarks/ scripts (a tiny grid here: this is not a timing)."""
+    from weingarten.cli import main
+    out = tmp_path / "b.json"
+    assert main(["bench", "springs", "--args", "--sizes", "21", "--repeats", "1", "--out", str(out)]) == 0
+    d = json.loads(out.read_text())
+    assert d["rows"][0]["n"] == 21 and d["rows"][0]["converged"] and "environment" in d
+    assert main(["bench", "nope"]) == 1

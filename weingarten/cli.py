@@ -6,6 +6,7 @@
     weingarten relax SCENE [--set name=value ...] --out OUT.{json,obj,vtu} [--picture PIC.png]
     weingarten scenes [-v] [--pictures DIR]
     weingarten report [--quick] [--outdir reports] [--workers N] [--scheduler ADDRESS]
+    weingarten bench [springs] [compas] [--args ...]
 
 Exit status: 0 when every claim reaches its expected verdict (or the generated file is
 current), 1 otherwise, 2 for bad usage.  Errors are one line on stderr, never a traceback.
@@ -168,6 +169,31 @@ def _cmd_report(args) -> int:
     return 0
 
 
+BENCHMARKS = {"springs": "bench_springs.py", "compas": "bench_compas.py"}
+
+
+def _cmd_bench(args) -> int:
+    import runpy
+    root = Path(__file__).resolve().parent.parent / "benchmarks"
+    names = args.names or ["springs"]
+    for name in names:
+        if name not in BENCHMARKS:
+            raise ValueError(f"unknown benchmark {name!r}; the benchmarks are: {', '.join(BENCHMARKS)}")
+        script = root / BENCHMARKS[name]
+        if not script.exists():
+            raise ValueError(f"{script} not found: `weingarten bench` runs from a source checkout")
+        saved = sys.argv
+        sys.argv = [str(script)] + list(args.rest or [])
+        try:
+            runpy.run_path(str(script), run_name="__main__")
+        except SystemExit as exc:
+            if exc.code not in (0, None):
+                return int(exc.code) if isinstance(exc.code, int) else 1
+        finally:
+            sys.argv = saved
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="weingarten", description=__doc__.split("\n\n")[0])
     sub = p.add_subparsers(dest="command", required=True)
@@ -204,6 +230,10 @@ def build_parser() -> argparse.ArgumentParser:
     rp.add_argument("--scheduler", metavar="ADDRESS", help="run the sweeps on a dask.distributed cluster")
     rp.add_argument("--rerun-claims", action="store_true", help="run the claims even if verification.json exists")
     rp.set_defaults(func=_cmd_report)
+    bp = sub.add_parser("bench", help="run the benchmarks (benchmarks/): springs (default), compas")
+    bp.add_argument("names", nargs="*", help="springs, compas")
+    bp.add_argument("--args", dest="rest", nargs=argparse.REMAINDER, help="arguments for the benchmark script")
+    bp.set_defaults(func=_cmd_bench)
     return p
 
 
