@@ -180,7 +180,8 @@ def _call(name, kw):
 
 # ------------------------------------------------------------------ stability on stiff and extreme cases (section 5)
 STABILITY_CASES = ("q-contrast-1e0", "q-contrast-1e6", "q-contrast-1e12", "size-contrast-1e4", "scale-1e-6",
-                   "scale-1e6", "near-degenerate-triangles", "compression-near-limit", "compression-beyond-limit")
+                   "scale-1e6", "near-degenerate-triangles", "compression-near-limit", "compression-beyond-limit",
+                   "T2-2Sp-0.5", "T2-2Sp-0.1", "T2-2Sp-0.01", "umbilic-sphere")
 
 
 def stability_point(case: str) -> dict:
@@ -224,6 +225,25 @@ def stability_point(case: str) -> dict:
             net.fix(b)
             X_ref = solve_linear(net)[0]
             r = relax(net, tol=1e-10, max_iterations=400000)
+        elif case.startswith("T2-2Sp") or case == "umbilic-sphere":
+            from . import scenes
+            if case.startswith("T2-2Sp"):
+                # T^2 - 2Sp = e T^2: the denominator of (3) towards zero; the cap radius R = (T + sqrt(.))/p
+                e = float(case.split("-")[-1])
+                T, S = 1.0, 1.0
+                pp = (1 - e) * T * T / (2 * S)
+                run = scenes.run("weingarten-patch", T=T, S=S, p=pp, a=1.0)
+                rec["parameters"] = f"weingarten-patch, T^2 - 2Sp = {e:g} T^2 (S = 1 N, p = {pp:.4g}, R = {run.setup.data['R']:.4g} m)"
+                ref = "cap"
+            else:
+                run = scenes.run("weingarten-sphere")
+                rec["parameters"] = "weingarten-sphere: every point umbilic (kappa_I = kappa_II), S = 0.05"
+                ref = "sphere_pressure"
+            r = run.result
+            rec.update(ok=bool(r.converged and run.ok), iterations=r.iterations, seconds=time.perf_counter() - t0,
+                       residual=r.residual, worst_node=r.worst_node, reason=r.reason, reference=ref,
+                       error=float(run.checks[0 if case.startswith("T2-2Sp") else 1].value))
+            return rec
         else:
             from . import scenes
             ref = "newton"
