@@ -158,6 +158,7 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
     want_bar = sys.stderr.isatty() if progress is None else bool(progress)
     kinetic = damping == "kinetic"
     x_good, it_good = x.copy(), 0
+    size0 = max(float(np.ptp(x.reshape(-1, 3), axis=0).max()) if n else 0.0, np.finfo(float).tiny)
     while True:
         n_iter = min(chunk, int(max_iterations) - it)
         if np.isfinite(res):
@@ -187,6 +188,12 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
             reason = (f"diverged: a force or position became non-finite at iteration {it}; the result is the last "
                       f"finite state (iteration {it_good})")
             x[:] = x_good
+            break
+        grown = float(np.ptp(x.reshape(-1, 3), axis=0).max())
+        if grown > 1e4 * size0:
+            reason = (f"diverged: the net grew {grown / size0:.3g}-fold (from {size0:.3g} m to {grown:.3g} m) by iteration "
+                      f"{it}: no equilibrium holds it (e.g. a compression that nothing balances); worst node {worst}")
+            status = 2
             break
         if outer:
             best, best_it = rel, it      # a multiplier update restarts the inner relaxation
