@@ -1,0 +1,111 @@
+"""Property-based tests (hypothesis): random nets, random affine maps and rigid motions."""
+import numpy as np
+from hypothesis import given, settings, strategies as st
+from scipy.spatial.transform import Rotation
+
+import weingarten as wg
+from weingarten import measure, nets
+from weingarten.newton import forces_ref
+
+SETTINGS = settings(max_examples=15, deadline=None)
+seeds = st.integers(0, 2 ** 31 - 1)
+
+
+def _affine(seed):
+    rng = np.random.default_rng(seed)
+    F = np.eye(3) + 0.6 * rng.uniform(-1, 1, (3, 3))
+    if np.linalg.det(F) < 0:
+        F[:, 0] *= -1
+    return F, rng.uniform(-5, 5, 3)
+
+
+@SETTINGS
+@given(seeds)
+def test_homogenised_P_of_a_spring_lattice_is_invariant_under_affine_maps(seed):
+    """P = k^2 (zls-any-lattice): the patch stress sum(q l l)/A of a triangular lattice, mapped by a random
+    affine F, keeps its principal-stress product exactly (both mapped into a plane)."""
+    m = nets.triangular_net(8, 8, 0.3)
+    interior = np.flatnonzero(np.all(np.isin(m.triangles, m.interior()), axis=1))
+    F, t = _affine(seed)
+    F[2] = [0, 0, 1] if abs(np.linalg.det(F[:2, :2])) < 1e-3 else F[2]
+    s0 = measure.triangle_stress(m.nodes, m.triangles, m.edges, 2.0, groups=[interior])
+    s1 = measure.triangle_stress(m.nodes @ F.T + t, m.triangles, m.edges, 2.0, groups=[interior])
+    P0, P1 = measure.invariants(s0)[1], measure.invariants(s1)[1]
+    assert np.allclose(P1, P0, rtol=1e-10)
+
+
+def _mixed_net(seed, tmin=-0.05):
+    """A perturbed triangular lattice: springs on every edge (q over 2 decades) plus film triangles of random
+    stress in [tmin, 0.2] N/m, the boundary fixed at random heights."""
+    rng = np.random.default_rng(seed)
+    m = nets.triangular_net(8, 8, 1.0 / 7)
+    X = m.nodes + np.c_[0.03 * rng.uniform(-1, 1, (len(m.nodes), 2)), 0.1 * rng.random(len(m.nodes))]
+    net = wg.Net(nodes=X, springs=m.edges, q=10 ** rng.uniform(0, 2, len(m.edges)), triangles=m.triangles,
+                 triangle_stress=rng.uniform(tmin, 0.2, len(m.triangles)))
+    net.fix(m.boundary)
+    return net
+
+
+@SETTINGS
+@given(seeds)
+def test_rigid_motions_rotate_the_forces_and_give_no_resultant(seed):
+    net = _mixed_net(seed)
+    R = Rotation.random(random_state=seed % 2 ** 32).as_matrix()
+    t = np.random.default_rng(seed).uniform(-3, 3, 3)
+    f0 = forces_ref(net, net.nodes)
+    moved = wg.Net(nodes=net.nodes @ R.T + t, springs=net.springs, q=net.q, triangles=net.triangles,
+                   triangle_stress=net.triangle_stress, fixed=net.fixed)
+    f1 = forces_ref(moved, moved.nodes)
+    scale = np.abs(f0).max()
+    assert np.allclose(f1, f0 @ R.T, atol=1e-12 * scale)
+    assert np.abs(f0.sum(axis=0)).max() < 1e-12 * scale * len(f0)      # internal forces: no resultant
+
+
+@settings(max_examples=6, deadline=None)
+@given(seeds, st.floats(0.01, 100.0))
+def test_relaxed_result_is_equivariant_under_rotation_translation_and_scaling(seed, s):
+    net = _mixed_net(seed, tmin=0.0)       # tension films: a random compression may have no stable equilibrium
+    r0 = wg.relax(net, tol=1e-12)
+    R = Rotation.random(random_state=seed % 2 ** 32).as_matrix()
+    t = np.random.default_rng(seed + 1).uniform(-3, 3, 3)
+    moved = wg.Net(nodes=s * net.nodes @ R.T + t, springs=net.springs, q=net.q, triangles=net.triangles,
+                   triangle_stress=net.triangle_stress, fixed=net.fixed)
+    r1 = wg.relax(moved, tol=1e-12)
+    assert r0.converged and r1.converged, (r0.summary(), r1.summary())
+    size = s * np.ptp(net.nodes, axis=0).max()
+    assert np.abs(r1.nodes - (s * r0.nodes @ R.T + t)).max() < 1e-8 * size
+
+
+@SETTINGS
+@given(seeds)
+def test_dr_agrees_with_the_direct_solve_on_random_spring_nets(seed):
+    rng = np.random.default_rng(seed)
+    m = nets.gabriel_net(int(rng.integers(20, 150)), seed=seed % 1000)
+    net = m.spring_net(10 ** rng.uniform(0, 4, len(m.edges)))
+    net.nodes[m.boundary, 2] = rng.uniform(-0.5, 0.5, len(m.boundary))
+    net.fix(m.boundary)
+    X, _ = wg.solve_linear(net)
+    r = wg.relax(net, tol=1e-12)
+    assert r.converged and np.abs(r.nodes - X).max() < 1e-8
+
+
+@SETTINGS
+@given(st.lists(st.integers(-6, 6), min_size=5, max_size=5), st.integers(1, 6))
+def test_random_monge_patches_satisfy_gauss_with_the_library_curvature(c, d):
+    """A Monge patch z = (c0 x^2 + c1 xy + c2 y^2)/d + (c3 x^3 + c4 y^3)/(3d) with random rational coefficients:
+    the library's quadric-fit K and H at the origin against Gauss's K = (z_xx z_yy - z_xy^2)/(1 + |grad z|^2)^2
+    (theorema egregium evaluated exactly) and H = (z_xx + z_yy)/2 there (grad z = 0 at the origin)."""
+    a, b, cc, e, f = (ci / d for ci in c)
+    g = np.linspace(-0.05, 0.05, 11)
+    X, Y = np.meshgrid(g, g, indexing="ij")
+    Z = a * X ** 2 + b * X * Y + cc * Y ** 2 + (e * X ** 3 + f * Y ** 3) / 3
+    m = nets.quad_grid(11, 11, extent=((-0.05, 0.05), (-0.05, 0.05)))
+    pts = np.stack([X.ravel(), Y.ravel(), Z.ravel()], 1)
+    cu = measure.curvature(pts, m.triangles)
+    centre = 60
+    zxx, zxy, zyy = 2 * a, b, 2 * cc
+    K = zxx * zyy - zxy ** 2
+    H = (zxx + zyy) / 2
+    scale = max(abs(zxx), abs(zyy), abs(zxy), 1.0)
+    assert abs(cu["K"][centre] - K) < 2e-2 * scale ** 2
+    assert abs(cu["H"][centre] - H) < 2e-2 * scale
