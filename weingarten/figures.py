@@ -15,6 +15,20 @@ def _plt():
     return plt
 
 
+def _finish(plt, fig, ax, path, xlabel, ylabel, title, legend_size=7) -> Path:
+    """Labels, grid, legend and title; write the PNG (making its folder) and close the figure."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=legend_size)
+    ax.set_title(title)
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return path
+
+
 def convergence(studies: list[dict], path) -> Path:
     """Log error against log h for every refinement study, with its fitted order in the legend."""
     plt = _plt()
@@ -29,16 +43,8 @@ def convergence(studies: list[dict], path) -> Path:
         bad = [p for p in st["points"] if not p["ok"]]
         for b in bad:
             ax.plot([b["h"]] if np.isfinite(b["h"]) else [], [e.max()], "rx")
-    ax.set_xlabel("mesh size h (scene units)")
-    ax.set_ylabel("error against the closed form")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7)
-    ax.set_title("Convergence under refinement: observed order (theory)")
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    return path
+    return _finish(plt, fig, ax, path, "mesh size h (scene units)", "error against the closed form",
+                   "Convergence under refinement: observed order (theory)")
 
 
 def work_precision(points: list[dict], scene: str, path, key: str = "iteration_error") -> Path:
@@ -58,16 +64,9 @@ def work_precision(points: list[dict], scene: str, path, key: str = "iteration_e
         for p in g:
             if not p["ok"] and "seconds" in p:
                 ax.plot([p["seconds"]], [top * 3], "rx")
-    ax.set_xlabel("wall time (s, min of repeats after a warm-up)")
-    ax.set_ylabel(key.replace("_", " ") + " (relative to the size)")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7)
-    ax.set_title(f"{scene}: {key.replace('_', ' ')} against run time (x: failed)")
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    return path
+    return _finish(plt, fig, ax, path, "wall time (s, min of repeats after a warm-up)",
+                   key.replace("_", " ") + " (relative to the size)",
+                   f"{scene}: {key.replace('_', ' ')} against run time (x: failed)")
 
 
 def cost_growth(rows: list[dict], path) -> tuple[Path, dict]:
@@ -87,13 +86,4 @@ def cost_growth(rows: list[dict], path) -> tuple[Path, dict]:
     if np.isfinite(mem).sum() >= 2:
         fits["memory"] = float(np.polyfit(np.log(n), np.log(mem), 1)[0])
         ax.loglog(n, mem / 1e3, "s--", label=f"relax memory / 1000 MB (exponent {fits['memory']:.2f})")
-    ax.set_xlabel("nodes")
-    ax.set_ylabel("seconds")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
-    ax.set_title("Cost growth, springs-only n x n grids")
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    return path, fits
+    return _finish(plt, fig, ax, path, "nodes", "seconds", "Cost growth, springs-only n x n grids", 8), fits
