@@ -16,6 +16,8 @@ SEC = "Linear Weingarten surface"
 #: (2) solved for kappa_II
 KII = -(T * kI + p) / (2 * S * kI + T)
 H_of = (kI + KII) / 2
+#: the product (2S kI + T)(2S kII + T) of (3), before (2) is used
+P_PRODUCT = (2 * S * kI + T) * (2 * S * kII + T)
 K_of = kI * KII
 
 
@@ -96,7 +98,7 @@ def _():
        r"(2S\kappa_{II}+T)(2S\kappa_I+T) = 2S(2SK+2TH)+T^2 = T^2-2Sp",
        assumptions="first equality for all kappas; the second on a linear Weingarten surface (2)")
 def _():
-    P = (2 * S * kII + T) * (2 * S * kI + T)
+    P = P_PRODUCT
     H, K = (kI + kII) / 2, kI * kII
     return identity(P - (2 * S * (2 * S * K + 2 * T * H) + T ** 2), on_lw(P) - (T ** 2 - 2 * S * p))
 
@@ -123,7 +125,7 @@ def _():
        corrected=r"\mathcal{P} = 4S^2K+4TSH+T^2\quad(2ST(\kappa_I+\kappa_{II}) = 4TSH)",
        assumptions="any kappas; witness kI=1, kII=2, T=S=1")
 def _():
-    P = (2 * S * kI + T) * (2 * S * kII + T)
+    P = P_PRODUCT
     H, K = (kI + kII) / 2, kI * kII
     return erratum(P - (4 * S ** 2 * K + 8 * T * S * H + T ** 2), P - (4 * S ** 2 * K + 4 * T * S * H + T ** 2),
                    {kI: 1, kII: 2, T: 1, S: 1})
@@ -136,7 +138,7 @@ def _():
        corrected=r"\mathcal{P} = T^2-2Sp",
        assumptions="linear Weingarten surface (2); witness T=3, S=1, p=1, kI=1")
 def _():
-    P = on_lw((2 * S * kI + T) * (2 * S * kII + T))
+    P = on_lw(P_PRODUCT)
     return erratum(P - on_lw(4 * T * S * (kI + kII) / 2 + T ** 2 - 2 * S * p), P - (T ** 2 - 2 * S * p), W_SAME)
 
 
@@ -147,7 +149,7 @@ def _():
        corrected=r"\mathcal{P} = T^2-2Sp\quad(\text{eliminating } H \text{ instead of } K \text{ gives the same constant})",
        assumptions="linear Weingarten surface (2); witness T=3, S=1, p=1, kI=1")
 def _():
-    P = on_lw((2 * S * kI + T) * (2 * S * kII + T))
+    P = on_lw(P_PRODUCT)
     return erratum(P - on_lw(-4 * S ** 2 * kI * kII + T ** 2 - 4 * S * p), P - (T ** 2 - 2 * S * p), W_SAME)
 
 
@@ -182,7 +184,7 @@ def _():
        r"S=0 \Rightarrow \mathcal{P}=T^2>0,\ a_{11}=a_{22}\ (\text{constant mean curvature, curvilinear squares})",
        assumptions="S = 0, T != 0")
 def _():
-    P = (2 * S * kI + T) * (2 * S * kII + T)
+    P = P_PRODUCT
     return identity(P.subs(S, 0) - T ** 2, (a11_lw() - a22_lw()).subs(S, 0))
 
 

@@ -7,22 +7,15 @@ from weingarten import nets as _nets
 
 
 def grid(n, saddle=True, q=1.0):
-    """An n x n square grid of zero-length springs on [-1, 1]^2, boundary fixed on z = x^2 - y^2."""
-    g = np.linspace(-1, 1, n)
-    X, Y = np.meshgrid(g, g, indexing="ij")
-    nodes = np.stack([X.ravel(), Y.ravel(), np.zeros(n * n)], 1)
-    idx = np.arange(n * n).reshape(n, n)
-    springs = np.concatenate([np.stack([idx[:-1, :].ravel(), idx[1:, :].ravel()], 1),
-                              np.stack([idx[:, :-1].ravel(), idx[:, 1:].ravel()], 1)])
-    b = np.zeros((n, n), bool)
-    b[0, :] = b[-1, :] = b[:, 0] = b[:, -1] = True
-    bi = idx[b]
+    """An n x n square grid of zero-length springs on [-1, 1]^2 (weingarten.nets.quad_grid), boundary fixed on
+    z = x^2 - y^2: (net, quads)."""
+    m = _nets.quad_grid(n, n)
+    net = m.spring_net(q)
     if saddle:
-        nodes[bi, 2] = nodes[bi, 0] ** 2 - nodes[bi, 1] ** 2
-    net = Net(nodes=nodes, springs=springs, q=np.broadcast_to(q, len(springs)).copy())
-    net.fix(bi)
-    quads = np.stack([idx[:-1, :-1].ravel(), idx[1:, :-1].ravel(), idx[1:, 1:].ravel(), idx[:-1, 1:].ravel()], 1)
-    return net, quads
+        b = m.boundary
+        net.nodes[b, 2] = net.nodes[b, 0] ** 2 - net.nodes[b, 1] ** 2
+    net.fix(m.boundary)
+    return net, m.quads
 
 
 def delaunay(n_points, seed=0, q_decades=6):

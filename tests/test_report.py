@@ -67,6 +67,8 @@ def test_html_renders_in_headless_chromium_with_every_figure(built):
     import subprocess
     exe = shutil.which("chromium") or shutil.which("chromium-browser")
     if exe is None:
+        # The browser is a system package, not a Python dependency: .ci/run apt-installs Debian's chromium, so CI
+        # runs this test; a developer machine without it (or without apt) cannot render the page at all.
         pytest.skip("no chromium on this machine (.ci/run installs Debian's chromium when apt-get can)")
     out, _ = built
     page = (out / "index.html").resolve()
@@ -85,6 +87,8 @@ def test_html_renders_in_headless_chromium_with_every_figure(built):
 
 def test_sweeps_run_on_a_dask_local_cluster():
     """The --scheduler path: a dask.distributed client's executor runs the same tasks (a LocalCluster here)."""
+    # distributed is in the `test` extra, so the README's install (and CI) always has it; the skip only spares a
+    # bare environment that installed the package without its test extra.
     distributed = pytest.importorskip("distributed", reason="dask.distributed is not installed (the test extra has it)")
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
             distributed.Client(cluster) as client:

@@ -282,19 +282,21 @@ class Net:
         if bad.any():
             i = int(np.argmax(bad.any(axis=1)))
             raise ValueError(f"node {i} has a non-finite coordinate {self.nodes[i].tolist()}")
-        for name, el in (("spring", self.springs), ("triangle", self.triangles), ("fold", self.folds)):
+        for name, el in (("spring", self.springs), ("triangle", self.triangles), ("fold", self.folds),
+                         ("cable", self.cables), ("bar", self.bars)):
             if len(el):
                 out = (el < 0) | (el >= n)
                 if out.any():
                     e = int(np.argmax(out.any(axis=1)))
                     raise ValueError(f"{name} {e} refers to node {int(el[e][out[e]][0])} but the net has {n} nodes "
                                      f"(0..{n - 1})")
-        if len(self.springs):
-            s = self.springs
-            self_loop = s[:, 0] == s[:, 1]
+        for name, el in (("spring", self.springs), ("cable", self.cables), ("bar", self.bars)):
+            self_loop = el[:, 0] == el[:, 1]
             if self_loop.any():
                 e = int(np.argmax(self_loop))
-                raise ValueError(f"spring {e} joins node {int(s[e, 0])} to itself")
+                raise ValueError(f"{name} {e} joins node {int(el[e, 0])} to itself")
+        if len(self.springs):
+            s = self.springs
             key = np.sort(s, axis=1)
             order = np.lexsort((key[:, 1], key[:, 0]))
             dup = np.all(key[order][1:] == key[order][:-1], axis=1)
@@ -353,13 +355,6 @@ class Net:
                     raise ValueError(f"fold {e} (nodes {fo[e].tolist()}): the triangle on the side of {which} is degenerate")
         if len(self.cables):
             c = self.cables
-            out = (c < 0) | (c >= n)
-            if out.any():
-                e = int(np.argmax(out.any(axis=1)))
-                raise ValueError(f"cable {e} refers to node {int(c[e][out[e]][0])} but the net has {n} nodes")
-            if np.any(c[:, 0] == c[:, 1]):
-                e = int(np.argmax(c[:, 0] == c[:, 1]))
-                raise ValueError(f"cable {e} joins node {int(c[e, 0])} to itself")
             L = np.linalg.norm(self.nodes[c[:, 1]] - self.nodes[c[:, 0]], axis=1)
             if np.any(L == 0):
                 e = int(np.argmax(L == 0))
@@ -369,13 +364,6 @@ class Net:
                 raise ValueError(f"cable {e} has a non-finite tension")
         if len(self.bars):
             b = self.bars
-            out = (b < 0) | (b >= n)
-            if out.any():
-                e = int(np.argmax(out.any(axis=1)))
-                raise ValueError(f"bar {e} refers to node {int(b[e][out[e]][0])} but the net has {n} nodes")
-            if np.any(b[:, 0] == b[:, 1]):
-                e = int(np.argmax(b[:, 0] == b[:, 1]))
-                raise ValueError(f"bar {e} joins node {int(b[e, 0])} to itself")
             bad = ~(np.isfinite(self.bar_length) & (self.bar_length > 0))
             if bad.any():
                 e = int(np.argmax(bad))

@@ -12,6 +12,7 @@ node and the family (0: a theta1 line, 1: a theta2 line) of each edge.
     gabriel_net       random points joined by their Gabriel graph (Figure 12)
     ring_net          rings around a surface of revolution (the radial solution of (8))
     disk_film         a triangulated disk (soap films)
+    equilateral_disk  the equilateral lattice clipped to a disk
     icosphere         a geodesic sphere (closed films, Appendix D)
 """
 from __future__ import annotations
@@ -43,6 +44,15 @@ class Mesh:
         mask = np.ones(self.n_nodes, bool)
         mask[self.boundary] = False
         return np.flatnonzero(mask)
+
+    def near_boundary(self, rings: int) -> np.ndarray:
+        """Mask (n,) of the boundary nodes and of every node within ``rings`` edges of one (where one-sided
+        stencils, such as the quadric-fit curvature, lose their order)."""
+        nb = np.zeros(self.n_nodes, bool)
+        nb[self.boundary] = True
+        for _ in range(rings):
+            nb[self.edges[nb[self.edges].any(axis=1)].ravel()] = True
+        return nb
 
     def spring_net(self, q=1.0) -> Net:
         """A Net of zero-length springs on the edges, q (N/m) scalar or per edge; nothing fixed yet."""
@@ -169,6 +179,18 @@ def triangular_net(n1: int, n2: int, h: float = 1.0) -> Mesh:
     tris = tris[np.all(L < 1.01 * h, axis=1)]
     e = np.unique(np.sort(np.concatenate([tris[:, [0, 1]], tris[:, [1, 2]], tris[:, [2, 0]]]), axis=1), axis=0)
     return Mesh(nodes=nodes, edges=e, triangles=tris, boundary=_boundary_from_edges(len(nodes), e, tris))
+
+
+def equilateral_disk(rings: int, a: float = 1.0) -> Mesh:
+    """The equilateral triangular lattice of side a/rings clipped to the disk r <= a (m), centred on a node;
+    its (jagged) rim is the boundary."""
+    h = a / rings
+    k = 2 * rings + 3
+    t = triangular_net(k, int(np.ceil(k * 2 / np.sqrt(3))) + 1, h)
+    X = t.nodes - t.nodes[np.argmin(np.linalg.norm(t.nodes - t.nodes.mean(axis=0), axis=1))]
+    keep = np.linalg.norm(X[:, :2], axis=1) <= a * (1 + 1e-9)
+    X, e, _, tri, _, _ = _compact(X, keep, t.edges, np.zeros((0, 4), np.int64), t.triangles, None, None)
+    return Mesh(nodes=X, edges=e, triangles=tri, boundary=_boundary_from_edges(len(X), e, tri))
 
 
 def hexagonal_net(n1: int, n2: int, h: float = 1.0) -> Mesh:

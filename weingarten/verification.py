@@ -63,6 +63,13 @@ def _md_escape(s: str) -> str:
     return (s or "").replace("|", "\\|").replace("\n", " ")
 
 
+def _by_section(results: list[dict]) -> dict[str, list]:
+    sections: dict[str, list] = {}
+    for r in results:
+        sections.setdefault(r["section"], []).append(r)
+    return sections
+
+
 def markdown(results: list[dict], env: dict) -> str:
     s = summary(results)
     out = ["# Verification of the paper's claims", "",
@@ -83,11 +90,8 @@ def markdown(results: list[dict], env: dict) -> str:
         out.append(f"| `{r['id']}` | {_md_escape(r['paper_ref'])} | ${_md_escape(r['printed'])}$ | "
                    f"${_md_escape(r['corrected'])}$ | {_md_escape(r['detail'])[:300]} |")
     out.append("")
-    sections: dict[str, list] = {}
-    for r in results:
-        sections.setdefault(r["section"], []).append(r)
     out += ["## All claims", ""]
-    for sec, rs in sections.items():
+    for sec, rs in _by_section(results).items():
         out += [f"### {sec}", "", "| id | reference | statement | method | verdict | s |", "|---|---|---|---|---|---|"]
         for r in rs:
             out.append(f"| `{r['id']}` | {_md_escape(r['paper_ref'])} | ${_md_escape(r['statement'])}$"
@@ -132,10 +136,7 @@ def html_page(results: list[dict], env: dict) -> str:
             parts.append(f"<tr><td><code>{e(r['id'])}</code></td><td>{e(r['paper_ref'])}</td><td>{_tex(r['printed'])}</td>"
                          f"<td>{_tex(r['corrected'])}</td><td>{e(r['detail'][:400])}</td></tr>")
     parts.append("</table><h2 id='claims'>All claims</h2>")
-    sections: dict[str, list] = {}
-    for r in results:
-        sections.setdefault(r["section"], []).append(r)
-    for sec, rs in sections.items():
+    for sec, rs in _by_section(results).items():
         parts.append(f"<h3>{e(sec)}</h3><table><tr><th>id</th><th>reference</th><th>statement</th><th>method</th>"
                      "<th>verdict</th><th>s</th></tr>")
         for r in rs:

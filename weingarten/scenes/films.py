@@ -17,7 +17,7 @@ from .._generated.closed_forms import soap_T, sphere_pressure
 from ..kernels.folds import folds_from_triangles
 from ..measure import curvature, vertex_normals
 from ..net import Net, StressLaw
-from ..nets import disk_film, icosphere
+from ..nets import disk_film, equilateral_disk, icosphere
 from . import Check, Param, Scene, Setup, register
 
 
@@ -137,16 +137,10 @@ def cap_radius(T, S, p):
 
 
 def _build_patch(p):
-    """A square grid (split into triangles) clipped to the disk r < a, its rim nodes fixed on the cap."""
-    from ..nets import Mesh, _boundary_from_edges, _compact, triangular_net
+    """The equilateral lattice clipped to the disk r <= a, its rim nodes fixed on the cap."""
     a = p["a"]
     h = a / p["rings"]
-    k = 2 * p["rings"] + 3
-    t = triangular_net(k, int(np.ceil(k * 2 / np.sqrt(3))) + 1, h)
-    X = t.nodes - t.nodes[np.argmin(np.linalg.norm(t.nodes - t.nodes.mean(axis=0), axis=1))]
-    keep = np.linalg.norm(X[:, :2], axis=1) <= a * (1 + 1e-9)
-    X, e, _, tri, _, _ = _compact(X, keep, t.edges, np.zeros((0, 4), np.int64), t.triangles, None, None)
-    m = Mesh(nodes=X, edges=e, triangles=tri, boundary=_boundary_from_edges(len(X), e, tri))
+    m = equilateral_disk(p["rings"], a)
     R = cap_radius(p["T"], p["S"], p["p"])
     if R < a:
         raise ValueError(f"weingarten-patch: the cap radius {R:.3g} m is smaller than the ring radius {a} m")
@@ -169,11 +163,7 @@ def _check_patch(setup, result, p):
     m, d = setup.mesh, setup.data
     X = result.nodes
     c = curvature(X, m.triangles)
-    nb = np.zeros(len(X), bool)
-    nb[m.boundary] = True
-    for _ in range(2):
-        nb[m.edges[nb[m.edges].any(axis=1)].ravel()] = True
-    inner = ~nb
+    inner = ~m.near_boundary(2)
     res = np.array([lw_residual(H, K, p["T"], p["S"], p["p"]) for H, K in zip(c["H"], c["K"])])
     h = d["h"]
     checks = [

@@ -80,10 +80,7 @@ def check(setup, result, p):
     fs = spring_forces_ref(X, m.edges, d["q_edges"])
     N = vertex_normals(X, m.triangles)
     ft = fs - np.einsum("ij,ij->i", fs, N)[:, None] * N
-    nb = np.zeros(len(X), bool)
-    nb[m.boundary] = True
-    for _ in range(2):
-        nb[m.edges[nb[m.edges].any(axis=1)].ravel()] = True
+    nb = m.near_boundary(2)
     qh = float(np.mean(d["q_edges"])) * d["h"]
     wA = p["w"] * d["h"] ** 2
     checks = [
