@@ -107,5 +107,7 @@ def test_random_monge_patches_satisfy_gauss_with_the_library_curvature(c, d):
     K = zxx * zyy - zxy ** 2
     H = (zxx + zyy) / 2
     scale = max(abs(zxx), abs(zyy), abs(zxy), 1.0)
-    assert abs(cu["K"][centre] - K) < 2e-2 * scale ** 2
-    assert abs(cu["H"][centre] - H) < 2e-2 * scale
+    # quadric fit over a two-ring of spacing 0.01: O(h^2) errors from the cubic terms; measured at most 1.8e-6 (K)
+    # and 7.5e-7 (H) over 300 random patches, so 1e-4 leaves a margin of 50
+    assert abs(cu["K"][centre] - K) < 1e-4 * scale ** 2
+    assert abs(cu["H"][centre] - H) < 1e-4 * scale

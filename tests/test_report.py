@@ -42,6 +42,8 @@ def test_report_scenes_pass_and_orders_match_theory(built):
     assert all(r["ok"] for r in data["scenes"]), [r["scene"] for r in data["scenes"] if not r["ok"]]
     for st in data["refinement"]:
         if st["theory"]:
+            # two levels in quick mode: observed 1.84-2.29 (soap-weight's sag is slightly superconvergent at
+            # coarse rings: 2.2 over three levels), so 0.35 about the theoretical 2
             assert abs(st["observed"] - st["theory"]) < 0.35, (st["scene"], st["observed"])
 
 
