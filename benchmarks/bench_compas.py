@@ -3,13 +3,14 @@
 compas_dr (the COMPAS dynamic relaxation, numpy + scipy, Runge-Kutta steps) stops when the 2-norm of its
 free residual vector falls below tol1; we set tol1 = target x the largest member force and then measure
 the residual it actually reached in our definition (the largest out-of-balance force at a node over the
-largest member force), and run weingarten.relax to that same residual.  Each run is timed once after an
-untimed warm-up on a small grid (so numba's compile time is not counted); compas_dr gets an iteration cap
-(a capped run is recorded with its residual, not dropped).  Needs the `bench` extra: pip install -e ".[bench]".
+largest member force), and run weingarten.relax to that same residual.  After an untimed warm-up on a
+small grid (so numba's compile time is not counted) every solver is timed as the minimum of --repeats
+runs (the same count for both, so machine noise favours neither); compas_dr gets an iteration cap (a
+capped run is recorded with its residual, not dropped).  Needs the `bench` extra: pip install -e ".[bench]".
 
 Prints a table and writes reports/benchmarks/compas_dr.json.
 Odd sizes (51, 101, 201) also get the nested relaxation (weingarten.multilevel) to the same residual.
-Usage: python benchmarks/bench_compas.py [--sizes 51 101 201] [--target 1e-6] [--kmax 200000]
+Usage: python benchmarks/bench_compas.py [--sizes 51 101 201] [--target 1e-6] [--kmax 200000] [--repeats 3]
 """
 from __future__ import annotations
 
@@ -59,6 +60,7 @@ def main(argv=None):
     ap.add_argument("--sizes", type=int, nargs="+", default=[51, 101])
     ap.add_argument("--target", type=float, default=1e-6)
     ap.add_argument("--kmax", type=int, default=200000)
+    ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--out", default=str(ROOT / "reports" / "benchmarks" / "compas_dr.json"))
     a = ap.parse_args(argv)
     try:
@@ -72,10 +74,13 @@ def main(argv=None):
     rows = []
     for n in a.sizes:
         net, _ = grid(n)
-        c, Xc = run_compas(net, a.target, a.kmax)
-        t0 = time.perf_counter()
-        r = wg.relax(net, tol=max(c["residual"], 1e-15))
-        ours = time.perf_counter() - t0
+        runs = [run_compas(net, a.target, a.kmax) for _ in range(max(1, a.repeats))]
+        c, Xc = min(runs, key=lambda cr: cr[0]["seconds"])
+        ours = np.inf
+        for _ in range(max(1, a.repeats)):
+            t0 = time.perf_counter()
+            r = wg.relax(net, tol=max(c["residual"], 1e-15))
+            ours = min(ours, time.perf_counter() - t0)
         X, _ = wg.solve_linear(net)
         nested = None
         if (n - 1) % 2 == 0:          # coarse-to-fine starts on the (2^k + 1)-halving hierarchy
@@ -85,7 +90,9 @@ def main(argv=None):
                 sizes.append((sizes[-1] - 1) // 2 + 1)
             sizes = sizes[::-1]
             nets = [grid(s_)[0] for s_ in sizes[:-1]] + [net]
-            rn = relax_nested(nets, lambda k, Xc: prolong_grid(Xc, sizes[k - 1]), tol=max(c["residual"], 1e-15))
+            rns = [relax_nested(nets, lambda k, Xc: prolong_grid(Xc, sizes[k - 1]), tol=max(c["residual"], 1e-15))
+                   for _ in range(max(1, a.repeats))]
+            rn = min(rns, key=lambda r_: r_.seconds)
             nested = {"seconds": rn.seconds, "residual": rn.residual, "converged": rn.converged,
                       "levels": [s_ for s_ in sizes]}
         rows.append({"n": n, "nodes": net.n_nodes, "springs": len(net.springs), "compas_dr": c,
@@ -107,7 +114,7 @@ def main(argv=None):
     from weingarten.environment import environment
     out = Path(a.out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps({"benchmark": "compas_dr", "target": a.target, "rows": rows,
+    out.write_text(json.dumps({"benchmark": "compas_dr", "target": a.target, "repeats": a.repeats, "rows": rows,
                                "environment": environment()}, indent=1))
     print(f"wrote {out}")
     return 0

@@ -25,6 +25,8 @@ CASES = {
     "zero q": (lambda: wg.Net(nodes=N2, springs=[[0, 1]], q=[0.0]).fix(0).validate(), r"spring 0 has tension coefficient q = 0"),
     "zero-area triangle": (lambda: wg.Net(nodes=[[0, 0, 0], [1, 0, 0], [2, 0, 0]], triangles=[[0, 1, 2]],
                                           triangle_stress=1.0).fix([0, 1]).validate(), r"triangle 0 .* is degenerate"),
+    "needle triangle": (lambda: wg.Net(nodes=[[0, 0, 0], [1, 0, 0], [0.5, 1e-13, 0]], triangles=[[0, 1, 2]],
+                                       triangle_stress=1.0).fix([0, 1]).validate(), r"triangle 0 .* is degenerate"),
     "repeated nodes in a triangle": (lambda: wg.Net(nodes=[[0, 0, 0], [0, 0, 0], [0, 1, 0]], triangles=[[0, 1, 2]],
                                                     triangle_stress=1.0).fix(0).validate(), r"triangle 0 .* is degenerate"),
     "repeated index in a triangle": (lambda: wg.Net(nodes=[[0, 0, 0], [1, 0, 0], [0, 1, 0]], triangles=[[0, 1, 1]],

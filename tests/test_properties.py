@@ -111,3 +111,52 @@ def test_random_monge_patches_satisfy_gauss_with_the_library_curvature(c, d):
     # and 7.5e-7 (H) over 300 random patches, so 1e-4 leaves a margin of 50
     assert abs(cu["K"][centre] - K) < 1e-4 * scale ** 2
     assert abs(cu["H"][centre] - H) < 1e-4 * scale
+
+
+def _monge(c, d):
+    """z(x, y) with random rational coefficients c / d: quadratic, cubic and one quartic term."""
+    import sympy as sp
+    from derivations.conventions import THETA
+    x, y = THETA
+    R = [sp.Rational(ci, d) for ci in c]
+    z = (R[0] * x ** 2 + R[1] * x * y + R[2] * y ** 2 + R[3] * x ** 3 + R[4] * x ** 2 * y + R[5] * y ** 3
+         + R[6] * x ** 2 * y ** 2)
+    return x, y, z
+
+
+@settings(max_examples=8, deadline=None)
+@given(st.lists(st.integers(-6, 6), min_size=7, max_size=7), st.integers(1, 6),
+       st.integers(-4, 4), st.integers(-4, 4))
+def test_random_monge_patches_satisfy_gauss_and_codazzi_with_the_derivations_geometry(c, d, px, py):
+    """The derivations' own Surface (christoffels, covariant derivatives, (A12), (A14)) on a Monge patch with
+    random rational coefficients, at a random rational point, evaluated at 50 digits: both Codazzi residuals
+    eps^{ab} b_{az}|b and the theorema egregium (b11 b22 - b12^2 against the metric-only right side of (A14))
+    vanish; and the library's numerical quadric-fit K and H of a sampled grid there agree with the same
+    Surface's K and H within the fit's O(h^2) error.  A perturbed b (not the patch's) must fail Codazzi, so the
+    check can fail."""
+    import sympy as sp
+    from derivations.appendix_a import _gauss_rhs
+    from derivations.surface import Surface
+    x, y, z = _monge(c, d)
+    S = Surface.from_position(sp.Matrix([x, y, z]))
+    import mpmath
+
+    def num(e):        # mpmath at 50 digits (sympy's evalf of an exact zero with radicals escalates precision)
+        with mpmath.workdps(50):
+            return sp.lambdify((x, y), e, "mpmath")(mpmath.mpf(px) / 40, mpmath.mpf(py) / 40)
+    scale = 1 + sum(abs(ci) for ci in c) / d
+    for C in S.codazzi():
+        assert abs(num(C)) < 1e-40 * scale ** 3
+    egregium = S.b[0, 0] * S.b[1, 1] - S.b[0, 1] ** 2 - _gauss_rhs(S, 0, 0, 1, 1)
+    assert abs(num(egregium)) < 1e-40 * scale ** 4
+    bad = Surface.from_forms(S.a, S.b + sp.Matrix([[y, 0], [0, 0]]))   # adds b11,2 = 1 to one Codazzi residual
+    assert max(abs(num(C)) for C in bad.codazzi()) > 0.1
+    # the library's numerical curvature of a sampled 11 x 11 grid (spacing 0.01) centred on the point
+    fz = sp.lambdify((x, y), z, "numpy")
+    g = np.linspace(-0.05, 0.05, 11)
+    X, Y = np.meshgrid(g + px / 40, g + py / 40, indexing="ij")
+    pts = np.stack([X.ravel(), Y.ravel(), (fz(X, Y) + 0.0 * X).ravel()], 1)
+    cu = measure.curvature(pts, nets.quad_grid(11, 11).triangles)
+    K, H = float(num(S.K)), float(num(S.H))
+    assert abs(cu["K"][60] - K) < 1e-3 * scale ** 2
+    assert abs(cu["H"][60] - H) < 1e-3 * scale

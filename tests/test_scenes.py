@@ -9,8 +9,7 @@ from weingarten import measure, nets, scenes
 from weingarten.cli import main
 
 
-@pytest.mark.parametrize("name", ["catenoid", "cone", "gabriel", "soap-weight", "weingarten-sphere",
-                                  "tchebychev-diagonals", "asymptotic-minimal", "principal-minimal", "rhombi", "equal-mesh", "cable-net", "hanging-shell", "hanging-bridge", "weingarten-patch"])
+@pytest.mark.parametrize("name", sorted(scenes.names()))
 def test_scene_meets_its_oracle(name):
     run = scenes.run(name)
     assert run.result is None or run.result.converged, run.result.summary()
@@ -268,3 +267,42 @@ def test_weingarten_patch_residual_and_shape_fall_at_second_order():
         e_res.append(run.checks[1].value)
     assert 1.7 < scenes.observed_order(hs, e_shape) < 2.4, e_shape
     assert 1.7 < scenes.observed_order(hs, e_res) < 2.4, e_res
+
+
+def test_sliding_vault_meets_the_walls_at_90_degrees_along_lines_of_curvature_at_first_order():
+    """Joachimsthal on the walls of sliding-vault: the angle between the spring leaving a sliding node and
+    the wall normal, and the geodesic torsion of the boundary, both fall at first order (the discrete
+    sliding condition is first-order accurate: the springs along the wall add the boundary's curvature);
+    the positions equal the direct solve at every size."""
+    hs, errs = [], []
+    for nu, nv in ((13, 9), (25, 17), (49, 33)):
+        run = scenes.run("sliding-vault", n_along=nu, n_across=nv)
+        assert run.checks[0].ok and run.checks[3].ok, run.table()
+        hs.append(run.setup.data["h"])
+        errs.append([run.checks[1].value, run.checks[2].value])
+    errs = np.array(errs)
+    for k in range(2):
+        order = scenes.observed_order(hs, errs[:, k])
+        assert 0.8 < order < 1.6, (order, errs)
+
+
+def test_direct_solve_with_plane_slides_matches_relaxation_and_rejects_spheres():
+    """solve_linear's reduced coordinates (x = x0 + s e1 + t e2 on a plane; a line where two planes meet)
+    against dynamic relaxation on a grid whose edges slide on two planes meeting at the corner."""
+    import weingarten as wg
+    m = nets.quad_grid(9, 9)
+    net = m.spring_net(1.0)
+    net.nodes[:, 2] = 0.3 * net.nodes[:, 0] * net.nodes[:, 1]
+    idx = np.arange(m.n_nodes).reshape(9, 9)
+    net.fix(np.concatenate([idx[-1], idx[:, -1]]))
+    net.nodes[idx[0], 2] = net.nodes[idx[:, 0], 2] = 0.0           # the sliding edges start on their planes
+    net.slide_on_plane(idx[0, :-1], [1.0, 0.0, 0.2], [-1.0, 0.0, 0.0])
+    net.slide_on_plane(idx[:-1, 0], [0.0, 1.0, -0.3], [0.0, -1.0, 0.0])     # node idx[0, 0] is on both
+    X, _ = wg.solve_linear(net)
+    r = wg.relax(net, tol=1e-13)
+    assert r.converged and np.abs(r.nodes - X).max() < 1e-10
+    n1 = np.array([1.0, 0.0, 0.2]) / np.linalg.norm([1.0, 0.0, 0.2])
+    assert abs(X[idx[0, 0]] @ n1 - n1 @ [-1.0, 0.0, 0.0]) < 1e-12       # on its first plane
+    net.slide_on_sphere(idx[4, 4], [0.0, 0.0, 0.0], 1.0)
+    with pytest.raises(ValueError, match="sphere is nonlinear"):
+        wg.solve_linear(net)

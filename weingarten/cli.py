@@ -77,7 +77,8 @@ def _parse_sets(items):
 
 def _cmd_relax(args) -> int:
     from . import output
-    opts = {"tol": args.tol, "max_iterations": args.max_iterations, "damping": args.damping}
+    opts = {"tol": args.tol, "max_iterations": args.max_iterations, "damping": args.damping,
+            "viscous": args.viscous, "stall_window": args.stall_window}
     if args.scene:
         if args.net:
             raise ValueError("give either a SCENE or --net, not both")
@@ -105,8 +106,7 @@ def _cmd_relax(args) -> int:
     from .net import load_net
     from .solve import relax
     net = load_net(args.net)
-    r = relax(net, tol=args.tol or 1e-10, max_iterations=args.max_iterations or 1_000_000,
-              damping=args.damping or "kinetic")
+    r = relax(net, **{k: v for k, v in opts.items() if v is not None})
     print(r.summary())
     if not r.converged:
         print(f"weingarten relax: did not converge: {r.reason} (iteration {r.iterations}, residual "
@@ -217,6 +217,10 @@ def build_parser() -> argparse.ArgumentParser:
                    "or the scene's own)")
     r.add_argument("--max-iterations", type=int, default=None)
     r.add_argument("--damping", choices=("kinetic", "viscous"), default=None)
+    r.add_argument("--viscous", type=float, default=None, help="viscous damping coefficient c in [0, 1) "
+                   "(with --damping viscous; default 0.05)")
+    r.add_argument("--stall-window", type=int, default=None, help="iterations without a 1 %% improvement "
+                   "before the run stops as stalled or oscillating (default max(5000, 50 sqrt(nodes)))")
     r.set_defaults(func=_cmd_relax)
     sc = sub.add_parser("scenes", help="list the paper's scenes and the figure each reproduces")
     sc.add_argument("-v", "--verbose", action="store_true", help="also list each scene's parameters")

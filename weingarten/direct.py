@@ -4,6 +4,11 @@ With zero-length springs of fixed tension coefficients q and fixed loads, equili
 sum_j q_ij (x_j - x_i) + f_i = 0 is linear and separates into the three coordinates: for each
 coordinate c, with F the free and X the held nodes, L_FF x_F = f_F - L_FX x_X where L is the
 q-weighted graph Laplacian.  Solved with scipy's sparse LU (SuperLU).
+
+Nodes sliding on planes (``Net.slide_on_plane``, Figure 16) keep the problem linear but couple the
+coordinates: such a node is x = x_0 + s e_1 + t e_2 with e_1, e_2 an orthonormal basis of its plane (two
+planes: x = x_0 + s e along their intersection line), and the total potential 1/2 x^T (L (x) I_3) x - f.x is
+minimised over the reduced coordinates, x = T y + x_0:  T^T K T y = T^T (f - K x_0), K = L (x) I_3.
 """
 from __future__ import annotations
 
@@ -27,11 +32,16 @@ def laplacian(net: Net) -> sps.csr_matrix:
 
 
 def solve_linear(net: Net):
-    """Exact equilibrium of a springs-only net with fixed loads: (positions (n, 3), seconds)."""
-    if set(net.features) - {"springs", "loads"}:
-        raise ValueError(f"solve_linear handles springs-only nets with fixed loads, not {net.features}")
+    """Exact equilibrium of a springs-only net with fixed loads, and nodes sliding on planes:
+    (positions (n, 3), seconds)."""
+    if set(net.features) - {"springs", "loads", "slide"}:
+        raise ValueError(f"solve_linear handles springs-only nets with fixed loads and plane slides, not {net.features}")
+    if np.any(net.slide_kind != 0):
+        raise ValueError("solve_linear: sliding on a sphere is nonlinear; only plane slides are linear")
     net.validate()
     t0 = time.perf_counter()
+    if len(net.slide_nodes):
+        return _solve_sliding(net), time.perf_counter() - t0
     Lp = laplacian(net).tocsc()
     X = net.nodes.copy()
     for c in range(3):
@@ -44,3 +54,43 @@ def solve_linear(net: Net):
         rhs = net.loads[F, c] - Lp[F][:, H] @ net.nodes[H, c]
         X[F, c] = splu(LFF).solve(rhs)
     return X, time.perf_counter() - t0
+
+
+def _plane_basis(normals, point_offsets, x_start):
+    """A point on the intersection of the planes n_k . x = d_k nearest x_start, and an orthonormal basis of
+    the directions left free (3 - rank of the normals)."""
+    N = np.asarray(normals, float)
+    x0 = x_start + np.linalg.lstsq(N, point_offsets - N @ x_start, rcond=None)[0]
+    _, sv, vt = np.linalg.svd(N)
+    rank = int(np.sum(sv > 1e-12 * sv.max()))
+    return x0, vt[rank:]
+
+
+def _solve_sliding(net: Net) -> np.ndarray:
+    n = net.n_nodes
+    planes = {}
+    for i, prm in zip(net.slide_nodes, net.slide_params):
+        planes.setdefault(int(i), []).append(prm[:4])
+    x0 = net.nodes.copy()
+    cols = []                  # for each reduced coordinate: (node, direction)
+    for i in range(n):
+        fixed = net.fixed[i]
+        normals = [np.eye(3)[c] for c in range(3) if fixed[c]]
+        offsets = [net.nodes[i, c] for c in range(3) if fixed[c]]
+        for prm in planes.get(i, ()):
+            normals.append(prm[:3])
+            offsets.append(prm[3])
+        if normals:
+            x0[i], free = _plane_basis(normals, np.array(offsets), net.nodes[i])
+        else:
+            free = np.eye(3)
+        cols += [(i, d) for d in free]
+    rows = np.concatenate([3 * i + np.arange(3) for i, _ in cols]) if cols else np.zeros(0, np.int64)
+    colix = np.repeat(np.arange(len(cols)), 3)
+    vals = np.concatenate([d for _, d in cols]) if cols else np.zeros(0)
+    T = sps.csr_matrix((vals, (rows, colix)), shape=(3 * n, len(cols)))
+    K = sps.kron(laplacian(net), sps.identity(3), format="csr")
+    A = (T.T @ K @ T).tocsc()
+    rhs = T.T @ (net.loads.reshape(-1) - K @ x0.reshape(-1))
+    y = splu(A).solve(rhs)
+    return (T @ y + x0.reshape(-1)).reshape(n, 3)

@@ -11,6 +11,8 @@
                          from a quadric fitted over each node's two-ring (second order on smooth
                          meshes); sign convention of derivations/: H = -1/R on a sphere with outward
                          normal
+    grid_forms           a_ab, b_ab at the cells of a structured (i, j) grid, per unit index step; the
+                         geodesic torsion b_12 / sqrt(a_11 a_22) of the coordinate lines (Joachimsthal)
     weingarten_residual  2TH + 2SK + p (Appendix D)
     direction_angle      angle between two tangent line fields (modulo pi)
     trace_lines          streamlines of a tangent line field across a triangulated surface
@@ -194,6 +196,39 @@ def curvature(X, tris, rings: int = 2, normals=None) -> dict:
         ok[i] = True
     out["ok"] = ok
     return out
+
+
+def grid_forms(X, idx) -> dict:
+    """First and second fundamental forms at the cell centres (i + 1/2, j + 1/2) of a structured grid.
+
+    idx (n1, n2): node index of grid point (i, j); per unit index step, theta1 = i, theta2 = j.
+    a_ab from the cell's mid-line vectors and b_12 = n . r_,12 from the cell's four corners (both
+    second order at the centre); b_11, b_22 from the nodes' second differences averaged over the
+    cell's corners (one-sided, first order, in the boundary rows and columns).  n = a_1 x a_2 / |.|.
+    Returns a, b (n1-1, n2-1, 2, 2), normal (n1-1, n2-1, 3), k1 = b_11/a_11, k2 = b_22/a_22 (the normal
+    curvatures along the coordinate lines, 1/m) and tau = b_12 / sqrt(a_11 a_22) (1/m): the geodesic
+    torsion of the coordinate lines where they are orthogonal, zero along a principal curvature line."""
+    P = np.asarray(X, float)[np.asarray(idx)]
+    if P.shape[0] < 3 or P.shape[1] < 3:
+        raise ValueError(f"grid_forms needs at least 3 x 3 grid points, got {P.shape[:2]}")
+    x1 = 0.5 * ((P[1:, :-1] - P[:-1, :-1]) + (P[1:, 1:] - P[:-1, 1:]))
+    x2 = 0.5 * ((P[:-1, 1:] - P[:-1, :-1]) + (P[1:, 1:] - P[1:, :-1]))
+    x12 = P[1:, 1:] - P[1:, :-1] - P[:-1, 1:] + P[:-1, :-1]
+    d11 = np.empty_like(P)
+    d11[1:-1] = P[2:] - 2 * P[1:-1] + P[:-2]
+    d11[0], d11[-1] = d11[1], d11[-2]
+    d22 = np.empty_like(P)
+    d22[:, 1:-1] = P[:, 2:] - 2 * P[:, 1:-1] + P[:, :-2]
+    d22[:, 0], d22[:, -1] = d22[:, 1], d22[:, -2]
+    corners = lambda F: 0.25 * (F[:-1, :-1] + F[1:, :-1] + F[:-1, 1:] + F[1:, 1:])
+    n = np.cross(x1, x2)
+    n /= np.linalg.norm(n, axis=-1, keepdims=True)
+    dot = lambda u, v: np.einsum("...k,...k->...", u, v)
+    a11, a12, a22 = dot(x1, x1), dot(x1, x2), dot(x2, x2)
+    b11, b12, b22 = dot(n, corners(d11)), dot(n, x12), dot(n, corners(d22))
+    a = np.stack([np.stack([a11, a12], -1), np.stack([a12, a22], -1)], -2)
+    b = np.stack([np.stack([b11, b12], -1), np.stack([b12, b22], -1)], -2)
+    return {"a": a, "b": b, "normal": n, "k1": b11 / a11, "k2": b22 / a22, "tau": b12 / np.sqrt(a11 * a22)}
 
 
 def weingarten_residual(H, K, T, S, p):

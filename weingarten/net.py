@@ -425,15 +425,20 @@ class Net:
             ncomp, label = connected_components(g, directed=False)
         else:
             ncomp, label = n, np.arange(n)
+        # A part is held in every direction when its fixed coordinates cover x, y and z (vectorised:
+        # a per-part count of fixed coordinates); only the others need the directions of their slides.
+        held = np.stack([np.bincount(label, weights=self.fixed[:, c], minlength=ncomp) > 0 for c in range(3)], axis=1)
+        todo = np.flatnonzero(~held.all(axis=1))
+        if not len(todo):
+            return
         slide_dirs = {}
         for i, kind, prm in zip(self.slide_nodes, self.slide_kind, self.slide_params):
             d = prm[:3] if kind == 0 else (self.nodes[i] - prm[:3])
-            slide_dirs.setdefault(int(i), []).append(d / max(np.linalg.norm(d), np.finfo(float).tiny))
+            slide_dirs.setdefault(int(label[i]), []).append(d / max(np.linalg.norm(d), np.finfo(float).tiny))
         eye = np.eye(3)
-        for comp in range(ncomp):
+        for comp in todo:
+            dirs = [eye[c] for c in range(3) if held[comp, c]] + slide_dirs.get(int(comp), [])
             members = np.flatnonzero(label == comp)
-            dirs = [eye[c] for i in members for c in range(3) if self.fixed[i, c]]
-            dirs += [d for i in members for d in slide_dirs.get(int(i), [])]
             head = members[:5].tolist()
             more = "" if len(members) <= 5 else f" and {len(members) - 5} more"
             if not dirs:

@@ -7,8 +7,13 @@ serial ``@njit`` kernels (:mod:`weingarten.kernels.springs`, ``.triangles``) com
 Convergence is on the residual: the largest out-of-balance force at a node (over its free
 coordinates), relative to the largest member force (spring tension, triangle nodal force or
 applied load), below ``tol``.  The run stops by itself and says why when it converges, reaches
-the iteration cap, diverges (non-finite values, or the residual growing a million-fold over its
-best) or stalls (the best residual not improving by 1 % over ``stall_window`` iterations).
+the iteration cap, diverges (non-finite values, the net growing 1e4-fold, or the residual growing a
+million-fold over its best), oscillates or stalls.  Both of the last two mean the best residual has not
+improved by 1 % over ``stall_window`` iterations.  The run is called *oscillating* when over that window
+no energy was taken out of the motion: no kinetic-damping reset took place and the kinetic energy's
+peaks in the window's last quarter are at least half those in its first (e.g. undamped or nearly
+undamped viscous relaxation); otherwise *stalled* (the damping removes energy but the residual does not
+fall: e.g. a mesh degenerating under a constraint).
 """
 from __future__ import annotations
 
@@ -98,7 +103,7 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
     chunk          iterations per call of the compiled driver (callbacks and progress run between chunks)
     callback       callback(iteration, x (n, 3), residual) -> True to stop; called after each chunk
                    (chunk=1 for every iteration)
-    stall_window   iterations without a 1 % improvement of the best residual before 'stalled'
+    stall_window   iterations without a 1 % improvement of the best residual before 'stalled' or 'oscillating'
                    (default max(5000, 50 sqrt(n)))
     progress       tqdm bar; default: on when stderr is a terminal (shown once the run passes
                    ``progress_after`` seconds, 2 s by default); silent otherwise
@@ -158,6 +163,7 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
     want_bar = sys.stderr.isatty() if progress is None else bool(progress)
     kinetic = damping == "kinetic"
     x_good, it_good = x.copy(), 0
+    swing = []      # per chunk: (last iteration, smallest and largest relative residual, peak kinetic energy, resets)
     size0 = max(float(np.ptp(x.reshape(-1, 3), axis=0).max()) if n else 0.0, np.finfo(float).tiny)
     while True:
         n_iter = min(chunk, int(max_iterations) - it)
@@ -170,6 +176,9 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
             hist_res, hist_ke, *args)
         resets += rs
         now = time.perf_counter() - t0
+        if done:
+            swing.append((it + done, float(hist_res[:done].min()) / fref, float(hist_res[:done].max()) / fref,
+                          float(hist_ke[:done].max()), rs))
         for k in range(done):
             if (it + k) % history_every == 0:
                 H["iteration"].append(it + k)
@@ -204,9 +213,21 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
             status = 2
             break
         if it - best_it > stall_window:
-            reason = f"stalled: best residual {best:.3e} not improved by 1 % in {stall_window} iterations"
+            recent = [w_ for w_ in swing if w_[0] > it - stall_window]
+            lo, hi = min(w_[1] for w_ in recent), max(w_[2] for w_ in recent)
+            quarter = max(1, len(recent) // 4)
+            ke_first = max(w_[3] for w_ in recent[:quarter])
+            ke_last = max(w_[3] for w_ in recent[-quarter:])
+            if sum(w_[4] for w_ in recent) == 0 and ke_last >= 0.5 * ke_first > 0.0:
+                reason = (f"oscillating: in the last {stall_window} iterations the residual swung between {lo:.3e} and "
+                          f"{hi:.3e}, its best {best:.3e} did not improve by 1 %, and the kinetic energy did not decay "
+                          f"(peaks {ke_first:.3e} then {ke_last:.3e} J): add damping")
+            else:
+                reason = f"stalled: best residual {best:.3e} not improved by 1 % in {stall_window} iterations"
             status = 3
             break
+        if len(swing) > 4 * (stall_window // max(chunk, 1) + 2):
+            del swing[: len(swing) // 2]
         if it >= max_iterations:
             reason = f"iteration cap {int(max_iterations)} reached"
             status = 4

@@ -142,7 +142,7 @@ def register(scene: Scene) -> Scene:
 
 
 def _load():
-    from . import catenoid, gabriel, films, tchebychev, minimal, equal_mesh, cable_net, hanging  # noqa: F401  (register)
+    from . import catenoid, gabriel, films, tchebychev, minimal, equal_mesh, cable_net, hanging, sliding  # noqa: F401
 
 
 def get(name: str) -> Scene:
