@@ -26,33 +26,12 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "tests"))
 
 
-def residual_of(net, X):
-    """Our residual: largest |f| at a free node over the largest spring tension q L."""
-    f = np.zeros_like(X)
-    d = X[net.springs[:, 1]] - X[net.springs[:, 0]]
-    t = net.q[:, None] * d
-    np.add.at(f, net.springs[:, 0], t)
-    np.add.at(f, net.springs[:, 1], -t)
-    f[net.fixed] = 0.0
-    return float(np.linalg.norm(f, axis=1).max() / (net.q * np.linalg.norm(d, axis=1)).max())
-
-
 def run_compas(net, target, kmax):
-    from compas_dr.numdata import InputData
-    from compas_dr.solvers import dr_numpy
-    fixed = [int(i) for i in np.flatnonzero(net.fixed.all(axis=1))]
-    fmax = float((net.q * np.linalg.norm(net.nodes[net.springs[:, 1]] - net.nodes[net.springs[:, 0]], axis=1)).max())
-    data = InputData(vertices=net.nodes.tolist(), edges=[tuple(map(int, e)) for e in net.springs], fixed=fixed,
-                     loads=np.zeros((net.n_nodes, 3)).tolist(), qpre=net.q.tolist())
-    its = [0]
-
-    def cb(k, x, crit1, crit2, args):
-        its[0] = k + 1
+    from weingarten.peers import compas_dr_solve, residual_of
     t0 = time.perf_counter()
-    res = dr_numpy(data, kmax=kmax, tol1=target * fmax, tol2=0.0, callback=cb)
+    X, its, capped = compas_dr_solve(net, target, kmax=kmax)
     sec = time.perf_counter() - t0
-    X = np.asarray(res.xyz, float)
-    return {"seconds": sec, "iterations": its[0], "residual": residual_of(net, X), "capped": its[0] >= kmax}, X
+    return {"seconds": sec, "iterations": its, "residual": residual_of(net, X), "capped": capped}, X
 
 
 def main(argv=None):

@@ -108,6 +108,16 @@ def closed_forms() -> list[ClosedForm]:
                             "a_22 = L/((2S kII + T)(kI - kII)) (sign choice +), evaluated as L (2S kI + T)^2/((T^2 - 2Sp) "
                             "(2S kI^2 + 2T kI + p)) (no cancellation of T against 2S kII).",
                             ["LW-a11-a22", "LW-a11-a22-stable"]))
+    from . import membrane as mb
+    forms.append(ClosedForm("free_edge_sin_phi", [mb.RHO, mb.R0, mb.TR, mb.SP, mb.PR], [mb.free_edge_sin_phi()],
+                            "sin(phi) of the profile z(rho) of the axisymmetric linear Weingarten surface with a free "
+                            "circular edge at rho = r0 (m), where T + S kappa_I = 0 (upward normal; dz/drho = s / "
+                            "sqrt(1 - s^2)); the stable edge: T < 0 (N/m), S > 0 (N), p < 0 (N/m^2).", ["free-edge-axisymmetric-profile"]))
+    forms.append(ClosedForm("free_edge_meridional_stress", [mb.RHO, mb.R0, mb.TR, mb.SP, mb.PR],
+                            [mb.free_edge_meridional_stress()],
+                            "Meridional membrane stress T + S kappa_p (N/m) of that surface, zero at the free edge, as "
+                            "-S p (1 - r0^2/rho^2)/(sqrt(T^2 - 2Sp(1 - r0^2/rho^2)) - T) (no cancellation near the edge).",
+                            ["free-edge-axisymmetric-profile"]))
     forms.append(ClosedForm("lw_P", [T, S, p], [T ** 2 - 2 * S * p],
                             "P = (2S kI + T)(2S kII + T) = T^2 - 2Sp, constant on the surface (corrected (3)).",
                             ["LW-P-constant", "LW-3-denominator"]))

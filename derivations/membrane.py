@@ -139,3 +139,78 @@ def _():
     r = sig_mixed * d - (T + S * (2 * Sf.H - kap)) * d + S * Sf.a_inv * sp.Matrix([0, detM])
     k1, k2 = Sf.principal_curvatures
     return identity(r, 2 * Sf.H - k1 - k2)
+
+
+# ---------------------------------------------------------------- a free edge on a surface of revolution
+RHO, R0 = sp.symbols("rho r0", positive=True)
+#: the free-edge surface's T, S, p: the exported forms take signed T and p (real symbols); the claims
+#: substitute T = -Tm, p = -pm with Tm, pm > 0 (see free_edge_sin_phi for why these signs)
+TR, SP, PR = sp.Symbol("T", real=True), sp.Symbol("S", positive=True), sp.Symbol("p", real=True)
+TM, PM = sp.symbols("T_m p_m", positive=True)
+SIGNS = {TR: -TM, PR: -PM}
+
+
+def free_edge_sin_phi():
+    """sin(phi)(rho) of the axisymmetric linear Weingarten surface with a free circular edge at rho = r0:
+    the root of S s^2 + T rho s + (p/2)(rho^2 - r0^2) = 0 with T + S s(r0)/r0 = 0 (phi the slope angle of the
+    profile z(rho), upward normal: s > 0 where the surface rises outward).
+
+    Signs: the edge is stable only for T < 0 (an isotropic compression, with S > 0 and p < 0 keeping both
+    principal stresses tensile inside): an edge moved outward then meets a compressive meridional stress
+    that pushes it back; with T > 0 the same displacement leaves a tension that opens the hole further,
+    as it opens a hole in a soap film.  For T < 0 the root is (-T rho + sqrt(Q))/(2S)."""
+    T, S, p = TR, SP, PR
+    return (-T * RHO + sp.sqrt(T ** 2 * RHO ** 2 - 2 * S * p * (RHO ** 2 - R0 ** 2))) / (2 * S)
+
+
+def free_edge_meridional_stress():
+    """sigma_merid = T + S s/rho = (T + sqrt(T^2 - 2Sp(1 - r0^2/rho^2)))/2 evaluated without the cancellation
+    at the edge (T < 0): -S p (1 - r0^2/rho^2) / (sqrt(T^2 - 2Sp(1 - r0^2/rho^2)) - T)."""
+    T, S, p = TR, SP, PR
+    u = 1 - R0 ** 2 / RHO ** 2
+    return -S * p * u / (sp.sqrt(T ** 2 - 2 * S * p * u) - T)
+
+
+@claim("free-edge-axisymmetric-first-integral", "(D4), free edge", "Boundary conditions at a free edge",
+       r"z(\rho):\ 2TH + 2SK + p = \frac{1}{\rho}\frac{d}{d\rho}\left(T\rho s + S s^2 + \tfrac{p}{2}\rho^2\right),"
+       r"\ s = \sin\phi = \frac{z'}{\sqrt{1+z'^2}},\ \kappa_m = s',\ \kappa_p = s/\rho",
+       assumptions="a surface of revolution r = (rho cos, rho sin, z(rho)) with the upward normal, built by Surface "
+                   "from a rational parametrisation of the circle and the 2-jet z = g (rho - rho0) + g2 (rho - rho0)^2/2 "
+                   "at a generic point (rho0, g, g2)")
+def _():
+    from .conventions import S, T, p
+    t = sp.Symbol("t", real=True)
+    rho0 = sp.Symbol("rho0", positive=True)
+    g, g2 = sp.symbols("g g2", real=True)
+    z = g * (RHO - rho0) + g2 * (RHO - rho0) ** 2 / 2
+    Sf = Surface.from_position(sp.Matrix([RHO * (1 - t ** 2) / (1 + t ** 2), RHO * 2 * t / (1 + t ** 2), z]),
+                               theta=(RHO, t))
+    at = {RHO: rho0, t: 0}
+    H, K = Sf.H.subs(at), Sf.K.subs(at)
+    w = sp.sqrt(1 + g ** 2)
+    s, ds = g / w, g2 / w ** 3                 # sin(phi) and its rho-derivative at the point
+    first = (T * (s + rho0 * ds) + 2 * S * s * ds + p * rho0) / rho0
+    return identity(2 * T * H + 2 * S * K + p - first, K - ds * s / rho0, 2 * H - ds - s / rho0)
+
+
+@claim("free-edge-axisymmetric-profile", "(D3), free edge", "Boundary conditions at a free edge",
+       r"s(\rho) = \frac{-T\rho + \sqrt{T^2\rho^2 - 2Sp(\rho^2 - r_0^2)}}{2S}:\ (D4)\ \text{holds,}\ "
+       r"T + S\kappa_I = 0\ \text{at the free edge}\ \rho = r_0,\ \sigma_{merid} = \tfrac{1}{2}\left(T + \sqrt{T^2 - 2Sp(1 - r_0^2/\rho^2)}\right)"
+       r" = \frac{-Sp(1 - r_0^2/\rho^2)}{\sqrt{T^2 - 2Sp(1 - r_0^2/\rho^2)} - T} \geq 0,\ \sigma_{hoop} = T + S s' > 0",
+       assumptions="the first integral of free-edge-axisymmetric-first-integral with its constant fixed by the free "
+                   "edge; the edge is a parallel, a principal direction, with kappa_I = kappa_p = s/rho; (D3): "
+                   "sigma_merid = T + S kappa_p, sigma_hoop = T + S kappa_m; T < 0, S > 0, p < 0 (the stable edge)")
+def _():
+    T, S, p = TR, SP, PR
+    s = free_edge_sin_phi()
+    ode = T * (RHO * s).diff(RHO) + S * (s ** 2).diff(RHO) + p * RHO
+    edge = (T + S * s / RHO).subs(RHO, R0)
+    q = sp.sqrt(T ** 2 - 2 * S * p * (1 - R0 ** 2 / RHO ** 2))
+    merid = T + S * s / RHO - (T + q) / 2
+    # the two square roots agree for rho > 0: sqrt(T^2 rho^2 - ...) = rho sqrt(T^2 - ...)
+    merid = merid.subs(sp.sqrt(T ** 2 * RHO ** 2 - 2 * S * p * (RHO ** 2 - R0 ** 2)), RHO * q)
+    stable = free_edge_meridional_stress() - (T + q) / 2
+    # sigma_hoop - (T + rho (T^2 - 2Sp) / sqrt(Q)) / 2 = 0: with T, p < 0 the second term exceeds -T > 0
+    Q = T ** 2 * RHO ** 2 - 2 * S * p * (RHO ** 2 - R0 ** 2)
+    hoop = T + S * s.diff(RHO) - (T + RHO * (T ** 2 - 2 * S * p) / sp.sqrt(Q)) / 2
+    return identity(*(sp.sympify(r).subs(SIGNS) for r in (ode, edge, merid, stable, hoop)))

@@ -44,6 +44,11 @@ def _sample(cf, rnd):
     for s in cf.args:
         if str(s) in ("R", "l", "D"):
             vals[s] = abs(vals[s])
+    if cf.name.startswith("free_edge"):       # the stable free edge: T < 0, S > 0, p < 0, rho >= r0 > 0
+        v = {str(a): a for a in cf.args}
+        vals[v["T"]], vals[v["S"]], vals[v["p"]] = -abs(vals[v["T"]]), abs(vals[v["S"]]), -abs(vals[v["p"]])
+        vals[v["r0"]] = abs(vals[v["r0"]])
+        vals[v["rho"]] = vals[v["r0"]] + abs(vals[v["rho"]])
     return vals
 
 

@@ -11,7 +11,7 @@ from weingarten.numerics import EPS, accuracy
 def test_every_closed_form_is_accurate_to_its_conditioning():
     recs = accuracy()
     forms = {r["form"] for r in recs}
-    assert len(forms) == 17
+    assert len(forms) == 19
     for r in recs:
         if r.get("error") is None:
             assert "range" in r.get("note", ""), r          # the true value exceeds float64 (cosh of 1e6)

@@ -306,3 +306,62 @@ def test_direct_solve_with_plane_slides_matches_relaxation_and_rejects_spheres()
     net.slide_on_sphere(idx[4, 4], [0.0, 0.0, 0.0], 1.0)
     with pytest.raises(ValueError, match="sphere is nonlinear"):
         wg.solve_linear(net)
+
+
+def _free_edge_net(n_rings, T, S, p, r0, a, S_sign=1.0):
+    """The annulus r0 <= rho <= a placed on the closed-form free-edge surface (free_edge_sin_phi, z(a) = 0,
+    the profile integrated by mpmath at 30 digits), with film triangles T, folds S and pressure p."""
+    import mpmath
+    import weingarten as wg
+    from weingarten._generated.closed_forms import free_edge_sin_phi
+    from weingarten.kernels.folds import folds_from_triangles
+    m = nets.annulus(n_rings, r0, a)
+    ring = m.uv[:, 1].astype(int)
+    rho = np.linalg.norm(m.nodes[:, :2], axis=1)
+
+    def slope(u):
+        s = (-T * u + mpmath.sqrt(T * T * u * u - 2 * S * p * (u * u - r0 * r0))) / (2 * S)
+        return s / mpmath.sqrt(1 - s * s)
+    radii = r0 + (a - r0) * np.arange(n_rings + 1) / n_rings          # one height per ring
+    with mpmath.workdps(30):
+        z = np.array([float(mpmath.quad(slope, [a, r])) for r in radii])[ring]
+    # the exported float64 closed form against the mpmath one at the nodes
+    s64 = np.array([free_edge_sin_phi(r, r0, T, S, p) for r in rho])
+    with mpmath.workdps(30):
+        s_mp = np.array([float((-T * r + mpmath.sqrt(T * T * r * r - 2 * S * p * (r * r - r0 * r0))) / (2 * S))
+                         for r in rho])
+    assert np.abs(s64 - s_mp).max() < 1e-14
+    X = m.nodes.copy()
+    X[:, 2] = z
+    f = folds_from_triangles(m.triangles)
+    net = wg.Net(nodes=X, triangles=m.triangles, triangle_stress=T, triangle_pressure=p, folds=f,
+                 fold_S=np.full(len(f), S_sign * S))
+    return net, ring, (a - r0) / n_rings
+
+
+def test_free_edge_T_plus_S_kappa_I_zero_is_a_discrete_equilibrium_at_first_order():
+    """The free edge of Appendix D (T + S kappa_I = 0) in the solver's own element forces: on the exact
+    axisymmetric free-edge surface (claims free-edge-axisymmetric-*), the net force of triangles (T), folds (S)
+    and pressure (p) is O(h^2) at interior nodes and O(h) at the unsupported edge nodes: the free edge is in
+    equilibrium to the discretisation's order, with nothing applied to it.  Control: with S of the wrong
+    sign the same geometry is out of balance at O(1) T h.
+
+    Not relaxed: with T > 0 an edge moved outward feels a tension that opens the hole (as in a soap film),
+    with T < 0 the compressed film has in-plane mesh modes; dynamic relaxation diverges and Newton stalls
+    from the closed form itself even with both rims fixed (measured at 8 rings).  The paper: 'For stability
+    sigma_I and sigma_II have to be positive', and at a free edge sigma_II = 0."""
+    from weingarten.newton import forces_ref
+    T, S, p = -1.0, 1.5, -0.1           # the stable-edge signs of free_edge_sin_phi
+    hs, edge_f, inner_f = [], [], []
+    for n in (4, 8, 16):
+        net, ring, h = _free_edge_net(n, T, S, p, 0.4, 0.8)
+        F = np.linalg.norm(forces_ref(net, net.nodes).reshape(-1, 3), axis=1)
+        hs.append(h)
+        edge_f.append(F[ring == 0].max() / (abs(T) * h))
+        inner_f.append(F[(ring >= 2) & (ring <= n - 2)].max() / (abs(T) * h * h))
+    edge_order = scenes.observed_order(hs, edge_f)
+    assert 0.8 < edge_order < 1.3, edge_f           # force per node / (T h) falls like h
+    assert max(inner_f) < 0.1 and np.ptp(inner_f) < 0.5 * max(inner_f), inner_f    # O(h^2) with a steady constant
+    bad, ring, h = _free_edge_net(8, T, S, p, 0.4, 0.8, S_sign=-1.0)
+    Fb = np.linalg.norm(forces_ref(bad, bad.nodes).reshape(-1, 3), axis=1)
+    assert Fb[ring == 0].max() / (abs(T) * h) > 0.5

@@ -265,6 +265,30 @@ def ring_net(n_around: int, n_along: int, theta2_max: float = 1.0) -> Mesh:
                 family=np.concatenate([np.zeros(len(around), np.int64), np.ones(len(along), np.int64)]))
 
 
+def annulus(n_rings: int, r0: float, a: float) -> Mesh:
+    """A triangulated annulus r0 <= r <= a (m), z = 0: n_rings + 1 concentric rings of spacing h = (a - r0)/n_rings,
+    about 2 pi r / h nodes on ring r, alternate rings turned by half a step (near-equilateral triangles),
+    Delaunay-triangulated, counter-clockwise (normals +z).  ``uv`` holds each node's (angle, ring index);
+    the boundary is both rims (ring 0 inside, ring n_rings outside)."""
+    if not (0 < r0 < a) or n_rings < 1:
+        raise ValueError(f"annulus needs 0 < r0 < a and n_rings >= 1, got r0 = {r0}, a = {a}, n_rings = {n_rings}")
+    h = (a - r0) / n_rings
+    pts, ring, ang = [], [], []
+    for k in range(n_rings + 1):
+        r = r0 + k * h
+        m = max(6, int(round(2 * np.pi * r / h)))
+        t = 2 * np.pi * (np.arange(m) + 0.5 * (k % 2)) / m
+        pts += list(zip(r * np.cos(t), r * np.sin(t)))
+        ring += [k] * m
+        ang += list(t)
+    pts, ring = np.array(pts), np.array(ring, np.int64)
+    tri = Delaunay(pts).simplices
+    tri = tri[np.linalg.norm(pts[tri].mean(axis=1), axis=1) > r0]       # not across the hole
+    nodes, e, tri = _from_triangulation(pts, tri)
+    return Mesh(nodes=nodes, edges=e, triangles=tri, boundary=np.flatnonzero((ring == 0) | (ring == n_rings)),
+                uv=np.stack([np.array(ang), ring.astype(float)], 1))
+
+
 def disk_film(n_rings: int, a: float = 1.0) -> Mesh:
     """A triangulated disk of radius a (m): concentric rings, 6 k nodes on ring k; z = 0."""
     pts = [[0.0, 0.0]]

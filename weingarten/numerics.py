@@ -27,6 +27,8 @@ def _points(name, args):
     for x12, x11, x22 in (("a12", "a11", "a22"), ("A12", "A11", "A22")):     # positive-definite metrics
         if x12 in base:
             base[x12] = 0.3 * math.sqrt(base[x11] * base[x22])
+    if name.startswith("free_edge"):          # its domain: T < 0, S > 0, p < 0, rho >= r0 > 0
+        base.update(T=-base["T"], p=-base["p"], rho=base["r0"] + base["rho"])
     pts = [("ordinary", dict(base))]
     for s in (1e-6, 1e6):
         pts.append((f"all inputs x {s:g}", {a: v * s for a, v in base.items()}))
@@ -57,6 +59,9 @@ def _points(name, args):
         pts.append(("T + S kappa = 1e-10", {"kappa_I": -1.0 + 1e-10, "kappa_II": -1.0 + 1e-10, "T": 1.0, "S": 1.0}))
     if name == "lw_residual":
         pts.append(("2TH + 2SK + p = 1e-10 (on the surface)", {"H": -1.0, "K": 1.0, "T": 1.0, "S": 0.5, "p": 1.0 + 1e-10}))
+    if name.startswith("free_edge"):
+        for e in (1e-6, 1e-10):
+            pts.append((f"at the free edge: rho = r0 (1 + {e:g})", {**b, "rho": b["r0"] * (1 + e)}))
     if name == "triangle_area_gradient":
         pts.append(("needle triangle (aspect 1e8)", {"xi": 0.0, "yi": 0.0, "zi": 0.0, "xj": 1.0, "yj": 0.0, "zj": 0.0,
                                                      "xk": 0.5, "yk": 1e-8, "zk": 0.0}))

@@ -60,10 +60,15 @@ def build(outdir="reports", quick: bool = True, executor=None, progress=None, re
     for sc, param, vq, vf, check, how, theory in sweeps.REFINEMENTS:
         for v in (vq if quick else vf):
             tasks.append(("refinement_point", {"scene": sc, "param": param, "value": v, "check": check, "how": how}))
+    from .peers import available
+    have = available()
+    data["peers"] = {"installed": have, "missing": [p for p in sweeps.PEER_SOLVERS if p not in have]}
     for sc, (mq, mf, solvers) in sweeps.WORK_PRECISION.items():
         for mesh in (mq if quick else mf):
             for solver in solvers:
-                tols = (None,) if solver == "direct" else sweeps.TOLERANCES[mode]
+                if solver in sweeps.PEER_SOLVERS and solver not in have:
+                    continue
+                tols = (None,) if solver in ("direct", "compas-fd") else sweeps.TOLERANCES[mode]
                 for tol in tols:
                     tasks.append(("work_precision_point", {"scene": sc, "params": mesh, "solver": solver,
                                                            "tol": tol or 0.0, "repeats": 1 if quick else 3}))
@@ -165,7 +170,10 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
             "iteration error) and against the continuum closed form (the discretisation error), on separate "
             "plots, against wall time as the stopping tolerance and the mesh vary, per solver. Timings: one "
             "untimed warm-up (JIT compile excluded), then the minimum of the repeats. Failed runs are marked x "
-            "and listed.", ""]
+            "and listed. Peers (springs-only scenes): "
+            + (", ".join(data["peers"]["installed"]) or "none installed")
+            + (f"; not installed here: {', '.join(data['peers']['missing'])} (pip install -e \".[bench]\")"
+               if data["peers"]["missing"] else "") + ".", ""]
     for sc, pngs in wp_pngs.items():
         out += [f"### {sc}", ""] + [f"![{sc}]({_rel(p, outdir)})" for p in pngs] + [""]
         out += ["| solver | nodes | tol | s | iterations | iteration error | discretisation error | ok |",

@@ -98,7 +98,8 @@ def _timed(fn, repeats):
 def work_precision_point(scene: str, params: dict, solver: str, tol: float, repeats: int = 3) -> dict:
     """One (scene, mesh, solver, tolerance) point: wall time (min of repeats after a warm-up), the iteration
     error against the exact discrete solution and the discretisation error against the continuum closed
-    form (when the scene has one).  solver: 'dr-kinetic', 'dr-viscous', 'newton', 'direct'."""
+    form (when the scene has one).  solver: 'dr-kinetic', 'dr-viscous', 'newton', 'direct', and the peers
+    'compas-dr', 'compas-fd' (weingarten.peers; springs-only scenes, when the bench extra is installed)."""
     from . import scenes
     from .direct import solve_linear
     from .newton import newton
@@ -120,6 +121,15 @@ def work_precision_point(scene: str, params: dict, solver: str, tol: float, repe
         if solver == "direct":
             t, (X, _) = _timed(lambda: solve_linear(net), repeats)
             rec.update(ok=True, iterations=1, residual=0.0)
+        elif solver in ("compas-dr", "compas-fd"):
+            from . import peers
+            if solver == "compas-fd":
+                t, X = _timed(lambda: peers.compas_fd_solve(net), repeats)
+                rec.update(ok=True, iterations=1)
+            else:
+                t, (X, its, capped) = _timed(lambda: peers.compas_dr_solve(net, tol), repeats)
+                rec.update(ok=not capped, iterations=its, reason="iteration cap" if capped else "")
+            rec["residual"] = peers.residual_of(net, X)
         elif solver == "newton":
             t, r = _timed(lambda: newton(net, tol=tol), repeats)
             X = r.nodes
@@ -143,9 +153,11 @@ WORK_PRECISION = {
     # scene: (meshes (quick), meshes (full), solvers)
     "catenoid": ([{"n_around": 48, "n_along": 17}], [{"n_around": 48, "n_along": 17}, {"n_around": 96, "n_along": 33},
                                                       {"n_around": 192, "n_along": 65}],
-                 ("dr-kinetic", "dr-viscous", "direct")),
+                 ("dr-kinetic", "dr-viscous", "direct", "compas-dr", "compas-fd")),
     "hanging-shell": ([{"n": 25}], [{"n": 25}, {"n": 49}], ("dr-kinetic", "dr-viscous", "newton")),
 }
+#: peers whose points are skipped (not recorded as failures) when their package is not installed
+PEER_SOLVERS = ("compas-dr", "compas-fd")
 TOLERANCES = {"quick": (1e-4, 1e-7, 1e-10), "full": (1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12)}
 
 

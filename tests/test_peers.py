@@ -1,0 +1,47 @@
+"""The peer solvers (weingarten.peers) against the direct sparse solve, when the bench extra installs them."""
+import numpy as np
+import pytest
+
+import weingarten as wg
+from weingarten import peers
+
+from .nets import grid
+
+
+def test_available_lists_only_installed_peers():
+    assert set(peers.available()) <= set(peers.PEERS)
+
+
+def test_peers_refuse_nets_they_cannot_model():
+    net = wg.Net(nodes=[[0, 0, 0], [1, 0, 0], [0, 1, 0]], triangles=[[0, 1, 2]], triangle_stress=1.0).fix([0, 1])
+    with pytest.raises(ValueError, match="springs-only"):
+        peers.compas_fd_solve(net)
+    net, _ = grid(5)
+    net.fixed[:] = False
+    net.fixed[0, 2] = True
+    with pytest.raises(ValueError, match="whole nodes only"):
+        peers.compas_dr_solve(net, 1e-6)
+
+
+def test_residual_of_the_direct_solution_is_round_off():
+    net, _ = grid(15)
+    X, _ = wg.solve_linear(net)
+    assert peers.residual_of(net, X) < 1e-13
+    assert peers.residual_of(net, net.nodes) > 1e-3
+
+
+def test_compas_fd_equals_the_direct_solve():
+    pytest.importorskip("compas_fd", reason="compas_fd is not installed (pip install -e '.[bench]')")
+    net, _ = grid(21)
+    net.loads[220] = [0.0, 0.0, -0.5]
+    X, _ = wg.solve_linear(net)
+    assert np.abs(peers.compas_fd_solve(net) - X).max() < 1e-12
+
+
+def test_compas_dr_reaches_the_residual_asked_for():
+    pytest.importorskip("compas_dr", reason="compas_dr is not installed (pip install -e '.[bench]')")
+    net, _ = grid(21)
+    X, _ = wg.solve_linear(net)
+    Xc, its, capped = peers.compas_dr_solve(net, 1e-8)
+    assert not capped and its > 10
+    assert peers.residual_of(net, Xc) < 1e-7 and np.abs(Xc - X).max() < 1e-6
