@@ -244,13 +244,16 @@ def direction_angle(d, e, normals=None):
     return np.arctan2(np.linalg.norm(np.cross(d, e), axis=1), np.abs(np.einsum("ij,ij->i", d, e)))
 
 
-def trace_lines(X, tris, field, seeds, max_steps: int = 10000):
+def trace_lines(X, tris, field, seeds, max_steps: int = 10000, strength=None, min_strength: float = 0.02):
     """Streamlines of a line field across a triangulated surface (principal-stress trajectories).
 
     field (t, 3): one tangent direction per triangle (sign-free); seeds: triangle indices to start in
     (at their centroids).  A line crosses a triangle straight along the field (projected into the
     triangle's plane), leaves it through an edge into the neighbour across that edge, keeps the sign that
-    continues its direction, and goes both ways from its seed.  Returns a list of (k, 3) polylines (m)."""
+    continues its direction, and goes both ways from its seed.  A line stops at the boundary, where the
+    field vanishes, and (when ``strength`` (t,) is given, e.g. the principal-stress difference over the
+    largest principal stress) in triangles where the field is not defined to better than ``min_strength``
+    (an isotropic stress has no principal directions).  Returns a list of (k, 3) polylines (m)."""
     X = np.asarray(X, float)
     tris = np.asarray(tris, np.int64)
     nrm, _ = _triangle_normals(X, tris)
@@ -268,6 +271,8 @@ def trace_lines(X, tris, field, seeds, max_steps: int = 10000):
         pts = [p]
         dprev = None
         for _ in range(max_steps):
+            if strength is not None and not strength[t] >= min_strength:
+                break
             d = field[t] - np.dot(field[t], nrm[t]) * nrm[t]
             nd = np.linalg.norm(d)
             if nd == 0:
@@ -290,7 +295,12 @@ def trace_lines(X, tris, field, seeds, max_steps: int = 10000):
             diam = max(np.linalg.norm(X[tris[t, a]] - X[tris[t, (a + 1) % 3]]) for a in range(3))
             if best < 0 or s_best > 2.0 * diam:     # no exit, or a grazing ray: stop rather than leave the surface
                 break
-            p = p + s_best * d
+            P, Q = X[tris[t, best]], X[tris[t, (best + 1) % 3]]
+            e = p + s_best * d
+            u = np.dot(e - P, Q - P) / np.dot(Q - P, Q - P)
+            if not (-1e-9 <= u <= 1 + 1e-9):          # the exit lies off the edge segment: round-off, stop
+                break
+            p = e
             pts.append(p)
             dprev = d
             t = nbr[t, best]

@@ -69,6 +69,8 @@ def build(outdir="reports", quick: bool = True, executor=None, progress=None, re
                 if solver in sweeps.PEER_SOLVERS and solver not in have:
                     continue
                 tols = (None,) if solver in ("direct", "compas-fd") else sweeps.TOLERANCES[mode]
+                if solver == "compas-dr":
+                    tols = tuple(t for t in tols if t >= sweeps.PEER_MIN_TOL)
                 for tol in tols:
                     tasks.append(("work_precision_point", {"scene": sc, "params": mesh, "solver": solver,
                                                            "tol": tol or 0.0, "repeats": 1 if quick else 3}))

@@ -229,13 +229,26 @@ def write(run: SceneRun, path):
     return output.write(path, run.nodes, springs, tris, node, cell, doc)
 
 
-def trajectories(run: SceneRun, n_seeds: int = 24):
-    """Principal-stress trajectories (the major principal direction of each triangle's homogenised stress)
-    traced from n_seeds triangles spread over the net."""
+def _spread_seeds(C, k):
+    """k indices of points C (t, 3) spread over them: greedy farthest-point sampling from the first."""
+    k = min(k, len(C))
+    chosen = [int(np.argmin(np.linalg.norm(C - C.mean(axis=0), axis=1)))]
+    d = np.linalg.norm(C - C[chosen[0]], axis=1)
+    for _ in range(k - 1):
+        i = int(np.argmax(d))
+        chosen.append(i)
+        d = np.minimum(d, np.linalg.norm(C - C[i], axis=1))
+    return np.array(chosen)
+
+
+def trajectories(run: SceneRun, n_seeds: int = 16, families=(0, 1)):
+    """Principal-stress trajectories of the homogenised stress (springs plus film) of each triangle: for each
+    family (0 the major principal direction sigma_I, 1 the minor sigma_II) a list of polylines traced from
+    n_seeds triangles spread evenly over the net (farthest-point sampling of the centroids)."""
     from ..measure import principal, trace_lines, triangle_stress
     springs, tris = _net_elements(run)
     if not len(tris):
-        return []
+        return [[] for _ in families]
     net = run.setup.net
     X = run.nodes
     q = net.q if net is not None and len(net.springs) else None
@@ -243,8 +256,11 @@ def trajectories(run: SceneRun, n_seeds: int = 24):
                           T=run.result.triangle_stress if run.result is not None and len(net.triangles) == len(tris)
                           and len(net.triangles) else None)
     vals, vecs = principal(sig)
-    seeds = np.linspace(0, len(tris) - 1, n_seeds).astype(int)
-    return trace_lines(X, tris, vecs[:, 0], seeds, max_steps=4 * int(np.sqrt(len(tris))) + 50)
+    seeds = _spread_seeds(X[tris].mean(axis=1), n_seeds)
+    steps = 4 * int(np.sqrt(len(tris))) + 50
+    scale = np.nanmax(np.abs(vals)) or 1.0
+    strength = (vals[:, 0] - vals[:, 1]) / scale       # no principal directions where the stress is isotropic
+    return [trace_lines(X, tris, vecs[:, k], seeds, max_steps=steps, strength=strength) for k in families]
 
 
 def picture(run: SceneRun, path, field: str | None = None, lines: bool = True):
@@ -257,4 +273,5 @@ def picture(run: SceneRun, path, field: str | None = None, lines: bool = True):
     f = fields.get(field) if field else None
     tl = trajectories(run) if lines and len(springs) else []
     return _pic(path, run.nodes, springs if len(springs) < 20000 else None, tris, f, field or "", tl,
-                title=f"{run.scene.name}: {run.scene.figure}")
+                title=f"{run.scene.name}: {run.scene.figure}",
+                line_labels=("sigma_I trajectories", "sigma_II trajectories"))
