@@ -56,11 +56,17 @@ def work_precision(points: list[dict], scene: str, path, key: str = "iteration_e
     for p in pts:
         groups.setdefault((p["solver"], p.get("nodes", 0)), []).append(p)
     top = max([p.get(key, 0) or 0 for p in pts if p["ok"]] + [1e-16])
+    # one colour per solver, one marker and line style per mesh, so that no two lines look alike
+    solvers = sorted({k[0] for k in groups})
+    meshes = sorted({k[1] for k in groups})
+    colour = {sv: plt.cm.tab10(i % 10) for i, sv in enumerate(solvers)}
+    style = {nd: (m, ls) for nd, m, ls in zip(meshes, "os^Dv", ("-", "--", ":", "-.", "-"))}
     for (solver, nodes), g in sorted(groups.items()):
         good = sorted([p for p in g if p["ok"] and p.get(key) is not None], key=lambda p: p["seconds"])
         if good:
-            ax.loglog([p["seconds"] for p in good], [max(p[key], 1e-17) for p in good], "o-",
-                      label=f"{solver}, {nodes} nodes")
+            mk, ls = style[nodes]
+            ax.loglog([p["seconds"] for p in good], [max(p[key], 1e-17) for p in good], marker=mk, linestyle=ls,
+                      color=colour[solver], markersize=4, label=f"{solver}, {nodes} nodes")
         for p in g:
             if not p["ok"] and "seconds" in p:
                 ax.plot([p["seconds"]], [top * 3], "rx")
