@@ -114,7 +114,8 @@ def work_precision_point(scene: str, params: dict, solver: str, tol: float, repe
         d = setup.data
         if "exact" in d:
             exact = d["exact"]
-        elif solver == "direct" or set(net.features) <= {"springs", "loads"}:
+        elif solver == "direct" or (set(net.features) <= {"springs", "loads", "slide"}
+                                    and not np.any(net.slide_kind != 0)):
             exact = solve_linear(net)[0]
         else:
             exact = newton(net, tol=1e-14).nodes
@@ -146,6 +147,7 @@ def work_precision_point(scene: str, params: dict, solver: str, tol: float, repe
         rec["iteration_error"] = float(np.abs(X - exact).max()) / size
         if "continuum" in d:
             rec["discretisation_error"] = float(np.abs(X - d["continuum"]).max()) / size
+
     except Exception as exc:
         rec["reason"] = f"{type(exc).__name__}: {exc}"
     return rec
@@ -157,7 +159,18 @@ WORK_PRECISION = {
                                                       {"n_around": 192, "n_along": 65}],
                  ("dr-kinetic", "dr-viscous", "direct", "compas-dr", "compas-fd")),
     "hanging-shell": ([{"n": 25}], [{"n": 25}, {"n": 49}], ("dr-kinetic", "dr-viscous", "newton")),
+    "rhombi": ([{"n_around": 48, "n_along": 17}], [{"n_around": 48, "n_along": 17}, {"n_around": 96, "n_along": 33}],
+               ("dr-kinetic", "dr-viscous", "direct", "compas-dr", "compas-fd")),
+    "cable-net": ([{"n": 31}], [{"n": 31}, {"n": 61}, {"n": 121}],
+                  ("dr-kinetic", "dr-viscous", "direct", "compas-dr", "compas-fd")),
+    "sliding-vault": ([{"n_along": 25, "n_across": 17}], [{"n_along": 25, "n_across": 17}, {"n_along": 49, "n_across": 33},
+                                                         {"n_along": 97, "n_across": 65}],
+                      ("dr-kinetic", "dr-viscous", "direct")),
 }
+# not here: the film scenes (weingarten-patch, soap-weight, weingarten-sphere): a film's nodes may slide along
+# its surface at no cost, so the discrete solution is not unique in position (Newton stalls on those modes) and
+# an "iteration error" against it is not defined; their errors are measured against the closed forms in
+# section 2 and under refinement in section 4
 #: peers whose points are skipped (not recorded as failures) when their package is not installed; compas_dr
 #: (numpy, about 100x slower per iteration) is run down to PEER_MIN_TOL only, so the full report stays short
 PEER_SOLVERS = ("compas-dr", "compas-fd")
