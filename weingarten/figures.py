@@ -93,3 +93,27 @@ def cost_growth(rows: list[dict], path) -> tuple[Path, dict]:
         fits["memory"] = float(np.polyfit(np.log(n), np.log(mem), 1)[0])
         ax.loglog(n, mem / 1e3, "s--", label=f"relax memory / 1000 MB (exponent {fits['memory']:.2f})")
     return _finish(plt, fig, ax, path, "nodes", "seconds", "Cost growth, springs-only n x n grids", 8), fits
+
+
+def scene_cost(studies: list[dict], path) -> tuple[Path, dict]:
+    """Relaxation time (and peak memory, when measured) against nodes along each refinement study, log-log,
+    with the fitted exponents; scenes without a relaxation (built by quadrature) are left out."""
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(7, 5))
+    fits = {}
+    for k, st in enumerate(studies):
+        pts = [p for p in st["points"] if p["ok"] and p.get("relax_seconds") and p.get("nodes")]
+        if len(pts) < 2:
+            continue
+        n = np.array([p["nodes"] for p in pts], float)
+        t = np.array([p["relax_seconds"] for p in pts], float)
+        f = {"time": float(np.polyfit(np.log(n), np.log(t), 1)[0])}
+        colour = plt.cm.tab10(k % 10)
+        ax.loglog(n, t, "o-", color=colour, label=f"{st['scene']} time (exponent {f['time']:.2f})")
+        mem = np.array([p.get("peak_mb") or np.nan for p in pts], float)
+        if np.isfinite(mem).all():
+            f["memory"] = float(np.polyfit(np.log(n), np.log(mem), 1)[0])
+            ax.loglog(n, mem / 1e3, "s--", color=colour, label=f"{st['scene']} memory / 1000 MB ({f['memory']:.2f})")
+        fits[st["scene"]] = f
+    return _finish(plt, fig, ax, path, "nodes", "seconds (memory / 1000 in MB)",
+                   "Cost growth of the scenes along their refinement studies", 7), fits

@@ -297,21 +297,24 @@ class Net:
                 raise ValueError(f"{name} {e} joins node {int(el[e, 0])} to itself")
         if len(self.springs):
             s = self.springs
-            key = np.sort(s, axis=1)
-            order = np.lexsort((key[:, 1], key[:, 0]))
-            dup = np.all(key[order][1:] == key[order][:-1], axis=1)
+            lo, hi = np.minimum(s[:, 0], s[:, 1]), np.maximum(s[:, 0], s[:, 1])
+            key = lo * np.int64(n) + hi                  # one int64 per node pair (n^2 < 2^63 for n < 3e9)
+            order = np.argsort(key, kind="stable")
+            ks = key[order]
+            dup = ks[1:] == ks[:-1]
             if dup.any():
                 a, b = int(order[np.argmax(dup)]), int(order[np.argmax(dup) + 1])
-                raise ValueError(f"springs {min(a, b)} and {max(a, b)} both join nodes {tuple(int(v) for v in key[a])}")
+                raise ValueError(f"springs {min(a, b)} and {max(a, b)} both join nodes {(int(lo[a]), int(hi[a]))}")
             if not np.all(np.isfinite(self.q)):
                 e = int(np.argmax(~np.isfinite(self.q)))
                 raise ValueError(f"spring {e} has a non-finite tension coefficient q = {self.q[e]}")
             if np.any(self.q <= 0):
                 e = int(np.argmax(self.q <= 0))
                 raise ValueError(f"spring {e} has tension coefficient q = {self.q[e]} (zero-length springs need q > 0 N/m)")
-            L = np.linalg.norm(self.nodes[s[:, 1]] - self.nodes[s[:, 0]], axis=1)
-            if np.any(L == 0):
-                e = int(np.argmax(L == 0))
+            d = self.nodes[s[:, 1]] - self.nodes[s[:, 0]]
+            L2 = np.einsum("ij,ij->i", d, d)
+            if np.any(L2 == 0):
+                e = int(np.argmax(L2 == 0))
                 raise ValueError(f"spring {e} has zero length: nodes {int(s[e, 0])} and {int(s[e, 1])} coincide")
         if len(self.triangles):
             tr = self.triangles

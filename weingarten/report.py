@@ -59,7 +59,8 @@ def build(outdir="reports", quick: bool = True, executor=None, progress=None, re
     tasks = [("scene_point", {"scene": s, "picture_dir": str(figdir)}) for s in scenes.names()]
     for sc, param, vq, vf, check, how, theory in sweeps.REFINEMENTS:
         for v in (vq if quick else vf):
-            tasks.append(("refinement_point", {"scene": sc, "param": param, "value": v, "check": check, "how": how}))
+            tasks.append(("refinement_point", {"scene": sc, "param": param, "value": v, "check": check, "how": how,
+                                               "memory": not quick}))
     from .peers import available
     have = available()
     data["peers"] = {"installed": have, "missing": [p for p in sweeps.PEER_SOLVERS if p not in have]}
@@ -104,13 +105,15 @@ def build(outdir="reports", quick: bool = True, executor=None, progress=None, re
         rows = json.loads(bench_path.read_text())["rows"]
         png, fits = figures.cost_growth(rows, figdir / "cost-growth.png")
         cost = {"rows": rows, "fits": fits, "png": png}
+    scene_cost_png, scene_cost = figures.scene_cost(studies, figdir / "cost-scenes.png")
     compas_path = bench_dir / "compas_dr.json"
     compas = json.loads(compas_path.read_text())["rows"] if compas_path.exists() else None
 
     from .numerics import accuracy
     data["numerics"] = accuracy()
     data.update(scenes=scene_recs, refinement=studies, work_precision=wp_recs, stability=st_recs,
-                cost_fits=cost["fits"] if cost else None, seconds=time.perf_counter() - t0)
+                cost_fits=cost["fits"] if cost else None, scene_cost={"png": scene_cost_png, "fits": scene_cost},
+                seconds=time.perf_counter() - t0)
     env = environment()
     data["environment"] = env
     (outdir / "report-data.json").write_text(json.dumps(data, indent=1, default=str))
@@ -245,6 +248,17 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
                        f"{r['relax_traced_peak_mb']:.1f} |")
     else:
         out.append("No benchmark data: run `python benchmarks/bench_springs.py`.")
+    sc_cost = data.get("scene_cost", {})
+    if sc_cost.get("fits"):
+        out += ["", "The scenes' relaxations along their refinement studies (section 4): wall time of `relax` and, in the "
+                "full report, the peak of its numpy allocations (a second, untimed run under tracemalloc), against nodes.",
+                "", f"![scene cost growth]({_rel(sc_cost['png'], outdir)})", "",
+                "| scene | nodes | relax s | iterations | peak MB | time exponent | memory exponent |",
+                "|---|---|---|---|---|---|---|"]
+        for name, f in sc_cost["fits"].items():
+            pts = [p for st in data["refinement"] if st["scene"] == name for p in st["points"] if p.get("relax_seconds")]
+            cols = [", ".join(_fmt(p.get(k)) for p in pts) for k in ("nodes", "relax_seconds", "iterations", "peak_mb")]
+            out.append(f"| {name} | " + " | ".join(cols) + f" | {_fmt(f.get('time'))} | {_fmt(f.get('memory'))} |")
     out += ["", footer_markdown(env)]
     return "\n".join(out)
 

@@ -179,12 +179,12 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
         if done:
             swing.append((it + done, float(hist_res[:done].min()) / fref, float(hist_res[:done].max()) / fref,
                           float(hist_ke[:done].max()), rs))
-        for k in range(done):
-            if (it + k) % history_every == 0:
-                H["iteration"].append(it + k)
-                H["residual"].append(hist_res[k] / fref)
-                H["kinetic_energy"].append(hist_ke[k])
-                H["time"].append(now)
+        if done:
+            keep = np.flatnonzero((np.arange(it, it + done) % history_every) == 0)
+            H["iteration"].append(it + keep)
+            H["residual"].append(hist_res[keep] / fref)
+            H["kinetic_energy"].append(hist_ke[keep].copy())
+            H["time"].append(np.full(len(keep), now))
         it += done
         fref = max(drv.max_member_force(x, *args), np.finfo(float).tiny)
         rel = res / fref if np.isfinite(res) else np.inf
@@ -288,5 +288,5 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
                   reason=reason, iterations=it, seconds=time.perf_counter() - t0,
                   residual=res_final / fref if np.isfinite(res_final) else float("inf"), reference_force=float(fref),
                   worst_node=worst_node, resets=int(resets), features=feats,
-                  history={k: np.asarray(vv) for k, vv in H.items()}, pressure=pressure,
+                  history={k: np.concatenate(vv) if vv else np.zeros(0) for k, vv in H.items()}, pressure=pressure,
                   bar_forces=bar_f, bar_lengths=bar_L)

@@ -44,13 +44,26 @@ def _h(run, how):
     raise ValueError(how)
 
 
-def refinement_point(scene: str, param: str, value, check, how) -> dict:
-    """One level of a refinement study: the scene's error measure and its mesh size h."""
+def refinement_point(scene: str, param: str, value, check, how, memory: bool = False) -> dict:
+    """One level of a refinement study: the scene's error measure, its mesh size h, its nodes and the time
+    of its relaxation (section 6's cost growth); with ``memory``, a second, untimed run under tracemalloc
+    gives the peak of the numpy allocations of build + relax (MB)."""
     from . import scenes
     t0 = time.perf_counter()
     try:
         extra = {"n_along": value // 3 + 1} if scene in ("catenoid", "rhombi") else {}
         run = scenes.run(scene, **{param: value}, **extra)
+        peak = None
+        if memory and run.setup.net is not None:
+            import tracemalloc
+            tracemalloc.start()
+            base = tracemalloc.get_traced_memory()[0]
+            sc = scenes.get(scene)
+            setup = sc.build(sc.resolve({param: value, **extra}))
+            from .solve import relax
+            relax(setup.net, **{**sc.relax_options, **setup.data.get("relax_options", {})})
+            peak = (tracemalloc.get_traced_memory()[1] - base) / 2 ** 20
+            tracemalloc.stop()
         if check == "continuum":
             X = run.result.nodes
             err = float(np.abs(X - run.setup.data["continuum"]).max() / np.abs(run.setup.data["continuum"]).max())
@@ -58,8 +71,11 @@ def refinement_point(scene: str, param: str, value, check, how) -> dict:
         else:
             err, name = float(run.checks[check].value), run.checks[check].name
         ok = run.result is None or run.result.converged
+        r = run.result
         return {"scene": scene, "param": param, "value": value, "h": _h(run, how), "error": err, "measure": name,
-                "ok": bool(ok), "reason": "" if ok else run.result.reason, "seconds": time.perf_counter() - t0}
+                "ok": bool(ok), "reason": "" if ok else r.reason, "seconds": time.perf_counter() - t0,
+                "nodes": int(run.nodes.shape[0]), "relax_seconds": None if r is None else float(r.seconds),
+                "iterations": None if r is None else int(r.iterations), "peak_mb": peak}
     except Exception as exc:          # recorded, not dropped
         return {"scene": scene, "param": param, "value": value, "h": float("nan"), "error": float("nan"),
                 "measure": "", "ok": False, "reason": f"{type(exc).__name__}: {exc}",
