@@ -174,19 +174,22 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
             "Work-precision: for each scene with an oracle, the error against the exact discrete solution (the "
             "iteration error) and against the continuum closed form (the discretisation error), on separate "
             "plots, against wall time as the stopping tolerance and the mesh vary, per solver. Timings: one "
-            "untimed warm-up (JIT compile excluded), then the minimum of the repeats. Failed runs are marked x "
+            "untimed warm-up (its time, with the JIT compile when numba's cache is cold, in the warm-up column; "
+            "the springs benchmark of section 6 gives the cold compile on an empty cache), then the minimum of the "
+            "repeats. Failed runs are marked x "
             "and listed. Peers (springs-only scenes): "
             + (", ".join(data["peers"]["installed"]) or "none installed")
             + (f"; not installed here: {', '.join(data['peers']['missing'])} (pip install -e \".[bench]\")"
                if data["peers"]["missing"] else "") + ".", ""]
     for sc, pngs in wp_pngs.items():
         out += [f"### {sc}", ""] + [f"![{sc}]({_rel(p, outdir)})" for p in pngs] + [""]
-        out += ["| solver | nodes | tol | s | iterations | iteration error | discretisation error | ok |",
-                "|---|---|---|---|---|---|---|---|"]
+        out += ["| solver | nodes | tol | s | warm-up s | iterations | iteration error | discretisation error | ok |",
+                "|---|---|---|---|---|---|---|---|---|"]
         for r in data["work_precision"]:
             if r["scene"] == sc:
                 out.append(f"| {r['solver']} | {r.get('nodes', '-')} | {_fmt(r['tol'], '.0e')} | "
-                           f"{_fmt(r.get('seconds'))} | {r.get('iterations', '-')} | {_fmt(r.get('iteration_error'))} | "
+                           f"{_fmt(r.get('seconds'))} | {_fmt(r.get('first_seconds'))} | {r.get('iterations', '-')} | "
+                           f"{_fmt(r.get('iteration_error'))} | "
                            f"{_fmt(r.get('discretisation_error'))} | {_fmt(r['ok'])}"
                            + (f" {_c(r['reason'])}" if not r["ok"] else "") + " |")
         out.append("")
@@ -234,7 +237,10 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
     # 6 cost growth
     out += ["## 6. Cost growth", ""]
     if cost:
+        cold = next((r.get("cold_first_call_20x20") for r in cost["rows"] if r.get("cold_first_call_20x20")), None)
         out += [f"![cost growth]({_rel(cost['png'], outdir)})", "",
+                f"Cold start (first relax of a 20 x 20 springs grid on an empty numba cache, compile included): "
+                f"{_fmt(cold)} s.", "",
                 "Fitted exponents (time or memory against nodes): "
                 + ", ".join(f"{k} {v:.2f}" for k, v in cost["fits"].items()) + ".", "",
                 "| grid | nodes | DR s | nested s | direct s | ms/iteration | M spring-updates/s | relax MB |",

@@ -101,9 +101,14 @@ def scene_point(scene: str, picture_dir: str | None = None) -> dict:
 
 
 # ------------------------------------------------------------------ work-precision (section 3)
-def _timed(fn, repeats, warm_up=True):
+def _timed(fn, repeats, warm_up=True, first=None):
+    """Minimum wall time of ``repeats`` calls after one untimed warm-up (whose time, JIT compile included when
+    numba's cache is cold, goes to first['seconds'] when a dict is given)."""
     if warm_up:
+        t0 = time.perf_counter()
         fn()                               # untimed warm-up (compiles, fills caches)
+        if first is not None:
+            first["seconds"] = time.perf_counter() - t0
     best, out = np.inf, None
     for _ in range(repeats):
         t0 = time.perf_counter()
@@ -155,7 +160,9 @@ def work_precision_point(scene: str, params: dict, solver: str, tol: float, repe
             rec.update(ok=bool(r.converged), iterations=r.iterations, residual=r.residual, reason=r.reason)
         else:
             kw = {"damping": "kinetic" if solver == "dr-kinetic" else "viscous"}
-            t, r = _timed(lambda: relax(net, tol=tol, max_iterations=200000, **kw), repeats)
+            first = {}
+            t, r = _timed(lambda: relax(net, tol=tol, max_iterations=200000, **kw), repeats, first=first)
+            rec["first_seconds"] = first.get("seconds")     # the warm-up: JIT compile when the cache is cold
             X = r.nodes
             rec.update(ok=bool(r.converged), iterations=r.iterations, residual=r.residual, reason=r.reason)
         rec["seconds"] = t
