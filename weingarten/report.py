@@ -65,9 +65,12 @@ def build(outdir="reports", quick: bool = True, executor=None, progress=None, re
     have = available()
     data["peers"] = {"installed": have, "missing": [p for p in sweeps.PEER_SOLVERS if p not in have]}
     for sc, (mq, mf, solvers) in sweeps.WORK_PRECISION.items():
-        for mesh in (mq if quick else mf):
+        meshes = mq if quick else mf
+        for k, mesh in enumerate(meshes):
             for solver in solvers:
                 if solver in sweeps.PEER_SOLVERS and solver not in have:
+                    continue
+                if solver == "compas-dr" and k >= sweeps.PEER_MESHES:
                     continue
                 tols = (None,) if solver in ("direct", "compas-fd") else sweeps.TOLERANCES[mode]
                 if solver == "compas-dr":
@@ -177,7 +180,8 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
             "untimed warm-up (its time, with the JIT compile when numba's cache is cold, in the warm-up column; "
             "the springs benchmark of section 6 gives the cold compile on an empty cache), then the minimum of the "
             "repeats. Failed runs are marked x "
-            "and listed. Peers (springs-only scenes): "
+            "and listed. Peers (springs-only scenes; compas_dr on each scene's first "
+            f"{sweeps.PEER_MESHES} meshes and down to tol {sweeps.PEER_MIN_TOL:g}): "
             + (", ".join(data["peers"]["installed"]) or "none installed")
             + (f"; not installed here: {', '.join(data['peers']['missing'])} (pip install -e \".[bench]\")"
                if data["peers"]["missing"] else "") + ".", ""]

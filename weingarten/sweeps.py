@@ -195,9 +195,11 @@ WORK_PRECISION = {
 # an "iteration error" against it is not defined; their errors are measured against the closed forms in
 # section 2 and under refinement in section 4
 #: peers whose points are skipped (not recorded as failures) when their package is not installed; compas_dr
-#: (numpy, about 100x slower per iteration) is run down to PEER_MIN_TOL only, so the full report stays short
+#: (numpy, about 100x slower per iteration) is run down to PEER_MIN_TOL and on each scene's first PEER_MESHES
+#: meshes only, so that the full report stays short (its largest meshes alone took 24 CPU-minutes)
 PEER_SOLVERS = ("compas-dr", "compas-fd")
 PEER_MIN_TOL = 1e-8
+PEER_MESHES = 2
 TOLERANCES = {"quick": (1e-4, 1e-7, 1e-10), "full": (1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12)}
 
 
