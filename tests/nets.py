@@ -69,3 +69,13 @@ def icosphere(subdivisions=1, R=1.0):
     """(X, F) of weingarten.nets.icosphere: outward-oriented triangles."""
     m = _nets.icosphere(subdivisions, R)
     return m.nodes, m.triangles
+
+
+def degenerating_bubble():
+    """A pure film bubble at prescribed volume started inflated and rough: the mesh degenerates and the
+    residual stops falling although kinetic damping keeps removing energy (a stall; see test_constraints)."""
+    from weingarten.kernels.constraints import volume_ref
+    X, F = icosphere(3)
+    rng = np.random.default_rng(3)
+    net = Net(nodes=X * (1.2 + 0.05 * rng.random((len(X), 1))), triangles=F, triangle_stress=1.0).fix(0)
+    return net.enclose_volume(target=volume_ref(X, F))

@@ -8,9 +8,7 @@ import numpy as np
 import pytest
 
 import weingarten as wg
-from weingarten.kernels.constraints import volume_ref
-
-from .nets import grid, icosphere
+from .nets import degenerating_bubble, grid
 
 
 def line_net():
@@ -21,15 +19,6 @@ def line_net():
 def compression_net():
     """A compressed film triangle with one free node: it is pushed away for ever (nothing balances it)."""
     return wg.Net(nodes=[[0, 0, 0], [1, 0, 0], [0, 1, 0.1]], triangles=[[0, 1, 2]], triangle_stress=-1.0).fix([0, 1])
-
-
-def degenerating_bubble():
-    """A pure film bubble at prescribed volume started inflated and rough: the mesh degenerates and the
-    residual stops falling although kinetic damping keeps removing energy (see test_constraints)."""
-    X, F = icosphere(3)
-    rng = np.random.default_rng(3)
-    net = wg.Net(nodes=X * (1.2 + 0.05 * rng.random((len(X), 1))), triangles=F, triangle_stress=1.0).fix(0)
-    return net.enclose_volume(target=volume_ref(X, F))
 
 
 def test_undamped_relaxation_stops_as_oscillating():

@@ -178,12 +178,8 @@ def test_divergence_stops_with_the_last_finite_state():
 
 def test_stall_stops_with_a_reason():
     """An inflated pure soap-film bubble at prescribed volume whose mesh degenerates (see test_constraints)."""
-    from weingarten.kernels.constraints import volume_ref
-    from .nets import icosphere
-    X, F = icosphere(3)
-    rng = np.random.default_rng(3)
-    net = wg.Net(nodes=X * (1.2 + 0.05 * rng.random((len(X), 1))), triangles=F, triangle_stress=1.0).fix(0)
-    net.enclose_volume(target=volume_ref(X, F))
+    from .nets import degenerating_bubble
+    net = degenerating_bubble()
     r = wg.relax(net, tol=1e-10, stall_window=3000)
     assert not r.converged and r.reason.startswith("stalled"), r.reason
     assert np.all(np.isfinite(r.nodes)) and 0 <= r.worst_node < net.n_nodes

@@ -72,23 +72,25 @@ def _solve_sliding(net: Net) -> np.ndarray:
     for i, prm in zip(net.slide_nodes, net.slide_params):
         planes.setdefault(int(i), []).append(prm[:4])
     x0 = net.nodes.copy()
-    cols = []                  # for each reduced coordinate: (node, direction)
-    for i in range(n):
-        fixed = net.fixed[i]
-        normals = [np.eye(3)[c] for c in range(3) if fixed[c]]
-        offsets = [net.nodes[i, c] for c in range(3) if fixed[c]]
-        for prm in planes.get(i, ()):
-            normals.append(prm[:3])
-            offsets.append(prm[3])
-        if normals:
-            x0[i], free = _plane_basis(normals, np.array(offsets), net.nodes[i])
-        else:
-            free = np.eye(3)
-        cols += [(i, d) for d in free]
-    rows = np.concatenate([3 * i + np.arange(3) for i, _ in cols]) if cols else np.zeros(0, np.int64)
-    colix = np.repeat(np.arange(len(cols)), 3)
-    vals = np.concatenate([d for _, d in cols]) if cols else np.zeros(0)
-    T = sps.csr_matrix((vals, (rows, colix)), shape=(3 * n, len(cols)))
+    # unconstrained nodes keep their three coordinates; only held or sliding nodes need a basis of their own
+    constrained = net.fixed.any(axis=1)
+    constrained[list(planes)] = True
+    bases = {}
+    for i in np.flatnonzero(constrained):
+        normals = [np.eye(3)[c] for c in range(3) if net.fixed[i, c]] + [prm[:3] for prm in planes.get(int(i), ())]
+        offsets = [net.nodes[i, c] for c in range(3) if net.fixed[i, c]] + [prm[3] for prm in planes.get(int(i), ())]
+        x0[i], bases[int(i)] = _plane_basis(normals, np.array(offsets), net.nodes[i])
+    k = np.full(n, 3)                        # reduced coordinates per node
+    k[list(bases)] = [len(b) for b in bases.values()]
+    start = np.concatenate([[0], np.cumsum(k)])
+    D = np.zeros((int(start[-1]), 3))        # the direction of each reduced coordinate in space
+    node = np.repeat(np.arange(n), k)
+    free = ~constrained
+    D[start[:-1][free][:, None] + np.arange(3)] = np.eye(3)
+    for i, b in bases.items():
+        D[start[i]:start[i + 1]] = b
+    rows = (3 * node[:, None] + np.arange(3)).ravel()
+    T = sps.csr_matrix((D.ravel(), (rows, np.repeat(np.arange(len(D)), 3))), shape=(3 * n, len(D)))
     K = sps.kron(laplacian(net), sps.identity(3), format="csr")
     A = (T.T @ K @ T).tocsc()
     rhs = T.T @ (net.loads.reshape(-1) - K @ x0.reshape(-1))

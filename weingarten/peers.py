@@ -39,12 +39,10 @@ def _springs_only(net: Net, who: str):
 
 def residual_of(net: Net, X) -> float:
     """Our residual of positions X: largest |f| at a free node over the largest spring tension q L."""
+    from .kernels.springs import spring_forces_ref
     X = np.asarray(X, float)
     d = X[net.springs[:, 1]] - X[net.springs[:, 0]]
-    t = net.q[:, None] * d
-    f = net.loads.copy()
-    np.add.at(f, net.springs[:, 0], t)
-    np.add.at(f, net.springs[:, 1], -t)
+    f = net.loads + spring_forces_ref(X, net.springs, net.q)
     f[net.fixed] = 0.0
     return float(np.linalg.norm(f, axis=1).max() / (net.q * np.linalg.norm(d, axis=1)).max())
 

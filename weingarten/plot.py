@@ -11,7 +11,7 @@ import numpy as np
 COLOURS = ("crimson", "royalblue", "darkorange")
 
 
-def _draw(ax, X, springs, triangles, field, lines, plan):
+def _draw(ax, X, springs, triangles, field, lines):
     """One panel: triangles (coloured by a per-triangle field), springs, node field, trajectory families."""
     from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
     mappable = None
@@ -50,8 +50,8 @@ def _draw(ax, X, springs, triangles, field, lines, plan):
 def picture(path, nodes, springs=None, triangles=None, field=None, field_name="", lines=(), title="",
             elev=25.0, azim=-60.0, line_labels=()):
     """Draw the net in an axonometric view and in plan and write path (.png or .svg; both when the suffix is
-    omitted). ``lines``: a list of polylines, or a list of families of polylines (one colour each, labelled
-    by ``line_labels``).  Returns the paths."""
+    omitted). ``lines``: families of polylines (one colour each, labelled by ``line_labels``).  Returns the
+    paths."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -59,14 +59,12 @@ def picture(path, nodes, springs=None, triangles=None, field=None, field_name=""
 
     X = np.asarray(nodes, float)
     lines = list(lines)
-    if lines and not (isinstance(lines[0], (list, tuple)) and (not lines[0] or np.ndim(lines[0][0]) == 2)):
-        lines = [lines]                          # a single family of polylines
     fig = plt.figure(figsize=(10.5, 5.0))
     ax1 = fig.add_subplot(121, projection="3d")
-    m = _draw(ax1, X, springs, triangles, field, lines, plan=False)
+    m = _draw(ax1, X, springs, triangles, field, lines)
     ax1.view_init(elev=elev, azim=azim)
     ax2 = fig.add_subplot(122, projection="3d")
-    _draw(ax2, X, springs, triangles, field, lines, plan=True)
+    _draw(ax2, X, springs, triangles, field, lines)
     ax2.view_init(elev=90.0, azim=-90.0)
     ax2.set_title("plan", fontsize=8)
     if m is not None:

@@ -179,7 +179,6 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
         if done:
             swing.append((it + done, float(hist_res[:done].min()) / fref, float(hist_res[:done].max()) / fref,
                           float(hist_ke[:done].max()), rs))
-        if done:
             keep = np.flatnonzero((np.arange(it, it + done) % history_every) == 0)
             H["iteration"].append(it + keep)
             H["residual"].append(hist_res[keep] / fref)

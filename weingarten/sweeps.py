@@ -53,6 +53,7 @@ def refinement_point(scene: str, param: str, value, check, how, memory: bool = F
     try:
         extra = {"n_along": value // 3 + 1} if scene in ("catenoid", "rhombi") else {}
         run = scenes.run(scene, **{param: value}, **extra)
+        seconds = time.perf_counter() - t0            # the scene alone, not the memory run below
         peak = None
         if memory and run.setup.net is not None:
             import tracemalloc
@@ -73,7 +74,7 @@ def refinement_point(scene: str, param: str, value, check, how, memory: bool = F
         ok = run.result is None or run.result.converged
         r = run.result
         return {"scene": scene, "param": param, "value": value, "h": _h(run, how), "error": err, "measure": name,
-                "ok": bool(ok), "reason": "" if ok else r.reason, "seconds": time.perf_counter() - t0,
+                "ok": bool(ok), "reason": "" if ok else r.reason, "seconds": seconds,
                 "nodes": int(run.nodes.shape[0]), "relax_seconds": None if r is None else float(r.seconds),
                 "iterations": None if r is None else int(r.iterations), "peak_mb": peak}
     except Exception as exc:          # recorded, not dropped
@@ -101,20 +102,20 @@ def scene_point(scene: str, picture_dir: str | None = None) -> dict:
 
 
 # ------------------------------------------------------------------ work-precision (section 3)
-def _timed(fn, repeats, warm_up=True, first=None):
-    """Minimum wall time of ``repeats`` calls after one untimed warm-up (whose time, JIT compile included when
-    numba's cache is cold, goes to first['seconds'] when a dict is given)."""
+def _timed(fn, repeats, warm_up=True):
+    """(minimum wall time of ``repeats`` calls, the last result, the warm-up's time or None): one untimed
+    warm-up first (it compiles and fills caches: its time includes the JIT compile when numba's cache is cold)."""
+    first = None
     if warm_up:
         t0 = time.perf_counter()
-        fn()                               # untimed warm-up (compiles, fills caches)
-        if first is not None:
-            first["seconds"] = time.perf_counter() - t0
+        fn()
+        first = time.perf_counter() - t0
     best, out = np.inf, None
     for _ in range(repeats):
         t0 = time.perf_counter()
         out = fn()
         best = min(best, time.perf_counter() - t0)
-    return best, out
+    return best, out, first
 
 
 def work_precision_point(scene: str, params: dict, solver: str, tol: float, repeats: int = 3) -> dict:
@@ -142,27 +143,25 @@ def work_precision_point(scene: str, params: dict, solver: str, tol: float, repe
             exact = newton(net, tol=1e-14).nodes
         size = float(np.ptp(exact, axis=0).max())
         if solver == "direct":
-            t, (X, _) = _timed(lambda: solve_linear(net), repeats)
+            t, (X, _), _ = _timed(lambda: solve_linear(net), repeats)
             rec.update(ok=True, iterations=1, residual=0.0)
         elif solver in ("compas-dr", "compas-fd"):
             from . import peers
             # no JIT to warm up: the peers' first run is timed like the rest
             if solver == "compas-fd":
-                t, X = _timed(lambda: peers.compas_fd_solve(net), repeats, warm_up=False)
+                t, X, _ = _timed(lambda: peers.compas_fd_solve(net), repeats, warm_up=False)
                 rec.update(ok=True, iterations=1)
             else:
-                t, (X, its, capped) = _timed(lambda: peers.compas_dr_solve(net, tol), repeats, warm_up=False)
+                t, (X, its, capped), _ = _timed(lambda: peers.compas_dr_solve(net, tol), repeats, warm_up=False)
                 rec.update(ok=not capped, iterations=its, reason="iteration cap" if capped else "")
             rec["residual"] = peers.residual_of(net, X)
         elif solver == "newton":
-            t, r = _timed(lambda: newton(net, tol=tol), repeats)
+            t, r, _ = _timed(lambda: newton(net, tol=tol), repeats)
             X = r.nodes
             rec.update(ok=bool(r.converged), iterations=r.iterations, residual=r.residual, reason=r.reason)
         else:
             kw = {"damping": "kinetic" if solver == "dr-kinetic" else "viscous"}
-            first = {}
-            t, r = _timed(lambda: relax(net, tol=tol, max_iterations=200000, **kw), repeats, first=first)
-            rec["first_seconds"] = first.get("seconds")     # the warm-up: JIT compile when the cache is cold
+            t, r, rec["first_seconds"] = _timed(lambda: relax(net, tol=tol, max_iterations=200000, **kw), repeats)
             X = r.nodes
             rec.update(ok=bool(r.converged), iterations=r.iterations, residual=r.residual, reason=r.reason)
         rec["seconds"] = t

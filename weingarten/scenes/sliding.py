@@ -95,8 +95,8 @@ def check(setup, result, p):
         Check("max |tau_g| / |kappa| a quarter across", t_quarter, 0.3,
               "control: the coordinate lines are not principal everywhere (tau_g is not small inside)", kind="min"),
     ]
-    quads = setup.mesh.quads        # cell (i, j) of quad_grid is quad i (n_across - 1) + j, as in grid_forms
-    return checks, {"node": {"z": X[:, 2]}, "cell": {"tau_g": tau.reshape(len(quads))}}
+    # grid_forms' cell (i, j) is quad_grid's quad i (n_across - 1) + j
+    return checks, {"node": {"z": X[:, 2]}, "cell": {"tau_g": tau.ravel()}}
 
 
 register(Scene("sliding-vault", "Figure 16 (its principle: Joachimsthal)",
