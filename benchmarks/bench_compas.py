@@ -9,7 +9,7 @@ runs (the same count for both, so machine noise favours neither); compas_dr gets
 capped run is recorded with its residual, not dropped).  Needs the `bench` extra: pip install -e ".[bench]".
 
 Prints a table and writes reports/benchmarks/compas_dr.json.
-Odd sizes (51, 101, 201) also get the nested relaxation (weingarten.multilevel) to the same residual.
+Odd sizes (51, 101, 201) also get the nested relaxation (weingarten.solvers.nested) to the same residual.
 Usage: python benchmarks/bench_compas.py [--sizes 51 101 201] [--target 1e-6] [--kmax 200000] [--repeats 3]
 """
 from __future__ import annotations
@@ -27,7 +27,7 @@ sys.path.insert(0, str(ROOT / "tests"))
 
 
 def run_compas(net, target, kmax):
-    from weingarten.peers import compas_dr_solve, residual_of
+    from weingarten.solvers.peers import compas_dr_solve, residual_of
     t0 = time.perf_counter()
     X, its, capped = compas_dr_solve(net, target, kmax=kmax)
     sec = time.perf_counter() - t0
@@ -63,7 +63,7 @@ def main(argv=None):
         X, _ = wg.solve_linear(net)
         nested = None
         if (n - 1) % 2 == 0:          # coarse-to-fine starts on the (2^k + 1)-halving hierarchy
-            from weingarten.multilevel import prolong_grid, relax_nested
+            from weingarten.solvers.nested import prolong_grid, relax_nested
             sizes = [n]
             while (sizes[-1] - 1) % 2 == 0 and sizes[-1] > 40:
                 sizes.append((sizes[-1] - 1) // 2 + 1)

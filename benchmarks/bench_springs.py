@@ -1,7 +1,7 @@
 """Springs-only n x n grids (q = 1, saddle boundary): DR against the sparse direct solve.
 
 Sizes are odd (101, 301, 1001: one more row and column than the issue's 100, 300, 1000) so that the
-grids halve exactly for the nested relaxation column (weingarten.multilevel.relax_nested).
+grids halve exactly for the nested relaxation column (weingarten.solvers.nested.relax_nested).
 
 Prints a table and writes reports/benchmarks/springs_grid.json.  Each size runs in a fresh
 process so that peak memory (ru_maxrss) and the cold and warm start are measured honestly:
@@ -44,7 +44,7 @@ base = tracemalloc.get_traced_memory()[0]
 r = wg.relax(net, tol=1e-10)
 traced_peak = tracemalloc.get_traced_memory()[1] - base       # numpy allocations of relax alone
 tracemalloc.stop()
-from weingarten.multilevel import relax_nested, prolong_grid
+from weingarten.solvers.nested import relax_nested, prolong_grid
 sizes = [n]
 while (sizes[-1] - 1) % 2 == 0 and sizes[-1] > 40:
     sizes.append((sizes[-1] - 1) // 2 + 1)

@@ -74,7 +74,7 @@ def icosphere(subdivisions=1, R=1.0):
 def degenerating_bubble():
     """A pure film bubble at prescribed volume started inflated and rough: the mesh degenerates and the
     residual stops falling although kinetic damping keeps removing energy (a stall; see test_constraints)."""
-    from weingarten.kernels.constraints import volume_ref
+    from weingarten.elements.volume import volume_ref
     X, F = icosphere(3)
     rng = np.random.default_rng(3)
     net = Net(nodes=X * (1.2 + 0.05 * rng.random((len(X), 1))), triangles=F, triangle_stress=1.0).fix(0)

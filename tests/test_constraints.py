@@ -3,8 +3,8 @@ import numpy as np
 import pytest
 
 import weingarten as wg
-from weingarten.kernels.constraints import volume_ref
-from weingarten.kernels.folds import folds_from_triangles
+from weingarten.elements.volume import volume_ref
+from weingarten.elements.folds import folds_from_triangles
 
 from .nets import grid, icosphere
 
@@ -110,5 +110,5 @@ def test_constraints_round_trip_json(tmp_path):
     net.slide_on_sphere(5, [0, 0, 0], 1.0)
     back = wg.load_net(net.to_json(tmp_path / "c.json"))
     assert back.volume_target == 3.0 and np.array_equal(back.volume_triangles, F)
-    assert np.array_equal(back.slide_nodes, [5]) and np.allclose(back.slide_params, [[0, 0, 0, 1.0]])
+    assert np.array_equal(back.slide_nodes, [5]) and np.allclose(back.slide_params, [[0, 0, 0, 1.0, 0, 0]])
     assert np.array_equal(back.cables, [[0, 1]]) and back.cable_tension.tolist() == [0.5]

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import weingarten as wg
-from weingarten.kernels import folds as kf
+from weingarten.elements import folds as kf
 
 from .nets import grid, icosphere
 
@@ -71,7 +71,7 @@ def test_folds_from_triangles_rejects_inconsistent_orientation():
 
 
 def test_springs_triangles_folds_match_newton():
-    from weingarten.newton import newton
+    from weingarten.solvers.newton import newton
     net0, quads = grid(8, saddle=False)
     tri = np.concatenate([quads[:, [0, 1, 2]], quads[:, [0, 2, 3]]])
     c = np.cross(net0.nodes[tri[:, 1]] - net0.nodes[tri[:, 0]], net0.nodes[tri[:, 2]] - net0.nodes[tri[:, 0]])

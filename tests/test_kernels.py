@@ -3,8 +3,8 @@ import numpy as np
 import pytest
 
 from weingarten import closed_forms as cf
-from weingarten.kernels import springs as ks
-from weingarten.kernels import triangles as kt
+from weingarten.elements import springs as ks
+from weingarten.elements import films as kt
 
 
 def rel_err(a, b):

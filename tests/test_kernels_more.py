@@ -2,9 +2,10 @@
 import numpy as np
 import pytest
 
-from weingarten.kernels import bars as kb
-from weingarten.kernels import cables as kc
-from weingarten.kernels import constraints as kk
+from weingarten.elements import bars as kb
+from weingarten.elements import cables as kc
+from weingarten.elements import slides as kk
+from weingarten.elements import volume as kv
 
 from .nets import icosphere
 
@@ -40,6 +41,7 @@ def test_slide_projection_matches_reference_with_two_constraints_per_node():
     params = np.array([[*n1, 0.0], [0, 0, 1, 0.0], [0.1, 0.2, 0.3, 1.0], [0, 0, 0, 2.0],
                        [1, 0, 0, 0.0], [1, 1e-14, 0, 0.0]])   # the last pair: nearly parallel normals (degenerate)
     params[5, :3] /= np.linalg.norm(params[5, :3])
+    params = np.pad(params, ((0, 0), (0, kk.WIDTH - 4)))         # six parameters per entry (a line needs six)
     f = RNG.normal(size=(6, 3))
     ref = kk.slide_project_ref(X, f, nodes, kinds, params)
     g = f.ravel().copy()
@@ -52,13 +54,13 @@ def test_volume_gradient_matches_reference_and_finite_differences():
     X = X * (1 + 0.1 * RNG.random((len(X), 1)))
     g = np.zeros(X.size)
     im = np.ones(X.size)
-    V = kk.volume_and_gradient(X.ravel(), F[:, 0].copy(), F[:, 1].copy(), F[:, 2].copy(), im, g)
-    assert abs(V - kk.volume_ref(X, F)) < 1e-14 * V
-    ref = kk.volume_gradient_ref(X, F)
+    V = kv.volume_and_gradient(X.ravel(), F[:, 0].copy(), F[:, 1].copy(), F[:, 2].copy(), im, g)
+    assert abs(V - kv.volume_ref(X, F)) < 1e-14 * V
+    ref = kv.volume_gradient_ref(X, F)
     assert np.abs(g.reshape(-1, 3) - ref).max() < 1e-14
     h = 1e-6
     for a, c in [(0, 0), (5, 2), (17, 1)]:
         d = np.zeros_like(X)
         d[a, c] = h
-        fd = (kk.volume_ref(X + d, F) - kk.volume_ref(X - d, F)) / (2 * h)
+        fd = (kv.volume_ref(X + d, F) - kv.volume_ref(X - d, F)) / (2 * h)
         assert abs(fd - ref[a, c]) < 1e-8

@@ -1,9 +1,9 @@
-"""The peer solvers (weingarten.peers) against the direct sparse solve, when the bench extra installs them."""
+"""The peer solvers (weingarten.solvers.peers) against the direct sparse solve, when the bench extra installs them."""
 import numpy as np
 import pytest
 
 import weingarten as wg
-from weingarten import peers
+from weingarten.solvers import peers
 
 from .nets import grid
 

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import weingarten as wg
-from weingarten.kernels.assemble import source
+from weingarten.solvers.driver import source
 from weingarten.measure import quad_cell_stress
 
 from .nets import delaunay, disk_film, grid, ring
@@ -115,7 +115,9 @@ def test_springs_only_scene_compiles_no_triangle_code(tmp_path):
         "net, _ = grid(8)\n"
         "r = wg.relax(net)\n"
         "assert r.converged\n"
-        "assert 'weingarten.kernels.triangles' not in sys.modules, 'triangle kernels were imported'\n"
+        "from weingarten.elements import films\n"
+        "assert not any(k.signatures for k in (films.triangle_stress_forces, films.triangle_stiffness,\n"
+        "                                      films.triangle_max_force)), 'triangle kernels were compiled'\n"
         "from weingarten import closed_forms as cf\n"
         "assert cf.triangle_area_gradient.signatures == [], 'triangle gradient was compiled'\n"
         "print('ok', r.features)\n" % str(__import__('pathlib').Path(__file__).parent))
@@ -156,7 +158,7 @@ def _spring_triangle_net(n=9, **kw):
     dict(triangle_stress=0.3, triangle_pressure=0.05),                                  # pressurised cushion
 ], ids=["hanging-compression", "own-weight-law", "pressure"])
 def test_nonlinear_nets_match_newton(kw):
-    from weingarten.newton import newton
+    from weingarten.solvers.newton import newton
     net = _spring_triangle_net(**kw)
     r = wg.relax(net, tol=1e-13)
     rn = newton(net, tol=1e-13)
@@ -210,7 +212,7 @@ def test_start_positions_reach_the_same_equilibrium_faster():
 
 
 def test_nested_relaxation_reaches_the_direct_solution_with_fewer_fine_iterations():
-    from weingarten.multilevel import prolong_grid, relax_nested
+    from weingarten.solvers.nested import prolong_grid, relax_nested
     sizes = [21, 41, 81]
     nets = [grid(s)[0] for s in sizes]
     r = relax_nested(nets, lambda k, X: prolong_grid(X, sizes[k - 1]), tol=1e-12)

@@ -3,9 +3,10 @@ shells, vaults and tension structures (Adiels & Williams, 'Weingarten surfaces, 
 Codazzi equations and the membrane theory for the formfinding of tension structures,
 shells and vaults').
 
-- :class:`Net`, :func:`load_net`: nodes, zero-length springs, soap-film triangles, supports, loads.
-- :func:`relax`: dynamic relaxation (kinetic damping) with a kernel assembled per scene.
+- :class:`Net`, :func:`load_net`: nodes, supports, loads and element groups (:mod:`weingarten.elements`).
+- :func:`relax`: dynamic relaxation (kinetic damping) with a driver generated per scene.
 - :func:`solve_linear`: the direct sparse solve of a springs-only net (force density method).
+- :func:`newton`: Newton's method over every element group (the reference for nonlinear nets).
 - :mod:`weingarten.closed_forms`: the paper's closed forms, generated from ``derivations/``.
 """
 from __future__ import annotations
@@ -13,8 +14,9 @@ from __future__ import annotations
 __version__ = "0.1.0"
 
 from . import closed_forms  # noqa: E402
-from .direct import solve_linear  # noqa: E402
 from .net import Net, PressureLaw, StressLaw, load_net  # noqa: E402
-from .solve import Result, relax  # noqa: E402
+from .result import Result  # noqa: E402
+from .solvers import StopPolicy, newton, relax, solve_linear  # noqa: E402
 
-__all__ = ["Net", "StressLaw", "PressureLaw", "load_net", "relax", "Result", "solve_linear", "closed_forms", "__version__"]
+__all__ = ["Net", "StressLaw", "PressureLaw", "load_net", "relax", "newton", "Result", "StopPolicy", "solve_linear",
+           "closed_forms", "__version__"]

@@ -9,7 +9,7 @@ Cache invalidation: numba keys a function's disk cache on its own source file on
 cached caller does not notice a change in a kernel it calls from another file (the generated
 drivers call the kernels, the kernels call the generated closed forms).  Every function
 decorated here therefore caches under ``<base>/weingarten-<hash>``, where the hash covers all
-of the package's compiled sources (kernels, generated closed forms, this file): any change
+of the package's compiled sources (the element groups' kernels, generated closed forms, this file): any change
 gives a fresh cache.  ``<base>`` is ``$NUMBA_CACHE_DIR`` when set, else
 ``~/.cache/weingarten/numba``.  The cache directory is set only while our functions are
 decorated; numba's global configuration is left as it was.
@@ -30,7 +30,7 @@ _PKG = Path(__file__).resolve().parent
 
 def sources_hash() -> str:
     h = hashlib.sha256()
-    files = sorted([_PKG / "_numba.py", *(_PKG / "kernels").glob("*.py"), *(_PKG / "_generated").glob("*.py")])
+    files = sorted([_PKG / "_numba.py", *(_PKG / "elements").glob("*.py"), *(_PKG / "_generated").glob("*.py")])
     for f in files:
         h.update(f.name.encode())
         h.update(f.read_bytes())

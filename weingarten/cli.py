@@ -104,7 +104,7 @@ def _cmd_relax(args) -> int:
     if not args.net:
         raise ValueError("give a SCENE (see `weingarten scenes`) or --net IN.json")
     from .net import load_net
-    from .solve import relax
+    from .solvers.relax import relax
     net = load_net(args.net)
     r = relax(net, **{k: v for k, v in opts.items() if v is not None})
     print(r.summary())

@@ -61,7 +61,7 @@ def build(outdir="reports", quick: bool = True, executor=None, progress=None, re
         for v in (vq if quick else vf):
             tasks.append(("refinement_point", {"scene": sc, "param": param, "value": v, "check": check, "how": how,
                                                "memory": not quick}))
-    from .peers import available
+    from .solvers.peers import available
     have = available()
     data["peers"] = {"installed": have, "missing": [p for p in sweeps.PEER_SOLVERS if p not in have]}
     for sc, (mq, mf, solvers) in sweeps.WORK_PRECISION.items():

@@ -61,7 +61,7 @@ def refinement_point(scene: str, param: str, value, check, how, memory: bool = F
             base = tracemalloc.get_traced_memory()[0]
             sc = scenes.get(scene)
             setup = sc.build(sc.resolve({param: value, **extra}))
-            from .solve import relax
+            from .solvers.relax import relax
             relax(setup.net, **{**sc.relax_options, **setup.data.get("relax_options", {})})
             peak = (tracemalloc.get_traced_memory()[1] - base) / 2 ** 20
             tracemalloc.stop()
@@ -124,9 +124,9 @@ def work_precision_point(scene: str, params: dict, solver: str, tol: float, repe
     form (when the scene has one).  solver: 'dr-kinetic', 'dr-viscous', 'newton', 'direct', and the peers
     'compas-dr', 'compas-fd' (weingarten.peers; springs-only scenes, when the bench extra is installed)."""
     from . import scenes
-    from .direct import solve_linear
-    from .newton import newton
-    from .solve import relax
+    from .solvers.direct import solve_linear
+    from .solvers.newton import newton
+    from .solvers.relax import relax
     rec = {"scene": scene, "params": params, "solver": solver, "tol": tol, "ok": False, "reason": ""}
     try:
         sc = scenes.get(scene)
@@ -146,7 +146,7 @@ def work_precision_point(scene: str, params: dict, solver: str, tol: float, repe
             t, (X, _), _ = _timed(lambda: solve_linear(net), repeats)
             rec.update(ok=True, iterations=1, residual=0.0)
         elif solver in ("compas-dr", "compas-fd"):
-            from . import peers
+            from .solvers import peers
             # no JIT to warm up: the peers' first run is timed like the rest
             if solver == "compas-fd":
                 t, X, _ = _timed(lambda: peers.compas_fd_solve(net), repeats, warm_up=False)
@@ -240,10 +240,10 @@ STABILITY_CASES = ("q-contrast-1e0", "q-contrast-1e6", "q-contrast-1e12", "size-
 def stability_point(case: str) -> dict:
     """One stiff or extreme case: converged?, iterations, time, error against an independent reference,
     worst node.  Linear nets are held to the direct sparse solve, nonlinear ones to the Newton reference."""
-    from .direct import solve_linear
+    from .solvers.direct import solve_linear
     from .nets import quad_grid
-    from .newton import newton
-    from .solve import relax
+    from .solvers.newton import newton
+    from .solvers.relax import relax
     rec = {"case": case, "ok": False, "reason": ""}
     t0 = time.perf_counter()
     try:

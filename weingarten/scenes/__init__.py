@@ -159,7 +159,7 @@ def names() -> list[str]:
 
 def run(name: str, relax_options: dict | None = None, **overrides) -> SceneRun:
     """Build, relax and measure one scene; overrides are scene parameters (see ``get(name).params``)."""
-    from ..solve import relax
+    from ..solvers.relax import relax
     sc = get(name)
     p = sc.resolve(overrides)
     t0 = time.perf_counter()

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..direct import solve_linear
+from ..solvers.direct import solve_linear
 from ..measure import invariants
 from ..nets import quad_grid
 from . import Check, Param, Scene, Setup, register
@@ -52,7 +52,7 @@ def build(p):
 
 
 def check(setup, result, p):
-    from ..solve import relax
+    from ..solvers.relax import relax
     m, d = setup.mesh, setup.data
     X = result.nodes
     size = float(np.abs(d["direct"]).max())

@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._generated.closed_forms import soap_T, sphere_pressure
-from ..kernels.folds import folds_from_triangles
+from ..elements.folds import folds_from_triangles
 from ..measure import curvature, vertex_normals
 from ..net import Net, StressLaw
 from ..nets import disk_film, equilateral_disk, icosphere
@@ -32,10 +32,10 @@ def soap_weight_sag(a, T0, w, rtol=1e-13):
 
     def rhs(s, y):
         r, z, psi = y
-        return [np.cos(psi), np.sin(psi), w * np.cos(psi) / (T0 + w * z) - np.sin(psi) / r]
+        return [np.cos(psi), np.sin(psi), w * np.cos(psi) / soap_T.py_func(z, T0, w, 0.0) - np.sin(psi) / r]
 
     def shoot(zc):
-        k0, s0 = w / (2 * (T0 + w * zc)), 1e-7 * a
+        k0, s0 = w / (2 * soap_T.py_func(zc, T0, w, 0.0)), 1e-7 * a
         hit = lambda s, y: y[0] - a          # noqa: E731
         hit.terminal = True
         sol = solve_ivp(rhs, [s0, 10 * a], [s0, zc + 0.5 * k0 * s0 ** 2, k0 * s0], rtol=rtol, atol=1e-15 * a,
@@ -101,7 +101,7 @@ def _build_sphere(p):
 
 
 def _check_sphere(setup, result, p):
-    from ..kernels.constraints import volume_ref
+    from ..elements.volume import volume_ref
     X = result.nodes
     c = X.mean(axis=0)
     rad = np.linalg.norm(X - c, axis=1)

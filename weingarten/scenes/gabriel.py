@@ -29,7 +29,7 @@ PARAMS = {
 
 
 def build(p):
-    from ..solve import relax
+    from ..solvers.relax import relax
     m = gabriel_net(p["n_points"], seed=p["seed"])
     ref = m.spring_net(p["q"])
     ref.fix(m.boundary)

@@ -62,8 +62,8 @@ def build(p):
 
 
 def check(setup, result, p):
-    from ..kernels.springs import spring_forces_ref
-    from ..newton import newton
+    from ..elements.springs import spring_forces_ref
+    from ..solvers.newton import newton
     m, d = setup.mesh, setup.data
     X = result.nodes
     rn = newton(setup.net, tol=1e-13)
@@ -121,8 +121,7 @@ def build_bridge(p):
 
 def check_bridge(setup, result, p):
     checks, fields = check(setup, result, p)
-    from ..newton import _tri_pressure
-    pt = _tri_pressure(setup.net, result.nodes)
+    pt = setup.net.group("films").pressure(result.nodes)      # the law p(z), as the kernels evaluate it
     sag = float(-result.nodes[:, 2].min())
     checks.append(Check("fill pressure at the crown / (gamma sag)", float(-pt.min()) / (p["gamma"] * sag)
                         if p["gamma"] and sag > 0 else 1.0, 0.9, "p(z) = gamma (z - z0): the fill pushes hardest where the model hangs "

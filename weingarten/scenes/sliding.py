@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..direct import solve_linear
+from ..solvers.direct import solve_linear
 from ..measure import grid_forms
 from ..nets import quad_grid
 from . import Check, Param, Scene, Setup, register

@@ -15,6 +15,7 @@ import numpy as np
 
 from .._numba import jit
 from ._common import add_axial
+from .base import Group, Snippets, degenerate_triangles, fd_jacobian
 
 
 @jit
@@ -120,3 +121,70 @@ def folds_from_triangles(triangles) -> np.ndarray:
             half[(a, b)] = (c, e)
     out = [(a, b, c, half[(b, a)][0]) for (a, b), (c, _) in half.items() if a < b and (b, a) in half]
     return np.array(out, dtype=np.int64).reshape(-1, 4)
+
+
+class Folds(Group):
+    NAME = "folds"
+    ORDER = 30
+    LABEL = "fold"
+    INDEX = ("folds", 4)
+    VALUES = {"fold_S": (0.0, 0, np.float64, "fold coefficient S (N): a tension S theta along the fold")}
+    FEATURES = ("folds",)
+    ARGS = ("fi", "fj", "fk", "fl", "S")
+    RESULT = {"fold_angles": np.zeros(0)}
+
+    def features(self):
+        return self.FEATURES if len(self) and np.any(self.fold_S != 0) else ()
+
+    def validate(self, net):
+        fo = self.folds
+        rep = np.array([len(set(r.tolist())) < 4 for r in fo])
+        if rep.any():
+            e = int(np.argmax(rep))
+            raise ValueError(f"fold {e} repeats a node {fo[e].tolist()} (a fold is [i, j, k, l], four distinct nodes)")
+        if not np.all(np.isfinite(self.fold_S)):
+            e = int(np.argmax(~np.isfinite(self.fold_S)))
+            raise ValueError(f"fold {e} has a non-finite S ({self.fold_S[e]})")
+        x = net.nodes
+        for tri_cols, which in (((0, 1, 2), "k"), ((1, 0, 3), "l")):
+            bad = degenerate_triangles(*(x[fo[:, m]] for m in tri_cols))[0]
+            if bad.any():
+                e = int(np.argmax(bad))
+                raise ValueError(f"fold {e} (nodes {fo[e].tolist()}): the triangle on the side of {which} is degenerate")
+
+    def edges(self):
+        fo = self.folds
+        return np.concatenate([fo[:, [0, 1]], fo[:, [0, 2]], fo[:, [0, 3]]])
+
+    def to_json(self):
+        S = self.fold_S
+        return {"folds": self.folds.tolist(), "fold_S": float(S[0]) if np.all(S == S[0]) else S.tolist()}
+
+    @classmethod
+    def from_json(cls, d, nodes):
+        if not len(d.get("folds", [])):
+            return None
+        return cls(len(nodes), folds=d["folds"], fold_S=d.get("fold_S", 0.0))
+
+    def pack(self):
+        c = np.ascontiguousarray
+        return {**{k: c(self.folds[:, m]) for m, k in enumerate(("fi", "fj", "fk", "fl"))}, "S": self.fold_S}
+
+    @classmethod
+    def snippets(cls, features):
+        return Snippets(imports=["from weingarten.elements.folds import fold_forces, fold_stiffness, fold_max_force"],
+                        forces=["    fold_forces(x, fi, fj, fk, fl, S, f)"],
+                        stiffness=["    fold_stiffness(x, fi, fj, fk, fl, S, kd)"],
+                        maxforce=["    mf = max(mf, fold_max_force(x, fi, fj, fk, fl, S))"])
+
+    def forces_ref(self, X):
+        return fold_forces_ref(X, self.folds, self.fold_S)
+
+    def jacobian(self, X):
+        return fd_jacobian(self.forces_ref, np.asarray(X, float), self.folds)
+
+    def max_force_ref(self, X):
+        return float(np.abs(self.fold_S * fold_angle_ref(X, self.folds)).max())
+
+    def result_fields(self, X, packed):
+        return {"fold_angles": fold_angle_ref(X, self.folds)}

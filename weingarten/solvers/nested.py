@@ -13,8 +13,9 @@ import time
 
 import numpy as np
 
-from .net import Net
-from .solve import Result, relax
+from ..net import Net
+from ..result import Result
+from .relax import relax
 
 
 def prolong_grid(Xc: np.ndarray, nc: int) -> np.ndarray:

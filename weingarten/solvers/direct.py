@@ -5,9 +5,9 @@ sum_j q_ij (x_j - x_i) + f_i = 0 is linear and separates into the three coordina
 coordinate c, with F the free and X the held nodes, L_FF x_F = f_F - L_FX x_X where L is the
 q-weighted graph Laplacian.  Solved with scipy's sparse LU (SuperLU).
 
-Nodes sliding on planes (``Net.slide_on_plane``, Figure 16) keep the problem linear but couple the
-coordinates: such a node is x = x_0 + s e_1 + t e_2 with e_1, e_2 an orthonormal basis of its plane (two
-planes: x = x_0 + s e along their intersection line), and the total potential 1/2 x^T (L (x) I_3) x - f.x is
+Nodes sliding on planes or lines (``Net.slide_on_plane``, ``slide_on_line``; Figure 16) keep the problem linear
+but couple the coordinates: such a node is x = x_0 + s e_1 + t e_2 with e_1, e_2 an orthonormal basis of its
+plane (two planes, or a line: x = x_0 + s e along it), and the total potential 1/2 x^T (L (x) I_3) x - f.x is
 minimised over the reduced coordinates, x = T y + x_0:  T^T K T y = T^T (f - K x_0), K = L (x) I_3.
 """
 from __future__ import annotations
@@ -18,26 +18,32 @@ import numpy as np
 import scipy.sparse as sps
 from scipy.sparse.linalg import splu
 
-from .net import Net
+from ..elements.slides import BY_CODE, SPHERE
+from ..elements.springs import laplacian as _laplacian
+from ..net import Net
+
+LINEAR = {"springs", "loads", "slide"}
 
 
 def laplacian(net: Net) -> sps.csr_matrix:
-    n = net.n_nodes
-    i, j = net.springs[:, 0], net.springs[:, 1]
-    q = net.q
-    rows = np.concatenate([i, j, i, j])
-    cols = np.concatenate([i, j, j, i])
-    vals = np.concatenate([q, q, -q, -q])
-    return sps.csr_matrix((vals, (rows, cols)), shape=(n, n))
+    """The q-weighted graph Laplacian of the net's springs (n x n)."""
+    return _laplacian(net.n_nodes, net.springs, net.q)
+
+
+def is_linear(net: Net) -> bool:
+    """True when solve_linear can take the net: springs, fixed loads, and slides on planes and lines."""
+    return set(net.features) <= LINEAR and not np.any(net.slide_kind == SPHERE)
 
 
 def solve_linear(net: Net):
-    """Exact equilibrium of a springs-only net with fixed loads, and nodes sliding on planes:
+    """Exact equilibrium of a springs-only net with fixed loads, and nodes sliding on planes or lines:
     (positions (n, 3), seconds)."""
-    if set(net.features) - {"springs", "loads", "slide"}:
-        raise ValueError(f"solve_linear handles springs-only nets with fixed loads and plane slides, not {net.features}")
-    if np.any(net.slide_kind != 0):
-        raise ValueError("solve_linear: sliding on a sphere is nonlinear; only plane slides are linear")
+    if set(net.features) - LINEAR:
+        raise ValueError(f"solve_linear handles springs-only nets with fixed loads and plane or line slides, not "
+                         f"{net.features} (use relax or newton)")
+    if np.any(net.slide_kind == SPHERE):
+        raise ValueError("solve_linear: sliding on a sphere is nonlinear; only plane and line slides are linear "
+                         "(use relax or newton)")
     net.validate()
     t0 = time.perf_counter()
     if len(net.slide_nodes):
@@ -69,8 +75,10 @@ def _plane_basis(normals, point_offsets, x_start):
 def _solve_sliding(net: Net) -> np.ndarray:
     n = net.n_nodes
     planes = {}
-    for i, prm in zip(net.slide_nodes, net.slide_params):
-        planes.setdefault(int(i), []).append(prm[:4])
+    for i, code, prm in zip(net.slide_nodes, net.slide_kind, net.slide_params):
+        c, N, _ = BY_CODE[int(code)].constraints(net.nodes[i], prm)     # linear rows N x = N x_i - c
+        for row, cv in zip(N, c):
+            planes.setdefault(int(i), []).append(np.array([*row, row @ net.nodes[i] - cv]))
     x0 = net.nodes.copy()
     # unconstrained nodes keep their three coordinates; only held or sliding nodes need a basis of their own
     constrained = net.fixed.any(axis=1)

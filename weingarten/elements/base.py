@@ -1,0 +1,345 @@
+"""The element-group base class: what every group of a :class:`~weingarten.net.Net` provides.
+
+A group is one kind of element (zero-length springs, film triangles, folds, ...) and holds everything
+about it: its fields (dtypes and units), construction, JSON in and out, validation, its edges for the
+support graph, the driver snippets that call its numba kernels, its numpy reference forces, its Jacobian
+for Newton, and the fields it adds to a :class:`~weingarten.result.Result`.  A new group is one new module
+in ``weingarten/elements/`` defining a subclass; nothing else lists it by hand (the registry finds it).
+
+Field kinds
+    index   the element's node indices, int64 (m, width) (width 0: (m,), one node per element)
+    values  per-element values, broadcast from a scalar, float64 (m,) or (m, width) (dtype may be int64)
+    params  anything else (laws, a target volume), normalised by the group's ``_params``
+
+Driver snippets (:class:`Snippets`) are source lines the generated relaxation driver pastes into its
+functions; they may use the group's ``ARGS`` (the flat arrays ``pack`` returns, by name) and the driver's
+own names: ``x``, ``f``, ``v`` (flat (3n,) positions, forces, velocities), ``kd`` (per-node stiffness
+bound), ``mf`` (largest member force), ``im`` (inverse masses per coordinate, 0 where held), ``tol_len``,
+``ok`` (set False in ``outer`` to refuse convergence and restart after a multiplier update) and
+``{args}`` (the driver's whole argument list).
+"""
+from __future__ import annotations
+
+import copy
+from dataclasses import dataclass, field
+from typing import ClassVar
+
+import numpy as np
+import scipy.sparse as sps
+
+
+# ---------------------------------------------------------------------- array normalisation
+def as_float_array(name, a, shape_tail):
+    try:
+        arr = np.asarray(a, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"{name}: expected numbers, got {a!r:.80}") from exc
+    if arr.size == 0:
+        arr = arr.reshape((0,) + shape_tail)
+    if arr.ndim != 1 + len(shape_tail) or arr.shape[1:] != shape_tail:
+        raise ValueError(f"{name}: expected shape (n, {', '.join(map(str, shape_tail))}), got {arr.shape}")
+    return np.ascontiguousarray(arr)
+
+
+def as_index_array(name, a, width):
+    """int64 node indices of shape (m, width), or (m,) for width 0; a non-integer index is a ValueError."""
+    arr = np.asarray(a)
+    shape = (0,) if width == 0 else (0, width)
+    if arr.size == 0:
+        return np.zeros(shape, dtype=np.int64)
+    if width == 0:
+        arr = arr.reshape(-1)
+    elif arr.ndim != 2 or arr.shape[1] != width:
+        raise ValueError(f"{name}: expected shape (n, {width}), got {arr.shape}")
+    if not np.issubdtype(arr.dtype, np.integer):
+        fl = arr.astype(float)
+        bad = ~np.isfinite(fl) | (fl != np.round(fl))
+        if bad.any():
+            e = int(np.argmax(bad.reshape(len(arr), -1).any(axis=1)))
+            raise ValueError(f"{name}: element {e} has a non-integer node index")
+    return np.ascontiguousarray(arr.astype(np.int64))
+
+
+def per_element(name, value, count, width=0, dtype=np.float64):
+    """One value per element (broadcast from a scalar, or from one row when width > 0)."""
+    arr = np.asarray(value, dtype=dtype)
+    shape = (count,) if width == 0 else (count, width)
+    if arr.ndim == 0 or (width and arr.shape == (width,)):
+        return np.ascontiguousarray(np.broadcast_to(arr, shape).copy())
+    if arr.shape != shape:
+        what = "one value" if width == 0 else f"one row of {width}"
+        raise ValueError(f"{name}: expected {what} or {count} {'values' if width == 0 else 'rows'}, got shape {arr.shape}")
+    return np.ascontiguousarray(arr)
+
+
+def first_bad(mask) -> int:
+    """Index of the first True of a boolean mask over elements (rows of a 2-D mask count as one)."""
+    m = np.asarray(mask)
+    return int(np.argmax(m if m.ndim == 1 else m.any(axis=1)))
+
+
+def degenerate_triangles(a, b, c, rel=1e-12):
+    """(mask, area, longest side) of triangles a, b, c ((k, 3) each) whose area is at most rel x longest side^2."""
+    area = 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1)
+    lmax = np.maximum.reduce([np.linalg.norm(b - a, axis=1), np.linalg.norm(c - b, axis=1),
+                              np.linalg.norm(a - c, axis=1)])
+    return area <= rel * np.maximum(lmax, np.finfo(float).tiny) ** 2, area, lmax
+
+
+def axial_jacobian(n, i, j, X, tension, dtension_dL):
+    """d f / d x (3n x 3n) of axial members i-j with tension t(L) (force on i: t (x_j - x_i)/L): the member
+    stiffness k = dt/dL e e^T + (t/L)(I - e e^T) with the signs of a spring (-k on the diagonal blocks)."""
+    d = X[j] - X[i]
+    L = np.linalg.norm(d, axis=1)
+    e = d / L[:, None]
+    t, dt = np.broadcast_to(tension, L.shape), np.broadcast_to(dtension_dL, L.shape)
+    k = (dt - t / L)[:, None, None] * e[:, :, None] * e[:, None, :] + (t / L)[:, None, None] * np.eye(3)
+    rows, cols, vals = [], [], []
+    for a, b, s in ((i, i, -1.0), (j, j, -1.0), (i, j, 1.0), (j, i, 1.0)):
+        r = (3 * a[:, None, None] + np.arange(3)[None, :, None]) + 0 * np.arange(3)[None, None, :]
+        c = (3 * b[:, None, None] + np.arange(3)[None, None, :]) + 0 * np.arange(3)[None, :, None]
+        rows.append(r.ravel())
+        cols.append(c.ravel())
+        vals.append((s * k).ravel())
+    return sps.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(3 * n, 3 * n))
+
+
+def fd_jacobian(forces, X, stencils, h=None):
+    """d f / d x (3n x 3n, sparse) by central differences of ``forces(X) -> (n, 3)``, perturbing together
+    the nodes of one colour of a greedy distance-2 colouring of the element stencils ((m, k) node indices)."""
+    n = len(X)
+    k = stencils.shape[1]
+    rows = np.repeat(stencils, k, axis=1).ravel()
+    cols = np.tile(stencils, (1, k)).ravel()
+    A = sps.csr_matrix((np.ones(len(rows)), (rows, cols)), shape=(n, n))
+    A = ((A + sps.identity(n)) != 0).astype(np.int8).tocsr()
+    A2 = (A @ A).tocsr()
+    colour = -np.ones(n, dtype=np.int64)
+    for i in np.unique(stencils):
+        used = set(colour[A2.indices[A2.indptr[i]:A2.indptr[i + 1]]].tolist())
+        c = 0
+        while c in used:
+            c += 1
+        colour[i] = c
+    h = h or 1e-6 * max(np.ptp(X, axis=0).max(), 1e-300)
+    rows, cols, vals = [], [], []
+    for c in range(colour.max() + 1):
+        members = np.flatnonzero(colour == c)
+        for d in range(3):
+            Xp, Xm = X.copy(), X.copy()
+            Xp[members, d] += h
+            Xm[members, d] -= h
+            df = (forces(Xp) - forces(Xm)) / (2 * h)
+            for b in members:
+                nb = A.indices[A.indptr[b]:A.indptr[b + 1]]
+                for e in range(3):
+                    rows.append(3 * nb + e)
+                    cols.append(np.full(len(nb), 3 * b + d))
+                    vals.append(df[nb, e])
+    if not rows:
+        return sps.csr_matrix((3 * n, 3 * n))
+    return sps.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(3 * n, 3 * n))
+
+
+# ---------------------------------------------------------------------- driver snippets
+@dataclass
+class Snippets:
+    """Source lines a group contributes to the generated driver (see the module docstring)."""
+    imports: list = field(default_factory=list)     # "from weingarten.elements.x import a, b"
+    forces: list = field(default_factory=list)      # in forces(x, f, ...), indented 4
+    stiffness: list = field(default_factory=list)   # in masses(...), accumulate into kd, indented 4
+    maxforce: list = field(default_factory=list)    # in max_member_force(...), update mf, indented 4
+    project: list = field(default_factory=list)     # after forces in each step: remove constraint reactions, indented 8
+    correct: list = field(default_factory=list)     # after the position update: restore the constraints, indented 8
+    outer: list = field(default_factory=list)       # at force equilibrium: a multiplier update sets ok = False, indented 12
+
+
+# ---------------------------------------------------------------------- the group base class
+class Group:
+    """One kind of element.  Subclasses set the class attributes and override what they provide."""
+    NAME: ClassVar[str] = ""                 # registry key, e.g. "springs"
+    ORDER: ClassVar[int] = 100               # place in the driver (force summation order) and in listings
+    LABEL: ClassVar[str] = ""                # the word for one element in messages ("spring")
+    INDEX: ClassVar[tuple] = ("", 2)         # (name of the index field, width)
+    VALUES: ClassVar[dict] = {}              # name -> (default, width, dtype, unit/doc)
+    PARAMS: ClassVar[dict] = {}              # name -> default (normalised by _params)
+    FEATURES: ClassVar[tuple] = ()           # the features this group may contribute, in driver order
+    ARGS: ClassVar[tuple] = ()               # the driver arguments (pack() returns exactly these names)
+    STATE: ClassVar[tuple] = ()              # arguments the driver mutates that a replay must restore
+    RESULT: ClassVar[dict] = {}              # Result fields it adds -> their value when the group is absent
+    CONSTRAINT: ClassVar[bool] = False       # True: holds equations c(x) = 0 with multipliers (Newton's KKT rows)
+    REACTION: ClassVar[bool] = False         # True: its multipliers are support reactions (slides, volume), not members
+
+    # -------------------------------------------------------------- construction
+    def __init__(self, n_nodes: int, **kw):
+        unknown = set(kw) - set(self.fields())
+        if unknown:
+            raise TypeError(f"{self.NAME}: unknown fields {sorted(unknown)}")
+        self.n_nodes = int(n_nodes)
+        name, width = self.INDEX
+        object.__setattr__(self, name, as_index_array(name, kw.get(name, ()), width))
+        m = len(getattr(self, name))
+        for v, (default, w, dtype, _) in self.VALUES.items():
+            val = kw.get(v)
+            if val is None or (np.size(val) == 0 and m > 0 and not isinstance(val, (int, float))):
+                val = default
+            object.__setattr__(self, v, per_element(v, val, m, w, dtype))
+        self._params({p: kw.get(p, d) for p, d in self.PARAMS.items()})
+
+    def _params(self, params: dict):
+        for k, v in params.items():
+            object.__setattr__(self, k, copy.deepcopy(v))
+
+    @classmethod
+    def fields(cls) -> tuple:
+        return (cls.INDEX[0], *cls.VALUES, *cls.PARAMS)
+
+    def set(self, name, value):
+        """Change one field.  A new index field re-broadcasts per-element values whose length no longer fits
+        (from their first value, or their default when empty), so ``a.folds, a.fold_S = F, S`` works."""
+        if name == self.INDEX[0]:
+            object.__setattr__(self, name, as_index_array(name, value, self.INDEX[1]))
+            m = len(getattr(self, name))
+            for v, (default, w, dtype, _) in self.VALUES.items():
+                cur = getattr(self, v)
+                if len(cur) != m:
+                    fill = cur[0] if len(cur) else default
+                    object.__setattr__(self, v, per_element(v, fill, m, w, dtype))
+        elif name in self.VALUES:
+            default, w, dtype, _ = self.VALUES[name]
+            object.__setattr__(self, name, per_element(name, value, len(self), w, dtype))
+        elif name in self.PARAMS:
+            self._params({name: value})
+        else:
+            raise AttributeError(f"{self.NAME} has no field {name!r}")
+
+    def __len__(self) -> int:
+        return len(getattr(self, self.INDEX[0]))
+
+    @property
+    def index(self) -> np.ndarray:
+        return getattr(self, self.INDEX[0])
+
+    def active(self) -> bool:
+        return bool(self.features())
+
+    def features(self) -> tuple:
+        """The features (driver code paths) this group needs now; () means no code at all."""
+        return self.FEATURES if len(self) else ()
+
+    def finalise(self, net):
+        """Defaults that need the rest of the net (e.g. a penalty scaled by the springs), after construction."""
+
+    # -------------------------------------------------------------- validation and the support graph
+    def check_range(self, n):
+        el = self.index
+        if not len(el):
+            return
+        out = (el < 0) | (el >= n)
+        if out.any():
+            e = first_bad(out)
+            bad = el[e][out[e]] if el.ndim == 2 else [el[e]]
+            raise ValueError(f"{self.LABEL} {e} refers to node {int(bad[0])} but the net has {n} nodes (0..{n - 1})")
+
+    def validate(self, net):
+        """Raise ValueError naming the element and what is wrong."""
+
+    def edges(self) -> np.ndarray:
+        """Node pairs this group joins (the support graph: a connected part needs a support)."""
+        el = self.index
+        if el.ndim == 2 and el.shape[1] >= 2 and len(el):
+            return np.concatenate([el[:, [0, k]] for k in range(1, el.shape[1])])
+        return np.zeros((0, 2), np.int64)
+
+    def held_directions(self, net):
+        """[(node, unit direction)] this group holds (the support check of constraints); none by default."""
+        return []
+
+    # -------------------------------------------------------------- JSON
+    def to_json(self) -> dict:
+        raise NotImplementedError
+
+    @classmethod
+    def from_json(cls, d: dict, nodes):
+        """The group read from a net's JSON object, or None when its keys are absent."""
+        raise NotImplementedError
+
+    # -------------------------------------------------------------- the driver
+    def pack(self) -> dict:
+        """The driver's flat arrays, by name (exactly ARGS); mutable ones are fresh copies."""
+        raise NotImplementedError
+
+    @classmethod
+    def snippets(cls, features) -> Snippets:
+        raise NotImplementedError
+
+    def prepare(self, drv, x, f, packed, args):
+        """Before the first masses (e.g. the slides' reactions, whose curvature enters the masses)."""
+
+    def project_final(self, x, f, packed, im) -> dict:
+        """At the returned state: remove this group's constraint reactions from f (flat, in place) and return
+        the Result fields that come of it (the volume's pressure)."""
+        return {}
+
+    # -------------------------------------------------------------- references (numpy), Newton
+    def forces_ref(self, X) -> np.ndarray:
+        """Nodal forces (n, 3) N at positions X (numpy reference; a constraint's force is its multiplier's)."""
+        raise NotImplementedError(f"element group {self.NAME!r} has no reference forces")
+
+    def jacobian(self, X) -> sps.csr_matrix:
+        """d f / d x (3n x 3n) at X."""
+        raise NotImplementedError(f"element group {self.NAME!r} has no Jacobian")
+
+    def no_forces(self, X) -> np.ndarray:
+        """forces_ref of a pure constraint: its force is its multiplier's."""
+        return np.zeros((self.n_nodes, 3))
+
+    def no_jacobian(self, X) -> sps.csr_matrix:
+        return sps.csr_matrix((3 * self.n_nodes, 3 * self.n_nodes))
+
+    def max_force_ref(self, X) -> float:
+        """The largest member force (N) at X: the scale of the residual."""
+        return 0.0
+
+    def result_fields(self, X, packed: dict | None) -> dict:
+        """Result fields at the final positions X (packed: the driver's arrays after a relaxation, or None for
+        a solver that has none)."""
+        return {}
+
+    # -------------------------------------------------------------- constraints (CONSTRAINT = True)
+    def constraint_values(self, X) -> np.ndarray:
+        return np.zeros(0)
+
+    def constraint_gradient(self, X) -> sps.csr_matrix:
+        """dc/dx (k x 3n)."""
+        return sps.csr_matrix((0, 3 * self.n_nodes))
+
+    def constraint_hessian(self, X, mu) -> sps.csr_matrix:
+        """sum_k mu_k d^2 c_k / dx^2 (3n x 3n)."""
+        return sps.csr_matrix((3 * self.n_nodes, 3 * self.n_nodes))
+
+    def constraint_error(self, X) -> float:
+        """The largest constraint violation, relative (bars: |L - L0|/L0), 0 when met."""
+        return 0.0
+
+    def multiplier_fields(self, X, mu) -> dict:
+        """Result fields of Newton's multipliers mu (equilibrium f + (dc/dx)^T mu = 0)."""
+        return {}
+
+    def multiplier_max_force(self, X, mu) -> float:
+        """The largest member force (N) the multipliers carry (bar tensions), for the residual's scale."""
+        return 0.0
+
+    # -------------------------------------------------------------- failures
+    def diagnose(self, X, X_start, packed) -> str | None:
+        """What broke at the last finite state X of a diverged run (started at X_start; packed: the driver's
+        arrays), or None."""
+        return None
+
+    def compression_note(self) -> str | None:
+        """A word on what this group pushes with (for 'no equilibrium holds it'), or None."""
+        return None
+
+    # -------------------------------------------------------------- misc
+    def __repr__(self):
+        return f"<{type(self).__name__}: {len(self)} {self.LABEL}{'s' if len(self) != 1 else ''}>"

@@ -1,0 +1,242 @@
+"""The Newton reference: equilibrium by Newton's method with a sparse Jacobian, over every element group.
+
+Independent of the numba solver: each element group supplies its numpy reference forces and its Jacobian
+d f/d x (exact for springs, cables, bars and elastic bars; central differences grouped by a distance-2
+colouring of the element stencils for film triangles and folds), and each constraint group (bars of fixed
+length, slides, a prescribed volume) its equations c(x) = 0, their gradient and Hessian.  The unknowns are the
+free coordinates and the multipliers mu; equilibrium is
+
+    R = f(x) + (dc/dx)^T mu = 0,   c(x) = 0,
+
+solved by Newton steps on the KKT system [[J + sum mu d2c - lam I, G^T], [G, 0]] (sparse LU) with a
+backtracking line search on ||R/f_ref||^2 + ||c/scale||^2; lam = 0 unless that step fails (then lam grows from
+1e-10 of the largest diagonal entry), which regularises the zero-stiffness in-plane mechanisms of soap films.
+A group that supplies no reference forces or Jacobian makes ``newton`` refuse the net, naming the group.
+"""
+from __future__ import annotations
+
+import copy
+import time
+
+import numpy as np
+import scipy.sparse as sps
+from scipy.sparse.linalg import splu
+
+from ..elements.base import Group
+from ..net import Net
+from ..result import Result
+
+
+def unsupported(net: Net) -> list[str]:
+    """Names of the net's groups that Newton cannot handle (no reference forces or Jacobian of their own)."""
+    bad = []
+    for g in net.groups.values():
+        cls = type(g)
+        needs = ["forces_ref", "jacobian"] + (["constraint_values", "constraint_gradient", "constraint_hessian"]
+                                              if cls.CONSTRAINT else [])
+        if any(getattr(cls, m) is getattr(Group, m) for m in needs):
+            bad.append(g.NAME)
+    return bad
+
+
+def forces_ref(net: Net, X) -> np.ndarray:
+    """Total nodal force (n, 3) N at positions X, from the groups' numpy reference kernels (without the
+    constraints' multiplier forces)."""
+    X = np.asarray(X, float)
+    f = net.loads.copy()
+    for g in net.groups.values():
+        if len(g):
+            f += g.forces_ref(X)
+    return f
+
+
+def jacobian(net: Net, X) -> sps.csr_matrix:
+    """d f / d x (3n x 3n, sparse) at X, without the constraints' Hessian terms."""
+    n3 = 3 * net.n_nodes
+    J = sps.csr_matrix((n3, n3))
+    for g in net.groups.values():
+        if len(g):
+            J = J + g.jacobian(np.asarray(X, float))
+    return J.tocsr()
+
+
+class _Constraints:
+    """The constraint groups' rows stacked: values, gradient, Hessian, scales, multipliers by group."""
+
+    def __init__(self, net: Net):
+        self.groups = [g for g in net.groups.values() if g.CONSTRAINT and g.features()]
+        self.n3 = 3 * net.n_nodes
+
+    def sizes(self, X):
+        return [len(g.constraint_values(X)) for g in self.groups]
+
+    def values(self, X):
+        return np.concatenate([g.constraint_values(X) for g in self.groups]) if self.groups else np.zeros(0)
+
+    def gradient(self, X):
+        if not self.groups:
+            return sps.csr_matrix((0, self.n3))
+        return sps.vstack([g.constraint_gradient(X) for g in self.groups]).tocsr()
+
+    def split(self, mu, sizes):
+        out, k = [], 0
+        for s in sizes:
+            out.append(mu[k:k + s])
+            k += s
+        return out
+
+    def hessian(self, X, mu, sizes):
+        H = sps.csr_matrix((self.n3, self.n3))
+        for g, m in zip(self.groups, self.split(mu, sizes)):
+            H = H + g.constraint_hessian(X, m)
+        return H
+
+    def scale(self, X, sizes):
+        size = max(float(np.ptp(X, axis=0).max()), np.finfo(float).tiny)
+        out = []
+        for g, s in zip(self.groups, sizes):
+            if g.NAME == "bars":
+                out.append(g.bar_length)
+            elif g.NAME == "volume":
+                out.append(np.full(s, abs(g.volume_target)))
+            else:
+                out.append(np.full(s, size))
+        return np.concatenate(out) if out else np.zeros(0)
+
+
+def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load_steps: int = 1) -> Result:
+    """Newton's method to max residual <= tol x largest member force (and every constraint met to tol).
+
+    load_steps > 1 ramps pressure, weight and nodal loads up in equal increments (each increment solved by
+    Newton from the previous one): a continuation for starts far from equilibrium."""
+    bad = unsupported(net)
+    if bad:
+        raise ValueError(f"newton: the element group{'s' if len(bad) > 1 else ''} {', '.join(repr(b) for b in bad)} "
+                         f"supplies no reference forces or Jacobian; use relax")
+    if load_steps > 1:
+        X = None if x0 is None else np.asarray(x0, float)
+        for k in range(1, load_steps):
+            part = copy.deepcopy(net)
+            s = k / load_steps
+            if part.group("films") is not None:
+                part.update(triangle_pressure=net.triangle_pressure * s, triangle_weight=net.triangle_weight * s)
+            part.loads = net.loads * s
+            r = newton(part, tol=max(tol, 1e-8), max_iterations=max_iterations, x0=X)
+            if not r.converged:
+                return r
+            X = r.nodes
+        return newton(net, tol=tol, max_iterations=max_iterations, x0=X)
+    net.validate()
+    t0 = time.perf_counter()
+    X = (net.nodes if x0 is None else np.asarray(x0, float)).copy()
+    free = ~net.fixed.reshape(-1)
+    F = np.flatnonzero(free)
+    C = _Constraints(net)
+    sizes = C.sizes(X)
+    k = int(sum(sizes))
+
+    def fref_of(X, mu):
+        out = float(np.abs(net.loads).max()) if net.loads.size else 0.0
+        for g in net.groups.values():
+            if len(g) and g.features():
+                out = max(out, g.max_force_ref(X))
+        for g, m in zip(C.groups, C.split(mu, sizes)):
+            out = max(out, g.multiplier_max_force(X, m))
+        return max(out, np.finfo(float).tiny)
+
+    def state(X, mu):
+        f = forces_ref(net, X).reshape(-1)
+        G = C.gradient(X)
+        R = f + (G.T @ mu if k else 0.0)
+        return R, G, C.values(X)
+
+    def merit(R, c, fr, sc):
+        return float(np.sum((R[F] / fr) ** 2) + np.sum((c / sc) ** 2))
+
+    # the multipliers that best balance the start: min ||f_F + G_F^T mu||
+    mu = np.zeros(k)
+    if k:
+        f0 = forces_ref(net, X).reshape(-1)
+        GF = C.gradient(X)[:, F]
+        try:
+            mu = -splu((GF @ GF.T).tocsc() + 1e-14 * sps.identity(k, format="csc")).solve(GF @ f0[F])
+        except RuntimeError:
+            from scipy.sparse.linalg import lsqr
+            mu = -lsqr(GF.T, f0[F])[0]
+    R, G, c = state(X, mu)
+    it, reason, ok = 0, "iteration cap", False
+    hist = {"iteration": [], "residual": [], "time": []}
+    for it in range(1, max_iterations + 1):
+        fr = fref_of(X, mu)
+        node_res = np.sqrt((np.where(free, R, 0.0).reshape(-1, 3) ** 2).sum(1)).max() / fr
+        cerr = max((g.constraint_error(X) for g in C.groups), default=0.0)
+        hist["iteration"].append(it - 1)
+        hist["residual"].append(max(node_res, cerr))
+        hist["time"].append(time.perf_counter() - t0)
+        if node_res <= tol and cerr <= tol:
+            ok, reason = True, "converged"
+            it -= 1
+            break
+        J = (jacobian(net, X) + C.hessian(X, mu, sizes))[F][:, F].tocsc()
+        GF = G[:, F].tocsc()
+        sc = C.scale(X, sizes)
+        m0 = merit(R, c, fr, sc)
+        diag = max(np.abs(J.diagonal()).max() if J.nnz else 0.0, np.finfo(float).tiny)
+        best = None
+        for lam in (0.0, 1e-10, 1e-8, 1e-6, 1e-4, 1e-2, 1.0):
+            A = J - lam * diag * sps.identity(len(F), format="csc")
+            K = sps.bmat([[A, GF.T], [GF, None]], format="csc") if k else A
+            try:
+                step_all = splu(K).solve(-np.concatenate([R[F], c]))
+            except RuntimeError:          # exactly singular
+                continue
+            if not np.all(np.isfinite(step_all)):
+                continue
+            dx, dmu = step_all[:len(F)], step_all[len(F):]
+            step = 1.0
+            for _ in range(20):
+                Xt = X.copy().reshape(-1)
+                Xt[F] += step * dx
+                Xt = Xt.reshape(-1, 3)
+                mut = mu + step * dmu
+                Rt, Gt, ct = state(Xt, mut)
+                if np.all(np.isfinite(Rt)) and np.all(np.isfinite(ct)) and merit(Rt, ct, fr, sc) < m0:
+                    best = (Xt, mut, Rt, Gt, ct)
+                    break
+                step *= 0.5
+            if best is not None:
+                break
+        if best is None:
+            reason = "line search failed: no step reduces the residual"
+            break
+        X, mu, R, G, c = best
+    return _result(net, C, X, mu, sizes, free, ok, reason, it, t0, hist, fref_of(X, mu))
+
+
+def _result(net, C, X, mu, sizes, free, ok, reason, it, t0, hist, fr) -> Result:
+    f = forces_ref(net, X)
+    held = net.fixed
+    members = {}
+    member_f = f.copy()
+    reaction_f = np.zeros_like(f)
+    for g, m in zip(C.groups, C.split(mu, sizes)):
+        gf = (g.constraint_gradient(X).T @ m).reshape(-1, 3)
+        if g.REACTION:
+            reaction_f += gf
+        else:
+            member_f += gf
+        members.update(g.multiplier_fields(X, m))
+    for g in net.groups.values():
+        if len(g):
+            for key, val in g.result_fields(X, None).items():
+                members.setdefault(key, val)
+    residuals = np.where(held, 0.0, member_f + reaction_f)
+    reactions = np.where(held, -member_f, reaction_f)
+    rn = np.sqrt((residuals ** 2).sum(1))
+    cerr = max((g.constraint_error(X) for g in C.groups), default=0.0)
+    res = float(rn.max()) / fr
+    return Result(nodes=X, residuals=residuals, reactions=reactions, converged=ok, reason=reason, iterations=it,
+                  seconds=time.perf_counter() - t0, residual=max(res, cerr), reference_force=fr,
+                  worst_node=int(np.argmax(rn)), resets=0, features=net.features,
+                  history={k_: np.asarray(v) for k_, v in hist.items()}, members=members, force_residual=res,
+                  constraint_error=float(cerr), solver="newton")

@@ -1,0 +1,251 @@
+"""relax(): validate, pack, run the scene's generated driver chunk by chunk under a monitor, finish a Result.
+
+Three layers (as in stumpy): this public function validates the net and packs flat arrays (the groups'
+``pack``, by name); the generated ``@njit`` driver (:mod:`weingarten.solvers.driver`) runs chunks of
+iterations; serial ``@njit`` kernels (the element groups, :mod:`weingarten.elements`) compute forces.
+
+Convergence is on the residual: the largest out-of-balance force at a node (over its free coordinates),
+relative to the largest member force (spring tension, triangle nodal force, bar tension or applied load),
+below ``tol``, with every length constraint met to ``tol``.  The run stops by itself and says why
+(:mod:`weingarten.solvers.stopping`).  A run that stops without converging returns the best state it reached
+(``Result.best_iteration``; where it stopped is ``Result.final_nodes``): each chunk starts from a snapshot,
+and a state inside a chunk is recovered by replaying the deterministic driver from that snapshot -- the best
+state, and after a divergence the last finite state, which the element groups then examine for what broke.
+"""
+from __future__ import annotations
+
+import sys
+import time
+
+import numpy as np
+
+from ..net import Net
+from ..result import Result
+from .driver import driver, pack
+from .stopping import Chunk, Monitor, Stop, StopPolicy
+
+
+class _Work:
+    """The relaxation's work arrays (flat (3n,) x, v, f; per-node masses) and the driver's arguments."""
+
+    def __init__(self, net: Net, x0):
+        n = net.n_nodes
+        x = net.nodes.reshape(-1).copy()
+        if x0 is not None:
+            X0 = np.asarray(x0, dtype=np.float64)
+            if X0.shape != net.nodes.shape:
+                raise ValueError(f"x0: expected shape {net.nodes.shape}, got {X0.shape}")
+            if not np.all(np.isfinite(X0)):
+                raise ValueError(f"x0: node {int(np.argmax(~np.isfinite(X0).all(axis=1)))} has a non-finite coordinate")
+            x = np.where(net.fixed, net.nodes, X0).reshape(-1).copy()
+        self.x, self.v, self.f = x, np.zeros_like(x), np.zeros_like(x)
+        self.m, self.im = np.zeros(n), np.zeros(3 * n)
+        self.free = (~net.fixed.reshape(-1)).view(np.uint8)   # 1 byte per coordinate
+        self.args = pack(net)
+        self.A = tuple(self.args.values())
+        self.state = [a for g in net.active_groups() for a in g.STATE]
+        self.ke_prev, self.restart = 0.0, True
+
+
+class _Snapshot:
+    """A chunk's starting state: enough to replay the chunk exactly (x, v, masses, the driver's scalars and the
+    groups' mutable arguments)."""
+
+    def __init__(self, w: _Work):
+        self.x, self.v, self.m = np.empty_like(w.x), np.empty_like(w.v), np.empty_like(w.m)
+        self.state = {a: np.empty_like(w.args[a]) for a in w.state}
+        self.it, self.ke_prev, self.restart, self.tol_abs = 0, 0.0, True, 0.0
+
+    def save(self, w: _Work, it: int, tol_abs: float):
+        self.x[:], self.v[:], self.m[:] = w.x, w.v, w.m
+        for a, buf in self.state.items():
+            buf[:] = w.args[a]
+        self.it, self.ke_prev, self.restart, self.tol_abs = it, w.ke_prev, w.restart, tol_abs
+
+    def restore(self, w: _Work):
+        w.x[:], w.v[:], w.m[:] = self.x, self.v, self.m
+        for a, buf in self.state.items():
+            w.args[a][:] = buf
+        w.im[:] = w.free / np.repeat(self.m, 3)
+        w.ke_prev, w.restart = self.ke_prev, self.restart
+
+
+def _check_options(net, tol, viscous, damping, safety, max_iterations, chunk, history_every):
+    if not isinstance(net, Net):
+        raise TypeError(f"relax() takes a weingarten.Net, got {type(net).__name__}")
+    if not (np.isfinite(tol) and tol > 0):
+        raise ValueError(f"tol must be a finite number > 0, got {tol}")
+    if not (np.isfinite(viscous) and 0 <= viscous < 1):
+        raise ValueError(f"viscous must be in [0, 1), got {viscous}")
+    if damping not in ("kinetic", "viscous"):
+        raise ValueError(f"damping must be 'kinetic' or 'viscous', got {damping!r}")
+    if not (safety >= 1.0):
+        raise ValueError(f"safety must be >= 1 (the masses must satisfy the stability bound), got {safety}")
+    if int(max_iterations) < 1 or int(chunk) < 1 or int(history_every) < 1:
+        raise ValueError("max_iterations, chunk and history_every must be positive integers")
+
+
+def _size(x) -> float:
+    return max(float(np.ptp(x.reshape(-1, 3), axis=0).max()) if len(x) else 0.0, np.finfo(float).tiny)
+
+
+def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping: str = "kinetic",
+          viscous: float = 0.05, safety: float = 1.1, chunk: int = 256, callback=None,
+          stall_window: int | None = None, progress: bool | None = None, history_every: int = 1,
+          progress_after: float = 2.0, x0=None, policy: StopPolicy | None = None) -> Result:
+    """Relax ``net`` to equilibrium by dynamic relaxation.
+
+    tol            stop when max residual <= tol x largest member force (1e-10 default; 1e-13 reachable)
+    max_iterations iteration cap (stops with converged=False, reason 'iteration cap')
+    damping        'kinetic' (Barnes kinetic damping, default) or 'viscous' (coefficient ``viscous``)
+    safety         mass factor over the Gershgorin bound m = (dt^2/2) K (>= 1)
+    chunk          iterations per call of the compiled driver (callbacks and progress run between chunks;
+                   the outcome does not depend on it)
+    callback       callback(iteration, x (n, 3), residual) -> True to stop; called after each chunk
+                   (chunk=1 for every iteration)
+    stall_window   iterations without a 1 % improvement of the best residual before a stall is judged
+                   (default max(5000, 50 sqrt(n))); shorthand for ``policy.stall_window``
+    progress       tqdm bar; default: on when stderr is a terminal (shown once the run passes
+                   ``progress_after`` seconds, 2 s by default); silent otherwise
+    history_every  keep every k-th iteration in ``history`` (residual, kinetic energy, time)
+    x0             start positions (n, 3) m instead of ``net.nodes`` (held coordinates are taken from the
+                   net); e.g. a solution interpolated from a coarser net, or a previous load step
+    policy         the stopping thresholds (:class:`~weingarten.solvers.stopping.StopPolicy`)
+    """
+    _check_options(net, tol, viscous, damping, safety, max_iterations, chunk, history_every)
+    net.validate()
+    t0 = time.perf_counter()
+    policy = policy or StopPolicy()
+    if stall_window is not None:
+        policy = StopPolicy(**{**policy.__dict__, "stall_window": int(stall_window)})
+    feats = net.features
+    drv = driver(feats)
+    w = _Work(net, x0)
+    groups = net.active_groups()
+    monitored = [g for g in groups if g.CONSTRAINT and not getattr(g, "REACTION", False)]
+    dt = 1.0
+    for g in groups:          # e.g. the slides' reactions enter the masses (curved constraints' geometric stiffness)
+        g.prepare(drv, w.x, w.f, w.args, w.A)
+    drv.masses(w.x, w.m, w.im, w.free, dt, safety, *w.A)
+    chunk = int(chunk)
+    max_iterations = int(max_iterations)
+    kinetic = damping == "kinetic"
+    hist_res, hist_ke = np.zeros(chunk), np.zeros(chunk)
+    H = {"iteration": [], "residual": [], "kinetic_energy": [], "time": []}
+    X_start = net.nodes.copy() if x0 is None else w.x.reshape(-1, 3).copy()
+    size0 = _size(w.x)
+    mon = Monitor(policy, net.n_nodes, tol, max_iterations, kinetic, size0)
+    current, best_snap = _Snapshot(w), _Snapshot(w)
+    have_best = False
+    it, resets = 0, 0
+    fref = max(drv.max_member_force(w.x, *w.A), np.finfo(float).tiny)
+    bar = None
+    want_bar = sys.stderr.isatty() if progress is None else bool(progress)
+    stop: Stop | None = None
+    cerr = max((g.constraint_error(w.x.reshape(-1, 3)) for g in monitored), default=0.0)
+
+    def replay(snap: _Snapshot, steps: int):
+        snap.restore(w)
+        if steps:
+            out = drv.run(w.x, w.v, w.f, w.m, w.im, w.free, dt, safety, steps, snap.tol_abs, tol, w.ke_prev, w.restart,
+                          kinetic, viscous, np.zeros(steps), np.zeros(steps), *w.A)
+            w.ke_prev, w.restart = out[4], out[5]
+
+    while stop is None:
+        n_iter = min(chunk, max_iterations - it)
+        tol_abs = tol * fref
+        current.save(w, it, tol_abs)
+        done, status, res, worst, w.ke_prev, w.restart, rs, outer, last_outer = drv.run(
+            w.x, w.v, w.f, w.m, w.im, w.free, dt, safety, n_iter, tol_abs, tol, w.ke_prev, w.restart, kinetic, viscous,
+            hist_res, hist_ke, *w.A)
+        resets += rs
+        now = time.perf_counter() - t0
+        finite = status != 2
+        fref_end = max(drv.max_member_force(w.x, *w.A), np.finfo(float).tiny) if finite else fref
+        X = w.x.reshape(-1, 3)
+        if finite:       # (after a non-finite step: the last finite value)
+            cerr = max((g.constraint_error(X) for g in monitored), default=0.0)
+        rec = Chunk(it, done, status, hist_res, hist_ke, rs, outer, last_outer, fref, fref_end, cerr,
+                    _size(w.x) if finite else np.inf, res)
+        keep = np.flatnonzero((np.arange(it, it + done) % history_every) == 0)
+        H["iteration"].append(it + keep)
+        H["residual"].append(hist_res[keep] / fref)
+        H["kinetic_energy"].append(hist_ke[keep].copy())
+        H["time"].append(np.full(len(keep), now))
+        stop, new_best = mon.update(rec)
+        if new_best:
+            current, best_snap = best_snap, current     # keep the best chunk's start (no copy)
+            have_best = True
+        it += done
+        fref = fref_end
+        if stop is None and callback is not None and callback(it, w.x.reshape(-1, 3).copy(), res / fref):
+            stop = Stop("callback", "stopped by callback")
+        if stop is None and want_bar and bar is None and now > progress_after:
+            from tqdm import tqdm
+            bar = tqdm(total=max_iterations, desc="relax", unit="it", leave=False)
+        if bar is not None:
+            bar.n = it
+            bar.set_postfix(residual=f"{res / fref:.2e}", refresh=False)
+            bar.refresh()
+        if stop is not None and stop.kind == "diverged":
+            snap = best_snap if new_best else current    # the snapshot of this chunk
+            if not finite:                               # back to the last finite state, just before the failure
+                replay(snap, done - 1)
+            with np.errstate(over="ignore", invalid="ignore"):      # the state may be huge
+                what = [d for d in (g.diagnose(w.x.reshape(-1, 3), X_start, w.args) for g in net.groups.values()) if d]
+            if not what and "grew" in stop.reason:
+                what = [n for n in (g.compression_note() for g in net.groups.values()) if n]
+                what = [f"e.g. {' or '.join(what) if what else 'a compression'} that nothing balances"]
+            stop.reason += ("; " + "; ".join(what) if what else "") + f" (worst node {int(worst)})"
+    if bar is not None:
+        bar.close()
+    converged = stop.kind == "converged"
+    final = None
+    best_it = None
+    if not converged and have_best and mon.best.iteration != it:
+        final = w.x.reshape(-1, 3).copy()
+        replay(best_snap, mon.best.steps)
+        best_it = mon.best.iteration
+    return _finish(net, drv, w, groups, stop, converged, it, resets, t0, H, best_it, final)
+
+
+def _finish(net, drv, w, groups, stop, converged, it, resets, t0, H, best_it, final) -> Result:
+    """Forces at the returned state, then the constraint reactions removed from them (in place: the result
+    arrays are the work arrays, so relax allocates little beyond its inputs)."""
+    x, f = w.x, w.f
+    drv.forces(x, f, *w.A)
+    reactions = -f.reshape(-1, 3)                 # at held coordinates: minus the total force
+    members = {}
+    projected = False
+    for g in groups:
+        out = g.project_final(x, f, w.args, w.im)
+        if out is not None:
+            members.update(out)
+            projected = projected or bool(getattr(g, "REACTION", False))
+    held = net.fixed
+    residuals = f.reshape(-1, 3)
+    if projected:    # free coordinates: the constraint force -(f_total - f)
+        np.add(reactions, residuals, out=reactions, where=~held)
+    else:
+        reactions[~held] = 0.0
+    residuals[held] = 0.0
+    X = x.reshape(-1, 3)
+    for g in net.groups.values():
+        members.update(g.result_fields(X, w.args) if g.features() or len(g) else {})
+    finite = bool(np.all(np.isfinite(x)))
+    np.nan_to_num(residuals, copy=False, nan=np.inf)
+    np.nan_to_num(reactions, copy=False, nan=np.inf)
+    rnorm = np.sqrt(np.einsum("ij,ij->i", residuals, residuals))
+    res = float(rnorm.max()) if len(rnorm) else 0.0
+    fref = max(drv.max_member_force(x, *w.A), np.finfo(float).tiny)
+    cerr = max((g.constraint_error(X) for g in groups if g.CONSTRAINT), default=0.0) if finite else np.inf
+    if not finite:
+        X = net.nodes.copy()  # never hand back NaN: the input geometry, with converged=False
+    force_res = res / fref if np.isfinite(res) else float("inf")
+    return Result(nodes=X, residuals=residuals, reactions=reactions, converged=bool(converged and finite),
+                  reason=stop.reason, iterations=it, seconds=time.perf_counter() - t0,
+                  residual=max(force_res, cerr), reference_force=float(fref),
+                  worst_node=int(np.argmax(rnorm)) if len(rnorm) and np.isfinite(res) else 0, resets=int(resets),
+                  features=net.features, history={k: np.concatenate(v) if v else np.zeros(0) for k, v in H.items()},
+                  members=members, force_residual=force_res, constraint_error=float(cerr), best_iteration=best_it,
+                  final_nodes=final)
