@@ -78,7 +78,7 @@ def _parse_sets(items):
 def _cmd_relax(args) -> int:
     from . import output
     opts = {"tol": args.tol, "max_iterations": args.max_iterations, "damping": args.damping,
-            "viscous": args.viscous, "stall_window": args.stall_window}
+            "viscous": args.viscous, "stall_window": args.stall_window, "chunk": args.chunk}
     if args.scene:
         if args.net:
             raise ValueError("give either a SCENE or --net, not both")
@@ -221,6 +221,8 @@ def build_parser() -> argparse.ArgumentParser:
                    "(with --damping viscous; default 0.05)")
     r.add_argument("--stall-window", type=int, default=None, help="iterations without a 1 %% improvement "
                    "before the run stops as stalled or oscillating (default max(5000, 50 sqrt(nodes)))")
+    r.add_argument("--chunk", type=int, default=None, help="iterations per call of the compiled driver (default "
+                   "256; the outcome does not depend on it)")
     r.set_defaults(func=_cmd_relax)
     sc = sub.add_parser("scenes", help="list the paper's scenes and the figure each reproduces")
     sc.add_argument("-v", "--verbose", action="store_true", help="also list each scene's parameters")

@@ -217,6 +217,9 @@ class Bars(Group):
     def constraint_error(self, X):
         return float((np.abs(self._geometry(X)[1] - self.bar_length) / self.bar_length).max())
 
+    def monitor_error(self, x, packed):
+        return float(bar_error(x, packed["bi"], packed["bj"], packed["L0"]))
+
     def multiplier_fields(self, X, mu):
         return {"bar_forces": -np.asarray(mu, float), "bar_lengths": self._geometry(X)[1]}
 

@@ -322,6 +322,10 @@ class Group:
         """The largest constraint violation, relative (bars: |L - L0|/L0), 0 when met."""
         return 0.0
 
+    def monitor_error(self, x, packed) -> float:
+        """constraint_error during a relaxation (x flat, the driver's arrays): called once per chunk."""
+        return self.constraint_error(x.reshape(-1, 3))
+
     def multiplier_fields(self, X, mu) -> dict:
         """Result fields of Newton's multipliers mu (equilibrium f + (dc/dx)^T mu = 0)."""
         return {}

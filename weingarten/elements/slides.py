@@ -162,6 +162,15 @@ class Kind:
         d = xi - prm[:3]
         return float(np.linalg.norm(d - (d @ prm[3:6]) * prm[3:6]))
 
+    def gaps(self, Xi, P):
+        """gap for many points Xi (k, 3) with parameters P (k, 6) at once."""
+        if self.code == PLANE:
+            return np.einsum("ij,ij->i", P[:, :3], Xi) - P[:, 3]
+        if self.code == SPHERE:
+            return np.linalg.norm(Xi - P[:, :3], axis=1) - P[:, 3]
+        d = Xi - P[:, :3]
+        return np.linalg.norm(d - np.einsum("ij,ij->i", d, P[:, 3:6])[:, None] * P[:, 3:6], axis=1)
+
     def constraints(self, xi, prm):
         """(values (k,), gradients (k, 3), Hessian factor: d2c_k = h_k (I - e e^T) / r or None)."""
         if self.code == PLANE:
@@ -234,18 +243,40 @@ class Slides(Group):
             e = first_bad(bad)
             raise ValueError(f"slide constraint {e} has an unknown kind code {int(self.slide_kind[e])}")
         size = max(np.ptp(net.nodes, axis=0).max(), 1.0)
-        for e, (i, code, prm) in enumerate(zip(self.slide_nodes, self.slide_kind, self.slide_params)):
-            kind = BY_CODE[int(code)]
-            if net.fixed[i].any():
-                raise ValueError(f"node {int(i)} is both fixed and sliding on a {kind.name}")
-            gap = kind.gap(net.nodes[i], prm)
-            if abs(gap) > 1e-9 * size:
-                raise ValueError(f"node {int(i)} is {abs(gap):.3g} m off the {kind.name} it slides on (slide "
-                                 f"constraint {e}); place it on the {kind.name}")
+        both = net.fixed[self.slide_nodes].any(axis=1)
+        if both.any():
+            e = first_bad(both)
+            raise ValueError(f"node {int(self.slide_nodes[e])} is both fixed and sliding on a "
+                             f"{BY_CODE[int(self.slide_kind[e])].name}")
+        gap = np.abs(self.gaps(net.nodes))
+        off = gap > 1e-9 * size
+        if off.any():
+            e = first_bad(off)
+            kind = BY_CODE[int(self.slide_kind[e])].name
+            raise ValueError(f"node {int(self.slide_nodes[e])} is {gap[e]:.3g} m off the {kind} it slides on (slide "
+                             f"constraint {e}); place it on the {kind}")
+
+    def gaps(self, X):
+        """Signed distance (m) of each entry's node from its surface (lines: the distance)."""
+        out = np.zeros(len(self))
+        for code, kind in BY_CODE.items():
+            sel = np.flatnonzero(self.slide_kind == code)
+            if len(sel):
+                out[sel] = kind.gaps(X[self.slide_nodes[sel]], self.slide_params[sel])
+        return out
 
     def held_directions(self, net):
-        return [(int(i), nrm) for i, code, prm in zip(self.slide_nodes, self.slide_kind, self.slide_params)
-                for nrm in BY_CODE[int(code)].normals(net.nodes[i], prm)]
+        out = []
+        for code, kind in BY_CODE.items():
+            sel = np.flatnonzero(self.slide_kind == code)
+            if not len(sel):
+                continue
+            nodes, P = self.slide_nodes[sel], self.slide_params[sel]
+            if code == PLANE:
+                out += list(zip(nodes.tolist(), P[:, :3]))
+            else:
+                out += [(int(i), nrm) for i, prm in zip(nodes, P) for nrm in kind.normals(net.nodes[i], prm)]
+        return out
 
     def to_json(self):
         out = []
@@ -332,7 +363,7 @@ class Slides(Group):
 
     def constraint_error(self, X):
         size = max(float(np.ptp(X, axis=0).max()), np.finfo(float).tiny)
-        return float(np.abs(self._rows(X)[0]).max()) / size
+        return float(np.abs(self.gaps(X)).max()) / size
 
 
 def normalise(kind, prm):

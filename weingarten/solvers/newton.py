@@ -181,7 +181,9 @@ def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load
         GF = G[:, F].tocsc()
         sc = C.scale(X, sizes)
         m0 = merit(R, c, fr, sc)
-        diag = max(np.abs(J.diagonal()).max() if J.nnz else 0.0, np.finfo(float).tiny)
+        # the regularisation's scale: the stiffness, or where there is none yet (a straight chain of bars with
+        # no tension) a member force over the net's size
+        diag = max(np.abs(J.diagonal()).max() if J.nnz else 0.0, fr / max(float(np.ptp(X, axis=0).max()), 1e-300))
         best = None
         for lam in (0.0, 1e-10, 1e-8, 1e-6, 1e-4, 1e-2, 1.0):
             A = J - lam * diag * sps.identity(len(F), format="csc")

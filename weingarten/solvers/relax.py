@@ -142,7 +142,7 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
     bar = None
     want_bar = sys.stderr.isatty() if progress is None else bool(progress)
     stop: Stop | None = None
-    cerr = max((g.constraint_error(w.x.reshape(-1, 3)) for g in monitored), default=0.0)
+    cerr = max((g.monitor_error(w.x, w.args) for g in monitored), default=0.0)
 
     def replay(snap: _Snapshot, steps: int):
         snap.restore(w)
@@ -164,7 +164,7 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
         fref_end = max(drv.max_member_force(w.x, *w.A), np.finfo(float).tiny) if finite else fref
         X = w.x.reshape(-1, 3)
         if finite:       # (after a non-finite step: the last finite value)
-            cerr = max((g.constraint_error(X) for g in monitored), default=0.0)
+            cerr = max((g.monitor_error(w.x, w.args) for g in monitored), default=0.0)
         rec = Chunk(it, done, status, hist_res, hist_ke, rs, outer, last_outer, fref, fref_end, cerr,
                     _size(w.x) if finite else np.inf, res)
         keep = np.flatnonzero((np.arange(it, it + done) % history_every) == 0)

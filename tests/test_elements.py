@@ -1,0 +1,171 @@
+"""Every element group (weingarten.elements), each on a small example net of its own:
+
+- its Jacobian d f/d x against central finite differences, and by its Taylor remainder
+  |f(x + e d) - f(x) - e J d| falling at order 2 over four decades of e;
+- a constraint group's gradient dc/dx and Hessian sum mu d2c against finite differences and Taylor remainders;
+- the generated driver's forces (numba kernels) against the group's numpy reference forces;
+- JSON out and back in giving the same fields.
+
+EXAMPLES must hold one builder per registered group: a new group fails here until it brings its example."""
+import numpy as np
+import pytest
+
+import weingarten as wg
+from weingarten.elements import GROUPS
+from weingarten.elements.folds import folds_from_triangles
+from weingarten.solvers.driver import driver, pack
+
+from .nets import icosphere
+
+RNG = np.random.default_rng(2026)
+
+
+def _springs():
+    X = RNG.normal(size=(12, 3))
+    s = np.array([[i, (i + k) % 12] for i in range(12) for k in (1, 3)])
+    return wg.Net(nodes=X, springs=s, q=RNG.uniform(0.5, 2, len(s)))
+
+
+def _films(law=False):
+    X, F = icosphere(1)
+    X = X * (1 + 0.1 * RNG.random((len(X), 1)))
+    kw = dict(triangle_stress=RNG.uniform(0.5, 1.5, len(F)), triangle_weight=RNG.uniform(0, 1, len(F)),
+              triangle_pressure=RNG.normal(size=len(F)))
+    if law:
+        kw.update(stress_law=wg.StressLaw("own-weight", T0=1.0, w=0.3, z0=0.1),
+                  pressure_law=wg.PressureLaw("hydrostatic", p0=0.2, gamma=0.7, z0=-0.2))
+    return wg.Net(nodes=X, triangles=F, **kw)
+
+
+def _folds():
+    X, F = icosphere(1)
+    X = X * (1 + 0.1 * RNG.random((len(X), 1)))
+    fo = folds_from_triangles(F)
+    return wg.Net(nodes=X, folds=fo, fold_S=RNG.uniform(0.5, 1.5, len(fo)))
+
+
+def _cables():
+    X = RNG.normal(size=(10, 3))
+    c = np.array([[i, i + 1] for i in range(9)])
+    return wg.Net(nodes=X, cables=c, cable_tension=RNG.uniform(0.5, 2, len(c)))
+
+
+def _bars():
+    X = RNG.normal(size=(10, 3))
+    b = np.array([[i, (i + k) % 10] for i in range(10) for k in (1, 4)])
+    L = np.linalg.norm(X[b[:, 1]] - X[b[:, 0]], axis=1)
+    return wg.Net(nodes=X, bars=b, bar_length=L * RNG.uniform(0.9, 1.1, len(b)))
+
+
+def _elastic_bars():
+    X = RNG.normal(size=(10, 3))
+    b = np.array([[i, (i + k) % 10] for i in range(10) for k in (1, 4)])
+    L = np.linalg.norm(X[b[:, 1]] - X[b[:, 0]], axis=1)
+    return wg.Net(nodes=X, elastic_bars=b, elastic_length=L * RNG.uniform(0.8, 1.2, len(b)),
+                  elastic_EA=RNG.uniform(10, 100, len(b)))
+
+
+def _slides():
+    X = RNG.normal(size=(6, 3))
+    net = wg.Net(nodes=X)
+    net.slide_on_plane(0, [1, 2, 2], X[0])
+    net.slide_on_sphere(1, X[1] + [0.3, -0.2, 0.5], np.linalg.norm([0.3, -0.2, 0.5]))
+    net.slide_on_line(2, X[2], [1, -1, 0.5])
+    net.slide_on_plane(3, [0, 0, 1], X[3]).slide_on_sphere(3, X[3] - [0, 0.4, 0.3], 0.5)   # two on one node
+    return net
+
+
+def _volume():
+    X, F = icosphere(1)
+    X = X * (1 + 0.1 * RNG.random((len(X), 1)))
+    return wg.Net(nodes=X, triangles=F, triangle_stress=1.0).enclose_volume(target=3.0)
+
+
+EXAMPLES = {"springs": _springs, "films": _films, "folds": _folds, "cables": _cables, "bars": _bars,
+            "elastic_bars": _elastic_bars, "slides": _slides, "volume": _volume}
+
+
+def test_every_group_has_an_example():
+    assert set(EXAMPLES) == set(GROUPS), "a new element group needs an example net here"
+
+
+def _groups():
+    out = []
+    for name in GROUPS:
+        out.append(pytest.param(name, EXAMPLES[name], id=name))
+    out.append(pytest.param("films", lambda: _films(law=True), id="films-laws"))
+    return out
+
+
+def _fd_jacobian(fun, X, h):
+    n3 = X.size
+    cols = []
+    for a in range(n3):
+        d = np.zeros(n3)
+        d[a] = h
+        cols.append((fun((X.ravel() + d).reshape(-1, 3)) - fun((X.ravel() - d).reshape(-1, 3))).ravel() / (2 * h))
+    return np.array(cols).T
+
+
+def _taylor_order(fun, J, X, d):
+    """Slope of log |f(x + e d) - f(x) - e J d| against log e over e = 1e-2 .. 1e-5 (four decades)."""
+    eps = 10.0 ** -np.arange(2, 6)
+    f0 = fun(X).ravel()
+    rem = [np.linalg.norm(fun(X + e * d).ravel() - f0 - e * (J @ d.ravel())) for e in eps]
+    return np.polyfit(np.log(eps), np.log(rem), 1)[0], rem
+
+
+@pytest.mark.parametrize("name, make", _groups())
+def test_jacobian_against_finite_differences_and_taylor_remainder(name, make):
+    net = make()
+    g = net.groups[name]
+    X = net.nodes
+    d = RNG.normal(size=X.shape)
+    if not g.CONSTRAINT:
+        J = g.jacobian(X).toarray()
+        fd = _fd_jacobian(g.forces_ref, X, 1e-6)
+        assert np.abs(J - fd).max() < 1e-6 * max(np.abs(fd).max(), 1.0), np.abs(J - fd).max()
+        order, rem = _taylor_order(g.forces_ref, J, X, d)
+        if max(rem) > 1e-12 * np.abs(fd).max():       # springs are linear: the remainder is round-off
+            assert 1.9 < order < 2.1, (order, rem)
+    else:
+        c = g.constraint_values
+        G = g.constraint_gradient(X).toarray()
+        fd = _fd_jacobian(c, X, 1e-6)
+        assert np.abs(G - fd).max() < 1e-7 * max(np.abs(fd).max(), 1.0), np.abs(G - fd).max()
+        order, rem = _taylor_order(c, G, X, d)
+        if max(rem) > 1e-12 * max(np.abs(fd).max(), 1.0):   # planes and lines are linear: round-off only
+            assert 1.9 < order < 2.1, (order, rem)
+        mu = RNG.normal(size=len(c(X)))
+        Hm = g.constraint_hessian(X, mu).toarray()
+        gmu = lambda Y: g.constraint_gradient(Y).T @ mu        # noqa: E731
+        fd2 = _fd_jacobian(gmu, X, 1e-6)
+        assert np.abs(Hm - fd2).max() < 1e-6 * max(np.abs(fd2).max(), 1.0), np.abs(Hm - fd2).max()
+
+
+@pytest.mark.parametrize("name, make", _groups())
+def test_driver_forces_match_numpy_reference(name, make):
+    net = make()
+    g = net.groups[name]
+    if g.CONSTRAINT:
+        pytest.skip("a constraint's force is its multiplier's; its projection kernels are in test_kernels_more")
+    drv = driver(net.features)
+    x = net.nodes.reshape(-1).copy()
+    f = np.zeros_like(x)
+    drv.forces(x, f, *pack(net).values())
+    ref = g.forces_ref(net.nodes)
+    assert np.abs(f.reshape(-1, 3) - ref).max() < 1e-12 * max(np.abs(ref).max(), 1.0)
+
+
+@pytest.mark.parametrize("name, make", _groups())
+def test_json_round_trip_keeps_every_field(name, make):
+    net = make()
+    back = wg.Net.from_dict(net.to_dict())
+    g, h = net.groups[name], back.groups[name]
+    for field in type(g).fields():
+        a, b = getattr(g, field), getattr(h, field)
+        if isinstance(a, np.ndarray):
+            assert a.shape == b.shape and np.allclose(a, b, rtol=1e-15, atol=0), field
+        else:
+            assert a == b, field
+    assert back.features == net.features
