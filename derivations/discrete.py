@@ -187,3 +187,78 @@ def _():
     r2 = Mm * a2.cross(c) - a1 * cc
     r3 = Mm * c.cross(a1) - a2 * cc
     return identity(r1, r2, r3, Mm * c)
+
+
+# ---------------------------------------------------------------------- the exact discrete radial solution of (8)
+def ring_radius_two_point(s, J, r0, rJ, mu):
+    """r_s = (r0 sinh(mu (J - s)) + rJ sinh(mu s)) / sinh(mu J): the solution of r_{s+1} + r_{s-1} = 2 cosh(mu) r_s
+    through r_0 = r0 and r_J = rJ (the exact radii of the rings of a discretised radial solution of (8))."""
+    return (r0 * sp.sinh(mu * (J - s)) + rJ * sp.sinh(mu * s)) / sp.sinh(mu * J)
+
+
+def ring_mu(rho, h):
+    """mu with cosh(mu) = 1 + rho (1 - cos h) for rings of N = 2 pi/h nodes, rho = q1/q2 (around / along), in the
+    form 2 asinh(sqrt(rho) sin(h/2)) that loses nothing to 1 - cos h or acosh(1 + small)."""
+    return 2 * sp.asinh(sp.sqrt(rho) * sp.sin(h / 2))
+
+
+def rhombi_mu(h):
+    """mu with cosh(mu) = sec h: the diagonal (rhombi) net of rings, where r_{j+1} + r_{j-1} = 2 r_j / cos h."""
+    return sp.asinh(sp.tan(h))
+
+
+def _rational_trig(h):
+    """cos h, sin h by t = tan(h/2): every trigonometric identity becomes a rational one."""
+    t = sp.Symbol("t", positive=True)
+    return (1 - t ** 2) / (1 + t ** 2), 2 * t / (1 + t ** 2), t
+
+
+@claim("discrete-ring-recurrence", "(8), radial symmetry (discrete)", SEC,
+       r"x_{ij} = r_j(\cos i h, \sin i h),\ z_j = V j:\ \text{the spring forces vanish iff } "
+       r"r_{j+1}+r_{j-1} = 2 c\,r_j,\ c = 1 + \tfrac{q_1}{q_2}(1-\cos h)\ \text{(rings);}\ c = \sec h\ \text{(rhombi)}",
+       assumptions="N-fold rings, h = 2 pi/N; ring net: springs q1 around each ring and q2 along theta2; rhombi net: "
+                   "springs q from (i, j) to (i +- 1, j + 1), the diagonals of the ring net (Figure 14); the force at a "
+                   "node is exactly [radial term] (cos ih, sin ih, 0) + [axial term] e_z")
+def _():
+    th, h = sp.symbols("theta h", real=True)
+    q1, q2, q, V = sp.symbols("q1 q2 q V", positive=True)
+    rm, r, rp, j = sp.symbols("r_m r r_p j", real=True)
+    e = lambda a: sp.Matrix([sp.cos(a), sp.sin(a), 0])        # noqa: E731
+    z = lambda jj: V * jj                                     # noqa: E731
+    x = lambda rr, a, jj: rr * e(a) + sp.Matrix([0, 0, z(jj)])  # noqa: E731
+    here = x(r, th, j)
+    ring = (q1 * (x(r, th + h, j) - here + x(r, th - h, j) - here)
+            + q2 * (x(rp, th, j + 1) - here + x(rm, th, j - 1) - here))
+    c_ring = 1 + (q1 / q2) * (1 - sp.cos(h))
+    r1 = sp.expand_trig(ring - q2 * (rp + rm - 2 * c_ring * r) * e(th))
+    rhombi = q * sum((x(rr, th + s * h, jj) - here for rr, jj in ((rp, j + 1), (rm, j - 1)) for s in (1, -1)),
+                     sp.zeros(3, 1))
+    r2 = sp.expand_trig(rhombi - 2 * q * sp.cos(h) * (rp + rm - 2 * r / sp.cos(h)) * e(th))
+    return identity(r1, r2)
+
+
+@claim("discrete-ring-solution", "(8), radial symmetry (discrete)", SEC,
+       r"r_s = \frac{r_0\sinh\mu(J-s) + r_J\sinh\mu s}{\sinh\mu J} \text{ solves } r_{s+1}+r_{s-1}=2\cosh\mu\, r_s"
+       r"\text{ through } r_0, r_J;\ \cosh\big(2\,\mathrm{asinh}(\sqrt{q_1/q_2}\sin\tfrac h2)\big) = 1+\tfrac{q_1}{q_2}(1-\cos h),"
+       r"\ \cosh\mathrm{asinh}(\tan h) = \sec h",
+       assumptions="mu > 0, J > 0; 0 < h < pi/2 for the rhombi form; the hyperbolic functions as exponentials "
+                   "a = e^mu, b = e^(mu s), A = e^(mu J) (independent positive generators) and the trigonometric ones "
+                   "rationally in t = tan(h/2)")
+def _():
+    s, J, mu, r0, rJ, rho = sp.symbols("s J mu r0 rJ rho", positive=True)
+    a, b, A = sp.symbols("a b A", positive=True)
+    sh = lambda E: (E - 1 / E) / 2                            # noqa: E731
+    f = lambda bb: (r0 * sh(A / bb) + rJ * sh(bb)) / sh(A)    # noqa: E731  the two-point form in exponentials
+    r1 = f(b * a) + f(b / a) - 2 * (a + 1 / a) / 2 * f(b)
+    r2, r3 = f(sp.Integer(1)) - r0, f(A) - rJ
+    # the exponential form is the closed form: sinh(mu (J - s)) = sh(A/b) etc.
+    r4 = (ring_radius_two_point(s, J, r0, rJ, mu).rewrite(sp.exp)
+          - f(sp.exp(mu * s)).subs(A, sp.exp(mu * J)))
+    c, sn, t = _rational_trig(sp.Symbol("h"))
+    half_sin = t / sp.sqrt(1 + t ** 2)                        # sin(h/2) for 0 < h < pi
+    u = sp.sqrt(rho) * half_sin
+    r5 = (2 * u ** 2 + 1) - (1 + rho * (1 - c))               # cosh(2 asinh u) = 1 + 2 u^2
+    tan = sn / c
+    r6 = (1 + tan ** 2) * c ** 2 - 1                          # cosh(asinh(tan h))^2 = sec^2 h
+    r7 = sp.expand_trig(sp.cosh(2 * sp.asinh(sp.Symbol("u", positive=True)))) - (1 + 2 * sp.Symbol("u", positive=True) ** 2)
+    return identity(r1, r2, r3, sp.expand(sp.powsimp(sp.expand(r4))), r5, r6, r7)

@@ -172,6 +172,20 @@ def closed_forms() -> list[ClosedForm]:
                             "Gradient (m) of a triangle's area with respect to its first vertex x_i: "
                             "c x (x_k - x_j)/(2|c|), c = (x_j - x_i) x (x_k - x_i). The isotropic-stress force on node i "
                             "is -T times this (discrete-triangle-force).", ["discrete-triangle-force"]))
+    # ---- the exact discrete radial solution of (8) (the rings of catenoid, cone and rhombi)
+    from .discrete import rhombi_mu, ring_mu, ring_radius_two_point
+    sj, Jj, r0, rJ, mu, rho, hh = sp.symbols("s J r0 rJ mu rho h", positive=True)
+    forms.append(ClosedForm("ring_radius", [sj, Jj, r0, rJ, mu], [ring_radius_two_point(sj, Jj, r0, rJ, mu)],
+                            "Radius (m) of ring s = 0..J of the exact discrete radial solution of (8): "
+                            "(r0 sinh(mu (J - s)) + rJ sinh(mu s))/sinh(mu J), the solution of r_{s+1} + r_{s-1} = "
+                            "2 cosh(mu) r_s through the end rings r0, rJ (m).", ["discrete-ring-solution"]))
+    forms.append(ClosedForm("ring_mu", [rho, hh], [ring_mu(rho, hh)],
+                            "mu of ring_radius for rings of N = 2 pi/h nodes with springs q1 around and q2 along, "
+                            "rho = q1/q2: cosh mu = 1 + rho (1 - cos h), as 2 asinh(sqrt(rho) sin(h/2)).",
+                            ["discrete-ring-recurrence", "discrete-ring-solution"]))
+    forms.append(ClosedForm("rhombi_mu", [hh], [rhombi_mu(hh)],
+                            "mu of ring_radius for the rhombi (diagonal) net of rings, h = 2 pi/N: cosh mu = sec h, "
+                            "as asinh(tan h).", ["discrete-ring-recurrence", "discrete-ring-solution"]))
     return forms
 
 

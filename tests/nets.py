@@ -38,12 +38,16 @@ def ring(n_around, n_along, q1, q2, U=1.0, W=0.3, V=0.4):
     """Rings of zero-length springs between two fixed rings (the radial solution of (8), discretised).
 
     Returns (net, exact) where exact is the exact solution of the discrete equations:
-    R_j = U cosh(mu j') + W sinh(mu j'), z_j = V j', j' = j - n_along/2, cosh(mu) = 1 + (q1/q2)(1 - cos(2 pi/N))."""
+    R_j = U cosh(mu j') + W sinh(mu j'), z_j = V j', j' = j - n_along/2, cosh(mu) = 1 + (q1/q2)(1 - cos(2 pi/N))
+    (the closed forms ring_mu and ring_radius through the two end rings)."""
+    from weingarten.closed_forms import ring_mu
+    from weingarten.scenes.catenoid import ring_radii
     N, J = n_around, n_along
     phi = 2 * np.pi * np.arange(N) / N
-    mu = np.arccosh(1 + q1 / q2 * (1 - np.cos(2 * np.pi / N)))
+    mu = ring_mu(q1 / q2, 2 * np.pi / N)
     jj = np.arange(J + 1) - J / 2
-    R = U * np.cosh(mu * jj) + W * np.sinh(mu * jj)
+    end = U * np.cosh(mu * jj[[0, -1]]) + W * np.sinh(mu * jj[[0, -1]])      # the two fixed rings
+    R = ring_radii(J + 1, end[0], end[1], mu)
     exact = np.stack([(R[:, None] * np.cos(phi)[None]).ravel(), (R[:, None] * np.sin(phi)[None]).ravel(),
                       np.repeat(V * jj, N)], 1)
     idx = np.arange((J + 1) * N).reshape(J + 1, N)

@@ -42,8 +42,13 @@ def _sample(cf, rnd):
                 vals[s11], vals[s22] = sp.Rational(rnd.randint(50, 300), 97), sp.Rational(rnd.randint(50, 300), 97)
                 vals[s12] = sp.Rational(rnd.randint(-40, 40), 97)
     for s in cf.args:
-        if str(s) in ("R", "l", "D"):
+        if str(s) in ("R", "l", "D", "rho", "mu", "J"):
             vals[s] = abs(vals[s])
+    v = {str(a): a for a in cf.args}
+    if "h" in v:                               # an angle 2 pi/N of the ring forms: 0 < h < pi/2
+        vals[v["h"]] = sp.Rational(rnd.randint(1, 150), 100)
+    if cf.name == "ring_radius":               # ring s of J
+        vals[v["s"]] = vals[v["J"]] * sp.Rational(rnd.randint(0, 100), 100)
     if cf.name.startswith("free_edge"):       # the stable free edge: T < 0, S > 0, p < 0, rho >= r0 > 0
         v = {str(a): a for a in cf.args}
         vals[v["T"]], vals[v["S"]], vals[v["p"]] = -abs(vals[v["T"]]), abs(vals[v["S"]]), -abs(vals[v["p"]])

@@ -9,9 +9,10 @@ from weingarten.numerics import EPS, accuracy
 
 
 def test_every_closed_form_is_accurate_to_its_conditioning():
+    from derivations.export import closed_forms
     recs = accuracy()
     forms = {r["form"] for r in recs}
-    assert len(forms) == 19
+    assert forms == {f.name for f in closed_forms()}          # every generated form is measured
     for r in recs:
         if r.get("error") is None:
             assert "range" in r.get("note", ""), r          # the true value exceeds float64 (cosh of 1e6)

@@ -30,8 +30,11 @@ def _points(name, args):
     if name.startswith("free_edge"):          # its domain: T < 0, S > 0, p < 0, rho >= r0 > 0
         base.update(T=-base["T"], p=-base["p"], rho=base["r0"] + base["rho"])
     pts = [("ordinary", dict(base))]
+    # dimensionless inputs (ring indices, mu, angles) do not scale with the lengths and forces
+    fixed = {"ring_radius": ("s", "J", "mu"), "ring_mu": ("h", "rho"), "rhombi_mu": ("h",)}.get(name, ())
     for s in (1e-6, 1e6):
-        pts.append((f"all inputs x {s:g}", {a: v * s for a, v in base.items()}))
+        pts.append((f"all inputs x {s:g}" if not fixed else f"lengths x {s:g}",
+                    {a: v if a in fixed else v * s for a, v in base.items()}))
     b = dict(base)
     if name in ("lw_kappa_II", "lw_a11", "lw_a22"):
         T, S, p = 3.0, 1.0, 1.0                       # 2S k^2 + 2T k + p = 0 at the umbilic kI = kII
@@ -62,6 +65,10 @@ def _points(name, args):
     if name.startswith("free_edge"):
         for e in (1e-6, 1e-10):
             pts.append((f"at the free edge: rho = r0 (1 + {e:g})", {**b, "rho": b["r0"] * (1 + e)}))
+    if name in ("ring_mu", "rhombi_mu"):
+        pts.append(("fine rings: h = 1e-6 (1 - cos h ~ 5e-13)", {**b, "h": 1e-6}))
+    if name == "ring_radius":
+        pts.append(("mu J = 1e-8: nearly linear radii", {**b, "mu": 1e-8 / b["J"]}))
     if name == "triangle_area_gradient":
         pts.append(("needle triangle (aspect 1e8)", {"xi": 0.0, "yi": 0.0, "zi": 0.0, "xj": 1.0, "yj": 0.0, "zj": 0.0,
                                                      "xk": 0.5, "yk": 1e-8, "zk": 0.0}))

@@ -8,13 +8,14 @@ consistent (second-order) approximation of x_,11 + x_,22 = 0 whatever the two sp
 
 Exact discrete solution (the oracle to solver tolerance): x = r_j cos theta1_i, y = r_j sin theta1_i,
 z_j = V theta2_j, with r_{j+1} + r_{j-1} = 2 c r_j, c = 1 + (h2/h1)^2 (1 - cos h1), so
-r_j = alpha cosh(mu s_j) + beta sinh(mu s_j), cosh mu = c, s_j the ring index from the middle, alpha and
-beta fixed by the two end rings (placed on the continuum solution)."""
+r_j = (r_0 sinh(mu (J - 1 - j)) + r_{J-1} sinh(mu j))/sinh(mu (J - 1)), cosh mu = c, through the two end rings
+(placed on the continuum solution): the closed form ring_radius (claims discrete-ring-recurrence and
+discrete-ring-solution)."""
 from __future__ import annotations
 
 import numpy as np
 
-from .._generated.closed_forms import radial_D, radial_radius, rhombus_shear
+from .._generated.closed_forms import radial_D, radial_radius, rhombi_mu, rhombus_shear, ring_mu, ring_radius
 from ..nets import Mesh
 from ..measure import curvature, quad_metric
 from ..nets import ring_net
@@ -31,18 +32,20 @@ PARAMS = {
 }
 
 
+def ring_radii(J, r_first, r_last, mu):
+    """Radii of the J rings of the exact discrete radial solution of (8) through the end rings (closed form
+    ring_radius, claim discrete-ring-solution)."""
+    return np.array([ring_radius(float(j), float(J - 1), r_first, r_last, mu) for j in range(J)])
+
+
 def discrete_exact(p):
     N, J = p["n_around"], p["n_along"]
     h1 = 2 * np.pi / N
     h2 = 2 * p["theta2_max"] / (J - 1)
-    c = 1 + (h2 / h1) ** 2 * (1 - np.cos(h1))
-    mu = np.arccosh(c)
-    s = np.arange(J) - (J - 1) / 2
+    mu = ring_mu((h2 / h1) ** 2, h1)         # q1/q2 = (h2/h1)^2: cosh mu = 1 + (h2/h1)^2 (1 - cos h1)
     r0 = radial_radius(-p["theta2_max"], p["U"], p["W"])
     r1 = radial_radius(p["theta2_max"], p["U"], p["W"])
-    M = np.array([[np.cosh(mu * s[0]), np.sinh(mu * s[0])], [np.cosh(mu * s[-1]), np.sinh(mu * s[-1])]])
-    al, be = np.linalg.solve(M, [r0, r1])
-    return al * np.cosh(mu * s) + be * np.sinh(mu * s), h1, h2
+    return ring_radii(J, r0, r1, mu), h1, h2
 
 
 def build(p):
@@ -83,7 +86,7 @@ def check(setup, result, p):
     Dc = radial_D(p["U"], p["V"], p["W"])
     checks = [
         Check("|x - exact discrete| / size", e_discrete, 1e-8,
-              "exact solution of the discrete equations (r_j = alpha cosh mu s_j + beta sinh mu s_j)"),
+              "exact solution of the discrete equations (closed form ring_radius, claim discrete-ring-solution)"),
         Check("|x - continuum (8)| / size", e_cont, 0.1 * max(d["h1"], d["h2"]) ** 2,
               "radial solution of (8): r = U cosh t2 + W sinh t2, z = V t2 (O(h^2), see the refinement test)"),
         Check("max |a12| / size^2", a12, 1e-8, "(9): a12 = 0 (rings and meridians orthogonal)"),
@@ -135,14 +138,9 @@ def _build_rhombi(p):
         e.append((np.stack([a[ok], idx[kk[ok], jj[ok]]], 1), np.full(int(ok.sum()), fam)))
     edges = np.concatenate([x for x, _ in e])
     family = np.concatenate([f for _, f in e])
-    # exact discrete solution: r_{j+1} + r_{j-1} = 2 r_j / cos h
-    mu = np.arccosh(1.0 / np.cos(h))
-    s = np.arange(J) - (J - 1) / 2
+    # exact discrete solution: r_{j+1} + r_{j-1} = 2 r_j / cos h (claim discrete-ring-recurrence)
     tm = (J - 1) / 2 * h
-    r0, r1 = radial_radius(-tm, p["U"], p["W"]), radial_radius(tm, p["U"], p["W"])
-    M = np.array([[np.cosh(mu * s[0]), np.sinh(mu * s[0])], [np.cosh(mu * s[-1]), np.sinh(mu * s[-1])]])
-    al, be = np.linalg.solve(M, [r0, r1])
-    R = al * np.cosh(mu * s) + be * np.sinh(mu * s)
+    R = ring_radii(J, radial_radius(-tm, p["U"], p["W"]), radial_radius(tm, p["U"], p["W"]), rhombi_mu(h))
     exact = np.stack([R[j] * np.cos(t1), R[j] * np.sin(t1), p["V"] * t2], 1)
     rc = np.array([radial_radius(t, p["U"], p["W"]) for t in t2])
     continuum = np.stack([rc * np.cos(t1), rc * np.sin(t1), p["V"] * t2], 1)
