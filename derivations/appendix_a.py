@@ -5,8 +5,9 @@ from __future__ import annotations
 import sympy as sp
 
 from . import generic
-from .claims import Evidence, claim, erratum, identity
+from .claims import Evidence, erratum, identity
 from .conventions import LEVI, THETA, fun, sym_matrix, th1, th2, vec_symbols
+from .registry import claim
 from .surface import Surface
 
 SEC = "Appendix A"

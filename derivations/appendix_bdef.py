@@ -9,8 +9,9 @@ from __future__ import annotations
 import sympy as sp
 
 from . import generic
-from .claims import claim, erratum, identity
+from .claims import erratum, identity
 from .conventions import LEVI, THETA, fun, sym_matrix, th1, th2
+from .registry import claim
 from .surface import Surface
 
 R2 = range(2)

@@ -9,44 +9,14 @@ from __future__ import annotations
 import sympy as sp
 
 from . import generic
-from .claims import Evidence, claim, erratum, identity
+from .claims import Evidence, erratum, identity
 from .conventions import LEVI, THETA, fun, sym_matrix, th1, th2
+from .registry import claim
+from .strain import (a11, a12, a21, a22, A11, A12, A22, A4, Am, det_a, det_A, a_inv, eps_up_pair, O, cA, cB, gam,
+                     cX, cY, phi, phiA, phiB, W_METRIC, sym, d4, stress_C8, product_P)
 
 SEC = "Appendix C"
 R2 = range(2)
-
-a11, a12, a21, a22 = sp.symbols("a11 a12 a21 a22", real=True)
-A11, A12, A22 = sp.symbols("A11 A12 A22", real=True)
-A4 = sp.Matrix([[a11, a12], [a21, a22]])      # current metric, four independent components
-Am = sp.Matrix([[A11, A12], [A12, A22]])      # reference metric
-SYM = {a21: a12}
-det_a = a11 * a22 - a12 * a21
-det_A = Am.det()
-a_inv = A4.adjugate() / det_a
-eps_up_pair = lambda al, l, be, m: LEVI[al, l] * LEVI[be, m] / det_a  # noqa: E731
-#: (C2) O^ab = (a/A) eps^al eps^bm A_lm  -- the inverse of A_ab
-O = sp.Matrix(2, 2, lambda al, be: det_a / det_A * sum(eps_up_pair(al, l, be, m) * Am[l, m] for l in R2 for m in R2))
-#: (C5), (C6)
-cA = sp.sqrt(det_a) / sp.sqrt(det_A)
-cB = sum(det_a / det_A * a_inv[i, j] * Am[i, j] for i in R2 for j in R2) / 2
-gam = (A4 - Am) / 2
-#: invariants of the mixed strain tensor gamma^a_b = a^ag gamma_gb
-gmix = a_inv * gam
-cX = gmix.trace() / 2
-cY = gmix.det()
-#: plain symbols for phi and its partial derivatives at (cal_A, cal_B)
-phi, phiA, phiB = sp.symbols("phi phi_A phi_B", real=True)
-#: a witness metric pair with a != A
-W_METRIC = {a11: 2, a12: sp.Rational(1, 2), a21: sp.Rational(1, 2), a22: 3, A11: 1, A12: 0, A22: 1}
-
-
-def sym(e):
-    return sp.sympify(e).subs(SYM)
-
-
-def d4(expr, al, be):
-    """d expr / d a_{al be} with the four components independent, then symmetrised."""
-    return sym(sp.diff(expr, A4[al, be]))
 
 
 @claim("C1-strain", "(C1)", SEC,
@@ -153,13 +123,6 @@ def _():
     return identity(*res)
 
 
-def stress_C8():
-    """(C7) with the chain rule: 2 phi_A dA/da + 2 phi_B dB/da + phi a^ab, and (C8)."""
-    c7 = sp.Matrix(2, 2, lambda al, be: 2 * phiA * d4(cA, al, be) + 2 * phiB * d4(cB, al, be) + phi * sym(a_inv[al, be]))
-    c8 = sp.Matrix(2, 2, lambda al, be: sym((phi + cA * phiA) * a_inv[al, be] + phiB * O[al, be]))
-    return c7, c8
-
-
 @claim("C8-isotropic-stress", "(C7), (C8)", SEC,
        r"\sigma^{\alpha\beta} = 2\frac{\partial\phi}{\partial a_{\alpha\beta}}+\phi a^{\alpha\beta} = \frac{2}{\sqrt a}\frac{\partial(\sqrt a\phi)}{\partial a_{\alpha\beta}}"
        r" = \frac{\partial(\mathcal{A}\phi)}{\partial\mathcal{A}}a^{\alpha\beta}+\frac{\partial\phi}{\partial\mathcal{B}}\mathcal{O}^{\alpha\beta}",
@@ -180,13 +143,6 @@ def _():
     _, c8 = stress_C8()
     M = sum(c8[i, j] * sym(A4[i, j]) for i in R2 for j in R2) / 2
     return identity(M - (phi + sym(cA) * phiA + sym(cB) * phiB))
-
-
-def product_P(sig, a_cov):
-    """P = (1/2) eps_ab eps_lm sigma^al sigma^bm = det(sigma^ab) det(a_ab)."""
-    el = LEVI * sp.sqrt(a_cov.det())
-    return sum(el[al, be] * el[l, m] * sig[al, l] * sig[be, m]
-               for al in R2 for be in R2 for l in R2 for m in R2) / 2
 
 
 @claim("C9-product-stress", "(C9), (C10)", SEC,

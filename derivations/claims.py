@@ -1,8 +1,10 @@
-"""The Claim type, the registry, and the ways a claim is checked.
+"""The Claim type, its verdicts and methods, and the evidence builders (the ways a claim is checked).
 
 Every checkable statement of the paper is a :class:`Claim`: an id, the paper
 reference (equation label), the statement, its assumptions, the method, the verdict
-it is expected to reach, and a check function returning :class:`Evidence`.
+it is expected to reach, and a check function returning :class:`Evidence`.  Claims are
+registered by :func:`derivations.registry.claim` and run by :mod:`derivations.runner`;
+this module imports neither, so importing it registers nothing.
 
 Methods, strongest first
     ``symbolic``      the residual is reduced to zero by rational normalisation
@@ -21,23 +23,48 @@ Verdicts
 """
 from __future__ import annotations
 
-import time
 from dataclasses import asdict, dataclass, field
+from enum import Enum
 from typing import Callable, Mapping
 
 import mpmath
 
 from . import prove
 
-VERDICTS = ("holds", "erratum", "fails")
-METHODS = ("symbolic", "exact-sample", "numeric")
+
+class _StrEnum(str, Enum):
+    """An enum whose members are their strings (in f-strings, JSON and comparisons), on Python 3.10 too."""
+    __str__ = str.__str__
+    __format__ = str.__format__
+
+
+class Verdict(_StrEnum):
+    HOLDS = "holds"
+    ERRATUM = "erratum"
+    FAILS = "fails"
+    UNPROVEN = "unproven"
+
+
+class Method(_StrEnum):
+    SYMBOLIC = "symbolic"
+    EXACT_SAMPLE = "exact-sample"
+    NUMERIC = "numeric"
+
+
+#: the verdicts a claim may be expected to reach (unproven never is)
+VERDICTS = (Verdict.HOLDS, Verdict.ERRATUM, Verdict.FAILS)
+METHODS = tuple(Method)
 
 
 @dataclass
 class Evidence:
-    verdict: str
-    method: str
+    verdict: Verdict
+    method: Method
     detail: str = ""
+
+    def __post_init__(self):
+        self.verdict = Verdict(self.verdict)
+        self.method = Method(self.method)
 
 
 @dataclass
@@ -55,10 +82,11 @@ class Claim:
     why_method: str | None = None
 
     def __post_init__(self):
-        if self.method not in METHODS:
+        if self.method not in [m.value for m in METHODS]:
             raise ValueError(f"claim {self.id}: unknown method {self.method!r}")
-        if self.expected not in VERDICTS:
+        if self.expected not in [v.value for v in VERDICTS]:
             raise ValueError(f"claim {self.id}: unknown expected verdict {self.expected!r}")
+        self.method, self.expected = Method(self.method), Verdict(self.expected)
         if self.expected == "erratum" and not (self.printed and self.corrected):
             raise ValueError(f"claim {self.id}: an erratum records the printed and corrected forms")
         if self.method != "symbolic" and not self.why_method:
@@ -66,7 +94,7 @@ class Claim:
 
 
 @dataclass
-class Result:
+class ClaimResult:
     id: str
     paper_ref: str
     section: str
@@ -86,23 +114,9 @@ class Result:
         return self.verdict == self.expected
 
     def to_dict(self) -> dict:
-        d = asdict(self)
+        d = {k: (v.value if isinstance(v, Enum) else v) for k, v in asdict(self).items()}
         d["ok"] = self.ok
         return d
-
-
-REGISTRY: dict[str, Claim] = {}
-
-
-def claim(id: str, paper_ref: str, section: str, statement: str, **meta):
-    """Decorator: register the decorated zero-argument check function as a claim."""
-    def deco(fn):
-        if id in REGISTRY:
-            raise ValueError(f"duplicate claim id {id}")
-        REGISTRY[id] = Claim(id=id, paper_ref=paper_ref, section=section, statement=statement,
-                             check=fn, **meta)
-        return fn
-    return deco
 
 
 # ---------------------------------------------------------------------- evidence builders
@@ -179,33 +193,3 @@ def numeric(residuals, scale=1, tol_digits: int = 40, note: str = "") -> Evidenc
         return Evidence("holds", "numeric",
                         f"max |residual| = {mpmath.nstr(worst, 3)} <= {mpmath.nstr(tol, 3)} at 50 digits. {note}".strip())
     return Evidence("fails", "numeric", f"max |residual| = {mpmath.nstr(worst, 5)}; {note}")
-
-
-# ---------------------------------------------------------------------- running
-def load_all() -> dict[str, Claim]:
-    """Import every claim module (registration happens at import)."""
-    from . import modules  # noqa: F401  (imports the paper's parts in order)
-    return REGISTRY
-
-
-def run_claim(c: Claim) -> Result:
-    t0 = time.perf_counter()
-    try:
-        with mpmath.workdps(prove.DPS):
-            ev = c.check()
-    except Exception as exc:  # a crashing check is a defect, reported as such
-        ev = Evidence("unproven", c.method, f"check raised {type(exc).__name__}: {exc}")
-    dt = time.perf_counter() - t0
-    detail = ev.detail
-    if ev.method != c.method and ev.verdict != "unproven":
-        detail = f"[method mismatch: declared {c.method}, check used {ev.method}] " + detail
-        ev.verdict = "unproven"
-    return Result(id=c.id, paper_ref=c.paper_ref, section=c.section, statement=c.statement,
-                  assumptions=c.assumptions, method=c.method, verdict=ev.verdict, expected=c.expected,
-                  printed=c.printed, corrected=c.corrected, detail=detail, seconds=dt,
-                  why_method=c.why_method)
-
-
-def run_all(select: Callable[[Claim], bool] | None = None) -> list[Result]:
-    claims = load_all()
-    return [run_claim(c) for c in claims.values() if select is None or select(c)]

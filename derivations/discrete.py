@@ -13,8 +13,9 @@ import random
 import mpmath
 import sympy as sp
 
-from .claims import claim, identity, numeric
+from .claims import identity, numeric
 from .conventions import vec_symbols as vec
+from .registry import claim
 
 SEC = "Numerical strategy (discrete forms)"
 R2 = range(2)

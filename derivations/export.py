@@ -63,17 +63,17 @@ class _Printer(PythonCodePrinter):
 
 def closed_forms() -> list[ClosedForm]:
     """The registry of exported closed forms (built from the derivation modules)."""
-    from . import appendix_c, linear_weingarten as lw, springs
+    from . import linear_weingarten as lw, springs, strain
     from .conventions import LEVI, S, T, U, V, W, kI, kII, p, th1, th2
 
     a11, a12, a22 = sp.symbols("a11 a12 a22", real=True)
-    A11, A12, A22 = appendix_c.A11, appendix_c.A12, appendix_c.A22
+    A11, A12, A22 = strain.A11, strain.A12, strain.A22
     k = springs.k
     forms = []
 
     # ---- zero-length springs (6) + isotropic stress (12): sigma^ab = T a^ab + k cal_A eps eps A
-    sig = [springs.c8_stress(springs.zls_phi)[i, j].subs({appendix_c.a12: a12, appendix_c.a11: a11,
-                                                           appendix_c.a22: a22}) for i, j in ((0, 0), (0, 1), (1, 1))]
+    sig = [springs.c8_stress(springs.zls_phi)[i, j].subs({strain.a12: a12, strain.a11: a11,
+                                                           strain.a22: a22}) for i, j in ((0, 0), (0, 1), (1, 1))]
     forms.append(ClosedForm(
         "zls_stress", [a11, a12, a22, A11, A12, A22, k, T], sig,
         "Contravariant membrane stress (sigma^11, sigma^12, sigma^22) in N/m of a zero-length-spring membrane "
@@ -217,7 +217,8 @@ def expressions_hash(forms) -> str:
 
 def render(forms=None) -> str:
     forms = forms if forms is not None else closed_forms()
-    modules = "derivations.springs, derivations.appendix_c, derivations.linear_weingarten, derivations.discrete"
+    modules = ("derivations.strain, derivations.springs, derivations.linear_weingarten, derivations.membrane, "
+               "derivations.discrete")
     head = [
         '"""Closed forms of the paper, generated from the sympy derivations. DO NOT EDIT.',
         "",

@@ -8,8 +8,9 @@ from __future__ import annotations
 import sympy as sp
 
 from . import generic
-from .claims import claim, counterexample, erratum, identity
+from .claims import counterexample, erratum, identity
 from .conventions import L, S, T, fun, kI, kII, p, th1, th2
+from .registry import claim
 
 SEC = "Linear Weingarten surface"
 

@@ -6,10 +6,11 @@ from __future__ import annotations
 import sympy as sp
 
 from . import generic
-from .appendix_c import (A4, A11, A12, A22, Am, O, SYM, W_METRIC, a_inv, cA, cB, d4, det_A, det_a,
-                         product_P, sym)
-from .claims import Evidence, claim, erratum, identity
+from .claims import Evidence, erratum, identity
 from .conventions import LEVI, THETA, U, V, W, fun, sym_matrix, th1, th2
+from .registry import claim
+from .strain import (A4, A11, A12, A22, Am, O, SYM, W_METRIC, a_inv, cA, cB, d4, det_A, det_a, product_P,
+                     sym)
 from .surface import Surface
 
 SEC = "Zero-length spring surfaces"

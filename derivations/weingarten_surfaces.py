@@ -4,8 +4,9 @@ from __future__ import annotations
 import sympy as sp
 
 from . import generic
-from .claims import claim, identity
+from .claims import identity
 from .conventions import fun, th1, th2
+from .registry import claim
 from .surface import Surface
 
 SEC = "Weingarten surfaces"

@@ -1,7 +1,8 @@
 """Every claim of the paper is a test item: ``pytest -k codazzi`` runs the Codazzi claims."""
 import pytest
 
-from derivations.claims import VERDICTS, load_all, run_claim
+from derivations.claims import VERDICTS
+from derivations.runner import load_all, run_claim
 
 CLAIMS = load_all()
 

@@ -2,7 +2,8 @@
 import sympy as sp
 
 from derivations import prove
-from derivations.claims import Claim, erratum, identity, run_claim
+from derivations.claims import Claim, erratum, identity
+from derivations.runner import run_claim
 from derivations.conventions import th1, th2
 
 x, y = sp.symbols("x y", real=True)

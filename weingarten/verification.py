@@ -17,7 +17,7 @@ REPORTS = Path("reports")
 
 def run(pattern: str | None = None, progress=None) -> list[dict]:
     """Run every claim (or those whose id or reference contains ``pattern``); list of result dicts."""
-    from derivations.claims import load_all, run_claim
+    from derivations.runner import load_all, run_claim
     claims = load_all()
     out = []
     for c in claims.values():

@@ -1,0 +1,46 @@
+"""Running the claims: the paper's parts in their order, loading them (registration is on import) and running
+each claim into a :class:`~derivations.claims.ClaimResult`."""
+from __future__ import annotations
+
+import importlib
+import time
+from typing import Callable
+
+import mpmath
+
+from . import prove
+from .claims import Claim, ClaimResult, Evidence, Verdict
+from .registry import REGISTRY
+
+#: the parts of the paper, in its order (each a module of claims)
+PARTS = ("appendix_a", "weingarten_surfaces", "linear_weingarten", "membrane", "appendix_c", "springs",
+         "appendix_bdef", "discrete")
+
+
+def load_all() -> dict[str, Claim]:
+    """Import every part (its claims register themselves) and return the registry, in the paper's order."""
+    for part in PARTS:
+        importlib.import_module(f"{__package__}.{part}")
+    return REGISTRY
+
+
+def run_claim(c: Claim) -> ClaimResult:
+    t0 = time.perf_counter()
+    try:
+        with mpmath.workdps(prove.DPS):
+            ev = c.check()
+    except Exception as exc:  # a crashing check is a defect, reported as such
+        ev = Evidence(Verdict.UNPROVEN, c.method, f"check raised {type(exc).__name__}: {exc}")
+    dt = time.perf_counter() - t0
+    detail = ev.detail
+    if ev.method != c.method and ev.verdict != Verdict.UNPROVEN:
+        detail = f"[method mismatch: declared {c.method}, check used {ev.method}] " + detail
+        ev.verdict = Verdict.UNPROVEN
+    return ClaimResult(id=c.id, paper_ref=c.paper_ref, section=c.section, statement=c.statement,
+                       assumptions=c.assumptions, method=c.method, verdict=ev.verdict, expected=c.expected,
+                       printed=c.printed, corrected=c.corrected, detail=detail, seconds=dt, why_method=c.why_method)
+
+
+def run_all(select: Callable[[Claim], bool] | None = None) -> list[ClaimResult]:
+    claims = load_all()
+    return [run_claim(c) for c in claims.values() if select is None or select(c)]
