@@ -51,12 +51,12 @@ def test_failed_runs_are_recorded_not_dropped(built):
     _, data = built
     beyond = [r for r in data["stability"] if r["case"] == "compression-beyond-limit"]
     assert len(beyond) == 1 and not beyond[0]["ok"] and "diverged" in beyond[0]["reason"]
-    bad = sweeps.refinement_point("catenoid", "n_around", 2, 0, "h")       # too coarse: a recorded failure
+    bad = sweeps.refinement_point("catenoid", 2)                          # too coarse: a recorded failure
     assert not bad["ok"] and "n_around" in bad["reason"]
 
 
 def test_sweeps_run_through_any_executor():
-    tasks = [("stability_point", {"case": "scale-1e-6"}), ("stability_point", {"case": "scale-1e6"})]
+    tasks = [(sweeps.stability_point, {"case": "scale-1e-6"}), (sweeps.stability_point, {"case": "scale-1e6"})]
     with ThreadPoolExecutor(2) as ex:
         recs = sweeps.run_tasks(tasks, executor=ex, progress=False)
     assert [r["case"] for r in recs] == ["scale-1e-6", "scale-1e6"] and all(r["ok"] for r in recs)
@@ -94,7 +94,8 @@ def test_sweeps_run_on_a_dask_local_cluster():
     distributed = pytest.importorskip("distributed", reason="dask.distributed is not installed (the test extra has it)")
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
             distributed.Client(cluster) as client:
-        recs = sweeps.run_tasks([("stability_point", {"case": "scale-1e6"}), ("stability_point", {"case": "q-contrast-1e0"})],
+        recs = sweeps.run_tasks([(sweeps.stability_point, {"case": "scale-1e6"}),
+                                 (sweeps.stability_point, {"case": "q-contrast-1e0"})],
                                 executor=client.get_executor(), progress=False)
     assert [r["case"] for r in recs] == ["scale-1e6", "q-contrast-1e0"] and all(r["ok"] for r in recs), recs
 

@@ -118,3 +118,37 @@ def accuracy(dps: int = 50) -> list[dict]:
                                 "mpmath": float(r), "error": float(err), "condition": float(cond),
                                 "error_over_cond_eps": float(err / (cond * EPS)) if cond not in (0, mp.inf) else None})
     return out
+
+
+def printed_arrangements() -> list[dict]:
+    """The two printed arrangements that lose more than their conditioning, against the generated ones at the
+    points that show the loss (mpmath at 50 digits as the reference): a_22 of (3) at inputs x 1e6, and r of (8),
+    U cosh t + W sinh t, at W = -U, t = 30 (r = U e^-30: the printed sum cancels to its last digit)."""
+    from . import closed_forms as cf
+    out = []
+    kI, T, S, p, L = 1.2e6, 0.9e6, 1.7e6, 1.1e6, 1.4e6
+    kII = -(T * kI + p) / (2 * S * kI + T)
+    printed = L / ((2 * S * kII + T) * (kI - kII))
+    with mp.workdps(50):
+        K, Tm, Sm, Pm, Lm = (mp.mpf(v) for v in (kI, T, S, p, L))
+        ref = Lm * (2 * Sm * K + Tm) ** 2 / ((Tm ** 2 - 2 * Sm * Pm) * (2 * Sm * K ** 2 + 2 * Tm * K + Pm))
+        e_p = float(abs(printed - ref) / abs(ref))
+        e_g = float(abs(cf.lw_a22(kI, T, S, p, L) - ref) / abs(ref))
+
+        def a22(*v):
+            K, Tm, Sm, Pm, Lm = v
+            return Lm * (2 * Sm * K + Tm) ** 2 / ((Tm ** 2 - 2 * Sm * Pm) * (2 * Sm * K ** 2 + 2 * Tm * K + Pm))
+        xs = [mp.mpf(v) for v in (kI, T, S, p, L)]
+        cond = float(mp.fsum(abs(x * mp.diff(lambda t, i=i: a22(*(xs[:i] + [t] + xs[i + 1:])), x))
+                             for i, x in enumerate(xs)) / abs(ref))
+    out.append({"form": "lw_a22", "printed": "a_22 of (3)", "point": "inputs x 1e6", "printed_error": e_p,
+                "generated_error": e_g, "condition": cond, "printed_over_cond_eps": e_p / (cond * EPS),
+                "claim": "LW-a11-a22-stable"})
+    U, W, t = 1.0, -1.0, 30.0
+    with mp.workdps(50):
+        ref = mp.mpf(U) * mp.cosh(t) + mp.mpf(W) * mp.sinh(t)
+        e_p = float(abs(U * np.cosh(t) + W * np.sinh(t) - ref) / abs(ref))
+        e_g = float(abs(cf.radial_radius(t, U, W) - ref) / abs(ref))
+    out.append({"form": "radial_radius", "printed": "r of (8)", "point": "W = -U, theta2 = 30 (exact inputs)",
+                "printed_error": e_p, "generated_error": e_g, "claim": "unloaded-radial-stable-form"})
+    return out

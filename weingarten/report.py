@@ -56,11 +56,10 @@ def build(outdir="reports", quick: bool = True, executor=None, progress=None, re
     data["claims"] = summ
 
     from . import scenes
-    tasks = [("scene_point", {"scene": s, "picture_dir": str(figdir)}) for s in scenes.names()]
-    for sc, param, vq, vf, check, how, theory in sweeps.REFINEMENTS:
-        for v in (vq if quick else vf):
-            tasks.append(("refinement_point", {"scene": sc, "param": param, "value": v, "check": check, "how": how,
-                                               "memory": not quick}))
+    tasks = [(sweeps.scene_point, {"scene": s, "picture_dir": str(figdir)}) for s in scenes.names()]
+    for sc, ref in sweeps.refinements():
+        for v in (ref.quick if quick else ref.full):
+            tasks.append((sweeps.refinement_point, {"scene": sc, "value": v, "memory": not quick}))
     from .solvers.peers import available
     have = available()
     data["peers"] = {"installed": have, "missing": [p for p in sweeps.PEER_SOLVERS if p not in have]}
@@ -76,19 +75,20 @@ def build(outdir="reports", quick: bool = True, executor=None, progress=None, re
                 if solver == "compas-dr":
                     tols = tuple(t for t in tols if t >= sweeps.PEER_MIN_TOL)
                 for tol in tols:
-                    tasks.append(("work_precision_point", {"scene": sc, "params": mesh, "solver": solver,
-                                                           "tol": tol or 0.0, "repeats": 1 if quick else 3}))
+                    tasks.append((sweeps.work_precision_point, {"scene": sc, "params": mesh, "solver": solver,
+                                                                "tol": tol or 0.0, "repeats": 1 if quick else 3}))
     for case in sweeps.STABILITY_CASES:
-        tasks.append(("stability_point", {"case": case}))
+        tasks.append((sweeps.stability_point, {"case": case}))
     recs = sweeps.run_tasks(tasks, executor=executor, progress=progress, desc="report")
     kinds = [t[0] for t in tasks]
-    scene_recs = [r for k, r in zip(kinds, recs) if k == "scene_point"]
-    ref_recs = [r for k, r in zip(kinds, recs) if k == "refinement_point"]
-    wp_recs = [r for k, r in zip(kinds, recs) if k == "work_precision_point"]
-    st_recs = [r for k, r in zip(kinds, recs) if k == "stability_point"]
+    scene_recs = [r for k, r in zip(kinds, recs) if k is sweeps.scene_point]
+    ref_recs = [r for k, r in zip(kinds, recs) if k is sweeps.refinement_point]
+    wp_recs = [r for k, r in zip(kinds, recs) if k is sweeps.work_precision_point]
+    st_recs = [r for k, r in zip(kinds, recs) if k is sweeps.stability_point]
 
     studies = []
-    for sc, param, vq, vf, check, how, theory in sweeps.REFINEMENTS:
+    for sc, ref in sweeps.refinements():
+        param, theory = ref.param, ref.theory
         pts = [r for r in ref_recs if r["scene"] == sc]
         good = [p for p in pts if p["ok"] and np.isfinite(p["error"]) and p["error"] > 0]
         order = scenes.observed_order([p["h"] for p in good], [p["error"] for p in good]) if len(good) >= 2 else float("nan")
@@ -112,8 +112,9 @@ def build(outdir="reports", quick: bool = True, executor=None, progress=None, re
     compas_path = bench_dir / "compas_dr.json"
     compas = json.loads(compas_path.read_text())["rows"] if compas_path.exists() else None
 
-    from .numerics import accuracy
+    from .numerics import accuracy, printed_arrangements
     data["numerics"] = accuracy()
+    data["printed_arrangements"] = printed_arrangements()
     data.update(scenes=scene_recs, refinement=studies, work_precision=wp_recs, stability=st_recs,
                 cost_fits=cost["fits"] if cost else None, scene_cost={"png": scene_cost_png, "fits": scene_cost},
                 seconds=time.perf_counter() - t0)
@@ -212,8 +213,12 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
         lv = ", ".join(f"{p['param']}={p['value']}" + ("" if p["ok"] else " (failed)") for p in st["points"])
         out.append(f"| {st['scene']} | {_c(st['measure'])} | {lv} | {_fmt(st['observed'], '.2f')} | "
                    f"{_fmt(st['theory'], '.0f') if st['theory'] else 'see note'} |")
-    out += ["", "asymptotic-minimal: the cable frame's fixed corners limit the order (0.4-0.9 measured); the "
-            "exact Enneper frame of the same scene converges at 2 (tests/test_scenes.py).", ""]
+    for st in studies:
+        if not st["theory"]:
+            out += ["", f"{st['scene']}: no theoretical order (the cable frame's fixed corners limit it: "
+                        f"{_fmt(st['observed'], '.2f')} measured here); the exact Enneper frame of the same scene "
+                        "converges at 2 (tests/test_scenes.py)."]
+    out.append("")
     # 5 stability
     out += ["## 5. Numerical stability on stiff and extreme cases", "",
             "| case | parameters | converged | iterations | s | error vs reference | worst node | reason |",
@@ -227,9 +232,13 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
             "scaled by 1e-6 and 1e6, and near its singular or cancelling regime; cond is the condition number "
             "sum |x_i df/dx_i| / |f| of the function itself, so an error up to about cond x 1.1e-16 is the inputs' own "
             "sensitivity. Rows with an error above 1e-12 are listed (all points: report-data.json). Where a printed "
-            "arrangement lost more than its conditioning (a_22 of (3): 1.5e-10 at inputs x 1e6, 2e5 x cond x eps; "
-            "r of (8) at W = -U: every digit), the derivations give a rearrangement proven equal "
-            "(LW-a11-a22-stable, unloaded-radial-stable-form) and the generated code uses it.", "",
+            "arrangement lost more than its conditioning ("
+            + "; ".join(f"{a['printed']}: {_fmt(a['printed_error'])} at {a['point']}"
+                        + (f", {_fmt(a['printed_over_cond_eps'])} x cond x eps" if "printed_over_cond_eps" in a else "")
+                        + f"; generated {_fmt(a['generated_error'])}" for a in data.get("printed_arrangements", []))
+            + "), the derivations give a rearrangement proven equal "
+            f"({', '.join(a['claim'] for a in data.get('printed_arrangements', []))}) and the generated code uses it.",
+            "",
             "| closed form | point | output | error | cond | error / (cond eps) | note |", "|---|---|---|---|---|---|---|"]
     acc = data.get("numerics", [])
     for r in acc:

@@ -1,6 +1,6 @@
 """Sweeps behind the reports: scenes, refinement studies and work-precision points, as data.
 
-Every sweep is a list of tasks (a function name in this module and its keyword arguments) run through a
+Every sweep is a list of tasks (a function of this module and its keyword arguments) run through a
 ``concurrent.futures.Executor``: a process pool on this machine's cores by default, or any executor the
 caller passes (a dask.distributed client's ``get_executor()`` for sweeps that outgrow one machine).  A task
 never raises: a failed or diverged run comes back as a record with ``ok = False`` and its reason, so the
@@ -17,64 +17,46 @@ from concurrent.futures import Executor, ProcessPoolExecutor
 import numpy as np
 
 # ------------------------------------------------------------------ the refinement studies (section 4)
-#: (scene, parameter, values (quick), values (full), check index giving the error, parameter -> h, theory order)
-REFINEMENTS = [
-    ("catenoid", "n_around", (24, 48), (24, 48, 96), "continuum", "h", 2.0),
-    ("rhombi", "n_around", (48, 96), (48, 96, 192), 1, "h", 2.0),
-    ("soap-weight", "rings", (4, 8), (4, 8, 16), 0, "rings", 2.0),
-    ("weingarten-sphere", "subdivisions", (1, 2), (1, 2), 1, "subdivisions", 2.0),
-    ("weingarten-patch", "rings", (4, 8), (4, 8, 16), 0, "h", 2.0),
-    ("tchebychev-diagonals", "n", (21, 41), (21, 41, 81), 5, "h", 2.0),
-    ("asymptotic-minimal", "n", (21, 41), (21, 41, 81), 0, "h", None),
-]
+def refinements() -> list:
+    """(scene name, Refinement) of every scene that declares a refinement study, in the registry's order."""
+    from . import scenes
+    return [(name, scenes.get(name).refinement) for name in scenes.names() if scenes.get(name).refinement]
 
 
-def _h(run, how):
-    d, p = run.setup.data, run.params
-    if how == "h":
-        if "h" in d:
-            return float(d["h"])
-        if "built" in d:
-            return float(next(iter(d["built"].values()))[1]["h"])
-        return float(max(d["h1"], d["h2"]))
-    if how == "rings":
-        return 1.0 / p["rings"]
-    if how == "subdivisions":
-        return 2.0 ** -p["subdivisions"]
-    raise ValueError(how)
-
-
-def refinement_point(scene: str, param: str, value, check, how, memory: bool = False) -> dict:
-    """One level of a refinement study: the scene's error measure, its mesh size h, its nodes and the time
-    of its relaxation (section 6's cost growth); with ``memory``, a second, untimed run under tracemalloc
-    gives the peak of the numpy allocations of build + relax (MB)."""
+def refinement_point(scene: str, value, memory: bool = False) -> dict:
+    """One level of a scene's refinement study (``Scene.refinement``): the error measured by the check it names,
+    the scene's mesh size h, its nodes and the time of its relaxation (section 6's cost growth); with ``memory``,
+    a second, untimed run under tracemalloc gives the peak of the numpy allocations of build + relax (MB)."""
     from . import scenes
     t0 = time.perf_counter()
+    param = None
     try:
-        extra = {"n_along": value // 3 + 1} if scene in ("catenoid", "rhombi") else {}
-        run = scenes.run(scene, **{param: value}, **extra)
+        sc = scenes.get(scene)
+        ref = sc.refinement
+        if ref is None:
+            raise ValueError(f"scene {scene!r} has no refinement study")
+        param = ref.param
+        overrides = ref.params(value)
+        run = scenes.run(scene, **overrides)
         seconds = time.perf_counter() - t0            # the scene alone, not the memory run below
         peak = None
         if memory and run.setup.net is not None:
             import tracemalloc
             tracemalloc.start()
             base = tracemalloc.get_traced_memory()[0]
-            sc = scenes.get(scene)
-            setup = sc.build(sc.resolve({param: value, **extra}))
+            setup = sc.build(sc.resolve(overrides))
             from .solvers.relax import relax
             relax(setup.net, **{**sc.relax_options, **setup.data.get("relax_options", {})})
             peak = (tracemalloc.get_traced_memory()[1] - base) / 2 ** 20
             tracemalloc.stop()
-        if check == "continuum":
-            X = run.result.nodes
-            err = float(np.abs(X - run.setup.data["continuum"]).max() / np.abs(run.setup.data["continuum"]).max())
-            name = "|x - continuum (8)| / size"
-        else:
-            err, name = float(run.checks[check].value), run.checks[check].name
+        named = [c for c in run.checks if c.name == ref.check]
+        if len(named) != 1:
+            raise ValueError(f"scene {scene!r} has {len(named)} checks named {ref.check!r}")
+        err = float(named[0].value)
         ok = run.result is None or run.result.converged
         r = run.result
-        return {"scene": scene, "param": param, "value": value, "h": _h(run, how), "error": err, "measure": name,
-                "ok": bool(ok), "reason": "" if ok else r.reason, "seconds": seconds,
+        return {"scene": scene, "param": param, "value": value, "h": float(ref.mesh_size(run)), "error": err,
+                "measure": ref.check, "ok": bool(ok), "reason": "" if ok else r.reason, "seconds": seconds,
                 "nodes": int(run.nodes.shape[0]), "relax_seconds": None if r is None else float(r.seconds),
                 "iterations": None if r is None else int(r.iterations), "peak_mb": peak}
     except Exception as exc:          # recorded, not dropped
@@ -124,7 +106,7 @@ def work_precision_point(scene: str, params: dict, solver: str, tol: float, repe
     form (when the scene has one).  solver: 'dr-kinetic', 'dr-viscous', 'newton', 'direct', and the peers
     'compas-dr', 'compas-fd' (weingarten.peers; springs-only scenes, when the bench extra is installed)."""
     from . import scenes
-    from .solvers.direct import solve_linear
+    from .solvers.direct import is_linear, solve_linear
     from .solvers.newton import newton
     from .solvers.relax import relax
     rec = {"scene": scene, "params": params, "solver": solver, "tol": tol, "ok": False, "reason": ""}
@@ -136,8 +118,7 @@ def work_precision_point(scene: str, params: dict, solver: str, tol: float, repe
         d = setup.data
         if "exact" in d:
             exact = d["exact"]
-        elif solver == "direct" or (set(net.features) <= {"springs", "loads", "slide"}
-                                    and not np.any(net.slide_kind != 0)):
+        elif solver == "direct" or is_linear(net):
             exact = solve_linear(net)[0]
         else:
             exact = newton(net, tol=1e-14).nodes
@@ -208,13 +189,13 @@ def default_executor(workers: int | None = None) -> Executor:
 
 
 def run_tasks(tasks, executor: Executor | None = None, progress: bool | None = None, desc: str = "sweep"):
-    """Run [(function name, kwargs), ...] through the executor; results in task order.  A progress bar
-    (tqdm) on a terminal."""
+    """Run [(function, kwargs), ...] through the executor (functions of this module: they pickle by reference);
+    results in task order.  A progress bar (tqdm) on a terminal."""
     import sys
     own = executor is None
     ex = executor or default_executor()
     try:
-        futs = [ex.submit(_call, name, kw) for name, kw in tasks]
+        futs = [ex.submit(_call, fn, kw) for fn, kw in tasks]
         show = sys.stderr.isatty() if progress is None else progress
         if show:
             from tqdm import tqdm
@@ -227,100 +208,136 @@ def run_tasks(tasks, executor: Executor | None = None, progress: bool | None = N
             ex.shutdown()
 
 
-def _call(name, kw):
-    return globals()[name](**kw)
+def _call(fn, kw):
+    return fn(**kw)
 
 
 # ------------------------------------------------------------------ stability on stiff and extreme cases (section 5)
-STABILITY_CASES = ("q-contrast-1e0", "q-contrast-1e6", "q-contrast-1e12", "size-contrast-1e4", "scale-1e-6",
-                   "scale-1e6", "near-degenerate-triangles", "compression-near-limit", "compression-beyond-limit",
-                   "T2-2Sp-0.5", "T2-2Sp-0.1", "T2-2Sp-0.01", "umbilic-sphere")
+def _saddle_grid(n=41):
+    from .nets import quad_grid
+    m = quad_grid(n, n)
+    return m, m.spring_net(1.0)
+
+
+def _against_direct(m, net, parameters):
+    """Relax a springs-only grid (its boundary on a saddle, fixed) and hold it to the direct sparse solve."""
+    from .solvers.direct import solve_linear
+    from .solvers.relax import relax
+    b = m.boundary
+    L = float(np.ptp(net.nodes[:, 0]))
+    net.nodes[b, 2] = (net.nodes[b, 0] ** 2 - net.nodes[b, 1] ** 2) / L
+    net.fix(b)
+    return net, relax(net, tol=1e-10, max_iterations=400000), solve_linear(net)[0], "direct", parameters
+
+
+def _q_contrast(decades):
+    def build():
+        m, net = _saddle_grid()
+        if decades:
+            net.q = 10.0 ** np.random.default_rng(0).uniform(0, decades, len(net.q))
+        return _against_direct(m, net, f"q log-uniform over {decades:g} decades, 41 x 41 grid")
+    return build
+
+
+def _scale(s):
+    def build():
+        m, net = _saddle_grid()
+        net.nodes *= s
+        return _against_direct(m, net, f"41 x 41 grid scaled to {s:g} m")
+    return build
+
+
+def _size_contrast():
+    """Node spacing graded geometrically so that the largest cell is 1e4 times the smallest."""
+    from .nets import quad_grid
+    g = np.geomspace(1e-4, 1.0, 21)
+    xs = np.unique(np.round(np.concatenate([-g[::-1], g]), 15))
+    X, Y = np.meshgrid(xs, xs, indexing="ij")
+    n1 = len(xs)
+    m = quad_grid(n1, n1)
+    m.nodes[:, 0], m.nodes[:, 1] = X.ravel(), Y.ravel()
+    net = m.spring_net(1.0)
+    net.nodes[:] = m.nodes
+    return _against_direct(m, net, f"{n1} x {n1} grid graded 1e-4 .. 1 (element-size contrast 1e4)")
+
+
+def _against_newton(net, parameters):
+    from .solvers.newton import newton
+    from .solvers.relax import relax
+    r = relax(net, tol=1e-10, max_iterations=200000)
+    rn = newton(net, tol=1e-12)
+    return net, r, rn.nodes if rn.converged else None, "newton", parameters
+
+
+def _near_degenerate():
+    """The hanging shell with one column of cells squashed to 1e-3 of its width (aspect ratio ~1e3)."""
+    from . import scenes
+    sc = scenes.get("hanging-shell")
+    net = sc.build(sc.resolve({"n": 17, "openings": 0})).net
+    X0 = net.nodes.copy()
+    xs = np.unique(np.round(X0[:, 0], 12))
+    k = len(xs) // 2
+    move = np.isclose(X0[:, 0], xs[k + 1])
+    net.nodes[move, 0] = xs[k] + 1e-3 * (xs[k + 1] - xs[k])
+    return _against_newton(net, "hanging shell 17 x 17 with one column of cells 1e-3 as wide (aspect ratio 1e3)")
+
+
+def _bridge(w):
+    def build():
+        from . import scenes
+        sc = scenes.get("hanging-bridge")
+        net = sc.build(sc.resolve({"w": w, "gamma": 0.0})).net
+        return _against_newton(net, f"hanging bridge, own weight w = {w} N/m^2 (net principal stress -> 0 near 1)")
+    return build
+
+
+def _weingarten_denominator(e):
+    """T^2 - 2Sp = e T^2: the denominator of (3) towards zero; the cap radius R = (T + sqrt(.))/p."""
+    def build():
+        from . import scenes
+        T, S = 1.0, 1.0
+        pp = (1 - e) * T * T / (2 * S)
+        run = scenes.run("weingarten-patch", T=T, S=S, p=pp, a=1.0)
+        return run, "cap", f"weingarten-patch, T^2 - 2Sp = {e:g} T^2 (S = 1 N, p = {pp:.4g}, R = {run.setup.data['R']:.4g} m)", 0
+    return build
+
+
+def _umbilic_sphere():
+    from . import scenes
+    run = scenes.run("weingarten-sphere")
+    return run, "sphere_pressure", "weingarten-sphere: every point umbilic (kappa_I = kappa_II), S = 0.05", 1
+
+
+#: the stiff and extreme cases: name -> builder.  A builder returns (net, result, reference positions or None,
+#: the reference's name, a description) for a relaxation held to a reference, or (scene run, the reference's
+#: name, a description, the index of the check that measures the error) for a scene
+STABILITY = {
+    "q-contrast-1e0": _q_contrast(0), "q-contrast-1e6": _q_contrast(6), "q-contrast-1e12": _q_contrast(12),
+    "size-contrast-1e4": _size_contrast, "scale-1e-6": _scale(1e-6), "scale-1e6": _scale(1e6),
+    "near-degenerate-triangles": _near_degenerate, "compression-near-limit": _bridge(0.9),
+    "compression-beyond-limit": _bridge(1.5), "T2-2Sp-0.5": _weingarten_denominator(0.5),
+    "T2-2Sp-0.1": _weingarten_denominator(0.1), "T2-2Sp-0.01": _weingarten_denominator(0.01),
+    "umbilic-sphere": _umbilic_sphere,
+}
+STABILITY_CASES = tuple(STABILITY)
 
 
 def stability_point(case: str) -> dict:
     """One stiff or extreme case: converged?, iterations, time, error against an independent reference,
-    worst node.  Linear nets are held to the direct sparse solve, nonlinear ones to the Newton reference."""
-    from .solvers.direct import solve_linear
-    from .nets import quad_grid
-    from .solvers.newton import newton
-    from .solvers.relax import relax
+    worst node.  Linear nets are held to the direct sparse solve, nonlinear ones to the Newton reference, the
+    Appendix D scenes to their closed forms."""
     rec = {"case": case, "ok": False, "reason": ""}
     t0 = time.perf_counter()
     try:
-        ref = "direct"
-        if case.startswith("q-contrast") or case.startswith("scale") or case == "size-contrast-1e4":
-            m = quad_grid(41, 41)
-            net = m.spring_net(1.0)
-            if case.startswith("q-contrast"):
-                dec = float(case.split("1e")[1])
-                rng = np.random.default_rng(0)
-                net.q = 10.0 ** rng.uniform(0, dec, len(net.q)) if dec else net.q
-                rec["parameters"] = f"q log-uniform over {dec:g} decades, 41 x 41 grid"
-            elif case.startswith("scale"):
-                s = float(case.split("-", 1)[1])
-                net.nodes *= s
-                rec["parameters"] = f"41 x 41 grid scaled to {s:g} m"
-            else:
-                # node spacing graded geometrically so the largest cell is 1e4 times the smallest
-                g = np.geomspace(1e-4, 1.0, 21)
-                xs = np.concatenate([-g[::-1], g]) / 1.0
-                xs = np.unique(np.round(xs, 15))
-                X, Y = np.meshgrid(xs, xs, indexing="ij")
-                n1 = len(xs)
-                m = quad_grid(n1, n1)
-                m.nodes[:, 0], m.nodes[:, 1] = X.ravel(), Y.ravel()
-                net = m.spring_net(1.0)
-                net.nodes[:] = m.nodes
-                rec["parameters"] = f"{n1} x {n1} grid graded 1e-4 .. 1 (element-size contrast 1e4)"
-            b = m.boundary
-            L = float(np.ptp(net.nodes[:, 0]))
-            net.nodes[b, 2] = (net.nodes[b, 0] ** 2 - net.nodes[b, 1] ** 2) / L
-            net.fix(b)
-            X_ref = solve_linear(net)[0]
-            r = relax(net, tol=1e-10, max_iterations=400000)
-        elif case.startswith("T2-2Sp") or case == "umbilic-sphere":
-            from . import scenes
-            if case.startswith("T2-2Sp"):
-                # T^2 - 2Sp = e T^2: the denominator of (3) towards zero; the cap radius R = (T + sqrt(.))/p
-                e = float(case.split("-")[-1])
-                T, S = 1.0, 1.0
-                pp = (1 - e) * T * T / (2 * S)
-                run = scenes.run("weingarten-patch", T=T, S=S, p=pp, a=1.0)
-                rec["parameters"] = f"weingarten-patch, T^2 - 2Sp = {e:g} T^2 (S = 1 N, p = {pp:.4g}, R = {run.setup.data['R']:.4g} m)"
-                ref = "cap"
-            else:
-                run = scenes.run("weingarten-sphere")
-                rec["parameters"] = "weingarten-sphere: every point umbilic (kappa_I = kappa_II), S = 0.05"
-                ref = "sphere_pressure"
+        out = STABILITY[case]()
+        if len(out) == 4:                 # a scene run and the check that measures its error
+            run, ref, rec["parameters"], check = out
             r = run.result
             rec.update(ok=bool(r.converged and run.ok), iterations=r.iterations, seconds=time.perf_counter() - t0,
                        residual=r.residual, worst_node=r.worst_node, reason=r.reason, reference=ref,
-                       error=float(run.checks[0 if case.startswith("T2-2Sp") else 1].value))
+                       error=float(run.checks[check].value))
             return rec
-        else:
-            from . import scenes
-            ref = "newton"
-            if case == "near-degenerate-triangles":
-                sc = scenes.get("hanging-shell")
-                setup = sc.build(sc.resolve({"n": 17, "openings": 0}))
-                net = setup.net
-                X0 = net.nodes.copy()
-                # squash one column of cells to 1e-3 of its width: triangles of aspect ratio ~1e3
-                xs = np.unique(np.round(X0[:, 0], 12))
-                k = len(xs) // 2
-                w = xs[k + 1] - xs[k]
-                move = np.isclose(X0[:, 0], xs[k + 1])
-                net.nodes[move, 0] = xs[k] + 1e-3 * w
-                rec["parameters"] = "hanging shell 17 x 17 with one column of cells 1e-3 as wide (aspect ratio 1e3)"
-            else:
-                sc = scenes.get("hanging-bridge")
-                w = 0.9 if case == "compression-near-limit" else 1.5
-                setup = sc.build(sc.resolve({"w": w, "gamma": 0.0}))
-                net = setup.net
-                rec["parameters"] = f"hanging bridge, own weight w = {w} N/m^2 (net principal stress -> 0 near 1)"
-            r = relax(net, tol=1e-10, max_iterations=200000)
-            rn = newton(net, tol=1e-12)
-            X_ref = rn.nodes if rn.converged else None
+        net, r, X_ref, ref, rec["parameters"] = out
         size = float(np.ptp(net.nodes, axis=0).max())
         rec.update(ok=bool(r.converged), iterations=r.iterations, seconds=time.perf_counter() - t0,
                    residual=r.residual, worst_node=r.worst_node, reason=r.reason, reference=ref,

@@ -72,6 +72,27 @@ class Setup:
     data: dict = field(default_factory=dict)
 
 
+def _data_h(run) -> float:
+    return float(run.setup.data["h"])
+
+
+@dataclass(frozen=True)
+class Refinement:
+    """A scene's refinement study (the report's section 4): the parameter refined and its values (quick and
+    full), the check whose value is the error, the theoretical order, the scene's other parameters at each
+    level, and the scene's mesh-size rule h(run)."""
+    param: str
+    quick: tuple
+    full: tuple
+    check: str
+    theory: float | None = 2.0
+    level: Callable | None = None            # value -> the scene's parameters at that level ({param: value})
+    mesh_size: Callable = _data_h            # SceneRun -> h
+
+    def params(self, value) -> dict:
+        return self.level(value) if self.level else {self.param: value}
+
+
 @dataclass
 class Scene:
     name: str
@@ -82,6 +103,7 @@ class Scene:
     check: Callable
     relax_options: dict = field(default_factory=dict)
     oracle: str = ""
+    refinement: Refinement | None = None
 
     def resolve(self, overrides=None) -> dict:
         p = {k: v.default for k, v in self.params.items()}

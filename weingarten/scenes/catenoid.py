@@ -19,7 +19,7 @@ from .._generated.closed_forms import radial_D, radial_radius, rhombi_mu, rhombu
 from ..nets import Mesh
 from ..measure import curvature, quad_metric
 from ..nets import ring_net
-from . import Check, Param, Scene, Setup, register
+from . import Check, Param, Refinement, Scene, Setup, register
 
 PARAMS = {
     "U": Param(1.0, "r = U cosh theta2 + W sinh theta2 (m)"),
@@ -107,7 +107,10 @@ def check(setup, result, p):
 OPTS = {"tol": 1e-12}
 register(Scene("catenoid", "radial solution of (8), catenoid (W = 0, U = V)",
                "rings of zero-length springs between two fixed rings relax to the catenoid", PARAMS, build, check,
-               OPTS, oracle="(8), (9), H = 0"))
+               OPTS, oracle="(8), (9), H = 0",
+               refinement=Refinement("n_around", (24, 48), (24, 48, 96), "|x - continuum (8)| / size",
+                                     level=lambda v: {"n_around": v, "n_along": v // 3 + 1},
+                                     mesh_size=lambda run: max(run.setup.data["h1"], run.setup.data["h2"]))))
 register(Scene("cone", "radial solution of (8), cone-like peak (U = 0)",
                "the same rings with U = 0: r = W sinh theta2, the rings shrink to a peak at theta2 = 0",
                {**PARAMS, "U": Param(0.0, PARAMS["U"].doc), "W": Param(1.0, PARAMS["W"].doc),
@@ -206,4 +209,6 @@ register(Scene("rhombi", "Figure 14", "springs along the diagonals of the radial
                    "n_around": Param(48, "lattice columns around (even; nodes on every other lattice point)"),
                    "n_along": Param(17, "lattice rows along; theta2 spacing = the angular spacing 2 pi / n_around"),
                    "q": Param(1.0, "tension coefficient of both spring families (N/m)")},
-               _build_rhombi, _check_rhombi, OPTS, oracle="(10), (11)"))
+               _build_rhombi, _check_rhombi, OPTS, oracle="(10), (11)",
+               refinement=Refinement("n_around", (48, 96), (48, 96, 192), "|x - continuum (8)| / size",
+                                     level=lambda v: {"n_around": v, "n_along": v // 3 + 1})))

@@ -18,7 +18,7 @@ from ..elements.folds import folds_from_triangles
 from ..measure import curvature, vertex_normals
 from ..net import Net, StressLaw
 from ..nets import disk_film, equilateral_disk, icosphere
-from . import Check, Param, Scene, Setup, register
+from . import Check, Param, Refinement, Scene, Setup, register
 
 
 def soap_weight_sag(a, T0, w, rtol=1e-13):
@@ -83,7 +83,9 @@ register(Scene("soap-weight", "soap film under its own weight (T(z) = T0 + integ
                {"rings": Param(8, "rings of the triangulated disk (6 k nodes on ring k)"),
                 "a": Param(1.0, "ring radius (m)"), "T0": Param(1.0, "stress at the ring height z0 = 0 (N/m)"),
                 "w": Param(0.5, "weight per unit area (N/m^2)")},
-               _build_soap, _check_soap, {"tol": 1e-11}, oracle="T = T0 + w z; 2TH = w n.k"))
+               _build_soap, _check_soap, {"tol": 1e-11}, oracle="T = T0 + w z; 2TH = w n.k",
+               refinement=Refinement("rings", (4, 8), (4, 8, 16), "|z_centre - z_c(ODE)| / a",
+                                     mesh_size=lambda run: 1.0 / run.params["rings"])))
 
 
 def _build_sphere(p):
@@ -123,7 +125,9 @@ register(Scene("weingarten-sphere", "Appendix D: 2TH + 2SK + p = 0, closed surfa
                 "R0": Param(1.0, "radius of the sphere of the prescribed volume (m)"),
                 "T": Param(1.0, "isotropic stress (N/m)"), "S": Param(0.05, "fold tension coefficient (N)"),
                 "seed": Param(1, "random start")},
-               _build_sphere, _check_sphere, {"tol": 1e-10}, oracle="2TH + 2SK + p = 0"))
+               _build_sphere, _check_sphere, {"tol": 1e-10}, oracle="2TH + 2SK + p = 0",
+               refinement=Refinement("subdivisions", (1, 2), (1, 2), "|p - (2T/R - 2S/R^2)| / p",
+                                     mesh_size=lambda run: 2.0 ** -run.params["subdivisions"])))
 
 
 def cap_radius(T, S, p):
@@ -181,4 +185,5 @@ register(Scene("weingarten-patch", "Appendix D: 2TH + 2SK + p = 0 on an open pat
                {"rings": Param(8, "grid spacing a / rings"), "a": Param(1.0, "rim radius (m)"),
                 "T": Param(1.0, "isotropic stress (N/m)"), "S": Param(0.1, "fold tension coefficient (N)"),
                 "p": Param(0.8, "pressure (N/m^2)")},
-               _build_patch, _check_patch, {"tol": 1e-11}, oracle="2TH + 2SK + p = 0"))
+               _build_patch, _check_patch, {"tol": 1e-11}, oracle="2TH + 2SK + p = 0",
+               refinement=Refinement("rings", (4, 8), (4, 8, 16), "max | |x - c| - R | / a")))

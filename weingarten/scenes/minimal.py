@@ -22,7 +22,7 @@ import numpy as np
 
 from ..measure import curvature, direction_angle, quad_metric
 from ..nets import quad_grid
-from . import Check, Param, Scene, Setup, register
+from . import Check, Param, Refinement, Scene, Setup, register
 
 PARAMS = {
     "n": Param(21, "grid nodes per side (odd)"),
@@ -153,7 +153,9 @@ def check(setup, result, p):
 
 register(Scene("asymptotic-minimal", "Figure 13", "springs between sliding edge cables: a minimal surface in "
                "asymptotic coordinates", PARAMS, lambda p: build(p, False), check, {"tol": 1e-11},
-               oracle="(9) with D = 0, H = 0"))
+               oracle="(9) with D = 0, H = 0",
+               # no theoretical order: the cable frame's fixed corners limit it (0.4-0.9 measured)
+               refinement=Refinement("n", (21, 41), (21, 41, 81), "max |a12| / a11 (central region)", theory=None)))
 register(Scene("principal-minimal", "Figure 15", "the spring grid rotated by 45 degrees: springs along the principal "
                "curvature directions", PARAMS, lambda p: build(p, True), check, {"tol": 1e-11},
                oracle="(10) with D = 0, H = 0"))

@@ -27,7 +27,7 @@ from scipy.integrate import solve_ivp
 
 from .._generated.closed_forms import lw_a11, lw_a22, lw_diagonal_constant, lw_P
 from ..nets import Mesh
-from . import Check, Param, Scene, Setup, register
+from . import Check, Param, Refinement, Scene, Setup, register
 
 SURFACES = ("cmc", "pseudosphere", "positive-K")
 
@@ -238,4 +238,6 @@ register(Scene("tchebychev-diagonals", "section 'Linear Weingarten surface': (3)
                {"surface": Param("all", "cmc, pseudosphere, positive-K or all"),
                 "n": Param(21, "nodes per side of each net"),
                 "span": Param(1.2, "meridian chord covered (m), radius R = 1")},
-               build, check, {}, oracle="a11 -+ a22 constant (corrected (3)); equal diagonals; kappa, tau"))
+               build, check, {}, oracle="a11 -+ a22 constant (corrected (3)); equal diagonals; kappa, tau",
+               refinement=Refinement("n", (21, 41), (21, 41, 81), "pseudosphere: max |a11 + a22 - closed form| / scale",
+                                     mesh_size=lambda run: float(next(iter(run.setup.data["built"].values()))[1]["h"]))))
