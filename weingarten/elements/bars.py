@@ -12,7 +12,7 @@ import scipy.sparse as sps
 
 from .._numba import jit
 from ._common import add_axial
-from .base import Group, Snippets, axial_jacobian
+from .base import Group, Snippets, axial_jacobian, json_rows
 from .springs import check_pairs
 
 
@@ -164,13 +164,9 @@ class Bars(Group):
 
     @classmethod
     def from_json(cls, d, nodes):
-        bars = d.get("bars", [])
-        if not len(bars):
+        a = json_rows(d, "bars", "[i, j, L0]")
+        if a is None:
             return None
-        try:
-            a = np.asarray(bars, dtype=float).reshape(-1, 3)
-        except (TypeError, ValueError) as exc:
-            raise ValueError("bars: expected [[i, j, L0], ...]") from exc
         kb = d.get("bar_stiffness")
         return cls(len(nodes), bars=a[:, :2], bar_length=a[:, 2], bar_stiffness=np.nan if kb is None else kb)
 

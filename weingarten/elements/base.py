@@ -72,6 +72,19 @@ def per_element(name, value, count, width=0, dtype=np.float64):
     return np.ascontiguousarray(arr)
 
 
+def json_rows(d: dict, key: str, form: str):
+    """The rows of d[key] as a float array (m, width), width from ``form`` ('[i, j, q]'), or None when the key
+    is absent or empty; a ValueError naming the key and the form expected when the rows do not fit it."""
+    rows = d.get(key, [])
+    if not len(rows):
+        return None
+    width = form.count(",") + 1
+    try:
+        return np.asarray(rows, dtype=float).reshape(-1, width)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"{key}: expected [{form}, ...]") from exc
+
+
 def first_bad(mask) -> int:
     """Index of the first True of a boolean mask over elements (rows of a 2-D mask count as one)."""
     m = np.asarray(mask)

@@ -6,7 +6,7 @@ import numpy as np
 
 from .._numba import jit
 from ._common import add_axial
-from .base import Group, Snippets, axial_jacobian
+from .base import Group, Snippets, axial_jacobian, json_rows
 from .springs import check_pairs
 
 
@@ -73,13 +73,9 @@ class Cables(Group):
 
     @classmethod
     def from_json(cls, d, nodes):
-        cab = d.get("cables", [])
-        if not len(cab):
+        a = json_rows(d, "cables", "[i, j, T]")
+        if a is None:
             return None
-        try:
-            a = np.asarray(cab, dtype=float).reshape(-1, 3)
-        except (TypeError, ValueError) as exc:
-            raise ValueError("cables: expected [[i, j, T], ...]") from exc
         return cls(len(nodes), cables=a[:, :2], cable_tension=a[:, 2])
 
     def pack(self):

@@ -12,7 +12,7 @@ import numpy as np
 
 from .._numba import jit
 from ._common import add_axial
-from .base import Group, Snippets, axial_jacobian, first_bad
+from .base import Group, Snippets, axial_jacobian, first_bad, json_rows
 from .springs import check_pairs
 
 
@@ -104,13 +104,9 @@ class ElasticBars(Group):
 
     @classmethod
     def from_json(cls, d, nodes):
-        items = d.get("elastic_bars", [])
-        if not len(items):
+        a = json_rows(d, "elastic_bars", "[i, j, L0, EA]")
+        if a is None:
             return None
-        try:
-            a = np.asarray(items, dtype=float).reshape(-1, 4)
-        except (TypeError, ValueError) as exc:
-            raise ValueError("elastic_bars: expected [[i, j, L0, EA], ...]") from exc
         return cls(len(nodes), elastic_bars=a[:, :2], elastic_length=a[:, 2], elastic_EA=a[:, 3])
 
     def pack(self):

@@ -8,7 +8,7 @@ import numpy as np
 import scipy.sparse as sps
 
 from .._numba import jit
-from .base import Group, Snippets
+from .base import Group, Snippets, json_rows
 
 
 @jit
@@ -130,13 +130,9 @@ class Springs(Group):
 
     @classmethod
     def from_json(cls, d, nodes):
-        sp = d.get("springs", [])
-        if not len(sp):
+        a = json_rows(d, "springs", "[i, j, q]")
+        if a is None:
             return None
-        try:
-            a = np.asarray(sp, dtype=float).reshape(-1, 3)
-        except (TypeError, ValueError) as exc:
-            raise ValueError("springs: expected [[i, j, q], ...]") from exc
         return cls(len(nodes), springs=a[:, :2], q=a[:, 2])
 
     def pack(self):
