@@ -112,3 +112,58 @@ def test_constraints_round_trip_json(tmp_path):
     assert back.volume_target == 3.0 and np.array_equal(back.volume_triangles, F)
     assert np.array_equal(back.slide_nodes, [5]) and np.allclose(back.slide_params, [[0, 0, 0, 1.0, 0, 0]])
     assert np.array_equal(back.cables, [[0, 1]]) and back.cable_tension.tolist() == [0.5]
+
+
+def _square():
+    return np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0.3]], float)
+
+
+def test_slides_given_by_keyword_are_sorted_normalised_and_checked():
+    X = _square()
+    # node 3 on two planes, the entries out of node order and the normals not of unit length
+    # (node 3 on the planes z = 0.3 and x = 1, node 1 on z = 0): y3 = (y0 + y1 + y2)/3 and node 1 under node 3
+    X[3, 2] = 0.3
+    net = wg.Net(nodes=X, springs=[[0, 3], [1, 3], [2, 3]], q=1.0, slide_nodes=[3, 1, 3], slide_kind=[0, 0, 0],
+                 slide_params=[[0, 0, 2, 0.6], [0, 0, 1, 0.0], [2, 0, 0, 2.0]]).fix([0, 2])
+    r = wg.relax(net, tol=1e-12)
+    assert r.converged, r.summary()
+    assert np.allclose(r.nodes[3], [1.0, 0.5, 0.3], atol=1e-10) and np.allclose(r.nodes[1], [1.0, 0.5, 0.0], atol=1e-10)
+    for prm, message in (([np.nan, 0, 1, 0], "non-finite parameters"), ([0, 0, 0, 0], "normal must be a non-zero"),
+                         ([1, 1, 0, 0], "radius > 0")):
+        kind = 1 if message == "radius > 0" else 0
+        bad = wg.Net(nodes=X, springs=[[0, 3]], q=1.0, slide_nodes=[3], slide_kind=[kind], slide_params=[prm]).fix(0)
+        with pytest.raises(ValueError, match=f"slide constraint 0 .*{message}"):
+            bad.validate()
+
+
+def test_bars_set_after_construction_get_the_default_penalty():
+    net = wg.Net(nodes=_square(), springs=[[0, 3], [1, 3], [2, 3]], q=2.0).fix([0, 1, 2])
+    net.bars = [[0, 3]]
+    net.bar_length = 1.2
+    net.validate()
+    assert np.allclose(net.bar_stiffness, 200.0)
+    r = wg.relax(net, tol=1e-12)
+    assert r.converged and abs(np.linalg.norm(r.nodes[3] - r.nodes[0]) - 1.2) < 1e-11
+
+
+def test_volume_fields_given_by_keyword_are_checked():
+    X, F = icosphere(1)
+    for kw, message in ((dict(volume_target=1.0), "no triangles enclose it"),
+                        (dict(volume_triangles=F), "no target volume")):
+        net = wg.Net(nodes=X, triangles=F, triangle_stress=1.0, **kw).fix(0)
+        with pytest.raises(ValueError, match=message):
+            net.validate()
+        assert "volume" in net.to_dict()       # written even so (and refused again when read)
+    held = wg.Net(nodes=X, triangles=F, triangle_stress=1.0).enclose_volume().fix(np.arange(len(X)))
+    with pytest.raises(ValueError, match="every node of the enclosing triangles is held"):
+        held.validate()
+
+
+def test_a_film_of_zero_stress_beside_springs_and_a_volume_relaxes():
+    """Triangles that carry no stress compile no film code, but still enclose the volume: a spring balloon."""
+    X, F = icosphere(1)
+    e = np.unique(np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1), axis=0)
+    net = wg.Net(nodes=X, springs=e, q=1.0, triangles=F).enclose_volume(target=5.0).fix([0, 3, 7])
+    r = wg.relax(net, tol=1e-11)
+    assert r.converged and "triangle-stress" not in r.features and r.pressure > 0, r.summary()
+    assert np.allclose(r.triangle_stress, 0.0) and abs(volume_ref(r.nodes, F) - 5.0) < 1e-9

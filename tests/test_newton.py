@@ -205,3 +205,12 @@ def test_newton_refuses_a_group_it_cannot_handle():
     net.groups["opaque"] = _Opaque(net.n_nodes, opaque=[[0, 1]])
     with pytest.raises(ValueError, match="newton: the element group 'opaque' supplies no reference forces"):
         wg.newton(net)
+
+
+def test_newton_and_relax_share_one_residual_scale_with_oblique_loads():
+    """The largest member force counts a nodal load by its length (per node), in both solvers."""
+    net = cables_net()
+    net.loads[40] = [0.3, -0.4, 0.5]
+    r, rn = wg.relax(net, tol=1e-12), wg.newton(net, tol=1e-12)
+    assert r.converged and rn.converged
+    assert np.isclose(r.reference_force, rn.reference_force, rtol=1e-9)

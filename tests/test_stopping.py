@@ -211,3 +211,16 @@ def test_cli_says_what_broke(tmp_path, make, expected):
     err = p.stderr.strip().splitlines()
     assert p.returncode == 1 and len(err) == 1 and expected in err[0] and "Traceback" not in p.stderr, p.stderr
     assert not out.exists()
+
+
+def test_the_returned_state_is_never_worse_than_the_last():
+    """Around a multiplier update the best-state estimate is approximate (the lengths are measured per chunk):
+    whichever state relax returns, its residual (force and length error together) is at most the last one's."""
+    net, _, _ = chain(40)
+    for cap in (1050, 1200, 1650):
+        r = wg.relax(net, tol=1e-11, max_iterations=cap)
+        last = r.final_nodes if r.final_nodes is not None else r.nodes
+        L = np.linalg.norm(last[net.bars[:, 1]] - last[net.bars[:, 0]], axis=1)
+        assert r.residual <= 1.000001 * max((np.abs(L - net.bar_length) / net.bar_length).max(), r.force_residual), cap
+        L = np.linalg.norm(r.nodes[net.bars[:, 1]] - r.nodes[net.bars[:, 0]], axis=1)
+        assert np.isclose(r.constraint_error, (np.abs(L - net.bar_length) / net.bar_length).max(), rtol=1e-12)

@@ -219,8 +219,9 @@ class Net:
             raise ValueError(f"node {i} has a non-finite coordinate {self.nodes[i].tolist()}")
         for g in self.groups.values():
             g.check_range(n)
+            g.finalise(self)          # defaults that need the rest of the net (fields set after construction)
         for g in self.groups.values():
-            if len(g):
+            if len(g) or g.features():
                 g.validate(self)
         if not np.all(np.isfinite(self.loads)):
             i = int(np.argmax(~np.isfinite(self.loads).all(axis=1)))

@@ -23,6 +23,10 @@ def result_dict(result, net) -> dict:
             "spring_forces": r.spring_forces.tolist(), "spring_lengths": r.spring_lengths.tolist(),
             "triangle_stress": r.triangle_stress.tolist(), "features": list(r.features),
             "pressure": r.pressure, "bar_forces": None if r.bar_forces is None else r.bar_forces.tolist(),
+            "force_residual": r.force_residual, "constraint_error": r.constraint_error,
+            "best_iteration": r.best_iteration,
+            "final_nodes": None if r.final_nodes is None else r.final_nodes.tolist(),
+            "members": {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in r.members.items()},
             "net": net.to_dict()}
 
 

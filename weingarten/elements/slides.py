@@ -237,11 +237,29 @@ class Slides(Group):
     def kind_names(self):
         return [BY_CODE[int(c)].name for c in self.slide_kind]
 
-    def validate(self, net):
+    def canonical(self):
+        """Entries sorted by node (the kernels take a node's entries together) and each row normalised (unit
+        normals and directions); a ValueError naming the entry whose parameters are not a surface."""
         bad = ~np.isin(self.slide_kind, list(BY_CODE))
         if bad.any():
             e = first_bad(bad)
             raise ValueError(f"slide constraint {e} has an unknown kind code {int(self.slide_kind[e])}")
+        order = np.argsort(self.slide_nodes, kind="stable")
+        if np.any(order != np.arange(len(order))):
+            self.slide_nodes, self.slide_kind, self.slide_params = (self.slide_nodes[order], self.slide_kind[order],
+                                                                    self.slide_params[order])
+        for e, (code, prm) in enumerate(zip(self.slide_kind, self.slide_params)):
+            kind = BY_CODE[int(code)]
+            if not np.all(np.isfinite(prm)):
+                raise ValueError(f"slide constraint {e} (node {int(self.slide_nodes[e])}, {kind.name}) has non-finite "
+                                 f"parameters {prm[:len(kind.params)].tolist()}")
+            try:
+                self.slide_params[e, :len(kind.params)] = normalise(kind.name, prm[:len(kind.params)])
+            except ValueError as exc:
+                raise ValueError(f"slide constraint {e} (node {int(self.slide_nodes[e])}): {exc}") from None
+
+    def validate(self, net):
+        self.canonical()
         size = max(np.ptp(net.nodes, axis=0).max(), 1.0)
         both = net.fixed[self.slide_nodes].any(axis=1)
         if both.any():
@@ -302,6 +320,7 @@ class Slides(Group):
         return g
 
     def pack(self):
+        self.canonical()
         return {"kn": self.slide_nodes, "kt": self.slide_kind, "kp": np.ascontiguousarray(self.slide_params.reshape(-1)),
                 "kr": np.zeros(len(self))}
 

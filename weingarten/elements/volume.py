@@ -132,8 +132,17 @@ class Volume(Group):
             raise ValueError(f"volume triangle {int(np.argmax(out.any(axis=1)))} refers to a node out of range")
 
     def validate(self, net):
-        if self.volume_target is not None and not (np.isfinite(self.volume_target) and self.volume_target != 0):
+        if self.volume_target is None:
+            raise ValueError("volume: triangles are given but no target volume (use Net.enclose_volume)")
+        if not (np.isfinite(self.volume_target) and self.volume_target != 0):
             raise ValueError(f"volume: the target volume must be finite and non-zero, got {self.volume_target}")
+        vt = self.volume_triangles
+        if not len(vt):
+            raise ValueError("volume: a target volume is given but no triangles enclose it")
+        g = volume_gradient_ref(net.nodes, vt)
+        if not np.any((g != 0) & ~net.fixed):
+            raise ValueError("volume: every node of the enclosing triangles is held, so nothing can change the volume "
+                             "(the pressure would be undetermined)")
 
     def edges(self):
         return np.zeros((0, 2), np.int64)     # the triangles that enclose it are elements of their own
@@ -149,7 +158,8 @@ class Volume(Group):
         return cls(n_nodes, volume_triangles=tri, volume_target=V)
 
     def to_json(self):
-        return {"volume": {"triangles": self.volume_triangles.tolist(), "target": float(self.volume_target)}}
+        target = None if self.volume_target is None else float(self.volume_target)
+        return {"volume": {"triangles": self.volume_triangles.tolist(), "target": target}}
 
     @classmethod
     def from_json(cls, d, nodes):

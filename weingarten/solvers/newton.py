@@ -136,7 +136,7 @@ def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load
     k = int(sum(sizes))
 
     def fref_of(X, mu):
-        out = float(np.abs(net.loads).max()) if net.loads.size else 0.0
+        out = float(np.linalg.norm(net.loads, axis=1).max()) if net.loads.size else 0.0   # as relax: per node
         for g in net.groups.values():
             if len(g) and g.features():
                 out = max(out, g.max_force_ref(X))

@@ -135,6 +135,7 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
     X_start = net.nodes.copy() if x0 is None else w.x.reshape(-1, 3).copy()
     size0 = _size(w.x)
     mon = Monitor(policy, net.n_nodes, tol, max_iterations, kinetic, size0)
+    constrained = [g for g in groups if g.CONSTRAINT]
     current, best_snap = _Snapshot(w), _Snapshot(w)
     have_best = False
     it, resets = 0, 0
@@ -143,6 +144,7 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
     want_bar = sys.stderr.isatty() if progress is None else bool(progress)
     stop: Stop | None = None
     cerr = max((g.monitor_error(w.x, w.args) for g in monitored), default=0.0)
+    mon.last_cerr = cerr
 
     def replay(snap: _Snapshot, steps: int):
         snap.restore(w)
@@ -173,6 +175,11 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
         H["kinetic_energy"].append(hist_ke[keep].copy())
         H["time"].append(np.full(len(keep), now))
         stop, new_best = mon.update(rec)
+        if stop is not None and stop.kind == "converged" and constrained:
+            # the driver judged the lengths at the state it then stepped back from: every constraint is judged
+            # again where the residual was measured, and the relaxation goes on if one is off by more than tol
+            if max(g.constraint_error(w.x.reshape(-1, 3)) for g in constrained) > tol:
+                stop = None if it + done < max_iterations else Stop("cap", f"iteration cap {max_iterations} reached")
         if new_best:
             current, best_snap = best_snap, current     # keep the best chunk's start (no copy)
             have_best = True
@@ -203,10 +210,46 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
     final = None
     best_it = None
     if not converged and have_best and mon.best.iteration != it:
-        final = w.x.reshape(-1, 3).copy()
+        last = _State(w)
+        last_value = _combined(net, drv, w, groups)
         replay(best_snap, mon.best.steps)
-        best_it = mon.best.iteration
+        if np.isfinite(last_value) and _combined(net, drv, w, groups) > last_value:
+            last.restore(w)             # the best estimate was only approximate: the last state is better
+        else:
+            final, best_it = last.x.reshape(-1, 3), mon.best.iteration
     return _finish(net, drv, w, groups, stop, converged, it, resets, t0, H, best_it, final)
+
+
+class _State:
+    """A copy of the work state (positions, velocities, masses and the groups' mutable arguments)."""
+
+    def __init__(self, w: _Work):
+        self.x, self.v, self.m = w.x.copy(), w.v.copy(), w.m.copy()
+        self.state = {a: w.args[a].copy() for a in w.state}
+
+    def restore(self, w: _Work):
+        w.x[:], w.v[:], w.m[:] = self.x, self.v, self.m
+        for a, buf in self.state.items():
+            w.args[a][:] = buf
+        w.im[:] = w.free / np.repeat(self.m, 3)
+
+
+def _combined(net, drv, w, groups) -> float:
+    """The residual of the current state in the Result's definition: max(force residual, constraint error), with
+    the constraint reactions removed from the forces (on copies: the work arrays are left as they are)."""
+    x = w.x
+    if not np.all(np.isfinite(x)):
+        return np.inf
+    f = np.zeros_like(x)
+    drv.forces(x, f, *w.A)
+    args = {k: (v.copy() if k in ("kr", "g") else v) for k, v in w.args.items()}
+    for g in groups:
+        g.project_final(x, f, args, w.im)
+    f = np.where(w.free.astype(bool), f, 0.0).reshape(-1, 3)
+    fref = max(drv.max_member_force(x, *w.A), np.finfo(float).tiny)
+    cerr = max((g.constraint_error(x.reshape(-1, 3)) for g in groups if g.CONSTRAINT), default=0.0)
+    res = float(np.sqrt(np.einsum("ij,ij->i", f, f)).max()) / fref
+    return max(res, cerr) if np.isfinite(res) else np.inf
 
 
 def _finish(net, drv, w, groups, stop, converged, it, resets, t0, H, best_it, final) -> Result:
@@ -231,7 +274,8 @@ def _finish(net, drv, w, groups, stop, converged, it, resets, t0, H, best_it, fi
     residuals[held] = 0.0
     X = x.reshape(-1, 3)
     for g in net.groups.values():
-        members.update(g.result_fields(X, w.args) if g.features() or len(g) else {})
+        if len(g):        # a group without driver code (a film of zero stress) has no packed arrays
+            members.update(g.result_fields(X, w.args if g.features() else None))
     finite = bool(np.all(np.isfinite(x)))
     np.nan_to_num(residuals, copy=False, nan=np.inf)
     np.nan_to_num(reactions, copy=False, nan=np.inf)

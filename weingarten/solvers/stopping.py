@@ -101,8 +101,10 @@ class Monitor:
     progress_it: int = 0
     summaries: deque = field(default_factory=deque)   # per block: (end, log10 max rel, min, max, ke peak, resets)
     pending: list = field(default_factory=lambda: [0, np.inf, 0.0, 0.0, 0])   # the open block: count, min, max, ke, resets
-    updates: list = field(default_factory=list)       # per chunk with multiplier updates: (end, constraint error)
+    updates: list = field(default_factory=list)       # (updates so far, iteration, constraint error) per chunk with some
+    n_updates: int = 0
     last_update: int = 0
+    last_cerr: float = np.inf
 
     def __post_init__(self):
         self.window = self.policy.window(self.n_nodes)
@@ -112,14 +114,19 @@ class Monitor:
         """(a stop or None, whether this chunk holds a new best state)."""
         p = self.policy
         rel = c.hist_res[:c.done] / c.fref
-        finite = np.isfinite(rel)
+        # the constraint error of each step: the chunk's end value after its last multiplier update, the
+        # previous chunk's end value before it (the lengths hardly move within an inner relaxation)
+        cerr = np.full(c.done, c.constraint_error)
+        if c.outer:
+            cerr[:c.last_outer + 1] = self.last_cerr
+        value = np.where(np.isfinite(rel), np.maximum(rel, cerr), np.inf)
         new_best = False
-        if finite.any():
-            k = int(np.argmin(np.where(finite, rel, np.inf)))
-            value = max(float(rel[k]), c.constraint_error)
-            if value < self.best.value:
-                self.best = Best(c.start, k, value)
+        if np.isfinite(value).any():
+            k = int(np.argmin(value))
+            if value[k] < self.best.value:
+                self.best = Best(c.start, k, float(value[k]))
                 new_best = True
+        self.last_cerr = c.constraint_error
         if c.status == 1:
             if c.res_end <= self.tol * c.fref_end:
                 return Stop("converged", "converged"), new_best
@@ -133,7 +140,8 @@ class Monitor:
         if c.outer:
             self.progress, self.progress_it, self.last_update = np.inf, c.start + c.last_outer + 1, c.start + c.last_outer + 1
             self.summaries.clear()
-            self.updates.append((c.end, c.constraint_error))
+            self.n_updates += c.outer
+            self.updates.append((self.n_updates, c.end, c.constraint_error))
         rel_end = c.res_end / c.fref_end if np.isfinite(c.res_end) else np.inf
         if len(seg) and np.isfinite(self.progress) and rel_end > p.blow_up * self.progress:
             return Stop("diverged", f"diverged: residual {rel_end:.3e} grew a million-fold from its best "
@@ -182,12 +190,18 @@ class Monitor:
 
     # ------------------------------------------------------------------ the rules
     def _constraints_not_approaching(self) -> Stop | None:
+        """``outer_stall`` multiplier updates (counted one by one, whatever the chunk) without the length error
+        halving: the lengths cannot be met."""
         k = self.policy.outer_stall
-        if len(self.updates) <= k:
+        if not self.updates:
             return None
-        (it0, e0), (it1, e1) = self.updates[-1 - k], self.updates[-1]
+        n1, it1, e1 = self.updates[-1]
+        before = [u for u in self.updates if u[0] <= n1 - k]
+        if not before:
+            return None
+        n0, it0, e0 = before[-1]
         if e1 > 0.5 * e0:
-            return Stop("diverged", f"diverged: the length constraints cannot be met: after {k} multiplier updates "
+            return Stop("diverged", f"diverged: the length constraints cannot be met: after {n1 - n0} multiplier updates "
                                     f"(iterations {it0}-{it1}) the largest relative length error is still {e1:.3e} "
                                     f"(it was {e0:.3e})")
         return None
