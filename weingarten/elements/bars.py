@@ -86,9 +86,11 @@ def bar_forces_ref(X, bars, L0, kb, tb):
     return f
 
 
-def bars_cannot_be_met(nodes, fixed, bars, L0, max_sources=64):
+def bars_cannot_be_met(nodes, fixed, bars, L0, max_sources=8):
     """(a, b, path length, distance) of two fully held nodes further apart than the shortest chain of bars
-    joining them (the lengths cannot all be met), or None; checked from up to max_sources held nodes."""
+    joining them (the lengths cannot all be met), or None.  Checked from up to max_sources held nodes spread
+    over the net (farthest-point sampling: the extremes, where a chain is pulled tightest); a violation this
+    misses is found by the relaxation (the length constraints not approaching)."""
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import dijkstra
     held = np.flatnonzero(fixed.all(axis=1))
@@ -98,7 +100,13 @@ def bars_cannot_be_met(nodes, fixed, bars, L0, max_sources=64):
     sub, inv = np.unique(bars, return_inverse=True)
     inv = inv.reshape(bars.shape)
     g = coo_matrix((L0, (inv[:, 0], inv[:, 1])), shape=(len(sub), len(sub))).tocsr()
-    src = held[:: max(1, len(held) // max_sources)][:max_sources]
+    P = nodes[held]
+    pick = [int(np.argmax(np.linalg.norm(P - P.mean(axis=0), axis=1)))]
+    d = np.linalg.norm(P - P[pick[0]], axis=1)
+    while len(pick) < min(max_sources, len(held)):
+        pick.append(int(np.argmax(d)))
+        d = np.minimum(d, np.linalg.norm(P - P[pick[-1]], axis=1))
+    src = held[pick]
     loc = np.searchsorted(sub, src)
     D = dijkstra(g, directed=False, indices=loc)
     tgt = np.searchsorted(sub, held)

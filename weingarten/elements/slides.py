@@ -244,19 +244,30 @@ class Slides(Group):
         if bad.any():
             e = first_bad(bad)
             raise ValueError(f"slide constraint {e} has an unknown kind code {int(self.slide_kind[e])}")
-        order = np.argsort(self.slide_nodes, kind="stable")
-        if np.any(order != np.arange(len(order))):
+        if np.any(np.diff(self.slide_nodes) < 0):
+            order = np.argsort(self.slide_nodes, kind="stable")
             self.slide_nodes, self.slide_kind, self.slide_params = (self.slide_nodes[order], self.slide_kind[order],
                                                                     self.slide_params[order])
-        for e, (code, prm) in enumerate(zip(self.slide_kind, self.slide_params)):
-            kind = BY_CODE[int(code)]
-            if not np.all(np.isfinite(prm)):
-                raise ValueError(f"slide constraint {e} (node {int(self.slide_nodes[e])}, {kind.name}) has non-finite "
-                                 f"parameters {prm[:len(kind.params)].tolist()}")
-            try:
-                self.slide_params[e, :len(kind.params)] = normalise(kind.name, prm[:len(kind.params)])
-            except ValueError as exc:
-                raise ValueError(f"slide constraint {e} (node {int(self.slide_nodes[e])}): {exc}") from None
+        P, kind = self.slide_params, self.slide_kind
+
+        def fail(mask, what):
+            e = first_bad(mask)
+            k = BY_CODE[int(kind[e])]
+            raise ValueError(f"slide constraint {e} (node {int(self.slide_nodes[e])}, {k.name}) {what} "
+                             f"{P[e, :len(k.params)].tolist()}")
+        if not np.all(np.isfinite(P)):
+            fail(~np.isfinite(P).all(axis=1), "has non-finite parameters")
+        plane, line, sphere = kind == PLANE, kind == LINE, kind == SPHERE
+        nrm = np.linalg.norm(P[:, :3], axis=1)
+        if np.any(plane & (nrm == 0)):
+            fail(plane & (nrm == 0), "has a zero normal: the normal must be a non-zero 3-vector:")
+        dn = np.linalg.norm(P[:, 3:6], axis=1)
+        if np.any(line & (dn == 0)):
+            fail(line & (dn == 0), "has a zero direction: need a non-zero direction:")
+        if np.any(sphere & ~(P[:, 3] > 0)):
+            fail(sphere & ~(P[:, 3] > 0), "needs a radius > 0:")
+        P[plane, :4] /= nrm[plane, None]
+        P[line, 3:6] /= dn[line, None]
 
     def validate(self, net):
         self.canonical()
@@ -320,7 +331,8 @@ class Slides(Group):
         return g
 
     def pack(self):
-        self.canonical()
+        if np.any(np.diff(self.slide_nodes) < 0):
+            self.canonical()
         return {"kn": self.slide_nodes, "kt": self.slide_kind, "kp": np.ascontiguousarray(self.slide_params.reshape(-1)),
                 "kr": np.zeros(len(self))}
 

@@ -40,7 +40,7 @@ def forces(x, f, {args}):
 {forces}
 
 
-@jit
+@jit{masses_inline}
 def masses(x, m, im, free, dt, safety, {args}):
     """Nodal masses m_i = (dt^2/2) K_i safety from the Gershgorin bound K_i; im = free / m per coordinate."""
     kd = np.zeros(m.shape[0])
@@ -181,7 +181,14 @@ def source(features) -> str:
                                         f"                masses(x, m, im, free, dt, safety, {args})")
     else:
         check = "            pass"
+    # masses is called inside run's loop (at each kinetic-energy peak).  LLVM inlines it when it takes many
+    # arguments (its cost model credits each) and leaves a call when it takes few -- which made a springs-only
+    # net's loop about 5 % slower (benchmarks/bench_revisions.py); so it is inlined at numba's level instead,
+    # which numba 0.68 can do up to 30 arguments (beyond, its inliner fails and LLVM inlines it anyway)
+    n_masses_args = 6 + len(arg_names(features))
+    masses_inline = '(inline="always")' if n_masses_args <= 30 else ""
     return _TEMPLATE.format(features=features, imports="\n".join(sorted(set(sn.imports))), args=args, init=init,
+                            masses_inline=masses_inline,
                             project="\n".join(sn.project) or "        pass", correct="\n".join(sn.correct) or "        pass",
                             check=check, forces="\n".join(sn.forces) or "    pass",
                             stiffness="\n".join(sn.stiffness) or "    pass",
@@ -197,9 +204,19 @@ def kernel_dir() -> Path:
 _LOADED: dict[str, object] = {}
 
 
+_BY_FEATURES: dict[tuple, object] = {}
+
+
 def driver(features):
     """The compiled-on-demand driver module for these features (cached in memory and on disk)."""
-    src = source(features)
+    key = tuple(features)
+    if key in _BY_FEATURES:
+        return _BY_FEATURES[key]
+    _BY_FEATURES[key] = mod = _driver(source(features))
+    return mod
+
+
+def _driver(src):
     h = hashlib.sha256(src.encode()).hexdigest()[:16]
     if h in _LOADED:
         return _LOADED[h]

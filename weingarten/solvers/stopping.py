@@ -116,15 +116,22 @@ class Monitor:
         rel = c.hist_res[:c.done] / c.fref
         # the constraint error of each step: the chunk's end value after its last multiplier update, the
         # previous chunk's end value before it (the lengths hardly move within an inner relaxation)
-        cerr = np.full(c.done, c.constraint_error)
-        if c.outer:
-            cerr[:c.last_outer + 1] = self.last_cerr
-        value = np.where(np.isfinite(rel), np.maximum(rel, cerr), np.inf)
         new_best = False
-        if np.isfinite(value).any():
-            k = int(np.argmin(value))
-            if value[k] < self.best.value:
-                self.best = Best(c.start, k, float(value[k]))
+        cut = c.last_outer + 1 if c.outer else 0
+        for lo, hi, err in ((0, cut, self.last_cerr), (cut, c.done, c.constraint_error)):
+            seg_ = rel[lo:hi]
+            if hi <= lo:
+                continue
+            k = int(np.argmin(seg_))
+            if not np.isfinite(seg_[k]):      # argmin stops at a NaN: the finite ones only (after a failure)
+                fin = np.flatnonzero(np.isfinite(seg_))
+                if not len(fin):
+                    continue
+                k = int(fin[np.argmin(seg_[fin])])
+            k += lo
+            value = max(float(rel[k]), err)
+            if value < self.best.value:
+                self.best = Best(c.start, k, value)
                 new_best = True
         self.last_cerr = c.constraint_error
         if c.status == 1:
