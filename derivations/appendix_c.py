@@ -238,7 +238,9 @@ def _():
     F = sum((sp.diff(Tf, THETA[g]) * up[g] for g in R2), sp.zeros(3, 1)) + 2 * Tf * S.H * n - wf * kz
     r = [F.dot(n) - (2 * Tf * S.H - wf * n.dot(kz))]
     r += [F.dot(S.base[be]) - (sp.diff(Tf, THETA[be]) - wf * sp.diff(S.r[2], THETA[be])) for be in R2]
-    return identity(*r, pointwise=True)
+    # the full reduction: k is a fixed direction, so the pointwise one (which puts n along k) would prove
+    # nothing -- and refuses (prove.NotCovariant) a residual that depends on k otherwise than covariantly
+    return identity(*r)
 
 
 @claim("soap-T-of-z", "soap film", SEC_SOAP,

@@ -124,7 +124,9 @@ def identity(*residuals, note: str = "", witness: Mapping | None = None, pointwi
     """Symbolic proof that every residual is identically zero.
 
     ``pointwise=True`` (for rotation-covariant residuals of a generic position r(theta))
-    reduces at a generic point in a normalised frame (:func:`prove.at_generic_point`).
+    reduces at a generic point in a normalised frame (:func:`prove.at_generic_point`); a residual that is
+    not covariant (a fixed direction in it) is refused there (:class:`prove.NotCovariant`, raised, so that
+    the claim ends unproven), since its value in that frame proves nothing about other frames.
     If normalisation does not reach zero and a witness is given, a non-zero value
     there refutes the statement (verdict ``fails``); otherwise ``unproven``.
     """

@@ -144,8 +144,87 @@ def at_generic_point(expr, theta, frame_funcs=("x", "y", "z")):
     return e
 
 
+class NotCovariant(ValueError):
+    """A residual the pointwise reduction cannot reduce soundly: it is not rotation-covariant (it contains a
+    fixed direction, such as the vertical of own weight), so its value in the normalised frame says nothing
+    about other frames."""
+
+
+def _rotation():
+    """A proper rotation with rational entries and none of them zero (from the quaternion (1, 2, 3, 4)/sqrt 30):
+    generic enough that no fixed direction survives it."""
+    a, b, c, d = 1, 2, 3, 4
+    n = a * a + b * b + c * c + d * d
+    return sp.Matrix([[a * a + b * b - c * c - d * d, 2 * (b * c - a * d), 2 * (b * d + a * c)],
+                      [2 * (b * c + a * d), a * a - b * b + c * c - d * d, 2 * (c * d - a * b)],
+                      [2 * (b * d - a * c), 2 * (c * d + a * b), a * a - b * b - c * c + d * d]]) / n
+
+
+Q_GENERIC = _rotation()
+
+
+def _jets(expr, theta):
+    """expr with every derivative of an undefined function replaced by its jet symbol (no frame normalisation)."""
+    e = sp.sympify(expr)
+    t1, t2 = theta
+
+    def order_of(dv):
+        c = dict(dv.variable_count)
+        return c.get(t1, 0), c.get(t2, 0)
+
+    e = e.replace(lambda x: isinstance(x, sp.Derivative) and isinstance(x.expr, sp.core.function.AppliedUndef),
+                  lambda x: jet_symbol(x.expr, order_of(x)))
+    return e.replace(lambda x: isinstance(x, sp.core.function.AppliedUndef), lambda x: jet_symbol(x, (0, 0)))
+
+
+def _normalise(e, frame_funcs):
+    zero = {sp.Symbol("y_10", real=True): 0, sp.Symbol("z_10", real=True): 0, sp.Symbol("z_01", real=True): 0}
+    return e.xreplace(zero) if frame_funcs else e
+
+
+def _rotate_jets(e, frame_funcs=("x", "y", "z"), Q=None):
+    """The jet expression e of a surface rotated by Q: each jet triple (x_ij, y_ij, z_ij) -> Q (x_ij, y_ij, z_ij)
+    (differentiation commutes with a constant rotation)."""
+    Q = Q_GENERIC if Q is None else Q
+    orders = set()
+    for sym in e.free_symbols:
+        name, _, ij = sym.name.rpartition("_")
+        if name in frame_funcs and len(ij) == 2 and ij.isdigit():
+            orders.add(ij)
+    sub = {}
+    for ij in orders:
+        trip = [jet_symbol(sp.Function(nm)(*sp.symbols("t1 t2")), (int(ij[0]), int(ij[1]))) for nm in frame_funcs]
+        rq = Q * sp.Matrix(trip)
+        sub.update({trip[k]: rq[k] for k in range(3)})
+    return e.xreplace(sub)
+
+
+def check_covariant(item, theta, frame_funcs=("x", "y", "z")):
+    """Raise NotCovariant unless item (a 3 x 1 Matrix: a spatial vector; anything else: scalars) transforms as
+    it must when the surface is rotated: R(Q r) = Q R(r) for a vector, R(Q r) = R(r) for scalars.  Tested at
+    the generic point (normalised frame) with one generic rational rotation Q: an expression with a fixed
+    direction cannot pass, because Q moves the frame off the normalised slice."""
+    vector = isinstance(item, sp.MatrixBase) and item.shape == (3, 1)
+    entries = list(item) if isinstance(item, sp.MatrixBase) else [sp.sympify(item)]
+    jets = [_jets(e, theta) for e in entries]
+    rot = [_rotate_jets(j, frame_funcs) for j in jets]
+    want = list(Q_GENERIC * sp.Matrix(jets)) if vector else jets
+    for r_, w_ in zip(rot, want):
+        if not _is_zero_one(_normalise(r_ - w_, frame_funcs)):
+            raise NotCovariant("the pointwise reduction refuses a residual that is not rotation-covariant (it "
+                               "changes otherwise than a " + ("vector" if vector else "scalar") +
+                               " when the surface is rotated: a fixed direction such as the vertical): prove it "
+                               "with the full is_zero instead")
+
+
 def is_zero_at_point(exprs, theta, frame_funcs=("x", "y", "z")) -> bool:
-    return all(_is_zero_one(at_generic_point(e, theta, frame_funcs)) for e in _flatten(exprs))
+    """True when every residual vanishes at a generic point in the normalised frame; a residual that is not
+    rotation-covariant (check_covariant) raises NotCovariant instead, since its reduction would prove nothing.
+    exprs: residuals, each a scalar, a 3 x 1 Matrix (a spatial vector) or another Matrix (of scalars)."""
+    items = list(exprs) if isinstance(exprs, (list, tuple)) else [exprs]
+    for item in items:
+        check_covariant(item, theta, frame_funcs)
+    return all(_is_zero_one(at_generic_point(e, theta, frame_funcs)) for e in _flatten(items))
 
 
 def is_zero_trig(expr, angles) -> bool:

@@ -3,8 +3,8 @@ import sympy as sp
 
 from derivations import prove
 from derivations.claims import Claim, erratum, identity
-from derivations.runner import run_claim
 from derivations.conventions import th1, th2
+from derivations.runner import run_claim
 
 x, y = sp.symbols("x y", real=True)
 
@@ -22,7 +22,8 @@ def test_trig_reduction():
 
 
 def test_pointwise_reduction_is_not_vacuous():
-    f = sp.Function("x", real=True)(th1, th2)
+    # a scalar field f (a position component x would be refused as not covariant: see below)
+    f = sp.Function("f", real=True)(th1, th2)
     # a false 'identity' of derivatives must not vanish at a generic point
     assert not prove.is_zero_at_point([sp.diff(f, th1) - sp.diff(f, th2)], (th1, th2))
     assert prove.is_zero_at_point([sp.diff(f, th1, th2) - sp.diff(f, th2, th1)], (th1, th2))
@@ -45,3 +46,44 @@ def test_crashing_check_is_a_defect():
         raise RuntimeError("no")
     r = run_claim(Claim(id="t2", paper_ref="(0)", section="test", statement="", check=boom))
     assert r.verdict == "unproven" and "RuntimeError" in r.detail
+
+
+# ---------------------------------------------------------------------- the pointwise reduction's soundness
+def _soap_force():
+    import sympy as sp
+    from derivations import generic
+    from derivations.conventions import THETA, fun
+    S = generic.position()
+    T, w = fun("T"), fun("w")
+    n, up = S.normal, S.contravariant_base
+    F = sum((sp.diff(T, THETA[g]) * up[g] for g in range(2)), sp.zeros(3, 1)) + 2 * T * S.H * n \
+        - w * sp.Matrix([0, 0, 1])
+    return S, T, w, n, F
+
+
+def test_pointwise_reduction_refuses_a_fixed_direction():
+    """In the normalised frame n = (0, 0, 1), so n.k = 1 there: the soap film's normal balance with n.k replaced
+    by 1 'reduced to 0' before.  It is not rotation-covariant (k stays put when the surface turns): refused."""
+    import pytest
+    from derivations.conventions import THETA
+    S, T, w, n, F = _soap_force()
+    planted = F.dot(n) - (2 * T * S.H - w * 1)
+    with pytest.raises(prove.NotCovariant):
+        prove.is_zero_at_point([planted], THETA)
+    assert not prove.is_zero([planted])                         # and the full reduction refutes it
+    true = F.dot(n) - (2 * T * S.H - w * n.dot(sp.Matrix([0, 0, 1])))
+    assert prove.is_zero([true])
+
+
+def test_pointwise_reduction_refuses_identities_true_only_in_special_coordinates():
+    """a_1 . a_2 = 0 holds only in orthogonal coordinates, z_,1 = 0 only where the tangent plane is horizontal:
+    the normalised frame must prove neither (it fixes the tangent plane, not the coordinates)."""
+    import pytest
+    from derivations import generic
+    from derivations.conventions import THETA
+    S = generic.position()
+    assert not prove.is_zero_at_point([S.base[0].dot(S.base[1])], THETA)     # a scalar, covariant, not zero
+    with pytest.raises(prove.NotCovariant):                                   # a component in a fixed frame
+        prove.is_zero_at_point([sp.diff(S.r[2], THETA[0])], THETA)
+    assert prove.is_zero_at_point([S.normal.dot(S.base[0]), S.normal.cross(S.base[0]).cross(S.normal) - S.base[0]],
+                                  THETA)                                      # covariant and zero: proven
