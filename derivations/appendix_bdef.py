@@ -10,7 +10,7 @@ import sympy as sp
 
 from . import generic
 from .claims import erratum, identity
-from .conventions import LEVI, THETA, fun, sym_matrix, th1, th2
+from .conventions import LEVI, THETA, fun, p, sym_matrix, th1, th2
 from .registry import claim
 from .surface import Surface
 
@@ -211,6 +211,27 @@ def _():
     return identity(sig - ((T + 2 * S * Sf.H) * Sf.a_inv - S * Sf.b_upper), sig - (T * Sf.a_inv + S * Sf.eps_eps_b()))
 
 
+#: the arguments of the Appendix D forms
+D_ARGS = {"kI": sp.Symbol("kappa_I", real=True), "kII": sp.Symbol("kappa_II", real=True),  # = conventions' kI, kII
+          "H": sp.Symbol("H", real=True), "K": sp.Symbol("K", real=True), "R": sp.Symbol("R", positive=True)}
+
+
+def principal_stresses_form(kI, kII):
+    """(sigma_I, sigma_II) = (T + S kappa_II, T + S kappa_I) of (D3): exported as appD_principal_stresses."""
+    return [T + S * kII, T + S * kI]
+
+
+def lw_residual_form(H, K):
+    """2TH + 2SK + p of (2), (D4): exported as lw_residual."""
+    return 2 * T * H + 2 * S * K + p
+
+
+def sphere_pressure_form(R):
+    """The pressure holding a sphere of radius R under (D4), outward normal (H = -1/R, K = 1/R^2): 2T/R - 2S/R^2,
+    as 2 (R T - S)/R^2 (one subtraction)."""
+    return 2 * (R * T - S) / R ** 2
+
+
 @claim("D3-principal-stresses", "(D3)", SD,
        r"\sigma_I = T+S\kappa_{II},\ \sigma_{II} = T+S\kappa_I,\ \text{in the principal curvature directions}",
        assumptions="the mixed tensor of (D2) acting on the direction of a root kappa of |b - kappa a| = 0 returns "
@@ -221,7 +242,13 @@ def _():
     kap = sp.Symbol("kappa")
     d = Sf.principal_direction(kap)
     detM = (Sf.b - kap * Sf.a).det()
-    return identity(mixed * d - (T + S * (2 * Sf.H - kap)) * d + S * Sf.a_inv * sp.Matrix([0, detM]))
+    # with kap = kappa_I the other root is 2H - kappa_I = kappa_II: T + S(2H - kap) is sigma_I of the form
+    kI_, kII_ = D_ARGS["kI"], D_ARGS["kII"]
+    form = principal_stresses_form(kI_, kII_)
+    sig_I = (T + S * (2 * Sf.H - kap)).subs(kap, kI_) - form[0].subs(kII_, 2 * Sf.H - kI_)
+    sig_II = (T + S * (2 * Sf.H - kap)).subs(kap, kII_) - form[1].subs(kI_, 2 * Sf.H - kII_)
+    return identity(mixed * d - (T + S * (2 * Sf.H - kap)) * d + S * Sf.a_inv * sp.Matrix([0, detM]), sig_I, sig_II,
+                    proves={"appD_principal_stresses": form})
 
 
 @claim("D-mean-product", "(D3)", SD,
@@ -247,7 +274,12 @@ def _():
 def _():
     Sf = Surface(sym_matrix("a"), sym_matrix("b"))
     sig = T * Sf.a_inv + S * Sf.eps_eps_b()
-    return identity(sum(sig[i, j] * Sf.b[i, j] for i in R2 for j in R2) - (2 * T * Sf.H + 2 * S * Sf.K))
+    H_, K_, R_ = D_ARGS["H"], D_ARGS["K"], D_ARGS["R"]
+    normal = sum(sig[i, j] * Sf.b[i, j] for i in R2 for j in R2) + p - lw_residual_form(Sf.H, Sf.K)
+    # a sphere of radius R with its outward normal: H = -1/R, K = 1/R^2 (conventions) is in equilibrium at
+    sphere = lw_residual_form(-1 / R_, 1 / R_ ** 2).subs(p, sphere_pressure_form(R_))
+    return identity(normal, sphere, proves={"lw_residual": [lw_residual_form(H_, K_)],
+                                            "sphere_pressure": [sphere_pressure_form(R_)]})
 
 
 # ---------------------------------------------------------------- Appendix E

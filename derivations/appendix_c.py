@@ -19,6 +19,36 @@ SEC = "Appendix C"
 R2 = range(2)
 
 
+#: the arguments of stress_mean_product: sigma^11, sigma^12, sigma^22 (N/m) and a_11, a_12, a_22
+MP_ARGS = sp.symbols("s11 s12 s22 a11 a12 a22", real=True)
+
+
+def mean_product_form(s11, s12, s22, a11_, a12_, a22_):
+    """M = sigma^ab a_ab / 2 and P = det(sigma^ab) det(a_ab): exported as stress_mean_product."""
+    am = sp.Matrix([[a11_, a12_], [a12_, a22_]])
+    sm = sp.Matrix([[s11, s12], [s12, s22]])
+    return [sum(am[i, j] * sm[i, j] for i in R2 for j in R2) / 2, sm.det() * am.det()]
+
+
+@claim("C9-product-determinant", "(C9), (A6)", SEC,
+       r"P = 	frac12\epsilon_{lphaeta}\epsilon_{\lambda\mu}\sigma^{lpha\lambda}\sigma^{eta\mu} = \det(\sigma^{lphaeta})\det(a_{lphaeta})"
+       r" = \det\sigma^lpha_{\ eta} = \sigma_I\sigma_{II},\ M = 	frac12\sigma^{lphaeta}a_{lphaeta} = 	frac12\sigma^lpha_{\ lpha}"
+       r" = 	frac{\sigma_I+\sigma_{II}}{2}",
+       assumptions="a symmetric sigma^ab and a positive-definite a_ab (sqrt a taken positive); the principal stresses are "
+                   "the eigenvalues of the mixed tensor sigma^a_b = sigma^ag a_gb, so their product is its determinant and "
+                   "their mean half its trace (the characteristic polynomial)")
+def _():
+    s11, s12, s22, a11_, a12_, a22_ = MP_ARGS
+    sm = sp.Matrix([[s11, s12], [s12, s22]])
+    am = sp.Matrix([[a11_, a12_], [a12_, a22_]])
+    M, P = mean_product_form(*MP_ARGS)
+    mixed = sm * am
+    lam = sp.Symbol("lambda")
+    charpoly = (mixed - lam * sp.eye(2)).det() - (lam ** 2 - 2 * M * lam + P)     # eigenvalues: mean M, product P
+    return identity(product_P(sm, am) - P, mixed.det() - P, mixed.trace() / 2 - M, charpoly,
+                    proves={"stress_mean_product": [M, P]})
+
+
 @claim("C1-strain", "(C1)", SEC,
        r"\gamma_{\alpha\beta} = \tfrac12(a_{\alpha\beta}-A_{\alpha\beta}):\ \frac{ds^2-dS^2}{2\,dS^2} = \frac{\gamma_{\alpha\beta}d\theta^\alpha d\theta^\beta}{A_{\lambda\mu}d\theta^\lambda d\theta^\mu}")
 def _():
@@ -243,6 +273,15 @@ def _():
     return identity(*r)
 
 
+#: the arguments of soap_T: height z, T0, weight w (N/m^2), datum z0
+SOAP_ARGS = sp.symbols("z T0 w z0", real=True)
+
+
+def soap_T_form(z, T0, w, z0):
+    """T(z) = T0 + w (z - z0) of a film of uniform weight w: exported as soap_T."""
+    return T0 + w * (z - z0)
+
+
 @claim("soap-T-of-z", "soap film", SEC_SOAP,
        r"T(z) = T_0+\int_{z_0}^{z}w(z)\,dz \ \Rightarrow\ T_{,\beta} = w\,z_{,\beta}",
        assumptions="w a function of height alone, z(theta) generic")
@@ -251,4 +290,8 @@ def _():
     wz = sp.Function("w")
     zf = fun("z")
     Tz = T0 + sp.Integral(wz(zeta), (zeta, z0, zf))
-    return identity(*[sp.diff(Tz, THETA[be]).doit() - wz(zf) * sp.diff(zf, THETA[be]) for be in R2])
+    # and for uniform w the integral is the exported law T0 + w (z - z0)
+    wc = sp.Symbol("w", real=True)
+    uniform = T0 + sp.integrate(wc, (zeta, z0, zf)) - soap_T_form(zf, T0, wc, z0)
+    return identity(*[sp.diff(Tz, THETA[be]).doit() - wz(zf) * sp.diff(zf, THETA[be]) for be in R2], uniform,
+                    proves={"soap_T": [soap_T_form(*SOAP_ARGS)]})

@@ -58,9 +58,13 @@ METHODS = tuple(Method)
 
 @dataclass
 class Evidence:
+    """A check's outcome.  ``proved`` hands over the expressions the check proved, by the name of the closed form
+    they are exported as (derivations/export.py takes them from the same functions, and tests/test_generated.py
+    holds every generated function to an expression a claim proved)."""
     verdict: Verdict
     method: Method
     detail: str = ""
+    proved: dict = field(default_factory=dict)
 
     def __post_init__(self):
         self.verdict = Verdict(self.verdict)
@@ -108,19 +112,26 @@ class ClaimResult:
     detail: str
     seconds: float
     why_method: str | None = None
+    proved: dict = field(default_factory=dict, repr=False)     # closed-form name -> the expressions proved
 
     @property
     def ok(self) -> bool:
         return self.verdict == self.expected
 
     def to_dict(self) -> dict:
-        d = {k: (v.value if isinstance(v, Enum) else v) for k, v in asdict(self).items()}
+        d = {k: (v.value if isinstance(v, Enum) else v) for k, v in asdict(self).items() if k != "proved"}
+        d["proves"] = sorted(self.proved)
         d["ok"] = self.ok
         return d
 
 
+def _proved(proves) -> dict:
+    return {k: list(v) if isinstance(v, (list, tuple)) else [v] for k, v in (proves or {}).items()}
+
+
 # ---------------------------------------------------------------------- evidence builders
-def identity(*residuals, note: str = "", witness: Mapping | None = None, pointwise: bool = False) -> Evidence:
+def identity(*residuals, note: str = "", witness: Mapping | None = None, pointwise: bool = False,
+             proves: Mapping | None = None) -> Evidence:
     """Symbolic proof that every residual is identically zero.
 
     ``pointwise=True`` (for rotation-covariant residuals of a generic position r(theta))
@@ -129,12 +140,13 @@ def identity(*residuals, note: str = "", witness: Mapping | None = None, pointwi
     the claim ends unproven), since its value in that frame proves nothing about other frames.
     If normalisation does not reach zero and a witness is given, a non-zero value
     there refutes the statement (verdict ``fails``); otherwise ``unproven``.
+    ``proves``: {closed-form name: expressions} the residuals prove (handed over only when they hold).
     """
     from .conventions import THETA
     ok = prove.is_zero_at_point(list(residuals), THETA) if pointwise else prove.is_zero(list(residuals))
     if ok:
         how = "reduces to 0 at a generic point (normalised frame)" if pointwise else "residual reduces to 0"
-        return Evidence("holds", "symbolic", (note + "; " if note else "") + how)
+        return Evidence("holds", "symbolic", (note + "; " if note else "") + how, _proved(proves))
     if witness is not None:
         bad, vals = prove.nonzero_at(list(residuals), witness)
         if bad:
@@ -143,8 +155,10 @@ def identity(*residuals, note: str = "", witness: Mapping | None = None, pointwi
     return Evidence("unproven", "symbolic", "normalisation did not reach 0; " + note)
 
 
-def erratum(printed, corrected, witness: Mapping, note: str = "", pointwise: bool = False) -> Evidence:
-    """The printed residual is non-zero at ``witness``; the corrected residual is proven zero."""
+def erratum(printed, corrected, witness: Mapping, note: str = "", pointwise: bool = False,
+            proves: Mapping | None = None) -> Evidence:
+    """The printed residual is non-zero at ``witness``; the corrected residual is proven zero (``proves``: the
+    expressions of the corrected form, handed over only then)."""
     printed = printed if isinstance(printed, (list, tuple)) else [printed]
     corrected = corrected if isinstance(corrected, (list, tuple)) else [corrected]
     bad, vals = prove.nonzero_at(printed, witness)
@@ -163,7 +177,7 @@ def erratum(printed, corrected, witness: Mapping, note: str = "", pointwise: boo
     wit = ", ".join(f"{k}={v}" for k, v in witness.items())
     return Evidence("erratum", "symbolic",
                     f"printed residual at witness ({wit}) = {[prove.fmt_value(v) for v in vals]}; "
-                    f"corrected residual reduces to 0. {note}".strip())
+                    f"corrected residual reduces to 0. {note}".strip(), _proved(proves))
 
 
 def counterexample(residuals, witness: Mapping, note: str = "") -> Evidence:

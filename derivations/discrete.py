@@ -21,6 +21,10 @@ SEC = "Numerical strategy (discrete forms)"
 R2 = range(2)
 
 
+#: the arguments of triangle_area_gradient: the three vertices' coordinates (m)
+AREA_ARGS = sp.symbols("xi yi zi xj yj zj xk yk zk", real=True)
+
+
 def triangle_area_gradient(xi, xj, xk):
     """grad_{x_i} of the triangle's area: c x (x_k - x_j) / (2 |c|), c = (x_j - x_i) x (x_k - x_i)."""
     c = (xj - xi).cross(xk - xi)
@@ -57,7 +61,12 @@ def _():
     g = [c.cross(xk - xj), c.cross(xi - xk), c.cross(xj - xi)]   # 2|c| grad_i, grad_j, grad_k
     r.append(g[0] + g[1] + g[2])                                  # no net force
     r.append(xi.cross(g[0]) + xj.cross(g[1]) + xk.cross(g[2]))    # no net moment
-    return identity(*r)
+    # the exported gradient: grad area = grad |c| / 2 = grad |c|^2 / (4 |c|)
+    Xi, Xj, Xk = (sp.Matrix(AREA_ARGS[3 * m:3 * m + 3]) for m in range(3))
+    form = triangle_area_gradient(Xi, Xj, Xk)
+    cA_ = (Xj - Xi).cross(Xk - Xi)
+    r.append(form - sp.Matrix([sp.diff(cA_.dot(cA_), s_) for s_ in Xi]) / (4 * sp.sqrt(cA_.dot(cA_))))
+    return identity(*r, proves={"triangle_area_gradient": list(form)})
 
 
 @claim("discrete-pressure-lumping", "Numerical strategy, Appendix D", SEC,
@@ -262,4 +271,14 @@ def _():
     tan = sn / c
     r6 = (1 + tan ** 2) * c ** 2 - 1                          # cosh(asinh(tan h))^2 = sec^2 h
     r7 = sp.expand_trig(sp.cosh(2 * sp.asinh(sp.Symbol("u", positive=True)))) - (1 + 2 * sp.Symbol("u", positive=True) ** 2)
-    return identity(r1, r2, r3, sp.expand(sp.powsimp(sp.expand(r4))), r5, r6, r7)
+    # the exported mu forms themselves: cosh(ring_mu) = 1 + rho (1 - cos h) with h = 2g, cosh^2(rhombi_mu) = sec^2 h
+    from .prove import is_zero_trig
+    g = sp.Symbol("g", positive=True)
+    h = sp.Symbol("h", positive=True)
+    c_ring = sp.expand_trig(sp.cosh(ring_mu(rho, 2 * g))) - (1 + rho * (1 - sp.expand_trig(sp.cos(2 * g))))
+    c_rhombi = sp.expand_trig(sp.cosh(rhombi_mu(2 * g)) ** 2 * sp.cos(2 * g) ** 2) - 1
+    ok_trig = is_zero_trig(c_ring, (g,)) and is_zero_trig(sp.expand_trig(c_rhombi.rewrite(sp.cos)), (g,))
+    return identity(r1, r2, r3, sp.expand(sp.powsimp(sp.expand(r4))), r5, r6, r7,
+                    sp.Integer(0) if ok_trig else sp.Integer(1),
+                    proves={"ring_radius": [ring_radius_two_point(s, J, r0, rJ, mu)], "ring_mu": [ring_mu(rho, h)],
+                            "rhombi_mu": [rhombi_mu(h)]})

@@ -6,8 +6,9 @@ function per closed form (numba ``cache=True``, compiled lazily on first call), 
 header naming the derivation modules it came from and the SHA-256 of the exported
 expressions.  Every expression's free symbols must be among the declared arguments.
 
-The expressions are taken from the derivation modules themselves (not retyped), so a
-claim and the generated code share one source.
+The expressions are built by the derivation modules' own functions, the same ones the claims' checks use and
+hand over (``Evidence.proved``); ``traced()`` holds every exported expression to one a cited claim proved, so a
+claim and the generated code share one source (tests/test_generated.py).
 """
 from __future__ import annotations
 
@@ -62,53 +63,45 @@ class _Printer(PythonCodePrinter):
 
 
 def closed_forms() -> list[ClosedForm]:
-    """The registry of exported closed forms (built from the derivation modules)."""
-    from . import linear_weingarten as lw, springs, strain
-    from .conventions import LEVI, S, T, U, V, W, kI, kII, p, th1, th2
-
-    a11, a12, a22 = sp.symbols("a11 a12 a22", real=True)
-    A11, A12, A22 = strain.A11, strain.A12, strain.A22
+    """The registry of exported closed forms.  Every expression is the one a claim proved: built by the same
+    function of a derivation module that the claim's check uses and hands over (``Evidence.proved``), never typed
+    in here; tests/test_generated.py holds each generated function to it."""
+    from . import appendix_bdef as bd, appendix_c as ac, discrete as dc, linear_weingarten as lw, membrane as mb
+    from . import springs, strain
+    from .conventions import S, T, U, V, W, kI, kII, L, p, th1, th2
     k = springs.k
     forms = []
 
     # ---- zero-length springs (6) + isotropic stress (12): sigma^ab = T a^ab + k cal_A eps eps A
-    sig = [springs.c8_stress(springs.zls_phi)[i, j].subs({strain.a12: a12, strain.a11: a11,
-                                                           strain.a22: a22}) for i, j in ((0, 0), (0, 1), (1, 1))]
     forms.append(ClosedForm(
-        "zls_stress", [a11, a12, a22, A11, A12, A22, k, T], sig,
+        "zls_stress", [strain.a11, strain.a12, strain.a22, strain.A11, strain.A12, strain.A22, k, T],
+        springs.zls_stress_form(),
         "Contravariant membrane stress (sigma^11, sigma^12, sigma^22) in N/m of a zero-length-spring membrane "
         "with an added isotropic stress T: sigma^ab = T a^ab + (k/cal_A) O^ab (zls-stress, (6), (12)). "
         "a_ab current metric, A_ab reference metric (dimensionless when theta is in metres), k in N/m.",
         ["zls-stress", "zls-6-stress", "12-mean"]))
-    s11, s12, s22 = sp.symbols("s11 s12 s22", real=True)
-    am = sp.Matrix([[a11, a12], [a12, a22]])
-    sm = sp.Matrix([[s11, s12], [s12, s22]])
-    M = sum(am[i, j] * sm[i, j] for i in range(2) for j in range(2)) / 2
-    P = sm.det() * am.det()
     forms.append(ClosedForm(
-        "stress_mean_product", [s11, s12, s22, a11, a12, a22], [M, P],
+        "stress_mean_product", list(ac.MP_ARGS), ac.mean_product_form(*ac.MP_ARGS),
         "Mean M = sigma^ab a_ab / 2 and product P = det(sigma^ab) det(a_ab) of the principal membrane stresses "
-        "(C9, C10), in N/m and N^2/m^2.", ["C9-mean-stress", "C9-product-stress"]))
-    Ms = sp.Symbol("M_s", real=True)
+        "(C9, C10), in N/m and N^2/m^2.", ["C9-product-determinant", "C9-mean-stress", "C9-product-stress"]))
     forms.append(ClosedForm(
-        "zls_product", [k, T, Ms], [k ** 2 + 2 * Ms * T + T ** 2],
+        "zls_product", [k, T, springs.M_S], springs.zls_product_form(),
         "Product of principal stresses of zero-length springs (P_springs = k^2) plus an isotropic stress T: "
-        "P = k^2 + 2 M_springs T + T^2 ((12)); for T = 0 this is P = k^2.", ["12-product", "zls-P-equals-k2"]))
+        "P = k^2 + 2 M_springs T + T^2 ((12)); for T = 0 this is P = k^2.",
+        ["zls-product-isotropic", "12-product", "zls-P-equals-k2"]))
 
     # ---- linear Weingarten surface (2), (3)
-    L = sp.Symbol("L", real=True)
     forms.append(ClosedForm("lw_kappa_II", [kI, T, S, p], [lw.KII],
                             "kappa_II on the linear Weingarten surface 2TH + 2SK + p = 0 given kappa_I (2).",
                             ["LW-2-kappa-II"]))
     forms.append(ClosedForm("lw_a11", [kI, T, S, p, L], [lw.a11_stable()],
                             "a_11 = L/((2S kI + T)(kI - kII)) = L/(2S kI^2 + 2T kI + p) of principal-curvature coordinates "
                             "on a linear Weingarten surface (sign choice +); take the absolute value for the metric.",
-                            ["LW-a11-a22", "LW-a11-a22-stable"]))
+                            ["LW-a11-a22-stable", "LW-a11-a22"]))
     forms.append(ClosedForm("lw_a22", [kI, T, S, p, L], [lw.a22_stable()],
                             "a_22 = L/((2S kII + T)(kI - kII)) (sign choice +), evaluated as L (2S kI + T)^2/((T^2 - 2Sp) "
                             "(2S kI^2 + 2T kI + p)) (no cancellation of T against 2S kII).",
-                            ["LW-a11-a22", "LW-a11-a22-stable"]))
-    from . import membrane as mb
+                            ["LW-a11-a22-stable", "LW-a11-a22"]))
     forms.append(ClosedForm("free_edge_sin_phi", [mb.RHO, mb.R0, mb.TR, mb.SP, mb.PR], [mb.free_edge_sin_phi()],
                             "sin(phi) of the profile z(rho) of the axisymmetric linear Weingarten surface with a free "
                             "circular edge at rho = r0 (m), where T + S kappa_I = 0 (upward normal; dz/drho = s / "
@@ -118,75 +111,87 @@ def closed_forms() -> list[ClosedForm]:
                             "Meridional membrane stress T + S kappa_p (N/m) of that surface, zero at the free edge, as "
                             "-S p (1 - r0^2/rho^2)/(sqrt(T^2 - 2Sp(1 - r0^2/rho^2)) - T) (no cancellation near the edge).",
                             ["free-edge-axisymmetric-profile"]))
-    forms.append(ClosedForm("lw_P", [T, S, p], [T ** 2 - 2 * S * p],
+    forms.append(ClosedForm("lw_P", [T, S, p], [lw.P_CONSTANT],
                             "P = (2S kI + T)(2S kII + T) = T^2 - 2Sp, constant on the surface (corrected (3)).",
                             ["LW-P-constant", "LW-3-denominator"]))
-    forms.append(ClosedForm("lw_diagonal_constant", [T, S, p, L], [-2 * S * L / (T ** 2 - 2 * S * p)],
+    forms.append(ClosedForm("lw_diagonal_constant", [T, S, p, L], [lw.diagonal_constant()],
                             "The constant a_11 - s1 s2 a_22 = -2 s1 S L/(T^2 - 2Sp) of (3) (corrected: factor 2), for "
-                            "s1 = +1: a_11 - a_22 when P > 0, a_11 + a_22 when P < 0.", ["LW-3-difference", "LW-P-sign-rule"]))
+                            "s1 = +1: a_11 - a_22 when P > 0, a_11 + a_22 when P < 0.", ["LW-P-sign-rule", "LW-3-difference"]))
 
     # ---- radial solution of (8)
-    rs = springs.radial_radius_stable()
-    R = [rs * sp.cos(th1), rs * sp.sin(th1), V * th2]
-    forms.append(ClosedForm("radial_position", [th1, th2, U, V, W], list(R),
+    forms.append(ClosedForm("radial_position", [th1, th2, U, V, W], springs.radial_position_form(),
                             "Position (x, y, z) in m of the unloaded zero-length-spring surface of revolution: "
                             "r = U cosh t2 + W sinh t2, z = V t2 ((8)); U, V, W in m; r evaluated as ((U + W) e^t2 + "
-                            "(U - W) e^-t2)/2.", ["unloaded-radial-solution", "unloaded-radial-stable-form"]))
-    forms.append(ClosedForm("radial_radius", [th2, U, W], [rs],
+                            "(U - W) e^-t2)/2.", ["unloaded-radial-stable-form", "unloaded-radial-solution"]))
+    forms.append(ClosedForm("radial_radius", [th2, U, W], [springs.radial_radius_stable()],
                             "Radius r(theta2) = U cosh theta2 + W sinh theta2 of the radial solution of (8), m, evaluated "
                             "as ((U + W) e^t2 + (U - W) e^-t2)/2 (no cancellation when W ~ -U).",
-                            ["unloaded-radial-solution", "unloaded-radial-stable-form"]))
-
-    forms.append(ClosedForm("radial_D", [U, V, W], [(U ** 2 - V ** 2 - W ** 2) / 2],
+                            ["unloaded-radial-stable-form", "unloaded-radial-solution"]))
+    forms.append(ClosedForm("radial_D", [U, V, W], [springs.radial_D_form()],
                             "The constant D = (a_11 - a_22)/2 of (9) for the radial solution of (8) (a_12 = 0 there), m^2; "
                             "D = 0 for the catenoid U = V, W = 0.", ["unloaded-radial-D", "unloaded-9"]))
 
     # ---- rhombus shear (11), soap film T(z), Appendix D
-    l, Dd = sp.symbols("l D", positive=True)
-    forms.append(ClosedForm("rhombus_shear", [k, Dd, l], [k * Dd / (2 * l)],
+    forms.append(ClosedForm("rhombus_shear", list(springs.SHEAR_ARGS), [springs.rhombus_shear_form(*springs.SHEAR_ARGS)],
                             "Shear force f cos(lambda) = k D/(2 l) (N) on a node of a boundary parallel to the rhombi (11); "
                             "k tension coefficient N/m, D = 2 l^2 cos(lambda) m^2, l spring length m.", ["unloaded-11-shear"]))
-    z, z0, T0, w = sp.symbols("z z0 T0 w", real=True)
-    forms.append(ClosedForm("soap_T", [z, T0, w, z0], [T0 + w * (z - z0)],
+    forms.append(ClosedForm("soap_T", list(ac.SOAP_ARGS), [ac.soap_T_form(*ac.SOAP_ARGS)],
                             "Isotropic stress T(z) = T0 + w (z - z0) of a soap film of uniform weight w (N/m^2) per unit "
                             "area, T in N/m, z in m (T(z) = T0 + integral of w dz).", ["soap-T-of-z"]))
-    forms.append(ClosedForm("appD_principal_stresses", [kI, kII, T, S], [T + S * kII, T + S * kI],
+    forms.append(ClosedForm("appD_principal_stresses", [kI, kII, T, S], bd.principal_stresses_form(kI, kII),
                             "Principal stresses (sigma_I, sigma_II) = (T + S kII, T + S kI) of the Appendix D membrane "
                             "(D3), N/m; S in N.", ["D3-principal-stresses"]))
-    H, K = sp.symbols("H K", real=True)
-    forms.append(ClosedForm("lw_residual", [H, K, T, S, p], [2 * T * H + 2 * S * K + p],
+    H, K = bd.D_ARGS["H"], bd.D_ARGS["K"]
+    forms.append(ClosedForm("lw_residual", [H, K, T, S, p], [bd.lw_residual_form(H, K)],
                             "Residual 2TH + 2SK + p of the linear Weingarten equation (2), (D4), N/m^2.",
                             ["D4-normal-equilibrium"]))
-    Rs = sp.Symbol("R", positive=True)
-    # sphere with outward normal: H = -1/R, K = 1/R^2 (conventions)
-    forms.append(ClosedForm("sphere_pressure", [Rs, T, S], [sp.solve(2 * T * (-1 / Rs) + 2 * S / Rs ** 2 + p, p)[0]],
+    Rs = bd.D_ARGS["R"]
+    forms.append(ClosedForm("sphere_pressure", [Rs, T, S], [bd.sphere_pressure_form(Rs)],
                             "Pressure p (N/m^2) that holds a sphere of radius R (m) in equilibrium under (D4), with the "
                             "outward normal (H = -1/R, K = 1/R^2): p = 2T/R - 2S/R^2.", ["D4-normal-equilibrium"]))
 
-    # ---- discrete: triangle area gradient (claim (a)) and quad cell product (claim (c))
-    xs = sp.symbols("xi yi zi xj yj zj xk yk zk", real=True)
-    xi, xj, xk = sp.Matrix(xs[0:3]), sp.Matrix(xs[3:6]), sp.Matrix(xs[6:9])
-    from .discrete import triangle_area_gradient
-    g = triangle_area_gradient(xi, xj, xk)
+    # ---- discrete: triangle area gradient (claim (a)) and the exact ring solution of (8)
+    xs = dc.AREA_ARGS
+    g = dc.triangle_area_gradient(*(sp.Matrix(xs[3 * m:3 * m + 3]) for m in range(3)))
     forms.append(ClosedForm("triangle_area_gradient", list(xs), list(g),
                             "Gradient (m) of a triangle's area with respect to its first vertex x_i: "
                             "c x (x_k - x_j)/(2|c|), c = (x_j - x_i) x (x_k - x_i). The isotropic-stress force on node i "
                             "is -T times this (discrete-triangle-force).", ["discrete-triangle-force"]))
-    # ---- the exact discrete radial solution of (8) (the rings of catenoid, cone and rhombi)
-    from .discrete import rhombi_mu, ring_mu, ring_radius_two_point
     sj, Jj, r0, rJ, mu, rho, hh = sp.symbols("s J r0 rJ mu rho h", positive=True)
-    forms.append(ClosedForm("ring_radius", [sj, Jj, r0, rJ, mu], [ring_radius_two_point(sj, Jj, r0, rJ, mu)],
+    forms.append(ClosedForm("ring_radius", [sj, Jj, r0, rJ, mu], [dc.ring_radius_two_point(sj, Jj, r0, rJ, mu)],
                             "Radius (m) of ring s = 0..J of the exact discrete radial solution of (8): "
                             "(r0 sinh(mu (J - s)) + rJ sinh(mu s))/sinh(mu J), the solution of r_{s+1} + r_{s-1} = "
                             "2 cosh(mu) r_s through the end rings r0, rJ (m).", ["discrete-ring-solution"]))
-    forms.append(ClosedForm("ring_mu", [rho, hh], [ring_mu(rho, hh)],
+    forms.append(ClosedForm("ring_mu", [rho, hh], [dc.ring_mu(rho, hh)],
                             "mu of ring_radius for rings of N = 2 pi/h nodes with springs q1 around and q2 along, "
                             "rho = q1/q2: cosh mu = 1 + rho (1 - cos h), as 2 asinh(sqrt(rho) sin(h/2)).",
-                            ["discrete-ring-recurrence", "discrete-ring-solution"]))
-    forms.append(ClosedForm("rhombi_mu", [hh], [rhombi_mu(hh)],
+                            ["discrete-ring-solution", "discrete-ring-recurrence"]))
+    forms.append(ClosedForm("rhombi_mu", [hh], [dc.rhombi_mu(hh)],
                             "mu of ring_radius for the rhombi (diagonal) net of rings, h = 2 pi/N: cosh mu = sec h, "
-                            "as asinh(tan h).", ["discrete-ring-recurrence", "discrete-ring-solution"]))
+                            "as asinh(tan h).", ["discrete-ring-solution", "discrete-ring-recurrence"]))
     return forms
+
+
+def traced(forms=None, results=None) -> dict:
+    """For every closed form: the id of a cited claim that reached its expected verdict and proved exactly these
+    expressions (structurally: sympy's srepr), or None.  results: {claim id: ClaimResult} (run here if absent)."""
+    from .runner import load_all, run_claim
+    forms = forms if forms is not None else closed_forms()
+    claims = load_all()
+    results = {} if results is None else results
+    out = {}
+    for cf in forms:
+        out[cf.name] = None
+        for cid in cf.claims:
+            if cid not in results:
+                results[cid] = run_claim(claims[cid])
+            r = results[cid]
+            got = r.proved.get(cf.name)
+            if r.ok and got is not None and len(got) == len(cf.exprs) and all(
+                    sp.srepr(sp.sympify(a)) == sp.srepr(sp.sympify(b)) for a, b in zip(got, cf.exprs)):
+                out[cf.name] = cid
+                break
+    return out
 
 
 def _function_source(cf: ClosedForm) -> str:

@@ -35,6 +35,15 @@ def a22_lw(sign=1):
     return sign * L / ((2 * S * kII + T) * (kI - kII))
 
 
+#: the constant product of (3) on the surface (corrected): exported as lw_P
+P_CONSTANT = T ** 2 - 2 * S * p
+
+
+def diagonal_constant():
+    """The constant a_11 - s1 s2 a_22 = -2 s1 S L/(T^2 - 2Sp) of (3) for s1 = +1 (corrected: factor 2)."""
+    return -2 * S * L / P_CONSTANT
+
+
 def a11_stable():
     """a_11 = L/Q, Q = 2S kI^2 + 2T kI + p: the arrangement the generated code evaluates."""
     return L / (2 * S * kI ** 2 + 2 * T * kI + p)
@@ -65,7 +74,7 @@ def _():
 def _():
     r1 = on_lw(T * (kI + kII) + 2 * S * kI * kII + p)
     r2 = on_lw(-kI + kII) + (2 * S * kI ** 2 + 2 * T * kI + p) / (2 * S * kI + T)
-    return identity(r1, r2)
+    return identity(r1, r2, proves={"lw_kappa_II": [KII]})
 
 
 @claim("LW-log-a11", "(1), (2)", SEC,
@@ -140,7 +149,8 @@ def _():
        assumptions="linear Weingarten surface (2); witness T=3, S=1, p=1, kI=1")
 def _():
     P = on_lw(P_PRODUCT)
-    return erratum(P - on_lw(4 * T * S * (kI + kII) / 2 + T ** 2 - 2 * S * p), P - (T ** 2 - 2 * S * p), W_SAME)
+    return erratum(P - on_lw(4 * T * S * (kI + kII) / 2 + T ** 2 - 2 * S * p), P - P_CONSTANT, W_SAME,
+                   proves={"lw_P": [P_CONSTANT]})
 
 
 @claim("LW-P-third-form", "(3), product P", SEC,
@@ -164,8 +174,8 @@ def _():
     res = []
     for s1 in (1, -1):
         for s2 in (1, -1):
-            res.append(on_lw(a11_lw(s1) - s1 * s2 * a22_lw(s2)) + 2 * s1 * S * L / (T ** 2 - 2 * S * p))
-    return identity(*res)
+            res.append(on_lw(a11_lw(s1) - s1 * s2 * a22_lw(s2)) - s1 * diagonal_constant())
+    return identity(*res, proves={"lw_diagonal_constant": [diagonal_constant()]})
 
 
 @claim("LW-3-sum", "(3), opposite signs", SEC,
@@ -311,4 +321,5 @@ def _():
                    "scaled by 1e6, 2e5 times its condition number x eps; weingarten.numerics)")
 def _():
     return identity(on_lw(a11_lw()) - a11_stable(), on_lw(a22_lw()) - a22_stable(),
-                    on_lw(2 * S * kII + T) - (T ** 2 - 2 * S * p) / (2 * S * kI + T))
+                    on_lw(2 * S * kII + T) - (T ** 2 - 2 * S * p) / (2 * S * kI + T),
+                    proves={"lw_a11": [a11_stable()], "lw_a22": [a22_stable()]})

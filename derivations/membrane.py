@@ -214,4 +214,6 @@ def _():
     # sigma_hoop - (T + rho (T^2 - 2Sp) / sqrt(Q)) / 2 = 0: with T, p < 0 the second term exceeds -T > 0
     Q = T ** 2 * RHO ** 2 - 2 * S * p * (RHO ** 2 - R0 ** 2)
     hoop = T + S * s.diff(RHO) - (T + RHO * (T ** 2 - 2 * S * p) / sp.sqrt(Q)) / 2
-    return identity(*(sp.sympify(r).subs(SIGNS) for r in (ode, edge, merid, stable, hoop)))
+    return identity(*(sp.sympify(r).subs(SIGNS) for r in (ode, edge, merid, stable, hoop)),
+                    proves={"free_edge_sin_phi": [free_edge_sin_phi()],
+                            "free_edge_meridional_stress": [free_edge_meridional_stress()]})

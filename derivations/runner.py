@@ -38,7 +38,8 @@ def run_claim(c: Claim) -> ClaimResult:
         ev.verdict = Verdict.UNPROVEN
     return ClaimResult(id=c.id, paper_ref=c.paper_ref, section=c.section, statement=c.statement,
                        assumptions=c.assumptions, method=c.method, verdict=ev.verdict, expected=c.expected,
-                       printed=c.printed, corrected=c.corrected, detail=detail, seconds=dt, why_method=c.why_method)
+                       printed=c.printed, corrected=c.corrected, detail=detail, seconds=dt, why_method=c.why_method,
+                       proved=ev.proved if ev.verdict in (Verdict.HOLDS, Verdict.ERRATUM) else {})
 
 
 def run_all(select: Callable[[Claim], bool] | None = None) -> list[ClaimResult]:

@@ -34,6 +34,22 @@ def c8_stress(phi_fn):
     return sp.Matrix(2, 2, lambda al, be: (dAphi * sym(a_inv[al, be]) + dphiB * sym(O[al, be])).subs(sub))
 
 
+def zls_stress_form():
+    """(sigma^11, sigma^12, sigma^22) of (C8) for phi = T + k cal_B/cal_A (zero-length springs plus T): exported
+    as zls_stress."""
+    sig = c8_stress(zls_phi)
+    return [sig[0, 0], sig[0, 1], sig[1, 1]]
+
+
+#: M_springs, the mean principal stress of the springs alone (N/m)
+M_S = sp.Symbol("M_s", real=True)
+
+
+def zls_product_form():
+    """P = k^2 + 2 M_springs T + T^2 of springs (P_springs = k^2) plus an isotropic T ((12)): exported as zls_product."""
+    return [k ** 2 + 2 * M_S * T + T ** 2]
+
+
 def stress_6():
     """(6): sigma^ab = k cal_A eps^al eps^bm A_lm (a_21 = a_12 set)."""
     return sp.Matrix(2, 2, lambda al, be: sym(k * cA * sum(LEVI[al, l] * LEVI[be, m] / det_a * Am[l, m] for l in R2 for m in R2)))
@@ -48,7 +64,8 @@ def mean_M(sig):
        assumptions="T, k independent of time (T may vary with position)")
 def _():
     sig = c8_stress(zls_phi)
-    return identity(sig - sp.Matrix(2, 2, lambda al, be: sym(T * a_inv[al, be] + k / cA * O[al, be])))
+    return identity(sig - sp.Matrix(2, 2, lambda al, be: sym(T * a_inv[al, be] + k / cA * O[al, be])),
+                    proves={"zls_stress": zls_stress_form()})
 
 
 @claim("zls-M-P", "(C9), (C10), zero-length springs", SEC,
@@ -117,6 +134,17 @@ def _():
 def _():
     sig = stress_6()
     return identity(product_P(sig, sym(A4)) - k ** 2)
+
+
+@claim("zls-product-isotropic", "(6), (12)", SEC_12,
+       r"\sigma^{\alpha\beta} = \sigma^{\alpha\beta}_{springs} + Ta^{\alpha\beta}:\ P = k^2 + 2M_{springs}T + T^2",
+       assumptions="the stress (6) of zero-length springs (P_springs = k^2) plus an isotropic T; any current and "
+                   "reference metrics; M_springs = sigma_springs^ab a_ab / 2")
+def _():
+    sig_s = stress_6()
+    sig = sig_s + T * sym(a_inv)
+    form = zls_product_form()[0]
+    return identity(product_P(sig, sym(A4)) - form.subs(M_S, mean_M(sig_s)), proves={"zls_product": [form]})
 
 
 @claim("zls-reference-isotropic", "(6)", SEC_U,
@@ -221,13 +249,35 @@ def radial_radius_stable(Uv=U, Wv=W):
     return ((Uv + Wv) * sp.exp(th2) + (Uv - Wv) * sp.exp(-th2)) / 2
 
 
+def radial_position_form():
+    """(x, y, z) of the radial solution of (8) with the stable r: exported as radial_position."""
+    rs = radial_radius_stable()
+    return [rs * sp.cos(th1), rs * sp.sin(th1), V * th2]
+
+
+def radial_D_form():
+    """D = (a_11 - a_22)/2 = (U^2 - V^2 - W^2)/2 of the radial solution (9): exported as radial_D."""
+    return (U ** 2 - V ** 2 - W ** 2) / 2
+
+
+#: the arguments of rhombus_shear: tension coefficient k (N/m), D of (9)/(10) (m^2), spring length l (m)
+SHEAR_ARGS = (k, sp.Symbol("D", positive=True), sp.Symbol("l", positive=True))
+
+
+def rhombus_shear_form(kk, D, l):
+    """The shear force f cos(lambda) = k D/(2 l) of (11): exported as rhombus_shear."""
+    return kk * D / (2 * l)
+
+
 @claim("unloaded-radial-stable-form", "(8)", SEC_U,
        r"U\cosh\theta^2+W\sinh\theta^2 = \tfrac12\big((U+W)e^{\theta^2}+(U-W)e^{-\theta^2}\big)",
        assumptions="cosh and sinh by their exponential definitions. The right side is the arrangement the generated "
                    "code evaluates: at W = -U, theta2 = 30 the left side loses every digit in float64 (relative error 1 "
                    "against mpmath at 50 digits), the right side none (weingarten.numerics)")
 def _():
-    return identity((U * sp.cosh(th2) + W * sp.sinh(th2) - radial_radius_stable()).rewrite(sp.exp))
+    return identity((U * sp.cosh(th2) + W * sp.sinh(th2) - radial_radius_stable()).rewrite(sp.exp),
+                    *(radial() - sp.Matrix(radial_position_form())).applyfunc(lambda e: e.rewrite(sp.exp)),
+                    proves={"radial_radius": [radial_radius_stable()], "radial_position": radial_position_form()})
 
 
 @claim("unloaded-radial-D", "(8), (9)", SEC_U,
@@ -244,9 +294,10 @@ def _():
         e = sp.sympify(e).rewrite(sp.exp).subs(sp.exp(th2), E).subs(sp.exp(-th2), 1 / E)
         return e
     r1 = red(Sf.a[0, 1])
-    r2 = red((Sf.a[0, 0] - Sf.a[1, 1]) / 2 - (U ** 2 - V ** 2 - W ** 2) / 2)
+    r2 = red((Sf.a[0, 0] - Sf.a[1, 1]) / 2 - radial_D_form())
     ok = is_zero_trig(r1, (th1,)) and is_zero_trig(r2, (th1,))
-    return Evidence("holds" if ok else "unproven", "symbolic", "reduces to 0" if ok else "did not reduce")
+    return Evidence("holds" if ok else "unproven", "symbolic", "reduces to 0" if ok else "did not reduce",
+                    {"radial_D": [radial_D_form()]} if ok else {})
 
 
 @claim("unloaded-catenoid", "(8), catenoid", SEC_U,
@@ -359,7 +410,8 @@ def _():
     e1 = sp.Matrix([1, 0])
     e2 = sp.Matrix([sp.cos(lam), sp.sin(lam)])
     force = kk * l * e2                     # spring along a_2 of length l, tension k l
-    return identity(force.dot(e1) - kk * l * sp.cos(lam), kk * l * sp.cos(lam) - kk * Dv / (2 * l))
+    return identity(force.dot(e1) - kk * l * sp.cos(lam), kk * l * sp.cos(lam) - rhombus_shear_form(kk, Dv, l),
+                    proves={"rhombus_shear": [rhombus_shear_form(*SHEAR_ARGS)]})
 
 
 @claim("unloaded-D0-minimal", "(9), (10)", SEC_U,

@@ -88,3 +88,30 @@ def test_zero_length_spring_product_is_k_squared_in_float64():
         s = gen.zls_stress(*a, 1.0, 0.0, 1.0, 2.5, 0.0)
         M, P = gen.stress_mean_product(*s, *a)
         assert abs(P - 6.25) < 1e-12 * 6.25
+
+
+def test_every_generated_function_is_an_expression_a_claim_proved():
+    """One source for every closed form: each exported expression is structurally identical (sympy srepr) to the
+    one a cited claim proved and handed over (Evidence.proved), not typed in again in export.py."""
+    traced = export.traced(FORMS)
+    assert all(traced.values()), [name for name, cid in traced.items() if cid is None]
+
+
+def test_a_fault_planted_in_an_exported_form_is_caught():
+    """The paper's lost factor 2 planted back into lw_diagonal_constant: the export no longer matches the claim
+    (it did before: only two scene tests noticed); planted at its source instead, the claim itself fails."""
+    import dataclasses
+    from derivations import linear_weingarten as lw
+    from derivations.conventions import L, S, T, p
+    from derivations.runner import load_all, run_claim
+    printed = -S * L / (T ** 2 - 2 * S * p)
+    planted = [dataclasses.replace(cf, exprs=[printed]) if cf.name == "lw_diagonal_constant" else cf for cf in FORMS]
+    assert export.traced(planted)["lw_diagonal_constant"] is None
+    claim = load_all()["LW-P-sign-rule"]
+    original = lw.diagonal_constant
+    try:
+        lw.diagonal_constant = lambda: printed
+        assert not run_claim(claim).ok
+    finally:
+        lw.diagonal_constant = original
+    assert run_claim(claim).ok
