@@ -20,3 +20,14 @@ def test_readme_has_the_two_commands():
     for part in ('pip install -e ".[test]"', "weingarten verify --report", "weingarten report --quick",
                  "python -m pytest -q"):
         assert part in ci, part
+
+
+def test_readme_counts_are_the_registrys():
+    """The README's claim and erratum counts are the registry's (they said 146 while verify checked 148)."""
+    from derivations.runner import load_all
+    text = (Path(__file__).parent.parent / "README.md").read_text()
+    claims = load_all()
+    n = int(re.search(r"as (\d+) claims", text).group(1))
+    e = int(re.search(r"\*\*(\d+) errata\*\*", text).group(1))
+    assert n == len(claims)
+    assert e == sum(c.expected == "erratum" for c in claims.values())

@@ -52,7 +52,7 @@ def summary(results: list[dict]) -> dict:
 
 def write_json(results: list[dict], path: Path) -> Path:
     keep = ("id", "paper_ref", "section", "statement", "assumptions", "method", "verdict", "expected", "ok",
-            "printed", "corrected", "detail", "seconds", "why_method")
+            "printed", "corrected", "detail", "seconds", "why_method", "proves")
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps([{k: r.get(k) for k in keep} for r in results], indent=1))
