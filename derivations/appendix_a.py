@@ -552,11 +552,22 @@ def _():
 
 @claim("intro-geodesic-condition", "(intro, Gamma^2_11)", "Introduction",
        r"a_{12} = 0,\ a_{11} = \text{const} \Rightarrow \Gamma^2_{11} = 0\ (\theta^2 = \text{const are geodesics})",
-       assumptions="a_11 = c constant, a_12 = 0, a_22(theta) generic")
+       assumptions="a_11 = c constant, a_12 = 0, a_22(theta) generic.  The geodesic conclusion is proven, not "
+                   "assumed: the geodesic curvature of a theta^1 curve of any surface is kappa_g = "
+                   "a_{1,1}.(n x a_1)/|a_1|^3 = Gamma^2_11 sqrt(a)/a_11^(3/2) (generic r(theta), at a generic point), "
+                   "and Gamma^2_11 = 0 under the conditions")
 def _():
+    Sg = generic.position()
+    a1 = Sg.base[0]
+    kappa_g = a1.diff(th1).dot(Sg.normal.cross(a1)) / Sg.a[0, 0] ** sp.Rational(3, 2)
+    general = kappa_g - Sg.christoffel2[1][0][0] * Sg.sqrt_a / Sg.a[0, 0] ** sp.Rational(3, 2)
     c = sp.Symbol("c", positive=True)
     S = Surface.from_forms(sp.Matrix([[c, 0], [0, fun("a22")]]))
-    return identity(S.christoffel2[1][0][0])
+    under_conditions = identity(S.christoffel2[1][0][0])
+    if under_conditions.verdict != "holds":
+        return under_conditions
+    return identity(general, pointwise=True, note="Gamma^2_11 = 0 under a_12 = 0, a_11 = c; kappa_g of a theta^1 "
+                                                   "curve is Gamma^2_11 sqrt(a)/a_11^(3/2) on any surface")
 
 
 @claim("intro-soap-film-normal", "(intro)", "Introduction",

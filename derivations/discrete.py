@@ -13,7 +13,7 @@ import random
 import mpmath
 import sympy as sp
 
-from .claims import identity, numeric
+from .claims import Evidence, identity, numeric
 from .conventions import vec_symbols as vec
 from .registry import claim
 
@@ -171,11 +171,30 @@ def _():
 
 @claim("discrete-fold-prism", "Appendix D (fold forces)", SEC,
        r"\tfrac12\sum_e l_e\theta_e = \int H\,dA \text{ exactly for a prism inscribed in a cylinder (any number of sides)}",
-       assumptions="a regular n-gon prism of length l inscribed in a cylinder of radius R: n axial edges with fold angle "
-                   "2 pi/n; the cylinder has |H| = 1/(2R) and area 2 pi R l")
+       assumptions="a regular n-gon prism of length l inscribed in a cylinder of radius R (n >= 3): the fold angle "
+                   "at an axial edge is computed from the geometry -- the outward normals of the two faces that meet "
+                   "there have cos = cos(2 pi/n) and |cross| = sin(2 pi/n), so the angle is 2 pi/n -- the n axial edges "
+                   "have length l and the end edges none (open prism); the cylinder has |H| = 1/(2R) and area 2 pi R l")
 def _():
+    from .prove import is_zero_trig
     n, l, R = sp.symbols("n l R", positive=True)
-    return identity(sp.Rational(1, 2) * n * l * (2 * sp.pi / n) - (1 / (2 * R)) * 2 * sp.pi * R * l)
+    t = sp.Symbol("t", positive=True)           # t = pi/n: vertices at angles 2 k t, faces between them
+    vert = lambda k, z: sp.Matrix([R * sp.cos(2 * k * t), R * sp.sin(2 * k * t), z])  # noqa: E731
+    def normal(k):                               # face k: vertices k, k+1 at z = 0, l
+        c = (vert(k + 1, 0) - vert(k, 0)).cross(vert(k, l) - vert(k, 0))
+        return c
+    n1, n2 = normal(0), normal(1)
+    nn = n1.dot(n1)                              # |n1|^2 = |n2|^2 (checked): |n1||n2| = nn, no square root
+    ez = sp.Matrix([0, 0, 1])                    # the shared edge's direction
+    checks = [sp.expand_trig(n2.dot(n2) - nn),
+              sp.expand_trig(n1.dot(n2) - nn * sp.cos(2 * t)),            # cos(theta) = cos(2t) ...
+              sp.expand_trig(n1.cross(n2).dot(ez) - nn * sp.sin(2 * t))]  # ... and sin(theta) = sin(2t), signed
+    if not all(is_zero_trig(c, (t,)) for c in checks):
+        return Evidence("unproven", "symbolic", "the fold angle from the face normals did not reduce to 2 pi/n")
+    theta = 2 * sp.pi / n
+    total = sp.Rational(1, 2) * n * l * theta - (1 / (2 * R)) * 2 * sp.pi * R * l
+    return identity(total, note="fold angle 2 pi/n from the face normals (cos and sin of the angle by exact trigonometric "
+                         "reduction in t = pi/n)")
 
 
 @claim("discrete-zls-cell-product", "P = k^2, (c)", SEC,
@@ -277,8 +296,8 @@ def _():
     h = sp.Symbol("h", positive=True)
     c_ring = sp.expand_trig(sp.cosh(ring_mu(rho, 2 * g))) - (1 + rho * (1 - sp.expand_trig(sp.cos(2 * g))))
     c_rhombi = sp.expand_trig(sp.cosh(rhombi_mu(2 * g)) ** 2 * sp.cos(2 * g) ** 2) - 1
-    ok_trig = is_zero_trig(c_ring, (g,)) and is_zero_trig(sp.expand_trig(c_rhombi.rewrite(sp.cos)), (g,))
+    if not (is_zero_trig(c_ring, (g,)) and is_zero_trig(sp.expand_trig(c_rhombi.rewrite(sp.cos)), (g,))):
+        return Evidence("unproven", "symbolic", "cosh of the exported mu forms did not reduce")
     return identity(r1, r2, r3, sp.expand(sp.powsimp(sp.expand(r4))), r5, r6, r7,
-                    sp.Integer(0) if ok_trig else sp.Integer(1),
                     proves={"ring_radius": [ring_radius_two_point(s, J, r0, rJ, mu)], "ring_mu": [ring_mu(rho, h)],
                             "rhombi_mu": [rhombi_mu(h)]})

@@ -362,13 +362,16 @@ def _():
 
 @claim("unloaded-9", "(9)", SEC_U,
        r"a_{12} = 0 \Rightarrow \frac{a_{11}-a_{22}}{2} = D = \text{constant}",
-       assumptions="(7) gives E1 = E2 = 0; with a_12 = 0 they read (a11 - a22)_{,1} = (a11 - a22)_{,2} = 0")
+       assumptions="E_b = a_b . (r_,11 + r_,22), the two tangential components of (7), computed from a generic "
+                   "r(theta) (not typed in): D_,1 = E_1 - a_12,2 and D_,2 = -E_2 + a_12,1 with D = (a_11 - a_22)/2 hold on "
+                   "every surface (at a generic point), so where (7) holds (E = 0) and a_12 = 0 identically, D is constant")
 def _():
-    a11, a22 = fun("a11"), fun("a22")
-    f = a11 - a22
-    E1 = sp.diff(f, th1) / 2
-    E2 = -sp.diff(f, th2) / 2
-    return identity(sp.diff(f / 2, th1) - E1, sp.diff(f / 2, th2) + E2)
+    Sg = generic.position()
+    lap = Sg.r.diff(th1, 2) + Sg.r.diff(th2, 2)
+    E1, E2 = Sg.base[0].dot(lap), Sg.base[1].dot(lap)
+    a, d = Sg.a, Sg.d
+    D = (a[0, 0] - a[1, 1]) / 2
+    return identity(d(D, 0) - (E1 - d(a[0, 1], 1)), d(D, 1) - (-E2 + d(a[0, 1], 0)), pointwise=True)
 
 
 @claim("unloaded-10", "(10)", SEC_U,
