@@ -5,7 +5,7 @@ from __future__ import annotations
 import sympy as sp
 
 from . import generic
-from .claims import Evidence, erratum, identity
+from .claims import Evidence, eq, erratum, identity
 from .conventions import LEVI, THETA, fun, sym_matrix, th1, th2, vec_symbols
 from .registry import claim
 from .surface import Surface
@@ -57,7 +57,7 @@ def _():
     S = Surface(sym_matrix("a"))
     el, eu = S.eps_lower, S.eps_upper
     d = lambda i, j: 1 if i == j else 0  # noqa: E731
-    return identity(*[el[al, be] * eu[l, m] - (d(l, al) * d(m, be) - d(m, al) * d(l, be))
+    return identity(*[eq(el[al, be] * eu[l, m], d(l, al) * d(m, be) - d(m, al) * d(l, be))
                       for al in R2 for be in R2 for l in R2 for m in R2])
 
 
@@ -76,7 +76,7 @@ def _():
     rhs = lambda al, be, l, m: A[al, l] * A[be, m] - A[al, m] * A[be, l]  # noqa: E731
     idx = [(al, be, l, m) for al in R2 for be in R2 for l in R2 for m in R2]
     printed = [el[i[0], i[1]] * eu[i[2], i[3]] - rhs(*i) for i in idx]
-    corrected = [el[i[0], i[1]] * el[i[2], i[3]] - rhs(*i) for i in idx]
+    corrected = [eq(el[i[0], i[1]] * el[i[2], i[3]], rhs(*i)) for i in idx]
     a11, a12, a22 = sp.symbols("a11 a12 a22", real=True)
     return erratum(printed, corrected, {a11: 2, a12: sp.Rational(1, 2), a22: 3})
 
@@ -432,7 +432,7 @@ def _():
     a11, a22 = a[0, 0], a[1, 1]
     explicit = (-d(d(a22, 0), 0) / 2 + d(a11, 0) * d(a22, 0) / (4 * a11) + d(a22, 1) * d(a11, 1) / (4 * a22)
                 - (d(d(a11, 1), 1) / 2 - d(a11, 1) ** 2 / (4 * a11) - d(a22, 0) ** 2 / (4 * a22)))
-    return identity(_gauss_rhs(S, 0, 0, 1, 1) - explicit)
+    return identity(eq(_gauss_rhs(S, 0, 0, 1, 1), explicit))
 
 
 def _K_orthogonal_witness():
@@ -547,7 +547,7 @@ def _():
     lhs = r.diff(th1, th1).dot(a2)
     mid = sp.diff(a1.dot(a2), th1) - a1.dot(a2.diff(th1))
     rhs = sp.diff(S.a[0, 1], th1) - sp.diff(S.a[0, 0], th2) / 2
-    return identity(lhs - mid, lhs - rhs, pointwise=True)
+    return identity(eq(lhs, mid), eq(lhs, rhs), pointwise=True)
 
 
 @claim("intro-geodesic-condition", "(intro, Gamma^2_11)", "Introduction",

@@ -9,7 +9,7 @@ from __future__ import annotations
 import sympy as sp
 
 from . import generic
-from .claims import erratum, identity
+from .claims import eq, erratum, identity
 from .conventions import LEVI, THETA, fun, p, sym_matrix, th1, th2
 from .registry import claim
 from .surface import Surface
@@ -120,14 +120,14 @@ def _():
     g = sp.Function("g")
     ph = g(a11, a12 + a21, a12 * a21, a22)
     e = ph * sp.sqrt(det4)
-    return identity(sym(sp.diff(e, a12) - sp.diff(e, a21)))
+    return identity(eq(sym(sp.diff(e, a12)), sym(sp.diff(e, a21))))
 
 
 @claim("B7-det-derivative", "(B7)", SB,
        r"\frac{\partial a}{\partial a_{\alpha\beta}} = a\,a^{\alpha\beta},\ a = a_{11}a_{22}-a_{12}a_{21}",
        assumptions="four independent components; compared once a_21 = a_12 (the paper's a^12 = -a_21/a)")
 def _():
-    return identity(*[sym(sp.diff(det4, A4[i, j]) - det4 * ainv4[i, j]) for i in R2 for j in R2])
+    return identity(*[eq(sym(sp.diff(det4, A4[i, j])), sym(det4 * ainv4[i, j])) for i in R2 for j in R2])
 
 
 @claim("B8-inverse-derivative", "(B8)", SB,
@@ -169,13 +169,20 @@ def _():
 
 @claim("B11-shear-force", "(B4), (B11)", SB,
        r"\mathbf{C} = 0:\ m^{\alpha\beta}|_\alpha+\sigma^\beta+C^\beta = 0 \Rightarrow \sigma^\beta = -m^{\alpha\beta}|_\alpha",
-       assumptions="generic metric, generic m^ab(theta)")
+       assumptions="generic metric, generic m^ab(theta), sigma^b unknown: the first equation of (B4) with C = 0 is "
+                   "solved for sigma^b (not written down as the answer), and the solution compared with (B11)")
 def _():
     Sf = generic.forms()
     m = sp.Matrix(2, 2, lambda i, j: fun(f"m{i + 1}{j + 1}"))
     div = Sf.divergence_up(m)
-    sig_b = [-div[be] for be in R2]
-    return identity(*[div[be] + sig_b[be] for be in R2])
+    sig_b = sp.symbols("sigma1 sigma2")
+    C = [0, 0]
+    b4 = [div[be] + sig_b[be] + C[be] for be in R2]           # (B4), first equation
+    sol = sp.solve(b4, sig_b, dict=True)
+    if len(sol) != 1:
+        from .claims import Evidence
+        return Evidence("unproven", "symbolic", f"(B4) with C = 0 has {len(sol)} solutions for sigma^b")
+    return identity(*[eq(sol[0][sig_b[be]], -div[be]) for be in R2])
 
 
 # ---------------------------------------------------------------- Appendix D

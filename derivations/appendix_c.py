@@ -9,7 +9,7 @@ from __future__ import annotations
 import sympy as sp
 
 from . import generic
-from .claims import Evidence, erratum, identity
+from .claims import Evidence, eq, erratum, identity
 from .conventions import LEVI, THETA, fun, sym_matrix, th1, th2
 from .registry import claim
 from .strain import (a11, a12, a21, a22, A11, A12, A22, A4, Am, det_a, det_A, a_inv, eps_up_pair, O, cA, cB, gam,
@@ -66,7 +66,7 @@ def _():
 def _():
     g = sp.Symbol("gamma_xy")
     g12 = sp.cos(sp.pi / 2 - g) / 2
-    return identity(sp.series(g12, g, 0, 3).removeO() - g / 2)
+    return identity(eq(sp.series(g12, g, 0, 3).removeO(), g / 2))
 
 
 @claim("C2-O-is-inverse", "(C2)", SEC,
@@ -84,7 +84,12 @@ def _():
 def _():
     diff = sym(O - a_inv * Am * a_inv.T).subs(W_METRIC)
     if diff != sp.zeros(2, 2):
-        return Evidence("holds", "exact-sample", f"O - a a A = {diff.tolist()} at the witness")
+        # the twin: the equality it refutes does hold for the raised metric itself (a a a = a^-1), which the same
+        # exact evaluation must see as equal
+        same = sym(a_inv - a_inv * A4 * a_inv.T).subs(W_METRIC)
+        return Evidence("holds", "exact-sample", f"O - a a A = {diff.tolist()} at the witness",
+                        twin=("with A replaced by a (where raising is right): found equal at the witness",
+                              same == sp.zeros(2, 2)))
     return Evidence("fails", "exact-sample", "equal at the witness")
 
 
@@ -147,9 +152,9 @@ def _():
     res = []
     for al in R2:
         for be in R2:
-            res.append(d4(cA, al, be) - sym(cA * a_inv[al, be] / 2))
-            res.append(d4(cA, al, be) - sym(sp.diff(det_a, A4[al, be]) / (2 * sp.sqrt(det_a) * sp.sqrt(det_A))))  # a, A > 0
-            res.append(d4(cB, al, be) - sym(O[al, be] / 2))
+            res.append(eq(d4(cA, al, be), sym(cA * a_inv[al, be] / 2)))
+            res.append(eq(d4(cA, al, be), sym(sp.diff(det_a, A4[al, be]) / (2 * sp.sqrt(det_a) * sp.sqrt(det_A)))))  # a, A > 0
+            res.append(eq(d4(cB, al, be), sym(O[al, be] / 2)))
     return identity(*res)
 
 

@@ -28,6 +28,7 @@ from enum import Enum
 from typing import Callable, Mapping
 
 import mpmath
+import sympy as sp
 
 from . import prove
 
@@ -43,6 +44,7 @@ class Verdict(_StrEnum):
     ERRATUM = "erratum"
     FAILS = "fails"
     UNPROVEN = "unproven"
+    VACUOUS = "vacuous"          # a proof whose refuted twin was not refuted: it proves nothing
 
 
 class Method(_StrEnum):
@@ -65,6 +67,7 @@ class Evidence:
     method: Method
     detail: str = ""
     proved: dict = field(default_factory=dict)
+    twin: tuple | None = None          # (the perturbed statement, refuted by the same method?)
 
     def __post_init__(self):
         self.verdict = Verdict(self.verdict)
@@ -113,6 +116,8 @@ class ClaimResult:
     seconds: float
     why_method: str | None = None
     proved: dict = field(default_factory=dict, repr=False)     # closed-form name -> the expressions proved
+    twin: str = ""                    # the perturbed statement that the same method refuted
+    vacuous: bool = False             # a proof whose twin was not refuted (or that built none)
 
     @property
     def ok(self) -> bool:
@@ -129,6 +134,63 @@ def _proved(proves) -> dict:
     return {k: list(v) if isinstance(v, (list, tuple)) else [v] for k, v in (proves or {}).items()}
 
 
+# ---------------------------------------------------------------------- statements and twins
+@dataclass(frozen=True)
+class eq:
+    """The statement lhs = rhs, for the evidence builders: its residual is lhs - rhs, and its twin changes the right
+    side (rhs -> 2 rhs, or 0 -> 1), which stays meaningful where sympy cancels lhs - rhs as it builds it (a
+    derivation that sympy's own evaluation completes).  Scalars or matrices."""
+    lhs: object
+    rhs: object
+
+    @property
+    def residual(self):
+        return self.lhs - self.rhs
+
+    def twin(self):
+        rhs = self.rhs
+        if isinstance(rhs, sp.MatrixBase):
+            return self.lhs - (2 * rhs if any(e != 0 for e in rhs) else rhs.applyfunc(lambda e: 1))
+        return self.lhs - (2 * rhs if sp.sympify(rhs) != 0 else 1)
+
+
+def _residuals(items):
+    return [it.residual if isinstance(it, eq) else it for it in items]
+
+
+def _scalars(residuals):
+    for r in residuals:
+        if isinstance(r, sp.MatrixBase):
+            yield from r
+        else:
+            yield sp.sympify(r)
+
+
+def symbolic_twin(residuals, pointwise: bool = False) -> tuple:
+    """The refuted twin of a symbolic proof: the first residual that is not 0 as written, with its first term
+    doubled (a coefficient changed: false, since the residual itself is 0), put to the same method with the same
+    settings.  (description, refuted).  A claim whose residuals are all 0 as written -- a circular check that
+    compares an expression with itself -- has no twin and is vacuous."""
+    from .conventions import THETA
+
+    def refuted(twin):
+        try:
+            return not (prove.is_zero_at_point([twin], THETA) if pointwise else prove.is_zero([twin]))
+        except prove.NotCovariant:
+            return True                         # the method refuses it: not proven
+    for idx, it in enumerate(residuals):
+        if isinstance(it, eq):
+            return f"statement {idx} with its right side changed (rhs -> 2 rhs, or 0 -> 1)", refuted(it.twin())
+    for idx, r in enumerate(_scalars(residuals)):
+        if r == 0:
+            continue
+        t = next((t for t in sp.Add.make_args(r) if not prove.is_zero([t])), None)
+        if t is None:
+            continue
+        return f"residual {idx} with its term {sp.sstr(t)[:60]} doubled", refuted(r + t)
+    return "every residual is 0 as written: the check compares an expression with itself", False
+
+
 # ---------------------------------------------------------------------- evidence builders
 def identity(*residuals, note: str = "", witness: Mapping | None = None, pointwise: bool = False,
              proves: Mapping | None = None) -> Evidence:
@@ -143,10 +205,12 @@ def identity(*residuals, note: str = "", witness: Mapping | None = None, pointwi
     ``proves``: {closed-form name: expressions} the residuals prove (handed over only when they hold).
     """
     from .conventions import THETA
+    statements, residuals = residuals, _residuals(residuals)
     ok = prove.is_zero_at_point(list(residuals), THETA) if pointwise else prove.is_zero(list(residuals))
     if ok:
         how = "reduces to 0 at a generic point (normalised frame)" if pointwise else "residual reduces to 0"
-        return Evidence("holds", "symbolic", (note + "; " if note else "") + how, _proved(proves))
+        return Evidence("holds", "symbolic", (note + "; " if note else "") + how, _proved(proves),
+                        symbolic_twin(statements, pointwise))
     if witness is not None:
         bad, vals = prove.nonzero_at(list(residuals), witness)
         if bad:
@@ -159,8 +223,9 @@ def erratum(printed, corrected, witness: Mapping, note: str = "", pointwise: boo
             proves: Mapping | None = None) -> Evidence:
     """The printed residual is non-zero at ``witness``; the corrected residual is proven zero (``proves``: the
     expressions of the corrected form, handed over only then)."""
-    printed = printed if isinstance(printed, (list, tuple)) else [printed]
-    corrected = corrected if isinstance(corrected, (list, tuple)) else [corrected]
+    printed = _residuals(printed if isinstance(printed, (list, tuple)) else [printed])
+    statements = corrected if isinstance(corrected, (list, tuple)) else [corrected]
+    corrected = _residuals(statements)
     bad, vals = prove.nonzero_at(printed, witness)
     if not bad and prove.is_zero(printed):
         return Evidence("holds", "symbolic", "the printed form is an identity after all")
@@ -177,7 +242,8 @@ def erratum(printed, corrected, witness: Mapping, note: str = "", pointwise: boo
     wit = ", ".join(f"{k}={v}" for k, v in witness.items())
     return Evidence("erratum", "symbolic",
                     f"printed residual at witness ({wit}) = {[prove.fmt_value(v) for v in vals]}; "
-                    f"corrected residual reduces to 0. {note}".strip(), _proved(proves))
+                    f"corrected residual reduces to 0. {note}".strip(), _proved(proves),
+                    symbolic_twin(statements, pointwise))
 
 
 def counterexample(residuals, witness: Mapping, note: str = "") -> Evidence:
@@ -198,7 +264,12 @@ def exact_samples(residual_fn: Callable, samples, note: str = "") -> Evidence:
             if x != 0:
                 return Evidence("fails", "exact-sample", f"non-zero residual {x} at sample {s}; {note}")
         worst = s
-    return Evidence("holds", "exact-sample", f"exactly 0 at {len(samples)} rational samples. {note}".strip())
+    # the twin: the same residuals plus 1 at the first sample (exact arithmetic must see it)
+    s0 = samples[0]
+    v0 = residual_fn(*s0) if isinstance(s0, tuple) else residual_fn(s0)
+    first = (v0 if isinstance(v0, (list, tuple)) else [v0])[0] + 1
+    return Evidence("holds", "exact-sample", f"exactly 0 at {len(samples)} rational samples. {note}".strip(),
+                    twin=("the first residual plus 1 at the first sample", first != 0))
 
 
 def numeric(residuals, scale=1, tol_digits: int = 40, note: str = "") -> Evidence:
@@ -206,6 +277,9 @@ def numeric(residuals, scale=1, tol_digits: int = 40, note: str = "") -> Evidenc
     worst = max(abs(mpmath.mpf(r) if not isinstance(r, mpmath.mpc) else r) for r in residuals)
     tol = mpmath.mpf(10) ** (-tol_digits) * scale
     if worst <= tol:
+        # the twin: the first residual perturbed by 100 x the tolerance must be seen
+        bumped = max(abs(mpmath.mpf(residuals[0]) + 100 * tol), worst)
         return Evidence("holds", "numeric",
-                        f"max |residual| = {mpmath.nstr(worst, 3)} <= {mpmath.nstr(tol, 3)} at 50 digits. {note}".strip())
+                        f"max |residual| = {mpmath.nstr(worst, 3)} <= {mpmath.nstr(tol, 3)} at 50 digits. {note}".strip(),
+                        twin=("the first residual plus 100 x the tolerance", bumped > tol))
     return Evidence("fails", "numeric", f"max |residual| = {mpmath.nstr(worst, 5)}; {note}")

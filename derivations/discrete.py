@@ -13,7 +13,7 @@ import random
 import mpmath
 import sympy as sp
 
-from .claims import Evidence, identity, numeric
+from .claims import Evidence, eq, identity, numeric
 from .conventions import vec_symbols as vec
 from .registry import claim
 
@@ -192,8 +192,7 @@ def _():
     if not all(is_zero_trig(c, (t,)) for c in checks):
         return Evidence("unproven", "symbolic", "the fold angle from the face normals did not reduce to 2 pi/n")
     theta = 2 * sp.pi / n
-    total = sp.Rational(1, 2) * n * l * theta - (1 / (2 * R)) * 2 * sp.pi * R * l
-    return identity(total, note="fold angle 2 pi/n from the face normals (cos and sin of the angle by exact trigonometric "
+    return identity(eq(sp.Rational(1, 2) * n * l * theta, (1 / (2 * R)) * 2 * sp.pi * R * l), note="fold angle 2 pi/n from the face normals (cos and sin of the angle by exact trigonometric "
                          "reduction in t = pi/n)")
 
 

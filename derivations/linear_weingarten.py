@@ -8,7 +8,7 @@ from __future__ import annotations
 import sympy as sp
 
 from . import generic
-from .claims import counterexample, erratum, identity
+from .claims import counterexample, eq, erratum, identity
 from .conventions import L, S, T, fun, kI, kII, p, th1, th2
 from .registry import claim
 
@@ -65,7 +65,7 @@ W_OPP = {T: 1, S: 1, p: 2, kI: 1, L: 1}
        r"2TH+2SK+p = T(\kappa_I+\kappa_{II})+2S\kappa_I\kappa_{II}+p",
        assumptions="H = (kI + kII)/2, K = kI kII")
 def _():
-    return identity(2 * T * (kI + kII) / 2 + 2 * S * kI * kII + p - (T * (kI + kII) + 2 * S * kI * kII + p))
+    return identity(eq(2 * T * (kI + kII) / 2 + 2 * S * kI * kII + p, T * (kI + kII) + 2 * S * kI * kII + p))
 
 
 @claim("LW-2-kappa-II", "(2)", SEC,
@@ -196,7 +196,7 @@ def _():
        assumptions="S = 0, T != 0")
 def _():
     P = P_PRODUCT
-    return identity(P.subs(S, 0) - T ** 2, (a11_lw() - a22_lw()).subs(S, 0))
+    return identity(eq(P.subs(S, 0), T ** 2), eq(a11_lw().subs(S, 0), a22_lw().subs(S, 0)))
 
 
 @claim("LW-T0-constant-K", "(3), T = 0", SEC,
@@ -206,9 +206,9 @@ def _():
 def _():
     a11, a22 = a11_lw().subs(T, 0), a22_lw().subs(T, 0)
     b11, b22 = a11 * kI, a22 * kII
-    return identity(a11 - L / (2 * S * kI * (kI - kII)), a22 - L / (2 * S * kII * (kI - kII)),
-                    b11 - L / (2 * S * (kI - kII)), b11 - b22,
-                    on_lw(kI * kII).subs(T, 0) + p / (2 * S))
+    return identity(eq(a11, L / (2 * S * kI * (kI - kII))), eq(a22, L / (2 * S * kII * (kI - kII))),
+                    eq(b11, L / (2 * S * (kI - kII))), eq(b11, b22),
+                    eq(on_lw(kI * kII).subs(T, 0), -p / (2 * S)))
 
 
 def _diag_principal():
@@ -226,7 +226,7 @@ def _():
     for d in ((1, 1), (1, -1)):
         num = b11 * d[0] ** 2 + b22 * d[1] ** 2
         den = a11 * d[0] ** 2 + a22 * d[1] ** 2
-        res.append(num / den - (b11 + b22) / (a11 + a22))
+        res.append(eq(num / den, (b11 + b22) / (a11 + a22)))
     return identity(*res)
 
 
@@ -257,7 +257,7 @@ def _():
         a11 = Lp / (2 * Sp * k1 * (k1 - k2))
         a22 = s2 * Lp / (2 * Sp * k2 * (k1 - k2))
         tau = (k1 - k2) * sp.sqrt(a11 * a22) / (a11 + a22)
-        res.append(sp.radsimp(tau - (k1 - k2) / (sp.sqrt(sp.Abs(k2 / k1)) + sp.sqrt(sp.Abs(k1 / k2)))))
+        res.append(eq(sp.radsimp(tau), sp.radsimp((k1 - k2) / (sp.sqrt(sp.Abs(k2 / k1)) + sp.sqrt(sp.Abs(k1 / k2))))))
     return identity(*res)
 
 

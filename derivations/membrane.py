@@ -5,7 +5,7 @@ from __future__ import annotations
 import sympy as sp
 
 from . import generic
-from .claims import identity
+from .claims import eq, identity
 from .conventions import THETA, fun, fun_matrix, sym_matrix, th1, th2
 from .registry import claim
 from .surface import Surface
@@ -54,12 +54,11 @@ def _():
     div = F.divergence_up(F.eps_eps_b())
     C = F.codazzi()
     r2 = [div[be] + sum(F.eps_upper[be, m] * C[m] for m in R2) for be in R2]
-    from .prove import is_zero
     from .claims import Evidence
-    ev = identity(*r1, pointwise=True)
-    if ev.verdict != "holds" or not is_zero(r2):
-        return Evidence("unproven", "symbolic", "one of the two parts did not reduce to 0")
-    return Evidence("holds", "symbolic", "divergence vanishes at a generic point; relation to (A12) reduces to 0")
+    part2 = identity(*r2)
+    if part2.verdict != "holds":
+        return Evidence("unproven", "symbolic", "the relation to (A12) did not reduce to 0")
+    return identity(*r1, pointwise=True, note="relation to (A12) reduces to 0 (twin of the first part)")
 
 
 @claim("eps-eps-b-interchanged", "(4)", SEC,
@@ -103,7 +102,8 @@ def _():
     a11, a22, s11, s22 = sp.symbols("a11 a22 s11 s22", positive=True)
     Sf = Surface(sp.Matrix([[a11, 0], [0, a22]]))
     mixed = sp.Matrix([[s11, 0], [0, s22]]) * Sf.a
-    return identity(mixed[0, 0] - s11 / Sf.a_inv[0, 0], mixed[1, 1] - s22 / Sf.a_inv[1, 1], mixed[0, 1], mixed[1, 0])
+    return identity(eq(mixed[0, 0], s11 / Sf.a_inv[0, 0]), eq(mixed[1, 1], s22 / Sf.a_inv[1, 1]), eq(mixed[0, 1], 0),
+                    eq(mixed[1, 0], 0))
 
 
 @claim("free-edge-principal", "free edge", "Boundary conditions at a free edge",

@@ -12,6 +12,10 @@ from . import prove
 from .claims import Claim, ClaimResult, Evidence, Verdict
 from .registry import REGISTRY
 
+#: True: a proof whose twin is not refuted gets the verdict 'vacuous' (and so fails verify and its test); False
+#: only reports it (ClaimResult.vacuous), for auditing a new batch of claims
+STRICT_TWINS = True
+
 #: the parts of the paper, in its order (each a module of claims)
 PARTS = ("appendix_a", "weingarten_surfaces", "linear_weingarten", "membrane", "appendix_c", "springs",
          "appendix_bdef", "discrete")
@@ -36,10 +40,24 @@ def run_claim(c: Claim) -> ClaimResult:
     if ev.method != c.method and ev.verdict != Verdict.UNPROVEN:
         detail = f"[method mismatch: declared {c.method}, check used {ev.method}] " + detail
         ev.verdict = Verdict.UNPROVEN
+    twin, vacuous = "", False
+    if ev.verdict in (Verdict.HOLDS, Verdict.ERRATUM):
+        # every proof has a refuted twin: a perturbed statement the same method must refute
+        if ev.twin is None:
+            vacuous, why = True, "[no refuted twin: the check built none] "
+        elif not ev.twin[1]:
+            vacuous, why = True, f"[vacuous: its twin ({ev.twin[0]}) was not refuted] "
+        else:
+            twin = ev.twin[0]
+        if vacuous:
+            detail = why + detail
+            if STRICT_TWINS:
+                ev.verdict = Verdict.VACUOUS
     return ClaimResult(id=c.id, paper_ref=c.paper_ref, section=c.section, statement=c.statement,
                        assumptions=c.assumptions, method=c.method, verdict=ev.verdict, expected=c.expected,
                        printed=c.printed, corrected=c.corrected, detail=detail, seconds=dt, why_method=c.why_method,
-                       proved=ev.proved if ev.verdict in (Verdict.HOLDS, Verdict.ERRATUM) else {})
+                       proved=ev.proved if ev.verdict in (Verdict.HOLDS, Verdict.ERRATUM) else {}, twin=twin,
+                       vacuous=vacuous)
 
 
 def run_all(select: Callable[[Claim], bool] | None = None) -> list[ClaimResult]:

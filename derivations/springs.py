@@ -6,7 +6,7 @@ from __future__ import annotations
 import sympy as sp
 
 from . import generic
-from .claims import Evidence, erratum, identity
+from .claims import Evidence, eq, erratum, identity
 from .conventions import LEVI, THETA, U, V, W, fun, sym_matrix, th1, th2
 from .registry import claim
 from .strain import (A4, A11, A12, A22, Am, O, SYM, W_METRIC, a_inv, cA, cB, d4, det_A, det_a, product_P,
@@ -64,7 +64,7 @@ def mean_M(sig):
        assumptions="T, k independent of time (T may vary with position)")
 def _():
     sig = c8_stress(zls_phi)
-    return identity(sig - sp.Matrix(2, 2, lambda al, be: sym(T * a_inv[al, be] + k / cA * O[al, be])),
+    return identity(eq(sig, sp.Matrix(2, 2, lambda al, be: sym(T * a_inv[al, be] + k / cA * O[al, be]))),
                     proves={"zls_stress": zls_stress_form()})
 
 
@@ -124,8 +124,7 @@ def _():
        r"T=0:\ \sigma^{\alpha\beta} = k\mathcal{A}\epsilon^{\alpha\lambda}\epsilon^{\beta\mu}A_{\lambda\mu}")
 def _():
     sig = c8_stress(lambda X, Y: k * Y / X)
-    rhs = stress_6()
-    return identity(sig - rhs)
+    return identity(eq(sig, stress_6()))
 
 
 @claim("zls-P-equals-k2", "(6), P = k^2", SEC,
@@ -153,7 +152,7 @@ def _():
 def _():
     sub = {A11: A4[0, 0], A12: A4[0, 1], A22: A4[1, 1]}
     sig = stress_6()
-    return identity(sym(sig.subs(sub)) - k * sym(a_inv), sym(cA.subs(sub)) - 1)
+    return identity(eq(sym(sig.subs(sub)), k * sym(a_inv)), eq(sym(cA.subs(sub)), 1))
 
 
 @claim("zls-curvilinear-squares", "(6)", SEC_U,
@@ -164,8 +163,8 @@ def _():
     sub = {A11: A0, A22: A0, A12: 0}
     sig = stress_6().subs(sub)
     sa = sp.sqrt(sym(det_a))
-    return identity(sig[0, 0] - k / sa, sig[1, 1] - k / sa, sig[0, 1],
-                    sig[0, 0] - k * A0 / (sa * sp.sqrt(A0 * A0)))
+    return identity(eq(sig[0, 0], k / sa), eq(sig[1, 1], k / sa), eq(sig[0, 1], 0),
+                    eq(sig[0, 0], k * A0 / (sa * sp.sqrt(A0 * A0))))
 
 
 @claim("zls-projection", "zero-length springs", SEC,
@@ -196,13 +195,19 @@ def _():
 
 @claim("zls-any-lattice", "P = k^2, Figure 12", SEC,
        r"\text{any periodic spring lattice (square, triangular, hexagonal, random): the homogenised product of principal stresses is unchanged by an affine deformation}",
-       assumptions="homogenised stress sigma = F M F^T / det F of a lattice with M = (1/cell area) sum_springs q d d^T "
-                   "(reference), under an arbitrary deformation gradient F with det F > 0: P = det(sigma) = det(M)")
+       assumptions="a periodic cell of reference area A0 holding three spring families of tension coefficients q_s and "
+                   "reference vectors d_s (any lattice: generic), deformed by an affine F with det F > 0.  The homogenised "
+                   "stress is derived from the spring forces, not assumed: each spring's force q_s F d_s acts along its "
+                   "current vector F d_s, and the cell's stress is their virial over the current cell area, "
+                   "sigma = sum_s (q_s F d_s)(F d_s)^T / (A0 det F); it equals F M F^T / det F with the reference "
+                   "M = sum_s q_s d_s d_s^T / A0, and P = det(sigma) = det(M) whatever F")
 def _():
     F = sp.Matrix(2, 2, sp.symbols("F11 F12 F21 F22", real=True))
-    M = sym_matrix("M")
-    sig = F * M * F.T / F.det()
-    return identity(sig.det() - M.det())
+    A0 = sp.Symbol("A0", positive=True)
+    springs_ = [(sp.Symbol(f"q{s}", positive=True), sp.Matrix(sp.symbols(f"d{s}x d{s}y", real=True))) for s in range(3)]
+    sig = sum(((q * F * d) * (F * d).T for q, d in springs_), sp.zeros(2, 2)) / (A0 * F.det())
+    M = sum((q * d * d.T for q, d in springs_), sp.zeros(2, 2)) / A0
+    return identity(eq(sig, F * M * F.T / F.det()), eq(sig.det(), M.det()))
 
 
 # ---------------------------------------------------------------- unloaded homogeneous surface
@@ -241,7 +246,7 @@ def radial(Uv=U, Vv=V, Wv=W):
        assumptions="any constants U, V, W")
 def _():
     R = radial()
-    return identity(*(R.diff(th1, 2) + R.diff(th2, 2)))
+    return identity(eq(R.diff(th1, 2) + R.diff(th2, 2), sp.zeros(3, 1)))
 
 
 def radial_radius_stable(Uv=U, Wv=W):
@@ -296,8 +301,9 @@ def _():
     r1 = red(Sf.a[0, 1])
     r2 = red((Sf.a[0, 0] - Sf.a[1, 1]) / 2 - radial_D_form())
     ok = is_zero_trig(r1, (th1,)) and is_zero_trig(r2, (th1,))
+    twin = not is_zero_trig(red((Sf.a[0, 0] - Sf.a[1, 1]) / 2 - 2 * radial_D_form()), (th1,))    # D doubled
     return Evidence("holds" if ok else "unproven", "symbolic", "reduces to 0" if ok else "did not reduce",
-                    {"radial_D": [radial_D_form()]} if ok else {})
+                    {"radial_D": [radial_D_form()]} if ok else {}, ("D doubled", twin))
 
 
 @claim("unloaded-catenoid", "(8), catenoid", SEC_U,
@@ -318,14 +324,14 @@ def _():
     # a_ab and b_ab reduced; H's numerator is what must vanish
     a = S.a.applyfunc(rat)
     Hn = rat(S.a[1, 1] * S.b[0, 0] + S.a[0, 0] * S.b[1, 1] - 2 * S.a[0, 1] * S.b[0, 1])
-    return identity(sp.expand(a[0, 1]), sp.expand(rat(S.a[0, 0] - S.a[1, 1])), sp.expand(Hn))
+    return identity(eq(sp.expand(a[0, 1]), 0), eq(rat(S.a[0, 0]), rat(S.a[1, 1])), eq(sp.expand(Hn), 0))
 
 
 @claim("unloaded-cone-peak", "(8), U = 0", SEC_U,
        r"U = 0:\ r = W\sinh\theta^2,\ z = V\theta^2 \text{ has a cone-like peak: } r\to 0 \text{ with } dr/dz \to W/V \ne 0 \text{ at } \theta^2\to 0")
 def _():
     rr = W * sp.sinh(th2)
-    return identity(rr.subs(th2, 0), sp.limit(sp.diff(rr, th2) / V, th2, 0) - W / V)
+    return identity(eq(sp.limit(sp.diff(rr, th2) / V, th2, 0), W / V), eq(rr.subs(th2, 0), 0))
 
 
 @claim("unloaded-7-components", "(7)", SEC_U,
@@ -401,7 +407,7 @@ def _():
     a12 = l ** 2 * cl
     d1sq, d2sq = 2 * l ** 2 + 2 * a12, 2 * l ** 2 - 2 * a12
     Dv = 2 * a12
-    return erratum(Dv - (d1sq - d2sq), Dv - (d1sq - d2sq) / 2, {l: 1, cl: sp.Rational(1, 3)})
+    return erratum(Dv - (d1sq - d2sq), eq(Dv, (d1sq - d2sq) / 2), {l: 1, cl: sp.Rational(1, 3)})
 
 
 @claim("unloaded-11-shear", "(11)", SEC_U,
@@ -413,7 +419,7 @@ def _():
     e1 = sp.Matrix([1, 0])
     e2 = sp.Matrix([sp.cos(lam), sp.sin(lam)])
     force = kk * l * e2                     # spring along a_2 of length l, tension k l
-    return identity(force.dot(e1) - kk * l * sp.cos(lam), kk * l * sp.cos(lam) - rhombus_shear_form(kk, Dv, l),
+    return identity(eq(kk * l * sp.cos(lam), rhombus_shear_form(kk, Dv, l)), eq(force.dot(e1), kk * l * sp.cos(lam)),
                     proves={"rhombus_shear": [rhombus_shear_form(*SHEAR_ARGS)]})
 
 
@@ -439,7 +445,7 @@ def _():
     b = sp.Matrix([[0, b12], [b12, 0]])
     res = []
     for d, kap in ((sp.Matrix([1, 1]), b12 / lam), (sp.Matrix([1, -1]), -b12 / lam)):
-        res.append(b * d - kap * a * d)
+        res.append(eq(b * d, kap * a * d))
     return identity(*res)
 
 

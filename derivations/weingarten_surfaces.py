@@ -4,7 +4,7 @@ from __future__ import annotations
 import sympy as sp
 
 from . import generic
-from .claims import identity
+from .claims import eq, identity
 from .conventions import fun, th1, th2
 from .registry import claim
 from .surface import Surface
@@ -58,9 +58,9 @@ def _():
     Uf, Vf = sp.Function("U")(th1), sp.Function("V")(th2)
     sq11 = Uf * sp.exp(sp.Integral(1 / (f(s) - s), (s, 0, k1)))
     sq22 = Vf * sp.exp(sp.Integral(1 / (g(s) - s), (s, 0, k2)))
-    r1 = sp.diff(sp.log(sq11), th2).doit() - sp.diff(k1, th2) / (-k1 + f(k1))
-    r2 = sp.diff(sp.log(sq22), th1).doit() - sp.diff(k2, th1) / (g(k2) - k2)
-    return identity(sp.expand_log(r1, force=True), sp.expand_log(r2, force=True))
+    lhs1 = sp.expand_log(sp.diff(sp.log(sq11), th2).doit(), force=True)
+    lhs2 = sp.expand_log(sp.diff(sp.log(sq22), th1).doit(), force=True)
+    return identity(eq(lhs1, sp.diff(k1, th2) / (-k1 + f(k1))), eq(lhs2, sp.diff(k2, th1) / (g(k2) - k2)))
 
 
 @claim("minimal-a11-a22", "(1), Eisenhart art. 109", SEC,
@@ -73,12 +73,11 @@ def _():
     integrand = 1 / (-kap - kap)
     anti = -sp.log(kap) / 2
     a11 = U ** 2 / kap
-    r0 = sp.diff(anti, th2) - integrand * sp.diff(kap, th2)
-    r1 = sp.diff(sp.log(sp.sqrt(a11)), th2) - sp.diff(kap, th2) / (-kap + (-kap))
-    r2 = sp.diff(sp.log(sp.sqrt(a11)), th1) - sp.diff(-kap, th1) / (kap - (-kap))
-    r3 = U * sp.exp(anti) - U / sp.sqrt(kap)
-    return identity(sp.expand_log(r0, force=True), sp.expand_log(r1, force=True),
-                    sp.expand_log(r2, force=True), sp.powsimp(r3, force=True))
+    lg = lambda e: sp.expand_log(e, force=True)      # noqa: E731
+    return identity(eq(lg(sp.diff(anti, th2)), lg(integrand * sp.diff(kap, th2))),
+                    eq(lg(sp.diff(sp.log(sp.sqrt(a11)), th2)), lg(sp.diff(kap, th2) / (-kap + (-kap)))),
+                    eq(lg(sp.diff(sp.log(sp.sqrt(a11)), th1)), lg(sp.diff(-kap, th1) / (kap - (-kap)))),
+                    eq(sp.powsimp(U * sp.exp(anti), force=True), U / sp.sqrt(kap)))
 
 
 @claim("minimal-enneper-example", "(1), a11 = a22 = U^2 rho", SEC,

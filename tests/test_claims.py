@@ -12,6 +12,8 @@ def test_claim(cid):
     c = CLAIMS[cid]
     r = run_claim(c)
     assert r.verdict == c.expected, f"{cid}: {r.verdict} (expected {c.expected}): {r.detail}"
+    if r.verdict in ("holds", "erratum"):
+        assert r.twin and not r.vacuous, f"{cid}: no refuted twin"
     # (no time limit here: speed is measured by `weingarten verify`, whose table and report give each claim's
     # seconds; a timed test fails on a loaded machine -- B-normal-rate took 12.9 s beside a benchmark)
 

@@ -87,3 +87,17 @@ def test_pointwise_reduction_refuses_identities_true_only_in_special_coordinates
         prove.is_zero_at_point([sp.diff(S.r[2], THETA[0])], THETA)
     assert prove.is_zero_at_point([S.normal.dot(S.base[0]), S.normal.cross(S.base[0]).cross(S.normal) - S.base[0]],
                                   THETA)                                      # covariant and zero: proven
+
+
+def test_a_check_that_compares_an_expression_with_itself_is_vacuous():
+    """Every proof has a refuted twin: a residual that is 0 as written (an expression compared with itself, so
+    the check cannot fail) has none, and the claim is vacuous; written as a statement eq(lhs, rhs), the twin
+    changes its right side and the same method refutes it."""
+    from derivations.claims import eq
+    circular = Claim(id="c", paper_ref="(0)", section="t", statement="", check=lambda: identity(2 * x / 2 - x))
+    assert run_claim(circular).verdict == "vacuous"
+    stated = Claim(id="s", paper_ref="(0)", section="t", statement="", check=lambda: identity(eq(2 * x / 2, x)))
+    r = run_claim(stated)
+    assert r.verdict == "holds" and r.twin and not r.vacuous
+    wrong = Claim(id="w", paper_ref="(0)", section="t", statement="", check=lambda: identity(eq(x + 1, x)))
+    assert run_claim(wrong).verdict == "unproven"

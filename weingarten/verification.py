@@ -52,7 +52,7 @@ def summary(results: list[dict]) -> dict:
 
 def write_json(results: list[dict], path: Path) -> Path:
     keep = ("id", "paper_ref", "section", "statement", "assumptions", "method", "verdict", "expected", "ok",
-            "printed", "corrected", "detail", "seconds", "why_method", "proves")
+            "printed", "corrected", "detail", "seconds", "why_method", "proves", "twin", "vacuous")
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps([{k: r.get(k) for k in keep} for r in results], indent=1))
@@ -77,7 +77,9 @@ def markdown(results: list[dict], env: dict) -> str:
            "formfinding of tension structures, shells and vaults*. Every checkable statement is a claim; "
            "`weingarten verify` re-runs them all. Methods: **symbolic** (the residual is reduced to 0 by rational "
            "normalisation: a proof), **exact-sample** (exact rational witnesses), **numeric** (mpmath at 50 digits, "
-           "used only where no closed form exists).", "",
+           "used only where no closed form exists). Every proof has a **twin**: a perturbed statement (its right side "
+           "changed, or a term doubled) that the same method, with the same settings, must refute; a claim whose twin "
+           "is not refuted is *vacuous* and fails.", "",
            f"**{s['claims']} claims** in {s['seconds']} s: "
            + ", ".join(f"{v} {k}" for k, v in sorted(s["by_verdict"].items()))
            + "; by method " + ", ".join(f"{v} {k}" for k, v in sorted(s["by_method"].items()))
@@ -97,6 +99,7 @@ def markdown(results: list[dict], env: dict) -> str:
             out.append(f"| `{r['id']}` | {_md_escape(r['paper_ref'])} | ${_md_escape(r['statement'])}$"
                        + (f"<br>*assumptions:* {_md_escape(r['assumptions'])}" if r["assumptions"] else "")
                        + (f"<br>*why {r['method']}:* {_md_escape(r['why_method'])}" if r.get("why_method") else "")
+                       + (f"<br>*twin, refuted:* {_md_escape(r['twin'])}" if r.get("twin") else "")
                        + f" | {r['method']} | **{r['verdict']}** | {r['seconds']:.2f} |")
         out.append("")
     out.append(footer_markdown(env))
@@ -142,6 +145,7 @@ def html_page(results: list[dict], env: dict) -> str:
         for r in rs:
             extra = (f"<br><i>assumptions:</i> {e(r['assumptions'])}" if r["assumptions"] else "")
             extra += (f"<br><i>why {e(r['method'])}:</i> {e(r['why_method'])}" if r.get("why_method") else "")
+            extra += (f"<br><i>twin, refuted:</i> {e(r['twin'])}" if r.get("twin") else "")
             parts.append(f"<tr><td><code>{e(r['id'])}</code></td><td>{e(r['paper_ref'])}</td>"
                          f"<td>{_tex(r['statement'])}{extra}</td><td>{e(r['method'])}</td>"
                          f"<td class='{e(r['verdict'])}'>{e(r['verdict'])}</td><td>{r['seconds']:.2f}</td></tr>")
