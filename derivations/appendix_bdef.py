@@ -150,21 +150,27 @@ def _():
 @claim("B10-stress-from-energy", "(B4), (B6), (B10)", SB,
        r"(\sigma^{\alpha\beta}+b^\alpha_\eta m^{\eta\beta})\epsilon_{\alpha\beta} = 0 \text{ and (B6) } \Rightarrow "
        r"\sigma^{\alpha\beta}-b^\beta_\eta m^{\eta\alpha} = 2\frac{\partial\phi}{\partial a_{\alpha\beta}}+\phi a^{\alpha\beta}",
-       assumptions="any (non-symmetric) sigma, m and b^a_h m^hb = X^ab: a matrix sigma satisfying the symmetric-part "
-                   "relation (B6) and the antisymmetric-part relation (B4) is sigma^ab = R^ab + X^ba, with "
-                   "R = 2 dphi/da + phi a^ab symmetric")
+       assumptions="any (non-symmetric) sigma, m and b^a_h m^hb = X^ab, R = 2 dphi/da + phi a^ab symmetric: sigma "
+                   "is unknown, the symmetric-part relation (B6) and the antisymmetric-part relation (B4) are solved "
+                   "for it (four linear equations), and the one solution is sigma^ab = R^ab + X^ba, i.e. (B10)")
 def _():
+    from .claims import Evidence
     X = sp.Matrix(2, 2, sp.symbols("x11 x12 x21 x22"))
     Rm = sym_matrix("r")
-    sig = Rm + X.T
-    sym_part = (sig - X + (sig - X).T) / 2 - Rm            # (B6): (sigma - X)_sym = R
-    anti = (sig + X) - (sig + X).T                          # (B4): (sigma + X) symmetric
+    s = sp.symbols("s11 s12 s21 s22")
+    sig = sp.Matrix(2, 2, s)
+    b6 = (sig - X + (sig - X).T) / 2 - Rm                   # (B6): (sigma - X)_sym = R
+    b4 = (sig + X) - (sig + X).T                            # (B4): (sigma + X) symmetric
+    sol = sp.solve([b6[0, 0], b6[0, 1], b6[1, 1], b4[0, 1]], s, dict=True)
+    if len(sol) != 1:
+        return Evidence("unproven", "symbolic", f"(B6) and (B4) have {len(sol)} solutions for sigma")
+    sym_part = eq(sig.subs(sol[0]), Rm + X.T)              # the only solution is (B10)
     # and R = 2 dphi/da + phi a^ab equals (2/sqrt a) d(phi sqrt a)/d a for a generic phi
     g = sp.Function("phi")
     ph = g(a11, a12 + a21, a12 * a21, a22)
     r2 = [sym(2 / sp.sqrt(det4) * sp.diff(ph * sp.sqrt(det4), A4[i, j]) - (2 * sp.diff(ph, A4[i, j]) + ph * ainv4[i, j]))
           for i in R2 for j in R2]
-    return identity(sym_part, anti, *r2)
+    return identity(sym_part, *r2)
 
 
 @claim("B11-shear-force", "(B4), (B11)", SB,
