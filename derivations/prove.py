@@ -128,20 +128,7 @@ def at_generic_point(expr, theta, frame_funcs=("x", "y", "z")):
     of any surface can be brought to it by a proper rotation (a half-turn about the
     x-axis flips the sign of y_01).  All other functions keep fully generic jets.
     """
-    e = sp.sympify(expr)
-    t1, t2 = theta
-
-    def order_of(dv):
-        c = dict(dv.variable_count)
-        return c.get(t1, 0), c.get(t2, 0)
-
-    e = e.replace(lambda x: isinstance(x, sp.Derivative) and isinstance(x.expr, sp.core.function.AppliedUndef),
-                  lambda x: jet_symbol(x.expr, order_of(x)))
-    e = e.replace(lambda x: isinstance(x, sp.core.function.AppliedUndef), lambda x: jet_symbol(x, (0, 0)))
-    zero = {sp.Symbol("y_10", real=True): 0, sp.Symbol("z_10", real=True): 0, sp.Symbol("z_01", real=True): 0}
-    if frame_funcs:
-        e = e.xreplace(zero)
-    return e
+    return _normalise(_jets(expr, theta), frame_funcs)
 
 
 class NotCovariant(ValueError):

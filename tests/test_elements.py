@@ -89,10 +89,13 @@ def test_every_group_has_an_example():
     assert set(EXAMPLES) == set(GROUPS), "a new element group needs an example net here"
 
 
-def _groups():
+def _groups(forces_only=False):
+    """The examples as test parameters; forces_only: the groups with forces of their own (a constraint's force is
+    its multiplier's, and its projection kernels are held to their references in test_kernels_more)."""
     out = []
     for name in GROUPS:
-        out.append(pytest.param(name, EXAMPLES[name], id=name))
+        if not (forces_only and GROUPS[name].CONSTRAINT):
+            out.append(pytest.param(name, EXAMPLES[name], id=name))
     out.append(pytest.param("films", lambda: _films(law=True), id="films-laws"))
     return out
 
@@ -143,12 +146,10 @@ def test_jacobian_against_finite_differences_and_taylor_remainder(name, make):
         assert np.abs(Hm - fd2).max() < 1e-6 * max(np.abs(fd2).max(), 1.0), np.abs(Hm - fd2).max()
 
 
-@pytest.mark.parametrize("name, make", _groups())
+@pytest.mark.parametrize("name, make", _groups(forces_only=True))
 def test_driver_forces_match_numpy_reference(name, make):
     net = make()
     g = net.groups[name]
-    if g.CONSTRAINT:
-        pytest.skip("a constraint's force is its multiplier's; its projection kernels are in test_kernels_more")
     drv = driver(net.features)
     x = net.nodes.reshape(-1).copy()
     f = np.zeros_like(x)

@@ -49,8 +49,4 @@ FEATURES = tuple(f for cls in GROUPS.values() for f in cls.FEATURES) + ("loads",
 RESULT_DEFAULTS = {k: v for cls in GROUPS.values() for k, v in cls.RESULT.items()}
 
 
-def group_class(name: str) -> type[Group]:
-    return GROUPS[name]
-
-
-__all__ = ["GROUPS", "FIELD_OWNER", "FEATURE_OWNER", "FEATURES", "RESULT_DEFAULTS", "Group", "group_class"]
+__all__ = ["GROUPS", "FIELD_OWNER", "FEATURE_OWNER", "FEATURES", "RESULT_DEFAULTS", "Group"]

@@ -218,6 +218,9 @@ class Bars(Group):
         # sum mu_b d2 L_b: blocks (I - e e^T)/L, i.e. the axial stiffness of a member of tension -mu, negated
         return -axial_jacobian(self.n_nodes, self.bars[:, 0], self.bars[:, 1], X, mu, 0.0)
 
+    def constraint_scale(self, X):
+        return self.bar_length
+
     def constraint_error(self, X):
         return float((np.abs(self._geometry(X)[1] - self.bar_length) / self.bar_length).max())
 

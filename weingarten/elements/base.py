@@ -233,9 +233,6 @@ class Group:
     def index(self) -> np.ndarray:
         return getattr(self, self.INDEX[0])
 
-    def active(self) -> bool:
-        return bool(self.features())
-
     def features(self) -> tuple:
         """The features (driver code paths) this group needs now; () means no code at all."""
         return self.FEATURES if len(self) else ()
@@ -330,6 +327,11 @@ class Group:
     def constraint_hessian(self, X, mu) -> sps.csr_matrix:
         """sum_k mu_k d^2 c_k / dx^2 (3n x 3n)."""
         return sps.csr_matrix((3 * self.n_nodes, 3 * self.n_nodes))
+
+    def constraint_scale(self, X) -> np.ndarray:
+        """The natural size of each constraint row (m for positions; bars their length, the volume itself), the
+        scale of Newton's merit function."""
+        return np.full(len(self.constraint_values(X)), max(float(np.ptp(X, axis=0).max()), np.finfo(float).tiny))
 
     def constraint_error(self, X) -> float:
         """The largest constraint violation, relative (bars: |L - L0|/L0), 0 when met."""

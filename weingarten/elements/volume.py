@@ -203,6 +203,9 @@ class Volume(Group):
     def constraint_hessian(self, X, mu):
         return float(mu[0]) * volume_hessian_ref(X, self.volume_triangles)
 
+    def constraint_scale(self, X):
+        return np.array([abs(self.volume_target)])
+
     def constraint_error(self, X):
         return abs(volume_ref(X, self.volume_triangles) - self.volume_target) / abs(self.volume_target)
 

@@ -91,17 +91,8 @@ class _Constraints:
             H = H + g.constraint_hessian(X, m)
         return H
 
-    def scale(self, X, sizes):
-        size = max(float(np.ptp(X, axis=0).max()), np.finfo(float).tiny)
-        out = []
-        for g, s in zip(self.groups, sizes):
-            if g.NAME == "bars":
-                out.append(g.bar_length)
-            elif g.NAME == "volume":
-                out.append(np.full(s, abs(g.volume_target)))
-            else:
-                out.append(np.full(s, size))
-        return np.concatenate(out) if out else np.zeros(0)
+    def scale(self, X):
+        return np.concatenate([g.constraint_scale(X) for g in self.groups]) if self.groups else np.zeros(0)
 
 
 def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load_steps: int = 1) -> Result:
@@ -179,7 +170,7 @@ def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load
             break
         J = (jacobian(net, X) + C.hessian(X, mu, sizes))[F][:, F].tocsc()
         GF = G[:, F].tocsc()
-        sc = C.scale(X, sizes)
+        sc = C.scale(X)
         m0 = merit(R, c, fr, sc)
         # the regularisation's scale: the stiffness, or where there is none yet (a straight chain of bars with
         # no tension) a member force over the net's size

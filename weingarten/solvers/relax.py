@@ -164,7 +164,6 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
         now = time.perf_counter() - t0
         finite = status != 2
         fref_end = max(drv.max_member_force(w.x, *w.A), np.finfo(float).tiny) if finite else fref
-        X = w.x.reshape(-1, 3)
         if finite:       # (after a non-finite step: the last finite value)
             cerr = max((g.monitor_error(w.x, w.args) for g in monitored), default=0.0)
         rec = Chunk(it, done, status, hist_res, hist_ke, rs, outer, last_outer, fref, fref_end, cerr,
@@ -210,28 +209,15 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
     final = None
     best_it = None
     if not converged and have_best and mon.best.iteration != it:
-        last = _State(w)
+        last = current                  # the buffer no chunk needs any more keeps the last state
+        last.save(w, it, 0.0)
         last_value = _combined(net, drv, w, groups)
         replay(best_snap, mon.best.steps)
         if np.isfinite(last_value) and _combined(net, drv, w, groups) > last_value:
             last.restore(w)             # the best estimate was only approximate: the last state is better
         else:
-            final, best_it = last.x.reshape(-1, 3), mon.best.iteration
+            final, best_it = last.x.reshape(-1, 3).copy(), mon.best.iteration
     return _finish(net, drv, w, groups, stop, converged, it, resets, t0, H, best_it, final)
-
-
-class _State:
-    """A copy of the work state (positions, velocities, masses and the groups' mutable arguments)."""
-
-    def __init__(self, w: _Work):
-        self.x, self.v, self.m = w.x.copy(), w.v.copy(), w.m.copy()
-        self.state = {a: w.args[a].copy() for a in w.state}
-
-    def restore(self, w: _Work):
-        w.x[:], w.v[:], w.m[:] = self.x, self.v, self.m
-        for a, buf in self.state.items():
-            w.args[a][:] = buf
-        w.im[:] = w.free / np.repeat(self.m, 3)
 
 
 def _combined(net, drv, w, groups) -> float:
