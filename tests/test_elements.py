@@ -170,3 +170,45 @@ def test_json_round_trip_keeps_every_field(name, make):
         else:
             assert a == b, field
     assert back.features == net.features
+
+
+def _stiffness_ratio(net, name, X=None):
+    """Largest |eigenvalue| of D^-1/2 J D^-1/2, J = df/dx of group `name` (exact), D = the driver's stiffness bound
+    kd per node (masses m = (dt^2/2) kd safety at dt = 1, safety = 1).  Leapfrog with these masses is stable
+    while dt^2 lambda_max(M^-1 K) < 4, i.e. while this ratio stays below 2."""
+    X = net.nodes if X is None else X
+    drv = driver(net.features)
+    n = len(X)
+    m, im, free = np.zeros(n), np.zeros(3 * n), np.ones(3 * n)
+    drv.masses(X.ravel().copy(), m, im, free, 1.0, 1.0, *pack(net).values())
+    d = 1.0 / np.sqrt(np.repeat(2.0 * m, 3))
+    J = net.groups[name].jacobian(X).toarray()
+    return np.abs(np.linalg.eigvals(d[:, None] * J * d[None, :])).max()
+
+
+@pytest.mark.parametrize("name, make", _groups(forces_only=True))
+def test_masses_satisfy_the_leapfrog_stability_condition(name, make):
+    """The exact Jacobian against the stiffness bound the masses are built from: ratio <= 2 (the leapfrog limit).
+    Zero-length springs sit at the limit (lambda_max of q [[I, -I], [-I, I]] is 2q, the bound q per node: the
+    relaxation's safety 1.1 is the margin), so a spring bound any lower fails here."""
+    net = make()
+    assert _stiffness_ratio(net, name) <= 2.0 * (1 + 1e-9)
+
+
+@pytest.mark.parametrize("kw", [dict(triangle_stress=1.0), dict(triangle_stress=-1.0, triangle_pressure=3.0),
+                                dict(triangle_stress=0.5, triangle_weight=2.0)], ids=["T", "T-p", "T-w"])
+def test_film_stiffness_bound_covers_its_triangle_with_a_margin_of_two(kw):
+    """One triangle at a time, ordinary, needle-like and nearly collapsed: lambda_max of the triangle's exact
+    Jacobian is at most its bound |T| (l0^2 + l1^2 + l2^2)/(4A) + |p| (l0 + l1 + l2)/3 + |w| lmax/2 per node
+    (measured sup 1.001 of it, on needles), half the leapfrog limit: a film bound halved fails here."""
+    rng = np.random.default_rng(7)
+    worst = 0.0
+    for k in range(300):
+        X = rng.normal(size=(3, 3))
+        if k % 3 == 1:       # a needle: the third node close to the first side
+            X[2] = X[0] + (X[1] - X[0]) * rng.random() + 1e-3 * rng.normal(size=3)
+        elif k % 3 == 2:     # a short side
+            X[1] = X[0] + 1e-3 * rng.normal(size=3)
+        net = wg.Net(nodes=X, triangles=[[0, 1, 2]], **kw)
+        worst = max(worst, _stiffness_ratio(net, "films"))
+    assert 0.9 < worst <= 1.01, worst

@@ -64,3 +64,30 @@ def test_volume_gradient_matches_reference_and_finite_differences():
         d[a, c] = h
         fd = (kv.volume_ref(X + d, F) - kv.volume_ref(X - d, F)) / (2 * h)
         assert abs(fd - ref[a, c]) < 1e-8
+
+
+def test_slide_correction_matches_reference_for_general_normals():
+    """Planes with normals having all three components, spheres off the origin and skew lines: the numba
+    correction (closest point, normal velocity removed) against slide_correct_ref, and every gap closed."""
+    n = 12
+    X, v = RNG.normal(size=(n, 3)), RNG.normal(size=(n, 3))
+    nodes = np.arange(n)
+    kinds = np.array([kk.PLANE, kk.SPHERE, kk.LINE] * 4)
+    params = np.zeros((n, kk.WIDTH))
+    for e in range(n):
+        u = RNG.normal(size=3)
+        u /= np.linalg.norm(u)
+        if kinds[e] == kk.PLANE:
+            params[e, :4] = [*u, RNG.normal()]
+        elif kinds[e] == kk.SPHERE:
+            params[e, :4] = [*RNG.normal(size=3), RNG.uniform(0.5, 2)]
+        else:
+            params[e] = [*RNG.normal(size=3), *u]
+    Xr, vr = kk.slide_correct_ref(X, v, nodes, kinds, params)
+    x, w = X.ravel().copy(), v.ravel().copy()
+    kk.slide_correct(x, w, nodes, kinds, params.ravel().copy())
+    assert np.abs(x.reshape(-1, 3) - Xr).max() < 1e-12
+    assert np.abs(w.reshape(-1, 3) - vr).max() < 1e-12
+    gaps = [kk.BY_CODE[int(t)].gap(Xr[i], params[i]) for i, t in zip(nodes, kinds)]
+    assert np.abs(gaps).max() < 1e-12
+    assert np.abs(x.reshape(-1, 3) - X).min() > 0         # every node moved (none started on its surface)

@@ -221,3 +221,25 @@ def test_nested_relaxation_reaches_the_direct_solution_with_fewer_fine_iteration
     assert r.converged and np.abs(r.nodes - X).max() < 1e-9 * size(nets[-1])
     # measured: 259 fine iterations against 475 from a cold start (0.55); 0.33 at 301^2 with tol 1e-10
     assert r.history["levels"][-1][1] < 0.7 * cold.iterations
+
+
+@pytest.mark.parametrize("stretch", [10.0, 100.0])
+def test_a_start_far_from_equilibrium_converges_to_the_tolerance_it_was_given(stretch):
+    """Free nodes started 10x and 100x out (the member forces at the start are 10-100x those at equilibrium): the
+    reported residual and one recomputed here with numpy (largest free-node force over the largest spring force,
+    both at the returned positions) are at most tol, and the positions are the direct solve's."""
+    net, _ = grid(20)
+    X, _ = wg.solve_linear(net)
+    free = ~net.fixed.any(axis=1)
+    x0 = X.copy()
+    x0[free] *= stretch
+    tol = 1e-10
+    r = wg.relax(net, tol=tol, x0=x0)
+    assert r.converged, r.summary()
+    assert r.residual <= tol
+    g = net.groups["springs"]
+    f = g.forces_ref(r.nodes) + net.loads
+    s = net.springs
+    fmax = (net.q * np.linalg.norm(r.nodes[s[:, 1]] - r.nodes[s[:, 0]], axis=1)).max()
+    assert np.linalg.norm(f[free], axis=1).max() <= tol * fmax
+    assert np.abs(r.nodes - X).max() < 1e-8 * size(net)

@@ -110,7 +110,9 @@ def triangle_stiffness(x, ti, tj, tk, T, w, p, kd):
 
     The first term is the geometric stiffness of the isotropic stress (sqrt(3)|T| on an equilateral
     triangle, growing as the triangle flattens), the second that of a follower pressure, the third that
-    of the own-weight stress law dT/dz = w."""
+    of the own-weight stress law dT/dz = w.  It bounds the largest eigenvalue of the triangle's exact Jacobian
+    (measured sup 1.001 of it, on needles: tests/test_elements.py), half the leapfrog limit of 2; it is not a
+    Gershgorin row sum, which it exceeds 1.5 times on an equilateral triangle."""
     for e in range(ti.shape[0]):
         cx, cy, cz, A = _cross_area(x, ti, tj, tk, e)
         l2, ls, lmax = edge_lengths(x, 3 * ti[e], 3 * tj[e], 3 * tk[e])

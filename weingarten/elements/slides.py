@@ -202,6 +202,24 @@ def slide_project_ref(X, f, nodes, kinds, params):
     return f
 
 
+
+def slide_correct_ref(X, v, nodes, kinds, params):
+    """numpy reference of slide_correct for nodes with one entry: each node moved to the closest point of its
+    surface (plane x - gap n, sphere c + rho (x - c)/|x - c|, line p + ((x - p).d) d) and the normal part of its
+    velocity removed.  (X, v) new arrays (n, 3)."""
+    X, v = np.array(X, float), np.array(v, float)
+    if len(np.unique(nodes)) != len(nodes):
+        raise ValueError("slide_correct_ref takes one entry per node (several are corrected by alternation)")
+    for i, t, prm in zip(nodes, kinds, params):
+        if t == PLANE:
+            X[i] = X[i] - (prm[:3] @ X[i] - prm[3]) * prm[:3]
+        elif t == SPHERE:
+            d = X[i] - prm[:3]
+            X[i] = prm[:3] + prm[3] * d / np.linalg.norm(d)
+        else:
+            X[i] = prm[:3] + ((X[i] - prm[:3]) @ prm[3:6]) * prm[3:6]
+    return X, slide_project_ref(X, v, nodes, kinds, params)
+
 class Slides(Group):
     NAME = "slides"
     ORDER = 60

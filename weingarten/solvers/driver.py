@@ -9,8 +9,9 @@ cache directory (``$WEINGARTEN_KERNEL_DIR``, default ``~/.cache/weingarten/kerne
 from its hash, and imported from there, so numba's on-disk cache (``cache=True``) works across processes.
 
 The driver (``run``) is dynamic relaxation with kinetic damping (Barnes): leapfrog steps of
-dt = 1 with fictitious masses m_i = (dt^2/2) K_i / safety from a Gershgorin bound K_i of the
-stiffness at node i; when the kinetic energy falls, the peak is estimated at
+dt = 1 with fictitious masses m_i = (dt^2/2) K_i safety from a bound K_i of the stiffness at node i
+(the elements' sum: half a spring's Gershgorin row sum, a triangle's eigenvalue bound), so that
+dt^2 lambda_max(M^-1 K) <= 4 / safety (held against the exact Jacobians in tests/test_elements.py); when the kinetic energy falls, the peak is estimated at
 x* = x - 1.5 dt v + dt^2 f/(2m) (Barnes), the velocities are zeroed and the masses recomputed.  With
 ``kinetic = False`` it is viscous damping v <- (1 - c) v + dt f/m.
 """
@@ -42,7 +43,7 @@ def forces(x, f, {args}):
 
 @jit{masses_inline}
 def masses(x, m, im, free, dt, safety, {args}):
-    """Nodal masses m_i = (dt^2/2) K_i safety from the Gershgorin bound K_i; im = free / m per coordinate."""
+    """Nodal masses m_i = (dt^2/2) K_i safety from the stiffness bound K_i; im = free / m per coordinate."""
     kd = np.zeros(m.shape[0])
 {stiffness}
     for i in range(m.shape[0]):
