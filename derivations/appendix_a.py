@@ -216,7 +216,8 @@ def _():
 
 @claim("A7-metric-compatibility", "(A7)", SEC,
        r"a_{\alpha\beta}|_\gamma = a^{\alpha\beta}|_\gamma = \epsilon_{\alpha\beta}|_\gamma = \epsilon^{\alpha\beta}|_\gamma = 0",
-       assumptions="generic metric a_ab(theta)")
+       assumptions="generic metric a_ab(theta)",
+       cases=32)
 def _():
     S = generic.forms()
     res = []
@@ -338,7 +339,8 @@ def _():
        r" = b_{12,1}-\tfrac{b_{12}}{2}\big(\tfrac{a_{11,1}}{a_{11}}-\tfrac{a_{22,1}}{a_{22}}\big)"
        r" = b_{12,1}-b_{12}\big(\log\tfrac{\sqrt{a_{11}}}{\sqrt{a_{22}}}\big)_{,1}"
        r"\ \text{and the same with 1 and 2 interchanged}",
-       assumptions="orthogonal coordinates a_12 = 0; each printed difference equals +-sqrt(a) times a Codazzi residual")
+       assumptions="orthogonal coordinates a_12 = 0; each printed difference equals +-sqrt(a) times a Codazzi residual",
+       cases=6)
 def _():
     S = generic.orthogonal()
     a, b, d = S.a, S.b, S.d

@@ -68,6 +68,7 @@ class Evidence:
     detail: str = ""
     proved: dict = field(default_factory=dict)
     twin: tuple | None = None          # (the perturbed statement, refuted by the same method?)
+    statements: int | None = None      # how many statements the proof covered (checked against Claim.cases)
 
     def __post_init__(self):
         self.verdict = Verdict(self.verdict)
@@ -87,6 +88,7 @@ class Claim:
     printed: str | None = None
     corrected: str | None = None
     why_method: str | None = None
+    cases: int | None = None           # the cases the statement enumerates (sign pairs, ...): the proof must cover each
 
     def __post_init__(self):
         if self.method not in [m.value for m in METHODS]:
@@ -167,10 +169,11 @@ def _scalars(residuals):
 
 
 def symbolic_twin(residuals, pointwise: bool = False) -> tuple:
-    """The refuted twin of a symbolic proof: the first residual that is not 0 as written, with its first term
-    doubled (a coefficient changed: false, since the residual itself is 0), put to the same method with the same
-    settings.  (description, refuted).  A claim whose residuals are all 0 as written -- a circular check that
-    compares an expression with itself -- has no twin and is vacuous."""
+    """The refuted twins of a symbolic proof, one per statement: each statement ``eq`` with its right side changed,
+    each other residual that is not 0 as written with its first term doubled (a coefficient changed: false, since
+    the residual itself is 0), every one put to the same method with the same settings.  (description, all
+    refuted).  A claim whose residuals are all 0 as written -- a circular check that compares an expression with
+    itself -- has no twin and is vacuous."""
     from .conventions import THETA
 
     def refuted(twin):
@@ -178,17 +181,27 @@ def symbolic_twin(residuals, pointwise: bool = False) -> tuple:
             return not (prove.is_zero_at_point([twin], THETA) if pointwise else prove.is_zero([twin]))
         except prove.NotCovariant:
             return True                         # the method refuses it: not proven
+    twins, blind = [], []
     for idx, it in enumerate(residuals):
         if isinstance(it, eq):
-            return f"statement {idx} with its right side changed (rhs -> 2 rhs, or 0 -> 1)", refuted(it.twin())
-    for idx, r in enumerate(_scalars(residuals)):
-        if r == 0:
+            twins.append((f"statement {idx} with its right side changed", it.twin()))
             continue
-        t = next((t for t in sp.Add.make_args(r) if not prove.is_zero([t])), None)
-        if t is None:
-            continue
-        return f"residual {idx} with its term {sp.sstr(t)[:60]} doubled", refuted(r + t)
-    return "every residual is 0 as written: the check compares an expression with itself", False
+        for j, r in enumerate(_scalars([it])):
+            if r == 0:
+                continue
+            t = next((t for t in sp.Add.make_args(r) if not prove.is_zero([t])), None)
+            if t is not None:
+                twins.append((f"residual {idx}" + (f"[{j}]" if isinstance(it, sp.MatrixBase) else "")
+                              + f" with its term {sp.sstr(t)[:40]} doubled", r + t))
+                break
+    if not twins:
+        return "every residual is 0 as written: the check compares an expression with itself", False
+    for what, twin in twins:
+        if not refuted(twin):
+            blind.append(what)
+    n = len(twins)
+    head = twins[0][0] if n == 1 else f"each of {n} statements perturbed ({twins[0][0]}; ...)"
+    return (head + (f"; NOT refuted: {', '.join(blind)}" if blind else ""), not blind)
 
 
 # ---------------------------------------------------------------------- evidence builders
@@ -210,7 +223,7 @@ def identity(*residuals, note: str = "", witness: Mapping | None = None, pointwi
     if ok:
         how = "reduces to 0 at a generic point (normalised frame)" if pointwise else "residual reduces to 0"
         return Evidence("holds", "symbolic", (note + "; " if note else "") + how, _proved(proves),
-                        symbolic_twin(statements, pointwise))
+                        symbolic_twin(statements, pointwise), len(statements))
     if witness is not None:
         bad, vals = prove.nonzero_at(list(residuals), witness)
         if bad:
@@ -243,7 +256,7 @@ def erratum(printed, corrected, witness: Mapping, note: str = "", pointwise: boo
     return Evidence("erratum", "symbolic",
                     f"printed residual at witness ({wit}) = {[prove.fmt_value(v) for v in vals]}; "
                     f"corrected residual reduces to 0. {note}".strip(), _proved(proves),
-                    symbolic_twin(statements, pointwise))
+                    symbolic_twin(statements, pointwise), len(statements))
 
 
 def counterexample(residuals, witness: Mapping, note: str = "") -> Evidence:

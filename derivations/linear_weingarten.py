@@ -169,7 +169,8 @@ def _():
        r"\ (\text{diagonals of the principal net form a Tchebychev net})",
        assumptions="a_11 = s1 L/((2S kI+T)(kI-kII)) > 0, a_22 = s2 L/((2S kII+T)(kI-kII)) > 0 with s1, s2 the signs "
                    "of the two factors, so s1 s2 = sign(P); then a_11 - s1 s2 a_22 = -2 s1 S L/(T^2 - 2Sp) for all four "
-                   "sign pairs")
+                   "sign pairs",
+       cases=4)
 def _():
     res = []
     for s1 in (1, -1):
@@ -219,7 +220,8 @@ def _diag_principal():
 
 @claim("LW-diagonal-curvature", "(3), diagonal curvature", SEC,
        r"\kappa = \frac{b_{\alpha\beta}d\theta^\alpha d\theta^\beta}{a_{\alpha\beta}d\theta^\alpha d\theta^\beta} = \frac{b_{11}+b_{22}}{a_{11}+a_{22}}",
-       assumptions="principal coordinates (a_12 = b_12 = 0), diagonal direction dtheta = (1, 1) (and (1, -1))")
+       assumptions="principal coordinates (a_12 = b_12 = 0), diagonal direction dtheta = (1, 1) (and (1, -1))",
+       cases=2)
 def _():
     a11, a22, b11, b22 = _diag_principal()
     res = []
@@ -248,7 +250,8 @@ def _():
 @claim("LW-diagonal-twist-constant-K", "(3), diagonal twist", SEC,
        r"\tau = \frac{\kappa_I-\kappa_{II}}{\sqrt{|\kappa_{II}/\kappa_I|}+\sqrt{|\kappa_I/\kappa_{II}|}}",
        assumptions="T = 0 (constant K, the paragraph it follows), where a_11/a_22 = |kII/kI|; shown for both sign "
-                   "cases with kI > kII.  For T != 0 the last form does not follow (a_11/a_22 = |(2S kII+T)/(2S kI+T)|)")
+                   "cases with kI > kII.  For T != 0 the last form does not follow (a_11/a_22 = |(2S kII+T)/(2S kI+T)|)",
+       cases=2)
 def _():
     m, d, Sp, Lp = sp.symbols("m d S_p L_p", positive=True)
     res = []

@@ -40,6 +40,9 @@ def run_claim(c: Claim) -> ClaimResult:
     if ev.method != c.method and ev.verdict != Verdict.UNPROVEN:
         detail = f"[method mismatch: declared {c.method}, check used {ev.method}] " + detail
         ev.verdict = Verdict.UNPROVEN
+    if c.cases is not None and ev.verdict in (Verdict.HOLDS, Verdict.ERRATUM) and ev.statements != c.cases:
+        detail = f"[incomplete: the statement has {c.cases} cases, the check proved {ev.statements}] " + detail
+        ev.verdict = Verdict.UNPROVEN
     twin, vacuous = "", False
     if ev.verdict in (Verdict.HOLDS, Verdict.ERRATUM):
         # every proof has a refuted twin: a perturbed statement the same method must refute

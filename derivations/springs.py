@@ -438,7 +438,8 @@ def _():
 
 @claim("fig15-rotated-principal", "Figure 15", SEC_U,
        r"\text{asymptotic curvilinear squares } (b_{11}=b_{22}=0,\ a_{11}=a_{22},\ a_{12}=0)\text{: the } 45^\circ \text{ directions are principal}",
-       assumptions="the spring grid of Figure 13 rotated by 45 degrees")
+       assumptions="the spring grid of Figure 13 rotated by 45 degrees",
+       cases=2)
 def _():
     lam, b12 = sp.symbols("lambda b12", positive=True)
     a = sp.Matrix([[lam, 0], [0, lam]])

@@ -101,3 +101,16 @@ def test_a_check_that_compares_an_expression_with_itself_is_vacuous():
     assert r.verdict == "holds" and r.twin and not r.vacuous
     wrong = Claim(id="w", paper_ref="(0)", section="t", statement="", check=lambda: identity(eq(x + 1, x)))
     assert run_claim(wrong).verdict == "unproven"
+
+
+def test_a_check_covering_fewer_cases_than_its_statement_is_unproven():
+    """A claim that states four sign pairs (cases=4) and proves two does not hold: the runner counts the
+    statements its evidence covered; and each statement has its own twin, so one the method cannot refute shows."""
+    from derivations.claims import eq
+    two = lambda: identity(*[eq(s * x * x, s * x ** 2) for s in (1, -1)])    # noqa: E731
+    r = run_claim(Claim(id="c", paper_ref="(0)", section="t", statement="", check=two, cases=4))
+    assert r.verdict == "unproven" and "4 cases" in r.detail
+    assert run_claim(Claim(id="c", paper_ref="(0)", section="t", statement="", check=two, cases=2)).verdict == "holds"
+    # the second residual is 0 as written (nothing to perturb), the first is not: the proof is not vacuous
+    live = lambda: identity((x + 1) ** 2 - x ** 2 - 2 * x - 1, 0)           # noqa: E731
+    assert run_claim(Claim(id="d", paper_ref="(0)", section="t", statement="", check=live)).verdict == "holds"
