@@ -115,3 +115,40 @@ def test_a_fault_planted_in_an_exported_form_is_caught():
     finally:
         lw.diagonal_constant = original
     assert run_claim(claim).ok
+
+
+def _callers():
+    """{generated function: [files of weingarten/ and tests/ that reference it]}, by the names their ASTs use;
+    the generator's own checks (this file, test_numerics.py, weingarten/numerics.py, the re-export
+    weingarten/closed_forms.py and the generated file itself) do not count as users."""
+    import ast
+    from pathlib import Path
+    root = Path(__file__).resolve().parents[1]
+    skip = {"tests/test_generated.py", "tests/test_numerics.py", "weingarten/numerics.py",
+            "weingarten/closed_forms.py", "weingarten/_generated/closed_forms.py"}
+    names = {cf.name for cf in export.closed_forms()}
+    out = {n: [] for n in names}
+    for path in sorted([*root.glob("weingarten/**/*.py"), *root.glob("tests/*.py")]):
+        rel = path.relative_to(root).as_posix()
+        if rel in skip:
+            continue
+        used = set()
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.Name):
+                used.add(node.id)
+            elif isinstance(node, ast.Attribute):
+                used.add(node.attr)
+            elif isinstance(node, ast.alias):
+                used.add(node.name)
+        for n in names & used:
+            out[n].append(rel)
+    return out
+
+
+def test_every_generated_function_is_used_by_a_scene_check_or_a_test():
+    """Each closed form exported from a proof is held against the solver somewhere: a scene check or a test
+    calls the generated function (not a retyped formula).  The table of users is the assertion's message."""
+    users = _callers()
+    table = "\n".join(f"{n}: {', '.join(f) or 'NOBODY'}" for n, f in sorted(users.items()))
+    assert all(users.values()), table
+    assert len(users) >= 20, table

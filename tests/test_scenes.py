@@ -364,3 +364,27 @@ def test_free_edge_T_plus_S_kappa_I_zero_is_a_discrete_equilibrium_at_first_orde
     bad, ring, h = _free_edge_net(8, T, S, p, 0.4, 0.8, S_sign=-1.0)
     Fb = np.linalg.norm(forces_ref(bad, bad.nodes).reshape(-1, 3), axis=1)
     assert Fb[ring == 0].max() / (abs(T) * h) > 0.5
+
+
+def test_free_edge_meridional_stress_read_across_ring_cuts_converges_at_second_order():
+    """The meridional stress resultant T + S kappa_p of the free-edge surface (free_edge_meridional_stress, zero at
+    the free edge) against the force that the net's triangles (T, pressure left out: it acts on the nodes, not
+    across the cut) and folds (S) transmit across each ring cut: F_z / (2 pi rho sin(phi)) at the cut's mid-radius.
+    The worst error over the cuts falls at order 2 (measured 1.1e-3, 2.9e-4, 7.4e-5 at 4, 8, 16 rings)."""
+    from weingarten._generated.closed_forms import free_edge_meridional_stress, free_edge_sin_phi
+    from weingarten.measure import cut_force
+    T, S, p, r0, a = -1.0, 1.5, -0.1, 0.4, 0.8
+    hs, errs = [], []
+    for n in (4, 8, 16):
+        net, ring, h = _free_edge_net(n, T, S, p, r0, a)
+        net.groups["films"].triangle_pressure[:] = 0.0
+        worst = 0.0
+        for j in range(n):
+            rc = r0 + (a - r0) * (j + 0.5) / n
+            Fz = cut_force(net, net.nodes, ring <= j)[2]
+            sig = Fz / (2 * np.pi * rc * free_edge_sin_phi(rc, r0, T, S, p))
+            worst = max(worst, abs(sig - free_edge_meridional_stress(rc, r0, T, S, p)))
+        hs.append(h)
+        errs.append(worst)
+    assert 1.8 < scenes.observed_order(hs, errs) < 2.2, errs
+    assert errs[-1] < 2e-3 * abs(free_edge_meridional_stress(a, r0, T, S, p)), errs

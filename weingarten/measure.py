@@ -106,6 +106,15 @@ def triangle_stress(X, tris, springs=None, q=None, T=None, groups=None):
     return np.stack([per[g].sum(axis=0) / A[g].sum() for g in groups])
 
 
+def cut_force(net, X, inside, groups=("films", "folds")) -> np.ndarray:
+    """Force (3,) in N that the rest of the net exerts on the nodes ``inside`` (a boolean mask or indices)
+    through the members of ``groups``: the sum of those groups' nodal forces over the inside nodes.  The members
+    entirely inside add nothing (a film triangle's and a fold's forces sum to zero), so this is the force
+    transmitted across the cut, from which a stress resultant is read (N/m, divided by the cut's length)."""
+    F = sum(net.groups[g].forces_ref(X) for g in groups if g in net.groups)
+    return np.asarray(F)[inside].sum(axis=0)
+
+
 def principal(sig, normals=None):
     """Principal values (c, 2) (descending) and directions (c, 2, 3) of tangent tensors sigma (c, 3, 3);
     the eigenvector of the smallest |eigenvalue| (the normal) is left out, or the given normals are."""

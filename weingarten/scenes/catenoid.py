@@ -15,7 +15,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._generated.closed_forms import radial_D, radial_radius, rhombi_mu, rhombus_shear, ring_mu, ring_radius
+from .._generated.closed_forms import (radial_D, radial_position, radial_radius, rhombi_mu, rhombus_shear, ring_mu,
+                                      ring_radius)
 from ..nets import Mesh
 from ..measure import curvature, quad_metric
 from ..nets import ring_net
@@ -38,6 +39,11 @@ def ring_radii(J, r_first, r_last, mu):
     return np.array([ring_radius(float(j), float(J - 1), r_first, r_last, mu) for j in range(J)])
 
 
+def continuum_8(t1, t2, p):
+    """Positions (n, 3) m of the radial solution of (8) at coordinates (t1, t2): the closed form radial_position."""
+    return np.array([radial_position(a, b, p["U"], p["V"], p["W"]) for a, b in zip(t1, t2)])
+
+
 def discrete_exact(p):
     N, J = p["n_around"], p["n_along"]
     h1 = 2 * np.pi / N
@@ -57,8 +63,8 @@ def build(p):
     ring = np.arange(mesh.n_nodes) // p["n_around"]
     R = r_exact[ring]
     exact = np.stack([R * np.cos(t1), R * np.sin(t1), p["V"] * t2], 1)
-    rc = np.array([radial_radius(t, p["U"], p["W"]) for t in t2])
-    continuum = np.stack([rc * np.cos(t1), rc * np.sin(t1), p["V"] * t2], 1)
+    continuum = continuum_8(t1, t2, p)
+    rc = np.hypot(continuum[:, 0], continuum[:, 1])
     start = continuum.copy()
     scale = max(abs(p["U"]), abs(p["W"]), 1e-3)
     start[:, :2] = np.stack([np.cos(t1), np.sin(t1)], 1) * (0.5 * (abs(rc[0]) + abs(rc[-1])) + 0.2 * scale)
@@ -145,8 +151,7 @@ def _build_rhombi(p):
     tm = (J - 1) / 2 * h
     R = ring_radii(J, radial_radius(-tm, p["U"], p["W"]), radial_radius(tm, p["U"], p["W"]), rhombi_mu(h))
     exact = np.stack([R[j] * np.cos(t1), R[j] * np.sin(t1), p["V"] * t2], 1)
-    rc = np.array([radial_radius(t, p["U"], p["W"]) for t in t2])
-    continuum = np.stack([rc * np.cos(t1), rc * np.sin(t1), p["V"] * t2], 1)
+    continuum = continuum_8(t1, t2, p)
     # cells: (k, j), (k+1, j+1), (k, j+2), (k-1, j+1)
     quads = []
     for a, (kk, jj) in enumerate(zip(k, j)):

@@ -13,9 +13,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._generated.closed_forms import soap_T, sphere_pressure
+from .._generated.closed_forms import appD_principal_stresses, soap_T, sphere_pressure
 from ..elements.folds import folds_from_triangles
-from ..measure import curvature, vertex_normals
+from ..measure import curvature, cut_force, vertex_normals
 from ..net import Net, StressLaw
 from ..nets import disk_film, equilateral_disk, icosphere
 from . import Check, Param, Refinement, Scene, Setup, register
@@ -116,6 +116,14 @@ def _check_sphere(setup, result, p):
               "2TH + 2SK + p = 0 on a sphere (D4, sphere_pressure); O(h^2)"),
         Check("(max - min radius) / R", float(rad.max() - rad.min()) / R, 0.05, "a sphere"),
     ]
+    # the stress resultant across the equator, from the member forces there, against (D3)'s principal stresses
+    # sigma_I = T + S kII = sigma_II (kappa = -1/R with the outward normal): F_z = -2 pi R sigma
+    Fz = cut_force(setup.net, X, X[:, 2] > c[2])[2]
+    sig_D3 = appD_principal_stresses(-1.0 / R, -1.0 / R, p["T"], p["S"])[0]
+    checks.append(Check("|sigma(equator cut) - (T + S kII)| / sigma", abs(-Fz / (2 * np.pi * R) / sig_D3 - 1),
+                        0.15 / 4 ** (p["subdivisions"] - 1),
+                        "(D3): the membrane force per length transmitted across the equator by the triangles and "
+                        "folds is sigma_I = T + S kII (appD_principal_stresses); O(h^2) (a zig-zag cut)"))
     return checks, {"node": {"radius_error": rad - R}}
 
 

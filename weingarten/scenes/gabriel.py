@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .._generated.closed_forms import stress_mean_product, zls_product, zls_stress
 from ..measure import invariants, triangle_stress
 from ..nets import gabriel_net
 from . import Check, Param, Scene, Setup, register
@@ -58,24 +59,56 @@ def build(p):
     return Setup(net, m, {"reference": X0, "groups": groups, "rho": rho, "reference_seconds": r0.seconds})
 
 
+def closed_form_stress(X0, X1, nodes, M0):
+    """The stress (6) of a patch: its affine fit x1 = c + F (x0 - x0_mean) over its nodes (F 3 x 2, least
+    squares) gives the current metric a = F^T F in the reference coordinates theta = (x0, y0); the reference metric
+    A = k M0^-1 with k = sqrt(det M0) is the one for which (6) returns the patch's reference stress M0 (so a
+    lattice with any reference stress is covered, claim zls-any-lattice).  Returns (sigma spatial (3, 3) = F
+    sigma^ab F^T, (M, P) of (C9, C10) from sigma^ab and a_ab, k) through the generated zls_stress and
+    stress_mean_product."""
+    Y0 = X0[nodes, :2] - X0[nodes, :2].mean(axis=0)
+    coef = np.linalg.lstsq(np.c_[np.ones(len(nodes)), Y0], X1[nodes], rcond=None)[0]
+    F = coef[1:].T
+    a = F.T @ F
+    k = float(np.sqrt(np.linalg.det(M0)))
+    A = k * np.linalg.inv(M0)
+    s11, s12, s22 = zls_stress(a[0, 0], a[0, 1], a[1, 1], A[0, 0], A[0, 1], A[1, 1], k, 0.0)
+    sig = np.array([[s11, s12], [s12, s22]])
+    return F @ sig @ F.T, stress_mean_product(s11, s12, s22, a[0, 0], a[0, 1], a[1, 1]), k
+
+
 def check(setup, result, p):
     m, d = setup.mesh, setup.data
     s0 = triangle_stress(d["reference"], m.triangles, m.edges, p["q"], groups=d["groups"])
     s1 = triangle_stress(result.nodes, m.triangles, m.edges, p["q"], groups=d["groups"])
     M0, P0 = invariants(s0)
     M1, P1 = invariants(s1)
-    dP = np.abs(P1 / P0 - 1)
+    e_sig, e_M, Pk = [], [], []
+    for gi, g in enumerate(d["groups"]):
+        sig, (Mc, _), k = closed_form_stress(d["reference"], result.nodes, np.unique(m.triangles[g]), s0[gi][:2, :2])
+        e_sig.append(np.abs(s1[gi] - sig).max() / np.abs(s1[gi]).max())
+        e_M.append(abs(M1[gi] / Mc - 1))
+        Pk.append(zls_product(k, 0.0, Mc))         # (12) with T = 0: P = k^2, whatever M
+    dP = np.abs(P1 / np.array(Pk) - 1)
     dM = np.abs(M1 / M0 - 1)
     affine = p["saddle"] == 0.0
+    rho = d["rho"]
     checks = [
         Check("max |P_after/P_before - 1| (patches)", float(dP.max()), 1e-8 if affine else 0.8 * d["rho"],
-              "P = k^2 (zls-P-equals-k2): exact for an affine motion; "
+              "P = k^2 (zls-P-equals-k2, zls_product): exact for an affine motion; "
               "otherwise a scatter first order in the patch radius rho (the strain varies across a patch; "
               "bounds 0.8 rho max, 0.3 rho mean, from the measured 0.4 rho and 0.15-0.19 rho at rho = 0.05-0.16)"),
         Check("mean |P_after/P_before - 1|", float(dP.mean()), 1e-8 if affine else 0.3 * d["rho"],
               "P = k^2 (zls-P-equals-k2, zls-any-lattice)"),
         Check("mean |M_after/M_before - 1|", float(dM.mean()), 0.02, "the mean stress does change (the test is not vacuous)",
               kind="min"),
+        Check("max |sigma - sigma(6)| / |sigma| (patches)", float(max(e_sig)), 1e-8 if affine else 1.0 * rho,
+              "(6) (zls_stress) at the patch's fitted affine map, the reference metric read from its reference stress: "
+              "exact for an affine motion, otherwise first order in rho (measured 0.51 rho max at rho = 0.05)"),
+        Check("mean |sigma - sigma(6)| / |sigma|", float(np.mean(e_sig)), 1e-8 if affine else 0.5 * rho,
+              "(6) (zls_stress); measured 0.23 rho"),
+        Check("max |M - M(C9)| / M (patches)", float(max(e_M)), 1e-8 if affine else 0.5 * rho,
+              "the mean stress of (6) by stress_mean_product (C9); measured 0.25 rho"),
     ]
     C = np.zeros(len(m.triangles))
     for g, v in zip(d["groups"], dP):

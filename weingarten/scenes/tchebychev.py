@@ -25,7 +25,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from .._generated.closed_forms import lw_a11, lw_a22, lw_diagonal_constant, lw_P
+from .._generated.closed_forms import lw_a11, lw_a22, lw_diagonal_constant, lw_kappa_II, lw_P
 from ..nets import Mesh
 from . import Check, Param, Refinement, Scene, Setup, register
 
@@ -198,6 +198,11 @@ def check(setup, result, p):
             target = -const if np.mean(proven) * const < 0 else const
             scale = abs(target)
         hh = h * h
+        kII_lw = np.array([lw_kappa_II(k, d["T"], d["S"], d["p"]) for k in d["kI"]])
+        checks.append(Check(f"{s}: max |kII - kII(kI) of (2)| / |k|",
+                            float(np.abs(d["kII"] - kII_lw).max() / np.abs(d["kI"]).max()), 1e-9,
+                            "the profile (integrated on its own ODE) is the linear Weingarten surface 2TH + 2SK + p = 0: "
+                            "its parallel curvature is lw_kappa_II of its meridian curvature (LW-2-kappa-II)"))
         checks.append(Check(f"{s}: spread of sqrt(a22)/r along the meridian", d["c_spread"], 1e-9,
                             "lw_a22 is the metric of the parallels r^2 c^2 (the closed forms give a principal net)"))
         checks.append(Check(f"{s}: max |{pname} - closed form| / scale", float(np.abs(proven - target).max()) / scale,
