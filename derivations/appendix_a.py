@@ -68,7 +68,8 @@ def _():
        corrected=r"\epsilon_{\alpha\beta}\epsilon_{\lambda\mu} = a_{\alpha\lambda}a_{\beta\mu} - a_{\alpha\mu}a_{\beta\lambda}"
                  r"\quad(\text{both } \epsilon \text{ covariant; with } \epsilon^{\lambda\mu} \text{ the right side is }"
                  r"\delta\delta-\delta\delta)",
-       assumptions="any metric a_ab")
+       assumptions="any metric a_ab",
+       kind="notation")
 def _():
     A = sym_matrix("a")
     S = Surface(A)
@@ -407,7 +408,8 @@ def _():
        printed=r"\mathbf{a}_{\mu,\lambda} = \Gamma_{\eta\lambda\mu}\mathbf{a}^\eta + b_\lambda^{\ \mu}\mathbf{n}",
        corrected=r"\mathbf{a}_{\mu,\lambda} = \Gamma_{\eta\lambda\mu}\mathbf{a}^\eta + b_{\lambda\mu}\mathbf{n}"
                  r"\quad(\text{covariant } b_{\lambda\mu}, \text{ as the next line of the derivation uses})",
-       assumptions="printed form refuted on r = (2t1 + t2, t2, t1^2 + t2^2) at (1/3, -1/2); corrected proven on a generic surface")
+       assumptions="printed form refuted on r = (2t1 + t2, t2, t1^2 + t2^2) at (1/3, -1/2); corrected proven on a generic surface",
+       kind="notation")
 def _():
     S = generic.position()
     W = generic.witness_surface("skew-monge")
@@ -451,7 +453,8 @@ def _K_orthogonal_witness():
                r"+\frac{1}{\sqrt{a_{11}a_{22}}}\frac{\partial}{\partial\theta^2}\Big(\frac{1}{\sqrt{a_{22}}}\frac{\partial\sqrt{a_{11}}}{\partial\theta^1}\Big)",
        corrected=r"\text{second term with a minus sign and } \partial\sqrt{a_{11}}/\partial\theta^2:\ "
                  r"K = -\frac{1}{\sqrt{a_{11}a_{22}}}\Big[\big(\tfrac{(\sqrt{a_{22}})_{,1}}{\sqrt{a_{11}}}\big)_{,1}+\big(\tfrac{(\sqrt{a_{11}})_{,2}}{\sqrt{a_{22}}}\big)_{,2}\Big]",
-       assumptions="orthogonal coordinates; K from (A14) divided by a = a11 a22")
+       assumptions="orthogonal coordinates; K from (A14) divided by a = a11 a22",
+       kind="typesetting", slip="A14-K-second-term")
 def _():
     S = generic.orthogonal()
     a11, a22 = S.a[0, 0], S.a[1, 1]
@@ -470,7 +473,8 @@ def _():
        printed=r"K = -\frac{1}{\sqrt{a_{11}a_{22}}}\frac{\partial}{\partial\theta^1}\Big(\frac{a_{22,1}}{2\sqrt{a_{11}a_{22}}}\Big)"
                r"+\frac{1}{\sqrt{a_{11}a_{22}}}\frac{\partial}{\partial\theta^2}\Big(\frac{a_{11,2}}{2\sqrt{a_{11}a_{22}}}\Big)",
        corrected=r"\text{the second term with a minus sign}",
-       assumptions="orthogonal coordinates; K from (A14) divided by a = a11 a22")
+       assumptions="orthogonal coordinates; K from (A14) divided by a = a11 a22",
+       kind="typesetting", slip="A14-K-second-term")
 def _():
     S = generic.orthogonal()
     a11, a22 = S.a[0, 0], S.a[1, 1]
@@ -524,7 +528,8 @@ def _():
        assumptions="generic surface r(theta) and a generic vector field Q(theta); the integral form follows from the "
                    "pointwise form by the fundamental theorem of calculus on the coordinate region and "
                    "A15-boundary-integrand.  Printed form refuted with Q = n on the witness Monge patch "
-                   "(on a closed sphere it would give -4HA = 0)")
+                   "(on a closed sphere it would give -4HA = 0)",
+       kind="typesetting")
 def _():
     def residual(S, Q, sign):
         up, n = S.contravariant_base, S.normal

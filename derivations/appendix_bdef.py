@@ -358,7 +358,8 @@ def clifford_torus():
        corrected=r"2H^3+2HK-4H^3-\nabla^2H = -(\nabla^2H+2H(H^2-K)),\ \text{so the Willmore equation is } \nabla^2H+2H(H^2-K) = 0"
                  r"\ (\text{the sign is independent of the orientation of } \mathbf{n}, \text{ both terms being odd in } H)",
        assumptions="generic a_ab, b_ab for the identity; the printed equation is refuted on the Clifford torus "
-                   "(R = sqrt(2) rho, a Willmore surface), where the corrected one holds identically")
+                   "(R = sqrt(2) rho, a Willmore surface), where the corrected one holds identically",
+       kind="substantive")
 def _():
     Sf = generic.forms()
     sig, sv = willmore_fields(Sf)

@@ -100,7 +100,8 @@ def _():
        printed=r"\mathcal{Y} = \frac{(a+A-A_{11}a_{22}-a_{11}A_{22})+2a_{12}A_{12}}{a} = \frac{a+A}{a}-(A_{11}a^{11}+a^{22}A_{22}-2a^{12}A_{12}) = 1+\frac{A}{a}-a^{\alpha\beta}A_{\alpha\beta}",
        corrected=r"\mathcal{Y} = \frac{a+A-A_{11}a_{22}-a_{11}A_{22}+2a_{12}A_{12}}{4a} = \tfrac14\big(1+\tfrac{A}{a}-a^{\alpha\beta}A_{\alpha\beta}\big)"
                  r"\ (\text{a factor } \tfrac14 \text{ from } \gamma = (a-A)/2 \text{ is missing, and the middle form needs } +2a^{12}A_{12})",
-       assumptions="gamma_I, gamma_II eigenvalues of gamma^a_b = a^ag gamma_gb; witness a = [[2,1/2],[1/2,3]], A = I")
+       assumptions="gamma_I, gamma_II eigenvalues of gamma^a_b = a^ag gamma_gb; witness a = [[2,1/2],[1/2,3]], A = I",
+       kind="substantive")
 def _():
     aA = sum(a_inv[i, j] * Am[i, j] for i in R2 for j in R2)
     first = (det_a + det_A - A11 * a22 - a11 * A22 + 2 * a12 * A12)

@@ -53,6 +53,12 @@ class Method(_StrEnum):
     NUMERIC = "numeric"
 
 
+#: the kinds of erratum: a result or conclusion of the paper changes; a printed formula is wrong where the paper's use
+#: of it is not affected; an index placement or symbol is wrong where the intended object is clear from context
+ERRATUM_KINDS = {"substantive": "changes a stated result or conclusion",
+                 "typesetting": "a printed formula is wrong; nothing the paper concludes from it changes",
+                 "notation": "an index placement or a symbol is wrong; the intended object is clear from context"}
+
 #: the verdicts a claim may be expected to reach (unproven never is)
 VERDICTS = (Verdict.HOLDS, Verdict.ERRATUM, Verdict.FAILS)
 METHODS = tuple(Method)
@@ -89,6 +95,8 @@ class Claim:
     corrected: str | None = None
     why_method: str | None = None
     cases: int | None = None           # the cases the statement enumerates (sign pairs, ...): the proof must cover each
+    kind: str | None = None            # an erratum's kind (ERRATUM_KINDS)
+    slip: str | None = None            # the slip an erratum shows; claims sharing one inherit the same slip
 
     def __post_init__(self):
         if self.method not in [m.value for m in METHODS]:
@@ -98,6 +106,13 @@ class Claim:
         self.method, self.expected = Method(self.method), Verdict(self.expected)
         if self.expected == "erratum" and not (self.printed and self.corrected):
             raise ValueError(f"claim {self.id}: an erratum records the printed and corrected forms")
+        if self.expected == "erratum":
+            if self.kind not in ERRATUM_KINDS:
+                raise ValueError(f"claim {self.id}: an erratum says its kind, one of {', '.join(ERRATUM_KINDS)} "
+                                 f"(got {self.kind!r})")
+            self.slip = self.slip or self.id
+        elif self.kind or self.slip:
+            raise ValueError(f"claim {self.id}: only an erratum has a kind and a slip")
         if self.method != "symbolic" and not self.why_method:
             raise ValueError(f"claim {self.id}: a {self.method} check says why symbolic is out of reach")
 
@@ -120,6 +135,8 @@ class ClaimResult:
     proved: dict = field(default_factory=dict, repr=False)     # closed-form name -> the expressions proved
     twin: str = ""                    # the perturbed statement that the same method refuted
     vacuous: bool = False             # a proof whose twin was not refuted (or that built none)
+    kind: str | None = None           # an erratum's kind and the slip it shows (Claim.kind, Claim.slip)
+    slip: str | None = None
 
     @property
     def ok(self) -> bool:

@@ -120,7 +120,8 @@ def _():
        corrected=r"a_{11}-a_{22} = \mp\frac{2SL}{T^2-2Sp}\quad(\text{the factor 2 is lost between the first and second lines; "
                  r"the conclusion 'constant' stands})",
        assumptions="(2S kI + T) and (2S kII + T) of the same sign, a_11, a_22 with the same sign choice; the printed "
-                   "magnitude is tested squared so that neither sign rescues it; witness T=3, S=1, p=1, kI=1, L=1")
+                   "magnitude is tested squared so that neither sign rescues it; witness T=3, S=1, p=1, kI=1, L=1",
+       kind="substantive", slip="3-lost-factor-2")
 def _():
     diff = on_lw(a11_lw() - a22_lw())
     printed = diff ** 2 - (S * L / (T ** 2 - 2 * S * p)) ** 2
@@ -133,7 +134,8 @@ def _():
        expected="erratum",
        printed=r"\mathcal{P} = (2S\kappa_I+T)(2S\kappa_{II}+T) = 4S^2K+8TSH+T^2",
        corrected=r"\mathcal{P} = 4S^2K+4TSH+T^2\quad(2ST(\kappa_I+\kappa_{II}) = 4TSH)",
-       assumptions="any kappas; witness kI=1, kII=2, T=S=1")
+       assumptions="any kappas; witness kI=1, kII=2, T=S=1",
+       kind="substantive", slip="P-8TSH")
 def _():
     P = P_PRODUCT
     H, K = (kI + kII) / 2, kI * kII
@@ -146,7 +148,8 @@ def _():
        expected="erratum",
        printed=r"\mathcal{P} = 4TSH+T^2-2Sp",
        corrected=r"\mathcal{P} = T^2-2Sp",
-       assumptions="linear Weingarten surface (2); witness T=3, S=1, p=1, kI=1")
+       assumptions="linear Weingarten surface (2); witness T=3, S=1, p=1, kI=1",
+       kind="substantive", slip="P-8TSH")
 def _():
     P = on_lw(P_PRODUCT)
     return erratum(P - on_lw(4 * T * S * (kI + kII) / 2 + T ** 2 - 2 * S * p), P - P_CONSTANT, W_SAME,
@@ -158,7 +161,8 @@ def _():
        expected="erratum",
        printed=r"\mathcal{P} = -4S^2K+T^2-4Sp",
        corrected=r"\mathcal{P} = T^2-2Sp\quad(\text{eliminating } H \text{ instead of } K \text{ gives the same constant})",
-       assumptions="linear Weingarten surface (2); witness T=3, S=1, p=1, kI=1")
+       assumptions="linear Weingarten surface (2); witness T=3, S=1, p=1, kI=1",
+       kind="substantive", slip="P-8TSH")
 def _():
     P = on_lw(P_PRODUCT)
     return erratum(P - on_lw(-4 * S ** 2 * kI * kII + T ** 2 - 4 * S * p), P - (T ** 2 - 2 * S * p), W_SAME)
@@ -184,7 +188,8 @@ def _():
        expected="erratum",
        printed=r"a_{11}+a_{22} = \pm\frac{SL}{T^2-2Sp}",
        corrected=r"a_{11}+a_{22} = \mp\frac{2SL}{T^2-2Sp}",
-       assumptions="(2S kI + T) and (2S kII + T) of opposite signs; witness T=1, S=1, p=2, kI=1 (kII=-1), L=1")
+       assumptions="(2S kI + T) and (2S kII + T) of opposite signs; witness T=1, S=1, p=2, kI=1 (kII=-1), L=1",
+       kind="substantive", slip="3-lost-factor-2")
 def _():
     total = on_lw(a11_lw(1) + a22_lw(-1))
     printed = total ** 2 - (S * L / (T ** 2 - 2 * S * p)) ** 2
@@ -270,7 +275,8 @@ def _():
        printed=r"\text{If } K \text{ is negative } a_{11}-a_{22} = \text{constant and } \kappa = 0",
        corrected=r"K<0 \Rightarrow \mathcal{P} = 4S^2K < 0 \Rightarrow a_{11}+a_{22} = \text{constant},\ \kappa = 0",
        assumptions="T = 0, so P = 4 S^2 K; a_11, a_22 > 0 force opposite sign choices.  The printed 'a11 - a22 "
-                   "constant' is refuted by its non-zero derivative along kI at the witness S=1, p=2 (K=-1), kI=2, L=1")
+                   "constant' is refuted by its non-zero derivative along kI at the witness S=1, p=2 (K=-1), kI=2, L=1",
+       kind="substantive", slip="3-K-cases-swapped")
 def _():
     a11, a22 = on_lw(a11_lw(1)).subs(T, 0), on_lw(a22_lw(-1)).subs(T, 0)
     b11, b22 = a11 * kI, a22 * KII.subs(T, 0)
@@ -287,7 +293,8 @@ def _():
        corrected=r"K>0 \Rightarrow \mathcal{P} = 4S^2K > 0 \Rightarrow a_{11}-a_{22} = \text{constant}"
                  r"\ (\kappa,\ \tau,\ \kappa/\tau \text{ as printed})",
        assumptions="T = 0, same sign choices; kappa and tau for kI > kII > 0 (H > 0).  The printed 'a11 + a22 "
-                   "constant' is refuted at S=1, p=-2 (K=1), kI=2, L=1")
+                   "constant' is refuted at S=1, p=-2 (K=1), kI=2, L=1",
+       kind="substantive", slip="3-K-cases-swapped")
 def _():
     a11, a22 = on_lw(a11_lw(1)).subs(T, 0), on_lw(a22_lw(1)).subs(T, 0)
     k2 = KII.subs(T, 0)

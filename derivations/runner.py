@@ -60,7 +60,7 @@ def run_claim(c: Claim) -> ClaimResult:
                        assumptions=c.assumptions, method=c.method, verdict=ev.verdict, expected=c.expected,
                        printed=c.printed, corrected=c.corrected, detail=detail, seconds=dt, why_method=c.why_method,
                        proved=ev.proved if ev.verdict in (Verdict.HOLDS, Verdict.ERRATUM) else {}, twin=twin,
-                       vacuous=vacuous)
+                       vacuous=vacuous, kind=c.kind, slip=c.slip)
 
 
 def run_all(select: Callable[[Claim], bool] | None = None) -> list[ClaimResult]:

@@ -93,7 +93,8 @@ def _():
        printed=r"\phi = \frac{k}{2\mathcal{A}}a_{\alpha\beta}\mathcal{O}^{\alpha\beta} = \frac k2\sqrt{\frac{\mathcal{A}}{a}}\,a_{\alpha\beta}\mathcal{O}^{\alpha\beta}",
        corrected=r"\phi = \frac k2\sqrt{\frac{A}{a}}\,a_{\alpha\beta}\mathcal{O}^{\alpha\beta}\quad(1/\mathcal{A} = \sqrt{A/a}: "
                  r"\text{the reference determinant } A, \text{ not the invariant } \mathcal{A}; \text{ possibly a typesetting slip})",
-       assumptions="witness a = [[2,1/2],[1/2,3]], A = I")
+       assumptions="witness a = [[2,1/2],[1/2,3]], A = I",
+       kind="typesetting", slip="5-calA-for-A")
 def _():
     aO = sum(sym(A4[i, j] * O[i, j]) for i in R2 for j in R2)
     ph = k * sym(cB) / sym(cA)
@@ -108,7 +109,8 @@ def _():
        printed=r"\mathcal{O}^{11}\mathcal{O}^{22}-\mathcal{O}^{12\,2} = \frac{1}{\mathcal{A}}",
        corrected=r"\mathcal{O}^{11}\mathcal{O}^{22}-(\mathcal{O}^{12})^2 = \frac{1}{A}\ (A = \det A_{\alpha\beta}); "
                  r"\phi = \frac{k\,a_{\alpha\beta}\mathcal{O}^{\alpha\beta}}{2\sqrt{a\det\mathcal{O}}} \text{ is homogeneous of degree 0 in } \mathcal{O}",
-       assumptions="witness a = [[2,1/2],[1/2,3]], A = I; the ratio statement: phi(lambda O) = phi(O) for lambda > 0")
+       assumptions="witness a = [[2,1/2],[1/2,3]], A = I; the ratio statement: phi(lambda O) = phi(O) for lambda > 0",
+       kind="typesetting", slip="5-calA-for-A")
 def _():
     lam = sp.Symbol("lambda", positive=True)
     o11, o12, o22 = sp.symbols("o11 o12 o22", positive=True)
@@ -401,7 +403,8 @@ def _():
        expected="erratum",
        printed=r"D \text{ is the difference between the squares of the diagonals of a rhombus formed by the springs}",
        corrected=r"D = \tfrac12(d_1^2-d_2^2) = 2l^2\cos\lambda\ \ (d_1^2-d_2^2 = 4l^2\cos\lambda = 2D, \text{ given } a_{12} = l^2\cos\lambda = D/2)",
-       assumptions="rhombus of side l and angle lambda: d1 = |a_1 + a_2|, d2 = |a_1 - a_2|; witness l = 1, cos(lambda) = 1/3")
+       assumptions="rhombus of side l and angle lambda: d1 = |a_1 + a_2|, d2 = |a_1 - a_2|; witness l = 1, cos(lambda) = 1/3",
+       kind="substantive")
 def _():
     l, cl = sp.symbols("l c_lambda", positive=True)
     a12 = l ** 2 * cl

@@ -40,3 +40,19 @@ def test_codazzi_equals_equilibrium_is_present():
     ids = set(CLAIMS)
     assert {"A12-codazzi-generic", "codazzi-is-equilibrium", "eps-eps-b-interchanged", "zls-P-equals-k2",
             "LW-P-sign-rule", "discrete-zls-cell-product", "discrete-schlafli", "discrete-triangle-force"} <= ids
+
+
+def test_errata_say_their_kind_and_a_shared_slip_has_one_kind():
+    """Each erratum is substantive, typesetting or notation; claims inheriting one slip (the 8TSH of P in three
+    printed lines) share its id, so the slip is counted once, and they agree on its kind."""
+    from derivations.claims import ERRATUM_KINDS
+    errata = [c for c in CLAIMS.values() if c.expected == "erratum"]
+    kinds = {}
+    for c in errata:
+        assert c.kind in ERRATUM_KINDS and c.slip
+        assert kinds.setdefault(c.slip, c.kind) == c.kind, c.slip
+    assert {c.id for c in errata if c.slip == "P-8TSH"} == {"LW-P-expanded", "LW-P-constant", "LW-P-third-form"}
+    with pytest.raises(ValueError, match="says its kind"):
+        from derivations.claims import Claim
+        Claim(id="x", paper_ref="(1)", section="t", statement="", check=lambda: None, expected="erratum",
+              printed="a", corrected="b")

@@ -31,3 +31,9 @@ def test_readme_counts_are_the_registrys():
     e = int(re.search(r"\*\*(\d+) errata\*\*", text).group(1))
     assert n == len(claims)
     assert e == sum(c.expected == "erratum" for c in claims.values())
+    m = re.search(r"(\d+) distinct slips once inherited lines count once: (\d+) substantive,\s+(\d+) typesetting, "
+                  r"(\d+) notation", text)
+    errata = [c for c in claims.values() if c.expected == "erratum"]
+    assert int(m.group(1)) == len({c.slip for c in errata})
+    for kind, g in zip(("substantive", "typesetting", "notation"), m.groups()[1:]):
+        assert int(g) == len({c.slip for c in errata if c.kind == kind}), kind

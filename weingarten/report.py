@@ -18,6 +18,7 @@ import numpy as np
 
 from . import figures, sweeps
 from .environment import environment, footer_markdown
+from .verification import errata_groups, errata_summary
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -149,10 +150,13 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
             + "; by method " + ", ".join(f"{v} {k}" for k, v in sorted(s["by_method"].items()))
             + (". Mismatches with the expected verdict: **" + ", ".join(s["mismatches"]) + "**" if s["mismatches"]
                else ". Every claim reached its expected verdict."), "",
-            "| erratum | reference | printed | corrected |", "|---|---|---|---|"]
-    for r in results:
-        if r["verdict"] == "erratum":
-            out.append(f"| `{r['id']}` | {_c(r['paper_ref'])} | ${_c(r['printed'] or '')}$ | ${_c(r['corrected'] or '')}$ |")
+            errata_summary(results), "",
+            "| kind | slip | erratum | reference | printed | corrected |", "|---|---|---|---|---|---|"]
+    for kind, slips in errata_groups(results).items():
+        for slip, rs in slips.items():
+            for r in rs:
+                out.append(f"| {kind} | `{slip}` | `{r['id']}` | {_c(r['paper_ref'])} | ${_c(r['printed'] or '')}$ | "
+                           f"${_c(r['corrected'] or '')}$ |")
     # 2 scenes
     out += ["", "## 2. Scenes", "",
             "Each scene reproduces a figure or a special case of the paper and is held to a closed form "

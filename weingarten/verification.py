@@ -59,6 +59,23 @@ def write_json(results: list[dict], path: Path) -> Path:
     return path
 
 
+def errata_groups(results: list[dict]) -> dict:
+    """{kind: {slip: [erratum results showing it]}}: a slip that several printed lines inherit is one entry."""
+    from derivations.claims import ERRATUM_KINDS
+    out: dict = {k: {} for k in ERRATUM_KINDS}
+    for r in results:
+        if r["verdict"] == "erratum":
+            out[r.get("kind") or "substantive"].setdefault(r.get("slip") or r["id"], []).append(r)
+    return {k: v for k, v in out.items() if v}
+
+
+def errata_summary(results: list[dict]) -> str:
+    g = errata_groups(results)
+    n_claims = sum(len(rs) for slips in g.values() for rs in slips.values())
+    return (f"{sum(len(s) for s in g.values())} distinct slips in {n_claims} erratum claims (a slip that several "
+            "printed lines inherit is counted once): " + ", ".join(f"{len(s)} {k}" for k, s in g.items()) + ".")
+
+
 def _md_escape(s: str) -> str:
     return (s or "").replace("|", "\\|").replace("\n", " ")
 
@@ -85,13 +102,17 @@ def markdown(results: list[dict], env: dict) -> str:
            + "; by method " + ", ".join(f"{v} {k}" for k, v in sorted(s["by_method"].items()))
            + (f". **Mismatches with the expected verdict: {', '.join(s['mismatches'])}**" if s["mismatches"] else
               ". Every claim reached its expected verdict."), ""]
-    errata = [r for r in results if r["verdict"] == "erratum"]
-    out += ["## Errata: printed and corrected forms", "",
-            "| id | reference | printed | corrected | evidence |", "|---|---|---|---|---|"]
-    for r in errata:
-        out.append(f"| `{r['id']}` | {_md_escape(r['paper_ref'])} | ${_md_escape(r['printed'])}$ | "
-                   f"${_md_escape(r['corrected'])}$ | {_md_escape(r['detail'])[:300]} |")
-    out.append("")
+    from derivations.claims import ERRATUM_KINDS
+    out += ["## Errata: printed and corrected forms", "", errata_summary(results), ""]
+    for kind, slips in errata_groups(results).items():
+        out += [f"### {kind.capitalize()} ({ERRATUM_KINDS[kind]})", "",
+                "| slip | id | reference | printed | corrected | evidence |", "|---|---|---|---|---|---|"]
+        for slip, rs in slips.items():
+            for i, r in enumerate(rs):
+                out.append(f"| {'`' + slip + '`' if i == 0 else '(same slip)'} | `{r['id']}` | "
+                           f"{_md_escape(r['paper_ref'])} | ${_md_escape(r['printed'])}$ | "
+                           f"${_md_escape(r['corrected'])}$ | {_md_escape(r['detail'])[:300]} |")
+        out.append("")
     out += ["## All claims", ""]
     for sec, rs in _by_section(results).items():
         out += [f"### {sec}", "", "| id | reference | statement | method | verdict | s |", "|---|---|---|---|---|---|"]
@@ -132,13 +153,18 @@ def html_page(results: list[dict], env: dict) -> str:
              + "; by method " + ", ".join(f"{v} {e(k)}" for k, v in sorted(s["by_method"].items())) + ". "
              + (f"<span class='fails'>Mismatches: {e(', '.join(s['mismatches']))}</span>" if s["mismatches"]
                 else "Every claim reached its expected verdict.") + "</p>",
-             "<h2 id='errata'>Errata: printed and corrected forms</h2><table><tr><th>id</th><th>reference</th>"
-             "<th>printed</th><th>corrected</th><th>evidence</th></tr>"]
-    for r in results:
-        if r["verdict"] == "erratum":
-            parts.append(f"<tr><td><code>{e(r['id'])}</code></td><td>{e(r['paper_ref'])}</td><td>{_tex(r['printed'])}</td>"
-                         f"<td>{_tex(r['corrected'])}</td><td>{e(r['detail'][:400])}</td></tr>")
-    parts.append("</table><h2 id='claims'>All claims</h2>")
+             f"<h2 id='errata'>Errata: printed and corrected forms</h2><p>{e(errata_summary(results))}</p>"]
+    from derivations.claims import ERRATUM_KINDS
+    for kind, slips in errata_groups(results).items():
+        parts.append(f"<h3>{e(kind.capitalize())} ({e(ERRATUM_KINDS[kind])})</h3><table><tr><th>slip</th><th>id</th>"
+                     "<th>reference</th><th>printed</th><th>corrected</th><th>evidence</th></tr>")
+        for slip, rs in slips.items():
+            for i, r in enumerate(rs):
+                parts.append(f"<tr><td>{'<code>' + e(slip) + '</code>' if i == 0 else '(same slip)'}</td>"
+                             f"<td><code>{e(r['id'])}</code></td><td>{e(r['paper_ref'])}</td><td>{_tex(r['printed'])}</td>"
+                             f"<td>{_tex(r['corrected'])}</td><td>{e(r['detail'][:400])}</td></tr>")
+        parts.append("</table>")
+    parts.append("<h2 id='claims'>All claims</h2>")
     for sec, rs in _by_section(results).items():
         parts.append(f"<h3>{e(sec)}</h3><table><tr><th>id</th><th>reference</th><th>statement</th><th>method</th>"
                      "<th>verdict</th><th>s</th></tr>")
