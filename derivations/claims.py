@@ -23,6 +23,7 @@ Verdicts
 """
 from __future__ import annotations
 
+import re
 from dataclasses import asdict, dataclass, field
 from enum import Enum
 from typing import Callable, Mapping
@@ -75,6 +76,7 @@ class Evidence:
     proved: dict = field(default_factory=dict)
     twin: tuple | None = None          # (the perturbed statement, refuted by the same method?)
     statements: int | None = None      # how many statements the proof covered (checked against Claim.cases)
+    shown: dict = field(default_factory=dict)   # {"printed"/"corrected": [sympy expressions]} rendered into the text
 
     def __post_init__(self):
         self.verdict = Verdict(self.verdict)
@@ -250,9 +252,11 @@ def identity(*residuals, note: str = "", witness: Mapping | None = None, pointwi
 
 
 def erratum(printed, corrected, witness: Mapping, note: str = "", pointwise: bool = False,
-            proves: Mapping | None = None) -> Evidence:
+            proves: Mapping | None = None, shows: Mapping | None = None) -> Evidence:
     """The printed residual is non-zero at ``witness``; the corrected residual is proven zero (``proves``: the
-    expressions of the corrected form, handed over only then)."""
+    expressions of the corrected form, handed over only then).  ``shows``: {"printed": [exprs], "corrected":
+    [exprs]}, the expressions the residuals were built from, rendered (sympy's LaTeX) into the claim's printed and
+    corrected text at its placeholders <<0>>, <<1>>, ..., so that the recorded forms are the checked ones."""
     printed = _residuals(printed if isinstance(printed, (list, tuple)) else [printed])
     statements = corrected if isinstance(corrected, (list, tuple)) else [corrected]
     corrected = _residuals(statements)
@@ -273,7 +277,22 @@ def erratum(printed, corrected, witness: Mapping, note: str = "", pointwise: boo
     return Evidence("erratum", "symbolic",
                     f"printed residual at witness ({wit}) = {[prove.fmt_value(v) for v in vals]}; "
                     f"corrected residual reduces to 0. {note}".strip(), _proved(proves),
-                    symbolic_twin(statements, pointwise), len(statements))
+                    symbolic_twin(statements, pointwise), len(statements), {k: list(v) for k, v in (shows or {}).items()})
+
+
+PLACEHOLDER = re.compile(r"<<(\d+)>>")
+
+
+def render(text: str | None, exprs) -> str | None:
+    """text with each placeholder <<i>> replaced by the LaTeX of exprs[i]; a placeholder without its expression
+    (or an expression without its placeholder) is an error: the text must show what was checked."""
+    if text is None:
+        return None
+    exprs = list(exprs or [])
+    used = {int(m) for m in PLACEHOLDER.findall(text)}
+    if used != set(range(len(exprs))):
+        raise ValueError(f"placeholders {sorted(used)} do not match the {len(exprs)} expressions shown")
+    return PLACEHOLDER.sub(lambda m: sp.latex(exprs[int(m.group(1))]), text)
 
 
 def counterexample(residuals, witness: Mapping, note: str = "") -> Evidence:

@@ -116,56 +116,63 @@ def _():
 @claim("LW-3-difference", "(3)", SEC,
        r"a_{11}-a_{22} = \mp\frac{2SL}{(2S\kappa_{II}+T)(2S\kappa_I+T)} = \mp\frac{2SL}{T^2-2Sp} = \text{constant}",
        expected="erratum",
-       printed=r"a_{11}-a_{22} = \pm\frac{2SL}{(2S\kappa_{II}+T)(2S\kappa_I+T)} = \pm\frac{SL}{2S(2SK+2TH)+T^2} = \pm\frac{SL}{T^2-2Sp}",
-       corrected=r"a_{11}-a_{22} = \mp\frac{2SL}{T^2-2Sp}\quad(\text{the factor 2 is lost between the first and second lines; "
+       printed=r"a_{11}-a_{22} = \pm\frac{2SL}{(2S\kappa_{II}+T)(2S\kappa_I+T)} = \pm\frac{SL}{2S(2SK+2TH)+T^2} = \pm <<0>>",
+       corrected=r"a_{11}-a_{22} = \mp <<0>>\quad(\text{the factor 2 is lost between the first and second lines; "
                  r"the conclusion 'constant' stands})",
        assumptions="(2S kI + T) and (2S kII + T) of the same sign, a_11, a_22 with the same sign choice; the printed "
                    "magnitude is tested squared so that neither sign rescues it; witness T=3, S=1, p=1, kI=1, L=1",
        kind="substantive", slip="3-lost-factor-2")
 def _():
     diff = on_lw(a11_lw() - a22_lw())
-    printed = diff ** 2 - (S * L / (T ** 2 - 2 * S * p)) ** 2
-    corrected = diff + 2 * S * L / (T ** 2 - 2 * S * p)
-    return erratum(printed, corrected, W_SAME)
+    as_printed, as_corrected = S * L / (T ** 2 - 2 * S * p), 2 * S * L / (T ** 2 - 2 * S * p)
+    return erratum(diff ** 2 - as_printed ** 2, diff + as_corrected, W_SAME,
+                   shows={"printed": [as_printed], "corrected": [as_corrected]})
 
 
 @claim("LW-P-expanded", "(3), product P", SEC,
        r"\mathcal{P} = (2S\kappa_I+T)(2S\kappa_{II}+T) = 4S^2K+4TSH+T^2",
        expected="erratum",
-       printed=r"\mathcal{P} = (2S\kappa_I+T)(2S\kappa_{II}+T) = 4S^2K+8TSH+T^2",
-       corrected=r"\mathcal{P} = 4S^2K+4TSH+T^2\quad(2ST(\kappa_I+\kappa_{II}) = 4TSH)",
+       printed=r"\mathcal{P} = (2S\kappa_I+T)(2S\kappa_{II}+T) = <<0>>",
+       corrected=r"\mathcal{P} = <<0>>\quad(2ST(\kappa_I+\kappa_{II}) = 4TSH)",
        assumptions="any kappas; witness kI=1, kII=2, T=S=1",
        kind="substantive", slip="P-8TSH")
 def _():
     P = P_PRODUCT
-    H, K = (kI + kII) / 2, kI * kII
-    return erratum(P - (4 * S ** 2 * K + 8 * T * S * H + T ** 2), P - (4 * S ** 2 * K + 4 * T * S * H + T ** 2),
-                   {kI: 1, kII: 2, T: 1, S: 1})
+    H, K = sp.symbols("H K")
+    on = {H: (kI + kII) / 2, K: kI * kII}
+    as_printed, as_corrected = 4 * S ** 2 * K + 8 * T * S * H + T ** 2, 4 * S ** 2 * K + 4 * T * S * H + T ** 2
+    return erratum(P - as_printed.subs(on), P - as_corrected.subs(on), {kI: 1, kII: 2, T: 1, S: 1},
+                   shows={"printed": [as_printed], "corrected": [as_corrected]})
 
 
 @claim("LW-P-constant", "(3), product P", SEC,
        r"\mathcal{P} = T^2-2Sp \text{ on a linear Weingarten surface: } \mathcal{P} \text{ is constant}",
        expected="erratum",
-       printed=r"\mathcal{P} = 4TSH+T^2-2Sp",
-       corrected=r"\mathcal{P} = T^2-2Sp",
+       printed=r"\mathcal{P} = <<0>>",
+       corrected=r"\mathcal{P} = <<0>>",
        assumptions="linear Weingarten surface (2); witness T=3, S=1, p=1, kI=1",
        kind="substantive", slip="P-8TSH")
 def _():
     P = on_lw(P_PRODUCT)
-    return erratum(P - on_lw(4 * T * S * (kI + kII) / 2 + T ** 2 - 2 * S * p), P - P_CONSTANT, W_SAME,
-                   proves={"lw_P": [P_CONSTANT]})
+    H = sp.Symbol("H")
+    as_printed = 4 * T * S * H + T ** 2 - 2 * S * p
+    return erratum(P - on_lw(as_printed.subs(H, (kI + kII) / 2)), P - P_CONSTANT, W_SAME,
+                   proves={"lw_P": [P_CONSTANT]}, shows={"printed": [as_printed], "corrected": [P_CONSTANT]})
 
 
 @claim("LW-P-third-form", "(3), product P", SEC,
        r"\mathcal{P} = T^2-2Sp",
        expected="erratum",
-       printed=r"\mathcal{P} = -4S^2K+T^2-4Sp",
-       corrected=r"\mathcal{P} = T^2-2Sp\quad(\text{eliminating } H \text{ instead of } K \text{ gives the same constant})",
+       printed=r"\mathcal{P} = <<0>>",
+       corrected=r"\mathcal{P} = <<0>>\quad(\text{eliminating } H \text{ instead of } K \text{ gives the same constant})",
        assumptions="linear Weingarten surface (2); witness T=3, S=1, p=1, kI=1",
        kind="substantive", slip="P-8TSH")
 def _():
     P = on_lw(P_PRODUCT)
-    return erratum(P - on_lw(-4 * S ** 2 * kI * kII + T ** 2 - 4 * S * p), P - (T ** 2 - 2 * S * p), W_SAME)
+    K = sp.Symbol("K")
+    as_printed, as_corrected = -4 * S ** 2 * K + T ** 2 - 4 * S * p, T ** 2 - 2 * S * p
+    return erratum(P - on_lw(as_printed.subs(K, kI * kII)), P - as_corrected, W_SAME,
+                   shows={"printed": [as_printed], "corrected": [as_corrected]})
 
 
 @claim("LW-P-sign-rule", "(3)", SEC,
@@ -186,15 +193,15 @@ def _():
 @claim("LW-3-sum", "(3), opposite signs", SEC,
        r"a_{11}+a_{22} = \pm\frac{2SL}{T^2-2Sp} = \text{constant}",
        expected="erratum",
-       printed=r"a_{11}+a_{22} = \pm\frac{SL}{T^2-2Sp}",
-       corrected=r"a_{11}+a_{22} = \mp\frac{2SL}{T^2-2Sp}",
+       printed=r"a_{11}+a_{22} = \pm <<0>>",
+       corrected=r"a_{11}+a_{22} = \mp <<0>>",
        assumptions="(2S kI + T) and (2S kII + T) of opposite signs; witness T=1, S=1, p=2, kI=1 (kII=-1), L=1",
        kind="substantive", slip="3-lost-factor-2")
 def _():
     total = on_lw(a11_lw(1) + a22_lw(-1))
-    printed = total ** 2 - (S * L / (T ** 2 - 2 * S * p)) ** 2
-    corrected = total + 2 * S * L / (T ** 2 - 2 * S * p)
-    return erratum(printed, corrected, W_OPP)
+    as_printed, as_corrected = S * L / (T ** 2 - 2 * S * p), 2 * S * L / (T ** 2 - 2 * S * p)
+    return erratum(total ** 2 - as_printed ** 2, total + as_corrected, W_OPP,
+                   shows={"printed": [as_printed], "corrected": [as_corrected]})
 
 
 @claim("LW-S0-curvilinear-squares", "(3), S = 0", SEC,

@@ -9,7 +9,7 @@ from typing import Callable
 import mpmath
 
 from . import prove
-from .claims import Claim, ClaimResult, Evidence, Verdict
+from .claims import Claim, ClaimResult, Evidence, Verdict, render
 from .registry import REGISTRY
 
 #: True: a proof whose twin is not refuted gets the verdict 'vacuous' (and so fails verify and its test); False
@@ -56,9 +56,17 @@ def run_claim(c: Claim) -> ClaimResult:
             detail = why + detail
             if STRICT_TWINS:
                 ev.verdict = Verdict.VACUOUS
+    printed, corrected = c.printed, c.corrected
+    if ev.verdict == Verdict.ERRATUM or ev.shown:
+        try:
+            printed, corrected = (render(c.printed, ev.shown.get("printed")),
+                                  render(c.corrected, ev.shown.get("corrected")))
+        except ValueError as exc:
+            detail = f"[the recorded forms do not show the checked expressions: {exc}] " + detail
+            ev.verdict = Verdict.UNPROVEN
     return ClaimResult(id=c.id, paper_ref=c.paper_ref, section=c.section, statement=c.statement,
                        assumptions=c.assumptions, method=c.method, verdict=ev.verdict, expected=c.expected,
-                       printed=c.printed, corrected=c.corrected, detail=detail, seconds=dt, why_method=c.why_method,
+                       printed=printed, corrected=corrected, detail=detail, seconds=dt, why_method=c.why_method,
                        proved=ev.proved if ev.verdict in (Verdict.HOLDS, Verdict.ERRATUM) else {}, twin=twin,
                        vacuous=vacuous, kind=c.kind, slip=c.slip)
 

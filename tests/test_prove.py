@@ -114,3 +114,20 @@ def test_a_check_covering_fewer_cases_than_its_statement_is_unproven():
     # the second residual is 0 as written (nothing to perturb), the first is not: the proof is not vacuous
     live = lambda: identity((x + 1) ** 2 - x ** 2 - 2 * x - 1, 0)           # noqa: E731
     assert run_claim(Claim(id="d", paper_ref="(0)", section="t", statement="", check=live)).verdict == "holds"
+
+
+def test_recorded_forms_show_the_checked_expressions():
+    """An erratum's printed and corrected text takes its formula from the expressions its residuals were built
+    from (<<0>> is sympy's LaTeX of shows[...][0]): the factor 2 of (3)'s corrected form cannot be lost in the text
+    alone; a placeholder with no expression behind it is unproven."""
+    from derivations.claims import render
+    w = {x: 1}
+    good = lambda: erratum((x + 1) ** 2 - x ** 2 - 1, (x + 1) ** 2 - x ** 2 - 2 * x - 1, w,      # noqa: E731
+                           shows={"printed": [x], "corrected": [2 * x]})
+    r = run_claim(Claim(id="e", paper_ref="(0)", section="t", statement="", check=good, expected="erratum",
+                        printed="y = <<0>>", corrected="y = <<0>>", kind="typesetting"))
+    assert r.verdict == "erratum" and (r.printed, r.corrected) == ("y = x", "y = 2 x")
+    r = run_claim(Claim(id="e", paper_ref="(0)", section="t", statement="", check=good, expected="erratum",
+                        printed="y = <<0>>", corrected="y = <<1>>", kind="typesetting"))
+    assert r.verdict == "unproven" and "do not show" in r.detail
+    assert render("a = b", None) == "a = b"
