@@ -195,6 +195,43 @@ def _():
     return identity(*res)
 
 
+@claim("A7-christoffel-rate-tensor", "(A7), Appendix A", SEC,
+       r"\text{if } a_{\alpha\beta} \text{ depends on time, } \frac{\partial\Gamma^{\zeta'}_{\lambda'\mu'}}{\partial t} = "
+       r"\frac{\partial\Gamma^\eta_{\beta\alpha}}{\partial t}\theta^{\zeta'}_{,\eta}\theta^\alpha_{,\lambda'}\theta^\beta_{,\mu'}"
+       r"\ \text{(the components of a tensor: the offending } \theta^\alpha_{,\lambda'\mu'} \text{ term is removed)}",
+       assumptions="generic order-1 jets c of a_ab at one point moving in time (c + t c'), a generic time-independent "
+                   "change theta(theta') with order-2 jets; at the point d/dt is the (linear) derivative along c'. Proven as: "
+                   "Gamma' = law(Gamma) + inhom for every metric (A7-christoffel-transformation's statement, re-proved "
+                   "here) and inhom has rate 0 (it holds no metric jet), so rate(Gamma') = law(rate(Gamma))")
+def _():
+    u, v, t = sp.symbols("u v t", real=True)
+    new = (u, v)
+    from .prove import jet
+    th_of = [jet(f"t{al + 1}", new, 2, {(0, 0): 0}) for al in R2]
+    A_old = sp.Matrix(2, 2, lambda i, j: jet(f"a{min(i, j) + 1}{max(i, j) + 1}", (th1, th2), 1))
+    S_old = Surface.from_forms(A_old)
+    J = sp.Matrix(2, 2, lambda al, lp: sp.diff(th_of[al], new[lp]))
+    A_new = (J.T * A_old.subs({th1: th_of[0], th2: th_of[1]}, simultaneous=True) * J)
+    S_new = Surface.from_forms(A_new, theta=new)
+    at0_old, at0 = {th1: 0, th2: 0}, {u: 0, v: 0}
+    coeffs = sorted({x for x in A_old.free_symbols if x.name.startswith("a")}, key=str)
+    move = {c: c + t * sp.Symbol(c.name + "_t", real=True) for c in coeffs}
+    rate = lambda e: sp.diff(sp.sympify(e).subs(move, simultaneous=True), t).subs(t, 0)     # noqa: E731
+    J0 = J.subs(at0)
+    Jinv0 = J0.adjugate() / J0.det()
+    G = [[[S_old.christoffel2[e][i][j].subs(at0_old) for j in R2] for i in R2] for e in R2]
+    res = []
+    for z in R2:
+        for lp in R2:
+            for mp in R2:
+                law = sum(G[e][b][al] * Jinv0[z, e] * J0[al, lp] * J0[b, mp] for e in R2 for al in R2 for b in R2)
+                inhom = sum(Jinv0[z, al] * sp.diff(th_of[al], new[lp], new[mp]).subs(at0) for al in R2)
+                res += [eq(S_new.christoffel2[z][lp][mp].subs(at0), law + inhom), eq(rate(inhom), 0)]
+    # rate is linear, and law's coefficients (theta's jets) do not move: rate(Gamma') - law(rate(Gamma)) =
+    # rate(Gamma' - law(Gamma) - inhom) + rate(inhom) = 0 + 0 by the two statements per component
+    return identity(*res)
+
+
 @claim("A7-vector-gradient", "(A7)", SEC,
        r"\nabla\mathbf{v} = \mathbf{a}^\alpha\big((v^\beta|_\alpha - v\,b^\beta_\alpha)\mathbf{a}_\beta"
        r" + (v^\beta b_{\alpha\beta} + v|_\alpha)\mathbf{n}\big)",

@@ -71,6 +71,81 @@ def _():
     return identity(*res)
 
 
+def _frame_and_gradient():
+    """A normalised frame a_1 = (p1, 0, 0), a_2 = (q1, q2, 0) (rotation-covariant identities lose nothing), generic
+    velocity derivatives v_,1, v_,2 (3-vectors), grad v = a^g (x) v_,g as a 3 x 3 matrix, J = I - nn, the surface
+    permutation tensor E = eps_ab a^a (x) a^b (3 x 3) and the normal n."""
+    p1, q2 = sp.symbols("p1 q2", positive=True)
+    q1 = sp.Symbol("q1", real=True)
+    a1, a2 = sp.Matrix([p1, 0, 0]), sp.Matrix([q1, q2, 0])
+    v1, v2 = sp.Matrix(sp.symbols("u1:4", real=True)), sp.Matrix(sp.symbols("w1:4", real=True))
+    base, dv = [a1, a2], [v1, v2]
+    am = sp.Matrix(2, 2, lambda i, j: base[i].dot(base[j]))
+    ai = am.adjugate() / am.det()
+    up = [ai[i, 0] * a1 + ai[i, 1] * a2 for i in R2]
+    n = sp.Matrix([0, 0, 1])
+    J = sp.eye(3) - n * n.T
+    gv = sum((up[g] * dv[g].T for g in R2), sp.zeros(3, 3))
+    sq = sp.sqrt(am.det())
+    E = sum((LEVI[i, j] * sq * up[i] * up[j].T for i in R2 for j in R2), sp.zeros(3, 3))
+    return base, up, dv, gv, J, E, n
+
+
+@claim("B-velocity-gradient-decomposition", "Appendix B, before (B1)", SB,
+       r"\nabla\mathbf{v} = \nabla\mathbf{v}\cdot\mathbf{J}+\nabla\mathbf{v}\cdot\mathbf{nn} = \Upsilon+\Omega\boldsymbol\epsilon+\mathbf{Nn}:"
+       r"\ \text{the antisymmetric part of } \nabla\mathbf{v}\cdot\mathbf{J} \text{ is a multiple } \Omega \text{ of } \boldsymbol\epsilon,"
+       r"\ \Omega = \tfrac12\boldsymbol\epsilon:\nabla\mathbf{v},\ \mathbf{N} = \nabla\mathbf{v}\cdot\mathbf{n}",
+       assumptions="any base vectors (normalised frame) and any velocity derivatives v_,a; eps = eps_ab a^a a^b with "
+                   "eps_12 = sqrt(a); Upsilon the symmetric part of grad v . J (claim B-strain-rate)")
+def _():
+    base, up, dv, gv, J, E, n = _frame_and_gradient()
+    W = gv * J
+    Ups = (W + W.T) / 2
+    Omega = sum(E[i, j] * gv[i, j] for i in range(3) for j in range(3)) / 2
+    Nv = gv * n
+    return identity(eq((W - W.T) / 2, Omega * E), eq(Ups + Omega * E + Nv * n.T, gv),
+                    eq(sum(E[i, j] * E[i, j] for i in range(3) for j in range(3)), 2))
+
+
+@claim("B-moment-interchange", "Appendix B, (B1)-(B5)", SB,
+       r"\mathbf{m}:(\mathbf{b}\cdot\mathbf{X}) = (\mathbf{b}\cdot\mathbf{m}):\mathbf{X} \text{ for a symmetric } \mathbf{b} "
+       r"\text{ and any } \mathbf{m},\ \mathbf{X}\ (\mathbf{X} = \boldsymbol\epsilon,\ \Upsilon):\ m^{\alpha\beta}b_\alpha^{\ \lambda}X_{\lambda\beta}"
+       r" = b^\lambda_{\ \eta}m^{\eta\beta}X_{\lambda\beta}",
+       assumptions="any metric a_ab (positive definite), b_ab symmetric, m^ab and X_ab any components; "
+                   "b_a^l = b_ag a^gl, b^l_h = a^lg b_gh")
+def _():
+    Sf = Surface(sym_matrix("a"), sym_matrix("b"))
+    m = sp.Matrix(2, 2, sp.symbols("m11 m12 m21 m22"))
+    X = sp.Matrix(2, 2, sp.symbols("x11 x12 x21 x22"))
+    ddot = lambda A, B: sum(A[i, j] * B[i, j] for i in R2 for j in R2)  # noqa: E731
+    low_up, up_low = Sf.b * Sf.a_inv, Sf.a_inv * Sf.b         # b_a^l, b^l_h
+    general = eq(ddot(m, low_up * X), ddot(up_low * m, X))
+    with_eps = eq(ddot(m, low_up * Sf.eps_lower), ddot(up_low * m, Sf.eps_lower))
+    return identity(general, with_eps)
+
+
+@claim("B1-regrouping", "(B1), (B5)", SB,
+       r"\boldsymbol\sigma:(\Upsilon+\Omega\boldsymbol\epsilon)+\mathbf{m}:(\boldsymbol\beta-\mathbf{b}\cdot\Upsilon+\Omega\,\mathbf{b}\cdot\boldsymbol\epsilon)"
+       r" = (\boldsymbol\sigma-\mathbf{b}\cdot\mathbf{m}):\Upsilon+\Omega(\boldsymbol\sigma+\mathbf{b}\cdot\mathbf{m}):\boldsymbol\epsilon+\mathbf{m}:\boldsymbol\beta",
+       assumptions="the tangential parts of sigma : grad v + m : grad N with grad v . J = Upsilon + Omega eps and "
+                   "grad N = beta - b . (Upsilon - Omega eps) (the form of beta before (B1)); components in any metric, "
+                   "sigma and m not necessarily symmetric; the product rule P = (div sigma + p).v + sigma : grad v + "
+                   "(div m + C).N + m : grad N is the divergence of (B1)'s integrand")
+def _():
+    Sf = Surface(sym_matrix("a"), sym_matrix("b"))
+    sig = sp.Matrix(2, 2, sp.symbols("s11 s12 s21 s22"))
+    m = sp.Matrix(2, 2, sp.symbols("m11 m12 m21 m22"))
+    Ups, beta = sym_matrix("u"), sp.Matrix(2, 2, sp.symbols("c11 c12 c21 c22"))
+    Om = sp.Symbol("Omega")
+    ddot = lambda A, B: sum(A[i, j] * B[i, j] for i in R2 for j in R2)  # noqa: E731
+    eps = Sf.eps_lower
+    low_up, up_low = Sf.b * Sf.a_inv, Sf.a_inv * Sf.b
+    bX = lambda X: low_up * X                                      # (b . X)_ab = b_a^l X_lb  # noqa: E731
+    lhs = ddot(sig, Ups + Om * eps) + ddot(m, beta - bX(Ups) + Om * bX(eps))
+    rhs = ddot(sig - up_low * m, Ups) + Om * ddot(sig + up_low * m, eps) + ddot(m, beta)
+    return identity(eq(lhs, rhs))
+
+
 @claim("B-normal-rate", "Appendix B", SB,
        r"\mathbf{N} = -\frac{\partial\mathbf{n}}{\partial t} = \nabla\mathbf{v}\cdot\mathbf{n} = \mathbf{b}\cdot\mathbf{v}+\nabla v,\ \mathbf{N}\cdot\mathbf{n}=0",
        assumptions="generic surface r(theta) moving with a generic velocity field v = v^b a_b + v n (the surface at time "

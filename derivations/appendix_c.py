@@ -31,9 +31,9 @@ def mean_product_form(s11, s12, s22, a11_, a12_, a22_):
 
 
 @claim("C9-product-determinant", "(C9), (A6)", SEC,
-       r"P = 	frac12\epsilon_{lphaeta}\epsilon_{\lambda\mu}\sigma^{lpha\lambda}\sigma^{eta\mu} = \det(\sigma^{lphaeta})\det(a_{lphaeta})"
-       r" = \det\sigma^lpha_{\ eta} = \sigma_I\sigma_{II},\ M = 	frac12\sigma^{lphaeta}a_{lphaeta} = 	frac12\sigma^lpha_{\ lpha}"
-       r" = 	frac{\sigma_I+\sigma_{II}}{2}",
+       r"P = \tfrac12\epsilon_{\alpha\beta}\epsilon_{\lambda\mu}\sigma^{\alpha\lambda}\sigma^{\beta\mu} = \det(\sigma^{\alpha\beta})\det(a_{\alpha\beta})"
+       r" = \det\sigma^\alpha_{\ \beta} = \sigma_I\sigma_{II},\ M = \tfrac12\sigma^{\alpha\beta}a_{\alpha\beta} = \tfrac12\sigma^\alpha_{\ \alpha}"
+       r" = \tfrac{\sigma_I+\sigma_{II}}{2}",
        assumptions="a symmetric sigma^ab and a positive-definite a_ab (sqrt a taken positive); the principal stresses are "
                    "the eigenvalues of the mixed tensor sigma^a_b = sigma^ag a_gb, so their product is its determinant and "
                    "their mean half its trace (the characteristic polynomial)")
@@ -301,3 +301,75 @@ def _():
     uniform = T0 + sp.integrate(wc, (zeta, z0, zf)) - soap_T_form(zf, T0, wc, z0)
     return identity(*[sp.diff(Tz, THETA[be]).doit() - wz(zf) * sp.diff(zf, THETA[be]) for be in R2], uniform,
                     proves={"soap_T": [soap_T_form(*SOAP_ARGS)]})
+
+
+# ---------------------------------------------------------------- statements checked since issue 12
+@claim("C5-with-printed-Y", "(C5), (C3)", SEC,
+       r"\mathcal{A} = (1-4\mathcal{X}+4\mathcal{Y})^{-1/2} \text{ holds with } \mathcal{Y} = \gamma_I\gamma_{II} "
+       r"= \tfrac14(1+\tfrac Aa-a^{\alpha\beta}A_{\alpha\beta}) \text{ and fails with the printed } 1+\tfrac Aa-a^{\alpha\beta}A_{\alpha\beta}",
+       expected="erratum",
+       printed=r"\mathcal{A}^{-2} = 1-4\mathcal{X}+4\mathcal{Y},\ \mathcal{Y} = 1+\tfrac Aa-a^{\alpha\beta}A_{\alpha\beta}",
+       corrected=r"\mathcal{A}^{-2} = 1-4\mathcal{X}+4\mathcal{Y},\ \mathcal{Y} = \tfrac14\big(1+\tfrac Aa-a^{\alpha\beta}A_{\alpha\beta}\big)"
+                 r"\ (\text{the } \tfrac14 \text{ of (C3)})",
+       assumptions="(C5)'s last form with X of (C4); the printed Y of (C3) (its last form) and the corrected one; "
+                   "witness a = [[2,1/2],[1/2,3]], A = I; a > 0, A > 0 (cal_A^-2 = A/a needs no root)",
+       kind="substantive", slip="C3-Y")
+def _():
+    aA = sum(a_inv[i, j] * Am[i, j] for i in R2 for j in R2)
+    y_printed = 1 + det_A / det_a - aA
+    y_corrected = y_printed / 4
+    inv2 = det_A / det_a                         # cal_A^-2
+    return erratum(sym(1 - 4 * cX + 4 * y_printed - inv2), sym(1 - 4 * cX + 4 * y_corrected - inv2), W_METRIC)
+
+
+@claim("C2-rate-symbol", "after (C2)", SEC,
+       r"\Upsilon_{\alpha\beta} = \frac{\partial\gamma_{\alpha\beta}}{\partial t} = \tfrac12\frac{\partial a_{\alpha\beta}}{\partial t}"
+       r"\ (A_{\alpha\beta} \text{ independent of time})",
+       expected="erratum",
+       printed=r"\gamma_{\alpha\beta} = \frac{\partial\gamma_{\alpha\beta}}{\partial t}",
+       corrected=r"\Upsilon_{\alpha\beta} = \frac{\partial\gamma_{\alpha\beta}}{\partial t}\ (\Upsilon \text{ of (B1), the rate of "
+                 r"membrane strain; the strain itself is not its rate})",
+       assumptions="a_ab(t) generic functions of time, A_ab constant; Upsilon_ab = a_a . v_,b symmetrised = "
+                   "(1/2) d a_ab/dt (claim B-strain-rate); witness a_11 = e^(2t), t = 0, A_11 = 1/2",
+       kind="notation")
+def _():
+    t = sp.Symbol("t", real=True)
+    a_t = sp.Matrix(2, 2, lambda i, j: sp.Function(f"a{min(i, j) + 1}{max(i, j) + 1}")(t))
+    g = (a_t - Am) / 2
+    ups = sp.diff(a_t, t) / 2
+    f11 = sp.Function("a11")
+    witness = {f11: sp.Lambda(t, sp.exp(2 * t)), sp.Function("a12"): sp.Lambda(t, 0),
+               sp.Function("a22"): sp.Lambda(t, 1), A11: sp.Rational(1, 2), A12: 0, A22: 1, t: 0}
+    return erratum((g - sp.diff(g, t))[0, 0], eq(sp.diff(g, t), ups), witness)
+
+
+@claim("C5-C6-invariants", "(C5), (C6)", SEC,
+       r"\mathcal{A} = \sqrt{a/A} \text{ and } \mathcal{B} = \tfrac12\tfrac aA a^{\alpha\beta}A_{\alpha\beta} \text{ are invariants: "
+       r"unchanged by a change of coordinates } a' = J^TaJ,\ A' = J^TAJ \text{ (\"} \sqrt{a/A} \text{ is a scalar, even though "
+       r"neither } a \text{ nor } A \text{ is\")}",
+       assumptions="any invertible Jacobian J = d theta / d theta' (2 x 2 symbols); a, A positive definite; cal_A is compared "
+                   "squared (a/A), whose square root is positive on both sides")
+def _():
+    J = sp.Matrix(2, 2, sp.symbols("J11 J12 J21 J22", real=True))
+    a = A4.subs(a21, a12)
+    a2, A2 = J.T * a * J, J.T * Am * J
+
+    def inv_B(am, Amat):
+        return am.det() / Amat.det() * (am.inv() * Amat).trace() / 2
+    return identity(eq(sp.cancel(a2.det() / A2.det()), a.det() / Am.det()), eq(inv_B(a2, A2), inv_B(a, Am)))
+
+
+@claim("soap-T-w-functions-of-z-necessary", "soap film", SEC_SOAP,
+       r"T_{,\beta} = w\,z_{,\beta}\ (\beta = 1, 2) \Rightarrow \nabla T\times\nabla z = 0 \text{ and } \nabla w\times\nabla z = 0:"
+       r"\ T \text{ and } w \text{ must be functions of } z \text{ (the necessary direction)}",
+       assumptions="T, w, z generic functions of theta; the tangential equations are written as residuals E_b = T_,b - w z_,b; "
+                   "the cross products are the theta^1 theta^2 Jacobians, which are combinations of E_b and of the "
+                   "integrability condition E_1,2 - E_2,1; where grad z != 0 a vanishing Jacobian with z makes T and w "
+                   "functions of z locally")
+def _():
+    Tf, wf, zf = fun("T"), fun("w"), fun("z")
+    d = sp.diff
+    E = [d(Tf, th) - wf * d(zf, th) for th in THETA]
+    jac = lambda f: d(f, th1) * d(zf, th2) - d(f, th2) * d(zf, th1)     # noqa: E731
+    integrability = d(E[0], th2) - d(E[1], th1)
+    return identity(eq(jac(Tf), E[0] * d(zf, th2) - E[1] * d(zf, th1)), eq(jac(wf), integrability))

@@ -340,3 +340,119 @@ def _():
     return identity(on_lw(a11_lw()) - a11_stable(), on_lw(a22_lw()) - a22_stable(),
                     on_lw(2 * S * kII + T) - (T ** 2 - 2 * S * p) / (2 * S * kI + T),
                     proves={"lw_a11": [a11_stable()], "lw_a22": [a22_stable()]})
+
+
+# ---------------------------------------------------------------- statements checked since issue 12
+@claim("LW-diagonals-tchebychev", "(3)", SEC,
+       r"a_{12}=0,\ a_{11}+a_{22} = \text{const} \Rightarrow \text{in the diagonal coordinates } u = \theta^1+\theta^2,\ "
+       r"v = \theta^1-\theta^2:\ \bar a_{uu} = \bar a_{vv} = \tfrac14(a_{11}+a_{22}) = \text{const},\ \partial_v\bar a_{uu} = "
+       r"\partial_u\bar a_{vv} = 0 \text{ (a Tchebychev net)}",
+       assumptions="principal coordinates (a_12 = 0) with a_11(theta) generic and a_22 = c - a_11 (the case P < 0 of "
+                   "LW-P-sign-rule); the change theta^1 = (u + v)/2, theta^2 = (u - v)/2, a-bar = J^T a J; then the diagonal "
+                   "metric has a-bar_uv = (a_11 - a_22)/4, which is not constant: the diagonals are not orthogonal")
+def _():
+    u, v, c = sp.symbols("u v c", real=True)
+    a11 = sp.Function("a11")(th1, th2)
+    a = sp.Matrix([[a11, 0], [0, c - a11]])
+    J = sp.Matrix([[sp.Rational(1, 2), sp.Rational(1, 2)], [sp.Rational(1, 2), -sp.Rational(1, 2)]])
+    ab = (J.T * a * J).subs({th1: (u + v) / 2, th2: (u - v) / 2}, simultaneous=True)
+    return identity(eq(ab[0, 0], c / 4), eq(ab[1, 1], c / 4), eq(sp.diff(ab[0, 0], v), 0), eq(sp.diff(ab[1, 1], u), 0),
+                    eq(ab[0, 1], (2 * a11 - c).subs({th1: (u + v) / 2, th2: (u - v) / 2}, simultaneous=True) / 4))
+
+
+def _direction_forms():
+    """Generic first and second forms (a positive definite), a direction d and the paper's kappa and tau of it."""
+    from .conventions import sym_matrix
+    from .surface import Surface
+    Sf = Surface(sym_matrix("a"), sym_matrix("b"))
+    d = sp.Matrix(sp.symbols("d1 d2", real=True))
+    add = (d.T * Sf.a * d)[0, 0]
+    kap = (d.T * Sf.b * d)[0, 0] / add
+    tau = (d.T * Sf.b * Sf.a_inv * Sf.eps_lower * d)[0, 0] / add
+    return Sf, d, kap, tau
+
+
+@claim("LW-mohr-circle", "(3), diagonal curvature and twist", SEC,
+       r"(\kappa-H)^2+\tau^2 = H^2-K \text{ for every direction } d\theta \text{ (the Mohr's circle of curvature), with } "
+       r"\kappa = \frac{b_{\alpha\beta}d\theta^\alpha d\theta^\beta}{a_{\alpha\beta}d\theta^\alpha d\theta^\beta},\ "
+       r"\tau = \frac{b_{\alpha\lambda}a^{\lambda\mu}\epsilon_{\mu\beta}d\theta^\alpha d\theta^\beta}{a_{\alpha\beta}d\theta^\alpha d\theta^\beta}",
+       assumptions="any a_ab (positive definite, eps_12 = sqrt a), any b_ab, any direction d != 0: in general, not only "
+                   "on the diagonals of a principal net")
+def _():
+    Sf, d, kap, tau = _direction_forms()
+    return identity(eq((kap - Sf.H) ** 2 + tau ** 2, Sf.H ** 2 - Sf.K))
+
+
+@claim("LW-tau-geodesic-torsion", "(3), diagonal twist", SEC,
+       r"\tau = \frac{b_{\alpha\lambda}a^{\lambda\mu}\epsilon_{\mu\beta}d\theta^\alpha d\theta^\beta}{a_{\alpha\beta}d\theta^\alpha d\theta^\beta}"
+       r" = \frac{d\mathbf{n}}{ds}\cdot(\mathbf{n}\times\mathbf{t}) \text{ is the geodesic torsion of the direction}",
+       assumptions="a generic surface r(theta) (reduced at a generic point in a normalised frame: the residual is a scalar "
+                   "of r's derivatives, dot and cross products), a direction d; t = a_a d^a / |a_b d^b|, dn/ds = n_,a d^a "
+                   "/ |a_b d^b|; the sign is the paper's orientation eps_12 = +sqrt a with n = a_1 x a_2 / |a_1 x a_2|")
+def _():
+    Sg = generic.position()
+    d = sp.Matrix(sp.symbols("d1 d2", real=True))
+    n = Sg.normal
+    tv = Sg.base[0] * d[0] + Sg.base[1] * d[1]
+    dn = sp.diff(n, th1) * d[0] + sp.diff(n, th2) * d[1]
+    tg = dn.dot(n.cross(tv)) / tv.dot(tv)
+    tau = (d.T * Sg.b * Sg.a_inv * Sg.eps_lower * d)[0, 0] / (d.T * Sg.a * d)[0, 0]
+    return identity(eq(tau, tg), pointwise=True)
+
+
+def _profile_checks(r, rp, rpp, zp, zpp, v, T_, S_, p_, var):
+    """A surface of revolution given by its profile's t-derivatives (rational in var, t = log var so d/dt = var d/dvar):
+    [v^2 = r'^2 + z'^2 (v the positive speed), 2TH + 2SK + p = 0, d/dt of r^2 (2S kII + T)(kI - kII) = 0] with
+    kI = (z' r'' - r' z'')/v^3 (meridian), kII = -z'/(r v) (parallel), the normal (z' cos, z' sin, -r')/v; the last is
+    (3): a_22 = L/((2S kII + T)(kI - kII)) is r^2 c^2 with one constant c along the meridian."""
+    kI_ = (zp * rpp - rp * zpp) / v ** 3
+    kII_ = -zp / (r * v)
+    H, K = (kI_ + kII_) / 2, kI_ * kII_
+    inv = r ** 2 * (2 * S_ * kII_ + T_) * (kI_ - kII_)
+    return [eq(v ** 2, rp ** 2 + zp ** 2), eq(2 * T_ * H + 2 * S_ * K + p_, 0), eq(var * sp.diff(inv, var), 0)]
+
+
+@claim("LW-3-pseudosphere", "(3), T = 0", SEC,
+       r"\text{pseudosphere } r = R\,\mathrm{sech}\,t,\ z = R(t-\tanh t):\ 2SK+p = 0 \text{ with } S = 1,\ p = 2/R^2, "
+       r"\text{ and (3)'s } a_{22} = r^2c^2 \text{ with one } c:\ r^2\,2S\kappa_{II}(\kappa_I-\kappa_{II}) = \text{const}",
+       assumptions="t > 0 written as rho = e^t > 1 (sech t = 2 rho/(rho^2+1), tanh t = (rho^2-1)/(rho^2+1)), speed "
+                   "v = R tanh t > 0; T = 0")
+def _():
+    R, rho = sp.symbols("R rho", positive=True)
+    D = lambda e: rho * sp.diff(e, rho)                       # d/dt  # noqa: E731
+    sech, tanh = 2 * rho / (rho ** 2 + 1), (rho ** 2 - 1) / (rho ** 2 + 1)
+    r, zp = R * sech, R * tanh ** 2
+    return identity(*_profile_checks(r, D(r), D(D(r)), zp, D(zp), R * tanh, 0, 1, 2 / R ** 2, rho))
+
+
+@claim("LW-3-spindle", "(3), T = 0", SEC,
+       r"\text{a } K = 1/R^2 \text{ surface of revolution } r = C\cos(s/R),\ z' = \sqrt{1-r'^2}:\ 2SK+p = 0 \text{ with } "
+       r"S = 1,\ p = -2/R^2, \text{ and } r^2\,2S\kappa_{II}(\kappa_I-\kappa_{II}) = 2C^2/R^2-2 = \text{const}",
+       assumptions="unit speed in the meridian arc length s, written with w = tan(s/(2R)) (cos(s/R) = (1-w^2)/(1+w^2)); "
+                   "|C| < R so that z' is real; T = 0")
+def _():
+    R, C, w = sp.symbols("R C w", positive=True)
+    D = lambda e: (1 + w ** 2) / (2 * R) * sp.diff(e, w)      # d/ds with w = tan(s/(2R))  # noqa: E731
+    r = C * (1 - w ** 2) / (1 + w ** 2)                       # C cos(s/R)
+    rp, rpp = D(r), D(D(r))
+    zp = sp.sqrt(1 - rp ** 2)
+    zpp = D(zp)
+    kI_, kII_ = (zp * rpp - rp * zpp), -zp / r
+    inv = r ** 2 * 2 * kII_ * (kI_ - kII_)
+    return identity(eq(2 * kI_ * kII_, 2 / R ** 2), eq(inv, 2 * C ** 2 / R ** 2 - 2))
+
+
+@claim("LW-3-parallel-minimal", "(3), a parallel surface of a minimal surface", SEC,
+       r"\text{the surface at distance } h \text{ from the catenoid } r = c\cosh t,\ z = ct \text{ along its normal is linear "
+       r"Weingarten with } T = 1,\ S = h,\ p = 0\ (H + hK = 0), \text{ and } r^2(2h\kappa_{II}+1)(\kappa_I-\kappa_{II}) = \text{const}",
+       assumptions="0 < h < c (the parallel surface is regular, its speed v = (c - h sech^2 t) cosh t > 0); t = log rho")
+def _():
+    c, h, rho = sp.symbols("c h rho", positive=True)
+    D = lambda e: rho * sp.diff(e, rho)                       # d/dt  # noqa: E731
+    ch, sh = (rho + 1 / rho) / 2, (rho - 1 / rho) / 2
+    r0, z0p = c * ch, c                                       # the catenoid: r' = c sinh t, z' = c, speed c cosh t
+    nr, nz = z0p / (c * ch), -D(r0) / (c * ch)                # its unit normal (z', -r')/v
+    r = r0 + h * nr
+    zp = z0p + h * D(nz)
+    v = (c - h / ch ** 2) * ch
+    return identity(*_profile_checks(r, D(r), D(D(r)), zp, D(zp), v, 1, h, 0, rho))

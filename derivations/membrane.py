@@ -217,3 +217,32 @@ def _():
     return identity(*(sp.sympify(r).subs(SIGNS) for r in (ode, edge, merid, stable, hoop)),
                     proves={"free_edge_sin_phi": [free_edge_sin_phi()],
                             "free_edge_meridional_stress": [free_edge_meridional_stress()]})
+
+
+# ---------------------------------------------------------------- the type of the equations
+@claim("type-equilibrium-elliptic-iff-K-positive", "the membrane equilibrium equations", SEC,
+       r"\text{on a given shape, with } \sigma^{\alpha\beta} = \epsilon^{\alpha\lambda}\epsilon^{\beta\mu}\phi|_{\lambda\mu} "
+       r"\text{ (a stress function), the normal equation } \sigma^{\alpha\beta}b_{\alpha\beta}+p = 0 \text{ has the principal "
+       r"symbol } M^{\lambda\mu}\xi_\lambda\xi_\mu,\ M^{\lambda\mu} = \epsilon^{\alpha\lambda}\epsilon^{\beta\mu}b_{\alpha\beta},\ "
+       r"a\det M = K: \text{ elliptic iff } K>0,\ \text{hyperbolic iff } K<0",
+       assumptions="any a_ab (positive definite), b_ab; the principal part of phi|_lm is phi_,lm; a quadratic form "
+                   "in xi is definite (elliptic) iff its determinant is positive, indefinite (hyperbolic) iff negative, and "
+                   "a > 0, so the sign of det M is the sign of K")
+def _():
+    Sf = Surface(sym_matrix("a"), sym_matrix("b"))
+    e = Sf.eps_upper
+    M = sp.Matrix(2, 2, lambda l, m: sum(e[al, l] * e[be, m] * Sf.b[al, be] for al in R2 for be in R2))
+    return identity(eq(Sf.det_a * M.det(), Sf.K))
+
+
+@claim("type-formfinding-hyperbolic-iff-P-negative", "the membrane equilibrium equations", SEC,
+       r"\text{form-finding (given } \sigma^{\alpha\beta}, \text{ unknown height } z\text{): the normal equation's principal "
+       r"part is } \sigma^{\alpha\beta}z_{,\alpha\beta},\ \det(\sigma^{\alpha\beta})\,a = P:\ \text{elliptic iff } P>0,\ "
+       r"\text{hyperbolic iff } P<0",
+       assumptions="any sigma^ab (symmetric), a_ab (positive definite); P the product of principal stresses, "
+                   "det sigma^a_b (claim C9-product-determinant); the symbol sigma^ab xi_a xi_b is definite iff its "
+                   "determinant is positive")
+def _():
+    a = sym_matrix("a")
+    sig = sp.Matrix(2, 2, lambda i, j: sp.Symbol(f"s{min(i, j) + 1}{max(i, j) + 1}", real=True))
+    return identity(eq(sig.det() * a.det(), (sig * a).det()))

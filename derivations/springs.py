@@ -514,3 +514,19 @@ def _():
     Tf = fun("T")
     div = Sf.divergence_up(Tf * Sf.a_inv)
     return identity(*[div[be] - sum(sp.diff(Tf, THETA[al]) * Sf.a_inv[al, be] for al in R2) for be in R2])
+
+
+@claim("9-10-same-stress", "(9), (10)", SEC_U,
+       r"\text{springs along the diagonals } \mathbf{r}_u = (\mathbf{r}_1+\mathbf{r}_2)/2,\ \mathbf{r}_v = (\mathbf{r}_1-\mathbf{r}_2)/2 "
+       r"\text{ of a net carry the same homogenised stress } q\frac{\mathbf{r}_u\mathbf{r}_u+\mathbf{r}_v\mathbf{r}_v}{|\mathbf{r}_u\times\mathbf{r}_v|}"
+       r" = q\frac{\mathbf{r}_1\mathbf{r}_1+\mathbf{r}_2\mathbf{r}_2}{|\mathbf{r}_1\times\mathbf{r}_2|}"
+       r"\ \text{((9) and (10) are the same state of stress)}",
+       assumptions="r_1, r_2 any independent 3-vectors (the coordinate steps of the (9) net; the (10) net's springs are "
+                   "its cell diagonals, u = theta^1 + theta^2, v = theta^1 - theta^2); zero-length springs of the same q "
+                   "in both nets, one spring of each family per cell; the areas compared squared (both positive)")
+def _():
+    r1, r2 = sp.Matrix(sp.symbols("x1:4", real=True)), sp.Matrix(sp.symbols("y1:4", real=True))
+    ru, rv = (r1 + r2) / 2, (r1 - r2) / 2
+    c12, cuv = r1.cross(r2), ru.cross(rv)
+    # |r_u x r_v| = |r_1 x r_2| / 2 (r_u x r_v = -r_1 x r_2 / 2), so the stresses agree when the numerators do up to 1/2
+    return identity(eq(cuv, -c12 / 2), eq(ru * ru.T + rv * rv.T, (r1 * r1.T + r2 * r2.T) / 2))

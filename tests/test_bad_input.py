@@ -83,3 +83,15 @@ def test_cli_bad_input_is_one_line_without_traceback_and_writes_nothing(tmp_path
     err = p.stderr.strip().splitlines()
     assert len(err) == 1 and message in err[0] and "Traceback" not in p.stderr, p.stderr
     assert not out.exists()
+
+
+def test_volume_triangle_with_a_node_one_past_the_end_is_refused():
+    """Off by one: a volume triangle naming node n of an n-node net (the first index out of range)."""
+    from .nets import icosphere
+    X, F = icosphere(1)
+    bad = F.copy()
+    bad[3, 1] = len(X)
+    net = wg.Net(nodes=X, triangles=F, triangle_stress=1.0).fix(0)
+    with pytest.raises(ValueError, match="volume triangle 3 refers to a node out of range"):
+        net.enclose_volume(target=3.0, triangles=bad)
+        net.validate()

@@ -56,3 +56,11 @@ def test_errata_say_their_kind_and_a_shared_slip_has_one_kind():
         from derivations.claims import Claim
         Claim(id="x", paper_ref="(1)", section="t", statement="", check=lambda: None, expected="erratum",
               printed="a", corrected="b")
+
+
+def test_claim_texts_hold_no_control_characters():
+    """A LaTeX string typed without its r prefix loses its backslashes to escapes (\\t, \\a, \\b became a tab, a bell
+    and a backspace in C9-product-determinant's statement): no claim text may hold a control character."""
+    for c in CLAIMS.values():
+        for text in (c.statement, c.printed, c.corrected, c.assumptions):
+            assert not any(ord(ch) < 32 for ch in text or ""), (c.id, text)

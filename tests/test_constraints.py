@@ -167,3 +167,26 @@ def test_a_film_of_zero_stress_beside_springs_and_a_volume_relaxes():
     r = wg.relax(net, tol=1e-11)
     assert r.converged and "triangle-stress" not in r.features and r.pressure > 0, r.summary()
     assert np.allclose(r.triangle_stress, 0.0) and abs(volume_ref(r.nodes, F) - 5.0) < 1e-9
+
+
+def test_direct_solve_with_sliding_nodes_matches_relaxation():
+    """solve_linear's sliding branch (planes of general normal and lines) against dynamic relaxation with the same
+    constraints projected step by step, under nodal loads and springs of varied q."""
+    net, _ = grid(10)
+    X = net.nodes
+    rng = np.random.default_rng(5)
+    edge = np.flatnonzero(np.isclose(np.abs(X[:, 0]), 1) & ~np.isclose(np.abs(X[:, 1]), 1))
+    keep = np.flatnonzero(np.isclose(np.abs(X[:, 1]), 1))
+    s = wg.Net(nodes=X, springs=net.springs, q=rng.uniform(0.5, 2, len(net.springs)), loads=rng.normal(size=X.shape) * 0.05)
+    s.fix(keep)
+    for k, i in enumerate(edge):
+        nrm = np.array([np.sign(X[i, 0]), 0.3 * rng.normal(), 0.3 * rng.normal()])
+        if k % 3 == 2:
+            s.slide_on_line(i, X[i], [0.2, 1.0, 0.5 * rng.normal()])
+        else:
+            s.slide_on_plane(i, nrm, X[i])
+    Xd, _ = wg.solve_linear(s)
+    r = wg.relax(s, tol=1e-13)
+    assert r.converged, r.summary()
+    assert np.abs(Xd - r.nodes).max() < 1e-9
+    assert np.abs(Xd[edge] - X[edge]).max() > 1e-2        # the sliding nodes did move

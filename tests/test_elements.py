@@ -212,3 +212,26 @@ def test_film_stiffness_bound_covers_its_triangle_with_a_margin_of_two(kw):
         net = wg.Net(nodes=X, triangles=[[0, 1, 2]], **kw)
         worst = max(worst, _stiffness_ratio(net, "films"))
     assert 0.9 < worst <= 1.01, worst
+
+
+@pytest.mark.parametrize("name, make", _groups(forces_only=True))
+def test_driver_largest_member_force_matches_numpy_reference(name, make):
+    """The residual's scale: the driver's max_member_force (numba) against the group's max_force_ref (numpy)."""
+    net = make()
+    drv = driver(net.features)
+    got = drv.max_member_force(net.nodes.reshape(-1).copy(), *pack(net).values())
+    ref = max(net.groups[name].max_force_ref(net.nodes), float(np.linalg.norm(net.loads, axis=1).max()))
+    assert ref > 0 and abs(got - ref) <= 1e-12 * ref, (got, ref)
+
+
+#: the leapfrog ratio measured on each example (test_masses_satisfy_the_leapfrog_stability_condition): a bound
+#: made twice as conservative halves it, and DR needs sqrt(2) times the iterations
+MEASURED_RATIO = {"springs": 2.0, "films": 0.365, "folds": 0.264, "cables": 0.988, "elastic_bars": 1.384}
+
+
+@pytest.mark.parametrize("name, make", _groups(forces_only=True))
+def test_masses_are_not_needlessly_heavy(name, make):
+    """The stiffness bound is not wasteful either: the ratio stays within 25 % of the value measured when the
+    bounds were last reviewed (a bound doubled, or a term counted twice, drops it by half)."""
+    net = make()
+    assert _stiffness_ratio(net, name) >= 0.75 * MEASURED_RATIO[name]

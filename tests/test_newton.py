@@ -214,3 +214,27 @@ def test_newton_and_relax_share_one_residual_scale_with_oblique_loads():
     r, rn = wg.relax(net, tol=1e-12), wg.newton(net, tol=1e-12)
     assert r.converged and rn.converged
     assert np.isclose(r.reference_force, rn.reference_force, rtol=1e-9)
+
+
+@pytest.mark.parametrize("name", ["cables", "volume", "everything"])
+def test_newton_stops_on_the_residual_it_reports(name):
+    """The stopping test and the result measure one residual: the history's last value is the returned residual
+    (recomputed in _result from the group references), at most tol, and equal to the per-node maximum computed here."""
+    from weingarten.solvers.newton import forces_ref
+    net = NETS[name]()
+    rn = wg.newton(net, tol=1e-11)
+    assert rn.converged, rn.summary()
+    assert np.isclose(rn.history["residual"][-1], rn.residual, rtol=1e-6, atol=1e-15) and rn.residual <= 1e-11
+    node = np.linalg.norm(rn.residuals, axis=1).max() / rn.reference_force
+    assert np.isclose(node, rn.force_residual, rtol=1e-12)
+
+
+def test_newton_load_steps_solve_each_fraction_of_the_load():
+    """load_steps = 4 ramps the load through 1/4, 1/2, 3/4 (each solved) to the full load; the answer is the same as
+    in one step."""
+    net = NETS["everything"]()
+    r1 = wg.newton(net, tol=1e-11)
+    r4 = wg.newton(net, tol=1e-11, load_steps=4)
+    assert r1.converged and r4.converged
+    assert np.allclose(r4.history["load_fractions"], [0.25, 0.5, 0.75, 1.0])
+    assert np.abs(r1.nodes - r4.nodes).max() < 1e-9 * size(net)

@@ -224,3 +224,39 @@ def test_the_returned_state_is_never_worse_than_the_last():
         assert r.residual <= 1.000001 * max((np.abs(L - net.bar_length) / net.bar_length).max(), r.force_residual), cap
         L = np.linalg.norm(r.nodes[net.bars[:, 1]] - r.nodes[net.bars[:, 0]], axis=1)
         assert np.isclose(r.constraint_error, (np.abs(L - net.bar_length) / net.bar_length).max(), rtol=1e-12)
+
+
+def test_blocks_summarise_fixed_blocks_whatever_the_chunk_and_the_trend_is_their_envelope_slope():
+    """The monitor's blocks against numbers worked out by hand: 3 chunks of 100 iterations (block 128) fold into
+    two full blocks; each holds (its last iteration, log10 of its largest residual, smallest, largest, the largest
+    kinetic energy, the resets in it).  With a residual 10^(-it/1000) the trend over >= 4 blocks (the fewest it
+    fits, StopPolicy.trend_windows) is -1e-3 decades per iteration."""
+    mon = Monitor(StopPolicy(block=128), 1000, 1e-10, 10 ** 6, True, 1.0)
+    res = lambda it: 10.0 ** (-it / 1000.0)                     # noqa: E731
+    ke = lambda it: 1e-3 * (1 + (it % 7 == 3))                  # noqa: E731  a peak 2e-3 now and then
+    for start in (0, 100, 200):
+        its = np.arange(start, start + 100)
+        mon._blocks(Chunk(start, 100, 0, res(its), ke(its), 1, 0, -1, 1.0, 1.0, 0.0, 1.0, float(res(its)[-1])), res(its))
+    (e1, lg1, lo1, hi1, k1, n1), (e2, lg2, lo2, hi2, k2, n2) = mon.summaries
+    assert (e1, e2) == (128, 256)
+    assert np.isclose(hi1, 1.0) and np.isclose(lo1, res(127)) and np.isclose(lg1, 0.0)
+    assert np.isclose(hi2, res(128)) and np.isclose(lo2, res(255)) and np.isclose(lg2, -0.128)
+    assert k1 == k2 == 2e-3
+    assert n1 + n2 + mon.pending[4] == 3                        # one reset per chunk, none lost
+    mon = Monitor(StopPolicy(block=100), 1000, 1e-10, 10 ** 6, True, 1.0)
+    for start in range(0, 400, 100):
+        its = np.arange(start, start + 100)
+        mon._blocks(Chunk(start, 100, 0, res(its), ke(its), 0, 0, -1, 1.0, 1.0, 0.0, 1.0, float(res(its)[-1])), res(its))
+        if start < 300:
+            assert mon.trend(start + 100) is None                # fewer than 4 blocks
+    slope, now, span = mon.trend(400)
+    assert np.isclose(slope, -1e-3) and np.isclose(now, -0.3) and span == 300     # a block's max: its first iteration
+
+
+def test_a_non_finite_force_is_reported_as_such():
+    """A driver chunk that ends with status 2 (a force or position became NaN or inf) stops at once as diverged,
+    saying so, before any other rule looks at the numbers."""
+    mon = Monitor(StopPolicy(), 1000, 1e-10, 10 ** 6, True, 1.0)
+    its = np.arange(0, 50)
+    stop, _ = mon.update(Chunk(0, 50, 2, np.full(50, 1e-3), np.full(50, 1e-6), 0, 0, -1, 1.0, 1.0, 0.0, 1.0, 1e-3))
+    assert stop is not None and stop.kind == "diverged" and "became non-finite at iteration 50" in stop.reason

@@ -251,7 +251,7 @@ class Films(Group):
     @classmethod
     def snippets(cls, features):
         names = ["triangle_stiffness", "triangle_max_force"]
-        forces, stiff = [], []
+        forces, stiff, laws = [], [], []
         if "triangle-stress" in features:
             names.append("triangle_stress_forces")
             forces.append("    triangle_stress_forces(x, ti, tj, tk, T, f)")
@@ -260,6 +260,7 @@ class Films(Group):
             law = "    own_weight_stress(x, ti, tj, tk, law[0], law[1], law[2], T)"
             forces += [law, "    triangle_stress_forces(x, ti, tj, tk, T, f)"]
             stiff.append(law)
+            laws.append(law)
         if "weight" in features:
             names.append("weight_forces")
             forces.append("    weight_forces(x, ti, tj, tk, w, f)")
@@ -271,10 +272,13 @@ class Films(Group):
             law = "    hydrostatic_pressure(x, ti, tj, tk, plaw[0], plaw[1], plaw[2], p)"
             forces += [law, "    pressure_forces(x, ti, tj, tk, p, f)"]
             stiff += [law, "    hydrostatic_stiffness(x, ti, tj, tk, plaw[1], kd)"]
+            laws.append(law)
         stiff.append("    triangle_stiffness(x, ti, tj, tk, T, w, p, kd)")
         return Snippets(imports=[f"from weingarten.elements.films import {', '.join(sorted(set(names)))}"],
                         forces=forces, stiffness=stiff,
-                        maxforce=["    mf = max(mf, triangle_max_force(x, ti, tj, tk, T, w, p))"])
+                        # the laws at the current positions first: the largest force is that of the stress and
+                        # pressure there, whatever the last force evaluation left in T and p
+                        maxforce=laws + ["    mf = max(mf, triangle_max_force(x, ti, tj, tk, T, w, p))"])
 
     # -------------------------------------------------------------- references, Newton
     def forces_ref(self, X):

@@ -106,6 +106,7 @@ def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load
                          f"supplies no reference forces or Jacobian; use relax")
     if load_steps > 1:
         X = None if x0 is None else np.asarray(x0, float)
+        solved = []
         for k in range(1, load_steps):
             part = copy.deepcopy(net)
             s = k / load_steps
@@ -116,7 +117,10 @@ def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load
             if not r.converged:
                 return r
             X = r.nodes
-        return newton(net, tol=tol, max_iterations=max_iterations, x0=X)
+            solved.append(s)
+        r = newton(net, tol=tol, max_iterations=max_iterations, x0=X)
+        r.history["load_fractions"] = np.array(solved + [1.0])      # the continuation path, each step solved
+        return r
     net.validate()
     t0 = time.perf_counter()
     X = (net.nodes if x0 is None else np.asarray(x0, float)).copy()

@@ -1,0 +1,393 @@
+"""Mutation score: plant one fault at a time and see whether the tests (and `weingarten verify`) notice.
+
+A small AST mutator (mutmut and cosmic-ray mutate whole files by their own rules and do not know that a numba
+kernel's compiled cache or a claim's verdict is what must react; ours plants faults at chosen functions, by
+text, so the rest of each file stays byte-identical -- the generated file's staleness check sees only the
+fault).  Operators, the faults the issue names:
+
+  sign     a + b <-> a - b, -x -> x                 factor   a number c -> 2c (a lost or extra factor)
+  swap     f(a, b, ...) -> f(b, a, ...)             drop     a + b -> a, a - b -> a (a dropped term)
+  index    x[k] -> x[k + 1], range(n) -> range(n - 1) (off by one)
+  compare  < <-> <=, > <-> >=                        (a boundary moved)
+
+Each target is a file, the functions in it to mutate, and what must catch a fault there: test files (run with
+pytest -x, so a killed mutant stops at its first failure) and, for derivations, the claims of that module
+(derivations.runner.run_claim: a claim not reaching its expected verdict fails `verify`).  Sites are enumerated,
+shuffled with a fixed seed and taken round-robin over the operators, so the sample is reproducible and mixes the
+kinds.  Each mutant runs in a copy of the repository (PYTHONPATH points at it), with a time limit; numba's cache
+follows the sources by hash (weingarten/_numba.py), so a mutated kernel is compiled afresh.
+
+Results are data (reports/mutation.json: every mutant with its file, function, line, operator, the text
+before and after, status killed / survived / timeout / error, the seconds and what killed it); the report's
+mutation section is written from it.  Survivors are listed with the reason each is equivalent, from
+EQUIVALENT below (keyed by the mutant's id), or they count against the score.
+
+Usage: python benchmarks/mutation.py [--per-target N] [--workers 2] [--timeout 300] [--only SUBSTRING]
+       weingarten bench mutation
+"""
+from __future__ import annotations
+
+import argparse
+import ast
+import hashlib
+import json
+import os
+import random
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+OUT = ROOT / "reports" / "mutation.json"
+
+KERNEL_TESTS = ["tests/test_elements.py", "tests/test_kernels.py", "tests/test_kernels_more.py", "tests/test_relax.py",
+                "tests/test_constraints.py", "tests/test_folds.py"]
+
+
+@dataclass(frozen=True)
+class Target:
+    path: str
+    functions: tuple            # names of the functions (or classes' methods) to mutate; () = every function
+    tests: tuple = ()           # pytest files or node ids
+    claims: str | None = None   # a derivations module whose claims must reach their verdicts
+
+
+TARGETS = [
+    # derivations: the claims' expressions and the closed forms they hand to export
+    Target("derivations/linear_weingarten.py", ("a11_lw", "a22_lw", "diagonal_constant", "on_lw", "_"),
+           ("tests/test_generated.py",), "derivations.linear_weingarten"),
+    Target("derivations/springs.py", (), ("tests/test_generated.py",), "derivations.springs"),
+    Target("derivations/appendix_c.py", (), ("tests/test_generated.py",), "derivations.appendix_c"),
+    Target("derivations/membrane.py", (), ("tests/test_generated.py",), "derivations.membrane"),
+    Target("derivations/discrete.py", (), ("tests/test_generated.py",), "derivations.discrete"),
+    Target("derivations/appendix_bdef.py", (), ("tests/test_generated.py",), "derivations.appendix_bdef"),
+    Target("derivations/export.py", ("closed_forms",), ("tests/test_generated.py",)),
+    # the generated closed forms (numba)
+    Target("weingarten/_generated/closed_forms.py", (), ("tests/test_generated.py", "tests/test_numerics.py")),
+    # kernels and their numpy references
+    Target("weingarten/elements/springs.py", (), tuple(KERNEL_TESTS)),
+    Target("weingarten/elements/films.py", (), tuple(KERNEL_TESTS)),
+    Target("weingarten/elements/folds.py", (), tuple(KERNEL_TESTS)),
+    Target("weingarten/elements/slides.py", (), tuple(KERNEL_TESTS)),
+    Target("weingarten/elements/volume.py", (), tuple(KERNEL_TESTS)),
+    # measures, the direct and Newton references, the stopping rule
+    Target("weingarten/measure.py", ("principal", "invariants", "triangle_stress", "quad_metric", "quad_cell_stress",
+                                     "cut_force", "vertex_normals"),
+           ("tests/test_measure.py", "tests/test_relax.py", "tests/test_properties.py", "tests/test_scenes.py")),
+    Target("weingarten/solvers/direct.py", (), ("tests/test_relax.py", "tests/test_constraints.py",
+                                                "tests/test_newton.py", "tests/test_net.py")),
+    Target("weingarten/solvers/newton.py", (), ("tests/test_newton.py", "tests/test_relax.py",
+                                                "tests/test_constraints.py")),
+    Target("weingarten/solvers/stopping.py", (), ("tests/test_stopping.py", "tests/test_failure_modes.py",
+                                                  "tests/test_relax.py")),
+]
+
+#: survivors shown to be equivalent (the mutant computes the same function), by mutant id, with the reason
+EQUIVALENT: dict[str, str] = {}
+
+
+# ---------------------------------------------------------------------- sites
+@dataclass
+class Mutant:
+    id: str
+    path: str
+    function: str
+    line: int
+    operator: str
+    before: str
+    after: str
+    status: str = "pending"
+    seconds: float = 0.0
+    killed_by: str = ""
+    reason: str = ""
+    _span: tuple = field(default=(), repr=False)      # (start offset, end offset) in the file text
+
+
+def _offsets(text):
+    starts, pos = [0], 0
+    for line in text.splitlines(keepends=True):
+        pos += len(line)
+        starts.append(pos)
+    return starts
+
+
+def _enclosing(tree):
+    """{node: name of the innermost enclosing function}."""
+    out = {}
+
+    def walk(node, fn):
+        for child in ast.iter_child_nodes(node):
+            name = child.name if isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef)) else fn
+            out[child] = name
+            walk(child, name)
+    walk(tree, None)
+    return out
+
+
+#: calls whose first two arguments commute (a swap would be equivalent) or are a value and its type (a swap would
+#: only raise, which says nothing about the tests)
+_NO_SWAP = {"min", "max", "hypot", "maximum", "minimum", "isinstance", "asarray", "array", "zeros", "full", "ones",
+            "empty", "ascontiguousarray", "astype", "Symbol", "symbols", "Matrix", "getattr", "setattr", "allclose",
+            "isclose", "add", "multiply", "logical_or", "logical_and", "union", "intersection", "ClosedForm", "Check",
+            "Param", "Scene", "Claim", "identity", "eq"}
+
+
+def _quiet(tree):
+    """ids of nodes whose mutation would say nothing: inside error messages and raise statements, f-strings, timing
+    (perf_counter) and logging."""
+    out = set()
+    for n in ast.walk(tree):
+        skip = isinstance(n, (ast.Raise, ast.JoinedStr)) or (
+            isinstance(n, ast.Call) and "perf_counter" in ast.unparse(n.func)) or (
+            isinstance(n, ast.BinOp) and "perf_counter" in ast.unparse(n))
+        if skip:
+            out.update(id(c) for c in ast.walk(n))
+    return out
+
+
+def _call_name(node):
+    f = node.func
+    return f.attr if isinstance(f, ast.Attribute) else f.id if isinstance(f, ast.Name) else ""
+
+
+def _variants(node, in_subscript):
+    """(operator, replacement node) for one AST node."""
+    if isinstance(node, ast.BinOp) and isinstance(node.op, (ast.Add, ast.Sub)):
+        flip = ast.BinOp(node.left, ast.Sub() if isinstance(node.op, ast.Add) else ast.Add(), node.right)
+        yield "sign", flip
+        yield "drop", node.left
+    elif isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
+        yield "sign", node.operand
+    elif isinstance(node, ast.Constant) and type(node.value) in (int, float) and node.value not in (0, 1, -1) \
+            and not in_subscript and not (type(node.value) is float and abs(node.value) < 1e-3):   # not a tolerance
+        yield "factor", ast.Constant(node.value * 2)
+    elif isinstance(node, ast.Constant) and type(node.value) is float and node.value in (1.0, -1.0):
+        yield "factor", ast.Constant(node.value * 2)
+    elif isinstance(node, ast.Call) and len(node.args) >= 2 and not any(isinstance(a, ast.Starred) for a in node.args[:2]):
+        if ast.unparse(node.args[0]) != ast.unparse(node.args[1]) and _call_name(node) not in _NO_SWAP:
+            args = list(node.args)
+            args[0], args[1] = args[1], args[0]
+            yield "swap", ast.Call(node.func, args, node.keywords)
+        if isinstance(node.func, ast.Name) and node.func.id == "range" and len(node.args) == 2:
+            yield "index", ast.Call(node.func, [node.args[0], ast.BinOp(node.args[1], ast.Sub(), ast.Constant(1))], [])
+    elif isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id == "range" and len(node.args) == 1:
+        yield "index", ast.Call(node.func, [ast.BinOp(node.args[0], ast.Sub(), ast.Constant(1))], [])
+    elif isinstance(node, ast.Subscript) and isinstance(node.slice, ast.Constant) and type(node.slice.value) is int:
+        yield "index", ast.Subscript(node.value, ast.Constant(node.slice.value + 1), node.ctx)
+    elif isinstance(node, ast.Compare) and len(node.ops) == 1:
+        swap = {ast.Lt: ast.LtE, ast.LtE: ast.Lt, ast.Gt: ast.GtE, ast.GtE: ast.Gt}
+        if type(node.ops[0]) in swap:
+            yield "compare", ast.Compare(node.left, [swap[type(node.ops[0])]()], node.comparators)
+
+
+def sites(target: Target) -> list[Mutant]:
+    text = (ROOT / target.path).read_text()
+    tree = ast.parse(text)
+    fn_of = _enclosing(tree)
+    starts = _offsets(text)
+    subscript_children = {id(n.slice) for n in ast.walk(tree) if isinstance(n, ast.Subscript)}
+    docstrings = {id(b.body[0].value) for b in ast.walk(tree)
+                  if isinstance(b, (ast.FunctionDef, ast.ClassDef, ast.Module)) and b.body
+                  and isinstance(b.body[0], ast.Expr) and isinstance(b.body[0].value, ast.Constant)}
+    quiet = _quiet(tree)
+    out, seen = [], set()
+    for node in ast.walk(tree):
+        if id(node) in quiet:
+            continue
+        fn = fn_of.get(node)
+        if fn is None or (target.functions and fn not in target.functions):
+            continue
+        if not hasattr(node, "lineno") or id(node) in docstrings:
+            continue
+        a = starts[node.lineno - 1] + node.col_offset
+        b = starts[node.end_lineno - 1] + node.end_col_offset
+        before = text[a:b]
+        for op, new in _variants(node, id(node) in subscript_children):
+            after = "(" + ast.unparse(ast.fix_missing_locations(new)) + ")"
+            mutated = text[:a] + after + text[b:]
+            try:
+                ast.parse(mutated)
+            except SyntaxError:
+                continue
+            if ast.dump(ast.parse(mutated)) == ast.dump(tree):
+                continue
+            # the id names the fault by its text, not its offset, so that it survives edits elsewhere in the file
+            h = hashlib.sha1(f"{target.path}:{fn}:{op}:{before}:{after}".encode()).hexdigest()[:10]
+            if h not in seen:
+                seen.add(h)
+                out.append(Mutant(h, target.path, fn, node.lineno, op, before[:200], after[:200], _span=(a, b)))
+    return out
+
+
+def sample(target: Target, k: int, seed: int = 20261215) -> list[Mutant]:
+    """k sites, round-robin over the operators in a seeded order."""
+    rng = random.Random(f"{seed}:{target.path}")
+    by_op: dict[str, list] = {}
+    for m in sites(target):
+        by_op.setdefault(m.operator, []).append(m)
+    for v in by_op.values():
+        rng.shuffle(v)
+    ops = sorted(by_op)
+    rng.shuffle(ops)
+    out = []
+    while len(out) < k and any(by_op.values()):
+        for op in ops:
+            if by_op[op] and len(out) < k:
+                out.append(by_op[op].pop())
+    return out
+
+
+# ---------------------------------------------------------------------- running
+CLAIMS_CHILD = r'''
+import sys
+from derivations.runner import load_all, run_claim
+bad = []
+for c in load_all().values():
+    if c.check.__module__ == {module!r}:
+        r = run_claim(c)
+        if r.verdict != c.expected:
+            bad.append(f"{{c.id}}: {{r.verdict}} (expected {{c.expected}})")
+            break
+print("; ".join(bad))
+sys.exit(1 if bad else 0)
+'''
+
+
+def _copy(workdir: Path) -> Path:
+    dest = workdir / "repo"
+    shutil.copytree(ROOT, dest, ignore=shutil.ignore_patterns(".git", ".numba_cache", "__pycache__", "reports",
+                                                              "*.egg-info", ".pytest_cache"))
+    return dest
+
+
+def _env(repo: Path, cache: Path) -> dict:
+    env = dict(os.environ)
+    env["PYTHONPATH"] = str(repo)
+    env["NUMBA_CACHE_DIR"] = str(cache / "numba")
+    env["WEINGARTEN_KERNEL_DIR"] = str(cache / "kernels")
+    env["MPLBACKEND"] = "Agg"
+    return env
+
+
+def _run(cmd, repo, env, timeout):
+    t0 = time.perf_counter()
+    p = subprocess.run(cmd, cwd=repo, env=env, capture_output=True, text=True, timeout=timeout)
+    return p.returncode, p.stdout + p.stderr, time.perf_counter() - t0
+
+
+def _first_failure(output: str) -> str:
+    for line in output.splitlines():
+        if line.startswith("FAILED") or line.startswith("ERROR"):
+            return line[:160]
+    return output.strip().splitlines()[-1][:160] if output.strip() else ""
+
+
+def run_mutant(m: Mutant, target: Target, repo: Path, cache: Path, timeout: float) -> Mutant:
+    path = repo / m.path
+    original = path.read_text()
+    a, b = m._span
+    path.write_text(original[:a] + m.after + original[b:])
+    env = _env(repo, cache)
+    t0 = time.perf_counter()
+    try:
+        left = timeout
+        if target.claims:
+            rc, out, dt = _run([sys.executable, "-c", CLAIMS_CHILD.format(module=target.claims)], repo, env, left)
+            left -= dt
+            if rc != 0:
+                m.status, m.killed_by = "killed", "verify: " + (out.strip().splitlines() or [""])[-1][:160]
+        if m.status == "pending" and target.tests:
+            rc, out, dt = _run([sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider",
+                                *target.tests], repo, env, max(left, 1))
+            if rc == 0:
+                m.status = "survived"
+            elif rc in (1, 2) and ("FAILED" in out or "ERROR" in out or "error" in out.lower()):
+                m.status, m.killed_by = "killed", _first_failure(out)
+            else:
+                m.status, m.killed_by = "killed", f"pytest exit {rc}: {_first_failure(out)}"
+        elif m.status == "pending":
+            m.status = "survived"
+    except subprocess.TimeoutExpired:
+        m.status = "timeout"
+    finally:
+        path.write_text(original)
+    m.seconds = round(time.perf_counter() - t0, 1)
+    if m.status == "survived" and m.id in EQUIVALENT:
+        m.status, m.reason = "equivalent", EQUIVALENT[m.id]
+    return m
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--per-target", type=int, default=6)
+    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--timeout", type=float, default=300.0)
+    ap.add_argument("--only", default=None, help="only targets whose path contains this")
+    ap.add_argument("--list", action="store_true", help="list the sampled mutants and stop")
+    ap.add_argument("--out", default=str(OUT))
+    args = ap.parse_args(argv)
+    targets = [t for t in TARGETS if args.only is None or args.only in t.path]
+    plan = [(m, t) for t in targets for m in sample(t, args.per_target)]
+    if args.list:
+        for m, _ in plan:
+            print(f"{m.id}  {m.path}:{m.line} {m.function} [{m.operator}] {m.before[:50]!r} -> {m.after[:50]!r}")
+        print(f"{len(plan)} mutants")
+        return 0
+    t_start = time.perf_counter()
+    with tempfile.TemporaryDirectory(prefix="wg-mutation-") as tmp:
+        tmp = Path(tmp)
+        copies = []
+        for w in range(args.workers):
+            d = tmp / f"w{w}"
+            d.mkdir()
+            copies.append((_copy(d), d / "cache"))
+        queue = list(plan)
+        results = []
+
+        def worker(w):
+            repo, cache = copies[w]
+            while queue:
+                try:
+                    m, t = queue.pop(0)
+                except IndexError:
+                    return
+                r = run_mutant(m, t, repo, cache, args.timeout)
+                results.append(r)
+                print(f"[{len(results):3d}/{len(plan)}] {r.status:10s} {r.seconds:6.1f}s  {r.path}:{r.line} "
+                      f"{r.function} [{r.operator}] {r.before[:40]!r} -> {r.after[:40]!r}  {r.killed_by[:70]}",
+                      flush=True)
+        with ThreadPoolExecutor(args.workers) as ex:
+            list(ex.map(worker, range(args.workers)))
+    order = {m.id: i for i, (m, _) in enumerate(plan)}
+    results.sort(key=lambda m: order[m.id])
+    counts = {s: sum(m.status == s for m in results) for s in ("killed", "survived", "equivalent", "timeout")}
+    scored = counts["killed"] + counts["survived"] + counts["timeout"]
+    score = counts["killed"] / scored if scored else 0.0
+    data = {"mutants": [{k: v for k, v in asdict(m).items() if not k.startswith("_")} for m in results],
+            "counts": counts, "score": score, "seconds": round(time.perf_counter() - t_start, 1),
+            "settings": {"per_target": args.per_target, "workers": args.workers, "timeout": args.timeout,
+                         "targets": [asdict(t) for t in targets]},
+            "environment": _environment()}
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    Path(args.out).write_text(json.dumps(data, indent=1))
+    print(f"\n{len(results)} mutants in {data['seconds']:.0f} s: " + ", ".join(f"{v} {k}" for k, v in counts.items())
+          + f"; score {100 * score:.1f} % (killed / (killed + survived + timeout); equivalent ones left out)")
+    for m in results:
+        if m.status in ("survived", "timeout"):
+            print(f"  {m.status}: {m.id} {m.path}:{m.line} {m.function} [{m.operator}] {m.before!r} -> {m.after!r}")
+    return 0
+
+
+def _environment():
+    sys.path.insert(0, str(ROOT))
+    from weingarten.environment import environment
+    return environment()
+
+
+if __name__ == "__main__":
+    sys.exit(main())
