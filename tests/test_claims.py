@@ -14,6 +14,8 @@ def test_claim(cid):
     assert r.verdict == c.expected, f"{cid}: {r.verdict} (expected {c.expected}): {r.detail}"
     if r.verdict in ("holds", "erratum"):
         assert r.twin and not r.vacuous, f"{cid}: no refuted twin"
+    if r.verdict == "erratum":
+        assert r.printed != r.corrected and "<<" not in r.printed + r.corrected, (r.printed, r.corrected)
     # (no time limit here: speed is measured by `weingarten verify`, whose table and report give each claim's
     # seconds; a timed test fails on a loaded machine -- B-normal-rate took 12.9 s beside a benchmark)
 
@@ -31,7 +33,7 @@ def test_registry_is_complete_and_well_formed():
     for c in CLAIMS.values():
         assert c.expected in VERDICTS
         if c.expected == "erratum":
-            assert c.printed and c.corrected and c.printed != c.corrected
+            assert c.printed and c.corrected and (c.printed != c.corrected or "<<0>>" in c.printed)   # rendered: test_claim
         if c.method != "symbolic":
             assert c.why_method
 
