@@ -479,3 +479,71 @@ def _():
 def _():
     Sg = generic.position()
     return identity(*Sg.divergence_up(Sg.eps_eps_b()), pointwise=True)
+
+
+# ---------------------------------------------------------------- Euler-Lagrange equations, derived independently
+def _graph():
+    """A graph surface (x, y, h(x, y)) with the upward normal: W = sqrt(1 + h_x^2 + h_y^2), H, K, the inverse metric
+    and the Laplace-Beltrami operator, for sympy's euler_equations (independent of the tensor machinery above)."""
+    x, y = sp.symbols("x y", real=True)
+    h = sp.Function("h")(x, y)
+    hx, hy = h.diff(x), h.diff(y)
+    W = sp.sqrt(1 + hx ** 2 + hy ** 2)
+    E, F, G = 1 + hx ** 2, hx * hy, 1 + hy ** 2
+    L, M, N = h.diff(x, 2) / W, h.diff(x, y) / W, h.diff(y, 2) / W
+    det = E * G - F ** 2
+    H = (E * N - 2 * F * M + G * L) / (2 * det)
+    K = (L * N - M ** 2) / det
+    gi = sp.Matrix([[G, -F], [-F, E]]) / det
+
+    def lap(f):
+        grad = [f.diff(v) for v in (x, y)]
+        return sum(sp.diff(W * sum(gi[i, j] * grad[j] for j in R2), v) for i, v in enumerate((x, y))) / W
+    return (x, y), h, W, H, K, lap
+
+
+def _euler_lagrange(density):
+    from sympy.calculus.euler import euler_equations
+    X, h, *_ = _graph()
+    return euler_equations(density, h, list(X))[0].lhs
+
+
+def _at_point(e):
+    """The residual at one point with every derivative of h a free symbol (a generic jet: no frame is normalised,
+    the graph coordinates are not covariant), so that normalisation to 0 proves it for every h."""
+    from .prove import at_generic_point
+    X, *_ = _graph()
+    return at_generic_point(e, X, frame_funcs=())
+
+
+@claim("D-euler-lagrange", "Appendix D, (D4)", SD,
+       r"\text{minimising } \int_R(T+2SH)\,dR \text{ at fixed volume (the pressure } p \text{ the multiplier): the Euler-Lagrange "
+       r"equation is } 2TH+2SK+p = 0",
+       assumptions="a graph h(x, y) with the upward normal (H = div(grad h / W)/2); the functional int (T + 2SH) W dx dy - "
+                   "p int h dx dy; sympy's euler_equations on that density (fourth derivatives of h cancel); "
+                   "its Euler-Lagrange expression is -(2TH + 2SK + p) per unit plan area")
+def _():
+    _, h, W, H, K, _ = _graph()
+    el = _euler_lagrange((T + 2 * S * H) * W - p * h)
+    return identity(eq(_at_point(el), _at_point(-(2 * T * H + 2 * S * K + p))))
+
+
+@claim("E-euler-lagrange", "Appendix E", SE,
+       r"\text{minimising } \int_R H^2\,dR:\ \text{the Euler-Lagrange equation is } \nabla^2H+2H(H^2-K) = 0 "
+       r"\text{ (the corrected sign of E-willmore-equation)}",
+       assumptions="a graph h(x, y) with the upward normal; the density H^2 W; nabla^2 the Laplace-Beltrami operator of "
+                   "the graph's metric; euler_equations' expression equals nabla^2 H + 2H(H^2 - K) exactly")
+def _():
+    _, h, W, H, K, lap = _graph()
+    el = _euler_lagrange(H ** 2 * W)
+    return identity(eq(_at_point(el), _at_point(lap(H) + 2 * H * (H ** 2 - K))))
+
+
+@claim("F-null-lagrangian", "Appendix F", SF,
+       r"\int_R K\,dR \text{ has an identically vanishing Euler-Lagrange expression (Gauss-Bonnet): every surface is "
+       r"'automatically in equilibrium'}",
+       assumptions="a graph h(x, y); the density K W")
+def _():
+    _, h, W, H, K, _ = _graph()
+    el = _euler_lagrange(K * W)
+    return identity(eq(_at_point(el), 0))

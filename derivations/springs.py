@@ -530,3 +530,23 @@ def _():
     c12, cuv = r1.cross(r2), ru.cross(rv)
     # |r_u x r_v| = |r_1 x r_2| / 2 (r_u x r_v = -r_1 x r_2 / 2), so the stresses agree when the numerators do up to 1/2
     return identity(eq(cuv, -c12 / 2), eq(ru * ru.T + rv * rv.T, (r1 * r1.T + r2 * r2.T) / 2))
+
+
+@claim("fig16-joachimsthal", "Figure 16", SEC_U,
+       r"\text{(Joachimsthal) two surfaces meeting along a curve at a constant angle } \theta \neq 0, \pi: \text{ if the curve is "
+       r"a line of curvature of one } (\mathbf{n}_1' = -\kappa_1\mathbf{t}), \text{ then } \mathbf{n}_2' \parallel \mathbf{t}: "
+       r"\text{ it is one of the other; a film meeting a sliding plane or sphere (every curve a line of curvature) at a right "
+       r"angle has its boundary along a principal direction}",
+       assumptions="a frame along the curve: t = e1, n1 = e3, n2 = cos(theta) e3 + sin(theta) e2 (both normals orthogonal "
+                   "to t); n2' = (u, v, w) unknown, constrained by |n2| = 1 (n2 . n2' = 0) and the constant angle "
+                   "(n1 . n2)' = n1' . n2 + n1 . n2' = 0 with n1' = -kappa1 t; sin(theta) != 0; the solution is unique")
+def _():
+    th, k1 = sp.symbols("theta kappa_1", real=True)
+    u, v, w = sp.symbols("u v w", real=True)
+    t, n1 = sp.Matrix([1, 0, 0]), sp.Matrix([0, 0, 1])
+    n2 = sp.Matrix([0, sp.sin(th), sp.cos(th)])
+    dn1, dn2 = -k1 * t, sp.Matrix([u, v, w])
+    sol = sp.solve([n2.dot(dn2), dn1.dot(n2) + n1.dot(dn2)], [v, w], dict=True)
+    # with sin(theta) != 0 the two conditions are independent in (v, w): the one solution has v = w = 0
+    A = sp.Matrix([[sp.sin(th), sp.cos(th)], [0, 1]])
+    return identity(eq(sol[0][v], 0), eq(sol[0][w], 0), eq(A.det(), sp.sin(th)), eq(len(sol), 1))

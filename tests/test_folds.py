@@ -84,3 +84,36 @@ def test_springs_triangles_folds_match_newton():
     assert r.converged and rn.converged, (r.summary(), rn.summary())
     assert np.abs(r.nodes - rn.nodes).max() < 1e-9 * 2
     assert np.abs(r.nodes[:, 2]).max() > 1e-3
+
+
+def test_fold_angles_integrate_the_mean_curvature_at_second_order_on_an_ellipsoid():
+    """The fold forces' content on a general smooth surface (not a sphere): sum_e S theta_e l_e -> 2 S int H dA on
+    the ellipsoid of semi-axes (1, 1.3, 0.7), triangulated by the icosphere mapped onto it; int H dA (outward
+    normal, H < 0) by scipy's dblquad of H |r_phi x r_theta| over the parametrisation at 1e-13.  Observed order
+    2.00 (errors 0.31, 0.080, 0.020, 0.0051 at mean edge 0.59, 0.30, 0.15, 0.077 m)."""
+    from scipy.integrate import dblquad
+    from weingarten import scenes
+    ax = np.array([1.0, 1.3, 0.7])
+
+    def density(ph, th):
+        s, c, st, ct = np.sin(ph), np.cos(ph), np.sin(th), np.cos(th)
+        r_p, r_t = ax * [c * ct, c * st, -s], ax * [-s * st, s * ct, 0.0]
+        r_pp, r_pt, r_tt = ax * [-s * ct, -s * st, -c], ax * [-c * st, c * ct, 0.0], ax * [-s * ct, -s * st, 0.0]
+        N = np.cross(r_p, r_t)
+        W = np.linalg.norm(N)
+        n = N / W
+        E, F, G = r_p @ r_p, r_p @ r_t, r_t @ r_t
+        L, M, NN = r_pp @ n, r_pt @ n, r_tt @ n
+        return (E * NN - 2 * F * M + G * L) / (2 * (E * G - F * F)) * W
+    integral = dblquad(lambda th, ph: density(ph, th), 0, np.pi, 0, 2 * np.pi, epsabs=1e-13, epsrel=1e-13)[0]
+    hs, errs = [], []
+    for sub in (1, 2, 3, 4):
+        X, F = icosphere(sub)
+        X = X * ax
+        folds = kf.folds_from_triangles(F)
+        L = np.linalg.norm(X[folds[:, 1]] - X[folds[:, 0]], axis=1)
+        half_sum = 0.5 * np.sum(L * kf.fold_angle_ref(X, folds))       # (1/2) sum l theta, fold S = 1
+        hs.append(L.mean())
+        errs.append(abs(half_sum - integral))
+    assert integral < 0 and errs[-1] < 1e-3 * abs(integral), (integral, errs)
+    assert 1.9 < scenes.observed_order(hs, errs) < 2.1, errs
