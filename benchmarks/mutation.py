@@ -89,6 +89,7 @@ TARGETS = [
 
 #: survivors shown to be equivalent (the mutant computes the same function), by mutant id, with the reason
 EQUIVALENT: dict[str, str] = {
+    # (the survivors of the runs so far, each read and found to compute the same thing)
     "74f6077f7a": "a running maximum: t >= out and t > out give the same maximum (a tie changes nothing)",
     "697075928b": "a running maximum: v >= out and v > out give the same maximum (a tie changes nothing)",
     "c5955633fd": "the line search accepts a step whose merit equals m0 exactly: a tie of two floats, measure zero; "
@@ -252,15 +253,20 @@ def sample(target: Target, k: int, seed: int = 20261215) -> list[Mutant]:
 
 # ---------------------------------------------------------------------- running
 CLAIMS_CHILD = r'''
-import sys
+import inspect, sys
 from derivations.runner import load_all, run_claim
+claims = [c for c in load_all().values() if c.check.__module__ == {module!r}]
+def spans(c):
+    lines, start = inspect.getsourcelines(c.check)
+    return start <= {line} < start + len(lines)
+# a fault inside a claim's own check is run by that claim; one in a helper by every claim of the module
+chosen = [c for c in claims if spans(c)] or claims
 bad = []
-for c in load_all().values():
-    if c.check.__module__ == {module!r}:
-        r = run_claim(c)
-        if r.verdict != c.expected:
-            bad.append(f"{{c.id}}: {{r.verdict}} (expected {{c.expected}})")
-            break
+for c in chosen:
+    r = run_claim(c)
+    if r.verdict != c.expected:
+        bad.append(f"{{c.id}}: {{r.verdict}} (expected {{c.expected}})")
+        break
 print("; ".join(bad))
 sys.exit(1 if bad else 0)
 '''
@@ -305,7 +311,7 @@ def run_mutant(m: Mutant, target: Target, repo: Path, cache: Path, timeout: floa
     try:
         left = timeout
         if target.claims:
-            rc, out, dt = _run([sys.executable, "-c", CLAIMS_CHILD.format(module=target.claims)], repo, env, left)
+            rc, out, dt = _run([sys.executable, "-c", CLAIMS_CHILD.format(module=target.claims, line=m.line)], repo, env, left)
             left -= dt
             if rc != 0:
                 m.status, m.killed_by = "killed", "verify: " + (out.strip().splitlines() or [""])[-1][:160]

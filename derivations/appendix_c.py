@@ -9,7 +9,7 @@ from __future__ import annotations
 import sympy as sp
 
 from . import generic
-from .claims import Evidence, eq, erratum, identity
+from .claims import Evidence, eq, erratum, erratum_eq, identity
 from .conventions import LEVI, THETA, fun, sym_matrix, th1, th2
 from .registry import claim
 from .strain import (a11, a12, a21, a22, A11, A12, A22, A4, Am, det_a, det_A, a_inv, eps_up_pair, O, cA, cB, gam,
@@ -317,9 +317,10 @@ def _():
 def _():
     aA = sum(a_inv[i, j] * Am[i, j] for i in R2 for j in R2)
     y_printed = 1 + det_A / det_a - aA
-    y_corrected = y_printed / 4
     inv2 = det_A / det_a                         # cal_A^-2
-    return erratum(sym(1 - 4 * cX + 4 * y_printed - inv2), sym(1 - 4 * cX + 4 * y_corrected - inv2), W_METRIC)
+    # the slip: 4 (Y_printed - Y) = 3 Y_printed, the missing 1/4 of (C3)
+    return erratum_eq(sym(inv2), sym(1 - 4 * cX + 4 * y_printed), sym(1 - 4 * cX + y_printed), W_METRIC,
+                      slip=sym(3 * y_printed), show=False)
 
 
 @claim("C2-rate-symbol", "after (C2)", SEC,

@@ -280,6 +280,24 @@ def erratum(printed, corrected, witness: Mapping, note: str = "", pointwise: boo
                     symbolic_twin(statements, pointwise), len(statements), {k: list(v) for k, v in (shows or {}).items()})
 
 
+def erratum_eq(lhs, printed, corrected, witness: Mapping, slip, on: Callable | None = None, note: str = "",
+               proves: Mapping | None = None, show: bool = True) -> Evidence:
+    """An erratum stated as lhs = printed (false) against lhs = corrected (true), with the slip named: printed -
+    corrected = slip is proven (after ``on``, the substitution that puts the statement on its surface or domain),
+    so that neither form can drift from the other unnoticed, and both are rendered into the claim's text at <<0>>
+    (shows; show=False for a claim whose text writes them in the paper's notation).  The residuals are built here,
+    from the same expressions that are shown."""
+    on = on or (lambda e: e)
+    slip_res = on(printed - corrected - slip)
+    if not prove.is_zero([slip_res]):
+        return Evidence("unproven", "symbolic", f"the slip {sp.sstr(slip)} is not the difference printed - corrected")
+    ev = erratum(lhs - on(printed), eq(lhs, on(corrected)), witness, note=note, proves=proves,
+                 shows={"printed": [printed], "corrected": [corrected]} if show else None)
+    if ev.verdict == "erratum":
+        ev.detail += f" The slip: printed - corrected = {sp.sstr(slip)} (proven)."
+    return ev
+
+
 PLACEHOLDER = re.compile(r"<<(\d+)>>")
 
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 import sympy as sp
 
 from . import generic
-from .claims import counterexample, eq, erratum, identity
+from .claims import counterexample, eq, erratum, erratum_eq, identity
 from .conventions import L, S, T, fun, kI, kII, p, th1, th2
 from .registry import claim
 
@@ -137,12 +137,10 @@ def _():
        assumptions="any kappas; witness kI=1, kII=2, T=S=1",
        kind="substantive", slip="P-8TSH")
 def _():
-    P = P_PRODUCT
     H, K = sp.symbols("H K")
-    on = {H: (kI + kII) / 2, K: kI * kII}
-    as_printed, as_corrected = 4 * S ** 2 * K + 8 * T * S * H + T ** 2, 4 * S ** 2 * K + 4 * T * S * H + T ** 2
-    return erratum(P - as_printed.subs(on), P - as_corrected.subs(on), {kI: 1, kII: 2, T: 1, S: 1},
-                   shows={"printed": [as_printed], "corrected": [as_corrected]})
+    on = lambda e: sp.sympify(e).subs({H: (kI + kII) / 2, K: kI * kII})     # noqa: E731
+    return erratum_eq(P_PRODUCT, 4 * S ** 2 * K + 8 * T * S * H + T ** 2, 4 * S ** 2 * K + 4 * T * S * H + T ** 2,
+                      {kI: 1, kII: 2, T: 1, S: 1}, slip=4 * T * S * H, on=on)
 
 
 @claim("LW-P-constant", "(3), product P", SEC,
@@ -153,11 +151,10 @@ def _():
        assumptions="linear Weingarten surface (2); witness T=3, S=1, p=1, kI=1",
        kind="substantive", slip="P-8TSH")
 def _():
-    P = on_lw(P_PRODUCT)
     H = sp.Symbol("H")
-    as_printed = 4 * T * S * H + T ** 2 - 2 * S * p
-    return erratum(P - on_lw(as_printed.subs(H, (kI + kII) / 2)), P - P_CONSTANT, W_SAME,
-                   proves={"lw_P": [P_CONSTANT]}, shows={"printed": [as_printed], "corrected": [P_CONSTANT]})
+    on = lambda e: on_lw(sp.sympify(e).subs(H, (kI + kII) / 2))             # noqa: E731
+    return erratum_eq(on_lw(P_PRODUCT), 4 * T * S * H + T ** 2 - 2 * S * p, P_CONSTANT, W_SAME, slip=4 * T * S * H,
+                      on=on, proves={"lw_P": [P_CONSTANT]})
 
 
 @claim("LW-P-third-form", "(3), product P", SEC,
@@ -168,11 +165,11 @@ def _():
        assumptions="linear Weingarten surface (2); witness T=3, S=1, p=1, kI=1",
        kind="substantive", slip="P-8TSH")
 def _():
-    P = on_lw(P_PRODUCT)
-    K = sp.Symbol("K")
-    as_printed, as_corrected = -4 * S ** 2 * K + T ** 2 - 4 * S * p, T ** 2 - 2 * S * p
-    return erratum(P - on_lw(as_printed.subs(K, kI * kII)), P - as_corrected, W_SAME,
-                   shows={"printed": [as_printed], "corrected": [as_corrected]})
+    H, K = sp.symbols("H K")
+    on = lambda e: on_lw(sp.sympify(e).subs({H: (kI + kII) / 2, K: kI * kII}))     # noqa: E731
+    # the same slip as the two lines above (4TSH too many), seen after eliminating H
+    return erratum_eq(on_lw(P_PRODUCT), -4 * S ** 2 * K + T ** 2 - 4 * S * p, T ** 2 - 2 * S * p, W_SAME,
+                      slip=4 * T * S * H, on=on)
 
 
 @claim("LW-P-sign-rule", "(3)", SEC,

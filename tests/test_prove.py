@@ -131,3 +131,14 @@ def test_recorded_forms_show_the_checked_expressions():
                         printed="y = <<0>>", corrected="y = <<1>>", kind="typesetting"))
     assert r.verdict == "unproven" and "do not show" in r.detail
     assert render("a = b", None) == "a = b"
+
+
+def test_an_erratum_names_its_slip_and_the_slip_is_proven():
+    """erratum_eq: lhs = printed (false at the witness) against lhs = corrected (proven), and printed - corrected =
+    slip proven too, so a printed form that drifts (a term dropped in the claim's code) is caught."""
+    from derivations.claims import erratum_eq
+    lhs = (x + 1) ** 2
+    ok = erratum_eq(lhs, x ** 2 + 4 * x + 1, x ** 2 + 2 * x + 1, {x: 1}, slip=2 * x, show=False)
+    assert ok.verdict == "erratum" and "slip" in ok.detail
+    drifted = erratum_eq(lhs, x ** 2 + 1, x ** 2 + 2 * x + 1, {x: 1}, slip=2 * x, show=False)
+    assert drifted.verdict == "unproven"
