@@ -218,12 +218,13 @@ def sites(target: Target) -> list[Mutant]:
         before = text[a:b]
         for op, new in _variants(node, id(node) in subscript_children):
             after = "(" + ast.unparse(ast.fix_missing_locations(new)) + ")"
-            mutated = text[:a] + after + text[b:]
             try:
-                ast.parse(mutated)
+                same = ast.dump(ast.parse(after, mode="eval").body) == ast.dump(ast.parse(before.strip() if "\n" not in
+                                                                                          before else "(" + before + ")",
+                                                                                          mode="eval").body)
             except SyntaxError:
                 continue
-            if ast.dump(ast.parse(mutated)) == ast.dump(tree):
+            if same:
                 continue
             # the id names the fault by its text, not its offset, so that it survives edits elsewhere in the file
             h = hashlib.sha1(f"{target.path}:{fn}:{op}:{before}:{after}".encode()).hexdigest()[:10]

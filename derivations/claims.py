@@ -77,6 +77,7 @@ class Evidence:
     twin: tuple | None = None          # (the perturbed statement, refuted by the same method?)
     statements: int | None = None      # how many statements the proof covered (checked against Claim.cases)
     shown: dict = field(default_factory=dict)   # {"printed"/"corrected": [sympy expressions]} rendered into the text
+    divides_by: list = field(default_factory=list)   # the denominators the proof's normalisation divided by
 
     def __post_init__(self):
         self.verdict = Verdict(self.verdict)
@@ -139,6 +140,7 @@ class ClaimResult:
     vacuous: bool = False             # a proof whose twin was not refuted (or that built none)
     kind: str | None = None           # an erratum's kind and the slip it shows (Claim.kind, Claim.slip)
     slip: str | None = None
+    divides_by: list = field(default_factory=list)   # what the proof assumed nonzero (its normalisation's denominators)
 
     @property
     def ok(self) -> bool:
@@ -238,11 +240,12 @@ def identity(*residuals, note: str = "", witness: Mapping | None = None, pointwi
     """
     from .conventions import THETA
     statements, residuals = residuals, _residuals(residuals)
-    ok = prove.is_zero_at_point(list(residuals), THETA) if pointwise else prove.is_zero(list(residuals))
+    with prove.divisors() as dv:
+        ok = prove.is_zero_at_point(list(residuals), THETA) if pointwise else prove.is_zero(list(residuals))
     if ok:
         how = "reduces to 0 at a generic point (normalised frame)" if pointwise else "residual reduces to 0"
         return Evidence("holds", "symbolic", (note + "; " if note else "") + how, _proved(proves),
-                        symbolic_twin(statements, pointwise), len(statements))
+                        symbolic_twin(statements, pointwise), len(statements), divides_by=dv.names())
     if witness is not None:
         bad, vals = prove.nonzero_at(list(residuals), witness)
         if bad:
@@ -267,17 +270,28 @@ def erratum(printed, corrected, witness: Mapping, note: str = "", pointwise: boo
         return Evidence("unproven", "symbolic",
                         f"printed form not refuted at the witness (values {vals}); {note}")
     from .conventions import THETA
-    ok = prove.is_zero_at_point(corrected, THETA) if pointwise else prove.is_zero(corrected)
+    with prove.divisors() as dv:
+        ok = prove.is_zero_at_point(corrected, THETA) if pointwise else prove.is_zero(corrected)
     if not ok:
         bad_c, vals_c = prove.nonzero_at(corrected, witness)
         return Evidence("fails", "symbolic",
                         f"printed residual {[prove.fmt_value(v) for v in vals]} and the corrected form "
                         f"does not reduce to 0 either (at witness {[prove.fmt_value(v) for v in vals_c]})")
     wit = ", ".join(f"{k}={v}" for k, v in witness.items())
+    # the witness must lie in the corrected form's domain: none of the denominators its proof divided by vanish there
+    for den in dv.found:
+        try:
+            value = prove.evaluate(den, witness)
+        except ValueError:          # the witness does not fix every symbol of this factor: nothing to check
+            continue
+        if value == 0:
+            return Evidence("unproven", "symbolic", f"the witness ({wit}) makes {sp.sstr(den)} vanish, which the "
+                                                    f"corrected form's proof divides by: it lies outside the domain")
     return Evidence("erratum", "symbolic",
                     f"printed residual at witness ({wit}) = {[prove.fmt_value(v) for v in vals]}; "
                     f"corrected residual reduces to 0. {note}".strip(), _proved(proves),
-                    symbolic_twin(statements, pointwise), len(statements), {k: list(v) for k, v in (shows or {}).items()})
+                    symbolic_twin(statements, pointwise), len(statements), {k: list(v) for k, v in (shows or {}).items()},
+                    dv.names())
 
 
 def erratum_eq(lhs, printed, corrected, witness: Mapping, slip, on: Callable | None = None, note: str = "",

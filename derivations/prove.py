@@ -40,11 +40,50 @@ def is_zero(expr) -> bool:
     return all(_is_zero_one(e) for e in _flatten(expr))
 
 
+#: while a list (see divisors()), each normalisation appends the factors of the denominator it divided by
+_DIVISORS: list | None = None
+
+
+class divisors:
+    """Context manager collecting the denominators a proof divides by (the factors of each residual's common
+    denominator that are not numbers or positive by their symbols' assumptions): the assumptions its
+    simplification needs (they must not vanish), named in the claim's result."""
+    def __enter__(self):
+        global _DIVISORS
+        self._outer, _DIVISORS = _DIVISORS, []
+        self.found = _DIVISORS
+        return self
+
+    def __exit__(self, *exc):
+        global _DIVISORS
+        _DIVISORS = self._outer
+        return False
+
+    def names(self, limit: int = 8) -> list[str]:
+        out = []
+        for f in self.found:
+            t = sp.sstr(f)
+            if t not in out:
+                out.append(t)
+        return sorted(out, key=len)[:limit]
+
+
+def _note_divisors(den):
+    if _DIVISORS is None:
+        return
+    for f in sp.Mul.make_args(den):
+        base = f.base if isinstance(f, sp.Pow) else f
+        if base.is_number or base.is_positive:
+            continue
+        _DIVISORS.append(base)
+
+
 def _is_zero_one(e) -> bool:
     if e == 0:
         return True
     e = e.doit() if e.has(sp.Derivative, sp.Subs) else e
     num, _den = sp.fraction(sp.together(e))
+    _note_divisors(_den)
     if sp.expand(num) == 0:
         return True
     if sp.cancel(num) == 0:

@@ -68,7 +68,8 @@ def run_claim(c: Claim) -> ClaimResult:
                        assumptions=c.assumptions, method=c.method, verdict=ev.verdict, expected=c.expected,
                        printed=printed, corrected=corrected, detail=detail, seconds=dt, why_method=c.why_method,
                        proved=ev.proved if ev.verdict in (Verdict.HOLDS, Verdict.ERRATUM) else {}, twin=twin,
-                       vacuous=vacuous, kind=c.kind, slip=c.slip)
+                       vacuous=vacuous, kind=c.kind, slip=c.slip,
+                       divides_by=ev.divides_by if ev.verdict in (Verdict.HOLDS, Verdict.ERRATUM) else [])
 
 
 def run_all(select: Callable[[Claim], bool] | None = None) -> list[ClaimResult]:

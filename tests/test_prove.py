@@ -142,3 +142,15 @@ def test_an_erratum_names_its_slip_and_the_slip_is_proven():
     assert ok.verdict == "erratum" and "slip" in ok.detail
     drifted = erratum_eq(lhs, x ** 2 + 1, x ** 2 + 2 * x + 1, {x: 1}, slip=2 * x, show=False)
     assert drifted.verdict == "unproven"
+
+
+def test_a_proof_names_what_it_divides_by_and_an_erratum_witness_must_avoid_it():
+    """The denominators a normalisation divides by are the proof's assumptions (they must not vanish): recorded on
+    the result; an erratum whose witness makes one of them vanish is outside the corrected form's domain."""
+    y0 = sp.Symbol("y0", positive=True)
+    r = run_claim(Claim(id="d", paper_ref="(0)", section="t", statement="",
+                        check=lambda: identity((x ** 2 - 1) / (x - 1) - x - 1 + 0 * y0)))
+    assert r.verdict == "holds" and r.divides_by == ["x - 1"]
+    bad = erratum(x - 2, (x ** 2 - 1) / (x - 1) - x - 1, {x: 1})          # x = 1: where the identity divides by 0
+    assert bad.verdict == "unproven" and "outside the domain" in bad.detail
+    assert erratum(x - 2, (x ** 2 - 1) / (x - 1) - x - 1, {x: 3}).verdict == "erratum"

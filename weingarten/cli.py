@@ -6,7 +6,7 @@
     weingarten relax SCENE [--set name=value ...] --out OUT.{json,obj,vtu} [--picture PIC.png]
     weingarten scenes [-v] [--pictures DIR]
     weingarten report [--quick] [--outdir reports] [--workers N] [--scheduler ADDRESS]
-    weingarten bench [springs] [compas] [--args ...]
+    weingarten bench [springs] [compas] [mutation] [--args ...]
 
 Exit status: 0 when every claim reaches its expected verdict (or the generated file is
 current), 1 otherwise, 2 for bad usage.  Errors are one line on stderr, never a traceback.
@@ -169,7 +169,7 @@ def _cmd_report(args) -> int:
     return 0
 
 
-BENCHMARKS = {"springs": "bench_springs.py", "compas": "bench_compas.py"}
+BENCHMARKS = {"springs": "bench_springs.py", "compas": "bench_compas.py", "mutation": "mutation.py"}
 
 
 def _cmd_bench(args) -> int:
@@ -236,7 +236,7 @@ def build_parser() -> argparse.ArgumentParser:
     rp.add_argument("--scheduler", metavar="ADDRESS", help="run the sweeps on a dask.distributed cluster")
     rp.add_argument("--rerun-claims", action="store_true", help="run the claims even if verification.json exists")
     rp.set_defaults(func=_cmd_report)
-    bp = sub.add_parser("bench", help="run the benchmarks (benchmarks/): springs (default), compas")
+    bp = sub.add_parser("bench", help="run the benchmarks (benchmarks/): springs (default), compas, mutation")
     bp.add_argument("names", nargs="*", help="springs, compas")
     bp.add_argument("--args", dest="rest", nargs=argparse.REMAINDER, help="arguments for the benchmark script")
     bp.set_defaults(func=_cmd_bench)

@@ -282,8 +282,42 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
             pts = [p for st in data["refinement"] if st["scene"] == name for p in st["points"] if p.get("relax_seconds")]
             cols = [", ".join(_fmt(p.get(k)) for p in pts) for k in ("nodes", "relax_seconds", "iterations", "peak_mb")]
             out.append(f"| {name} | " + " | ".join(cols) + f" | {_fmt(f.get('time'))} | {_fmt(f.get('memory'))} |")
+    out += mutation_section(outdir)
     out += ["", footer_markdown(env)]
     return "\n".join(out)
+
+
+def mutation_section(outdir) -> list[str]:
+    """Section 7 from reports/mutation.json (benchmarks/mutation.py): the score, per target, and every mutant that
+    was not killed with the reason it is equivalent, or listed as a gap."""
+    path = Path(outdir) / "mutation.json"
+    path = path if path.exists() else ROOT / "reports" / "mutation.json"
+    out = ["", "## 7. Mutation score", ""]
+    if not path.exists():
+        return out + ["No mutation data: run `weingarten bench mutation` (benchmarks/mutation.py)."]
+    d = json.loads(path.read_text())
+    c = d["counts"]
+    out += [f"{len(d['mutants'])} faults planted one at a time (sign flips, lost factors, swapped arguments, dropped "
+            f"terms, off-by-one indices, moved boundaries) in {len(d['settings']['targets'])} files, each run against "
+            f"the tests that cover its file and, for derivations, its claims: **{c['killed']} killed**, "
+            f"{c['survived']} survived, {c['equivalent']} equivalent (shown to compute the same thing), {c['timeout']} "
+            f"timed out: score **{100 * d['score']:.1f} %** (killed / (killed + survived + timed out)) in "
+            f"{d['seconds']:.0f} s with {d['settings']['workers']} workers.", "",
+            "| file | mutants | killed | survived | equivalent |", "|---|---|---|---|---|"]
+    by = {}
+    for m in d["mutants"]:
+        by.setdefault(m["path"], []).append(m["status"])
+    for f, st in by.items():
+        out.append(f"| `{f}` | {len(st)} | {st.count('killed')} | {st.count('survived') + st.count('timeout')} | "
+                   f"{st.count('equivalent')} |")
+    rest = [m for m in d["mutants"] if m["status"] != "killed"]
+    if rest:
+        out += ["", "| mutant | where | fault | status | why |", "|---|---|---|---|---|"]
+        for m in rest:
+            fault = f"`{_c(m['before'][:50])}` -> `{_c(m['after'][:50])}` ({m['operator']})"
+            out.append(f"| `{m['id']}` | `{m['path']}:{m['line']}` {m['function']} | {fault} | {m['status']} | "
+                       f"{_c(m.get('reason') or 'a gap: no test notices')} |")
+    return out
 
 
 _CSS = """body{font-family:system-ui,sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222}

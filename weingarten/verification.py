@@ -121,6 +121,8 @@ def markdown(results: list[dict], env: dict) -> str:
                        + (f"<br>*assumptions:* {_md_escape(r['assumptions'])}" if r["assumptions"] else "")
                        + (f"<br>*why {r['method']}:* {_md_escape(r['why_method'])}" if r.get("why_method") else "")
                        + (f"<br>*twin, refuted:* {_md_escape(r['twin'])}" if r.get("twin") else "")
+                       + (f"<br>*divides by (assumed nonzero):* {_md_escape(', '.join(r['divides_by']))}"
+                          if r.get("divides_by") else "")
                        + f" | {r['method']} | **{r['verdict']}** | {r['seconds']:.2f} |")
         out.append("")
     out.append(footer_markdown(env))
@@ -172,6 +174,8 @@ def html_page(results: list[dict], env: dict) -> str:
             extra = (f"<br><i>assumptions:</i> {e(r['assumptions'])}" if r["assumptions"] else "")
             extra += (f"<br><i>why {e(r['method'])}:</i> {e(r['why_method'])}" if r.get("why_method") else "")
             extra += (f"<br><i>twin, refuted:</i> {e(r['twin'])}" if r.get("twin") else "")
+            extra += (f"<br><i>divides by (assumed nonzero):</i> {e(', '.join(r['divides_by']))}"
+                      if r.get("divides_by") else "")
             parts.append(f"<tr><td><code>{e(r['id'])}</code></td><td>{e(r['paper_ref'])}</td>"
                          f"<td>{_tex(r['statement'])}{extra}</td><td>{e(r['method'])}</td>"
                          f"<td class='{e(r['verdict'])}'>{e(r['verdict'])}</td><td>{r['seconds']:.2f}</td></tr>")
