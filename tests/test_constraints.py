@@ -5,6 +5,7 @@ import pytest
 import weingarten as wg
 from weingarten.elements.volume import volume_ref
 from weingarten.elements.folds import folds_from_triangles
+from weingarten.elements.slides import BY_CODE
 
 from .nets import grid, icosphere
 
@@ -171,7 +172,8 @@ def test_a_film_of_zero_stress_beside_springs_and_a_volume_relaxes():
 
 def test_direct_solve_with_sliding_nodes_matches_relaxation():
     """solve_linear's sliding branch (planes of general normal and lines) against dynamic relaxation with the same
-    constraints projected step by step, under nodal loads and springs of varied q."""
+    constraints projected step by step, under nodal loads and springs of varied q (each node starts on its surface:
+    validate() requires it)."""
     net, _ = grid(10)
     X = net.nodes
     rng = np.random.default_rng(5)
@@ -185,8 +187,12 @@ def test_direct_solve_with_sliding_nodes_matches_relaxation():
             s.slide_on_line(i, X[i], [0.2, 1.0, 0.5 * rng.normal()])
         else:
             s.slide_on_plane(i, nrm, X[i])
+    from weingarten.solvers.direct import is_linear
+    assert is_linear(s) and set(s.features) == {"springs", "loads", "slide"}     # every linear feature at once
     Xd, _ = wg.solve_linear(s)
     r = wg.relax(s, tol=1e-13)
     assert r.converged, r.summary()
     assert np.abs(Xd - r.nodes).max() < 1e-9
     assert np.abs(Xd[edge] - X[edge]).max() > 1e-2        # the sliding nodes did move
+    for i, code, prm in zip(s.slide_nodes, s.slide_kind, s.slide_params):      # and lie on their surfaces
+        assert abs(BY_CODE[int(code)].gap(Xd[i], prm)) < 1e-12

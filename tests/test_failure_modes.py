@@ -85,3 +85,16 @@ def test_cli_bad_option_values_are_one_line_errors(tmp_path):
                             "--out", str(tmp_path / "o.json"), *extra], capture_output=True, text=True)
         err = p.stderr.strip().splitlines()
         assert p.returncode != 0 and len(err) == 1 and message in err[0] and "Traceback" not in p.stderr, p.stderr
+
+
+def test_springs_diagnose_names_a_collapsed_spring():
+    """The springs group's failure note: a spring whose length fell below 1e-9 of its start is named with its
+    nodes and both lengths (the message a diverged relaxation appends)."""
+    import weingarten as wg
+    X0 = np.array([[0.0, 0, 0], [1.0, 0, 0], [2.0, 0, 0], [3.0, 1, 0]])
+    net = wg.Net(nodes=X0, springs=[[0, 1], [1, 2], [2, 3]], q=1.0)
+    X = X0.copy()
+    X[2] = X[1] + 1e-12                                          # spring 1 collapses, the others keep their length
+    note = net.groups["springs"].diagnose(X, X0, None)
+    assert note.startswith("spring 1 (nodes [1, 2]) collapsed to 1.73e-12 m from 1 m (1 springs collapsed)"), note
+    assert net.groups["springs"].diagnose(X0 + 5.0, X0, None) is None         # a rigid motion collapses nothing

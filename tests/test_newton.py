@@ -238,3 +238,12 @@ def test_newton_load_steps_solve_each_fraction_of_the_load():
     assert r1.converged and r4.converged
     assert np.allclose(r4.history["load_fractions"], [0.25, 0.5, 0.75, 1.0])
     assert np.abs(r1.nodes - r4.nodes).max() < 1e-9 * size(net)
+
+
+def test_newton_iteration_cap_is_exact():
+    """max_iterations = k takes exactly k Newton steps and then stops, saying so (a run that needs more)."""
+    net = NETS["everything"]()
+    full = wg.newton(net, tol=1e-12)
+    assert full.converged and full.iterations > 2
+    r = wg.newton(net, tol=1e-12, max_iterations=2)
+    assert not r.converged and r.iterations == 2 and r.reason == "iteration cap", (r.iterations, r.reason)

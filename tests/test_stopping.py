@@ -260,3 +260,19 @@ def test_a_non_finite_force_is_reported_as_such():
     its = np.arange(0, 50)
     stop, _ = mon.update(Chunk(0, 50, 2, np.full(50, 1e-3), np.full(50, 1e-6), 0, 0, -1, 1.0, 1.0, 0.0, 1.0, 1e-3))
     assert stop is not None and stop.kind == "diverged" and "became non-finite at iteration 50" in stop.reason
+
+
+def test_a_multiplier_update_restarts_progress_from_the_iteration_after_it():
+    """After a chunk whose multiplier update came at its step 100 (chunk start 1000), progress and the trend count
+    only from iteration 1101 on: the residuals before the update belong to another problem."""
+    mon = Monitor(StopPolicy(), 1000, 1e-10, 10 ** 6, True, 1.0)
+    rel = np.full(256, 1e-3)
+    mon.update(Chunk(1000, 256, 0, rel, np.full(256, 1e-6), 0, 1, 100, 1.0, 1.0, 1e-2, 1.0, 1e-3))
+    assert mon.last_update == 1101 and mon.progress_it == 1101 and mon.n_updates == 1
+
+
+def test_default_stall_window_grows_with_the_square_root_of_the_nodes():
+    """StopPolicy.window: 5000 iterations, or 50 sqrt(n) on nets of more than 10^4 nodes; an explicit one wins."""
+    p = StopPolicy()
+    assert p.window(100) == 5000 and p.window(10 ** 4) == 5000 and p.window(4 * 10 ** 4) == 10000
+    assert StopPolicy(stall_window=300).window(10 ** 6) == 300
