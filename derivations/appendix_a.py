@@ -155,44 +155,43 @@ def _():
                       for be in R2], pointwise=True)
 
 
-@claim("A7-christoffel-transformation", "(A7)", SEC,
-       r"\Gamma^{\zeta'}_{\lambda'\mu'} = \Gamma^\eta_{\beta\alpha}\theta^{\zeta'}_{,\eta}\theta^\alpha_{,\lambda'}\theta^\beta_{,\mu'}"
-       r" + \theta^{\zeta'}_{,\alpha}\theta^\alpha_{,\lambda'\mu'}",
-       assumptions="generic metric a_ab(theta) and a generic change of coordinates theta(theta'), reduced at a "
-                   "generic point: the jets of a_ab up to order 1 and of theta(theta') up to order 3 are free symbols")
-def _():
-    # Everything at one point theta' = 0.  The new metric is a'_{lm} = J^a_l J^b_m a_ab(theta(theta')),
-    # and its derivatives need a_ab's first derivatives and theta's second derivatives: use jets.
+def _christoffel_change():
+    """The Christoffel symbols under a change of coordinates, at one point theta' = 0: a generic metric a_ab(theta)
+    (order-1 jets: the law needs a_ab's first derivatives) and a generic change theta(theta') (order-2 jets: the
+    law needs its second derivatives, theta(0) = 0).  Returns ([(Gamma'^z_lm, law (the tensor part), inhom (the
+    theta_{,l'm'} part)) for the 8 components], the metric's jet coefficients)."""
     u, v = sp.symbols("u v", real=True)
     new = (u, v)
     from .prove import jet
-    # theta^alpha(u, v): order-2 jets (the law involves second derivatives of theta only)
     th_of = [jet(f"t{al + 1}", new, 2, {(0, 0): 0}) for al in R2]
-    # a_ab(theta): order-1 jets in theta, evaluated along theta(u, v)
-    syms = {}
-
-    def a_old(i, j):
-        key = tuple(sorted((i, j)))
-        name = f"a{key[0] + 1}{key[1] + 1}"
-        return jet(name, (th1, th2), 1)
-    A_old = sp.Matrix(2, 2, lambda i, j: a_old(i, j))
+    A_old = sp.Matrix(2, 2, lambda i, j: jet(f"a{min(i, j) + 1}{max(i, j) + 1}", (th1, th2), 1))
     S_old = Surface.from_forms(A_old)
-    at0_old = {th1: 0, th2: 0}
     J = sp.Matrix(2, 2, lambda al, lp: sp.diff(th_of[al], new[lp]))
-    A_new = (J.T * A_old.subs({th1: th_of[0], th2: th_of[1]}, simultaneous=True) * J)
-    S_new = Surface.from_forms(A_new, theta=new)
-    at0 = {u: 0, v: 0}
+    # the new metric a'_lm = J^a_l J^b_m a_ab(theta(theta'))
+    S_new = Surface.from_forms(J.T * A_old.subs({th1: th_of[0], th2: th_of[1]}, simultaneous=True) * J, theta=new)
+    at0_old, at0 = {th1: 0, th2: 0}, {u: 0, v: 0}
     J0 = J.subs(at0)
     Jinv0 = J0.adjugate() / J0.det()
     G = [[[S_old.christoffel2[e][i][j].subs(at0_old) for j in R2] for i in R2] for e in R2]
-    res = []
+    out = []
     for z in R2:
         for lp in R2:
             for mp in R2:
                 law = sum(G[e][b][al] * Jinv0[z, e] * J0[al, lp] * J0[b, mp] for e in R2 for al in R2 for b in R2)
-                law += sum(Jinv0[z, al] * sp.diff(th_of[al], new[lp], new[mp]).subs(at0) for al in R2)
-                res.append(S_new.christoffel2[z][lp][mp].subs(at0) - law)
-    return identity(*res)
+                inhom = sum(Jinv0[z, al] * sp.diff(th_of[al], new[lp], new[mp]).subs(at0) for al in R2)
+                out.append((S_new.christoffel2[z][lp][mp].subs(at0), law, inhom))
+    coeffs = sorted({x for x in A_old.free_symbols if x.name.startswith("a")}, key=str)
+    return out, coeffs
+
+
+@claim("A7-christoffel-transformation", "(A7)", SEC,
+       r"\Gamma^{\zeta'}_{\lambda'\mu'} = \Gamma^\eta_{\beta\alpha}\theta^{\zeta'}_{,\eta}\theta^\alpha_{,\lambda'}\theta^\beta_{,\mu'}"
+       r" + \theta^{\zeta'}_{,\alpha}\theta^\alpha_{,\lambda'\mu'}",
+       assumptions="generic metric a_ab(theta) and a generic change of coordinates theta(theta'), reduced at a "
+                   "generic point: the jets of a_ab up to order 1 and of theta(theta') up to order 2 are free symbols")
+def _():
+    comps, _ = _christoffel_change()
+    return identity(*[new - (law + inhom) for new, law, inhom in comps])
 
 
 @claim("A7-christoffel-rate-tensor", "(A7), Appendix A", SEC,
@@ -204,31 +203,15 @@ def _():
                    "Gamma' = law(Gamma) + inhom for every metric (A7-christoffel-transformation's statement, re-proved "
                    "here) and inhom has rate 0 (it holds no metric jet), so rate(Gamma') = law(rate(Gamma))")
 def _():
-    u, v, t = sp.symbols("u v t", real=True)
-    new = (u, v)
-    from .prove import jet
-    th_of = [jet(f"t{al + 1}", new, 2, {(0, 0): 0}) for al in R2]
-    A_old = sp.Matrix(2, 2, lambda i, j: jet(f"a{min(i, j) + 1}{max(i, j) + 1}", (th1, th2), 1))
-    S_old = Surface.from_forms(A_old)
-    J = sp.Matrix(2, 2, lambda al, lp: sp.diff(th_of[al], new[lp]))
-    A_new = (J.T * A_old.subs({th1: th_of[0], th2: th_of[1]}, simultaneous=True) * J)
-    S_new = Surface.from_forms(A_new, theta=new)
-    at0_old, at0 = {th1: 0, th2: 0}, {u: 0, v: 0}
-    coeffs = sorted({x for x in A_old.free_symbols if x.name.startswith("a")}, key=str)
+    comps, coeffs = _christoffel_change()
+    t = sp.Symbol("t", real=True)
     move = {c: c + t * sp.Symbol(c.name + "_t", real=True) for c in coeffs}
     rate = lambda e: sp.diff(sp.sympify(e).subs(move, simultaneous=True), t).subs(t, 0)     # noqa: E731
-    J0 = J.subs(at0)
-    Jinv0 = J0.adjugate() / J0.det()
-    G = [[[S_old.christoffel2[e][i][j].subs(at0_old) for j in R2] for i in R2] for e in R2]
-    res = []
-    for z in R2:
-        for lp in R2:
-            for mp in R2:
-                law = sum(G[e][b][al] * Jinv0[z, e] * J0[al, lp] * J0[b, mp] for e in R2 for al in R2 for b in R2)
-                inhom = sum(Jinv0[z, al] * sp.diff(th_of[al], new[lp], new[mp]).subs(at0) for al in R2)
-                res += [eq(S_new.christoffel2[z][lp][mp].subs(at0), law + inhom), eq(rate(inhom), 0)]
     # rate is linear, and law's coefficients (theta's jets) do not move: rate(Gamma') - law(rate(Gamma)) =
     # rate(Gamma' - law(Gamma) - inhom) + rate(inhom) = 0 + 0 by the two statements per component
+    res = []
+    for new, law, inhom in comps:
+        res += [eq(new, law + inhom), eq(rate(inhom), 0)]
     return identity(*res)
 
 
