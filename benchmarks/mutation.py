@@ -46,6 +46,7 @@ ROOT = Path(__file__).resolve().parent.parent
 OUT = ROOT / "reports" / "mutation.json"
 
 KERNEL_TESTS = ["tests/test_elements.py", "tests/test_kernels.py", "tests/test_kernels_more.py", "tests/test_relax.py",
+                "tests/test_failure_modes.py",
                 "tests/test_constraints.py", "tests/test_folds.py"]
 
 

@@ -243,3 +243,14 @@ def test_a_start_far_from_equilibrium_converges_to_the_tolerance_it_was_given(st
     fmax = (net.q * np.linalg.norm(r.nodes[s[:, 1]] - r.nodes[s[:, 0]], axis=1)).max()
     assert np.linalg.norm(f[free], axis=1).max() <= tol * fmax
     assert np.abs(r.nodes - X).max() < 1e-8 * size(net)
+
+
+def test_result_spring_lengths_and_forces_are_those_of_the_returned_positions():
+    """r.spring_lengths (the numba kernel, from the driver's arrays) against numpy lengths of r.nodes, and
+    r.spring_forces = q L (zero-length springs), on a net of varied q."""
+    net, _ = delaunay(60, seed=3, q_decades=2)
+    r = wg.relax(net, tol=1e-12)
+    s = net.springs
+    L = np.linalg.norm(r.nodes[s[:, 1]] - r.nodes[s[:, 0]], axis=1)
+    assert r.converged and np.allclose(r.spring_lengths, L, rtol=1e-14, atol=0)
+    assert np.allclose(r.spring_forces, net.q * L, rtol=1e-14, atol=0)
