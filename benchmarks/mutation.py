@@ -111,6 +111,9 @@ EQUIVALENT: dict[str, str] = {
                   "the Newton step (with an exact Jacobian the Newton direction descends and is accepted within a few "
                   "halvings); equivalent in effect, not in principle",
     "cb0c7cb8cf": "LW-diagonal-curvature's direction (1, +-1) read as d[1] for d[0]: both are +-1 and enter squared",
+    "95399d1f04": "after a multiplier update progress_it is set to c.start - c.last_outer + 1 instead of + ...: progress "
+                  "is reset to inf on the same line, so the first residual after the update sets progress_it again a "
+                  "few lines below, from the same chunk (the same text sets last_update, which a test pins)",
 }
 
 
