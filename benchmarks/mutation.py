@@ -107,9 +107,6 @@ EQUIVALENT: dict[str, str] = {
                   "gap equals the tolerance to the last bit",
     "9734185db4": "the plane offset n.x_i - c with c -> -c: c is the node's gap from its surface, which validate() "
                   "requires to be below 1e-9 of the net's size, so both offsets agree to that tolerance",
-    "39413ff467": "the backtracking line search may halve 19 times instead of 20: no step on any net reaches 2^-19 of "
-                  "the Newton step (with an exact Jacobian the Newton direction descends and is accepted within a few "
-                  "halvings); equivalent in effect, not in principle",
     "cb0c7cb8cf": "LW-diagonal-curvature's direction (1, +-1) read as d[1] for d[0]: both are +-1 and enter squared",
     "95399d1f04": "after a multiplier update progress_it is set to c.start - c.last_outer + 1 instead of + ...: progress "
                   "is reset to inf on the same line, so the first residual after the update sets progress_it again a "
@@ -306,6 +303,7 @@ def _env(repo: Path, cache: Path) -> dict:
     env["NUMBA_CACHE_DIR"] = str(cache / "numba")
     env["WEINGARTEN_KERNEL_DIR"] = str(cache / "kernels")
     env["MPLBACKEND"] = "Agg"
+    env["PYTHONHASHSEED"] = "0"            # some tests seed their points with hash(name): reproducible kills
     return env
 
 
@@ -338,13 +336,15 @@ def run_mutant(m: Mutant, target: Target, repo: Path, cache: Path, timeout: floa
                 m.status, m.killed_by = "killed", "verify: " + (out.strip().splitlines() or [""])[-1][:160]
         if m.status == "pending" and target.tests:
             rc, out, dt = _run([sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider",
-                                *target.tests], repo, env, max(left, 1))
+                                *target.tests], repo, env, timeout)
             if rc == 0:
                 m.status = "survived"
-            elif rc in (1, 2) and ("FAILED" in out or "ERROR" in out or "error" in out.lower()):
+            elif rc == 1:                                 # a test failed
                 m.status, m.killed_by = "killed", _first_failure(out)
-            else:
-                m.status, m.killed_by = "killed", f"pytest exit {rc}: {_first_failure(out)}"
+            elif rc == 2:                                 # collection failed: the mutant breaks an import
+                m.status, m.killed_by = "killed", "collection error: " + _first_failure(out)
+            else:                                         # usage error, no tests, internal error: not a kill
+                m.status, m.killed_by = "error", f"pytest exit {rc}: {_first_failure(out)}"
         elif m.status == "pending":
             m.status = "survived"
     except subprocess.TimeoutExpired:
@@ -400,9 +400,10 @@ def main(argv=None) -> int:
             list(ex.map(worker, range(args.workers)))
     order = {m.id: i for i, (m, _) in enumerate(plan)}
     results.sort(key=lambda m: order[m.id])
-    counts = {s: sum(m.status == s for m in results) for s in ("killed", "survived", "equivalent", "timeout")}
-    scored = counts["killed"] + counts["survived"] + counts["timeout"]
-    # a timeout is a fault that makes the tests hang: the test run does not pass, so it is detected
+    counts = {s: sum(m.status == s for m in results) for s in ("killed", "survived", "equivalent", "timeout", "error")}
+    scored = counts["killed"] + counts["survived"] + counts["timeout"] + counts["error"]
+    # a timeout is a fault that makes the tests hang (each run has the full time limit): the test run does not pass,
+    # so it is detected; an error (pytest could not run) counts against the score
     score = (counts["killed"] + counts["timeout"]) / scored if scored else 0.0
     data = {"mutants": [{k: v for k, v in asdict(m).items() if not k.startswith("_")} for m in results],
             "counts": counts, "score": score, "seconds": round(time.perf_counter() - t_start, 1),
@@ -412,10 +413,10 @@ def main(argv=None) -> int:
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(data, indent=1))
     print(f"\n{len(results)} mutants in {data['seconds']:.0f} s: " + ", ".join(f"{v} {k}" for k, v in counts.items())
-          + f"; score {100 * score:.1f} % ((killed + timeout) / (killed + survived + timeout); equivalent ones "
-            f"left out)")
+          + f"; score {100 * score:.1f} % ((killed + timeout) / (killed + survived + timeout + error); equivalent "
+            f"ones left out)")
     for m in results:
-        if m.status in ("survived", "timeout"):
+        if m.status in ("survived", "timeout", "error"):
             print(f"  {m.status}: {m.id} {m.path}:{m.line} {m.function} [{m.operator}] {m.before!r} -> {m.after!r}")
     return 0
 

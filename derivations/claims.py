@@ -190,22 +190,41 @@ def _scalars(residuals):
 
 
 def symbolic_twin(residuals, pointwise: bool = False) -> tuple:
-    """The refuted twins of a symbolic proof, one per statement: each statement ``eq`` with its right side changed,
-    each other residual that is not 0 as written with its first term doubled (a coefficient changed: false, since
-    the residual itself is 0), every one put to the same method with the same settings.  (description, all
-    refuted).  A claim whose residuals are all 0 as written -- a circular check that compares an expression with
-    itself -- has no twin and is vacuous."""
+    """The refuted twins of a symbolic proof, one per statement, every one put to the same method with the same
+    settings; (description, all refuted).  Each statement ``eq`` has its right side changed (rhs -> 2 rhs, 0 -> 1).
+    Another residual that is not 0 as written has, for the full reduction, its first term doubled (a coefficient
+    changed: false, since the residual itself is 0); for the pointwise reduction, which refuses what is not
+    rotation-covariant, a covariant quantity added instead (1 to a scalar or to a matrix of scalars, the unit
+    normal of the generic surface to a spatial 3-vector), so that a twin is refuted by the reduction and never by
+    its refusal (a NotCovariant twin counts as not refuted).  A claim whose residuals are all 0 as written -- a
+    circular check that compares an expression with itself -- has no twin and is vacuous.  Statements 0 as built
+    (sympy's own evaluation completed the derivation) are counted in the description."""
     from .conventions import THETA
 
     def refuted(twin):
         try:
             return not (prove.is_zero_at_point([twin], THETA) if pointwise else prove.is_zero([twin]))
         except prove.NotCovariant:
-            return True                         # the method refuses it: not proven
-    twins, blind = [], []
+            return False                        # refused, not refuted: the twin proves nothing either way
+    twins, blind, built = [], [], 0
+    normal = None
     for idx, it in enumerate(residuals):
         if isinstance(it, eq):
+            built += all(e == 0 for e in _scalars([it.residual]))
             twins.append((f"statement {idx} with its right side changed", it.twin()))
+            continue
+        if all(e == 0 for e in _scalars([it])):
+            continue
+        if pointwise:
+            if isinstance(it, sp.MatrixBase) and it.shape == (3, 1):
+                if normal is None:
+                    from . import generic
+                    normal = generic.position().normal
+                twins.append((f"residual {idx} plus the unit normal", it + normal))
+            elif isinstance(it, sp.MatrixBase):
+                twins.append((f"residual {idx} with 1 added to an entry", it + sp.ones(*it.shape)))
+            else:
+                twins.append((f"residual {idx} plus 1", sp.sympify(it) + 1))
             continue
         for j, r in enumerate(_scalars([it])):
             if r == 0:
@@ -222,6 +241,8 @@ def symbolic_twin(residuals, pointwise: bool = False) -> tuple:
             blind.append(what)
     n = len(twins)
     head = twins[0][0] if n == 1 else f"each of {n} statements perturbed ({twins[0][0]}; ...)"
+    if built:
+        head += f"; {built} of them 0 as built (completed by sympy's evaluation)"
     return (head + (f"; NOT refuted: {', '.join(blind)}" if blind else ""), not blind)
 
 

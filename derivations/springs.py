@@ -546,7 +546,7 @@ def _():
     t, n1 = sp.Matrix([1, 0, 0]), sp.Matrix([0, 0, 1])
     n2 = sp.Matrix([0, sp.sin(th), sp.cos(th)])
     dn1, dn2 = -k1 * t, sp.Matrix([u, v, w])
-    sol = sp.solve([n2.dot(dn2), dn1.dot(n2) + n1.dot(dn2)], [v, w], dict=True)
-    # with sin(theta) != 0 the two conditions are independent in (v, w): the one solution has v = w = 0
-    A = sp.Matrix([[sp.sin(th), sp.cos(th)], [0, 1]])
-    return identity(eq(sol[0][v], 0), eq(sol[0][w], 0), eq(A.det(), sp.sin(th)), eq(len(sol), 1))
+    # the two conditions are linear in (v, w) (u, along t, is free): A (v, w) = b
+    A, b = sp.linear_eq_to_matrix([n2.dot(dn2), dn1.dot(n2) + n1.dot(dn2)], [v, w])
+    # with sin(theta) != 0, A is invertible (det A = sin theta) and b = 0: the only solution is v = w = 0
+    return identity(eq(A.det(), sp.sin(th)), eq(b, sp.zeros(2, 1)), eq(A.adjugate() * b, sp.zeros(2, 1)))

@@ -300,9 +300,10 @@ def mutation_section(outdir) -> list[str]:
     out += [f"{len(d['mutants'])} faults planted one at a time (sign flips, lost factors, swapped arguments, dropped "
             f"terms, off-by-one indices, moved boundaries) in {len(d['settings']['targets'])} files, each run against "
             f"the tests that cover its file and, for derivations, its claims: **{c['killed']} killed**, "
-            f"{c['survived']} survived, {c['equivalent']} equivalent (shown to compute the same thing), {c['timeout']} "
+            f"{c['survived']} survived, {c['equivalent']} equivalent (shown to compute the same thing), "
+            f"{c.get('error', 0)} could not run, {c['timeout']} "
             f"timed out (the fault made the tests hang: detected): score **{100 * d['score']:.1f} %** ((killed + timed "
-            f"out) / (killed + survived + timed out)) in "
+            f"out) / (killed + survived + timed out + could not run)) in "
             f"{d['seconds']:.0f} s with {d['settings']['workers']} workers.", "",
             "| file | mutants | killed | survived | equivalent |", "|---|---|---|---|---|"]
     by = {}
