@@ -550,3 +550,17 @@ def _():
     A, b = sp.linear_eq_to_matrix([n2.dot(dn2), dn1.dot(n2) + n1.dot(dn2)], [v, w])
     # with sin(theta) != 0, A is invertible (det A = sin theta) and b = 0: the only solution is v = w = 0
     return identity(eq(A.det(), sp.sin(th)), eq(b, sp.zeros(2, 1)), eq(A.adjugate() * b, sp.zeros(2, 1)))
+
+
+@claim("9-is-3", "(9), (3)", SEC_U,
+       r"\text{(9) } a_{12}=0,\ \tfrac12(a_{11}-a_{22}) = D \text{ is exactly (3): on the principal net of a linear Weingarten "
+       r"surface } a_{12}=0 \text{ and } a_{11}-a_{22} \text{ does not vary } (\partial/\partial\kappa_I = 0), \text{ so } D = "
+       r"\mp\frac{SL}{T^2-2Sp}",
+       assumptions="the (9) side is unloaded-9 (a12 = 0 makes grad(a11 - a22) = 0 by the springs' equilibrium); the (3) side: "
+                   "a11, a22 of (3) depend on the surface only through kappa_I (kappa_II = kappa_II(kappa_I) by (2)); "
+                   "(2S kI + T), (2S kII + T) of the same sign (P > 0); kI != kII")
+def _():
+    from .linear_weingarten import a11_lw, a22_lw, on_lw
+    from .conventions import L, S, T, kI, p
+    diff = on_lw(a11_lw() - a22_lw())
+    return identity(eq(sp.diff(diff, kI), 0), eq(diff / 2, -S * L / (T ** 2 - 2 * S * p)))
