@@ -343,6 +343,8 @@ def run_mutant(m: Mutant, target: Target, repo: Path, cache: Path, timeout: floa
                 m.status, m.killed_by = "killed", _first_failure(out)
             elif rc == 2:                                 # collection failed: the mutant breaks an import
                 m.status, m.killed_by = "killed", "collection error: " + _first_failure(out)
+            elif rc < 0:                                  # the run crashed (an index out of bounds in compiled code)
+                m.status, m.killed_by = "killed", f"the test run crashed (signal {-rc})"
             else:                                         # usage error, no tests, internal error: not a kill
                 m.status, m.killed_by = "error", f"pytest exit {rc}: {_first_failure(out)}"
         elif m.status == "pending":
