@@ -247,3 +247,16 @@ def test_newton_iteration_cap_is_exact():
     assert full.converged and full.iterations > 2
     r = wg.newton(net, tol=1e-12, max_iterations=2)
     assert not r.converged and r.iterations == 2 and r.reason == "iteration cap", (r.iterations, r.reason)
+
+
+def test_newton_line_search_tries_every_halving_before_it_gives_up():
+    """At round-off (tol = 0, started on the solution) no step reduces the merit any more: Newton stops saying the
+    line search failed after trying the step at 1, 1/2, ..., 2^-19 under each of the 7 regularisations."""
+    from weingarten.solvers.newton import HALVINGS, REGULARISATIONS
+    net = NETS["cables"]()
+    r = wg.newton(net, tol=1e-12)
+    stuck = wg.newton(net, tol=0.0, x0=r.nodes, max_iterations=200)
+    assert (HALVINGS, len(REGULARISATIONS)) == (20, 7)
+    assert not stuck.converged and stuck.reason.startswith("line search failed"), stuck.reason
+    assert "(140 trial steps: 7 regularisations x 20 halvings)" in stuck.reason
+    assert np.abs(stuck.nodes - r.nodes).max() < 1e-9 * size(net)     # and it kept the solution

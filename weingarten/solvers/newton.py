@@ -27,6 +27,12 @@ from ..net import Net
 from ..result import Result
 
 
+
+#: the backtracking line search: each Newton step is tried at 1, 1/2, ... (HALVINGS steps) with the Jacobian
+#: regularised by each of REGULARISATIONS (times its largest diagonal entry) in turn
+HALVINGS = 20
+REGULARISATIONS = (0.0, 1e-10, 1e-8, 1e-6, 1e-4, 1e-2, 1.0)
+
 def unsupported(net: Net) -> list[str]:
     """Names of the net's groups that Newton cannot handle (no reference forces or Jacobian of their own)."""
     bad = []
@@ -179,8 +185,8 @@ def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load
         # the regularisation's scale: the stiffness, or where there is none yet (a straight chain of bars with
         # no tension) a member force over the net's size
         diag = max(np.abs(J.diagonal()).max() if J.nnz else 0.0, fr / max(float(np.ptp(X, axis=0).max()), 1e-300))
-        best = None
-        for lam in (0.0, 1e-10, 1e-8, 1e-6, 1e-4, 1e-2, 1.0):
+        best, trials = None, 0
+        for lam in REGULARISATIONS:
             A = J - lam * diag * sps.identity(len(F), format="csc")
             K = sps.bmat([[A, GF.T], [GF, None]], format="csc") if k else A
             try:
@@ -191,7 +197,8 @@ def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load
                 continue
             dx, dmu = step_all[:len(F)], step_all[len(F):]
             step = 1.0
-            for _ in range(20):
+            for _ in range(HALVINGS):
+                trials += 1
                 Xt = X.copy().reshape(-1)
                 Xt[F] += step * dx
                 Xt = Xt.reshape(-1, 3)
@@ -204,7 +211,8 @@ def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load
             if best is not None:
                 break
         if best is None:
-            reason = "line search failed: no step reduces the residual"
+            reason = (f"line search failed: no step reduces the residual ({trials} trial steps: "
+                      f"{len(REGULARISATIONS)} regularisations x {HALVINGS} halvings)")
             break
         X, mu, R, G, c = best
     return _result(net, C, X, mu, sizes, free, ok, reason, it, t0, hist, fref_of(X, mu))
