@@ -108,6 +108,9 @@ EQUIVALENT: dict[str, str] = {
     "9734185db4": "the plane offset n.x_i - c with c -> -c: c is the node's gap from its surface, which validate() "
                   "requires to be below 1e-9 of the net's size, so both offsets agree to that tolerance",
     "cb0c7cb8cf": "LW-diagonal-curvature's direction (1, +-1) read as d[1] for d[0]: both are +-1 and enter squared",
+    "2c891ee039": "rhombus_shear_form(k, D, l) = k D / (2 l) with k and D exchanged: the product is the same",
+    "72b02fe584": "Newton's convergence test node_res < tol instead of <=: differs only when the residual equals tol "
+                  "to the last bit",
     "95399d1f04": "after a multiplier update progress_it is set to c.start - c.last_outer + 1 instead of + ...: progress "
                   "is reset to inf on the same line, so the first residual after the update sets progress_it again a "
                   "few lines below, from the same chunk (the same text sets last_update, which a test pins)",

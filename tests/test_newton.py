@@ -260,3 +260,24 @@ def test_newton_line_search_tries_every_halving_before_it_gives_up():
     assert not stuck.converged and stuck.reason.startswith("line search failed"), stuck.reason
     assert "(140 trial steps: 7 regularisations x 20 halvings)" in stuck.reason
     assert np.abs(stuck.nodes - r.nodes).max() < 1e-9 * size(net)     # and it kept the solution
+
+
+def test_newton_start_multipliers_are_the_same_least_squares_either_way(monkeypatch):
+    """The multipliers that best balance the start, min ||f_F + G_F^T mu||, come from the normal equations (splu)
+    or, where those cannot be factored, from lsqr: forced down the second path here, the first residual is the same."""
+    import importlib
+    nw = importlib.import_module("weingarten.solvers.newton")   # the module (the package exports the function)
+    net = NETS["volume"]()
+    r1 = wg.newton(net, tol=1e-11)
+    real, calls = nw.splu, []
+
+    def failing_once(A):
+        calls.append(A.shape)
+        if len(calls) == 1:
+            raise RuntimeError("Factor is exactly singular")
+        return real(A)
+    monkeypatch.setattr(nw, "splu", failing_once)
+    r2 = wg.newton(net, tol=1e-11)
+    assert len(calls) > 1 and r1.converged and r2.converged
+    assert np.isclose(r2.history["residual"][0], r1.history["residual"][0], rtol=1e-6)
+    assert np.abs(r1.nodes - r2.nodes).max() < 1e-9 * size(net)
