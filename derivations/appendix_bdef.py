@@ -47,30 +47,6 @@ def forms_sym():
 
 
 # ---------------------------------------------------------------- Appendix B
-@claim("B-strain-rate", "Appendix B", SB,
-       r"\Upsilon_{\alpha\beta} = \mathbf{a}_\alpha\cdot\Upsilon\cdot\mathbf{a}_\beta = \tfrac12\frac{\partial a_{\alpha\beta}}{\partial t},\ "
-       r"\Upsilon = \tfrac12(\nabla\mathbf{v}\cdot\mathbf{J}+(\nabla\mathbf{v}\cdot\mathbf{J})^T),\ \mathbf{J} = \mathbf{I}-\mathbf{nn}",
-       assumptions="any base vectors a_1, a_2 (rotated, without loss of generality, to a_1 = (p1, 0, 0), "
-                   "a_2 = (q1, q2, 0)) and any velocity gradients v_{,1}, v_{,2} (da_a/dt = v_{,a}); grad v = a^g (x) v_{,g}")
-def _():
-    p1, q2 = sp.symbols("p1 q2", positive=True)
-    q1 = sp.Symbol("q1", real=True)
-    a1, a2 = sp.Matrix([p1, 0, 0]), sp.Matrix([q1, q2, 0])   # normalised frame (rotation-covariant identity)
-    v1, v2 = sp.Matrix(sp.symbols("u1:4", real=True)), sp.Matrix(sp.symbols("w1:4", real=True))
-    base, dv = [a1, a2], [v1, v2]
-    am = sp.Matrix(2, 2, lambda i, j: base[i].dot(base[j]))
-    ai = am.adjugate() / am.det()
-    up = [ai[i, 0] * a1 + ai[i, 1] * a2 for i in R2]
-    N = a1.cross(a2)
-    J = sp.eye(3) - N * N.T / N.dot(N)
-    gv = sum((up[g] * dv[g].T for g in R2), sp.zeros(3, 3))
-    Ups = (gv * J + (gv * J).T) / 2
-    t = sp.Symbol("t")
-    res = [(base[i].T * Ups * base[j])[0, 0] - sp.diff((base[i] + t * dv[i]).dot(base[j] + t * dv[j]), t).subs(t, 0) / 2
-           for i in R2 for j in R2]
-    return identity(*res)
-
-
 def _frame_and_gradient():
     """A normalised frame a_1 = (p1, 0, 0), a_2 = (q1, q2, 0) (rotation-covariant identities lose nothing), generic
     velocity derivatives v_,1, v_,2 (3-vectors), grad v = a^g (x) v_,g as a 3 x 3 matrix, J = I - nn, the surface
@@ -89,6 +65,20 @@ def _frame_and_gradient():
     sq = sp.sqrt(am.det())
     E = sum((LEVI[i, j] * sq * up[i] * up[j].T for i in R2 for j in R2), sp.zeros(3, 3))
     return base, up, dv, gv, J, E, n
+
+
+@claim("B-strain-rate", "Appendix B", SB,
+       r"\Upsilon_{\alpha\beta} = \mathbf{a}_\alpha\cdot\Upsilon\cdot\mathbf{a}_\beta = \tfrac12\frac{\partial a_{\alpha\beta}}{\partial t},\ "
+       r"\Upsilon = \tfrac12(\nabla\mathbf{v}\cdot\mathbf{J}+(\nabla\mathbf{v}\cdot\mathbf{J})^T),\ \mathbf{J} = \mathbf{I}-\mathbf{nn}",
+       assumptions="any base vectors a_1, a_2 (rotated, without loss of generality, to a_1 = (p1, 0, 0), "
+                   "a_2 = (q1, q2, 0)) and any velocity gradients v_{,1}, v_{,2} (da_a/dt = v_{,a}); grad v = a^g (x) v_{,g}")
+def _():
+    base, up, dv, gv, J, E, n = _frame_and_gradient()
+    Ups = (gv * J + (gv * J).T) / 2
+    t = sp.Symbol("t")
+    res = [(base[i].T * Ups * base[j])[0, 0] - sp.diff((base[i] + t * dv[i]).dot(base[j] + t * dv[j]), t).subs(t, 0) / 2
+           for i in R2 for j in R2]
+    return identity(*res)
 
 
 @claim("B-velocity-gradient-decomposition", "Appendix B, before (B1)", SB,

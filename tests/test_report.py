@@ -108,3 +108,18 @@ def test_weingarten_bench_runs_a_benchmark_and_writes_its_data(tmp_path, capsys)
     d = json.loads(out.read_text())
     assert d["rows"][0]["n"] == 21 and d["rows"][0]["converged"] and "environment" in d
     assert main(["bench", "nope"]) == 1
+
+
+def test_verification_json_keeps_what_the_main_report_reads(tmp_path):
+    """The main report reads reports/verification.json: the errata's kind and slip and the proofs' divisors must
+    survive the file (they were dropped, and the report called all 19 errata 19 substantive slips)."""
+    import json
+    from derivations.runner import load_all, run_claim
+    from weingarten.verification import errata_summary, write_json
+    claims = load_all()
+    results = [run_claim(claims[i]).to_dict() for i in ("LW-P-expanded", "LW-P-constant", "A14-derivation-step",
+                                                         "zls-P-equals-k2")]
+    back = json.loads(write_json(results, tmp_path / "v.json").read_text())
+    assert errata_summary(back) == errata_summary(results)
+    assert errata_summary(back).startswith("2 distinct slips in 3 erratum claims")
+    assert back[3]["divides_by"] == results[3]["divides_by"] and back[3]["divides_by"]

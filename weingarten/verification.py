@@ -51,11 +51,11 @@ def summary(results: list[dict]) -> dict:
 
 
 def write_json(results: list[dict], path: Path) -> Path:
-    keep = ("id", "paper_ref", "section", "statement", "assumptions", "method", "verdict", "expected", "ok",
-            "printed", "corrected", "detail", "seconds", "why_method", "proves", "twin", "vacuous")
+    # every field of ClaimResult.to_dict (a list of kept keys here dropped the errata's kind and slip and the
+    # proofs' divisors, so the main report, which reads this file, called every erratum its own substantive slip)
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps([{k: r.get(k) for k in keep} for r in results], indent=1))
+    path.write_text(json.dumps(list(results), indent=1))
     return path
 
 
@@ -74,6 +74,23 @@ def errata_summary(results: list[dict]) -> str:
     n_claims = sum(len(rs) for slips in g.values() for rs in slips.values())
     return (f"{sum(len(s) for s in g.values())} distinct slips in {n_claims} erratum claims (a slip that several "
             "printed lines inherit is counted once): " + ", ".join(f"{len(s)} {k}" for k, s in g.items()) + ".")
+
+
+def _errata_rows(results: list[dict]):
+    """(kind, its description, the slip or None where the row repeats the slip above, result) for the errata
+    tables, grouped by kind and slip (both pages)."""
+    from derivations.claims import ERRATUM_KINDS
+    for kind, slips in errata_groups(results).items():
+        for slip, rs in slips.items():
+            for i, r in enumerate(rs):
+                yield kind, ERRATUM_KINDS[kind], slip if i == 0 else None, r
+
+
+def _claim_notes(r: dict) -> list[tuple[str, str]]:
+    """(label, text) of the notes shown under a claim's statement (both pages)."""
+    notes = [("assumptions", r["assumptions"]), (f"why {r['method']}", r.get("why_method")),
+             ("twin, refuted", r.get("twin")), ("divides by (assumed nonzero)", ", ".join(r.get("divides_by") or ()))]
+    return [(k, v) for k, v in notes if v]
 
 
 def _md_escape(s: str) -> str:
@@ -102,27 +119,24 @@ def markdown(results: list[dict], env: dict) -> str:
            + "; by method " + ", ".join(f"{v} {k}" for k, v in sorted(s["by_method"].items()))
            + (f". **Mismatches with the expected verdict: {', '.join(s['mismatches'])}**" if s["mismatches"] else
               ". Every claim reached its expected verdict."), ""]
-    from derivations.claims import ERRATUM_KINDS
     out += ["## Errata: printed and corrected forms", "", errata_summary(results), ""]
-    for kind, slips in errata_groups(results).items():
-        out += [f"### {kind.capitalize()} ({ERRATUM_KINDS[kind]})", "",
-                "| slip | id | reference | printed | corrected | evidence |", "|---|---|---|---|---|---|"]
-        for slip, rs in slips.items():
-            for i, r in enumerate(rs):
-                out.append(f"| {'`' + slip + '`' if i == 0 else '(same slip)'} | `{r['id']}` | "
-                           f"{_md_escape(r['paper_ref'])} | ${_md_escape(r['printed'])}$ | "
-                           f"${_md_escape(r['corrected'])}$ | {_md_escape(r['detail'])[:300]} |")
-        out.append("")
+    kind_now = None
+    for kind, what, slip, r in _errata_rows(results):
+        if kind != kind_now:
+            out += ([""] if kind_now else []) + [f"### {kind.capitalize()} ({what})", "",
+                                                 "| slip | id | reference | printed | corrected | evidence |",
+                                                 "|---|---|---|---|---|---|"]
+            kind_now = kind
+        out.append(f"| {'`' + slip + '`' if slip else '(same slip)'} | `{r['id']}` | "
+                   f"{_md_escape(r['paper_ref'])} | ${_md_escape(r['printed'])}$ | "
+                   f"${_md_escape(r['corrected'])}$ | {_md_escape(r['detail'])[:300]} |")
+    out.append("")
     out += ["## All claims", ""]
     for sec, rs in _by_section(results).items():
         out += [f"### {sec}", "", "| id | reference | statement | method | verdict | s |", "|---|---|---|---|---|---|"]
         for r in rs:
             out.append(f"| `{r['id']}` | {_md_escape(r['paper_ref'])} | ${_md_escape(r['statement'])}$"
-                       + (f"<br>*assumptions:* {_md_escape(r['assumptions'])}" if r["assumptions"] else "")
-                       + (f"<br>*why {r['method']}:* {_md_escape(r['why_method'])}" if r.get("why_method") else "")
-                       + (f"<br>*twin, refuted:* {_md_escape(r['twin'])}" if r.get("twin") else "")
-                       + (f"<br>*divides by (assumed nonzero):* {_md_escape(', '.join(r['divides_by']))}"
-                          if r.get("divides_by") else "")
+                       + "".join(f"<br>*{k}:* {_md_escape(v)}" for k, v in _claim_notes(r))
                        + f" | {r['method']} | **{r['verdict']}** | {r['seconds']:.2f} |")
         out.append("")
     out.append(footer_markdown(env))
@@ -156,26 +170,23 @@ def html_page(results: list[dict], env: dict) -> str:
              + (f"<span class='fails'>Mismatches: {e(', '.join(s['mismatches']))}</span>" if s["mismatches"]
                 else "Every claim reached its expected verdict.") + "</p>",
              f"<h2 id='errata'>Errata: printed and corrected forms</h2><p>{e(errata_summary(results))}</p>"]
-    from derivations.claims import ERRATUM_KINDS
-    for kind, slips in errata_groups(results).items():
-        parts.append(f"<h3>{e(kind.capitalize())} ({e(ERRATUM_KINDS[kind])})</h3><table><tr><th>slip</th><th>id</th>"
-                     "<th>reference</th><th>printed</th><th>corrected</th><th>evidence</th></tr>")
-        for slip, rs in slips.items():
-            for i, r in enumerate(rs):
-                parts.append(f"<tr><td>{'<code>' + e(slip) + '</code>' if i == 0 else '(same slip)'}</td>"
-                             f"<td><code>{e(r['id'])}</code></td><td>{e(r['paper_ref'])}</td><td>{_tex(r['printed'])}</td>"
-                             f"<td>{_tex(r['corrected'])}</td><td>{e(r['detail'][:400])}</td></tr>")
+    kind_now = None
+    for kind, what, slip, r in _errata_rows(results):
+        if kind != kind_now:
+            parts.append(("</table>" if kind_now else "") + f"<h3>{e(kind.capitalize())} ({e(what)})</h3><table><tr>"
+                         "<th>slip</th><th>id</th><th>reference</th><th>printed</th><th>corrected</th><th>evidence</th></tr>")
+            kind_now = kind
+        parts.append(f"<tr><td>{'<code>' + e(slip) + '</code>' if slip else '(same slip)'}</td>"
+                     f"<td><code>{e(r['id'])}</code></td><td>{e(r['paper_ref'])}</td><td>{_tex(r['printed'])}</td>"
+                     f"<td>{_tex(r['corrected'])}</td><td>{e(r['detail'][:400])}</td></tr>")
+    if kind_now:
         parts.append("</table>")
     parts.append("<h2 id='claims'>All claims</h2>")
     for sec, rs in _by_section(results).items():
         parts.append(f"<h3>{e(sec)}</h3><table><tr><th>id</th><th>reference</th><th>statement</th><th>method</th>"
                      "<th>verdict</th><th>s</th></tr>")
         for r in rs:
-            extra = (f"<br><i>assumptions:</i> {e(r['assumptions'])}" if r["assumptions"] else "")
-            extra += (f"<br><i>why {e(r['method'])}:</i> {e(r['why_method'])}" if r.get("why_method") else "")
-            extra += (f"<br><i>twin, refuted:</i> {e(r['twin'])}" if r.get("twin") else "")
-            extra += (f"<br><i>divides by (assumed nonzero):</i> {e(', '.join(r['divides_by']))}"
-                      if r.get("divides_by") else "")
+            extra = "".join(f"<br><i>{e(k)}:</i> {e(v)}" for k, v in _claim_notes(r))
             parts.append(f"<tr><td><code>{e(r['id'])}</code></td><td>{e(r['paper_ref'])}</td>"
                          f"<td>{_tex(r['statement'])}{extra}</td><td>{e(r['method'])}</td>"
                          f"<td class='{e(r['verdict'])}'>{e(r['verdict'])}</td><td>{r['seconds']:.2f}</td></tr>")

@@ -202,7 +202,6 @@ def slide_project_ref(X, f, nodes, kinds, params):
     return f
 
 
-
 def slide_correct_ref(X, v, nodes, kinds, params):
     """numpy reference of slide_correct for nodes with one entry: each node moved to the closest point of its
     surface (plane x - gap n, sphere c + rho (x - c)/|x - c|, line p + ((x - p).d) d) and the normal part of its
@@ -219,6 +218,7 @@ def slide_correct_ref(X, v, nodes, kinds, params):
         else:
             X[i] = prm[:3] + ((X[i] - prm[:3]) @ prm[3:6]) * prm[3:6]
     return X, slide_project_ref(X, v, nodes, kinds, params)
+
 
 class Slides(Group):
     NAME = "slides"

@@ -26,12 +26,11 @@ from ..elements.base import Group
 from ..net import Net
 from ..result import Result
 
-
-
 #: the backtracking line search: each Newton step is tried at 1, 1/2, ... (HALVINGS steps) with the Jacobian
 #: regularised by each of REGULARISATIONS (times its largest diagonal entry) in turn
 HALVINGS = 20
 REGULARISATIONS = (0.0, 1e-10, 1e-8, 1e-6, 1e-4, 1e-2, 1.0)
+
 
 def unsupported(net: Net) -> list[str]:
     """Names of the net's groups that Newton cannot handle (no reference forces or Jacobian of their own)."""
