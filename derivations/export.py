@@ -131,6 +131,12 @@ def closed_forms() -> list[ClosedForm]:
                             "The constant D = (a_11 - a_22)/2 of (9) for the radial solution of (8) (a_12 = 0 there), m^2; "
                             "D = 0 for the catenoid U = V, W = 0.", ["unloaded-radial-D", "unloaded-9"]))
 
+    forms.append(ClosedForm("catenoid_ring_radius", [springs.CAT_A, springs.CAT_H], [springs.catenoid_ring_radius_form()],
+                            "Ring radius R = a cosh(h/(2a)) (m) of the catenoid r = a cosh(z/a) (neck radius a, m) cut by "
+                            "the planes z = +-h/2 (separation h, m).", ["catenoid-film-area-separation"]))
+    forms.append(ClosedForm("catenoid_area", [springs.CAT_A, springs.CAT_H], [springs.catenoid_area_form()],
+                            "Area pi a (h + a sinh(h/a)) (m^2) of that catenoid between its rings: the soap film between "
+                            "two coaxial rings.", ["catenoid-film-area-separation"]))
     # ---- rhombus shear (11), soap film T(z), Appendix D
     forms.append(ClosedForm("rhombus_shear", list(springs.SHEAR_ARGS), [springs.rhombus_shear_form(*springs.SHEAR_ARGS)],
                             "Shear force f cos(lambda) = k D/(2 l) (N) on a node of a boundary parallel to the rhombi (11); "

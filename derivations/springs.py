@@ -426,6 +426,38 @@ def _():
                     proves={"rhombus_shear": [rhombus_shear_form(*SHEAR_ARGS)]})
 
 
+CAT_A, CAT_H = sp.symbols("a h", positive=True)
+
+
+def catenoid_ring_radius_form(a=CAT_A, h=CAT_H):
+    """R = a cosh(h/(2a)): the ring radius of the catenoid r = a cosh(z/a) cut at z = +-h/2 (exported)."""
+    return a * sp.cosh(h / (2 * a))
+
+
+def catenoid_area_form(a=CAT_A, h=CAT_H):
+    """The area pi a (h + a sinh(h/a)) of that catenoid between its rings (exported)."""
+    return sp.pi * a * (h + a * sp.sinh(h / a))
+
+
+@claim("catenoid-film-area-separation", "(8), catenoid; soap film between two rings", SEC_U,
+       r"r = a\cosh(z/a),\ |z| \le h/2:\ R = a\cosh\tfrac{h}{2a},\ A = \pi a\,(h + a\sinh\tfrac{h}{a}),\ "
+       r"\tfrac{d}{dt}\tfrac{h}{R} = \tfrac{2(1 - t\tanh t)}{\cosh t}\ (t = \tfrac{h}{2a})",
+       assumptions="the area integral of 2 pi r sqrt(1 + r'^2) dz evaluated by sympy and reduced with cosh, sinh, tanh "
+                   "written as exponentials; h/R = 2t/cosh t is largest where t tanh t = 1 (t = 1.19967864...), "
+                   "h/R = 1.32548683...: rings further apart hold no catenoid (the film pinches)")
+def _():
+    a, h, z, t = CAT_A, CAT_H, sp.Symbol("z", real=True), sp.Symbol("t", positive=True)
+    r = a * sp.cosh(z / a)
+    area = sp.integrate((2 * sp.pi * r * sp.sqrt(1 + sp.diff(r, z) ** 2)).subs(
+        sp.sqrt(1 + sp.sinh(z / a) ** 2), sp.cosh(z / a)), (z, -h / 2, h / 2))
+    ratio = 2 * t / sp.cosh(t)
+    e = lambda x: sp.expand(sp.sympify(x).rewrite(sp.exp))       # noqa: E731
+    return identity(eq(e(r.subs(z, h / 2)), e(catenoid_ring_radius_form())), eq(e(area), e(catenoid_area_form())),
+                    eq(sp.together(e(sp.diff(ratio, t))), sp.together(e(2 * (1 - t * sp.tanh(t)) / sp.cosh(t)))),
+                    proves={"catenoid_ring_radius": [catenoid_ring_radius_form()],
+                            "catenoid_area": [catenoid_area_form()]})
+
+
 @claim("unloaded-D0-minimal", "(9), (10)", SEC_U,
        r"D=0 \text{ (curvilinear squares } a_{11}=a_{22},\ a_{12}=0) \text{ and (7) } \Rightarrow H = 0:\ "
        r"\mathbf{r}_{,11}+\mathbf{r}_{,22} = 2a_{11}H\mathbf{n}",

@@ -83,3 +83,26 @@ def degenerating_bubble():
     rng = np.random.default_rng(3)
     net = Net(nodes=X * (1.2 + 0.05 * rng.random((len(X), 1))), triangles=F, triangle_stress=1.0).fix(0)
     return net.enclose_volume(target=volume_ref(X, F))
+
+
+def irregular_disk(n_rings: int, a: float = 1.0, jitter: float = 0.4, seed: int = 0):
+    """A disk of radius a (m) meshed irregularly: the equilateral lattice of spacing a/n_rings, each interior node
+    moved at random by up to jitter/2 of a spacing, 6 n_rings nodes evenly on the rim, Delaunay-triangulated
+    counter-clockwise (normals +z).  (nodes (n, 3), triangles (t, 3), rim node indices)."""
+    from scipy.spatial import Delaunay
+    rng = np.random.default_rng(seed)
+    h = a / n_rings
+    k = 2 * n_rings + 3
+    i, j = np.meshgrid(np.arange(-k, k + 1), np.arange(-k, k + 1), indexing="ij")
+    P = np.stack([h * (i + 0.5 * j).ravel(), h * (np.sqrt(3) / 2 * j).ravel()], 1)
+    P = P + jitter * h * (rng.random(P.shape) - 0.5)
+    P = P[np.linalg.norm(P, axis=1) < a - 0.5 * h]
+    m = 6 * n_rings
+    t = 2 * np.pi * np.arange(m) / m
+    rim = np.stack([a * np.cos(t), a * np.sin(t)], 1)
+    pts = np.concatenate([rim, P])
+    tri = Delaunay(pts).simplices
+    c = np.cross(np.c_[pts[tri[:, 1]] - pts[tri[:, 0]], np.zeros(len(tri))],
+                 np.c_[pts[tri[:, 2]] - pts[tri[:, 0]], np.zeros(len(tri))])[:, 2]
+    tri[c < 0] = tri[c < 0][:, [0, 2, 1]]
+    return np.c_[pts, np.zeros(len(pts))], tri.astype(np.int64), np.arange(m)

@@ -81,8 +81,14 @@ def _volume():
     return wg.Net(nodes=X, triangles=F, triangle_stress=1.0).enclose_volume(target=3.0)
 
 
+def _film_tangent():
+    X, F = icosphere(1)
+    X = X * (1 + 0.1 * RNG.random((len(X), 1)))
+    return wg.Net(nodes=X, triangles=F, triangle_stress=1.0).regularise_film(q=0.7)
+
+
 EXAMPLES = {"springs": _springs, "films": _films, "folds": _folds, "cables": _cables, "bars": _bars,
-            "elastic_bars": _elastic_bars, "slides": _slides, "volume": _volume}
+            "elastic_bars": _elastic_bars, "slides": _slides, "volume": _volume, "film_tangent": _film_tangent}
 
 
 def test_every_group_has_an_example():
@@ -94,7 +100,9 @@ def _groups(forces_only=False):
     its multiplier's, and its projection kernels are held to their references in test_kernels_more)."""
     out = []
     for name in GROUPS:
-        if not (forces_only and GROUPS[name].CONSTRAINT):
+        if GROUPS[name].PROJECTION and not forces_only == "json":
+            continue           # no forces or Jacobian of its own: test_kernels_more holds it to its reference
+        if not (forces_only is True and GROUPS[name].CONSTRAINT):
             out.append(pytest.param(name, EXAMPLES[name], id=name))
     out.append(pytest.param("films", lambda: _films(law=True), id="films-laws"))
     return out
@@ -158,7 +166,7 @@ def test_driver_forces_match_numpy_reference(name, make):
     assert np.abs(f.reshape(-1, 3) - ref).max() < 1e-12 * max(np.abs(ref).max(), 1.0)
 
 
-@pytest.mark.parametrize("name, make", _groups())
+@pytest.mark.parametrize("name, make", _groups(forces_only="json"))
 def test_json_round_trip_keeps_every_field(name, make):
     net = make()
     back = wg.Net.from_dict(net.to_dict())

@@ -37,8 +37,9 @@ def test_nearly_undamped_grid_oscillates(c):
 
 
 def test_a_stall_under_kinetic_damping_is_not_called_an_oscillation():
-    """Kinetic damping removes energy at every peak, so a run that does not improve is a stall."""
-    r = wg.relax(degenerating_bubble(), tol=1e-10, stall_window=3000)
+    """Kinetic damping removes energy at every peak, so a run that does not improve is a stall (the bubble's
+    film unregularised, film_tangent='off': regularised, it converges, test_film_tangent)."""
+    r = wg.relax(degenerating_bubble(), tol=1e-10, stall_window=3000, film_tangent="off")
     assert not r.converged and r.reason.startswith("stalled") and r.resets > 0, r.reason
 
 
@@ -55,7 +56,7 @@ FAILURES = {
     "diverged": (compression_net, [], "diverged"),
     "iteration cap": (lambda: grid(30)[0], ["--max-iterations", "5"], "iteration cap 5 reached"),
     "oscillating": (line_net, ["--damping", "viscous", "--viscous", "0", "--stall-window", "2000"], "oscillating"),
-    "stalled": (degenerating_bubble, ["--stall-window", "3000"], "stalled"),
+    "stalled": (degenerating_bubble, ["--stall-window", "3000", "--film-tangent", "off"], "stalled"),
 }
 
 

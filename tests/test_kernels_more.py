@@ -91,3 +91,31 @@ def test_slide_correction_matches_reference_for_general_normals():
     gaps = [kk.BY_CODE[int(t)].gap(Xr[i], params[i]) for i, t in zip(nodes, kinds)]
     assert np.abs(gaps).max() < 1e-12
     assert np.abs(x.reshape(-1, 3) - X).min() > 0         # every node moved (none started on its surface)
+
+
+@pytest.mark.parametrize("case", ["ordinary", "collapsed-node"])
+def test_film_tangent_projection_matches_reference(case):
+    """tangent_project (numba) against tangent_project_ref (numpy): the normal part of the film force plus the
+    tangential part of the regularising springs at the regularised nodes, the other nodes untouched; a node whose
+    triangles have all collapsed has no normal, and the kernel marks it non-finite (a failure the driver sees)."""
+    from weingarten.elements import tangent as kt
+    X, F = icosphere(1)
+    X = X * (1 + 0.1 * RNG.random((len(X), 1)))
+    e = np.unique(np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1), axis=0)
+    q = RNG.uniform(0.5, 2, len(e))
+    mask = RNG.random(len(X)) < 0.6
+    mask[0] = True
+    if case == "collapsed-node":
+        X[F[F[:, 0] == 0][:, 1:]] = X[0]        # every neighbour of node 0 on top of it: no normal there
+    f = RNG.normal(size=X.shape)
+    ref = kt.tangent_project_ref(X, f, mask, F, e, q)
+    g = f.ravel().copy()
+    kt.tangent_project(X.ravel(), g, mask.astype(np.uint8), F.ravel().copy(), e.ravel().copy(), q,
+                       np.zeros(X.size), np.zeros(X.size))
+    g = g.reshape(-1, 3)
+    ok = np.isfinite(ref).all(axis=1)
+    assert np.abs(g[ok] - ref[ok]).max() < 1e-12
+    assert np.array_equal(np.isfinite(g).all(axis=1), ok)
+    assert np.array_equal(g[~mask], f[~mask])
+    if case == "ordinary":           # the projected force: the film's normal part and the springs' tangential part
+        assert ok.all()

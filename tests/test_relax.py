@@ -179,10 +179,12 @@ def test_divergence_stops_with_the_last_finite_state():
 
 
 def test_stall_stops_with_a_reason():
-    """An inflated pure soap-film bubble at prescribed volume whose mesh degenerates (see test_constraints)."""
+    """An inflated pure soap-film bubble at prescribed volume whose mesh degenerates (see test_constraints) when
+    every node keeps its full force balance (film_tangent='off': the regularised film converges,
+    test_film_tangent)."""
     from .nets import degenerating_bubble
     net = degenerating_bubble()
-    r = wg.relax(net, tol=1e-10, stall_window=3000)
+    r = wg.relax(net, tol=1e-10, stall_window=3000, film_tangent="off")
     assert not r.converged and r.reason.startswith("stalled"), r.reason
     assert np.all(np.isfinite(r.nodes)) and 0 <= r.worst_node < net.n_nodes
 

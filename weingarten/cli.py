@@ -4,6 +4,8 @@
     weingarten export [--check]
     weingarten relax --net IN.json --out OUT.json [--tol 1e-12] [--max-iterations N] [--damping kinetic|viscous]
     weingarten relax SCENE [--set name=value ...] --out OUT.{json,obj,vtu} [--picture PIC.png]
+    weingarten relax --mesh IN.obj --fix boundary [--q 1] [--film T] [--weight w] [--pressure p] --out OUT.vtu
+    weingarten relax --problem PROBLEM.toml
     weingarten scenes [-v] [--pictures DIR]
     weingarten report [--quick] [--outdir reports] [--workers N] [--scheduler ADDRESS]
     weingarten bench [springs] [compas] [mutation] [--args ...]
@@ -75,13 +77,61 @@ def _parse_sets(items):
     return out
 
 
+def _need_plots(what: str):
+    """One line naming the extra, instead of a ModuleNotFoundError traceback."""
+    try:
+        import matplotlib  # noqa: F401
+    except ImportError:
+        raise ValueError(f"{what} needs matplotlib: pip install 'weingarten[plots]'") from None
+
+
+def _partial_path(out: Path) -> Path:
+    return out.with_name(f"{out.stem}.NOT-CONVERGED{out.suffix}")
+
+
+def _mesh_problem(args) -> dict:
+    """The problem dict of a --mesh run (the same keys as a --problem file)."""
+    d = {"mesh": args.mesh, "springs": args.springs, "q": args.q, "fix": args.fix or []}
+    for k in ("film", "weight", "pressure", "folds"):
+        if getattr(args, k) is not None:
+            d[k] = getattr(args, k)
+    if args.cable:
+        d["cables"] = args.cable
+    if args.triangulation:
+        d["triangulation"] = args.triangulation
+    if args.orient:
+        d["orient"] = True
+    if args.point_load:
+        d["point_loads"] = [[float(t) for t in p.split(",")] for p in args.point_load]
+    return d
+
+
 def _cmd_relax(args) -> int:
     from . import output
     opts = {"tol": args.tol, "max_iterations": args.max_iterations, "damping": args.damping,
-            "viscous": args.viscous, "stall_window": args.stall_window, "chunk": args.chunk}
+            "viscous": args.viscous, "stall_window": args.stall_window, "chunk": args.chunk,
+            "film_tangent": args.film_tangent}
+    given = [k for k, v in (("SCENE", args.scene), ("--net", args.net), ("--mesh", args.mesh),
+                            ("--problem", args.problem)) if v]
+    if len(given) > 1:
+        raise ValueError(f"give one of SCENE, --net, --mesh or --problem, not {' and '.join(given)}")
+    if not given:
+        raise ValueError("give a SCENE (see `weingarten scenes`), --net IN.json, --mesh IN.obj or --problem P.toml")
+    problem = None
+    if args.problem:
+        from . import problem as pb
+        problem = pb.read(args.problem)
+    elif args.mesh:
+        problem = _mesh_problem(args)
+    out = args.out or (problem or {}).get("out")
+    if not out:
+        raise ValueError("give --out OUT.{json,obj,vtu} (or 'out' in the problem file)")
+    out = output.check_path(out)
+    picture = args.picture or (problem or {}).get("picture")
+    keep_partial = args.keep_partial or bool((problem or {}).get("keep_partial", False))
+    if picture:
+        _need_plots("--picture")
     if args.scene:
-        if args.net:
-            raise ValueError("give either a SCENE or --net, not both")
         from . import scenes
         sc = scenes.get(args.scene)
         sets = _parse_sets(args.set)
@@ -90,40 +140,56 @@ def _cmd_relax(args) -> int:
         print(run.table())
         if run.result is not None and not run.result.converged:
             r = run.result
+            where = "nothing written"
+            if keep_partial:
+                where = f"its best state written to {scenes.write(run, _partial_path(out))}"
             print(f"weingarten relax: did not converge: {r.reason} (iteration {r.iterations}, residual "
-                  f"{r.residual:.3e}, worst node {r.worst_node}); nothing written", file=sys.stderr)
+                  f"{r.residual:.3e}, worst node {r.worst_node}); {where}", file=sys.stderr)
             return 1
-        print(f"wrote {scenes.write(run, args.out)}")
-        if args.picture:
-            print("wrote " + " and ".join(map(str, scenes.picture(run, args.picture))))
+        print(f"wrote {scenes.write(run, out)}")
+        if picture:
+            print("wrote " + " and ".join(map(str, scenes.picture(run, picture))))
         if not run.ok:
-            print(f"weingarten relax: scene {sc.name}: a check failed: "
-                  + ", ".join(c.name for c in run.checks if not c.ok), file=sys.stderr)
+            print(f"weingarten relax: scene {sc.name}: a check failed (the output was written; the table above "
+                  f"gives each check's value, limit and oracle): " + ", ".join(c.name for c in run.checks if not c.ok),
+                  file=sys.stderr)
             return 1
         return 0
-    if not args.net:
-        raise ValueError("give a SCENE (see `weingarten scenes`) or --net IN.json")
-    from .net import load_net
     from .solvers.relax import relax
-    net = load_net(args.net)
+    if problem is not None:
+        from . import problem as pb
+        net, popts = pb.build(problem)
+        opts = {**popts, **{k: v for k, v in opts.items() if v is not None}}
+    else:
+        from .net import load_net
+        net = load_net(args.net)
     r = relax(net, **{k: v for k, v in opts.items() if v is not None})
     print(r.summary())
     if not r.converged:
+        where = "nothing written"
+        if keep_partial:
+            where = f"its best state written to {output.write_result(_partial_path(out), net, r)}"
         print(f"weingarten relax: did not converge: {r.reason} (iteration {r.iterations}, residual "
-              f"{r.residual:.3e}, worst node {r.worst_node}); nothing written", file=sys.stderr)
+              f"{r.residual:.3e}, worst node {r.worst_node}); {where}", file=sys.stderr)
         return 1
-    if Path(args.out).suffix.lower() == ".json":
-        path = output.write(args.out, r.nodes, doc=output.result_dict(r, net))
-    else:
-        path = output.write(args.out, r.nodes, net.springs, net.triangles,
-                            {"residual": np.linalg.norm(r.residuals, axis=1)})
-    print(f"wrote {path}")
+    print(f"wrote {output.write_result(out, net, r)}")
+    if picture:
+        from .plot import picture as draw
+        field = np.linalg.norm(r.residuals, axis=1)
+        paths = draw(picture, r.nodes, np.concatenate([net.springs, net.cables]) if len(net.springs) + len(net.cables)
+                     else None, net.triangles if len(net.triangles) else None,
+                     r.triangle_stress if len(net.triangles) else None, "T (N/m)" if len(net.triangles) else "",
+                     title=f"{Path(args.mesh or args.problem or args.net).name}: relaxed ({r.iterations} iterations, "
+                           f"residual {r.residual:.1e})")
+        print("wrote " + " and ".join(map(str, paths)))
+        del field
     return 0
 
 
 def _cmd_scenes(args) -> int:
     from . import scenes
     if args.pictures:
+        _need_plots("scenes --pictures")
         out = Path(args.pictures)
         out.mkdir(parents=True, exist_ok=True)
         bad = []
@@ -148,6 +214,7 @@ def _cmd_scenes(args) -> int:
 
 
 def _cmd_report(args) -> int:
+    _need_plots("report")
     from . import report
     executor = None
     if args.scheduler:
@@ -210,8 +277,26 @@ def build_parser() -> argparse.ArgumentParser:
     r = sub.add_parser("relax", help="relax a scene or a net given as JSON and write the relaxed result")
     r.add_argument("scene", nargs="?", help="a scene name (see `weingarten scenes`)")
     r.add_argument("--net", help="input net (JSON, format weingarten-net)")
+    r.add_argument("--mesh", help="input mesh: OBJ (quads, n-gons), COMPAS mesh JSON, or a meshio format")
+    r.add_argument("--problem", help="a problem file (TOML or JSON: the mesh and its rules; weingarten.problem)")
     r.add_argument("--set", action="append", metavar="NAME=VALUE", help="scene parameter (repeatable)")
-    r.add_argument("--out", required=True, help="output file: .json, .obj or .vtu")
+    r.add_argument("--out", help="output file: .json, .obj or .vtu (checked before the relaxation)")
+    r.add_argument("--keep-partial", action="store_true", help="when the run does not converge, write its best "
+                   "state to OUT.NOT-CONVERGED.suffix (its 'converged' field false)")
+    mg = r.add_argument_group("--mesh rules")
+    mg.add_argument("--springs", default="edges", choices=("edges", "quad-edges", "diagonals", "none"))
+    mg.add_argument("--q", default=1.0, type=float, help="tension coefficient of the springs (N/m)")
+    mg.add_argument("--film", type=float, help="film triangles of isotropic stress T on the faces (N/m)")
+    mg.add_argument("--weight", type=float, help="own weight per unit area (N/m^2), following the geometry")
+    mg.add_argument("--pressure", type=float, help="pressure along each face's normal (N/m^2)")
+    mg.add_argument("--folds", type=float, help="Appendix D folds of tension S (N) on the interior edges")
+    mg.add_argument("--fix", action="append", metavar="RULE[@xyz]", help="hold nodes: boundary, loop:K, "
+                    "box:x0,y0,z0,x1,y1,z1, plane:nx,ny,nz,px,py,pz, nearest:x,y,z, nodes:i,j (repeatable)")
+    mg.add_argument("--cable", action="append", metavar="loop:K=T", help="a boundary loop as an edge cable (N)")
+    mg.add_argument("--point-load", action="append", metavar="x,y,z,fx,fy,fz", help="a force (N) at the node "
+                    "nearest to (x, y, z)")
+    mg.add_argument("--triangulation", choices=("fan", "centroid"), help="how faces become film triangles")
+    mg.add_argument("--orient", action="store_true", help="orient the faces consistently first")
     r.add_argument("--picture", help="also draw the scene: PIC.png / PIC.svg (both without a suffix)")
     r.add_argument("--tol", type=float, default=None, help="residual / largest member force (default 1e-10, "
                    "or the scene's own)")
@@ -223,6 +308,9 @@ def build_parser() -> argparse.ArgumentParser:
                    "before the run stops as stalled or oscillating (default max(5000, 50 sqrt(nodes)))")
     r.add_argument("--chunk", type=int, default=None, help="iterations per call of the compiled driver (default "
                    "256; the outcome does not depend on it)")
+    r.add_argument("--film-tangent", choices=("auto", "off"), default=None, help="auto (default): interior nodes of "
+                   "a film in tension and nothing else move along their normals only, kept apart by tangential "
+                   "springs (the film's surface unchanged); off: every node keeps its full force balance")
     r.set_defaults(func=_cmd_relax)
     sc = sub.add_parser("scenes", help="list the paper's scenes and the figure each reproduces")
     sc.add_argument("-v", "--verbose", action="store_true", help="also list each scene's parameters")

@@ -324,3 +324,37 @@ def trace_lines(X, tris, field, seeds, max_steps: int = 10000, strength=None, mi
         bwd = walk(t0, c, -1.0)
         lines.append(np.array(bwd[::-1] + fwd[1:]))
     return lines
+
+
+def film_area(X, tris) -> float:
+    """Area (m^2) of the polyhedral surface of the triangles: a measure of a film that does not depend on where
+    its nodes sit on it."""
+    X = np.asarray(X, float)
+    t = np.asarray(tris, np.int64)
+    return float(0.5 * np.linalg.norm(np.cross(X[t[:, 1]] - X[t[:, 0]], X[t[:, 2]] - X[t[:, 0]]), axis=1).sum())
+
+
+def section_radius(X, tris, z: float = 0.0) -> float:
+    """Radius (m) of the circle with the area of the polygon in which the plane z = const cuts the polyhedral
+    surface (its area about the z axis, sum of the cut segments' triangles with the origin): the neck radius of a
+    film of revolution about the z axis, independent of where its nodes sit.  NaN where the plane misses it."""
+    X = np.asarray(X, float)
+    t = np.asarray(tris, np.int64)
+    d = X[:, 2] - z
+    pts = []
+    for u, v in ((0, 1), (1, 2), (2, 0)):
+        a, b = t[:, u], t[:, v]
+        cross = (d[a] < 0) != (d[b] < 0)
+        s = np.where(cross, d[a] / np.where(cross, d[a] - d[b], 1.0), 0.0)
+        pts.append((cross, X[a] + s[:, None] * (X[b] - X[a])))
+    hit = np.stack([c for c, _ in pts], 1)
+    two = hit.sum(axis=1) == 2
+    if not two.any():
+        return float("nan")
+    P = np.stack([p for _, p in pts], 1)[two]            # (k, 3 edges, 3)
+    H = hit[two]
+    first = np.argmax(H, axis=1)
+    second = 2 - np.argmax(H[:, ::-1], axis=1)
+    p, q = P[np.arange(len(P)), first], P[np.arange(len(P)), second]
+    area = 0.5 * np.abs(p[:, 0] * q[:, 1] - p[:, 1] * q[:, 0]).sum()
+    return float(np.sqrt(area / np.pi))

@@ -46,11 +46,13 @@ from pathlib import Path
 import numpy as np
 
 from .elements import FEATURES, FIELD_OWNER, GROUPS
-from .elements.base import as_float_array
+from .elements.base import as_float_array, check_keys
 from .elements.laws import PressureLaw, StressLaw  # noqa: F401  (public names: weingarten.StressLaw, ...)
 
 FORMAT = "weingarten-net"
 VERSION = 1
+#: every key a net's JSON object may hold (the groups' JSON_KEYS and the net's own); any other is an error
+JSON_KEYS = ("format", "version", "nodes", "fixed", "loads") + tuple(k for g in GROUPS.values() for k in g.JSON_KEYS)
 
 # shape aliases (documentation): Nodes (n, 3) float64; Springs (m, 2) int64; Triangles (t, 3) int64
 _EMPTY: dict = {}       # one empty instance per group class: the value of a field of an absent group
@@ -181,6 +183,53 @@ class Net:
             raise ValueError(f"slide_on_line: point and direction are 3-vectors, got {point!r}, {direction!r}")
         return self._slide(nodes, "line", [*p, *d])
 
+    @classmethod
+    def from_mesh(cls, vertices, faces, springs: str = "edges", q=1.0, film=None, weight=None, pressure=None,
+                  folds=None, triangulation: str = "fan", lines=None, orient: bool = False) -> "Net":
+        """A net from a polygon mesh (vertices (n, 3) m; faces: sequences of 3 or more vertex indices), nothing held
+        yet (:mod:`weingarten.meshes` for the selections and loads).
+
+        springs        'edges' (every side of a face, once), 'quad-edges', 'diagonals' (of the quads) or 'none'
+        q              tension coefficient (N/m): a number, one per spring (in ``meshes.spring_edges`` order) or
+                       ("length", q0): q0 L / mean L
+        film           isotropic stress T (N/m) of film triangles on the faces, one number or one per face
+        weight         own weight w (N/m^2) per unit area, downwards, following the geometry (film triangles with
+                       T = 0 where ``film`` is not given: own weight on a springs-only net)
+        pressure       p (N/m^2) along each face's normal (its vertex order)
+        folds          S (N) of Appendix D folds on every interior edge of the triangles
+        triangulation  'fan' (quads along the shorter diagonal, n-gons fanned from their first vertex) or
+                       'centroid' (faces of 4 or more vertices split about a new node at their centroid)
+        lines          extra spring edges (m, 2) (OBJ ``l`` records)
+        orient         orient the faces consistently first (each connected part following its first face)"""
+        from .meshes import as_faces, net_from_mesh
+        from .meshes import orient as _orient
+        faces = as_faces(faces)
+        if orient and faces:
+            from .meshes import triangulate
+            X2, tri, owner = triangulate(vertices, faces, "fan")
+            ok = _orient(tri)
+            flip = {int(o) for o, a, b in zip(owner, tri, ok) if not np.array_equal(a, b)}
+            faces = [f[::-1].copy() if k in flip else f for k, f in enumerate(faces)]
+        return net_from_mesh(vertices, faces, springs, q, film, weight, pressure, folds, triangulation, lines)
+
+    def regularise_film(self, nodes=None, q: float = 0.0) -> "Net":
+        """Move these film nodes along their normals only, with zero-length springs of tension coefficient q (N/m;
+        0: the films' mean stress) acting in their tangent planes to keep the triangles sound
+        (:mod:`weingarten.elements.tangent`).  Default nodes: those ``relax(film_tangent="auto")`` picks (touched by
+        film triangles and nothing else, free, not sliding)."""
+        from .elements.tangent import FilmTangent, film_only_nodes
+        idx = film_only_nodes(self) if nodes is None else np.atleast_1d(np.asarray(nodes, dtype=np.int64))
+        self._check_nodes("regularise_film", idx)
+        self.groups["film_tangent"] = FilmTangent(self.n_nodes, tangent_nodes=np.unique(idx), tangent_q=float(q))
+        self._sort()
+        self.groups["film_tangent"].finalise(self)
+        return self
+
+    def copy(self) -> "Net":
+        """A deep copy (nodes, supports, loads and every group)."""
+        import copy
+        return copy.deepcopy(self)
+
     def enclose_volume(self, triangles=None, target=None) -> "Net":
         """Prescribe the volume enclosed by ``triangles`` (default: all, consistently oriented); the
         pressure becomes its Lagrange multiplier. ``target`` defaults to the current volume (m^3)."""
@@ -295,8 +344,13 @@ class Net:
             raise ValueError(f"a net is a JSON object, got {type(d).__name__}")
         if d.get("format", FORMAT) != FORMAT:
             raise ValueError(f"format: expected {FORMAT!r}, got {d.get('format')!r}")
-        if int(d.get("version", VERSION)) > VERSION:
-            raise ValueError(f"version {d.get('version')} is newer than this library reads ({VERSION})")
+        version = d.get("version", VERSION)
+        if not isinstance(version, int) or isinstance(version, bool) or version < 1:
+            raise ValueError(f"version: expected a positive integer, got {version!r}")
+        if version > VERSION:
+            raise ValueError(f"this net is format version {version}, newer than this library reads ({VERSION}): "
+                             f"upgrade weingarten")
+        check_keys(d, JSON_KEYS)
         if "nodes" not in d:
             raise ValueError("missing key 'nodes'")
         nodes = as_float_array("nodes", d["nodes"], (3,))

@@ -14,6 +14,7 @@ node and the family (0: a theta1 line, 1: a theta2 line) of each edge.
     disk_film         a triangulated disk (soap films)
     equilateral_disk  the equilateral lattice clipped to a disk
     icosphere         a geodesic sphere (closed films, Appendix D)
+    tube              a triangulated cylinder between two rings (the catenoid film), optionally jittered
 """
 from __future__ import annotations
 
@@ -330,3 +331,29 @@ def icosphere(subdivisions: int = 1, R: float = 1.0) -> Mesh:
     F[flip] = F[flip][:, [0, 2, 1]]
     e = np.unique(np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1), axis=0)
     return Mesh(nodes=X, edges=e, triangles=F)
+
+
+def tube(n_around: int, n_along: int, R: float = 1.0, h: float = 1.0, jitter: float = 0.0, seed: int = 0) -> Mesh:
+    """A cylinder of radius R (m) between the rings z = -h/2 and z = h/2: n_along + 1 rings of n_around nodes,
+    each quad split along the same diagonal; triangles oriented outward.  ``jitter`` in [0, 1) moves each node
+    by up to jitter/2 of a spacing around and along at random (the rings' nodes only around): an irregular mesh.
+    The boundary is both rings."""
+    if n_around < 3 or n_along < 1 or not (0 <= jitter < 1) or not (R > 0 and h > 0):
+        raise ValueError(f"tube needs n_around >= 3, n_along >= 1, 0 <= jitter < 1, R > 0, h > 0; got {n_around}, "
+                         f"{n_along}, {jitter}, {R}, {h}")
+    rng = np.random.default_rng(seed)
+    th = 2 * np.pi * np.arange(n_around) / n_around
+    z = np.linspace(-h / 2, h / 2, n_along + 1)
+    T, Z = np.meshgrid(th, z, indexing="ij")
+    if jitter:
+        T = T + jitter * (2 * np.pi / n_around) * (rng.random(T.shape) - 0.5)
+        dz = jitter * (h / n_along) * (rng.random(Z.shape) - 0.5)
+        dz[:, [0, -1]] = 0.0
+        Z = Z + dz
+    X = np.stack([R * np.cos(T).ravel(), R * np.sin(T).ravel(), Z.ravel()], 1)
+    idx = np.arange(n_around * (n_along + 1)).reshape(n_around, n_along + 1)
+    a, b = idx[:, :-1], np.roll(idx, -1, axis=0)[:, :-1]
+    c, d = np.roll(idx, -1, axis=0)[:, 1:], idx[:, 1:]
+    tri = np.concatenate([np.stack([a.ravel(), b.ravel(), c.ravel()], 1), np.stack([a.ravel(), c.ravel(), d.ravel()], 1)])
+    e = np.unique(np.sort(np.concatenate([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]]), axis=1), axis=0)
+    return Mesh(nodes=X, edges=e, triangles=tri.astype(np.int64), boundary=np.concatenate([idx[:, 0], idx[:, -1]]))

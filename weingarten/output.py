@@ -30,12 +30,34 @@ def result_dict(result, net) -> dict:
             "net": net.to_dict()}
 
 
+def check_path(path) -> Path:
+    """Refuse an output path before any work is done: an unknown suffix, a directory that does not exist (or is not
+    a directory), or .vtu without meshio."""
+    path = Path(path)
+    suffix = path.suffix.lower()
+    if suffix not in FORMATS:
+        raise ValueError(f"{path}: unknown output format {suffix or '(no suffix)'!r}; use one of {', '.join(FORMATS)}")
+    parent = path.parent if str(path.parent) else Path(".")
+    if not parent.is_dir():
+        raise ValueError(f"{path}: the directory {parent} does not exist")
+    if path.is_dir():
+        raise ValueError(f"{path} is a directory")
+    if suffix == ".vtu":
+        try:
+            import meshio  # noqa: F401
+        except ImportError:
+            raise ValueError("writing .vtu needs meshio: pip install 'weingarten[plots]'") from None
+    return path
+
+
 def _atomic(path: Path, write):
     path = Path(path)
     tmp = path.with_name(f".{path.stem}.tmp{os.getpid()}{path.suffix}")
     try:
         write(tmp)
         tmp.replace(path)
+    except OSError as exc:          # the message names the destination, never the temporary file
+        raise OSError(f"could not write {path}: {exc.strerror or exc}") from None
     finally:
         if tmp.exists():
             tmp.unlink()
@@ -98,4 +120,70 @@ def write(path, nodes, springs=None, triangles=None, node_data=None, cell_data=N
         cdata[name] = blocks
     mesh = meshio.Mesh(X, cells or [("vertex", np.arange(len(X))[:, None])],
                        point_data={k: _clean(v) for k, v in node_data.items()}, cell_data=cdata)
+    return _atomic(path, lambda t: meshio.write(t, mesh, file_format="vtu"))
+
+
+def net_fields(net, result) -> tuple:
+    """(line blocks, triangles, node data, line cell data, triangle cell data) of a relaxed net for a .vtu:
+    per node the residual, reaction and load (N, vectors), the fixed flags (0/1 per coordinate) and |residual|;
+    per line element (springs, cables, bars, elastic bars, in that order, one block each) its kind, force (N),
+    length (m) and q = force/length (N/m); per triangle its isotropic stress T (N/m) and area (m^2)."""
+    X = result.nodes
+    node = {"residual": result.residuals, "residual_norm": np.linalg.norm(result.residuals, axis=1),
+            "reaction": result.reactions, "load": net.loads, "fixed": net.fixed.astype(np.int8)}
+    blocks, ldata = [], {"kind": [], "force": [], "length": [], "q": []}
+    kinds = (("springs", "springs", lambda: result.spring_forces),
+             ("cables", "cables", lambda: net.cable_tension),
+             ("bars", "bars", lambda: result.bar_forces),
+             ("elastic_bars", "elastic_bars", lambda: result.elastic_bar_forces))
+    for code, (group, field, force) in enumerate(kinds):
+        g = net.group(group)
+        if g is None or not len(g):
+            continue
+        e = np.asarray(getattr(net, field), np.int64)
+        L = np.linalg.norm(X[e[:, 1]] - X[e[:, 0]], axis=1)
+        F = force()
+        F = np.full(len(e), np.nan) if F is None or len(F) != len(e) else np.asarray(F, float)
+        blocks.append(e)
+        ldata["kind"].append(np.full(len(e), code, float))
+        ldata["force"].append(F)
+        ldata["length"].append(L)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ldata["q"].append(F / L)
+    tri = net.triangles
+    tdata = {}
+    if len(tri):
+        T = result.triangle_stress
+        tdata = {"T": np.asarray(T, float) if len(T) == len(tri) else np.full(len(tri), np.nan),
+                 "area": 0.5 * np.linalg.norm(np.cross(X[tri[:, 1]] - X[tri[:, 0]], X[tri[:, 2]] - X[tri[:, 0]]), axis=1)}
+    return blocks, tri, node, ldata, tdata
+
+
+def write_result(path, net, result, extra_node=None) -> Path:
+    """Write a relaxed net: .json (the weingarten-result object), .obj (geometry) or .vtu (net_fields: every
+    per-node and per-element field: each line field is defined on every line cell, each triangle field on every
+    triangle; a VTU field covers every cell, so a line field reads NaN on the triangles and the other way round)."""
+    path = check_path(path)
+    suffix = path.suffix.lower()
+    if suffix == ".json":
+        return write(path, result.nodes, doc=result_dict(result, net))
+    if suffix == ".obj":
+        lines = [b for b in net_fields(net, result)[0]]
+        return write(path, result.nodes, np.concatenate(lines) if lines else None, net.triangles)
+    import meshio
+    blocks, tri, node, ldata, tdata = net_fields(net, result)
+    node.update(extra_node or {})
+    cells = [("line", b) for b in blocks] + ([("triangle", tri)] if len(tri) else [])
+    cdata = {}
+    for name, parts in ldata.items():
+        if parts:
+            cdata[name] = [_clean(p) for p in parts] + ([np.full(len(tri), np.nan)] if len(tri) else [])
+    for name, v in tdata.items():
+        cdata[name] = [np.full(len(b), np.nan) for b in blocks] + [_clean(v)]
+    if not cells:
+        cells = [("vertex", np.arange(len(result.nodes))[:, None])]
+        cdata = {}
+    # meshio's VTU writer drops field data: the run's state is a constant point field (1 converged, 0 not)
+    node["converged"] = np.full(len(result.nodes), int(result.converged), np.int8)
+    mesh = meshio.Mesh(result.nodes, cells, point_data={k: _clean(v) for k, v in node.items()}, cell_data=cdata)
     return _atomic(path, lambda t: meshio.write(t, mesh, file_format="vtu"))

@@ -166,6 +166,8 @@ class Bars(Group):
             raise ValueError(f"the bars cannot all be met: the fixed nodes {a} and {c} are {dist:.6g} m apart but the "
                              f"shortest chain of bars between them is {path:.6g} m long")
 
+    JSON_KEYS = ('bars', 'bar_stiffness')
+
     def to_json(self):
         return {"bars": [[int(i), int(j), float(L)] for (i, j), L in zip(self.bars, self.bar_length)],
                 "bar_stiffness": self.bar_stiffness.tolist()}

@@ -85,6 +85,18 @@ def json_rows(d: dict, key: str, form: str):
         raise ValueError(f"{key}: expected [{form}, ...]") from exc
 
 
+def check_keys(d: dict, known, where: str = ""):
+    """ValueError for the first key of d not in known: "unknown key 'load' (did you mean 'loads'?)" (a format
+    that silently dropped a misspelt key would relax a net without its loads and call it converged)."""
+    import difflib
+    known = list(known)
+    for k in d:
+        if k not in known:
+            near = difflib.get_close_matches(str(k), known, n=1, cutoff=0.6)
+            hint = f" (did you mean {near[0]!r}?)" if near else f" (known: {', '.join(sorted(known))})"
+            raise ValueError(f"{where}unknown key {k!r}{hint}")
+
+
 def first_bad(mask) -> int:
     """Index of the first True of a boolean mask over elements (rows of a 2-D mask count as one)."""
     m = np.asarray(mask)
@@ -182,6 +194,8 @@ class Group:
     RESULT: ClassVar[dict] = {}              # Result fields it adds -> their value when the group is absent
     CONSTRAINT: ClassVar[bool] = False       # True: holds equations c(x) = 0 with multipliers (Newton's KKT rows)
     REACTION: ClassVar[bool] = False         # True: its multipliers are support reactions (slides, volume), not members
+    PROJECTION: ClassVar[bool] = False       # True: it only transforms the other groups' forces (film_tangent): no
+                                             # forces or Jacobian of its own; held to its numpy reference instead
 
     # -------------------------------------------------------------- construction
     def __init__(self, n_nodes: int, **kw):
@@ -266,6 +280,8 @@ class Group:
         return []
 
     # -------------------------------------------------------------- JSON
+    JSON_KEYS: ClassVar[tuple] = ()          # the keys of a net's JSON object this group reads (and writes)
+
     def to_json(self) -> dict:
         raise NotImplementedError
 
@@ -353,6 +369,11 @@ class Group:
     def diagnose(self, X, X_start, packed) -> str | None:
         """What broke at the last finite state X of a diverged run (started at X_start; packed: the driver's
         arrays), or None."""
+        return None
+
+    def watch(self, X, X_start, packed, policy) -> str | None:
+        """Called after every chunk of a relaxation (and before its convergence is accepted) with the positions X
+        (n, 3): a reason to stop it as diverged (e.g. a regularised film pinching), or None."""
         return None
 
     def compression_note(self) -> str | None:

@@ -68,6 +68,8 @@ class Cables(Group):
             e = int(np.argmax(~np.isfinite(self.cable_tension)))
             raise ValueError(f"cable {e} has a non-finite tension")
 
+    JSON_KEYS = ('cables',)
+
     def to_json(self):
         return {"cables": [[int(i), int(j), float(t)] for (i, j), t in zip(self.cables, self.cable_tension)]}
 

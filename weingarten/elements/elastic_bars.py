@@ -98,6 +98,8 @@ class ElasticBars(Group):
             e = int(np.argmax(L == 0))
             raise ValueError(f"elastic bar {e} has zero length: nodes {int(b[e, 0])} and {int(b[e, 1])} coincide")
 
+    JSON_KEYS = ('elastic_bars',)
+
     def to_json(self):
         return {"elastic_bars": [[int(i), int(j), float(L), float(k)] for (i, j), L, k in
                                  zip(self.elastic_bars, self.elastic_length, self.elastic_EA)]}

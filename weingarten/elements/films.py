@@ -209,6 +209,14 @@ class Films(Group):
             if not np.all(np.isfinite(v)):
                 e = int(np.argmax(~np.isfinite(v)))
                 raise ValueError(f"triangle {e} has a non-finite {name.split('_')[1]} ({v[e]})")
+        if "pressure" in self.features() or "hydrostatic-pressure" in self.features():
+            from ..meshes import inconsistent_pair
+            pair = inconsistent_pair(tr)
+            if pair is not None:
+                a, b = pair
+                raise ValueError(f"triangles {a} (nodes {tr[a].tolist()}) and {b} (nodes {tr[b].tolist()}) are oriented "
+                                 f"inconsistently: a pressure pushes along (x_j - x_i) x (x_k - x_i), so they push to "
+                                 f"opposite sides; reorder them (weingarten.meshes.orient, or Net.from_mesh(orient=True))")
         x = net.nodes
         bad, area, lmax = degenerate_triangles(x[tr[:, 0]], x[tr[:, 1]], x[tr[:, 2]])
         if bad.any():
@@ -221,6 +229,8 @@ class Films(Group):
         return np.concatenate([t[:, [0, 1]], t[:, [1, 2]], t[:, [2, 0]]])
 
     # -------------------------------------------------------------- JSON
+    JSON_KEYS = ('triangles', 'triangle_stress', 'triangle_weight', 'triangle_pressure', 'stress_law', 'pressure_law')
+
     def to_json(self):
         d = {"triangles": self.triangles.tolist()}
         for name in self.VALUES:

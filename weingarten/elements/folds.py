@@ -156,6 +156,8 @@ class Folds(Group):
         fo = self.folds
         return np.concatenate([fo[:, [0, 1]], fo[:, [0, 2]], fo[:, [0, 3]]])
 
+    JSON_KEYS = ('folds', 'fold_S')
+
     def to_json(self):
         S = self.fold_S
         return {"folds": self.folds.tolist(), "fold_S": float(S[0]) if np.all(S == S[0]) else S.tolist()}

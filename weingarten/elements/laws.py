@@ -54,6 +54,9 @@ class _Law:
         if isinstance(value, cls):
             return value
         if isinstance(value, dict):
+            from dataclasses import fields
+            from .base import check_keys
+            check_keys(value, [f.name for f in fields(cls)], f"{cls.NAME}: ")
             return cls(**value)
         raise ValueError(f"{cls.NAME}: expected a {cls.__name__} or a dict, got {value!r:.60}")
 

@@ -17,7 +17,7 @@ import numpy as np
 import scipy.sparse as sps
 
 from .._numba import jit
-from .base import Group, Snippets, as_float_array, first_bad
+from .base import Group, Snippets, as_float_array, check_keys, first_bad
 
 PLANE, SPHERE, LINE = 0, 1, 2
 WIDTH = 6       # parameters per entry
@@ -325,6 +325,8 @@ class Slides(Group):
                 out += [(int(i), nrm) for i, prm in zip(nodes, P) for nrm in kind.normals(net.nodes[i], prm)]
         return out
 
+    JSON_KEYS = ('slide',)
+
     def to_json(self):
         out = []
         for i, code, prm in zip(self.slide_nodes, self.slide_kind, self.slide_params):
@@ -344,6 +346,7 @@ class Slides(Group):
                 raise ValueError(f"slide {k}: expected {{'node': i, 'plane': [nx, ny, nz, d]}}, "
                                  f"{{'node': i, 'sphere': [cx, cy, cz, r]}} or {{'node': i, 'line': [px, py, pz, dx, dy, dz]}}")
             name = kinds[0]
+            check_keys(item, ("node", name), f"slide {k}: ")
             prm = as_float_array(f"slide {k} {name}", [item[name]], (len(KINDS[name].params),))[0]
             g.add(int(item["node"]), name, normalise(name, prm))
         return g

@@ -125,6 +125,8 @@ class Springs(Group):
             e = int(np.argmax(L2 == 0))
             raise ValueError(f"spring {e} has zero length: nodes {int(s[e, 0])} and {int(s[e, 1])} coincide")
 
+    JSON_KEYS = ('springs',)
+
     def to_json(self):
         return {"springs": [[int(i), int(j), float(qq)] for (i, j), qq in zip(self.springs, self.q)]}
 

@@ -12,7 +12,7 @@ import numpy as np
 import scipy.sparse as sps
 
 from .._numba import jit
-from .base import Group, Snippets, as_index_array
+from .base import Group, Snippets, as_index_array, check_keys
 
 
 @jit
@@ -157,6 +157,8 @@ class Volume(Group):
             raise ValueError(f"enclose_volume: the target volume must be finite and non-zero, got {V}")
         return cls(n_nodes, volume_triangles=tri, volume_target=V)
 
+    JSON_KEYS = ('volume',)
+
     def to_json(self):
         target = None if self.volume_target is None else float(self.volume_target)
         return {"volume": {"triangles": self.volume_triangles.tolist(), "target": target}}
@@ -168,6 +170,7 @@ class Volume(Group):
         vol = d["volume"]
         if not isinstance(vol, dict):
             raise ValueError("volume: expected {'triangles': [[i, j, k], ...] or 'all', 'target': V0}")
+        check_keys(vol, ("triangles", "target"), "volume: ")
         tri = vol.get("triangles", "all")
         if isinstance(tri, str):
             if tri != "all":

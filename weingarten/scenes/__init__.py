@@ -32,7 +32,10 @@ class Param:
 
     def parse(self, text):
         if isinstance(self.default, bool):
-            return str(text).lower() in ("1", "true", "yes")
+            t = str(text).lower()
+            if t not in ("1", "true", "yes", "0", "false", "no"):
+                raise ValueError(text)
+            return t in ("1", "true", "yes")
         if isinstance(self.default, int):
             return int(text)
         if isinstance(self.default, float):
@@ -109,8 +112,19 @@ class Scene:
         p = {k: v.default for k, v in self.params.items()}
         for k, v in (overrides or {}).items():
             if k not in self.params:
-                raise ValueError(f"scene {self.name!r} has no parameter {k!r}; it has: {', '.join(self.params)}")
-            p[k] = self.params[k].parse(v) if isinstance(v, str) else type(self.params[k].default)(v)
+                import difflib
+                near = difflib.get_close_matches(k, list(self.params), n=1)
+                raise ValueError(f"scene {self.name!r} has no parameter {k!r}"
+                                 + (f" (did you mean {near[0]!r}?)" if near else "")
+                                 + f"; it has: {', '.join(self.params)}")
+            prm = self.params[k]
+            kind = type(prm.default).__name__
+            try:
+                p[k] = prm.parse(v) if isinstance(v, str) else type(prm.default)(v)
+            except (TypeError, ValueError):
+                raise ValueError(f"scene {self.name!r}: parameter {k} = {v!r} is not {'an' if kind == 'int' else 'a'} "
+                                 f"{ {'int': 'integer', 'float': 'number', 'bool': 'true/false', 'str': 'text'}[kind]} "
+                                 f"({prm.doc})") from None
         return p
 
 

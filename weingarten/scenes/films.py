@@ -195,3 +195,62 @@ register(Scene("weingarten-patch", "Appendix D: 2TH + 2SK + p = 0 on an open pat
                 "p": Param(0.8, "pressure (N/m^2)")},
                _build_patch, _check_patch, {"tol": 1e-11}, oracle="2TH + 2SK + p = 0",
                refinement=Refinement("rings", (4, 8), (4, 8, 16), "max | |x - c| - R | / a")))
+
+
+def catenoid_neck(R, h):
+    """Neck radius a (m) of the stable catenoid R = a cosh(h/(2a)) between rings of radius R at separation h (the
+    larger root, brentq to 1e-15 between the fold a* and R), or None beyond the fold h/R > 1.3255 (no catenoid)."""
+    from scipy.optimize import brentq, minimize_scalar
+    from .._generated.closed_forms import catenoid_ring_radius
+    f = lambda a: catenoid_ring_radius(a, h) - R          # noqa: E731
+    fold = minimize_scalar(f, bounds=(1e-3 * h, R), method="bounded", options={"xatol": 1e-14}).x
+    if f(fold) > 0:
+        return None
+    return brentq(f, fold, R, xtol=1e-15 * R)
+
+
+def _build_catenoid_film(p):
+    from ..nets import tube
+    R, h = p["R"], p["h_over_R"] * p["R"]
+    n_along = p["n_along"] or max(1, int(round(p["n_around"] * h / (2 * np.pi * R) * p["aspect"])))
+    m = tube(p["n_around"], n_along, R, h, p["jitter"], p["seed"])
+    net = Net(nodes=m.nodes.copy(), triangles=m.triangles, triangle_stress=p["T"]).fix(m.boundary)
+    return Setup(net, m, {"a": catenoid_neck(R, h), "h": 2 * np.pi * R / p["n_around"], "sep": h})
+
+
+def _check_catenoid_film(setup, result, p):
+    from .._generated.closed_forms import catenoid_area
+    from ..measure import film_area, section_radius
+    m, d = setup.mesh, setup.data
+    X = result.nodes
+    if d["a"] is None:
+        raise ValueError(f"catenoid-film: no catenoid spans rings at h/R = {p['h_over_R']} (> 1.3255); the film "
+                         f"pinches (relax reports it)")
+    A, A0 = film_area(X, m.triangles), catenoid_area(d["a"], d["sep"])
+    neck = section_radius(X, m.triangles, 0.0)
+    h = d["h"] / p["R"]
+    checks = [
+        Check("|A - A_catenoid| / A", abs(A - A0) / A0, 0.05 * h * h,
+              "area pi a (h + a sinh(h/a)) of the catenoid R = a cosh(h/2a), larger root (catenoid_area); O(h^2)"),
+        Check("|neck - a| / a", abs(neck - d["a"]) / d["a"], 0.3 * h * h,
+              "neck radius a of that catenoid: the polyhedral surface cut by z = 0 (equal-area radius); O(h^2)"),
+        Check("regularised film nodes", float(result.film_tangent_nodes), float(len(m.interior())), kind="min",
+              oracle="every interior node moves along its normal only (film_tangent='auto')"),
+    ]
+    rad = np.linalg.norm(X[:, :2], axis=1)
+    return checks, {"node": {"radius": rad}}
+
+
+register(Scene("catenoid-film", "the catenoid of (8) as a soap film between two rings (T constant, 2TH = 0)",
+               "a pure soap film (triangles, T) between two coaxial rings relaxes to the catenoid; beyond h/R = 1.3255 "
+               "it pinches",
+               {"n_around": Param(24, "nodes around each ring"), "h_over_R": Param(1.0, "ring separation / ring radius"),
+                "R": Param(1.0, "ring radius (m)"), "T": Param(1.0, "isotropic stress (N/m)"),
+                "aspect": Param(1.0, "spacing around / spacing along (when n_along = 0)"),
+                "n_along": Param(0, "segments along the axis (0: from aspect)"),
+                "jitter": Param(0.0, "random node offsets, fraction of a spacing (an irregular mesh)"),
+                "seed": Param(0, "seed of the jitter")},
+               _build_catenoid_film, _check_catenoid_film, {"tol": 1e-11},
+               oracle="R = a cosh(h/2a), A = pi a (h + a sinh(h/a))",
+               refinement=Refinement("n_around", (12, 24, 48), (12, 24, 48, 96), "|A - A_catenoid| / A",
+                                     level=lambda n: {"n_around": n, "n_along": n // 6})))

@@ -19,6 +19,7 @@ import time
 
 import numpy as np
 
+from ..elements.base import Group
 from ..net import Net
 from ..result import Result
 from .driver import driver, pack
@@ -92,7 +93,8 @@ def _size(x) -> float:
 def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping: str = "kinetic",
           viscous: float = 0.05, safety: float = 1.1, chunk: int = 256, callback=None,
           stall_window: int | None = None, progress: bool | None = None, history_every: int = 1,
-          progress_after: float = 2.0, x0=None, policy: StopPolicy | None = None) -> Result:
+          progress_after: float = 2.0, x0=None, policy: StopPolicy | None = None,
+          film_tangent: str = "auto") -> Result:
     """Relax ``net`` to equilibrium by dynamic relaxation.
 
     tol            stop when max residual <= tol x largest member force (1e-10 default; 1e-13 reachable)
@@ -111,9 +113,20 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
     x0             start positions (n, 3) m instead of ``net.nodes`` (held coordinates are taken from the
                    net); e.g. a solution interpolated from a coarser net, or a previous load step
     policy         the stopping thresholds (:class:`~weingarten.solvers.stopping.StopPolicy`)
+    film_tangent   'auto' (default): nodes touched by film triangles and nothing else move along their normals
+                   only, kept apart by zero-length springs in their tangent planes (the film's surface is
+                   unchanged; :mod:`weingarten.elements.tangent`), reported as ``Result.film_tangent_nodes``;
+                   'off': every node keeps its full force balance (a net's own ``regularise_film`` is kept)
     """
     _check_options(net, tol, viscous, damping, safety, max_iterations, chunk, history_every)
+    if film_tangent not in ("auto", "off"):
+        raise ValueError(f"film_tangent must be 'auto' or 'off', got {film_tangent!r}")
     net.validate()
+    if film_tangent == "auto" and net.group("films") is not None and net.group("film_tangent") is None:
+        from ..elements.tangent import film_only_nodes
+        if len(film_only_nodes(net)):
+            net = net.copy().regularise_film()
+            net.group("film_tangent").validate(net)
     t0 = time.perf_counter()
     policy = policy or StopPolicy()
     if stall_window is not None:
@@ -136,6 +149,7 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
     size0 = _size(w.x)
     mon = Monitor(policy, net.n_nodes, tol, max_iterations, kinetic, size0)
     constrained = [g for g in groups if g.CONSTRAINT]
+    watched = [g for g in groups if type(g).watch is not Group.watch]
     current, best_snap = _Snapshot(w), _Snapshot(w)
     have_best = False
     it, resets = 0, 0
@@ -174,6 +188,10 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
         H["kinetic_energy"].append(hist_ke[keep].copy())
         H["time"].append(np.full(len(keep), now))
         stop, new_best = mon.update(rec)
+        if finite and (stop is None or stop.kind in ("converged", "stalled", "cap")) and watched:
+            why = [m for m in (g.watch(w.x.reshape(-1, 3), X_start, w.args, policy) for g in watched) if m]
+            if why:
+                stop = Stop("diverged", "diverged: " + "; ".join(why))
         if stop is not None and stop.kind == "converged" and constrained:
             # the driver judged the lengths at the state it then stepped back from: every constraint is judged
             # again where the residual was measured, and the relaxation goes on if one is off by more than tol

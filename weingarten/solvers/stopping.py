@@ -42,6 +42,8 @@ class StopPolicy:
     trend_decades: float = 0.25      # ... and counts only when it falls at least this much over them
     block: int = 256                 # iterations per point of the trend (independent of the chunk size)
     outer_stall: int = 8             # multiplier updates without the constraint error halving: cannot be met
+    film_collapse: float = 1e-2      # diverged when a regularised film triangle shrinks below this fraction of
+                                     # its starting area (a film pinching at a neck: no equilibrium surface)
 
     def window(self, n_nodes: int) -> int:
         return int(self.stall_window or max(5000, 50 * int(np.sqrt(n_nodes))))

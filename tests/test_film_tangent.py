@@ -1,0 +1,136 @@
+"""Soap films on any mesh (issue 13, section 3): the tangential regularisation of weingarten.elements.tangent
+(film nodes move along their normals only; zero-length springs in the tangent planes keep the triangles sound),
+held to outside results measured by mesh-independent quantities (area, the polyhedral neck radius, the volume
+under a cap), since the nodes slide:
+
+- the catenoid film between two coaxial rings (R = a cosh(h/2a), the larger root; A = pi a (h + a sinh(h/a)),
+  the closed forms of claim catenoid-film-area-separation) at h/R = 0.6, 1.0, 1.2, the area and the neck radius
+  at the observed order 2 (fitted on log error against log h), every run converged at the scene's settings;
+  on a jittered mesh the neck radius at order 2;
+- beyond h/R = 1.3255 no catenoid exists: the run reports that the film pinches, never converged;
+- the pressurised cap (Laplace: radius 2T/p) on an irregular Delaunay mesh: volume and area at order 2;
+- the inflated, rough bubble that stalls unregularised converges to the sphere of its volume, 2T/R = p."""
+import numpy as np
+import pytest
+
+import weingarten as wg
+from weingarten import scenes
+from weingarten.measure import film_area
+
+from .nets import degenerating_bubble, irregular_disk
+
+
+def _order(h, err):
+    return float(np.polyfit(np.log(h), np.log(err), 1)[0])
+
+
+@pytest.mark.parametrize("h_over_R, n_along, levels", [(0.6, 2, (24, 48, 96)), (1.0, 2, (12, 24, 48)),
+                                                       (1.2, 2, (12, 24, 48))])
+def test_catenoid_film_area_and_neck_at_second_order(h_over_R, n_along, levels):
+    area, neck, h = [], [], []
+    for k, n in enumerate(levels):
+        run = scenes.run("catenoid-film", n_around=n, n_along=n_along * 2 ** k, h_over_R=h_over_R)
+        assert run.result.converged, run.result.summary()
+        assert run.ok, run.table()
+        c = {x.name: x.value for x in run.checks}
+        area.append(c["|A - A_catenoid| / A"])
+        neck.append(c["|neck - a| / a"])
+        h.append(1.0 / n)
+    assert 1.8 < _order(h, area) < 2.4, (area, _order(h, area))
+    assert 1.8 < _order(h, neck) < 2.4, (neck, _order(h, neck))
+
+
+def test_catenoid_film_on_a_jittered_mesh_neck_at_second_order():
+    """Nodes moved at random by up to 0.2 of a spacing: the neck radius keeps order 2; the area error stays within
+    the scene's O(h^2) bound (its sign changes with the mesh, so its fitted slope is not a rate)."""
+    neck, h = [], []
+    for k, n in enumerate((12, 24, 48, 96)):
+        run = scenes.run("catenoid-film", n_around=n, n_along=2 * 2 ** k, h_over_R=1.2, jitter=0.4)
+        assert run.result.converged and run.ok, run.table()
+        neck.append({x.name: x.value for x in run.checks}["|neck - a| / a"])
+        h.append(1.0 / n)
+    assert 1.8 < _order(h, neck) < 2.4, neck
+
+
+def test_the_fold_separation_matches_mpmath():
+    """h/R = 2t/cosh t is largest where t tanh t = 1 (claim catenoid-film-area-separation): at 50 digits
+    1.3254868...; catenoid_neck finds the stable root just below it and none just above."""
+    import mpmath as mp
+    mp.mp.dps = 50
+    t = mp.findroot(lambda t: t * mp.tanh(t) - 1, 1.2)
+    fold = 2 * t / mp.cosh(t)
+    assert abs(fold - mp.mpf("1.3254868")) < 1e-7
+    from weingarten.scenes.films import catenoid_neck
+    assert catenoid_neck(1.0, float(fold) * (1 - 1e-6)) is not None
+    assert catenoid_neck(1.0, float(fold) * (1 + 1e-4)) is None
+
+
+@pytest.mark.parametrize("h_over_R, n", [(1.4, 24), (1.4, 48), (2.0, 24)])
+def test_beyond_the_fold_the_film_pinches(h_over_R, n):
+    from weingarten.nets import tube
+    m = tube(n, n // 4, 1.0, h_over_R)
+    net = wg.Net(nodes=m.nodes, triangles=m.triangles, triangle_stress=1.0).fix(m.boundary)
+    r = wg.relax(net, tol=1e-10)
+    assert not r.converged
+    assert r.reason.startswith("diverged: the film pinches"), r.reason
+    assert np.all(np.isfinite(r.nodes))
+
+
+def test_pressurised_cap_on_an_irregular_mesh_at_second_order():
+    """A disk film (T, p) on a jittered Delaunay mesh, rim fixed at z = 0: the cap of Laplace's sphere R = 2T/p
+    through the rim; volume under it pi H^2 (3R - H)/3 and area 2 pi R H (H = R - sqrt(R^2 - a^2))."""
+    T, p, a = 1.0, 1.0, 1.0
+    R = 2 * T / p
+    H = R - np.sqrt(R * R - a * a)
+    V0, A0 = np.pi * H * H * (3 * R - H) / 3, 2 * np.pi * R * H
+    ev, ea, h = [], [], []
+    for n in (4, 8, 16):
+        X, F, rim = irregular_disk(n, a)
+        net = wg.Net(nodes=X, triangles=F, triangle_stress=T, triangle_pressure=p).fix(rim)
+        r = wg.relax(net, tol=1e-11)
+        assert r.converged and r.film_tangent_nodes == len(X) - len(rim), r.summary()
+        Y = r.nodes
+        V = np.einsum("ij,ij->i", Y[F[:, 0]], np.cross(Y[F[:, 1]], Y[F[:, 2]])).sum() / 6    # the rim is in z = 0
+        ev.append(abs(V / V0 - 1))
+        ea.append(abs(film_area(Y, F) / A0 - 1))
+        h.append(a / n)
+    assert 1.8 < _order(h, ev) < 2.3, ev
+    assert 1.8 < _order(h, ea) < 2.3, ea
+
+
+def test_the_bubble_that_stalls_unregularised_converges_to_its_sphere():
+    """degenerating_bubble (icosphere(3), inflated 20-25 % and rough, volume held at the unit sphere's
+    polyhedron): with the default regularisation it converges; the nodes sit on a sphere of the prescribed
+    volume and the pressure is Laplace's 2T/R to O(h^2) (as weingarten-sphere)."""
+    from weingarten.elements.volume import volume_ref
+    net = degenerating_bubble()
+    r = wg.relax(net, tol=1e-10)
+    assert r.converged, r.summary()
+    X = r.nodes
+    F = net.triangles
+    c = X.mean(axis=0)
+    rad = np.linalg.norm(X - c, axis=1)
+    assert (rad.max() - rad.min()) / rad.mean() < 0.01
+    V = volume_ref(X, F)
+    R = (3 * V / (4 * np.pi)) ** (1 / 3)
+    assert abs(r.pressure - 2.0 / R) / (2.0 / R) < 0.02, (r.pressure, 2 / R)
+
+
+def test_auto_leaves_nets_with_springs_and_film_edges_alone():
+    """Nodes with springs keep their full force balance (their tangential position is part of the answer), as do
+    free film edges and compressed films; film_tangent='off' regularises nothing."""
+    from weingarten.elements.tangent import film_only_nodes
+    X, F, rim = irregular_disk(4)
+    net = wg.Net(nodes=X, triangles=F, triangle_stress=1.0, triangle_pressure=0.5).fix(rim)
+    assert len(film_only_nodes(net)) == len(X) - len(rim)
+    e = np.unique(np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]]]), axis=1), axis=0)
+    both = wg.Net(nodes=X, triangles=F, triangle_stress=1.0, springs=e, q=1.0).fix(rim)
+    assert len(film_only_nodes(both)) == 0
+    free_edge = wg.Net(nodes=X, triangles=F, triangle_stress=1.0).fix(rim[:3])
+    assert not set(film_only_nodes(free_edge)) & set(rim.tolist())
+    compressed = wg.Net(nodes=X, triangles=F, triangle_stress=-1.0).fix(rim)
+    assert len(film_only_nodes(compressed)) == 0
+    r = wg.relax(net, tol=1e-10, film_tangent="off", max_iterations=50)
+    assert r.film_tangent_nodes == 0
+    with pytest.raises(ValueError, match="film_tangent must be"):
+        wg.relax(net, film_tangent="on")

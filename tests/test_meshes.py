@@ -1,0 +1,223 @@
+"""A user's own mesh (issue 13, sections 1, 2 and 4): reading OBJ with quads and n-gons, Net.from_mesh and its
+rules (springs on edges, quad edges or diagonals; film triangles fanned or about centroids; q by length), the
+selections (boundary, loops, plane, box, nearest), loads per area and length, orientation, the strict formats
+(unknown keys refused by name with the nearest known one), problem files and the CLI from a mesh to a .vtu that
+carries forces, reactions and flags.  Each result is held to an independent value: the direct sparse solve,
+exact areas and lengths, the loads' totals."""
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import weingarten as wg
+from weingarten import meshes
+
+
+def _rectangle_with_hole(n=12):
+    g = np.linspace(-1, 1, n)
+    X, Y = np.meshgrid(g, g, indexing="ij")
+    V = np.c_[X.ravel(), Y.ravel(), np.zeros(n * n)]
+    idx = np.arange(n * n).reshape(n, n)
+    F = [[idx[i, j], idx[i + 1, j], idx[i + 1, j + 1], idx[i, j + 1]] for i in range(n - 1) for j in range(n - 1)
+         if not (4 <= i < 7 and 4 <= j < 7)]
+    return V, F
+
+
+def _write_obj(path, V, F, lines=()):
+    with open(path, "w") as fh:
+        fh.write("# test mesh\n")
+        for x in V:
+            fh.write(f"v {float(x[0])!r} {float(x[1])!r} {float(x[2])!r}\n")
+        for f in F:
+            fh.write("f " + " ".join(f"{i + 1}/{i + 1}" for i in f) + "\n")
+        for a, b in lines:
+            fh.write(f"l {a + 1} {b + 1}\n")
+    return path
+
+
+def test_obj_reader_keeps_quads_and_ngons_and_lines(tmp_path):
+    V = np.array([[0, 0, 0], [1, 0, 0], [2, 0, 0], [2, 1, 0], [1, 1, 0], [0, 1, 0], [1.5, 2, 0], [3, 3, 3.0]])
+    F = [[0, 1, 4, 5], [1, 2, 3, 6, 4]]
+    m = meshes.read_mesh(_write_obj(tmp_path / "a.obj", V, F, lines=[(5, 6)]))
+    assert np.array_equal(m.vertices, V) and [f.tolist() for f in m.faces] == F and m.lines.tolist() == [[5, 6]]
+    bad = tmp_path / "b.obj"
+    bad.write_text("v 0 0 0\nv 1 0 0\nf 1 2 7\n")
+    with pytest.raises(ValueError, match=r"b.obj, line 3: an index refers to no vertex"):
+        meshes.read_mesh(bad)
+
+
+def test_meshio_formats_read_the_same_faces(tmp_path):
+    meshio = pytest.importorskip("meshio", reason="meshio is the plots/test extra")
+    V, F = _rectangle_with_hole()
+    V, F, _, _ = meshes.drop_unused(V, F)
+    meshio.write(tmp_path / "a.vtu", meshio.Mesh(V, [("quad", np.array(F))]))
+    m = meshes.read_mesh(tmp_path / "a.vtu")
+    assert np.allclose(m.vertices, V) and np.array_equal(np.array(m.faces), np.array(F))
+
+
+def test_boundary_loops_of_a_rectangle_with_a_hole():
+    V, F = _rectangle_with_hole()
+    V, F, _, _ = meshes.drop_unused(V, F)
+    loops = meshes.boundary_loops(F)
+    assert [len(L) for L in loops] == [44, 12]
+    outer = V[loops[0]]
+    assert np.all(np.isclose(np.abs(outer).max(axis=1), 1.0))         # the outer square
+    assert np.array_equal(np.sort(meshes.boundary(F)), np.sort(np.concatenate(loops)))
+
+
+def test_from_mesh_springs_match_the_direct_solve_and_the_rules_count_right():
+    V, F = _rectangle_with_hole()
+    V, F, _, _ = meshes.drop_unused(V, F)
+    net = wg.Net.from_mesh(V, F, q=1.0)
+    assert len(net.springs) == len(meshes.unique_edges(F))
+    assert len(wg.Net.from_mesh(V, F, springs="diagonals").springs) == 2 * len(F)
+    outer = meshes.boundary_loops(F)[0]
+    net.nodes[outer, 2] = net.nodes[outer, 0] ** 2 - net.nodes[outer, 1] ** 2
+    net.fix(meshes.boundary(F))
+    r = wg.relax(net, tol=1e-12)
+    assert r.converged and np.abs(r.nodes - wg.solve_linear(net)[0]).max() < 1e-10
+    ql = wg.Net.from_mesh(V, F, q=("length", 2.0))
+    L = np.linalg.norm(V[ql.springs[:, 1]] - V[ql.springs[:, 0]], axis=1)
+    assert np.allclose(ql.q, 2.0 * L / L.mean())
+
+
+@pytest.mark.parametrize("method", ["fan", "centroid"])
+def test_triangulation_keeps_the_area_of_planar_faces(method):
+    V = np.array([[0, 0, 0], [2, 0, 0], [3, 1, 0], [2, 2, 0], [0, 2, 0], [-1, 1, 0.0]])
+    F = [[0, 1, 2, 3, 4, 5]]
+    X, tri, owner = meshes.triangulate(V, F, method)
+    from weingarten.measure import film_area
+    assert abs(film_area(X, tri) - 6.0) < 1e-14                  # the hexagon: 2 x 2 plus two triangles of 1
+    assert len(tri) == (4 if method == "fan" else 6) and np.all(owner == 0)
+
+
+def test_loads_per_area_and_length_sum_to_the_totals():
+    V, F = _rectangle_with_hole()
+    V, F, _, _ = meshes.drop_unused(V, F)
+    area = 4.0 - (6 / 11) ** 2 * 0 - (2 * 3 / 11) ** 2        # the square less the 3 x 3 cells of the hole
+    f = meshes.area_load(V, F, 2.5)
+    assert abs(f[:, 2].sum() + 2.5 * area) < 1e-12 and np.abs(f[:, :2]).max() == 0
+    loop = meshes.boundary_loops(F)[0]
+    e = np.stack([loop, np.roll(loop, -1)], 1)
+    g = meshes.length_load(V, e, 0.5, direction=(1, 0, 0))
+    assert abs(g[:, 0].sum() - 0.5 * 8.0) < 1e-12                 # the perimeter of the 2 x 2 square
+
+
+def test_selections():
+    V, F = _rectangle_with_hole()
+    assert set(meshes.on_plane(V, [1, 0, 0], [1, 0, 0]).tolist()) == set(range(132, 144))
+    assert len(meshes.in_box(V, [-1, -1, -1], [-0.9, 1, 1])) == 12
+    assert meshes.nearest(V, [[0.99, 0.99, 0.1], [-1, -1, 0]]).tolist() == [143, 0]
+
+
+def test_pressure_on_inconsistent_triangles_is_refused_and_orient_mends_it():
+    from .nets import irregular_disk
+    X, T, rim = irregular_disk(4)
+    T2 = T.copy()
+    T2[5] = T2[5][[0, 2, 1]]
+    with pytest.raises(ValueError, match=r"triangles \d+ \(nodes .*\) and \d+ .* oriented inconsistently"):
+        wg.relax(wg.Net(nodes=X, triangles=T2, triangle_stress=1.0, triangle_pressure=0.5).fix(rim))
+    assert meshes.inconsistent_pair(meshes.orient(T2)) is None
+    net = wg.Net.from_mesh(X, T2, springs="none", film=1.0, pressure=0.5, orient=True).fix(rim)
+    r = wg.relax(net, tol=1e-10)
+    assert r.converged and r.nodes[:, 2].min() > -1e-12         # every triangle pushes the same way: up
+
+
+@pytest.mark.parametrize("d, message", [
+    ({"nodes": [[0, 0, 0]], "load": [[0, 1, 2, 3]]}, "unknown key 'load' (did you mean 'loads'?)"),
+    ({"nodes": [[0, 0, 0]], "sprngs": []}, "unknown key 'sprngs' (did you mean 'springs'?)"),
+    ({"nodes": [[0, 0, 0]], "version": 2}, "format version 2, newer than this library reads (1)"),
+    ({"nodes": [[0, 0, 0]], "version": "1"}, "version: expected a positive integer"),
+    ({"nodes": [[0, 0, 0], [1, 0, 0]], "slide": [{"node": 0, "plane": [0, 0, 1, 0], "nrm": 1}]},
+     "slide 0: unknown key 'nrm'"),
+    ({"nodes": [[0, 0, 0]], "triangles": [[0, 0, 0]], "stress_law": {"kind": "own-weight", "T_0": 1}},
+     "stress_law: unknown key 'T_0' (did you mean 'T0'?)"),
+])
+def test_net_json_refuses_unknown_keys_and_newer_versions(d, message):
+    with pytest.raises(ValueError) as exc:
+        wg.Net.from_dict(d)
+    assert message in str(exc.value)
+
+
+def test_every_group_json_key_is_declared():
+    """A key a group writes must be one the reader accepts (else a round trip would be refused)."""
+    from weingarten.elements import GROUPS
+    from weingarten.net import JSON_KEYS
+    from .test_elements import EXAMPLES
+    for name, make in EXAMPLES.items():
+        d = make().groups[name].to_json()
+        assert set(d) <= set(GROUPS[name].JSON_KEYS) <= set(JSON_KEYS), (name, set(d))
+
+
+def _cli(*args, cwd=None):
+    return subprocess.run([sys.executable, "-m", "weingarten.cli", *map(str, args)], capture_output=True, text=True,
+                          cwd=cwd)
+
+
+def test_cli_from_an_obj_to_a_vtu_with_forces(tmp_path):
+    meshio = pytest.importorskip("meshio", reason="meshio is the plots/test extra")
+    V, F = _rectangle_with_hole()
+    obj = _write_obj(tmp_path / "roof.obj", V, F)
+    out = tmp_path / "roof.vtu"
+    p = _cli("relax", "--mesh", obj, "--fix", "boundary", "--q", "2", "--weight", "0.3", "--out", out)
+    assert p.returncode == 0, p.stderr
+    m = meshio.read(out)
+    assert {"residual", "reaction", "load", "fixed", "residual_norm"} <= set(m.point_data)
+    assert {"force", "length", "q", "T", "area"} <= set(m.cell_data)
+    q = m.cell_data["q"][0]
+    assert np.allclose(q, 2.0, rtol=1e-12)                             # force / length of zero-length springs
+    # the supports carry the weight: the total vertical reaction equals w times the relaxed area
+    area = m.cell_data["area"][1].sum()
+    assert abs(m.point_data["reaction"][:, 2].sum() - 0.3 * area) < 1e-8 * area
+    assert np.all(m.point_data["converged"] == 1)
+
+
+def test_problem_file_and_its_errors(tmp_path):
+    V, F = _rectangle_with_hole()
+    _write_obj(tmp_path / "roof.obj", V, F)
+    (tmp_path / "p.toml").write_text('mesh = "roof.obj"\nq = 1.0\nfix = ["loop:0"]\ncables = ["loop:1=0.05"]\n'
+                                     'out = "roof.json"\n[relax]\ntol = 1e-11\n')
+    p = _cli("relax", "--problem", tmp_path / "p.toml")
+    assert p.returncode == 0, p.stderr
+    res = json.loads((tmp_path / "roof.json").read_text())
+    assert res["converged"] and res["residual"] <= 1e-11
+    (tmp_path / "q.toml").write_text('mesh = "roof.obj"\nfixx = ["boundary"]\n')
+    p = _cli("relax", "--problem", tmp_path / "q.toml", "--out", tmp_path / "o.json")
+    assert p.returncode == 1 and "unknown key 'fixx' (did you mean 'fix'?)" in p.stderr
+    (tmp_path / "r.toml").write_text('mesh = "roof.obj"\nfix = ["bondary"]\n[relax]\ntoll = 1\n')
+    p = _cli("relax", "--problem", tmp_path / "r.toml", "--out", tmp_path / "o.json")
+    assert p.returncode == 1 and "unknown node rule 'bondary' (did you mean 'boundary'?)" in p.stderr
+
+
+@pytest.mark.parametrize("args, message", [
+    (["catenoid", "--set", "n_around=abc", "--out", "{t}/o.json"], "parameter n_around = 'abc' is not an integer"),
+    (["catenoid", "--set", "n_arond=8", "--out", "{t}/o.json"], "(did you mean 'n_around'?)"),
+    (["catenoid", "--out", "{t}/o.vtk"], "unknown output format '.vtk'"),
+    (["catenoid", "--out", "{t}/missing/o.vtu"], "the directory"),
+])
+def test_cli_refuses_bad_parameters_and_outputs_before_relaxing(tmp_path, args, message):
+    p = _cli("relax", *[a.format(t=tmp_path) for a in args])
+    err = p.stderr.strip().splitlines()
+    assert p.returncode == 1 and len(err) == 1 and message in err[0] and "Traceback" not in p.stderr, p.stderr
+    assert ".tmp" not in p.stderr
+    assert "iterations" not in p.stdout                 # refused before any relaxation
+
+
+def test_keep_partial_writes_the_best_state_under_a_name_that_says_so(tmp_path):
+    V, F = _rectangle_with_hole()
+    obj = _write_obj(tmp_path / "roof.obj", V, F)
+    out = tmp_path / "roof.json"
+    p = _cli("relax", "--mesh", obj, "--fix", "boundary", "--weight", "0.3", "--max-iterations", "5", "--out", out)
+    assert p.returncode == 1 and "nothing written" in p.stderr and not list(tmp_path.glob("roof*.json"))
+    p = _cli("relax", "--mesh", obj, "--fix", "boundary", "--weight", "0.3", "--max-iterations", "5", "--out", out,
+             "--keep-partial")
+    part = tmp_path / "roof.NOT-CONVERGED.json"
+    assert p.returncode == 1 and str(part) in p.stderr and not out.exists()
+    assert json.loads(part.read_text())["converged"] is False
+    pytest.importorskip("meshio", reason="meshio is the plots/test extra")
+    import meshio
+    p = _cli("relax", "--mesh", obj, "--fix", "boundary", "--weight", "0.3", "--max-iterations", "5", "--out",
+             tmp_path / "roof.vtu", "--keep-partial")
+    assert np.all(meshio.read(tmp_path / "roof.NOT-CONVERGED.vtu").point_data["converged"] == 0)

@@ -1,0 +1,226 @@
+"""Tangential regularisation of soap films: film nodes move along their normals only, and a mesh of zero-length
+springs acting in the tangent plane alone keeps the triangles sound.
+
+A pure soap film (triangles of isotropic stress T and nothing else) has no tangential stiffness: the area
+gradient of a node moves it along the surface as readily as across it, so the triangles of an irregular mesh
+slide, shear and collapse (the discrete area minimiser of a fixed connectivity has degenerate triangles) and
+the relaxation stalls or diverges.  The continuum surface is fixed by the normal component of the force balance
+alone (2TH + p = 0: the tangential balance of an isotropic stress is the stress law, T constant or T(z)), so
+at a regularised node ``i`` the force is replaced by
+
+    f_i  <-  (f_i . n_i) n_i  +  (I - n_i n_i^T) g_i,      g_i = sum_j q_t (x_j - x_i),
+
+with n_i the unit normal of the node (the direction of its volume gradient sum_t c_t / 6 over its triangles,
+the direction a pressure pushes it) and g_i the force of zero-length springs of tension coefficient q_t on the
+triangle edges at i.  Equilibrium is then: the normal balance of the film (its surface) and the tangential
+balance of the springs (where the nodes sit on it: a discrete harmonic map, which keeps triangles from folding
+over).  The surface is the film's; the node distribution on it is the springs'.  The springs carry no force
+of the structure: they appear in no reaction, member force or Result field other than ``film_tangent_nodes``.
+
+Which nodes: ``relax(film_tangent="auto")`` (the default) regularises every interior node of a film in tension
+(T > 0) touched by no other element (springs, cables, bars, elastic bars, folds) that is free in some coordinate
+and does not slide on a surface (:func:`film_only_nodes`); where springs or other members meet a node its tangential position is part of the answer
+and it keeps its full force balance.  ``film_tangent="off"`` regularises none; ``net.regularise_film(nodes)``
+chooses them by hand.  Newton refuses a regularised net (this is not a gradient system; it has no Jacobian here).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .._numba import jit
+from .base import Group, Snippets, first_bad
+
+
+@jit
+def tangent_project(x, f, gm, gt, ge, gq, nrm, g):
+    """At each node i with gm[i] = 1: f_i <- (f_i . n_i) n_i + (I - n_i n_i^T) g_i (module docstring).
+
+    gt: the triangles, flat (3t,); ge: the regularising edges, flat (2e,), q_t gq per edge; nrm, g: (3n,)
+    scratch for the node normals (sum of the triangles' c = (x_j - x_i) x (x_k - x_i)) and the springs' force."""
+    for a in range(nrm.shape[0]):
+        nrm[a] = 0.0
+        g[a] = 0.0
+    for e in range(gt.shape[0] // 3):
+        i3, j3, k3 = 3 * gt[3 * e], 3 * gt[3 * e + 1], 3 * gt[3 * e + 2]
+        ux, uy, uz = x[j3] - x[i3], x[j3 + 1] - x[i3 + 1], x[j3 + 2] - x[i3 + 2]
+        vx, vy, vz = x[k3] - x[i3], x[k3 + 1] - x[i3 + 1], x[k3 + 2] - x[i3 + 2]
+        cx, cy, cz = uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx
+        for n3 in (i3, j3, k3):
+            nrm[n3] += cx
+            nrm[n3 + 1] += cy
+            nrm[n3 + 2] += cz
+    for e in range(gq.shape[0]):
+        i3, j3 = 3 * ge[2 * e], 3 * ge[2 * e + 1]
+        for c in range(3):
+            d = gq[e] * (x[j3 + c] - x[i3 + c])
+            g[i3 + c] += d
+            g[j3 + c] -= d
+    for i in range(gm.shape[0]):
+        if gm[i] == 0:
+            continue
+        i3 = 3 * i
+        s = np.sqrt(nrm[i3] ** 2 + nrm[i3 + 1] ** 2 + nrm[i3 + 2] ** 2)
+        if not (s > 0.0):
+            for c in range(3):
+                f[i3 + c] = np.nan          # a node whose triangles have all collapsed: no normal (seen as a failure)
+            continue
+        nx, ny, nz = nrm[i3] / s, nrm[i3 + 1] / s, nrm[i3 + 2] / s
+        fn = f[i3] * nx + f[i3 + 1] * ny + f[i3 + 2] * nz
+        gn = g[i3] * nx + g[i3 + 1] * ny + g[i3 + 2] * nz
+        f[i3] = fn * nx + g[i3] - gn * nx
+        f[i3 + 1] = fn * ny + g[i3 + 1] - gn * ny
+        f[i3 + 2] = fn * nz + g[i3 + 2] - gn * nz
+
+
+@jit
+def tangent_stiffness(gm, ge, gq, kd):
+    """The regularising springs' stiffness q_t at both end nodes (as zero-length springs: half the Gershgorin
+    row sum), at regularised nodes only (elsewhere they exert nothing)."""
+    for e in range(gq.shape[0]):
+        i, j = ge[2 * e], ge[2 * e + 1]
+        if gm[i]:
+            kd[i] += gq[e]
+        if gm[j]:
+            kd[j] += gq[e]
+
+
+def tangent_project_ref(X, f, mask, triangles, edges, q):
+    """numpy reference of tangent_project: (n, 3) forces for positions X (n, 3) and forces f (n, 3)."""
+    X, f = np.asarray(X, float), np.array(f, float)
+    t = np.asarray(triangles, np.int64).reshape(-1, 3)
+    c = np.cross(X[t[:, 1]] - X[t[:, 0]], X[t[:, 2]] - X[t[:, 0]])
+    nrm = np.zeros_like(X)
+    for k in range(3):
+        np.add.at(nrm, t[:, k], c)
+    e = np.asarray(edges, np.int64).reshape(-1, 2)
+    d = np.asarray(q, float)[:, None] * (X[e[:, 1]] - X[e[:, 0]])
+    g = np.zeros_like(X)
+    np.add.at(g, e[:, 0], d)
+    np.add.at(g, e[:, 1], -d)
+    sel = np.flatnonzero(np.asarray(mask, bool))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        n = nrm[sel] / np.linalg.norm(nrm[sel], axis=1)[:, None]
+    fn = np.einsum("ij,ij->i", f[sel], n)
+    gn = np.einsum("ij,ij->i", g[sel], n)
+    f[sel] = fn[:, None] * n + g[sel] - gn[:, None] * n
+    return f
+
+
+def film_only_nodes(net) -> np.ndarray:
+    """The nodes ``film_tangent="auto"`` regularises: interior nodes of the film (every edge at them shared by two
+    triangles: a free film edge has no equilibrium of its own and keeps its full balance), on triangles in tension
+    only (T > 0; under the own-weight law, T0 > 0), touched by no other element, free in some coordinate and not
+    sliding."""
+    n = net.n_nodes
+    tri = net.triangles
+    if not len(tri):
+        return np.zeros(0, np.int64)
+    films = net.group("films")
+    tension = (films.triangle_stress > 0) if not films.stress_law.varies else np.full(len(tri), films.stress_law.T0 > 0)
+    on_film = np.zeros(n, bool)
+    on_film[tri.ravel()] = True
+    bad = np.zeros(n, bool)
+    bad[tri[~tension].ravel()] = True
+    e = np.sort(np.concatenate([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]]), axis=1)
+    u, count = np.unique(e, axis=0, return_counts=True)
+    bad[u[count != 2].ravel()] = True                  # on a free edge (or a non-manifold one)
+    for g in net.groups.values():
+        if g.NAME in ("films", "film_tangent", "volume") or not len(g):
+            continue
+        bad[np.asarray(g.index, np.int64).ravel()] = True
+    return np.flatnonzero(on_film & ~bad & ~net.fixed.all(axis=1))
+
+
+class FilmTangent(Group):
+    NAME = "film_tangent"
+    ORDER = 58                     # after every force-producing group, before the slides' projection
+    LABEL = "regularised film node"
+    INDEX = ("tangent_nodes", 0)
+    PARAMS = {"tangent_q": 0.0}    # q_t (N/m) of the regularising springs; 0: the films' mean |T| (or 1 N/m)
+    FEATURES = ("film-tangent",)
+    ARGS = ("gm", "gt", "ge", "gq", "gnrm", "gg")
+    RESULT = {"film_tangent_nodes": 0}
+    PROJECTION = True
+
+    def finalise(self, net):
+        self._tri = np.ascontiguousarray(net.triangles.reshape(-1).astype(np.int64))
+        self._n = net.n_nodes
+        tri = net.triangles
+        e = np.sort(np.concatenate([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]]), axis=1) if len(tri) else \
+            np.zeros((0, 2), np.int64)
+        e = np.unique(e, axis=0)
+        mask = np.zeros(net.n_nodes, bool)
+        mask[self.tangent_nodes] = True
+        e = e[mask[e].any(axis=1)] if len(e) else e
+        self._edges = np.ascontiguousarray(e.reshape(-1).astype(np.int64))
+        q = float(self.tangent_q)
+        if not q > 0:
+            T = np.abs(net.triangle_stress) if len(tri) else np.zeros(0)
+            law = getattr(net.group("films"), "stress_law", None)
+            q = float(T.mean()) if len(T) and T.mean() > 0 else (abs(law.T0) if law is not None and law.varies
+                                                                  and law.T0 else 1.0)
+        self._q = q
+        self._mask = mask.view(np.uint8) if mask.dtype == bool else mask
+
+    def validate(self, net):
+        if not self.tangent_q >= 0:
+            raise ValueError(f"film tangent: q_t must be >= 0 N/m (0: the films' mean stress), got {self.tangent_q}")
+        on_film = np.zeros(net.n_nodes, bool)
+        on_film[net.triangles.ravel()] = True
+        bad = ~on_film[self.tangent_nodes]
+        if bad.any():
+            raise ValueError(f"regularised film node {int(self.tangent_nodes[first_bad(bad)])} is on no film triangle")
+
+    def edges(self):
+        return np.zeros((0, 2), np.int64)
+
+    JSON_KEYS = ('film_tangent',)
+
+    def to_json(self):
+        return {"film_tangent": {"nodes": self.tangent_nodes.tolist(), "q": float(self.tangent_q)}}
+
+    @classmethod
+    def from_json(cls, d, nodes):
+        item = d.get("film_tangent")
+        if item is None:
+            return None
+        if not isinstance(item, dict) or set(item) - {"nodes", "q"}:
+            raise ValueError("film_tangent: expected {'nodes': [i, ...], 'q': q_t}")
+        return cls(len(nodes), tangent_nodes=item.get("nodes", []), tangent_q=float(item.get("q", 0.0)))
+
+    def pack(self):
+        gq = np.full(len(self._edges) // 2, self._q)
+        return {"gm": self._mask.astype(np.uint8), "gt": self._tri, "ge": self._edges, "gq": gq,
+                "gnrm": np.zeros(3 * self._n), "gg": np.zeros(3 * self._n)}
+
+    @classmethod
+    def snippets(cls, features):
+        return Snippets(imports=["from weingarten.elements.tangent import tangent_project, tangent_stiffness"],
+                        stiffness=["    tangent_stiffness(gm, ge, gq, kd)"],
+                        project=["        tangent_project(x, f, gm, gt, ge, gq, gnrm, gg)"])
+
+    def project_final(self, x, f, packed, im):
+        tangent_project(x, f, packed["gm"], packed["gt"], packed["ge"], packed["gq"], packed["gnrm"].copy(),
+                        packed["gg"].copy())
+        return {}
+
+    def watch(self, X, X_start, packed, policy):
+        t = self._tri.reshape(-1, 3)
+        if not len(t):
+            return None
+        a1 = np.linalg.norm(np.cross(X[t[:, 1]] - X[t[:, 0]], X[t[:, 2]] - X[t[:, 0]]), axis=1)
+        a0 = np.linalg.norm(np.cross(X_start[t[:, 1]] - X_start[t[:, 0]], X_start[t[:, 2]] - X_start[t[:, 0]]), axis=1)
+        bad = a1 < policy.film_collapse * a0
+        if not bad.any():
+            return None
+        e = first_bad(bad)
+        return (f"the film pinches: triangle {e} (nodes {t[e].tolist()}) shrank to {a1[e] / a0[e]:.2g} of its starting "
+                f"area ({int(bad.sum())} triangles below {policy.film_collapse:g}); no equilibrium surface spans these "
+                f"supports nearby (e.g. a catenoid between rings further apart than h/R = 1.3255)")
+
+    def result_fields(self, X, packed):
+        return {"film_tangent_nodes": len(self)}
+
+    def forces_ref(self, X):
+        raise NotImplementedError("element group 'film_tangent' has no reference forces: the regularised film is "
+                                  "not a gradient system; relax it with relax(), or pass film_tangent='off'")

@@ -1,0 +1,177 @@
+"""A problem: a mesh and the rules that make it a net, with the run's options (the CLI's ``--mesh`` flags and the
+``--problem`` file are the same dictionary).
+
+A problem file is TOML (``.toml``) or JSON (``.json``); paths in it are relative to the file::
+
+    mesh = "roof.obj"                  # OBJ, COMPAS mesh JSON, or any format meshio reads
+    springs = "edges"                  # edges | quad-edges | diagonals | none
+    q = 1.0                            # N/m, or "length:1.0" (q0 L / mean L)
+    film = 1.0                         # isotropic stress T of film triangles on the faces (N/m)
+    weight = 0.2                       # own weight per unit area (N/m^2), downwards, following the geometry
+    pressure = 0.5                     # along each face's normal (N/m^2)
+    folds = 0.1                        # S (N) on the interior edges (Appendix D)
+    triangulation = "fan"              # fan | centroid
+    orient = false                     # orient the faces consistently first
+    fix = ["boundary"]                 # rules (below); "RULE@xz" holds only those coordinates
+    cables = ["loop:1=0.5"]            # a boundary loop as an edge cable of tension 0.5 N
+    point_loads = [[0, 0, 1, 0, 0, -2]]   # at the node nearest to (x, y, z): force (fx, fy, fz) N
+    area_load = 0.1                    # a fixed load per unit area (N/m^2, -z), lumped at the mesh's positions
+    out = "roof.vtu"                   # .json, .obj or .vtu
+    picture = "roof"                   # roof.png and roof.svg
+    [relax]                            # relax() options: tol, max_iterations, damping, viscous, stall_window,
+    tol = 1e-10                        # chunk, film_tangent
+
+Vertices of the file on no face or line are dropped (``nodes:`` rules still count the file's vertices).
+Node rules: ``boundary`` (every boundary node), ``loop:K`` (the K-th boundary loop, 0 the longest),
+``box:x0,y0,z0,x1,y1,z1``, ``plane:nx,ny,nz,px,py,pz`` (nodes on the plane through p with normal n),
+``nearest:x,y,z[;x,y,z...]``, ``nodes:i,j,...``.  Every key and rule is checked: a misspelt one is an error that
+names it and the nearest known one.
+"""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from . import meshes
+from .elements.base import check_keys
+
+KEYS = ("mesh", "springs", "q", "film", "weight", "pressure", "folds", "triangulation", "orient", "fix", "cables",
+        "point_loads", "area_load", "out", "picture", "relax", "keep_partial")
+RELAX_KEYS = ("tol", "max_iterations", "damping", "viscous", "stall_window", "chunk", "film_tangent")
+RULES = ("boundary", "loop", "box", "plane", "nearest", "nodes")
+
+
+def read(path) -> dict:
+    """A problem file as a dict (TOML or JSON by suffix), its mesh path made relative to the file's directory."""
+    path = Path(path)
+    if not path.is_file():
+        raise ValueError(f"{path}: no such file")
+    text = path.read_text()
+    try:
+        if path.suffix.lower() == ".toml":
+            import tomllib
+            d = tomllib.loads(text)
+        elif path.suffix.lower() == ".json":
+            d = json.loads(text)
+        else:
+            raise ValueError(f"{path}: a problem file is .toml or .json")
+    except (json.JSONDecodeError, ValueError) as exc:
+        if isinstance(exc, ValueError) and "problem file is" in str(exc):
+            raise
+        raise ValueError(f"{path}: {exc}") from None
+    if not isinstance(d, dict):
+        raise ValueError(f"{path}: expected a table of keys")
+    check_keys(d, KEYS, f"{path}: ")
+    for k in ("mesh", "out", "picture"):
+        if k in d and isinstance(d[k], str):
+            d[k] = str((path.parent / d[k]) if not Path(d[k]).is_absolute() else d[k])
+    return d
+
+
+def _numbers(text, count, rule):
+    try:
+        v = [float(t) for t in text.split(",")]
+    except ValueError:
+        raise ValueError(f"rule {rule!r}: expected {count} numbers separated by commas") from None
+    if len(v) != count:
+        raise ValueError(f"rule {rule!r}: expected {count} numbers, got {len(v)}")
+    return v
+
+
+def select(rule: str, X, faces, renumber=None) -> np.ndarray:
+    """The nodes a rule names (module docstring); ``renumber[i]``: the net's node of the file's vertex i (-1 where the
+    vertex was dropped, being on no face or line), for ``nodes:``."""
+    import difflib
+    name, _, arg = str(rule).partition(":")
+    name = name.strip()
+    if name not in RULES:
+        near = difflib.get_close_matches(name, RULES, n=1)
+        raise ValueError(f"unknown node rule {name!r}" + (f" (did you mean {near[0]!r}?)" if near else "")
+                         + f"; the rules are {', '.join(RULES)}")
+    if name == "boundary":
+        out = meshes.boundary(faces)
+    elif name == "loop":
+        loops = meshes.boundary_loops(faces)
+        try:
+            k = int(arg)
+        except ValueError:
+            raise ValueError(f"rule {rule!r}: expected loop:K with K an integer") from None
+        if not 0 <= k < len(loops):
+            raise ValueError(f"rule {rule!r}: the mesh has {len(loops)} boundary loops (0..{len(loops) - 1})")
+        out = loops[k]
+    elif name == "box":
+        v = _numbers(arg, 6, rule)
+        out = meshes.in_box(X, v[:3], v[3:])
+    elif name == "plane":
+        v = _numbers(arg, 6, rule)
+        out = meshes.on_plane(X, v[:3], v[3:])
+    elif name == "nearest":
+        out = meshes.nearest(X, [_numbers(p, 3, rule) for p in arg.split(";")])
+    else:
+        try:
+            out = np.array([int(t) for t in arg.split(",")], np.int64)
+        except ValueError:
+            raise ValueError(f"rule {rule!r}: expected nodes:i,j,... with integers") from None
+        size = len(X) if renumber is None else len(renumber)
+        if out.min() < 0 or out.max() >= size:
+            raise ValueError(f"rule {rule!r}: node out of range (the mesh has {size} vertices)")
+        if renumber is not None:
+            if np.any(renumber[out] < 0):
+                raise ValueError(f"rule {rule!r}: vertex {int(out[np.argmax(renumber[out] < 0)])} is on no face or line")
+            out = renumber[out]
+    if not len(out):
+        raise ValueError(f"rule {rule!r} selects no node")
+    return np.asarray(out, np.int64)
+
+
+def build(d: dict):
+    """(net, relax options) of a problem dict."""
+    from .net import Net
+    check_keys(d, KEYS)
+    if "mesh" not in d:
+        raise ValueError("a problem needs a mesh")
+    m = meshes.read_mesh(d["mesh"])
+    V, F, L, old = meshes.drop_unused(m.vertices, m.faces, m.lines)     # stray vertices of the file: dropped
+    new = -np.ones(len(m.vertices), np.int64)
+    new[old] = np.arange(len(old))
+    m = meshes.SurfaceMesh(V, F, L, m.source)
+    q = d.get("q", 1.0)
+    if isinstance(q, str):
+        kind, _, v = q.partition(":")
+        if kind != "length":
+            raise ValueError(f"q: a number or 'length:q0', got {q!r}")
+        q = ("length", float(v or 1.0))
+    net = Net.from_mesh(m.vertices, m.faces, springs=d.get("springs", "edges"), q=q, film=d.get("film"),
+                        weight=d.get("weight"), pressure=d.get("pressure"), folds=d.get("folds"),
+                        triangulation=d.get("triangulation", "fan"), lines=m.lines, orient=bool(d.get("orient", False)))
+    X, faces = net.nodes, m.faces
+    fix = d.get("fix", [])
+    for rule in [fix] if isinstance(fix, str) else fix:
+        rule, _, coords = str(rule).partition("@")
+        coords = coords or "xyz"
+        if set(coords) - set("xyz"):
+            raise ValueError(f"fix {rule}@{coords}: the coordinates are some of x, y, z")
+        net.fix(select(rule, X, faces, new), coords)
+    cab = d.get("cables", [])
+    edges, tension = [], []
+    for item in [cab] if isinstance(cab, str) else cab:
+        rule, _, T = str(item).partition("=")
+        if not rule.startswith("loop:") or not T:
+            raise ValueError(f"cables: expected 'loop:K=T' (a boundary loop as a cable of tension T N), got {item!r}")
+        loop = select(rule, X, faces)
+        edges.append(np.stack([loop, np.roll(loop, -1)], 1))
+        tension.append(np.full(len(loop), float(T)))
+    if edges:
+        net.update(cables=np.concatenate(edges), cable_tension=np.concatenate(tension))
+    for item in d.get("point_loads", []):
+        v = np.asarray(item, float)
+        if v.shape != (6,):
+            raise ValueError(f"point_loads: expected [x, y, z, fx, fy, fz], got {item!r}")
+        net.loads[meshes.nearest(X, v[:3])[0]] += v[3:]
+    if d.get("area_load"):
+        net.loads[:] += meshes.area_load(X, faces, float(d["area_load"]))
+    opts = dict(d.get("relax", {}))
+    check_keys(opts, RELAX_KEYS, "relax: ")
+    return net, opts
