@@ -21,7 +21,8 @@ CASES = {
     "spring to itself": (lambda: wg.Net(nodes=N2, springs=[[1, 1]], q=[1.0]).fix(0).validate(), r"spring 0 joins node 1 to itself"),
     "repeated spring": (lambda: wg.Net(nodes=N2, springs=[[0, 1], [1, 0]], q=[1.0, 1.0]).fix(0).validate(),
                         r"springs 0 and 1 both join nodes"),
-    "negative q": (lambda: wg.Net(nodes=N2, springs=[[0, 1]], q=[-1.0]).fix(0).validate(), r"spring 0 has tension coefficient q = -1"),
+    "negative q": (lambda: wg.relax(wg.Net(nodes=N2, springs=[[0, 1]], q=[-1.0]).fix(0)),       # a strut alone
+                   r"spring 0 has tension coefficient q = -1.0 \(a strut.*not positive definite.*solve_linear"),
     "zero q": (lambda: wg.Net(nodes=N2, springs=[[0, 1]], q=[0.0]).fix(0).validate(), r"spring 0 has tension coefficient q = 0"),
     "zero-area triangle": (lambda: wg.Net(nodes=[[0, 0, 0], [1, 0, 0], [2, 0, 0]], triangles=[[0, 1, 2]],
                                           triangle_stress=1.0).fix([0, 1]).validate(), r"triangle 0 .* is degenerate"),

@@ -81,6 +81,14 @@ def _volume():
     return wg.Net(nodes=X, triangles=F, triangle_stress=1.0).enclose_volume(target=3.0)
 
 
+def _curves():
+    X = RNG.normal(size=(6, 3))
+    P = np.array([[0, 0, 0], [1, 0.2, 0.1], [1.5, 1.0, -0.3], [2.0, 1.2, 0.4]])
+    X[1] = P[1] + 0.3 * (P[2] - P[1])
+    X[4] = P[0] + 0.6 * (P[1] - P[0])
+    return wg.Net(nodes=X).slide_on_curve([1, 4], P)
+
+
 def _film_tangent():
     X, F = icosphere(1)
     X = X * (1 + 0.1 * RNG.random((len(X), 1)))
@@ -88,7 +96,8 @@ def _film_tangent():
 
 
 EXAMPLES = {"springs": _springs, "films": _films, "folds": _folds, "cables": _cables, "bars": _bars,
-            "elastic_bars": _elastic_bars, "slides": _slides, "volume": _volume, "film_tangent": _film_tangent}
+            "elastic_bars": _elastic_bars, "slides": _slides, "volume": _volume, "film_tangent": _film_tangent,
+            "curves": _curves}
 
 
 def test_every_group_has_an_example():
@@ -175,6 +184,8 @@ def test_json_round_trip_keeps_every_field(name, make):
         a, b = getattr(g, field), getattr(h, field)
         if isinstance(a, np.ndarray):
             assert a.shape == b.shape and np.allclose(a, b, rtol=1e-15, atol=0), field
+        elif isinstance(a, tuple) and a and isinstance(a[0], np.ndarray):      # the curves' polylines
+            assert len(a) == len(b) and all(np.array_equal(u, w) for u, w in zip(a, b)), field
         else:
             assert a == b, field
     assert back.features == net.features

@@ -65,14 +65,17 @@ def test_the_fold_separation_matches_mpmath():
     assert catenoid_neck(1.0, float(fold) * (1 + 1e-4)) is None
 
 
-@pytest.mark.parametrize("h_over_R, n", [(1.4, 24), (1.4, 48), (2.0, 24)])
-def test_beyond_the_fold_the_film_pinches(h_over_R, n):
+@pytest.mark.parametrize("h_over_R, n, n_along", [(1.4, 24, 6), (1.4, 48, 12), (1.4, 24, 4), (1.4, 48, 8),
+                                                    (1.4, 96, 16), (2.0, 24, 6), (2.0, 48, 8)])
+def test_beyond_the_fold_the_film_pinches(h_over_R, n, n_along):
+    """Whether the neck's triangles collapse, its nodes' normals turn over (the film passing through itself) or a
+    node loses its normal (a non-finite step), the run stops as diverged and says that the film pinches."""
     from weingarten.nets import tube
-    m = tube(n, n // 4, 1.0, h_over_R)
+    m = tube(n, n_along, 1.0, h_over_R)
     net = wg.Net(nodes=m.nodes, triangles=m.triangles, triangle_stress=1.0).fix(m.boundary)
     r = wg.relax(net, tol=1e-10)
     assert not r.converged
-    assert r.reason.startswith("diverged: the film pinches"), r.reason
+    assert r.reason.startswith("diverged") and "the film pinches" in r.reason, r.reason
     assert np.all(np.isfinite(r.nodes))
 
 

@@ -110,8 +110,11 @@ def test_film_tangent_projection_matches_reference(case):
     f = RNG.normal(size=X.shape)
     ref = kt.tangent_project_ref(X, f, mask, F, e, q)
     g = f.ravel().copy()
+    flag = np.zeros(1, np.int64)
     kt.tangent_project(X.ravel(), g, mask.astype(np.uint8), F.ravel().copy(), e.ravel().copy(), q,
-                       np.zeros(X.size), np.zeros(X.size))
+                       np.zeros(X.size), np.zeros(X.size), -X.ravel().copy(), flag)
+    # start normals given opposite (outward, then inward): the first regularised node with a normal is flagged
+    assert flag[0] - 1 == np.flatnonzero(mask & np.isfinite(ref).all(axis=1))[0]
     g = g.reshape(-1, 3)
     ok = np.isfinite(ref).all(axis=1)
     assert np.abs(g[ok] - ref[ok]).max() < 1e-12
@@ -119,3 +122,30 @@ def test_film_tangent_projection_matches_reference(case):
     assert np.array_equal(g[~mask], f[~mask])
     if case == "ordinary":           # the projected force: the film's normal part and the springs' tangential part
         assert ok.all()
+
+
+@pytest.mark.parametrize("case", ["ordinary", "at-a-vertex", "off-the-ends"])
+def test_curve_kernels_match_reference(case):
+    """curve_project_forces and curve_correct (numba) against the numpy references that try every segment: the
+    tangential part of the force at the nearest segment, the nearest point and the tangential velocity; a node
+    exactly at a polyline vertex (two segments equally near) and nodes beyond the curve's ends (clamped to them)."""
+    from weingarten.elements import curves as kc
+    P = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [2, 1.5, 0.5]])
+    X = RNG.normal(size=(5, 3)) * 0.3 + [1, 0.5, 0]
+    if case == "at-a-vertex":
+        X[2] = P[1]
+    elif case == "off-the-ends":
+        X[1], X[3] = [-1.0, 0.2, 0.1], [3.0, 2.0, 1.0]
+    nodes = np.array([1, 2, 3])
+    f, v = RNG.normal(size=X.shape), RNG.normal(size=X.shape)
+    cp, co = P.ravel().copy(), np.array([0, len(P)])
+    g = f.ravel().copy()
+    cr = np.zeros(3)
+    kc.curve_project_forces(X.ravel(), nodes, np.zeros(3, np.int64), cp, co, cr, g)
+    ref = kc.curve_project_ref(X, f, nodes, [P] * 3)
+    assert np.abs(g.reshape(-1, 3) - ref).max() < 1e-13
+    assert np.allclose(cr, np.linalg.norm(f[nodes] - ref[nodes], axis=1), atol=1e-13)
+    x, w = X.ravel().copy(), v.ravel().copy()
+    kc.curve_correct(x, w, nodes, np.zeros(3, np.int64), cp, co)
+    Xr, vr = kc.curve_correct_ref(X, v, nodes, [P] * 3)
+    assert np.abs(x.reshape(-1, 3) - Xr).max() < 1e-14 and np.abs(w.reshape(-1, 3) - vr).max() < 1e-13

@@ -24,3 +24,37 @@ def test_principal_values_and_directions_of_tangent_tensors_with_compression(giv
         for k, col in enumerate((hi[c], 1 - hi[c])):
             assert abs(abs(vecs[c, k] @ R[c, :, col]) - 1) < 1e-9
     assert np.allclose(principal(np.diag([2.0, -1.0, 0.0])[None])[0], [[2.0, -1.0]])
+
+
+@pytest.mark.parametrize("case", ["saddle-irregular", "tube", "sphere-umbilic", "tiny"])
+def test_vectorised_curvature_matches_the_loop(case):
+    """measure.curvature (blocks of nodes, padded neighbourhoods, batched normal equations) against curvature_ref
+    (the loop with lstsq per node): H, K, kappa to 1e-12 relative; directions up to sign where the principal
+    curvatures differ (at an umbilic, a sphere, any direction is principal); the same nodes without a fit (fewer than
+    6 neighbours: the 'tiny' mesh)."""
+    from weingarten.measure import curvature, curvature_ref
+    from weingarten.nets import icosphere, tube
+    from .nets import irregular_disk
+    if case == "saddle-irregular":
+        X, T, _ = irregular_disk(8)
+        X[:, 2] = X[:, 0] ** 2 - 0.5 * X[:, 1] ** 2 + 0.3 * X[:, 0] * X[:, 1]
+    elif case == "tube":
+        m = tube(48, 8, 1.0, 1.0, jitter=0.3)
+        X, T = m.nodes, m.triangles
+    elif case == "sphere-umbilic":
+        m = icosphere(3, 2.0)
+        X, T = m.nodes, m.triangles
+    else:
+        X, T = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0.2]]), np.array([[0, 1, 2], [1, 3, 2]])
+    a, b = curvature(X, T, block=37), curvature_ref(X, T)
+    assert np.array_equal(a["ok"], b["ok"])
+    ok = b["ok"]
+    if case == "tiny":
+        assert not ok.any() and np.all(np.isnan(a["H"]))
+        return
+    tol = 1e-7 if case == "sphere-umbilic" else 1e-12    # kappa = H +- sqrt(H^2 - K): sqrt of round-off at an umbilic
+    for k in ("H", "K", "k1", "k2"):
+        assert np.abs(a[k][ok] - b[k][ok]).max() <= tol * max(np.abs(b[k][ok]).max(), 1.0), k
+    if case != "sphere-umbilic":
+        for k in ("d1", "d2"):
+            assert np.abs(np.abs(np.einsum("ij,ij->i", a[k][ok], b[k][ok])) - 1).max() < 1e-9, k

@@ -221,3 +221,61 @@ def test_keep_partial_writes_the_best_state_under_a_name_that_says_so(tmp_path):
     p = _cli("relax", "--mesh", obj, "--fix", "boundary", "--weight", "0.3", "--max-iterations", "5", "--out",
              tmp_path / "roof.vtu", "--keep-partial")
     assert np.all(meshio.read(tmp_path / "roof.NOT-CONVERGED.vtu").point_data["converged"] == 0)
+
+
+def test_problem_slides_move_nodes_onto_their_curve_and_relax(tmp_path):
+    """compas_fd's constrained-on-curve case, from the command line: the outer boundary slides on a closed polyline
+    (moved onto it first), the hole's rim is held; the result's rim nodes lie on the curve."""
+    V, F = _rectangle_with_hole()
+    obj = _write_obj(tmp_path / "roof.obj", V, F)
+    curve = np.array([[-1.2, -1.2, 0], [1.2, -1.2, 0.5], [1.2, 1.2, 0], [-1.2, 1.2, 0.5]])
+    spec = ";".join(",".join(map(str, p)) for p in curve) + ";closed"
+    out = tmp_path / "c.json"
+    p = _cli("relax", "--mesh", obj, "--fix", "loop:1", "--slide", f"loop:0=curve:{spec}", "--weight", "0.1",
+             "--out", out)
+    assert p.returncode == 0, p.stderr
+    res = json.loads(out.read_text())
+    net = wg.Net.from_dict(res["net"])
+    from weingarten.elements.curves import nearest_ref
+    X = np.array(res["nodes"])
+    P = np.concatenate([curve, curve[:1]])
+    gaps = [np.linalg.norm(X[i] - nearest_ref(X[i], P)[2]) for i in net.curve_nodes]
+    assert len(gaps) == 44 and max(gaps) < 1e-12
+    p = _cli("relax", "--mesh", obj, "--fix", "loop:1", "--slide", "loop:0=curv:1", "--out", out)
+    assert p.returncode == 1 and "unknown surface 'curv' (did you mean 'curve'?)" in p.stderr
+
+
+def test_a_plain_install_names_the_plots_extra(tmp_path):
+    """Without matplotlib (simulated), --picture, report and scenes --pictures say which extra to install."""
+    code = ("import sys; sys.modules['matplotlib'] = None; from weingarten.cli import main; "
+            "sys.exit(main(sys.argv[1:]))")
+    for args in (["report", "--quick", "--outdir", str(tmp_path)], ["scenes", "--pictures", str(tmp_path)],
+                 ["relax", "catenoid", "--out", str(tmp_path / "o.json"), "--picture", str(tmp_path / "p")]):
+        p = subprocess.run([sys.executable, "-c", code, *args], capture_output=True, text=True)
+        assert p.returncode == 1 and "pip install 'weingarten[plots]'" in p.stderr and "Traceback" not in p.stderr, \
+            (args, p.stderr)
+
+
+def test_compas_mesh_json_reads_the_same_vertices_and_faces(tmp_path):
+    compas = pytest.importorskip("compas", reason="COMPAS mesh JSON is read through compas (the compas extra)")
+    from compas.datastructures import Mesh
+    V, F = _rectangle_with_hole()
+    V, F, _, _ = meshes.drop_unused(V, F)
+    compas.json_dump(Mesh.from_vertices_and_faces(V.tolist(), [list(map(int, f)) for f in F]), str(tmp_path / "m.json"))
+    m = meshes.read_mesh(tmp_path / "m.json")
+    assert np.allclose(m.vertices, V) and [f.tolist() for f in m.faces] == [list(f) for f in F]
+    (tmp_path / "net.json").write_text(json.dumps(wg.Net(nodes=V).to_dict()))
+    with pytest.raises(ValueError, match="is a weingarten net: read it with load_net"):
+        meshes.read_mesh(tmp_path / "net.json")
+
+
+def test_a_scene_vtu_carries_member_forces_on_its_line_cells(tmp_path):
+    """The line cells of a scene's .vtu hold each member's force, length and q (they held NaN): springs of the
+    hanging shell, q = force / length read back equal to the net's q."""
+    meshio = pytest.importorskip("meshio", reason="meshio is the plots/test extra")
+    from weingarten import scenes
+    run = scenes.run("hanging-shell")
+    m = meshio.read(scenes.write(run, tmp_path / "h.vtu"))
+    lines = [k for k, b in enumerate(m.cells) if b.type == "line"][0]
+    q = m.cell_data["q"][lines]
+    assert np.all(np.isfinite(m.cell_data["force"][lines])) and np.allclose(q, run.setup.net.q, rtol=1e-12)

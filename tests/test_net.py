@@ -23,7 +23,6 @@ SQ = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]]
     (lambda: Net(nodes=SQ, springs=[[0, 7]], q=[1.0]).fix(0), r"spring 0 refers to node 7 but the net has 4 nodes"),
     (lambda: Net(nodes=SQ, springs=[[0, 1], [2, 2]], q=[1.0, 1.0]).fix([0, 1, 3]), r"spring 1 joins node 2 to itself"),
     (lambda: Net(nodes=SQ, springs=[[0, 1], [1, 3], [1, 0]], q=[1, 1, 1.0]).fix([0, 2]), r"springs 0 and 2 both join nodes \(0, 1\)"),
-    (lambda: Net(nodes=SQ, springs=[[0, 1], [1, 3]], q=[1.0, -2.0]).fix(0), r"spring 1 has tension coefficient q = -2"),
     (lambda: Net(nodes=SQ, springs=[[0, 1], [1, 3]], q=[1.0, 0.0]).fix(0), r"spring 1 has tension coefficient q = 0"),
     (lambda: Net(nodes=[[0, 0, 0], [0, 0, 0]], springs=[[0, 1]], q=[1.0]).fix(0), r"spring 0 has zero length"),
     (lambda: tri_net(SQ, [[0, 1, 1]]), r"triangle 0 repeats a node"),

@@ -97,6 +97,8 @@ def _mesh_problem(args) -> dict:
             d[k] = getattr(args, k)
     if args.cable:
         d["cables"] = args.cable
+    if args.slide:
+        d["slide"] = args.slide
     if args.triangulation:
         d["triangulation"] = args.triangulation
     if args.orient:
@@ -236,7 +238,8 @@ def _cmd_report(args) -> int:
     return 0
 
 
-BENCHMARKS = {"springs": "bench_springs.py", "compas": "bench_compas.py", "mutation": "mutation.py"}
+BENCHMARKS = {"springs": "bench_springs.py", "compas": "bench_compas.py", "mutation": "mutation.py",
+              "postprocess": "bench_postprocess.py"}
 
 
 def _cmd_bench(args) -> int:
@@ -293,6 +296,9 @@ def build_parser() -> argparse.ArgumentParser:
     mg.add_argument("--fix", action="append", metavar="RULE[@xyz]", help="hold nodes: boundary, loop:K, "
                     "box:x0,y0,z0,x1,y1,z1, plane:nx,ny,nz,px,py,pz, nearest:x,y,z, nodes:i,j (repeatable)")
     mg.add_argument("--cable", action="append", metavar="loop:K=T", help="a boundary loop as an edge cable (N)")
+    mg.add_argument("--slide", action="append", metavar="RULE=SURFACE", help="nodes sliding on plane:nx,ny,nz,"
+                    "px,py,pz, sphere:cx,cy,cz,r, line:px,py,pz,dx,dy,dz or curve:x,y,z;x,y,z;...[;closed] (moved "
+                    "onto it first)")
     mg.add_argument("--point-load", action="append", metavar="x,y,z,fx,fy,fz", help="a force (N) at the node "
                     "nearest to (x, y, z)")
     mg.add_argument("--triangulation", choices=("fan", "centroid"), help="how faces become film triangles")

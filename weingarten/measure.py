@@ -98,9 +98,8 @@ def triangle_stress(X, tris, springs=None, q=None, T=None, groups=None):
         share = np.bincount(e_of[hit], minlength=len(springs)).astype(float)
         l = X[springs[:, 1]] - X[springs[:, 0]]
         ll = q[:, None, None] * l[:, :, None] * l[:, None, :]
-        for k in np.flatnonzero(hit):
-            e = e_of[k]
-            per[owner[k]] += ll[e] / share[e]
+        k = np.flatnonzero(hit)
+        np.add.at(per, owner[k], ll[e_of[k]] / share[e_of[k]][:, None, None])
     if groups is None:
         return per / A[:, None, None]
     return np.stack([per[g].sum(axis=0) / A[g].sum() for g in groups])
@@ -123,7 +122,7 @@ def principal(sig, normals=None):
         drop = np.argmin(np.abs(w), axis=1)
     else:
         drop = np.argmax(np.abs(np.einsum("cij,ci->cj", V, normals)), axis=1)
-    keep = np.array([[k for k in range(3) if k != d] for d in drop])
+    keep = np.array([[1, 2], [0, 2], [0, 1]])[drop]
     vals = np.take_along_axis(w, keep, 1)
     vecs = np.stack([V[np.arange(len(w)), :, keep[:, k]] for k in range(2)], 1)
     o = np.argsort(-vals, axis=1)
@@ -153,8 +152,106 @@ def _rings(tris, n, rings):
     return R
 
 
-def curvature(X, tris, rings: int = 2, normals=None) -> dict:
+_CURVATURE_CACHE: dict = {}
+
+
+def _digest(*arrays) -> bytes:
+    import hashlib
+    h = hashlib.blake2b(digest_size=16)
+    for a in arrays:
+        a = np.ascontiguousarray(a)
+        h.update(str((a.dtype, a.shape)).encode())
+        h.update(a.tobytes())
+    return h.digest()
+
+
+def curvature(X, tris, rings: int = 2, normals=None, block: int = 65536) -> dict:
+    """:func:`curvature_fit`, computed once per input: a scene's checks and its output fields ask for the same
+    positions' curvature, and the second call returns copies of the first's arrays (one entry is kept)."""
+    X = np.asarray(X, float)
+    tris = np.asarray(tris, np.int64)
+    key = _digest(X, tris, np.asarray(rings), np.zeros(0) if normals is None else np.asarray(normals, float))
+    if key not in _CURVATURE_CACHE:
+        _CURVATURE_CACHE.clear()
+        _CURVATURE_CACHE[key] = curvature_fit(X, tris, rings, normals, block)
+    return {k: v.copy() for k, v in _CURVATURE_CACHE[key].items()}
+
+
+def curvature_fit(X, tris, rings: int = 2, normals=None, block: int = 65536) -> dict:
     """Per-node curvature from a quadric h = d u + e v + (A u^2 + 2 B u v + C v^2)/2 fitted by least squares
+    to the node's ``rings``-ring in its tangent frame (u, v, h), then the Monge-patch forms
+    I = [[1+d^2, de], [de, 1+e^2]], II = [[A, B], [B, C]]/sqrt(1+d^2+e^2):
+    H = tr(I^-1 II)/2, K = det II / det I, kappa1 >= kappa2 and their directions (unit, 3-D).
+
+    Vectorised over blocks of nodes (neighbourhoods padded to the largest, the padding weighted 0; the 5 x 5 normal
+    equations of the scaled fit solved together); :func:`curvature_ref` is the loop it is tested against.
+    Returns dict H, K, k1, k2 (n,), d1, d2 (n, 3) (directions up to sign), normal (n, 3) and ok (n,) (False where
+    the neighbourhood has fewer than 6 nodes: H etc. are NaN there)."""
+    X = np.asarray(X, float)
+    tris = np.asarray(tris, np.int64)
+    n = len(X)
+    N = vertex_normals(X, tris) if normals is None else np.asarray(normals, float)
+    R = _rings(tris, n, rings)
+    R.setdiag(0)
+    R.eliminate_zeros()
+    R = R.tocsr()
+    R.sort_indices()
+    count = np.diff(R.indptr)
+    out = {k: np.full(n, np.nan) for k in ("H", "K", "k1", "k2")}
+    out["d1"] = np.full((n, 3), np.nan)
+    out["d2"] = np.full((n, 3), np.nan)
+    out["normal"] = N
+    ok = count >= 6
+    todo = np.flatnonzero(ok)
+    for s0 in range(0, len(todo), block):
+        I_ = todo[s0:s0 + block]
+        m = int(count[I_].max())
+        pos = np.arange(m)[None, :]
+        valid = pos < count[I_][:, None]
+        idx = np.where(valid, R.indices[np.minimum(R.indptr[I_][:, None] + pos, len(R.indices) - 1)], 0)
+        nv = N[I_]
+        ref = np.where((np.abs(nv[:, 0]) < 0.9)[:, None], [1.0, 0, 0], [0, 1.0, 0])
+        t1 = np.cross(nv, ref)
+        t1 /= np.linalg.norm(t1, axis=1)[:, None]
+        t2 = np.cross(nv, t1)
+        D = X[idx] - X[I_][:, None, :]
+        u, v, h = ((D @ t[:, :, None])[:, :, 0] for t in (t1, t2, nv))
+        w = valid.astype(float)
+        scale = np.sqrt((w * (u * u + v * v)).sum(axis=1) / count[I_])
+        us, vs = u / scale[:, None], v / scale[:, None]
+        M = np.stack([us, vs, 0.5 * us * us, us * vs, 0.5 * vs * vs], 2) * w[:, :, None]
+        Mt = M.transpose(0, 2, 1)
+        coef = np.linalg.solve(Mt @ M, Mt @ (h * w)[:, :, None])[:, :, 0]
+        d, e = coef[:, 0] / scale, coef[:, 1] / scale
+        A, B, C = (coef[:, k] / scale ** 2 for k in (2, 3, 4))
+        W = np.sqrt(1 + d * d + e * e)
+        i11, i12, i22 = 1 + d * d, d * e, 1 + e * e
+        b11, b12, b22 = A / W, B / W, C / W
+        det_i = i11 * i22 - i12 * i12
+        s11, s12 = (i22 * b11 - i12 * b12) / det_i, (i22 * b12 - i12 * b22) / det_i     # S = I^-1 II
+        s21, s22 = (i11 * b12 - i12 * b11) / det_i, (i11 * b22 - i12 * b12) / det_i
+        H = 0.5 * (s11 + s22)
+        K = (b11 * b22 - b12 * b12) / det_i
+        root = np.sqrt(np.maximum(H * H - (s11 * s22 - s12 * s21), 0.0))
+        k1, k2 = H + root, H - root
+        ru, rv = t1 + d[:, None] * nv, t2 + e[:, None] * nv
+        dirs = []
+        for kk in (k1, k2):
+            a = np.stack([s12, kk - s11], 1)              # (S - k I) v = 0, from either row, the better conditioned
+            b = np.stack([kk - s22, s21], 1)
+            V = np.where((np.linalg.norm(a, axis=1) >= np.linalg.norm(b, axis=1))[:, None], a, b)
+            flat = np.linalg.norm(V, axis=1) <= 1e-300     # umbilic: any direction; the frame's own
+            V[flat] = [1.0, 0.0] if kk is k1 else [0.0, 1.0]
+            dvec = V[:, :1] * ru + V[:, 1:] * rv
+            dirs.append(dvec / np.linalg.norm(dvec, axis=1)[:, None])
+        out["H"][I_], out["K"][I_], out["k1"][I_], out["k2"][I_] = H, K, k1, k2
+        out["d1"][I_], out["d2"][I_] = dirs
+    out["ok"] = ok
+    return out
+
+
+def curvature_ref(X, tris, rings: int = 2, normals=None) -> dict:
+    """The obvious loop over nodes (numpy lstsq per node): the reference of :func:`curvature`.  Per-node curvature from a quadric h = d u + e v + (A u^2 + 2 B u v + C v^2)/2 fitted by least squares
     to the node's ``rings``-ring in its tangent frame (u, v, h), then the Monge-patch forms
     I = [[1+d^2, de], [de, 1+e^2]], II = [[A, B], [B, C]]/sqrt(1+d^2+e^2):
     H = tr(I^-1 II)/2, K = det II / det I, kappa1 >= kappa2 and their directions (unit, 3-D).

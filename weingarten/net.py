@@ -15,7 +15,7 @@ JSON format (``"format": "weingarten-net"``, ``"version": 1``)::
       "nodes": [[x, y, z], ...],
       "fixed": [i, ...] or [[i, "xz"], ...],       fully fixed nodes, or fixed in some coordinates
       "loads": [[i, fx, fy, fz], ...],             prescribed nodal forces
-      "springs": [[i, j, q], ...],                 zero-length springs, q > 0
+      "springs": [[i, j, q], ...],                 zero-length springs, q > 0 (ties) or q < 0 (struts)
       "triangles": [[i, j, k], ...],               soap-film triangles
       "triangle_stress": T or [T, ...],            isotropic stress per triangle (tension +)
       "triangle_weight": w or [w, ...],            own weight per unit area (downwards, -z)
@@ -33,6 +33,8 @@ JSON format (``"format": "weingarten-net"``, ``"version": 1``)::
       "elastic_bars": [[i, j, L0, EA], ...],       elastic bars: tension EA (L - L0)/L0 (N)
       "slide": [{"node": i, "plane": [nx, ny, nz, d]}, {"node": i, "sphere": [cx, cy, cz, r]},
                 {"node": i, "line": [px, py, pz, dx, dy, dz]}, ...],
+      "curves": [{"points": [[x, y, z], ...], "nodes": [i, ...]}, ...],
+                                                   nodes sliding on polylines (closed ones repeat the first point)
       "volume": {"triangles": [[i, j, k], ...] or "all", "target": V0}
                                                    prescribed enclosed volume (m^3); the pressure is its multiplier
     }
@@ -175,6 +177,13 @@ class Net:
         if c.shape != (3,) or not np.all(np.isfinite(c)) or not (np.isfinite(radius) and radius > 0):
             raise ValueError(f"slide_on_sphere: need a finite centre and a radius > 0, got {centre!r}, {radius!r}")
         return self._slide(nodes, "sphere", [*c, float(radius)])
+
+    def slide_on_curve(self, nodes, points, closed: bool = False) -> "Net":
+        """Let the nodes slide along the polyline through ``points`` ((k, 3) m; ``closed``: back to the first)."""
+        idx = np.atleast_1d(np.asarray(nodes, dtype=np.int64))
+        self._check_nodes("slide_on_curve", idx)
+        self.group("curves", create=True).add(idx, points, closed)
+        return self
 
     def slide_on_line(self, nodes, point, direction) -> "Net":
         """Let the nodes slide along the straight line through ``point`` along ``direction``."""

@@ -69,11 +69,14 @@ def _clean(a):
     return np.where(np.isfinite(a), a, np.nan)
 
 
-def write(path, nodes, springs=None, triangles=None, node_data=None, cell_data=None, doc=None) -> Path:
+def write(path, nodes, springs=None, triangles=None, node_data=None, cell_data=None, doc=None,
+          line_data=None) -> Path:
     """Write a net to path (.json, .obj or .vtu by suffix).
 
-    node_data: {name: (n,) or (n, 3)}; cell_data: {name: (t,) per triangle}; doc: a JSON-able dict
-    merged into the .json output (e.g. result_dict plus a scene's checks)."""
+    node_data: {name: (n,) or (n, 3)}; cell_data: {name: (t,) per triangle}; line_data: {name: (s,) per line
+    (spring)}; doc: a JSON-able dict merged into the .json output (e.g. result_dict plus a scene's checks).  In a
+    .vtu a triangle field reads NaN on the lines and a line field NaN on the triangles (a VTU field covers every
+    cell)."""
     path = Path(path)
     suffix = path.suffix.lower()
     if suffix not in FORMATS:
@@ -111,16 +114,17 @@ def write(path, nodes, springs=None, triangles=None, node_data=None, cell_data=N
         cells.append(("line", springs))
     if len(triangles):
         cells.append(("triangle", triangles))
-    names = set(cell_data)
-    for name in names:
+    line_data = line_data or {}
+    for name in set(cell_data) | set(line_data):
         blocks = []
         for kind, c in cells:
-            v = np.asarray(cell_data[name], float) if kind == "triangle" else np.full(len(c), np.nan)
+            src = cell_data if kind == "triangle" else line_data
+            v = np.asarray(src[name], float) if name in src else np.full(len(c), np.nan)
             blocks.append(_clean(v))
         cdata[name] = blocks
     mesh = meshio.Mesh(X, cells or [("vertex", np.arange(len(X))[:, None])],
                        point_data={k: _clean(v) for k, v in node_data.items()}, cell_data=cdata)
-    return _atomic(path, lambda t: meshio.write(t, mesh, file_format="vtu"))
+    return _atomic(path, lambda t: meshio.write(t, mesh, file_format="vtu", compression=None))
 
 
 def net_fields(net, result) -> tuple:
@@ -186,4 +190,4 @@ def write_result(path, net, result, extra_node=None) -> Path:
     # meshio's VTU writer drops field data: the run's state is a constant point field (1 converged, 0 not)
     node["converged"] = np.full(len(result.nodes), int(result.converged), np.int8)
     mesh = meshio.Mesh(result.nodes, cells, point_data={k: _clean(v) for k, v in node.items()}, cell_data=cdata)
-    return _atomic(path, lambda t: meshio.write(t, mesh, file_format="vtu"))
+    return _atomic(path, lambda t: meshio.write(t, mesh, file_format="vtu", compression=None))

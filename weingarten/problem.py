@@ -14,6 +14,8 @@ A problem file is TOML (``.toml``) or JSON (``.json``); paths in it are relative
     orient = false                     # orient the faces consistently first
     fix = ["boundary"]                 # rules (below); "RULE@xz" holds only those coordinates
     cables = ["loop:1=0.5"]            # a boundary loop as an edge cable of tension 0.5 N
+    slide = ["loop:0=plane:0,0,1,0,0,0"]  # nodes sliding (moved onto it first): plane:n;p as 6 numbers,
+                                       # sphere:cx,cy,cz,r, line:px,py,pz,dx,dy,dz, curve:x,y,z;x,y,z;...[;closed]
     point_loads = [[0, 0, 1, 0, 0, -2]]   # at the node nearest to (x, y, z): force (fx, fy, fz) N
     area_load = 0.1                    # a fixed load per unit area (N/m^2, -z), lumped at the mesh's positions
     out = "roof.vtu"                   # .json, .obj or .vtu
@@ -38,7 +40,8 @@ from . import meshes
 from .elements.base import check_keys
 
 KEYS = ("mesh", "springs", "q", "film", "weight", "pressure", "folds", "triangulation", "orient", "fix", "cables",
-        "point_loads", "area_load", "out", "picture", "relax", "keep_partial")
+        "slide", "point_loads", "area_load", "out", "picture", "relax", "keep_partial")
+SURFACES = ("plane", "sphere", "line", "curve")
 RELAX_KEYS = ("tol", "max_iterations", "damping", "viscous", "stall_window", "chunk", "film_tangent")
 RULES = ("boundary", "loop", "box", "plane", "nearest", "nodes")
 
@@ -126,6 +129,35 @@ def select(rule: str, X, faces, renumber=None) -> np.ndarray:
     return np.asarray(out, np.int64)
 
 
+def _slide(net, nodes, kind, arg, item):
+    """Move the nodes onto the surface (nearest points), then let them slide on it."""
+    if kind == "curve":
+        parts = [p for p in arg.split(";") if p.strip()]
+        closed = bool(parts) and parts[-1].strip() == "closed"
+        pts = np.array([_numbers(p, 3, item) for p in (parts[:-1] if closed else parts)])
+        from .elements.curves import nearest_ref
+        P = np.concatenate([pts, pts[:1]]) if closed else pts
+        for i in nodes:
+            net.nodes[i] = nearest_ref(net.nodes[i], P)[2]
+        net.slide_on_curve(nodes, pts, closed=closed)
+        return
+    v = _numbers(arg, {"plane": 6, "sphere": 4, "line": 6}[kind], item)
+    X = net.nodes
+    if kind == "plane":
+        n = np.asarray(v[:3]) / np.linalg.norm(v[:3])
+        X[nodes] -= ((X[nodes] - v[3:]) @ n)[:, None] * n
+        net.slide_on_plane(nodes, v[:3], v[3:])
+    elif kind == "sphere":
+        c = np.asarray(v[:3])
+        d = X[nodes] - c
+        X[nodes] = c + v[3] * d / np.linalg.norm(d, axis=1)[:, None]
+        net.slide_on_sphere(nodes, c, v[3])
+    else:
+        p, t = np.asarray(v[:3]), np.asarray(v[3:]) / np.linalg.norm(v[3:])
+        X[nodes] = p + ((X[nodes] - p) @ t)[:, None] * t
+        net.slide_on_line(nodes, p, t)
+
+
 def build(d: dict):
     """(net, relax options) of a problem dict."""
     from .net import Net
@@ -165,6 +197,17 @@ def build(d: dict):
         tension.append(np.full(len(loop), float(T)))
     if edges:
         net.update(cables=np.concatenate(edges), cable_tension=np.concatenate(tension))
+    sl = d.get("slide", [])
+    for item in [sl] if isinstance(sl, str) else sl:
+        rule, _, surf = str(item).partition("=")
+        kind, _, arg = surf.partition(":")
+        if kind not in SURFACES:
+            import difflib
+            near = difflib.get_close_matches(kind, SURFACES, n=1)
+            raise ValueError(f"slide {item!r}: unknown surface {kind!r}" + (f" (did you mean {near[0]!r}?)" if near
+                             else "") + f"; expected RULE=plane:..., sphere:..., line:... or curve:...")
+        nodes = select(rule, X, faces, new)
+        _slide(net, nodes, kind, arg, item)
     for item in d.get("point_loads", []):
         v = np.asarray(item, float)
         if v.shape != (6,):

@@ -80,12 +80,16 @@ def build(outdir="reports", quick: bool = True, executor=None, progress=None, re
                                                                 "tol": tol or 0.0, "repeats": 1 if quick else 3}))
     for case in sweeps.STABILITY_CASES:
         tasks.append((sweeps.stability_point, {"case": case}))
+    for hR, jit, levels in sweeps.FILM_CASES:
+        for n in levels:
+            tasks.append((sweeps.film_point, {"h_over_R": hR, "jitter": jit, "n_around": n}))
     recs = sweeps.run_tasks(tasks, executor=executor, progress=progress, desc="report")
     kinds = [t[0] for t in tasks]
     scene_recs = [r for k, r in zip(kinds, recs) if k is sweeps.scene_point]
     ref_recs = [r for k, r in zip(kinds, recs) if k is sweeps.refinement_point]
     wp_recs = [r for k, r in zip(kinds, recs) if k is sweeps.work_precision_point]
     st_recs = [r for k, r in zip(kinds, recs) if k is sweeps.stability_point]
+    data["films"] = [r for k, r in zip(kinds, recs) if k is sweeps.film_point]
 
     studies = []
     for sc, ref in sweeps.refinements():
@@ -222,6 +226,26 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
             out += ["", f"{st['scene']}: no theoretical order (the cable frame's fixed corners limit it: "
                         f"{_fmt(st['observed'], '.2f')} measured here); the exact Enneper frame of the same scene "
                         "converges at 2 (tests/test_scenes.py)."]
+    out += ["", "Soap films on any mesh (scene `catenoid-film`: a pure film between rings of radius R at separation h, "
+            "its nodes moving along their normals only, film_tangent='auto'): the area and the polyhedral neck radius "
+            "against the catenoid R = a cosh(h/2a), A = pi a (h + a sinh(h/a)); beyond h/R = 1.3255 the run must "
+            "report that the film pinches.", "",
+            "| h/R | jitter | n_around | converged | iterations | area error | neck error | order (area, neck) |",
+            "|---|---|---|---|---|---|---|---|"]
+    from . import scenes
+    films = data.get("films", [])
+    for hR, jit in dict.fromkeys((r["h_over_R"], r["jitter"]) for r in films):
+        rows = [r for r in films if r["h_over_R"] == hR and r["jitter"] == jit]
+        good = [r for r in rows if r.get("ok") and r.get("area_error")]
+        orders = "-"
+        if len(good) >= 2:
+            h = [r["h"] for r in good]
+            orders = (f"{scenes.observed_order(h, [r['area_error'] for r in good]):.2f}, "
+                      f"{scenes.observed_order(h, [r['neck_error'] for r in good]):.2f}")
+        for k, r in enumerate(rows):
+            conv = "yes" if r.get("converged") else _c(r.get("reason", r.get("error", "failed")))[:90]
+            out.append(f"| {hR} | {jit} | {r['n_around']} | {conv} | {r.get('iterations', '-')} | "
+                       f"{_fmt(r.get('area_error'))} | {_fmt(r.get('neck_error'))} | {orders if k == 0 else ''} |")
     out.append("")
     # 5 stability
     out += ["## 5. Numerical stability on stiff and extreme cases", "",
@@ -282,6 +306,18 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
             pts = [p for st in data["refinement"] if st["scene"] == name for p in st["points"] if p.get("relax_seconds")]
             cols = [", ".join(_fmt(p.get(k)) for p in pts) for k in ("nodes", "relax_seconds", "iterations", "peak_mb")]
             out.append(f"| {name} | " + " | ".join(cols) + f" | {_fmt(f.get('time'))} | {_fmt(f.get('memory'))} |")
+    post = ROOT / "reports" / "benchmarks" / "postprocess.json"
+    if (Path(outdir) / "benchmarks" / "postprocess.json").exists():
+        post = Path(outdir) / "benchmarks" / "postprocess.json"
+    if post.exists():
+        rows = json.loads(post.read_text())["rows"]
+        out += ["", "Post-processing against the relaxation (benchmarks/bench_postprocess.py, the catenoid scene, one "
+                "process): the scene's checks, then its output fields (quadric-fit curvature, homogenised stresses) and "
+                "the .vtu; the goal is post-processing within the relaxation's own time.", "",
+                "| nodes | relax s | checks s | fields + .vtu s | post / relax | goal |", "|---|---|---|---|---|---|"]
+        for r in rows:
+            out.append(f"| {r['nodes']} | {r['relax_s']:.2f} | {r['checks_s']:.2f} | {r['fields_and_write_s']:.2f} | "
+                       f"{r['post_over_relax']:.2f} | {'met' if r['ok'] else 'missed'} |")
     out += mutation_section(outdir)
     out += ["", footer_markdown(env)]
     return "\n".join(out)

@@ -23,6 +23,40 @@ def refinements() -> list:
     return [(name, scenes.get(name).refinement) for name in scenes.names() if scenes.get(name).refinement]
 
 
+#: the catenoid-film study of the report (section 4): (h/R, jitter, levels of n_around); n_along = 2 n_around / 12
+FILM_CASES = ((0.6, 0.0, (24, 48, 96)), (1.0, 0.0, (12, 24, 48)), (1.2, 0.0, (12, 24, 48)), (1.2, 0.4, (12, 24, 48)),
+              (1.4, 0.0, (24, 48)))
+
+
+def film_point(h_over_R: float, jitter: float, n_around: int) -> dict:
+    """One run of the catenoid film (scene catenoid-film, default settings) at a ring separation and mesh: its
+    area and neck-radius errors against the catenoid (or, beyond h/R = 1.3255, how the run stopped)."""
+    from . import scenes
+    from .nets import tube
+    from .solvers.relax import relax
+    t0 = time.perf_counter()
+    rec = {"h_over_R": h_over_R, "jitter": jitter, "n_around": n_around, "n_along": max(1, n_around // 6)}
+    try:
+        from .scenes.films import catenoid_neck
+        if catenoid_neck(1.0, h_over_R) is None:
+            m = tube(n_around, rec["n_along"], 1.0, h_over_R, jitter)
+            from .net import Net
+            r = relax(Net(nodes=m.nodes, triangles=m.triangles, triangle_stress=1.0).fix(m.boundary), tol=1e-11)
+            rec.update(converged=r.converged, iterations=r.iterations, reason=r.reason,
+                       ok=(not r.converged) and r.reason.startswith("diverged") and "the film pinches" in r.reason)
+        else:
+            run = scenes.run("catenoid-film", n_around=n_around, n_along=rec["n_along"], h_over_R=h_over_R,
+                             jitter=jitter)
+            c = {x.name: x.value for x in run.checks}
+            rec.update(converged=run.result.converged, iterations=run.result.iterations, reason=run.result.reason,
+                       area_error=c["|A - A_catenoid| / A"], neck_error=c["|neck - a| / a"], ok=run.ok,
+                       h=1.0 / n_around)
+    except Exception as exc:          # a failed run is recorded, not dropped
+        rec.update(ok=False, error=f"{type(exc).__name__}: {exc}")
+    rec["seconds"] = time.perf_counter() - t0
+    return rec
+
+
 def refinement_point(scene: str, value, memory: bool = False) -> dict:
     """One level of a scene's refinement study (``Scene.refinement``): the error measured by the check it names,
     the scene's mesh size h, its nodes and the time of its relaxation (section 6's cost growth); with ``memory``,

@@ -371,9 +371,10 @@ class Group:
         arrays), or None."""
         return None
 
-    def watch(self, X, X_start, packed, policy) -> str | None:
-        """Called after every chunk of a relaxation (and before its convergence is accepted) with the positions X
-        (n, 3): a reason to stop it as diverged (e.g. a regularised film pinching), or None."""
+    def watch(self, X, X_start, packed, policy, stop=None, iteration=0) -> str | None:
+        """Called after every chunk of a relaxation (and before its convergence, stall or cap is accepted: ``stop``
+        is then that stop's kind) with the positions X (n, 3) at ``iteration``: a reason to stop it as diverged
+        (e.g. a regularised film pinching), or None."""
         return None
 
     def compression_note(self) -> str | None:

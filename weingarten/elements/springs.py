@@ -45,16 +45,17 @@ def spring_stiffness(si, sj, q, kd):
     Leapfrog is stable when dt^2 lambda_max(M^-1 K) <= 4; the spring Hessian q [[I, -I], [-I, I]] has
     Gershgorin row sum 2 sum q at a node, so m_i >= (dt^2/4) 2 sum q = (dt^2/2) sum q suffices."""
     for e in range(si.shape[0]):
-        kd[si[e]] += q[e]
-        kd[sj[e]] += q[e]
+        kq = abs(q[e])                     # a strut (q < 0) is as stiff as a tie: the bound takes |q|
+        kd[si[e]] += kq
+        kd[sj[e]] += kq
 
 
 @jit
 def spring_max_force(x, si, sj, q):
-    """Largest spring tension q L (N)."""
+    """Largest spring force |q| L (N) (tension or, for a strut, compression)."""
     out = 0.0
     for e in range(si.shape[0]):
-        t = q[e] * _length(x, 3 * si[e], 3 * sj[e])
+        t = abs(q[e]) * _length(x, 3 * si[e], 3 * sj[e])
         if t > out:
             out = t
     return out
@@ -97,7 +98,7 @@ class Springs(Group):
     ORDER = 10
     LABEL = "spring"
     INDEX = ("springs", 2)
-    VALUES = {"q": (0.0, 0, np.float64, "tension coefficient (N/m), > 0")}
+    VALUES = {"q": (0.0, 0, np.float64, "tension coefficient (N/m): > 0 a tie, < 0 a strut (compression)")}
     FEATURES = ("springs",)
     ARGS = ("si", "sj", "q")
     RESULT = {"spring_forces": np.zeros(0), "spring_lengths": np.zeros(0)}
@@ -116,9 +117,10 @@ class Springs(Group):
         if not np.all(np.isfinite(q)):
             e = int(np.argmax(~np.isfinite(q)))
             raise ValueError(f"spring {e} has a non-finite tension coefficient q = {q[e]}")
-        if np.any(q <= 0):
-            e = int(np.argmax(q <= 0))
-            raise ValueError(f"spring {e} has tension coefficient q = {q[e]} (zero-length springs need q > 0 N/m)")
+        if np.any(q == 0):
+            e = int(np.argmax(q == 0))
+            raise ValueError(f"spring {e} has tension coefficient q = 0 (a spring of no force: leave it out; q > 0 "
+                             f"N/m for a tie, q < 0 for a strut)")
         d = net.nodes[s[:, 1]] - net.nodes[s[:, 0]]
         L2 = np.einsum("ij,ij->i", d, d)
         if np.any(L2 == 0):
@@ -155,7 +157,7 @@ class Springs(Group):
         return -sps.kron(laplacian(self.n_nodes, self.springs, self.q), sps.identity(3), format="csr")
 
     def max_force_ref(self, X):
-        return float((self.q * np.linalg.norm(X[self.springs[:, 1]] - X[self.springs[:, 0]], axis=1)).max())
+        return float((np.abs(self.q) * np.linalg.norm(X[self.springs[:, 1]] - X[self.springs[:, 0]], axis=1)).max())
 
     def result_fields(self, X, packed):
         if packed is None:

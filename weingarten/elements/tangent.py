@@ -32,11 +32,13 @@ from .base import Group, Snippets, first_bad
 
 
 @jit
-def tangent_project(x, f, gm, gt, ge, gq, nrm, g):
+def tangent_project(x, f, gm, gt, ge, gq, nrm, g, n0, flag):
     """At each node i with gm[i] = 1: f_i <- (f_i . n_i) n_i + (I - n_i n_i^T) g_i (module docstring).
 
     gt: the triangles, flat (3t,); ge: the regularising edges, flat (2e,), q_t gq per edge; nrm, g: (3n,)
-    scratch for the node normals (sum of the triangles' c = (x_j - x_i) x (x_k - x_i)) and the springs' force."""
+    scratch for the node normals (sum of the triangles' c = (x_j - x_i) x (x_k - x_i)) and the springs' force.
+    n0 (3n,): the nodes' normals at the start; where a node's normal has turned against it (the film passing
+    through itself, as at a pinching neck) flag[0] is set to that node + 1 (when n0 is empty: not checked)."""
     for a in range(nrm.shape[0]):
         nrm[a] = 0.0
         g[a] = 0.0
@@ -65,6 +67,8 @@ def tangent_project(x, f, gm, gt, ge, gq, nrm, g):
                 f[i3 + c] = np.nan          # a node whose triangles have all collapsed: no normal (seen as a failure)
             continue
         nx, ny, nz = nrm[i3] / s, nrm[i3 + 1] / s, nrm[i3 + 2] / s
+        if n0.shape[0] and flag[0] == 0 and nx * n0[i3] + ny * n0[i3 + 1] + nz * n0[i3 + 2] < 0.0:
+            flag[0] = i + 1
         fn = f[i3] * nx + f[i3 + 1] * ny + f[i3 + 2] * nz
         gn = g[i3] * nx + g[i3 + 1] * ny + g[i3 + 2] * nz
         f[i3] = fn * nx + g[i3] - gn * nx
@@ -138,7 +142,8 @@ class FilmTangent(Group):
     INDEX = ("tangent_nodes", 0)
     PARAMS = {"tangent_q": 0.0}    # q_t (N/m) of the regularising springs; 0: the films' mean |T| (or 1 N/m)
     FEATURES = ("film-tangent",)
-    ARGS = ("gm", "gt", "ge", "gq", "gnrm", "gg")
+    ARGS = ("gm", "gt", "ge", "gq", "gnrm", "gg", "gn0", "gflag")
+    STATE = ("gflag",)
     RESULT = {"film_tangent_nodes": 0}
     PROJECTION = True
 
@@ -161,6 +166,12 @@ class FilmTangent(Group):
                                                                   and law.T0 else 1.0)
         self._q = q
         self._mask = mask.view(np.uint8) if mask.dtype == bool else mask
+        X = net.nodes
+        c = np.cross(X[tri[:, 1]] - X[tri[:, 0]], X[tri[:, 2]] - X[tri[:, 0]]) if len(tri) else np.zeros((0, 3))
+        n0 = np.zeros_like(X)
+        for k in range(3):
+            np.add.at(n0, tri[:, k], c)
+        self._n0 = np.ascontiguousarray(n0.reshape(-1))
 
     def validate(self, net):
         if not self.tangent_q >= 0:
@@ -191,32 +202,68 @@ class FilmTangent(Group):
     def pack(self):
         gq = np.full(len(self._edges) // 2, self._q)
         return {"gm": self._mask.astype(np.uint8), "gt": self._tri, "ge": self._edges, "gq": gq,
-                "gnrm": np.zeros(3 * self._n), "gg": np.zeros(3 * self._n)}
+                "gnrm": np.zeros(3 * self._n), "gg": np.zeros(3 * self._n), "gn0": self._n0,
+                "gflag": np.zeros(1, np.int64)}
 
     @classmethod
     def snippets(cls, features):
         return Snippets(imports=["from weingarten.elements.tangent import tangent_project, tangent_stiffness"],
                         stiffness=["    tangent_stiffness(gm, ge, gq, kd)"],
-                        project=["        tangent_project(x, f, gm, gt, ge, gq, gnrm, gg)"])
+                        project=["        tangent_project(x, f, gm, gt, ge, gq, gnrm, gg, gn0, gflag)"])
 
     def project_final(self, x, f, packed, im):
         tangent_project(x, f, packed["gm"], packed["gt"], packed["ge"], packed["gq"], packed["gnrm"].copy(),
-                        packed["gg"].copy())
+                        packed["gg"].copy(), np.zeros(0), np.zeros(1, np.int64))
         return {}
 
-    def watch(self, X, X_start, packed, policy):
+    PINCH = ("the film pinches: {what}; no equilibrium surface spans these supports nearby (e.g. a catenoid "
+             "between rings further apart than h/R = 1.3255)")
+
+    def _areas(self, X):
+        t = self._tri.reshape(-1, 3)
+        return 0.5 * np.linalg.norm(np.cross(X[t[:, 1]] - X[t[:, 0]], X[t[:, 2]] - X[t[:, 0]]), axis=1)
+
+    def watch(self, X, X_start, packed, policy, stop=None, iteration=0):
+        """Two signs of a film pinching: a triangle shrunk below ``policy.film_collapse`` of its starting area, or,
+        when the run is about to stop as stalled or at the cap, the film's area still falling steadily (by more
+        than 0.1 % over the last stall window, every chunk lower than the one before) while the residual is not."""
         t = self._tri.reshape(-1, 3)
         if not len(t):
             return None
-        a1 = np.linalg.norm(np.cross(X[t[:, 1]] - X[t[:, 0]], X[t[:, 2]] - X[t[:, 0]]), axis=1)
-        a0 = np.linalg.norm(np.cross(X_start[t[:, 1]] - X_start[t[:, 0]], X_start[t[:, 2]] - X_start[t[:, 0]]), axis=1)
+        a1, a0 = self._areas(X), self._areas(X_start)
+        hist = self.__dict__.setdefault("_area_history", [])
+        if hist and iteration <= hist[-1][0]:
+            hist.clear()                          # a new relaxation
+        hist.append((iteration, float(a1.sum())))
+        if packed["gflag"][0]:
+            i = int(packed["gflag"][0]) - 1
+            return self.PINCH.format(what=f"the normal of node {i} turned against its start (the film passed through "
+                                          f"itself)")
         bad = a1 < policy.film_collapse * a0
-        if not bad.any():
-            return None
-        e = first_bad(bad)
-        return (f"the film pinches: triangle {e} (nodes {t[e].tolist()}) shrank to {a1[e] / a0[e]:.2g} of its starting "
-                f"area ({int(bad.sum())} triangles below {policy.film_collapse:g}); no equilibrium surface spans these "
-                f"supports nearby (e.g. a catenoid between rings further apart than h/R = 1.3255)")
+        if bad.any():
+            e = first_bad(bad)
+            return self.PINCH.format(what=f"triangle {e} (nodes {t[e].tolist()}) shrank to {a1[e] / a0[e]:.2g} of its "
+                                          f"starting area ({int(bad.sum())} triangles below {policy.film_collapse:g})")
+        if stop in ("stalled", "cap"):
+            window = policy.window(self.n_nodes)
+            recent = [a for i, a in hist if i >= iteration - window]
+            if len(recent) >= 3 and all(b < a for a, b in zip(recent, recent[1:])) and \
+                    recent[-1] < (1 - 1e-3) * recent[0]:
+                return self.PINCH.format(what=f"its area kept falling ({100 * (1 - recent[-1] / recent[0]):.2g} % over "
+                                              f"the last {window} iterations) while the residual did not")
+        return None
+
+    def diagnose(self, X, X_start, packed):
+        """After a non-finite step: a node whose triangles all collapsed, or triangles shrunk to nothing, is the
+        film pinching (the normal of a regularised node is then undefined)."""
+        a1, a0 = self._areas(X), self._areas(X_start)
+        bad = a1 < 1e-2 * a0
+        if bad.any():
+            e = first_bad(bad)
+            t = self._tri.reshape(-1, 3)
+            return self.PINCH.format(what=f"triangle {e} (nodes {t[e].tolist()}) shrank to {a1[e] / a0[e]:.2g} of its "
+                                          f"starting area")
+        return None
 
     def result_fields(self, X, packed):
         return {"film_tangent_nodes": len(self)}

@@ -16,6 +16,7 @@ return ``result = None``.
 from __future__ import annotations
 
 import time
+from pathlib import Path
 from dataclasses import dataclass, field
 from typing import Callable
 
@@ -257,12 +258,19 @@ def write(run: SceneRun, path):
     std = standard_fields(run)
     node = {**std["node"], **run.fields.get("node", {})}
     cell = {**std["cell"], **{k: v for k, v in run.fields.get("cell", {}).items() if len(v) == len(tris)}}
-    if run.result is not None:
-        doc = output.result_dict(run.result, run.setup.net)
-    else:
-        doc = {"format": "weingarten-result", "version": 1}
-    doc["scene"] = run.as_dict()
-    return output.write(path, run.nodes, springs, tris, node, cell, doc)
+    doc = None
+    if Path(path).suffix.lower() == ".json":        # the result object goes into .json only
+        if run.result is not None:
+            doc = output.result_dict(run.result, run.setup.net)
+        else:
+            doc = {"format": "weingarten-result", "version": 1}
+        doc["scene"] = run.as_dict()
+    line = {}
+    if run.result is not None and len(springs):     # the members' forces, lengths and q on the line cells
+        blocks, _, _, ldata, _ = output.net_fields(run.setup.net, run.result)
+        if blocks and sum(len(b) for b in blocks) == len(springs):
+            line = {k: np.concatenate(v) for k, v in ldata.items()}
+    return output.write(path, run.nodes, springs, tris, node, cell, doc, line_data=line)
 
 
 def _spread_seeds(C, k):

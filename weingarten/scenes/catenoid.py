@@ -18,7 +18,7 @@ import numpy as np
 from .._generated.closed_forms import (radial_D, radial_position, radial_radius, rhombi_mu, rhombus_shear, ring_mu,
                                       ring_radius)
 from ..nets import Mesh
-from ..measure import curvature, quad_metric
+from ..measure import curvature, grid_forms, quad_metric
 from ..nets import ring_net
 from . import Check, Param, Refinement, Scene, Setup, register
 
@@ -102,11 +102,18 @@ def check(setup, result, p):
     fields = {"node": {"error": np.linalg.norm(X - d["continuum"], axis=1)},
               "cell": {"a12": met["a12"], "D": D}}
     if p["W"] == 0.0 and p["U"] == p["V"]:
-        c = curvature(X, mesh.triangles)
-        H = np.where(inner, c["H"], np.nan)
-        checks.append(Check("max |H| U (interior)", float(np.nanmax(np.abs(H))) * abs(p["U"]), 1.0 * max(d["h1"], d["h2"]) ** 2,
-                            "catenoid: minimal surface, H = 0 (O(h^2) in the quadric-fit estimate)"))
-        fields["node"]["H"] = c["H"]
+        # H of the coordinate net itself (grid_forms: central differences along each family, a12 = 0 here so
+        # H = (k1 + k2)/2), second order in both spacings: max |H| U <= 0.15 (h1^2 + h2^2) measured over aspect
+        # ratios 1/8 to 8 (n_around 16..512, n_along 9..65); the quadric fit's error grows with the aspect ratio
+        # (0.03 at 256 x 17 against 0.0017 at 64 x 17) and is kept as an output field only
+        J, N = p["n_along"], p["n_around"]
+        idx = np.arange(J * N).reshape(J, N)
+        g = grid_forms(X, np.c_[idx, idx[:, :1]])
+        Hg = 0.5 * (g["k1"] + g["k2"])[1:-1]
+        checks.append(Check("max |H| U (interior)", float(np.abs(Hg).max()) * abs(p["U"]),
+                            0.3 * (d["h1"] ** 2 + d["h2"] ** 2),
+                            "catenoid: minimal surface, H = 0 (the net's own forms, grid_forms; O(h1^2 + h2^2))"))
+        fields["node"]["H"] = curvature(X, mesh.triangles)["H"]
     return checks, fields
 
 

@@ -86,6 +86,48 @@ def _check_options(net, tol, viscous, damping, safety, max_iterations, chunk, hi
         raise ValueError("max_iterations, chunk and history_every must be positive integers")
 
 
+def _check_struts(net: Net):
+    """Springs with q < 0 (struts, compression) are relaxed only where the net's stiffness -df/dx (over the free
+    coordinates, at the start) is positive definite: elsewhere dynamic relaxation runs away from the equilibrium.
+    Its inertia is read off a sparse LU with diagonal pivots in a symmetric ordering (Sylvester's law of inertia:
+    the signs of the pivots).  A ValueError names the first strut and the solvers that can do it."""
+    q = net.q
+    if not len(q) or not np.any(q < 0):
+        return
+    import scipy.sparse as sps
+    from scipy.sparse.linalg import splu
+    e = int(np.argmax(q < 0))
+    head = f"spring {e} has tension coefficient q = {q[e]} (a strut; {int((q < 0).sum())} struts)"
+    X = net.nodes
+    J = None
+    try:
+        for g in net.groups.values():
+            if g.CONSTRAINT or g.PROJECTION or not len(g):
+                continue
+            Jg = g.jacobian(X)
+            J = Jg if J is None else J + Jg
+    except NotImplementedError:
+        raise ValueError(f"{head}: relax takes struts only where it can check that the net's stiffness is positive "
+                         f"definite, which needs every group's Jacobian; use weingarten.newton") from None
+    free = np.flatnonzero(~net.fixed.reshape(-1))
+    if J is None or not len(free):
+        return
+    K = -sps.csr_matrix(J)[free][:, free]
+    K = (0.5 * (K + K.T)).tocsc()
+    try:
+        lu = splu(K, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options={"SymmetricMode": True})
+        piv = lu.U.diagonal()
+        negative = int(np.sum(piv <= 0))
+    except RuntimeError:
+        negative = -1
+    if negative:
+        what = ("singular" if negative < 0 else
+                f"not positive definite ({negative} negative or zero pivot{'s' if negative > 1 else ''})")
+        raise ValueError(f"{head}: the net's stiffness is {what}, so dynamic relaxation would run away from its "
+                         f"equilibrium; solve it with weingarten.solve_linear (springs, loads, planes and lines) or "
+                         f"weingarten.newton")
+
+
 def _size(x) -> float:
     return max(float(np.ptp(x.reshape(-1, 3), axis=0).max()) if len(x) else 0.0, np.finfo(float).tiny)
 
@@ -122,6 +164,7 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
     if film_tangent not in ("auto", "off"):
         raise ValueError(f"film_tangent must be 'auto' or 'off', got {film_tangent!r}")
     net.validate()
+    _check_struts(net)
     if film_tangent == "auto" and net.group("films") is not None and net.group("film_tangent") is None:
         from ..elements.tangent import film_only_nodes
         if len(film_only_nodes(net)):
@@ -189,7 +232,8 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
         H["time"].append(np.full(len(keep), now))
         stop, new_best = mon.update(rec)
         if finite and (stop is None or stop.kind in ("converged", "stalled", "cap")) and watched:
-            why = [m for m in (g.watch(w.x.reshape(-1, 3), X_start, w.args, policy) for g in watched) if m]
+            why = [m for m in (g.watch(w.x.reshape(-1, 3), X_start, w.args, policy, stop.kind if stop else None,
+                                       it + done) for g in watched) if m]
             if why:
                 stop = Stop("diverged", "diverged: " + "; ".join(why))
         if stop is not None and stop.kind == "converged" and constrained:
@@ -231,8 +275,10 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
         last.save(w, it, 0.0)
         last_value = _combined(net, drv, w, groups)
         replay(best_snap, mon.best.steps)
-        if np.isfinite(last_value) and _combined(net, drv, w, groups) > last_value:
-            last.restore(w)             # the best estimate was only approximate: the last state is better
+        if stop.kind != "diverged" and np.isfinite(last_value) and _combined(net, drv, w, groups) > last_value:
+            last.restore(w)             # the best estimate was only approximate: the last state is better (never
+                                        # after a divergence, whose last state's residual, relative to forces grown
+                                        # with it, may look small)
         else:
             final, best_it = last.x.reshape(-1, 3).copy(), mon.best.iteration
     return _finish(net, drv, w, groups, stop, converged, it, resets, t0, H, best_it, final)
