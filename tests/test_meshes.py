@@ -151,9 +151,24 @@ def test_every_group_json_key_is_declared():
         assert set(d) <= set(GROUPS[name].JSON_KEYS) <= set(JSON_KEYS), (name, set(d))
 
 
-def _cli(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "weingarten.cli", *map(str, args)], capture_output=True, text=True,
-                          cwd=cwd)
+class _Run:
+    def __init__(self, returncode, stdout, stderr):
+        self.returncode, self.stdout, self.stderr = returncode, stdout, stderr
+
+
+def _cli(*args):
+    """`weingarten ARGS` in this process (the CLI's main, stdout and stderr captured): an exception main does not
+    turn into its one-line message propagates and fails the test, as a traceback would."""
+    import contextlib
+    import io
+    from weingarten.cli import main
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            rc = main([str(a) for a in args])
+        except SystemExit as exc:          # argparse's usage errors
+            rc = exc.code
+    return _Run(rc, out.getvalue(), err.getvalue())
 
 
 def test_cli_from_an_obj_to_a_vtu_with_forces(tmp_path):
