@@ -59,3 +59,15 @@ def test_curve_input_is_checked():
     net = wg.Net(nodes=[[0.5, 0, 0], [0, 1, 0]], springs=[[0, 1]], q=1.0).fix(1).slide_on_curve(0, [[0, 0, 0], [1, 0, 0]])
     back = wg.Net.from_dict(net.to_dict())
     assert np.allclose(back.curve_points[0], net.curve_points[0]) and back.curve_nodes.tolist() == [0]
+
+
+def test_three_curves_keep_their_nodes_through_json():
+    """Each curve keeps its own nodes when more are added (a second curve's nodes once slid on the first)."""
+    X = np.array([[0.5, 0, 0], [0.2, 0, 0], [0.5, 2, 0], [0.7, 2, 0], [0.5, 4, 0], [0.1, 4, 0]])
+    net = wg.Net(nodes=X)
+    for k in range(3):
+        net.slide_on_curve([2 * k, 2 * k + 1], [[0, 2 * k, 0], [1, 2 * k, 0]])
+    assert net.curve_id.tolist() == [0, 0, 1, 1, 2, 2]
+    back = wg.Net.from_dict(net.to_dict())
+    assert back.curve_nodes.tolist() == net.curve_nodes.tolist() and back.curve_id.tolist() == [0, 0, 1, 1, 2, 2]
+    assert np.all(net.groups["curves"].gaps(X) == 0)

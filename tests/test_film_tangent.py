@@ -137,3 +137,40 @@ def test_auto_leaves_nets_with_springs_and_film_edges_alone():
     assert r.film_tangent_nodes == 0
     with pytest.raises(ValueError, match="film_tangent must be"):
         wg.relax(net, film_tangent="on")
+
+
+def test_auto_leaves_loaded_partly_held_and_compressed_nodes_alone():
+    """A node with a load keeps its full balance (the load's tangential part is its own), as does a node held in
+    some coordinates (a support sliding on a plane) and a node on triangles whose own-weight stress T(z) is
+    compressive where they are; a constant-T film under weight is not regularised either (its weight's tangential
+    part has no T(z) to balance it)."""
+    from weingarten.elements.tangent import film_only_nodes
+    X, F, rim = irregular_disk(4)
+    base = lambda **kw: wg.Net(nodes=X.copy(), triangles=F, **kw).fix(rim)       # noqa: E731
+    all_inner = set(film_only_nodes(base(triangle_stress=1.0)).tolist())
+    loaded = base(triangle_stress=1.0)
+    i = sorted(all_inner)[3]
+    loaded.loads[i] = [0, 0, -1.0]
+    assert i not in film_only_nodes(loaded) and len(film_only_nodes(loaded)) == len(all_inner) - 1
+    held = base(triangle_stress=1.0).fix(i, "z")
+    assert i not in film_only_nodes(held)
+    law = base(triangle_weight=1.0, stress_law=wg.StressLaw("own-weight", T0=0.1, w=1.0, z0=1.0))   # T = -0.9 at z = 0
+    assert len(film_only_nodes(law)) == 0
+    assert len(film_only_nodes(base(triangle_stress=1.0, triangle_weight=0.5))) == 0
+
+
+def test_pressure_orientation_is_judged_with_the_pressure_sign():
+    """A triangle flipped and given the opposite pressure pushes the same way as its neighbours (accepted); flipped
+    with the same pressure it is refused by name; with no pressure on it, it is not judged."""
+    X, F, rim = irregular_disk(4)
+    F2 = F.copy()
+    F2[5] = F2[5][[0, 2, 1]]
+    p = np.full(len(F), 0.5)
+    p2 = p.copy()
+    p2[5] = -0.5
+    wg.Net(nodes=X, triangles=F2, triangle_stress=1.0, triangle_pressure=p2).fix(rim).validate()
+    p0 = p.copy()
+    p0[5] = 0.0
+    wg.Net(nodes=X, triangles=F2, triangle_stress=1.0, triangle_pressure=p0).fix(rim).validate()
+    with pytest.raises(ValueError, match="oriented inconsistently"):
+        wg.Net(nodes=X, triangles=F2, triangle_stress=1.0, triangle_pressure=p).fix(rim).validate()

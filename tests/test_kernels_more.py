@@ -117,6 +117,8 @@ def test_film_tangent_projection_matches_reference(case):
     assert flag[0] - 1 == np.flatnonzero(mask & np.isfinite(ref).all(axis=1))[0]
     g = g.reshape(-1, 3)
     ok = np.isfinite(ref).all(axis=1)
+    if case == "collapsed-node":
+        assert not ok[0]                 # the reference has no normal at node 0 either
     assert np.abs(g[ok] - ref[ok]).max() < 1e-12
     assert np.array_equal(np.isfinite(g).all(axis=1), ok)
     assert np.array_equal(g[~mask], f[~mask])
@@ -124,28 +126,38 @@ def test_film_tangent_projection_matches_reference(case):
         assert ok.all()
 
 
-@pytest.mark.parametrize("case", ["ordinary", "at-a-vertex", "off-the-ends"])
+@pytest.mark.parametrize("case", ["ordinary", "at-a-vertex", "off-the-ends", "closed-wrap"])
 def test_curve_kernels_match_reference(case):
     """curve_project_forces and curve_correct (numba) against the numpy references that try every segment: the
     tangential part of the force at the nearest segment, the nearest point and the tangential velocity; a node
-    exactly at a polyline vertex (two segments equally near) and nodes beyond the curve's ends (clamped to them)."""
+    exactly at a polyline vertex (two segments equally near), nodes beyond the curve's ends (clamped to them), and
+    on a second, closed curve (offsets co[1] != 0) a node at its first vertex, where the last segment meets the
+    first (the wrap-around), pushed either way."""
     from weingarten.elements import curves as kc
     P = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [2, 1.5, 0.5]])
-    X = RNG.normal(size=(5, 3)) * 0.3 + [1, 0.5, 0]
+    Q = np.array([[3, 0, 0], [4, 0, 0], [4, 1, 0], [3, 1, 0], [3, 0, 0.0]])        # closed: repeats its first
+    X = RNG.normal(size=(7, 3)) * 0.3 + [1, 0.5, 0]
+    X[5], X[6] = Q[0], Q[2] + [0.1, 0.2, 0.0]
     if case == "at-a-vertex":
         X[2] = P[1]
     elif case == "off-the-ends":
         X[1], X[3] = [-1.0, 0.2, 0.1], [3.0, 2.0, 1.0]
-    nodes = np.array([1, 2, 3])
+    nodes = np.array([1, 2, 3, 5, 6])
+    cid = np.array([0, 0, 0, 1, 1])
     f, v = RNG.normal(size=X.shape), RNG.normal(size=X.shape)
-    cp, co = P.ravel().copy(), np.array([0, len(P)])
+    if case == "closed-wrap":
+        f[5] = [-1.0, 0.3, 0.2]              # out of the first segment (+x), into the last one (which runs -y)
+    curves = [P if c == 0 else Q for c in cid]
+    cp, co = np.concatenate([P, Q]).ravel().copy(), np.array([0, len(P), len(P) + len(Q)])
     g = f.ravel().copy()
-    cr = np.zeros(3)
-    kc.curve_project_forces(X.ravel(), nodes, np.zeros(3, np.int64), cp, co, cr, g)
-    ref = kc.curve_project_ref(X, f, nodes, [P] * 3)
+    cr = np.zeros(len(nodes))
+    kc.curve_project_forces(X.ravel(), nodes, cid, cp, co, cr, g)
+    ref = kc.curve_project_ref(X, f, nodes, curves)
     assert np.abs(g.reshape(-1, 3) - ref).max() < 1e-13
     assert np.allclose(cr, np.linalg.norm(f[nodes] - ref[nodes], axis=1), atol=1e-13)
+    if case == "closed-wrap":                # at the closing vertex: the force's part along the last segment
+        assert np.abs(ref[5] - [0, 0.3, 0]).max() < 1e-14
     x, w = X.ravel().copy(), v.ravel().copy()
-    kc.curve_correct(x, w, nodes, np.zeros(3, np.int64), cp, co)
-    Xr, vr = kc.curve_correct_ref(X, v, nodes, [P] * 3)
+    kc.curve_correct(x, w, nodes, cid, cp, co)
+    Xr, vr = kc.curve_correct_ref(X, v, nodes, curves)
     assert np.abs(x.reshape(-1, 3) - Xr).max() < 1e-14 and np.abs(w.reshape(-1, 3) - vr).max() < 1e-13

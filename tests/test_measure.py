@@ -26,13 +26,15 @@ def test_principal_values_and_directions_of_tangent_tensors_with_compression(giv
     assert np.allclose(principal(np.diag([2.0, -1.0, 0.0])[None])[0], [[2.0, -1.0]])
 
 
-@pytest.mark.parametrize("case", ["saddle-irregular", "tube", "sphere-umbilic", "tiny"])
+@pytest.mark.parametrize("case", ["saddle-irregular", "tube", "sphere-umbilic", "tiny", "strip"])
 def test_vectorised_curvature_matches_the_loop(case):
     """measure.curvature (blocks of nodes, padded neighbourhoods, batched normal equations) against curvature_ref
     (the loop with lstsq per node): H, K, kappa to 1e-12 relative; directions up to sign where the principal
     curvatures differ (at an umbilic, a sphere, any direction is principal); the same nodes without a fit (fewer than
-    6 neighbours: the 'tiny' mesh)."""
-    from weingarten.measure import curvature, curvature_ref
+    6 neighbours: the 'tiny' mesh); a strip two nodes wide, whose fits are rank-deficient (neighbours on two lines:
+    both take lstsq's minimum-norm solution, equal to 1e-9, the rounding amplified by the conditioning).  The
+    uncached curvature_fit in blocks of 37 nodes, so that the blocks' seams are crossed."""
+    from weingarten.measure import curvature_fit, curvature_ref
     from weingarten.nets import icosphere, tube
     from .nets import irregular_disk
     if case == "saddle-irregular":
@@ -44,17 +46,21 @@ def test_vectorised_curvature_matches_the_loop(case):
     elif case == "sphere-umbilic":
         m = icosphere(3, 2.0)
         X, T = m.nodes, m.triangles
+    elif case == "strip":
+        X = np.array([[i, j, 0.1 * i * i + 0.05 * j] for i in range(10) for j in range(2)], float)
+        T = np.array([t for i in range(9) for t in ([2 * i, 2 * i + 2, 2 * i + 3], [2 * i, 2 * i + 3, 2 * i + 1])])
     else:
         X, T = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0.2]]), np.array([[0, 1, 2], [1, 3, 2]])
-    a, b = curvature(X, T, block=37), curvature_ref(X, T)
+    a, b = curvature_fit(X, T, block=37), curvature_ref(X, T)
     assert np.array_equal(a["ok"], b["ok"])
     ok = b["ok"]
     if case == "tiny":
         assert not ok.any() and np.all(np.isnan(a["H"]))
         return
-    tol = 1e-7 if case == "sphere-umbilic" else 1e-12    # kappa = H +- sqrt(H^2 - K): sqrt of round-off at an umbilic
+    tol = {"sphere-umbilic": 1e-7, "strip": 1e-9}.get(case, 1e-12)   # umbilic: kappa = H +- sqrt(H^2 - K), sqrt of
+    assert ok.any()                                                  # round-off; strip: rank-deficient fits
     for k in ("H", "K", "k1", "k2"):
         assert np.abs(a[k][ok] - b[k][ok]).max() <= tol * max(np.abs(b[k][ok]).max(), 1.0), k
-    if case != "sphere-umbilic":
+    if case not in ("sphere-umbilic", "strip"):
         for k in ("d1", "d2"):
             assert np.abs(np.abs(np.einsum("ij,ij->i", a[k][ok], b[k][ok])) - 1).max() < 1e-9, k

@@ -96,7 +96,7 @@ def test_triangulation_keeps_the_area_of_planar_faces(method):
 def test_loads_per_area_and_length_sum_to_the_totals():
     V, F = _rectangle_with_hole()
     V, F, _, _ = meshes.drop_unused(V, F)
-    area = 4.0 - (6 / 11) ** 2 * 0 - (2 * 3 / 11) ** 2        # the square less the 3 x 3 cells of the hole
+    area = 4.0 - (2 * 3 / 11) ** 2                              # the square less the 3 x 3 cells of the hole
     f = meshes.area_load(V, F, 2.5)
     assert abs(f[:, 2].sum() + 2.5 * area) < 1e-12 and np.abs(f[:, :2]).max() == 0
     loop = meshes.boundary_loops(F)[0]
@@ -181,8 +181,8 @@ def test_cli_from_an_obj_to_a_vtu_with_forces(tmp_path):
     m = meshio.read(out)
     assert {"residual", "reaction", "load", "fixed", "residual_norm"} <= set(m.point_data)
     assert {"force", "length", "q", "T", "area"} <= set(m.cell_data)
-    q = m.cell_data["q"][0]
-    assert np.allclose(q, 2.0, rtol=1e-12)                             # force / length of zero-length springs
+    res = np.linalg.norm(m.point_data["residual"], axis=1)
+    assert res.max() <= 1e-10 * np.abs(m.cell_data["force"][0]).max()   # the written state is in equilibrium
     # the supports carry the weight: the total vertical reaction equals w times the relaxed area
     area = m.cell_data["area"][1].sum()
     assert abs(m.point_data["reaction"][:, 2].sum() - 0.3 * area) < 1e-8 * area
@@ -294,3 +294,73 @@ def test_a_scene_vtu_carries_member_forces_on_its_line_cells(tmp_path):
     lines = [k for k, b in enumerate(m.cells) if b.type == "line"][0]
     q = m.cell_data["q"][lines]
     assert np.all(np.isfinite(m.cell_data["force"][lines])) and np.allclose(q, run.setup.net.q, rtol=1e-12)
+
+
+def test_face_values_by_group_and_by_attribute(tmp_path):
+    """Film stress by the OBJ's groups, and weight by a meshio face attribute: each triangle of a face carries its
+    face's value; a missing group or attribute is named."""
+    V, F = _rectangle_with_hole()
+    V, F, _, _ = meshes.drop_unused(V, F)
+    obj = tmp_path / "g.obj"
+    with open(obj, "w") as fh:
+        for x in V:
+            fh.write(f"v {float(x[0])!r} {float(x[1])!r} {float(x[2])!r}\n")
+        for k, f in enumerate(F):
+            if k in (0, len(F) // 2):
+                fh.write("g " + ("west" if k == 0 else "east") + "\n")
+            fh.write("f " + " ".join(str(i + 1) for i in f) + "\n")
+    m = meshes.read_mesh(obj)
+    T = meshes.face_values(m, "film", {"west": 1.0, "east": 2.0})
+    assert np.array_equal(T, np.r_[np.ones(len(F) // 2), 2 * np.ones(len(F) - len(F) // 2)])
+    with pytest.raises(ValueError, match="no value for the faces of group 'west'"):
+        meshes.face_values(m, "film", {"east": 2.0})
+    (tmp_path / "p.toml").write_text('mesh = "g.obj"\nsprings = "none"\nfix = ["boundary"]\n'
+                                     'film = {west = 1.0, east = 2.0}\npressure = 0.2\nout = "p.json"\n')
+    p = _cli("relax", "--problem", tmp_path / "p.toml")
+    assert p.returncode == 0, p.stderr
+    res = json.loads((tmp_path / "p.json").read_text())
+    net = wg.Net.from_dict(res["net"])
+    assert sorted(set(np.round(net.triangle_stress, 12))) == [1.0, 2.0]
+    meshio = pytest.importorskip("meshio", reason="meshio is the plots/test extra")
+    meshio.write(tmp_path / "a.vtu", meshio.Mesh(V, [("quad", np.array(F))],
+                                                 cell_data={"w": [np.linspace(0.1, 0.5, len(F))]}))
+    m = meshes.read_mesh(tmp_path / "a.vtu")
+    assert np.allclose(meshes.face_values(m, "weight", "attribute:w"), np.linspace(0.1, 0.5, len(F)))
+    with pytest.raises(ValueError, match="no face attribute 'ww' \\(did you mean 'w'\\?\\)"):
+        meshes.face_values(m, "weight", "attribute:ww")
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda V, F: wg.Net.from_mesh(V, F, lines=[[0, 999]]), "line 0 refers to vertex 999"),
+    (lambda V, F: wg.Net.from_mesh(V, F, springs="none", weight=0.1, triangulation="centroid"),
+     "triangulation='centroid' needs film"),
+    (lambda V, F: meshes.area_load(V, F, 1.0, direction=(0, 0, 0)), "area_load: the direction must be"),
+    (lambda V, F: meshes.length_load(V, [[0, 1]], 1.0, direction=(0, np.nan, 1)), "length_load: the direction"),
+])
+def test_mesh_rules_refuse_bad_input_by_name(call, message):
+    V, F = _rectangle_with_hole()
+    V, F, _, _ = meshes.drop_unused(V, F)
+    with pytest.raises(ValueError, match=message):
+        call(V, F)
+
+
+def test_orient_applies_to_the_selections_of_a_problem(tmp_path):
+    """A mesh with one quad reversed: 'orient = true' orients the faces before the boundary rules see them (else
+    the boundary loops are refused, naming the inconsistent orientation)."""
+    V, F = _rectangle_with_hole()
+    V, F, _, _ = meshes.drop_unused(V, F)
+    F = [list(f) for f in F]
+    F[7] = F[7][::-1]
+    _write_obj(tmp_path / "m.obj", V, F)
+    (tmp_path / "p.toml").write_text('mesh = "m.obj"\nfix = ["loop:0"]\ncables = ["loop:1=0.05"]\nout = "o.json"\n')
+    p = _cli("relax", "--problem", tmp_path / "p.toml")
+    assert p.returncode == 1 and "oriented inconsistently" in p.stderr
+    (tmp_path / "p.toml").write_text('mesh = "m.obj"\norient = true\nfix = ["loop:0"]\ncables = ["loop:1=0.05"]\n'
+                                     'out = "o.json"\n')
+    p = _cli("relax", "--problem", tmp_path / "p.toml")
+    assert p.returncode == 0, p.stderr
+
+
+def test_mesh_flags_without_a_mesh_are_refused(tmp_path):
+    p = _cli("relax", "catenoid", "--fix", "boundary", "--out", tmp_path / "o.json")
+    assert p.returncode == 1 and "--fix is a --mesh rule" in p.stderr

@@ -89,9 +89,14 @@ def _partial_path(out: Path) -> Path:
     return out.with_name(f"{out.stem}.NOT-CONVERGED{out.suffix}")
 
 
+MESH_FLAGS = ("springs", "q", "film", "weight", "pressure", "folds", "fix", "cable", "slide", "point_load",
+              "triangulation", "orient")
+
+
 def _mesh_problem(args) -> dict:
     """The problem dict of a --mesh run (the same keys as a --problem file)."""
-    d = {"mesh": args.mesh, "springs": args.springs, "q": args.q, "fix": args.fix or []}
+    d = {"mesh": args.mesh, "springs": args.springs or "edges", "q": 1.0 if args.q is None else args.q,
+         "fix": args.fix or []}
     for k in ("film", "weight", "pressure", "folds"):
         if getattr(args, k) is not None:
             d[k] = getattr(args, k)
@@ -119,6 +124,10 @@ def _cmd_relax(args) -> int:
         raise ValueError(f"give one of SCENE, --net, --mesh or --problem, not {' and '.join(given)}")
     if not given:
         raise ValueError("give a SCENE (see `weingarten scenes`), --net IN.json, --mesh IN.obj or --problem P.toml")
+    stray = [f for f in MESH_FLAGS if getattr(args, f) not in (None, False)]
+    if stray and not args.mesh:
+        raise ValueError(f"--{stray[0].replace('_', '-')} is a --mesh rule: with {given[0]} it would be ignored"
+                         + (" (put it in the problem file)" if args.problem else ""))
     problem = None
     if args.problem:
         from . import problem as pb
@@ -287,8 +296,8 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--keep-partial", action="store_true", help="when the run does not converge, write its best "
                    "state to OUT.NOT-CONVERGED.suffix (its 'converged' field false)")
     mg = r.add_argument_group("--mesh rules")
-    mg.add_argument("--springs", default="edges", choices=("edges", "quad-edges", "diagonals", "none"))
-    mg.add_argument("--q", default=1.0, type=float, help="tension coefficient of the springs (N/m)")
+    mg.add_argument("--springs", choices=("edges", "quad-edges", "diagonals", "none"), help="default edges")
+    mg.add_argument("--q", type=float, help="tension coefficient of the springs (N/m), default 1")
     mg.add_argument("--film", type=float, help="film triangles of isotropic stress T on the faces (N/m)")
     mg.add_argument("--weight", type=float, help="own weight per unit area (N/m^2), following the geometry")
     mg.add_argument("--pressure", type=float, help="pressure along each face's normal (N/m^2)")

@@ -221,7 +221,19 @@ def curvature_fit(X, tris, rings: int = 2, normals=None, block: int = 65536) -> 
         us, vs = u / scale[:, None], v / scale[:, None]
         M = np.stack([us, vs, 0.5 * us * us, us * vs, 0.5 * vs * vs], 2) * w[:, :, None]
         Mt = M.transpose(0, 2, 1)
-        coef = np.linalg.solve(Mt @ M, Mt @ (h * w)[:, :, None])[:, :, 0]
+        G = Mt @ M
+        rhs = Mt @ (h * w)[:, :, None]
+        # nodes whose fit is rank-deficient or ill-conditioned (e.g. neighbours on two lines) take lstsq on their own
+        # rows, as curvature_ref does (its minimum-norm solution); the rest the normal equations together
+        sv = np.linalg.svd(G, compute_uv=False)
+        weak = ~(sv[:, -1] > 1e-10 * sv[:, 0])
+        coef = np.zeros((len(I_), 5))
+        good = ~weak
+        if good.any():
+            coef[good] = np.linalg.solve(G[good], rhs[good])[:, :, 0]
+        for k in np.flatnonzero(weak):
+            rows = valid[k]
+            coef[k] = np.linalg.lstsq(M[k][rows], h[k][rows], rcond=None)[0]
         d, e = coef[:, 0] / scale, coef[:, 1] / scale
         A, B, C = (coef[:, k] / scale ** 2 for k in (2, 3, 4))
         W = np.sqrt(1 + d * d + e * e)

@@ -28,11 +28,13 @@ import numpy as np
 @dataclass
 class SurfaceMesh:
     """vertices (n, 3) m; faces: polygons (each an int64 array of 3 or more vertex indices); lines (m, 2): edges
-    given as such (OBJ ``l`` records, meshio line cells)."""
+    given as such (OBJ ``l`` records, meshio line cells); face_data: per-face attributes by name, (f,) arrays
+    (meshio's cell data of the face cells; an OBJ's ``g`` / ``o`` group of each face as ``"group"``, strings)."""
     vertices: np.ndarray
     faces: list
     lines: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), np.int64))
     source: str = ""
+    face_data: dict = field(default_factory=dict)
 
     @property
     def n_vertices(self) -> int:
@@ -41,14 +43,17 @@ class SurfaceMesh:
 
 # ---------------------------------------------------------------------- reading
 def _obj(path: Path) -> SurfaceMesh:
-    V, F, L = [], [], []
+    V, F, L, G = [], [], [], []
+    group = ""
     for no, line in enumerate(path.read_text().splitlines(), 1):
         parts = line.split("#", 1)[0].split()
         if not parts:
             continue
         tag, rest = parts[0], parts[1:]
         try:
-            if tag == "v":
+            if tag in ("g", "o"):
+                group = " ".join(rest)
+            elif tag == "v":
                 V.append([float(t) for t in rest[:3]])
                 if len(rest) < 3:
                     raise ValueError("a vertex needs x y z")
@@ -61,11 +66,13 @@ def _obj(path: Path) -> SurfaceMesh:
                     if len(idx) < 3:
                         raise ValueError("a face needs 3 or more vertices")
                     F.append(np.array(idx, np.int64))
+                    G.append(group)
                 else:
                     L += [[a, b] for a, b in zip(idx[:-1], idx[1:])]
         except ValueError as exc:
             raise ValueError(f"{path}, line {no}: {exc} ({line.strip()[:60]!r})") from None
-    return SurfaceMesh(np.array(V, float).reshape(-1, 3), F, np.array(L, np.int64).reshape(-1, 2), str(path))
+    fd = {"group": np.array(G, dtype=object)} if any(G) else {}
+    return SurfaceMesh(np.array(V, float).reshape(-1, 3), F, np.array(L, np.int64).reshape(-1, 2), str(path), fd)
 
 
 def _compas(path: Path) -> SurfaceMesh:
@@ -90,10 +97,14 @@ def _meshio(path: Path) -> SurfaceMesh:
         m = meshio.read(str(path))
     except Exception as exc:        # meshio raises its own ReadError, KeyError, ... for unreadable files
         raise ValueError(f"{path}: meshio could not read it: {exc}") from None
-    F, L = [], []
-    for block in m.cells:
+    F, L, data = [], [], {}
+    for b, block in enumerate(m.cells):
         if block.type in ("triangle", "quad") or block.type.startswith("polygon"):
             F += [np.asarray(c, np.int64) for c in block.data]
+            for name, blocks in m.cell_data.items():
+                v = np.asarray(blocks[b])
+                if v.ndim == 1:
+                    data.setdefault(name, []).append(v.astype(float))
         elif block.type == "line":
             L.append(np.asarray(block.data, np.int64))
         elif block.type != "vertex":
@@ -101,7 +112,8 @@ def _meshio(path: Path) -> SurfaceMesh:
     X = np.asarray(m.points, float)
     if X.shape[1] == 2:
         X = np.c_[X, np.zeros(len(X))]
-    return SurfaceMesh(X, F, np.concatenate(L) if L else np.zeros((0, 2), np.int64), str(path))
+    face_data = {k: np.concatenate(v) for k, v in data.items() if sum(len(a) for a in v) == len(F)}
+    return SurfaceMesh(X, F, np.concatenate(L) if L else np.zeros((0, 2), np.int64), str(path), face_data)
 
 
 def read_mesh(path) -> SurfaceMesh:
@@ -171,6 +183,10 @@ def boundary_loops(faces) -> list:
     nxt = {}
     for a, b in e:
         if a in nxt:
+            if inconsistent_pair(np.concatenate([np.stack([f[[0, m, m + 1]] for m in range(1, len(f) - 1)])
+                                                 for f in as_faces(faces)])) is not None:
+                raise ValueError(f"the faces are oriented inconsistently (node {int(a)} starts two boundary edges): "
+                                 f"orient them first (Net.from_mesh(orient=True), 'orient = true' in a problem)")
             raise ValueError(f"node {int(a)} is on two boundary loops (a non-manifold vertex): select its loops by hand")
         nxt[int(a)] = int(b)
     loops, seen = [], set()
@@ -240,6 +256,39 @@ def drop_unused(vertices, faces, lines=None):
     return X[used], [new[f] for f in faces], new[L], np.flatnonzero(used)
 
 
+def face_values(mesh: SurfaceMesh, name: str, value):
+    """Per-face values for ``name`` (film, weight, ...): a number; "attribute:KEY" (the mesh's numeric face data
+    KEY); or a mapping {group: value} over the faces' ``group`` (an OBJ's g / o names), every group named."""
+    n = len(mesh.faces)
+    if isinstance(value, str):
+        kind, _, key = value.partition(":")
+        if kind != "attribute":
+            raise ValueError(f"{name}: a number, 'attribute:KEY' or a table of groups, got {value!r}")
+        if key not in mesh.face_data:
+            import difflib
+            near = difflib.get_close_matches(key, list(mesh.face_data), n=1)
+            raise ValueError(f"{name}: the mesh has no face attribute {key!r}"
+                             + (f" (did you mean {near[0]!r}?)" if near else "")
+                             + f"; it has: {', '.join(mesh.face_data) or 'none'}")
+        v = np.asarray(mesh.face_data[key])
+        if v.dtype == object:
+            raise ValueError(f"{name}: face attribute {key!r} is not numeric (a table {{group: value}} maps names)")
+        return v.astype(float)
+    if isinstance(value, dict):
+        groups = mesh.face_data.get("group")
+        if groups is None:
+            raise ValueError(f"{name}: a table of groups needs faces in named groups (OBJ g or o records)")
+        missing = sorted(set(groups.tolist()) - set(value))
+        if missing:
+            raise ValueError(f"{name}: no value for the faces of group {missing[0]!r} (the groups: "
+                             f"{', '.join(sorted(set(groups.tolist())))})")
+        extra = sorted(set(value) - set(groups.tolist()))
+        if extra:
+            raise ValueError(f"{name}: the mesh has no group {extra[0]!r}")
+        return np.array([float(value[g]) for g in groups])
+    return value if np.ndim(value) else float(value)
+
+
 # ---------------------------------------------------------------------- selections
 def on_plane(X, normal, point, tol: float = 1e-9) -> np.ndarray:
     """Nodes within tol (relative to the mesh size) of the plane through point with the given normal."""
@@ -271,13 +320,20 @@ def nearest(X, points) -> np.ndarray:
 
 
 # ---------------------------------------------------------------------- loads
+def _direction(d, what):
+    d = np.asarray(d, float)
+    if d.shape != (3,) or not np.all(np.isfinite(d)) or not np.linalg.norm(d) > 0:
+        raise ValueError(f"{what}: the direction must be a finite, non-zero 3-vector, got {d.tolist()}")
+    return d / np.linalg.norm(d)
+
+
 def area_load(X, faces, w: float, direction=(0.0, 0.0, -1.0)) -> np.ndarray:
     """Nodal forces (n, 3) N of a load w (N/m^2) per unit area of the faces along ``direction`` (default
-    downwards: own weight), each face's share w A / k on its k vertices (A the area of its fan triangulation).
-    Fixed loads at these positions; a film group's ``triangle_weight`` follows the geometry instead."""
+    downwards: own weight), each face's share w A / k on its k vertices (A the area of the triangles joining its
+    sides to its centroid). Fixed loads at these positions; a film group's ``triangle_weight`` follows the geometry
+    instead."""
     X = np.asarray(X, float)
-    d = np.asarray(direction, float)
-    d = d / np.linalg.norm(d)
+    d = _direction(direction, "area_load")
     out = np.zeros_like(X)
     for f in as_faces(faces):
         c = X[f].mean(axis=0)
@@ -290,8 +346,7 @@ def length_load(X, edges, w: float, direction=(0.0, 0.0, -1.0)) -> np.ndarray:
     """Nodal forces (n, 3) N of a load w (N/m) per unit length of the given edges ((m, 2)), half on each end."""
     X = np.asarray(X, float)
     e = np.asarray(edges, np.int64).reshape(-1, 2)
-    d = np.asarray(direction, float)
-    d = d / np.linalg.norm(d)
+    d = _direction(direction, "length_load")
     L = np.linalg.norm(X[e[:, 1]] - X[e[:, 0]], axis=1)
     out = np.zeros_like(X)
     np.add.at(out, e[:, 0], 0.5 * w * L[:, None] * d)
@@ -349,11 +404,18 @@ def net_from_mesh(vertices, faces, springs: str = "edges", q=1.0, film=None, wei
         if f.min() < 0 or f.max() >= len(X):
             raise ValueError(f"face {k} refers to vertex {int(f.max() if f.max() >= len(X) else f.min())} but the mesh "
                              f"has {len(X)} vertices")
+    if lines is not None and len(lines):
+        from .elements.base import as_index_array
+        lines = as_index_array("lines", lines, 2)
+        out = (lines < 0) | (lines >= len(X))
+        if out.any():
+            k = int(np.argmax(out.any(axis=1)))
+            raise ValueError(f"line {k} refers to vertex {int(lines[k][out[k]][0])} but the mesh has {len(X)} vertices")
     used = np.zeros(len(X), bool)
     for f in faces:
         used[f] = True
     if lines is not None and len(lines):
-        used[np.asarray(lines, np.int64).ravel()] = True
+        used[lines.ravel()] = True
     if not used.all():
         bad = np.flatnonzero(~used)
         raise ValueError(f"vertices {bad[:5].tolist()}{' and %d more' % (len(bad) - 5) if len(bad) > 5 else ''} are on no "
@@ -366,6 +428,9 @@ def net_from_mesh(vertices, faces, springs: str = "edges", q=1.0, film=None, wei
         L = np.linalg.norm(X[E[:, 1]] - X[E[:, 0]], axis=1)
         kw.update(springs=E, q=per_item("q", q, len(E), L))
     need_tri = film is not None or weight is not None or pressure is not None or folds is not None
+    if need_tri and triangulation == "centroid" and film is None:
+        raise ValueError("triangulation='centroid' needs film: its new centroid nodes are held by the film's triangles "
+                         "alone (with weight or pressure only, nothing would hold them); use 'fan' or give film=T")
     if need_tri:
         X, tri, owner = triangulate(X, faces, triangulation)
         per_face = lambda name, v: per_item(name, v, len(faces))[owner]       # noqa: E731
@@ -382,19 +447,32 @@ def net_from_mesh(vertices, faces, springs: str = "edges", q=1.0, film=None, wei
     return net
 
 
-def inconsistent_pair(triangles):
-    """(a, b) two triangles that traverse a shared edge in the same direction (inconsistently oriented), or None."""
+def inconsistent_pair(triangles, sign=None):
+    """(a, b) two triangles sharing an edge (used by exactly these two) whose pushes disagree, or None: traversing
+    it in the same direction (opposite normals) with pressures of the same sign, or in opposite directions with
+    opposite signs.  ``sign`` (t,): the sign of each triangle's pressure (default all +1); triangles of sign 0 and
+    edges of three or more triangles (a foam's Plateau borders) are not compared."""
     t = np.asarray(triangles, np.int64).reshape(-1, 3)
     if not len(t):
         return None
+    sg = np.ones(len(t)) if sign is None else np.sign(np.asarray(sign, float))
     e = np.concatenate([t[:, [0, 1]], t[:, [1, 2]], t[:, [2, 0]]])
     owner = np.tile(np.arange(len(t)), 3)
-    order = np.lexsort((e[:, 1], e[:, 0]))
-    e, owner = e[order], owner[order]
-    same = np.all(e[1:] == e[:-1], axis=1)
-    if same.any():
-        k = int(np.argmax(same))
-        return int(owner[k]), int(owner[k + 1])
+    key = np.sort(e, axis=1)
+    order = np.lexsort((key[:, 1], key[:, 0]))
+    e, key, owner = e[order], key[order], owner[order]
+    shared = np.all(key[1:] == key[:-1], axis=1)
+    lone = np.ones(len(shared), bool)                     # the edge is used by exactly these two triangles
+    lone[1:] &= ~shared[:-1]
+    lone[:-1] &= ~shared[1:]
+    k = np.flatnonzero(shared & lone)
+    a, b = owner[k], owner[k + 1]
+    same_dir = np.all(e[k] == e[k + 1], axis=1)
+    both = (sg[a] != 0) & (sg[b] != 0)
+    bad = both & (same_dir == (sg[a] == sg[b]))
+    if bad.any():
+        j = int(np.argmax(bad))
+        return int(min(a[j], b[j])), int(max(a[j], b[j]))
     return None
 
 
@@ -436,3 +514,15 @@ def orient(triangles) -> np.ndarray:
                         raise ValueError(f"triangles {k} and {m} cannot be oriented consistently (a non-orientable "
                                          f"surface)")
     return t
+
+
+def orient_faces(vertices, faces) -> list:
+    """The polygon faces consistently oriented (each connected part following its first face): a face is
+    reversed where :func:`orient` reverses the triangles of its fan."""
+    faces = as_faces(faces)
+    if not faces:
+        return faces
+    _, tri, owner = triangulate(vertices, faces, "fan")
+    ok = orient(tri)
+    flip = {int(o) for o, a, b in zip(owner, tri, ok) if not np.array_equal(a, b)}
+    return [f[::-1].copy() if k in flip else f for k, f in enumerate(faces)]

@@ -210,15 +210,8 @@ class Net:
                        'centroid' (faces of 4 or more vertices split about a new node at their centroid)
         lines          extra spring edges (m, 2) (OBJ ``l`` records)
         orient         orient the faces consistently first (each connected part following its first face)"""
-        from .meshes import as_faces, net_from_mesh
-        from .meshes import orient as _orient
-        faces = as_faces(faces)
-        if orient and faces:
-            from .meshes import triangulate
-            X2, tri, owner = triangulate(vertices, faces, "fan")
-            ok = _orient(tri)
-            flip = {int(o) for o, a, b in zip(owner, tri, ok) if not np.array_equal(a, b)}
-            faces = [f[::-1].copy() if k in flip else f for k, f in enumerate(faces)]
+        from .meshes import as_faces, net_from_mesh, orient_faces
+        faces = orient_faces(vertices, faces) if orient else as_faces(faces)
         return net_from_mesh(vertices, faces, springs, q, film, weight, pressure, folds, triangulation, lines)
 
     def regularise_film(self, nodes=None, q: float = 0.0) -> "Net":

@@ -6,7 +6,9 @@ A problem file is TOML (``.toml``) or JSON (``.json``); paths in it are relative
     mesh = "roof.obj"                  # OBJ, COMPAS mesh JSON, or any format meshio reads
     springs = "edges"                  # edges | quad-edges | diagonals | none
     q = 1.0                            # N/m, or "length:1.0" (q0 L / mean L)
-    film = 1.0                         # isotropic stress T of film triangles on the faces (N/m)
+    film = 1.0                         # isotropic stress T of film triangles on the faces (N/m); film, weight and
+                                       # pressure may also be "attribute:KEY" (the mesh's face data KEY) or a
+                                       # table {group = value} over an OBJ's g / o groups
     weight = 0.2                       # own weight per unit area (N/m^2), downwards, following the geometry
     pressure = 0.5                     # along each face's normal (N/m^2)
     folds = 0.1                        # S (N) on the interior edges (Appendix D)
@@ -134,7 +136,9 @@ def _slide(net, nodes, kind, arg, item):
     if kind == "curve":
         parts = [p for p in arg.split(";") if p.strip()]
         closed = bool(parts) and parts[-1].strip() == "closed"
-        pts = np.array([_numbers(p, 3, item) for p in (parts[:-1] if closed else parts)])
+        pts = np.array([_numbers(p, 3, item) for p in (parts[:-1] if closed else parts)]).reshape(-1, 3)
+        if len(pts) < 2 or np.any(np.linalg.norm(np.diff(pts, axis=0), axis=1) == 0):
+            raise ValueError(f"slide {item!r}: a curve needs 2 or more points, no two in a row equal")
         from .elements.curves import nearest_ref
         P = np.concatenate([pts, pts[:1]]) if closed else pts
         for i in nodes:
@@ -143,6 +147,10 @@ def _slide(net, nodes, kind, arg, item):
         return
     v = _numbers(arg, {"plane": 6, "sphere": 4, "line": 6}[kind], item)
     X = net.nodes
+    if kind in ("plane", "line") and not np.linalg.norm(v[:3] if kind == "plane" else v[3:]) > 0:
+        raise ValueError(f"slide {item!r}: the {'normal' if kind == 'plane' else 'direction'} must be non-zero")
+    if kind == "sphere" and (not v[3] > 0 or np.any(np.linalg.norm(X[nodes] - v[:3], axis=1) == 0)):
+        raise ValueError(f"slide {item!r}: a sphere needs a radius > 0 and no selected node at its centre")
     if kind == "plane":
         n = np.asarray(v[:3]) / np.linalg.norm(v[:3])
         X[nodes] -= ((X[nodes] - v[3:]) @ n)[:, None] * n
@@ -168,16 +176,19 @@ def build(d: dict):
     V, F, L, old = meshes.drop_unused(m.vertices, m.faces, m.lines)     # stray vertices of the file: dropped
     new = -np.ones(len(m.vertices), np.int64)
     new[old] = np.arange(len(old))
-    m = meshes.SurfaceMesh(V, F, L, m.source)
+    if d.get("orient"):                 # the selections below see the oriented faces too
+        F = meshes.orient_faces(V, F)
+    m = meshes.SurfaceMesh(V, F, L, m.source, m.face_data)
+    per_face = {k: meshes.face_values(m, k, d[k]) for k in ("film", "weight", "pressure") if d.get(k) is not None}
     q = d.get("q", 1.0)
     if isinstance(q, str):
         kind, _, v = q.partition(":")
         if kind != "length":
             raise ValueError(f"q: a number or 'length:q0', got {q!r}")
         q = ("length", float(v or 1.0))
-    net = Net.from_mesh(m.vertices, m.faces, springs=d.get("springs", "edges"), q=q, film=d.get("film"),
-                        weight=d.get("weight"), pressure=d.get("pressure"), folds=d.get("folds"),
-                        triangulation=d.get("triangulation", "fan"), lines=m.lines, orient=bool(d.get("orient", False)))
+    net = Net.from_mesh(m.vertices, m.faces, springs=d.get("springs", "edges"), q=q, film=per_face.get("film"),
+                        weight=per_face.get("weight"), pressure=per_face.get("pressure"), folds=d.get("folds"),
+                        triangulation=d.get("triangulation", "fan"), lines=m.lines)
     X, faces = net.nodes, m.faces
     fix = d.get("fix", [])
     for rule in [fix] if isinstance(fix, str) else fix:

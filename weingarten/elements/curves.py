@@ -175,7 +175,10 @@ class Curves(Group):
                                       for P in params["curve_points"])
 
     def add(self, nodes, points, closed=False):
-        P = np.asarray(points, float)
+        try:
+            P = np.asarray(points, float)
+        except (TypeError, ValueError):
+            raise ValueError(f"slide_on_curve: points are (k, 3) numbers, got {points!r:.60}") from None
         if P.ndim != 2 or P.shape[1] != 3 or len(P) < 2 or not np.all(np.isfinite(P)):
             raise ValueError(f"slide_on_curve: points are (k, 3) finite with k >= 2, got shape {P.shape}")
         if closed:
@@ -185,9 +188,10 @@ class Curves(Group):
             raise ValueError(f"slide_on_curve: segment {int(np.argmax(seg == 0))} of the curve has zero length")
         idx = np.atleast_1d(np.asarray(nodes, np.int64))
         cid = len(self.curve_points)
+        old = self.curve_id.copy()                   # (set() re-broadcasts curve_id to the new length)
         self.curve_points = self.curve_points + (P,)
         self.set("curve_nodes", np.concatenate([self.curve_nodes, idx]))
-        self.curve_id = np.concatenate([self.curve_id[:len(self.curve_nodes) - len(idx)], np.full(len(idx), cid)])
+        self.set("curve_id", np.concatenate([old, np.full(len(idx), cid)]))
         return self
 
     def _flat(self):

@@ -211,12 +211,13 @@ class Films(Group):
                 raise ValueError(f"triangle {e} has a non-finite {name.split('_')[1]} ({v[e]})")
         if "pressure" in self.features() or "hydrostatic-pressure" in self.features():
             from ..meshes import inconsistent_pair
-            pair = inconsistent_pair(tr)
+            pair = inconsistent_pair(tr, self.pressure(net.nodes))
             if pair is not None:
                 a, b = pair
                 raise ValueError(f"triangles {a} (nodes {tr[a].tolist()}) and {b} (nodes {tr[b].tolist()}) are oriented "
                                  f"inconsistently: a pressure pushes along (x_j - x_i) x (x_k - x_i), so they push to "
-                                 f"opposite sides; reorder them (weingarten.meshes.orient, or Net.from_mesh(orient=True))")
+                                 f"opposite sides (for pressures of the same sign); reorder them (weingarten.meshes.orient, or "
+                                 f"Net.from_mesh(orient=True)), or give the one a pressure of the other sign")
         x = net.nodes
         bad, area, lmax = degenerate_triangles(x[tr[:, 0]], x[tr[:, 1]], x[tr[:, 2]])
         if bad.any():

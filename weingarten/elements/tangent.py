@@ -18,8 +18,8 @@ over).  The surface is the film's; the node distribution on it is the springs'. 
 of the structure: they appear in no reaction, member force or Result field other than ``film_tangent_nodes``.
 
 Which nodes: ``relax(film_tangent="auto")`` (the default) regularises every interior node of a film in tension
-(T > 0) touched by no other element (springs, cables, bars, elastic bars, folds) that is free in some coordinate
-and does not slide on a surface (:func:`film_only_nodes`); where springs or other members meet a node its tangential position is part of the answer
+(T > 0) touched by no other element (springs, cables, bars, elastic bars, folds), carrying no load, free in every
+coordinate and not sliding on a surface (:func:`film_only_nodes`); where springs or other members meet a node its tangential position is part of the answer
 and it keeps its full force balance.  ``film_tangent="off"`` regularises none; ``net.regularise_film(nodes)``
 chooses them by hand.  Newton refuses a regularised net (this is not a gradient system; it has no Jacobian here).
 """
@@ -113,18 +113,22 @@ def tangent_project_ref(X, f, mask, triangles, edges, q):
 def film_only_nodes(net) -> np.ndarray:
     """The nodes ``film_tangent="auto"`` regularises: interior nodes of the film (every edge at them shared by two
     triangles: a free film edge has no equilibrium of its own and keeps its full balance), on triangles in tension
-    only (T > 0; under the own-weight law, T0 > 0), touched by no other element, free in some coordinate and not
-    sliding."""
+    only (T > 0 at the start; under the own-weight law, T(z) at the centroids), not on weighted triangles of constant
+    T, carrying no nodal load, touched by no other element, free in every coordinate (a node held in some is a
+    support sliding on a plane: its in-plane balance is the film's) and not sliding."""
     n = net.n_nodes
     tri = net.triangles
     if not len(tri):
         return np.zeros(0, np.int64)
     films = net.group("films")
-    tension = (films.triangle_stress > 0) if not films.stress_law.varies else np.full(len(tri), films.stress_law.T0 > 0)
+    tension = films.stress(net.nodes) > 0                 # under the own-weight law: T(z) at the centroids now
     on_film = np.zeros(n, bool)
     on_film[tri.ravel()] = True
     bad = np.zeros(n, bool)
     bad[tri[~tension].ravel()] = True
+    if not films.stress_law.varies:                       # a weight's tangential part needs T(z) to balance it
+        bad[tri[films.triangle_weight != 0].ravel()] = True
+    bad[np.any(net.loads != 0, axis=1)] = True            # a load's tangential part is the node's own to balance
     e = np.sort(np.concatenate([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]]), axis=1)
     u, count = np.unique(e, axis=0, return_counts=True)
     bad[u[count != 2].ravel()] = True                  # on a free edge (or a non-manifold one)
@@ -132,7 +136,7 @@ def film_only_nodes(net) -> np.ndarray:
         if g.NAME in ("films", "film_tangent", "volume") or not len(g):
             continue
         bad[np.asarray(g.index, np.int64).ravel()] = True
-    return np.flatnonzero(on_film & ~bad & ~net.fixed.all(axis=1))
+    return np.flatnonzero(on_film & ~bad & ~net.fixed.any(axis=1))
 
 
 class FilmTangent(Group):
@@ -166,12 +170,7 @@ class FilmTangent(Group):
                                                                   and law.T0 else 1.0)
         self._q = q
         self._mask = mask.view(np.uint8) if mask.dtype == bool else mask
-        X = net.nodes
-        c = np.cross(X[tri[:, 1]] - X[tri[:, 0]], X[tri[:, 2]] - X[tri[:, 0]]) if len(tri) else np.zeros((0, 3))
-        n0 = np.zeros_like(X)
-        for k in range(3):
-            np.add.at(n0, tri[:, k], c)
-        self._n0 = np.ascontiguousarray(n0.reshape(-1))
+        self._n0 = np.ascontiguousarray(self._normals(net.nodes).reshape(-1))
 
     def validate(self, net):
         if not self.tangent_q >= 0:
@@ -202,7 +201,7 @@ class FilmTangent(Group):
     def pack(self):
         gq = np.full(len(self._edges) // 2, self._q)
         return {"gm": self._mask.astype(np.uint8), "gt": self._tri, "ge": self._edges, "gq": gq,
-                "gnrm": np.zeros(3 * self._n), "gg": np.zeros(3 * self._n), "gn0": self._n0,
+                "gnrm": np.zeros(3 * self._n), "gg": np.zeros(3 * self._n), "gn0": self._n0.copy(),
                 "gflag": np.zeros(1, np.int64)}
 
     @classmethod
@@ -210,6 +209,18 @@ class FilmTangent(Group):
         return Snippets(imports=["from weingarten.elements.tangent import tangent_project, tangent_stiffness"],
                         stiffness=["    tangent_stiffness(gm, ge, gq, kd)"],
                         project=["        tangent_project(x, f, gm, gt, ge, gq, gnrm, gg, gn0, gflag)"])
+
+    def _normals(self, X):
+        tri = self._tri.reshape(-1, 3)
+        c = np.cross(X[tri[:, 1]] - X[tri[:, 0]], X[tri[:, 2]] - X[tri[:, 0]]) if len(tri) else np.zeros((0, 3))
+        n = np.zeros_like(X)
+        for k in range(3):
+            np.add.at(n, tri[:, k], c)
+        return n
+
+    def prepare(self, drv, x, f, packed, args):
+        """The start normals of the pinch check from the positions the relaxation starts at (x0 when given)."""
+        packed["gn0"][:] = self._normals(x.reshape(-1, 3)).reshape(-1)
 
     def project_final(self, x, f, packed, im):
         tangent_project(x, f, packed["gm"], packed["gt"], packed["ge"], packed["gq"], packed["gnrm"].copy(),

@@ -155,10 +155,11 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
     x0             start positions (n, 3) m instead of ``net.nodes`` (held coordinates are taken from the
                    net); e.g. a solution interpolated from a coarser net, or a previous load step
     policy         the stopping thresholds (:class:`~weingarten.solvers.stopping.StopPolicy`)
-    film_tangent   'auto' (default): nodes touched by film triangles and nothing else move along their normals
-                   only, kept apart by zero-length springs in their tangent planes (the film's surface is
-                   unchanged; :mod:`weingarten.elements.tangent`), reported as ``Result.film_tangent_nodes``;
-                   'off': every node keeps its full force balance (a net's own ``regularise_film`` is kept)
+    film_tangent   'auto' (default): the interior nodes of a film in tension that nothing else touches or loads
+                   and that are free move along their normals only, kept apart by zero-length springs in their
+                   tangent planes (the film's surface is unchanged; :mod:`weingarten.elements.tangent`,
+                   ``film_only_nodes``), reported as ``Result.film_tangent_nodes``; 'off': no regularisation is
+                   added (nodes a net regularises itself, ``Net.regularise_film``, stay regularised)
     """
     _check_options(net, tol, viscous, damping, safety, max_iterations, chunk, history_every)
     if film_tangent not in ("auto", "off"):
