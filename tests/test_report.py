@@ -11,6 +11,7 @@ import pytest
 from weingarten import report, sweeps
 
 ROOT = Path(__file__).resolve().parent.parent
+pytestmark = pytest.mark.xdist_group("report")      # one worker builds the report once for every test here
 
 
 @pytest.fixture(scope="module")

@@ -31,7 +31,9 @@ def _cmd_verify(args) -> int:
         + ("" if r["ok"] else f"   <-- expected {r['expected']}: {r['detail'][:160]}"), flush=True))
     if printer:
         print(f"{'id':42s} {'paper ref':26s} {'method':12s} {'verdict':9s} {'s':>6s}")
-    results = verification.run(args.k, progress=printer)
+    import os
+    workers = args.workers if args.workers is not None else (os.cpu_count() or 1)
+    results = verification.run(args.k, progress=printer, workers=workers)
     if not results:
         print(f"weingarten verify: no claim matches {args.k!r}", file=sys.stderr)
         return 1
@@ -282,6 +284,7 @@ def build_parser() -> argparse.ArgumentParser:
     v.add_argument("--report", action="store_true", help="write verification.md and verification.html")
     v.add_argument("--outdir", default="reports", help="directory for --report (default: reports)")
     v.add_argument("--quiet", action="store_true", help="print only the summary")
+    v.add_argument("--workers", type=int, help="processes running the claims (default: the machine's cores)")
     v.set_defaults(func=_cmd_verify)
     e = sub.add_parser("export", help="regenerate weingarten/_generated/closed_forms.py from the derivations")
     e.add_argument("--check", action="store_true", help="only check that the committed file is current")

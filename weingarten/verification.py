@@ -1,4 +1,5 @@
-"""Running the paper's claims and writing the verification report (``weingarten verify``).
+"""Running the paper's claims and writing the verification report (``weingarten verify``, ``--workers N`` in
+parallel).
 
 sympy and the derivations are imported here, lazily: ``import weingarten`` does not load them.
 """
@@ -15,19 +16,40 @@ from .environment import environment, footer_markdown
 REPORTS = Path("reports")
 
 
-def run(pattern: str | None = None, progress=None) -> list[dict]:
-    """Run every claim (or those whose id or reference contains ``pattern``); list of result dicts."""
+def _run_one(claim_id: str) -> dict:
+    """One claim by id, in this process (a worker of ``run``: the registry is loaded once per process)."""
     from derivations.runner import load_all, run_claim
+    return run_claim(load_all()[claim_id]).to_dict()
+
+
+def run(pattern: str | None = None, progress=None, workers: int = 1) -> list[dict]:
+    """Run every claim (or those whose id or reference contains ``pattern``); list of result dicts, in the
+    registry's order.  ``workers`` > 1 runs them in that many processes (each claim's ``seconds`` is then its own
+    time in its worker); ``progress`` is called with each result as it arrives."""
+    from derivations.runner import load_all
     claims = load_all()
-    out = []
-    for c in claims.values():
-        if pattern and pattern.lower() not in (c.id + " " + c.paper_ref).lower():
-            continue
-        r = run_claim(c).to_dict()
-        out.append(r)
-        if progress:
-            progress(r)
-    return out
+    ids = [c.id for c in claims.values()
+           if not pattern or pattern.lower() in (c.id + " " + c.paper_ref).lower()]
+    if workers <= 1 or len(ids) < 2:
+        out = []
+        for i in ids:
+            r = _run_one(i)
+            out.append(r)
+            if progress:
+                progress(r)
+        return out
+    import multiprocessing as mp
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+    done = {}
+    # fork: the workers inherit the loaded registry
+    with ProcessPoolExecutor(max_workers=min(workers, len(ids)), mp_context=mp.get_context("fork")) as ex:
+        futs = {ex.submit(_run_one, i): i for i in ids}
+        for f in as_completed(futs):
+            r = f.result()
+            done[r["id"]] = r
+            if progress:
+                progress(r)
+    return [done[i] for i in ids]
 
 
 def table(results: list[dict]) -> str:
