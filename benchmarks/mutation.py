@@ -338,7 +338,7 @@ def run_mutant(m: Mutant, target: Target, repo: Path, cache: Path, timeout: floa
             if rc != 0:
                 m.status, m.killed_by = "killed", "verify: " + (out.strip().splitlines() or [""])[-1][:160]
         if m.status == "pending" and target.tests:
-            rc, out, dt = _run([sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", "-p", "no:xdist",
+            rc, out, dt = _run([sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", "-n0",
                                 *target.tests], repo, env, timeout)
             if rc == 0:
                 m.status = "survived"

@@ -45,3 +45,27 @@ def test_compas_dr_reaches_the_residual_asked_for():
     Xc, its, capped = peers.compas_dr_solve(net, 1e-8)
     assert not capped and its > 10
     assert peers.residual_of(net, Xc) < 1e-7 and np.abs(Xc - X).max() < 1e-6
+
+
+def test_dual_area_load_is_compas_fds_selfweight():
+    """meshes.area_load(lumping='dual') against compas_fd's SelfweightCalculator (tributary areas) on a curved,
+    irregular quad mesh: the same nodal weights to 1e-12; the 'equal' lumping has the same total."""
+    pytest.importorskip("compas_fd", reason="compas_fd is the bench extra")
+    from compas.datastructures import Mesh
+    from compas_fd.loads import SelfweightCalculator
+    from weingarten import meshes
+    rng = np.random.default_rng(5)
+    n = 7
+    g = np.linspace(-1, 1, n)
+    X, Y = np.meshgrid(g, g, indexing="ij")
+    V = np.c_[X.ravel() + 0.05 * rng.normal(size=n * n), Y.ravel() + 0.05 * rng.normal(size=n * n),
+              0.3 * (X.ravel() ** 2 - Y.ravel() ** 2)]
+    idx = np.arange(n * n).reshape(n, n)
+    F = [[int(idx[i, j]), int(idx[i + 1, j]), int(idx[i + 1, j + 1]), int(idx[i, j + 1])]
+         for i in range(n - 1) for j in range(n - 1)]
+    mesh = Mesh.from_vertices_and_faces(V.tolist(), F)
+    mesh.update_default_vertex_attributes(t=1.0)
+    ref = np.asarray(SelfweightCalculator(mesh, density=2.5)(V)).ravel()
+    ours = -meshes.area_load(V, F, 2.5, lumping="dual")[:, 2]
+    assert np.abs(ours - ref).max() < 1e-12 * ref.max()
+    assert abs(meshes.area_load(V, F, 2.5)[:, 2].sum() - ours.sum() * -1) < 1e-12 * ref.sum()

@@ -327,18 +327,28 @@ def _direction(d, what):
     return d / np.linalg.norm(d)
 
 
-def area_load(X, faces, w: float, direction=(0.0, 0.0, -1.0)) -> np.ndarray:
+def area_load(X, faces, w: float, direction=(0.0, 0.0, -1.0), lumping: str = "equal") -> np.ndarray:
     """Nodal forces (n, 3) N of a load w (N/m^2) per unit area of the faces along ``direction`` (default
-    downwards: own weight), each face's share w A / k on its k vertices (A the area of the triangles joining its
-    sides to its centroid). Fixed loads at these positions; a film group's ``triangle_weight`` follows the geometry
-    instead."""
+    downwards: own weight).  ``lumping="equal"``: each face's share w A / k on its k vertices (A the area of the
+    triangles joining its sides to its centroid); ``"dual"``: each vertex takes the part of each face nearer to it
+    (the quadrilateral of the vertex, its two side midpoints and the centroid: the tributary area compas_fd's
+    self-weight calculator lumps).  Both sum to w times the area.  Fixed loads at these positions; a film group's
+    ``triangle_weight`` follows the geometry instead."""
     X = np.asarray(X, float)
     d = _direction(direction, "area_load")
+    if lumping not in ("equal", "dual"):
+        raise ValueError(f"area_load: lumping must be 'equal' or 'dual', got {lumping!r}")
     out = np.zeros_like(X)
     for f in as_faces(faces):
         c = X[f].mean(axis=0)
-        A = 0.5 * np.linalg.norm(np.cross(X[f] - c, X[np.roll(f, -1)] - c), axis=1).sum()
-        np.add.at(out, f, (w * A / len(f)) * d)
+        P, Q = X[f], X[np.roll(f, -1)]
+        if lumping == "equal":
+            A = 0.5 * np.linalg.norm(np.cross(P - c, Q - c), axis=1).sum()
+            np.add.at(out, f, (w * A / len(f)) * d)
+        else:       # each side's half of its centroid triangle to each of its two ends (the barycentric dual cell)
+            half = 0.25 * np.linalg.norm(np.cross(Q - P, c - P), axis=1)
+            np.add.at(out, f, (w * half)[:, None] * d)
+            np.add.at(out, np.roll(f, -1), (w * half)[:, None] * d)
     return out
 
 
