@@ -364,3 +364,14 @@ def test_orient_applies_to_the_selections_of_a_problem(tmp_path):
 def test_mesh_flags_without_a_mesh_are_refused(tmp_path):
     p = _cli("relax", "catenoid", "--fix", "boundary", "--out", tmp_path / "o.json")
     assert p.returncode == 1 and "--fix is a --mesh rule" in p.stderr
+
+
+def test_picture_of_a_mesh_run(tmp_path):
+    """--picture draws a --mesh run (it was silently ignored outside scenes): a PNG and an SVG, non-empty."""
+    pytest.importorskip("matplotlib", reason="pictures need the plots extra")
+    V, F = _rectangle_with_hole()
+    obj = _write_obj(tmp_path / "roof.obj", V, F)
+    p = _cli("relax", "--mesh", obj, "--fix", "boundary", "--film", "1", "--pressure", "0.3", "--springs", "none",
+             "--out", tmp_path / "roof.vtu", "--picture", tmp_path / "roof")
+    assert p.returncode == 0, p.stderr
+    assert (tmp_path / "roof.png").stat().st_size > 1000 and (tmp_path / "roof.svg").stat().st_size > 1000

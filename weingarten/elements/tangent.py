@@ -121,22 +121,26 @@ def film_only_nodes(net) -> np.ndarray:
     if not len(tri):
         return np.zeros(0, np.int64)
     films = net.group("films")
-    tension = films.stress(net.nodes) > 0                 # under the own-weight law: T(z) at the centroids now
     on_film = np.zeros(n, bool)
     on_film[tri.ravel()] = True
-    bad = np.zeros(n, bool)
-    bad[tri[~tension].ravel()] = True
-    if not films.stress_law.varies:                       # a weight's tangential part needs T(z) to balance it
-        bad[tri[films.triangle_weight != 0].ravel()] = True
-    bad[np.any(net.loads != 0, axis=1)] = True            # a load's tangential part is the node's own to balance
-    e = np.sort(np.concatenate([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]]), axis=1)
-    u, count = np.unique(e, axis=0, return_counts=True)
-    bad[u[count != 2].ravel()] = True                  # on a free edge (or a non-manifold one)
+    bad = net.fixed.any(axis=1) | np.any(net.loads != 0, axis=1)   # a load's tangential part is the node's own
     for g in net.groups.values():
         if g.NAME in ("films", "film_tangent", "volume") or not len(g):
             continue
         bad[np.asarray(g.index, np.int64).ravel()] = True
-    return np.flatnonzero(on_film & ~bad & ~net.fixed.any(axis=1))
+    if not np.any(on_film & ~bad):                        # (cheap first: a film covered by springs, say)
+        return np.zeros(0, np.int64)
+    tension = films.stress(net.nodes) > 0                 # under the own-weight law: T(z) at the centroids now
+    bad[tri[~tension].ravel()] = True
+    if not films.stress_law.varies:                       # a weight's tangential part needs T(z) to balance it
+        bad[tri[films.triangle_weight != 0].ravel()] = True
+    e = np.sort(np.concatenate([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]]), axis=1)
+    key = e[:, 0] * np.int64(n) + e[:, 1]
+    u, count = np.unique(key, return_counts=True)
+    edge_bad = u[count != 2]                              # on a free edge (or a non-manifold one)
+    bad[edge_bad // n] = True
+    bad[edge_bad % n] = True
+    return np.flatnonzero(on_film & ~bad)
 
 
 class FilmTangent(Group):
