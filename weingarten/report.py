@@ -243,7 +243,10 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
             orders = (f"{scenes.observed_order(h, [r['area_error'] for r in good]):.2f}, "
                       f"{scenes.observed_order(h, [r['neck_error'] for r in good]):.2f}")
         for k, r in enumerate(rows):
-            conv = "yes" if r.get("converged") else _c(r.get("reason", r.get("error", "failed")))[:90]
+            why = r.get("reason", r.get("error", "failed"))
+            conv = ("yes" if r.get("converged") else
+                    "no: " + ("the film pinches (" + why.split("the film pinches: ", 1)[1].split(";")[0] + ")"
+                              if "the film pinches: " in why else _c(why)[:90]))
             out.append(f"| {hR} | {jit} | {r['n_around']} | {conv} | {r.get('iterations', '-')} | "
                        f"{_fmt(r.get('area_error'))} | {_fmt(r.get('neck_error'))} | {orders if k == 0 else ''} |")
     out.append("")
