@@ -49,7 +49,7 @@ def test_obj_reader_keeps_quads_and_ngons_and_lines(tmp_path):
 
 
 def test_meshio_formats_read_the_same_faces(tmp_path):
-    meshio = pytest.importorskip("meshio", reason="meshio is the plots/test extra")
+    meshio = pytest.importorskip("meshio", reason="meshio is optional (the plots and test extras): without it .vtu cannot be read or written")
     V, F = _rectangle_with_hole()
     V, F, _, _ = meshes.drop_unused(V, F)
     meshio.write(tmp_path / "a.vtu", meshio.Mesh(V, [("quad", np.array(F))]))
@@ -172,7 +172,7 @@ def _cli(*args):
 
 
 def test_cli_from_an_obj_to_a_vtu_with_forces(tmp_path):
-    meshio = pytest.importorskip("meshio", reason="meshio is the plots/test extra")
+    meshio = pytest.importorskip("meshio", reason="meshio is optional (the plots and test extras): without it .vtu cannot be read or written")
     V, F = _rectangle_with_hole()
     obj = _write_obj(tmp_path / "roof.obj", V, F)
     out = tmp_path / "roof.vtu"
@@ -231,7 +231,7 @@ def test_keep_partial_writes_the_best_state_under_a_name_that_says_so(tmp_path):
     part = tmp_path / "roof.NOT-CONVERGED.json"
     assert p.returncode == 1 and str(part) in p.stderr and not out.exists()
     assert json.loads(part.read_text())["converged"] is False
-    pytest.importorskip("meshio", reason="meshio is the plots/test extra")
+    pytest.importorskip("meshio", reason="meshio is optional (the plots and test extras): without it .vtu cannot be read or written")
     import meshio
     p = _cli("relax", "--mesh", obj, "--fix", "boundary", "--weight", "0.3", "--max-iterations", "5", "--out",
              tmp_path / "roof.vtu", "--keep-partial")
@@ -272,7 +272,7 @@ def test_a_plain_install_names_the_plots_extra(tmp_path):
 
 
 def test_compas_mesh_json_reads_the_same_vertices_and_faces(tmp_path):
-    compas = pytest.importorskip("compas", reason="COMPAS mesh JSON is read through compas (the compas extra)")
+    compas = pytest.importorskip("compas", reason="compas is optional (the compas extra): COMPAS mesh JSON is read through it")
     from compas.datastructures import Mesh
     V, F = _rectangle_with_hole()
     V, F, _, _ = meshes.drop_unused(V, F)
@@ -287,7 +287,7 @@ def test_compas_mesh_json_reads_the_same_vertices_and_faces(tmp_path):
 def test_a_scene_vtu_carries_member_forces_on_its_line_cells(tmp_path):
     """The line cells of a scene's .vtu hold each member's force, length and q (they held NaN): springs of the
     hanging shell, q = force / length read back equal to the net's q."""
-    meshio = pytest.importorskip("meshio", reason="meshio is the plots/test extra")
+    meshio = pytest.importorskip("meshio", reason="meshio is optional (the plots and test extras): without it .vtu cannot be read or written")
     from weingarten import scenes
     run = scenes.run("hanging-shell")
     m = meshio.read(scenes.write(run, tmp_path / "h.vtu"))
@@ -321,7 +321,7 @@ def test_face_values_by_group_and_by_attribute(tmp_path):
     res = json.loads((tmp_path / "p.json").read_text())
     net = wg.Net.from_dict(res["net"])
     assert sorted(set(np.round(net.triangle_stress, 12))) == [1.0, 2.0]
-    meshio = pytest.importorskip("meshio", reason="meshio is the plots/test extra")
+    meshio = pytest.importorskip("meshio", reason="meshio is optional (the plots and test extras): without it .vtu cannot be read or written")
     meshio.write(tmp_path / "a.vtu", meshio.Mesh(V, [("quad", np.array(F))],
                                                  cell_data={"w": [np.linspace(0.1, 0.5, len(F))]}))
     m = meshes.read_mesh(tmp_path / "a.vtu")
@@ -368,7 +368,7 @@ def test_mesh_flags_without_a_mesh_are_refused(tmp_path):
 
 def test_picture_of_a_mesh_run(tmp_path):
     """--picture draws a --mesh run (it was silently ignored outside scenes): a PNG and an SVG, non-empty."""
-    pytest.importorskip("matplotlib", reason="pictures need the plots extra")
+    pytest.importorskip("matplotlib", reason="matplotlib is optional (the plots and test extras): pictures need it")
     V, F = _rectangle_with_hole()
     obj = _write_obj(tmp_path / "roof.obj", V, F)
     p = _cli("relax", "--mesh", obj, "--fix", "boundary", "--film", "1", "--pressure", "0.3", "--springs", "none",

@@ -188,14 +188,12 @@ def _cmd_relax(args) -> int:
     print(f"wrote {output.write_result(out, net, r)}")
     if picture:
         from .plot import picture as draw
-        field = np.linalg.norm(r.residuals, axis=1)
         paths = draw(picture, r.nodes, np.concatenate([net.springs, net.cables]) if len(net.springs) + len(net.cables)
                      else None, net.triangles if len(net.triangles) else None,
                      r.triangle_stress if len(net.triangles) else None, "T (N/m)" if len(net.triangles) else "",
                      title=f"{Path(args.mesh or args.problem or args.net).name}: relaxed ({r.iterations} iterations, "
                            f"residual {r.residual:.1e})")
         print("wrote " + " and ".join(map(str, paths)))
-        del field
     return 0
 
 

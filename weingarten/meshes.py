@@ -150,6 +150,9 @@ def as_faces(faces) -> list:
 
 def face_edges(faces) -> np.ndarray:
     """Every side of every face, (s, 2) in face order (an interior edge appears twice, once each way)."""
+    if isinstance(faces, np.ndarray) and faces.ndim == 2:        # faces of one size (triangles): at once
+        F = faces.astype(np.int64)
+        return np.stack([F, np.roll(F, -1, axis=1)], 2).reshape(-1, 2)
     faces = as_faces(faces)
     if not faces:
         return np.zeros((0, 2), np.int64)
@@ -158,8 +161,19 @@ def face_edges(faces) -> np.ndarray:
 
 def unique_edges(faces) -> np.ndarray:
     """The edges of the faces, each once, (e, 2) with i < j, sorted."""
-    e = face_edges(faces)
-    return np.unique(np.sort(e, axis=1), axis=0) if len(e) else e
+    e = np.sort(face_edges(faces), axis=1)
+    if not len(e):
+        return e
+    n = int(e.max()) + 1
+    key = np.unique(e[:, 0] * np.int64(n) + e[:, 1])
+    return np.stack([key // n, key % n], 1)
+
+
+def fan_triangles(faces) -> np.ndarray:
+    """Each face fanned from its first vertex, (t, 3): the triangles' orientation is the face's (for orientation
+    checks; :func:`triangulate` makes the film's triangles)."""
+    tri = [f[[0, m, m + 1]] for f in as_faces(faces) for m in range(1, len(f) - 1)]
+    return np.array(tri, np.int64).reshape(-1, 3)
 
 
 def boundary_edges(faces) -> np.ndarray:
@@ -183,8 +197,7 @@ def boundary_loops(faces) -> list:
     nxt = {}
     for a, b in e:
         if a in nxt:
-            if inconsistent_pair(np.concatenate([np.stack([f[[0, m, m + 1]] for m in range(1, len(f) - 1)])
-                                                 for f in as_faces(faces)])) is not None:
+            if inconsistent_pair(fan_triangles(faces)) is not None:
                 raise ValueError(f"the faces are oriented inconsistently (node {int(a)} starts two boundary edges): "
                                  f"orient them first (Net.from_mesh(orient=True), 'orient = true' in a problem)")
             raise ValueError(f"node {int(a)} is on two boundary loops (a non-manifold vertex): select its loops by hand")
@@ -526,13 +539,14 @@ def orient(triangles) -> np.ndarray:
     return t
 
 
-def orient_faces(vertices, faces) -> list:
+def orient_faces(faces) -> list:
     """The polygon faces consistently oriented (each connected part following its first face): a face is
     reversed where :func:`orient` reverses the triangles of its fan."""
     faces = as_faces(faces)
     if not faces:
         return faces
-    _, tri, owner = triangulate(vertices, faces, "fan")
+    tri = fan_triangles(faces)
+    owner = np.repeat(np.arange(len(faces)), [len(f) - 2 for f in faces])
     ok = orient(tri)
     flip = {int(o) for o, a, b in zip(owner, tri, ok) if not np.array_equal(a, b)}
     return [f[::-1].copy() if k in flip else f for k, f in enumerate(faces)]

@@ -211,7 +211,7 @@ class Net:
         lines          extra spring edges (m, 2) (OBJ ``l`` records)
         orient         orient the faces consistently first (each connected part following its first face)"""
         from .meshes import as_faces, net_from_mesh, orient_faces
-        faces = orient_faces(vertices, faces) if orient else as_faces(faces)
+        faces = orient_faces(faces) if orient else as_faces(faces)
         return net_from_mesh(vertices, faces, springs, q, film, weight, pressure, folds, triangulation, lines)
 
     def regularise_film(self, nodes=None, q: float = 0.0) -> "Net":

@@ -172,7 +172,7 @@ def write_result(path, net, result, extra_node=None) -> Path:
     if suffix == ".json":
         return write(path, result.nodes, doc=result_dict(result, net))
     if suffix == ".obj":
-        lines = [b for b in net_fields(net, result)[0]]
+        lines = net_fields(net, result)[0]
         return write(path, result.nodes, np.concatenate(lines) if lines else None, net.triangles)
     import meshio
     blocks, tri, node, ldata, tdata = net_fields(net, result)

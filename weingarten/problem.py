@@ -53,18 +53,13 @@ def read(path) -> dict:
     path = Path(path)
     if not path.is_file():
         raise ValueError(f"{path}: no such file")
-    text = path.read_text()
+    suffix = path.suffix.lower()
+    if suffix not in (".toml", ".json"):
+        raise ValueError(f"{path}: a problem file is .toml or .json")
+    import tomllib
     try:
-        if path.suffix.lower() == ".toml":
-            import tomllib
-            d = tomllib.loads(text)
-        elif path.suffix.lower() == ".json":
-            d = json.loads(text)
-        else:
-            raise ValueError(f"{path}: a problem file is .toml or .json")
-    except (json.JSONDecodeError, ValueError) as exc:
-        if isinstance(exc, ValueError) and "problem file is" in str(exc):
-            raise
+        d = tomllib.loads(path.read_text()) if suffix == ".toml" else json.loads(path.read_text())
+    except (json.JSONDecodeError, tomllib.TOMLDecodeError) as exc:
         raise ValueError(f"{path}: {exc}") from None
     if not isinstance(d, dict):
         raise ValueError(f"{path}: expected a table of keys")
@@ -177,7 +172,7 @@ def build(d: dict):
     new = -np.ones(len(m.vertices), np.int64)
     new[old] = np.arange(len(old))
     if d.get("orient"):                 # the selections below see the oriented faces too
-        F = meshes.orient_faces(V, F)
+        F = meshes.orient_faces(F)
     m = meshes.SurfaceMesh(V, F, L, m.source, m.face_data)
     per_face = {k: meshes.face_values(m, k, d[k]) for k in ("film", "weight", "pressure") if d.get(k) is not None}
     q = d.get("q", 1.0)

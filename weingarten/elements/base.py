@@ -111,6 +111,14 @@ def degenerate_triangles(a, b, c, rel=1e-12):
     return area <= rel * np.maximum(lmax, np.finfo(float).tiny) ** 2, area, lmax
 
 
+def point_rows_gradient(G, nodes, n_nodes) -> sps.csr_matrix:
+    """dc/dx (k x 3n) of k constraint rows each on one node: row r has the gradient G[r] (3,) at node nodes[r]."""
+    k = len(nodes)
+    return sps.csr_matrix((np.asarray(G).ravel(), (np.repeat(np.arange(k), 3),
+                                                  (3 * np.asarray(nodes)[:, None] + np.arange(3)).ravel())),
+                          shape=(k, 3 * n_nodes))
+
+
 def axial_jacobian(n, i, j, X, tension, dtension_dL):
     """d f / d x (3n x 3n) of axial members i-j with tension t(L) (force on i: t (x_j - x_i)/L): the member
     stiffness k = dt/dL e e^T + (t/L)(I - e e^T) with the signs of a spring (-k on the diagonal blocks)."""

@@ -14,7 +14,8 @@ import numpy as np
 import scipy.sparse as sps
 
 from .._numba import jit
-from .base import Group, Snippets, check_keys, first_bad
+from .base import Group, Snippets, check_keys, first_bad, point_rows_gradient
+from .slides import _line_normals
 
 
 @jit
@@ -149,11 +150,8 @@ def curve_correct_ref(X, v, nodes, curves):
 
 
 def _normals(t):
-    """Two unit normals of the unit direction t."""
-    a = np.array([1.0, 0, 0]) if abs(t[0]) < 0.9 else np.array([0, 1.0, 0])
-    n1 = np.cross(t, a)
-    n1 /= np.linalg.norm(n1)
-    return np.stack([n1, np.cross(t, n1)])
+    """Two unit normals of the unit direction t: those of a straight line (slides' _line_normals)."""
+    return np.array(_line_normals.py_func(*t)).reshape(2, 3)
 
 
 class Curves(Group):
@@ -291,9 +289,7 @@ class Curves(Group):
 
     def constraint_gradient(self, X):
         _, G, nodes = self._rows(X)
-        k = len(nodes)
-        return sps.csr_matrix((G.ravel(), (np.repeat(np.arange(k), 3), (3 * nodes[:, None] + np.arange(3)).ravel())),
-                              shape=(k, 3 * self.n_nodes))
+        return point_rows_gradient(G, nodes, self.n_nodes)
 
     def constraint_hessian(self, X, mu):
         """Zero: a polyline is straight between its vertices (its rows' normals do not turn with x)."""

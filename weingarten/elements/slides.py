@@ -17,7 +17,7 @@ import numpy as np
 import scipy.sparse as sps
 
 from .._numba import jit
-from .base import Group, Snippets, as_float_array, check_keys, first_bad
+from .base import Group, Snippets, as_float_array, check_keys, first_bad, point_rows_gradient
 
 PLANE, SPHERE, LINE = 0, 1, 2
 WIDTH = 6       # parameters per entry
@@ -392,9 +392,7 @@ class Slides(Group):
 
     def constraint_gradient(self, X):
         _, G, nodes, _ = self._rows(X)
-        k = len(nodes)
-        return sps.csr_matrix((G.ravel(), (np.repeat(np.arange(k), 3), (3 * nodes[:, None] + np.arange(3)).ravel())),
-                              shape=(k, 3 * self.n_nodes))
+        return point_rows_gradient(G, nodes, self.n_nodes)
 
     def constraint_hessian(self, X, mu):
         _, _, nodes, curv = self._rows(X)

@@ -159,9 +159,8 @@ class FilmTangent(Group):
         self._tri = np.ascontiguousarray(net.triangles.reshape(-1).astype(np.int64))
         self._n = net.n_nodes
         tri = net.triangles
-        e = np.sort(np.concatenate([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]]), axis=1) if len(tri) else \
-            np.zeros((0, 2), np.int64)
-        e = np.unique(e, axis=0)
+        from ..meshes import unique_edges
+        e = unique_edges(tri)
         mask = np.zeros(net.n_nodes, bool)
         mask[self.tangent_nodes] = True
         e = e[mask[e].any(axis=1)] if len(e) else e
