@@ -15,7 +15,7 @@ def test_readme_example_runs(code):
 def test_readme_has_the_two_commands():
     text = (Path(__file__).parent.parent / "README.md").read_text()
     ci = (Path(__file__).parent.parent / ".ci" / "run").read_text()
-    assert 'pip install -e ".[test]" && weingarten verify --report && weingarten report --quick' in text
+    assert 'pip install -e ".[test]" && weingarten verify --report --outdir reports/quick && weingarten report --quick' in text
     assert "python -m pytest -q" in text
     for part in ('pip install -e ".[test]"', "weingarten verify --report", "weingarten report --quick",
                  "python -m pytest -q"):

@@ -17,9 +17,10 @@ pytestmark = pytest.mark.xdist_group("report")      # one worker builds the repo
 @pytest.fixture(scope="module")
 def built(tmp_path_factory):
     out = tmp_path_factory.mktemp("report")
-    ver = ROOT / "reports" / "verification.json"
-    if ver.exists():                      # written by the main job (`weingarten verify --report`)
-        shutil.copy(ver, out / "verification.json")
+    for ver in (ROOT / "reports" / "quick" / "verification.json", ROOT / "reports" / "verification.json"):
+        if ver.exists():                  # written by the main job (`weingarten verify --report --outdir ...`)
+            shutil.copy(ver, out / "verification.json")
+            break
     data = report.build(out, quick=True, progress=False)
     return out, data
 
@@ -64,28 +65,115 @@ def test_sweeps_run_through_any_executor():
     assert all(r["error"] < 1e-9 for r in recs)
 
 
-def test_html_renders_in_headless_chromium_with_every_figure(built):
-    """Debian's chromium (.ci/run installs it when absent) renders the page; every section heading is in the
-    rendered DOM and every figure loaded (the page's load handler counts images with a natural width)."""
+# Appended to a copy of a page (the pages ship no script): measures the page as Chromium laid it out at 1280 px,
+# first as shipped (details folded), then with every <details> opened, and writes the figures to a body attribute
+# that --dump-dom prints.
+PROBE = r"""<script>window.addEventListener('load', function () {
+  var root = document.documentElement, d = {};
+  d.width = window.innerWidth; d.folded_height = root.scrollHeight;
+  [].forEach.call(document.querySelectorAll('details'), function (e) { e.open = true; });
+  d.height = root.scrollHeight; d.scroll_width = root.scrollWidth;
+  var text = document.body.innerText;
+  d.tex_visible = (text.match(/\$[^$\n]*\\[a-zA-Z]+[^$\n]*\$/g) || []).slice(0, 5);
+  d.dollars = (text.match(/\$/g) || []).length;
+  d.formulas = document.querySelectorAll('.formula').length;
+  d.formulas_without_math = [].filter.call(document.querySelectorAll('.formula'),
+      function (f) { return !f.querySelector('math'); }).length;
+  d.tex_failed = document.querySelectorAll('.tex-failed').length;
+  d.math = document.querySelectorAll('math').length;
+  d.math_unrendered = [].filter.call(document.querySelectorAll('math'),
+      function (m) { var r = m.getBoundingClientRect(); return !(r.width > 0 && r.height > 0); }).length;
+  var links = [].slice.call(document.querySelectorAll('nav.contents a'));
+  d.contents_links = links.length;
+  d.contents_broken = links.filter(function (a) {
+      return !document.getElementById(decodeURIComponent(a.getAttribute('href').slice(1))); })
+      .map(function (a) { return a.getAttribute('href'); });
+  d.tables_scrolling = [].filter.call(document.querySelectorAll('.table-wrap'),
+      function (w) { return w.scrollWidth > w.clientWidth + 1; }).length;
+  d.errata_scrolling = [].filter.call(document.querySelectorAll('.table-wrap'), function (w) {
+      return /printed/.test(w.querySelector('tr').innerText) && w.scrollWidth > w.clientWidth + 1; }).length;
+  d.out_of_page = [].filter.call(document.querySelectorAll('body *'), function (e) {
+      var r = e.getBoundingClientRect(); return r.width > 0 && r.right > window.innerWidth + 1
+          && !e.closest('.table-wrap'); }).length;
+  var im = [].slice.call(document.images);
+  d.images = im.length; d.images_loaded = im.filter(function (i) { return i.complete && i.naturalWidth > 0; }).length;
+  d.headings = [].map.call(document.querySelectorAll('h2'), function (h) { return h.textContent; });
+  document.body.setAttribute('data-probe', JSON.stringify(d));
+});</script>"""
+
+
+def _render(page: Path) -> dict:
+    """The probe's figures for page, rendered by headless Chromium at 1280 px (skips without Chromium)."""
+    import html
     import subprocess
     exe = shutil.which("chromium") or shutil.which("chromium-browser")
     if exe is None:
         # The browser is a system package, not a Python dependency: .ci/run apt-installs Debian's chromium, so CI
         # runs this test; a developer machine without it (or without apt) cannot render the page at all.
         pytest.skip("no chromium on this machine (.ci/run installs Debian's chromium when apt-get can)")
+    probe = page.with_name("_probe_" + page.name)       # beside the page: its relative figure paths still load
+    probe.write_text(page.read_text().replace("</body>", PROBE + "</body>"))
+    p = subprocess.run([exe, "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+                        "--disable-component-update", "--disable-sync", "--no-first-run",
+                        "--allow-file-access-from-files", "--hide-scrollbars", "--window-size=1280,1000",
+                        "--virtual-time-budget=10000", "--dump-dom", probe.resolve().as_uri()],
+                       capture_output=True, text=True, timeout=180)
+    m = re.search(r'data-probe="([^"]*)"', p.stdout)
+    assert m, p.stderr[-800:]
+    return json.loads(html.unescape(m.group(1)))
+
+
+def _formulas(results, fields) -> int:
+    return sum(bool(r.get(f)) for r in results for f in fields)
+
+
+@pytest.fixture(scope="module")
+def rendered(built):
+    from weingarten import verification
     out, _ = built
-    page = (out / "index.html").resolve()
-    p = subprocess.run([exe, "--headless", "--no-sandbox", "--disable-gpu", "--allow-file-access-from-files",
-                        "--virtual-time-budget=10000", "--dump-dom", page.as_uri()],
-                       capture_output=True, text=True, timeout=120)
-    dom = p.stdout
-    assert "<h2" in dom, p.stderr[-500:]
+    results = json.loads((out / "verification.json").read_text())
+    verification.write_report(results, out)              # the page the report links to
+    return out, results, {name: _render(out / f"{name}.html") for name in ("index", "verification")}
+
+
+def test_pages_render_mathematics_in_headless_chromium(rendered):
+    """Both pages at 1280 px: every formula of the data (the claims' statements, printed and corrected forms; the
+    report shows the errata's) is a MathML element the browser laid out, no LaTeX source is visible in the page's
+    text (every <details> opened), and latex2mathml failed on none."""
+    _, results, pages = rendered
+    expect = {"verification": _formulas(results, ("statement", "printed", "corrected")),
+              "index": _formulas([r for r in results if r["verdict"] == "erratum"], ("printed", "corrected"))}
+    for name, d in pages.items():
+        assert d["width"] == 1280, (name, d["width"])
+        assert d["formulas"] == expect[name] and expect[name] > 20, (name, d["formulas"], expect[name])
+        assert d["formulas_without_math"] == 0 and d["tex_failed"] == 0, (name, d)
+        assert d["math"] >= d["formulas"] and d["math_unrendered"] == 0, (name, d["math"], d["math_unrendered"])
+        assert d["tex_visible"] == [] and d["dollars"] == 0, (name, d["tex_visible"], d["dollars"])
+
+
+def test_pages_have_contents_anchors_and_fit_1280_px(rendered, built):
+    """A table of contents whose every link lands on an element of the page (sections, every scene, every errata
+    kind); nothing wider than the window outside a table's own scrolling box, and the errata tables wrap (no
+    scrolling); the report's claim links land on the verification page's rows and the pages link to each other;
+    every figure loaded; folding the long tables at least halves the report's height."""
+    out, results, pages = rendered
+    _, data = built
+    for name, d in pages.items():
+        assert d["contents_links"] >= len(d["headings"]) and d["contents_broken"] == [], (name, d)
+        assert d["scroll_width"] <= 1280 and d["out_of_page"] == 0, (name, d["scroll_width"], d["out_of_page"])
+        assert d["errata_scrolling"] == 0, name
+    idx = pages["index"]
+    assert idx["contents_links"] >= len(data["scenes"]) + 7
+    assert idx["images"] > 10 and idx["images_loaded"] == idx["images"], (idx["images_loaded"], idx["images"])
+    assert idx["folded_height"] < 0.5 * idx["height"], (idx["folded_height"], idx["height"])
     for h in ("1. Claims", "2. Scenes", "3. Error against run time", "4. Convergence under refinement",
               "5. Numerical stability on stiff and extreme cases", "6. Cost growth"):
-        assert h in dom, h
-    n = int(re.search(r'data-images="(\d+)"', dom).group(1))
-    loaded = int(re.search(r'data-images-loaded="(\d+)"', dom).group(1))
-    assert n > 10 and loaded == n, (loaded, n)
+        assert any(x.startswith(h) for x in idx["headings"]), h
+    report_html, ver_html = (out / "index.html").read_text(), (out / "verification.html").read_text()
+    targets = set(re.findall(r'href="verification\.html#(claim-[^"]+)"', report_html))
+    ids = set(re.findall(r'id="(claim-[^"]+)"', ver_html))
+    assert len(targets) == sum(r["verdict"] == "erratum" for r in results) and targets <= ids
+    assert len(ids) == len(results) and 'href="index.html"' in ver_html
 
 
 def test_sweeps_run_on_a_dask_local_cluster():

@@ -7,7 +7,7 @@
     weingarten relax --mesh IN.obj --fix boundary [--q 1] [--film T] [--weight w] [--pressure p] --out OUT.vtu
     weingarten relax --problem PROBLEM.toml
     weingarten scenes [-v] [--pictures DIR]
-    weingarten report [--quick] [--outdir reports] [--workers N] [--scheduler ADDRESS]
+    weingarten report [--quick] [--outdir reports | reports/quick] [--workers N] [--scheduler ADDRESS]
     weingarten bench [springs] [compas] [mutation] [--args ...]
 
 Exit status: 0 when every claim reaches its expected verdict (or the generated file is
@@ -188,9 +188,10 @@ def _cmd_relax(args) -> int:
     print(f"wrote {output.write_result(out, net, r)}")
     if picture:
         from .plot import picture as draw
+        from .quantities import label
         paths = draw(picture, r.nodes, np.concatenate([net.springs, net.cables]) if len(net.springs) + len(net.cables)
                      else None, net.triangles if len(net.triangles) else None,
-                     r.triangle_stress if len(net.triangles) else None, "T (N/m)" if len(net.triangles) else "",
+                     r.triangle_stress if len(net.triangles) else None, label("T") if len(net.triangles) else "",
                      title=f"{Path(args.mesh or args.problem or args.net).name}: relaxed ({r.iterations} iterations, "
                            f"residual {r.residual:.1e})")
         print("wrote " + " and ".join(map(str, paths)))
@@ -227,6 +228,8 @@ def _cmd_scenes(args) -> int:
 def _cmd_report(args) -> int:
     _need_plots("report")
     from . import report
+    if args.outdir is None:
+        args.outdir = "reports/quick" if args.quick else "reports"
     executor = None
     if args.scheduler:
         try:
@@ -335,7 +338,8 @@ def build_parser() -> argparse.ArgumentParser:
     rp = sub.add_parser("report", help="write reports/index.md and index.html: claims, scenes, work-precision, "
                         "convergence, stability, cost growth")
     rp.add_argument("--quick", action="store_true", help="the reduced version (about 2 minutes; CI runs it)")
-    rp.add_argument("--outdir", default="reports")
+    rp.add_argument("--outdir", help="default: reports/quick with --quick (the committed full report in reports/ "
+                    "stays as it is), reports otherwise")
     rp.add_argument("--workers", type=int, help="process-pool size (default: the machine's cores)")
     rp.add_argument("--scheduler", metavar="ADDRESS", help="run the sweeps on a dask.distributed cluster")
     rp.add_argument("--rerun-claims", action="store_true", help="run the claims even if verification.json exists")

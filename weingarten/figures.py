@@ -15,16 +15,45 @@ def _plt():
     return plt
 
 
+def _log_ticks(axis, lo, hi):
+    """Tick labels of a log axis that never overlap: decades only when the data span 1.5 decades or more,
+    otherwise 1, 2 and 5 of each decade (labelled '2e-3'), never the minor ticks' labels."""
+    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
+    if not (np.isfinite(lo) and np.isfinite(hi) and 0 < lo < hi):
+        return
+    if np.log10(hi / lo) >= 1.5:
+        axis.set_major_locator(LogLocator(base=10, numticks=8))
+    else:
+        axis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0), numticks=12))
+        axis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:.0e}".replace("e-0", "e-").replace("e+0", "e")))
+    axis.set_minor_formatter(NullFormatter())
+
+
+def _tidy(ax):
+    """Log axes of ax with readable ticks (their data limits decide which kind)."""
+    if ax.get_xscale() == "log":
+        _log_ticks(ax.xaxis, *ax.get_xlim())
+    if ax.get_yscale() == "log":
+        _log_ticks(ax.yaxis, *ax.get_ylim())
+
+
 def _finish(plt, fig, ax, path, xlabel, ylabel, title, legend_size=7) -> Path:
-    """Labels, grid, legend and title; write the PNG (making its folder) and close the figure."""
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel(ylabel)
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=legend_size)
-    ax.set_title(title)
+    """Labels, grid, legend, tidy log ticks and title; write the PNG (making its folder) and close the figure.
+    ax may be a list of axes (the labels are then lists too)."""
+    axes = ax if isinstance(ax, (list, tuple)) else [ax]
+    xl = xlabel if isinstance(xlabel, (list, tuple)) else [xlabel] * len(axes)
+    yl = ylabel if isinstance(ylabel, (list, tuple)) else [ylabel] * len(axes)
+    for a, x, y in zip(axes, xl, yl):
+        a.set_xlabel(x)
+        a.set_ylabel(y)
+        a.grid(True, which="both", alpha=0.3)
+        if a.get_legend_handles_labels()[0]:
+            a.legend(fontsize=legend_size)
+        _tidy(a)
+    fig.suptitle(title) if len(axes) > 1 else axes[0].set_title(title)
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110, bbox_inches="tight")
+    fig.savefig(path, dpi=110, bbox_inches="tight", pad_inches=0.05)
     plt.close(fig)
     return path
 
@@ -43,12 +72,15 @@ def convergence(studies: list[dict], path) -> Path:
         bad = [p for p in st["points"] if not p["ok"]]
         for b in bad:
             ax.plot([b["h"]] if np.isfinite(b["h"]) else [], [e.max()], "rx")
-    return _finish(plt, fig, ax, path, "mesh size h (scene units)", "error against the closed form",
+    return _finish(plt, fig, ax, path, "mesh size h (m)", "error against the closed form (the measure of section 4's table)",
                    "Convergence under refinement: observed order (theory)")
 
 
 def work_precision(points: list[dict], scene: str, path, key: str = "iteration_error") -> Path:
-    """Error (key) against wall time, one line per (solver, mesh), log-log; failed runs marked x."""
+    """Error (key) against wall time, one line per (solver, mesh), log-log.  A line joins its points in the
+    order of the tolerance (each point is the minimum over the repeats, the horizontal bar spans the repeats'
+    minimum to maximum: timing noise shows as a bar, not as a zigzag); failed runs are marked x at the top and
+    counted in the title."""
     plt = _plt()
     fig, ax = plt.subplots(figsize=(7, 5))
     pts = [p for p in points if p["scene"] == scene]
@@ -61,59 +93,84 @@ def work_precision(points: list[dict], scene: str, path, key: str = "iteration_e
     meshes = sorted({k[1] for k in groups})
     colour = {sv: plt.cm.tab10(i % 10) for i, sv in enumerate(solvers)}
     style = {nd: (m, ls) for nd, m, ls in zip(meshes, "os^Dv", ("-", "--", ":", "-.", "-"))}
+    failed = 0
     for (solver, nodes), g in sorted(groups.items()):
-        good = sorted([p for p in g if p["ok"] and p.get(key) is not None], key=lambda p: p["seconds"])
+        good = sorted([p for p in g if p["ok"] and p.get(key) is not None], key=lambda p: -(p.get("tol") or 0.0))
         if good:
             mk, ls = style[nodes]
-            ax.loglog([p["seconds"] for p in good], [max(p[key], 1e-17) for p in good], marker=mk, linestyle=ls,
-                      color=colour[solver], markersize=4, label=f"{solver}, {nodes} nodes")
+            t = np.array([p["seconds"] for p in good])
+            hi = np.array([max(p.get("repeat_seconds") or [p["seconds"]]) for p in good])
+            ax.errorbar(t, [max(p[key], 1e-17) for p in good], xerr=[np.zeros_like(t), hi - t], marker=mk,
+                        linestyle=ls, color=colour[solver], markersize=4, capsize=2, elinewidth=0.8,
+                        label=f"{solver}, {nodes} nodes")
         for p in g:
-            if not p["ok"] and "seconds" in p:
-                ax.plot([p["seconds"]], [top * 3], "rx")
-    return _finish(plt, fig, ax, path, "wall time (s, min of repeats after a warm-up)",
-                   key.replace("_", " ") + " (relative to the size)",
-                   f"{scene}: {key.replace('_', ' ')} against run time (x: failed)")
+            if not p["ok"]:
+                failed += 1
+                if "seconds" in p:
+                    ax.plot([p["seconds"]], [top * 3], "rx")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    what = "discretisation error (against the continuum closed form)" if key == "discretisation_error" else \
+        "iteration error (against the exact discrete solution)"
+    return _finish(plt, fig, ax, path, "wall time (s): minimum of the repeats, bar to their maximum",
+                   what.split(" (")[0] + " / size of the net", f"{scene}: {what} against run time"
+                   + (f"; {failed} failed run{'s' if failed > 1 else ''} (x)" if failed else ""))
 
 
 def cost_growth(rows: list[dict], path) -> tuple[Path, dict]:
-    """Time and memory against nodes (springs grid benchmark), with fitted exponents."""
+    """Time against nodes (springs grid benchmark) and, on a panel of its own, the relaxation's memory where it
+    was measured, with fitted exponents."""
     plt = _plt()
     rows = [r for r in rows if "failed" not in r]
     n = np.array([r["nodes"] for r in rows], float)
+    mem = np.array([r.get("relax_traced_peak_mb", np.nan) or np.nan for r in rows], float)
+    has_mem = np.isfinite(mem).sum() >= 2
     fits = {}
-    fig, ax = plt.subplots(figsize=(7, 5))
+    fig, axes = plt.subplots(1, 2 if has_mem else 1, figsize=(12 if has_mem else 7, 5), squeeze=False)
+    ax = axes[0, 0]
     for key, label in (("seconds", "DR (kinetic)"), ("nested_seconds", "DR nested"), ("direct_seconds", "direct")):
         t = np.array([r.get(key, np.nan) for r in rows], float)
         ok = np.isfinite(t) & (t > 0)
         if ok.sum() >= 2:
             fits[key] = float(np.polyfit(np.log(n[ok]), np.log(t[ok]), 1)[0])
             ax.loglog(n[ok], t[ok], "o-", label=f"{label} (exponent {fits[key]:.2f})")
-    mem = np.array([r.get("relax_traced_peak_mb", np.nan) for r in rows], float)
-    if np.isfinite(mem).sum() >= 2:
-        fits["memory"] = float(np.polyfit(np.log(n), np.log(mem), 1)[0])
-        ax.loglog(n, mem / 1e3, "s--", label=f"relax memory / 1000 MB (exponent {fits['memory']:.2f})")
-    return _finish(plt, fig, ax, path, "nodes", "seconds", "Cost growth, springs-only n x n grids", 8), fits
+    if not has_mem:
+        return _finish(plt, fig, ax, path, "nodes", "wall time (s)", "Cost growth, springs-only n x n grids", 8), fits
+    ok = np.isfinite(mem)
+    fits["memory"] = float(np.polyfit(np.log(n[ok]), np.log(mem[ok]), 1)[0])
+    axes[0, 1].loglog(n[ok], mem[ok], "s--", color="C3", label=f"relax, traced peak (exponent {fits['memory']:.2f})")
+    return _finish(plt, fig, [ax, axes[0, 1]], path, ["nodes", "nodes"], ["wall time (s)", "memory (MB)"],
+                   "Cost growth, springs-only n x n grids: time (left), memory (right)", 8), fits
 
 
 def scene_cost(studies: list[dict], path) -> tuple[Path, dict]:
-    """Relaxation time (and peak memory, when measured) against nodes along each refinement study, log-log,
-    with the fitted exponents; scenes without a relaxation (built by quadrature) are left out."""
+    """Relaxation time (and, on its own panel, peak memory where it was measured: the full report) against nodes
+    along each refinement study, log-log, with the fitted exponents; scenes without a relaxation (built by
+    quadrature) are left out."""
     plt = _plt()
-    fig, ax = plt.subplots(figsize=(7, 5))
-    fits = {}
+    series = []
     for k, st in enumerate(studies):
         pts = [p for p in st["points"] if p["ok"] and p.get("relax_seconds") and p.get("nodes")]
-        if len(pts) < 2:
-            continue
+        if len(pts) >= 2:
+            series.append((k, st, pts))
+    has_mem = any(all(p.get("peak_mb") for p in pts) for _, _, pts in series)
+    fig, axes = plt.subplots(1, 2 if has_mem else 1, figsize=(13 if has_mem else 7, 5), squeeze=False)
+    fits = {}
+    for k, st, pts in series:
         n = np.array([p["nodes"] for p in pts], float)
         t = np.array([p["relax_seconds"] for p in pts], float)
         f = {"time": float(np.polyfit(np.log(n), np.log(t), 1)[0])}
         colour = plt.cm.tab10(k % 10)
-        ax.loglog(n, t, "o-", color=colour, label=f"{st['scene']} time (exponent {f['time']:.2f})")
+        axes[0, 0].loglog(n, t, "o-", color=colour, label=f"{st['scene']} ({f['time']:.2f})")
         mem = np.array([p.get("peak_mb") or np.nan for p in pts], float)
-        if np.isfinite(mem).all():
+        if has_mem and np.isfinite(mem).all():
             f["memory"] = float(np.polyfit(np.log(n), np.log(mem), 1)[0])
-            ax.loglog(n, mem / 1e3, "s--", color=colour, label=f"{st['scene']} memory / 1000 MB ({f['memory']:.2f})")
+            axes[0, 1].loglog(n, mem, "s--", color=colour, label=f"{st['scene']} ({f['memory']:.2f})")
         fits[st["scene"]] = f
-    return _finish(plt, fig, ax, path, "nodes", "seconds (memory / 1000 in MB)",
-                   "Cost growth of the scenes along their refinement studies", 7), fits
+    if not has_mem:
+        return _finish(plt, fig, axes[0, 0], path, "nodes", "relax wall time (s)",
+                       "Cost of the scenes along their refinement studies (fitted exponent)", 7), fits
+    return _finish(plt, fig, [axes[0, 0], axes[0, 1]], path, ["nodes", "nodes"],
+                   ["relax wall time (s)", "peak memory of the relaxation (MB)"],
+                   "Cost of the scenes along their refinement studies: time (left), memory (right), fitted exponents",
+                   7), fits

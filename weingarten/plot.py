@@ -1,84 +1,206 @@
-"""Pictures of relaxed nets (matplotlib, PNG and SVG): the net's springs and triangles in an
-axonometric view and in plan, coloured by a measured field, with polylines (principal-stress
-trajectories, one colour per family), in the manner of the paper's figures."""
+"""Pictures of relaxed nets (matplotlib, PNG and SVG), in the manner of the paper's figures: an axonometric view
+of the surface, shaded by a light so that its relief reads, with axes in metres; a plan with its scale in metres;
+where the true-to-scale relief is shallow, a third view with the vertical scale exaggerated (the factor in its
+title).  The faces are coloured by a measured field, whose colour bar names the quantity and its unit
+(``weingarten.quantities``); polylines (principal-stress trajectories) are drawn over the surface in two colours
+of different lightness and dash, with a white edge, so that both families and their spacing read on any colour
+and in greyscale.
+"""
 from __future__ import annotations
 
 from pathlib import Path
 
 import numpy as np
 
+# (colour, dash pattern) per family of lines: dark navy solid and orange dashed differ in lightness too
+LINE_STYLES = (("#1b1464", "-"), ("#f28e2b", (0, (5, 2.5))), ("#7f7f7f", ":"))
+_BASE = np.array([0.80, 0.84, 0.90])        # faces without a field
+_LIGHT = np.array([-0.45, -0.55, 0.70])      # from the upper left, as matplotlib's LightSource(315, 45)
+_FLAT = 0.15                                 # relief / plan extent below which a vertical-exaggeration view is added
 
-COLOURS = ("crimson", "royalblue", "darkorange")
+
+def _shade(X, tri):
+    """Per-face brightness 0.45..1 from the angle to the light (two-sided: both faces of a film are lit)."""
+    n = np.cross(X[tri[:, 1]] - X[tri[:, 0]], X[tri[:, 2]] - X[tri[:, 0]])
+    n /= np.maximum(np.linalg.norm(n, axis=1), 1e-300)[:, None]
+    return 0.45 + 0.55 * np.abs(n @ (_LIGHT / np.linalg.norm(_LIGHT)))
 
 
-def _draw(ax, X, springs, triangles, field, lines):
-    """One panel: triangles (coloured by a per-triangle field), springs, node field, trajectory families."""
-    from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
-    mappable = None
-    if triangles is not None and len(triangles):
-        tri = np.asarray(triangles)
-        pc = Poly3DCollection(X[tri], linewidths=0.0, alpha=0.85)
-        if field is not None and len(field) == len(tri):
-            f = np.asarray(field, float)
-            pc.set_array(np.where(np.isfinite(f), f, np.nanmean(f)))
-            pc.set_cmap("viridis")
-            mappable = pc
-        else:
-            pc.set_facecolor((0.85, 0.88, 0.92))
-        ax.add_collection3d(pc)
-    if springs is not None and len(springs):
-        s = np.asarray(springs)
-        ax.add_collection3d(Line3DCollection(X[s], linewidths=0.3, colors="k", alpha=0.35))
-    if field is not None and len(field) == len(X) and (triangles is None or len(field) != len(triangles)):
-        f = np.asarray(field, float)
-        mappable = ax.scatter(X[:, 0], X[:, 1], X[:, 2], c=f, s=3, cmap="viridis")
+def _face_values(field, n_nodes, tri):
+    """A per-face array from a per-face or per-node field (node values averaged over each face, NaN ignored)."""
+    if field is None:
+        return None
+    f = np.asarray(field, float)
+    if len(f) == len(tri) and len(f) != n_nodes:
+        return f
+    if len(f) == n_nodes:
+        v = f[tri]
+        with np.errstate(invalid="ignore"):
+            cnt = np.isfinite(v).sum(axis=1)
+            return np.where(cnt > 0, np.nansum(np.where(np.isfinite(v), v, 0.0), axis=1) / np.maximum(cnt, 1), np.nan)
+    raise ValueError(f"picture: field has {len(f)} values for {n_nodes} nodes and {len(tri)} triangles")
+
+
+def _colours(values, cmap, norm, shade):
+    rgb = np.tile(_BASE, (len(shade), 1)) if values is None else np.where(
+        np.isfinite(values)[:, None], cmap(norm(np.nan_to_num(values)))[:, :3], _BASE)
+    return np.clip(rgb * shade[:, None], 0, 1)
+
+
+def _lines(ax, lines, three_d, scale_z=1.0):
+    import matplotlib.patheffects as pe
     for fam, family in enumerate(lines):
+        colour, dash = LINE_STYLES[fam % len(LINE_STYLES)]
         for L in family:
-            L = np.asarray(L)
-            if len(L) > 1:
-                ax.plot(L[:, 0], L[:, 1], L[:, 2], color=COLOURS[fam % len(COLOURS)], linewidth=1.0)
-    lo, hi = X.min(axis=0), X.max(axis=0)
-    c, r = (lo + hi) / 2, (hi - lo).max() / 2 or 1.0
-    ax.set_xlim(c[0] - r, c[0] + r)
-    ax.set_ylim(c[1] - r, c[1] + r)
-    ax.set_zlim(c[2] - r, c[2] + r)
-    ax.set_box_aspect((1, 1, 1))
-    ax.set_axis_off()
-    return mappable
+            L = np.asarray(L, float)
+            if len(L) < 2:
+                continue
+            kw = dict(color=colour, linestyle=dash, linewidth=1.4, zorder=10,
+                      path_effects=[pe.Stroke(linewidth=3.0, foreground="white"), pe.Normal()])
+            if three_d:
+                ax.plot(L[:, 0], L[:, 1], L[:, 2] * scale_z, **kw)
+            else:
+                ax.plot(L[:, 0], L[:, 1], **kw)
+
+
+def _view3d(ax, X, tri, colours, springs, lines, elev, azim, scale_z=1.0):
+    """The axonometric panel: shaded faces (or nodes), springs, lines on top; true scale unless scale_z != 1."""
+    from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
+    Y = X * np.array([1.0, 1.0, scale_z])
+    ax.computed_zorder = False                 # lines drawn after (over) the surface, in zorder
+    if tri is not None:
+        ax.add_collection3d(Poly3DCollection(Y[tri], facecolors=colours, edgecolors="none", linewidths=0.0,
+                                             zorder=1))
+    elif colours is not None:
+        ax.scatter(Y[:, 0], Y[:, 1], Y[:, 2], c=colours, s=4, zorder=1)
+    if springs is not None and len(springs) and (tri is None or len(springs) <= 4000):
+        ax.add_collection3d(Line3DCollection(Y[springs], linewidths=0.3, colors="k", alpha=0.3, zorder=2))
+    _lines(ax, lines, True, scale_z)
+    lo, hi = Y.min(axis=0), Y.max(axis=0)
+    span = np.maximum(hi - lo, 1e-3 * (hi - lo).max() or 1.0)
+    ax.set_xlim(lo[0], lo[0] + span[0])
+    ax.set_ylim(lo[1], lo[1] + span[1])
+    ax.set_zlim(lo[2], lo[2] + span[2])
+    ax.set_box_aspect(tuple(span), zoom=1.1)   # true to scale (of the exaggerated z where scale_z != 1)
+    ax.view_init(elev=elev, azim=azim)
+    from matplotlib.ticker import FixedLocator, MaxNLocator
+    for axis, name in ((ax.xaxis, "x"), (ax.yaxis, "y"), (ax.zaxis, "z")):
+        axis.set_major_locator(MaxNLocator(3))
+        axis.set_tick_params(labelsize=6, pad=0)
+        axis.pane.set_alpha(0.15)
+    ax.set_xlabel("x (m)", fontsize=7, labelpad=-4)
+    ax.set_ylabel("y (m)", fontsize=7, labelpad=-4)
+    ax.set_zlabel("z (m)" if scale_z == 1.0 else f"z (m, x {scale_z:g})", fontsize=7, labelpad=-4)
+    if span[2] < _FLAT * span[:2].max():     # a shallow box: its two extreme heights only, so labels do not overlap
+        ax.zaxis.set_major_locator(FixedLocator([lo[2], lo[2] + span[2]]))
+    if scale_z != 1.0:       # the ticks show true heights
+        zt = ax.get_zticks()
+        ax.set_zticks(zt)
+        ax.set_zticklabels([f"{t / scale_z:.3g}" for t in zt])
+        ax.set_zlim(lo[2], lo[2] + span[2])
+
+
+def _plan(ax, X, tri, colours, springs, lines):
+    """The plan: faces painted from the lowest up (the top of a closed surface shows), lines over them."""
+    from matplotlib.collections import LineCollection, PolyCollection
+    if tri is not None:
+        order = np.argsort(X[tri, 2].mean(axis=1))
+        ax.add_collection(PolyCollection(X[tri[order]][:, :, :2], facecolors=colours[order], edgecolors="none",
+                                         zorder=1))
+    elif colours is not None:
+        ax.scatter(X[:, 0], X[:, 1], c=colours, s=4, zorder=1)
+    if springs is not None and len(springs) and (tri is None or len(springs) <= 4000):
+        ax.add_collection(LineCollection(X[springs][:, :, :2], linewidths=0.3, colors="k", alpha=0.3, zorder=2))
+    _lines(ax, lines, False)
+    ax.set_aspect("equal")
+    ax.autoscale_view()
+    ax.set_xlabel("x (m)", fontsize=8)
+    ax.set_ylabel("y (m)", fontsize=8)
+    ax.tick_params(labelsize=7)
+    ax.set_title("plan (true scale)", fontsize=8)
+
+
+def exaggeration(X) -> float:
+    """The vertical scale factor of the extra view: 1 when the relief is at least 15 % of the plan extent (no
+    extra view), else a round factor (1, 2, 5 x 10^k) that brings it to about a third."""
+    ext = np.ptp(X[:, :2], axis=0).max()
+    rel = np.ptp(X[:, 2])
+    if ext <= 0 or rel <= 0 or rel >= _FLAT * ext:
+        return 1.0
+    want = ext / (3 * rel)
+    k = 10.0 ** np.floor(np.log10(want))
+    return float(max(m * k for m in (1, 2, 5, 10) if m * k <= want) if want >= 1 else 1.0)
 
 
 def picture(path, nodes, springs=None, triangles=None, field=None, field_name="", lines=(), title="",
             elev=25.0, azim=-60.0, line_labels=()):
-    """Draw the net in an axonometric view and in plan and write path (.png or .svg; both when the suffix is
-    omitted). ``lines``: families of polylines (one colour each, labelled by ``line_labels``).  Returns the
-    paths."""
+    """Draw the net (nodes in m) and write path (.png or .svg; both when the suffix is omitted): an axonometric
+    view, a plan and, for a shallow net, an exaggerated view.  ``field``: per triangle or per node, its colour
+    bar labelled ``field_name`` (give the unit: ``quantities.label``); ``lines``: families of polylines, one
+    style each, labelled by ``line_labels``.  Returns the paths."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib.lines import Line2D
+    import matplotlib.patheffects as pe
 
     X = np.asarray(nodes, float)
-    lines = list(lines)
-    fig = plt.figure(figsize=(10.5, 5.0))
-    ax1 = fig.add_subplot(121, projection="3d")
-    m = _draw(ax1, X, springs, triangles, field, lines)
-    ax1.view_init(elev=elev, azim=azim)
-    ax2 = fig.add_subplot(122, projection="3d")
-    _draw(ax2, X, springs, triangles, field, lines)
-    ax2.view_init(elev=90.0, azim=-90.0)
-    ax2.set_title("plan", fontsize=8)
-    if m is not None:
-        fig.colorbar(m, ax=[ax1, ax2], shrink=0.6, label=field_name)
-    handles = [Line2D([], [], color=COLOURS[k % len(COLOURS)], label=lab) for k, lab in enumerate(line_labels)
-               if k < len(lines) and any(len(L) > 1 for L in lines[k])]
+    if not np.isfinite(X).all():
+        bad = int(np.flatnonzero(~np.isfinite(X).all(axis=1))[0])
+        raise ValueError(f"picture: node {bad} has a non-finite coordinate {X[bad].tolist()}")
+    tri = np.asarray(triangles, np.int64) if triangles is not None and len(triangles) else None
+    springs = np.asarray(springs, np.int64) if springs is not None and len(springs) else None
+    lines = [list(f) for f in lines]
+    cmap = plt.get_cmap("viridis")
+    if lines and any(len(L) > 1 for f in lines for L in f):      # paler colours under the lines
+        from matplotlib.colors import ListedColormap
+        cmap = ListedColormap(0.72 * cmap(np.linspace(0, 1, 256))[:, :3] + 0.28)
+    vals = _face_values(field, len(X), tri) if tri is not None else (None if field is None else np.asarray(field, float))
+    norm = None
+    if vals is not None and np.isfinite(vals).any():
+        from matplotlib.colors import Normalize
+        lo, hi = np.nanmin(vals), np.nanmax(vals)
+        norm = Normalize(lo, hi if hi > lo else lo + (abs(lo) or 1.0) * 1e-9)
+    else:
+        vals = None
+    if tri is not None:
+        colours = _colours(vals, cmap, norm, _shade(X, tri))
+    else:
+        colours = None if vals is None else cmap(norm(vals))
+    k = exaggeration(X)
+    panels = 3 if k > 1 else 2
+    fig = plt.figure(figsize=(4.6 * panels + 0.8, 4.4))
+    widths = [1.25] + [1.0] * (panels - 1) + [0.05]
+    gs = fig.add_gridspec(1, panels + 1, width_ratios=widths, wspace=0.18, left=0.01, right=0.93, top=0.86,
+                          bottom=0.1)
+    ax1 = fig.add_subplot(gs[0, 0], projection="3d")
+    _view3d(ax1, X, tri, colours, springs, lines, elev, azim)
+    ax1.set_title("axonometric (true scale)", fontsize=8)
+    ax2 = fig.add_subplot(gs[0, 1])
+    _plan(ax2, X, tri, colours, springs, lines)
+    if k > 1:
+        ax3 = fig.add_subplot(gs[0, 2], projection="3d")
+        _view3d(ax3, X, tri, colours, springs, lines, 12.0, azim, scale_z=k)
+        ax3.set_title(f"vertical scale exaggerated x {k:g}", fontsize=8)
+    if norm is not None:
+        from matplotlib.cm import ScalarMappable
+        cax = fig.add_subplot(gs[0, panels])
+        cb = fig.colorbar(ScalarMappable(norm=norm, cmap=cmap), cax=cax)
+        cb.set_label(field_name or "field", fontsize=8)
+        cb.ax.tick_params(labelsize=7)
+    handles = [Line2D([], [], color=LINE_STYLES[j % 3][0], linestyle=LINE_STYLES[j % 3][1], linewidth=1.4,
+                      path_effects=[pe.Stroke(linewidth=3.0, foreground="white"), pe.Normal()], label=lab)
+               for j, lab in enumerate(line_labels) if j < len(lines) and any(len(L) > 1 for L in lines[j])]
     if handles:
-        ax1.legend(handles=handles, loc="lower left", fontsize=7, frameon=False)
+        ax2.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=len(handles), fontsize=7,
+                   frameon=False)
     if title:
-        fig.suptitle(title, fontsize=10)
+        import textwrap
+        fig.suptitle("\n".join(textwrap.wrap(title, 130)), fontsize=9.5)
     path = Path(path)
     paths = [path] if path.suffix in (".png", ".svg") else [path.with_suffix(".png"), path.with_suffix(".svg")]
     for p in paths:
         p.parent.mkdir(parents=True, exist_ok=True)
-        fig.savefig(p, dpi=110, bbox_inches="tight")
+        fig.savefig(p, dpi=110, bbox_inches="tight", pad_inches=0.05)
     plt.close(fig)
     return paths

@@ -9,7 +9,6 @@ page ends with the environment footer.  ``quick`` is the reduced version CI runs
 """
 from __future__ import annotations
 
-import html
 import json
 import time
 from pathlib import Path
@@ -18,6 +17,7 @@ import numpy as np
 
 from . import figures, sweeps
 from .environment import environment, footer_markdown
+from .pages import CONTENTS, details
 from .verification import errata_groups, errata_summary
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -42,7 +42,7 @@ def claims_section(outdir: Path, rerun: bool):
         results = json.loads(path.read_text())
     else:
         results = verification.run()
-        verification.write_json(results, path)
+        verification.write_report(results, outdir)     # the page this report links to, and its json
     return results, verification.summary(results)
 
 
@@ -83,7 +83,11 @@ def build(outdir="reports", quick: bool = True, executor=None, progress=None, re
     for hR, jit, levels in sweeps.FILM_CASES:
         for n in levels:
             tasks.append((sweeps.film_point, {"h_over_R": hR, "jitter": jit, "n_around": n}))
-    recs = sweeps.run_tasks(tasks, executor=executor, progress=progress, desc="report")
+    import sys
+    say = (lambda m: print(f"report: {m} ({time.perf_counter() - t0:.0f} s)", file=sys.stderr, flush=True)) \
+        if (sys.stderr.isatty() if progress is None else progress) else (lambda m: None)
+    say(f"{len(tasks)} runs: scenes, refinement studies, work-precision, stability, films")
+    recs = sweeps.run_tasks(tasks, executor=executor, progress=progress, desc=f"report: {len(tasks)} runs")
     kinds = [t[0] for t in tasks]
     scene_recs = [r for k, r in zip(kinds, recs) if k is sweeps.scene_point]
     ref_recs = [r for k, r in zip(kinds, recs) if k is sweeps.refinement_point]
@@ -99,6 +103,7 @@ def build(outdir="reports", quick: bool = True, executor=None, progress=None, re
         order = scenes.observed_order([p["h"] for p in good], [p["error"] for p in good]) if len(good) >= 2 else float("nan")
         studies.append({"scene": sc, "param": param, "theory": theory, "observed": order, "points": pts,
                         "measure": good[0]["measure"] if good else ""})
+    say("figures")
     conv_png = figures.convergence(studies, figdir / "convergence.png")
     wp_pngs = {}
     for sc in sweeps.WORK_PRECISION:
@@ -117,6 +122,7 @@ def build(outdir="reports", quick: bool = True, executor=None, progress=None, re
     compas_path = bench_dir / "compas_dr.json"
     compas = json.loads(compas_path.read_text())["rows"] if compas_path.exists() else None
 
+    say("closed forms against mpmath")
     from .numerics import accuracy, printed_arrangements
     data["numerics"] = accuracy()
     data["printed_arrangements"] = printed_arrangements()
@@ -126,6 +132,7 @@ def build(outdir="reports", quick: bool = True, executor=None, progress=None, re
     env = environment()
     data["environment"] = env
     (outdir / "report-data.json").write_text(json.dumps(data, indent=1, default=str))
+    say("pages")
     md = markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdir)
     (outdir / "index.md").write_text(md)
     (outdir / "index.html").write_text(to_html(md))
@@ -133,8 +140,23 @@ def build(outdir="reports", quick: bool = True, executor=None, progress=None, re
 
 
 def _c(text) -> str:
-    """A Markdown table cell: pipes escaped."""
-    return str(text).replace("|", "\\|")
+    """Plain text for a Markdown table cell: pipes, emphasis stars and tag openers escaped."""
+    return str(text).replace("|", "\\|").replace("*", "\\*").replace("<", "&lt;")
+
+
+def _code(text) -> str:
+    """A code span for a Markdown table cell (only the table's pipes are escaped inside it)."""
+    return "`" + str(text).replace("`", "'").replace("|", "\\|") + "`"
+
+
+def _math(tex) -> str:
+    """A formula for a table cell: $...$ (pipes escaped), or nothing."""
+    return "$" + str(tex).replace("|", "\\|") + "$" if tex else ""
+
+
+def _claim(cid: str) -> str:
+    """A claim's id linking to its row in the verification page."""
+    return f"[`{cid}`](verification.html#claim-{cid})"
 
 
 def _rel(p, outdir):
@@ -146,8 +168,11 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
     out = ["# weingarten: the report", "",
            "Adiels & Williams, *Weingarten surfaces, the Codazzi equations and the membrane theory for the formfinding "
            "of tension structures, shells and vaults*: every claim checked, every scene relaxed and measured against "
-           f"its closed form, the solvers timed. Mode: **{data['mode']}** (built in {data['seconds']:.0f} s). "
-           "Details: [the verification report](verification.html) ([Markdown](verification.md)).", ""]
+           f"its closed form, the solvers timed. Mode: **{data['mode']}** (built in {data['seconds']:.0f} s"
+           + ("; the quick report CI runs: two or three meshes per study, one repeat per timing. The full report is "
+              "the committed one, `reports/index.html`" if data["mode"] == "quick" else "") + "). "
+           "Every claim, its proof method and its twin: [the verification report](verification.html) "
+           "([Markdown](verification.md)).", "", CONTENTS, ""]
     # 1 claims
     out += ["## 1. Claims", "",
             f"**{s['claims']} claims**: " + ", ".join(f"{v} {k}" for k, v in sorted(s["by_verdict"].items()))
@@ -159,13 +184,15 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
     for kind, slips in errata_groups(results).items():
         for slip, rs in slips.items():
             for r in rs:
-                out.append(f"| {kind} | `{slip}` | `{r['id']}` | {_c(r['paper_ref'])} | ${_c(r['printed'] or '')}$ | "
-                           f"${_c(r['corrected'] or '')}$ |")
+                out.append(f"| {kind} | `{slip}` | {_claim(r['id'])} | {_c(r['paper_ref'])} | {_math(r['printed'])} | "
+                           f"{_math(r['corrected'])} |")
     # 2 scenes
     out += ["", "## 2. Scenes", "",
             "Each scene reproduces a figure or a special case of the paper and is held to a closed form "
             "(`weingarten scenes`, `weingarten relax SCENE`).", ""]
     for r in data["scenes"]:
+        checks = r.get("checks", [])
+        n_bad = sum(not c["ok"] for c in checks)
         status = "all checks pass" if r.get("ok") else f"**FAILED** {r.get('reason', '')}"
         out += [f"### {r['scene']} ({r.get('figure', '')})", ""]
         if r.get("picture"):
@@ -173,14 +200,16 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
         rl = r.get("relax")
         out += [f"{r.get('summary', '')}. Oracle: {r.get('oracle', '')}. {status}"
                 + (f"; relaxed in {rl['iterations']} iterations, {rl['seconds']:.3f} s, residual {rl['residual']:.1e}"
-                   if rl else "; no relaxation (built from the closed forms)") + ".", "",
-                "| check | measured | limit | ok | oracle |", "|---|---|---|---|---|"]
-        for c in r.get("checks", []):
+                   if rl else "; no relaxation (built from the closed forms)") + ".", ""]
+        rows = ["| check | measured | limit | ok | oracle |", "|---|---|---|---|---|"]
+        for c in checks:
             lim = f"[{c['limit'][0]:.3g}, {c['limit'][1]:.3g}]" if c["kind"] == "range" else \
                 (("<= " if c["kind"] == "max" else ">= ") + f"{c['limit']:.3g}")
-            out.append(f"| {_c(c['name'])} | {c['value']:.4g} | {lim} | {'yes' if c['ok'] else '**no**'} | "
-                       f"{_c(c['oracle'])} |")
-        out.append("")
+            rows.append(f"| {_c(c['name'])} | {c['value']:.4g} | {lim} | {'yes' if c['ok'] else '**no**'} | "
+                        f"{_c(c['oracle'])} |")
+        head = (f"{r['scene']}: {len(checks)} checks " + ("pass" if not n_bad else f"run, {n_bad} FAIL")
+                + (f", {rl['iterations']} iterations" if rl else ""))
+        out += details(head, rows, open_=bool(n_bad))
     # 3 work-precision
     out += ["## 3. Error against run time", "",
             "Work-precision: for each scene with an oracle, the error against the exact discrete solution (the "
@@ -195,17 +224,19 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
             + (f"; not installed here: {', '.join(data['peers']['missing'])} (pip install -e \".[bench]\")"
                if data["peers"]["missing"] else "") + ".", ""]
     for sc, pngs in wp_pngs.items():
-        out += [f"### {sc}", ""] + [f"![{sc}]({_rel(p, outdir)})" for p in pngs] + [""]
-        out += ["| solver | nodes | tol | s | warm-up s | iterations | iteration error | discretisation error | ok |",
-                "|---|---|---|---|---|---|---|---|---|"]
-        for r in data["work_precision"]:
-            if r["scene"] == sc:
-                out.append(f"| {r['solver']} | {r.get('nodes', '-')} | {_fmt(r['tol'], '.0e')} | "
-                           f"{_fmt(r.get('seconds'))} | {_fmt(r.get('first_seconds'))} | {r.get('iterations', '-')} | "
-                           f"{_fmt(r.get('iteration_error'))} | "
-                           f"{_fmt(r.get('discretisation_error'))} | {_fmt(r['ok'])}"
-                           + (f" {_c(r['reason'])}" if not r["ok"] else "") + " |")
-        out.append("")
+        out += [f"### {sc}", "", " ".join(f"![{sc}]({_rel(p, outdir)})" for p in pngs), ""]
+        rows = ["| solver | nodes | tol | s (min) | s (max) | warm-up s | iterations | iteration error | "
+                "discretisation error | ok |", "|---|---|---|---|---|---|---|---|---|---|"]
+        runs = [r for r in data["work_precision"] if r["scene"] == sc]
+        for r in runs:
+            rows.append(f"| {r['solver']} | {r.get('nodes', '-')} | {_fmt(r['tol'], '.0e')} | "
+                        f"{_fmt(r.get('seconds'))} | {_fmt(max(r['repeat_seconds']) if r.get('repeat_seconds') else None)} | "
+                        f"{_fmt(r.get('first_seconds'))} | {r.get('iterations', '-')} | "
+                        f"{_fmt(r.get('iteration_error'))} | "
+                        f"{_fmt(r.get('discretisation_error'))} | {_fmt(r['ok'])}"
+                        + (f" {_c(r['reason'])}" if not r["ok"] else "") + " |")
+        n_bad = sum(not r["ok"] for r in runs)
+        out += details(f"{sc}: {len(runs)} runs" + (f", {n_bad} failed" if n_bad else ", none failed"), rows)
     if compas:
         out += ["Against compas_dr (benchmarks/bench_compas.py, same net and residual):", "",
                 "| grid | compas_dr s | weingarten s | speedup | nested s | speedup |", "|---|---|---|---|---|---|"]
@@ -246,18 +277,23 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
             why = r.get("reason", r.get("error", "failed"))
             conv = ("yes" if r.get("converged") else
                     "no: " + ("the film pinches (" + why.split("the film pinches: ", 1)[1].split(";")[0] + ")"
-                              if "the film pinches: " in why else _c(why)[:90]))
+                              if "the film pinches: " in why else _c(why[:90])))
             out.append(f"| {hR} | {jit} | {r['n_around']} | {conv} | {r.get('iterations', '-')} | "
                        f"{_fmt(r.get('area_error'))} | {_fmt(r.get('neck_error'))} | {orders if k == 0 else ''} |")
     out.append("")
     # 5 stability
     out += ["## 5. Numerical stability on stiff and extreme cases", "",
-            "| case | parameters | converged | iterations | s | error vs reference | worst node | reason |",
+            "Each case is relaxed and held to its reference (a direct solve or Newton); a case that must fail (beyond "
+            "the compression limit) is listed with the reason the solver gave.", ""]
+    rows = ["| case | parameters | converged | iterations | s | error vs reference | worst node | reason |",
             "|---|---|---|---|---|---|---|---|"]
     for r in data["stability"]:
-        out.append(f"| {r['case']} | {_c(r.get('parameters', ''))} | {_fmt(r['ok'])} | {r.get('iterations', '-')} | "
+        rows.append(f"| {r['case']} | {_c(r.get('parameters', ''))} | {_fmt(r['ok'])} | {r.get('iterations', '-')} | "
                    f"{_fmt(r.get('seconds'))} | {_fmt(r.get('error'))} ({r.get('reference', '')}) | "
                    f"{r.get('worst_node', '-')} | {_c(r.get('reason', ''))} |")
+    n_ok = sum(bool(r["ok"]) for r in data["stability"])
+    out += details(f"{len(data['stability'])} cases: {n_ok} converged to their reference, "
+                   f"{len(data['stability']) - n_ok} stopped with a reason", rows, open_=True)
     out += ["", "### The closed forms in float64 against mpmath at 50 digits", "",
             "Relative error of each generated closed form (as the solver evaluates it) at ordinary inputs, inputs "
             "scaled by 1e-6 and 1e6, and near its singular or cancelling regime; cond is the condition number "
@@ -269,15 +305,16 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
                         + f"; generated {_fmt(a['generated_error'])}" for a in data.get("printed_arrangements", []))
             + "), the derivations give a rearrangement proven equal "
             f"({', '.join(a['claim'] for a in data.get('printed_arrangements', []))}) and the generated code uses it.",
-            "",
-            "| closed form | point | output | error | cond | error / (cond eps) | note |", "|---|---|---|---|---|---|---|"]
+            ""]
+    rows = ["| closed form | point | output | error | cond | error / (cond eps) | note |", "|---|---|---|---|---|---|---|"]
     acc = data.get("numerics", [])
     for r in acc:
         if r.get("error") is None or r["error"] > 1e-12:
-            out.append(f"| {r['form']} | {_c(r['point'])} | {r['output']} | {_fmt(r.get('error'))} | "
-                       f"{_fmt(r.get('condition'))} | {_fmt(r.get('error_over_cond_eps'))} | {r.get('note', '')} |")
+            rows.append(f"| {r['form']} | {_c(r['point'])} | {r['output']} | {_fmt(r.get('error'))} | "
+                        f"{_fmt(r.get('condition'))} | {_fmt(r.get('error_over_cond_eps'))} | {r.get('note', '')} |")
     worst = max((r["error_over_cond_eps"] for r in acc if r.get("error_over_cond_eps") is not None), default=float("nan"))
-    out += ["", f"{len(acc)} points; the largest error / (cond eps) over all of them is {_fmt(worst)}.", ""]
+    out += details(f"{len(acc)} points, {len(rows) - 2} with an error above 1e-12; the largest error / (cond eps) "
+                   f"is {_fmt(worst)}", rows)
     # 6 cost growth
     out += ["## 6. Cost growth", ""]
     if cost:
@@ -353,68 +390,16 @@ def mutation_section(outdir) -> list[str]:
                    f"{st.count('equivalent')} |")
     rest = [m for m in d["mutants"] if m["status"] != "killed"]
     if rest:
-        out += ["", "| mutant | where | fault | status | why |", "|---|---|---|---|---|"]
+        rows = ["| mutant | where | fault | status | why |", "|---|---|---|---|---|"]
         for m in rest:
-            fault = f"`{_c(m['before'][:50])}` -> `{_c(m['after'][:50])}` ({m['operator']})"
-            out.append(f"| `{m['id']}` | `{m['path']}:{m['line']}` {m['function']} | {fault} | {m['status']} | "
+            fault = f"{_code(m['before'][:50])} -> {_code(m['after'][:50])} ({m['operator']})"
+            rows.append(f"| `{m['id']}` | `{m['path']}:{m['line']}` {m['function']} | {fault} | {m['status']} | "
                        f"{_c(m.get('reason') or 'a gap: no test notices')} |")
+        out += [""] + details(f"the {len(rest)} mutants not killed, each with the reason it is equivalent", rows)
     return out
 
 
-_CSS = """body{font-family:system-ui,sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222}
-table{border-collapse:collapse;margin:1em 0;font-size:13px}th,td{border:1px solid #ccc;padding:3px 6px;text-align:left;
-vertical-align:top}th{background:#f0f0f0}img{max-width:100%}code{font-size:12px}
-footer{margin-top:3em;font-size:12px;color:#555;border-top:1px solid #ccc;padding-top:.5em}"""
-
-
 def to_html(md: str) -> str:
-    """A small Markdown-to-HTML conversion for this page's constructs (headings, tables, images, paragraphs);
-    formulas stay LaTeX source so the page needs no network."""
-    import re
-    e = html.escape
-    lines = md.split("\n")
-    out = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>weingarten: the report</title>"
-           f"<style>{_CSS}</style></head><body>"]
-    i = 0
-
-    def inline(t):
-        t = e(t)
-        t = re.sub(r"!\[([^\]]*)\]\(([^)]+)\)", r"<img alt='\1' src='\2'>", t)
-        t = re.sub(r"\[([^\]]*)\]\(([^)]+)\)", r"<a href='\2'>\1</a>", t)
-        t = re.sub(r"\*\*([^*]+)\*\*", r"<b>\1</b>", t)
-        t = re.sub(r"\*([^*]+)\*", r"<i>\1</i>", t)
-        t = re.sub(r"`([^`]+)`", r"<code>\1</code>", t)
-        return t
-    while i < len(lines):
-        ln = lines[i]
-        if ln.startswith("#"):
-            level = len(ln) - len(ln.lstrip("#"))
-            text = ln[level:].strip()
-            anchor = re.sub(r"[^a-z0-9]+", "-", text.lower()).strip("-")
-            out.append(f"<h{level} id='{anchor}'>{inline(text)}</h{level}>")
-        elif ln.startswith("|"):
-            rows = []
-            while i < len(lines) and lines[i].startswith("|"):
-                rows.append(lines[i])
-                i += 1
-            cells = [[c.strip().replace("\\|", "|") for c in re.split(r"(?<!\\)\|", r.strip()[1:-1])]
-                     for r in rows if not re.match(r"^\|[-| ]+\|$", r)]
-            out.append("<table>")
-            for k, row in enumerate(cells):
-                tag = "th" if k == 0 else "td"
-                out.append("<tr>" + "".join(f"<{tag}>{inline(c)}</{tag}>" for c in row) + "</tr>")
-            out.append("</table>")
-            continue
-        elif ln.startswith("---"):
-            foot = " ".join(lines[i + 1:]).strip()
-            out.append(f"<footer id='environment'>{inline(foot)}</footer>")
-            break
-        elif ln.strip():
-            out.append(f"<p>{inline(ln)}</p>")
-        i += 1
-    # for headless checks: how many figures the browser actually loaded
-    out.append("<script>window.addEventListener('load',function(){var im=[].slice.call(document.images);"
-               "document.body.setAttribute('data-images',im.length);document.body.setAttribute('data-images-loaded',"
-               "im.filter(function(i){return i.complete&&i.naturalWidth>0;}).length);});</script>")
-    out.append("</body></html>")
-    return "\n".join(out)
+    """The report page: weingarten.pages renders the Markdown (tables, MathML formulas, anchors, contents)."""
+    from .pages import html_page
+    return html_page(md, "weingarten: the report")

@@ -118,10 +118,12 @@ def scene_point(scene: str, picture_dir: str | None = None) -> dict:
 
 
 # ------------------------------------------------------------------ work-precision (section 3)
-def _timed(fn, repeats, warm_up=True):
+def _timed(fn, repeats, warm_up=True, times=None):
     """(minimum wall time of ``repeats`` calls, the last result, the warm-up's time or None): one untimed
-    warm-up first (it compiles and fills caches: its time includes the JIT compile when numba's cache is cold)."""
+    warm-up first (it compiles and fills caches: its time includes the JIT compile when numba's cache is cold).
+    Every repeat's time is appended to ``times`` when given (the spread the work-precision plots draw)."""
     first = None
+    times = [] if times is None else times
     if warm_up:
         t0 = time.perf_counter()
         fn()
@@ -130,7 +132,8 @@ def _timed(fn, repeats, warm_up=True):
     for _ in range(repeats):
         t0 = time.perf_counter()
         out = fn()
-        best = min(best, time.perf_counter() - t0)
+        times.append(time.perf_counter() - t0)
+        best = min(best, times[-1])
     return best, out, first
 
 
@@ -144,6 +147,7 @@ def work_precision_point(scene: str, params: dict, solver: str, tol: float, repe
     from .solvers.newton import newton
     from .solvers.relax import relax
     rec = {"scene": scene, "params": params, "solver": solver, "tol": tol, "ok": False, "reason": ""}
+    times = rec["repeat_seconds"] = []
     try:
         sc = scenes.get(scene)
         p = sc.resolve(params)
@@ -158,25 +162,25 @@ def work_precision_point(scene: str, params: dict, solver: str, tol: float, repe
             exact = newton(net, tol=1e-14).nodes
         size = float(np.ptp(exact, axis=0).max())
         if solver == "direct":
-            t, (X, _), _ = _timed(lambda: solve_linear(net), repeats)
+            t, (X, _), _ = _timed(lambda: solve_linear(net), repeats, times=times)
             rec.update(ok=True, iterations=1, residual=0.0)
         elif solver in ("compas-dr", "compas-fd"):
             from .solvers import peers
             # no JIT to warm up: the peers' first run is timed like the rest
             if solver == "compas-fd":
-                t, X, _ = _timed(lambda: peers.compas_fd_solve(net), repeats, warm_up=False)
+                t, X, _ = _timed(lambda: peers.compas_fd_solve(net), repeats, warm_up=False, times=times)
                 rec.update(ok=True, iterations=1)
             else:
-                t, (X, its, capped), _ = _timed(lambda: peers.compas_dr_solve(net, tol), repeats, warm_up=False)
+                t, (X, its, capped), _ = _timed(lambda: peers.compas_dr_solve(net, tol), repeats, warm_up=False, times=times)
                 rec.update(ok=not capped, iterations=its, reason="iteration cap" if capped else "")
             rec["residual"] = peers.residual_of(net, X)
         elif solver == "newton":
-            t, r, _ = _timed(lambda: newton(net, tol=tol), repeats)
+            t, r, _ = _timed(lambda: newton(net, tol=tol), repeats, times=times)
             X = r.nodes
             rec.update(ok=bool(r.converged), iterations=r.iterations, residual=r.residual, reason=r.reason)
         else:
             kw = {"damping": "kinetic" if solver == "dr-kinetic" else "viscous"}
-            t, r, rec["first_seconds"] = _timed(lambda: relax(net, tol=tol, max_iterations=200000, **kw), repeats)
+            t, r, rec["first_seconds"] = _timed(lambda: relax(net, tol=tol, max_iterations=200000, **kw), repeats, times=times)
             X = r.nodes
             rec.update(ok=bool(r.converged), iterations=r.iterations, residual=r.residual, reason=r.reason)
         rec["seconds"] = t
@@ -192,11 +196,14 @@ def work_precision_point(scene: str, params: dict, solver: str, tol: float, repe
 
 WORK_PRECISION = {
     # scene: (meshes (quick), meshes (full), solvers)
-    "catenoid": ([{"n_around": 48, "n_along": 17}], [{"n_around": 48, "n_along": 17}, {"n_around": 96, "n_along": 33},
+    # quick: three meshes where the discretisation error is plotted (one mesh would show a flat line)
+    "catenoid": ([{"n_around": 24, "n_along": 9}, {"n_around": 48, "n_along": 17}, {"n_around": 96, "n_along": 33}],
+                 [{"n_around": 48, "n_along": 17}, {"n_around": 96, "n_along": 33},
                                                       {"n_around": 192, "n_along": 65}],
                  ("dr-kinetic", "dr-viscous", "direct", "compas-dr", "compas-fd")),
     "hanging-shell": ([{"n": 25}], [{"n": 25}, {"n": 49}], ("dr-kinetic", "dr-viscous", "newton")),
-    "rhombi": ([{"n_around": 48, "n_along": 17}], [{"n_around": 48, "n_along": 17}, {"n_around": 96, "n_along": 33}],
+    "rhombi": ([{"n_around": 24, "n_along": 9}, {"n_around": 48, "n_along": 17}, {"n_around": 96, "n_along": 33}],
+               [{"n_around": 48, "n_along": 17}, {"n_around": 96, "n_along": 33}, {"n_around": 192, "n_along": 65}],
                ("dr-kinetic", "dr-viscous", "direct", "compas-dr", "compas-fd")),
     "cable-net": ([{"n": 31}], [{"n": 31}, {"n": 61}, {"n": 121}],
                   ("dr-kinetic", "dr-viscous", "direct", "compas-dr", "compas-fd")),

@@ -5,7 +5,6 @@ sympy and the derivations are imported here, lazily: ``import weingarten`` does 
 """
 from __future__ import annotations
 
-import html
 import json
 import time
 from collections import Counter
@@ -116,7 +115,8 @@ def _claim_notes(r: dict) -> list[tuple[str, str]]:
 
 
 def _md_escape(s: str) -> str:
-    return (s or "").replace("|", "\\|").replace("\n", " ")
+    """Plain text for a Markdown table cell: pipes, emphasis stars and tag openers escaped, one line."""
+    return (s or "").replace("|", "\\|").replace("*", "\\*").replace("<", "&lt;").replace("\n", " ")
 
 
 def _by_section(results: list[dict]) -> dict[str, list]:
@@ -126,7 +126,20 @@ def _by_section(results: list[dict]) -> dict[str, list]:
     return sections
 
 
+def _anchor(cid: str) -> str:
+    """The claim's id with an anchor (verification.html#claim-ID), as the report links to it."""
+    return f"<a id=\"claim-{cid}\"></a>`{cid}`"
+
+
+def _math(tex: str | None) -> str:
+    """A formula for a table cell: $...$ with its pipes escaped (the table's, not LaTeX's), or nothing."""
+    return "$" + tex.replace("|", "\\|").replace("\n", " ") + "$" if tex else ""
+
+
 def markdown(results: list[dict], env: dict) -> str:
+    """The verification page's Markdown (weingarten.pages renders the HTML from it): the errata with printed and
+    corrected formulas, then every claim by section, each with an anchor."""
+    from .pages import CONTENTS, details
     s = summary(results)
     out = ["# Verification of the paper's claims", "",
            "Adiels & Williams, *Weingarten surfaces, the Codazzi equations and the membrane theory for the "
@@ -135,12 +148,12 @@ def markdown(results: list[dict], env: dict) -> str:
            "normalisation: a proof), **exact-sample** (exact rational witnesses), **numeric** (mpmath at 50 digits, "
            "used only where no closed form exists). Every proof has a **twin**: a perturbed statement (its right side "
            "changed, or a term doubled) that the same method, with the same settings, must refute; a claim whose twin "
-           "is not refuted is *vacuous* and fails.", "",
+           "is not refuted is *vacuous* and fails. Back to [the report](index.html): scenes, solvers, convergence.", "",
            f"**{s['claims']} claims** in {s['seconds']} s: "
            + ", ".join(f"{v} {k}" for k, v in sorted(s["by_verdict"].items()))
            + "; by method " + ", ".join(f"{v} {k}" for k, v in sorted(s["by_method"].items()))
            + (f". **Mismatches with the expected verdict: {', '.join(s['mismatches'])}**" if s["mismatches"] else
-              ". Every claim reached its expected verdict."), ""]
+              ". Every claim reached its expected verdict."), "", CONTENTS, ""]
     out += ["## Errata: printed and corrected forms", "", errata_summary(results), ""]
     kind_now = None
     for kind, what, slip, r in _errata_rows(results):
@@ -149,73 +162,34 @@ def markdown(results: list[dict], env: dict) -> str:
                                                  "| slip | id | reference | printed | corrected | evidence |",
                                                  "|---|---|---|---|---|---|"]
             kind_now = kind
-        out.append(f"| {'`' + slip + '`' if slip else '(same slip)'} | `{r['id']}` | "
-                   f"{_md_escape(r['paper_ref'])} | ${_md_escape(r['printed'])}$ | "
-                   f"${_md_escape(r['corrected'])}$ | {_md_escape(r['detail'])[:300]} |")
+        out.append(f"| {'`' + slip + '`' if slip else '(same slip)'} | [`{r['id']}`](#claim-{r['id']}) | "
+                   f"{_md_escape(r['paper_ref'])} | {_math(r['printed'])} | "
+                   f"{_math(r['corrected'])} | {_md_escape(r['detail'][:300])} |")
     out.append("")
     out += ["## All claims", ""]
     for sec, rs in _by_section(results).items():
-        out += [f"### {sec}", "", "| id | reference | statement | method | verdict | s |", "|---|---|---|---|---|---|"]
+        verdicts = {}
         for r in rs:
-            out.append(f"| `{r['id']}` | {_md_escape(r['paper_ref'])} | ${_md_escape(r['statement'])}$"
-                       + "".join(f"<br>*{k}:* {_md_escape(v)}" for k, v in _claim_notes(r))
-                       + f" | {r['method']} | **{r['verdict']}** | {r['seconds']:.2f} |")
-        out.append("")
+            verdicts[r["verdict"]] = verdicts.get(r["verdict"], 0) + 1
+        bad = [r["id"] for r in rs if not r["ok"]]
+        rows = ["| id | reference | statement | method | verdict | s |", "|---|---|---|---|---|---|"]
+        for r in rs:
+            rows.append(f"| {_anchor(r['id'])} | {_md_escape(r['paper_ref'])} | {_math(r['statement'])}"
+                        + "".join(f"<br>*{k}:* {_md_escape(v)}" for k, v in _claim_notes(r))
+                        + f" | {r['method']} | **{r['verdict']}** | {r['seconds']:.2f} |")
+        # folded, but open: a reader following a link to a claim lands on its row
+        out += [f"### {sec}", ""] + details(
+            f"{len(rs)} claims: " + ", ".join(f"{v} {k}" for k, v in sorted(verdicts.items()))
+            + (f"; NOT as expected: {', '.join(bad)}" if bad else ""), rows, open_=True)
     out.append(footer_markdown(env))
     return "\n".join(out)
 
 
-_CSS = """body{font-family:system-ui,sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;color:#222}
-table{border-collapse:collapse;width:100%;margin:1em 0;font-size:14px}th,td{border:1px solid #ccc;padding:4px 6px;
-vertical-align:top;text-align:left}th{background:#f0f0f0}code.tex{font-family:ui-monospace,monospace;font-size:12px;
-color:#114;white-space:pre-wrap}.holds{color:#060}.erratum{color:#a50}.fails,.unproven{color:#b00;font-weight:bold}
-footer{margin-top:3em;font-size:12px;color:#555;border-top:1px solid #ccc;padding-top:.5em}"""
-
-
-def _tex(s: str | None) -> str:
-    return f'<code class="tex">{html.escape(s or "")}</code>'
-
-
 def html_page(results: list[dict], env: dict) -> str:
-    """A self-contained page (no network): formulas are shown as LaTeX source."""
-    s = summary(results)
-    e = html.escape
-    parts = [f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>Verification of the paper's claims</title>"
-             f"<style>{_CSS}</style></head><body>",
-             "<h1>Verification of the paper's claims</h1>",
-             "<p>Adiels &amp; Williams, <i>Weingarten surfaces, the Codazzi equations and the membrane theory for the "
-             "formfinding of tension structures, shells and vaults</i>. Formulas are shown as LaTeX source so the page "
-             "needs no network.</p>",
-             f"<p id='summary'><b>{s['claims']} claims</b> in {s['seconds']} s: "
-             + ", ".join(f"{v} {e(k)}" for k, v in sorted(s["by_verdict"].items()))
-             + "; by method " + ", ".join(f"{v} {e(k)}" for k, v in sorted(s["by_method"].items())) + ". "
-             + (f"<span class='fails'>Mismatches: {e(', '.join(s['mismatches']))}</span>" if s["mismatches"]
-                else "Every claim reached its expected verdict.") + "</p>",
-             f"<h2 id='errata'>Errata: printed and corrected forms</h2><p>{e(errata_summary(results))}</p>"]
-    kind_now = None
-    for kind, what, slip, r in _errata_rows(results):
-        if kind != kind_now:
-            parts.append(("</table>" if kind_now else "") + f"<h3>{e(kind.capitalize())} ({e(what)})</h3><table><tr>"
-                         "<th>slip</th><th>id</th><th>reference</th><th>printed</th><th>corrected</th><th>evidence</th></tr>")
-            kind_now = kind
-        parts.append(f"<tr><td>{'<code>' + e(slip) + '</code>' if slip else '(same slip)'}</td>"
-                     f"<td><code>{e(r['id'])}</code></td><td>{e(r['paper_ref'])}</td><td>{_tex(r['printed'])}</td>"
-                     f"<td>{_tex(r['corrected'])}</td><td>{e(r['detail'][:400])}</td></tr>")
-    if kind_now:
-        parts.append("</table>")
-    parts.append("<h2 id='claims'>All claims</h2>")
-    for sec, rs in _by_section(results).items():
-        parts.append(f"<h3>{e(sec)}</h3><table><tr><th>id</th><th>reference</th><th>statement</th><th>method</th>"
-                     "<th>verdict</th><th>s</th></tr>")
-        for r in rs:
-            extra = "".join(f"<br><i>{e(k)}:</i> {e(v)}" for k, v in _claim_notes(r))
-            parts.append(f"<tr><td><code>{e(r['id'])}</code></td><td>{e(r['paper_ref'])}</td>"
-                         f"<td>{_tex(r['statement'])}{extra}</td><td>{e(r['method'])}</td>"
-                         f"<td class='{e(r['verdict'])}'>{e(r['verdict'])}</td><td>{r['seconds']:.2f}</td></tr>")
-        parts.append("</table>")
-    foot = footer_markdown(env).replace("---\n", "").replace("*", "")
-    parts.append(f"<footer id='environment'>{e(foot)}</footer></body></html>")
-    return "\n".join(parts)
+    """A self-contained page (no network, no script): the Markdown rendered by weingarten.pages, formulas as
+    MathML."""
+    from .pages import html_page as render
+    return render(markdown(results, env), "Verification of the paper's claims")
 
 
 def write_report(results: list[dict], outdir: Path = REPORTS) -> tuple[Path, Path]:

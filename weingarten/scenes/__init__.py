@@ -208,6 +208,10 @@ def run(name: str, relax_options: dict | None = None, **overrides) -> SceneRun:
         opts.update(setup.data.get("relax_options", {}))
         result = relax(setup.net, **opts)
     checks, fields = sc.check(setup, result, p)
+    from ..quantities import FIELDS
+    unknown = sorted(k for where in fields.values() for k in where if k not in FIELDS)
+    if unknown:           # a picture's colour bar and an output file need what the field is and its unit
+        raise ValueError(f"scene {name}: field(s) {', '.join(unknown)} not described in weingarten.quantities.FIELDS")
     return SceneRun(sc, p, setup, result, checks, fields, time.perf_counter() - t0)
 
 
@@ -308,14 +312,28 @@ def trajectories(run: SceneRun, n_seeds: int = 16, families=(0, 1)):
 
 
 def picture(run: SceneRun, path, field: str | None = None, lines: bool = True):
-    """A picture of the relaxed scene (PNG and SVG) coloured by a measured field."""
+    """A picture of the relaxed scene (PNG and SVG): axonometric view, plan and, when shallow, an exaggerated view,
+    coloured by a measured field (the scene's first unless named) with its unit, the principal-stress
+    trajectories over it."""
     from ..plot import picture as _pic
+    from ..quantities import FIELDS, label
     springs, tris = _net_elements(run)
     fields = {**run.fields.get("cell", {}), **run.fields.get("node", {})}
-    if field is None and fields:
-        field = next(iter(fields))
+    if field is None:         # the first field that lives on the nodes or the triangles drawn (not on grid cells)
+        field = next((k for k, v in fields.items() if len(v) in (len(run.nodes), len(tris))), None)
     f = fields.get(field) if field else None
     tl = trajectories(run) if lines and len(springs) else []
-    return _pic(path, run.nodes, springs if len(springs) < 20000 else None, tris, f, field or "", tl,
-                title=f"{run.scene.name}: {run.scene.figure}",
-                line_labels=("sigma_I trajectories", "sigma_II trajectories"))
+    # stubs are where the stress is isotropic to within trace_lines' threshold but for noise: not drawn
+    ext = float(np.ptp(run.nodes, axis=0).max()) or 1.0
+    tl = [[L for L in fam if len(L) > 2 and np.linalg.norm(np.diff(np.asarray(L), axis=0), axis=1).sum() > 0.1 * ext]
+          for fam in tl]
+    drawn = [k for k, fam in enumerate(tl) if fam]
+    title = f"{run.scene.name} ({run.scene.figure})"
+    if field:
+        title += f": colour = {FIELDS[field][0]}"
+    if drawn:
+        title += "; lines = principal-stress trajectories"
+    elif tl:
+        title += "; no stress trajectories: the stress is isotropic (within 2 %) nearly everywhere"
+    return _pic(path, run.nodes, springs if len(springs) < 20000 else None, tris, f, label(field) if field else "",
+                tl, title=title, line_labels=("$\\sigma_I$ trajectories", "$\\sigma_{II}$ trajectories"))

@@ -149,7 +149,8 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
                    (chunk=1 for every iteration)
     stall_window   iterations without a 1 % improvement of the best residual before a stall is judged
                    (default max(5000, 50 sqrt(n))); shorthand for ``policy.stall_window``
-    progress       tqdm bar; default: on when stderr is a terminal (shown once the run passes
+    progress       a bar of the residual on a log scale from its start to tol (weingarten.progress), with
+                   the rate over a window; default: on when stderr is a terminal (shown once the run passes
                    ``progress_after`` seconds, 2 s by default); silent otherwise
     history_every  keep every k-th iteration in ``history`` (residual, kinetic energy, time)
     x0             start positions (n, 3) m instead of ``net.nodes`` (held coordinates are taken from the
@@ -250,12 +251,11 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
         if stop is None and callback is not None and callback(it, w.x.reshape(-1, 3).copy(), res / fref):
             stop = Stop("callback", "stopped by callback")
         if stop is None and want_bar and bar is None and now > progress_after:
-            from tqdm import tqdm
-            bar = tqdm(total=max_iterations, desc="relax", unit="it", leave=False)
+            from ..progress import ResidualBar
+            r0 = next((float(h[0]) for h in H["residual"] if len(h)), res / fref)
+            bar = ResidualBar(r0, tol, desc="relax")
         if bar is not None:
-            bar.n = it
-            bar.set_postfix(residual=f"{res / fref:.2e}", refresh=False)
-            bar.refresh()
+            bar.update(it, res / fref)
         if stop is not None and stop.kind == "diverged":
             snap = best_snap if new_best else current    # the snapshot of this chunk
             if not finite:                               # back to the last finite state, just before the failure

@@ -1,0 +1,206 @@
+"""Markdown to a self-contained HTML page: markdown-it-py (CommonMark plus tables) renders both reports, so
+tables, code and headings come out the same in the .md and the .html; ``$...$`` formulas become MathML at build
+time (latex2mathml), which Chromium and Firefox render natively, so a page needs no network and no script.
+
+    html = pages.html_page(markdown_text, title="weingarten: the report")
+
+Headings get GitHub's anchors (the same links work on GitHub and in the HTML page); ``<!-- contents -->`` in the
+Markdown is replaced by a table of contents of its sections (``with_contents``); tables sit in a box of their own
+that scrolls when a table is wider than the page; a long formula is split at its top-level relations and spaces so
+that it wraps inside its cell.  A formula latex2mathml cannot convert is shown as LaTeX source in an element of
+class ``tex-failed`` (the browser test counts them: none today).
+"""
+from __future__ import annotations
+
+import html
+import re
+
+CONTENTS = "<!-- contents -->"
+_WIDE = 60            # formulas longer than this many LaTeX characters are split where they may wrap
+
+_CSS = """body{font-family:system-ui,sans-serif;max-width:1200px;margin:1.5em auto;padding:0 1em;color:#222;
+line-height:1.45}h1{margin-bottom:.3em}h2{border-bottom:1px solid #ddd;padding-bottom:.2em;margin-top:1.8em}
+.table-wrap{max-width:100%;overflow-x:auto;margin:.8em 0}table{border-collapse:collapse;font-size:13px}
+th,td{border:1px solid #ccc;padding:3px 6px;text-align:left;vertical-align:top;overflow-wrap:break-word}
+th{background:#f0f0f0;overflow-wrap:normal}img{max-width:100%;max-height:480px;height:auto}p>img:not(:only-child){max-width:49.5%}code{font-size:12px}
+details{margin:.6em 0;border:1px solid #e2e2e2;border-radius:4px;padding:.2em .6em}
+summary{cursor:pointer;font-weight:600;padding:.2em 0}details[open]>summary{margin-bottom:.3em}
+math{font-size:1.05em}.formula{display:inline}.formula>math{display:inline-block;margin-right:.3em}.mtext{margin-right:.3em}
+.tex-failed{font-family:ui-monospace,monospace;color:#a00}
+nav.contents{background:#f7f7f9;border:1px solid #e2e2e2;border-radius:4px;padding:.4em 1em;font-size:14px}
+nav.contents ul{margin:.2em 0;padding-left:1.2em}
+footer{margin-top:3em;font-size:12px;color:#555;border-top:1px solid #ccc;padding-top:.5em}"""
+
+
+def _missing(exc):
+    return ImportError("the HTML pages need markdown-it-py, mdit-py-plugins and latex2mathml: "
+                       "pip install -e \".[test]\" (or \".[report]\")" + f" ({exc})")
+
+
+def slug(text: str) -> str:
+    """GitHub's heading anchor: lower case, punctuation dropped (hyphens and underscores kept), spaces to '-'."""
+    return re.sub(r"[^\w\- ]", "", text.strip().lower()).replace(" ", "-")
+
+
+def split_formula(tex: str) -> list[str]:
+    """A long formula cut at its top-level relations (before '=', '<', '\\le', '\\Leftrightarrow', ...) and
+    spaces ('\\quad', ',\\ ', ':\\ '): the pieces, each balanced in braces and \\left/\\right, render one after
+    the other and the line may break between them.  Short formulas come back whole."""
+    if len(tex) <= _WIDE:
+        return [tex]
+    cuts, depth, i = [], 0, 0
+    rel = re.compile(r"(=|<|>|\\le\b|\\ge\b|\\leq\b|\\geq\b|\\Leftrightarrow|\\Rightarrow|\\approx|\\quad|\\qquad"
+                     r"|,\\ |:\\ |\\;)")
+    while i < len(tex):
+        c = tex[i]
+        if c == "\\":
+            m = re.match(r"\\(left|right|begin|end)\b", tex[i:])
+            if m:
+                depth += 1 if m.group(1) in ("left", "begin") else -1
+                i += len(m.group(0))
+                continue
+            if depth == 0:
+                m = rel.match(tex, i)
+                if m:
+                    cuts.append((i, m.group(0)))
+                    i += len(m.group(0))
+                    continue
+            i += 2
+            continue
+        if c == "{":
+            depth += 1
+        elif c == "}":
+            depth -= 1
+        elif depth == 0:
+            m = rel.match(tex, i)
+            if m:
+                cuts.append((i, m.group(0)))
+        i += 1
+    pieces, start = [], 0
+    for pos, tok in cuts:
+        # spaces and commas end a piece (kept at its end); relations start the next one
+        end = pos + len(tok) if tok.startswith((",", ":", "\\quad", "\\qquad", "\\;")) else pos
+        if end > start and tex[start:end].strip():
+            pieces.append(tex[start:end])
+            start = end
+    pieces.append(tex[start:])
+    return [p for p in pieces if p.strip()] or [tex]
+
+
+def _text_runs(tex: str) -> list[tuple[bool, str]]:
+    """A formula cut into (is_text, piece): the top-level \\text{...} groups longer than a few words become
+    plain text (which wraps; MathML's mtext does not), the rest stays LaTeX."""
+    out, i, start = [], 0, 0
+    for m in re.finditer(r"\\text\{", tex):
+        if m.start() < i:
+            continue
+        depth, j = 1, m.end()
+        while j < len(tex) and depth:
+            depth += {"{": 1, "}": -1}.get(tex[j], 0)
+            j += 1
+        inner = tex[m.end():j - 1]
+        if depth or _depth(tex[:m.start()]) or len(inner) < 24 or "$" in inner:
+            continue
+        if tex[start:m.start()].strip():
+            out.append((False, tex[start:m.start()]))
+        out.append((True, inner))
+        i = start = j
+    if tex[start:].strip():
+        out.append((False, tex[start:]))
+    return out or [(False, tex)]
+
+
+def _depth(tex: str) -> int:
+    """Brace and \\left/\\right depth at the end of tex (escaped braces ignored)."""
+    t = re.sub(r"\\[{}]", "", tex)
+    return t.count("{") - t.count("}") + len(re.findall(r"\\left\b", t)) - len(re.findall(r"\\right\b", t))
+
+
+def mathml(tex: str, display: bool = False) -> str:
+    """One formula as MathML (a span of class 'formula' holding one math element per piece of split_formula),
+    or, where latex2mathml cannot convert it, as LaTeX source in a code element of class 'tex-failed'."""
+    try:
+        from latex2mathml.converter import convert
+    except ImportError as exc:           # pragma: no cover - an install without the extra
+        raise _missing(exc) from None
+    mode = "block" if display else "inline"
+    try:
+        parts = []
+        for piece in ([tex] if display else split_formula(tex)):
+            for is_text, seg in _text_runs(piece):
+                parts.append(f"<span class='mtext'>{html.escape(seg)}</span>" if is_text
+                             else convert(seg, display=mode))
+        if not any(p.startswith("<math") for p in parts):      # all words: one math element of mtext
+            parts = [convert(tex, display=mode)]
+    except Exception:                    # latex2mathml raises many kinds; the source is shown instead
+        return f"<code class='tex-failed'>{html.escape(tex)}</code>"
+    tag = "div" if display else "span"
+    return f"<{tag} class='formula' data-tex='{html.escape(tex, quote=True)}'>" + "".join(parts) + f"</{tag}>"
+
+
+def _parser():
+    try:
+        from markdown_it import MarkdownIt
+        from mdit_py_plugins.anchors import anchors_plugin
+        from mdit_py_plugins.dollarmath import dollarmath_plugin
+    except ImportError as exc:           # pragma: no cover - an install without the extra
+        raise _missing(exc) from None
+    md = MarkdownIt("commonmark", {"html": True}).enable("table")
+    md.use(dollarmath_plugin, allow_space=True, allow_digits=True, double_inline=False,
+           renderer=lambda content, options: mathml(content, bool(options.get("display_mode"))))
+    md.use(anchors_plugin, min_level=1, max_level=4, slug_func=slug)
+    md.add_render_rule("table_open", lambda self, tokens, idx, options, env: "<div class='table-wrap'><table>\n")
+    md.add_render_rule("table_close", lambda self, tokens, idx, options, env: "</table></div>\n")
+    return md
+
+
+def headings(md_text: str) -> list[tuple[int, str, str]]:
+    """(level, plain text, anchor) of every heading, as the HTML page will have them."""
+    tokens = _parser().parse(md_text)
+    out = []
+    for k, t in enumerate(tokens):
+        if t.type == "heading_open":
+            text = "".join(c.content for c in tokens[k + 1].children or () if c.type in ("text", "code_inline"))
+            out.append((int(t.tag[1]), text, t.attrs.get("id", slug(text))))
+    return out
+
+
+def with_contents(md_text: str, levels=(2, 3)) -> str:
+    """Replace the CONTENTS marker by a table of contents: one item per section (level levels[0]) with its
+    subsections (level levels[1]: every scene, every errata kind) as links on the same line."""
+    if CONTENTS not in md_text:
+        return md_text
+    items = []
+    for level, text, anchor in headings(md_text.replace(CONTENTS, "")):
+        if level == levels[0]:
+            items.append([f"[{text}](#{anchor})", []])
+        elif level == levels[1] and items:
+            items[-1][1].append(f"[{text}](#{anchor})")
+    lines = ["<nav class='contents'>", "", "**Contents**", ""]
+    lines += [f"- {head}" + (": " + ", ".join(subs) if subs else "") for head, subs in items]
+    lines += ["", "</nav>"]
+    return md_text.replace(CONTENTS, "\n".join(lines))
+
+
+def details(summary: str, body: list[str], open_: bool = False) -> list[str]:
+    """Markdown lines of a folded block (HTML <details>, which GitHub renders too): the one-line summary stays
+    visible, the body (Markdown: a table, paragraphs) opens on click."""
+    return [f"<details{' open' if open_ else ''}><summary>{html.escape(summary)}</summary>", ""] + list(body) \
+        + ["", "</details>", ""]
+
+
+def html_page(md_text: str, title: str) -> str:
+    """The whole page: the Markdown rendered, the CSS inline, the environment footer (the Markdown after its
+    last horizontal rule) in a <footer id='environment'>."""
+    md_text = with_contents(md_text)
+    body, sep, foot = md_text.rpartition("\n---\n")
+    if not sep:
+        body, foot = md_text, ""
+    md = _parser()
+    out = [f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>{html.escape(title)}</title>",
+           "<meta name='viewport' content='width=device-width, initial-scale=1'>",
+           f"<style>{_CSS}</style></head><body>", md.render(body)]
+    if foot.strip():
+        out.append(f"<footer id='environment'>{md.renderInline(foot.strip())}</footer>")
+    out.append("</body></html>")
+    return "\n".join(out)
