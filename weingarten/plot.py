@@ -171,7 +171,7 @@ def picture(path, nodes, springs=None, triangles=None, field=None, field_name=""
     panels = 3 if k > 1 else 2
     fig = plt.figure(figsize=(4.6 * panels + 0.8, 4.4))
     widths = [1.25] + [1.0] * (panels - 1) + [0.05]
-    gs = fig.add_gridspec(1, panels + 1, width_ratios=widths, wspace=0.18, left=0.01, right=0.93, top=0.86,
+    gs = fig.add_gridspec(1, panels + 1, width_ratios=widths, wspace=0.28, left=0.01, right=0.93, top=0.86,
                           bottom=0.1)
     ax1 = fig.add_subplot(gs[0, 0], projection="3d")
     _view3d(ax1, X, tri, colours, springs, lines, elev, azim)
