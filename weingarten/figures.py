@@ -47,7 +47,10 @@ def _finish(plt, fig, ax, path, xlabel, ylabel, title, legend_size=7) -> Path:
         a.set_xlabel(x)
         a.set_ylabel(y)
         a.grid(True, which="both", alpha=0.3)
-        if a.get_legend_handles_labels()[0]:
+        handles = a.get_legend_handles_labels()[0]
+        if len(handles) > 6:          # many lines: the legend beside the axes, not over the data
+            a.legend(fontsize=legend_size, loc="center left", bbox_to_anchor=(1.01, 0.5), frameon=False)
+        elif handles:
             a.legend(fontsize=legend_size)
         _tidy(a)
     fig.suptitle(title) if len(axes) > 1 else axes[0].set_title(title)

@@ -135,7 +135,8 @@ def mathml(tex: str, display: bool = False) -> str:
     except Exception:                    # latex2mathml raises many kinds; the source is shown instead
         return f"<code class='tex-failed'>{html.escape(tex)}</code>"
     tag = "div" if display else "span"
-    return f"<{tag} class='formula' data-tex='{html.escape(tex, quote=True)}'>" + "".join(parts) + f"</{tag}>"
+    body = "".join(parts).replace(' xmlns="http://www.w3.org/1998/Math/MathML"', "")   # HTML5 needs no namespace
+    return f"<{tag} class='formula' data-tex='{html.escape(tex, quote=True)}'>" + body + f"</{tag}>"
 
 
 def _parser():

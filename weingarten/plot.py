@@ -133,11 +133,12 @@ def exaggeration(X) -> float:
 
 
 def picture(path, nodes, springs=None, triangles=None, field=None, field_name="", lines=(), title="",
-            elev=25.0, azim=-60.0, line_labels=()):
+            elev=25.0, azim=-60.0, line_labels=(), before=None):
     """Draw the net (nodes in m) and write path (.png or .svg; both when the suffix is omitted): an axonometric
     view, a plan and, for a shallow net, an exaggerated view.  ``field``: per triangle or per node, its colour
     bar labelled ``field_name`` (give the unit: ``quantities.label``); ``lines``: families of polylines, one
-    style each, labelled by ``line_labels``.  Returns the paths."""
+    style each, labelled by ``line_labels``; ``before``: the nodes as built, drawn in plan first (the paper's
+    "before and after relaxation").  Returns the paths."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -168,18 +169,26 @@ def picture(path, nodes, springs=None, triangles=None, field=None, field_name=""
     else:
         colours = None if vals is None else cmap(norm(vals))
     k = exaggeration(X)
-    panels = 3 if k > 1 else 2
+    first = 1 if before is not None else 0
+    panels = first + (3 if k > 1 else 2)
     fig = plt.figure(figsize=(4.6 * panels + 0.8, 4.4))
-    widths = [1.25] + [1.0] * (panels - 1) + [0.05]
+    widths = [1.0] * first + [1.25] + [1.0] * (panels - first - 1) + [0.05]
     gs = fig.add_gridspec(1, panels + 1, width_ratios=widths, wspace=0.28, left=0.01, right=0.93, top=0.86,
                           bottom=0.1)
-    ax1 = fig.add_subplot(gs[0, 0], projection="3d")
+    if before is not None:
+        B = np.asarray(before, float)
+        ax0 = fig.add_subplot(gs[0, 0])
+        _plan(ax0, B, None, None, springs if springs is not None else None, [])
+        ax0.set_title("plan before relaxation (true scale)", fontsize=8)
+    ax1 = fig.add_subplot(gs[0, first], projection="3d")
     _view3d(ax1, X, tri, colours, springs, lines, elev, azim)
     ax1.set_title("axonometric (true scale)", fontsize=8)
-    ax2 = fig.add_subplot(gs[0, 1])
+    ax2 = fig.add_subplot(gs[0, first + 1])
     _plan(ax2, X, tri, colours, springs, lines)
+    if before is not None:
+        ax2.set_title("plan after relaxation (true scale)", fontsize=8)
     if k > 1:
-        ax3 = fig.add_subplot(gs[0, 2], projection="3d")
+        ax3 = fig.add_subplot(gs[0, first + 2], projection="3d")
         _view3d(ax3, X, tri, colours, springs, lines, 12.0, azim, scale_z=k)
         ax3.set_title(f"vertical scale exaggerated x {k:g}", fontsize=8)
     if norm is not None:
@@ -192,7 +201,7 @@ def picture(path, nodes, springs=None, triangles=None, field=None, field_name=""
                       path_effects=[pe.Stroke(linewidth=3.0, foreground="white"), pe.Normal()], label=lab)
                for j, lab in enumerate(line_labels) if j < len(lines) and any(len(L) > 1 for L in lines[j])]
     if handles:
-        ax2.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=len(handles), fontsize=7,
+        ax2.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=len(handles), fontsize=7,
                    frameon=False)
     if title:
         import textwrap

@@ -25,7 +25,7 @@ FIELDS = {
     "residual_D4": ("residual $2TH + 2SK + p$ of (D4)", "N/m$^2$"),
     "radius_error": ("radius minus the sphere's $R$", "m"),
     "radius": ("distance from the axis", "m"),
-    "patch_dP": ("$|P_{after}/P_{before} - 1|$ per patch (P = k$^2$ holds: 0)", "1"),
+    "patch_dP": ("$|P_{after}/P_{before} - 1|$ per patch", "1"),
     "z": ("height $z$", "m"),
     "p": ("fill pressure $p(z)$ (negative: pushes up)", "N/m$^2$"),
     "tau_g": ("geodesic torsion $\\tau_g = b_{12}/\\sqrt{a_{11}a_{22}}$", "1/m"),

@@ -108,6 +108,9 @@ class Scene:
     relax_options: dict = field(default_factory=dict)
     oracle: str = ""
     refinement: Refinement | None = None
+    #: how the picture matches the paper's figure: elev, azim (degrees) of the axonometric view; before=True adds
+    #: the net as built, in plan (Figure 12: "before and after relaxation")
+    view: dict = field(default_factory=dict)
 
     def resolve(self, overrides=None) -> dict:
         p = {k: v.default for k, v in self.params.items()}
@@ -334,6 +337,10 @@ def picture(run: SceneRun, path, field: str | None = None, lines: bool = True):
     if drawn:
         title += "; lines = principal-stress trajectories"
     elif tl:
-        title += "; no stress trajectories: the stress is isotropic (within 2 %) nearly everywhere"
+        title += ("; no principal-stress trajectory longer than a tenth of the net: the directions are undefined "
+                  "(isotropic stress) or change from triangle to triangle")
+    view = run.scene.view
+    before = run.setup.net.nodes if view.get("before") and run.setup.net is not None else None
     return _pic(path, run.nodes, springs if len(springs) < 20000 else None, tris, f, label(field) if field else "",
-                tl, title=title, line_labels=("$\\sigma_I$ trajectories", "$\\sigma_{II}$ trajectories"))
+                tl, title=title, line_labels=("$\\sigma_I$ trajectories", "$\\sigma_{II}$ trajectories"),
+                elev=view.get("elev", 25.0), azim=view.get("azim", -60.0), before=before)

@@ -117,4 +117,4 @@ def check(setup, result, p):
 
 
 register(Scene("gabriel", "Figure 12", "a random Gabriel-graph spring net keeps its principal-stress product",
-               PARAMS, build, check, {"tol": 1e-12}, oracle="P = k^2"))
+               PARAMS, build, check, {"tol": 1e-12}, oracle="P = k^2", view={"before": True}))

@@ -102,7 +102,7 @@ def check(setup, result, p):
 
 register(Scene("hanging-shell", "Figures 1-5", "an inverted hanging shell with openings: springs in tension, "
                "film triangles in compression T(z)", PARAMS, build, check, {"tol": 1e-12},
-               oracle="Newton; (12); tensile net principal stresses"))
+               oracle="Newton; (12); tensile net principal stresses", view={"elev": 20.0, "azim": -50.0}))
 
 
 def build_bridge(p):
