@@ -185,8 +185,12 @@ def _cmd_relax(args) -> int:
         print(f"weingarten relax: did not converge: {r.reason} (iteration {r.iterations}, residual "
               f"{r.residual:.3e}, worst node {r.worst_node}); {where}", file=sys.stderr)
         return 1
+    from .progress import Phases
+    say = Phases("relax")
+    say(f"post-processing: the fields of {net.n_nodes} nodes and {out.name}")
     print(f"wrote {output.write_result(out, net, r)}")
     if picture:
+        say(f"picture {picture}")
         from .plot import picture as draw
         from .quantities import label
         paths = draw(picture, r.nodes, np.concatenate([net.springs, net.cables]) if len(net.springs) + len(net.cables)

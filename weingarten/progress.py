@@ -52,3 +52,18 @@ class ResidualBar:
 
     def close(self):
         self.bar.close()
+
+
+class Phases:
+    """One line on stderr per phase of a long job ('report: figures (41 s)'), when ``on`` (default: stderr is a
+    terminal): for the steps that have no count to show, post-processing and the report's own stages."""
+
+    def __init__(self, prefix: str, on: bool | None = None):
+        import sys
+        self.prefix, self.t0 = prefix, time.perf_counter()
+        self.on = sys.stderr.isatty() if on is None else bool(on)
+
+    def __call__(self, what: str):
+        if self.on:
+            import sys
+            print(f"{self.prefix}: {what} ({time.perf_counter() - self.t0:.0f} s)", file=sys.stderr, flush=True)

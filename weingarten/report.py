@@ -17,7 +17,7 @@ import numpy as np
 
 from . import figures, sweeps
 from .environment import environment, footer_markdown
-from .pages import CONTENTS, details
+from .pages import CONTENTS, details, with_contents
 from .verification import errata_groups, errata_summary
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -83,9 +83,8 @@ def build(outdir="reports", quick: bool = True, executor=None, progress=None, re
     for hR, jit, levels in sweeps.FILM_CASES:
         for n in levels:
             tasks.append((sweeps.film_point, {"h_over_R": hR, "jitter": jit, "n_around": n}))
-    import sys
-    say = (lambda m: print(f"report: {m} ({time.perf_counter() - t0:.0f} s)", file=sys.stderr, flush=True)) \
-        if (sys.stderr.isatty() if progress is None else progress) else (lambda m: None)
+    from .progress import Phases
+    say = Phases("report", progress)
     say(f"{len(tasks)} runs: scenes, refinement studies, work-precision, stability, films")
     recs = sweeps.run_tasks(tasks, executor=executor, progress=progress, desc=f"report: {len(tasks)} runs")
     kinds = [t[0] for t in tasks]
@@ -133,7 +132,7 @@ def build(outdir="reports", quick: bool = True, executor=None, progress=None, re
     data["environment"] = env
     (outdir / "report-data.json").write_text(json.dumps(data, indent=1, default=str))
     say("pages")
-    md = markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdir)
+    md = with_contents(markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdir))
     (outdir / "index.md").write_text(md)
     (outdir / "index.html").write_text(to_html(md))
     return data

@@ -198,7 +198,9 @@ def write_report(results: list[dict], outdir: Path = REPORTS) -> tuple[Path, Pat
     env = environment()
     md = outdir / "verification.md"
     ht = outdir / "verification.html"
-    md.write_text(markdown(results, env))
-    ht.write_text(html_page(results, env))
+    from .pages import html_page as render, with_contents
+    text = with_contents(markdown(results, env))          # the .md gets the same contents as the page
+    md.write_text(text)
+    ht.write_text(render(text, "Verification of the paper's claims"))
     write_json(results, outdir / "verification.json")     # read by `weingarten report`
     return md, ht
