@@ -153,15 +153,14 @@ def test_pages_render_mathematics_in_headless_chromium(rendered):
 
 def test_pages_have_contents_anchors_and_fit_1280_px(rendered, built):
     """A table of contents whose every link lands on an element of the page (sections, every scene, every errata
-    kind); nothing wider than the window outside a table's own scrolling box, and the errata tables wrap (no
-    scrolling); the report's claim links land on the verification page's rows and the pages link to each other;
+    kind); nothing wider than the window, and every table wraps inside its box (none scrolls); the report's claim links land on the verification page's rows and the pages link to each other;
     every figure loaded; folding the long tables takes a fifth or more off the report's height."""
     out, results, pages = rendered
     _, data = built
     for name, d in pages.items():
         assert d["contents_links"] >= len(d["headings"]) and d["contents_broken"] == [], (name, d)
         assert d["scroll_width"] <= 1280 and d["out_of_page"] == 0, (name, d["scroll_width"], d["out_of_page"])
-        assert d["errata_scrolling"] == 0, name
+        assert d["errata_scrolling"] == 0 and d["tables_scrolling"] == 0, (name, d["tables_scrolling"])
     idx = pages["index"]
     assert idx["contents_links"] >= len(data["scenes"]) + 7
     assert idx["images"] > 10 and idx["images_loaded"] == idx["images"], (idx["images_loaded"], idx["images"])
@@ -170,6 +169,8 @@ def test_pages_have_contents_anchors_and_fit_1280_px(rendered, built):
     for h in ("1. Claims", "2. Scenes", "3. Error against run time", "4. Convergence under refinement",
               "5. Numerical stability on stiff and extreme cases", "6. Cost growth"):
         assert any(x.startswith(h) for x in idx["headings"]), h
+    ver = pages["verification"]      # the claims by section, folded: a link to a claim opens its block
+    assert ver["folded_height"] < 0.5 * ver["height"], (ver["folded_height"], ver["height"])
     report_html, ver_html = (out / "index.html").read_text(), (out / "verification.html").read_text()
     targets = set(re.findall(r'href="verification\.html#(claim-[^"]+)"', report_html))
     ids = set(re.findall(r'id="(claim-[^"]+)"', ver_html))

@@ -25,6 +25,8 @@ import numpy as np
 
 def _cmd_verify(args) -> int:
     from . import verification
+    if args.report:
+        _need_pages()
     t0 = time.perf_counter()
     printer = None if args.quiet else (lambda r: print(
         f"{r['id']:42s} {r['paper_ref'][:26]:26s} {r['method']:12s} {r['verdict']:9s} {r['seconds']:6.2f}"
@@ -84,7 +86,18 @@ def _need_plots(what: str):
     try:
         import matplotlib  # noqa: F401
     except ImportError:
-        raise ValueError(f"{what} needs matplotlib: pip install 'weingarten[plots]'") from None
+        raise ValueError(f"{what} needs matplotlib: pip install 'weingarten[plots]'"
+                         + (" (or 'weingarten[report]')" if what == "report" else "")) from None
+
+
+def _need_pages():
+    """Before a long run: the page renderer's packages (markdown-it-py, latex2mathml), or one line naming the
+    extra."""
+    from .pages import require
+    try:
+        require()
+    except ImportError as exc:
+        raise ValueError(str(exc)) from None
 
 
 def _partial_path(out: Path) -> Path:
@@ -231,6 +244,7 @@ def _cmd_scenes(args) -> int:
 
 def _cmd_report(args) -> int:
     _need_plots("report")
+    _need_pages()
     from . import report
     if args.outdir is None:
         args.outdir = "reports/quick" if args.quick else "reports"
@@ -339,8 +353,8 @@ def build_parser() -> argparse.ArgumentParser:
     sc.add_argument("-v", "--verbose", action="store_true", help="also list each scene's parameters")
     sc.add_argument("--pictures", metavar="DIR", help="run every scene and draw it into DIR (PNG and SVG)")
     sc.set_defaults(func=_cmd_scenes)
-    rp = sub.add_parser("report", help="write reports/index.md and index.html: claims, scenes, work-precision, "
-                        "convergence, stability, cost growth")
+    rp = sub.add_parser("report", help="write index.md and index.html (reports/, or reports/quick/ with --quick): "
+                        "claims, scenes, work-precision, convergence, stability, cost growth")
     rp.add_argument("--quick", action="store_true", help="the reduced version (about 2 minutes; CI runs it)")
     rp.add_argument("--outdir", help="default: reports/quick with --quick (the committed full report in reports/ "
                     "stays as it is), reports otherwise")

@@ -15,17 +15,48 @@ def _plt():
     return plt
 
 
-def _log_ticks(axis, lo, hi):
-    """Tick labels of a log axis that never overlap: decades only when the data span 1.5 decades or more,
-    otherwise 1, 2 and 5 of each decade (labelled '2e-3'), never the minor ticks' labels."""
-    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
+def log_ticks(lo: float, hi: float) -> tuple[list[float], list[str]]:
+    """Ticks and labels for a log axis from lo to hi that are distinct and few: the decades where the range
+    holds two or more, else 1-2-5 of each decade, else 1..9, else (a range inside one such step) three evenly
+    spaced values, each labelled with as many significant digits as it takes to tell them apart."""
+    lo, hi = float(lo), float(hi)
     if not (np.isfinite(lo) and np.isfinite(hi) and 0 < lo < hi):
-        return
-    if np.log10(hi / lo) >= 1.5:
-        axis.set_major_locator(LogLocator(base=10, numticks=8))
+        return [], []
+    e0, e1 = int(np.floor(np.log10(lo))), int(np.ceil(np.log10(hi)))
+    for subs in ((1.0,), (1.0, 2.0, 5.0), tuple(float(k) for k in range(1, 10))):
+        t = [m * 10.0 ** e for e in range(e0, e1 + 1) for m in subs]
+        t = [v for v in t if lo * (1 - 1e-12) <= v <= hi * (1 + 1e-12)]
+        if len(t) >= 2:
+            t = t[::-(-len(t) // 8)]          # at most 8: every k-th decade over a wide range
+            break
     else:
-        axis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0), numticks=12))
-        axis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:.0e}".replace("e-0", "e-").replace("e+0", "e")))
+        t = list(np.geomspace(lo, hi, 5)[1:-1])
+    for digits in range(1, 8):
+        labels = [_sci(v, digits) for v in t]
+        if len(set(labels)) == len(labels):
+            return t, labels
+    return t, labels
+
+
+def _sci(v: float, digits: int) -> str:
+    """'2e-3', '7.4e-4', '0.5', '20': compact, with ``digits`` significant digits."""
+    text = f"{v:.{digits - 1}e}"
+    mant, exp = text.split("e")
+    mant = mant.rstrip("0").rstrip(".") if "." in mant else mant
+    e = int(exp)
+    if -2 <= e <= 2:
+        return f"{float(f'{v:.{digits}g}'):g}"
+    return f"{mant}e{e}"
+
+
+def _log_ticks(axis, lo, hi):
+    """Set log_ticks' ticks on a matplotlib axis, minor labels off."""
+    from matplotlib.ticker import FixedFormatter, FixedLocator, NullFormatter
+    t, labels = log_ticks(lo, hi)
+    if not t:
+        return
+    axis.set_major_locator(FixedLocator(t))
+    axis.set_major_formatter(FixedFormatter(labels))
     axis.set_minor_formatter(NullFormatter())
 
 
@@ -75,7 +106,8 @@ def convergence(studies: list[dict], path) -> Path:
         bad = [p for p in st["points"] if not p["ok"]]
         for b in bad:
             ax.plot([b["h"]] if np.isfinite(b["h"]) else [], [e.max()], "rx")
-    return _finish(plt, fig, ax, path, "mesh size h (m)", "error against the closed form (the measure of section 4's table)",
+    return _finish(plt, fig, ax, path, "mesh size h (each scene's: a spacing in m, or 1/rings, 2^-subdivisions)",
+                   "error against the closed form (the measure of section 4's table)",
                    "Convergence under refinement: observed order (theory)")
 
 

@@ -32,9 +32,37 @@ nav.contents ul{margin:.2em 0;padding-left:1.2em}
 footer{margin-top:3em;font-size:12px;color:#555;border-top:1px solid #ccc;padding-top:.5em}"""
 
 
+def cell(text) -> str:
+    """Plain text for a Markdown table cell: one line; pipes, emphasis stars, dollars (no stray formula) and tag
+    openers escaped."""
+    return (str(text).replace("\n", " ").replace("|", "\\|").replace("*", "\\*").replace("$", "\\$")
+            .replace("<", "&lt;"))
+
+
+def cell_math(tex) -> str:
+    """A formula for a Markdown table cell: $...$ on one line with the table's pipes escaped (LaTeX's | comes back
+    inside the formula), or nothing."""
+    return "$" + str(tex).replace("\n", " ").replace("|", "\\|") + "$" if tex else ""
+
+
+def cell_code(text) -> str:
+    """A code span for a Markdown table cell (only the table's pipes are escaped inside it)."""
+    return "`" + str(text).replace("\n", " ").replace("`", "'").replace("|", "\\|") + "`"
+
+
+def require():
+    """Raise at once (before a long run) when the page renderer's packages are missing, naming the extra."""
+    try:
+        import latex2mathml  # noqa: F401
+        import markdown_it  # noqa: F401
+        import mdit_py_plugins  # noqa: F401
+    except ImportError as exc:
+        raise _missing(exc) from None
+
+
 def _missing(exc):
     return ImportError("the HTML pages need markdown-it-py, mdit-py-plugins and latex2mathml: "
-                       "pip install -e \".[test]\" (or \".[report]\")" + f" ({exc})")
+                       "pip install 'weingarten[report]'" + f" ({exc})")
 
 
 def slug(text: str) -> str:
@@ -84,7 +112,39 @@ def split_formula(tex: str) -> list[str]:
             pieces.append(tex[start:end])
             start = end
     pieces.append(tex[start:])
-    return [p for p in pieces if p.strip()] or [tex]
+    out = []
+    for p in pieces:                      # still too wide: cut before its top-level + and - as well
+        out += _split_sums(p) if len(p) > _WIDE else [p]
+    return [p for p in out if p.strip()] or [tex]
+
+
+def _split_sums(tex: str) -> list[str]:
+    """A piece cut before each + or - outside braces, parentheses and \\left..\\right (not a leading sign, not
+    an exponent's or a subscript's), into parts of at least 20 characters."""
+    cuts, depth, i = [], 0, 0
+    while i < len(tex):
+        c = tex[i]
+        if c == "\\":
+            m = re.match(r"\\(left|right|begin|end|Big|big|Bigg|bigg)\b[()\[\]]?", tex[i:])
+            if m and m.group(1) in ("left", "begin") or (m and m.group(0)[-1:] in "(["):
+                depth += 1
+            elif m and (m.group(1) in ("right", "end") or m.group(0)[-1:] in ")]"):
+                depth -= 1
+            i += len(m.group(0)) if m else 2
+            continue
+        if c in "{(":
+            depth += 1
+        elif c in "})":
+            depth -= 1
+        elif c in "+-" and depth == 0 and i > 0 and tex[:i].strip() and tex[:i].rstrip()[-1] not in "^_=(,":
+            cuts.append(i)
+        i += 1
+    parts, start = [], 0
+    for pos in cuts:
+        if pos - start >= 20 and len(tex) - pos >= 20:
+            parts.append(tex[start:pos])
+            start = pos
+    return parts + [tex[start:]]
 
 
 def _text_runs(tex: str) -> list[tuple[bool, str]]:
@@ -103,7 +163,7 @@ def _text_runs(tex: str) -> list[tuple[bool, str]]:
             continue
         if tex[start:m.start()].strip():
             out.append((False, tex[start:m.start()]))
-        out.append((True, inner))
+        out.append((True, _plain(inner)))
         i = start = j
     if tex[start:].strip():
         out.append((False, tex[start:]))
@@ -111,9 +171,15 @@ def _text_runs(tex: str) -> list[tuple[bool, str]]:
 
 
 def _depth(tex: str) -> int:
-    """Brace and \\left/\\right depth at the end of tex (escaped braces ignored)."""
+    """Brace, \\left/\\right and \\begin/\\end depth at the end of tex (escaped braces ignored)."""
     t = re.sub(r"\\[{}]", "", tex)
-    return t.count("{") - t.count("}") + len(re.findall(r"\\left\b", t)) - len(re.findall(r"\\right\b", t))
+    opened = len(re.findall(r"\\(?:left|begin)\b", t)) - len(re.findall(r"\\(?:right|end)\b", t))
+    return t.count("{") - t.count("}") + opened
+
+
+def _plain(text: str) -> str:
+    """LaTeX text-mode escapes as the characters they stand for."""
+    return re.sub(r"\\([%_&$#{}])", r"\1", text).replace("~", "\u00a0")
 
 
 def mathml(tex: str, display: bool = False) -> str:
@@ -130,8 +196,11 @@ def mathml(tex: str, display: bool = False) -> str:
             for is_text, seg in _text_runs(piece):
                 parts.append(f"<span class='mtext'>{html.escape(seg)}</span>" if is_text
                              else convert(seg, display=mode))
-        if not any(p.startswith("<math") for p in parts):      # all words: one math element of mtext
-            parts = [convert(tex, display=mode)]
+        if not any(p.startswith("<math") for p in parts):
+            # all words (a statement in prose): mtext in math elements of a few words each, so that it wraps
+            words = " ".join(seg for _, seg in _text_runs(tex)).split()
+            chunks = [" ".join(words[k:k + 4]) for k in range(0, len(words), 4)] or [tex]
+            parts = [f"<math display='{mode}'><mtext>{html.escape(c)}</mtext></math>" for c in chunks]
     except Exception:                    # latex2mathml raises many kinds; the source is shown instead
         return f"<code class='tex-failed'>{html.escape(tex)}</code>"
     tag = "div" if display else "span"

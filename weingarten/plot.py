@@ -26,12 +26,13 @@ def _shade(X, tri):
     return 0.45 + 0.55 * np.abs(n @ (_LIGHT / np.linalg.norm(_LIGHT)))
 
 
-def _face_values(field, n_nodes, tri):
-    """A per-face array from a per-face or per-node field (node values averaged over each face, NaN ignored)."""
+def _face_values(field, n_nodes, tri, on=None):
+    """A per-face array from a per-face or per-node field (node values averaged over each face, NaN ignored);
+    ``on`` ('node' or 'cell') settles a field whose length is both the nodes' and the faces'."""
     if field is None:
         return None
     f = np.asarray(field, float)
-    if len(f) == len(tri) and len(f) != n_nodes:
+    if len(f) == len(tri) and (on == "cell" or (on is None and len(f) != n_nodes)):
         return f
     if len(f) == n_nodes:
         v = f[tri]
@@ -133,9 +134,10 @@ def exaggeration(X) -> float:
 
 
 def picture(path, nodes, springs=None, triangles=None, field=None, field_name="", lines=(), title="",
-            elev=25.0, azim=-60.0, line_labels=(), before=None):
+            elev=25.0, azim=-60.0, line_labels=(), before=None, field_on=None):
     """Draw the net (nodes in m) and write path (.png or .svg; both when the suffix is omitted): an axonometric
-    view, a plan and, for a shallow net, an exaggerated view.  ``field``: per triangle or per node, its colour
+    view, a plan and, for a shallow net, an exaggerated view.  ``field``: per triangle or per node (``field_on``
+    'cell' or 'node' where both have its length), its colour
     bar labelled ``field_name`` (give the unit: ``quantities.label``); ``lines``: families of polylines, one
     style each, labelled by ``line_labels``; ``before``: the nodes as built, drawn in plan first (the paper's
     "before and after relaxation").  Returns the paths."""
@@ -156,7 +158,7 @@ def picture(path, nodes, springs=None, triangles=None, field=None, field_name=""
     if lines and any(len(L) > 1 for f in lines for L in f):      # paler colours under the lines
         from matplotlib.colors import ListedColormap
         cmap = ListedColormap(0.72 * cmap(np.linspace(0, 1, 256))[:, :3] + 0.28)
-    vals = _face_values(field, len(X), tri) if tri is not None else (None if field is None else np.asarray(field, float))
+    vals = _face_values(field, len(X), tri, field_on) if tri is not None else (None if field is None else np.asarray(field, float))
     norm = None
     if vals is not None and np.isfinite(vals).any():
         from matplotlib.colors import Normalize

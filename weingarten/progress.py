@@ -19,7 +19,8 @@ class ResidualBar:
 
     def __init__(self, r0: float, tol: float, desc: str = "relax", window: int = 8, file=None):
         from tqdm import tqdm
-        self.r0 = max(float(r0), float(tol) * (1 + 1e-12), 1e-300)
+        r0 = float(r0) if math.isfinite(float(r0)) else float(tol) * 10.0     # a run that starts broken: any scale
+        self.r0 = max(r0, float(tol) * (1 + 1e-12), 1e-300)
         self.tol = float(tol)
         self.decades = max(math.log10(self.r0 / self.tol), 1e-9)
         self.window: deque = deque(maxlen=window)
@@ -27,6 +28,9 @@ class ResidualBar:
                         bar_format="{desc}: {percentage:3.0f}%|{bar}| {postfix}")
 
     def fraction(self, r: float) -> float:
+        """0 at the start residual (or above it, or not finite: a diverging run), 1 at tol (or below, or 0)."""
+        if not math.isfinite(r):
+            return 0.0
         if not r > 0:
             return 1.0 if r == 0 else 0.0
         return min(max(math.log10(self.r0 / r) / self.decades, 0.0), 1.0)

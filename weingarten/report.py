@@ -1,10 +1,12 @@
-"""``weingarten report``: reports/index.md and reports/index.html, one page to read instead of the code.
+"""``weingarten report``: index.md and index.html in its folder (``reports/`` for the full report, committed;
+``reports/quick/`` for the quick one CI runs), one page to read instead of the code.
 
 Sections: 1 claims (the verification summary and errata), 2 scenes (picture, oracle, measured checks),
 3 error against run time (work-precision diagrams: iteration error and discretisation error on separate
 axes), 4 convergence under refinement (observed orders against theory), 5 numerical stability on stiff and
 extreme cases, 6 cost growth (the springs-grid benchmark's data).  The sweeps run through an executor
-(weingarten.sweeps); their records go to reports/report-data.json, the figures to reports/figures/.  Every
+(weingarten.sweeps); their records go to report-data.json, the figures to figures/ (in the same folder); the
+pages are rendered by weingarten.pages (MathML formulas, contents, folded tables).  Every
 page ends with the environment footer.  ``quick`` is the reduced version CI runs.
 """
 from __future__ import annotations
@@ -17,7 +19,7 @@ import numpy as np
 
 from . import figures, sweeps
 from .environment import environment, footer_markdown
-from .pages import CONTENTS, details, with_contents
+from .pages import CONTENTS, cell, cell_code, cell_math, details, with_contents
 from .verification import errata_groups, errata_summary
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -34,8 +36,8 @@ def _fmt(v, spec=".3g"):
 
 
 def claims_section(outdir: Path, rerun: bool):
-    """The verification results: reports/verification.json when present (written by `weingarten verify
-    --report`), otherwise the claims are run now."""
+    """The verification results: outdir/verification.json when present (written by `weingarten verify --report
+    --outdir OUTDIR`), otherwise the claims are run now (and the verification page written beside the report)."""
     from . import verification
     path = outdir / "verification.json"
     if path.exists() and not rerun:
@@ -138,19 +140,10 @@ def build(outdir="reports", quick: bool = True, executor=None, progress=None, re
     return data
 
 
-def _c(text) -> str:
-    """Plain text for a Markdown table cell: pipes, emphasis stars and tag openers escaped."""
-    return str(text).replace("|", "\\|").replace("*", "\\*").replace("<", "&lt;")
-
-
-def _code(text) -> str:
-    """A code span for a Markdown table cell (only the table's pipes are escaped inside it)."""
-    return "`" + str(text).replace("`", "'").replace("|", "\\|") + "`"
-
-
-def _math(tex) -> str:
-    """A formula for a table cell: $...$ (pipes escaped), or nothing."""
-    return "$" + str(tex).replace("|", "\\|") + "$" if tex else ""
+def _full_link(outdir) -> str:
+    """The committed full report, relative to a quick report's folder."""
+    import os
+    return os.path.relpath(ROOT / "reports" / "index.html", Path(outdir).resolve()).replace(os.sep, "/")
 
 
 def _claim(cid: str) -> str:
@@ -169,7 +162,7 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
            "of tension structures, shells and vaults*: every claim checked, every scene relaxed and measured against "
            f"its closed form, the solvers timed. Mode: **{data['mode']}** (built in {data['seconds']:.0f} s"
            + ("; the quick report CI runs: two or three meshes per study, one repeat per timing. The full report is "
-              "the committed one, `reports/index.html`" if data["mode"] == "quick" else "") + "). "
+              f"the committed one, [reports/index.html]({_full_link(outdir)})" if data["mode"] == "quick" else "") + "). "
            "Every claim, its proof method and its twin: [the verification report](verification.html) "
            "([Markdown](verification.md)).", "", CONTENTS, ""]
     # 1 claims
@@ -183,8 +176,8 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
     for kind, slips in errata_groups(results).items():
         for slip, rs in slips.items():
             for r in rs:
-                out.append(f"| {kind} | `{slip}` | {_claim(r['id'])} | {_c(r['paper_ref'])} | {_math(r['printed'])} | "
-                           f"{_math(r['corrected'])} |")
+                out.append(f"| {kind} | `{slip}` | {_claim(r['id'])} | {cell(r['paper_ref'])} | {cell_math(r['printed'])} | "
+                           f"{cell_math(r['corrected'])} |")
     # 2 scenes
     out += ["", "## 2. Scenes", "",
             "Each scene reproduces a figure or a special case of the paper and is held to a closed form "
@@ -204,11 +197,11 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
         for c in checks:
             lim = f"[{c['limit'][0]:.3g}, {c['limit'][1]:.3g}]" if c["kind"] == "range" else \
                 (("<= " if c["kind"] == "max" else ">= ") + f"{c['limit']:.3g}")
-            rows.append(f"| {_c(c['name'])} | {c['value']:.4g} | {lim} | {'yes' if c['ok'] else '**no**'} | "
-                        f"{_c(c['oracle'])} |")
+            rows.append(f"| {cell(c['name'])} | {c['value']:.4g} | {lim} | {'yes' if c['ok'] else '**no**'} | "
+                        f"{cell(c['oracle'])} |")
         head = (f"{r['scene']}: {len(checks)} checks " + ("pass" if not n_bad else f"run, {n_bad} FAIL")
                 + (f", {rl['iterations']} iterations" if rl else ""))
-        out += details(head, rows, open_=bool(n_bad))
+        out += details(head, rows, open_=bool(n_bad) or not r.get("ok"))
     # 3 work-precision
     out += ["## 3. Error against run time", "",
             "Work-precision: for each scene with an oracle, the error against the exact discrete solution (the "
@@ -233,7 +226,7 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
                         f"{_fmt(r.get('first_seconds'))} | {r.get('iterations', '-')} | "
                         f"{_fmt(r.get('iteration_error'))} | "
                         f"{_fmt(r.get('discretisation_error'))} | {_fmt(r['ok'])}"
-                        + (f" {_c(r['reason'])}" if not r["ok"] else "") + " |")
+                        + (f" {cell(r['reason'])}" if not r["ok"] else "") + " |")
         n_bad = sum(not r["ok"] for r in runs)
         out += details(f"{sc}: {len(runs)} runs" + (f", {n_bad} failed" if n_bad else ", none failed"), rows)
     if compas:
@@ -249,7 +242,7 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
             "| scene | error measure | levels | observed order | theory |", "|---|---|---|---|---|"]
     for st in studies:
         lv = ", ".join(f"{p['param']}={p['value']}" + ("" if p["ok"] else " (failed)") for p in st["points"])
-        out.append(f"| {st['scene']} | {_c(st['measure'])} | {lv} | {_fmt(st['observed'], '.2f')} | "
+        out.append(f"| {st['scene']} | {cell(st['measure'])} | {lv} | {_fmt(st['observed'], '.2f')} | "
                    f"{_fmt(st['theory'], '.0f') if st['theory'] else 'see note'} |")
     for st in studies:
         if not st["theory"]:
@@ -276,7 +269,7 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
             why = r.get("reason", r.get("error", "failed"))
             conv = ("yes" if r.get("converged") else
                     "no: " + ("the film pinches (" + why.split("the film pinches: ", 1)[1].split(";")[0] + ")"
-                              if "the film pinches: " in why else _c(why[:90])))
+                              if "the film pinches: " in why else cell(why[:90])))
             out.append(f"| {hR} | {jit} | {r['n_around']} | {conv} | {r.get('iterations', '-')} | "
                        f"{_fmt(r.get('area_error'))} | {_fmt(r.get('neck_error'))} | {orders if k == 0 else ''} |")
     out.append("")
@@ -287,9 +280,9 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
     rows = ["| case | parameters | converged | iterations | s | error vs reference | worst node | reason |",
             "|---|---|---|---|---|---|---|---|"]
     for r in data["stability"]:
-        rows.append(f"| {r['case']} | {_c(r.get('parameters', ''))} | {_fmt(r['ok'])} | {r.get('iterations', '-')} | "
+        rows.append(f"| {r['case']} | {cell(r.get('parameters', ''))} | {_fmt(r['ok'])} | {r.get('iterations', '-')} | "
                    f"{_fmt(r.get('seconds'))} | {_fmt(r.get('error'))} ({r.get('reference', '')}) | "
-                   f"{r.get('worst_node', '-')} | {_c(r.get('reason', ''))} |")
+                   f"{r.get('worst_node', '-')} | {cell(r.get('reason', ''))} |")
     n_ok = sum(bool(r["ok"]) for r in data["stability"])
     out += details(f"{len(data['stability'])} cases: {n_ok} converged to their reference, "
                    f"{len(data['stability']) - n_ok} stopped with a reason", rows, open_=True)
@@ -309,10 +302,12 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
     acc = data.get("numerics", [])
     for r in acc:
         if r.get("error") is None or r["error"] > 1e-12:
-            rows.append(f"| {r['form']} | {_c(r['point'])} | {r['output']} | {_fmt(r.get('error'))} | "
+            rows.append(f"| {r['form']} | {cell(r['point'])} | {r['output']} | {_fmt(r.get('error'))} | "
                         f"{_fmt(r.get('condition'))} | {_fmt(r.get('error_over_cond_eps'))} | {r.get('note', '')} |")
     worst = max((r["error_over_cond_eps"] for r in acc if r.get("error_over_cond_eps") is not None), default=float("nan"))
-    out += details(f"{len(acc)} points, {len(rows) - 2} with an error above 1e-12; the largest error / (cond eps) "
+    n_none = sum(r.get("error") is None for r in acc)
+    out += details(f"{len(acc)} points, {len(rows) - 2 - n_none} with an error above 1e-12"
+                   + (f", {n_none} not evaluated" if n_none else "") + "; the largest error / (cond eps) "
                    f"is {_fmt(worst)}", rows)
     # 6 cost growth
     out += ["## 6. Cost growth", ""]
@@ -391,10 +386,14 @@ def mutation_section(outdir) -> list[str]:
     if rest:
         rows = ["| mutant | where | fault | status | why |", "|---|---|---|---|---|"]
         for m in rest:
-            fault = f"{_code(m['before'][:50])} -> {_code(m['after'][:50])} ({m['operator']})"
+            fault = f"{cell_code(m['before'][:50])} -> {cell_code(m['after'][:50])} ({m['operator']})"
             rows.append(f"| `{m['id']}` | `{m['path']}:{m['line']}` {m['function']} | {fault} | {m['status']} | "
-                       f"{_c(m.get('reason') or 'a gap: no test notices')} |")
-        out += [""] + details(f"the {len(rest)} mutants not killed, each with the reason it is equivalent", rows)
+                       f"{cell(m.get('reason') or 'a gap: no test notices')} |")
+        kinds = {}
+        for m in rest:
+            kinds[m["status"]] = kinds.get(m["status"], 0) + 1
+        out += [""] + details(f"the {len(rest)} mutants not killed (" + ", ".join(f"{v} {k}" for k, v in kinds.items())
+                              + "): each with the reason it is equivalent, or marked a gap", rows)
     return out
 
 

@@ -114,11 +114,6 @@ def _claim_notes(r: dict) -> list[tuple[str, str]]:
     return [(k, v) for k, v in notes if v]
 
 
-def _md_escape(s: str) -> str:
-    """Plain text for a Markdown table cell: pipes, emphasis stars and tag openers escaped, one line."""
-    return (s or "").replace("|", "\\|").replace("*", "\\*").replace("<", "&lt;").replace("\n", " ")
-
-
 def _by_section(results: list[dict]) -> dict[str, list]:
     sections: dict[str, list] = {}
     for r in results:
@@ -131,15 +126,10 @@ def _anchor(cid: str) -> str:
     return f"<a id=\"claim-{cid}\"></a>`{cid}`"
 
 
-def _math(tex: str | None) -> str:
-    """A formula for a table cell: $...$ with its pipes escaped (the table's, not LaTeX's), or nothing."""
-    return "$" + tex.replace("|", "\\|").replace("\n", " ") + "$" if tex else ""
-
-
 def markdown(results: list[dict], env: dict) -> str:
     """The verification page's Markdown (weingarten.pages renders the HTML from it): the errata with printed and
     corrected formulas, then every claim by section, each with an anchor."""
-    from .pages import CONTENTS, details
+    from .pages import CONTENTS, cell, cell_math, details
     s = summary(results)
     out = ["# Verification of the paper's claims", "",
            "Adiels & Williams, *Weingarten surfaces, the Codazzi equations and the membrane theory for the "
@@ -163,8 +153,8 @@ def markdown(results: list[dict], env: dict) -> str:
                                                  "|---|---|---|---|---|---|"]
             kind_now = kind
         out.append(f"| {'`' + slip + '`' if slip else '(same slip)'} | [`{r['id']}`](#claim-{r['id']}) | "
-                   f"{_md_escape(r['paper_ref'])} | {_math(r['printed'])} | "
-                   f"{_math(r['corrected'])} | {_md_escape(r['detail'][:300])} |")
+                   f"{cell(r['paper_ref'])} | {cell_math(r['printed'])} | "
+                   f"{cell_math(r['corrected'])} | {cell(r['detail'][:300])} |")
     out.append("")
     out += ["## All claims", ""]
     for sec, rs in _by_section(results).items():
@@ -174,13 +164,13 @@ def markdown(results: list[dict], env: dict) -> str:
         bad = [r["id"] for r in rs if not r["ok"]]
         rows = ["| id | reference | statement | method | verdict | s |", "|---|---|---|---|---|---|"]
         for r in rs:
-            rows.append(f"| {_anchor(r['id'])} | {_md_escape(r['paper_ref'])} | {_math(r['statement'])}"
-                        + "".join(f"<br>*{k}:* {_md_escape(v)}" for k, v in _claim_notes(r))
+            rows.append(f"| {_anchor(r['id'])} | {cell(r['paper_ref'])} | {cell_math(r['statement'])}"
+                        + "".join(f"<br>*{k}:* {cell(v)}" for k, v in _claim_notes(r))
                         + f" | {r['method']} | **{r['verdict']}** | {r['seconds']:.2f} |")
-        # folded, but open: a reader following a link to a claim lands on its row
+        # folded (a link to a claim opens its block: browsers expand a <details> holding the target)
         out += [f"### {sec}", ""] + details(
             f"{len(rs)} claims: " + ", ".join(f"{v} {k}" for k, v in sorted(verdicts.items()))
-            + (f"; NOT as expected: {', '.join(bad)}" if bad else ""), rows, open_=True)
+            + (f"; NOT as expected: {', '.join(bad)}" if bad else ""), rows, open_=bool(bad))
     out.append(footer_markdown(env))
     return "\n".join(out)
 
@@ -198,9 +188,9 @@ def write_report(results: list[dict], outdir: Path = REPORTS) -> tuple[Path, Pat
     env = environment()
     md = outdir / "verification.md"
     ht = outdir / "verification.html"
+    write_json(results, outdir / "verification.json")     # read by `weingarten report`; first, so it survives
     from .pages import html_page as render, with_contents
     text = with_contents(markdown(results, env))          # the .md gets the same contents as the page
     md.write_text(text)
     ht.write_text(render(text, "Verification of the paper's claims"))
-    write_json(results, outdir / "verification.json")     # read by `weingarten report`
     return md, ht

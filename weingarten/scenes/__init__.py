@@ -343,4 +343,5 @@ def picture(run: SceneRun, path, field: str | None = None, lines: bool = True):
     before = run.setup.net.nodes if view.get("before") and run.setup.net is not None else None
     return _pic(path, run.nodes, springs if len(springs) < 20000 else None, tris, f, label(field) if field else "",
                 tl, title=title, line_labels=("$\\sigma_I$ trajectories", "$\\sigma_{II}$ trajectories"),
-                elev=view.get("elev", 25.0), azim=view.get("azim", -60.0), before=before)
+                elev=view.get("elev", 25.0), azim=view.get("azim", -60.0), before=before,
+                field_on="node" if field in run.fields.get("node", {}) else "cell")
