@@ -123,7 +123,11 @@ def test_picture_has_scale_units_and_an_exaggerated_view_when_shallow(tmp_path, 
     fig = saved[-1]
     axes = [a for a in fig.axes if a.get_xlabel()]
     assert len(axes) == 3 and all(a.get_xlabel() == "x (m)" and a.get_ylabel() == "y (m)" for a in axes)
-    assert [a.get_zlabel() for a in axes if hasattr(a, "get_zlabel")] == ["z (m)", "z (m, x 20)"]
+    # the true-scale box is too shallow for heights: the exaggerated view carries them (true values on its ticks)
+    assert [a.get_zlabel() for a in axes if hasattr(a, "get_zlabel")] == ["", "z (m, x 20)"]
+    assert len(axes[0].get_zticks()) == 0
+    assert [float(t.get_text()) for t in axes[2].get_zticklabels()] == pytest.approx(list(axes[2].get_zticks() / 20),
+                                                                                     rel=1e-2, abs=1e-9)
     assert "vertical scale exaggerated x 20" in [a.get_title() for a in axes]
     cbar = [a for a in fig.axes if a.get_ylabel() == "height z (m)"]
     assert len(cbar) == 1

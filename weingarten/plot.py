@@ -84,7 +84,7 @@ def _view3d(ax, X, tri, colours, springs, lines, elev, azim, scale_z=1.0):
     ax.set_zlim(lo[2], lo[2] + span[2])
     ax.set_box_aspect(tuple(span), zoom=1.1)   # true to scale (of the exaggerated z where scale_z != 1)
     ax.view_init(elev=elev, azim=azim)
-    from matplotlib.ticker import FixedLocator, MaxNLocator
+    from matplotlib.ticker import MaxNLocator
     for axis, name in ((ax.xaxis, "x"), (ax.yaxis, "y"), (ax.zaxis, "z")):
         axis.set_major_locator(MaxNLocator(3))
         axis.set_tick_params(labelsize=6, pad=0)
@@ -92,8 +92,9 @@ def _view3d(ax, X, tri, colours, springs, lines, elev, azim, scale_z=1.0):
     ax.set_xlabel("x (m)", fontsize=7, labelpad=-4)
     ax.set_ylabel("y (m)", fontsize=7, labelpad=-4)
     ax.set_zlabel("z (m)" if scale_z == 1.0 else f"z (m, x {scale_z:g})", fontsize=7, labelpad=-4)
-    if span[2] < _FLAT * span[:2].max():     # a shallow box: its two extreme heights only, so labels do not overlap
-        ax.zaxis.set_major_locator(FixedLocator([lo[2], lo[2] + span[2]]))
+    if span[2] < _FLAT * span[:2].max():     # a shallow box: no room for heights (the exaggerated view has them)
+        ax.set_zticks([])
+        ax.set_zlabel("")
     if scale_z != 1.0:       # the ticks show true heights
         zt = ax.get_zticks()
         ax.set_zticks(zt)
@@ -175,8 +176,10 @@ def picture(path, nodes, springs=None, triangles=None, field=None, field_name=""
     panels = first + (3 if k > 1 else 2)
     fig = plt.figure(figsize=(4.6 * panels + 0.8, 4.4))
     widths = [1.0] * first + [1.25] + [1.0] * (panels - first - 1) + [0.05]
-    gs = fig.add_gridspec(1, panels + 1, width_ratios=widths, wspace=0.28, left=0.01, right=0.93, top=0.86,
-                          bottom=0.1)
+    import textwrap
+    title_lines = textwrap.wrap(title, 130) if title else []
+    gs = fig.add_gridspec(1, panels + 1, width_ratios=widths, wspace=0.28, left=0.01, right=0.93,
+                          top=0.88 - 0.045 * max(len(title_lines) - 1, 0), bottom=0.1)
     if before is not None:
         B = np.asarray(before, float)
         ax0 = fig.add_subplot(gs[0, 0])
@@ -205,9 +208,8 @@ def picture(path, nodes, springs=None, triangles=None, field=None, field_name=""
     if handles:
         ax2.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=len(handles), fontsize=7,
                    frameon=False)
-    if title:
-        import textwrap
-        fig.suptitle("\n".join(textwrap.wrap(title, 130)), fontsize=9.5)
+    if title_lines:
+        fig.suptitle("\n".join(title_lines), fontsize=9.5)
     path = Path(path)
     paths = [path] if path.suffix in (".png", ".svg") else [path.with_suffix(".png"), path.with_suffix(".svg")]
     for p in paths:

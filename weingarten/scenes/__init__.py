@@ -326,10 +326,10 @@ def picture(run: SceneRun, path, field: str | None = None, lines: bool = True):
         field = next((k for k, v in fields.items() if len(v) in (len(run.nodes), len(tris))), None)
     f = fields.get(field) if field else None
     tl = trajectories(run) if lines and len(springs) else []
-    # stubs are where the stress is isotropic to within trace_lines' threshold but for noise: not drawn
+    # stubs (a line whose extent is under a tenth of the net's, however long its zig-zag) are where the stress
+    # is isotropic to within trace_lines' threshold but for noise: not drawn
     ext = float(np.ptp(run.nodes, axis=0).max()) or 1.0
-    tl = [[L for L in fam if len(L) > 2 and np.linalg.norm(np.diff(np.asarray(L), axis=0), axis=1).sum() > 0.1 * ext]
-          for fam in tl]
+    tl = [[L for L in fam if len(L) > 2 and np.linalg.norm(np.ptp(np.asarray(L), axis=0)) > 0.1 * ext] for fam in tl]
     drawn = [k for k, fam in enumerate(tl) if fam]
     title = f"{run.scene.name} ({run.scene.figure})"
     if field:
