@@ -14,9 +14,31 @@ ROOT = Path(__file__).resolve().parent.parent
 pytestmark = pytest.mark.xdist_group("report")      # one worker builds the report once for every test here
 
 
+def _main_jobs_report():
+    """The quick report the README's main job wrote into reports/quick/, when it was built from this very revision
+    with no uncommitted change (CI: the clean clone): the tests read that artefact instead of building the same
+    report a second time (about 2.5 minutes of CI).  None otherwise."""
+    from weingarten.environment import git_revision
+    q = ROOT / "reports" / "quick"
+    try:
+        data = json.loads((q / "report-data.json").read_text())
+    except (OSError, ValueError):
+        return None
+    rev = git_revision()
+    same = data.get("mode") == "quick" and "dirty" not in rev and rev != "unknown" \
+        and data.get("environment", {}).get("git_revision") == rev
+    if not same or not all((q / f).exists() for f in ("index.md", "index.html", "verification.json")):
+        return None
+    return q, data
+
+
 @pytest.fixture(scope="module")
 def built(tmp_path_factory):
     out = tmp_path_factory.mktemp("report")
+    reuse = _main_jobs_report()
+    if reuse is not None:                 # a copy: the probes and the verification page are written beside it
+        shutil.copytree(reuse[0], out, dirs_exist_ok=True)
+        return out, reuse[1]
     for ver in (ROOT / "reports" / "quick" / "verification.json", ROOT / "reports" / "verification.json"):
         if ver.exists():                  # written by the main job (`weingarten verify --report --outdir ...`)
             shutil.copy(ver, out / "verification.json")
