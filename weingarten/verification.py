@@ -6,7 +6,6 @@ sympy and the derivations are imported here, lazily: ``import weingarten`` does 
 from __future__ import annotations
 
 import json
-import time
 from collections import Counter
 from pathlib import Path
 
