@@ -1,0 +1,116 @@
+"""Exact gradients of the equilibrium with respect to the force densities (issue 15, section 1: its first part,
+springs-only nets with fixed loads and held coordinates; films, folds, pressure and constraints come next).
+
+The equilibrium of a linear net is, per coordinate c and on the free rows F,
+
+    R_F(x, q) = (L(q) x)_F - f_F = 0,      L(q) = sum_e q_e C_e^T C_e   (the q-weighted graph Laplacian),
+
+so dR_i/dq_e = (x_i - x_j) at an end i of spring e = (i, j) and -(x_i - x_j) at j.  For a scalar goal g(x), the
+adjoint lambda solves L_FF lambda_F = (dg/dx)_F (L is symmetric), lambda = 0 on held coordinates, and
+
+    dg/dq_e = - sum_c (lambda_i - lambda_j)(x_i - x_j)          (one extra solve per coordinate, any number of q).
+
+``sensitivities`` is the forward (direct-differentiation) form of the same derivative, dx/dq_e = -L_FF^{-1}
+(dR/dq_e)_F, one solve per spring: the closed-form derivative of the direct solve the tests hold the adjoint to.
+Units: q in N/m, x in m, so dg/dq is in (unit of g) m/N.
+"""
+from __future__ import annotations
+
+import numpy as np
+from scipy.sparse.linalg import splu
+
+from .net import Net
+from .solvers.direct import laplacian
+
+GRADIENT_FEATURES = {"springs", "loads"}
+
+
+def _check(net: Net, X: np.ndarray, tol: float) -> np.ndarray:
+    """The net's shape and state checked: springs and loads only, X finite and at equilibrium (the out-of-balance
+    force on every free coordinate below tol times the largest member force)."""
+    extra = set(net.features) - GRADIENT_FEATURES
+    if extra or len(net.slide_nodes):
+        raise ValueError(f"gradients: springs-only nets with fixed loads and held coordinates for now, not "
+                         f"{sorted(extra | ({'slide'} if len(net.slide_nodes) else set()))}")
+    X = np.asarray(X, float)
+    if X.shape != net.nodes.shape:
+        raise ValueError(f"gradients: X has shape {X.shape}, the net has {net.nodes.shape}")
+    if not np.isfinite(X).all():
+        bad = int(np.flatnonzero(~np.isfinite(X).all(axis=1))[0])
+        raise ValueError(f"gradients: node {bad} has a non-finite coordinate {X[bad].tolist()}")
+    r = net.loads - laplacian(net) @ X
+    r[net.fixed] = 0.0
+    s = net.springs
+    force = np.abs(net.q)[:, None] * np.abs(X[s[:, 1]] - X[s[:, 0]])
+    ref = max(float(force.max()) if len(force) else 0.0, float(np.abs(net.loads).max()), np.finfo(float).tiny)
+    worst = int(np.argmax(np.abs(r).max(axis=1)))
+    res = float(np.abs(r).max()) / ref
+    if res > tol:
+        raise ValueError(f"gradients: the state is not an equilibrium (residual {res:.3e} of the largest member "
+                         f"force at node {worst}, above {tol:g}): relax or solve_linear it first; a gradient there "
+                         f"would be the gradient of nothing")
+    return X
+
+
+def _factor(net: Net, c: int):
+    """(free rows of coordinate c, the LU of L_FF), or a ValueError naming a mechanism."""
+    F = np.flatnonzero(~net.fixed[:, c])
+    if not len(F):
+        return F, None
+    Lp = laplacian(net).tocsc()
+    LFF = Lp[F][:, F].tocsc()
+    diag = LFF.diagonal()
+    if np.any(diag <= 0):
+        i = int(F[np.flatnonzero(diag <= 0)[0]])
+        raise ValueError(f"gradients: node {i} is free in {'xyz'[c]} and no spring of positive q holds it: a "
+                         f"mechanism (the equilibrium does not determine it, so it has no derivative)")
+    try:
+        lu = splu(LFF)
+    except RuntimeError as exc:           # SuperLU: 'Factor is exactly singular'
+        raise ValueError(f"gradients: the stiffness of the free {'xyz'[c]} coordinates is singular ({exc}): a "
+                         f"mechanism, some free nodes are tied to no support") from None
+    d = np.abs(lu.U.diagonal())
+    if d.min() <= 1e-13 * d.max():
+        raise ValueError(f"gradients: the stiffness of the free {'xyz'[c]} coordinates is singular to working "
+                         f"precision (pivot ratio {d.min() / d.max():.1e}): a mechanism")
+    return F, lu
+
+
+def adjoint(net: Net, X, dgdx, tol: float = 1e-8) -> np.ndarray:
+    """dg/dq (m,) of a scalar goal g(x) at the equilibrium X (n, 3) of a springs-only net, given dg/dx (n, 3)
+    (its entries on held coordinates are ignored: those do not move with q).  Raises ValueError when X is not an
+    equilibrium (tol relative to the largest member force) or a free coordinate is a mechanism."""
+    X = _check(net, X, tol)
+    G = np.asarray(dgdx, float)
+    if G.shape != X.shape or not np.isfinite(G).all():
+        raise ValueError(f"gradients: dg/dx must be a finite array of shape {X.shape}")
+    lam = np.zeros_like(X)
+    for c in range(3):
+        F, lu = _factor(net, c)
+        if lu is not None:
+            lam[F, c] = lu.solve(G[F, c])
+    i, j = net.springs[:, 0], net.springs[:, 1]
+    return -np.einsum("ec,ec->e", lam[i] - lam[j], X[i] - X[j])
+
+
+def sensitivities(net: Net, X, tol: float = 1e-8) -> np.ndarray:
+    """dx/dq_e (m, n, 3) by direct differentiation of the equilibrium, one solve per spring and coordinate (a
+    reference for small nets; held coordinates have zero sensitivity)."""
+    X = _check(net, X, tol)
+    m, n = len(net.springs), net.n_nodes
+    S = np.zeros((m, n, 3))
+    for c in range(3):
+        F, lu = _factor(net, c)
+        if lu is None:
+            continue
+        pos = np.full(n, -1)
+        pos[F] = np.arange(len(F))
+        for e, (i, j) in enumerate(net.springs):
+            dR = np.zeros(len(F))
+            d = X[i, c] - X[j, c]
+            if pos[i] >= 0:
+                dR[pos[i]] += d
+            if pos[j] >= 0:
+                dR[pos[j]] -= d
+            S[e, F, c] = -lu.solve(dR)
+    return S
