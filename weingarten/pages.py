@@ -12,6 +12,7 @@ class ``tex-failed`` (the browser test counts them: none today).
 """
 from __future__ import annotations
 
+import functools
 import html
 import re
 
@@ -208,6 +209,7 @@ def mathml(tex: str, display: bool = False) -> str:
     return f"<{tag} class='formula' data-tex='{html.escape(tex, quote=True)}'>" + body + f"</{tag}>"
 
 
+@functools.lru_cache(maxsize=1)
 def _parser():
     try:
         from markdown_it import MarkdownIt

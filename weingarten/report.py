@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import json
 import time
+from collections import Counter
 from pathlib import Path
 
 import numpy as np
@@ -389,9 +390,7 @@ def mutation_section(outdir) -> list[str]:
             fault = f"{cell_code(m['before'][:50])} -> {cell_code(m['after'][:50])} ({m['operator']})"
             rows.append(f"| `{m['id']}` | `{m['path']}:{m['line']}` {m['function']} | {fault} | {m['status']} | "
                        f"{cell(m.get('reason') or 'a gap: no test notices')} |")
-        kinds = {}
-        for m in rest:
-            kinds[m["status"]] = kinds.get(m["status"], 0) + 1
+        kinds = Counter(m["status"] for m in rest)
         out += [""] + details(f"the {len(rest)} mutants not killed (" + ", ".join(f"{v} {k}" for k, v in kinds.items())
                               + "): each with the reason it is equivalent, or marked a gap", rows)
     return out

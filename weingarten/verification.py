@@ -157,9 +157,7 @@ def markdown(results: list[dict], env: dict) -> str:
     out.append("")
     out += ["## All claims", ""]
     for sec, rs in _by_section(results).items():
-        verdicts = {}
-        for r in rs:
-            verdicts[r["verdict"]] = verdicts.get(r["verdict"], 0) + 1
+        verdicts = Counter(r["verdict"] for r in rs)
         bad = [r["id"] for r in rs if not r["ok"]]
         rows = ["| id | reference | statement | method | verdict | s |", "|---|---|---|---|---|---|"]
         for r in rs:
