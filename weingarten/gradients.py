@@ -62,7 +62,7 @@ def _factor(net: Net, c: int):
     diag = LFF.diagonal()
     if np.any(diag <= 0):
         i = int(F[np.flatnonzero(diag <= 0)[0]])
-        raise ValueError(f"gradients: node {i} is free in {'xyz'[c]} and no spring of positive q holds it: a "
+        raise ValueError(f"gradients: node {i} is free in {'xyz'[c]} and no spring holds it: a "
                          f"mechanism (the equilibrium does not determine it, so it has no derivative)")
     try:
         lu = splu(LFF)

@@ -220,6 +220,19 @@ class Bars(Group):
         # sum mu_b d2 L_b: blocks (I - e e^T)/L, i.e. the axial stiffness of a member of tension -mu, negated
         return -axial_jacobian(self.n_nodes, self.bars[:, 0], self.bars[:, 1], X, mu, 0.0)
 
+    DERIVATIVES = {"bar_length": "m"}
+
+    def constraint_derivative(self, X, name):
+        """d c / d L0 = -I (the equations c = L - L0)."""
+        if name != "bar_length":
+            return super().force_derivative(X, name)
+        return -sps.identity(len(self), format="csr")
+
+    def force_derivative(self, X, name):
+        if name != "bar_length":
+            return super().force_derivative(X, name)
+        return sps.csr_matrix((3 * self.n_nodes, len(self)))      # a bar's force is its multiplier's
+
     def constraint_scale(self, X):
         return self.bar_length
 

@@ -137,6 +137,17 @@ def axial_jacobian(n, i, j, X, tension, dtension_dL):
     return sps.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(3 * n, 3 * n))
 
 
+def element_columns(n_nodes, nodes, vectors) -> sps.csr_matrix:
+    """d f / d theta (3n x m) of m elements whose unit of theta puts the force vectors[e, a] (3,) on node
+    nodes[e, a] ((m, a) indices, (m, a, 3) vectors): the force derivative of a field the forces are linear in."""
+    nodes = np.asarray(nodes).reshape(len(nodes), -1)
+    m, a = nodes.shape
+    V = np.asarray(vectors, float).reshape(m, a, 3)
+    rows = (3 * nodes[:, :, None] + np.arange(3)).ravel()
+    cols = np.repeat(np.arange(m), 3 * a)
+    return sps.csr_matrix((V.ravel(), (rows, cols)), shape=(3 * n_nodes, m))
+
+
 def fd_jacobian(forces, X, stencils, h=None):
     """d f / d x (3n x 3n, sparse) by central differences of ``forces(X) -> (n, 3)``, perturbing together
     the nodes of one colour of a greedy distance-2 colouring of the element stencils ((m, k) node indices)."""
@@ -330,6 +341,40 @@ class Group:
 
     def no_jacobian(self, X) -> sps.csr_matrix:
         return sps.csr_matrix((3 * self.n_nodes, 3 * self.n_nodes))
+
+    #: the fields (per-element values or law parameters) whose force or constraint derivative the group gives,
+    #: name -> unit: the parameters inverse design may vary (weingarten.design)
+    DERIVATIVES: ClassVar[dict] = {}
+
+    def force_derivative(self, X, name) -> sps.csr_matrix:
+        """d f / d (field ``name``) (3n x m) at X: the force derivative with respect to each element's value
+        (a law parameter: one column)."""
+        raise ValueError(f"element group {self.NAME!r} has no derivative with respect to {name!r} "
+                         f"(it has: {', '.join(self.DERIVATIVES) or 'none'})")
+
+    def constraint_derivative(self, X, name) -> sps.csr_matrix:
+        """d c / d (field ``name``) (k x m) of a constraint group's equations (zero unless the field enters them)."""
+        return sps.csr_matrix((len(self.constraint_values(X)), self.field_size(name)))
+
+    def field_size(self, name) -> int:
+        """The number of values of a field (a law parameter: 1)."""
+        return len(self) if name in self.VALUES else 1
+
+    def field_values(self, name) -> np.ndarray:
+        """The field's current values as a float array (a law parameter: shape (1,))."""
+        if name in self.VALUES:
+            return np.asarray(getattr(self, name), float).copy()
+        law, attr = name.split(".")
+        return np.array([float(getattr(getattr(self, law), attr))])
+
+    def set_field_values(self, name, values):
+        """Set a field (or a law parameter) from a float array of field_size values."""
+        if name in self.VALUES:
+            self.set(name, np.asarray(values, float))
+            return
+        import dataclasses
+        law, attr = name.split(".")
+        self._params({law: dataclasses.replace(getattr(self, law), **{attr: float(np.asarray(values).reshape(-1)[0])})})
 
     def max_force_ref(self, X) -> float:
         """The largest member force (N) at X: the scale of the residual."""

@@ -6,7 +6,7 @@ import numpy as np
 
 from .._numba import jit
 from ._common import add_axial
-from .base import Group, Snippets, axial_jacobian, json_rows
+from .base import Group, Snippets, axial_jacobian, element_columns, json_rows
 from .springs import check_pairs
 
 
@@ -96,6 +96,16 @@ class Cables(Group):
 
     def jacobian(self, X):
         return axial_jacobian(self.n_nodes, self.cables[:, 0], self.cables[:, 1], X, self.cable_tension, 0.0)
+
+    DERIVATIVES = {"cable_tension": "N"}
+
+    def force_derivative(self, X, name):
+        """d f / d T_c: the unit vector (x_j - x_i)/L on node i, its opposite on j."""
+        if name != "cable_tension":
+            return super().force_derivative(X, name)
+        d = X[self.cables[:, 1]] - X[self.cables[:, 0]]
+        e = d / np.linalg.norm(d, axis=1)[:, None]
+        return element_columns(self.n_nodes, self.cables, np.stack([e, -e], axis=1))
 
     def max_force_ref(self, X):
         return float(np.abs(self.cable_tension).max())

@@ -12,7 +12,7 @@ import numpy as np
 
 from .._numba import jit
 from ._common import add_axial
-from .base import Group, Snippets, axial_jacobian, first_bad, json_rows
+from .base import Group, Snippets, axial_jacobian, element_columns, first_bad, json_rows
 from .springs import check_pairs
 
 
@@ -131,6 +131,21 @@ class ElasticBars(Group):
         b = self.elastic_bars
         return axial_jacobian(self.n_nodes, b[:, 0], b[:, 1], np.asarray(X, float), self.tension(X),
                               self.elastic_EA / self.elastic_length)
+
+    DERIVATIVES = {"elastic_length": "m", "elastic_EA": "N"}
+
+    def force_derivative(self, X, name):
+        """d f / d L0 = -EA L/L0^2 e and d f / d EA = (L - L0)/L0 e on node i (e the unit vector to j), the
+        opposite on j (t = EA (L - L0)/L0)."""
+        if name not in self.DERIVATIVES:
+            return super().force_derivative(X, name)
+        b = self.elastic_bars
+        d = X[b[:, 1]] - X[b[:, 0]]
+        L = np.linalg.norm(d, axis=1)
+        L0, EA = self.elastic_length, self.elastic_EA
+        dt = -EA * L / L0 ** 2 if name == "elastic_length" else (L - L0) / L0
+        v = (dt / L)[:, None] * d
+        return element_columns(self.n_nodes, b, np.stack([v, -v], axis=1))
 
     def max_force_ref(self, X):
         return float(np.abs(self.tension(X)).max())

@@ -11,11 +11,12 @@ closed surface (claim discrete-pressure-lumping).
 from __future__ import annotations
 
 import numpy as np
+import scipy.sparse as sps
 
 from .._generated.closed_forms import soap_T, triangle_area_gradient
 from .._numba import jit
 from ._common import edge_lengths
-from .base import Group, Snippets, degenerate_triangles, fd_jacobian, first_bad
+from .base import Group, Snippets, degenerate_triangles, element_columns, fd_jacobian, first_bad
 from .laws import PressureLaw, StressLaw, hydrostatic_p
 
 
@@ -297,6 +298,45 @@ class Films(Group):
 
     def jacobian(self, X):
         return fd_jacobian(self.forces_ref, np.asarray(X, float), self.triangles)
+
+    DERIVATIVES = {"triangle_stress": "N/m", "triangle_weight": "N/m^2", "triangle_pressure": "N/m^2",
+                   "stress_law.T0": "N/m", "stress_law.w": "N/m^2", "pressure_law.p0": "N/m^2",
+                   "pressure_law.gamma": "N/m^3"}
+
+    def _unit_forces(self, X):
+        """Per triangle and vertex (t, 3, 3): the force of a unit T (-grad A), of a unit w (-A/3 e_z) and of a
+        unit p (c/6); and the centroid heights (t,)."""
+        X = np.asarray(X, float)
+        t = self.triangles
+        xi, xj, xk = X[t[:, 0]], X[t[:, 1]], X[t[:, 2]]
+        c = np.cross(xj - xi, xk - xi)
+        cn = np.linalg.norm(c, axis=1)
+        gT = np.stack([-np.cross(c, b - a) / (2 * cn[:, None]) for a, b in ((xj, xk), (xk, xi), (xi, xj))], axis=1)
+        gw = np.zeros_like(gT)
+        gw[:, :, 2] = -(cn / 6)[:, None]
+        gp = np.repeat((c / 6)[:, None, :], 3, axis=1)
+        return gT, gw, gp, X[t, 2].mean(axis=1)
+
+    def force_derivative(self, X, name):
+        """d f / d (T, w or p of each triangle), or of a law's parameter (one column): the film's forces are
+        linear in each (-T grad A, -w A/3 e_z, p c/6 per vertex; T = T0 + w (z_c - z0), p = p0 + gamma (z_c - z0))."""
+        if name not in self.DERIVATIVES:
+            return super().force_derivative(X, name)
+        sl, pl = self.stress_law, self.pressure_law
+        if (name == "triangle_stress" and sl.varies) or (name == "triangle_pressure" and pl.varies):
+            law = "stress_law" if name == "triangle_stress" else "pressure_law"
+            raise ValueError(f"films: {name} is not used under the {getattr(self, law).kind} {law} (vary the "
+                             f"law's parameters instead)")
+        if name.startswith("stress_law") and not sl.varies or name.startswith("pressure_law") and not pl.varies:
+            raise ValueError(f"films: {name} is a parameter of a law the films do not follow (kind constant)")
+        gT, gw, gp, zc = self._unit_forces(X)
+        g = {"triangle_stress": gT, "triangle_weight": gw, "triangle_pressure": gp}.get(name)
+        if g is not None:
+            return element_columns(self.n_nodes, self.triangles, g)
+        g, z0 = (gT, sl.z0) if name.startswith("stress_law") else (gp, pl.z0)
+        scale = np.ones(len(self)) if name.endswith((".T0", ".p0")) else zc - z0
+        col = element_columns(self.n_nodes, self.triangles, g * scale[:, None, None])
+        return sps.csr_matrix(col.sum(axis=1))
 
     def max_force_ref(self, X):
         t = self.triangles

@@ -15,7 +15,7 @@ import numpy as np
 
 from .._numba import jit
 from ._common import add_axial
-from .base import Group, Snippets, degenerate_triangles, fd_jacobian
+from .base import Group, Snippets, degenerate_triangles, element_columns, fd_jacobian
 
 
 @jit
@@ -184,6 +184,17 @@ class Folds(Group):
 
     def jacobian(self, X):
         return fd_jacobian(self.forces_ref, np.asarray(X, float), self.folds)
+
+    DERIVATIVES = {"fold_S": "N"}
+
+    def force_derivative(self, X, name):
+        """d f / d S_e: theta_e (x_j - x_i)/l_e on node i, its opposite on j (the force is linear in S)."""
+        if name != "fold_S":
+            return super().force_derivative(X, name)
+        i, j = self.folds[:, 0], self.folds[:, 1]
+        d = X[j] - X[i]
+        t = (fold_angle_ref(X, self.folds) / np.linalg.norm(d, axis=1))[:, None] * d
+        return element_columns(self.n_nodes, self.folds[:, :2], np.stack([t, -t], axis=1))
 
     def max_force_ref(self, X):
         return float(np.abs(self.fold_S * fold_angle_ref(X, self.folds)).max())

@@ -8,7 +8,7 @@ import numpy as np
 import scipy.sparse as sps
 
 from .._numba import jit
-from .base import Group, Snippets, json_rows
+from .base import Group, Snippets, element_columns, json_rows
 
 
 @jit
@@ -155,6 +155,15 @@ class Springs(Group):
 
     def jacobian(self, X):
         return -sps.kron(laplacian(self.n_nodes, self.springs, self.q), sps.identity(3), format="csr")
+
+    DERIVATIVES = {"q": "N/m"}
+
+    def force_derivative(self, X, name):
+        """d f / d q_e: x_j - x_i on node i, its opposite on j (the force q (x_j - x_i) is linear in q)."""
+        if name != "q":
+            return super().force_derivative(X, name)
+        d = X[self.springs[:, 1]] - X[self.springs[:, 0]]
+        return element_columns(self.n_nodes, self.springs, np.stack([d, -d], axis=1))
 
     def max_force_ref(self, X):
         return float((np.abs(self.q) * np.linalg.norm(X[self.springs[:, 1]] - X[self.springs[:, 0]], axis=1)).max())

@@ -206,6 +206,28 @@ class Volume(Group):
     def constraint_hessian(self, X, mu):
         return float(mu[0]) * volume_hessian_ref(X, self.volume_triangles)
 
+    DERIVATIVES = {"volume_target": "m^3"}
+
+    def constraint_derivative(self, X, name):
+        """d c / d V0 = -1 (c = V - V0)."""
+        if name != "volume_target":
+            return super().force_derivative(X, name)
+        return sps.csr_matrix(np.array([[-1.0]]))
+
+    def force_derivative(self, X, name):
+        if name != "volume_target":
+            return super().force_derivative(X, name)
+        return sps.csr_matrix((3 * self.n_nodes, 1))
+
+    def field_values(self, name):
+        return np.array([float(self.volume_target)]) if name == "volume_target" else super().field_values(name)
+
+    def set_field_values(self, name, values):
+        if name == "volume_target":
+            self._params({"volume_target": float(np.asarray(values).reshape(-1)[0])})
+        else:
+            super().set_field_values(name, values)
+
     def constraint_scale(self, X):
         return np.array([abs(self.volume_target)])
 

@@ -1,0 +1,20 @@
+"""Inverse design (issue 15): the parameters of a net that make its equilibrium meet goals, with exact gradients
+of the equilibrium by the adjoint of its equations.
+
+- :mod:`.equilibrium`: :class:`Equilibrium` (a converged state, its factorised Jacobian, adjoint and forward
+  derivatives), :func:`solve`.
+- :mod:`.parameters`: what may vary (force densities, film stress, fold S, pressures, cable tensions, bar
+  lengths, loads, supports), grouped and bounded.
+- :mod:`.goals`: quantities of the state (positions, lengths, forces, load path, reactions, planarity,
+  smoothness, distance to a point cloud) and goals over them (Target, Minimise) and constraints (Bound).
+- :mod:`.optimise`: :func:`optimise` -> :class:`DesignResult` (scipy L-BFGS-B, SLSQP, trust-constr).
+"""
+from __future__ import annotations
+
+from . import goals, parameters  # noqa: F401
+from .equilibrium import Equilibrium, Mechanism, solve  # noqa: F401
+from .optimise import DesignResult, gradient, optimise  # noqa: F401
+from .parameters import Parameter  # noqa: F401
+
+__all__ = ["Equilibrium", "Mechanism", "solve", "optimise", "gradient", "DesignResult", "Parameter", "goals",
+           "parameters"]

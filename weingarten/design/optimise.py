@@ -1,0 +1,331 @@
+"""Inverse design by optimisation (issue 15, section 2): scipy.optimize over the parameters, each objective
+evaluation an equilibrium solve and its gradient one adjoint solve with the same factorisation.
+
+``optimise(net, parameters, goals, constraints=(), method=None, ...) -> DesignResult``.  The method defaults
+to L-BFGS-B (bounds only) or SLSQP (with constraints); 'trust-constr' is accepted too.  Every objective
+evaluation and every iteration is recorded (objective, gradient norm, constraint violation, time; for
+'least-squares' one row per evaluation of the residuals), so the history can be plotted like the
+work-precision data.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.optimize as so
+import scipy.sparse as sps
+
+from ..net import Net
+from .equilibrium import Equilibrium, solve
+from .goals import Bound, Goal, Target
+from .parameters import Parameter, Parameters
+
+
+class Problem:
+    """The objective (sum of goals) and constraints as functions of theta, with exact gradients; the last
+    equilibrium is kept and reused as the next solve's start."""
+
+    def __init__(self, net: Net, parameters, goals, constraints=(), tol: float = 1e-12):
+        net.validate()
+        self.net = net
+        self.params = parameters if isinstance(parameters, Parameters) else Parameters(parameters, net)
+        self.goals = [goals] if isinstance(goals, Goal) else list(goals)
+        self.constraints = [constraints] if isinstance(constraints, Bound) else list(constraints)
+        if not self.goals:
+            raise ValueError("design: no goals")
+        for g in self.goals:
+            if not isinstance(g, Goal):
+                raise ValueError(f"design: {g!r} is not a goal (Target, Minimise, ...)")
+        for c in self.constraints:
+            if not isinstance(c, Bound):
+                raise ValueError(f"design: {c!r} is not a constraint (Bound)")
+        self.tol = tol
+        self._cache: dict = {}
+        self._x0 = None
+        self.solves = 0
+        self.evaluations: list = []
+        self.t0 = time.perf_counter()
+
+    # ------------------------------------------------------------------ the state at theta
+    def state(self, theta) -> Equilibrium:
+        key = np.asarray(theta, float).tobytes()
+        if key not in self._cache:
+            net = self.params.apply(self.net, np.asarray(theta, float))
+            eq = solve(net, x0=self._x0, tol=self.tol)
+            self.solves += 1
+            self._x0 = eq.X
+            self._cache = {key: {"eq": eq}}
+        return self._cache[key]["eq"]
+
+    def _entry(self, theta):
+        self.state(theta)
+        return self._cache[np.asarray(theta, float).tobytes()]
+
+    def objective(self, theta) -> tuple:
+        """(sum of the goals, its gradient (p,)) at theta."""
+        e = self._entry(theta)
+        if "objective" not in e:
+            eq = e["eq"]
+            total, gx = 0.0, np.zeros(eq.n3)
+            gmu = np.zeros(eq.k)
+            direct = {name: np.zeros((1, len(self._field(eq, name)))) for name in self.params.fields}
+            values = {}
+            for g in self.goals:
+                ev = g.quantity.evaluate(eq)
+                v, w = g.value_and_weights(ev.value)
+                values[g.name] = values.get(g.name, 0.0) + v
+                total += v
+                gx += ev.dx.T @ w
+                if ev.dmu is not None:
+                    gmu += ev.dmu.T @ w
+                for name in direct:
+                    d = g.quantity.direct(eq, name)
+                    if d is not None:
+                        direct[name] += (d.T @ w).reshape(1, -1)
+            a = eq.adjoint(gx, gmu)
+            by_field = {name: eq.chain(name, a, gx, direct[name]) for name in self.params.fields}
+            grad = self.params.gather(by_field).ravel()
+            e["objective"] = (total, grad)
+            e["goal_values"] = values
+            self.evaluations.append({"objective": total, "gradient_norm": float(np.linalg.norm(grad)),
+                                     "time": time.perf_counter() - self.t0, "solves": self.solves})
+        return e["objective"]
+
+    @staticmethod
+    def _field(eq, name):
+        from .equilibrium import field_values
+        return field_values(eq.net, name)
+
+    def jacobian(self, eq, quantities) -> tuple:
+        """(the quantities' values concatenated (r,), d/d theta (r x p)): by the adjoint when they have fewer
+        rows than there are parameters (r solves), else by forward sensitivities (one solve per parameter)."""
+        evs = [q.evaluate(eq) for q in quantities]
+        h = np.concatenate([ev.value for ev in evs])
+        hx = sps.vstack([ev.dx for ev in evs]).tocsr()
+        hmu = np.vstack([ev.dmu if ev.dmu is not None else np.zeros((len(ev.value), eq.k)) for ev in evs]) \
+            if eq.k else None
+        direct = {}
+        for name in self.params.fields:
+            m = len(self._field(eq, name))
+            blocks = []
+            for q, ev in zip(quantities, evs):
+                d = q.direct(eq, name)
+                blocks.append(sps.csr_matrix((len(ev.value), m)) if d is None else sps.csr_matrix(d))
+            direct[name] = sps.vstack(blocks).tocsr()
+        if len(h) <= self.params.size:
+            a = eq.adjoint(hx, hmu)
+            by_field = {name: eq.chain(name, a, hx, direct[name].toarray()) for name in self.params.fields}
+            return h, self.params.gather(by_field)
+        jac = np.zeros((len(h), self.params.size))
+        for p, P, a, b in zip(self.params.items, self.params.matrices, self.params.offsets[:-1],
+                              self.params.offsets[1:]):
+            cols = np.flatnonzero(np.asarray(P.sum(axis=1)).ravel())
+            dx, dmu = eq.sensitivity(p.field, cols)
+            dh = hx @ dx + (hmu @ dmu if hmu is not None else 0.0) + direct[p.field][:, cols].toarray()
+            jac[:, a:b] = dh @ P[cols].toarray()
+        return h, jac
+
+    def constraint_values(self, theta) -> tuple:
+        """(h of every constraint concatenated, its Jacobian (r x p))."""
+        e = self._entry(theta)
+        if "constraints" not in e:
+            e["constraints"] = self.jacobian(e["eq"], [c.quantity for c in self.constraints])
+        return e["constraints"]
+
+    def residuals(self, theta) -> tuple:
+        """(sqrt(w) (h - t) of every Target goal concatenated, its Jacobian): the least-squares form of the
+        objective (its value is half the sum of squares)."""
+        e = self._entry(theta)
+        if "residuals" not in e:
+            h, jac = self.jacobian(e["eq"], [g.quantity for g in self.goals])
+            r, k = np.zeros_like(h), 0
+            scale = np.zeros_like(h)
+            for g in self.goals:
+                m = len(g.quantity.evaluate(e["eq"]).value)
+                t = np.broadcast_to(np.asarray(g.target, float).reshape(-1) if np.ndim(g.target) else
+                                    np.asarray(g.target, float), (m,))
+                r[k:k + m] = np.sqrt(g.weight) * (h[k:k + m] - t)
+                scale[k:k + m] = np.sqrt(g.weight)
+                k += m
+            e["residuals"] = (r, scale[:, None] * jac)
+        return e["residuals"]
+
+    def violation(self, theta) -> float:
+        if not self.constraints:
+            return 0.0
+        h = self.constraint_values(theta)[0]
+        out, k = 0.0, 0
+        for c in self.constraints:
+            r = len(np.atleast_1d(c.quantity.evaluate(self.state(theta)).value))
+            out = max(out, c.violation(h[k:k + r]))
+            k += r
+        return out
+
+    def scipy_constraints(self, method):
+        if not self.constraints:
+            return ()
+        lo = np.concatenate([self._side(c, "lower") for c in self.constraints])
+        hi = np.concatenate([self._side(c, "upper") for c in self.constraints])
+        if method == "trust-constr":
+            return [so.NonlinearConstraint(lambda t: self.constraint_values(t)[0], lo, hi,
+                                           jac=lambda t: self.constraint_values(t)[1])]
+        out = []
+        has_lo, has_hi = np.isfinite(lo), np.isfinite(hi)
+        if has_lo.any():
+            out.append({"type": "ineq", "fun": lambda t: (self.constraint_values(t)[0] - lo)[has_lo],
+                        "jac": lambda t: self.constraint_values(t)[1][has_lo]})
+        if has_hi.any():
+            out.append({"type": "ineq", "fun": lambda t: (hi - self.constraint_values(t)[0])[has_hi],
+                        "jac": lambda t: -self.constraint_values(t)[1][has_hi]})
+        return out
+
+    def _side(self, c, side):
+        r = len(c.quantity.evaluate(self.state(self._theta0)).value)
+        v = getattr(c, side)
+        fill = -np.inf if side == "lower" else np.inf
+        return np.full(r, fill) if v is None else np.broadcast_to(np.asarray(v, float), (r,)).copy()
+
+
+@dataclass
+class DesignResult:
+    """What ``optimise`` returns: the relaxed net with the parameters found (``net``, ``nodes`` (n, 3) m), theta
+    and its names, the goals' final values, the history (one row per iteration: objective, gradient norm,
+    constraint violation, seconds, equilibrium solves), and scipy's verdict."""
+    net: Net
+    nodes: np.ndarray
+    theta: np.ndarray
+    theta_names: list
+    objective: float
+    goal_values: dict
+    gradient_norm: float
+    violation: float
+    success: bool
+    message: str
+    iterations: int
+    solves: int
+    seconds: float
+    method: str
+    history: dict = field(default_factory=dict)
+    evaluations: list = field(default_factory=list)
+    equilibrium: Equilibrium | None = None
+
+    def summary(self) -> str:
+        state = "converged" if self.success else "stopped"
+        return (f"{state} ({self.method}: {self.message}) after {self.iterations} iterations, {self.solves} "
+                f"equilibrium solves, {self.seconds:.3f} s: objective {self.objective:.10g}, gradient norm "
+                f"{self.gradient_norm:.3e}, constraint violation {self.violation:.3e}")
+
+
+def optimise(net: Net, parameters, goals, constraints=(), method: str | None = None, tol: float = 1e-12,
+             max_iterations: int = 1000, options: dict | None = None, solve_tol: float = 1e-12,
+             callback=None) -> DesignResult:
+    """Find the parameters that minimise the sum of ``goals`` subject to ``constraints`` (Bound) and the
+    parameters' bounds, at equilibrium.
+
+    net         the net as it is (its values are the start)
+    parameters  a Parameter or a list of them (:mod:`weingarten.design.parameters`)
+    goals       a Goal or a list (:mod:`weingarten.design.goals`); constraints: Bound or a list
+    method      'least-squares' (scipy's trust-region reflective Gauss-Newton, the default when every goal is a
+                Target and there are no constraints: a shape fit converges quadratically), 'L-BFGS-B' (the
+                default otherwise), 'SLSQP' (the default with constraints), 'trust-constr'
+    tol         the optimiser's tolerance (L-BFGS-B: ftol and gtol; SLSQP: ftol; trust-constr: gtol and xtol;
+                least-squares: xtol, ftol and gtol)
+    solve_tol   each equilibrium's residual relative to its largest member force"""
+    t0 = time.perf_counter()
+    prob = Problem(net, parameters, goals, constraints, tol=solve_tol)
+    theta0 = prob.params.values(net)
+    prob._theta0 = theta0
+    bounds = prob.params.bounds(net)
+    for (lo, hi), v, name in zip(bounds, theta0, prob.params.labels()):
+        if (lo is not None and v < lo) or (hi is not None and v > hi):
+            raise ValueError(f"design: the start of {name} ({v:g}) is outside its bounds [{lo}, {hi}]")
+    if method is None:
+        method = "SLSQP" if prob.constraints else \
+            "least-squares" if all(isinstance(g, Target) for g in prob.goals) else "L-BFGS-B"
+    opts = dict(options or {})
+    opts.setdefault("maxiter", max_iterations)
+    if method == "L-BFGS-B":
+        opts.setdefault("ftol", tol)
+        opts.setdefault("gtol", tol)
+    elif method == "SLSQP":
+        opts.setdefault("ftol", tol)
+    elif method == "trust-constr":
+        opts.setdefault("gtol", tol)
+        opts.setdefault("xtol", tol)
+    elif method == "least-squares":
+        bad = [g.name for g in prob.goals if not isinstance(g, Target)]
+        if bad or prob.constraints:
+            raise ValueError(f"design: method 'least-squares' takes Target goals and bounds only, not "
+                             f"{', '.join(bad) or 'constraints'}")
+    else:
+        raise ValueError(f"design: method {method!r} is not one of L-BFGS-B, SLSQP, trust-constr, least-squares")
+    hist = {"iteration": [], "objective": [], "gradient_norm": [], "violation": [], "seconds": [], "solves": []}
+
+    def record(theta):
+        f, g = prob.objective(theta)
+        hist["iteration"].append(len(hist["iteration"]))
+        hist["objective"].append(f)
+        hist["gradient_norm"].append(float(np.linalg.norm(_projected(g, theta, bounds))))
+        hist["violation"].append(prob.violation(theta))
+        hist["seconds"].append(time.perf_counter() - t0)
+        hist["solves"].append(prob.solves)
+        if callback is not None:
+            callback(theta, f)
+
+    record(theta0)
+
+    def cb(xk, *args):
+        record(np.asarray(xk if not hasattr(xk, "x") else xk.x, float))
+
+    has_bounds = any(lo is not None or hi is not None for lo, hi in bounds)
+    if method == "least-squares":      # trust-region reflective Gauss-Newton on the residuals (zero-residual
+        lo = [-np.inf if b[0] is None else b[0] for b in bounds]   # fits converge quadratically)
+        hi = [np.inf if b[1] is None else b[1] for b in bounds]
+
+        def fun(t):
+            r = prob.residuals(t)[0]
+            record(np.asarray(t, float))
+            return r
+        res = so.least_squares(fun, theta0, jac=lambda t: prob.residuals(t)[1], bounds=(lo, hi), method="trf",
+                               xtol=tol, ftol=tol, gtol=tol, max_nfev=max_iterations, x_scale="jac")
+        res.nit = int(res.nfev)
+    else:
+        res = so.minimize(prob.objective, theta0, jac=True, method=method,
+                          bounds=bounds if has_bounds or method == "L-BFGS-B" else None,
+                          constraints=prob.scipy_constraints(method), options=opts, callback=cb)
+    theta = np.asarray(res.x, float)
+    f, g = prob.objective(theta)
+    eq = prob.state(theta)
+    if hist["objective"][-1] != f:
+        record(theta)
+    return DesignResult(net=eq.net, nodes=eq.X.copy(), theta=theta, theta_names=prob.params.labels(), objective=f,
+                        goal_values=dict(prob._entry(theta)["goal_values"]),
+                        gradient_norm=float(np.linalg.norm(_projected(g, theta, bounds))),
+                        violation=prob.violation(theta), success=bool(res.success), message=str(res.message),
+                        iterations=int(getattr(res, "nit", len(hist["iteration"]) - 1)), solves=prob.solves,
+                        seconds=time.perf_counter() - t0, method=method,
+                        history={k: np.asarray(v) for k, v in hist.items()}, evaluations=prob.evaluations,
+                        equilibrium=eq)
+
+
+def _projected(g, theta, bounds):
+    """The gradient with the components pushing against an active bound removed (the KKT measure for bounds)."""
+    g = np.asarray(g, float).copy()
+    for k, (lo, hi) in enumerate(bounds):
+        if lo is not None and theta[k] <= lo and g[k] > 0:
+            g[k] = 0.0
+        if hi is not None and theta[k] >= hi and g[k] < 0:
+            g[k] = 0.0
+    return g
+
+
+def gradient(net: Net, parameters, goals, tol: float = 1e-12) -> tuple:
+    """(objective, d objective / d theta (p,), the equilibrium) of ``goals`` at the net's current parameters."""
+    prob = Problem(net, parameters, goals, tol=tol)
+    theta = prob.params.values(net)
+    f, g = prob.objective(theta)
+    return f, g, prob.state(theta)
+
+
+__all__ = ["optimise", "gradient", "DesignResult", "Problem", "Parameter"]
