@@ -175,6 +175,26 @@ def closed_forms() -> list[ClosedForm]:
     forms.append(ClosedForm("rhombi_mu", [hh], [dc.rhombi_mu(hh)],
                             "mu of ring_radius for the rhombi (diagonal) net of rings, h = 2 pi/N: cosh mu = sec h, "
                             "as asinh(tan h).", ["discrete-ring-solution", "discrete-ring-recurrence"]))
+
+    # ---- inverse design: Liew's arch (design-arch-*)
+    from . import design as dg
+    NA, DA, PA, QA = dg.N, dg.D, dg.PL, dg.Q
+    forms.append(ClosedForm("arch_load_path", [QA, NA, PA, DA], [dg.arch_load_path()],
+                            "Load path sum |q| L^2 (N m) of the planar arch of N equal segments over span d (m), one "
+                            "force density q = -Q (N/m), a load P (N) on each interior node: Q d^2/N + P^2 N (N^2 - 1)/"
+                            "(12 Q).", ["design-arch-load-path"]))
+    forms.append(ClosedForm("arch_optimum_Q", [NA, PA, DA], [dg.arch_optimum_Q()],
+                            "The force density Q = -q (N/m) of least load path of that arch: P N sqrt(N^2 - 1)/(2 sqrt(3) "
+                            "d).", ["design-arch-load-path"]))
+    forms.append(ClosedForm("arch_optimum_load_path", [NA, PA, DA], [dg.arch_optimum_load_path()],
+                            "The least load path (N m) of that arch: P d sqrt(N^2 - 1)/sqrt(3) (rho d^2/sqrt(3) sqrt(1 - "
+                            "1/N^2) for P = rho d/N).", ["design-arch-load-path"]))
+    forms.append(ClosedForm("arch_rise_even", [NA, DA], [dg.arch_rise_even()],
+                            "The rise (m) of the arch of least load path, N even: (sqrt(3) d/4) N/sqrt(N^2 - 1).",
+                            ["design-arch-load-path"]))
+    forms.append(ClosedForm("arch_rise_odd", [NA, DA], [dg.arch_rise_odd()],
+                            "The rise (m) of the arch of least load path, N odd: (sqrt(3) d/4) sqrt(N^2 - 1)/N.",
+                            ["design-arch-load-path"]))
     return forms
 
 
@@ -229,7 +249,7 @@ def expressions_hash(forms) -> str:
 def render(forms=None) -> str:
     forms = forms if forms is not None else closed_forms()
     modules = ("derivations.strain, derivations.springs, derivations.linear_weingarten, derivations.membrane, "
-               "derivations.discrete")
+               "derivations.discrete, derivations.design")
     head = [
         '"""Closed forms of the paper, generated from the sympy derivations. DO NOT EDIT.',
         "",

@@ -18,7 +18,7 @@ STRICT_TWINS = True
 
 #: the parts of the paper, in its order (each a module of claims)
 PARTS = ("appendix_a", "weingarten_surfaces", "linear_weingarten", "membrane", "appendix_c", "springs",
-         "appendix_bdef", "discrete")
+         "appendix_bdef", "discrete", "design")
 
 
 def load_all() -> dict[str, Claim]:

@@ -1,5 +1,6 @@
-"""Exact gradients of the equilibrium with respect to the force densities (issue 15, section 1: its first part,
-springs-only nets with fixed loads and held coordinates; films, folds, pressure and constraints come next).
+"""Exact gradients of a springs-only net's equilibrium with respect to its force densities, written out for the
+linear case alone: the closed-form derivative of the direct solve that :mod:`weingarten.design` (every element
+group, by the implicit-function theorem) is held to in the tests.
 
 The equilibrium of a linear net is, per coordinate c and on the free rows F,
 
@@ -30,7 +31,8 @@ def _check(net: Net, X: np.ndarray, tol: float) -> np.ndarray:
     force on every free coordinate below tol times the largest member force)."""
     extra = set(net.features) - GRADIENT_FEATURES
     if extra or len(net.slide_nodes):
-        raise ValueError(f"gradients: springs-only nets with fixed loads and held coordinates for now, not "
+        raise ValueError(f"gradients: springs-only nets with fixed loads and held coordinates (weingarten.design "
+                         f"differentiates every element group), not "
                          f"{sorted(extra | ({'slide'} if len(net.slide_nodes) else set()))}")
     X = np.asarray(X, float)
     if X.shape != net.nodes.shape:

@@ -303,6 +303,8 @@ def solve(net: Net, x0=None, tol: float = 1e-12) -> Equilibrium:
             X[F, c] = lu.solve(rhs)
         return Equilibrium(net, X, tol=max(1e3 * tol, 1e-9), _linear_lu=factors)
     from ..solvers.newton import newton
+    if x0 is not None:        # a start from the last state keeps the net's own held coordinates (supports move)
+        x0 = np.where(net.fixed, net.nodes, np.asarray(x0, float))
     r = newton(net, tol=tol, x0=x0)
     if not r.converged:
         from ..solvers.relax import relax

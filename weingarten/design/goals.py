@@ -181,6 +181,8 @@ class Reactions(Quantity):
         return Evaluation(-f[rows], -eq.J[rows], dmu)
 
     def direct(self, eq, field):
+        if field == "nodes":             # the held positions enter through dh/dx (the chain adds it)
+            return None
         dF, _ = eq.B(field)
         return -dF[self._rows(eq)]
 

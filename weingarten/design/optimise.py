@@ -230,7 +230,7 @@ def optimise(net: Net, parameters, goals, constraints=(), method: str | None = N
                 Target and there are no constraints: a shape fit converges quadratically), 'L-BFGS-B' (the
                 default otherwise), 'SLSQP' (the default with constraints), 'trust-constr'
     tol         the optimiser's tolerance (L-BFGS-B: ftol and gtol; SLSQP: ftol; trust-constr: gtol and xtol;
-                least-squares: xtol, ftol and gtol)
+                least-squares: xtol, ftol and gtol; trust-constr's barrier_tol too)
     solve_tol   each equilibrium's residual relative to its largest member force"""
     t0 = time.perf_counter()
     prob = Problem(net, parameters, goals, constraints, tol=solve_tol)
@@ -253,6 +253,11 @@ def optimise(net: Net, parameters, goals, constraints=(), method: str | None = N
     elif method == "trust-constr":
         opts.setdefault("gtol", tol)
         opts.setdefault("xtol", tol)
+        opts.setdefault("barrier_tol", tol)
+        # scipy's interior point stops when the barrier subproblem meets gtol, the barrier still at its start
+        # (0.1 by default): started there the rise-bounded arch stopped 2.2e-5 m short of its bound, from 1e-6
+        # 2.2e-10 m
+        opts.setdefault("initial_barrier_parameter", 1e-6)
     elif method == "least-squares":
         bad = [g.name for g in prob.goals if not isinstance(g, Target)]
         if bad or prob.constraints:
