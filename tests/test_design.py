@@ -324,3 +324,30 @@ def test_recovers_force_densities_and_film_stress():
                  [G.target_positions(free, Xt[free])], tol=1e-15)
     assert np.abs(r.theta[:len(act)] / net.q[act] - 1).max() < 1e-8, r.summary()
     assert np.abs(r.theta[len(act):] / Tt - 1).max() < 1e-8, r.summary()
+
+
+# ---------------------------------------------------------------------- the command line
+def test_design_command_writes_the_optimised_net(tmp_path, capsys):
+    """`weingarten design` on the rise-bounded arch: the net written with the closed form's q, the history, the
+    relaxed .vtu; a misspelt key is an error naming the nearest one."""
+    import json
+
+    from weingarten.cli import main
+    nv = 21
+    arch(nv).to_json(tmp_path / "arch.json")
+    prob = {"net": "arch.json", "parameters": [{"field": "q", "groups": "shared", "lower": -1000, "upper": -1e-3}],
+            "goals": [{"kind": "load_path"}],
+            "constraints": [{"kind": "positions", "nodes": [nv // 2], "coords": "z", "upper": 3.0}]}
+    (tmp_path / "p.json").write_text(json.dumps(prob))
+    rc = main(["design", str(tmp_path / "p.json"), "--out", str(tmp_path / "out.vtu"), "--history",
+               str(tmp_path / "h.json"), "--save-net", str(tmp_path / "n.json")])
+    assert rc == 0, capsys.readouterr()
+    Q = (10.0 / (nv - 1)) * (nv - 1) ** 2 / (8 * 3.0)
+    assert np.allclose(wg.load_net(tmp_path / "n.json").q, -Q, rtol=1e-7)
+    hist = json.loads((tmp_path / "h.json").read_text())
+    assert hist["success"] and len(hist["history"]["objective"]) >= 2
+    assert (tmp_path / "out.vtu").stat().st_size > 0
+    prob["goals"] = [{"kind": "load_paths"}]
+    (tmp_path / "p.json").write_text(json.dumps(prob))
+    assert main(["design", str(tmp_path / "p.json"), "--out", str(tmp_path / "o.vtu")]) == 1
+    assert "unknown kind 'load_paths' (did you mean 'load_path'?)" in capsys.readouterr().err

@@ -8,6 +8,7 @@
     weingarten relax --problem PROBLEM.toml
     weingarten scenes [-v] [--pictures DIR]
     weingarten report [--quick] [--outdir reports | reports/quick] [--workers N] [--scheduler ADDRESS]
+    weingarten design PROBLEM.json --out OUT.{json,obj,vtu} [--method M] [--history H.json] [--save-net N.json]
     weingarten bench [springs] [compas] [mutation] [--args ...]
 
 Exit status: 0 when every claim reaches its expected verdict (or the generated file is
@@ -16,6 +17,7 @@ current), 1 otherwise, 2 for bad usage.  Errors are one line on stderr, never a 
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 import time
 from pathlib import Path
@@ -272,6 +274,50 @@ BENCHMARKS = {"springs": "bench_springs.py", "compas": "bench_compas.py", "mutat
               "postprocess": "bench_postprocess.py"}
 
 
+def _cmd_design(args) -> int:
+    """Optimise a design problem file: print the history's ends and the goals, write the relaxed net."""
+    from . import output
+    from .design import optimise
+    from .design import problem as dp
+    from .solvers.newton import newton
+    d = dp.read(args.problem)
+    out = args.out or d.get("out")
+    if not out:
+        raise ValueError("give --out OUT.{json,obj,vtu} (or 'out' in the problem file)")
+    out = output.check_path(out if args.out else Path(d["_dir"]) / out)
+    net, params, goals, constraints, opts = dp.build(d)
+    if args.method:
+        opts["method"] = args.method
+    if args.tol is not None:
+        opts["tol"] = args.tol
+    if args.max_iterations is not None:
+        opts["max_iterations"] = args.max_iterations
+    r = optimise(net, params, goals, constraints, **opts)
+    print(r.summary())
+    for name, v in r.goal_values.items():
+        print(f"  goal {name}: {v:.10g}")
+    shown = min(len(r.theta), 12)
+    for name, v in zip(r.theta_names[:shown], r.theta[:shown]):
+        print(f"  {name} = {v:.10g}")
+    if len(r.theta) > shown:
+        print(f"  ... and {len(r.theta) - shown} more parameters (in --save-net)")
+    if args.history:
+        hist = {k: np.asarray(v).tolist() for k, v in r.history.items()}
+        Path(args.history).write_text(json.dumps({"method": r.method, "message": r.message, "success": r.success,
+                                                  "theta": r.theta.tolist(), "theta_names": r.theta_names,
+                                                  "goal_values": r.goal_values, "history": hist}))
+        print(f"wrote {args.history}")
+    if args.save_net:
+        print(f"wrote {r.net.to_json(args.save_net)}")
+    res = newton(r.net, x0=r.nodes, tol=1e-12)         # the Result of the final equilibrium (0-1 iterations)
+    print(f"wrote {output.write_result(out, r.net, res)}")
+    if not r.success:
+        print(f"weingarten design: the optimiser stopped without converging ({r.message}); the last state was "
+              f"written", file=sys.stderr)
+        return 1
+    return 0
+
+
 def _cmd_bench(args) -> int:
     import runpy
     root = Path(__file__).resolve().parent.parent / "benchmarks"
@@ -362,6 +408,16 @@ def build_parser() -> argparse.ArgumentParser:
     rp.add_argument("--scheduler", metavar="ADDRESS", help="run the sweeps on a dask.distributed cluster")
     rp.add_argument("--rerun-claims", action="store_true", help="run the claims even if verification.json exists")
     rp.set_defaults(func=_cmd_report)
+    dz = sub.add_parser("design", help="inverse design: optimise the parameters of a net (a design problem JSON: "
+                                       "parameters, goals, constraints) and write the relaxed result")
+    dz.add_argument("problem", help="design problem file (.json; see weingarten.design.problem)")
+    dz.add_argument("--out", help="the relaxed net: .json, .obj or .vtu (or 'out' in the problem)")
+    dz.add_argument("--method", choices=["least-squares", "L-BFGS-B", "SLSQP", "trust-constr"])
+    dz.add_argument("--tol", type=float)
+    dz.add_argument("--max-iterations", type=int)
+    dz.add_argument("--history", help="write the optimiser's history, the parameters and the goals (JSON)")
+    dz.add_argument("--save-net", help="write the net with the parameters found (weingarten-net JSON)")
+    dz.set_defaults(func=_cmd_design)
     bp = sub.add_parser("bench", help="run the benchmarks (benchmarks/): springs (default), compas, mutation")
     bp.add_argument("names", nargs="*", help="springs, compas")
     bp.add_argument("--args", dest="rest", nargs=argparse.REMAINDER, help="arguments for the benchmark script")

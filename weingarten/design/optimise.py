@@ -217,7 +217,12 @@ class DesignResult:
                 f"{self.gradient_norm:.3e}, constraint violation {self.violation:.3e}")
 
 
-def optimise(net: Net, parameters, goals, constraints=(), method: str | None = None, tol: float = 1e-12,
+#: the optimisers' tolerance by default: SLSQP's line search fails below about 1e-10 ("positive directional
+#: derivative") on the rise-bounded arch
+DEFAULT_TOL = {"least-squares": 1e-12, "L-BFGS-B": 1e-12, "SLSQP": 1e-10, "trust-constr": 1e-10}
+
+
+def optimise(net: Net, parameters, goals, constraints=(), method: str | None = None, tol: float | None = None,
              max_iterations: int = 1000, options: dict | None = None, solve_tol: float = 1e-12,
              callback=None) -> DesignResult:
     """Find the parameters that minimise the sum of ``goals`` subject to ``constraints`` (Bound) and the
@@ -229,7 +234,7 @@ def optimise(net: Net, parameters, goals, constraints=(), method: str | None = N
     method      'least-squares' (scipy's trust-region reflective Gauss-Newton, the default when every goal is a
                 Target and there are no constraints: a shape fit converges quadratically), 'L-BFGS-B' (the
                 default otherwise), 'SLSQP' (the default with constraints), 'trust-constr'
-    tol         the optimiser's tolerance (L-BFGS-B: ftol and gtol; SLSQP: ftol; trust-constr: gtol and xtol;
+    tol         the optimiser's tolerance (default DEFAULT_TOL of the method; L-BFGS-B: ftol and gtol; SLSQP: ftol; trust-constr: gtol and xtol;
                 least-squares: xtol, ftol and gtol; trust-constr's barrier_tol too)
     solve_tol   each equilibrium's residual relative to its largest member force"""
     t0 = time.perf_counter()
@@ -243,6 +248,9 @@ def optimise(net: Net, parameters, goals, constraints=(), method: str | None = N
     if method is None:
         method = "SLSQP" if prob.constraints else \
             "least-squares" if all(isinstance(g, Target) for g in prob.goals) else "L-BFGS-B"
+    if method not in DEFAULT_TOL:
+        raise ValueError(f"design: method {method!r} is not one of {', '.join(DEFAULT_TOL)}")
+    tol = DEFAULT_TOL[method] if tol is None else float(tol)
     opts = dict(options or {})
     opts.setdefault("maxiter", max_iterations)
     if method == "L-BFGS-B":

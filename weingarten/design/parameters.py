@@ -27,7 +27,8 @@ class Parameter:
 
     field     the field's name (see the module docstring)
     elements  the indices of the elements (or, for 'nodes' and 'loads', of the nodes) that vary; None: all
-    groups    one label per element (elements sharing a label share a value); None: one value per element
+    groups    one label per element (elements sharing a label share a value); None: one value per element;
+              'shared': one value for them all
     coords    for 'nodes' and 'loads': the coordinates that vary ('xyz', 'z', ...)
     lower, upper  bounds on the values (None: unbounded)"""
     field: str
@@ -76,6 +77,11 @@ class Parameter:
         idx = self.indices(net)
         if self.groups is None:
             return np.arange(len(idx))
+        if isinstance(self.groups, str):
+            if self.groups != "shared":
+                raise ValueError(f"parameter {self.name!r}: groups is 'shared', None or one label per element, got "
+                                 f"{self.groups!r}")
+            return np.zeros(len(idx), np.int64)
         g = np.asarray(self.groups)
         if self.field in ("nodes", "loads") and len(g) == len(idx) // len(self.coords):
             g = np.repeat(g, len(self.coords))

@@ -1,0 +1,157 @@
+"""A design problem file (JSON): the net, what may vary, the goals and constraints, the optimiser's options
+(``weingarten design PROBLEM.json --out OUT.vtu``).  Paths in it are relative to the file::
+
+    {
+      "net": "arch.json",                      a weingarten-net file, or the net object itself, or
+      "problem": "roof.toml",                  a mesh problem (weingarten relax --problem) that builds the net
+      "parameters": [
+        {"field": "q", "elements": "all", "groups": "shared", "lower": -1000, "upper": -0.001},
+        {"field": "nodes", "nodes": [0, 12], "coords": "z"}          held coordinates (supports), m
+      ],                                       field: q, triangle_stress, fold_S, triangle_pressure, cable_tension,
+                                               bar_length, elastic_length, elastic_EA, stress_law.T0, ..., loads,
+                                               nodes; elements: "all" or indices; groups: "shared" (one value),
+                                               "each" (default) or one label per element
+      "goals": [
+        {"kind": "load_path", "weight": 1.0},
+        {"kind": "positions", "nodes": [5], "coords": "z", "target": [3.0]},
+        {"kind": "lengths", "springs": "all", "target": 1.0},
+        {"kind": "forces", "springs": [0, 1], "target": [2.0, 2.0]},
+        {"kind": "length_ratios", "pairs": [[0, 1]], "target": 1.0},
+        {"kind": "reactions", "nodes": [0], "coords": "z", "target": 5.0},
+        {"kind": "planarity", "quads": [[0, 1, 2, 3]]},           target 0 by default
+        {"kind": "smoothness", "weight": 0.01},
+        {"kind": "shape", "points": [[x, y, z], ...]}             distance to a point cloud
+      ],                                       "kind" names a quantity; with "target" (default 0) the goal is
+                                               weight/2 sum (h - target)^2, with "minimise": true it is weight sum h
+      "constraints": [{"kind": "forces", "upper": 10.0}, {"kind": "positions", "nodes": [5], "coords": "z",
+                       "upper": 3.0}],
+      "method": "L-BFGS-B", "tol": 1e-12, "max_iterations": 1000
+    }
+"""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from ..elements.base import check_keys
+from . import goals as G
+from .parameters import Parameter
+
+KEYS = ("net", "problem", "parameters", "goals", "constraints", "method", "tol", "max_iterations", "out")
+PARAMETER_KEYS = ("field", "elements", "nodes", "groups", "coords", "lower", "upper", "name")
+GOAL_KEYS = ("kind", "weight", "target", "minimise", "nodes", "coords", "springs", "pairs", "quads", "points",
+             "lower", "upper", "name")
+QUANTITIES = {"positions": ("nodes", "coords"), "lengths": ("springs",), "forces": ("springs",),
+              "length_ratios": ("pairs",), "load_path": (), "reactions": ("nodes", "coords"),
+              "planarity": ("quads",), "smoothness": ("nodes",), "shape": ("points", "nodes")}
+
+
+def read(path) -> dict:
+    path = Path(path)
+    if not path.is_file():
+        raise ValueError(f"{path}: no such file")
+    try:
+        d = json.loads(path.read_text())
+    except json.JSONDecodeError as exc:
+        raise ValueError(f"{path} is not JSON: {exc.msg} at line {exc.lineno}") from exc
+    if not isinstance(d, dict):
+        raise ValueError(f"{path}: a design problem is a JSON object")
+    d["_dir"] = str(path.resolve().parent)
+    return d
+
+
+def _indices(v, what):
+    if v is None or (isinstance(v, str) and v == "all"):
+        return None
+    try:
+        return np.asarray(v, np.int64)
+    except (TypeError, ValueError):
+        raise ValueError(f"{what}: expected 'all' or a list of indices, got {v!r:.60}") from None
+
+
+def _parameter(item, k) -> Parameter:
+    if not isinstance(item, dict) or "field" not in item:
+        raise ValueError(f"parameters[{k}]: expected an object with a 'field'")
+    check_keys(item, PARAMETER_KEYS, f"parameters[{k}]: ")
+    elements = _indices(item.get("nodes", item.get("elements")), f"parameters[{k}]")
+    groups = item.get("groups", "each")
+    if not (isinstance(groups, str) and groups in ("shared", "each")) and not isinstance(groups, list):
+        raise ValueError(f"parameters[{k}]: groups is 'shared', 'each' or one label per element, got {groups!r:.60}")
+    p = Parameter(item["field"], elements, None if groups == "each" else groups, item.get("coords", "xyz"),
+                  item.get("lower"), item.get("upper"), item.get("name", ""))
+    return p
+
+
+def _quantity(item, where, base):
+    kind = item.get("kind")
+    if kind not in QUANTITIES:
+        import difflib
+        near = difflib.get_close_matches(str(kind), list(QUANTITIES), n=1)
+        raise ValueError(f"{where}: unknown kind {kind!r}" + (f" (did you mean {near[0]!r}?)" if near else
+                                                               f" (known: {', '.join(QUANTITIES)})"))
+    if kind == "positions":
+        return G.Positions(_indices(item.get("nodes"), where), item.get("coords", "xyz"))
+    if kind == "lengths":
+        return G.Lengths(_indices(item.get("springs"), where))
+    if kind == "forces":
+        return G.Forces(_indices(item.get("springs"), where))
+    if kind == "length_ratios":
+        return G.LengthRatios(item.get("pairs"))
+    if kind == "load_path":
+        return G.LoadPath()
+    if kind == "reactions":
+        return G.Reactions(_indices(item.get("nodes"), where), item.get("coords", "xyz"))
+    if kind == "planarity":
+        return G.Planarity(item.get("quads"))
+    if kind == "smoothness":
+        return G.Smoothness(_indices(item.get("nodes"), where))
+    pts = item.get("points")
+    if isinstance(pts, str):
+        from ..meshes import read_mesh
+        pts = read_mesh(Path(base) / pts).vertices
+    return G.DistanceToPoints(pts, _indices(item.get("nodes"), where))
+
+
+def build(d: dict):
+    """(net, parameters, goals, constraints, options) of a design problem dict (see the module docstring)."""
+    check_keys({k: v for k, v in d.items() if k != "_dir"}, KEYS, "design problem: ")
+    base = d.get("_dir", ".")
+    if ("net" in d) == ("problem" in d):
+        raise ValueError("design problem: give 'net' (a net file or object) or 'problem' (a mesh problem), one of them")
+    if "net" in d:
+        from ..net import Net, load_net
+        net = Net.from_dict(d["net"]) if isinstance(d["net"], dict) else load_net(Path(base) / d["net"])
+    else:
+        from .. import problem as pb
+        net, _ = pb.build(pb.read(Path(base) / d["problem"]))
+    params = []
+    for k, item in enumerate(d.get("parameters") or []):
+        params.append(_parameter(item, k))
+    if not params:
+        raise ValueError("design problem: no 'parameters'")
+    goals = []
+    for k, item in enumerate(d.get("goals") or []):
+        if not isinstance(item, dict):
+            raise ValueError(f"goals[{k}]: expected an object")
+        check_keys(item, GOAL_KEYS, f"goals[{k}]: ")
+        q = _quantity(item, f"goals[{k}]", base)
+        w = float(item.get("weight", 1.0))
+        name = item.get("name") or f"{item['kind']}"
+        if item.get("minimise", item["kind"] == "load_path"):
+            goals.append(G.Minimise(q, w, name))
+        else:
+            t = item.get("target", 0.0)
+            goals.append(G.Target(q, w, name, np.asarray(t, float).reshape(-1) if np.ndim(t) else float(t)))
+    if not goals:
+        raise ValueError("design problem: no 'goals'")
+    constraints = []
+    for k, item in enumerate(d.get("constraints") or []):
+        if not isinstance(item, dict):
+            raise ValueError(f"constraints[{k}]: expected an object")
+        check_keys(item, GOAL_KEYS, f"constraints[{k}]: ")
+        constraints.append(G.Bound(_quantity(item, f"constraints[{k}]", base), item.get("lower"), item.get("upper"),
+                                   item.get("name") or item["kind"]))
+    options = {k: d[k] for k in ("method", "tol", "max_iterations") if k in d}
+    return net, params, goals, constraints, options
