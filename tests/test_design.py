@@ -351,3 +351,47 @@ def test_design_command_writes_the_optimised_net(tmp_path, capsys):
     (tmp_path / "p.json").write_text(json.dumps(prob))
     assert main(["design", str(tmp_path / "p.json"), "--out", str(tmp_path / "o.vtu")]) == 1
     assert "unknown kind 'load_paths' (did you mean 'load_path'?)" in capsys.readouterr().err
+
+
+def test_equilibrium_fit_is_the_exact_shape_fit():
+    """The parameters that balance the net at a shape it reached with random q and film T: found by one sparse
+    linear solve (force-linear fields), to 1e-10; optimise(start='equilibrium') starts there and stops."""
+    rng = np.random.default_rng(6)
+    m, X, tri = _grid(7)
+    net = wg.Net(nodes=X, springs=m.edges, q=rng.uniform(0.5, 2, len(m.edges)), triangles=tri,
+                 triangle_stress=0.1).fix(m.boundary)
+    net.loads[:, 2] = -0.05
+    Xt = solve(net).X.copy()
+    held = net.fixed.all(axis=1)
+    act = np.flatnonzero(~(held[net.springs[:, 0]] & held[net.springs[:, 1]]))
+    start = net.copy()
+    start.q[act] = 1.0
+    start.triangle_stress = 0.3
+    params = [P.force_densities(act, lower=1e-3), P.film_stress(groups="shared")]
+    theta = wg.design.equilibrium_fit(start, params, Xt)
+    assert np.abs(theta[:-1] / net.q[act] - 1).max() < 1e-10
+    assert abs(theta[-1] / 0.1 - 1) < 1e-10
+    free = np.flatnonzero(~held)
+    r = optimise(start, params, [G.target_positions(free, Xt[free])], method="L-BFGS-B", start="equilibrium")
+    assert r.iterations <= 2 and np.abs(r.nodes - Xt).max() < 1e-10
+    with pytest.raises(ValueError, match="acts on no free coordinate"):
+        wg.design.equilibrium_fit(start, [P.force_densities()], Xt)
+    with pytest.raises(ValueError, match="not linear in bar_length"):
+        wg.design.equilibrium_fit(NETS["bars"](), [P.bar_lengths()], NETS["bars"]().nodes)
+
+
+def test_matrix_free_jacobian_matches_the_matrix():
+    """The least-squares Jacobian as a LinearOperator (forward and adjoint solves) against the dense one."""
+    net = _linear_net()
+    goals = [G.Target(G.Positions(), 1.0, "", 0.0), G.Target(G.Forces(np.arange(6)), 2.0, "", 0.0)]
+    prob = Problem(net, [P.force_densities(), P.loads(np.flatnonzero(~net.fixed[:, 2])[:4], "z")], goals)
+    theta = prob.params.values(net)
+    eq = prob.state(theta)
+    qs = [g.quantity for g in goals]
+    scale = np.concatenate([np.full(len(q.evaluate(eq).value), np.sqrt(g.weight)) for q, g in zip(qs, goals)])
+    h, J = prob.jacobian(eq, qs)
+    _, op = prob.jacobian_operator(eq, qs, scale)
+    rng = np.random.default_rng(7)
+    v, u = rng.normal(size=J.shape[1]), rng.normal(size=J.shape[0])
+    assert np.allclose(op @ v, scale * (J @ v), rtol=1e-10, atol=1e-12)
+    assert np.allclose(op.rmatvec(u), J.T @ (scale * u), rtol=1e-10, atol=1e-12)

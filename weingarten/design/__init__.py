@@ -13,8 +13,8 @@ from __future__ import annotations
 
 from . import goals, parameters  # noqa: F401
 from .equilibrium import Equilibrium, Mechanism, solve  # noqa: F401
-from .optimise import DesignResult, gradient, optimise  # noqa: F401
+from .optimise import DesignResult, equilibrium_fit, gradient, optimise  # noqa: F401
 from .parameters import Parameter  # noqa: F401
 
-__all__ = ["Equilibrium", "Mechanism", "solve", "optimise", "gradient", "DesignResult", "Parameter", "goals",
+__all__ = ["Equilibrium", "Mechanism", "solve", "optimise", "gradient", "equilibrium_fit", "DesignResult", "Parameter", "goals",
            "parameters"]

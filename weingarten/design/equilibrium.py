@@ -189,7 +189,19 @@ class Equilibrium:
 
     # ------------------------------------------------------------------ derivatives of the equations
     def B(self, name: str) -> tuple:
-        """(d(f + G^T mu)/d theta (3n x m), d c/d theta (k x m)) for the field ``name`` (m values)."""
+        """(d(f + G^T mu)/d theta (3n x m), d c/d theta (k x m)) for the field ``name`` (m values); computed once."""
+        cache = self.__dict__.setdefault("_B", {})
+        if name not in cache:
+            dF, dc = self._B_of(name)
+            cache[name] = (dF.tocsr(), dc.tocsr(), dF.tocsr()[self.F], dF.tocsr()[self.F].T.tocsr())
+        return cache[name][:2]
+
+    def _BF(self, name: str) -> tuple:
+        """(d R_F/d theta, its transpose), cached."""
+        self.B(name)
+        return self._B[name][2:]
+
+    def _B_of(self, name: str) -> tuple:
         net, X = self.net, self.X
         if name == "loads":
             return sps.identity(self.n3, format="csr"), sps.csr_matrix((self.k, self.n3))
@@ -216,7 +228,7 @@ class Equilibrium:
         """dh/d theta (r x m) for the field ``name`` from the adjoint a of those r quantities (``adjoint``), their
         dh/dx (for held coordinates as parameters) and their direct derivative htheta (r x m)."""
         dF, dc = self.B(name)
-        out = np.asarray(-(dF[self.F].T @ a[:len(self.F)]).T)
+        out = np.asarray(-(self._BF(name)[1] @ a[:len(self.F)]).T)
         if self.k:
             out = out - np.asarray((dc.T @ a[len(self.F):]).T)
         if name == "nodes":           # held coordinates move the quantity directly too (and only they are inputs)
@@ -230,6 +242,21 @@ class Equilibrium:
         """dh/d theta (r x m) of r quantities with partial derivatives hx = dh/dx (r x 3n, or (3n,) for one),
         hmu = dh/dmu (r x k), htheta = dh/dtheta|_direct (r x m), by the adjoint (r solves)."""
         return self.chain(name, self.adjoint(hx, hmu), hx, htheta)
+
+    def forward(self, name: str, v) -> tuple:
+        """(dx (3n,), dmu (k,)) = the change of the state for a change v (m,) of the field ``name``: one solve (the
+        Jacobian-vector product of the equilibrium)."""
+        dF, dc = self.B(name)
+        rhs = np.zeros(len(self.F) + self.k)
+        rhs[:len(self.F)] = self._BF(name)[0] @ v
+        if self.k:
+            rhs[len(self.F):] = dc @ v
+        z = -self._solve(rhs)
+        dx = np.zeros(self.n3)
+        dx[self.F] = z[:len(self.F)]
+        if name == "nodes":
+            dx += np.where(self.free, 0.0, v)
+        return dx, z[len(self.F):]
 
     def sensitivity(self, name: str, columns=None) -> tuple:
         """(dx/d theta (3n x p), dmu/d theta (k x p)) for the given columns of field ``name`` (default: all), by

@@ -22,6 +22,14 @@ from .goals import Bound, Goal, Target
 from .parameters import Parameter, Parameters
 
 
+#: above this many entries (residuals x parameters) the least-squares Jacobian is a LinearOperator (forward and
+#: adjoint solves with the equilibrium's factorisation; scipy's trust-region reflective method with LSMR)
+MATRIX_FREE = 4_000_000
+#: up to this many parameters the trust-region subproblem is solved exactly (an SVD of the Jacobian: 4.7 s for
+#: 2523 x 1624, the 30 x 30 grid's shape fit); above, by LSMR
+EXACT_TR = 200
+
+
 class Problem:
     """The objective (sum of goals) and constraints as functions of theta, with exact gradients; the last
     equilibrium is kept and reused as the next solve's start."""
@@ -126,6 +134,43 @@ class Problem:
             jac[:, a:b] = dh @ P[cols].toarray()
         return h, jac
 
+    def jacobian_operator(self, eq, quantities, scale=None) -> tuple:
+        """(h (r,), its Jacobian d h/d theta as a scipy LinearOperator): J v by one forward solve per field, J^T u
+        by one adjoint solve, never the r x p matrix (for large nets with a parameter per element)."""
+        from scipy.sparse.linalg import LinearOperator
+        evs = [q.evaluate(eq) for q in quantities]
+        h = np.concatenate([ev.value for ev in evs])
+        hx = sps.vstack([ev.dx for ev in evs]).tocsr()
+        hmu = np.vstack([ev.dmu if ev.dmu is not None else np.zeros((len(ev.value), eq.k)) for ev in evs]) \
+            if eq.k else None
+        direct = {}
+        for name in self.params.fields:
+            m = len(self._field(eq, name))
+            blocks = [sps.csr_matrix((len(ev.value), m)) if q.direct(eq, name) is None else
+                      sps.csr_matrix(q.direct(eq, name)) for q, ev in zip(quantities, evs)]
+            direct[name] = sps.vstack(blocks).tocsr()
+        s = np.ones(len(h)) if scale is None else np.asarray(scale, float)
+
+        def matvec(v):
+            v = np.asarray(v, float).ravel()
+            out = np.zeros(len(h))
+            for p, P, a, b in zip(self.params.items, self.params.matrices, self.params.offsets[:-1],
+                                  self.params.offsets[1:]):
+                dv = P @ v[a:b]
+                dx, dmu = eq.forward(p.field, dv)
+                out += hx @ dx + (hmu @ dmu if hmu is not None else 0.0) + direct[p.field] @ dv
+            return s * out
+
+        def rmatvec(u):
+            u = s * np.asarray(u, float).ravel()
+            gx = hx.T @ u
+            gmu = hmu.T @ u if hmu is not None else None
+            a = eq.adjoint(gx, gmu)
+            by_field = {name: eq.chain(name, a, gx, (direct[name].T @ u)[None, :]) for name in self.params.fields}
+            return self.params.gather(by_field).ravel()
+        op = LinearOperator((len(h), self.params.size), matvec=matvec, rmatvec=rmatvec, dtype=float)
+        return h, op
+
     def constraint_values(self, theta) -> tuple:
         """(h of every constraint concatenated, its Jacobian (r x p))."""
         e = self._entry(theta)
@@ -138,17 +183,18 @@ class Problem:
         objective (its value is half the sum of squares)."""
         e = self._entry(theta)
         if "residuals" not in e:
-            h, jac = self.jacobian(e["eq"], [g.quantity for g in self.goals])
-            r, k = np.zeros_like(h), 0
-            scale = np.zeros_like(h)
-            for g in self.goals:
-                m = len(g.quantity.evaluate(e["eq"]).value)
-                t = np.broadcast_to(np.asarray(g.target, float).reshape(-1) if np.ndim(g.target) else
-                                    np.asarray(g.target, float), (m,))
-                r[k:k + m] = np.sqrt(g.weight) * (h[k:k + m] - t)
-                scale[k:k + m] = np.sqrt(g.weight)
-                k += m
-            e["residuals"] = (r, scale[:, None] * jac)
+            eq = e["eq"]
+            quantities = [g.quantity for g in self.goals]
+            sizes = [len(q.evaluate(eq).value) for q in quantities]
+            scale = np.concatenate([np.full(m, np.sqrt(g.weight)) for g, m in zip(self.goals, sizes)])
+            if len(scale) * self.params.size > MATRIX_FREE:
+                h, jac = self.jacobian_operator(eq, quantities, scale)
+            else:
+                h, jac = self.jacobian(eq, quantities)
+                jac = scale[:, None] * jac
+            t = np.concatenate([np.broadcast_to(np.asarray(g.target, float).reshape(-1) if np.ndim(g.target) else
+                                                np.asarray(g.target, float), (m,)) for g, m in zip(self.goals, sizes)])
+            e["residuals"] = (scale * (h - t), jac)
         return e["residuals"]
 
     def violation(self, theta) -> float:
@@ -224,7 +270,7 @@ DEFAULT_TOL = {"least-squares": 1e-12, "L-BFGS-B": 1e-12, "SLSQP": 1e-10, "trust
 
 def optimise(net: Net, parameters, goals, constraints=(), method: str | None = None, tol: float | None = None,
              max_iterations: int = 1000, options: dict | None = None, solve_tol: float = 1e-12,
-             callback=None) -> DesignResult:
+             callback=None, start=None) -> DesignResult:
     """Find the parameters that minimise the sum of ``goals`` subject to ``constraints`` (Bound) and the
     parameters' bounds, at equilibrium.
 
@@ -236,10 +282,21 @@ def optimise(net: Net, parameters, goals, constraints=(), method: str | None = N
                 default otherwise), 'SLSQP' (the default with constraints), 'trust-constr'
     tol         the optimiser's tolerance (default DEFAULT_TOL of the method; L-BFGS-B: ftol and gtol; SLSQP: ftol; trust-constr: gtol and xtol;
                 least-squares: xtol, ftol and gtol; trust-constr's barrier_tol too)
-    solve_tol   each equilibrium's residual relative to its largest member force"""
+    solve_tol   each equilibrium's residual relative to its largest member force
+    start       None (the net's values), theta itself, or 'equilibrium': the parameters that best balance the
+                net at the shape its position goals ask for (``equilibrium_fit``; the exact answer of a shape fit
+                whose target is an equilibrium, found by one sparse linear solve)"""
     t0 = time.perf_counter()
     prob = Problem(net, parameters, goals, constraints, tol=solve_tol)
     theta0 = prob.params.values(net)
+    if isinstance(start, str):
+        if start != "equilibrium":
+            raise ValueError(f"design: start is None, theta or 'equilibrium', not {start!r}")
+        theta0 = equilibrium_fit(net, prob.params, _target_shape(net, prob.goals), tol=min(tol or 1e-12, 1e-12))
+    elif start is not None:
+        theta0 = np.asarray(start, float).reshape(-1)
+        if theta0.shape != (prob.params.size,):
+            raise ValueError(f"design: start has {theta0.size} values for {prob.params.size} parameters")
     prob._theta0 = theta0
     bounds = prob.params.bounds(net)
     for (lo, hi), v, name in zip(bounds, theta0, prob.params.labels()):
@@ -300,8 +357,10 @@ def optimise(net: Net, parameters, goals, constraints=(), method: str | None = N
             r = prob.residuals(t)[0]
             record(np.asarray(t, float))
             return r
+        big = prob.params.size > EXACT_TR or len(prob.residuals(theta0)[0]) * prob.params.size > MATRIX_FREE
         res = so.least_squares(fun, theta0, jac=lambda t: prob.residuals(t)[1], bounds=(lo, hi), method="trf",
-                               xtol=tol, ftol=tol, gtol=tol, max_nfev=max_iterations, x_scale="jac")
+                               xtol=tol, ftol=tol, gtol=tol, max_nfev=max_iterations,
+                               x_scale=1.0 if big else "jac", tr_solver="lsmr" if big else "exact")
         res.nit = int(res.nfev)
     else:
         res = so.minimize(prob.objective, theta0, jac=True, method=method,
@@ -320,6 +379,80 @@ def optimise(net: Net, parameters, goals, constraints=(), method: str | None = N
                         seconds=time.perf_counter() - t0, method=method,
                         history={k: np.asarray(v) for k, v in hist.items()}, evaluations=prob.evaluations,
                         equilibrium=eq)
+
+
+#: fields the nodal forces are linear in (at fixed positions): the equilibrium residual at a target shape is then
+#: linear in them, the basis of ``equilibrium_fit``
+FORCE_LINEAR = {"q", "triangle_stress", "triangle_weight", "triangle_pressure", "fold_S", "cable_tension",
+                "elastic_EA", "stress_law.T0", "stress_law.w", "pressure_law.p0", "pressure_law.gamma", "loads"}
+
+
+def equilibrium_fit(net: Net, parameters, target, tol: float = 1e-12) -> np.ndarray:
+    """theta that best balances the net at the shape ``target`` (n, 3) m: the least-squares solution of
+    R_F(target, theta) = 0 within the parameters' bounds (scipy lsq_linear on the sparse d R_F/d theta).
+
+    The nodal forces are linear in force densities, film stresses, fold S, pressures, cable tensions, EA and
+    loads, so this is a linear problem, solved directly; when the target is an equilibrium of some theta it is
+    that theta (a shape fit's exact answer), otherwise the start of a fit by ``optimise``.  Nets with constraints
+    (bars, slides, volume) and other parameters are refused."""
+    from .equilibrium import field_owner
+    prm = parameters if isinstance(parameters, Parameters) else Parameters(parameters, net)
+    bad = [p.field for p in prm.items if p.field not in FORCE_LINEAR]
+    if bad:
+        raise ValueError(f"equilibrium_fit: the forces are not linear in {', '.join(bad)}")
+    if any(g.CONSTRAINT and g.features() for g in net.groups.values()):
+        raise ValueError("equilibrium_fit: nets with constraints (bars, slides, a volume) are not handled")
+    X = np.where(net.fixed, net.nodes, np.asarray(target, float))
+    if X.shape != net.nodes.shape or not np.isfinite(X).all():
+        raise ValueError(f"equilibrium_fit: the target must be a finite array of shape {net.nodes.shape}")
+    from ..solvers.newton import forces_ref
+    F = np.flatnonzero(~net.fixed.reshape(-1))
+    R = forces_ref(net, X).reshape(-1)[F]
+    cols = []
+    for p, P in zip(prm.items, prm.matrices):
+        if p.field == "loads":
+            dF = sps.identity(3 * net.n_nodes, format="csr")
+        else:
+            dF = field_owner(net, p.field).force_derivative(X, p.field).tocsr()
+        cols.append(dF[F] @ P)
+    A = sps.hstack(cols).tocsr()
+    theta0 = prm.values(net)
+    lo = np.array([-np.inf if b[0] is None else b[0] for b in prm.bounds(net)])
+    hi = np.array([np.inf if b[1] is None else b[1] for b in prm.bounds(net)])
+    # R(theta) = R(theta0) + A (theta - theta0) = 0: the normal equations, factorised (sparse LU; A has a few
+    # nonzeros per column), then lsq_linear from there only when a bound is violated
+    b = A @ theta0 - R
+    from scipy.sparse.linalg import splu
+    AtA = (A.T @ A).tocsc()
+    zero = np.flatnonzero(AtA.diagonal() == 0)
+    if len(zero):
+        raise ValueError(f"equilibrium_fit: {prm.labels()[int(zero[0])]} acts on no free coordinate (its elements "
+                         f"join held nodes only): nothing determines it")
+    try:
+        theta = splu(AtA).solve(A.T @ b)
+    except RuntimeError as exc:
+        raise ValueError(f"equilibrium_fit: the parameters are not determined by the shape ({exc})") from None
+    if np.any(theta < lo) or np.any(theta > hi):
+        theta = so.lsq_linear(A, b, bounds=(lo, hi), lsmr_tol=tol, tol=tol, max_iter=10000).x
+    return theta
+
+
+def _target_shape(net, goals) -> np.ndarray:
+    """The positions the goals' Target(Positions) ask for, the net's nodes elsewhere."""
+    from .goals import Positions
+    X = net.nodes.copy().reshape(-1)
+    found = False
+    for g in goals:
+        if isinstance(g, Target) and isinstance(g.quantity, Positions):
+            q = g.quantity
+            nodes = np.arange(net.n_nodes) if q.nodes is None else np.atleast_1d(np.asarray(q.nodes, np.int64))
+            cols = (3 * nodes[:, None] + np.array(["xyz".index(c) for c in q.coords])).ravel()
+            X[cols] = np.broadcast_to(np.asarray(g.target, float), cols.shape) if np.ndim(g.target) == 0 else \
+                np.asarray(g.target, float).reshape(-1)
+            found = True
+    if not found:
+        raise ValueError("design: start='equilibrium' needs a Target of positions (the shape to balance)")
+    return X.reshape(-1, 3)
 
 
 def _projected(g, theta, bounds):
@@ -341,4 +474,4 @@ def gradient(net: Net, parameters, goals, tol: float = 1e-12) -> tuple:
     return f, g, prob.state(theta)
 
 
-__all__ = ["optimise", "gradient", "DesignResult", "Problem", "Parameter"]
+__all__ = ["optimise", "gradient", "equilibrium_fit", "DesignResult", "Problem", "Parameter"]
