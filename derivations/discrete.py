@@ -69,6 +69,40 @@ def _():
     return identity(*r, proves={"triangle_area_gradient": list(form)})
 
 
+def skew(v):
+    """[v]x: the matrix of u -> v x u."""
+    return sp.Matrix([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]])
+
+
+R3 = range(3)
+
+
+@claim("discrete-triangle-stiffness", "Numerical strategy, (a); issue 15 (derivatives)", SEC,
+       r"\frac{\partial \mathbf{g}_a}{\partial \mathbf{x}_b} = \frac{-[\mathbf{e}_a]_\times[\mathbf{e}_b]_\times + "
+       r"\delta_{ab}[\mathbf{c}]_\times - 2\mathbf{g}_a\,\mathbf{c}^T[\mathbf{e}_b]_\times/|\mathbf{c}|}{2|\mathbf{c}|},\ "
+       r"\frac{\partial\mathbf{c}}{\partial\mathbf{x}_b} = [\mathbf{e}_b]_\times:\ \text{the exact stiffness of a film triangle}",
+       assumptions="g_a = grad_a(area) = N_a/(2|c|), N_a = c x e_a, c = (x_j - x_i) x (x_k - x_i) != 0, e_a the side "
+                   "opposite a in cyclic order. Proved: the polynomial identities d c/d x_b = [e_b]x, d N_a/d x_b = "
+                   "-[e_a]x [e_b]x + delta_ab [c]x and d|c|^2/d x_b = 2 c^T [e_b]x; the block is then the quotient rule "
+                   "d(N_a/(2|c|)) = dN_a/(2|c|) - N_a d|c|^2/(4|c|^3) (the expansion with the radical left in, 81 "
+                   "entries, exceeds sympy's normalisation in reasonable time). The stiffness of the stress -T g_a, of "
+                   "the weight -w (area/3) e_z and of the pressure p c/6 follows: the Jacobian of the Newton reference "
+                   "and inverse design (weingarten.elements.films.triangle_jacobian, held to central differences in "
+                   "the tests)")
+def _():
+    xs = [vec("i"), vec("j"), vec("k")]
+    c = (xs[1] - xs[0]).cross(xs[2] - xs[0])
+    e = [xs[(a + 2) % 3] - xs[(a + 1) % 3] for a in range(3)]
+    r = []
+    for b in R3:
+        r.append(c.jacobian(xs[b]) - skew(e[b]))
+        r.append(sp.Matrix([c.dot(c)]).jacobian(xs[b]) - 2 * c.T * skew(e[b]))
+        for a in R3:
+            de = 1 if b == (a + 2) % 3 else (-1 if b == (a + 1) % 3 else 0)
+            r.append(c.cross(e[a]).jacobian(xs[b]) - (-skew(e[a]) * skew(e[b]) + de * skew(c)))
+    return identity(*r)
+
+
 @claim("discrete-pressure-lumping", "Numerical strategy, Appendix D", SEC,
        r"\nabla_i V = \sum_{t\ni i}\tfrac16\mathbf{x}_j\times\mathbf{x}_k = \sum_{t\ni i}\tfrac13 A_t\mathbf{n}_t\ \text{on a closed surface:}"
        r"\ \text{a pressure lumped as } pA_t\mathbf{n}_t/3 \text{ per node is exactly } p\nabla V",

@@ -395,3 +395,15 @@ def test_matrix_free_jacobian_matches_the_matrix():
     v, u = rng.normal(size=J.shape[1]), rng.normal(size=J.shape[0])
     assert np.allclose(op @ v, scale * (J @ v), rtol=1e-10, atol=1e-12)
     assert np.allclose(op.rmatvec(u), J.T @ (scale * u), rtol=1e-10, atol=1e-12)
+
+
+@pytest.mark.parametrize("name", ["laws", "everything", "volume", "folds"])
+def test_film_jacobian_is_exact(name):
+    """films.triangle_jacobian (claim discrete-triangle-stiffness) against central differences of the numpy
+    reference forces, on perturbed states of nets with stress, weight, pressure and both height laws (2e-8 of
+    the largest entry: the differences' own accuracy)."""
+    net = CASES[name]()
+    g = net.group("films")
+    X = net.nodes + 0.05 * np.random.default_rng(0).normal(size=net.nodes.shape)
+    J, Jf = g.jacobian(X).toarray(), g.jacobian_fd(X).toarray()
+    assert np.abs(J - Jf).max() <= 2e-8 * np.abs(J).max()

@@ -209,3 +209,45 @@ def scene_cost(studies: list[dict], path) -> tuple[Path, dict]:
                    ["relax wall time (s)", "peak memory of the relaxation (MB)"],
                    "Cost of the scenes along their refinement studies: time (left), memory (right), fitted exponents",
                    7), fits
+
+
+def arch_convergence(rows: list[dict], path) -> tuple[Path, dict]:
+    """Liew's arch (benchmarks/bench_design.py): |error| of the optimum's rise and load path against the continuum
+    closed forms, against the number of segments N, log-log, per lumping of the load, with fitted slopes."""
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(7, 5))
+    fits = {}
+    for lumping, marker in (("consistent", "o"), ("jax_fdm", "s")):
+        pts = [r for r in rows if r["lumping"] == lumping]
+        if len(pts) < 2:
+            continue
+        N = np.array([r["nv"] - 1 for r in pts], float)
+        for key, ls, what in (("rise_error", "-", "rise"), ("load_path_error", "--", "load path")):
+            e = np.abs(np.array([r[key] for r in pts], float))
+            ok = e > 0
+            slope = float(np.polyfit(np.log(N[ok]), np.log(e[ok]), 1)[0])
+            fits[f"{lumping} {what}"] = slope
+            ax.loglog(N[ok], e[ok], marker + ls, label=f"{what}, load {'rho d/(nv-1) inside' if lumping == 'consistent' else 'rho d/nv everywhere (jax_fdm)'} ({slope:.2f})")
+    return _finish(plt, fig, ax, path, "segments N", "relative error against the continuum (sqrt(3) d/4, rho d^2/sqrt(3))",
+                   "Liew's arch: the optimum's error against the continuum (fitted slope)"), fits
+
+
+def design_history(histories: dict, path) -> Path:
+    """Optimiser histories (weingarten.design DesignResult.history): objective minus its final value (left) and
+    the projected gradient norm (right) against the iteration, log scale."""
+    plt = _plt()
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
+    for name, h in histories.items():
+        f = np.asarray(h["objective"], float)
+        g = np.asarray(h["gradient_norm"], float)
+        it = np.arange(len(f))
+        gap = f - f.min()
+        ok = gap > 0
+        if ok.any():
+            axes[0].semilogy(it[ok], gap[ok], "o-", ms=3, label=name)
+        okg = g > 0
+        if okg.any():
+            axes[1].semilogy(it[okg], g[okg], "o-", ms=3, label=name)
+    return _finish(plt, fig, list(axes), path, ["iteration", "iteration"],
+                   ["objective - final objective", "projected gradient norm"],
+                   "Inverse design: the optimisers' histories", 7)

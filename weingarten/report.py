@@ -124,6 +124,11 @@ def build(outdir="reports", quick: bool = True, executor=None, progress=None, re
     compas_path = bench_dir / "compas_dr.json"
     compas = json.loads(compas_path.read_text())["rows"] if compas_path.exists() else None
 
+    say("inverse design")
+    data["design"] = design_study(figdir, quick)
+    design_bench = bench_dir / "design.json"
+    data["design"]["bench"] = json.loads(design_bench.read_text()) if design_bench.exists() else None
+
     say("closed forms against mpmath")
     from .numerics import accuracy, printed_arrangements
     data["numerics"] = accuracy()
@@ -353,9 +358,126 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
         for r in rows:
             out.append(f"| {r['nodes']} | {r['relax_s']:.2f} | {r['checks_s']:.2f} | {r['fields_and_write_s']:.2f} | "
                        f"{r['post_over_relax']:.2f} | {'met' if r['ok'] else 'missed'} |")
+    out += design_section(data.get("design"), outdir)
     out += mutation_section(outdir)
     out += ["", footer_markdown(env)]
     return "\n".join(out)
+
+
+def design_study(figdir, quick: bool) -> dict:
+    """Inverse design, run for the report: Liew's arch over a range of vertices (the optimum against the exact
+    discrete and the continuum closed forms), a rise-bounded arch (SLSQP), a shape fit (least squares), and their
+    histories and figures."""
+
+    from .design import cases, goals as G, optimise, parameters as P
+    nvs = (5, 11, 21, 41, 81) if quick else (5, 11, 21, 41, 81, 161, 321)
+    rows = cases.arch_study(nvs)
+    png, fits = figures.arch_convergence(rows, figdir / "design-arch.png")
+    nv = 21
+    r3 = optimise(cases.arch(nv), [P.force_densities(groups="shared", lower=-1000.0, upper=-1e-3)], [G.load_path()],
+                  constraints=[G.Bound(G.Positions([nv // 2], "z"), upper=3.0)])
+    net, Xt, qt, act = cases.fit_problem(12)
+    start = net.copy()
+    rng = np.random.default_rng(0)
+    start.q[act] = qt[act] * (1 + 0.5 * rng.choice([-1, 1], len(act)))
+    free = np.flatnonzero(~net.fixed.all(axis=1))
+    fit = optimise(start, [P.force_densities(act, lower=1e-3)], [G.target_positions(free, Xt[free])], tol=1e-15)
+    hist = {"arch, 81 vertices (L-BFGS-B)": next(r["history"] for r in rows if r["nv"] == 81 and
+                                                 r["lumping"] == "consistent"),
+            "arch, rise <= 3 m (SLSQP)": r3.history, f"shape fit, 12 x 12 grid, {len(act)} q (least squares)": fit.history}
+    hpng = figures.design_history(hist, figdir / "design-history.png")
+    Q = (cases.RHO * cases.SPAN / (nv - 1)) * (nv - 1) ** 2 / (8 * 3.0)
+    from . import closed_forms as cf
+    return {"arch": [{k: v for k, v in r.items() if k != "history"} for r in rows], "arch_png": str(png),
+            "arch_fits": fits, "history_png": str(hpng),
+            "bounded": {"rise": float(r3.nodes[nv // 2, 2]), "q": float(r3.theta[0]), "q_closed_form": -Q,
+                        "load_path": r3.objective, "load_path_closed_form": cf.arch_load_path(Q, nv - 1,
+                        cases.RHO * cases.SPAN / (nv - 1), cases.SPAN), "iterations": r3.iterations,
+                        "success": r3.success},
+            "fit": {"parameters": len(act), "q_error": float(np.abs(fit.theta / qt[act] - 1).max()),
+                    "iterations": fit.iterations, "seconds": fit.seconds, "success": fit.success}}
+
+
+def design_section(d, outdir) -> list[str]:
+    """Section 7: inverse design (weingarten.design) against the closed forms and, from
+    benchmarks/bench_design.py, against jax_fdm and the cost of a gradient."""
+    out = ["", "## 7. Inverse design", ""]
+    if not d:
+        return out + ["Not run."]
+    out += ["`weingarten.design` differentiates the equilibrium exactly (the adjoint of its equations; tests hold it "
+            "to finite differences, its Taylor remainder and, for springs-only nets, the direct solve's derivative). "
+            "**Liew's arch** (span 10 m, load 1 N/m, one shared force density, least load path): the optimum "
+            "against the exact discrete optimum and the continuum's rise sqrt(3) d/4 = 4.330127 m and load path "
+            "rho d^2/sqrt(3) = 57.735 N m (Pastrana et al. (A.2), (A.3); claims "
+            + ", ".join(_claim(c) for c in ("design-arch-load-path", "design-arch-continuum")) + "). Two lumpings of "
+            "the load: rho d/(nv - 1) on each interior node (the uniform load's share; the error falls as N^-2) and "
+            "jax_fdm's rho d/nv on every node (the supports' share is lost to the reactions: a load-path error of "
+            "about 1/N).", "", f"![arch convergence]({_rel(d['arch_png'], outdir)})", "",
+            "Fitted slopes: " + ", ".join(f"{k} {v:.2f}" for k, v in d["arch_fits"].items()) + ".", ""]
+    rows = ["| vertices | load | rise (m) | rise error | load path (N m) | load path error | against the discrete "
+            "optimum (load path, q) | iterations | s |", "|---|---|---|---|---|---|---|---|---|"]
+    for r in d["arch"]:
+        rows.append(f"| {r['nv']} | {r['lumping']} | {r['rise']:.6f} | {_fmt(r['rise_error'])} | {r['load_path']:.6f} | "
+                    f"{_fmt(r['load_path_error'])} | {_fmt(r['load_path_vs_discrete'])}, {_fmt(r['q_vs_discrete'])} | "
+                    f"{r['iterations']} | {r['seconds']:.3f} |")
+    worst = max(abs(r["load_path_vs_discrete"]) for r in d["arch"])
+    out += details(f"{len(d['arch'])} optimisations, the largest relative difference from the exact discrete optimum's "
+                   f"load path {_fmt(worst)}", rows)
+    b, f = d["bounded"], d["fit"]
+    out += ["", f"With the rise held to at most 3 m (a constraint, SLSQP): rise {b['rise']:.10f} m, q {b['q']:.10f} N/m "
+            f"(closed form {b['q_closed_form']:.10f}), load path {b['load_path']:.10f} N m (closed form "
+            f"{b['load_path_closed_form']:.10f}), {b['iterations']} iterations. A **shape fit** (a 12 x 12 grid relaxed "
+            f"with random q, its shape the target, each of {f['parameters']} force densities started 50 % off): "
+            f"least squares recovers q to {_fmt(f['q_error'])} relative in {f['iterations']} iterations "
+            f"({f['seconds']:.2f} s).", "", f"![optimiser histories]({_rel(d['history_png'], outdir)})", ""]
+    bench = d.get("bench")
+    if not bench:
+        return out + ["No benchmark data: run `python benchmarks/bench_design.py` (the `bench` extra, jax_fdm)."]
+    jf = bench.get("arch_jax_fdm") or {}
+    first = {r["nv"]: r for r in bench.get("arch_first_call") or [] if "nv" in r}
+    ours = {r["nv"]: r for r in bench["arch"] if r["lumping"] == "jax_fdm"}
+    if jf.get("rows"):
+        out += ["Side by side with jax_fdm (benchmarks/bench_design.py, one machine; the same problem: jax_fdm's "
+                "lumping, L-BFGS-B; jax_fdm's tolerance 1e-9 as in its test, ours 1e-12; a first call is a fresh "
+                "process: import, build and compilation included):", "",
+                "| vertices | jax_fdm first s | weingarten first s | jax_fdm warm s | weingarten warm s | warm ratio | "
+                "jax_fdm load path | weingarten load path |", "|---|---|---|---|---|---|---|---|"]
+        by = {}
+        for r in jf["rows"]:
+            by.setdefault(r["nv"], {})[r["call"]] = r
+        for nv, c in by.items():
+            o = ours.get(nv, {})
+            fo = first.get(nv, {})
+            if "warm" in c and o:
+                out.append(f"| {nv} | {c['first']['seconds']:.2f} | {fo.get('seconds', float('nan')):.2f} | "
+                           f"{c['warm']['seconds']:.3f} | {o['warm_seconds']:.4f} | "
+                           f"{c['warm']['seconds'] / o['warm_seconds']:.0f} | {c['warm']['load_path']:.10f} | "
+                           f"{o['load_path']:.10f} |")
+        out += [""]
+    if bench.get("gradient_cost"):
+        out += ["The cost of a gradient (springs-only grids, q random per spring, goal sum |x - t|^2; minimum of "
+                "repeats): from scratch it is the forward solve with its factorisation plus one back-substitution "
+                "per coordinate; the goal is at most 2x the direct solve.", "",
+                "| nodes | springs | direct solve s | equilibrium + factors s | gradient given it s | "
+                "gradient from scratch s | from scratch / direct |", "|---|---|---|---|---|---|---|"]
+        for r in bench["gradient_cost"]:
+            out.append(f"| {r['nodes']} | {r['springs']} | {r['direct_seconds']:.3f} | {r['solve_seconds']:.3f} | "
+                       f"{r['gradient_given_seconds']:.3f} | {r['gradient_scratch_seconds']:.3f} | "
+                       f"{r['gradient_over_direct']:.2f} |")
+        out += [""]
+    if bench.get("shape_fit"):
+        out += ["A shape fit (a grid relaxed with random q, one parameter per spring, q = 1 to start, every free node "
+                "to its target point, the same bounds and iteration cap):", "",
+                "| nodes | parameters | solver | s | iterations | shape error (m) | q error |",
+                "|---|---|---|---|---|---|---|"]
+        for r in bench["shape_fit"]:
+            if "failed" in r:
+                out.append(f"| | | failed: {cell(r['failed'])} | | | | |")
+                continue
+            its = r.get("iterations", f"cap {r.get('iterations_cap')}")
+            out.append(f"| {r['nodes']} | {r['parameters']} | {r['solver']} | {r['seconds']:.2f} | {its} | "
+                       f"{_fmt(r['shape_error'])} | {_fmt(r['q_error'])} |")
+    return out
 
 
 def mutation_section(outdir) -> list[str]:
@@ -363,7 +485,7 @@ def mutation_section(outdir) -> list[str]:
     was not killed with the reason it is equivalent, or listed as a gap."""
     path = Path(outdir) / "mutation.json"
     path = path if path.exists() else ROOT / "reports" / "mutation.json"
-    out = ["", "## 7. Mutation score", ""]
+    out = ["", "## 8. Mutation score", ""]
     if not path.exists():
         return out + ["No mutation data: run `weingarten bench mutation` (benchmarks/mutation.py)."]
     d = json.loads(path.read_text())

@@ -30,8 +30,9 @@ import scipy.sparse as sps
 
 # ---------------------------------------------------------------------- array normalisation
 def as_float_array(name, a, shape_tail):
+    """A float64 copy of a (never a view of the caller's array: changing it afterwards does not change the net)."""
     try:
-        arr = np.asarray(a, dtype=np.float64)
+        arr = np.array(a, dtype=np.float64)
     except (TypeError, ValueError) as exc:
         raise ValueError(f"{name}: expected numbers, got {a!r:.80}") from exc
     if arr.size == 0:
@@ -61,8 +62,9 @@ def as_index_array(name, a, width):
 
 
 def per_element(name, value, count, width=0, dtype=np.float64):
-    """One value per element (broadcast from a scalar, or from one row when width > 0)."""
-    arr = np.asarray(value, dtype=dtype)
+    """One value per element (broadcast from a scalar, or from one row when width > 0): a copy, never a view of
+    the caller's array."""
+    arr = np.array(value, dtype=dtype)
     shape = (count,) if width == 0 else (count, width)
     if arr.ndim == 0 or (width and arr.shape == (width,)):
         return np.ascontiguousarray(np.broadcast_to(arr, shape).copy())

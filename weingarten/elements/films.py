@@ -154,6 +154,62 @@ def triangle_forces_ref(x, tri, T=0.0, w=0.0, p=0.0):
     return f
 
 
+def _skew(v):
+    """[v]x (k, 3, 3): [v]x u = v x u."""
+    z = np.zeros(len(v))
+    return np.stack([np.stack([z, -v[:, 2], v[:, 1]], 1), np.stack([v[:, 2], z, -v[:, 0]], 1),
+                     np.stack([-v[:, 1], v[:, 0], z], 1)], 1)
+
+
+def triangle_jacobian(X, tri, T, w, p, law_w=0.0, law_gamma=0.0):
+    """d f / d x (3n x 3n, sparse) of film triangles, exact (claim discrete-triangle-stiffness).
+
+    With c = (x_j - x_i) x (x_k - x_i), e_a the side opposite vertex a in cyclic order (e_i = x_k - x_j) and
+    g_a = c x e_a / (2|c|) = grad_a(area):  d c/d x_b = [e_b]x, d e_a/d x_b = +I (b after a's successor), -I (b a's
+    successor), and
+
+      stress    -T d g_a/d x_b = -T ( -[e_a]x [e_b]x + [c]x d e_a/d x_b - 2 g_a (c^T [e_b]x)/|c| ) / (2|c|)
+      weight    -(w/3) e_z g_b^T
+      pressure  (p/6) [e_b]x
+      laws      -g_a (law_w/3) e_z^T (T = T0 + w (z_c - z0)) and (c/6)(gamma/3) e_z^T (p = p0 + gamma (z_c - z0)),
+
+    each a 3 x 3 block from vertex b to vertex a.  T, w, p: per triangle (N/m, N/m^2); law_w (N/m^2) and
+    law_gamma (N/m^3) the laws' slopes (0: constant)."""
+    X = np.asarray(X, float)
+    tri = np.asarray(tri, np.int64)
+    t = len(tri)
+    T, w, p = (np.broadcast_to(np.asarray(v, float), (t,)) for v in (T, w, p))
+    x = [X[tri[:, a]] for a in range(3)]
+    c = np.cross(x[1] - x[0], x[2] - x[0])
+    cn = np.linalg.norm(c, axis=1)
+    e = [x[(a + 2) % 3] - x[(a + 1) % 3] for a in range(3)]
+    g = [np.cross(c, e[a]) / (2 * cn[:, None]) for a in range(3)]
+    Se = [_skew(v) for v in e]
+    Sc = _skew(c)
+    ez = np.array([0.0, 0.0, 1.0])
+    rows, cols, vals = [], [], []
+    for a in range(3):
+        for b in range(3):
+            de = 1.0 if b == (a + 2) % 3 else (-1.0 if b == (a + 1) % 3 else 0.0)
+            cb = np.einsum("ti,tij->tj", c, Se[b])                     # c^T [e_b]x
+            dg = (-Se[a] @ Se[b] + de * Sc - 2 * g[a][:, :, None] * cb[:, None, :] / cn[:, None, None]) \
+                / (2 * cn[:, None, None])
+            blk = -T[:, None, None] * dg
+            blk = blk - (w / 3)[:, None, None] * ez[None, :, None] * g[b][:, None, :]
+            blk = blk + (p / 6)[:, None, None] * Se[b]
+            if law_w:
+                blk = blk - (law_w / 3) * g[a][:, :, None] * ez[None, None, :]
+            if law_gamma:
+                blk = blk + (law_gamma / 18) * c[:, :, None] * ez[None, None, :]
+            r = 3 * tri[:, a][:, None, None] + np.arange(3)[None, :, None]
+            cc = 3 * tri[:, b][:, None, None] + np.arange(3)[None, None, :]
+            rows.append(np.broadcast_to(r, blk.shape).ravel())
+            cols.append(np.broadcast_to(cc, blk.shape).ravel())
+            vals.append(blk.ravel())
+    n3 = 3 * len(X)
+    return sps.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n3, n3))
+
+
 class Films(Group):
     NAME = "films"
     ORDER = 20
@@ -297,6 +353,14 @@ class Films(Group):
         return triangle_forces_ref(X, self.triangles, self.stress(X), self.triangle_weight, self.pressure(X))
 
     def jacobian(self, X):
+        """d f / d x (3n x 3n), exact: :func:`triangle_jacobian` (claim discrete-triangle-stiffness)."""
+        return triangle_jacobian(np.asarray(X, float), self.triangles, self.stress(np.asarray(X, float)),
+                                 self.triangle_weight, self.pressure(np.asarray(X, float)),
+                                 self.stress_law.w if self.stress_law.varies else 0.0,
+                                 self.pressure_law.gamma if self.pressure_law.varies else 0.0)
+
+    def jacobian_fd(self, X):
+        """The same by central differences (the reference the tests hold triangle_jacobian to)."""
         return fd_jacobian(self.forces_ref, np.asarray(X, float), self.triangles)
 
     DERIVATIVES = {"triangle_stress": "N/m", "triangle_weight": "N/m^2", "triangle_pressure": "N/m^2",

@@ -1,0 +1,207 @@
+"""The paper's closing question (issue 15, section 4): principal membrane stress directions along principal
+curvature directions.  "In general the principal curvature and principal membrane stress directions will differ,
+but in principle they could be made to coincide by adjusting the 'cutting pattern' of the zero-length spring net."
+
+Per triangle t of a surface (n the triangle's unit normal):
+
+- the membrane stress sigma_t (3 x 3, tangent, N/m) homogenised from the springs on its edges (each shared among
+  the triangles on that edge, as :func:`weingarten.measure.triangle_stress`); an isotropic stress T (I - n n) is
+  left out: it commutes with every tangent tensor, so it changes no principal direction;
+- the second fundamental form b_t (3 x 3, tangent, 1/m) of the quadric fitted by least squares to the nodes of
+  the 1-rings of its vertices, in its own frame (second-order accurate: the fold angles with centroid offsets are
+  not, they see a quad's two triangles as coplanar on any separable quadric, a bias that does not fall with h);
+- the misalignment c_t = n . axial(sigma b - b sigma) (N/m^2).  For tangent tensors with principal values
+  s1 > s2, k1 > k2 and the angle phi between their first principal directions,
+  c = (s1 - s2)(k1 - k2) sin(2 phi) / 2: zero when the directions coincide, and (the measure's point) zero too
+  where either tensor is isotropic, so umbilics and isotropic stress need no special case.
+
+:class:`Alignment` is the quantity sqrt(A_t) c_t over the triangles (a Target of 0 is the
+area-weighted sum of c^2), differentiated by the complex step over each triangle's stencil (its vertices'
+1-rings) and, directly, in its three springs' q (c is linear in them).  :func:`angles` reports phi itself, with the triangles where a direction is undefined.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sps
+
+from .goals import Evaluation, Quantity
+
+
+def stencils(tris, springs, n_nodes, rings: int = 1):
+    """Per triangle: its stencil of nodes (t, m) (its vertices i, j, k first, then every other node of the
+    ``rings``-rings of its vertices, padded with repeats of i), the weights (t, m) (1, 0 on the padding), its three
+    edges' springs (t, 3) (edges jk, ki, ij; -1: none) and their shares (t, 3) (1 / the number of triangles on
+    that edge)."""
+    tris = np.asarray(tris, np.int64)
+    t = len(tris)
+    rows = np.repeat(np.arange(t), 3)
+    T = sps.csr_matrix((np.ones(3 * t), (rows, tris.ravel())), shape=(t, n_nodes))
+    E = np.concatenate([tris[:, [0, 1]], tris[:, [1, 2]], tris[:, [2, 0]]])
+    A = sps.csr_matrix((np.ones(2 * len(E)), (np.r_[E[:, 0], E[:, 1]], np.r_[E[:, 1], E[:, 0]])),
+                       shape=(n_nodes, n_nodes)) + sps.identity(n_nodes, format="csr")
+    R = sps.identity(n_nodes, format="csr")
+    for _ in range(rings):
+        R = ((R @ A) > 0).astype(float)
+    S = ((T @ R) > 0).tocsr()
+    S.sort_indices()
+    count = np.diff(S.indptr)
+    m = int(count.max())
+    st = np.repeat(tris[:, :1], m, axis=1)
+    w = np.zeros((t, m))
+    st[:, :3] = tris
+    w[:, :3] = 1.0
+    for e in range(t):
+        others = np.setdiff1d(S.indices[S.indptr[e]:S.indptr[e + 1]], tris[e], assume_unique=True)
+        st[e, 3:3 + len(others)] = others
+        w[e, 3:3 + len(others)] = 1.0
+    count = {}
+    for i, j in E:
+        key = (min(i, j), max(i, j))
+        count[key] = count.get(key, 0) + 1
+    sp = {(min(int(a), int(b)), max(int(a), int(b))): idx for idx, (a, b) in enumerate(np.asarray(springs))}
+    edge_spring = -np.ones((t, 3), np.int64)
+    share = np.zeros((t, 3))
+    for e, (i, j, k) in enumerate(tris):
+        for a, (u, v) in enumerate(((j, k), (k, i), (i, j))):
+            key = (min(u, v), max(u, v))
+            if key in sp:
+                edge_spring[e, a] = sp[key]
+                share[e, a] = 1.0 / count[key]
+    return st, w, edge_spring, share
+
+
+def _cross(a, b):
+    return np.stack([a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1], a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2],
+                     a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]], axis=-1)
+
+
+def _norm(a):
+    return np.sqrt((a * a).sum(-1))          # complex-step safe (no abs)
+
+
+def tensors(P, w, qe):
+    """(sigma (t, 3, 3), b (t, 3, 3), n (t, 3), A (t,)) of triangles from their stencils P (t, m, 3) (the vertices
+    first), the stencils' weights w (t, m) and the q times share of their edges' springs qe (t, 3) (0: none).
+
+    b is the second fundamental form of the quadric h = h0 + d u + e v + (A u^2 + 2 B u v + C v^2)/2 fitted by
+    least squares to the stencil in the triangle's frame (origin its centroid, axes e1 along its first edge, e2,
+    n): [[A, B], [B, C]]/sqrt(1 + d^2 + e^2) in (e1, e2) (second order: the slopes d, e are O(h) in the
+    triangle's own plane, so the metric's correction is O(h^2) and left out).  Complex inputs are carried
+    through (the complex step)."""
+    x = [P[:, a] for a in range(3)]
+    c = _cross(x[1] - x[0], x[2] - x[0])
+    cn = _norm(c)
+    n = c / cn[:, None]
+    A = cn / 2
+    cen = (x[0] + x[1] + x[2]) / 3
+    sig = np.zeros(P.shape[:1] + (3, 3), dtype=P.dtype)
+    for a, (u, v) in enumerate(((1, 2), (2, 0), (0, 1))):
+        l = x[v] - x[u]
+        sig = sig + (qe[:, a] / A)[:, None, None] * l[:, :, None] * l[:, None, :]
+    e1 = (x[1] - x[0]) / _norm(x[1] - x[0])[:, None]
+    e2 = _cross(n, e1)
+    D = P - cen[:, None, :]
+    u, v, h = ((D * e[:, None, :]).sum(-1) for e in (e1, e2, n))
+    scale = np.sqrt((w * (np.real(u) ** 2 + np.real(v) ** 2)).sum(1) / w.sum(1))
+    us, vs = u / scale[:, None], v / scale[:, None]
+    M = np.stack([np.ones_like(us), us, vs, 0.5 * us * us, us * vs, 0.5 * vs * vs], 2) * w[:, :, None]
+    G = np.swapaxes(M, 1, 2) @ M
+    coef = np.linalg.solve(G, np.swapaxes(M, 1, 2) @ (h * w)[:, :, None])[:, :, 0]
+    d, e = coef[:, 1] / scale, coef[:, 2] / scale
+    W = np.sqrt(1 + d * d + e * e)
+    bA, bB, bC = (coef[:, k] / scale ** 2 / W for k in (3, 4, 5))
+    b = (bA[:, None, None] * e1[:, :, None] * e1[:, None, :]
+         + bB[:, None, None] * (e1[:, :, None] * e2[:, None, :] + e2[:, :, None] * e1[:, None, :])
+         + bC[:, None, None] * e2[:, :, None] * e2[:, None, :])
+    return sig, b, n, A
+
+
+def misalignment(sig, b, n):
+    """c = n . axial(sigma b - b sigma) (t,) (N/m^2): (s1 - s2)(k1 - k2) sin(2 phi)/2."""
+    C = sig @ b - b @ sig
+    w = np.stack([C[:, 2, 1] - C[:, 1, 2], C[:, 0, 2] - C[:, 2, 0], C[:, 1, 0] - C[:, 0, 1]], 1) / 2
+    return (w * n).sum(-1)
+
+
+@dataclass
+class Alignment(Quantity):
+    """sqrt(A_t) c_t (N/m) over the triangles (default: the net's film triangles; ``triangles``: a subset by
+    index): the misalignment of the springs' principal stress directions and the principal curvature
+    directions, area-weighted (a Target of 0 is (1/2) sum A c^2)."""
+    tris: object = None
+    triangles: object = None
+    rings: int = 1
+    unit = "N/m"
+
+    def _setup(self, eq):
+        key = (eq.net.n_nodes, len(eq.net.springs))
+        if getattr(self, "_key", None) != key:
+            tris = eq.net.triangles if self.tris is None else np.asarray(self.tris, np.int64)
+            if not len(tris):
+                raise ValueError("Alignment: no triangles (give tris, or a net with film triangles)")
+            st, w, es, sh = stencils(tris, eq.net.springs, eq.net.n_nodes, self.rings)
+            keep = w.sum(1) >= 9                      # a quadric (6 unknowns) fitted to 9 nodes or more
+            if self.triangles is not None:
+                sel = np.zeros(len(tris), bool)
+                sel[np.asarray(self.triangles, np.int64)] = True
+                keep &= sel
+            self._data = (st[keep], w[keep], es[keep], sh[keep])
+            self._kept = np.flatnonzero(keep)
+            self._key = key
+        return self._data
+
+    def evaluate(self, eq):
+        st, w, es, sh = self._setup(eq)
+        qe = np.where(es >= 0, eq.net.q[np.maximum(es, 0)] * sh, 0.0)
+
+        def fun(P):
+            sig, b, n, A = tensors(P, w, qe)
+            return np.sqrt(A) * misalignment(sig, b, n)
+        from .goals import complex_step
+        v, dx = complex_step(fun, eq.X, st)
+        return Evaluation(v, dx)
+
+    def direct(self, eq, field):
+        """d/dq: c is linear in each spring's q (its stress is)."""
+        if field != "q":
+            return None
+        st, w, es, sh = self._setup(eq)
+        P = eq.X[st]
+        rows, cols, vals = [], [], []
+        for a in range(3):
+            qe = np.zeros(es.shape)
+            qe[:, a] = sh[:, a]
+            sig, b, n, A = tensors(P, w, qe)
+            d = np.sqrt(A) * misalignment(sig, b, n)
+            ok = es[:, a] >= 0
+            rows.append(np.flatnonzero(ok))
+            cols.append(es[ok, a])
+            vals.append(d[ok])
+        return sps.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                              shape=(len(st), len(eq.net.q)))
+
+
+def angles(X, tris, springs, q, anisotropy: float = 1e-2, rings: int = 1) -> dict:
+    """Per triangle whose stencil has 9 nodes or more: the angle phi (rad, 0..pi/4) between the springs' principal
+    stress directions and the nearest principal curvature direction, its area, and where a direction is undefined
+    (|s1 - s2| or |k1 - k2| below ``anisotropy`` times its median over the surface: isotropic stress or an
+    umbilic): phi is NaN there."""
+    X = np.asarray(X, float)
+    st, w, es, sh = stencils(tris, springs, len(X), rings)
+    keep = w.sum(1) >= 9
+    st, w, es, sh = st[keep], w[keep], es[keep], sh[keep]
+    qe = np.where(es >= 0, np.asarray(q, float)[np.maximum(es, 0)] * sh, 0.0)
+    sig, b, n, A = tensors(X[st], w, qe)
+    from ..measure import principal
+    vs, ds = principal(sig, n)
+    vb, db = principal(b, n)
+    cosang = np.abs(np.einsum("ij,ij->i", ds[:, 0], db[:, 0]))
+    phi = np.arccos(np.clip(cosang, 0, 1))
+    phi = np.minimum(phi, np.pi / 2 - phi)
+    s_gap, k_gap = np.abs(vs[:, 0] - vs[:, 1]), np.abs(vb[:, 0] - vb[:, 1])
+    undefined = (s_gap < anisotropy * np.median(s_gap)) | (k_gap < anisotropy * np.median(k_gap))
+    return {"triangles": np.flatnonzero(keep), "phi": np.where(undefined, np.nan, phi), "area": A,
+            "undefined": undefined, "c": misalignment(sig, b, n), "stress_gap": s_gap, "curvature_gap": k_gap,
+            "stress": vs, "curvature": vb}

@@ -1,0 +1,88 @@
+"""The design problems the tests, the benchmark and the report share (issue 15, section 3).
+
+- :func:`arch`: Liew's arch (Structures 28 (2020); Pastrana et al., CMAME 458 (2026), Appendix A.1, jax_fdm's
+  test_arch_benchmark): span d (m), a uniform load rho (N/m) lumped on the nodes, one shared force density.
+- :func:`fit_problem`: a springs-only grid relaxed with random q, whose shape is the target of a shape fit.
+- :func:`arch_study`: the arch's optimum for several numbers of vertices against the closed forms.
+"""
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from ..net import Net
+
+SPAN, RHO = 10.0, 1.0
+
+
+def arch(nv: int, lumping: str = "consistent", q0: float = -10.0, d: float = SPAN, rho: float = RHO) -> Net:
+    """nv nodes over span d (m) in the plane y = 0, the ends held, one force density q0 (N/m) to start; the load
+    rho d/(nv - 1) (N) on each interior node ('consistent': the uniform load's share) or rho d/nv on every node
+    ('jax_fdm', as its test: the supports' share goes to the reactions, the interior carries (nv - 2)/nv)."""
+    if lumping not in ("consistent", "jax_fdm"):
+        raise ValueError(f"arch: lumping is 'consistent' or 'jax_fdm', not {lumping!r}")
+    x = np.linspace(-d / 2, d / 2, nv)
+    loads = np.zeros((nv, 3))
+    loads[1:-1, 2] = -rho * d / (nv - 1)
+    if lumping == "jax_fdm":
+        loads[:, 2] = -rho * d / nv
+    fixed = np.zeros((nv, 3), bool)
+    fixed[[0, -1]] = True
+    fixed[:, 1] = True
+    return Net(np.stack([x, 0 * x, 0 * x], 1), fixed=fixed, loads=loads,
+               springs=np.stack([np.arange(nv - 1), np.arange(1, nv)], 1), q=q0)
+
+
+def optimise_arch(nv: int, lumping: str = "consistent", **kw):
+    """(DesignResult, rise (m)) of the arch's least load path over one shared q in [-1000, -1e-3] N/m."""
+    from . import goals as G, parameters as P
+    from .optimise import optimise
+    r = optimise(arch(nv, lumping), [P.force_densities(groups="shared", lower=-1000.0, upper=-1e-3)],
+                 [G.load_path()], **kw)
+    return r, float(np.abs(r.nodes[:, 2]).max())
+
+
+def arch_study(nvs=(5, 11, 21, 41, 81, 161), lumpings=("consistent", "jax_fdm")) -> list[dict]:
+    """One record per (nv, lumping): rise and load path, their errors against the continuum and the exact discrete
+    optimum (derivations/design.py), q, iterations, solves, seconds."""
+    from .. import closed_forms as cf
+    rows = []
+    for nv in nvs:
+        for lumping in lumpings:
+            t = time.perf_counter()
+            r, rise = optimise_arch(int(nv), lumping, tol=1e-12)
+            sec = time.perf_counter() - t
+            N = nv - 1
+            Pn = RHO * SPAN / (N if lumping == "consistent" else nv)
+            exact_rise = cf.arch_rise_even(N, SPAN) if N % 2 == 0 else cf.arch_rise_odd(N, SPAN)
+            rows.append({"nv": int(nv), "lumping": lumping, "rise": rise, "load_path": r.objective,
+                         "rise_error": rise / (np.sqrt(3) * SPAN / 4) - 1,
+                         "load_path_error": r.objective / (RHO * SPAN ** 2 / np.sqrt(3)) - 1,
+                         "rise_vs_discrete": rise / exact_rise - 1,
+                         "load_path_vs_discrete": r.objective / cf.arch_optimum_load_path(N, Pn, SPAN) - 1,
+                         "q": float(r.theta[0]), "q_vs_discrete": -r.theta[0] / cf.arch_optimum_Q(N, Pn, SPAN) - 1,
+                         "iterations": r.iterations, "solves": r.solves, "seconds": sec, "success": r.success,
+                         "history": {k: np.asarray(v).tolist() for k, v in r.history.items()}})
+    return rows
+
+
+def fit_problem(n: int, seed: int = 4):
+    """A springs-only n x n grid on [-1, 1]^2 (its rim held on z = x^2 - y^2, -0.2 N on each free node) relaxed
+    with random q in [0.5, 2] N/m:
+    (the net with q = 1 on the springs that act on a free node, the target shape (n^2, 3) m, the true q, the
+    indices of those springs)."""
+    from ..nets import quad_grid
+    from .equilibrium import solve
+    rng = np.random.default_rng(seed)
+    m = quad_grid(n, n)
+    X = m.nodes.copy()
+    X[m.boundary, 2] = X[m.boundary, 0] ** 2 - X[m.boundary, 1] ** 2
+    net = Net(X, springs=m.edges, q=rng.uniform(0.5, 2.0, len(m.edges))).fix(m.boundary)
+    net.loads[:, 2] = -0.2
+    Xt = solve(net).X.copy()
+    held = net.fixed.all(axis=1)
+    act = np.flatnonzero(~(held[net.springs[:, 0]] & held[net.springs[:, 1]]))
+    qt = net.q.copy()
+    net.q[act] = 1.0
+    return net, Xt, qt, act
