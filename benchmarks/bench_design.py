@@ -31,7 +31,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-SPAN, RHO = 10.0, 1.0
+from weingarten.design.cases import RHO, SPAN  # noqa: E402
 
 
 # ---------------------------------------------------------------------- jax_fdm, in its own process
@@ -69,6 +69,7 @@ def _jax_arch(nvs):
 
 def _jax_fit(n, iterations, seed):
     """jax_fdm's shape fit of the grid problem (``fit_problem``) with L-BFGS-B."""
+    from weingarten.design.cases import fit_problem
     net, Xt, qt, act = fit_problem(n, seed)
     held = net.fixed.all(axis=1)
     t0 = time.perf_counter()
@@ -103,65 +104,43 @@ def _jax_fit(n, iterations, seed):
 
 
 def _our_first(nv):
-    """Our first call in a fresh process: import weingarten and optimise the arch (jax_fdm's lumping)."""
+    """Our first call in a fresh process (its wall time, imports included, is the parent's process_seconds)."""
     t0 = time.perf_counter()
     r, _ = our_arch(nv, "jax_fdm", 1e-12)
     return {"nv": nv, "seconds": time.perf_counter() - t0, "load_path": r.objective}
+
+
+def _jax_arch_first(nv):
+    """jax_fdm's first call alone in a fresh process (the parent's process_seconds: imports and compilation)."""
+    return {"nv": nv, **_jax_arch([nv])["rows"][0]}
 
 
 def _peer(kind, *args) -> dict | None:
     """Run a jax_fdm part in a fresh process (its first call then includes import and compilation)."""
     code = (f"import json, sys; sys.path.insert(0, {str(ROOT)!r}); sys.path.insert(0, {str(ROOT / 'benchmarks')!r}); "
             f"import bench_design as b; print('RESULT' + json.dumps(b.{kind}(*{list(args)!r})))")
+    t0 = time.perf_counter()
     p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    wall = time.perf_counter() - t0
     for line in p.stdout.splitlines():
         if line.startswith("RESULT"):
-            return json.loads(line[6:])
+            out = json.loads(line[6:])
+            out["process_seconds"] = wall          # the whole fresh process: start, imports, the call(s)
+            return out
     return {"failed": (p.stderr.strip().splitlines() or ["no output"])[-1]}
 
 
 # ---------------------------------------------------------------------- ours
-def arch(nv, lumping):
-    import weingarten as wg
-    x = np.linspace(-SPAN / 2, SPAN / 2, nv)
-    loads = np.zeros((nv, 3))
-    loads[1:-1, 2] = -RHO * SPAN / (nv - 1)
-    if lumping == "jax_fdm":
-        loads[:, 2] = -RHO * SPAN / nv
-    fixed = np.zeros((nv, 3), bool)
-    fixed[[0, -1]] = True
-    fixed[:, 1] = True
-    return wg.Net(np.stack([x, 0 * x, 0 * x], 1), fixed=fixed, loads=loads,
-                  springs=np.stack([np.arange(nv - 1), np.arange(1, nv)], 1), q=-10.0)
-
-
 def our_arch(nv, lumping, tol):
-    from weingarten.design import goals as G, optimise, parameters as P
+    from weingarten.design.cases import optimise_arch
     t = time.perf_counter()
-    r = optimise(arch(nv, lumping), [P.force_densities(groups="shared", lower=-1000.0, upper=-1e-3)],
-                 [G.load_path()], tol=tol)
+    r, _ = optimise_arch(nv, lumping, tol=tol)
     return r, time.perf_counter() - t
-
-
-def fit_problem(n, seed):
-    """A springs-only n x n grid (saddle boundary held, -0.2 N on each free node) relaxed with random q in
-    [0.5, 2] N/m: (the net with q = 1 on the springs that act, the target shape, the true q, those springs)."""
-    from tests.nets import grid
-    from weingarten.design import solve
-    rng = np.random.default_rng(seed)
-    net, _ = grid(n)
-    net.q[:] = rng.uniform(0.5, 2.0, len(net.q))
-    net.loads[:, 2] = -0.2
-    Xt = solve(net).X.copy()
-    held = net.fixed.all(axis=1)
-    act = np.flatnonzero(~(held[net.springs[:, 0]] & held[net.springs[:, 1]]))
-    qt = net.q.copy()
-    net.q[act] = 1.0
-    return net, Xt, qt, act
 
 
 def our_fit(n, iterations, seed, start):
     from weingarten.design import goals as G, optimise, parameters as P
+    from weingarten.design.cases import fit_problem
     net, Xt, qt, act = fit_problem(n, seed)
     free = np.flatnonzero(~net.fixed.all(axis=1))
     t = time.perf_counter()
@@ -217,59 +196,39 @@ def main(argv=None):
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--seed", type=int, default=4)
     ap.add_argument("--no-peer", action="store_true", help="leave jax_fdm out")
+    ap.add_argument("--sections", nargs="+", default=["arch", "grad", "fit"], choices=["arch", "grad", "fit"],
+                    help="the parts to run; the others are kept from the existing --out file (the 10k-node jax_fdm "
+                         "fit takes about 27 minutes)")
     ap.add_argument("--out", default=str(ROOT / "reports" / "benchmarks" / "design.json"))
     a = ap.parse_args(argv)
-    from weingarten import closed_forms as cf
     from weingarten.environment import environment
     out = {"settings": vars(a), "environment": environment()}
+    old = json.loads(Path(a.out).read_text()) if Path(a.out).exists() else {}
+    kept = {"arch": ("arch", "arch_jax_fdm", "arch_first_call", "arch_jax_fdm_first_call"),
+            "grad": ("gradient_cost",), "fit": ("shape_fit",)}
+    for sec, keys in kept.items():
+        if sec not in a.sections:
+            for k in keys:
+                out[k] = old.get(k)
+            out.setdefault("kept_from_earlier_run", []).append(sec)
 
-    # 1. the arch
-    rows = []
-    our_arch(5, "consistent", 1e-12)                 # warm-up (imports)
-    for nv in a.arch:
-        for lumping in ("consistent", "jax_fdm"):
-            r, first = our_arch(nv, lumping, 1e-12)
-            warm = min(our_arch(nv, lumping, 1e-12)[1] for _ in range(a.repeats))
-            N = nv - 1
-            Pn = RHO * SPAN / (N if lumping == "consistent" else nv)
-            rise = float(np.abs(r.nodes[:, 2]).max())
-            exact_rise = cf.arch_rise_even(N, SPAN) if N % 2 == 0 else cf.arch_rise_odd(N, SPAN)
-            rows.append({"nv": nv, "lumping": lumping, "rise": rise, "load_path": r.objective,
-                         "rise_error": rise / (np.sqrt(3) * SPAN / 4) - 1,
-                         "load_path_error": r.objective / (RHO * SPAN ** 2 / np.sqrt(3)) - 1,
-                         "rise_vs_discrete": rise / exact_rise - 1,
-                         "load_path_vs_discrete": r.objective / cf.arch_optimum_load_path(N, Pn, SPAN) - 1,
-                         "q": float(r.theta[0]), "iterations": r.iterations, "solves": r.solves,
-                         "first_seconds": first, "warm_seconds": warm, "success": r.success})
-    out["arch"] = rows
-    out["arch_first_call"] = [_peer("_our_first", nv) for nv in a.arch if nv <= 200]
-    out["arch_jax_fdm"] = None if a.no_peer else _peer("_jax_arch", [nv for nv in a.arch if nv <= 200])
-    print(f"{'nv':>5} {'lumping':>10} {'rise err':>10} {'LP err':>10} {'vs discrete':>11} {'its':>4} {'warm s':>8}")
-    for r in rows:
-        print(f"{r['nv']:5d} {r['lumping']:>10} {r['rise_error']:10.2e} {r['load_path_error']:10.2e} "
-              f"{r['load_path_vs_discrete']:11.1e} {r['iterations']:4d} {r['warm_seconds']:8.4f}")
-    if out["arch_jax_fdm"] and "rows" in out["arch_jax_fdm"]:
-        for r in out["arch_jax_fdm"]["rows"]:
-            print(f"  jax_fdm nv={r['nv']} {r['call']}: {r['seconds']:.3f} s, rise {r['rise']:.9f}, LP {r['load_path']:.9f}")
-    for r in out["arch_first_call"]:
-        print(f"  weingarten first call (fresh process) nv={r.get('nv')}: {r.get('seconds', float('nan')):.3f} s")
-
-    # 2. the cost of a gradient
-    out["gradient_cost"] = [gradient_cost(n, a.repeats) for n in a.grad]
-    for r in out["gradient_cost"]:
+    if "arch" in a.sections:
+        _arch(a, out)
+    if "grad" in a.sections:
+        out["gradient_cost"] = [gradient_cost(n, a.repeats) for n in a.grad]
+    for r in out.get("gradient_cost") or []:
         print(f"grid {r['n']}^2: direct {r['direct_seconds']:.3f} s, solve+factors {r['solve_seconds']:.3f} s, "
               f"gradient given it {r['gradient_given_seconds']:.3f} s, from scratch {r['gradient_scratch_seconds']:.3f} s "
               f"({r['gradient_over_direct']:.2f}x the direct solve)")
-
-    # 3. the shape fit
-    fits = []
-    for n in a.fit:
-        fits.append(our_fit(n, a.fit_iterations, a.seed, "equilibrium"))
-        fits.append(our_fit(n, a.fit_iterations, a.seed, None))
-        if not a.no_peer:
-            fits.append(_peer("_jax_fit", n, a.fit_iterations, a.seed))
-    out["shape_fit"] = fits
-    for r in fits:
+    if "fit" in a.sections:
+        fits = []
+        for n in a.fit:
+            fits.append(our_fit(n, a.fit_iterations, a.seed, "equilibrium"))
+            fits.append(our_fit(n, a.fit_iterations, a.seed, None))
+            if not a.no_peer:
+                fits.append(_peer("_jax_fit", n, a.fit_iterations, a.seed))
+        out["shape_fit"] = fits
+    for r in out.get("shape_fit") or []:
         if "failed" in r:
             print(f"  failed: {r['failed']}")
             continue
@@ -279,6 +238,34 @@ def main(argv=None):
     Path(a.out).write_text(json.dumps(out, indent=1, default=float))
     print(f"wrote {a.out}")
     return 0
+
+
+def _arch(a, out):
+    """Section 1 of the module docstring, into out."""
+    from weingarten.design.cases import arch_study
+    our_arch(5, "consistent", 1e-12)                 # warm-up (imports)
+    rows = arch_study(a.arch)
+    for r in rows:
+        r.pop("history")
+        r["warm_seconds"] = min(our_arch(r["nv"], r["lumping"], 1e-12)[1] for _ in range(a.repeats))
+    out["arch"] = rows
+    out["arch_first_call"] = [_peer("_our_first", nv) for nv in a.arch if nv <= 200]
+    out["arch_jax_fdm_first_call"] = None if a.no_peer else [_peer("_jax_arch_first", nv) for nv in a.arch
+                                                             if nv <= 200]
+    out["arch_jax_fdm"] = None if a.no_peer else _peer("_jax_arch", [nv for nv in a.arch if nv <= 200])
+    print(f"{'nv':>5} {'lumping':>10} {'rise err':>10} {'LP err':>10} {'vs discrete':>11} {'its':>4} {'warm s':>8}")
+    for r in rows:
+        print(f"{r['nv']:5d} {r['lumping']:>10} {r['rise_error']:10.2e} {r['load_path_error']:10.2e} "
+              f"{r['load_path_vs_discrete']:11.1e} {r['iterations']:4d} {r['warm_seconds']:8.4f}")
+    if out["arch_jax_fdm"] and "rows" in out["arch_jax_fdm"]:
+        for r in out["arch_jax_fdm"]["rows"]:
+            print(f"  jax_fdm nv={r['nv']} {r['call']}: {r['seconds']:.3f} s, rise {r['rise']:.9f}, LP {r['load_path']:.9f}")
+    for r in out["arch_first_call"]:
+        print(f"  weingarten first call (fresh process) nv={r.get('nv')}: {r.get('seconds', float('nan')):.3f} s, "
+              f"the process {r.get('process_seconds', float('nan')):.3f} s")
+    for r in out["arch_jax_fdm_first_call"] or []:
+        print(f"  jax_fdm first call (fresh process) nv={r.get('nv')}: {r.get('seconds', float('nan')):.3f} s, "
+              f"the process {r.get('process_seconds', float('nan')):.3f} s")
 
 
 if __name__ == "__main__":

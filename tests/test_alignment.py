@@ -39,7 +39,8 @@ def test_second_fundamental_form_of_a_sphere():
 
 
 def test_misalignment_is_its_closed_form():
-    """c = n . axial(sigma b - b sigma) = (s1 - s2)(k1 - k2) sin(2 phi)/2 for tangent tensors at angle phi."""
+    """c = n . axial(sigma b - b sigma) = (s1 - s2)(k1 - k2) sin(2 phi)/2 for tangent tensors, phi from the first
+    curvature direction d to the first stress direction t1 about n (here d is t1 turned by psi: phi = -psi)."""
     rng = np.random.default_rng(0)
     k = 50
     n = rng.normal(size=(k, 3))
@@ -54,7 +55,7 @@ def test_misalignment_is_its_closed_form():
     sig = s1[:, None, None] * t1[:, :, None] * t1[:, None, :] + s2[:, None, None] * t2[:, :, None] * t2[:, None, :]
     b = k1[:, None, None] * d[:, :, None] * d[:, None, :] + k2[:, None, None] * dp[:, :, None] * dp[:, None, :]
     c = misalignment(sig, b, n)
-    assert np.allclose(np.abs(c), np.abs((s1 - s2) * (k1 - k2) * np.sin(2 * phi) / 2), atol=1e-12)
+    assert np.allclose(c, (s1 - s2) * (k1 - k2) * np.sin(-2 * phi) / 2, atol=1e-12)
 
 
 def _shell(n=9):

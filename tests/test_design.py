@@ -11,7 +11,8 @@ from tests.nets import grid
 from tests.test_newton import NETS, _grid
 from weingarten import closed_forms as cf
 from weingarten import gradients
-from weingarten.design import Equilibrium, Mechanism, goals as G, optimise, parameters as P, solve
+from weingarten.design import Equilibrium, Mechanism, cases, goals as G, optimise, parameters as P, solve
+from weingarten.design.cases import arch
 from weingarten.design.optimise import Problem
 
 RNG_SEED = 11
@@ -152,7 +153,7 @@ def test_quantities_derivatives_match_differences_at_fixed_state():
     quads = np.array([[7, 8, 14, 13], [14, 15, 21, 20]])
     pts = eq.X + 0.01
     qs = [G.Lengths(), G.LengthRatios([[0, 5], [7, 9]]), G.Forces([1, 2]), G.LoadPath(), G.Planarity(quads),
-          G.Smoothness(), G.DistanceToPoints(pts), G.Positions([3, 4], "xz")]
+          G.Smoothness(), G.DistanceToPoints(pts), G.Positions([3, 4], "xz"), G.Reactions(coords="z")]
     rng = np.random.default_rng(3)
     v = rng.normal(size=eq.n3)
     for q in qs:
@@ -209,27 +210,8 @@ def test_refusals_name_the_reason():
 
 
 # ---------------------------------------------------------------------- the analytical arch
-def arch(nv, lumping="consistent", q0=-10.0, d=10.0, rho=1.0):
-    """Liew's arch: nv nodes over span d (m), one force density q0 (N/m) to start, the uniform load rho (N/m)
-    lumped as rho d/(nv - 1) on each interior node ('consistent') or rho d/nv on every node ('jax_fdm', as
-    jax_fdm's test_arch_benchmark)."""
-    x = np.linspace(-d / 2, d / 2, nv)
-    loads = np.zeros((nv, 3))
-    loads[1:-1, 2] = -rho * d / (nv - 1)
-    if lumping == "jax_fdm":
-        loads[:, 2] = -rho * d / nv
-    fixed = np.zeros((nv, 3), bool)
-    fixed[[0, -1]] = True
-    fixed[:, 1] = True
-    return wg.Net(np.stack([x, 0 * x, 0 * x], 1), fixed=fixed, loads=loads,
-                  springs=np.stack([np.arange(nv - 1), np.arange(1, nv)], 1), q=q0)
-
-
 def _optimise_arch(nv, lumping="consistent", **kw):
-    net = arch(nv, lumping)
-    r = optimise(net, [P.force_densities(groups=np.zeros(nv - 1), lower=-1000.0, upper=-1e-3)], [G.load_path()],
-                 tol=1e-12, **kw)
-    return r, float(np.abs(r.nodes[:, 2]).max())
+    return cases.optimise_arch(nv, lumping, tol=1e-12, **kw)
 
 
 @pytest.mark.parametrize("nv", [6, 11, 100])
@@ -407,3 +389,34 @@ def test_film_jacobian_is_exact(name):
     X = net.nodes + 0.05 * np.random.default_rng(0).normal(size=net.nodes.shape)
     J, Jf = g.jacobian(X).toarray(), g.jacobian_fd(X).toarray()
     assert np.abs(J - Jf).max() <= 2e-8 * np.abs(J).max()
+
+
+def test_design_inputs_are_refused_with_the_reason():
+    """A pinned parameter, conflicting goal keys, a bound in a goal, redundant constraints: each a ValueError
+    naming it; Reactions() defaults to every held node; a Net does not alias the caller's arrays."""
+    from weingarten.design import problem as dp
+    with pytest.raises(ValueError, match="a value held fixed is not a parameter"):
+        P.force_densities(lower=1.0, upper=1.0)
+    net = _linear_net()
+    base = {"net": net.to_dict(), "parameters": [{"field": "q"}]}
+    with pytest.raises(ValueError, match="'minimise' and 'target' together"):
+        dp.build({**base, "goals": [{"kind": "lengths", "minimise": True, "target": 1.0}]})
+    with pytest.raises(ValueError, match=r"goals\[0\]: unknown key 'upper'"):
+        dp.build({**base, "goals": [{"kind": "lengths", "upper": 1.0}]})
+    with pytest.raises(ValueError, match=r"constraints\[0\]: unknown key 'target'"):
+        dp.build({**base, "goals": [{"kind": "load_path"}], "constraints": [{"kind": "forces", "target": 1.0}]})
+    eq = solve(net)
+    held = np.flatnonzero(net.fixed.all(axis=1))
+    assert np.allclose(G.Reactions().evaluate(eq).value, G.Reactions(held).evaluate(eq).value)
+    mask = net.fixed.copy()
+    X = net.nodes.copy()
+    a = wg.Net(X, fixed=mask, springs=net.springs, q=net.q)
+    a.fix([int(np.flatnonzero(~mask.any(axis=1))[0])])
+    X[0, 0] += 1.0
+    assert np.array_equal(mask, net.fixed) and a.nodes[0, 0] == net.nodes[0, 0]
+    # two bars on the same pair of nodes: their multipliers are not determined
+    bars = NETS["bars"]()
+    bars.update(bars=np.concatenate([bars.bars, bars.bars[:1]]),
+                bar_length=np.concatenate([bars.bar_length, bars.bar_length[:1]]))
+    with pytest.raises(Mechanism, match="redundant"):
+        Equilibrium(bars, wg.newton(NETS["bars"](), tol=1e-13).nodes)

@@ -251,3 +251,18 @@ def design_history(histories: dict, path) -> Path:
     return _finish(plt, fig, list(axes), path, ["iteration", "iteration"],
                    ["objective - final objective", "projected gradient norm"],
                    "Inverse design: the optimisers' histories", 7)
+
+
+def angle_histogram(before: dict, after: dict, path) -> Path:
+    """Area-weighted distribution of the angle between principal stress and principal curvature directions
+    (degrees), before and after the optimisation (weingarten.design.cases.alignment_study)."""
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    bins = np.linspace(0, 45, 19)
+    for d, label, style in ((before, "before", dict(color="C1", alpha=0.55)), (after, "after", dict(color="C0", alpha=0.55))):
+        phi = np.degrees(np.asarray(d["phi"], float))
+        ok = np.isfinite(phi)
+        ax.hist(phi[ok], bins=bins, weights=np.asarray(d["area"])[ok] / np.sum(np.asarray(d["area"])[ok]),
+                label=f"{label}: area-weighted mean {d['mean_deg']:.1f}, 90 % below {d['p90_deg']:.1f}", **style)
+    return _finish(plt, fig, ax, path, "angle between principal stress and curvature directions (degrees)",
+                   "share of the surface's area", "Hanging shell: stress directions against curvature directions")

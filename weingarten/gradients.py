@@ -62,8 +62,8 @@ def _factor(net: Net, c: int):
     Lp = laplacian(net).tocsc()
     LFF = Lp[F][:, F].tocsc()
     diag = LFF.diagonal()
-    if np.any(diag <= 0):
-        i = int(F[np.flatnonzero(diag <= 0)[0]])
+    if np.any(diag == 0):
+        i = int(F[np.flatnonzero(diag == 0)[0]])
         raise ValueError(f"gradients: node {i} is free in {'xyz'[c]} and no spring holds it: a "
                          f"mechanism (the equilibrium does not determine it, so it has no derivative)")
     try:

@@ -76,7 +76,7 @@ class Net:
         d = self.__dict__
         d["nodes"] = as_float_array("nodes", nodes, (3,))
         n = len(self.nodes)
-        fx = np.zeros((n, 3), bool) if fixed is None else np.asarray(fixed, dtype=bool)
+        fx = np.zeros((n, 3), bool) if fixed is None else np.array(fixed, dtype=bool)      # a copy: fix() writes
         if fx.shape != (n, 3):
             raise ValueError(f"fixed: expected a (n, 3) mask for {n} nodes, got shape {fx.shape}")
         d["fixed"] = np.ascontiguousarray(fx)

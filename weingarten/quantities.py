@@ -28,6 +28,7 @@ FIELDS = {
     "patch_dP": ("$|P_{after}/P_{before} - 1|$ per patch", "1"),
     "z": ("height $z$", "m"),
     "p": ("fill pressure $p(z)$ (negative: pushes up)", "N/m$^2$"),
+    "misalignment": ("angle between the principal stress and principal curvature directions", "degrees"),
     "tau_g": ("geodesic torsion $\\tau_g = b_{12}/\\sqrt{a_{11}a_{22}}$", "1/m"),
 }
 

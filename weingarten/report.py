@@ -388,7 +388,25 @@ def design_study(figdir, quick: bool) -> dict:
     hpng = figures.design_history(hist, figdir / "design-history.png")
     Q = (cases.RHO * cases.SPAN / (nv - 1)) * (nv - 1) ** 2 / (8 * 3.0)
     from . import closed_forms as cf
-    return {"arch": [{k: v for k, v in r.items() if k != "history"} for r in rows], "arch_png": str(png),
+    from .plot import picture
+    from .quantities import label
+    al = cases.alignment_study(13, 2, 40 if quick else 150)
+    al_png = {"hist": str(figures.angle_histogram(al["before"], al["after"], figdir / "design-alignment-hist.png"))}
+    for key in ("before", "after"):
+        field = np.full(len(al["tris"]), np.nan)
+        field[al[key]["triangles"]] = np.degrees(al[key]["phi"])
+        paths = picture(figdir / f"design-alignment-{key}.png", al[f"X_{key}"], al["springs_index"], al["tris"], field,
+                        label("misalignment"), title=f"hanging shell, {key}: angle between the principal stress and "
+                        f"curvature directions (mean {al[key]['mean_deg']:.1f} degrees)", field_on="cell")
+        al_png[key] = str(paths[0])
+    alignment = {k: v for k, v in al.items() if not isinstance(v, np.ndarray)}
+    for key in ("before", "after"):
+        alignment[key] = {k: v for k, v in al[key].items() if not isinstance(v, np.ndarray)}
+    alignment["png"] = al_png
+    alignment["q_range"] = (float(al["q_after"].min()), float(al["q_after"].max()))
+    alignment["at_bounds"] = int(np.sum((al["q_after"] <= al["bounds"][0] * 1.0000001) |
+                                        (al["q_after"] >= al["bounds"][1] * 0.9999999)))
+    return {"alignment": alignment, "arch": [{k: v for k, v in r.items() if k != "history"} for r in rows], "arch_png": str(png),
             "arch_fits": fits, "history_png": str(hpng),
             "bounded": {"rise": float(r3.nodes[nv // 2, 2]), "q": float(r3.theta[0]), "q_closed_form": -Q,
                         "load_path": r3.objective, "load_path_closed_form": cf.arch_load_path(Q, nv - 1,
@@ -430,16 +448,53 @@ def design_section(d, outdir) -> list[str]:
             f"with random q, its shape the target, each of {f['parameters']} force densities started 50 % off): "
             f"least squares recovers q to {_fmt(f['q_error'])} relative in {f['iterations']} iterations "
             f"({f['seconds']:.2f} s).", "", f"![optimiser histories]({_rel(d['history_png'], outdir)})", ""]
+    a = d.get("alignment")
+    if a:
+        b0, b1 = a["before"], a["after"]
+        out += ["### Stress directions along curvature directions", "",
+                "The paper's closing question: \"in general the principal curvature and principal membrane stress "
+                "directions will differ, but in principle they could be made to coincide by adjusting the 'cutting "
+                "pattern' of the zero-length spring net\". On its hanging shell (Figures 1-5: "
+                f"{a['n']} x {a['n']} springs, {a['openings']} openings, film triangles carrying T(z)), each spring's q "
+                f"was adjusted within {a['bounds'][0]:g}..{a['bounds'][1]:g} q0 to minimise the area-weighted "
+                "misalignment sum A c^2, c = (s1 - s2)(k1 - k2) sin(2 phi)/2 (the springs' stress against the second "
+                "fundamental form of a quadric fitted per triangle; T is isotropic and changes no direction; "
+                "weingarten.design.alignment).", "",
+                "| | mean angle (area-weighted) | 90th percentile | largest | directions undefined | M of (12) (N/m) | "
+                "P of (12) (N^2/m^2) |", "|---|---|---|---|---|---|---|"]
+        for key, v in (("before", b0), ("after", b1)):
+            out.append(f"| {key} | {v['mean_deg']:.2f} deg | {v['p90_deg']:.2f} deg | {v['max_deg']:.2f} deg | "
+                       f"{v['undefined']} triangles | {v['M'][0]:.3g} .. {v['M'][1]:.3g} | {v['P'][0]:.3g} .. "
+                       f"{v['P'][1]:.3g} |")
+        w = a["worst"]
+        positive = min(b1["P"][0], b1["M"][0]) > 0
+        out += ["", f"{a['iterations']} iterations of L-BFGS-B ({a['message']}) in {a['seconds']:.1f} s; q now "
+                f"{a['q_range'][0]:.3g}..{a['q_range'][1]:.3g} q0, {a['at_bounds']} of {a['springs']} springs at a "
+                f"bound. The surface moved by up to {a['height_change']:.3g} m in height (its sag is {a['sag']:.3g} "
+                f"m) and the nodes by up to {a['plan_change']:.3g} m in plan (the net sliding over the surface). "
+                "P and M of the total stress "
+                + ("stay positive (the membrane in biaxial tension: controlled)" if positive else
+                   "do not stay positive (a principal stress turned compressive)")
+                + f". The directions do not coincide everywhere: of the {w['count']} triangles with the largest 5 % "
+                f"of angles after, {100 * w['near_held']:.0f} % lie within 1.5 spacings of a held node and "
+                f"{100 * w['near_rim']:.0f} % of an opening's free rim ({100 * w['near_either']:.0f} % of either): "
+                "there the support or the rim fixes the curvature directions (a free rim is a principal stress "
+                "trajectory, and meets the held edge at its own angle), and the bounds on q bind.", "",
+                f"![angle distribution]({_rel(a['png']['hist'], outdir)})", "",
+                f"![before]({_rel(a['png']['before'], outdir)})", "", f"![after]({_rel(a['png']['after'], outdir)})",
+                ""]
     bench = d.get("bench")
     if not bench:
         return out + ["No benchmark data: run `python benchmarks/bench_design.py` (the `bench` extra, jax_fdm)."]
     jf = bench.get("arch_jax_fdm") or {}
     first = {r["nv"]: r for r in bench.get("arch_first_call") or [] if "nv" in r}
+    jfirst = {r["nv"]: r for r in bench.get("arch_jax_fdm_first_call") or [] if "nv" in r}
     ours = {r["nv"]: r for r in bench["arch"] if r["lumping"] == "jax_fdm"}
     if jf.get("rows"):
         out += ["Side by side with jax_fdm (benchmarks/bench_design.py, one machine; the same problem: jax_fdm's "
-                "lumping, L-BFGS-B; jax_fdm's tolerance 1e-9 as in its test, ours 1e-12; a first call is a fresh "
-                "process: import, build and compilation included):", "",
+                "lumping, L-BFGS-B; jax_fdm's tolerance 1e-9 as in its test, ours 1e-12). First: a fresh process "
+                "doing the one call, its whole wall time (start, imports, build, compilation); warm: the same call "
+                "again in a process that has made it.", "",
                 "| vertices | jax_fdm first s | weingarten first s | jax_fdm warm s | weingarten warm s | warm ratio | "
                 "jax_fdm load path | weingarten load path |", "|---|---|---|---|---|---|---|---|"]
         by = {}
@@ -449,7 +504,9 @@ def design_section(d, outdir) -> list[str]:
             o = ours.get(nv, {})
             fo = first.get(nv, {})
             if "warm" in c and o:
-                out.append(f"| {nv} | {c['first']['seconds']:.2f} | {fo.get('seconds', float('nan')):.2f} | "
+                jfo = jfirst.get(nv, {})
+                out.append(f"| {nv} | {jfo.get('process_seconds', float('nan')):.2f} | "
+                           f"{fo.get('process_seconds', float('nan')):.2f} | "
                            f"{c['warm']['seconds']:.3f} | {o['warm_seconds']:.4f} | "
                            f"{c['warm']['seconds'] / o['warm_seconds']:.0f} | {c['warm']['load_path']:.10f} | "
                            f"{o['load_path']:.10f} |")

@@ -11,8 +11,8 @@ Per triangle t of a surface (n the triangle's unit normal):
   the 1-rings of its vertices, in its own frame (second-order accurate: the fold angles with centroid offsets are
   not, they see a quad's two triangles as coplanar on any separable quadric, a bias that does not fall with h);
 - the misalignment c_t = n . axial(sigma b - b sigma) (N/m^2).  For tangent tensors with principal values
-  s1 > s2, k1 > k2 and the angle phi between their first principal directions,
-  c = (s1 - s2)(k1 - k2) sin(2 phi) / 2: zero when the directions coincide, and (the measure's point) zero too
+  s1 > s2, k1 > k2 and phi the angle from the first principal curvature direction to the first principal stress
+  direction (positive about n), c = (s1 - s2)(k1 - k2) sin(2 phi) / 2: zero when the directions coincide, and (the measure's point) zero too
   where either tensor is isotropic, so umbilics and isotropic stress need no special case.
 
 :class:`Alignment` is the quantity sqrt(A_t) c_t over the triangles (a Target of 0 is the
@@ -119,7 +119,8 @@ def tensors(P, w, qe):
 
 
 def misalignment(sig, b, n):
-    """c = n . axial(sigma b - b sigma) (t,) (N/m^2): (s1 - s2)(k1 - k2) sin(2 phi)/2."""
+    """c = n . axial(sigma b - b sigma) (t,) (N/m^2): (s1 - s2)(k1 - k2) sin(2 phi)/2, phi from the first principal
+    curvature direction to the first principal stress direction about n."""
     C = sig @ b - b @ sig
     w = np.stack([C[:, 2, 1] - C[:, 1, 2], C[:, 0, 2] - C[:, 2, 0], C[:, 1, 0] - C[:, 0, 1]], 1) / 2
     return (w * n).sum(-1)
@@ -136,17 +137,23 @@ class Alignment(Quantity):
     unit = "N/m"
 
     def _setup(self, eq):
-        key = (eq.net.n_nodes, len(eq.net.springs))
+        import hashlib
+        tris = eq.net.triangles if self.tris is None else np.asarray(self.tris, np.int64)
+        sel = None if self.triangles is None else np.asarray(self.triangles, np.int64)
+        key = hashlib.sha1(b"".join(np.ascontiguousarray(a).tobytes() for a in
+                                    (tris, eq.net.springs, np.array([self.rings, eq.net.n_nodes]))
+                                    + (() if sel is None else (sel,)))).hexdigest()
         if getattr(self, "_key", None) != key:
-            tris = eq.net.triangles if self.tris is None else np.asarray(self.tris, np.int64)
             if not len(tris):
                 raise ValueError("Alignment: no triangles (give tris, or a net with film triangles)")
             st, w, es, sh = stencils(tris, eq.net.springs, eq.net.n_nodes, self.rings)
             keep = w.sum(1) >= 9                      # a quadric (6 unknowns) fitted to 9 nodes or more
-            if self.triangles is not None:
-                sel = np.zeros(len(tris), bool)
-                sel[np.asarray(self.triangles, np.int64)] = True
-                keep &= sel
+            if sel is not None:
+                mask = np.zeros(len(tris), bool)
+                mask[sel] = True
+                keep &= mask
+            if not keep.any():
+                raise ValueError("Alignment: no triangle has a stencil of 9 nodes or more among those selected")
             self._data = (st[keep], w[keep], es[keep], sh[keep])
             self._kept = np.flatnonzero(keep)
             self._key = key

@@ -86,3 +86,65 @@ def fit_problem(n: int, seed: int = 4):
     qt = net.q.copy()
     net.q[act] = 1.0
     return net, Xt, qt, act
+
+
+def alignment_study(n: int = 13, openings: int = 2, iterations: int = 150, bounds=(0.5, 2.0)) -> dict:
+    """The paper's closing question on its hanging shell (Figures 1-5, the ``hanging-shell`` scene): adjust the
+    springs' q (each spring its own, within bounds times q0) so that the principal stress directions of the
+    springs (the total stress's: T is isotropic) follow the principal curvature directions.  Returns the angle per
+    triangle before and after (rad; NaN where a direction is undefined), areas, the shape change, q, the mean M
+    and product P of the total principal stresses ((12)) per triangle before and after, the optimiser's history."""
+    from .. import scenes
+    from ..measure import invariants, triangle_stress
+    from . import goals as G, parameters as P
+    from .alignment import Alignment, angles
+    from .equilibrium import solve
+    from .optimise import optimise
+    sc = scenes.get("hanging-shell")
+    p = {k: v.default for k, v in sc.params.items()}
+    p.update(n=n, openings=openings)
+    net = sc.build(p).net
+    eq0 = solve(net)
+    q0 = float(p["q"])
+    t = time.perf_counter()
+    r = optimise(net, [P.force_densities(lower=bounds[0] * q0, upper=bounds[1] * q0)],
+                 [G.Target(Alignment(), 1.0, "alignment", 0.0)], method="L-BFGS-B", max_iterations=iterations)
+    sec = time.perf_counter() - t
+    out = {"n": n, "openings": openings, "nodes": net.n_nodes, "springs": len(net.springs),
+           "triangles": len(net.triangles), "seconds": sec, "iterations": r.iterations, "message": r.message,
+           "history": {k: np.asarray(v).tolist() for k, v in r.history.items()}, "bounds": list(bounds),
+           "X_before": eq0.X, "X_after": r.nodes, "q_before": net.q.copy(), "q_after": r.net.q.copy(),
+           "tris": net.triangles, "springs_index": net.springs,
+           "shape_change": float(np.abs(r.nodes - eq0.X).max()), "sag": float(np.ptp(eq0.X[:, 2])),
+           "height_change": float(np.abs(r.nodes[:, 2] - eq0.X[:, 2]).max()),
+           "plan_change": float(np.linalg.norm(r.nodes[:, :2] - eq0.X[:, :2], axis=1).max())}
+    # where the largest angles stay: the share of the worst 5 % (by angle) within 1.5 spacings of a held node,
+    # and of a free rim (an opening's edge: boundary nodes that are not held)
+    h = 2.0 / (n - 1)
+    held = np.flatnonzero(net.fixed.all(axis=1))
+    edges = np.sort(np.concatenate([net.triangles[:, [0, 1]], net.triangles[:, [1, 2]], net.triangles[:, [2, 0]]]), 1)
+    uniq, cnt = np.unique(edges, axis=0, return_counts=True)
+    rim = np.setdiff1d(np.unique(uniq[cnt == 1]), held)
+    for key, X, q, e in (("before", eq0.X, net.q, eq0), ("after", r.nodes, r.net.q, r.equilibrium)):
+        a = angles(X, net.triangles, net.springs, q)
+        T = e.net.group("films").stress(X)
+        M, Pp = invariants(triangle_stress(X, net.triangles, net.springs, q, T=T))
+        ok = ~np.isnan(a["phi"])
+        out[key] = {"phi": a["phi"], "area": a["area"], "triangles": a["triangles"], "undefined": int(a["undefined"].sum()),
+                    "mean_deg": float(np.degrees(np.sum(a["phi"][ok] * a["area"][ok]) / a["area"][ok].sum())),
+                    "p90_deg": float(np.degrees(np.nanpercentile(a["phi"], 90))),
+                    "max_deg": float(np.degrees(np.nanmax(a["phi"]))),
+                    "M": (float(M.min()), float(M.max())), "P": (float(Pp.min()), float(Pp.max()))}
+    a = out["after"]
+    phi = np.nan_to_num(a["phi"], nan=-1.0)
+    worst = a["triangles"][phi >= np.quantile(phi[phi >= 0], 0.95)]
+    cen = r.nodes[net.triangles[worst]].mean(axis=1)[:, :2]
+
+    def near(nodes):
+        if not len(nodes):
+            return np.zeros(len(cen), bool)
+        d = np.linalg.norm(cen[:, None, :] - r.nodes[nodes][None, :, :2], axis=2).min(axis=1)
+        return d <= 1.5 * h
+    out["worst"] = {"count": int(len(worst)), "near_held": float(near(held).mean()), "near_rim": float(near(rim).mean()),
+                    "near_either": float((near(held) | near(rim)).mean())}
+    return out

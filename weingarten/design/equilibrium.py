@@ -17,8 +17,9 @@ held coordinates) is
     dh/dtheta = dh/dtheta|_direct - a^T B,    K^T a = (dh/dz)^T,    B = [d R_F/d theta; d c/d theta]
 
 (the adjoint: one solve per row of h, any number of parameters), or dz/dtheta = -K^{-1} B (forward: one solve
-per parameter).  The groups supply d f/d x (``jacobian``), d f/d theta (``force_derivative``) and d c/d theta
-(``constraint_derivative``).  A springs-only net with fixed loads and held coordinates is linear: K = -L_FF per
+per parameter).  The groups supply d f/d x (``jacobian``: exact for springs, films, cables, bars, elastic bars,
+slides and the volume; central differences for the folds, about 1e-9 relative), d f/d theta
+(``force_derivative``) and d c/d theta (``constraint_derivative``).  A springs-only net with fixed loads and held coordinates is linear: K = -L_FF per
 coordinate (L the q-weighted graph Laplacian), factorised once per coordinate, shared by the forward solve
 (the force density method) and every derivative.
 
@@ -109,7 +110,13 @@ class Equilibrium:
         self.mu = np.zeros(self.k)
         if self.k:
             GF = self.G[:, self.F]
-            self.mu = -splu((GF @ GF.T).tocsc()).solve(np.asarray(GF @ f[self.F]).ravel())
+            try:
+                self.mu = -splu((GF @ GF.T).tocsc()).solve(np.asarray(GF @ f[self.F]).ravel())
+            except RuntimeError:
+                empty = np.flatnonzero(np.asarray(abs(GF).sum(axis=1)).ravel() == 0)
+                which = (f"constraint row {int(empty[0])} acts on no free coordinate" if len(empty) else
+                         "the constraints are redundant (their gradients are linearly dependent)")
+                raise Mechanism(f"design: {which}, so their multipliers are not determined") from None
         R = f + (self.G.T @ self.mu if self.k else 0.0)
         self.reference_force = self._reference_force()
         rn = np.abs(np.where(self.free, R, 0.0)).reshape(-1, 3).max(axis=1)
@@ -165,7 +172,7 @@ class Equilibrium:
                             f"motion with no stiffness, so the equilibrium does not determine it)") from None
         d = np.abs(lu.U.diagonal())
         if d.min() <= PIVOT_RATIO * d.max():
-            worst = int(lu.perm_c[np.argmin(d)])
+            worst = int(np.flatnonzero(lu.perm_c == np.argmin(d))[0])    # U's column j is K's perm_c^-1 (j)
             where = (f"free coordinate {'xyz'[F[worst] % 3]} of node {F[worst] // 3}" if worst < len(F)
                      else f"constraint row {worst - len(F)}")
             raise Mechanism(f"design: the Jacobian of the equilibrium is singular to working precision (pivot ratio "

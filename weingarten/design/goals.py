@@ -49,6 +49,13 @@ def _axial_rows(n3, s, vec):
     return sps.csr_matrix((vals, (rows, cols)), shape=(r, n3))
 
 
+def _nodes_or_free(eq, nodes) -> np.ndarray:
+    """The given node indices, or every node not held in all three coordinates."""
+    if nodes is None:
+        return np.flatnonzero(~eq.net.fixed.all(axis=1))
+    return np.atleast_1d(np.asarray(nodes, np.int64))
+
+
 def complex_step(fun, X, nodes, h=1e-30):
     """(values (r,), d values / d x (r x 3n)) of r functions each of the positions of k nodes, fun(P) with P
     (r, k, 3) complex -> (r,), nodes (r, k): the complex-step derivative, exact to rounding (no cancellation)."""
@@ -159,15 +166,19 @@ class LoadPath(Quantity):
 
 @dataclass
 class Reactions(Quantity):
-    """Support reactions (N) at held coordinates ``coords`` of ``nodes``: -(f + G^T mu) there (the force the
-    support exerts on the net)."""
+    """Support reactions (N) at held coordinates ``coords`` of ``nodes`` (default: every node held in all of
+    them): -(f + G^T mu) there (the force the support exerts on the net)."""
     nodes: object = None
     coords: str = "xyz"
     unit = "N"
 
     def _rows(self, eq):
-        nodes = np.atleast_1d(np.asarray(self.nodes, np.int64))
-        rows = (3 * nodes[:, None] + np.array(["xyz".index(c) for c in self.coords])).ravel()
+        cols = np.array(["xyz".index(c) for c in self.coords])
+        if self.nodes is None:                        # every node held in all of these coordinates
+            nodes = np.flatnonzero(eq.net.fixed[:, cols].all(axis=1))
+        else:
+            nodes = np.atleast_1d(np.asarray(self.nodes, np.int64))
+        rows = (3 * nodes[:, None] + cols).ravel()
         free = eq.free[rows]
         if free.any():
             i = int(rows[np.argmax(free)])
@@ -216,8 +227,7 @@ class Smoothness(Quantity):
         n = eq.net.n_nodes
         A = laplacian(n, eq.net.springs, np.ones(len(eq.net.springs))).tocsr()
         deg = A.diagonal()
-        nodes = np.flatnonzero(~eq.net.fixed.all(axis=1)) if self.nodes is None else \
-            np.atleast_1d(np.asarray(self.nodes, np.int64))
+        nodes = _nodes_or_free(eq, self.nodes)
         if np.any(deg[nodes] == 0):
             raise ValueError(f"Smoothness: node {int(nodes[np.argmax(deg[nodes] == 0)])} has no spring neighbours")
         M = sps.diags(1.0 / deg[nodes]) @ A[nodes]          # (D^-1 L) rows: x_i - mean of neighbours
@@ -241,8 +251,7 @@ class DistanceToPoints(Quantity):
         self._tree = cKDTree(self.points)
 
     def evaluate(self, eq):
-        nodes = np.flatnonzero(~eq.net.fixed.all(axis=1)) if self.nodes is None else \
-            np.atleast_1d(np.asarray(self.nodes, np.int64))
+        nodes = _nodes_or_free(eq, self.nodes)
         _, near = self._tree.query(eq.X[nodes])
         r = (eq.X[nodes] - self.points[near]).reshape(-1)
         cols = (3 * nodes[:, None] + np.arange(3)).ravel()

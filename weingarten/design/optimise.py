@@ -2,7 +2,8 @@
 evaluation an equilibrium solve and its gradient one adjoint solve with the same factorisation.
 
 ``optimise(net, parameters, goals, constraints=(), method=None, ...) -> DesignResult``.  The method defaults
-to L-BFGS-B (bounds only) or SLSQP (with constraints); 'trust-constr' is accepted too.  Every objective
+to least squares (every goal a Target, no constraints, up to 200 parameters solved exactly), L-BFGS-B (bounds
+only) or SLSQP (with constraints); 'trust-constr' is accepted too.  Every objective
 evaluation and every iteration is recorded (objective, gradient norm, constraint violation, time; for
 'least-squares' one row per evaluation of the residuals), so the history can be plotted like the
 work-precision data.
@@ -105,9 +106,9 @@ class Problem:
         from .equilibrium import field_values
         return field_values(eq.net, name)
 
-    def jacobian(self, eq, quantities) -> tuple:
-        """(the quantities' values concatenated (r,), d/d theta (r x p)): by the adjoint when they have fewer
-        rows than there are parameters (r solves), else by forward sensitivities (one solve per parameter)."""
+    def _partials(self, eq, quantities) -> tuple:
+        """(h (r,), dh/dx (r x 3n), dh/dmu (r x k) or None, {field: direct dh/dfield (r x m)}) of the quantities
+        concatenated."""
         evs = [q.evaluate(eq) for q in quantities]
         h = np.concatenate([ev.value for ev in evs])
         hx = sps.vstack([ev.dx for ev in evs]).tocsr()
@@ -121,6 +122,12 @@ class Problem:
                 d = q.direct(eq, name)
                 blocks.append(sps.csr_matrix((len(ev.value), m)) if d is None else sps.csr_matrix(d))
             direct[name] = sps.vstack(blocks).tocsr()
+        return h, hx, hmu, direct
+
+    def jacobian(self, eq, quantities) -> tuple:
+        """(the quantities' values concatenated (r,), d/d theta (r x p)): by the adjoint when they have fewer
+        rows than there are parameters (r solves), else by forward sensitivities (one solve per parameter)."""
+        h, hx, hmu, direct = self._partials(eq, quantities)
         if len(h) <= self.params.size:
             a = eq.adjoint(hx, hmu)
             by_field = {name: eq.chain(name, a, hx, direct[name].toarray()) for name in self.params.fields}
@@ -138,17 +145,7 @@ class Problem:
         """(h (r,), its Jacobian d h/d theta as a scipy LinearOperator): J v by one forward solve per field, J^T u
         by one adjoint solve, never the r x p matrix (for large nets with a parameter per element)."""
         from scipy.sparse.linalg import LinearOperator
-        evs = [q.evaluate(eq) for q in quantities]
-        h = np.concatenate([ev.value for ev in evs])
-        hx = sps.vstack([ev.dx for ev in evs]).tocsr()
-        hmu = np.vstack([ev.dmu if ev.dmu is not None else np.zeros((len(ev.value), eq.k)) for ev in evs]) \
-            if eq.k else None
-        direct = {}
-        for name in self.params.fields:
-            m = len(self._field(eq, name))
-            blocks = [sps.csr_matrix((len(ev.value), m)) if q.direct(eq, name) is None else
-                      sps.csr_matrix(q.direct(eq, name)) for q, ev in zip(quantities, evs)]
-            direct[name] = sps.vstack(blocks).tocsr()
+        h, hx, hmu, direct = self._partials(eq, quantities)
         s = np.ones(len(h)) if scale is None else np.asarray(scale, float)
 
         def matvec(v):
@@ -235,7 +232,8 @@ class Problem:
 
 @dataclass
 class DesignResult:
-    """What ``optimise`` returns: the relaxed net with the parameters found (``net``, ``nodes`` (n, 3) m), theta
+    """What ``optimise`` returns: the net with the parameters found and its nodes at their equilibrium (``net``;
+    ``nodes`` (n, 3) m, the same positions), theta
     and its names, the goals' final values, the history (one row per iteration: objective, gradient norm,
     constraint violation, seconds, equilibrium solves), and scipy's verdict."""
     net: Net
@@ -371,7 +369,9 @@ def optimise(net: Net, parameters, goals, constraints=(), method: str | None = N
     eq = prob.state(theta)
     if hist["objective"][-1] != f:
         record(theta)
-    return DesignResult(net=eq.net, nodes=eq.X.copy(), theta=theta, theta_names=prob.params.labels(), objective=f,
+    found = eq.net.copy()
+    found.nodes[...] = eq.X
+    return DesignResult(net=found, nodes=eq.X.copy(), theta=theta, theta_names=prob.params.labels(), objective=f,
                         goal_values=dict(prob._entry(theta)["goal_values"]),
                         gradient_norm=float(np.linalg.norm(_projected(g, theta, bounds))),
                         violation=prob.violation(theta), success=bool(res.success), message=str(res.message),
@@ -426,8 +426,9 @@ def equilibrium_fit(net: Net, parameters, target, tol: float = 1e-12) -> np.ndar
     AtA = (A.T @ A).tocsc()
     zero = np.flatnonzero(AtA.diagonal() == 0)
     if len(zero):
-        raise ValueError(f"equilibrium_fit: {prm.labels()[int(zero[0])]} acts on no free coordinate (its elements "
-                         f"join held nodes only): nothing determines it")
+        raise ValueError(f"equilibrium_fit: {prm.labels()[int(zero[0])]} acts on no free coordinate at this shape "
+                         f"(its elements join held nodes only, or their force vanishes there: a flat fold, a bar at "
+                         f"its rest length): nothing determines it")
     try:
         theta = splu(AtA).solve(A.T @ b)
     except RuntimeError as exc:

@@ -43,8 +43,10 @@ class Parameter:
     def __post_init__(self):
         if set(self.coords) - set("xyz") or not self.coords:
             raise ValueError(f"parameter {self.field!r}: coords must be letters of 'xyz', got {self.coords!r}")
-        if self.lower is not None and self.upper is not None and not self.lower <= self.upper:
-            raise ValueError(f"parameter {self.field!r}: lower bound {self.lower} above upper bound {self.upper}")
+        if self.lower is not None and self.upper is not None and not self.lower < self.upper:
+            raise ValueError(f"parameter {self.field!r}: lower bound {self.lower} is not below the upper bound "
+                             f"{self.upper}" + (" (a value held fixed is not a parameter: leave those elements out)"
+                                                if self.lower == self.upper else ""))
         self.name = self.name or self.field
 
     # ------------------------------------------------------------------ the map theta -> field values

@@ -41,8 +41,9 @@ from .parameters import Parameter
 
 KEYS = ("net", "problem", "parameters", "goals", "constraints", "method", "tol", "max_iterations", "out")
 PARAMETER_KEYS = ("field", "elements", "nodes", "groups", "coords", "lower", "upper", "name")
-GOAL_KEYS = ("kind", "weight", "target", "minimise", "nodes", "coords", "springs", "pairs", "quads", "points",
-             "lower", "upper", "name")
+QUANTITY_KEYS = ("kind", "nodes", "coords", "springs", "pairs", "quads", "points", "name")
+GOAL_KEYS = QUANTITY_KEYS + ("weight", "target", "minimise")
+CONSTRAINT_KEYS = QUANTITY_KEYS + ("lower", "upper")
 QUANTITIES = {"positions": ("nodes", "coords"), "lengths": ("springs",), "forces": ("springs",),
               "length_ratios": ("pairs",), "load_path": (), "reactions": ("nodes", "coords"),
               "planarity": ("quads",), "smoothness": ("nodes",), "shape": ("points", "nodes")}
@@ -136,6 +137,9 @@ def build(d: dict):
         if not isinstance(item, dict):
             raise ValueError(f"goals[{k}]: expected an object")
         check_keys(item, GOAL_KEYS, f"goals[{k}]: ")
+        if item.get("minimise") and "target" in item:
+            raise ValueError(f"goals[{k}]: 'minimise' and 'target' together: a goal either minimises its quantity or "
+                             f"moves it to a target")
         q = _quantity(item, f"goals[{k}]", base)
         w = float(item.get("weight", 1.0))
         name = item.get("name") or f"{item['kind']}"
@@ -150,7 +154,7 @@ def build(d: dict):
     for k, item in enumerate(d.get("constraints") or []):
         if not isinstance(item, dict):
             raise ValueError(f"constraints[{k}]: expected an object")
-        check_keys(item, GOAL_KEYS, f"constraints[{k}]: ")
+        check_keys(item, CONSTRAINT_KEYS, f"constraints[{k}]: ")
         constraints.append(G.Bound(_quantity(item, f"constraints[{k}]", base), item.get("lower"), item.get("upper"),
                                    item.get("name") or item["kind"]))
     options = {k: d[k] for k in ("method", "tol", "max_iterations") if k in d}
