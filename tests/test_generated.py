@@ -49,6 +49,9 @@ def _sample(cf, rnd):
         vals[v["h"]] = sp.Rational(rnd.randint(1, 150), 100)
     if cf.name == "ring_radius":               # ring s of J
         vals[v["s"]] = vals[v["J"]] * sp.Rational(rnd.randint(0, 100), 100)
+    if cf.name.startswith("arch_"):            # N segments (2 or more), positive span, load and force density
+        vals = {s: abs(v) for s, v in vals.items()}
+        vals[v["N"]] = sp.Integer(rnd.randint(2, 200))
     if cf.name.startswith("free_edge"):       # the stable free edge: T < 0, S > 0, p < 0, rho >= r0 > 0
         v = {str(a): a for a in cf.args}
         vals[v["T"]], vals[v["S"]], vals[v["p"]] = -abs(vals[v["T"]]), abs(vals[v["S"]]), -abs(vals[v["p"]])

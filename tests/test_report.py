@@ -189,14 +189,15 @@ def test_pages_have_contents_anchors_and_fit_1280_px(rendered, built):
     # folded: 19,900 px of 26,800 at 1280 px (the scene pictures, kept open, are most of the rest)
     assert idx["folded_height"] < 0.8 * idx["height"], (idx["folded_height"], idx["height"])
     for h in ("1. Claims", "2. Scenes", "3. Error against run time", "4. Convergence under refinement",
-              "5. Numerical stability on stiff and extreme cases", "6. Cost growth"):
+              "5. Numerical stability on stiff and extreme cases", "6. Cost growth", "7. Inverse design"):
         assert any(x.startswith(h) for x in idx["headings"]), h
     ver = pages["verification"]      # the claims by section, folded: a link to a claim opens its block
     assert ver["folded_height"] < 0.5 * ver["height"], (ver["folded_height"], ver["height"])
     report_html, ver_html = (out / "index.html").read_text(), (out / "verification.html").read_text()
     targets = set(re.findall(r'href="verification\.html#(claim-[^"]+)"', report_html))
     ids = set(re.findall(r'id="(claim-[^"]+)"', ver_html))
-    assert len(targets) == sum(r["verdict"] == "erratum" for r in results) and targets <= ids
+    errata = {f"claim-{r['id']}" for r in results if r["verdict"] == "erratum"}
+    assert errata <= targets <= ids, (errata - targets, targets - ids)     # every erratum links to its claim
     assert len(ids) == len(results) and 'href="index.html"' in ver_html
 
 

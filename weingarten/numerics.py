@@ -29,9 +29,12 @@ def _points(name, args):
             base[x12] = 0.3 * math.sqrt(base[x11] * base[x22])
     if name.startswith("free_edge"):          # its domain: T < 0, S > 0, p < 0, rho >= r0 > 0
         base.update(T=-base["T"], p=-base["p"], rho=base["r0"] + base["rho"])
+    if name.startswith("arch_"):              # N segments: a count, 2 or more
+        base["N"] = 10.0
     pts = [("ordinary", dict(base))]
     # dimensionless inputs (ring indices, mu, angles) do not scale with the lengths and forces
-    fixed = {"ring_radius": ("s", "J", "mu"), "ring_mu": ("h", "rho"), "rhombi_mu": ("h",)}.get(name, ())
+    fixed = {"ring_radius": ("s", "J", "mu"), "ring_mu": ("h", "rho"), "rhombi_mu": ("h",)}.get(
+        name, ("N",) if name.startswith("arch_") else ())
     for s in (1e-6, 1e6):
         pts.append((f"all inputs x {s:g}" if not fixed else f"lengths x {s:g}",
                     {a: v if a in fixed else v * s for a, v in base.items()}))
@@ -69,6 +72,9 @@ def _points(name, args):
         pts.append(("fine rings: h = 1e-6 (1 - cos h ~ 5e-13)", {**b, "h": 1e-6}))
     if name == "ring_radius":
         pts.append(("mu J = 1e-8: nearly linear radii", {**b, "mu": 1e-8 / b["J"]}))
+    if name.startswith("arch_"):
+        pts.append(("N = 2: one interior node", {**b, "N": 2.0}))
+        pts.append(("N = 1e8: sqrt(N^2 - 1) ~ N", {**b, "N": 1e8}))
     if name == "triangle_area_gradient":
         pts.append(("needle triangle (aspect 1e8)", {"xi": 0.0, "yi": 0.0, "zi": 0.0, "xj": 1.0, "yj": 0.0, "zj": 0.0,
                                                      "xk": 0.5, "yk": 1e-8, "zk": 0.0}))
