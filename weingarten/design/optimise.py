@@ -52,6 +52,7 @@ class Problem:
         self.tol = tol
         self._cache: dict = {}
         self._x0 = None
+        self._theta0 = self.params.values(net)       # the start (optimise may set another)
         self.solves = 0
         self.evaluations: list = []
         self.t0 = time.perf_counter()
