@@ -420,3 +420,25 @@ def test_design_inputs_are_refused_with_the_reason():
                 bar_length=np.concatenate([bars.bar_length, bars.bar_length[:1]]))
     with pytest.raises(Mechanism, match="redundant"):
         Equilibrium(bars, wg.newton(NETS["bars"](), tol=1e-13).nodes)
+
+
+@pytest.mark.parametrize("name", ["folds", "everything"])
+def test_fold_jacobian_is_exact(name):
+    """folds.fold_jacobian and fold_angle_gradient against central differences of the numpy reference (forces and
+    angles) on perturbed states (2e-8 of the largest entry)."""
+    from weingarten.elements.folds import fold_angle_gradient, fold_angle_ref
+    net = CASES[name]()
+    g = net.group("folds")
+    X = net.nodes + 0.05 * np.random.default_rng(0).normal(size=net.nodes.shape)
+    J, Jf = g.jacobian(X).toarray(), g.jacobian_fd(X).toarray()
+    assert np.abs(J - Jf).max() <= 2e-8 * np.abs(J).max()
+    grad = fold_angle_gradient(X, g.folds)
+    h = 1e-6
+    for f in (0, len(g.folds) // 2, len(g.folds) - 1):
+        for a in range(4):
+            for c in range(3):
+                Xp, Xm = X.copy(), X.copy()
+                Xp[g.folds[f, a], c] += h
+                Xm[g.folds[f, a], c] -= h
+                fd = (fold_angle_ref(Xp, g.folds)[f] - fold_angle_ref(Xm, g.folds)[f]) / (2 * h)
+                assert abs(grad[f, a, c] - fd) <= 1e-7 * max(1.0, np.abs(grad[f]).max())

@@ -17,8 +17,7 @@ held coordinates) is
     dh/dtheta = dh/dtheta|_direct - a^T B,    K^T a = (dh/dz)^T,    B = [d R_F/d theta; d c/d theta]
 
 (the adjoint: one solve per row of h, any number of parameters), or dz/dtheta = -K^{-1} B (forward: one solve
-per parameter).  The groups supply d f/d x (``jacobian``: exact for springs, films, cables, bars, elastic bars,
-slides and the volume; central differences for the folds, about 1e-9 relative), d f/d theta
+per parameter).  The groups supply d f/d x (``jacobian``, exact for every group), d f/d theta
 (``force_derivative``) and d c/d theta (``constraint_derivative``).  A springs-only net with fixed loads and held coordinates is linear: K = -L_FF per
 coordinate (L the q-weighted graph Laplacian), factorised once per coordinate, shared by the forward solve
 (the force density method) and every derivative.

@@ -12,6 +12,7 @@ Weingarten surface 2TH + 2SK + p = 0.
 from __future__ import annotations
 
 import numpy as np
+import scipy.sparse as sps
 
 from .._numba import jit
 from ._common import add_axial
@@ -90,6 +91,59 @@ def fold_angle_ref(X, folds):
     s = np.linalg.norm(np.cross(n1u, n2u), axis=1) * np.sign(np.einsum("ij,ij->i", X[l] - X[i], n1) + 0.0)
     s = np.where(s == 0, 0.0, s)
     return np.arctan2(s, np.einsum("ij,ij->i", n1u, n2u))
+
+
+def fold_angle_gradient(X, folds):
+    """d theta / d x of each fold's angle at its four nodes i, j, k, l: (f, 4, 3) (1/m).
+
+    With e = x_j - x_i, n1 = e x (x_k - x_i) and n2 = (-e) x (x_l - x_j) (the normals of the triangles (i, j, k)
+    and (j, i, l)): grad_k = |e| n1/|n1|^2 and grad_l = |e| n2/|n2|^2 (a far vertex moves the angle at the rate
+    1/height of its triangle, along the normal; a far vertex lifted along its normal bends the surface towards it,
+    the folds' positive sense); moving i or j along the edge changes no plane, so their
+    gradients are perpendicular to e, and the angle's invariance under translations and rotations gives them:
+    grad_i = (e x r)/|e|^2, r = -(x_k - x_j) x grad_k - (x_l - x_j) x grad_l, grad_j = -(grad_i + grad_k + grad_l).
+    Held to central differences of fold_angle_ref in tests/test_design.py."""
+    X = np.asarray(X, float)
+    i, j, k, l = (folds[:, c] for c in range(4))
+    e = X[j] - X[i]
+    le = np.linalg.norm(e, axis=1)
+    n1 = np.cross(e, X[k] - X[i])
+    n2 = np.cross(-e, X[l] - X[j])
+    gk = (le / np.einsum("ij,ij->i", n1, n1))[:, None] * n1
+    gl = (le / np.einsum("ij,ij->i", n2, n2))[:, None] * n2
+    r = -np.cross(X[k] - X[j], gk) - np.cross(X[l] - X[j], gl)
+    gi = np.cross(e, r) / (le * le)[:, None]
+    gj = -(gi + gk + gl)
+    return np.stack([gi, gj, gk, gl], axis=1)
+
+
+def fold_jacobian(X, folds, S):
+    """d f / d x (3n x 3n) of the folds' forces S theta (x_j - x_i)/l on i (the opposite on j), exact:
+    d/dx [S theta e/l] = S (e/l) grad(theta)^T + S theta d(e/l)/dx, d(e/l)/d x_j = (I - e e^T/l^2)/l = -d/d x_i."""
+    X = np.asarray(X, float)
+    n = len(X)
+    S = np.broadcast_to(np.asarray(S, float), (len(folds),))
+    th = fold_angle_ref(X, folds)
+    g = fold_angle_gradient(X, folds)
+    i, j = folds[:, 0], folds[:, 1]
+    e = X[j] - X[i]
+    le = np.linalg.norm(e, axis=1)
+    u = e / le[:, None]
+    P = (np.eye(3)[None] - u[:, :, None] * u[:, None, :]) / le[:, None, None]
+    rows, cols, vals = [], [], []
+    for a, node in enumerate(folds.T):
+        blk = S[:, None, None] * u[:, :, None] * g[:, a][:, None, :]          # d(force on i)/d x_node
+        if a == 0:
+            blk = blk - (S * th)[:, None, None] * P
+        elif a == 1:
+            blk = blk + (S * th)[:, None, None] * P
+        for target, sign in ((i, 1.0), (j, -1.0)):
+            r = 3 * target[:, None, None] + np.arange(3)[None, :, None]
+            c = 3 * node[:, None, None] + np.arange(3)[None, None, :]
+            rows.append(np.broadcast_to(r, blk.shape).ravel())
+            cols.append(np.broadcast_to(c, blk.shape).ravel())
+            vals.append((sign * blk).ravel())
+    return sps.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(3 * n, 3 * n))
 
 
 def fold_forces_ref(X, folds, S):
@@ -183,6 +237,11 @@ class Folds(Group):
         return fold_forces_ref(X, self.folds, self.fold_S)
 
     def jacobian(self, X):
+        """d f / d x, exact (fold_jacobian)."""
+        return fold_jacobian(np.asarray(X, float), self.folds, self.fold_S)
+
+    def jacobian_fd(self, X):
+        """The same by central differences (the reference the tests hold fold_jacobian to)."""
         return fd_jacobian(self.forces_ref, np.asarray(X, float), self.folds)
 
     DERIVATIVES = {"fold_S": "N"}

@@ -1,8 +1,10 @@
 """The Newton reference: equilibrium by Newton's method with a sparse Jacobian, over every element group.
 
 Independent of the numba solver: each element group supplies its numpy reference forces and its Jacobian
-d f/d x (exact for springs, cables, bars and elastic bars; central differences grouped by a distance-2
-colouring of the element stencils for film triangles and folds), and each constraint group (bars of fixed
+d f/d x (exact for every group: springs, cables, bars, elastic bars, film triangles (claim
+discrete-triangle-stiffness) and folds (the fold angle's gradient); ``elements.base.fd_jacobian``, central
+differences grouped by a distance-2 colouring of the element stencils, is the reference the tests hold the
+films' and folds' to), and each constraint group (bars of fixed
 length, slides, a prescribed volume) its equations c(x) = 0, their gradient and Hessian.  The unknowns are the
 free coordinates and the multipliers mu; equilibrium is
 
