@@ -18,8 +18,8 @@ Units: q in N/m, x in m, so dg/dq is in (unit of g) m/N.
 from __future__ import annotations
 
 import numpy as np
-from scipy.sparse.linalg import splu
 
+from .design.equilibrium import linear_factors
 from .net import Net
 from .solvers.direct import laplacian
 
@@ -54,30 +54,6 @@ def _check(net: Net, X: np.ndarray, tol: float) -> np.ndarray:
     return X
 
 
-def _factor(net: Net, c: int):
-    """(free rows of coordinate c, the LU of L_FF), or a ValueError naming a mechanism."""
-    F = np.flatnonzero(~net.fixed[:, c])
-    if not len(F):
-        return F, None
-    Lp = laplacian(net).tocsc()
-    LFF = Lp[F][:, F].tocsc()
-    diag = LFF.diagonal()
-    if np.any(diag == 0):
-        i = int(F[np.flatnonzero(diag == 0)[0]])
-        raise ValueError(f"gradients: node {i} is free in {'xyz'[c]} and no spring holds it: a "
-                         f"mechanism (the equilibrium does not determine it, so it has no derivative)")
-    try:
-        lu = splu(LFF)
-    except RuntimeError as exc:           # SuperLU: 'Factor is exactly singular'
-        raise ValueError(f"gradients: the stiffness of the free {'xyz'[c]} coordinates is singular ({exc}): a "
-                         f"mechanism, some free nodes are tied to no support") from None
-    d = np.abs(lu.U.diagonal())
-    if d.min() <= 1e-13 * d.max():
-        raise ValueError(f"gradients: the stiffness of the free {'xyz'[c]} coordinates is singular to working "
-                         f"precision (pivot ratio {d.min() / d.max():.1e}): a mechanism")
-    return F, lu
-
-
 def adjoint(net: Net, X, dgdx, tol: float = 1e-8) -> np.ndarray:
     """dg/dq (m,) of a scalar goal g(x) at the equilibrium X (n, 3) of a springs-only net, given dg/dx (n, 3)
     (its entries on held coordinates are ignored: those do not move with q).  Raises ValueError when X is not an
@@ -87,8 +63,7 @@ def adjoint(net: Net, X, dgdx, tol: float = 1e-8) -> np.ndarray:
     if G.shape != X.shape or not np.isfinite(G).all():
         raise ValueError(f"gradients: dg/dx must be a finite array of shape {X.shape}")
     lam = np.zeros_like(X)
-    for c in range(3):
-        F, lu = _factor(net, c)
+    for c, (F, lu) in enumerate(linear_factors(net)):
         if lu is not None:
             lam[F, c] = lu.solve(G[F, c])
     i, j = net.springs[:, 0], net.springs[:, 1]
@@ -101,8 +76,7 @@ def sensitivities(net: Net, X, tol: float = 1e-8) -> np.ndarray:
     X = _check(net, X, tol)
     m, n = len(net.springs), net.n_nodes
     S = np.zeros((m, n, 3))
-    for c in range(3):
-        F, lu = _factor(net, c)
+    for c, (F, lu) in enumerate(linear_factors(net)):
         if lu is None:
             continue
         pos = np.full(n, -1)

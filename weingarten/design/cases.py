@@ -115,16 +115,15 @@ def alignment_study(n: int = 13, openings: int = 2, iterations: int = 150, bound
            "history": {k: np.asarray(v).tolist() for k, v in r.history.items()}, "bounds": list(bounds),
            "X_before": eq0.X, "X_after": r.nodes, "q_before": net.q.copy(), "q_after": r.net.q.copy(),
            "tris": net.triangles, "springs_index": net.springs,
-           "shape_change": float(np.abs(r.nodes - eq0.X).max()), "sag": float(np.ptp(eq0.X[:, 2])),
+           "sag": float(np.ptp(eq0.X[:, 2])),
            "height_change": float(np.abs(r.nodes[:, 2] - eq0.X[:, 2]).max()),
            "plan_change": float(np.linalg.norm(r.nodes[:, :2] - eq0.X[:, :2], axis=1).max())}
     # where the largest angles stay: the share of the worst 5 % (by angle) within 1.5 spacings of a held node,
     # and of a free rim (an opening's edge: boundary nodes that are not held)
     h = 2.0 / (n - 1)
     held = np.flatnonzero(net.fixed.all(axis=1))
-    edges = np.sort(np.concatenate([net.triangles[:, [0, 1]], net.triangles[:, [1, 2]], net.triangles[:, [2, 0]]]), 1)
-    uniq, cnt = np.unique(edges, axis=0, return_counts=True)
-    rim = np.setdiff1d(np.unique(uniq[cnt == 1]), held)
+    from ..meshes import boundary
+    rim = np.setdiff1d(boundary(net.triangles), held)
     for key, X, q, e in (("before", eq0.X, net.q, eq0), ("after", r.nodes, r.net.q, r.equilibrium)):
         a = angles(X, net.triangles, net.springs, q)
         T = e.net.group("films").stress(X)

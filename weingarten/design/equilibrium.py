@@ -288,10 +288,11 @@ def _rows(a, width) -> np.ndarray:
     return a.reshape(1, width) if a.ndim == 1 else a
 
 
-def linear_factors(net: Net) -> list:
+def linear_factors(net: Net, Lp=None) -> list:
     """[(free rows, LU of L_FF)] per coordinate of a springs-only net (None where every node is held), or
-    :class:`Mechanism` naming the node a free coordinate of which nothing holds."""
-    Lp = laplacian(net).tocsc()
+    :class:`Mechanism` naming the node a free coordinate of which nothing holds.  Lp: the net's Laplacian, when
+    the caller has it."""
+    Lp = (laplacian(net) if Lp is None else Lp).tocsc()
     out = []
     for c in range(3):
         F = np.flatnonzero(~net.fixed[:, c])
@@ -325,8 +326,8 @@ def solve(net: Net, x0=None, tol: float = 1e-12) -> Equilibrium:
     from x0 fails.  ValueError when neither converges."""
     if is_linear(net) and not len(net.slide_nodes):
         net.validate()
-        factors = linear_factors(net)
         Lp = laplacian(net).tocsr()
+        factors = linear_factors(net, Lp)
         X = net.nodes.copy()
         for c, (F, lu) in enumerate(factors):
             if lu is None:

@@ -79,10 +79,10 @@ class Problem:
             eq = e["eq"]
             total, gx = 0.0, np.zeros(eq.n3)
             gmu = np.zeros(eq.k)
-            direct = {name: np.zeros((1, len(self._field(eq, name)))) for name in self.params.fields}
+            direct = {name: np.zeros((1, m)) for name, m in self.params.field_sizes.items()}
             values = {}
             for g in self.goals:
-                ev = g.quantity.evaluate(eq)
+                ev = self.evaluate(eq, g.quantity)
                 v, w = g.value_and_weights(ev.value)
                 values[g.name] = values.get(g.name, 0.0) + v
                 total += v
@@ -90,7 +90,7 @@ class Problem:
                 if ev.dmu is not None:
                     gmu += ev.dmu.T @ w
                 for name in direct:
-                    d = g.quantity.direct(eq, name)
+                    d = self.direct(eq, g.quantity, name)
                     if d is not None:
                         direct[name] += (d.T @ w).reshape(1, -1)
             a = eq.adjoint(gx, gmu)
@@ -103,24 +103,34 @@ class Problem:
         return e["objective"]
 
     @staticmethod
-    def _field(eq, name):
-        from .equilibrium import field_values
-        return field_values(eq.net, name)
+    def evaluate(eq, q):
+        """q.evaluate(eq), once per state: the objective, the residuals, the constraints and their sizes all ask."""
+        memo = eq.__dict__.setdefault("_evaluations", {})
+        if id(q) not in memo:
+            memo[id(q)] = (q, q.evaluate(eq))           # q kept: its id stays its own while the state lives
+        return memo[id(q)][1]
+
+    @staticmethod
+    def direct(eq, q, name):
+        """q.direct(eq, name), once per state."""
+        memo = eq.__dict__.setdefault("_directs", {})
+        if (id(q), name) not in memo:
+            memo[id(q), name] = (q, q.direct(eq, name))
+        return memo[id(q), name][1]
 
     def _partials(self, eq, quantities) -> tuple:
         """(h (r,), dh/dx (r x 3n), dh/dmu (r x k) or None, {field: direct dh/dfield (r x m)}) of the quantities
         concatenated."""
-        evs = [q.evaluate(eq) for q in quantities]
+        evs = [self.evaluate(eq, q) for q in quantities]
         h = np.concatenate([ev.value for ev in evs])
         hx = sps.vstack([ev.dx for ev in evs]).tocsr()
         hmu = np.vstack([ev.dmu if ev.dmu is not None else np.zeros((len(ev.value), eq.k)) for ev in evs]) \
             if eq.k else None
         direct = {}
-        for name in self.params.fields:
-            m = len(self._field(eq, name))
+        for name, m in self.params.field_sizes.items():
             blocks = []
             for q, ev in zip(quantities, evs):
-                d = q.direct(eq, name)
+                d = self.direct(eq, q, name)
                 blocks.append(sps.csr_matrix((len(ev.value), m)) if d is None else sps.csr_matrix(d))
             direct[name] = sps.vstack(blocks).tocsr()
         return h, hx, hmu, direct
@@ -183,7 +193,7 @@ class Problem:
         if "residuals" not in e:
             eq = e["eq"]
             quantities = [g.quantity for g in self.goals]
-            sizes = [len(q.evaluate(eq).value) for q in quantities]
+            sizes = [len(self.evaluate(eq, q).value) for q in quantities]
             scale = np.concatenate([np.full(m, np.sqrt(g.weight)) for g, m in zip(self.goals, sizes)])
             if len(scale) * self.params.size > MATRIX_FREE:
                 h, jac = self.jacobian_operator(eq, quantities, scale)
@@ -201,7 +211,7 @@ class Problem:
         h = self.constraint_values(theta)[0]
         out, k = 0.0, 0
         for c in self.constraints:
-            r = len(np.atleast_1d(c.quantity.evaluate(self.state(theta)).value))
+            r = len(self.evaluate(self.state(theta), c.quantity).value)
             out = max(out, c.violation(h[k:k + r]))
             k += r
         return out
@@ -225,7 +235,7 @@ class Problem:
         return out
 
     def _side(self, c, side):
-        r = len(c.quantity.evaluate(self.state(self._theta0)).value)
+        r = len(self.evaluate(self.state(self._theta0), c.quantity).value)
         v = getattr(c, side)
         fill = -np.inf if side == "lower" else np.inf
         return np.full(r, fill) if v is None else np.broadcast_to(np.asarray(v, float), (r,)).copy()

@@ -180,6 +180,9 @@ class Parameters:
         self.sizes = [p.size(net) for p in self.items]
         self.offsets = np.concatenate([[0], np.cumsum(self.sizes)]).astype(int)
         self.matrices = [p.matrix(net) for p in self.items]
+        #: the number of values of each field the parameters vary (the rows of their matrices)
+        self.field_sizes = {p.field: P.shape[0] for p, P in sorted(zip(self.items, self.matrices),
+                                                                     key=lambda t: t[0].field)}
         seen = {}
         for p, P in zip(self.items, self.matrices):
             rows = set(np.flatnonzero(np.asarray(P.sum(axis=1)).ravel()).tolist())
@@ -193,7 +196,7 @@ class Parameters:
 
     @property
     def fields(self) -> list:
-        return sorted({p.field for p in self.items})
+        return list(self.field_sizes)
 
     def values(self, net: Net) -> np.ndarray:
         return np.concatenate([p.values(net) for p in self.items])
@@ -207,9 +210,6 @@ class Parameters:
 
     def bounds(self, net: Net) -> list:
         return [b for p in self.items for b in p.bounds(net)]
-
-    def split(self, theta) -> list:
-        return [theta[a:b] for a, b in zip(self.offsets[:-1], self.offsets[1:])]
 
     def gather(self, by_field: dict) -> np.ndarray:
         """d/d theta (r x p) from derivatives with respect to whole fields {name: (r x m_field)}."""

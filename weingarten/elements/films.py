@@ -354,8 +354,8 @@ class Films(Group):
 
     def jacobian(self, X):
         """d f / d x (3n x 3n), exact: :func:`triangle_jacobian` (claim discrete-triangle-stiffness)."""
-        return triangle_jacobian(np.asarray(X, float), self.triangles, self.stress(np.asarray(X, float)),
-                                 self.triangle_weight, self.pressure(np.asarray(X, float)),
+        X = np.asarray(X, float)
+        return triangle_jacobian(X, self.triangles, self.stress(X), self.triangle_weight, self.pressure(X),
                                  self.stress_law.w if self.stress_law.varies else 0.0,
                                  self.pressure_law.gamma if self.pressure_law.varies else 0.0)
 
