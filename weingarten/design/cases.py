@@ -147,3 +147,144 @@ def alignment_study(n: int = 13, openings: int = 2, iterations: int = 150, bound
     out["worst"] = {"count": int(len(worst)), "near_held": float(near(held).mean()), "near_rim": float(near(rim).mean()),
                     "near_either": float((near(held) | near(rim)).mean())}
     return out
+
+
+def skew_map(P):
+    """The plan map of the patch without symmetry: (x, y) -> (x + 0.2 y^2, y + 0.15 x^2 + 0.1 x y) (m, on the unit
+    disk; its Jacobian determinant stays above 0.7 there, so the mesh stays valid and smooth)."""
+    x, y = P[:, 0], P[:, 1]
+    return np.stack([x + 0.2 * y * y, y + 0.15 * x * x + 0.1 * x * y], 1)
+
+
+def skew_rim_height(P):
+    """The held rim's heights (m) of the patch without symmetry: a tilted, twisted curve."""
+    x, y = P[:, 0], P[:, 1]
+    return 0.1 * x - 0.15 * y * y + 0.1 * x * y
+
+
+LW_T, LW_S, LW_P = 1.0, 0.1, 0.8        # the weingarten-patch scene's defaults (N/m, N, N/m^2)
+
+
+def lw_patch(rings: int, boundary: str = "cap", T=LW_T, S=LW_S, p=LW_P):
+    """(net, mesh, exact heights or None) for the linear Weingarten patch (Appendix D): the equilateral disk of
+    radius 1 m, triangles of stress T, folds S, pressure p.  'cap': the rim held on the spherical cap of
+    2TH + 2SK + p = 0 (the weingarten-patch scene's mesh and start: the free nodes half way up); 'skew': the
+    concentric-ring disk (:func:`~weingarten.nets.disk_film`, a round rim: a jagged one would put corner
+    singularities into a rim that is not on a solution) mapped by :func:`skew_map`, the rim held at
+    :func:`skew_rim_height` and the free nodes starting on that function (no symmetry, no closed form)."""
+    from ..nets import disk_film, equilateral_disk
+    from ..elements.folds import folds_from_triangles
+    from ..scenes.films import cap_radius
+    if boundary not in ("cap", "skew"):
+        raise ValueError(f"lw_patch: boundary is 'cap' or 'skew', not {boundary!r}")
+    exact = None
+    if boundary == "cap":
+        m = equilateral_disk(rings, 1.0)
+        X = m.nodes.copy()
+        R = cap_radius(T, S, p)
+        r2 = X[:, 0] ** 2 + X[:, 1] ** 2
+        exact = np.sqrt(R * R - r2) - np.sqrt(R * R - 1.0)
+        X[:, 2] = 0.5 * exact
+        X[m.boundary, 2] = exact[m.boundary]
+    else:
+        m = disk_film(rings, 1.0)
+        X = m.nodes.copy()
+        X[:, :2] = skew_map(X)
+        X[:, 2] = skew_rim_height(X)
+    net = Net(nodes=X, triangles=m.triangles, triangle_stress=T, triangle_pressure=p)
+    f = folds_from_triangles(m.triangles)
+    net.folds, net.fold_S = f, np.full(len(f), S)
+    net.fix(m.boundary)
+    return net, m, exact
+
+
+def lw_study(rings=(4, 8, 16), boundaries=("cap", "skew"), T=LW_T, S=LW_S, p=LW_P, tol=1e-11) -> list[dict]:
+    """The two ways of Appendix D's form-finding side by side on each patch and grid: the fold-element relaxation
+    (triangles T, folds S, pressure p) and :func:`~weingarten.design.linear_weingarten.lw_form_find` (the
+    residual of 2TH + 2SK + p minimised over the heights).  Per row: the largest height difference between them
+    (the relaxed nodes slide along the surface, so the optimised surface is interpolated (Clough-Tocher) at their
+    plan positions), both shapes' interior residual measured the same independent way (2-ring quadric fits,
+    :func:`weingarten.measure.curvature`, the scene's check), each one's own residual, the error against the cap
+    (distance to its sphere) where there is one, times and iterations.
+
+    Where the relaxation with the nodes' full force balance does not converge (on the skew patch it stalls: a
+    triangle mesh under isotropic stress and folds has, off a symmetric layout, no tangential equilibrium; the nodes
+    drift along the surface), the free nodes are regularised (:meth:`~weingarten.net.Net.regularise_film`: they
+    move along their normals, the surface is unchanged) and the row says so, with the stalled run's reason."""
+    from scipy.interpolate import CloughTocher2DInterpolator
+    from ..measure import curvature
+    from ..scenes.films import cap_radius
+    from ..solvers.relax import relax
+    from .linear_weingarten import lw_form_find
+    rows = []
+    for b in boundaries:
+        for r in rings:
+            net, m, exact = lw_patch(r, b, T, S, p)
+            start = net.nodes.copy()
+            t0 = time.perf_counter()
+            rel = relax(net, tol=tol)
+            t_relax = time.perf_counter() - t0
+            full = rel
+            if not rel.converged:          # the full tangential balance of triangles and folds: see the note above
+                net.regularise_film(np.setdiff1d(np.arange(net.n_nodes), m.boundary))
+                t0 = time.perf_counter()
+                rel = relax(net, tol=tol)
+                t_relax = time.perf_counter() - t0
+                if not rel.converged:
+                    raise RuntimeError(f"lw_study: the fold relaxation of the {b} patch at {r} rings: {rel.reason}")
+            opt = lw_form_find(start, m.triangles, m.boundary, T, S, p)
+            Xr, Xo = rel.nodes, opt.nodes
+            zi = CloughTocher2DInterpolator(Xo[:, :2], Xo[:, 2])(Xr[:, :2])
+            inner = ~m.near_boundary(2)
+            row = {"boundary": b, "rings": r, "h": 1.0 / r, "nodes": len(Xr),
+                   "difference": float(np.nanmax(np.abs(Xr[:, 2] - zi))),
+                   "relax_seconds": t_relax, "relax_iterations": int(rel.iterations),
+                   "relax_regularised": full is not rel, "relax_full_balance": full.reason,
+                   "relax_residual": float(rel.residual), "lw_seconds": opt.seconds,
+                   "lw_iterations": opt.iterations, "lw_own_residual": opt.max_residual}
+            for name, X in (("relax", Xr), ("lw", Xo)):
+                c = curvature(X, m.triangles)
+                res = 2 * T * c["H"] + 2 * S * c["K"] + p
+                row[f"{name}_residual_D4"] = float(np.nanmax(np.abs(res[inner]))) / p
+                if exact is not None:
+                    R = cap_radius(T, S, p)
+                    centre = np.array([0.0, 0.0, -np.sqrt(R * R - 1.0)])
+                    row[f"{name}_error"] = float(np.abs(np.linalg.norm(X - centre, axis=1) - R).max())
+            rows.append(row)
+    return rows
+
+
+def lw_sphere_study(subdivisions=(1, 2, 3, 4), relax_up_to: int = 2, T: float = 1.0, S: float = 0.05,
+                    R0: float = 1.0) -> list[dict]:
+    """Appendix D's closed surface at a prescribed volume 4/3 pi R0^3 (the weingarten-sphere scene): the pressure
+    p found by :func:`~weingarten.design.linear_weingarten.lw_form_find` (the nodes moving along their radii from
+    a smooth start r = R0 (1 + 0.05 (x y + z^2)/R0^2): a random start of a fixed amplitude is rough on a fine mesh,
+    and from it Newton finds buckled roots) against (D4)'s 2T/R - 2S/R^2 at the mean radius R, and, up to
+    ``relax_up_to`` subdivisions (from 3 the relaxation's pure film mesh degenerates), the scene's fold relaxation."""
+    from .._generated.closed_forms import sphere_pressure
+    from ..nets import icosphere
+    from .. import scenes
+    from .linear_weingarten import lw_form_find
+    V0 = 4.0 / 3.0 * np.pi * R0 ** 3
+    rows = []
+    for sub in subdivisions:
+        m = icosphere(sub, R0)
+        u = m.nodes / np.linalg.norm(m.nodes, axis=1)[:, None]
+        X = m.nodes * (1 + 0.05 * (u[:, 0] * u[:, 1] + u[:, 2] ** 2))[:, None]
+        o = lw_form_find(X, m.triangles, np.zeros(len(X), bool), T, S, 1.0, directions=u, volume=V0)
+        rad = np.linalg.norm(o.nodes, axis=1)
+        R = float(rad.mean())
+        row = {"subdivisions": sub, "nodes": len(X), "h": 2.0 ** -sub, "lw_pressure": o.pressure,
+               "lw_error": abs(o.pressure - sphere_pressure(R, T, S)) / sphere_pressure(R, T, S),
+               "lw_roundness": float(np.ptp(rad)) / R, "lw_iterations": o.iterations, "lw_seconds": o.seconds,
+               "lw_own_residual": o.max_residual}
+        if sub <= relax_up_to:
+            run = scenes.run("weingarten-sphere", subdivisions=sub, T=T, S=S, R0=R0)
+            Xr = run.result.nodes
+            rr = np.linalg.norm(Xr - Xr.mean(axis=0), axis=1)
+            pr = float(run.result.pressure)
+            row.update(relax_pressure=pr, relax_error=abs(pr - sphere_pressure(rr.mean(), T, S)) /
+                       sphere_pressure(rr.mean(), T, S), relax_seconds=run.seconds,
+                       relax_iterations=int(run.result.iterations), difference=abs(pr - o.pressure) / abs(pr))
+        rows.append(row)
+    return rows
