@@ -99,8 +99,8 @@ def test_agrees_with_the_fold_relaxation_on_the_patch_scene():
 def test_skew_patch_converges_at_second_order_and_meets_the_relaxation():
     """Without symmetry (a skewed round plan, a twisted rim): no closed form, so the surface is held to itself on
     a finer net (32 rings) at its nodes, where it converges at order 2 (measured 7.6e-4, 1.6e-4, 3.7e-5 m), and to
-    the fold relaxation (its nodes regularised along the normals, the full tangential balance having no
-    equilibrium there), whose difference falls at order 2 between 8 and 16 rings."""
+    the fold relaxation (its nodes regularised along the normals: with the full tangential balance it stalls
+    there), whose difference falls at order 2 between 8 and 16 rings."""
     fine, _, _ = _solve(32, "skew")
     ref = CloughTocher2DInterpolator(fine.nodes[:, :2], fine.nodes[:, 2])
     hs, errs = [], []

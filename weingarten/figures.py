@@ -266,3 +266,35 @@ def angle_histogram(before: dict, after: dict, path) -> Path:
                 label=f"{label}: area-weighted mean {d['mean_deg']:.1f}, 90 % below {d['p90_deg']:.1f}", **style)
     return _finish(plt, fig, ax, path, "angle between principal stress and curvature directions (degrees)",
                    "share of the surface's area", "Hanging shell: stress directions against curvature directions")
+
+
+def lw_convergence(patch: list[dict], sphere: list[dict], path) -> tuple[Path, dict]:
+    """Appendix D's form-finding two ways (weingarten.design.cases.lw_study, lw_sphere_study): errors against the
+    grid spacing h, log-log, with fitted slopes: the cap's distance to its sphere (optimised and relaxed), the
+    difference between the two (cap and skew patch) and the sphere's pressure error."""
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(7, 5))
+    fits = {}
+
+    def line(h, e, style, name):
+        h, e = np.asarray(h, float), np.abs(np.asarray(e, float))
+        ok = e > 0
+        if ok.sum() < 2:
+            return
+        slope = float(np.polyfit(np.log(h[ok]), np.log(e[ok]), 1)[0])
+        fits[name] = slope
+        ax.loglog(h[ok], e[ok], style, label=f"{name} ({slope:.2f})")
+    cap = [r for r in patch if r["boundary"] == "cap"]
+    skew = [r for r in patch if r["boundary"] == "skew"]
+    if cap:
+        line([r["h"] for r in cap], [r["lw_error"] for r in cap], "o-", "cap, optimised: distance to the sphere (m)")
+        line([r["h"] for r in cap], [r["relax_error"] for r in cap], "s-", "cap, relaxed: distance to the sphere (m)")
+        line([r["h"] for r in cap], [r["difference"] for r in cap], "^--", "cap: optimised - relaxed (m)")
+    if skew:
+        line([r["h"] for r in skew], [r["difference"] for r in skew], "v--", "skew patch: optimised - relaxed (m)")
+    if sphere:
+        line([r["h"] for r in sphere], [r["lw_error"] for r in sphere], "D-", "sphere, optimised: pressure (relative)")
+        rel = [r for r in sphere if "relax_error" in r]
+        line([r["h"] for r in rel], [r["relax_error"] for r in rel], "x-", "sphere, relaxed: pressure (relative)")
+    return _finish(plt, fig, ax, path, "grid spacing h (rim radius / rings; 2^-subdivisions)", "error",
+                   "2TH + 2SK + p = 0: by minimising its residual and by fold relaxation (fitted slope)"), fits

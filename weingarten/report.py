@@ -406,7 +406,12 @@ def design_study(figdir, quick: bool) -> dict:
     alignment["q_range"] = (float(al["q_after"].min()), float(al["q_after"].max()))
     alignment["at_bounds"] = int(np.sum((al["q_after"] <= al["bounds"][0] * 1.0000001) |
                                         (al["q_after"] >= al["bounds"][1] * 0.9999999)))
-    return {"alignment": alignment, "arch": [{k: v for k, v in r.items() if k != "history"} for r in rows], "arch_png": str(png),
+    lw_patch = cases.lw_study((4, 8) if quick else (4, 8, 16))
+    lw_sphere = cases.lw_sphere_study((1, 2, 3) if quick else (1, 2, 3, 4, 5))
+    lw_png, lw_fits = figures.lw_convergence(lw_patch, lw_sphere, figdir / "design-linear-weingarten.png")
+    lw = {"patch": lw_patch, "sphere": lw_sphere, "png": str(lw_png), "fits": lw_fits}
+    return {"alignment": alignment, "linear_weingarten": lw,
+            "arch": [{k: v for k, v in r.items() if k != "history"} for r in rows], "arch_png": str(png),
             "arch_fits": fits, "history_png": str(hpng),
             "bounded": {"rise": float(r3.nodes[nv // 2, 2]), "q": float(r3.theta[0]), "q_closed_form": -Q,
                         "load_path": r3.objective, "load_path_closed_form": cf.arch_load_path(Q, nv - 1,
@@ -414,6 +419,60 @@ def design_study(figdir, quick: bool) -> dict:
                         "success": r3.success},
             "fit": {"parameters": len(act), "q_error": float(np.abs(fit.theta / qt[act] - 1).max()),
                     "iterations": fit.iterations, "seconds": fit.seconds, "success": fit.success}}
+
+
+def lw_section(lw, outdir) -> list[str]:
+    """Section 7's linear Weingarten form-finding: by minimising the residual of 2TH + 2SK + p and by the fold
+    relaxation, on the cap, a skew patch and the sphere."""
+    if not lw:
+        return []
+    out = ["### Linear Weingarten form-finding by optimisation (Appendix D)", "",
+           "Appendix D leaves \"the practicalities of linear Weingarten form-finding\" open. Two ways, side by side: the "
+           "fold-element relaxation (triangles of stress T, folds S theta, pressure p; the scenes weingarten-patch and "
+           "weingarten-sphere) and `weingarten.design.lw_form_find`, which minimises the residual 2TH + 2SK + p at "
+           "every free node over the shape (each node moving along a fixed direction: the vertical over a plan, the "
+           "radius of a sphere; H and K from a quadric fitted to its 1-ring; Newton's method with the exact "
+           "complex-step Jacobian). T = 1 N/m, S = 0.1 N, p = 0.8 N/m^2 on the patches (the scene's), T = 1, "
+           "S = 0.05 and the volume of the unit sphere on the sphere. The skew patch: a round plan mapped by "
+           "(x + 0.2 y^2, y + 0.15 x^2 + 0.1 x y) and its rim held at 0.1 x - 0.15 y^2 + 0.1 x y: no symmetry and no "
+           "closed form.", "", f"![linear Weingarten convergence]({_rel(lw['png'], outdir)})", "",
+           "Fitted slopes: " + ", ".join(f"{k} {v:.2f}" for k, v in lw["fits"].items()) + ".", "",
+           "| patch | rings | nodes | optimised - relaxed (m) | distance to the cap: optimised, relaxed (m) | "
+           "max / median residual (D4) / p, optimised | max / median, relaxed | optimised: Newton steps, s | "
+           "relaxed: iterations, s |", "|---|---|---|---|---|---|---|---|---|"]
+    for r in lw["patch"]:
+        err = (f"{_fmt(r['lw_error'])}, {_fmt(r['relax_error'])}" if "lw_error" in r else "(no closed form)")
+        reg = " (regularised)" if r["relax_regularised"] else ""
+        out.append(f"| {r['boundary']} | {r['rings']} | {r['nodes']} | {_fmt(r['difference'])} | {err} | "
+                   f"{_fmt(r['lw_residual_D4'])} / {_fmt(r['lw_residual_D4_median'])} | "
+                   f"{_fmt(r['relax_residual_D4'])} / {_fmt(r['relax_residual_D4_median'])} | "
+                   f"{r['lw_iterations']}, {r['lw_seconds']:.2f} | {r['relax_iterations']}{reg}, "
+                   f"{r['relax_seconds']:.2f} |")
+    skew = [r for r in lw["patch"] if r["boundary"] == "skew" and r["relax_regularised"]]
+    out += ["", "The residual columns measure both shapes the same independent way (the scene's 2-ring quadric fits, "
+            "interior nodes). On the skew patch's concentric-ring mesh the largest value sits on the mesh's six seams "
+            "(where the rings' node counts step) and falls slowly; the median falls at order 2."]
+    if skew:
+        out += ["", f"On the skew patch the relaxation with every node's full force balance does not converge "
+                f"({skew[0]['relax_full_balance']}): off a symmetric layout the nodes drift along the surface "
+                "(triangles of isotropic stress and folds give their tangential motion next to no stiffness) and the "
+                "residual stops falling. With the free nodes moving "
+                "along their normals (`Net.regularise_film`: the surface and its normal balance unchanged) it converges "
+                "in a few hundred iterations, and the two ways meet at order 2. Minimising the residual has no "
+                "tangential freedom to begin with."]
+    out += ["", "| sphere subdivisions | nodes | pressure, optimised (N/m^2) | its error against 2T/R - 2S/R^2 | "
+            "relaxed | its error | difference | optimised: Newton steps, s | relaxed: iterations, s |",
+            "|---|---|---|---|---|---|---|---|---|"]
+    for r in lw["sphere"]:
+        rel = (f"{r['relax_pressure']:.8f} | {_fmt(r['relax_error'])} | {_fmt(r['difference'])}" if "relax_pressure" in r
+               else "(the relaxation's film mesh degenerates) | | ")
+        rs = f"{r['relax_iterations']}, {r['relax_seconds']:.2f}" if "relax_pressure" in r else ""
+        out.append(f"| {r['subdivisions']} | {r['nodes']} | {r['lw_pressure']:.8f} | {_fmt(r['lw_error'])} | {rel} | "
+                   f"{r['lw_iterations']}, {r['lw_seconds']:.2f} | {rs} |")
+    out += ["", "The sphere's optimisation starts from a smooth perturbation (radius times 1 + 0.05 (x y + z^2)); from "
+            "a random start of fixed amplitude, rough on a fine mesh, Newton found buckled roots of the discrete "
+            "equations at 10,242 nodes.", ""]
+    return out
 
 
 def design_section(d, outdir) -> list[str]:
@@ -483,6 +542,7 @@ def design_section(d, outdir) -> list[str]:
                 f"![angle distribution]({_rel(a['png']['hist'], outdir)})", "",
                 f"![before]({_rel(a['png']['before'], outdir)})", "", f"![after]({_rel(a['png']['after'], outdir)})",
                 ""]
+    out += lw_section(d.get("linear_weingarten"), outdir)
     bench = d.get("bench")
     if not bench:
         return out + ["No benchmark data: run `python benchmarks/bench_design.py` (the `bench` extra, jax_fdm)."]

@@ -207,9 +207,9 @@ def lw_study(rings=(4, 8, 16), boundaries=("cap", "skew"), T=LW_T, S=LW_S, p=LW_
     :func:`weingarten.measure.curvature`, the scene's check), each one's own residual, the error against the cap
     (distance to its sphere) where there is one, times and iterations.
 
-    Where the relaxation with the nodes' full force balance does not converge (on the skew patch it stalls: a
-    triangle mesh under isotropic stress and folds has, off a symmetric layout, no tangential equilibrium; the nodes
-    drift along the surface), the free nodes are regularised (:meth:`~weingarten.net.Net.regularise_film`: they
+    Where the relaxation with the nodes' full force balance does not converge (on the skew patch it stalls: off a
+    symmetric layout the nodes drift along the surface, whose triangles of isotropic stress and folds give their
+    tangential motion next to no stiffness), the free nodes are regularised (:meth:`~weingarten.net.Net.regularise_film`: they
     move along their normals, the surface is unchanged) and the row says so, with the stalled run's reason."""
     from scipy.interpolate import CloughTocher2DInterpolator
     from ..measure import curvature
@@ -246,6 +246,7 @@ def lw_study(rings=(4, 8, 16), boundaries=("cap", "skew"), T=LW_T, S=LW_S, p=LW_
                 c = curvature(X, m.triangles)
                 res = 2 * T * c["H"] + 2 * S * c["K"] + p
                 row[f"{name}_residual_D4"] = float(np.nanmax(np.abs(res[inner]))) / p
+                row[f"{name}_residual_D4_median"] = float(np.nanmedian(np.abs(res[inner]))) / p
                 if exact is not None:
                     R = cap_radius(T, S, p)
                     centre = np.array([0.0, 0.0, -np.sqrt(R * R - 1.0)])
