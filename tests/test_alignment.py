@@ -110,3 +110,17 @@ def test_hanging_shell_stress_turns_towards_curvature():
     assert mean(a1) < mean(a0) / 3, (np.degrees(mean(a0)), np.degrees(mean(a1)))
     assert r.equilibrium.residual < 1e-9
     assert np.all(r.net.q > 0)
+
+
+def test_saddle_spring_and_film_net_turns_towards_curvature():
+    """The doubly-curved (anticlastic) spring-and-film net (cases.saddle_net, 9 x 9): its one-way diagonals put
+    the springs' stress directions near 45 degrees off the curvature directions; q within 0.1..10 q0 turns them
+    (the mean angle falls at least fivefold in 40 iterations; measured 41 to 6 degrees at 13 x 13), P and M of
+    (12) stay positive, and the triangles left with the largest angles have springs' stress more nearly isotropic
+    than the net's median (the measure's way out)."""
+    from weingarten.design.cases import alignment_study
+    a = alignment_study(9, iterations=40, bounds=(0.1, 10.0), case="saddle")
+    assert a["before"]["mean_deg"] > 35, a["before"]["mean_deg"]
+    assert a["after"]["mean_deg"] < a["before"]["mean_deg"] / 5, (a["before"]["mean_deg"], a["after"]["mean_deg"])
+    assert min(a["after"]["M"][0], a["after"]["P"][0]) > 0
+    assert a["worst"]["anisotropy"] < a["worst"]["anisotropy_all"], a["worst"]

@@ -390,27 +390,31 @@ def design_study(figdir, quick: bool) -> dict:
     from . import closed_forms as cf
     from .plot import picture
     from .quantities import label
-    al = cases.alignment_study(13, 2, 40 if quick else 150)
-    al_png = {"hist": str(figures.angle_histogram(al["before"], al["after"], figdir / "design-alignment-hist.png"))}
-    for key in ("before", "after"):
-        field = np.full(len(al["tris"]), np.nan)
-        field[al[key]["triangles"]] = np.degrees(al[key]["phi"])
-        paths = picture(figdir / f"design-alignment-{key}.png", al[f"X_{key}"], al["springs_index"], al["tris"], field,
-                        label("misalignment"), title=f"hanging shell, {key}: angle between the principal stress and "
-                        f"curvature directions (mean {al[key]['mean_deg']:.1f} degrees)", field_on="cell")
-        al_png[key] = str(paths[0])
-    alignment = {k: v for k, v in al.items() if not isinstance(v, np.ndarray)}
-    for key in ("before", "after"):
-        alignment[key] = {k: v for k, v in al[key].items() if not isinstance(v, np.ndarray)}
-    alignment["png"] = al_png
-    alignment["q_range"] = (float(al["q_after"].min()), float(al["q_after"].max()))
-    alignment["at_bounds"] = int(np.sum((al["q_after"] <= al["bounds"][0] * 1.0000001) |
-                                        (al["q_after"] >= al["bounds"][1] * 0.9999999)))
+    alignments = {}
+    for case, bounds, stem in (("hanging-shell", (0.5, 2.0), "design-alignment"),
+                               ("saddle", (0.1, 10.0), "design-alignment-saddle")):
+        al = cases.alignment_study(13, 2, 40 if quick else 150, bounds=bounds, case=case)
+        al_png = {"hist": str(figures.angle_histogram(al["before"], al["after"], figdir / f"{stem}-hist.png"))}
+        for key in ("before", "after"):
+            field = np.full(len(al["tris"]), np.nan)
+            field[al[key]["triangles"]] = np.degrees(al[key]["phi"])
+            paths = picture(figdir / f"{stem}-{key}.png", al[f"X_{key}"], al["springs_index"], al["tris"], field,
+                            label("misalignment"), title=f"{case}, {key}: angle between the principal stress and "
+                            f"curvature directions (mean {al[key]['mean_deg']:.1f} degrees)", field_on="cell")
+            al_png[key] = str(paths[0])
+        alignment = {k: v for k, v in al.items() if not isinstance(v, np.ndarray)}
+        for key in ("before", "after"):
+            alignment[key] = {k: v for k, v in al[key].items() if not isinstance(v, np.ndarray)}
+        alignment["png"] = al_png
+        alignment["q_range"] = (float(al["q_after"].min()), float(al["q_after"].max()))
+        alignment["at_bounds"] = int(np.sum((al["q_after"] <= al["bounds"][0] * 1.0000001) |
+                                            (al["q_after"] >= al["bounds"][1] * 0.9999999)))
+        alignments[case] = alignment
     lw_patch = cases.lw_study((4, 8) if quick else (4, 8, 16))
     lw_sphere = cases.lw_sphere_study((1, 2, 3) if quick else (1, 2, 3, 4, 5))
     lw_png, lw_fits = figures.lw_convergence(lw_patch, lw_sphere, figdir / "design-linear-weingarten.png")
     lw = {"patch": lw_patch, "sphere": lw_sphere, "png": str(lw_png), "fits": lw_fits}
-    return {"alignment": alignment, "linear_weingarten": lw,
+    return {"alignment": alignments["hanging-shell"], "alignment_saddle": alignments["saddle"], "linear_weingarten": lw,
             "arch": [{k: v for k, v in r.items() if k != "history"} for r in rows], "arch_png": str(png),
             "arch_fits": fits, "history_png": str(hpng),
             "bounded": {"rise": float(r3.nodes[nv // 2, 2]), "q": float(r3.theta[0]), "q_closed_form": -Q,
@@ -542,6 +546,34 @@ def design_section(d, outdir) -> list[str]:
                 f"![angle distribution]({_rel(a['png']['hist'], outdir)})", "",
                 f"![before]({_rel(a['png']['before'], outdir)})", "", f"![after]({_rel(a['png']['after'], outdir)})",
                 ""]
+    a = d.get("alignment_saddle")
+    if a:
+        b0, b1 = a["before"], a["after"]
+        w = a["worst"]
+        positive = min(b1["P"][0], b1["M"][0]) > 0
+        out += [f"**A doubly-curved spring-and-film net** (anticlastic): a {a['n']} x {a['n']} grid on the square "
+                "[-1, 1]^2 m, each quad split along one diagonal, a spring of q0 = 1 N/m on every triangle edge and film "
+                "triangles of T = 0.5 N/m, the rim held on the hyperbolic paraboloid z = 0.3 (x^2 - y^2) "
+                "(`weingarten.design.cases.saddle_net`). The diagonals all run one way, so the springs' principal "
+                "stress directions start near 45 degrees from the curvature directions, which run close to x and y. "
+                f"q was adjusted within {a['bounds'][0]:g}..{a['bounds'][1]:g} q0.", "",
+                "| | mean angle (area-weighted) | 90th percentile | largest | M of (12) (N/m) | P of (12) (N^2/m^2) |",
+                "|---|---|---|---|---|---|"]
+        for key, v in (("before", b0), ("after", b1)):
+            out.append(f"| {key} | {v['mean_deg']:.2f} deg | {v['p90_deg']:.2f} deg | {v['max_deg']:.2f} deg | "
+                       f"{v['M'][0]:.3g} .. {v['M'][1]:.3g} | {v['P'][0]:.3g} .. {v['P'][1]:.3g} |")
+        out += ["", f"{a['iterations']} iterations of L-BFGS-B ({a['message']}) in {a['seconds']:.1f} s; q now "
+                f"{a['q_range'][0]:.3g}..{a['q_range'][1]:.3g} q0, {a['at_bounds']} of {a['springs']} springs at a "
+                f"bound; the surface moved by up to {a['height_change']:.3g} m in height and {a['plan_change']:.3g} m "
+                "in plan. P and M " + ("stay positive" if positive else "do not stay positive") + ". Where the "
+                f"largest angles stay ({w['count']} triangles, the largest 5 %; {100 * w['near_either']:.0f} % of them "
+                "near a held node): the springs' stress there is nearly isotropic (median (s1 - s2)/(s1 + s2) "
+                f"{w['anisotropy']:.3f}, against {w['anisotropy_all']:.3f} over the net), so its directions are barely "
+                "defined. The measure c vanishes with either s1 - s2 or sin 2 phi, and the optimiser took the first way "
+                "out there: those angles are not a failure to align a direction that exists.", "",
+                f"![angle distribution, saddle]({_rel(a['png']['hist'], outdir)})", "",
+                f"![saddle before]({_rel(a['png']['before'], outdir)})", "",
+                f"![saddle after]({_rel(a['png']['after'], outdir)})", ""]
     out += lw_section(d.get("linear_weingarten"), outdir)
     bench = d.get("bench")
     if not bench:

@@ -88,29 +88,58 @@ def fit_problem(n: int, seed: int = 4):
     return net, Xt, qt, act
 
 
-def alignment_study(n: int = 13, openings: int = 2, iterations: int = 150, bounds=(0.5, 2.0)) -> dict:
-    """The paper's closing question on its hanging shell (Figures 1-5, the ``hanging-shell`` scene): adjust the
-    springs' q (each spring its own, within bounds times q0) so that the principal stress directions of the
-    springs (the total stress's: T is isotropic) follow the principal curvature directions.  Returns the angle per
-    triangle before and after (rad; NaN where a direction is undefined), areas, the shape change, q, the mean M
-    and product P of the total principal stresses ((12)) per triangle before and after, the optimiser's history."""
+def saddle_net(n: int = 13, c: float = 0.3, T: float = 0.5, q: float = 1.0) -> Net:
+    """A doubly-curved (anticlastic) spring-and-film net: the n x n grid on the square [-1, 1]^2 (m), each quad
+    split along one diagonal, a spring of q (N/m) on every triangle edge and film triangles of stress T (N/m), the
+    rim held on the hyperbolic paraboloid z = c (x^2 - y^2).  The diagonal springs all run one way, so the springs'
+    stress directions start off the curvature directions (which run along x and y at the centre)."""
+    from ..meshes import unique_edges
+    from ..nets import quad_grid
+    g = quad_grid(n, n)
+    X = g.nodes.copy()
+    X[:, 2] = c * (X[:, 0] ** 2 - X[:, 1] ** 2)
+    e = unique_edges([list(t) for t in g.triangles])
+    net = Net(nodes=X, springs=e, q=q, triangles=g.triangles, triangle_stress=T)
+    net.fix(g.boundary)
+    return net
+
+
+ALIGNMENT_CASES = {"hanging-shell": "the paper's hanging shell (Figures 1-5): springs and film triangles of T(z)",
+                   "saddle": "a doubly-curved anticlastic spring-and-film net (saddle_net): springs and triangles of T"}
+
+
+def alignment_study(n: int = 13, openings: int = 2, iterations: int = 150, bounds=(0.5, 2.0),
+                    case: str = "hanging-shell") -> dict:
+    """The paper's closing question: adjust the springs' q (each spring its own, within bounds times q0) so that
+    the principal stress directions of the springs (the total stress's: T is isotropic) follow the principal
+    curvature directions, on ``case`` (ALIGNMENT_CASES: the hanging-shell scene with ``openings``, or
+    :func:`saddle_net`).  Returns the angle per triangle before and after (rad; NaN where a direction is
+    undefined), areas, the shape change, q, the mean M and product P of the total principal stresses ((12)) per
+    triangle before and after, the optimiser's history, and where the largest angles stay."""
     from .. import scenes
     from ..measure import invariants, triangle_stress
     from . import goals as G, parameters as P
     from .alignment import Alignment, angles
     from .equilibrium import solve
     from .optimise import optimise
-    sc = scenes.get("hanging-shell")
-    p = {k: v.default for k, v in sc.params.items()}
-    p.update(n=n, openings=openings)
-    net = sc.build(p).net
+    if case == "hanging-shell":
+        sc = scenes.get("hanging-shell")
+        p = {k: v.default for k, v in sc.params.items()}
+        p.update(n=n, openings=openings)
+        net = sc.build(p).net
+        q0 = float(p["q"])
+    elif case == "saddle":
+        net = saddle_net(n)
+        openings = 0
+        q0 = float(net.q[0])
+    else:
+        raise ValueError(f"alignment_study: case is one of {', '.join(ALIGNMENT_CASES)}, not {case!r}")
     eq0 = solve(net)
-    q0 = float(p["q"])
     t = time.perf_counter()
     r = optimise(net, [P.force_densities(lower=bounds[0] * q0, upper=bounds[1] * q0)],
                  [G.Target(Alignment(), 1.0, "alignment", 0.0)], method="L-BFGS-B", max_iterations=iterations)
     sec = time.perf_counter() - t
-    out = {"n": n, "openings": openings, "nodes": net.n_nodes, "springs": len(net.springs),
+    out = {"case": case, "n": n, "openings": openings, "nodes": net.n_nodes, "springs": len(net.springs),
            "triangles": len(net.triangles), "seconds": sec, "iterations": r.iterations, "message": r.message,
            "history": {k: np.asarray(v).tolist() for k, v in r.history.items()}, "bounds": list(bounds),
            "X_before": eq0.X, "X_after": r.nodes, "q_before": net.q.copy(), "q_after": r.net.q.copy(),
@@ -128,12 +157,15 @@ def alignment_study(n: int = 13, openings: int = 2, iterations: int = 150, bound
         a = angles(X, net.triangles, net.springs, q)
         T = e.net.group("films").stress(X)
         M, Pp = invariants(triangle_stress(X, net.triangles, net.springs, q, T=T))
+        Ms, Ps = invariants(triangle_stress(X, net.triangles, net.springs, q))
+        aniso = np.sqrt(np.maximum(Ms * Ms - Ps, 0.0)) / np.abs(Ms)       # (s1 - s2)/(s1 + s2) of the springs'
         ok = ~np.isnan(a["phi"])
         out[key] = {"phi": a["phi"], "area": a["area"], "triangles": a["triangles"], "undefined": int(a["undefined"].sum()),
                     "mean_deg": float(np.degrees(np.sum(a["phi"][ok] * a["area"][ok]) / a["area"][ok].sum())),
                     "p90_deg": float(np.degrees(np.nanpercentile(a["phi"], 90))),
                     "max_deg": float(np.degrees(np.nanmax(a["phi"]))),
-                    "M": (float(M.min()), float(M.max())), "P": (float(Pp.min()), float(Pp.max()))}
+                    "M": (float(M.min()), float(M.max())), "P": (float(Pp.min()), float(Pp.max())),
+                    "anisotropy": aniso[a["triangles"]]}
     a = out["after"]
     phi = np.nan_to_num(a["phi"], nan=-1.0)
     worst = a["triangles"][phi >= np.quantile(phi[phi >= 0], 0.95)]
@@ -144,8 +176,11 @@ def alignment_study(n: int = 13, openings: int = 2, iterations: int = 150, bound
             return np.zeros(len(cen), bool)
         d = np.linalg.norm(cen[:, None, :] - r.nodes[nodes][None, :, :2], axis=2).min(axis=1)
         return d <= 1.5 * h
+    sel = phi >= np.quantile(phi[phi >= 0], 0.95)
     out["worst"] = {"count": int(len(worst)), "near_held": float(near(held).mean()), "near_rim": float(near(rim).mean()),
-                    "near_either": float((near(held) | near(rim)).mean())}
+                    "near_either": float((near(held) | near(rim)).mean()),
+                    "anisotropy": float(np.median(a["anisotropy"][sel])),
+                    "anisotropy_all": float(np.median(a["anisotropy"]))}
     return out
 
 
