@@ -12,7 +12,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .claims import identity
+from .claims import eq, identity
+from .conventions import vec_symbols as vec
 from .registry import claim
 
 SEC = "Inverse design (beyond the paper)"
@@ -107,3 +108,105 @@ def _():
     return identity(omega - form, sp.diff(form, H).subs(H, hs), form.subs(H, hs) - RHO * D ** 2 / sp.sqrt(3),
                     discrete ** 2 - (RHO * D ** 2) ** 2 / 3 * (1 - 1 / N ** 2),
                     sp.limit(arch_rise_even(), N, sp.oo) - hs, sp.limit(arch_rise_odd(), N, sp.oo) - hs)
+
+
+# ---------------------------------------------------------------------- the element groups' derivatives
+#: the arguments of the exported fold_angle_gradient: the fold's four nodes i, j (its edge), k, l (m)
+FOLD_ARGS = sp.symbols("xi yi zi xj yj zj xk yk zk xl yl zl", real=True)
+#: an elastic bar's length L, rest length L0 (m) and axial stiffness EA (N)
+EB_L, EB_L0, EB_EA = sp.symbols("L L0 EA", positive=True)
+
+
+def elastic_bar_tension(L=EB_L, L0=EB_L0, EA=EB_EA):
+    """t = EA (L - L0)/L0 (N): an elastic bar's tension."""
+    return EA * (L - L0) / L0
+
+
+def elastic_bar_tension_derivatives(L=EB_L, L0=EB_L0, EA=EB_EA):
+    """(d t/d L0, d t/d EA) = (-EA L/L0^2, (L - L0)/L0): what weingarten.elements.elastic_bars.force_derivative
+    multiplies the unit vector by."""
+    return [-EA * L / L0 ** 2, (L - L0) / L0]
+
+
+def fold_angle_gradient(xi, xj, xk, xl):
+    """d theta/d x at i, j, k, l of the fold [i, j, k, l] (weingarten.elements.folds.fold_angle_gradient): with
+    e = x_j - x_i, n1 = e x (x_k - x_i), n2 = (-e) x (x_l - x_j): g_k = |e| n1/|n1|^2, g_l = |e| n2/|n2|^2,
+    g_i = e x r/|e|^2 with r = -(x_k - x_j) x g_k - (x_l - x_j) x g_l, g_j = -(g_i + g_k + g_l)."""
+    e = xj - xi
+    le = sp.sqrt(e.dot(e))
+    n1 = e.cross(xk - xi)
+    n2 = (-e).cross(xl - xj)
+    gk = le * n1 / n1.dot(n1)
+    gl = le * n2 / n2.dot(n2)
+    r = -(xk - xj).cross(gk) - (xl - xj).cross(gl)
+    gi = e.cross(r) / e.dot(e)
+    return [gi, -(gi + gk + gl), gk, gl]
+
+
+@claim("design-parameter-derivatives", "Inverse design: issue 15, section 1 (d f/d theta of every element group)", SEC,
+       r"\frac{\partial\mathbf f}{\partial\theta}:\ q \to \mathbf x_j-\mathbf x_i;\ T_c \to \mathbf e/L;\ "
+       r"L_0 \to -\tfrac{EA\,L}{L_0^2}\mathbf e/L,\ EA \to \tfrac{L-L_0}{L_0}\mathbf e/L;\ T \to -\nabla A;\ "
+       r"w \to -\tfrac A3\mathbf e_z;\ p \to \tfrac{\mathbf c}6;\ T_0,\ w_T,\ p_0,\ \gamma \to \text{the same times } 1 "
+       r"\text{ or } (z_c - z_0);\ S \to \theta\,\mathbf e/l;\ \partial c/\partial L_0 = \partial c/\partial V_0 = -1",
+       assumptions="the force on node i of each group, as its module states it: a spring q (x_j - x_i); a cable of "
+                   "tension T_c: T_c e/L, e = x_j - x_i; an elastic bar t e/L with t = EA (L - L0)/L0; a film "
+                   "triangle's vertex a: -T(z_c) g_a - w A/3 e_z + p(z_c) c/6 (g_a the area gradient, c the doubled "
+                   "area vector, T(z) = T0 + w_T (z_c - z0), p(z) = p0 + gamma (z_c - z0)); a fold S theta e/l; the "
+                   "constraints c = L - L0 of a bar and c = V - V0 of an enclosed volume. Most are linear in their "
+                   "parameter and sympy's differentiation completes them (counted as 0 as built); the elastic bar's "
+                   "is a quotient; the force derivatives of weingarten.elements.* are held to these and to central "
+                   "differences in tests/test_design.py")
+def _():
+    xi, xj = vec("i"), vec("j")
+    e = xj - xi
+    L = sp.sqrt(e.dot(e))
+    q, Tc, S, th = sp.symbols("q T_c S theta", real=True)
+    T, w, p, T0, wT, p0, gam, zc, z0, A = sp.symbols("T w p T0 w_T p0 gamma z_c z0 A", real=True)
+    g, c = vec("g"), vec("c")
+    ez = sp.Matrix([0, 0, 1])
+    t = elastic_bar_tension()
+    dL0, dEA = elastic_bar_tension_derivatives()
+    film = lambda T_, p_: -T_ * g - w * A / 3 * ez + p_ * c / 6          # noqa: E731
+    Tz, pz = T0 + wT * (zc - z0), p0 + gam * (zc - z0)
+    V, V0, Lb, L0b = sp.symbols("V V0 L_b L0_b", positive=True)
+    r = [eq(sp.diff(q * e, q), e), eq(sp.diff(Tc * e / L, Tc), e / L),
+         eq(sp.diff(t, EB_L0), dL0), eq(sp.diff(t, EB_EA), dEA),
+         eq(sp.diff(film(T, p), T), -g), eq(sp.diff(film(T, p), w), -A / 3 * ez), eq(sp.diff(film(T, p), p), c / 6),
+         eq(sp.diff(film(Tz, pz), T0), -g), eq(sp.diff(film(Tz, pz), wT), -(zc - z0) * g),
+         eq(sp.diff(film(Tz, pz), p0), c / 6), eq(sp.diff(film(Tz, pz), gam), (zc - z0) * c / 6),
+         eq(sp.diff(S * th * e / L, S), th * e / L), eq(sp.diff(Lb - L0b, L0b), -1), eq(sp.diff(V - V0, V0), -1)]
+    return identity(*r, proves={"elastic_bar_tension_derivatives": [dL0, dEA]})
+
+
+@claim("design-fold-angle-gradient", "Inverse design: issue 15, section 1; Appendix D's folds", SEC,
+       r"\nabla_k\theta = \frac{|\mathbf e|\,\mathbf n_1}{|\mathbf n_1|^2},\ \nabla_l\theta = \frac{|\mathbf e|\,"
+       r"\mathbf n_2}{|\mathbf n_2|^2},\ \nabla_i\theta = \frac{\mathbf e\times\mathbf r}{|\mathbf e|^2},\ "
+       r"\nabla_j\theta = -(\nabla_i+\nabla_k+\nabla_l)\theta;\ \frac{\partial(\mathbf e/l)}{\partial\mathbf x_j} = "
+       r"\frac{I-\mathbf u\mathbf u^T}{l}",
+       assumptions="the fold [i, j, k, l] of weingarten.elements.folds: e = x_j - x_i, a = x_k - x_i, b = x_l - x_j, "
+                   "n1 = e x a, n2 = (-e) x b, theta = atan2(sign((x_l - x_i).n1) |n1 x n2|, n1.n2) (the factor "
+                   "1/(|n1||n2|) > 0 dropped). Proved: n1 x n2 = -det(e, a, b) e and (x_l - x_i).n1 = det(e, a, b) "
+                   "(polynomial identities), so the signed sine is det(e, a, b)|e| and theta = atan2(det(e, a, b)|e|, "
+                   "n1.n2) on the whole non-degenerate range; its derivative, by the quotient rule of atan2, equals "
+                   "the stated gradient at x_i = 0, x_j = (L, 0, 0), L > 0, with x_k, x_l generic: both sides are "
+                   "invariant under translations and covariant under rotations, so this frame is general. The "
+                   "Jacobian of the unit vector e/l is checked in general position. Exported as "
+                   "fold_angle_gradient; weingarten.elements.folds.fold_angle_gradient and fold_jacobian are held "
+                   "to it and to central differences in the tests")
+def _():
+    X = [sp.Matrix(FOLD_ARGS[3 * m:3 * m + 3]) for m in range(4)]
+    xi, xj, xk, xl = X
+    e, a, b = xj - xi, xk - xi, xl - xj
+    n1, n2 = e.cross(a), (-e).cross(b)
+    det = sp.Matrix.hstack(e, a, b).det()
+    r = [n1.cross(n2) + det * e, sp.Matrix([(xl - xi).dot(n1) - det])]
+    theta = sp.atan2(det * sp.sqrt(e.dot(e)), n1.dot(n2))
+    Ls = sp.Symbol("L", positive=True)
+    frame = dict(zip(FOLD_ARGS[:6], (0, 0, 0, Ls, 0, 0)))
+    form = fold_angle_gradient(*X)
+    for m in range(4):
+        grad = sp.Matrix([sp.diff(theta, s) for s in X[m]])
+        r.append(eq(grad.subs(frame), form[m].subs(frame)))
+    u = e / sp.sqrt(e.dot(e))
+    r.append(eq(u.jacobian(xj), (sp.eye(3) - u * u.T) / sp.sqrt(e.dot(e))))
+    return identity(*r, proves={"fold_angle_gradient": [c_ for g_ in form for c_ in g_]})

@@ -195,6 +195,17 @@ def closed_forms() -> list[ClosedForm]:
     forms.append(ClosedForm("arch_rise_odd", [NA, DA], [dg.arch_rise_odd()],
                             "The rise (m) of the arch of least load path, N odd: (sqrt(3) d/4) sqrt(N^2 - 1)/N.",
                             ["design-arch-load-path"]))
+    forms.append(ClosedForm("elastic_bar_tension_derivatives", [dg.EB_L, dg.EB_L0, dg.EB_EA],
+                            dg.elastic_bar_tension_derivatives(),
+                            "(d t/d L0 (N/m), d t/d EA (1)) of an elastic bar's tension t = EA (L - L0)/L0: "
+                            "(-EA L/L0^2, (L - L0)/L0); its force derivatives are these times the unit vector.",
+                            ["design-parameter-derivatives"]))
+    fx = [sp.Matrix(dg.FOLD_ARGS[3 * m:3 * m + 3]) for m in range(4)]
+    forms.append(ClosedForm("fold_angle_gradient", list(dg.FOLD_ARGS),
+                            [c for g in dg.fold_angle_gradient(*fx) for c in g],
+                            "d theta/d x (1/m) of the fold [i, j, k, l]'s angle at x_i, x_j, x_k, x_l (12 components, "
+                            "node by node): g_k = |e| n1/|n1|^2, g_l = |e| n2/|n2|^2, g_i = e x r/|e|^2, "
+                            "g_j = -(g_i + g_k + g_l).", ["design-fold-angle-gradient"]))
     return forms
 
 

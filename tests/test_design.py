@@ -442,3 +442,34 @@ def test_fold_jacobian_is_exact(name):
                 Xm[g.folds[f, a], c] -= h
                 fd = (fold_angle_ref(Xp, g.folds)[f] - fold_angle_ref(Xm, g.folds)[f]) / (2 * h)
                 assert abs(grad[f, a, c] - fd) <= 1e-7 * max(1.0, np.abs(grad[f]).max())
+
+
+def test_fold_angle_gradient_is_the_generated_closed_form():
+    """weingarten.elements.folds.fold_angle_gradient (numpy, vectorised) against the generated fold_angle_gradient
+    that the claim design-fold-angle-gradient proves, on every fold of a perturbed net (to 1e-12 relative)."""
+    from weingarten._generated.closed_forms import fold_angle_gradient as generated
+    from weingarten.elements.folds import fold_angle_gradient
+    net = CASES["folds"]()
+    g = net.group("folds")
+    X = net.nodes + 0.05 * np.random.default_rng(2).normal(size=net.nodes.shape)
+    grad = fold_angle_gradient(X, g.folds)
+    for f, fold in enumerate(g.folds):
+        ref = np.array(generated(*X[fold].ravel())).reshape(4, 3)
+        assert np.abs(grad[f] - ref).max() <= 1e-12 * np.abs(ref).max(), f
+
+
+def test_elastic_bar_force_derivative_is_the_generated_closed_form():
+    """elastic_bars.force_derivative (elastic_length, elastic_EA) is the generated elastic_bar_tension_derivatives
+    (claim design-parameter-derivatives) times the unit vector, bar by bar."""
+    from weingarten._generated.closed_forms import elastic_bar_tension_derivatives as generated
+    net = CASES["elastic-bars"]()
+    grp = net.group("elastic_bars")
+    X = net.nodes + 0.02 * np.random.default_rng(5).normal(size=net.nodes.shape)
+    D = {name: grp.force_derivative(X, name).toarray() for name in ("elastic_length", "elastic_EA")}
+    for e, (i, j) in enumerate(grp.elastic_bars):
+        d = X[j] - X[i]
+        L = np.linalg.norm(d)
+        dL0, dEA = generated(L, grp.elastic_length[e], grp.elastic_EA[e])
+        for name, dt in (("elastic_length", dL0), ("elastic_EA", dEA)):
+            np.testing.assert_allclose(D[name][3 * i:3 * i + 3, e], dt * d / L, rtol=1e-12, atol=1e-15)
+            np.testing.assert_allclose(D[name][3 * j:3 * j + 3, e], -dt * d / L, rtol=1e-12, atol=1e-15)
