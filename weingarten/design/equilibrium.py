@@ -289,32 +289,36 @@ def _rows(a, width) -> np.ndarray:
 
 
 def linear_factors(net: Net, Lp=None) -> list:
-    """[(free rows, LU of L_FF)] per coordinate of a springs-only net (None where every node is held), or
-    :class:`Mechanism` naming the node a free coordinate of which nothing holds.  Lp: the net's Laplacian, when
-    the caller has it."""
+    """[(free rows, factor of L_FF)] per coordinate of a springs-only net (None where every node is held; the
+    coordinates with the same free nodes share one factorisation), or :class:`Mechanism` naming the node a free
+    coordinate of which nothing holds.  Lp: the net's Laplacian, when the caller has it.
+
+    SuperLU, not CHOLMOD: an optimiser stopping at a flat minimum sees the objective's rounding, and on Liew's arch
+    (100 vertices) CHOLMOD's (its fill-reducing ordering's) rounding moved L-BFGS-B's stop from 8e-12 to 1.2e-7 of
+    the optimal q, where the solves themselves agree to 1.5e-14."""
+    from ..solvers.direct import coordinate_groups
+    from ..solvers.factor import factorise
     Lp = (laplacian(net) if Lp is None else Lp).tocsc()
-    out = []
-    for c in range(3):
-        F = np.flatnonzero(~net.fixed[:, c])
-        if not len(F):
-            out.append((F, None))
-            continue
+    out = [(np.zeros(0, np.int64), None)] * 3
+    for F, cs in coordinate_groups(net.fixed):
+        axes = "".join("xyz"[c] for c in cs)
         LFF = Lp[F][:, F].tocsc()
         diag = LFF.diagonal()
         if np.any(diag == 0):
             i = int(F[np.flatnonzero(diag == 0)[0]])
-            raise Mechanism(f"design: node {i} is free in {'xyz'[c]} and no spring holds it: a "
+            raise Mechanism(f"design: node {i} is free in {axes[0]} and no spring holds it: a "
                             f"mechanism (the equilibrium does not determine it, so it has no derivative)")
         try:
-            lu = splu(LFF)
+            f = factorise(LFF, backend="superlu")
         except RuntimeError as exc:
-            raise Mechanism(f"design: the stiffness of the free {'xyz'[c]} coordinates is singular ({exc}): a "
+            raise Mechanism(f"design: the stiffness of the free {axes} coordinates is singular ({exc}): a "
                             f"mechanism, some free nodes are tied to no support") from None
-        d = np.abs(lu.U.diagonal())
-        if d.min() <= PIVOT_RATIO * d.max():
-            raise Mechanism(f"design: the stiffness of the free {'xyz'[c]} coordinates is singular to working "
-                            f"precision (pivot ratio {d.min() / d.max():.1e}): a mechanism")
-        out.append((F, lu))
+        ratio = f.pivot_ratio()
+        if ratio <= PIVOT_RATIO:
+            raise Mechanism(f"design: the stiffness of the free {axes} coordinates is singular to working "
+                            f"precision (pivot ratio {ratio:.1e}): a mechanism")
+        for c in cs:
+            out[c] = (F, f)
     return out
 
 

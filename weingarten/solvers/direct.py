@@ -3,7 +3,9 @@
 With zero-length springs of fixed tension coefficients q and fixed loads, equilibrium
 sum_j q_ij (x_j - x_i) + f_i = 0 is linear and separates into the three coordinates: for each
 coordinate c, with F the free and X the held nodes, L_FF x_F = f_F - L_FX x_X where L is the
-q-weighted graph Laplacian.  Solved with scipy's sparse LU (SuperLU).
+q-weighted graph Laplacian.  Solved once per distinct set of free nodes
+(:func:`coordinate_groups`), by CHOLMOD where it is installed and the matrix definite, by scipy's SuperLU otherwise
+(:mod:`weingarten.solvers.factor`).
 
 Nodes sliding on planes or lines (``Net.slide_on_plane``, ``slide_on_line``; Figure 16) keep the problem linear
 but couple the coordinates: such a node is x = x_0 + s e_1 + t e_2 with e_1, e_2 an orthonormal basis of its
@@ -16,7 +18,6 @@ import time
 
 import numpy as np
 import scipy.sparse as sps
-from scipy.sparse.linalg import splu
 
 from ..elements.slides import BY_CODE, SPHERE
 from ..elements.springs import laplacian as _laplacian
@@ -35,9 +36,41 @@ def is_linear(net: Net) -> bool:
     return set(net.features) <= LINEAR and not np.any(net.slide_kind == SPHERE)
 
 
-def solve_linear(net: Net):
+class LinearSolution(tuple):
+    """What :func:`solve_linear` returns: it unpacks as (positions (n, 3) m, seconds), and carries ``backend``
+    ('cholmod' or 'superlu': the factorisation used, :mod:`weingarten.solvers.factor`) and ``factorisations``
+    (how many: one per distinct set of free coordinates)."""
+
+    def __new__(cls, X, seconds, backend, factorisations):
+        self = super().__new__(cls, (X, seconds))
+        self.nodes, self.seconds, self.backend, self.factorisations = X, seconds, backend, factorisations
+        return self
+
+
+def coordinate_groups(fixed) -> list:
+    """The coordinates (0, 1, 2) grouped by their set of free nodes: [(free node indices, [coordinates])], the
+    coordinates that every node holds left out.  One factorisation of L_FF serves each group."""
+    groups = []
+    for c in range(3):
+        free = ~fixed[:, c]
+        if not free.any():
+            continue
+        for g in groups:
+            if np.array_equal(g[0], free):
+                g[1].append(c)
+                break
+        else:
+            groups.append((free, [c]))
+    return [(np.flatnonzero(free), cs) for free, cs in groups]
+
+
+def solve_linear(net: Net, backend: str = "auto") -> LinearSolution:
     """Exact equilibrium of a springs-only net with fixed loads, and nodes sliding on planes or lines:
-    (positions (n, 3), seconds)."""
+    (positions (n, 3), seconds), with the factorisation used (``backend``: 'auto': CHOLMOD when scikit-sparse is
+    installed and L_FF is definite, SuperLU otherwise; 'cholmod'; 'superlu') and the number of factorisations:
+    L_FF is factorised once per distinct set of free coordinates (once where every node is held in all three or
+    none) and the coordinates sharing it are solved together."""
+    from .factor import factorise
     if set(net.features) - LINEAR:
         raise ValueError(f"solve_linear handles springs-only nets with fixed loads and plane or line slides, not "
                          f"{net.features} (use relax or newton)")
@@ -47,19 +80,19 @@ def solve_linear(net: Net):
     net.validate()
     t0 = time.perf_counter()
     if len(net.slide_nodes):
-        return _solve_sliding(net), time.perf_counter() - t0
+        X, used = _solve_sliding(net, backend)
+        return LinearSolution(X, time.perf_counter() - t0, used, 1)
     Lp = laplacian(net).tocsc()
     X = net.nodes.copy()
-    for c in range(3):
-        free = ~net.fixed[:, c]
-        if not free.any():
-            continue
-        F = np.flatnonzero(free)
-        H = np.flatnonzero(~free)
-        LFF = Lp[F][:, F].tocsc()
-        rhs = net.loads[F, c] - Lp[F][:, H] @ net.nodes[H, c]
-        X[F, c] = splu(LFF).solve(rhs)
-    return X, time.perf_counter() - t0
+    used = []
+    for F, cs in coordinate_groups(net.fixed):
+        H = np.flatnonzero(np.isin(np.arange(net.n_nodes), F, invert=True))
+        LF = Lp[F]
+        rhs = net.loads[F][:, cs] - LF[:, H] @ net.nodes[H][:, cs]
+        f = factorise(LF[:, F], symmetric=True, backend=backend)
+        X[np.ix_(F, cs)] = f.solve(rhs).reshape(len(F), len(cs))
+        used.append(f.backend)
+    return LinearSolution(X, time.perf_counter() - t0, "+".join(sorted(set(used))) or "none", len(used))
 
 
 def _plane_basis(normals, point_offsets, x_start):
@@ -72,7 +105,8 @@ def _plane_basis(normals, point_offsets, x_start):
     return x0, vt[rank:]
 
 
-def _solve_sliding(net: Net) -> np.ndarray:
+def _solve_sliding(net: Net, backend: str = "auto"):
+    from .factor import factorise
     n = net.n_nodes
     planes = {}
     for i, code, prm in zip(net.slide_nodes, net.slide_kind, net.slide_params):
@@ -102,5 +136,6 @@ def _solve_sliding(net: Net) -> np.ndarray:
     K = sps.kron(laplacian(net), sps.identity(3), format="csr")
     A = (T.T @ K @ T).tocsc()
     rhs = T.T @ (net.loads.reshape(-1) - K @ x0.reshape(-1))
-    y = splu(A).solve(rhs)
-    return (T @ y + x0.reshape(-1)).reshape(n, 3)
+    f = factorise(A, symmetric=True, backend=backend)
+    y = f.solve(rhs)
+    return (T @ y + x0.reshape(-1)).reshape(n, 3), f.backend

@@ -24,6 +24,8 @@ import numpy as np
 import scipy.sparse as sps
 from scipy.sparse.linalg import splu
 
+from .factor import factorise
+
 from ..elements.base import Group
 from ..net import Net
 from ..result import Result
@@ -168,6 +170,7 @@ def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load
     R, G, c = state(X, mu)
     it, reason, ok = 0, "iteration cap", False
     hist = {"iteration": [], "residual": [], "time": []}
+    backends = set()
     for it in range(1, max_iterations + 1):
         fr = fref_of(X, mu)
         node_res = np.sqrt((np.where(free, R, 0.0).reshape(-1, 3) ** 2).sum(1)).max() / fr
@@ -191,7 +194,13 @@ def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load
             A = J - lam * diag * sps.identity(len(F), format="csc")
             K = sps.bmat([[A, GF.T], [GF, None]], format="csc") if k else A
             try:
-                step_all = splu(K).solve(-np.concatenate([R[F], c]))
+                if not k and _symmetric(A):       # CHOLMOD where installed and -A definite
+                    fk = factorise(K, symmetric=True)
+                    step_all = fk.solve(-R[F])
+                    backends.add(fk.backend)
+                else:                              # a KKT matrix (indefinite) or a non-potential Jacobian
+                    step_all = splu(K).solve(-np.concatenate([R[F], c]))
+                    backends.add("superlu")
             except RuntimeError:          # exactly singular
                 continue
             if not np.all(np.isfinite(step_all)):
@@ -216,7 +225,16 @@ def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load
                       f"{len(REGULARISATIONS)} regularisations x {HALVINGS} halvings)")
             break
         X, mu, R, G, c = best
-    return _result(net, C, X, mu, sizes, free, ok, reason, it, t0, hist, fref_of(X, mu))
+    r = _result(net, C, X, mu, sizes, free, ok, reason, it, t0, hist, fref_of(X, mu))
+    r.linear_solver = "+".join(sorted(backends))
+    return r
+
+
+def _symmetric(A) -> bool:
+    """A (sparse) is symmetric to rounding: its forces come from a potential (no height law of stress or
+    pressure, no follower load), so CHOLMOD may take -A."""
+    d = abs(A - A.T)
+    return d.nnz == 0 or d.max() <= 1e-12 * abs(A).max()
 
 
 def _result(net, C, X, mu, sizes, free, ok, reason, it, t0, hist, fr) -> Result:
