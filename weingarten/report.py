@@ -123,6 +123,8 @@ def build(outdir="reports", quick: bool = True, executor=None, progress=None, re
     scene_cost_png, scene_cost = figures.scene_cost(studies, figdir / "cost-scenes.png")
     compas_path = bench_dir / "compas_dr.json"
     compas = json.loads(compas_path.read_text())["rows"] if compas_path.exists() else None
+    direct_path = bench_dir / "direct.json"
+    data["direct"] = json.loads(direct_path.read_text()) if direct_path.exists() else None
 
     say("inverse design")
     data["design"] = design_study(figdir, quick)
@@ -335,6 +337,19 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
                        f"{r['relax_traced_peak_mb']:.1f} |")
     else:
         out.append("No benchmark data: run `python benchmarks/bench_springs.py`.")
+    direct = data.get("direct")
+    if direct and direct.get("rows"):
+        out += ["", "**The direct reference** (benchmarks/bench_direct.py; springs-only grids held on their boundary in "
+                "all three coordinates, one process, the minimum of " + str(direct["repeats"]) + " repeats after a "
+                "warm-up; errors against CHOLMOD). `solve_linear` factorises L_FF once per distinct set of free "
+                "coordinates and solves those coordinates together, with CHOLMOD where scikit-sparse is installed "
+                "(`weingarten.solvers.factor`); 'per coordinate' is what it did before (SuperLU three times).", "",
+                "| grid | nodes | method | s | error (m) | over the fastest | backend, factorisations |",
+                "|---|---|---|---|---|---|---|"]
+        for r in direct["rows"]:
+            extra = f"{r['backend']}, {r['factorisations']}" if "backend" in r else ""
+            out.append(f"| {r['n']}^2 | {r['nodes']} | {r['method']} | {r['seconds']:.3f} | {_fmt(r['error'])} | "
+                       f"{r['over_best']:.2f} | {extra} |")
     sc_cost = data.get("scene_cost", {})
     if sc_cost.get("fits"):
         out += ["", "The scenes' relaxations along their refinement studies (section 4): wall time of `relax` and, in the "

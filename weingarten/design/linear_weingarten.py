@@ -15,11 +15,11 @@ the 1-ring has fewer than 5 other nodes) in the frame (t1, t2, d_i), the node's 
     H = ((1 + b^2) A - 2 a b B + (1 + a^2) C) / (2 W^3),   K = (A C - B^2) / W^4,   W^2 = 1 + a^2 + b^2,
 
 and the residual r_i = 2T H_i + 2S K_i + p (the generated ``lw_residual``).  The residuals (and, at a prescribed
-enclosed volume V0, (V - V0)/V0 with p an unknown) are minimised by
-Newton's method (the system is square: one residual per unknown) with a backtracking line search on their sum of
-squares (Levenberg-Marquardt's step where J is exactly singular), the steps by sparse LU, with the exact Jacobian: by the complex step over each node's stencil (the fit's normal equations are solved
-without conjugation, so the step is analytic), to rounding.  With the
-fitted H, K second-order accurate on a smooth net, the shape converges to the continuum one at O(h^2).
+enclosed volume V0, (V - V0)/V0 with p an unknown) are driven to zero by Newton's method (the system is square:
+one residual per unknown) with a backtracking line search on their sum of squares (Levenberg-Marquardt's step
+where J is exactly singular), the steps by sparse LU.  The Jacobian is exact: the complex step over each node's
+stencil (the fit's normal equations are solved without conjugation, so the step is analytic).  With the fitted H
+and K second-order accurate on a smooth net, the shape converges to the continuum one at O(h^2).
 """
 from __future__ import annotations
 
@@ -39,7 +39,7 @@ class LWResult:
 
     nodes (n, 3) m; residual (n,) 2TH + 2SK + p (N/m^2) at the free nodes, NaN at the held ones; pressure p
     (N/m^2, the multiplier of the volume when the volume is prescribed); volume (m^3, closed surfaces); iterations
-    (Newton steps), seconds, history (max |residual| per evaluation, N/m^2) and how it stopped."""
+    (Newton steps), seconds, history (max |residual| after each step, N/m^2) and how it stopped."""
     nodes: np.ndarray
     residual: np.ndarray
     pressure: float
