@@ -8,7 +8,7 @@ from scipy.sparse.linalg import spsolve
 
 import weingarten as wg
 from tests.nets import grid
-from weingarten.solvers.direct import coordinate_groups, laplacian
+from weingarten.solvers.direct import laplacian
 from weingarten.solvers.factor import factorise, have_cholmod
 
 needs_cholmod = pytest.mark.skipif(not have_cholmod(), reason="scikit-sparse (CHOLMOD) is not installed: the "
@@ -26,7 +26,7 @@ def test_factor_solves_definite_matrices(backend, sign):
     """A definite Laplacian (and its negative: a net of struts) with three right-hand sides, against spsolve."""
     A = sign * _laplacian_2d(30)
     b = np.random.default_rng(0).normal(size=(A.shape[0], 3))
-    f = factorise(A, backend=backend)
+    f = factorise(A, symmetric=True, backend=backend)
     ref = np.stack([spsolve(A, b[:, k]) for k in range(3)], 1)
     assert np.abs(f.solve(b) - ref).max() < 1e-11 * np.abs(ref).max()
     assert np.abs(f.solve(b[:, 0]) - ref[:, 0]).max() < 1e-11 * np.abs(ref).max()
@@ -39,14 +39,22 @@ def test_indefinite_matrix_goes_to_superlu():
     A[0, 0] = -3.0
     A = A.tocsc()
     b = np.arange(A.shape[0], dtype=float)
-    f = factorise(A)
+    f = factorise(A, symmetric=True)
     assert f.backend == "superlu"
     assert np.abs(A @ f.solve(b) - b).max() < 1e-10 * np.abs(b).max()
     if have_cholmod():
         with pytest.raises(ValueError, match="not positive"):
-            factorise(A, backend="cholmod")
+            factorise(A, symmetric=True, backend="cholmod")
     with pytest.raises(ValueError, match="backend is one of"):
         factorise(A, backend="umfpack")
+
+
+def test_non_symmetric_matrix_is_not_given_to_cholmod():
+    """By default a matrix is not taken to be symmetric: CHOLMOD, which reads one triangle, never sees it."""
+    A = sps.csc_matrix(np.array([[4.0, 1, 0], [3, 5, 1], [0, 1, 6]]))
+    f = factorise(A)
+    assert f.backend == "superlu"
+    assert np.abs(A @ f.solve(np.ones(3)) - 1).max() < 1e-14
 
 
 def test_singular_matrix_is_refused_or_flagged():
@@ -54,7 +62,7 @@ def test_singular_matrix_is_refused_or_flagged():
     n = 20
     A = sps.diags([-np.ones(n - 1), np.r_[1, 2 * np.ones(n - 2), 1], -np.ones(n - 1)], [-1, 0, 1]).tocsc()
     try:
-        f = factorise(A)
+        f = factorise(A, symmetric=True)
     except RuntimeError:
         return
     assert f.pivot_ratio() < 1e-13
@@ -72,7 +80,10 @@ def test_solve_linear_factorises_once_per_set_of_free_coordinates(held):
     X, seconds = r
     assert r.factorisations == (1 if held == "all" else 2)
     assert r.backend == ("cholmod" if have_cholmod() else "superlu")
-    assert len(coordinate_groups(net.fixed)) == r.factorisations
+    import copy
+    import pickle
+    r2 = pickle.loads(pickle.dumps(r))
+    assert r2.backend == r.backend and np.array_equal(r2[0], X) and copy.deepcopy(r).factorisations == r.factorisations
     Lp = laplacian(net).tocsc()
     for c in range(3):
         F = np.flatnonzero(~net.fixed[:, c])

@@ -146,5 +146,13 @@ def test_refusals():
         lw_form_find(X, m.triangles, m.boundary, 1, 0, 1, directions=d)
     with pytest.raises(ValueError, match="S = nan"):
         lw_form_find(X, m.triangles, m.boundary, 1, np.nan, 1)
+    with pytest.raises(ValueError, match="nothing determines the surface"):
+        lw_form_find(X, m.triangles, m.boundary, 0, 0, 0)
+    with pytest.raises(ValueError, match=r"quadric fit at free node \d+ is singular"):
+        lw_form_find(X, m.triangles, m.boundary, 1, 0, 1, directions=np.tile([1.0, 0, 0], (len(X), 1)))
+    net, mc, _ = lw_patch(4, "cap")
     with pytest.raises(RuntimeError, match=r"not converged after 1 Newton iterations: .* at node \d+"):
-        lw_form_find(X, m.triangles, m.boundary, 1.0, 0.1, 0.8, max_iterations=1)
+        lw_form_find(net.nodes, mc.triangles, mc.boundary, LW_T, LW_S, LW_P, max_iterations=1)
+    steps = lw_form_find(net.nodes, mc.triangles, mc.boundary, LW_T, LW_S, LW_P).iterations
+    last = lw_form_find(net.nodes, mc.triangles, mc.boundary, LW_T, LW_S, LW_P, max_iterations=steps)
+    assert last.message == "converged"          # converging on the last step allowed is converging

@@ -18,8 +18,9 @@ and the residual r_i = 2T H_i + 2S K_i + p (the generated ``lw_residual``).  The
 enclosed volume V0, (V - V0)/V0 with p an unknown) are driven to zero by Newton's method (the system is square:
 one residual per unknown) with a backtracking line search on their sum of squares (Levenberg-Marquardt's step
 where J is exactly singular), the steps by sparse LU.  The Jacobian is exact: the complex step over each node's
-stencil (the fit's normal equations are solved without conjugation, so the step is analytic).  With the fitted H
-and K second-order accurate on a smooth net, the shape converges to the continuum one at O(h^2).
+stencil (the fit's normal equations are solved without conjugation, so the step is analytic).  The fitted H and K
+are second-order accurate where a node's stencil is symmetric to O(h) (a lattice, or its smooth image), first-order
+where it is not (a mesh's seams); the shapes of the tests converge at the observed order 2.
 """
 from __future__ import annotations
 
@@ -101,12 +102,34 @@ def _fit_HK(Xg, w, d, t1, t2, scale):
     return H, K
 
 
+def _check_fits(X, st, w, d, t1, t2, scale, fi):
+    """ValueError naming the first free node whose quadric fit is singular (its stencil's nodes on two lines, say)."""
+    D = X[st] - X[st[:, :1]]
+    u = np.einsum("nmk,nk->nm", D, t1) / scale[:, None]
+    v = np.einsum("nmk,nk->nm", D, t2) / scale[:, None]
+    M = np.stack([u, v, 0.5 * u * u, u * v, 0.5 * v * v], 2) * w[:, :, None]
+    sv = np.linalg.svd(M.transpose(0, 2, 1) @ M, compute_uv=False)
+    bad = np.flatnonzero(~(sv[:, -1] > 1e-10 * sv[:, 0]))
+    if len(bad):
+        raise ValueError(f"lw_form_find: the quadric fit at free node {fi[bad[0]]} is singular (its stencil of "
+                         f"{int(w[bad[0]].sum())} nodes does not determine a quadric over its plane: nodes on two "
+                         f"lines, or the direction of motion in the surface's plane)")
+
+
 def lw_residuals(X, tris, free, directions, T, S, p, stencil=None):
-    """r_i = 2T H_i + 2S K_i + p (N/m^2) at the free nodes (in order), H and K from the quadric fits."""
+    """r_i = 2T H_i + 2S K_i + p (N/m^2) at the free nodes (in order; ``free`` a mask or indices), H and K from
+    the quadric fits in the frames of the (normalised) directions.  Real positions (the Jacobian's complex step
+    goes through :class:`LWSystem`)."""
     X = np.asarray(X, float)
-    free = np.asarray(free, bool)
+    fr = np.asarray(free)
+    if fr.dtype != bool:
+        mask = np.zeros(len(X), bool)
+        mask[fr.astype(np.int64)] = True
+        fr = mask
+    free = fr
     st, w = lw_stencils(tris, len(X), free) if stencil is None else stencil
     d = np.asarray(directions, float)[free]
+    d = d / np.linalg.norm(d, axis=1)[:, None]
     t1, t2 = _frames(d)
     scale = _scale(X, st, w, t1, t2)
     H, K = _fit_HK(X[st], w, d, t1, t2, scale)
@@ -186,9 +209,14 @@ class LWSystem:
         self.t1, self.t2 = _frames(self.d)
         self.scale = _scale(X0, self.st, self.w, self.t1, self.t2)
         self.nf = len(self.fi)
+        _check_fits(X0, self.st, self.w, self.d, self.t1, self.t2, self.scale, self.fi)
         self.closed = volume is not None
         size = float(np.ptp(X0, axis=0).max())
-        self.ref = abs(p) + abs(T) / size + abs(S) / size ** 2
+        # the residuals' scale: |p| counts where p is given, not where it is the volume's unknown (its start)
+        self.ref = (0.0 if volume is not None else abs(p)) + abs(T) / size + abs(S) / size ** 2
+        if not self.ref > 0:
+            raise ValueError("lw_form_find: T = S = 0" + ("" if volume is not None else " and p = 0")
+                             + ": nothing determines the surface")
         self.z0 = np.r_[np.zeros(self.nf), [p] if self.closed else []]
 
     def shape(self, z):
@@ -245,7 +273,7 @@ def lw_form_find(nodes, triangles, fixed, T: float, S: float, p: float = 0.0, di
     a graph over its plan; H is signed with the normal along it); volume (m^3): a prescribed enclosed volume (a
     closed, outward-oriented surface), p then being found as its multiplier (the ``p`` given is the start).
     Stops when the largest |residual| is at most ``tol`` relative to |p| + |T| / L + |S| / L^2 (L the net's
-    largest extent; the volume's gap relative to V0); raises
+    largest extent; |p| left out where p is the volume's unknown; the volume's gap relative to V0); raises
     RuntimeError with the evaluations, the residual and the worst node when it does not."""
     import time
     from scipy.sparse.linalg import splu
@@ -289,6 +317,8 @@ def lw_form_find(nodes, triangles, fixed, T: float, S: float, p: float = 0.0, di
             break
         z, r, phi = z_new, r_new, phi_new
         history.append(float(np.abs(r[:nf]).max()) * ref)
+    if message == "iteration cap" and np.abs(r).max() <= tol:      # the last step converged
+        message = "converged"
     seconds = time.perf_counter() - t0
     X = sysm.shape(z)
     pp = sysm.pressure(z)

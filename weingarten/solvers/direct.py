@@ -46,6 +46,9 @@ class LinearSolution(tuple):
         self.nodes, self.seconds, self.backend, self.factorisations = X, seconds, backend, factorisations
         return self
 
+    def __getnewargs__(self):            # pickle and copy (a process pool's result, a cache)
+        return self.nodes, self.seconds, self.backend, self.factorisations
+
 
 def coordinate_groups(fixed) -> list:
     """The coordinates (0, 1, 2) grouped by their set of free nodes: [(free node indices, [coordinates])], the

@@ -62,8 +62,9 @@ def _cholmod(A, sign):
     return Factor("cholmod", f, sign)
 
 
-def factorise(A, symmetric: bool = True, backend: str = "auto") -> Factor:
-    """Factorise the square sparse matrix A.  ``symmetric``: A is symmetric (CHOLMOD may take it); backend:
+def factorise(A, symmetric: bool = False, backend: str = "auto") -> Factor:
+    """Factorise the square sparse matrix A.  ``symmetric``: the caller knows A is symmetric (CHOLMOD may take it:
+    it reads one triangle only, so a non-symmetric A said to be symmetric would be solved wrongly); backend:
     'auto' (CHOLMOD when installed and A is definite, SuperLU otherwise), 'cholmod' (ValueError when it is not
     installed or A is not definite) or 'superlu'.  SuperLU's RuntimeError on an exactly singular A propagates."""
     if backend not in BACKENDS:
