@@ -582,7 +582,9 @@ def design_section(d, outdir) -> list[str]:
                 f"bound; the surface moved by up to {a['height_change']:.3g} m in height and {a['plan_change']:.3g} m "
                 "in plan. P and M " + ("stay positive" if positive else "do not stay positive") + ". Where the "
                 f"largest angles stay ({w['count']} triangles, the largest 5 %; {100 * w['near_either']:.0f} % of them "
-                "near a held node): the springs' stress there is nearly isotropic (median (s1 - s2)/(s1 + s2) "
+                f"near a held node, {100 * w.get('on_ruling', float('nan')):.0f} % within half a spacing of the straight "
+                "line x + y = 0 of the hyperbolic paraboloid, across the diagonal springs): the springs' stress there "
+                "is nearly isotropic (median (s1 - s2)/(s1 + s2) "
                 f"{w['anisotropy']:.3f}, against {w['anisotropy_all']:.3f} over the net), so its directions are barely "
                 "defined. The measure c vanishes with either s1 - s2 or sin 2 phi, and the optimiser took the first way "
                 "out there: those angles are not a failure to align a direction that exists.", "",

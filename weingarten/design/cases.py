@@ -181,6 +181,8 @@ def alignment_study(n: int = 13, openings: int = 2, iterations: int = 150, bound
                     "near_either": float((near(held) | near(rim)).mean()),
                     "anisotropy": float(np.median(a["anisotropy"][sel])),
                     "anisotropy_all": float(np.median(a["anisotropy"]))}
+    if case == "saddle":      # the share of the worst on the hyperbolic paraboloid's straight line x + y = 0
+        out["worst"]["on_ruling"] = float((np.abs(cen[:, 0] + cen[:, 1]) <= 0.5 * h).mean())
     return out
 
 
