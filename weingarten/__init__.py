@@ -7,6 +7,8 @@ shells and vaults').
 - :func:`relax`: dynamic relaxation (kinetic damping) with a driver generated per scene.
 - :func:`solve_linear`: the direct sparse solve of a springs-only net (force density method).
 - :func:`newton`: Newton's method over every element group (the reference for nonlinear nets).
+- :func:`certify`: a bound on a state's distance from the exact equilibrium, from its residual, and its stability
+  (the stiffness's inertia).
 - :mod:`weingarten.closed_forms`: the paper's closed forms, generated from ``derivations/``.
 """
 from __future__ import annotations
@@ -17,6 +19,7 @@ from . import closed_forms  # noqa: E402
 from .net import Net, PressureLaw, StressLaw, load_net  # noqa: E402
 from .result import Result  # noqa: E402
 from .solvers import StopPolicy, newton, relax, solve_linear  # noqa: E402
+from .certificate import Certificate, certify  # noqa: E402
 
 __all__ = ["Net", "StressLaw", "PressureLaw", "load_net", "relax", "newton", "Result", "StopPolicy", "solve_linear",
-           "closed_forms", "__version__"]
+           "certify", "Certificate", "closed_forms", "__version__"]

@@ -42,6 +42,7 @@ class Result:
     best_iteration: int | None = None
     final_nodes: np.ndarray | None = None
     solver: str = "relax"
+    certificate: object = None      # weingarten.certify(net, result): the error bound and the stability verdict
     linear_solver: str = ""         # Newton's factorisations: 'cholmod', 'superlu' or both (weingarten.solvers.factor)
 
     def __getattr__(self, name):

@@ -1,0 +1,140 @@
+"""Answers that come with a certificate (issue 16, section 3): how far a relaxed state is from the exact
+equilibrium, from its residual alone, and whether that equilibrium is stable.
+
+At a state X with out-of-balance forces r (N) on the free coordinates, the stiffness K = -d f/d x restricted to
+them (N/m) relates the error to the residual: K (x* - x) = r exactly for a linear net (springs, fixed loads), to
+first order otherwise.  For symmetric positive definite K,
+
+    ||x - x*||_2 = ||K^-1 r||_2 <= sqrt(sum_{i<=k} (v_i . r)^2 / lambda_i^2 + (||r||^2 - sum_{i<=k} (v_i . r)^2) /
+                                     lambda_{k+1}^2) <= ||r||_2 / lambda_min(K),
+
+with the k = MODES lowest eigenpairs.
+The eigenpairs are found by shift-invert Lanczos about 0 (scipy's eigsh, with one sparse factorisation of K), and
+held to a safety check: with v a unit eigenvector and eta = ||K v - lambda v||, a symmetric K has an eigenvalue
+within eta of lambda (so lambda - eta is used), and the factorisation's inertia (the signs of the pivots of a symmetric
+LDL^T: SuperLU with diagonal pivoting in symmetric mode) must show no negative or zero pivot, so that the
+eigenvalue nearest 0 is the smallest.  Where K has negative pivots the state is a saddle: :func:`inertia` counts
+its unstable modes (the stability verdict) and the bound is infinite.
+
+Not yet covered (the certificate says so): constrained nets (bars, volumes, slides: the bound needs the
+stiffness on the constraints' tangent space) and nets whose Jacobian is not symmetric (height laws of stress or
+pressure).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sps
+from scipy.sparse.linalg import LinearOperator, eigsh, splu
+
+#: the lowest modes resolved: r's components along them are divided by their own eigenvalues, the rest of r by the
+#: next eigenvalue (a rigorous bound, tighter than ||r|| / lambda_min when r is not along the lowest mode)
+MODES = 16
+
+
+@dataclass
+class Certificate:
+    """bound (m): ||x - x*||_2 is at most this (inf: K is not positive definite; NaN: not available, see note);
+    lambda_min (N/m), eigen_residual (N/m): the smallest eigenvalue of K found and its residual (lambda_min -
+    eigen_residual was divided by); residual_norm (N): ||r||_2 over the free coordinates; negative, zero: K's
+    negative and zero pivots (its inertia: 0 and 0 for a stable equilibrium); linear: the bound is exact (a linear
+    net) rather than first order; note: how it was found, or why not."""
+    bound: float
+    lambda_min: float
+    eigen_residual: float
+    residual_norm: float
+    negative: int
+    zero: int
+    linear: bool
+    note: str = ""
+
+    @property
+    def stable(self) -> bool | None:
+        """True for a positive definite stiffness, False with unstable (or zero) modes, None when not known."""
+        if self.negative < 0:
+            return None
+        return self.negative == 0 and self.zero == 0
+
+
+def inertia(K, zero_tol: float = 1e-12):
+    """(negative, zero, positive) pivot counts of a symmetric sparse K (Sylvester's law of inertia: its
+    eigenvalues' signs) from SuperLU's LU with diagonal pivots in symmetric mode (L D L^T, D = U's diagonal);
+    'zero' counts pivots below zero_tol times the largest.  Returns the factorisation too."""
+    K = sps.csc_matrix(K)
+    lu = splu(K, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options={"SymmetricMode": True})
+    if not (np.array_equal(lu.perm_r, lu.perm_c)):
+        raise RuntimeError("inertia: SuperLU pivoted off the diagonal; the inertia is not read from its pivots")
+    d = lu.U.diagonal()
+    big = np.abs(d).max() if len(d) else 1.0
+    z = np.abs(d) <= zero_tol * big
+    return int(np.sum((d < 0) & ~z)), int(z.sum()), int(np.sum((d > 0) & ~z)), lu
+
+
+def certify(net, X, residuals=None) -> Certificate:
+    """The certificate of the state X (n, 3) m of ``net`` with out-of-balance forces ``residuals`` (n, 3) N (zero
+    at held coordinates).  X may be a :class:`~weingarten.result.Result` (its nodes and residuals; its
+    ``certificate`` is set)."""
+    from .result import Result
+    if isinstance(X, Result):
+        res = X
+        res.certificate = certify(net, res.nodes, res.residuals)
+        return res.certificate
+    if residuals is None:
+        raise ValueError("certify: give the residuals (n, 3) N, or a Result")
+    from .solvers.direct import is_linear
+    from .solvers.newton import jacobian, unsupported
+    X = np.asarray(X, float)
+    free = ~net.fixed.reshape(-1)
+    r = np.asarray(residuals, float).reshape(-1)[free]
+    rn = float(np.linalg.norm(r))
+    nan = float("nan")
+    constrained = [g.NAME for g in net.groups.values() if g.CONSTRAINT and len(g)]
+    if len(net.slide_nodes):
+        constrained.append("slides")
+    bad = unsupported(net)
+    if constrained or bad:
+        why = (f"constraints ({', '.join(constrained)}): the stiffness on their tangent space is not implemented yet"
+               if constrained else f"no Jacobian for {', '.join(bad)}")
+        return Certificate(nan, nan, nan, rn, -1, -1, False, "not available: " + why)
+    K = (-jacobian(net, X))[free][:, free].tocsc()
+    asym = abs(K - K.T)
+    if asym.nnz and asym.max() > 1e-10 * abs(K).max():
+        return Certificate(nan, nan, nan, rn, -1, -1, False,
+                           "not available: the stiffness is not symmetric (a height law of stress or pressure)")
+    K = ((K + K.T) * 0.5).tocsc()
+    linear = is_linear(net)
+    try:
+        neg, zero, pos, lu = inertia(K)
+    except RuntimeError as exc:
+        return Certificate(float("inf"), nan, nan, rn, -1, -1, linear, f"the stiffness is singular ({exc})")
+    if neg or zero:
+        return Certificate(float("inf"), nan, nan, rn, neg, zero, linear,
+                           f"the stiffness has {neg} negative and {zero} zero pivots: not a stable equilibrium, no "
+                           "bound")
+    m = K.shape[0]
+    k = min(MODES, m - 1)
+    if k < 1 or m <= 3 * MODES:
+        w, V = np.linalg.eigh(K.toarray())
+    else:
+        op = LinearOperator((m, m), matvec=lu.solve, dtype=float)
+        w, V = eigsh(K, k=k + 1, sigma=0.0, which="LM", OPinv=op, tol=1e-10)
+        order = np.argsort(w)
+        w, V = w[order], V[:, order] / np.linalg.norm(V[:, order], axis=0)
+    k = min(k, len(w) - 1) if len(w) > 1 else 0
+    eta = np.linalg.norm(K @ V - V * w, axis=0)
+    low = w - eta                      # each computed eigenvalue's lower bound (Bauer-Fike, symmetric K)
+    if not low[0] > 0:
+        return Certificate(float("inf"), float(w[0]), float(eta[0]), rn, neg, zero, linear,
+                           "the smallest eigenvalue is not resolved from 0 (lambda - eta <= 0)")
+    # ||K^-1 r||^2 = sum over eigenpairs (v.r)^2/lambda^2: the k lowest modes exactly, the rest of r over the
+    # (k+1)-th eigenvalue's lower bound (every remaining eigenvalue is at least that)
+    if k and len(w) > k:
+        c = V[:, :k].T @ r
+        rest = max(rn * rn - float(c @ c), 0.0)
+        bound = float(np.sqrt(np.sum((c / low[:k]) ** 2) + rest / low[k] ** 2))
+    else:
+        bound = rn / float(low[0])
+    return Certificate(bound, float(w[0]), float(eta[0]), rn, neg, zero, linear,
+                       ("exact (a linear net)" if linear else "first order (the stiffness at the state)")
+                       + f"; the {k} lowest modes resolved")
