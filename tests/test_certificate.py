@@ -70,7 +70,48 @@ def test_unstable_and_unavailable_are_said():
     c = wg.certify(net, X, np.zeros_like(X))
     assert c.stable is False and c.bound == np.inf and c.negative == 3 * 81
     b = NETS["bars"]()
-    c = wg.certify(b, b.nodes, np.zeros_like(b.nodes))
-    assert c.stable is None and np.isnan(c.bound) and "constraints (bars)" in c.note
+    rb = wg.newton(b, tol=1e-12)
+    c = wg.certify(b, rb)
+    assert c.stable and np.isnan(c.bound) and "tangent space of the constraints (bars)" in c.note
     with pytest.raises(ValueError, match="give the residuals"):
         wg.certify(net, X)
+
+
+def _film_sphere(volume: bool):
+    """Film triangles (T = 1 N/m) on an icosphere of radius 1 m, node 0 held: at the pressure 2T/R (given), or at
+    the sphere's volume (the pressure its multiplier)."""
+    from weingarten.nets import icosphere
+    m = icosphere(2, 1.0)
+    net = wg.Net(nodes=m.nodes.copy(), triangles=m.triangles, triangle_stress=1.0,
+                 triangle_pressure=0.0 if volume else 2.0)
+    net.fix(0)
+    if volume:
+        net.enclose_volume(target=4.0 / 3.0 * np.pi)
+    return net
+
+
+def test_sphere_unstable_at_a_prescribed_pressure_stable_at_a_prescribed_volume():
+    """Appendix D's sphere (issue 16): T area - p V has, at p = 2T/R, a negative second variation along the
+    inflation (d^2/dR^2 (4 pi T R^2 - 4/3 pi p R^3) = -8 pi T), so the film sphere at a given pressure is a
+    saddle; at a given volume the inflation is constrained away and it is stable. Both from Newton's equilibrium."""
+    for volume in (False, True):
+        net = _film_sphere(volume)
+        r = wg.newton(net, tol=1e-11)
+        assert r.converged, r.summary()
+        c = wg.certify(net, r)
+        if volume:
+            assert c.stable and c.negative == 0, c.note
+        else:
+            assert c.stable is False and c.negative >= 1, c.note
+
+
+@pytest.mark.parametrize("name", ["catenoid", "gabriel", "hanging-shell", "catenoid-film", "weingarten-patch",
+                                  "equal-mesh", "sliding-vault"])
+def test_scenes_are_stable_and_their_bounds_cover_the_tolerance(name):
+    """Every scene named here relaxes to a stable equilibrium; where a bound exists it is small (the relaxation
+    met its tolerance; 1e-8 m covers every one measured, the largest 3.9e-11 m at these defaults)."""
+    from weingarten import scenes
+    run = scenes.run(name)
+    c = wg.certify(run.setup.net, run.result)
+    assert c.stable, c.note
+    assert np.isnan(c.bound) or c.bound < 1e-8, (c.bound, c.note)

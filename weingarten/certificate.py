@@ -16,9 +16,12 @@ LDL^T: SuperLU with diagonal pivoting in symmetric mode) must show no negative o
 eigenvalue nearest 0 is the smallest.  Where K has negative pivots the state is a saddle: :func:`inertia` counts
 its unstable modes (the stability verdict) and the bound is infinite.
 
-Not yet covered (the certificate says so): constrained nets (bars, volumes, slides: the bound needs the
-stiffness on the constraints' tangent space) and nets whose Jacobian is not symmetric (height laws of stress or
-pressure).
+Constrained nets (bars, volumes, slides): the stability on the constraints' tangent space, from the inertia of
+K + rho G^T G (the Lagrangian's Hessian with the least-squares multipliers; rho large: a penalty turning the
+constrained directions positive); their error bound is not implemented yet, and nets whose Jacobian is not
+symmetric (height laws of stress or pressure, pressure on an open surface) get neither (the certificate says so).
+Film nodes (free, touched by film triangles and folds alone) are certified along their normals only: their
+tangential motion changes the mesh, not the surface, and has next to no stiffness of its own.
 """
 from __future__ import annotations
 
@@ -71,6 +74,40 @@ def inertia(K, zero_tol: float = 1e-12):
     return int(np.sum((d < 0) & ~z)), int(z.sum()), int(np.sum((d > 0) & ~z)), lu
 
 
+def _reduction(net, X, free):
+    """(T, count): the basis of the motions certified, (free coordinates) x (reduced): every free coordinate,
+    except that film nodes (elements.tangent.film_only_nodes: free, touched by film triangles and folds alone,
+    unloaded) move along their vertex normals only: Appendix D's T area + S sum l theta, like a film's area, does
+    not see how the mesh lies in the surface."""
+    from .elements.tangent import film_only_nodes
+    from .measure import vertex_normals
+    nf = int(free.sum())
+    fo = film_only_nodes(net, allow=("folds",)) if len(net.triangles) else np.zeros(0, np.int64)
+    if not len(fo):
+        return sps.identity(nf, format="csr"), 0
+    col_of = -np.ones(free.size, np.int64)
+    col_of[free] = np.arange(nf)
+    N = vertex_normals(X, net.triangles)
+    is_fo = np.zeros(net.n_nodes, bool)
+    is_fo[fo] = True
+    rows, cols, vals = [], [], []
+    m = 0
+    for i in range(net.n_nodes):
+        idx = col_of[3 * i:3 * i + 3]
+        if is_fo[i]:
+            rows += list(idx)
+            cols += [m] * 3
+            vals += list(N[i])
+            m += 1
+        else:
+            for c in idx[idx >= 0]:
+                rows.append(c)
+                cols.append(m)
+                vals.append(1.0)
+                m += 1
+    return sps.csr_matrix((vals, (rows, cols)), shape=(nf, m)), len(fo)
+
+
 def certify(net, X, residuals=None) -> Certificate:
     """The certificate of the state X (n, 3) m of ``net`` with out-of-balance forces ``residuals`` (n, 3) N (zero
     at held coordinates).  X may be a :class:`~weingarten.result.Result` (its nodes and residuals; its
@@ -83,35 +120,57 @@ def certify(net, X, residuals=None) -> Certificate:
     if residuals is None:
         raise ValueError("certify: give the residuals (n, 3) N, or a Result")
     from .solvers.direct import is_linear
-    from .solvers.newton import jacobian, unsupported
+    from .solvers.newton import _Constraints, forces_ref, jacobian, unsupported
     X = np.asarray(X, float)
     free = ~net.fixed.reshape(-1)
-    r = np.asarray(residuals, float).reshape(-1)[free]
-    rn = float(np.linalg.norm(r))
+    rfull = np.asarray(residuals, float).reshape(-1)
     nan = float("nan")
-    constrained = [g.NAME for g in net.groups.values() if g.CONSTRAINT and len(g)]
-    if len(net.slide_nodes):
-        constrained.append("slides")
     bad = unsupported(net)
-    if constrained or bad:
-        why = (f"constraints ({', '.join(constrained)}): the stiffness on their tangent space is not implemented yet"
-               if constrained else f"no Jacobian for {', '.join(bad)}")
-        return Certificate(nan, nan, nan, rn, -1, -1, False, "not available: " + why)
-    K = (-jacobian(net, X))[free][:, free].tocsc()
+    if bad:
+        return Certificate(nan, nan, nan, float(np.linalg.norm(rfull[free])), -1, -1, False,
+                           f"not available: no Jacobian for {', '.join(bad)}")
+    T, film = _reduction(net, X, free)
+    r = T.T @ rfull[free]
+    rn = float(np.linalg.norm(r))
+    C = _Constraints(net)
+    H = jacobian(net, X)
+    G = sps.csr_matrix((0, int(free.sum())))
+    if C.groups:                         # the multipliers that best balance the state, then the Lagrangian's Hessian
+        sizes = C.sizes(X)
+        GF = C.gradient(X)[:, free]
+        f = forces_ref(net, X).reshape(-1)[free]
+        mu = -splu((GF @ GF.T).tocsc() + 1e-14 * sps.identity(GF.shape[0], format="csc")).solve(GF @ f)
+        H = H + C.hessian(X, mu, sizes)
+        G = (GF @ T).tocsr()
+    K = (T.T @ (-H)[free][:, free] @ T).tocsc()
     asym = abs(K - K.T)
     if asym.nnz and asym.max() > 1e-10 * abs(K).max():
         return Certificate(nan, nan, nan, rn, -1, -1, False,
-                           "not available: the stiffness is not symmetric (a height law of stress or pressure)")
+                           "not available: the stiffness is not symmetric (a height law of stress or pressure, or "
+                           "pressure on an open surface)")
     K = ((K + K.T) * 0.5).tocsc()
-    linear = is_linear(net)
+    linear = is_linear(net) and not C.groups
+    where = f" ({film} film nodes along their normals only)" if film else ""
+    if G.shape[0]:
+        # the stability on the constraints' tangent space: K + rho G^T G has, for rho large, as many negative
+        # eigenvalues as K on the null space of G (a penalty: its range directions turn positive)
+        rho = 1e6 * max(abs(K.diagonal()).max(), 1e-300) / max(float(G.multiply(G).sum(axis=1).max()), 1e-300)
+        try:
+            neg, zero, pos, _ = inertia((K + rho * (G.T @ G)).tocsc())
+        except RuntimeError as exc:
+            return Certificate(nan, nan, nan, rn, -1, -1, False, f"the constrained stiffness is singular ({exc})")
+        verdict = "stable" if not (neg or zero) else f"{neg} unstable and {zero} zero modes"
+        return Certificate(nan, nan, nan, rn, neg, zero, False,
+                           f"{verdict} on the tangent space of the constraints ({', '.join(g.NAME for g in C.groups)})"
+                           f"{where}; the error bound on it is not implemented yet")
     try:
         neg, zero, pos, lu = inertia(K)
     except RuntimeError as exc:
         return Certificate(float("inf"), nan, nan, rn, -1, -1, linear, f"the stiffness is singular ({exc})")
     if neg or zero:
         return Certificate(float("inf"), nan, nan, rn, neg, zero, linear,
-                           f"the stiffness has {neg} negative and {zero} zero pivots: not a stable equilibrium, no "
-                           "bound")
+                           f"the stiffness has {neg} negative and {zero} zero pivots{where}: not a stable "
+                           "equilibrium, no bound")
     m = K.shape[0]
     k = min(MODES, m - 1)
     if k < 1 or m <= 3 * MODES:
@@ -137,4 +196,4 @@ def certify(net, X, residuals=None) -> Certificate:
         bound = rn / float(low[0])
     return Certificate(bound, float(w[0]), float(eta[0]), rn, neg, zero, linear,
                        ("exact (a linear net)" if linear else "first order (the stiffness at the state)")
-                       + f"; the {k} lowest modes resolved")
+                       + f"; the {k} lowest modes resolved{where}")

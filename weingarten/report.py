@@ -201,6 +201,13 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
         out += [f"{r.get('summary', '')}. Oracle: {r.get('oracle', '')}. {status}"
                 + (f"; relaxed in {rl['iterations']} iterations, {rl['seconds']:.3f} s, residual {rl['residual']:.1e}"
                    if rl else "; no relaxation (built from the closed forms)") + ".", ""]
+        cert = r.get("certificate")
+        if cert:
+            verdict = {True: "**stable**", False: "**not stable**", None: "stability not known"}[cert["stable"]]
+            bound = cert["bound"]
+            out += [f"Certificate (`weingarten.certify`): {verdict}"
+                    + (f", the relaxed state within {_fmt(bound)} m of the exact equilibrium" if np.isfinite(bound) else "")
+                    + f" ({cert['note']}).", ""]
         rows = ["| check | measured | limit | ok | oracle |", "|---|---|---|---|---|"]
         for c in checks:
             lim = f"[{c['limit'][0]:.3g}, {c['limit'][1]:.3g}]" if c["kind"] == "range" else \

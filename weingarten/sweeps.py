@@ -100,7 +100,8 @@ def refinement_point(scene: str, value, memory: bool = False) -> dict:
 
 
 def scene_point(scene: str, picture_dir: str | None = None) -> dict:
-    """A scene at its default parameters: the checks, the relaxation summary and a picture (PNG) in picture_dir."""
+    """A scene at its default parameters: the checks, the relaxation summary, its certificate (weingarten.certify:
+    the error bound and the stability verdict) and a picture (PNG) in picture_dir."""
     from . import scenes
     t0 = time.perf_counter()
     try:
@@ -108,6 +109,11 @@ def scene_point(scene: str, picture_dir: str | None = None) -> dict:
         d = run.as_dict()
         d["oracle"] = run.scene.oracle
         d["summary"] = run.scene.summary
+        if run.result is not None:
+            from .certificate import certify
+            c = certify(run.setup.net, run.result)
+            d["certificate"] = {"bound": c.bound, "stable": c.stable, "negative": c.negative, "zero": c.zero,
+                                "lambda_min": c.lambda_min, "note": c.note}
         if picture_dir:
             from pathlib import Path
             d["picture"] = str(scenes.picture(run, Path(picture_dir) / f"scene-{scene}.png")[0])

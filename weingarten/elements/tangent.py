@@ -110,7 +110,7 @@ def tangent_project_ref(X, f, mask, triangles, edges, q):
     return f
 
 
-def film_only_nodes(net) -> np.ndarray:
+def film_only_nodes(net, allow: tuple = ()) -> np.ndarray:
     """The nodes ``film_tangent="auto"`` regularises: interior nodes of the film (every edge at them shared by two
     triangles: a free film edge has no equilibrium of its own and keeps its full balance), on triangles in tension
     only (T > 0 at the start; under the own-weight law, T(z) at the centroids), not on weighted triangles of constant
@@ -125,7 +125,7 @@ def film_only_nodes(net) -> np.ndarray:
     on_film[tri.ravel()] = True
     bad = net.fixed.any(axis=1) | np.any(net.loads != 0, axis=1)   # a load's tangential part is the node's own
     for g in net.groups.values():
-        if g.NAME in ("films", "film_tangent", "volume") or not len(g):
+        if g.NAME in ("films", "film_tangent", "volume", *allow) or not len(g):
             continue
         bad[np.asarray(g.index, np.int64).ravel()] = True
     if not np.any(on_film & ~bad):                        # (cheap first: a film covered by springs, say)
