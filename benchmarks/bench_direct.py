@@ -5,6 +5,8 @@ in all three coordinates), one process, the minimum of repeats after a warm-up, 
   superlu once   scipy's SuperLU: one factorisation, the three coordinates together
   per coordinate SuperLU once per coordinate (what solve_linear did before: three factorisations of one matrix)
   solve_linear   weingarten.solve_linear now (its backend and factorisations recorded)
+  pyamg SA-CG    weingarten.solvers.multilevel.solve_multilevel to 1e-10 relative residual per coordinate
+                 (smoothed aggregation preconditioning CG; its iterations recorded)
 
 Prints a table and writes reports/benchmarks/direct.json (read by the report).
 Usage: python benchmarks/bench_direct.py [--sizes 101 301 1001] [--repeats 3]
@@ -53,7 +55,7 @@ def per_coordinate(net):
 def once(net, backend):
     A, rhs, F = _system(net)
     X = net.nodes.copy()
-    X[F] = factorise(A, backend=backend).solve(rhs)
+    X[F] = factorise(A, symmetric=True, backend=backend).solve(rhs)
     return X
 
 
@@ -75,6 +77,11 @@ def run(sizes, repeats):
                    "solve_linear": lambda: wg.solve_linear(net)}
         if have_cholmod():
             methods = {"cholmod": lambda: once(net, "cholmod"), **methods}
+        try:
+            from weingarten.solvers.multilevel import solve_multilevel
+            methods["pyamg SA-CG"] = lambda: solve_multilevel(net, tol=1e-10)
+        except ImportError:
+            pass
         res = {}
         for name, fn in methods.items():
             t, out = timed(fn, repeats)
@@ -82,15 +89,18 @@ def run(sizes, repeats):
             res[name] = {"seconds": t, "X": X}
             if name == "solve_linear":
                 res[name].update(backend=out.backend, factorisations=out.factorisations)
+            if name == "pyamg SA-CG":
+                res[name].update(iterations=max(out.iterations), levels=out.levels)
         ref = res["cholmod" if "cholmod" in res else "superlu once"]["X"]
         for name, r in res.items():
             row = {"n": n, "nodes": net.n_nodes, "method": name, "seconds": r["seconds"],
                    "error": float(np.abs(r["X"] - ref).max()), "over_best": r["seconds"] / min(
                        v["seconds"] for v in res.values())}
-            row.update({k: v for k, v in r.items() if k in ("backend", "factorisations")})
+            row.update({k: v for k, v in r.items() if k in ("backend", "factorisations", "iterations", "levels")})
             rows.append(row)
             print(f"{n:5d}^2 {name:15s} {r['seconds']:9.3f} s  error {row['error']:.1e}  x{row['over_best']:.2f}"
-                  + (f"  ({r['backend']}, {r['factorisations']} factorisation)" if "backend" in r else ""),
+                  + (f"  ({r['backend']}, {r['factorisations']} factorisation)" if "backend" in r else "")
+                  + (f"  ({r['iterations']} iterations, {r['levels']} levels)" if "iterations" in r else ""),
                   flush=True)
     return rows
 

@@ -350,11 +350,14 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
                 "all three coordinates, one process, the minimum of " + str(direct["repeats"]) + " repeats after a "
                 "warm-up; errors against CHOLMOD). `solve_linear` factorises L_FF once per distinct set of free "
                 "coordinates and solves those coordinates together, with CHOLMOD where scikit-sparse is installed "
-                "(`weingarten.solvers.factor`); 'per coordinate' is what it did before (SuperLU three times).", "",
-                "| grid | nodes | method | s | error (m) | over the fastest | backend, factorisations |",
+                "(`weingarten.solvers.factor`); 'per coordinate' is what it did before (SuperLU three times); 'pyamg SA-CG' is "
+                "`weingarten.solvers.multilevel` (smoothed-aggregation AMG preconditioning CG, to 1e-10 relative "
+                "residual per coordinate: the first step of the O(N) solver).", "",
+                "| grid | nodes | method | s | error (m) | over the fastest | backend, factorisations / iterations |",
                 "|---|---|---|---|---|---|---|"]
         for r in direct["rows"]:
-            extra = f"{r['backend']}, {r['factorisations']}" if "backend" in r else ""
+            extra = (f"{r['backend']}, {r['factorisations']}" if "backend" in r else
+                     f"{r['iterations']} CG iterations, {r['levels']} levels" if "iterations" in r else "")
             out.append(f"| {r['n']}^2 | {r['nodes']} | {r['method']} | {r['seconds']:.3f} | {_fmt(r['error'])} | "
                        f"{r['over_best']:.2f} | {extra} |")
     sc_cost = data.get("scene_cost", {})

@@ -1,0 +1,42 @@
+"""weingarten.solvers.multilevel (issue 16, section 2, a first step): smoothed-aggregation AMG-preconditioned CG
+on springs-only nets, held to the direct solve, with iteration counts that stay roughly constant under refinement
+(multigrid's h-independence) and refusals."""
+import numpy as np
+import pytest
+
+import weingarten as wg
+from tests.nets import delaunay, grid
+
+pytest.importorskip("pyamg", reason="pyamg is not installed (the optional extra 'multilevel')")
+from weingarten.solvers.multilevel import solve_multilevel  # noqa: E402
+
+
+def _size(net):
+    return float(np.ptp(net.nodes, axis=0).max())
+
+
+@pytest.mark.parametrize("make", [lambda: grid(81)[0], lambda: delaunay(3000, q_decades=3)[0]],
+                         ids=["grid", "delaunay-3-decades"])
+def test_multilevel_meets_the_direct_solve(make):
+    """To tol 1e-12 the positions agree with solve_linear to 1e-9 of the net's size."""
+    net = make()
+    r = solve_multilevel(net, tol=1e-12)
+    X, seconds = r
+    assert np.abs(X - wg.solve_linear(net)[0]).max() < 1e-9 * _size(net)
+    assert r.relative_residual <= 1e-11 and r.levels >= 2
+
+
+def test_iterations_stay_roughly_constant_under_refinement():
+    """Grids 41^2 to 321^2 (64x the nodes): the CG iterations to 1e-10 grow by at most 2x (measured 7, 8, 8, 10;
+    a one-level method's grow like the diameter, 8x here)."""
+    its = [max(solve_multilevel(grid(n)[0], tol=1e-10).iterations) for n in (41, 81, 161, 321)]
+    assert max(its) <= 2 * min(its), its
+
+
+def test_refusals():
+    with pytest.raises(ValueError, match="q = -1.0 <= 0"):
+        solve_multilevel(grid(11, q=-1.0)[0])
+    with pytest.raises(ValueError, match="tol must be positive"):
+        solve_multilevel(grid(11)[0], tol=0)
+    with pytest.raises(RuntimeError, match=r"coordinate [xyz] stopped after 1 iterations"):
+        solve_multilevel(grid(81)[0], tol=1e-14, max_iterations=1)
