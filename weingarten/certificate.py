@@ -13,7 +13,9 @@ The eigenpairs are found by shift-invert Lanczos about 0 (scipy's eigsh, with on
 held to a safety check: with v a unit eigenvector and eta = ||K v - lambda v||, a symmetric K has an eigenvalue
 within eta of lambda (so lambda - eta is used), and the factorisation's inertia (the signs of the pivots of a symmetric
 LDL^T: SuperLU with diagonal pivoting in symmetric mode) must show no negative or zero pivot, so that the
-eigenvalue nearest 0 is the smallest.  Where K has negative pivots the state is a saddle: :func:`inertia` counts
+eigenvalue nearest 0 is the smallest.  The mode split assumes that Lanczos found the k + 1 smallest eigenvalues
+(the extreme ones of K^-1, which it converges to first; one it missed between them would make the split bound, not
+||r|| / lambda_min, optimistic).  Where K has negative pivots the state is a saddle: :func:`inertia` counts
 its unstable modes (the stability verdict) and the bound is infinite.
 
 Constrained nets (bars, volumes, slides): the stability on the constraints' tangent space, from the inertia of
