@@ -6,6 +6,7 @@ numba cache; a process times ``--repeats`` relaxations after one untimed warm-up
 rounds alternate old, new, old, new, ... so that the machine's noise falls on both alike; the table gives
 each revision's best time over the rounds, iterations, and the ratio new/old.
 
+A case 'SOLVER/CASE' times solve_linear or newton (tol 1e-10) instead of relax.
 Usage: python benchmarks/bench_revisions.py [--base REV] [--rounds 3] [--repeats 3] [--cases grid-301 ...]
 ``--base`` (default HEAD~1) is checked out into a temporary worktree; the new side is the working tree.
 Writes reports/benchmarks/revisions.json.
@@ -28,6 +29,8 @@ sys.path.insert(0, {root!r} + "/tests")
 import numpy as np
 import weingarten as wg
 case, repeats = {case!r}, {repeats}
+solver, _, case = case.rpartition("/")
+solver = solver or "relax"
 if case.startswith("grid-"):
     from nets import grid
     net, _ = grid(int(case.split("-")[1]))
@@ -40,18 +43,28 @@ else:
     setup = sc.build(p)
     net = setup.net
     opts = {{**sc.relax_options, **setup.data.get("relax_options", {{}})}}
-r = wg.relax(net, **opts)
+if solver == "relax":
+    call = lambda: wg.relax(net, **opts)
+elif solver == "newton":
+    call = lambda: wg.newton(net, tol=1e-10)
+elif solver == "solve_linear":
+    call = lambda: wg.solve_linear(net)
+else:
+    raise SystemExit("unknown solver " + solver)
+r = call()
 best = float("inf")
 for _ in range(repeats):
     t0 = time.perf_counter()
-    r = wg.relax(net, **opts)
+    r = call()
     best = min(best, time.perf_counter() - t0)
-print(json.dumps({{"seconds": best, "iterations": int(r.iterations), "converged": bool(r.converged),
-                  "nodes": int(net.n_nodes)}}))
+its = int(r.iterations) if hasattr(r, "iterations") else 1
+conv = bool(r.converged) if hasattr(r, "converged") else True
+print(json.dumps({{"seconds": best, "iterations": its, "converged": conv, "nodes": int(net.n_nodes)}}))
 '''
 
 CASES = ["grid-101", "grid-301", "hanging-shell:n=49", "weingarten-sphere", "equal-mesh", "sliding-vault",
-         "soap-weight:rings=16", "catenoid:n_around=96,n_along=33"]
+         "soap-weight:rings=16", "catenoid:n_around=96,n_along=33",
+         "solve_linear/grid-301", "newton/grid-101", "newton/catenoid-film"]
 
 
 def run(tree: Path, case: str, repeats: int, cache: str) -> dict:

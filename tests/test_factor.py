@@ -12,7 +12,8 @@ from weingarten.solvers.direct import laplacian
 from weingarten.solvers.factor import factorise, have_cholmod
 
 needs_cholmod = pytest.mark.skipif(not have_cholmod(), reason="scikit-sparse (CHOLMOD) is not installed: the "
-                                   "optional extra 'cholmod', which needs SuiteSparse (libsuitesparse-dev)")
+                                   "optional extra 'cholmod', which needs SuiteSparse (libsuitesparse-dev); without it "
+                                   "factorise never takes this path, and the SuperLU cases here still run")
 
 
 def _laplacian_2d(n):

@@ -7,7 +7,9 @@ import pytest
 import weingarten as wg
 from tests.nets import delaunay, grid
 
-pytest.importorskip("pyamg", reason="pyamg is not installed (the optional extra 'multilevel')")
+pytest.importorskip("pyamg", reason="pyamg is not installed: it is in the 'test' extra (CI runs these tests) and "
+                    "the optional 'multilevel' one; without it solve_multilevel refuses to run and solve_linear, "
+                    "tested elsewhere, solves the same nets")
 from weingarten.solvers.multilevel import solve_multilevel  # noqa: E402
 
 

@@ -29,6 +29,8 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.sparse as sps
 
+from ..elements.volume import volume_gradient_ref, volume_ref
+
 __all__ = ["LWResult", "LWSystem", "lw_stencils", "lw_residuals", "lw_form_find"]
 
 _STEP = 1e-30          # the complex step (m): f(x + i h) = f(x) + i h f'(x) + O(h^2), no cancellation
@@ -85,13 +87,19 @@ def _frames(d):
     return t1, np.cross(d, t1)
 
 
-def _fit_HK(Xg, w, d, t1, t2, scale):
-    """H, K of the quadric fitted to the gathered stencils Xg (N, m, 3) (real or complex) in the frames."""
+def _design(Xg, w, t1, t2, scale):
+    """(M (N, m, 5), D (N, m, 3)): the weighted least-squares design matrix of the quadric over each stencil's
+    plane (u, v scaled by ``scale``) and the stencil's offsets from its node."""
     D = Xg - Xg[:, :1]
     u = np.einsum("nmk,nk->nm", D, t1) / scale[:, None]
     v = np.einsum("nmk,nk->nm", D, t2) / scale[:, None]
+    return np.stack([u, v, 0.5 * u * u, u * v, 0.5 * v * v], 2) * w[:, :, None], D
+
+
+def _fit_HK(Xg, w, d, t1, t2, scale):
+    """H, K of the quadric fitted to the gathered stencils Xg (N, m, 3) (real or complex) in the frames."""
+    M, D = _design(Xg, w, t1, t2, scale)
     h = np.einsum("nmk,nk->nm", D, d)
-    M = np.stack([u, v, 0.5 * u * u, u * v, 0.5 * v * v], 2) * w[:, :, None]
     Mt = M.transpose(0, 2, 1)
     c = np.linalg.solve(Mt @ M, Mt @ (h * w)[:, :, None])[:, :, 0]
     a, b = c[:, 0] / scale, c[:, 1] / scale
@@ -102,12 +110,9 @@ def _fit_HK(Xg, w, d, t1, t2, scale):
     return H, K
 
 
-def _check_fits(X, st, w, d, t1, t2, scale, fi):
+def _check_fits(X, st, w, t1, t2, scale, fi):
     """ValueError naming the first free node whose quadric fit is singular (its stencil's nodes on two lines, say)."""
-    D = X[st] - X[st[:, :1]]
-    u = np.einsum("nmk,nk->nm", D, t1) / scale[:, None]
-    v = np.einsum("nmk,nk->nm", D, t2) / scale[:, None]
-    M = np.stack([u, v, 0.5 * u * u, u * v, 0.5 * v * v], 2) * w[:, :, None]
+    M, _ = _design(X[st], w, t1, t2, scale)
     sv = np.linalg.svd(M.transpose(0, 2, 1) @ M, compute_uv=False)
     bad = np.flatnonzero(~(sv[:, -1] > 1e-10 * sv[:, 0]))
     if len(bad):
@@ -137,24 +142,10 @@ def lw_residuals(X, tris, free, directions, T, S, p, stencil=None):
 
 
 def _scale(X, st, w, t1, t2):
-    D = X[st] - X[st[:, :1]]
-    u = np.einsum("nmk,nk->nm", D, t1)
-    v = np.einsum("nmk,nk->nm", D, t2)
-    return np.sqrt((w * (u * u + v * v)).sum(axis=1) / w[:, 1:].sum(axis=1))
-
-
-def _volume(X, tris):
-    a, b, c = X[tris[:, 0]], X[tris[:, 1]], X[tris[:, 2]]
-    return float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0)
-
-
-def _volume_gradient(X, tris):
-    g = np.zeros_like(X)
-    a, b, c = X[tris[:, 0]], X[tris[:, 1]], X[tris[:, 2]]
-    np.add.at(g, tris[:, 0], np.cross(b, c) / 6.0)
-    np.add.at(g, tris[:, 1], np.cross(c, a) / 6.0)
-    np.add.at(g, tris[:, 2], np.cross(a, b) / 6.0)
-    return g
+    """Each stencil's rms distance from its node over the plane (m): the fit's unit of length."""
+    M, _ = _design(X[st], w, t1, t2, np.ones(len(st)))
+    u, v = M[:, :, 0], M[:, :, 1]
+    return np.sqrt((u * u + v * v).sum(axis=1) / w[:, 1:].sum(axis=1))
 
 
 class LWSystem:
@@ -209,7 +200,7 @@ class LWSystem:
         self.t1, self.t2 = _frames(self.d)
         self.scale = _scale(X0, self.st, self.w, self.t1, self.t2)
         self.nf = len(self.fi)
-        _check_fits(X0, self.st, self.w, self.d, self.t1, self.t2, self.scale, self.fi)
+        _check_fits(X0, self.st, self.w, self.t1, self.t2, self.scale, self.fi)
         self.closed = volume is not None
         size = float(np.ptp(X0, axis=0).max())
         # the residuals' scale: |p| counts where p is given, not where it is the volume's unknown (its start)
@@ -232,11 +223,12 @@ class LWSystem:
         return float(z[self.nf]) if self.closed else self.p
 
     def residual(self, z):
-        H, K = self.curvatures(z)
+        X = self.shape(z)
+        H, K = _fit_HK(X[self.st], self.w, self.d, self.t1, self.t2, self.scale)
         r = (2 * self.T * H + 2 * self.S * K + self.pressure(z)) / self.ref
         if not self.closed:
             return r
-        return np.r_[r, (_volume(self.shape(z), self.tris) - self.volume) / self.volume]
+        return np.r_[r, (volume_ref(X, self.tris) - self.volume) / self.volume]
 
     def jacobian(self, z) -> sps.csr_matrix:
         st, w, nf = self.st, self.w, self.nf
@@ -259,7 +251,7 @@ class LWSystem:
         if not self.closed:
             return J
         Jp = sps.csr_matrix(np.ones((nf, 1)) / self.ref)
-        gv = (np.einsum("ij,ij->i", _volume_gradient(X, self.tris)[self.fi], self.d) / self.volume)[None, :]
+        gv = (np.einsum("ij,ij->i", volume_gradient_ref(X, self.tris)[self.fi], self.d) / self.volume)[None, :]
         return sps.vstack([sps.hstack([J, Jp]), sps.csr_matrix(np.c_[gv, 0.0])]).tocsr()
 
 
@@ -325,7 +317,7 @@ def lw_form_find(nodes, triangles, fixed, T: float, S: float, p: float = 0.0, di
     res = np.full(len(X), np.nan)
     res[sysm.fi] = r[:nf] * ref
     worst = int(sysm.fi[np.argmax(np.abs(res[sysm.fi]))])
-    vol = _volume(X, sysm.tris) if sysm.closed else None
+    vol = volume_ref(X, sysm.tris) if sysm.closed else None
     out = LWResult(X, res, pp, vol, its, seconds, message, history)
     gap = abs(vol - volume) / volume if sysm.closed else 0.0
     if not (out.max_residual <= tol * ref) or gap > tol:

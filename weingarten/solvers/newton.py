@@ -190,11 +190,12 @@ def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load
         # no tension) a member force over the net's size
         diag = max(np.abs(J.diagonal()).max() if J.nnz else 0.0, fr / max(float(np.ptp(X, axis=0).max()), 1e-300))
         best, trials = None, 0
+        sym = not k and _symmetric(J)         # (the regularisation below keeps it so)
         for lam in REGULARISATIONS:
             A = J - lam * diag * sps.identity(len(F), format="csc")
             K = sps.bmat([[A, GF.T], [GF, None]], format="csc") if k else A
             try:
-                if not k and _symmetric(A):       # CHOLMOD where installed and -A definite
+                if sym:                           # CHOLMOD where installed and -A definite
                     fk = factorise(K, symmetric=True)
                     step_all = fk.solve(-R[F])
                     backends.add(fk.backend)
