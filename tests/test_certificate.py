@@ -62,9 +62,9 @@ def test_inertia_counts_the_negative_eigenvalues():
         assert (neg, zero, pos) == (int((ev < 0).sum()), 0, int((ev > 0).sum())), shift
 
 
-def test_unstable_and_unavailable_are_said():
+def test_unstable_is_said_and_has_no_bound():
     """A grid of struts (q < 0: the stiffness negative definite) is no stable equilibrium and gets no bound; a
-    constrained net (bars) gets no bound yet, and says why."""
+    constrained net (bars) is judged on the tangent space of its constraints."""
     net = grid(11, q=-1.0)[0]
     X = wg.solve_linear(net)[0]
     c = wg.certify(net, X, np.zeros_like(X))
@@ -72,9 +72,93 @@ def test_unstable_and_unavailable_are_said():
     b = NETS["bars"]()
     rb = wg.newton(b, tol=1e-12)
     c = wg.certify(b, rb)
-    assert c.stable and np.isnan(c.bound) and "tangent space of the constraints (bars)" in c.note
+    assert c.stable and np.isfinite(c.bound) and "tangent space of the constraints (bars)" in c.note
     with pytest.raises(ValueError, match="give the residuals"):
         wg.certify(net, X)
+
+
+@pytest.mark.parametrize("name", ["bars", "slides-plane", "slides-line", "slides-sphere", "volume", "everything"])
+@pytest.mark.parametrize("tol", [1e-4, 1e-6])
+def test_bound_holds_on_constrained_and_non_symmetric_nets(name, tol):
+    """Constrained nets (the KKT system's mode split) and a net whose stiffness is not symmetric ('everything': a
+    height law; the split over singular values, stability not known): relaxed to tol, the distance from Newton's
+    equilibrium at 1e-13 is at most the bound and the bound at most 10 times it (measured 1.00 to 1.47)."""
+    net = NETS[name]()
+    ref = wg.newton(net, tol=1e-13)
+    r = wg.relax(net, tol=tol)
+    c = r.certificate
+    err = np.linalg.norm((r.nodes - ref.nodes)[~net.fixed])
+    assert err <= c.bound <= 10 * err, (err, c.bound, c.note)
+    assert (c.stable is None) == (name == "everything"), c.note
+
+
+def _split_cases():
+    rng = np.random.default_rng(3)
+    n = 12
+    L = sps.diags([-np.ones(n - 1), 2 * np.ones(n), -np.ones(n - 1)], [-1, 0, 1])
+    A = (sps.kron(sps.identity(n), L) + sps.kron(L, sps.identity(n))).tocsc()         # 144 unknowns
+    N = sps.random(144, 144, density=0.02, random_state=4)
+    return [("definite", A, True), ("indefinite", (A - 1.3 * sps.identity(144)).tocsc(), True),
+            ("non-symmetric", (A + 0.5 * N).tocsc(), False), ("small", A[:40, :40].tocsc(), True)], rng
+
+
+@pytest.mark.parametrize("case", range(4))
+def test_mode_split_bounds_the_solve(case):
+    """_split_bound against the dense solve ||A^-1 b||: at least it, and within 10 of it, for definite,
+    indefinite (the KKT case: |lambda| nearest 0) and non-symmetric matrices (singular values) of 144 unknowns
+    (shift-invert Lanczos) and a small one (dense), b random."""
+    from weingarten.certificate import _split_bound
+    cases, rng = _split_cases()
+    name, A, sym = cases[case]
+    for _ in range(3):
+        b = rng.standard_normal(A.shape[0])
+        exact = np.linalg.norm(np.linalg.solve(A.toarray(), b))
+        bound = _split_bound(A, b, sym, None)[0]
+        assert exact * (1 - 1e-9) <= bound <= 10 * exact, (name, exact, bound)
+
+
+def _normal_newton(net, X0, iterations=8):
+    """The equilibrium reached from X0 with film nodes moving along their normals at X0 only (certify's
+    reduction): Newton on T^T f(X0 + T y) = 0, a dense-free sparse solve per step; (X, ||T y||)."""
+    from scipy.sparse.linalg import spsolve
+    from weingarten.certificate import _reduction
+    from weingarten.solvers.newton import forces_ref, jacobian
+    free = ~net.fixed.reshape(-1)
+    T, _ = _reduction(net, X0, free)
+    y = np.zeros(T.shape[1])
+    for _ in range(iterations):
+        X = X0.reshape(-1).copy()
+        X[free] += T @ y
+        X = X.reshape(-1, 3)
+        r = T.T @ forces_ref(net, X).reshape(-1)[free]
+        y -= spsolve((T.T @ jacobian(net, X)[free][:, free] @ T).tocsc(), r)
+    return X, float(np.linalg.norm(T @ y))
+
+
+@pytest.mark.parametrize("name", ["catenoid", "gabriel", "hanging-shell", "hanging-bridge", "sliding-vault",
+                                  "cable-net", "catenoid-film", "weingarten-patch", "soap-weight"])
+def test_every_result_has_a_bound_within_ten_of_the_error_on_the_scenes(name):
+    """The scenes relaxed to 1e-5 (not their tolerance: an error well above rounding): Result.certificate (made on
+    first use) bounds the distance from Newton's equilibrium reached from the relaxed state at 1e-13, within a
+    factor 10 (measured 1.0 to 1.9).  For film scenes the distance is along the normals from the equilibrium
+    reached with the film nodes moving along them (the certified error: the tangential place of a film node is
+    the regularisation's; measured 1.0 to 1.8).  weingarten-sphere is left out here (a volume: the normal-only
+    reference would need its KKT system); its stability is tested above."""
+    from weingarten import scenes
+    run = scenes.run(name, relax_options={"tol": 1e-5})
+    r = run.result
+    net = r.net
+    from weingarten.certificate import _reduction
+    if _reduction(net, r.nodes, ~net.fixed.reshape(-1))[1]:        # film nodes, certified along their normals
+        err = _normal_newton(net, r.nodes)[1]
+    else:
+        ref = wg.newton(net, tol=1e-13, x0=r.nodes)
+        assert ref.converged, ref.summary()
+        err = np.linalg.norm((r.nodes - ref.nodes)[~net.fixed])
+    c = r.certificate
+    assert r.error_bound == c.bound and r.stable == c.stable
+    assert err <= c.bound <= 10 * err, (err, c.bound, c.note)
+    assert (c.stable is None) == (name == "hanging-bridge"), c.note
 
 
 def _film_sphere(volume: bool):

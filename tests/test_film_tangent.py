@@ -12,6 +12,7 @@ under a cap), since the nodes slide:
 - the inflated, rough bubble that stalls unregularised converges to the sphere of its volume, 2T/R = p."""
 import numpy as np
 import pytest
+import scipy.sparse as sps
 
 import weingarten as wg
 from weingarten import scenes
@@ -174,3 +175,64 @@ def test_pressure_orientation_is_judged_with_the_pressure_sign():
     wg.Net(nodes=X, triangles=F2, triangle_stress=1.0, triangle_pressure=p0).fix(rim).validate()
     with pytest.raises(ValueError, match="oriented inconsistently"):
         wg.Net(nodes=X, triangles=F2, triangle_stress=1.0, triangle_pressure=p).fix(rim).validate()
+
+
+# ---------------------------------------------------------------------- Newton on the regularised film
+def _projected(net):
+    """Newton's projected residual of a regularised net, flat (3n,), as a function of the positions."""
+    from weingarten.solvers.newton import forces_ref, project
+    return lambda X: project(net, X, forces_ref(net, X).reshape(-1))
+
+
+def test_projected_jacobian_against_differences_and_its_taylor_remainder():
+    """tangent_project_jacobian (the derivative of the normal film force plus the tangential springs' force,
+    the normals' turning included) against central differences (fd_jacobian, colouring by triangles: the
+    residual at a node depends on its 1-ring only) to 1e-7, and the Taylor remainder of a random direction
+    falling at order 2, on a catenoid film displaced off its equilibrium by 1 % of its size."""
+    from weingarten.elements.base import fd_jacobian
+    from weingarten.solvers.newton import forces_ref, jacobian, project
+    setup = scenes.get("catenoid-film").build(scenes.get("catenoid-film").resolve({"n_around": 12}))
+    net = setup.net.copy().regularise_film()
+    X = net.nodes + 1e-2 * np.random.default_rng(0).standard_normal(net.nodes.shape)
+    phi = _projected(net)
+    _, J, _ = project(net, X, forces_ref(net, X).reshape(-1), jacobian(net, X), None)
+    Jfd = fd_jacobian(lambda Y: phi(Y).reshape(-1, 3), X, net.triangles)
+    assert abs(J - Jfd).max() < 1e-7 * abs(J).max()
+    v = np.random.default_rng(1).standard_normal(X.size)
+    hs = np.array([1e-2, 1e-3, 1e-4])
+    rem = [np.linalg.norm(phi(X + h * v.reshape(-1, 3)) - phi(X) - h * (J @ v)) for h in hs]
+    assert 1.9 < _order(hs, rem) < 2.1, rem
+
+
+def test_projected_multiplier_columns_against_differences():
+    """With a prescribed volume the projected residual is that of f + (dc/dx)^T mu: its derivative in mu is
+    project_columns of (dc/dx)^T (at a regularised node the normal part only), exactly (it is linear in mu)."""
+    from weingarten.solvers.newton import forces_ref, project
+    net = degenerating_bubble().regularise_film()
+    X = net.nodes
+    vol = net.group("volume")
+    GT = vol.constraint_gradient(X).T.tocsr()
+    f = forces_ref(net, X).reshape(-1)
+    _, _, GTp = project(net, X, f, sps.csr_matrix((X.size, X.size)), GT)
+    dmu = 0.37
+    diff = (project(net, X, f + GT @ np.full(1, dmu)) - project(net, X, f)) / dmu
+    assert np.abs(GTp.toarray()[:, 0] - diff).max() < 1e-12 * np.abs(diff).max()
+
+
+@pytest.mark.parametrize("linear", ["direct", "krylov"])
+def test_newton_reaches_the_relaxation_s_film_equilibrium(linear):
+    """Newton on the catenoid film (film_tangent='auto': the same regularised nodes as the relaxation) converges
+    quadratically, in a handful of steps, to the relaxation's equilibrium (1e-9 of the size); the Krylov steps
+    (GMRES preconditioned by an earlier factorisation) reach it with fewer factorisations than steps."""
+    run = scenes.run("catenoid-film", n_around=24)
+    r = wg.newton(run.setup.net, tol=1e-12, linear=linear)
+    assert r.converged and r.iterations <= 8, r.summary()
+    assert r.film_tangent_nodes == run.result.film_tangent_nodes > 0
+    size = np.ptp(run.setup.net.nodes, axis=0).max()
+    assert np.abs(r.nodes - run.result.nodes).max() < 1e-9 * size
+    res = r.history["residual"]
+    assert res[-2] <= 10 * res[-3] ** 2 and res[-3] <= 10 * res[-4] ** 2   # quadratic (measured: 0.9-1.9 res^2)
+    if linear == "krylov":
+        assert r.krylov_iterations > 0 and r.factorisations < r.iterations
+    else:
+        assert r.factorisations == r.iterations

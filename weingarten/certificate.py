@@ -20,8 +20,10 @@ its unstable modes (the stability verdict) and the bound is infinite.
 
 Constrained nets (bars, volumes, slides): the stability on the constraints' tangent space, from the inertia of
 K + rho G^T G (the Lagrangian's Hessian with the least-squares multipliers; rho large: a penalty turning the
-constrained directions positive); their error bound is not implemented yet, and nets whose Jacobian is not
-symmetric (height laws of stress or pressure, pressure on an open surface) get neither (the certificate says so).
+constrained directions positive), and the error bound of the linearised KKT system [[K, G^T], [G, 0]] by the same
+mode split over its eigenvalues nearest 0 (the constraint rows scaled to the stiffness).  Nets whose stiffness is
+not symmetric (height laws of stress or pressure, pressure on an open surface) have no energy and no inertia to
+read a stability from (``stable`` is None); their bound splits over the smallest singular values instead.
 Film nodes (free, touched by film triangles and folds alone) are certified along their normals only: their
 tangential motion changes the mesh, not the surface, and has next to no stiffness of its own.
 """
@@ -110,6 +112,16 @@ def _reduction(net, X, free):
     return sps.csr_matrix((vals, (rows, cols)), shape=(nf, m)), len(fo)
 
 
+def bounded_error(net, X, X_exact) -> float:
+    """The error (m) that :func:`certify`'s bound bounds, against a known equilibrium X_exact: the 2-norm over the
+    free coordinates of X - X_exact, where at film nodes (certified along their normals) only the normal component
+    counts (their tangential place in the surface is the regularisation's, not the answer's)."""
+    X, X_exact = np.asarray(X, float), np.asarray(X_exact, float)
+    free = ~net.fixed.reshape(-1)
+    T, _ = _reduction(net, X, free)
+    return float(np.linalg.norm(T.T @ (X - X_exact).reshape(-1)[free]))
+
+
 def certify(net, X, residuals=None) -> Certificate:
     """The certificate of the state X (n, 3) m of ``net`` with out-of-balance forces ``residuals`` (n, 3) N (zero
     at held coordinates).  X may be a :class:`~weingarten.result.Result` (its nodes and residuals; its
@@ -146,25 +158,19 @@ def certify(net, X, residuals=None) -> Certificate:
         G = (GF @ T).tocsr()
     K = (T.T @ (-H)[free][:, free] @ T).tocsc()
     asym = abs(K - K.T)
-    if asym.nnz and asym.max() > 1e-10 * abs(K).max():
-        return Certificate(nan, nan, nan, rn, -1, -1, False,
-                           "not available: the stiffness is not symmetric (a height law of stress or pressure, or "
-                           "pressure on an open surface)")
-    K = ((K + K.T) * 0.5).tocsc()
+    symmetric = not (asym.nnz and asym.max() > 1e-10 * abs(K).max())
+    if symmetric:
+        K = ((K + K.T) * 0.5).tocsc()
     linear = is_linear(net) and not C.groups
     where = f" ({film} film nodes along their normals only)" if film else ""
     if G.shape[0]:
-        # the stability on the constraints' tangent space: K + rho G^T G has, for rho large, as many negative
-        # eigenvalues as K on the null space of G (a penalty: its range directions turn positive)
-        rho = 1e6 * max(abs(K.diagonal()).max(), 1e-300) / max(float(G.multiply(G).sum(axis=1).max()), 1e-300)
-        try:
-            neg, zero, pos, _ = inertia((K + rho * (G.T @ G)).tocsc())
-        except RuntimeError as exc:
-            return Certificate(nan, nan, nan, rn, -1, -1, False, f"the constrained stiffness is singular ({exc})")
-        verdict = "stable" if not (neg or zero) else f"{neg} unstable and {zero} zero modes"
-        return Certificate(nan, nan, nan, rn, neg, zero, False,
-                           f"{verdict} on the tangent space of the constraints ({', '.join(g.NAME for g in C.groups)})"
-                           f"{where}; the error bound on it is not implemented yet")
+        return _constrained(C, X, K, G, T, f, GF, mu, symmetric, where)
+    if not symmetric:
+        # no energy: no inertia to read a stability from; the error still obeys K dx = r
+        bound, low, eta, k, note = _split_bound(K, r, False, None)
+        return Certificate(bound, low, eta, rn, -1, -1, linear,
+                           "first order (the stiffness at the state, not symmetric: a height law of stress or "
+                           f"pressure, or pressure on an open surface); {note}{where}; stability not known")
     try:
         neg, zero, pos, lu = inertia(K)
     except RuntimeError as exc:
@@ -173,29 +179,121 @@ def certify(net, X, residuals=None) -> Certificate:
         return Certificate(float("inf"), nan, nan, rn, neg, zero, linear,
                            f"the stiffness has {neg} negative and {zero} zero pivots{where}: not a stable "
                            "equilibrium, no bound")
-    m = K.shape[0]
+    bound, low, eta, k, note = _split_bound(K, r, True, lu)
+    return Certificate(bound, low, eta, rn, neg, zero, linear,
+                       ("exact (a linear net)" if linear else "first order (the stiffness at the state)")
+                       + f"; {note}{where}")
+
+
+def _split_bound(A, b, symmetric: bool, lu):
+    """(bound, lambda_min, eta, k, note): ||A^-1 b||_2 bounded by the mode split over the k = MODES modes of A
+    nearest singular.  Symmetric A (definite, or a KKT matrix): its eigenpairs nearest 0 (shift-invert Lanczos),
+    each |lambda| lowered by its residual eta = ||A v - lambda v|| (Bauer-Fike); otherwise the singular triplets:
+    the right singular vectors v from A^T A (shift-invert by A^-1 A^-T, one LU), u = A v / sigma, sigma^2 lowered
+    by the residual of A^T A.  A^-1 b = sum v_i (u_i . b) / sigma_i; the k modes exactly, the rest of b over the
+    (k+1)-th value's lower bound.  lambda_min: the smallest |lambda| or sigma found."""
+    m = A.shape[0]
     k = min(MODES, m - 1)
+    nb = float(np.linalg.norm(b))
     if k < 1 or m <= 3 * MODES:
-        w, V = np.linalg.eigh(K.toarray())
+        if symmetric:
+            w, V = np.linalg.eigh(A.toarray())
+            U = V
+        else:
+            Uf, w, Vt = np.linalg.svd(A.toarray())
+            U, V = Uf, Vt.T
     else:
-        op = LinearOperator((m, m), matvec=lu.solve, dtype=float)
-        w, V = eigsh(K, k=k + 1, sigma=0.0, which="LM", OPinv=op, tol=1e-10)
-        order = np.argsort(w)
-        w, V = w[order], V[:, order] / np.linalg.norm(V[:, order], axis=0)
-    k = min(k, len(w) - 1) if len(w) > 1 else 0
-    eta = np.linalg.norm(K @ V - V * w, axis=0)
-    low = w - eta                      # each computed eigenvalue's lower bound (Bauer-Fike, symmetric K)
+        if lu is None:
+            lu = splu(sps.csc_matrix(A), permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.1,
+                      options={"SymmetricMode": True})
+        if symmetric:
+            op = LinearOperator((m, m), matvec=lu.solve, dtype=float)
+            w, V = eigsh(A, k=k + 1, sigma=0.0, which="LM", OPinv=op, tol=1e-10)
+            V = V / np.linalg.norm(V, axis=0)
+            U = V
+        else:
+            AtA = LinearOperator((m, m), matvec=lambda x: A.T @ (A @ x), dtype=float)
+            op = LinearOperator((m, m), matvec=lambda x: lu.solve(lu.solve(x, trans="T")), dtype=float)
+            s2, V = eigsh(AtA, k=k + 1, sigma=0.0, which="LM", OPinv=op, tol=1e-10)
+            V = V / np.linalg.norm(V, axis=0)
+            w = np.sqrt(np.abs(s2))
+            U = None
+    if symmetric:
+        eta = np.linalg.norm(A @ V - V * w, axis=0)
+        order = np.argsort(np.abs(w))
+        w, V, eta = np.abs(w[order]), V[:, order], eta[order]
+        U = V
+        low = w - eta
+    else:
+        AV = A @ V
+        sig = np.linalg.norm(AV, axis=0)
+        eta2 = np.linalg.norm(A.T @ AV - V * sig ** 2, axis=0)     # the residual of A^T A v = sigma^2 v
+        order = np.argsort(sig)
+        sig, V, AV, eta2 = sig[order], V[:, order], AV[:, order], eta2[order]
+        U = AV / np.where(sig > 0, sig, 1.0)
+        w, eta = sig, eta2 / np.maximum(2 * sig, 1e-300)              # the residual in sigma, to first order
+        low = np.sqrt(np.maximum(sig ** 2 - eta2, 0.0))
+        if np.abs(U.T @ U - np.eye(U.shape[1])).max() > 1e-6:
+            k = 0                                                    # the u's not orthonormal: no split
     if not low[0] > 0:
-        return Certificate(float("inf"), float(w[0]), float(eta[0]), rn, neg, zero, linear,
-                           "the smallest eigenvalue is not resolved from 0 (lambda - eta <= 0)")
-    # ||K^-1 r||^2 = sum over eigenpairs (v.r)^2/lambda^2: the k lowest modes exactly, the rest of r over the
-    # (k+1)-th eigenvalue's lower bound (every remaining eigenvalue is at least that)
-    if k and len(w) > k:
-        c = V[:, :k].T @ r
-        rest = max(rn * rn - float(c @ c), 0.0)
+        return float("inf"), float(w[0]), float(eta[0]), 0, "the smallest mode is not resolved from 0 (lambda - eta <= 0)"
+    k = min(k, len(w) - 1)
+    if k > 0:
+        c = U[:, :k].T @ b
+        rest = max(nb * nb - float(c @ c), 0.0)
         bound = float(np.sqrt(np.sum((c / low[:k]) ** 2) + rest / low[k] ** 2))
     else:
-        bound = rn / float(low[0])
-    return Certificate(bound, float(w[0]), float(eta[0]), rn, neg, zero, linear,
-                       ("exact (a linear net)" if linear else "first order (the stiffness at the state)")
-                       + f"; the {k} lowest modes resolved{where}")
+        bound = nb / float(low[0])
+    kind = "eigenvalues" if symmetric else "singular values"
+    return bound, float(w[0]), float(eta[0]), k, f"the {k} lowest {kind} resolved"
+
+
+def _constrained(C, X, K, G, T, f, GF, mu, symmetric, where):
+    """The certificate of a constrained net: the stability on the constraints' tangent space (the inertia of
+    K + rho G^T G) and the error bound of the linearised KKT system
+
+        [[K, G^T], [G, 0]] [dx; -dmu] = [R; -c]      (R = f + G^T mu, least-squares mu; c the constraints' values)
+
+    whose solution bounds ||dx||_2 <= ||(dx, dmu)||_2 by the mode split (:func:`_split_bound`); G's rows scaled
+    to the stiffness (the constraints in units of force, the multipliers' steps in metres), which changes dmu's
+    units but not dx."""
+    nan = float("nan")
+    names = ", ".join(g.NAME for g in C.groups)
+    R = T.T @ (f + GF.T @ mu)
+    cval = C.values(X)
+    kscale = max(float(np.abs(K.diagonal()).mean()), 1e-300)
+    gnorm = np.sqrt(np.asarray(G.multiply(G).sum(axis=1)).ravel())
+    live = gnorm > 0                    # a constraint on held coordinates alone: no free motion changes it
+    G, cval, gnorm = G[np.flatnonzero(live)], cval[live], gnorm[live]
+    D = kscale / gnorm
+    Gs = (sps.diags(D) @ G).tocsr()
+    b = np.concatenate([R, -D * cval])
+    rn = float(np.linalg.norm(b))
+    neg = zero = -1
+    verdict = "stability not known (the stiffness is not symmetric)"
+    if symmetric:
+        # K + rho G^T G has, for rho large, as many negative eigenvalues as K on the null space of G
+        rho = 1e6 * max(abs(K.diagonal()).max(), 1e-300) / max(float((gnorm ** 2).max()), 1e-300)
+        try:
+            neg, zero, pos, _ = inertia((K + rho * (G.T @ G)).tocsc())
+            verdict = ("stable" if not (neg or zero) else f"{neg} unstable and {zero} zero modes") + \
+                f" on the tangent space of the constraints ({names})"
+        except RuntimeError as exc:
+            return Certificate(nan, nan, nan, rn, -1, -1, False, f"the constrained stiffness is singular ({exc})")
+    S = sps.bmat([[K, Gs.T], [Gs, None]], format="csc")
+    try:
+        bound, low, eta, k, note = _split_bound(S, b, symmetric, None)
+    except RuntimeError as exc:
+        return Certificate(nan, nan, nan, rn, neg, zero, False,
+                           f"{verdict}{where}; not available: the KKT matrix is singular ({exc}; redundant "
+                           "constraints?)")
+    if neg > 0 or zero > 0:
+        bound = float("inf")
+    elif not np.isfinite(bound):
+        # stable on the tangent space, yet the KKT matrix is singular: G is rank deficient (redundant constraints,
+        # e.g. every side of a closed chain of equal bars); dx is still determined, the split over (dx, dmu) is not
+        return Certificate(nan, low, eta, rn, neg, zero, False,
+                           f"{verdict}{where}; not available: the KKT matrix is singular to rounding (smallest |lambda| "
+                           f"{low:.2g}: redundant constraints?)")
+    return Certificate(bound, low, eta, rn, neg, zero, False,
+                       f"{verdict}{where}; first order, the KKT system of the constraints ({note})")

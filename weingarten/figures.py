@@ -138,6 +138,13 @@ def work_precision(points: list[dict], scene: str, path, key: str = "iteration_e
             ax.errorbar(t, [max(p[key], 1e-17) for p in good], xerr=[np.zeros_like(t), hi - t], marker=mk,
                         linestyle=ls, color=colour[solver], markersize=4, capsize=2, elinewidth=0.8,
                         label=f"{solver}, {nodes} nodes")
+            bounds = [(p["seconds"], p["error_bound"]) for p in good
+                      if key == "iteration_error" and np.isfinite(p.get("error_bound", np.nan))]
+            if bounds:                 # the certificate's bound beside the error it bounds: open markers, thin
+                bt, bb = zip(*bounds)
+                ax.plot(bt, [max(b, 1e-17) for b in bb], marker=mk, linestyle=":", color=colour[solver],
+                        markerfacecolor="none", markersize=5, linewidth=0.8,
+                        label=f"{solver}, {nodes} nodes: error bound")
         for p in g:
             if not p["ok"]:
                 failed += 1

@@ -224,7 +224,9 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
             "plots, against wall time as the stopping tolerance and the mesh vary, per solver. Timings: one "
             "untimed warm-up (its time, with the JIT compile when numba's cache is cold, in the warm-up column; "
             "the springs benchmark of section 6 gives the cold compile on an empty cache), then the minimum of the "
-            "repeats. Failed runs are marked x "
+            "repeats. Dotted, with open markers: the certificate's error bound from the residual alone "
+            "(`Result.certificate`, `weingarten.certify`), which a user without the exact solution is given; the "
+            "table gives it beside the 2-norm error it bounds. Failed runs are marked x "
             "and listed. Peers (springs-only scenes; compas_dr on each scene's first "
             f"{sweeps.PEER_MESHES} meshes and down to tol {sweeps.PEER_MIN_TOL:g}): "
             + (", ".join(data["peers"]["installed"]) or "none installed")
@@ -233,13 +235,16 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
     for sc, pngs in wp_pngs.items():
         out += [f"### {sc}", "", " ".join(f"![{sc}]({_rel(p, outdir)})" for p in pngs), ""]
         rows = ["| solver | nodes | tol | s (min) | s (max) | warm-up s | iterations | iteration error | "
-                "discretisation error | ok |", "|---|---|---|---|---|---|---|---|---|---|"]
+                "error bound (2-norm) / 2-norm error | discretisation error | ok |",
+                "|---|---|---|---|---|---|---|---|---|---|---|"]
         runs = [r for r in data["work_precision"] if r["scene"] == sc]
         for r in runs:
+            eb, be = r.get("error_bound"), r.get("bounded_error")
+            ratio = (f"{_fmt(eb)} / {_fmt(be)}" if eb is not None else "-")
             rows.append(f"| {r['solver']} | {r.get('nodes', '-')} | {_fmt(r['tol'], '.0e')} | "
                         f"{_fmt(r.get('seconds'))} | {_fmt(max(r['repeat_seconds']) if r.get('repeat_seconds') else None)} | "
                         f"{_fmt(r.get('first_seconds'))} | {r.get('iterations', '-')} | "
-                        f"{_fmt(r.get('iteration_error'))} | "
+                        f"{_fmt(r.get('iteration_error'))} | {ratio} | "
                         f"{_fmt(r.get('discretisation_error'))} | {_fmt(r['ok'])}"
                         + (f" {cell(r['reason'])}" if not r["ok"] else "") + " |")
         n_bad = sum(not r["ok"] for r in runs)

@@ -42,8 +42,11 @@ class Result:
     best_iteration: int | None = None
     final_nodes: np.ndarray | None = None
     solver: str = "relax"
-    certificate: object = None      # weingarten.certify(net, result): the error bound and the stability verdict
+    net: object = field(default=None, repr=False)    # the net solved (with any regularisation the solver added)
+    _certificate: object = field(default=None, repr=False)
     linear_solver: str = ""         # Newton's factorisations: 'cholmod', 'superlu' or both (weingarten.solvers.factor)
+    factorisations: int = 0         # Newton's sparse factorisations (linear='krylov': fewer than its steps)
+    krylov_iterations: int = 0      # Newton's GMRES iterations in all (linear='krylov')
 
     def __getattr__(self, name):
         members = self.__dict__.get("members")
@@ -54,6 +57,32 @@ class Result:
                 v = RESULT_DEFAULTS[name]
                 return v.copy() if isinstance(v, np.ndarray) else v
         raise AttributeError(f"'Result' object has no attribute {name!r}")
+
+    @property
+    def certificate(self):
+        """The error bound and the stability verdict (:func:`weingarten.certify`), computed on first use (one
+        sparse factorisation and a few eigenpairs of the stiffness at the returned state) and kept; None for a
+        Result that carries no net."""
+        if self._certificate is None and self.net is not None:
+            from .certificate import certify
+            self._certificate = certify(self.net, self.nodes, self.residuals)
+        return self._certificate
+
+    @certificate.setter
+    def certificate(self, value):
+        self._certificate = value
+
+    @property
+    def error_bound(self) -> float:
+        """||x - x*||_2 (m) is at most this: the certificate's bound (NaN where none is available)."""
+        c = self.certificate
+        return float("nan") if c is None else c.bound
+
+    @property
+    def stable(self):
+        """The certificate's stability verdict: True, False (a saddle: unstable modes) or None (not known)."""
+        c = self.certificate
+        return None if c is None else c.stable
 
     def summary(self) -> str:
         state = "converged" if self.converged else "did not converge"

@@ -146,7 +146,8 @@ def _timed(fn, repeats, warm_up=True, times=None):
 def work_precision_point(scene: str, params: dict, solver: str, tol: float, repeats: int = 3) -> dict:
     """One (scene, mesh, solver, tolerance) point: wall time (min of repeats after a warm-up), the iteration
     error against the exact discrete solution and the discretisation error against the continuum closed
-    form (when the scene has one).  solver: 'dr-kinetic', 'dr-viscous', 'newton', 'direct', and the peers
+    form (when the scene has one), and for the relaxation and Newton the certificate's error bound (what a user
+    without the exact solution is told; ``error_bound``, with the 2-norm error it bounds, ``bounded_error``).  solver: 'dr-kinetic', 'dr-viscous', 'newton', 'direct', and the peers
     'compas-dr', 'compas-fd' (weingarten.peers; springs-only scenes, when the bench extra is installed)."""
     from . import scenes
     from .solvers.direct import is_linear, solve_linear
@@ -192,6 +193,12 @@ def work_precision_point(scene: str, params: dict, solver: str, tol: float, repe
         rec["seconds"] = t
         rec["nodes"] = net.n_nodes
         rec["iteration_error"] = float(np.abs(X - exact).max()) / size
+        if solver.startswith("dr-") or solver == "newton":
+            # the certificate's bound from the residual alone (untimed; ||.||_2 >= the max norm of the error), and
+            # the error it bounds (2-norm over the free coordinates)
+            from .certificate import bounded_error
+            rec["error_bound"] = float(r.certificate.bound) / size
+            rec["bounded_error"] = bounded_error(r.net, X, exact) / size
         if "continuum" in d:
             rec["discretisation_error"] = float(np.abs(X - d["continuum"]).max()) / size
 

@@ -21,11 +21,15 @@ Which nodes: ``relax(film_tangent="auto")`` (the default) regularises every inte
 (T > 0) touched by no other element (springs, cables, bars, elastic bars, folds), carrying no load, free in every
 coordinate and not sliding on a surface (:func:`film_only_nodes`); where springs or other members meet a node its tangential position is part of the answer
 and it keeps its full force balance.  ``film_tangent="off"`` regularises none; ``net.regularise_film(nodes)``
-chooses them by hand.  Newton refuses a regularised net (this is not a gradient system; it has no Jacobian here).
+chooses them by hand.  Newton takes the same regularised nodes (``newton(film_tangent="auto")``): its residual is
+the projected force (:meth:`FilmTangent.project_ref`) and its Jacobian the projected one
+(:func:`tangent_project_jacobian`, exact, non-symmetric: this is not a gradient system), so both solvers reach
+one equilibrium.
 """
 from __future__ import annotations
 
 import numpy as np
+import scipy.sparse as sps
 
 from .._numba import jit
 from .base import Group, Snippets, first_bad
@@ -97,7 +101,7 @@ def tangent_project_ref(X, f, mask, triangles, edges, q):
     for k in range(3):
         np.add.at(nrm, t[:, k], c)
     e = np.asarray(edges, np.int64).reshape(-1, 2)
-    d = np.asarray(q, float)[:, None] * (X[e[:, 1]] - X[e[:, 0]])
+    d = np.broadcast_to(np.asarray(q, float), (len(e),))[:, None] * (X[e[:, 1]] - X[e[:, 0]])
     g = np.zeros_like(X)
     np.add.at(g, e[:, 0], d)
     np.add.at(g, e[:, 1], -d)
@@ -108,6 +112,94 @@ def tangent_project_ref(X, f, mask, triangles, edges, q):
     gn = np.einsum("ij,ij->i", g[sel], n)
     f[sel] = fn[:, None] * n + g[sel] - gn[:, None] * n
     return f
+
+
+def tangent_project_jacobian(X, f, J, mask, triangles, edges, q):
+    """d/dx of the projected force of :func:`tangent_project_ref` (3n x 3n, sparse), given the unprojected
+    forces f (n, 3) and their Jacobian J = df/dx (3n x 3n) at X.  At a regularised node i, with m_i the sum of
+    the area vectors c_t of its triangles, n = m_i/|m_i|, P = I - n n^T, g_i the springs' force and h = f_i - g_i,
+    the projected force g_i + n n^T h has the derivative
+
+        dg_i + n n^T (df_i - dg_i) + [(n . h) P + n (P h)^T] dm_i / |m_i|,
+
+    with dm_i the sum of dc = a x db - b x da over its triangles (c = a x b, a = x_j - x_i, b = x_k - x_i in
+    the triangle's own order); the rows of the other nodes keep J's."""
+    X, f = np.asarray(X, float), np.asarray(f, float)
+    n = len(X)
+    sel = np.flatnonzero(np.asarray(mask, bool))
+    J = sps.csr_matrix(J)
+    if not len(sel):
+        return J
+    t = np.asarray(triangles, np.int64).reshape(-1, 3)
+    e = np.asarray(edges, np.int64).reshape(-1, 2)
+    qe = np.broadcast_to(np.asarray(q, float), (len(e),))
+    # the springs' force and Jacobian -(L (x) I3), L the graph Laplacian of q_t on the regularising edges
+    d = qe[:, None] * (X[e[:, 1]] - X[e[:, 0]])
+    g = np.zeros_like(X)
+    np.add.at(g, e[:, 0], d)
+    np.add.at(g, e[:, 1], -d)
+    L = sps.csr_matrix((np.concatenate([qe, qe, -qe, -qe]),
+                        (np.concatenate([e[:, 0], e[:, 1], e[:, 0], e[:, 1]]),
+                         np.concatenate([e[:, 1], e[:, 0], e[:, 0], e[:, 1]]))), shape=(n, n))
+    G = sps.kron(L, sps.identity(3), format="csr")
+    # dm/dx: d c / d x_i = [b]x - [a]x, d c / d x_j = -[b]x, d c / d x_k = [a]x, on the rows of all three nodes
+    a, b = X[t[:, 1]] - X[t[:, 0]], X[t[:, 2]] - X[t[:, 0]]
+
+    def cross_matrix(v):                                  # (t, 3, 3): [v]x w = v x w
+        z = np.zeros(len(v))
+        return np.stack([np.stack([z, -v[:, 2], v[:, 1]], 1), np.stack([v[:, 2], z, -v[:, 0]], 1),
+                         np.stack([-v[:, 1], v[:, 0], z], 1)], 1)
+    Ca, Cb = cross_matrix(a), cross_matrix(b)
+    r3, c3 = np.arange(3)[None, :, None], np.arange(3)[None, None, :]
+    rows, cols, vals = [], [], []
+    for owner in range(3):
+        for col, B in ((0, Cb - Ca), (1, -Cb), (2, Ca)):
+            rows.append((3 * t[:, owner, None, None] + r3 + 0 * c3).ravel())
+            cols.append((3 * t[:, col, None, None] + c3 + 0 * r3).ravel())
+            vals.append(B.ravel())
+    M = sps.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(3 * n, 3 * n))
+    m = _node_normals(X, t)[sel]
+    s = np.linalg.norm(m, axis=1)
+    nn = m / s[:, None]
+    h = f[sel] - g[sel]
+    hn = np.einsum("ij,ij->i", h, nn)
+    P = np.eye(3)[None] - nn[:, :, None] * nn[:, None, :]
+    Bn = _block_rows(sel, nn[:, :, None] * nn[:, None, :], n)              # n n^T
+    Bw = _block_rows(sel, (hn[:, None, None] * P + nn[:, :, None] * (h - hn[:, None] * nn)[:, None, :])
+                     / s[:, None, None], n)
+    keep = np.ones(3 * n)
+    keep[(3 * sel[:, None] + np.arange(3)).ravel()] = 0.0
+    S = sps.diags(1.0 - keep)
+    return (sps.diags(keep) @ J + S @ G + Bn @ (J - G) + Bw @ M).tocsr()
+
+
+def _node_normals(X, t):
+    """Sum m_i (n, 3) of the area vectors c = (x_j - x_i) x (x_k - x_i) of each node's triangles t (m, 3)."""
+    c = np.cross(X[t[:, 1]] - X[t[:, 0]], X[t[:, 2]] - X[t[:, 0]])
+    m = np.zeros_like(X)
+    for k in range(3):
+        np.add.at(m, t[:, k], c)
+    return m
+
+
+def _block_rows(sel, B, n):
+    """(3n x 3n) sparse: the 3 x 3 blocks B (k, 3, 3) on the diagonal at nodes sel (k,)."""
+    r = 3 * sel[:, None, None] + np.arange(3)[None, :, None] + 0 * np.arange(3)[None, None, :]
+    c = 3 * sel[:, None, None] + np.arange(3)[None, None, :] + 0 * np.arange(3)[None, :, None]
+    return sps.csr_matrix((B.ravel(), (r.ravel(), c.ravel())), shape=(3 * n, 3 * n))
+
+
+def tangent_project_columns(X, B, mask, triangles):
+    """B (3n x k, sparse) with the rows of each regularised node i replaced by n n^T B_i (see
+    :meth:`FilmTangent.project_columns`)."""
+    X = np.asarray(X, float)
+    n = len(X)
+    sel = np.flatnonzero(np.asarray(mask, bool))
+    m = _node_normals(X, np.asarray(triangles, np.int64).reshape(-1, 3))[sel]
+    nn = m / np.linalg.norm(m, axis=1)[:, None]
+    keep = np.ones(3 * n)
+    keep[(3 * sel[:, None] + np.arange(3)).ravel()] = 0.0
+    return (sps.diags(keep) @ B + _block_rows(sel, nn[:, :, None] * nn[:, None, :], n) @ B).tocsr()
 
 
 def film_only_nodes(net, allow: tuple = ()) -> np.ndarray:
@@ -282,6 +374,19 @@ class FilmTangent(Group):
     def result_fields(self, X, packed):
         return {"film_tangent_nodes": len(self)}
 
+    def project_ref(self, X, f):
+        """The projected forces (n, 3) at X of the unprojected total f (n, 3) (Newton's residual)."""
+        return tangent_project_ref(X, f, self._mask.astype(bool), self._tri, self._edges, self._q)
+
+    def project_jacobian(self, X, f, J):
+        """d/dx of :meth:`project_ref` given f and J = df/dx (:func:`tangent_project_jacobian`)."""
+        return tangent_project_jacobian(X, f, J, self._mask.astype(bool), self._tri, self._edges, self._q)
+
+    def project_columns(self, X, B):
+        """Columns B (3n x k) of forces linear in some unknowns (a multiplier's (dc/dx)^T), projected: at a
+        regularised node only their normal part n n^T B_i remains (the springs do not depend on them)."""
+        return tangent_project_columns(X, B, self._mask.astype(bool), self._tri)
+
     def forces_ref(self, X):
-        raise NotImplementedError("element group 'film_tangent' has no reference forces: the regularised film is "
-                                  "not a gradient system; relax it with relax(), or pass film_tangent='off'")
+        raise NotImplementedError("element group 'film_tangent' has no reference forces of its own: it projects the "
+                                  "others' (project_ref, project_jacobian)")

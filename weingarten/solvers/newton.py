@@ -37,10 +37,15 @@ REGULARISATIONS = (0.0, 1e-10, 1e-8, 1e-6, 1e-4, 1e-2, 1.0)
 
 
 def unsupported(net: Net) -> list[str]:
-    """Names of the net's groups that Newton cannot handle (no reference forces or Jacobian of their own)."""
+    """Names of the net's groups that Newton cannot handle (no reference forces or Jacobian of their own, or, for
+    a projection, no projected forces and Jacobian)."""
     bad = []
     for g in net.groups.values():
         cls = type(g)
+        if cls.PROJECTION:
+            if not (hasattr(cls, "project_ref") and hasattr(cls, "project_jacobian")):
+                bad.append(g.NAME)
+            continue
         needs = ["forces_ref", "jacobian"] + (["constraint_values", "constraint_gradient", "constraint_hessian"]
                                               if cls.CONSTRAINT else [])
         if any(getattr(cls, m) is getattr(Group, m) for m in needs):
@@ -54,7 +59,7 @@ def forces_ref(net: Net, X) -> np.ndarray:
     X = np.asarray(X, float)
     f = net.loads.copy()
     for g in net.groups.values():
-        if len(g):
+        if len(g) and not g.PROJECTION:
             f += g.forces_ref(X)
     return f
 
@@ -64,9 +69,30 @@ def jacobian(net: Net, X) -> sps.csr_matrix:
     n3 = 3 * net.n_nodes
     J = sps.csr_matrix((n3, n3))
     for g in net.groups.values():
-        if len(g):
+        if len(g) and not g.PROJECTION:
             J = J + g.jacobian(np.asarray(X, float))
     return J.tocsr()
+
+
+def projections(net: Net) -> list:
+    """The groups that transform the total force (film_tangent: the regularised film nodes' force balance is
+    the film's along the normal and the regularising springs' in the tangent plane), applied to
+    f + (dc/dx)^T mu as the relaxation applies them to its force."""
+    return [g for g in net.groups.values() if g.PROJECTION and len(g)]
+
+
+def project(net: Net, X, R, J=None, GT=None):
+    """R (flat 3n) projected by the net's projection groups; with J (d R/d x) and GT ((dc/dx)^T, 3n x k) also
+    their projected counterparts: returns R, or (R, J, GT)."""
+    X = np.asarray(X, float)
+    for g in projections(net):
+        Rn = R.reshape(-1, 3)
+        if J is not None:
+            J = g.project_jacobian(X, Rn, J)
+            if GT is not None and GT.shape[1]:
+                GT = g.project_columns(X, GT)
+        R = g.project_ref(X, Rn).reshape(-1)
+    return R if J is None else (R, J, GT)
 
 
 class _Constraints:
@@ -104,11 +130,40 @@ class _Constraints:
         return np.concatenate([g.constraint_scale(X) for g in self.groups]) if self.groups else np.zeros(0)
 
 
-def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load_steps: int = 1) -> Result:
+#: linear='auto' takes Krylov steps from this many unknowns (free coordinates and multipliers) on
+KRYLOV_FROM = 20_000
+#: the GMRES iterations a Krylov step may take before the Jacobian is factorised afresh (each costs one solve
+#: with the old factors: a failed attempt should cost less than a factorisation)
+GMRES_ITERATIONS = 12
+
+
+def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load_steps: int = 1,
+           film_tangent: str = "auto", linear: str = "auto") -> Result:
     """Newton's method to max residual <= tol x largest member force (and every constraint met to tol).
 
     load_steps > 1 ramps pressure, weight and nodal loads up in equal increments (each increment solved by
-    Newton from the previous one): a continuation for starts far from equilibrium."""
+    Newton from the previous one): a continuation for starts far from equilibrium.
+
+    film_tangent: as in :func:`relax`: 'auto' regularises the film nodes that nothing else touches (their
+    tangential balance is that of zero-length springs in their tangent planes,
+    :mod:`weingarten.elements.tangent`; the residual and its exact Jacobian are the projected ones,
+    :func:`~weingarten.elements.tangent.tangent_project_jacobian`), so that Newton and the relaxation reach the
+    same equilibrium; 'off' keeps every node's full balance (a pure film's tangential stiffness is then nearly
+    zero, and Newton may not converge).
+
+    linear: 'direct': every step a sparse factorisation of the Jacobian (CHOLMOD where symmetric and installed,
+    SuperLU otherwise); 'krylov': an inexact Newton-Krylov step, GMRES on the current Jacobian preconditioned by
+    the factorisation of an earlier one (refactorised only when GMRES does not reach the forcing term
+    min(0.1, |R|/f_ref) in GMRES_ITERATIONS), so that one factorisation serves several steps; 'auto' (default):
+    'krylov' from KRYLOV_FROM unknowns.  ``Result.factorisations`` counts the factorisations."""
+    if linear not in ("auto", "direct", "krylov"):
+        raise ValueError(f"linear must be 'auto', 'direct' or 'krylov', got {linear!r}")
+    if film_tangent not in ("auto", "off"):
+        raise ValueError(f"film_tangent must be 'auto' or 'off', got {film_tangent!r}")
+    if film_tangent == "auto" and net.group("films") is not None and net.group("film_tangent") is None:
+        from ..elements.tangent import film_only_nodes
+        if len(film_only_nodes(net)):
+            net = net.copy().regularise_film()
     bad = unsupported(net)
     if bad:
         raise ValueError(f"newton: the element group{'s' if len(bad) > 1 else ''} {', '.join(repr(b) for b in bad)} "
@@ -122,12 +177,13 @@ def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load
             if part.group("films") is not None:
                 part.update(triangle_pressure=net.triangle_pressure * s, triangle_weight=net.triangle_weight * s)
             part.loads = net.loads * s
-            r = newton(part, tol=max(tol, 1e-8), max_iterations=max_iterations, x0=X)
+            r = newton(part, tol=max(tol, 1e-8), max_iterations=max_iterations, x0=X, film_tangent=film_tangent,
+                       linear=linear)
             if not r.converged:
                 return r
             X = r.nodes
             solved.append(s)
-        r = newton(net, tol=tol, max_iterations=max_iterations, x0=X)
+        r = newton(net, tol=tol, max_iterations=max_iterations, x0=X, film_tangent=film_tangent, linear=linear)
         r.history["load_fractions"] = np.array(solved + [1.0])      # the continuation path, each step solved
         return r
     net.validate()
@@ -136,6 +192,7 @@ def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load
     free = ~net.fixed.reshape(-1)
     F = np.flatnonzero(free)
     C = _Constraints(net)
+    proj = bool(projections(net))
     sizes = C.sizes(X)
     k = int(sum(sizes))
 
@@ -152,7 +209,7 @@ def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load
         f = forces_ref(net, X).reshape(-1)
         G = C.gradient(X)
         R = f + (G.T @ mu if k else 0.0)
-        return R, G, C.values(X)
+        return (project(net, X, R) if proj else R), G, C.values(X)
 
     def merit(R, c, fr, sc):
         return float(np.sum((R[F] / fr) ** 2) + np.sum((c / sc) ** 2))
@@ -171,6 +228,8 @@ def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load
     it, reason, ok = 0, "iteration cap", False
     hist = {"iteration": [], "residual": [], "time": []}
     backends = set()
+    krylov = linear == "krylov" or (linear == "auto" and len(F) + k >= KRYLOV_FROM)
+    pre, n_factor, n_krylov = None, 0, 0          # the factorisation Krylov steps are preconditioned by
     for it in range(1, max_iterations + 1):
         fr = fref_of(X, mu)
         node_res = np.sqrt((np.where(free, R, 0.0).reshape(-1, 3) ** 2).sum(1)).max() / fr
@@ -182,53 +241,104 @@ def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load
             ok, reason = True, "converged"
             it -= 1
             break
-        J = (jacobian(net, X) + C.hessian(X, mu, sizes))[F][:, F].tocsc()
+        J = jacobian(net, X) + C.hessian(X, mu, sizes)
+        GT = G.T.tocsr()
+        if proj:                          # the projected residual's Jacobian (non-symmetric)
+            R0 = forces_ref(net, X).reshape(-1) + (GT @ mu if k else 0.0)
+            _, J, GT = project(net, X, R0, J, GT)
+        J = J[F][:, F].tocsc()
         GF = G[:, F].tocsc()
+        GTF = GT[F].tocsc()
         sc = C.scale(X)
         m0 = merit(R, c, fr, sc)
         # the regularisation's scale: the stiffness, or where there is none yet (a straight chain of bars with
         # no tension) a member force over the net's size
         diag = max(np.abs(J.diagonal()).max() if J.nnz else 0.0, fr / max(float(np.ptp(X, axis=0).max()), 1e-300))
-        best, trials = None, 0
-        sym = not k and _symmetric(J)         # (the regularisation below keeps it so)
+        best, trials, second, fk = None, 0, False, None
+        sym = not k and not proj and _symmetric(J)         # (the regularisation below keeps it so)
         for lam in REGULARISATIONS:
             A = J - lam * diag * sps.identity(len(F), format="csc")
-            K = sps.bmat([[A, GF.T], [GF, None]], format="csc") if k else A
+            K = sps.bmat([[A, GTF], [GF, None]], format="csc") if k else A
+            rhs = -np.concatenate([R[F], c])
+            step_all = None
+            if krylov and lam == 0.0 and pre is not None:
+                step_all, its = _gmres(K, rhs, pre, min(0.1, np.sqrt(m0)))
+                n_krylov += its
             try:
-                if sym:                           # CHOLMOD where installed and -A definite
+                if step_all is None and sym:      # CHOLMOD where installed and -A definite
                     fk = factorise(K, symmetric=True)
-                    step_all = fk.solve(-R[F])
+                    step_all = fk.solve(rhs)
                     backends.add(fk.backend)
-                else:                              # a KKT matrix (indefinite) or a non-potential Jacobian
-                    step_all = splu(K).solve(-np.concatenate([R[F], c]))
+                    n_factor += 1
+                elif step_all is None:             # a KKT matrix (indefinite) or a non-potential Jacobian
+                    fk = _splu_structural(K) if krylov else splu(K)
+                    step_all = fk.solve(rhs)
                     backends.add("superlu")
+                    n_factor += 1
+                if krylov and lam == 0.0 and step_all is not None and fk is not None:
+                    pre, fk = fk, None
             except RuntimeError:          # exactly singular
                 continue
             if not np.all(np.isfinite(step_all)):
                 continue
             dx, dmu = step_all[:len(F)], step_all[len(F):]
             step = 1.0
-            for _ in range(HALVINGS):
+            for _ in range(1 if second else HALVINGS):
                 trials += 1
                 Xt = X.copy().reshape(-1)
                 Xt[F] += step * dx
                 Xt = Xt.reshape(-1, 3)
                 mut = mu + step * dmu
                 Rt, Gt, ct = state(Xt, mut)
-                if np.all(np.isfinite(Rt)) and np.all(np.isfinite(ct)) and merit(Rt, ct, fr, sc) < m0:
-                    best = (Xt, mut, Rt, Gt, ct)
+                mt = merit(Rt, ct, fr, sc) if np.all(np.isfinite(Rt)) and np.all(np.isfinite(ct)) else np.inf
+                if mt < (m0 if best is None else best[0]):
+                    best = (mt, step, (Xt, mut, Rt, Gt, ct))
                     break
                 step *= 0.5
-            if best is not None:
+            # a halved step may be a nearly singular Jacobian's (rigid rotations of a film held at one node: the
+            # null direction's step is rounding over a tiny pivot); the next regularisation's full step is tried
+            # too and the better kept
+            if best is not None and (best[1] == 1.0 or second):
                 break
+            second = best is not None
+        if best is not None:
+            best = best[2]
         if best is None:
             reason = (f"line search failed: no step reduces the residual ({trials} trial steps: "
                       f"{len(REGULARISATIONS)} regularisations x {HALVINGS} halvings)")
             break
         X, mu, R, G, c = best
     r = _result(net, C, X, mu, sizes, free, ok, reason, it, t0, hist, fref_of(X, mu))
-    r.linear_solver = "+".join(sorted(backends))
+    r.linear_solver = "+".join(sorted(backends)) + ("+gmres" if n_krylov else "")
+    r.factorisations, r.krylov_iterations = n_factor, n_krylov
     return r
+
+
+def _splu_structural(K):
+    """SuperLU with the minimum-degree ordering of K + K^T and diagonal pivots preferred (threshold 0.1): for
+    the structurally symmetric Jacobians of nets, two thirds of COLAMD's fill and time (48,000 unknowns of the
+    catenoid film: 9.7 M against 15.1 M factor entries, 1.0 s against 1.5 s)."""
+    from scipy.sparse.linalg import splu as superlu
+    return superlu(K, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.1, options={"SymmetricMode": True})
+
+
+def _gmres(K, rhs, pre, eta):
+    """GMRES on K d = rhs right-preconditioned by the factorisation ``pre`` (its ``solve``; GMRES then minimises
+    the true residual) to the relative residual eta: (d, iterations), or (None, iterations) when
+    GMRES_ITERATIONS do not reach it (then a new factorisation)."""
+    from scipy.sparse.linalg import LinearOperator, gmres
+    n = K.shape[0]
+    KM = LinearOperator((n, n), matvec=lambda y: K @ pre.solve(y), dtype=float)
+    count = [0]
+
+    def cb(_):
+        count[0] += 1
+    y, info = gmres(KM, rhs, rtol=eta, atol=0.0, restart=GMRES_ITERATIONS, maxiter=1, callback=cb,
+                    callback_type="pr_norm")
+    d = pre.solve(y)
+    if info != 0 or not np.all(np.isfinite(d)) or np.linalg.norm(K @ d - rhs) > eta * np.linalg.norm(rhs):
+        return None, count[0]
+    return d, count[0]
 
 
 def _symmetric(A) -> bool:
@@ -255,7 +365,7 @@ def _result(net, C, X, mu, sizes, free, ok, reason, it, t0, hist, fr) -> Result:
         if len(g):
             for key, val in g.result_fields(X, None).items():
                 members.setdefault(key, val)
-    residuals = np.where(held, 0.0, member_f + reaction_f)
+    residuals = np.where(held, 0.0, project(net, X, (member_f + reaction_f).reshape(-1)).reshape(-1, 3))
     reactions = np.where(held, -member_f, reaction_f)
     rn = np.sqrt((residuals ** 2).sum(1))
     cerr = max((g.constraint_error(X) for g in C.groups), default=0.0)
@@ -264,4 +374,4 @@ def _result(net, C, X, mu, sizes, free, ok, reason, it, t0, hist, fr) -> Result:
                   seconds=time.perf_counter() - t0, residual=max(res, cerr), reference_force=fr,
                   worst_node=int(np.argmax(rn)), resets=0, features=net.features,
                   history={k_: np.asarray(v) for k_, v in hist.items()}, members=members, force_residual=res,
-                  constraint_error=float(cerr), solver="newton")
+                  constraint_error=float(cerr), solver="newton", net=net)

@@ -343,4 +343,4 @@ def _finish(net, drv, w, groups, stop, converged, it, resets, t0, H, best_it, fi
                   worst_node=int(np.argmax(rnorm)) if len(rnorm) and np.isfinite(res) else 0, resets=int(resets),
                   features=net.features, history={k: np.concatenate(v) if v else np.zeros(0) for k, v in H.items()},
                   members=members, force_residual=force_res, constraint_error=float(cerr), best_iteration=best_it,
-                  final_nodes=final)
+                  final_nodes=final, net=net)
