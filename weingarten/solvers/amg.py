@@ -1,0 +1,477 @@
+"""Smoothed-aggregation algebraic multigrid of our own (issue 16, section 2): the coarsening built from the
+matrix's own graph, no grid from the caller, for symmetric positive definite M-matrices such as a springs-only
+net's L_FF (q > 0), with every coordinate (or any k right-hand sides) iterated together.
+
+Three layers, as elsewhere: :func:`hierarchy` and :func:`solve` validate and drive; the serial ``@njit`` kernels
+(:func:`aggregate`, :func:`gauss_seidel`, :func:`spmm`, :func:`residual`) do the work on flat CSR arrays
+(int32 indices where they fit, float64 values) and (n, 3) blocks of vectors (the three coordinates); each kernel has a numpy reference (``*_ref``)
+that the tests compare it with.
+
+The method (Vanek, Mandel and Brezina's smoothed aggregation, as pyamg builds it):
+
+- strength: j is a strong neighbour of i when |a_ij| >= theta sqrt(a_ii a_jj) (theta = THETA);
+- aggregation (:func:`aggregate`, pyamg's "standard" three passes): a node none of whose strong neighbours is
+  aggregated yet starts an aggregate of itself and them; the rest join the aggregate of a strong neighbour; what
+  is left (isolated) forms aggregates of its own;
+- the tentative prolongator T: one column per aggregate, 1 on its nodes (the constant vector: a Laplacian's near
+  null space; no normalisation needed for the product below);
+- the smoothed prolongator P = (I - omega D^-1 A) T, omega = (4/3) / rho, rho <= max_i sum_j |a_ij| / a_ii (the
+  Gershgorin bound of D^-1 A: 2 for a Laplacian);
+- the coarse matrix A_c = P^T A P (scipy's sparse products), down to at most MAX_COARSE unknowns, solved there by
+  a dense Cholesky factorisation;
+- the cycle: a V-cycle with a symmetric Gauss-Seidel sweep (forward, backward) before the coarse correction and
+  the same after, a symmetric positive definite preconditioner, accelerating conjugate gradients
+  run on up to 3 columns at once (each with its own step lengths).
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.linalg as sla
+import scipy.sparse as sps
+
+from .._numba import jit
+
+#: strength of connection threshold (pyamg's default for symmetric problems: 0)
+THETA = 0.0
+#: the coarsest level is solved directly at or below this many unknowns
+MAX_COARSE = 500
+#: Lanczos steps estimating rho(D^-1 A) for the prolongator smoothing
+LANCZOS_STEPS = 15
+#: symmetric Gauss-Seidel sweeps improving the candidate vector before the tentative prolongator (pyamg: 4)
+CANDIDATE_SWEEPS = 4
+#: a level whose coarsening keeps more than this fraction of the unknowns stops the hierarchy
+MIN_RATIO = 0.8
+
+
+# ---------------------------------------------------------------------- kernels (serial, flat CSR)
+@jit
+def aggregate(indptr, indices, data, diag, theta, agg):
+    """Standard aggregation: agg[i] <- the aggregate of node i (0..m-1); returns m.  Strong neighbours j of i:
+    j != i and |a_ij| >= theta sqrt(a_ii a_jj)."""
+    n = indptr.shape[0] - 1
+    for i in range(n):
+        agg[i] = -1
+    m = 0
+    # pass 1: a node whose strong neighbours are all unaggregated seeds an aggregate of itself and them
+    for i in range(n):
+        if agg[i] >= 0:
+            continue
+        free = True
+        has = False
+        for p in range(indptr[i], indptr[i + 1]):
+            j = indices[p]
+            if j == i or abs(data[p]) < theta * np.sqrt(diag[i] * diag[j]):
+                continue
+            has = True
+            if agg[j] >= 0:
+                free = False
+                break
+        if not (free and has):
+            continue
+        agg[i] = m
+        for p in range(indptr[i], indptr[i + 1]):
+            j = indices[p]
+            if j != i and abs(data[p]) >= theta * np.sqrt(diag[i] * diag[j]):
+                agg[j] = m
+        m += 1
+    # pass 2: the rest join a strong neighbour's aggregate (one made in pass 1: marked by agg >= 0 now)
+    joined = np.full(n, -1, np.int64)
+    for i in range(n):
+        if agg[i] >= 0:
+            continue
+        for p in range(indptr[i], indptr[i + 1]):
+            j = indices[p]
+            if j != i and agg[j] >= 0 and abs(data[p]) >= theta * np.sqrt(diag[i] * diag[j]):
+                joined[i] = agg[j]
+                break
+    for i in range(n):
+        if agg[i] < 0 and joined[i] >= 0:
+            agg[i] = joined[i]
+    # pass 3: what is left seeds aggregates of itself and its unaggregated strong neighbours
+    for i in range(n):
+        if agg[i] >= 0:
+            continue
+        agg[i] = m
+        for p in range(indptr[i], indptr[i + 1]):
+            j = indices[p]
+            if j != i and agg[j] < 0 and abs(data[p]) >= theta * np.sqrt(diag[i] * diag[j]):
+                agg[j] = m
+        m += 1
+    return m
+
+
+@jit
+def spmm(indptr, indices, data, X, Y):
+    """Y <- A X for CSR A (rows x cols), X (cols, 3), Y (rows, 3)."""
+    for i in range(indptr.shape[0] - 1):
+        s0 = 0.0
+        s1 = 0.0
+        s2 = 0.0
+        for p in range(indptr[i], indptr[i + 1]):
+            a = data[p]
+            j = indices[p]
+            s0 += a * X[j, 0]
+            s1 += a * X[j, 1]
+            s2 += a * X[j, 2]
+        Y[i, 0] = s0
+        Y[i, 1] = s1
+        Y[i, 2] = s2
+
+
+@jit
+def spmm_add(indptr, indices, data, X, Y):
+    """Y <- Y + A X (the prolongation of a coarse correction)."""
+    for i in range(indptr.shape[0] - 1):
+        s0 = Y[i, 0]
+        s1 = Y[i, 1]
+        s2 = Y[i, 2]
+        for p in range(indptr[i], indptr[i + 1]):
+            a = data[p]
+            j = indices[p]
+            s0 += a * X[j, 0]
+            s1 += a * X[j, 1]
+            s2 += a * X[j, 2]
+        Y[i, 0] = s0
+        Y[i, 1] = s1
+        Y[i, 2] = s2
+
+
+@jit
+def residual(indptr, indices, data, X, B, R):
+    """R <- B - A X."""
+    for i in range(indptr.shape[0] - 1):
+        s0 = B[i, 0]
+        s1 = B[i, 1]
+        s2 = B[i, 2]
+        for p in range(indptr[i], indptr[i + 1]):
+            a = data[p]
+            j = indices[p]
+            s0 -= a * X[j, 0]
+            s1 -= a * X[j, 1]
+            s2 -= a * X[j, 2]
+        R[i, 0] = s0
+        R[i, 1] = s1
+        R[i, 2] = s2
+
+
+@jit
+def gauss_seidel(indptr, indices, data, diag, X, B, forward):
+    """One Gauss-Seidel sweep on A X = B in place (X, B (n, 3)), rows in increasing order (forward) or
+    decreasing."""
+    n = indptr.shape[0] - 1
+    for t in range(n):
+        i = t if forward else n - 1 - t
+        s0 = B[i, 0]
+        s1 = B[i, 1]
+        s2 = B[i, 2]
+        for p in range(indptr[i], indptr[i + 1]):
+            j = indices[p]
+            if j != i:
+                a = data[p]
+                s0 -= a * X[j, 0]
+                s1 -= a * X[j, 1]
+                s2 -= a * X[j, 2]
+        d = diag[i]
+        X[i, 0] = s0 / d
+        X[i, 1] = s1 / d
+        X[i, 2] = s2 / d
+
+
+@jit
+def cg_update(X, R, P, Q, alpha, rn2):
+    """X += P alpha, R -= Q alpha (per column), rn2 <- the columns' ||R||^2."""
+    for c in range(3):
+        rn2[c] = 0.0
+    for i in range(X.shape[0]):
+        for c in range(3):
+            X[i, c] += alpha[c] * P[i, c]
+            r = R[i, c] - alpha[c] * Q[i, c]
+            R[i, c] = r
+            rn2[c] += r * r
+
+
+@jit
+def cg_direction(P, Z, beta):
+    """P <- Z + P beta (per column)."""
+    for i in range(P.shape[0]):
+        for c in range(3):
+            P[i, c] = Z[i, c] + beta[c] * P[i, c]
+
+
+@jit
+def column_dots(X, Y, out):
+    """out[c] <- X[:, c] . Y[:, c]."""
+    for c in range(3):
+        out[c] = 0.0
+    for i in range(X.shape[0]):
+        for c in range(3):
+            out[c] += X[i, c] * Y[i, c]
+
+
+# ---------------------------------------------------------------------- numpy references
+def aggregate_ref(A, theta):
+    """numpy/Python reference of :func:`aggregate` (the same three passes, written plainly)."""
+    A = sps.csr_matrix(A)
+    d = A.diagonal()
+    n = A.shape[0]
+    strong = []
+    for i in range(n):
+        row = A.indices[A.indptr[i]:A.indptr[i + 1]]
+        val = A.data[A.indptr[i]:A.indptr[i + 1]]
+        strong.append([int(j) for j, a in zip(row, val) if j != i and abs(a) >= theta * np.sqrt(d[i] * d[j])])
+    agg = -np.ones(n, np.int64)
+    m = 0
+    for i in range(n):
+        if agg[i] < 0 and strong[i] and all(agg[j] < 0 for j in strong[i]):
+            agg[[i] + strong[i]] = m
+            m += 1
+    after1 = agg.copy()
+    for i in range(n):
+        if after1[i] < 0:
+            for j in strong[i]:
+                if after1[j] >= 0:
+                    agg[i] = after1[j]
+                    break
+    for i in range(n):
+        if agg[i] < 0:
+            agg[i] = m
+            for j in strong[i]:
+                if agg[j] < 0:
+                    agg[j] = m
+            m += 1
+    return agg, m
+
+
+def gauss_seidel_ref(A, X, B, forward=True):
+    """The sweep of :func:`gauss_seidel` as a triangular solve: (D + L) X_new = B - U X (forward)."""
+    A = sps.csr_matrix(A)
+    if forward:
+        M, N = sps.tril(A, 0).tocsr(), sps.triu(A, 1)
+    else:
+        M, N = sps.triu(A, 0).tocsr(), sps.tril(A, -1)
+    from scipy.sparse.linalg import spsolve_triangular
+    return spsolve_triangular(M, B - N @ X, lower=forward)
+
+
+# ---------------------------------------------------------------------- the hierarchy
+@dataclass
+class Level:
+    """One level: A (CSR, its arrays), its diagonal, and the prolongator P to it from the next coarser level
+    with its transpose R = P^T (None on the coarsest)."""
+    A: sps.csr_matrix
+    diag: np.ndarray
+    P: sps.csr_matrix | None = None
+    R: sps.csr_matrix | None = None
+    work: dict = field(default_factory=dict)
+
+
+@dataclass
+class Hierarchy:
+    levels: list
+    coarse_factor: tuple          # (cho_factor of the coarsest A)
+    seconds: float
+
+    @property
+    def operator_complexity(self) -> float:
+        """sum of the levels' nonzeros over the finest's."""
+        return sum(lv.A.nnz for lv in self.levels) / self.levels[0].A.nnz
+
+    @property
+    def sizes(self) -> list:
+        return [lv.A.shape[0] for lv in self.levels]
+
+
+def _csr(A):
+    """A as CSR with sorted, contiguous arrays: float64 values, int32 indices where nnz < 2^31 (else int64)."""
+    A = sps.csr_matrix(A)
+    A.sort_indices()
+    it = np.int32 if A.nnz < 2 ** 31 - 1 and A.shape[1] < 2 ** 31 - 1 else np.int64
+    out = sps.csr_matrix(A.shape)
+    out.data = np.ascontiguousarray(A.data, np.float64)
+    out.indices = np.ascontiguousarray(A.indices, it)
+    out.indptr = np.ascontiguousarray(A.indptr, it)
+    return out
+
+
+def _spectral_radius(A, d, steps: int = LANCZOS_STEPS) -> float:
+    """rho(D^-1 A), the prolongator smoothing's scale: the largest Ritz value of the symmetric D^-1/2 A D^-1/2
+    after ``steps`` Lanczos steps from a fixed random start (as pyamg's approximate_spectral_radius; an estimate
+    from below, the measured best: the Gershgorin bound, 2 for a Laplacian against 1.996 estimated at 299^2,
+    took 16 CG iterations instead of 11 at 999^2), capped by the Gershgorin bound max_i sum_j |a_ij| / a_ii."""
+    gersh = float(np.max(abs(A).sum(axis=1).A.ravel() / d))
+    n = A.shape[0]
+    if n < 3:
+        return gersh
+    s = 1.0 / np.sqrt(d)
+    S = (sps.diags(s) @ A @ sps.diags(s)).tocsr()
+    v = np.random.default_rng(0).standard_normal(n)
+    v /= np.linalg.norm(v)
+    alpha, beta = [], []
+    v_old, b = np.zeros(n), 0.0
+    for _ in range(min(steps, n)):
+        w = S @ v - b * v_old
+        a = float(v @ w)
+        w -= a * v
+        alpha.append(a)
+        b = float(np.linalg.norm(w))
+        if b <= 1e-12 * abs(a):
+            break
+        beta.append(b)
+        v_old, v = v, w / b
+    k = len(alpha)
+    Tk = np.diag(alpha) + np.diag(beta[:k - 1], 1) + np.diag(beta[:k - 1], -1)
+    return min(float(np.linalg.eigvalsh(Tk)[-1]), gersh)
+
+
+def hierarchy(A, theta: float = THETA, max_coarse: int = MAX_COARSE) -> Hierarchy:
+    """The smoothed-aggregation hierarchy of a symmetric positive definite sparse A (module docstring).
+    ValueError for a non-square A or a non-positive diagonal entry (naming the row)."""
+    t0 = time.perf_counter()
+    A = _csr(A)
+    if A.shape[0] != A.shape[1]:
+        raise ValueError(f"amg.hierarchy: A must be square, got {A.shape}")
+    levels = []
+    cand = np.ones(A.shape[0])
+    while True:
+        d = A.diagonal()
+        if not np.all(d > 0):
+            i = int(np.flatnonzero(~(d > 0))[0])
+            raise ValueError(f"amg.hierarchy: row {i} has diagonal {d[i]} <= 0 (not positive definite)")
+        lv = Level(A, np.ascontiguousarray(d))
+        levels.append(lv)
+        n = A.shape[0]
+        if n <= max_coarse:
+            break
+        agg = np.empty(n, np.int64)
+        m = aggregate(A.indptr, A.indices, A.data, lv.diag, float(theta), agg)
+        if m >= MIN_RATIO * n or m < 1:
+            break
+        # the candidate (the constant vector) improved by a few Gauss-Seidel sweeps on A b = 0: near held nodes
+        # the smooth error falls to zero, and the prolongator should too
+        # (on the coarser levels the candidate is its restriction: the norms over the aggregates)
+        bb = np.repeat(cand[:, None], 3, axis=1)
+        zero = np.zeros((n, 3))
+        for _ in range(CANDIDATE_SWEEPS):
+            gauss_seidel(A.indptr, A.indices, A.data, lv.diag, bb, zero, True)
+            gauss_seidel(A.indptr, A.indices, A.data, lv.diag, bb, zero, False)
+        b = bb[:, 0]
+        norm = np.sqrt(np.bincount(agg, weights=b * b, minlength=m))
+        T = sps.csr_matrix((b / np.where(norm[agg] > 0, norm[agg], 1.0), (np.arange(n), agg)), shape=(n, m))
+        cand = norm
+        rho = _spectral_radius(A, d)
+        P = _csr(T - (4.0 / 3.0 / rho) * (sps.diags(1.0 / d) @ (A @ T)))
+        lv.P, lv.R = P, _csr(P.T)
+        A = _csr(lv.R @ (A @ P))
+    coarse = levels[-1].A.toarray()
+    return Hierarchy(levels, sla.cho_factor(coarse), time.perf_counter() - t0)
+
+
+def _work(lv):
+    """The level's (n, 3) work blocks, made on first use."""
+    if not lv.work:
+        n = lv.A.shape[0]
+        lv.work.update(x=np.zeros((n, 3)), b=np.zeros((n, 3)), r=np.zeros((n, 3)))
+    return lv.work
+
+
+def vcycle(h: Hierarchy, B: np.ndarray, out: np.ndarray) -> np.ndarray:
+    """out <- the V-cycle's approximation of A^-1 B for B (n, 3) from a zero start: a symmetric Gauss-Seidel
+    sweep (forward, then backward: a self-adjoint smoother) before the coarse correction and the same after, so
+    that the cycle is a symmetric positive definite preconditioner."""
+    L = h.levels
+    _work(L[0])["b"][:] = B
+    for i, lv in enumerate(L[:-1]):
+        w = _work(lv)
+        A = lv.A
+        w["x"][:] = 0.0
+        gauss_seidel(A.indptr, A.indices, A.data, lv.diag, w["x"], w["b"], True)
+        gauss_seidel(A.indptr, A.indices, A.data, lv.diag, w["x"], w["b"], False)
+        residual(A.indptr, A.indices, A.data, w["x"], w["b"], w["r"])
+        R = lv.R
+        spmm(R.indptr, R.indices, R.data, w["r"], _work(L[i + 1])["b"])
+    wc = _work(L[-1])
+    wc["x"][:] = sla.cho_solve(h.coarse_factor, wc["b"])
+    for i in range(len(L) - 2, -1, -1):
+        lv = L[i]
+        w = _work(lv)
+        P = lv.P
+        spmm_add(P.indptr, P.indices, P.data, _work(L[i + 1])["x"], w["x"])
+        A = lv.A
+        gauss_seidel(A.indptr, A.indices, A.data, lv.diag, w["x"], w["b"], True)
+        gauss_seidel(A.indptr, A.indices, A.data, lv.diag, w["x"], w["b"], False)
+    out[:] = _work(L[0])["x"]
+    return out
+
+
+@dataclass
+class Solution:
+    """X (n, k); iterations (per column); relative_residual (the largest ||b - A x|| / ||b|| over the columns);
+    levels and operator complexity of the hierarchy; setup and solve seconds."""
+    X: np.ndarray
+    iterations: list
+    relative_residual: float
+    levels: int
+    operator_complexity: float
+    setup_seconds: float
+    solve_seconds: float
+
+
+def solve(A, B, tol: float = 1e-10, max_iterations: int = 500, h: Hierarchy | None = None,
+          labels=None) -> Solution:
+    """Conjugate gradients preconditioned by the V-cycle on A X = B (B (n,) or (n, k), k <= 3: the columns
+    iterated together), each column to ||b - A x|| <= tol ||b||.  RuntimeError naming the column (``labels[c]``,
+    default 'column c') and its residual when max_iterations do not reach tol."""
+    B = np.asarray(B, float)
+    one = B.ndim == 1
+    B = B.reshape(len(B), -1)
+    k = B.shape[1]
+    if k > 3:
+        raise ValueError(f"amg.solve: at most 3 right-hand sides at once, got {k}")
+    h = h or hierarchy(A)
+    t0 = time.perf_counter()
+    A0 = h.levels[0].A
+    n = B.shape[0]
+    Bp = np.zeros((n, 3))
+    Bp[:, :k] = B
+    X = np.zeros((n, 3))
+    R = Bp.copy()
+    nb = np.linalg.norm(Bp, axis=0)
+    target = tol * nb
+    Z = np.empty((n, 3))
+    vcycle(h, R, Z)
+    Pd = Z.copy()
+    rz = np.zeros(3)
+    column_dots(R, Z, rz)
+    Q = np.empty((n, 3))
+    pq, rz_new, rn2 = np.zeros(3), np.zeros(3), np.zeros(3)
+    its = np.zeros(3, np.int64)
+    active = nb > 0
+    rn = nb.copy()
+    for it in range(1, max_iterations + 1):
+        active &= rn > target
+        if not active.any():
+            break
+        spmm(A0.indptr, A0.indices, A0.data, Pd, Q)
+        column_dots(Pd, Q, pq)
+        alpha = np.where(active, rz / np.where(pq != 0, pq, 1.0), 0.0)
+        cg_update(X, R, Pd, Q, alpha, rn2)
+        rn = np.sqrt(rn2)
+        its[active] = it
+        vcycle(h, R, Z)
+        column_dots(R, Z, rz_new)
+        beta = np.where(active, rz_new / np.where(rz != 0, rz, 1.0), 0.0)
+        cg_direction(Pd, Z, beta)
+        rz[:] = rz_new
+    Rt = np.empty((n, 3))
+    residual(A0.indptr, A0.indices, A0.data, X, Bp, Rt)
+    rel = (np.linalg.norm(Rt, axis=0) / np.where(nb > 0, nb, 1.0))[:k]
+    worst = int(np.argmax(rel))
+    if not rel[worst] <= 10 * tol:
+        name = labels[worst] if labels is not None else f"column {worst}"
+        raise RuntimeError(f"{name} stopped after {int(its[worst])} iterations at relative residual "
+                           f"{rel[worst]:.2e} (tol {tol:g})")
+    return Solution(X[:, 0].copy() if one else X[:, :k].copy(), its[:k].tolist(), float(rel.max()), len(h.levels),
+                    h.operator_complexity, h.seconds, time.perf_counter() - t0)
