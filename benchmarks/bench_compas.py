@@ -58,7 +58,7 @@ def main(argv=None):
         ours = np.inf
         for _ in range(max(1, a.repeats)):
             t0 = time.perf_counter()
-            r = wg.relax(net, tol=max(c["residual"], 1e-15))
+            r = wg.relax(net, tol=max(c["residual"], 1e-15), method="dr")
             ours = min(ours, time.perf_counter() - t0)
         X, _ = wg.solve_linear(net)
         nested = None

@@ -44,6 +44,9 @@ else:
     net = setup.net
     opts = {{**sc.relax_options, **setup.data.get("relax_options", {{}})}}
 if solver == "relax":
+    import inspect                     # dynamic relaxation itself, on revisions that have other methods too
+    if "method" in inspect.signature(wg.relax).parameters:
+        opts["method"] = "dr"
     call = lambda: wg.relax(net, **opts)
 elif solver == "newton":
     call = lambda: wg.newton(net, tol=1e-10)

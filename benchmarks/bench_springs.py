@@ -31,17 +31,17 @@ import weingarten as wg
 from nets import grid
 n, repeats = {n}, {repeats}
 net, _ = grid(n)
-t0 = time.perf_counter(); r = wg.relax(net, tol=1e-10); first = time.perf_counter() - t0
+t0 = time.perf_counter(); r = wg.relax(net, tol=1e-10, method="dr"); first = time.perf_counter() - t0
 process_first = time.perf_counter() - t_start
 times = []
 for _ in range(repeats):
-    t0 = time.perf_counter(); r = wg.relax(net, tol=1e-10); times.append(time.perf_counter() - t0)
+    t0 = time.perf_counter(); r = wg.relax(net, tol=1e-10, method="dr"); times.append(time.perf_counter() - t0)
 best = min(times)
 import tracemalloc
 tracemalloc.start()
 tracemalloc.reset_peak()
 base = tracemalloc.get_traced_memory()[0]
-r = wg.relax(net, tol=1e-10)
+r = wg.relax(net, tol=1e-10, method="dr")
 traced_peak = tracemalloc.get_traced_memory()[1] - base       # numpy allocations of relax alone
 tracemalloc.stop()
 from weingarten.solvers.nested import relax_nested, prolong_grid

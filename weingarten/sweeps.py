@@ -187,7 +187,8 @@ def work_precision_point(scene: str, params: dict, solver: str, tol: float, repe
             rec.update(ok=bool(r.converged), iterations=r.iterations, residual=r.residual, reason=r.reason)
         else:
             kw = {"damping": "kinetic" if solver == "dr-kinetic" else "viscous"}
-            t, r, rec["first_seconds"] = _timed(lambda: relax(net, tol=tol, max_iterations=200000, **kw), repeats, times=times)
+            t, r, rec["first_seconds"] = _timed(lambda: relax(net, tol=tol, max_iterations=200000, method="dr", **kw),
+                                                repeats, times=times)
             X = r.nodes
             rec.update(ok=bool(r.converged), iterations=r.iterations, residual=r.residual, reason=r.reason)
         rec["seconds"] = t

@@ -43,7 +43,7 @@ def relax_nested(nets: list[Net], prolong, tol: float = 1e-10, coarse_tol: float
     r = None
     for k, net in enumerate(nets):
         x0 = None if X is None else prolong(k, X)
-        r = relax(net, tol=tol if k == len(nets) - 1 else coarse_tol, x0=x0, **options)
+        r = relax(net, tol=tol if k == len(nets) - 1 else coarse_tol, x0=x0, method="dr", **options)
         levels.append((net.n_nodes, r.iterations, r.seconds, r.converged))
         if not r.converged:
             r.reason = f"level {k} ({net.n_nodes} nodes): {r.reason}"

@@ -341,6 +341,30 @@ def _gmres(K, rhs, pre, eta):
     return d, count[0]
 
 
+def evaluate(net: Net, X, tol: float, solver: str, iterations: int, t0: float) -> Result:
+    """The Result of positions X found by another solver (a direct or multilevel solve): residuals, reactions,
+    members and the residual measured as relax and newton measure it; converged when it meets tol.  Nets with
+    constraints or projections are not taken (their multipliers come from their own solvers)."""
+    if projections(net) or any(g.CONSTRAINT and g.features() for g in net.groups.values()):
+        raise ValueError("evaluate: a net with constraints or regularised film nodes needs its solver's multipliers")
+    C = _Constraints(net)
+    free = ~net.fixed.reshape(-1)
+    X = np.asarray(X, float)
+    fr = float(np.linalg.norm(net.loads, axis=1).max()) if net.loads.size else 0.0
+    for g in net.groups.values():
+        if len(g) and g.features():
+            fr = max(fr, g.max_force_ref(X))
+    fr = max(fr, np.finfo(float).tiny)
+    R = forces_ref(net, X).reshape(-1)
+    res = float(np.sqrt((np.where(free, R, 0.0).reshape(-1, 3) ** 2).sum(1)).max()) / fr
+    ok = res <= tol
+    hist = {"iteration": [iterations], "residual": [res], "time": [time.perf_counter() - t0]}
+    r = _result(net, C, X, np.zeros(0), [], free, ok, "converged" if ok else
+                f"the {solver} solve's residual {res:.2e} is above tol {tol:g}", iterations, t0, hist, fr)
+    r.solver = solver
+    return r
+
+
 def _symmetric(A) -> bool:
     """A (sparse) is symmetric to rounding: its forces come from a potential (no height law of stress or
     pressure, no follower load), so CHOLMOD may take -A."""

@@ -132,12 +132,57 @@ def _size(x) -> float:
     return max(float(np.ptp(x.reshape(-1, 3), axis=0).max()) if len(x) else 0.0, np.finfo(float).tiny)
 
 
+#: relax's methods ('auto': choose_method)
+METHODS = ("auto", "dr", "multilevel", "direct", "newton")
+#: method='auto' takes the multilevel solver for springs-only nets from this many nodes (below it dynamic
+#: relaxation is as fast: 0.07 s at 101^2, where a hierarchy's setup alone is comparable)
+MULTILEVEL_FROM = 20_000
+
+
+def choose_method(net: Net) -> str:
+    """relax's automatic method: 'multilevel' for a springs-only net (fixed loads, no slides, every q > 0) of at
+    least MULTILEVEL_FROM nodes; 'dr' otherwise (for films, folds, pressure and constraints dynamic relaxation
+    was measured faster than Newton's Krylov steps: the catenoid film of 16,640 nodes in 3.0 s against 7.0 s)."""
+    from .direct import LINEAR
+    if (net.n_nodes >= MULTILEVEL_FROM and set(net.features) <= LINEAR - {"slide"} and not len(net.slide_nodes)
+            and len(net.q) and np.all(net.q > 0)):
+        return "multilevel"
+    return "dr"
+
+
+def _other_method(net, method, tol, max_iterations, x0, film_tangent) -> Result:
+    """relax(method=...) for a method other than dynamic relaxation: the solve, then the Result at its positions
+    (:func:`weingarten.solvers.newton.evaluate`: the residual as relax measures it)."""
+    from .newton import evaluate, newton
+    if not tol > 0:
+        raise ValueError(f"tol must be > 0, got {tol}")
+    if method == "newton":
+        return newton(net, tol=tol, max_iterations=min(int(max_iterations), 60), x0=x0, film_tangent=film_tangent)
+    t0 = time.perf_counter()
+    if method == "direct":
+        from .direct import solve_linear
+        sol = solve_linear(net)
+        return evaluate(net, sol[0], tol, "direct", 1, t0)
+    from .multilevel import solve_multilevel
+    # the multilevel tolerance is on ||b - A x|| / ||b||; relax's on the largest node residual over the largest
+    # member force: tightened until the second is met (||b|| grows like the square root of the held nodes)
+    inner = tol
+    for _ in range(4):
+        inner *= 0.01
+        sol = solve_multilevel(net, tol=max(inner, 1e-15), max_iterations=max(int(min(max_iterations, 10_000)), 1))
+        r = evaluate(net, sol[0], tol, "multilevel", max(sol.iterations), t0)
+        if r.converged or inner <= 1e-15:
+            return r
+    return r
+
+
 def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping: str = "kinetic",
           viscous: float = 0.05, safety: float = 1.1, chunk: int = 256, callback=None,
           stall_window: int | None = None, progress: bool | None = None, history_every: int = 1,
           progress_after: float = 2.0, x0=None, policy: StopPolicy | None = None,
-          film_tangent: str = "auto") -> Result:
-    """Relax ``net`` to equilibrium by dynamic relaxation.
+          film_tangent: str = "auto", method: str = "auto") -> Result:
+    """Relax ``net`` to equilibrium by dynamic relaxation (or, by ``method``, another solver to the same
+    equilibrium and the same residual).
 
     tol            stop when max residual <= tol x largest member force (1e-10 default; 1e-13 reachable)
     max_iterations iteration cap (stops with converged=False, reason 'iteration cap')
@@ -161,7 +206,21 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
                    tangent planes (the film's surface is unchanged; :mod:`weingarten.elements.tangent`,
                    ``film_only_nodes``), reported as ``Result.film_tangent_nodes``; 'off': no regularisation is
                    added (nodes a net regularises itself, ``Net.regularise_film``, stay regularised)
+    method         'dr' (dynamic relaxation: everything above); 'multilevel' (springs-only nets with fixed loads
+                   and q > 0: smoothed-aggregation multigrid and conjugate gradients,
+                   :func:`~weingarten.solvers.multilevel.solve_multilevel`); 'direct' (linear nets: one sparse
+                   factorisation, :func:`~weingarten.solvers.direct.solve_linear`); 'newton' (any net Newton
+                   takes: :func:`~weingarten.solvers.newton.newton`, its Krylov steps on large ones); 'auto'
+                   (default): :func:`choose_method`.  Each returns a Result whose residual is measured as here and
+                   meets ``tol`` (``Result.solver`` names the method); the options of dynamic relaxation
+                   (damping, chunk, callback, ...) apply to 'dr' only.
     """
+    if method not in METHODS:
+        raise ValueError(f"relax: method must be one of {', '.join(repr(m) for m in METHODS)}, got {method!r}")
+    if method == "auto":
+        method = choose_method(net)
+    if method != "dr":
+        return _other_method(net, method, tol, max_iterations, x0, film_tangent)
     _check_options(net, tol, viscous, damping, safety, max_iterations, chunk, history_every)
     if film_tangent not in ("auto", "off"):
         raise ValueError(f"film_tangent must be 'auto' or 'off', got {film_tangent!r}")
