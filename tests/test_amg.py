@@ -49,6 +49,10 @@ def test_kernels_match_their_references(name):
         Y = X.copy()
         amg.gauss_seidel(A.indptr, A.indices, A.data, A.diagonal(), Y, B, forward)
         assert np.allclose(Y, amg.gauss_seidel_ref(A, X, B, forward), rtol=1e-12, atol=1e-12)
+        y = X[:, 0].copy()
+        amg.gauss_seidel_homogeneous(A.indptr, A.indices, A.data, A.diagonal(), y, forward)
+        assert np.allclose(y, amg.gauss_seidel_ref(A, X[:, :1], np.zeros((n, 1)), forward)[:, 0], rtol=1e-12,
+                           atol=1e-12)
     Y = np.empty((n, 3))
     amg.spmm(A.indptr, A.indices, A.data, X, Y)
     assert np.allclose(Y, A @ X, rtol=1e-13, atol=1e-13)

@@ -199,3 +199,59 @@ def test_scenes_are_stable_and_their_bounds_cover_the_tolerance(name):
     c = wg.certify(run.setup.net, run.result)
     assert c.stable, c.note
     assert np.isnan(c.bound) or c.bound < 1e-8, (c.bound, c.note)
+
+
+def _catenoid_start(n_around, a, R=1.0, h=1.0):
+    """A soap film on a tube between rings of radius R at separation h, its nodes placed on the catenoid
+    r = a cosh(z/a) of neck a."""
+    from weingarten.nets import tube
+    m = tube(n_around, n_around // 4, R, h)
+    X = m.nodes.copy()
+    X[:, :2] *= (a * np.cosh(X[:, 2] / a) / np.hypot(X[:, 0], X[:, 1]))[:, None]
+    return wg.Net(nodes=X, triangles=m.triangles, triangle_stress=1.0).fix(m.boundary), m
+
+
+@pytest.mark.parametrize("n_around", [24, 48])
+def test_catenoid_branches_stable_and_unstable(n_around):
+    """Between rings of radius 1 at separation 1 two catenoids R = a cosh(h/2a) exist (claim
+    catenoid-film-area-separation): the larger neck (a = 0.848) stable, the smaller (a = 0.235) a saddle of index
+    1 (its axisymmetric mode).  Newton started on each converges to it (the regularised film), and the certificate
+    tells them apart: no negative pivot on the stable one, exactly one on the other; the discrete necks approach
+    the two roots."""
+    from scipy.optimize import brentq, minimize_scalar
+    from weingarten._generated.closed_forms import catenoid_ring_radius
+    f = lambda a: catenoid_ring_radius(a, 1.0) - 1.0         # noqa: E731
+    fold = minimize_scalar(f, bounds=(1e-3, 1.0), method="bounded", options={"xatol": 1e-14}).x
+    roots = {"stable": brentq(f, fold, 1.0), "unstable": brentq(f, 1e-3, fold)}
+    for branch, a in roots.items():
+        net, m = _catenoid_start(n_around, a)
+        r = wg.newton(net, tol=1e-12)
+        assert r.converged, (branch, r.summary())
+        c = r.certificate
+        neck = np.hypot(r.nodes[:, 0], r.nodes[:, 1])[np.abs(r.nodes[:, 2]) < 1e-9].mean()
+        assert abs(neck - a) < 0.15 * a, (branch, neck, a)
+        if branch == "stable":
+            assert c.stable and c.negative == 0 and np.isfinite(c.bound), c.note
+        else:
+            assert c.stable is False and c.negative == 1 and c.zero == 0, c.note
+
+
+def test_flat_membrane_spectrum_is_the_laplacian_s_at_second_order():
+    """A flat square soap film (T = 2 N/m on [-1, 1]^2, edges held), certified along its normals: its stiffness is
+    T times the cotangent Laplacian, on this right-triangle mesh the 5-point one, so lambda_min is exactly
+    8 T sin^2(pi / (2 (n - 1))) (to 1e-10); divided by the area per node h^2 it tends to the continuum's first
+    Dirichlet mode T (pi^2/4 + pi^2/4) = T pi^2 / 2, at the observed order 2 (fitted, log error against log h)."""
+    from weingarten.nets import quad_grid
+    T, hs, errs = 2.0, [], []
+    for n in (11, 21, 41, 81):
+        m = quad_grid(n, n)
+        tri = np.concatenate([m.quads[:, [0, 1, 2]], m.quads[:, [0, 2, 3]]])
+        net = wg.Net(nodes=m.nodes.copy(), triangles=tri, triangle_stress=T).fix(m.boundary)
+        c = wg.certify(net, net.nodes, np.zeros_like(net.nodes))
+        assert c.stable and c.bound == 0.0
+        h = 2.0 / (n - 1)
+        assert abs(c.lambda_min / (8 * T * np.sin(np.pi / (2 * (n - 1))) ** 2) - 1) < 1e-10
+        hs.append(h)
+        errs.append(abs(c.lambda_min / h ** 2 - T * np.pi ** 2 / 2) / (T * np.pi ** 2 / 2))
+    order = float(np.polyfit(np.log(hs), np.log(errs), 1)[0])
+    assert 1.9 < order < 2.1, (order, errs)

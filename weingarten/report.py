@@ -26,6 +26,53 @@ from .verification import errata_groups, errata_summary
 ROOT = Path(__file__).resolve().parent.parent
 
 
+def _any_size_section(d) -> list:
+    """Section 6's table of issue 16 (benchmarks/bench_any_size.py): every method on the springs grids, the
+    Delaunay net and the catenoid film, in one process, and the multilevel solver's memory."""
+    if not d or not d.get("rows"):
+        return ["", "No any-size benchmark: run `python benchmarks/bench_any_size.py`."]
+    rows = d["rows"]
+    ref = "CHOLMOD" if d.get("cholmod") else "SuperLU"
+    out = ["", f"**Any net at any size** (benchmarks/bench_any_size.py, one process, every method to the residual "
+           f"tolerance {d['tolerance']:g}; the minimum of {d['repeats']} repeats after a warm-up, or the warm-up alone "
+           f"where it took over {d['slow']:g} s ('runs' 1); errors against {ref}). 'weingarten SA-CG' is our own "
+           "smoothed-aggregation multigrid (`weingarten.solvers.amg`, the coordinates together), the default of "
+           "`solve_multilevel` and of `relax(method='auto')` for springs-only nets from 20,000 nodes.", "",
+           "| net | nodes | method | s | runs | error (m) | over the direct | iterations | setup s |",
+           "|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        if r["table"] == "grid":
+            out.append(f"| grid {r['n']}^2 | {r['nodes']} | {r['method']} | {r['seconds']:.3f} | {r['runs']} | "
+                       f"{_fmt(r['error'])} | {r['over_direct']:.2f} | {r.get('iterations', '-')} | "
+                       f"{_fmt(r.get('setup_seconds'))} |")
+    for r in rows:
+        if r["table"] == "delaunay":
+            if "failed" in r:
+                out.append(f"| Delaunay, q over 3 decades | {r['nodes']} | {r['method']} | failed: {cell(r['failed'])} "
+                           "| | | | | |")
+                continue
+            first = next(x for x in rows if x["table"] == "delaunay" and "seconds" in x)
+            out.append(f"| Delaunay, q over 3 decades | {r['nodes']} | {r['method']} | {r['seconds']:.3f} | {r['runs']} | "
+                       f"{_fmt(r['error'])} | {r['seconds'] / first['seconds']:.2f} | {r.get('iterations', '-')} | "
+                       f"{_fmt(r.get('setup_seconds'))} |")
+    films = [r for r in rows if r["table"] == "film"]
+    if films:
+        out += ["", "The catenoid film (scene catenoid-film, tol 1e-11; the issue's starting point: 272 s by the "
+                "relaxation of that time, before the film nodes' tangential regularisation):", "",
+                "| nodes | method | s | runs | steps | factorisations | GMRES iterations | residual | max |x - relax dr| (m) |",
+                "|---|---|---|---|---|---|---|---|---|"]
+        for r in films:
+            out.append(f"| {r['nodes']} | {r['method']} | {r['seconds']:.3f} | {r['runs']} | {r['iterations']} | "
+                       f"{r['factorisations']} | {r['krylov_iterations']} | {_fmt(r['residual'])} | "
+                       f"{_fmt(r['difference'])} |")
+    for r in rows:
+        if r["table"] == "memory":
+            out += ["", f"Memory of `solve_multilevel` at {r['n']}^2 (tracemalloc peak of its numpy allocations): "
+                    f"{r['peak_bytes'] / 1e6:.1f} MB, {r['bytes_per_node']:.0f} bytes per node, against the goal of "
+                    f"400 per node plus 60 per spring ({r['budget_bytes'] / 1e6:.1f} MB): x{r['over_budget']:.2f}."]
+    return out
+
+
 def _fmt(v, spec=".3g"):
     if v is None:
         return "-"
@@ -125,6 +172,8 @@ def build(outdir="reports", quick: bool = True, executor=None, progress=None, re
     compas = json.loads(compas_path.read_text())["rows"] if compas_path.exists() else None
     direct_path = bench_dir / "direct.json"
     data["direct"] = json.loads(direct_path.read_text()) if direct_path.exists() else None
+    any_path = bench_dir / "any_size.json"
+    data["any_size"] = json.loads(any_path.read_text()) if any_path.exists() else None
 
     say("inverse design")
     data["design"] = design_study(figdir, quick)
@@ -365,6 +414,7 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
                      f"{r['iterations']} CG iterations, {r['levels']} levels" if "iterations" in r else "")
             out.append(f"| {r['n']}^2 | {r['nodes']} | {r['method']} | {r['seconds']:.3f} | {_fmt(r['error'])} | "
                        f"{r['over_best']:.2f} | {extra} |")
+    out += _any_size_section(data.get("any_size"))
     sc_cost = data.get("scene_cost", {})
     if sc_cost.get("fits"):
         out += ["", "The scenes' relaxations along their refinement studies (section 4): wall time of `relax` and, in the "

@@ -181,6 +181,20 @@ def gauss_seidel(indptr, indices, data, diag, X, B, forward):
 
 
 @jit
+def gauss_seidel_homogeneous(indptr, indices, data, diag, x, forward):
+    """One Gauss-Seidel sweep on A x = 0 in place for a single vector x (n,) (the candidate's improvement)."""
+    n = indptr.shape[0] - 1
+    for t in range(n):
+        i = t if forward else n - 1 - t
+        s = 0.0
+        for p in range(indptr[i], indptr[i + 1]):
+            j = indices[p]
+            if j != i:
+                s -= data[p] * x[j]
+        x[i] = s / diag[i]
+
+
+@jit
 def cg_update(X, R, P, Q, alpha, rn2):
     """X += P alpha, R -= Q alpha (per column), rn2 <- the columns' ||R||^2."""
     for c in range(3):
@@ -306,13 +320,12 @@ def _spectral_radius(A, d, steps: int = LANCZOS_STEPS) -> float:
     if n < 3:
         return gersh
     s = 1.0 / np.sqrt(d)
-    S = (sps.diags(s) @ A @ sps.diags(s)).tocsr()
     v = np.random.default_rng(0).standard_normal(n)
     v /= np.linalg.norm(v)
     alpha, beta = [], []
     v_old, b = np.zeros(n), 0.0
     for _ in range(min(steps, n)):
-        w = S @ v - b * v_old
+        w = s * (A @ (s * v)) - b * v_old                # (D^-1/2 A D^-1/2) v without forming it
         a = float(v @ w)
         w -= a * v
         alpha.append(a)
@@ -352,17 +365,17 @@ def hierarchy(A, theta: float = THETA, max_coarse: int = MAX_COARSE) -> Hierarch
         # the candidate (the constant vector) improved by a few Gauss-Seidel sweeps on A b = 0: near held nodes
         # the smooth error falls to zero, and the prolongator should too
         # (on the coarser levels the candidate is its restriction: the norms over the aggregates)
-        bb = np.repeat(cand[:, None], 3, axis=1)
-        zero = np.zeros((n, 3))
+        b = cand.copy()
         for _ in range(CANDIDATE_SWEEPS):
-            gauss_seidel(A.indptr, A.indices, A.data, lv.diag, bb, zero, True)
-            gauss_seidel(A.indptr, A.indices, A.data, lv.diag, bb, zero, False)
-        b = bb[:, 0]
+            gauss_seidel_homogeneous(A.indptr, A.indices, A.data, lv.diag, b, True)
+            gauss_seidel_homogeneous(A.indptr, A.indices, A.data, lv.diag, b, False)
         norm = np.sqrt(np.bincount(agg, weights=b * b, minlength=m))
         T = sps.csr_matrix((b / np.where(norm[agg] > 0, norm[agg], 1.0), (np.arange(n), agg)), shape=(n, m))
         cand = norm
         rho = _spectral_radius(A, d)
-        P = _csr(T - (4.0 / 3.0 / rho) * (sps.diags(1.0 / d) @ (A @ T)))
+        AT = (A @ T).tocsr()
+        AT.data *= np.repeat((4.0 / 3.0 / rho) / d, np.diff(AT.indptr))   # omega D^-1 A T, by rows
+        P = _csr(T - AT)
         lv.P, lv.R = P, _csr(P.T)
         A = _csr(lv.R @ (A @ P))
     coarse = levels[-1].A.toarray()
