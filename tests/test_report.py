@@ -214,6 +214,21 @@ def test_sweeps_run_on_a_dask_local_cluster():
     assert [r["case"] for r in recs] == ["scale-1e6", "q-contrast-1e0"] and all(r["ok"] for r in recs), recs
 
 
+def test_a_size_study_spreads_over_a_dask_local_cluster():
+    """The refinement study of large nets (sweeps.size_study) on a LocalCluster of 2 worker processes: each level
+    is built and solved in the worker that runs it (records only come back), the levels land on both workers, and
+    every level meets the exact discrete solution x^2 - y^2 of the saddle grid (multilevel: to 1e-8 m)."""
+    distributed = pytest.importorskip("distributed", reason="dask.distributed is not installed (the test extra has it)")
+    import os
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
+            distributed.Client(cluster) as client:
+        recs = sweeps.size_study([61, 81, 101, 121, 141, 161], executor=client.get_executor(), progress=False)
+    assert all(r["ok"] and r["solver"] == "multilevel" and r["error"] < 1e-8 for r in recs), recs
+    pids = {r["pid"] for r in recs}
+    assert len(pids) == 2 and os.getpid() not in pids, pids
+    assert [r["nodes"] for r in recs] == [n * n for n in (61, 81, 101, 121, 141, 161)]
+
+
 def test_weingarten_bench_runs_a_benchmark_and_writes_its_data(tmp_path, capsys):
     """`weingarten bench` runs benchmarks/ scripts (a tiny grid here: this is not a timing)."""
     from weingarten.cli import main

@@ -238,6 +238,44 @@ PEER_MESHES = 2
 TOLERANCES = {"quick": (1e-4, 1e-7, 1e-10), "full": (1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12)}
 
 
+# ------------------------------------------------------------------ a refinement study of the largest nets
+def size_point(n: int, method: str = "multilevel", tol: float = 1e-10) -> dict:
+    """One level of a refinement study of large nets, built and solved inside the worker that runs it (the net
+    never crosses the wire: a record of figures comes back): the n x n springs-only grid on [-1, 1]^2 held on the
+    saddle z = x^2 - y^2, whose exact discrete equilibrium is x, y, x^2 - y^2 at the nodes (the second differences
+    of x^2 are exact), solved by relax(method=...); its error against that, the time, the iterations and which
+    process ran it (pid, host)."""
+    import socket
+    from .nets import quad_grid
+    from .solvers.relax import relax
+    rec = {"n": n, "method": method, "tol": tol, "pid": os.getpid(), "host": socket.gethostname(), "ok": False}
+    t0 = time.perf_counter()
+    try:
+        m = quad_grid(n, n)
+        net = m.spring_net(1.0)
+        b = m.boundary
+        net.nodes[b, 2] = net.nodes[b, 0] ** 2 - net.nodes[b, 1] ** 2
+        net.fix(b)
+        exact = net.nodes.copy()
+        exact[:, 2] = exact[:, 0] ** 2 - exact[:, 1] ** 2
+        r = relax(net, tol=tol, method=method)
+        rec.update(nodes=net.n_nodes, springs=len(net.springs), solver=r.solver, iterations=int(r.iterations),
+                   residual=float(r.residual), converged=bool(r.converged),
+                   error=float(np.abs(r.nodes - exact).max()), ok=bool(r.converged), solve_seconds=float(r.seconds))
+    except Exception as exc:          # a failed run is recorded, not dropped
+        rec["reason"] = f"{type(exc).__name__}: {exc}"
+    rec["seconds"] = time.perf_counter() - t0
+    return rec
+
+
+def size_study(sizes, method: str = "multilevel", executor: Executor | None = None, progress: bool | None = None):
+    """size_point at each size, spread over the executor's workers (a process pool here, or a dask cluster's
+    ``client.get_executor()``: each worker builds and holds its own net, so the largest nets need no more
+    memory on the caller than their records)."""
+    return run_tasks([(size_point, {"n": int(n), "method": method}) for n in sizes], executor=executor,
+                     progress=progress, desc="size study")
+
+
 # ------------------------------------------------------------------ running
 def default_executor(workers: int | None = None) -> Executor:
     return ProcessPoolExecutor(max_workers=workers or os.cpu_count() or 1)
