@@ -90,8 +90,9 @@ def test_solve_meets_the_direct_solve(k):
 
 
 def test_iterations_stay_roughly_constant_under_refinement():
-    """Grids 41^2 to 321^2 (64 x the nodes): the CG iterations to 1e-10 within a factor 1.5 (measured 7, 8, 8, 9,
-    as pyamg's 7, 8, 8, 10; a one-level method's would grow 8x)."""
+    """Grids 41^2 to 321^2 (64 x the nodes): the CG iterations to 1e-10 within a factor 1.5 (measured 11, 11, 12,
+    12 with one Gauss-Seidel sweep each way; pyamg's, two each way, 7, 8, 8, 10; a one-level method's would grow
+    8x)."""
     its = []
     for n in (41, 81, 161, 321):
         A = _free_laplacian(grid(n)[0])

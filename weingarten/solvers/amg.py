@@ -19,8 +19,8 @@ The method (Vanek, Mandel and Brezina's smoothed aggregation, as pyamg builds it
   Gershgorin bound of D^-1 A: 2 for a Laplacian);
 - the coarse matrix A_c = P^T A P (scipy's sparse products), down to at most MAX_COARSE unknowns, solved there by
   a dense Cholesky factorisation;
-- the cycle: a V-cycle with a symmetric Gauss-Seidel sweep (forward, backward) before the coarse correction and
-  the same after, a symmetric positive definite preconditioner, accelerating conjugate gradients
+- the cycle: a V-cycle with a forward Gauss-Seidel sweep before the coarse correction and a backward one after,
+  a symmetric positive definite preconditioner, accelerating conjugate gradients
   run on up to 3 columns at once (each with its own step lengths).
 """
 from __future__ import annotations
@@ -391,31 +391,28 @@ def _work(lv):
 
 
 def vcycle(h: Hierarchy, B: np.ndarray, out: np.ndarray) -> np.ndarray:
-    """out <- the V-cycle's approximation of A^-1 B for B (n, 3) from a zero start: a symmetric Gauss-Seidel
-    sweep (forward, then backward: a self-adjoint smoother) before the coarse correction and the same after, so
-    that the cycle is a symmetric positive definite preconditioner."""
+    """out <- the V-cycle's approximation of A^-1 B for B (n, 3) from a zero start: a forward Gauss-Seidel sweep
+    before the coarse correction and a backward one after (its adjoint), so that the cycle is a symmetric positive
+    definite preconditioner.  (A symmetric sweep on each side took 11 iterations instead of 15 at 999^2, each 2x
+    as dear: 1.47x slower in all.)"""
     L = h.levels
-    _work(L[0])["b"][:] = B
+    xs = [out] + [_work(lv)["x"] for lv in L[1:]]          # the finest level works in B and out themselves
+    bs = [B] + [_work(lv)["b"] for lv in L[1:]]
     for i, lv in enumerate(L[:-1]):
-        w = _work(lv)
         A = lv.A
-        w["x"][:] = 0.0
-        gauss_seidel(A.indptr, A.indices, A.data, lv.diag, w["x"], w["b"], True)
-        gauss_seidel(A.indptr, A.indices, A.data, lv.diag, w["x"], w["b"], False)
-        residual(A.indptr, A.indices, A.data, w["x"], w["b"], w["r"])
+        xs[i][:] = 0.0
+        gauss_seidel(A.indptr, A.indices, A.data, lv.diag, xs[i], bs[i], True)
+        r = _work(lv)["r"]
+        residual(A.indptr, A.indices, A.data, xs[i], bs[i], r)
         R = lv.R
-        spmm(R.indptr, R.indices, R.data, w["r"], _work(L[i + 1])["b"])
-    wc = _work(L[-1])
-    wc["x"][:] = sla.cho_solve(h.coarse_factor, wc["b"])
+        spmm(R.indptr, R.indices, R.data, r, bs[i + 1])
+    xs[-1][:] = sla.cho_solve(h.coarse_factor, bs[-1])
     for i in range(len(L) - 2, -1, -1):
         lv = L[i]
-        w = _work(lv)
         P = lv.P
-        spmm_add(P.indptr, P.indices, P.data, _work(L[i + 1])["x"], w["x"])
+        spmm_add(P.indptr, P.indices, P.data, xs[i + 1], xs[i])
         A = lv.A
-        gauss_seidel(A.indptr, A.indices, A.data, lv.diag, w["x"], w["b"], True)
-        gauss_seidel(A.indptr, A.indices, A.data, lv.diag, w["x"], w["b"], False)
-    out[:] = _work(L[0])["x"]
+        gauss_seidel(A.indptr, A.indices, A.data, lv.diag, xs[i], bs[i], False)
     return out
 
 
