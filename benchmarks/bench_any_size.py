@@ -19,7 +19,7 @@ factorisation per step and Newton's Krylov steps; and the multilevel solver's me
 
 Prints the tables and writes reports/benchmarks/any_size.json (the report's section 6 reads it).
 Usage: python benchmarks/bench_any_size.py [--sizes 101 301 1001] [--repeats 3] [--delaunay 1000000]
-       [--film 320]
+       [--film 320] [--parts grid memory film delaunay]
 """
 from __future__ import annotations
 
@@ -44,6 +44,8 @@ from weingarten.solvers.multilevel import solve_multilevel  # noqa: E402
 from weingarten.solvers.nested import prolong_grid, relax_nested  # noqa: E402
 
 SLOW = 20.0
+#: the tables, in the order they run
+PARTS = ("grid", "memory", "film", "delaunay")
 
 
 def timed(fn, repeats):
@@ -186,11 +188,22 @@ def main(argv=None):
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--delaunay", type=int, default=1_000_000)
     ap.add_argument("--film", type=int, default=320)
+    ap.add_argument("--parts", nargs="+", default=list(PARTS), choices=list(PARTS),
+                    help="run these tables only, replacing them in an existing --out (the others kept, with the "
+                         "run each came from)")
     ap.add_argument("--out", default=str(ROOT / "reports" / "benchmarks" / "any_size.json"))
     a = ap.parse_args(argv)
-    rows = grids(a.sizes, a.repeats) + memory(max(a.sizes))
-    rows += film(a.film, a.repeats) if a.film else []
-    rows += delaunay_net(a.delaunay, a.repeats) if a.delaunay else []
+    run_parts = {"grid": lambda: grids(a.sizes, a.repeats), "memory": lambda: memory(max(a.sizes)),
+                 "film": lambda: film(a.film, a.repeats) if a.film else [],
+                 "delaunay": lambda: delaunay_net(a.delaunay, a.repeats) if a.delaunay else []}
+    stamp = time.strftime("%Y-%m-%d %H:%M:%S UTC", time.gmtime())
+    rows = []
+    for part in PARTS:
+        if part in a.parts:
+            rows += [{**r, "run": stamp} for r in run_parts[part]()]
+    old = Path(a.out)
+    if set(a.parts) != set(PARTS) and old.exists():
+        rows = [r for r in json.loads(old.read_text())["rows"] if r["table"] not in a.parts] + rows
     data = {"rows": rows, "repeats": a.repeats, "slow": SLOW, "cholmod": have_cholmod(), "pyamg": _have_pyamg(),
             "tolerance": 1e-10, "environment": environment()}
     Path(a.out).parent.mkdir(parents=True, exist_ok=True)

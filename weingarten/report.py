@@ -37,7 +37,10 @@ def _any_size_section(d) -> list:
            f"tolerance {d['tolerance']:g}; the minimum of {d['repeats']} repeats after a warm-up, or the warm-up alone "
            f"where it took over {d['slow']:g} s ('runs' 1); errors against {ref}). 'weingarten SA-CG' is our own "
            "smoothed-aggregation multigrid (`weingarten.solvers.amg`, the coordinates together), the default of "
-           "`solve_multilevel` and of `relax(method='auto')` for springs-only nets from 20,000 nodes.", "",
+           "`solve_multilevel` and of `relax(method='auto')` for springs-only nets from 20,000 nodes. Runs: "
+           + ", ".join(f"{t} {sorted({r.get('run', '-') for r in rows if r['table'] == t})[0]}"
+                       for t in ("grid", "memory", "film", "delaunay") if any(r["table"] == t for r in rows))
+           + ".", "",
            "| net | nodes | method | s | runs | error (m) | over the direct | iterations | setup s |",
            "|---|---|---|---|---|---|---|---|---|"]
     for r in rows:

@@ -303,6 +303,9 @@ def _csr(A):
     A = sps.csr_matrix(A)
     A.sort_indices()
     it = np.int32 if A.nnz < 2 ** 31 - 1 and A.shape[1] < 2 ** 31 - 1 else np.int64
+    if (A.data.dtype == np.float64 and A.indices.dtype == it and A.indptr.dtype == it and A.data.flags.c_contiguous
+            and A.indices.flags.c_contiguous):
+        return A                                          # already so: no copy
     out = sps.csr_matrix(A.shape)
     out.data = np.ascontiguousarray(A.data, np.float64)
     out.indices = np.ascontiguousarray(A.indices, it)
@@ -376,6 +379,7 @@ def hierarchy(A, theta: float = THETA, max_coarse: int = MAX_COARSE) -> Hierarch
         AT = (A @ T).tocsr()
         AT.data *= np.repeat((4.0 / 3.0 / rho) / d, np.diff(AT.indptr))   # omega D^-1 A T, by rows
         P = _csr(T - AT)
+        del T, AT                                         # (the setup's peak memory)
         lv.P, lv.R = P, _csr(P.T)
         A = _csr(lv.R @ (A @ P))
     coarse = levels[-1].A.toarray()
@@ -444,11 +448,10 @@ def solve(A, B, tol: float = 1e-10, max_iterations: int = 500, h: Hierarchy | No
     t0 = time.perf_counter()
     A0 = h.levels[0].A
     n = B.shape[0]
-    Bp = np.zeros((n, 3))
-    Bp[:, :k] = B
+    R = np.zeros((n, 3))                                  # the residual, from X = 0: B padded to 3 columns
+    R[:, :k] = B
     X = np.zeros((n, 3))
-    R = Bp.copy()
-    nb = np.linalg.norm(Bp, axis=0)
+    nb = np.linalg.norm(R, axis=0)
     target = tol * nb
     Z = np.empty((n, 3))
     vcycle(h, R, Z)
@@ -475,9 +478,10 @@ def solve(A, B, tol: float = 1e-10, max_iterations: int = 500, h: Hierarchy | No
         beta = np.where(active, rz_new / np.where(rz != 0, rz, 1.0), 0.0)
         cg_direction(Pd, Z, beta)
         rz[:] = rz_new
-    Rt = np.empty((n, 3))
-    residual(A0.indptr, A0.indices, A0.data, X, Bp, Rt)
-    rel = (np.linalg.norm(Rt, axis=0) / np.where(nb > 0, nb, 1.0))[:k]
+    Z[:] = 0.0                                            # the true residual at the end (Z and Q are free now)
+    Z[:, :k] = B
+    residual(A0.indptr, A0.indices, A0.data, X, Z, Q)
+    rel = (np.linalg.norm(Q, axis=0) / np.where(nb > 0, nb, 1.0))[:k]
     worst = int(np.argmax(rel))
     if not rel[worst] <= 10 * tol:
         name = labels[worst] if labels is not None else f"column {worst}"

@@ -79,11 +79,15 @@ def solve_multilevel(net: Net, tol: float = 1e-10, max_iterations: int = 500,
     Lp = laplacian(net).tocsr()
     X = net.nodes.copy()
     iterations, worst, levels, setup = [0, 0, 0], 0.0, 0, 0.0
-    for F, cs in coordinate_groups(net.fixed):
+    groups = coordinate_groups(net.fixed)
+    for gi, (F, cs) in enumerate(groups):
         H = np.flatnonzero(np.isin(np.arange(net.n_nodes), F, invert=True))
         LF = Lp[F]
+        if gi == len(groups) - 1:
+            del Lp                                        # (the peak memory: L is not needed any more)
         A = LF[:, F].tocsr()
         B = net.loads[F][:, cs] - LF[:, H] @ net.nodes[H][:, cs]
+        del LF
         nb = np.linalg.norm(B, axis=0)
         if backend == "weingarten":
             t1 = time.perf_counter()

@@ -95,6 +95,19 @@ def project(net: Net, X, R, J=None, GT=None):
     return R if J is None else (R, J, GT)
 
 
+def reference_force(net: Net, X, C=None, mu=None, sizes=None) -> float:
+    """The residual's scale (N), as relax measures it: the largest nodal load or member force at X, with the
+    multipliers' member forces (bars) where constraints C carry multipliers mu."""
+    out = float(np.linalg.norm(net.loads, axis=1).max()) if net.loads.size else 0.0   # as relax: per node
+    for g in net.groups.values():
+        if len(g) and g.features():
+            out = max(out, g.max_force_ref(X))
+    if C is not None:
+        for g, m in zip(C.groups, C.split(mu, sizes)):
+            out = max(out, g.multiplier_max_force(X, m))
+    return max(out, np.finfo(float).tiny)
+
+
 class _Constraints:
     """The constraint groups' rows stacked: values, gradient, Hessian, scales, multipliers by group."""
 
@@ -197,13 +210,7 @@ def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load
     k = int(sum(sizes))
 
     def fref_of(X, mu):
-        out = float(np.linalg.norm(net.loads, axis=1).max()) if net.loads.size else 0.0   # as relax: per node
-        for g in net.groups.values():
-            if len(g) and g.features():
-                out = max(out, g.max_force_ref(X))
-        for g, m in zip(C.groups, C.split(mu, sizes)):
-            out = max(out, g.multiplier_max_force(X, m))
-        return max(out, np.finfo(float).tiny)
+        return reference_force(net, X, C, mu, sizes)
 
     def state(X, mu):
         f = forces_ref(net, X).reshape(-1)
@@ -350,11 +357,7 @@ def evaluate(net: Net, X, tol: float, solver: str, iterations: int, t0: float) -
     C = _Constraints(net)
     free = ~net.fixed.reshape(-1)
     X = np.asarray(X, float)
-    fr = float(np.linalg.norm(net.loads, axis=1).max()) if net.loads.size else 0.0
-    for g in net.groups.values():
-        if len(g) and g.features():
-            fr = max(fr, g.max_force_ref(X))
-    fr = max(fr, np.finfo(float).tiny)
+    fr = reference_force(net, X)
     R = forces_ref(net, X).reshape(-1)
     res = float(np.sqrt((np.where(free, R, 0.0).reshape(-1, 3) ** 2).sum(1)).max()) / fr
     ok = res <= tol
