@@ -375,3 +375,19 @@ def test_picture_of_a_mesh_run(tmp_path):
              "--out", tmp_path / "roof.vtu", "--picture", tmp_path / "roof")
     assert p.returncode == 0, p.stderr
     assert (tmp_path / "roof.png").stat().st_size > 1000 and (tmp_path / "roof.svg").stat().st_size > 1000
+
+
+def test_cli_certifies_a_user_s_mesh_and_takes_a_method(tmp_path):
+    """`weingarten relax --mesh ... --certify` prints the certificate (a springs net on the user's mesh: stable, a
+    bound); `--method direct` reaches the same equilibrium as the default, its written state within 1e-9 m."""
+    V, F = _rectangle_with_hole()
+    obj = _write_obj(tmp_path / "roof.obj", V, F)
+    runs = {}
+    for method in ("auto", "direct"):
+        out = tmp_path / f"roof-{method}.json"
+        p = _cli("relax", "--mesh", obj, "--fix", "boundary", "--q", "2", "--out", out, "--method", method, "--certify")
+        assert p.returncode == 0, p.stderr
+        line = [ln for ln in p.stdout.splitlines() if ln.startswith("certificate: ")]
+        assert len(line) == 1 and line[0].startswith("certificate: stable; |x - x*| <= "), p.stdout
+        runs[method] = np.array(json.loads(out.read_text())["nodes"])
+    assert np.abs(runs["auto"] - runs["direct"]).max() < 1e-9

@@ -130,11 +130,19 @@ def _mesh_problem(args) -> dict:
     return d
 
 
+def certificate_line(c) -> str:
+    """One line of a Result's certificate for the terminal."""
+    verdict = {True: "stable", False: f"NOT stable ({c.negative} unstable, {c.zero} zero modes)",
+               None: "stability not known"}[c.stable]
+    bound = f"|x - x*| <= {c.bound:.3g} m" if np.isfinite(c.bound) else "no error bound"
+    return f"certificate: {verdict}; {bound} ({c.note})"
+
+
 def _cmd_relax(args) -> int:
     from . import output
     opts = {"tol": args.tol, "max_iterations": args.max_iterations, "damping": args.damping,
             "viscous": args.viscous, "stall_window": args.stall_window, "chunk": args.chunk,
-            "film_tangent": args.film_tangent}
+            "film_tangent": args.film_tangent, "method": args.method}
     given = [k for k, v in (("SCENE", args.scene), ("--net", args.net), ("--mesh", args.mesh),
                             ("--problem", args.problem)) if v]
     if len(given) > 1:
@@ -166,6 +174,8 @@ def _cmd_relax(args) -> int:
         opts = {k: v for k, v in opts.items() if v is not None}
         run = scenes.run(sc.name, relax_options=opts, **sets)
         print(run.table())
+        if args.certify and run.result is not None:
+            print(certificate_line(run.result.certificate))
         if run.result is not None and not run.result.converged:
             r = run.result
             where = "nothing written"
@@ -193,6 +203,8 @@ def _cmd_relax(args) -> int:
         net = load_net(args.net)
     r = relax(net, **{k: v for k, v in opts.items() if v is not None})
     print(r.summary())
+    if args.certify:
+        print(certificate_line(r.certificate))
     if not r.converged:
         where = "nothing written"
         if keep_partial:
@@ -394,6 +406,12 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--film-tangent", choices=("auto", "off"), default=None, help="auto (default): interior nodes of "
                    "a film in tension and nothing else move along their normals only, kept apart by tangential "
                    "springs (the film's surface unchanged); off: every node keeps its full force balance")
+    r.add_argument("--method", choices=("auto", "dr", "multilevel", "direct", "newton"), default=None,
+                   help="the solver (default auto: multigrid for springs-only nets from 20,000 nodes, dynamic "
+                   "relaxation otherwise); the same equilibrium and residual from each")
+    r.add_argument("--certify", action="store_true", help="also print the certificate: the bound on the distance "
+                   "from the exact equilibrium (from the residual) and the stability verdict (one sparse "
+                   "factorisation and a few eigenpairs of the stiffness)")
     r.set_defaults(func=_cmd_relax)
     sc = sub.add_parser("scenes", help="list the paper's scenes and the figure each reproduces")
     sc.add_argument("-v", "--verbose", action="store_true", help="also list each scene's parameters")
