@@ -14,12 +14,14 @@ Springs-only n x n grids (q = 1, saddle boundary held), per method the minimum o
 
 then a random Delaunay net of q over 3 decades (--delaunay points; cholmod against our multigrid), and the
 catenoid film (scene catenoid-film, n_around = --film, 16,640 nodes at 320): dynamic relaxation, Newton with a
-factorisation per step and Newton's Krylov steps; and the multilevel solver's memory at the largest grid
+factorisation per step, Newton's Krylov steps on an earlier factorisation and Newton-Krylov with the multigrid
+preconditioner (weingarten.solvers.krylov); the catenoid film of 250,000 nodes alone and with cables along every
+10th meridian (--large-film); and the multilevel solver's memory at the largest grid
 (tracemalloc peak of solve_multilevel against 400 bytes per node plus 60 per spring).
 
 Prints the tables and writes reports/benchmarks/any_size.json (the report's section 6 reads it).
 Usage: python benchmarks/bench_any_size.py [--sizes 101 301 1001] [--repeats 3] [--delaunay 1000000]
-       [--film 320] [--parts grid memory film delaunay]
+       [--film 320] [--large-film 1250] [--parts grid memory film film250k delaunay]
 """
 from __future__ import annotations
 
@@ -45,7 +47,7 @@ from weingarten.solvers.nested import prolong_grid, relax_nested  # noqa: E402
 
 SLOW = 20.0
 #: the tables, in the order they run
-PARTS = ("grid", "memory", "film", "delaunay")
+PARTS = ("grid", "memory", "film", "film250k", "delaunay")
 
 
 def timed(fn, repeats):
@@ -168,7 +170,8 @@ def film(n_around, repeats):
     rows, ref = [], None
     methods = {"relax dr": lambda: wg.relax(net, tol=1e-11, method="dr"),
                "newton direct": lambda: wg.newton(net, tol=1e-11, linear="direct"),
-               "newton krylov": lambda: wg.newton(net, tol=1e-11, linear="krylov")}
+               "newton krylov": lambda: wg.newton(net, tol=1e-11, linear="krylov"),
+               "newton-krylov multigrid": lambda: wg.relax(net, tol=1e-11, method="newton-krylov")}
     for name, fn in methods.items():
         t, out, runs = timed(fn, repeats)
         ref = out.nodes if ref is None else ref
@@ -182,12 +185,42 @@ def film(n_around, repeats):
     return rows
 
 
+def large_films(n_around, repeats):
+    """The catenoid film of n_around x (n_around / 2pi + 1) nodes (250,000 at 1250), alone and with zero-length
+    springs (q = T = 1 N/m) along every 10th meridian (a film and cable net): dynamic relaxation against
+    Newton-Krylov with the multigrid preconditioner, to 1e-10."""
+    from weingarten.nets import tube
+    nl = int(round(n_around / (2 * np.pi)))
+    m = tube(n_around, nl, 1.0, 1.0)
+    idx = np.arange(n_around * (nl + 1)).reshape(n_around, nl + 1)[::10]
+    springs = np.stack([idx[:, :-1].ravel(), idx[:, 1:].ravel()], 1)
+    cases = {"film": wg.Net(nodes=m.nodes.copy(), triangles=m.triangles, triangle_stress=1.0).fix(m.boundary),
+             "film with cables": wg.Net(nodes=m.nodes.copy(), triangles=m.triangles, triangle_stress=1.0,
+                                        springs=springs, q=1.0).fix(m.boundary)}
+    rows = []
+    for case, net in cases.items():
+        ref = None
+        for name, fn in (("newton-krylov multigrid", lambda: wg.relax(net, tol=1e-10, method="newton-krylov")),
+                         ("relax dr", lambda: wg.relax(net, tol=1e-10, method="dr", max_iterations=400_000))):
+            t, out, runs = timed(fn, repeats)
+            ref = out.nodes if ref is None else ref
+            r = {"table": "film250k", "case": case, "method": name, "nodes": net.n_nodes, "seconds": t, "runs": runs,
+                 "iterations": int(out.iterations), "converged": bool(out.converged), "residual": float(out.residual),
+                 "krylov_iterations": int(out.krylov_iterations), "difference": float(np.abs(out.nodes - ref).max())}
+            rows.append(r)
+            print(f"{case} {net.n_nodes} nodes {name:24s} {t:8.2f} s  {r['iterations']} iterations "
+                  f"({r['krylov_iterations']} GMRES)  residual {r['residual']:.1e}  |x - nk| {r['difference']:.1e}",
+                  flush=True)
+    return rows
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser()
     ap.add_argument("--sizes", type=int, nargs="+", default=[101, 301, 1001])
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--delaunay", type=int, default=1_000_000)
     ap.add_argument("--film", type=int, default=320)
+    ap.add_argument("--large-film", type=int, default=1250, help="n_around of the large films (250,000 nodes)")
     ap.add_argument("--parts", nargs="+", default=list(PARTS), choices=list(PARTS),
                     help="run these tables only, replacing them in an existing --out (the others kept, with the "
                          "run each came from)")
@@ -195,6 +228,7 @@ def main(argv=None):
     a = ap.parse_args(argv)
     run_parts = {"grid": lambda: grids(a.sizes, a.repeats), "memory": lambda: memory(max(a.sizes)),
                  "film": lambda: film(a.film, a.repeats) if a.film else [],
+                 "film250k": lambda: large_films(a.large_film, a.repeats) if a.large_film else [],
                  "delaunay": lambda: delaunay_net(a.delaunay, a.repeats) if a.delaunay else []}
     stamp = time.strftime("%Y-%m-%d %H:%M:%S UTC", time.gmtime())
     rows = []

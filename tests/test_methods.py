@@ -36,13 +36,13 @@ def test_newton_method_on_a_film_is_the_relaxation_s_equilibrium():
 
 
 def test_the_automatic_choice():
-    """Multilevel for springs-only nets from MULTILEVEL_FROM nodes, dynamic relaxation below and for anything
-    with more than springs and fixed loads (struts, films)."""
+    """From MULTILEVEL_FROM nodes multilevel for springs-only nets of ties, the direct solve for struts (a linear
+    net multigrid's CG cannot take); dynamic relaxation below that size."""
     n = int(np.ceil(np.sqrt(MULTILEVEL_FROM))) + 2
     big = grid(n)[0]
     assert choose_method(big) == "multilevel"
     assert choose_method(grid(21)[0]) == "dr"
-    assert choose_method(grid(n, q=-1.0)[0]) == "dr"
+    assert choose_method(grid(n, q=-1.0)[0]) == "direct"
     from weingarten import scenes
     assert choose_method(scenes.get("catenoid-film").build(scenes.get("catenoid-film").resolve({})).net) == "dr"
     r = wg.relax(big, tol=1e-10)
@@ -59,3 +59,59 @@ def test_refusals():
         evaluate(NETS["bars"](), NETS["bars"]().nodes, 1e-10, "direct", 1, 0.0)
     with pytest.raises(ValueError, match="springs-only"):
         wg.relax(NETS["bars"](), method="multilevel")
+
+
+def _film_with_cables(n_around=48, every=6):
+    """A catenoid film between rings (h/R = 1) with zero-length springs (q = T = 1 N/m) along every 6th
+    meridian: a film and cable net, its cable nodes keeping their full balance."""
+    from weingarten.nets import tube
+    nl = n_around // 6
+    m = tube(n_around, nl, 1.0, 1.0)
+    idx = np.arange(n_around * (nl + 1)).reshape(n_around, nl + 1)[::every]
+    springs = np.stack([idx[:, :-1].ravel(), idx[:, 1:].ravel()], 1)
+    return wg.Net(nodes=m.nodes.copy(), triangles=m.triangles, triangle_stress=1.0, springs=springs,
+                  q=1.0).fix(m.boundary)
+
+
+@pytest.mark.parametrize("case", ["catenoid-film", "film-with-cables", "soap-weight"])
+def test_newton_krylov_reaches_the_relaxation_s_equilibrium(case):
+    """Jacobian-free Newton-Krylov with the multigrid preconditioner: a pure film, a film with cables (nodes on
+    the cables in full balance) and a film under its own weight (the T(z) law) reach dynamic relaxation's
+    equilibrium to 1e-9 of the size, in few Newton steps (measured 6 to 10)."""
+    from weingarten import scenes
+    if case == "film-with-cables":
+        net = _film_with_cables()
+    else:
+        net = scenes.get(case).build(scenes.get(case).resolve({})).net
+    ref = wg.relax(net, tol=1e-12, method="dr")
+    r = wg.relax(net, tol=1e-12, method="newton-krylov")
+    assert ref.converged and r.converged and r.solver == "newton-krylov", r.summary()
+    assert r.iterations <= 15 and r.krylov_iterations > 0
+    assert np.abs(r.nodes - ref.nodes).max() < 1e-9 * _size(net)
+
+
+def test_newton_krylov_refusals_and_the_automatic_choice():
+    from tests.test_newton import NETS
+    from weingarten.solvers.krylov import newton_krylov
+    with pytest.raises(ValueError, match="constraint group bars"):
+        newton_krylov(NETS["bars"]())
+    net = _film_with_cables()
+    net.fix([4], "z")                                             # an interior node of the first meridian
+    with pytest.raises(ValueError, match="held in some coordinates but not all"):
+        newton_krylov(net)
+    from weingarten.nets import tube
+    m = tube(200, 100, 1.0, 1.0)                                  # 20,200 nodes: a film from the automatic size
+    big = wg.Net(nodes=m.nodes.copy(), triangles=m.triangles, triangle_stress=1.0).fix(m.boundary)
+    assert big.n_nodes >= MULTILEVEL_FROM and choose_method(big) == "newton-krylov"
+    assert choose_method(NETS["bars"]()) == "dr"
+
+
+def test_the_preconditioner_is_the_net_s_laplacian():
+    """For springs alone it is the q-weighted Laplacian solve_linear factorises (to rounding); a film's edges add
+    their mean |T|; the rows sum to zero."""
+    from weingarten.solvers.direct import laplacian
+    from weingarten.solvers.krylov import _preconditioner_laplacian
+    net = delaunay(500, q_decades=3)[0]
+    assert abs(_preconditioner_laplacian(net) - laplacian(net)).max() < 1e-12 * abs(laplacian(net)).max()
+    L = _preconditioner_laplacian(_film_with_cables())
+    assert np.abs(np.asarray(L.sum(axis=1)).ravel()).max() < 1e-12 and (L.diagonal() > 0).all()

@@ -406,9 +406,10 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--film-tangent", choices=("auto", "off"), default=None, help="auto (default): interior nodes of "
                    "a film in tension and nothing else move along their normals only, kept apart by tangential "
                    "springs (the film's surface unchanged); off: every node keeps its full force balance")
-    r.add_argument("--method", choices=("auto", "dr", "multilevel", "direct", "newton"), default=None,
-                   help="the solver (default auto: multigrid for springs-only nets from 20,000 nodes, dynamic "
-                   "relaxation otherwise); the same equilibrium and residual from each")
+    r.add_argument("--method", choices=("auto", "dr", "multilevel", "direct", "newton", "newton-krylov"),
+                   default=None, help="the solver (default auto: from 20,000 nodes multigrid for springs-only nets "
+                   "and Newton-Krylov for others without constraints, dynamic relaxation otherwise); the same "
+                   "equilibrium and residual from each")
     r.add_argument("--certify", action="store_true", help="also print the certificate: the bound on the distance "
                    "from the exact equilibrium (from the residual) and the stability verdict (one sparse "
                    "factorisation and a few eigenpairs of the stiffness)")

@@ -133,21 +133,28 @@ def _size(x) -> float:
 
 
 #: relax's methods ('auto': choose_method)
-METHODS = ("auto", "dr", "multilevel", "direct", "newton")
+METHODS = ("auto", "dr", "multilevel", "direct", "newton", "newton-krylov")
 #: method='auto' takes the multilevel solver for springs-only nets from this many nodes (below it dynamic
 #: relaxation is as fast: 0.07 s at 101^2, where a hierarchy's setup alone is comparable)
 MULTILEVEL_FROM = 20_000
 
 
 def choose_method(net: Net) -> str:
-    """relax's automatic method: 'multilevel' for a springs-only net (fixed loads, no slides, every q > 0) of at
-    least MULTILEVEL_FROM nodes; 'dr' otherwise (for films, folds, pressure and constraints dynamic relaxation
-    was measured faster than Newton's Krylov steps: the catenoid film of 16,640 nodes in 3.0 s against 7.0 s)."""
-    from .direct import LINEAR
-    if (net.n_nodes >= MULTILEVEL_FROM and set(net.features) <= LINEAR - {"slide"} and not len(net.slide_nodes)
-            and len(net.q) and np.all(net.q > 0)):
+    """relax's automatic method, from MULTILEVEL_FROM nodes: 'multilevel' for a springs-only net (fixed loads, no
+    slides, every q > 0); 'newton-krylov' for other nets without constraints whose nodes are held in all
+    coordinates or none (the catenoid film of 16,640 nodes in 0.75 s against dynamic relaxation's 2.9 s, of
+    250,000 nodes in 10.9 s; relax falls back to dynamic relaxation from its state should it not converge);
+    'direct' for the other linear nets (struts, plane and line slides); 'dr' otherwise and below that size."""
+    from .direct import LINEAR, is_linear
+    if net.n_nodes < MULTILEVEL_FROM:
+        return "dr"
+    if set(net.features) <= LINEAR - {"slide"} and not len(net.slide_nodes) and len(net.q) and np.all(net.q > 0):
         return "multilevel"
-    return "dr"
+    if is_linear(net):
+        return "direct"                # struts, plane and line slides: one factorisation, exact
+    constrained = any(g.CONSTRAINT and g.features() for g in net.groups.values())
+    partly = np.any(net.fixed.any(axis=1) & ~net.fixed.all(axis=1))
+    return "dr" if constrained or partly else "newton-krylov"
 
 
 def _other_method(net, method, tol, max_iterations, x0, film_tangent) -> Result:
@@ -158,6 +165,10 @@ def _other_method(net, method, tol, max_iterations, x0, film_tangent) -> Result:
         raise ValueError(f"tol must be > 0, got {tol}")
     if method == "newton":
         return newton(net, tol=tol, max_iterations=min(int(max_iterations), 60), x0=x0, film_tangent=film_tangent)
+    if method == "newton-krylov":
+        from .krylov import newton_krylov
+        return newton_krylov(net, tol=tol, max_iterations=min(int(max_iterations), 40), x0=x0,
+                             film_tangent=film_tangent)
     t0 = time.perf_counter()
     if method == "direct":
         from .direct import solve_linear
@@ -210,17 +221,23 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
                    and q > 0: smoothed-aggregation multigrid and conjugate gradients,
                    :func:`~weingarten.solvers.multilevel.solve_multilevel`); 'direct' (linear nets: one sparse
                    factorisation, :func:`~weingarten.solvers.direct.solve_linear`); 'newton' (any net Newton
-                   takes: :func:`~weingarten.solvers.newton.newton`, its Krylov steps on large ones); 'auto'
-                   (default): :func:`choose_method`.  Each returns a Result whose residual is measured as here and
+                   takes: :func:`~weingarten.solvers.newton.newton`, its Krylov steps on large ones);
+                   'newton-krylov' (nets without constraints: Jacobian-free Newton-Krylov preconditioned by
+                   multigrid, :func:`~weingarten.solvers.krylov.newton_krylov`); 'auto' (default):
+                   :func:`choose_method`.  Each returns a Result whose residual is measured as here and
                    meets ``tol`` (``Result.solver`` names the method); the options of dynamic relaxation
                    (damping, chunk, callback, ...) apply to 'dr' only.
     """
     if method not in METHODS:
         raise ValueError(f"relax: method must be one of {', '.join(repr(m) for m in METHODS)}, got {method!r}")
-    if method == "auto":
+    auto = method == "auto"
+    if auto:
         method = choose_method(net)
     if method != "dr":
-        return _other_method(net, method, tol, max_iterations, x0, film_tangent)
+        r = _other_method(net, method, tol, max_iterations, x0, film_tangent)
+        if r.converged or not auto or method != "newton-krylov":
+            return r
+        x0 = r.nodes                   # the automatic choice falls back to dynamic relaxation from there
     _check_options(net, tol, viscous, damping, safety, max_iterations, chunk, history_every)
     if film_tangent not in ("auto", "off"):
         raise ValueError(f"film_tangent must be 'auto' or 'off', got {film_tangent!r}")

@@ -1,0 +1,177 @@
+"""Newton-Krylov with a multigrid preconditioner for large nonlinear nets (issue 16, section 2): films (with the
+relaxation's regularised film nodes), folds, pressure, own weight and springs together, at sizes where a sparse
+factorisation of the Jacobian is too dear.
+
+The residual is the relaxation's own: the generated numba driver's forces (:mod:`weingarten.solvers.driver`),
+projected at the regularised film nodes (:mod:`weingarten.elements.tangent`), zero at held coordinates.  Each
+Newton step solves J d = -r inexactly by GMRES, right-preconditioned (so that GMRES minimises the true residual),
+with
+
+- J v by a forward difference of the residual, (r(x + eps v) - r(x)) / eps, eps = sqrt(machine epsilon)
+  (1 + |x|) / |v| (Jacobian-free: no assembly, one residual per GMRES iteration);
+- the preconditioner -(L (x) I3)^-1 applied by one V-cycle of our smoothed-aggregation multigrid
+  (:mod:`weingarten.solvers.amg`) to the three coordinates at once, L the graph Laplacian of the net's own edges
+  weighted by the springs' q and, on film triangles' edges, the films' mean |T| (a film's area Hessian is T times
+  a surface Laplacian to leading order, its tangential part there the regularising springs');
+- the forcing term min(0.1, sqrt(|r| / |r_0|)) and a backtracking line search on |r|.
+
+Refused (ValueError, naming it): constraints (bars, slides, a prescribed volume: use newton or relax), and nodes
+held in some coordinates but not all (the preconditioner is one scalar Laplacian for the three coordinates).
+"""
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import scipy.sparse as sps
+
+from ..net import Net
+from ..result import Result
+
+
+def _preconditioner_laplacian(net: Net) -> sps.csr_matrix:
+    """L (n x n): the net's springs (q, and |q| for struts) and its film triangles' edges (the films' mean |T|, or
+    1 N/m), as one weighted graph Laplacian."""
+    from ..meshes import unique_edges
+    n = net.n_nodes
+    rows, cols, w = [], [], []
+    if len(net.springs):
+        rows.append(net.springs[:, 0])
+        cols.append(net.springs[:, 1])
+        w.append(np.abs(net.q))
+    if len(net.triangles):
+        e = unique_edges(net.triangles)
+        T = np.abs(net.triangle_stress)
+        t = float(T.mean()) if len(T) and T.mean() > 0 else 1.0
+        rows.append(e[:, 0])
+        cols.append(e[:, 1])
+        w.append(np.full(len(e), t))
+    if len(net.cables):
+        rows.append(net.cables[:, 0])
+        cols.append(net.cables[:, 1])
+        L0 = np.linalg.norm(net.nodes[net.cables[:, 1]] - net.nodes[net.cables[:, 0]], axis=1)
+        w.append(np.abs(net.cable_tension) / np.maximum(L0, 1e-300))
+    i, j, q = np.concatenate(rows), np.concatenate(cols), np.concatenate(w)
+    A = sps.csr_matrix((np.concatenate([-q, -q]), (np.concatenate([i, j]), np.concatenate([j, i]))), shape=(n, n))
+    return (A - sps.diags(np.asarray(A.sum(axis=1)).ravel())).tocsr()
+
+
+def newton_krylov(net: Net, tol: float = 1e-10, max_iterations: int = 40, x0=None, film_tangent: str = "auto",
+                  gmres_iterations: int = 80) -> Result:
+    """Equilibrium of ``net`` by Jacobian-free Newton-Krylov with a multigrid preconditioner (module docstring):
+    the residual relax measures, to ``tol``.  RuntimeError-free: a run that does not converge returns its best
+    state with converged False and the reason (iteration cap, or a line search that found no decrease)."""
+    from ..elements.tangent import film_only_nodes
+    from . import amg
+    from .driver import driver
+    from .newton import _Constraints, _result
+    from .relax import _Work
+    if not tol > 0:
+        raise ValueError(f"newton_krylov: tol must be > 0, got {tol}")
+    net.validate()
+    bad = [g.NAME for g in net.groups.values() if g.CONSTRAINT and g.features()]
+    if bad:
+        raise ValueError(f"newton_krylov: the constraint group{'s' if len(bad) > 1 else ''} {', '.join(bad)} need "
+                         f"multipliers (use newton or relax)")
+    part = net.fixed.any(axis=1) & ~net.fixed.all(axis=1)
+    if part.any():
+        raise ValueError(f"newton_krylov: node {int(np.flatnonzero(part)[0])} is held in some coordinates but not "
+                         "all (use newton or relax)")
+    if film_tangent not in ("auto", "off"):
+        raise ValueError(f"film_tangent must be 'auto' or 'off', got {film_tangent!r}")
+    if film_tangent == "auto" and net.group("films") is not None and net.group("film_tangent") is None \
+            and len(film_only_nodes(net)):
+        net = net.copy().regularise_film()
+    t0 = time.perf_counter()
+    drv = driver(net.features)
+    w = _Work(net, x0)
+    groups = net.active_groups()
+    for g in groups:
+        g.prepare(drv, w.x, w.f, w.args, w.A)
+    projecting = [g for g in groups if g.PROJECTION]
+    free_nodes = np.flatnonzero(~net.fixed[:, 0])
+    free = ~net.fixed.reshape(-1)
+    held = ~free
+
+    def residual(x):
+        f = np.zeros_like(x)
+        drv.forces(x, f, *w.A)
+        for g in projecting:
+            g.project_final(x, f, w.args, w.im)
+        f[held] = 0.0
+        return f
+
+    L = _preconditioner_laplacian(net)
+    A = L[free_nodes][:, free_nodes].tocsr()
+    if np.any(A.diagonal() <= 0):
+        i = int(free_nodes[np.flatnonzero(A.diagonal() <= 0)[0]])
+        raise ValueError(f"newton_krylov: free node {i} is on no spring, cable or film triangle")
+    h = amg.hierarchy(A)
+    nf = len(free_nodes)
+    Z = np.empty((nf, 3))
+
+    def precondition(v):                  # -(L (x) I3)^-1 v, v flat over the free coordinates
+        amg.vcycle(h, np.ascontiguousarray(v.reshape(nf, 3)), Z)
+        return -Z.reshape(-1)
+
+    x = w.x.copy()
+    r = residual(x)
+    fr = max(float(drv.max_member_force(x, *w.A)), np.finfo(float).tiny)
+    r0 = float(np.linalg.norm(r[free]))
+    hist = {"iteration": [], "residual": [], "time": []}
+    it, ok, reason, n_gmres = 0, False, "iteration cap", 0
+    from scipy.sparse.linalg import LinearOperator, gmres
+    eps0 = np.sqrt(np.finfo(float).eps)
+    for it in range(max_iterations + 1):
+        node_res = float(np.sqrt((r.reshape(-1, 3) ** 2).sum(1)).max()) / fr
+        hist["iteration"].append(it)
+        hist["residual"].append(node_res)
+        hist["time"].append(time.perf_counter() - t0)
+        if node_res <= tol:
+            ok, reason = True, "converged"
+            break
+        if it == max_iterations:
+            break
+        rf = r[free]
+        rn = float(np.linalg.norm(rf))
+        eta = min(0.1, np.sqrt(rn / max(r0, 1e-300)))
+        xs = float(np.linalg.norm(x[free]))
+
+        def jv(v, x=x, rf=rf):
+            nv = float(np.linalg.norm(v))
+            if nv == 0.0:
+                return np.zeros_like(v)
+            e = eps0 * (1.0 + xs) / nv
+            xe = x.copy()
+            xe[free] += e * v
+            return (residual(xe)[free] - rf) / e
+
+        JM = LinearOperator((len(rf), len(rf)), matvec=lambda y: jv(precondition(y)), dtype=float)
+        count = [0]
+
+        def cb(_):
+            count[0] += 1
+        y, _ = gmres(JM, -rf, rtol=eta, atol=0.0, restart=gmres_iterations, maxiter=1, callback=cb,
+                     callback_type="pr_norm")
+        n_gmres += count[0]
+        d = precondition(y)
+        step, moved = 1.0, False
+        for _ in range(20):
+            xt = x.copy()
+            xt[free] += step * d
+            rt = residual(xt)
+            if np.all(np.isfinite(rt)) and np.linalg.norm(rt[free]) < rn:
+                x, r, moved = xt, rt, True
+                break
+            step *= 0.5
+        if not moved:
+            reason = f"line search failed at step {it + 1}: no step along the Krylov direction reduces the residual"
+            break
+        fr = max(float(drv.max_member_force(x, *w.A)), np.finfo(float).tiny)
+    X = x.reshape(-1, 3)
+    res = _result(net, _Constraints(net), X, np.zeros(0), [], free, ok, reason, it, t0, hist,
+                  max(float(drv.max_member_force(x, *w.A)), np.finfo(float).tiny))
+    res.solver = "newton-krylov"
+    res.krylov_iterations = n_gmres
+    res.linear_solver = f"gmres + multigrid ({len(h.levels)} levels)"
+    return res
