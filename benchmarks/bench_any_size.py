@@ -16,12 +16,14 @@ then a random Delaunay net of q over 3 decades (--delaunay points; cholmod again
 catenoid film (scene catenoid-film, n_around = --film, 16,640 nodes at 320): dynamic relaxation, Newton with a
 factorisation per step, Newton's Krylov steps on an earlier factorisation and Newton-Krylov with the multigrid
 preconditioner (weingarten.solvers.krylov); the catenoid film of 250,000 nodes alone and with cables along every
-10th meridian (--large-film); and the multilevel solver's memory at the largest grid
+10th meridian (--large-film); our multigrid's iterations from 101^2 to 2001^2 (--refine); and the multilevel
+solver's memory at the largest grid
 (tracemalloc peak of solve_multilevel against 400 bytes per node plus 60 per spring).
 
 Prints the tables and writes reports/benchmarks/any_size.json (the report's section 6 reads it).
 Usage: python benchmarks/bench_any_size.py [--sizes 101 301 1001] [--repeats 3] [--delaunay 1000000]
-       [--film 320] [--large-film 1250] [--parts grid memory film film250k delaunay]
+       [--film 320] [--large-film 1250] [--refine 101 ... 2001]
+       [--parts grid memory iterations film film250k delaunay]
 """
 from __future__ import annotations
 
@@ -47,7 +49,7 @@ from weingarten.solvers.nested import prolong_grid, relax_nested  # noqa: E402
 
 SLOW = 20.0
 #: the tables, in the order they run
-PARTS = ("grid", "memory", "film", "film250k", "delaunay")
+PARTS = ("grid", "memory", "iterations", "film", "film250k", "delaunay")
 
 
 def timed(fn, repeats):
@@ -185,6 +187,45 @@ def film(n_around, repeats):
     return rows
 
 
+def iterations_under_refinement(sizes):
+    """Our multigrid's CG iterations to 1e-10 on the saddle grid's L_FF from 101^2 to 2001^2 (4 M unknowns; built
+    as the 5-point Laplacian directly, without a Net, to keep the largest in memory), the held boundary's right-
+    hand side, its error against the exact discrete solution x, y, x^2 - y^2, and the setup and solve times
+    (one run each)."""
+    import scipy.sparse as sps
+    from weingarten.solvers import amg
+    rows = []
+    amg.solve(sps.identity(200, format="csr") * 2.0, np.ones((200, 3)))          # compiled, untimed
+    for n in sizes:
+        m = n - 2
+        L1 = sps.diags([-np.ones(m - 1), 2 * np.ones(m), -np.ones(m - 1)], [-1, 0, 1])
+        A = (sps.kron(sps.identity(m), L1) + sps.kron(L1, sps.identity(m))).tocsr()
+        g = np.linspace(-1, 1, n)
+        X, Y = np.meshgrid(g, g, indexing="ij")
+        Zb = X ** 2 - Y ** 2
+        B = np.zeros((m, m, 3))
+        for c, Fc in enumerate((X, Y, Zb)):
+            B[0, :, c] += Fc[0, 1:-1]
+            B[-1, :, c] += Fc[-1, 1:-1]
+            B[:, 0, c] += Fc[1:-1, 0]
+            B[:, -1, c] += Fc[1:-1, -1]
+        t0 = time.perf_counter()
+        h = amg.hierarchy(A)
+        ts = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        sol = amg.solve(A, B.reshape(-1, 3), tol=1e-10, h=h)
+        tsol = time.perf_counter() - t0
+        exact = np.stack([X[1:-1, 1:-1].ravel(), Y[1:-1, 1:-1].ravel(), Zb[1:-1, 1:-1].ravel()], 1)
+        r = {"table": "iterations", "n": n, "unknowns": m * m, "iterations": max(sol.iterations),
+             "levels": len(h.levels), "operator_complexity": h.operator_complexity, "setup_seconds": ts,
+             "solve_seconds": tsol, "error": float(np.abs(sol.X - exact).max())}
+        rows.append(r)
+        print(f"refinement {n}^2: {r['iterations']} iterations, {r['levels']} levels, setup {ts:.2f} s, solve "
+              f"{tsol:.2f} s, error {r['error']:.1e}", flush=True)
+        del A, B, h, sol
+    return rows
+
+
 def large_films(n_around, repeats):
     """The catenoid film of n_around x (n_around / 2pi + 1) nodes (250,000 at 1250), alone and with zero-length
     springs (q = T = 1 N/m) along every 10th meridian (a film and cable net): dynamic relaxation against
@@ -220,6 +261,7 @@ def main(argv=None):
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--delaunay", type=int, default=1_000_000)
     ap.add_argument("--film", type=int, default=320)
+    ap.add_argument("--refine", type=int, nargs="+", default=[101, 201, 401, 801, 1001, 1601, 2001])
     ap.add_argument("--large-film", type=int, default=1250, help="n_around of the large films (250,000 nodes)")
     ap.add_argument("--parts", nargs="+", default=list(PARTS), choices=list(PARTS),
                     help="run these tables only, replacing them in an existing --out (the others kept, with the "
@@ -227,6 +269,7 @@ def main(argv=None):
     ap.add_argument("--out", default=str(ROOT / "reports" / "benchmarks" / "any_size.json"))
     a = ap.parse_args(argv)
     run_parts = {"grid": lambda: grids(a.sizes, a.repeats), "memory": lambda: memory(max(a.sizes)),
+                 "iterations": lambda: iterations_under_refinement(a.refine),
                  "film": lambda: film(a.film, a.repeats) if a.film else [],
                  "film250k": lambda: large_films(a.large_film, a.repeats) if a.large_film else [],
                  "delaunay": lambda: delaunay_net(a.delaunay, a.repeats) if a.delaunay else []}

@@ -39,7 +39,8 @@ def _any_size_section(d) -> list:
            "smoothed-aggregation multigrid (`weingarten.solvers.amg`, the coordinates together), the default of "
            "`solve_multilevel` and of `relax(method='auto')` for springs-only nets from 20,000 nodes. Runs: "
            + ", ".join(f"{t} {sorted({r.get('run', '-') for r in rows if r['table'] == t})[0]}"
-                       for t in ("grid", "memory", "film", "delaunay") if any(r["table"] == t for r in rows))
+                       for t in ("grid", "memory", "iterations", "film", "film250k", "delaunay")
+                       if any(r["table"] == t for r in rows))
            + ".", "",
            "| net | nodes | method | s | runs | error (m) | over the direct | iterations | setup s |",
            "|---|---|---|---|---|---|---|---|---|"]
@@ -67,6 +68,24 @@ def _any_size_section(d) -> list:
         for r in films:
             out.append(f"| {r['nodes']} | {r['method']} | {r['seconds']:.3f} | {r['runs']} | {r['iterations']} | "
                        f"{r['factorisations']} | {r['krylov_iterations']} | {_fmt(r['residual'])} | "
+                       f"{_fmt(r['difference'])} |")
+    its = [r for r in rows if r["table"] == "iterations"]
+    if its:
+        out += ["", "Our multigrid under refinement (the saddle grid's L_FF, CG to 1e-10, the three coordinates "
+                "together): " + ", ".join(f"{r['n']}^2: {r['iterations']}" for r in its) + " iterations; setup "
+                + ", ".join(f"{r['setup_seconds']:.2f}" for r in its) + " s; solve "
+                + ", ".join(f"{r['solve_seconds']:.2f}" for r in its) + " s; error against the exact discrete "
+                f"solution at most {_fmt(max(r['error'] for r in its))} m."]
+    big = [r for r in rows if r["table"] == "film250k"]
+    if big:
+        out += ["", "Large films (tol 1e-10): the catenoid film alone and with zero-length springs along every 10th "
+                "meridian (a film and cable net; the cable nodes keep their full force balance, whose tangential "
+                "part around the rings has next to no stiffness):", "",
+                "| case | nodes | method | s | runs | steps / iterations | GMRES iterations | residual | "
+                "max |x - Newton-Krylov| (m) |", "|---|---|---|---|---|---|---|---|---|"]
+        for r in big:
+            out.append(f"| {r['case']} | {r['nodes']} | {r['method']} | {r['seconds']:.2f} | {r['runs']} | "
+                       f"{r['iterations']} | {r['krylov_iterations']} | {_fmt(r['residual'])} | "
                        f"{_fmt(r['difference'])} |")
     for r in rows:
         if r["table"] == "memory":
