@@ -27,8 +27,9 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 def _any_size_section(d) -> list:
-    """Section 6's table of issue 16 (benchmarks/bench_any_size.py): every method on the springs grids, the
-    Delaunay net and the catenoid film, in one process, and the multilevel solver's memory."""
+    """Section 6's tables of issue 16 (benchmarks/bench_any_size.py): every method on the springs grids and the
+    Delaunay net, the catenoid films, the multigrid under refinement and its memory, in one process; each table
+    folded under a line that gives its headline."""
     if not d or not d.get("rows"):
         return ["", "No any-size benchmark: run `python benchmarks/bench_any_size.py`."]
     rows = d["rows"]
@@ -41,57 +42,67 @@ def _any_size_section(d) -> list:
            + ", ".join(f"{t} {sorted({r.get('run', '-') for r in rows if r['table'] == t})[0]}"
                        for t in ("grid", "memory", "iterations", "film", "film250k", "delaunay")
                        if any(r["table"] == t for r in rows))
-           + ".", "",
-           "| net | nodes | method | s | runs | error (m) | over the direct | iterations | setup s |",
-           "|---|---|---|---|---|---|---|---|---|"]
+           + ".", ""]
+    table = ["| net | nodes | method | s | runs | error (m) | over the direct | iterations | setup s |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         if r["table"] == "grid":
-            out.append(f"| grid {r['n']}^2 | {r['nodes']} | {r['method']} | {r['seconds']:.3f} | {r['runs']} | "
-                       f"{_fmt(r['error'])} | {r['over_direct']:.2f} | {r.get('iterations', '-')} | "
-                       f"{_fmt(r.get('setup_seconds'))} |")
-    for r in rows:
-        if r["table"] == "delaunay":
-            if "failed" in r:
-                out.append(f"| Delaunay, q over 3 decades | {r['nodes']} | {r['method']} | failed: {cell(r['failed'])} "
-                           "| | | | | |")
-                continue
-            first = next(x for x in rows if x["table"] == "delaunay" and "seconds" in x)
-            out.append(f"| Delaunay, q over 3 decades | {r['nodes']} | {r['method']} | {r['seconds']:.3f} | {r['runs']} | "
-                       f"{_fmt(r['error'])} | {r['seconds'] / first['seconds']:.2f} | {r.get('iterations', '-')} | "
-                       f"{_fmt(r.get('setup_seconds'))} |")
+            table.append(f"| grid {r['n']}^2 | {r['nodes']} | {r['method']} | {r['seconds']:.3f} | {r['runs']} | "
+                         f"{_fmt(r['error'])} | {r['over_direct']:.2f} | {r.get('iterations', '-')} | "
+                         f"{_fmt(r.get('setup_seconds'))} |")
+    dl = [r for r in rows if r["table"] == "delaunay"]
+    first = next((x for x in dl if "seconds" in x), None)
+    for r in dl:
+        if "failed" in r:
+            table.append(f"| Delaunay, q over 3 decades | {r['nodes']} | {r['method']} | failed: {cell(r['failed'])} "
+                         "| | | | | |")
+            continue
+        table.append(f"| Delaunay, q over 3 decades | {r['nodes']} | {r['method']} | {r['seconds']:.3f} | {r['runs']} | "
+                     f"{_fmt(r['error'])} | {r['seconds'] / first['seconds']:.2f} | {r.get('iterations', '-')} | "
+                     f"{_fmt(r.get('setup_seconds'))} |")
+    head = "every method on the springs grids and the Delaunay net"
+    big_grid = [r for r in rows if r["table"] == "grid" and r["n"] == max(x["n"] for x in rows if x["table"] == "grid")] \
+        if any(r["table"] == "grid" for r in rows) else []
+    ours = [r for r in big_grid if r["method"] == "weingarten SA-CG"]
+    if ours:
+        head += (f": at {ours[0]['n']}^2 our multigrid {ours[0]['seconds']:.2f} s, {ours[0]['over_direct']:.2f} of "
+                 f"the direct solve's time")
+    out += details(head, table)
     films = [r for r in rows if r["table"] == "film"]
     if films:
-        out += ["", "The catenoid film (scene catenoid-film, tol 1e-11; the issue's starting point: 272 s by the "
-                "relaxation of that time, before the film nodes' tangential regularisation):", "",
-                "| nodes | method | s | runs | steps | factorisations | GMRES iterations | residual | max |x - relax dr| (m) |",
-                "|---|---|---|---|---|---|---|---|---|"]
+        t = ["| nodes | method | s | runs | steps | factorisations | GMRES iterations | residual | "
+             "largest difference from DR (m) |", "|---|---|---|---|---|---|---|---|---|"]
         for r in films:
-            out.append(f"| {r['nodes']} | {r['method']} | {r['seconds']:.3f} | {r['runs']} | {r['iterations']} | "
-                       f"{r['factorisations']} | {r['krylov_iterations']} | {_fmt(r['residual'])} | "
-                       f"{_fmt(r['difference'])} |")
+            t.append(f"| {r['nodes']} | {r['method']} | {r['seconds']:.3f} | {r['runs']} | {r['iterations']} | "
+                     f"{r['factorisations']} | {r['krylov_iterations']} | {_fmt(r['residual'])} | "
+                     f"{_fmt(r['difference'])} |")
+        out += details(f"the catenoid film of {films[0]['nodes']} nodes (tol 1e-11; the issue's starting point: 272 s "
+                       "by the relaxation of that time, before the film nodes' tangential regularisation): "
+                       + ", ".join(f"{r['method']} {r['seconds']:.2f} s" for r in films), t)
     its = [r for r in rows if r["table"] == "iterations"]
     if its:
-        out += ["", "Our multigrid under refinement (the saddle grid's L_FF, CG to 1e-10, the three coordinates "
+        out += ["Our multigrid under refinement (the saddle grid's L_FF, CG to 1e-10, the three coordinates "
                 "together): " + ", ".join(f"{r['n']}^2: {r['iterations']}" for r in its) + " iterations; setup "
                 + ", ".join(f"{r['setup_seconds']:.2f}" for r in its) + " s; solve "
                 + ", ".join(f"{r['solve_seconds']:.2f}" for r in its) + " s; error against the exact discrete "
-                f"solution at most {_fmt(max(r['error'] for r in its))} m."]
+                f"solution at most {_fmt(max(r['error'] for r in its))} m.", ""]
     big = [r for r in rows if r["table"] == "film250k"]
     if big:
-        out += ["", "Large films (tol 1e-10): the catenoid film alone and with zero-length springs along every 10th "
-                "meridian (a film and cable net; the cable nodes keep their full force balance, whose tangential "
-                "part around the rings has next to no stiffness):", "",
-                "| case | nodes | method | s | runs | steps / iterations | GMRES iterations | residual | "
-                "max |x - Newton-Krylov| (m) |", "|---|---|---|---|---|---|---|---|---|"]
+        t = ["| case | nodes | method | s | runs | steps / iterations | GMRES iterations | residual | "
+             "largest difference from Newton-Krylov (m) |", "|---|---|---|---|---|---|---|---|---|"]
         for r in big:
-            out.append(f"| {r['case']} | {r['nodes']} | {r['method']} | {r['seconds']:.2f} | {r['runs']} | "
-                       f"{r['iterations']} | {r['krylov_iterations']} | {_fmt(r['residual'])} | "
-                       f"{_fmt(r['difference'])} |")
+            t.append(f"| {r['case']} | {r['nodes']} | {r['method']} | {r['seconds']:.2f} | {r['runs']} | "
+                     f"{r['iterations']} | {r['krylov_iterations']} | {_fmt(r['residual'])} | "
+                     f"{_fmt(r['difference'])} |")
+        out += details("large films (tol 1e-10), the catenoid film alone and with zero-length springs along every "
+                       "10th meridian (the cable nodes keep their full force balance, whose part around the rings has "
+                       "next to no stiffness): " + ", ".join(f"{r['case']}, {r['method']} {r['seconds']:.1f} s"
+                                                             for r in big), t)
     for r in rows:
         if r["table"] == "memory":
-            out += ["", f"Memory of `solve_multilevel` at {r['n']}^2 (tracemalloc peak of its numpy allocations): "
+            out += [f"Memory of `solve_multilevel` at {r['n']}^2 (tracemalloc peak of its numpy allocations): "
                     f"{r['peak_bytes'] / 1e6:.1f} MB, {r['bytes_per_node']:.0f} bytes per node, against the goal of "
-                    f"400 per node plus 60 per spring ({r['budget_bytes'] / 1e6:.1f} MB): x{r['over_budget']:.2f}."]
+                    f"400 per node plus 60 per spring ({r['budget_bytes'] / 1e6:.1f} MB): x{r['over_budget']:.2f}.", ""]
     return out
 
 
