@@ -255,3 +255,20 @@ def test_flat_membrane_spectrum_is_the_laplacian_s_at_second_order():
         errs.append(abs(c.lambda_min / h ** 2 - T * np.pi ** 2 / 2) / (T * np.pi ** 2 / 2))
     order = float(np.polyfit(np.log(hs), np.log(errs), 1)[0])
     assert 1.9 < order < 2.1, (order, errs)
+
+
+@pytest.mark.parametrize("n", [31, 51])
+def test_lobpcg_path_matches_the_closed_form_and_bounds_the_error(n):
+    """certify(eigen='lobpcg'), the path taken from LOBPCG_FROM free coordinates (no factorisation: LOBPCG with
+    our multigrid's V-cycle as preconditioner): lambda_min of the springs grid is 8 q sin^2(pi / (2 (n - 1))) to
+    1e-8, and the bound holds against the direct solve within a factor 10, as the factorised path's."""
+    net = grid(n)[0]
+    exact = wg.solve_linear(net)[0]
+    r = wg.relax(net, tol=1e-6, method="dr")
+    c = wg.certify(net, r.nodes, r.residuals, eigen="lobpcg")
+    assert "LOBPCG" in c.note and c.stable
+    assert abs(c.lambda_min / (8 * np.sin(np.pi / (2 * (n - 1))) ** 2) - 1) < 1e-8
+    err = np.linalg.norm((r.nodes - exact).ravel())
+    assert err <= c.bound <= 10 * err, (err, c.bound)
+    with pytest.raises(ValueError, match="eigen must be"):
+        wg.certify(net, r.nodes, r.residuals, eigen="arpack")

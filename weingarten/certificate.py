@@ -38,6 +38,10 @@ from scipy.sparse.linalg import LinearOperator, eigsh, splu
 #: the lowest modes resolved: r's components along them are divided by their own eigenvalues, the rest of r by the
 #: next eigenvalue (a rigorous bound, tighter than ||r|| / lambda_min when r is not along the lowest mode)
 MODES = 16
+#: certify(eigen='auto') takes LOBPCG instead of a factorisation from this many free coordinates
+LOBPCG_FROM = 300_000
+#: LOBPCG's iteration cap
+LOBPCG_ITERATIONS = 200
 
 
 @dataclass
@@ -122,14 +126,22 @@ def bounded_error(net, X, X_exact) -> float:
     return float(np.linalg.norm(T.T @ (X - X_exact).reshape(-1)[free]))
 
 
-def certify(net, X, residuals=None) -> Certificate:
+def certify(net, X, residuals=None, eigen: str = "auto") -> Certificate:
     """The certificate of the state X (n, 3) m of ``net`` with out-of-balance forces ``residuals`` (n, 3) N (zero
     at held coordinates).  X may be a :class:`~weingarten.result.Result` (its nodes and residuals; its
-    ``certificate`` is set)."""
+    ``certificate`` is set).
+
+    eigen: how the lowest eigenpairs of a symmetric stiffness are found: 'shift-invert' (one sparse factorisation,
+    whose pivots also give the inertia), 'lobpcg' (no factorisation: LOBPCG preconditioned by a V-cycle of our
+    multigrid, :mod:`weingarten.solvers.amg`; stability then read from its smallest eigenvalue, resolved from 0 by
+    its residual), or 'auto': 'lobpcg' from LOBPCG_FROM free coordinates, where a factorisation would cost more
+    than the multigrid solve it certifies."""
     from .result import Result
+    if eigen not in ("auto", "shift-invert", "lobpcg"):
+        raise ValueError(f"certify: eigen must be 'auto', 'shift-invert' or 'lobpcg', got {eigen!r}")
     if isinstance(X, Result):
         res = X
-        res.certificate = certify(net, res.nodes, res.residuals)
+        res.certificate = certify(net, res.nodes, res.residuals, eigen=eigen)
         return res.certificate
     if residuals is None:
         raise ValueError("certify: give the residuals (n, 3) N, or a Result")
@@ -171,6 +183,10 @@ def certify(net, X, residuals=None) -> Certificate:
         return Certificate(bound, low, eta, rn, -1, -1, linear,
                            "first order (the stiffness at the state, not symmetric: a height law of stress or "
                            f"pressure, or pressure on an open surface); {note}{where}; stability not known")
+    if eigen == "lobpcg" or (eigen == "auto" and K.shape[0] >= LOBPCG_FROM):
+        c = _lobpcg_certificate(K, r, rn, linear, where)
+        if c is not None:
+            return c
     try:
         neg, zero, pos, lu = inertia(K)
     except RuntimeError as exc:
@@ -183,6 +199,56 @@ def certify(net, X, residuals=None) -> Certificate:
     return Certificate(bound, low, eta, rn, neg, zero, linear,
                        ("exact (a linear net)" if linear else "first order (the stiffness at the state)")
                        + f"; {note}{where}")
+
+
+def _lobpcg_certificate(K, r, rn, linear, where):
+    """The certificate of a symmetric K from LOBPCG (k = MODES + 1 lowest eigenpairs, preconditioned by a
+    V-cycle of our multigrid on K, applied three columns at a time): positive definite when the smallest
+    eigenvalue less its residual is positive (the inertia is not counted: LOBPCG is trusted to have found the
+    smallest, which a factorisation would prove); None where K has a non-positive diagonal entry (then no
+    multigrid: the caller factorises)."""
+    from scipy.sparse.linalg import lobpcg
+    from .solvers import amg
+    K = sps.csr_matrix(K)
+    if not np.all(K.diagonal() > 0):
+        return None
+    m = K.shape[0]
+    k = min(MODES + 1, m - 1)
+    h = amg.hierarchy(K)
+    Z = np.empty((m, 3))
+
+    def precondition(Y):
+        Y = np.asarray(Y, float).reshape(m, -1)
+        out = np.empty_like(Y)
+        for j in range(0, Y.shape[1], 3):
+            block = np.zeros((m, 3))
+            w = min(3, Y.shape[1] - j)
+            block[:, :w] = Y[:, j:j + w]
+            amg.vcycle(h, block, Z)
+            out[:, j:j + w] = Z[:, :w]
+        return out
+    M = LinearOperator((m, m), matvec=precondition, matmat=precondition, dtype=float)
+    X0 = np.random.default_rng(0).standard_normal((m, k))
+    import warnings
+    with warnings.catch_warnings():           # (its "not reaching the requested tolerance": eta is checked below)
+        warnings.simplefilter("ignore", UserWarning)
+        w, V = lobpcg(K, X0, M=M, largest=False, tol=1e-8, maxiter=LOBPCG_ITERATIONS)
+    order = np.argsort(w)
+    w, V = w[order], V[:, order] / np.linalg.norm(V[:, order], axis=0)
+    eta = np.linalg.norm(K @ V - V * w, axis=0)
+    low = w - eta
+    if not low[0] > 0:
+        return Certificate(float("inf"), float(w[0]), float(eta[0]), rn, -1, -1, linear,
+                           f"LOBPCG's smallest eigenvalue {w[0]:.3g} is not resolved from 0 (residual {eta[0]:.2g})"
+                           f"{where}: stability not known, no bound")
+    kk = k - 1
+    c = V[:, :kk].T @ r
+    rest = max(rn * rn - float(c @ c), 0.0)
+    bound = float(np.sqrt(np.sum((c / low[:kk]) ** 2) + rest / low[kk] ** 2))
+    return Certificate(bound, float(w[0]), float(eta[0]), rn, 0, 0, linear,
+                       ("exact (a linear net)" if linear else "first order (the stiffness at the state)")
+                       + f"; the {kk} lowest eigenvalues by LOBPCG with a multigrid preconditioner (positive: "
+                       f"stable, assuming LOBPCG found the smallest){where}")
 
 
 def _split_bound(A, b, symmetric: bool, lu):
