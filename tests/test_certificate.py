@@ -272,3 +272,37 @@ def test_lobpcg_path_matches_the_closed_form_and_bounds_the_error(n):
     assert err <= c.bound <= 10 * err, (err, c.bound)
     with pytest.raises(ValueError, match="eigen must be"):
         wg.certify(net, r.nodes, r.residuals, eigen="arpack")
+
+
+def test_a_straight_free_film_edge_is_not_stable():
+    """A flat square film (T = 1 N/m) held on three edges, its fourth a free edge balanced by the in-plane loads T h
+    at its nodes (an equilibrium to 3e-17), the edge nodes held in x: moving an edge node in the film's plane changes
+    the area linearly, so those motions have no stiffness at all, one per edge node (the free-edge note of the
+    scenes issue: a free edge with T > 0 is no stable equilibrium).  The certificate says so (9 zero pivots, no
+    bound), as the dense eigenvalues of the same stiffness do (9 zeros, no negative)."""
+    from weingarten.certificate import _reduction
+    from weingarten.nets import quad_grid
+    from weingarten.solvers.newton import forces_ref, jacobian
+    n = 11
+    m = quad_grid(n, n, extent=((0, 1), (0, 1)))
+    tri = np.concatenate([m.quads[:, [0, 1, 2]], m.quads[:, [0, 2, 3]]])
+    X = m.nodes.copy()
+    top = np.flatnonzero(np.isclose(X[:, 1], 1.0) & (X[:, 0] > 1e-9) & (X[:, 0] < 1 - 1e-9))
+    net = wg.Net(nodes=X, triangles=tri, triangle_stress=1.0).fix(np.setdiff1d(m.boundary, top))
+    net.loads[top, 1] = 1.0 / (n - 1)
+    net.fix(top, "x")
+    f = np.where(net.fixed, 0.0, forces_ref(net, net.nodes))
+    assert np.abs(f).max() < 1e-15
+    c = wg.certify(net, net.nodes, f)
+    assert c.stable is False and c.zero == len(top) == 9 and c.negative == 0 and c.bound == np.inf, c.note
+    free = ~net.fixed.reshape(-1)
+    T, _ = _reduction(net, net.nodes, free)
+    K = -(T.T @ jacobian(net, net.nodes)[free][:, free] @ T).toarray()
+    ev = np.linalg.eigvalsh(0.5 * (K + K.T))
+    assert int((np.abs(ev) < 1e-10 * np.abs(ev).max()).sum()) == 9 and ev.min() > -1e-10 * np.abs(ev).max()
+    # free in x too (still an equilibrium): the in-plane motions couple and the edge is a saddle; the pivots of a
+    # diagonal-pivoting factorisation read 2 negative and 100 zero there, so inertia() takes the dense eigenvalues
+    net.fixed[top, 0] = False
+    f = np.where(net.fixed, 0.0, forces_ref(net, net.nodes))
+    c = wg.certify(net, net.nodes, f)
+    assert np.abs(f).max() < 1e-15 and c.stable is False and (c.negative, c.zero) == (8, 2), c.note

@@ -68,18 +68,35 @@ class Certificate:
         return self.negative == 0 and self.zero == 0
 
 
+#: inertia(): a factorisation with zero or non-finite pivots is checked by dense eigenvalues up to this size
+DENSE_INERTIA = 2500
+
+
 def inertia(K, zero_tol: float = 1e-12):
-    """(negative, zero, positive) pivot counts of a symmetric sparse K (Sylvester's law of inertia: its
-    eigenvalues' signs) from SuperLU's LU with diagonal pivots in symmetric mode (L D L^T, D = U's diagonal);
-    'zero' counts pivots below zero_tol times the largest.  Returns the factorisation too."""
+    """(negative, zero, positive) counts of a symmetric sparse K's eigenvalues (Sylvester's law of inertia) from
+    SuperLU's LU with diagonal pivots in symmetric mode (L D L^T, D = U's diagonal); 'zero' counts those below
+    zero_tol times the largest.  Returns the factorisation too.
+
+    Diagonal pivoting without 2 x 2 blocks (no Bunch-Kaufman in scipy's sparse solvers) is not reliable once a
+    pivot vanishes: an indefinite K with zero diagonal entries (a film's free edge moving in its plane: the
+    dense eigenvalues 8 negative, 2 zero, 98 positive) read 2 negative and 100 zero pivots.  So a factorisation
+    with a zero or non-finite pivot is replaced by K's dense eigenvalues up to DENSE_INERTIA unknowns (lu is then
+    None), and refused (RuntimeError) above."""
     K = sps.csc_matrix(K)
     lu = splu(K, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options={"SymmetricMode": True})
     if not (np.array_equal(lu.perm_r, lu.perm_c)):
         raise RuntimeError("inertia: SuperLU pivoted off the diagonal; the inertia is not read from its pivots")
     d = lu.U.diagonal()
-    big = np.abs(d).max() if len(d) else 1.0
+    big = np.abs(d[np.isfinite(d)]).max() if np.isfinite(d).any() else 1.0
     z = np.abs(d) <= zero_tol * big
-    return int(np.sum((d < 0) & ~z)), int(z.sum()), int(np.sum((d > 0) & ~z)), lu
+    if z.any() or not np.all(np.isfinite(d)):
+        if K.shape[0] > DENSE_INERTIA:
+            raise RuntimeError(f"inertia: {int(z.sum() + (~np.isfinite(d)).sum())} zero or non-finite pivots of "
+                               f"{K.shape[0]} without 2 x 2 pivoting: the inertia is not read from them")
+        ev = np.linalg.eigvalsh(K.toarray())
+        tol = zero_tol * max(np.abs(ev).max(), 1e-300)
+        return int((ev < -tol).sum()), int((np.abs(ev) <= tol).sum()), int((ev > tol).sum()), None
+    return int(np.sum(d < 0)), 0, int(np.sum(d > 0)), lu
 
 
 def _reduction(net, X, free):
@@ -190,10 +207,10 @@ def certify(net, X, residuals=None, eigen: str = "auto") -> Certificate:
     try:
         neg, zero, pos, lu = inertia(K)
     except RuntimeError as exc:
-        return Certificate(float("inf"), nan, nan, rn, -1, -1, linear, f"the stiffness is singular ({exc})")
+        return Certificate(float("inf"), nan, nan, rn, -1, -1, linear, f"stability not known, no bound ({exc})")
     if neg or zero:
         return Certificate(float("inf"), nan, nan, rn, neg, zero, linear,
-                           f"the stiffness has {neg} negative and {zero} zero pivots{where}: not a stable "
+                           f"the stiffness has {neg} negative and {zero} zero eigenvalues{where}: not a stable "
                            "equilibrium, no bound")
     bound, low, eta, k, note = _split_bound(K, r, True, lu)
     return Certificate(bound, low, eta, rn, neg, zero, linear,
