@@ -226,20 +226,28 @@ def iterations_under_refinement(sizes):
     return rows
 
 
-def large_films(n_around, repeats):
-    """The catenoid film of n_around x (n_around / 2pi + 1) nodes (250,000 at 1250), alone and with zero-length
-    springs (q = T = 1 N/m) along every 10th meridian (a film and cable net): dynamic relaxation against
-    Newton-Krylov with the multigrid preconditioner, to 1e-10."""
+LARGE_CASES = ("film", "film with cables", "film on a spring net")
+
+
+def large_films(n_around, repeats, which=LARGE_CASES):
+    """The catenoid film of n_around x (n_around / 2pi + 1) nodes (250,000 at 1250): alone; with zero-length
+    springs (q = T = 1 N/m) along every 10th meridian (a film and cable net, whose cable nodes have next to no
+    stiffness around the rings); and on a net of zero-length springs on every mesh edge (q = T = 1 N/m: a
+    membrane over a cable net); dynamic relaxation against Newton-Krylov with the multigrid preconditioner, to
+    1e-10."""
     from weingarten.nets import tube
     nl = int(round(n_around / (2 * np.pi)))
     m = tube(n_around, nl, 1.0, 1.0)
     idx = np.arange(n_around * (nl + 1)).reshape(n_around, nl + 1)[::10]
     springs = np.stack([idx[:, :-1].ravel(), idx[:, 1:].ravel()], 1)
-    cases = {"film": wg.Net(nodes=m.nodes.copy(), triangles=m.triangles, triangle_stress=1.0).fix(m.boundary),
-             "film with cables": wg.Net(nodes=m.nodes.copy(), triangles=m.triangles, triangle_stress=1.0,
-                                        springs=springs, q=1.0).fix(m.boundary)}
+    make = {"film": lambda: wg.Net(nodes=m.nodes.copy(), triangles=m.triangles, triangle_stress=1.0),
+            "film with cables": lambda: wg.Net(nodes=m.nodes.copy(), triangles=m.triangles, triangle_stress=1.0,
+                                               springs=springs, q=1.0),
+            "film on a spring net": lambda: wg.Net(nodes=m.nodes.copy(), triangles=m.triangles, triangle_stress=1.0,
+                                                   springs=m.edges, q=1.0)}
     rows = []
-    for case, net in cases.items():
+    for case in which:
+        net = make[case]().fix(m.boundary)
         ref = None
         for name, fn in (("newton-krylov multigrid", lambda: wg.relax(net, tol=1e-10, method="newton-krylov")),
                          ("relax dr", lambda: wg.relax(net, tol=1e-10, method="dr", max_iterations=400_000))):
@@ -263,6 +271,7 @@ def main(argv=None):
     ap.add_argument("--film", type=int, default=320)
     ap.add_argument("--refine", type=int, nargs="+", default=[101, 201, 401, 801, 1001, 1601, 2001])
     ap.add_argument("--large-film", type=int, default=1250, help="n_around of the large films (250,000 nodes)")
+    ap.add_argument("--large-cases", nargs="+", default=list(LARGE_CASES), choices=list(LARGE_CASES))
     ap.add_argument("--parts", nargs="+", default=list(PARTS), choices=list(PARTS),
                     help="run these tables only, replacing them in an existing --out (the others kept, with the "
                          "run each came from)")
@@ -271,7 +280,7 @@ def main(argv=None):
     run_parts = {"grid": lambda: grids(a.sizes, a.repeats), "memory": lambda: memory(max(a.sizes)),
                  "iterations": lambda: iterations_under_refinement(a.refine),
                  "film": lambda: film(a.film, a.repeats) if a.film else [],
-                 "film250k": lambda: large_films(a.large_film, a.repeats) if a.large_film else [],
+                 "film250k": lambda: large_films(a.large_film, a.repeats, a.large_cases) if a.large_film else [],
                  "delaunay": lambda: delaunay_net(a.delaunay, a.repeats) if a.delaunay else []}
     stamp = time.strftime("%Y-%m-%d %H:%M:%S UTC", time.gmtime())
     rows = []
@@ -280,7 +289,9 @@ def main(argv=None):
             rows += [{**r, "run": stamp} for r in run_parts[part]()]
     old = Path(a.out)
     if set(a.parts) != set(PARTS) and old.exists():
-        rows = [r for r in json.loads(old.read_text())["rows"] if r["table"] not in a.parts] + rows
+        kept = [r for r in json.loads(old.read_text())["rows"] if r["table"] not in a.parts
+                or (r["table"] == "film250k" and r.get("case") not in a.large_cases)]
+        rows = kept + rows
     data = {"rows": rows, "repeats": a.repeats, "slow": SLOW, "cholmod": have_cholmod(), "pyamg": _have_pyamg(),
             "tolerance": 1e-10, "environment": environment()}
     Path(a.out).parent.mkdir(parents=True, exist_ok=True)
