@@ -94,10 +94,10 @@ def _any_size_section(d) -> list:
             t.append(f"| {r['case']} | {r['nodes']} | {r['method']} | {r['seconds']:.2f} | {r['runs']} | "
                      f"{r['iterations']} | {r['krylov_iterations']} | {_fmt(r['residual'])} | "
                      f"{_fmt(r['difference'])} |")
-        out += details("large films (tol 1e-10), the catenoid film alone and with zero-length springs along every "
-                       "10th meridian (the cable nodes keep their full force balance, whose part around the rings has "
-                       "next to no stiffness): " + ", ".join(f"{r['case']}, {r['method']} {r['seconds']:.1f} s"
-                                                             for r in big), t)
+        out += details("large films (tol 1e-10): the catenoid film alone; with zero-length springs along every 10th "
+                       "meridian (the cable nodes keep their full force balance, whose part around the rings has next "
+                       "to no stiffness); on a net of zero-length springs on every edge (a membrane over a cable "
+                       "net): " + ", ".join(f"{r['case']}, {r['method']} {r['seconds']:.1f} s" for r in big), t)
     for r in rows:
         if r["table"] == "memory":
             out += [f"Memory of `solve_multilevel` at {r['n']}^2 (tracemalloc peak of its numpy allocations): "
