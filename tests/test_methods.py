@@ -115,3 +115,10 @@ def test_the_preconditioner_is_the_net_s_laplacian():
     assert abs(_preconditioner_laplacian(net) - laplacian(net)).max() < 1e-12 * abs(laplacian(net)).max()
     L = _preconditioner_laplacian(_film_with_cables())
     assert np.abs(np.asarray(L.sum(axis=1)).ravel()).max() < 1e-12 and (L.diagonal() > 0).all()
+
+
+def test_a_tolerance_out_of_reach_is_said_not_raised():
+    """relax(method='multilevel') at a tolerance below rounding returns the state it reached, converged False,
+    with the residual in its reason (the multigrid's own tolerance was tightened until it could go no further)."""
+    r = wg.relax(grid(41)[0], tol=1e-16, method="multilevel")
+    assert not r.converged and "above tol 1e-16" in r.reason and r.residual < 1e-12

@@ -177,10 +177,15 @@ def _other_method(net, method, tol, max_iterations, x0, film_tangent) -> Result:
     from .multilevel import solve_multilevel
     # the multilevel tolerance is on ||b - A x|| / ||b||; relax's on the largest node residual over the largest
     # member force: tightened until the second is met (||b|| grows like the square root of the held nodes)
-    inner = tol
+    inner, r = tol, None
     for _ in range(4):
         inner *= 0.01
-        sol = solve_multilevel(net, tol=max(inner, 1e-15), max_iterations=max(int(min(max_iterations, 10_000)), 1))
+        try:
+            sol = solve_multilevel(net, tol=max(inner, 1e-15), max_iterations=max(int(min(max_iterations, 10_000)), 1))
+        except RuntimeError:
+            if r is None:              # not even the first tolerance: say so, as relax says a stop
+                raise
+            return r                   # a tighter one out of reach (rounding): the last state, as measured
         r = evaluate(net, sol[0], tol, "multilevel", max(sol.iterations), t0)
         if r.converged or inner <= 1e-15:
             return r
