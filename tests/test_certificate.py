@@ -306,3 +306,16 @@ def test_a_straight_free_film_edge_is_not_stable():
     f = np.where(net.fixed, 0.0, forces_ref(net, net.nodes))
     c = wg.certify(net, net.nodes, f)
     assert np.abs(f).max() < 1e-15 and c.stable is False and (c.negative, c.zero) == (8, 2), c.note
+
+
+def test_lobpcg_path_on_an_unstable_state_falls_back_to_the_inertia():
+    """(An independent review's finding.)  On the unstable catenoid (a = 0.235) the multigrid of an indefinite
+    stiffness cannot be built; certify(eigen='lobpcg') then factorises, and says: 1 unstable mode."""
+    from scipy.optimize import brentq, minimize_scalar
+    from weingarten._generated.closed_forms import catenoid_ring_radius
+    f = lambda a: catenoid_ring_radius(a, 1.0) - 1.0         # noqa: E731
+    fold = minimize_scalar(f, bounds=(1e-3, 1.0), method="bounded", options={"xatol": 1e-14}).x
+    net, _ = _catenoid_start(24, brentq(f, 1e-3, fold))
+    r = wg.newton(net, tol=1e-12)
+    c = wg.certify(r.net, r.nodes, r.residuals, eigen="lobpcg")
+    assert c.stable is False and c.negative == 1, c.note

@@ -122,3 +122,23 @@ def test_a_tolerance_out_of_reach_is_said_not_raised():
     with the residual in its reason (the multigrid's own tolerance was tightened until it could go no further)."""
     r = wg.relax(grid(41)[0], tol=1e-16, method="multilevel")
     assert not r.converged and "above tol 1e-16" in r.reason and r.residual < 1e-12
+
+
+def test_the_automatic_choice_falls_back_and_knows_its_limits(monkeypatch):
+    """(An independent review's findings.)  With the size threshold lowered so that small nets take the automatic
+    paths: slides go to dynamic relaxation, and method='direct' on them gives Newton's multipliers at the exact
+    state; elastic bars (outside the Krylov preconditioner) go to dynamic relaxation; a tolerance the multigrid
+    cannot reach falls back to dynamic relaxation, which reaches it."""
+    import importlib
+    from tests.test_newton import NETS
+    rx = importlib.import_module("weingarten.solvers.relax")      # the module (the package exports the function)
+    monkeypatch.setattr(rx, "MULTILEVEL_FROM", 1)
+    sl = NETS["slides-plane"]()
+    assert rx.choose_method(sl) == "dr"
+    rd, rn = wg.relax(sl, tol=1e-12, method="direct"), wg.newton(sl, tol=1e-12)
+    assert rd.converged and rd.solver == "direct" and np.abs(rd.nodes - rn.nodes).max() < 1e-9 * _size(sl)
+    assert rx.choose_method(NETS["elastic-bars"]()) == "dr"
+    net = delaunay(3000, q_decades=3)[0]
+    assert rx.choose_method(net) == "multilevel"
+    r = wg.relax(net, tol=1e-13)
+    assert r.converged and r.residual <= 1e-13, r.summary()

@@ -231,7 +231,10 @@ def _lobpcg_certificate(K, r, rn, linear, where):
         return None
     m = K.shape[0]
     k = min(MODES + 1, m - 1)
-    h = amg.hierarchy(K)
+    try:
+        h = amg.hierarchy(K)
+    except (np.linalg.LinAlgError, ValueError):     # K indefinite (its coarsest level not definite): factorise
+        return None
     Z = np.empty((m, 3))
 
     def precondition(Y):
@@ -254,7 +257,7 @@ def _lobpcg_certificate(K, r, rn, linear, where):
     w, V = w[order], V[:, order] / np.linalg.norm(V[:, order], axis=0)
     eta = np.linalg.norm(K @ V - V * w, axis=0)
     low = w - eta
-    if not low[0] > 0:
+    if not np.all(low > 0):            # every lower bound the split divides by (and the stability) must hold
         return Certificate(float("inf"), float(w[0]), float(eta[0]), rn, -1, -1, linear,
                            f"LOBPCG's smallest eigenvalue {w[0]:.3g} is not resolved from 0 (residual {eta[0]:.2g})"
                            f"{where}: stability not known, no bound")
@@ -318,9 +321,9 @@ def _split_bound(A, b, symmetric: bool, lu):
         low = np.sqrt(np.maximum(sig ** 2 - eta2, 0.0))
         if np.abs(U.T @ U - np.eye(U.shape[1])).max() > 1e-6:
             k = 0                                                    # the u's not orthonormal: no split
-    if not low[0] > 0:
-        return float("inf"), float(w[0]), float(eta[0]), 0, "the smallest mode is not resolved from 0 (lambda - eta <= 0)"
     k = min(k, len(w) - 1)
+    if not np.all(low[:k + 1] > 0):    # every lower bound the split divides by
+        return float("inf"), float(w[0]), float(eta[0]), 0, "the smallest mode is not resolved from 0 (lambda - eta <= 0)"
     if k > 0:
         c = U[:, :k].T @ b
         rest = max(nb * nb - float(c @ c), 0.0)

@@ -285,7 +285,7 @@ class Level:
 @dataclass
 class Hierarchy:
     levels: list
-    coarse_factor: tuple          # (cho_factor of the coarsest A)
+    coarse_factor: object         # the coarsest A's factorisation: cho_factor's tuple (dense) or a SuperLU
     seconds: float
 
     @property
@@ -382,8 +382,13 @@ def hierarchy(A, theta: float = THETA, max_coarse: int = MAX_COARSE) -> Hierarch
         del T, AT                                         # (the setup's peak memory)
         lv.P, lv.R = P, _csr(P.T)
         A = _csr(lv.R @ (A @ P))
-    coarse = levels[-1].A.toarray()
-    return Hierarchy(levels, sla.cho_factor(coarse), time.perf_counter() - t0)
+    last = levels[-1].A
+    if last.shape[0] <= 4 * max_coarse:
+        factor = sla.cho_factor(last.toarray())
+    else:                 # coarsening stalled on a large level (e.g. rows coupled to held nodes only): stay sparse
+        from scipy.sparse.linalg import splu
+        factor = splu(last.tocsc())
+    return Hierarchy(levels, factor, time.perf_counter() - t0)
 
 
 def _work(lv):
@@ -410,7 +415,8 @@ def vcycle(h: Hierarchy, B: np.ndarray, out: np.ndarray) -> np.ndarray:
         residual(A.indptr, A.indices, A.data, xs[i], bs[i], r)
         R = lv.R
         spmm(R.indptr, R.indices, R.data, r, bs[i + 1])
-    xs[-1][:] = sla.cho_solve(h.coarse_factor, bs[-1])
+    cf = h.coarse_factor
+    xs[-1][:] = sla.cho_solve(cf, bs[-1]) if isinstance(cf, tuple) else cf.solve(bs[-1])
     for i in range(len(L) - 2, -1, -1):
         lv = L[i]
         P = lv.P

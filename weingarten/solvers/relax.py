@@ -137,6 +137,9 @@ METHODS = ("auto", "dr", "multilevel", "direct", "newton", "newton-krylov")
 #: method='auto' takes the multilevel solver for springs-only nets from this many nodes (below it dynamic
 #: relaxation is as fast: 0.07 s at 101^2, where a hierarchy's setup alone is comparable)
 MULTILEVEL_FROM = 20_000
+#: the features newton-krylov's preconditioner covers (the automatic choice takes it for these alone)
+KRYLOV_FEATURES = {"springs", "cables", "triangle-stress", "own-weight-stress", "weight", "pressure",
+                   "hydrostatic-pressure", "folds", "film-tangent", "loads"}
 
 
 def choose_method(net: Net) -> str:
@@ -144,17 +147,20 @@ def choose_method(net: Net) -> str:
     slides, every q > 0); 'newton-krylov' for other nets without constraints whose nodes are held in all
     coordinates or none (the catenoid film of 16,640 nodes in 0.75 s against dynamic relaxation's 2.9 s, of
     250,000 nodes in 10.9 s; relax falls back to dynamic relaxation from its state should it not converge);
-    'direct' for the other linear nets (struts, plane and line slides); 'dr' otherwise and below that size."""
+    'direct' for the other linear nets without slides (struts); 'dr' otherwise (elastic bars, constraints) and
+    below that size.  Should the chosen solver fail or not converge, relax goes on by dynamic relaxation."""
     from .direct import LINEAR, is_linear
     if net.n_nodes < MULTILEVEL_FROM:
         return "dr"
     if set(net.features) <= LINEAR - {"slide"} and not len(net.slide_nodes) and len(net.q) and np.all(net.q > 0):
         return "multilevel"
-    if is_linear(net):
-        return "direct"                # struts, plane and line slides: one factorisation, exact
+    if is_linear(net) and not len(net.slide_nodes):
+        return "direct"                # struts: one factorisation, exact
     constrained = any(g.CONSTRAINT and g.features() for g in net.groups.values())
     partly = np.any(net.fixed.any(axis=1) & ~net.fixed.all(axis=1))
-    return "dr" if constrained or partly else "newton-krylov"
+    # the preconditioner knows springs, cables and films (folds ride on the films); elastic bars and the rest: DR
+    known = set(net.features) <= KRYLOV_FEATURES
+    return "dr" if constrained or partly or not known else "newton-krylov"
 
 
 def _other_method(net, method, tol, max_iterations, x0, film_tangent) -> Result:
@@ -173,6 +179,11 @@ def _other_method(net, method, tol, max_iterations, x0, film_tangent) -> Result:
     if method == "direct":
         from .direct import solve_linear
         sol = solve_linear(net)
+        if any(g.CONSTRAINT and g.features() for g in net.groups.values()):
+            # slides: their reactions (multipliers) from Newton at the exact state (0 or 1 steps)
+            r = newton(net, tol=tol, x0=sol[0], film_tangent=film_tangent)
+            r.solver = "direct"
+            return r
         return evaluate(net, sol[0], tol, "direct", 1, t0)
     from .multilevel import solve_multilevel
     # the multilevel tolerance is on ||b - A x|| / ||b||; relax's on the largest node residual over the largest
@@ -239,10 +250,16 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
     if auto:
         method = choose_method(net)
     if method != "dr":
-        r = _other_method(net, method, tol, max_iterations, x0, film_tangent)
-        if r.converged or not auto or method != "newton-krylov":
+        try:
+            r = _other_method(net, method, tol, max_iterations, x0, film_tangent)
+        except (RuntimeError, ValueError):
+            if not auto:
+                raise
+            r = None                   # the automatic choice falls back to dynamic relaxation
+        if r is not None and (r.converged or not auto):
             return r
-        x0 = r.nodes                   # the automatic choice falls back to dynamic relaxation from there
+        if r is not None and np.all(np.isfinite(r.nodes)):
+            x0 = r.nodes               # ... from the state it reached
     _check_options(net, tol, viscous, damping, safety, max_iterations, chunk, history_every)
     if film_tangent not in ("auto", "off"):
         raise ValueError(f"film_tangent must be 'auto' or 'off', got {film_tangent!r}")
