@@ -7,10 +7,7 @@ import pytest
 import weingarten as wg
 from tests.nets import delaunay, grid
 
-pytest.importorskip("pyamg", reason="pyamg is not installed: it is in the 'test' extra (CI runs these tests) and "
-                    "the optional 'multilevel' one; without it solve_multilevel refuses to run and solve_linear, "
-                    "tested elsewhere, solves the same nets")
-from weingarten.solvers.multilevel import solve_multilevel  # noqa: E402
+from weingarten.solvers.multilevel import solve_multilevel
 
 
 def _size(net):
@@ -42,3 +39,12 @@ def test_refusals():
         solve_multilevel(grid(11)[0], tol=0)
     with pytest.raises(RuntimeError, match=r"coordinate [xyz] stopped after 1 iterations"):
         solve_multilevel(grid(81)[0], tol=1e-14, max_iterations=1)
+
+
+def test_pyamg_backend_meets_the_same_direct_solve():
+    """backend='pyamg' (the comparison): the same positions as solve_linear to 1e-9 of the size."""
+    pytest.importorskip("pyamg", reason="pyamg is optional (the 'multilevel' and 'test' extras; CI installs it): "
+                        "only this comparison needs it, our own multigrid is tested above without it")
+    net = grid(81)[0]
+    r = solve_multilevel(net, tol=1e-12, backend="pyamg")
+    assert r.backend == "pyamg-sa-cg" and np.abs(r[0] - wg.solve_linear(net)[0]).max() < 1e-9 * _size(net)

@@ -218,7 +218,8 @@ def test_a_size_study_spreads_over_a_dask_local_cluster():
     """The refinement study of large nets (sweeps.size_study) on a LocalCluster of 2 worker processes: each level
     is built and solved in the worker that runs it (records only come back), the levels land on both workers, and
     every level meets the exact discrete solution x^2 - y^2 of the saddle grid (multilevel: to 1e-8 m)."""
-    distributed = pytest.importorskip("distributed", reason="dask.distributed is not installed (the test extra has it)")
+    distributed = pytest.importorskip("distributed", reason="dask.distributed is not installed: the test extra has "
+                                      "it, so CI runs this; only a bare install without that extra skips it")
     import os
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
             distributed.Client(cluster) as client:
