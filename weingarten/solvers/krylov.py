@@ -51,9 +51,8 @@ def _preconditioner_laplacian(net: Net) -> sps.csr_matrix:
         cols.append(net.cables[:, 1])
         L0 = np.linalg.norm(net.nodes[net.cables[:, 1]] - net.nodes[net.cables[:, 0]], axis=1)
         w.append(np.abs(net.cable_tension) / np.maximum(L0, 1e-300))
-    i, j, q = np.concatenate(rows), np.concatenate(cols), np.concatenate(w)
-    A = sps.csr_matrix((np.concatenate([-q, -q]), (np.concatenate([i, j]), np.concatenate([j, i]))), shape=(n, n))
-    return (A - sps.diags(np.asarray(A.sum(axis=1)).ravel())).tocsr()
+    from ..elements.springs import laplacian
+    return laplacian(n, np.stack([np.concatenate(rows), np.concatenate(cols)], 1), np.concatenate(w)).tocsr()
 
 
 def newton_krylov(net: Net, tol: float = 1e-10, max_iterations: int = 40, x0=None, film_tangent: str = "auto",
