@@ -122,7 +122,7 @@ def _normal_newton(net, X0, iterations=8):
     reduction): Newton on T^T f(X0 + T y) = 0, a dense-free sparse solve per step; (X, ||T y||)."""
     from scipy.sparse.linalg import spsolve
     from weingarten.certificate import _reduction
-    from weingarten.solvers.newton import forces_ref, jacobian
+    from weingarten.system import forces_ref, jacobian
     free = ~net.fixed.reshape(-1)
     T, _ = _reduction(net, X0, free)
     y = np.zeros(T.shape[1])
@@ -282,7 +282,7 @@ def test_a_straight_free_film_edge_is_not_stable():
     bound), as the dense eigenvalues of the same stiffness do (9 zeros, no negative)."""
     from weingarten.certificate import _reduction
     from weingarten.nets import quad_grid
-    from weingarten.solvers.newton import forces_ref, jacobian
+    from weingarten.system import forces_ref, jacobian
     n = 11
     m = quad_grid(n, n, extent=((0, 1), (0, 1)))
     tri = np.concatenate([m.quads[:, [0, 1, 2]], m.quads[:, [0, 2, 3]]])

@@ -180,7 +180,7 @@ def test_pressure_orientation_is_judged_with_the_pressure_sign():
 # ---------------------------------------------------------------------- Newton on the regularised film
 def _projected(net):
     """Newton's projected residual of a regularised net, flat (3n,), as a function of the positions."""
-    from weingarten.solvers.newton import forces_ref, project
+    from weingarten.system import forces_ref, project
     return lambda X: project(net, X, forces_ref(net, X).reshape(-1))
 
 
@@ -190,7 +190,7 @@ def test_projected_jacobian_against_differences_and_its_taylor_remainder():
     residual at a node depends on its 1-ring only) to 1e-7, and the Taylor remainder of a random direction
     falling at order 2, on a catenoid film displaced off its equilibrium by 1 % of its size."""
     from weingarten.elements.base import fd_jacobian
-    from weingarten.solvers.newton import forces_ref, jacobian, project
+    from weingarten.system import forces_ref, jacobian, project
     setup = scenes.get("catenoid-film").build(scenes.get("catenoid-film").resolve({"n_around": 12}))
     net = setup.net.copy().regularise_film()
     X = net.nodes + 1e-2 * np.random.default_rng(0).standard_normal(net.nodes.shape)
@@ -207,7 +207,7 @@ def test_projected_jacobian_against_differences_and_its_taylor_remainder():
 def test_projected_multiplier_columns_against_differences():
     """With a prescribed volume the projected residual is that of f + (dc/dx)^T mu: its derivative in mu is
     project_columns of (dc/dx)^T (at a regularised node the normal part only), exactly (it is linear in mu)."""
-    from weingarten.solvers.newton import forces_ref, project
+    from weingarten.system import forces_ref, project
     net = degenerating_bubble().regularise_film()
     X = net.nodes
     vol = net.group("volume")

@@ -54,7 +54,7 @@ def test_refusals():
     with pytest.raises(ValueError, match="method must be one of"):
         wg.relax(grid(5)[0], method="cg")
     from tests.test_newton import NETS
-    from weingarten.solvers.newton import evaluate
+    from weingarten.system import evaluate
     with pytest.raises(ValueError, match="constraints"):
         evaluate(NETS["bars"](), NETS["bars"]().nodes, 1e-10, "direct", 1, 0.0)
     with pytest.raises(ValueError, match="springs-only"):

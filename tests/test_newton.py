@@ -220,7 +220,7 @@ def test_newton_and_relax_share_one_residual_scale_with_oblique_loads():
 def test_newton_stops_on_the_residual_it_reports(name):
     """The stopping test and the result measure one residual: the history's last value is the returned residual
     (recomputed in _result from the group references), at most tol, and equal to the per-node maximum computed here."""
-    from weingarten.solvers.newton import forces_ref
+    from weingarten.system import forces_ref
     net = NETS[name]()
     rn = wg.newton(net, tol=1e-11)
     assert rn.converged, rn.summary()

@@ -5,7 +5,7 @@ from scipy.spatial.transform import Rotation
 
 import weingarten as wg
 from weingarten import measure, nets
-from weingarten.solvers.newton import forces_ref
+from weingarten.system import forces_ref
 
 SETTINGS = settings(max_examples=15, deadline=None)
 seeds = st.integers(0, 2 ** 31 - 1)

@@ -237,7 +237,7 @@ def test_hydrostatic_pressure_law_matches_newton_and_is_re_evaluated():
     net2 = wg.Net.from_dict(json.loads(json.dumps(run.setup.net.to_dict())))
     assert net2.pressure_law == run.setup.net.pressure_law and "hydrostatic-pressure" in net2.features
     from weingarten.solvers.driver import driver, pack
-    from weingarten.solvers.newton import forces_ref
+    from weingarten.system import forces_ref
     drv = driver(net2.features)
     args = tuple(pack(net2).values())
     x = run.result.nodes.reshape(-1).copy() * 1.1
@@ -349,7 +349,7 @@ def test_free_edge_T_plus_S_kappa_I_zero_is_a_discrete_equilibrium_at_first_orde
     with T < 0 the compressed film has in-plane mesh modes; dynamic relaxation diverges and Newton stalls
     from the closed form itself even with both rims fixed (measured at 8 rings).  The paper: 'For stability
     sigma_I and sigma_II have to be positive', and at a free edge sigma_II = 0."""
-    from weingarten.solvers.newton import forces_ref
+    from weingarten.system import forces_ref
     T, S, p = -1.0, 1.5, -0.1           # the stable-edge signs of free_edge_sin_phi
     hs, edge_f, inner_f = [], [], []
     for n in (4, 8, 16):

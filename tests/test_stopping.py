@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import weingarten as wg
-from weingarten.solvers.newton import forces_ref
+from weingarten.system import forces_ref
 from weingarten.solvers.stopping import Chunk, Monitor, StopPolicy
 
 from .nets import disk_film, grid, icosphere

@@ -163,7 +163,7 @@ def certify(net, X, residuals=None, eigen: str = "auto") -> Certificate:
     if residuals is None:
         raise ValueError("certify: give the residuals (n, 3) N, or a Result")
     from .solvers.direct import is_linear
-    from .solvers.newton import _Constraints, forces_ref, jacobian, unsupported
+    from .system import Constraints, forces_ref, jacobian, unsupported
     X = np.asarray(X, float)
     free = ~net.fixed.reshape(-1)
     rfull = np.asarray(residuals, float).reshape(-1)
@@ -175,7 +175,7 @@ def certify(net, X, residuals=None, eigen: str = "auto") -> Certificate:
     T, film = _reduction(net, X, free)
     r = T.T @ rfull[free]
     rn = float(np.linalg.norm(r))
-    C = _Constraints(net)
+    C = Constraints(net)
     H = jacobian(net, X)
     G = sps.csr_matrix((0, int(free.sum())))
     if C.groups:                         # the multipliers that best balance the state, then the Lagrangian's Hessian

@@ -48,8 +48,13 @@ from pathlib import Path
 import numpy as np
 
 from .elements import FEATURES, FIELD_OWNER, GROUPS
-from .elements.base import as_float_array, check_keys
+from .elements.base import as_float_array, as_index_array, check_keys
+from .elements.folds import folds_from_triangles
 from .elements.laws import PressureLaw, StressLaw  # noqa: F401  (public names: weingarten.StressLaw, ...)
+from .elements.slides import normalise, plane_params
+from .elements.tangent import FilmTangent, film_only_nodes
+from .elements.volume import Volume
+from .topology import as_faces, orient_faces, spring_edges, triangulate
 
 FORMAT = "weingarten-net"
 VERSION = 1
@@ -160,7 +165,6 @@ class Net:
         return self
 
     def _slide(self, nodes, kind, params) -> "Net":
-        from .elements.slides import normalise
         idx = np.atleast_1d(np.asarray(nodes, dtype=np.int64))
         self._check_nodes("slide", idx)
         self.group("slides", create=True).add(idx, kind, normalise(kind, params))
@@ -168,7 +172,6 @@ class Net:
 
     def slide_on_plane(self, nodes, normal, point) -> "Net":
         """Let the nodes slide on the plane through ``point`` with normal ``normal`` (Figure 16)."""
-        from .elements.slides import plane_params
         return self._slide(nodes, "plane", plane_params(normal, point))
 
     def slide_on_sphere(self, nodes, centre, radius) -> "Net":
@@ -210,7 +213,6 @@ class Net:
                        'centroid' (faces of 4 or more vertices split about a new node at their centroid)
         lines          extra spring edges (m, 2) (OBJ ``l`` records)
         orient         orient the faces consistently first (each connected part following its first face)"""
-        from .meshes import as_faces, net_from_mesh, orient_faces
         faces = orient_faces(faces) if orient else as_faces(faces)
         return net_from_mesh(vertices, faces, springs, q, film, weight, pressure, folds, triangulation, lines)
 
@@ -219,7 +221,6 @@ class Net:
         0: the films' mean stress) acting in their tangent planes to keep the triangles sound
         (:mod:`weingarten.elements.tangent`).  Default nodes: those ``relax(film_tangent="auto")`` picks (touched by
         film triangles and nothing else, free, not sliding)."""
-        from .elements.tangent import FilmTangent, film_only_nodes
         idx = film_only_nodes(self) if nodes is None else np.atleast_1d(np.asarray(nodes, dtype=np.int64))
         self._check_nodes("regularise_film", idx)
         self.groups["film_tangent"] = FilmTangent(self.n_nodes, tangent_nodes=np.unique(idx), tangent_q=float(q))
@@ -235,7 +236,6 @@ class Net:
     def enclose_volume(self, triangles=None, target=None) -> "Net":
         """Prescribe the volume enclosed by ``triangles`` (default: all, consistently oriented); the
         pressure becomes its Lagrange multiplier. ``target`` defaults to the current volume (m^3)."""
-        from .elements.volume import Volume
         tri = self.triangles if triangles is None else triangles
         self.groups["volume"] = Volume.enclose(self.n_nodes, self.nodes, tri, target)
         self._sort()
@@ -385,3 +385,71 @@ def load_net(path) -> Net:
     except json.JSONDecodeError as exc:
         raise ValueError(f"{path} is not JSON: {exc.msg} at line {exc.lineno}") from exc
     return Net.from_dict(d)
+
+
+def per_item(name, value, count, lengths=None):
+    """A scalar, an array of count values, or ``("length", v0)`` (v0 times length / mean length) as count values."""
+    if isinstance(value, (tuple, list)) and len(value) == 2 and value[0] == "length":
+        if lengths is None:
+            raise ValueError(f"{name}: 'length' applies to edges only")
+        return float(value[1]) * lengths / lengths.mean()
+    arr = np.asarray(value, float)
+    if arr.ndim == 0:
+        return np.full(count, float(arr))
+    if arr.shape != (count,):
+        raise ValueError(f"{name}: expected one value or {count} values, got shape {arr.shape}")
+    return arr.copy()
+
+
+def net_from_mesh(vertices, faces, springs: str = "edges", q=1.0, film=None, weight=None, pressure=None,
+                  folds=None, triangulation: str = "fan", lines=None):
+    """The Net of ``Net.from_mesh`` (see there)."""
+    X = np.asarray(vertices, float)
+    if X.ndim != 2 or X.shape[1] != 3:
+        raise ValueError(f"vertices: expected shape (n, 3), got {X.shape}")
+    faces = as_faces(faces)
+    for k, f in enumerate(faces):
+        if len(f) < 3:
+            raise ValueError(f"face {k} has {len(f)} vertices (a face needs 3 or more)")
+        if f.min() < 0 or f.max() >= len(X):
+            raise ValueError(f"face {k} refers to vertex {int(f.max() if f.max() >= len(X) else f.min())} but the mesh "
+                             f"has {len(X)} vertices")
+    if lines is not None and len(lines):
+        lines = as_index_array("lines", lines, 2)
+        out = (lines < 0) | (lines >= len(X))
+        if out.any():
+            k = int(np.argmax(out.any(axis=1)))
+            raise ValueError(f"line {k} refers to vertex {int(lines[k][out[k]][0])} but the mesh has {len(X)} vertices")
+    used = np.zeros(len(X), bool)
+    for f in faces:
+        used[f] = True
+    if lines is not None and len(lines):
+        used[lines.ravel()] = True
+    if not used.all():
+        bad = np.flatnonzero(~used)
+        raise ValueError(f"vertices {bad[:5].tolist()}{' and %d more' % (len(bad) - 5) if len(bad) > 5 else ''} are on no "
+                         f"face or line (nothing would hold them); drop them first: weingarten.meshes.drop_unused")
+    E = spring_edges(faces, springs)
+    if lines is not None and len(lines):
+        E = np.unique(np.sort(np.concatenate([E.reshape(-1, 2), np.asarray(lines, np.int64)]), axis=1), axis=0)
+    kw = {}
+    if len(E):
+        L = np.linalg.norm(X[E[:, 1]] - X[E[:, 0]], axis=1)
+        kw.update(springs=E, q=per_item("q", q, len(E), L))
+    need_tri = film is not None or weight is not None or pressure is not None or folds is not None
+    if need_tri and triangulation == "centroid" and film is None:
+        raise ValueError("triangulation='centroid' needs film: its new centroid nodes are held by the film's triangles "
+                         "alone (with weight or pressure only, nothing would hold them); use 'fan' or give film=T")
+    if need_tri:
+        X, tri, owner = triangulate(X, faces, triangulation)
+        per_face = lambda name, v: per_item(name, v, len(faces))[owner]       # noqa: E731
+        kw.update(triangles=tri, triangle_stress=per_face("film", film if film is not None else 0.0))
+        if weight is not None:
+            kw["triangle_weight"] = per_face("weight", weight)
+        if pressure is not None:
+            kw["triangle_pressure"] = per_face("pressure", pressure)
+    net = Net(nodes=X, **kw)
+    if folds is not None:
+        fo = folds_from_triangles(net.triangles)
+        net.update(folds=fo, fold_S=per_item("folds", folds, len(fo)))
+    return net

@@ -83,7 +83,7 @@ class Equilibrium:
     equilibrium (naming the node) and :class:`Mechanism` when K is singular."""
 
     def __init__(self, net: Net, X, tol: float = 1e-8, _linear_lu=None):
-        from ..solvers.newton import _Constraints, unsupported
+        from ..system import Constraints, unsupported
         self.net = net
         X = np.asarray(X, float)
         if X.shape != net.nodes.shape:
@@ -100,7 +100,7 @@ class Equilibrium:
         if bad:
             raise ValueError(f"design: the element group{'s' if len(bad) > 1 else ''} {', '.join(map(repr, bad))} "
                              f"supplies no reference forces or Jacobian, so it has no derivatives")
-        self._C = _Constraints(net)
+        self._C = Constraints(net)
         self._sizes = self._C.sizes(X)
         self.k = int(sum(self._sizes))
         self._J = None
@@ -131,7 +131,7 @@ class Equilibrium:
 
     # ------------------------------------------------------------------ state
     def forces(self, X=None) -> np.ndarray:
-        from ..solvers.newton import forces_ref
+        from ..system import forces_ref
         return forces_ref(self.net, self.X if X is None else X)
 
     def _reference_force(self) -> float:
@@ -151,7 +151,7 @@ class Equilibrium:
             if self.linear:
                 self._J = -sps.kron(laplacian(self.net), sps.identity(3), format="csr")
             else:
-                from ..solvers.newton import jacobian
+                from ..system import jacobian
                 self._J = (jacobian(self.net, self.X) + self._C.hessian(self.X, self.mu, self._sizes)).tocsr()
         return self._J
 

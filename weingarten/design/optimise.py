@@ -416,7 +416,7 @@ def equilibrium_fit(net: Net, parameters, target, tol: float = 1e-12) -> np.ndar
     X = np.where(net.fixed, net.nodes, np.asarray(target, float))
     if X.shape != net.nodes.shape or not np.isfinite(X).all():
         raise ValueError(f"equilibrium_fit: the target must be a finite array of shape {net.nodes.shape}")
-    from ..solvers.newton import forces_ref
+    from ..system import forces_ref
     F = np.flatnonzero(~net.fixed.reshape(-1))
     R = forces_ref(net, X).reshape(-1)[F]
     cols = []

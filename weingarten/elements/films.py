@@ -15,6 +15,7 @@ import scipy.sparse as sps
 
 from .._generated.closed_forms import soap_T, triangle_area_gradient
 from .._numba import jit
+from ..topology import inconsistent_pair
 from ._common import edge_lengths
 from .base import Group, Snippets, degenerate_triangles, element_columns, fd_jacobian, first_bad
 from .laws import PressureLaw, StressLaw, hydrostatic_p
@@ -267,7 +268,6 @@ class Films(Group):
                 e = int(np.argmax(~np.isfinite(v)))
                 raise ValueError(f"triangle {e} has a non-finite {name.split('_')[1]} ({v[e]})")
         if "pressure" in self.features() or "hydrostatic-pressure" in self.features():
-            from ..meshes import inconsistent_pair
             pair = inconsistent_pair(tr, self.pressure(net.nodes))
             if pair is not None:
                 a, b = pair

@@ -32,6 +32,7 @@ import numpy as np
 import scipy.sparse as sps
 
 from .._numba import jit
+from ..topology import unique_edges
 from .base import Group, Snippets, first_bad
 
 
@@ -251,7 +252,6 @@ class FilmTangent(Group):
         self._tri = np.ascontiguousarray(net.triangles.reshape(-1).astype(np.int64))
         self._n = net.n_nodes
         tri = net.triangles
-        from ..meshes import unique_edges
         e = unique_edges(tri)
         mask = np.zeros(net.n_nodes, bool)
         mask[self.tangent_nodes] = True

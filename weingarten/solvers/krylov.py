@@ -32,7 +32,6 @@ from ..result import Result
 def _preconditioner_laplacian(net: Net) -> sps.csr_matrix:
     """L (n x n): the net's springs (q, and |q| for struts) and its film triangles' edges (the films' mean |T|, or
     1 N/m), as one weighted graph Laplacian."""
-    from ..meshes import unique_edges
     n = net.n_nodes
     rows, cols, w = [], [], []
     if len(net.springs):
@@ -63,8 +62,8 @@ def newton_krylov(net: Net, tol: float = 1e-10, max_iterations: int = 40, x0=Non
     from ..elements.tangent import film_only_nodes
     from . import amg
     from .driver import driver
-    from .newton import _Constraints, _result
-    from .relax import _Work
+    from ..system import Constraints, result_of_state
+    from .dr import Work
     if not tol > 0:
         raise ValueError(f"newton_krylov: tol must be > 0, got {tol}")
     net.validate()
@@ -83,7 +82,7 @@ def newton_krylov(net: Net, tol: float = 1e-10, max_iterations: int = 40, x0=Non
         net = net.copy().regularise_film()
     t0 = time.perf_counter()
     drv = driver(net.features)
-    w = _Work(net, x0)
+    w = Work(net, x0)
     groups = net.active_groups()
     for g in groups:
         g.prepare(drv, w.x, w.f, w.args, w.A)
@@ -168,7 +167,7 @@ def newton_krylov(net: Net, tol: float = 1e-10, max_iterations: int = 40, x0=Non
             break
         fr = max(float(drv.max_member_force(x, *w.A)), np.finfo(float).tiny)
     X = x.reshape(-1, 3)
-    res = _result(net, _Constraints(net), X, np.zeros(0), [], free, ok, reason, it, t0, hist,
+    res = result_of_state(net, Constraints(net), X, np.zeros(0), [], free, ok, reason, it, t0, hist,
                   max(float(drv.max_member_force(x, *w.A)), np.finfo(float).tiny))
     res.solver = "newton-krylov"
     res.krylov_iterations = n_gmres
