@@ -34,6 +34,12 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sps
 from scipy.sparse.linalg import LinearOperator, eigsh, splu
+from .elements.tangent import film_only_nodes
+from .measure import vertex_normals
+from .result import Result, set_certifier
+from .solvers.direct import is_linear
+from .system import Constraints, forces_ref, jacobian, unsupported
+from .solvers import amg
 
 #: the lowest modes resolved: r's components along them are divided by their own eigenvalues, the rest of r by the
 #: next eigenvalue (a rigorous bound, tighter than ||r|| / lambda_min when r is not along the lowest mode)
@@ -104,8 +110,6 @@ def _reduction(net, X, free):
     except that film nodes (elements.tangent.film_only_nodes: free, touched by film triangles and folds alone,
     unloaded) move along their vertex normals only: Appendix D's T area + S sum l theta, like a film's area, does
     not see how the mesh lies in the surface."""
-    from .elements.tangent import film_only_nodes
-    from .measure import vertex_normals
     nf = int(free.sum())
     fo = film_only_nodes(net, allow=("folds",)) if len(net.triangles) else np.zeros(0, np.int64)
     if not len(fo):
@@ -153,7 +157,6 @@ def certify(net, X, residuals=None, eigen: str = "auto") -> Certificate:
     multigrid, :mod:`weingarten.solvers.amg`; stability then read from its smallest eigenvalue, resolved from 0 by
     its residual), or 'auto': 'lobpcg' from LOBPCG_FROM free coordinates, where a factorisation would cost more
     than the multigrid solve it certifies."""
-    from .result import Result
     if eigen not in ("auto", "shift-invert", "lobpcg"):
         raise ValueError(f"certify: eigen must be 'auto', 'shift-invert' or 'lobpcg', got {eigen!r}")
     if isinstance(X, Result):
@@ -162,8 +165,6 @@ def certify(net, X, residuals=None, eigen: str = "auto") -> Certificate:
         return res.certificate
     if residuals is None:
         raise ValueError("certify: give the residuals (n, 3) N, or a Result")
-    from .solvers.direct import is_linear
-    from .system import Constraints, forces_ref, jacobian, unsupported
     X = np.asarray(X, float)
     free = ~net.fixed.reshape(-1)
     rfull = np.asarray(residuals, float).reshape(-1)
@@ -225,7 +226,6 @@ def _lobpcg_certificate(K, r, rn, linear, where):
     smallest, which a factorisation would prove); None where K has a non-positive diagonal entry (then no
     multigrid: the caller factorises)."""
     from scipy.sparse.linalg import lobpcg
-    from .solvers import amg
     K = sps.csr_matrix(K)
     if not np.all(K.diagonal() > 0):
         return None
@@ -383,3 +383,7 @@ def _constrained(C, X, K, G, T, f, GF, mu, symmetric, where):
                            f"{low:.2g}: redundant constraints?)")
     return Certificate(bound, low, eta, rn, neg, zero, False,
                        f"{verdict}{where}; first order, the KKT system of the constraints ({note})")
+
+
+# Result.certificate computes this module's certificate (weingarten.result cannot import it: see result.CERTIFY)
+set_certifier(certify)

@@ -23,10 +23,19 @@ import time
 from pathlib import Path
 
 import numpy as np
+from . import output, problem as pb, report, scenes, verification
+from .pages import require
+from .solvers.relax import relax
+from .net import load_net
+from .progress import Phases
+from .plot import picture as draw
+from .quantities import label
+from .sweeps import default_executor
+from .design import optimise, problem as dp
+from .solvers.newton import newton
 
 
 def _cmd_verify(args) -> int:
-    from . import verification
     if args.report:
         _need_pages()
     t0 = time.perf_counter()
@@ -95,7 +104,6 @@ def _need_plots(what: str):
 def _need_pages():
     """Before a long run: the page renderer's packages (markdown-it-py, latex2mathml), or one line naming the
     extra."""
-    from .pages import require
     try:
         require()
     except ImportError as exc:
@@ -139,7 +147,6 @@ def certificate_line(c) -> str:
 
 
 def _cmd_relax(args) -> int:
-    from . import output
     opts = {"tol": args.tol, "max_iterations": args.max_iterations, "damping": args.damping,
             "viscous": args.viscous, "stall_window": args.stall_window, "chunk": args.chunk,
             "film_tangent": args.film_tangent, "method": args.method}
@@ -155,7 +162,6 @@ def _cmd_relax(args) -> int:
                          + (" (put it in the problem file)" if args.problem else ""))
     problem = None
     if args.problem:
-        from . import problem as pb
         problem = pb.read(args.problem)
     elif args.mesh:
         problem = _mesh_problem(args)
@@ -168,7 +174,6 @@ def _cmd_relax(args) -> int:
     if picture:
         _need_plots("--picture")
     if args.scene:
-        from . import scenes
         sc = scenes.get(args.scene)
         sets = _parse_sets(args.set)
         opts = {k: v for k, v in opts.items() if v is not None}
@@ -193,13 +198,10 @@ def _cmd_relax(args) -> int:
                   file=sys.stderr)
             return 1
         return 0
-    from .solvers.relax import relax
     if problem is not None:
-        from . import problem as pb
         net, popts = pb.build(problem)
         opts = {**popts, **{k: v for k, v in opts.items() if v is not None}}
     else:
-        from .net import load_net
         net = load_net(args.net)
     r = relax(net, **{k: v for k, v in opts.items() if v is not None})
     print(r.summary())
@@ -212,14 +214,11 @@ def _cmd_relax(args) -> int:
         print(f"weingarten relax: did not converge: {r.reason} (iteration {r.iterations}, residual "
               f"{r.residual:.3e}, worst node {r.worst_node}); {where}", file=sys.stderr)
         return 1
-    from .progress import Phases
     say = Phases("relax")
     say(f"post-processing: the fields of {net.n_nodes} nodes and {out.name}")
     print(f"wrote {output.write_result(out, net, r)}")
     if picture:
         say(f"picture {picture}")
-        from .plot import picture as draw
-        from .quantities import label
         paths = draw(picture, r.nodes, np.concatenate([net.springs, net.cables]) if len(net.springs) + len(net.cables)
                      else None, net.triangles if len(net.triangles) else None,
                      r.triangle_stress if len(net.triangles) else None, label("T") if len(net.triangles) else "",
@@ -230,7 +229,6 @@ def _cmd_relax(args) -> int:
 
 
 def _cmd_scenes(args) -> int:
-    from . import scenes
     if args.pictures:
         _need_plots("scenes --pictures")
         out = Path(args.pictures)
@@ -259,7 +257,6 @@ def _cmd_scenes(args) -> int:
 def _cmd_report(args) -> int:
     _need_plots("report")
     _need_pages()
-    from . import report
     if args.outdir is None:
         args.outdir = "reports/quick" if args.quick else "reports"
     executor = None
@@ -270,7 +267,6 @@ def _cmd_report(args) -> int:
             raise ValueError("--scheduler needs dask.distributed: pip install 'dask[distributed]'") from exc
         executor = Client(args.scheduler).get_executor()
     elif args.workers:
-        from .sweeps import default_executor
         executor = default_executor(args.workers)
     data = report.build(args.outdir, quick=args.quick, executor=executor, rerun_claims=args.rerun_claims)
     bad = [r["scene"] for r in data["scenes"] if not r.get("ok")]
@@ -288,10 +284,6 @@ BENCHMARKS = {"springs": "bench_springs.py", "compas": "bench_compas.py", "mutat
 
 def _cmd_design(args) -> int:
     """Optimise a design problem file: print the history's ends and the goals, write the relaxed net."""
-    from . import output
-    from .design import optimise
-    from .design import problem as dp
-    from .solvers.newton import newton
     d = dp.read(args.problem)
     out = args.out or d.get("out")
     if not out:

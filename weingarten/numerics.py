@@ -15,6 +15,7 @@ import math
 import mpmath as mp
 import numpy as np
 import sympy as sp
+from . import closed_forms as cf, closed_forms as cfm
 
 EPS = float(np.finfo(float).eps)
 
@@ -84,7 +85,6 @@ def _points(name, args):
 def accuracy(dps: int = 50) -> list[dict]:
     """One record per (closed form, point, output): float64, the 50-digit value, relative error, condition."""
     from derivations.export import closed_forms
-    from . import closed_forms as cfm
     out = []
     for cf in closed_forms():
         fn = getattr(cfm, cf.name)
@@ -130,7 +130,6 @@ def printed_arrangements() -> list[dict]:
     """The two printed arrangements that lose more than their conditioning, against the generated ones at the
     points that show the loss (mpmath at 50 digits as the reference): a_22 of (3) at inputs x 1e6, and r of (8),
     U cosh t + W sinh t, at W = -U, t = 30 (r = U e^-30: the printed sum cancels to its last digit)."""
-    from . import closed_forms as cf
     out = []
     kI, T, S, p, L = 1.2e6, 0.9e6, 1.7e6, 1.1e6, 1.4e6
     kII = -(T * kI + p) / (2 * S * kI + T)

@@ -40,6 +40,8 @@ import numpy as np
 
 from . import meshes
 from .elements.base import check_keys
+from .elements.curves import nearest_ref
+from .net import Net
 
 KEYS = ("mesh", "springs", "q", "film", "weight", "pressure", "folds", "triangulation", "orient", "fix", "cables",
         "slide", "point_loads", "area_load", "out", "picture", "relax", "keep_partial")
@@ -134,7 +136,6 @@ def _slide(net, nodes, kind, arg, item):
         pts = np.array([_numbers(p, 3, item) for p in (parts[:-1] if closed else parts)]).reshape(-1, 3)
         if len(pts) < 2 or np.any(np.linalg.norm(np.diff(pts, axis=0), axis=1) == 0):
             raise ValueError(f"slide {item!r}: a curve needs 2 or more points, no two in a row equal")
-        from .elements.curves import nearest_ref
         P = np.concatenate([pts, pts[:1]]) if closed else pts
         for i in nodes:
             net.nodes[i] = nearest_ref(net.nodes[i], P)[2]
@@ -163,7 +164,6 @@ def _slide(net, nodes, kind, arg, item):
 
 def build(d: dict):
     """(net, relax options) of a problem dict."""
-    from .net import Net
     check_keys(d, KEYS)
     if "mesh" not in d:
         raise ValueError("a problem needs a mesh")

@@ -22,6 +22,14 @@ from . import figures, sweeps
 from .environment import environment, footer_markdown
 from .pages import CONTENTS, cell, cell_code, cell_math, details, with_contents
 from .verification import errata_groups, errata_summary
+from . import closed_forms as cf, scenes, verification
+from .solvers.peers import available
+from .progress import Phases
+from .numerics import accuracy, printed_arrangements
+from .design import cases, goals as G, optimise, parameters as P
+from .plot import picture
+from .quantities import label
+from .pages import html_page
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -119,7 +127,6 @@ def _fmt(v, spec=".3g"):
 def claims_section(outdir: Path, rerun: bool):
     """The verification results: outdir/verification.json when present (written by `weingarten verify --report
     --outdir OUTDIR`), otherwise the claims are run now (and the verification page written beside the report)."""
-    from . import verification
     path = outdir / "verification.json"
     if path.exists() and not rerun:
         results = json.loads(path.read_text())
@@ -139,12 +146,10 @@ def build(outdir="reports", quick: bool = True, executor=None, progress=None, re
     results, summ = claims_section(outdir, rerun_claims)
     data["claims"] = summ
 
-    from . import scenes
     tasks = [(sweeps.scene_point, {"scene": s, "picture_dir": str(figdir)}) for s in scenes.names()]
     for sc, ref in sweeps.refinements():
         for v in (ref.quick if quick else ref.full):
             tasks.append((sweeps.refinement_point, {"scene": sc, "value": v, "memory": not quick}))
-    from .solvers.peers import available
     have = available()
     data["peers"] = {"installed": have, "missing": [p for p in sweeps.PEER_SOLVERS if p not in have]}
     for sc, (mq, mf, solvers) in sweeps.WORK_PRECISION.items():
@@ -166,7 +171,6 @@ def build(outdir="reports", quick: bool = True, executor=None, progress=None, re
     for hR, jit, levels in sweeps.FILM_CASES:
         for n in levels:
             tasks.append((sweeps.film_point, {"h_over_R": hR, "jitter": jit, "n_around": n}))
-    from .progress import Phases
     say = Phases("report", progress)
     say(f"{len(tasks)} runs: scenes, refinement studies, work-precision, stability, films")
     recs = sweeps.run_tasks(tasks, executor=executor, progress=progress, desc=f"report: {len(tasks)} runs")
@@ -214,7 +218,6 @@ def build(outdir="reports", quick: bool = True, executor=None, progress=None, re
     data["design"]["bench"] = json.loads(design_bench.read_text()) if design_bench.exists() else None
 
     say("closed forms against mpmath")
-    from .numerics import accuracy, printed_arrangements
     data["numerics"] = accuracy()
     data["printed_arrangements"] = printed_arrangements()
     data.update(scenes=scene_recs, refinement=studies, work_precision=wp_recs, stability=st_recs,
@@ -357,7 +360,6 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
             "report that the film pinches.", "",
             "| h/R | jitter | n_around | converged | iterations | area error | neck error | order (area, neck) |",
             "|---|---|---|---|---|---|---|---|"]
-    from . import scenes
     films = data.get("films", [])
     for hR, jit in dict.fromkeys((r["h_over_R"], r["jitter"]) for r in films):
         rows = [r for r in films if r["h_over_R"] == hR and r["jitter"] == jit]
@@ -482,7 +484,6 @@ def design_study(figdir, quick: bool) -> dict:
     discrete and the continuum closed forms), a rise-bounded arch (SLSQP), a shape fit (least squares), and their
     histories and figures."""
 
-    from .design import cases, goals as G, optimise, parameters as P
     nvs = (5, 11, 21, 41, 81) if quick else (5, 11, 21, 41, 81, 161, 321)
     rows = cases.arch_study(nvs)
     png, fits = figures.arch_convergence(rows, figdir / "design-arch.png")
@@ -500,9 +501,6 @@ def design_study(figdir, quick: bool) -> dict:
             "arch, rise <= 3 m (SLSQP)": r3.history, f"shape fit, 12 x 12 grid, {len(act)} q (least squares)": fit.history}
     hpng = figures.design_history(hist, figdir / "design-history.png")
     Q = (cases.RHO * cases.SPAN / (nv - 1)) * (nv - 1) ** 2 / (8 * 3.0)
-    from . import closed_forms as cf
-    from .plot import picture
-    from .quantities import label
     alignments = {}
     for case, bounds, stem in (("hanging-shell", (0.5, 2.0), "design-alignment"),
                                ("saddle", (0.1, 10.0), "design-alignment-saddle")):
@@ -784,5 +782,4 @@ def mutation_section(outdir) -> list[str]:
 
 def to_html(md: str) -> str:
     """The report page: weingarten.pages renders the Markdown (tables, MathML formulas, anchors, contents)."""
-    from .pages import html_page
     return html_page(md, "weingarten: the report")

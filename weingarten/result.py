@@ -16,6 +16,17 @@ import numpy as np
 
 from .elements import RESULT_DEFAULTS
 
+#: the function ``Result.certificate`` calls, ``certify(net, X, residuals)``: set by
+#: :mod:`weingarten.certificate` when it is imported (the certificates sit a layer above the results they
+#: certify, so this module cannot import them; ``weingarten/__init__.py`` imports both)
+CERTIFY = None
+
+
+def set_certifier(certify) -> None:
+    """Make ``certify(net, X, residuals) -> Certificate`` what :attr:`Result.certificate` computes."""
+    global CERTIFY
+    CERTIFY = certify
+
 
 @dataclass
 class Result:
@@ -64,8 +75,9 @@ class Result:
         sparse factorisation and a few eigenpairs of the stiffness at the returned state) and kept; None for a
         Result that carries no net."""
         if self._certificate is None and self.net is not None:
-            from .certificate import certify
-            self._certificate = certify(self.net, self.nodes, self.residuals)
+            if CERTIFY is None:
+                raise RuntimeError("no certifier: import weingarten.certificate first")
+            self._certificate = CERTIFY(self.net, self.nodes, self.residuals)
         return self._certificate
 
     @certificate.setter

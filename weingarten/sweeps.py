@@ -15,11 +15,19 @@ import traceback
 from concurrent.futures import Executor, ProcessPoolExecutor
 
 import numpy as np
+from . import scenes
+from .nets import quad_grid, tube
+from .solvers.relax import relax
+from .scenes.films import catenoid_neck
+from .net import Net
+from .certificate import bounded_error, certify
+from .solvers.direct import is_linear, solve_linear
+from .solvers.newton import newton
+from .solvers import peers
 
 # ------------------------------------------------------------------ the refinement studies (section 4)
 def refinements() -> list:
     """(scene name, Refinement) of every scene that declares a refinement study, in the registry's order."""
-    from . import scenes
     return [(name, scenes.get(name).refinement) for name in scenes.names() if scenes.get(name).refinement]
 
 
@@ -31,16 +39,11 @@ FILM_CASES = ((0.6, 0.0, (24, 48, 96)), (1.0, 0.0, (12, 24, 48)), (1.2, 0.0, (12
 def film_point(h_over_R: float, jitter: float, n_around: int) -> dict:
     """One run of the catenoid film (scene catenoid-film, default settings) at a ring separation and mesh: its
     area and neck-radius errors against the catenoid (or, beyond h/R = 1.3255, how the run stopped)."""
-    from . import scenes
-    from .nets import tube
-    from .solvers.relax import relax
     t0 = time.perf_counter()
     rec = {"h_over_R": h_over_R, "jitter": jitter, "n_around": n_around, "n_along": max(1, n_around // 6)}
     try:
-        from .scenes.films import catenoid_neck
         if catenoid_neck(1.0, h_over_R) is None:
             m = tube(n_around, rec["n_along"], 1.0, h_over_R, jitter)
-            from .net import Net
             r = relax(Net(nodes=m.nodes, triangles=m.triangles, triangle_stress=1.0).fix(m.boundary), tol=1e-11)
             rec.update(converged=r.converged, iterations=r.iterations, reason=r.reason,
                        ok=(not r.converged) and r.reason.startswith("diverged") and "the film pinches" in r.reason)
@@ -61,7 +64,6 @@ def refinement_point(scene: str, value, memory: bool = False) -> dict:
     """One level of a scene's refinement study (``Scene.refinement``): the error measured by the check it names,
     the scene's mesh size h, its nodes and the time of its relaxation (section 6's cost growth); with ``memory``,
     a second, untimed run under tracemalloc gives the peak of the numpy allocations of build + relax (MB)."""
-    from . import scenes
     t0 = time.perf_counter()
     param = None
     try:
@@ -79,7 +81,6 @@ def refinement_point(scene: str, value, memory: bool = False) -> dict:
             tracemalloc.start()
             base = tracemalloc.get_traced_memory()[0]
             setup = sc.build(sc.resolve(overrides))
-            from .solvers.relax import relax
             relax(setup.net, **{**sc.relax_options, **setup.data.get("relax_options", {})})
             peak = (tracemalloc.get_traced_memory()[1] - base) / 2 ** 20
             tracemalloc.stop()
@@ -102,7 +103,6 @@ def refinement_point(scene: str, value, memory: bool = False) -> dict:
 def scene_point(scene: str, picture_dir: str | None = None) -> dict:
     """A scene at its default parameters: the checks, the relaxation summary, its certificate (weingarten.certify:
     the error bound and the stability verdict) and a picture (PNG) in picture_dir."""
-    from . import scenes
     t0 = time.perf_counter()
     try:
         run = scenes.run(scene)
@@ -110,7 +110,6 @@ def scene_point(scene: str, picture_dir: str | None = None) -> dict:
         d["oracle"] = run.scene.oracle
         d["summary"] = run.scene.summary
         if run.result is not None:
-            from .certificate import certify
             c = certify(run.setup.net, run.result)
             d["certificate"] = {"bound": c.bound, "stable": c.stable, "negative": c.negative, "zero": c.zero,
                                 "lambda_min": c.lambda_min, "note": c.note}
@@ -149,10 +148,6 @@ def work_precision_point(scene: str, params: dict, solver: str, tol: float, repe
     form (when the scene has one), and for the relaxation and Newton the certificate's error bound (what a user
     without the exact solution is told; ``error_bound``, with the 2-norm error it bounds, ``bounded_error``).  solver: 'dr-kinetic', 'dr-viscous', 'newton', 'direct', and the peers
     'compas-dr', 'compas-fd' (weingarten.peers; springs-only scenes, when the bench extra is installed)."""
-    from . import scenes
-    from .solvers.direct import is_linear, solve_linear
-    from .solvers.newton import newton
-    from .solvers.relax import relax
     rec = {"scene": scene, "params": params, "solver": solver, "tol": tol, "ok": False, "reason": ""}
     times = rec["repeat_seconds"] = []
     try:
@@ -172,7 +167,6 @@ def work_precision_point(scene: str, params: dict, solver: str, tol: float, repe
             t, (X, _), _ = _timed(lambda: solve_linear(net), repeats, times=times)
             rec.update(ok=True, iterations=1, residual=0.0)
         elif solver in ("compas-dr", "compas-fd"):
-            from .solvers import peers
             # no JIT to warm up: the peers' first run is timed like the rest
             if solver == "compas-fd":
                 t, X, _ = _timed(lambda: peers.compas_fd_solve(net), repeats, warm_up=False, times=times)
@@ -197,7 +191,6 @@ def work_precision_point(scene: str, params: dict, solver: str, tol: float, repe
         if solver.startswith("dr-") or solver == "newton":
             # the certificate's bound from the residual alone (untimed; ||.||_2 >= the max norm of the error), and
             # the error it bounds (2-norm over the free coordinates)
-            from .certificate import bounded_error
             rec["error_bound"] = float(r.certificate.bound) / size
             rec["bounded_error"] = bounded_error(r.net, X, exact) / size
         if "continuum" in d:
@@ -246,8 +239,6 @@ def size_point(n: int, method: str = "multilevel", tol: float = 1e-10) -> dict:
     of x^2 are exact), solved by relax(method=...); its error against that, the time, the iterations and which
     process ran it (pid, host)."""
     import socket
-    from .nets import quad_grid
-    from .solvers.relax import relax
     rec = {"n": n, "method": method, "tol": tol, "pid": os.getpid(), "host": socket.gethostname(), "ok": False}
     t0 = time.perf_counter()
     try:
@@ -307,15 +298,12 @@ def _call(fn, kw):
 
 # ------------------------------------------------------------------ stability on stiff and extreme cases (section 5)
 def _saddle_grid(n=41):
-    from .nets import quad_grid
     m = quad_grid(n, n)
     return m, m.spring_net(1.0)
 
 
 def _against_direct(m, net, parameters):
     """Relax a springs-only grid (its boundary on a saddle, fixed) and hold it to the direct sparse solve."""
-    from .solvers.direct import solve_linear
-    from .solvers.relax import relax
     b = m.boundary
     L = float(np.ptp(net.nodes[:, 0]))
     net.nodes[b, 2] = (net.nodes[b, 0] ** 2 - net.nodes[b, 1] ** 2) / L
@@ -342,7 +330,6 @@ def _scale(s):
 
 def _size_contrast():
     """Node spacing graded geometrically so that the largest cell is 1e4 times the smallest."""
-    from .nets import quad_grid
     g = np.geomspace(1e-4, 1.0, 21)
     xs = np.unique(np.round(np.concatenate([-g[::-1], g]), 15))
     X, Y = np.meshgrid(xs, xs, indexing="ij")
@@ -355,8 +342,6 @@ def _size_contrast():
 
 
 def _against_newton(net, parameters):
-    from .solvers.newton import newton
-    from .solvers.relax import relax
     r = relax(net, tol=1e-10, max_iterations=200000)
     rn = newton(net, tol=1e-12)
     return net, r, rn.nodes if rn.converged else None, "newton", parameters
@@ -364,7 +349,6 @@ def _against_newton(net, parameters):
 
 def _near_degenerate():
     """The hanging shell with one column of cells squashed to 1e-3 of its width (aspect ratio ~1e3)."""
-    from . import scenes
     sc = scenes.get("hanging-shell")
     net = sc.build(sc.resolve({"n": 17, "openings": 0})).net
     X0 = net.nodes.copy()
@@ -377,7 +361,6 @@ def _near_degenerate():
 
 def _bridge(w):
     def build():
-        from . import scenes
         sc = scenes.get("hanging-bridge")
         net = sc.build(sc.resolve({"w": w, "gamma": 0.0})).net
         return _against_newton(net, f"hanging bridge, own weight w = {w} N/m^2 (net principal stress -> 0 near 1)")
@@ -387,7 +370,6 @@ def _bridge(w):
 def _weingarten_denominator(e):
     """T^2 - 2Sp = e T^2: the denominator of (3) towards zero; the cap radius R = (T + sqrt(.))/p."""
     def build():
-        from . import scenes
         T, S = 1.0, 1.0
         pp = (1 - e) * T * T / (2 * S)
         run = scenes.run("weingarten-patch", T=T, S=S, p=pp, a=1.0)
@@ -396,7 +378,6 @@ def _weingarten_denominator(e):
 
 
 def _umbilic_sphere():
-    from . import scenes
     run = scenes.run("weingarten-sphere")
     return run, "sphere_pressure", "weingarten-sphere: every point umbilic (kappa_I = kappa_II), S = 0.05", 1
 

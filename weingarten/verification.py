@@ -10,6 +10,7 @@ from collections import Counter
 from pathlib import Path
 
 from .environment import environment, footer_markdown
+from .pages import CONTENTS, cell, cell_math, details, html_page as render, with_contents
 
 REPORTS = Path("reports")
 
@@ -128,7 +129,6 @@ def _anchor(cid: str) -> str:
 def markdown(results: list[dict], env: dict) -> str:
     """The verification page's Markdown (weingarten.pages renders the HTML from it): the errata with printed and
     corrected formulas, then every claim by section, each with an anchor."""
-    from .pages import CONTENTS, cell, cell_math, details
     s = summary(results)
     out = ["# Verification of the paper's claims", "",
            "Adiels & Williams, *Weingarten surfaces, the Codazzi equations and the membrane theory for the "
@@ -175,7 +175,6 @@ def markdown(results: list[dict], env: dict) -> str:
 def html_page(results: list[dict], env: dict) -> str:
     """A self-contained page (no network, no script): the Markdown rendered by weingarten.pages, formulas as
     MathML."""
-    from .pages import html_page as render
     return render(markdown(results, env), "Verification of the paper's claims")
 
 
@@ -186,7 +185,6 @@ def write_report(results: list[dict], outdir: Path = REPORTS) -> tuple[Path, Pat
     md = outdir / "verification.md"
     ht = outdir / "verification.html"
     write_json(results, outdir / "verification.json")     # read by `weingarten report`; first, so it survives
-    from .pages import html_page as render, with_contents
     text = with_contents(markdown(results, env))          # the .md gets the same contents as the page
     md.write_text(text)
     ht.write_text(render(text, "Verification of the paper's claims"))

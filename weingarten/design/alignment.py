@@ -27,6 +27,8 @@ import numpy as np
 import scipy.sparse as sps
 
 from .goals import Evaluation, Quantity
+from .goals import complex_step
+from ..measure import principal
 
 
 def stencils(tris, springs, n_nodes, rings: int = 1):
@@ -166,7 +168,6 @@ class Alignment(Quantity):
         def fun(P):
             sig, b, n, A = tensors(P, w, qe)
             return np.sqrt(A) * misalignment(sig, b, n)
-        from .goals import complex_step
         v, dx = complex_step(fun, eq.X, st)
         return Evaluation(v, dx)
 
@@ -201,7 +202,6 @@ def angles(X, tris, springs, q, anisotropy: float = 1e-2, rings: int = 1) -> dic
     st, w, es, sh = st[keep], w[keep], es[keep], sh[keep]
     qe = np.where(es >= 0, np.asarray(q, float)[np.maximum(es, 0)] * sh, 0.0)
     sig, b, n, A = tensors(X[st], w, qe)
-    from ..measure import principal
     vs, ds = principal(sig, n)
     vb, db = principal(b, n)
     cosang = np.abs(np.einsum("ij,ij->i", ds[:, 0], db[:, 0]))

@@ -12,6 +12,19 @@ import time
 import numpy as np
 
 from ..net import Net
+from . import goals as G, parameters as P
+from .optimise import optimise
+from .. import closed_forms as cf, scenes
+from ..nets import disk_film, equilateral_disk, icosphere, quad_grid
+from .equilibrium import solve
+from ..meshes import boundary, unique_edges
+from ..measure import curvature, invariants, triangle_stress
+from .alignment import Alignment, angles
+from ..elements.folds import folds_from_triangles
+from ..scenes.films import cap_radius
+from ..solvers.relax import relax
+from .linear_weingarten import lw_form_find
+from .._generated.closed_forms import sphere_pressure
 
 SPAN, RHO = 10.0, 1.0
 
@@ -36,8 +49,6 @@ def arch(nv: int, lumping: str = "consistent", q0: float = -10.0, d: float = SPA
 
 def optimise_arch(nv: int, lumping: str = "consistent", **kw):
     """(DesignResult, rise (m)) of the arch's least load path over one shared q in [-1000, -1e-3] N/m."""
-    from . import goals as G, parameters as P
-    from .optimise import optimise
     r = optimise(arch(nv, lumping), [P.force_densities(groups="shared", lower=-1000.0, upper=-1e-3)],
                  [G.load_path()], **kw)
     return r, float(np.abs(r.nodes[:, 2]).max())
@@ -46,7 +57,6 @@ def optimise_arch(nv: int, lumping: str = "consistent", **kw):
 def arch_study(nvs=(5, 11, 21, 41, 81, 161), lumpings=("consistent", "jax_fdm")) -> list[dict]:
     """One record per (nv, lumping): rise and load path, their errors against the continuum and the exact discrete
     optimum (derivations/design.py), q, iterations, solves, seconds."""
-    from .. import closed_forms as cf
     rows = []
     for nv in nvs:
         for lumping in lumpings:
@@ -72,8 +82,6 @@ def fit_problem(n: int, seed: int = 4):
     with random q in [0.5, 2] N/m:
     (the net with q = 1 on the springs that act on a free node, the target shape (n^2, 3) m, the true q, the
     indices of those springs)."""
-    from ..nets import quad_grid
-    from .equilibrium import solve
     rng = np.random.default_rng(seed)
     m = quad_grid(n, n)
     X = m.nodes.copy()
@@ -93,8 +101,6 @@ def saddle_net(n: int = 13, c: float = 0.3, T: float = 0.5, q: float = 1.0) -> N
     split along one diagonal, a spring of q (N/m) on every triangle edge and film triangles of stress T (N/m), the
     rim held on the hyperbolic paraboloid z = c (x^2 - y^2).  The diagonal springs all run one way, so the springs'
     stress directions start off the curvature directions (which run along x and y at the centre)."""
-    from ..meshes import unique_edges
-    from ..nets import quad_grid
     g = quad_grid(n, n)
     X = g.nodes.copy()
     X[:, 2] = c * (X[:, 0] ** 2 - X[:, 1] ** 2)
@@ -116,12 +122,6 @@ def alignment_study(n: int = 13, openings: int = 2, iterations: int = 150, bound
     :func:`saddle_net`).  Returns the angle per triangle before and after (rad; NaN where a direction is
     undefined), areas, the shape change, q, the mean M and product P of the total principal stresses ((12)) per
     triangle before and after, the optimiser's history, and where the largest angles stay."""
-    from .. import scenes
-    from ..measure import invariants, triangle_stress
-    from . import goals as G, parameters as P
-    from .alignment import Alignment, angles
-    from .equilibrium import solve
-    from .optimise import optimise
     if case == "hanging-shell":
         sc = scenes.get("hanging-shell")
         p = {k: v.default for k, v in sc.params.items()}
@@ -151,7 +151,6 @@ def alignment_study(n: int = 13, openings: int = 2, iterations: int = 150, bound
     # and of a free rim (an opening's edge: boundary nodes that are not held)
     h = 2.0 / (n - 1)
     held = np.flatnonzero(net.fixed.all(axis=1))
-    from ..meshes import boundary
     rim = np.setdiff1d(boundary(net.triangles), held)
     for key, X, q, e in (("before", eq0.X, net.q, eq0), ("after", r.nodes, r.net.q, r.equilibrium)):
         a = angles(X, net.triangles, net.springs, q)
@@ -209,9 +208,6 @@ def lw_patch(rings: int, boundary: str = "cap", T=LW_T, S=LW_S, p=LW_P):
     concentric-ring disk (:func:`~weingarten.nets.disk_film`, a round rim: a jagged one would put corner
     singularities into a rim that is not on a solution) mapped by :func:`skew_map`, the rim held at
     :func:`skew_rim_height` and the free nodes starting on that function (no symmetry, no closed form)."""
-    from ..nets import disk_film, equilateral_disk
-    from ..elements.folds import folds_from_triangles
-    from ..scenes.films import cap_radius
     if boundary not in ("cap", "skew"):
         raise ValueError(f"lw_patch: boundary is 'cap' or 'skew', not {boundary!r}")
     exact = None
@@ -249,10 +245,6 @@ def lw_study(rings=(4, 8, 16), boundaries=("cap", "skew"), T=LW_T, S=LW_S, p=LW_
     tangential motion next to no stiffness), the free nodes are regularised (:meth:`~weingarten.net.Net.regularise_film`: they
     move along their normals, the surface is unchanged) and the row says so, with the stalled run's reason."""
     from scipy.interpolate import CloughTocher2DInterpolator
-    from ..measure import curvature
-    from ..scenes.films import cap_radius
-    from ..solvers.relax import relax
-    from .linear_weingarten import lw_form_find
     rows = []
     for b in boundaries:
         for r in rings:
@@ -299,10 +291,6 @@ def lw_sphere_study(subdivisions=(1, 2, 3, 4), relax_up_to: int = 2, T: float = 
     a smooth start r = R0 (1 + 0.05 (x y + z^2)/R0^2): a random start of a fixed amplitude is rough on a fine mesh,
     and from it Newton finds buckled roots) against (D4)'s 2T/R - 2S/R^2 at the mean radius R, and, up to
     ``relax_up_to`` subdivisions (from 3 the relaxation's pure film mesh degenerates), the scene's fold relaxation."""
-    from .._generated.closed_forms import sphere_pressure
-    from ..nets import icosphere
-    from .. import scenes
-    from .linear_weingarten import lw_form_find
     V0 = 4.0 / 3.0 * np.pi * R0 ** 3
     rows = []
     for sub in subdivisions:

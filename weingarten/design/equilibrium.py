@@ -32,6 +32,11 @@ from scipy.sparse.linalg import splu
 
 from ..net import Net
 from ..solvers.direct import is_linear, laplacian
+from ..system import Constraints, forces_ref, jacobian, unsupported
+from ..solvers.direct import coordinate_groups
+from ..solvers.factor import factorise
+from ..solvers.newton import newton
+from ..solvers.relax import relax
 
 #: the net's own fields besides the element groups': the nodal loads (N) and the held coordinates (m), both
 #: (n, 3) flattened to 3n values
@@ -83,7 +88,6 @@ class Equilibrium:
     equilibrium (naming the node) and :class:`Mechanism` when K is singular."""
 
     def __init__(self, net: Net, X, tol: float = 1e-8, _linear_lu=None):
-        from ..system import Constraints, unsupported
         self.net = net
         X = np.asarray(X, float)
         if X.shape != net.nodes.shape:
@@ -131,7 +135,6 @@ class Equilibrium:
 
     # ------------------------------------------------------------------ state
     def forces(self, X=None) -> np.ndarray:
-        from ..system import forces_ref
         return forces_ref(self.net, self.X if X is None else X)
 
     def _reference_force(self) -> float:
@@ -151,7 +154,6 @@ class Equilibrium:
             if self.linear:
                 self._J = -sps.kron(laplacian(self.net), sps.identity(3), format="csr")
             else:
-                from ..system import jacobian
                 self._J = (jacobian(self.net, self.X) + self._C.hessian(self.X, self.mu, self._sizes)).tocsr()
         return self._J
 
@@ -296,8 +298,6 @@ def linear_factors(net: Net, Lp=None) -> list:
     SuperLU, not CHOLMOD: an optimiser stopping at a flat minimum sees the objective's rounding, and on Liew's arch
     (100 vertices) CHOLMOD's (its fill-reducing ordering's) rounding moved L-BFGS-B's stop from 8e-12 to 1.2e-7 of
     the optimal q, where the solves themselves agree to 1.5e-14."""
-    from ..solvers.direct import coordinate_groups
-    from ..solvers.factor import factorise
     Lp = (laplacian(net) if Lp is None else Lp).tocsc()
     out = [(np.zeros(0, np.int64), None)] * 3
     for F, cs in coordinate_groups(net.fixed):
@@ -340,12 +340,10 @@ def solve(net: Net, x0=None, tol: float = 1e-12) -> Equilibrium:
             rhs = net.loads[F, c] - Lp[F][:, H] @ net.nodes[H, c]
             X[F, c] = lu.solve(rhs)
         return Equilibrium(net, X, tol=max(1e3 * tol, 1e-9), _linear_lu=factors)
-    from ..solvers.newton import newton
     if x0 is not None:        # a start from the last state keeps the net's own held coordinates (supports move)
         x0 = np.where(net.fixed, net.nodes, np.asarray(x0, float))
     r = newton(net, tol=tol, x0=x0)
     if not r.converged:
-        from ..solvers.relax import relax
         rr = relax(net, tol=1e-8, x0=x0) if x0 is not None else relax(net, tol=1e-8)
         r = newton(net, tol=tol, x0=rr.nodes)
         if not r.converged:

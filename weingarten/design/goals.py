@@ -22,6 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sps
+from ..elements.springs import laplacian
 
 
 @dataclass
@@ -223,7 +224,6 @@ class Smoothness(Quantity):
     unit = "m"
 
     def evaluate(self, eq):
-        from ..elements.springs import laplacian
         n = eq.net.n_nodes
         A = laplacian(n, eq.net.springs, np.ones(len(eq.net.springs))).tocsr()
         deg = A.diagonal()

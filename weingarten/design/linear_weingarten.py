@@ -30,6 +30,7 @@ import numpy as np
 import scipy.sparse as sps
 
 from ..elements.volume import volume_gradient_ref, volume_ref
+from ..measure import _rings
 
 __all__ = ["LWResult", "LWSystem", "lw_stencils", "lw_residuals", "lw_form_find"]
 
@@ -60,7 +61,6 @@ class LWResult:
 def lw_stencils(tris, n, free):
     """Per free node: its stencil (the node first, then its 1-ring; its 2-ring where the 1-ring has fewer than 5
     other nodes), padded with repeats of the node, and the weights (1, 0 on the padding)."""
-    from ..measure import _rings
     tris = np.asarray(tris, np.int64)
     R1 = _rings(tris, n, 1)
     R2 = _rings(tris, n, 2)

@@ -21,6 +21,9 @@ from ..net import Net
 from .equilibrium import Equilibrium, solve
 from .goals import Bound, Goal, Target
 from .parameters import Parameter, Parameters
+from .equilibrium import field_owner
+from ..system import forces_ref
+from .goals import Positions
 
 
 #: above this many entries (residuals x parameters) the least-squares Jacobian is a LinearOperator (forward and
@@ -406,7 +409,6 @@ def equilibrium_fit(net: Net, parameters, target, tol: float = 1e-12) -> np.ndar
     loads, so this is a linear problem, solved directly; when the target is an equilibrium of some theta it is
     that theta (a shape fit's exact answer), otherwise the start of a fit by ``optimise``.  Nets with constraints
     (bars, slides, volume) and other parameters are refused."""
-    from .equilibrium import field_owner
     prm = parameters if isinstance(parameters, Parameters) else Parameters(parameters, net)
     bad = [p.field for p in prm.items if p.field not in FORCE_LINEAR]
     if bad:
@@ -416,7 +418,6 @@ def equilibrium_fit(net: Net, parameters, target, tol: float = 1e-12) -> np.ndar
     X = np.where(net.fixed, net.nodes, np.asarray(target, float))
     if X.shape != net.nodes.shape or not np.isfinite(X).all():
         raise ValueError(f"equilibrium_fit: the target must be a finite array of shape {net.nodes.shape}")
-    from ..system import forces_ref
     F = np.flatnonzero(~net.fixed.reshape(-1))
     R = forces_ref(net, X).reshape(-1)[F]
     cols = []
@@ -451,7 +452,6 @@ def equilibrium_fit(net: Net, parameters, target, tol: float = 1e-12) -> np.ndar
 
 def _target_shape(net, goals) -> np.ndarray:
     """The positions the goals' Target(Positions) ask for, the net's nodes elsewhere."""
-    from .goals import Positions
     X = net.nodes.copy().reshape(-1)
     found = False
     for g in goals:

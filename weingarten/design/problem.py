@@ -38,6 +38,9 @@ import numpy as np
 from ..elements.base import check_keys
 from . import goals as G
 from .parameters import Parameter
+from ..meshes import read_mesh
+from ..net import Net, load_net
+from .. import problem as pb
 
 KEYS = ("net", "problem", "parameters", "goals", "constraints", "method", "tol", "max_iterations", "out")
 PARAMETER_KEYS = ("field", "elements", "nodes", "groups", "coords", "lower", "upper", "name")
@@ -110,7 +113,6 @@ def _quantity(item, where, base):
         return G.Smoothness(_indices(item.get("nodes"), where))
     pts = item.get("points")
     if isinstance(pts, str):
-        from ..meshes import read_mesh
         pts = read_mesh(Path(base) / pts).vertices
     return G.DistanceToPoints(pts, _indices(item.get("nodes"), where))
 
@@ -122,10 +124,8 @@ def build(d: dict):
     if ("net" in d) == ("problem" in d):
         raise ValueError("design problem: give 'net' (a net file or object) or 'problem' (a mesh problem), one of them")
     if "net" in d:
-        from ..net import Net, load_net
         net = Net.from_dict(d["net"]) if isinstance(d["net"], dict) else load_net(Path(base) / d["net"])
     else:
-        from .. import problem as pb
         net, _ = pb.build(pb.read(Path(base) / d["problem"]))
     params = []
     for k, item in enumerate(d.get("parameters") or []):

@@ -18,6 +18,7 @@ import numpy as np
 
 from .._generated.closed_forms import soap_T
 from .._numba import jit
+from .base import check_keys
 
 
 @jit
@@ -55,7 +56,6 @@ class _Law:
             return value
         if isinstance(value, dict):
             from dataclasses import fields
-            from .base import check_keys
             check_keys(value, [f.name for f in fields(cls)], f"{cls.NAME}: ")
             return cls(**value)
         raise ValueError(f"{cls.NAME}: expected a {cls.__name__} or a dict, got {value!r:.60}")

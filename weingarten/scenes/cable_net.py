@@ -15,7 +15,8 @@ import numpy as np
 from ..solvers.direct import solve_linear
 from ..measure import invariants
 from ..nets import quad_grid
-from . import Check, Param, Scene, Setup, register
+from .base import Check, Param, Scene, Setup, register
+from ..solvers.relax import relax
 
 PARAMS = {
     "n": Param(31, "grid nodes across the diameter"),
@@ -52,7 +53,6 @@ def build(p):
 
 
 def check(setup, result, p):
-    from ..solvers.relax import relax
     m, d = setup.mesh, setup.data
     X = result.nodes
     size = float(np.abs(d["direct"]).max())

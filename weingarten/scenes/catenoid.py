@@ -20,7 +20,7 @@ from .._generated.closed_forms import (radial_D, radial_position, radial_radius,
 from ..nets import Mesh
 from ..measure import curvature, grid_forms, quad_metric
 from ..nets import ring_net
-from . import Check, Param, Refinement, Scene, Setup, register
+from .base import Check, Param, Refinement, Scene, Setup, register
 
 PARAMS = {
     "U": Param(1.0, "r = U cosh theta2 + W sinh theta2 (m)"),

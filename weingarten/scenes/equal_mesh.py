@@ -19,7 +19,7 @@ import numpy as np
 from ..measure import quad_metric
 from ..net import Net
 from ..nets import quad_grid
-from . import Check, Param, Scene, Setup, register
+from .base import Check, Param, Scene, Setup, register
 
 
 def discrete_catenary(m, L0, S, P, dps=50):

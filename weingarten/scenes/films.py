@@ -18,7 +18,11 @@ from ..elements.folds import folds_from_triangles
 from ..measure import curvature, cut_force, vertex_normals
 from ..net import Net, StressLaw
 from ..nets import disk_film, equilateral_disk, icosphere
-from . import Check, Param, Refinement, Scene, Setup, register
+from .base import Check, Param, Refinement, Scene, Setup, register
+from ..elements.volume import volume_ref
+from .._generated.closed_forms import catenoid_area, catenoid_ring_radius, lw_residual
+from ..nets import tube
+from ..measure import film_area, section_radius
 
 
 def soap_weight_sag(a, T0, w, rtol=1e-13):
@@ -103,7 +107,6 @@ def _build_sphere(p):
 
 
 def _check_sphere(setup, result, p):
-    from ..elements.volume import volume_ref
     X = result.nodes
     c = X.mean(axis=0)
     rad = np.linalg.norm(X - c, axis=1)
@@ -171,7 +174,6 @@ def _build_patch(p):
 
 
 def _check_patch(setup, result, p):
-    from .._generated.closed_forms import lw_residual
     m, d = setup.mesh, setup.data
     X = result.nodes
     c = curvature(X, m.triangles)
@@ -201,7 +203,6 @@ def catenoid_neck(R, h):
     """Neck radius a (m) of the stable catenoid R = a cosh(h/(2a)) between rings of radius R at separation h (the
     larger root, brentq to 1e-15 between the fold a* and R), or None beyond the fold h/R > 1.3255 (no catenoid)."""
     from scipy.optimize import brentq, minimize_scalar
-    from .._generated.closed_forms import catenoid_ring_radius
     f = lambda a: catenoid_ring_radius(a, h) - R          # noqa: E731
     fold = minimize_scalar(f, bounds=(1e-3 * h, R), method="bounded", options={"xatol": 1e-14}).x
     if f(fold) > 0:
@@ -210,7 +211,6 @@ def catenoid_neck(R, h):
 
 
 def _build_catenoid_film(p):
-    from ..nets import tube
     R, h = p["R"], p["h_over_R"] * p["R"]
     n_along = p["n_along"] or max(1, int(round(p["n_around"] * h / (2 * np.pi * R) * p["aspect"])))
     m = tube(p["n_around"], n_along, R, h, p["jitter"], p["seed"])
@@ -219,8 +219,6 @@ def _build_catenoid_film(p):
 
 
 def _check_catenoid_film(setup, result, p):
-    from .._generated.closed_forms import catenoid_area
-    from ..measure import film_area, section_radius
     m, d = setup.mesh, setup.data
     X = result.nodes
     if d["a"] is None:

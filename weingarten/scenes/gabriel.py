@@ -17,7 +17,8 @@ import numpy as np
 from .._generated.closed_forms import stress_mean_product, zls_product, zls_stress
 from ..measure import invariants, triangle_stress
 from ..nets import gabriel_net
-from . import Check, Param, Scene, Setup, register
+from .base import Check, Param, Scene, Setup, register
+from ..solvers.relax import relax
 
 PARAMS = {
     "n_points": Param(3000, "random interior points (plus sqrt(n) per side on the boundary)"),
@@ -30,7 +31,6 @@ PARAMS = {
 
 
 def build(p):
-    from ..solvers.relax import relax
     m = gabriel_net(p["n_points"], seed=p["seed"])
     ref = m.spring_net(p["q"])
     ref.fix(m.boundary)

@@ -26,7 +26,9 @@ import numpy as np
 from ..measure import direction_angle, principal, triangle_stress, vertex_normals
 from ..net import Net, PressureLaw, StressLaw
 from ..nets import quad_grid
-from . import Check, Param, Scene, Setup, register
+from .base import Check, Param, Scene, Setup, register
+from ..elements.springs import spring_forces_ref
+from ..solvers.newton import newton
 
 OPENINGS = {
     0: [],
@@ -62,8 +64,6 @@ def build(p):
 
 
 def check(setup, result, p):
-    from ..elements.springs import spring_forces_ref
-    from ..solvers.newton import newton
     m, d = setup.mesh, setup.data
     X = result.nodes
     rn = newton(setup.net, tol=1e-13)

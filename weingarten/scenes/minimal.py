@@ -22,7 +22,8 @@ import numpy as np
 
 from ..measure import curvature, direction_angle, quad_metric
 from ..nets import quad_grid
-from . import Check, Param, Refinement, Scene, Setup, register
+from .base import Check, Param, Refinement, Scene, Setup, register
+from ..net import Net
 
 PARAMS = {
     "n": Param(21, "grid nodes per side (odd)"),
@@ -69,7 +70,6 @@ def build(p, rotate):
     edges, fam = m.edges[keep], m.family[keep]
     qe = np.where(along[keep], 0.5 * p["boundary_springs"], 1.0) * p["q"]
     corners = [int(np.argmin(np.hypot(X[:, 0] - sx, X[:, 1] - sy))) for sx, sy in ((-1, -1), (1, -1), (1, 1), (-1, 1))]
-    from ..net import Net
     if p["frame"] == "enneper":
         # grid (x, y) in [-1, 1]^2 scaled to (u, v) = a (x, y) [principal] or a ((x + y), (y - x))/2
         # [asymptotic]: springs along the curvature lines (rotate) or the asymptotic lines (aligned)

@@ -28,7 +28,7 @@ import numpy as np
 from ..solvers.direct import solve_linear
 from ..measure import grid_forms
 from ..nets import quad_grid
-from . import Check, Param, Scene, Setup, register
+from .base import Check, Param, Scene, Setup, register
 
 PARAMS = {
     "n_along": Param(25, "nodes along the vault (x), the two end arches included"),

@@ -27,7 +27,8 @@ from scipy.integrate import solve_ivp
 
 from .._generated.closed_forms import lw_a11, lw_a22, lw_diagonal_constant, lw_kappa_II, lw_P
 from ..nets import Mesh
-from . import Check, Param, Refinement, Scene, Setup, register
+from .base import Check, Param, Refinement, Scene, Setup, register
+from ..measure import quad_metric
 
 SURFACES = ("cmc", "pseudosphere", "positive-K")
 
@@ -177,7 +178,6 @@ def build(p):
 
 
 def check(setup, result, p):
-    from ..measure import quad_metric
     checks = []
     fields = {}
     for s, (mesh, d) in setup.data["built"].items():

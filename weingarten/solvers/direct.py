@@ -22,6 +22,7 @@ import scipy.sparse as sps
 from ..elements.slides import BY_CODE, SPHERE
 from ..elements.springs import laplacian as _laplacian
 from ..net import Net
+from .factor import factorise
 
 LINEAR = {"springs", "loads", "slide"}
 
@@ -73,7 +74,6 @@ def solve_linear(net: Net, backend: str = "auto") -> LinearSolution:
     installed and L_FF is definite, SuperLU otherwise; 'cholmod'; 'superlu') and the number of factorisations:
     L_FF is factorised once per distinct set of free coordinates (once where every node is held in all three or
     none) and the coordinates sharing it are solved together."""
-    from .factor import factorise
     if set(net.features) - LINEAR:
         raise ValueError(f"solve_linear handles springs-only nets with fixed loads and plane or line slides, not "
                          f"{net.features} (use relax or newton)")
@@ -109,7 +109,6 @@ def _plane_basis(normals, point_offsets, x_start):
 
 
 def _solve_sliding(net: Net, backend: str = "auto"):
-    from .factor import factorise
     n = net.n_nodes
     planes = {}
     for i, code, prm in zip(net.slide_nodes, net.slide_kind, net.slide_params):

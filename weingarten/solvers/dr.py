@@ -24,6 +24,8 @@ from ..net import Net
 from ..result import Result
 from .driver import driver, pack
 from .stopping import Chunk, Monitor, Stop, StopPolicy
+from ..elements.tangent import film_only_nodes
+from ..progress import ResidualBar
 
 class Work:
     """The relaxation's work arrays (flat (3n,) x, v, f; per-node masses) and the driver's arguments."""
@@ -148,7 +150,6 @@ def dynamic_relaxation(net: Net, *, tol: float = 1e-10, max_iterations: int = 1_
     net.validate()
     _check_struts(net)
     if film_tangent == "auto" and net.group("films") is not None and net.group("film_tangent") is None:
-        from ..elements.tangent import film_only_nodes
         if len(film_only_nodes(net)):
             net = net.copy().regularise_film()
             net.group("film_tangent").validate(net)
@@ -231,7 +232,6 @@ def dynamic_relaxation(net: Net, *, tol: float = 1e-10, max_iterations: int = 1_
         if stop is None and callback is not None and callback(it, w.x.reshape(-1, 3).copy(), res / fref):
             stop = Stop("callback", "stopped by callback")
         if stop is None and want_bar and bar is None and now > progress_after:
-            from ..progress import ResidualBar
             r0 = next((float(h[0]) for h in H["residual"] if len(h)), res / fref)
             bar = ResidualBar(r0, tol, desc="relax")
         if bar is not None:

@@ -27,6 +27,12 @@ import scipy.sparse as sps
 
 from ..net import Net
 from ..result import Result
+from ..elements.springs import laplacian
+from ..elements.tangent import film_only_nodes
+from . import amg
+from .driver import driver
+from ..system import Constraints, result_of_state
+from .dr import Work
 
 
 def _preconditioner_laplacian(net: Net) -> sps.csr_matrix:
@@ -50,7 +56,6 @@ def _preconditioner_laplacian(net: Net) -> sps.csr_matrix:
         cols.append(net.cables[:, 1])
         L0 = np.linalg.norm(net.nodes[net.cables[:, 1]] - net.nodes[net.cables[:, 0]], axis=1)
         w.append(np.abs(net.cable_tension) / np.maximum(L0, 1e-300))
-    from ..elements.springs import laplacian
     return laplacian(n, np.stack([np.concatenate(rows), np.concatenate(cols)], 1), np.concatenate(w)).tocsr()
 
 
@@ -59,11 +64,6 @@ def newton_krylov(net: Net, tol: float = 1e-10, max_iterations: int = 40, x0=Non
     """Equilibrium of ``net`` by Jacobian-free Newton-Krylov with a multigrid preconditioner (module docstring):
     the residual relax measures, to ``tol``.  RuntimeError-free: a run that does not converge returns its best
     state with converged False and the reason (iteration cap, or a line search that found no decrease)."""
-    from ..elements.tangent import film_only_nodes
-    from . import amg
-    from .driver import driver
-    from ..system import Constraints, result_of_state
-    from .dr import Work
     if not tol > 0:
         raise ValueError(f"newton_krylov: tol must be > 0, got {tol}")
     net.validate()

@@ -18,6 +18,7 @@ import numpy as np
 
 from ..net import Net
 from .direct import LINEAR, coordinate_groups, laplacian
+from . import amg
 
 
 class MultilevelSolution(tuple):
@@ -74,7 +75,6 @@ def solve_multilevel(net: Net, tol: float = 1e-10, max_iterations: int = 500,
         e = int(np.flatnonzero(net.q <= 0)[0])
         raise ValueError(f"solve_multilevel: spring {e} has q = {net.q[e]} <= 0; conjugate gradients need a positive "
                          "definite stiffness (use solve_linear for struts)")
-    from . import amg
     t0 = time.perf_counter()
     Lp = laplacian(net).tocsr()
     X = net.nodes.copy()

@@ -29,6 +29,7 @@ from ..result import Result
 from ..system import (Constraints, forces_ref, is_symmetric, jacobian, project, projections, reference_force,
                       result_of_state, unsupported)
 from .factor import factorise
+from ..elements.tangent import film_only_nodes
 
 #: the backtracking line search: each Newton step is tried at 1, 1/2, ... (HALVINGS steps) with the Jacobian
 #: regularised by each of REGULARISATIONS (times its largest diagonal entry) in turn
@@ -67,7 +68,6 @@ def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load
     if film_tangent not in ("auto", "off"):
         raise ValueError(f"film_tangent must be 'auto' or 'off', got {film_tangent!r}")
     if film_tangent == "auto" and net.group("films") is not None and net.group("film_tangent") is None:
-        from ..elements.tangent import film_only_nodes
         if len(film_only_nodes(net)):
             net = net.copy().regularise_film()
     bad = unsupported(net)

@@ -19,6 +19,7 @@ import importlib.util
 import numpy as np
 
 from ..net import Net
+from ..elements.springs import spring_forces_ref
 
 PEERS = ("compas-dr", "compas-fd")
 
@@ -39,7 +40,6 @@ def _springs_only(net: Net, who: str):
 
 def residual_of(net: Net, X) -> float:
     """Our residual of positions X: largest |f| at a free node over the largest spring tension q L."""
-    from ..elements.springs import spring_forces_ref
     X = np.asarray(X, float)
     d = X[net.springs[:, 1]] - X[net.springs[:, 0]]
     f = net.loads + spring_forces_ref(X, net.springs, net.q)
