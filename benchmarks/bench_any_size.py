@@ -1,4 +1,4 @@
-"""Any net at any size (issue 16): its benchmark table rerun with the new columns, in one process, every method
+"""Any net at any size: its benchmark table rerun with the new columns, in one process, every method
 to the same tolerance (1e-10 of the residual), errors against CHOLMOD (SuperLU where scikit-sparse is missing).
 
 Springs-only n x n grids (q = 1, saddle boundary held), per method the minimum of the repeats after a warm-up

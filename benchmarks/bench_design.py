@@ -1,4 +1,4 @@
-"""Inverse design (issue 15, section 3): weingarten.design against the closed forms and against jax_fdm.
+"""Inverse design: weingarten.design against the closed forms and against jax_fdm.
 
 1. Liew's arch (span 10 m, rho = 1 N/m, one shared force density, least load path): for each number of
    vertices, the optimum's rise and load path against the continuum (sqrt(3) d/4, rho d^2/sqrt(3)) and the exact

@@ -1,4 +1,4 @@
-"""The direct reference at its best (issue 16, section 1): springs-only n x n grids (q = 1, saddle boundary held
+"""The direct reference at its best: springs-only n x n grids (q = 1, saddle boundary held
 in all three coordinates), one process, the minimum of repeats after a warm-up, errors against CHOLMOD:
 
   cholmod        scikit-sparse's CHOLMOD: one factorisation of L_FF, the three coordinates solved together
@@ -42,7 +42,8 @@ def _system(net):
 
 
 def per_coordinate(net):
-    """solve_linear before issue 16: SuperLU of L_FF once per coordinate."""
+    """solve_linear as it was before one factorisation served all coordinates: SuperLU of L_FF once per
+    coordinate."""
     Lp = laplacian(net).tocsc()
     X = net.nodes.copy()
     for c in range(3):

@@ -1,4 +1,4 @@
-"""Post-processing against the relaxation (issue 13, section 5): the catenoid scene at about 33k and 250k nodes,
+"""Post-processing against the relaxation: the catenoid scene at about 33k and 250k nodes,
 in one process: the relaxation's time, then the scene's checks, its output fields (quadric-fit curvature,
 homogenised stresses) and the .vtu written.  Goal: post-processing at most the relaxation's own time.
 

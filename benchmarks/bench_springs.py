@@ -1,12 +1,12 @@
 """Springs-only n x n grids (q = 1, saddle boundary): DR against the sparse direct solve.
 
-Sizes are odd (101, 301, 1001: one more row and column than the issue's 100, 300, 1000) so that the
+Sizes are odd (101, 301, 1001: one more row and column than 100, 300, 1000) so that the
 grids halve exactly for the nested relaxation column (weingarten.solvers.nested.relax_nested).
 
 Prints a table and writes reports/benchmarks/springs_grid.json.  Each size runs in a fresh
 process so that peak memory (ru_maxrss) and the cold and warm start are measured honestly:
   cold   first relax with an empty numba cache (compile time included)
-  warm   first relax in a fresh process with a warm cache (the issue's goal (e): 1.5 s at 100^2)
+  warm   first relax in a fresh process with a warm cache (the goal: 1.5 s at 100^2)
   then   the minimum of several timed runs after one untimed warm-up.
 Usage: python benchmarks/bench_springs.py [--sizes 101 301 1001] [--repeats 3]
 """

@@ -1,4 +1,4 @@
-"""weingarten.design.alignment (issue 15, section 4): the per-triangle second fundamental form against quadrics
+"""weingarten.design.alignment: the per-triangle second fundamental form against quadrics
 (exact Hessians) and spheres (-I/R), the misalignment's closed form (s1 - s2)(k1 - k2) sin(2 phi)/2 on tensors of
 known directions, its derivative against central differences, and the optimisation of a hanging shell's q
 towards stress directions along curvature directions (the paper's closing question)."""

@@ -1,4 +1,4 @@
-"""weingarten.solvers.amg (issue 16, section 2): our own smoothed-aggregation multigrid.  Each numba kernel against
+"""weingarten.solvers.amg: our own smoothed-aggregation multigrid.  Each numba kernel against
 its plain reference (aggregation's three passes in Python, Gauss-Seidel as a triangular solve, the products and
 residual against scipy), on ordinary and degenerate matrices (an isolated node, a 1 x 1 matrix, positive
 off-diagonals of a coarse level); the V-cycle a symmetric preconditioner; the solve against the direct solve;

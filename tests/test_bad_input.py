@@ -1,4 +1,4 @@
-"""The bad-input corpus (issue 6): every broken net gets a ValueError naming the element and what is wrong,
+"""The bad-input corpus: every broken net gets a ValueError naming the element and what is wrong,
 before any kernel runs; the CLI prints one line, exits non-zero, never a traceback, and writes nothing."""
 import json
 import subprocess

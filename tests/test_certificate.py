@@ -1,4 +1,4 @@
-"""weingarten.certify (issue 16, section 3): the bound on a state's distance from the exact equilibrium from its
+"""weingarten.certify: the bound on a state's distance from the exact equilibrium from its
 residual, held to the true error (the direct solve for a linear net, Newton at 1e-13 for a nonlinear one), its
 smallest eigenvalue to the closed form of the grid Laplacian, and the stability verdict (the stiffness's inertia)
 to dense eigenvalues."""
@@ -175,7 +175,7 @@ def _film_sphere(volume: bool):
 
 
 def test_sphere_unstable_at_a_prescribed_pressure_stable_at_a_prescribed_volume():
-    """Appendix D's sphere (issue 16): T area - p V has, at p = 2T/R, a negative second variation along the
+    """Appendix D's sphere: T area - p V has, at p = 2T/R, a negative second variation along the
     inflation (d^2/dR^2 (4 pi T R^2 - 4/3 pi p R^3) = -8 pi T), so the film sphere at a given pressure is a
     saddle; at a given volume the inflation is constrained away and it is stable. Both from Newton's equilibrium."""
     for volume in (False, True):

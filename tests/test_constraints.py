@@ -69,7 +69,7 @@ def test_bubble_at_prescribed_volume_satisfies_2TH_2SK_p(S):
 
     Refinement stops at two levels: from three subdivisions on, the pure isotropic-stress mesh degenerates
     (zero in-plane stiffness lets triangles collapse; minimum area 7e-8 after 40000 iterations), a known
-    open problem of the solver recorded in issue 3's notes."""
+    open problem of the solver (see the CHANGELOG)."""
     T, R0 = 1.0, 1.0
     errs = []
     for sub in (1, 2):

@@ -1,4 +1,4 @@
-"""Nodes sliding on curves (issue 13: compas_fd's constrained-on-curve example could not be expressed).  Held to
+"""Nodes sliding on curves (compas_fd's constrained-on-curve example).  Held to
 the exact answer: a node held by one zero-length spring to a fixed point settles at the curve's point nearest
 that point (found here by dense sampling of every segment), and Newton's KKT solution of a net whose rim slides on
 a closed curve agrees with relax."""

@@ -1,4 +1,4 @@
-"""weingarten.design (issue 15): the equilibrium's derivatives over every element group held to central
+"""weingarten.design: the equilibrium's derivatives over every element group held to central
 differences of re-solved equilibria and by their Taylor remainder (order 2); the springs-only case to the
 closed-form derivative of the direct solve (weingarten.gradients); refusals; the optimiser on Liew's arch against
 the exact discrete optimum and the continuum closed form (derivations/design.py), with a constraint, and the

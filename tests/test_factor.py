@@ -1,4 +1,4 @@
-"""weingarten.solvers.factor and solve_linear's factorisations (issue 16, section 1): CHOLMOD where installed and
+"""weingarten.solvers.factor and solve_linear's factorisations: CHOLMOD where installed and
 the matrix definite, SuperLU otherwise, each against scipy's spsolve; one factorisation per distinct set of free
 coordinates."""
 import numpy as np

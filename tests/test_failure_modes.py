@@ -1,4 +1,4 @@
-"""Solver failure modes (issue 6): nets built to diverge, stall, oscillate or hit the iteration cap each
+"""Solver failure modes: nets built to diverge, stall, oscillate or hit the iteration cap each
 stop by themselves with converged = False, a reason naming the mode, finite positions and the worst node;
 through the CLI each exits 1 with one line on stderr, no traceback, and nothing written to --out."""
 import subprocess

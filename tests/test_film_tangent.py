@@ -1,4 +1,4 @@
-"""Soap films on any mesh (issue 13, section 3): the tangential regularisation of weingarten.elements.tangent
+"""Soap films on any mesh: the tangential regularisation of weingarten.elements.tangent
 (film nodes move along their normals only; zero-length springs in the tangent planes keep the triangles sound),
 held to outside results measured by mesh-independent quantities (area, the polyhedral neck radius, the volume
 under a cap), since the nodes slide:

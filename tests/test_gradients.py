@@ -1,4 +1,4 @@
-"""weingarten.gradients (issue 15, section 1, springs-only nets): the adjoint dg/dq held to central finite
+"""weingarten.gradients (springs-only nets): the adjoint dg/dq held to central finite
 differences of the direct solve, to the forward (direct-differentiation) derivative of the direct solve, and by
 its Taylor remainder falling at order 2; a state that is not an equilibrium, a mechanism and an unsupported net
 are refused with the reason."""

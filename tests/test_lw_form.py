@@ -1,4 +1,4 @@
-"""weingarten.design.linear_weingarten (issue 15, section 4; Appendix D): the surface with 2TH + 2SK + p = 0 found
+"""weingarten.design.linear_weingarten (Appendix D): the surface with 2TH + 2SK + p = 0 found
 by minimising the relation's residual over the shape, held to the cap of (D4) (cap_radius), to the sphere's
 pressure 2T/R - 2S/R^2 (sphere_pressure), to the fold-element relaxation of the weingarten-patch and
 weingarten-sphere scenes, and, on a patch without symmetry, to itself refined (observed order 2) and to the

@@ -1,4 +1,4 @@
-"""A user's own mesh (issue 13, sections 1, 2 and 4): reading OBJ with quads and n-gons, Net.from_mesh and its
+"""A user's own mesh: reading OBJ with quads and n-gons, Net.from_mesh and its
 rules (springs on edges, quad edges or diagonals; film triangles fanned or about centroids; q by length), the
 selections (boundary, loops, plane, box, nearest), loads per area and length, orientation, the strict formats
 (unknown keys refused by name with the nearest known one), problem files and the CLI from a mesh to a .vtu that

@@ -1,4 +1,4 @@
-"""relax(method=...) (issue 16, section 2): dynamic relaxation, the multilevel solve, the direct solve and Newton
+"""relax(method=...): dynamic relaxation, the multilevel solve, the direct solve and Newton
 reach one equilibrium (to 1e-9 of the net's size) and each reports the residual relax measures, at or below tol;
 the automatic choice by size and features."""
 import numpy as np

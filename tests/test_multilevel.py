@@ -1,4 +1,4 @@
-"""weingarten.solvers.multilevel (issue 16, section 2, a first step): smoothed-aggregation AMG-preconditioned CG
+"""weingarten.solvers.multilevel: smoothed-aggregation AMG-preconditioned CG
 on springs-only nets, held to the direct solve, with iteration counts that stay roughly constant under refinement
 (multigrid's h-independence) and refusals."""
 import numpy as np

@@ -1,4 +1,4 @@
-"""A stop that always tells the truth (issue 11, part 3): the outcome does not depend on the chunk size, a run
+"""A stop that always tells the truth: the outcome does not depend on the chunk size, a run
 that stops short returns its best state with that state's residual (constraint error included), slow but
 steady progress is not a stall, advice is given only where it is right, and a divergence says what broke.
 Through the library and the CLI."""

@@ -1,4 +1,4 @@
-"""Compression members (issue 13): springs with q < 0 are struts, as force-density peers accept them (jax_fdm's
+"""Compression members: springs with q < 0 are struts, as force-density peers accept them (jax_fdm's
 arch).  solve_linear and newton take them; relax takes them where the net's stiffness is positive definite and
 otherwise refuses, naming the strut and the solvers that can do it.  Held to the exact discrete arch: with equal
 loads P at the interior nodes of a chain of n segments with one q < 0, q (z_{i+1} - 2 z_i + z_{i-1}) = P gives

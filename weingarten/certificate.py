@@ -1,4 +1,4 @@
-"""Answers that come with a certificate (issue 16, section 3): how far a relaxed state is from the exact
+"""Answers that come with a certificate: how far a relaxed state is from the exact
 equilibrium, from its residual alone, and whether that equilibrium is stable.
 
 At a state X with out-of-balance forces r (N) on the free coordinates, the stiffness K = -d f/d x restricted to

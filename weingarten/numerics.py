@@ -15,7 +15,7 @@ import math
 import mpmath as mp
 import numpy as np
 import sympy as sp
-from . import closed_forms as cf, closed_forms as cfm
+from . import closed_forms as cfm
 
 EPS = float(np.finfo(float).eps)
 
@@ -138,7 +138,7 @@ def printed_arrangements() -> list[dict]:
         K, Tm, Sm, Pm, Lm = (mp.mpf(v) for v in (kI, T, S, p, L))
         ref = Lm * (2 * Sm * K + Tm) ** 2 / ((Tm ** 2 - 2 * Sm * Pm) * (2 * Sm * K ** 2 + 2 * Tm * K + Pm))
         e_p = float(abs(printed - ref) / abs(ref))
-        e_g = float(abs(cf.lw_a22(kI, T, S, p, L) - ref) / abs(ref))
+        e_g = float(abs(cfm.lw_a22(kI, T, S, p, L) - ref) / abs(ref))
 
         def a22(*v):
             K, Tm, Sm, Pm, Lm = v
@@ -153,7 +153,7 @@ def printed_arrangements() -> list[dict]:
     with mp.workdps(50):
         ref = mp.mpf(U) * mp.cosh(t) + mp.mpf(W) * mp.sinh(t)
         e_p = float(abs(U * np.cosh(t) + W * np.sinh(t) - ref) / abs(ref))
-        e_g = float(abs(cf.radial_radius(t, U, W) - ref) / abs(ref))
+        e_g = float(abs(cfm.radial_radius(t, U, W) - ref) / abs(ref))
     out.append({"form": "radial_radius", "printed": "r of (8)", "point": "W = -U, theta2 = 30 (exact inputs)",
                 "printed_error": e_p, "generated_error": e_g, "claim": "unloaded-radial-stable-form"})
     return out

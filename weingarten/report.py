@@ -35,7 +35,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 def _any_size_section(d) -> list:
-    """Section 6's tables of issue 16 (benchmarks/bench_any_size.py): every method on the springs grids and the
+    """Section 6's tables (benchmarks/bench_any_size.py): every method on the springs grids and the
     Delaunay net, the catenoid films, the multigrid under refinement and its memory, in one process; each table
     folded under a line that gives its headline."""
     if not d or not d.get("rows"):
@@ -84,8 +84,8 @@ def _any_size_section(d) -> list:
             t.append(f"| {r['nodes']} | {r['method']} | {r['seconds']:.3f} | {r['runs']} | {r['iterations']} | "
                      f"{r['factorisations']} | {r['krylov_iterations']} | {_fmt(r['residual'])} | "
                      f"{_fmt(r['difference'])} |")
-        out += details(f"the catenoid film of {films[0]['nodes']} nodes (tol 1e-11; the issue's starting point: 272 s "
-                       "by the relaxation of that time, before the film nodes' tangential regularisation): "
+        out += details(f"the catenoid film of {films[0]['nodes']} nodes (tol 1e-11; before the film nodes' tangential "
+                       "regularisation, dynamic relaxation took 272 s): "
                        + ", ".join(f"{r['method']} {r['seconds']:.2f} s" for r in films), t)
     its = [r for r in rows if r["table"] == "iterations"]
     if its:

@@ -1,4 +1,4 @@
-"""Inverse design (issue 15): the parameters of a net that make its equilibrium meet goals, with exact gradients
+"""Inverse design: the parameters of a net that make its equilibrium meet goals, with exact gradients
 of the equilibrium by the adjoint of its equations.
 
 - :mod:`.equilibrium`: :class:`Equilibrium` (a converged state, its factorised Jacobian, adjoint and forward

@@ -1,4 +1,4 @@
-"""The paper's closing question (issue 15, section 4): principal membrane stress directions along principal
+"""The paper's closing question: principal membrane stress directions along principal
 curvature directions.  "In general the principal curvature and principal membrane stress directions will differ,
 but in principle they could be made to coincide by adjusting the 'cutting pattern' of the zero-length spring net."
 

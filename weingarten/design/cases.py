@@ -1,4 +1,4 @@
-"""The design problems the tests, the benchmark and the report share (issue 15, section 3).
+"""The design problems the tests, the benchmark and the report share.
 
 - :func:`arch`: Liew's arch (Structures 28 (2020); Pastrana et al., CMAME 458 (2026), Appendix A.1, jax_fdm's
   test_arch_benchmark): span d (m), a uniform load rho (N/m) lumped on the nodes, one shared force density.

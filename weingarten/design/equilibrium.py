@@ -1,5 +1,4 @@
-"""The equilibrium as a function of its parameters, and its exact derivatives by the implicit-function theorem
-(issue 15, section 1).
+"""The equilibrium as a function of its parameters, and its exact derivatives by the implicit-function theorem.
 
 Equilibrium (the Newton reference's equations, :mod:`weingarten.solvers.newton`): on the free coordinates F,
 

@@ -1,4 +1,4 @@
-"""Goals and constraints of inverse design (issue 15, section 2): small composable objects, each with its exact
+"""Goals and constraints of inverse design: small composable objects, each with its exact
 derivative.
 
 A *quantity* is a vector h (r,) of the equilibrium state: node positions, spring lengths and forces, length

@@ -1,4 +1,4 @@
-"""Linear Weingarten form-finding by optimisation (Appendix D; issue 15, section 4).
+"""Linear Weingarten form-finding by optimisation (Appendix D).
 
 Appendix D: triangles of isotropic stress T (N/m), folds of tension coefficient S (N) and a pressure p (N/m^2)
 are in equilibrium on a surface with 2TH + 2SK + p = 0, and "the practicalities of linear Weingarten form-finding"

@@ -1,4 +1,4 @@
-"""Inverse design by optimisation (issue 15, section 2): scipy.optimize over the parameters, each objective
+"""Inverse design by optimisation: scipy.optimize over the parameters, each objective
 evaluation an equilibrium solve and its gradient one adjoint solve with the same factorisation.
 
 ``optimise(net, parameters, goals, constraints=(), method=None, ...) -> DesignResult``.  The method defaults

@@ -1,4 +1,4 @@
-"""Design parameters: which values of a net an optimiser may change (issue 15).
+"""Design parameters: which values of a net an optimiser may change.
 
 A :class:`Parameter` is a field of the net (``"q"`` of springs, ``"triangle_stress"``, ``"fold_S"``,
 ``"triangle_pressure"``, ``"cable_tension"``, ``"bar_length"``, ``"elastic_length"``, a law's ``"stress_law.T0"``,

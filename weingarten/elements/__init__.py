@@ -1,35 +1,39 @@
 """Element groups: one module each (springs, films, folds, cables, bars, elastic bars, slides, volume, ...).
 
-Every module of this package that defines a :class:`~weingarten.elements.base.Group` subclass with a NAME is
-found here and registered; the registry orders the groups (``ORDER``: the driver's force summation order),
-knows which group owns which field (the keyword arguments of :class:`~weingarten.net.Net` and its attributes)
-and which features each contributes.  Adding a group is adding a module: nothing here lists them by hand.
+:data:`ORDERED` lists the group classes explicitly, in the driver's force summation order (and the order of
+listings); the registry knows which group owns which field (the keyword arguments of
+:class:`~weingarten.net.Net` and its attributes) and which features each contributes.  Adding a group is a
+new module and one line in :data:`ORDERED`.
 """
 from __future__ import annotations
 
-import importlib
-import pkgutil
-
+from .bars import Bars
 from .base import Group
+from .cables import Cables
+from .curves import Curves
+from .elastic_bars import ElasticBars
+from .films import Films
+from .folds import Folds
+from .slides import Slides
+from .springs import Springs
+from .tangent import FilmTangent
+from .volume import Volume
 
-GROUPS: dict[str, type[Group]] = {}      # name -> class, in ORDER
+#: the groups, in the driver's order: the force-producing groups, then the film nodes' tangential projection
+#: (after every force, before the slides' projection), then the constraints
+ORDERED: tuple[type[Group], ...] = (Springs, Films, Folds, Cables, Bars, ElasticBars, FilmTangent, Slides,
+                                    Curves, Volume)
+
+GROUPS: dict[str, type[Group]] = {}      # name -> class, in ORDERED's order
 FIELD_OWNER: dict[str, str] = {}         # field name -> group name
 FEATURE_OWNER: dict[str, str] = {}       # feature -> group name
 
 
-def _discover():
-    found = []
-    for info in pkgutil.iter_modules(__path__):
-        if info.name.startswith("_") or info.name in ("base", "laws"):
-            continue
-        mod = importlib.import_module(f"{__name__}.{info.name}")
-        for obj in vars(mod).values():
-            if isinstance(obj, type) and issubclass(obj, Group) and obj is not Group and obj.NAME \
-                    and obj.__module__ == mod.__name__:
-                found.append(obj)
-    for cls in sorted(found, key=lambda c: (c.ORDER, c.NAME)):
+def _register(classes) -> None:
+    for cls in classes:
         if cls.NAME in GROUPS:
-            raise ValueError(f"element group {cls.NAME!r} defined twice ({GROUPS[cls.NAME].__module__}, {cls.__module__})")
+            raise ValueError(f"element group {cls.NAME!r} defined twice ({GROUPS[cls.NAME].__module__}, "
+                             f"{cls.__module__})")
         GROUPS[cls.NAME] = cls
         for f in cls.fields():
             if f in FIELD_OWNER:
@@ -41,7 +45,7 @@ def _discover():
             FEATURE_OWNER[f] = cls.NAME
 
 
-_discover()
+_register(ORDERED)
 
 #: every feature, in driver order (the groups' features, then the nodal loads)
 FEATURES = tuple(f for cls in GROUPS.values() for f in cls.FEATURES) + ("loads",)
@@ -49,4 +53,4 @@ FEATURES = tuple(f for cls in GROUPS.values() for f in cls.FEATURES) + ("loads",
 RESULT_DEFAULTS = {k: v for cls in GROUPS.values() for k, v in cls.RESULT.items()}
 
 
-__all__ = ["GROUPS", "FIELD_OWNER", "FEATURE_OWNER", "FEATURES", "RESULT_DEFAULTS", "Group"]
+__all__ = ["GROUPS", "FIELD_OWNER", "FEATURE_OWNER", "FEATURES", "ORDERED", "RESULT_DEFAULTS", "Group"]

@@ -122,7 +122,6 @@ def bars_cannot_be_met(nodes, fixed, bars, L0, max_sources=8):
 
 class Bars(Group):
     NAME = "bars"
-    ORDER = 50
     LABEL = "bar"
     INDEX = ("bars", 2)
     VALUES = {"bar_length": (0.0, 0, np.float64, "prescribed length L0 (m), > 0"),

@@ -4,7 +4,7 @@ A group is one kind of element (zero-length springs, film triangles, folds, ...)
 about it: its fields (dtypes and units), construction, JSON in and out, validation, its edges for the
 support graph, the driver snippets that call its numba kernels, its numpy reference forces, its Jacobian
 for Newton, and the fields it adds to a :class:`~weingarten.result.Result`.  A new group is one new module
-in ``weingarten/elements/`` defining a subclass; nothing else lists it by hand (the registry finds it).
+in ``weingarten/elements/`` defining a subclass, and one line in ``weingarten.elements.ORDERED``.
 
 Field kinds
     index   the element's node indices, int64 (m, width) (width 0: (m,), one node per element)
@@ -204,7 +204,6 @@ class Snippets:
 class Group:
     """One kind of element.  Subclasses set the class attributes and override what they provide."""
     NAME: ClassVar[str] = ""                 # registry key, e.g. "springs"
-    ORDER: ClassVar[int] = 100               # place in the driver (force summation order) and in listings
     LABEL: ClassVar[str] = ""                # the word for one element in messages ("spring")
     INDEX: ClassVar[tuple] = ("", 2)         # (name of the index field, width)
     VALUES: ClassVar[dict] = {}              # name -> (default, width, dtype, unit/doc)

@@ -50,7 +50,6 @@ def cable_forces_ref(X, cables, Tc):
 
 class Cables(Group):
     NAME = "cables"
-    ORDER = 40
     LABEL = "cable"
     INDEX = ("cables", 2)
     VALUES = {"cable_tension": (0.0, 0, np.float64, "constant tension T_c (N) of each segment")}

@@ -156,7 +156,6 @@ def _normals(t):
 
 class Curves(Group):
     NAME = "curves"
-    ORDER = 62
     LABEL = "curve constraint"
     INDEX = ("curve_nodes", 0)
     VALUES = {"curve_id": (0, 0, np.int64, "the curve each node slides on (an index into curve_points)")}

@@ -67,7 +67,6 @@ def elastic_bar_forces_ref(X, bars, L0, EA):
 
 class ElasticBars(Group):
     NAME = "elastic_bars"
-    ORDER = 55
     LABEL = "elastic bar"
     INDEX = ("elastic_bars", 2)
     VALUES = {"elastic_length": (0.0, 0, np.float64, "rest length L0 (m), > 0"),

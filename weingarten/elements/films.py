@@ -213,7 +213,6 @@ def triangle_jacobian(X, tri, T, w, p, law_w=0.0, law_gamma=0.0):
 
 class Films(Group):
     NAME = "films"
-    ORDER = 20
     LABEL = "triangle"
     INDEX = ("triangles", 3)
     VALUES = {"triangle_stress": (0.0, 0, np.float64, "isotropic stress T (N/m), tension +"),

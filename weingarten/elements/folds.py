@@ -179,7 +179,6 @@ def folds_from_triangles(triangles) -> np.ndarray:
 
 class Folds(Group):
     NAME = "folds"
-    ORDER = 30
     LABEL = "fold"
     INDEX = ("folds", 4)
     VALUES = {"fold_S": (0.0, 0, np.float64, "fold coefficient S (N): a tension S theta along the fold")}

@@ -222,7 +222,6 @@ def slide_correct_ref(X, v, nodes, kinds, params):
 
 class Slides(Group):
     NAME = "slides"
-    ORDER = 60
     LABEL = "slide constraint"
     INDEX = ("slide_nodes", 0)
     VALUES = {"slide_kind": (0, 0, np.int64, "the kind's code (KINDS)"),

@@ -95,7 +95,6 @@ def check_pairs(label, el, n):
 
 class Springs(Group):
     NAME = "springs"
-    ORDER = 10
     LABEL = "spring"
     INDEX = ("springs", 2)
     VALUES = {"q": (0.0, 0, np.float64, "tension coefficient (N/m): > 0 a tie, < 0 a strut (compression)")}

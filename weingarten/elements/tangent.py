@@ -238,7 +238,6 @@ def film_only_nodes(net, allow: tuple = ()) -> np.ndarray:
 
 class FilmTangent(Group):
     NAME = "film_tangent"
-    ORDER = 58                     # after every force-producing group, before the slides' projection
     LABEL = "regularised film node"
     INDEX = ("tangent_nodes", 0)
     PARAMS = {"tangent_q": 0.0}    # q_t (N/m) of the regularising springs; 0: the films' mean |T| (or 1 N/m)

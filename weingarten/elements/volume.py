@@ -107,7 +107,6 @@ def volume_hessian_ref(X, tris):
 
 class Volume(Group):
     NAME = "volume"
-    ORDER = 70
     LABEL = "volume triangle"
     INDEX = ("volume_triangles", 3)
     PARAMS = {"volume_target": None}

@@ -1,4 +1,4 @@
-"""Smoothed-aggregation algebraic multigrid of our own (issue 16, section 2): the coarsening built from the
+"""Smoothed-aggregation algebraic multigrid of our own: the coarsening built from the
 matrix's own graph, no grid from the caller, for symmetric positive definite M-matrices such as a springs-only
 net's L_FF (q > 0), with every coordinate (or any k right-hand sides) iterated together.
 

@@ -1,4 +1,4 @@
-"""Sparse factorisations for the direct reference (issue 16, section 1): CHOLMOD when it is installed and the
+"""Sparse factorisations for the direct reference: CHOLMOD when it is installed and the
 matrix is positive definite, SuperLU otherwise.
 
 CHOLMOD (SuiteSparse, through scikit-sparse: the optional extra ``cholmod``; scikit-sparse 0.4 builds against

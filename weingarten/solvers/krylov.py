@@ -1,4 +1,4 @@
-"""Newton-Krylov with a multigrid preconditioner for large nonlinear nets (issue 16, section 2): films (with the
+"""Newton-Krylov with a multigrid preconditioner for large nonlinear nets: films (with the
 relaxation's regularised film nodes), folds, pressure, own weight and springs together, at sizes where a sparse
 factorisation of the Jacobian is too dear.
 
@@ -32,6 +32,7 @@ from ..elements.tangent import film_only_nodes
 from . import amg
 from .driver import driver
 from ..system import Constraints, result_of_state
+from ..topology import unique_edges
 from .dr import Work
 
 

@@ -1,4 +1,4 @@
-"""A multilevel solve of linear nets (issue 16, section 2): smoothed-aggregation algebraic multigrid as the
+"""A multilevel solve of linear nets: smoothed-aggregation algebraic multigrid as the
 preconditioner of conjugate gradients on L_FF X = B, the coarsening built from the net's own graph (no grid
 hierarchy from the caller).
 

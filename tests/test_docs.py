@@ -1,0 +1,34 @@
+"""The documentation pages (docs/*.md): their Python examples run as written, and every relative link of the
+README and the pages resolves to a file of the repository."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+PAGES = sorted((ROOT / "docs").glob("*.md"))
+BLOCKS = [(p.name, k, code) for p in PAGES
+          for k, code in enumerate(re.findall(r"```python\n(.*?)```", p.read_text(), re.S))]
+
+
+@pytest.mark.parametrize("page,k,code", BLOCKS, ids=[f"{p}-block{k}" for p, k, _ in BLOCKS])
+def test_docs_example_runs(page, k, code):
+    exec(compile(code, f"docs/{page}", "exec"), {})
+
+
+def test_every_relative_link_resolves():
+    missing = []
+    for page in [ROOT / "README.md", *PAGES]:
+        for target in re.findall(r"\]\(([^)#\s]+)(?:#[^)]*)?\)", page.read_text()):
+            if "://" in target:
+                continue
+            if not (page.parent / target).exists():
+                missing.append(f"{page.relative_to(ROOT)} -> {target}")
+    assert not missing, missing
+
+
+def test_the_readme_stays_short():
+    assert len((ROOT / "README.md").read_text().splitlines()) <= 150
