@@ -42,7 +42,7 @@ sys.path.insert(0, str(ROOT))
 import weingarten as wg  # noqa: E402
 from benchmarks.bench_direct import once  # noqa: E402
 from tests.nets import delaunay, grid  # noqa: E402
-from weingarten.environment import environment  # noqa: E402
+from weingarten.report.environment import environment  # noqa: E402
 from weingarten.solvers.factor import have_cholmod  # noqa: E402
 from weingarten.solvers.multilevel import solve_multilevel  # noqa: E402
 from weingarten.solvers.nested import prolong_grid, relax_nested  # noqa: E402
@@ -235,7 +235,7 @@ def large_films(n_around, repeats, which=LARGE_CASES):
     stiffness around the rings); and on a net of zero-length springs on every mesh edge (q = T = 1 N/m: a
     membrane over a cable net); dynamic relaxation against Newton-Krylov with the multigrid preconditioner, to
     1e-10."""
-    from weingarten.nets import tube
+    from weingarten.gallery.nets import tube
     nl = int(round(n_around / (2 * np.pi)))
     m = tube(n_around, nl, 1.0, 1.0)
     idx = np.arange(n_around * (nl + 1)).reshape(n_around, nl + 1)[::10]

@@ -90,7 +90,7 @@ def main(argv=None):
               f"{row['speedup']:>8.0f}" + (f" {row['nested']['seconds']:>9.3f} {row['speedup_nested']:>8.0f}"
                                            if row["nested"] else ""))
     print("* iteration cap reached")
-    from weingarten.environment import environment
+    from weingarten.report.environment import environment
     out = Path(a.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps({"benchmark": "compas_dr", "target": a.target, "repeats": a.repeats, "rows": rows,

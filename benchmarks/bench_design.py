@@ -31,7 +31,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from weingarten.design.cases import RHO, SPAN  # noqa: E402
+from weingarten.gallery.design_cases import RHO, SPAN  # noqa: E402
 
 
 # ---------------------------------------------------------------------- jax_fdm, in its own process
@@ -69,7 +69,7 @@ def _jax_arch(nvs):
 
 def _jax_fit(n, iterations, seed):
     """jax_fdm's shape fit of the grid problem (``fit_problem``) with L-BFGS-B."""
-    from weingarten.design.cases import fit_problem
+    from weingarten.gallery.design_cases import fit_problem
     net, Xt, qt, act = fit_problem(n, seed)
     held = net.fixed.all(axis=1)
     t0 = time.perf_counter()
@@ -132,7 +132,7 @@ def _peer(kind, *args) -> dict | None:
 
 # ---------------------------------------------------------------------- ours
 def our_arch(nv, lumping, tol):
-    from weingarten.design.cases import optimise_arch
+    from weingarten.gallery.design_cases import optimise_arch
     t = time.perf_counter()
     r, _ = optimise_arch(nv, lumping, tol=tol)
     return r, time.perf_counter() - t
@@ -140,7 +140,7 @@ def our_arch(nv, lumping, tol):
 
 def our_fit(n, iterations, seed, start):
     from weingarten.design import goals as G, optimise, parameters as P
-    from weingarten.design.cases import fit_problem
+    from weingarten.gallery.design_cases import fit_problem
     net, Xt, qt, act = fit_problem(n, seed)
     free = np.flatnonzero(~net.fixed.all(axis=1))
     t = time.perf_counter()
@@ -201,7 +201,7 @@ def main(argv=None):
                          "fit takes about 27 minutes)")
     ap.add_argument("--out", default=str(ROOT / "reports" / "benchmarks" / "design.json"))
     a = ap.parse_args(argv)
-    from weingarten.environment import environment
+    from weingarten.report.environment import environment
     out = {"settings": vars(a), "environment": environment()}
     old = json.loads(Path(a.out).read_text()) if Path(a.out).exists() else {}
     kept = {"arch": ("arch", "arch_jax_fdm", "arch_first_call", "arch_jax_fdm_first_call"),
@@ -242,7 +242,7 @@ def main(argv=None):
 
 def _arch(a, out):
     """Section 1 of the module docstring, into out."""
-    from weingarten.design.cases import arch_study
+    from weingarten.gallery.design_cases import arch_study
     our_arch(5, "consistent", 1e-12)                 # warm-up (imports)
     rows = arch_study(a.arch)
     for r in rows:

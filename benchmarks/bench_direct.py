@@ -27,7 +27,7 @@ sys.path.insert(0, str(ROOT))
 
 import weingarten as wg  # noqa: E402
 from tests.nets import grid  # noqa: E402
-from weingarten.environment import environment  # noqa: E402
+from weingarten.report.environment import environment  # noqa: E402
 from weingarten.solvers.direct import laplacian  # noqa: E402
 from weingarten.solvers.factor import factorise, have_cholmod  # noqa: E402
 

@@ -54,7 +54,7 @@ def main(argv=None):
               f"{r['post_over_relax']:11.2f}  {'met' if r['ok'] else 'MISSED'}", flush=True)
     out = ROOT / "reports" / "benchmarks" / "postprocess.json"
     out.parent.mkdir(parents=True, exist_ok=True)
-    from weingarten.environment import environment
+    from weingarten.report.environment import environment
     out.write_text(json.dumps({"rows": rows, "environment": environment()}, indent=1, default=str))
     print(f"wrote {out}")
 

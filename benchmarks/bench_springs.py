@@ -108,7 +108,7 @@ def main(argv=None):
     print(f"cold compile (first relax, empty cache, 20^2 grid): {rows[0].get('cold_first_call_20x20', float('nan')):.2f} s")
     out = Path(a.out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    from weingarten.environment import environment
+    from weingarten.report.environment import environment
     out.write_text(json.dumps({"benchmark": "springs_grid", "rows": rows, "environment": environment()}, indent=1))
     print(f"wrote {out}")
 

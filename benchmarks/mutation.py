@@ -428,7 +428,7 @@ def main(argv=None) -> int:
 
 def _environment():
     sys.path.insert(0, str(ROOT))
-    from weingarten.environment import environment
+    from weingarten.report.environment import environment
     return environment()
 
 

@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import sympy as sp
 
-from . import generic
-from .claims import Evidence, eq, erratum, identity
-from .conventions import LEVI, THETA, fun, sym_matrix, th1, th2, vec_symbols
-from .registry import claim
-from .surface import Surface
+from derivations import generic
+from derivations.claims import Evidence, eq, erratum, identity
+from derivations.conventions import LEVI, THETA, fun, sym_matrix, th1, th2, vec_symbols
+from derivations.registry import claim
+from derivations.surface import Surface
 
 SEC = "Appendix A"
 R2 = range(2)
@@ -162,7 +162,7 @@ def _christoffel_change():
     theta_{,l'm'} part)) for the 8 components], the metric's jet coefficients)."""
     u, v = sp.symbols("u v", real=True)
     new = (u, v)
-    from .prove import jet
+    from derivations.prove import jet
     th_of = [jet(f"t{al + 1}", new, 2, {(0, 0): 0}) for al in R2]
     A_old = sp.Matrix(2, 2, lambda i, j: jet(f"a{min(i, j) + 1}{max(i, j) + 1}", (th1, th2), 1))
     S_old = Surface.from_forms(A_old)
@@ -601,7 +601,7 @@ def _():
        r"\sigma^{\alpha\beta} = Ta^{\alpha\beta}\Rightarrow \sigma^{\alpha\beta}b_{\alpha\beta} = Tb^\alpha_\alpha = 2TH",
        assumptions="any a_ab, b_ab, T")
 def _():
-    from .conventions import T
+    from derivations.conventions import T
     S = Surface(sym_matrix("a"), sym_matrix("b"))
     sig = T * S.a_inv
     return identity(sum(sig[i, j] * S.b[i, j] for i in R2 for j in R2) - 2 * T * S.H)

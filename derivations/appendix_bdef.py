@@ -8,11 +8,11 @@ from __future__ import annotations
 
 import sympy as sp
 
-from . import generic
-from .claims import eq, erratum, identity
-from .conventions import LEVI, THETA, fun, p, sym_matrix, th1, th2
-from .registry import claim
-from .surface import Surface
+from derivations import generic
+from derivations.claims import eq, erratum, identity
+from derivations.conventions import LEVI, THETA, fun, p, sym_matrix, th1, th2
+from derivations.registry import claim
+from derivations.surface import Surface
 
 R2 = range(2)
 SB, SD, SE, SF = "Appendix B", "Appendix D", "Appendix E", "Appendix F"
@@ -219,7 +219,7 @@ def _():
                    "is unknown, the symmetric-part relation (B6) and the antisymmetric-part relation (B4) are solved "
                    "for it (four linear equations), and the one solution is sigma^ab = R^ab + X^ba, i.e. (B10)")
 def _():
-    from .claims import Evidence
+    from derivations.claims import Evidence
     X = sp.Matrix(2, 2, sp.symbols("x11 x12 x21 x22"))
     Rm = sym_matrix("r")
     s = sp.symbols("s11 s12 s21 s22")
@@ -251,7 +251,7 @@ def _():
     b4 = [div[be] + sig_b[be] + C[be] for be in R2]           # (B4), first equation
     sol = sp.solve(b4, sig_b, dict=True)
     if len(sol) != 1:
-        from .claims import Evidence
+        from derivations.claims import Evidence
         return Evidence("unproven", "symbolic", f"(B4) with C = 0 has {len(sol)} solutions for sigma^b")
     return identity(*[eq(sol[0][sig_b[be]], -div[be]) for be in R2])
 
@@ -435,8 +435,8 @@ def _():
     tor, tor_checks = clifford_torus()
     wt_printed = tor.laplacian(tor.H) - 2 * tor.H * (tor.H ** 2 - tor.K)
     wt_corrected = tor.laplacian(tor.H) + 2 * tor.H * (tor.H ** 2 - tor.K)
-    from .prove import is_zero_trig
-    from .claims import Evidence
+    from derivations.prove import is_zero_trig
+    from derivations.claims import Evidence
     if not is_zero_trig([*tor_checks, wt_corrected][0], (th1, th2)) or not all(
             is_zero_trig(x, (th1, th2)) for x in [*tor_checks, wt_corrected]):
         return Evidence("unproven", "symbolic", "the corrected Willmore equation did not reduce to 0 on the Clifford torus")
@@ -501,7 +501,7 @@ def _euler_lagrange(density):
 def _at_point(e):
     """The residual at one point with every derivative of h a free symbol (a generic jet: no frame is normalised,
     the graph coordinates are not covariant), so that normalisation to 0 proves it for every h."""
-    from .prove import at_generic_point
+    from derivations.prove import at_generic_point
     X, *_ = _graph()
     return at_generic_point(e, X, frame_funcs=())
 

@@ -8,12 +8,11 @@ from __future__ import annotations
 
 import sympy as sp
 
-from . import generic
-from .claims import Evidence, eq, erratum, erratum_eq, identity
-from .conventions import LEVI, THETA, fun, sym_matrix, th1, th2
-from .registry import claim
-from .strain import (a11, a12, a21, a22, A11, A12, A22, A4, Am, det_a, det_A, a_inv, eps_up_pair, O, cA, cB, gam,
-                     cX, cY, phi, phiA, phiB, W_METRIC, sym, d4, stress_C8, product_P)
+from derivations import generic
+from derivations.claims import Evidence, eq, erratum, erratum_eq, identity
+from derivations.conventions import LEVI, THETA, fun, sym_matrix, th1, th2
+from derivations.registry import claim
+from derivations.strain import a11, a12, a21, a22, A11, A12, A22, A4, Am, det_a, det_A, a_inv, eps_up_pair, O, cA, cB, gam, cX, cY, phi, phiA, phiB, W_METRIC, sym, d4, stress_C8, product_P
 
 SEC = "Appendix C"
 R2 = range(2)

@@ -31,7 +31,7 @@ from typing import Callable, Mapping
 import mpmath
 import sympy as sp
 
-from . import prove
+from derivations import prove
 
 
 class _StrEnum(str, Enum):
@@ -199,7 +199,7 @@ def symbolic_twin(residuals, pointwise: bool = False) -> tuple:
     its refusal (a NotCovariant twin counts as not refuted).  A claim whose residuals are all 0 as written -- a
     circular check that compares an expression with itself -- has no twin and is vacuous.  Statements 0 as built
     (sympy's own evaluation completed the derivation) are counted in the description."""
-    from .conventions import THETA
+    from derivations.conventions import THETA
 
     def refuted(twin):
         try:
@@ -218,7 +218,7 @@ def symbolic_twin(residuals, pointwise: bool = False) -> tuple:
         if pointwise:
             if isinstance(it, sp.MatrixBase) and it.shape == (3, 1):
                 if normal is None:
-                    from . import generic
+                    from derivations import generic
                     normal = generic.position().normal
                 twins.append((f"residual {idx} plus the unit normal", it + normal))
             elif isinstance(it, sp.MatrixBase):
@@ -259,7 +259,7 @@ def identity(*residuals, note: str = "", witness: Mapping | None = None, pointwi
     there refutes the statement (verdict ``fails``); otherwise ``unproven``.
     ``proves``: {closed-form name: expressions} the residuals prove (handed over only when they hold).
     """
-    from .conventions import THETA
+    from derivations.conventions import THETA
     statements, residuals = residuals, _residuals(residuals)
     with prove.divisors() as dv:
         ok = prove.is_zero_at_point(list(residuals), THETA) if pointwise else prove.is_zero(list(residuals))
@@ -290,7 +290,7 @@ def erratum(printed, corrected, witness: Mapping, note: str = "", pointwise: boo
     if not bad:
         return Evidence("unproven", "symbolic",
                         f"printed form not refuted at the witness (values {vals}); {note}")
-    from .conventions import THETA
+    from derivations.conventions import THETA
     with prove.divisors() as dv:
         ok = prove.is_zero_at_point(corrected, THETA) if pointwise else prove.is_zero(corrected)
     if not ok:

@@ -12,9 +12,9 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .claims import eq, identity
-from .conventions import vec_symbols as vec
-from .registry import claim
+from derivations.claims import eq, identity
+from derivations.conventions import vec_symbols as vec
+from derivations.registry import claim
 
 SEC = "Inverse design (beyond the paper)"
 

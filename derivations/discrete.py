@@ -13,9 +13,9 @@ import random
 import mpmath
 import sympy as sp
 
-from .claims import Evidence, eq, identity, numeric
-from .conventions import vec_symbols as vec
-from .registry import claim
+from derivations.claims import Evidence, eq, identity, numeric
+from derivations.conventions import vec_symbols as vec
+from derivations.registry import claim
 
 SEC = "Numerical strategy (discrete forms)"
 R2 = range(2)
@@ -210,7 +210,7 @@ def _():
                    "there have cos = cos(2 pi/n) and |cross| = sin(2 pi/n), so the angle is 2 pi/n -- the n axial edges "
                    "have length l and the end edges none (open prism); the cylinder has |H| = 1/(2R) and area 2 pi R l")
 def _():
-    from .prove import is_zero_trig
+    from derivations.prove import is_zero_trig
     n, l, R = sp.symbols("n l R", positive=True)
     t = sp.Symbol("t", positive=True)           # t = pi/n: vertices at angles 2 k t, faces between them
     vert = lambda k, z: sp.Matrix([R * sp.cos(2 * k * t), R * sp.sin(2 * k * t), z])  # noqa: E731
@@ -324,7 +324,7 @@ def _():
     r6 = (1 + tan ** 2) * c ** 2 - 1                          # cosh(asinh(tan h))^2 = sec^2 h
     r7 = sp.expand_trig(sp.cosh(2 * sp.asinh(sp.Symbol("u", positive=True)))) - (1 + 2 * sp.Symbol("u", positive=True) ** 2)
     # the exported mu forms themselves: cosh(ring_mu) = 1 + rho (1 - cos h) with h = 2g, cosh^2(rhombi_mu) = sec^2 h
-    from .prove import is_zero_trig
+    from derivations.prove import is_zero_trig
     g = sp.Symbol("g", positive=True)
     h = sp.Symbol("h", positive=True)
     c_ring = sp.expand_trig(sp.cosh(ring_mu(rho, 2 * g))) - (1 + rho * (1 - sp.expand_trig(sp.cos(2 * g))))

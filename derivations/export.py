@@ -66,9 +66,9 @@ def closed_forms() -> list[ClosedForm]:
     """The registry of exported closed forms.  Every expression is the one a claim proved: built by the same
     function of a derivation module that the claim's check uses and hands over (``Evidence.proved``), never typed
     in here; tests/test_generated.py holds each generated function to it."""
-    from . import appendix_bdef as bd, appendix_c as ac, discrete as dc, linear_weingarten as lw, membrane as mb
-    from . import springs, strain
-    from .conventions import S, T, U, V, W, kI, kII, L, p, th1, th2
+    from derivations import appendix_bdef as bd, appendix_c as ac, discrete as dc, linear_weingarten as lw, membrane as mb
+    from derivations import springs, strain
+    from derivations.conventions import S, T, U, V, W, kI, kII, L, p, th1, th2
     k = springs.k
     forms = []
 
@@ -177,7 +177,7 @@ def closed_forms() -> list[ClosedForm]:
                             "as asinh(tan h).", ["discrete-ring-solution", "discrete-ring-recurrence"]))
 
     # ---- inverse design: Liew's arch (design-arch-*)
-    from . import design as dg
+    from derivations import design as dg
     NA, DA, PA, QA = dg.N, dg.D, dg.PL, dg.Q
     forms.append(ClosedForm("arch_load_path", [QA, NA, PA, DA], [dg.arch_load_path()],
                             "Load path sum |q| L^2 (N m) of the planar arch of N equal segments over span d (m), one "
@@ -212,7 +212,7 @@ def closed_forms() -> list[ClosedForm]:
 def traced(forms=None, results=None) -> dict:
     """For every closed form: the id of a cited claim that reached its expected verdict and proved exactly these
     expressions (structurally: sympy's srepr), or None.  results: {claim id: ClaimResult} (run here if absent)."""
-    from .runner import load_all, run_claim
+    from derivations.runner import load_all, run_claim
     forms = forms if forms is not None else closed_forms()
     claims = load_all()
     results = {} if results is None else results

@@ -9,8 +9,8 @@ from functools import lru_cache
 
 import sympy as sp
 
-from .conventions import THETA, fun, fun_matrix, th1, th2
-from .surface import Surface
+from derivations.conventions import THETA, fun, fun_matrix, th1, th2
+from derivations.surface import Surface
 
 
 @lru_cache(maxsize=None)

@@ -7,10 +7,10 @@ from __future__ import annotations
 
 import sympy as sp
 
-from . import generic
-from .claims import counterexample, eq, erratum, erratum_eq, identity
-from .conventions import L, S, T, fun, kI, kII, p, th1, th2
-from .registry import claim
+from derivations import generic
+from derivations.claims import counterexample, eq, erratum, erratum_eq, identity
+from derivations.conventions import L, S, T, fun, kI, kII, p, th1, th2
+from derivations.registry import claim
 
 SEC = "Linear Weingarten surface"
 
@@ -246,7 +246,7 @@ def _():
        r" = \frac{(b_{11}a^{11}-b_{22}a^{22})\sqrt{a_{11}a_{22}}}{a_{11}+a_{22}} = \frac{(\kappa_I-\kappa_{II})\sqrt{a_{11}a_{22}}}{a_{11}+a_{22}}",
        assumptions="principal coordinates, diagonal dtheta = (1, 1)")
 def _():
-    from .surface import Surface
+    from derivations.surface import Surface
     a11, a22, b11, b22 = _diag_principal()
     Sf = Surface.from_forms(sp.Matrix([[a11, 0], [0, a22]]), sp.Matrix([[b11, 0], [0, b22]]))
     M = Sf.b * Sf.a_inv * Sf.eps_lower
@@ -332,7 +332,7 @@ def _():
        r"\quad(2S\kappa_{II}+T = \frac{T^2-2Sp}{2S\kappa_I+T})",
        assumptions="the sign choice + of LW-a11-a22 with kII from (2). These are the arrangements the generated code "
                    "evaluates: the direct form of a_22 cancels T against 2S kII (float64 relative error 1.5e-10 at inputs "
-                   "scaled by 1e6, 2e5 times its condition number x eps; weingarten.numerics)")
+                   "scaled by 1e6, 2e5 times its condition number x eps; weingarten.report.numerics)")
 def _():
     return identity(on_lw(a11_lw()) - a11_stable(), on_lw(a22_lw()) - a22_stable(),
                     on_lw(2 * S * kII + T) - (T ** 2 - 2 * S * p) / (2 * S * kI + T),
@@ -359,8 +359,8 @@ def _():
 
 def _direction_forms():
     """Generic first and second forms (a positive definite), a direction d and the paper's kappa and tau of it."""
-    from .conventions import sym_matrix
-    from .surface import Surface
+    from derivations.conventions import sym_matrix
+    from derivations.surface import Surface
     Sf = Surface(sym_matrix("a"), sym_matrix("b"))
     d = sp.Matrix(sp.symbols("d1 d2", real=True))
     add = (d.T * Sf.a * d)[0, 0]

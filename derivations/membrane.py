@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import sympy as sp
 
-from . import generic
-from .claims import eq, identity
-from .conventions import THETA, fun, fun_matrix, sym_matrix, th1, th2
-from .registry import claim
-from .surface import Surface
+from derivations import generic
+from derivations.claims import eq, identity
+from derivations.conventions import THETA, fun, fun_matrix, sym_matrix, th1, th2
+from derivations.registry import claim
+from derivations.surface import Surface
 
 SEC = "The membrane equilibrium equations"
 R2 = range(2)
@@ -54,7 +54,7 @@ def _():
     div = F.divergence_up(F.eps_eps_b())
     C = F.codazzi()
     r2 = [div[be] + sum(F.eps_upper[be, m] * C[m] for m in R2) for be in R2]
-    from .claims import Evidence
+    from derivations.claims import Evidence
     part2 = identity(*r2)
     if part2.verdict != "holds":
         return Evidence("unproven", "symbolic", "the relation to (A12) did not reduce to 0")
@@ -129,7 +129,7 @@ def _():
        r"\sigma_{II} = 0 \text{ along a free edge with (D3) } \sigma_{II} = T+S\kappa_I \Rightarrow T+S\kappa_I = 0",
        assumptions="the linear Weingarten membrane of Appendix D; the edge along the principal direction of sigma_I")
 def _():
-    from .conventions import S, T, kI
+    from derivations.conventions import S, T, kI
     Sf = Surface(sym_matrix("a"), sym_matrix("b"))
     sig_mixed = (T * Sf.a_inv + S * Sf.eps_eps_b()) * Sf.a   # (D2) as a mixed tensor
     kap = sp.Symbol("kappa")
@@ -179,7 +179,7 @@ def free_edge_meridional_stress():
                    "from a rational parametrisation of the circle and the 2-jet z = g (rho - rho0) + g2 (rho - rho0)^2/2 "
                    "at a generic point (rho0, g, g2)")
 def _():
-    from .conventions import S, T, p
+    from derivations.conventions import S, T, p
     t = sp.Symbol("t", real=True)
     rho0 = sp.Symbol("rho0", positive=True)
     g, g2 = sp.symbols("g g2", real=True)

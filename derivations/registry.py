@@ -5,7 +5,7 @@ paper's order and runs what they registered.
 """
 from __future__ import annotations
 
-from .claims import Claim
+from derivations.claims import Claim
 
 REGISTRY: dict[str, Claim] = {}
 

@@ -8,9 +8,9 @@ from typing import Callable
 
 import mpmath
 
-from . import prove
-from .claims import Claim, ClaimResult, Evidence, Verdict, render
-from .registry import REGISTRY
+from derivations import prove
+from derivations.claims import Claim, ClaimResult, Evidence, Verdict, render
+from derivations.registry import REGISTRY
 
 #: True: a proof whose twin is not refuted gets the verdict 'vacuous' (and so fails verify and its test); False
 #: only reports it (ClaimResult.vacuous), for auditing a new batch of claims

@@ -5,13 +5,12 @@ from __future__ import annotations
 
 import sympy as sp
 
-from . import generic
-from .claims import Evidence, eq, erratum, identity
-from .conventions import LEVI, THETA, U, V, W, fun, sym_matrix, th1, th2
-from .registry import claim
-from .strain import (A4, A11, A12, A22, Am, O, SYM, W_METRIC, a_inv, cA, cB, d4, det_A, det_a, product_P,
-                     sym)
-from .surface import Surface
+from derivations import generic
+from derivations.claims import Evidence, eq, erratum, identity
+from derivations.conventions import LEVI, THETA, U, V, W, fun, sym_matrix, th1, th2
+from derivations.registry import claim
+from derivations.strain import A4, A11, A12, A22, Am, O, SYM, W_METRIC, a_inv, cA, cB, d4, det_A, det_a, product_P, sym
+from derivations.surface import Surface
 
 SEC = "Zero-length spring surfaces"
 SEC_U = "Properties of an unloaded homogeneous zero-length spring surface"
@@ -280,7 +279,7 @@ def rhombus_shear_form(kk, D, l):
        r"U\cosh\theta^2+W\sinh\theta^2 = \tfrac12\big((U+W)e^{\theta^2}+(U-W)e^{-\theta^2}\big)",
        assumptions="cosh and sinh by their exponential definitions. The right side is the arrangement the generated "
                    "code evaluates: at W = -U, theta2 = 30 the left side loses every digit in float64 (relative error 1 "
-                   "against mpmath at 50 digits), the right side none (weingarten.numerics)")
+                   "against mpmath at 50 digits), the right side none (weingarten.report.numerics)")
 def _():
     return identity((U * sp.cosh(th2) + W * sp.sinh(th2) - radial_radius_stable()).rewrite(sp.exp),
                     *(radial() - sp.Matrix(radial_position_form())).applyfunc(lambda e: e.rewrite(sp.exp)),
@@ -292,8 +291,8 @@ def _():
        assumptions="a_11 = |r_{,1}|^2, a_22 = |r_{,2}|^2 with cos^2 + sin^2 = 1 and cosh^2 - sinh^2 = 1 applied by exact "
                    "polynomial reduction")
 def _():
-    from .prove import is_zero_trig
-    from .claims import Evidence
+    from derivations.prove import is_zero_trig
+    from derivations.claims import Evidence
     R = radial()
     Sf = Surface.from_forms(Surface.from_position(R).a)
     E, c, s = sp.symbols("E c s", positive=True)
@@ -465,7 +464,7 @@ def _():
                    "and b_11 + b_22 = 2 lambda H, so by (A7) r_11 + r_22 = 2 lambda H n")
 def _():
     lam = fun("lambda")
-    from .conventions import fun_matrix
+    from derivations.conventions import fun_matrix
     Sf = Surface.from_forms(sp.Matrix([[lam, 0], [0, lam]]), fun_matrix("b"))
     G = Sf.christoffel2
     return identity(*[G[e][0][0] + G[e][1][1] for e in R2], Sf.b[0, 0] + Sf.b[1, 1] - 2 * lam * Sf.H)
@@ -592,7 +591,7 @@ def _():
                    "a11, a22 of (3) depend on the surface only through kappa_I (kappa_II = kappa_II(kappa_I) by (2)); "
                    "(2S kI + T), (2S kII + T) of the same sign (P > 0); kI != kII")
 def _():
-    from .linear_weingarten import a11_lw, a22_lw, on_lw
-    from .conventions import L, S, T, kI, p
+    from derivations.linear_weingarten import a11_lw, a22_lw, on_lw
+    from derivations.conventions import L, S, T, kI, p
     diff = on_lw(a11_lw() - a22_lw())
     return identity(eq(sp.diff(diff, kI), 0), eq(diff / 2, -S * L / (T ** 2 - 2 * S * p)))

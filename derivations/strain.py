@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .conventions import LEVI
+from derivations.conventions import LEVI
 
 R2 = range(2)
 

@@ -15,7 +15,7 @@ from functools import cached_property
 
 import sympy as sp
 
-from .conventions import LEVI, THETA
+from derivations.conventions import LEVI, THETA
 
 R2 = range(2)
 

@@ -3,11 +3,11 @@ from __future__ import annotations
 
 import sympy as sp
 
-from . import generic
-from .claims import eq, identity
-from .conventions import fun, th1, th2
-from .registry import claim
-from .surface import Surface
+from derivations import generic
+from derivations.claims import eq, identity
+from derivations.conventions import fun, th1, th2
+from derivations.registry import claim
+from derivations.surface import Surface
 
 SEC = "Weingarten surfaces"
 

@@ -3,11 +3,11 @@ import numpy as np
 from scipy.spatial import Delaunay
 
 from weingarten import Net
-from weingarten import nets as _nets
+from weingarten.gallery import nets as _nets
 
 
 def grid(n, saddle=True, q=1.0):
-    """An n x n square grid of zero-length springs on [-1, 1]^2 (weingarten.nets.quad_grid), boundary fixed on
+    """An n x n square grid of zero-length springs on [-1, 1]^2 (weingarten.gallery.nets.quad_grid), boundary fixed on
     z = x^2 - y^2: (net, quads)."""
     m = _nets.quad_grid(n, n)
     net = m.spring_net(q)
@@ -64,13 +64,13 @@ def ring(n_around, n_along, q1, q2, U=1.0, W=0.3, V=0.4):
 
 
 def disk_film(n_rings, a=1.0):
-    """A triangulated disk of radius a, boundary fixed: (nodes, triangles, boundary) of weingarten.nets.disk_film."""
+    """A triangulated disk of radius a, boundary fixed: (nodes, triangles, boundary) of weingarten.gallery.nets.disk_film."""
     m = _nets.disk_film(n_rings, a)
     return m.nodes, m.triangles, m.boundary
 
 
 def icosphere(subdivisions=1, R=1.0):
-    """(X, F) of weingarten.nets.icosphere: outward-oriented triangles."""
+    """(X, F) of weingarten.gallery.nets.icosphere: outward-oriented triangles."""
     m = _nets.icosphere(subdivisions, R)
     return m.nodes, m.triangles
 

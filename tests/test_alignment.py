@@ -8,7 +8,7 @@ import pytest
 from weingarten import scenes
 from weingarten.design import goals as G, optimise, parameters as P, solve
 from weingarten.design.alignment import Alignment, angles, misalignment, stencils, tensors
-from weingarten.nets import icosphere, quad_grid
+from weingarten.gallery.nets import icosphere, quad_grid
 
 
 @pytest.mark.parametrize("n", [11, 21])
@@ -118,7 +118,7 @@ def test_saddle_spring_and_film_net_turns_towards_curvature():
     (the mean angle falls at least fivefold in 40 iterations; measured 41 to 6 degrees at 13 x 13), P and M of
     (12) stay positive, and the triangles left with the largest angles have springs' stress more nearly isotropic
     than the net's median (the measure's way out)."""
-    from weingarten.design.cases import alignment_study
+    from weingarten.gallery.design_cases import alignment_study
     a = alignment_study(9, iterations=40, bounds=(0.1, 10.0), case="saddle")
     assert a["before"]["mean_deg"] > 35, a["before"]["mean_deg"]
     assert a["after"]["mean_deg"] < a["before"]["mean_deg"] / 5, (a["before"]["mean_deg"], a["after"]["mean_deg"])

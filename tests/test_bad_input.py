@@ -78,7 +78,7 @@ def test_cli_bad_input_is_one_line_without_traceback_and_writes_nothing(tmp_path
     src = tmp_path / "in.json"
     src.write_text(content)
     out = tmp_path / "out.json"
-    p = subprocess.run([sys.executable, "-m", "weingarten.cli", "relax", "--net", str(src), "--out", str(out)],
+    p = subprocess.run([sys.executable, "-m", "weingarten.cli.main", "relax", "--net", str(src), "--out", str(out)],
                        capture_output=True, text=True)
     assert p.returncode != 0
     err = p.stderr.strip().splitlines()

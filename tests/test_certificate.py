@@ -164,7 +164,7 @@ def test_every_result_has_a_bound_within_ten_of_the_error_on_the_scenes(name):
 def _film_sphere(volume: bool):
     """Film triangles (T = 1 N/m) on an icosphere of radius 1 m, node 0 held: at the pressure 2T/R (given), or at
     the sphere's volume (the pressure its multiplier)."""
-    from weingarten.nets import icosphere
+    from weingarten.gallery.nets import icosphere
     m = icosphere(2, 1.0)
     net = wg.Net(nodes=m.nodes.copy(), triangles=m.triangles, triangle_stress=1.0,
                  triangle_pressure=0.0 if volume else 2.0)
@@ -204,7 +204,7 @@ def test_scenes_are_stable_and_their_bounds_cover_the_tolerance(name):
 def _catenoid_start(n_around, a, R=1.0, h=1.0):
     """A soap film on a tube between rings of radius R at separation h, its nodes placed on the catenoid
     r = a cosh(z/a) of neck a."""
-    from weingarten.nets import tube
+    from weingarten.gallery.nets import tube
     m = tube(n_around, n_around // 4, R, h)
     X = m.nodes.copy()
     X[:, :2] *= (a * np.cosh(X[:, 2] / a) / np.hypot(X[:, 0], X[:, 1]))[:, None]
@@ -241,7 +241,7 @@ def test_flat_membrane_spectrum_is_the_laplacian_s_at_second_order():
     T times the cotangent Laplacian, on this right-triangle mesh the 5-point one, so lambda_min is exactly
     8 T sin^2(pi / (2 (n - 1))) (to 1e-10); divided by the area per node h^2 it tends to the continuum's first
     Dirichlet mode T (pi^2/4 + pi^2/4) = T pi^2 / 2, at the observed order 2 (fitted, log error against log h)."""
-    from weingarten.nets import quad_grid
+    from weingarten.gallery.nets import quad_grid
     T, hs, errs = 2.0, [], []
     for n in (11, 21, 41, 81):
         m = quad_grid(n, n)
@@ -281,7 +281,7 @@ def test_a_straight_free_film_edge_is_not_stable():
     scenes issue: a free edge with T > 0 is no stable equilibrium).  The certificate says so (9 zero pivots, no
     bound), as the dense eigenvalues of the same stiffness do (9 zeros, no negative)."""
     from weingarten.certificate import _reduction
-    from weingarten.nets import quad_grid
+    from weingarten.gallery.nets import quad_grid
     from weingarten.system import forces_ref, jacobian
     n = 11
     m = quad_grid(n, n, extent=((0, 1), (0, 1)))

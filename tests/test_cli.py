@@ -6,7 +6,7 @@ from pathlib import Path
 
 
 def run(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "weingarten.cli", *args], capture_output=True, text=True, cwd=cwd)
+    return subprocess.run([sys.executable, "-m", "weingarten.cli.main", *args], capture_output=True, text=True, cwd=cwd)
 
 
 def test_verify_subset_writes_json_and_report(tmp_path):

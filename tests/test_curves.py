@@ -28,7 +28,7 @@ def test_a_bead_on_a_bent_curve_settles_at_the_nearest_point():
 def test_rim_sliding_on_a_closed_curve_relax_agrees_with_newton():
     """A triangulated disk of zero-length springs with a weight load; its rim nodes slide on a closed polygon of
     the rim circle lifted on a saddle (z = 0.3 (x^2 - y^2)): relax and Newton reach the same equilibrium."""
-    from weingarten.nets import disk_film
+    from weingarten.gallery.nets import disk_film
     m = disk_film(5, 1.0)
     net = m.spring_net(1.0)
     rim = m.boundary

@@ -1,6 +1,6 @@
 """weingarten.design: the equilibrium's derivatives over every element group held to central
 differences of re-solved equilibria and by their Taylor remainder (order 2); the springs-only case to the
-closed-form derivative of the direct solve (weingarten.gradients); refusals; the optimiser on Liew's arch against
+closed-form derivative of the direct solve (weingarten.design.springs_adjoint); refusals; the optimiser on Liew's arch against
 the exact discrete optimum and the continuum closed form (derivations/design.py), with a constraint, and the
 recovery of known force densities and film stresses from a shape."""
 import numpy as np
@@ -10,9 +10,10 @@ import weingarten as wg
 from tests.nets import grid
 from tests.test_newton import NETS, _grid
 from weingarten import closed_forms as cf
-from weingarten import gradients
-from weingarten.design import Equilibrium, Mechanism, cases, goals as G, optimise, parameters as P, solve
-from weingarten.design.cases import arch
+from weingarten.design import springs_adjoint as gradients
+from weingarten.design import Equilibrium, Mechanism, goals as G, optimise, parameters as P, solve
+from weingarten.gallery import design_cases as cases
+from weingarten.gallery.design_cases import arch
 from weingarten.design.optimise import Problem
 
 RNG_SEED = 11
@@ -121,7 +122,7 @@ def test_taylor_remainder_falls_at_order_two(name):
 
 def test_springs_only_gradient_is_the_derivative_of_the_direct_solve():
     """q, loads and supports of a linear net: the design gradient equals the closed-form adjoint of
-    weingarten.gradients and the forward derivative of the direct solve (1e-10)."""
+    weingarten.design.springs_adjoint and the forward derivative of the direct solve (1e-10)."""
     net = _linear_net()
     rng = np.random.default_rng(2)
     T = net.nodes + rng.normal(scale=0.1, size=net.nodes.shape)
@@ -314,7 +315,7 @@ def test_design_command_writes_the_optimised_net(tmp_path, capsys):
     relaxed .vtu; a misspelt key is an error naming the nearest one."""
     import json
 
-    from weingarten.cli import main
+    from weingarten.cli.main import main
     nv = 21
     arch(nv).to_json(tmp_path / "arch.json")
     prob = {"net": "arch.json", "parameters": [{"field": "q", "groups": "shared", "lower": -1000, "upper": -1e-3}],
@@ -394,7 +395,7 @@ def test_film_jacobian_is_exact(name):
 def test_design_inputs_are_refused_with_the_reason():
     """A pinned parameter, conflicting goal keys, a bound in a goal, redundant constraints: each a ValueError
     naming it; Reactions() defaults to every held node; a Net does not alias the caller's arrays."""
-    from weingarten.design import problem as dp
+    from weingarten.io import design_problem as dp
     with pytest.raises(ValueError, match="a value held fixed is not a parameter"):
         P.force_densities(lower=1.0, upper=1.0)
     net = _linear_net()

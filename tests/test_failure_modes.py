@@ -66,7 +66,7 @@ def test_cli_exits_non_zero_for_each_failure_mode_and_writes_nothing(tmp_path, m
     src = tmp_path / "in.json"
     make().to_json(src)
     out = tmp_path / "out.json"
-    p = subprocess.run([sys.executable, "-m", "weingarten.cli", "relax", "--net", str(src), "--out", str(out), *extra],
+    p = subprocess.run([sys.executable, "-m", "weingarten.cli.main", "relax", "--net", str(src), "--out", str(out), *extra],
                        capture_output=True, text=True)
     assert p.returncode == 1, (p.returncode, p.stdout, p.stderr)
     err = p.stderr.strip().splitlines()
@@ -82,7 +82,7 @@ def test_cli_bad_option_values_are_one_line_errors(tmp_path):
     line_net().to_json(src)
     for extra, message in ((["--viscous", "1.5", "--damping", "viscous"], "viscous must be in [0, 1)"),
                            (["--tol", "-1"], "tol must be a finite number > 0")):
-        p = subprocess.run([sys.executable, "-m", "weingarten.cli", "relax", "--net", str(src),
+        p = subprocess.run([sys.executable, "-m", "weingarten.cli.main", "relax", "--net", str(src),
                             "--out", str(tmp_path / "o.json"), *extra], capture_output=True, text=True)
         err = p.stderr.strip().splitlines()
         assert p.returncode != 0 and len(err) == 1 and message in err[0] and "Traceback" not in p.stderr, p.stderr

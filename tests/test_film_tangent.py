@@ -71,7 +71,7 @@ def test_the_fold_separation_matches_mpmath():
 def test_beyond_the_fold_the_film_pinches(h_over_R, n, n_along):
     """Whether the neck's triangles collapse, its nodes' normals turn over (the film passing through itself) or a
     node loses its normal (a non-finite step), the run stops as diverged and says that the film pinches."""
-    from weingarten.nets import tube
+    from weingarten.gallery.nets import tube
     m = tube(n, n_along, 1.0, h_over_R)
     net = wg.Net(nodes=m.nodes, triangles=m.triangles, triangle_stress=1.0).fix(m.boundary)
     r = wg.relax(net, tol=1e-10)

@@ -122,12 +122,12 @@ def test_a_fault_planted_in_an_exported_form_is_caught():
 
 def _callers():
     """{generated function: [files of weingarten/ and tests/ that reference it]}, by the names their ASTs use;
-    the generator's own checks (this file, test_numerics.py, weingarten/numerics.py, the re-export
+    the generator's own checks (this file, test_numerics.py, weingarten/report/numerics.py, the re-export
     weingarten/closed_forms.py and the generated file itself) do not count as users."""
     import ast
     from pathlib import Path
     root = Path(__file__).resolve().parents[1]
-    skip = {"tests/test_generated.py", "tests/test_numerics.py", "weingarten/numerics.py",
+    skip = {"tests/test_generated.py", "tests/test_numerics.py", "weingarten/report/numerics.py",
             "weingarten/closed_forms.py", "weingarten/_generated/closed_forms.py"}
     names = {cf.name for cf in export.closed_forms()}
     out = {n: [] for n in names}

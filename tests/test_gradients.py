@@ -1,4 +1,4 @@
-"""weingarten.gradients (springs-only nets): the adjoint dg/dq held to central finite
+"""weingarten.design.springs_adjoint (springs-only nets): the adjoint dg/dq held to central finite
 differences of the direct solve, to the forward (direct-differentiation) derivative of the direct solve, and by
 its Taylor remainder falling at order 2; a state that is not an equilibrium, a mechanism and an unsupported net
 are refused with the reason."""
@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from tests.nets import grid
-from weingarten import gradients
+from weingarten.design import springs_adjoint as gradients
 from weingarten.solvers.direct import solve_linear
 
 

@@ -16,19 +16,16 @@ ROOT = Path(__file__).resolve().parent.parent / "weingarten"
 #: the layers, from the foundation up: a module may import modules of its own layer or of the layers before it
 LAYERS = [
     ("foundation", ["weingarten._numba", "weingarten._generated", "weingarten.closed_forms",
-                    "weingarten.quantities", "weingarten.topology", "weingarten.progress",
-                    "weingarten.environment"]),
+                    "weingarten.fields", "weingarten.topology", "weingarten.progress"]),
     ("elements", ["weingarten.elements"]),
     ("model", ["weingarten.net", "weingarten.result", "weingarten.measure"]),
     ("system", ["weingarten.system"]),
     ("solvers", ["weingarten.solvers"]),
     ("certificates", ["weingarten.certificate"]),
-    ("design", ["weingarten.design", "weingarten.gradients"]),
-    ("io", ["weingarten.meshes", "weingarten.problem", "weingarten.output", "weingarten.plot",
-            "weingarten.design.problem"]),
-    ("gallery", ["weingarten.nets", "weingarten.scenes", "weingarten.design.cases"]),
-    ("report", ["weingarten.report", "weingarten.sweeps", "weingarten.figures", "weingarten.pages",
-                "weingarten.verification", "weingarten.numerics"]),
+    ("design", ["weingarten.design"]),
+    ("io", ["weingarten.io"]),
+    ("gallery", ["weingarten.gallery", "weingarten.scenes"]),
+    ("report", ["weingarten.report"]),
     ("cli", ["weingarten.cli"]),
     ("package", ["weingarten"]),
 ]
@@ -154,7 +151,7 @@ def test_no_import_circle():
 def test_the_checks_see_a_circle_and_a_wrong_layer():
     """The twins: a planted circle and an upward import are found."""
     assert _circles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c"]]
-    assert layer_of("weingarten.cli") > layer_of("weingarten.net")
+    assert layer_of("weingarten.cli.main") > layer_of("weingarten.net")
     assert layer_of("weingarten.solvers.dr") == layer_of("weingarten.solvers")
     with pytest.raises(AssertionError, match="in no layer"):
         layer_of("weingarten_other.module")

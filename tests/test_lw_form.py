@@ -9,10 +9,10 @@ from scipy.interpolate import CloughTocher2DInterpolator
 
 from weingarten import scenes
 from weingarten._generated.closed_forms import lw_residual, sphere_pressure
-from weingarten.design.cases import LW_P, LW_S, LW_T, lw_patch, lw_sphere_study, lw_study
+from weingarten.gallery.design_cases import LW_P, LW_S, LW_T, lw_patch, lw_sphere_study, lw_study
 from weingarten.design.linear_weingarten import LWSystem, lw_form_find, lw_residuals, lw_stencils
 from weingarten.measure import curvature
-from weingarten.nets import equilateral_disk, icosphere
+from weingarten.gallery.nets import equilateral_disk, icosphere
 from weingarten.scenes.films import cap_radius
 
 

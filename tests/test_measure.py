@@ -35,7 +35,7 @@ def test_vectorised_curvature_matches_the_loop(case):
     both take lstsq's minimum-norm solution, equal to 1e-9, the rounding amplified by the conditioning).  The
     uncached curvature_fit in blocks of 37 nodes, so that the blocks' seams are crossed."""
     from weingarten.measure import curvature_fit, curvature_ref
-    from weingarten.nets import icosphere, tube
+    from weingarten.gallery.nets import icosphere, tube
     from .nets import irregular_disk
     if case == "saddle-irregular":
         X, T, _ = irregular_disk(8)

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 import weingarten as wg
-from weingarten import meshes
+from weingarten.io import meshes
 
 
 def _rectangle_with_hole(n=12):
@@ -161,7 +161,7 @@ def _cli(*args):
     turn into its one-line message propagates and fails the test, as a traceback would."""
     import contextlib
     import io
-    from weingarten.cli import main
+    from weingarten.cli.main import main
     out, err = io.StringIO(), io.StringIO()
     with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
         try:
@@ -262,7 +262,7 @@ def test_problem_slides_move_nodes_onto_their_curve_and_relax(tmp_path):
 
 def test_a_plain_install_names_the_plots_extra(tmp_path):
     """Without matplotlib (simulated), --picture, report and scenes --pictures say which extra to install."""
-    code = ("import sys; sys.modules['matplotlib'] = None; from weingarten.cli import main; "
+    code = ("import sys; sys.modules['matplotlib'] = None; from weingarten.cli.main import main; "
             "sys.exit(main(sys.argv[1:]))")
     for args in (["report", "--quick", "--outdir", str(tmp_path)], ["scenes", "--pictures", str(tmp_path)],
                  ["relax", "catenoid", "--out", str(tmp_path / "o.json"), "--picture", str(tmp_path / "p")]):

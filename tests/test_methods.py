@@ -64,7 +64,7 @@ def test_refusals():
 def _film_with_cables(n_around=48, every=6):
     """A catenoid film between rings (h/R = 1) with zero-length springs (q = T = 1 N/m) along every 6th
     meridian: a film and cable net, its cable nodes keeping their full balance."""
-    from weingarten.nets import tube
+    from weingarten.gallery.nets import tube
     nl = n_around // 6
     m = tube(n_around, nl, 1.0, 1.0)
     idx = np.arange(n_around * (nl + 1)).reshape(n_around, nl + 1)[::every]
@@ -99,7 +99,7 @@ def test_newton_krylov_refusals_and_the_automatic_choice():
     net.fix([4], "z")                                             # an interior node of the first meridian
     with pytest.raises(ValueError, match="held in some coordinates but not all"):
         newton_krylov(net)
-    from weingarten.nets import tube
+    from weingarten.gallery.nets import tube
     m = tube(200, 100, 1.0, 1.0)                                  # 20,200 nodes: a film from the automatic size
     big = wg.Net(nodes=m.nodes.copy(), triangles=m.triangles, triangle_stress=1.0).fix(m.boundary)
     assert big.n_nodes >= MULTILEVEL_FROM and choose_method(big) == "newton-krylov"

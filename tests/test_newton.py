@@ -7,7 +7,7 @@ import pytest
 import weingarten as wg
 from weingarten.elements.base import Group
 from weingarten.elements.folds import folds_from_triangles
-from weingarten.nets import quad_grid
+from weingarten.gallery.nets import quad_grid
 
 from .nets import icosphere
 

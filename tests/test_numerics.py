@@ -5,7 +5,7 @@ import numpy as np
 import sympy as sp
 
 from weingarten import closed_forms as cf
-from weingarten.numerics import EPS, accuracy
+from weingarten.report.numerics import EPS, accuracy
 
 
 def test_every_closed_form_is_accurate_to_its_conditioning():

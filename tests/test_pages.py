@@ -1,5 +1,5 @@
-"""The report pages (weingarten.pages: Markdown to HTML with MathML), the pictures' units and scale
-(weingarten.plot, weingarten.quantities), the plots' ticks (weingarten.figures) and the residual progress bar
+"""The report pages (weingarten.report.pages: Markdown to HTML with MathML), the pictures' units and scale
+(weingarten.io.plot, weingarten.fields), the plots' ticks (weingarten.report.figures) and the residual progress bar
 (weingarten.progress).  The rendered pages are checked in headless Chromium in tests/test_report.py."""
 import io
 import re
@@ -7,7 +7,7 @@ import re
 import numpy as np
 import pytest
 
-from weingarten import pages
+from weingarten.report import pages
 
 
 @pytest.fixture
@@ -76,10 +76,10 @@ def test_markdown_renders_tables_math_contents_and_folds():
 
 
 def test_a_scene_field_without_a_unit_is_refused(monkeypatch):
-    """scenes.run refuses a field that weingarten.quantities does not describe (so every scene test holds its
+    """scenes.run refuses a field that weingarten.fields does not describe (so every scene test holds its
     fields to the table: a picture's colour bar and a .vtu need what the field is and its unit)."""
     from weingarten import scenes
-    from weingarten.quantities import FIELDS, label
+    from weingarten.fields import FIELDS, label
     for name in ("residual", "H", "K", "sigma_I", "sigma_II", "M", "P"):     # the standard output fields
         assert name in FIELDS
     assert label("sigma_II") == r"minor principal stress $\sigma_{II}$ (N/m)"
@@ -111,7 +111,7 @@ def test_picture_has_scale_units_and_an_exaggerated_view_when_shallow(tmp_path, 
     """A 2 m square with a 2 cm rise: axes in metres on every panel, the colour bar labelled with the given
     quantity and unit, a third panel with its vertical exaggeration in the title (20: 2 / (3 x 0.02) = 33 rounded
     down to 1-2-5), the two line families in different colours and dashes; a non-finite node is refused."""
-    from weingarten import plot
+    from weingarten.io import plot
     X, tri, k = _shallow_square()
     assert plot.exaggeration(X) == 20.0
     assert plot.exaggeration(_shallow_square(rise=1.0)[0]) == 1.0     # 1 m rise over 2 m: true scale is enough
@@ -156,7 +156,7 @@ def _labels(fig, axis):
 
 
 def test_log_ticks_are_distinct_and_few():
-    from weingarten.figures import log_ticks
+    from weingarten.report.figures import log_ticks
     for lo, hi in ((7.32e-4, 7.49e-4), (2.1e-3, 2.9e-3), (1e-17, 1.0), (1.9e-3, 4.5e-3), (0.25, 0.33), (0.5, 30)):
         t, labels = log_ticks(lo, hi)
         assert 2 <= len(t) <= 8 and len(set(labels)) == len(labels), (lo, hi, labels)
@@ -169,7 +169,7 @@ def test_work_precision_ticks_do_not_overlap_and_lines_follow_the_tolerance(tmp_
     log labels overlap: 8 pairs) and a wide one: tick labels never overlap, are distinct and at least two; a line
     joins its points in tolerance order, each with a bar from its fastest to its slowest repeat; the title counts
     failures only when there are some."""
-    from weingarten import figures
+    from weingarten.report import figures
     pts = [{"scene": "s", "solver": "dr", "nodes": 10, "ok": True, "tol": tol, "seconds": t,
             "repeat_seconds": [t, 1.1 * t], "iteration_error": e}
            for tol, t, e in ((1e-4, 0.0023, 7.49e-4), (1e-7, 0.0021, 7.40e-4), (1e-10, 0.0026, 7.32e-4))]
@@ -195,7 +195,7 @@ def test_work_precision_ticks_do_not_overlap_and_lines_follow_the_tolerance(tmp_
 
 
 def test_cost_growth_puts_memory_on_its_own_axis(tmp_path, saved):
-    from weingarten import figures
+    from weingarten.report import figures
     rows = [{"nodes": n, "seconds": 1e-6 * n, "direct_seconds": 2e-6 * n, "relax_traced_peak_mb": 1e-3 * n}
             for n in (100, 1000, 10000)]
     _, fits = figures.cost_growth(rows, tmp_path / "c.png")

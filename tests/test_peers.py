@@ -53,7 +53,7 @@ def test_dual_area_load_is_compas_fds_selfweight():
     pytest.importorskip("compas_fd", reason="compas_fd is a peer, installed only with the bench extra: the reference this test compares with")
     from compas.datastructures import Mesh
     from compas_fd.loads import SelfweightCalculator
-    from weingarten import meshes
+    from weingarten.io import meshes
     rng = np.random.default_rng(5)
     n = 7
     g = np.linspace(-1, 1, n)

@@ -4,7 +4,8 @@ from hypothesis import example, given, settings, strategies as st
 from scipy.spatial.transform import Rotation
 
 import weingarten as wg
-from weingarten import measure, nets
+from weingarten import measure
+from weingarten.gallery import nets
 from weingarten.system import forces_ref
 
 SETTINGS = settings(max_examples=15, deadline=None)

@@ -8,7 +8,9 @@ from pathlib import Path
 
 import pytest
 
-from weingarten import report, sweeps
+from weingarten.report import assemble as report
+
+from weingarten.report import sweeps
 
 ROOT = Path(__file__).resolve().parent.parent
 pytestmark = pytest.mark.xdist_group("report")      # one worker builds the report once for every test here
@@ -18,7 +20,7 @@ def _main_jobs_report():
     """The quick report the README's main job wrote into reports/quick/, when it was built from this very revision
     with no uncommitted change (CI: the clean clone): the tests read that artefact instead of building the same
     report a second time (about 2.5 minutes of CI).  None otherwise."""
-    from weingarten.environment import git_revision
+    from weingarten.report.environment import git_revision
     q = ROOT / "reports" / "quick"
     try:
         data = json.loads((q / "report-data.json").read_text())
@@ -151,7 +153,7 @@ def _formulas(results, fields) -> int:
 
 @pytest.fixture(scope="module")
 def rendered(built):
-    from weingarten import verification
+    from weingarten.report import verification
     out, _ = built
     results = json.loads((out / "verification.json").read_text())
     verification.write_report(results, out)              # the page the report links to
@@ -232,7 +234,7 @@ def test_a_size_study_spreads_over_a_dask_local_cluster():
 
 def test_weingarten_bench_runs_a_benchmark_and_writes_its_data(tmp_path, capsys):
     """`weingarten bench` runs benchmarks/ scripts (a tiny grid here: this is not a timing)."""
-    from weingarten.cli import main
+    from weingarten.cli.main import main
     out = tmp_path / "b.json"
     assert main(["bench", "springs", "--args", "--sizes", "21", "--repeats", "1", "--out", str(out)]) == 0
     d = json.loads(out.read_text())
@@ -245,7 +247,7 @@ def test_verification_json_keeps_what_the_main_report_reads(tmp_path):
     survive the file (they were dropped, and the report called all 19 errata 19 substantive slips)."""
     import json
     from derivations.runner import load_all, run_claim
-    from weingarten.verification import errata_summary, write_json
+    from weingarten.report.verification import errata_summary, write_json
     claims = load_all()
     results = [run_claim(claims[i]).to_dict() for i in ("LW-P-expanded", "LW-P-constant", "A14-derivation-step",
                                                          "zls-P-equals-k2")]

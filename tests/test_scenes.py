@@ -5,8 +5,10 @@ import json
 import numpy as np
 import pytest
 
-from weingarten import measure, nets, scenes
-from weingarten.cli import main
+from weingarten import measure, scenes
+
+from weingarten.gallery import nets
+from weingarten.cli.main import main
 
 
 @pytest.mark.parametrize("name", sorted(scenes.names()))

@@ -72,7 +72,7 @@ def test_cli_chain_converges_with_chunk_one(tmp_path):
     net, H, z = chain(60)
     src = net.to_json(tmp_path / "chain.json")
     out = tmp_path / "out.json"
-    p = subprocess.run([sys.executable, "-m", "weingarten.cli", "relax", "--net", str(src), "--out", str(out),
+    p = subprocess.run([sys.executable, "-m", "weingarten.cli.main", "relax", "--net", str(src), "--out", str(out),
                         "--chunk", "1", "--tol", "1e-11"], capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
     d = json.loads(out.read_text())
@@ -164,7 +164,7 @@ def test_divergence_names_the_inverted_triangles_and_keeps_the_last_finite_state
 
 def test_a_film_pinching_at_its_neck_says_so():
     """A film between two rings too far apart for a catenoid (separation 1.6 R > 1.33 R): the neck closes."""
-    from weingarten.nets import ring_net
+    from weingarten.gallery.nets import ring_net
     m = ring_net(24, 13, 1.0)
     t1, t2 = m.uv.T
     net = wg.Net(nodes=np.stack([np.cos(t1), np.sin(t1), 0.8 * t2], 1), triangles=m.triangles,
@@ -206,7 +206,7 @@ def test_bars_that_cannot_be_met_are_refused_or_stopped():
 def test_cli_says_what_broke(tmp_path, make, expected):
     src = make().to_json(tmp_path / "in.json")
     out = tmp_path / "out.json"
-    p = subprocess.run([sys.executable, "-m", "weingarten.cli", "relax", "--net", str(src), "--out", str(out)],
+    p = subprocess.run([sys.executable, "-m", "weingarten.cli.main", "relax", "--net", str(src), "--out", str(out)],
                        capture_output=True, text=True)
     err = p.stderr.strip().splitlines()
     assert p.returncode == 1 and len(err) == 1 and expected in err[0] and "Traceback" not in p.stderr, p.stderr

@@ -15,11 +15,11 @@ from __future__ import annotations
 
 __version__ = "0.1.0"
 
-from . import closed_forms  # noqa: E402
-from .net import Net, PressureLaw, StressLaw, load_net  # noqa: E402
-from .result import Result  # noqa: E402
-from .solvers import StopPolicy, newton, relax, solve_linear  # noqa: E402
-from .certificate import Certificate, certify  # noqa: E402
+from weingarten import closed_forms  # noqa: E402
+from weingarten.net import Net, PressureLaw, StressLaw, load_net  # noqa: E402
+from weingarten.result import Result  # noqa: E402
+from weingarten.solvers import StopPolicy, newton, relax, solve_linear  # noqa: E402
+from weingarten.certificate import Certificate, certify  # noqa: E402
 
 __all__ = ["Net", "StressLaw", "PressureLaw", "load_net", "relax", "newton", "Result", "StopPolicy", "solve_linear",
            "certify", "Certificate", "closed_forms", "__version__"]

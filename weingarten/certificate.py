@@ -34,12 +34,12 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sps
 from scipy.sparse.linalg import LinearOperator, eigsh, splu
-from .elements.tangent import film_only_nodes
-from .measure import vertex_normals
-from .result import Result, set_certifier
-from .solvers.direct import is_linear
-from .system import Constraints, forces_ref, jacobian, unsupported
-from .solvers import amg
+from weingarten.elements.tangent import film_only_nodes
+from weingarten.measure import vertex_normals
+from weingarten.result import Result, set_certifier
+from weingarten.solvers.direct import is_linear
+from weingarten.system import Constraints, forces_ref, jacobian, unsupported
+from weingarten.solvers import amg
 
 #: the lowest modes resolved: r's components along them are divided by their own eigenvalues, the rest of r by the
 #: next eigenvalue (a rigorous bound, tighter than ||r|| / lambda_min when r is not along the lowest mode)

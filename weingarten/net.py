@@ -47,14 +47,14 @@ from pathlib import Path
 
 import numpy as np
 
-from .elements import FEATURES, FIELD_OWNER, GROUPS
-from .elements.base import as_float_array, as_index_array, check_keys
-from .elements.folds import folds_from_triangles
-from .elements.laws import PressureLaw, StressLaw  # noqa: F401  (public names: weingarten.StressLaw, ...)
-from .elements.slides import normalise, plane_params
-from .elements.tangent import FilmTangent, film_only_nodes
-from .elements.volume import Volume
-from .topology import as_faces, orient_faces, spring_edges, triangulate
+from weingarten.elements import FEATURES, FIELD_OWNER, GROUPS
+from weingarten.elements.base import as_float_array, as_index_array, check_keys
+from weingarten.elements.folds import folds_from_triangles
+from weingarten.elements.laws import PressureLaw, StressLaw  # noqa: F401  (public names: weingarten.StressLaw, ...)
+from weingarten.elements.slides import normalise, plane_params
+from weingarten.elements.tangent import FilmTangent, film_only_nodes
+from weingarten.elements.volume import Volume
+from weingarten.topology import as_faces, orient_faces, spring_edges, triangulate
 
 FORMAT = "weingarten-net"
 VERSION = 1
@@ -199,7 +199,7 @@ class Net:
     def from_mesh(cls, vertices, faces, springs: str = "edges", q=1.0, film=None, weight=None, pressure=None,
                   folds=None, triangulation: str = "fan", lines=None, orient: bool = False) -> "Net":
         """A net from a polygon mesh (vertices (n, 3) m; faces: sequences of 3 or more vertex indices), nothing held
-        yet (:mod:`weingarten.meshes` for the selections and loads).
+        yet (:mod:`weingarten.io.meshes` for the selections and loads).
 
         springs        'edges' (every side of a face, once), 'quad-edges', 'diagonals' (of the quads) or 'none'
         q              tension coefficient (N/m): a number, one per spring (in ``meshes.spring_edges`` order) or
@@ -428,7 +428,7 @@ def net_from_mesh(vertices, faces, springs: str = "edges", q=1.0, film=None, wei
     if not used.all():
         bad = np.flatnonzero(~used)
         raise ValueError(f"vertices {bad[:5].tolist()}{' and %d more' % (len(bad) - 5) if len(bad) > 5 else ''} are on no "
-                         f"face or line (nothing would hold them); drop them first: weingarten.meshes.drop_unused")
+                         f"face or line (nothing would hold them); drop them first: weingarten.io.meshes.drop_unused")
     E = spring_edges(faces, springs)
     if lines is not None and len(lines):
         E = np.unique(np.sort(np.concatenate([E.reshape(-1, 2), np.asarray(lines, np.int64)]), axis=1), axis=0)

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .elements import RESULT_DEFAULTS
+from weingarten.elements import RESULT_DEFAULTS
 
 #: the function ``Result.certificate`` calls, ``certify(net, X, residuals)``: set by
 #: :mod:`weingarten.certificate` when it is imported (the certificates sit a layer above the results they

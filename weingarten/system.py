@@ -19,9 +19,9 @@ import time
 import numpy as np
 import scipy.sparse as sps
 
-from .elements.base import Group
-from .net import Net
-from .result import Result
+from weingarten.elements.base import Group
+from weingarten.net import Net
+from weingarten.result import Result
 
 
 def unsupported(net: Net) -> list[str]:

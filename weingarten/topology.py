@@ -1,7 +1,7 @@
 """Mesh topology: edges, boundaries, orientation, triangulation and the spring rules of polygon faces.
 
 Faces are polygons: lists of vertex indices (3 or more, in order), or an (f, k) integer array of faces of one
-size.  Nothing here reads a file or builds a net (:mod:`weingarten.meshes` reads users' files,
+size.  Nothing here reads a file or builds a net (:mod:`weingarten.io.meshes` reads users' files,
 :func:`weingarten.net.net_from_mesh` builds nets); only :func:`triangulate` looks at coordinates (a quad's
 shorter diagonal, a face's centroid).
 """

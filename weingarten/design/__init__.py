@@ -14,11 +14,11 @@ of the equilibrium by the adjoint of its equations.
 """
 from __future__ import annotations
 
-from . import goals, parameters  # noqa: F401
-from .equilibrium import Equilibrium, Mechanism, solve  # noqa: F401
-from .linear_weingarten import LWResult, lw_form_find  # noqa: F401
-from .optimise import DesignResult, equilibrium_fit, gradient, optimise  # noqa: F401
-from .parameters import Parameter  # noqa: F401
+from weingarten.design import goals, parameters  # noqa: F401
+from weingarten.design.equilibrium import Equilibrium, Mechanism, solve  # noqa: F401
+from weingarten.design.linear_weingarten import LWResult, lw_form_find  # noqa: F401
+from weingarten.design.optimise import DesignResult, equilibrium_fit, gradient, optimise  # noqa: F401
+from weingarten.design.parameters import Parameter  # noqa: F401
 
 __all__ = ["Equilibrium", "Mechanism", "solve", "optimise", "gradient", "equilibrium_fit", "DesignResult", "Parameter", "goals",
            "lw_form_find", "LWResult",

@@ -26,9 +26,9 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sps
 
-from .goals import Evaluation, Quantity
-from .goals import complex_step
-from ..measure import principal
+from weingarten.design.goals import Evaluation, Quantity
+from weingarten.design.goals import complex_step
+from weingarten.measure import principal
 
 
 def stencils(tris, springs, n_nodes, rings: int = 1):

@@ -29,13 +29,13 @@ import numpy as np
 import scipy.sparse as sps
 from scipy.sparse.linalg import splu
 
-from ..net import Net
-from ..solvers.direct import is_linear, laplacian
-from ..system import Constraints, forces_ref, jacobian, unsupported
-from ..solvers.direct import coordinate_groups
-from ..solvers.factor import factorise
-from ..solvers.newton import newton
-from ..solvers.relax import relax
+from weingarten.net import Net
+from weingarten.solvers.direct import is_linear, laplacian
+from weingarten.system import Constraints, forces_ref, jacobian, unsupported
+from weingarten.solvers.direct import coordinate_groups
+from weingarten.solvers.factor import factorise
+from weingarten.solvers.newton import newton
+from weingarten.solvers.relax import relax
 
 #: the net's own fields besides the element groups': the nodal loads (N) and the held coordinates (m), both
 #: (n, 3) flattened to 3n values

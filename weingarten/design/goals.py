@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sps
-from ..elements.springs import laplacian
+from weingarten.elements.springs import laplacian
 
 
 @dataclass

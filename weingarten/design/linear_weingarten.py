@@ -29,8 +29,8 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.sparse as sps
 
-from ..elements.volume import volume_gradient_ref, volume_ref
-from ..measure import _rings
+from weingarten.elements.volume import volume_gradient_ref, volume_ref
+from weingarten.measure import _rings
 
 __all__ = ["LWResult", "LWSystem", "lw_stencils", "lw_residuals", "lw_form_find"]
 

@@ -17,13 +17,13 @@ import numpy as np
 import scipy.optimize as so
 import scipy.sparse as sps
 
-from ..net import Net
-from .equilibrium import Equilibrium, solve
-from .goals import Bound, Goal, Target
-from .parameters import Parameter, Parameters
-from .equilibrium import field_owner
-from ..system import forces_ref
-from .goals import Positions
+from weingarten.net import Net
+from weingarten.design.equilibrium import Equilibrium, solve
+from weingarten.design.goals import Bound, Goal, Target
+from weingarten.design.parameters import Parameter, Parameters
+from weingarten.design.equilibrium import field_owner
+from weingarten.system import forces_ref
+from weingarten.design.goals import Positions
 
 
 #: above this many entries (residuals x parameters) the least-squares Jacobian is a LinearOperator (forward and

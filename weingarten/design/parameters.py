@@ -17,8 +17,8 @@ from dataclasses import dataclass, field as dc_field
 import numpy as np
 import scipy.sparse as sps
 
-from ..net import Net
-from .equilibrium import field_owner, field_values, set_field_values
+from weingarten.net import Net
+from weingarten.design.equilibrium import field_owner, field_values, set_field_values
 
 
 @dataclass

@@ -7,17 +7,17 @@ new module and one line in :data:`ORDERED`.
 """
 from __future__ import annotations
 
-from .bars import Bars
-from .base import Group
-from .cables import Cables
-from .curves import Curves
-from .elastic_bars import ElasticBars
-from .films import Films
-from .folds import Folds
-from .slides import Slides
-from .springs import Springs
-from .tangent import FilmTangent
-from .volume import Volume
+from weingarten.elements.bars import Bars
+from weingarten.elements.base import Group
+from weingarten.elements.cables import Cables
+from weingarten.elements.curves import Curves
+from weingarten.elements.elastic_bars import ElasticBars
+from weingarten.elements.films import Films
+from weingarten.elements.folds import Folds
+from weingarten.elements.slides import Slides
+from weingarten.elements.springs import Springs
+from weingarten.elements.tangent import FilmTangent
+from weingarten.elements.volume import Volume
 
 #: the groups, in the driver's order: the force-producing groups, then the film nodes' tangential projection
 #: (after every force, before the slides' projection), then the constraints

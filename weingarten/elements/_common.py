@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._numba import jit
+from weingarten._numba import jit
 
 
 @jit

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._numba import jit
-from ._common import add_axial
-from .base import Group, Snippets, axial_jacobian, element_columns, json_rows
-from .springs import check_pairs
+from weingarten._numba import jit
+from weingarten.elements._common import add_axial
+from weingarten.elements.base import Group, Snippets, axial_jacobian, element_columns, json_rows
+from weingarten.elements.springs import check_pairs
 
 
 @jit

@@ -13,9 +13,9 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sps
 
-from .._numba import jit
-from .base import Group, Snippets, check_keys, first_bad, point_rows_gradient
-from .slides import _line_normals
+from weingarten._numba import jit
+from weingarten.elements.base import Group, Snippets, check_keys, first_bad, point_rows_gradient
+from weingarten.elements.slides import _line_normals
 
 
 @jit

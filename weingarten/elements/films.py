@@ -13,12 +13,12 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sps
 
-from .._generated.closed_forms import soap_T, triangle_area_gradient
-from .._numba import jit
-from ..topology import inconsistent_pair
-from ._common import edge_lengths
-from .base import Group, Snippets, degenerate_triangles, element_columns, fd_jacobian, first_bad
-from .laws import PressureLaw, StressLaw, hydrostatic_p
+from weingarten._generated.closed_forms import soap_T, triangle_area_gradient
+from weingarten._numba import jit
+from weingarten.topology import inconsistent_pair
+from weingarten.elements._common import edge_lengths
+from weingarten.elements.base import Group, Snippets, degenerate_triangles, element_columns, fd_jacobian, first_bad
+from weingarten.elements.laws import PressureLaw, StressLaw, hydrostatic_p
 
 
 @jit
@@ -272,7 +272,7 @@ class Films(Group):
                 a, b = pair
                 raise ValueError(f"triangles {a} (nodes {tr[a].tolist()}) and {b} (nodes {tr[b].tolist()}) are oriented "
                                  f"inconsistently: a pressure pushes along (x_j - x_i) x (x_k - x_i), so they push to "
-                                 f"opposite sides (for pressures of the same sign); reorder them (weingarten.meshes.orient, or "
+                                 f"opposite sides (for pressures of the same sign); reorder them (weingarten.io.meshes.orient, or "
                                  f"Net.from_mesh(orient=True)), or give the one a pressure of the other sign")
         x = net.nodes
         bad, area, lmax = degenerate_triangles(x[tr[:, 0]], x[tr[:, 1]], x[tr[:, 2]])

@@ -14,9 +14,9 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sps
 
-from .._numba import jit
-from ._common import add_axial
-from .base import Group, Snippets, degenerate_triangles, element_columns, fd_jacobian
+from weingarten._numba import jit
+from weingarten.elements._common import add_axial
+from weingarten.elements.base import Group, Snippets, degenerate_triangles, element_columns, fd_jacobian
 
 
 @jit

@@ -16,9 +16,9 @@ from typing import ClassVar
 
 import numpy as np
 
-from .._generated.closed_forms import soap_T
-from .._numba import jit
-from .base import check_keys
+from weingarten._generated.closed_forms import soap_T
+from weingarten._numba import jit
+from weingarten.elements.base import check_keys
 
 
 @jit

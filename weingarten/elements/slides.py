@@ -16,8 +16,8 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sps
 
-from .._numba import jit
-from .base import Group, Snippets, as_float_array, check_keys, first_bad, point_rows_gradient
+from weingarten._numba import jit
+from weingarten.elements.base import Group, Snippets, as_float_array, check_keys, first_bad, point_rows_gradient
 
 PLANE, SPHERE, LINE = 0, 1, 2
 WIDTH = 6       # parameters per entry

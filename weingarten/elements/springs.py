@@ -7,8 +7,8 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sps
 
-from .._numba import jit
-from .base import Group, Snippets, element_columns, json_rows
+from weingarten._numba import jit
+from weingarten.elements.base import Group, Snippets, element_columns, json_rows
 
 
 @jit

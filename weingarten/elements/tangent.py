@@ -31,9 +31,9 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sps
 
-from .._numba import jit
-from ..topology import unique_edges
-from .base import Group, Snippets, first_bad
+from weingarten._numba import jit
+from weingarten.topology import unique_edges
+from weingarten.elements.base import Group, Snippets, first_bad
 
 
 @jit

@@ -11,8 +11,8 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sps
 
-from .._numba import jit
-from .base import Group, Snippets, as_index_array, check_keys
+from weingarten._numba import jit
+from weingarten.elements.base import Group, Snippets, as_index_array, check_keys
 
 
 @jit

@@ -16,9 +16,8 @@ return ``result = None``.
 from __future__ import annotations
 
 # the scenes, in the registry's order (each module registers its scenes when imported)
-from . import catenoid, gabriel, films, tchebychev, minimal, equal_mesh, cable_net, hanging, sliding  # noqa: F401
-from .base import (REGISTRY, Check, Param, Refinement, Scene, SceneRun, Setup, get, names, observed_order, picture,
-                   register, run, standard_fields, trajectories, write)
+from weingarten.scenes import catenoid, gabriel, films, tchebychev, minimal, equal_mesh, cable_net, hanging, sliding  # noqa: F401
+from weingarten.scenes.base import REGISTRY, Check, Param, Refinement, Scene, SceneRun, Setup, get, names, observed_order, picture, register, run, standard_fields, trajectories, write
 
 __all__ = ["REGISTRY", "Check", "Param", "Refinement", "Scene", "SceneRun", "Setup", "get", "names",
            "observed_order", "picture", "register", "run", "standard_fields", "trajectories", "write"]

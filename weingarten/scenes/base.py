@@ -8,13 +8,13 @@ from typing import Callable
 
 import numpy as np
 
-from ..net import Net
-from ..nets import Mesh
-from ..solvers.relax import relax
-from ..quantities import FIELDS, label
-from ..measure import curvature, invariants, principal, trace_lines, triangle_stress
-from .. import output
-from ..plot import picture as _pic
+from weingarten.net import Net
+from weingarten.gallery.nets import Mesh
+from weingarten.solvers.relax import relax
+from weingarten.fields import FIELDS, label
+from weingarten.measure import curvature, invariants, principal, trace_lines, triangle_stress
+from weingarten.io import output
+from weingarten.io.plot import picture as _pic
 
 
 @dataclass(frozen=True)
@@ -197,7 +197,7 @@ def run(name: str, relax_options: dict | None = None, **overrides) -> SceneRun:
     checks, fields = sc.check(setup, result, p)
     unknown = sorted(k for where in fields.values() for k in where if k not in FIELDS)
     if unknown:           # a picture's colour bar and an output file need what the field is and its unit
-        raise ValueError(f"scene {name}: field(s) {', '.join(unknown)} not described in weingarten.quantities.FIELDS")
+        raise ValueError(f"scene {name}: field(s) {', '.join(unknown)} not described in weingarten.fields.FIELDS")
     return SceneRun(sc, p, setup, result, checks, fields, time.perf_counter() - t0)
 
 

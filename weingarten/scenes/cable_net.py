@@ -12,11 +12,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..solvers.direct import solve_linear
-from ..measure import invariants
-from ..nets import quad_grid
-from .base import Check, Param, Scene, Setup, register
-from ..solvers.relax import relax
+from weingarten.solvers.direct import solve_linear
+from weingarten.measure import invariants
+from weingarten.gallery.nets import quad_grid
+from weingarten.scenes.base import Check, Param, Scene, Setup, register
+from weingarten.solvers.relax import relax
 
 PARAMS = {
     "n": Param(31, "grid nodes across the diameter"),

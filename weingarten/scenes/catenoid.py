@@ -15,12 +15,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._generated.closed_forms import (radial_D, radial_position, radial_radius, rhombi_mu, rhombus_shear, ring_mu,
-                                      ring_radius)
-from ..nets import Mesh
-from ..measure import curvature, grid_forms, quad_metric
-from ..nets import ring_net
-from .base import Check, Param, Refinement, Scene, Setup, register
+from weingarten._generated.closed_forms import radial_D, radial_position, radial_radius, rhombi_mu, rhombus_shear, ring_mu, ring_radius
+from weingarten.gallery.nets import Mesh
+from weingarten.measure import curvature, grid_forms, quad_metric
+from weingarten.gallery.nets import ring_net
+from weingarten.scenes.base import Check, Param, Refinement, Scene, Setup, register
 
 PARAMS = {
     "U": Param(1.0, "r = U cosh theta2 + W sinh theta2 (m)"),

@@ -16,10 +16,10 @@ from __future__ import annotations
 import mpmath as mp
 import numpy as np
 
-from ..measure import quad_metric
-from ..net import Net
-from ..nets import quad_grid
-from .base import Check, Param, Scene, Setup, register
+from weingarten.measure import quad_metric
+from weingarten.net import Net
+from weingarten.gallery.nets import quad_grid
+from weingarten.scenes.base import Check, Param, Scene, Setup, register
 
 
 def discrete_catenary(m, L0, S, P, dps=50):

@@ -13,16 +13,16 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._generated.closed_forms import appD_principal_stresses, soap_T, sphere_pressure
-from ..elements.folds import folds_from_triangles
-from ..measure import curvature, cut_force, vertex_normals
-from ..net import Net, StressLaw
-from ..nets import disk_film, equilateral_disk, icosphere
-from .base import Check, Param, Refinement, Scene, Setup, register
-from ..elements.volume import volume_ref
-from .._generated.closed_forms import catenoid_area, catenoid_ring_radius, lw_residual
-from ..nets import tube
-from ..measure import film_area, section_radius
+from weingarten._generated.closed_forms import appD_principal_stresses, soap_T, sphere_pressure
+from weingarten.elements.folds import folds_from_triangles
+from weingarten.measure import curvature, cut_force, vertex_normals
+from weingarten.net import Net, StressLaw
+from weingarten.gallery.nets import disk_film, equilateral_disk, icosphere
+from weingarten.scenes.base import Check, Param, Refinement, Scene, Setup, register
+from weingarten.elements.volume import volume_ref
+from weingarten._generated.closed_forms import catenoid_area, catenoid_ring_radius, lw_residual
+from weingarten.gallery.nets import tube
+from weingarten.measure import film_area, section_radius
 
 
 def soap_weight_sag(a, T0, w, rtol=1e-13):

@@ -14,11 +14,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._generated.closed_forms import stress_mean_product, zls_product, zls_stress
-from ..measure import invariants, triangle_stress
-from ..nets import gabriel_net
-from .base import Check, Param, Scene, Setup, register
-from ..solvers.relax import relax
+from weingarten._generated.closed_forms import stress_mean_product, zls_product, zls_stress
+from weingarten.measure import invariants, triangle_stress
+from weingarten.gallery.nets import gabriel_net
+from weingarten.scenes.base import Check, Param, Scene, Setup, register
+from weingarten.solvers.relax import relax
 
 PARAMS = {
     "n_points": Param(3000, "random interior points (plus sqrt(n) per side on the boundary)"),

@@ -23,12 +23,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..measure import direction_angle, principal, triangle_stress, vertex_normals
-from ..net import Net, PressureLaw, StressLaw
-from ..nets import quad_grid
-from .base import Check, Param, Scene, Setup, register
-from ..elements.springs import spring_forces_ref
-from ..solvers.newton import newton
+from weingarten.measure import direction_angle, principal, triangle_stress, vertex_normals
+from weingarten.net import Net, PressureLaw, StressLaw
+from weingarten.gallery.nets import quad_grid
+from weingarten.scenes.base import Check, Param, Scene, Setup, register
+from weingarten.elements.springs import spring_forces_ref
+from weingarten.solvers.newton import newton
 
 OPENINGS = {
     0: [],

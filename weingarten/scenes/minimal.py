@@ -20,10 +20,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..measure import curvature, direction_angle, quad_metric
-from ..nets import quad_grid
-from .base import Check, Param, Refinement, Scene, Setup, register
-from ..net import Net
+from weingarten.measure import curvature, direction_angle, quad_metric
+from weingarten.gallery.nets import quad_grid
+from weingarten.scenes.base import Check, Param, Refinement, Scene, Setup, register
+from weingarten.net import Net
 
 PARAMS = {
     "n": Param(21, "grid nodes per side (odd)"),

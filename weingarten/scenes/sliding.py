@@ -25,10 +25,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..solvers.direct import solve_linear
-from ..measure import grid_forms
-from ..nets import quad_grid
-from .base import Check, Param, Scene, Setup, register
+from weingarten.solvers.direct import solve_linear
+from weingarten.measure import grid_forms
+from weingarten.gallery.nets import quad_grid
+from weingarten.scenes.base import Check, Param, Scene, Setup, register
 
 PARAMS = {
     "n_along": Param(25, "nodes along the vault (x), the two end arches included"),

@@ -25,10 +25,10 @@ from __future__ import annotations
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from .._generated.closed_forms import lw_a11, lw_a22, lw_diagonal_constant, lw_kappa_II, lw_P
-from ..nets import Mesh
-from .base import Check, Param, Refinement, Scene, Setup, register
-from ..measure import quad_metric
+from weingarten._generated.closed_forms import lw_a11, lw_a22, lw_diagonal_constant, lw_kappa_II, lw_P
+from weingarten.gallery.nets import Mesh
+from weingarten.scenes.base import Check, Param, Refinement, Scene, Setup, register
+from weingarten.measure import quad_metric
 
 SURFACES = ("cmc", "pseudosphere", "positive-K")
 

@@ -32,7 +32,7 @@ import numpy as np
 import scipy.linalg as sla
 import scipy.sparse as sps
 
-from .._numba import jit
+from weingarten._numba import jit
 
 #: strength of connection threshold (pyamg's default for symmetric problems: 0)
 THETA = 0.0

@@ -19,10 +19,10 @@ import time
 import numpy as np
 import scipy.sparse as sps
 
-from ..elements.slides import BY_CODE, SPHERE
-from ..elements.springs import laplacian as _laplacian
-from ..net import Net
-from .factor import factorise
+from weingarten.elements.slides import BY_CODE, SPHERE
+from weingarten.elements.springs import laplacian as _laplacian
+from weingarten.net import Net
+from weingarten.solvers.factor import factorise
 
 LINEAR = {"springs", "loads", "slide"}
 

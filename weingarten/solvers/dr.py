@@ -19,13 +19,13 @@ import time
 
 import numpy as np
 
-from ..elements.base import Group
-from ..net import Net
-from ..result import Result
-from .driver import driver, pack
-from .stopping import Chunk, Monitor, Stop, StopPolicy
-from ..elements.tangent import film_only_nodes
-from ..progress import ResidualBar
+from weingarten.elements.base import Group
+from weingarten.net import Net
+from weingarten.result import Result
+from weingarten.solvers.driver import driver, pack
+from weingarten.solvers.stopping import Chunk, Monitor, Stop, StopPolicy
+from weingarten.elements.tangent import film_only_nodes
+from weingarten.progress import ResidualBar
 
 class Work:
     """The relaxation's work arrays (flat (3n,) x, v, f; per-node masses) and the driver's arguments."""

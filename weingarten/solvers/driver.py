@@ -23,8 +23,8 @@ import os
 import sys
 from pathlib import Path
 
-from ..elements import FEATURE_OWNER, FEATURES, GROUPS
-from ..elements.base import Snippets
+from weingarten.elements import FEATURE_OWNER, FEATURES, GROUPS
+from weingarten.elements.base import Snippets
 
 _TEMPLATE = '''"""Generated relaxation driver for features {features}. DO NOT EDIT (weingarten.kernels.assemble)."""
 import numpy as np

@@ -25,15 +25,15 @@ import time
 import numpy as np
 import scipy.sparse as sps
 
-from ..net import Net
-from ..result import Result
-from ..elements.springs import laplacian
-from ..elements.tangent import film_only_nodes
-from . import amg
-from .driver import driver
-from ..system import Constraints, result_of_state
-from ..topology import unique_edges
-from .dr import Work
+from weingarten.net import Net
+from weingarten.result import Result
+from weingarten.elements.springs import laplacian
+from weingarten.elements.tangent import film_only_nodes
+from weingarten.solvers import amg
+from weingarten.solvers.driver import driver
+from weingarten.system import Constraints, result_of_state
+from weingarten.topology import unique_edges
+from weingarten.solvers.dr import Work
 
 
 def _preconditioner_laplacian(net: Net) -> sps.csr_matrix:

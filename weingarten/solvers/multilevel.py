@@ -16,9 +16,9 @@ import time
 
 import numpy as np
 
-from ..net import Net
-from .direct import LINEAR, coordinate_groups, laplacian
-from . import amg
+from weingarten.net import Net
+from weingarten.solvers.direct import LINEAR, coordinate_groups, laplacian
+from weingarten.solvers import amg
 
 
 class MultilevelSolution(tuple):

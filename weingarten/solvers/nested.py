@@ -13,9 +13,9 @@ import time
 
 import numpy as np
 
-from ..net import Net
-from ..result import Result
-from .relax import relax
+from weingarten.net import Net
+from weingarten.result import Result
+from weingarten.solvers.relax import relax
 
 
 def prolong_grid(Xc: np.ndarray, nc: int) -> np.ndarray:

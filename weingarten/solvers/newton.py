@@ -24,12 +24,11 @@ import numpy as np
 import scipy.sparse as sps
 from scipy.sparse.linalg import splu
 
-from ..net import Net
-from ..result import Result
-from ..system import (Constraints, forces_ref, is_symmetric, jacobian, project, projections, reference_force,
-                      result_of_state, unsupported)
-from .factor import factorise
-from ..elements.tangent import film_only_nodes
+from weingarten.net import Net
+from weingarten.result import Result
+from weingarten.system import Constraints, forces_ref, is_symmetric, jacobian, project, projections, reference_force, result_of_state, unsupported
+from weingarten.solvers.factor import factorise
+from weingarten.elements.tangent import film_only_nodes
 
 #: the backtracking line search: each Newton step is tried at 1, 1/2, ... (HALVINGS steps) with the Jacobian
 #: regularised by each of REGULARISATIONS (times its largest diagonal entry) in turn

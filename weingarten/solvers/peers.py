@@ -18,8 +18,8 @@ import importlib.util
 
 import numpy as np
 
-from ..net import Net
-from ..elements.springs import spring_forces_ref
+from weingarten.net import Net
+from weingarten.elements.springs import spring_forces_ref
 
 PEERS = ("compas-dr", "compas-fd")
 

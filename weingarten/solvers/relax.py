@@ -12,15 +12,15 @@ import time
 
 import numpy as np
 
-from ..net import Net
-from ..result import Result
-from ..system import evaluate
-from .direct import LINEAR, is_linear, solve_linear
-from .dr import dynamic_relaxation
-from .krylov import newton_krylov
-from .multilevel import solve_multilevel
-from .newton import newton
-from .stopping import StopPolicy
+from weingarten.net import Net
+from weingarten.result import Result
+from weingarten.system import evaluate
+from weingarten.solvers.direct import LINEAR, is_linear, solve_linear
+from weingarten.solvers.dr import dynamic_relaxation
+from weingarten.solvers.krylov import newton_krylov
+from weingarten.solvers.multilevel import solve_multilevel
+from weingarten.solvers.newton import newton
+from weingarten.solvers.stopping import StopPolicy
 
 #: relax's methods ('auto': choose_method)
 METHODS = ("auto", "dr", "multilevel", "direct", "newton", "newton-krylov")

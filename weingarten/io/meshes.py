@@ -24,10 +24,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .net import net_from_mesh, per_item
-from .topology import (SPRING_RULES, as_faces, boundary, boundary_edges, boundary_loops, drop_unused, face_edges,
-                       fan_triangles, inconsistent_pair, orient, orient_faces, spring_edges, triangulate,
-                       unique_edges)
+from weingarten.net import net_from_mesh, per_item
+from weingarten.topology import SPRING_RULES, as_faces, boundary, boundary_edges, boundary_loops, drop_unused, face_edges, fan_triangles, inconsistent_pair, orient, orient_faces, spring_edges, triangulate, unique_edges
 
 
 @dataclass

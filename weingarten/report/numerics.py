@@ -15,7 +15,7 @@ import math
 import mpmath as mp
 import numpy as np
 import sympy as sp
-from . import closed_forms as cfm
+from weingarten import closed_forms as cfm
 
 EPS = float(np.finfo(float).eps)
 

@@ -19,9 +19,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from .design.equilibrium import linear_factors
-from .net import Net
-from .solvers.direct import laplacian
+from weingarten.design.equilibrium import linear_factors
+from weingarten.net import Net
+from weingarten.solvers.direct import laplacian
 
 GRADIENT_FEATURES = {"springs", "loads"}
 

@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.spatial import Delaunay
 
-from .net import Net
+from weingarten.net import Net
 
 
 @dataclass

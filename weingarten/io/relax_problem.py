@@ -38,10 +38,10 @@ from pathlib import Path
 
 import numpy as np
 
-from . import meshes
-from .elements.base import check_keys
-from .elements.curves import nearest_ref
-from .net import Net
+from weingarten.io import meshes
+from weingarten.elements.base import check_keys
+from weingarten.elements.curves import nearest_ref
+from weingarten.net import Net
 
 KEYS = ("mesh", "springs", "q", "film", "weight", "pressure", "folds", "triangulation", "orient", "fix", "cables",
         "slide", "point_loads", "area_load", "out", "picture", "relax", "keep_partial")

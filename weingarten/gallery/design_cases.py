@@ -11,20 +11,20 @@ import time
 
 import numpy as np
 
-from ..net import Net
-from . import goals as G, parameters as P
-from .optimise import optimise
-from .. import closed_forms as cf, scenes
-from ..nets import disk_film, equilateral_disk, icosphere, quad_grid
-from .equilibrium import solve
-from ..meshes import boundary, unique_edges
-from ..measure import curvature, invariants, triangle_stress
-from .alignment import Alignment, angles
-from ..elements.folds import folds_from_triangles
-from ..scenes.films import cap_radius
-from ..solvers.relax import relax
-from .linear_weingarten import lw_form_find
-from .._generated.closed_forms import sphere_pressure
+from weingarten.net import Net
+from weingarten.design import goals as G, parameters as P
+from weingarten.design.optimise import optimise
+from weingarten import closed_forms as cf, scenes
+from weingarten.gallery.nets import disk_film, equilateral_disk, icosphere, quad_grid
+from weingarten.design.equilibrium import solve
+from weingarten.io.meshes import boundary, unique_edges
+from weingarten.measure import curvature, invariants, triangle_stress
+from weingarten.design.alignment import Alignment, angles
+from weingarten.elements.folds import folds_from_triangles
+from weingarten.scenes.films import cap_radius
+from weingarten.solvers.relax import relax
+from weingarten.design.linear_weingarten import lw_form_find
+from weingarten._generated.closed_forms import sphere_pressure
 
 SPAN, RHO = 10.0, 1.0
 
@@ -205,7 +205,7 @@ def lw_patch(rings: int, boundary: str = "cap", T=LW_T, S=LW_S, p=LW_P):
     """(net, mesh, exact heights or None) for the linear Weingarten patch (Appendix D): the equilateral disk of
     radius 1 m, triangles of stress T, folds S, pressure p.  'cap': the rim held on the spherical cap of
     2TH + 2SK + p = 0 (the weingarten-patch scene's mesh and start: the free nodes half way up); 'skew': the
-    concentric-ring disk (:func:`~weingarten.nets.disk_film`, a round rim: a jagged one would put corner
+    concentric-ring disk (:func:`~weingarten.gallery.nets.disk_film`, a round rim: a jagged one would put corner
     singularities into a rim that is not on a solution) mapped by :func:`skew_map`, the rim held at
     :func:`skew_rim_height` and the free nodes starting on that function (no symmetry, no closed form)."""
     if boundary not in ("cap", "skew"):

@@ -23,16 +23,21 @@ import time
 from pathlib import Path
 
 import numpy as np
-from . import output, problem as pb, report, scenes, verification
-from .pages import require
-from .solvers.relax import relax
-from .net import load_net
-from .progress import Phases
-from .plot import picture as draw
-from .quantities import label
-from .sweeps import default_executor
-from .design import optimise, problem as dp
-from .solvers.newton import newton
+from weingarten import scenes
+from weingarten.io import output
+from weingarten.io import relax_problem as pb
+from weingarten.report import assemble as report
+from weingarten.report import verification
+from weingarten.report.pages import require
+from weingarten.solvers.relax import relax
+from weingarten.net import load_net
+from weingarten.progress import Phases
+from weingarten.io.plot import picture as draw
+from weingarten.fields import label
+from weingarten.report.sweeps import default_executor
+from weingarten.design import optimise
+from weingarten.io import design_problem as dp
+from weingarten.solvers.newton import newton
 
 
 def _cmd_verify(args) -> int:
@@ -362,7 +367,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("scene", nargs="?", help="a scene name (see `weingarten scenes`)")
     r.add_argument("--net", help="input net (JSON, format weingarten-net)")
     r.add_argument("--mesh", help="input mesh: OBJ (quads, n-gons), COMPAS mesh JSON, or a meshio format")
-    r.add_argument("--problem", help="a problem file (TOML or JSON: the mesh and its rules; weingarten.problem)")
+    r.add_argument("--problem", help="a problem file (TOML or JSON: the mesh and its rules; weingarten.io.relax_problem)")
     r.add_argument("--set", action="append", metavar="NAME=VALUE", help="scene parameter (repeatable)")
     r.add_argument("--out", help="output file: .json, .obj or .vtu (checked before the relaxation)")
     r.add_argument("--keep-partial", action="store_true", help="when the run does not converge, write its best "
@@ -421,7 +426,7 @@ def build_parser() -> argparse.ArgumentParser:
     rp.set_defaults(func=_cmd_report)
     dz = sub.add_parser("design", help="inverse design: optimise the parameters of a net (a design problem JSON: "
                                        "parameters, goals, constraints) and write the relaxed result")
-    dz.add_argument("problem", help="design problem file (.json; see weingarten.design.problem)")
+    dz.add_argument("problem", help="design problem file (.json; see weingarten.io.design_problem)")
     dz.add_argument("--out", help="the relaxed net: .json, .obj or .vtu (or 'out' in the problem)")
     dz.add_argument("--method", choices=["least-squares", "L-BFGS-B", "SLSQP", "trust-constr"])
     dz.add_argument("--tol", type=float)

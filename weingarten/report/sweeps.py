@@ -5,7 +5,7 @@ Every sweep is a list of tasks (a function of this module and its keyword argume
 caller passes (a dask.distributed client's ``get_executor()`` for sweeps that outgrow one machine).  A task
 never raises: a failed or diverged run comes back as a record with ``ok = False`` and its reason, so the
 report can mark it instead of dropping it.  Results are plain dicts (JSON-ready); plotting is elsewhere
-(weingarten.figures).
+(weingarten.report.figures).
 """
 from __future__ import annotations
 
@@ -15,15 +15,15 @@ import traceback
 from concurrent.futures import Executor, ProcessPoolExecutor
 
 import numpy as np
-from . import scenes
-from .nets import quad_grid, tube
-from .solvers.relax import relax
-from .scenes.films import catenoid_neck
-from .net import Net
-from .certificate import bounded_error, certify
-from .solvers.direct import is_linear, solve_linear
-from .solvers.newton import newton
-from .solvers import peers
+from weingarten import scenes
+from weingarten.gallery.nets import quad_grid, tube
+from weingarten.solvers.relax import relax
+from weingarten.scenes.films import catenoid_neck
+from weingarten.net import Net
+from weingarten.certificate import bounded_error, certify
+from weingarten.solvers.direct import is_linear, solve_linear
+from weingarten.solvers.newton import newton
+from weingarten.solvers import peers
 
 # ------------------------------------------------------------------ the refinement studies (section 4)
 def refinements() -> list:

@@ -2,7 +2,7 @@
 of the surface, shaded by a light so that its relief reads, with axes in metres; a plan with its scale in metres;
 where the true-to-scale relief is shallow, a third view with the vertical scale exaggerated (the factor in its
 title).  The faces are coloured by a measured field, whose colour bar names the quantity and its unit
-(``weingarten.quantities``); polylines (principal-stress trajectories) are drawn over the surface in two colours
+(``weingarten.fields``); polylines (principal-stress trajectories) are drawn over the surface in two colours
 of different lightness and dash, with a white edge, so that both families and their spacing read on any colour
 and in greyscale.
 """

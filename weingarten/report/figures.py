@@ -1,5 +1,5 @@
 """Plots of sweep data (matplotlib, PNG): convergence under refinement, work-precision diagrams and cost
-growth.  Functions take the JSON-ready records of weingarten.sweeps and a path; failed runs are drawn as
+growth.  Functions take the JSON-ready records of weingarten.report.sweeps and a path; failed runs are drawn as
 marked points (a cross at the top of the axis), never dropped."""
 from __future__ import annotations
 
@@ -262,7 +262,7 @@ def design_history(histories: dict, path) -> Path:
 
 def angle_histogram(before: dict, after: dict, path) -> Path:
     """Area-weighted distribution of the angle between principal stress and principal curvature directions
-    (degrees), before and after the optimisation (weingarten.design.cases.alignment_study)."""
+    (degrees), before and after the optimisation (weingarten.gallery.design_cases.alignment_study)."""
     plt = _plt()
     fig, ax = plt.subplots(figsize=(7, 4.5))
     bins = np.linspace(0, 45, 19)
@@ -276,7 +276,7 @@ def angle_histogram(before: dict, after: dict, path) -> Path:
 
 
 def lw_convergence(patch: list[dict], sphere: list[dict], path) -> tuple[Path, dict]:
-    """Appendix D's form-finding two ways (weingarten.design.cases.lw_study, lw_sphere_study): errors against the
+    """Appendix D's form-finding two ways (weingarten.gallery.design_cases.lw_study, lw_sphere_study): errors against the
     grid spacing h, log-log, with fitted slopes: the cap's distance to its sphere (optimised and relaxed), the
     difference between the two (cap and skew patch) and the sphere's pressure error."""
     plt = _plt()

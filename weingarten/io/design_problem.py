@@ -35,12 +35,12 @@ from pathlib import Path
 
 import numpy as np
 
-from ..elements.base import check_keys
-from . import goals as G
-from .parameters import Parameter
-from ..meshes import read_mesh
-from ..net import Net, load_net
-from .. import problem as pb
+from weingarten.elements.base import check_keys
+from weingarten.design import goals as G
+from weingarten.design.parameters import Parameter
+from weingarten.io.meshes import read_mesh
+from weingarten.net import Net, load_net
+from weingarten.io import relax_problem as pb
 
 KEYS = ("net", "problem", "parameters", "goals", "constraints", "method", "tol", "max_iterations", "out")
 PARAMETER_KEYS = ("field", "elements", "nodes", "groups", "coords", "lower", "upper", "name")

@@ -9,8 +9,8 @@ import json
 from collections import Counter
 from pathlib import Path
 
-from .environment import environment, footer_markdown
-from .pages import CONTENTS, cell, cell_math, details, html_page as render, with_contents
+from weingarten.report.environment import environment, footer_markdown
+from weingarten.report.pages import CONTENTS, cell, cell_math, details, html_page as render, with_contents
 
 REPORTS = Path("reports")
 
@@ -127,7 +127,7 @@ def _anchor(cid: str) -> str:
 
 
 def markdown(results: list[dict], env: dict) -> str:
-    """The verification page's Markdown (weingarten.pages renders the HTML from it): the errata with printed and
+    """The verification page's Markdown (weingarten.report.pages renders the HTML from it): the errata with printed and
     corrected formulas, then every claim by section, each with an anchor."""
     s = summary(results)
     out = ["# Verification of the paper's claims", "",
@@ -173,7 +173,7 @@ def markdown(results: list[dict], env: dict) -> str:
 
 
 def html_page(results: list[dict], env: dict) -> str:
-    """A self-contained page (no network, no script): the Markdown rendered by weingarten.pages, formulas as
+    """A self-contained page (no network, no script): the Markdown rendered by weingarten.report.pages, formulas as
     MathML."""
     return render(markdown(results, env), "Verification of the paper's claims")
 

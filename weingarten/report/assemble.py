@@ -5,8 +5,8 @@ Sections: 1 claims (the verification summary and errata), 2 scenes (picture, ora
 3 error against run time (work-precision diagrams: iteration error and discretisation error on separate
 axes), 4 convergence under refinement (observed orders against theory), 5 numerical stability on stiff and
 extreme cases, 6 cost growth (the springs-grid benchmark's data).  The sweeps run through an executor
-(weingarten.sweeps); their records go to report-data.json, the figures to figures/ (in the same folder); the
-pages are rendered by weingarten.pages (MathML formulas, contents, folded tables).  Every
+(weingarten.report.sweeps); their records go to report-data.json, the figures to figures/ (in the same folder); the
+pages are rendered by weingarten.report.pages (MathML formulas, contents, folded tables).  Every
 page ends with the environment footer.  ``quick`` is the reduced version CI runs.
 """
 from __future__ import annotations
@@ -18,18 +18,22 @@ from pathlib import Path
 
 import numpy as np
 
-from . import figures, sweeps
-from .environment import environment, footer_markdown
-from .pages import CONTENTS, cell, cell_code, cell_math, details, with_contents
-from .verification import errata_groups, errata_summary
-from . import closed_forms as cf, scenes, verification
-from .solvers.peers import available
-from .progress import Phases
-from .numerics import accuracy, printed_arrangements
-from .design import cases, goals as G, optimise, parameters as P
-from .plot import picture
-from .quantities import label
-from .pages import html_page
+from weingarten.report import figures
+
+from weingarten.report import sweeps
+from weingarten.report.environment import environment, footer_markdown
+from weingarten.report.pages import CONTENTS, cell, cell_code, cell_math, details, with_contents
+from weingarten.report.verification import errata_groups, errata_summary
+from weingarten import closed_forms as cf, scenes
+from weingarten.report import verification
+from weingarten.solvers.peers import available
+from weingarten.progress import Phases
+from weingarten.report.numerics import accuracy, printed_arrangements
+from weingarten.design import goals as G, optimise, parameters as P
+from weingarten.gallery import design_cases as cases
+from weingarten.io.plot import picture
+from weingarten.fields import label
+from weingarten.report.pages import html_page
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -665,7 +669,7 @@ def design_section(d, outdir) -> list[str]:
         out += [f"**A doubly-curved spring-and-film net** (anticlastic): a {a['n']} x {a['n']} grid on the square "
                 "[-1, 1]^2 m, each quad split along one diagonal, a spring of q0 = 1 N/m on every triangle edge and film "
                 "triangles of T = 0.5 N/m, the rim held on the hyperbolic paraboloid z = 0.3 (x^2 - y^2) "
-                "(`weingarten.design.cases.saddle_net`). The diagonals all run one way, so the springs' principal "
+                "(`weingarten.gallery.design_cases.saddle_net`). The diagonals all run one way, so the springs' principal "
                 "stress directions start near 45 degrees from the curvature directions, which run close to x and y. "
                 f"q was adjusted within {a['bounds'][0]:g}..{a['bounds'][1]:g} q0.", "",
                 "| | mean angle (area-weighted) | 90th percentile | largest | M of (12) (N/m) | P of (12) (N^2/m^2) |",
@@ -781,5 +785,5 @@ def mutation_section(outdir) -> list[str]:
 
 
 def to_html(md: str) -> str:
-    """The report page: weingarten.pages renders the Markdown (tables, MathML formulas, anchors, contents)."""
+    """The report page: weingarten.report.pages renders the Markdown (tables, MathML formulas, anchors, contents)."""
     return html_page(md, "weingarten: the report")
