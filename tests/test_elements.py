@@ -12,6 +12,7 @@ import pytest
 
 import weingarten as wg
 from weingarten.elements import GROUPS
+from weingarten.elements.base import ConstraintGroup, ProjectionGroup
 from weingarten.elements.folds import folds_from_triangles
 from weingarten.solvers.driver import driver, pack
 
@@ -109,9 +110,9 @@ def _groups(forces_only=False):
     its multiplier's, and its projection kernels are held to their references in test_kernels_more)."""
     out = []
     for name in GROUPS:
-        if GROUPS[name].PROJECTION and not forces_only == "json":
+        if issubclass(GROUPS[name], ProjectionGroup) and not forces_only == "json":
             continue           # no forces or Jacobian of its own: test_kernels_more holds it to its reference
-        if not (forces_only is True and GROUPS[name].CONSTRAINT):
+        if not (forces_only is True and issubclass(GROUPS[name], ConstraintGroup)):
             out.append(pytest.param(name, EXAMPLES[name], id=name))
     out.append(pytest.param("films", lambda: _films(law=True), id="films-laws"))
     return out
@@ -141,7 +142,7 @@ def test_jacobian_against_finite_differences_and_taylor_remainder(name, make):
     g = net.groups[name]
     X = net.nodes
     d = RNG.normal(size=X.shape)
-    if not g.CONSTRAINT:
+    if not isinstance(g, ConstraintGroup):
         J = g.jacobian(X).toarray()
         fd = _fd_jacobian(g.forces_ref, X, 1e-6)
         assert np.abs(J - fd).max() < 1e-6 * max(np.abs(fd).max(), 1.0), np.abs(J - fd).max()
@@ -254,3 +255,42 @@ def test_masses_are_not_needlessly_heavy(name, make):
     bounds were last reviewed (a bound doubled, or a term counted twice, drops it by half)."""
     net = make()
     assert _stiffness_ratio(net, name) >= 0.75 * MEASURED_RATIO[name]
+
+
+def test_a_group_lacking_what_its_kind_requires_fails_when_defined():
+    """The kinds are base classes with the methods they need: a force group without its Jacobian, a
+    constraint group without its gradient, a group with driver code but no snippets are refused when the class
+    is defined, naming what is missing."""
+    from weingarten.elements.base import ForceGroup, ReactionGroup
+
+    with pytest.raises(TypeError, match=r"'no_jacobian' \(NoJacobian, a ForceGroup\) does not implement jacobian"):
+        class NoJacobian(ForceGroup):
+            NAME = "no_jacobian"
+
+            def forces_ref(self, X):
+                return np.zeros((self.n_nodes, 3))
+
+            def max_force_ref(self, X):
+                return 0.0
+    with pytest.raises(TypeError, match="does not implement constraint_gradient, constraint_hessian"):
+        class NoGradient(ReactionGroup):
+            NAME = "no_gradient"
+
+            def constraint_values(self, X):
+                return np.zeros(0)
+
+            def constraint_error(self, X):
+                return 0.0
+    with pytest.raises(TypeError, match="does not implement pack, snippets"):
+        class NoDriver(ForceGroup):
+            NAME = "no_driver"
+            FEATURES = ("no-driver",)
+            forces_ref = jacobian = max_force_ref = lambda self, X: None
+
+
+def test_every_group_is_of_a_kind_the_solvers_take():
+    from weingarten.elements import ORDERED
+    from weingarten.system import KNOWN_KINDS
+    assert [c.NAME for c in ORDERED] == list(GROUPS)
+    assert all(issubclass(c, KNOWN_KINDS) for c in ORDERED)
+    assert {c.NAME: c.kind() for c in ORDERED}["volume"] == "ReactionGroup"

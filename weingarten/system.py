@@ -19,26 +19,20 @@ import time
 import numpy as np
 import scipy.sparse as sps
 
-from weingarten.elements.base import Group
+from weingarten.elements.base import ConstraintGroup, ForceGroup, ProjectionGroup, ReactionGroup
 from weingarten.net import Net
 from weingarten.result import Result
 
 
 def unsupported(net: Net) -> list[str]:
-    """Names of the net's groups that Newton cannot handle (no reference forces or Jacobian of their own, or, for
-    a projection, no projected forces and Jacobian)."""
-    bad = []
-    for g in net.groups.values():
-        cls = type(g)
-        if cls.PROJECTION:
-            if not (hasattr(cls, "project_ref") and hasattr(cls, "project_jacobian")):
-                bad.append(g.NAME)
-            continue
-        needs = ["forces_ref", "jacobian"] + (["constraint_values", "constraint_gradient", "constraint_hessian"]
-                                              if cls.CONSTRAINT else [])
-        if any(getattr(cls, m) is getattr(Group, m) for m in needs):
-            bad.append(g.NAME)
-    return bad
+    """Names of the net's groups that Newton cannot handle: those of no kind the equilibrium system knows (a
+    force, constraint or projection group has, by its kind, its reference forces and Jacobian, its equations, or
+    its projection: :mod:`weingarten.elements.base`)."""
+    return [g.NAME for g in net.groups.values() if not isinstance(g, KNOWN_KINDS)]
+
+
+#: the kinds of element group the equilibrium system takes
+KNOWN_KINDS = (ForceGroup, ConstraintGroup, ProjectionGroup)
 
 
 def forces_ref(net: Net, X) -> np.ndarray:
@@ -47,7 +41,7 @@ def forces_ref(net: Net, X) -> np.ndarray:
     X = np.asarray(X, float)
     f = net.loads.copy()
     for g in net.groups.values():
-        if len(g) and not g.PROJECTION:
+        if len(g) and not isinstance(g, ProjectionGroup):
             f += g.forces_ref(X)
     return f
 
@@ -57,7 +51,7 @@ def jacobian(net: Net, X) -> sps.csr_matrix:
     n3 = 3 * net.n_nodes
     J = sps.csr_matrix((n3, n3))
     for g in net.groups.values():
-        if len(g) and not g.PROJECTION:
+        if len(g) and not isinstance(g, ProjectionGroup):
             J = J + g.jacobian(np.asarray(X, float))
     return J.tocsr()
 
@@ -66,7 +60,7 @@ def projections(net: Net) -> list:
     """The groups that transform the total force (film_tangent: the regularised film nodes' force balance is
     the film's along the normal and the regularising springs' in the tangent plane), applied to
     f + (dc/dx)^T mu as the relaxation applies them to its force."""
-    return [g for g in net.groups.values() if g.PROJECTION and len(g)]
+    return [g for g in net.groups.values() if isinstance(g, ProjectionGroup) and len(g)]
 
 
 def project(net: Net, X, R, J=None, GT=None):
@@ -100,7 +94,7 @@ class Constraints:
     """The constraint groups' rows stacked: values, gradient, Hessian, scales, multipliers by group."""
 
     def __init__(self, net: Net):
-        self.groups = [g for g in net.groups.values() if g.CONSTRAINT and g.features()]
+        self.groups = [g for g in net.groups.values() if isinstance(g, ConstraintGroup) and g.features()]
         self.n3 = 3 * net.n_nodes
 
     def sizes(self, X):
@@ -170,7 +164,7 @@ def result_of_state(net, C, X, mu, sizes, free, ok, reason, it, t0, hist, fr) ->
     reaction_f = np.zeros_like(f)
     for g, m in zip(C.groups, C.split(mu, sizes)):
         gf = (g.constraint_gradient(X).T @ m).reshape(-1, 3)
-        if g.REACTION:
+        if isinstance(g, ReactionGroup):
             reaction_f += gf
         else:
             member_f += gf

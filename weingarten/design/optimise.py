@@ -17,6 +17,7 @@ import numpy as np
 import scipy.optimize as so
 import scipy.sparse as sps
 
+from weingarten.elements.base import ConstraintGroup
 from weingarten.net import Net
 from weingarten.design.equilibrium import Equilibrium, solve
 from weingarten.design.goals import Bound, Goal, Target
@@ -413,7 +414,7 @@ def equilibrium_fit(net: Net, parameters, target, tol: float = 1e-12) -> np.ndar
     bad = [p.field for p in prm.items if p.field not in FORCE_LINEAR]
     if bad:
         raise ValueError(f"equilibrium_fit: the forces are not linear in {', '.join(bad)}")
-    if any(g.CONSTRAINT and g.features() for g in net.groups.values()):
+    if any(isinstance(g, ConstraintGroup) and g.features() for g in net.groups.values()):
         raise ValueError("equilibrium_fit: nets with constraints (bars, slides, a volume) are not handled")
     X = np.where(net.fixed, net.nodes, np.asarray(target, float))
     if X.shape != net.nodes.shape or not np.isfinite(X).all():

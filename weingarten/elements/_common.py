@@ -34,3 +34,14 @@ def edge_lengths(x, i3, j3, k3):
         if ll > lmax:
             lmax = ll
     return l2, ls, lmax
+
+
+@jit
+def line_normals(dx, dy, dz):
+    """Two unit vectors orthogonal to the unit direction d (and to each other)."""
+    ax, ay, az = (1.0, 0.0, 0.0) if abs(dx) <= min(abs(dy), abs(dz)) else ((0.0, 1.0, 0.0) if abs(dy) <= abs(dz)
+                                                                          else (0.0, 0.0, 1.0))
+    n1x, n1y, n1z = dy * az - dz * ay, dz * ax - dx * az, dx * ay - dy * ax
+    s = np.sqrt(n1x * n1x + n1y * n1y + n1z * n1z)
+    n1x, n1y, n1z = n1x / s, n1y / s, n1z / s
+    return n1x, n1y, n1z, dy * n1z - dz * n1y, dz * n1x - dx * n1z, dx * n1y - dy * n1x

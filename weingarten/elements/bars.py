@@ -12,7 +12,7 @@ import scipy.sparse as sps
 
 from weingarten._numba import jit
 from weingarten.elements._common import add_axial
-from weingarten.elements.base import Group, Snippets, axial_jacobian, json_rows
+from weingarten.elements.base import ConstraintGroup, Snippets, axial_jacobian, json_rows
 from weingarten.elements.springs import check_pairs
 
 
@@ -120,7 +120,7 @@ def bars_cannot_be_met(nodes, fixed, bars, L0, max_sources=8):
     return None
 
 
-class Bars(Group):
+class Bars(ConstraintGroup):
     NAME = "bars"
     LABEL = "bar"
     INDEX = ("bars", 2)
@@ -130,7 +130,6 @@ class Bars(Group):
     ARGS = ("bi", "bj", "L0", "kb", "tb")
     STATE = ("kb", "tb")
     RESULT = {"bar_forces": None, "bar_lengths": None}
-    CONSTRAINT = True
 
     def finalise(self, net):
         kb = self.bar_stiffness
@@ -200,8 +199,6 @@ class Bars(Group):
         L = np.linalg.norm(d, axis=1)
         return d, L
 
-    forces_ref = Group.no_forces
-    jacobian = Group.no_jacobian
 
     def constraint_values(self, X):
         return self._geometry(X)[1] - self.bar_length

@@ -201,6 +201,12 @@ class Snippets:
 
 
 # ---------------------------------------------------------------------- the group base class
+def required(method):
+    """Mark a base-class method as one a concrete group of the kind must implement."""
+    method.required = True
+    return method
+
+
 class Group:
     """One kind of element.  Subclasses set the class attributes and override what they provide."""
     NAME: ClassVar[str] = ""                 # registry key, e.g. "springs"
@@ -211,11 +217,32 @@ class Group:
     FEATURES: ClassVar[tuple] = ()           # the features this group may contribute, in driver order
     ARGS: ClassVar[tuple] = ()               # the driver arguments (pack() returns exactly these names)
     STATE: ClassVar[tuple] = ()              # arguments the driver mutates that a replay must restore
+    PROJECT_WRITES: ClassVar[tuple] = ()     # arguments project_final writes (a trial projection copies them)
     RESULT: ClassVar[dict] = {}              # Result fields it adds -> their value when the group is absent
-    CONSTRAINT: ClassVar[bool] = False       # True: holds equations c(x) = 0 with multipliers (Newton's KKT rows)
-    REACTION: ClassVar[bool] = False         # True: its multipliers are support reactions (slides, volume), not members
-    PROJECTION: ClassVar[bool] = False       # True: it only transforms the other groups' forces (film_tangent): no
-                                             # forces or Jacobian of its own; held to its numpy reference instead
+    #: the methods a concrete group of this kind must implement (checked when the class is defined)
+    REQUIRES: ClassVar[tuple] = ()
+
+    def __init_subclass__(cls, **kw):
+        super().__init_subclass__(**kw)
+        if not cls.NAME:                     # a kind or a helper base, not a group
+            return
+        need = list(cls.REQUIRES)
+        if cls.FEATURES:                     # driver code: the arrays and the snippets
+            need += ["pack", "snippets"]
+        if cls.JSON_KEYS:
+            need += ["to_json", "from_json"]
+        missing = [m for m in dict.fromkeys(need) if getattr(getattr(cls, m, None), "required", False)]
+        if missing:
+            raise TypeError(f"element group {cls.NAME!r} ({cls.__name__}, a {cls.kind()}) does not implement "
+                            f"{', '.join(missing)}")
+
+    @classmethod
+    def kind(cls) -> str:
+        """The group's kind: the name of the first kind base class it derives from."""
+        for base in cls.__mro__:
+            if base in KINDS:
+                return base.__name__
+        return "Group"
 
     # -------------------------------------------------------------- construction
     def __init__(self, n_nodes: int, **kw):
@@ -302,20 +329,24 @@ class Group:
     # -------------------------------------------------------------- JSON
     JSON_KEYS: ClassVar[tuple] = ()          # the keys of a net's JSON object this group reads (and writes)
 
+    @required
     def to_json(self) -> dict:
         raise NotImplementedError
 
     @classmethod
+    @required
     def from_json(cls, d: dict, nodes):
         """The group read from a net's JSON object, or None when its keys are absent."""
         raise NotImplementedError
 
     # -------------------------------------------------------------- the driver
+    @required
     def pack(self) -> dict:
         """The driver's flat arrays, by name (exactly ARGS); mutable ones are fresh copies."""
         raise NotImplementedError
 
     @classmethod
+    @required
     def snippets(cls, features) -> Snippets:
         raise NotImplementedError
 
@@ -328,10 +359,12 @@ class Group:
         return {}
 
     # -------------------------------------------------------------- references (numpy), Newton
+    @required
     def forces_ref(self, X) -> np.ndarray:
         """Nodal forces (n, 3) N at positions X (numpy reference; a constraint's force is its multiplier's)."""
         raise NotImplementedError(f"element group {self.NAME!r} has no reference forces")
 
+    @required
     def jacobian(self, X) -> sps.csr_matrix:
         """d f / d x (3n x 3n) at X."""
         raise NotImplementedError(f"element group {self.NAME!r} has no Jacobian")
@@ -380,6 +413,19 @@ class Group:
     def max_force_ref(self, X) -> float:
         """The largest member force (N) at X: the scale of the residual."""
         return 0.0
+
+    #: its stiffness is, to leading order, a weighted graph Laplacian of the net's edges (the groups Newton-Krylov's
+    #: multigrid preconditioner covers: those with :meth:`laplacian_weights`, and those riding on them)
+    LAPLACIAN: ClassVar[bool] = False
+
+    def laplacian_weights(self, X):
+        """(edges (e, 2), weights (e,) N/m) of this group's share of the preconditioner's graph Laplacian, or
+        None."""
+        return None
+
+    def linear(self) -> bool:
+        """Its forces are linear in the positions with a constant stiffness, so the direct solve takes it."""
+        return False
 
     def result_fields(self, X, packed: dict | None) -> dict:
         """Result fields at the final positions X (packed: the driver's arrays after a relaxation, or None for
@@ -438,3 +484,82 @@ class Group:
     # -------------------------------------------------------------- misc
     def __repr__(self):
         return f"<{type(self).__name__}: {len(self)} {self.LABEL}{'s' if len(self) != 1 else ''}>"
+
+
+# ---------------------------------------------------------------------- the kinds
+class ForceGroup(Group):
+    """Elements that put forces on the nodes (springs, films, folds, cables, elastic bars): reference forces, their
+    Jacobian and the largest member force."""
+    REQUIRES = ("forces_ref", "jacobian", "max_force_ref")
+
+    @required
+    def max_force_ref(self, X) -> float:
+        """The largest member force (N) at X: the scale of the residual."""
+        raise NotImplementedError
+
+
+class ConstraintGroup(Group):
+    """Equations c(x) = 0 held by multipliers (Newton's KKT rows) whose forces are members' (bars: their
+    tensions).  Its own forces are its multipliers': ``forces_ref`` and ``jacobian`` are zero."""
+    REQUIRES = ("constraint_values", "constraint_gradient", "constraint_hessian", "constraint_error")
+
+    def forces_ref(self, X) -> np.ndarray:
+        return self.no_forces(X)
+
+    def jacobian(self, X) -> sps.csr_matrix:
+        return self.no_jacobian(X)
+
+    @required
+    def constraint_values(self, X) -> np.ndarray:
+        """c(X) (k,): zero where the constraints are met."""
+        raise NotImplementedError
+
+    @required
+    def constraint_gradient(self, X) -> sps.csr_matrix:
+        """dc/dx (k x 3n)."""
+        raise NotImplementedError
+
+    @required
+    def constraint_hessian(self, X, mu) -> sps.csr_matrix:
+        """sum_k mu_k d^2 c_k / dx^2 (3n x 3n)."""
+        raise NotImplementedError
+
+    @required
+    def constraint_error(self, X) -> float:
+        """The largest constraint violation, relative (bars: |L - L0|/L0), 0 when met."""
+        raise NotImplementedError
+
+
+class ReactionGroup(ConstraintGroup):
+    """Constraints whose multipliers are support reactions, not members' forces (nodes sliding on planes, lines,
+    spheres and curves; a prescribed volume, whose multiplier is the pressure)."""
+
+
+class ProjectionGroup(Group):
+    """A transformation of the other groups' total force, with no forces of its own (the regularised film nodes:
+    their force balance is the film's along the normal and the regularising springs' in the tangent plane); held
+    to its numpy reference ``project_ref`` and its Jacobian."""
+    REQUIRES = ("project_ref", "project_jacobian", "project_columns")
+
+    def forces_ref(self, X) -> np.ndarray:
+        raise NotImplementedError(f"element group {self.NAME!r} has no reference forces of its own: it projects "
+                                  "the others' (project_ref, project_jacobian)")
+
+    @required
+    def project_ref(self, X, f) -> np.ndarray:
+        """The total force f (n, 3) at X as the relaxation sees it."""
+        raise NotImplementedError
+
+    @required
+    def project_jacobian(self, X, f, J) -> sps.csr_matrix:
+        """d/dx of :meth:`project_ref` given f and J = df/dx."""
+        raise NotImplementedError
+
+    @required
+    def project_columns(self, X, B) -> sps.csr_matrix:
+        """Columns B (3n x k) of forces linear in some unknowns (a multiplier's (dc/dx)^T), projected."""
+        raise NotImplementedError
+
+
+#: the kinds a group's class derives from (its ``kind()``)
+KINDS = (ReactionGroup, ConstraintGroup, ProjectionGroup, ForceGroup)

@@ -6,7 +6,7 @@ import numpy as np
 
 from weingarten._numba import jit
 from weingarten.elements._common import add_axial
-from weingarten.elements.base import Group, Snippets, axial_jacobian, element_columns, json_rows
+from weingarten.elements.base import ForceGroup, Snippets, axial_jacobian, element_columns, json_rows
 from weingarten.elements.springs import check_pairs
 
 
@@ -48,13 +48,14 @@ def cable_forces_ref(X, cables, Tc):
     return f
 
 
-class Cables(Group):
+class Cables(ForceGroup):
     NAME = "cables"
     LABEL = "cable"
     INDEX = ("cables", 2)
     VALUES = {"cable_tension": (0.0, 0, np.float64, "constant tension T_c (N) of each segment")}
     FEATURES = ("cables",)
     ARGS = ("ci", "cj", "Tc")
+    LAPLACIAN = True
 
     def validate(self, net):
         c = self.cables
@@ -108,3 +109,8 @@ class Cables(Group):
 
     def max_force_ref(self, X):
         return float(np.abs(self.cable_tension).max())
+
+    def laplacian_weights(self, X):
+        """The cables with weights |T| / L (N/m) at X."""
+        L = np.linalg.norm(X[self.cables[:, 1]] - X[self.cables[:, 0]], axis=1)
+        return self.cables, np.abs(self.cable_tension) / np.maximum(L, 1e-300)

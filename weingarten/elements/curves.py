@@ -14,8 +14,8 @@ import numpy as np
 import scipy.sparse as sps
 
 from weingarten._numba import jit
-from weingarten.elements.base import Group, Snippets, check_keys, first_bad, point_rows_gradient
-from weingarten.elements.slides import _line_normals
+from weingarten.elements.base import ReactionGroup, Snippets, check_keys, first_bad, point_rows_gradient
+from weingarten.elements._common import line_normals
 
 
 @jit
@@ -150,11 +150,11 @@ def curve_correct_ref(X, v, nodes, curves):
 
 
 def _normals(t):
-    """Two unit normals of the unit direction t: those of a straight line (slides' _line_normals)."""
-    return np.array(_line_normals.py_func(*t)).reshape(2, 3)
+    """Two unit normals of the unit direction t: those of a straight line (:func:`~weingarten.elements._common.line_normals`)."""
+    return np.array(line_normals.py_func(*t)).reshape(2, 3)
 
 
-class Curves(Group):
+class Curves(ReactionGroup):
     NAME = "curves"
     LABEL = "curve constraint"
     INDEX = ("curve_nodes", 0)
@@ -162,8 +162,6 @@ class Curves(Group):
     PARAMS = {"curve_points": ()}          # one (k, 3) polyline (m) per curve, k >= 2; closed ones repeat the first
     FEATURES = ("curve",)
     ARGS = ("cn", "cc", "cp", "co", "cr")
-    CONSTRAINT = True
-    REACTION = True
     JSON_KEYS = ("curves",)
 
     def _params(self, params):
@@ -266,8 +264,6 @@ class Curves(Group):
         return {}
 
     # -------------------------------------------------------------- Newton
-    forces_ref = Group.no_forces
-    jacobian = Group.no_jacobian
 
     def _rows(self, X):
         vals, grads, nodes = [], [], []

@@ -12,7 +12,7 @@ import numpy as np
 
 from weingarten._numba import jit
 from weingarten.elements._common import add_axial
-from weingarten.elements.base import Group, Snippets, axial_jacobian, element_columns, first_bad, json_rows
+from weingarten.elements.base import ForceGroup, Snippets, axial_jacobian, element_columns, first_bad, json_rows
 from weingarten.elements.springs import check_pairs
 
 
@@ -65,7 +65,7 @@ def elastic_bar_forces_ref(X, bars, L0, EA):
     return f
 
 
-class ElasticBars(Group):
+class ElasticBars(ForceGroup):
     NAME = "elastic_bars"
     LABEL = "elastic bar"
     INDEX = ("elastic_bars", 2)

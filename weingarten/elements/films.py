@@ -15,9 +15,9 @@ import scipy.sparse as sps
 
 from weingarten._generated.closed_forms import soap_T, triangle_area_gradient
 from weingarten._numba import jit
-from weingarten.topology import inconsistent_pair
+from weingarten.topology import inconsistent_pair, unique_edges
 from weingarten.elements._common import edge_lengths
-from weingarten.elements.base import Group, Snippets, degenerate_triangles, element_columns, fd_jacobian, first_bad
+from weingarten.elements.base import ForceGroup, Snippets, degenerate_triangles, element_columns, fd_jacobian, first_bad
 from weingarten.elements.laws import PressureLaw, StressLaw, hydrostatic_p
 
 
@@ -211,7 +211,7 @@ def triangle_jacobian(X, tri, T, w, p, law_w=0.0, law_gamma=0.0):
     return sps.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n3, n3))
 
 
-class Films(Group):
+class Films(ForceGroup):
     NAME = "films"
     LABEL = "triangle"
     INDEX = ("triangles", 3)
@@ -221,6 +221,8 @@ class Films(Group):
     PARAMS = {"stress_law": StressLaw(), "pressure_law": PressureLaw()}
     FEATURES = ("triangle-stress", "own-weight-stress", "weight", "pressure", "hydrostatic-pressure")
     ARGS = ("ti", "tj", "tk", "T", "w", "p", "law", "plaw")
+    #: a film's area Hessian is T times a surface Laplacian to leading order
+    LAPLACIAN = True
     RESULT = {"triangle_stress": np.zeros(0)}
 
     def _params(self, params):
@@ -400,6 +402,13 @@ class Films(Group):
         scale = np.ones(len(self)) if name.endswith((".T0", ".p0")) else zc - z0
         col = element_columns(self.n_nodes, self.triangles, g * scale[:, None, None])
         return sps.csr_matrix(col.sum(axis=1))
+
+    def laplacian_weights(self, X):
+        """The triangles' edges, each once, weighted by the films' mean |T| (N/m; 1 N/m where there is none)."""
+        e = unique_edges(self.triangles)
+        T = np.abs(self.triangle_stress)
+        t = float(T.mean()) if len(T) and T.mean() > 0 else 1.0
+        return e, np.full(len(e), t)
 
     def max_force_ref(self, X):
         t = self.triangles

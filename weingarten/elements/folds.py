@@ -16,7 +16,7 @@ import scipy.sparse as sps
 
 from weingarten._numba import jit
 from weingarten.elements._common import add_axial
-from weingarten.elements.base import Group, Snippets, degenerate_triangles, element_columns, fd_jacobian
+from weingarten.elements.base import ForceGroup, Snippets, degenerate_triangles, element_columns, fd_jacobian
 
 
 @jit
@@ -177,13 +177,14 @@ def folds_from_triangles(triangles) -> np.ndarray:
     return np.array(out, dtype=np.int64).reshape(-1, 4)
 
 
-class Folds(Group):
+class Folds(ForceGroup):
     NAME = "folds"
     LABEL = "fold"
     INDEX = ("folds", 4)
     VALUES = {"fold_S": (0.0, 0, np.float64, "fold coefficient S (N): a tension S theta along the fold")}
     FEATURES = ("folds",)
     ARGS = ("fi", "fj", "fk", "fl", "S")
+    LAPLACIAN = True            # (folds ride on the films' triangles)
     RESULT = {"fold_angles": np.zeros(0)}
 
     def features(self):

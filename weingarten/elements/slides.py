@@ -17,21 +17,11 @@ import numpy as np
 import scipy.sparse as sps
 
 from weingarten._numba import jit
-from weingarten.elements.base import Group, Snippets, as_float_array, check_keys, first_bad, point_rows_gradient
+from weingarten.elements._common import line_normals
+from weingarten.elements.base import ReactionGroup, Snippets, as_float_array, check_keys, first_bad, point_rows_gradient
 
 PLANE, SPHERE, LINE = 0, 1, 2
 WIDTH = 6       # parameters per entry
-
-
-@jit
-def _line_normals(dx, dy, dz):
-    """Two unit vectors orthogonal to the unit direction d (and to each other)."""
-    ax, ay, az = (1.0, 0.0, 0.0) if abs(dx) <= min(abs(dy), abs(dz)) else ((0.0, 1.0, 0.0) if abs(dy) <= abs(dz)
-                                                                          else (0.0, 0.0, 1.0))
-    n1x, n1y, n1z = dy * az - dz * ay, dz * ax - dx * az, dx * ay - dy * ax
-    s = np.sqrt(n1x * n1x + n1y * n1y + n1z * n1z)
-    n1x, n1y, n1z = n1x / s, n1y / s, n1z / s
-    return n1x, n1y, n1z, dy * n1z - dz * n1y, dz * n1x - dx * n1z, dx * n1y - dy * n1x
 
 
 @jit
@@ -44,7 +34,7 @@ def _normals(x, i3, t, kp, e):
         dx, dy, dz = x[i3] - kp[b], x[i3 + 1] - kp[b + 1], x[i3 + 2] - kp[b + 2]
         r = np.sqrt(dx * dx + dy * dy + dz * dz)
         return 1, dx / r, dy / r, dz / r, 0.0, 0.0, 0.0
-    n1x, n1y, n1z, n2x, n2y, n2z = _line_normals(kp[b + 3], kp[b + 4], kp[b + 5])
+    n1x, n1y, n1z, n2x, n2y, n2z = line_normals(kp[b + 3], kp[b + 4], kp[b + 5])
     return 2, n1x, n1y, n1z, n2x, n2y, n2z
 
 
@@ -151,7 +141,7 @@ class Kind:
         if self.code == SPHERE:
             d = xi - prm[:3]
             return (d / np.linalg.norm(d))[None]
-        return np.array(_line_normals.py_func(*prm[3:6])).reshape(2, 3)
+        return np.array(line_normals.py_func(*prm[3:6])).reshape(2, 3)
 
     def gap(self, xi, prm) -> float:
         """Distance (m) of the point xi from the surface."""
@@ -220,7 +210,7 @@ def slide_correct_ref(X, v, nodes, kinds, params):
     return X, slide_project_ref(X, v, nodes, kinds, params)
 
 
-class Slides(Group):
+class Slides(ReactionGroup):
     NAME = "slides"
     LABEL = "slide constraint"
     INDEX = ("slide_nodes", 0)
@@ -228,8 +218,11 @@ class Slides(Group):
               "slide_params": (0.0, WIDTH, np.float64, "the kind's parameters (m), padded with 0")}
     FEATURES = ("slide",)
     ARGS = ("kn", "kt", "kp", "kr")
-    CONSTRAINT = True
-    REACTION = True
+    PROJECT_WRITES = ("kr",)
+
+    def linear(self) -> bool:
+        """Planes and lines are linear constraints; spheres are not."""
+        return not np.any(self.slide_kind == SPHERE)
 
     def __init__(self, n_nodes, **kw):
         if "slide_params" in kw:      # widen narrower parameter rows (4 columns for planes and spheres)
@@ -383,8 +376,6 @@ class Slides(Group):
             curv += [(r, G[0])] if r is not None else [None] * len(c)
         return np.concatenate(vals), np.concatenate(grads), np.array(nodes, np.int64), curv
 
-    forces_ref = Group.no_forces
-    jacobian = Group.no_jacobian
 
     def constraint_values(self, X):
         return self._rows(X)[0]

@@ -8,7 +8,7 @@ import numpy as np
 import scipy.sparse as sps
 
 from weingarten._numba import jit
-from weingarten.elements.base import Group, Snippets, element_columns, json_rows
+from weingarten.elements.base import ForceGroup, Snippets, element_columns, json_rows
 
 
 @jit
@@ -93,13 +93,14 @@ def check_pairs(label, el, n):
         raise ValueError(f"{label} {e} joins node {int(el[e, 0])} to itself")
 
 
-class Springs(Group):
+class Springs(ForceGroup):
     NAME = "springs"
     LABEL = "spring"
     INDEX = ("springs", 2)
     VALUES = {"q": (0.0, 0, np.float64, "tension coefficient (N/m): > 0 a tie, < 0 a strut (compression)")}
     FEATURES = ("springs",)
     ARGS = ("si", "sj", "q")
+    LAPLACIAN = True
     RESULT = {"spring_forces": np.zeros(0), "spring_lengths": np.zeros(0)}
 
     def validate(self, net):
@@ -166,6 +167,13 @@ class Springs(Group):
 
     def max_force_ref(self, X):
         return float((np.abs(self.q) * np.linalg.norm(X[self.springs[:, 1]] - X[self.springs[:, 0]], axis=1)).max())
+
+    def laplacian_weights(self, X):
+        """The springs with weights |q| (N/m; struts count by their size)."""
+        return self.springs, np.abs(self.q)
+
+    def linear(self) -> bool:
+        return True
 
     def result_fields(self, X, packed):
         if packed is None:

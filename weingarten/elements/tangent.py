@@ -33,7 +33,7 @@ import scipy.sparse as sps
 
 from weingarten._numba import jit
 from weingarten.topology import unique_edges
-from weingarten.elements.base import Group, Snippets, first_bad
+from weingarten.elements.base import ProjectionGroup, Snippets, first_bad
 
 
 @jit
@@ -236,16 +236,16 @@ def film_only_nodes(net, allow: tuple = ()) -> np.ndarray:
     return np.flatnonzero(on_film & ~bad)
 
 
-class FilmTangent(Group):
+class FilmTangent(ProjectionGroup):
     NAME = "film_tangent"
     LABEL = "regularised film node"
     INDEX = ("tangent_nodes", 0)
     PARAMS = {"tangent_q": 0.0}    # q_t (N/m) of the regularising springs; 0: the films' mean |T| (or 1 N/m)
     FEATURES = ("film-tangent",)
     ARGS = ("gm", "gt", "ge", "gq", "gnrm", "gg", "gn0", "gflag")
+    LAPLACIAN = True
     STATE = ("gflag",)
     RESULT = {"film_tangent_nodes": 0}
-    PROJECTION = True
 
     def finalise(self, net):
         self._tri = np.ascontiguousarray(net.triangles.reshape(-1).astype(np.int64))
@@ -385,7 +385,3 @@ class FilmTangent(Group):
         """Columns B (3n x k) of forces linear in some unknowns (a multiplier's (dc/dx)^T), projected: at a
         regularised node only their normal part n n^T B_i remains (the springs do not depend on them)."""
         return tangent_project_columns(X, B, self._mask.astype(bool), self._tri)
-
-    def forces_ref(self, X):
-        raise NotImplementedError("element group 'film_tangent' has no reference forces of its own: it projects the "
-                                  "others' (project_ref, project_jacobian)")

@@ -12,7 +12,7 @@ import numpy as np
 import scipy.sparse as sps
 
 from weingarten._numba import jit
-from weingarten.elements.base import Group, Snippets, as_index_array, check_keys
+from weingarten.elements.base import ReactionGroup, Snippets, as_index_array, check_keys
 
 
 @jit
@@ -105,16 +105,15 @@ def volume_hessian_ref(X, tris):
     return sps.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(3 * n, 3 * n))
 
 
-class Volume(Group):
+class Volume(ReactionGroup):
     NAME = "volume"
     LABEL = "volume triangle"
     INDEX = ("volume_triangles", 3)
     PARAMS = {"volume_target": None}
     FEATURES = ("volume",)
     ARGS = ("vi", "vj", "vk", "vol", "g")
+    PROJECT_WRITES = ("g",)
     RESULT = {"pressure": None}
-    CONSTRAINT = True
-    REACTION = True
 
     def _params(self, params):
         if "volume_target" in params:
@@ -193,8 +192,6 @@ class Volume(Group):
         return {"pressure": float(volume_project_forces(x, packed["vi"], packed["vj"], packed["vk"], im, packed["g"], f))}
 
     # -------------------------------------------------------------- Newton: c = V - V0, multiplier = pressure
-    forces_ref = Group.no_forces
-    jacobian = Group.no_jacobian
 
     def constraint_values(self, X):
         return np.array([volume_ref(X, self.volume_triangles) - self.volume_target])

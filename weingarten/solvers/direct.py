@@ -33,8 +33,9 @@ def laplacian(net: Net) -> sps.csr_matrix:
 
 
 def is_linear(net: Net) -> bool:
-    """True when solve_linear can take the net: springs, fixed loads, and slides on planes and lines."""
-    return set(net.features) <= LINEAR and not np.any(net.slide_kind == SPHERE)
+    """True when solve_linear can take the net: every group in it linear (springs, and slides on planes and
+    lines; :meth:`~weingarten.elements.base.Group.linear`), with fixed loads."""
+    return all(g.linear() for g in net.active_groups())
 
 
 class LinearSolution(tuple):

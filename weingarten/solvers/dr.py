@@ -19,7 +19,7 @@ import time
 
 import numpy as np
 
-from weingarten.elements.base import Group
+from weingarten.elements.base import ConstraintGroup, ForceGroup, Group, ReactionGroup
 from weingarten.net import Net
 from weingarten.result import Result
 from weingarten.solvers.driver import driver, pack
@@ -103,7 +103,7 @@ def _check_struts(net: Net):
     J = None
     try:
         for g in net.groups.values():
-            if g.CONSTRAINT or g.PROJECTION or not len(g):
+            if not isinstance(g, ForceGroup) or not len(g):
                 continue
             Jg = g.jacobian(X)
             J = Jg if J is None else J + Jg
@@ -161,7 +161,7 @@ def dynamic_relaxation(net: Net, *, tol: float = 1e-10, max_iterations: int = 1_
     drv = driver(feats)
     w = Work(net, x0)
     groups = net.active_groups()
-    monitored = [g for g in groups if g.CONSTRAINT and not getattr(g, "REACTION", False)]
+    monitored = [g for g in groups if isinstance(g, ConstraintGroup) and not isinstance(g, ReactionGroup)]
     dt = 1.0
     for g in groups:          # e.g. the slides' reactions enter the masses (curved constraints' geometric stiffness)
         g.prepare(drv, w.x, w.f, w.args, w.A)
@@ -174,7 +174,7 @@ def dynamic_relaxation(net: Net, *, tol: float = 1e-10, max_iterations: int = 1_
     X_start = net.nodes.copy() if x0 is None else w.x.reshape(-1, 3).copy()
     size0 = _size(w.x)
     mon = Monitor(policy, net.n_nodes, tol, max_iterations, kinetic, size0)
-    constrained = [g for g in groups if g.CONSTRAINT]
+    constrained = [g for g in groups if isinstance(g, ConstraintGroup)]
     watched = [g for g in groups if type(g).watch is not Group.watch]
     current, best_snap = Snapshot(w), Snapshot(w)
     have_best = False
@@ -273,12 +273,13 @@ def _combined(net, drv, w, groups) -> float:
         return np.inf
     f = np.zeros_like(x)
     drv.forces(x, f, *w.A)
-    args = {k: (v.copy() if k in ("kr", "g") else v) for k, v in w.args.items()}
+    written = {a for g in groups for a in g.PROJECT_WRITES}
+    args = {k: (v.copy() if k in written else v) for k, v in w.args.items()}
     for g in groups:
         g.project_final(x, f, args, w.im)
     f = np.where(w.free.astype(bool), f, 0.0).reshape(-1, 3)
     fref = max(drv.max_member_force(x, *w.A), np.finfo(float).tiny)
-    cerr = max((g.constraint_error(x.reshape(-1, 3)) for g in groups if g.CONSTRAINT), default=0.0)
+    cerr = max((g.constraint_error(x.reshape(-1, 3)) for g in groups if isinstance(g, ConstraintGroup)), default=0.0)
     res = float(np.sqrt(np.einsum("ij,ij->i", f, f)).max()) / fref
     return max(res, cerr) if np.isfinite(res) else np.inf
 
@@ -295,7 +296,7 @@ def _finish(net, drv, w, groups, stop, converged, it, resets, t0, H, best_it, fi
         out = g.project_final(x, f, w.args, w.im)
         if out is not None:
             members.update(out)
-            projected = projected or bool(getattr(g, "REACTION", False))
+            projected = projected or isinstance(g, ReactionGroup)
     held = net.fixed
     residuals = f.reshape(-1, 3)
     if projected:    # free coordinates: the constraint force -(f_total - f)
@@ -313,7 +314,7 @@ def _finish(net, drv, w, groups, stop, converged, it, resets, t0, H, best_it, fi
     rnorm = np.sqrt(np.einsum("ij,ij->i", residuals, residuals))
     res = float(rnorm.max()) if len(rnorm) else 0.0
     fref = max(drv.max_member_force(x, *w.A), np.finfo(float).tiny)
-    cerr = max((g.constraint_error(X) for g in groups if g.CONSTRAINT), default=0.0) if finite else np.inf
+    cerr = max((g.constraint_error(X) for g in groups if isinstance(g, ConstraintGroup)), default=0.0) if finite else np.inf
     if not finite:
         X = net.nodes.copy()  # never hand back NaN: the input geometry, with converged=False
     force_res = res / fref if np.isfinite(res) else float("inf")

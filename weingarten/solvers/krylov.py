@@ -27,6 +27,7 @@ import scipy.sparse as sps
 
 from weingarten.net import Net
 from weingarten.result import Result
+from weingarten.elements.base import ConstraintGroup, ProjectionGroup
 from weingarten.elements.springs import laplacian
 from weingarten.elements.tangent import film_only_nodes
 from weingarten.solvers import amg
@@ -37,27 +38,12 @@ from weingarten.solvers.dr import Work
 
 
 def _preconditioner_laplacian(net: Net) -> sps.csr_matrix:
-    """L (n x n): the net's springs (q, and |q| for struts) and its film triangles' edges (the films' mean |T|, or
-    1 N/m), as one weighted graph Laplacian."""
-    n = net.n_nodes
-    rows, cols, w = [], [], []
-    if len(net.springs):
-        rows.append(net.springs[:, 0])
-        cols.append(net.springs[:, 1])
-        w.append(np.abs(net.q))
-    if len(net.triangles):
-        e = unique_edges(net.triangles)
-        T = np.abs(net.triangle_stress)
-        t = float(T.mean()) if len(T) and T.mean() > 0 else 1.0
-        rows.append(e[:, 0])
-        cols.append(e[:, 1])
-        w.append(np.full(len(e), t))
-    if len(net.cables):
-        rows.append(net.cables[:, 0])
-        cols.append(net.cables[:, 1])
-        L0 = np.linalg.norm(net.nodes[net.cables[:, 1]] - net.nodes[net.cables[:, 0]], axis=1)
-        w.append(np.abs(net.cable_tension) / np.maximum(L0, 1e-300))
-    return laplacian(n, np.stack([np.concatenate(rows), np.concatenate(cols)], 1), np.concatenate(w)).tocsr()
+    """L (n x n): the groups' shares (:meth:`~weingarten.elements.base.Group.laplacian_weights`: springs by |q|,
+    film triangles' edges by the films' mean |T|, cables by |T|/L) as one weighted graph Laplacian."""
+    parts = [w for w in (g.laplacian_weights(net.nodes) for g in net.groups.values() if len(g)) if w is not None]
+    edges = np.concatenate([e for e, _ in parts])
+    weights = np.concatenate([w for _, w in parts])
+    return laplacian(net.n_nodes, edges, weights).tocsr()
 
 
 def newton_krylov(net: Net, tol: float = 1e-10, max_iterations: int = 40, x0=None, film_tangent: str = "auto",
@@ -68,7 +54,7 @@ def newton_krylov(net: Net, tol: float = 1e-10, max_iterations: int = 40, x0=Non
     if not tol > 0:
         raise ValueError(f"newton_krylov: tol must be > 0, got {tol}")
     net.validate()
-    bad = [g.NAME for g in net.groups.values() if g.CONSTRAINT and g.features()]
+    bad = [g.NAME for g in net.groups.values() if isinstance(g, ConstraintGroup) and g.features()]
     if bad:
         raise ValueError(f"newton_krylov: the constraint group{'s' if len(bad) > 1 else ''} {', '.join(bad)} need "
                          f"multipliers (use newton or relax)")
@@ -87,7 +73,7 @@ def newton_krylov(net: Net, tol: float = 1e-10, max_iterations: int = 40, x0=Non
     groups = net.active_groups()
     for g in groups:
         g.prepare(drv, w.x, w.f, w.args, w.A)
-    projecting = [g for g in groups if g.PROJECTION]
+    projecting = [g for g in groups if isinstance(g, ProjectionGroup)]
     free_nodes = np.flatnonzero(~net.fixed[:, 0])
     free = ~net.fixed.reshape(-1)
     held = ~free

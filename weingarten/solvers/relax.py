@@ -12,6 +12,7 @@ import time
 
 import numpy as np
 
+from weingarten.elements.base import ConstraintGroup
 from weingarten.net import Net
 from weingarten.result import Result
 from weingarten.system import evaluate
@@ -27,9 +28,6 @@ METHODS = ("auto", "dr", "multilevel", "direct", "newton", "newton-krylov")
 #: method='auto' takes the multilevel solver for springs-only nets from this many nodes (below it dynamic
 #: relaxation is as fast: 0.07 s at 101^2, where a hierarchy's setup alone is comparable)
 MULTILEVEL_FROM = 20_000
-#: the features newton-krylov's preconditioner covers (the automatic choice takes it for these alone)
-KRYLOV_FEATURES = {"springs", "cables", "triangle-stress", "own-weight-stress", "weight", "pressure",
-                   "hydrostatic-pressure", "folds", "film-tangent", "loads"}
 
 
 def choose_method(net: Net) -> str:
@@ -45,10 +43,10 @@ def choose_method(net: Net) -> str:
         return "multilevel"
     if is_linear(net) and not len(net.slide_nodes):
         return "direct"                # struts: one factorisation, exact
-    constrained = any(g.CONSTRAINT and g.features() for g in net.groups.values())
+    constrained = any(isinstance(g, ConstraintGroup) and g.features() for g in net.groups.values())
     partly = np.any(net.fixed.any(axis=1) & ~net.fixed.all(axis=1))
     # the preconditioner knows springs, cables and films (folds ride on the films); elastic bars and the rest: DR
-    known = set(net.features) <= KRYLOV_FEATURES
+    known = all(g.LAPLACIAN for g in net.active_groups())
     return "dr" if constrained or partly or not known else "newton-krylov"
 
 
@@ -76,7 +74,7 @@ def _direct(net: Net, *, tol: float, max_iterations: int, x0=None, film_tangent:
     _checked_tol(tol)
     t0 = time.perf_counter()
     sol = solve_linear(net)
-    if any(g.CONSTRAINT and g.features() for g in net.groups.values()):
+    if any(isinstance(g, ConstraintGroup) and g.features() for g in net.groups.values()):
         # slides: their reactions (multipliers) from Newton at the exact state (0 or 1 steps)
         r = newton(net, tol=tol, x0=sol[0], film_tangent=film_tangent)
         r.solver = "direct"
