@@ -25,6 +25,7 @@ Usage: python benchmarks/bench_any_size.py [--sizes 101 301 1001] [--repeats 3] 
        [--film 320] [--large-film 1250] [--refine 101 ... 2001]
        [--parts grid memory iterations film film250k delaunay]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -70,6 +71,7 @@ def timed(fn, repeats):
 def _have_pyamg():
     try:
         import pyamg  # noqa: F401
+
         return True
     except ImportError:
         return False
@@ -94,29 +96,49 @@ def grids(sizes, repeats):
             methods["pyamg SA-CG"] = lambda: solve_multilevel(net, tol=1e-10, backend="pyamg")
         methods["weingarten SA-CG"] = lambda: solve_multilevel(net, tol=1e-10)
         methods["relax dr"] = lambda: wg.relax(net, tol=1e-10, method="dr")
-        methods["relax nested"] = lambda: relax_nested(nets, lambda k, X: prolong_grid(X, hier[k - 1]), tol=1e-10)
+        methods["relax nested"] = lambda: relax_nested(
+            nets, lambda k, X: prolong_grid(X, hier[k - 1]), tol=1e-10
+        )
         ref, out_rows = None, []
         for name, fn in methods.items():
             t, out, runs = timed(fn, repeats)
-            X = out.nodes if hasattr(out, "converged") else (out[0] if isinstance(out, tuple) else out)
+            X = (
+                out.nodes
+                if hasattr(out, "converged")
+                else (out[0] if isinstance(out, tuple) else out)
+            )
             if ref is None:
                 ref = X
             extra = {"n": n, "nodes": net.n_nodes}
             if hasattr(out, "iterations") and not hasattr(out, "converged"):
-                extra.update(iterations=max(out.iterations), levels=out.levels,
-                             setup_seconds=getattr(out, "setup_seconds", None))
+                extra.update(
+                    iterations=max(out.iterations),
+                    levels=out.levels,
+                    setup_seconds=getattr(out, "setup_seconds", None),
+                )
             elif hasattr(out, "converged"):
                 extra.update(iterations=int(out.iterations), converged=bool(out.converged))
             if hasattr(out, "backend"):
                 extra["backend"] = out.backend
-            out_rows.append({"table": "grid", "method": name, "seconds": t, "runs": runs,
-                             "error": float(np.abs(X - ref).max()), **extra})
+            out_rows.append(
+                {
+                    "table": "grid",
+                    "method": name,
+                    "seconds": t,
+                    "runs": runs,
+                    "error": float(np.abs(X - ref).max()),
+                    **extra,
+                }
+            )
         best = min(r["seconds"] for r in out_rows)
         for r in out_rows:
             r["over_best"] = r["seconds"] / best
             r["over_direct"] = r["seconds"] / out_rows[0]["seconds"]
-            print(f"{n:5d}^2 {r['method']:17s} {r['seconds']:9.3f} s  error {r['error']:.1e}  x{r['over_direct']:.2f} "
-                  f"of {direct}" + (f"  ({r['iterations']} iterations)" if "iterations" in r else ""), flush=True)
+            print(
+                f"{n:5d}^2 {r['method']:17s} {r['seconds']:9.3f} s  error {r['error']:.1e}  x{r['over_direct']:.2f} "
+                f"of {direct}" + (f"  ({r['iterations']} iterations)" if "iterations" in r else ""),
+                flush=True,
+            )
         rows += out_rows
     return rows
 
@@ -124,66 +146,114 @@ def grids(sizes, repeats):
 def memory(n):
     """tracemalloc peak (bytes) of solve_multilevel on the n x n grid, against 400 B/node + 60 B/spring."""
     net, _ = grid(n)
-    solve_multilevel(grid(21)[0])                        # compiled, untimed, outside the trace
+    solve_multilevel(grid(21)[0])  # compiled, untimed, outside the trace
     tracemalloc.start()
     base = tracemalloc.get_traced_memory()[0]
     solve_multilevel(net, tol=1e-10)
     peak = tracemalloc.get_traced_memory()[1] - base
     tracemalloc.stop()
     budget = 400 * net.n_nodes + 60 * len(net.springs)
-    row = {"table": "memory", "n": n, "nodes": net.n_nodes, "springs": len(net.springs), "peak_bytes": peak,
-           "bytes_per_node": peak / net.n_nodes, "budget_bytes": budget, "over_budget": peak / budget}
-    print(f"memory {n}^2: peak {peak / 1e6:.1f} MB = {row['bytes_per_node']:.0f} B/node; budget {budget / 1e6:.1f} MB "
-          f"(x{row['over_budget']:.2f})", flush=True)
+    row = {
+        "table": "memory",
+        "n": n,
+        "nodes": net.n_nodes,
+        "springs": len(net.springs),
+        "peak_bytes": peak,
+        "bytes_per_node": peak / net.n_nodes,
+        "budget_bytes": budget,
+        "over_budget": peak / budget,
+    }
+    print(
+        f"memory {n}^2: peak {peak / 1e6:.1f} MB = {row['bytes_per_node']:.0f} B/node; budget {budget / 1e6:.1f} MB "
+        f"(x{row['over_budget']:.2f})",
+        flush=True,
+    )
     return [row]
 
 
 def delaunay_net(points, repeats):
     net, _ = delaunay(points, q_decades=3)
     rows = []
-    methods = {"cholmod" if have_cholmod() else "superlu once": lambda: once(net, "cholmod" if have_cholmod()
-                                                                             else "superlu"),
-               "weingarten SA-CG": lambda: solve_multilevel(net, tol=1e-10)}
+    methods = {
+        "cholmod" if have_cholmod() else "superlu once": lambda: once(
+            net, "cholmod" if have_cholmod() else "superlu"
+        ),
+        "weingarten SA-CG": lambda: solve_multilevel(net, tol=1e-10),
+    }
     ref = None
     for name, fn in methods.items():
         try:
             t, out, runs = timed(fn, repeats)
-        except Exception as exc:                            # a failed run is recorded, not dropped
-            rows.append({"table": "delaunay", "method": name, "nodes": net.n_nodes, "failed": f"{type(exc).__name__}: {exc}"})
+        except Exception as exc:  # a failed run is recorded, not dropped
+            rows.append(
+                {
+                    "table": "delaunay",
+                    "method": name,
+                    "nodes": net.n_nodes,
+                    "failed": f"{type(exc).__name__}: {exc}",
+                }
+            )
             print(f"delaunay {name}: FAILED {exc}", flush=True)
             continue
         X = out[0] if isinstance(out, tuple) else out
         ref = X if ref is None else ref
-        r = {"table": "delaunay", "method": name, "nodes": net.n_nodes, "springs": len(net.springs), "seconds": t,
-             "runs": runs, "error": float(np.abs(X - ref).max())}
+        r = {
+            "table": "delaunay",
+            "method": name,
+            "nodes": net.n_nodes,
+            "springs": len(net.springs),
+            "seconds": t,
+            "runs": runs,
+            "error": float(np.abs(X - ref).max()),
+        }
         if hasattr(out, "iterations"):
-            r.update(iterations=max(out.iterations), levels=out.levels, setup_seconds=out.setup_seconds)
+            r.update(
+                iterations=max(out.iterations), levels=out.levels, setup_seconds=out.setup_seconds
+            )
         rows.append(r)
-        print(f"delaunay {net.n_nodes} nodes {name:17s} {t:9.3f} s  error {r['error']:.1e}"
-              + (f"  ({r['iterations']} iterations)" if "iterations" in r else ""), flush=True)
+        print(
+            f"delaunay {net.n_nodes} nodes {name:17s} {t:9.3f} s  error {r['error']:.1e}"
+            + (f"  ({r['iterations']} iterations)" if "iterations" in r else ""),
+            flush=True,
+        )
     return rows
 
 
 def film(n_around, repeats):
     from weingarten import scenes
+
     sc = scenes.get("catenoid-film")
     setup = sc.build(sc.resolve({"n_around": n_around}))
     net = setup.net
     rows, ref = [], None
-    methods = {"relax dr": lambda: wg.relax(net, tol=1e-11, method="dr"),
-               "newton direct": lambda: wg.newton(net, tol=1e-11, linear="direct"),
-               "newton krylov": lambda: wg.newton(net, tol=1e-11, linear="krylov"),
-               "newton-krylov multigrid": lambda: wg.relax(net, tol=1e-11, method="newton-krylov")}
+    methods = {
+        "relax dr": lambda: wg.relax(net, tol=1e-11, method="dr"),
+        "newton direct": lambda: wg.newton(net, tol=1e-11, linear="direct"),
+        "newton krylov": lambda: wg.newton(net, tol=1e-11, linear="krylov"),
+        "newton-krylov multigrid": lambda: wg.relax(net, tol=1e-11, method="newton-krylov"),
+    }
     for name, fn in methods.items():
         t, out, runs = timed(fn, repeats)
         ref = out.nodes if ref is None else ref
-        r = {"table": "film", "method": name, "nodes": net.n_nodes, "seconds": t, "runs": runs,
-             "iterations": int(out.iterations), "converged": bool(out.converged), "residual": float(out.residual),
-             "factorisations": int(out.factorisations), "krylov_iterations": int(out.krylov_iterations),
-             "difference": float(np.abs(out.nodes - ref).max())}
+        r = {
+            "table": "film",
+            "method": name,
+            "nodes": net.n_nodes,
+            "seconds": t,
+            "runs": runs,
+            "iterations": int(out.iterations),
+            "converged": bool(out.converged),
+            "residual": float(out.residual),
+            "factorisations": int(out.factorisations),
+            "krylov_iterations": int(out.krylov_iterations),
+            "difference": float(np.abs(out.nodes - ref).max()),
+        }
         rows.append(r)
-        print(f"catenoid film {net.n_nodes} nodes {name:14s} {t:8.3f} s  {r['iterations']} iterations  residual "
-              f"{r['residual']:.1e}  |x - relax| {r['difference']:.1e}", flush=True)
+        print(
+            f"catenoid film {net.n_nodes} nodes {name:14s} {t:8.3f} s  {r['iterations']} iterations  residual "
+            f"{r['residual']:.1e}  |x - relax| {r['difference']:.1e}",
+            flush=True,
+        )
     return rows
 
 
@@ -193,16 +263,18 @@ def iterations_under_refinement(sizes):
     hand side, its error against the exact discrete solution x, y, x^2 - y^2, and the setup and solve times
     (one run each)."""
     import scipy.sparse as sps
+
     from weingarten.solvers import amg
+
     rows = []
-    amg.solve(sps.identity(200, format="csr") * 2.0, np.ones((200, 3)))          # compiled, untimed
+    amg.solve(sps.identity(200, format="csr") * 2.0, np.ones((200, 3)))  # compiled, untimed
     for n in sizes:
         m = n - 2
         L1 = sps.diags([-np.ones(m - 1), 2 * np.ones(m), -np.ones(m - 1)], [-1, 0, 1])
         A = (sps.kron(sps.identity(m), L1) + sps.kron(L1, sps.identity(m))).tocsr()
         g = np.linspace(-1, 1, n)
         X, Y = np.meshgrid(g, g, indexing="ij")
-        Zb = X ** 2 - Y ** 2
+        Zb = X**2 - Y**2
         B = np.zeros((m, m, 3))
         for c, Fc in enumerate((X, Y, Zb)):
             B[0, :, c] += Fc[0, 1:-1]
@@ -216,12 +288,23 @@ def iterations_under_refinement(sizes):
         sol = amg.solve(A, B.reshape(-1, 3), tol=1e-10, h=h)
         tsol = time.perf_counter() - t0
         exact = np.stack([X[1:-1, 1:-1].ravel(), Y[1:-1, 1:-1].ravel(), Zb[1:-1, 1:-1].ravel()], 1)
-        r = {"table": "iterations", "n": n, "unknowns": m * m, "iterations": max(sol.iterations),
-             "levels": len(h.levels), "operator_complexity": h.operator_complexity, "setup_seconds": ts,
-             "solve_seconds": tsol, "error": float(np.abs(sol.X - exact).max())}
+        r = {
+            "table": "iterations",
+            "n": n,
+            "unknowns": m * m,
+            "iterations": max(sol.iterations),
+            "levels": len(h.levels),
+            "operator_complexity": h.operator_complexity,
+            "setup_seconds": ts,
+            "solve_seconds": tsol,
+            "error": float(np.abs(sol.X - exact).max()),
+        }
         rows.append(r)
-        print(f"refinement {n}^2: {r['iterations']} iterations, {r['levels']} levels, setup {ts:.2f} s, solve "
-              f"{tsol:.2f} s, error {r['error']:.1e}", flush=True)
+        print(
+            f"refinement {n}^2: {r['iterations']} iterations, {r['levels']} levels, setup {ts:.2f} s, solve "
+            f"{tsol:.2f} s, error {r['error']:.1e}",
+            flush=True,
+        )
         del A, B, h, sol
     return rows
 
@@ -236,30 +319,49 @@ def large_films(n_around, repeats, which=LARGE_CASES):
     membrane over a cable net); dynamic relaxation against Newton-Krylov with the multigrid preconditioner, to
     1e-10."""
     from weingarten.gallery.nets import tube
+
     nl = int(round(n_around / (2 * np.pi)))
     m = tube(n_around, nl, 1.0, 1.0)
     idx = np.arange(n_around * (nl + 1)).reshape(n_around, nl + 1)[::10]
     springs = np.stack([idx[:, :-1].ravel(), idx[:, 1:].ravel()], 1)
-    make = {"film": lambda: wg.Net(nodes=m.nodes.copy(), triangles=m.triangles, triangle_stress=1.0),
-            "film with cables": lambda: wg.Net(nodes=m.nodes.copy(), triangles=m.triangles, triangle_stress=1.0,
-                                               springs=springs, q=1.0),
-            "film on a spring net": lambda: wg.Net(nodes=m.nodes.copy(), triangles=m.triangles, triangle_stress=1.0,
-                                                   springs=m.edges, q=1.0)}
+    make = {
+        "film": lambda: wg.Net(nodes=m.nodes.copy(), triangles=m.triangles, triangle_stress=1.0),
+        "film with cables": lambda: wg.Net(
+            nodes=m.nodes.copy(), triangles=m.triangles, triangle_stress=1.0, springs=springs, q=1.0
+        ),
+        "film on a spring net": lambda: wg.Net(
+            nodes=m.nodes.copy(), triangles=m.triangles, triangle_stress=1.0, springs=m.edges, q=1.0
+        ),
+    }
     rows = []
     for case in which:
         net = make[case]().fix(m.boundary)
         ref = None
-        for name, fn in (("newton-krylov multigrid", lambda: wg.relax(net, tol=1e-10, method="newton-krylov")),
-                         ("relax dr", lambda: wg.relax(net, tol=1e-10, method="dr", max_iterations=400_000))):
+        for name, fn in (
+            ("newton-krylov multigrid", lambda: wg.relax(net, tol=1e-10, method="newton-krylov")),
+            ("relax dr", lambda: wg.relax(net, tol=1e-10, method="dr", max_iterations=400_000)),
+        ):
             t, out, runs = timed(fn, repeats)
             ref = out.nodes if ref is None else ref
-            r = {"table": "film250k", "case": case, "method": name, "nodes": net.n_nodes, "seconds": t, "runs": runs,
-                 "iterations": int(out.iterations), "converged": bool(out.converged), "residual": float(out.residual),
-                 "krylov_iterations": int(out.krylov_iterations), "difference": float(np.abs(out.nodes - ref).max())}
+            r = {
+                "table": "film250k",
+                "case": case,
+                "method": name,
+                "nodes": net.n_nodes,
+                "seconds": t,
+                "runs": runs,
+                "iterations": int(out.iterations),
+                "converged": bool(out.converged),
+                "residual": float(out.residual),
+                "krylov_iterations": int(out.krylov_iterations),
+                "difference": float(np.abs(out.nodes - ref).max()),
+            }
             rows.append(r)
-            print(f"{case} {net.n_nodes} nodes {name:24s} {t:8.2f} s  {r['iterations']} iterations "
-                  f"({r['krylov_iterations']} GMRES)  residual {r['residual']:.1e}  |x - nk| {r['difference']:.1e}",
-                  flush=True)
+            print(
+                f"{case} {net.n_nodes} nodes {name:24s} {t:8.2f} s  {r['iterations']} iterations "
+                f"({r['krylov_iterations']} GMRES)  residual {r['residual']:.1e}  |x - nk| {r['difference']:.1e}",
+                flush=True,
+            )
     return rows
 
 
@@ -270,18 +372,32 @@ def main(argv=None):
     ap.add_argument("--delaunay", type=int, default=1_000_000)
     ap.add_argument("--film", type=int, default=320)
     ap.add_argument("--refine", type=int, nargs="+", default=[101, 201, 401, 801, 1001, 1601, 2001])
-    ap.add_argument("--large-film", type=int, default=1250, help="n_around of the large films (250,000 nodes)")
-    ap.add_argument("--large-cases", nargs="+", default=list(LARGE_CASES), choices=list(LARGE_CASES))
-    ap.add_argument("--parts", nargs="+", default=list(PARTS), choices=list(PARTS),
-                    help="run these tables only, replacing them in an existing --out (the others kept, with the "
-                         "run each came from)")
+    ap.add_argument(
+        "--large-film", type=int, default=1250, help="n_around of the large films (250,000 nodes)"
+    )
+    ap.add_argument(
+        "--large-cases", nargs="+", default=list(LARGE_CASES), choices=list(LARGE_CASES)
+    )
+    ap.add_argument(
+        "--parts",
+        nargs="+",
+        default=list(PARTS),
+        choices=list(PARTS),
+        help="run these tables only, replacing them in an existing --out (the others kept, with the "
+        "run each came from)",
+    )
     ap.add_argument("--out", default=str(ROOT / "reports" / "benchmarks" / "any_size.json"))
     a = ap.parse_args(argv)
-    run_parts = {"grid": lambda: grids(a.sizes, a.repeats), "memory": lambda: memory(max(a.sizes)),
-                 "iterations": lambda: iterations_under_refinement(a.refine),
-                 "film": lambda: film(a.film, a.repeats) if a.film else [],
-                 "film250k": lambda: large_films(a.large_film, a.repeats, a.large_cases) if a.large_film else [],
-                 "delaunay": lambda: delaunay_net(a.delaunay, a.repeats) if a.delaunay else []}
+    run_parts = {
+        "grid": lambda: grids(a.sizes, a.repeats),
+        "memory": lambda: memory(max(a.sizes)),
+        "iterations": lambda: iterations_under_refinement(a.refine),
+        "film": lambda: film(a.film, a.repeats) if a.film else [],
+        "film250k": lambda: (
+            large_films(a.large_film, a.repeats, a.large_cases) if a.large_film else []
+        ),
+        "delaunay": lambda: delaunay_net(a.delaunay, a.repeats) if a.delaunay else [],
+    }
     stamp = time.strftime("%Y-%m-%d %H:%M:%S UTC", time.gmtime())
     rows = []
     for part in PARTS:
@@ -289,11 +405,22 @@ def main(argv=None):
             rows += [{**r, "run": stamp} for r in run_parts[part]()]
     old = Path(a.out)
     if set(a.parts) != set(PARTS) and old.exists():
-        kept = [r for r in json.loads(old.read_text())["rows"] if r["table"] not in a.parts
-                or (r["table"] == "film250k" and r.get("case") not in a.large_cases)]
+        kept = [
+            r
+            for r in json.loads(old.read_text())["rows"]
+            if r["table"] not in a.parts
+            or (r["table"] == "film250k" and r.get("case") not in a.large_cases)
+        ]
         rows = kept + rows
-    data = {"rows": rows, "repeats": a.repeats, "slow": SLOW, "cholmod": have_cholmod(), "pyamg": _have_pyamg(),
-            "tolerance": 1e-10, "environment": environment()}
+    data = {
+        "rows": rows,
+        "repeats": a.repeats,
+        "slow": SLOW,
+        "cholmod": have_cholmod(),
+        "pyamg": _have_pyamg(),
+        "tolerance": 1e-10,
+        "environment": environment(),
+    }
     Path(a.out).parent.mkdir(parents=True, exist_ok=True)
     Path(a.out).write_text(json.dumps(data, indent=1, default=str))
     print(f"wrote {a.out}")

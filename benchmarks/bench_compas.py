@@ -12,6 +12,7 @@ Prints a table and writes reports/benchmarks/compas_dr.json.
 Odd sizes (51, 101, 201) also get the nested relaxation (weingarten.solvers.nested) to the same residual.
 Usage: python benchmarks/bench_compas.py [--sizes 51 101 201] [--target 1e-6] [--kmax 200000] [--repeats 3]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -28,6 +29,7 @@ sys.path.insert(0, str(ROOT / "tests"))
 
 def run_compas(net, target, kmax):
     from weingarten.solvers.peers import compas_dr_solve, residual_of
+
     t0 = time.perf_counter()
     X, its, capped = compas_dr_solve(net, target, kmax=kmax)
     sec = time.perf_counter() - t0
@@ -47,9 +49,11 @@ def main(argv=None):
     except ImportError:
         print("compas_dr is not installed: pip install -e '.[bench]'", file=sys.stderr)
         return 1
-    import weingarten as wg
     from nets import grid
-    wg.relax(grid(10)[0], tol=1e-6)                 # warm-up: compile outside the timings
+
+    import weingarten as wg
+
+    wg.relax(grid(10)[0], tol=1e-6)  # warm-up: compile outside the timings
     rows = []
     for n in a.sizes:
         net, _ = grid(n)
@@ -62,39 +66,81 @@ def main(argv=None):
             ours = min(ours, time.perf_counter() - t0)
         X, _ = wg.solve_linear(net)
         nested = None
-        if (n - 1) % 2 == 0:          # coarse-to-fine starts on the (2^k + 1)-halving hierarchy
+        if (n - 1) % 2 == 0:  # coarse-to-fine starts on the (2^k + 1)-halving hierarchy
             from weingarten.solvers.nested import prolong_grid, relax_nested
+
             sizes = [n]
             while (sizes[-1] - 1) % 2 == 0 and sizes[-1] > 40:
                 sizes.append((sizes[-1] - 1) // 2 + 1)
             sizes = sizes[::-1]
             nets = [grid(s_)[0] for s_ in sizes[:-1]] + [net]
-            rns = [relax_nested(nets, lambda k, Xc: prolong_grid(Xc, sizes[k - 1]), tol=max(c["residual"], 1e-15))
-                   for _ in range(max(1, a.repeats))]
+            rns = [
+                relax_nested(
+                    nets,
+                    lambda k, Xc: prolong_grid(Xc, sizes[k - 1]),
+                    tol=max(c["residual"], 1e-15),
+                )
+                for _ in range(max(1, a.repeats))
+            ]
             rn = min(rns, key=lambda r_: r_.seconds)
-            nested = {"seconds": rn.seconds, "residual": rn.residual, "converged": rn.converged,
-                      "levels": [s_ for s_ in sizes]}
-        rows.append({"n": n, "nodes": net.n_nodes, "springs": len(net.springs), "compas_dr": c,
-                     "weingarten": {"seconds": ours, "iterations": r.iterations, "residual": r.residual,
-                                    "converged": r.converged},
-                     "speedup": c["seconds"] / ours, "nested": nested,
-                     "speedup_nested": c["seconds"] / nested["seconds"] if nested else None,
-                     "max_diff_compas_vs_direct": float(np.abs(Xc - X).max()),
-                     "max_diff_weingarten_vs_direct": float(np.abs(r.nodes - X).max())})
-    print(f"{'grid':>7} {'compas_dr s':>11} {'its':>7} {'residual':>9} {'weingarten s':>12} {'its':>6} "
-          f"{'residual':>9} {'speedup':>8} {'nested s':>9} {'speedup':>8}")
+            nested = {
+                "seconds": rn.seconds,
+                "residual": rn.residual,
+                "converged": rn.converged,
+                "levels": [s_ for s_ in sizes],
+            }
+        rows.append(
+            {
+                "n": n,
+                "nodes": net.n_nodes,
+                "springs": len(net.springs),
+                "compas_dr": c,
+                "weingarten": {
+                    "seconds": ours,
+                    "iterations": r.iterations,
+                    "residual": r.residual,
+                    "converged": r.converged,
+                },
+                "speedup": c["seconds"] / ours,
+                "nested": nested,
+                "speedup_nested": c["seconds"] / nested["seconds"] if nested else None,
+                "max_diff_compas_vs_direct": float(np.abs(Xc - X).max()),
+                "max_diff_weingarten_vs_direct": float(np.abs(r.nodes - X).max()),
+            }
+        )
+    print(
+        f"{'grid':>7} {'compas_dr s':>11} {'its':>7} {'residual':>9} {'weingarten s':>12} {'its':>6} "
+        f"{'residual':>9} {'speedup':>8} {'nested s':>9} {'speedup':>8}"
+    )
     for row in rows:
         c, w = row["compas_dr"], row["weingarten"]
-        print(f"{row['n']:>5}^2 {c['seconds']:>11.2f} {c['iterations']:>7}{'*' if c['capped'] else ' '}"
-              f"{c['residual']:>9.1e} {w['seconds']:>12.3f} {w['iterations']:>6} {w['residual']:>9.1e} "
-              f"{row['speedup']:>8.0f}" + (f" {row['nested']['seconds']:>9.3f} {row['speedup_nested']:>8.0f}"
-                                           if row["nested"] else ""))
+        print(
+            f"{row['n']:>5}^2 {c['seconds']:>11.2f} {c['iterations']:>7}{'*' if c['capped'] else ' '}"
+            f"{c['residual']:>9.1e} {w['seconds']:>12.3f} {w['iterations']:>6} {w['residual']:>9.1e} "
+            f"{row['speedup']:>8.0f}"
+            + (
+                f" {row['nested']['seconds']:>9.3f} {row['speedup_nested']:>8.0f}"
+                if row["nested"]
+                else ""
+            )
+        )
     print("* iteration cap reached")
     from weingarten.report.environment import environment
+
     out = Path(a.out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps({"benchmark": "compas_dr", "target": a.target, "repeats": a.repeats, "rows": rows,
-                               "environment": environment()}, indent=1))
+    out.write_text(
+        json.dumps(
+            {
+                "benchmark": "compas_dr",
+                "target": a.target,
+                "repeats": a.repeats,
+                "rows": rows,
+                "environment": environment(),
+            },
+            indent=1,
+        )
+    )
     print(f"wrote {out}")
     return 0
 

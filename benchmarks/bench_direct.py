@@ -11,6 +11,7 @@ in all three coordinates), one process, the minimum of repeats after a warm-up, 
 Prints a table and writes reports/benchmarks/direct.json (read by the report).
 Usage: python benchmarks/bench_direct.py [--sizes 101 301 1001] [--repeats 3]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -61,7 +62,7 @@ def once(net, backend):
 
 
 def timed(fn, repeats):
-    fn()                                              # warm-up
+    fn()  # warm-up
     best, out = np.inf, None
     for _ in range(repeats):
         t0 = time.perf_counter()
@@ -74,12 +75,16 @@ def run(sizes, repeats):
     rows = []
     for n in sizes:
         net, _ = grid(n)
-        methods = {"superlu once": lambda: once(net, "superlu"), "per coordinate": lambda: per_coordinate(net),
-                   "solve_linear": lambda: wg.solve_linear(net)}
+        methods = {
+            "superlu once": lambda: once(net, "superlu"),
+            "per coordinate": lambda: per_coordinate(net),
+            "solve_linear": lambda: wg.solve_linear(net),
+        }
         if have_cholmod():
             methods = {"cholmod": lambda: once(net, "cholmod"), **methods}
         try:
             from weingarten.solvers.multilevel import solve_multilevel
+
             methods["pyamg SA-CG"] = lambda: solve_multilevel(net, tol=1e-10)
         except ImportError:
             pass
@@ -94,15 +99,36 @@ def run(sizes, repeats):
                 res[name].update(iterations=max(out.iterations), levels=out.levels)
         ref = res["cholmod" if "cholmod" in res else "superlu once"]["X"]
         for name, r in res.items():
-            row = {"n": n, "nodes": net.n_nodes, "method": name, "seconds": r["seconds"],
-                   "error": float(np.abs(r["X"] - ref).max()), "over_best": r["seconds"] / min(
-                       v["seconds"] for v in res.values())}
-            row.update({k: v for k, v in r.items() if k in ("backend", "factorisations", "iterations", "levels")})
+            row = {
+                "n": n,
+                "nodes": net.n_nodes,
+                "method": name,
+                "seconds": r["seconds"],
+                "error": float(np.abs(r["X"] - ref).max()),
+                "over_best": r["seconds"] / min(v["seconds"] for v in res.values()),
+            }
+            row.update(
+                {
+                    k: v
+                    for k, v in r.items()
+                    if k in ("backend", "factorisations", "iterations", "levels")
+                }
+            )
             rows.append(row)
-            print(f"{n:5d}^2 {name:15s} {r['seconds']:9.3f} s  error {row['error']:.1e}  x{row['over_best']:.2f}"
-                  + (f"  ({r['backend']}, {r['factorisations']} factorisation)" if "backend" in r else "")
-                  + (f"  ({r['iterations']} iterations, {r['levels']} levels)" if "iterations" in r else ""),
-                  flush=True)
+            print(
+                f"{n:5d}^2 {name:15s} {r['seconds']:9.3f} s  error {row['error']:.1e}  x{row['over_best']:.2f}"
+                + (
+                    f"  ({r['backend']}, {r['factorisations']} factorisation)"
+                    if "backend" in r
+                    else ""
+                )
+                + (
+                    f"  ({r['iterations']} iterations, {r['levels']} levels)"
+                    if "iterations" in r
+                    else ""
+                ),
+                flush=True,
+            )
     return rows
 
 
@@ -113,7 +139,12 @@ def main(argv=None):
     ap.add_argument("--out", default=str(ROOT / "reports" / "benchmarks" / "direct.json"))
     a = ap.parse_args(argv)
     rows = run(a.sizes, a.repeats)
-    data = {"rows": rows, "repeats": a.repeats, "cholmod": have_cholmod(), "environment": environment()}
+    data = {
+        "rows": rows,
+        "repeats": a.repeats,
+        "cholmod": have_cholmod(),
+        "environment": environment(),
+    }
     Path(a.out).parent.mkdir(parents=True, exist_ok=True)
     Path(a.out).write_text(json.dumps(data, indent=1, default=str))
     print(f"wrote {a.out}")

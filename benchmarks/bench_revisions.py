@@ -11,6 +11,7 @@ Usage: python benchmarks/bench_revisions.py [--base REV] [--rounds 3] [--repeats
 ``--base`` (default HEAD~1) is checked out into a temporary worktree; the new side is the working tree.
 Writes reports/benchmarks/revisions.json.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -23,7 +24,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 
-CHILD = r'''
+CHILD = r"""
 import json, sys, time
 sys.path.insert(0, {root!r} + "/tests")
 import numpy as np
@@ -63,20 +64,43 @@ for _ in range(repeats):
 its = int(r.iterations) if hasattr(r, "iterations") else 1
 conv = bool(r.converged) if hasattr(r, "converged") else True
 print(json.dumps({{"seconds": best, "iterations": its, "converged": conv, "nodes": int(net.n_nodes)}}))
-'''
+"""
 
-CASES = ["grid-101", "grid-301", "hanging-shell:n=49", "weingarten-sphere", "equal-mesh", "sliding-vault",
-         "soap-weight:rings=16", "catenoid:n_around=96,n_along=33",
-         "solve_linear/grid-301", "newton/grid-101", "newton/catenoid-film"]
+CASES = [
+    "grid-101",
+    "grid-301",
+    "hanging-shell:n=49",
+    "weingarten-sphere",
+    "equal-mesh",
+    "sliding-vault",
+    "soap-weight:rings=16",
+    "catenoid:n_around=96,n_along=33",
+    "solve_linear/grid-301",
+    "newton/grid-101",
+    "newton/catenoid-film",
+]
 
 
 def run(tree: Path, case: str, repeats: int, cache: str) -> dict:
-    env = {**os.environ, "PYTHONPATH": str(tree), "NUMBA_CACHE_DIR": cache,
-           "WEINGARTEN_KERNEL_DIR": str(Path(cache) / "kernels")}
-    p = subprocess.run([sys.executable, "-c", CHILD.format(root=str(tree), case=case, repeats=repeats)],
-                       capture_output=True, text=True, env=env, cwd=str(tree))
+    env = {
+        **os.environ,
+        "PYTHONPATH": str(tree),
+        "NUMBA_CACHE_DIR": cache,
+        "WEINGARTEN_KERNEL_DIR": str(Path(cache) / "kernels"),
+    }
+    p = subprocess.run(
+        [sys.executable, "-c", CHILD.format(root=str(tree), case=case, repeats=repeats)],
+        capture_output=True,
+        text=True,
+        env=env,
+        cwd=str(tree),
+    )
     if p.returncode != 0:
-        return {"error": p.stderr.strip().splitlines()[-1] if p.stderr.strip() else f"exit {p.returncode}"}
+        return {
+            "error": p.stderr.strip().splitlines()[-1]
+            if p.stderr.strip()
+            else f"exit {p.returncode}"
+        }
     return json.loads(p.stdout.strip().splitlines()[-1])
 
 
@@ -89,14 +113,24 @@ def main(argv=None):
     args = ap.parse_args(argv)
     with tempfile.TemporaryDirectory() as tmp:
         base = Path(tmp) / "base"
-        subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "--detach", str(base), args.base],
-                       check=True, capture_output=True)
-        rev = subprocess.run(["git", "-C", str(base), "rev-parse", "--short", "HEAD"], capture_output=True,
-                             text=True).stdout.strip()
-        head = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"], capture_output=True,
-                              text=True).stdout.strip()
-        dirty = bool(subprocess.run(["git", "-C", str(ROOT), "status", "--porcelain", "--untracked-files=no"],
-                                    capture_output=True, text=True).stdout.strip())
+        subprocess.run(
+            ["git", "-C", str(ROOT), "worktree", "add", "--detach", str(base), args.base],
+            check=True,
+            capture_output=True,
+        )
+        rev = subprocess.run(
+            ["git", "-C", str(base), "rev-parse", "--short", "HEAD"], capture_output=True, text=True
+        ).stdout.strip()
+        head = subprocess.run(
+            ["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"], capture_output=True, text=True
+        ).stdout.strip()
+        dirty = bool(
+            subprocess.run(
+                ["git", "-C", str(ROOT), "status", "--porcelain", "--untracked-files=no"],
+                capture_output=True,
+                text=True,
+            ).stdout.strip()
+        )
         try:
             rows = []
             for case in args.cases:
@@ -107,22 +141,45 @@ def main(argv=None):
                 row = {"case": case}
                 for side, recs in (("old", old), ("new", new)):
                     ok = [r for r in recs if "seconds" in r]
-                    row[side] = ({"seconds": min(r["seconds"] for r in ok), "iterations": ok[-1]["iterations"],
-                                  "converged": ok[-1]["converged"], "nodes": ok[-1]["nodes"]}
-                                 if ok else {"error": recs[-1].get("error")})
+                    row[side] = (
+                        {
+                            "seconds": min(r["seconds"] for r in ok),
+                            "iterations": ok[-1]["iterations"],
+                            "converged": ok[-1]["converged"],
+                            "nodes": ok[-1]["nodes"],
+                        }
+                        if ok
+                        else {"error": recs[-1].get("error")}
+                    )
                 if "seconds" in row["old"] and "seconds" in row["new"]:
                     row["ratio"] = row["new"]["seconds"] / row["old"]["seconds"]
                 rows.append(row)
                 o, n = row["old"], row["new"]
-                print(f"{case:36s} old {o.get('seconds', float('nan')):8.4f} s ({o.get('iterations', '-')} it)   "
-                      f"new {n.get('seconds', float('nan')):8.4f} s ({n.get('iterations', '-')} it)   "
-                      f"new/old {row.get('ratio', float('nan')):.3f}", flush=True)
+                print(
+                    f"{case:36s} old {o.get('seconds', float('nan')):8.4f} s ({o.get('iterations', '-')} it)   "
+                    f"new {n.get('seconds', float('nan')):8.4f} s ({n.get('iterations', '-')} it)   "
+                    f"new/old {row.get('ratio', float('nan')):.3f}",
+                    flush=True,
+                )
         finally:
-            subprocess.run(["git", "-C", str(ROOT), "worktree", "remove", "--force", str(base)], capture_output=True)
+            subprocess.run(
+                ["git", "-C", str(ROOT), "worktree", "remove", "--force", str(base)],
+                capture_output=True,
+            )
     out = ROOT / "reports" / "benchmarks" / "revisions.json"
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps({"base": rev, "new": head + ("+dirty" if dirty else ""), "rounds": args.rounds,
-                               "repeats": args.repeats, "rows": rows}, indent=1))
+    out.write_text(
+        json.dumps(
+            {
+                "base": rev,
+                "new": head + ("+dirty" if dirty else ""),
+                "rounds": args.rounds,
+                "repeats": args.repeats,
+                "rows": rows,
+            },
+            indent=1,
+        )
+    )
     print(f"wrote {out.relative_to(ROOT)} (base {rev}, new {head}{'+dirty' if dirty else ''})")
 
 

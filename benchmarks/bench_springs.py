@@ -10,6 +10,7 @@ process so that peak memory (ru_maxrss) and the cold and warm start are measured
   then   the minimum of several timed runs after one untimed warm-up.
 Usage: python benchmarks/bench_springs.py [--sizes 101 301 1001] [--repeats 3]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -22,7 +23,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 
-CHILD = r'''
+CHILD = r"""
 import json, resource, sys, time
 t_start = time.perf_counter()
 import numpy as np
@@ -67,11 +68,13 @@ print(json.dumps(dict(n=n, nodes=net.n_nodes, springs=len(net.springs), iteratio
     bytes_per_node_plus_40_per_spring=(traced_peak - 40 * len(net.springs)) / net.n_nodes,
     nested_seconds=nested, nested_levels=rn.history["levels"], nested_diff_vs_direct=float(np.abs(rn.nodes - X).max()),
     peak_rss_mb=resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)))
-'''
+"""
 
 
 def run_child(n, repeats, cache_dir):
-    env = dict(os.environ, NUMBA_CACHE_DIR=cache_dir, WEINGARTEN_KERNEL_DIR=os.path.join(cache_dir, "k"))
+    env = dict(
+        os.environ, NUMBA_CACHE_DIR=cache_dir, WEINGARTEN_KERNEL_DIR=os.path.join(cache_dir, "k")
+    )
     code = CHILD.format(tests=str(ROOT / "tests"), n=n, repeats=repeats)
     p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
     if p.returncode != 0:
@@ -87,9 +90,9 @@ def main(argv=None):
     a = ap.parse_args(argv)
     rows = []
     with tempfile.TemporaryDirectory() as cache:
-        cold = run_child(20, 0 + 1, cache)           # compiles into the empty cache
+        cold = run_child(20, 0 + 1, cache)  # compiles into the empty cache
         for n in a.sizes:
-            row = run_child(n, a.repeats, cache)      # warm cache, fresh process
+            row = run_child(n, a.repeats, cache)  # warm cache, fresh process
             row["cold_first_call_20x20"] = cold.get("first_call")
             rows.append(row)
     hdr = f"{'grid':>7} {'nodes':>8} {'its':>6} {'ms/it':>7} {'M upd/s':>8} {'DR s':>7} {'nested s':>8} {'direct s':>8} {'warm start s':>12} {'RSS relax MB':>12} {'RSS+direct':>10} {'|DR-direct|':>11}"
@@ -98,18 +101,29 @@ def main(argv=None):
         if "failed" in r:
             print(f"{r['n']:>5}^2 FAILED: {r['failed']}")
             continue
-        print(f"{r['n']:>5}^2 {r['nodes']:>8} {r['iterations']:>6} {r['ms_per_iteration']:>7.2f} "
-              f"{r['spring_updates_per_s'] / 1e6:>8.0f} {r['seconds']:>7.2f} {r['nested_seconds']:>8.2f} {r['direct_seconds']:>8.2f} "
-              f"{r['process_first']:>12.2f} {r['peak_rss_relax_mb']:>12.0f} {r['peak_rss_mb']:>10.0f} {r['max_diff_vs_direct']:>11.1e}")
+        print(
+            f"{r['n']:>5}^2 {r['nodes']:>8} {r['iterations']:>6} {r['ms_per_iteration']:>7.2f} "
+            f"{r['spring_updates_per_s'] / 1e6:>8.0f} {r['seconds']:>7.2f} {r['nested_seconds']:>8.2f} {r['direct_seconds']:>8.2f} "
+            f"{r['process_first']:>12.2f} {r['peak_rss_relax_mb']:>12.0f} {r['peak_rss_mb']:>10.0f} {r['max_diff_vs_direct']:>11.1e}"
+        )
     for r in rows:
         if "failed" not in r:
-            print(f"{r['n']}^2: relax allocates at most {r['relax_traced_peak_mb']:.1f} MB (tracemalloc): "
-                  f"{r['bytes_per_node_plus_40_per_spring']:.0f} B per node beyond 40 B per spring")
-    print(f"cold compile (first relax, empty cache, 20^2 grid): {rows[0].get('cold_first_call_20x20', float('nan')):.2f} s")
+            print(
+                f"{r['n']}^2: relax allocates at most {r['relax_traced_peak_mb']:.1f} MB (tracemalloc): "
+                f"{r['bytes_per_node_plus_40_per_spring']:.0f} B per node beyond 40 B per spring"
+            )
+    print(
+        f"cold compile (first relax, empty cache, 20^2 grid): {rows[0].get('cold_first_call_20x20', float('nan')):.2f} s"
+    )
     out = Path(a.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     from weingarten.report.environment import environment
-    out.write_text(json.dumps({"benchmark": "springs_grid", "rows": rows, "environment": environment()}, indent=1))
+
+    out.write_text(
+        json.dumps(
+            {"benchmark": "springs_grid", "rows": rows, "environment": environment()}, indent=1
+        )
+    )
     print(f"wrote {out}")
 
 

@@ -25,6 +25,7 @@ EQUIVALENT below (keyed by the mutant's id), or they count against the score.
 Usage: python benchmarks/mutation.py [--per-target N] [--workers 2] [--timeout 300] [--only SUBSTRING]
        weingarten bench mutation
 """
+
 from __future__ import annotations
 
 import argparse
@@ -45,31 +46,50 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 OUT = ROOT / "reports" / "mutation.json"
 
-KERNEL_TESTS = ["tests/test_elements.py", "tests/test_kernels.py", "tests/test_kernels_more.py", "tests/test_relax.py",
-                "tests/test_failure_modes.py",
-                "tests/test_constraints.py", "tests/test_folds.py"]
+KERNEL_TESTS = [
+    "tests/test_elements.py",
+    "tests/test_kernels.py",
+    "tests/test_kernels_more.py",
+    "tests/test_relax.py",
+    "tests/test_failure_modes.py",
+    "tests/test_constraints.py",
+    "tests/test_folds.py",
+]
 
 
 @dataclass(frozen=True)
 class Target:
     path: str
-    functions: tuple            # names of the functions (or classes' methods) to mutate; () = every function
-    tests: tuple = ()           # pytest files or node ids
-    claims: str | None = None   # a derivations module whose claims must reach their verdicts
+    functions: tuple  # names of the functions (or classes' methods) to mutate; () = every function
+    tests: tuple = ()  # pytest files or node ids
+    claims: str | None = None  # a derivations module whose claims must reach their verdicts
 
 
 TARGETS = [
     # derivations: the claims' expressions and the closed forms they hand to export
-    Target("derivations/linear_weingarten.py", ("a11_lw", "a22_lw", "diagonal_constant", "on_lw", "_"),
-           ("tests/test_generated.py",), "derivations.linear_weingarten"),
+    Target(
+        "derivations/linear_weingarten.py",
+        ("a11_lw", "a22_lw", "diagonal_constant", "on_lw", "_"),
+        ("tests/test_generated.py",),
+        "derivations.linear_weingarten",
+    ),
     Target("derivations/springs.py", (), ("tests/test_generated.py",), "derivations.springs"),
     Target("derivations/appendix_c.py", (), ("tests/test_generated.py",), "derivations.appendix_c"),
     Target("derivations/membrane.py", (), ("tests/test_generated.py",), "derivations.membrane"),
     Target("derivations/discrete.py", (), ("tests/test_generated.py",), "derivations.discrete"),
-    Target("derivations/appendix_bdef.py", (), ("tests/test_generated.py",), "derivations.appendix_bdef"),
+    Target(
+        "derivations/appendix_bdef.py",
+        (),
+        ("tests/test_generated.py",),
+        "derivations.appendix_bdef",
+    ),
     Target("derivations/export.py", ("closed_forms",), ("tests/test_generated.py",)),
     # the generated closed forms (numba)
-    Target("weingarten/_generated/closed_forms.py", (), ("tests/test_generated.py", "tests/test_numerics.py")),
+    Target(
+        "weingarten/_generated/closed_forms.py",
+        (),
+        ("tests/test_generated.py", "tests/test_numerics.py"),
+    ),
     # kernels and their numpy references
     Target("weingarten/elements/springs.py", (), tuple(KERNEL_TESTS)),
     Target("weingarten/elements/films.py", (), tuple(KERNEL_TESTS)),
@@ -77,15 +97,44 @@ TARGETS = [
     Target("weingarten/elements/slides.py", (), tuple(KERNEL_TESTS)),
     Target("weingarten/elements/volume.py", (), tuple(KERNEL_TESTS)),
     # measures, the direct and Newton references, the stopping rule
-    Target("weingarten/measure.py", ("principal", "invariants", "triangle_stress", "quad_metric", "quad_cell_stress",
-                                     "cut_force", "vertex_normals"),
-           ("tests/test_measure.py", "tests/test_relax.py", "tests/test_properties.py", "tests/test_scenes.py")),
-    Target("weingarten/solvers/direct.py", (), ("tests/test_relax.py", "tests/test_constraints.py",
-                                                "tests/test_newton.py", "tests/test_net.py")),
-    Target("weingarten/solvers/newton.py", (), ("tests/test_newton.py", "tests/test_relax.py",
-                                                "tests/test_constraints.py")),
-    Target("weingarten/solvers/stopping.py", (), ("tests/test_stopping.py", "tests/test_failure_modes.py",
-                                                  "tests/test_relax.py")),
+    Target(
+        "weingarten/measure.py",
+        (
+            "principal",
+            "invariants",
+            "triangle_stress",
+            "quad_metric",
+            "quad_cell_stress",
+            "cut_force",
+            "vertex_normals",
+        ),
+        (
+            "tests/test_measure.py",
+            "tests/test_relax.py",
+            "tests/test_properties.py",
+            "tests/test_scenes.py",
+        ),
+    ),
+    Target(
+        "weingarten/solvers/direct.py",
+        (),
+        (
+            "tests/test_relax.py",
+            "tests/test_constraints.py",
+            "tests/test_newton.py",
+            "tests/test_net.py",
+        ),
+    ),
+    Target(
+        "weingarten/solvers/newton.py",
+        (),
+        ("tests/test_newton.py", "tests/test_relax.py", "tests/test_constraints.py"),
+    ),
+    Target(
+        "weingarten/solvers/stopping.py",
+        (),
+        ("tests/test_stopping.py", "tests/test_failure_modes.py", "tests/test_relax.py"),
+    ),
 ]
 
 #: survivors shown to be equivalent (the mutant computes the same function), by mutant id, with the reason
@@ -94,26 +143,26 @@ EQUIVALENT: dict[str, str] = {
     "74f6077f7a": "a running maximum: t >= out and t > out give the same maximum (a tie changes nothing)",
     "697075928b": "a running maximum: v >= out and v > out give the same maximum (a tie changes nothing)",
     "c5955633fd": "the line search accepts a step whose merit equals m0 exactly: a tie of two floats, measure zero; "
-                  "with any decrease (the only case that occurs) both accept the same step",
+    "with any decrease (the only case that occurs) both accept the same step",
     "ce90c186de": "zls-projection's map Pr made 6 x 3 instead of 3 x 3: the claim (a linear map commutes with the "
-                  "scalar q) holds for any linear map, of any shape",
+    "scalar q) holds for any linear map, of any shape",
     "4729d526c1": "the free-edge condition at rho = r0: T + S s(rho; r0)/rho with r0 -> rho instead of rho -> r0 is the "
-                  "same expression, s being symmetric under the exchange at the edge (both give T + S s/r0 = 0)",
+    "same expression, s being symmetric under the exchange at the edge (both give T + S s/r0 = 0)",
     "e8794da7db": "discrete-schlafli's non-convex octahedron pushes coordinate 15 instead of 14 inward: another embedded "
-                  "polyhedron, for which the claim holds as well (it is stated for any closed polyhedron)",
+    "polyhedron, for which the claim holds as well (it is stated for any closed polyhedron)",
     "8f40282fc7": "the duplicate-spring key lo n - hi instead of lo n + hi: still one integer per node pair (injective "
-                  "for 0 <= hi < n), so the same duplicates are found",
+    "for 0 <= hi < n), so the same duplicates are found",
     "c00b895c01": "a sliding node's gap compared with >= instead of > its tolerance 1e-9 size: differs only when the "
-                  "gap equals the tolerance to the last bit",
+    "gap equals the tolerance to the last bit",
     "9734185db4": "the plane offset n.x_i - c with c -> -c: c is the node's gap from its surface, which validate() "
-                  "requires to be below 1e-9 of the net's size, so both offsets agree to that tolerance",
+    "requires to be below 1e-9 of the net's size, so both offsets agree to that tolerance",
     "cb0c7cb8cf": "LW-diagonal-curvature's direction (1, +-1) read as d[1] for d[0]: both are +-1 and enter squared",
     "2c891ee039": "rhombus_shear_form(k, D, l) = k D / (2 l) with k and D exchanged: the product is the same",
     "72b02fe584": "Newton's convergence test node_res < tol instead of <=: differs only when the residual equals tol "
-                  "to the last bit",
+    "to the last bit",
     "95399d1f04": "after a multiplier update progress_it is set to c.start - c.last_outer + 1 instead of + ...: progress "
-                  "is reset to inf on the same line, so the first residual after the update sets progress_it again a "
-                  "few lines below, from the same chunk (the same text sets last_update, which a test pins)",
+    "is reset to inf on the same line, so the first residual after the update sets progress_it again a "
+    "few lines below, from the same chunk (the same text sets last_update, which a test pins)",
 }
 
 
@@ -131,7 +180,7 @@ class Mutant:
     seconds: float = 0.0
     killed_by: str = ""
     reason: str = ""
-    _span: tuple = field(default=(), repr=False)      # (start offset, end offset) in the file text
+    _span: tuple = field(default=(), repr=False)  # (start offset, end offset) in the file text
 
 
 def _offsets(text):
@@ -151,16 +200,50 @@ def _enclosing(tree):
             name = child.name if isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef)) else fn
             out[child] = name
             walk(child, name)
+
     walk(tree, None)
     return out
 
 
 #: calls whose first two arguments commute (a swap would be equivalent) or are a value and its type (a swap would
 #: only raise, which says nothing about the tests)
-_NO_SWAP = {"min", "max", "hypot", "maximum", "minimum", "isinstance", "asarray", "array", "zeros", "full", "ones",
-            "empty", "ascontiguousarray", "astype", "Symbol", "symbols", "Matrix", "getattr", "setattr", "allclose",
-            "isclose", "add", "multiply", "logical_or", "logical_and", "union", "intersection", "ClosedForm", "Check",
-            "Param", "Scene", "Claim", "identity", "eq", "claim"}
+_NO_SWAP = {
+    "min",
+    "max",
+    "hypot",
+    "maximum",
+    "minimum",
+    "isinstance",
+    "asarray",
+    "array",
+    "zeros",
+    "full",
+    "ones",
+    "empty",
+    "ascontiguousarray",
+    "astype",
+    "Symbol",
+    "symbols",
+    "Matrix",
+    "getattr",
+    "setattr",
+    "allclose",
+    "isclose",
+    "add",
+    "multiply",
+    "logical_or",
+    "logical_and",
+    "union",
+    "intersection",
+    "ClosedForm",
+    "Check",
+    "Param",
+    "Scene",
+    "Claim",
+    "identity",
+    "eq",
+    "claim",
+}
 
 
 def _quiet(tree):
@@ -168,12 +251,16 @@ def _quiet(tree):
     (perf_counter) and logging."""
     out = set()
     for n in ast.walk(tree):
-        if isinstance(n, (ast.FunctionDef, ast.ClassDef)):      # decorators (a claim's metadata) are not code
+        if isinstance(
+            n, (ast.FunctionDef, ast.ClassDef)
+        ):  # decorators (a claim's metadata) are not code
             for d in n.decorator_list:
                 out.update(id(c) for c in ast.walk(d))
-        skip = isinstance(n, (ast.Raise, ast.JoinedStr)) or (
-            isinstance(n, ast.Call) and "perf_counter" in ast.unparse(n.func)) or (
-            isinstance(n, ast.BinOp) and "perf_counter" in ast.unparse(n))
+        skip = (
+            isinstance(n, (ast.Raise, ast.JoinedStr))
+            or (isinstance(n, ast.Call) and "perf_counter" in ast.unparse(n.func))
+            or (isinstance(n, ast.BinOp) and "perf_counter" in ast.unparse(n))
+        )
         if skip:
             out.update(id(c) for c in ast.walk(n))
     return out
@@ -187,26 +274,59 @@ def _call_name(node):
 def _variants(node, in_subscript):
     """(operator, replacement node) for one AST node."""
     if isinstance(node, ast.BinOp) and isinstance(node.op, (ast.Add, ast.Sub)):
-        flip = ast.BinOp(node.left, ast.Sub() if isinstance(node.op, ast.Add) else ast.Add(), node.right)
+        flip = ast.BinOp(
+            node.left, ast.Sub() if isinstance(node.op, ast.Add) else ast.Add(), node.right
+        )
         yield "sign", flip
         yield "drop", node.left
     elif isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
         yield "sign", node.operand
-    elif isinstance(node, ast.Constant) and type(node.value) in (int, float) and node.value not in (0, 1, -1) \
-            and not in_subscript and not (type(node.value) is float and abs(node.value) < 1e-3):   # not a tolerance
+    elif (
+        isinstance(node, ast.Constant)
+        and type(node.value) in (int, float)
+        and node.value not in (0, 1, -1)
+        and not in_subscript
+        and not (type(node.value) is float and abs(node.value) < 1e-3)
+    ):  # not a tolerance
         yield "factor", ast.Constant(node.value * 2)
     elif isinstance(node, ast.Constant) and type(node.value) is float and node.value in (1.0, -1.0):
         yield "factor", ast.Constant(node.value * 2)
-    elif isinstance(node, ast.Call) and len(node.args) >= 2 and not any(isinstance(a, ast.Starred) for a in node.args[:2]):
-        if ast.unparse(node.args[0]) != ast.unparse(node.args[1]) and _call_name(node) not in _NO_SWAP:
+    elif (
+        isinstance(node, ast.Call)
+        and len(node.args) >= 2
+        and not any(isinstance(a, ast.Starred) for a in node.args[:2])
+    ):
+        if (
+            ast.unparse(node.args[0]) != ast.unparse(node.args[1])
+            and _call_name(node) not in _NO_SWAP
+        ):
             args = list(node.args)
             args[0], args[1] = args[1], args[0]
             yield "swap", ast.Call(node.func, args, node.keywords)
         if isinstance(node.func, ast.Name) and node.func.id == "range" and len(node.args) == 2:
-            yield "index", ast.Call(node.func, [node.args[0], ast.BinOp(node.args[1], ast.Sub(), ast.Constant(1))], [])
-    elif isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id == "range" and len(node.args) == 1:
-        yield "index", ast.Call(node.func, [ast.BinOp(node.args[0], ast.Sub(), ast.Constant(1))], [])
-    elif isinstance(node, ast.Subscript) and isinstance(node.slice, ast.Constant) and type(node.slice.value) is int:
+            yield (
+                "index",
+                ast.Call(
+                    node.func,
+                    [node.args[0], ast.BinOp(node.args[1], ast.Sub(), ast.Constant(1))],
+                    [],
+                ),
+            )
+    elif (
+        isinstance(node, ast.Call)
+        and isinstance(node.func, ast.Name)
+        and node.func.id == "range"
+        and len(node.args) == 1
+    ):
+        yield (
+            "index",
+            ast.Call(node.func, [ast.BinOp(node.args[0], ast.Sub(), ast.Constant(1))], []),
+        )
+    elif (
+        isinstance(node, ast.Subscript)
+        and isinstance(node.slice, ast.Constant)
+        and type(node.slice.value) is int
+    ):
         yield "index", ast.Subscript(node.value, ast.Constant(node.slice.value + 1), node.ctx)
     elif isinstance(node, ast.Compare) and len(node.ops) == 1:
         swap = {ast.Lt: ast.LtE, ast.LtE: ast.Lt, ast.Gt: ast.GtE, ast.GtE: ast.Gt}
@@ -220,9 +340,14 @@ def sites(target: Target) -> list[Mutant]:
     fn_of = _enclosing(tree)
     starts = _offsets(text)
     subscript_children = {id(n.slice) for n in ast.walk(tree) if isinstance(n, ast.Subscript)}
-    docstrings = {id(b.body[0].value) for b in ast.walk(tree)
-                  if isinstance(b, (ast.FunctionDef, ast.ClassDef, ast.Module)) and b.body
-                  and isinstance(b.body[0], ast.Expr) and isinstance(b.body[0].value, ast.Constant)}
+    docstrings = {
+        id(b.body[0].value)
+        for b in ast.walk(tree)
+        if isinstance(b, (ast.FunctionDef, ast.ClassDef, ast.Module))
+        and b.body
+        and isinstance(b.body[0], ast.Expr)
+        and isinstance(b.body[0].value, ast.Constant)
+    }
     quiet = _quiet(tree)
     out, seen = [], set()
     for node in ast.walk(tree):
@@ -239,9 +364,11 @@ def sites(target: Target) -> list[Mutant]:
         for op, new in _variants(node, id(node) in subscript_children):
             after = "(" + ast.unparse(ast.fix_missing_locations(new)) + ")"
             try:
-                same = ast.dump(ast.parse(after, mode="eval").body) == ast.dump(ast.parse(before.strip() if "\n" not in
-                                                                                          before else "(" + before + ")",
-                                                                                          mode="eval").body)
+                same = ast.dump(ast.parse(after, mode="eval").body) == ast.dump(
+                    ast.parse(
+                        before.strip() if "\n" not in before else "(" + before + ")", mode="eval"
+                    ).body
+                )
             except SyntaxError:
                 continue
             if same:
@@ -250,7 +377,11 @@ def sites(target: Target) -> list[Mutant]:
             h = hashlib.sha1(f"{target.path}:{fn}:{op}:{before}:{after}".encode()).hexdigest()[:10]
             if h not in seen:
                 seen.add(h)
-                out.append(Mutant(h, target.path, fn, node.lineno, op, before[:200], after[:200], _span=(a, b)))
+                out.append(
+                    Mutant(
+                        h, target.path, fn, node.lineno, op, before[:200], after[:200], _span=(a, b)
+                    )
+                )
     return out
 
 
@@ -273,7 +404,7 @@ def sample(target: Target, k: int, seed: int = 20261215) -> list[Mutant]:
 
 
 # ---------------------------------------------------------------------- running
-CLAIMS_CHILD = r'''
+CLAIMS_CHILD = r"""
 import inspect, sys
 from derivations.runner import load_all, run_claim
 claims = [c for c in load_all().values() if c.check.__module__ == {module!r}]
@@ -290,13 +421,18 @@ for c in chosen:
         break
 print("; ".join(bad))
 sys.exit(1 if bad else 0)
-'''
+"""
 
 
 def _copy(workdir: Path) -> Path:
     dest = workdir / "repo"
-    shutil.copytree(ROOT, dest, ignore=shutil.ignore_patterns(".git", ".numba_cache", "__pycache__", "reports",
-                                                              "*.egg-info", ".pytest_cache"))
+    shutil.copytree(
+        ROOT,
+        dest,
+        ignore=shutil.ignore_patterns(
+            ".git", ".numba_cache", "__pycache__", "reports", "*.egg-info", ".pytest_cache"
+        ),
+    )
     return dest
 
 
@@ -306,7 +442,7 @@ def _env(repo: Path, cache: Path) -> dict:
     env["NUMBA_CACHE_DIR"] = str(cache / "numba")
     env["WEINGARTEN_KERNEL_DIR"] = str(cache / "kernels")
     env["MPLBACKEND"] = "Agg"
-    env["PYTHONHASHSEED"] = "0"            # some tests seed their points with hash(name): reproducible kills
+    env["PYTHONHASHSEED"] = "0"  # some tests seed their points with hash(name): reproducible kills
     return env
 
 
@@ -333,22 +469,44 @@ def run_mutant(m: Mutant, target: Target, repo: Path, cache: Path, timeout: floa
     try:
         left = timeout
         if target.claims:
-            rc, out, dt = _run([sys.executable, "-c", CLAIMS_CHILD.format(module=target.claims, line=m.line)], repo, env, left)
+            rc, out, dt = _run(
+                [sys.executable, "-c", CLAIMS_CHILD.format(module=target.claims, line=m.line)],
+                repo,
+                env,
+                left,
+            )
             left -= dt
             if rc != 0:
-                m.status, m.killed_by = "killed", "verify: " + (out.strip().splitlines() or [""])[-1][:160]
+                m.status, m.killed_by = (
+                    "killed",
+                    "verify: " + (out.strip().splitlines() or [""])[-1][:160],
+                )
         if m.status == "pending" and target.tests:
-            rc, out, dt = _run([sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", "-n0",
-                                *target.tests], repo, env, timeout)
+            rc, out, dt = _run(
+                [
+                    sys.executable,
+                    "-m",
+                    "pytest",
+                    "-x",
+                    "-q",
+                    "-p",
+                    "no:cacheprovider",
+                    "-n0",
+                    *target.tests,
+                ],
+                repo,
+                env,
+                timeout,
+            )
             if rc == 0:
                 m.status = "survived"
-            elif rc == 1:                                 # a test failed
+            elif rc == 1:  # a test failed
                 m.status, m.killed_by = "killed", _first_failure(out)
-            elif rc == 2:                                 # collection failed: the mutant breaks an import
+            elif rc == 2:  # collection failed: the mutant breaks an import
                 m.status, m.killed_by = "killed", "collection error: " + _first_failure(out)
-            elif rc < 0:                                  # the run crashed (an index out of bounds in compiled code)
+            elif rc < 0:  # the run crashed (an index out of bounds in compiled code)
                 m.status, m.killed_by = "killed", f"the test run crashed (signal {-rc})"
-            else:                                         # usage error, no tests, internal error: not a kill
+            else:  # usage error, no tests, internal error: not a kill
                 m.status, m.killed_by = "error", f"pytest exit {rc}: {_first_failure(out)}"
         elif m.status == "pending":
             m.status = "survived"
@@ -375,7 +533,9 @@ def main(argv=None) -> int:
     plan = [(m, t) for t in targets for m in sample(t, args.per_target)]
     if args.list:
         for m, _ in plan:
-            print(f"{m.id}  {m.path}:{m.line} {m.function} [{m.operator}] {m.before[:50]!r} -> {m.after[:50]!r}")
+            print(
+                f"{m.id}  {m.path}:{m.line} {m.function} [{m.operator}] {m.before[:50]!r} -> {m.after[:50]!r}"
+            )
         print(f"{len(plan)} mutants")
         return 0
     t_start = time.perf_counter()
@@ -398,37 +558,57 @@ def main(argv=None) -> int:
                     return
                 r = run_mutant(m, t, repo, cache, args.timeout)
                 results.append(r)
-                print(f"[{len(results):3d}/{len(plan)}] {r.status:10s} {r.seconds:6.1f}s  {r.path}:{r.line} "
-                      f"{r.function} [{r.operator}] {r.before[:40]!r} -> {r.after[:40]!r}  {r.killed_by[:70]}",
-                      flush=True)
+                print(
+                    f"[{len(results):3d}/{len(plan)}] {r.status:10s} {r.seconds:6.1f}s  {r.path}:{r.line} "
+                    f"{r.function} [{r.operator}] {r.before[:40]!r} -> {r.after[:40]!r}  {r.killed_by[:70]}",
+                    flush=True,
+                )
+
         with ThreadPoolExecutor(args.workers) as ex:
             list(ex.map(worker, range(args.workers)))
     order = {m.id: i for i, (m, _) in enumerate(plan)}
     results.sort(key=lambda m: order[m.id])
-    counts = {s: sum(m.status == s for m in results) for s in ("killed", "survived", "equivalent", "timeout", "error")}
+    counts = {
+        s: sum(m.status == s for m in results)
+        for s in ("killed", "survived", "equivalent", "timeout", "error")
+    }
     scored = counts["killed"] + counts["survived"] + counts["timeout"] + counts["error"]
     # a timeout is a fault that makes the tests hang (each run has the full time limit): the test run does not pass,
     # so it is detected; an error (pytest could not run) counts against the score
     score = (counts["killed"] + counts["timeout"]) / scored if scored else 0.0
-    data = {"mutants": [{k: v for k, v in asdict(m).items() if not k.startswith("_")} for m in results],
-            "counts": counts, "score": score, "seconds": round(time.perf_counter() - t_start, 1),
-            "settings": {"per_target": args.per_target, "workers": args.workers, "timeout": args.timeout,
-                         "targets": [asdict(t) for t in targets]},
-            "environment": _environment()}
+    data = {
+        "mutants": [{k: v for k, v in asdict(m).items() if not k.startswith("_")} for m in results],
+        "counts": counts,
+        "score": score,
+        "seconds": round(time.perf_counter() - t_start, 1),
+        "settings": {
+            "per_target": args.per_target,
+            "workers": args.workers,
+            "timeout": args.timeout,
+            "targets": [asdict(t) for t in targets],
+        },
+        "environment": _environment(),
+    }
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(data, indent=1))
-    print(f"\n{len(results)} mutants in {data['seconds']:.0f} s: " + ", ".join(f"{v} {k}" for k, v in counts.items())
-          + f"; score {100 * score:.1f} % ((killed + timeout) / (killed + survived + timeout + error); equivalent "
-            f"ones left out)")
+    print(
+        f"\n{len(results)} mutants in {data['seconds']:.0f} s: "
+        + ", ".join(f"{v} {k}" for k, v in counts.items())
+        + f"; score {100 * score:.1f} % ((killed + timeout) / (killed + survived + timeout + error); equivalent "
+        f"ones left out)"
+    )
     for m in results:
         if m.status in ("survived", "timeout", "error"):
-            print(f"  {m.status}: {m.id} {m.path}:{m.line} {m.function} [{m.operator}] {m.before!r} -> {m.after!r}")
+            print(
+                f"  {m.status}: {m.id} {m.path}:{m.line} {m.function} [{m.operator}] {m.before!r} -> {m.after!r}"
+            )
     return 0
 
 
 def _environment():
     sys.path.insert(0, str(ROOT))
     from weingarten.report.environment import environment
+
     return environment()
 
 

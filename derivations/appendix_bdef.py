@@ -4,6 +4,7 @@ surface by minimisation, (D1)-(D4)), Appendix E (Willmore) and Appendix F (integ
 Derivatives with respect to a_ab and b_ab treat the four components as independent and
 then set a_21 = a_12, b_21 = b_12 (the paper's convention before (B7)).
 """
+
 from __future__ import annotations
 
 import sympy as sp
@@ -67,60 +68,83 @@ def _frame_and_gradient():
     return base, up, dv, gv, J, E, n
 
 
-@claim("B-strain-rate", "Appendix B", SB,
-       r"\Upsilon_{\alpha\beta} = \mathbf{a}_\alpha\cdot\Upsilon\cdot\mathbf{a}_\beta = \tfrac12\frac{\partial a_{\alpha\beta}}{\partial t},\ "
-       r"\Upsilon = \tfrac12(\nabla\mathbf{v}\cdot\mathbf{J}+(\nabla\mathbf{v}\cdot\mathbf{J})^T),\ \mathbf{J} = \mathbf{I}-\mathbf{nn}",
-       assumptions="any base vectors a_1, a_2 (rotated, without loss of generality, to a_1 = (p1, 0, 0), "
-                   "a_2 = (q1, q2, 0)) and any velocity gradients v_{,1}, v_{,2} (da_a/dt = v_{,a}); grad v = a^g (x) v_{,g}")
+@claim(
+    "B-strain-rate",
+    "Appendix B",
+    SB,
+    r"\Upsilon_{\alpha\beta} = \mathbf{a}_\alpha\cdot\Upsilon\cdot\mathbf{a}_\beta = \tfrac12\frac{\partial a_{\alpha\beta}}{\partial t},\ "
+    r"\Upsilon = \tfrac12(\nabla\mathbf{v}\cdot\mathbf{J}+(\nabla\mathbf{v}\cdot\mathbf{J})^T),\ \mathbf{J} = \mathbf{I}-\mathbf{nn}",
+    assumptions="any base vectors a_1, a_2 (rotated, without loss of generality, to a_1 = (p1, 0, 0), "
+    "a_2 = (q1, q2, 0)) and any velocity gradients v_{,1}, v_{,2} (da_a/dt = v_{,a}); grad v = a^g (x) v_{,g}",
+)
 def _():
     base, up, dv, gv, J, E, n = _frame_and_gradient()
     Ups = (gv * J + (gv * J).T) / 2
     t = sp.Symbol("t")
-    res = [(base[i].T * Ups * base[j])[0, 0] - sp.diff((base[i] + t * dv[i]).dot(base[j] + t * dv[j]), t).subs(t, 0) / 2
-           for i in R2 for j in R2]
+    res = [
+        (base[i].T * Ups * base[j])[0, 0]
+        - sp.diff((base[i] + t * dv[i]).dot(base[j] + t * dv[j]), t).subs(t, 0) / 2
+        for i in R2
+        for j in R2
+    ]
     return identity(*res)
 
 
-@claim("B-velocity-gradient-decomposition", "Appendix B, before (B1)", SB,
-       r"\nabla\mathbf{v} = \nabla\mathbf{v}\cdot\mathbf{J}+\nabla\mathbf{v}\cdot\mathbf{nn} = \Upsilon+\Omega\boldsymbol\epsilon+\mathbf{Nn}:"
-       r"\ \text{the antisymmetric part of } \nabla\mathbf{v}\cdot\mathbf{J} \text{ is a multiple } \Omega \text{ of } \boldsymbol\epsilon,"
-       r"\ \Omega = \tfrac12\boldsymbol\epsilon:\nabla\mathbf{v},\ \mathbf{N} = \nabla\mathbf{v}\cdot\mathbf{n}",
-       assumptions="any base vectors (normalised frame) and any velocity derivatives v_,a; eps = eps_ab a^a a^b with "
-                   "eps_12 = sqrt(a); Upsilon the symmetric part of grad v . J (claim B-strain-rate)")
+@claim(
+    "B-velocity-gradient-decomposition",
+    "Appendix B, before (B1)",
+    SB,
+    r"\nabla\mathbf{v} = \nabla\mathbf{v}\cdot\mathbf{J}+\nabla\mathbf{v}\cdot\mathbf{nn} = \Upsilon+\Omega\boldsymbol\epsilon+\mathbf{Nn}:"
+    r"\ \text{the antisymmetric part of } \nabla\mathbf{v}\cdot\mathbf{J} \text{ is a multiple } \Omega \text{ of } \boldsymbol\epsilon,"
+    r"\ \Omega = \tfrac12\boldsymbol\epsilon:\nabla\mathbf{v},\ \mathbf{N} = \nabla\mathbf{v}\cdot\mathbf{n}",
+    assumptions="any base vectors (normalised frame) and any velocity derivatives v_,a; eps = eps_ab a^a a^b with "
+    "eps_12 = sqrt(a); Upsilon the symmetric part of grad v . J (claim B-strain-rate)",
+)
 def _():
     base, up, dv, gv, J, E, n = _frame_and_gradient()
     W = gv * J
     Ups = (W + W.T) / 2
     Omega = sum(E[i, j] * gv[i, j] for i in range(3) for j in range(3)) / 2
     Nv = gv * n
-    return identity(eq((W - W.T) / 2, Omega * E), eq(Ups + Omega * E + Nv * n.T, gv),
-                    eq(sum(E[i, j] * E[i, j] for i in range(3) for j in range(3)), 2))
+    return identity(
+        eq((W - W.T) / 2, Omega * E),
+        eq(Ups + Omega * E + Nv * n.T, gv),
+        eq(sum(E[i, j] * E[i, j] for i in range(3) for j in range(3)), 2),
+    )
 
 
-@claim("B-moment-interchange", "Appendix B, (B1)-(B5)", SB,
-       r"\mathbf{m}:(\mathbf{b}\cdot\mathbf{X}) = (\mathbf{b}\cdot\mathbf{m}):\mathbf{X} \text{ for a symmetric } \mathbf{b} "
-       r"\text{ and any } \mathbf{m},\ \mathbf{X}\ (\mathbf{X} = \boldsymbol\epsilon,\ \Upsilon):\ m^{\alpha\beta}b_\alpha^{\ \lambda}X_{\lambda\beta}"
-       r" = b^\lambda_{\ \eta}m^{\eta\beta}X_{\lambda\beta}",
-       assumptions="any metric a_ab (positive definite), b_ab symmetric, m^ab and X_ab any components; "
-                   "b_a^l = b_ag a^gl, b^l_h = a^lg b_gh")
+@claim(
+    "B-moment-interchange",
+    "Appendix B, (B1)-(B5)",
+    SB,
+    r"\mathbf{m}:(\mathbf{b}\cdot\mathbf{X}) = (\mathbf{b}\cdot\mathbf{m}):\mathbf{X} \text{ for a symmetric } \mathbf{b} "
+    r"\text{ and any } \mathbf{m},\ \mathbf{X}\ (\mathbf{X} = \boldsymbol\epsilon,\ \Upsilon):\ m^{\alpha\beta}b_\alpha^{\ \lambda}X_{\lambda\beta}"
+    r" = b^\lambda_{\ \eta}m^{\eta\beta}X_{\lambda\beta}",
+    assumptions="any metric a_ab (positive definite), b_ab symmetric, m^ab and X_ab any components; "
+    "b_a^l = b_ag a^gl, b^l_h = a^lg b_gh",
+)
 def _():
     Sf = Surface(sym_matrix("a"), sym_matrix("b"))
     m = sp.Matrix(2, 2, sp.symbols("m11 m12 m21 m22"))
     X = sp.Matrix(2, 2, sp.symbols("x11 x12 x21 x22"))
     ddot = lambda A, B: sum(A[i, j] * B[i, j] for i in R2 for j in R2)  # noqa: E731
-    low_up, up_low = Sf.b * Sf.a_inv, Sf.a_inv * Sf.b         # b_a^l, b^l_h
+    low_up, up_low = Sf.b * Sf.a_inv, Sf.a_inv * Sf.b  # b_a^l, b^l_h
     general = eq(ddot(m, low_up * X), ddot(up_low * m, X))
     with_eps = eq(ddot(m, low_up * Sf.eps_lower), ddot(up_low * m, Sf.eps_lower))
     return identity(general, with_eps)
 
 
-@claim("B1-regrouping", "(B1), (B5)", SB,
-       r"\boldsymbol\sigma:(\Upsilon+\Omega\boldsymbol\epsilon)+\mathbf{m}:(\boldsymbol\beta-\mathbf{b}\cdot\Upsilon+\Omega\,\mathbf{b}\cdot\boldsymbol\epsilon)"
-       r" = (\boldsymbol\sigma-\mathbf{b}\cdot\mathbf{m}):\Upsilon+\Omega(\boldsymbol\sigma+\mathbf{b}\cdot\mathbf{m}):\boldsymbol\epsilon+\mathbf{m}:\boldsymbol\beta",
-       assumptions="the tangential parts of sigma : grad v + m : grad N with grad v . J = Upsilon + Omega eps and "
-                   "grad N = beta - b . (Upsilon - Omega eps) (the form of beta before (B1)); components in any metric, "
-                   "sigma and m not necessarily symmetric; the product rule P = (div sigma + p).v + sigma : grad v + "
-                   "(div m + C).N + m : grad N is the divergence of (B1)'s integrand")
+@claim(
+    "B1-regrouping",
+    "(B1), (B5)",
+    SB,
+    r"\boldsymbol\sigma:(\Upsilon+\Omega\boldsymbol\epsilon)+\mathbf{m}:(\boldsymbol\beta-\mathbf{b}\cdot\Upsilon+\Omega\,\mathbf{b}\cdot\boldsymbol\epsilon)"
+    r" = (\boldsymbol\sigma-\mathbf{b}\cdot\mathbf{m}):\Upsilon+\Omega(\boldsymbol\sigma+\mathbf{b}\cdot\mathbf{m}):\boldsymbol\epsilon+\mathbf{m}:\boldsymbol\beta",
+    assumptions="the tangential parts of sigma : grad v + m : grad N with grad v . J = Upsilon + Omega eps and "
+    "grad N = beta - b . (Upsilon - Omega eps) (the form of beta before (B1)); components in any metric, "
+    "sigma and m not necessarily symmetric; the product rule P = (div sigma + p).v + sigma : grad v + "
+    "(div m + C).N + m : grad N is the divergence of (B1)'s integrand",
+)
 def _():
     Sf = Surface(sym_matrix("a"), sym_matrix("b"))
     sig = sp.Matrix(2, 2, sp.symbols("s11 s12 s21 s22"))
@@ -130,16 +154,20 @@ def _():
     ddot = lambda A, B: sum(A[i, j] * B[i, j] for i in R2 for j in R2)  # noqa: E731
     eps = Sf.eps_lower
     low_up, up_low = Sf.b * Sf.a_inv, Sf.a_inv * Sf.b
-    bX = lambda X: low_up * X                                      # (b . X)_ab = b_a^l X_lb  # noqa: E731
+    bX = lambda X: low_up * X  # (b . X)_ab = b_a^l X_lb  # noqa: E731
     lhs = ddot(sig, Ups + Om * eps) + ddot(m, beta - bX(Ups) + Om * bX(eps))
     rhs = ddot(sig - up_low * m, Ups) + Om * ddot(sig + up_low * m, eps) + ddot(m, beta)
     return identity(eq(lhs, rhs))
 
 
-@claim("B-normal-rate", "Appendix B", SB,
-       r"\mathbf{N} = -\frac{\partial\mathbf{n}}{\partial t} = \nabla\mathbf{v}\cdot\mathbf{n} = \mathbf{b}\cdot\mathbf{v}+\nabla v,\ \mathbf{N}\cdot\mathbf{n}=0",
-       assumptions="generic surface r(theta) moving with a generic velocity field v = v^b a_b + v n (the surface at time "
-                   "t is r + t v); at t = 0")
+@claim(
+    "B-normal-rate",
+    "Appendix B",
+    SB,
+    r"\mathbf{N} = -\frac{\partial\mathbf{n}}{\partial t} = \nabla\mathbf{v}\cdot\mathbf{n} = \mathbf{b}\cdot\mathbf{v}+\nabla v,\ \mathbf{N}\cdot\mathbf{n}=0",
+    assumptions="generic surface r(theta) moving with a generic velocity field v = v^b a_b + v n (the surface at time "
+    "t is r + t v); at t = 0",
+)
 def _():
     Sg = generic.position()
     vt = generic.vector_field("v")
@@ -153,34 +181,45 @@ def _():
     dndt = nt.diff(t).subs(t, 0)
     up = Sg.contravariant_base
     gradv_n = sum((up[al] * V.diff(THETA[al]).dot(n) for al in R2), sp.zeros(3, 1))
-    bv_grad = sum((up[al] * (sum(Sg.b[al, be] * vt[be] for be in R2) + sp.diff(vn, THETA[al])) for al in R2), sp.zeros(3, 1))
+    bv_grad = sum(
+        (up[al] * (sum(Sg.b[al, be] * vt[be] for be in R2) + sp.diff(vn, THETA[al])) for al in R2),
+        sp.zeros(3, 1),
+    )
     return identity(-dndt - gradv_n, gradv_n - bv_grad, gradv_n.dot(n), pointwise=True)
 
 
-@claim("B5-power", "(B5)", SB,
-       r"P = \boldsymbol\sigma:\Upsilon+\mathbf{m}:(\boldsymbol\beta-\mathbf{b}\cdot\Upsilon) = (\boldsymbol\sigma-\mathbf{b}\cdot\mathbf{m}):\Upsilon+\mathbf{m}:\boldsymbol\beta"
-       r" = \tfrac12\frac{\partial a_{\alpha\beta}}{\partial t}(\sigma^{\alpha\beta}-b^\alpha_\eta m^{\eta\beta})+m^{\alpha\beta}\frac{\partial b_{\alpha\beta}}{\partial t}",
-       assumptions="components in any metric; sigma and m not necessarily symmetric; Upsilon_ab = da_ab/dt / 2, beta_ab = db_ab/dt")
+@claim(
+    "B5-power",
+    "(B5)",
+    SB,
+    r"P = \boldsymbol\sigma:\Upsilon+\mathbf{m}:(\boldsymbol\beta-\mathbf{b}\cdot\Upsilon) = (\boldsymbol\sigma-\mathbf{b}\cdot\mathbf{m}):\Upsilon+\mathbf{m}:\boldsymbol\beta"
+    r" = \tfrac12\frac{\partial a_{\alpha\beta}}{\partial t}(\sigma^{\alpha\beta}-b^\alpha_\eta m^{\eta\beta})+m^{\alpha\beta}\frac{\partial b_{\alpha\beta}}{\partial t}",
+    assumptions="components in any metric; sigma and m not necessarily symmetric; Upsilon_ab = da_ab/dt / 2, beta_ab = db_ab/dt",
+)
 def _():
     Sf = Surface(sym_matrix("a"), sym_matrix("b"))
     sig = sp.Matrix(2, 2, sp.symbols("s11 s12 s21 s22"))
     m = sp.Matrix(2, 2, sp.symbols("m11 m12 m21 m22"))
     adot, bdot = sym_matrix("ad"), sym_matrix("bd")
     Ups, beta = adot / 2, bdot
-    bm = Sf.b_mixed                                     # b^a_h
-    b_low_up = Sf.b * Sf.a_inv                          # b_a^h
+    bm = Sf.b_mixed  # b^a_h
+    b_low_up = Sf.b * Sf.a_inv  # b_a^h
     ddot = lambda X, Y: sum(X[i, j] * Y[i, j] for i in R2 for j in R2)  # noqa: E731
-    bUps = b_low_up * Ups                               # (b . Upsilon)_ab = b_a^h Upsilon_hb
-    bm_m = bm * m                                       # (b . m)^ab = b^a_h m^hb
+    bUps = b_low_up * Ups  # (b . Upsilon)_ab = b_a^h Upsilon_hb
+    bm_m = bm * m  # (b . m)^ab = b^a_h m^hb
     lhs = ddot(sig, Ups) + ddot(m, beta - bUps)
     mid = ddot(sig - bm_m, Ups) + ddot(m, beta)
     return identity(lhs - mid)
 
 
-@claim("B6-symmetric-derivative", "(B6)", SB,
-       r"\phi \text{ written symmetric in } a_{12}=a_{21}: \frac{1}{\sqrt a}\frac{\partial(\phi\sqrt a)}{\partial a_{\alpha\beta}}+\frac{1}{\sqrt a}\frac{\partial(\phi\sqrt a)}{\partial a_{\beta\alpha}}"
-       r" = \frac{2}{\sqrt a}\frac{\partial(\phi\sqrt a)}{\partial a_{\alpha\beta}}",
-       assumptions="phi any function of a_11, a_22 and the symmetric combinations a_12 + a_21, a_12 a_21")
+@claim(
+    "B6-symmetric-derivative",
+    "(B6)",
+    SB,
+    r"\phi \text{ written symmetric in } a_{12}=a_{21}: \frac{1}{\sqrt a}\frac{\partial(\phi\sqrt a)}{\partial a_{\alpha\beta}}+\frac{1}{\sqrt a}\frac{\partial(\phi\sqrt a)}{\partial a_{\beta\alpha}}"
+    r" = \frac{2}{\sqrt a}\frac{\partial(\phi\sqrt a)}{\partial a_{\alpha\beta}}",
+    assumptions="phi any function of a_11, a_22 and the symmetric combinations a_12 + a_21, a_12 a_21",
+)
 def _():
     g = sp.Function("g")
     ph = g(a11, a12 + a21, a12 * a21, a22)
@@ -188,19 +227,31 @@ def _():
     return identity(eq(sym(sp.diff(e, a12)), sym(sp.diff(e, a21))))
 
 
-@claim("B7-det-derivative", "(B7)", SB,
-       r"\frac{\partial a}{\partial a_{\alpha\beta}} = a\,a^{\alpha\beta},\ a = a_{11}a_{22}-a_{12}a_{21}",
-       assumptions="four independent components; compared once a_21 = a_12 (the paper's a^12 = -a_21/a)")
+@claim(
+    "B7-det-derivative",
+    "(B7)",
+    SB,
+    r"\frac{\partial a}{\partial a_{\alpha\beta}} = a\,a^{\alpha\beta},\ a = a_{11}a_{22}-a_{12}a_{21}",
+    assumptions="four independent components; compared once a_21 = a_12 (the paper's a^12 = -a_21/a)",
+)
 def _():
-    return identity(*[eq(sym(sp.diff(det4, A4[i, j])), sym(det4 * ainv4[i, j])) for i in R2 for j in R2])
+    return identity(
+        *[eq(sym(sp.diff(det4, A4[i, j])), sym(det4 * ainv4[i, j])) for i in R2 for j in R2]
+    )
 
 
-@claim("B8-inverse-derivative", "(B8)", SB,
-       r"\frac{\partial a^{\lambda\mu}}{\partial a_{\alpha\beta}} = -a^{\alpha\beta}\epsilon^{\lambda\xi}\epsilon^{\mu\zeta}a_{\xi\zeta}+\epsilon^{\lambda\alpha}\epsilon^{\mu\beta}"
-       r" = -a^{\mu\alpha}a^{\beta\lambda}",
-       assumptions="a^lm = eps^lx eps^mz a_xz with eps^12 = 1/sqrt(a); four independent components")
+@claim(
+    "B8-inverse-derivative",
+    "(B8)",
+    SB,
+    r"\frac{\partial a^{\lambda\mu}}{\partial a_{\alpha\beta}} = -a^{\alpha\beta}\epsilon^{\lambda\xi}\epsilon^{\mu\zeta}a_{\xi\zeta}+\epsilon^{\lambda\alpha}\epsilon^{\mu\beta}"
+    r" = -a^{\mu\alpha}a^{\beta\lambda}",
+    assumptions="a^lm = eps^lx eps^mz a_xz with eps^12 = 1/sqrt(a); four independent components",
+)
 def _():
-    inv = sp.Matrix(2, 2, lambda l, m: sum(LEVI[l, x] * LEVI[m, z] * A4[x, z] for x in R2 for z in R2) / det4)
+    inv = sp.Matrix(
+        2, 2, lambda l, m: sum(LEVI[l, x] * LEVI[m, z] * A4[x, z] for x in R2 for z in R2) / det4
+    )
     res = []
     for l in R2:
         for m in R2:
@@ -212,47 +263,67 @@ def _():
     return identity(*res)
 
 
-@claim("B10-stress-from-energy", "(B4), (B6), (B10)", SB,
-       r"(\sigma^{\alpha\beta}+b^\alpha_\eta m^{\eta\beta})\epsilon_{\alpha\beta} = 0 \text{ and (B6) } \Rightarrow "
-       r"\sigma^{\alpha\beta}-b^\beta_\eta m^{\eta\alpha} = 2\frac{\partial\phi}{\partial a_{\alpha\beta}}+\phi a^{\alpha\beta}",
-       assumptions="any (non-symmetric) sigma, m and b^a_h m^hb = X^ab, R = 2 dphi/da + phi a^ab symmetric: sigma "
-                   "is unknown, the symmetric-part relation (B6) and the antisymmetric-part relation (B4) are solved "
-                   "for it (four linear equations), and the one solution is sigma^ab = R^ab + X^ba, i.e. (B10)")
+@claim(
+    "B10-stress-from-energy",
+    "(B4), (B6), (B10)",
+    SB,
+    r"(\sigma^{\alpha\beta}+b^\alpha_\eta m^{\eta\beta})\epsilon_{\alpha\beta} = 0 \text{ and (B6) } \Rightarrow "
+    r"\sigma^{\alpha\beta}-b^\beta_\eta m^{\eta\alpha} = 2\frac{\partial\phi}{\partial a_{\alpha\beta}}+\phi a^{\alpha\beta}",
+    assumptions="any (non-symmetric) sigma, m and b^a_h m^hb = X^ab, R = 2 dphi/da + phi a^ab symmetric: sigma "
+    "is unknown, the symmetric-part relation (B6) and the antisymmetric-part relation (B4) are solved "
+    "for it (four linear equations), and the one solution is sigma^ab = R^ab + X^ba, i.e. (B10)",
+)
 def _():
     from derivations.claims import Evidence
+
     X = sp.Matrix(2, 2, sp.symbols("x11 x12 x21 x22"))
     Rm = sym_matrix("r")
     s = sp.symbols("s11 s12 s21 s22")
     sig = sp.Matrix(2, 2, s)
-    b6 = (sig - X + (sig - X).T) / 2 - Rm                   # (B6): (sigma - X)_sym = R
-    b4 = (sig + X) - (sig + X).T                            # (B4): (sigma + X) symmetric
+    b6 = (sig - X + (sig - X).T) / 2 - Rm  # (B6): (sigma - X)_sym = R
+    b4 = (sig + X) - (sig + X).T  # (B4): (sigma + X) symmetric
     sol = sp.solve([b6[0, 0], b6[0, 1], b6[1, 1], b4[0, 1]], s, dict=True)
     if len(sol) != 1:
-        return Evidence("unproven", "symbolic", f"(B6) and (B4) have {len(sol)} solutions for sigma")
-    sym_part = eq(sig.subs(sol[0]), Rm + X.T)              # the only solution is (B10)
+        return Evidence(
+            "unproven", "symbolic", f"(B6) and (B4) have {len(sol)} solutions for sigma"
+        )
+    sym_part = eq(sig.subs(sol[0]), Rm + X.T)  # the only solution is (B10)
     # and R = 2 dphi/da + phi a^ab equals (2/sqrt a) d(phi sqrt a)/d a for a generic phi
     g = sp.Function("phi")
     ph = g(a11, a12 + a21, a12 * a21, a22)
-    r2 = [sym(2 / sp.sqrt(det4) * sp.diff(ph * sp.sqrt(det4), A4[i, j]) - (2 * sp.diff(ph, A4[i, j]) + ph * ainv4[i, j]))
-          for i in R2 for j in R2]
+    r2 = [
+        sym(
+            2 / sp.sqrt(det4) * sp.diff(ph * sp.sqrt(det4), A4[i, j])
+            - (2 * sp.diff(ph, A4[i, j]) + ph * ainv4[i, j])
+        )
+        for i in R2
+        for j in R2
+    ]
     return identity(sym_part, *r2)
 
 
-@claim("B11-shear-force", "(B4), (B11)", SB,
-       r"\mathbf{C} = 0:\ m^{\alpha\beta}|_\alpha+\sigma^\beta+C^\beta = 0 \Rightarrow \sigma^\beta = -m^{\alpha\beta}|_\alpha",
-       assumptions="generic metric, generic m^ab(theta), sigma^b unknown: the first equation of (B4) with C = 0 is "
-                   "solved for sigma^b (not written down as the answer), and the solution compared with (B11)")
+@claim(
+    "B11-shear-force",
+    "(B4), (B11)",
+    SB,
+    r"\mathbf{C} = 0:\ m^{\alpha\beta}|_\alpha+\sigma^\beta+C^\beta = 0 \Rightarrow \sigma^\beta = -m^{\alpha\beta}|_\alpha",
+    assumptions="generic metric, generic m^ab(theta), sigma^b unknown: the first equation of (B4) with C = 0 is "
+    "solved for sigma^b (not written down as the answer), and the solution compared with (B11)",
+)
 def _():
     Sf = generic.forms()
     m = sp.Matrix(2, 2, lambda i, j: fun(f"m{i + 1}{j + 1}"))
     div = Sf.divergence_up(m)
     sig_b = sp.symbols("sigma1 sigma2")
     C = [0, 0]
-    b4 = [div[be] + sig_b[be] + C[be] for be in R2]           # (B4), first equation
+    b4 = [div[be] + sig_b[be] + C[be] for be in R2]  # (B4), first equation
     sol = sp.solve(b4, sig_b, dict=True)
     if len(sol) != 1:
         from derivations.claims import Evidence
-        return Evidence("unproven", "symbolic", f"(B4) with C = 0 has {len(sol)} solutions for sigma^b")
+
+        return Evidence(
+            "unproven", "symbolic", f"(B4) with C = 0 has {len(sol)} solutions for sigma^b"
+        )
     return identity(*[eq(sol[0][sig_b[be]], -div[be]) for be in R2])
 
 
@@ -261,37 +332,57 @@ def phi_D():
     return T + S * sum(ainv4[i, j] * B4[i, j] for i in R2 for j in R2)
 
 
-@claim("D-moment", "(B9), (D1)", SD,
-       r"\phi = T+2SH = T+Sa^{\lambda\mu}b_{\lambda\mu}:\ m^{\alpha\beta} = \frac{\partial\phi}{\partial b_{\alpha\beta}} = Sa^{\alpha\beta},\ "
-       r"\sigma^\beta = -m^{\alpha\beta}|_\alpha = 0",
-       assumptions="T, S constants; second part on a generic metric")
+@claim(
+    "D-moment",
+    "(B9), (D1)",
+    SD,
+    r"\phi = T+2SH = T+Sa^{\lambda\mu}b_{\lambda\mu}:\ m^{\alpha\beta} = \frac{\partial\phi}{\partial b_{\alpha\beta}} = Sa^{\alpha\beta},\ "
+    r"\sigma^\beta = -m^{\alpha\beta}|_\alpha = 0",
+    assumptions="T, S constants; second part on a generic metric",
+)
 def _():
     r1 = db(phi_D()) - S * sym(ainv4)
     Sf = generic.forms()
     return identity(r1, *Sf.divergence_up(S * Sf.a_inv))
 
 
-@claim("D-energy-metric-derivative", "(B8), (D2)", SD,
-       r"\frac{\partial\phi}{\partial a_{\alpha\beta}} = S\frac{\partial a^{\lambda\mu}}{\partial a_{\alpha\beta}}b_{\lambda\mu} = -Sa^{\mu\alpha}a^{\beta\lambda}b_{\lambda\mu} = -Sb^{\alpha\beta}")
+@claim(
+    "D-energy-metric-derivative",
+    "(B8), (D2)",
+    SD,
+    r"\frac{\partial\phi}{\partial a_{\alpha\beta}} = S\frac{\partial a^{\lambda\mu}}{\partial a_{\alpha\beta}}b_{\lambda\mu} = -Sa^{\mu\alpha}a^{\beta\lambda}b_{\lambda\mu} = -Sb^{\alpha\beta}",
+)
 def _():
     Sf = forms_sym()
     return identity(da(phi_D()) + S * Sf.b_upper)
 
 
-@claim("D2-stress", "(D2)", SD,
-       r"\sigma^{\alpha\beta} = 2\frac{\partial\phi}{\partial a_{\alpha\beta}}+\phi a^{\alpha\beta}+b^\beta_\eta m^{\eta\alpha} = (T+2SH)a^{\alpha\beta}-Sb^{\alpha\beta}"
-       r" = Ta^{\alpha\beta}+S\epsilon^{\alpha\lambda}\epsilon^{\beta\mu}b_{\lambda\mu}",
-       assumptions="(B10) with m^ab = S a^ab")
+@claim(
+    "D2-stress",
+    "(D2)",
+    SD,
+    r"\sigma^{\alpha\beta} = 2\frac{\partial\phi}{\partial a_{\alpha\beta}}+\phi a^{\alpha\beta}+b^\beta_\eta m^{\eta\alpha} = (T+2SH)a^{\alpha\beta}-Sb^{\alpha\beta}"
+    r" = Ta^{\alpha\beta}+S\epsilon^{\alpha\lambda}\epsilon^{\beta\mu}b_{\lambda\mu}",
+    assumptions="(B10) with m^ab = S a^ab",
+)
 def _():
     Sf = forms_sym()
     m = S * Sf.a_inv
     sig = 2 * da(phi_D()) + sym(phi_D()) * Sf.a_inv + (Sf.b_mixed * m).T
-    return identity(sig - ((T + 2 * S * Sf.H) * Sf.a_inv - S * Sf.b_upper), sig - (T * Sf.a_inv + S * Sf.eps_eps_b()))
+    return identity(
+        sig - ((T + 2 * S * Sf.H) * Sf.a_inv - S * Sf.b_upper),
+        sig - (T * Sf.a_inv + S * Sf.eps_eps_b()),
+    )
 
 
 #: the arguments of the Appendix D forms
-D_ARGS = {"kI": sp.Symbol("kappa_I", real=True), "kII": sp.Symbol("kappa_II", real=True),  # = conventions' kI, kII
-          "H": sp.Symbol("H", real=True), "K": sp.Symbol("K", real=True), "R": sp.Symbol("R", positive=True)}
+D_ARGS = {
+    "kI": sp.Symbol("kappa_I", real=True),
+    "kII": sp.Symbol("kappa_II", real=True),  # = conventions' kI, kII
+    "H": sp.Symbol("H", real=True),
+    "K": sp.Symbol("K", real=True),
+    "R": sp.Symbol("R", positive=True),
+}
 
 
 def principal_stresses_form(kI, kII):
@@ -307,13 +398,17 @@ def lw_residual_form(H, K):
 def sphere_pressure_form(R):
     """The pressure holding a sphere of radius R under (D4), outward normal (H = -1/R, K = 1/R^2): 2T/R - 2S/R^2,
     as 2 (R T - S)/R^2 (one subtraction)."""
-    return 2 * (R * T - S) / R ** 2
+    return 2 * (R * T - S) / R**2
 
 
-@claim("D3-principal-stresses", "(D3)", SD,
-       r"\sigma_I = T+S\kappa_{II},\ \sigma_{II} = T+S\kappa_I,\ \text{in the principal curvature directions}",
-       assumptions="the mixed tensor of (D2) acting on the direction of a root kappa of |b - kappa a| = 0 returns "
-                   "(T + S(2H - kappa)) times it, up to a multiple of det(b - kappa a)")
+@claim(
+    "D3-principal-stresses",
+    "(D3)",
+    SD,
+    r"\sigma_I = T+S\kappa_{II},\ \sigma_{II} = T+S\kappa_I,\ \text{in the principal curvature directions}",
+    assumptions="the mixed tensor of (D2) acting on the direction of a root kappa of |b - kappa a| = 0 returns "
+    "(T + S(2H - kappa)) times it, up to a multiple of det(b - kappa a)",
+)
 def _():
     Sf = Surface(sym_matrix("a"), sym_matrix("b"))
     mixed = (T * Sf.a_inv + S * Sf.eps_eps_b()) * Sf.a
@@ -325,67 +420,98 @@ def _():
     form = principal_stresses_form(kI_, kII_)
     sig_I = (T + S * (2 * Sf.H - kap)).subs(kap, kI_) - form[0].subs(kII_, 2 * Sf.H - kI_)
     sig_II = (T + S * (2 * Sf.H - kap)).subs(kap, kII_) - form[1].subs(kI_, 2 * Sf.H - kII_)
-    return identity(mixed * d - (T + S * (2 * Sf.H - kap)) * d + S * Sf.a_inv * sp.Matrix([0, detM]), sig_I, sig_II,
-                    proves={"appD_principal_stresses": form})
+    return identity(
+        mixed * d - (T + S * (2 * Sf.H - kap)) * d + S * Sf.a_inv * sp.Matrix([0, detM]),
+        sig_I,
+        sig_II,
+        proves={"appD_principal_stresses": form},
+    )
 
 
-@claim("D-mean-product", "(D3)", SD,
-       r"M = T+SH,\ P = \sigma_I\sigma_{II} = T^2+TS(\kappa_I+\kappa_{II})+S^2\kappa_I\kappa_{II} = T^2+2TSH+S^2K",
-       assumptions="M and P computed directly from the stress (D2)")
+@claim(
+    "D-mean-product",
+    "(D3)",
+    SD,
+    r"M = T+SH,\ P = \sigma_I\sigma_{II} = T^2+TS(\kappa_I+\kappa_{II})+S^2\kappa_I\kappa_{II} = T^2+2TSH+S^2K",
+    assumptions="M and P computed directly from the stress (D2)",
+)
 def _():
     Sf = Surface(sym_matrix("a"), sym_matrix("b"))
     sig = T * Sf.a_inv + S * Sf.eps_eps_b()
     mixed = sig * Sf.a
-    return identity(mixed.trace() / 2 - (T + S * Sf.H), mixed.det() - (T ** 2 + 2 * T * S * Sf.H + S ** 2 * Sf.K))
+    return identity(
+        mixed.trace() / 2 - (T + S * Sf.H), mixed.det() - (T**2 + 2 * T * S * Sf.H + S**2 * Sf.K)
+    )
 
 
-@claim("D-tangential-equilibrium", "(D2), (A12)", SD,
-       r"\sigma^{\alpha\beta}|_\alpha = 0 \text{ for (D2) with constant } T, S",
-       assumptions="generic surface r(theta): the divergence of T a^ab vanishes and that of eps eps b is Codazzi")
+@claim(
+    "D-tangential-equilibrium",
+    "(D2), (A12)",
+    SD,
+    r"\sigma^{\alpha\beta}|_\alpha = 0 \text{ for (D2) with constant } T, S",
+    assumptions="generic surface r(theta): the divergence of T a^ab vanishes and that of eps eps b is Codazzi",
+)
 def _():
     Sg = generic.position()
     return identity(*Sg.divergence_up(T * Sg.a_inv + S * Sg.eps_eps_b()), pointwise=True)
 
 
-@claim("D4-normal-equilibrium", "(D4)", SD,
-       r"-p = \sigma^{\alpha\beta}b_{\alpha\beta} = 2TH+2SK")
+@claim("D4-normal-equilibrium", "(D4)", SD, r"-p = \sigma^{\alpha\beta}b_{\alpha\beta} = 2TH+2SK")
 def _():
     Sf = Surface(sym_matrix("a"), sym_matrix("b"))
     sig = T * Sf.a_inv + S * Sf.eps_eps_b()
     H_, K_, R_ = D_ARGS["H"], D_ARGS["K"], D_ARGS["R"]
     normal = sum(sig[i, j] * Sf.b[i, j] for i in R2 for j in R2) + p - lw_residual_form(Sf.H, Sf.K)
     # a sphere of radius R with its outward normal: H = -1/R, K = 1/R^2 (conventions) is in equilibrium at
-    sphere = lw_residual_form(-1 / R_, 1 / R_ ** 2).subs(p, sphere_pressure_form(R_))
-    return identity(normal, sphere, proves={"lw_residual": [lw_residual_form(H_, K_)],
-                                            "sphere_pressure": [sphere_pressure_form(R_)]})
+    sphere = lw_residual_form(-1 / R_, 1 / R_**2).subs(p, sphere_pressure_form(R_))
+    return identity(
+        normal,
+        sphere,
+        proves={
+            "lw_residual": [lw_residual_form(H_, K_)],
+            "sphere_pressure": [sphere_pressure_form(R_)],
+        },
+    )
 
 
 # ---------------------------------------------------------------- Appendix E
 def willmore_fields(Sf):
     """sigma^ab = H^2 a^ab - H b^ab, sigma^b = -H_{,a} a^ab for phi = H^2."""
     H = Sf.H
-    sig = H ** 2 * Sf.a_inv - H * Sf.b_upper
+    sig = H**2 * Sf.a_inv - H * Sf.b_upper
     sv = [-sum(sp.diff(H, THETA[al]) * Sf.a_inv[al, be] for al in R2) for be in R2]
     return sig, sv
 
 
-@claim("E-willmore-stress", "Appendix E, (B8)-(B10)", SE,
-       r"\phi = H^2:\ m^{\alpha\beta} = Ha^{\alpha\beta},\ \frac{\partial\phi}{\partial a_{\alpha\beta}} = -Hb^{\alpha\beta},\ "
-       r"\sigma^{\alpha\beta} = -2Hb^{\alpha\beta}+H^2a^{\alpha\beta}+b^\beta_\eta Ha^{\eta\alpha} = H^2a^{\alpha\beta}-Hb^{\alpha\beta}",
-       assumptions="the printed reference '(D8)' is read as (B8); four independent components")
+@claim(
+    "E-willmore-stress",
+    "Appendix E, (B8)-(B10)",
+    SE,
+    r"\phi = H^2:\ m^{\alpha\beta} = Ha^{\alpha\beta},\ \frac{\partial\phi}{\partial a_{\alpha\beta}} = -Hb^{\alpha\beta},\ "
+    r"\sigma^{\alpha\beta} = -2Hb^{\alpha\beta}+H^2a^{\alpha\beta}+b^\beta_\eta Ha^{\eta\alpha} = H^2a^{\alpha\beta}-Hb^{\alpha\beta}",
+    assumptions="the printed reference '(D8)' is read as (B8); four independent components",
+)
 def _():
     H = sum(ainv4[i, j] * B4[i, j] for i in R2 for j in R2) / 2
-    ph = H ** 2
+    ph = H**2
     Sf = forms_sym()
     m = db(ph)
     sig = 2 * da(ph) + sym(ph) * Sf.a_inv + (Sf.b_mixed * m).T
-    return identity(m - Sf.H * Sf.a_inv, da(ph) + Sf.H * Sf.b_upper, sig - (Sf.H ** 2 * Sf.a_inv - Sf.H * Sf.b_upper))
+    return identity(
+        m - Sf.H * Sf.a_inv,
+        da(ph) + Sf.H * Sf.b_upper,
+        sig - (Sf.H**2 * Sf.a_inv - Sf.H * Sf.b_upper),
+    )
 
 
-@claim("E-willmore-tangential", "Appendix E", SE,
-       r"\sigma^{\alpha\beta}|_\alpha-\sigma^\alpha b^\beta_\alpha = 0 \text{ for the Willmore stresses}",
-       assumptions="generic a_ab, b_ab: the residual equals -H times the Codazzi combination "
-                   "b^ab|_a - 2 a^ab H_{,a} = eps^bm C_m, which vanishes on every surface (A12)")
+@claim(
+    "E-willmore-tangential",
+    "Appendix E",
+    SE,
+    r"\sigma^{\alpha\beta}|_\alpha-\sigma^\alpha b^\beta_\alpha = 0 \text{ for the Willmore stresses}",
+    assumptions="generic a_ab, b_ab: the residual equals -H times the Codazzi combination "
+    "b^ab|_a - 2 a^ab H_{,a} = eps^bm C_m, which vanishes on every surface (A12)",
+)
 def _():
     Sf = generic.forms()
     sig, sv = willmore_fields(Sf)
@@ -410,51 +536,83 @@ def clifford_torus():
     a = sp.Matrix([[(R + sp.cos(v)) ** 2, 0], [0, 1]])
     b = sp.Matrix([[-(R + sp.cos(v)) * sp.cos(v), 0], [0, -1]])
     N = r.diff(u).cross(r.diff(v))
-    checks = [N.dot(N) - sqrt_a ** 2, *[N.dot(r.diff(THETA[i], THETA[j])) - sqrt_a * b[i, j] for i in R2 for j in R2],
-              *[r.diff(THETA[i]).dot(r.diff(THETA[j])) - a[i, j] for i in R2 for j in R2]]
+    checks = [
+        N.dot(N) - sqrt_a**2,
+        *[N.dot(r.diff(THETA[i], THETA[j])) - sqrt_a * b[i, j] for i in R2 for j in R2],
+        *[r.diff(THETA[i]).dot(r.diff(THETA[j])) - a[i, j] for i in R2 for j in R2],
+    ]
     return Surface(a, b, sqrt_a=sqrt_a), checks
 
 
-@claim("E-willmore-equation", "Appendix E", SE,
-       r"\sigma^{\alpha\beta}b_{\alpha\beta}+\sigma^\alpha|_\alpha = -(\nabla^2H+2H(H^2-K)):\ \text{Willmore surface } \nabla^2H+2H(H^2-K) = 0",
-       expected="erratum",
-       printed=r"\sigma^{\alpha\beta}b_{\alpha\beta}+\sigma^\alpha|_\alpha = 2H^3+2HK-4H^3-a^{\alpha\beta}H|_{\alpha\beta} = -(a^{\alpha\beta}H|_{\alpha\beta}-2H(H^2-K)),"
-               r"\ \nabla^2H-2H(H^2-K) = 0",
-       corrected=r"2H^3+2HK-4H^3-\nabla^2H = -(\nabla^2H+2H(H^2-K)),\ \text{so the Willmore equation is } \nabla^2H+2H(H^2-K) = 0"
-                 r"\ (\text{the sign is independent of the orientation of } \mathbf{n}, \text{ both terms being odd in } H)",
-       assumptions="generic a_ab, b_ab for the identity; the printed equation is refuted on the Clifford torus "
-                   "(R = sqrt(2) rho, a Willmore surface), where the corrected one holds identically",
-       kind="substantive")
+@claim(
+    "E-willmore-equation",
+    "Appendix E",
+    SE,
+    r"\sigma^{\alpha\beta}b_{\alpha\beta}+\sigma^\alpha|_\alpha = -(\nabla^2H+2H(H^2-K)):\ \text{Willmore surface } \nabla^2H+2H(H^2-K) = 0",
+    expected="erratum",
+    printed=r"\sigma^{\alpha\beta}b_{\alpha\beta}+\sigma^\alpha|_\alpha = 2H^3+2HK-4H^3-a^{\alpha\beta}H|_{\alpha\beta} = -(a^{\alpha\beta}H|_{\alpha\beta}-2H(H^2-K)),"
+    r"\ \nabla^2H-2H(H^2-K) = 0",
+    corrected=r"2H^3+2HK-4H^3-\nabla^2H = -(\nabla^2H+2H(H^2-K)),\ \text{so the Willmore equation is } \nabla^2H+2H(H^2-K) = 0"
+    r"\ (\text{the sign is independent of the orientation of } \mathbf{n}, \text{ both terms being odd in } H)",
+    assumptions="generic a_ab, b_ab for the identity; the printed equation is refuted on the Clifford torus "
+    "(R = sqrt(2) rho, a Willmore surface), where the corrected one holds identically",
+    kind="substantive",
+)
 def _():
     Sf = generic.forms()
     sig, sv = willmore_fields(Sf)
     H, K = Sf.H, Sf.K
-    normal = sum(sig[i, j] * Sf.b[i, j] for i in R2 for j in R2) + Sf.divergence_vector(sp.Matrix(sv))
+    normal = sum(sig[i, j] * Sf.b[i, j] for i in R2 for j in R2) + Sf.divergence_vector(
+        sp.Matrix(sv)
+    )
     lapH = Sf.laplacian(H)
-    mid = 2 * H ** 3 + 2 * H * K - 4 * H ** 3 - lapH
+    mid = 2 * H**3 + 2 * H * K - 4 * H**3 - lapH
     tor, tor_checks = clifford_torus()
-    wt_printed = tor.laplacian(tor.H) - 2 * tor.H * (tor.H ** 2 - tor.K)
-    wt_corrected = tor.laplacian(tor.H) + 2 * tor.H * (tor.H ** 2 - tor.K)
-    from derivations.prove import is_zero_trig
+    wt_printed = tor.laplacian(tor.H) - 2 * tor.H * (tor.H**2 - tor.K)
+    wt_corrected = tor.laplacian(tor.H) + 2 * tor.H * (tor.H**2 - tor.K)
     from derivations.claims import Evidence
+    from derivations.prove import is_zero_trig
+
     if not is_zero_trig([*tor_checks, wt_corrected][0], (th1, th2)) or not all(
-            is_zero_trig(x, (th1, th2)) for x in [*tor_checks, wt_corrected]):
-        return Evidence("unproven", "symbolic", "the corrected Willmore equation did not reduce to 0 on the Clifford torus")
-    printed = [sp.sympify(normal + (lapH - 2 * H * (H ** 2 - K))), wt_printed]
-    corrected = [normal - mid, normal + (lapH + 2 * H * (H ** 2 - K))]
-    wit = {sp.Function(n, real=True): sp.Lambda((th1, th2), e) for n, e in
-           (("a11", 2 + th1 ** 2), ("a12", th1 * th2 / 3), ("a22", 1 + th2 ** 2 / 2),
-            ("b11", th2 + 1), ("b12", th1 / 2), ("b22", 3 - th1 * th2))}
+        is_zero_trig(x, (th1, th2)) for x in [*tor_checks, wt_corrected]
+    ):
+        return Evidence(
+            "unproven",
+            "symbolic",
+            "the corrected Willmore equation did not reduce to 0 on the Clifford torus",
+        )
+    printed = [sp.sympify(normal + (lapH - 2 * H * (H**2 - K))), wt_printed]
+    corrected = [normal - mid, normal + (lapH + 2 * H * (H**2 - K))]
+    wit = {
+        sp.Function(n, real=True): sp.Lambda((th1, th2), e)
+        for n, e in (
+            ("a11", 2 + th1**2),
+            ("a12", th1 * th2 / 3),
+            ("a22", 1 + th2**2 / 2),
+            ("b11", th2 + 1),
+            ("b12", th1 / 2),
+            ("b22", 3 - th1 * th2),
+        )
+    }
     wit.update({th1: sp.Rational(1, 3), th2: sp.Rational(1, 2)})
-    return erratum(printed, corrected, wit, note="The corrected equation reduces to 0 on the Clifford torus "
-                   "(sin^2 = 1 - cos^2 by exact polynomial remainder); the printed one does not.")
+    return erratum(
+        printed,
+        corrected,
+        wit,
+        note="The corrected equation reduces to 0 on the Clifford torus "
+        "(sin^2 = 1 - cos^2 by exact polynomial remainder); the printed one does not.",
+    )
 
 
 # ---------------------------------------------------------------- Appendix F
-@claim("F-gauss-curvature-energy", "Appendix F", SF,
-       r"\phi = K:\ m^{\alpha\beta} = \epsilon^{\alpha\lambda}\epsilon^{\beta\mu}b_{\lambda\mu},\ \frac{\partial\phi}{\partial a_{\alpha\beta}} = aK\frac{\partial(1/a)}{\partial a_{\alpha\beta}} = -Ka^{\alpha\beta},\ "
-       r"\sigma^{\alpha\beta} = -Ka^{\alpha\beta}+b^\beta_\eta\epsilon^{\eta\lambda}\epsilon^{\alpha\mu}b_{\lambda\mu} = 0",
-       assumptions="four independent components; K = det(b)/a written as (b11 b22 - b12 b21)/(a11 a22 - a12 a21)")
+@claim(
+    "F-gauss-curvature-energy",
+    "Appendix F",
+    SF,
+    r"\phi = K:\ m^{\alpha\beta} = \epsilon^{\alpha\lambda}\epsilon^{\beta\mu}b_{\lambda\mu},\ \frac{\partial\phi}{\partial a_{\alpha\beta}} = aK\frac{\partial(1/a)}{\partial a_{\alpha\beta}} = -Ka^{\alpha\beta},\ "
+    r"\sigma^{\alpha\beta} = -Ka^{\alpha\beta}+b^\beta_\eta\epsilon^{\eta\lambda}\epsilon^{\alpha\mu}b_{\lambda\mu} = 0",
+    assumptions="four independent components; K = det(b)/a written as (b11 b22 - b12 b21)/(a11 a22 - a12 a21)",
+)
 def _():
     K = (b11 * b22 - b12 * b21) / det4
     Sf = forms_sym()
@@ -463,9 +621,13 @@ def _():
     return identity(m - Sf.eps_eps_b(), da(K) + Sf.K * Sf.a_inv, sig)
 
 
-@claim("F-shear-force", "Appendix F, (A12)", SF,
-       r"\sigma^\beta = -(\epsilon^{\alpha\lambda}\epsilon^{\beta\mu}b_{\lambda\mu})|_\alpha = 0 \text{ (Codazzi): minimising } \int K\,dR \text{ gives a shell in equilibrium with no load}",
-       assumptions="generic surface r(theta)")
+@claim(
+    "F-shear-force",
+    "Appendix F, (A12)",
+    SF,
+    r"\sigma^\beta = -(\epsilon^{\alpha\lambda}\epsilon^{\beta\mu}b_{\lambda\mu})|_\alpha = 0 \text{ (Codazzi): minimising } \int K\,dR \text{ gives a shell in equilibrium with no load}",
+    assumptions="generic surface r(theta)",
+)
 def _():
     Sg = generic.position()
     return identity(*Sg.divergence_up(Sg.eps_eps_b()), pointwise=True)
@@ -478,22 +640,27 @@ def _graph():
     x, y = sp.symbols("x y", real=True)
     h = sp.Function("h")(x, y)
     hx, hy = h.diff(x), h.diff(y)
-    W = sp.sqrt(1 + hx ** 2 + hy ** 2)
-    E, F, G = 1 + hx ** 2, hx * hy, 1 + hy ** 2
+    W = sp.sqrt(1 + hx**2 + hy**2)
+    E, F, G = 1 + hx**2, hx * hy, 1 + hy**2
     L, M, N = h.diff(x, 2) / W, h.diff(x, y) / W, h.diff(y, 2) / W
-    det = E * G - F ** 2
+    det = E * G - F**2
     H = (E * N - 2 * F * M + G * L) / (2 * det)
-    K = (L * N - M ** 2) / det
+    K = (L * N - M**2) / det
     gi = sp.Matrix([[G, -F], [-F, E]]) / det
 
     def lap(f):
         grad = [f.diff(v) for v in (x, y)]
-        return sum(sp.diff(W * sum(gi[i, j] * grad[j] for j in R2), v) for i, v in enumerate((x, y))) / W
+        return (
+            sum(sp.diff(W * sum(gi[i, j] * grad[j] for j in R2), v) for i, v in enumerate((x, y)))
+            / W
+        )
+
     return (x, y), h, W, H, K, lap
 
 
 def _euler_lagrange(density):
     from sympy.calculus.euler import euler_equations
+
     X, h, *_ = _graph()
     return euler_equations(density, h, list(X))[0].lhs
 
@@ -502,37 +669,50 @@ def _at_point(e):
     """The residual at one point with every derivative of h a free symbol (a generic jet: no frame is normalised,
     the graph coordinates are not covariant), so that normalisation to 0 proves it for every h."""
     from derivations.prove import at_generic_point
+
     X, *_ = _graph()
     return at_generic_point(e, X, frame_funcs=())
 
 
-@claim("D-euler-lagrange", "Appendix D, (D4)", SD,
-       r"\text{minimising } \int_R(T+2SH)\,dR \text{ at fixed volume (the pressure } p \text{ the multiplier): the Euler-Lagrange "
-       r"equation is } 2TH+2SK+p = 0",
-       assumptions="a graph h(x, y) with the upward normal (H = div(grad h / W)/2); the functional int (T + 2SH) W dx dy - "
-                   "p int h dx dy; sympy's euler_equations on that density (fourth derivatives of h cancel); "
-                   "its Euler-Lagrange expression is -(2TH + 2SK + p) per unit plan area")
+@claim(
+    "D-euler-lagrange",
+    "Appendix D, (D4)",
+    SD,
+    r"\text{minimising } \int_R(T+2SH)\,dR \text{ at fixed volume (the pressure } p \text{ the multiplier): the Euler-Lagrange "
+    r"equation is } 2TH+2SK+p = 0",
+    assumptions="a graph h(x, y) with the upward normal (H = div(grad h / W)/2); the functional int (T + 2SH) W dx dy - "
+    "p int h dx dy; sympy's euler_equations on that density (fourth derivatives of h cancel); "
+    "its Euler-Lagrange expression is -(2TH + 2SK + p) per unit plan area",
+)
 def _():
     _, h, W, H, K, _ = _graph()
     el = _euler_lagrange((T + 2 * S * H) * W - p * h)
     return identity(eq(_at_point(el), _at_point(-(2 * T * H + 2 * S * K + p))))
 
 
-@claim("E-euler-lagrange", "Appendix E", SE,
-       r"\text{minimising } \int_R H^2\,dR:\ \text{the Euler-Lagrange equation is } \nabla^2H+2H(H^2-K) = 0 "
-       r"\text{ (the corrected sign of E-willmore-equation)}",
-       assumptions="a graph h(x, y) with the upward normal; the density H^2 W; nabla^2 the Laplace-Beltrami operator of "
-                   "the graph's metric; euler_equations' expression equals nabla^2 H + 2H(H^2 - K) exactly")
+@claim(
+    "E-euler-lagrange",
+    "Appendix E",
+    SE,
+    r"\text{minimising } \int_R H^2\,dR:\ \text{the Euler-Lagrange equation is } \nabla^2H+2H(H^2-K) = 0 "
+    r"\text{ (the corrected sign of E-willmore-equation)}",
+    assumptions="a graph h(x, y) with the upward normal; the density H^2 W; nabla^2 the Laplace-Beltrami operator of "
+    "the graph's metric; euler_equations' expression equals nabla^2 H + 2H(H^2 - K) exactly",
+)
 def _():
     _, h, W, H, K, lap = _graph()
-    el = _euler_lagrange(H ** 2 * W)
-    return identity(eq(_at_point(el), _at_point(lap(H) + 2 * H * (H ** 2 - K))))
+    el = _euler_lagrange(H**2 * W)
+    return identity(eq(_at_point(el), _at_point(lap(H) + 2 * H * (H**2 - K))))
 
 
-@claim("F-null-lagrangian", "Appendix F", SF,
-       r"\int_R K\,dR \text{ has an identically vanishing Euler-Lagrange expression (Gauss-Bonnet): every surface is "
-       r"'automatically in equilibrium'}",
-       assumptions="a graph h(x, y); the density K W")
+@claim(
+    "F-null-lagrangian",
+    "Appendix F",
+    SF,
+    r"\int_R K\,dR \text{ has an identically vanishing Euler-Lagrange expression (Gauss-Bonnet): every surface is "
+    r"'automatically in equilibrium'}",
+    assumptions="a graph h(x, y); the density K W",
+)
 def _():
     _, h, W, H, K, _ = _graph()
     el = _euler_lagrange(K * W)

@@ -21,12 +21,13 @@ Verdicts
     ``fails``    the statement is wrong beyond a misprint (with the counterexample).
     ``unproven`` the check could neither prove nor refute: always a defect.
 """
+
 from __future__ import annotations
 
 import re
+from collections.abc import Callable, Mapping
 from dataclasses import asdict, dataclass, field
 from enum import Enum
-from typing import Callable, Mapping
 
 import mpmath
 import sympy as sp
@@ -36,6 +37,7 @@ from derivations import prove
 
 class _StrEnum(str, Enum):
     """An enum whose members are their strings (in f-strings, JSON and comparisons), on Python 3.10 too."""
+
     __str__ = str.__str__
     __format__ = str.__format__
 
@@ -45,7 +47,7 @@ class Verdict(_StrEnum):
     ERRATUM = "erratum"
     FAILS = "fails"
     UNPROVEN = "unproven"
-    VACUOUS = "vacuous"          # a proof whose refuted twin was not refuted: it proves nothing
+    VACUOUS = "vacuous"  # a proof whose refuted twin was not refuted: it proves nothing
 
 
 class Method(_StrEnum):
@@ -56,9 +58,11 @@ class Method(_StrEnum):
 
 #: the kinds of erratum: a result or conclusion of the paper changes; a printed formula is wrong where the paper's use
 #: of it is not affected; an index placement or symbol is wrong where the intended object is clear from context
-ERRATUM_KINDS = {"substantive": "changes a stated result or conclusion",
-                 "typesetting": "a printed formula is wrong; nothing the paper concludes from it changes",
-                 "notation": "an index placement or a symbol is wrong; the intended object is clear from context"}
+ERRATUM_KINDS = {
+    "substantive": "changes a stated result or conclusion",
+    "typesetting": "a printed formula is wrong; nothing the paper concludes from it changes",
+    "notation": "an index placement or a symbol is wrong; the intended object is clear from context",
+}
 
 #: the verdicts a claim may be expected to reach (unproven never is)
 VERDICTS = (Verdict.HOLDS, Verdict.ERRATUM, Verdict.FAILS)
@@ -70,14 +74,21 @@ class Evidence:
     """A check's outcome.  ``proved`` hands over the expressions the check proved, by the name of the closed form
     they are exported as (derivations/export.py takes them from the same functions, and tests/test_generated.py
     holds every generated function to an expression a claim proved)."""
+
     verdict: Verdict
     method: Method
     detail: str = ""
     proved: dict = field(default_factory=dict)
-    twin: tuple | None = None          # (the perturbed statement, refuted by the same method?)
-    statements: int | None = None      # how many statements the proof covered (checked against Claim.cases)
-    shown: dict = field(default_factory=dict)   # {"printed"/"corrected": [sympy expressions]} rendered into the text
-    divides_by: list = field(default_factory=list)   # the denominators the proof's normalisation divided by
+    twin: tuple | None = None  # (the perturbed statement, refuted by the same method?)
+    statements: int | None = (
+        None  # how many statements the proof covered (checked against Claim.cases)
+    )
+    shown: dict = field(
+        default_factory=dict
+    )  # {"printed"/"corrected": [sympy expressions]} rendered into the text
+    divides_by: list = field(
+        default_factory=list
+    )  # the denominators the proof's normalisation divided by
 
     def __post_init__(self):
         self.verdict = Verdict(self.verdict)
@@ -97,9 +108,11 @@ class Claim:
     printed: str | None = None
     corrected: str | None = None
     why_method: str | None = None
-    cases: int | None = None           # the cases the statement enumerates (sign pairs, ...): the proof must cover each
-    kind: str | None = None            # an erratum's kind (ERRATUM_KINDS)
-    slip: str | None = None            # the slip an erratum shows; claims sharing one inherit the same slip
+    cases: int | None = (
+        None  # the cases the statement enumerates (sign pairs, ...): the proof must cover each
+    )
+    kind: str | None = None  # an erratum's kind (ERRATUM_KINDS)
+    slip: str | None = None  # the slip an erratum shows; claims sharing one inherit the same slip
 
     def __post_init__(self):
         if self.method not in [m.value for m in METHODS]:
@@ -111,13 +124,17 @@ class Claim:
             raise ValueError(f"claim {self.id}: an erratum records the printed and corrected forms")
         if self.expected == "erratum":
             if self.kind not in ERRATUM_KINDS:
-                raise ValueError(f"claim {self.id}: an erratum says its kind, one of {', '.join(ERRATUM_KINDS)} "
-                                 f"(got {self.kind!r})")
+                raise ValueError(
+                    f"claim {self.id}: an erratum says its kind, one of {', '.join(ERRATUM_KINDS)} "
+                    f"(got {self.kind!r})"
+                )
             self.slip = self.slip or self.id
         elif self.kind or self.slip:
             raise ValueError(f"claim {self.id}: only an erratum has a kind and a slip")
         if self.method != "symbolic" and not self.why_method:
-            raise ValueError(f"claim {self.id}: a {self.method} check says why symbolic is out of reach")
+            raise ValueError(
+                f"claim {self.id}: a {self.method} check says why symbolic is out of reach"
+            )
 
 
 @dataclass
@@ -135,19 +152,27 @@ class ClaimResult:
     detail: str
     seconds: float
     why_method: str | None = None
-    proved: dict = field(default_factory=dict, repr=False)     # closed-form name -> the expressions proved
-    twin: str = ""                    # the perturbed statement that the same method refuted
-    vacuous: bool = False             # a proof whose twin was not refuted (or that built none)
-    kind: str | None = None           # an erratum's kind and the slip it shows (Claim.kind, Claim.slip)
+    proved: dict = field(
+        default_factory=dict, repr=False
+    )  # closed-form name -> the expressions proved
+    twin: str = ""  # the perturbed statement that the same method refuted
+    vacuous: bool = False  # a proof whose twin was not refuted (or that built none)
+    kind: str | None = None  # an erratum's kind and the slip it shows (Claim.kind, Claim.slip)
     slip: str | None = None
-    divides_by: list = field(default_factory=list)   # what the proof assumed nonzero (its normalisation's denominators)
+    divides_by: list = field(
+        default_factory=list
+    )  # what the proof assumed nonzero (its normalisation's denominators)
 
     @property
     def ok(self) -> bool:
         return self.verdict == self.expected
 
     def to_dict(self) -> dict:
-        d = {k: (v.value if isinstance(v, Enum) else v) for k, v in asdict(self).items() if k != "proved"}
+        d = {
+            k: (v.value if isinstance(v, Enum) else v)
+            for k, v in asdict(self).items()
+            if k != "proved"
+        }
         d["proves"] = sorted(self.proved)
         d["ok"] = self.ok
         return d
@@ -163,6 +188,7 @@ class eq:
     """The statement lhs = rhs, for the evidence builders: its residual is lhs - rhs, and its twin changes the right
     side (rhs -> 2 rhs, or 0 -> 1), which stays meaningful where sympy cancels lhs - rhs as it builds it (a
     derivation that sympy's own evaluation completes).  Scalars or matrices."""
+
     lhs: object
     rhs: object
 
@@ -203,9 +229,12 @@ def symbolic_twin(residuals, pointwise: bool = False) -> tuple:
 
     def refuted(twin):
         try:
-            return not (prove.is_zero_at_point([twin], THETA) if pointwise else prove.is_zero([twin]))
+            return not (
+                prove.is_zero_at_point([twin], THETA) if pointwise else prove.is_zero([twin])
+            )
         except prove.NotCovariant:
-            return False                        # refused, not refuted: the twin proves nothing either way
+            return False  # refused, not refuted: the twin proves nothing either way
+
     twins, blind, built = [], [], 0
     normal = None
     for idx, it in enumerate(residuals):
@@ -219,6 +248,7 @@ def symbolic_twin(residuals, pointwise: bool = False) -> tuple:
             if isinstance(it, sp.MatrixBase) and it.shape == (3, 1):
                 if normal is None:
                     from derivations import generic
+
                     normal = generic.position().normal
                 twins.append((f"residual {idx} plus the unit normal", it + normal))
             elif isinstance(it, sp.MatrixBase):
@@ -231,8 +261,14 @@ def symbolic_twin(residuals, pointwise: bool = False) -> tuple:
                 continue
             t = next((t for t in sp.Add.make_args(r) if not prove.is_zero([t])), None)
             if t is not None:
-                twins.append((f"residual {idx}" + (f"[{j}]" if isinstance(it, sp.MatrixBase) else "")
-                              + f" with its term {sp.sstr(t)[:40]} doubled", r + t))
+                twins.append(
+                    (
+                        f"residual {idx}"
+                        + (f"[{j}]" if isinstance(it, sp.MatrixBase) else "")
+                        + f" with its term {sp.sstr(t)[:40]} doubled",
+                        r + t,
+                    )
+                )
                 break
     if not twins:
         return "every residual is 0 as written: the check compares an expression with itself", False
@@ -247,8 +283,13 @@ def symbolic_twin(residuals, pointwise: bool = False) -> tuple:
 
 
 # ---------------------------------------------------------------------- evidence builders
-def identity(*residuals, note: str = "", witness: Mapping | None = None, pointwise: bool = False,
-             proves: Mapping | None = None) -> Evidence:
+def identity(
+    *residuals,
+    note: str = "",
+    witness: Mapping | None = None,
+    pointwise: bool = False,
+    proves: Mapping | None = None,
+) -> Evidence:
     """Symbolic proof that every residual is identically zero.
 
     ``pointwise=True`` (for rotation-covariant residuals of a generic position r(theta))
@@ -260,23 +301,49 @@ def identity(*residuals, note: str = "", witness: Mapping | None = None, pointwi
     ``proves``: {closed-form name: expressions} the residuals prove (handed over only when they hold).
     """
     from derivations.conventions import THETA
+
     statements, residuals = residuals, _residuals(residuals)
     with prove.divisors() as dv:
-        ok = prove.is_zero_at_point(list(residuals), THETA) if pointwise else prove.is_zero(list(residuals))
+        ok = (
+            prove.is_zero_at_point(list(residuals), THETA)
+            if pointwise
+            else prove.is_zero(list(residuals))
+        )
     if ok:
-        how = "reduces to 0 at a generic point (normalised frame)" if pointwise else "residual reduces to 0"
-        return Evidence("holds", "symbolic", (note + "; " if note else "") + how, _proved(proves),
-                        symbolic_twin(statements, pointwise), len(statements), divides_by=dv.names())
+        how = (
+            "reduces to 0 at a generic point (normalised frame)"
+            if pointwise
+            else "residual reduces to 0"
+        )
+        return Evidence(
+            "holds",
+            "symbolic",
+            (note + "; " if note else "") + how,
+            _proved(proves),
+            symbolic_twin(statements, pointwise),
+            len(statements),
+            divides_by=dv.names(),
+        )
     if witness is not None:
         bad, vals = prove.nonzero_at(list(residuals), witness)
         if bad:
-            return Evidence("fails", "symbolic",
-                            f"residual at witness = {[prove.fmt_value(v) for v in vals]}; {note}")
+            return Evidence(
+                "fails",
+                "symbolic",
+                f"residual at witness = {[prove.fmt_value(v) for v in vals]}; {note}",
+            )
     return Evidence("unproven", "symbolic", "normalisation did not reach 0; " + note)
 
 
-def erratum(printed, corrected, witness: Mapping, note: str = "", pointwise: bool = False,
-            proves: Mapping | None = None, shows: Mapping | None = None) -> Evidence:
+def erratum(
+    printed,
+    corrected,
+    witness: Mapping,
+    note: str = "",
+    pointwise: bool = False,
+    proves: Mapping | None = None,
+    shows: Mapping | None = None,
+) -> Evidence:
     """The printed residual is non-zero at ``witness``; the corrected residual is proven zero (``proves``: the
     expressions of the corrected form, handed over only then).  ``shows``: {"printed": [exprs], "corrected":
     [exprs]}, the expressions the residuals were built from, rendered (sympy's LaTeX) into the claim's printed and
@@ -288,35 +355,61 @@ def erratum(printed, corrected, witness: Mapping, note: str = "", pointwise: boo
     if not bad and prove.is_zero(printed):
         return Evidence("holds", "symbolic", "the printed form is an identity after all")
     if not bad:
-        return Evidence("unproven", "symbolic",
-                        f"printed form not refuted at the witness (values {vals}); {note}")
+        return Evidence(
+            "unproven",
+            "symbolic",
+            f"printed form not refuted at the witness (values {vals}); {note}",
+        )
     from derivations.conventions import THETA
+
     with prove.divisors() as dv:
         ok = prove.is_zero_at_point(corrected, THETA) if pointwise else prove.is_zero(corrected)
     if not ok:
         bad_c, vals_c = prove.nonzero_at(corrected, witness)
-        return Evidence("fails", "symbolic",
-                        f"printed residual {[prove.fmt_value(v) for v in vals]} and the corrected form "
-                        f"does not reduce to 0 either (at witness {[prove.fmt_value(v) for v in vals_c]})")
+        return Evidence(
+            "fails",
+            "symbolic",
+            f"printed residual {[prove.fmt_value(v) for v in vals]} and the corrected form "
+            f"does not reduce to 0 either (at witness {[prove.fmt_value(v) for v in vals_c]})",
+        )
     wit = ", ".join(f"{k}={v}" for k, v in witness.items())
     # the witness must lie in the corrected form's domain: none of the denominators its proof divided by vanish there
     for den in dv.found:
         try:
             value = prove.evaluate(den, witness)
-        except ValueError:          # the witness does not fix every symbol of this factor: nothing to check
+        except ValueError:  # the witness does not fix every symbol of this factor: nothing to check
             continue
         if value == 0:
-            return Evidence("unproven", "symbolic", f"the witness ({wit}) makes {sp.sstr(den)} vanish, which the "
-                                                    f"corrected form's proof divides by: it lies outside the domain")
-    return Evidence("erratum", "symbolic",
-                    f"printed residual at witness ({wit}) = {[prove.fmt_value(v) for v in vals]}; "
-                    f"corrected residual reduces to 0. {note}".strip(), _proved(proves),
-                    symbolic_twin(statements, pointwise), len(statements), {k: list(v) for k, v in (shows or {}).items()},
-                    dv.names())
+            return Evidence(
+                "unproven",
+                "symbolic",
+                f"the witness ({wit}) makes {sp.sstr(den)} vanish, which the "
+                f"corrected form's proof divides by: it lies outside the domain",
+            )
+    return Evidence(
+        "erratum",
+        "symbolic",
+        f"printed residual at witness ({wit}) = {[prove.fmt_value(v) for v in vals]}; "
+        f"corrected residual reduces to 0. {note}".strip(),
+        _proved(proves),
+        symbolic_twin(statements, pointwise),
+        len(statements),
+        {k: list(v) for k, v in (shows or {}).items()},
+        dv.names(),
+    )
 
 
-def erratum_eq(lhs, printed, corrected, witness: Mapping, slip, on: Callable | None = None, note: str = "",
-               proves: Mapping | None = None, show: bool = True) -> Evidence:
+def erratum_eq(
+    lhs,
+    printed,
+    corrected,
+    witness: Mapping,
+    slip,
+    on: Callable | None = None,
+    note: str = "",
+    proves: Mapping | None = None,
+    show: bool = True,
+) -> Evidence:
     """An erratum stated as lhs = printed (false) against lhs = corrected (true), with the slip named: printed -
     corrected = slip is proven (after ``on``, the substitution that puts the statement on its surface or domain),
     so that neither form can drift from the other unnoticed, and both are rendered into the claim's text at <<0>>
@@ -325,9 +418,19 @@ def erratum_eq(lhs, printed, corrected, witness: Mapping, slip, on: Callable | N
     on = on or (lambda e: e)
     slip_res = on(printed - corrected - slip)
     if not prove.is_zero([slip_res]):
-        return Evidence("unproven", "symbolic", f"the slip {sp.sstr(slip)} is not the difference printed - corrected")
-    ev = erratum(lhs - on(printed), eq(lhs, on(corrected)), witness, note=note, proves=proves,
-                 shows={"printed": [printed], "corrected": [corrected]} if show else None)
+        return Evidence(
+            "unproven",
+            "symbolic",
+            f"the slip {sp.sstr(slip)} is not the difference printed - corrected",
+        )
+    ev = erratum(
+        lhs - on(printed),
+        eq(lhs, on(corrected)),
+        witness,
+        note=note,
+        proves=proves,
+        shows={"printed": [printed], "corrected": [corrected]} if show else None,
+    )
     if ev.verdict == "erratum":
         ev.detail += f" The slip: printed - corrected = {sp.sstr(slip)} (proven)."
     return ev
@@ -344,7 +447,9 @@ def render(text: str | None, exprs) -> str | None:
     exprs = list(exprs or [])
     used = {int(m) for m in PLACEHOLDER.findall(text)}
     if used != set(range(len(exprs))):
-        raise ValueError(f"placeholders {sorted(used)} do not match the {len(exprs)} expressions shown")
+        raise ValueError(
+            f"placeholders {sorted(used)} do not match the {len(exprs)} expressions shown"
+        )
     return PLACEHOLDER.sub(lambda m: sp.latex(exprs[int(m.group(1))]), text)
 
 
@@ -352,26 +457,32 @@ def counterexample(residuals, witness: Mapping, note: str = "") -> Evidence:
     """The statement fails: some residual is non-zero at the witness."""
     bad, vals = prove.nonzero_at(residuals, witness)
     if bad:
-        return Evidence("fails", "exact-sample", f"residual = {[prove.fmt_value(v) for v in vals]}; {note}")
+        return Evidence(
+            "fails", "exact-sample", f"residual = {[prove.fmt_value(v) for v in vals]}; {note}"
+        )
     return Evidence("holds", "exact-sample", "no counterexample at the witness")
 
 
 def exact_samples(residual_fn: Callable, samples, note: str = "") -> Evidence:
     """Evaluate an exact residual (sympy Rational arithmetic) at each sample; all must be 0."""
-    worst = None
     for s in samples:
         v = residual_fn(*s) if isinstance(s, tuple) else residual_fn(s)
         vals = v if isinstance(v, (list, tuple)) else [v]
         for x in vals:
             if x != 0:
-                return Evidence("fails", "exact-sample", f"non-zero residual {x} at sample {s}; {note}")
-        worst = s
+                return Evidence(
+                    "fails", "exact-sample", f"non-zero residual {x} at sample {s}; {note}"
+                )
     # the twin: the same residuals plus 1 at the first sample (exact arithmetic must see it)
     s0 = samples[0]
     v0 = residual_fn(*s0) if isinstance(s0, tuple) else residual_fn(s0)
     first = (v0 if isinstance(v0, (list, tuple)) else [v0])[0] + 1
-    return Evidence("holds", "exact-sample", f"exactly 0 at {len(samples)} rational samples. {note}".strip(),
-                    twin=("the first residual plus 1 at the first sample", first != 0))
+    return Evidence(
+        "holds",
+        "exact-sample",
+        f"exactly 0 at {len(samples)} rational samples. {note}".strip(),
+        twin=("the first residual plus 1 at the first sample", first != 0),
+    )
 
 
 def numeric(residuals, scale=1, tol_digits: int = 40, note: str = "") -> Evidence:
@@ -381,7 +492,10 @@ def numeric(residuals, scale=1, tol_digits: int = 40, note: str = "") -> Evidenc
     if worst <= tol:
         # the twin: the first residual perturbed by 100 x the tolerance must be seen
         bumped = max(abs(mpmath.mpf(residuals[0]) + 100 * tol), worst)
-        return Evidence("holds", "numeric",
-                        f"max |residual| = {mpmath.nstr(worst, 3)} <= {mpmath.nstr(tol, 3)} at 50 digits. {note}".strip(),
-                        twin=("the first residual plus 100 x the tolerance", bumped > tol))
+        return Evidence(
+            "holds",
+            "numeric",
+            f"max |residual| = {mpmath.nstr(worst, 3)} <= {mpmath.nstr(tol, 3)} at 50 digits. {note}".strip(),
+            twin=("the first residual plus 100 x the tolerance", bumped > tol),
+        )
     return Evidence("fails", "numeric", f"max |residual| = {mpmath.nstr(worst, 5)}; {note}")

@@ -36,6 +36,7 @@ Structure
     O^ab                   inverse of A_ab, the paper's calligraphic O (C2)
     cal_A = sqrt(a/A)      area ratio invariant (C5); cal_B = (1/2) a_ab O^ab (C6)
 """
+
 from __future__ import annotations
 
 import sympy as sp

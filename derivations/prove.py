@@ -13,9 +13,10 @@ the denominator is non-zero.  When that fails the expression may still be zero
 exhibit a counterexample, exactly when the result is rational and to 50 digits
 otherwise.
 """
+
 from __future__ import annotations
 
-from typing import Iterable, Mapping
+from collections.abc import Iterable, Mapping
 
 import mpmath
 import sympy as sp
@@ -48,6 +49,7 @@ class divisors:
     """Context manager collecting the denominators a proof divides by (the factors of each residual's common
     denominator that are not numbers or positive by their symbols' assumptions): the assumptions its
     simplification needs (they must not vanish), named in the claim's result."""
+
     def __enter__(self):
         global _DIVISORS
         self._outer, _DIVISORS = _DIVISORS, []
@@ -95,13 +97,18 @@ def _is_zero_one(e) -> bool:
 
 def substitute(expr, witness: Mapping):
     """Replace undefined functions (by sympy Lambdas) and symbols, then evaluate derivatives."""
-    funcs = {k: v for k, v in witness.items() if isinstance(k, sp.FunctionClass) or (
-        isinstance(k, type) and issubclass(k, sp.Function))}
+    funcs = {
+        k: v
+        for k, v in witness.items()
+        if isinstance(k, sp.FunctionClass) or (isinstance(k, type) and issubclass(k, sp.Function))
+    }
     syms = {k: v for k, v in witness.items() if k not in funcs}
     e = sp.sympify(expr)
     if funcs:
-        e = e.replace(lambda x: isinstance(x, sp.core.function.AppliedUndef) and type(x) in funcs,
-                      lambda x: funcs[type(x)](*x.args))
+        e = e.replace(
+            lambda x: isinstance(x, sp.core.function.AppliedUndef) and type(x) in funcs,
+            lambda x: funcs[type(x)](*x.args),
+        )
         e = e.doit()
     if syms:
         e = e.subs(syms)
@@ -144,7 +151,7 @@ def jet(name: str, args: Iterable, order: int, coeffs: Mapping | None = None):
     for i in range(order + 1):
         for j in range(order + 1 - i):
             c = (coeffs or {}).get((i, j), sp.Symbol(f"{name}_{i}{j}"))
-            out += c * x ** i * y ** j / (sp.factorial(i) * sp.factorial(j))
+            out += c * x**i * y**j / (sp.factorial(i) * sp.factorial(j))
     return out
 
 
@@ -154,7 +161,11 @@ def jet_symbol(f, orders) -> sp.Symbol:
     i, j = orders
     name = type(f).__name__
     pos = (name == "x" and (i, j) == (1, 0)) or (name == "y" and (i, j) == (0, 1))
-    return sp.Symbol(f"{name}_{i}{j}", positive=True) if pos else sp.Symbol(f"{name}_{i}{j}", real=True)
+    return (
+        sp.Symbol(f"{name}_{i}{j}", positive=True)
+        if pos
+        else sp.Symbol(f"{name}_{i}{j}", real=True)
+    )
 
 
 def at_generic_point(expr, theta, frame_funcs=("x", "y", "z")):
@@ -181,9 +192,16 @@ def _rotation():
     generic enough that no fixed direction survives it."""
     a, b, c, d = 1, 2, 3, 4
     n = a * a + b * b + c * c + d * d
-    return sp.Matrix([[a * a + b * b - c * c - d * d, 2 * (b * c - a * d), 2 * (b * d + a * c)],
-                      [2 * (b * c + a * d), a * a - b * b + c * c - d * d, 2 * (c * d - a * b)],
-                      [2 * (b * d - a * c), 2 * (c * d + a * b), a * a - b * b - c * c + d * d]]) / n
+    return (
+        sp.Matrix(
+            [
+                [a * a + b * b - c * c - d * d, 2 * (b * c - a * d), 2 * (b * d + a * c)],
+                [2 * (b * c + a * d), a * a - b * b + c * c - d * d, 2 * (c * d - a * b)],
+                [2 * (b * d - a * c), 2 * (c * d + a * b), a * a - b * b - c * c + d * d],
+            ]
+        )
+        / n
+    )
 
 
 Q_GENERIC = _rotation()
@@ -198,13 +216,23 @@ def _jets(expr, theta):
         c = dict(dv.variable_count)
         return c.get(t1, 0), c.get(t2, 0)
 
-    e = e.replace(lambda x: isinstance(x, sp.Derivative) and isinstance(x.expr, sp.core.function.AppliedUndef),
-                  lambda x: jet_symbol(x.expr, order_of(x)))
-    return e.replace(lambda x: isinstance(x, sp.core.function.AppliedUndef), lambda x: jet_symbol(x, (0, 0)))
+    e = e.replace(
+        lambda x: (
+            isinstance(x, sp.Derivative) and isinstance(x.expr, sp.core.function.AppliedUndef)
+        ),
+        lambda x: jet_symbol(x.expr, order_of(x)),
+    )
+    return e.replace(
+        lambda x: isinstance(x, sp.core.function.AppliedUndef), lambda x: jet_symbol(x, (0, 0))
+    )
 
 
 def _normalise(e, frame_funcs):
-    zero = {sp.Symbol("y_10", real=True): 0, sp.Symbol("z_10", real=True): 0, sp.Symbol("z_01", real=True): 0}
+    zero = {
+        sp.Symbol("y_10", real=True): 0,
+        sp.Symbol("z_10", real=True): 0,
+        sp.Symbol("z_01", real=True): 0,
+    }
     return e.xreplace(zero) if frame_funcs else e
 
 
@@ -219,7 +247,10 @@ def _rotate_jets(e, frame_funcs=("x", "y", "z"), Q=None):
             orders.add(ij)
     sub = {}
     for ij in orders:
-        trip = [jet_symbol(sp.Function(nm)(*sp.symbols("t1 t2")), (int(ij[0]), int(ij[1]))) for nm in frame_funcs]
+        trip = [
+            jet_symbol(sp.Function(nm)(*sp.symbols("t1 t2")), (int(ij[0]), int(ij[1])))
+            for nm in frame_funcs
+        ]
         rq = Q * sp.Matrix(trip)
         sub.update({trip[k]: rq[k] for k in range(3)})
     return e.xreplace(sub)
@@ -237,10 +268,13 @@ def check_covariant(item, theta, frame_funcs=("x", "y", "z")):
     want = list(Q_GENERIC * sp.Matrix(jets)) if vector else jets
     for r_, w_ in zip(rot, want):
         if not _is_zero_one(_normalise(r_ - w_, frame_funcs)):
-            raise NotCovariant("the pointwise reduction refuses a residual that is not rotation-covariant (it "
-                               "changes otherwise than a " + ("vector" if vector else "scalar") +
-                               " when the surface is rotated: a fixed direction such as the vertical): prove it "
-                               "with the full is_zero instead")
+            raise NotCovariant(
+                "the pointwise reduction refuses a residual that is not rotation-covariant (it "
+                "changes otherwise than a "
+                + ("vector" if vector else "scalar")
+                + " when the surface is rotated: a fixed direction such as the vertical): prove it "
+                "with the full is_zero instead"
+            )
 
 
 def is_zero_at_point(exprs, theta, frame_funcs=("x", "y", "z")) -> bool:
@@ -268,5 +302,5 @@ def is_zero_trig(expr, angles) -> bool:
     num, _ = sp.fraction(sp.together(e))
     num = sp.expand(num)
     for C, Sv in gens.values():
-        num = sp.expand(sp.rem(num, Sv ** 2 + C ** 2 - 1, Sv))
+        num = sp.expand(sp.rem(num, Sv**2 + C**2 - 1, Sv))
     return num == 0

@@ -1,10 +1,11 @@
 """Running the claims: the paper's parts in their order, loading them (registration is on import) and running
 each claim into a :class:`~derivations.claims.ClaimResult`."""
+
 from __future__ import annotations
 
 import importlib
 import time
-from typing import Callable
+from collections.abc import Callable
 
 import mpmath
 
@@ -17,8 +18,17 @@ from derivations.registry import REGISTRY
 STRICT_TWINS = True
 
 #: the parts of the paper, in its order (each a module of claims)
-PARTS = ("appendix_a", "weingarten_surfaces", "linear_weingarten", "membrane", "appendix_c", "springs",
-         "appendix_bdef", "discrete", "design")
+PARTS = (
+    "appendix_a",
+    "weingarten_surfaces",
+    "linear_weingarten",
+    "membrane",
+    "appendix_c",
+    "springs",
+    "appendix_bdef",
+    "discrete",
+    "design",
+)
 
 
 def load_all() -> dict[str, Claim]:
@@ -40,8 +50,15 @@ def run_claim(c: Claim) -> ClaimResult:
     if ev.method != c.method and ev.verdict != Verdict.UNPROVEN:
         detail = f"[method mismatch: declared {c.method}, check used {ev.method}] " + detail
         ev.verdict = Verdict.UNPROVEN
-    if c.cases is not None and ev.verdict in (Verdict.HOLDS, Verdict.ERRATUM) and ev.statements != c.cases:
-        detail = f"[incomplete: the statement has {c.cases} cases, the check proved {ev.statements}] " + detail
+    if (
+        c.cases is not None
+        and ev.verdict in (Verdict.HOLDS, Verdict.ERRATUM)
+        and ev.statements != c.cases
+    ):
+        detail = (
+            f"[incomplete: the statement has {c.cases} cases, the check proved {ev.statements}] "
+            + detail
+        )
         ev.verdict = Verdict.UNPROVEN
     twin, vacuous = "", False
     if ev.verdict in (Verdict.HOLDS, Verdict.ERRATUM):
@@ -59,17 +76,34 @@ def run_claim(c: Claim) -> ClaimResult:
     printed, corrected = c.printed, c.corrected
     if ev.verdict == Verdict.ERRATUM or ev.shown:
         try:
-            printed, corrected = (render(c.printed, ev.shown.get("printed")),
-                                  render(c.corrected, ev.shown.get("corrected")))
+            printed, corrected = (
+                render(c.printed, ev.shown.get("printed")),
+                render(c.corrected, ev.shown.get("corrected")),
+            )
         except ValueError as exc:
             detail = f"[the recorded forms do not show the checked expressions: {exc}] " + detail
             ev.verdict = Verdict.UNPROVEN
-    return ClaimResult(id=c.id, paper_ref=c.paper_ref, section=c.section, statement=c.statement,
-                       assumptions=c.assumptions, method=c.method, verdict=ev.verdict, expected=c.expected,
-                       printed=printed, corrected=corrected, detail=detail, seconds=dt, why_method=c.why_method,
-                       proved=ev.proved if ev.verdict in (Verdict.HOLDS, Verdict.ERRATUM) else {}, twin=twin,
-                       vacuous=vacuous, kind=c.kind, slip=c.slip,
-                       divides_by=ev.divides_by if ev.verdict in (Verdict.HOLDS, Verdict.ERRATUM) else [])
+    return ClaimResult(
+        id=c.id,
+        paper_ref=c.paper_ref,
+        section=c.section,
+        statement=c.statement,
+        assumptions=c.assumptions,
+        method=c.method,
+        verdict=ev.verdict,
+        expected=c.expected,
+        printed=printed,
+        corrected=corrected,
+        detail=detail,
+        seconds=dt,
+        why_method=c.why_method,
+        proved=ev.proved if ev.verdict in (Verdict.HOLDS, Verdict.ERRATUM) else {},
+        twin=twin,
+        vacuous=vacuous,
+        kind=c.kind,
+        slip=c.slip,
+        divides_by=ev.divides_by if ev.verdict in (Verdict.HOLDS, Verdict.ERRATUM) else [],
+    )
 
 
 def run_all(select: Callable[[Claim], bool] | None = None) -> list[ClaimResult]:

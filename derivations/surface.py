@@ -9,6 +9,7 @@ Nothing here calls ``simplify``: the quantities are assembled as they are writte
 in Appendix A and the claims decide zero-equivalence by rational normalisation
 (see :mod:`derivations.prove`).  Index conventions: :mod:`derivations.conventions`.
 """
+
 from __future__ import annotations
 
 from functools import cached_property
@@ -23,8 +24,14 @@ R2 = range(2)
 class Surface:
     """A surface patch in the coordinates ``theta`` (a pair of sympy symbols)."""
 
-    def __init__(self, a: sp.Matrix, b: sp.Matrix | None = None, theta=THETA,
-                 r: sp.Matrix | None = None, sqrt_a=None):
+    def __init__(
+        self,
+        a: sp.Matrix,
+        b: sp.Matrix | None = None,
+        theta=THETA,
+        r: sp.Matrix | None = None,
+        sqrt_a=None,
+    ):
         self.theta = tuple(theta)
         self.a = sp.Matrix(a)
         self.b = None if b is None else sp.Matrix(b)
@@ -33,7 +40,7 @@ class Surface:
 
     # ------------------------------------------------------------------ builders
     @classmethod
-    def from_position(cls, r, theta=THETA) -> "Surface":
+    def from_position(cls, r, theta=THETA) -> Surface:
         """Surface from r(theta): a_ab = a_a . a_b, b_ab = n . a_{a,b} (A2, A3, A7)."""
         r = sp.Matrix(r)
         base = [r.diff(t) for t in theta]
@@ -50,7 +57,7 @@ class Surface:
         return s
 
     @classmethod
-    def from_forms(cls, a, b=None, theta=THETA) -> "Surface":
+    def from_forms(cls, a, b=None, theta=THETA) -> Surface:
         """Surface known only through a_ab (and b_ab) as functions of theta."""
         return cls(a, b, theta)
 
@@ -111,13 +118,18 @@ class Surface:
     def christoffel1(self):
         """Gamma_{m a b} = a_m . a_{a,b} = (a_{ma,b} + a_{bm,a} - a_{ab,m})/2."""
         a, d = self.a, self.d
-        return [[[(d(a[m, i], j) + d(a[j, m], i) - d(a[i, j], m)) / 2 for j in R2] for i in R2] for m in R2]
+        return [
+            [[(d(a[m, i], j) + d(a[j, m], i) - d(a[i, j], m)) / 2 for j in R2] for i in R2]
+            for m in R2
+        ]
 
     @cached_property
     def christoffel2(self):
         """Gamma^e_{ab} = a^{e n} Gamma_{n a b} (A7)."""
         G1 = self.christoffel1
-        return [[[sum(self.a_inv[e, m] * G1[m][i][j] for m in R2) for j in R2] for i in R2] for e in R2]
+        return [
+            [[sum(self.a_inv[e, m] * G1[m][i][j] for m in R2) for j in R2] for i in R2] for e in R2
+        ]
 
     # ------------------------------------------------------------------ curvature
     def _need_b(self):
@@ -153,7 +165,7 @@ class Surface:
     @cached_property
     def principal_curvatures(self):
         """(kappa_I, kappa_II) = H +- sqrt(H^2 - K), roots of |b_ab - kappa a_ab| = 0."""
-        disc = sp.sqrt(self.H ** 2 - self.K)
+        disc = sp.sqrt(self.H**2 - self.K)
         return self.H + disc, self.H - disc
 
     def principal_direction(self, kappa) -> sp.Matrix:
@@ -169,33 +181,61 @@ class Surface:
     def cov_vector_up(self, v):
         """v^b|_a = v^b_{,a} + v^e Gamma^b_{e a}; returned as D[b][a]."""
         G = self.christoffel2
-        return [[self.d(v[be], al) + sum(v[e] * G[be][e][al] for e in R2) for al in R2] for be in R2]
+        return [
+            [self.d(v[be], al) + sum(v[e] * G[be][e][al] for e in R2) for al in R2] for be in R2
+        ]
 
     def cov_vector_down(self, v):
         """v_b|_a = v_{b,a} - v_e Gamma^e_{b a}; returned as D[b][a]."""
         G = self.christoffel2
-        return [[self.d(v[be], al) - sum(v[e] * G[e][be][al] for e in R2) for al in R2] for be in R2]
+        return [
+            [self.d(v[be], al) - sum(v[e] * G[e][be][al] for e in R2) for al in R2] for be in R2
+        ]
 
     def cov_tensor_up(self, Tm):
         """T^{ab}|_g = T^{ab}_{,g} + Gamma^a_{e g} T^{eb} + Gamma^b_{e g} T^{ae}; D[a][b][g]."""
         G = self.christoffel2
-        return [[[self.d(Tm[al, be], g)
-                  + sum(G[al][e][g] * Tm[e, be] + G[be][e][g] * Tm[al, e] for e in R2)
-                  for g in R2] for be in R2] for al in R2]
+        return [
+            [
+                [
+                    self.d(Tm[al, be], g)
+                    + sum(G[al][e][g] * Tm[e, be] + G[be][e][g] * Tm[al, e] for e in R2)
+                    for g in R2
+                ]
+                for be in R2
+            ]
+            for al in R2
+        ]
 
     def cov_tensor_down(self, Tm):
         """T_{ab}|_g = T_{ab,g} - Gamma^e_{a g} T_{eb} - Gamma^e_{b g} T_{ae}; D[a][b][g]."""
         G = self.christoffel2
-        return [[[self.d(Tm[al, be], g)
-                  - sum(G[e][al][g] * Tm[e, be] + G[e][be][g] * Tm[al, e] for e in R2)
-                  for g in R2] for be in R2] for al in R2]
+        return [
+            [
+                [
+                    self.d(Tm[al, be], g)
+                    - sum(G[e][al][g] * Tm[e, be] + G[e][be][g] * Tm[al, e] for e in R2)
+                    for g in R2
+                ]
+                for be in R2
+            ]
+            for al in R2
+        ]
 
     def cov_tensor_mixed(self, Tm):
         """T^a_b|_g = T^a_{b,g} + Gamma^a_{e g} T^e_b - Gamma^e_{b g} T^a_e; D[a][b][g]."""
         G = self.christoffel2
-        return [[[self.d(Tm[al, be], g)
-                  + sum(G[al][e][g] * Tm[e, be] - G[e][be][g] * Tm[al, e] for e in R2)
-                  for g in R2] for be in R2] for al in R2]
+        return [
+            [
+                [
+                    self.d(Tm[al, be], g)
+                    + sum(G[al][e][g] * Tm[e, be] - G[e][be][g] * Tm[al, e] for e in R2)
+                    for g in R2
+                ]
+                for be in R2
+            ]
+            for al in R2
+        ]
 
     def divergence_up(self, Tm):
         """sigma^{ab}|_a, the tangential divergence of a contravariant tensor: list over b."""
@@ -224,7 +264,9 @@ class Surface:
         """The tensor eps^{al} eps^{bm} b_{lm} of the section 'The membrane equilibrium equations'."""
         self._need_b()
         E = self.eps_upper_pair
-        return sp.Matrix(2, 2, lambda al, be: sum(E(al, l, be, m) * self.b[l, m] for l in R2 for m in R2))
+        return sp.Matrix(
+            2, 2, lambda al, be: sum(E(al, l, be, m) * self.b[l, m] for l in R2 for m in R2)
+        )
 
     # ------------------------------------------------------------------ vectors in space
     def tensor_in_space(self, Tm) -> sp.Matrix:

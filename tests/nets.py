@@ -1,4 +1,5 @@
 """Small net builders shared by the solver tests."""
+
 import numpy as np
 from scipy.spatial import Delaunay
 
@@ -23,7 +24,9 @@ def delaunay(n_points, seed=0, q_decades=6):
     rng = np.random.default_rng(seed)
     pts = np.concatenate([rng.random((n_points, 2)), [[0, 0], [1, 0], [1, 1], [0, 1]]])
     tri = Delaunay(pts)
-    e = np.concatenate([tri.simplices[:, [0, 1]], tri.simplices[:, [1, 2]], tri.simplices[:, [2, 0]]])
+    e = np.concatenate(
+        [tri.simplices[:, [0, 1]], tri.simplices[:, [1, 2]], tri.simplices[:, [2, 0]]]
+    )
     e = np.unique(np.sort(e, axis=1), axis=0)
     q = 10.0 ** rng.uniform(0, q_decades, len(e))
     nodes = np.concatenate([pts, np.zeros((len(pts), 1))], 1)
@@ -42,21 +45,28 @@ def ring(n_around, n_along, q1, q2, U=1.0, W=0.3, V=0.4):
     (the closed forms ring_mu and ring_radius through the two end rings)."""
     from weingarten.closed_forms import ring_mu
     from weingarten.scenes.catenoid import ring_radii
+
     N, J = n_around, n_along
     phi = 2 * np.pi * np.arange(N) / N
     mu = ring_mu(q1 / q2, 2 * np.pi / N)
     jj = np.arange(J + 1) - J / 2
-    end = U * np.cosh(mu * jj[[0, -1]]) + W * np.sinh(mu * jj[[0, -1]])      # the two fixed rings
+    end = U * np.cosh(mu * jj[[0, -1]]) + W * np.sinh(mu * jj[[0, -1]])  # the two fixed rings
     R = ring_radii(J + 1, end[0], end[1], mu)
-    exact = np.stack([(R[:, None] * np.cos(phi)[None]).ravel(), (R[:, None] * np.sin(phi)[None]).ravel(),
-                      np.repeat(V * jj, N)], 1)
+    exact = np.stack(
+        [
+            (R[:, None] * np.cos(phi)[None]).ravel(),
+            (R[:, None] * np.sin(phi)[None]).ravel(),
+            np.repeat(V * jj, N),
+        ],
+        1,
+    )
     idx = np.arange((J + 1) * N).reshape(J + 1, N)
     around = np.stack([idx.ravel(), np.roll(idx, -1, axis=1).ravel()], 1)
     along = np.stack([idx[:-1].ravel(), idx[1:].ravel()], 1)
     springs = np.concatenate([around, along])
     q = np.concatenate([np.full(len(around), q1), np.full(len(along), q2)])
     start = exact.copy()
-    start[N:-N, :2] *= 1.3        # a wrong start inside the two fixed rings
+    start[N:-N, :2] *= 1.3  # a wrong start inside the two fixed rings
     start[N:-N, 2] *= 0.5
     net = Net(nodes=start, springs=springs, q=q)
     net.fix(np.concatenate([idx[0], idx[-1]]))
@@ -79,9 +89,12 @@ def degenerating_bubble():
     """A pure film bubble at prescribed volume started inflated and rough: the mesh degenerates and the
     residual stops falling although kinetic damping keeps removing energy (a stall; see test_constraints)."""
     from weingarten.elements.volume import volume_ref
+
     X, F = icosphere(3)
     rng = np.random.default_rng(3)
-    net = Net(nodes=X * (1.2 + 0.05 * rng.random((len(X), 1))), triangles=F, triangle_stress=1.0).fix(0)
+    net = Net(
+        nodes=X * (1.2 + 0.05 * rng.random((len(X), 1))), triangles=F, triangle_stress=1.0
+    ).fix(0)
     return net.enclose_volume(target=volume_ref(X, F))
 
 
@@ -90,6 +103,7 @@ def irregular_disk(n_rings: int, a: float = 1.0, jitter: float = 0.4, seed: int 
     moved at random by up to jitter/2 of a spacing, 6 n_rings nodes evenly on the rim, Delaunay-triangulated
     counter-clockwise (normals +z).  (nodes (n, 3), triangles (t, 3), rim node indices)."""
     from scipy.spatial import Delaunay
+
     rng = np.random.default_rng(seed)
     h = a / n_rings
     k = 2 * n_rings + 3
@@ -102,7 +116,9 @@ def irregular_disk(n_rings: int, a: float = 1.0, jitter: float = 0.4, seed: int 
     rim = np.stack([a * np.cos(t), a * np.sin(t)], 1)
     pts = np.concatenate([rim, P])
     tri = Delaunay(pts).simplices
-    c = np.cross(np.c_[pts[tri[:, 1]] - pts[tri[:, 0]], np.zeros(len(tri))],
-                 np.c_[pts[tri[:, 2]] - pts[tri[:, 0]], np.zeros(len(tri))])[:, 2]
+    c = np.cross(
+        np.c_[pts[tri[:, 1]] - pts[tri[:, 0]], np.zeros(len(tri))],
+        np.c_[pts[tri[:, 2]] - pts[tri[:, 0]], np.zeros(len(tri))],
+    )[:, 2]
     tri[c < 0] = tri[c < 0][:, [0, 2, 1]]
     return np.c_[pts, np.zeros(len(pts))], tri.astype(np.int64), np.arange(m)

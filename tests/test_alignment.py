@@ -2,11 +2,14 @@
 (exact Hessians) and spheres (-I/R), the misalignment's closed form (s1 - s2)(k1 - k2) sin(2 phi)/2 on tensors of
 known directions, its derivative against central differences, and the optimisation of a hanging shell's q
 towards stress directions along curvature directions (the paper's closing question)."""
+
 import numpy as np
 import pytest
 
 from weingarten import scenes
-from weingarten.design import goals as G, optimise, parameters as P, solve
+from weingarten.design import goals as G
+from weingarten.design import optimise, solve
+from weingarten.design import parameters as P
 from weingarten.design.alignment import Alignment, angles, misalignment, stencils, tensors
 from weingarten.gallery.nets import icosphere, quad_grid
 
@@ -20,7 +23,9 @@ def test_second_fundamental_form_is_the_quadric_hessian(n):
     for m_ in (n, 2 * n - 1):
         g = quad_grid(m_, m_)
         X = g.nodes.copy()
-        X[:, 2] = 0.5 * (H[0, 0] * X[:, 0] ** 2 + 2 * H[0, 1] * X[:, 0] * X[:, 1] + H[1, 1] * X[:, 1] ** 2)
+        X[:, 2] = 0.5 * (
+            H[0, 0] * X[:, 0] ** 2 + 2 * H[0, 1] * X[:, 0] * X[:, 1] + H[1, 1] * X[:, 1] ** 2
+        )
         st, w, _, _ = stencils(g.triangles, g.edges, len(X))
         _, b, nrm, _ = tensors(X[st], w, np.zeros((len(st), 3)))
         c = X[g.triangles].mean(axis=1)
@@ -34,7 +39,7 @@ def test_second_fundamental_form_of_a_sphere():
     m = icosphere(3, 2.0)
     st, w, _, _ = stencils(m.triangles, np.zeros((0, 2), int), len(m.nodes))
     _, b, n, _ = tensors(m.nodes[st], w, np.zeros((len(st), 3)))
-    ev = np.linalg.eigvalsh(b)[:, [0, 1]]                 # the two tangent eigenvalues (the normal's is 0)
+    ev = np.linalg.eigvalsh(b)[:, [0, 1]]  # the two tangent eigenvalues (the normal's is 0)
     assert np.abs(ev + 0.5).max() < 0.02 * 0.5, (ev.min(), ev.max())
 
 
@@ -52,8 +57,14 @@ def test_misalignment_is_its_closed_form():
     s1, s2, k1, k2 = (rng.normal(size=k) for _ in range(4))
     d = np.cos(phi)[:, None] * t1 + np.sin(phi)[:, None] * t2
     dp = np.cross(n, d)
-    sig = s1[:, None, None] * t1[:, :, None] * t1[:, None, :] + s2[:, None, None] * t2[:, :, None] * t2[:, None, :]
-    b = k1[:, None, None] * d[:, :, None] * d[:, None, :] + k2[:, None, None] * dp[:, :, None] * dp[:, None, :]
+    sig = (
+        s1[:, None, None] * t1[:, :, None] * t1[:, None, :]
+        + s2[:, None, None] * t2[:, :, None] * t2[:, None, :]
+    )
+    b = (
+        k1[:, None, None] * d[:, :, None] * d[:, None, :]
+        + k2[:, None, None] * dp[:, :, None] * dp[:, None, :]
+    )
     c = misalignment(sig, b, n)
     assert np.allclose(c, (s1 - s2) * (k1 - k2) * np.sin(-2 * phi) / 2, atol=1e-12)
 
@@ -100,13 +111,19 @@ def test_hanging_shell_stress_turns_towards_curvature():
     net = _shell()
     eq = solve(net)
     a0 = angles(eq.X, net.triangles, net.springs, net.q)
-    r = optimise(net, [P.force_densities(lower=0.5, upper=2.0)], [G.Target(Alignment(), 1.0, "alignment", 0.0)],
-                 method="L-BFGS-B", max_iterations=40)
+    r = optimise(
+        net,
+        [P.force_densities(lower=0.5, upper=2.0)],
+        [G.Target(Alignment(), 1.0, "alignment", 0.0)],
+        method="L-BFGS-B",
+        max_iterations=40,
+    )
     a1 = angles(r.nodes, net.triangles, net.springs, r.net.q)
 
     def mean(a):
         ok = ~np.isnan(a["phi"])
         return np.sum(a["phi"][ok] * a["area"][ok]) / a["area"][ok].sum()
+
     assert mean(a1) < mean(a0) / 3, (np.degrees(mean(a0)), np.degrees(mean(a1)))
     assert r.equilibrium.residual < 1e-9
     assert np.all(r.net.q > 0)
@@ -119,8 +136,12 @@ def test_saddle_spring_and_film_net_turns_towards_curvature():
     (12) stay positive, and the triangles left with the largest angles have springs' stress more nearly isotropic
     than the net's median (the measure's way out)."""
     from weingarten.gallery.design_cases import alignment_study
+
     a = alignment_study(9, iterations=40, bounds=(0.1, 10.0), case="saddle")
     assert a["before"]["mean_deg"] > 35, a["before"]["mean_deg"]
-    assert a["after"]["mean_deg"] < a["before"]["mean_deg"] / 5, (a["before"]["mean_deg"], a["after"]["mean_deg"])
+    assert a["after"]["mean_deg"] < a["before"]["mean_deg"] / 5, (
+        a["before"]["mean_deg"],
+        a["after"]["mean_deg"],
+    )
     assert min(a["after"]["M"][0], a["after"]["P"][0]) > 0
     assert a["worst"]["anisotropy"] < a["worst"]["anisotropy_all"], a["worst"]

@@ -3,6 +3,7 @@ its plain reference (aggregation's three passes in Python, Gauss-Seidel as a tri
 residual against scipy), on ordinary and degenerate matrices (an isolated node, a 1 x 1 matrix, positive
 off-diagonals of a coarse level); the V-cycle a symmetric preconditioner; the solve against the direct solve;
 iterations roughly constant under refinement; refusals."""
+
 import numpy as np
 import pytest
 import scipy.sparse as sps
@@ -21,11 +22,18 @@ def _free_laplacian(net):
 def _matrices():
     g = _free_laplacian(grid(15)[0])
     d = _free_laplacian(delaunay(400, q_decades=3)[0])
-    iso = sps.block_diag([g[:30, :30], sps.identity(1) * 2.0, g[:20, :20]]).tocsr()   # an isolated node
+    iso = sps.block_diag(
+        [g[:30, :30], sps.identity(1) * 2.0, g[:20, :20]]
+    ).tocsr()  # an isolated node
     h = amg.hierarchy(d, max_coarse=10)
-    coarse = h.levels[1].A                       # off-diagonals of both signs
-    return {"grid": g, "delaunay": d, "isolated node": iso, "coarse level": coarse,
-            "1x1": sps.csr_matrix(np.array([[3.0]]))}
+    coarse = h.levels[1].A  # off-diagonals of both signs
+    return {
+        "grid": g,
+        "delaunay": d,
+        "isolated node": iso,
+        "coarse level": coarse,
+        "1x1": sps.csr_matrix(np.array([[3.0]])),
+    }
 
 
 @pytest.mark.parametrize("name", ["grid", "delaunay", "isolated node", "coarse level", "1x1"])
@@ -36,7 +44,9 @@ def test_aggregate_matches_its_reference(name, theta):
     m = amg.aggregate(A.indptr, A.indices, A.data, A.diagonal(), theta, agg)
     ref, mref = amg.aggregate_ref(A, theta)
     assert m == mref and np.array_equal(agg, ref)
-    assert agg.min() == 0 and agg.max() == m - 1 and len(np.unique(agg)) == m      # every aggregate used
+    assert (
+        agg.min() == 0 and agg.max() == m - 1 and len(np.unique(agg)) == m
+    )  # every aggregate used
 
 
 @pytest.mark.parametrize("name", ["grid", "delaunay", "isolated node", "coarse level", "1x1"])
@@ -51,8 +61,12 @@ def test_kernels_match_their_references(name):
         assert np.allclose(Y, amg.gauss_seidel_ref(A, X, B, forward), rtol=1e-12, atol=1e-12)
         y = X[:, 0].copy()
         amg.gauss_seidel_homogeneous(A.indptr, A.indices, A.data, A.diagonal(), y, forward)
-        assert np.allclose(y, amg.gauss_seidel_ref(A, X[:, :1], np.zeros((n, 1)), forward)[:, 0], rtol=1e-12,
-                           atol=1e-12)
+        assert np.allclose(
+            y,
+            amg.gauss_seidel_ref(A, X[:, :1], np.zeros((n, 1)), forward)[:, 0],
+            rtol=1e-12,
+            atol=1e-12,
+        )
     Y = np.empty((n, 3))
     amg.spmm(A.indptr, A.indices, A.data, X, Y)
     assert np.allclose(Y, A @ X, rtol=1e-13, atol=1e-13)

@@ -2,6 +2,7 @@
 residual, held to the true error (the direct solve for a linear net, Newton at 1e-13 for a nonlinear one), its
 smallest eigenvalue to the closed form of the grid Laplacian, and the stability verdict (the stiffness's inertia)
 to dense eigenvalues."""
+
 import numpy as np
 import pytest
 import scipy.sparse as sps
@@ -77,7 +78,9 @@ def test_unstable_is_said_and_has_no_bound():
         wg.certify(net, X)
 
 
-@pytest.mark.parametrize("name", ["bars", "slides-plane", "slides-line", "slides-sphere", "volume", "everything"])
+@pytest.mark.parametrize(
+    "name", ["bars", "slides-plane", "slides-line", "slides-sphere", "volume", "everything"]
+)
 @pytest.mark.parametrize("tol", [1e-4, 1e-6])
 def test_bound_holds_on_constrained_and_non_symmetric_nets(name, tol):
     """Constrained nets (the KKT system's mode split) and a net whose stiffness is not symmetric ('everything': a
@@ -96,10 +99,14 @@ def _split_cases():
     rng = np.random.default_rng(3)
     n = 12
     L = sps.diags([-np.ones(n - 1), 2 * np.ones(n), -np.ones(n - 1)], [-1, 0, 1])
-    A = (sps.kron(sps.identity(n), L) + sps.kron(L, sps.identity(n))).tocsc()         # 144 unknowns
+    A = (sps.kron(sps.identity(n), L) + sps.kron(L, sps.identity(n))).tocsc()  # 144 unknowns
     N = sps.random(144, 144, density=0.02, random_state=4)
-    return [("definite", A, True), ("indefinite", (A - 1.3 * sps.identity(144)).tocsc(), True),
-            ("non-symmetric", (A + 0.5 * N).tocsc(), False), ("small", A[:40, :40].tocsc(), True)], rng
+    return [
+        ("definite", A, True),
+        ("indefinite", (A - 1.3 * sps.identity(144)).tocsc(), True),
+        ("non-symmetric", (A + 0.5 * N).tocsc(), False),
+        ("small", A[:40, :40].tocsc(), True),
+    ], rng
 
 
 @pytest.mark.parametrize("case", range(4))
@@ -108,6 +115,7 @@ def test_mode_split_bounds_the_solve(case):
     indefinite (the KKT case: |lambda| nearest 0) and non-symmetric matrices (singular values) of 144 unknowns
     (shift-invert Lanczos) and a small one (dense), b random."""
     from weingarten.certificate import _split_bound
+
     cases, rng = _split_cases()
     name, A, sym = cases[case]
     for _ in range(3):
@@ -121,8 +129,10 @@ def _normal_newton(net, X0, iterations=8):
     """The equilibrium reached from X0 with film nodes moving along their normals at X0 only (certify's
     reduction): Newton on T^T f(X0 + T y) = 0, a dense-free sparse solve per step; (X, ||T y||)."""
     from scipy.sparse.linalg import spsolve
+
     from weingarten.certificate import _reduction
     from weingarten.system import forces_ref, jacobian
+
     free = ~net.fixed.reshape(-1)
     T, _ = _reduction(net, X0, free)
     y = np.zeros(T.shape[1])
@@ -135,8 +145,20 @@ def _normal_newton(net, X0, iterations=8):
     return X, float(np.linalg.norm(T @ y))
 
 
-@pytest.mark.parametrize("name", ["catenoid", "gabriel", "hanging-shell", "hanging-bridge", "sliding-vault",
-                                  "cable-net", "catenoid-film", "weingarten-patch", "soap-weight"])
+@pytest.mark.parametrize(
+    "name",
+    [
+        "catenoid",
+        "gabriel",
+        "hanging-shell",
+        "hanging-bridge",
+        "sliding-vault",
+        "cable-net",
+        "catenoid-film",
+        "weingarten-patch",
+        "soap-weight",
+    ],
+)
 def test_every_result_has_a_bound_within_ten_of_the_error_on_the_scenes(name):
     """The scenes relaxed to 1e-5 (not their tolerance: an error well above rounding): Result.certificate (made on
     first use) bounds the distance from Newton's equilibrium reached from the relaxed state at 1e-13, within a
@@ -145,11 +167,15 @@ def test_every_result_has_a_bound_within_ten_of_the_error_on_the_scenes(name):
     the regularisation's; measured 1.0 to 1.8).  weingarten-sphere is left out here (a volume: the normal-only
     reference would need its KKT system); its stability is tested above."""
     from weingarten import scenes
+
     run = scenes.run(name, relax_options={"tol": 1e-5})
     r = run.result
     net = r.net
     from weingarten.certificate import _reduction
-    if _reduction(net, r.nodes, ~net.fixed.reshape(-1))[1]:        # film nodes, certified along their normals
+
+    if _reduction(net, r.nodes, ~net.fixed.reshape(-1))[
+        1
+    ]:  # film nodes, certified along their normals
         err = _normal_newton(net, r.nodes)[1]
     else:
         ref = wg.newton(net, tol=1e-13, x0=r.nodes)
@@ -165,9 +191,14 @@ def _film_sphere(volume: bool):
     """Film triangles (T = 1 N/m) on an icosphere of radius 1 m, node 0 held: at the pressure 2T/R (given), or at
     the sphere's volume (the pressure its multiplier)."""
     from weingarten.gallery.nets import icosphere
+
     m = icosphere(2, 1.0)
-    net = wg.Net(nodes=m.nodes.copy(), triangles=m.triangles, triangle_stress=1.0,
-                 triangle_pressure=0.0 if volume else 2.0)
+    net = wg.Net(
+        nodes=m.nodes.copy(),
+        triangles=m.triangles,
+        triangle_stress=1.0,
+        triangle_pressure=0.0 if volume else 2.0,
+    )
     net.fix(0)
     if volume:
         net.enclose_volume(target=4.0 / 3.0 * np.pi)
@@ -189,12 +220,23 @@ def test_sphere_unstable_at_a_prescribed_pressure_stable_at_a_prescribed_volume(
             assert c.stable is False and c.negative >= 1, c.note
 
 
-@pytest.mark.parametrize("name", ["catenoid", "gabriel", "hanging-shell", "catenoid-film", "weingarten-patch",
-                                  "equal-mesh", "sliding-vault"])
+@pytest.mark.parametrize(
+    "name",
+    [
+        "catenoid",
+        "gabriel",
+        "hanging-shell",
+        "catenoid-film",
+        "weingarten-patch",
+        "equal-mesh",
+        "sliding-vault",
+    ],
+)
 def test_scenes_are_stable_and_their_bounds_cover_the_tolerance(name):
     """Every scene named here relaxes to a stable equilibrium; where a bound exists it is small (the relaxation
     met its tolerance; 1e-8 m covers every one measured, the largest 3.9e-11 m at these defaults)."""
     from weingarten import scenes
+
     run = scenes.run(name)
     c = wg.certify(run.setup.net, run.result)
     assert c.stable, c.note
@@ -205,6 +247,7 @@ def _catenoid_start(n_around, a, R=1.0, h=1.0):
     """A soap film on a tube between rings of radius R at separation h, its nodes placed on the catenoid
     r = a cosh(z/a) of neck a."""
     from weingarten.gallery.nets import tube
+
     m = tube(n_around, n_around // 4, R, h)
     X = m.nodes.copy()
     X[:, :2] *= (a * np.cosh(X[:, 2] / a) / np.hypot(X[:, 0], X[:, 1]))[:, None]
@@ -219,8 +262,10 @@ def test_catenoid_branches_stable_and_unstable(n_around):
     tells them apart: no negative pivot on the stable one, exactly one on the other; the discrete necks approach
     the two roots."""
     from scipy.optimize import brentq, minimize_scalar
+
     from weingarten._generated.closed_forms import catenoid_ring_radius
-    f = lambda a: catenoid_ring_radius(a, 1.0) - 1.0         # noqa: E731
+
+    f = lambda a: catenoid_ring_radius(a, 1.0) - 1.0  # noqa: E731
     fold = minimize_scalar(f, bounds=(1e-3, 1.0), method="bounded", options={"xatol": 1e-14}).x
     roots = {"stable": brentq(f, fold, 1.0), "unstable": brentq(f, 1e-3, fold)}
     for branch, a in roots.items():
@@ -242,6 +287,7 @@ def test_flat_membrane_spectrum_is_the_laplacian_s_at_second_order():
     8 T sin^2(pi / (2 (n - 1))) (to 1e-10); divided by the area per node h^2 it tends to the continuum's first
     Dirichlet mode T (pi^2/4 + pi^2/4) = T pi^2 / 2, at the observed order 2 (fitted, log error against log h)."""
     from weingarten.gallery.nets import quad_grid
+
     T, hs, errs = 2.0, [], []
     for n in (11, 21, 41, 81):
         m = quad_grid(n, n)
@@ -252,7 +298,7 @@ def test_flat_membrane_spectrum_is_the_laplacian_s_at_second_order():
         h = 2.0 / (n - 1)
         assert abs(c.lambda_min / (8 * T * np.sin(np.pi / (2 * (n - 1))) ** 2) - 1) < 1e-10
         hs.append(h)
-        errs.append(abs(c.lambda_min / h ** 2 - T * np.pi ** 2 / 2) / (T * np.pi ** 2 / 2))
+        errs.append(abs(c.lambda_min / h**2 - T * np.pi**2 / 2) / (T * np.pi**2 / 2))
     order = float(np.polyfit(np.log(hs), np.log(errs), 1)[0])
     assert 1.9 < order < 2.1, (order, errs)
 
@@ -283,6 +329,7 @@ def test_a_straight_free_film_edge_is_not_stable():
     from weingarten.certificate import _reduction
     from weingarten.gallery.nets import quad_grid
     from weingarten.system import forces_ref, jacobian
+
     n = 11
     m = quad_grid(n, n, extent=((0, 1), (0, 1)))
     tri = np.concatenate([m.quads[:, [0, 1, 2]], m.quads[:, [0, 2, 3]]])
@@ -294,12 +341,17 @@ def test_a_straight_free_film_edge_is_not_stable():
     f = np.where(net.fixed, 0.0, forces_ref(net, net.nodes))
     assert np.abs(f).max() < 1e-15
     c = wg.certify(net, net.nodes, f)
-    assert c.stable is False and c.zero == len(top) == 9 and c.negative == 0 and c.bound == np.inf, c.note
+    assert (
+        c.stable is False and c.zero == len(top) == 9 and c.negative == 0 and c.bound == np.inf
+    ), c.note
     free = ~net.fixed.reshape(-1)
     T, _ = _reduction(net, net.nodes, free)
     K = -(T.T @ jacobian(net, net.nodes)[free][:, free] @ T).toarray()
     ev = np.linalg.eigvalsh(0.5 * (K + K.T))
-    assert int((np.abs(ev) < 1e-10 * np.abs(ev).max()).sum()) == 9 and ev.min() > -1e-10 * np.abs(ev).max()
+    assert (
+        int((np.abs(ev) < 1e-10 * np.abs(ev).max()).sum()) == 9
+        and ev.min() > -1e-10 * np.abs(ev).max()
+    )
     # free in x too (still an equilibrium): the in-plane motions couple and the edge is a saddle; the pivots of a
     # diagonal-pivoting factorisation read 2 negative and 100 zero there, so inertia() takes the dense eigenvalues
     net.fixed[top, 0] = False
@@ -312,8 +364,10 @@ def test_lobpcg_path_on_an_unstable_state_falls_back_to_the_inertia():
     """(An independent review's finding.)  On the unstable catenoid (a = 0.235) the multigrid of an indefinite
     stiffness cannot be built; certify(eigen='lobpcg') then factorises, and says: 1 unstable mode."""
     from scipy.optimize import brentq, minimize_scalar
+
     from weingarten._generated.closed_forms import catenoid_ring_radius
-    f = lambda a: catenoid_ring_radius(a, 1.0) - 1.0         # noqa: E731
+
+    f = lambda a: catenoid_ring_radius(a, 1.0) - 1.0  # noqa: E731
     fold = minimize_scalar(f, bounds=(1e-3, 1.0), method="bounded", options={"xatol": 1e-14}).x
     net, _ = _catenoid_start(24, brentq(f, 1e-3, fold))
     r = wg.newton(net, tol=1e-12)

@@ -1,21 +1,39 @@
 """The command line: exit codes, JSON fields, the report files."""
+
 import json
 import subprocess
 import sys
-from pathlib import Path
 
 
 def run(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "weingarten.cli.main", *args], capture_output=True, text=True, cwd=cwd)
+    return subprocess.run(
+        [sys.executable, "-m", "weingarten.cli.main", *args],
+        capture_output=True,
+        text=True,
+        cwd=cwd,
+    )
 
 
 def test_verify_subset_writes_json_and_report(tmp_path):
     out = tmp_path / "claims.json"
-    p = run("verify", "-k", "codazzi", "--json", str(out), "--report", "--outdir", str(tmp_path / "rep"), "--quiet")
+    p = run(
+        "verify",
+        "-k",
+        "codazzi",
+        "--json",
+        str(out),
+        "--report",
+        "--outdir",
+        str(tmp_path / "rep"),
+        "--quiet",
+    )
     assert p.returncode == 0, p.stderr
     data = json.loads(out.read_text())
-    assert data and all({"id", "paper_ref", "statement", "method", "verdict", "printed", "corrected", "seconds"} <= set(d)
-                        for d in data)
+    assert data and all(
+        {"id", "paper_ref", "statement", "method", "verdict", "printed", "corrected", "seconds"}
+        <= set(d)
+        for d in data
+    )
     assert all("codazzi" in (d["id"] + d["paper_ref"]).lower() for d in data)
     md = (tmp_path / "rep" / "verification.md").read_text()
     html = (tmp_path / "rep" / "verification.html").read_text()

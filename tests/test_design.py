@@ -3,6 +3,7 @@ differences of re-solved equilibria and by their Taylor remainder (order 2); the
 closed-form derivative of the direct solve (weingarten.design.springs_adjoint); refusals; the optimiser on Liew's arch against
 the exact discrete optimum and the continuum closed form (derivations/design.py), with a constraint, and the
 recovery of known force densities and film stresses from a shape."""
+
 import numpy as np
 import pytest
 
@@ -10,11 +11,13 @@ import weingarten as wg
 from tests.nets import grid
 from tests.test_newton import NETS, _grid
 from weingarten import closed_forms as cf
+from weingarten.design import Equilibrium, Mechanism, optimise, solve
+from weingarten.design import goals as G
+from weingarten.design import parameters as P
 from weingarten.design import springs_adjoint as gradients
-from weingarten.design import Equilibrium, Mechanism, goals as G, optimise, parameters as P, solve
+from weingarten.design.optimise import Problem
 from weingarten.gallery import design_cases as cases
 from weingarten.gallery.design_cases import arch
-from weingarten.design.optimise import Problem
 
 RNG_SEED = 11
 
@@ -31,7 +34,9 @@ def _fields(net):
                 if getattr(g, k.split(".")[0]).varies:
                     out.append(k)
                 continue
-            if (k == "triangle_stress" and g.stress_law.varies) or (k == "triangle_pressure" and g.pressure_law.varies):
+            if (k == "triangle_stress" and g.stress_law.varies) or (
+                k == "triangle_pressure" and g.pressure_law.varies
+            ):
                 continue
             if k in ("triangle_pressure", "triangle_weight") and not np.any(getattr(g, k)):
                 continue
@@ -50,8 +55,14 @@ def _linear_net():
 def _law_net():
     """A film under its own weight (T = T0 + w (z - z0)) and a hydrostatic fill, held by springs."""
     m, X, tri = _grid(7)
-    net = wg.Net(nodes=X, springs=m.edges, q=1.0, triangles=tri, stress_law={"kind": "own-weight", "T0": 0.1,
-                 "w": 0.05, "z0": 0.0}, pressure_law={"kind": "hydrostatic", "p0": 0.02, "gamma": 0.05, "z0": 0.0})
+    net = wg.Net(
+        nodes=X,
+        springs=m.edges,
+        q=1.0,
+        triangles=tri,
+        stress_law={"kind": "own-weight", "T0": 0.1, "w": 0.05, "z0": 0.0},
+        pressure_law={"kind": "hydrostatic", "p0": 0.02, "gamma": 0.05, "z0": 0.0},
+    )
     return net.fix(m.boundary)
 
 
@@ -75,8 +86,11 @@ def _goals(net, rng):
     out = [G.Target(G.Positions(), 1.0, "positions", X.reshape(-1) + 0.1 * rng.normal(size=X.size))]
     if len(net.springs):
         L = np.linalg.norm(X[net.springs[:, 1]] - X[net.springs[:, 0]], axis=1)
-        out += [G.Target(G.Lengths(), 0.5, "lengths", 0.9 * L), G.Target(G.Forces(np.arange(5)), 0.3, "forces", 0.1),
-                G.load_path(0.01)]
+        out += [
+            G.Target(G.Lengths(), 0.5, "lengths", 0.9 * L),
+            G.Target(G.Forces(np.arange(5)), 0.3, "forces", 0.1),
+            G.load_path(0.01),
+        ]
     held = np.flatnonzero(net.fixed.all(axis=1))
     out.append(G.Target(G.Reactions(held[:3]), 0.2, "reactions", 0.05))
     return out
@@ -101,6 +115,7 @@ def test_gradient_matches_central_differences_on_every_group(name):
 
     def central(h):
         return (prob.objective(theta + h * d)[0] - prob.objective(theta - h * d)[0]) / (2 * h)
+
     fd = (4 * central(5e-5) - central(1e-4)) / 3
     assert abs(g @ d - fd) <= 1e-6 * max(abs(fd), 1e-3 * abs(f)), (name, g @ d, fd)
 
@@ -126,7 +141,7 @@ def test_springs_only_gradient_is_the_derivative_of_the_direct_solve():
     net = _linear_net()
     rng = np.random.default_rng(2)
     T = net.nodes + rng.normal(scale=0.1, size=net.nodes.shape)
-    goal = G.Target(G.Positions(), 2.0, "", T.reshape(-1))      # g = |X - T|^2: dg/dx = 2 (X - T)
+    goal = G.Target(G.Positions(), 2.0, "", T.reshape(-1))  # g = |X - T|^2: dg/dx = 2 (X - T)
     f, grad, eq = wg.design.gradient(net, [P.force_densities()], [goal])
     X = eq.X
     ref = gradients.adjoint(net, X, 2 * (X - T))
@@ -140,9 +155,12 @@ def test_springs_only_gradient_is_the_derivative_of_the_direct_solve():
     dxs, _ = eq.sensitivity("nodes", 3 * held + 2)
     dxl, _ = eq.sensitivity("loads", 3 * free[:3] + 2)
     from weingarten.solvers.direct import laplacian
+
     L = laplacian(net).toarray()
     LFF = L[np.ix_(free, free)]
-    assert np.allclose(dxl[3 * free + 2], np.linalg.solve(LFF, np.eye(len(free))[:, :3]), atol=1e-12)
+    assert np.allclose(
+        dxl[3 * free + 2], np.linalg.solve(LFF, np.eye(len(free))[:, :3]), atol=1e-12
+    )
     assert np.allclose(dxs[3 * free + 2], -np.linalg.solve(LFF, L[np.ix_(free, held)]), atol=1e-12)
     assert np.allclose(dxs[3 * held + 2], np.eye(3))
 
@@ -153,8 +171,17 @@ def test_quantities_derivatives_match_differences_at_fixed_state():
     eq = solve(net)
     quads = np.array([[7, 8, 14, 13], [14, 15, 21, 20]])
     pts = eq.X + 0.01
-    qs = [G.Lengths(), G.LengthRatios([[0, 5], [7, 9]]), G.Forces([1, 2]), G.LoadPath(), G.Planarity(quads),
-          G.Smoothness(), G.DistanceToPoints(pts), G.Positions([3, 4], "xz"), G.Reactions(coords="z")]
+    qs = [
+        G.Lengths(),
+        G.LengthRatios([[0, 5], [7, 9]]),
+        G.Forces([1, 2]),
+        G.LoadPath(),
+        G.Planarity(quads),
+        G.Smoothness(),
+        G.DistanceToPoints(pts),
+        G.Positions([3, 4], "xz"),
+        G.Reactions(coords="z"),
+    ]
     rng = np.random.default_rng(3)
     v = rng.normal(size=eq.n3)
     for q in qs:
@@ -175,8 +202,8 @@ def test_vector_jacobian_by_adjoint_and_by_forward_agree():
     prob = Problem(net, [P.force_densities(groups=np.arange(len(net.q)) % 4)], [G.load_path()])
     theta = prob.params.values(net)
     eq = prob.state(theta)
-    few = [G.Lengths(np.arange(3))]                    # 3 rows < 4 parameters: adjoint
-    many = [G.Lengths(np.arange(30))]                  # 30 rows > 4: forward
+    few = [G.Lengths(np.arange(3))]  # 3 rows < 4 parameters: adjoint
+    many = [G.Lengths(np.arange(30))]  # 30 rows > 4: forward
     h1, j1 = prob.jacobian(eq, few)
     h2, j2 = prob.jacobian(eq, many)
     assert np.allclose(j1, j2[:3], rtol=1e-10, atol=1e-13)
@@ -204,6 +231,7 @@ def test_refusals_name_the_reason():
         Problem(net, [P.force_densities([0, 1]), P.force_densities([1, 2])], [G.load_path()])
     # a flat film: the in-plane motions of its interior nodes change no area, so nothing determines them
     from tests.nets import disk_film
+
     nodes, tris, rim = disk_film(2)
     film = wg.Net(nodes=nodes, triangles=tris, triangle_stress=1.0).fix(rim)
     with pytest.raises(Mechanism, match="mechanism"):
@@ -257,9 +285,15 @@ def test_arch_with_its_rise_bounded(method):
     N, Pn = nv - 1, d / (nv - 1)
     net = arch(nv)
     mid = nv // 2
-    r = optimise(net, [P.force_densities(groups=np.zeros(nv - 1), lower=-1000.0, upper=-1e-3)], [G.load_path()],
-                 constraints=[G.Bound(G.Positions([mid], "z"), upper=3.0)], method=method, tol=1e-10)
-    Q = Pn * N ** 2 / (8 * 3.0)
+    r = optimise(
+        net,
+        [P.force_densities(groups=np.zeros(nv - 1), lower=-1000.0, upper=-1e-3)],
+        [G.load_path()],
+        constraints=[G.Bound(G.Positions([mid], "z"), upper=3.0)],
+        method=method,
+        tol=1e-10,
+    )
+    Q = Pn * N**2 / (8 * 3.0)
     assert abs(r.nodes[mid, 2] - 3.0) < 1e-7, r.summary()
     assert abs(r.objective / cf.arch_load_path(Q, N, Pn, d) - 1) < 1e-7
     assert r.violation < 1e-7
@@ -280,7 +314,9 @@ def test_recovers_force_densities_from_the_shape():
     start = net.copy()
     start.q[act] = net.q[act] * (1 + 0.5 * rng.choice([-1, 1], len(act)))
     free = np.flatnonzero(~held)
-    r = optimise(start, [P.force_densities(act, lower=1e-3)], [G.target_positions(free, Xt[free])], tol=1e-15)
+    r = optimise(
+        start, [P.force_densities(act, lower=1e-3)], [G.target_positions(free, Xt[free])], tol=1e-15
+    )
     assert r.method == "least-squares"
     assert np.abs(r.theta / net.q[act] - 1).max() < 1e-8, r.summary()
 
@@ -290,7 +326,9 @@ def test_recovers_force_densities_and_film_stress():
     to 1e-8 relative."""
     rng = np.random.default_rng(5)
     m, X, tri = _grid(7)
-    net = wg.Net(nodes=X, springs=m.edges, q=rng.uniform(0.5, 2, len(m.edges)), triangles=tri).fix(m.boundary)
+    net = wg.Net(nodes=X, springs=m.edges, q=rng.uniform(0.5, 2, len(m.edges)), triangles=tri).fix(
+        m.boundary
+    )
     c = X[tri].mean(axis=1)
     grp = (c[:, 0] > 0).astype(int) + 2 * (c[:, 1] > 0)
     Tt = np.array([0.05, 0.1, 0.15, 0.2])
@@ -303,10 +341,14 @@ def test_recovers_force_densities_and_film_stress():
     start.q[act] = net.q[act] * (1 + 0.5 * rng.choice([-1, 1], len(act)))
     start.triangle_stress = (Tt * (1 + 0.5 * np.array([1, -1, 1, -1])))[grp]
     free = np.flatnonzero(~held)
-    r = optimise(start, [P.force_densities(act, lower=1e-3), P.film_stress(groups=grp, lower=0.0)],
-                 [G.target_positions(free, Xt[free])], tol=1e-15)
-    assert np.abs(r.theta[:len(act)] / net.q[act] - 1).max() < 1e-8, r.summary()
-    assert np.abs(r.theta[len(act):] / Tt - 1).max() < 1e-8, r.summary()
+    r = optimise(
+        start,
+        [P.force_densities(act, lower=1e-3), P.film_stress(groups=grp, lower=0.0)],
+        [G.target_positions(free, Xt[free])],
+        tol=1e-15,
+    )
+    assert np.abs(r.theta[: len(act)] / net.q[act] - 1).max() < 1e-8, r.summary()
+    assert np.abs(r.theta[len(act) :] / Tt - 1).max() < 1e-8, r.summary()
 
 
 # ---------------------------------------------------------------------- the command line
@@ -316,14 +358,28 @@ def test_design_command_writes_the_optimised_net(tmp_path, capsys):
     import json
 
     from weingarten.cli.main import main
+
     nv = 21
     arch(nv).to_json(tmp_path / "arch.json")
-    prob = {"net": "arch.json", "parameters": [{"field": "q", "groups": "shared", "lower": -1000, "upper": -1e-3}],
-            "goals": [{"kind": "load_path"}],
-            "constraints": [{"kind": "positions", "nodes": [nv // 2], "coords": "z", "upper": 3.0}]}
+    prob = {
+        "net": "arch.json",
+        "parameters": [{"field": "q", "groups": "shared", "lower": -1000, "upper": -1e-3}],
+        "goals": [{"kind": "load_path"}],
+        "constraints": [{"kind": "positions", "nodes": [nv // 2], "coords": "z", "upper": 3.0}],
+    }
     (tmp_path / "p.json").write_text(json.dumps(prob))
-    rc = main(["design", str(tmp_path / "p.json"), "--out", str(tmp_path / "out.vtu"), "--history",
-               str(tmp_path / "h.json"), "--save-net", str(tmp_path / "n.json")])
+    rc = main(
+        [
+            "design",
+            str(tmp_path / "p.json"),
+            "--out",
+            str(tmp_path / "out.vtu"),
+            "--history",
+            str(tmp_path / "h.json"),
+            "--save-net",
+            str(tmp_path / "n.json"),
+        ]
+    )
     assert rc == 0, capsys.readouterr()
     Q = (10.0 / (nv - 1)) * (nv - 1) ** 2 / (8 * 3.0)
     assert np.allclose(wg.load_net(tmp_path / "n.json").q, -Q, rtol=1e-7)
@@ -341,8 +397,13 @@ def test_equilibrium_fit_is_the_exact_shape_fit():
     linear solve (force-linear fields), to 1e-10; optimise(start='equilibrium') starts there and stops."""
     rng = np.random.default_rng(6)
     m, X, tri = _grid(7)
-    net = wg.Net(nodes=X, springs=m.edges, q=rng.uniform(0.5, 2, len(m.edges)), triangles=tri,
-                 triangle_stress=0.1).fix(m.boundary)
+    net = wg.Net(
+        nodes=X,
+        springs=m.edges,
+        q=rng.uniform(0.5, 2, len(m.edges)),
+        triangles=tri,
+        triangle_stress=0.1,
+    ).fix(m.boundary)
     net.loads[:, 2] = -0.05
     Xt = solve(net).X.copy()
     held = net.fixed.all(axis=1)
@@ -355,7 +416,9 @@ def test_equilibrium_fit_is_the_exact_shape_fit():
     assert np.abs(theta[:-1] / net.q[act] - 1).max() < 1e-10
     assert abs(theta[-1] / 0.1 - 1) < 1e-10
     free = np.flatnonzero(~held)
-    r = optimise(start, params, [G.target_positions(free, Xt[free])], method="L-BFGS-B", start="equilibrium")
+    r = optimise(
+        start, params, [G.target_positions(free, Xt[free])], method="L-BFGS-B", start="equilibrium"
+    )
     assert r.iterations <= 2 and np.abs(r.nodes - Xt).max() < 1e-10
     with pytest.raises(ValueError, match="acts on no free coordinate"):
         wg.design.equilibrium_fit(start, [P.force_densities()], Xt)
@@ -367,11 +430,15 @@ def test_matrix_free_jacobian_matches_the_matrix():
     """The least-squares Jacobian as a LinearOperator (forward and adjoint solves) against the dense one."""
     net = _linear_net()
     goals = [G.Target(G.Positions(), 1.0, "", 0.0), G.Target(G.Forces(np.arange(6)), 2.0, "", 0.0)]
-    prob = Problem(net, [P.force_densities(), P.loads(np.flatnonzero(~net.fixed[:, 2])[:4], "z")], goals)
+    prob = Problem(
+        net, [P.force_densities(), P.loads(np.flatnonzero(~net.fixed[:, 2])[:4], "z")], goals
+    )
     theta = prob.params.values(net)
     eq = prob.state(theta)
     qs = [g.quantity for g in goals]
-    scale = np.concatenate([np.full(len(q.evaluate(eq).value), np.sqrt(g.weight)) for q, g in zip(qs, goals)])
+    scale = np.concatenate(
+        [np.full(len(q.evaluate(eq).value), np.sqrt(g.weight)) for q, g in zip(qs, goals)]
+    )
     h, J = prob.jacobian(eq, qs)
     _, op = prob.jacobian_operator(eq, qs, scale)
     rng = np.random.default_rng(7)
@@ -396,6 +463,7 @@ def test_design_inputs_are_refused_with_the_reason():
     """A pinned parameter, conflicting goal keys, a bound in a goal, redundant constraints: each a ValueError
     naming it; Reactions() defaults to every held node; a Net does not alias the caller's arrays."""
     from weingarten.io import design_problem as dp
+
     with pytest.raises(ValueError, match="a value held fixed is not a parameter"):
         P.force_densities(lower=1.0, upper=1.0)
     net = _linear_net()
@@ -405,7 +473,13 @@ def test_design_inputs_are_refused_with_the_reason():
     with pytest.raises(ValueError, match=r"goals\[0\]: unknown key 'upper'"):
         dp.build({**base, "goals": [{"kind": "lengths", "upper": 1.0}]})
     with pytest.raises(ValueError, match=r"constraints\[0\]: unknown key 'target'"):
-        dp.build({**base, "goals": [{"kind": "load_path"}], "constraints": [{"kind": "forces", "target": 1.0}]})
+        dp.build(
+            {
+                **base,
+                "goals": [{"kind": "load_path"}],
+                "constraints": [{"kind": "forces", "target": 1.0}],
+            }
+        )
     eq = solve(net)
     held = np.flatnonzero(net.fixed.all(axis=1))
     assert np.allclose(G.Reactions().evaluate(eq).value, G.Reactions(held).evaluate(eq).value)
@@ -417,8 +491,10 @@ def test_design_inputs_are_refused_with_the_reason():
     assert np.array_equal(mask, net.fixed) and a.nodes[0, 0] == net.nodes[0, 0]
     # two bars on the same pair of nodes: their multipliers are not determined
     bars = NETS["bars"]()
-    bars.update(bars=np.concatenate([bars.bars, bars.bars[:1]]),
-                bar_length=np.concatenate([bars.bar_length, bars.bar_length[:1]]))
+    bars.update(
+        bars=np.concatenate([bars.bars, bars.bars[:1]]),
+        bar_length=np.concatenate([bars.bar_length, bars.bar_length[:1]]),
+    )
     with pytest.raises(Mechanism, match="redundant"):
         Equilibrium(bars, wg.newton(NETS["bars"](), tol=1e-13).nodes)
 
@@ -428,6 +504,7 @@ def test_fold_jacobian_is_exact(name):
     """folds.fold_jacobian and fold_angle_gradient against central differences of the numpy reference (forces and
     angles) on perturbed states (2e-8 of the largest entry)."""
     from weingarten.elements.folds import fold_angle_gradient, fold_angle_ref
+
     net = CASES[name]()
     g = net.group("folds")
     X = net.nodes + 0.05 * np.random.default_rng(0).normal(size=net.nodes.shape)
@@ -450,6 +527,7 @@ def test_fold_angle_gradient_is_the_generated_closed_form():
     that the claim design-fold-angle-gradient proves, on every fold of a perturbed net (to 1e-12 relative)."""
     from weingarten._generated.closed_forms import fold_angle_gradient as generated
     from weingarten.elements.folds import fold_angle_gradient
+
     net = CASES["folds"]()
     g = net.group("folds")
     X = net.nodes + 0.05 * np.random.default_rng(2).normal(size=net.nodes.shape)
@@ -463,6 +541,7 @@ def test_elastic_bar_force_derivative_is_the_generated_closed_form():
     """elastic_bars.force_derivative (elastic_length, elastic_EA) is the generated elastic_bar_tension_derivatives
     (claim design-parameter-derivatives) times the unit vector, bar by bar."""
     from weingarten._generated.closed_forms import elastic_bar_tension_derivatives as generated
+
     net = CASES["elastic-bars"]()
     grp = net.group("elastic_bars")
     X = net.nodes + 0.02 * np.random.default_rng(5).normal(size=net.nodes.shape)
@@ -472,5 +551,9 @@ def test_elastic_bar_force_derivative_is_the_generated_closed_form():
         L = np.linalg.norm(d)
         dL0, dEA = generated(L, grp.elastic_length[e], grp.elastic_EA[e])
         for name, dt in (("elastic_length", dL0), ("elastic_EA", dEA)):
-            np.testing.assert_allclose(D[name][3 * i:3 * i + 3, e], dt * d / L, rtol=1e-12, atol=1e-15)
-            np.testing.assert_allclose(D[name][3 * j:3 * j + 3, e], -dt * d / L, rtol=1e-12, atol=1e-15)
+            np.testing.assert_allclose(
+                D[name][3 * i : 3 * i + 3, e], dt * d / L, rtol=1e-12, atol=1e-15
+            )
+            np.testing.assert_allclose(
+                D[name][3 * j : 3 * j + 3, e], -dt * d / L, rtol=1e-12, atol=1e-15
+            )

@@ -10,8 +10,11 @@ import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 PAGES = sorted((ROOT / "docs").glob("*.md"))
-BLOCKS = [(p.name, k, code) for p in PAGES
-          for k, code in enumerate(re.findall(r"```python\n(.*?)```", p.read_text(), re.S))]
+BLOCKS = [
+    (p.name, k, code)
+    for p in PAGES
+    for k, code in enumerate(re.findall(r"```python\n(.*?)```", p.read_text(), re.S))
+]
 
 
 @pytest.mark.parametrize("page,k,code", BLOCKS, ids=[f"{p}-block{k}" for p, k, _ in BLOCKS])

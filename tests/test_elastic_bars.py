@@ -1,5 +1,6 @@
 """Elastic bars (weingarten/elements/elastic_bars.py, tension EA (L - L0)/L0): the exact two-bar truss, a space
 truss against the direct linearised solve, the kernels against their numpy reference, and bad input."""
+
 import mpmath as mp
 import numpy as np
 import pytest
@@ -15,8 +16,12 @@ from .test_newton import space_truss
 def two_bar_truss(a, h0, EA, P):
     """Supports at (-a, 0, 0), (a, 0, 0), apex at (0, 0, h0), bars at rest, a load P (N) down on the apex."""
     L0 = float(np.hypot(a, h0))
-    net = wg.Net(nodes=[[-a, 0, 0], [0, 0, h0], [a, 0, 0]], elastic_bars=[[0, 1], [1, 2]], elastic_length=L0,
-                 elastic_EA=EA)
+    net = wg.Net(
+        nodes=[[-a, 0, 0], [0, 0, h0], [a, 0, 0]],
+        elastic_bars=[[0, 1], [1, 2]],
+        elastic_length=L0,
+        elastic_EA=EA,
+    )
     net.loads[1, 2] = -P
     return net.fix([0, 2]).fix(1, "y")
 
@@ -26,11 +31,12 @@ def apex_height(a, h0, EA, P):
     t = EA (L - L0)/L0, L = sqrt(a^2 + z^2), on the branch that starts at z = h0 (mpmath findroot)."""
     with mp.workdps(50):
         a_, h_, EA_, P_ = (mp.mpf(v) for v in (a, h0, EA, P))
-        L0 = mp.sqrt(a_ ** 2 + h_ ** 2)
+        L0 = mp.sqrt(a_**2 + h_**2)
 
         def balance(z):
-            L = mp.sqrt(a_ ** 2 + z ** 2)
+            L = mp.sqrt(a_**2 + z**2)
             return -2 * EA_ * (L - L0) / L0 * z / L - P_
+
         return mp.findroot(balance, h_)
 
 
@@ -47,7 +53,7 @@ def test_two_bar_truss_matches_the_exact_apex_height(P):
     for X in (r.nodes, rn.nodes):
         assert abs(X[1, 2] - float(z)) < 1e-10 * h0 and abs(X[1, 0]) < 1e-10 * h0
     L = np.hypot(a, float(z))
-    t_exact = -P * L / (2 * float(z))                 # compression: the bars push the apex up
+    t_exact = -P * L / (2 * float(z))  # compression: the bars push the apex up
     assert np.allclose(r.elastic_bar_forces, t_exact, rtol=1e-9, atol=0)
     assert np.all(r.elastic_bar_forces < 0)
 
@@ -60,7 +66,7 @@ def test_space_truss_approaches_the_linearised_solve_at_first_order_in_the_load(
     for P in loads:
         net = space_truss(5, EA=100.0, P=P)
         g = net.group("elastic_bars")
-        K = -g.jacobian(net.nodes)                   # = sum (EA/L0) e e^T blocks at rest (t = 0)
+        K = -g.jacobian(net.nodes)  # = sum (EA/L0) e e^T blocks at rest (t = 0)
         free = np.flatnonzero(~net.fixed.reshape(-1))
         u_lin = np.zeros(3 * net.n_nodes)
         u_lin[free] = spsolve(sps.csc_matrix(K[free][:, free]), net.loads.reshape(-1)[free])
@@ -83,18 +89,26 @@ def test_kernels_match_reference_in_tension_compression_and_near_rest():
         f = np.zeros(60)
         eb.elastic_bar_forces(X.ravel(), b[:, 0].copy(), b[:, 1].copy(), L0, EA, f)
         ref = eb.elastic_bar_forces_ref(X, b, L0, EA)
-        assert np.abs(f.reshape(-1, 3) - ref).max() < 1e-12 * max(np.abs(ref).max(), 1e-300) + 1e-300
+        assert (
+            np.abs(f.reshape(-1, 3) - ref).max() < 1e-12 * max(np.abs(ref).max(), 1e-300) + 1e-300
+        )
         t = EA * (L - L0) / L0
-        assert np.isclose(eb.elastic_bar_max_force(X.ravel(), b[:, 0].copy(), b[:, 1].copy(), L0, EA),
-                          np.abs(t).max(), rtol=1e-12)
+        assert np.isclose(
+            eb.elastic_bar_max_force(X.ravel(), b[:, 0].copy(), b[:, 1].copy(), L0, EA),
+            np.abs(t).max(),
+            rtol=1e-12,
+        )
 
 
-@pytest.mark.parametrize("kw, message", [
-    (dict(elastic_EA=-5.0), "elastic bar 0 has axial stiffness EA = -5.0"),
-    (dict(elastic_EA=0.0), "elastic bar 0 has axial stiffness EA = 0.0"),
-    (dict(elastic_length=np.nan), "elastic bar 0 has rest length L0 = nan"),
-    (dict(elastic_bars=[[0, 0]]), "elastic bar 0 joins node 0 to itself"),
-])
+@pytest.mark.parametrize(
+    "kw, message",
+    [
+        (dict(elastic_EA=-5.0), "elastic bar 0 has axial stiffness EA = -5.0"),
+        (dict(elastic_EA=0.0), "elastic bar 0 has axial stiffness EA = 0.0"),
+        (dict(elastic_length=np.nan), "elastic bar 0 has rest length L0 = nan"),
+        (dict(elastic_bars=[[0, 0]]), "elastic bar 0 joins node 0 to itself"),
+    ],
+)
 def test_bad_elastic_bars_are_named(kw, message):
     base = dict(elastic_bars=[[0, 1]], elastic_length=1.0, elastic_EA=10.0)
     net = wg.Net(nodes=[[0, 0, 0], [1, 0, 0]], **{**base, **kw}).fix(0)

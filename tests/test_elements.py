@@ -7,6 +7,7 @@
 - JSON out and back in giving the same fields.
 
 EXAMPLES must hold one builder per registered group: a new group fails here until it brings its example."""
+
 import numpy as np
 import pytest
 
@@ -30,11 +31,16 @@ def _springs():
 def _films(law=False):
     X, F = icosphere(1)
     X = X * (1 + 0.1 * RNG.random((len(X), 1)))
-    kw = dict(triangle_stress=RNG.uniform(0.5, 1.5, len(F)), triangle_weight=RNG.uniform(0, 1, len(F)),
-              triangle_pressure=RNG.normal(size=len(F)))
+    kw = dict(
+        triangle_stress=RNG.uniform(0.5, 1.5, len(F)),
+        triangle_weight=RNG.uniform(0, 1, len(F)),
+        triangle_pressure=RNG.normal(size=len(F)),
+    )
     if law:
-        kw.update(stress_law=wg.StressLaw("own-weight", T0=1.0, w=0.3, z0=0.1),
-                  pressure_law=wg.PressureLaw("hydrostatic", p0=0.2, gamma=0.7, z0=-0.2))
+        kw.update(
+            stress_law=wg.StressLaw("own-weight", T0=1.0, w=0.3, z0=0.1),
+            pressure_law=wg.PressureLaw("hydrostatic", p0=0.2, gamma=0.7, z0=-0.2),
+        )
     return wg.Net(nodes=X, triangles=F, **kw)
 
 
@@ -62,8 +68,12 @@ def _elastic_bars():
     X = RNG.normal(size=(10, 3))
     b = np.array([[i, (i + k) % 10] for i in range(10) for k in (1, 4)])
     L = np.linalg.norm(X[b[:, 1]] - X[b[:, 0]], axis=1)
-    return wg.Net(nodes=X, elastic_bars=b, elastic_length=L * RNG.uniform(0.8, 1.2, len(b)),
-                  elastic_EA=RNG.uniform(10, 100, len(b)))
+    return wg.Net(
+        nodes=X,
+        elastic_bars=b,
+        elastic_length=L * RNG.uniform(0.8, 1.2, len(b)),
+        elastic_EA=RNG.uniform(10, 100, len(b)),
+    )
 
 
 def _slides():
@@ -72,7 +82,9 @@ def _slides():
     net.slide_on_plane(0, [1, 2, 2], X[0])
     net.slide_on_sphere(1, X[1] + [0.3, -0.2, 0.5], np.linalg.norm([0.3, -0.2, 0.5]))
     net.slide_on_line(2, X[2], [1, -1, 0.5])
-    net.slide_on_plane(3, [0, 0, 1], X[3]).slide_on_sphere(3, X[3] - [0, 0.4, 0.3], 0.5)   # two on one node
+    net.slide_on_plane(3, [0, 0, 1], X[3]).slide_on_sphere(
+        3, X[3] - [0, 0.4, 0.3], 0.5
+    )  # two on one node
     return net
 
 
@@ -96,9 +108,18 @@ def _film_tangent():
     return wg.Net(nodes=X, triangles=F, triangle_stress=1.0).regularise_film(q=0.7)
 
 
-EXAMPLES = {"springs": _springs, "films": _films, "folds": _folds, "cables": _cables, "bars": _bars,
-            "elastic_bars": _elastic_bars, "slides": _slides, "volume": _volume, "film_tangent": _film_tangent,
-            "curves": _curves}
+EXAMPLES = {
+    "springs": _springs,
+    "films": _films,
+    "folds": _folds,
+    "cables": _cables,
+    "bars": _bars,
+    "elastic_bars": _elastic_bars,
+    "slides": _slides,
+    "volume": _volume,
+    "film_tangent": _film_tangent,
+    "curves": _curves,
+}
 
 
 def test_every_group_has_an_example():
@@ -111,7 +132,7 @@ def _groups(forces_only=False):
     out = []
     for name in GROUPS:
         if issubclass(GROUPS[name], ProjectionGroup) and not forces_only == "json":
-            continue           # no forces or Jacobian of its own: test_kernels_more holds it to its reference
+            continue  # no forces or Jacobian of its own: test_kernels_more holds it to its reference
         if not (forces_only is True and issubclass(GROUPS[name], ConstraintGroup)):
             out.append(pytest.param(name, EXAMPLES[name], id=name))
     out.append(pytest.param("films", lambda: _films(law=True), id="films-laws"))
@@ -124,7 +145,10 @@ def _fd_jacobian(fun, X, h):
     for a in range(n3):
         d = np.zeros(n3)
         d[a] = h
-        cols.append((fun((X.ravel() + d).reshape(-1, 3)) - fun((X.ravel() - d).reshape(-1, 3))).ravel() / (2 * h))
+        cols.append(
+            (fun((X.ravel() + d).reshape(-1, 3)) - fun((X.ravel() - d).reshape(-1, 3))).ravel()
+            / (2 * h)
+        )
     return np.array(cols).T
 
 
@@ -147,7 +171,7 @@ def test_jacobian_against_finite_differences_and_taylor_remainder(name, make):
         fd = _fd_jacobian(g.forces_ref, X, 1e-6)
         assert np.abs(J - fd).max() < 1e-6 * max(np.abs(fd).max(), 1.0), np.abs(J - fd).max()
         order, rem = _taylor_order(g.forces_ref, J, X, d)
-        if max(rem) > 1e-12 * np.abs(fd).max():       # springs are linear: the remainder is round-off
+        if max(rem) > 1e-12 * np.abs(fd).max():  # springs are linear: the remainder is round-off
             assert 1.9 < order < 2.1, (order, rem)
     else:
         c = g.constraint_values
@@ -155,11 +179,13 @@ def test_jacobian_against_finite_differences_and_taylor_remainder(name, make):
         fd = _fd_jacobian(c, X, 1e-6)
         assert np.abs(G - fd).max() < 1e-7 * max(np.abs(fd).max(), 1.0), np.abs(G - fd).max()
         order, rem = _taylor_order(c, G, X, d)
-        if max(rem) > 1e-12 * max(np.abs(fd).max(), 1.0):   # planes and lines are linear: round-off only
+        if max(rem) > 1e-12 * max(
+            np.abs(fd).max(), 1.0
+        ):  # planes and lines are linear: round-off only
             assert 1.9 < order < 2.1, (order, rem)
         mu = RNG.normal(size=len(c(X)))
         Hm = g.constraint_hessian(X, mu).toarray()
-        gmu = lambda Y: g.constraint_gradient(Y).T @ mu        # noqa: E731
+        gmu = lambda Y: g.constraint_gradient(Y).T @ mu  # noqa: E731
         fd2 = _fd_jacobian(gmu, X, 1e-6)
         assert np.abs(Hm - fd2).max() < 1e-6 * max(np.abs(fd2).max(), 1.0), np.abs(Hm - fd2).max()
 
@@ -185,7 +211,7 @@ def test_json_round_trip_keeps_every_field(name, make):
         a, b = getattr(g, field), getattr(h, field)
         if isinstance(a, np.ndarray):
             assert a.shape == b.shape and np.allclose(a, b, rtol=1e-15, atol=0), field
-        elif isinstance(a, tuple) and a and isinstance(a[0], np.ndarray):      # the curves' polylines
+        elif isinstance(a, tuple) and a and isinstance(a[0], np.ndarray):  # the curves' polylines
             assert len(a) == len(b) and all(np.array_equal(u, w) for u, w in zip(a, b)), field
         else:
             assert a == b, field
@@ -215,8 +241,15 @@ def test_masses_satisfy_the_leapfrog_stability_condition(name, make):
     assert _stiffness_ratio(net, name) <= 2.0 * (1 + 1e-9)
 
 
-@pytest.mark.parametrize("kw", [dict(triangle_stress=1.0), dict(triangle_stress=-1.0, triangle_pressure=3.0),
-                                dict(triangle_stress=0.5, triangle_weight=2.0)], ids=["T", "T-p", "T-w"])
+@pytest.mark.parametrize(
+    "kw",
+    [
+        dict(triangle_stress=1.0),
+        dict(triangle_stress=-1.0, triangle_pressure=3.0),
+        dict(triangle_stress=0.5, triangle_weight=2.0),
+    ],
+    ids=["T", "T-p", "T-w"],
+)
 def test_film_stiffness_bound_covers_its_triangle_with_a_margin_of_two(kw):
     """One triangle at a time, ordinary, needle-like and nearly collapsed: lambda_max of the triangle's exact
     Jacobian is at most its bound |T| (l0^2 + l1^2 + l2^2)/(4A) + |p| (l0 + l1 + l2)/3 + |w| lmax/2 per node
@@ -225,9 +258,9 @@ def test_film_stiffness_bound_covers_its_triangle_with_a_margin_of_two(kw):
     worst = 0.0
     for k in range(300):
         X = rng.normal(size=(3, 3))
-        if k % 3 == 1:       # a needle: the third node close to the first side
+        if k % 3 == 1:  # a needle: the third node close to the first side
             X[2] = X[0] + (X[1] - X[0]) * rng.random() + 1e-3 * rng.normal(size=3)
-        elif k % 3 == 2:     # a short side
+        elif k % 3 == 2:  # a short side
             X[1] = X[0] + 1e-3 * rng.normal(size=3)
         net = wg.Net(nodes=X, triangles=[[0, 1, 2]], **kw)
         worst = max(worst, _stiffness_ratio(net, "films"))
@@ -240,13 +273,21 @@ def test_driver_largest_member_force_matches_numpy_reference(name, make):
     net = make()
     drv = driver(net.features)
     got = drv.max_member_force(net.nodes.reshape(-1).copy(), *pack(net).values())
-    ref = max(net.groups[name].max_force_ref(net.nodes), float(np.linalg.norm(net.loads, axis=1).max()))
+    ref = max(
+        net.groups[name].max_force_ref(net.nodes), float(np.linalg.norm(net.loads, axis=1).max())
+    )
     assert ref > 0 and abs(got - ref) <= 1e-12 * ref, (got, ref)
 
 
 #: the leapfrog ratio measured on each example (test_masses_satisfy_the_leapfrog_stability_condition): a bound
 #: made twice as conservative halves it, and DR needs sqrt(2) times the iterations
-MEASURED_RATIO = {"springs": 2.0, "films": 0.365, "folds": 0.264, "cables": 0.988, "elastic_bars": 1.384}
+MEASURED_RATIO = {
+    "springs": 2.0,
+    "films": 0.365,
+    "folds": 0.264,
+    "cables": 0.988,
+    "elastic_bars": 1.384,
+}
 
 
 @pytest.mark.parametrize("name, make", _groups(forces_only=True))
@@ -263,7 +304,10 @@ def test_a_group_lacking_what_its_kind_requires_fails_when_defined():
     is defined, naming what is missing."""
     from weingarten.elements.base import ForceGroup, ReactionGroup
 
-    with pytest.raises(TypeError, match=r"'no_jacobian' \(NoJacobian, a ForceGroup\) does not implement jacobian"):
+    with pytest.raises(
+        TypeError, match=r"'no_jacobian' \(NoJacobian, a ForceGroup\) does not implement jacobian"
+    ):
+
         class NoJacobian(ForceGroup):
             NAME = "no_jacobian"
 
@@ -272,7 +316,11 @@ def test_a_group_lacking_what_its_kind_requires_fails_when_defined():
 
             def max_force_ref(self, X):
                 return 0.0
-    with pytest.raises(TypeError, match="does not implement constraint_gradient, constraint_hessian"):
+
+    with pytest.raises(
+        TypeError, match="does not implement constraint_gradient, constraint_hessian"
+    ):
+
         class NoGradient(ReactionGroup):
             NAME = "no_gradient"
 
@@ -281,7 +329,9 @@ def test_a_group_lacking_what_its_kind_requires_fails_when_defined():
 
             def constraint_error(self, X):
                 return 0.0
+
     with pytest.raises(TypeError, match="does not implement pack, snippets"):
+
         class NoDriver(ForceGroup):
             NAME = "no_driver"
             FEATURES = ("no-driver",)
@@ -291,6 +341,7 @@ def test_a_group_lacking_what_its_kind_requires_fails_when_defined():
 def test_every_group_is_of_a_kind_the_solvers_take():
     from weingarten.elements import ORDERED
     from weingarten.system import KNOWN_KINDS
+
     assert [c.NAME for c in ORDERED] == list(GROUPS)
     assert all(issubclass(c, KNOWN_KINDS) for c in ORDERED)
     assert {c.NAME: c.kind() for c in ORDERED}["volume"] == "ReactionGroup"

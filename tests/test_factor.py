@@ -1,6 +1,7 @@
 """weingarten.solvers.factor and solve_linear's factorisations: CHOLMOD where installed and
 the matrix definite, SuperLU otherwise, each against scipy's spsolve; one factorisation per distinct set of free
 coordinates."""
+
 import numpy as np
 import pytest
 import scipy.sparse as sps
@@ -11,9 +12,12 @@ from tests.nets import grid
 from weingarten.solvers.direct import laplacian
 from weingarten.solvers.factor import factorise, have_cholmod
 
-needs_cholmod = pytest.mark.skipif(not have_cholmod(), reason="scikit-sparse (CHOLMOD) is not installed: the "
-                                   "optional extra 'cholmod', which needs SuiteSparse (libsuitesparse-dev); without it "
-                                   "factorise never takes this path, and the SuperLU cases here still run")
+needs_cholmod = pytest.mark.skipif(
+    not have_cholmod(),
+    reason="scikit-sparse (CHOLMOD) is not installed: the "
+    "optional extra 'cholmod', which needs SuiteSparse (libsuitesparse-dev); without it "
+    "factorise never takes this path, and the SuperLU cases here still run",
+)
 
 
 def _laplacian_2d(n):
@@ -21,7 +25,9 @@ def _laplacian_2d(n):
     return (sps.kron(sps.identity(n), L) + sps.kron(L, sps.identity(n))).tocsc()
 
 
-@pytest.mark.parametrize("backend", ["superlu", pytest.param("cholmod", marks=needs_cholmod), "auto"])
+@pytest.mark.parametrize(
+    "backend", ["superlu", pytest.param("cholmod", marks=needs_cholmod), "auto"]
+)
 @pytest.mark.parametrize("sign", [1.0, -1.0])
 def test_factor_solves_definite_matrices(backend, sign):
     """A definite Laplacian (and its negative: a net of struts) with three right-hand sides, against spsolve."""
@@ -31,7 +37,9 @@ def test_factor_solves_definite_matrices(backend, sign):
     ref = np.stack([spsolve(A, b[:, k]) for k in range(3)], 1)
     assert np.abs(f.solve(b) - ref).max() < 1e-11 * np.abs(ref).max()
     assert np.abs(f.solve(b[:, 0]) - ref[:, 0]).max() < 1e-11 * np.abs(ref).max()
-    assert f.backend == ("cholmod" if backend == "auto" and have_cholmod() else backend.replace("auto", "superlu"))
+    assert f.backend == (
+        "cholmod" if backend == "auto" and have_cholmod() else backend.replace("auto", "superlu")
+    )
     assert 0 < f.pivot_ratio() <= 1
 
 
@@ -61,7 +69,9 @@ def test_non_symmetric_matrix_is_not_given_to_cholmod():
 def test_singular_matrix_is_refused_or_flagged():
     """A Laplacian with no held node (a floating net) is singular: SuperLU raises, or the pivot ratio says so."""
     n = 20
-    A = sps.diags([-np.ones(n - 1), np.r_[1, 2 * np.ones(n - 2), 1], -np.ones(n - 1)], [-1, 0, 1]).tocsc()
+    A = sps.diags(
+        [-np.ones(n - 1), np.r_[1, 2 * np.ones(n - 2), 1], -np.ones(n - 1)], [-1, 0, 1]
+    ).tocsc()
     try:
         f = factorise(A, symmetric=True)
     except RuntimeError:
@@ -83,8 +93,13 @@ def test_solve_linear_factorises_once_per_set_of_free_coordinates(held):
     assert r.backend == ("cholmod" if have_cholmod() else "superlu")
     import copy
     import pickle
+
     r2 = pickle.loads(pickle.dumps(r))
-    assert r2.backend == r.backend and np.array_equal(r2[0], X) and copy.deepcopy(r).factorisations == r.factorisations
+    assert (
+        r2.backend == r.backend
+        and np.array_equal(r2[0], X)
+        and copy.deepcopy(r).factorisations == r.factorisations
+    )
     Lp = laplacian(net).tocsc()
     for c in range(3):
         F = np.flatnonzero(~net.fixed[:, c])

@@ -10,6 +10,7 @@ under a cap), since the nodes slide:
 - beyond h/R = 1.3255 no catenoid exists: the run reports that the film pinches, never converged;
 - the pressurised cap (Laplace: radius 2T/p) on an irregular Delaunay mesh: volume and area at order 2;
 - the inflated, rough bubble that stalls unregularised converges to the sphere of its volume, 2T/R = p."""
+
 import numpy as np
 import pytest
 import scipy.sparse as sps
@@ -25,12 +26,14 @@ def _order(h, err):
     return float(np.polyfit(np.log(h), np.log(err), 1)[0])
 
 
-@pytest.mark.parametrize("h_over_R, n_along, levels", [(0.6, 2, (24, 48, 96)), (1.0, 2, (12, 24, 48)),
-                                                       (1.2, 2, (12, 24, 48))])
+@pytest.mark.parametrize(
+    "h_over_R, n_along, levels",
+    [(0.6, 2, (24, 48, 96)), (1.0, 2, (12, 24, 48)), (1.2, 2, (12, 24, 48))],
+)
 def test_catenoid_film_area_and_neck_at_second_order(h_over_R, n_along, levels):
     area, neck, h = [], [], []
     for k, n in enumerate(levels):
-        run = scenes.run("catenoid-film", n_around=n, n_along=n_along * 2 ** k, h_over_R=h_over_R)
+        run = scenes.run("catenoid-film", n_around=n, n_along=n_along * 2**k, h_over_R=h_over_R)
         assert run.result.converged, run.result.summary()
         assert run.ok, run.table()
         c = {x.name: x.value for x in run.checks}
@@ -46,7 +49,7 @@ def test_catenoid_film_on_a_jittered_mesh_neck_at_second_order():
     the scene's O(h^2) bound (its sign changes with the mesh, so its fitted slope is not a rate)."""
     neck, h = [], []
     for k, n in enumerate((12, 24, 48, 96)):
-        run = scenes.run("catenoid-film", n_around=n, n_along=2 * 2 ** k, h_over_R=1.2, jitter=0.4)
+        run = scenes.run("catenoid-film", n_around=n, n_along=2 * 2**k, h_over_R=1.2, jitter=0.4)
         assert run.result.converged and run.ok, run.table()
         neck.append({x.name: x.value for x in run.checks}["|neck - a| / a"])
         h.append(1.0 / n)
@@ -57,21 +60,34 @@ def test_the_fold_separation_matches_mpmath():
     """h/R = 2t/cosh t is largest where t tanh t = 1 (claim catenoid-film-area-separation): at 50 digits
     1.3254868...; catenoid_neck finds the stable root just below it and none just above."""
     import mpmath as mp
+
     mp.mp.dps = 50
     t = mp.findroot(lambda t: t * mp.tanh(t) - 1, 1.2)
     fold = 2 * t / mp.cosh(t)
     assert abs(fold - mp.mpf("1.3254868")) < 1e-7
     from weingarten.scenes.films import catenoid_neck
+
     assert catenoid_neck(1.0, float(fold) * (1 - 1e-6)) is not None
     assert catenoid_neck(1.0, float(fold) * (1 + 1e-4)) is None
 
 
-@pytest.mark.parametrize("h_over_R, n, n_along", [(1.4, 24, 6), (1.4, 48, 12), (1.4, 24, 4), (1.4, 48, 8),
-                                                    (1.4, 96, 16), (2.0, 24, 6), (2.0, 48, 8)])
+@pytest.mark.parametrize(
+    "h_over_R, n, n_along",
+    [
+        (1.4, 24, 6),
+        (1.4, 48, 12),
+        (1.4, 24, 4),
+        (1.4, 48, 8),
+        (1.4, 96, 16),
+        (2.0, 24, 6),
+        (2.0, 48, 8),
+    ],
+)
 def test_beyond_the_fold_the_film_pinches(h_over_R, n, n_along):
     """Whether the neck's triangles collapse, its nodes' normals turn over (the film passing through itself) or a
     node loses its normal (a non-finite step), the run stops as diverged and says that the film pinches."""
     from weingarten.gallery.nets import tube
+
     m = tube(n, n_along, 1.0, h_over_R)
     net = wg.Net(nodes=m.nodes, triangles=m.triangles, triangle_stress=1.0).fix(m.boundary)
     r = wg.relax(net, tol=1e-10)
@@ -94,7 +110,9 @@ def test_pressurised_cap_on_an_irregular_mesh_at_second_order():
         r = wg.relax(net, tol=1e-11)
         assert r.converged and r.film_tangent_nodes == len(X) - len(rim), r.summary()
         Y = r.nodes
-        V = np.einsum("ij,ij->i", Y[F[:, 0]], np.cross(Y[F[:, 1]], Y[F[:, 2]])).sum() / 6    # the rim is in z = 0
+        V = (
+            np.einsum("ij,ij->i", Y[F[:, 0]], np.cross(Y[F[:, 1]], Y[F[:, 2]])).sum() / 6
+        )  # the rim is in z = 0
         ev.append(abs(V / V0 - 1))
         ea.append(abs(film_area(Y, F) / A0 - 1))
         h.append(a / n)
@@ -107,6 +125,7 @@ def test_the_bubble_that_stalls_unregularised_converges_to_its_sphere():
     polyhedron): with the default regularisation it converges; the nodes sit on a sphere of the prescribed
     volume and the pressure is Laplace's 2T/R to O(h^2) (as weingarten-sphere)."""
     from weingarten.elements.volume import volume_ref
+
     net = degenerating_bubble()
     r = wg.relax(net, tol=1e-10)
     assert r.converged, r.summary()
@@ -124,6 +143,7 @@ def test_auto_leaves_nets_with_springs_and_film_edges_alone():
     """Nodes with springs keep their full force balance (their tangential position is part of the answer), as do
     free film edges and compressed films; film_tangent='off' regularises nothing."""
     from weingarten.elements.tangent import film_only_nodes
+
     X, F, rim = irregular_disk(4)
     net = wg.Net(nodes=X, triangles=F, triangle_stress=1.0, triangle_pressure=0.5).fix(rim)
     assert len(film_only_nodes(net)) == len(X) - len(rim)
@@ -146,8 +166,9 @@ def test_auto_leaves_loaded_partly_held_and_compressed_nodes_alone():
     compressive where they are; a constant-T film under weight is not regularised either (its weight's tangential
     part has no T(z) to balance it)."""
     from weingarten.elements.tangent import film_only_nodes
+
     X, F, rim = irregular_disk(4)
-    base = lambda **kw: wg.Net(nodes=X.copy(), triangles=F, **kw).fix(rim)       # noqa: E731
+    base = lambda **kw: wg.Net(nodes=X.copy(), triangles=F, **kw).fix(rim)  # noqa: E731
     all_inner = set(film_only_nodes(base(triangle_stress=1.0)).tolist())
     loaded = base(triangle_stress=1.0)
     i = sorted(all_inner)[3]
@@ -155,7 +176,9 @@ def test_auto_leaves_loaded_partly_held_and_compressed_nodes_alone():
     assert i not in film_only_nodes(loaded) and len(film_only_nodes(loaded)) == len(all_inner) - 1
     held = base(triangle_stress=1.0).fix(i, "z")
     assert i not in film_only_nodes(held)
-    law = base(triangle_weight=1.0, stress_law=wg.StressLaw("own-weight", T0=0.1, w=1.0, z0=1.0))   # T = -0.9 at z = 0
+    law = base(
+        triangle_weight=1.0, stress_law=wg.StressLaw("own-weight", T0=0.1, w=1.0, z0=1.0)
+    )  # T = -0.9 at z = 0
     assert len(film_only_nodes(law)) == 0
     assert len(film_only_nodes(base(triangle_stress=1.0, triangle_weight=0.5))) == 0
 
@@ -181,6 +204,7 @@ def test_pressure_orientation_is_judged_with_the_pressure_sign():
 def _projected(net):
     """Newton's projected residual of a regularised net, flat (3n,), as a function of the positions."""
     from weingarten.system import forces_ref, project
+
     return lambda X: project(net, X, forces_ref(net, X).reshape(-1))
 
 
@@ -191,6 +215,7 @@ def test_projected_jacobian_against_differences_and_its_taylor_remainder():
     falling at order 2, on a catenoid film displaced off its equilibrium by 1 % of its size."""
     from weingarten.elements.base import fd_jacobian
     from weingarten.system import forces_ref, jacobian, project
+
     setup = scenes.get("catenoid-film").build(scenes.get("catenoid-film").resolve({"n_around": 12}))
     net = setup.net.copy().regularise_film()
     X = net.nodes + 1e-2 * np.random.default_rng(0).standard_normal(net.nodes.shape)
@@ -208,6 +233,7 @@ def test_projected_multiplier_columns_against_differences():
     """With a prescribed volume the projected residual is that of f + (dc/dx)^T mu: its derivative in mu is
     project_columns of (dc/dx)^T (at a regularised node the normal part only), exactly (it is linear in mu)."""
     from weingarten.system import forces_ref, project
+
     net = degenerating_bubble().regularise_film()
     X = net.nodes
     vol = net.group("volume")
@@ -231,7 +257,9 @@ def test_newton_reaches_the_relaxation_s_film_equilibrium(linear):
     size = np.ptp(run.setup.net.nodes, axis=0).max()
     assert np.abs(r.nodes - run.result.nodes).max() < 1e-9 * size
     res = r.history["residual"]
-    assert res[-2] <= 10 * res[-3] ** 2 and res[-3] <= 10 * res[-4] ** 2   # quadratic (measured: 0.9-1.9 res^2)
+    assert (
+        res[-2] <= 10 * res[-3] ** 2 and res[-3] <= 10 * res[-4] ** 2
+    )  # quadratic (measured: 0.9-1.9 res^2)
     if linear == "krylov":
         assert r.krylov_iterations > 0 and r.factorisations < r.iterations
     else:

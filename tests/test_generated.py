@@ -1,5 +1,6 @@
 """The generated closed forms: current with the derivations, equal to the sympy expressions,
 compiled by numba with the project's flags."""
+
 import random
 
 import mpmath
@@ -14,7 +15,9 @@ FORMS = export.closed_forms()
 
 
 def test_committed_file_is_current():
-    assert export.OUT.read_text() == export.render(FORMS), "generated file is stale: run `weingarten export`"
+    assert export.OUT.read_text() == export.render(FORMS), (
+        "generated file is stale: run `weingarten export`"
+    )
 
 
 def test_header_names_derivation_and_hash():
@@ -38,23 +41,32 @@ def _sample(cf, rnd):
     if "a11" in names:  # positive definite current and reference metrics
         for pre in ("a", "A"):
             if f"{pre}11" in names:
-                s11, s12, s22 = (next(x for x in cf.args if str(x) == f"{pre}{ij}") for ij in ("11", "12", "22"))
-                vals[s11], vals[s22] = sp.Rational(rnd.randint(50, 300), 97), sp.Rational(rnd.randint(50, 300), 97)
+                s11, s12, s22 = (
+                    next(x for x in cf.args if str(x) == f"{pre}{ij}") for ij in ("11", "12", "22")
+                )
+                vals[s11], vals[s22] = (
+                    sp.Rational(rnd.randint(50, 300), 97),
+                    sp.Rational(rnd.randint(50, 300), 97),
+                )
                 vals[s12] = sp.Rational(rnd.randint(-40, 40), 97)
     for s in cf.args:
         if str(s) in ("R", "l", "D", "rho", "mu", "J"):
             vals[s] = abs(vals[s])
     v = {str(a): a for a in cf.args}
-    if "h" in v:                               # an angle 2 pi/N of the ring forms: 0 < h < pi/2
+    if "h" in v:  # an angle 2 pi/N of the ring forms: 0 < h < pi/2
         vals[v["h"]] = sp.Rational(rnd.randint(1, 150), 100)
-    if cf.name == "ring_radius":               # ring s of J
+    if cf.name == "ring_radius":  # ring s of J
         vals[v["s"]] = vals[v["J"]] * sp.Rational(rnd.randint(0, 100), 100)
-    if cf.name.startswith("arch_"):            # N segments (2 or more), positive span, load and force density
+    if cf.name.startswith("arch_"):  # N segments (2 or more), positive span, load and force density
         vals = {s: abs(v) for s, v in vals.items()}
         vals[v["N"]] = sp.Integer(rnd.randint(2, 200))
-    if cf.name.startswith("free_edge"):       # the stable free edge: T < 0, S > 0, p < 0, rho >= r0 > 0
+    if cf.name.startswith("free_edge"):  # the stable free edge: T < 0, S > 0, p < 0, rho >= r0 > 0
         v = {str(a): a for a in cf.args}
-        vals[v["T"]], vals[v["S"]], vals[v["p"]] = -abs(vals[v["T"]]), abs(vals[v["S"]]), -abs(vals[v["p"]])
+        vals[v["T"]], vals[v["S"]], vals[v["p"]] = (
+            -abs(vals[v["T"]]),
+            abs(vals[v["S"]]),
+            -abs(vals[v["p"]]),
+        )
         vals[v["r0"]] = abs(vals[v["r0"]])
         vals[v["rho"]] = vals[v["r0"]] + abs(vals[v["rho"]])
     return vals
@@ -104,11 +116,16 @@ def test_a_fault_planted_in_an_exported_form_is_caught():
     """The paper's lost factor 2 planted back into lw_diagonal_constant: the export no longer matches the claim
     (it did before: only two scene tests noticed); planted at its source instead, the claim itself fails."""
     import dataclasses
+
     from derivations import linear_weingarten as lw
     from derivations.conventions import L, S, T, p
     from derivations.runner import load_all, run_claim
-    printed = -S * L / (T ** 2 - 2 * S * p)
-    planted = [dataclasses.replace(cf, exprs=[printed]) if cf.name == "lw_diagonal_constant" else cf for cf in FORMS]
+
+    printed = -S * L / (T**2 - 2 * S * p)
+    planted = [
+        dataclasses.replace(cf, exprs=[printed]) if cf.name == "lw_diagonal_constant" else cf
+        for cf in FORMS
+    ]
     assert export.traced(planted)["lw_diagonal_constant"] is None
     claim = load_all()["LW-P-sign-rule"]
     original = lw.diagonal_constant
@@ -126,9 +143,15 @@ def _callers():
     weingarten/closed_forms.py and the generated file itself) do not count as users."""
     import ast
     from pathlib import Path
+
     root = Path(__file__).resolve().parents[1]
-    skip = {"tests/test_generated.py", "tests/test_numerics.py", "weingarten/report/numerics.py",
-            "weingarten/closed_forms.py", "weingarten/_generated/closed_forms.py"}
+    skip = {
+        "tests/test_generated.py",
+        "tests/test_numerics.py",
+        "weingarten/report/numerics.py",
+        "weingarten/closed_forms.py",
+        "weingarten/_generated/closed_forms.py",
+    }
     names = {cf.name for cf in export.closed_forms()}
     out = {n: [] for n in names}
     for path in sorted([*root.glob("weingarten/**/*.py"), *root.glob("tests/*.py")]):

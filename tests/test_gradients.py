@@ -2,6 +2,7 @@
 differences of the direct solve, to the forward (direct-differentiation) derivative of the direct solve, and by
 its Taylor remainder falling at order 2; a state that is not an equilibrium, a mechanism and an unsupported net
 are refused with the reason."""
+
 import numpy as np
 import pytest
 
@@ -13,9 +14,9 @@ from weingarten.solvers.direct import solve_linear
 def _net(n=6, seed=1):
     net, _ = grid(n)
     rng = np.random.default_rng(seed)
-    net.q[:] = rng.uniform(0.5, 2.0, len(net.q))          # N/m
-    net.loads[:, 2] = -0.1                                # N
-    corner_free = np.flatnonzero(net.fixed[:, 0])[1]      # a boundary node free in x and y, held in z
+    net.q[:] = rng.uniform(0.5, 2.0, len(net.q))  # N/m
+    net.loads[:, 2] = -0.1  # N
+    corner_free = np.flatnonzero(net.fixed[:, 0])[1]  # a boundary node free in x and y, held in z
     net.fixed[corner_free, :2] = False
     return net, rng
 
@@ -40,7 +41,11 @@ def test_adjoint_matches_central_differences_and_the_forward_derivative():
         net.q[e] = q0 - h
         gm = g(solve_linear(net)[0])
         net.q[e] = q0
-        assert abs((gp - gm) / (2 * h) - G[e]) <= 1e-6 * max(1.0, abs(G[e])), (e, (gp - gm) / (2 * h), G[e])
+        assert abs((gp - gm) / (2 * h) - G[e]) <= 1e-6 * max(1.0, abs(G[e])), (
+            e,
+            (gp - gm) / (2 * h),
+            G[e],
+        )
     # held coordinates do not move with q
     assert np.all(S[:, net.fixed] == 0.0)
 
@@ -62,7 +67,7 @@ def test_taylor_remainder_falls_at_order_two():
     net.q[:] = q0
     slope = np.polyfit(np.log(eps), np.log(rem), 1)[0]
     assert abs(slope - 2.0) < 0.1, (slope, rem)
-    wrong = G * 1.01                                       # the same test sees a 1 % error in the gradient
+    wrong = G * 1.01  # the same test sees a 1 % error in the gradient
     rem_w = [abs(g(solve_linear(_with_q(net, q0 + ep * d))[0]) - g0 - ep * wrong @ d) for ep in eps]
     assert np.polyfit(np.log(eps[-3:]), np.log(rem_w[-3:]), 1)[0] < 1.2
 
@@ -95,6 +100,7 @@ def test_refuses_what_it_cannot_differentiate():
     # a net with a film is not a springs-only net (yet)
     from tests.nets import disk_film
     from weingarten.net import Net
+
     nodes, tris, rim = disk_film(2)
     film = Net(nodes=nodes, triangles=tris, triangle_stress=1.0).fix(rim)
     with pytest.raises(ValueError, match="springs-only nets"):

@@ -1,10 +1,11 @@
 """Every numba kernel against its slow numpy reference, on ordinary and degenerate inputs."""
+
 import numpy as np
 import pytest
 
 from weingarten import closed_forms as cf
-from weingarten.elements import springs as ks
 from weingarten.elements import films as kt
+from weingarten.elements import springs as ks
 
 
 def rel_err(a, b):
@@ -59,7 +60,9 @@ def test_isotropic_stress_force_is_half_opposite_side():
     # the paper's statement: magnitude T |opposite side| / 2, perpendicular to it, in the plane
     x = np.array([[0.0, 0, 0], [3.0, 0, 0], [1.0, 2.0, 0]])
     f = np.zeros(9)
-    kt.triangle_stress_forces(x.ravel(), np.array([0]), np.array([1]), np.array([2]), np.array([2.0]), f)
+    kt.triangle_stress_forces(
+        x.ravel(), np.array([0]), np.array([1]), np.array([2]), np.array([2.0]), f
+    )
     f = f.reshape(3, 3)
     for i, (j, k) in enumerate(((1, 2), (2, 0), (0, 1))):
         e = x[k] - x[j]
@@ -95,5 +98,7 @@ def test_generated_triangle_gradient_against_finite_differences():
     area = lambda v: 0.5 * np.linalg.norm(np.cross(v[3:6] - v[0:3], v[6:9] - v[0:3]))  # noqa: E731
     g = np.array(cf.triangle_area_gradient(*p))
     h = 1e-6
-    fd = np.array([(area(p + h * np.eye(9)[c]) - area(p - h * np.eye(9)[c])) / (2 * h) for c in range(3)])
+    fd = np.array(
+        [(area(p + h * np.eye(9)[c]) - area(p - h * np.eye(9)[c])) / (2 * h) for c in range(3)]
+    )
     assert np.abs(g - fd).max() < 1e-9

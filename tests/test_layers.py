@@ -15,8 +15,17 @@ ROOT = Path(__file__).resolve().parent.parent / "weingarten"
 
 #: the layers, from the foundation up: a module may import modules of its own layer or of the layers before it
 LAYERS = [
-    ("foundation", ["weingarten._numba", "weingarten._generated", "weingarten.closed_forms",
-                    "weingarten.fields", "weingarten.topology", "weingarten.progress"]),
+    (
+        "foundation",
+        [
+            "weingarten._numba",
+            "weingarten._generated",
+            "weingarten.closed_forms",
+            "weingarten.fields",
+            "weingarten.topology",
+            "weingarten.progress",
+        ],
+    ),
     ("elements", ["weingarten.elements"]),
     ("model", ["weingarten.net", "weingarten.result", "weingarten.measure"]),
     ("system", ["weingarten.system"]),
@@ -51,7 +60,9 @@ def layer_of(module: str) -> int:
             if (module == pre or module.startswith(pre + ".")) and len(pre) > rank:
                 best, rank = k, len(pre)
     if best is None:
-        raise AssertionError(f"module {module} is in no layer: add it to tests/test_layers.py LAYERS")
+        raise AssertionError(
+            f"module {module} is in no layer: add it to tests/test_layers.py LAYERS"
+        )
     return best
 
 
@@ -83,7 +94,9 @@ def imports_of(module: str) -> set[str]:
                 mod = ".".join(base + ([node.module] if node.module else []))
             else:
                 mod = node.module or ""
-            targets = [f"{mod}.{a.name}" if f"{mod}.{a.name}" in MODULES else mod for a in node.names]
+            targets = [
+                f"{mod}.{a.name}" if f"{mod}.{a.name}" in MODULES else mod for a in node.names
+            ]
         else:
             continue
         for t in targets:
@@ -102,7 +115,9 @@ def test_every_import_points_down_the_layers():
     for m, targets in sorted(GRAPH.items()):
         for t in sorted(targets):
             if t == "weingarten" or layer_of(t) > layer_of(m):
-                wrong.append(f"{m} ({LAYERS[layer_of(m)][0]}) imports {t} ({LAYERS[layer_of(t)][0]})")
+                wrong.append(
+                    f"{m} ({LAYERS[layer_of(m)][0]}) imports {t} ({LAYERS[layer_of(t)][0]})"
+                )
     assert not wrong, "imports against the layers:\n" + "\n".join(wrong)
 
 
@@ -142,8 +157,10 @@ def _circles(graph) -> list[list[str]]:
 def test_no_import_circle():
     # a package's __init__ importing its own submodules is the package's face, not a circle: only imports of
     # modules outside a module's own package __init__ chain count both ways
-    graph = {m: {t for t in ts if not (m.startswith(t + ".") and MODULES[t].name == "__init__.py")}
-             for m, ts in GRAPH.items()}
+    graph = {
+        m: {t for t in ts if not (m.startswith(t + ".") and MODULES[t].name == "__init__.py")}
+        for m, ts in GRAPH.items()
+    }
     circles = _circles(graph)
     assert not circles, "import circles: " + "; ".join(" -> ".join(c) for c in circles)
 
@@ -166,9 +183,13 @@ def test_no_function_level_import_of_the_package():
         for fn in ast.walk(tree):
             if isinstance(fn, (ast.FunctionDef, ast.AsyncFunctionDef)):
                 for node in ast.walk(fn):
-                    own = (isinstance(node, ast.ImportFrom) and (node.level or (node.module or "").startswith(
-                        "weingarten"))) or (isinstance(node, ast.Import) and any(
-                            a.name.startswith("weingarten") for a in node.names))
+                    own = (
+                        isinstance(node, ast.ImportFrom)
+                        and (node.level or (node.module or "").startswith("weingarten"))
+                    ) or (
+                        isinstance(node, ast.Import)
+                        and any(a.name.startswith("weingarten") for a in node.names)
+                    )
                     if own:
                         late.append(f"{m}:{node.lineno} {ast.unparse(node)}")
     assert not late, "function-level imports of weingarten modules:\n" + "\n".join(late)

@@ -3,17 +3,17 @@ by minimising the relation's residual over the shape, held to the cap of (D4) (c
 pressure 2T/R - 2S/R^2 (sphere_pressure), to the fold-element relaxation of the weingarten-patch and
 weingarten-sphere scenes, and, on a patch without symmetry, to itself refined (observed order 2) and to the
 relaxation; its Jacobian against central differences and by its Taylor remainder; its refusals."""
+
 import numpy as np
 import pytest
 from scipy.interpolate import CloughTocher2DInterpolator
 
 from weingarten import scenes
 from weingarten._generated.closed_forms import lw_residual, sphere_pressure
-from weingarten.gallery.design_cases import LW_P, LW_S, LW_T, lw_patch, lw_sphere_study, lw_study
 from weingarten.design.linear_weingarten import LWSystem, lw_form_find, lw_residuals, lw_stencils
-from weingarten.measure import curvature
+from weingarten.gallery.design_cases import LW_P, LW_S, LW_T, lw_patch, lw_sphere_study, lw_study
 from weingarten.gallery.nets import equilateral_disk, icosphere
-from weingarten.scenes.films import cap_radius
+from weingarten.measure import curvature
 
 
 def _solve(rings, boundary):
@@ -42,8 +42,9 @@ def test_residual_is_the_generated_closed_form():
     free = np.ones(len(X), bool)
     free[m.boundary] = False
     st, w = lw_stencils(m.triangles, len(X), free)
-    one_ring = w.sum(axis=1) == np.array([len(np.unique(m.triangles[(m.triangles == i).any(axis=1)])) for i in
-                                          np.flatnonzero(free)])
+    one_ring = w.sum(axis=1) == np.array(
+        [len(np.unique(m.triangles[(m.triangles == i).any(axis=1)])) for i in np.flatnonzero(free)]
+    )
     r = lw_residuals(X, m.triangles, free, np.tile([0.0, 0, 1], (len(X), 1)), 1.3, 0.2, 0.7)
     c = curvature(X, m.triangles, rings=1, normals=np.tile([0.0, 0, 1], (len(X), 1)))
     ref = np.array([lw_residual(H, K, 1.3, 0.2, 0.7) for H, K in zip(c["H"], c["K"])])[free]
@@ -60,7 +61,9 @@ def test_jacobian_against_central_differences_and_taylor(boundary, closed):
         m = icosphere(2, 1.0)
         u = m.nodes / np.linalg.norm(m.nodes, axis=1)[:, None]
         X = m.nodes * (1 + 0.05 * (u[:, 0] * u[:, 1] + u[:, 2] ** 2))[:, None]
-        s = LWSystem(X, m.triangles, np.zeros(len(X), bool), 1.0, 0.05, 1.5, directions=u, volume=4.0)
+        s = LWSystem(
+            X, m.triangles, np.zeros(len(X), bool), 1.0, 0.05, 1.5, directions=u, volume=4.0
+        )
     else:
         net, m, _ = lw_patch(6, "skew")
         s = LWSystem(net.nodes, m.triangles, m.boundary, LW_T, LW_S, LW_P)
@@ -69,10 +72,12 @@ def test_jacobian_against_central_differences_and_taylor(boundary, closed):
     J = s.jacobian(z).toarray()
     cols = rng.choice(len(z), 6, replace=False)
     for j in cols:
+
         def cd(h):
             e = np.zeros(len(z))
             e[j] = h
             return (s.residual(z + e) - s.residual(z - e)) / (2 * h)
+
         fd = (4 * cd(1e-4) - cd(2e-4)) / 3
         assert np.abs(J[:, j] - fd).max() <= 1e-7 * max(np.abs(fd).max(), 1.0), j
     v = rng.standard_normal(len(z))
@@ -112,7 +117,9 @@ def test_skew_patch_converges_at_second_order_and_meets_the_relaxation():
     rows = lw_study((8, 16), ("skew",))
     d = [r["difference"] for r in rows]
     assert 1.7 < np.log2(d[0] / d[1]) < 2.3, d
-    assert all(r["relax_regularised"] and r["relax_full_balance"].startswith("stalled") for r in rows)
+    assert all(
+        r["relax_regularised"] and r["relax_full_balance"].startswith("stalled") for r in rows
+    )
 
 
 def test_sphere_pressure_at_second_order_and_the_relaxation():
@@ -125,7 +132,10 @@ def test_sphere_pressure_at_second_order_and_the_relaxation():
     d = [r["difference"] for r in rows[:2]]
     assert d[1] < d[0] / 3.3, d
     R = np.linalg.norm(icosphere(4).nodes, axis=1).mean()
-    assert abs(rows[-1]["lw_pressure"] - sphere_pressure(R, 1.0, 0.05)) < 0.002 * rows[-1]["lw_pressure"]
+    assert (
+        abs(rows[-1]["lw_pressure"] - sphere_pressure(R, 1.0, 0.05))
+        < 0.002 * rows[-1]["lw_pressure"]
+    )
 
 
 def test_refusals():
@@ -149,10 +159,16 @@ def test_refusals():
     with pytest.raises(ValueError, match="nothing determines the surface"):
         lw_form_find(X, m.triangles, m.boundary, 0, 0, 0)
     with pytest.raises(ValueError, match=r"quadric fit at free node \d+ is singular"):
-        lw_form_find(X, m.triangles, m.boundary, 1, 0, 1, directions=np.tile([1.0, 0, 0], (len(X), 1)))
+        lw_form_find(
+            X, m.triangles, m.boundary, 1, 0, 1, directions=np.tile([1.0, 0, 0], (len(X), 1))
+        )
     net, mc, _ = lw_patch(4, "cap")
-    with pytest.raises(RuntimeError, match=r"not converged after 1 Newton iterations: .* at node \d+"):
+    with pytest.raises(
+        RuntimeError, match=r"not converged after 1 Newton iterations: .* at node \d+"
+    ):
         lw_form_find(net.nodes, mc.triangles, mc.boundary, LW_T, LW_S, LW_P, max_iterations=1)
     steps = lw_form_find(net.nodes, mc.triangles, mc.boundary, LW_T, LW_S, LW_P).iterations
-    last = lw_form_find(net.nodes, mc.triangles, mc.boundary, LW_T, LW_S, LW_P, max_iterations=steps)
-    assert last.message == "converged"          # converging on the last step allowed is converging
+    last = lw_form_find(
+        net.nodes, mc.triangles, mc.boundary, LW_T, LW_S, LW_P, max_iterations=steps
+    )
+    assert last.message == "converged"  # converging on the last step allowed is converging

@@ -1,4 +1,5 @@
 """weingarten.measure against exact tensors built from a known frame."""
+
 import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
@@ -13,13 +14,15 @@ def test_principal_values_and_directions_of_tangent_tensors_with_compression(giv
     magnitudes; diag(2, -1, 0) gives (2, -1)."""
     rng = np.random.default_rng(11)
     R = Rotation.random(40, random_state=rng).as_matrix()
-    ab = rng.choice([-1.0, 1.0], (40, 2)) * rng.uniform(0.1, 3, (40, 2))   # away from the normal's 0
+    ab = rng.choice([-1.0, 1.0], (40, 2)) * rng.uniform(0.1, 3, (40, 2))  # away from the normal's 0
     ab[0] = [2.0, -1.0]
-    ab[1] = [-0.5, -2.0]                        # both compressive
+    ab[1] = [-0.5, -2.0]  # both compressive
     sig = np.einsum("cij,cj,ckj->cik", R[:, :, :2], ab, R[:, :, :2])
     vals, vecs = principal(sig, R[:, :, 2] if given_normals else None)
     hi = np.argmax(ab, axis=1)
-    assert np.allclose(vals[:, 0], ab.max(1), atol=1e-12) and np.allclose(vals[:, 1], ab.min(1), atol=1e-12)
+    assert np.allclose(vals[:, 0], ab.max(1), atol=1e-12) and np.allclose(
+        vals[:, 1], ab.min(1), atol=1e-12
+    )
     for c in range(40):
         for k, col in enumerate((hi[c], 1 - hi[c])):
             assert abs(abs(vecs[c, k] @ R[c, :, col]) - 1) < 1e-9
@@ -34,9 +37,11 @@ def test_vectorised_curvature_matches_the_loop(case):
     6 neighbours: the 'tiny' mesh); a strip two nodes wide, whose fits are rank-deficient (neighbours on two lines:
     both take lstsq's minimum-norm solution, equal to 1e-9, the rounding amplified by the conditioning).  The
     uncached curvature_fit in blocks of 37 nodes, so that the blocks' seams are crossed."""
-    from weingarten.measure import curvature_fit, curvature_ref
     from weingarten.gallery.nets import icosphere, tube
+    from weingarten.measure import curvature_fit, curvature_ref
+
     from .nets import irregular_disk
+
     if case == "saddle-irregular":
         X, T, _ = irregular_disk(8)
         X[:, 2] = X[:, 0] ** 2 - 0.5 * X[:, 1] ** 2 + 0.3 * X[:, 0] * X[:, 1]
@@ -48,17 +53,28 @@ def test_vectorised_curvature_matches_the_loop(case):
         X, T = m.nodes, m.triangles
     elif case == "strip":
         X = np.array([[i, j, 0.1 * i * i + 0.05 * j] for i in range(10) for j in range(2)], float)
-        T = np.array([t for i in range(9) for t in ([2 * i, 2 * i + 2, 2 * i + 3], [2 * i, 2 * i + 3, 2 * i + 1])])
+        T = np.array(
+            [
+                t
+                for i in range(9)
+                for t in ([2 * i, 2 * i + 2, 2 * i + 3], [2 * i, 2 * i + 3, 2 * i + 1])
+            ]
+        )
     else:
-        X, T = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0.2]]), np.array([[0, 1, 2], [1, 3, 2]])
+        X, T = (
+            np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0.2]]),
+            np.array([[0, 1, 2], [1, 3, 2]]),
+        )
     a, b = curvature_fit(X, T, block=37), curvature_ref(X, T)
     assert np.array_equal(a["ok"], b["ok"])
     ok = b["ok"]
     if case == "tiny":
         assert not ok.any() and np.all(np.isnan(a["H"]))
         return
-    tol = {"sphere-umbilic": 1e-7, "strip": 1e-9}.get(case, 1e-12)   # umbilic: kappa = H +- sqrt(H^2 - K), sqrt of
-    assert ok.any()                                                  # round-off; strip: rank-deficient fits
+    tol = {"sphere-umbilic": 1e-7, "strip": 1e-9}.get(
+        case, 1e-12
+    )  # umbilic: kappa = H +- sqrt(H^2 - K), sqrt of
+    assert ok.any()  # round-off; strip: rank-deficient fits
     for k in ("H", "K", "k1", "k2"):
         assert np.abs(a[k][ok] - b[k][ok]).max() <= tol * max(np.abs(b[k][ok]).max(), 1.0), k
     if case not in ("sphere-umbilic", "strip"):

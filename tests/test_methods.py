@@ -1,6 +1,7 @@
 """relax(method=...): dynamic relaxation, the multilevel solve, the direct solve and Newton
 reach one equilibrium (to 1e-9 of the net's size) and each reports the residual relax measures, at or below tol;
 the automatic choice by size and features."""
+
 import numpy as np
 import pytest
 
@@ -13,13 +14,18 @@ def _size(net):
     return float(np.ptp(net.nodes, axis=0).max())
 
 
-@pytest.mark.parametrize("make", [lambda: grid(41)[0], lambda: delaunay(2000, q_decades=3)[0]],
-                         ids=["grid", "delaunay-3-decades"])
+@pytest.mark.parametrize(
+    "make",
+    [lambda: grid(41)[0], lambda: delaunay(2000, q_decades=3)[0]],
+    ids=["grid", "delaunay-3-decades"],
+)
 def test_every_method_reaches_the_direct_solve(make):
     net = make()
     exact = wg.solve_linear(net)[0]
     for method in ("dr", "multilevel", "direct", "newton"):
-        r = wg.relax(net, tol=1e-12, method=method)      # (q over 3 decades: at 1e-11 DR's error was 1.7e-9)
+        r = wg.relax(
+            net, tol=1e-12, method=method
+        )  # (q over 3 decades: at 1e-11 DR's error was 1.7e-9)
         assert r.converged and r.residual <= 1e-12, (method, r.summary())
         assert r.solver == {"dr": "relax"}.get(method, method)
         assert np.abs(r.nodes - exact).max() < 1e-9 * _size(net), method
@@ -29,6 +35,7 @@ def test_every_method_reaches_the_direct_solve(make):
 
 def test_newton_method_on_a_film_is_the_relaxation_s_equilibrium():
     from weingarten import scenes
+
     run = scenes.run("catenoid-film", n_around=24)
     r = wg.relax(run.setup.net, tol=1e-11, method="newton")
     assert r.converged and r.solver == "newton"
@@ -44,7 +51,13 @@ def test_the_automatic_choice():
     assert choose_method(grid(21)[0]) == "dr"
     assert choose_method(grid(n, q=-1.0)[0]) == "direct"
     from weingarten import scenes
-    assert choose_method(scenes.get("catenoid-film").build(scenes.get("catenoid-film").resolve({})).net) == "dr"
+
+    assert (
+        choose_method(
+            scenes.get("catenoid-film").build(scenes.get("catenoid-film").resolve({})).net
+        )
+        == "dr"
+    )
     r = wg.relax(big, tol=1e-10)
     assert r.solver == "multilevel" and r.converged
     assert np.abs(r.nodes - wg.solve_linear(big)[0]).max() < 1e-9 * _size(big)
@@ -55,6 +68,7 @@ def test_refusals():
         wg.relax(grid(5)[0], method="cg")
     from tests.test_newton import NETS
     from weingarten.system import evaluate
+
     with pytest.raises(ValueError, match="constraints"):
         evaluate(NETS["bars"](), NETS["bars"]().nodes, 1e-10, "direct", 1, 0.0)
     with pytest.raises(ValueError, match="springs-only"):
@@ -65,12 +79,14 @@ def _film_with_cables(n_around=48, every=6):
     """A catenoid film between rings (h/R = 1) with zero-length springs (q = T = 1 N/m) along every 6th
     meridian: a film and cable net, its cable nodes keeping their full balance."""
     from weingarten.gallery.nets import tube
+
     nl = n_around // 6
     m = tube(n_around, nl, 1.0, 1.0)
     idx = np.arange(n_around * (nl + 1)).reshape(n_around, nl + 1)[::every]
     springs = np.stack([idx[:, :-1].ravel(), idx[:, 1:].ravel()], 1)
-    return wg.Net(nodes=m.nodes.copy(), triangles=m.triangles, triangle_stress=1.0, springs=springs,
-                  q=1.0).fix(m.boundary)
+    return wg.Net(
+        nodes=m.nodes.copy(), triangles=m.triangles, triangle_stress=1.0, springs=springs, q=1.0
+    ).fix(m.boundary)
 
 
 @pytest.mark.parametrize("case", ["catenoid-film", "film-with-cables", "soap-weight"])
@@ -79,6 +95,7 @@ def test_newton_krylov_reaches_the_relaxation_s_equilibrium(case):
     the cables in full balance) and a film under its own weight (the T(z) law) reach dynamic relaxation's
     equilibrium to 1e-9 of the size, in few Newton steps (measured 6 to 10)."""
     from weingarten import scenes
+
     if case == "film-with-cables":
         net = _film_with_cables()
     else:
@@ -93,14 +110,16 @@ def test_newton_krylov_reaches_the_relaxation_s_equilibrium(case):
 def test_newton_krylov_refusals_and_the_automatic_choice():
     from tests.test_newton import NETS
     from weingarten.solvers.krylov import newton_krylov
+
     with pytest.raises(ValueError, match="constraint group bars"):
         newton_krylov(NETS["bars"]())
     net = _film_with_cables()
-    net.fix([4], "z")                                             # an interior node of the first meridian
+    net.fix([4], "z")  # an interior node of the first meridian
     with pytest.raises(ValueError, match="held in some coordinates but not all"):
         newton_krylov(net)
     from weingarten.gallery.nets import tube
-    m = tube(200, 100, 1.0, 1.0)                                  # 20,200 nodes: a film from the automatic size
+
+    m = tube(200, 100, 1.0, 1.0)  # 20,200 nodes: a film from the automatic size
     big = wg.Net(nodes=m.nodes.copy(), triangles=m.triangles, triangle_stress=1.0).fix(m.boundary)
     assert big.n_nodes >= MULTILEVEL_FROM and choose_method(big) == "newton-krylov"
     assert choose_method(NETS["bars"]()) == "dr"
@@ -111,8 +130,12 @@ def test_the_preconditioner_is_the_net_s_laplacian():
     their mean |T|; the rows sum to zero."""
     from weingarten.solvers.direct import laplacian
     from weingarten.solvers.krylov import _preconditioner_laplacian
+
     net = delaunay(500, q_decades=3)[0]
-    assert abs(_preconditioner_laplacian(net) - laplacian(net)).max() < 1e-12 * abs(laplacian(net)).max()
+    assert (
+        abs(_preconditioner_laplacian(net) - laplacian(net)).max()
+        < 1e-12 * abs(laplacian(net)).max()
+    )
     L = _preconditioner_laplacian(_film_with_cables())
     assert np.abs(np.asarray(L.sum(axis=1)).ravel()).max() < 1e-12 and (L.diagonal() > 0).all()
 
@@ -130,13 +153,21 @@ def test_the_automatic_choice_falls_back_and_knows_its_limits(monkeypatch):
     state; elastic bars (outside the Krylov preconditioner) go to dynamic relaxation; a tolerance the multigrid
     cannot reach falls back to dynamic relaxation, which reaches it."""
     import importlib
+
     from tests.test_newton import NETS
-    rx = importlib.import_module("weingarten.solvers.relax")      # the module (the package exports the function)
+
+    rx = importlib.import_module(
+        "weingarten.solvers.relax"
+    )  # the module (the package exports the function)
     monkeypatch.setattr(rx, "MULTILEVEL_FROM", 1)
     sl = NETS["slides-plane"]()
     assert rx.choose_method(sl) == "dr"
     rd, rn = wg.relax(sl, tol=1e-12, method="direct"), wg.newton(sl, tol=1e-12)
-    assert rd.converged and rd.solver == "direct" and np.abs(rd.nodes - rn.nodes).max() < 1e-9 * _size(sl)
+    assert (
+        rd.converged
+        and rd.solver == "direct"
+        and np.abs(rd.nodes - rn.nodes).max() < 1e-9 * _size(sl)
+    )
     assert rx.choose_method(NETS["elastic-bars"]()) == "dr"
     net = delaunay(3000, q_decades=3)[0]
     assert rx.choose_method(net) == "multilevel"

@@ -1,12 +1,12 @@
 """weingarten.solvers.multilevel: smoothed-aggregation AMG-preconditioned CG
 on springs-only nets, held to the direct solve, with iteration counts that stay roughly constant under refinement
 (multigrid's h-independence) and refusals."""
+
 import numpy as np
 import pytest
 
 import weingarten as wg
 from tests.nets import delaunay, grid
-
 from weingarten.solvers.multilevel import solve_multilevel
 
 
@@ -14,8 +14,11 @@ def _size(net):
     return float(np.ptp(net.nodes, axis=0).max())
 
 
-@pytest.mark.parametrize("make", [lambda: grid(81)[0], lambda: delaunay(3000, q_decades=3)[0]],
-                         ids=["grid", "delaunay-3-decades"])
+@pytest.mark.parametrize(
+    "make",
+    [lambda: grid(81)[0], lambda: delaunay(3000, q_decades=3)[0]],
+    ids=["grid", "delaunay-3-decades"],
+)
 def test_multilevel_meets_the_direct_solve(make):
     """To tol 1e-12 the positions agree with solve_linear to 1e-9 of the net's size."""
     net = make()
@@ -43,8 +46,13 @@ def test_refusals():
 
 def test_pyamg_backend_meets_the_same_direct_solve():
     """backend='pyamg' (the comparison): the same positions as solve_linear to 1e-9 of the size."""
-    pytest.importorskip("pyamg", reason="pyamg is optional (the 'multilevel' and 'test' extras; CI installs it): "
-                        "only this comparison needs it, our own multigrid is tested above without it")
+    pytest.importorskip(
+        "pyamg",
+        reason="pyamg is optional (the 'multilevel' and 'test' extras; CI installs it): "
+        "only this comparison needs it, our own multigrid is tested above without it",
+    )
     net = grid(81)[0]
     r = solve_multilevel(net, tol=1e-12, backend="pyamg")
-    assert r.backend == "pyamg-sa-cg" and np.abs(r[0] - wg.solve_linear(net)[0]).max() < 1e-9 * _size(net)
+    assert r.backend == "pyamg-sa-cg" and np.abs(
+        r[0] - wg.solve_linear(net)[0]
+    ).max() < 1e-9 * _size(net)

@@ -1,6 +1,7 @@
 """Newton's method (weingarten.solvers.newton) over every element group, against dynamic relaxation: each net
 holds one group (with springs to hold it where needed) and one holds all of them; both solvers go to 1e-12
 and must agree to 1e-9 of the net's size.  Newton refuses a group it cannot handle, naming it."""
+
 import numpy as np
 import pytest
 
@@ -41,11 +42,15 @@ def bars_net():
     m = 24
     L0 = 1.0 / m
     y = np.linspace(0, 0.8, m + 1)
-    X = np.stack([np.zeros(m + 1), y, -0.5 * y * (0.8 - y)], 1)      # started sagging: Newton's linearised
+    X = np.stack(
+        [np.zeros(m + 1), y, -0.5 * y * (0.8 - y)], 1
+    )  # started sagging: Newton's linearised
     # constraints of a straight chain shorter than its links have no solution (a singular KKT matrix)
     loads = np.zeros((m + 1, 3))
     loads[1:-1, 2] = -L0
-    net = wg.Net(nodes=X, bars=np.stack([np.arange(m), np.arange(1, m + 1)], 1), bar_length=L0, loads=loads)
+    net = wg.Net(
+        nodes=X, bars=np.stack([np.arange(m), np.arange(1, m + 1)], 1), bar_length=L0, loads=loads
+    )
     return net.fix([0, m]).fix(np.arange(m + 1), "x")
 
 
@@ -65,11 +70,17 @@ def space_truss(n, EA, P):
     tid = np.arange(nt).reshape(n, n)
     bid = nt + np.arange((n - 1) ** 2).reshape(n - 1, n - 1)
     bars = [top.edges]
-    bars.append(np.concatenate([np.stack([bid[:-1].ravel(), bid[1:].ravel()], 1),
-                                np.stack([bid[:, :-1].ravel(), bid[:, 1:].ravel()], 1)]))
+    bars.append(
+        np.concatenate(
+            [
+                np.stack([bid[:-1].ravel(), bid[1:].ravel()], 1),
+                np.stack([bid[:, :-1].ravel(), bid[:, 1:].ravel()], 1),
+            ]
+        )
+    )
     for di in (0, 1):
         for dj in (0, 1):
-            bars.append(np.stack([bid.ravel(), tid[di:n - 1 + di, dj:n - 1 + dj].ravel()], 1))
+            bars.append(np.stack([bid.ravel(), tid[di : n - 1 + di, dj : n - 1 + dj].ravel()], 1))
     bars = np.concatenate(bars)
     L0 = np.linalg.norm(X[bars[:, 1]] - X[bars[:, 0]], axis=1)
     loads = np.zeros_like(X)
@@ -103,8 +114,8 @@ def sphere_slides_net():
     """A spring net whose rim slides on a sphere, four rim nodes held."""
     m, X, _ = _grid(saddle=False)
     R = 2.0
-    X[:, 2] = np.sqrt(R * R - X[:, 0] ** 2 - X[:, 1] ** 2) - R      # on the sphere about (0, 0, -R)
-    X[:, 2] += 0.1 * (1 - X[:, 0] ** 2) * (1 - X[:, 1] ** 2)        # interior lifted off it
+    X[:, 2] = np.sqrt(R * R - X[:, 0] ** 2 - X[:, 1] ** 2) - R  # on the sphere about (0, 0, -R)
+    X[:, 2] += 0.1 * (1 - X[:, 0] ** 2) * (1 - X[:, 1] ** 2)  # interior lifted off it
     corners = np.flatnonzero((np.abs(X[:, 0]) > 0.999) & (np.abs(X[:, 1]) > 0.999))
     rim = np.setdiff1d(m.boundary, corners)
     net = wg.Net(nodes=X, springs=m.edges, q=1.0).fix(corners)
@@ -115,8 +126,16 @@ def sphere_slides_net():
 def volume_net():
     """A closed net of springs and a film enclosing a prescribed volume: the pressure is the multiplier."""
     X, F = icosphere(2)
-    e = np.unique(np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1), axis=0)
-    net = wg.Net(nodes=X * (1 + 0.05 * np.sin(3 * X[:, [0]])), springs=e, q=1.0, triangles=F, triangle_stress=0.02)
+    e = np.unique(
+        np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1), axis=0
+    )
+    net = wg.Net(
+        nodes=X * (1 + 0.05 * np.sin(3 * X[:, [0]])),
+        springs=e,
+        q=1.0,
+        triangles=F,
+        triangle_stress=0.02,
+    )
     net.enclose_volume(target=3.5)
     held = [int(np.argmax(X[:, 2])), int(np.argmin(X[:, 2])), int(np.argmax(X[:, 0]))]
     return net.fix(held)
@@ -126,7 +145,15 @@ def folds_net():
     """Springs with folds S theta over a triangulated saddle, and a pressure."""
     m, X, tri = _grid()
     fo = folds_from_triangles(tri)
-    net = wg.Net(nodes=X, springs=m.edges, q=1.0, triangles=tri, triangle_pressure=0.05, folds=fo, fold_S=0.02)
+    net = wg.Net(
+        nodes=X,
+        springs=m.edges,
+        q=1.0,
+        triangles=tri,
+        triangle_pressure=0.05,
+        folds=fo,
+        fold_S=0.02,
+    )
     return net.fix(m.boundary)
 
 
@@ -147,19 +174,42 @@ def everything_net():
     Le = np.linalg.norm(X[diag[:, 1]] - X[diag[:, 0]], axis=1)
     loads = np.zeros_like(X)
     loads[inner[::5], 2] = -0.02
-    net = wg.Net(nodes=X, springs=m.edges, q=1.0, triangles=tri, triangle_stress=0.05, triangle_weight=0.03,
-                 triangle_pressure=0.02, folds=folds_from_triangles(tri), fold_S=0.01,
-                 cables=np.stack([top[:-1], top[1:]], 1), cable_tension=0.4, bars=pairs, bar_length=Lb,
-                 elastic_bars=diag, elastic_length=Le, elastic_EA=5.0, loads=loads)
+    net = wg.Net(
+        nodes=X,
+        springs=m.edges,
+        q=1.0,
+        triangles=tri,
+        triangle_stress=0.05,
+        triangle_weight=0.03,
+        triangle_pressure=0.02,
+        folds=folds_from_triangles(tri),
+        fold_S=0.01,
+        cables=np.stack([top[:-1], top[1:]], 1),
+        cable_tension=0.4,
+        bars=pairs,
+        bar_length=Lb,
+        elastic_bars=diag,
+        elastic_length=Le,
+        elastic_EA=5.0,
+        loads=loads,
+    )
     bottom = np.flatnonzero(np.isclose(X[:, 1], -1.0))
     net.fix(bottom).fix(top[[0, -1]]).fix(top[1:-1], "z")
     net.slide_on_plane(right, [1.0, 0.0, 0.3], [1.0, 0.0, 0.0])
     return net.slide_on_line(left, [-1.0, 0.0, 0.0], [0.0, 1.0, 0.2])
 
 
-NETS = {"cables": cables_net, "bars": bars_net, "elastic-bars": elastic_net, "slides-plane": plane_slides_net,
-        "slides-line": line_slides_net, "slides-sphere": sphere_slides_net, "volume": volume_net, "folds": folds_net,
-        "everything": everything_net}
+NETS = {
+    "cables": cables_net,
+    "bars": bars_net,
+    "elastic-bars": elastic_net,
+    "slides-plane": plane_slides_net,
+    "slides-line": line_slides_net,
+    "slides-sphere": sphere_slides_net,
+    "volume": volume_net,
+    "folds": folds_net,
+    "everything": everything_net,
+}
 
 
 @pytest.mark.parametrize("name", list(NETS))
@@ -169,14 +219,24 @@ def test_newton_matches_relax_on_every_group(name):
     rn = wg.newton(net, tol=1e-12)
     assert r.converged and rn.converged, (r.summary(), rn.summary())
     assert np.abs(r.nodes - rn.nodes).max() < 1e-9 * size(net), np.abs(r.nodes - rn.nodes).max()
-    assert np.abs(r.nodes - net.nodes).max() > 1e-3 * size(net)       # the net really moved
+    assert np.abs(r.nodes - net.nodes).max() > 1e-3 * size(net)  # the net really moved
     for key in ("bar_forces", "pressure", "elastic_bar_forces", "spring_forces"):
         a, b = getattr(r, key), getattr(rn, key)
         if a is not None and np.size(a):
             assert np.allclose(a, b, rtol=1e-7, atol=1e-9 * r.reference_force), key
     if name == "everything":
-        assert set(net.features) >= {"springs", "triangle-stress", "weight", "pressure", "folds", "cables", "bars",
-                                     "elastic-bars", "slide", "loads"}
+        assert set(net.features) >= {
+            "springs",
+            "triangle-stress",
+            "weight",
+            "pressure",
+            "folds",
+            "cables",
+            "bars",
+            "elastic-bars",
+            "slide",
+            "loads",
+        }
 
 
 def test_newton_reactions_balance_the_loads():
@@ -188,12 +248,16 @@ def test_newton_reactions_balance_the_loads():
     films = net.group("films")
     X = rn.nodes
     from weingarten.elements.films import triangle_forces_ref
-    ext = triangle_forces_ref(X, films.triangles, 0.0, films.triangle_weight, films.pressure(X)).sum(axis=0)
+
+    ext = triangle_forces_ref(
+        X, films.triangles, 0.0, films.triangle_weight, films.pressure(X)
+    ).sum(axis=0)
     assert np.abs(total + f_ext + ext).max() < 1e-9 * rn.reference_force * net.n_nodes
 
 
 class _Opaque(Group):
     """A group that brings driver code but no reference forces or Jacobian."""
+
     NAME = "opaque"
     LABEL = "opaque element"
     INDEX = ("opaque", 2)
@@ -203,7 +267,9 @@ class _Opaque(Group):
 def test_newton_refuses_a_group_it_cannot_handle():
     net = cables_net()
     net.groups["opaque"] = _Opaque(net.n_nodes, opaque=[[0, 1]])
-    with pytest.raises(ValueError, match="newton: the element group 'opaque' supplies no reference forces"):
+    with pytest.raises(
+        ValueError, match="newton: the element group 'opaque' supplies no reference forces"
+    ):
         wg.newton(net)
 
 
@@ -220,11 +286,14 @@ def test_newton_and_relax_share_one_residual_scale_with_oblique_loads():
 def test_newton_stops_on_the_residual_it_reports(name):
     """The stopping test and the result measure one residual: the history's last value is the returned residual
     (recomputed in _result from the group references), at most tol, and equal to the per-node maximum computed here."""
-    from weingarten.system import forces_ref
+
     net = NETS[name]()
     rn = wg.newton(net, tol=1e-11)
     assert rn.converged, rn.summary()
-    assert np.isclose(rn.history["residual"][-1], rn.residual, rtol=1e-6, atol=1e-15) and rn.residual <= 1e-11
+    assert (
+        np.isclose(rn.history["residual"][-1], rn.residual, rtol=1e-6, atol=1e-15)
+        and rn.residual <= 1e-11
+    )
     node = np.linalg.norm(rn.residuals, axis=1).max() / rn.reference_force
     assert np.isclose(node, rn.force_residual, rtol=1e-12)
 
@@ -246,27 +315,34 @@ def test_newton_iteration_cap_is_exact():
     full = wg.newton(net, tol=1e-12)
     assert full.converged and full.iterations > 2
     r = wg.newton(net, tol=1e-12, max_iterations=2)
-    assert not r.converged and r.iterations == 2 and r.reason == "iteration cap", (r.iterations, r.reason)
+    assert not r.converged and r.iterations == 2 and r.reason == "iteration cap", (
+        r.iterations,
+        r.reason,
+    )
 
 
 def test_newton_line_search_tries_every_halving_before_it_gives_up():
     """At round-off (tol = 0, started on the solution) no step reduces the merit any more: Newton stops saying the
     line search failed after trying the step at 1, 1/2, ..., 2^-19 under each of the 7 regularisations."""
     from weingarten.solvers.newton import HALVINGS, REGULARISATIONS
+
     net = NETS["cables"]()
     r = wg.newton(net, tol=1e-12)
     stuck = wg.newton(net, tol=0.0, x0=r.nodes, max_iterations=200)
     assert (HALVINGS, len(REGULARISATIONS)) == (20, 7)
     assert not stuck.converged and stuck.reason.startswith("line search failed"), stuck.reason
     assert "(140 trial steps: 7 regularisations x 20 halvings)" in stuck.reason
-    assert np.abs(stuck.nodes - r.nodes).max() < 1e-9 * size(net)     # and it kept the solution
+    assert np.abs(stuck.nodes - r.nodes).max() < 1e-9 * size(net)  # and it kept the solution
 
 
 def test_newton_start_multipliers_are_the_same_least_squares_either_way(monkeypatch):
     """The multipliers that best balance the start, min ||f_F + G_F^T mu||, come from the normal equations (splu)
     or, where those cannot be factored, from lsqr: forced down the second path here, the first residual is the same."""
     import importlib
-    nw = importlib.import_module("weingarten.solvers.newton")   # the module (the package exports the function)
+
+    nw = importlib.import_module(
+        "weingarten.solvers.newton"
+    )  # the module (the package exports the function)
     net = NETS["volume"]()
     r1 = wg.newton(net, tol=1e-11)
     real, calls = nw.splu, []
@@ -276,6 +352,7 @@ def test_newton_start_multipliers_are_the_same_least_squares_either_way(monkeypa
         if len(calls) == 1:
             raise RuntimeError("Factor is exactly singular")
         return real(A)
+
     monkeypatch.setattr(nw, "splu", failing_once)
     r2 = wg.newton(net, tol=1e-11)
     assert len(calls) > 1 and r1.converged and r2.converged

@@ -1,6 +1,8 @@
 """Property-based tests (hypothesis): random nets, random affine maps and rigid motions."""
+
 import numpy as np
-from hypothesis import example, given, settings, strategies as st
+from hypothesis import example, given, settings
+from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
 import weingarten as wg
@@ -9,7 +11,7 @@ from weingarten.gallery import nets
 from weingarten.system import forces_ref
 
 SETTINGS = settings(max_examples=15, deadline=None)
-seeds = st.integers(0, 2 ** 31 - 1)
+seeds = st.integers(0, 2**31 - 1)
 
 
 def _affine(seed):
@@ -40,9 +42,17 @@ def _mixed_net(seed, tmin=-0.05):
     stress in [tmin, 0.2] N/m, the boundary fixed at random heights."""
     rng = np.random.default_rng(seed)
     m = nets.triangular_net(8, 8, 1.0 / 7)
-    X = m.nodes + np.c_[0.03 * rng.uniform(-1, 1, (len(m.nodes), 2)), 0.1 * rng.random(len(m.nodes))]
-    net = wg.Net(nodes=X, springs=m.edges, q=10 ** rng.uniform(0, 2, len(m.edges)), triangles=m.triangles,
-                 triangle_stress=rng.uniform(tmin, 0.2, len(m.triangles)))
+    X = (
+        m.nodes
+        + np.c_[0.03 * rng.uniform(-1, 1, (len(m.nodes), 2)), 0.1 * rng.random(len(m.nodes))]
+    )
+    net = wg.Net(
+        nodes=X,
+        springs=m.edges,
+        q=10 ** rng.uniform(0, 2, len(m.edges)),
+        triangles=m.triangles,
+        triangle_stress=rng.uniform(tmin, 0.2, len(m.triangles)),
+    )
     net.fix(m.boundary)
     return net
 
@@ -51,26 +61,40 @@ def _mixed_net(seed, tmin=-0.05):
 @given(seeds)
 def test_rigid_motions_rotate_the_forces_and_give_no_resultant(seed):
     net = _mixed_net(seed)
-    R = Rotation.random(random_state=seed % 2 ** 32).as_matrix()
+    R = Rotation.random(random_state=seed % 2**32).as_matrix()
     t = np.random.default_rng(seed).uniform(-3, 3, 3)
     f0 = forces_ref(net, net.nodes)
-    moved = wg.Net(nodes=net.nodes @ R.T + t, springs=net.springs, q=net.q, triangles=net.triangles,
-                   triangle_stress=net.triangle_stress, fixed=net.fixed)
+    moved = wg.Net(
+        nodes=net.nodes @ R.T + t,
+        springs=net.springs,
+        q=net.q,
+        triangles=net.triangles,
+        triangle_stress=net.triangle_stress,
+        fixed=net.fixed,
+    )
     f1 = forces_ref(moved, moved.nodes)
     scale = np.abs(f0).max()
     assert np.allclose(f1, f0 @ R.T, atol=1e-12 * scale)
-    assert np.abs(f0.sum(axis=0)).max() < 1e-12 * scale * len(f0)      # internal forces: no resultant
+    assert np.abs(f0.sum(axis=0)).max() < 1e-12 * scale * len(f0)  # internal forces: no resultant
 
 
 @settings(max_examples=6, deadline=None)
 @given(seeds, st.floats(0.01, 100.0))
 def test_relaxed_result_is_equivariant_under_rotation_translation_and_scaling(seed, s):
-    net = _mixed_net(seed, tmin=0.0)       # tension films: a random compression may have no stable equilibrium
+    net = _mixed_net(
+        seed, tmin=0.0
+    )  # tension films: a random compression may have no stable equilibrium
     r0 = wg.relax(net, tol=1e-12)
-    R = Rotation.random(random_state=seed % 2 ** 32).as_matrix()
+    R = Rotation.random(random_state=seed % 2**32).as_matrix()
     t = np.random.default_rng(seed + 1).uniform(-3, 3, 3)
-    moved = wg.Net(nodes=s * net.nodes @ R.T + t, springs=net.springs, q=net.q, triangles=net.triangles,
-                   triangle_stress=net.triangle_stress, fixed=net.fixed)
+    moved = wg.Net(
+        nodes=s * net.nodes @ R.T + t,
+        springs=net.springs,
+        q=net.q,
+        triangles=net.triangles,
+        triangle_stress=net.triangle_stress,
+        fixed=net.fixed,
+    )
     r1 = wg.relax(moved, tol=1e-12)
     assert r0.converged and r1.converged, (r0.summary(), r1.summary())
     size = s * np.ptp(net.nodes, axis=0).max()
@@ -99,36 +123,51 @@ def test_random_monge_patches_satisfy_gauss_with_the_library_curvature(c, d):
     a, b, cc, e, f = (ci / d for ci in c)
     g = np.linspace(-0.05, 0.05, 11)
     X, Y = np.meshgrid(g, g, indexing="ij")
-    Z = a * X ** 2 + b * X * Y + cc * Y ** 2 + (e * X ** 3 + f * Y ** 3) / 3
+    Z = a * X**2 + b * X * Y + cc * Y**2 + (e * X**3 + f * Y**3) / 3
     m = nets.quad_grid(11, 11, extent=((-0.05, 0.05), (-0.05, 0.05)))
     pts = np.stack([X.ravel(), Y.ravel(), Z.ravel()], 1)
     cu = measure.curvature(pts, m.triangles)
     centre = 60
     zxx, zxy, zyy = 2 * a, b, 2 * cc
-    K = zxx * zyy - zxy ** 2
+    K = zxx * zyy - zxy**2
     H = (zxx + zyy) / 2
     scale = max(abs(zxx), abs(zyy), abs(zxy), 1.0)
     # quadric fit over a two-ring of spacing 0.01: O(h^2) errors from the cubic terms; measured at most 1.8e-6 (K)
     # and 7.5e-7 (H) over 300 random patches, so 1e-4 leaves a margin of 50
-    assert abs(cu["K"][centre] - K) < 1e-4 * scale ** 2
+    assert abs(cu["K"][centre] - K) < 1e-4 * scale**2
     assert abs(cu["H"][centre] - H) < 1e-4 * scale
 
 
 def _monge(c, d):
     """z(x, y) with random rational coefficients c / d: quadratic, cubic and one quartic term."""
     import sympy as sp
+
     from derivations.conventions import THETA
+
     x, y = THETA
     R = [sp.Rational(ci, d) for ci in c]
-    z = (R[0] * x ** 2 + R[1] * x * y + R[2] * y ** 2 + R[3] * x ** 3 + R[4] * x ** 2 * y + R[5] * y ** 3
-         + R[6] * x ** 2 * y ** 2)
+    z = (
+        R[0] * x**2
+        + R[1] * x * y
+        + R[2] * y**2
+        + R[3] * x**3
+        + R[4] * x**2 * y
+        + R[5] * y**3
+        + R[6] * x**2 * y**2
+    )
     return x, y, z
 
 
 @settings(max_examples=8, deadline=None)
-@given(st.lists(st.integers(-6, 6), min_size=7, max_size=7), st.integers(1, 6),
-       st.integers(-4, 4), st.integers(-4, 4))
-@example([0, 0, 5, 0, 0, 0, 0], 1, 0, 2)        # the two patches hypothesis found against the former scale
+@given(
+    st.lists(st.integers(-6, 6), min_size=7, max_size=7),
+    st.integers(1, 6),
+    st.integers(-4, 4),
+    st.integers(-4, 4),
+)
+@example(
+    [0, 0, 5, 0, 0, 0, 0], 1, 0, 2
+)  # the two patches hypothesis found against the former scale
 @example([3, 0, -5, 0, 0, 0, 0], 1, 0, 2)
 def test_random_monge_patches_satisfy_gauss_and_codazzi_with_the_derivations_geometry(c, d, px, py):
     """The derivations' own Surface (christoffels, covariant derivatives, (A12), (A14)) on a Monge patch with
@@ -138,21 +177,28 @@ def test_random_monge_patches_satisfy_gauss_and_codazzi_with_the_derivations_geo
     Surface's K and H within the fit's O(h^2) error.  A perturbed b (not the patch's) must fail Codazzi, so the
     check can fail."""
     import sympy as sp
+
     from derivations.appendix_a import _gauss_rhs
     from derivations.surface import Surface
+
     x, y, z = _monge(c, d)
     S = Surface.from_position(sp.Matrix([x, y, z]))
     import mpmath
 
-    def num(e):        # mpmath at 50 digits (sympy's evalf of an exact zero with radicals escalates precision)
+    def num(
+        e,
+    ):  # mpmath at 50 digits (sympy's evalf of an exact zero with radicals escalates precision)
         with mpmath.workdps(50):
             return sp.lambdify((x, y), e, "mpmath")(mpmath.mpf(px) / 40, mpmath.mpf(py) / 40)
+
     scale = 1 + sum(abs(ci) for ci in c) / d
     for C in S.codazzi():
-        assert abs(num(C)) < 1e-40 * scale ** 3
+        assert abs(num(C)) < 1e-40 * scale**3
     egregium = S.b[0, 0] * S.b[1, 1] - S.b[0, 1] ** 2 - _gauss_rhs(S, 0, 0, 1, 1)
-    assert abs(num(egregium)) < 1e-40 * scale ** 4
-    bad = Surface.from_forms(S.a, S.b + sp.Matrix([[y, 0], [0, 0]]))   # adds b11,2 = 1 to one Codazzi residual
+    assert abs(num(egregium)) < 1e-40 * scale**4
+    bad = Surface.from_forms(
+        S.a, S.b + sp.Matrix([[y, 0], [0, 0]])
+    )  # adds b11,2 = 1 to one Codazzi residual
     assert max(abs(num(C)) for C in bad.codazzi()) > 0.1
     # the library's numerical curvature of a sampled 11 x 11 grid (spacing 0.01) centred on the point
     fz = sp.lambdify((x, y), z, "numpy")
@@ -168,5 +214,5 @@ def test_random_monge_patches_satisfy_gauss_and_codazzi_with_the_derivations_geo
     # looser tolerance; the exact checks above run at every point
     slope = float(num(sp.sqrt(sp.diff(z, x) ** 2 + sp.diff(z, y) ** 2)))
     if slope <= 0.25:
-        assert abs(cu["K"][60] - K) < 1e-3 * scale ** 2
+        assert abs(cu["K"][60] - K) < 1e-3 * scale**2
         assert abs(cu["H"][60] - H) < 1e-3 * scale

@@ -1,5 +1,6 @@
 """relax() against independent references: the direct sparse solve, exact discrete solutions,
 the closed-form P = q^2, and Laplace's law for a pressurised soap film."""
+
 import json
 import subprocess
 import sys
@@ -8,8 +9,8 @@ import numpy as np
 import pytest
 
 import weingarten as wg
-from weingarten.solvers.driver import source
 from weingarten.measure import quad_cell_stress
+from weingarten.solvers.driver import source
 
 from .nets import delaunay, disk_film, grid, ring
 
@@ -59,7 +60,9 @@ def test_cell_stress_product_is_q_squared_before_and_after_relaxation():
     r = wg.relax(net, tol=1e-12)
     _, P1 = quad_cell_stress(r.nodes, quads, q)
     rng = np.random.default_rng(0)
-    _, P2 = quad_cell_stress(r.nodes + 0.3 * rng.normal(size=r.nodes.shape), quads, q)   # any deformation
+    _, P2 = quad_cell_stress(
+        r.nodes + 0.3 * rng.normal(size=r.nodes.shape), quads, q
+    )  # any deformation
     for P in (P0, P1, P2):
         assert np.abs(P - q * q).max() < 1e-12 * q * q
 
@@ -97,8 +100,12 @@ def test_pressurised_soap_film_follows_laplace_law():
     errs = []
     for rings in (4, 8):
         nodes, tri, boundary = disk_film(rings, a)
-        net = wg.Net(nodes=nodes, triangles=tri, triangle_stress=T, triangle_pressure=p).fix(boundary)
-        net.nodes[:, 2] += 0.05 * (1 - np.linalg.norm(nodes[:, :2], axis=1) ** 2)   # start off the plane
+        net = wg.Net(nodes=nodes, triangles=tri, triangle_stress=T, triangle_pressure=p).fix(
+            boundary
+        )
+        net.nodes[:, 2] += 0.05 * (
+            1 - np.linalg.norm(nodes[:, :2], axis=1) ** 2
+        )  # start off the plane
         r = wg.relax(net, tol=1e-11)
         assert r.converged, r.summary()
         errs.append(abs(r.nodes[0, 2] - h_exact))
@@ -110,7 +117,7 @@ def test_springs_only_scene_compiles_no_triangle_code(tmp_path):
     assert "triangle" not in src and "pressure" not in src and "weight" not in src
     code = (
         "import sys, numpy as np, weingarten as wg\n"
-        "sys.path.insert(0, %r)\n"
+        "sys.path.insert(0, {!r})\n"
         "from nets import grid\n"
         "net, _ = grid(8)\n"
         "r = wg.relax(net)\n"
@@ -120,7 +127,8 @@ def test_springs_only_scene_compiles_no_triangle_code(tmp_path):
         "                                      films.triangle_max_force)), 'triangle kernels were compiled'\n"
         "from weingarten import closed_forms as cf\n"
         "assert cf.triangle_area_gradient.signatures == [], 'triangle gradient was compiled'\n"
-        "print('ok', r.features)\n" % str(__import__('pathlib').Path(__file__).parent))
+        "print('ok', r.features)\n".format(str(__import__("pathlib").Path(__file__).parent))
+    )
     p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert p.returncode == 0 and "ok ('springs',)" in p.stdout, p.stdout + p.stderr
 
@@ -129,8 +137,11 @@ def test_cli_relax_round_trip_and_bad_input(tmp_path):
     net, _ = grid(6)
     inp = net.to_json(tmp_path / "in.json")
     out = tmp_path / "out.json"
-    run = lambda *a: subprocess.run([sys.executable, "-m", "weingarten.cli.main", "relax", *a],  # noqa: E731
-                                    capture_output=True, text=True)
+    run = lambda *a: subprocess.run(
+        [sys.executable, "-m", "weingarten.cli.main", "relax", *a],  # noqa: E731
+        capture_output=True,
+        text=True,
+    )
     p = run("--net", str(inp), "--out", str(out), "--tol", "1e-12")
     assert p.returncode == 0, p.stderr
     d = json.loads(out.read_text())
@@ -149,27 +160,37 @@ def test_cli_relax_round_trip_and_bad_input(tmp_path):
 def _spring_triangle_net(n=9, **kw):
     net0, quads = grid(n, saddle=False)
     tri = np.concatenate([quads[:, [0, 1, 2]], quads[:, [0, 2, 3]]])
-    return wg.Net(nodes=net0.nodes, springs=net0.springs, q=net0.q, triangles=tri, fixed=net0.fixed, **kw)
+    return wg.Net(
+        nodes=net0.nodes, springs=net0.springs, q=net0.q, triangles=tri, fixed=net0.fixed, **kw
+    )
 
 
-@pytest.mark.parametrize("kw", [
-    dict(triangle_stress=-0.2, triangle_weight=0.05),                                   # hanging, compression
-    dict(triangle_weight=0.05, stress_law=wg.StressLaw("own-weight", T0=-0.2, w=0.05)),  # T(z) law
-    dict(triangle_stress=0.3, triangle_pressure=0.05),                                  # pressurised cushion
-], ids=["hanging-compression", "own-weight-law", "pressure"])
+@pytest.mark.parametrize(
+    "kw",
+    [
+        dict(triangle_stress=-0.2, triangle_weight=0.05),  # hanging, compression
+        dict(
+            triangle_weight=0.05, stress_law=wg.StressLaw("own-weight", T0=-0.2, w=0.05)
+        ),  # T(z) law
+        dict(triangle_stress=0.3, triangle_pressure=0.05),  # pressurised cushion
+    ],
+    ids=["hanging-compression", "own-weight-law", "pressure"],
+)
 def test_nonlinear_nets_match_newton(kw):
     from weingarten.solvers.newton import newton
+
     net = _spring_triangle_net(**kw)
     r = wg.relax(net, tol=1e-13)
     rn = newton(net, tol=1e-13)
     assert r.converged and rn.converged, (r.summary(), rn.summary())
     assert np.abs(r.nodes - rn.nodes).max() < 1e-9 * size(net)
-    assert np.abs(r.nodes[:, 2]).max() > 1e-3          # the load really moved the net
+    assert np.abs(r.nodes[:, 2]).max() > 1e-3  # the load really moved the net
 
 
 def test_divergence_stops_with_the_last_finite_state():
     """A closed film under a pressure larger than its tension can hold (p = 4 > 2T/R = 2) inflates without bound."""
     from .nets import icosphere
+
     X, F = icosphere(1)
     net = wg.Net(nodes=X, triangles=F, triangle_stress=1.0, triangle_pressure=4.0).fix(0)
     r = wg.relax(net, tol=1e-10, max_iterations=200000)
@@ -183,6 +204,7 @@ def test_stall_stops_with_a_reason():
     every node keeps its full force balance (film_tangent='off': the regularised film converges,
     test_film_tangent)."""
     from .nets import degenerating_bubble
+
     net = degenerating_bubble()
     r = wg.relax(net, tol=1e-10, stall_window=3000, film_tangent="off")
     assert not r.converged and r.reason.startswith("stalled"), r.reason
@@ -215,6 +237,7 @@ def test_start_positions_reach_the_same_equilibrium_faster():
 
 def test_nested_relaxation_reaches_the_direct_solution_with_fewer_fine_iterations():
     from weingarten.solvers.nested import prolong_grid, relax_nested
+
     sizes = [21, 41, 81]
     nets = [grid(s)[0] for s in sizes]
     r = relax_nested(nets, lambda k, X: prolong_grid(X, sizes[k - 1]), tol=1e-12)

@@ -1,14 +1,14 @@
 """The paper's scenes, each held to its oracle (weingarten.scenes), plus refinement studies that fit the
 observed order of convergence (log error against log h) and assert it against theory."""
+
 import json
 
 import numpy as np
 import pytest
 
 from weingarten import measure, scenes
-
-from weingarten.gallery import nets
 from weingarten.cli.main import main
+from weingarten.gallery import nets
 
 
 @pytest.mark.parametrize("name", sorted(scenes.names()))
@@ -38,11 +38,13 @@ def _order(name, param, values, err_of, h_of):
 
 def test_catenoid_continuum_error_is_second_order():
     """(8) discretised with q1/q2 = (h2/h1)^2: the discrete solution is a second-order approximation."""
+
     def err(run):
         return float(np.abs(run.result.nodes - run.setup.data["continuum"]).max())
 
     def h(run):
         return max(run.setup.data["h1"], run.setup.data["h2"])
+
     errs, hs = [], []
     for n_around, n_along in ((24, 9), (48, 17), (96, 33)):
         run = scenes.run("catenoid", n_around=n_around, n_along=n_along)
@@ -53,13 +55,19 @@ def test_catenoid_continuum_error_is_second_order():
 
 
 def test_soap_weight_sag_is_second_order():
-    order, errs = _order("soap-weight", "rings", (4, 8, 16),
-                         lambda r: abs(r.result.nodes[0, 2] - _sag(r)), lambda r: 1.0 / r.params["rings"])
+    order, errs = _order(
+        "soap-weight",
+        "rings",
+        (4, 8, 16),
+        lambda r: abs(r.result.nodes[0, 2] - _sag(r)),
+        lambda r: 1.0 / r.params["rings"],
+    )
     assert 1.7 < order < 2.6, (order, errs)
 
 
 def _sag(run):
     from weingarten.scenes.films import soap_weight_sag
+
     p = run.params
     return soap_weight_sag(p["a"], p["T0"], p["w"])
 
@@ -68,6 +76,7 @@ def test_soap_weight_sag_oracle_matches_a_shallow_film_limit():
     """The shooting oracle against an independent limit: for a light film (w a / T0 -> 0), 2T0 H = w gives
     the shallow membrane T0 lap z = w, z = w (r^2 - a^2)/(4 T0), so z_c -> -w a^2 / (4 T0)."""
     from weingarten.scenes.films import soap_weight_sag
+
     w = 1e-4
     assert soap_weight_sag(1.0, 1.0, w) == pytest.approx(-w / 4, rel=1e-3)
 
@@ -77,7 +86,7 @@ def test_weingarten_sphere_pressure_error_falls_at_second_order():
     for sub in (1, 2):
         run = scenes.run("weingarten-sphere", subdivisions=sub)
         errs.append(run.checks[1].value)
-    assert errs[1] < errs[0] / 3, errs           # a factor 4 per halving of h expected
+    assert errs[1] < errs[0] / 3, errs  # a factor 4 per halving of h expected
 
 
 def test_curvature_estimator_is_second_order_on_a_sphere_and_a_catenoid():
@@ -86,7 +95,7 @@ def test_curvature_estimator_is_second_order_on_a_sphere_and_a_catenoid():
         m = nets.icosphere(s, 2.0)
         c = measure.curvature(m.nodes, m.triangles)
         eh.append(np.nanmax(np.abs(c["H"] + 0.5)))
-        hs.append(2.0 ** -s)
+        hs.append(2.0**-s)
         assert np.allclose(c["K"], 0.25, atol=0.05)
     assert 1.8 < scenes.observed_order(hs, eh) < 2.3
     errs = []
@@ -108,7 +117,11 @@ def test_curvature_estimator_is_second_order_on_a_sphere_and_a_catenoid():
 def test_quad_metric_of_an_exact_grid():
     m = nets.quad_grid(5, 4, extent=((0, 4), (0, 6)))
     met = measure.quad_metric(m.nodes, m.quads)
-    assert np.allclose(met["a11"], 1.0) and np.allclose(met["a22"], 4.0) and np.allclose(met["a12"], 0.0)
+    assert (
+        np.allclose(met["a11"], 1.0)
+        and np.allclose(met["a22"], 4.0)
+        and np.allclose(met["a12"], 0.0)
+    )
     assert np.allclose(met["d02"], np.sqrt(5)) and np.allclose(met["d13"], np.sqrt(5))
 
 
@@ -124,17 +137,17 @@ def test_triangle_stress_of_a_film_and_of_springs():
 
 
 def test_nets_generators_topology():
-    m = nets.quad_grid(9, 9, holes=[lambda x, y: x ** 2 + y ** 2 < 0.2])
+    m = nets.quad_grid(9, 9, holes=[lambda x, y: x**2 + y**2 < 0.2])
     assert len(m.nodes) == 72 and m.quads.shape == (48, 4)
     r = nets.quad_grid(9, 9, rotate45=True)
     d = r.nodes[r.edges[:, 1]] - r.nodes[r.edges[:, 0]]
-    assert np.allclose(np.abs(d[:, 0]), np.abs(d[:, 1]))           # every spring at 45 degrees
+    assert np.allclose(np.abs(d[:, 0]), np.abs(d[:, 1]))  # every spring at 45 degrees
     h = nets.hexagonal_net(6, 5)
     assert np.bincount(h.edges.ravel()).max() == 3
     g = nets.gabriel_net(300, seed=2)
     e, _ = nets.gabriel_edges(g.nodes[:, :2])
     P = g.nodes[:, :2]
-    for i, j in e[:200]:                       # no point strictly inside the diametral circle
+    for i, j in e[:200]:  # no point strictly inside the diametral circle
         c, r2 = (P[i] + P[j]) / 2, np.sum((P[i] - P[j]) ** 2) / 4
         d2 = np.sum((P - c) ** 2, axis=1)
         d2[[i, j]] = np.inf
@@ -145,25 +158,55 @@ def test_trace_lines_follow_a_uniform_field():
     m = nets.quad_grid(11, 11)
     field = np.tile([1.0, 0.0, 0.0], (len(m.triangles), 1))
     L = measure.trace_lines(m.nodes, m.triangles, field, [len(m.triangles) // 2])[0]
-    assert np.allclose(L[:, 1], L[0, 1]) and L[:, 0].min() == pytest.approx(-1) and L[:, 0].max() == pytest.approx(1)
+    assert (
+        np.allclose(L[:, 1], L[0, 1])
+        and L[:, 0].min() == pytest.approx(-1)
+        and L[:, 0].max() == pytest.approx(1)
+    )
 
 
 def test_cli_scenes_and_outputs(tmp_path, capsys):
     assert main(["scenes"]) == 0
     assert "Figure 12" in capsys.readouterr().out
     out = tmp_path / "cat.json"
-    assert main(["relax", "catenoid", "--set", "n_around=24", "--set", "n_along=9", "--out", str(out),
-                 "--picture", str(tmp_path / "cat")]) == 0
+    assert (
+        main(
+            [
+                "relax",
+                "catenoid",
+                "--set",
+                "n_around=24",
+                "--set",
+                "n_along=9",
+                "--out",
+                str(out),
+                "--picture",
+                str(tmp_path / "cat"),
+            ]
+        )
+        == 0
+    )
     d = json.loads(out.read_text())
-    assert d["scene"]["ok"] and d["converged"] and len(d["fields"]["node"]["error"]) == len(d["nodes"])
+    assert (
+        d["scene"]["ok"] and d["converged"] and len(d["fields"]["node"]["error"]) == len(d["nodes"])
+    )
     assert (tmp_path / "cat.png").stat().st_size > 1000 and (tmp_path / "cat.svg").exists()
     obj = tmp_path / "cat.obj"
-    assert main(["relax", "catenoid", "--set", "n_around=24", "--set", "n_along=9", "--out", str(obj)]) == 0
+    assert (
+        main(["relax", "catenoid", "--set", "n_around=24", "--set", "n_along=9", "--out", str(obj)])
+        == 0
+    )
     lines = obj.read_text().splitlines()
-    assert sum(l.startswith("v ") for l in lines) == 24 * 9 and any(l.startswith("l ") for l in lines)
+    assert sum(l.startswith("v ") for l in lines) == 24 * 9 and any(
+        l.startswith("l ") for l in lines
+    )
     vtu = tmp_path / "cat.vtu"
-    assert main(["relax", "catenoid", "--set", "n_around=24", "--set", "n_along=9", "--out", str(vtu)]) == 0
+    assert (
+        main(["relax", "catenoid", "--set", "n_around=24", "--set", "n_along=9", "--out", str(vtu)])
+        == 0
+    )
     import meshio
+
     mesh = meshio.read(vtu)
     assert len(mesh.points) == 24 * 9 and "error" in mesh.point_data
     capsys.readouterr()
@@ -215,7 +258,7 @@ def test_tchebychev_diagonals_errors_fall_at_second_order():
     b = scenes.run("tchebychev-diagonals", n=41)
     for ca, cb in zip(a.checks, b.checks):
         if "closed form" in ca.name or "kappa_diag" in ca.name:
-            assert ca.value / cb.value > 3.0, (ca.name, ca.value, cb.value)   # h halves: a factor ~4
+            assert ca.value / cb.value > 3.0, (ca.name, ca.value, cb.value)  # h halves: a factor ~4
 
 
 @pytest.mark.parametrize("openings,beta", [(0, 0.0), (4, 0.0), (4, 1.0)])
@@ -234,12 +277,16 @@ def test_hydrostatic_pressure_law_matches_newton_and_is_re_evaluated():
     """The pressure law p(z) = p0 + gamma (z - z0) (kernel hydrostatic_pressure) against the numpy reference
     forces of the Newton solve, and round-tripped through JSON."""
     import weingarten as wg
+
     run = scenes.run("hanging-bridge", n_span=11, n_width=5)
     assert run.ok, run.table()
     net2 = wg.Net.from_dict(json.loads(json.dumps(run.setup.net.to_dict())))
-    assert net2.pressure_law == run.setup.net.pressure_law and "hydrostatic-pressure" in net2.features
+    assert (
+        net2.pressure_law == run.setup.net.pressure_law and "hydrostatic-pressure" in net2.features
+    )
     from weingarten.solvers.driver import driver, pack
     from weingarten.system import forces_ref
+
     drv = driver(net2.features)
     args = tuple(pack(net2).values())
     x = run.result.nodes.reshape(-1).copy() * 1.1
@@ -291,19 +338,20 @@ def test_direct_solve_with_plane_slides_matches_relaxation_and_rejects_spheres()
     """solve_linear's reduced coordinates (x = x0 + s e1 + t e2 on a plane; a line where two planes meet)
     against dynamic relaxation on a grid whose edges slide on two planes meeting at the corner."""
     import weingarten as wg
+
     m = nets.quad_grid(9, 9)
     net = m.spring_net(1.0)
     net.nodes[:, 2] = 0.3 * net.nodes[:, 0] * net.nodes[:, 1]
     idx = np.arange(m.n_nodes).reshape(9, 9)
     net.fix(np.concatenate([idx[-1], idx[:, -1]]))
-    net.nodes[idx[0], 2] = net.nodes[idx[:, 0], 2] = 0.0           # the sliding edges start on their planes
+    net.nodes[idx[0], 2] = net.nodes[idx[:, 0], 2] = 0.0  # the sliding edges start on their planes
     net.slide_on_plane(idx[0, :-1], [1.0, 0.0, 0.2], [-1.0, 0.0, 0.0])
-    net.slide_on_plane(idx[:-1, 0], [0.0, 1.0, -0.3], [0.0, -1.0, 0.0])     # node idx[0, 0] is on both
+    net.slide_on_plane(idx[:-1, 0], [0.0, 1.0, -0.3], [0.0, -1.0, 0.0])  # node idx[0, 0] is on both
     X, _ = wg.solve_linear(net)
     r = wg.relax(net, tol=1e-13)
     assert r.converged and np.abs(r.nodes - X).max() < 1e-10
     n1 = np.array([1.0, 0.0, 0.2]) / np.linalg.norm([1.0, 0.0, 0.2])
-    assert abs(X[idx[0, 0]] @ n1 - n1 @ [-1.0, 0.0, 0.0]) < 1e-12       # on its first plane
+    assert abs(X[idx[0, 0]] @ n1 - n1 @ [-1.0, 0.0, 0.0]) < 1e-12  # on its first plane
     net.slide_on_sphere(idx[4, 4], [0.0, 0.0, 0.0], 1.0)
     with pytest.raises(ValueError, match="sphere is nonlinear"):
         wg.solve_linear(net)
@@ -313,9 +361,11 @@ def _free_edge_net(n_rings, T, S, p, r0, a, S_sign=1.0):
     """The annulus r0 <= rho <= a placed on the closed-form free-edge surface (free_edge_sin_phi, z(a) = 0,
     the profile integrated by mpmath at 30 digits), with film triangles T, folds S and pressure p."""
     import mpmath
+
     import weingarten as wg
     from weingarten._generated.closed_forms import free_edge_sin_phi
     from weingarten.elements.folds import folds_from_triangles
+
     m = nets.annulus(n_rings, r0, a)
     ring = m.uv[:, 1].astype(int)
     rho = np.linalg.norm(m.nodes[:, :2], axis=1)
@@ -323,20 +373,33 @@ def _free_edge_net(n_rings, T, S, p, r0, a, S_sign=1.0):
     def slope(u):
         s = (-T * u + mpmath.sqrt(T * T * u * u - 2 * S * p * (u * u - r0 * r0))) / (2 * S)
         return s / mpmath.sqrt(1 - s * s)
-    radii = r0 + (a - r0) * np.arange(n_rings + 1) / n_rings          # one height per ring
+
+    radii = r0 + (a - r0) * np.arange(n_rings + 1) / n_rings  # one height per ring
     with mpmath.workdps(30):
         z = np.array([float(mpmath.quad(slope, [a, r])) for r in radii])[ring]
     # the exported float64 closed form against the mpmath one at the nodes
     s64 = np.array([free_edge_sin_phi(r, r0, T, S, p) for r in rho])
     with mpmath.workdps(30):
-        s_mp = np.array([float((-T * r + mpmath.sqrt(T * T * r * r - 2 * S * p * (r * r - r0 * r0))) / (2 * S))
-                         for r in rho])
+        s_mp = np.array(
+            [
+                float(
+                    (-T * r + mpmath.sqrt(T * T * r * r - 2 * S * p * (r * r - r0 * r0))) / (2 * S)
+                )
+                for r in rho
+            ]
+        )
     assert np.abs(s64 - s_mp).max() < 1e-14
     X = m.nodes.copy()
     X[:, 2] = z
     f = folds_from_triangles(m.triangles)
-    net = wg.Net(nodes=X, triangles=m.triangles, triangle_stress=T, triangle_pressure=p, folds=f,
-                 fold_S=np.full(len(f), S_sign * S))
+    net = wg.Net(
+        nodes=X,
+        triangles=m.triangles,
+        triangle_stress=T,
+        triangle_pressure=p,
+        folds=f,
+        fold_S=np.full(len(f), S_sign * S),
+    )
     return net, ring, (a - r0) / n_rings
 
 
@@ -352,7 +415,8 @@ def test_free_edge_T_plus_S_kappa_I_zero_is_a_discrete_equilibrium_at_first_orde
     from the closed form itself even with both rims fixed (measured at 8 rings).  The paper: 'For stability
     sigma_I and sigma_II have to be positive', and at a free edge sigma_II = 0."""
     from weingarten.system import forces_ref
-    T, S, p = -1.0, 1.5, -0.1           # the stable-edge signs of free_edge_sin_phi
+
+    T, S, p = -1.0, 1.5, -0.1  # the stable-edge signs of free_edge_sin_phi
     hs, edge_f, inner_f = [], [], []
     for n in (4, 8, 16):
         net, ring, h = _free_edge_net(n, T, S, p, 0.4, 0.8)
@@ -361,8 +425,10 @@ def test_free_edge_T_plus_S_kappa_I_zero_is_a_discrete_equilibrium_at_first_orde
         edge_f.append(F[ring == 0].max() / (abs(T) * h))
         inner_f.append(F[(ring >= 2) & (ring <= n - 2)].max() / (abs(T) * h * h))
     edge_order = scenes.observed_order(hs, edge_f)
-    assert 0.8 < edge_order < 1.3, edge_f           # force per node / (T h) falls like h
-    assert max(inner_f) < 0.1 and np.ptp(inner_f) < 0.5 * max(inner_f), inner_f    # O(h^2) with a steady constant
+    assert 0.8 < edge_order < 1.3, edge_f  # force per node / (T h) falls like h
+    assert max(inner_f) < 0.1 and np.ptp(inner_f) < 0.5 * max(inner_f), (
+        inner_f
+    )  # O(h^2) with a steady constant
     bad, ring, h = _free_edge_net(8, T, S, p, 0.4, 0.8, S_sign=-1.0)
     Fb = np.linalg.norm(forces_ref(bad, bad.nodes).reshape(-1, 3), axis=1)
     assert Fb[ring == 0].max() / (abs(T) * h) > 0.5
@@ -375,6 +441,7 @@ def test_free_edge_meridional_stress_read_across_ring_cuts_converges_at_second_o
     The worst error over the cuts falls at order 2 (measured 1.1e-3, 2.9e-4, 7.4e-5 at 4, 8, 16 rings)."""
     from weingarten._generated.closed_forms import free_edge_meridional_stress, free_edge_sin_phi
     from weingarten.measure import cut_force
+
     T, S, p, r0, a = -1.0, 1.5, -0.1, 0.4, 0.8
     hs, errs = [], []
     for n in (4, 8, 16):

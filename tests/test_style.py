@@ -25,11 +25,17 @@ def _ruff() -> list[str]:
 
 
 def test_ruff_lint_passes():
-    out = subprocess.run(_ruff() + ["check", "--no-cache", *TREES], cwd=ROOT, capture_output=True, text=True)
+    out = subprocess.run(
+        _ruff() + ["check", "--no-cache", *TREES], cwd=ROOT, capture_output=True, text=True
+    )
     assert out.returncode == 0, out.stdout[-4000:] + out.stderr[-2000:]
 
 
 def test_ruff_format_is_applied():
-    out = subprocess.run(_ruff() + ["format", "--check", "--no-cache", *TREES], cwd=ROOT, capture_output=True,
-                         text=True)
+    out = subprocess.run(
+        _ruff() + ["format", "--check", "--no-cache", *TREES],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
     assert out.returncode == 0, out.stdout[-4000:] + out.stderr[-2000:]

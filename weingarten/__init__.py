@@ -11,15 +11,29 @@ shells and vaults').
   (the stiffness's inertia).
 - :mod:`weingarten.closed_forms`: the paper's closed forms, generated from ``derivations/``.
 """
+
 from __future__ import annotations
 
 __version__ = "0.1.0"
 
 from weingarten import closed_forms  # noqa: E402
+from weingarten.certificate import Certificate, certify  # noqa: E402
 from weingarten.net import Net, PressureLaw, StressLaw, load_net  # noqa: E402
 from weingarten.result import Result  # noqa: E402
 from weingarten.solvers import StopPolicy, newton, relax, solve_linear  # noqa: E402
-from weingarten.certificate import Certificate, certify  # noqa: E402
 
-__all__ = ["Net", "StressLaw", "PressureLaw", "load_net", "relax", "newton", "Result", "StopPolicy", "solve_linear",
-           "certify", "Certificate", "closed_forms", "__version__"]
+__all__ = [
+    "Net",
+    "StressLaw",
+    "PressureLaw",
+    "load_net",
+    "relax",
+    "newton",
+    "Result",
+    "StopPolicy",
+    "solve_linear",
+    "certify",
+    "Certificate",
+    "closed_forms",
+    "__version__",
+]

@@ -14,6 +14,7 @@ gives a fresh cache.  ``<base>`` is ``$NUMBA_CACHE_DIR`` when set, else
 ``~/.cache/weingarten/numba``.  The cache directory is set only while our functions are
 decorated; numba's global configuration is left as it was.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -30,15 +31,19 @@ _PKG = Path(__file__).resolve().parent
 
 def sources_hash() -> str:
     h = hashlib.sha256()
-    files = sorted([_PKG / "_numba.py", *(_PKG / "elements").glob("*.py"), *(_PKG / "_generated").glob("*.py")])
+    files = sorted(
+        [_PKG / "_numba.py", *(_PKG / "elements").glob("*.py"), *(_PKG / "_generated").glob("*.py")]
+    )
     for f in files:
         h.update(f.name.encode())
         h.update(f.read_bytes())
     return h.hexdigest()[:16]
 
 
-CACHE_DIR = str(Path(os.environ.get("NUMBA_CACHE_DIR") or Path.home() / ".cache" / "weingarten" / "numba")
-                / f"weingarten-{sources_hash()}")
+CACHE_DIR = str(
+    Path(os.environ.get("NUMBA_CACHE_DIR") or Path.home() / ".cache" / "weingarten" / "numba")
+    / f"weingarten-{sources_hash()}"
+)
 
 
 def jit(fn=None, **overrides):
@@ -52,4 +57,5 @@ def jit(fn=None, **overrides):
             return numba.njit(**opts)(f)
         finally:
             _config.CACHE_DIR = old
+
     return deco if fn is None else deco(fn)

@@ -27,6 +27,7 @@ read a stability from (``stable`` is None); their bound splits over the smallest
 Film nodes (free, touched by film triangles and folds alone) are certified along their normals only: their
 tangential motion changes the mesh, not the surface, and has next to no stiffness of its own.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -34,12 +35,13 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sps
 from scipy.sparse.linalg import LinearOperator, eigsh, splu
+
 from weingarten.elements.tangent import film_only_nodes
 from weingarten.measure import vertex_normals
 from weingarten.result import Result, set_certifier
+from weingarten.solvers import amg
 from weingarten.solvers.direct import is_linear
 from weingarten.system import Constraints, forces_ref, jacobian, unsupported
-from weingarten.solvers import amg
 
 #: the lowest modes resolved: r's components along them are divided by their own eigenvalues, the rest of r by the
 #: next eigenvalue (a rigorous bound, tighter than ||r|| / lambda_min when r is not along the lowest mode)
@@ -57,6 +59,7 @@ class Certificate:
     eigen_residual was divided by); residual_norm (N): ||r||_2 over the free coordinates; negative, zero: K's
     negative and zero pivots (its inertia: 0 and 0 for a stable equilibrium); linear: the bound is exact (a linear
     net) rather than first order; note: how it was found, or why not."""
+
     bound: float
     lambda_min: float
     eigen_residual: float
@@ -91,14 +94,18 @@ def inertia(K, zero_tol: float = 1e-12):
     K = sps.csc_matrix(K)
     lu = splu(K, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options={"SymmetricMode": True})
     if not (np.array_equal(lu.perm_r, lu.perm_c)):
-        raise RuntimeError("inertia: SuperLU pivoted off the diagonal; the inertia is not read from its pivots")
+        raise RuntimeError(
+            "inertia: SuperLU pivoted off the diagonal; the inertia is not read from its pivots"
+        )
     d = lu.U.diagonal()
     big = np.abs(d[np.isfinite(d)]).max() if np.isfinite(d).any() else 1.0
     z = np.abs(d) <= zero_tol * big
     if z.any() or not np.all(np.isfinite(d)):
         if K.shape[0] > DENSE_INERTIA:
-            raise RuntimeError(f"inertia: {int(z.sum() + (~np.isfinite(d)).sum())} zero or non-finite pivots of "
-                               f"{K.shape[0]} without 2 x 2 pivoting: the inertia is not read from them")
+            raise RuntimeError(
+                f"inertia: {int(z.sum() + (~np.isfinite(d)).sum())} zero or non-finite pivots of "
+                f"{K.shape[0]} without 2 x 2 pivoting: the inertia is not read from them"
+            )
         ev = np.linalg.eigvalsh(K.toarray())
         tol = zero_tol * max(np.abs(ev).max(), 1e-300)
         return int((ev < -tol).sum()), int((np.abs(ev) <= tol).sum()), int((ev > tol).sum()), None
@@ -122,7 +129,7 @@ def _reduction(net, X, free):
     rows, cols, vals = [], [], []
     m = 0
     for i in range(net.n_nodes):
-        idx = col_of[3 * i:3 * i + 3]
+        idx = col_of[3 * i : 3 * i + 3]
         if is_fo[i]:
             rows += list(idx)
             cols += [m] * 3
@@ -158,7 +165,9 @@ def certify(net, X, residuals=None, eigen: str = "auto") -> Certificate:
     its residual), or 'auto': 'lobpcg' from LOBPCG_FROM free coordinates, where a factorisation would cost more
     than the multigrid solve it certifies."""
     if eigen not in ("auto", "shift-invert", "lobpcg"):
-        raise ValueError(f"certify: eigen must be 'auto', 'shift-invert' or 'lobpcg', got {eigen!r}")
+        raise ValueError(
+            f"certify: eigen must be 'auto', 'shift-invert' or 'lobpcg', got {eigen!r}"
+        )
     if isinstance(X, Result):
         res = X
         res.certificate = certify(net, res.nodes, res.residuals, eigen=eigen)
@@ -171,19 +180,29 @@ def certify(net, X, residuals=None, eigen: str = "auto") -> Certificate:
     nan = float("nan")
     bad = unsupported(net)
     if bad:
-        return Certificate(nan, nan, nan, float(np.linalg.norm(rfull[free])), -1, -1, False,
-                           f"not available: no Jacobian for {', '.join(bad)}")
+        return Certificate(
+            nan,
+            nan,
+            nan,
+            float(np.linalg.norm(rfull[free])),
+            -1,
+            -1,
+            False,
+            f"not available: no Jacobian for {', '.join(bad)}",
+        )
     T, film = _reduction(net, X, free)
     r = T.T @ rfull[free]
     rn = float(np.linalg.norm(r))
     C = Constraints(net)
     H = jacobian(net, X)
     G = sps.csr_matrix((0, int(free.sum())))
-    if C.groups:                         # the multipliers that best balance the state, then the Lagrangian's Hessian
+    if C.groups:  # the multipliers that best balance the state, then the Lagrangian's Hessian
         sizes = C.sizes(X)
         GF = C.gradient(X)[:, free]
         f = forces_ref(net, X).reshape(-1)[free]
-        mu = -splu((GF @ GF.T).tocsc() + 1e-14 * sps.identity(GF.shape[0], format="csc")).solve(GF @ f)
+        mu = -splu((GF @ GF.T).tocsc() + 1e-14 * sps.identity(GF.shape[0], format="csc")).solve(
+            GF @ f
+        )
         H = H + C.hessian(X, mu, sizes)
         G = (GF @ T).tocsr()
     K = (T.T @ (-H)[free][:, free] @ T).tocsc()
@@ -198,9 +217,17 @@ def certify(net, X, residuals=None, eigen: str = "auto") -> Certificate:
     if not symmetric:
         # no energy: no inertia to read a stability from; the error still obeys K dx = r
         bound, low, eta, k, note = _split_bound(K, r, False, None)
-        return Certificate(bound, low, eta, rn, -1, -1, linear,
-                           "first order (the stiffness at the state, not symmetric: a height law of stress or "
-                           f"pressure, or pressure on an open surface); {note}{where}; stability not known")
+        return Certificate(
+            bound,
+            low,
+            eta,
+            rn,
+            -1,
+            -1,
+            linear,
+            "first order (the stiffness at the state, not symmetric: a height law of stress or "
+            f"pressure, or pressure on an open surface); {note}{where}; stability not known",
+        )
     if eigen == "lobpcg" or (eigen == "auto" and K.shape[0] >= LOBPCG_FROM):
         c = _lobpcg_certificate(K, r, rn, linear, where)
         if c is not None:
@@ -208,15 +235,33 @@ def certify(net, X, residuals=None, eigen: str = "auto") -> Certificate:
     try:
         neg, zero, pos, lu = inertia(K)
     except RuntimeError as exc:
-        return Certificate(float("inf"), nan, nan, rn, -1, -1, linear, f"stability not known, no bound ({exc})")
+        return Certificate(
+            float("inf"), nan, nan, rn, -1, -1, linear, f"stability not known, no bound ({exc})"
+        )
     if neg or zero:
-        return Certificate(float("inf"), nan, nan, rn, neg, zero, linear,
-                           f"the stiffness has {neg} negative and {zero} zero eigenvalues{where}: not a stable "
-                           "equilibrium, no bound")
+        return Certificate(
+            float("inf"),
+            nan,
+            nan,
+            rn,
+            neg,
+            zero,
+            linear,
+            f"the stiffness has {neg} negative and {zero} zero eigenvalues{where}: not a stable "
+            "equilibrium, no bound",
+        )
     bound, low, eta, k, note = _split_bound(K, r, True, lu)
-    return Certificate(bound, low, eta, rn, neg, zero, linear,
-                       ("exact (a linear net)" if linear else "first order (the stiffness at the state)")
-                       + f"; {note}{where}")
+    return Certificate(
+        bound,
+        low,
+        eta,
+        rn,
+        neg,
+        zero,
+        linear,
+        ("exact (a linear net)" if linear else "first order (the stiffness at the state)")
+        + f"; {note}{where}",
+    )
 
 
 def _lobpcg_certificate(K, r, rn, linear, where):
@@ -226,6 +271,7 @@ def _lobpcg_certificate(K, r, rn, linear, where):
     smallest, which a factorisation would prove); None where K has a non-positive diagonal entry (then no
     multigrid: the caller factorises)."""
     from scipy.sparse.linalg import lobpcg
+
     K = sps.csr_matrix(K)
     if not np.all(K.diagonal() > 0):
         return None
@@ -233,7 +279,10 @@ def _lobpcg_certificate(K, r, rn, linear, where):
     k = min(MODES + 1, m - 1)
     try:
         h = amg.hierarchy(K)
-    except (np.linalg.LinAlgError, ValueError):     # K indefinite (its coarsest level not definite): factorise
+    except (
+        np.linalg.LinAlgError,
+        ValueError,
+    ):  # K indefinite (its coarsest level not definite): factorise
         return None
     Z = np.empty((m, 3))
 
@@ -243,32 +292,52 @@ def _lobpcg_certificate(K, r, rn, linear, where):
         for j in range(0, Y.shape[1], 3):
             block = np.zeros((m, 3))
             w = min(3, Y.shape[1] - j)
-            block[:, :w] = Y[:, j:j + w]
+            block[:, :w] = Y[:, j : j + w]
             amg.vcycle(h, block, Z)
-            out[:, j:j + w] = Z[:, :w]
+            out[:, j : j + w] = Z[:, :w]
         return out
+
     M = LinearOperator((m, m), matvec=precondition, matmat=precondition, dtype=float)
     X0 = np.random.default_rng(0).standard_normal((m, k))
     import warnings
-    with warnings.catch_warnings():           # (its "not reaching the requested tolerance": eta is checked below)
+
+    with (
+        warnings.catch_warnings()
+    ):  # (its "not reaching the requested tolerance": eta is checked below)
         warnings.simplefilter("ignore", UserWarning)
         w, V = lobpcg(K, X0, M=M, largest=False, tol=1e-8, maxiter=LOBPCG_ITERATIONS)
     order = np.argsort(w)
     w, V = w[order], V[:, order] / np.linalg.norm(V[:, order], axis=0)
     eta = np.linalg.norm(K @ V - V * w, axis=0)
     low = w - eta
-    if not np.all(low > 0):            # every lower bound the split divides by (and the stability) must hold
-        return Certificate(float("inf"), float(w[0]), float(eta[0]), rn, -1, -1, linear,
-                           f"LOBPCG's smallest eigenvalue {w[0]:.3g} is not resolved from 0 (residual {eta[0]:.2g})"
-                           f"{where}: stability not known, no bound")
+    if not np.all(low > 0):  # every lower bound the split divides by (and the stability) must hold
+        return Certificate(
+            float("inf"),
+            float(w[0]),
+            float(eta[0]),
+            rn,
+            -1,
+            -1,
+            linear,
+            f"LOBPCG's smallest eigenvalue {w[0]:.3g} is not resolved from 0 (residual {eta[0]:.2g})"
+            f"{where}: stability not known, no bound",
+        )
     kk = k - 1
     c = V[:, :kk].T @ r
     rest = max(rn * rn - float(c @ c), 0.0)
     bound = float(np.sqrt(np.sum((c / low[:kk]) ** 2) + rest / low[kk] ** 2))
-    return Certificate(bound, float(w[0]), float(eta[0]), rn, 0, 0, linear,
-                       ("exact (a linear net)" if linear else "first order (the stiffness at the state)")
-                       + f"; the {kk} lowest eigenvalues by LOBPCG with a multigrid preconditioner (positive: "
-                       f"stable, assuming LOBPCG found the smallest){where}")
+    return Certificate(
+        bound,
+        float(w[0]),
+        float(eta[0]),
+        rn,
+        0,
+        0,
+        linear,
+        ("exact (a linear net)" if linear else "first order (the stiffness at the state)")
+        + f"; the {kk} lowest eigenvalues by LOBPCG with a multigrid preconditioner (positive: "
+        f"stable, assuming LOBPCG found the smallest){where}",
+    )
 
 
 def _split_bound(A, b, symmetric: bool, lu):
@@ -290,8 +359,12 @@ def _split_bound(A, b, symmetric: bool, lu):
             U, V = Uf, Vt.T
     else:
         if lu is None:
-            lu = splu(sps.csc_matrix(A), permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.1,
-                      options={"SymmetricMode": True})
+            lu = splu(
+                sps.csc_matrix(A),
+                permc_spec="MMD_AT_PLUS_A",
+                diag_pivot_thresh=0.1,
+                options={"SymmetricMode": True},
+            )
         if symmetric:
             op = LinearOperator((m, m), matvec=lu.solve, dtype=float)
             w, V = eigsh(A, k=k + 1, sigma=0.0, which="LM", OPinv=op, tol=1e-10)
@@ -299,7 +372,9 @@ def _split_bound(A, b, symmetric: bool, lu):
             U = V
         else:
             AtA = LinearOperator((m, m), matvec=lambda x: A.T @ (A @ x), dtype=float)
-            op = LinearOperator((m, m), matvec=lambda x: lu.solve(lu.solve(x, trans="T")), dtype=float)
+            op = LinearOperator(
+                (m, m), matvec=lambda x: lu.solve(lu.solve(x, trans="T")), dtype=float
+            )
             s2, V = eigsh(AtA, k=k + 1, sigma=0.0, which="LM", OPinv=op, tol=1e-10)
             V = V / np.linalg.norm(V, axis=0)
             w = np.sqrt(np.abs(s2))
@@ -313,17 +388,23 @@ def _split_bound(A, b, symmetric: bool, lu):
     else:
         AV = A @ V
         sig = np.linalg.norm(AV, axis=0)
-        eta2 = np.linalg.norm(A.T @ AV - V * sig ** 2, axis=0)     # the residual of A^T A v = sigma^2 v
+        eta2 = np.linalg.norm(A.T @ AV - V * sig**2, axis=0)  # the residual of A^T A v = sigma^2 v
         order = np.argsort(sig)
         sig, V, AV, eta2 = sig[order], V[:, order], AV[:, order], eta2[order]
         U = AV / np.where(sig > 0, sig, 1.0)
-        w, eta = sig, eta2 / np.maximum(2 * sig, 1e-300)              # the residual in sigma, to first order
-        low = np.sqrt(np.maximum(sig ** 2 - eta2, 0.0))
+        w, eta = sig, eta2 / np.maximum(2 * sig, 1e-300)  # the residual in sigma, to first order
+        low = np.sqrt(np.maximum(sig**2 - eta2, 0.0))
         if np.abs(U.T @ U - np.eye(U.shape[1])).max() > 1e-6:
-            k = 0                                                    # the u's not orthonormal: no split
+            k = 0  # the u's not orthonormal: no split
     k = min(k, len(w) - 1)
-    if not np.all(low[:k + 1] > 0):    # every lower bound the split divides by
-        return float("inf"), float(w[0]), float(eta[0]), 0, "the smallest mode is not resolved from 0 (lambda - eta <= 0)"
+    if not np.all(low[: k + 1] > 0):  # every lower bound the split divides by
+        return (
+            float("inf"),
+            float(w[0]),
+            float(eta[0]),
+            0,
+            "the smallest mode is not resolved from 0 (lambda - eta <= 0)",
+        )
     if k > 0:
         c = U[:, :k].T @ b
         rest = max(nb * nb - float(c @ c), 0.0)
@@ -349,7 +430,7 @@ def _constrained(C, X, K, G, T, f, GF, mu, symmetric, where):
     cval = C.values(X)
     kscale = max(float(np.abs(K.diagonal()).mean()), 1e-300)
     gnorm = np.sqrt(np.asarray(G.multiply(G).sum(axis=1)).ravel())
-    live = gnorm > 0                    # a constraint on held coordinates alone: no free motion changes it
+    live = gnorm > 0  # a constraint on held coordinates alone: no free motion changes it
     G, cval, gnorm = G[np.flatnonzero(live)], cval[live], gnorm[live]
     D = kscale / gnorm
     Gs = (sps.diags(D) @ G).tocsr()
@@ -359,30 +440,57 @@ def _constrained(C, X, K, G, T, f, GF, mu, symmetric, where):
     verdict = "stability not known (the stiffness is not symmetric)"
     if symmetric:
         # K + rho G^T G has, for rho large, as many negative eigenvalues as K on the null space of G
-        rho = 1e6 * max(abs(K.diagonal()).max(), 1e-300) / max(float((gnorm ** 2).max()), 1e-300)
+        rho = 1e6 * max(abs(K.diagonal()).max(), 1e-300) / max(float((gnorm**2).max()), 1e-300)
         try:
             neg, zero, pos, _ = inertia((K + rho * (G.T @ G)).tocsc())
-            verdict = ("stable" if not (neg or zero) else f"{neg} unstable and {zero} zero modes") + \
-                f" on the tangent space of the constraints ({names})"
+            verdict = (
+                "stable" if not (neg or zero) else f"{neg} unstable and {zero} zero modes"
+            ) + f" on the tangent space of the constraints ({names})"
         except RuntimeError as exc:
-            return Certificate(nan, nan, nan, rn, -1, -1, False, f"the constrained stiffness is singular ({exc})")
+            return Certificate(
+                nan, nan, nan, rn, -1, -1, False, f"the constrained stiffness is singular ({exc})"
+            )
     S = sps.bmat([[K, Gs.T], [Gs, None]], format="csc")
     try:
         bound, low, eta, k, note = _split_bound(S, b, symmetric, None)
     except RuntimeError as exc:
-        return Certificate(nan, nan, nan, rn, neg, zero, False,
-                           f"{verdict}{where}; not available: the KKT matrix is singular ({exc}; redundant "
-                           "constraints?)")
+        return Certificate(
+            nan,
+            nan,
+            nan,
+            rn,
+            neg,
+            zero,
+            False,
+            f"{verdict}{where}; not available: the KKT matrix is singular ({exc}; redundant "
+            "constraints?)",
+        )
     if neg > 0 or zero > 0:
         bound = float("inf")
     elif not np.isfinite(bound):
         # stable on the tangent space, yet the KKT matrix is singular: G is rank deficient (redundant constraints,
         # e.g. every side of a closed chain of equal bars); dx is still determined, the split over (dx, dmu) is not
-        return Certificate(nan, low, eta, rn, neg, zero, False,
-                           f"{verdict}{where}; not available: the KKT matrix is singular to rounding (smallest |lambda| "
-                           f"{low:.2g}: redundant constraints?)")
-    return Certificate(bound, low, eta, rn, neg, zero, False,
-                       f"{verdict}{where}; first order, the KKT system of the constraints ({note})")
+        return Certificate(
+            nan,
+            low,
+            eta,
+            rn,
+            neg,
+            zero,
+            False,
+            f"{verdict}{where}; not available: the KKT matrix is singular to rounding (smallest |lambda| "
+            f"{low:.2g}: redundant constraints?)",
+        )
+    return Certificate(
+        bound,
+        low,
+        eta,
+        rn,
+        neg,
+        zero,
+        False,
+        f"{verdict}{where}; first order, the KKT system of the constraints ({note})",
+    )
 
 
 # Result.certificate computes this module's certificate (weingarten.result cannot import it: see result.CERTIFY)

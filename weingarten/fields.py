@@ -5,6 +5,7 @@ step of the net's coordinates (one spring), so in m^2.
 
     quantities.label("sigma_II")   # 'minor principal stress $\\sigma_{II}$ (N/m)'
 """
+
 from __future__ import annotations
 
 # name: (what it is, in matplotlib's mathtext, unit)
@@ -21,14 +22,20 @@ FIELDS = {
     "M": ("mean stress $M = (\\sigma_I + \\sigma_{II})/2$", "N/m"),
     "P": ("stress product $P = \\sigma_I\\,\\sigma_{II}$", "N$^2$/m$^2$"),
     "residual": ("out-of-balance force at the node", "N"),
-    "residual_2TH_wnk": ("residual $2TH - w\\,\\mathbf{n}\\cdot\\mathbf{k}$ of the soap film's own weight", "N/m$^2$"),
+    "residual_2TH_wnk": (
+        "residual $2TH - w\\,\\mathbf{n}\\cdot\\mathbf{k}$ of the soap film's own weight",
+        "N/m$^2$",
+    ),
     "residual_D4": ("residual $2TH + 2SK + p$ of (D4)", "N/m$^2$"),
     "radius_error": ("radius minus the sphere's $R$", "m"),
     "radius": ("distance from the axis", "m"),
     "patch_dP": ("$|P_{after}/P_{before} - 1|$ per patch", "1"),
     "z": ("height $z$", "m"),
     "p": ("fill pressure $p(z)$ (negative: pushes up)", "N/m$^2$"),
-    "misalignment": ("angle between the principal stress and principal curvature directions", "degrees"),
+    "misalignment": (
+        "angle between the principal stress and principal curvature directions",
+        "degrees",
+    ),
     "tau_g": ("geodesic torsion $\\tau_g = b_{12}/\\sqrt{a_{11}a_{22}}$", "1/m"),
 }
 

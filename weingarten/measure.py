@@ -20,6 +20,7 @@
 
 Units: positions m, stresses N/m, curvatures 1/m.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -34,9 +35,15 @@ def quad_metric(X, quads, h1: float = 1.0, h2: float = 1.0) -> dict:
     p0, p1, p2, p3 = (X[quads[:, k]] for k in range(4))
     a1 = 0.5 * ((p1 - p0) + (p2 - p3)) / h1
     a2 = 0.5 * ((p3 - p0) + (p2 - p1)) / h2
-    return {"a11": np.einsum("ij,ij->i", a1, a1), "a22": np.einsum("ij,ij->i", a2, a2),
-            "a12": np.einsum("ij,ij->i", a1, a2), "d02": np.linalg.norm(p2 - p0, axis=1),
-            "d13": np.linalg.norm(p3 - p1, axis=1), "a1": a1, "a2": a2}
+    return {
+        "a11": np.einsum("ij,ij->i", a1, a1),
+        "a22": np.einsum("ij,ij->i", a2, a2),
+        "a12": np.einsum("ij,ij->i", a1, a2),
+        "d02": np.linalg.norm(p2 - p0, axis=1),
+        "d13": np.linalg.norm(p3 - p1, axis=1),
+        "a1": a1,
+        "a2": a2,
+    }
 
 
 def quad_cell_stress(X, quads, q):
@@ -49,7 +56,11 @@ def quad_cell_stress(X, quads, q):
     c = np.cross(a1, a2)
     cn = np.linalg.norm(c, axis=1)
     q = np.broadcast_to(np.asarray(q, float), (len(quads),))
-    sig = q[:, None, None] * (a1[:, :, None] * a1[:, None, :] + a2[:, :, None] * a2[:, None, :]) / cn[:, None, None]
+    sig = (
+        q[:, None, None]
+        * (a1[:, :, None] * a1[:, None, :] + a2[:, :, None] * a2[:, None, :])
+        / cn[:, None, None]
+    )
     return sig, invariants(sig)[1]
 
 
@@ -142,7 +153,9 @@ def vertex_normals(X, tris):
 
 def _rings(tris, n, rings):
     e = np.concatenate([tris[:, [0, 1]], tris[:, [1, 2]], tris[:, [2, 0]]])
-    Adj = sp.coo_matrix((np.ones(2 * len(e)), (np.r_[e[:, 0], e[:, 1]], np.r_[e[:, 1], e[:, 0]])), shape=(n, n)).tocsr()
+    Adj = sp.coo_matrix(
+        (np.ones(2 * len(e)), (np.r_[e[:, 0], e[:, 1]], np.r_[e[:, 1], e[:, 0]])), shape=(n, n)
+    ).tocsr()
     Adj.data[:] = 1.0
     R = Adj.copy()
     for _ in range(rings - 1):
@@ -157,6 +170,7 @@ _CURVATURE_CACHE: dict = {}
 
 def _digest(*arrays) -> bytes:
     import hashlib
+
     h = hashlib.blake2b(digest_size=16)
     for a in arrays:
         a = np.ascontiguousarray(a)
@@ -170,7 +184,9 @@ def curvature(X, tris, rings: int = 2, normals=None, block: int = 65536) -> dict
     positions' curvature, and the second call returns copies of the first's arrays (one entry is kept)."""
     X = np.asarray(X, float)
     tris = np.asarray(tris, np.int64)
-    key = _digest(X, tris, np.asarray(rings), np.zeros(0) if normals is None else np.asarray(normals, float))
+    key = _digest(
+        X, tris, np.asarray(rings), np.zeros(0) if normals is None else np.asarray(normals, float)
+    )
     if key not in _CURVATURE_CACHE:
         _CURVATURE_CACHE.clear()
         _CURVATURE_CACHE[key] = curvature_fit(X, tris, rings, normals, block)
@@ -204,11 +220,13 @@ def curvature_fit(X, tris, rings: int = 2, normals=None, block: int = 65536) -> 
     ok = count >= 6
     todo = np.flatnonzero(ok)
     for s0 in range(0, len(todo), block):
-        I_ = todo[s0:s0 + block]
+        I_ = todo[s0 : s0 + block]
         m = int(count[I_].max())
         pos = np.arange(m)[None, :]
         valid = pos < count[I_][:, None]
-        idx = np.where(valid, R.indices[np.minimum(R.indptr[I_][:, None] + pos, len(R.indices) - 1)], 0)
+        idx = np.where(
+            valid, R.indices[np.minimum(R.indptr[I_][:, None] + pos, len(R.indices) - 1)], 0
+        )
         nv = N[I_]
         ref = np.where((np.abs(nv[:, 0]) < 0.9)[:, None], [1.0, 0, 0], [0, 1.0, 0])
         t1 = np.cross(nv, ref)
@@ -235,12 +253,12 @@ def curvature_fit(X, tris, rings: int = 2, normals=None, block: int = 65536) -> 
             rows = valid[k]
             coef[k] = np.linalg.lstsq(M[k][rows], h[k][rows], rcond=None)[0]
         d, e = coef[:, 0] / scale, coef[:, 1] / scale
-        A, B, C = (coef[:, k] / scale ** 2 for k in (2, 3, 4))
+        A, B, C = (coef[:, k] / scale**2 for k in (2, 3, 4))
         W = np.sqrt(1 + d * d + e * e)
         i11, i12, i22 = 1 + d * d, d * e, 1 + e * e
         b11, b12, b22 = A / W, B / W, C / W
         det_i = i11 * i22 - i12 * i12
-        s11, s12 = (i22 * b11 - i12 * b12) / det_i, (i22 * b12 - i12 * b22) / det_i     # S = I^-1 II
+        s11, s12 = (i22 * b11 - i12 * b12) / det_i, (i22 * b12 - i12 * b22) / det_i  # S = I^-1 II
         s21, s22 = (i11 * b12 - i12 * b11) / det_i, (i11 * b22 - i12 * b12) / det_i
         H = 0.5 * (s11 + s22)
         K = (b11 * b22 - b12 * b12) / det_i
@@ -249,10 +267,12 @@ def curvature_fit(X, tris, rings: int = 2, normals=None, block: int = 65536) -> 
         ru, rv = t1 + d[:, None] * nv, t2 + e[:, None] * nv
         dirs = []
         for kk in (k1, k2):
-            a = np.stack([s12, kk - s11], 1)              # (S - k I) v = 0, from either row, the better conditioned
+            a = np.stack(
+                [s12, kk - s11], 1
+            )  # (S - k I) v = 0, from either row, the better conditioned
             b = np.stack([kk - s22, s21], 1)
             V = np.where((np.linalg.norm(a, axis=1) >= np.linalg.norm(b, axis=1))[:, None], a, b)
-            flat = np.linalg.norm(V, axis=1) <= 1e-300     # umbilic: any direction; the frame's own
+            flat = np.linalg.norm(V, axis=1) <= 1e-300  # umbilic: any direction; the frame's own
             V[flat] = [1.0, 0.0] if kk is k1 else [0.0, 1.0]
             dvec = V[:, :1] * ru + V[:, 1:] * rv
             dirs.append(dvec / np.linalg.norm(dvec, axis=1)[:, None])
@@ -281,7 +301,7 @@ def curvature_ref(X, tris, rings: int = 2, normals=None) -> dict:
     out["normal"] = N
     ok = np.zeros(n, bool)
     for i in range(n):
-        nb = R.indices[R.indptr[i]:R.indptr[i + 1]]
+        nb = R.indices[R.indptr[i] : R.indptr[i + 1]]
         nb = nb[nb != i]
         if len(nb) < 6:
             continue
@@ -293,9 +313,9 @@ def curvature_ref(X, tris, rings: int = 2, normals=None) -> dict:
         u, v, h = D @ t1, D @ t2, D @ nv
         M = np.stack([u, v, 0.5 * u * u, u * v, 0.5 * v * v], 1)
         scale = np.sqrt(np.mean(u * u + v * v))
-        Ms = M / np.array([scale, scale, scale ** 2, scale ** 2, scale ** 2])
+        Ms = M / np.array([scale, scale, scale**2, scale**2, scale**2])
         coef, *_ = np.linalg.lstsq(Ms, h, rcond=None)
-        d, e, A, B, C = coef / np.array([scale, scale, scale ** 2, scale ** 2, scale ** 2])
+        d, e, A, B, C = coef / np.array([scale, scale, scale**2, scale**2, scale**2])
         W = np.sqrt(1 + d * d + e * e)
         I = np.array([[1 + d * d, d * e], [d * e, 1 + e * e]])
         II = np.array([[A, B], [B, C]]) / W
@@ -346,7 +366,14 @@ def grid_forms(X, idx) -> dict:
     b11, b12, b22 = dot(n, corners(d11)), dot(n, x12), dot(n, corners(d22))
     a = np.stack([np.stack([a11, a12], -1), np.stack([a12, a22], -1)], -2)
     b = np.stack([np.stack([b11, b12], -1), np.stack([b12, b22], -1)], -2)
-    return {"a": a, "b": b, "normal": n, "k1": b11 / a11, "k2": b22 / a22, "tau": b12 / np.sqrt(a11 * a22)}
+    return {
+        "a": a,
+        "b": b,
+        "normal": n,
+        "k1": b11 / a11,
+        "k2": b22 / a22,
+        "tau": b12 / np.sqrt(a11 * a22),
+    }
 
 
 def weingarten_residual(H, K, T, S, p):
@@ -362,7 +389,9 @@ def direction_angle(d, e, normals=None):
     return np.arctan2(np.linalg.norm(np.cross(d, e), axis=1), np.abs(np.einsum("ij,ij->i", d, e)))
 
 
-def trace_lines(X, tris, field, seeds, max_steps: int = 10000, strength=None, min_strength: float = 0.02):
+def trace_lines(
+    X, tris, field, seeds, max_steps: int = 10000, strength=None, min_strength: float = 0.02
+):
     """Streamlines of a line field across a triangulated surface (principal-stress trajectories).
 
     field (t, 3): one tangent direction per triangle (sign-free); seeds: triangle indices to start in
@@ -404,19 +433,21 @@ def trace_lines(X, tris, field, seeds, max_steps: int = 10000, strength=None, mi
             best, s_best = -1, np.inf
             for a in range(3):
                 P, Q = X[tris[t, a]], X[tris[t, (a + 1) % 3]]
-                m = np.cross(nrm[t], Q - P)            # inward edge normal (ccw triangle)
+                m = np.cross(nrm[t], Q - P)  # inward edge normal (ccw triangle)
                 den = np.dot(d, m)
                 if den < -1e-14:
                     s = np.dot(P - p, m) / den
                     if 1e-12 < s < s_best:
                         best, s_best = a, s
             diam = max(np.linalg.norm(X[tris[t, a]] - X[tris[t, (a + 1) % 3]]) for a in range(3))
-            if best < 0 or s_best > 2.0 * diam:     # no exit, or a grazing ray: stop rather than leave the surface
+            if (
+                best < 0 or s_best > 2.0 * diam
+            ):  # no exit, or a grazing ray: stop rather than leave the surface
                 break
             P, Q = X[tris[t, best]], X[tris[t, (best + 1) % 3]]
             e = p + s_best * d
             u = np.dot(e - P, Q - P) / np.dot(Q - P, Q - P)
-            if not (-1e-9 <= u <= 1 + 1e-9):          # the exit lies off the edge segment: round-off, stop
+            if not (-1e-9 <= u <= 1 + 1e-9):  # the exit lies off the edge segment: round-off, stop
                 break
             p = e
             pts.append(p)
@@ -440,7 +471,10 @@ def film_area(X, tris) -> float:
     its nodes sit on it."""
     X = np.asarray(X, float)
     t = np.asarray(tris, np.int64)
-    return float(0.5 * np.linalg.norm(np.cross(X[t[:, 1]] - X[t[:, 0]], X[t[:, 2]] - X[t[:, 0]]), axis=1).sum())
+    return float(
+        0.5
+        * np.linalg.norm(np.cross(X[t[:, 1]] - X[t[:, 0]], X[t[:, 2]] - X[t[:, 0]]), axis=1).sum()
+    )
 
 
 def section_radius(X, tris, z: float = 0.0) -> float:
@@ -460,7 +494,7 @@ def section_radius(X, tris, z: float = 0.0) -> float:
     two = hit.sum(axis=1) == 2
     if not two.any():
         return float("nan")
-    P = np.stack([p for _, p in pts], 1)[two]            # (k, 3 edges, 3)
+    P = np.stack([p for _, p in pts], 1)[two]  # (k, 3 edges, 3)
     H = hit[two]
     first = np.argmax(H, axis=1)
     second = 2 - np.argmax(H[:, ::-1], axis=1)

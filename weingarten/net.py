@@ -39,6 +39,7 @@ JSON format (``"format": "weingarten-net"``, ``"version": 1``)::
                                                    prescribed enclosed volume (m^3); the pressure is its multiplier
     }
 """
+
 from __future__ import annotations
 
 import difflib
@@ -59,10 +60,12 @@ from weingarten.topology import as_faces, orient_faces, spring_edges, triangulat
 FORMAT = "weingarten-net"
 VERSION = 1
 #: every key a net's JSON object may hold (the groups' JSON_KEYS and the net's own); any other is an error
-JSON_KEYS = ("format", "version", "nodes", "fixed", "loads") + tuple(k for g in GROUPS.values() for k in g.JSON_KEYS)
+JSON_KEYS = ("format", "version", "nodes", "fixed", "loads") + tuple(
+    k for g in GROUPS.values() for k in g.JSON_KEYS
+)
 
 # shape aliases (documentation): Nodes (n, 3) float64; Springs (m, 2) int64; Triangles (t, 3) int64
-_EMPTY: dict = {}       # one empty instance per group class: the value of a field of an absent group
+_EMPTY: dict = {}  # one empty instance per group class: the value of a field of an absent group
 
 
 def _empty(owner: str):
@@ -81,7 +84,9 @@ class Net:
         d = self.__dict__
         d["nodes"] = as_float_array("nodes", nodes, (3,))
         n = len(self.nodes)
-        fx = np.zeros((n, 3), bool) if fixed is None else np.array(fixed, dtype=bool)      # a copy: fix() writes
+        fx = (
+            np.zeros((n, 3), bool) if fixed is None else np.array(fixed, dtype=bool)
+        )  # a copy: fix() writes
         if fx.shape != (n, 3):
             raise ValueError(f"fixed: expected a (n, 3) mask for {n} nodes, got shape {fx.shape}")
         d["fixed"] = np.ascontiguousarray(fx)
@@ -95,8 +100,10 @@ class Net:
             owner = FIELD_OWNER.get(k)
             if owner is None:
                 near = difflib.get_close_matches(k, list(FIELD_OWNER), n=1)
-                raise TypeError(f"Net() got an unexpected keyword argument {k!r}"
-                                + (f" (did you mean {near[0]!r}?)" if near else ""))
+                raise TypeError(
+                    f"Net() got an unexpected keyword argument {k!r}"
+                    + (f" (did you mean {near[0]!r}?)" if near else "")
+                )
             by_group.setdefault(owner, {})[k] = v
         for g in groups:
             self.groups[g.NAME] = g
@@ -141,7 +148,7 @@ class Net:
             g.finalise(self)
         return g
 
-    def update(self, **fields) -> "Net":
+    def update(self, **fields) -> Net:
         """Set fields of one or more groups together (e.g. ``folds=F, fold_S=S``)."""
         for k in fields:
             if k not in FIELD_OWNER:
@@ -155,7 +162,7 @@ class Net:
     def n_nodes(self) -> int:
         return len(self.nodes)
 
-    def fix(self, nodes, coords: str = "xyz") -> "Net":
+    def fix(self, nodes, coords: str = "xyz") -> Net:
         """Hold the given nodes in the given coordinates ('xyz', 'z', 'xy', ...)."""
         cols = ["xyz".index(c) for c in coords]
         idx = np.atleast_1d(np.asarray(nodes, dtype=np.int64))
@@ -164,40 +171,60 @@ class Net:
             self.fixed[idx, c] = True
         return self
 
-    def _slide(self, nodes, kind, params) -> "Net":
+    def _slide(self, nodes, kind, params) -> Net:
         idx = np.atleast_1d(np.asarray(nodes, dtype=np.int64))
         self._check_nodes("slide", idx)
         self.group("slides", create=True).add(idx, kind, normalise(kind, params))
         return self
 
-    def slide_on_plane(self, nodes, normal, point) -> "Net":
+    def slide_on_plane(self, nodes, normal, point) -> Net:
         """Let the nodes slide on the plane through ``point`` with normal ``normal`` (Figure 16)."""
         return self._slide(nodes, "plane", plane_params(normal, point))
 
-    def slide_on_sphere(self, nodes, centre, radius) -> "Net":
+    def slide_on_sphere(self, nodes, centre, radius) -> Net:
         """Let the nodes slide on the sphere |x - centre| = radius."""
         c = np.asarray(centre, float)
-        if c.shape != (3,) or not np.all(np.isfinite(c)) or not (np.isfinite(radius) and radius > 0):
-            raise ValueError(f"slide_on_sphere: need a finite centre and a radius > 0, got {centre!r}, {radius!r}")
+        if (
+            c.shape != (3,)
+            or not np.all(np.isfinite(c))
+            or not (np.isfinite(radius) and radius > 0)
+        ):
+            raise ValueError(
+                f"slide_on_sphere: need a finite centre and a radius > 0, got {centre!r}, {radius!r}"
+            )
         return self._slide(nodes, "sphere", [*c, float(radius)])
 
-    def slide_on_curve(self, nodes, points, closed: bool = False) -> "Net":
+    def slide_on_curve(self, nodes, points, closed: bool = False) -> Net:
         """Let the nodes slide along the polyline through ``points`` ((k, 3) m; ``closed``: back to the first)."""
         idx = np.atleast_1d(np.asarray(nodes, dtype=np.int64))
         self._check_nodes("slide_on_curve", idx)
         self.group("curves", create=True).add(idx, points, closed)
         return self
 
-    def slide_on_line(self, nodes, point, direction) -> "Net":
+    def slide_on_line(self, nodes, point, direction) -> Net:
         """Let the nodes slide along the straight line through ``point`` along ``direction``."""
         p, d = np.asarray(point, float), np.asarray(direction, float)
         if p.shape != (3,) or d.shape != (3,):
-            raise ValueError(f"slide_on_line: point and direction are 3-vectors, got {point!r}, {direction!r}")
+            raise ValueError(
+                f"slide_on_line: point and direction are 3-vectors, got {point!r}, {direction!r}"
+            )
         return self._slide(nodes, "line", [*p, *d])
 
     @classmethod
-    def from_mesh(cls, vertices, faces, springs: str = "edges", q=1.0, film=None, weight=None, pressure=None,
-                  folds=None, triangulation: str = "fan", lines=None, orient: bool = False) -> "Net":
+    def from_mesh(
+        cls,
+        vertices,
+        faces,
+        springs: str = "edges",
+        q=1.0,
+        film=None,
+        weight=None,
+        pressure=None,
+        folds=None,
+        triangulation: str = "fan",
+        lines=None,
+        orient: bool = False,
+    ) -> Net:
         """A net from a polygon mesh (vertices (n, 3) m; faces: sequences of 3 or more vertex indices), nothing held
         yet (:mod:`weingarten.io.meshes` for the selections and loads).
 
@@ -214,26 +241,35 @@ class Net:
         lines          extra spring edges (m, 2) (OBJ ``l`` records)
         orient         orient the faces consistently first (each connected part following its first face)"""
         faces = orient_faces(faces) if orient else as_faces(faces)
-        return net_from_mesh(vertices, faces, springs, q, film, weight, pressure, folds, triangulation, lines)
+        return net_from_mesh(
+            vertices, faces, springs, q, film, weight, pressure, folds, triangulation, lines
+        )
 
-    def regularise_film(self, nodes=None, q: float = 0.0) -> "Net":
+    def regularise_film(self, nodes=None, q: float = 0.0) -> Net:
         """Move these film nodes along their normals only, with zero-length springs of tension coefficient q (N/m;
         0: the films' mean stress) acting in their tangent planes to keep the triangles sound
         (:mod:`weingarten.elements.tangent`).  Default nodes: those ``relax(film_tangent="auto")`` picks (touched by
         film triangles and nothing else, free, not sliding)."""
-        idx = film_only_nodes(self) if nodes is None else np.atleast_1d(np.asarray(nodes, dtype=np.int64))
+        idx = (
+            film_only_nodes(self)
+            if nodes is None
+            else np.atleast_1d(np.asarray(nodes, dtype=np.int64))
+        )
         self._check_nodes("regularise_film", idx)
-        self.groups["film_tangent"] = FilmTangent(self.n_nodes, tangent_nodes=np.unique(idx), tangent_q=float(q))
+        self.groups["film_tangent"] = FilmTangent(
+            self.n_nodes, tangent_nodes=np.unique(idx), tangent_q=float(q)
+        )
         self._sort()
         self.groups["film_tangent"].finalise(self)
         return self
 
-    def copy(self) -> "Net":
+    def copy(self) -> Net:
         """A deep copy (nodes, supports, loads and every group)."""
         import copy
+
         return copy.deepcopy(self)
 
-    def enclose_volume(self, triangles=None, target=None) -> "Net":
+    def enclose_volume(self, triangles=None, target=None) -> Net:
         """Prescribe the volume enclosed by ``triangles`` (default: all, consistently oriented); the
         pressure becomes its Lagrange multiplier. ``target`` defaults to the current volume (m^3)."""
         tri = self.triangles if triangles is None else triangles
@@ -244,7 +280,9 @@ class Net:
     def _check_nodes(self, what, idx):
         bad = (idx < 0) | (idx >= self.n_nodes)
         if np.any(bad):
-            raise ValueError(f"{what}: node {int(idx[np.argmax(bad)])} is out of range (the net has {self.n_nodes} nodes)")
+            raise ValueError(
+                f"{what}: node {int(idx[np.argmax(bad)])} is out of range (the net has {self.n_nodes} nodes)"
+            )
 
     @property
     def features(self) -> tuple[str, ...]:
@@ -259,7 +297,7 @@ class Net:
         return [g for g in self.groups.values() if g.features()]
 
     # ------------------------------------------------------------------ validation
-    def validate(self) -> "Net":
+    def validate(self) -> Net:
         """Raise ValueError naming the element and what is wrong; return self when the net is sound."""
         n = self.n_nodes
         if n == 0:
@@ -270,7 +308,9 @@ class Net:
             raise ValueError(f"node {i} has a non-finite coordinate {self.nodes[i].tolist()}")
         for g in self.groups.values():
             g.check_range(n)
-            g.finalise(self)          # defaults that need the rest of the net (fields set after construction)
+            g.finalise(
+                self
+            )  # defaults that need the rest of the net (fields set after construction)
         for g in self.groups.values():
             if len(g) or g.features():
                 g.validate(self)
@@ -284,6 +324,7 @@ class Net:
         """Every connected part must have a support, in each free direction it moves in."""
         from scipy.sparse import coo_matrix
         from scipy.sparse.csgraph import connected_components
+
         n = self.n_nodes
         edges = [e for e in (g.edges() for g in self.groups.values()) if len(e)]
         if edges:
@@ -294,14 +335,19 @@ class Net:
             ncomp, label = n, np.arange(n)
         # A part is held in every direction when its fixed coordinates cover x, y and z (vectorised:
         # a per-part count of fixed coordinates); only the others need the directions their constraints hold.
-        held = np.stack([np.bincount(label, weights=self.fixed[:, c], minlength=ncomp) > 0 for c in range(3)], axis=1)
+        held = np.stack(
+            [np.bincount(label, weights=self.fixed[:, c], minlength=ncomp) > 0 for c in range(3)],
+            axis=1,
+        )
         todo = np.flatnonzero(~held.all(axis=1))
         if not len(todo):
             return
         held_dirs: dict = {}
         for g in self.groups.values():
             for i, d in g.held_directions(self):
-                held_dirs.setdefault(int(label[i]), []).append(d / max(np.linalg.norm(d), np.finfo(float).tiny))
+                held_dirs.setdefault(int(label[i]), []).append(
+                    d / max(np.linalg.norm(d), np.finfo(float).tiny)
+                )
         eye = np.eye(3)
         for comp in todo:
             dirs = [eye[c] for c in range(3) if held[comp, c]] + held_dirs.get(int(comp), [])
@@ -309,15 +355,23 @@ class Net:
             head = members[:5].tolist()
             more = "" if len(members) <= 5 else f" and {len(members) - 5} more"
             if not dirs:
-                raise ValueError(f"nodes {head}{more} form a part of the net that nothing holds it (a mechanism): "
-                                 f"fix at least one of its nodes")
+                raise ValueError(
+                    f"nodes {head}{more} form a part of the net that nothing holds it (a mechanism): "
+                    f"fix at least one of its nodes"
+                )
             M = np.einsum("ki,kj->ij", np.array(dirs), np.array(dirs))
             w_, vec = np.linalg.eigh(M)
             if w_[0] <= 1e-12 * w_[-1]:
                 e = vec[:, 0]
-                where = "xyz"[int(np.argmax(np.abs(e)))] if np.abs(e).max() > 0.999 else f"direction {np.round(e, 3).tolist()}"
-                raise ValueError(f"nodes {head}{more} form a part of the net that nothing holds it in {where} (a mechanism): "
-                                 f"fix at least one of its nodes in {where}")
+                where = (
+                    "xyz"[int(np.argmax(np.abs(e)))]
+                    if np.abs(e).max() > 0.999
+                    else f"direction {np.round(e, 3).tolist()}"
+                )
+                raise ValueError(
+                    f"nodes {head}{more} form a part of the net that nothing holds it in {where} (a mechanism): "
+                    f"fix at least one of its nodes in {where}"
+                )
 
     # ------------------------------------------------------------------ JSON
     def to_dict(self) -> dict:
@@ -341,7 +395,7 @@ class Net:
         return path
 
     @classmethod
-    def from_dict(cls, d: dict) -> "Net":
+    def from_dict(cls, d: dict) -> Net:
         if not isinstance(d, dict):
             raise ValueError(f"a net is a JSON object, got {type(d).__name__}")
         if d.get("format", FORMAT) != FORMAT:
@@ -350,13 +404,17 @@ class Net:
         if not isinstance(version, int) or isinstance(version, bool) or version < 1:
             raise ValueError(f"version: expected a positive integer, got {version!r}")
         if version > VERSION:
-            raise ValueError(f"this net is format version {version}, newer than this library reads ({VERSION}): "
-                             f"upgrade weingarten")
+            raise ValueError(
+                f"this net is format version {version}, newer than this library reads ({VERSION}): "
+                f"upgrade weingarten"
+            )
         check_keys(d, JSON_KEYS)
         if "nodes" not in d:
             raise ValueError("missing key 'nodes'")
         nodes = as_float_array("nodes", d["nodes"], (3,))
-        groups = [g for g in (cls_.from_json(d, nodes) for cls_ in GROUPS.values()) if g is not None]
+        groups = [
+            g for g in (cls_.from_json(d, nodes) for cls_ in GROUPS.values()) if g is not None
+        ]
         net = cls(nodes=nodes, groups=groups)
         for item in d.get("fixed", []):
             if isinstance(item, (list, tuple)):
@@ -401,8 +459,18 @@ def per_item(name, value, count, lengths=None):
     return arr.copy()
 
 
-def net_from_mesh(vertices, faces, springs: str = "edges", q=1.0, film=None, weight=None, pressure=None,
-                  folds=None, triangulation: str = "fan", lines=None):
+def net_from_mesh(
+    vertices,
+    faces,
+    springs: str = "edges",
+    q=1.0,
+    film=None,
+    weight=None,
+    pressure=None,
+    folds=None,
+    triangulation: str = "fan",
+    lines=None,
+):
     """The Net of ``Net.from_mesh`` (see there)."""
     X = np.asarray(vertices, float)
     if X.ndim != 2 or X.shape[1] != 3:
@@ -412,14 +480,18 @@ def net_from_mesh(vertices, faces, springs: str = "edges", q=1.0, film=None, wei
         if len(f) < 3:
             raise ValueError(f"face {k} has {len(f)} vertices (a face needs 3 or more)")
         if f.min() < 0 or f.max() >= len(X):
-            raise ValueError(f"face {k} refers to vertex {int(f.max() if f.max() >= len(X) else f.min())} but the mesh "
-                             f"has {len(X)} vertices")
+            raise ValueError(
+                f"face {k} refers to vertex {int(f.max() if f.max() >= len(X) else f.min())} but the mesh "
+                f"has {len(X)} vertices"
+            )
     if lines is not None and len(lines):
         lines = as_index_array("lines", lines, 2)
         out = (lines < 0) | (lines >= len(X))
         if out.any():
             k = int(np.argmax(out.any(axis=1)))
-            raise ValueError(f"line {k} refers to vertex {int(lines[k][out[k]][0])} but the mesh has {len(X)} vertices")
+            raise ValueError(
+                f"line {k} refers to vertex {int(lines[k][out[k]][0])} but the mesh has {len(X)} vertices"
+            )
     used = np.zeros(len(X), bool)
     for f in faces:
         used[f] = True
@@ -427,23 +499,31 @@ def net_from_mesh(vertices, faces, springs: str = "edges", q=1.0, film=None, wei
         used[lines.ravel()] = True
     if not used.all():
         bad = np.flatnonzero(~used)
-        raise ValueError(f"vertices {bad[:5].tolist()}{' and %d more' % (len(bad) - 5) if len(bad) > 5 else ''} are on no "
-                         f"face or line (nothing would hold them); drop them first: weingarten.io.meshes.drop_unused")
+        raise ValueError(
+            f"vertices {bad[:5].tolist()}{f' and {len(bad) - 5} more' if len(bad) > 5 else ''} are on no "
+            f"face or line (nothing would hold them); drop them first: weingarten.io.meshes.drop_unused"
+        )
     E = spring_edges(faces, springs)
     if lines is not None and len(lines):
-        E = np.unique(np.sort(np.concatenate([E.reshape(-1, 2), np.asarray(lines, np.int64)]), axis=1), axis=0)
+        E = np.unique(
+            np.sort(np.concatenate([E.reshape(-1, 2), np.asarray(lines, np.int64)]), axis=1), axis=0
+        )
     kw = {}
     if len(E):
         L = np.linalg.norm(X[E[:, 1]] - X[E[:, 0]], axis=1)
         kw.update(springs=E, q=per_item("q", q, len(E), L))
     need_tri = film is not None or weight is not None or pressure is not None or folds is not None
     if need_tri and triangulation == "centroid" and film is None:
-        raise ValueError("triangulation='centroid' needs film: its new centroid nodes are held by the film's triangles "
-                         "alone (with weight or pressure only, nothing would hold them); use 'fan' or give film=T")
+        raise ValueError(
+            "triangulation='centroid' needs film: its new centroid nodes are held by the film's triangles "
+            "alone (with weight or pressure only, nothing would hold them); use 'fan' or give film=T"
+        )
     if need_tri:
         X, tri, owner = triangulate(X, faces, triangulation)
-        per_face = lambda name, v: per_item(name, v, len(faces))[owner]       # noqa: E731
-        kw.update(triangles=tri, triangle_stress=per_face("film", film if film is not None else 0.0))
+        per_face = lambda name, v: per_item(name, v, len(faces))[owner]  # noqa: E731
+        kw.update(
+            triangles=tri, triangle_stress=per_face("film", film if film is not None else 0.0)
+        )
         if weight is not None:
             kw["triangle_weight"] = per_face("weight", weight)
         if pressure is not None:

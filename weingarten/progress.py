@@ -7,6 +7,7 @@ artefact and a run that slows down says so.
     bar.update(iteration, residual)        # after each chunk
     bar.close()
 """
+
 from __future__ import annotations
 
 import math
@@ -19,13 +20,21 @@ class ResidualBar:
 
     def __init__(self, r0: float, tol: float, desc: str = "relax", window: int = 8, file=None):
         from tqdm import tqdm
-        r0 = float(r0) if math.isfinite(float(r0)) else float(tol) * 10.0     # a run that starts broken: any scale
+
+        r0 = (
+            float(r0) if math.isfinite(float(r0)) else float(tol) * 10.0
+        )  # a run that starts broken: any scale
         self.r0 = max(r0, float(tol) * (1 + 1e-12), 1e-300)
         self.tol = float(tol)
         self.decades = max(math.log10(self.r0 / self.tol), 1e-9)
         self.window: deque = deque(maxlen=window)
-        self.bar = tqdm(total=1000, desc=desc, leave=False, file=file,
-                        bar_format="{desc}: {percentage:3.0f}%|{bar}| {postfix}")
+        self.bar = tqdm(
+            total=1000,
+            desc=desc,
+            leave=False,
+            file=file,
+            bar_format="{desc}: {percentage:3.0f}%|{bar}| {postfix}",
+        )
 
     def fraction(self, r: float) -> float:
         """0 at the start residual (or above it, or not finite: a diverging run), 1 at tol (or below, or 0)."""
@@ -64,10 +73,16 @@ class Phases:
 
     def __init__(self, prefix: str, on: bool | None = None):
         import sys
+
         self.prefix, self.t0 = prefix, time.perf_counter()
         self.on = sys.stderr.isatty() if on is None else bool(on)
 
     def __call__(self, what: str):
         if self.on:
             import sys
-            print(f"{self.prefix}: {what} ({time.perf_counter() - self.t0:.0f} s)", file=sys.stderr, flush=True)
+
+            print(
+                f"{self.prefix}: {what} ({time.perf_counter() - self.t0:.0f} s)",
+                file=sys.stderr,
+                flush=True,
+            )

@@ -8,6 +8,7 @@ is larger.  Each element group adds its own fields (``members``), read as attrib
 ``pressure`` (volume), ``elastic_bar_forces`` (elastic bars), ...; a field of a group the net does not have
 reads as that group's empty value (an empty array, or None).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -34,6 +35,7 @@ class Result:
     the best state it reached (``best_iteration``; the state where it stopped is ``final_nodes``).
     residuals (n, 3) N: out-of-balance force at free coordinates (zero where held); reactions (n, 3) N: the
     support forces (held coordinates) and constraint reactions (sliding nodes, a prescribed volume)."""
+
     nodes: np.ndarray
     residuals: np.ndarray
     reactions: np.ndarray
@@ -41,23 +43,31 @@ class Result:
     reason: str
     iterations: int
     seconds: float
-    residual: float                 # max(force residual, constraint error), both relative
-    reference_force: float          # N: the largest member force
+    residual: float  # max(force residual, constraint error), both relative
+    reference_force: float  # N: the largest member force
     worst_node: int
     resets: int
     features: tuple
     history: dict = field(default_factory=dict)
-    members: dict = field(default_factory=dict)      # the element groups' fields
-    force_residual: float = 0.0     # max |residual at a node| / reference force
-    constraint_error: float = 0.0   # the largest relative constraint violation (bars |L - L0|/L0, ...)
+    members: dict = field(default_factory=dict)  # the element groups' fields
+    force_residual: float = 0.0  # max |residual at a node| / reference force
+    constraint_error: float = (
+        0.0  # the largest relative constraint violation (bars |L - L0|/L0, ...)
+    )
     best_iteration: int | None = None
     final_nodes: np.ndarray | None = None
     solver: str = "relax"
-    net: object = field(default=None, repr=False)    # the net solved (with any regularisation the solver added)
+    net: object = field(
+        default=None, repr=False
+    )  # the net solved (with any regularisation the solver added)
     _certificate: object = field(default=None, repr=False)
-    linear_solver: str = ""         # Newton's factorisations: 'cholmod', 'superlu' or both (weingarten.solvers.factor)
-    factorisations: int = 0         # Newton's sparse factorisations (linear='krylov': fewer than its steps)
-    krylov_iterations: int = 0      # Newton's GMRES iterations in all (linear='krylov')
+    linear_solver: str = (
+        ""  # Newton's factorisations: 'cholmod', 'superlu' or both (weingarten.solvers.factor)
+    )
+    factorisations: int = (
+        0  # Newton's sparse factorisations (linear='krylov': fewer than its steps)
+    )
+    krylov_iterations: int = 0  # Newton's GMRES iterations in all (linear='krylov')
 
     def __getattr__(self, name):
         members = self.__dict__.get("members")
@@ -101,6 +111,8 @@ class Result:
         extra = f", constraint error {self.constraint_error:.3e}" if self.constraint_error else ""
         if self.best_iteration is not None:
             extra += f"; returned the best state (iteration {self.best_iteration})"
-        return (f"{state} ({self.reason}) after {self.iterations} iterations in {self.seconds:.3f} s: "
-                f"residual {self.residual:.3e} of the largest member force {self.reference_force:.4g} N{extra}, "
-                f"worst node {self.worst_node}")
+        return (
+            f"{state} ({self.reason}) after {self.iterations} iterations in {self.seconds:.3f} s: "
+            f"residual {self.residual:.3e} of the largest member force {self.reference_force:.4g} N{extra}, "
+            f"worst node {self.worst_node}"
+        )

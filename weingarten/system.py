@@ -12,6 +12,7 @@ certificates, the design adjoint and Newton-Krylov all need:
 
 Equilibrium is R = f(x) + (dc/dx)^T mu = 0 on the free coordinates, c(x) = 0.
 """
+
 from __future__ import annotations
 
 import time
@@ -80,7 +81,9 @@ def project(net: Net, X, R, J=None, GT=None):
 def reference_force(net: Net, X, C=None, mu=None, sizes=None) -> float:
     """The residual's scale (N), as relax measures it: the largest nodal load or member force at X, with the
     multipliers' member forces (bars) where constraints C carry multipliers mu."""
-    out = float(np.linalg.norm(net.loads, axis=1).max()) if net.loads.size else 0.0   # as relax: per node
+    out = (
+        float(np.linalg.norm(net.loads, axis=1).max()) if net.loads.size else 0.0
+    )  # as relax: per node
     for g in net.groups.values():
         if len(g) and g.features():
             out = max(out, g.max_force_ref(X))
@@ -94,14 +97,20 @@ class Constraints:
     """The constraint groups' rows stacked: values, gradient, Hessian, scales, multipliers by group."""
 
     def __init__(self, net: Net):
-        self.groups = [g for g in net.groups.values() if isinstance(g, ConstraintGroup) and g.features()]
+        self.groups = [
+            g for g in net.groups.values() if isinstance(g, ConstraintGroup) and g.features()
+        ]
         self.n3 = 3 * net.n_nodes
 
     def sizes(self, X):
         return [len(g.constraint_values(X)) for g in self.groups]
 
     def values(self, X):
-        return np.concatenate([g.constraint_values(X) for g in self.groups]) if self.groups else np.zeros(0)
+        return (
+            np.concatenate([g.constraint_values(X) for g in self.groups])
+            if self.groups
+            else np.zeros(0)
+        )
 
     def gradient(self, X):
         if not self.groups:
@@ -111,7 +120,7 @@ class Constraints:
     def split(self, mu, sizes):
         out, k = [], 0
         for s in sizes:
-            out.append(mu[k:k + s])
+            out.append(mu[k : k + s])
             k += s
         return out
 
@@ -122,7 +131,11 @@ class Constraints:
         return H
 
     def scale(self, X):
-        return np.concatenate([g.constraint_scale(X) for g in self.groups]) if self.groups else np.zeros(0)
+        return (
+            np.concatenate([g.constraint_scale(X) for g in self.groups])
+            if self.groups
+            else np.zeros(0)
+        )
 
 
 def evaluate(net: Net, X, tol: float, solver: str, iterations: int, t0: float) -> Result:
@@ -130,7 +143,9 @@ def evaluate(net: Net, X, tol: float, solver: str, iterations: int, t0: float) -
     members and the residual measured as relax and newton measure it; converged when it meets tol.  Nets with
     constraints or projections are not taken (their multipliers come from their own solvers)."""
     if projections(net) or any(g.CONSTRAINT and g.features() for g in net.groups.values()):
-        raise ValueError("evaluate: a net with constraints or regularised film nodes needs its solver's multipliers")
+        raise ValueError(
+            "evaluate: a net with constraints or regularised film nodes needs its solver's multipliers"
+        )
     C = Constraints(net)
     free = ~net.fixed.reshape(-1)
     X = np.asarray(X, float)
@@ -139,8 +154,20 @@ def evaluate(net: Net, X, tol: float, solver: str, iterations: int, t0: float) -
     res = float(np.sqrt((np.where(free, R, 0.0).reshape(-1, 3) ** 2).sum(1)).max()) / fr
     ok = res <= tol
     hist = {"iteration": [iterations], "residual": [res], "time": [time.perf_counter() - t0]}
-    r = result_of_state(net, C, X, np.zeros(0), [], free, ok, "converged" if ok else
-                f"the {solver} solve's residual {res:.2e} is above tol {tol:g}", iterations, t0, hist, fr)
+    r = result_of_state(
+        net,
+        C,
+        X,
+        np.zeros(0),
+        [],
+        free,
+        ok,
+        "converged" if ok else f"the {solver} solve's residual {res:.2e} is above tol {tol:g}",
+        iterations,
+        t0,
+        hist,
+        fr,
+    )
     r.solver = solver
     return r
 
@@ -173,13 +200,30 @@ def result_of_state(net, C, X, mu, sizes, free, ok, reason, it, t0, hist, fr) ->
         if len(g):
             for key, val in g.result_fields(X, None).items():
                 members.setdefault(key, val)
-    residuals = np.where(held, 0.0, project(net, X, (member_f + reaction_f).reshape(-1)).reshape(-1, 3))
+    residuals = np.where(
+        held, 0.0, project(net, X, (member_f + reaction_f).reshape(-1)).reshape(-1, 3)
+    )
     reactions = np.where(held, -member_f, reaction_f)
-    rn = np.sqrt((residuals ** 2).sum(1))
+    rn = np.sqrt((residuals**2).sum(1))
     cerr = max((g.constraint_error(X) for g in C.groups), default=0.0)
     res = float(rn.max()) / fr
-    return Result(nodes=X, residuals=residuals, reactions=reactions, converged=ok, reason=reason, iterations=it,
-                  seconds=time.perf_counter() - t0, residual=max(res, cerr), reference_force=fr,
-                  worst_node=int(np.argmax(rn)), resets=0, features=net.features,
-                  history={k_: np.asarray(v) for k_, v in hist.items()}, members=members, force_residual=res,
-                  constraint_error=float(cerr), solver="newton", net=net)
+    return Result(
+        nodes=X,
+        residuals=residuals,
+        reactions=reactions,
+        converged=ok,
+        reason=reason,
+        iterations=it,
+        seconds=time.perf_counter() - t0,
+        residual=max(res, cerr),
+        reference_force=fr,
+        worst_node=int(np.argmax(rn)),
+        resets=0,
+        features=net.features,
+        history={k_: np.asarray(v) for k_, v in hist.items()},
+        members=members,
+        force_residual=res,
+        constraint_error=float(cerr),
+        solver="newton",
+        net=net,
+    )

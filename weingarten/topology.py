@@ -5,6 +5,7 @@ size.  Nothing here reads a file or builds a net (:mod:`weingarten.io.meshes` re
 :func:`weingarten.net.net_from_mesh` builds nets); only :func:`triangulate` looks at coordinates (a quad's
 shorter diagonal, a face's centroid).
 """
+
 from __future__ import annotations
 
 from collections import defaultdict, deque
@@ -21,7 +22,7 @@ def as_faces(faces) -> list:
 
 def face_edges(faces) -> np.ndarray:
     """Every side of every face, (s, 2) in face order (an interior edge appears twice, once each way)."""
-    if isinstance(faces, np.ndarray) and faces.ndim == 2:        # faces of one size (triangles): at once
+    if isinstance(faces, np.ndarray) and faces.ndim == 2:  # faces of one size (triangles): at once
         F = faces.astype(np.int64)
         return np.stack([F, np.roll(F, -1, axis=1)], 2).reshape(-1, 2)
     faces = as_faces(faces)
@@ -69,9 +70,13 @@ def boundary_loops(faces) -> list:
     for a, b in e:
         if a in nxt:
             if inconsistent_pair(fan_triangles(faces)) is not None:
-                raise ValueError(f"the faces are oriented inconsistently (node {int(a)} starts two boundary edges): "
-                                 f"orient them first (Net.from_mesh(orient=True), 'orient = true' in a problem)")
-            raise ValueError(f"node {int(a)} is on two boundary loops (a non-manifold vertex): select its loops by hand")
+                raise ValueError(
+                    f"the faces are oriented inconsistently (node {int(a)} starts two boundary edges): "
+                    f"orient them first (Net.from_mesh(orient=True), 'orient = true' in a problem)"
+                )
+            raise ValueError(
+                f"node {int(a)} is on two boundary loops (a non-manifold vertex): select its loops by hand"
+            )
         nxt[int(a)] = int(b)
     loops, seen = [], set()
     for start in list(nxt):
@@ -139,7 +144,7 @@ def inconsistent_pair(triangles, sign=None):
     order = np.lexsort((key[:, 1], key[:, 0]))
     e, key, owner = e[order], key[order], owner[order]
     shared = np.all(key[1:] == key[:-1], axis=1)
-    lone = np.ones(len(shared), bool)                     # the edge is used by exactly these two triangles
+    lone = np.ones(len(shared), bool)  # the edge is used by exactly these two triangles
     lone[1:] &= ~shared[:-1]
     lone[:-1] &= ~shared[1:]
     k = np.flatnonzero(shared & lone)
@@ -163,12 +168,15 @@ def orient(triangles) -> np.ndarray:
             by_edge[(min(u, v), max(u, v))].append(k)
     for key, ks in by_edge.items():
         if len(ks) > 2:
-            raise ValueError(f"edge {list(key)} is shared by {len(ks)} triangles {ks}: not a surface")
+            raise ValueError(
+                f"edge {list(key)} is shared by {len(ks)} triangles {ks}: not a surface"
+            )
     done = np.zeros(len(t), bool)
 
     def has(k, u, v):
         a, b, c = t[k]
         return (a, b) == (u, v) or (b, c) == (u, v) or (c, a) == (u, v)
+
     for s in range(len(t)):
         if done[s]:
             continue
@@ -187,8 +195,10 @@ def orient(triangles) -> np.ndarray:
                         done[m] = True
                         queue.append(m)
                     elif has(m, u, v):
-                        raise ValueError(f"triangles {k} and {m} cannot be oriented consistently (a non-orientable "
-                                         f"surface)")
+                        raise ValueError(
+                            f"triangles {k} and {m} cannot be oriented consistently (a non-orientable "
+                            f"surface)"
+                        )
     return t
 
 
@@ -231,7 +241,11 @@ def triangulate(vertices, faces, method: str = "fan"):
         elif n == 4:
             d02 = np.linalg.norm(X[f[2]] - X[f[0]])
             d13 = np.linalg.norm(X[f[3]] - X[f[1]])
-            pair = ([f[0], f[1], f[2]], [f[0], f[2], f[3]]) if d02 <= d13 else ([f[0], f[1], f[3]], [f[1], f[2], f[3]])
+            pair = (
+                ([f[0], f[1], f[2]], [f[0], f[2], f[3]])
+                if d02 <= d13
+                else ([f[0], f[1], f[3]], [f[1], f[2], f[3]])
+            )
             tris += [np.array(t) for t in pair]
             owner += [k, k]
         else:

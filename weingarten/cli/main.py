@@ -14,6 +14,7 @@
 Exit status: 0 when every claim reaches its expected verdict (or the generated file is
 current), 1 otherwise, 2 for bad usage.  Errors are one line on stderr, never a traceback.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -23,33 +24,43 @@ import time
 from pathlib import Path
 
 import numpy as np
+
 from weingarten import scenes
+from weingarten.design import optimise
+from weingarten.fields import label
+from weingarten.io import design_problem as dp
 from weingarten.io import output
 from weingarten.io import relax_problem as pb
+from weingarten.io.plot import picture as draw
+from weingarten.net import load_net
+from weingarten.progress import Phases
 from weingarten.report import assemble as report
 from weingarten.report import verification
 from weingarten.report.pages import require
-from weingarten.solvers.relax import relax
-from weingarten.net import load_net
-from weingarten.progress import Phases
-from weingarten.io.plot import picture as draw
-from weingarten.fields import label
 from weingarten.report.sweeps import default_executor
-from weingarten.design import optimise
-from weingarten.io import design_problem as dp
 from weingarten.solvers.newton import newton
+from weingarten.solvers.relax import relax
 
 
 def _cmd_verify(args) -> int:
     if args.report:
         _need_pages()
     t0 = time.perf_counter()
-    printer = None if args.quiet else (lambda r: print(
-        f"{r['id']:42s} {r['paper_ref'][:26]:26s} {r['method']:12s} {r['verdict']:9s} {r['seconds']:6.2f}"
-        + ("" if r["ok"] else f"   <-- expected {r['expected']}: {r['detail'][:160]}"), flush=True))
+    printer = (
+        None
+        if args.quiet
+        else (
+            lambda r: print(
+                f"{r['id']:42s} {r['paper_ref'][:26]:26s} {r['method']:12s} {r['verdict']:9s} {r['seconds']:6.2f}"
+                + ("" if r["ok"] else f"   <-- expected {r['expected']}: {r['detail'][:160]}"),
+                flush=True,
+            )
+        )
+    )
     if printer:
         print(f"{'id':42s} {'paper ref':26s} {'method':12s} {'verdict':9s} {'s':>6s}")
     import os
+
     workers = args.workers if args.workers is not None else (os.cpu_count() or 1)
     results = verification.run(args.k, progress=printer, workers=workers)
     if not results:
@@ -57,28 +68,37 @@ def _cmd_verify(args) -> int:
         return 1
     s = verification.summary(results)
     wall = time.perf_counter() - t0
-    print(f"\n{s['claims']} claims, {wall:.1f} s wall: "
-          + ", ".join(f"{v} {k}" for k, v in sorted(s["by_verdict"].items()))
-          + f"; slowest {s['slowest']} ({max(r['seconds'] for r in results):.2f} s)")
+    print(
+        f"\n{s['claims']} claims, {wall:.1f} s wall: "
+        + ", ".join(f"{v} {k}" for k, v in sorted(s["by_verdict"].items()))
+        + f"; slowest {s['slowest']} ({max(r['seconds'] for r in results):.2f} s)"
+    )
     if args.json:
         print(f"wrote {verification.write_json(results, Path(args.json))}")
     if args.report:
         md, ht = verification.write_report(results, Path(args.outdir))
         print(f"wrote {md} and {ht}")
     if s["mismatches"]:
-        print(f"weingarten verify: {len(s['mismatches'])} claim(s) did not reach their expected verdict: "
-              + ", ".join(s["mismatches"]), file=sys.stderr)
+        print(
+            f"weingarten verify: {len(s['mismatches'])} claim(s) did not reach their expected verdict: "
+            + ", ".join(s["mismatches"]),
+            file=sys.stderr,
+        )
         return 1
     return 0
 
 
 def _cmd_export(args) -> int:
     from derivations import export
+
     text = export.render()
     if args.check:
         current = export.OUT.read_text() if export.OUT.exists() else ""
         if current != text:
-            print(f"weingarten export: {export.OUT} is stale; run `weingarten export`", file=sys.stderr)
+            print(
+                f"weingarten export: {export.OUT} is stale; run `weingarten export`",
+                file=sys.stderr,
+            )
             return 1
         print(f"{export.OUT} is current")
         return 0
@@ -102,8 +122,10 @@ def _need_plots(what: str):
     try:
         import matplotlib  # noqa: F401
     except ImportError:
-        raise ValueError(f"{what} needs matplotlib: pip install 'weingarten[plots]'"
-                         + (" (or 'weingarten[report]')" if what == "report" else "")) from None
+        raise ValueError(
+            f"{what} needs matplotlib: pip install 'weingarten[plots]'"
+            + (" (or 'weingarten[report]')" if what == "report" else "")
+        ) from None
 
 
 def _need_pages():
@@ -119,14 +141,30 @@ def _partial_path(out: Path) -> Path:
     return out.with_name(f"{out.stem}.NOT-CONVERGED{out.suffix}")
 
 
-MESH_FLAGS = ("springs", "q", "film", "weight", "pressure", "folds", "fix", "cable", "slide", "point_load",
-              "triangulation", "orient")
+MESH_FLAGS = (
+    "springs",
+    "q",
+    "film",
+    "weight",
+    "pressure",
+    "folds",
+    "fix",
+    "cable",
+    "slide",
+    "point_load",
+    "triangulation",
+    "orient",
+)
 
 
 def _mesh_problem(args) -> dict:
     """The problem dict of a --mesh run (the same keys as a --problem file)."""
-    d = {"mesh": args.mesh, "springs": args.springs or "edges", "q": 1.0 if args.q is None else args.q,
-         "fix": args.fix or []}
+    d = {
+        "mesh": args.mesh,
+        "springs": args.springs or "edges",
+        "q": 1.0 if args.q is None else args.q,
+        "fix": args.fix or [],
+    }
     for k in ("film", "weight", "pressure", "folds"):
         if getattr(args, k) is not None:
             d[k] = getattr(args, k)
@@ -145,26 +183,50 @@ def _mesh_problem(args) -> dict:
 
 def certificate_line(c) -> str:
     """One line of a Result's certificate for the terminal."""
-    verdict = {True: "stable", False: f"NOT stable ({c.negative} unstable, {c.zero} zero modes)",
-               None: "stability not known"}[c.stable]
+    verdict = {
+        True: "stable",
+        False: f"NOT stable ({c.negative} unstable, {c.zero} zero modes)",
+        None: "stability not known",
+    }[c.stable]
     bound = f"|x - x*| <= {c.bound:.3g} m" if np.isfinite(c.bound) else "no error bound"
     return f"certificate: {verdict}; {bound} ({c.note})"
 
 
 def _cmd_relax(args) -> int:
-    opts = {"tol": args.tol, "max_iterations": args.max_iterations, "damping": args.damping,
-            "viscous": args.viscous, "stall_window": args.stall_window, "chunk": args.chunk,
-            "film_tangent": args.film_tangent, "method": args.method}
-    given = [k for k, v in (("SCENE", args.scene), ("--net", args.net), ("--mesh", args.mesh),
-                            ("--problem", args.problem)) if v]
+    opts = {
+        "tol": args.tol,
+        "max_iterations": args.max_iterations,
+        "damping": args.damping,
+        "viscous": args.viscous,
+        "stall_window": args.stall_window,
+        "chunk": args.chunk,
+        "film_tangent": args.film_tangent,
+        "method": args.method,
+    }
+    given = [
+        k
+        for k, v in (
+            ("SCENE", args.scene),
+            ("--net", args.net),
+            ("--mesh", args.mesh),
+            ("--problem", args.problem),
+        )
+        if v
+    ]
     if len(given) > 1:
-        raise ValueError(f"give one of SCENE, --net, --mesh or --problem, not {' and '.join(given)}")
+        raise ValueError(
+            f"give one of SCENE, --net, --mesh or --problem, not {' and '.join(given)}"
+        )
     if not given:
-        raise ValueError("give a SCENE (see `weingarten scenes`), --net IN.json, --mesh IN.obj or --problem P.toml")
+        raise ValueError(
+            "give a SCENE (see `weingarten scenes`), --net IN.json, --mesh IN.obj or --problem P.toml"
+        )
     stray = [f for f in MESH_FLAGS if getattr(args, f) not in (None, False)]
     if stray and not args.mesh:
-        raise ValueError(f"--{stray[0].replace('_', '-')} is a --mesh rule: with {given[0]} it would be ignored"
-                         + (" (put it in the problem file)" if args.problem else ""))
+        raise ValueError(
+            f"--{stray[0].replace('_', '-')} is a --mesh rule: with {given[0]} it would be ignored"
+            + (" (put it in the problem file)" if args.problem else "")
+        )
     problem = None
     if args.problem:
         problem = pb.read(args.problem)
@@ -191,16 +253,22 @@ def _cmd_relax(args) -> int:
             where = "nothing written"
             if keep_partial:
                 where = f"its best state written to {scenes.write(run, _partial_path(out))}"
-            print(f"weingarten relax: did not converge: {r.reason} (iteration {r.iterations}, residual "
-                  f"{r.residual:.3e}, worst node {r.worst_node}); {where}", file=sys.stderr)
+            print(
+                f"weingarten relax: did not converge: {r.reason} (iteration {r.iterations}, residual "
+                f"{r.residual:.3e}, worst node {r.worst_node}); {where}",
+                file=sys.stderr,
+            )
             return 1
         print(f"wrote {scenes.write(run, out)}")
         if picture:
             print("wrote " + " and ".join(map(str, scenes.picture(run, picture))))
         if not run.ok:
-            print(f"weingarten relax: scene {sc.name}: a check failed (the output was written; the table above "
-                  f"gives each check's value, limit and oracle): " + ", ".join(c.name for c in run.checks if not c.ok),
-                  file=sys.stderr)
+            print(
+                f"weingarten relax: scene {sc.name}: a check failed (the output was written; the table above "
+                f"gives each check's value, limit and oracle): "
+                + ", ".join(c.name for c in run.checks if not c.ok),
+                file=sys.stderr,
+            )
             return 1
         return 0
     if problem is not None:
@@ -216,19 +284,29 @@ def _cmd_relax(args) -> int:
         where = "nothing written"
         if keep_partial:
             where = f"its best state written to {output.write_result(_partial_path(out), net, r)}"
-        print(f"weingarten relax: did not converge: {r.reason} (iteration {r.iterations}, residual "
-              f"{r.residual:.3e}, worst node {r.worst_node}); {where}", file=sys.stderr)
+        print(
+            f"weingarten relax: did not converge: {r.reason} (iteration {r.iterations}, residual "
+            f"{r.residual:.3e}, worst node {r.worst_node}); {where}",
+            file=sys.stderr,
+        )
         return 1
     say = Phases("relax")
     say(f"post-processing: the fields of {net.n_nodes} nodes and {out.name}")
     print(f"wrote {output.write_result(out, net, r)}")
     if picture:
         say(f"picture {picture}")
-        paths = draw(picture, r.nodes, np.concatenate([net.springs, net.cables]) if len(net.springs) + len(net.cables)
-                     else None, net.triangles if len(net.triangles) else None,
-                     r.triangle_stress if len(net.triangles) else None, label("T") if len(net.triangles) else "",
-                     title=f"{Path(args.mesh or args.problem or args.net).name}: relaxed ({r.iterations} iterations, "
-                           f"residual {r.residual:.1e})")
+        paths = draw(
+            picture,
+            r.nodes,
+            np.concatenate([net.springs, net.cables])
+            if len(net.springs) + len(net.cables)
+            else None,
+            net.triangles if len(net.triangles) else None,
+            r.triangle_stress if len(net.triangles) else None,
+            label("T") if len(net.triangles) else "",
+            title=f"{Path(args.mesh or args.problem or args.net).name}: relaxed ({r.iterations} iterations, "
+            f"residual {r.residual:.1e})",
+        )
         print("wrote " + " and ".join(map(str, paths)))
     return 0
 
@@ -242,7 +320,10 @@ def _cmd_scenes(args) -> int:
         for name in scenes.names():
             run = scenes.run(name)
             paths = scenes.picture(run, out / name)
-            print(f"{name:22s} {'ok' if run.ok else 'CHECK FAILED':12s} " + " ".join(str(p) for p in paths))
+            print(
+                f"{name:22s} {'ok' if run.ok else 'CHECK FAILED':12s} "
+                + " ".join(str(p) for p in paths)
+            )
             if not run.ok:
                 bad.append(name)
         if bad:
@@ -269,22 +350,32 @@ def _cmd_report(args) -> int:
         try:
             from dask.distributed import Client
         except ImportError as exc:
-            raise ValueError("--scheduler needs dask.distributed: pip install 'dask[distributed]'") from exc
+            raise ValueError(
+                "--scheduler needs dask.distributed: pip install 'dask[distributed]'"
+            ) from exc
         executor = Client(args.scheduler).get_executor()
     elif args.workers:
         executor = default_executor(args.workers)
-    data = report.build(args.outdir, quick=args.quick, executor=executor, rerun_claims=args.rerun_claims)
+    data = report.build(
+        args.outdir, quick=args.quick, executor=executor, rerun_claims=args.rerun_claims
+    )
     bad = [r["scene"] for r in data["scenes"] if not r.get("ok")]
-    print(f"wrote {Path(args.outdir) / 'index.md'} and {Path(args.outdir) / 'index.html'} "
-          f"({data['mode']}, {data['seconds']:.0f} s)")
+    print(
+        f"wrote {Path(args.outdir) / 'index.md'} and {Path(args.outdir) / 'index.html'} "
+        f"({data['mode']}, {data['seconds']:.0f} s)"
+    )
     if bad:
         print(f"weingarten report: scene checks failed: {', '.join(bad)}", file=sys.stderr)
         return 1
     return 0
 
 
-BENCHMARKS = {"springs": "bench_springs.py", "compas": "bench_compas.py", "mutation": "mutation.py",
-              "postprocess": "bench_postprocess.py"}
+BENCHMARKS = {
+    "springs": "bench_springs.py",
+    "compas": "bench_compas.py",
+    "mutation": "mutation.py",
+    "postprocess": "bench_postprocess.py",
+}
 
 
 def _cmd_design(args) -> int:
@@ -312,28 +403,46 @@ def _cmd_design(args) -> int:
         print(f"  ... and {len(r.theta) - shown} more parameters (in --save-net)")
     if args.history:
         hist = {k: np.asarray(v).tolist() for k, v in r.history.items()}
-        Path(args.history).write_text(json.dumps({"method": r.method, "message": r.message, "success": r.success,
-                                                  "theta": r.theta.tolist(), "theta_names": r.theta_names,
-                                                  "goal_values": r.goal_values, "history": hist}))
+        Path(args.history).write_text(
+            json.dumps(
+                {
+                    "method": r.method,
+                    "message": r.message,
+                    "success": r.success,
+                    "theta": r.theta.tolist(),
+                    "theta_names": r.theta_names,
+                    "goal_values": r.goal_values,
+                    "history": hist,
+                }
+            )
+        )
         print(f"wrote {args.history}")
     if args.save_net:
         print(f"wrote {r.net.to_json(args.save_net)}")
-    res = newton(r.net, x0=r.nodes, tol=1e-12)         # the Result of the final equilibrium (0-1 iterations)
+    res = newton(
+        r.net, x0=r.nodes, tol=1e-12
+    )  # the Result of the final equilibrium (0-1 iterations)
     print(f"wrote {output.write_result(out, r.net, res)}")
     if not r.success:
-        print(f"weingarten design: the optimiser stopped without converging ({r.message}); the last state was "
-              f"written", file=sys.stderr)
+        print(
+            f"weingarten design: the optimiser stopped without converging ({r.message}); the last state was "
+            f"written",
+            file=sys.stderr,
+        )
         return 1
     return 0
 
 
 def _cmd_bench(args) -> int:
     import runpy
+
     root = Path(__file__).resolve().parent.parent / "benchmarks"
     names = args.names or ["springs"]
     for name in names:
         if name not in BENCHMARKS:
-            raise ValueError(f"unknown benchmark {name!r}; the benchmarks are: {', '.join(BENCHMARKS)}")
+            raise ValueError(
+                f"unknown benchmark {name!r}; the benchmarks are: {', '.join(BENCHMARKS)}"
+            )
         script = root / BENCHMARKS[name]
         if not script.exists():
             raise ValueError(f"{script} not found: `weingarten bench` runs from a source checkout")
@@ -353,90 +462,201 @@ def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="weingarten", description=__doc__.split("\n\n")[0])
     sub = p.add_subparsers(dest="command", required=True)
     v = sub.add_parser("verify", help="run every claim of the paper and print a table")
-    v.add_argument("-k", metavar="PATTERN", help="only claims whose id or paper reference contains PATTERN")
+    v.add_argument(
+        "-k", metavar="PATTERN", help="only claims whose id or paper reference contains PATTERN"
+    )
     v.add_argument("--json", metavar="FILE", help="write one object per claim to FILE")
-    v.add_argument("--report", action="store_true", help="write verification.md and verification.html")
+    v.add_argument(
+        "--report", action="store_true", help="write verification.md and verification.html"
+    )
     v.add_argument("--outdir", default="reports", help="directory for --report (default: reports)")
     v.add_argument("--quiet", action="store_true", help="print only the summary")
-    v.add_argument("--workers", type=int, help="processes running the claims (default: the machine's cores)")
+    v.add_argument(
+        "--workers", type=int, help="processes running the claims (default: the machine's cores)"
+    )
     v.set_defaults(func=_cmd_verify)
-    e = sub.add_parser("export", help="regenerate weingarten/_generated/closed_forms.py from the derivations")
-    e.add_argument("--check", action="store_true", help="only check that the committed file is current")
+    e = sub.add_parser(
+        "export", help="regenerate weingarten/_generated/closed_forms.py from the derivations"
+    )
+    e.add_argument(
+        "--check", action="store_true", help="only check that the committed file is current"
+    )
     e.set_defaults(func=_cmd_export)
-    r = sub.add_parser("relax", help="relax a scene or a net given as JSON and write the relaxed result")
+    r = sub.add_parser(
+        "relax", help="relax a scene or a net given as JSON and write the relaxed result"
+    )
     r.add_argument("scene", nargs="?", help="a scene name (see `weingarten scenes`)")
     r.add_argument("--net", help="input net (JSON, format weingarten-net)")
-    r.add_argument("--mesh", help="input mesh: OBJ (quads, n-gons), COMPAS mesh JSON, or a meshio format")
-    r.add_argument("--problem", help="a problem file (TOML or JSON: the mesh and its rules; weingarten.io.relax_problem)")
-    r.add_argument("--set", action="append", metavar="NAME=VALUE", help="scene parameter (repeatable)")
+    r.add_argument(
+        "--mesh", help="input mesh: OBJ (quads, n-gons), COMPAS mesh JSON, or a meshio format"
+    )
+    r.add_argument(
+        "--problem",
+        help="a problem file (TOML or JSON: the mesh and its rules; weingarten.io.relax_problem)",
+    )
+    r.add_argument(
+        "--set", action="append", metavar="NAME=VALUE", help="scene parameter (repeatable)"
+    )
     r.add_argument("--out", help="output file: .json, .obj or .vtu (checked before the relaxation)")
-    r.add_argument("--keep-partial", action="store_true", help="when the run does not converge, write its best "
-                   "state to OUT.NOT-CONVERGED.suffix (its 'converged' field false)")
+    r.add_argument(
+        "--keep-partial",
+        action="store_true",
+        help="when the run does not converge, write its best "
+        "state to OUT.NOT-CONVERGED.suffix (its 'converged' field false)",
+    )
     mg = r.add_argument_group("--mesh rules")
-    mg.add_argument("--springs", choices=("edges", "quad-edges", "diagonals", "none"), help="default edges")
+    mg.add_argument(
+        "--springs", choices=("edges", "quad-edges", "diagonals", "none"), help="default edges"
+    )
     mg.add_argument("--q", type=float, help="tension coefficient of the springs (N/m), default 1")
-    mg.add_argument("--film", type=float, help="film triangles of isotropic stress T on the faces (N/m)")
-    mg.add_argument("--weight", type=float, help="own weight per unit area (N/m^2), following the geometry")
+    mg.add_argument(
+        "--film", type=float, help="film triangles of isotropic stress T on the faces (N/m)"
+    )
+    mg.add_argument(
+        "--weight", type=float, help="own weight per unit area (N/m^2), following the geometry"
+    )
     mg.add_argument("--pressure", type=float, help="pressure along each face's normal (N/m^2)")
-    mg.add_argument("--folds", type=float, help="Appendix D folds of tension S (N) on the interior edges")
-    mg.add_argument("--fix", action="append", metavar="RULE[@xyz]", help="hold nodes: boundary, loop:K, "
-                    "box:x0,y0,z0,x1,y1,z1, plane:nx,ny,nz,px,py,pz, nearest:x,y,z, nodes:i,j (repeatable)")
-    mg.add_argument("--cable", action="append", metavar="loop:K=T", help="a boundary loop as an edge cable (N)")
-    mg.add_argument("--slide", action="append", metavar="RULE=SURFACE", help="nodes sliding on plane:nx,ny,nz,"
-                    "px,py,pz, sphere:cx,cy,cz,r, line:px,py,pz,dx,dy,dz or curve:x,y,z;x,y,z;...[;closed] (moved "
-                    "onto it first)")
-    mg.add_argument("--point-load", action="append", metavar="x,y,z,fx,fy,fz", help="a force (N) at the node "
-                    "nearest to (x, y, z)")
-    mg.add_argument("--triangulation", choices=("fan", "centroid"), help="how faces become film triangles")
+    mg.add_argument(
+        "--folds", type=float, help="Appendix D folds of tension S (N) on the interior edges"
+    )
+    mg.add_argument(
+        "--fix",
+        action="append",
+        metavar="RULE[@xyz]",
+        help="hold nodes: boundary, loop:K, "
+        "box:x0,y0,z0,x1,y1,z1, plane:nx,ny,nz,px,py,pz, nearest:x,y,z, nodes:i,j (repeatable)",
+    )
+    mg.add_argument(
+        "--cable", action="append", metavar="loop:K=T", help="a boundary loop as an edge cable (N)"
+    )
+    mg.add_argument(
+        "--slide",
+        action="append",
+        metavar="RULE=SURFACE",
+        help="nodes sliding on plane:nx,ny,nz,"
+        "px,py,pz, sphere:cx,cy,cz,r, line:px,py,pz,dx,dy,dz or curve:x,y,z;x,y,z;...[;closed] (moved "
+        "onto it first)",
+    )
+    mg.add_argument(
+        "--point-load",
+        action="append",
+        metavar="x,y,z,fx,fy,fz",
+        help="a force (N) at the node nearest to (x, y, z)",
+    )
+    mg.add_argument(
+        "--triangulation", choices=("fan", "centroid"), help="how faces become film triangles"
+    )
     mg.add_argument("--orient", action="store_true", help="orient the faces consistently first")
-    r.add_argument("--picture", help="also draw the scene: PIC.png / PIC.svg (both without a suffix)")
-    r.add_argument("--tol", type=float, default=None, help="residual / largest member force (default 1e-10, "
-                   "or the scene's own)")
+    r.add_argument(
+        "--picture", help="also draw the scene: PIC.png / PIC.svg (both without a suffix)"
+    )
+    r.add_argument(
+        "--tol",
+        type=float,
+        default=None,
+        help="residual / largest member force (default 1e-10, or the scene's own)",
+    )
     r.add_argument("--max-iterations", type=int, default=None)
     r.add_argument("--damping", choices=("kinetic", "viscous"), default=None)
-    r.add_argument("--viscous", type=float, default=None, help="viscous damping coefficient c in [0, 1) "
-                   "(with --damping viscous; default 0.05)")
-    r.add_argument("--stall-window", type=int, default=None, help="iterations without a 1 %% improvement "
-                   "before the run stops as stalled or oscillating (default max(5000, 50 sqrt(nodes)))")
-    r.add_argument("--chunk", type=int, default=None, help="iterations per call of the compiled driver (default "
-                   "256; the outcome does not depend on it)")
-    r.add_argument("--film-tangent", choices=("auto", "off"), default=None, help="auto (default): interior nodes of "
-                   "a film in tension and nothing else move along their normals only, kept apart by tangential "
-                   "springs (the film's surface unchanged); off: every node keeps its full force balance")
-    r.add_argument("--method", choices=("auto", "dr", "multilevel", "direct", "newton", "newton-krylov"),
-                   default=None, help="the solver (default auto: from 20,000 nodes multigrid for springs-only nets "
-                   "and Newton-Krylov for others without constraints, dynamic relaxation otherwise); the same "
-                   "equilibrium and residual from each")
-    r.add_argument("--certify", action="store_true", help="also print the certificate: the bound on the distance "
-                   "from the exact equilibrium (from the residual) and the stability verdict (one sparse "
-                   "factorisation and a few eigenpairs of the stiffness)")
+    r.add_argument(
+        "--viscous",
+        type=float,
+        default=None,
+        help="viscous damping coefficient c in [0, 1) (with --damping viscous; default 0.05)",
+    )
+    r.add_argument(
+        "--stall-window",
+        type=int,
+        default=None,
+        help="iterations without a 1 %% improvement "
+        "before the run stops as stalled or oscillating (default max(5000, 50 sqrt(nodes)))",
+    )
+    r.add_argument(
+        "--chunk",
+        type=int,
+        default=None,
+        help="iterations per call of the compiled driver (default "
+        "256; the outcome does not depend on it)",
+    )
+    r.add_argument(
+        "--film-tangent",
+        choices=("auto", "off"),
+        default=None,
+        help="auto (default): interior nodes of "
+        "a film in tension and nothing else move along their normals only, kept apart by tangential "
+        "springs (the film's surface unchanged); off: every node keeps its full force balance",
+    )
+    r.add_argument(
+        "--method",
+        choices=("auto", "dr", "multilevel", "direct", "newton", "newton-krylov"),
+        default=None,
+        help="the solver (default auto: from 20,000 nodes multigrid for springs-only nets "
+        "and Newton-Krylov for others without constraints, dynamic relaxation otherwise); the same "
+        "equilibrium and residual from each",
+    )
+    r.add_argument(
+        "--certify",
+        action="store_true",
+        help="also print the certificate: the bound on the distance "
+        "from the exact equilibrium (from the residual) and the stability verdict (one sparse "
+        "factorisation and a few eigenpairs of the stiffness)",
+    )
     r.set_defaults(func=_cmd_relax)
     sc = sub.add_parser("scenes", help="list the paper's scenes and the figure each reproduces")
-    sc.add_argument("-v", "--verbose", action="store_true", help="also list each scene's parameters")
-    sc.add_argument("--pictures", metavar="DIR", help="run every scene and draw it into DIR (PNG and SVG)")
+    sc.add_argument(
+        "-v", "--verbose", action="store_true", help="also list each scene's parameters"
+    )
+    sc.add_argument(
+        "--pictures", metavar="DIR", help="run every scene and draw it into DIR (PNG and SVG)"
+    )
     sc.set_defaults(func=_cmd_scenes)
-    rp = sub.add_parser("report", help="write index.md and index.html (reports/, or reports/quick/ with --quick): "
-                        "claims, scenes, work-precision, convergence, stability, cost growth")
-    rp.add_argument("--quick", action="store_true", help="the reduced version (about 2 minutes; CI runs it)")
-    rp.add_argument("--outdir", help="default: reports/quick with --quick (the committed full report in reports/ "
-                    "stays as it is), reports otherwise")
+    rp = sub.add_parser(
+        "report",
+        help="write index.md and index.html (reports/, or reports/quick/ with --quick): "
+        "claims, scenes, work-precision, convergence, stability, cost growth",
+    )
+    rp.add_argument(
+        "--quick", action="store_true", help="the reduced version (about 2 minutes; CI runs it)"
+    )
+    rp.add_argument(
+        "--outdir",
+        help="default: reports/quick with --quick (the committed full report in reports/ "
+        "stays as it is), reports otherwise",
+    )
     rp.add_argument("--workers", type=int, help="process-pool size (default: the machine's cores)")
-    rp.add_argument("--scheduler", metavar="ADDRESS", help="run the sweeps on a dask.distributed cluster")
-    rp.add_argument("--rerun-claims", action="store_true", help="run the claims even if verification.json exists")
+    rp.add_argument(
+        "--scheduler", metavar="ADDRESS", help="run the sweeps on a dask.distributed cluster"
+    )
+    rp.add_argument(
+        "--rerun-claims",
+        action="store_true",
+        help="run the claims even if verification.json exists",
+    )
     rp.set_defaults(func=_cmd_report)
-    dz = sub.add_parser("design", help="inverse design: optimise the parameters of a net (a design problem JSON: "
-                                       "parameters, goals, constraints) and write the relaxed result")
+    dz = sub.add_parser(
+        "design",
+        help="inverse design: optimise the parameters of a net (a design problem JSON: "
+        "parameters, goals, constraints) and write the relaxed result",
+    )
     dz.add_argument("problem", help="design problem file (.json; see weingarten.io.design_problem)")
     dz.add_argument("--out", help="the relaxed net: .json, .obj or .vtu (or 'out' in the problem)")
     dz.add_argument("--method", choices=["least-squares", "L-BFGS-B", "SLSQP", "trust-constr"])
     dz.add_argument("--tol", type=float)
     dz.add_argument("--max-iterations", type=int)
-    dz.add_argument("--history", help="write the optimiser's history, the parameters and the goals (JSON)")
-    dz.add_argument("--save-net", help="write the net with the parameters found (weingarten-net JSON)")
+    dz.add_argument(
+        "--history", help="write the optimiser's history, the parameters and the goals (JSON)"
+    )
+    dz.add_argument(
+        "--save-net", help="write the net with the parameters found (weingarten-net JSON)"
+    )
     dz.set_defaults(func=_cmd_design)
-    bp = sub.add_parser("bench", help="run the benchmarks (benchmarks/): springs (default), compas, mutation")
+    bp = sub.add_parser(
+        "bench", help="run the benchmarks (benchmarks/): springs (default), compas, mutation"
+    )
     bp.add_argument("names", nargs="*", help="springs, compas")
-    bp.add_argument("--args", dest="rest", nargs=argparse.REMAINDER, help="arguments for the benchmark script")
+    bp.add_argument(
+        "--args", dest="rest", nargs=argparse.REMAINDER, help="arguments for the benchmark script"
+    )
     bp.set_defaults(func=_cmd_bench)
     return p
 

@@ -12,6 +12,7 @@ of the equilibrium by the adjoint of its equations.
 - :mod:`.linear_weingarten`: :func:`lw_form_find`, the surface with 2TH + 2SK + p = 0 by minimising the residual
   of the relation over the shape (Appendix D).
 """
+
 from __future__ import annotations
 
 from weingarten.design import goals, parameters  # noqa: F401
@@ -20,6 +21,17 @@ from weingarten.design.linear_weingarten import LWResult, lw_form_find  # noqa: 
 from weingarten.design.optimise import DesignResult, equilibrium_fit, gradient, optimise  # noqa: F401
 from weingarten.design.parameters import Parameter  # noqa: F401
 
-__all__ = ["Equilibrium", "Mechanism", "solve", "optimise", "gradient", "equilibrium_fit", "DesignResult", "Parameter", "goals",
-           "lw_form_find", "LWResult",
-           "parameters"]
+__all__ = [
+    "Equilibrium",
+    "Mechanism",
+    "solve",
+    "optimise",
+    "gradient",
+    "equilibrium_fit",
+    "DesignResult",
+    "Parameter",
+    "goals",
+    "lw_form_find",
+    "LWResult",
+    "parameters",
+]

@@ -19,6 +19,7 @@ Per triangle t of a surface (n the triangle's unit normal):
 area-weighted sum of c^2), differentiated by the complex step over each triangle's stencil (its vertices'
 1-rings) and, directly, in its three springs' q (c is linear in them).  :func:`angles` reports phi itself, with the triangles where a direction is undefined.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -26,8 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sps
 
-from weingarten.design.goals import Evaluation, Quantity
-from weingarten.design.goals import complex_step
+from weingarten.design.goals import Evaluation, Quantity, complex_step
 from weingarten.measure import principal
 
 
@@ -41,8 +41,10 @@ def stencils(tris, springs, n_nodes, rings: int = 1):
     rows = np.repeat(np.arange(t), 3)
     T = sps.csr_matrix((np.ones(3 * t), (rows, tris.ravel())), shape=(t, n_nodes))
     E = np.concatenate([tris[:, [0, 1]], tris[:, [1, 2]], tris[:, [2, 0]]])
-    A = sps.csr_matrix((np.ones(2 * len(E)), (np.r_[E[:, 0], E[:, 1]], np.r_[E[:, 1], E[:, 0]])),
-                       shape=(n_nodes, n_nodes)) + sps.identity(n_nodes, format="csr")
+    A = sps.csr_matrix(
+        (np.ones(2 * len(E)), (np.r_[E[:, 0], E[:, 1]], np.r_[E[:, 1], E[:, 0]])),
+        shape=(n_nodes, n_nodes),
+    ) + sps.identity(n_nodes, format="csr")
     R = sps.identity(n_nodes, format="csr")
     for _ in range(rings):
         R = ((R @ A) > 0).astype(float)
@@ -55,14 +57,17 @@ def stencils(tris, springs, n_nodes, rings: int = 1):
     st[:, :3] = tris
     w[:, :3] = 1.0
     for e in range(t):
-        others = np.setdiff1d(S.indices[S.indptr[e]:S.indptr[e + 1]], tris[e], assume_unique=True)
-        st[e, 3:3 + len(others)] = others
-        w[e, 3:3 + len(others)] = 1.0
+        others = np.setdiff1d(S.indices[S.indptr[e] : S.indptr[e + 1]], tris[e], assume_unique=True)
+        st[e, 3 : 3 + len(others)] = others
+        w[e, 3 : 3 + len(others)] = 1.0
     count = {}
     for i, j in E:
         key = (min(i, j), max(i, j))
         count[key] = count.get(key, 0) + 1
-    sp = {(min(int(a), int(b)), max(int(a), int(b))): idx for idx, (a, b) in enumerate(np.asarray(springs))}
+    sp = {
+        (min(int(a), int(b)), max(int(a), int(b))): idx
+        for idx, (a, b) in enumerate(np.asarray(springs))
+    }
     edge_spring = -np.ones((t, 3), np.int64)
     share = np.zeros((t, 3))
     for e, (i, j, k) in enumerate(tris):
@@ -75,12 +80,18 @@ def stencils(tris, springs, n_nodes, rings: int = 1):
 
 
 def _cross(a, b):
-    return np.stack([a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1], a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2],
-                     a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]], axis=-1)
+    return np.stack(
+        [
+            a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1],
+            a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2],
+            a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0],
+        ],
+        axis=-1,
+    )
 
 
 def _norm(a):
-    return np.sqrt((a * a).sum(-1))          # complex-step safe (no abs)
+    return np.sqrt((a * a).sum(-1))  # complex-step safe (no abs)
 
 
 def tensors(P, w, qe):
@@ -108,15 +119,20 @@ def tensors(P, w, qe):
     u, v, h = ((D * e[:, None, :]).sum(-1) for e in (e1, e2, n))
     scale = np.sqrt((w * (np.real(u) ** 2 + np.real(v) ** 2)).sum(1) / w.sum(1))
     us, vs = u / scale[:, None], v / scale[:, None]
-    M = np.stack([np.ones_like(us), us, vs, 0.5 * us * us, us * vs, 0.5 * vs * vs], 2) * w[:, :, None]
+    M = (
+        np.stack([np.ones_like(us), us, vs, 0.5 * us * us, us * vs, 0.5 * vs * vs], 2)
+        * w[:, :, None]
+    )
     G = np.swapaxes(M, 1, 2) @ M
     coef = np.linalg.solve(G, np.swapaxes(M, 1, 2) @ (h * w)[:, :, None])[:, :, 0]
     d, e = coef[:, 1] / scale, coef[:, 2] / scale
     W = np.sqrt(1 + d * d + e * e)
-    bA, bB, bC = (coef[:, k] / scale ** 2 / W for k in (3, 4, 5))
-    b = (bA[:, None, None] * e1[:, :, None] * e1[:, None, :]
-         + bB[:, None, None] * (e1[:, :, None] * e2[:, None, :] + e2[:, :, None] * e1[:, None, :])
-         + bC[:, None, None] * e2[:, :, None] * e2[:, None, :])
+    bA, bB, bC = (coef[:, k] / scale**2 / W for k in (3, 4, 5))
+    b = (
+        bA[:, None, None] * e1[:, :, None] * e1[:, None, :]
+        + bB[:, None, None] * (e1[:, :, None] * e2[:, None, :] + e2[:, :, None] * e1[:, None, :])
+        + bC[:, None, None] * e2[:, :, None] * e2[:, None, :]
+    )
     return sig, b, n, A
 
 
@@ -133,6 +149,7 @@ class Alignment(Quantity):
     """sqrt(A_t) c_t (N/m) over the triangles (default: the net's film triangles; ``triangles``: a subset by
     index): the misalignment of the springs' principal stress directions and the principal curvature
     directions, area-weighted (a Target of 0 is (1/2) sum A c^2)."""
+
     tris: object = None
     triangles: object = None
     rings: int = 1
@@ -140,22 +157,31 @@ class Alignment(Quantity):
 
     def _setup(self, eq):
         import hashlib
+
         tris = eq.net.triangles if self.tris is None else np.asarray(self.tris, np.int64)
         sel = None if self.triangles is None else np.asarray(self.triangles, np.int64)
-        key = hashlib.sha1(b"".join(np.ascontiguousarray(a).tobytes() for a in
-                                    (tris, eq.net.springs, np.array([self.rings, eq.net.n_nodes]))
-                                    + (() if sel is None else (sel,)))).hexdigest()
+        key = hashlib.sha1(
+            b"".join(
+                np.ascontiguousarray(a).tobytes()
+                for a in (tris, eq.net.springs, np.array([self.rings, eq.net.n_nodes]))
+                + (() if sel is None else (sel,))
+            )
+        ).hexdigest()
         if getattr(self, "_key", None) != key:
             if not len(tris):
-                raise ValueError("Alignment: no triangles (give tris, or a net with film triangles)")
+                raise ValueError(
+                    "Alignment: no triangles (give tris, or a net with film triangles)"
+                )
             st, w, es, sh = stencils(tris, eq.net.springs, eq.net.n_nodes, self.rings)
-            keep = w.sum(1) >= 9                      # a quadric (6 unknowns) fitted to 9 nodes or more
+            keep = w.sum(1) >= 9  # a quadric (6 unknowns) fitted to 9 nodes or more
             if sel is not None:
                 mask = np.zeros(len(tris), bool)
                 mask[sel] = True
                 keep &= mask
             if not keep.any():
-                raise ValueError("Alignment: no triangle has a stencil of 9 nodes or more among those selected")
+                raise ValueError(
+                    "Alignment: no triangle has a stencil of 9 nodes or more among those selected"
+                )
             self._data = (st[keep], w[keep], es[keep], sh[keep])
             self._kept = np.flatnonzero(keep)
             self._key = key
@@ -168,6 +194,7 @@ class Alignment(Quantity):
         def fun(P):
             sig, b, n, A = tensors(P, w, qe)
             return np.sqrt(A) * misalignment(sig, b, n)
+
         v, dx = complex_step(fun, eq.X, st)
         return Evaluation(v, dx)
 
@@ -187,8 +214,10 @@ class Alignment(Quantity):
             rows.append(np.flatnonzero(ok))
             cols.append(es[ok, a])
             vals.append(d[ok])
-        return sps.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
-                              shape=(len(st), len(eq.net.q)))
+        return sps.csr_matrix(
+            (np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+            shape=(len(st), len(eq.net.q)),
+        )
 
 
 def angles(X, tris, springs, q, anisotropy: float = 1e-2, rings: int = 1) -> dict:
@@ -209,6 +238,14 @@ def angles(X, tris, springs, q, anisotropy: float = 1e-2, rings: int = 1) -> dic
     phi = np.minimum(phi, np.pi / 2 - phi)
     s_gap, k_gap = np.abs(vs[:, 0] - vs[:, 1]), np.abs(vb[:, 0] - vb[:, 1])
     undefined = (s_gap < anisotropy * np.median(s_gap)) | (k_gap < anisotropy * np.median(k_gap))
-    return {"triangles": np.flatnonzero(keep), "phi": np.where(undefined, np.nan, phi), "area": A,
-            "undefined": undefined, "c": misalignment(sig, b, n), "stress_gap": s_gap, "curvature_gap": k_gap,
-            "stress": vs, "curvature": vb}
+    return {
+        "triangles": np.flatnonzero(keep),
+        "phi": np.where(undefined, np.nan, phi),
+        "area": A,
+        "undefined": undefined,
+        "c": misalignment(sig, b, n),
+        "stress_gap": s_gap,
+        "curvature_gap": k_gap,
+        "stress": vs,
+        "curvature": vb,
+    }

@@ -23,6 +23,7 @@ coordinate (L the q-weighted graph Laplacian), factorised once per coordinate, s
 
 Units: x in m, f in N; a derivative has the unit of h over that of the field.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -30,12 +31,11 @@ import scipy.sparse as sps
 from scipy.sparse.linalg import splu
 
 from weingarten.net import Net
-from weingarten.solvers.direct import is_linear, laplacian
-from weingarten.system import Constraints, forces_ref, jacobian, unsupported
-from weingarten.solvers.direct import coordinate_groups
+from weingarten.solvers.direct import coordinate_groups, is_linear, laplacian
 from weingarten.solvers.factor import factorise
 from weingarten.solvers.newton import newton
 from weingarten.solvers.relax import relax
+from weingarten.system import Constraints, forces_ref, jacobian, unsupported
 
 #: the net's own fields besides the element groups': the nodal loads (N) and the held coordinates (m), both
 #: (n, 3) flattened to 3n values
@@ -56,9 +56,13 @@ def field_owner(net: Net, name: str):
     for g in net.groups.values():
         if name in type(g).DERIVATIVES and (len(g) or g.features()):
             return g
-    known = sorted(set(NET_FIELDS) | {k for g in net.groups.values() if len(g) or g.features()
-                                      for k in type(g).DERIVATIVES})
-    raise ValueError(f"design: the net has no parameter field {name!r} (its fields: {', '.join(known)})")
+    known = sorted(
+        set(NET_FIELDS)
+        | {k for g in net.groups.values() if len(g) or g.features() for k in type(g).DERIVATIVES}
+    )
+    raise ValueError(
+        f"design: the net has no parameter field {name!r} (its fields: {', '.join(known)})"
+    )
 
 
 def field_values(net: Net, name: str) -> np.ndarray:
@@ -101,8 +105,10 @@ class Equilibrium:
         self.linear = is_linear(net) and not len(net.slide_nodes)
         bad = unsupported(net)
         if bad:
-            raise ValueError(f"design: the element group{'s' if len(bad) > 1 else ''} {', '.join(map(repr, bad))} "
-                             f"supplies no reference forces or Jacobian, so it has no derivatives")
+            raise ValueError(
+                f"design: the element group{'s' if len(bad) > 1 else ''} {', '.join(map(repr, bad))} "
+                f"supplies no reference forces or Jacobian, so it has no derivatives"
+            )
         self._C = Constraints(net)
         self._sizes = self._C.sizes(X)
         self.k = int(sum(self._sizes))
@@ -116,9 +122,14 @@ class Equilibrium:
                 self.mu = -splu((GF @ GF.T).tocsc()).solve(np.asarray(GF @ f[self.F]).ravel())
             except RuntimeError:
                 empty = np.flatnonzero(np.asarray(abs(GF).sum(axis=1)).ravel() == 0)
-                which = (f"constraint row {int(empty[0])} acts on no free coordinate" if len(empty) else
-                         "the constraints are redundant (their gradients are linearly dependent)")
-                raise Mechanism(f"design: {which}, so their multipliers are not determined") from None
+                which = (
+                    f"constraint row {int(empty[0])} acts on no free coordinate"
+                    if len(empty)
+                    else "the constraints are redundant (their gradients are linearly dependent)"
+                )
+                raise Mechanism(
+                    f"design: {which}, so their multipliers are not determined"
+                ) from None
         R = f + (self.G.T @ self.mu if self.k else 0.0)
         self.reference_force = self._reference_force()
         rn = np.abs(np.where(self.free, R, 0.0)).reshape(-1, 3).max(axis=1)
@@ -126,10 +137,15 @@ class Equilibrium:
         self.constraint_error = max((g.constraint_error(X) for g in self._C.groups), default=0.0)
         if self.residual > tol or self.constraint_error > tol:
             worst = int(np.argmax(rn))
-            what = (f"residual {self.residual:.3e} of the largest member force at node {worst}"
-                    if self.residual > tol else f"constraint error {self.constraint_error:.3e}")
-            raise ValueError(f"design: the state is not an equilibrium ({what}, above {tol:g}): relax or solve it "
-                             f"first; a derivative there would be the derivative of nothing")
+            what = (
+                f"residual {self.residual:.3e} of the largest member force at node {worst}"
+                if self.residual > tol
+                else f"constraint error {self.constraint_error:.3e}"
+            )
+            raise ValueError(
+                f"design: the state is not an equilibrium ({what}, above {tol:g}): relax or solve it "
+                f"first; a derivative there would be the derivative of nothing"
+            )
         self._lu = _linear_lu if _linear_lu is not None else self._factorise()
 
     # ------------------------------------------------------------------ state
@@ -153,7 +169,9 @@ class Equilibrium:
             if self.linear:
                 self._J = -sps.kron(laplacian(self.net), sps.identity(3), format="csr")
             else:
-                self._J = (jacobian(self.net, self.X) + self._C.hessian(self.X, self.mu, self._sizes)).tocsr()
+                self._J = (
+                    jacobian(self.net, self.X) + self._C.hessian(self.X, self.mu, self._sizes)
+                ).tocsr()
         return self._J
 
     # ------------------------------------------------------------------ the factorisation
@@ -167,27 +185,36 @@ class Equilibrium:
             return None
         try:
             lu = splu(K)
-        except RuntimeError as exc:                # SuperLU: 'Factor is exactly singular'
-            raise Mechanism(f"design: the Jacobian of the equilibrium is singular ({exc}): a mechanism (a free "
-                            f"motion with no stiffness, so the equilibrium does not determine it)") from None
+        except RuntimeError as exc:  # SuperLU: 'Factor is exactly singular'
+            raise Mechanism(
+                f"design: the Jacobian of the equilibrium is singular ({exc}): a mechanism (a free "
+                f"motion with no stiffness, so the equilibrium does not determine it)"
+            ) from None
         d = np.abs(lu.U.diagonal())
         if d.min() <= PIVOT_RATIO * d.max():
-            worst = int(np.flatnonzero(lu.perm_c == np.argmin(d))[0])    # U's column j is K's perm_c^-1 (j)
-            where = (f"free coordinate {'xyz'[F[worst] % 3]} of node {F[worst] // 3}" if worst < len(F)
-                     else f"constraint row {worst - len(F)}")
-            raise Mechanism(f"design: the Jacobian of the equilibrium is singular to working precision (pivot ratio "
-                            f"{d.min() / d.max():.1e}, near {where}): a mechanism, the state does not determine "
-                            f"the parameters' effect")
+            worst = int(
+                np.flatnonzero(lu.perm_c == np.argmin(d))[0]
+            )  # U's column j is K's perm_c^-1 (j)
+            where = (
+                f"free coordinate {'xyz'[F[worst] % 3]} of node {F[worst] // 3}"
+                if worst < len(F)
+                else f"constraint row {worst - len(F)}"
+            )
+            raise Mechanism(
+                f"design: the Jacobian of the equilibrium is singular to working precision (pivot ratio "
+                f"{d.min() / d.max():.1e}, near {where}): a mechanism, the state does not determine "
+                f"the parameters' effect"
+            )
         return lu
 
     def _solve(self, rhs: np.ndarray, transpose: bool = False) -> np.ndarray:
         """K^{-1} rhs (or K^{-T} rhs) for rhs of shape (|F| + k,) or (|F| + k, r)."""
         if self._lu is None:
             return np.zeros_like(rhs)
-        if self.linear:                             # K = -L_FF (x) I: symmetric, per coordinate
+        if self.linear:  # K = -L_FF (x) I: symmetric, per coordinate
             out = np.zeros_like(rhs)
             coord = self.F % 3
-            for c, (rows, lu) in enumerate(self._lu):
+            for c, (_rows, lu) in enumerate(self._lu):
                 if lu is not None:
                     sel = coord == c
                     out[sel] = -lu.solve(rhs[sel])
@@ -212,12 +239,16 @@ class Equilibrium:
         net, X = self.net, self.X
         if name == "loads":
             return sps.identity(self.n3, format="csr"), sps.csr_matrix((self.k, self.n3))
-        if name == "nodes":          # the held coordinates as parameters: every position's effect on R and c
+        if (
+            name == "nodes"
+        ):  # the held coordinates as parameters: every position's effect on R and c
             return self.J, (self.G if self.k else sps.csr_matrix((0, self.n3)))
         g = field_owner(net, name)
         dF = g.force_derivative(X, name).tocsr()
-        rows = [g_.constraint_derivative(X, name) if g_ is g else sps.csr_matrix((s, dF.shape[1]))
-                for g_, s in zip(self._C.groups, self._sizes)]
+        rows = [
+            g_.constraint_derivative(X, name) if g_ is g else sps.csr_matrix((s, dF.shape[1]))
+            for g_, s in zip(self._C.groups, self._sizes)
+        ]
         dc = sps.vstack(rows).tocsr() if rows else sps.csr_matrix((0, dF.shape[1]))
         return dF, dc
 
@@ -226,19 +257,21 @@ class Equilibrium:
         dh/dmu = hmu (r x k): r solves with the factorised Jacobian."""
         hx = _rows(hx, self.n3)
         rhs = np.zeros((len(self.F) + self.k, hx.shape[0]))
-        rhs[:len(self.F)] = hx[:, self.F].T
+        rhs[: len(self.F)] = hx[:, self.F].T
         if hmu is not None and self.k:
-            rhs[len(self.F):] = _rows(hmu, self.k).T
+            rhs[len(self.F) :] = _rows(hmu, self.k).T
         return self._solve(rhs, transpose=True)
 
     def chain(self, name: str, a, hx, htheta=None) -> np.ndarray:
         """dh/d theta (r x m) for the field ``name`` from the adjoint a of those r quantities (``adjoint``), their
         dh/dx (for held coordinates as parameters) and their direct derivative htheta (r x m)."""
         dF, dc = self.B(name)
-        out = np.asarray(-(self._BF(name)[1] @ a[:len(self.F)]).T)
+        out = np.asarray(-(self._BF(name)[1] @ a[: len(self.F)]).T)
         if self.k:
-            out = out - np.asarray((dc.T @ a[len(self.F):]).T)
-        if name == "nodes":           # held coordinates move the quantity directly too (and only they are inputs)
+            out = out - np.asarray((dc.T @ a[len(self.F) :]).T)
+        if (
+            name == "nodes"
+        ):  # held coordinates move the quantity directly too (and only they are inputs)
             out = out + _rows(hx, self.n3)
             out[:, self.F] = 0.0
         if htheta is not None:
@@ -255,15 +288,15 @@ class Equilibrium:
         Jacobian-vector product of the equilibrium)."""
         dF, dc = self.B(name)
         rhs = np.zeros(len(self.F) + self.k)
-        rhs[:len(self.F)] = self._BF(name)[0] @ v
+        rhs[: len(self.F)] = self._BF(name)[0] @ v
         if self.k:
-            rhs[len(self.F):] = dc @ v
+            rhs[len(self.F) :] = dc @ v
         z = -self._solve(rhs)
         dx = np.zeros(self.n3)
-        dx[self.F] = z[:len(self.F)]
+        dx[self.F] = z[: len(self.F)]
         if name == "nodes":
             dx += np.where(self.free, 0.0, v)
-        return dx, z[len(self.F):]
+        return dx, z[len(self.F) :]
 
     def sensitivity(self, name: str, columns=None) -> tuple:
         """(dx/d theta (3n x p), dmu/d theta (k x p)) for the given columns of field ``name`` (default: all), by
@@ -272,16 +305,16 @@ class Equilibrium:
         if columns is not None:
             dF, dc = dF[:, columns], dc[:, columns]
         rhs = np.zeros((len(self.F) + self.k, dF.shape[1]))
-        rhs[:len(self.F)] = dF[self.F].toarray()
+        rhs[: len(self.F)] = dF[self.F].toarray()
         if self.k:
-            rhs[len(self.F):] = dc.toarray()
+            rhs[len(self.F) :] = dc.toarray()
         z = -self._solve(rhs)
         dx = np.zeros((self.n3, dF.shape[1]))
-        dx[self.F] = z[:len(self.F)]
+        dx[self.F] = z[: len(self.F)]
         if name == "nodes":
             cols = np.arange(self.n3) if columns is None else np.asarray(columns)
             dx[cols, np.arange(len(cols))] += np.where(self.free[cols], 0.0, 1.0)
-        return dx, z[len(self.F):]
+        return dx, z[len(self.F) :]
 
 
 def _rows(a, width) -> np.ndarray:
@@ -305,17 +338,23 @@ def linear_factors(net: Net, Lp=None) -> list:
         diag = LFF.diagonal()
         if np.any(diag == 0):
             i = int(F[np.flatnonzero(diag == 0)[0]])
-            raise Mechanism(f"design: node {i} is free in {axes[0]} and no spring holds it: a "
-                            f"mechanism (the equilibrium does not determine it, so it has no derivative)")
+            raise Mechanism(
+                f"design: node {i} is free in {axes[0]} and no spring holds it: a "
+                f"mechanism (the equilibrium does not determine it, so it has no derivative)"
+            )
         try:
             f = factorise(LFF, backend="superlu")
         except RuntimeError as exc:
-            raise Mechanism(f"design: the stiffness of the free {axes} coordinates is singular ({exc}): a "
-                            f"mechanism, some free nodes are tied to no support") from None
+            raise Mechanism(
+                f"design: the stiffness of the free {axes} coordinates is singular ({exc}): a "
+                f"mechanism, some free nodes are tied to no support"
+            ) from None
         ratio = f.pivot_ratio()
         if ratio <= PIVOT_RATIO:
-            raise Mechanism(f"design: the stiffness of the free {axes} coordinates is singular to working "
-                            f"precision (pivot ratio {ratio:.1e}): a mechanism")
+            raise Mechanism(
+                f"design: the stiffness of the free {axes} coordinates is singular to working "
+                f"precision (pivot ratio {ratio:.1e}): a mechanism"
+            )
         for c in cs:
             out[c] = (F, f)
     return out
@@ -339,13 +378,17 @@ def solve(net: Net, x0=None, tol: float = 1e-12) -> Equilibrium:
             rhs = net.loads[F, c] - Lp[F][:, H] @ net.nodes[H, c]
             X[F, c] = lu.solve(rhs)
         return Equilibrium(net, X, tol=max(1e3 * tol, 1e-9), _linear_lu=factors)
-    if x0 is not None:        # a start from the last state keeps the net's own held coordinates (supports move)
+    if (
+        x0 is not None
+    ):  # a start from the last state keeps the net's own held coordinates (supports move)
         x0 = np.where(net.fixed, net.nodes, np.asarray(x0, float))
     r = newton(net, tol=tol, x0=x0)
     if not r.converged:
         rr = relax(net, tol=1e-8, x0=x0) if x0 is not None else relax(net, tol=1e-8)
         r = newton(net, tol=tol, x0=rr.nodes)
         if not r.converged:
-            raise ValueError(f"design: no equilibrium found for these parameters (Newton: {r.reason}, residual "
-                             f"{r.residual:.2e} at node {r.worst_node})")
+            raise ValueError(
+                f"design: no equilibrium found for these parameters (Newton: {r.reason}, residual "
+                f"{r.residual:.2e} at node {r.worst_node})"
+            )
     return Equilibrium(net, r.nodes, tol=max(1e3 * tol, 1e-9))

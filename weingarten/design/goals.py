@@ -16,25 +16,31 @@ A *goal* turns a quantity into a term of the objective:
 and a :class:`Bound` keeps a quantity within [lower, upper] (a constraint for SLSQP or trust-constr).  Every
 goal's value is in the square of its quantity's unit (Target) or its unit (Minimise), times its weight.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sps
+
 from weingarten.elements.springs import laplacian
 
 
 @dataclass
 class Evaluation:
-    value: np.ndarray            # h (r,)
-    dx: sps.csr_matrix           # dh/dx (r x 3n)
-    dmu: np.ndarray | None = None   # dh/dmu (r x k)
+    value: np.ndarray  # h (r,)
+    dx: sps.csr_matrix  # dh/dx (r x 3n)
+    dmu: np.ndarray | None = None  # dh/dmu (r x k)
 
 
 def _spring_geometry(eq, springs=None):
     net = eq.net
-    idx = np.arange(len(net.springs)) if springs is None else np.atleast_1d(np.asarray(springs, np.int64))
+    idx = (
+        np.arange(len(net.springs))
+        if springs is None
+        else np.atleast_1d(np.asarray(springs, np.int64))
+    )
     s = net.springs[idx]
     d = eq.X[s[:, 1]] - eq.X[s[:, 0]]
     L = np.linalg.norm(d, axis=1)
@@ -45,7 +51,9 @@ def _axial_rows(n3, s, vec):
     """Rows r: -vec_r on the node s[r, 0], +vec_r on s[r, 1] ((r x 3n))."""
     r = len(s)
     rows = np.repeat(np.arange(r), 6)
-    cols = np.concatenate([3 * s[:, [0]] + np.arange(3), 3 * s[:, [1]] + np.arange(3)], axis=1).ravel()
+    cols = np.concatenate(
+        [3 * s[:, [0]] + np.arange(3), 3 * s[:, [1]] + np.arange(3)], axis=1
+    ).ravel()
     vals = np.concatenate([-vec, vec], axis=1).ravel()
     return sps.csr_matrix((vals, (rows, cols)), shape=(r, n3))
 
@@ -77,6 +85,7 @@ def complex_step(fun, X, nodes, h=1e-30):
 
 class Quantity:
     """A vector quantity of the equilibrium state (subclasses: evaluate, and direct where it depends on a field)."""
+
     unit = ""
 
     def evaluate(self, eq) -> Evaluation:
@@ -90,20 +99,30 @@ class Quantity:
 @dataclass
 class Positions(Quantity):
     """The coordinates ``coords`` of ``nodes`` (m), node by node."""
+
     nodes: object = None
     coords: str = "xyz"
     unit = "m"
 
     def evaluate(self, eq):
-        nodes = np.arange(eq.net.n_nodes) if self.nodes is None else np.atleast_1d(np.asarray(self.nodes, np.int64))
+        nodes = (
+            np.arange(eq.net.n_nodes)
+            if self.nodes is None
+            else np.atleast_1d(np.asarray(self.nodes, np.int64))
+        )
         cols = (3 * nodes[:, None] + np.array(["xyz".index(c) for c in self.coords])).ravel()
-        return Evaluation(eq.X.reshape(-1)[cols],
-                          sps.csr_matrix((np.ones(len(cols)), (np.arange(len(cols)), cols)), shape=(len(cols), eq.n3)))
+        return Evaluation(
+            eq.X.reshape(-1)[cols],
+            sps.csr_matrix(
+                (np.ones(len(cols)), (np.arange(len(cols)), cols)), shape=(len(cols), eq.n3)
+            ),
+        )
 
 
 @dataclass
 class Lengths(Quantity):
     """The lengths (m) of springs (default all)."""
+
     springs: object = None
     unit = "m"
 
@@ -115,6 +134,7 @@ class Lengths(Quantity):
 @dataclass
 class LengthRatios(Quantity):
     """L_a / L_b of pairs of springs (a, b) (dimensionless)."""
+
     pairs: object = None
     unit = "1"
 
@@ -126,6 +146,7 @@ class LengthRatios(Quantity):
         def ratio(P):
             da, db = P[:, 1] - P[:, 0], P[:, 3] - P[:, 2]
             return np.sqrt((da * da).sum(1)) / np.sqrt((db * db).sum(1))
+
         v, dx = complex_step(ratio, eq.X, nodes)
         return Evaluation(v, dx)
 
@@ -133,6 +154,7 @@ class LengthRatios(Quantity):
 @dataclass
 class Forces(Quantity):
     """Spring forces q L (N, tension +) of springs (default all)."""
+
     springs: object = None
     unit = "N"
 
@@ -145,18 +167,24 @@ class Forces(Quantity):
         if field != "q":
             return None
         idx, _, _, L = _spring_geometry(eq, self.springs)
-        return sps.csr_matrix((L, (np.arange(len(idx)), idx)), shape=(len(idx), len(eq.net.springs)))
+        return sps.csr_matrix(
+            (L, (np.arange(len(idx)), idx)), shape=(len(idx), len(eq.net.springs))
+        )
 
 
 @dataclass
 class LoadPath(Quantity):
     """The load path sum |F| L = sum |q| L^2 of the springs (N m): the material of a funicular structure."""
+
     unit = "N m"
 
     def evaluate(self, eq):
         _, s, d, L = _spring_geometry(eq)
         q = np.abs(eq.net.q)
-        return Evaluation(np.array([float(np.sum(q * L * L))]), sps.csr_matrix(_axial_rows(eq.n3, s, 2 * q[:, None] * d).sum(axis=0)))
+        return Evaluation(
+            np.array([float(np.sum(q * L * L))]),
+            sps.csr_matrix(_axial_rows(eq.n3, s, 2 * q[:, None] * d).sum(axis=0)),
+        )
 
     def direct(self, eq, field):
         if field != "q":
@@ -169,13 +197,14 @@ class LoadPath(Quantity):
 class Reactions(Quantity):
     """Support reactions (N) at held coordinates ``coords`` of ``nodes`` (default: every node held in all of
     them): -(f + G^T mu) there (the force the support exerts on the net)."""
+
     nodes: object = None
     coords: str = "xyz"
     unit = "N"
 
     def _rows(self, eq):
         cols = np.array(["xyz".index(c) for c in self.coords])
-        if self.nodes is None:                        # every node held in all of these coordinates
+        if self.nodes is None:  # every node held in all of these coordinates
             nodes = np.flatnonzero(eq.net.fixed[:, cols].all(axis=1))
         else:
             nodes = np.atleast_1d(np.asarray(self.nodes, np.int64))
@@ -183,7 +212,9 @@ class Reactions(Quantity):
         free = eq.free[rows]
         if free.any():
             i = int(rows[np.argmax(free)])
-            raise ValueError(f"Reactions: node {i // 3} is not held in {'xyz'[i % 3]}, so it has no reaction there")
+            raise ValueError(
+                f"Reactions: node {i // 3} is not held in {'xyz'[i % 3]}, so it has no reaction there"
+            )
         return rows
 
     def evaluate(self, eq):
@@ -193,7 +224,7 @@ class Reactions(Quantity):
         return Evaluation(-f[rows], -eq.J[rows], dmu)
 
     def direct(self, eq, field):
-        if field == "nodes":             # the held positions enter through dh/dx (the chain adds it)
+        if field == "nodes":  # the held positions enter through dh/dx (the chain adds it)
             return None
         dF, _ = eq.B(field)
         return -dF[self._rows(eq)]
@@ -202,6 +233,7 @@ class Reactions(Quantity):
 @dataclass
 class Planarity(Quantity):
     """The distance (m) between the diagonals of quads (a, b, c, d): zero when the quad is planar."""
+
     quads: object = None
     unit = "m"
 
@@ -210,9 +242,16 @@ class Planarity(Quantity):
 
         def gap(P):
             u, v, w = P[:, 2] - P[:, 0], P[:, 3] - P[:, 1], P[:, 1] - P[:, 0]
-            N = np.stack([u[:, 1] * v[:, 2] - u[:, 2] * v[:, 1], u[:, 2] * v[:, 0] - u[:, 0] * v[:, 2],
-                          u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]], axis=1)
+            N = np.stack(
+                [
+                    u[:, 1] * v[:, 2] - u[:, 2] * v[:, 1],
+                    u[:, 2] * v[:, 0] - u[:, 0] * v[:, 2],
+                    u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0],
+                ],
+                axis=1,
+            )
             return (N * w).sum(1) / np.sqrt((N * N).sum(1))
+
         v, dx = complex_step(gap, eq.X, Q)
         return Evaluation(v, dx)
 
@@ -220,6 +259,7 @@ class Planarity(Quantity):
 @dataclass
 class Smoothness(Quantity):
     """x_i minus the mean of its spring neighbours (m, per coordinate) at ``nodes`` (default the free nodes)."""
+
     nodes: object = None
     unit = "m"
 
@@ -229,8 +269,10 @@ class Smoothness(Quantity):
         deg = A.diagonal()
         nodes = _nodes_or_free(eq, self.nodes)
         if np.any(deg[nodes] == 0):
-            raise ValueError(f"Smoothness: node {int(nodes[np.argmax(deg[nodes] == 0)])} has no spring neighbours")
-        M = sps.diags(1.0 / deg[nodes]) @ A[nodes]          # (D^-1 L) rows: x_i - mean of neighbours
+            raise ValueError(
+                f"Smoothness: node {int(nodes[np.argmax(deg[nodes] == 0)])} has no spring neighbours"
+            )
+        M = sps.diags(1.0 / deg[nodes]) @ A[nodes]  # (D^-1 L) rows: x_i - mean of neighbours
         K = sps.kron(M, sps.identity(3), format="csr")
         return Evaluation(K @ eq.X.reshape(-1), K)
 
@@ -239,12 +281,14 @@ class Smoothness(Quantity):
 class DistanceToPoints(Quantity):
     """x_i minus the nearest point of a target point cloud (m, per coordinate), for ``nodes`` (default all free).
     The nearest point is held fixed in the derivative (exact away from the cloud's Voronoi faces)."""
+
     points: object = None
     nodes: object = None
     unit = "m"
 
     def __post_init__(self):
         from scipy.spatial import cKDTree
+
         self.points = np.asarray(self.points, float).reshape(-1, 3)
         if not np.isfinite(self.points).all():
             raise ValueError("DistanceToPoints: the point cloud has a non-finite point")
@@ -255,7 +299,12 @@ class DistanceToPoints(Quantity):
         _, near = self._tree.query(eq.X[nodes])
         r = (eq.X[nodes] - self.points[near]).reshape(-1)
         cols = (3 * nodes[:, None] + np.arange(3)).ravel()
-        return Evaluation(r, sps.csr_matrix((np.ones(len(cols)), (np.arange(len(cols)), cols)), shape=(len(cols), eq.n3)))
+        return Evaluation(
+            r,
+            sps.csr_matrix(
+                (np.ones(len(cols)), (np.arange(len(cols)), cols)), shape=(len(cols), eq.n3)
+            ),
+        )
 
 
 # ---------------------------------------------------------------------- goals
@@ -267,8 +316,10 @@ class Goal:
 
     def __post_init__(self):
         if not np.isfinite(self.weight) or self.weight < 0:
-            raise ValueError(f"goal {self.name or type(self.quantity).__name__}: weight must be finite and >= 0, "
-                             f"got {self.weight}")
+            raise ValueError(
+                f"goal {self.name or type(self.quantity).__name__}: weight must be finite and >= 0, "
+                f"got {self.weight}"
+            )
         self.name = self.name or f"{type(self).__name__.lower()} {type(self.quantity).__name__}"
 
     def value_and_weights(self, h) -> tuple:
@@ -279,11 +330,16 @@ class Goal:
 @dataclass
 class Target(Goal):
     """w/2 sum (h - target)^2."""
+
     target: object = 0.0
 
     def value_and_weights(self, h):
-        t = np.broadcast_to(np.asarray(self.target, float).reshape(-1) if np.ndim(self.target) else
-                            np.asarray(self.target, float), h.shape)
+        t = np.broadcast_to(
+            np.asarray(self.target, float).reshape(-1)
+            if np.ndim(self.target)
+            else np.asarray(self.target, float),
+            h.shape,
+        )
         r = h - t
         return 0.5 * self.weight * float(r @ r), self.weight * r
 
@@ -299,6 +355,7 @@ class Minimise(Goal):
 @dataclass
 class Bound:
     """lower <= h <= upper, elementwise (None: that side unbounded): a constraint."""
+
     quantity: Quantity
     lower: object = None
     upper: object = None
@@ -318,8 +375,12 @@ class Bound:
 # ---------------------------------------------------------------------- convenience constructors
 def target_positions(nodes, points, coords="xyz", weight=1.0) -> Target:
     """Nodes at target points ((k, len(coords)) m)."""
-    return Target(Positions(nodes, coords), weight, f"target positions ({coords})",
-                  np.asarray(points, float).reshape(-1))
+    return Target(
+        Positions(nodes, coords),
+        weight,
+        f"target positions ({coords})",
+        np.asarray(points, float).reshape(-1),
+    )
 
 
 def target_heights(nodes, z, weight=1.0) -> Target:
@@ -327,7 +388,9 @@ def target_heights(nodes, z, weight=1.0) -> Target:
 
 
 def target_lengths(springs, lengths, weight=1.0) -> Target:
-    return Target(Lengths(springs), weight, "target lengths", np.asarray(lengths, float).reshape(-1))
+    return Target(
+        Lengths(springs), weight, "target lengths", np.asarray(lengths, float).reshape(-1)
+    )
 
 
 def target_forces(springs, forces, weight=1.0) -> Target:

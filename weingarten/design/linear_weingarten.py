@@ -22,6 +22,7 @@ stencil (the fit's normal equations are solved without conjugation, so the step 
 are second-order accurate where a node's stencil is symmetric to O(h) (a lattice, or its smooth image), first-order
 where it is not (a mesh's seams); the shapes of the tests converge at the observed order 2.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -34,7 +35,7 @@ from weingarten.measure import _rings
 
 __all__ = ["LWResult", "LWSystem", "lw_stencils", "lw_residuals", "lw_form_find"]
 
-_STEP = 1e-30          # the complex step (m): f(x + i h) = f(x) + i h f'(x) + O(h^2), no cancellation
+_STEP = 1e-30  # the complex step (m): f(x + i h) = f(x) + i h f'(x) + O(h^2), no cancellation
 
 
 @dataclass
@@ -44,6 +45,7 @@ class LWResult:
     nodes (n, 3) m; residual (n,) 2TH + 2SK + p (N/m^2) at the free nodes, NaN at the held ones; pressure p
     (N/m^2, the multiplier of the volume when the volume is prescribed); volume (m^3, closed surfaces); iterations
     (Newton steps), seconds, history (max |residual| after each step, N/m^2) and how it stopped."""
+
     nodes: np.ndarray
     residual: np.ndarray
     pressure: float
@@ -66,13 +68,15 @@ def lw_stencils(tris, n, free):
     R2 = _rings(tris, n, 2)
     rows = []
     for i in np.flatnonzero(free):
-        nb = R1.indices[R1.indptr[i]:R1.indptr[i + 1]]
+        nb = R1.indices[R1.indptr[i] : R1.indptr[i + 1]]
         nb = nb[nb != i]
         if len(nb) < 5:
-            nb = R2.indices[R2.indptr[i]:R2.indptr[i + 1]]
+            nb = R2.indices[R2.indptr[i] : R2.indptr[i + 1]]
             nb = nb[nb != i]
         if len(nb) < 5:
-            raise ValueError(f"lw_form_find: free node {i} has {len(nb)} nodes in its 2-ring; the quadric fit needs 5")
+            raise ValueError(
+                f"lw_form_find: free node {i} has {len(nb)} nodes in its 2-ring; the quadric fit needs 5"
+            )
         rows.append(np.r_[i, np.sort(nb)])
     m = max(len(r) for r in rows)
     st = np.array([np.r_[r, np.full(m - len(r), r[0])] for r in rows], np.int64)
@@ -103,9 +107,9 @@ def _fit_HK(Xg, w, d, t1, t2, scale):
     Mt = M.transpose(0, 2, 1)
     c = np.linalg.solve(Mt @ M, Mt @ (h * w)[:, :, None])[:, :, 0]
     a, b = c[:, 0] / scale, c[:, 1] / scale
-    A, B, C = (c[:, k] / scale ** 2 for k in (2, 3, 4))
+    A, B, C = (c[:, k] / scale**2 for k in (2, 3, 4))
     W2 = 1 + a * a + b * b
-    H = ((1 + b * b) * A - 2 * a * b * B + (1 + a * a) * C) / (2 * W2 ** 1.5)
+    H = ((1 + b * b) * A - 2 * a * b * B + (1 + a * a) * C) / (2 * W2**1.5)
     K = (A * C - B * B) / (W2 * W2)
     return H, K
 
@@ -116,9 +120,11 @@ def _check_fits(X, st, w, t1, t2, scale, fi):
     sv = np.linalg.svd(M.transpose(0, 2, 1) @ M, compute_uv=False)
     bad = np.flatnonzero(~(sv[:, -1] > 1e-10 * sv[:, 0]))
     if len(bad):
-        raise ValueError(f"lw_form_find: the quadric fit at free node {fi[bad[0]]} is singular (its stencil of "
-                         f"{int(w[bad[0]].sum())} nodes does not determine a quadric over its plane: nodes on two "
-                         f"lines, or the direction of motion in the surface's plane)")
+        raise ValueError(
+            f"lw_form_find: the quadric fit at free node {fi[bad[0]]} is singular (its stencil of "
+            f"{int(w[bad[0]].sum())} nodes does not determine a quadric over its plane: nodes on two "
+            f"lines, or the direction of motion in the surface's plane)"
+        )
 
 
 def lw_residuals(X, tris, free, directions, T, S, p, stencil=None):
@@ -160,18 +166,26 @@ class LWSystem:
             raise ValueError(f"lw_form_find: nodes must be (n, 3), got {X0.shape}")
         bad = np.flatnonzero(~np.isfinite(X0).all(axis=1))
         if len(bad):
-            raise ValueError(f"lw_form_find: node {bad[0]} has a non-finite coordinate {X0[bad[0]]}")
+            raise ValueError(
+                f"lw_form_find: node {bad[0]} has a non-finite coordinate {X0[bad[0]]}"
+            )
         for name, val in (("T", T), ("S", S), ("p", p)):
             if not np.isfinite(val):
                 raise ValueError(f"lw_form_find: {name} = {val} is not finite")
         tris = np.asarray(triangles, np.int64)
-        if tris.ndim != 2 or tris.shape[1] != 3 or (len(tris) and (tris.min() < 0 or tris.max() >= n)):
+        if (
+            tris.ndim != 2
+            or tris.shape[1] != 3
+            or (len(tris) and (tris.min() < 0 or tris.max() >= n))
+        ):
             raise ValueError(f"lw_form_find: triangles must be (t, 3) indices of the {n} nodes")
         mask = np.zeros(n, bool)
         fx = np.asarray(fixed)
         if fx.dtype == bool:
             if fx.shape != (n,):
-                raise ValueError(f"lw_form_find: the fixed mask has shape {fx.shape}, the net {n} nodes")
+                raise ValueError(
+                    f"lw_form_find: the fixed mask has shape {fx.shape}, the net {n} nodes"
+                )
             mask[:] = fx
         else:
             mask[fx.astype(np.int64)] = True
@@ -182,13 +196,19 @@ class LWSystem:
             raise ValueError("lw_form_find: a surface with no held node needs a prescribed volume")
         if volume is not None and not volume > 0:
             raise ValueError(f"lw_form_find: the prescribed volume {volume} must be positive")
-        dirs = np.tile([0.0, 0.0, 1.0], (n, 1)) if directions is None else np.array(directions, float)
+        dirs = (
+            np.tile([0.0, 0.0, 1.0], (n, 1)) if directions is None else np.array(directions, float)
+        )
         if dirs.shape != (n, 3):
-            raise ValueError(f"lw_form_find: directions must be (n, 3) = ({n}, 3), got {dirs.shape}")
+            raise ValueError(
+                f"lw_form_find: directions must be (n, 3) = ({n}, 3), got {dirs.shape}"
+            )
         nd = np.linalg.norm(dirs, axis=1)
         if np.any(~(nd[free] > 0)):
             i = np.flatnonzero(free & ~(nd > 0))[0]
-            raise ValueError(f"lw_form_find: free node {i} has a zero or non-finite direction {dirs[i]}")
+            raise ValueError(
+                f"lw_form_find: free node {i} has a zero or non-finite direction {dirs[i]}"
+            )
         dirs[free] /= nd[free, None]
         self.X0, self.tris, self.free, self.dirs = X0, tris, free, dirs
         self.T, self.S, self.p, self.volume = float(T), float(S), float(p), volume
@@ -204,15 +224,18 @@ class LWSystem:
         self.closed = volume is not None
         size = float(np.ptp(X0, axis=0).max())
         # the residuals' scale: |p| counts where p is given, not where it is the volume's unknown (its start)
-        self.ref = (0.0 if volume is not None else abs(p)) + abs(T) / size + abs(S) / size ** 2
+        self.ref = (0.0 if volume is not None else abs(p)) + abs(T) / size + abs(S) / size**2
         if not self.ref > 0:
-            raise ValueError("lw_form_find: T = S = 0" + ("" if volume is not None else " and p = 0")
-                             + ": nothing determines the surface")
+            raise ValueError(
+                "lw_form_find: T = S = 0"
+                + ("" if volume is not None else " and p = 0")
+                + ": nothing determines the surface"
+            )
         self.z0 = np.r_[np.zeros(self.nf), [p] if self.closed else []]
 
     def shape(self, z):
         X = self.X0.copy()
-        X[self.fi] += z[:self.nf, None] * self.d
+        X[self.fi] += z[: self.nf, None] * self.d
         return X
 
     def curvatures(self, z):
@@ -251,12 +274,24 @@ class LWSystem:
         if not self.closed:
             return J
         Jp = sps.csr_matrix(np.ones((nf, 1)) / self.ref)
-        gv = (np.einsum("ij,ij->i", volume_gradient_ref(X, self.tris)[self.fi], self.d) / self.volume)[None, :]
+        gv = (
+            np.einsum("ij,ij->i", volume_gradient_ref(X, self.tris)[self.fi], self.d) / self.volume
+        )[None, :]
         return sps.vstack([sps.hstack([J, Jp]), sps.csr_matrix(np.c_[gv, 0.0])]).tocsr()
 
 
-def lw_form_find(nodes, triangles, fixed, T: float, S: float, p: float = 0.0, directions=None,
-                 volume: float | None = None, tol: float = 1e-10, max_iterations: int = 100) -> LWResult:
+def lw_form_find(
+    nodes,
+    triangles,
+    fixed,
+    T: float,
+    S: float,
+    p: float = 0.0,
+    directions=None,
+    volume: float | None = None,
+    tol: float = 1e-10,
+    max_iterations: int = 100,
+) -> LWResult:
     """The surface through the held nodes with 2TH + 2SK + p = 0 at every free node, by least squares.
 
     nodes (n, 3) m: the start (the free nodes move along ``directions`` from there); triangles (t, 3); fixed: bool
@@ -268,6 +303,7 @@ def lw_form_find(nodes, triangles, fixed, T: float, S: float, p: float = 0.0, di
     largest extent; |p| left out where p is the volume's unknown; the volume's gap relative to V0); raises
     RuntimeError with the evaluations, the residual and the worst node when it does not."""
     import time
+
     from scipy.sparse.linalg import splu
 
     sysm = LWSystem(nodes, triangles, fixed, T, S, p, directions, volume)
@@ -284,20 +320,22 @@ def lw_form_find(nodes, triangles, fixed, T: float, S: float, p: float = 0.0, di
             break
         J = sysm.jacobian(z)
         its += 1
-        try:                   # square: Newton's step
+        try:  # square: Newton's step
             step = -splu(J.tocsc()).solve(r)
-        except RuntimeError:   # exactly singular: Levenberg-Marquardt's step, damped at rounding level
+        except (
+            RuntimeError
+        ):  # exactly singular: Levenberg-Marquardt's step, damped at rounding level
             JT = J.T.tocsc()
             N = (JT @ J).tocsc()
             N = N + sps.diags(1e-12 * N.diagonal().max() * np.ones(N.shape[0]), format="csc")
             step = -splu(N).solve(JT @ r)
         t = 1.0
-        while True:            # backtracking on the sum of squares (Newton's step: a descent direction)
+        while True:  # backtracking on the sum of squares (Newton's step: a descent direction)
             z_new = z + t * step
             try:
                 r_new = sysm.residual(z_new)
                 phi_new = float(r_new @ r_new)
-            except np.linalg.LinAlgError:      # a stencil folded flat by too long a step: shorten it
+            except np.linalg.LinAlgError:  # a stencil folded flat by too long a step: shorten it
                 phi_new = np.inf
             if not np.isfinite(phi_new):
                 phi_new = np.inf
@@ -309,7 +347,7 @@ def lw_form_find(nodes, triangles, fixed, T: float, S: float, p: float = 0.0, di
             break
         z, r, phi = z_new, r_new, phi_new
         history.append(float(np.abs(r[:nf]).max()) * ref)
-    if message == "iteration cap" and np.abs(r).max() <= tol:      # the last step converged
+    if message == "iteration cap" and np.abs(r).max() <= tol:  # the last step converged
         message = "converged"
     seconds = time.perf_counter() - t0
     X = sysm.shape(z)
@@ -321,7 +359,9 @@ def lw_form_find(nodes, triangles, fixed, T: float, S: float, p: float = 0.0, di
     out = LWResult(X, res, pp, vol, its, seconds, message, history)
     gap = abs(vol - volume) / volume if sysm.closed else 0.0
     if not (out.max_residual <= tol * ref) or gap > tol:
-        raise RuntimeError(f"lw_form_find: not converged after {its} Newton iterations: max |2TH + 2SK + p| = "
-                           f"{out.max_residual:.3g} N/m^2 at node {worst} (tolerance {tol * ref:.3g}), volume "
-                           f"gap {gap:.3g}; {message}")
+        raise RuntimeError(
+            f"lw_form_find: not converged after {its} Newton iterations: max |2TH + 2SK + p| = "
+            f"{out.max_residual:.3g} N/m^2 at node {worst} (tolerance {tol * ref:.3g}), volume "
+            f"gap {gap:.3g}; {message}"
+        )
     return out

@@ -8,6 +8,7 @@ evaluation and every iteration is recorded (objective, gradient norm, constraint
 'least-squares' one row per evaluation of the residuals), so the history can be plotted like the
 work-precision data.
 """
+
 from __future__ import annotations
 
 import time
@@ -17,15 +18,12 @@ import numpy as np
 import scipy.optimize as so
 import scipy.sparse as sps
 
+from weingarten.design.equilibrium import Equilibrium, field_owner, solve
+from weingarten.design.goals import Bound, Goal, Positions, Target
+from weingarten.design.parameters import Parameter, Parameters
 from weingarten.elements.base import ConstraintGroup
 from weingarten.net import Net
-from weingarten.design.equilibrium import Equilibrium, solve
-from weingarten.design.goals import Bound, Goal, Target
-from weingarten.design.parameters import Parameter, Parameters
-from weingarten.design.equilibrium import field_owner
 from weingarten.system import forces_ref
-from weingarten.design.goals import Positions
-
 
 #: above this many entries (residuals x parameters) the least-squares Jacobian is a LinearOperator (forward and
 #: adjoint solves with the equilibrium's factorisation; scipy's trust-region reflective method with LSMR)
@@ -42,7 +40,9 @@ class Problem:
     def __init__(self, net: Net, parameters, goals, constraints=(), tol: float = 1e-12):
         net.validate()
         self.net = net
-        self.params = parameters if isinstance(parameters, Parameters) else Parameters(parameters, net)
+        self.params = (
+            parameters if isinstance(parameters, Parameters) else Parameters(parameters, net)
+        )
         self.goals = [goals] if isinstance(goals, Goal) else list(goals)
         self.constraints = [constraints] if isinstance(constraints, Bound) else list(constraints)
         if not self.goals:
@@ -56,7 +56,7 @@ class Problem:
         self.tol = tol
         self._cache: dict = {}
         self._x0 = None
-        self._theta0 = self.params.values(net)       # the start (optimise may set another)
+        self._theta0 = self.params.values(net)  # the start (optimise may set another)
         self.solves = 0
         self.evaluations: list = []
         self.t0 = time.perf_counter()
@@ -102,8 +102,14 @@ class Problem:
             grad = self.params.gather(by_field).ravel()
             e["objective"] = (total, grad)
             e["goal_values"] = values
-            self.evaluations.append({"objective": total, "gradient_norm": float(np.linalg.norm(grad)),
-                                     "time": time.perf_counter() - self.t0, "solves": self.solves})
+            self.evaluations.append(
+                {
+                    "objective": total,
+                    "gradient_norm": float(np.linalg.norm(grad)),
+                    "time": time.perf_counter() - self.t0,
+                    "solves": self.solves,
+                }
+            )
         return e["objective"]
 
     @staticmethod
@@ -111,7 +117,7 @@ class Problem:
         """q.evaluate(eq), once per state: the objective, the residuals, the constraints and their sizes all ask."""
         memo = eq.__dict__.setdefault("_evaluations", {})
         if id(q) not in memo:
-            memo[id(q)] = (q, q.evaluate(eq))           # q kept: its id stays its own while the state lives
+            memo[id(q)] = (q, q.evaluate(eq))  # q kept: its id stays its own while the state lives
         return memo[id(q)][1]
 
     @staticmethod
@@ -128,14 +134,21 @@ class Problem:
         evs = [self.evaluate(eq, q) for q in quantities]
         h = np.concatenate([ev.value for ev in evs])
         hx = sps.vstack([ev.dx for ev in evs]).tocsr()
-        hmu = np.vstack([ev.dmu if ev.dmu is not None else np.zeros((len(ev.value), eq.k)) for ev in evs]) \
-            if eq.k else None
+        hmu = (
+            np.vstack(
+                [ev.dmu if ev.dmu is not None else np.zeros((len(ev.value), eq.k)) for ev in evs]
+            )
+            if eq.k
+            else None
+        )
         direct = {}
         for name, m in self.params.field_sizes.items():
             blocks = []
             for q, ev in zip(quantities, evs):
                 d = self.direct(eq, q, name)
-                blocks.append(sps.csr_matrix((len(ev.value), m)) if d is None else sps.csr_matrix(d))
+                blocks.append(
+                    sps.csr_matrix((len(ev.value), m)) if d is None else sps.csr_matrix(d)
+                )
             direct[name] = sps.vstack(blocks).tocsr()
         return h, hx, hmu, direct
 
@@ -145,14 +158,24 @@ class Problem:
         h, hx, hmu, direct = self._partials(eq, quantities)
         if len(h) <= self.params.size:
             a = eq.adjoint(hx, hmu)
-            by_field = {name: eq.chain(name, a, hx, direct[name].toarray()) for name in self.params.fields}
+            by_field = {
+                name: eq.chain(name, a, hx, direct[name].toarray()) for name in self.params.fields
+            }
             return h, self.params.gather(by_field)
         jac = np.zeros((len(h), self.params.size))
-        for p, P, a, b in zip(self.params.items, self.params.matrices, self.params.offsets[:-1],
-                              self.params.offsets[1:]):
+        for p, P, a, b in zip(
+            self.params.items,
+            self.params.matrices,
+            self.params.offsets[:-1],
+            self.params.offsets[1:],
+        ):
             cols = np.flatnonzero(np.asarray(P.sum(axis=1)).ravel())
             dx, dmu = eq.sensitivity(p.field, cols)
-            dh = hx @ dx + (hmu @ dmu if hmu is not None else 0.0) + direct[p.field][:, cols].toarray()
+            dh = (
+                hx @ dx
+                + (hmu @ dmu if hmu is not None else 0.0)
+                + direct[p.field][:, cols].toarray()
+            )
             jac[:, a:b] = dh @ P[cols].toarray()
         return h, jac
 
@@ -160,14 +183,19 @@ class Problem:
         """(h (r,), its Jacobian d h/d theta as a scipy LinearOperator): J v by one forward solve per field, J^T u
         by one adjoint solve, never the r x p matrix (for large nets with a parameter per element)."""
         from scipy.sparse.linalg import LinearOperator
+
         h, hx, hmu, direct = self._partials(eq, quantities)
         s = np.ones(len(h)) if scale is None else np.asarray(scale, float)
 
         def matvec(v):
             v = np.asarray(v, float).ravel()
             out = np.zeros(len(h))
-            for p, P, a, b in zip(self.params.items, self.params.matrices, self.params.offsets[:-1],
-                                  self.params.offsets[1:]):
+            for p, P, a, b in zip(
+                self.params.items,
+                self.params.matrices,
+                self.params.offsets[:-1],
+                self.params.offsets[1:],
+            ):
                 dv = P @ v[a:b]
                 dx, dmu = eq.forward(p.field, dv)
                 out += hx @ dx + (hmu @ dmu if hmu is not None else 0.0) + direct[p.field] @ dv
@@ -178,8 +206,12 @@ class Problem:
             gx = hx.T @ u
             gmu = hmu.T @ u if hmu is not None else None
             a = eq.adjoint(gx, gmu)
-            by_field = {name: eq.chain(name, a, gx, (direct[name].T @ u)[None, :]) for name in self.params.fields}
+            by_field = {
+                name: eq.chain(name, a, gx, (direct[name].T @ u)[None, :])
+                for name in self.params.fields
+            }
             return self.params.gather(by_field).ravel()
+
         op = LinearOperator((len(h), self.params.size), matvec=matvec, rmatvec=rmatvec, dtype=float)
         return h, op
 
@@ -198,14 +230,25 @@ class Problem:
             eq = e["eq"]
             quantities = [g.quantity for g in self.goals]
             sizes = [len(self.evaluate(eq, q).value) for q in quantities]
-            scale = np.concatenate([np.full(m, np.sqrt(g.weight)) for g, m in zip(self.goals, sizes)])
+            scale = np.concatenate(
+                [np.full(m, np.sqrt(g.weight)) for g, m in zip(self.goals, sizes)]
+            )
             if len(scale) * self.params.size > MATRIX_FREE:
                 h, jac = self.jacobian_operator(eq, quantities, scale)
             else:
                 h, jac = self.jacobian(eq, quantities)
                 jac = scale[:, None] * jac
-            t = np.concatenate([np.broadcast_to(np.asarray(g.target, float).reshape(-1) if np.ndim(g.target) else
-                                                np.asarray(g.target, float), (m,)) for g, m in zip(self.goals, sizes)])
+            t = np.concatenate(
+                [
+                    np.broadcast_to(
+                        np.asarray(g.target, float).reshape(-1)
+                        if np.ndim(g.target)
+                        else np.asarray(g.target, float),
+                        (m,),
+                    )
+                    for g, m in zip(self.goals, sizes)
+                ]
+            )
             e["residuals"] = (scale * (h - t), jac)
         return e["residuals"]
 
@@ -216,7 +259,7 @@ class Problem:
         out, k = 0.0, 0
         for c in self.constraints:
             r = len(self.evaluate(self.state(theta), c.quantity).value)
-            out = max(out, c.violation(h[k:k + r]))
+            out = max(out, c.violation(h[k : k + r]))
             k += r
         return out
 
@@ -226,16 +269,32 @@ class Problem:
         lo = np.concatenate([self._side(c, "lower") for c in self.constraints])
         hi = np.concatenate([self._side(c, "upper") for c in self.constraints])
         if method == "trust-constr":
-            return [so.NonlinearConstraint(lambda t: self.constraint_values(t)[0], lo, hi,
-                                           jac=lambda t: self.constraint_values(t)[1])]
+            return [
+                so.NonlinearConstraint(
+                    lambda t: self.constraint_values(t)[0],
+                    lo,
+                    hi,
+                    jac=lambda t: self.constraint_values(t)[1],
+                )
+            ]
         out = []
         has_lo, has_hi = np.isfinite(lo), np.isfinite(hi)
         if has_lo.any():
-            out.append({"type": "ineq", "fun": lambda t: (self.constraint_values(t)[0] - lo)[has_lo],
-                        "jac": lambda t: self.constraint_values(t)[1][has_lo]})
+            out.append(
+                {
+                    "type": "ineq",
+                    "fun": lambda t: (self.constraint_values(t)[0] - lo)[has_lo],
+                    "jac": lambda t: self.constraint_values(t)[1][has_lo],
+                }
+            )
         if has_hi.any():
-            out.append({"type": "ineq", "fun": lambda t: (hi - self.constraint_values(t)[0])[has_hi],
-                        "jac": lambda t: -self.constraint_values(t)[1][has_hi]})
+            out.append(
+                {
+                    "type": "ineq",
+                    "fun": lambda t: (hi - self.constraint_values(t)[0])[has_hi],
+                    "jac": lambda t: -self.constraint_values(t)[1][has_hi],
+                }
+            )
         return out
 
     def _side(self, c, side):
@@ -251,6 +310,7 @@ class DesignResult:
     ``nodes`` (n, 3) m, the same positions), theta
     and its names, the goals' final values, the history (one row per iteration: objective, gradient norm,
     constraint violation, seconds, equilibrium solves), and scipy's verdict."""
+
     net: Net
     nodes: np.ndarray
     theta: np.ndarray
@@ -271,9 +331,11 @@ class DesignResult:
 
     def summary(self) -> str:
         state = "converged" if self.success else "stopped"
-        return (f"{state} ({self.method}: {self.message}) after {self.iterations} iterations, {self.solves} "
-                f"equilibrium solves, {self.seconds:.3f} s: objective {self.objective:.10g}, gradient norm "
-                f"{self.gradient_norm:.3e}, constraint violation {self.violation:.3e}")
+        return (
+            f"{state} ({self.method}: {self.message}) after {self.iterations} iterations, {self.solves} "
+            f"equilibrium solves, {self.seconds:.3f} s: objective {self.objective:.10g}, gradient norm "
+            f"{self.gradient_norm:.3e}, constraint violation {self.violation:.3e}"
+        )
 
 
 #: the optimisers' tolerance by default: SLSQP's line search fails below about 1e-10 ("positive directional
@@ -281,9 +343,19 @@ class DesignResult:
 DEFAULT_TOL = {"least-squares": 1e-12, "L-BFGS-B": 1e-12, "SLSQP": 1e-10, "trust-constr": 1e-10}
 
 
-def optimise(net: Net, parameters, goals, constraints=(), method: str | None = None, tol: float | None = None,
-             max_iterations: int = 1000, options: dict | None = None, solve_tol: float = 1e-12,
-             callback=None, start=None) -> DesignResult:
+def optimise(
+    net: Net,
+    parameters,
+    goals,
+    constraints=(),
+    method: str | None = None,
+    tol: float | None = None,
+    max_iterations: int = 1000,
+    options: dict | None = None,
+    solve_tol: float = 1e-12,
+    callback=None,
+    start=None,
+) -> DesignResult:
     """Find the parameters that minimise the sum of ``goals`` subject to ``constraints`` (Bound) and the
     parameters' bounds, at equilibrium.
 
@@ -305,19 +377,30 @@ def optimise(net: Net, parameters, goals, constraints=(), method: str | None = N
     if isinstance(start, str):
         if start != "equilibrium":
             raise ValueError(f"design: start is None, theta or 'equilibrium', not {start!r}")
-        theta0 = equilibrium_fit(net, prob.params, _target_shape(net, prob.goals), tol=min(tol or 1e-12, 1e-12))
+        theta0 = equilibrium_fit(
+            net, prob.params, _target_shape(net, prob.goals), tol=min(tol or 1e-12, 1e-12)
+        )
     elif start is not None:
         theta0 = np.asarray(start, float).reshape(-1)
         if theta0.shape != (prob.params.size,):
-            raise ValueError(f"design: start has {theta0.size} values for {prob.params.size} parameters")
+            raise ValueError(
+                f"design: start has {theta0.size} values for {prob.params.size} parameters"
+            )
     prob._theta0 = theta0
     bounds = prob.params.bounds(net)
     for (lo, hi), v, name in zip(bounds, theta0, prob.params.labels()):
         if (lo is not None and v < lo) or (hi is not None and v > hi):
-            raise ValueError(f"design: the start of {name} ({v:g}) is outside its bounds [{lo}, {hi}]")
+            raise ValueError(
+                f"design: the start of {name} ({v:g}) is outside its bounds [{lo}, {hi}]"
+            )
     if method is None:
-        method = "SLSQP" if prob.constraints else \
-            "least-squares" if all(isinstance(g, Target) for g in prob.goals) else "L-BFGS-B"
+        method = (
+            "SLSQP"
+            if prob.constraints
+            else "least-squares"
+            if all(isinstance(g, Target) for g in prob.goals)
+            else "L-BFGS-B"
+        )
     if method not in DEFAULT_TOL:
         raise ValueError(f"design: method {method!r} is not one of {', '.join(DEFAULT_TOL)}")
     tol = DEFAULT_TOL[method] if tol is None else float(tol)
@@ -339,11 +422,22 @@ def optimise(net: Net, parameters, goals, constraints=(), method: str | None = N
     elif method == "least-squares":
         bad = [g.name for g in prob.goals if not isinstance(g, Target)]
         if bad or prob.constraints:
-            raise ValueError(f"design: method 'least-squares' takes Target goals and bounds only, not "
-                             f"{', '.join(bad) or 'constraints'}")
+            raise ValueError(
+                f"design: method 'least-squares' takes Target goals and bounds only, not "
+                f"{', '.join(bad) or 'constraints'}"
+            )
     else:
-        raise ValueError(f"design: method {method!r} is not one of L-BFGS-B, SLSQP, trust-constr, least-squares")
-    hist = {"iteration": [], "objective": [], "gradient_norm": [], "violation": [], "seconds": [], "solves": []}
+        raise ValueError(
+            f"design: method {method!r} is not one of L-BFGS-B, SLSQP, trust-constr, least-squares"
+        )
+    hist = {
+        "iteration": [],
+        "objective": [],
+        "gradient_norm": [],
+        "violation": [],
+        "seconds": [],
+        "solves": [],
+    }
 
     def record(theta):
         f, g = prob.objective(theta)
@@ -362,23 +456,46 @@ def optimise(net: Net, parameters, goals, constraints=(), method: str | None = N
         record(np.asarray(xk if not hasattr(xk, "x") else xk.x, float))
 
     has_bounds = any(lo is not None or hi is not None for lo, hi in bounds)
-    if method == "least-squares":      # trust-region reflective Gauss-Newton on the residuals (zero-residual
-        lo = [-np.inf if b[0] is None else b[0] for b in bounds]   # fits converge quadratically)
+    if (
+        method == "least-squares"
+    ):  # trust-region reflective Gauss-Newton on the residuals (zero-residual
+        lo = [-np.inf if b[0] is None else b[0] for b in bounds]  # fits converge quadratically)
         hi = [np.inf if b[1] is None else b[1] for b in bounds]
 
         def fun(t):
             r = prob.residuals(t)[0]
             record(np.asarray(t, float))
             return r
-        big = prob.params.size > EXACT_TR or len(prob.residuals(theta0)[0]) * prob.params.size > MATRIX_FREE
-        res = so.least_squares(fun, theta0, jac=lambda t: prob.residuals(t)[1], bounds=(lo, hi), method="trf",
-                               xtol=tol, ftol=tol, gtol=tol, max_nfev=max_iterations,
-                               x_scale=1.0 if big else "jac", tr_solver="lsmr" if big else "exact")
+
+        big = (
+            prob.params.size > EXACT_TR
+            or len(prob.residuals(theta0)[0]) * prob.params.size > MATRIX_FREE
+        )
+        res = so.least_squares(
+            fun,
+            theta0,
+            jac=lambda t: prob.residuals(t)[1],
+            bounds=(lo, hi),
+            method="trf",
+            xtol=tol,
+            ftol=tol,
+            gtol=tol,
+            max_nfev=max_iterations,
+            x_scale=1.0 if big else "jac",
+            tr_solver="lsmr" if big else "exact",
+        )
         res.nit = int(res.nfev)
     else:
-        res = so.minimize(prob.objective, theta0, jac=True, method=method,
-                          bounds=bounds if has_bounds or method == "L-BFGS-B" else None,
-                          constraints=prob.scipy_constraints(method), options=opts, callback=cb)
+        res = so.minimize(
+            prob.objective,
+            theta0,
+            jac=True,
+            method=method,
+            bounds=bounds if has_bounds or method == "L-BFGS-B" else None,
+            constraints=prob.scipy_constraints(method),
+            options=opts,
+            callback=cb,
+        )
     theta = np.asarray(res.x, float)
     f, g = prob.objective(theta)
     eq = prob.state(theta)
@@ -386,20 +503,43 @@ def optimise(net: Net, parameters, goals, constraints=(), method: str | None = N
         record(theta)
     found = eq.net.copy()
     found.nodes[...] = eq.X
-    return DesignResult(net=found, nodes=eq.X.copy(), theta=theta, theta_names=prob.params.labels(), objective=f,
-                        goal_values=dict(prob._entry(theta)["goal_values"]),
-                        gradient_norm=float(np.linalg.norm(_projected(g, theta, bounds))),
-                        violation=prob.violation(theta), success=bool(res.success), message=str(res.message),
-                        iterations=int(getattr(res, "nit", len(hist["iteration"]) - 1)), solves=prob.solves,
-                        seconds=time.perf_counter() - t0, method=method,
-                        history={k: np.asarray(v) for k, v in hist.items()}, evaluations=prob.evaluations,
-                        equilibrium=eq)
+    return DesignResult(
+        net=found,
+        nodes=eq.X.copy(),
+        theta=theta,
+        theta_names=prob.params.labels(),
+        objective=f,
+        goal_values=dict(prob._entry(theta)["goal_values"]),
+        gradient_norm=float(np.linalg.norm(_projected(g, theta, bounds))),
+        violation=prob.violation(theta),
+        success=bool(res.success),
+        message=str(res.message),
+        iterations=int(getattr(res, "nit", len(hist["iteration"]) - 1)),
+        solves=prob.solves,
+        seconds=time.perf_counter() - t0,
+        method=method,
+        history={k: np.asarray(v) for k, v in hist.items()},
+        evaluations=prob.evaluations,
+        equilibrium=eq,
+    )
 
 
 #: fields the nodal forces are linear in (at fixed positions): the equilibrium residual at a target shape is then
 #: linear in them, the basis of ``equilibrium_fit``
-FORCE_LINEAR = {"q", "triangle_stress", "triangle_weight", "triangle_pressure", "fold_S", "cable_tension",
-                "elastic_EA", "stress_law.T0", "stress_law.w", "pressure_law.p0", "pressure_law.gamma", "loads"}
+FORCE_LINEAR = {
+    "q",
+    "triangle_stress",
+    "triangle_weight",
+    "triangle_pressure",
+    "fold_S",
+    "cable_tension",
+    "elastic_EA",
+    "stress_law.T0",
+    "stress_law.w",
+    "pressure_law.p0",
+    "pressure_law.gamma",
+    "loads",
+}
 
 
 def equilibrium_fit(net: Net, parameters, target, tol: float = 1e-12) -> np.ndarray:
@@ -415,10 +555,14 @@ def equilibrium_fit(net: Net, parameters, target, tol: float = 1e-12) -> np.ndar
     if bad:
         raise ValueError(f"equilibrium_fit: the forces are not linear in {', '.join(bad)}")
     if any(isinstance(g, ConstraintGroup) and g.features() for g in net.groups.values()):
-        raise ValueError("equilibrium_fit: nets with constraints (bars, slides, a volume) are not handled")
+        raise ValueError(
+            "equilibrium_fit: nets with constraints (bars, slides, a volume) are not handled"
+        )
     X = np.where(net.fixed, net.nodes, np.asarray(target, float))
     if X.shape != net.nodes.shape or not np.isfinite(X).all():
-        raise ValueError(f"equilibrium_fit: the target must be a finite array of shape {net.nodes.shape}")
+        raise ValueError(
+            f"equilibrium_fit: the target must be a finite array of shape {net.nodes.shape}"
+        )
     F = np.flatnonzero(~net.fixed.reshape(-1))
     R = forces_ref(net, X).reshape(-1)[F]
     cols = []
@@ -436,16 +580,21 @@ def equilibrium_fit(net: Net, parameters, target, tol: float = 1e-12) -> np.ndar
     # nonzeros per column), then lsq_linear from there only when a bound is violated
     b = A @ theta0 - R
     from scipy.sparse.linalg import splu
+
     AtA = (A.T @ A).tocsc()
     zero = np.flatnonzero(AtA.diagonal() == 0)
     if len(zero):
-        raise ValueError(f"equilibrium_fit: {prm.labels()[int(zero[0])]} acts on no free coordinate at this shape "
-                         f"(its elements join held nodes only, or their force vanishes there: a flat fold, a bar at "
-                         f"its rest length): nothing determines it")
+        raise ValueError(
+            f"equilibrium_fit: {prm.labels()[int(zero[0])]} acts on no free coordinate at this shape "
+            f"(its elements join held nodes only, or their force vanishes there: a flat fold, a bar at "
+            f"its rest length): nothing determines it"
+        )
     try:
         theta = splu(AtA).solve(A.T @ b)
     except RuntimeError as exc:
-        raise ValueError(f"equilibrium_fit: the parameters are not determined by the shape ({exc})") from None
+        raise ValueError(
+            f"equilibrium_fit: the parameters are not determined by the shape ({exc})"
+        ) from None
     if np.any(theta < lo) or np.any(theta > hi):
         theta = so.lsq_linear(A, b, bounds=(lo, hi), lsmr_tol=tol, tol=tol, max_iter=10000).x
     return theta
@@ -458,13 +607,22 @@ def _target_shape(net, goals) -> np.ndarray:
     for g in goals:
         if isinstance(g, Target) and isinstance(g.quantity, Positions):
             q = g.quantity
-            nodes = np.arange(net.n_nodes) if q.nodes is None else np.atleast_1d(np.asarray(q.nodes, np.int64))
+            nodes = (
+                np.arange(net.n_nodes)
+                if q.nodes is None
+                else np.atleast_1d(np.asarray(q.nodes, np.int64))
+            )
             cols = (3 * nodes[:, None] + np.array(["xyz".index(c) for c in q.coords])).ravel()
-            X[cols] = np.broadcast_to(np.asarray(g.target, float), cols.shape) if np.ndim(g.target) == 0 else \
-                np.asarray(g.target, float).reshape(-1)
+            X[cols] = (
+                np.broadcast_to(np.asarray(g.target, float), cols.shape)
+                if np.ndim(g.target) == 0
+                else np.asarray(g.target, float).reshape(-1)
+            )
             found = True
     if not found:
-        raise ValueError("design: start='equilibrium' needs a Target of positions (the shape to balance)")
+        raise ValueError(
+            "design: start='equilibrium' needs a Target of positions (the shape to balance)"
+        )
     return X.reshape(-1, 3)
 
 

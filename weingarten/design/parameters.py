@@ -10,15 +10,17 @@ for positions and lengths, N for loads), bounded by ``lower`` and ``upper``.
 Constructors named after what they vary: :func:`force_densities`, :func:`film_stress`, :func:`fold_stress`,
 :func:`pressures`, :func:`cable_tensions`, :func:`bar_lengths`, :func:`loads`, :func:`supports`, :func:`field`.
 """
+
 from __future__ import annotations
 
-from dataclasses import dataclass, field as dc_field
+from dataclasses import dataclass
+from dataclasses import field as dc_field
 
 import numpy as np
 import scipy.sparse as sps
 
-from weingarten.net import Net
 from weingarten.design.equilibrium import field_owner, field_values, set_field_values
+from weingarten.net import Net
 
 
 @dataclass
@@ -31,6 +33,7 @@ class Parameter:
               'shared': one value for them all
     coords    for 'nodes' and 'loads': the coordinates that vary ('xyz', 'z', ...)
     lower, upper  bounds on the values (None: unbounded)"""
+
     field: str
     elements: np.ndarray | None = None
     groups: np.ndarray | None = None
@@ -42,11 +45,19 @@ class Parameter:
 
     def __post_init__(self):
         if set(self.coords) - set("xyz") or not self.coords:
-            raise ValueError(f"parameter {self.field!r}: coords must be letters of 'xyz', got {self.coords!r}")
+            raise ValueError(
+                f"parameter {self.field!r}: coords must be letters of 'xyz', got {self.coords!r}"
+            )
         if self.lower is not None and self.upper is not None and not self.lower < self.upper:
-            raise ValueError(f"parameter {self.field!r}: lower bound {self.lower} is not below the upper bound "
-                             f"{self.upper}" + (" (a value held fixed is not a parameter: leave those elements out)"
-                                                if self.lower == self.upper else ""))
+            raise ValueError(
+                f"parameter {self.field!r}: lower bound {self.lower} is not below the upper bound "
+                f"{self.upper}"
+                + (
+                    " (a value held fixed is not a parameter: leave those elements out)"
+                    if self.lower == self.upper
+                    else ""
+                )
+            )
         self.name = self.name or self.field
 
     # ------------------------------------------------------------------ the map theta -> field values
@@ -54,24 +65,36 @@ class Parameter:
         """The flat indices into the field's values that vary (m_sel,)."""
         m = len(field_values(net, self.field))
         if self.field in ("nodes", "loads"):
-            nodes = np.arange(net.n_nodes) if self.elements is None else np.atleast_1d(np.asarray(self.elements))
+            nodes = (
+                np.arange(net.n_nodes)
+                if self.elements is None
+                else np.atleast_1d(np.asarray(self.elements))
+            )
             cols = ["xyz".index(c) for c in self.coords]
             idx = (3 * nodes.astype(np.int64)[:, None] + np.array(cols)).ravel()
         else:
-            idx = np.arange(m) if self.elements is None else np.atleast_1d(np.asarray(self.elements, np.int64))
+            idx = (
+                np.arange(m)
+                if self.elements is None
+                else np.atleast_1d(np.asarray(self.elements, np.int64))
+            )
         if len(idx) == 0:
             raise ValueError(f"parameter {self.name!r}: no elements selected")
         if idx.min() < 0 or idx.max() >= m:
-            raise ValueError(f"parameter {self.name!r}: element {int(idx[(idx < 0) | (idx >= m)][0])} is out of "
-                             f"range (the field has {m} values)")
+            raise ValueError(
+                f"parameter {self.name!r}: element {int(idx[(idx < 0) | (idx >= m)][0])} is out of "
+                f"range (the field has {m} values)"
+            )
         if len(np.unique(idx)) != len(idx):
             raise ValueError(f"parameter {self.name!r}: an element is selected twice")
         if self.field == "nodes":
             free = ~net.fixed.reshape(-1)[idx]
             if free.any():
                 i = int(idx[np.argmax(free)])
-                raise ValueError(f"parameter {self.name!r}: node {i // 3} is free in {'xyz'[i % 3]}; only held "
-                                 f"coordinates (supports) are parameters, the equilibrium sets the free ones")
+                raise ValueError(
+                    f"parameter {self.name!r}: node {i // 3} is free in {'xyz'[i % 3]}; only held "
+                    f"coordinates (supports) are parameters, the equilibrium sets the free ones"
+                )
         return idx
 
     def labels(self, net: Net) -> np.ndarray:
@@ -81,15 +104,19 @@ class Parameter:
             return np.arange(len(idx))
         if isinstance(self.groups, str):
             if self.groups != "shared":
-                raise ValueError(f"parameter {self.name!r}: groups is 'shared', None or one label per element, got "
-                                 f"{self.groups!r}")
+                raise ValueError(
+                    f"parameter {self.name!r}: groups is 'shared', None or one label per element, got "
+                    f"{self.groups!r}"
+                )
             return np.zeros(len(idx), np.int64)
         g = np.asarray(self.groups)
         if self.field in ("nodes", "loads") and len(g) == len(idx) // len(self.coords):
             g = np.repeat(g, len(self.coords))
         if g.shape != (len(idx),):
-            raise ValueError(f"parameter {self.name!r}: groups needs one label per element ({len(idx)}), got "
-                             f"shape {g.shape}")
+            raise ValueError(
+                f"parameter {self.name!r}: groups needs one label per element ({len(idx)}), got "
+                f"shape {g.shape}"
+            )
         return np.unique(g, return_inverse=True)[1].reshape(-1)
 
     def size(self, net: Net) -> int:
@@ -181,8 +208,10 @@ class Parameters:
         self.offsets = np.concatenate([[0], np.cumsum(self.sizes)]).astype(int)
         self.matrices = [p.matrix(net) for p in self.items]
         #: the number of values of each field the parameters vary (the rows of their matrices)
-        self.field_sizes = {p.field: P.shape[0] for p, P in sorted(zip(self.items, self.matrices),
-                                                                     key=lambda t: t[0].field)}
+        self.field_sizes = {
+            p.field: P.shape[0]
+            for p, P in sorted(zip(self.items, self.matrices), key=lambda t: t[0].field)
+        }
         seen = {}
         for p, P in zip(self.items, self.matrices):
             rows = set(np.flatnonzero(np.asarray(P.sum(axis=1)).ravel()).tolist())
@@ -213,8 +242,9 @@ class Parameters:
 
     def gather(self, by_field: dict) -> np.ndarray:
         """d/d theta (r x p) from derivatives with respect to whole fields {name: (r x m_field)}."""
-        return np.concatenate([np.asarray(by_field[p.field] @ P) for p, P in zip(self.items, self.matrices)],
-                              axis=1)
+        return np.concatenate(
+            [np.asarray(by_field[p.field] @ P) for p, P in zip(self.items, self.matrices)], axis=1
+        )
 
     def labels(self) -> list:
         return [f"{p.name}[{k}]" for p, s in zip(self.items, self.sizes) for k in range(s)]

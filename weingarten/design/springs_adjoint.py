@@ -15,6 +15,7 @@ adjoint lambda solves L_FF lambda_F = (dg/dx)_F (L is symmetric), lambda = 0 on 
 (dR/dq_e)_F, one solve per spring: the closed-form derivative of the direct solve the tests hold the adjoint to.
 Units: q in N/m, x in m, so dg/dq is in (unit of g) m/N.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -31,9 +32,11 @@ def _check(net: Net, X: np.ndarray, tol: float) -> np.ndarray:
     force on every free coordinate below tol times the largest member force)."""
     extra = set(net.features) - GRADIENT_FEATURES
     if extra or len(net.slide_nodes):
-        raise ValueError(f"gradients: springs-only nets with fixed loads and held coordinates (weingarten.design "
-                         f"differentiates every element group), not "
-                         f"{sorted(extra | ({'slide'} if len(net.slide_nodes) else set()))}")
+        raise ValueError(
+            f"gradients: springs-only nets with fixed loads and held coordinates (weingarten.design "
+            f"differentiates every element group), not "
+            f"{sorted(extra | ({'slide'} if len(net.slide_nodes) else set()))}"
+        )
     X = np.asarray(X, float)
     if X.shape != net.nodes.shape:
         raise ValueError(f"gradients: X has shape {X.shape}, the net has {net.nodes.shape}")
@@ -44,13 +47,19 @@ def _check(net: Net, X: np.ndarray, tol: float) -> np.ndarray:
     r[net.fixed] = 0.0
     s = net.springs
     force = np.abs(net.q)[:, None] * np.abs(X[s[:, 1]] - X[s[:, 0]])
-    ref = max(float(force.max()) if len(force) else 0.0, float(np.abs(net.loads).max()), np.finfo(float).tiny)
+    ref = max(
+        float(force.max()) if len(force) else 0.0,
+        float(np.abs(net.loads).max()),
+        np.finfo(float).tiny,
+    )
     worst = int(np.argmax(np.abs(r).max(axis=1)))
     res = float(np.abs(r).max()) / ref
     if res > tol:
-        raise ValueError(f"gradients: the state is not an equilibrium (residual {res:.3e} of the largest member "
-                         f"force at node {worst}, above {tol:g}): relax or solve_linear it first; a gradient there "
-                         f"would be the gradient of nothing")
+        raise ValueError(
+            f"gradients: the state is not an equilibrium (residual {res:.3e} of the largest member "
+            f"force at node {worst}, above {tol:g}): relax or solve_linear it first; a gradient there "
+            f"would be the gradient of nothing"
+        )
     return X
 
 

@@ -5,6 +5,7 @@ listings); the registry knows which group owns which field (the keyword argument
 :class:`~weingarten.net.Net` and its attributes) and which features each contributes.  Adding a group is a
 new module and one line in :data:`ORDERED`.
 """
+
 from __future__ import annotations
 
 from weingarten.elements.bars import Bars
@@ -21,27 +22,43 @@ from weingarten.elements.volume import Volume
 
 #: the groups, in the driver's order: the force-producing groups, then the film nodes' tangential projection
 #: (after every force, before the slides' projection), then the constraints
-ORDERED: tuple[type[Group], ...] = (Springs, Films, Folds, Cables, Bars, ElasticBars, FilmTangent, Slides,
-                                    Curves, Volume)
+ORDERED: tuple[type[Group], ...] = (
+    Springs,
+    Films,
+    Folds,
+    Cables,
+    Bars,
+    ElasticBars,
+    FilmTangent,
+    Slides,
+    Curves,
+    Volume,
+)
 
-GROUPS: dict[str, type[Group]] = {}      # name -> class, in ORDERED's order
-FIELD_OWNER: dict[str, str] = {}         # field name -> group name
-FEATURE_OWNER: dict[str, str] = {}       # feature -> group name
+GROUPS: dict[str, type[Group]] = {}  # name -> class, in ORDERED's order
+FIELD_OWNER: dict[str, str] = {}  # field name -> group name
+FEATURE_OWNER: dict[str, str] = {}  # feature -> group name
 
 
 def _register(classes) -> None:
     for cls in classes:
         if cls.NAME in GROUPS:
-            raise ValueError(f"element group {cls.NAME!r} defined twice ({GROUPS[cls.NAME].__module__}, "
-                             f"{cls.__module__})")
+            raise ValueError(
+                f"element group {cls.NAME!r} defined twice ({GROUPS[cls.NAME].__module__}, "
+                f"{cls.__module__})"
+            )
         GROUPS[cls.NAME] = cls
         for f in cls.fields():
             if f in FIELD_OWNER:
-                raise ValueError(f"field {f!r} of group {cls.NAME!r} is already a field of {FIELD_OWNER[f]!r}")
+                raise ValueError(
+                    f"field {f!r} of group {cls.NAME!r} is already a field of {FIELD_OWNER[f]!r}"
+                )
             FIELD_OWNER[f] = cls.NAME
         for f in cls.FEATURES:
             if f in FEATURE_OWNER:
-                raise ValueError(f"feature {f!r} of group {cls.NAME!r} already belongs to {FEATURE_OWNER[f]!r}")
+                raise ValueError(
+                    f"feature {f!r} of group {cls.NAME!r} already belongs to {FEATURE_OWNER[f]!r}"
+                )
             FEATURE_OWNER[f] = cls.NAME
 
 
@@ -53,4 +70,12 @@ FEATURES = tuple(f for cls in GROUPS.values() for f in cls.FEATURES) + ("loads",
 RESULT_DEFAULTS = {k: v for cls in GROUPS.values() for k, v in cls.RESULT.items()}
 
 
-__all__ = ["GROUPS", "FIELD_OWNER", "FEATURE_OWNER", "FEATURES", "ORDERED", "RESULT_DEFAULTS", "Group"]
+__all__ = [
+    "GROUPS",
+    "FIELD_OWNER",
+    "FEATURE_OWNER",
+    "FEATURES",
+    "ORDERED",
+    "RESULT_DEFAULTS",
+    "Group",
+]

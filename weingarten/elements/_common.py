@@ -1,4 +1,5 @@
 """Small numba helpers shared by the kernels."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -39,8 +40,11 @@ def edge_lengths(x, i3, j3, k3):
 @jit
 def line_normals(dx, dy, dz):
     """Two unit vectors orthogonal to the unit direction d (and to each other)."""
-    ax, ay, az = (1.0, 0.0, 0.0) if abs(dx) <= min(abs(dy), abs(dz)) else ((0.0, 1.0, 0.0) if abs(dy) <= abs(dz)
-                                                                          else (0.0, 0.0, 1.0))
+    ax, ay, az = (
+        (1.0, 0.0, 0.0)
+        if abs(dx) <= min(abs(dy), abs(dz))
+        else ((0.0, 1.0, 0.0) if abs(dy) <= abs(dz) else (0.0, 0.0, 1.0))
+    )
     n1x, n1y, n1z = dy * az - dz * ay, dz * ax - dx * az, dx * ay - dy * ax
     s = np.sqrt(n1x * n1x + n1y * n1y + n1z * n1z)
     n1x, n1y, n1z = n1x / s, n1y / s, n1z / s

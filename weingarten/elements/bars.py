@@ -5,6 +5,7 @@ relaxation continues -- 'if a cable of an equal mesh net is too long we increase
 At that (equilibrium) moment kb is also raised to 10 |t|/L0 if smaller, so that the outer iteration
 contracts by about a factor 10 whatever the tension.  At convergence the lengths equal L0 (to the
 tolerance) and t + kb (L - L0) is the bar force (N)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -93,6 +94,7 @@ def bars_cannot_be_met(nodes, fixed, bars, L0, max_sources=8):
     misses is found by the relaxation (the length constraints not approaching)."""
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import dijkstra
+
     held = np.flatnonzero(fixed.all(axis=1))
     held = np.intersect1d(held, np.unique(bars))
     if len(held) < 2:
@@ -124,8 +126,15 @@ class Bars(ConstraintGroup):
     NAME = "bars"
     LABEL = "bar"
     INDEX = ("bars", 2)
-    VALUES = {"bar_length": (0.0, 0, np.float64, "prescribed length L0 (m), > 0"),
-              "bar_stiffness": (np.nan, 0, np.float64, "augmented-Lagrangian penalty kb (N/m); default 100 x max q")}
+    VALUES = {
+        "bar_length": (0.0, 0, np.float64, "prescribed length L0 (m), > 0"),
+        "bar_stiffness": (
+            np.nan,
+            0,
+            np.float64,
+            "augmented-Lagrangian penalty kb (N/m); default 100 x max q",
+        ),
+    }
     FEATURES = ("bars",)
     ARGS = ("bi", "bj", "L0", "kb", "tb")
     STATE = ("kb", "tb")
@@ -143,32 +152,44 @@ class Bars(ConstraintGroup):
         bad = ~(np.isfinite(self.bar_length) & (self.bar_length > 0))
         if bad.any():
             e = int(np.argmax(bad))
-            raise ValueError(f"bar {e} has length L0 = {self.bar_length[e]} (a bar needs a length > 0 m)")
+            raise ValueError(
+                f"bar {e} has length L0 = {self.bar_length[e]} (a bar needs a length > 0 m)"
+            )
         bad = ~(np.isfinite(self.bar_stiffness) & (self.bar_stiffness > 0))
         if bad.any():
             e = int(np.argmax(bad))
-            raise ValueError(f"bar {e} has penalty stiffness {self.bar_stiffness[e]} (needs > 0 N/m)")
+            raise ValueError(
+                f"bar {e} has penalty stiffness {self.bar_stiffness[e]} (needs > 0 N/m)"
+            )
         L = np.linalg.norm(net.nodes[b[:, 1]] - net.nodes[b[:, 0]], axis=1)
         if np.any(L == 0):
             e = int(np.argmax(L == 0))
-            raise ValueError(f"bar {e} has zero current length: nodes {int(b[e, 0])} and {int(b[e, 1])} coincide")
+            raise ValueError(
+                f"bar {e} has zero current length: nodes {int(b[e, 0])} and {int(b[e, 1])} coincide"
+            )
         both = net.fixed[b[:, 0]].all(axis=1) & net.fixed[b[:, 1]].all(axis=1)
         off = both & (np.abs(L - self.bar_length) > 1e-9 * self.bar_length)
         if off.any():
             e = int(np.argmax(off))
-            raise ValueError(f"bar {e} joins the fixed nodes {int(b[e, 0])} and {int(b[e, 1])}, {L[e]:.6g} m apart, "
-                             f"but must be {self.bar_length[e]:.6g} m long: the constraint cannot be met")
+            raise ValueError(
+                f"bar {e} joins the fixed nodes {int(b[e, 0])} and {int(b[e, 1])}, {L[e]:.6g} m apart, "
+                f"but must be {self.bar_length[e]:.6g} m long: the constraint cannot be met"
+            )
         far = bars_cannot_be_met(net.nodes, net.fixed, b, self.bar_length)
         if far is not None:
             a, c, path, dist = far
-            raise ValueError(f"the bars cannot all be met: the fixed nodes {a} and {c} are {dist:.6g} m apart but the "
-                             f"shortest chain of bars between them is {path:.6g} m long")
+            raise ValueError(
+                f"the bars cannot all be met: the fixed nodes {a} and {c} are {dist:.6g} m apart but the "
+                f"shortest chain of bars between them is {path:.6g} m long"
+            )
 
-    JSON_KEYS = ('bars', 'bar_stiffness')
+    JSON_KEYS = ("bars", "bar_stiffness")
 
     def to_json(self):
-        return {"bars": [[int(i), int(j), float(L)] for (i, j), L in zip(self.bars, self.bar_length)],
-                "bar_stiffness": self.bar_stiffness.tolist()}
+        return {
+            "bars": [[int(i), int(j), float(L)] for (i, j), L in zip(self.bars, self.bar_length)],
+            "bar_stiffness": self.bar_stiffness.tolist(),
+        }
 
     @classmethod
     def from_json(cls, d, nodes):
@@ -176,29 +197,43 @@ class Bars(ConstraintGroup):
         if a is None:
             return None
         kb = d.get("bar_stiffness")
-        return cls(len(nodes), bars=a[:, :2], bar_length=a[:, 2], bar_stiffness=np.nan if kb is None else kb)
+        return cls(
+            len(nodes),
+            bars=a[:, :2],
+            bar_length=a[:, 2],
+            bar_stiffness=np.nan if kb is None else kb,
+        )
 
     def pack(self):
         c = np.ascontiguousarray
-        return {"bi": c(self.bars[:, 0]), "bj": c(self.bars[:, 1]), "L0": self.bar_length,
-                "kb": self.bar_stiffness.copy(), "tb": np.zeros(len(self))}
+        return {
+            "bi": c(self.bars[:, 0]),
+            "bj": c(self.bars[:, 1]),
+            "L0": self.bar_length,
+            "kb": self.bar_stiffness.copy(),
+            "tb": np.zeros(len(self)),
+        }
 
     @classmethod
     def snippets(cls, features):
         return Snippets(
-            imports=["from weingarten.elements.bars import bar_forces, bar_stiffness, bar_max_force, bar_update, bar_error"],
+            imports=[
+                "from weingarten.elements.bars import bar_forces, bar_stiffness, bar_max_force, bar_update, bar_error"
+            ],
             forces=["    bar_forces(x, bi, bj, L0, kb, tb, f)"],
             stiffness=["    bar_stiffness(x, bi, bj, L0, kb, tb, kd)"],
             maxforce=["    mf = max(mf, bar_max_force(x, bi, bj, L0, kb, tb))"],
-            outer=["            if bar_error(x, bi, bj, L0) > tol_len:",
-                   "                ok = False",
-                   "                bar_update(x, bi, bj, L0, kb, tb)"])
+            outer=[
+                "            if bar_error(x, bi, bj, L0) > tol_len:",
+                "                ok = False",
+                "                bar_update(x, bi, bj, L0, kb, tb)",
+            ],
+        )
 
     def _geometry(self, X):
         d = X[self.bars[:, 1]] - X[self.bars[:, 0]]
         L = np.linalg.norm(d, axis=1)
         return d, L
-
 
     def constraint_values(self, X):
         return self._geometry(X)[1] - self.bar_length
@@ -208,7 +243,9 @@ class Bars(ConstraintGroup):
         e = d / L[:, None]
         k = len(self)
         rows = np.repeat(np.arange(k), 6)
-        cols = np.concatenate([3 * self.bars[:, [0]] + np.arange(3), 3 * self.bars[:, [1]] + np.arange(3)], 1).ravel()
+        cols = np.concatenate(
+            [3 * self.bars[:, [0]] + np.arange(3), 3 * self.bars[:, [1]] + np.arange(3)], 1
+        ).ravel()
         vals = np.concatenate([-e, e], 1).ravel()
         return sps.csr_matrix((vals, (rows, cols)), shape=(k, 3 * self.n_nodes))
 
@@ -227,7 +264,7 @@ class Bars(ConstraintGroup):
     def force_derivative(self, X, name):
         if name != "bar_length":
             return super().force_derivative(X, name)
-        return sps.csr_matrix((3 * self.n_nodes, len(self)))      # a bar's force is its multiplier's
+        return sps.csr_matrix((3 * self.n_nodes, len(self)))  # a bar's force is its multiplier's
 
     def constraint_scale(self, X):
         return self.bar_length
@@ -252,8 +289,10 @@ class Bars(ConstraintGroup):
         err = np.abs(L - self.bar_length) / self.bar_length
         e = int(np.argmax(err))
         if err[e] > 1e-6:
-            return (f"bar {e} (nodes {self.bars[e].tolist()}) is {L[e]:.6g} m long for L0 = {self.bar_length[e]:.6g} m "
-                    f"with tension {packed['tb'][e]:.4g} N")
+            return (
+                f"bar {e} (nodes {self.bars[e].tolist()}) is {L[e]:.6g} m long for L0 = {self.bar_length[e]:.6g} m "
+                f"with tension {packed['tb'][e]:.4g} N"
+            )
         return None
 
     def result_fields(self, X, packed):

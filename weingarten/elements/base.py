@@ -18,6 +18,7 @@ bound), ``mf`` (largest member force), ``im`` (inverse masses per coordinate, 0 
 ``ok`` (set False in ``outer`` to refuse convergence and restart after a multiplier update) and
 ``{args}`` (the driver's whole argument list).
 """
+
 from __future__ import annotations
 
 import copy
@@ -38,7 +39,9 @@ def as_float_array(name, a, shape_tail):
     if arr.size == 0:
         arr = arr.reshape((0,) + shape_tail)
     if arr.ndim != 1 + len(shape_tail) or arr.shape[1:] != shape_tail:
-        raise ValueError(f"{name}: expected shape (n, {', '.join(map(str, shape_tail))}), got {arr.shape}")
+        raise ValueError(
+            f"{name}: expected shape (n, {', '.join(map(str, shape_tail))}), got {arr.shape}"
+        )
     return np.ascontiguousarray(arr)
 
 
@@ -70,7 +73,9 @@ def per_element(name, value, count, width=0, dtype=np.float64):
         return np.ascontiguousarray(np.broadcast_to(arr, shape).copy())
     if arr.shape != shape:
         what = "one value" if width == 0 else f"one row of {width}"
-        raise ValueError(f"{name}: expected {what} or {count} {'values' if width == 0 else 'rows'}, got shape {arr.shape}")
+        raise ValueError(
+            f"{name}: expected {what} or {count} {'values' if width == 0 else 'rows'}, got shape {arr.shape}"
+        )
     return np.ascontiguousarray(arr)
 
 
@@ -91,11 +96,14 @@ def check_keys(d: dict, known, where: str = ""):
     """ValueError for the first key of d not in known: "unknown key 'load' (did you mean 'loads'?)" (a format
     that silently dropped a misspelt key would relax a net without its loads and call it converged)."""
     import difflib
+
     known = list(known)
     for k in d:
         if k not in known:
             near = difflib.get_close_matches(str(k), known, n=1, cutoff=0.6)
-            hint = f" (did you mean {near[0]!r}?)" if near else f" (known: {', '.join(sorted(known))})"
+            hint = (
+                f" (did you mean {near[0]!r}?)" if near else f" (known: {', '.join(sorted(known))})"
+            )
             raise ValueError(f"{where}unknown key {k!r}{hint}")
 
 
@@ -108,17 +116,26 @@ def first_bad(mask) -> int:
 def degenerate_triangles(a, b, c, rel=1e-12):
     """(mask, area, longest side) of triangles a, b, c ((k, 3) each) whose area is at most rel x longest side^2."""
     area = 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1)
-    lmax = np.maximum.reduce([np.linalg.norm(b - a, axis=1), np.linalg.norm(c - b, axis=1),
-                              np.linalg.norm(a - c, axis=1)])
+    lmax = np.maximum.reduce(
+        [
+            np.linalg.norm(b - a, axis=1),
+            np.linalg.norm(c - b, axis=1),
+            np.linalg.norm(a - c, axis=1),
+        ]
+    )
     return area <= rel * np.maximum(lmax, np.finfo(float).tiny) ** 2, area, lmax
 
 
 def point_rows_gradient(G, nodes, n_nodes) -> sps.csr_matrix:
     """dc/dx (k x 3n) of k constraint rows each on one node: row r has the gradient G[r] (3,) at node nodes[r]."""
     k = len(nodes)
-    return sps.csr_matrix((np.asarray(G).ravel(), (np.repeat(np.arange(k), 3),
-                                                  (3 * np.asarray(nodes)[:, None] + np.arange(3)).ravel())),
-                          shape=(k, 3 * n_nodes))
+    return sps.csr_matrix(
+        (
+            np.asarray(G).ravel(),
+            (np.repeat(np.arange(k), 3), (3 * np.asarray(nodes)[:, None] + np.arange(3)).ravel()),
+        ),
+        shape=(k, 3 * n_nodes),
+    )
 
 
 def axial_jacobian(n, i, j, X, tension, dtension_dL):
@@ -128,7 +145,9 @@ def axial_jacobian(n, i, j, X, tension, dtension_dL):
     L = np.linalg.norm(d, axis=1)
     e = d / L[:, None]
     t, dt = np.broadcast_to(tension, L.shape), np.broadcast_to(dtension_dL, L.shape)
-    k = (dt - t / L)[:, None, None] * e[:, :, None] * e[:, None, :] + (t / L)[:, None, None] * np.eye(3)
+    k = (dt - t / L)[:, None, None] * e[:, :, None] * e[:, None, :] + (t / L)[
+        :, None, None
+    ] * np.eye(3)
     rows, cols, vals = [], [], []
     for a, b, s in ((i, i, -1.0), (j, j, -1.0), (i, j, 1.0), (j, i, 1.0)):
         r = (3 * a[:, None, None] + np.arange(3)[None, :, None]) + 0 * np.arange(3)[None, None, :]
@@ -136,7 +155,9 @@ def axial_jacobian(n, i, j, X, tension, dtension_dL):
         rows.append(r.ravel())
         cols.append(c.ravel())
         vals.append((s * k).ravel())
-    return sps.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(3 * n, 3 * n))
+    return sps.csr_matrix(
+        (np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(3 * n, 3 * n)
+    )
 
 
 def element_columns(n_nodes, nodes, vectors) -> sps.csr_matrix:
@@ -162,7 +183,7 @@ def fd_jacobian(forces, X, stencils, h=None):
     A2 = (A @ A).tocsr()
     colour = -np.ones(n, dtype=np.int64)
     for i in np.unique(stencils):
-        used = set(colour[A2.indices[A2.indptr[i]:A2.indptr[i + 1]]].tolist())
+        used = set(colour[A2.indices[A2.indptr[i] : A2.indptr[i + 1]]].tolist())
         c = 0
         while c in used:
             c += 1
@@ -177,27 +198,36 @@ def fd_jacobian(forces, X, stencils, h=None):
             Xm[members, d] -= h
             df = (forces(Xp) - forces(Xm)) / (2 * h)
             for b in members:
-                nb = A.indices[A.indptr[b]:A.indptr[b + 1]]
+                nb = A.indices[A.indptr[b] : A.indptr[b + 1]]
                 for e in range(3):
                     rows.append(3 * nb + e)
                     cols.append(np.full(len(nb), 3 * b + d))
                     vals.append(df[nb, e])
     if not rows:
         return sps.csr_matrix((3 * n, 3 * n))
-    return sps.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(3 * n, 3 * n))
+    return sps.csr_matrix(
+        (np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(3 * n, 3 * n)
+    )
 
 
 # ---------------------------------------------------------------------- driver snippets
 @dataclass
 class Snippets:
     """Source lines a group contributes to the generated driver (see the module docstring)."""
-    imports: list = field(default_factory=list)     # "from weingarten.elements.x import a, b"
-    forces: list = field(default_factory=list)      # in forces(x, f, ...), indented 4
-    stiffness: list = field(default_factory=list)   # in masses(...), accumulate into kd, indented 4
-    maxforce: list = field(default_factory=list)    # in max_member_force(...), update mf, indented 4
-    project: list = field(default_factory=list)     # after forces in each step: remove constraint reactions, indented 8
-    correct: list = field(default_factory=list)     # after the position update: restore the constraints, indented 8
-    outer: list = field(default_factory=list)       # at force equilibrium: a multiplier update sets ok = False, indented 12
+
+    imports: list = field(default_factory=list)  # "from weingarten.elements.x import a, b"
+    forces: list = field(default_factory=list)  # in forces(x, f, ...), indented 4
+    stiffness: list = field(default_factory=list)  # in masses(...), accumulate into kd, indented 4
+    maxforce: list = field(default_factory=list)  # in max_member_force(...), update mf, indented 4
+    project: list = field(
+        default_factory=list
+    )  # after forces in each step: remove constraint reactions, indented 8
+    correct: list = field(
+        default_factory=list
+    )  # after the position update: restore the constraints, indented 8
+    outer: list = field(
+        default_factory=list
+    )  # at force equilibrium: a multiplier update sets ok = False, indented 12
 
 
 # ---------------------------------------------------------------------- the group base class
@@ -209,32 +239,39 @@ def required(method):
 
 class Group:
     """One kind of element.  Subclasses set the class attributes and override what they provide."""
-    NAME: ClassVar[str] = ""                 # registry key, e.g. "springs"
-    LABEL: ClassVar[str] = ""                # the word for one element in messages ("spring")
-    INDEX: ClassVar[tuple] = ("", 2)         # (name of the index field, width)
-    VALUES: ClassVar[dict] = {}              # name -> (default, width, dtype, unit/doc)
-    PARAMS: ClassVar[dict] = {}              # name -> default (normalised by _params)
-    FEATURES: ClassVar[tuple] = ()           # the features this group may contribute, in driver order
-    ARGS: ClassVar[tuple] = ()               # the driver arguments (pack() returns exactly these names)
-    STATE: ClassVar[tuple] = ()              # arguments the driver mutates that a replay must restore
-    PROJECT_WRITES: ClassVar[tuple] = ()     # arguments project_final writes (a trial projection copies them)
-    RESULT: ClassVar[dict] = {}              # Result fields it adds -> their value when the group is absent
+
+    NAME: ClassVar[str] = ""  # registry key, e.g. "springs"
+    LABEL: ClassVar[str] = ""  # the word for one element in messages ("spring")
+    INDEX: ClassVar[tuple] = ("", 2)  # (name of the index field, width)
+    VALUES: ClassVar[dict] = {}  # name -> (default, width, dtype, unit/doc)
+    PARAMS: ClassVar[dict] = {}  # name -> default (normalised by _params)
+    FEATURES: ClassVar[tuple] = ()  # the features this group may contribute, in driver order
+    ARGS: ClassVar[tuple] = ()  # the driver arguments (pack() returns exactly these names)
+    STATE: ClassVar[tuple] = ()  # arguments the driver mutates that a replay must restore
+    PROJECT_WRITES: ClassVar[
+        tuple
+    ] = ()  # arguments project_final writes (a trial projection copies them)
+    RESULT: ClassVar[dict] = {}  # Result fields it adds -> their value when the group is absent
     #: the methods a concrete group of this kind must implement (checked when the class is defined)
     REQUIRES: ClassVar[tuple] = ()
 
     def __init_subclass__(cls, **kw):
         super().__init_subclass__(**kw)
-        if not cls.NAME:                     # a kind or a helper base, not a group
+        if not cls.NAME:  # a kind or a helper base, not a group
             return
         need = list(cls.REQUIRES)
-        if cls.FEATURES:                     # driver code: the arrays and the snippets
+        if cls.FEATURES:  # driver code: the arrays and the snippets
             need += ["pack", "snippets"]
         if cls.JSON_KEYS:
             need += ["to_json", "from_json"]
-        missing = [m for m in dict.fromkeys(need) if getattr(getattr(cls, m, None), "required", False)]
+        missing = [
+            m for m in dict.fromkeys(need) if getattr(getattr(cls, m, None), "required", False)
+        ]
         if missing:
-            raise TypeError(f"element group {cls.NAME!r} ({cls.__name__}, a {cls.kind()}) does not implement "
-                            f"{', '.join(missing)}")
+            raise TypeError(
+                f"element group {cls.NAME!r} ({cls.__name__}, a {cls.kind()}) does not implement "
+                f"{', '.join(missing)}"
+            )
 
     @classmethod
     def kind(cls) -> str:
@@ -310,7 +347,9 @@ class Group:
         if out.any():
             e = first_bad(out)
             bad = el[e][out[e]] if el.ndim == 2 else [el[e]]
-            raise ValueError(f"{self.LABEL} {e} refers to node {int(bad[0])} but the net has {n} nodes (0..{n - 1})")
+            raise ValueError(
+                f"{self.LABEL} {e} refers to node {int(bad[0])} but the net has {n} nodes (0..{n - 1})"
+            )
 
     def validate(self, net):
         """Raise ValueError naming the element and what is wrong."""
@@ -327,7 +366,7 @@ class Group:
         return []
 
     # -------------------------------------------------------------- JSON
-    JSON_KEYS: ClassVar[tuple] = ()          # the keys of a net's JSON object this group reads (and writes)
+    JSON_KEYS: ClassVar[tuple] = ()  # the keys of a net's JSON object this group reads (and writes)
 
     @required
     def to_json(self) -> dict:
@@ -383,8 +422,10 @@ class Group:
     def force_derivative(self, X, name) -> sps.csr_matrix:
         """d f / d (field ``name``) (3n x m) at X: the force derivative with respect to each element's value
         (a law parameter: one column)."""
-        raise ValueError(f"element group {self.NAME!r} has no derivative with respect to {name!r} "
-                         f"(it has: {', '.join(self.DERIVATIVES) or 'none'})")
+        raise ValueError(
+            f"element group {self.NAME!r} has no derivative with respect to {name!r} "
+            f"(it has: {', '.join(self.DERIVATIVES) or 'none'})"
+        )
 
     def constraint_derivative(self, X, name) -> sps.csr_matrix:
         """d c / d (field ``name``) (k x m) of a constraint group's equations (zero unless the field enters them)."""
@@ -407,8 +448,15 @@ class Group:
             self.set(name, np.asarray(values, float))
             return
         import dataclasses
+
         law, attr = name.split(".")
-        self._params({law: dataclasses.replace(getattr(self, law), **{attr: float(np.asarray(values).reshape(-1)[0])})})
+        self._params(
+            {
+                law: dataclasses.replace(
+                    getattr(self, law), **{attr: float(np.asarray(values).reshape(-1)[0])}
+                )
+            }
+        )
 
     def max_force_ref(self, X) -> float:
         """The largest member force (N) at X: the scale of the residual."""
@@ -447,7 +495,10 @@ class Group:
     def constraint_scale(self, X) -> np.ndarray:
         """The natural size of each constraint row (m for positions; bars their length, the volume itself), the
         scale of Newton's merit function."""
-        return np.full(len(self.constraint_values(X)), max(float(np.ptp(X, axis=0).max()), np.finfo(float).tiny))
+        return np.full(
+            len(self.constraint_values(X)),
+            max(float(np.ptp(X, axis=0).max()), np.finfo(float).tiny),
+        )
 
     def constraint_error(self, X) -> float:
         """The largest constraint violation, relative (bars: |L - L0|/L0), 0 when met."""
@@ -490,6 +541,7 @@ class Group:
 class ForceGroup(Group):
     """Elements that put forces on the nodes (springs, films, folds, cables, elastic bars): reference forces, their
     Jacobian and the largest member force."""
+
     REQUIRES = ("forces_ref", "jacobian", "max_force_ref")
 
     @required
@@ -501,7 +553,13 @@ class ForceGroup(Group):
 class ConstraintGroup(Group):
     """Equations c(x) = 0 held by multipliers (Newton's KKT rows) whose forces are members' (bars: their
     tensions).  Its own forces are its multipliers': ``forces_ref`` and ``jacobian`` are zero."""
-    REQUIRES = ("constraint_values", "constraint_gradient", "constraint_hessian", "constraint_error")
+
+    REQUIRES = (
+        "constraint_values",
+        "constraint_gradient",
+        "constraint_hessian",
+        "constraint_error",
+    )
 
     def forces_ref(self, X) -> np.ndarray:
         return self.no_forces(X)
@@ -539,11 +597,14 @@ class ProjectionGroup(Group):
     """A transformation of the other groups' total force, with no forces of its own (the regularised film nodes:
     their force balance is the film's along the normal and the regularising springs' in the tangent plane); held
     to its numpy reference ``project_ref`` and its Jacobian."""
+
     REQUIRES = ("project_ref", "project_jacobian", "project_columns")
 
     def forces_ref(self, X) -> np.ndarray:
-        raise NotImplementedError(f"element group {self.NAME!r} has no reference forces of its own: it projects "
-                                  "the others' (project_ref, project_jacobian)")
+        raise NotImplementedError(
+            f"element group {self.NAME!r} has no reference forces of its own: it projects "
+            "the others' (project_ref, project_jacobian)"
+        )
 
     @required
     def project_ref(self, X, f) -> np.ndarray:

@@ -1,12 +1,19 @@
 """Constant-tension cables (the edge cables of Figure 13): each segment i-j carries a tension T_c (N)
 whatever its length, so nodes slide freely along the cable: force on i is T_c (x_j - x_i)/L."""
+
 from __future__ import annotations
 
 import numpy as np
 
 from weingarten._numba import jit
 from weingarten.elements._common import add_axial
-from weingarten.elements.base import ForceGroup, Snippets, axial_jacobian, element_columns, json_rows
+from weingarten.elements.base import (
+    ForceGroup,
+    Snippets,
+    axial_jacobian,
+    element_columns,
+    json_rows,
+)
 from weingarten.elements.springs import check_pairs
 
 
@@ -23,7 +30,9 @@ def cable_stiffness(x, ci, cj, Tc, kd):
     """Geometric stiffness T/L of a constant-tension segment: row sum 2|T|/L at each end."""
     for e in range(ci.shape[0]):
         i3, j3 = 3 * ci[e], 3 * cj[e]
-        L = np.sqrt((x[j3] - x[i3]) ** 2 + (x[j3 + 1] - x[i3 + 1]) ** 2 + (x[j3 + 2] - x[i3 + 2]) ** 2)
+        L = np.sqrt(
+            (x[j3] - x[i3]) ** 2 + (x[j3 + 1] - x[i3 + 1]) ** 2 + (x[j3 + 2] - x[i3 + 2]) ** 2
+        )
         kk = 2.0 * abs(Tc[e]) / L
         kd[ci[e]] += kk
         kd[cj[e]] += kk
@@ -63,15 +72,21 @@ class Cables(ForceGroup):
         L = np.linalg.norm(net.nodes[c[:, 1]] - net.nodes[c[:, 0]], axis=1)
         if np.any(L == 0):
             e = int(np.argmax(L == 0))
-            raise ValueError(f"cable {e} has zero length: nodes {int(c[e, 0])} and {int(c[e, 1])} coincide")
+            raise ValueError(
+                f"cable {e} has zero length: nodes {int(c[e, 0])} and {int(c[e, 1])} coincide"
+            )
         if not np.all(np.isfinite(self.cable_tension)):
             e = int(np.argmax(~np.isfinite(self.cable_tension)))
             raise ValueError(f"cable {e} has a non-finite tension")
 
-    JSON_KEYS = ('cables',)
+    JSON_KEYS = ("cables",)
 
     def to_json(self):
-        return {"cables": [[int(i), int(j), float(t)] for (i, j), t in zip(self.cables, self.cable_tension)]}
+        return {
+            "cables": [
+                [int(i), int(j), float(t)] for (i, j), t in zip(self.cables, self.cable_tension)
+            ]
+        }
 
     @classmethod
     def from_json(cls, d, nodes):
@@ -86,16 +101,22 @@ class Cables(ForceGroup):
 
     @classmethod
     def snippets(cls, features):
-        return Snippets(imports=["from weingarten.elements.cables import cable_forces, cable_stiffness, cable_max_force"],
-                        forces=["    cable_forces(x, ci, cj, Tc, f)"],
-                        stiffness=["    cable_stiffness(x, ci, cj, Tc, kd)"],
-                        maxforce=["    mf = max(mf, cable_max_force(Tc))"])
+        return Snippets(
+            imports=[
+                "from weingarten.elements.cables import cable_forces, cable_stiffness, cable_max_force"
+            ],
+            forces=["    cable_forces(x, ci, cj, Tc, f)"],
+            stiffness=["    cable_stiffness(x, ci, cj, Tc, kd)"],
+            maxforce=["    mf = max(mf, cable_max_force(Tc))"],
+        )
 
     def forces_ref(self, X):
         return cable_forces_ref(X, self.cables, self.cable_tension)
 
     def jacobian(self, X):
-        return axial_jacobian(self.n_nodes, self.cables[:, 0], self.cables[:, 1], X, self.cable_tension, 0.0)
+        return axial_jacobian(
+            self.n_nodes, self.cables[:, 0], self.cables[:, 1], X, self.cable_tension, 0.0
+        )
 
     DERIVATIVES = {"cable_tension": "N"}
 

@@ -8,14 +8,21 @@ rows are the two normals of that segment, N (x - p) = 0 (a polyline is piecewise
 ``Net.slide_on_curve(nodes, points, closed=False)`` adds them; a node may be on one curve only, and not also on a
 plane, line or sphere (:mod:`weingarten.elements.slides`).
 """
+
 from __future__ import annotations
 
 import numpy as np
 import scipy.sparse as sps
 
 from weingarten._numba import jit
-from weingarten.elements.base import ReactionGroup, Snippets, check_keys, first_bad, point_rows_gradient
 from weingarten.elements._common import line_normals
+from weingarten.elements.base import (
+    ReactionGroup,
+    Snippets,
+    check_keys,
+    first_bad,
+    point_rows_gradient,
+)
 
 
 @jit
@@ -50,12 +57,12 @@ def _segment_for(x, i3, c, cp, co, fx, fy, fz):
     polyline, where it is the segment the force points into (hold = True when it points out of both: the bead
     rests at the corner, the whole force a reaction)."""
     s, u, d2 = _nearest(x, i3, c, cp, co)
-    first, last = co[c], co[c + 1] - 2                      # the curve's first and last segment
+    first, last = co[c], co[c + 1] - 2  # the curve's first and last segment
     closed = True
     for k in range(3):
         if cp[3 * first + k] != cp[3 * (last + 1) + k]:
             closed = False
-    a, b = -1, -1                                           # the segments meeting at the vertex, a before b
+    a, b = -1, -1  # the segments meeting at the vertex, a before b
     if u >= 1.0:
         a, b = s, (s + 1 if s < last else (first if closed else -1))
     elif u <= 0.0:
@@ -116,10 +123,14 @@ def _segment_for_ref(xi, fi, P):
     s, u, _ = nearest_ref(xi, P)
     last = len(P) - 2
     closed = bool(np.all(P[0] == P[-1]))
-    tan = lambda k: (P[k + 1] - P[k]) / np.linalg.norm(P[k + 1] - P[k])      # noqa: E731
+    tan = lambda k: (P[k + 1] - P[k]) / np.linalg.norm(P[k + 1] - P[k])  # noqa: E731
     if 0.0 < u < 1.0:
         return s, False
-    a, b = (s, s + 1 if s < last else (0 if closed else -1)) if u >= 1.0 else (s - 1 if s > 0 else (last if closed else -1), s)
+    a, b = (
+        (s, s + 1 if s < last else (0 if closed else -1))
+        if u >= 1.0
+        else (s - 1 if s > 0 else (last if closed else -1), s)
+    )
     if b >= 0 and fi @ tan(b) > 0:
         return b, False
     if a >= 0 and fi @ tan(a) < 0:
@@ -158,32 +169,44 @@ class Curves(ReactionGroup):
     NAME = "curves"
     LABEL = "curve constraint"
     INDEX = ("curve_nodes", 0)
-    VALUES = {"curve_id": (0, 0, np.int64, "the curve each node slides on (an index into curve_points)")}
-    PARAMS = {"curve_points": ()}          # one (k, 3) polyline (m) per curve, k >= 2; closed ones repeat the first
+    VALUES = {
+        "curve_id": (0, 0, np.int64, "the curve each node slides on (an index into curve_points)")
+    }
+    PARAMS = {
+        "curve_points": ()
+    }  # one (k, 3) polyline (m) per curve, k >= 2; closed ones repeat the first
     FEATURES = ("curve",)
     ARGS = ("cn", "cc", "cp", "co", "cr")
     JSON_KEYS = ("curves",)
 
     def _params(self, params):
         if "curve_points" in params:
-            self.curve_points = tuple(np.ascontiguousarray(np.asarray(P, float).reshape(-1, 3))
-                                      for P in params["curve_points"])
+            self.curve_points = tuple(
+                np.ascontiguousarray(np.asarray(P, float).reshape(-1, 3))
+                for P in params["curve_points"]
+            )
 
     def add(self, nodes, points, closed=False):
         try:
             P = np.asarray(points, float)
         except (TypeError, ValueError):
-            raise ValueError(f"slide_on_curve: points are (k, 3) numbers, got {points!r:.60}") from None
+            raise ValueError(
+                f"slide_on_curve: points are (k, 3) numbers, got {points!r:.60}"
+            ) from None
         if P.ndim != 2 or P.shape[1] != 3 or len(P) < 2 or not np.all(np.isfinite(P)):
-            raise ValueError(f"slide_on_curve: points are (k, 3) finite with k >= 2, got shape {P.shape}")
+            raise ValueError(
+                f"slide_on_curve: points are (k, 3) finite with k >= 2, got shape {P.shape}"
+            )
         if closed:
             P = np.concatenate([P, P[:1]])
         seg = np.linalg.norm(np.diff(P, axis=0), axis=1)
         if np.any(seg == 0):
-            raise ValueError(f"slide_on_curve: segment {int(np.argmax(seg == 0))} of the curve has zero length")
+            raise ValueError(
+                f"slide_on_curve: segment {int(np.argmax(seg == 0))} of the curve has zero length"
+            )
         idx = np.atleast_1d(np.asarray(nodes, np.int64))
         cid = len(self.curve_points)
-        old = self.curve_id.copy()                   # (set() re-broadcasts curve_id to the new length)
+        old = self.curve_id.copy()  # (set() re-broadcasts curve_id to the new length)
         self.curve_points = self.curve_points + (P,)
         self.set("curve_nodes", np.concatenate([self.curve_nodes, idx]))
         self.set("curve_id", np.concatenate([old, np.full(len(idx), cid)]))
@@ -196,32 +219,46 @@ class Curves(ReactionGroup):
         return cp, co
 
     def gaps(self, X):
-        return np.array([np.linalg.norm(X[i] - nearest_ref(X[i], self.curve_points[c])[2])
-                         for i, c in zip(self.curve_nodes, self.curve_id)])
+        return np.array(
+            [
+                np.linalg.norm(X[i] - nearest_ref(X[i], self.curve_points[c])[2])
+                for i, c in zip(self.curve_nodes, self.curve_id)
+            ]
+        )
 
     def validate(self, net):
         if len(np.unique(self.curve_nodes)) != len(self.curve_nodes):
             u, c = np.unique(self.curve_nodes, return_counts=True)
-            raise ValueError(f"node {int(u[np.argmax(c > 1)])} is on two curves (a node slides on one curve)")
+            raise ValueError(
+                f"node {int(u[np.argmax(c > 1)])} is on two curves (a node slides on one curve)"
+            )
         bad = (self.curve_id < 0) | (self.curve_id >= len(self.curve_points))
         if bad.any():
-            raise ValueError(f"curve constraint {first_bad(bad)} names curve {int(self.curve_id[first_bad(bad)])}, but "
-                             f"there are {len(self.curve_points)} curves")
+            raise ValueError(
+                f"curve constraint {first_bad(bad)} names curve {int(self.curve_id[first_bad(bad)])}, but "
+                f"there are {len(self.curve_points)} curves"
+            )
         both = net.fixed[self.curve_nodes].any(axis=1)
         if both.any():
-            raise ValueError(f"node {int(self.curve_nodes[first_bad(both)])} is both fixed and sliding on a curve")
+            raise ValueError(
+                f"node {int(self.curve_nodes[first_bad(both)])} is both fixed and sliding on a curve"
+            )
         sl = net.group("slides")
         if sl is not None and len(sl):
             common = np.intersect1d(sl.slide_nodes, self.curve_nodes)
             if len(common):
-                raise ValueError(f"node {int(common[0])} slides on a curve and on a plane, line or sphere: one of them")
+                raise ValueError(
+                    f"node {int(common[0])} slides on a curve and on a plane, line or sphere: one of them"
+                )
         size = max(float(np.ptp(net.nodes, axis=0).max()), 1.0)
         gap = self.gaps(net.nodes)
         off = gap > 1e-9 * size
         if off.any():
             e = first_bad(off)
-            raise ValueError(f"node {int(self.curve_nodes[e])} is {gap[e]:.3g} m off the curve it slides on (curve "
-                             f"constraint {e}); place it on the curve")
+            raise ValueError(
+                f"node {int(self.curve_nodes[e])} is {gap[e]:.3g} m off the curve it slides on (curve "
+                f"constraint {e}); place it on the curve"
+            )
 
     def held_directions(self, net):
         out = []
@@ -233,8 +270,12 @@ class Curves(ReactionGroup):
         return out
 
     def to_json(self):
-        return {"curves": [{"points": P.tolist(), "nodes": self.curve_nodes[self.curve_id == k].tolist()}
-                           for k, P in enumerate(self.curve_points)]}
+        return {
+            "curves": [
+                {"points": P.tolist(), "nodes": self.curve_nodes[self.curve_id == k].tolist()}
+                for k, P in enumerate(self.curve_points)
+            ]
+        }
 
     @classmethod
     def from_json(cls, d, nodes):
@@ -244,23 +285,35 @@ class Curves(ReactionGroup):
         g = cls(len(nodes))
         for k, item in enumerate(items):
             if not isinstance(item, dict) or "points" not in item or "nodes" not in item:
-                raise ValueError(f"curves {k}: expected {{'points': [[x, y, z], ...], 'nodes': [i, ...]}}")
+                raise ValueError(
+                    f"curves {k}: expected {{'points': [[x, y, z], ...], 'nodes': [i, ...]}}"
+                )
             check_keys(item, ("points", "nodes"), f"curves {k}: ")
             g.add(item["nodes"], item["points"])
         return g
 
     def pack(self):
         cp, co = self._flat()
-        return {"cn": self.curve_nodes, "cc": self.curve_id, "cp": cp, "co": co, "cr": np.zeros(len(self))}
+        return {
+            "cn": self.curve_nodes,
+            "cc": self.curve_id,
+            "cp": cp,
+            "co": co,
+            "cr": np.zeros(len(self)),
+        }
 
     @classmethod
     def snippets(cls, features):
-        return Snippets(imports=["from weingarten.elements.curves import curve_project_forces, curve_correct"],
-                        project=["        curve_project_forces(x, cn, cc, cp, co, cr, f)"],
-                        correct=["        curve_correct(x, v, cn, cc, cp, co)"])
+        return Snippets(
+            imports=["from weingarten.elements.curves import curve_project_forces, curve_correct"],
+            project=["        curve_project_forces(x, cn, cc, cp, co, cr, f)"],
+            correct=["        curve_correct(x, v, cn, cc, cp, co)"],
+        )
 
     def project_final(self, x, f, packed, im):
-        curve_project_forces(x, packed["cn"], packed["cc"], packed["cp"], packed["co"], packed["cr"], f)
+        curve_project_forces(
+            x, packed["cn"], packed["cc"], packed["cp"], packed["co"], packed["cr"], f
+        )
         return {}
 
     # -------------------------------------------------------------- Newton

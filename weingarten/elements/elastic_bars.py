@@ -6,13 +6,21 @@ members' EA and the form-found lengths then carry the new load.
 Stiffness of one bar (its Hessian block): k = (EA/L0) e e^T + (t/L)(I - e e^T) with e the unit vector along
 it; its spectral norm is at most EA/L0 + |t|/L, the per-node bound of the driver's masses.
 """
+
 from __future__ import annotations
 
 import numpy as np
 
 from weingarten._numba import jit
 from weingarten.elements._common import add_axial
-from weingarten.elements.base import ForceGroup, Snippets, axial_jacobian, element_columns, first_bad, json_rows
+from weingarten.elements.base import (
+    ForceGroup,
+    Snippets,
+    axial_jacobian,
+    element_columns,
+    first_bad,
+    json_rows,
+)
 from weingarten.elements.springs import check_pairs
 
 
@@ -69,8 +77,10 @@ class ElasticBars(ForceGroup):
     NAME = "elastic_bars"
     LABEL = "elastic bar"
     INDEX = ("elastic_bars", 2)
-    VALUES = {"elastic_length": (0.0, 0, np.float64, "rest length L0 (m), > 0"),
-              "elastic_EA": (0.0, 0, np.float64, "axial stiffness EA (N), > 0")}
+    VALUES = {
+        "elastic_length": (0.0, 0, np.float64, "rest length L0 (m), > 0"),
+        "elastic_EA": (0.0, 0, np.float64, "axial stiffness EA (N), > 0"),
+    }
     FEATURES = ("elastic-bars",)
     ARGS = ("ei", "ej", "eL0", "eEA")
     RESULT = {"elastic_bar_forces": np.zeros(0), "elastic_bar_lengths": np.zeros(0)}
@@ -85,23 +95,34 @@ class ElasticBars(ForceGroup):
     def validate(self, net):
         b = self.elastic_bars
         check_pairs("elastic bar", b, self.n_nodes)
-        for name, what in (("elastic_length", "rest length L0"), ("elastic_EA", "axial stiffness EA")):
+        for name, what in (
+            ("elastic_length", "rest length L0"),
+            ("elastic_EA", "axial stiffness EA"),
+        ):
             v = getattr(self, name)
             bad = ~(np.isfinite(v) & (v > 0))
             if bad.any():
                 e = first_bad(bad)
                 unit = "m" if name == "elastic_length" else "N"
-                raise ValueError(f"elastic bar {e} has {what} = {v[e]} (needs a finite value > 0 {unit})")
+                raise ValueError(
+                    f"elastic bar {e} has {what} = {v[e]} (needs a finite value > 0 {unit})"
+                )
         L = self._lengths(net.nodes)
         if np.any(L == 0):
             e = int(np.argmax(L == 0))
-            raise ValueError(f"elastic bar {e} has zero length: nodes {int(b[e, 0])} and {int(b[e, 1])} coincide")
+            raise ValueError(
+                f"elastic bar {e} has zero length: nodes {int(b[e, 0])} and {int(b[e, 1])} coincide"
+            )
 
-    JSON_KEYS = ('elastic_bars',)
+    JSON_KEYS = ("elastic_bars",)
 
     def to_json(self):
-        return {"elastic_bars": [[int(i), int(j), float(L), float(k)] for (i, j), L, k in
-                                 zip(self.elastic_bars, self.elastic_length, self.elastic_EA)]}
+        return {
+            "elastic_bars": [
+                [int(i), int(j), float(L), float(k)]
+                for (i, j), L, k in zip(self.elastic_bars, self.elastic_length, self.elastic_EA)
+            ]
+        }
 
     @classmethod
     def from_json(cls, d, nodes):
@@ -112,24 +133,38 @@ class ElasticBars(ForceGroup):
 
     def pack(self):
         c = np.ascontiguousarray
-        return {"ei": c(self.elastic_bars[:, 0]), "ej": c(self.elastic_bars[:, 1]), "eL0": self.elastic_length,
-                "eEA": self.elastic_EA}
+        return {
+            "ei": c(self.elastic_bars[:, 0]),
+            "ej": c(self.elastic_bars[:, 1]),
+            "eL0": self.elastic_length,
+            "eEA": self.elastic_EA,
+        }
 
     @classmethod
     def snippets(cls, features):
-        return Snippets(imports=["from weingarten.elements.elastic_bars import elastic_bar_forces, "
-                                 "elastic_bar_stiffness, elastic_bar_max_force"],
-                        forces=["    elastic_bar_forces(x, ei, ej, eL0, eEA, f)"],
-                        stiffness=["    elastic_bar_stiffness(x, ei, ej, eL0, eEA, kd)"],
-                        maxforce=["    mf = max(mf, elastic_bar_max_force(x, ei, ej, eL0, eEA))"])
+        return Snippets(
+            imports=[
+                "from weingarten.elements.elastic_bars import elastic_bar_forces, "
+                "elastic_bar_stiffness, elastic_bar_max_force"
+            ],
+            forces=["    elastic_bar_forces(x, ei, ej, eL0, eEA, f)"],
+            stiffness=["    elastic_bar_stiffness(x, ei, ej, eL0, eEA, kd)"],
+            maxforce=["    mf = max(mf, elastic_bar_max_force(x, ei, ej, eL0, eEA))"],
+        )
 
     def forces_ref(self, X):
         return elastic_bar_forces_ref(X, self.elastic_bars, self.elastic_length, self.elastic_EA)
 
     def jacobian(self, X):
         b = self.elastic_bars
-        return axial_jacobian(self.n_nodes, b[:, 0], b[:, 1], np.asarray(X, float), self.tension(X),
-                              self.elastic_EA / self.elastic_length)
+        return axial_jacobian(
+            self.n_nodes,
+            b[:, 0],
+            b[:, 1],
+            np.asarray(X, float),
+            self.tension(X),
+            self.elastic_EA / self.elastic_length,
+        )
 
     DERIVATIVES = {"elastic_length": "m", "elastic_EA": "N"}
 
@@ -142,7 +177,7 @@ class ElasticBars(ForceGroup):
         d = X[b[:, 1]] - X[b[:, 0]]
         L = np.linalg.norm(d, axis=1)
         L0, EA = self.elastic_length, self.elastic_EA
-        dt = -EA * L / L0 ** 2 if name == "elastic_length" else (L - L0) / L0
+        dt = -EA * L / L0**2 if name == "elastic_length" else (L - L0) / L0
         v = (dt / L)[:, None] * d
         return element_columns(self.n_nodes, b, np.stack([v, -v], axis=1))
 
@@ -157,7 +192,9 @@ class ElasticBars(ForceGroup):
         short = L < 1e-6 * self.elastic_length
         if short.any():
             e = first_bad(short)
-            return f"elastic bar {e} (nodes {self.elastic_bars[e].tolist()}) collapsed to {L[e]:.3g} m"
+            return (
+                f"elastic bar {e} (nodes {self.elastic_bars[e].tolist()}) collapsed to {L[e]:.3g} m"
+            )
         return None
 
     def compression_note(self):

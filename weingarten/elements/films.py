@@ -8,6 +8,7 @@ perpendicular to it in the triangle's plane.  Weight w A/3 acts on each node in 
 c = (x_j - x_i) x (x_k - x_i) gives p c/6 per node, the exact gradient of p times the enclosed volume on a
 closed surface (claim discrete-pressure-lumping).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -15,10 +16,17 @@ import scipy.sparse as sps
 
 from weingarten._generated.closed_forms import soap_T, triangle_area_gradient
 from weingarten._numba import jit
-from weingarten.topology import inconsistent_pair, unique_edges
 from weingarten.elements._common import edge_lengths
-from weingarten.elements.base import ForceGroup, Snippets, degenerate_triangles, element_columns, fd_jacobian, first_bad
+from weingarten.elements.base import (
+    ForceGroup,
+    Snippets,
+    degenerate_triangles,
+    element_columns,
+    fd_jacobian,
+    first_bad,
+)
 from weingarten.elements.laws import PressureLaw, StressLaw, hydrostatic_p
+from weingarten.topology import inconsistent_pair, unique_edges
 
 
 @jit
@@ -148,7 +156,7 @@ def triangle_forces_ref(x, tri, T=0.0, w=0.0, p=0.0):
     c = np.cross(xj - xi, xk - xi)
     cn = np.linalg.norm(c, axis=1)
     for node, (a, b) in zip(range(3), ((xj, xk), (xk, xi), (xi, xj))):
-        grad = np.cross(c, b - a) / (2 * cn[:, None])          # grad of area wrt this vertex
+        grad = np.cross(c, b - a) / (2 * cn[:, None])  # grad of area wrt this vertex
         np.add.at(f, tri[:, node], -T[:, None] * grad)
         np.add.at(f, tri[:, node], np.stack([0 * w, 0 * w, -w * cn / 6], axis=1))
         np.add.at(f, tri[:, node], p[:, None] * c / 6)
@@ -158,8 +166,14 @@ def triangle_forces_ref(x, tri, T=0.0, w=0.0, p=0.0):
 def _skew(v):
     """[v]x (k, 3, 3): [v]x u = v x u."""
     z = np.zeros(len(v))
-    return np.stack([np.stack([z, -v[:, 2], v[:, 1]], 1), np.stack([v[:, 2], z, -v[:, 0]], 1),
-                     np.stack([-v[:, 1], v[:, 0], z], 1)], 1)
+    return np.stack(
+        [
+            np.stack([z, -v[:, 2], v[:, 1]], 1),
+            np.stack([v[:, 2], z, -v[:, 0]], 1),
+            np.stack([-v[:, 1], v[:, 0], z], 1),
+        ],
+        1,
+    )
 
 
 def triangle_jacobian(X, tri, T, w, p, law_w=0.0, law_gamma=0.0):
@@ -192,9 +206,10 @@ def triangle_jacobian(X, tri, T, w, p, law_w=0.0, law_gamma=0.0):
     for a in range(3):
         for b in range(3):
             de = 1.0 if b == (a + 2) % 3 else (-1.0 if b == (a + 1) % 3 else 0.0)
-            cb = np.einsum("ti,tij->tj", c, Se[b])                     # c^T [e_b]x
-            dg = (-Se[a] @ Se[b] + de * Sc - 2 * g[a][:, :, None] * cb[:, None, :] / cn[:, None, None]) \
-                / (2 * cn[:, None, None])
+            cb = np.einsum("ti,tij->tj", c, Se[b])  # c^T [e_b]x
+            dg = (
+                -Se[a] @ Se[b] + de * Sc - 2 * g[a][:, :, None] * cb[:, None, :] / cn[:, None, None]
+            ) / (2 * cn[:, None, None])
             blk = -T[:, None, None] * dg
             blk = blk - (w / 3)[:, None, None] * ez[None, :, None] * g[b][:, None, :]
             blk = blk + (p / 6)[:, None, None] * Se[b]
@@ -208,18 +223,33 @@ def triangle_jacobian(X, tri, T, w, p, law_w=0.0, law_gamma=0.0):
             cols.append(np.broadcast_to(cc, blk.shape).ravel())
             vals.append(blk.ravel())
     n3 = 3 * len(X)
-    return sps.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n3, n3))
+    return sps.csr_matrix(
+        (np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n3, n3)
+    )
 
 
 class Films(ForceGroup):
     NAME = "films"
     LABEL = "triangle"
     INDEX = ("triangles", 3)
-    VALUES = {"triangle_stress": (0.0, 0, np.float64, "isotropic stress T (N/m), tension +"),
-              "triangle_weight": (0.0, 0, np.float64, "own weight w per unit area (N/m^2), downwards"),
-              "triangle_pressure": (0.0, 0, np.float64, "pressure p (N/m^2) along (x_j - x_i) x (x_k - x_i)")}
+    VALUES = {
+        "triangle_stress": (0.0, 0, np.float64, "isotropic stress T (N/m), tension +"),
+        "triangle_weight": (0.0, 0, np.float64, "own weight w per unit area (N/m^2), downwards"),
+        "triangle_pressure": (
+            0.0,
+            0,
+            np.float64,
+            "pressure p (N/m^2) along (x_j - x_i) x (x_k - x_i)",
+        ),
+    }
     PARAMS = {"stress_law": StressLaw(), "pressure_law": PressureLaw()}
-    FEATURES = ("triangle-stress", "own-weight-stress", "weight", "pressure", "hydrostatic-pressure")
+    FEATURES = (
+        "triangle-stress",
+        "own-weight-stress",
+        "weight",
+        "pressure",
+        "hydrostatic-pressure",
+    )
     ARGS = ("ti", "tj", "tk", "T", "w", "p", "law", "plaw")
     #: a film's area Hessian is T times a surface Laplacian to leading order
     LAPLACIAN = True
@@ -272,23 +302,34 @@ class Films(ForceGroup):
             pair = inconsistent_pair(tr, self.pressure(net.nodes))
             if pair is not None:
                 a, b = pair
-                raise ValueError(f"triangles {a} (nodes {tr[a].tolist()}) and {b} (nodes {tr[b].tolist()}) are oriented "
-                                 f"inconsistently: a pressure pushes along (x_j - x_i) x (x_k - x_i), so they push to "
-                                 f"opposite sides (for pressures of the same sign); reorder them (weingarten.io.meshes.orient, or "
-                                 f"Net.from_mesh(orient=True)), or give the one a pressure of the other sign")
+                raise ValueError(
+                    f"triangles {a} (nodes {tr[a].tolist()}) and {b} (nodes {tr[b].tolist()}) are oriented "
+                    f"inconsistently: a pressure pushes along (x_j - x_i) x (x_k - x_i), so they push to "
+                    f"opposite sides (for pressures of the same sign); reorder them (weingarten.io.meshes.orient, or "
+                    f"Net.from_mesh(orient=True)), or give the one a pressure of the other sign"
+                )
         x = net.nodes
         bad, area, lmax = degenerate_triangles(x[tr[:, 0]], x[tr[:, 1]], x[tr[:, 2]])
         if bad.any():
             e = int(np.argmax(bad))
-            raise ValueError(f"triangle {e} (nodes {tr[e].tolist()}) is degenerate: area {area[e]:.3g} m^2 for a "
-                             f"longest side of {lmax[e]:.3g} m")
+            raise ValueError(
+                f"triangle {e} (nodes {tr[e].tolist()}) is degenerate: area {area[e]:.3g} m^2 for a "
+                f"longest side of {lmax[e]:.3g} m"
+            )
 
     def edges(self):
         t = self.triangles
         return np.concatenate([t[:, [0, 1]], t[:, [1, 2]], t[:, [2, 0]]])
 
     # -------------------------------------------------------------- JSON
-    JSON_KEYS = ('triangles', 'triangle_stress', 'triangle_weight', 'triangle_pressure', 'stress_law', 'pressure_law')
+    JSON_KEYS = (
+        "triangles",
+        "triangle_stress",
+        "triangle_weight",
+        "triangle_pressure",
+        "stress_law",
+        "pressure_law",
+    )
 
     def to_json(self):
         d = {"triangles": self.triangles.tolist()}
@@ -304,8 +345,17 @@ class Films(ForceGroup):
     def from_json(cls, d, nodes):
         if not len(d.get("triangles", [])):
             return None
-        kw = {k: d[k] for k in ("triangle_stress", "triangle_weight", "triangle_pressure", "stress_law",
-                                "pressure_law") if k in d}
+        kw = {
+            k: d[k]
+            for k in (
+                "triangle_stress",
+                "triangle_weight",
+                "triangle_pressure",
+                "stress_law",
+                "pressure_law",
+            )
+            if k in d
+        }
         return cls(len(nodes), triangles=d["triangles"], **kw)
 
     # -------------------------------------------------------------- the driver
@@ -313,9 +363,16 @@ class Films(ForceGroup):
         t = self.triangles
         c = np.ascontiguousarray
         sl, pl = self.stress_law, self.pressure_law
-        return {"ti": c(t[:, 0]), "tj": c(t[:, 1]), "tk": c(t[:, 2]), "T": self.triangle_stress.copy(),
-                "w": self.triangle_weight, "p": self.triangle_pressure.copy(),
-                "law": np.array([sl.T0, sl.w, sl.z0]), "plaw": np.array([pl.p0, pl.gamma, pl.z0])}
+        return {
+            "ti": c(t[:, 0]),
+            "tj": c(t[:, 1]),
+            "tk": c(t[:, 2]),
+            "T": self.triangle_stress.copy(),
+            "w": self.triangle_weight,
+            "p": self.triangle_pressure.copy(),
+            "law": np.array([sl.T0, sl.w, sl.z0]),
+            "plaw": np.array([pl.p0, pl.gamma, pl.z0]),
+        }
 
     @classmethod
     def snippets(cls, features):
@@ -324,7 +381,7 @@ class Films(ForceGroup):
         if "triangle-stress" in features:
             names.append("triangle_stress_forces")
             forces.append("    triangle_stress_forces(x, ti, tj, tk, T, f)")
-        if "own-weight-stress" in features:       # the masses need the stress of the current positions
+        if "own-weight-stress" in features:  # the masses need the stress of the current positions
             names += ["triangle_stress_forces", "own_weight_stress"]
             law = "    own_weight_stress(x, ti, tj, tk, law[0], law[1], law[2], T)"
             forces += [law, "    triangle_stress_forces(x, ti, tj, tk, T, f)"]
@@ -336,37 +393,54 @@ class Films(ForceGroup):
         if "pressure" in features:
             names.append("pressure_forces")
             forces.append("    pressure_forces(x, ti, tj, tk, p, f)")
-        if "hydrostatic-pressure" in features:    # ... and the pressure
+        if "hydrostatic-pressure" in features:  # ... and the pressure
             names += ["pressure_forces", "hydrostatic_pressure", "hydrostatic_stiffness"]
             law = "    hydrostatic_pressure(x, ti, tj, tk, plaw[0], plaw[1], plaw[2], p)"
             forces += [law, "    pressure_forces(x, ti, tj, tk, p, f)"]
             stiff += [law, "    hydrostatic_stiffness(x, ti, tj, tk, plaw[1], kd)"]
             laws.append(law)
         stiff.append("    triangle_stiffness(x, ti, tj, tk, T, w, p, kd)")
-        return Snippets(imports=[f"from weingarten.elements.films import {', '.join(sorted(set(names)))}"],
-                        forces=forces, stiffness=stiff,
-                        # the laws at the current positions first: the largest force is that of the stress and
-                        # pressure there, whatever the last force evaluation left in T and p
-                        maxforce=laws + ["    mf = max(mf, triangle_max_force(x, ti, tj, tk, T, w, p))"])
+        return Snippets(
+            imports=[f"from weingarten.elements.films import {', '.join(sorted(set(names)))}"],
+            forces=forces,
+            stiffness=stiff,
+            # the laws at the current positions first: the largest force is that of the stress and
+            # pressure there, whatever the last force evaluation left in T and p
+            maxforce=laws + ["    mf = max(mf, triangle_max_force(x, ti, tj, tk, T, w, p))"],
+        )
 
     # -------------------------------------------------------------- references, Newton
     def forces_ref(self, X):
-        return triangle_forces_ref(X, self.triangles, self.stress(X), self.triangle_weight, self.pressure(X))
+        return triangle_forces_ref(
+            X, self.triangles, self.stress(X), self.triangle_weight, self.pressure(X)
+        )
 
     def jacobian(self, X):
         """d f / d x (3n x 3n), exact: :func:`triangle_jacobian` (claim discrete-triangle-stiffness)."""
         X = np.asarray(X, float)
-        return triangle_jacobian(X, self.triangles, self.stress(X), self.triangle_weight, self.pressure(X),
-                                 self.stress_law.w if self.stress_law.varies else 0.0,
-                                 self.pressure_law.gamma if self.pressure_law.varies else 0.0)
+        return triangle_jacobian(
+            X,
+            self.triangles,
+            self.stress(X),
+            self.triangle_weight,
+            self.pressure(X),
+            self.stress_law.w if self.stress_law.varies else 0.0,
+            self.pressure_law.gamma if self.pressure_law.varies else 0.0,
+        )
 
     def jacobian_fd(self, X):
         """The same by central differences (the reference the tests hold triangle_jacobian to)."""
         return fd_jacobian(self.forces_ref, np.asarray(X, float), self.triangles)
 
-    DERIVATIVES = {"triangle_stress": "N/m", "triangle_weight": "N/m^2", "triangle_pressure": "N/m^2",
-                   "stress_law.T0": "N/m", "stress_law.w": "N/m^2", "pressure_law.p0": "N/m^2",
-                   "pressure_law.gamma": "N/m^3"}
+    DERIVATIVES = {
+        "triangle_stress": "N/m",
+        "triangle_weight": "N/m^2",
+        "triangle_pressure": "N/m^2",
+        "stress_law.T0": "N/m",
+        "stress_law.w": "N/m^2",
+        "pressure_law.p0": "N/m^2",
+        "pressure_law.gamma": "N/m^3",
+    }
 
     def _unit_forces(self, X):
         """Per triangle and vertex (t, 3, 3): the force of a unit T (-grad A), of a unit w (-A/3 e_z) and of a
@@ -376,7 +450,10 @@ class Films(ForceGroup):
         xi, xj, xk = X[t[:, 0]], X[t[:, 1]], X[t[:, 2]]
         c = np.cross(xj - xi, xk - xi)
         cn = np.linalg.norm(c, axis=1)
-        gT = np.stack([-np.cross(c, b - a) / (2 * cn[:, None]) for a, b in ((xj, xk), (xk, xi), (xi, xj))], axis=1)
+        gT = np.stack(
+            [-np.cross(c, b - a) / (2 * cn[:, None]) for a, b in ((xj, xk), (xk, xi), (xi, xj))],
+            axis=1,
+        )
         gw = np.zeros_like(gT)
         gw[:, :, 2] = -(cn / 6)[:, None]
         gp = np.repeat((c / 6)[:, None, :], 3, axis=1)
@@ -390,10 +467,19 @@ class Films(ForceGroup):
         sl, pl = self.stress_law, self.pressure_law
         if (name == "triangle_stress" and sl.varies) or (name == "triangle_pressure" and pl.varies):
             law = "stress_law" if name == "triangle_stress" else "pressure_law"
-            raise ValueError(f"films: {name} is not used under the {getattr(self, law).kind} {law} (vary the "
-                             f"law's parameters instead)")
-        if name.startswith("stress_law") and not sl.varies or name.startswith("pressure_law") and not pl.varies:
-            raise ValueError(f"films: {name} is a parameter of a law the films do not follow (kind constant)")
+            raise ValueError(
+                f"films: {name} is not used under the {getattr(self, law).kind} {law} (vary the "
+                f"law's parameters instead)"
+            )
+        if (
+            name.startswith("stress_law")
+            and not sl.varies
+            or name.startswith("pressure_law")
+            and not pl.varies
+        ):
+            raise ValueError(
+                f"films: {name} is a parameter of a law the films do not follow (kind constant)"
+            )
         gT, gw, gp, zc = self._unit_forces(X)
         g = {"triangle_stress": gT, "triangle_weight": gw, "triangle_pressure": gp}.get(name)
         if g is not None:
@@ -412,13 +498,24 @@ class Films(ForceGroup):
 
     def max_force_ref(self, X):
         t = self.triangles
-        L = np.stack([np.linalg.norm(X[t[:, (m + 1) % 3]] - X[t[:, m]], axis=1) for m in range(3)], 1).max(1)
+        L = np.stack(
+            [np.linalg.norm(X[t[:, (m + 1) % 3]] - X[t[:, m]], axis=1) for m in range(3)], 1
+        ).max(1)
         A = 0.5 * np.linalg.norm(np.cross(X[t[:, 1]] - X[t[:, 0]], X[t[:, 2]] - X[t[:, 0]]), axis=1)
-        return float(max((np.abs(self.stress(X)) * L / 2).max(), (np.abs(self.triangle_weight) * A / 3).max(),
-                         (np.abs(self.pressure(X)) * A / 3).max()))
+        return float(
+            max(
+                (np.abs(self.stress(X)) * L / 2).max(),
+                (np.abs(self.triangle_weight) * A / 3).max(),
+                (np.abs(self.pressure(X)) * A / 3).max(),
+            )
+        )
 
     def result_fields(self, X, packed):
-        return {"triangle_stress": np.asarray(self.stress(X), float).copy() if packed is None else packed["T"].copy()}
+        return {
+            "triangle_stress": np.asarray(self.stress(X), float).copy()
+            if packed is None
+            else packed["T"].copy()
+        }
 
     # -------------------------------------------------------------- failures
     def diagnose(self, X, X_start, packed):
@@ -430,18 +527,23 @@ class Films(ForceGroup):
         collapsed = a1 <= 1e-6 * a0
         if flipped.any():
             e = first_bad(flipped)
-            return (f"triangle {e} (nodes {t[e].tolist()}) turned inside out ({int(flipped.sum())} triangles "
-                    f"inverted)")
+            return (
+                f"triangle {e} (nodes {t[e].tolist()}) turned inside out ({int(flipped.sum())} triangles "
+                f"inverted)"
+            )
         if collapsed.any():
             e = first_bad(collapsed)
-            return (f"triangle {e} (nodes {t[e].tolist()}) collapsed: area {0.5 * a1[e]:.3g} m^2 from "
-                    f"{0.5 * a0[e]:.3g} m^2 ({int(collapsed.sum())} triangles; a film pinching to a neck)")
+            return (
+                f"triangle {e} (nodes {t[e].tolist()}) collapsed: area {0.5 * a1[e]:.3g} m^2 from "
+                f"{0.5 * a0[e]:.3g} m^2 ({int(collapsed.sum())} triangles; a film pinching to a neck)"
+            )
         return None
 
     def compression_note(self):
-        if np.any(self.triangle_stress < 0) or (self.stress_law.varies and (self.stress_law.T0 < 0 or self.stress_law.w)):
+        if np.any(self.triangle_stress < 0) or (
+            self.stress_law.varies and (self.stress_law.T0 < 0 or self.stress_law.w)
+        ):
             return "film triangles in compression (T < 0)"
         if np.any(self.triangle_pressure != 0) or self.pressure_law.varies:
             return "a pressure larger than the film can hold"
         return None
-

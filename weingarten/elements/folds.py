@@ -9,6 +9,7 @@ on a closed polyhedron this is exactly -grad(S sum_e l_e theta_e), by Schlafli's
 discrete-schlafli), so folds with S, triangles with T and a pressure p relax towards the linear
 Weingarten surface 2TH + 2SK + p = 0.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -16,7 +17,13 @@ import scipy.sparse as sps
 
 from weingarten._numba import jit
 from weingarten.elements._common import add_axial
-from weingarten.elements.base import ForceGroup, Snippets, degenerate_triangles, element_columns, fd_jacobian
+from weingarten.elements.base import (
+    ForceGroup,
+    Snippets,
+    degenerate_triangles,
+    element_columns,
+    fd_jacobian,
+)
 
 
 @jit
@@ -38,7 +45,7 @@ def _fold_geometry(x, i3, j3, k3, l3):
     if lx * n1x + ly * n1y + lz * n1z < 0.0:
         s = -s
     theta = np.arctan2(s, c)
-    return theta, le, ex, ey, ez, n1 / le, n2 / le   # heights of k and l over the edge
+    return theta, le, ex, ey, ez, n1 / le, n2 / le  # heights of k and l over the edge
 
 
 @jit
@@ -59,7 +66,9 @@ def fold_angles(x, fi, fj, fk, fl, out):
 def fold_stiffness(x, fi, fj, fk, fl, S, kd):
     """Per-node bound: 2|S theta|/l (the edge tension) + |S| (1/h_k + 1/h_l) (the fold angle's gradient)."""
     for e in range(fi.shape[0]):
-        theta, le, ex, ey, ez, hk, hl = _fold_geometry(x, 3 * fi[e], 3 * fj[e], 3 * fk[e], 3 * fl[e])
+        theta, le, ex, ey, ez, hk, hl = _fold_geometry(
+            x, 3 * fi[e], 3 * fj[e], 3 * fk[e], 3 * fl[e]
+        )
         a = abs(S[e])
         kk = 2.0 * abs(S[e] * theta) / le + a * (1.0 / hk + 1.0 / hl)
         kd[fi[e]] += kk
@@ -88,7 +97,9 @@ def fold_angle_ref(X, folds):
     n2 = np.cross(-e, X[l] - X[j])
     n1u = n1 / np.linalg.norm(n1, axis=1)[:, None]
     n2u = n2 / np.linalg.norm(n2, axis=1)[:, None]
-    s = np.linalg.norm(np.cross(n1u, n2u), axis=1) * np.sign(np.einsum("ij,ij->i", X[l] - X[i], n1) + 0.0)
+    s = np.linalg.norm(np.cross(n1u, n2u), axis=1) * np.sign(
+        np.einsum("ij,ij->i", X[l] - X[i], n1) + 0.0
+    )
     s = np.where(s == 0, 0.0, s)
     return np.arctan2(s, np.einsum("ij,ij->i", n1u, n2u))
 
@@ -132,7 +143,7 @@ def fold_jacobian(X, folds, S):
     P = (np.eye(3)[None] - u[:, :, None] * u[:, None, :]) / le[:, None, None]
     rows, cols, vals = [], [], []
     for a, node in enumerate(folds.T):
-        blk = S[:, None, None] * u[:, :, None] * g[:, a][:, None, :]          # d(force on i)/d x_node
+        blk = S[:, None, None] * u[:, :, None] * g[:, a][:, None, :]  # d(force on i)/d x_node
         if a == 0:
             blk = blk - (S * th)[:, None, None] * P
         elif a == 1:
@@ -143,7 +154,9 @@ def fold_jacobian(X, folds, S):
             rows.append(np.broadcast_to(r, blk.shape).ravel())
             cols.append(np.broadcast_to(c, blk.shape).ravel())
             vals.append((sign * blk).ravel())
-    return sps.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(3 * n, 3 * n))
+    return sps.csr_matrix(
+        (np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(3 * n, 3 * n)
+    )
 
 
 def fold_forces_ref(X, folds, S):
@@ -170,10 +183,14 @@ def folds_from_triangles(triangles) -> np.ndarray:
         for m in range(3):
             a, b, c = int(t[m]), int(t[(m + 1) % 3]), int(t[(m + 2) % 3])
             if (a, b) in half:
-                raise ValueError(f"triangles {half[(a, b)][1]} and {e} both run along edge {a}-{b} in the same "
-                                 f"direction: the triangles are not consistently oriented (or the edge is non-manifold)")
+                raise ValueError(
+                    f"triangles {half[(a, b)][1]} and {e} both run along edge {a}-{b} in the same "
+                    f"direction: the triangles are not consistently oriented (or the edge is non-manifold)"
+                )
             half[(a, b)] = (c, e)
-    out = [(a, b, c, half[(b, a)][0]) for (a, b), (c, _) in half.items() if a < b and (b, a) in half]
+    out = [
+        (a, b, c, half[(b, a)][0]) for (a, b), (c, _) in half.items() if a < b and (b, a) in half
+    ]
     return np.array(out, dtype=np.int64).reshape(-1, 4)
 
 
@@ -181,10 +198,12 @@ class Folds(ForceGroup):
     NAME = "folds"
     LABEL = "fold"
     INDEX = ("folds", 4)
-    VALUES = {"fold_S": (0.0, 0, np.float64, "fold coefficient S (N): a tension S theta along the fold")}
+    VALUES = {
+        "fold_S": (0.0, 0, np.float64, "fold coefficient S (N): a tension S theta along the fold")
+    }
     FEATURES = ("folds",)
     ARGS = ("fi", "fj", "fk", "fl", "S")
-    LAPLACIAN = True            # (folds ride on the films' triangles)
+    LAPLACIAN = True  # (folds ride on the films' triangles)
     RESULT = {"fold_angles": np.zeros(0)}
 
     def features(self):
@@ -195,7 +214,9 @@ class Folds(ForceGroup):
         rep = np.array([len(set(r.tolist())) < 4 for r in fo])
         if rep.any():
             e = int(np.argmax(rep))
-            raise ValueError(f"fold {e} repeats a node {fo[e].tolist()} (a fold is [i, j, k, l], four distinct nodes)")
+            raise ValueError(
+                f"fold {e} repeats a node {fo[e].tolist()} (a fold is [i, j, k, l], four distinct nodes)"
+            )
         if not np.all(np.isfinite(self.fold_S)):
             e = int(np.argmax(~np.isfinite(self.fold_S)))
             raise ValueError(f"fold {e} has a non-finite S ({self.fold_S[e]})")
@@ -204,17 +225,22 @@ class Folds(ForceGroup):
             bad = degenerate_triangles(*(x[fo[:, m]] for m in tri_cols))[0]
             if bad.any():
                 e = int(np.argmax(bad))
-                raise ValueError(f"fold {e} (nodes {fo[e].tolist()}): the triangle on the side of {which} is degenerate")
+                raise ValueError(
+                    f"fold {e} (nodes {fo[e].tolist()}): the triangle on the side of {which} is degenerate"
+                )
 
     def edges(self):
         fo = self.folds
         return np.concatenate([fo[:, [0, 1]], fo[:, [0, 2]], fo[:, [0, 3]]])
 
-    JSON_KEYS = ('folds', 'fold_S')
+    JSON_KEYS = ("folds", "fold_S")
 
     def to_json(self):
         S = self.fold_S
-        return {"folds": self.folds.tolist(), "fold_S": float(S[0]) if np.all(S == S[0]) else S.tolist()}
+        return {
+            "folds": self.folds.tolist(),
+            "fold_S": float(S[0]) if np.all(S == S[0]) else S.tolist(),
+        }
 
     @classmethod
     def from_json(cls, d, nodes):
@@ -224,14 +250,21 @@ class Folds(ForceGroup):
 
     def pack(self):
         c = np.ascontiguousarray
-        return {**{k: c(self.folds[:, m]) for m, k in enumerate(("fi", "fj", "fk", "fl"))}, "S": self.fold_S}
+        return {
+            **{k: c(self.folds[:, m]) for m, k in enumerate(("fi", "fj", "fk", "fl"))},
+            "S": self.fold_S,
+        }
 
     @classmethod
     def snippets(cls, features):
-        return Snippets(imports=["from weingarten.elements.folds import fold_forces, fold_stiffness, fold_max_force"],
-                        forces=["    fold_forces(x, fi, fj, fk, fl, S, f)"],
-                        stiffness=["    fold_stiffness(x, fi, fj, fk, fl, S, kd)"],
-                        maxforce=["    mf = max(mf, fold_max_force(x, fi, fj, fk, fl, S))"])
+        return Snippets(
+            imports=[
+                "from weingarten.elements.folds import fold_forces, fold_stiffness, fold_max_force"
+            ],
+            forces=["    fold_forces(x, fi, fj, fk, fl, S, f)"],
+            stiffness=["    fold_stiffness(x, fi, fj, fk, fl, S, kd)"],
+            maxforce=["    mf = max(mf, fold_max_force(x, fi, fj, fk, fl, S))"],
+        )
 
     def forces_ref(self, X):
         return fold_forces_ref(X, self.folds, self.fold_S)

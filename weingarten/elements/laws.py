@@ -9,6 +9,7 @@ reference and the scenes (numpy, through ``py_func``):
 
 Both are evaluated at a triangle's centroid height and re-evaluated as the nodes move.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, fields
@@ -29,6 +30,7 @@ def hydrostatic_p(z, p0, gamma, z0):
 
 class _Law:
     """A linear law of the centroid height: its kind is checked against KINDS and its parameters made finite floats."""
+
     NAME: ClassVar[str] = ""
     KINDS: ClassVar[tuple] = ()
 
@@ -56,6 +58,7 @@ class _Law:
             return value
         if isinstance(value, dict):
             from dataclasses import fields
+
             check_keys(value, [f.name for f in fields(cls)], f"{cls.NAME}: ")
             return cls(**value)
         raise ValueError(f"{cls.NAME}: expected a {cls.__name__} or a dict, got {value!r:.60}")
@@ -64,6 +67,7 @@ class _Law:
 @dataclass
 class StressLaw(_Law):
     """How a triangle's isotropic stress is set: constant, or T(z) = T0 + w (z - z0) (soap film under own weight)."""
+
     NAME: ClassVar[str] = "stress_law"
     KINDS: ClassVar[tuple] = ("constant", "own-weight")
     kind: str = "constant"
@@ -73,13 +77,18 @@ class StressLaw(_Law):
 
     def at(self, z, constant=None):
         """T (N/m) at heights z: the law, or ``constant`` (the per-triangle values) for kind 'constant'."""
-        return soap_T.py_func(np.asarray(z, float), self.T0, self.w, self.z0) if self.varies else constant
+        return (
+            soap_T.py_func(np.asarray(z, float), self.T0, self.w, self.z0)
+            if self.varies
+            else constant
+        )
 
 
 @dataclass
 class PressureLaw(_Law):
     """How a triangle's pressure is set: constant (triangle_pressure), or hydrostatic p(z) = p0 + gamma (z - z0)
     at its centroid (N/m^2, along the triangle normal; gamma in N/m^3), re-evaluated as the nodes move."""
+
     NAME: ClassVar[str] = "pressure_law"
     KINDS: ClassVar[tuple] = ("constant", "hydrostatic")
     kind: str = "constant"
@@ -89,4 +98,8 @@ class PressureLaw(_Law):
 
     def at(self, z, constant=None):
         """p (N/m^2) at heights z: the law, or ``constant`` (the per-triangle values) for kind 'constant'."""
-        return hydrostatic_p.py_func(np.asarray(z, float), self.p0, self.gamma, self.z0) if self.varies else constant
+        return (
+            hydrostatic_p.py_func(np.asarray(z, float), self.p0, self.gamma, self.z0)
+            if self.varies
+            else constant
+        )

@@ -9,6 +9,7 @@ removes the normal part of its velocity.  A kind is a code, its parameters (six 
 its geometry, written once below for numba (``_normals``, ``_correct_entry``) and once for numpy
 (:class:`Kind`); a new kind (a curve) adds a branch to each.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -18,10 +19,17 @@ import scipy.sparse as sps
 
 from weingarten._numba import jit
 from weingarten.elements._common import line_normals
-from weingarten.elements.base import ReactionGroup, Snippets, as_float_array, check_keys, first_bad, point_rows_gradient
+from weingarten.elements.base import (
+    ReactionGroup,
+    Snippets,
+    as_float_array,
+    check_keys,
+    first_bad,
+    point_rows_gradient,
+)
 
 PLANE, SPHERE, LINE = 0, 1, 2
-WIDTH = 6       # parameters per entry
+WIDTH = 6  # parameters per entry
 
 
 @jit
@@ -74,7 +82,7 @@ def _project_vec(x, vec, kn, kt, kp, start, stop, kr):
             kr[e] = abs(vec[i3] * ax + vec[i3 + 1] * ay + vec[i3 + 2] * az)
         for k in range(cnt):
             nx, ny, nz = (ax, ay, az) if k == 0 else (bx, by, bz)
-            for a in range(m):           # Gram-Schmidt against the previous normals
+            for a in range(m):  # Gram-Schmidt against the previous normals
                 d = nx * u[a, 0] + ny * u[a, 1] + nz * u[a, 2]
                 nx -= d * u[a, 0]
                 ny -= d * u[a, 1]
@@ -120,7 +128,9 @@ def slide_correct(x, v, kn, kt, kp):
         while e < k and kn[e] == kn[s]:
             e += 1
         i3 = 3 * kn[s]
-        for sweep in range(8 if e - s > 1 else 1):       # alternating projections onto the node's surfaces
+        for _sweep in range(
+            8 if e - s > 1 else 1
+        ):  # alternating projections onto the node's surfaces
             for c in range(s, e):
                 _correct_entry(x, i3, kt[c], kp, c)
         _project_vec(x, v, kn, kt, kp, s, e, kr_none)
@@ -130,9 +140,10 @@ def slide_correct(x, v, kn, kt, kp):
 @dataclass(frozen=True)
 class Kind:
     """One kind of sliding surface: its code in the kernels, the parameters it reads and its geometry."""
+
     name: str
     code: int
-    params: tuple        # names of its parameters, in order (the rest of the 6 are 0)
+    params: tuple  # names of its parameters, in order (the rest of the 6 are 0)
 
     def normals(self, xi, prm):
         """(k, 3) unit normals at the point xi."""
@@ -173,9 +184,11 @@ class Kind:
         return N @ (xi - prm[:3]), N, None
 
 
-KINDS = {"plane": Kind("plane", PLANE, ("nx", "ny", "nz", "d")),
-         "sphere": Kind("sphere", SPHERE, ("cx", "cy", "cz", "r")),
-         "line": Kind("line", LINE, ("px", "py", "pz", "dx", "dy", "dz"))}
+KINDS = {
+    "plane": Kind("plane", PLANE, ("nx", "ny", "nz", "d")),
+    "sphere": Kind("sphere", SPHERE, ("cx", "cy", "cz", "r")),
+    "line": Kind("line", LINE, ("px", "py", "pz", "dx", "dy", "dz")),
+}
 BY_CODE = {k.code: k for k in KINDS.values()}
 
 
@@ -198,7 +211,9 @@ def slide_correct_ref(X, v, nodes, kinds, params):
     velocity removed.  (X, v) new arrays (n, 3)."""
     X, v = np.array(X, float), np.array(v, float)
     if len(np.unique(nodes)) != len(nodes):
-        raise ValueError("slide_correct_ref takes one entry per node (several are corrected by alternation)")
+        raise ValueError(
+            "slide_correct_ref takes one entry per node (several are corrected by alternation)"
+        )
     for i, t, prm in zip(nodes, kinds, params):
         if t == PLANE:
             X[i] = X[i] - (prm[:3] @ X[i] - prm[3]) * prm[:3]
@@ -214,8 +229,10 @@ class Slides(ReactionGroup):
     NAME = "slides"
     LABEL = "slide constraint"
     INDEX = ("slide_nodes", 0)
-    VALUES = {"slide_kind": (0, 0, np.int64, "the kind's code (KINDS)"),
-              "slide_params": (0.0, WIDTH, np.float64, "the kind's parameters (m), padded with 0")}
+    VALUES = {
+        "slide_kind": (0, 0, np.int64, "the kind's code (KINDS)"),
+        "slide_params": (0.0, WIDTH, np.float64, "the kind's parameters (m), padded with 0"),
+    }
     FEATURES = ("slide",)
     ARGS = ("kn", "kt", "kp", "kr")
     PROJECT_WRITES = ("kr",)
@@ -225,7 +242,7 @@ class Slides(ReactionGroup):
         return not np.any(self.slide_kind == SPHERE)
 
     def __init__(self, n_nodes, **kw):
-        if "slide_params" in kw:      # widen narrower parameter rows (4 columns for planes and spheres)
+        if "slide_params" in kw:  # widen narrower parameter rows (4 columns for planes and spheres)
             prm = np.asarray(kw["slide_params"], float)
             if prm.ndim == 2 and prm.shape[1] < WIDTH:
                 kw["slide_params"] = np.pad(prm, ((0, 0), (0, WIDTH - prm.shape[1])))
@@ -236,7 +253,7 @@ class Slides(ReactionGroup):
         k = KINDS[kind]
         idx = np.atleast_1d(np.asarray(nodes, dtype=np.int64))
         prm = np.zeros(WIDTH)
-        prm[:len(k.params)] = params
+        prm[: len(k.params)] = params
         allnodes = np.concatenate([self.slide_nodes, idx])
         order = np.argsort(allnodes, kind="stable")
         self.slide_nodes = allnodes[order]
@@ -253,18 +270,26 @@ class Slides(ReactionGroup):
         bad = ~np.isin(self.slide_kind, list(BY_CODE))
         if bad.any():
             e = first_bad(bad)
-            raise ValueError(f"slide constraint {e} has an unknown kind code {int(self.slide_kind[e])}")
+            raise ValueError(
+                f"slide constraint {e} has an unknown kind code {int(self.slide_kind[e])}"
+            )
         if np.any(np.diff(self.slide_nodes) < 0):
             order = np.argsort(self.slide_nodes, kind="stable")
-            self.slide_nodes, self.slide_kind, self.slide_params = (self.slide_nodes[order], self.slide_kind[order],
-                                                                    self.slide_params[order])
+            self.slide_nodes, self.slide_kind, self.slide_params = (
+                self.slide_nodes[order],
+                self.slide_kind[order],
+                self.slide_params[order],
+            )
         P, kind = self.slide_params, self.slide_kind
 
         def fail(mask, what):
             e = first_bad(mask)
             k = BY_CODE[int(kind[e])]
-            raise ValueError(f"slide constraint {e} (node {int(self.slide_nodes[e])}, {k.name}) {what} "
-                             f"{P[e, :len(k.params)].tolist()}")
+            raise ValueError(
+                f"slide constraint {e} (node {int(self.slide_nodes[e])}, {k.name}) {what} "
+                f"{P[e, : len(k.params)].tolist()}"
+            )
+
         if not np.all(np.isfinite(P)):
             fail(~np.isfinite(P).all(axis=1), "has non-finite parameters")
         plane, line, sphere = kind == PLANE, kind == LINE, kind == SPHERE
@@ -285,15 +310,19 @@ class Slides(ReactionGroup):
         both = net.fixed[self.slide_nodes].any(axis=1)
         if both.any():
             e = first_bad(both)
-            raise ValueError(f"node {int(self.slide_nodes[e])} is both fixed and sliding on a "
-                             f"{BY_CODE[int(self.slide_kind[e])].name}")
+            raise ValueError(
+                f"node {int(self.slide_nodes[e])} is both fixed and sliding on a "
+                f"{BY_CODE[int(self.slide_kind[e])].name}"
+            )
         gap = np.abs(self.gaps(net.nodes))
         off = gap > 1e-9 * size
         if off.any():
             e = first_bad(off)
             kind = BY_CODE[int(self.slide_kind[e])].name
-            raise ValueError(f"node {int(self.slide_nodes[e])} is {gap[e]:.3g} m off the {kind} it slides on (slide "
-                             f"constraint {e}); place it on the {kind}")
+            raise ValueError(
+                f"node {int(self.slide_nodes[e])} is {gap[e]:.3g} m off the {kind} it slides on (slide "
+                f"constraint {e}); place it on the {kind}"
+            )
 
     def gaps(self, X):
         """Signed distance (m) of each entry's node from its surface (lines: the distance)."""
@@ -314,16 +343,20 @@ class Slides(ReactionGroup):
             if code == PLANE:
                 out += list(zip(nodes.tolist(), P[:, :3]))
             else:
-                out += [(int(i), nrm) for i, prm in zip(nodes, P) for nrm in kind.normals(net.nodes[i], prm)]
+                out += [
+                    (int(i), nrm)
+                    for i, prm in zip(nodes, P)
+                    for nrm in kind.normals(net.nodes[i], prm)
+                ]
         return out
 
-    JSON_KEYS = ('slide',)
+    JSON_KEYS = ("slide",)
 
     def to_json(self):
         out = []
         for i, code, prm in zip(self.slide_nodes, self.slide_kind, self.slide_params):
             k = BY_CODE[int(code)]
-            out.append({"node": int(i), k.name: [float(v) for v in prm[:len(k.params)]]})
+            out.append({"node": int(i), k.name: [float(v) for v in prm[: len(k.params)]]})
         return {"slide": out}
 
     @classmethod
@@ -335,8 +368,10 @@ class Slides(ReactionGroup):
         for k, item in enumerate(items):
             kinds = [name for name in KINDS if isinstance(item, dict) and name in item]
             if not isinstance(item, dict) or "node" not in item or len(kinds) != 1:
-                raise ValueError(f"slide {k}: expected {{'node': i, 'plane': [nx, ny, nz, d]}}, "
-                                 f"{{'node': i, 'sphere': [cx, cy, cz, r]}} or {{'node': i, 'line': [px, py, pz, dx, dy, dz]}}")
+                raise ValueError(
+                    f"slide {k}: expected {{'node': i, 'plane': [nx, ny, nz, d]}}, "
+                    f"{{'node': i, 'sphere': [cx, cy, cz, r]}} or {{'node': i, 'line': [px, py, pz, dx, dy, dz]}}"
+                )
             name = kinds[0]
             check_keys(item, ("node", name), f"slide {k}: ")
             prm = as_float_array(f"slide {k} {name}", [item[name]], (len(KINDS[name].params),))[0]
@@ -346,16 +381,24 @@ class Slides(ReactionGroup):
     def pack(self):
         if np.any(np.diff(self.slide_nodes) < 0):
             self.canonical()
-        return {"kn": self.slide_nodes, "kt": self.slide_kind, "kp": np.ascontiguousarray(self.slide_params.reshape(-1)),
-                "kr": np.zeros(len(self))}
+        return {
+            "kn": self.slide_nodes,
+            "kt": self.slide_kind,
+            "kp": np.ascontiguousarray(self.slide_params.reshape(-1)),
+            "kr": np.zeros(len(self)),
+        }
 
     @classmethod
     def snippets(cls, features):
-        return Snippets(imports=["from weingarten.elements.slides import slide_project_forces, slide_correct, "
-                                 "slide_stiffness"],
-                        stiffness=["    slide_stiffness(kn, kt, kp, kr, kd)"],
-                        project=["        slide_project_forces(x, kn, kt, kp, kr, f)"],
-                        correct=["        slide_correct(x, v, kn, kt, kp)"])
+        return Snippets(
+            imports=[
+                "from weingarten.elements.slides import slide_project_forces, slide_correct, "
+                "slide_stiffness"
+            ],
+            stiffness=["    slide_stiffness(kn, kt, kp, kr, kd)"],
+            project=["        slide_project_forces(x, kn, kt, kp, kr, f)"],
+            correct=["        slide_correct(x, v, kn, kt, kp)"],
+        )
 
     def prepare(self, drv, x, f, packed, args):
         drv.forces(x, f, *args)
@@ -375,7 +418,6 @@ class Slides(ReactionGroup):
             nodes += [int(i)] * len(c)
             curv += [(r, G[0])] if r is not None else [None] * len(c)
         return np.concatenate(vals), np.concatenate(grads), np.array(nodes, np.int64), curv
-
 
     def constraint_values(self, X):
         return self._rows(X)[0]
@@ -399,7 +441,9 @@ class Slides(ReactionGroup):
         n3 = 3 * self.n_nodes
         if not rows:
             return sps.csr_matrix((n3, n3))
-        return sps.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n3, n3))
+        return sps.csr_matrix(
+            (np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n3, n3)
+        )
 
     def constraint_error(self, X):
         size = max(float(np.ptp(X, axis=0).max()), np.finfo(float).tiny)
@@ -412,16 +456,22 @@ def normalise(kind, prm):
     if kind == "plane":
         s = np.linalg.norm(prm[:3])
         if not (np.isfinite(s) and s > 0):
-            raise ValueError(f"slide on a plane: the normal must be a non-zero 3-vector, got {prm[:3].tolist()}")
+            raise ValueError(
+                f"slide on a plane: the normal must be a non-zero 3-vector, got {prm[:3].tolist()}"
+            )
         prm /= s
     elif kind == "line":
         s = np.linalg.norm(prm[3:6])
         if not (np.isfinite(s) and s > 0) or not np.all(np.isfinite(prm[:3])):
-            raise ValueError(f"slide on a line: need a finite point and a non-zero direction, got {prm.tolist()}")
+            raise ValueError(
+                f"slide on a line: need a finite point and a non-zero direction, got {prm.tolist()}"
+            )
         prm[3:6] /= s
     elif kind == "sphere":
         if not (np.all(np.isfinite(prm[:3])) and np.isfinite(prm[3]) and prm[3] > 0):
-            raise ValueError(f"slide on a sphere: need a finite centre and a radius > 0, got {prm.tolist()}")
+            raise ValueError(
+                f"slide on a sphere: need a finite centre and a radius > 0, got {prm.tolist()}"
+            )
     return prm
 
 
@@ -432,4 +482,3 @@ def plane_params(normal, point):
         raise ValueError(f"slide_on_plane: the normal must be a non-zero 3-vector, got {normal!r}")
     nrm = nrm / np.linalg.norm(nrm)
     return [*nrm, float(nrm @ np.asarray(point, float))]
-

@@ -2,6 +2,7 @@
 of spring i-j is q (x_j - x_i) ("Numerical strategy": f = (T/L) dx with T/L constant).  The product of the
 principal stresses of a fine net of them is q^2 whatever the deformation (P = k^2, the claims of
 ``derivations/springs.py``)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -27,7 +28,7 @@ def spring_forces(x, si, sj, q, f):
         i3 = 3 * si[e]
         j3 = 3 * sj[e]
         qe = q[e]
-        dx = qe * (x[j3] - x[i3])          # unrolled: 14 % faster than a loop over c on the 300^2 grid
+        dx = qe * (x[j3] - x[i3])  # unrolled: 14 % faster than a loop over c on the 300^2 grid
         dy = qe * (x[j3 + 1] - x[i3 + 1])
         dz = qe * (x[j3 + 2] - x[i3 + 2])
         f[i3] += dx
@@ -45,7 +46,7 @@ def spring_stiffness(si, sj, q, kd):
     Leapfrog is stable when dt^2 lambda_max(M^-1 K) <= 4; the spring Hessian q [[I, -I], [-I, I]] has
     Gershgorin row sum 2 sum q at a node, so m_i >= (dt^2/4) 2 sum q = (dt^2/2) sum q suffices."""
     for e in range(si.shape[0]):
-        kq = abs(q[e])                     # a strut (q < 0) is as stiff as a tie: the bound takes |q|
+        kq = abs(q[e])  # a strut (q < 0) is as stiff as a tie: the bound takes |q|
         kd[si[e]] += kq
         kd[sj[e]] += kq
 
@@ -81,8 +82,13 @@ def spring_forces_ref(x, springs, q):
 def laplacian(n, springs, q) -> sps.csr_matrix:
     """The q-weighted graph Laplacian (n x n): the stiffness of the springs in each coordinate."""
     i, j = springs[:, 0], springs[:, 1]
-    return sps.csr_matrix((np.concatenate([q, q, -q, -q]), (np.concatenate([i, j, i, j]), np.concatenate([i, j, j, i]))),
-                          shape=(n, n))
+    return sps.csr_matrix(
+        (
+            np.concatenate([q, q, -q, -q]),
+            (np.concatenate([i, j, i, j]), np.concatenate([i, j, j, i])),
+        ),
+        shape=(n, n),
+    )
 
 
 def check_pairs(label, el, n):
@@ -97,7 +103,9 @@ class Springs(ForceGroup):
     NAME = "springs"
     LABEL = "spring"
     INDEX = ("springs", 2)
-    VALUES = {"q": (0.0, 0, np.float64, "tension coefficient (N/m): > 0 a tie, < 0 a strut (compression)")}
+    VALUES = {
+        "q": (0.0, 0, np.float64, "tension coefficient (N/m): > 0 a tie, < 0 a strut (compression)")
+    }
     FEATURES = ("springs",)
     ARGS = ("si", "sj", "q")
     LAPLACIAN = True
@@ -107,30 +115,38 @@ class Springs(ForceGroup):
         s, q, n = self.springs, self.q, self.n_nodes
         check_pairs("spring", s, n)
         lo, hi = np.minimum(s[:, 0], s[:, 1]), np.maximum(s[:, 0], s[:, 1])
-        key = lo * np.int64(n) + hi                  # one int64 per node pair (n^2 < 2^63 for n < 3e9)
+        key = lo * np.int64(n) + hi  # one int64 per node pair (n^2 < 2^63 for n < 3e9)
         order = np.argsort(key, kind="stable")
         ks = key[order]
         dup = ks[1:] == ks[:-1]
         if dup.any():
             a, b = int(order[np.argmax(dup)]), int(order[np.argmax(dup) + 1])
-            raise ValueError(f"springs {min(a, b)} and {max(a, b)} both join nodes {(int(lo[a]), int(hi[a]))}")
+            raise ValueError(
+                f"springs {min(a, b)} and {max(a, b)} both join nodes {(int(lo[a]), int(hi[a]))}"
+            )
         if not np.all(np.isfinite(q)):
             e = int(np.argmax(~np.isfinite(q)))
             raise ValueError(f"spring {e} has a non-finite tension coefficient q = {q[e]}")
         if np.any(q == 0):
             e = int(np.argmax(q == 0))
-            raise ValueError(f"spring {e} has tension coefficient q = 0 (a spring of no force: leave it out; q > 0 "
-                             f"N/m for a tie, q < 0 for a strut)")
+            raise ValueError(
+                f"spring {e} has tension coefficient q = 0 (a spring of no force: leave it out; q > 0 "
+                f"N/m for a tie, q < 0 for a strut)"
+            )
         d = net.nodes[s[:, 1]] - net.nodes[s[:, 0]]
         L2 = np.einsum("ij,ij->i", d, d)
         if np.any(L2 == 0):
             e = int(np.argmax(L2 == 0))
-            raise ValueError(f"spring {e} has zero length: nodes {int(s[e, 0])} and {int(s[e, 1])} coincide")
+            raise ValueError(
+                f"spring {e} has zero length: nodes {int(s[e, 0])} and {int(s[e, 1])} coincide"
+            )
 
-    JSON_KEYS = ('springs',)
+    JSON_KEYS = ("springs",)
 
     def to_json(self):
-        return {"springs": [[int(i), int(j), float(qq)] for (i, j), qq in zip(self.springs, self.q)]}
+        return {
+            "springs": [[int(i), int(j), float(qq)] for (i, j), qq in zip(self.springs, self.q)]
+        }
 
     @classmethod
     def from_json(cls, d, nodes):
@@ -140,21 +156,30 @@ class Springs(ForceGroup):
         return cls(len(nodes), springs=a[:, :2], q=a[:, 2])
 
     def pack(self):
-        return {"si": np.ascontiguousarray(self.springs[:, 0]), "sj": np.ascontiguousarray(self.springs[:, 1]),
-                "q": self.q}
+        return {
+            "si": np.ascontiguousarray(self.springs[:, 0]),
+            "sj": np.ascontiguousarray(self.springs[:, 1]),
+            "q": self.q,
+        }
 
     @classmethod
     def snippets(cls, features):
-        return Snippets(imports=["from weingarten.elements.springs import spring_forces, spring_stiffness, spring_max_force"],
-                        forces=["    spring_forces(x, si, sj, q, f)"],
-                        stiffness=["    spring_stiffness(si, sj, q, kd)"],
-                        maxforce=["    mf = max(mf, spring_max_force(x, si, sj, q))"])
+        return Snippets(
+            imports=[
+                "from weingarten.elements.springs import spring_forces, spring_stiffness, spring_max_force"
+            ],
+            forces=["    spring_forces(x, si, sj, q, f)"],
+            stiffness=["    spring_stiffness(si, sj, q, kd)"],
+            maxforce=["    mf = max(mf, spring_max_force(x, si, sj, q))"],
+        )
 
     def forces_ref(self, X):
         return spring_forces_ref(X, self.springs, self.q)
 
     def jacobian(self, X):
-        return -sps.kron(laplacian(self.n_nodes, self.springs, self.q), sps.identity(3), format="csr")
+        return -sps.kron(
+            laplacian(self.n_nodes, self.springs, self.q), sps.identity(3), format="csr"
+        )
 
     DERIVATIVES = {"q": "N/m"}
 
@@ -166,7 +191,12 @@ class Springs(ForceGroup):
         return element_columns(self.n_nodes, self.springs, np.stack([d, -d], axis=1))
 
     def max_force_ref(self, X):
-        return float((np.abs(self.q) * np.linalg.norm(X[self.springs[:, 1]] - X[self.springs[:, 0]], axis=1)).max())
+        return float(
+            (
+                np.abs(self.q)
+                * np.linalg.norm(X[self.springs[:, 1]] - X[self.springs[:, 0]], axis=1)
+            ).max()
+        )
 
     def laplacian_weights(self, X):
         """The springs with weights |q| (N/m; struts count by their size)."""
@@ -189,6 +219,8 @@ class Springs(ForceGroup):
         shrunk = L < 1e-9 * L0
         if shrunk.any():
             e = int(np.argmax(shrunk))
-            return (f"spring {e} (nodes {self.springs[e].tolist()}) collapsed to {L[e]:.3g} m from {L0[e]:.3g} m "
-                    f"({int(shrunk.sum())} springs collapsed)")
+            return (
+                f"spring {e} (nodes {self.springs[e].tolist()}) collapsed to {L[e]:.3g} m from {L0[e]:.3g} m "
+                f"({int(shrunk.sum())} springs collapsed)"
+            )
         return None

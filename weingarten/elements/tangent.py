@@ -26,14 +26,15 @@ the projected force (:meth:`FilmTangent.project_ref`) and its Jacobian the proje
 (:func:`tangent_project_jacobian`, exact, non-symmetric: this is not a gradient system), so both solvers reach
 one equilibrium.
 """
+
 from __future__ import annotations
 
 import numpy as np
 import scipy.sparse as sps
 
 from weingarten._numba import jit
-from weingarten.topology import unique_edges
 from weingarten.elements.base import ProjectionGroup, Snippets, first_bad
+from weingarten.topology import unique_edges
 
 
 @jit
@@ -69,7 +70,9 @@ def tangent_project(x, f, gm, gt, ge, gq, nrm, g, n0, flag):
         s = np.sqrt(nrm[i3] ** 2 + nrm[i3 + 1] ** 2 + nrm[i3 + 2] ** 2)
         if not (s > 0.0):
             for c in range(3):
-                f[i3 + c] = np.nan          # a node whose triangles have all collapsed: no normal (seen as a failure)
+                f[i3 + c] = (
+                    np.nan
+                )  # a node whose triangles have all collapsed: no normal (seen as a failure)
             continue
         nx, ny, nz = nrm[i3] / s, nrm[i3 + 1] / s, nrm[i3 + 2] / s
         if n0.shape[0] and flag[0] == 0 and nx * n0[i3] + ny * n0[i3 + 1] + nz * n0[i3 + 2] < 0.0:
@@ -139,17 +142,31 @@ def tangent_project_jacobian(X, f, J, mask, triangles, edges, q):
     g = np.zeros_like(X)
     np.add.at(g, e[:, 0], d)
     np.add.at(g, e[:, 1], -d)
-    L = sps.csr_matrix((np.concatenate([qe, qe, -qe, -qe]),
-                        (np.concatenate([e[:, 0], e[:, 1], e[:, 0], e[:, 1]]),
-                         np.concatenate([e[:, 1], e[:, 0], e[:, 0], e[:, 1]]))), shape=(n, n))
+    L = sps.csr_matrix(
+        (
+            np.concatenate([qe, qe, -qe, -qe]),
+            (
+                np.concatenate([e[:, 0], e[:, 1], e[:, 0], e[:, 1]]),
+                np.concatenate([e[:, 1], e[:, 0], e[:, 0], e[:, 1]]),
+            ),
+        ),
+        shape=(n, n),
+    )
     G = sps.kron(L, sps.identity(3), format="csr")
     # dm/dx: d c / d x_i = [b]x - [a]x, d c / d x_j = -[b]x, d c / d x_k = [a]x, on the rows of all three nodes
     a, b = X[t[:, 1]] - X[t[:, 0]], X[t[:, 2]] - X[t[:, 0]]
 
-    def cross_matrix(v):                                  # (t, 3, 3): [v]x w = v x w
+    def cross_matrix(v):  # (t, 3, 3): [v]x w = v x w
         z = np.zeros(len(v))
-        return np.stack([np.stack([z, -v[:, 2], v[:, 1]], 1), np.stack([v[:, 2], z, -v[:, 0]], 1),
-                         np.stack([-v[:, 1], v[:, 0], z], 1)], 1)
+        return np.stack(
+            [
+                np.stack([z, -v[:, 2], v[:, 1]], 1),
+                np.stack([v[:, 2], z, -v[:, 0]], 1),
+                np.stack([-v[:, 1], v[:, 0], z], 1),
+            ],
+            1,
+        )
+
     Ca, Cb = cross_matrix(a), cross_matrix(b)
     r3, c3 = np.arange(3)[None, :, None], np.arange(3)[None, None, :]
     rows, cols, vals = [], [], []
@@ -158,16 +175,22 @@ def tangent_project_jacobian(X, f, J, mask, triangles, edges, q):
             rows.append((3 * t[:, owner, None, None] + r3 + 0 * c3).ravel())
             cols.append((3 * t[:, col, None, None] + c3 + 0 * r3).ravel())
             vals.append(B.ravel())
-    M = sps.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(3 * n, 3 * n))
+    M = sps.csr_matrix(
+        (np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(3 * n, 3 * n)
+    )
     m = _node_normals(X, t)[sel]
     s = np.linalg.norm(m, axis=1)
     nn = m / s[:, None]
     h = f[sel] - g[sel]
     hn = np.einsum("ij,ij->i", h, nn)
     P = np.eye(3)[None] - nn[:, :, None] * nn[:, None, :]
-    Bn = _block_rows(sel, nn[:, :, None] * nn[:, None, :], n)              # n n^T
-    Bw = _block_rows(sel, (hn[:, None, None] * P + nn[:, :, None] * (h - hn[:, None] * nn)[:, None, :])
-                     / s[:, None, None], n)
+    Bn = _block_rows(sel, nn[:, :, None] * nn[:, None, :], n)  # n n^T
+    Bw = _block_rows(
+        sel,
+        (hn[:, None, None] * P + nn[:, :, None] * (h - hn[:, None] * nn)[:, None, :])
+        / s[:, None, None],
+        n,
+    )
     keep = np.ones(3 * n)
     keep[(3 * sel[:, None] + np.arange(3)).ravel()] = 0.0
     S = sps.diags(1.0 - keep)
@@ -216,21 +239,23 @@ def film_only_nodes(net, allow: tuple = ()) -> np.ndarray:
     films = net.group("films")
     on_film = np.zeros(n, bool)
     on_film[tri.ravel()] = True
-    bad = net.fixed.any(axis=1) | np.any(net.loads != 0, axis=1)   # a load's tangential part is the node's own
+    bad = net.fixed.any(axis=1) | np.any(
+        net.loads != 0, axis=1
+    )  # a load's tangential part is the node's own
     for g in net.groups.values():
         if g.NAME in ("films", "film_tangent", "volume", *allow) or not len(g):
             continue
         bad[np.asarray(g.index, np.int64).ravel()] = True
-    if not np.any(on_film & ~bad):                        # (cheap first: a film covered by springs, say)
+    if not np.any(on_film & ~bad):  # (cheap first: a film covered by springs, say)
         return np.zeros(0, np.int64)
-    tension = films.stress(net.nodes) > 0                 # under the own-weight law: T(z) at the centroids now
+    tension = films.stress(net.nodes) > 0  # under the own-weight law: T(z) at the centroids now
     bad[tri[~tension].ravel()] = True
-    if not films.stress_law.varies:                       # a weight's tangential part needs T(z) to balance it
+    if not films.stress_law.varies:  # a weight's tangential part needs T(z) to balance it
         bad[tri[films.triangle_weight != 0].ravel()] = True
     e = np.sort(np.concatenate([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]]), axis=1)
     key = e[:, 0] * np.int64(n) + e[:, 1]
     u, count = np.unique(key, return_counts=True)
-    edge_bad = u[count != 2]                              # on a free edge (or a non-manifold one)
+    edge_bad = u[count != 2]  # on a free edge (or a non-manifold one)
     bad[edge_bad // n] = True
     bad[edge_bad % n] = True
     return np.flatnonzero(on_film & ~bad)
@@ -240,7 +265,9 @@ class FilmTangent(ProjectionGroup):
     NAME = "film_tangent"
     LABEL = "regularised film node"
     INDEX = ("tangent_nodes", 0)
-    PARAMS = {"tangent_q": 0.0}    # q_t (N/m) of the regularising springs; 0: the films' mean |T| (or 1 N/m)
+    PARAMS = {
+        "tangent_q": 0.0
+    }  # q_t (N/m) of the regularising springs; 0: the films' mean |T| (or 1 N/m)
     FEATURES = ("film-tangent",)
     ARGS = ("gm", "gt", "ge", "gq", "gnrm", "gg", "gn0", "gflag")
     LAPLACIAN = True
@@ -260,25 +287,32 @@ class FilmTangent(ProjectionGroup):
         if not q > 0:
             T = np.abs(net.triangle_stress) if len(tri) else np.zeros(0)
             law = getattr(net.group("films"), "stress_law", None)
-            q = float(T.mean()) if len(T) and T.mean() > 0 else (abs(law.T0) if law is not None and law.varies
-                                                                  and law.T0 else 1.0)
+            q = (
+                float(T.mean())
+                if len(T) and T.mean() > 0
+                else (abs(law.T0) if law is not None and law.varies and law.T0 else 1.0)
+            )
         self._q = q
         self._mask = mask.view(np.uint8) if mask.dtype == bool else mask
         self._n0 = np.ascontiguousarray(self._normals(net.nodes).reshape(-1))
 
     def validate(self, net):
         if not self.tangent_q >= 0:
-            raise ValueError(f"film tangent: q_t must be >= 0 N/m (0: the films' mean stress), got {self.tangent_q}")
+            raise ValueError(
+                f"film tangent: q_t must be >= 0 N/m (0: the films' mean stress), got {self.tangent_q}"
+            )
         on_film = np.zeros(net.n_nodes, bool)
         on_film[net.triangles.ravel()] = True
         bad = ~on_film[self.tangent_nodes]
         if bad.any():
-            raise ValueError(f"regularised film node {int(self.tangent_nodes[first_bad(bad)])} is on no film triangle")
+            raise ValueError(
+                f"regularised film node {int(self.tangent_nodes[first_bad(bad)])} is on no film triangle"
+            )
 
     def edges(self):
         return np.zeros((0, 2), np.int64)
 
-    JSON_KEYS = ('film_tangent',)
+    JSON_KEYS = ("film_tangent",)
 
     def to_json(self):
         return {"film_tangent": {"nodes": self.tangent_nodes.tolist(), "q": float(self.tangent_q)}}
@@ -290,23 +324,38 @@ class FilmTangent(ProjectionGroup):
             return None
         if not isinstance(item, dict) or set(item) - {"nodes", "q"}:
             raise ValueError("film_tangent: expected {'nodes': [i, ...], 'q': q_t}")
-        return cls(len(nodes), tangent_nodes=item.get("nodes", []), tangent_q=float(item.get("q", 0.0)))
+        return cls(
+            len(nodes), tangent_nodes=item.get("nodes", []), tangent_q=float(item.get("q", 0.0))
+        )
 
     def pack(self):
         gq = np.full(len(self._edges) // 2, self._q)
-        return {"gm": self._mask.astype(np.uint8), "gt": self._tri, "ge": self._edges, "gq": gq,
-                "gnrm": np.zeros(3 * self._n), "gg": np.zeros(3 * self._n), "gn0": self._n0.copy(),
-                "gflag": np.zeros(1, np.int64)}
+        return {
+            "gm": self._mask.astype(np.uint8),
+            "gt": self._tri,
+            "ge": self._edges,
+            "gq": gq,
+            "gnrm": np.zeros(3 * self._n),
+            "gg": np.zeros(3 * self._n),
+            "gn0": self._n0.copy(),
+            "gflag": np.zeros(1, np.int64),
+        }
 
     @classmethod
     def snippets(cls, features):
-        return Snippets(imports=["from weingarten.elements.tangent import tangent_project, tangent_stiffness"],
-                        stiffness=["    tangent_stiffness(gm, ge, gq, kd)"],
-                        project=["        tangent_project(x, f, gm, gt, ge, gq, gnrm, gg, gn0, gflag)"])
+        return Snippets(
+            imports=["from weingarten.elements.tangent import tangent_project, tangent_stiffness"],
+            stiffness=["    tangent_stiffness(gm, ge, gq, kd)"],
+            project=["        tangent_project(x, f, gm, gt, ge, gq, gnrm, gg, gn0, gflag)"],
+        )
 
     def _normals(self, X):
         tri = self._tri.reshape(-1, 3)
-        c = np.cross(X[tri[:, 1]] - X[tri[:, 0]], X[tri[:, 2]] - X[tri[:, 0]]) if len(tri) else np.zeros((0, 3))
+        c = (
+            np.cross(X[tri[:, 1]] - X[tri[:, 0]], X[tri[:, 2]] - X[tri[:, 0]])
+            if len(tri)
+            else np.zeros((0, 3))
+        )
         n = np.zeros_like(X)
         for k in range(3):
             np.add.at(n, tri[:, k], c)
@@ -317,16 +366,30 @@ class FilmTangent(ProjectionGroup):
         packed["gn0"][:] = self._normals(x.reshape(-1, 3)).reshape(-1)
 
     def project_final(self, x, f, packed, im):
-        tangent_project(x, f, packed["gm"], packed["gt"], packed["ge"], packed["gq"], packed["gnrm"].copy(),
-                        packed["gg"].copy(), np.zeros(0), np.zeros(1, np.int64))
+        tangent_project(
+            x,
+            f,
+            packed["gm"],
+            packed["gt"],
+            packed["ge"],
+            packed["gq"],
+            packed["gnrm"].copy(),
+            packed["gg"].copy(),
+            np.zeros(0),
+            np.zeros(1, np.int64),
+        )
         return {}
 
-    PINCH = ("the film pinches: {what}; no equilibrium surface spans these supports nearby (e.g. a catenoid "
-             "between rings further apart than h/R = 1.3255)")
+    PINCH = (
+        "the film pinches: {what}; no equilibrium surface spans these supports nearby (e.g. a catenoid "
+        "between rings further apart than h/R = 1.3255)"
+    )
 
     def _areas(self, X):
         t = self._tri.reshape(-1, 3)
-        return 0.5 * np.linalg.norm(np.cross(X[t[:, 1]] - X[t[:, 0]], X[t[:, 2]] - X[t[:, 0]]), axis=1)
+        return 0.5 * np.linalg.norm(
+            np.cross(X[t[:, 1]] - X[t[:, 0]], X[t[:, 2]] - X[t[:, 0]]), axis=1
+        )
 
     def watch(self, X, X_start, packed, policy, stop=None, iteration=0):
         """Two signs of a film pinching: a triangle shrunk below ``policy.film_collapse`` of its starting area, or,
@@ -338,24 +401,33 @@ class FilmTangent(ProjectionGroup):
         a1, a0 = self._areas(X), self._areas(X_start)
         hist = self.__dict__.setdefault("_area_history", [])
         if hist and iteration <= hist[-1][0]:
-            hist.clear()                          # a new relaxation
+            hist.clear()  # a new relaxation
         hist.append((iteration, float(a1.sum())))
         if packed["gflag"][0]:
             i = int(packed["gflag"][0]) - 1
-            return self.PINCH.format(what=f"the normal of node {i} turned against its start (the film passed through "
-                                          f"itself)")
+            return self.PINCH.format(
+                what=f"the normal of node {i} turned against its start (the film passed through "
+                f"itself)"
+            )
         bad = a1 < policy.film_collapse * a0
         if bad.any():
             e = first_bad(bad)
-            return self.PINCH.format(what=f"triangle {e} (nodes {t[e].tolist()}) shrank to {a1[e] / a0[e]:.2g} of its "
-                                          f"starting area ({int(bad.sum())} triangles below {policy.film_collapse:g})")
+            return self.PINCH.format(
+                what=f"triangle {e} (nodes {t[e].tolist()}) shrank to {a1[e] / a0[e]:.2g} of its "
+                f"starting area ({int(bad.sum())} triangles below {policy.film_collapse:g})"
+            )
         if stop in ("stalled", "cap"):
             window = policy.window(self.n_nodes)
             recent = [a for i, a in hist if i >= iteration - window]
-            if len(recent) >= 3 and all(b < a for a, b in zip(recent, recent[1:])) and \
-                    recent[-1] < (1 - 1e-3) * recent[0]:
-                return self.PINCH.format(what=f"its area kept falling ({100 * (1 - recent[-1] / recent[0]):.2g} % over "
-                                              f"the last {window} iterations) while the residual did not")
+            if (
+                len(recent) >= 3
+                and all(b < a for a, b in zip(recent, recent[1:]))
+                and recent[-1] < (1 - 1e-3) * recent[0]
+            ):
+                return self.PINCH.format(
+                    what=f"its area kept falling ({100 * (1 - recent[-1] / recent[0]):.2g} % over "
+                    f"the last {window} iterations) while the residual did not"
+                )
         return None
 
     def diagnose(self, X, X_start, packed):
@@ -366,8 +438,10 @@ class FilmTangent(ProjectionGroup):
         if bad.any():
             e = first_bad(bad)
             t = self._tri.reshape(-1, 3)
-            return self.PINCH.format(what=f"triangle {e} (nodes {t[e].tolist()}) shrank to {a1[e] / a0[e]:.2g} of its "
-                                          f"starting area")
+            return self.PINCH.format(
+                what=f"triangle {e} (nodes {t[e].tolist()}) shrank to {a1[e] / a0[e]:.2g} of its "
+                f"starting area"
+            )
         return None
 
     def result_fields(self, X, packed):
@@ -379,7 +453,9 @@ class FilmTangent(ProjectionGroup):
 
     def project_jacobian(self, X, f, J):
         """d/dx of :meth:`project_ref` given f and J = df/dx (:func:`tangent_project_jacobian`)."""
-        return tangent_project_jacobian(X, f, J, self._mask.astype(bool), self._tri, self._edges, self._q)
+        return tangent_project_jacobian(
+            X, f, J, self._mask.astype(bool), self._tri, self._edges, self._q
+        )
 
     def project_columns(self, X, B):
         """Columns B (3n x k) of forces linear in some unknowns (a multiplier's (dc/dx)^T), projected: at a

@@ -6,6 +6,7 @@ removes from the force its component along g = grad V (over free coordinates); t
 pressure p = -(f . g)/(g . g), the multiplier.  After the step one Newton step on V(x) = V0 along g restores
 the volume, and the velocity component along g is removed.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -23,16 +24,18 @@ def volume_and_gradient(x, vi, vj, vk, im, g):
     V = 0.0
     for e in range(vi.shape[0]):
         i3, j3, k3 = 3 * vi[e], 3 * vj[e], 3 * vk[e]
-        for (p3, q3, r3) in ((i3, j3, k3), (j3, k3, i3), (k3, i3, j3)):
+        for p3, q3, r3 in ((i3, j3, k3), (j3, k3, i3), (k3, i3, j3)):
             cx = x[q3 + 1] * x[r3 + 2] - x[q3 + 2] * x[r3 + 1]
             cy = x[q3 + 2] * x[r3] - x[q3] * x[r3 + 2]
             cz = x[q3] * x[r3 + 1] - x[q3 + 1] * x[r3]
             g[p3] += cx / 6.0
             g[p3 + 1] += cy / 6.0
             g[p3 + 2] += cz / 6.0
-        V += (x[i3] * (x[j3 + 1] * x[k3 + 2] - x[j3 + 2] * x[k3 + 1])
-              + x[i3 + 1] * (x[j3 + 2] * x[k3] - x[j3] * x[k3 + 2])
-              + x[i3 + 2] * (x[j3] * x[k3 + 1] - x[j3 + 1] * x[k3])) / 6.0
+        V += (
+            x[i3] * (x[j3 + 1] * x[k3 + 2] - x[j3 + 2] * x[k3 + 1])
+            + x[i3 + 1] * (x[j3 + 2] * x[k3] - x[j3] * x[k3 + 2])
+            + x[i3 + 2] * (x[j3] * x[k3 + 1] - x[j3 + 1] * x[k3])
+        ) / 6.0
     for a in range(g.shape[0]):
         if im[a] == 0.0:
             g[a] = 0.0
@@ -70,7 +73,9 @@ def volume_correct(x, v, vi, vj, vk, V0, im, g):
 
 def volume_ref(X, tris):
     X = np.asarray(X, float)
-    return float(np.einsum("ij,ij->i", X[tris[:, 0]], np.cross(X[tris[:, 1]], X[tris[:, 2]])).sum() / 6.0)
+    return float(
+        np.einsum("ij,ij->i", X[tris[:, 0]], np.cross(X[tris[:, 1]], X[tris[:, 2]])).sum() / 6.0
+    )
 
 
 def volume_gradient_ref(X, tris):
@@ -85,8 +90,14 @@ def volume_gradient_ref(X, tris):
 def _skew(v):
     """[v]_x (k, 3, 3): [v]_x u = v x u."""
     z = np.zeros(len(v))
-    return np.stack([np.stack([z, -v[:, 2], v[:, 1]], 1), np.stack([v[:, 2], z, -v[:, 0]], 1),
-                     np.stack([-v[:, 1], v[:, 0], z], 1)], 1)
+    return np.stack(
+        [
+            np.stack([z, -v[:, 2], v[:, 1]], 1),
+            np.stack([v[:, 2], z, -v[:, 0]], 1),
+            np.stack([-v[:, 1], v[:, 0], z], 1),
+        ],
+        1,
+    )
 
 
 def volume_hessian_ref(X, tris):
@@ -97,12 +108,22 @@ def volume_hessian_ref(X, tris):
         # d g_a / d x_b = -[x_c]_x / 6 and d g_a / d x_c = [x_b]_x / 6
         for other, third, sign in ((b, c, -1.0), (c, b, 1.0)):
             B = sign * _skew(X[tris[:, third]]) / 6.0
-            r = 3 * tris[:, a][:, None, None] + np.arange(3)[None, :, None] + 0 * np.arange(3)[None, None, :]
-            cc = 3 * tris[:, other][:, None, None] + np.arange(3)[None, None, :] + 0 * np.arange(3)[None, :, None]
+            r = (
+                3 * tris[:, a][:, None, None]
+                + np.arange(3)[None, :, None]
+                + 0 * np.arange(3)[None, None, :]
+            )
+            cc = (
+                3 * tris[:, other][:, None, None]
+                + np.arange(3)[None, None, :]
+                + 0 * np.arange(3)[None, :, None]
+            )
             rows.append(r.ravel())
             cols.append(cc.ravel())
             vals.append(B.ravel())
-    return sps.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(3 * n, 3 * n))
+    return sps.csr_matrix(
+        (np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(3 * n, 3 * n)
+    )
 
 
 class Volume(ReactionGroup):
@@ -127,23 +148,31 @@ class Volume(ReactionGroup):
         vt = self.volume_triangles
         out = (vt < 0) | (vt >= n)
         if out.any():
-            raise ValueError(f"volume triangle {int(np.argmax(out.any(axis=1)))} refers to a node out of range")
+            raise ValueError(
+                f"volume triangle {int(np.argmax(out.any(axis=1)))} refers to a node out of range"
+            )
 
     def validate(self, net):
         if self.volume_target is None:
-            raise ValueError("volume: triangles are given but no target volume (use Net.enclose_volume)")
+            raise ValueError(
+                "volume: triangles are given but no target volume (use Net.enclose_volume)"
+            )
         if not (np.isfinite(self.volume_target) and self.volume_target != 0):
-            raise ValueError(f"volume: the target volume must be finite and non-zero, got {self.volume_target}")
+            raise ValueError(
+                f"volume: the target volume must be finite and non-zero, got {self.volume_target}"
+            )
         vt = self.volume_triangles
         if not len(vt):
             raise ValueError("volume: a target volume is given but no triangles enclose it")
         g = volume_gradient_ref(net.nodes, vt)
         if not np.any((g != 0) & ~net.fixed):
-            raise ValueError("volume: every node of the enclosing triangles is held, so nothing can change the volume "
-                             "(the pressure would be undetermined)")
+            raise ValueError(
+                "volume: every node of the enclosing triangles is held, so nothing can change the volume "
+                "(the pressure would be undetermined)"
+            )
 
     def edges(self):
-        return np.zeros((0, 2), np.int64)     # the triangles that enclose it are elements of their own
+        return np.zeros((0, 2), np.int64)  # the triangles that enclose it are elements of their own
 
     @classmethod
     def enclose(cls, n_nodes, nodes, triangles, target=None):
@@ -152,10 +181,12 @@ class Volume(ReactionGroup):
             raise ValueError("enclose_volume: no triangles enclose the volume")
         V = volume_ref(nodes, tri) if target is None else float(target)
         if not np.isfinite(V) or V == 0:
-            raise ValueError(f"enclose_volume: the target volume must be finite and non-zero, got {V}")
+            raise ValueError(
+                f"enclose_volume: the target volume must be finite and non-zero, got {V}"
+            )
         return cls(n_nodes, volume_triangles=tri, volume_target=V)
 
-    JSON_KEYS = ('volume',)
+    JSON_KEYS = ("volume",)
 
     def to_json(self):
         target = None if self.volume_target is None else float(self.volume_target)
@@ -167,7 +198,9 @@ class Volume(ReactionGroup):
             return None
         vol = d["volume"]
         if not isinstance(vol, dict):
-            raise ValueError("volume: expected {'triangles': [[i, j, k], ...] or 'all', 'target': V0}")
+            raise ValueError(
+                "volume: expected {'triangles': [[i, j, k], ...] or 'all', 'target': V0}"
+            )
         check_keys(vol, ("triangles", "target"), "volume: ")
         tri = vol.get("triangles", "all")
         if isinstance(tri, str):
@@ -179,17 +212,32 @@ class Volume(ReactionGroup):
     def pack(self):
         c = np.ascontiguousarray
         vt = self.volume_triangles
-        return {"vi": c(vt[:, 0]), "vj": c(vt[:, 1]), "vk": c(vt[:, 2]),
-                "vol": np.array([self.volume_target, 0.0]), "g": np.zeros(3 * self.n_nodes)}
+        return {
+            "vi": c(vt[:, 0]),
+            "vj": c(vt[:, 1]),
+            "vk": c(vt[:, 2]),
+            "vol": np.array([self.volume_target, 0.0]),
+            "g": np.zeros(3 * self.n_nodes),
+        }
 
     @classmethod
     def snippets(cls, features):
-        return Snippets(imports=["from weingarten.elements.volume import volume_project_forces, volume_correct"],
-                        project=["        vol[1] = volume_project_forces(x, vi, vj, vk, im, g, f)"],
-                        correct=["        volume_correct(x, v, vi, vj, vk, vol[0], im, g)"])
+        return Snippets(
+            imports=[
+                "from weingarten.elements.volume import volume_project_forces, volume_correct"
+            ],
+            project=["        vol[1] = volume_project_forces(x, vi, vj, vk, im, g, f)"],
+            correct=["        volume_correct(x, v, vi, vj, vk, vol[0], im, g)"],
+        )
 
     def project_final(self, x, f, packed, im):
-        return {"pressure": float(volume_project_forces(x, packed["vi"], packed["vj"], packed["vk"], im, packed["g"], f))}
+        return {
+            "pressure": float(
+                volume_project_forces(
+                    x, packed["vi"], packed["vj"], packed["vk"], im, packed["g"], f
+                )
+            )
+        }
 
     # -------------------------------------------------------------- Newton: c = V - V0, multiplier = pressure
 
@@ -216,7 +264,11 @@ class Volume(ReactionGroup):
         return sps.csr_matrix((3 * self.n_nodes, 1))
 
     def field_values(self, name):
-        return np.array([float(self.volume_target)]) if name == "volume_target" else super().field_values(name)
+        return (
+            np.array([float(self.volume_target)])
+            if name == "volume_target"
+            else super().field_values(name)
+        )
 
     def set_field_values(self, name, values):
         if name == "volume_target":
@@ -228,7 +280,9 @@ class Volume(ReactionGroup):
         return np.array([abs(self.volume_target)])
 
     def constraint_error(self, X):
-        return abs(volume_ref(X, self.volume_triangles) - self.volume_target) / abs(self.volume_target)
+        return abs(volume_ref(X, self.volume_triangles) - self.volume_target) / abs(
+            self.volume_target
+        )
 
     def multiplier_fields(self, X, mu):
         return {"pressure": float(mu[0])}

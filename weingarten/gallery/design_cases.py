@@ -5,31 +5,36 @@
 - :func:`fit_problem`: a springs-only grid relaxed with random q, whose shape is the target of a shape fit.
 - :func:`arch_study`: the arch's optimum for several numbers of vertices against the closed forms.
 """
+
 from __future__ import annotations
 
 import time
 
 import numpy as np
 
-from weingarten.net import Net
-from weingarten.design import goals as G, parameters as P
-from weingarten.design.optimise import optimise
-from weingarten import closed_forms as cf, scenes
-from weingarten.gallery.nets import disk_film, equilateral_disk, icosphere, quad_grid
+from weingarten import closed_forms as cf
+from weingarten import scenes
+from weingarten._generated.closed_forms import sphere_pressure
+from weingarten.design import goals as G
+from weingarten.design import parameters as P
+from weingarten.design.alignment import Alignment, angles
 from weingarten.design.equilibrium import solve
+from weingarten.design.linear_weingarten import lw_form_find
+from weingarten.design.optimise import optimise
+from weingarten.elements.folds import folds_from_triangles
+from weingarten.gallery.nets import disk_film, equilateral_disk, icosphere, quad_grid
 from weingarten.io.meshes import boundary, unique_edges
 from weingarten.measure import curvature, invariants, triangle_stress
-from weingarten.design.alignment import Alignment, angles
-from weingarten.elements.folds import folds_from_triangles
+from weingarten.net import Net
 from weingarten.scenes.films import cap_radius
 from weingarten.solvers.relax import relax
-from weingarten.design.linear_weingarten import lw_form_find
-from weingarten._generated.closed_forms import sphere_pressure
 
 SPAN, RHO = 10.0, 1.0
 
 
-def arch(nv: int, lumping: str = "consistent", q0: float = -10.0, d: float = SPAN, rho: float = RHO) -> Net:
+def arch(
+    nv: int, lumping: str = "consistent", q0: float = -10.0, d: float = SPAN, rho: float = RHO
+) -> Net:
     """nv nodes over span d (m) in the plane y = 0, the ends held, one force density q0 (N/m) to start; the load
     rho d/(nv - 1) (N) on each interior node ('consistent': the uniform load's share) or rho d/nv on every node
     ('jax_fdm', as its test: the supports' share goes to the reactions, the interior carries (nv - 2)/nv)."""
@@ -43,14 +48,23 @@ def arch(nv: int, lumping: str = "consistent", q0: float = -10.0, d: float = SPA
     fixed = np.zeros((nv, 3), bool)
     fixed[[0, -1]] = True
     fixed[:, 1] = True
-    return Net(np.stack([x, 0 * x, 0 * x], 1), fixed=fixed, loads=loads,
-               springs=np.stack([np.arange(nv - 1), np.arange(1, nv)], 1), q=q0)
+    return Net(
+        np.stack([x, 0 * x, 0 * x], 1),
+        fixed=fixed,
+        loads=loads,
+        springs=np.stack([np.arange(nv - 1), np.arange(1, nv)], 1),
+        q=q0,
+    )
 
 
 def optimise_arch(nv: int, lumping: str = "consistent", **kw):
     """(DesignResult, rise (m)) of the arch's least load path over one shared q in [-1000, -1e-3] N/m."""
-    r = optimise(arch(nv, lumping), [P.force_densities(groups="shared", lower=-1000.0, upper=-1e-3)],
-                 [G.load_path()], **kw)
+    r = optimise(
+        arch(nv, lumping),
+        [P.force_densities(groups="shared", lower=-1000.0, upper=-1e-3)],
+        [G.load_path()],
+        **kw,
+    )
     return r, float(np.abs(r.nodes[:, 2]).max())
 
 
@@ -66,14 +80,26 @@ def arch_study(nvs=(5, 11, 21, 41, 81, 161), lumpings=("consistent", "jax_fdm"))
             N = nv - 1
             Pn = RHO * SPAN / (N if lumping == "consistent" else nv)
             exact_rise = cf.arch_rise_even(N, SPAN) if N % 2 == 0 else cf.arch_rise_odd(N, SPAN)
-            rows.append({"nv": int(nv), "lumping": lumping, "rise": rise, "load_path": r.objective,
-                         "rise_error": rise / (np.sqrt(3) * SPAN / 4) - 1,
-                         "load_path_error": r.objective / (RHO * SPAN ** 2 / np.sqrt(3)) - 1,
-                         "rise_vs_discrete": rise / exact_rise - 1,
-                         "load_path_vs_discrete": r.objective / cf.arch_optimum_load_path(N, Pn, SPAN) - 1,
-                         "q": float(r.theta[0]), "q_vs_discrete": -r.theta[0] / cf.arch_optimum_Q(N, Pn, SPAN) - 1,
-                         "iterations": r.iterations, "solves": r.solves, "seconds": sec, "success": r.success,
-                         "history": {k: np.asarray(v).tolist() for k, v in r.history.items()}})
+            rows.append(
+                {
+                    "nv": int(nv),
+                    "lumping": lumping,
+                    "rise": rise,
+                    "load_path": r.objective,
+                    "rise_error": rise / (np.sqrt(3) * SPAN / 4) - 1,
+                    "load_path_error": r.objective / (RHO * SPAN**2 / np.sqrt(3)) - 1,
+                    "rise_vs_discrete": rise / exact_rise - 1,
+                    "load_path_vs_discrete": r.objective / cf.arch_optimum_load_path(N, Pn, SPAN)
+                    - 1,
+                    "q": float(r.theta[0]),
+                    "q_vs_discrete": -r.theta[0] / cf.arch_optimum_Q(N, Pn, SPAN) - 1,
+                    "iterations": r.iterations,
+                    "solves": r.solves,
+                    "seconds": sec,
+                    "success": r.success,
+                    "history": {k: np.asarray(v).tolist() for k, v in r.history.items()},
+                }
+            )
     return rows
 
 
@@ -110,12 +136,19 @@ def saddle_net(n: int = 13, c: float = 0.3, T: float = 0.5, q: float = 1.0) -> N
     return net
 
 
-ALIGNMENT_CASES = {"hanging-shell": "the paper's hanging shell (Figures 1-5): springs and film triangles of T(z)",
-                   "saddle": "a doubly-curved anticlastic spring-and-film net (saddle_net): springs and triangles of T"}
+ALIGNMENT_CASES = {
+    "hanging-shell": "the paper's hanging shell (Figures 1-5): springs and film triangles of T(z)",
+    "saddle": "a doubly-curved anticlastic spring-and-film net (saddle_net): springs and triangles of T",
+}
 
 
-def alignment_study(n: int = 13, openings: int = 2, iterations: int = 150, bounds=(0.5, 2.0),
-                    case: str = "hanging-shell") -> dict:
+def alignment_study(
+    n: int = 13,
+    openings: int = 2,
+    iterations: int = 150,
+    bounds=(0.5, 2.0),
+    case: str = "hanging-shell",
+) -> dict:
     """The paper's closing question: adjust the springs' q (each spring its own, within bounds times q0) so that
     the principal stress directions of the springs (the total stress's: T is isotropic) follow the principal
     curvature directions, on ``case`` (ALIGNMENT_CASES: the hanging-shell scene with ``openings``, or
@@ -133,20 +166,41 @@ def alignment_study(n: int = 13, openings: int = 2, iterations: int = 150, bound
         openings = 0
         q0 = float(net.q[0])
     else:
-        raise ValueError(f"alignment_study: case is one of {', '.join(ALIGNMENT_CASES)}, not {case!r}")
+        raise ValueError(
+            f"alignment_study: case is one of {', '.join(ALIGNMENT_CASES)}, not {case!r}"
+        )
     eq0 = solve(net)
     t = time.perf_counter()
-    r = optimise(net, [P.force_densities(lower=bounds[0] * q0, upper=bounds[1] * q0)],
-                 [G.Target(Alignment(), 1.0, "alignment", 0.0)], method="L-BFGS-B", max_iterations=iterations)
+    r = optimise(
+        net,
+        [P.force_densities(lower=bounds[0] * q0, upper=bounds[1] * q0)],
+        [G.Target(Alignment(), 1.0, "alignment", 0.0)],
+        method="L-BFGS-B",
+        max_iterations=iterations,
+    )
     sec = time.perf_counter() - t
-    out = {"case": case, "n": n, "openings": openings, "nodes": net.n_nodes, "springs": len(net.springs),
-           "triangles": len(net.triangles), "seconds": sec, "iterations": r.iterations, "message": r.message,
-           "history": {k: np.asarray(v).tolist() for k, v in r.history.items()}, "bounds": list(bounds),
-           "X_before": eq0.X, "X_after": r.nodes, "q_before": net.q.copy(), "q_after": r.net.q.copy(),
-           "tris": net.triangles, "springs_index": net.springs,
-           "sag": float(np.ptp(eq0.X[:, 2])),
-           "height_change": float(np.abs(r.nodes[:, 2] - eq0.X[:, 2]).max()),
-           "plan_change": float(np.linalg.norm(r.nodes[:, :2] - eq0.X[:, :2], axis=1).max())}
+    out = {
+        "case": case,
+        "n": n,
+        "openings": openings,
+        "nodes": net.n_nodes,
+        "springs": len(net.springs),
+        "triangles": len(net.triangles),
+        "seconds": sec,
+        "iterations": r.iterations,
+        "message": r.message,
+        "history": {k: np.asarray(v).tolist() for k, v in r.history.items()},
+        "bounds": list(bounds),
+        "X_before": eq0.X,
+        "X_after": r.nodes,
+        "q_before": net.q.copy(),
+        "q_after": r.net.q.copy(),
+        "tris": net.triangles,
+        "springs_index": net.springs,
+        "sag": float(np.ptp(eq0.X[:, 2])),
+        "height_change": float(np.abs(r.nodes[:, 2] - eq0.X[:, 2]).max()),
+        "plan_change": float(np.linalg.norm(r.nodes[:, :2] - eq0.X[:, :2], axis=1).max()),
+    }
     # where the largest angles stay: the share of the worst 5 % (by angle) within 1.5 spacings of a held node,
     # and of a free rim (an opening's edge: boundary nodes that are not held)
     h = 2.0 / (n - 1)
@@ -157,14 +211,24 @@ def alignment_study(n: int = 13, openings: int = 2, iterations: int = 150, bound
         T = e.net.group("films").stress(X)
         M, Pp = invariants(triangle_stress(X, net.triangles, net.springs, q, T=T))
         Ms, Ps = invariants(triangle_stress(X, net.triangles, net.springs, q))
-        aniso = np.sqrt(np.maximum(Ms * Ms - Ps, 0.0)) / np.abs(Ms)       # (s1 - s2)/(s1 + s2) of the springs'
+        aniso = np.sqrt(np.maximum(Ms * Ms - Ps, 0.0)) / np.abs(
+            Ms
+        )  # (s1 - s2)/(s1 + s2) of the springs'
         ok = ~np.isnan(a["phi"])
-        out[key] = {"phi": a["phi"], "area": a["area"], "triangles": a["triangles"], "undefined": int(a["undefined"].sum()),
-                    "mean_deg": float(np.degrees(np.sum(a["phi"][ok] * a["area"][ok]) / a["area"][ok].sum())),
-                    "p90_deg": float(np.degrees(np.nanpercentile(a["phi"], 90))),
-                    "max_deg": float(np.degrees(np.nanmax(a["phi"]))),
-                    "M": (float(M.min()), float(M.max())), "P": (float(Pp.min()), float(Pp.max())),
-                    "anisotropy": aniso[a["triangles"]]}
+        out[key] = {
+            "phi": a["phi"],
+            "area": a["area"],
+            "triangles": a["triangles"],
+            "undefined": int(a["undefined"].sum()),
+            "mean_deg": float(
+                np.degrees(np.sum(a["phi"][ok] * a["area"][ok]) / a["area"][ok].sum())
+            ),
+            "p90_deg": float(np.degrees(np.nanpercentile(a["phi"], 90))),
+            "max_deg": float(np.degrees(np.nanmax(a["phi"]))),
+            "M": (float(M.min()), float(M.max())),
+            "P": (float(Pp.min()), float(Pp.max())),
+            "anisotropy": aniso[a["triangles"]],
+        }
     a = out["after"]
     phi = np.nan_to_num(a["phi"], nan=-1.0)
     worst = a["triangles"][phi >= np.quantile(phi[phi >= 0], 0.95)]
@@ -175,12 +239,19 @@ def alignment_study(n: int = 13, openings: int = 2, iterations: int = 150, bound
             return np.zeros(len(cen), bool)
         d = np.linalg.norm(cen[:, None, :] - r.nodes[nodes][None, :, :2], axis=2).min(axis=1)
         return d <= 1.5 * h
+
     sel = phi >= np.quantile(phi[phi >= 0], 0.95)
-    out["worst"] = {"count": int(len(worst)), "near_held": float(near(held).mean()), "near_rim": float(near(rim).mean()),
-                    "near_either": float((near(held) | near(rim)).mean()),
-                    "anisotropy": float(np.median(a["anisotropy"][sel])),
-                    "anisotropy_all": float(np.median(a["anisotropy"]))}
-    if case == "saddle":      # the share of the worst on the hyperbolic paraboloid's straight line x + y = 0
+    out["worst"] = {
+        "count": int(len(worst)),
+        "near_held": float(near(held).mean()),
+        "near_rim": float(near(rim).mean()),
+        "near_either": float((near(held) | near(rim)).mean()),
+        "anisotropy": float(np.median(a["anisotropy"][sel])),
+        "anisotropy_all": float(np.median(a["anisotropy"])),
+    }
+    if (
+        case == "saddle"
+    ):  # the share of the worst on the hyperbolic paraboloid's straight line x + y = 0
         out["worst"]["on_ruling"] = float((np.abs(cen[:, 0] + cen[:, 1]) <= 0.5 * h).mean())
     return out
 
@@ -198,7 +269,7 @@ def skew_rim_height(P):
     return 0.1 * x - 0.15 * y * y + 0.1 * x * y
 
 
-LW_T, LW_S, LW_P = 1.0, 0.1, 0.8        # the weingarten-patch scene's defaults (N/m, N, N/m^2)
+LW_T, LW_S, LW_P = 1.0, 0.1, 0.8  # the weingarten-patch scene's defaults (N/m, N, N/m^2)
 
 
 def lw_patch(rings: int, boundary: str = "cap", T=LW_T, S=LW_S, p=LW_P):
@@ -231,7 +302,9 @@ def lw_patch(rings: int, boundary: str = "cap", T=LW_T, S=LW_S, p=LW_P):
     return net, m, exact
 
 
-def lw_study(rings=(4, 8, 16), boundaries=("cap", "skew"), T=LW_T, S=LW_S, p=LW_P, tol=1e-11) -> list[dict]:
+def lw_study(
+    rings=(4, 8, 16), boundaries=("cap", "skew"), T=LW_T, S=LW_S, p=LW_P, tol=1e-11
+) -> list[dict]:
     """The two ways of Appendix D's form-finding side by side on each patch and grid: the fold-element relaxation
     (triangles T, folds S, pressure p) and :func:`~weingarten.design.linear_weingarten.lw_form_find` (the
     residual of 2TH + 2SK + p minimised over the heights).  Per row: the largest height difference between them
@@ -245,6 +318,7 @@ def lw_study(rings=(4, 8, 16), boundaries=("cap", "skew"), T=LW_T, S=LW_S, p=LW_
     tangential motion next to no stiffness), the free nodes are regularised (:meth:`~weingarten.net.Net.regularise_film`: they
     move along their normals, the surface is unchanged) and the row says so, with the stalled run's reason."""
     from scipy.interpolate import CloughTocher2DInterpolator
+
     rows = []
     for b in boundaries:
         for r in rings:
@@ -254,23 +328,36 @@ def lw_study(rings=(4, 8, 16), boundaries=("cap", "skew"), T=LW_T, S=LW_S, p=LW_
             rel = relax(net, tol=tol)
             t_relax = time.perf_counter() - t0
             full = rel
-            if not rel.converged:          # the full tangential balance of triangles and folds: see the note above
+            if (
+                not rel.converged
+            ):  # the full tangential balance of triangles and folds: see the note above
                 net.regularise_film(np.setdiff1d(np.arange(net.n_nodes), m.boundary))
                 t0 = time.perf_counter()
                 rel = relax(net, tol=tol)
                 t_relax = time.perf_counter() - t0
                 if not rel.converged:
-                    raise RuntimeError(f"lw_study: the fold relaxation of the {b} patch at {r} rings: {rel.reason}")
+                    raise RuntimeError(
+                        f"lw_study: the fold relaxation of the {b} patch at {r} rings: {rel.reason}"
+                    )
             opt = lw_form_find(start, m.triangles, m.boundary, T, S, p)
             Xr, Xo = rel.nodes, opt.nodes
             zi = CloughTocher2DInterpolator(Xo[:, :2], Xo[:, 2])(Xr[:, :2])
             inner = ~m.near_boundary(2)
-            row = {"boundary": b, "rings": r, "h": 1.0 / r, "nodes": len(Xr),
-                   "difference": float(np.nanmax(np.abs(Xr[:, 2] - zi))),
-                   "relax_seconds": t_relax, "relax_iterations": int(rel.iterations),
-                   "relax_regularised": full is not rel, "relax_full_balance": full.reason,
-                   "relax_residual": float(rel.residual), "lw_seconds": opt.seconds,
-                   "lw_iterations": opt.iterations, "lw_own_residual": opt.max_residual}
+            row = {
+                "boundary": b,
+                "rings": r,
+                "h": 1.0 / r,
+                "nodes": len(Xr),
+                "difference": float(np.nanmax(np.abs(Xr[:, 2] - zi))),
+                "relax_seconds": t_relax,
+                "relax_iterations": int(rel.iterations),
+                "relax_regularised": full is not rel,
+                "relax_full_balance": full.reason,
+                "relax_residual": float(rel.residual),
+                "lw_seconds": opt.seconds,
+                "lw_iterations": opt.iterations,
+                "lw_own_residual": opt.max_residual,
+            }
             for name, X in (("relax", Xr), ("lw", Xo)):
                 c = curvature(X, m.triangles)
                 res = 2 * T * c["H"] + 2 * S * c["K"] + p
@@ -279,19 +366,26 @@ def lw_study(rings=(4, 8, 16), boundaries=("cap", "skew"), T=LW_T, S=LW_S, p=LW_
                 if exact is not None:
                     R = cap_radius(T, S, p)
                     centre = np.array([0.0, 0.0, -np.sqrt(R * R - 1.0)])
-                    row[f"{name}_error"] = float(np.abs(np.linalg.norm(X - centre, axis=1) - R).max())
+                    row[f"{name}_error"] = float(
+                        np.abs(np.linalg.norm(X - centre, axis=1) - R).max()
+                    )
             rows.append(row)
     return rows
 
 
-def lw_sphere_study(subdivisions=(1, 2, 3, 4), relax_up_to: int = 2, T: float = 1.0, S: float = 0.05,
-                    R0: float = 1.0) -> list[dict]:
+def lw_sphere_study(
+    subdivisions=(1, 2, 3, 4),
+    relax_up_to: int = 2,
+    T: float = 1.0,
+    S: float = 0.05,
+    R0: float = 1.0,
+) -> list[dict]:
     """Appendix D's closed surface at a prescribed volume 4/3 pi R0^3 (the weingarten-sphere scene): the pressure
     p found by :func:`~weingarten.design.linear_weingarten.lw_form_find` (the nodes moving along their radii from
     a smooth start r = R0 (1 + 0.05 (x y + z^2)/R0^2): a random start of a fixed amplitude is rough on a fine mesh,
     and from it Newton finds buckled roots) against (D4)'s 2T/R - 2S/R^2 at the mean radius R, and, up to
     ``relax_up_to`` subdivisions (from 3 the relaxation's pure film mesh degenerates), the scene's fold relaxation."""
-    V0 = 4.0 / 3.0 * np.pi * R0 ** 3
+    V0 = 4.0 / 3.0 * np.pi * R0**3
     rows = []
     for sub in subdivisions:
         m = icosphere(sub, R0)
@@ -300,17 +394,29 @@ def lw_sphere_study(subdivisions=(1, 2, 3, 4), relax_up_to: int = 2, T: float = 
         o = lw_form_find(X, m.triangles, np.zeros(len(X), bool), T, S, 1.0, directions=u, volume=V0)
         rad = np.linalg.norm(o.nodes, axis=1)
         R = float(rad.mean())
-        row = {"subdivisions": sub, "nodes": len(X), "h": 2.0 ** -sub, "lw_pressure": o.pressure,
-               "lw_error": abs(o.pressure - sphere_pressure(R, T, S)) / sphere_pressure(R, T, S),
-               "lw_roundness": float(np.ptp(rad)) / R, "lw_iterations": o.iterations, "lw_seconds": o.seconds,
-               "lw_own_residual": o.max_residual}
+        row = {
+            "subdivisions": sub,
+            "nodes": len(X),
+            "h": 2.0**-sub,
+            "lw_pressure": o.pressure,
+            "lw_error": abs(o.pressure - sphere_pressure(R, T, S)) / sphere_pressure(R, T, S),
+            "lw_roundness": float(np.ptp(rad)) / R,
+            "lw_iterations": o.iterations,
+            "lw_seconds": o.seconds,
+            "lw_own_residual": o.max_residual,
+        }
         if sub <= relax_up_to:
             run = scenes.run("weingarten-sphere", subdivisions=sub, T=T, S=S, R0=R0)
             Xr = run.result.nodes
             rr = np.linalg.norm(Xr - Xr.mean(axis=0), axis=1)
             pr = float(run.result.pressure)
-            row.update(relax_pressure=pr, relax_error=abs(pr - sphere_pressure(rr.mean(), T, S)) /
-                       sphere_pressure(rr.mean(), T, S), relax_seconds=run.seconds,
-                       relax_iterations=int(run.result.iterations), difference=abs(pr - o.pressure) / abs(pr))
+            row.update(
+                relax_pressure=pr,
+                relax_error=abs(pr - sphere_pressure(rr.mean(), T, S))
+                / sphere_pressure(rr.mean(), T, S),
+                relax_seconds=run.seconds,
+                relax_iterations=int(run.result.iterations),
+                difference=abs(pr - o.pressure) / abs(pr),
+            )
         rows.append(row)
     return rows

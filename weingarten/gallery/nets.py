@@ -16,6 +16,7 @@ node and the family (0: a theta1 line, 1: a theta2 line) of each edge.
     icosphere         a geodesic sphere (closed films, Appendix D)
     tube              a triangulated cylinder between two rings (the catenoid film), optionally jittered
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -29,6 +30,7 @@ from weingarten.net import Net
 @dataclass
 class Mesh:
     """Topology and geometry of a generated net (shape aliases: Nodes (n, 3) m, Edges (e, 2) int)."""
+
     nodes: np.ndarray
     edges: np.ndarray
     triangles: np.ndarray = field(default_factory=lambda: np.zeros((0, 3), np.int64))
@@ -71,10 +73,18 @@ def _compact(nodes, keep, edges, quads, tris, uv, family):
             return a, np.zeros(0, bool)
         ok = np.all(keep[a], axis=1)
         return new[a[ok]], ok
+
     e, ok = sel(edges)
     q, _ = sel(quads)
     t, _ = sel(tris)
-    return nodes[keep], e, q, t, (uv[keep] if uv is not None else None), (family[ok] if family is not None else None)
+    return (
+        nodes[keep],
+        e,
+        q,
+        t,
+        (uv[keep] if uv is not None else None),
+        (family[ok] if family is not None else None),
+    )
 
 
 def _boundary_from_edges(n, edges, cells):
@@ -87,7 +97,9 @@ def _boundary_from_edges(n, edges, cells):
     return b.astype(np.int64)
 
 
-def quad_grid(n1: int, n2: int, extent=((-1.0, 1.0), (-1.0, 1.0)), holes=(), rotate45: bool = False) -> Mesh:
+def quad_grid(
+    n1: int, n2: int, extent=((-1.0, 1.0), (-1.0, 1.0)), holes=(), rotate45: bool = False
+) -> Mesh:
     """A grid of n1 x n2 nodes on the rectangle extent = ((x0, x1), (y0, y1)) (m), z = 0.
 
     holes: callables hole(x, y) -> bool mask of points inside an opening; the nodes inside are removed
@@ -104,8 +116,15 @@ def quad_grid(n1: int, n2: int, extent=((-1.0, 1.0), (-1.0, 1.0)), holes=(), rot
         idx = np.arange(n1 * n2).reshape(n1, n2)
         e1 = np.stack([idx[:-1, :].ravel(), idx[1:, :].ravel()], 1)
         e2 = np.stack([idx[:, :-1].ravel(), idx[:, 1:].ravel()], 1)
-        quads = np.stack([idx[:-1, :-1].ravel(), idx[1:, :-1].ravel(), idx[1:, 1:].ravel(),
-                          idx[:-1, 1:].ravel()], 1)
+        quads = np.stack(
+            [
+                idx[:-1, :-1].ravel(),
+                idx[1:, :-1].ravel(),
+                idx[1:, 1:].ravel(),
+                idx[:-1, 1:].ravel(),
+            ],
+            1,
+        )
         uv = np.stack([X.ravel(), Y.ravel()], 1)
     else:
         # the checkerboard lattice (i + j even) of spacing h; lines along (1, 1) and (-1, 1)
@@ -117,10 +136,11 @@ def quad_grid(n1: int, n2: int, extent=((-1.0, 1.0), (-1.0, 1.0)), holes=(), rot
         X, Y = x0 + hx * I[on], y0 + hy * J[on]
 
         def pairs(di, dj):
-            a = idx[max(0, -di):n1 - max(0, di), max(0, -dj):n2 - max(0, dj)]
-            b = idx[max(0, di):n1 - max(0, -di) or None, max(0, dj):n2 - max(0, -dj) or None]
+            a = idx[max(0, -di) : n1 - max(0, di), max(0, -dj) : n2 - max(0, dj)]
+            b = idx[max(0, di) : n1 - max(0, -di) or None, max(0, dj) : n2 - max(0, -dj) or None]
             m = (a >= 0) & (b >= 0)
             return np.stack([a[m], b[m]], 1)
+
         e1, e2 = pairs(1, 1), pairs(-1, 1)
         q = []
         for i in range(n1):
@@ -135,7 +155,11 @@ def quad_grid(n1: int, n2: int, extent=((-1.0, 1.0), (-1.0, 1.0)), holes=(), rot
     nodes = np.stack([X.ravel(), Y.ravel(), np.zeros(X.size)], 1)
     edges = np.concatenate([e1, e2]).astype(np.int64)
     family = np.concatenate([np.zeros(len(e1), np.int64), np.ones(len(e2), np.int64)])
-    tris = np.concatenate([quads[:, [0, 1, 2]], quads[:, [0, 2, 3]]]) if len(quads) else np.zeros((0, 3), np.int64)
+    tris = (
+        np.concatenate([quads[:, [0, 1, 2]], quads[:, [0, 2, 3]]])
+        if len(quads)
+        else np.zeros((0, 3), np.int64)
+    )
     keep = np.ones(len(nodes), bool)
     for hole in holes:
         keep &= ~np.asarray(hole(nodes[:, 0], nodes[:, 1]), bool)
@@ -149,21 +173,41 @@ def quad_grid(n1: int, n2: int, extent=((-1.0, 1.0), (-1.0, 1.0)), holes=(), rot
         used = np.zeros(len(nodes), bool)
         used[edges.ravel()] = True
         if not used.all():
-            nodes, edges, quads, tris, uv, family = _compact(nodes, used, edges, quads, tris, uv, family)
-    boundary = _boundary_from_edges(len(nodes), edges, quads) if len(quads) else np.arange(len(nodes))
+            nodes, edges, quads, tris, uv, family = _compact(
+                nodes, used, edges, quads, tris, uv, family
+            )
+    boundary = (
+        _boundary_from_edges(len(nodes), edges, quads) if len(quads) else np.arange(len(nodes))
+    )
     span = max(x1 - x0, y1 - y0)
-    on_side = ((np.abs(nodes[:, 0] - x0) < 1e-9 * span) | (np.abs(nodes[:, 0] - x1) < 1e-9 * span)
-               | (np.abs(nodes[:, 1] - y0) < 1e-9 * span) | (np.abs(nodes[:, 1] - y1) < 1e-9 * span))
+    on_side = (
+        (np.abs(nodes[:, 0] - x0) < 1e-9 * span)
+        | (np.abs(nodes[:, 0] - x1) < 1e-9 * span)
+        | (np.abs(nodes[:, 1] - y0) < 1e-9 * span)
+        | (np.abs(nodes[:, 1] - y1) < 1e-9 * span)
+    )
     boundary = np.union1d(boundary, np.flatnonzero(on_side)).astype(np.int64)
-    return Mesh(nodes=nodes, edges=edges, triangles=tris, quads=quads, boundary=boundary, uv=uv, family=family)
+    return Mesh(
+        nodes=nodes,
+        edges=edges,
+        triangles=tris,
+        quads=quads,
+        boundary=boundary,
+        uv=uv,
+        family=family,
+    )
 
 
 def _from_triangulation(pts, tris):
     tris = np.asarray(tris, np.int64)
     p = pts[tris]
-    cr = (p[:, 1, 0] - p[:, 0, 0]) * (p[:, 2, 1] - p[:, 0, 1]) - (p[:, 1, 1] - p[:, 0, 1]) * (p[:, 2, 0] - p[:, 0, 0])
-    tris[cr < 0] = tris[cr < 0][:, [0, 2, 1]]          # counter-clockwise: normals +z
-    e = np.unique(np.sort(np.concatenate([tris[:, [0, 1]], tris[:, [1, 2]], tris[:, [2, 0]]]), axis=1), axis=0)
+    cr = (p[:, 1, 0] - p[:, 0, 0]) * (p[:, 2, 1] - p[:, 0, 1]) - (p[:, 1, 1] - p[:, 0, 1]) * (
+        p[:, 2, 0] - p[:, 0, 0]
+    )
+    tris[cr < 0] = tris[cr < 0][:, [0, 2, 1]]  # counter-clockwise: normals +z
+    e = np.unique(
+        np.sort(np.concatenate([tris[:, [0, 1]], tris[:, [1, 2]], tris[:, [2, 0]]]), axis=1), axis=0
+    )
     nodes = np.concatenate([pts, np.zeros((len(pts), 1))], 1)
     return nodes, e, tris
 
@@ -178,8 +222,12 @@ def triangular_net(n1: int, n2: int, h: float = 1.0) -> Mesh:
     # Delaunay of a lattice can add slivers on the hull: keep triangles with all sides ~ h
     L = np.linalg.norm(nodes[tris] - nodes[np.roll(tris, 1, axis=1)], axis=2)
     tris = tris[np.all(L < 1.01 * h, axis=1)]
-    e = np.unique(np.sort(np.concatenate([tris[:, [0, 1]], tris[:, [1, 2]], tris[:, [2, 0]]]), axis=1), axis=0)
-    return Mesh(nodes=nodes, edges=e, triangles=tris, boundary=_boundary_from_edges(len(nodes), e, tris))
+    e = np.unique(
+        np.sort(np.concatenate([tris[:, [0, 1]], tris[:, [1, 2]], tris[:, [2, 0]]]), axis=1), axis=0
+    )
+    return Mesh(
+        nodes=nodes, edges=e, triangles=tris, boundary=_boundary_from_edges(len(nodes), e, tris)
+    )
 
 
 def equilateral_disk(rings: int, a: float = 1.0) -> Mesh:
@@ -190,7 +238,9 @@ def equilateral_disk(rings: int, a: float = 1.0) -> Mesh:
     t = triangular_net(k, int(np.ceil(k * 2 / np.sqrt(3))) + 1, h)
     X = t.nodes - t.nodes[np.argmin(np.linalg.norm(t.nodes - t.nodes.mean(axis=0), axis=1))]
     keep = np.linalg.norm(X[:, :2], axis=1) <= a * (1 + 1e-9)
-    X, e, _, tri, _, _ = _compact(X, keep, t.edges, np.zeros((0, 4), np.int64), t.triangles, None, None)
+    X, e, _, tri, _, _ = _compact(
+        X, keep, t.edges, np.zeros((0, 4), np.int64), t.triangles, None, None
+    )
     return Mesh(nodes=X, edges=e, triangles=tri, boundary=_boundary_from_edges(len(X), e, tri))
 
 
@@ -217,13 +267,15 @@ def gabriel_edges(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         for a in range(3):
             i, j, k = t[a], t[(a + 1) % 3], t[(a + 2) % 3]
             key = (min(i, j), max(i, j))
-            obtuse = np.dot(pts[i] - pts[k], pts[j] - pts[k]) <= 0.0     # angle at k >= 90 degrees
+            obtuse = np.dot(pts[i] - pts[k], pts[j] - pts[k]) <= 0.0  # angle at k >= 90 degrees
             keep[key] = keep.get(key, True) and not obtuse
     e = np.array(sorted(k for k, v in keep.items() if v), np.int64)
     return e, tri
 
 
-def gabriel_net(n_points: int, seed: int = 0, extent=((0.0, 1.0), (0.0, 1.0)), boundary_per_side: int = 0) -> Mesh:
+def gabriel_net(
+    n_points: int, seed: int = 0, extent=((0.0, 1.0), (0.0, 1.0)), boundary_per_side: int = 0
+) -> Mesh:
     """Random points (uniform in extent, m) joined by their Gabriel graph (Figure 12).
 
     boundary_per_side points are placed evenly on each side of the rectangle (so that the net has a
@@ -232,12 +284,21 @@ def gabriel_net(n_points: int, seed: int = 0, extent=((0.0, 1.0), (0.0, 1.0)), b
     (x0, x1), (y0, y1) = extent
     m = boundary_per_side or max(4, int(np.sqrt(n_points)))
     s = np.linspace(0, 1, m, endpoint=False)
-    side = np.concatenate([np.stack([x0 + (x1 - x0) * s, np.full(m, y0)], 1),
-                           np.stack([np.full(m, x1), y0 + (y1 - y0) * s], 1),
-                           np.stack([x1 - (x1 - x0) * s, np.full(m, y1)], 1),
-                           np.stack([np.full(m, x0), y1 - (y1 - y0) * s], 1)])
-    inner = np.stack([x0 + (x1 - x0) * (0.02 + 0.96 * rng.random(n_points)),
-                      y0 + (y1 - y0) * (0.02 + 0.96 * rng.random(n_points))], 1)
+    side = np.concatenate(
+        [
+            np.stack([x0 + (x1 - x0) * s, np.full(m, y0)], 1),
+            np.stack([np.full(m, x1), y0 + (y1 - y0) * s], 1),
+            np.stack([x1 - (x1 - x0) * s, np.full(m, y1)], 1),
+            np.stack([np.full(m, x0), y1 - (y1 - y0) * s], 1),
+        ]
+    )
+    inner = np.stack(
+        [
+            x0 + (x1 - x0) * (0.02 + 0.96 * rng.random(n_points)),
+            y0 + (y1 - y0) * (0.02 + 0.96 * rng.random(n_points)),
+        ],
+        1,
+    )
     pts = np.concatenate([side, inner])
     e, tri = gabriel_edges(pts)
     nodes, _, tri = _from_triangulation(pts, tri)
@@ -250,20 +311,34 @@ def ring_net(n_around: int, n_along: int, theta2_max: float = 1.0) -> Mesh:
     Family 0 edges run around (theta1 lines), family 1 along (theta2 lines); the first and last
     rings are the boundary."""
     if n_around < 3 or n_along < 3:
-        raise ValueError(f"ring_net needs n_around >= 3 and n_along >= 3, got {n_around}, {n_along}")
+        raise ValueError(
+            f"ring_net needs n_around >= 3 and n_along >= 3, got {n_around}, {n_along}"
+        )
     t1 = 2 * np.pi * np.arange(n_around) / n_around
     t2 = np.linspace(-theta2_max, theta2_max, n_along)
-    T1, T2 = np.meshgrid(t1, t2)          # rows: rings
+    T1, T2 = np.meshgrid(t1, t2)  # rows: rings
     idx = np.arange(n_along * n_around).reshape(n_along, n_around)
     around = np.stack([idx.ravel(), np.roll(idx, -1, axis=1).ravel()], 1)
     along = np.stack([idx[:-1].ravel(), idx[1:].ravel()], 1)
-    quads = np.stack([idx[:-1].ravel(), np.roll(idx, -1, axis=1)[:-1].ravel(), np.roll(idx, -1, axis=1)[1:].ravel(),
-                      idx[1:].ravel()], 1)
+    quads = np.stack(
+        [
+            idx[:-1].ravel(),
+            np.roll(idx, -1, axis=1)[:-1].ravel(),
+            np.roll(idx, -1, axis=1)[1:].ravel(),
+            idx[1:].ravel(),
+        ],
+        1,
+    )
     nodes = np.stack([np.cos(T1).ravel(), np.sin(T1).ravel(), T2.ravel()], 1)
-    return Mesh(nodes=nodes, edges=np.concatenate([around, along]),
-                triangles=np.concatenate([quads[:, [0, 1, 2]], quads[:, [0, 2, 3]]]), quads=quads,
-                boundary=np.concatenate([idx[0], idx[-1]]), uv=np.stack([T1.ravel(), T2.ravel()], 1),
-                family=np.concatenate([np.zeros(len(around), np.int64), np.ones(len(along), np.int64)]))
+    return Mesh(
+        nodes=nodes,
+        edges=np.concatenate([around, along]),
+        triangles=np.concatenate([quads[:, [0, 1, 2]], quads[:, [0, 2, 3]]]),
+        quads=quads,
+        boundary=np.concatenate([idx[0], idx[-1]]),
+        uv=np.stack([T1.ravel(), T2.ravel()], 1),
+        family=np.concatenate([np.zeros(len(around), np.int64), np.ones(len(along), np.int64)]),
+    )
 
 
 def annulus(n_rings: int, r0: float, a: float) -> Mesh:
@@ -272,7 +347,9 @@ def annulus(n_rings: int, r0: float, a: float) -> Mesh:
     Delaunay-triangulated, counter-clockwise (normals +z).  ``uv`` holds each node's (angle, ring index);
     the boundary is both rims (ring 0 inside, ring n_rings outside)."""
     if not (0 < r0 < a) or n_rings < 1:
-        raise ValueError(f"annulus needs 0 < r0 < a and n_rings >= 1, got r0 = {r0}, a = {a}, n_rings = {n_rings}")
+        raise ValueError(
+            f"annulus needs 0 < r0 < a and n_rings >= 1, got r0 = {r0}, a = {a}, n_rings = {n_rings}"
+        )
     h = (a - r0) / n_rings
     pts, ring, ang = [], [], []
     for k in range(n_rings + 1):
@@ -284,10 +361,15 @@ def annulus(n_rings: int, r0: float, a: float) -> Mesh:
         ang += list(t)
     pts, ring = np.array(pts), np.array(ring, np.int64)
     tri = Delaunay(pts).simplices
-    tri = tri[np.linalg.norm(pts[tri].mean(axis=1), axis=1) > r0]       # not across the hole
+    tri = tri[np.linalg.norm(pts[tri].mean(axis=1), axis=1) > r0]  # not across the hole
     nodes, e, tri = _from_triangulation(pts, tri)
-    return Mesh(nodes=nodes, edges=e, triangles=tri, boundary=np.flatnonzero((ring == 0) | (ring == n_rings)),
-                uv=np.stack([np.array(ang), ring.astype(float)], 1))
+    return Mesh(
+        nodes=nodes,
+        edges=e,
+        triangles=tri,
+        boundary=np.flatnonzero((ring == 0) | (ring == n_rings)),
+        uv=np.stack([np.array(ang), ring.astype(float)], 1),
+    )
 
 
 def disk_film(n_rings: int, a: float = 1.0) -> Mesh:
@@ -305,12 +387,43 @@ def disk_film(n_rings: int, a: float = 1.0) -> Mesh:
 
 def icosphere(subdivisions: int = 1, R: float = 1.0) -> Mesh:
     """A geodesic sphere of radius R (m): outward-oriented triangles ((x_j - x_i) x (x_k - x_i) outward)."""
-    t = (1 + 5 ** 0.5) / 2
-    V = [[-1, t, 0], [1, t, 0], [-1, -t, 0], [1, -t, 0], [0, -1, t], [0, 1, t], [0, -1, -t], [0, 1, -t],
-         [t, 0, -1], [t, 0, 1], [-t, 0, -1], [-t, 0, 1]]
-    F = [[0, 11, 5], [0, 5, 1], [0, 1, 7], [0, 7, 10], [0, 10, 11], [1, 5, 9], [5, 11, 4], [11, 10, 2], [10, 7, 6],
-         [7, 1, 8], [3, 9, 4], [3, 4, 2], [3, 2, 6], [3, 6, 8], [3, 8, 9], [4, 9, 5], [2, 4, 11], [6, 2, 10],
-         [8, 6, 7], [9, 8, 1]]
+    t = (1 + 5**0.5) / 2
+    V = [
+        [-1, t, 0],
+        [1, t, 0],
+        [-1, -t, 0],
+        [1, -t, 0],
+        [0, -1, t],
+        [0, 1, t],
+        [0, -1, -t],
+        [0, 1, -t],
+        [t, 0, -1],
+        [t, 0, 1],
+        [-t, 0, -1],
+        [-t, 0, 1],
+    ]
+    F = [
+        [0, 11, 5],
+        [0, 5, 1],
+        [0, 1, 7],
+        [0, 7, 10],
+        [0, 10, 11],
+        [1, 5, 9],
+        [5, 11, 4],
+        [11, 10, 2],
+        [10, 7, 6],
+        [7, 1, 8],
+        [3, 9, 4],
+        [3, 4, 2],
+        [3, 2, 6],
+        [3, 6, 8],
+        [3, 8, 9],
+        [4, 9, 5],
+        [2, 4, 11],
+        [6, 2, 10],
+        [8, 6, 7],
+        [9, 8, 1],
+    ]
     V = [list(np.array(v) / np.linalg.norm(v)) for v in V]
     for _ in range(subdivisions):
         mid = {}
@@ -322,25 +435,40 @@ def icosphere(subdivisions: int = 1, R: float = 1.0) -> Mesh:
                 V.append(list(p / np.linalg.norm(p)))
                 mid[key] = len(V) - 1
             return mid[key]
-        F = [f for a, b, c in F for f in ([a, m(a, b), m(c, a)], [b, m(b, c), m(a, b)], [c, m(c, a), m(b, c)],
-                                          [m(a, b), m(b, c), m(c, a)])]
+
+        F = [
+            f
+            for a, b, c in F
+            for f in (
+                [a, m(a, b), m(c, a)],
+                [b, m(b, c), m(a, b)],
+                [c, m(c, a), m(b, c)],
+                [m(a, b), m(b, c), m(c, a)],
+            )
+        ]
     X = R * np.array(V)
     F = np.array(F, np.int64)
     c = np.cross(X[F[:, 1]] - X[F[:, 0]], X[F[:, 2]] - X[F[:, 0]])
     flip = np.einsum("ij,ij->i", c, X[F].mean(axis=1)) < 0
     F[flip] = F[flip][:, [0, 2, 1]]
-    e = np.unique(np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1), axis=0)
+    e = np.unique(
+        np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1), axis=0
+    )
     return Mesh(nodes=X, edges=e, triangles=F)
 
 
-def tube(n_around: int, n_along: int, R: float = 1.0, h: float = 1.0, jitter: float = 0.0, seed: int = 0) -> Mesh:
+def tube(
+    n_around: int, n_along: int, R: float = 1.0, h: float = 1.0, jitter: float = 0.0, seed: int = 0
+) -> Mesh:
     """A cylinder of radius R (m) between the rings z = -h/2 and z = h/2: n_along + 1 rings of n_around nodes,
     each quad split along the same diagonal; triangles oriented outward.  ``jitter`` in [0, 1) moves each node
     by up to jitter/2 of a spacing around and along at random (the rings' nodes only around): an irregular mesh.
     The boundary is both rings."""
     if n_around < 3 or n_along < 1 or not (0 <= jitter < 1) or not (R > 0 and h > 0):
-        raise ValueError(f"tube needs n_around >= 3, n_along >= 1, 0 <= jitter < 1, R > 0, h > 0; got {n_around}, "
-                         f"{n_along}, {jitter}, {R}, {h}")
+        raise ValueError(
+            f"tube needs n_around >= 3, n_along >= 1, 0 <= jitter < 1, R > 0, h > 0; got {n_around}, "
+            f"{n_along}, {jitter}, {R}, {h}"
+        )
     rng = np.random.default_rng(seed)
     th = 2 * np.pi * np.arange(n_around) / n_around
     z = np.linspace(-h / 2, h / 2, n_along + 1)
@@ -354,6 +482,18 @@ def tube(n_around: int, n_along: int, R: float = 1.0, h: float = 1.0, jitter: fl
     idx = np.arange(n_around * (n_along + 1)).reshape(n_around, n_along + 1)
     a, b = idx[:, :-1], np.roll(idx, -1, axis=0)[:, :-1]
     c, d = np.roll(idx, -1, axis=0)[:, 1:], idx[:, 1:]
-    tri = np.concatenate([np.stack([a.ravel(), b.ravel(), c.ravel()], 1), np.stack([a.ravel(), c.ravel(), d.ravel()], 1)])
-    e = np.unique(np.sort(np.concatenate([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]]), axis=1), axis=0)
-    return Mesh(nodes=X, edges=e, triangles=tri.astype(np.int64), boundary=np.concatenate([idx[:, 0], idx[:, -1]]))
+    tri = np.concatenate(
+        [
+            np.stack([a.ravel(), b.ravel(), c.ravel()], 1),
+            np.stack([a.ravel(), c.ravel(), d.ravel()], 1),
+        ]
+    )
+    e = np.unique(
+        np.sort(np.concatenate([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]]), axis=1), axis=0
+    )
+    return Mesh(
+        nodes=X,
+        edges=e,
+        triangles=tri.astype(np.int64),
+        boundary=np.concatenate([idx[:, 0], idx[:, -1]]),
+    )

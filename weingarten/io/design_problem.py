@@ -28,6 +28,7 @@
       "method": "L-BFGS-B", "tol": 1e-12, "max_iterations": 1000
     }
 """
+
 from __future__ import annotations
 
 import json
@@ -35,21 +36,39 @@ from pathlib import Path
 
 import numpy as np
 
-from weingarten.elements.base import check_keys
 from weingarten.design import goals as G
 from weingarten.design.parameters import Parameter
+from weingarten.elements.base import check_keys
+from weingarten.io import relax_problem as pb
 from weingarten.io.meshes import read_mesh
 from weingarten.net import Net, load_net
-from weingarten.io import relax_problem as pb
 
-KEYS = ("net", "problem", "parameters", "goals", "constraints", "method", "tol", "max_iterations", "out")
+KEYS = (
+    "net",
+    "problem",
+    "parameters",
+    "goals",
+    "constraints",
+    "method",
+    "tol",
+    "max_iterations",
+    "out",
+)
 PARAMETER_KEYS = ("field", "elements", "nodes", "groups", "coords", "lower", "upper", "name")
 QUANTITY_KEYS = ("kind", "nodes", "coords", "springs", "pairs", "quads", "points", "name")
 GOAL_KEYS = QUANTITY_KEYS + ("weight", "target", "minimise")
 CONSTRAINT_KEYS = QUANTITY_KEYS + ("lower", "upper")
-QUANTITIES = {"positions": ("nodes", "coords"), "lengths": ("springs",), "forces": ("springs",),
-              "length_ratios": ("pairs",), "load_path": (), "reactions": ("nodes", "coords"),
-              "planarity": ("quads",), "smoothness": ("nodes",), "shape": ("points", "nodes")}
+QUANTITIES = {
+    "positions": ("nodes", "coords"),
+    "lengths": ("springs",),
+    "forces": ("springs",),
+    "length_ratios": ("pairs",),
+    "load_path": (),
+    "reactions": ("nodes", "coords"),
+    "planarity": ("quads",),
+    "smoothness": ("nodes",),
+    "shape": ("points", "nodes"),
+}
 
 
 def read(path) -> dict:
@@ -81,10 +100,21 @@ def _parameter(item, k) -> Parameter:
     check_keys(item, PARAMETER_KEYS, f"parameters[{k}]: ")
     elements = _indices(item.get("nodes", item.get("elements")), f"parameters[{k}]")
     groups = item.get("groups", "each")
-    if not (isinstance(groups, str) and groups in ("shared", "each")) and not isinstance(groups, list):
-        raise ValueError(f"parameters[{k}]: groups is 'shared', 'each' or one label per element, got {groups!r:.60}")
-    p = Parameter(item["field"], elements, None if groups == "each" else groups, item.get("coords", "xyz"),
-                  item.get("lower"), item.get("upper"), item.get("name", ""))
+    if not (isinstance(groups, str) and groups in ("shared", "each")) and not isinstance(
+        groups, list
+    ):
+        raise ValueError(
+            f"parameters[{k}]: groups is 'shared', 'each' or one label per element, got {groups!r:.60}"
+        )
+    p = Parameter(
+        item["field"],
+        elements,
+        None if groups == "each" else groups,
+        item.get("coords", "xyz"),
+        item.get("lower"),
+        item.get("upper"),
+        item.get("name", ""),
+    )
     return p
 
 
@@ -92,9 +122,12 @@ def _quantity(item, where, base):
     kind = item.get("kind")
     if kind not in QUANTITIES:
         import difflib
+
         near = difflib.get_close_matches(str(kind), list(QUANTITIES), n=1)
-        raise ValueError(f"{where}: unknown kind {kind!r}" + (f" (did you mean {near[0]!r}?)" if near else
-                                                               f" (known: {', '.join(QUANTITIES)})"))
+        raise ValueError(
+            f"{where}: unknown kind {kind!r}"
+            + (f" (did you mean {near[0]!r}?)" if near else f" (known: {', '.join(QUANTITIES)})")
+        )
     if kind == "positions":
         return G.Positions(_indices(item.get("nodes"), where), item.get("coords", "xyz"))
     if kind == "lengths":
@@ -122,9 +155,15 @@ def build(d: dict):
     check_keys({k: v for k, v in d.items() if k != "_dir"}, KEYS, "design problem: ")
     base = d.get("_dir", ".")
     if ("net" in d) == ("problem" in d):
-        raise ValueError("design problem: give 'net' (a net file or object) or 'problem' (a mesh problem), one of them")
+        raise ValueError(
+            "design problem: give 'net' (a net file or object) or 'problem' (a mesh problem), one of them"
+        )
     if "net" in d:
-        net = Net.from_dict(d["net"]) if isinstance(d["net"], dict) else load_net(Path(base) / d["net"])
+        net = (
+            Net.from_dict(d["net"])
+            if isinstance(d["net"], dict)
+            else load_net(Path(base) / d["net"])
+        )
     else:
         net, _ = pb.build(pb.read(Path(base) / d["problem"]))
     params = []
@@ -138,8 +177,10 @@ def build(d: dict):
             raise ValueError(f"goals[{k}]: expected an object")
         check_keys(item, GOAL_KEYS, f"goals[{k}]: ")
         if item.get("minimise") and "target" in item:
-            raise ValueError(f"goals[{k}]: 'minimise' and 'target' together: a goal either minimises its quantity or "
-                             f"moves it to a target")
+            raise ValueError(
+                f"goals[{k}]: 'minimise' and 'target' together: a goal either minimises its quantity or "
+                f"moves it to a target"
+            )
         q = _quantity(item, f"goals[{k}]", base)
         w = float(item.get("weight", 1.0))
         name = item.get("name") or f"{item['kind']}"
@@ -147,7 +188,9 @@ def build(d: dict):
             goals.append(G.Minimise(q, w, name))
         else:
             t = item.get("target", 0.0)
-            goals.append(G.Target(q, w, name, np.asarray(t, float).reshape(-1) if np.ndim(t) else float(t)))
+            goals.append(
+                G.Target(q, w, name, np.asarray(t, float).reshape(-1) if np.ndim(t) else float(t))
+            )
     if not goals:
         raise ValueError("design problem: no 'goals'")
     constraints = []
@@ -155,7 +198,13 @@ def build(d: dict):
         if not isinstance(item, dict):
             raise ValueError(f"constraints[{k}]: expected an object")
         check_keys(item, CONSTRAINT_KEYS, f"constraints[{k}]: ")
-        constraints.append(G.Bound(_quantity(item, f"constraints[{k}]", base), item.get("lower"), item.get("upper"),
-                                   item.get("name") or item["kind"]))
+        constraints.append(
+            G.Bound(
+                _quantity(item, f"constraints[{k}]", base),
+                item.get("lower"),
+                item.get("upper"),
+                item.get("name") or item["kind"],
+            )
+        )
     options = {k: d[k] for k in ("method", "tol", "max_iterations") if k in d}
     return net, params, goals, constraints, options

@@ -16,6 +16,7 @@ Selections (node indices, for ``Net.fix``, loads and slides): :func:`boundary`, 
 :func:`on_plane`, :func:`in_box`, :func:`nearest`.  Loads (N per node, (n, 3)): :func:`area_load` (per unit area,
 lumped from the faces: own weight on a springs-only net), :func:`length_load` (per unit length of given edges).
 """
+
 from __future__ import annotations
 
 import json
@@ -25,7 +26,22 @@ from pathlib import Path
 import numpy as np
 
 from weingarten.net import net_from_mesh, per_item
-from weingarten.topology import SPRING_RULES, as_faces, boundary, boundary_edges, boundary_loops, drop_unused, face_edges, fan_triangles, inconsistent_pair, orient, orient_faces, spring_edges, triangulate, unique_edges
+from weingarten.topology import (
+    SPRING_RULES,
+    as_faces,
+    boundary,
+    boundary_edges,
+    boundary_loops,
+    drop_unused,
+    face_edges,
+    fan_triangles,
+    inconsistent_pair,
+    orient,
+    orient_faces,
+    spring_edges,
+    triangulate,
+    unique_edges,
+)
 
 
 @dataclass
@@ -33,6 +49,7 @@ class SurfaceMesh:
     """vertices (n, 3) m; faces: polygons (each an int64 array of 3 or more vertex indices); lines (m, 2): edges
     given as such (OBJ ``l`` records, meshio line cells); face_data: per-face attributes by name, (f,) arrays
     (meshio's cell data of the face cells; an OBJ's ``g`` / ``o`` group of each face as ``"group"``, strings)."""
+
     vertices: np.ndarray
     faces: list
     lines: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), np.int64))
@@ -75,7 +92,9 @@ def _obj(path: Path) -> SurfaceMesh:
         except ValueError as exc:
             raise ValueError(f"{path}, line {no}: {exc} ({line.strip()[:60]!r})") from None
     fd = {"group": np.array(G, dtype=object)} if any(G) else {}
-    return SurfaceMesh(np.array(V, float).reshape(-1, 3), F, np.array(L, np.int64).reshape(-1, 2), str(path), fd)
+    return SurfaceMesh(
+        np.array(V, float).reshape(-1, 3), F, np.array(L, np.int64).reshape(-1, 2), str(path), fd
+    )
 
 
 def _compas(path: Path) -> SurfaceMesh:
@@ -83,22 +102,28 @@ def _compas(path: Path) -> SurfaceMesh:
         import compas
         from compas.datastructures import Mesh
     except ImportError:
-        raise ValueError(f"{path}: reading a COMPAS mesh needs compas: pip install 'weingarten[compas]'") from None
+        raise ValueError(
+            f"{path}: reading a COMPAS mesh needs compas: pip install 'weingarten[compas]'"
+        ) from None
     obj = compas.json_load(str(path))
     if not isinstance(obj, Mesh):
         raise ValueError(f"{path}: a COMPAS JSON file of a {type(obj).__name__}, not a Mesh")
     V, F = obj.to_vertices_and_faces()
-    return SurfaceMesh(np.array(V, float).reshape(-1, 3), [np.array(f, np.int64) for f in F], source=str(path))
+    return SurfaceMesh(
+        np.array(V, float).reshape(-1, 3), [np.array(f, np.int64) for f in F], source=str(path)
+    )
 
 
 def _meshio(path: Path) -> SurfaceMesh:
     try:
         import meshio
     except ImportError:
-        raise ValueError(f"{path}: reading {path.suffix} needs meshio: pip install 'weingarten[plots]'") from None
+        raise ValueError(
+            f"{path}: reading {path.suffix} needs meshio: pip install 'weingarten[plots]'"
+        ) from None
     try:
         m = meshio.read(str(path))
-    except Exception as exc:        # meshio raises its own ReadError, KeyError, ... for unreadable files
+    except Exception as exc:  # meshio raises its own ReadError, KeyError, ... for unreadable files
         raise ValueError(f"{path}: meshio could not read it: {exc}") from None
     F, L, data = [], [], {}
     for b, block in enumerate(m.cells):
@@ -111,12 +136,16 @@ def _meshio(path: Path) -> SurfaceMesh:
         elif block.type == "line":
             L.append(np.asarray(block.data, np.int64))
         elif block.type != "vertex":
-            raise ValueError(f"{path}: cells of type {block.type!r} are not a surface (triangles, quads, polygons, lines)")
+            raise ValueError(
+                f"{path}: cells of type {block.type!r} are not a surface (triangles, quads, polygons, lines)"
+            )
     X = np.asarray(m.points, float)
     if X.shape[1] == 2:
         X = np.c_[X, np.zeros(len(X))]
     face_data = {k: np.concatenate(v) for k, v in data.items() if sum(len(a) for a in v) == len(F)}
-    return SurfaceMesh(X, F, np.concatenate(L) if L else np.zeros((0, 2), np.int64), str(path), face_data)
+    return SurfaceMesh(
+        X, F, np.concatenate(L) if L else np.zeros((0, 2), np.int64), str(path), face_data
+    )
 
 
 def read_mesh(path) -> SurfaceMesh:
@@ -146,29 +175,40 @@ def read_mesh(path) -> SurfaceMesh:
 def face_values(mesh: SurfaceMesh, name: str, value):
     """Per-face values for ``name`` (film, weight, ...): a number; "attribute:KEY" (the mesh's numeric face data
     KEY); or a mapping {group: value} over the faces' ``group`` (an OBJ's g / o names), every group named."""
-    n = len(mesh.faces)
+    len(mesh.faces)
     if isinstance(value, str):
         kind, _, key = value.partition(":")
         if kind != "attribute":
-            raise ValueError(f"{name}: a number, 'attribute:KEY' or a table of groups, got {value!r}")
+            raise ValueError(
+                f"{name}: a number, 'attribute:KEY' or a table of groups, got {value!r}"
+            )
         if key not in mesh.face_data:
             import difflib
+
             near = difflib.get_close_matches(key, list(mesh.face_data), n=1)
-            raise ValueError(f"{name}: the mesh has no face attribute {key!r}"
-                             + (f" (did you mean {near[0]!r}?)" if near else "")
-                             + f"; it has: {', '.join(mesh.face_data) or 'none'}")
+            raise ValueError(
+                f"{name}: the mesh has no face attribute {key!r}"
+                + (f" (did you mean {near[0]!r}?)" if near else "")
+                + f"; it has: {', '.join(mesh.face_data) or 'none'}"
+            )
         v = np.asarray(mesh.face_data[key])
         if v.dtype == object:
-            raise ValueError(f"{name}: face attribute {key!r} is not numeric (a table {{group: value}} maps names)")
+            raise ValueError(
+                f"{name}: face attribute {key!r} is not numeric (a table {{group: value}} maps names)"
+            )
         return v.astype(float)
     if isinstance(value, dict):
         groups = mesh.face_data.get("group")
         if groups is None:
-            raise ValueError(f"{name}: a table of groups needs faces in named groups (OBJ g or o records)")
+            raise ValueError(
+                f"{name}: a table of groups needs faces in named groups (OBJ g or o records)"
+            )
         missing = sorted(set(groups.tolist()) - set(value))
         if missing:
-            raise ValueError(f"{name}: no value for the faces of group {missing[0]!r} (the groups: "
-                             f"{', '.join(sorted(set(groups.tolist())))})")
+            raise ValueError(
+                f"{name}: no value for the faces of group {missing[0]!r} (the groups: "
+                f"{', '.join(sorted(set(groups.tolist())))})"
+            )
         extra = sorted(set(value) - set(groups.tolist()))
         if extra:
             raise ValueError(f"{name}: the mesh has no group {extra[0]!r}")
@@ -200,6 +240,7 @@ def in_box(X, lo, hi) -> np.ndarray:
 def nearest(X, points) -> np.ndarray:
     """The node nearest to each given point ((k, 3) m), in the order given."""
     from scipy.spatial import cKDTree
+
     P = np.atleast_2d(np.asarray(points, float))
     if P.shape[1] != 3:
         raise ValueError(f"nearest: points are (k, 3), got shape {P.shape}")
@@ -210,7 +251,9 @@ def nearest(X, points) -> np.ndarray:
 def _direction(d, what):
     d = np.asarray(d, float)
     if d.shape != (3,) or not np.all(np.isfinite(d)) or not np.linalg.norm(d) > 0:
-        raise ValueError(f"{what}: the direction must be a finite, non-zero 3-vector, got {d.tolist()}")
+        raise ValueError(
+            f"{what}: the direction must be a finite, non-zero 3-vector, got {d.tolist()}"
+        )
     return d / np.linalg.norm(d)
 
 
@@ -232,7 +275,7 @@ def area_load(X, faces, w: float, direction=(0.0, 0.0, -1.0), lumping: str = "eq
         if lumping == "equal":
             A = 0.5 * np.linalg.norm(np.cross(P - c, Q - c), axis=1).sum()
             np.add.at(out, f, (w * A / len(f)) * d)
-        else:       # each side's half of its centroid triangle to each of its two ends (the barycentric dual cell)
+        else:  # each side's half of its centroid triangle to each of its two ends (the barycentric dual cell)
             half = 0.25 * np.linalg.norm(np.cross(Q - P, c - P), axis=1)
             np.add.at(out, f, (w * half)[:, None] * d)
             np.add.at(out, np.roll(f, -1), (w * half)[:, None] * d)
@@ -249,3 +292,33 @@ def length_load(X, edges, w: float, direction=(0.0, 0.0, -1.0)) -> np.ndarray:
     np.add.at(out, e[:, 0], 0.5 * w * L[:, None] * d)
     np.add.at(out, e[:, 1], 0.5 * w * L[:, None] * d)
     return out
+
+
+__all__ = [
+    "SurfaceMesh",
+    "read_mesh",
+    "face_values",
+    "on_plane",
+    "in_box",
+    "nearest",
+    "area_load",
+    "length_load",
+    # the topology and the mesh rules, offered here beside the readers (defined in weingarten.topology and
+    # weingarten.net)
+    "SPRING_RULES",
+    "as_faces",
+    "boundary",
+    "boundary_edges",
+    "boundary_loops",
+    "drop_unused",
+    "face_edges",
+    "fan_triangles",
+    "inconsistent_pair",
+    "orient",
+    "orient_faces",
+    "spring_edges",
+    "triangulate",
+    "unique_edges",
+    "net_from_mesh",
+    "per_item",
+]

@@ -2,6 +2,7 @@
 (nodes, springs as ``l`` lines, triangles as ``f`` faces) and ``.vtu`` (via meshio, with per-node and
 per-cell data for ParaView).  Every writer goes through a temporary file and a rename, so a failed
 write never leaves a half-written file at the destination."""
+
 from __future__ import annotations
 
 import json
@@ -16,18 +17,34 @@ FORMATS = (".json", ".obj", ".vtu")
 def result_dict(result, net) -> dict:
     """The ``weingarten-result`` JSON object of a relax() result (format version 1)."""
     r = result
-    return {"format": "weingarten-result", "version": 1, "converged": r.converged, "reason": r.reason,
-            "iterations": r.iterations, "seconds": r.seconds, "residual": r.residual,
-            "reference_force": r.reference_force, "worst_node": r.worst_node,
-            "nodes": r.nodes.tolist(), "residuals": r.residuals.tolist(), "reactions": r.reactions.tolist(),
-            "spring_forces": r.spring_forces.tolist(), "spring_lengths": r.spring_lengths.tolist(),
-            "triangle_stress": r.triangle_stress.tolist(), "features": list(r.features),
-            "pressure": r.pressure, "bar_forces": None if r.bar_forces is None else r.bar_forces.tolist(),
-            "force_residual": r.force_residual, "constraint_error": r.constraint_error,
-            "best_iteration": r.best_iteration,
-            "final_nodes": None if r.final_nodes is None else r.final_nodes.tolist(),
-            "members": {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in r.members.items()},
-            "net": net.to_dict()}
+    return {
+        "format": "weingarten-result",
+        "version": 1,
+        "converged": r.converged,
+        "reason": r.reason,
+        "iterations": r.iterations,
+        "seconds": r.seconds,
+        "residual": r.residual,
+        "reference_force": r.reference_force,
+        "worst_node": r.worst_node,
+        "nodes": r.nodes.tolist(),
+        "residuals": r.residuals.tolist(),
+        "reactions": r.reactions.tolist(),
+        "spring_forces": r.spring_forces.tolist(),
+        "spring_lengths": r.spring_lengths.tolist(),
+        "triangle_stress": r.triangle_stress.tolist(),
+        "features": list(r.features),
+        "pressure": r.pressure,
+        "bar_forces": None if r.bar_forces is None else r.bar_forces.tolist(),
+        "force_residual": r.force_residual,
+        "constraint_error": r.constraint_error,
+        "best_iteration": r.best_iteration,
+        "final_nodes": None if r.final_nodes is None else r.final_nodes.tolist(),
+        "members": {
+            k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in r.members.items()
+        },
+        "net": net.to_dict(),
+    }
 
 
 def check_path(path) -> Path:
@@ -36,7 +53,9 @@ def check_path(path) -> Path:
     path = Path(path)
     suffix = path.suffix.lower()
     if suffix not in FORMATS:
-        raise ValueError(f"{path}: unknown output format {suffix or '(no suffix)'!r}; use one of {', '.join(FORMATS)}")
+        raise ValueError(
+            f"{path}: unknown output format {suffix or '(no suffix)'!r}; use one of {', '.join(FORMATS)}"
+        )
     parent = path.parent if str(path.parent) else Path(".")
     if not parent.is_dir():
         raise ValueError(f"{path}: the directory {parent} does not exist")
@@ -56,7 +75,7 @@ def _atomic(path: Path, write):
     try:
         write(tmp)
         tmp.replace(path)
-    except OSError as exc:          # the message names the destination, never the temporary file
+    except OSError as exc:  # the message names the destination, never the temporary file
         raise OSError(f"could not write {path}: {exc.strerror or exc}") from None
     finally:
         if tmp.exists():
@@ -69,8 +88,16 @@ def _clean(a):
     return np.where(np.isfinite(a), a, np.nan)
 
 
-def write(path, nodes, springs=None, triangles=None, node_data=None, cell_data=None, doc=None,
-          line_data=None) -> Path:
+def write(
+    path,
+    nodes,
+    springs=None,
+    triangles=None,
+    node_data=None,
+    cell_data=None,
+    doc=None,
+    line_data=None,
+) -> Path:
     """Write a net to path (.json, .obj or .vtu by suffix).
 
     node_data: {name: (n,) or (n, 3)}; cell_data: {name: (t,) per triangle}; line_data: {name: (s,) per line
@@ -80,7 +107,9 @@ def write(path, nodes, springs=None, triangles=None, node_data=None, cell_data=N
     path = Path(path)
     suffix = path.suffix.lower()
     if suffix not in FORMATS:
-        raise ValueError(f"{path}: unknown output format {suffix!r}; use one of {', '.join(FORMATS)}")
+        raise ValueError(
+            f"{path}: unknown output format {suffix!r}; use one of {', '.join(FORMATS)}"
+        )
     X = np.asarray(nodes, float)
     springs = np.zeros((0, 2), np.int64) if springs is None else np.asarray(springs, np.int64)
     triangles = np.zeros((0, 3), np.int64) if triangles is None else np.asarray(triangles, np.int64)
@@ -89,12 +118,19 @@ def write(path, nodes, springs=None, triangles=None, node_data=None, cell_data=N
     if suffix == ".json":
         d = dict(doc or {})
         d.setdefault("nodes", X.tolist())
-        d["fields"] = {"node": {k: [None if not np.isfinite(x) else float(x) for x in np.ravel(v)]
-                                for k, v in node_data.items()},
-                       "cell": {k: [None if not np.isfinite(x) else float(x) for x in np.ravel(v)]
-                                for k, v in cell_data.items()}}
+        d["fields"] = {
+            "node": {
+                k: [None if not np.isfinite(x) else float(x) for x in np.ravel(v)]
+                for k, v in node_data.items()
+            },
+            "cell": {
+                k: [None if not np.isfinite(x) else float(x) for x in np.ravel(v)]
+                for k, v in cell_data.items()
+            },
+        }
         return _atomic(path, lambda t: t.write_text(json.dumps(d)))
     if suffix == ".obj":
+
         def w(t):
             with open(t, "w") as fh:
                 fh.write("# weingarten relaxed net\n")
@@ -104,11 +140,14 @@ def write(path, nodes, springs=None, triangles=None, node_data=None, cell_data=N
                     fh.write(f"l {i + 1} {j + 1}\n")
                 for i, j, k in triangles:
                     fh.write(f"f {i + 1} {j + 1} {k + 1}\n")
+
         return _atomic(path, w)
     try:
         import meshio
     except ImportError as exc:
-        raise ValueError("writing .vtu needs meshio: pip install meshio (or the 'plots' extra)") from exc
+        raise ValueError(
+            "writing .vtu needs meshio: pip install meshio (or the 'plots' extra)"
+        ) from exc
     cells, cdata = [], {}
     if len(springs):
         cells.append(("line", springs))
@@ -122,8 +161,12 @@ def write(path, nodes, springs=None, triangles=None, node_data=None, cell_data=N
             v = np.asarray(src[name], float) if name in src else np.full(len(c), np.nan)
             blocks.append(_clean(v))
         cdata[name] = blocks
-    mesh = meshio.Mesh(X, cells or [("vertex", np.arange(len(X))[:, None])],
-                       point_data={k: _clean(v) for k, v in node_data.items()}, cell_data=cdata)
+    mesh = meshio.Mesh(
+        X,
+        cells or [("vertex", np.arange(len(X))[:, None])],
+        point_data={k: _clean(v) for k, v in node_data.items()},
+        cell_data=cdata,
+    )
     return _atomic(path, lambda t: meshio.write(t, mesh, file_format="vtu", compression=None))
 
 
@@ -133,13 +176,20 @@ def net_fields(net, result) -> tuple:
     per line element (springs, cables, bars, elastic bars, in that order, one block each) its kind, force (N),
     length (m) and q = force/length (N/m); per triangle its isotropic stress T (N/m) and area (m^2)."""
     X = result.nodes
-    node = {"residual": result.residuals, "residual_norm": np.linalg.norm(result.residuals, axis=1),
-            "reaction": result.reactions, "load": net.loads, "fixed": net.fixed.astype(np.int8)}
+    node = {
+        "residual": result.residuals,
+        "residual_norm": np.linalg.norm(result.residuals, axis=1),
+        "reaction": result.reactions,
+        "load": net.loads,
+        "fixed": net.fixed.astype(np.int8),
+    }
     blocks, ldata = [], {"kind": [], "force": [], "length": [], "q": []}
-    kinds = (("springs", "springs", lambda: result.spring_forces),
-             ("cables", "cables", lambda: net.cable_tension),
-             ("bars", "bars", lambda: result.bar_forces),
-             ("elastic_bars", "elastic_bars", lambda: result.elastic_bar_forces))
+    kinds = (
+        ("springs", "springs", lambda: result.spring_forces),
+        ("cables", "cables", lambda: net.cable_tension),
+        ("bars", "bars", lambda: result.bar_forces),
+        ("elastic_bars", "elastic_bars", lambda: result.elastic_bar_forces),
+    )
     for code, (group, field, force) in enumerate(kinds):
         g = net.group(group)
         if g is None or not len(g):
@@ -158,8 +208,13 @@ def net_fields(net, result) -> tuple:
     tdata = {}
     if len(tri):
         T = result.triangle_stress
-        tdata = {"T": np.asarray(T, float) if len(T) == len(tri) else np.full(len(tri), np.nan),
-                 "area": 0.5 * np.linalg.norm(np.cross(X[tri[:, 1]] - X[tri[:, 0]], X[tri[:, 2]] - X[tri[:, 0]]), axis=1)}
+        tdata = {
+            "T": np.asarray(T, float) if len(T) == len(tri) else np.full(len(tri), np.nan),
+            "area": 0.5
+            * np.linalg.norm(
+                np.cross(X[tri[:, 1]] - X[tri[:, 0]], X[tri[:, 2]] - X[tri[:, 0]]), axis=1
+            ),
+        }
     return blocks, tri, node, ldata, tdata
 
 
@@ -175,13 +230,16 @@ def write_result(path, net, result, extra_node=None) -> Path:
         lines = net_fields(net, result)[0]
         return write(path, result.nodes, np.concatenate(lines) if lines else None, net.triangles)
     import meshio
+
     blocks, tri, node, ldata, tdata = net_fields(net, result)
     node.update(extra_node or {})
     cells = [("line", b) for b in blocks] + ([("triangle", tri)] if len(tri) else [])
     cdata = {}
     for name, parts in ldata.items():
         if parts:
-            cdata[name] = [_clean(p) for p in parts] + ([np.full(len(tri), np.nan)] if len(tri) else [])
+            cdata[name] = [_clean(p) for p in parts] + (
+                [np.full(len(tri), np.nan)] if len(tri) else []
+            )
     for name, v in tdata.items():
         cdata[name] = [np.full(len(b), np.nan) for b in blocks] + [_clean(v)]
     if not cells:
@@ -189,5 +247,7 @@ def write_result(path, net, result, extra_node=None) -> Path:
         cdata = {}
     # meshio's VTU writer drops field data: the run's state is a constant point field (1 converged, 0 not)
     node["converged"] = np.full(len(result.nodes), int(result.converged), np.int8)
-    mesh = meshio.Mesh(result.nodes, cells, point_data={k: _clean(v) for k, v in node.items()}, cell_data=cdata)
+    mesh = meshio.Mesh(
+        result.nodes, cells, point_data={k: _clean(v) for k, v in node.items()}, cell_data=cdata
+    )
     return _atomic(path, lambda t: meshio.write(t, mesh, file_format="vtu", compression=None))

@@ -6,6 +6,7 @@ title).  The faces are coloured by a measured field, whose colour bar names the 
 of different lightness and dash, with a white edge, so that both families and their spacing read on any colour
 and in greyscale.
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -14,9 +15,9 @@ import numpy as np
 
 # (colour, dash pattern) per family of lines: dark navy solid and orange dashed differ in lightness too
 LINE_STYLES = (("#1b1464", "-"), ("#f28e2b", (0, (5, 2.5))), ("#7f7f7f", ":"))
-_BASE = np.array([0.80, 0.84, 0.90])        # faces without a field
-_LIGHT = np.array([-0.45, -0.55, 0.70])      # from the upper left, as matplotlib's LightSource(315, 45)
-_FLAT = 0.15                                 # relief / plan extent below which a vertical-exaggeration view is added
+_BASE = np.array([0.80, 0.84, 0.90])  # faces without a field
+_LIGHT = np.array([-0.45, -0.55, 0.70])  # from the upper left, as matplotlib's LightSource(315, 45)
+_FLAT = 0.15  # relief / plan extent below which a vertical-exaggeration view is added
 
 
 def _shade(X, tri):
@@ -38,26 +39,41 @@ def _face_values(field, n_nodes, tri, on=None):
         v = f[tri]
         with np.errstate(invalid="ignore"):
             cnt = np.isfinite(v).sum(axis=1)
-            return np.where(cnt > 0, np.nansum(np.where(np.isfinite(v), v, 0.0), axis=1) / np.maximum(cnt, 1), np.nan)
-    raise ValueError(f"picture: field has {len(f)} values for {n_nodes} nodes and {len(tri)} triangles")
+            return np.where(
+                cnt > 0,
+                np.nansum(np.where(np.isfinite(v), v, 0.0), axis=1) / np.maximum(cnt, 1),
+                np.nan,
+            )
+    raise ValueError(
+        f"picture: field has {len(f)} values for {n_nodes} nodes and {len(tri)} triangles"
+    )
 
 
 def _colours(values, cmap, norm, shade):
-    rgb = np.tile(_BASE, (len(shade), 1)) if values is None else np.where(
-        np.isfinite(values)[:, None], cmap(norm(np.nan_to_num(values)))[:, :3], _BASE)
+    rgb = (
+        np.tile(_BASE, (len(shade), 1))
+        if values is None
+        else np.where(np.isfinite(values)[:, None], cmap(norm(np.nan_to_num(values)))[:, :3], _BASE)
+    )
     return np.clip(rgb * shade[:, None], 0, 1)
 
 
 def _lines(ax, lines, three_d, scale_z=1.0):
     import matplotlib.patheffects as pe
+
     for fam, family in enumerate(lines):
         colour, dash = LINE_STYLES[fam % len(LINE_STYLES)]
         for L in family:
             L = np.asarray(L, float)
             if len(L) < 2:
                 continue
-            kw = dict(color=colour, linestyle=dash, linewidth=1.4, zorder=10,
-                      path_effects=[pe.Stroke(linewidth=3.0, foreground="white"), pe.Normal()])
+            kw = dict(
+                color=colour,
+                linestyle=dash,
+                linewidth=1.4,
+                zorder=10,
+                path_effects=[pe.Stroke(linewidth=3.0, foreground="white"), pe.Normal()],
+            )
             if three_d:
                 ax.plot(L[:, 0], L[:, 1], L[:, 2] * scale_z, **kw)
             else:
@@ -67,35 +83,46 @@ def _lines(ax, lines, three_d, scale_z=1.0):
 def _view3d(ax, X, tri, colours, springs, lines, elev, azim, scale_z=1.0):
     """The axonometric panel: shaded faces (or nodes), springs, lines on top; true scale unless scale_z != 1."""
     from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
+
     Y = X * np.array([1.0, 1.0, scale_z])
-    ax.computed_zorder = False                 # lines drawn after (over) the surface, in zorder
+    ax.computed_zorder = False  # lines drawn after (over) the surface, in zorder
     if tri is not None:
-        ax.add_collection3d(Poly3DCollection(Y[tri], facecolors=colours, edgecolors="none", linewidths=0.0,
-                                             zorder=1))
+        ax.add_collection3d(
+            Poly3DCollection(
+                Y[tri], facecolors=colours, edgecolors="none", linewidths=0.0, zorder=1
+            )
+        )
     elif colours is not None:
         ax.scatter(Y[:, 0], Y[:, 1], Y[:, 2], c=colours, s=4, zorder=1)
     if springs is not None and len(springs) and (tri is None or len(springs) <= 4000):
-        ax.add_collection3d(Line3DCollection(Y[springs], linewidths=0.3, colors="k", alpha=0.3, zorder=2))
+        ax.add_collection3d(
+            Line3DCollection(Y[springs], linewidths=0.3, colors="k", alpha=0.3, zorder=2)
+        )
     _lines(ax, lines, True, scale_z)
     lo, hi = Y.min(axis=0), Y.max(axis=0)
     span = np.maximum(hi - lo, 1e-3 * (hi - lo).max() or 1.0)
     ax.set_xlim(lo[0], lo[0] + span[0])
     ax.set_ylim(lo[1], lo[1] + span[1])
     ax.set_zlim(lo[2], lo[2] + span[2])
-    ax.set_box_aspect(tuple(span), zoom=1.1)   # true to scale (of the exaggerated z where scale_z != 1)
+    ax.set_box_aspect(
+        tuple(span), zoom=1.1
+    )  # true to scale (of the exaggerated z where scale_z != 1)
     ax.view_init(elev=elev, azim=azim)
     from matplotlib.ticker import MaxNLocator
-    for axis, name in ((ax.xaxis, "x"), (ax.yaxis, "y"), (ax.zaxis, "z")):
+
+    for axis, _name in ((ax.xaxis, "x"), (ax.yaxis, "y"), (ax.zaxis, "z")):
         axis.set_major_locator(MaxNLocator(3))
         axis.set_tick_params(labelsize=6, pad=0)
         axis.pane.set_alpha(0.15)
     ax.set_xlabel("x (m)", fontsize=7, labelpad=-4)
     ax.set_ylabel("y (m)", fontsize=7, labelpad=-4)
     ax.set_zlabel("z (m)" if scale_z == 1.0 else f"z (m, x {scale_z:g})", fontsize=7, labelpad=-4)
-    if span[2] < _FLAT * span[:2].max():     # a shallow box: no room for heights (the exaggerated view has them)
+    if (
+        span[2] < _FLAT * span[:2].max()
+    ):  # a shallow box: no room for heights (the exaggerated view has them)
         ax.set_zticks([])
         ax.set_zlabel("")
-    if scale_z != 1.0:       # the ticks show true heights
+    if scale_z != 1.0:  # the ticks show true heights
         zt = ax.get_zticks()
         ax.set_zticks(zt)
         ax.set_zticklabels([f"{t / scale_z:.3g}" for t in zt])
@@ -105,14 +132,20 @@ def _view3d(ax, X, tri, colours, springs, lines, elev, azim, scale_z=1.0):
 def _plan(ax, X, tri, colours, springs, lines):
     """The plan: faces painted from the lowest up (the top of a closed surface shows), lines over them."""
     from matplotlib.collections import LineCollection, PolyCollection
+
     if tri is not None:
         order = np.argsort(X[tri, 2].mean(axis=1))
-        ax.add_collection(PolyCollection(X[tri[order]][:, :, :2], facecolors=colours[order], edgecolors="none",
-                                         zorder=1))
+        ax.add_collection(
+            PolyCollection(
+                X[tri[order]][:, :, :2], facecolors=colours[order], edgecolors="none", zorder=1
+            )
+        )
     elif colours is not None:
         ax.scatter(X[:, 0], X[:, 1], c=colours, s=4, zorder=1)
     if springs is not None and len(springs) and (tri is None or len(springs) <= 4000):
-        ax.add_collection(LineCollection(X[springs][:, :, :2], linewidths=0.3, colors="k", alpha=0.3, zorder=2))
+        ax.add_collection(
+            LineCollection(X[springs][:, :, :2], linewidths=0.3, colors="k", alpha=0.3, zorder=2)
+        )
     _lines(ax, lines, False)
     ax.set_aspect("equal")
     ax.autoscale_view()
@@ -134,8 +167,21 @@ def exaggeration(X) -> float:
     return float(max(m * k for m in (1, 2, 5, 10) if m * k <= want) if want >= 1 else 1.0)
 
 
-def picture(path, nodes, springs=None, triangles=None, field=None, field_name="", lines=(), title="",
-            elev=25.0, azim=-60.0, line_labels=(), before=None, field_on=None):
+def picture(
+    path,
+    nodes,
+    springs=None,
+    triangles=None,
+    field=None,
+    field_name="",
+    lines=(),
+    title="",
+    elev=25.0,
+    azim=-60.0,
+    line_labels=(),
+    before=None,
+    field_on=None,
+):
     """Draw the net (nodes in m) and write path (.png or .svg; both when the suffix is omitted): an axonometric
     view, a plan and, for a shallow net, an exaggerated view.  ``field``: per triangle or per node (``field_on``
     'cell' or 'node' where both have its length), its colour
@@ -143,10 +189,11 @@ def picture(path, nodes, springs=None, triangles=None, field=None, field_name=""
     style each, labelled by ``line_labels``; ``before``: the nodes as built, drawn in plan first (the paper's
     "before and after relaxation").  Returns the paths."""
     import matplotlib
+
     matplotlib.use("Agg")
+    import matplotlib.patheffects as pe
     import matplotlib.pyplot as plt
     from matplotlib.lines import Line2D
-    import matplotlib.patheffects as pe
 
     X = np.asarray(nodes, float)
     if not np.isfinite(X).all():
@@ -156,13 +203,19 @@ def picture(path, nodes, springs=None, triangles=None, field=None, field_name=""
     springs = np.asarray(springs, np.int64) if springs is not None and len(springs) else None
     lines = [list(f) for f in lines]
     cmap = plt.get_cmap("viridis")
-    if lines and any(len(L) > 1 for f in lines for L in f):      # paler colours under the lines
+    if lines and any(len(L) > 1 for f in lines for L in f):  # paler colours under the lines
         from matplotlib.colors import ListedColormap
+
         cmap = ListedColormap(0.72 * cmap(np.linspace(0, 1, 256))[:, :3] + 0.28)
-    vals = _face_values(field, len(X), tri, field_on) if tri is not None else (None if field is None else np.asarray(field, float))
+    vals = (
+        _face_values(field, len(X), tri, field_on)
+        if tri is not None
+        else (None if field is None else np.asarray(field, float))
+    )
     norm = None
     if vals is not None and np.isfinite(vals).any():
         from matplotlib.colors import Normalize
+
         lo, hi = np.nanmin(vals), np.nanmax(vals)
         norm = Normalize(lo, hi if hi > lo else lo + (abs(lo) or 1.0) * 1e-9)
     else:
@@ -177,9 +230,18 @@ def picture(path, nodes, springs=None, triangles=None, field=None, field_name=""
     fig = plt.figure(figsize=(4.6 * panels + 0.8, 4.4))
     widths = [1.0] * first + [1.25] + [1.0] * (panels - first - 1) + [0.05]
     import textwrap
+
     title_lines = textwrap.wrap(title, 130) if title else []
-    gs = fig.add_gridspec(1, panels + 1, width_ratios=widths, wspace=0.28, left=0.01, right=0.93,
-                          top=0.88 - 0.045 * max(len(title_lines) - 1, 0), bottom=0.1)
+    gs = fig.add_gridspec(
+        1,
+        panels + 1,
+        width_ratios=widths,
+        wspace=0.28,
+        left=0.01,
+        right=0.93,
+        top=0.88 - 0.045 * max(len(title_lines) - 1, 0),
+        bottom=0.1,
+    )
     if before is not None:
         B = np.asarray(before, float)
         ax0 = fig.add_subplot(gs[0, 0])
@@ -198,20 +260,41 @@ def picture(path, nodes, springs=None, triangles=None, field=None, field_name=""
         ax3.set_title(f"vertical scale exaggerated x {k:g}", fontsize=8)
     if norm is not None:
         from matplotlib.cm import ScalarMappable
+
         cax = fig.add_subplot(gs[0, panels])
         cb = fig.colorbar(ScalarMappable(norm=norm, cmap=cmap), cax=cax)
         cb.set_label(field_name or "field", fontsize=8)
         cb.ax.tick_params(labelsize=7)
-    handles = [Line2D([], [], color=LINE_STYLES[j % 3][0], linestyle=LINE_STYLES[j % 3][1], linewidth=1.4,
-                      path_effects=[pe.Stroke(linewidth=3.0, foreground="white"), pe.Normal()], label=lab)
-               for j, lab in enumerate(line_labels) if j < len(lines) and any(len(L) > 1 for L in lines[j])]
+    handles = [
+        Line2D(
+            [],
+            [],
+            color=LINE_STYLES[j % 3][0],
+            linestyle=LINE_STYLES[j % 3][1],
+            linewidth=1.4,
+            path_effects=[pe.Stroke(linewidth=3.0, foreground="white"), pe.Normal()],
+            label=lab,
+        )
+        for j, lab in enumerate(line_labels)
+        if j < len(lines) and any(len(L) > 1 for L in lines[j])
+    ]
     if handles:
-        ax2.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=len(handles), fontsize=7,
-                   frameon=False)
+        ax2.legend(
+            handles=handles,
+            loc="upper center",
+            bbox_to_anchor=(0.5, -0.2),
+            ncol=len(handles),
+            fontsize=7,
+            frameon=False,
+        )
     if title_lines:
         fig.suptitle("\n".join(title_lines), fontsize=9.5)
     path = Path(path)
-    paths = [path] if path.suffix in (".png", ".svg") else [path.with_suffix(".png"), path.with_suffix(".svg")]
+    paths = (
+        [path]
+        if path.suffix in (".png", ".svg")
+        else [path.with_suffix(".png"), path.with_suffix(".svg")]
+    )
     for p in paths:
         p.parent.mkdir(parents=True, exist_ok=True)
         fig.savefig(p, dpi=110, bbox_inches="tight", pad_inches=0.05)

@@ -31,6 +31,7 @@ Node rules: ``boundary`` (every boundary node), ``loop:K`` (the K-th boundary lo
 ``nearest:x,y,z[;x,y,z...]``, ``nodes:i,j,...``.  Every key and rule is checked: a misspelt one is an error that
 names it and the nearest known one.
 """
+
 from __future__ import annotations
 
 import json
@@ -38,15 +39,41 @@ from pathlib import Path
 
 import numpy as np
 
-from weingarten.io import meshes
 from weingarten.elements.base import check_keys
 from weingarten.elements.curves import nearest_ref
+from weingarten.io import meshes
 from weingarten.net import Net
 
-KEYS = ("mesh", "springs", "q", "film", "weight", "pressure", "folds", "triangulation", "orient", "fix", "cables",
-        "slide", "point_loads", "area_load", "out", "picture", "relax", "keep_partial")
+KEYS = (
+    "mesh",
+    "springs",
+    "q",
+    "film",
+    "weight",
+    "pressure",
+    "folds",
+    "triangulation",
+    "orient",
+    "fix",
+    "cables",
+    "slide",
+    "point_loads",
+    "area_load",
+    "out",
+    "picture",
+    "relax",
+    "keep_partial",
+)
 SURFACES = ("plane", "sphere", "line", "curve")
-RELAX_KEYS = ("tol", "max_iterations", "damping", "viscous", "stall_window", "chunk", "film_tangent")
+RELAX_KEYS = (
+    "tol",
+    "max_iterations",
+    "damping",
+    "viscous",
+    "stall_window",
+    "chunk",
+    "film_tangent",
+)
 RULES = ("boundary", "loop", "box", "plane", "nearest", "nodes")
 
 
@@ -59,6 +86,7 @@ def read(path) -> dict:
     if suffix not in (".toml", ".json"):
         raise ValueError(f"{path}: a problem file is .toml or .json")
     import tomllib
+
     try:
         d = tomllib.loads(path.read_text()) if suffix == ".toml" else json.loads(path.read_text())
     except (json.JSONDecodeError, tomllib.TOMLDecodeError) as exc:
@@ -86,12 +114,16 @@ def select(rule: str, X, faces, renumber=None) -> np.ndarray:
     """The nodes a rule names (module docstring); ``renumber[i]``: the net's node of the file's vertex i (-1 where the
     vertex was dropped, being on no face or line), for ``nodes:``."""
     import difflib
+
     name, _, arg = str(rule).partition(":")
     name = name.strip()
     if name not in RULES:
         near = difflib.get_close_matches(name, RULES, n=1)
-        raise ValueError(f"unknown node rule {name!r}" + (f" (did you mean {near[0]!r}?)" if near else "")
-                         + f"; the rules are {', '.join(RULES)}")
+        raise ValueError(
+            f"unknown node rule {name!r}"
+            + (f" (did you mean {near[0]!r}?)" if near else "")
+            + f"; the rules are {', '.join(RULES)}"
+        )
     if name == "boundary":
         out = meshes.boundary(faces)
     elif name == "loop":
@@ -101,7 +133,9 @@ def select(rule: str, X, faces, renumber=None) -> np.ndarray:
         except ValueError:
             raise ValueError(f"rule {rule!r}: expected loop:K with K an integer") from None
         if not 0 <= k < len(loops):
-            raise ValueError(f"rule {rule!r}: the mesh has {len(loops)} boundary loops (0..{len(loops) - 1})")
+            raise ValueError(
+                f"rule {rule!r}: the mesh has {len(loops)} boundary loops (0..{len(loops) - 1})"
+            )
         out = loops[k]
     elif name == "box":
         v = _numbers(arg, 6, rule)
@@ -121,7 +155,9 @@ def select(rule: str, X, faces, renumber=None) -> np.ndarray:
             raise ValueError(f"rule {rule!r}: node out of range (the mesh has {size} vertices)")
         if renumber is not None:
             if np.any(renumber[out] < 0):
-                raise ValueError(f"rule {rule!r}: vertex {int(out[np.argmax(renumber[out] < 0)])} is on no face or line")
+                raise ValueError(
+                    f"rule {rule!r}: vertex {int(out[np.argmax(renumber[out] < 0)])} is on no face or line"
+                )
             out = renumber[out]
     if not len(out):
         raise ValueError(f"rule {rule!r} selects no node")
@@ -133,9 +169,13 @@ def _slide(net, nodes, kind, arg, item):
     if kind == "curve":
         parts = [p for p in arg.split(";") if p.strip()]
         closed = bool(parts) and parts[-1].strip() == "closed"
-        pts = np.array([_numbers(p, 3, item) for p in (parts[:-1] if closed else parts)]).reshape(-1, 3)
+        pts = np.array([_numbers(p, 3, item) for p in (parts[:-1] if closed else parts)]).reshape(
+            -1, 3
+        )
         if len(pts) < 2 or np.any(np.linalg.norm(np.diff(pts, axis=0), axis=1) == 0):
-            raise ValueError(f"slide {item!r}: a curve needs 2 or more points, no two in a row equal")
+            raise ValueError(
+                f"slide {item!r}: a curve needs 2 or more points, no two in a row equal"
+            )
         P = np.concatenate([pts, pts[:1]]) if closed else pts
         for i in nodes:
             net.nodes[i] = nearest_ref(net.nodes[i], P)[2]
@@ -144,9 +184,13 @@ def _slide(net, nodes, kind, arg, item):
     v = _numbers(arg, {"plane": 6, "sphere": 4, "line": 6}[kind], item)
     X = net.nodes
     if kind in ("plane", "line") and not np.linalg.norm(v[:3] if kind == "plane" else v[3:]) > 0:
-        raise ValueError(f"slide {item!r}: the {'normal' if kind == 'plane' else 'direction'} must be non-zero")
+        raise ValueError(
+            f"slide {item!r}: the {'normal' if kind == 'plane' else 'direction'} must be non-zero"
+        )
     if kind == "sphere" and (not v[3] > 0 or np.any(np.linalg.norm(X[nodes] - v[:3], axis=1) == 0)):
-        raise ValueError(f"slide {item!r}: a sphere needs a radius > 0 and no selected node at its centre")
+        raise ValueError(
+            f"slide {item!r}: a sphere needs a radius > 0 and no selected node at its centre"
+        )
     if kind == "plane":
         n = np.asarray(v[:3]) / np.linalg.norm(v[:3])
         X[nodes] -= ((X[nodes] - v[3:]) @ n)[:, None] * n
@@ -168,22 +212,37 @@ def build(d: dict):
     if "mesh" not in d:
         raise ValueError("a problem needs a mesh")
     m = meshes.read_mesh(d["mesh"])
-    V, F, L, old = meshes.drop_unused(m.vertices, m.faces, m.lines)     # stray vertices of the file: dropped
+    V, F, L, old = meshes.drop_unused(
+        m.vertices, m.faces, m.lines
+    )  # stray vertices of the file: dropped
     new = -np.ones(len(m.vertices), np.int64)
     new[old] = np.arange(len(old))
-    if d.get("orient"):                 # the selections below see the oriented faces too
+    if d.get("orient"):  # the selections below see the oriented faces too
         F = meshes.orient_faces(F)
     m = meshes.SurfaceMesh(V, F, L, m.source, m.face_data)
-    per_face = {k: meshes.face_values(m, k, d[k]) for k in ("film", "weight", "pressure") if d.get(k) is not None}
+    per_face = {
+        k: meshes.face_values(m, k, d[k])
+        for k in ("film", "weight", "pressure")
+        if d.get(k) is not None
+    }
     q = d.get("q", 1.0)
     if isinstance(q, str):
         kind, _, v = q.partition(":")
         if kind != "length":
             raise ValueError(f"q: a number or 'length:q0', got {q!r}")
         q = ("length", float(v or 1.0))
-    net = Net.from_mesh(m.vertices, m.faces, springs=d.get("springs", "edges"), q=q, film=per_face.get("film"),
-                        weight=per_face.get("weight"), pressure=per_face.get("pressure"), folds=d.get("folds"),
-                        triangulation=d.get("triangulation", "fan"), lines=m.lines)
+    net = Net.from_mesh(
+        m.vertices,
+        m.faces,
+        springs=d.get("springs", "edges"),
+        q=q,
+        film=per_face.get("film"),
+        weight=per_face.get("weight"),
+        pressure=per_face.get("pressure"),
+        folds=d.get("folds"),
+        triangulation=d.get("triangulation", "fan"),
+        lines=m.lines,
+    )
     X, faces = net.nodes, m.faces
     fix = d.get("fix", [])
     for rule in [fix] if isinstance(fix, str) else fix:
@@ -197,7 +256,9 @@ def build(d: dict):
     for item in [cab] if isinstance(cab, str) else cab:
         rule, _, T = str(item).partition("=")
         if not rule.startswith("loop:") or not T:
-            raise ValueError(f"cables: expected 'loop:K=T' (a boundary loop as a cable of tension T N), got {item!r}")
+            raise ValueError(
+                f"cables: expected 'loop:K=T' (a boundary loop as a cable of tension T N), got {item!r}"
+            )
         loop = select(rule, X, faces)
         edges.append(np.stack([loop, np.roll(loop, -1)], 1))
         tension.append(np.full(len(loop), float(T)))
@@ -209,9 +270,13 @@ def build(d: dict):
         kind, _, arg = surf.partition(":")
         if kind not in SURFACES:
             import difflib
+
             near = difflib.get_close_matches(kind, SURFACES, n=1)
-            raise ValueError(f"slide {item!r}: unknown surface {kind!r}" + (f" (did you mean {near[0]!r}?)" if near
-                             else "") + f"; expected RULE=plane:..., sphere:..., line:... or curve:...")
+            raise ValueError(
+                f"slide {item!r}: unknown surface {kind!r}"
+                + (f" (did you mean {near[0]!r}?)" if near else "")
+                + "; expected RULE=plane:..., sphere:..., line:... or curve:..."
+            )
         nodes = select(rule, X, faces, new)
         _slide(net, nodes, kind, arg, item)
     for item in d.get("point_loads", []):

@@ -1,4 +1,5 @@
 """The environment footer printed under every report: date, machine, CPUs, versions, git revision."""
+
 from __future__ import annotations
 
 import datetime as _dt
@@ -9,16 +10,36 @@ import sys
 from importlib import metadata
 from pathlib import Path
 
-PACKAGES = ("numpy", "scipy", "sympy", "mpmath", "numba", "llvmlite", "matplotlib", "meshio", "tqdm")
+PACKAGES = (
+    "numpy",
+    "scipy",
+    "sympy",
+    "mpmath",
+    "numba",
+    "llvmlite",
+    "matplotlib",
+    "meshio",
+    "tqdm",
+)
 
 
 def git_revision(root: Path | None = None) -> str:
     root = root or Path(__file__).resolve().parent.parent
     try:
-        rev = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=root, capture_output=True, text=True,
-                             timeout=5).stdout.strip()
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=root,
-                               capture_output=True, text=True, timeout=5).stdout.strip()
+        rev = subprocess.run(
+            ["git", "rev-parse", "--short", "HEAD"],
+            cwd=root,
+            capture_output=True,
+            text=True,
+            timeout=5,
+        ).stdout.strip()
+        dirty = subprocess.run(
+            ["git", "status", "--porcelain", "--untracked-files=no"],
+            cwd=root,
+            capture_output=True,
+            text=True,
+            timeout=5,
+        ).stdout.strip()
         return (rev or "unknown") + ("+dirty" if dirty else "")
     except (OSError, subprocess.SubprocessError):
         return "unknown"
@@ -45,5 +66,7 @@ def environment() -> dict:
 def footer_markdown(env: dict | None = None) -> str:
     env = env or environment()
     pk = ", ".join(f"{k} {v}" for k, v in env["packages"].items())
-    return (f"---\n*Environment:* {env['date']}; {env['machine']} ({env['processor']}), {env['cpu_count']} CPUs; "
-            f"Python {env['python']}; {pk}; git {env['git_revision']}.\n")
+    return (
+        f"---\n*Environment:* {env['date']}; {env['machine']} ({env['processor']}), {env['cpu_count']} CPUs; "
+        f"Python {env['python']}; {pk}; git {env['git_revision']}.\n"
+    )

@@ -1,6 +1,7 @@
 """Plots of sweep data (matplotlib, PNG): convergence under refinement, work-precision diagrams and cost
 growth.  Functions take the JSON-ready records of weingarten.report.sweeps and a path; failed runs are drawn as
 marked points (a cross at the top of the axis), never dropped."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -10,8 +11,10 @@ import numpy as np
 
 def _plt():
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
     return plt
 
 
@@ -24,10 +27,10 @@ def log_ticks(lo: float, hi: float) -> tuple[list[float], list[str]]:
         return [], []
     e0, e1 = int(np.floor(np.log10(lo))), int(np.ceil(np.log10(hi)))
     for subs in ((1.0,), (1.0, 2.0, 5.0), tuple(float(k) for k in range(1, 10))):
-        t = [m * 10.0 ** e for e in range(e0, e1 + 1) for m in subs]
+        t = [m * 10.0**e for e in range(e0, e1 + 1) for m in subs]
         t = [v for v in t if lo * (1 - 1e-12) <= v <= hi * (1 + 1e-12)]
         if len(t) >= 2:
-            t = t[::-(-len(t) // 8)]          # at most 8: every k-th decade over a wide range
+            t = t[:: -(-len(t) // 8)]  # at most 8: every k-th decade over a wide range
             break
     else:
         t = list(np.geomspace(lo, hi, 5)[1:-1])
@@ -52,6 +55,7 @@ def _sci(v: float, digits: int) -> str:
 def _log_ticks(axis, lo, hi):
     """Set log_ticks' ticks on a matplotlib axis, minor labels off."""
     from matplotlib.ticker import FixedFormatter, FixedLocator, NullFormatter
+
     t, labels = log_ticks(lo, hi)
     if not t:
         return
@@ -79,8 +83,10 @@ def _finish(plt, fig, ax, path, xlabel, ylabel, title, legend_size=7) -> Path:
         a.set_ylabel(y)
         a.grid(True, which="both", alpha=0.3)
         handles = a.get_legend_handles_labels()[0]
-        if len(handles) > 6:          # many lines: the legend beside the axes, not over the data
-            a.legend(fontsize=legend_size, loc="center left", bbox_to_anchor=(1.01, 0.5), frameon=False)
+        if len(handles) > 6:  # many lines: the legend beside the axes, not over the data
+            a.legend(
+                fontsize=legend_size, loc="center left", bbox_to_anchor=(1.01, 0.5), frameon=False
+            )
         elif handles:
             a.legend(fontsize=legend_size)
         _tidy(a)
@@ -102,13 +108,21 @@ def convergence(studies: list[dict], path) -> Path:
             continue
         h = np.array([p["h"] for p in pts])
         e = np.array([p["error"] for p in pts])
-        ax.loglog(h, e, "o-", label=f"{st['scene']} ({st['observed']:.2f}, theory {st['theory'] or '-'})")
+        ax.loglog(
+            h, e, "o-", label=f"{st['scene']} ({st['observed']:.2f}, theory {st['theory'] or '-'})"
+        )
         bad = [p for p in st["points"] if not p["ok"]]
         for b in bad:
             ax.plot([b["h"]] if np.isfinite(b["h"]) else [], [e.max()], "rx")
-    return _finish(plt, fig, ax, path, "mesh size h (each scene's: a spacing in m, or 1/rings, 2^-subdivisions)",
-                   "error against the closed form (the measure of section 4's table)",
-                   "Convergence under refinement: observed order (theory)")
+    return _finish(
+        plt,
+        fig,
+        ax,
+        path,
+        "mesh size h (each scene's: a spacing in m, or 1/rings, 2^-subdivisions)",
+        "error against the closed form (the measure of section 4's table)",
+        "Convergence under refinement: observed order (theory)",
+    )
 
 
 def work_precision(points: list[dict], scene: str, path, key: str = "iteration_error") -> Path:
@@ -130,21 +144,44 @@ def work_precision(points: list[dict], scene: str, path, key: str = "iteration_e
     style = {nd: (m, ls) for nd, m, ls in zip(meshes, "os^Dv", ("-", "--", ":", "-.", "-"))}
     failed = 0
     for (solver, nodes), g in sorted(groups.items()):
-        good = sorted([p for p in g if p["ok"] and p.get(key) is not None], key=lambda p: -(p.get("tol") or 0.0))
+        good = sorted(
+            [p for p in g if p["ok"] and p.get(key) is not None],
+            key=lambda p: -(p.get("tol") or 0.0),
+        )
         if good:
             mk, ls = style[nodes]
             t = np.array([p["seconds"] for p in good])
             hi = np.array([max(p.get("repeat_seconds") or [p["seconds"]]) for p in good])
-            ax.errorbar(t, [max(p[key], 1e-17) for p in good], xerr=[np.zeros_like(t), hi - t], marker=mk,
-                        linestyle=ls, color=colour[solver], markersize=4, capsize=2, elinewidth=0.8,
-                        label=f"{solver}, {nodes} nodes")
-            bounds = [(p["seconds"], p["error_bound"]) for p in good
-                      if key == "iteration_error" and np.isfinite(p.get("error_bound", np.nan))]
-            if bounds:                 # the certificate's bound beside the error it bounds: open markers, thin
+            ax.errorbar(
+                t,
+                [max(p[key], 1e-17) for p in good],
+                xerr=[np.zeros_like(t), hi - t],
+                marker=mk,
+                linestyle=ls,
+                color=colour[solver],
+                markersize=4,
+                capsize=2,
+                elinewidth=0.8,
+                label=f"{solver}, {nodes} nodes",
+            )
+            bounds = [
+                (p["seconds"], p["error_bound"])
+                for p in good
+                if key == "iteration_error" and np.isfinite(p.get("error_bound", np.nan))
+            ]
+            if bounds:  # the certificate's bound beside the error it bounds: open markers, thin
                 bt, bb = zip(*bounds)
-                ax.plot(bt, [max(b, 1e-17) for b in bb], marker=mk, linestyle=":", color=colour[solver],
-                        markerfacecolor="none", markersize=5, linewidth=0.8,
-                        label=f"{solver}, {nodes} nodes: error bound")
+                ax.plot(
+                    bt,
+                    [max(b, 1e-17) for b in bb],
+                    marker=mk,
+                    linestyle=":",
+                    color=colour[solver],
+                    markerfacecolor="none",
+                    markersize=5,
+                    linewidth=0.8,
+                    label=f"{solver}, {nodes} nodes: error bound",
+                )
         for p in g:
             if not p["ok"]:
                 failed += 1
@@ -152,11 +189,21 @@ def work_precision(points: list[dict], scene: str, path, key: str = "iteration_e
                     ax.plot([p["seconds"]], [top * 3], "rx")
     ax.set_xscale("log")
     ax.set_yscale("log")
-    what = "discretisation error (against the continuum closed form)" if key == "discretisation_error" else \
-        "iteration error (against the exact discrete solution)"
-    return _finish(plt, fig, ax, path, "wall time (s): minimum of the repeats, bar to their maximum",
-                   what.split(" (")[0] + " / size of the net", f"{scene}: {what} against run time"
-                   + (f"; {failed} failed run{'s' if failed > 1 else ''} (x)" if failed else ""))
+    what = (
+        "discretisation error (against the continuum closed form)"
+        if key == "discretisation_error"
+        else "iteration error (against the exact discrete solution)"
+    )
+    return _finish(
+        plt,
+        fig,
+        ax,
+        path,
+        "wall time (s): minimum of the repeats, bar to their maximum",
+        what.split(" (")[0] + " / size of the net",
+        f"{scene}: {what} against run time"
+        + (f"; {failed} failed run{'s' if failed > 1 else ''} (x)" if failed else ""),
+    )
 
 
 def cost_growth(rows: list[dict], path) -> tuple[Path, dict]:
@@ -168,21 +215,43 @@ def cost_growth(rows: list[dict], path) -> tuple[Path, dict]:
     mem = np.array([r.get("relax_traced_peak_mb", np.nan) or np.nan for r in rows], float)
     has_mem = np.isfinite(mem).sum() >= 2
     fits = {}
-    fig, axes = plt.subplots(1, 2 if has_mem else 1, figsize=(12 if has_mem else 7, 5), squeeze=False)
+    fig, axes = plt.subplots(
+        1, 2 if has_mem else 1, figsize=(12 if has_mem else 7, 5), squeeze=False
+    )
     ax = axes[0, 0]
-    for key, label in (("seconds", "DR (kinetic)"), ("nested_seconds", "DR nested"), ("direct_seconds", "direct")):
+    for key, label in (
+        ("seconds", "DR (kinetic)"),
+        ("nested_seconds", "DR nested"),
+        ("direct_seconds", "direct"),
+    ):
         t = np.array([r.get(key, np.nan) for r in rows], float)
         ok = np.isfinite(t) & (t > 0)
         if ok.sum() >= 2:
             fits[key] = float(np.polyfit(np.log(n[ok]), np.log(t[ok]), 1)[0])
             ax.loglog(n[ok], t[ok], "o-", label=f"{label} (exponent {fits[key]:.2f})")
     if not has_mem:
-        return _finish(plt, fig, ax, path, "nodes", "wall time (s)", "Cost growth, springs-only n x n grids", 8), fits
+        return _finish(
+            plt, fig, ax, path, "nodes", "wall time (s)", "Cost growth, springs-only n x n grids", 8
+        ), fits
     ok = np.isfinite(mem)
     fits["memory"] = float(np.polyfit(np.log(n[ok]), np.log(mem[ok]), 1)[0])
-    axes[0, 1].loglog(n[ok], mem[ok], "s--", color="C3", label=f"relax, traced peak (exponent {fits['memory']:.2f})")
-    return _finish(plt, fig, [ax, axes[0, 1]], path, ["nodes", "nodes"], ["wall time (s)", "memory (MB)"],
-                   "Cost growth, springs-only n x n grids: time (left), memory (right)", 8), fits
+    axes[0, 1].loglog(
+        n[ok],
+        mem[ok],
+        "s--",
+        color="C3",
+        label=f"relax, traced peak (exponent {fits['memory']:.2f})",
+    )
+    return _finish(
+        plt,
+        fig,
+        [ax, axes[0, 1]],
+        path,
+        ["nodes", "nodes"],
+        ["wall time (s)", "memory (MB)"],
+        "Cost growth, springs-only n x n grids: time (left), memory (right)",
+        8,
+    ), fits
 
 
 def scene_cost(studies: list[dict], path) -> tuple[Path, dict]:
@@ -196,7 +265,9 @@ def scene_cost(studies: list[dict], path) -> tuple[Path, dict]:
         if len(pts) >= 2:
             series.append((k, st, pts))
     has_mem = any(all(p.get("peak_mb") for p in pts) for _, _, pts in series)
-    fig, axes = plt.subplots(1, 2 if has_mem else 1, figsize=(13 if has_mem else 7, 5), squeeze=False)
+    fig, axes = plt.subplots(
+        1, 2 if has_mem else 1, figsize=(13 if has_mem else 7, 5), squeeze=False
+    )
     fits = {}
     for k, st, pts in series:
         n = np.array([p["nodes"] for p in pts], float)
@@ -207,15 +278,31 @@ def scene_cost(studies: list[dict], path) -> tuple[Path, dict]:
         mem = np.array([p.get("peak_mb") or np.nan for p in pts], float)
         if has_mem and np.isfinite(mem).all():
             f["memory"] = float(np.polyfit(np.log(n), np.log(mem), 1)[0])
-            axes[0, 1].loglog(n, mem, "s--", color=colour, label=f"{st['scene']} ({f['memory']:.2f})")
+            axes[0, 1].loglog(
+                n, mem, "s--", color=colour, label=f"{st['scene']} ({f['memory']:.2f})"
+            )
         fits[st["scene"]] = f
     if not has_mem:
-        return _finish(plt, fig, axes[0, 0], path, "nodes", "relax wall time (s)",
-                       "Cost of the scenes along their refinement studies (fitted exponent)", 7), fits
-    return _finish(plt, fig, [axes[0, 0], axes[0, 1]], path, ["nodes", "nodes"],
-                   ["relax wall time (s)", "peak memory of the relaxation (MB)"],
-                   "Cost of the scenes along their refinement studies: time (left), memory (right), fitted exponents",
-                   7), fits
+        return _finish(
+            plt,
+            fig,
+            axes[0, 0],
+            path,
+            "nodes",
+            "relax wall time (s)",
+            "Cost of the scenes along their refinement studies (fitted exponent)",
+            7,
+        ), fits
+    return _finish(
+        plt,
+        fig,
+        [axes[0, 0], axes[0, 1]],
+        path,
+        ["nodes", "nodes"],
+        ["relax wall time (s)", "peak memory of the relaxation (MB)"],
+        "Cost of the scenes along their refinement studies: time (left), memory (right), fitted exponents",
+        7,
+    ), fits
 
 
 def arch_convergence(rows: list[dict], path) -> tuple[Path, dict]:
@@ -234,9 +321,21 @@ def arch_convergence(rows: list[dict], path) -> tuple[Path, dict]:
             ok = e > 0
             slope = float(np.polyfit(np.log(N[ok]), np.log(e[ok]), 1)[0])
             fits[f"{lumping} {what}"] = slope
-            ax.loglog(N[ok], e[ok], marker + ls, label=f"{what}, load {'rho d/(nv-1) inside' if lumping == 'consistent' else 'rho d/nv everywhere (jax_fdm)'} ({slope:.2f})")
-    return _finish(plt, fig, ax, path, "segments N", "relative error against the continuum (sqrt(3) d/4, rho d^2/sqrt(3))",
-                   "Liew's arch: the optimum's error against the continuum (fitted slope)"), fits
+            ax.loglog(
+                N[ok],
+                e[ok],
+                marker + ls,
+                label=f"{what}, load {'rho d/(nv-1) inside' if lumping == 'consistent' else 'rho d/nv everywhere (jax_fdm)'} ({slope:.2f})",
+            )
+    return _finish(
+        plt,
+        fig,
+        ax,
+        path,
+        "segments N",
+        "relative error against the continuum (sqrt(3) d/4, rho d^2/sqrt(3))",
+        "Liew's arch: the optimum's error against the continuum (fitted slope)",
+    ), fits
 
 
 def design_history(histories: dict, path) -> Path:
@@ -255,9 +354,16 @@ def design_history(histories: dict, path) -> Path:
         okg = g > 0
         if okg.any():
             axes[1].semilogy(it[okg], g[okg], "o-", ms=3, label=name)
-    return _finish(plt, fig, list(axes), path, ["iteration", "iteration"],
-                   ["objective - final objective", "projected gradient norm"],
-                   "Inverse design: the optimisers' histories", 7)
+    return _finish(
+        plt,
+        fig,
+        list(axes),
+        path,
+        ["iteration", "iteration"],
+        ["objective - final objective", "projected gradient norm"],
+        "Inverse design: the optimisers' histories",
+        7,
+    )
 
 
 def angle_histogram(before: dict, after: dict, path) -> Path:
@@ -266,13 +372,28 @@ def angle_histogram(before: dict, after: dict, path) -> Path:
     plt = _plt()
     fig, ax = plt.subplots(figsize=(7, 4.5))
     bins = np.linspace(0, 45, 19)
-    for d, label, style in ((before, "before", dict(color="C1", alpha=0.55)), (after, "after", dict(color="C0", alpha=0.55))):
+    for d, label, style in (
+        (before, "before", dict(color="C1", alpha=0.55)),
+        (after, "after", dict(color="C0", alpha=0.55)),
+    ):
         phi = np.degrees(np.asarray(d["phi"], float))
         ok = np.isfinite(phi)
-        ax.hist(phi[ok], bins=bins, weights=np.asarray(d["area"])[ok] / np.sum(np.asarray(d["area"])[ok]),
-                label=f"{label}: area-weighted mean {d['mean_deg']:.1f}, 90 % below {d['p90_deg']:.1f}", **style)
-    return _finish(plt, fig, ax, path, "angle between principal stress and curvature directions (degrees)",
-                   "share of the surface's area", "Hanging shell: stress directions against curvature directions")
+        ax.hist(
+            phi[ok],
+            bins=bins,
+            weights=np.asarray(d["area"])[ok] / np.sum(np.asarray(d["area"])[ok]),
+            label=f"{label}: area-weighted mean {d['mean_deg']:.1f}, 90 % below {d['p90_deg']:.1f}",
+            **style,
+        )
+    return _finish(
+        plt,
+        fig,
+        ax,
+        path,
+        "angle between principal stress and curvature directions (degrees)",
+        "share of the surface's area",
+        "Hanging shell: stress directions against curvature directions",
+    )
 
 
 def lw_convergence(patch: list[dict], sphere: list[dict], path) -> tuple[Path, dict]:
@@ -291,17 +412,55 @@ def lw_convergence(patch: list[dict], sphere: list[dict], path) -> tuple[Path, d
         slope = float(np.polyfit(np.log(h[ok]), np.log(e[ok]), 1)[0])
         fits[name] = slope
         ax.loglog(h[ok], e[ok], style, label=f"{name} ({slope:.2f})")
+
     cap = [r for r in patch if r["boundary"] == "cap"]
     skew = [r for r in patch if r["boundary"] == "skew"]
     if cap:
-        line([r["h"] for r in cap], [r["lw_error"] for r in cap], "o-", "cap, optimised: distance to the sphere (m)")
-        line([r["h"] for r in cap], [r["relax_error"] for r in cap], "s-", "cap, relaxed: distance to the sphere (m)")
-        line([r["h"] for r in cap], [r["difference"] for r in cap], "^--", "cap: optimised - relaxed (m)")
+        line(
+            [r["h"] for r in cap],
+            [r["lw_error"] for r in cap],
+            "o-",
+            "cap, optimised: distance to the sphere (m)",
+        )
+        line(
+            [r["h"] for r in cap],
+            [r["relax_error"] for r in cap],
+            "s-",
+            "cap, relaxed: distance to the sphere (m)",
+        )
+        line(
+            [r["h"] for r in cap],
+            [r["difference"] for r in cap],
+            "^--",
+            "cap: optimised - relaxed (m)",
+        )
     if skew:
-        line([r["h"] for r in skew], [r["difference"] for r in skew], "v--", "skew patch: optimised - relaxed (m)")
+        line(
+            [r["h"] for r in skew],
+            [r["difference"] for r in skew],
+            "v--",
+            "skew patch: optimised - relaxed (m)",
+        )
     if sphere:
-        line([r["h"] for r in sphere], [r["lw_error"] for r in sphere], "D-", "sphere, optimised: pressure (relative)")
+        line(
+            [r["h"] for r in sphere],
+            [r["lw_error"] for r in sphere],
+            "D-",
+            "sphere, optimised: pressure (relative)",
+        )
         rel = [r for r in sphere if "relax_error" in r]
-        line([r["h"] for r in rel], [r["relax_error"] for r in rel], "x-", "sphere, relaxed: pressure (relative)")
-    return _finish(plt, fig, ax, path, "grid spacing h (rim radius / rings; 2^-subdivisions)", "error",
-                   "2TH + 2SK + p = 0: by minimising its residual and by fold relaxation (fitted slope)"), fits
+        line(
+            [r["h"] for r in rel],
+            [r["relax_error"] for r in rel],
+            "x-",
+            "sphere, relaxed: pressure (relative)",
+        )
+    return _finish(
+        plt,
+        fig,
+        ax,
+        path,
+        "grid spacing h (rim radius / rings; 2^-subdivisions)",
+        "error",
+        "2TH + 2SK + p = 0: by minimising its residual and by fold relaxation (fitted slope)",
+    ), fits

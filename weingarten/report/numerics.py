@@ -8,6 +8,7 @@ as the solver evaluates it) against the same sympy expression evaluated by mpmat
 function there, so that an error of order cond x 1e-16 is the input's own sensitivity (no formula does
 better) while an error far above it is the formula's rounding (a rearrangement can do better).
 """
+
 from __future__ import annotations
 
 import math
@@ -15,6 +16,7 @@ import math
 import mpmath as mp
 import numpy as np
 import sympy as sp
+
 from weingarten import closed_forms as cfm
 
 EPS = float(np.finfo(float).eps)
@@ -23,49 +25,97 @@ EPS = float(np.finfo(float).eps)
 def _points(name, args):
     """(label, {arg name: value}) points for a closed form: ordinary, scaled and near its singular regimes."""
     import zlib
+
     rng = np.random.default_rng(zlib.crc32(name.encode()))
     base = {a: float(v) for a, v in zip(args, rng.uniform(0.5, 2.0, len(args)))}
-    for x12, x11, x22 in (("a12", "a11", "a22"), ("A12", "A11", "A22")):     # positive-definite metrics
+    for x12, x11, x22 in (
+        ("a12", "a11", "a22"),
+        ("A12", "A11", "A22"),
+    ):  # positive-definite metrics
         if x12 in base:
             base[x12] = 0.3 * math.sqrt(base[x11] * base[x22])
-    if name.startswith("free_edge"):          # its domain: T < 0, S > 0, p < 0, rho >= r0 > 0
+    if name.startswith("free_edge"):  # its domain: T < 0, S > 0, p < 0, rho >= r0 > 0
         base.update(T=-base["T"], p=-base["p"], rho=base["r0"] + base["rho"])
-    if name.startswith("arch_"):              # N segments: a count, 2 or more
+    if name.startswith("arch_"):  # N segments: a count, 2 or more
         base["N"] = 10.0
     pts = [("ordinary", dict(base))]
     # dimensionless inputs (ring indices, mu, angles) do not scale with the lengths and forces
     fixed = {"ring_radius": ("s", "J", "mu"), "ring_mu": ("h", "rho"), "rhombi_mu": ("h",)}.get(
-        name, ("N",) if name.startswith("arch_") else ())
+        name, ("N",) if name.startswith("arch_") else ()
+    )
     for s in (1e-6, 1e6):
-        pts.append((f"all inputs x {s:g}" if not fixed else f"lengths x {s:g}",
-                    {a: v if a in fixed else v * s for a, v in base.items()}))
+        pts.append(
+            (
+                f"all inputs x {s:g}" if not fixed else f"lengths x {s:g}",
+                {a: v if a in fixed else v * s for a, v in base.items()},
+            )
+        )
     b = dict(base)
     if name in ("lw_kappa_II", "lw_a11", "lw_a22"):
-        T, S, p = 3.0, 1.0, 1.0                       # 2S k^2 + 2T k + p = 0 at the umbilic kI = kII
+        T, S, p = 3.0, 1.0, 1.0  # 2S k^2 + 2T k + p = 0 at the umbilic kI = kII
         root = (-T + math.sqrt(T * T - 2 * S * p)) / (2 * S)
         for e in (1e-4, 1e-8):
-            pts.append((f"umbilic kI = kII (1 + {e:g})", {**b, "kappa_I": root * (1 + e), "T": T, "S": S, "p": p}))
-        pts.append(("pole 2S kI + T -> 0 (1e-8)", {**b, "kappa_I": -T / (2 * S) * (1 + 1e-8), "T": T, "S": S, "p": p}))
+            pts.append(
+                (
+                    f"umbilic kI = kII (1 + {e:g})",
+                    {**b, "kappa_I": root * (1 + e), "T": T, "S": S, "p": p},
+                )
+            )
+        pts.append(
+            (
+                "pole 2S kI + T -> 0 (1e-8)",
+                {**b, "kappa_I": -T / (2 * S) * (1 + 1e-8), "T": T, "S": S, "p": p},
+            )
+        )
     if name in ("lw_P", "lw_diagonal_constant"):
         for e in (1e-4, 1e-8):
             S, p = 1.3, 0.7
-            pts.append((f"T^2 = 2Sp (1 + {e:g})", {**b, "T": math.sqrt(2 * S * p * (1 + e)), "S": S, "p": p}))
+            pts.append(
+                (
+                    f"T^2 = 2Sp (1 + {e:g})",
+                    {**b, "T": math.sqrt(2 * S * p * (1 + e)), "S": S, "p": p},
+                )
+            )
     if name in ("zls_stress", "stress_mean_product"):
         for e in (1e-6, 1e-10):
-            pts.append((f"a = a11 a22 - a12^2 -> 0 ({e:g})", {**b, "a11": 1.0, "a22": 1.0, "a12": math.sqrt(1 - e)}))
+            pts.append(
+                (
+                    f"a = a11 a22 - a12^2 -> 0 ({e:g})",
+                    {**b, "a11": 1.0, "a22": 1.0, "a12": math.sqrt(1 - e)},
+                )
+            )
     if name in ("radial_position", "radial_radius"):
         pts.append(("theta2 = 300 (cosh ~ 1e130)", {**b, "theta2": 300.0}))
-        pts.append(("W = -U, theta2 = 30: r = U exp(-30)", {**b, "U": 1.0, "W": -1.0, "theta2": 30.0}))
+        pts.append(
+            ("W = -U, theta2 = 30: r = U exp(-30)", {**b, "U": 1.0, "W": -1.0, "theta2": 30.0})
+        )
     if name == "radial_D":
-        pts.append(("U^2 = V^2 + W^2 (1 + 1e-10): D -> 0", {"U": math.sqrt(2.0 * (1 + 1e-10)), "V": 1.0, "W": 1.0}))
+        pts.append(
+            (
+                "U^2 = V^2 + W^2 (1 + 1e-10): D -> 0",
+                {"U": math.sqrt(2.0 * (1 + 1e-10)), "V": 1.0, "W": 1.0},
+            )
+        )
     if name == "soap_T":
-        pts.append(("T0 + w (z - z0) = 1e-10 T0", {"z": -1.0 + 1e-10, "T0": 1.0, "w": 1.0, "z0": 0.0}))
+        pts.append(
+            ("T0 + w (z - z0) = 1e-10 T0", {"z": -1.0 + 1e-10, "T0": 1.0, "w": 1.0, "z0": 0.0})
+        )
     if name == "sphere_pressure":
         pts.append(("R T = S (1 + 1e-10)", {"R": 1.0, "T": 1.0 + 1e-10, "S": 1.0}))
     if name in ("appD_principal_stresses",):
-        pts.append(("T + S kappa = 1e-10", {"kappa_I": -1.0 + 1e-10, "kappa_II": -1.0 + 1e-10, "T": 1.0, "S": 1.0}))
+        pts.append(
+            (
+                "T + S kappa = 1e-10",
+                {"kappa_I": -1.0 + 1e-10, "kappa_II": -1.0 + 1e-10, "T": 1.0, "S": 1.0},
+            )
+        )
     if name == "lw_residual":
-        pts.append(("2TH + 2SK + p = 1e-10 (on the surface)", {"H": -1.0, "K": 1.0, "T": 1.0, "S": 0.5, "p": 1.0 + 1e-10}))
+        pts.append(
+            (
+                "2TH + 2SK + p = 1e-10 (on the surface)",
+                {"H": -1.0, "K": 1.0, "T": 1.0, "S": 0.5, "p": 1.0 + 1e-10},
+            )
+        )
     if name.startswith("free_edge"):
         for e in (1e-6, 1e-10):
             pts.append((f"at the free edge: rho = r0 (1 + {e:g})", {**b, "rho": b["r0"] * (1 + e)}))
@@ -77,28 +127,52 @@ def _points(name, args):
         pts.append(("N = 2: one interior node", {**b, "N": 2.0}))
         pts.append(("N = 1e8: sqrt(N^2 - 1) ~ N", {**b, "N": 1e8}))
     if name == "triangle_area_gradient":
-        pts.append(("needle triangle (aspect 1e8)", {"xi": 0.0, "yi": 0.0, "zi": 0.0, "xj": 1.0, "yj": 0.0, "zj": 0.0,
-                                                     "xk": 0.5, "yk": 1e-8, "zk": 0.0}))
+        pts.append(
+            (
+                "needle triangle (aspect 1e8)",
+                {
+                    "xi": 0.0,
+                    "yi": 0.0,
+                    "zi": 0.0,
+                    "xj": 1.0,
+                    "yj": 0.0,
+                    "zj": 0.0,
+                    "xk": 0.5,
+                    "yk": 1e-8,
+                    "zk": 0.0,
+                },
+            )
+        )
     return pts
 
 
 def accuracy(dps: int = 50) -> list[dict]:
     """One record per (closed form, point, output): float64, the 50-digit value, relative error, condition."""
     from derivations.export import closed_forms
+
     out = []
     for cf in closed_forms():
         fn = getattr(cfm, cf.name)
         names = list(cf.arg_names)
         exprs = [sp.sympify(e) for e in cf.exprs]
         f_mp = sp.lambdify(cf.args, exprs, modules="mpmath")
-        grads = sp.lambdify(cf.args, [[sp.diff(e, a) for a in cf.args] for e in exprs], modules="mpmath")
+        grads = sp.lambdify(
+            cf.args, [[sp.diff(e, a) for a in cf.args] for e in exprs], modules="mpmath"
+        )
         for label, pt in _points(cf.name, names):
             vals = [pt[a] for a in names]
             try:
                 got = fn(*vals)
             except (ZeroDivisionError, OverflowError, ValueError) as exc:
-                out.append({"form": cf.name, "point": label, "output": 0, "error": float("inf"),
-                            "note": f"float64 raised {type(exc).__name__}"})
+                out.append(
+                    {
+                        "form": cf.name,
+                        "point": label,
+                        "output": 0,
+                        "error": float("inf"),
+                        "note": f"float64 raised {type(exc).__name__}",
+                    }
+                )
                 continue
             got = list(got) if isinstance(got, tuple) else [got]
             with mp.workdps(dps):
@@ -107,22 +181,57 @@ def accuracy(dps: int = 50) -> list[dict]:
                 G = grads(*xs)
                 for k, (g64, r) in enumerate(zip(got, ref)):
                     if isinstance(r, mp.mpc) and abs(mp.im(r)) > 0:
-                        out.append({"form": cf.name, "point": label, "output": k, "float64": float(g64),
-                                    "mpmath": float("nan"), "error": None, "condition": None,
-                                    "error_over_cond_eps": None, "note": "outside the domain (complex value)"})
+                        out.append(
+                            {
+                                "form": cf.name,
+                                "point": label,
+                                "output": k,
+                                "float64": float(g64),
+                                "mpmath": float("nan"),
+                                "error": None,
+                                "condition": None,
+                                "error_over_cond_eps": None,
+                                "note": "outside the domain (complex value)",
+                            }
+                        )
                         continue
                     r = mp.mpf(mp.re(r))
                     scale = abs(r)
                     if scale > np.finfo(float).max:
-                        out.append({"form": cf.name, "point": label, "output": k, "float64": float(g64),
-                                    "mpmath": float("inf"), "error": None, "condition": None,
-                                    "error_over_cond_eps": None, "note": "the value exceeds float64's range"})
+                        out.append(
+                            {
+                                "form": cf.name,
+                                "point": label,
+                                "output": k,
+                                "float64": float(g64),
+                                "mpmath": float("inf"),
+                                "error": None,
+                                "condition": None,
+                                "error_over_cond_eps": None,
+                                "note": "the value exceeds float64's range",
+                            }
+                        )
                         continue
                     err = abs(mp.mpf(g64) - r) / scale if scale != 0 else abs(mp.mpf(g64))
-                    cond = (mp.fsum(abs(x * d) for x, d in zip(xs, G[k])) / scale) if scale != 0 else mp.inf
-                    out.append({"form": cf.name, "point": label, "output": k, "float64": float(g64),
-                                "mpmath": float(r), "error": float(err), "condition": float(cond),
-                                "error_over_cond_eps": float(err / (cond * EPS)) if cond not in (0, mp.inf) else None})
+                    cond = (
+                        (mp.fsum(abs(x * d) for x, d in zip(xs, G[k])) / scale)
+                        if scale != 0
+                        else mp.inf
+                    )
+                    out.append(
+                        {
+                            "form": cf.name,
+                            "point": label,
+                            "output": k,
+                            "float64": float(g64),
+                            "mpmath": float(r),
+                            "error": float(err),
+                            "condition": float(cond),
+                            "error_over_cond_eps": float(err / (cond * EPS))
+                            if cond not in (0, mp.inf)
+                            else None,
+                        }
+                    )
     return out
 
 
@@ -136,24 +245,55 @@ def printed_arrangements() -> list[dict]:
     printed = L / ((2 * S * kII + T) * (kI - kII))
     with mp.workdps(50):
         K, Tm, Sm, Pm, Lm = (mp.mpf(v) for v in (kI, T, S, p, L))
-        ref = Lm * (2 * Sm * K + Tm) ** 2 / ((Tm ** 2 - 2 * Sm * Pm) * (2 * Sm * K ** 2 + 2 * Tm * K + Pm))
+        ref = (
+            Lm
+            * (2 * Sm * K + Tm) ** 2
+            / ((Tm**2 - 2 * Sm * Pm) * (2 * Sm * K**2 + 2 * Tm * K + Pm))
+        )
         e_p = float(abs(printed - ref) / abs(ref))
         e_g = float(abs(cfm.lw_a22(kI, T, S, p, L) - ref) / abs(ref))
 
         def a22(*v):
             K, Tm, Sm, Pm, Lm = v
-            return Lm * (2 * Sm * K + Tm) ** 2 / ((Tm ** 2 - 2 * Sm * Pm) * (2 * Sm * K ** 2 + 2 * Tm * K + Pm))
+            return (
+                Lm
+                * (2 * Sm * K + Tm) ** 2
+                / ((Tm**2 - 2 * Sm * Pm) * (2 * Sm * K**2 + 2 * Tm * K + Pm))
+            )
+
         xs = [mp.mpf(v) for v in (kI, T, S, p, L)]
-        cond = float(mp.fsum(abs(x * mp.diff(lambda t, i=i: a22(*(xs[:i] + [t] + xs[i + 1:])), x))
-                             for i, x in enumerate(xs)) / abs(ref))
-    out.append({"form": "lw_a22", "printed": "a_22 of (3)", "point": "inputs x 1e6", "printed_error": e_p,
-                "generated_error": e_g, "condition": cond, "printed_over_cond_eps": e_p / (cond * EPS),
-                "claim": "LW-a11-a22-stable"})
+        cond = float(
+            mp.fsum(
+                abs(x * mp.diff(lambda t, i=i: a22(*(xs[:i] + [t] + xs[i + 1 :])), x))
+                for i, x in enumerate(xs)
+            )
+            / abs(ref)
+        )
+    out.append(
+        {
+            "form": "lw_a22",
+            "printed": "a_22 of (3)",
+            "point": "inputs x 1e6",
+            "printed_error": e_p,
+            "generated_error": e_g,
+            "condition": cond,
+            "printed_over_cond_eps": e_p / (cond * EPS),
+            "claim": "LW-a11-a22-stable",
+        }
+    )
     U, W, t = 1.0, -1.0, 30.0
     with mp.workdps(50):
         ref = mp.mpf(U) * mp.cosh(t) + mp.mpf(W) * mp.sinh(t)
         e_p = float(abs(U * np.cosh(t) + W * np.sinh(t) - ref) / abs(ref))
         e_g = float(abs(cfm.radial_radius(t, U, W) - ref) / abs(ref))
-    out.append({"form": "radial_radius", "printed": "r of (8)", "point": "W = -U, theta2 = 30 (exact inputs)",
-                "printed_error": e_p, "generated_error": e_g, "claim": "unloaded-radial-stable-form"})
+    out.append(
+        {
+            "form": "radial_radius",
+            "printed": "r of (8)",
+            "point": "W = -U, theta2 = 30 (exact inputs)",
+            "printed_error": e_p,
+            "generated_error": e_g,
+            "claim": "unloaded-radial-stable-form",
+        }
+    )
     return out

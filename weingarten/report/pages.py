@@ -10,6 +10,7 @@ that scrolls when a table is wider than the page; a long formula is split at its
 that it wraps inside its cell.  A formula latex2mathml cannot convert is shown as LaTeX source in an element of
 class ``tex-failed`` (the browser test counts them: none today).
 """
+
 from __future__ import annotations
 
 import functools
@@ -17,7 +18,7 @@ import html
 import re
 
 CONTENTS = "<!-- contents -->"
-_WIDE = 60            # formulas longer than this many LaTeX characters are split where they may wrap
+_WIDE = 60  # formulas longer than this many LaTeX characters are split where they may wrap
 
 _CSS = """body{font-family:system-ui,sans-serif;max-width:1200px;margin:1.5em auto;padding:0 1em;color:#222;
 line-height:1.45}h1{margin-bottom:.3em}h2{border-bottom:1px solid #ddd;padding-bottom:.2em;margin-top:1.8em}
@@ -36,8 +37,14 @@ footer{margin-top:3em;font-size:12px;color:#555;border-top:1px solid #ccc;paddin
 def cell(text) -> str:
     """Plain text for a Markdown table cell: one line; pipes, emphasis stars, dollars (no stray formula) and tag
     openers escaped."""
-    return (str(text).replace("\n", " ").replace("|", "\\|").replace("*", "\\*").replace("$", "\\$")
-            .replace("<", "&lt;"))
+    return (
+        str(text)
+        .replace("\n", " ")
+        .replace("|", "\\|")
+        .replace("*", "\\*")
+        .replace("$", "\\$")
+        .replace("<", "&lt;")
+    )
 
 
 def cell_math(tex) -> str:
@@ -62,8 +69,10 @@ def require():
 
 
 def _missing(exc):
-    return ImportError("the HTML pages need markdown-it-py, mdit-py-plugins and latex2mathml: "
-                       "pip install 'weingarten[report]'" + f" ({exc})")
+    return ImportError(
+        "the HTML pages need markdown-it-py, mdit-py-plugins and latex2mathml: "
+        "pip install 'weingarten[report]'" + f" ({exc})"
+    )
 
 
 def slug(text: str) -> str:
@@ -78,8 +87,10 @@ def split_formula(tex: str) -> list[str]:
     if len(tex) <= _WIDE:
         return [tex]
     cuts, depth, i = [], 0, 0
-    rel = re.compile(r"(=|<|>|\\le\b|\\ge\b|\\leq\b|\\geq\b|\\Leftrightarrow|\\Rightarrow|\\approx|\\quad|\\qquad"
-                     r"|,\\ |:\\ |\\;)")
+    rel = re.compile(
+        r"(=|<|>|\\le\b|\\ge\b|\\leq\b|\\geq\b|\\Leftrightarrow|\\Rightarrow|\\approx|\\quad|\\qquad"
+        r"|,\\ |:\\ |\\;)"
+    )
     while i < len(tex):
         c = tex[i]
         if c == "\\":
@@ -114,7 +125,7 @@ def split_formula(tex: str) -> list[str]:
             start = end
     pieces.append(tex[start:])
     out = []
-    for p in pieces:                      # still too wide: cut before its top-level + and - as well
+    for p in pieces:  # still too wide: cut before its top-level + and - as well
         out += _split_sums(p) if len(p) > _WIDE else [p]
     return [p for p in out if p.strip()] or [tex]
 
@@ -137,7 +148,13 @@ def _split_sums(tex: str) -> list[str]:
             depth += 1
         elif c in "})":
             depth -= 1
-        elif c in "+-" and depth == 0 and i > 0 and tex[:i].strip() and tex[:i].rstrip()[-1] not in "^_=(,":
+        elif (
+            c in "+-"
+            and depth == 0
+            and i > 0
+            and tex[:i].strip()
+            and tex[:i].rstrip()[-1] not in "^_=(,"
+        ):
             cuts.append(i)
         i += 1
     parts, start = [], 0
@@ -159,11 +176,11 @@ def _text_runs(tex: str) -> list[tuple[bool, str]]:
         while j < len(tex) and depth:
             depth += {"{": 1, "}": -1}.get(tex[j], 0)
             j += 1
-        inner = tex[m.end():j - 1]
-        if depth or _depth(tex[:m.start()]) or len(inner) < 24 or "$" in inner:
+        inner = tex[m.end() : j - 1]
+        if depth or _depth(tex[: m.start()]) or len(inner) < 24 or "$" in inner:
             continue
-        if tex[start:m.start()].strip():
-            out.append((False, tex[start:m.start()]))
+        if tex[start : m.start()].strip():
+            out.append((False, tex[start : m.start()]))
         out.append((True, _plain(inner)))
         i = start = j
     if tex[start:].strip():
@@ -188,24 +205,31 @@ def mathml(tex: str, display: bool = False) -> str:
     or, where latex2mathml cannot convert it, as LaTeX source in a code element of class 'tex-failed'."""
     try:
         from latex2mathml.converter import convert
-    except ImportError as exc:           # pragma: no cover - an install without the extra
+    except ImportError as exc:  # pragma: no cover - an install without the extra
         raise _missing(exc) from None
     mode = "block" if display else "inline"
     try:
         parts = []
-        for piece in ([tex] if display else split_formula(tex)):
+        for piece in [tex] if display else split_formula(tex):
             for is_text, seg in _text_runs(piece):
-                parts.append(f"<span class='mtext'>{html.escape(seg)}</span>" if is_text
-                             else convert(seg, display=mode))
+                parts.append(
+                    f"<span class='mtext'>{html.escape(seg)}</span>"
+                    if is_text
+                    else convert(seg, display=mode)
+                )
         if not any(p.startswith("<math") for p in parts):
             # all words (a statement in prose): mtext in math elements of a few words each, so that it wraps
             words = " ".join(seg for _, seg in _text_runs(tex)).split()
-            chunks = [" ".join(words[k:k + 4]) for k in range(0, len(words), 4)] or [tex]
-            parts = [f"<math display='{mode}'><mtext>{html.escape(c)}</mtext></math>" for c in chunks]
-    except Exception:                    # latex2mathml raises many kinds; the source is shown instead
+            chunks = [" ".join(words[k : k + 4]) for k in range(0, len(words), 4)] or [tex]
+            parts = [
+                f"<math display='{mode}'><mtext>{html.escape(c)}</mtext></math>" for c in chunks
+            ]
+    except Exception:  # latex2mathml raises many kinds; the source is shown instead
         return f"<code class='tex-failed'>{html.escape(tex)}</code>"
     tag = "div" if display else "span"
-    body = "".join(parts).replace(' xmlns="http://www.w3.org/1998/Math/MathML"', "")   # HTML5 needs no namespace
+    body = "".join(parts).replace(
+        ' xmlns="http://www.w3.org/1998/Math/MathML"', ""
+    )  # HTML5 needs no namespace
     return f"<{tag} class='formula' data-tex='{html.escape(tex, quote=True)}'>" + body + f"</{tag}>"
 
 
@@ -215,13 +239,20 @@ def _parser():
         from markdown_it import MarkdownIt
         from mdit_py_plugins.anchors import anchors_plugin
         from mdit_py_plugins.dollarmath import dollarmath_plugin
-    except ImportError as exc:           # pragma: no cover - an install without the extra
+    except ImportError as exc:  # pragma: no cover - an install without the extra
         raise _missing(exc) from None
     md = MarkdownIt("commonmark", {"html": True}).enable("table")
-    md.use(dollarmath_plugin, allow_space=True, allow_digits=True, double_inline=False,
-           renderer=lambda content, options: mathml(content, bool(options.get("display_mode"))))
+    md.use(
+        dollarmath_plugin,
+        allow_space=True,
+        allow_digits=True,
+        double_inline=False,
+        renderer=lambda content, options: mathml(content, bool(options.get("display_mode"))),
+    )
     md.use(anchors_plugin, min_level=1, max_level=4, slug_func=slug)
-    md.add_render_rule("table_open", lambda self, tokens, idx, options, env: "<div class='table-wrap'><table>\n")
+    md.add_render_rule(
+        "table_open", lambda self, tokens, idx, options, env: "<div class='table-wrap'><table>\n"
+    )
     md.add_render_rule("table_close", lambda self, tokens, idx, options, env: "</table></div>\n")
     return md
 
@@ -232,7 +263,9 @@ def headings(md_text: str) -> list[tuple[int, str, str]]:
     out = []
     for k, t in enumerate(tokens):
         if t.type == "heading_open":
-            text = "".join(c.content for c in tokens[k + 1].children or () if c.type in ("text", "code_inline"))
+            text = "".join(
+                c.content for c in tokens[k + 1].children or () if c.type in ("text", "code_inline")
+            )
             out.append((int(t.tag[1]), text, t.attrs.get("id", slug(text))))
     return out
 
@@ -257,8 +290,11 @@ def with_contents(md_text: str, levels=(2, 3)) -> str:
 def details(summary: str, body: list[str], open_: bool = False) -> list[str]:
     """Markdown lines of a folded block (HTML <details>, which GitHub renders too): the one-line summary stays
     visible, the body (Markdown: a table, paragraphs) opens on click."""
-    return [f"<details{' open' if open_ else ''}><summary>{html.escape(summary)}</summary>", ""] + list(body) \
+    return (
+        [f"<details{' open' if open_ else ''}><summary>{html.escape(summary)}</summary>", ""]
+        + list(body)
         + ["", "</details>", ""]
+    )
 
 
 def html_page(md_text: str, title: str) -> str:
@@ -269,9 +305,12 @@ def html_page(md_text: str, title: str) -> str:
     if not sep:
         body, foot = md_text, ""
     md = _parser()
-    out = [f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>{html.escape(title)}</title>",
-           "<meta name='viewport' content='width=device-width, initial-scale=1'>",
-           f"<style>{_CSS}</style></head><body>", md.render(body)]
+    out = [
+        f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>{html.escape(title)}</title>",
+        "<meta name='viewport' content='width=device-width, initial-scale=1'>",
+        f"<style>{_CSS}</style></head><body>",
+        md.render(body),
+    ]
     if foot.strip():
         out.append(f"<footer id='environment'>{md.renderInline(foot.strip())}</footer>")
     out.append("</body></html>")

@@ -7,6 +7,7 @@ never raises: a failed or diverged run comes back as a record with ``ok = False`
 report can mark it instead of dropping it.  Results are plain dicts (JSON-ready); plotting is elsewhere
 (weingarten.report.figures).
 """
+
 from __future__ import annotations
 
 import os
@@ -15,46 +16,82 @@ import traceback
 from concurrent.futures import Executor, ProcessPoolExecutor
 
 import numpy as np
+
 from weingarten import scenes
-from weingarten.gallery.nets import quad_grid, tube
-from weingarten.solvers.relax import relax
-from weingarten.scenes.films import catenoid_neck
-from weingarten.net import Net
 from weingarten.certificate import bounded_error, certify
+from weingarten.gallery.nets import quad_grid, tube
+from weingarten.net import Net
+from weingarten.scenes.films import catenoid_neck
+from weingarten.solvers import peers
 from weingarten.solvers.direct import is_linear, solve_linear
 from weingarten.solvers.newton import newton
-from weingarten.solvers import peers
+from weingarten.solvers.relax import relax
+
 
 # ------------------------------------------------------------------ the refinement studies (section 4)
 def refinements() -> list:
     """(scene name, Refinement) of every scene that declares a refinement study, in the registry's order."""
-    return [(name, scenes.get(name).refinement) for name in scenes.names() if scenes.get(name).refinement]
+    return [
+        (name, scenes.get(name).refinement)
+        for name in scenes.names()
+        if scenes.get(name).refinement
+    ]
 
 
 #: the catenoid-film study of the report (section 4): (h/R, jitter, levels of n_around); n_along = 2 n_around / 12
-FILM_CASES = ((0.6, 0.0, (24, 48, 96)), (1.0, 0.0, (12, 24, 48)), (1.2, 0.0, (12, 24, 48)), (1.2, 0.4, (12, 24, 48)),
-              (1.4, 0.0, (24, 48)))
+FILM_CASES = (
+    (0.6, 0.0, (24, 48, 96)),
+    (1.0, 0.0, (12, 24, 48)),
+    (1.2, 0.0, (12, 24, 48)),
+    (1.2, 0.4, (12, 24, 48)),
+    (1.4, 0.0, (24, 48)),
+)
 
 
 def film_point(h_over_R: float, jitter: float, n_around: int) -> dict:
     """One run of the catenoid film (scene catenoid-film, default settings) at a ring separation and mesh: its
     area and neck-radius errors against the catenoid (or, beyond h/R = 1.3255, how the run stopped)."""
     t0 = time.perf_counter()
-    rec = {"h_over_R": h_over_R, "jitter": jitter, "n_around": n_around, "n_along": max(1, n_around // 6)}
+    rec = {
+        "h_over_R": h_over_R,
+        "jitter": jitter,
+        "n_around": n_around,
+        "n_along": max(1, n_around // 6),
+    }
     try:
         if catenoid_neck(1.0, h_over_R) is None:
             m = tube(n_around, rec["n_along"], 1.0, h_over_R, jitter)
-            r = relax(Net(nodes=m.nodes, triangles=m.triangles, triangle_stress=1.0).fix(m.boundary), tol=1e-11)
-            rec.update(converged=r.converged, iterations=r.iterations, reason=r.reason,
-                       ok=(not r.converged) and r.reason.startswith("diverged") and "the film pinches" in r.reason)
+            r = relax(
+                Net(nodes=m.nodes, triangles=m.triangles, triangle_stress=1.0).fix(m.boundary),
+                tol=1e-11,
+            )
+            rec.update(
+                converged=r.converged,
+                iterations=r.iterations,
+                reason=r.reason,
+                ok=(not r.converged)
+                and r.reason.startswith("diverged")
+                and "the film pinches" in r.reason,
+            )
         else:
-            run = scenes.run("catenoid-film", n_around=n_around, n_along=rec["n_along"], h_over_R=h_over_R,
-                             jitter=jitter)
+            run = scenes.run(
+                "catenoid-film",
+                n_around=n_around,
+                n_along=rec["n_along"],
+                h_over_R=h_over_R,
+                jitter=jitter,
+            )
             c = {x.name: x.value for x in run.checks}
-            rec.update(converged=run.result.converged, iterations=run.result.iterations, reason=run.result.reason,
-                       area_error=c["|A - A_catenoid| / A"], neck_error=c["|neck - a| / a"], ok=run.ok,
-                       h=1.0 / n_around)
-    except Exception as exc:          # a failed run is recorded, not dropped
+            rec.update(
+                converged=run.result.converged,
+                iterations=run.result.iterations,
+                reason=run.result.reason,
+                area_error=c["|A - A_catenoid| / A"],
+                neck_error=c["|neck - a| / a"],
+                ok=run.ok,
+                h=1.0 / n_around,
+            )
+    except Exception as exc:  # a failed run is recorded, not dropped
         rec.update(ok=False, error=f"{type(exc).__name__}: {exc}")
     rec["seconds"] = time.perf_counter() - t0
     return rec
@@ -74,15 +111,16 @@ def refinement_point(scene: str, value, memory: bool = False) -> dict:
         param = ref.param
         overrides = ref.params(value)
         run = scenes.run(scene, **overrides)
-        seconds = time.perf_counter() - t0            # the scene alone, not the memory run below
+        seconds = time.perf_counter() - t0  # the scene alone, not the memory run below
         peak = None
         if memory and run.setup.net is not None:
             import tracemalloc
+
             tracemalloc.start()
             base = tracemalloc.get_traced_memory()[0]
             setup = sc.build(sc.resolve(overrides))
             relax(setup.net, **{**sc.relax_options, **setup.data.get("relax_options", {})})
-            peak = (tracemalloc.get_traced_memory()[1] - base) / 2 ** 20
+            peak = (tracemalloc.get_traced_memory()[1] - base) / 2**20
             tracemalloc.stop()
         named = [c for c in run.checks if c.name == ref.check]
         if len(named) != 1:
@@ -90,14 +128,33 @@ def refinement_point(scene: str, value, memory: bool = False) -> dict:
         err = float(named[0].value)
         ok = run.result is None or run.result.converged
         r = run.result
-        return {"scene": scene, "param": param, "value": value, "h": float(ref.mesh_size(run)), "error": err,
-                "measure": ref.check, "ok": bool(ok), "reason": "" if ok else r.reason, "seconds": seconds,
-                "nodes": int(run.nodes.shape[0]), "relax_seconds": None if r is None else float(r.seconds),
-                "iterations": None if r is None else int(r.iterations), "peak_mb": peak}
-    except Exception as exc:          # recorded, not dropped
-        return {"scene": scene, "param": param, "value": value, "h": float("nan"), "error": float("nan"),
-                "measure": "", "ok": False, "reason": f"{type(exc).__name__}: {exc}",
-                "seconds": time.perf_counter() - t0}
+        return {
+            "scene": scene,
+            "param": param,
+            "value": value,
+            "h": float(ref.mesh_size(run)),
+            "error": err,
+            "measure": ref.check,
+            "ok": bool(ok),
+            "reason": "" if ok else r.reason,
+            "seconds": seconds,
+            "nodes": int(run.nodes.shape[0]),
+            "relax_seconds": None if r is None else float(r.seconds),
+            "iterations": None if r is None else int(r.iterations),
+            "peak_mb": peak,
+        }
+    except Exception as exc:  # recorded, not dropped
+        return {
+            "scene": scene,
+            "param": param,
+            "value": value,
+            "h": float("nan"),
+            "error": float("nan"),
+            "measure": "",
+            "ok": False,
+            "reason": f"{type(exc).__name__}: {exc}",
+            "seconds": time.perf_counter() - t0,
+        }
 
 
 def scene_point(scene: str, picture_dir: str | None = None) -> dict:
@@ -111,15 +168,28 @@ def scene_point(scene: str, picture_dir: str | None = None) -> dict:
         d["summary"] = run.scene.summary
         if run.result is not None:
             c = certify(run.setup.net, run.result)
-            d["certificate"] = {"bound": c.bound, "stable": c.stable, "negative": c.negative, "zero": c.zero,
-                                "lambda_min": c.lambda_min, "note": c.note}
+            d["certificate"] = {
+                "bound": c.bound,
+                "stable": c.stable,
+                "negative": c.negative,
+                "zero": c.zero,
+                "lambda_min": c.lambda_min,
+                "note": c.note,
+            }
         if picture_dir:
             from pathlib import Path
+
             d["picture"] = str(scenes.picture(run, Path(picture_dir) / f"scene-{scene}.png")[0])
         return d
     except Exception as exc:
-        return {"scene": scene, "ok": False, "reason": f"{type(exc).__name__}: {exc}",
-                "trace": traceback.format_exc(limit=3), "seconds": time.perf_counter() - t0, "checks": []}
+        return {
+            "scene": scene,
+            "ok": False,
+            "reason": f"{type(exc).__name__}: {exc}",
+            "trace": traceback.format_exc(limit=3),
+            "seconds": time.perf_counter() - t0,
+            "checks": [],
+        }
 
 
 # ------------------------------------------------------------------ work-precision (section 3)
@@ -142,13 +212,22 @@ def _timed(fn, repeats, warm_up=True, times=None):
     return best, out, first
 
 
-def work_precision_point(scene: str, params: dict, solver: str, tol: float, repeats: int = 3) -> dict:
+def work_precision_point(
+    scene: str, params: dict, solver: str, tol: float, repeats: int = 3
+) -> dict:
     """One (scene, mesh, solver, tolerance) point: wall time (min of repeats after a warm-up), the iteration
     error against the exact discrete solution and the discretisation error against the continuum closed
     form (when the scene has one), and for the relaxation and Newton the certificate's error bound (what a user
     without the exact solution is told; ``error_bound``, with the 2-norm error it bounds, ``bounded_error``).  solver: 'dr-kinetic', 'dr-viscous', 'newton', 'direct', and the peers
     'compas-dr', 'compas-fd' (weingarten.peers; springs-only scenes, when the bench extra is installed)."""
-    rec = {"scene": scene, "params": params, "solver": solver, "tol": tol, "ok": False, "reason": ""}
+    rec = {
+        "scene": scene,
+        "params": params,
+        "solver": solver,
+        "tol": tol,
+        "ok": False,
+        "reason": "",
+    }
     times = rec["repeat_seconds"] = []
     try:
         sc = scenes.get(scene)
@@ -169,22 +248,33 @@ def work_precision_point(scene: str, params: dict, solver: str, tol: float, repe
         elif solver in ("compas-dr", "compas-fd"):
             # no JIT to warm up: the peers' first run is timed like the rest
             if solver == "compas-fd":
-                t, X, _ = _timed(lambda: peers.compas_fd_solve(net), repeats, warm_up=False, times=times)
+                t, X, _ = _timed(
+                    lambda: peers.compas_fd_solve(net), repeats, warm_up=False, times=times
+                )
                 rec.update(ok=True, iterations=1)
             else:
-                t, (X, its, capped), _ = _timed(lambda: peers.compas_dr_solve(net, tol), repeats, warm_up=False, times=times)
+                t, (X, its, capped), _ = _timed(
+                    lambda: peers.compas_dr_solve(net, tol), repeats, warm_up=False, times=times
+                )
                 rec.update(ok=not capped, iterations=its, reason="iteration cap" if capped else "")
             rec["residual"] = peers.residual_of(net, X)
         elif solver == "newton":
             t, r, _ = _timed(lambda: newton(net, tol=tol), repeats, times=times)
             X = r.nodes
-            rec.update(ok=bool(r.converged), iterations=r.iterations, residual=r.residual, reason=r.reason)
+            rec.update(
+                ok=bool(r.converged), iterations=r.iterations, residual=r.residual, reason=r.reason
+            )
         else:
             kw = {"damping": "kinetic" if solver == "dr-kinetic" else "viscous"}
-            t, r, rec["first_seconds"] = _timed(lambda: relax(net, tol=tol, max_iterations=200000, method="dr", **kw),
-                                                repeats, times=times)
+            t, r, rec["first_seconds"] = _timed(
+                lambda: relax(net, tol=tol, max_iterations=200000, method="dr", **kw),
+                repeats,
+                times=times,
+            )
             X = r.nodes
-            rec.update(ok=bool(r.converged), iterations=r.iterations, residual=r.residual, reason=r.reason)
+            rec.update(
+                ok=bool(r.converged), iterations=r.iterations, residual=r.residual, reason=r.reason
+            )
         rec["seconds"] = t
         rec["nodes"] = net.n_nodes
         rec["iteration_error"] = float(np.abs(X - exact).max()) / size
@@ -204,19 +294,47 @@ def work_precision_point(scene: str, params: dict, solver: str, tol: float, repe
 WORK_PRECISION = {
     # scene: (meshes (quick), meshes (full), solvers)
     # quick: three meshes where the discretisation error is plotted (one mesh would show a flat line)
-    "catenoid": ([{"n_around": 24, "n_along": 9}, {"n_around": 48, "n_along": 17}, {"n_around": 96, "n_along": 33}],
-                 [{"n_around": 48, "n_along": 17}, {"n_around": 96, "n_along": 33},
-                                                      {"n_around": 192, "n_along": 65}],
-                 ("dr-kinetic", "dr-viscous", "direct", "compas-dr", "compas-fd")),
+    "catenoid": (
+        [
+            {"n_around": 24, "n_along": 9},
+            {"n_around": 48, "n_along": 17},
+            {"n_around": 96, "n_along": 33},
+        ],
+        [
+            {"n_around": 48, "n_along": 17},
+            {"n_around": 96, "n_along": 33},
+            {"n_around": 192, "n_along": 65},
+        ],
+        ("dr-kinetic", "dr-viscous", "direct", "compas-dr", "compas-fd"),
+    ),
     "hanging-shell": ([{"n": 25}], [{"n": 25}, {"n": 49}], ("dr-kinetic", "dr-viscous", "newton")),
-    "rhombi": ([{"n_around": 24, "n_along": 9}, {"n_around": 48, "n_along": 17}, {"n_around": 96, "n_along": 33}],
-               [{"n_around": 48, "n_along": 17}, {"n_around": 96, "n_along": 33}, {"n_around": 192, "n_along": 65}],
-               ("dr-kinetic", "dr-viscous", "direct", "compas-dr", "compas-fd")),
-    "cable-net": ([{"n": 31}], [{"n": 31}, {"n": 61}, {"n": 121}],
-                  ("dr-kinetic", "dr-viscous", "direct", "compas-dr", "compas-fd")),
-    "sliding-vault": ([{"n_along": 25, "n_across": 17}], [{"n_along": 25, "n_across": 17}, {"n_along": 49, "n_across": 33},
-                                                         {"n_along": 97, "n_across": 65}],
-                      ("dr-kinetic", "dr-viscous", "direct")),
+    "rhombi": (
+        [
+            {"n_around": 24, "n_along": 9},
+            {"n_around": 48, "n_along": 17},
+            {"n_around": 96, "n_along": 33},
+        ],
+        [
+            {"n_around": 48, "n_along": 17},
+            {"n_around": 96, "n_along": 33},
+            {"n_around": 192, "n_along": 65},
+        ],
+        ("dr-kinetic", "dr-viscous", "direct", "compas-dr", "compas-fd"),
+    ),
+    "cable-net": (
+        [{"n": 31}],
+        [{"n": 31}, {"n": 61}, {"n": 121}],
+        ("dr-kinetic", "dr-viscous", "direct", "compas-dr", "compas-fd"),
+    ),
+    "sliding-vault": (
+        [{"n_along": 25, "n_across": 17}],
+        [
+            {"n_along": 25, "n_across": 17},
+            {"n_along": 49, "n_across": 33},
+            {"n_along": 97, "n_across": 65},
+        ],
+        ("dr-kinetic", "dr-viscous", "direct"),
+    ),
 }
 # not here: the film scenes (weingarten-patch, soap-weight, weingarten-sphere): a film's nodes may slide along
 # its surface at no cost, so the discrete solution is not unique in position (Newton stalls on those modes) and
@@ -228,7 +346,10 @@ WORK_PRECISION = {
 PEER_SOLVERS = ("compas-dr", "compas-fd")
 PEER_MIN_TOL = 1e-8
 PEER_MESHES = 2
-TOLERANCES = {"quick": (1e-4, 1e-7, 1e-10), "full": (1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12)}
+TOLERANCES = {
+    "quick": (1e-4, 1e-7, 1e-10),
+    "full": (1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12),
+}
 
 
 # ------------------------------------------------------------------ a refinement study of the largest nets
@@ -239,7 +360,15 @@ def size_point(n: int, method: str = "multilevel", tol: float = 1e-10) -> dict:
     of x^2 are exact), solved by relax(method=...); its error against that, the time, the iterations and which
     process ran it (pid, host)."""
     import socket
-    rec = {"n": n, "method": method, "tol": tol, "pid": os.getpid(), "host": socket.gethostname(), "ok": False}
+
+    rec = {
+        "n": n,
+        "method": method,
+        "tol": tol,
+        "pid": os.getpid(),
+        "host": socket.gethostname(),
+        "ok": False,
+    }
     t0 = time.perf_counter()
     try:
         m = quad_grid(n, n)
@@ -250,21 +379,38 @@ def size_point(n: int, method: str = "multilevel", tol: float = 1e-10) -> dict:
         exact = net.nodes.copy()
         exact[:, 2] = exact[:, 0] ** 2 - exact[:, 1] ** 2
         r = relax(net, tol=tol, method=method)
-        rec.update(nodes=net.n_nodes, springs=len(net.springs), solver=r.solver, iterations=int(r.iterations),
-                   residual=float(r.residual), converged=bool(r.converged),
-                   error=float(np.abs(r.nodes - exact).max()), ok=bool(r.converged), solve_seconds=float(r.seconds))
-    except Exception as exc:          # a failed run is recorded, not dropped
+        rec.update(
+            nodes=net.n_nodes,
+            springs=len(net.springs),
+            solver=r.solver,
+            iterations=int(r.iterations),
+            residual=float(r.residual),
+            converged=bool(r.converged),
+            error=float(np.abs(r.nodes - exact).max()),
+            ok=bool(r.converged),
+            solve_seconds=float(r.seconds),
+        )
+    except Exception as exc:  # a failed run is recorded, not dropped
         rec["reason"] = f"{type(exc).__name__}: {exc}"
     rec["seconds"] = time.perf_counter() - t0
     return rec
 
 
-def size_study(sizes, method: str = "multilevel", executor: Executor | None = None, progress: bool | None = None):
+def size_study(
+    sizes,
+    method: str = "multilevel",
+    executor: Executor | None = None,
+    progress: bool | None = None,
+):
     """size_point at each size, spread over the executor's workers (a process pool here, or a dask cluster's
     ``client.get_executor()``: each worker builds and holds its own net, so the largest nets need no more
     memory on the caller than their records)."""
-    return run_tasks([(size_point, {"n": int(n), "method": method}) for n in sizes], executor=executor,
-                     progress=progress, desc="size study")
+    return run_tasks(
+        [(size_point, {"n": int(n), "method": method}) for n in sizes],
+        executor=executor,
+        progress=progress,
+        desc="size study",
+    )
 
 
 # ------------------------------------------------------------------ running
@@ -272,18 +418,23 @@ def default_executor(workers: int | None = None) -> Executor:
     return ProcessPoolExecutor(max_workers=workers or os.cpu_count() or 1)
 
 
-def run_tasks(tasks, executor: Executor | None = None, progress: bool | None = None, desc: str = "sweep"):
+def run_tasks(
+    tasks, executor: Executor | None = None, progress: bool | None = None, desc: str = "sweep"
+):
     """Run [(function, kwargs), ...] through the executor (functions of this module: they pickle by reference);
     results in task order.  A progress bar (tqdm) on a terminal."""
     import sys
+
     own = executor is None
     ex = executor or default_executor()
     try:
         futs = [ex.submit(_call, fn, kw) for fn, kw in tasks]
         show = sys.stderr.isatty() if progress is None else progress
         if show:
-            from tqdm import tqdm
             from concurrent.futures import as_completed
+
+            from tqdm import tqdm
+
             for _ in tqdm(as_completed(futs), total=len(futs), desc=desc, leave=False):
                 pass
         return [f.result() for f in futs]
@@ -308,7 +459,13 @@ def _against_direct(m, net, parameters):
     L = float(np.ptp(net.nodes[:, 0]))
     net.nodes[b, 2] = (net.nodes[b, 0] ** 2 - net.nodes[b, 1] ** 2) / L
     net.fix(b)
-    return net, relax(net, tol=1e-10, max_iterations=400000), solve_linear(net)[0], "direct", parameters
+    return (
+        net,
+        relax(net, tol=1e-10, max_iterations=400000),
+        solve_linear(net)[0],
+        "direct",
+        parameters,
+    )
 
 
 def _q_contrast(decades):
@@ -317,6 +474,7 @@ def _q_contrast(decades):
         if decades:
             net.q = 10.0 ** np.random.default_rng(0).uniform(0, decades, len(net.q))
         return _against_direct(m, net, f"q log-uniform over {decades:g} decades, 41 x 41 grid")
+
     return build
 
 
@@ -325,6 +483,7 @@ def _scale(s):
         m, net = _saddle_grid()
         net.nodes *= s
         return _against_direct(m, net, f"41 x 41 grid scaled to {s:g} m")
+
     return build
 
 
@@ -356,41 +515,65 @@ def _near_degenerate():
     k = len(xs) // 2
     move = np.isclose(X0[:, 0], xs[k + 1])
     net.nodes[move, 0] = xs[k] + 1e-3 * (xs[k + 1] - xs[k])
-    return _against_newton(net, "hanging shell 17 x 17 with one column of cells 1e-3 as wide (aspect ratio 1e3)")
+    return _against_newton(
+        net, "hanging shell 17 x 17 with one column of cells 1e-3 as wide (aspect ratio 1e3)"
+    )
 
 
 def _bridge(w):
     def build():
         sc = scenes.get("hanging-bridge")
         net = sc.build(sc.resolve({"w": w, "gamma": 0.0})).net
-        return _against_newton(net, f"hanging bridge, own weight w = {w} N/m^2 (net principal stress -> 0 near 1)")
+        return _against_newton(
+            net, f"hanging bridge, own weight w = {w} N/m^2 (net principal stress -> 0 near 1)"
+        )
+
     return build
 
 
 def _weingarten_denominator(e):
     """T^2 - 2Sp = e T^2: the denominator of (3) towards zero; the cap radius R = (T + sqrt(.))/p."""
+
     def build():
         T, S = 1.0, 1.0
         pp = (1 - e) * T * T / (2 * S)
         run = scenes.run("weingarten-patch", T=T, S=S, p=pp, a=1.0)
-        return run, "cap", f"weingarten-patch, T^2 - 2Sp = {e:g} T^2 (S = 1 N, p = {pp:.4g}, R = {run.setup.data['R']:.4g} m)", 0
+        return (
+            run,
+            "cap",
+            f"weingarten-patch, T^2 - 2Sp = {e:g} T^2 (S = 1 N, p = {pp:.4g}, R = {run.setup.data['R']:.4g} m)",
+            0,
+        )
+
     return build
 
 
 def _umbilic_sphere():
     run = scenes.run("weingarten-sphere")
-    return run, "sphere_pressure", "weingarten-sphere: every point umbilic (kappa_I = kappa_II), S = 0.05", 1
+    return (
+        run,
+        "sphere_pressure",
+        "weingarten-sphere: every point umbilic (kappa_I = kappa_II), S = 0.05",
+        1,
+    )
 
 
 #: the stiff and extreme cases: name -> builder.  A builder returns (net, result, reference positions or None,
 #: the reference's name, a description) for a relaxation held to a reference, or (scene run, the reference's
 #: name, a description, the index of the check that measures the error) for a scene
 STABILITY = {
-    "q-contrast-1e0": _q_contrast(0), "q-contrast-1e6": _q_contrast(6), "q-contrast-1e12": _q_contrast(12),
-    "size-contrast-1e4": _size_contrast, "scale-1e-6": _scale(1e-6), "scale-1e6": _scale(1e6),
-    "near-degenerate-triangles": _near_degenerate, "compression-near-limit": _bridge(0.9),
-    "compression-beyond-limit": _bridge(1.5), "T2-2Sp-0.5": _weingarten_denominator(0.5),
-    "T2-2Sp-0.1": _weingarten_denominator(0.1), "T2-2Sp-0.01": _weingarten_denominator(0.01),
+    "q-contrast-1e0": _q_contrast(0),
+    "q-contrast-1e6": _q_contrast(6),
+    "q-contrast-1e12": _q_contrast(12),
+    "size-contrast-1e4": _size_contrast,
+    "scale-1e-6": _scale(1e-6),
+    "scale-1e6": _scale(1e6),
+    "near-degenerate-triangles": _near_degenerate,
+    "compression-near-limit": _bridge(0.9),
+    "compression-beyond-limit": _bridge(1.5),
+    "T2-2Sp-0.5": _weingarten_denominator(0.5),
+    "T2-2Sp-0.1": _weingarten_denominator(0.1),
+    "T2-2Sp-0.01": _weingarten_denominator(0.01),
     "umbilic-sphere": _umbilic_sphere,
 }
 STABILITY_CASES = tuple(STABILITY)
@@ -404,18 +587,32 @@ def stability_point(case: str) -> dict:
     t0 = time.perf_counter()
     try:
         out = STABILITY[case]()
-        if len(out) == 4:                 # a scene run and the check that measures its error
+        if len(out) == 4:  # a scene run and the check that measures its error
             run, ref, rec["parameters"], check = out
             r = run.result
-            rec.update(ok=bool(r.converged and run.ok), iterations=r.iterations, seconds=time.perf_counter() - t0,
-                       residual=r.residual, worst_node=r.worst_node, reason=r.reason, reference=ref,
-                       error=float(run.checks[check].value))
+            rec.update(
+                ok=bool(r.converged and run.ok),
+                iterations=r.iterations,
+                seconds=time.perf_counter() - t0,
+                residual=r.residual,
+                worst_node=r.worst_node,
+                reason=r.reason,
+                reference=ref,
+                error=float(run.checks[check].value),
+            )
             return rec
         net, r, X_ref, ref, rec["parameters"] = out
         size = float(np.ptp(net.nodes, axis=0).max())
-        rec.update(ok=bool(r.converged), iterations=r.iterations, seconds=time.perf_counter() - t0,
-                   residual=r.residual, worst_node=r.worst_node, reason=r.reason, reference=ref,
-                   error=float(np.abs(r.nodes - X_ref).max()) / size if X_ref is not None else None)
+        rec.update(
+            ok=bool(r.converged),
+            iterations=r.iterations,
+            seconds=time.perf_counter() - t0,
+            residual=r.residual,
+            worst_node=r.worst_node,
+            reason=r.reason,
+            reference=ref,
+            error=float(np.abs(r.nodes - X_ref).max()) / size if X_ref is not None else None,
+        )
     except Exception as exc:
         rec.update(reason=f"{type(exc).__name__}: {exc}", seconds=time.perf_counter() - t0)
     return rec

@@ -3,6 +3,7 @@ parallel).
 
 sympy and the derivations are imported here, lazily: ``import weingarten`` does not load them.
 """
+
 from __future__ import annotations
 
 import json
@@ -10,7 +11,14 @@ from collections import Counter
 from pathlib import Path
 
 from weingarten.report.environment import environment, footer_markdown
-from weingarten.report.pages import CONTENTS, cell, cell_math, details, html_page as render, with_contents
+from weingarten.report.pages import (
+    CONTENTS,
+    cell,
+    cell_math,
+    details,
+    with_contents,
+)
+from weingarten.report.pages import html_page as render
 
 REPORTS = Path("reports")
 
@@ -18,6 +26,7 @@ REPORTS = Path("reports")
 def _run_one(claim_id: str) -> dict:
     """One claim by id, in this process (a worker of ``run``: the registry is loaded once per process)."""
     from derivations.runner import load_all, run_claim
+
     return run_claim(load_all()[claim_id]).to_dict()
 
 
@@ -26,9 +35,13 @@ def run(pattern: str | None = None, progress=None, workers: int = 1) -> list[dic
     registry's order.  ``workers`` > 1 runs them in that many processes (each claim's ``seconds`` is then its own
     time in its worker); ``progress`` is called with each result as it arrives."""
     from derivations.runner import load_all
+
     claims = load_all()
-    ids = [c.id for c in claims.values()
-           if not pattern or pattern.lower() in (c.id + " " + c.paper_ref).lower()]
+    ids = [
+        c.id
+        for c in claims.values()
+        if not pattern or pattern.lower() in (c.id + " " + c.paper_ref).lower()
+    ]
     if workers <= 1 or len(ids) < 2:
         out = []
         for i in ids:
@@ -39,9 +52,12 @@ def run(pattern: str | None = None, progress=None, workers: int = 1) -> list[dic
         return out
     import multiprocessing as mp
     from concurrent.futures import ProcessPoolExecutor, as_completed
+
     done = {}
     # fork: the workers inherit the loaded registry
-    with ProcessPoolExecutor(max_workers=min(workers, len(ids)), mp_context=mp.get_context("fork")) as ex:
+    with ProcessPoolExecutor(
+        max_workers=min(workers, len(ids)), mp_context=mp.get_context("fork")
+    ) as ex:
         futs = {ex.submit(_run_one, i): i for i in ids}
         for f in as_completed(futs):
             r = f.result()
@@ -55,8 +71,10 @@ def table(results: list[dict]) -> str:
     rows = [f"{'id':42s} {'paper ref':28s} {'method':12s} {'verdict':9s} {'expected':9s} {'s':>6s}"]
     for r in results:
         flag = "" if r["ok"] else "  <-- MISMATCH"
-        rows.append(f"{r['id']:42s} {r['paper_ref'][:28]:28s} {r['method']:12s} {r['verdict']:9s} "
-                    f"{r['expected']:9s} {r['seconds']:6.2f}{flag}")
+        rows.append(
+            f"{r['id']:42s} {r['paper_ref'][:28]:28s} {r['method']:12s} {r['verdict']:9s} "
+            f"{r['expected']:9s} {r['seconds']:6.2f}{flag}"
+        )
     return "\n".join(rows)
 
 
@@ -83,6 +101,7 @@ def write_json(results: list[dict], path: Path) -> Path:
 def errata_groups(results: list[dict]) -> dict:
     """{kind: {slip: [erratum results showing it]}}: a slip that several printed lines inherit is one entry."""
     from derivations.claims import ERRATUM_KINDS
+
     out: dict = {k: {} for k in ERRATUM_KINDS}
     for r in results:
         if r["verdict"] == "erratum":
@@ -93,14 +112,19 @@ def errata_groups(results: list[dict]) -> dict:
 def errata_summary(results: list[dict]) -> str:
     g = errata_groups(results)
     n_claims = sum(len(rs) for slips in g.values() for rs in slips.values())
-    return (f"{sum(len(s) for s in g.values())} distinct slips in {n_claims} erratum claims (a slip that several "
-            "printed lines inherit is counted once): " + ", ".join(f"{len(s)} {k}" for k, s in g.items()) + ".")
+    return (
+        f"{sum(len(s) for s in g.values())} distinct slips in {n_claims} erratum claims (a slip that several "
+        "printed lines inherit is counted once): "
+        + ", ".join(f"{len(s)} {k}" for k, s in g.items())
+        + "."
+    )
 
 
 def _errata_rows(results: list[dict]):
     """(kind, its description, the slip or None where the row repeats the slip above, result) for the errata
     tables, grouped by kind and slip (both pages)."""
     from derivations.claims import ERRATUM_KINDS
+
     for kind, slips in errata_groups(results).items():
         for slip, rs in slips.items():
             for i, r in enumerate(rs):
@@ -109,8 +133,12 @@ def _errata_rows(results: list[dict]):
 
 def _claim_notes(r: dict) -> list[tuple[str, str]]:
     """(label, text) of the notes shown under a claim's statement (both pages)."""
-    notes = [("assumptions", r["assumptions"]), (f"why {r['method']}", r.get("why_method")),
-             ("twin, refuted", r.get("twin")), ("divides by (assumed nonzero)", ", ".join(r.get("divides_by") or ()))]
+    notes = [
+        ("assumptions", r["assumptions"]),
+        (f"why {r['method']}", r.get("why_method")),
+        ("twin, refuted", r.get("twin")),
+        ("divides by (assumed nonzero)", ", ".join(r.get("divides_by") or ())),
+    ]
     return [(k, v) for k, v in notes if v]
 
 
@@ -123,51 +151,76 @@ def _by_section(results: list[dict]) -> dict[str, list]:
 
 def _anchor(cid: str) -> str:
     """The claim's id with an anchor (verification.html#claim-ID), as the report links to it."""
-    return f"<a id=\"claim-{cid}\"></a>`{cid}`"
+    return f'<a id="claim-{cid}"></a>`{cid}`'
 
 
 def markdown(results: list[dict], env: dict) -> str:
     """The verification page's Markdown (weingarten.report.pages renders the HTML from it): the errata with printed and
     corrected formulas, then every claim by section, each with an anchor."""
     s = summary(results)
-    out = ["# Verification of the paper's claims", "",
-           "Adiels & Williams, *Weingarten surfaces, the Codazzi equations and the membrane theory for the "
-           "formfinding of tension structures, shells and vaults*. Every checkable statement is a claim; "
-           "`weingarten verify` re-runs them all. Methods: **symbolic** (the residual is reduced to 0 by rational "
-           "normalisation: a proof), **exact-sample** (exact rational witnesses), **numeric** (mpmath at 50 digits, "
-           "used only where no closed form exists). Every proof has a **twin**: a perturbed statement (its right side "
-           "changed, or a term doubled) that the same method, with the same settings, must refute; a claim whose twin "
-           "is not refuted is *vacuous* and fails. Back to [the report](index.html): scenes, solvers, convergence.", "",
-           f"**{s['claims']} claims** in {s['seconds']} s: "
-           + ", ".join(f"{v} {k}" for k, v in sorted(s["by_verdict"].items()))
-           + "; by method " + ", ".join(f"{v} {k}" for k, v in sorted(s["by_method"].items()))
-           + (f". **Mismatches with the expected verdict: {', '.join(s['mismatches'])}**" if s["mismatches"] else
-              ". Every claim reached its expected verdict."), "", CONTENTS, ""]
+    out = [
+        "# Verification of the paper's claims",
+        "",
+        "Adiels & Williams, *Weingarten surfaces, the Codazzi equations and the membrane theory for the "
+        "formfinding of tension structures, shells and vaults*. Every checkable statement is a claim; "
+        "`weingarten verify` re-runs them all. Methods: **symbolic** (the residual is reduced to 0 by rational "
+        "normalisation: a proof), **exact-sample** (exact rational witnesses), **numeric** (mpmath at 50 digits, "
+        "used only where no closed form exists). Every proof has a **twin**: a perturbed statement (its right side "
+        "changed, or a term doubled) that the same method, with the same settings, must refute; a claim whose twin "
+        "is not refuted is *vacuous* and fails. Back to [the report](index.html): scenes, solvers, convergence.",
+        "",
+        f"**{s['claims']} claims** in {s['seconds']} s: "
+        + ", ".join(f"{v} {k}" for k, v in sorted(s["by_verdict"].items()))
+        + "; by method "
+        + ", ".join(f"{v} {k}" for k, v in sorted(s["by_method"].items()))
+        + (
+            f". **Mismatches with the expected verdict: {', '.join(s['mismatches'])}**"
+            if s["mismatches"]
+            else ". Every claim reached its expected verdict."
+        ),
+        "",
+        CONTENTS,
+        "",
+    ]
     out += ["## Errata: printed and corrected forms", "", errata_summary(results), ""]
     kind_now = None
     for kind, what, slip, r in _errata_rows(results):
         if kind != kind_now:
-            out += ([""] if kind_now else []) + [f"### {kind.capitalize()} ({what})", "",
-                                                 "| slip | id | reference | printed | corrected | evidence |",
-                                                 "|---|---|---|---|---|---|"]
+            out += ([""] if kind_now else []) + [
+                f"### {kind.capitalize()} ({what})",
+                "",
+                "| slip | id | reference | printed | corrected | evidence |",
+                "|---|---|---|---|---|---|",
+            ]
             kind_now = kind
-        out.append(f"| {'`' + slip + '`' if slip else '(same slip)'} | [`{r['id']}`](#claim-{r['id']}) | "
-                   f"{cell(r['paper_ref'])} | {cell_math(r['printed'])} | "
-                   f"{cell_math(r['corrected'])} | {cell(r['detail'][:300])} |")
+        out.append(
+            f"| {'`' + slip + '`' if slip else '(same slip)'} | [`{r['id']}`](#claim-{r['id']}) | "
+            f"{cell(r['paper_ref'])} | {cell_math(r['printed'])} | "
+            f"{cell_math(r['corrected'])} | {cell(r['detail'][:300])} |"
+        )
     out.append("")
     out += ["## All claims", ""]
     for sec, rs in _by_section(results).items():
         verdicts = Counter(r["verdict"] for r in rs)
         bad = [r["id"] for r in rs if not r["ok"]]
-        rows = ["| id | reference | statement | method | verdict | s |", "|---|---|---|---|---|---|"]
+        rows = [
+            "| id | reference | statement | method | verdict | s |",
+            "|---|---|---|---|---|---|",
+        ]
         for r in rs:
-            rows.append(f"| {_anchor(r['id'])} | {cell(r['paper_ref'])} | {cell_math(r['statement'])}"
-                        + "".join(f"<br>*{k}:* {cell(v)}" for k, v in _claim_notes(r))
-                        + f" | {r['method']} | **{r['verdict']}** | {r['seconds']:.2f} |")
+            rows.append(
+                f"| {_anchor(r['id'])} | {cell(r['paper_ref'])} | {cell_math(r['statement'])}"
+                + "".join(f"<br>*{k}:* {cell(v)}" for k, v in _claim_notes(r))
+                + f" | {r['method']} | **{r['verdict']}** | {r['seconds']:.2f} |"
+            )
         # folded (a link to a claim opens its block: browsers expand a <details> holding the target)
         out += [f"### {sec}", ""] + details(
-            f"{len(rs)} claims: " + ", ".join(f"{v} {k}" for k, v in sorted(verdicts.items()))
-            + (f"; NOT as expected: {', '.join(bad)}" if bad else ""), rows, open_=bool(bad))
+            f"{len(rs)} claims: "
+            + ", ".join(f"{v} {k}" for k, v in sorted(verdicts.items()))
+            + (f"; NOT as expected: {', '.join(bad)}" if bad else ""),
+            rows,
+            open_=bool(bad),
+        )
     out.append(footer_markdown(env))
     return "\n".join(out)
 
@@ -184,8 +237,10 @@ def write_report(results: list[dict], outdir: Path = REPORTS) -> tuple[Path, Pat
     env = environment()
     md = outdir / "verification.md"
     ht = outdir / "verification.html"
-    write_json(results, outdir / "verification.json")     # read by `weingarten report`; first, so it survives
-    text = with_contents(markdown(results, env))          # the .md gets the same contents as the page
+    write_json(
+        results, outdir / "verification.json"
+    )  # read by `weingarten report`; first, so it survives
+    text = with_contents(markdown(results, env))  # the .md gets the same contents as the page
     md.write_text(text)
     ht.write_text(render(text, "Verification of the paper's claims"))
     return md, ht

@@ -13,11 +13,55 @@ held to) and per-node / per-cell fields for output files and pictures.
 Scenes that need no relaxation (``tchebychev-diagonals``: nets built by integrating the closed forms)
 return ``result = None``.
 """
+
 from __future__ import annotations
 
 # the scenes, in the registry's order (each module registers its scenes when imported)
-from weingarten.scenes import catenoid, gabriel, films, tchebychev, minimal, equal_mesh, cable_net, hanging, sliding  # noqa: F401
-from weingarten.scenes.base import REGISTRY, Check, Param, Refinement, Scene, SceneRun, Setup, get, names, observed_order, picture, register, run, standard_fields, trajectories, write
+from weingarten.scenes import (
+    cable_net,
+    catenoid,
+    equal_mesh,
+    films,
+    gabriel,
+    hanging,
+    minimal,
+    sliding,
+    tchebychev,
+)  # noqa: F401
+from weingarten.scenes.base import (
+    REGISTRY,
+    Check,
+    Param,
+    Refinement,
+    Scene,
+    SceneRun,
+    Setup,
+    get,
+    names,
+    observed_order,
+    picture,
+    register,
+    run,
+    standard_fields,
+    trajectories,
+    write,
+)
 
-__all__ = ["REGISTRY", "Check", "Param", "Refinement", "Scene", "SceneRun", "Setup", "get", "names",
-           "observed_order", "picture", "register", "run", "standard_fields", "trajectories", "write"]
+__all__ = [
+    "REGISTRY",
+    "Check",
+    "Param",
+    "Refinement",
+    "Scene",
+    "SceneRun",
+    "Setup",
+    "get",
+    "names",
+    "observed_order",
+    "picture",
+    "register",
+    "run",
+    "standard_fields",
+    "trajectories",
+    "write",
+]

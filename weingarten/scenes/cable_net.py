@@ -8,14 +8,15 @@ plan (x, y) equals the relaxed plan of the same net with the ring projected onto
 zls-projection: a constant-tension-coefficient member projected onto a plane keeps its q); and every
 quadrilateral cell has the principal-stress product P = q1 q2 (the discrete P = k^2, claim
 discrete-zls-cell-product with unequal families)."""
+
 from __future__ import annotations
 
 import numpy as np
 
-from weingarten.solvers.direct import solve_linear
-from weingarten.measure import invariants
 from weingarten.gallery.nets import quad_grid
+from weingarten.measure import invariants
 from weingarten.scenes.base import Check, Param, Scene, Setup, register
+from weingarten.solvers.direct import solve_linear
 from weingarten.solvers.relax import relax
 
 PARAMS = {
@@ -30,7 +31,12 @@ PARAMS = {
 
 def _net(p, plan=False):
     a = p["a"]
-    m = quad_grid(p["n"], p["n"], extent=((-a, a), (-a, a)), holes=[lambda x, y: x * x + y * y > a * a * (1 + 1e-12)])
+    m = quad_grid(
+        p["n"],
+        p["n"],
+        extent=((-a, a), (-a, a)),
+        holes=[lambda x, y: x * x + y * y > a * a * (1 + 1e-12)],
+    )
     q = np.where(m.family == 0, p["q1"], p["q2"])
     net = m.spring_net(q)
     rim = m.boundary
@@ -38,7 +44,7 @@ def _net(p, plan=False):
         net.nodes[rim, 2] = p["c"] * (net.nodes[rim, 0] ** 2 - net.nodes[rim, 1] ** 2) / a
     inner = np.ones(m.n_nodes, bool)
     inner[rim] = False
-    net.nodes[inner, :2] *= 0.8                  # a wrong start inside the ring
+    net.nodes[inner, :2] *= 0.8  # a wrong start inside the ring
     net.fix(rim)
     centre = int(np.argmin(np.linalg.norm(m.nodes[:, :2], axis=1)))
     if p["load"] and not plan:
@@ -62,19 +68,49 @@ def check(setup, result, p):
     a1 = 0.5 * ((p1 - p0) + (p2 - p3))
     a2 = 0.5 * ((p3 - p0) + (p2 - p1))
     cn = np.linalg.norm(np.cross(a1, a2), axis=1)
-    sig = (p["q1"] * a1[:, :, None] * a1[:, None, :] + p["q2"] * a2[:, :, None] * a2[:, None, :]) / cn[:, None, None]
+    sig = (
+        p["q1"] * a1[:, :, None] * a1[:, None, :] + p["q2"] * a2[:, :, None] * a2[:, None, :]
+    ) / cn[:, None, None]
     M, P = invariants(sig)
     checks = [
-        Check("max |x - direct sparse solve| / size", float(np.abs(X - d["direct"]).max()) / size, 1e-9,
-              "force density method: the linear equilibrium by scipy's sparse LU"),
-        Check("max |plan - relaxed plan net| / size", float(np.abs(X[:, :2] - rp.nodes[:, :2]).max()) / size, 1e-9,
-              "zls-projection: the plan projection is the equilibrium of the projected net"),
-        Check("max |P - q1 q2| / (q1 q2)", float(np.abs(P - p["q1"] * p["q2"]).max()) / (p["q1"] * p["q2"]), 1e-12,
-              "discrete-zls-cell-product: P = q1 q2 in every cell"),
-        Check("max |z|", float(np.abs(X[:, 2]).max()), 1e-3, "the net is curved (the test is not vacuous)", kind="min"),
+        Check(
+            "max |x - direct sparse solve| / size",
+            float(np.abs(X - d["direct"]).max()) / size,
+            1e-9,
+            "force density method: the linear equilibrium by scipy's sparse LU",
+        ),
+        Check(
+            "max |plan - relaxed plan net| / size",
+            float(np.abs(X[:, :2] - rp.nodes[:, :2]).max()) / size,
+            1e-9,
+            "zls-projection: the plan projection is the equilibrium of the projected net",
+        ),
+        Check(
+            "max |P - q1 q2| / (q1 q2)",
+            float(np.abs(P - p["q1"] * p["q2"]).max()) / (p["q1"] * p["q2"]),
+            1e-12,
+            "discrete-zls-cell-product: P = q1 q2 in every cell",
+        ),
+        Check(
+            "max |z|",
+            float(np.abs(X[:, 2]).max()),
+            1e-3,
+            "the net is curved (the test is not vacuous)",
+            kind="min",
+        ),
     ]
     return checks, {"node": {"z": X[:, 2]}, "cell": {}}
 
 
-register(Scene("cable-net", "Figure 17", "a prestressed cable net of constant tension coefficients in a saddle ring",
-               PARAMS, build, check, {"tol": 1e-12}, oracle="direct solve; zls-projection; P = q1 q2"))
+register(
+    Scene(
+        "cable-net",
+        "Figure 17",
+        "a prestressed cable net of constant tension coefficients in a saddle ring",
+        PARAMS,
+        build,
+        check,
+        {"tol": 1e-12},
+        oracle="direct solve; zls-projection; P = q1 q2",
+    )
+)

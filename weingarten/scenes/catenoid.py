@@ -11,14 +11,22 @@ z_j = V theta2_j, with r_{j+1} + r_{j-1} = 2 c r_j, c = 1 + (h2/h1)^2 (1 - cos h
 r_j = (r_0 sinh(mu (J - 1 - j)) + r_{J-1} sinh(mu j))/sinh(mu (J - 1)), cosh mu = c, through the two end rings
 (placed on the continuum solution): the closed form ring_radius (claims discrete-ring-recurrence and
 discrete-ring-solution)."""
+
 from __future__ import annotations
 
 import numpy as np
 
-from weingarten._generated.closed_forms import radial_D, radial_position, radial_radius, rhombi_mu, rhombus_shear, ring_mu, ring_radius
-from weingarten.gallery.nets import Mesh
+from weingarten._generated.closed_forms import (
+    radial_D,
+    radial_position,
+    radial_radius,
+    rhombi_mu,
+    rhombus_shear,
+    ring_mu,
+    ring_radius,
+)
+from weingarten.gallery.nets import Mesh, ring_net
 from weingarten.measure import curvature, grid_forms, quad_metric
-from weingarten.gallery.nets import ring_net
 from weingarten.scenes.base import Check, Param, Refinement, Scene, Setup, register
 
 PARAMS = {
@@ -28,7 +36,9 @@ PARAMS = {
     "theta2_max": Param(1.0, "theta2 runs from -theta2_max to theta2_max"),
     "n_around": Param(48, "nodes around each ring"),
     "n_along": Param(17, "rings, the two end rings fixed"),
-    "q": Param(1.0, "tension coefficient q2 of the springs along theta2 (N/m); q1 = q (h2/h1)^2 around"),
+    "q": Param(
+        1.0, "tension coefficient q2 of the springs along theta2 (N/m); q1 = q (h2/h1)^2 around"
+    ),
 }
 
 
@@ -47,7 +57,7 @@ def discrete_exact(p):
     N, J = p["n_around"], p["n_along"]
     h1 = 2 * np.pi / N
     h2 = 2 * p["theta2_max"] / (J - 1)
-    mu = ring_mu((h2 / h1) ** 2, h1)         # q1/q2 = (h2/h1)^2: cosh mu = 1 + (h2/h1)^2 (1 - cos h1)
+    mu = ring_mu((h2 / h1) ** 2, h1)  # q1/q2 = (h2/h1)^2: cosh mu = 1 + (h2/h1)^2 (1 - cos h1)
     r0 = radial_radius(-p["theta2_max"], p["U"], p["W"])
     r1 = radial_radius(p["theta2_max"], p["U"], p["W"])
     return ring_radii(J, r0, r1, mu), h1, h2
@@ -66,14 +76,18 @@ def build(p):
     rc = np.hypot(continuum[:, 0], continuum[:, 1])
     start = continuum.copy()
     scale = max(abs(p["U"]), abs(p["W"]), 1e-3)
-    start[:, :2] = np.stack([np.cos(t1), np.sin(t1)], 1) * (0.5 * (abs(rc[0]) + abs(rc[-1])) + 0.2 * scale)
+    start[:, :2] = np.stack([np.cos(t1), np.sin(t1)], 1) * (
+        0.5 * (abs(rc[0]) + abs(rc[-1])) + 0.2 * scale
+    )
     start[:, 2] *= 0.7
     start[mesh.boundary] = continuum[mesh.boundary]
     q = np.where(mesh.family == 0, p["q"] * (h2 / h1) ** 2, p["q"])
     net = mesh.spring_net(q)
     net.nodes[:] = start
     net.fix(mesh.boundary)
-    return Setup(net, mesh, {"exact": exact, "continuum": continuum, "h1": h1, "h2": h2, "ring": ring})
+    return Setup(
+        net, mesh, {"exact": exact, "continuum": continuum, "h1": h1, "h2": h2, "ring": ring}
+    )
 
 
 def check(setup, result, p):
@@ -83,23 +97,37 @@ def check(setup, result, p):
     e_discrete = float(np.abs(X - d["exact"]).max()) / size
     e_cont = float(np.abs(X - d["continuum"]).max()) / size
     J = p["n_along"]
-    inner = (d["ring"] >= 2) & (d["ring"] <= J - 3)
+    (d["ring"] >= 2) & (d["ring"] <= J - 3)
     mesh = setup.mesh
     met = quad_metric(X, mesh.quads, d["h1"], d["h2"])
-    a12 = float(np.abs(met["a12"]).max()) / size ** 2
+    a12 = float(np.abs(met["a12"]).max()) / size**2
     D = 0.5 * (met["a11"] - met["a22"])
     Dc = radial_D(p["U"], p["V"], p["W"])
     checks = [
-        Check("|x - exact discrete| / size", e_discrete, 1e-8,
-              "exact solution of the discrete equations (closed form ring_radius, claim discrete-ring-solution)"),
-        Check("|x - continuum (8)| / size", e_cont, 0.1 * max(d["h1"], d["h2"]) ** 2,
-              "radial solution of (8): r = U cosh t2 + W sinh t2, z = V t2 (O(h^2), see the refinement test)"),
+        Check(
+            "|x - exact discrete| / size",
+            e_discrete,
+            1e-8,
+            "exact solution of the discrete equations (closed form ring_radius, claim discrete-ring-solution)",
+        ),
+        Check(
+            "|x - continuum (8)| / size",
+            e_cont,
+            0.1 * max(d["h1"], d["h2"]) ** 2,
+            "radial solution of (8): r = U cosh t2 + W sinh t2, z = V t2 (O(h^2), see the refinement test)",
+        ),
         Check("max |a12| / size^2", a12, 1e-8, "(9): a12 = 0 (rings and meridians orthogonal)"),
-        Check("max |D - D(8)| / size^2", float(np.abs(D - Dc).max()) / size ** 2, 0.5 * max(d["h1"], d["h2"]) ** 2,
-              "(9): (a11 - a22)/2 = D = (U^2 - V^2 - W^2)/2, constant (radial_D)"),
+        Check(
+            "max |D - D(8)| / size^2",
+            float(np.abs(D - Dc).max()) / size**2,
+            0.5 * max(d["h1"], d["h2"]) ** 2,
+            "(9): (a11 - a22)/2 = D = (U^2 - V^2 - W^2)/2, constant (radial_D)",
+        ),
     ]
-    fields = {"node": {"error": np.linalg.norm(X - d["continuum"], axis=1)},
-              "cell": {"a12": met["a12"], "D": D}}
+    fields = {
+        "node": {"error": np.linalg.norm(X - d["continuum"], axis=1)},
+        "cell": {"a12": met["a12"], "D": D},
+    }
     if p["W"] == 0.0 and p["U"] == p["V"]:
         # H of the coordinate net itself (grid_forms: central differences along each family, a12 = 0 here so
         # H = (k1 + k2)/2), second order in both spacings: max |H| U <= 0.15 (h1^2 + h2^2) measured over aspect
@@ -109,28 +137,60 @@ def check(setup, result, p):
         idx = np.arange(J * N).reshape(J, N)
         g = grid_forms(X, np.c_[idx, idx[:, :1]])
         Hg = 0.5 * (g["k1"] + g["k2"])[1:-1]
-        checks.append(Check("max |H| U (interior)", float(np.abs(Hg).max()) * abs(p["U"]),
-                            0.3 * (d["h1"] ** 2 + d["h2"] ** 2),
-                            "catenoid: minimal surface, H = 0 (the net's own forms, grid_forms; O(h1^2 + h2^2))"))
+        checks.append(
+            Check(
+                "max |H| U (interior)",
+                float(np.abs(Hg).max()) * abs(p["U"]),
+                0.3 * (d["h1"] ** 2 + d["h2"] ** 2),
+                "catenoid: minimal surface, H = 0 (the net's own forms, grid_forms; O(h1^2 + h2^2))",
+            )
+        )
         fields["node"]["H"] = curvature(X, mesh.triangles)["H"]
     return checks, fields
 
 
 OPTS = {"tol": 1e-12}
-register(Scene("catenoid", "radial solution of (8), catenoid (W = 0, U = V)",
-               "rings of zero-length springs between two fixed rings relax to the catenoid", PARAMS, build, check,
-               OPTS, oracle="(8), (9), H = 0",
-               refinement=Refinement("n_around", (24, 48), (24, 48, 96), "|x - continuum (8)| / size",
-                                     level=lambda v: {"n_around": v, "n_along": v // 3 + 1},
-                                     mesh_size=lambda run: max(run.setup.data["h1"], run.setup.data["h2"]))))
-register(Scene("cone", "radial solution of (8), cone-like peak (U = 0)",
-               "the same rings with U = 0: r = W sinh theta2, the rings shrink to a peak at theta2 = 0",
-               {**PARAMS, "U": Param(0.0, PARAMS["U"].doc), "W": Param(1.0, PARAMS["W"].doc),
-                "n_along": Param(16, "rings (even: no ring at the peak theta2 = 0)")},
-               build, check, OPTS, oracle="(8), (9)"))
+register(
+    Scene(
+        "catenoid",
+        "radial solution of (8), catenoid (W = 0, U = V)",
+        "rings of zero-length springs between two fixed rings relax to the catenoid",
+        PARAMS,
+        build,
+        check,
+        OPTS,
+        oracle="(8), (9), H = 0",
+        refinement=Refinement(
+            "n_around",
+            (24, 48),
+            (24, 48, 96),
+            "|x - continuum (8)| / size",
+            level=lambda v: {"n_around": v, "n_along": v // 3 + 1},
+            mesh_size=lambda run: max(run.setup.data["h1"], run.setup.data["h2"]),
+        ),
+    )
+)
+register(
+    Scene(
+        "cone",
+        "radial solution of (8), cone-like peak (U = 0)",
+        "the same rings with U = 0: r = W sinh theta2, the rings shrink to a peak at theta2 = 0",
+        {
+            **PARAMS,
+            "U": Param(0.0, PARAMS["U"].doc),
+            "W": Param(1.0, PARAMS["W"].doc),
+            "n_along": Param(16, "rings (even: no ring at the peak theta2 = 0)"),
+        },
+        build,
+        check,
+        OPTS,
+        oracle="(8), (9)",
+    )
+)
 
 
 # --- rhombi (Figure 14) -----------------------------------------------------------------------------
+
 
 def _build_rhombi(p):
     """Springs along the diagonals theta1 +- theta2 of the radial solution of (8) (equal spacings h, equal q):
@@ -155,19 +215,29 @@ def _build_rhombi(p):
     family = np.concatenate([f for _, f in e])
     # exact discrete solution: r_{j+1} + r_{j-1} = 2 r_j / cos h (claim discrete-ring-recurrence)
     tm = (J - 1) / 2 * h
-    R = ring_radii(J, radial_radius(-tm, p["U"], p["W"]), radial_radius(tm, p["U"], p["W"]), rhombi_mu(h))
+    R = ring_radii(
+        J, radial_radius(-tm, p["U"], p["W"]), radial_radius(tm, p["U"], p["W"]), rhombi_mu(h)
+    )
     exact = np.stack([R[j] * np.cos(t1), R[j] * np.sin(t1), p["V"] * t2], 1)
     continuum = continuum_8(t1, t2, p)
     # cells: (k, j), (k+1, j+1), (k, j+2), (k-1, j+1)
     quads = []
-    for a, (kk, jj) in enumerate(zip(k, j)):
+    for kk, jj in zip(k, j):
         if jj + 2 < J:
-            quads.append([idx[kk, jj], idx[(kk + 1) % N, jj + 1], idx[kk, jj + 2], idx[(kk - 1) % N, jj + 1]])
+            quads.append(
+                [idx[kk, jj], idx[(kk + 1) % N, jj + 1], idx[kk, jj + 2], idx[(kk - 1) % N, jj + 1]]
+            )
     quads = np.array(quads, np.int64)
     boundary = np.flatnonzero((j == 0) | (j == J - 1))
-    mesh = Mesh(nodes=continuum, edges=edges, quads=quads,
-                triangles=np.concatenate([quads[:, [0, 1, 2]], quads[:, [0, 2, 3]]]), boundary=boundary,
-                uv=np.stack([t1, t2], 1), family=family)
+    mesh = Mesh(
+        nodes=continuum,
+        edges=edges,
+        quads=quads,
+        triangles=np.concatenate([quads[:, [0, 1, 2]], quads[:, [0, 2, 3]]]),
+        boundary=boundary,
+        uv=np.stack([t1, t2], 1),
+        family=family,
+    )
     net = mesh.spring_net(p["q"])
     start = continuum.copy()
     inner = np.ones(len(start), bool)
@@ -182,8 +252,10 @@ def _check_rhombi(setup, result, p):
     d, m = setup.data, setup.mesh
     X = result.nodes
     size = float(np.abs(d["continuum"]).max())
-    met = quad_metric(X, m.quads, 1.0, 1.0)          # per lattice step: a11 = l^2 of the cell's rhombus
-    Drh = 0.5 * (met["d02"] ** 2 - met["d13"] ** 2)  # half the difference of the squared diagonals (10)
+    met = quad_metric(X, m.quads, 1.0, 1.0)  # per lattice step: a11 = l^2 of the cell's rhombus
+    Drh = 0.5 * (
+        met["d02"] ** 2 - met["d13"] ** 2
+    )  # half the difference of the squared diagonals (10)
     h = d["h"]
     # continuum: the steps h (r_1 + r_2) and h (r_2 - r_1) of the radial net give a12 = h^2 (a22 - a11) = -2 h^2 radial_D
     a12c = -2 * h * h * radial_D(p["U"], p["V"], p["W"])
@@ -193,33 +265,88 @@ def _check_rhombi(setup, result, p):
     shear_measured = p["q"] * l * cosl
     shear_11 = rhombus_shear(p["q"], Drh, l)
     checks = [
-        Check("|x - exact discrete| / size", float(np.abs(X - d["exact"]).max()) / size, 1e-8,
-              "exact solution of the discrete equations (r_{j+1} + r_{j-1} = 2 r_j / cos h)"),
-        Check("|x - continuum (8)| / size", float(np.abs(X - d["continuum"]).max()) / size, 0.2 * h * h,
-              "radial solution of (8) (O(h^2))"),
-        Check("max |a11 - a22| / a11", float(np.abs(met["a11"] - met["a22"]).max() / met["a11"].mean()), 0.5 * h * h,
-              "(10): a11 = a22 = l^2 (rhombi)"),
-        Check("max |a12 - D/2| / |D/2|, D from the diagonals", float(np.abs(met["a12"] - Drh / 2).max() / abs(Drh).mean() * 2),
-              1e-9, "(10) corrected: a12 = D/2 with D half the difference of the squared diagonals"),
-        Check("spread of a12 / |a12|", float(np.ptp(met["a12"]) / abs(met["a12"]).mean()), 5.0 * h * h,
-              "(10): a12 = D/2 constant over the net"),
-        Check("max |a12 + 2 h^2 D(8)| / |a12|", float(np.abs(met["a12"] - a12c).max() / abs(a12c)), 10.0 * h * h,
-              "(10) from (9) by the diagonals: a12 = h^2 (a22 - a11) of the radial net = -2 h^2 radial_D"),
-        Check("max |q l cos(lambda) - kD/(2l)| / (q l)", float(np.abs(shear_measured - shear_11).max() / (p["q"] * l).mean()),
-              0.5 * h * h, "(11): the shear force on a boundary parallel to the rhombi, f cos(lambda) = kD/(2l) "
-              "(rhombus_shear), with D of (10) from the diagonals"),
-        Check("max |spring length - l| / l", float(abs(np.ptp(L)) / L.mean()), 1e-3, "the spring lengths do vary "
-              "over the net (a11 = a22 = l^2 is not constant)", kind="min"),
+        Check(
+            "|x - exact discrete| / size",
+            float(np.abs(X - d["exact"]).max()) / size,
+            1e-8,
+            "exact solution of the discrete equations (r_{j+1} + r_{j-1} = 2 r_j / cos h)",
+        ),
+        Check(
+            "|x - continuum (8)| / size",
+            float(np.abs(X - d["continuum"]).max()) / size,
+            0.2 * h * h,
+            "radial solution of (8) (O(h^2))",
+        ),
+        Check(
+            "max |a11 - a22| / a11",
+            float(np.abs(met["a11"] - met["a22"]).max() / met["a11"].mean()),
+            0.5 * h * h,
+            "(10): a11 = a22 = l^2 (rhombi)",
+        ),
+        Check(
+            "max |a12 - D/2| / |D/2|, D from the diagonals",
+            float(np.abs(met["a12"] - Drh / 2).max() / abs(Drh).mean() * 2),
+            1e-9,
+            "(10) corrected: a12 = D/2 with D half the difference of the squared diagonals",
+        ),
+        Check(
+            "spread of a12 / |a12|",
+            float(np.ptp(met["a12"]) / abs(met["a12"]).mean()),
+            5.0 * h * h,
+            "(10): a12 = D/2 constant over the net",
+        ),
+        Check(
+            "max |a12 + 2 h^2 D(8)| / |a12|",
+            float(np.abs(met["a12"] - a12c).max() / abs(a12c)),
+            10.0 * h * h,
+            "(10) from (9) by the diagonals: a12 = h^2 (a22 - a11) of the radial net = -2 h^2 radial_D",
+        ),
+        Check(
+            "max |q l cos(lambda) - kD/(2l)| / (q l)",
+            float(np.abs(shear_measured - shear_11).max() / (p["q"] * l).mean()),
+            0.5 * h * h,
+            "(11): the shear force on a boundary parallel to the rhombi, f cos(lambda) = kD/(2l) "
+            "(rhombus_shear), with D of (10) from the diagonals",
+        ),
+        Check(
+            "max |spring length - l| / l",
+            float(abs(np.ptp(L)) / L.mean()),
+            1e-3,
+            "the spring lengths do vary over the net (a11 = a22 = l^2 is not constant)",
+            kind="min",
+        ),
     ]
     return checks, {"node": {"error": np.linalg.norm(X - d["continuum"], axis=1)}, "cell": {}}
 
 
-register(Scene("rhombi", "Figure 14", "springs along the diagonals of the radial net of (8): rhombi with a11 = a22 "
-               "and a12 = D/2 constant", {
-                   "U": Param(1.0, PARAMS["U"].doc), "V": Param(0.8, PARAMS["V"].doc), "W": Param(0.0, PARAMS["W"].doc),
-                   "n_around": Param(48, "lattice columns around (even; nodes on every other lattice point)"),
-                   "n_along": Param(17, "lattice rows along; theta2 spacing = the angular spacing 2 pi / n_around"),
-                   "q": Param(1.0, "tension coefficient of both spring families (N/m)")},
-               _build_rhombi, _check_rhombi, OPTS, oracle="(10), (11)",
-               refinement=Refinement("n_around", (48, 96), (48, 96, 192), "|x - continuum (8)| / size",
-                                     level=lambda v: {"n_around": v, "n_along": v // 3 + 1})))
+register(
+    Scene(
+        "rhombi",
+        "Figure 14",
+        "springs along the diagonals of the radial net of (8): rhombi with a11 = a22 "
+        "and a12 = D/2 constant",
+        {
+            "U": Param(1.0, PARAMS["U"].doc),
+            "V": Param(0.8, PARAMS["V"].doc),
+            "W": Param(0.0, PARAMS["W"].doc),
+            "n_around": Param(
+                48, "lattice columns around (even; nodes on every other lattice point)"
+            ),
+            "n_along": Param(
+                17, "lattice rows along; theta2 spacing = the angular spacing 2 pi / n_around"
+            ),
+            "q": Param(1.0, "tension coefficient of both spring families (N/m)"),
+        },
+        _build_rhombi,
+        _check_rhombi,
+        OPTS,
+        oracle="(10), (11)",
+        refinement=Refinement(
+            "n_around",
+            (48, 96),
+            (48, 96, 192),
+            "|x - continuum (8)| / size",
+            level=lambda v: {"n_around": v, "n_along": v // 3 + 1},
+        ),
+    )
+)

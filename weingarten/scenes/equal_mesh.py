@@ -11,14 +11,15 @@ independent oracle.  The theta1 links (along x) are horizontal and straight; bet
 each row can only carry a constant self-stress; the net's cells are
 squares of side L0 (a Tchebychev net, sqrt(a11) = sqrt(a22) = L0) and each family carries force only
 along itself (sigma^12 = 0 in the net's coordinates)."""
+
 from __future__ import annotations
 
 import mpmath as mp
 import numpy as np
 
+from weingarten.gallery.nets import quad_grid
 from weingarten.measure import quad_metric
 from weingarten.net import Net
-from weingarten.gallery.nets import quad_grid
 from weingarten.scenes.base import Check, Param, Scene, Setup, register
 
 
@@ -26,13 +27,16 @@ def discrete_catenary(m, L0, S, P, dps=50):
     """(y, z) of the m + 1 nodes of a chain of m links of length L0 between (0, 0) and (S, 0) under loads P
     at its m - 1 interior nodes, and the horizontal tension H (N); mpmath at dps digits."""
     if not 0 < S < m * L0:
-        raise ValueError(f"equal-mesh: the span S = {S} m must be shorter than the chain m L0 = {m * L0} m")
+        raise ValueError(
+            f"equal-mesh: the span S = {S} m must be shorter than the chain m L0 = {m * L0} m"
+        )
     with mp.workdps(dps):
         L0m, Sm, Pm = mp.mpf(L0), mp.mpf(S), mp.mpf(P)
         V = [Pm * (m - 1) / 2 - k * Pm for k in range(m)]
 
         def span(H):
             return mp.fsum(L0m * H / mp.sqrt(H * H + v * v) for v in V) - Sm
+
         lo, hi = mp.mpf(10) ** -30 * Pm, Pm * m * m
         H = mp.findroot(span, (lo, hi), solver="anderson")
         y, z = [mp.mpf(0)], [mp.mpf(0)]
@@ -66,7 +70,9 @@ def build(p):
     start[ends] = exact[ends]
     loads = np.zeros((len(I), 3))
     loads[:, 2] = -P
-    net = Net(nodes=start, bars=mesh.edges, bar_length=L0, loads=loads, bar_stiffness=100.0 * P / L0)
+    net = Net(
+        nodes=start, bars=mesh.edges, bar_length=L0, loads=loads, bar_stiffness=100.0 * P / L0
+    )
     net.fix(np.flatnonzero(ends))
     return Setup(net, mesh, {"exact": exact, "H": H, "S": S, "P": P, "fam": mesh.family})
 
@@ -79,7 +85,7 @@ def check(setup, result, p):
     t = result.bar_forces
     fam = d["fam"]
     free = ~setup.net.fixed.all(axis=1)
-    act = free[m.edges].any(axis=1)           # bars with a free end (fixed-fixed bars keep t = 0)
+    act = free[m.edges].any(axis=1)  # bars with a free end (fixed-fixed bars keep t = 0)
     ys = act & (fam == 1)
     Hmeas = np.abs(X[m.edges[ys, 1], 1] - X[m.edges[ys, 0], 1]) / L0 * t[ys]
     xs = act & (fam == 0)
@@ -88,22 +94,58 @@ def check(setup, result, p):
     row_spread = max(float(np.ptp(tx[row == r])) for r in np.unique(row))
     span = np.ptp(m.nodes[:, 1])
     checks = [
-        Check("max |x - discrete catenary| / span", float(np.abs(X - d["exact"]).max()) / span, 1e-8,
-              "the exact discrete catenary of equal links under equal loads (mpmath, 50 digits)"),
-        Check("max |L - L0| / L0", float(np.abs(result.bar_lengths - L0).max()) / L0, 1e-8,
-              "the length constraints: sqrt(a11) = sqrt(a22) = L0 (a Tchebychev net)"),
-        Check("max |a12| / L0^2 (x links square to the y links)", float(np.abs(met["a12"]).max()) / L0 ** 2, 1e-7,
-              "the cells are squares of side L0"),
-        Check("max |H_link - H| / H", float(np.abs(Hmeas - d["H"]).max()) / d["H"], 1e-7,
-              "the chain's constant horizontal tension H (the multipliers of the y links)"),
-        Check("max spread of t_x along a row / H", row_spread / d["H"], 1e-7,
-              "the x links (straight, horizontal) carry one force per row: a self-stress between the fixed arches, "
-              "no share of the load (sigma^12 = 0: each family carries force only along itself)"),
-        Check("min t_y / H", float(t[ys].min()) / d["H"], 0.99, "the hanging net is in tension", kind="min"),
+        Check(
+            "max |x - discrete catenary| / span",
+            float(np.abs(X - d["exact"]).max()) / span,
+            1e-8,
+            "the exact discrete catenary of equal links under equal loads (mpmath, 50 digits)",
+        ),
+        Check(
+            "max |L - L0| / L0",
+            float(np.abs(result.bar_lengths - L0).max()) / L0,
+            1e-8,
+            "the length constraints: sqrt(a11) = sqrt(a22) = L0 (a Tchebychev net)",
+        ),
+        Check(
+            "max |a12| / L0^2 (x links square to the y links)",
+            float(np.abs(met["a12"]).max()) / L0**2,
+            1e-7,
+            "the cells are squares of side L0",
+        ),
+        Check(
+            "max |H_link - H| / H",
+            float(np.abs(Hmeas - d["H"]).max()) / d["H"],
+            1e-7,
+            "the chain's constant horizontal tension H (the multipliers of the y links)",
+        ),
+        Check(
+            "max spread of t_x along a row / H",
+            row_spread / d["H"],
+            1e-7,
+            "the x links (straight, horizontal) carry one force per row: a self-stress between the fixed arches, "
+            "no share of the load (sigma^12 = 0: each family carries force only along itself)",
+        ),
+        Check(
+            "min t_y / H",
+            float(t[ys].min()) / d["H"],
+            0.99,
+            "the hanging net is in tension",
+            kind="min",
+        ),
     ]
     return checks, {"node": {"error": np.linalg.norm(X - d["exact"], axis=1)}, "cell": {}}
 
 
-register(Scene("equal-mesh", "equal mesh (Tchebychev) net by length constraints", "a hanging equal-mesh net held "
-               "by length constraints whose tensions are Lagrange multipliers", PARAMS, build, check,
-               {"tol": 1e-11}, oracle="sqrt(a11) = sqrt(a22) = L0, sigma^12 = 0, discrete catenary"))
+register(
+    Scene(
+        "equal-mesh",
+        "equal mesh (Tchebychev) net by length constraints",
+        "a hanging equal-mesh net held "
+        "by length constraints whose tensions are Lagrange multipliers",
+        PARAMS,
+        build,
+        check,
+        {"tol": 1e-11},
+        oracle="sqrt(a11) = sqrt(a22) = L0, sigma^12 = 0, discrete catenary",
+    )
+)

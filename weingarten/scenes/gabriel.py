@@ -10,13 +10,14 @@ patch's stress is sum(q l l)/area (measure.triangle_stress).  Because the equili
 zero-length springs is linear in the boundary positions, an affine boundary motion (saddle = 0) moves
 every node affinely and P is unchanged exactly; the saddle makes the deformation non-affine on the
 patch scale, so P_after/P_before - 1 scatters by the patch's strain variation."""
+
 from __future__ import annotations
 
 import numpy as np
 
 from weingarten._generated.closed_forms import stress_mean_product, zls_product, zls_stress
-from weingarten.measure import invariants, triangle_stress
 from weingarten.gallery.nets import gabriel_net
+from weingarten.measure import invariants, triangle_stress
 from weingarten.scenes.base import Check, Param, Scene, Setup, register
 from weingarten.solvers.relax import relax
 
@@ -25,8 +26,12 @@ PARAMS = {
     "seed": Param(1, "random seed"),
     "q": Param(1.0, "tension coefficient of every spring (N/m)"),
     "stretch": Param(1.3, "boundary stretch factor in x"),
-    "saddle": Param(1.0, "saddle height z = 2 saddle (x - 1/2)(y - 1/2) of the boundary (m); 0: affine motion"),
-    "patch": Param(45, "triangles per patch (the nearest to each of 25 centres; rho = the patch radius)"),
+    "saddle": Param(
+        1.0, "saddle height z = 2 saddle (x - 1/2)(y - 1/2) of the boundary (m); 0: affine motion"
+    ),
+    "patch": Param(
+        45, "triangles per patch (the nearest to each of 25 centres; rho = the patch radius)"
+    ),
 }
 
 
@@ -56,7 +61,9 @@ def build(p):
         groups.append(g)
         radii.append(dist[g].max())
     rho = float(np.mean(radii))
-    return Setup(net, m, {"reference": X0, "groups": groups, "rho": rho, "reference_seconds": r0.seconds})
+    return Setup(
+        net, m, {"reference": X0, "groups": groups, "rho": rho, "reference_seconds": r0.seconds}
+    )
 
 
 def closed_form_stress(X0, X1, nodes, M0):
@@ -85,30 +92,57 @@ def check(setup, result, p):
     M1, P1 = invariants(s1)
     e_sig, e_M, Pk = [], [], []
     for gi, g in enumerate(d["groups"]):
-        sig, (Mc, _), k = closed_form_stress(d["reference"], result.nodes, np.unique(m.triangles[g]), s0[gi][:2, :2])
+        sig, (Mc, _), k = closed_form_stress(
+            d["reference"], result.nodes, np.unique(m.triangles[g]), s0[gi][:2, :2]
+        )
         e_sig.append(np.abs(s1[gi] - sig).max() / np.abs(s1[gi]).max())
         e_M.append(abs(M1[gi] / Mc - 1))
-        Pk.append(zls_product(k, 0.0, Mc))         # (12) with T = 0: P = k^2, whatever M
+        Pk.append(zls_product(k, 0.0, Mc))  # (12) with T = 0: P = k^2, whatever M
     dP = np.abs(P1 / np.array(Pk) - 1)
     dM = np.abs(M1 / M0 - 1)
     affine = p["saddle"] == 0.0
     rho = d["rho"]
     checks = [
-        Check("max |P_after/P_before - 1| (patches)", float(dP.max()), 1e-8 if affine else 0.8 * d["rho"],
-              "P = k^2 (zls-P-equals-k2, zls_product): exact for an affine motion; "
-              "otherwise a scatter first order in the patch radius rho (the strain varies across a patch; "
-              "bounds 0.8 rho max, 0.3 rho mean, from the measured 0.4 rho and 0.15-0.19 rho at rho = 0.05-0.16)"),
-        Check("mean |P_after/P_before - 1|", float(dP.mean()), 1e-8 if affine else 0.3 * d["rho"],
-              "P = k^2 (zls-P-equals-k2, zls-any-lattice)"),
-        Check("mean |M_after/M_before - 1|", float(dM.mean()), 0.02, "the mean stress does change (the test is not vacuous)",
-              kind="min"),
-        Check("max |sigma - sigma(6)| / |sigma| (patches)", float(max(e_sig)), 1e-8 if affine else 1.0 * rho,
-              "(6) (zls_stress) at the patch's fitted affine map, the reference metric read from its reference stress: "
-              "exact for an affine motion, otherwise first order in rho (measured 0.51 rho max at rho = 0.05)"),
-        Check("mean |sigma - sigma(6)| / |sigma|", float(np.mean(e_sig)), 1e-8 if affine else 0.5 * rho,
-              "(6) (zls_stress); measured 0.23 rho"),
-        Check("max |M - M(C9)| / M (patches)", float(max(e_M)), 1e-8 if affine else 0.5 * rho,
-              "the mean stress of (6) by stress_mean_product (C9); measured 0.25 rho"),
+        Check(
+            "max |P_after/P_before - 1| (patches)",
+            float(dP.max()),
+            1e-8 if affine else 0.8 * d["rho"],
+            "P = k^2 (zls-P-equals-k2, zls_product): exact for an affine motion; "
+            "otherwise a scatter first order in the patch radius rho (the strain varies across a patch; "
+            "bounds 0.8 rho max, 0.3 rho mean, from the measured 0.4 rho and 0.15-0.19 rho at rho = 0.05-0.16)",
+        ),
+        Check(
+            "mean |P_after/P_before - 1|",
+            float(dP.mean()),
+            1e-8 if affine else 0.3 * d["rho"],
+            "P = k^2 (zls-P-equals-k2, zls-any-lattice)",
+        ),
+        Check(
+            "mean |M_after/M_before - 1|",
+            float(dM.mean()),
+            0.02,
+            "the mean stress does change (the test is not vacuous)",
+            kind="min",
+        ),
+        Check(
+            "max |sigma - sigma(6)| / |sigma| (patches)",
+            float(max(e_sig)),
+            1e-8 if affine else 1.0 * rho,
+            "(6) (zls_stress) at the patch's fitted affine map, the reference metric read from its reference stress: "
+            "exact for an affine motion, otherwise first order in rho (measured 0.51 rho max at rho = 0.05)",
+        ),
+        Check(
+            "mean |sigma - sigma(6)| / |sigma|",
+            float(np.mean(e_sig)),
+            1e-8 if affine else 0.5 * rho,
+            "(6) (zls_stress); measured 0.23 rho",
+        ),
+        Check(
+            "max |M - M(C9)| / M (patches)",
+            float(max(e_M)),
+            1e-8 if affine else 0.5 * rho,
+            "the mean stress of (6) by stress_mean_product (C9); measured 0.25 rho",
+        ),
     ]
     C = np.zeros(len(m.triangles))
     for g, v in zip(d["groups"], dP):
@@ -116,5 +150,16 @@ def check(setup, result, p):
     return checks, {"cell": {"patch_dP": C}}
 
 
-register(Scene("gabriel", "Figure 12", "a random Gabriel-graph spring net keeps its principal-stress product",
-               PARAMS, build, check, {"tol": 1e-12}, oracle="P = k^2", view={"before": True}))
+register(
+    Scene(
+        "gabriel",
+        "Figure 12",
+        "a random Gabriel-graph spring net keeps its principal-stress product",
+        PARAMS,
+        build,
+        check,
+        {"tol": 1e-12},
+        oracle="P = k^2",
+        view={"before": True},
+    )
+)

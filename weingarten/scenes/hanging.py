@@ -19,15 +19,16 @@ under its own weight (carried tangentially by T(z) as above) plus a hydrostatic 
 p(z) = gamma (z - z0) along the upward normal (a fill of unit weight gamma over the datum z0 = 0 pushes the
 hanging model down the deeper it hangs).  The same oracles: the Newton reference, (12) and tensile net
 principal stresses.  A pressure is normal to the surface, so the tangential balance of (12) is unchanged."""
+
 from __future__ import annotations
 
 import numpy as np
 
+from weingarten.elements.springs import spring_forces_ref
+from weingarten.gallery.nets import quad_grid
 from weingarten.measure import direction_angle, principal, triangle_stress, vertex_normals
 from weingarten.net import Net, PressureLaw, StressLaw
-from weingarten.gallery.nets import quad_grid
 from weingarten.scenes.base import Check, Param, Scene, Setup, register
-from weingarten.elements.springs import spring_forces_ref
 from weingarten.solvers.newton import newton
 
 OPENINGS = {
@@ -49,7 +50,10 @@ PARAMS = {
 def build(p):
     if p["openings"] not in OPENINGS:
         raise ValueError(f"hanging-shell: openings must be 0, 2 or 4, got {p['openings']}")
-    holes = [lambda x, y, c=c: (x - c[0]) ** 2 + (y - c[1]) ** 2 < c[2] ** 2 for c in OPENINGS[p["openings"]]]
+    holes = [
+        lambda x, y, c=c: (x - c[0]) ** 2 + (y - c[1]) ** 2 < c[2] ** 2
+        for c in OPENINGS[p["openings"]]
+    ]
     m = quad_grid(p["n"], p["n"], holes=holes)
     X = m.nodes
     outer = np.flatnonzero(np.max(np.abs(X[:, :2]), axis=1) > 1 - 1e-9)
@@ -57,8 +61,14 @@ def build(p):
     q = p["q"] * (1 + p["beta"] * (mid[:, 0] ** 2 + mid[:, 1] ** 2))
     start = X.copy()
     start[:, 2] = -0.1 * (1 - X[:, 0] ** 2) * (1 - X[:, 1] ** 2)
-    net = Net(nodes=start, springs=m.edges, q=q, triangles=m.triangles, triangle_weight=p["w"],
-              stress_law=StressLaw("own-weight", T0=p["T0"], w=p["w"], z0=0.0))
+    net = Net(
+        nodes=start,
+        springs=m.edges,
+        q=q,
+        triangles=m.triangles,
+        triangle_weight=p["w"],
+        stress_law=StressLaw("own-weight", T0=p["T0"], w=p["w"], z0=0.0),
+    )
     net.fix(outer)
     return Setup(net, m, {"outer": outer, "h": 2.0 / (p["n"] - 1), "q_edges": q})
 
@@ -70,39 +80,78 @@ def check(setup, result, p):
     size = float(np.ptp(X, axis=0).max())
     sig_s = triangle_stress(X, m.triangles, m.edges, d["q_edges"])
     sig = triangle_stress(X, m.triangles, m.edges, d["q_edges"], T=result.triangle_stress)
-    nrm = np.cross(X[m.triangles[:, 1]] - X[m.triangles[:, 0]], X[m.triangles[:, 2]] - X[m.triangles[:, 0]])
+    nrm = np.cross(
+        X[m.triangles[:, 1]] - X[m.triangles[:, 0]], X[m.triangles[:, 2]] - X[m.triangles[:, 0]]
+    )
     nrm /= np.linalg.norm(nrm, axis=1)[:, None]
     vs, ds = principal(sig_s, nrm)
     vt, dt = principal(sig, nrm)
-    distinct = np.abs(vs[:, 0] - vs[:, 1]) > 1e-3 * np.abs(vs).max()     # eigenvectors well conditioned
+    distinct = (
+        np.abs(vs[:, 0] - vs[:, 1]) > 1e-3 * np.abs(vs).max()
+    )  # eigenvectors well conditioned
     ang = direction_angle(ds[:, 0], dt[:, 0])
     # tangential resultant of the springs alone at interior nodes (two rings in from any boundary)
     fs = spring_forces_ref(X, m.edges, d["q_edges"])
     N = vertex_normals(X, m.triangles)
     ft = fs - np.einsum("ij,ij->i", fs, N)[:, None] * N
     nb = m.near_boundary(2)
-    qh = float(np.mean(d["q_edges"])) * d["h"]
+    float(np.mean(d["q_edges"])) * d["h"]
     wA = p["w"] * d["h"] ** 2
     checks = [
-        Check("max |x - Newton| / size", float(np.abs(X - rn.nodes).max()) / size if rn.converged else np.inf, 1e-9,
-              "the Newton reference (sparse Jacobian, numpy reference kernels)"),
-        Check("max tangential spring resultant / (w h^2) (interior)",
-              float(np.linalg.norm(ft[~nb], axis=1).max()) / wA if (~nb).any() else 0.0,
-              1e-3, "(12): sigma_springs|_a = 0, the isotropic stress T(z) carries the tangential weight "
-              "(measured 1e-5 to 1.3e-4 of the nodal weight w h^2 for n = 13-49; not falling with h)"),
-        Check("max angle(principal dirs total, springs only) (rad)", float(ang[distinct].max()) if distinct.any() else 0.0,
-              1e-10, "T is isotropic: the springs alone set the principal-stress trajectories"),
-        Check("min net principal stress / q", float(vt[:, 1].min()) / p["q"], 0.0,
-              "the net principal stresses stay tensile (the limit on the isotropic compression)", kind="min"),
-        Check("min T (N/m), negative: compression", float(-result.triangle_stress.min()), 1e-3,
-              "the film is in compression, increasing downwards: T(z) = T0 + w z", kind="min"),
+        Check(
+            "max |x - Newton| / size",
+            float(np.abs(X - rn.nodes).max()) / size if rn.converged else np.inf,
+            1e-9,
+            "the Newton reference (sparse Jacobian, numpy reference kernels)",
+        ),
+        Check(
+            "max tangential spring resultant / (w h^2) (interior)",
+            float(np.linalg.norm(ft[~nb], axis=1).max()) / wA if (~nb).any() else 0.0,
+            1e-3,
+            "(12): sigma_springs|_a = 0, the isotropic stress T(z) carries the tangential weight "
+            "(measured 1e-5 to 1.3e-4 of the nodal weight w h^2 for n = 13-49; not falling with h)",
+        ),
+        Check(
+            "max angle(principal dirs total, springs only) (rad)",
+            float(ang[distinct].max()) if distinct.any() else 0.0,
+            1e-10,
+            "T is isotropic: the springs alone set the principal-stress trajectories",
+        ),
+        Check(
+            "min net principal stress / q",
+            float(vt[:, 1].min()) / p["q"],
+            0.0,
+            "the net principal stresses stay tensile (the limit on the isotropic compression)",
+            kind="min",
+        ),
+        Check(
+            "min T (N/m), negative: compression",
+            float(-result.triangle_stress.min()),
+            1e-3,
+            "the film is in compression, increasing downwards: T(z) = T0 + w z",
+            kind="min",
+        ),
     ]
-    return checks, {"cell": {"sigma_II": vt[:, 1], "T": result.triangle_stress}, "node": {"z": X[:, 2]}}
+    return checks, {
+        "cell": {"sigma_II": vt[:, 1], "T": result.triangle_stress},
+        "node": {"z": X[:, 2]},
+    }
 
 
-register(Scene("hanging-shell", "Figures 1-5", "an inverted hanging shell with openings: springs in tension, "
-               "film triangles in compression T(z)", PARAMS, build, check, {"tol": 1e-12},
-               oracle="Newton; (12); tensile net principal stresses", view={"elev": 20.0, "azim": -50.0}))
+register(
+    Scene(
+        "hanging-shell",
+        "Figures 1-5",
+        "an inverted hanging shell with openings: springs in tension, "
+        "film triangles in compression T(z)",
+        PARAMS,
+        build,
+        check,
+        {"tol": 1e-12},
+        oracle="Newton; (12); tensile net principal stresses",
+        view={"elev": 20.0, "azim": -50.0},
+    )
+)
 
 
 def build_bridge(p):
@@ -112,31 +161,58 @@ def build_bridge(p):
     ends = np.flatnonzero(np.abs(np.abs(X[:, 0]) - L / 2) < 1e-9 * L)
     start = X.copy()
     start[:, 2] = -0.05 * L * (1 - (2 * X[:, 0] / L) ** 2)
-    net = Net(nodes=start, springs=m.edges, q=np.full(len(m.edges), p["q"]), triangles=m.triangles,
-              triangle_weight=p["w"], stress_law=StressLaw("own-weight", T0=p["T0"], w=p["w"], z0=0.0),
-              pressure_law=PressureLaw("hydrostatic", p0=0.0, gamma=p["gamma"], z0=0.0))
+    net = Net(
+        nodes=start,
+        springs=m.edges,
+        q=np.full(len(m.edges), p["q"]),
+        triangles=m.triangles,
+        triangle_weight=p["w"],
+        stress_law=StressLaw("own-weight", T0=p["T0"], w=p["w"], z0=0.0),
+        pressure_law=PressureLaw("hydrostatic", p0=0.0, gamma=p["gamma"], z0=0.0),
+    )
     net.fix(ends)
     return Setup(net, m, {"outer": ends, "h": max(L / (n1 - 1), W / (n2 - 1)), "q_edges": net.q})
 
 
 def check_bridge(setup, result, p):
     checks, fields = check(setup, result, p)
-    pt = setup.net.group("films").pressure(result.nodes)      # the law p(z), as the kernels evaluate it
+    pt = setup.net.group("films").pressure(result.nodes)  # the law p(z), as the kernels evaluate it
     sag = float(-result.nodes[:, 2].min())
-    checks.append(Check("fill pressure at the crown / (gamma sag)", float(-pt.min()) / (p["gamma"] * sag)
-                        if p["gamma"] and sag > 0 else 1.0, 0.9, "p(z) = gamma (z - z0): the fill pushes hardest where the model hangs "
-        "deepest", kind="min"))
+    checks.append(
+        Check(
+            "fill pressure at the crown / (gamma sag)",
+            float(-pt.min()) / (p["gamma"] * sag) if p["gamma"] and sag > 0 else 1.0,
+            0.9,
+            "p(z) = gamma (z - z0): the fill pushes hardest where the model hangs deepest",
+            kind="min",
+        )
+    )
     fields["cell"]["p"] = pt
     return checks, fields
 
 
-register(Scene("hanging-bridge", "Figures 9-10", "the inverted hanging bridge: own weight plus a hydrostatic fill "
-               "pressure", {"span": Param(3.0, "distance between the abutments (m)"),
-                            "width": Param(1.0, "width of the vault (m)"),
-                            "n_span": Param(31, "nodes along the span"), "n_width": Param(11, "nodes across"),
-                            "q": Param(1.0, "tension coefficient (N/m)"),
-                            "w": Param(0.6, "own weight per unit area (N/m^2); from about 1 N/m^2 the net principal "
-                                       "stresses turn compressive and the relaxation diverges (no stable equilibrium)"),
-                            "gamma": Param(1.5, "unit weight of the fill (N/m^3)"),
-                            "T0": Param(0.0, "film stress at the abutments (N/m)")},
-               build_bridge, check_bridge, {"tol": 1e-12}, oracle="Newton; (12); tensile net principal stresses"))
+register(
+    Scene(
+        "hanging-bridge",
+        "Figures 9-10",
+        "the inverted hanging bridge: own weight plus a hydrostatic fill pressure",
+        {
+            "span": Param(3.0, "distance between the abutments (m)"),
+            "width": Param(1.0, "width of the vault (m)"),
+            "n_span": Param(31, "nodes along the span"),
+            "n_width": Param(11, "nodes across"),
+            "q": Param(1.0, "tension coefficient (N/m)"),
+            "w": Param(
+                0.6,
+                "own weight per unit area (N/m^2); from about 1 N/m^2 the net principal "
+                "stresses turn compressive and the relaxation diverges (no stable equilibrium)",
+            ),
+            "gamma": Param(1.5, "unit weight of the fill (N/m^3)"),
+            "T0": Param(0.0, "film stress at the abutments (N/m)"),
+        },
+        build_bridge,
+        check_bridge,
+        {"tol": 1e-12},
+        oracle="Newton; (12); tensile net principal stresses",
+    )
+)

@@ -16,23 +16,31 @@ springs then follow the principal curvature directions.
 Measured: a_12 and a_11 - a_22 (quad_metric, relative to a_11), H (quadric fit, times the frame's half
 width, interior nodes two rows in from the cables) and the angle between each interior spring and the
 nearest principal curvature direction (0 for principal, 45 degrees for asymptotic springs)."""
+
 from __future__ import annotations
 
 import numpy as np
 
-from weingarten.measure import curvature, direction_angle, quad_metric
 from weingarten.gallery.nets import quad_grid
-from weingarten.scenes.base import Check, Param, Refinement, Scene, Setup, register
+from weingarten.measure import curvature, direction_angle, quad_metric
 from weingarten.net import Net
+from weingarten.scenes.base import Check, Param, Refinement, Scene, Setup, register
 
 PARAMS = {
     "n": Param(21, "grid nodes per side (odd)"),
     "c": Param(0.5, "corner heights +-c of the skew quadrilateral frame on [-1, 1]^2 (m)"),
     "q": Param(1.0, "tension coefficient of the springs (N/m)"),
-    "cable_tension": Param(3.0, "constant tension of the edge cables (N), in units of q x half width"),
-    "frame": Param("cables", "cables: the sliding edge cables of the figure; enneper: the boundary fixed on "
-                   "Enneper's surface (an exact discrete solution)"),
-    "boundary_springs": Param(1.0, "springs along the cables at this fraction of q/2 (the half strip); 0: none"),
+    "cable_tension": Param(
+        3.0, "constant tension of the edge cables (N), in units of q x half width"
+    ),
+    "frame": Param(
+        "cables",
+        "cables: the sliding edge cables of the figure; enneper: the boundary fixed on "
+        "Enneper's surface (an exact discrete solution)",
+    ),
+    "boundary_springs": Param(
+        1.0, "springs along the cables at this fraction of q/2 (the half strip); 0: none"
+    ),
 }
 
 
@@ -40,7 +48,7 @@ def enneper(u, v):
     """Enneper's minimal surface in its isothermal curvature-line coordinates (u, v): harmonic cubic
     polynomials, so the 5-point discrete Laplacian is exact and a zero-length spring grid along u, v (or
     along u +- v, the asymptotic lines) with its boundary fixed on the surface relaxes onto it exactly."""
-    return np.stack([u - u ** 3 / 3 + u * v ** 2, -v + v ** 3 / 3 - u * u * v, u * u - v * v], -1)
+    return np.stack([u - u**3 / 3 + u * v**2, -v + v**3 / 3 - u * u * v, u * u - v * v], -1)
 
 
 def _side_chains(X, nodes, tol=1e-9):
@@ -56,7 +64,9 @@ def _side_chains(X, nodes, tol=1e-9):
 def build(p, rotate):
     n = p["n"]
     if n < 5 or n % 2 == 0:
-        raise ValueError(f"{'principal' if rotate else 'asymptotic'}-minimal: n must be odd and >= 5, got {n}")
+        raise ValueError(
+            f"{'principal' if rotate else 'asymptotic'}-minimal: n must be odd and >= 5, got {n}"
+        )
     m = quad_grid(n, n, rotate45=rotate)
     X = m.nodes
     chains = _side_chains(X, m.boundary)
@@ -69,7 +79,10 @@ def build(p, rotate):
     keep = ~along | (p["boundary_springs"] > 0)
     edges, fam = m.edges[keep], m.family[keep]
     qe = np.where(along[keep], 0.5 * p["boundary_springs"], 1.0) * p["q"]
-    corners = [int(np.argmin(np.hypot(X[:, 0] - sx, X[:, 1] - sy))) for sx, sy in ((-1, -1), (1, -1), (1, 1), (-1, 1))]
+    corners = [
+        int(np.argmin(np.hypot(X[:, 0] - sx, X[:, 1] - sy)))
+        for sx, sy in ((-1, -1), (1, -1), (1, 1), (-1, 1))
+    ]
     if p["frame"] == "enneper":
         # grid (x, y) in [-1, 1]^2 scaled to (u, v) = a (x, y) [principal] or a ((x + y), (y - x))/2
         # [asymptotic]: springs along the curvature lines (rotate) or the asymptotic lines (aligned)
@@ -94,8 +107,13 @@ def build(p, rotate):
     # straight edges between the corners, bilinear interior (the hyperbolic paraboloid through the frame)
     start[:, 2] = p["c"] * X[:, 0] * X[:, 1]
     cables = np.concatenate([np.stack([ch[:-1], ch[1:]], 1) for ch in chains])
-    net = Net(nodes=start, springs=edges, q=qe, cables=cables,
-              cable_tension=np.full(len(cables), p["cable_tension"] * p["q"]))
+    net = Net(
+        nodes=start,
+        springs=edges,
+        q=qe,
+        cables=cables,
+        cable_tension=np.full(len(cables), p["cable_tension"] * p["q"]),
+    )
     for i, z in zc.items():
         net.nodes[i, 2] = z
     net.fix(corners)
@@ -118,9 +136,13 @@ def check(setup, result, p):
     a = float(np.mean(met["a11"][cc]))
     e = m.edges[cn[m.edges[:, 0]] & cn[m.edges[:, 1]]]
     dirs = X[e[:, 1]] - X[e[:, 0]]
-    def mid(dd):      # the principal direction at the spring's midpoint: sign-aligned mean of its two ends
+
+    def mid(
+        dd,
+    ):  # the principal direction at the spring's midpoint: sign-aligned mean of its two ends
         a0, a1 = dd[e[:, 0]], dd[e[:, 1]]
         return a0 + np.sign(np.einsum("ij,ij->i", a0, a1))[:, None] * a1
+
     ang = np.minimum(direction_angle(dirs, mid(c["d1"])), direction_angle(dirs, mid(c["d2"])))
     kscale = float(np.nanmax(np.abs(c["k1"][cn])))
     exact = "exact" in d
@@ -131,31 +153,81 @@ def check(setup, result, p):
     checks = []
     if exact:
         size = float(np.abs(d["exact"]).max())
-        checks.append(Check("max |x - Enneper| / size", float(np.abs(X - d["exact"]).max()) / size, 1e-9,
-                            "Enneper's surface: harmonic cubic coordinates, exact for the discrete Laplacian"))
+        checks.append(
+            Check(
+                "max |x - Enneper| / size",
+                float(np.abs(X - d["exact"]).max()) / size,
+                1e-9,
+                "Enneper's surface: harmonic cubic coordinates, exact for the discrete Laplacian",
+            )
+        )
     checks += [
-        Check("max |a12| / a11 (central region)", float(np.abs(met["a12"][cc]).max()) / a, lim(0.3),
-              "(9): springs meet the sliding cable nodes at 90 degrees, a12 = 0" if not principal else
-              "(10): a12 = D/2 constant, D = 0 by symmetry"),
-        Check("max |a11 - a22| / a11 (central region)", float(np.abs(met["a11"][cc] - met["a22"][cc]).max()) / a,
-              lim(0.3), "(9): D = (a11 - a22)/2 = 0 by symmetry" if not principal else
-              "(10): a11 = a22 (the two springs at a cable node are equally long)"),
-        Check("max |H| / max |kappa| (central region)", float(np.nanmax(np.abs(c["H"][cn]))) / kscale, lim(2.0),
-              "isotropic stress, no load: a minimal surface, H = 0"),
-        Check("max |angle(spring, principal) - " + ("0" if principal else "45 deg") + "| (deg)",
-              float(np.degrees(np.abs(ang - (0.0 if principal else np.pi / 4)).max())), lim(60.0),
-              "springs along the principal curvature directions (Figure 15)" if principal else
-              "springs along the asymptotic directions, 45 degrees from the principal ones (Figure 13)"),
-        Check("max |kappa| x half width", kscale, 0.05, "the surface is curved (the test is not vacuous)", kind="min"),
+        Check(
+            "max |a12| / a11 (central region)",
+            float(np.abs(met["a12"][cc]).max()) / a,
+            lim(0.3),
+            "(9): springs meet the sliding cable nodes at 90 degrees, a12 = 0"
+            if not principal
+            else "(10): a12 = D/2 constant, D = 0 by symmetry",
+        ),
+        Check(
+            "max |a11 - a22| / a11 (central region)",
+            float(np.abs(met["a11"][cc] - met["a22"][cc]).max()) / a,
+            lim(0.3),
+            "(9): D = (a11 - a22)/2 = 0 by symmetry"
+            if not principal
+            else "(10): a11 = a22 (the two springs at a cable node are equally long)",
+        ),
+        Check(
+            "max |H| / max |kappa| (central region)",
+            float(np.nanmax(np.abs(c["H"][cn]))) / kscale,
+            lim(2.0),
+            "isotropic stress, no load: a minimal surface, H = 0",
+        ),
+        Check(
+            "max |angle(spring, principal) - " + ("0" if principal else "45 deg") + "| (deg)",
+            float(np.degrees(np.abs(ang - (0.0 if principal else np.pi / 4)).max())),
+            lim(60.0),
+            "springs along the principal curvature directions (Figure 15)"
+            if principal
+            else "springs along the asymptotic directions, 45 degrees from the principal ones (Figure 13)",
+        ),
+        Check(
+            "max |kappa| x half width",
+            kscale,
+            0.05,
+            "the surface is curved (the test is not vacuous)",
+            kind="min",
+        ),
     ]
     return checks, {"node": {"H": c["H"]}, "cell": {}}
 
 
-register(Scene("asymptotic-minimal", "Figure 13", "springs between sliding edge cables: a minimal surface in "
-               "asymptotic coordinates", PARAMS, lambda p: build(p, False), check, {"tol": 1e-11},
-               oracle="(9) with D = 0, H = 0",
-               # no theoretical order: the cable frame's fixed corners limit it (0.4-0.9 measured)
-               refinement=Refinement("n", (21, 41), (21, 41, 81), "max |a12| / a11 (central region)", theory=None)))
-register(Scene("principal-minimal", "Figure 15", "the spring grid rotated by 45 degrees: springs along the principal "
-               "curvature directions", PARAMS, lambda p: build(p, True), check, {"tol": 1e-11},
-               oracle="(10) with D = 0, H = 0"))
+register(
+    Scene(
+        "asymptotic-minimal",
+        "Figure 13",
+        "springs between sliding edge cables: a minimal surface in asymptotic coordinates",
+        PARAMS,
+        lambda p: build(p, False),
+        check,
+        {"tol": 1e-11},
+        oracle="(9) with D = 0, H = 0",
+        # no theoretical order: the cable frame's fixed corners limit it (0.4-0.9 measured)
+        refinement=Refinement(
+            "n", (21, 41), (21, 41, 81), "max |a12| / a11 (central region)", theory=None
+        ),
+    )
+)
+register(
+    Scene(
+        "principal-minimal",
+        "Figure 15",
+        "the spring grid rotated by 45 degrees: springs along the principal curvature directions",
+        PARAMS,
+        lambda p: build(p, True),
+        check,
+        {"tol": 1e-11},
+        oracle="(10) with D = 0, H = 0",
+    )
+)

@@ -21,14 +21,15 @@ Why not Figure 16 itself: the paper gives no geometry, and a net of zero-length 
 sliding planes has a convex quadratic energy on an affine set whose minimiser is flat or collapsed (the
 cross-section shrinks to the walls' common line, or to a straight segment between parallel walls); the
 figure's bridge must be held by something the text does not describe.  Here the end arches are fixed."""
+
 from __future__ import annotations
 
 import numpy as np
 
-from weingarten.solvers.direct import solve_linear
-from weingarten.measure import grid_forms
 from weingarten.gallery.nets import quad_grid
+from weingarten.measure import grid_forms
 from weingarten.scenes.base import Check, Param, Scene, Setup, register
+from weingarten.solvers.direct import solve_linear
 
 PARAMS = {
     "n_along": Param(25, "nodes along the vault (x), the two end arches included"),
@@ -44,26 +45,34 @@ PARAMS = {
 def walls(p):
     """(normal, point) of the two walls y = +w and y = -w (at z = 0), leaning out by p['lean']."""
     g = np.radians(p["lean"])
-    return ((np.array([0.0, -np.cos(g), np.sin(g)]), np.array([0.0, p["w"], 0.0])),
-            (np.array([0.0, np.cos(g), np.sin(g)]), np.array([0.0, -p["w"], 0.0])))
+    return (
+        (np.array([0.0, -np.cos(g), np.sin(g)]), np.array([0.0, p["w"], 0.0])),
+        (np.array([0.0, np.cos(g), np.sin(g)]), np.array([0.0, -p["w"], 0.0])),
+    )
 
 
 def build(p):
     nu, nv = p["n_along"], p["n_across"]
     if nu < 7 or nv < 5:
-        raise ValueError(f"sliding-vault: n_along >= 7 and n_across >= 5 are needed, got {nu}, {nv}")
+        raise ValueError(
+            f"sliding-vault: n_along >= 7 and n_across >= 5 are needed, got {nu}, {nv}"
+        )
     if not (0.0 <= p["lean"] < 80.0) or min(p["L"], p["w"], p["H"], p["q"]) <= 0:
         raise ValueError("sliding-vault: need 0 <= lean < 80 degrees and L, w, H, q > 0")
     m = quad_grid(nu, nv, extent=((-p["L"], p["L"]), (0.0, np.pi)))
     u, phi = m.uv.T
     net = m.spring_net(p["q"])
-    net.nodes[:] = np.stack([u, p["w"] * np.cos(phi), p["H"] * np.sin(phi)], 1)   # a cylindrical start
+    net.nodes[:] = np.stack(
+        [u, p["w"] * np.cos(phi), p["H"] * np.sin(phi)], 1
+    )  # a cylindrical start
     idx = np.arange(m.n_nodes).reshape(nu, nv)
     net.fix(np.concatenate([idx[0], idx[-1]]))
     (nA, pA), (nB, pB) = walls(p)
     net.slide_on_plane(idx[1:-1, 0], nA, pA).slide_on_plane(idx[1:-1, -1], nB, pB)
     X_direct, t_direct = solve_linear(net)
-    return Setup(net, m, {"idx": idx, "direct": X_direct, "direct_seconds": t_direct, "h": np.pi / (nv - 1)})
+    return Setup(
+        net, m, {"idx": idx, "direct": X_direct, "direct_seconds": t_direct, "h": np.pi / (nv - 1)}
+    )
 
 
 def check(setup, result, p):
@@ -71,7 +80,7 @@ def check(setup, result, p):
     X, idx, h = result.nodes, d["idx"], d["h"]
     nu, nv = idx.shape
     size = float(np.abs(d["direct"]).max())
-    mid = slice(nu // 4, nu - 1 - nu // 4)          # the middle half, away from the fixed arches' corners
+    mid = slice(nu // 4, nu - 1 - nu // 4)  # the middle half, away from the fixed arches' corners
     (nA, _), (nB, _) = walls(p)
     angles = []
     for wall, inner, nrm in ((idx[mid, 0], idx[mid, 1], nA), (idx[mid, -1], idx[mid, -2], nB)):
@@ -82,24 +91,52 @@ def check(setup, result, p):
     tau, k1, k2 = g["tau"], g["k1"], g["k2"]
     kscale = float(max(np.abs(k1[mid][:, [0, -1]]).max(), np.abs(k2[mid][:, [0, -1]]).max()))
     # tau_g on the walls, extrapolated from the first two cell rows (distances h/2, 3h/2) to the wall
-    tw = np.concatenate([1.5 * tau[mid, 0] - 0.5 * tau[mid, 1], 1.5 * tau[mid, -1] - 0.5 * tau[mid, -2]])
+    tw = np.concatenate(
+        [1.5 * tau[mid, 0] - 0.5 * tau[mid, 1], 1.5 * tau[mid, -1] - 0.5 * tau[mid, -2]]
+    )
     t_wall = float(np.abs(tw).max()) / kscale
     t_quarter = float(np.abs(tau[mid, (nv - 1) // 4]).max()) / kscale
     checks = [
-        Check("max |x - direct sparse solve| / size", float(np.abs(X - d["direct"]).max()) / size, 1e-8,
-              "the linear equilibrium with the plane constraints, by a sparse LU in reduced coordinates"),
-        Check("max angle(spring off the wall, wall normal)", angle, 0.3 * h,
-              "the film meets a rigid plane at 90 degrees (no force in the plane at a sliding node); O(h)"),
-        Check("max |tau_g| / |kappa| on the walls", t_wall, 3.0 * h,
-              "Joachimsthal: a curve meeting a plane at a constant angle is a line of curvature, tau_g = 0; O(h)"),
-        Check("max |tau_g| / |kappa| a quarter across", t_quarter, 0.3,
-              "control: the coordinate lines are not principal everywhere (tau_g is not small inside)", kind="min"),
+        Check(
+            "max |x - direct sparse solve| / size",
+            float(np.abs(X - d["direct"]).max()) / size,
+            1e-8,
+            "the linear equilibrium with the plane constraints, by a sparse LU in reduced coordinates",
+        ),
+        Check(
+            "max angle(spring off the wall, wall normal)",
+            angle,
+            0.3 * h,
+            "the film meets a rigid plane at 90 degrees (no force in the plane at a sliding node); O(h)",
+        ),
+        Check(
+            "max |tau_g| / |kappa| on the walls",
+            t_wall,
+            3.0 * h,
+            "Joachimsthal: a curve meeting a plane at a constant angle is a line of curvature, tau_g = 0; O(h)",
+        ),
+        Check(
+            "max |tau_g| / |kappa| a quarter across",
+            t_quarter,
+            0.3,
+            "control: the coordinate lines are not principal everywhere (tau_g is not small inside)",
+            kind="min",
+        ),
     ]
     # grid_forms' cell (i, j) is quad_grid's quad i (n_across - 1) + j
     return checks, {"node": {"z": X[:, 2]}, "cell": {"tau_g": tau.ravel()}}
 
 
-register(Scene("sliding-vault", "Figure 16 (its principle: Joachimsthal)",
-               "zero-length springs between fixed end arches, their long sides sliding on leaning walls: "
-               "the walls are met at 90 degrees and the boundaries are lines of curvature", PARAMS, build, check,
-               {"tol": 1e-12}, oracle="direct solve with plane constraints; Joachimsthal tau_g = 0"))
+register(
+    Scene(
+        "sliding-vault",
+        "Figure 16 (its principle: Joachimsthal)",
+        "zero-length springs between fixed end arches, their long sides sliding on leaning walls: "
+        "the walls are met at 90 degrees and the boundaries are lines of curvature",
+        PARAMS,
+        build,
+        check,
+        {"tol": 1e-12},
+        oracle="direct solve with plane constraints; Joachimsthal tau_g = 0",
+    )
+)

@@ -20,15 +20,22 @@ are equal on any surface of revolution by symmetry, so that is not checked); the
 (0 on the pseudosphere: asymptotic lines; K/H on the barrel) and geodesic twist
 |tau| = |kI - kII| sqrt(a11 a22)/(a11 + a22) (claims LW-diagonal-curvature, LW-diagonal-twist),
 measured by finite differences along the diagonal node rows."""
+
 from __future__ import annotations
 
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from weingarten._generated.closed_forms import lw_a11, lw_a22, lw_diagonal_constant, lw_kappa_II, lw_P
+from weingarten._generated.closed_forms import (
+    lw_a11,
+    lw_a22,
+    lw_diagonal_constant,
+    lw_kappa_II,
+    lw_P,
+)
 from weingarten.gallery.nets import Mesh
-from weingarten.scenes.base import Check, Param, Refinement, Scene, Setup, register
 from weingarten.measure import quad_metric
+from weingarten.scenes.base import Check, Param, Refinement, Scene, Setup, register
 
 SURFACES = ("cmc", "pseudosphere", "positive-K")
 
@@ -37,7 +44,7 @@ def _profile_state(kind, R, C):
     """(rhs, y0, t-range, kappas) for the profile as an ODE in a parameter t, plus a function giving
     (r, z, dr, dz, kappa_m, kappa_p, speed) from the state; normal n = (z' cos, z' sin, -r')/|v|."""
     if kind == "cmc":
-        H = -1.0 / (2 * R)           # the unduloid between the cylinder of radius R and its neck C
+        H = -1.0 / (2 * R)  # the unduloid between the cylinder of radius R and its neck C
 
         def geo(t, y):
             r, z, phi = y
@@ -47,8 +54,10 @@ def _profile_state(kind, R, C):
         def deriv(t, y):
             r, z, phi = y
             return np.array([np.cos(phi), np.sin(phi), -2 * H - np.sin(phi) / r])
+
         return geo, deriv, np.array([C, 0.0, np.pi / 2]), {"T": 1.0, "S": 0.0, "p": -2.0 * H}
     if kind == "pseudosphere":
+
         def geo(t, y):
             t = y[0]
             sh, th = 1 / np.cosh(t), np.tanh(t)
@@ -56,14 +65,15 @@ def _profile_state(kind, R, C):
             dr, dz = -R * sh * th, R * th * th
             ddr, ddz = R * sh * (th * th - sh * sh), 2 * R * th * sh * sh
             v = np.hypot(dr, dz)
-            return r, z, dr, dz, (dz * ddr - dr * ddz) / v ** 3, -dz / (r * v), v
-        return geo, None, None, {"T": 0.0, "S": 1.0, "p": 2.0 / R ** 2}
+            return r, z, dr, dz, (dz * ddr - dr * ddz) / v**3, -dz / (r * v), v
 
-    def geo(t, y):          # positive-K barrel, unit speed in s = t
+        return geo, None, None, {"T": 0.0, "S": 1.0, "p": 2.0 / R**2}
+
+    def geo(t, y):  # positive-K barrel, unit speed in s = t
         s, z = y[0], y[1]
         r, dr = C * np.cos(s / R), -(C / R) * np.sin(s / R)
         dz = np.sqrt(1 - dr * dr)
-        ddr = -(C / R ** 2) * np.cos(s / R)
+        ddr = -(C / R**2) * np.cos(s / R)
         ddz = -dr * ddr / dz
         return r, z, dr, dz, dz * ddr - dr * ddz, -dz / r, 1.0
 
@@ -71,7 +81,8 @@ def _profile_state(kind, R, C):
         s = y[0]
         dr = -(C / R) * np.sin(s / R)
         return np.array([1.0, np.sqrt(1 - dr * dr)])
-    return geo, deriv, np.array([0.0, 0.0]), {"T": 0.0, "S": 1.0, "p": -2.0 / R ** 2}
+
+    return geo, deriv, np.array([0.0, 0.0]), {"T": 0.0, "S": 1.0, "p": -2.0 / R**2}
 
 
 def build_surface(kind, n, span, R=1.0, C=None, L=1.0):
@@ -88,20 +99,32 @@ def build_surface(kind, n, span, R=1.0, C=None, L=1.0):
 
     # the state as a function of u: d(state)/du = sqrt(a11)/|v| d(state)/dt
     if kind == "pseudosphere":
+
         def rhs(u, y):
             a11, a22, r, v = metric(0.0, y)
             return [np.sqrt(a11) / v]
-        y_start = np.array([0.6])          # t0 on the tractrix (t > 0)
+
+        y_start = np.array([0.6])  # t0 on the tractrix (t > 0)
     else:
+
         def rhs(u, y):
             a11, a22, r, v = metric(0.0, y)
             return np.sqrt(a11) / v * deriv(0.0, y)
+
         y_start = y0
         if kind == "positive-K":
             y_start = np.array([-0.5 * span, 0.0])
     # integrate far enough to cover the meridian span, then pick n nodes evenly in u
-    probe = solve_ivp(rhs, [0, 50.0], y_start, rtol=1e-13, atol=1e-14, dense_output=True, method="DOP853",
-                      events=_span_event(geo, metric, y_start, span, kind))
+    probe = solve_ivp(
+        rhs,
+        [0, 50.0],
+        y_start,
+        rtol=1e-13,
+        atol=1e-14,
+        dense_output=True,
+        method="DOP853",
+        events=_span_event(geo, metric, y_start, span, kind),
+    )
     u_end = probe.t_events[0][0] if len(probe.t_events[0]) else probe.t[-1]
     h = u_end / (n - 1)
     U = h * np.arange(n)
@@ -124,15 +147,38 @@ def build_surface(kind, n, span, R=1.0, C=None, L=1.0):
     X = np.stack([r[I] * np.cos(theta[J]), r[I] * np.sin(theta[J]), z[I]], -1).reshape(-1, 3)
     N = np.stack([nr[I] * np.cos(theta[J]), nr[I] * np.sin(theta[J]), nz[I]], -1).reshape(-1, 3)
     idx = np.arange(n * n).reshape(n, n)
-    quads = np.stack([idx[:-1, :-1].ravel(), idx[1:, :-1].ravel(), idx[1:, 1:].ravel(), idx[:-1, 1:].ravel()], 1)
-    edges = np.concatenate([np.stack([idx[:-1, :].ravel(), idx[1:, :].ravel()], 1),
-                            np.stack([idx[:, :-1].ravel(), idx[:, 1:].ravel()], 1)])
-    mesh = Mesh(nodes=X, edges=edges, quads=quads,
-                triangles=np.concatenate([quads[:, [0, 1, 2]], quads[:, [0, 2, 3]]]),
-                uv=np.stack([U[I].ravel(), (h * (J - (n - 1) / 2)).ravel()], 1),
-                boundary=np.unique(np.concatenate([idx[0], idx[-1], idx[:, 0], idx[:, -1]])))
-    return mesh, {"h": h, "c_spread": float(np.ptp(c) / c.mean()), "normals": N, "kI": km_, "kII": kp_,
-                  "a11": a11, "a22": a22, "T": T, "S": S, "p": p, "L": L, "n": n, "idx": idx}
+    quads = np.stack(
+        [idx[:-1, :-1].ravel(), idx[1:, :-1].ravel(), idx[1:, 1:].ravel(), idx[:-1, 1:].ravel()], 1
+    )
+    edges = np.concatenate(
+        [
+            np.stack([idx[:-1, :].ravel(), idx[1:, :].ravel()], 1),
+            np.stack([idx[:, :-1].ravel(), idx[:, 1:].ravel()], 1),
+        ]
+    )
+    mesh = Mesh(
+        nodes=X,
+        edges=edges,
+        quads=quads,
+        triangles=np.concatenate([quads[:, [0, 1, 2]], quads[:, [0, 2, 3]]]),
+        uv=np.stack([U[I].ravel(), (h * (J - (n - 1) / 2)).ravel()], 1),
+        boundary=np.unique(np.concatenate([idx[0], idx[-1], idx[:, 0], idx[:, -1]])),
+    )
+    return mesh, {
+        "h": h,
+        "c_spread": float(np.ptp(c) / c.mean()),
+        "normals": N,
+        "kI": km_,
+        "kII": kp_,
+        "a11": a11,
+        "a22": a22,
+        "T": T,
+        "S": S,
+        "p": p,
+        "L": L,
+        "n": n,
+        "idx": idx,
+    }
 
 
 def _span_event(geo, metric, y0, span, kind):
@@ -142,6 +188,7 @@ def _span_event(geo, metric, y0, span, kind):
     def ev(u, y):
         r, z = geo(u, y)[:2]
         return np.hypot(r - r0, z - z0) - span
+
     ev.terminal = True
     return ev
 
@@ -171,7 +218,9 @@ def build(p):
     surfaces = SURFACES if p["surface"] == "all" else (p["surface"],)
     for s in surfaces:
         if s not in SURFACES:
-            raise ValueError(f"tchebychev-diagonals: surface must be one of {', '.join(SURFACES)} or all, got {s!r}")
+            raise ValueError(
+                f"tchebychev-diagonals: surface must be one of {', '.join(SURFACES)} or all, got {s!r}"
+            )
     built = {s: build_surface(s, p["n"], p["span"]) for s in surfaces}
     first = built[surfaces[0]][0]
     return Setup(None, first, {"built": built})
@@ -184,7 +233,7 @@ def check(setup, result, p):
         h = d["h"]
         met = quad_metric(mesh.nodes, mesh.quads, h, h)
         P = lw_P(d["T"], d["S"], d["p"])
-        const = lw_diagonal_constant(d["T"], d["S"], d["p"], d["L"])      # a11 - s1 s2 a22, s1 = +1
+        const = lw_diagonal_constant(d["T"], d["S"], d["p"], d["L"])  # a11 - s1 s2 a22, s1 = +1
         if s == "cmc":
             proven, printed = met["a11"] - met["a22"], None
             target, pname = 0.0, "a11 - a22"
@@ -199,26 +248,54 @@ def check(setup, result, p):
             scale = abs(target)
         hh = h * h
         kII_lw = np.array([lw_kappa_II(k, d["T"], d["S"], d["p"]) for k in d["kI"]])
-        checks.append(Check(f"{s}: max |kII - kII(kI) of (2)| / |k|",
-                            float(np.abs(d["kII"] - kII_lw).max() / np.abs(d["kI"]).max()), 1e-9,
-                            "the profile (integrated on its own ODE) is the linear Weingarten surface 2TH + 2SK + p = 0: "
-                            "its parallel curvature is lw_kappa_II of its meridian curvature (LW-2-kappa-II)"))
-        checks.append(Check(f"{s}: spread of sqrt(a22)/r along the meridian", d["c_spread"], 1e-9,
-                            "lw_a22 is the metric of the parallels r^2 c^2 (the closed forms give a principal net)"))
-        checks.append(Check(f"{s}: max |{pname} - closed form| / scale", float(np.abs(proven - target).max()) / scale,
-                            2.0 * hh, "LW-3-difference / LW-3-sum / LW-S0-curvilinear-squares (lw_diagonal_constant); "
-                            "O(h^2) of the cell-centre metric"))
+        checks.append(
+            Check(
+                f"{s}: max |kII - kII(kI) of (2)| / |k|",
+                float(np.abs(d["kII"] - kII_lw).max() / np.abs(d["kI"]).max()),
+                1e-9,
+                "the profile (integrated on its own ODE) is the linear Weingarten surface 2TH + 2SK + p = 0: "
+                "its parallel curvature is lw_kappa_II of its meridian curvature (LW-2-kappa-II)",
+            )
+        )
+        checks.append(
+            Check(
+                f"{s}: spread of sqrt(a22)/r along the meridian",
+                d["c_spread"],
+                1e-9,
+                "lw_a22 is the metric of the parallels r^2 c^2 (the closed forms give a principal net)",
+            )
+        )
+        checks.append(
+            Check(
+                f"{s}: max |{pname} - closed form| / scale",
+                float(np.abs(proven - target).max()) / scale,
+                2.0 * hh,
+                "LW-3-difference / LW-3-sum / LW-S0-curvilinear-squares (lw_diagonal_constant); "
+                "O(h^2) of the cell-centre metric",
+            )
+        )
         if printed is not None:
             case = "K < 0" if P < 0 else "K > 0"
-            checks.append(Check(f"{s}: spread of the printed {'a11 - a22' if P < 0 else 'a11 + a22'} ({case}) / scale",
-                                float(np.ptp(printed)) / scale, 0.05,
-                                f"the paper's printed {case} case is refuted (erratum LW-K-{'negative' if P < 0 else 'positive'})",
-                                kind="min"))
+            checks.append(
+                Check(
+                    f"{s}: spread of the printed {'a11 - a22' if P < 0 else 'a11 + a22'} ({case}) / scale",
+                    float(np.ptp(printed)) / scale,
+                    0.05,
+                    f"the paper's printed {case} case is refuted (erratum LW-K-{'negative' if P < 0 else 'positive'})",
+                    kind="min",
+                )
+            )
         if P < 0 and s != "cmc":
             dl = np.concatenate([met["d02"], met["d13"]])
-            checks.append(Check(f"{s}: spread of the diagonal lengths / mean", float(np.ptp(dl) / dl.mean()), 2.0 * hh,
-                                "a11 + a22 constant: the diagonals (asymptotic lines) form a Tchebychev net of equal "
-                                "segments (LW-K-negative)"))
+            checks.append(
+                Check(
+                    f"{s}: spread of the diagonal lengths / mean",
+                    float(np.ptp(dl) / dl.mean()),
+                    2.0 * hh,
+                    "a11 + a22 constant: the diagonals (asymptotic lines) form a Tchebychev net of equal "
+                    "segments (LW-K-negative)",
+                )
+            )
         (k1, t1), (k2, t2) = diagonal_measures(mesh.nodes, d["normals"], d["idx"])
         n = d["n"]
         ii = np.repeat(np.arange(1, n - 1), n - 2)
@@ -226,23 +303,54 @@ def check(setup, result, p):
         kap = (kI * a11 + kII * a22) / (a11 + a22)
         tau = np.abs(kI - kII) * np.sqrt(a11 * a22) / (a11 + a22)
         ks = float(np.max(np.abs(d["kI"]) + np.abs(d["kII"])))
-        checks.append(Check(f"{s}: max |kappa_diag - (b11+b22)/(a11+a22)| / |k|",
-                            float(max(np.abs(k1 - kap).max(), np.abs(k2 - kap).max())) / ks, 5.0 * hh,
-                            "LW-diagonal-curvature" + (" (0: asymptotic lines)" if P < 0 and s != "cmc" else
-                                                       " (K/H, LW-K-positive)" if s == "positive-K" else " (H)")))
-        checks.append(Check(f"{s}: max ||tau_diag| - |kI-kII| sqrt(a11 a22)/(a11+a22)| / |k|",
-                            float(max(np.abs(t1 - tau).max(), np.abs(t2 - tau).max())) / ks, 5.0 * hh,
-                            "LW-diagonal-twist"))
+        checks.append(
+            Check(
+                f"{s}: max |kappa_diag - (b11+b22)/(a11+a22)| / |k|",
+                float(max(np.abs(k1 - kap).max(), np.abs(k2 - kap).max())) / ks,
+                5.0 * hh,
+                "LW-diagonal-curvature"
+                + (
+                    " (0: asymptotic lines)"
+                    if P < 0 and s != "cmc"
+                    else " (K/H, LW-K-positive)"
+                    if s == "positive-K"
+                    else " (H)"
+                ),
+            )
+        )
+        checks.append(
+            Check(
+                f"{s}: max ||tau_diag| - |kI-kII| sqrt(a11 a22)/(a11+a22)| / |k|",
+                float(max(np.abs(t1 - tau).max(), np.abs(t2 - tau).max())) / ks,
+                5.0 * hh,
+                "LW-diagonal-twist",
+            )
+        )
         fields[s] = {"a11": met["a11"], "a22": met["a22"]}
     first = next(iter(fields))
     return checks, {"cell": {"a11_minus_a22": fields[first]["a11"] - fields[first]["a22"]}}
 
 
-register(Scene("tchebychev-diagonals", "section 'Linear Weingarten surface': (3), the K < 0 and K > 0 cases",
-               "principal-curvature nets with the closed-form spacing on CMC, K < 0 and K > 0 surfaces of revolution",
-               {"surface": Param("all", "cmc, pseudosphere, positive-K or all"),
-                "n": Param(21, "nodes per side of each net"),
-                "span": Param(1.2, "meridian chord covered (m), radius R = 1")},
-               build, check, {}, oracle="a11 -+ a22 constant (corrected (3)); equal diagonals; kappa, tau",
-               refinement=Refinement("n", (21, 41), (21, 41, 81), "pseudosphere: max |a11 + a22 - closed form| / scale",
-                                     mesh_size=lambda run: float(next(iter(run.setup.data["built"].values()))[1]["h"]))))
+register(
+    Scene(
+        "tchebychev-diagonals",
+        "section 'Linear Weingarten surface': (3), the K < 0 and K > 0 cases",
+        "principal-curvature nets with the closed-form spacing on CMC, K < 0 and K > 0 surfaces of revolution",
+        {
+            "surface": Param("all", "cmc, pseudosphere, positive-K or all"),
+            "n": Param(21, "nodes per side of each net"),
+            "span": Param(1.2, "meridian chord covered (m), radius R = 1"),
+        },
+        build,
+        check,
+        {},
+        oracle="a11 -+ a22 constant (corrected (3)); equal diagonals; kappa, tau",
+        refinement=Refinement(
+            "n",
+            (21, 41),
+            (21, 41, 81),
+            "pseudosphere: max |a11 + a22 - closed form| / scale",
+            mesh_size=lambda run: float(next(iter(run.setup.data["built"].values()))[1]["h"]),
+        ),
+    )
+)

@@ -23,6 +23,7 @@ The method (Vanek, Mandel and Brezina's smoothed aggregation, as pyamg builds it
   a symmetric positive definite preconditioner, accelerating conjugate gradients
   run on up to 3 columns at once (each with its own step lengths).
 """
+
 from __future__ import annotations
 
 import time
@@ -233,9 +234,11 @@ def aggregate_ref(A, theta):
     n = A.shape[0]
     strong = []
     for i in range(n):
-        row = A.indices[A.indptr[i]:A.indptr[i + 1]]
-        val = A.data[A.indptr[i]:A.indptr[i + 1]]
-        strong.append([int(j) for j, a in zip(row, val) if j != i and abs(a) >= theta * np.sqrt(d[i] * d[j])])
+        row = A.indices[A.indptr[i] : A.indptr[i + 1]]
+        val = A.data[A.indptr[i] : A.indptr[i + 1]]
+        strong.append(
+            [int(j) for j, a in zip(row, val) if j != i and abs(a) >= theta * np.sqrt(d[i] * d[j])]
+        )
     agg = -np.ones(n, np.int64)
     m = 0
     for i in range(n):
@@ -267,6 +270,7 @@ def gauss_seidel_ref(A, X, B, forward=True):
     else:
         M, N = sps.triu(A, 0).tocsr(), sps.tril(A, -1)
     from scipy.sparse.linalg import spsolve_triangular
+
     return spsolve_triangular(M, B - N @ X, lower=forward)
 
 
@@ -275,6 +279,7 @@ def gauss_seidel_ref(A, X, B, forward=True):
 class Level:
     """One level: A (CSR, its arrays), its diagonal, and the prolongator P to it from the next coarser level
     with its transpose R = P^T (None on the coarsest)."""
+
     A: sps.csr_matrix
     diag: np.ndarray
     P: sps.csr_matrix | None = None
@@ -285,7 +290,7 @@ class Level:
 @dataclass
 class Hierarchy:
     levels: list
-    coarse_factor: object         # the coarsest A's factorisation: cho_factor's tuple (dense) or a SuperLU
+    coarse_factor: object  # the coarsest A's factorisation: cho_factor's tuple (dense) or a SuperLU
     seconds: float
 
     @property
@@ -302,10 +307,15 @@ def _csr(A):
     """A as CSR with sorted, contiguous arrays: float64 values, int32 indices where nnz < 2^31 (else int64)."""
     A = sps.csr_matrix(A)
     A.sort_indices()
-    it = np.int32 if A.nnz < 2 ** 31 - 1 and A.shape[1] < 2 ** 31 - 1 else np.int64
-    if (A.data.dtype == np.float64 and A.indices.dtype == it and A.indptr.dtype == it and A.data.flags.c_contiguous
-            and A.indices.flags.c_contiguous):
-        return A                                          # already so: no copy
+    it = np.int32 if A.nnz < 2**31 - 1 and A.shape[1] < 2**31 - 1 else np.int64
+    if (
+        A.data.dtype == np.float64
+        and A.indices.dtype == it
+        and A.indptr.dtype == it
+        and A.data.flags.c_contiguous
+        and A.indices.flags.c_contiguous
+    ):
+        return A  # already so: no copy
     out = sps.csr_matrix(A.shape)
     out.data = np.ascontiguousarray(A.data, np.float64)
     out.indices = np.ascontiguousarray(A.indices, it)
@@ -328,7 +338,7 @@ def _spectral_radius(A, d, steps: int = LANCZOS_STEPS) -> float:
     alpha, beta = [], []
     v_old, b = np.zeros(n), 0.0
     for _ in range(min(steps, n)):
-        w = s * (A @ (s * v)) - b * v_old                # (D^-1/2 A D^-1/2) v without forming it
+        w = s * (A @ (s * v)) - b * v_old  # (D^-1/2 A D^-1/2) v without forming it
         a = float(v @ w)
         w -= a * v
         alpha.append(a)
@@ -338,7 +348,7 @@ def _spectral_radius(A, d, steps: int = LANCZOS_STEPS) -> float:
         beta.append(b)
         v_old, v = v, w / b
     k = len(alpha)
-    Tk = np.diag(alpha) + np.diag(beta[:k - 1], 1) + np.diag(beta[:k - 1], -1)
+    Tk = np.diag(alpha) + np.diag(beta[: k - 1], 1) + np.diag(beta[: k - 1], -1)
     return min(float(np.linalg.eigvalsh(Tk)[-1]), gersh)
 
 
@@ -355,7 +365,9 @@ def hierarchy(A, theta: float = THETA, max_coarse: int = MAX_COARSE) -> Hierarch
         d = A.diagonal()
         if not np.all(d > 0):
             i = int(np.flatnonzero(~(d > 0))[0])
-            raise ValueError(f"amg.hierarchy: row {i} has diagonal {d[i]} <= 0 (not positive definite)")
+            raise ValueError(
+                f"amg.hierarchy: row {i} has diagonal {d[i]} <= 0 (not positive definite)"
+            )
         lv = Level(A, np.ascontiguousarray(d))
         levels.append(lv)
         n = A.shape[0]
@@ -373,20 +385,23 @@ def hierarchy(A, theta: float = THETA, max_coarse: int = MAX_COARSE) -> Hierarch
             gauss_seidel_homogeneous(A.indptr, A.indices, A.data, lv.diag, b, True)
             gauss_seidel_homogeneous(A.indptr, A.indices, A.data, lv.diag, b, False)
         norm = np.sqrt(np.bincount(agg, weights=b * b, minlength=m))
-        T = sps.csr_matrix((b / np.where(norm[agg] > 0, norm[agg], 1.0), (np.arange(n), agg)), shape=(n, m))
+        T = sps.csr_matrix(
+            (b / np.where(norm[agg] > 0, norm[agg], 1.0), (np.arange(n), agg)), shape=(n, m)
+        )
         cand = norm
         rho = _spectral_radius(A, d)
         AT = (A @ T).tocsr()
-        AT.data *= np.repeat((4.0 / 3.0 / rho) / d, np.diff(AT.indptr))   # omega D^-1 A T, by rows
+        AT.data *= np.repeat((4.0 / 3.0 / rho) / d, np.diff(AT.indptr))  # omega D^-1 A T, by rows
         P = _csr(T - AT)
-        del T, AT                                         # (the setup's peak memory)
+        del T, AT  # (the setup's peak memory)
         lv.P, lv.R = P, _csr(P.T)
         A = _csr(lv.R @ (A @ P))
     last = levels[-1].A
     if last.shape[0] <= 4 * max_coarse:
         factor = sla.cho_factor(last.toarray())
-    else:                 # coarsening stalled on a large level (e.g. rows coupled to held nodes only): stay sparse
+    else:  # coarsening stalled on a large level (e.g. rows coupled to held nodes only): stay sparse
         from scipy.sparse.linalg import splu
+
         factor = splu(last.tocsc())
     return Hierarchy(levels, factor, time.perf_counter() - t0)
 
@@ -405,7 +420,7 @@ def vcycle(h: Hierarchy, B: np.ndarray, out: np.ndarray) -> np.ndarray:
     definite preconditioner.  (A symmetric sweep on each side took 11 iterations instead of 15 at 999^2, each 2x
     as dear: 1.47x slower in all.)"""
     L = h.levels
-    xs = [out] + [_work(lv)["x"] for lv in L[1:]]          # the finest level works in B and out themselves
+    xs = [out] + [_work(lv)["x"] for lv in L[1:]]  # the finest level works in B and out themselves
     bs = [B] + [_work(lv)["b"] for lv in L[1:]]
     for i, lv in enumerate(L[:-1]):
         A = lv.A
@@ -430,6 +445,7 @@ def vcycle(h: Hierarchy, B: np.ndarray, out: np.ndarray) -> np.ndarray:
 class Solution:
     """X (n, k); iterations (per column); relative_residual (the largest ||b - A x|| / ||b|| over the columns);
     levels and operator complexity of the hierarchy; setup and solve seconds."""
+
     X: np.ndarray
     iterations: list
     relative_residual: float
@@ -439,8 +455,9 @@ class Solution:
     solve_seconds: float
 
 
-def solve(A, B, tol: float = 1e-10, max_iterations: int = 500, h: Hierarchy | None = None,
-          labels=None) -> Solution:
+def solve(
+    A, B, tol: float = 1e-10, max_iterations: int = 500, h: Hierarchy | None = None, labels=None
+) -> Solution:
     """Conjugate gradients preconditioned by the V-cycle on A X = B (B (n,) or (n, k), k <= 3: the columns
     iterated together), each column to ||b - A x|| <= tol ||b||.  RuntimeError naming the column (``labels[c]``,
     default 'column c') and its residual when max_iterations do not reach tol."""
@@ -454,7 +471,7 @@ def solve(A, B, tol: float = 1e-10, max_iterations: int = 500, h: Hierarchy | No
     t0 = time.perf_counter()
     A0 = h.levels[0].A
     n = B.shape[0]
-    R = np.zeros((n, 3))                                  # the residual, from X = 0: B padded to 3 columns
+    R = np.zeros((n, 3))  # the residual, from X = 0: B padded to 3 columns
     R[:, :k] = B
     X = np.zeros((n, 3))
     nb = np.linalg.norm(R, axis=0)
@@ -484,14 +501,23 @@ def solve(A, B, tol: float = 1e-10, max_iterations: int = 500, h: Hierarchy | No
         beta = np.where(active, rz_new / np.where(rz != 0, rz, 1.0), 0.0)
         cg_direction(Pd, Z, beta)
         rz[:] = rz_new
-    Z[:] = 0.0                                            # the true residual at the end (Z and Q are free now)
+    Z[:] = 0.0  # the true residual at the end (Z and Q are free now)
     Z[:, :k] = B
     residual(A0.indptr, A0.indices, A0.data, X, Z, Q)
     rel = (np.linalg.norm(Q, axis=0) / np.where(nb > 0, nb, 1.0))[:k]
     worst = int(np.argmax(rel))
     if not rel[worst] <= 10 * tol:
         name = labels[worst] if labels is not None else f"column {worst}"
-        raise RuntimeError(f"{name} stopped after {int(its[worst])} iterations at relative residual "
-                           f"{rel[worst]:.2e} (tol {tol:g})")
-    return Solution(X[:, 0].copy() if one else X[:, :k].copy(), its[:k].tolist(), float(rel.max()), len(h.levels),
-                    h.operator_complexity, h.seconds, time.perf_counter() - t0)
+        raise RuntimeError(
+            f"{name} stopped after {int(its[worst])} iterations at relative residual "
+            f"{rel[worst]:.2e} (tol {tol:g})"
+        )
+    return Solution(
+        X[:, 0].copy() if one else X[:, :k].copy(),
+        its[:k].tolist(),
+        float(rel.max()),
+        len(h.levels),
+        h.operator_complexity,
+        h.seconds,
+        time.perf_counter() - t0,
+    )

@@ -12,6 +12,7 @@ but couple the coordinates: such a node is x = x_0 + s e_1 + t e_2 with e_1, e_2
 plane (two planes, or a line: x = x_0 + s e along it), and the total potential 1/2 x^T (L (x) I_3) x - f.x is
 minimised over the reduced coordinates, x = T y + x_0:  T^T K T y = T^T (f - K x_0), K = L (x) I_3.
 """
+
 from __future__ import annotations
 
 import time
@@ -45,10 +46,15 @@ class LinearSolution(tuple):
 
     def __new__(cls, X, seconds, backend, factorisations):
         self = super().__new__(cls, (X, seconds))
-        self.nodes, self.seconds, self.backend, self.factorisations = X, seconds, backend, factorisations
+        self.nodes, self.seconds, self.backend, self.factorisations = (
+            X,
+            seconds,
+            backend,
+            factorisations,
+        )
         return self
 
-    def __getnewargs__(self):            # pickle and copy (a process pool's result, a cache)
+    def __getnewargs__(self):  # pickle and copy (a process pool's result, a cache)
         return self.nodes, self.seconds, self.backend, self.factorisations
 
 
@@ -76,11 +82,15 @@ def solve_linear(net: Net, backend: str = "auto") -> LinearSolution:
     L_FF is factorised once per distinct set of free coordinates (once where every node is held in all three or
     none) and the coordinates sharing it are solved together."""
     if set(net.features) - LINEAR:
-        raise ValueError(f"solve_linear handles springs-only nets with fixed loads and plane or line slides, not "
-                         f"{net.features} (use relax or newton)")
+        raise ValueError(
+            f"solve_linear handles springs-only nets with fixed loads and plane or line slides, not "
+            f"{net.features} (use relax or newton)"
+        )
     if np.any(net.slide_kind == SPHERE):
-        raise ValueError("solve_linear: sliding on a sphere is nonlinear; only plane and line slides are linear "
-                         "(use relax or newton)")
+        raise ValueError(
+            "solve_linear: sliding on a sphere is nonlinear; only plane and line slides are linear "
+            "(use relax or newton)"
+        )
     net.validate()
     t0 = time.perf_counter()
     if len(net.slide_nodes):
@@ -96,7 +106,9 @@ def solve_linear(net: Net, backend: str = "auto") -> LinearSolution:
         f = factorise(LF[:, F], symmetric=True, backend=backend)
         X[np.ix_(F, cs)] = f.solve(rhs).reshape(len(F), len(cs))
         used.append(f.backend)
-    return LinearSolution(X, time.perf_counter() - t0, "+".join(sorted(set(used))) or "none", len(used))
+    return LinearSolution(
+        X, time.perf_counter() - t0, "+".join(sorted(set(used))) or "none", len(used)
+    )
 
 
 def _plane_basis(normals, point_offsets, x_start):
@@ -113,7 +125,7 @@ def _solve_sliding(net: Net, backend: str = "auto"):
     n = net.n_nodes
     planes = {}
     for i, code, prm in zip(net.slide_nodes, net.slide_kind, net.slide_params):
-        c, N, _ = BY_CODE[int(code)].constraints(net.nodes[i], prm)     # linear rows N x = N x_i - c
+        c, N, _ = BY_CODE[int(code)].constraints(net.nodes[i], prm)  # linear rows N x = N x_i - c
         for row, cv in zip(N, c):
             planes.setdefault(int(i), []).append(np.array([*row, row @ net.nodes[i] - cv]))
     x0 = net.nodes.copy()
@@ -122,18 +134,22 @@ def _solve_sliding(net: Net, backend: str = "auto"):
     constrained[list(planes)] = True
     bases = {}
     for i in np.flatnonzero(constrained):
-        normals = [np.eye(3)[c] for c in range(3) if net.fixed[i, c]] + [prm[:3] for prm in planes.get(int(i), ())]
-        offsets = [net.nodes[i, c] for c in range(3) if net.fixed[i, c]] + [prm[3] for prm in planes.get(int(i), ())]
+        normals = [np.eye(3)[c] for c in range(3) if net.fixed[i, c]] + [
+            prm[:3] for prm in planes.get(int(i), ())
+        ]
+        offsets = [net.nodes[i, c] for c in range(3) if net.fixed[i, c]] + [
+            prm[3] for prm in planes.get(int(i), ())
+        ]
         x0[i], bases[int(i)] = _plane_basis(normals, np.array(offsets), net.nodes[i])
-    k = np.full(n, 3)                        # reduced coordinates per node
+    k = np.full(n, 3)  # reduced coordinates per node
     k[list(bases)] = [len(b) for b in bases.values()]
     start = np.concatenate([[0], np.cumsum(k)])
-    D = np.zeros((int(start[-1]), 3))        # the direction of each reduced coordinate in space
+    D = np.zeros((int(start[-1]), 3))  # the direction of each reduced coordinate in space
     node = np.repeat(np.arange(n), k)
     free = ~constrained
     D[start[:-1][free][:, None] + np.arange(3)] = np.eye(3)
     for i, b in bases.items():
-        D[start[i]:start[i + 1]] = b
+        D[start[i] : start[i + 1]] = b
     rows = (3 * node[:, None] + np.arange(3)).ravel()
     T = sps.csr_matrix((D.ravel(), (rows, np.repeat(np.arange(len(D)), 3))), shape=(3 * n, len(D)))
     K = sps.kron(laplacian(net), sps.identity(3), format="csr")

@@ -12,6 +12,7 @@ below ``tol``, with every length constraint met to ``tol``.  The run stops by it
 and a state inside a chunk is recovered by replaying the deterministic driver from that snapshot -- the best
 state, and after a divergence the last finite state, which the element groups then examine for what broke.
 """
+
 from __future__ import annotations
 
 import sys
@@ -20,12 +21,13 @@ import time
 import numpy as np
 
 from weingarten.elements.base import ConstraintGroup, ForceGroup, Group, ReactionGroup
+from weingarten.elements.tangent import film_only_nodes
 from weingarten.net import Net
+from weingarten.progress import ResidualBar
 from weingarten.result import Result
 from weingarten.solvers.driver import driver, pack
 from weingarten.solvers.stopping import Chunk, Monitor, Stop, StopPolicy
-from weingarten.elements.tangent import film_only_nodes
-from weingarten.progress import ResidualBar
+
 
 class Work:
     """The relaxation's work arrays (flat (3n,) x, v, f; per-node masses) and the driver's arguments."""
@@ -38,11 +40,13 @@ class Work:
             if X0.shape != net.nodes.shape:
                 raise ValueError(f"x0: expected shape {net.nodes.shape}, got {X0.shape}")
             if not np.all(np.isfinite(X0)):
-                raise ValueError(f"x0: node {int(np.argmax(~np.isfinite(X0).all(axis=1)))} has a non-finite coordinate")
+                raise ValueError(
+                    f"x0: node {int(np.argmax(~np.isfinite(X0).all(axis=1)))} has a non-finite coordinate"
+                )
             x = np.where(net.fixed, net.nodes, X0).reshape(-1).copy()
         self.x, self.v, self.f = x, np.zeros_like(x), np.zeros_like(x)
         self.m, self.im = np.zeros(n), np.zeros(3 * n)
-        self.free = (~net.fixed.reshape(-1)).view(np.uint8)   # 1 byte per coordinate
+        self.free = (~net.fixed.reshape(-1)).view(np.uint8)  # 1 byte per coordinate
         self.args = pack(net)
         self.A = tuple(self.args.values())
         self.state = [a for g in net.active_groups() for a in g.STATE]
@@ -82,7 +86,9 @@ def _check_options(net, tol, viscous, damping, safety, max_iterations, chunk, hi
     if damping not in ("kinetic", "viscous"):
         raise ValueError(f"damping must be 'kinetic' or 'viscous', got {damping!r}")
     if not (safety >= 1.0):
-        raise ValueError(f"safety must be >= 1 (the masses must satisfy the stability bound), got {safety}")
+        raise ValueError(
+            f"safety must be >= 1 (the masses must satisfy the stability bound), got {safety}"
+        )
     if int(max_iterations) < 1 or int(chunk) < 1 or int(history_every) < 1:
         raise ValueError("max_iterations, chunk and history_every must be positive integers")
 
@@ -97,6 +103,7 @@ def _check_struts(net: Net):
         return
     import scipy.sparse as sps
     from scipy.sparse.linalg import splu
+
     e = int(np.argmax(q < 0))
     head = f"spring {e} has tension coefficient q = {q[e]} (a strut; {int((q < 0).sum())} struts)"
     X = net.nodes
@@ -108,36 +115,60 @@ def _check_struts(net: Net):
             Jg = g.jacobian(X)
             J = Jg if J is None else J + Jg
     except NotImplementedError:
-        raise ValueError(f"{head}: relax takes struts only where it can check that the net's stiffness is positive "
-                         f"definite, which needs every group's Jacobian; use weingarten.newton") from None
+        raise ValueError(
+            f"{head}: relax takes struts only where it can check that the net's stiffness is positive "
+            f"definite, which needs every group's Jacobian; use weingarten.newton"
+        ) from None
     free = np.flatnonzero(~net.fixed.reshape(-1))
     if J is None or not len(free):
         return
     K = -sps.csr_matrix(J)[free][:, free]
     K = (0.5 * (K + K.T)).tocsc()
     try:
-        lu = splu(K, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options={"SymmetricMode": True})
+        lu = splu(
+            K, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options={"SymmetricMode": True}
+        )
         piv = lu.U.diagonal()
         negative = int(np.sum(piv <= 0))
     except RuntimeError:
         negative = -1
     if negative:
-        what = ("singular" if negative < 0 else
-                f"not positive definite ({negative} negative or zero pivot{'s' if negative > 1 else ''})")
-        raise ValueError(f"{head}: the net's stiffness is {what}, so dynamic relaxation would run away from its "
-                         f"equilibrium; solve it with weingarten.solve_linear (springs, loads, planes and lines) or "
-                         f"weingarten.newton")
+        what = (
+            "singular"
+            if negative < 0
+            else f"not positive definite ({negative} negative or zero pivot{'s' if negative > 1 else ''})"
+        )
+        raise ValueError(
+            f"{head}: the net's stiffness is {what}, so dynamic relaxation would run away from its "
+            f"equilibrium; solve it with weingarten.solve_linear (springs, loads, planes and lines) or "
+            f"weingarten.newton"
+        )
 
 
 def _size(x) -> float:
-    return max(float(np.ptp(x.reshape(-1, 3), axis=0).max()) if len(x) else 0.0, np.finfo(float).tiny)
+    return max(
+        float(np.ptp(x.reshape(-1, 3), axis=0).max()) if len(x) else 0.0, np.finfo(float).tiny
+    )
 
 
-def dynamic_relaxation(net: Net, *, tol: float = 1e-10, max_iterations: int = 1_000_000,
-                       damping: str = "kinetic", viscous: float = 0.05, safety: float = 1.1, chunk: int = 256,
-                       callback=None, stall_window: int | None = None, progress: bool | None = None,
-                       history_every: int = 1, progress_after: float = 2.0, x0=None,
-                       policy: StopPolicy | None = None, film_tangent: str = "auto") -> Result:
+def dynamic_relaxation(
+    net: Net,
+    *,
+    tol: float = 1e-10,
+    max_iterations: int = 1_000_000,
+    damping: str = "kinetic",
+    viscous: float = 0.05,
+    safety: float = 1.1,
+    chunk: int = 256,
+    callback=None,
+    stall_window: int | None = None,
+    progress: bool | None = None,
+    history_every: int = 1,
+    progress_after: float = 2.0,
+    x0=None,
+    policy: StopPolicy | None = None,
+    film_tangent: str = "auto",
+) -> Result:
     """Relax ``net`` to equilibrium by dynamic relaxation with kinetic (or viscous) damping.
 
     The options are :func:`weingarten.relax`'s (its docstring describes each); ``relax(net, method='dr')`` calls
@@ -149,7 +180,11 @@ def dynamic_relaxation(net: Net, *, tol: float = 1e-10, max_iterations: int = 1_
         raise ValueError(f"film_tangent must be 'auto' or 'off', got {film_tangent!r}")
     net.validate()
     _check_struts(net)
-    if film_tangent == "auto" and net.group("films") is not None and net.group("film_tangent") is None:
+    if (
+        film_tangent == "auto"
+        and net.group("films") is not None
+        and net.group("film_tangent") is None
+    ):
         if len(film_only_nodes(net)):
             net = net.copy().regularise_film()
             net.group("film_tangent").validate(net)
@@ -161,9 +196,13 @@ def dynamic_relaxation(net: Net, *, tol: float = 1e-10, max_iterations: int = 1_
     drv = driver(feats)
     w = Work(net, x0)
     groups = net.active_groups()
-    monitored = [g for g in groups if isinstance(g, ConstraintGroup) and not isinstance(g, ReactionGroup)]
+    monitored = [
+        g for g in groups if isinstance(g, ConstraintGroup) and not isinstance(g, ReactionGroup)
+    ]
     dt = 1.0
-    for g in groups:          # e.g. the slides' reactions enter the masses (curved constraints' geometric stiffness)
+    for g in (
+        groups
+    ):  # e.g. the slides' reactions enter the masses (curved constraints' geometric stiffness)
         g.prepare(drv, w.x, w.f, w.args, w.A)
     drv.masses(w.x, w.m, w.im, w.free, dt, safety, *w.A)
     chunk = int(chunk)
@@ -189,8 +228,26 @@ def dynamic_relaxation(net: Net, *, tol: float = 1e-10, max_iterations: int = 1_
     def replay(snap: Snapshot, steps: int):
         snap.restore(w)
         if steps:
-            out = drv.run(w.x, w.v, w.f, w.m, w.im, w.free, dt, safety, steps, snap.tol_abs, tol, w.ke_prev, w.restart,
-                          kinetic, viscous, np.zeros(steps), np.zeros(steps), *w.A)
+            out = drv.run(
+                w.x,
+                w.v,
+                w.f,
+                w.m,
+                w.im,
+                w.free,
+                dt,
+                safety,
+                steps,
+                snap.tol_abs,
+                tol,
+                w.ke_prev,
+                w.restart,
+                kinetic,
+                viscous,
+                np.zeros(steps),
+                np.zeros(steps),
+                *w.A,
+            )
             w.ke_prev, w.restart = out[4], out[5]
 
     while stop is None:
@@ -198,16 +255,46 @@ def dynamic_relaxation(net: Net, *, tol: float = 1e-10, max_iterations: int = 1_
         tol_abs = tol * fref
         current.save(w, it, tol_abs)
         done, status, res, worst, w.ke_prev, w.restart, rs, outer, last_outer = drv.run(
-            w.x, w.v, w.f, w.m, w.im, w.free, dt, safety, n_iter, tol_abs, tol, w.ke_prev, w.restart, kinetic, viscous,
-            hist_res, hist_ke, *w.A)
+            w.x,
+            w.v,
+            w.f,
+            w.m,
+            w.im,
+            w.free,
+            dt,
+            safety,
+            n_iter,
+            tol_abs,
+            tol,
+            w.ke_prev,
+            w.restart,
+            kinetic,
+            viscous,
+            hist_res,
+            hist_ke,
+            *w.A,
+        )
         resets += rs
         now = time.perf_counter() - t0
         finite = status != 2
         fref_end = max(drv.max_member_force(w.x, *w.A), np.finfo(float).tiny) if finite else fref
-        if finite:       # (after a non-finite step: the last finite value)
+        if finite:  # (after a non-finite step: the last finite value)
             cerr = max((g.monitor_error(w.x, w.args) for g in monitored), default=0.0)
-        rec = Chunk(it, done, status, hist_res, hist_ke, rs, outer, last_outer, fref, fref_end, cerr,
-                    _size(w.x) if finite else np.inf, res)
+        rec = Chunk(
+            it,
+            done,
+            status,
+            hist_res,
+            hist_ke,
+            rs,
+            outer,
+            last_outer,
+            fref,
+            fref_end,
+            cerr,
+            _size(w.x) if finite else np.inf,
+            res,
+        )
         keep = np.flatnonzero((np.arange(it, it + done) % history_every) == 0)
         H["iteration"].append(it + keep)
         H["residual"].append(hist_res[keep] / fref)
@@ -215,21 +302,42 @@ def dynamic_relaxation(net: Net, *, tol: float = 1e-10, max_iterations: int = 1_
         H["time"].append(np.full(len(keep), now))
         stop, new_best = mon.update(rec)
         if finite and (stop is None or stop.kind in ("converged", "stalled", "cap")) and watched:
-            why = [m for m in (g.watch(w.x.reshape(-1, 3), X_start, w.args, policy, stop.kind if stop else None,
-                                       it + done) for g in watched) if m]
+            why = [
+                m
+                for m in (
+                    g.watch(
+                        w.x.reshape(-1, 3),
+                        X_start,
+                        w.args,
+                        policy,
+                        stop.kind if stop else None,
+                        it + done,
+                    )
+                    for g in watched
+                )
+                if m
+            ]
             if why:
                 stop = Stop("diverged", "diverged: " + "; ".join(why))
         if stop is not None and stop.kind == "converged" and constrained:
             # the driver judged the lengths at the state it then stepped back from: every constraint is judged
             # again where the residual was measured, and the relaxation goes on if one is off by more than tol
             if max(g.constraint_error(w.x.reshape(-1, 3)) for g in constrained) > tol:
-                stop = None if it + done < max_iterations else Stop("cap", f"iteration cap {max_iterations} reached")
+                stop = (
+                    None
+                    if it + done < max_iterations
+                    else Stop("cap", f"iteration cap {max_iterations} reached")
+                )
         if new_best:
-            current, best_snap = best_snap, current     # keep the best chunk's start (no copy)
+            current, best_snap = best_snap, current  # keep the best chunk's start (no copy)
             have_best = True
         it += done
         fref = fref_end
-        if stop is None and callback is not None and callback(it, w.x.reshape(-1, 3).copy(), res / fref):
+        if (
+            stop is None
+            and callback is not None
+            and callback(it, w.x.reshape(-1, 3).copy(), res / fref)
+        ):
             stop = Stop("callback", "stopped by callback")
         if stop is None and want_bar and bar is None and now > progress_after:
             r0 = next((float(h[0]) for h in H["residual"] if len(h)), res / fref)
@@ -237,14 +345,22 @@ def dynamic_relaxation(net: Net, *, tol: float = 1e-10, max_iterations: int = 1_
         if bar is not None:
             bar.update(it, res / fref)
         if stop is not None and stop.kind == "diverged":
-            snap = best_snap if new_best else current    # the snapshot of this chunk
-            if not finite:                               # back to the last finite state, just before the failure
+            snap = best_snap if new_best else current  # the snapshot of this chunk
+            if not finite:  # back to the last finite state, just before the failure
                 replay(snap, done - 1)
-            with np.errstate(over="ignore", invalid="ignore"):      # the state may be huge
-                what = [d for d in (g.diagnose(w.x.reshape(-1, 3), X_start, w.args) for g in net.groups.values()) if d]
+            with np.errstate(over="ignore", invalid="ignore"):  # the state may be huge
+                what = [
+                    d
+                    for d in (
+                        g.diagnose(w.x.reshape(-1, 3), X_start, w.args) for g in net.groups.values()
+                    )
+                    if d
+                ]
             if not what and "grew" in stop.reason:
                 what = [n for n in (g.compression_note() for g in net.groups.values()) if n]
-                what = [f"e.g. {' or '.join(what) if what else 'a compression'} that nothing balances"]
+                what = [
+                    f"e.g. {' or '.join(what) if what else 'a compression'} that nothing balances"
+                ]
             stop.reason += ("; " + "; ".join(what) if what else "") + f" (worst node {int(worst)})"
     if bar is not None:
         bar.close()
@@ -252,14 +368,20 @@ def dynamic_relaxation(net: Net, *, tol: float = 1e-10, max_iterations: int = 1_
     final = None
     best_it = None
     if not converged and have_best and mon.best.iteration != it:
-        last = current                  # the buffer no chunk needs any more keeps the last state
+        last = current  # the buffer no chunk needs any more keeps the last state
         last.save(w, it, 0.0)
         last_value = _combined(net, drv, w, groups)
         replay(best_snap, mon.best.steps)
-        if stop.kind != "diverged" and np.isfinite(last_value) and _combined(net, drv, w, groups) > last_value:
-            last.restore(w)             # the best estimate was only approximate: the last state is better (never
-                                        # after a divergence, whose last state's residual, relative to forces grown
-                                        # with it, may look small)
+        if (
+            stop.kind != "diverged"
+            and np.isfinite(last_value)
+            and _combined(net, drv, w, groups) > last_value
+        ):
+            last.restore(
+                w
+            )  # the best estimate was only approximate: the last state is better (never
+            # after a divergence, whose last state's residual, relative to forces grown
+            # with it, may look small)
         else:
             final, best_it = last.x.reshape(-1, 3).copy(), mon.best.iteration
     return _finish(net, drv, w, groups, stop, converged, it, resets, t0, H, best_it, final)
@@ -279,7 +401,10 @@ def _combined(net, drv, w, groups) -> float:
         g.project_final(x, f, args, w.im)
     f = np.where(w.free.astype(bool), f, 0.0).reshape(-1, 3)
     fref = max(drv.max_member_force(x, *w.A), np.finfo(float).tiny)
-    cerr = max((g.constraint_error(x.reshape(-1, 3)) for g in groups if isinstance(g, ConstraintGroup)), default=0.0)
+    cerr = max(
+        (g.constraint_error(x.reshape(-1, 3)) for g in groups if isinstance(g, ConstraintGroup)),
+        default=0.0,
+    )
     res = float(np.sqrt(np.einsum("ij,ij->i", f, f)).max()) / fref
     return max(res, cerr) if np.isfinite(res) else np.inf
 
@@ -289,7 +414,7 @@ def _finish(net, drv, w, groups, stop, converged, it, resets, t0, H, best_it, fi
     arrays are the work arrays, so relax allocates little beyond its inputs)."""
     x, f = w.x, w.f
     drv.forces(x, f, *w.A)
-    reactions = -f.reshape(-1, 3)                 # at held coordinates: minus the total force
+    reactions = -f.reshape(-1, 3)  # at held coordinates: minus the total force
     members = {}
     projected = False
     for g in groups:
@@ -299,14 +424,14 @@ def _finish(net, drv, w, groups, stop, converged, it, resets, t0, H, best_it, fi
             projected = projected or isinstance(g, ReactionGroup)
     held = net.fixed
     residuals = f.reshape(-1, 3)
-    if projected:    # free coordinates: the constraint force -(f_total - f)
+    if projected:  # free coordinates: the constraint force -(f_total - f)
         np.add(reactions, residuals, out=reactions, where=~held)
     else:
         reactions[~held] = 0.0
     residuals[held] = 0.0
     X = x.reshape(-1, 3)
     for g in net.groups.values():
-        if len(g):        # a group without driver code (a film of zero stress) has no packed arrays
+        if len(g):  # a group without driver code (a film of zero stress) has no packed arrays
             members.update(g.result_fields(X, w.args if g.features() else None))
     finite = bool(np.all(np.isfinite(x)))
     np.nan_to_num(residuals, copy=False, nan=np.inf)
@@ -314,14 +439,32 @@ def _finish(net, drv, w, groups, stop, converged, it, resets, t0, H, best_it, fi
     rnorm = np.sqrt(np.einsum("ij,ij->i", residuals, residuals))
     res = float(rnorm.max()) if len(rnorm) else 0.0
     fref = max(drv.max_member_force(x, *w.A), np.finfo(float).tiny)
-    cerr = max((g.constraint_error(X) for g in groups if isinstance(g, ConstraintGroup)), default=0.0) if finite else np.inf
+    cerr = (
+        max((g.constraint_error(X) for g in groups if isinstance(g, ConstraintGroup)), default=0.0)
+        if finite
+        else np.inf
+    )
     if not finite:
         X = net.nodes.copy()  # never hand back NaN: the input geometry, with converged=False
     force_res = res / fref if np.isfinite(res) else float("inf")
-    return Result(nodes=X, residuals=residuals, reactions=reactions, converged=bool(converged and finite),
-                  reason=stop.reason, iterations=it, seconds=time.perf_counter() - t0,
-                  residual=max(force_res, cerr), reference_force=float(fref),
-                  worst_node=int(np.argmax(rnorm)) if len(rnorm) and np.isfinite(res) else 0, resets=int(resets),
-                  features=net.features, history={k: np.concatenate(v) if v else np.zeros(0) for k, v in H.items()},
-                  members=members, force_residual=force_res, constraint_error=float(cerr), best_iteration=best_it,
-                  final_nodes=final, net=net)
+    return Result(
+        nodes=X,
+        residuals=residuals,
+        reactions=reactions,
+        converged=bool(converged and finite),
+        reason=stop.reason,
+        iterations=it,
+        seconds=time.perf_counter() - t0,
+        residual=max(force_res, cerr),
+        reference_force=float(fref),
+        worst_node=int(np.argmax(rnorm)) if len(rnorm) and np.isfinite(res) else 0,
+        resets=int(resets),
+        features=net.features,
+        history={k: np.concatenate(v) if v else np.zeros(0) for k, v in H.items()},
+        members=members,
+        force_residual=force_res,
+        constraint_error=float(cerr),
+        best_iteration=best_it,
+        final_nodes=final,
+        net=net,
+    )

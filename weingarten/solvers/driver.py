@@ -15,6 +15,7 @@ dt^2 lambda_max(M^-1 K) <= 4 / safety (held against the exact Jacobians in tests
 x* = x - 1.5 dt v + dt^2 f/(2m) (Barnes), the velocities are zeroed and the masses recomputed.  With
 ``kinetic = False`` it is viscous damping v <- (1 - c) v + dt f/m.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -161,7 +162,9 @@ def pack(net, features=None) -> dict:
     for cls in groups_of(features):
         packed = net.groups[cls.NAME].pack()
         if set(packed) != set(cls.ARGS):
-            raise ValueError(f"group {cls.NAME}: pack() returned {sorted(packed)}, its ARGS are {sorted(cls.ARGS)}")
+            raise ValueError(
+                f"group {cls.NAME}: pack() returned {sorted(packed)}, its ARGS are {sorted(cls.ARGS)}"
+            )
         out.update((a, packed[a]) for a in cls.ARGS)
     out["loads"] = net.loads.reshape(-1)
     return out
@@ -176,10 +179,16 @@ def source(features) -> str:
         for slot in vars(sn):
             getattr(sn, slot).extend(getattr(part, slot))
     args = ", ".join(arg_names(features))
-    init = ("    for a in range(f.shape[0]):\n        f[a] = loads[a]" if "loads" in features else "    f[:] = 0.0")
+    init = (
+        "    for a in range(f.shape[0]):\n        f[a] = loads[a]"
+        if "loads" in features
+        else "    f[:] = 0.0"
+    )
     if sn.outer:
-        check = "\n".join(sn.outer) + ("\n            if not ok:\n                outer += 1\n                last_outer = it\n"
-                                        f"                masses(x, m, im, free, dt, safety, {args})")
+        check = "\n".join(sn.outer) + (
+            "\n            if not ok:\n                outer += 1\n                last_outer = it\n"
+            f"                masses(x, m, im, free, dt, safety, {args})"
+        )
     else:
         check = "            pass"
     # masses is called inside run's loop (at each kinetic-energy peak).  LLVM inlines it when it takes many
@@ -188,16 +197,25 @@ def source(features) -> str:
     # which numba 0.68 can do up to 30 arguments (beyond, its inliner fails and LLVM inlines it anyway)
     n_masses_args = 6 + len(arg_names(features))
     masses_inline = '(inline="always")' if n_masses_args <= 30 else ""
-    return _TEMPLATE.format(features=features, imports="\n".join(sorted(set(sn.imports))), args=args, init=init,
-                            masses_inline=masses_inline,
-                            project="\n".join(sn.project) or "        pass", correct="\n".join(sn.correct) or "        pass",
-                            check=check, forces="\n".join(sn.forces) or "    pass",
-                            stiffness="\n".join(sn.stiffness) or "    pass",
-                            maxforce="\n".join(sn.maxforce) or "    pass")
+    return _TEMPLATE.format(
+        features=features,
+        imports="\n".join(sorted(set(sn.imports))),
+        args=args,
+        init=init,
+        masses_inline=masses_inline,
+        project="\n".join(sn.project) or "        pass",
+        correct="\n".join(sn.correct) or "        pass",
+        check=check,
+        forces="\n".join(sn.forces) or "    pass",
+        stiffness="\n".join(sn.stiffness) or "    pass",
+        maxforce="\n".join(sn.maxforce) or "    pass",
+    )
 
 
 def kernel_dir() -> Path:
-    d = Path(os.environ.get("WEINGARTEN_KERNEL_DIR", Path.home() / ".cache" / "weingarten" / "kernels"))
+    d = Path(
+        os.environ.get("WEINGARTEN_KERNEL_DIR", Path.home() / ".cache" / "weingarten" / "kernels")
+    )
     d.mkdir(parents=True, exist_ok=True)
     return d
 

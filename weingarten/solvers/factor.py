@@ -10,6 +10,7 @@ definite matrix (every q < 0: a funicular arch) is factorised as its negative.
 :func:`factorise` returns a :class:`Factor` whose ``solve`` takes one right-hand side or several (columns) and
 whose ``backend`` says which solver it is.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -36,6 +37,7 @@ class Factor:
     backend: 'cholmod' or 'superlu'; sign: -1 where the negative of A was factorised (CHOLMOD of a negative
     definite matrix); :meth:`pivot_ratio`: the smallest over the largest |pivot| (SuperLU's U diagonal, or
     CHOLMOD's D of L D L^T), a measure of how near singular A is."""
+
     backend: str
     _impl: object
     sign: float = 1.0
@@ -55,8 +57,9 @@ class Factor:
 
 def _cholmod(A, sign):
     from sksparse.cholmod import CholmodNotPositiveDefiniteError, cholesky
+
     try:
-        f = cholesky((sign * A).tocsc(), mode="supernodal")     # L L^T: refuses what is not definite
+        f = cholesky((sign * A).tocsc(), mode="supernodal")  # L L^T: refuses what is not definite
     except CholmodNotPositiveDefiniteError:
         return None
     return Factor("cholmod", f, sign)
@@ -77,8 +80,13 @@ def factorise(A, symmetric: bool = False, backend: str = "auto") -> Factor:
         if f is not None:
             return f
         if backend == "cholmod":
-            raise ValueError("factorise: CHOLMOD refuses the matrix: it is not positive (or negative) definite")
+            raise ValueError(
+                "factorise: CHOLMOD refuses the matrix: it is not positive (or negative) definite"
+            )
     elif backend == "cholmod":
-        raise ValueError("factorise: backend 'cholmod' needs scikit-sparse (the optional extra 'cholmod')"
-                         if symmetric else "factorise: CHOLMOD takes symmetric matrices only")
+        raise ValueError(
+            "factorise: backend 'cholmod' needs scikit-sparse (the optional extra 'cholmod')"
+            if symmetric
+            else "factorise: CHOLMOD takes symmetric matrices only"
+        )
     return Factor("superlu", splu(A))

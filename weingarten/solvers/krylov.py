@@ -18,6 +18,7 @@ with
 Refused (ValueError, naming it): constraints (bars, slides, a prescribed volume: use newton or relax), and nodes
 held in some coordinates but not all (the preconditioner is one scalar Laplacian for the three coordinates).
 """
+
 from __future__ import annotations
 
 import time
@@ -25,29 +26,38 @@ import time
 import numpy as np
 import scipy.sparse as sps
 
-from weingarten.net import Net
-from weingarten.result import Result
 from weingarten.elements.base import ConstraintGroup, ProjectionGroup
 from weingarten.elements.springs import laplacian
 from weingarten.elements.tangent import film_only_nodes
+from weingarten.net import Net
+from weingarten.result import Result
 from weingarten.solvers import amg
+from weingarten.solvers.dr import Work
 from weingarten.solvers.driver import driver
 from weingarten.system import Constraints, result_of_state
-from weingarten.topology import unique_edges
-from weingarten.solvers.dr import Work
 
 
 def _preconditioner_laplacian(net: Net) -> sps.csr_matrix:
     """L (n x n): the groups' shares (:meth:`~weingarten.elements.base.Group.laplacian_weights`: springs by |q|,
     film triangles' edges by the films' mean |T|, cables by |T|/L) as one weighted graph Laplacian."""
-    parts = [w for w in (g.laplacian_weights(net.nodes) for g in net.groups.values() if len(g)) if w is not None]
+    parts = [
+        w
+        for w in (g.laplacian_weights(net.nodes) for g in net.groups.values() if len(g))
+        if w is not None
+    ]
     edges = np.concatenate([e for e, _ in parts])
     weights = np.concatenate([w for _, w in parts])
     return laplacian(net.n_nodes, edges, weights).tocsr()
 
 
-def newton_krylov(net: Net, tol: float = 1e-10, max_iterations: int = 40, x0=None, film_tangent: str = "auto",
-                  gmres_iterations: int = 80) -> Result:
+def newton_krylov(
+    net: Net,
+    tol: float = 1e-10,
+    max_iterations: int = 40,
+    x0=None,
+    film_tangent: str = "auto",
+    gmres_iterations: int = 80,
+) -> Result:
     """Equilibrium of ``net`` by Jacobian-free Newton-Krylov with a multigrid preconditioner (module docstring):
     the residual relax measures, to ``tol``.  RuntimeError-free: a run that does not converge returns its best
     state with converged False and the reason (iteration cap, or a line search that found no decrease)."""
@@ -56,16 +66,24 @@ def newton_krylov(net: Net, tol: float = 1e-10, max_iterations: int = 40, x0=Non
     net.validate()
     bad = [g.NAME for g in net.groups.values() if isinstance(g, ConstraintGroup) and g.features()]
     if bad:
-        raise ValueError(f"newton_krylov: the constraint group{'s' if len(bad) > 1 else ''} {', '.join(bad)} need "
-                         f"multipliers (use newton or relax)")
+        raise ValueError(
+            f"newton_krylov: the constraint group{'s' if len(bad) > 1 else ''} {', '.join(bad)} need "
+            f"multipliers (use newton or relax)"
+        )
     part = net.fixed.any(axis=1) & ~net.fixed.all(axis=1)
     if part.any():
-        raise ValueError(f"newton_krylov: node {int(np.flatnonzero(part)[0])} is held in some coordinates but not "
-                         "all (use newton or relax)")
+        raise ValueError(
+            f"newton_krylov: node {int(np.flatnonzero(part)[0])} is held in some coordinates but not "
+            "all (use newton or relax)"
+        )
     if film_tangent not in ("auto", "off"):
         raise ValueError(f"film_tangent must be 'auto' or 'off', got {film_tangent!r}")
-    if film_tangent == "auto" and net.group("films") is not None and net.group("film_tangent") is None \
-            and len(film_only_nodes(net)):
+    if (
+        film_tangent == "auto"
+        and net.group("films") is not None
+        and net.group("film_tangent") is None
+        and len(film_only_nodes(net))
+    ):
         net = net.copy().regularise_film()
     t0 = time.perf_counter()
     drv = driver(net.features)
@@ -95,7 +113,7 @@ def newton_krylov(net: Net, tol: float = 1e-10, max_iterations: int = 40, x0=Non
     nf = len(free_nodes)
     Z = np.empty((nf, 3))
 
-    def precondition(v):                  # -(L (x) I3)^-1 v, v flat over the free coordinates
+    def precondition(v):  # -(L (x) I3)^-1 v, v flat over the free coordinates
         amg.vcycle(h, np.ascontiguousarray(v.reshape(nf, 3)), Z)
         return -Z.reshape(-1)
 
@@ -106,6 +124,7 @@ def newton_krylov(net: Net, tol: float = 1e-10, max_iterations: int = 40, x0=Non
     hist = {"iteration": [], "residual": [], "time": []}
     it, ok, reason, n_gmres = 0, False, "iteration cap", 0
     from scipy.sparse.linalg import LinearOperator, gmres
+
     eps0 = np.sqrt(np.finfo(float).eps)
     for it in range(max_iterations + 1):
         node_res = float(np.sqrt((r.reshape(-1, 3) ** 2).sum(1)).max()) / fr
@@ -136,8 +155,17 @@ def newton_krylov(net: Net, tol: float = 1e-10, max_iterations: int = 40, x0=Non
 
         def cb(_):
             count[0] += 1
-        y, _ = gmres(JM, -rf, rtol=eta, atol=0.0, restart=gmres_iterations, maxiter=1, callback=cb,
-                     callback_type="pr_norm")
+
+        y, _ = gmres(
+            JM,
+            -rf,
+            rtol=eta,
+            atol=0.0,
+            restart=gmres_iterations,
+            maxiter=1,
+            callback=cb,
+            callback_type="pr_norm",
+        )
         n_gmres += count[0]
         d = precondition(y)
         step, moved = 1.0, False
@@ -154,8 +182,20 @@ def newton_krylov(net: Net, tol: float = 1e-10, max_iterations: int = 40, x0=Non
             break
         fr = max(float(drv.max_member_force(x, *w.A)), np.finfo(float).tiny)
     X = x.reshape(-1, 3)
-    res = result_of_state(net, Constraints(net), X, np.zeros(0), [], free, ok, reason, it, t0, hist,
-                  max(float(drv.max_member_force(x, *w.A)), np.finfo(float).tiny))
+    res = result_of_state(
+        net,
+        Constraints(net),
+        X,
+        np.zeros(0),
+        [],
+        free,
+        ok,
+        reason,
+        it,
+        t0,
+        hist,
+        max(float(drv.max_member_force(x, *w.A)), np.finfo(float).tiny),
+    )
     res.solver = "newton-krylov"
     res.krylov_iterations = n_gmres
     res.linear_solver = f"gmres + multigrid ({len(h.levels)} levels)"

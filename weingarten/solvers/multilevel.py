@@ -10,6 +10,7 @@ one hierarchy; each coordinate is iterated until its residual is at most ``tol``
 (relative, 2-norm).  The iteration counts, which multigrid keeps roughly constant as a net is refined, are
 returned with the positions.  Nonlinear nets take Newton's Krylov steps instead (``newton(linear='krylov')``).
 """
+
 from __future__ import annotations
 
 import time
@@ -17,8 +18,8 @@ import time
 import numpy as np
 
 from weingarten.net import Net
-from weingarten.solvers.direct import LINEAR, coordinate_groups, laplacian
 from weingarten.solvers import amg
+from weingarten.solvers.direct import LINEAR, coordinate_groups, laplacian
 
 
 class MultilevelSolution(tuple):
@@ -26,8 +27,16 @@ class MultilevelSolution(tuple):
     ||b - L_FF x|| / ||b||), ``levels``, ``backend`` ('weingarten-sa-cg' or 'pyamg-sa-cg') and
     ``setup_seconds`` (the hierarchies' share of ``seconds``)."""
 
-    def __new__(cls, X, seconds, iterations, relative_residual, levels, backend="weingarten-sa-cg",
-                setup_seconds=0.0):
+    def __new__(
+        cls,
+        X,
+        seconds,
+        iterations,
+        relative_residual,
+        levels,
+        backend="weingarten-sa-cg",
+        setup_seconds=0.0,
+    ):
         self = super().__new__(cls, (X, seconds))
         self.nodes, self.seconds, self.iterations = X, seconds, iterations
         self.relative_residual, self.levels, self.backend = relative_residual, levels, backend
@@ -35,8 +44,15 @@ class MultilevelSolution(tuple):
         return self
 
     def __getnewargs__(self):
-        return (self.nodes, self.seconds, self.iterations, self.relative_residual, self.levels, self.backend,
-                self.setup_seconds)
+        return (
+            self.nodes,
+            self.seconds,
+            self.iterations,
+            self.relative_residual,
+            self.levels,
+            self.backend,
+            self.setup_seconds,
+        )
 
 
 def _locality_order(A):
@@ -45,6 +61,7 @@ def _locality_order(A):
     nodes the order made a CG iteration 2.4 x faster and the aggregation better, 36 iterations instead of 43);
     None where the numbering is already local (a grid's rows)."""
     from scipy.sparse.csgraph import reverse_cuthill_mckee
+
     Ac = A.tocoo()
     n = A.shape[0]
     if n < 2 or not len(Ac.row) or np.abs(Ac.row - Ac.col).max() <= 4 * np.sqrt(n):
@@ -52,29 +69,37 @@ def _locality_order(A):
     return reverse_cuthill_mckee(A.tocsr(), symmetric_mode=True)
 
 
-def solve_multilevel(net: Net, tol: float = 1e-10, max_iterations: int = 500,
-                     backend: str = "weingarten") -> MultilevelSolution:
+def solve_multilevel(
+    net: Net, tol: float = 1e-10, max_iterations: int = 500, backend: str = "weingarten"
+) -> MultilevelSolution:
     """The equilibrium of a springs-only net with fixed loads by smoothed-aggregation AMG-preconditioned CG
     (backend 'weingarten' or 'pyamg', module docstring).  RuntimeError, naming the coordinate and its residual,
     when ``max_iterations`` do not reach ``tol``."""
     if backend not in ("weingarten", "pyamg"):
-        raise ValueError(f"solve_multilevel: backend must be 'weingarten' or 'pyamg', got {backend!r}")
+        raise ValueError(
+            f"solve_multilevel: backend must be 'weingarten' or 'pyamg', got {backend!r}"
+        )
     if backend == "pyamg":
         try:
             import pyamg
         except ImportError:
-            raise ImportError("solve_multilevel(backend='pyamg') needs pyamg: pip install 'weingarten[multilevel]'") \
-                from None
+            raise ImportError(
+                "solve_multilevel(backend='pyamg') needs pyamg: pip install 'weingarten[multilevel]'"
+            ) from None
     if set(net.features) - LINEAR or len(net.slide_nodes):
-        raise ValueError(f"solve_multilevel handles springs-only nets with fixed loads (no slides yet), not "
-                         f"{net.features} (use solve_linear, relax or newton)")
+        raise ValueError(
+            f"solve_multilevel handles springs-only nets with fixed loads (no slides yet), not "
+            f"{net.features} (use solve_linear, relax or newton)"
+        )
     if not tol > 0:
         raise ValueError(f"solve_multilevel: tol must be positive, got {tol}")
     net.validate()
     if np.any(net.q <= 0):
         e = int(np.flatnonzero(net.q <= 0)[0])
-        raise ValueError(f"solve_multilevel: spring {e} has q = {net.q[e]} <= 0; conjugate gradients need a positive "
-                         "definite stiffness (use solve_linear for struts)")
+        raise ValueError(
+            f"solve_multilevel: spring {e} has q = {net.q[e]} <= 0; conjugate gradients need a positive "
+            "definite stiffness (use solve_linear for struts)"
+        )
     t0 = time.perf_counter()
     Lp = laplacian(net).tocsr()
     X = net.nodes.copy()
@@ -84,7 +109,7 @@ def solve_multilevel(net: Net, tol: float = 1e-10, max_iterations: int = 500,
         H = np.flatnonzero(np.isin(np.arange(net.n_nodes), F, invert=True))
         LF = Lp[F]
         if gi == len(groups) - 1:
-            del Lp                                        # (the peak memory: L is not needed any more)
+            del Lp  # (the peak memory: L is not needed any more)
         A = LF[:, F].tocsr()
         B = net.loads[F][:, cs] - LF[:, H] @ net.nodes[H][:, cs]
         del LF
@@ -98,8 +123,14 @@ def solve_multilevel(net: Net, tol: float = 1e-10, max_iterations: int = 500,
             setup += time.perf_counter() - t1
             levels = max(levels, len(h.levels))
             try:
-                sol = amg.solve(A, B, tol=tol, max_iterations=max_iterations, h=h,
-                                labels=[f"coordinate {'xyz'[c]}" for c in cs])
+                sol = amg.solve(
+                    A,
+                    B,
+                    tol=tol,
+                    max_iterations=max_iterations,
+                    h=h,
+                    labels=[f"coordinate {'xyz'[c]}" for c in cs],
+                )
             except RuntimeError as exc:
                 raise RuntimeError(f"solve_multilevel: {exc}") from None
             Xs = sol.X.reshape(len(F), -1)
@@ -124,9 +155,18 @@ def solve_multilevel(net: Net, tol: float = 1e-10, max_iterations: int = 500,
             rel = float(np.linalg.norm(b - A @ x)) / nb[col]
             iterations[c] = len(res) - 1
             if not rel <= 10 * tol:
-                raise RuntimeError(f"solve_multilevel: coordinate {'xyz'[c]} stopped after {len(res) - 1} iterations "
-                                   f"at relative residual {rel:.2e} (tol {tol:g})")
+                raise RuntimeError(
+                    f"solve_multilevel: coordinate {'xyz'[c]} stopped after {len(res) - 1} iterations "
+                    f"at relative residual {rel:.2e} (tol {tol:g})"
+                )
             worst = max(worst, rel)
             X[F, c] = x
-    return MultilevelSolution(X, time.perf_counter() - t0, iterations, worst, levels,
-                              "weingarten-sa-cg" if backend == "weingarten" else "pyamg-sa-cg", setup)
+    return MultilevelSolution(
+        X,
+        time.perf_counter() - t0,
+        iterations,
+        worst,
+        levels,
+        "weingarten-sa-cg" if backend == "weingarten" else "pyamg-sa-cg",
+        setup,
+    )

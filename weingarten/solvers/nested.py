@@ -7,6 +7,7 @@ coarse nets are solved the same way, recursively, and to a looser tolerance, sin
 only provide a start.  Every level converges to its own equilibrium, and the finest to the same
 equilibrium as a plain ``relax`` (the start does not change the solution).
 """
+
 from __future__ import annotations
 
 import time
@@ -30,7 +31,9 @@ def prolong_grid(Xc: np.ndarray, nc: int) -> np.ndarray:
     return F.reshape(-1, 3)
 
 
-def relax_nested(nets: list[Net], prolong, tol: float = 1e-10, coarse_tol: float = 1e-7, **options) -> Result:
+def relax_nested(
+    nets: list[Net], prolong, tol: float = 1e-10, coarse_tol: float = 1e-7, **options
+) -> Result:
     """Relax ``nets`` (coarsest first): net k starts from ``prolong(k, X_{k-1})``; the finest to ``tol``.
 
     Returns the finest net's :class:`Result`; ``result.history['levels']`` lists (nodes, iterations,

@@ -15,6 +15,7 @@ backtracking line search on ||R/f_ref||^2 + ||c/scale||^2; lam = 0 unless that s
 1e-10 of the largest diagonal entry), which regularises the zero-stiffness in-plane mechanisms of soap films.
 A group that supplies no reference forces or Jacobian makes ``newton`` refuse the net, naming the group.
 """
+
 from __future__ import annotations
 
 import copy
@@ -24,11 +25,21 @@ import numpy as np
 import scipy.sparse as sps
 from scipy.sparse.linalg import splu
 
+from weingarten.elements.tangent import film_only_nodes
 from weingarten.net import Net
 from weingarten.result import Result
-from weingarten.system import Constraints, forces_ref, is_symmetric, jacobian, project, projections, reference_force, result_of_state, unsupported
 from weingarten.solvers.factor import factorise
-from weingarten.elements.tangent import film_only_nodes
+from weingarten.system import (
+    Constraints,
+    forces_ref,
+    is_symmetric,
+    jacobian,
+    project,
+    projections,
+    reference_force,
+    result_of_state,
+    unsupported,
+)
 
 #: the backtracking line search: each Newton step is tried at 1, 1/2, ... (HALVINGS steps) with the Jacobian
 #: regularised by each of REGULARISATIONS (times its largest diagonal entry) in turn
@@ -43,8 +54,15 @@ KRYLOV_FROM = 20_000
 GMRES_ITERATIONS = 12
 
 
-def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load_steps: int = 1,
-           film_tangent: str = "auto", linear: str = "auto") -> Result:
+def newton(
+    net: Net,
+    tol: float = 1e-12,
+    max_iterations: int = 60,
+    x0=None,
+    load_steps: int = 1,
+    film_tangent: str = "auto",
+    linear: str = "auto",
+) -> Result:
     """Newton's method to max residual <= tol x largest member force (and every constraint met to tol).
 
     load_steps > 1 ramps pressure, weight and nodal loads up in equal increments (each increment solved by
@@ -66,13 +84,19 @@ def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load
         raise ValueError(f"linear must be 'auto', 'direct' or 'krylov', got {linear!r}")
     if film_tangent not in ("auto", "off"):
         raise ValueError(f"film_tangent must be 'auto' or 'off', got {film_tangent!r}")
-    if film_tangent == "auto" and net.group("films") is not None and net.group("film_tangent") is None:
+    if (
+        film_tangent == "auto"
+        and net.group("films") is not None
+        and net.group("film_tangent") is None
+    ):
         if len(film_only_nodes(net)):
             net = net.copy().regularise_film()
     bad = unsupported(net)
     if bad:
-        raise ValueError(f"newton: the element group{'s' if len(bad) > 1 else ''} {', '.join(repr(b) for b in bad)} "
-                         f"supplies no reference forces or Jacobian; use relax")
+        raise ValueError(
+            f"newton: the element group{'s' if len(bad) > 1 else ''} {', '.join(repr(b) for b in bad)} "
+            f"supplies no reference forces or Jacobian; use relax"
+        )
     if load_steps > 1:
         X = None if x0 is None else np.asarray(x0, float)
         solved = []
@@ -80,16 +104,34 @@ def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load
             part = copy.deepcopy(net)
             s = k / load_steps
             if part.group("films") is not None:
-                part.update(triangle_pressure=net.triangle_pressure * s, triangle_weight=net.triangle_weight * s)
+                part.update(
+                    triangle_pressure=net.triangle_pressure * s,
+                    triangle_weight=net.triangle_weight * s,
+                )
             part.loads = net.loads * s
-            r = newton(part, tol=max(tol, 1e-8), max_iterations=max_iterations, x0=X, film_tangent=film_tangent,
-                       linear=linear)
+            r = newton(
+                part,
+                tol=max(tol, 1e-8),
+                max_iterations=max_iterations,
+                x0=X,
+                film_tangent=film_tangent,
+                linear=linear,
+            )
             if not r.converged:
                 return r
             X = r.nodes
             solved.append(s)
-        r = newton(net, tol=tol, max_iterations=max_iterations, x0=X, film_tangent=film_tangent, linear=linear)
-        r.history["load_fractions"] = np.array(solved + [1.0])      # the continuation path, each step solved
+        r = newton(
+            net,
+            tol=tol,
+            max_iterations=max_iterations,
+            x0=X,
+            film_tangent=film_tangent,
+            linear=linear,
+        )
+        r.history["load_fractions"] = np.array(
+            solved + [1.0]
+        )  # the continuation path, each step solved
         return r
     net.validate()
     t0 = time.perf_counter()
@@ -119,16 +161,19 @@ def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load
         f0 = forces_ref(net, X).reshape(-1)
         GF = C.gradient(X)[:, F]
         try:
-            mu = -splu((GF @ GF.T).tocsc() + 1e-14 * sps.identity(k, format="csc")).solve(GF @ f0[F])
+            mu = -splu((GF @ GF.T).tocsc() + 1e-14 * sps.identity(k, format="csc")).solve(
+                GF @ f0[F]
+            )
         except RuntimeError:
             from scipy.sparse.linalg import lsqr
+
             mu = -lsqr(GF.T, f0[F])[0]
     R, G, c = state(X, mu)
     it, reason, ok = 0, "iteration cap", False
     hist = {"iteration": [], "residual": [], "time": []}
     backends = set()
     krylov = linear == "krylov" or (linear == "auto" and len(F) + k >= KRYLOV_FROM)
-    pre, n_factor, n_krylov = None, 0, 0          # the factorisation Krylov steps are preconditioned by
+    pre, n_factor, n_krylov = None, 0, 0  # the factorisation Krylov steps are preconditioned by
     for it in range(1, max_iterations + 1):
         fr = fref_of(X, mu)
         node_res = np.sqrt((np.where(free, R, 0.0).reshape(-1, 3) ** 2).sum(1)).max() / fr
@@ -142,7 +187,7 @@ def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load
             break
         J = jacobian(net, X) + C.hessian(X, mu, sizes)
         GT = G.T.tocsr()
-        if proj:                          # the projected residual's Jacobian (non-symmetric)
+        if proj:  # the projected residual's Jacobian (non-symmetric)
             R0 = forces_ref(net, X).reshape(-1) + (GT @ mu if k else 0.0)
             _, J, GT = project(net, X, R0, J, GT)
         J = J[F][:, F].tocsc()
@@ -152,9 +197,12 @@ def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load
         m0 = merit(R, c, fr, sc)
         # the regularisation's scale: the stiffness, or where there is none yet (a straight chain of bars with
         # no tension) a member force over the net's size
-        diag = max(np.abs(J.diagonal()).max() if J.nnz else 0.0, fr / max(float(np.ptp(X, axis=0).max()), 1e-300))
+        diag = max(
+            np.abs(J.diagonal()).max() if J.nnz else 0.0,
+            fr / max(float(np.ptp(X, axis=0).max()), 1e-300),
+        )
         best, trials, second, fk = None, 0, False, None
-        sym = not k and not proj and is_symmetric(J)         # (the regularisation below keeps it so)
+        sym = not k and not proj and is_symmetric(J)  # (the regularisation below keeps it so)
         for lam in REGULARISATIONS:
             A = J - lam * diag * sps.identity(len(F), format="csc")
             K = sps.bmat([[A, GTF], [GF, None]], format="csc") if k else A
@@ -164,23 +212,23 @@ def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load
                 step_all, its = _gmres(K, rhs, pre, min(0.1, np.sqrt(m0)))
                 n_krylov += its
             try:
-                if step_all is None and sym:      # CHOLMOD where installed and -A definite
+                if step_all is None and sym:  # CHOLMOD where installed and -A definite
                     fk = factorise(K, symmetric=True)
                     step_all = fk.solve(rhs)
                     backends.add(fk.backend)
                     n_factor += 1
-                elif step_all is None:             # a KKT matrix (indefinite) or a non-potential Jacobian
+                elif step_all is None:  # a KKT matrix (indefinite) or a non-potential Jacobian
                     fk = _splu_structural(K) if krylov else splu(K)
                     step_all = fk.solve(rhs)
                     backends.add("superlu")
                     n_factor += 1
                 if krylov and lam == 0.0 and step_all is not None and fk is not None:
                     pre, fk = fk, None
-            except RuntimeError:          # exactly singular
+            except RuntimeError:  # exactly singular
                 continue
             if not np.all(np.isfinite(step_all)):
                 continue
-            dx, dmu = step_all[:len(F)], step_all[len(F):]
+            dx, dmu = step_all[: len(F)], step_all[len(F) :]
             step = 1.0
             for _ in range(1 if second else HALVINGS):
                 trials += 1
@@ -189,7 +237,11 @@ def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load
                 Xt = Xt.reshape(-1, 3)
                 mut = mu + step * dmu
                 Rt, Gt, ct = state(Xt, mut)
-                mt = merit(Rt, ct, fr, sc) if np.all(np.isfinite(Rt)) and np.all(np.isfinite(ct)) else np.inf
+                mt = (
+                    merit(Rt, ct, fr, sc)
+                    if np.all(np.isfinite(Rt)) and np.all(np.isfinite(ct))
+                    else np.inf
+                )
                 if mt < (m0 if best is None else best[0]):
                     best = (mt, step, (Xt, mut, Rt, Gt, ct))
                     break
@@ -203,8 +255,10 @@ def newton(net: Net, tol: float = 1e-12, max_iterations: int = 60, x0=None, load
         if best is not None:
             best = best[2]
         if best is None:
-            reason = (f"line search failed: no step reduces the residual ({trials} trial steps: "
-                      f"{len(REGULARISATIONS)} regularisations x {HALVINGS} halvings)")
+            reason = (
+                f"line search failed: no step reduces the residual ({trials} trial steps: "
+                f"{len(REGULARISATIONS)} regularisations x {HALVINGS} halvings)"
+            )
             break
         X, mu, R, G, c = best
     r = result_of_state(net, C, X, mu, sizes, free, ok, reason, it, t0, hist, fref_of(X, mu))
@@ -218,7 +272,10 @@ def _splu_structural(K):
     the structurally symmetric Jacobians of nets, two thirds of COLAMD's fill and time (48,000 unknowns of the
     catenoid film: 9.7 M against 15.1 M factor entries, 1.0 s against 1.5 s)."""
     from scipy.sparse.linalg import splu as superlu
-    return superlu(K, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.1, options={"SymmetricMode": True})
+
+    return superlu(
+        K, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.1, options={"SymmetricMode": True}
+    )
 
 
 def _gmres(K, rhs, pre, eta):
@@ -226,15 +283,29 @@ def _gmres(K, rhs, pre, eta):
     the true residual) to the relative residual eta: (d, iterations), or (None, iterations) when
     GMRES_ITERATIONS do not reach it (then a new factorisation)."""
     from scipy.sparse.linalg import LinearOperator, gmres
+
     n = K.shape[0]
     KM = LinearOperator((n, n), matvec=lambda y: K @ pre.solve(y), dtype=float)
     count = [0]
 
     def cb(_):
         count[0] += 1
-    y, info = gmres(KM, rhs, rtol=eta, atol=0.0, restart=GMRES_ITERATIONS, maxiter=1, callback=cb,
-                    callback_type="pr_norm")
+
+    y, info = gmres(
+        KM,
+        rhs,
+        rtol=eta,
+        atol=0.0,
+        restart=GMRES_ITERATIONS,
+        maxiter=1,
+        callback=cb,
+        callback_type="pr_norm",
+    )
     d = pre.solve(y)
-    if info != 0 or not np.all(np.isfinite(d)) or np.linalg.norm(K @ d - rhs) > eta * np.linalg.norm(rhs):
+    if (
+        info != 0
+        or not np.all(np.isfinite(d))
+        or np.linalg.norm(K @ d - rhs) > eta * np.linalg.norm(rhs)
+    ):
         return None, count[0]
     return d, count[0]

@@ -12,14 +12,15 @@ compas_dr stops on the 2-norm of its free residual vector (tol1, in N) and on th
 weingarten.relax.  The residual it then reaches in our definition (largest out-of-balance force at a node
 over the largest member force) is what its points are plotted against.
 """
+
 from __future__ import annotations
 
 import importlib.util
 
 import numpy as np
 
-from weingarten.net import Net
 from weingarten.elements.springs import spring_forces_ref
+from weingarten.net import Net
 
 PEERS = ("compas-dr", "compas-fd")
 
@@ -31,9 +32,13 @@ def available() -> list[str]:
 
 def _springs_only(net: Net, who: str):
     if set(net.features) - {"springs", "loads"}:
-        raise ValueError(f"{who} takes springs-only nets with fixed nodes and loads, not {net.features}")
+        raise ValueError(
+            f"{who} takes springs-only nets with fixed nodes and loads, not {net.features}"
+        )
     if np.any(net.fixed.any(axis=1) & ~net.fixed.all(axis=1)):
-        raise ValueError(f"{who} fixes whole nodes only; this net has nodes held in some coordinates")
+        raise ValueError(
+            f"{who} fixes whole nodes only; this net has nodes held in some coordinates"
+        )
     net.validate()
     return [int(i) for i in np.flatnonzero(net.fixed.all(axis=1))]
 
@@ -48,16 +53,30 @@ def residual_of(net: Net, X) -> float:
 
 
 def compas_dr_solve(net: Net, tol: float, kmax: int = 20000):
-    fixed = _springs_only(net, "compas_dr")          # before the import: a bad net is a ValueError either way
+    fixed = _springs_only(
+        net, "compas_dr"
+    )  # before the import: a bad net is a ValueError either way
     from compas_dr.numdata import InputData
     from compas_dr.solvers import dr_numpy
-    fmax = float((net.q * np.linalg.norm(net.nodes[net.springs[:, 1]] - net.nodes[net.springs[:, 0]], axis=1)).max())
-    data = InputData(vertices=net.nodes.tolist(), edges=[tuple(map(int, e)) for e in net.springs], fixed=fixed,
-                     loads=net.loads.tolist(), qpre=net.q.tolist())
+
+    fmax = float(
+        (
+            net.q
+            * np.linalg.norm(net.nodes[net.springs[:, 1]] - net.nodes[net.springs[:, 0]], axis=1)
+        ).max()
+    )
+    data = InputData(
+        vertices=net.nodes.tolist(),
+        edges=[tuple(map(int, e)) for e in net.springs],
+        fixed=fixed,
+        loads=net.loads.tolist(),
+        qpre=net.q.tolist(),
+    )
     its = [0]
 
     def cb(k, x, crit1, crit2, args):
         its[0] = k + 1
+
     res = dr_numpy(data, kmax=kmax, tol1=tol * fmax, tol2=0.0, callback=cb)
     return np.asarray(res.xyz, float), its[0], its[0] >= kmax
 
@@ -65,6 +84,12 @@ def compas_dr_solve(net: Net, tol: float, kmax: int = 20000):
 def compas_fd_solve(net: Net):
     fixed = _springs_only(net, "compas_fd")
     from compas_fd.solvers import fd_numpy
-    res = fd_numpy(vertices=net.nodes.tolist(), fixed=fixed, edges=[tuple(map(int, e)) for e in net.springs],
-                   forcedensities=net.q.tolist(), loads=net.loads.tolist())
+
+    res = fd_numpy(
+        vertices=net.nodes.tolist(),
+        fixed=fixed,
+        edges=[tuple(map(int, e)) for e in net.springs],
+        forcedensities=net.q.tolist(),
+        loads=net.loads.tolist(),
+    )
     return np.asarray(res.vertices, float)

@@ -6,6 +6,7 @@ Each solver in :data:`SOLVERS` takes the net and keyword options ``tol``, ``max_
 ``method='auto'`` picks one by :func:`choose_method`, falling back to dynamic relaxation from the state reached
 should the chosen solver fail or not converge.
 """
+
 from __future__ import annotations
 
 import time
@@ -15,13 +16,13 @@ import numpy as np
 from weingarten.elements.base import ConstraintGroup
 from weingarten.net import Net
 from weingarten.result import Result
-from weingarten.system import evaluate
 from weingarten.solvers.direct import LINEAR, is_linear, solve_linear
 from weingarten.solvers.dr import dynamic_relaxation
 from weingarten.solvers.krylov import newton_krylov
 from weingarten.solvers.multilevel import solve_multilevel
 from weingarten.solvers.newton import newton
 from weingarten.solvers.stopping import StopPolicy
+from weingarten.system import evaluate
 
 #: relax's methods ('auto': choose_method)
 METHODS = ("auto", "dr", "multilevel", "direct", "newton", "newton-krylov")
@@ -39,10 +40,15 @@ def choose_method(net: Net) -> str:
     below that size.  Should the chosen solver fail or not converge, relax goes on by dynamic relaxation."""
     if net.n_nodes < MULTILEVEL_FROM:
         return "dr"
-    if set(net.features) <= LINEAR - {"slide"} and not len(net.slide_nodes) and len(net.q) and np.all(net.q > 0):
+    if (
+        set(net.features) <= LINEAR - {"slide"}
+        and not len(net.slide_nodes)
+        and len(net.q)
+        and np.all(net.q > 0)
+    ):
         return "multilevel"
     if is_linear(net) and not len(net.slide_nodes):
-        return "direct"                # struts: one factorisation, exact
+        return "direct"  # struts: one factorisation, exact
     constrained = any(isinstance(g, ConstraintGroup) and g.features() for g in net.groups.values())
     partly = np.any(net.fixed.any(axis=1) & ~net.fixed.all(axis=1))
     # the preconditioner knows springs, cables and films (folds ride on the films); elastic bars and the rest: DR
@@ -56,19 +62,35 @@ def _checked_tol(tol: float) -> float:
     return tol
 
 
-def _newton(net: Net, *, tol: float, max_iterations: int, x0=None, film_tangent: str = "auto") -> Result:
+def _newton(
+    net: Net, *, tol: float, max_iterations: int, x0=None, film_tangent: str = "auto"
+) -> Result:
     """Newton's method (:func:`~weingarten.solvers.newton.newton`), at most 60 steps."""
-    return newton(net, tol=_checked_tol(tol), max_iterations=min(int(max_iterations), 60), x0=x0,
-                  film_tangent=film_tangent)
+    return newton(
+        net,
+        tol=_checked_tol(tol),
+        max_iterations=min(int(max_iterations), 60),
+        x0=x0,
+        film_tangent=film_tangent,
+    )
 
 
-def _newton_krylov(net: Net, *, tol: float, max_iterations: int, x0=None, film_tangent: str = "auto") -> Result:
+def _newton_krylov(
+    net: Net, *, tol: float, max_iterations: int, x0=None, film_tangent: str = "auto"
+) -> Result:
     """Jacobian-free Newton-Krylov (:func:`~weingarten.solvers.krylov.newton_krylov`), at most 40 steps."""
-    return newton_krylov(net, tol=_checked_tol(tol), max_iterations=min(int(max_iterations), 40), x0=x0,
-                         film_tangent=film_tangent)
+    return newton_krylov(
+        net,
+        tol=_checked_tol(tol),
+        max_iterations=min(int(max_iterations), 40),
+        x0=x0,
+        film_tangent=film_tangent,
+    )
 
 
-def _direct(net: Net, *, tol: float, max_iterations: int, x0=None, film_tangent: str = "auto") -> Result:
+def _direct(
+    net: Net, *, tol: float, max_iterations: int, x0=None, film_tangent: str = "auto"
+) -> Result:
     """One sparse factorisation of a linear net (:func:`~weingarten.solvers.direct.solve_linear`), then the
     Result at its positions (:func:`weingarten.system.evaluate`: the residual as relax measures it)."""
     _checked_tol(tol)
@@ -82,7 +104,9 @@ def _direct(net: Net, *, tol: float, max_iterations: int, x0=None, film_tangent:
     return evaluate(net, sol[0], tol, "direct", 1, t0)
 
 
-def _multilevel(net: Net, *, tol: float, max_iterations: int, x0=None, film_tangent: str = "auto") -> Result:
+def _multilevel(
+    net: Net, *, tol: float, max_iterations: int, x0=None, film_tangent: str = "auto"
+) -> Result:
     """Smoothed-aggregation multigrid and conjugate gradients on a springs-only net
     (:func:`~weingarten.solvers.multilevel.solve_multilevel`), then the Result at its positions."""
     _checked_tol(tol)
@@ -93,12 +117,13 @@ def _multilevel(net: Net, *, tol: float, max_iterations: int, x0=None, film_tang
     for _ in range(4):
         inner *= 0.01
         try:
-            sol = solve_multilevel(net, tol=max(inner, 1e-15),
-                                   max_iterations=max(int(min(max_iterations, 10_000)), 1))
+            sol = solve_multilevel(
+                net, tol=max(inner, 1e-15), max_iterations=max(int(min(max_iterations, 10_000)), 1)
+            )
         except RuntimeError:
-            if r is None:              # not even the first tolerance: say so, as relax says a stop
+            if r is None:  # not even the first tolerance: say so, as relax says a stop
                 raise
-            return r                   # a tighter one out of reach (rounding): the last state, as measured
+            return r  # a tighter one out of reach (rounding): the last state, as measured
         r = evaluate(net, sol[0], tol, "multilevel", max(sol.iterations), t0)
         if r.converged or inner <= 1e-15:
             return r
@@ -107,15 +132,33 @@ def _multilevel(net: Net, *, tol: float, max_iterations: int, x0=None, film_tang
 
 #: relax's solvers other than 'auto', by method name; each takes (net, *, tol, max_iterations, x0,
 #: film_tangent) and returns a Result measured as dynamic relaxation measures it
-SOLVERS = {"dr": dynamic_relaxation, "multilevel": _multilevel, "direct": _direct, "newton": _newton,
-           "newton-krylov": _newton_krylov}
+SOLVERS = {
+    "dr": dynamic_relaxation,
+    "multilevel": _multilevel,
+    "direct": _direct,
+    "newton": _newton,
+    "newton-krylov": _newton_krylov,
+}
 
 
-def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping: str = "kinetic",
-          viscous: float = 0.05, safety: float = 1.1, chunk: int = 256, callback=None,
-          stall_window: int | None = None, progress: bool | None = None, history_every: int = 1,
-          progress_after: float = 2.0, x0=None, policy: StopPolicy | None = None,
-          film_tangent: str = "auto", method: str = "auto") -> Result:
+def relax(
+    net: Net,
+    tol: float = 1e-10,
+    max_iterations: int = 1_000_000,
+    damping: str = "kinetic",
+    viscous: float = 0.05,
+    safety: float = 1.1,
+    chunk: int = 256,
+    callback=None,
+    stall_window: int | None = None,
+    progress: bool | None = None,
+    history_every: int = 1,
+    progress_after: float = 2.0,
+    x0=None,
+    policy: StopPolicy | None = None,
+    film_tangent: str = "auto",
+    method: str = "auto",
+) -> Result:
     """Relax ``net`` to equilibrium by dynamic relaxation (or, by ``method``, another solver to the same
     equilibrium and the same residual).
 
@@ -153,22 +196,39 @@ def relax(net: Net, tol: float = 1e-10, max_iterations: int = 1_000_000, damping
                    (damping, chunk, callback, ...) apply to 'dr' only.
     """
     if method not in METHODS:
-        raise ValueError(f"relax: method must be one of {', '.join(repr(m) for m in METHODS)}, got {method!r}")
+        raise ValueError(
+            f"relax: method must be one of {', '.join(repr(m) for m in METHODS)}, got {method!r}"
+        )
     auto = method == "auto"
     if auto:
         method = choose_method(net)
     if method != "dr":
         try:
-            r = SOLVERS[method](net, tol=tol, max_iterations=max_iterations, x0=x0, film_tangent=film_tangent)
+            r = SOLVERS[method](
+                net, tol=tol, max_iterations=max_iterations, x0=x0, film_tangent=film_tangent
+            )
         except (RuntimeError, ValueError):
             if not auto:
                 raise
-            r = None                   # the automatic choice falls back to dynamic relaxation
+            r = None  # the automatic choice falls back to dynamic relaxation
         if r is not None and (r.converged or not auto):
             return r
         if r is not None and np.all(np.isfinite(r.nodes)):
-            x0 = r.nodes               # ... from the state it reached
-    return dynamic_relaxation(net, tol=tol, max_iterations=max_iterations, damping=damping, viscous=viscous,
-                              safety=safety, chunk=chunk, callback=callback, stall_window=stall_window,
-                              progress=progress, history_every=history_every, progress_after=progress_after,
-                              x0=x0, policy=policy, film_tangent=film_tangent)
+            x0 = r.nodes  # ... from the state it reached
+    return dynamic_relaxation(
+        net,
+        tol=tol,
+        max_iterations=max_iterations,
+        damping=damping,
+        viscous=viscous,
+        safety=safety,
+        chunk=chunk,
+        callback=callback,
+        stall_window=stall_window,
+        progress=progress,
+        history_every=history_every,
+        progress_after=progress_after,
+        x0=x0,
+        policy=policy,
+        film_tangent=film_tangent,
+    )

@@ -22,6 +22,7 @@ Stops, in the order they are checked
                   kinetic-energy peak is a slow drift along a soft mode (film nodes sliding in their surface, say)
                   and is reported as a stall that says so.
 """
+
 from __future__ import annotations
 
 from collections import deque
@@ -33,17 +34,24 @@ import numpy as np
 @dataclass(frozen=True)
 class StopPolicy:
     """The thresholds of the stopping rules (see the module docstring)."""
-    improvement: float = 0.01        # a new best must be this much smaller (relative) to count as progress
+
+    improvement: float = (
+        0.01  # a new best must be this much smaller (relative) to count as progress
+    )
     stall_window: int | None = None  # iterations; default max(5000, 50 sqrt(n))
-    growth: float = 1e4              # diverged when the net grows this many times its starting size
-    blow_up: float = 1e6             # diverged when the residual grows this many times its best since an update
-    ke_decay: float = 0.5            # viscous: oscillating when late KE peaks >= ke_decay x early ones
-    trend_windows: int = 4           # the log-residual trend is fitted over this many stall windows
-    trend_decades: float = 0.25      # ... and counts only when it falls at least this much over them
-    block: int = 256                 # iterations per point of the trend (independent of the chunk size)
-    outer_stall: int = 8             # multiplier updates without the constraint error halving: cannot be met
-    film_collapse: float = 1e-2      # diverged when a regularised film triangle shrinks below this fraction of
-                                     # its starting area (a film pinching at a neck: no equilibrium surface)
+    growth: float = 1e4  # diverged when the net grows this many times its starting size
+    blow_up: float = (
+        1e6  # diverged when the residual grows this many times its best since an update
+    )
+    ke_decay: float = 0.5  # viscous: oscillating when late KE peaks >= ke_decay x early ones
+    trend_windows: int = 4  # the log-residual trend is fitted over this many stall windows
+    trend_decades: float = 0.25  # ... and counts only when it falls at least this much over them
+    block: int = 256  # iterations per point of the trend (independent of the chunk size)
+    outer_stall: int = 8  # multiplier updates without the constraint error halving: cannot be met
+    film_collapse: float = (
+        1e-2  # diverged when a regularised film triangle shrinks below this fraction of
+    )
+    # its starting area (a film pinching at a neck: no equilibrium surface)
 
     def window(self, n_nodes: int) -> int:
         return int(self.stall_window or max(5000, 50 * int(np.sqrt(n_nodes))))
@@ -52,19 +60,20 @@ class StopPolicy:
 @dataclass
 class Chunk:
     """What one call of the driver did (residuals absolute, N; fref the reference force it used)."""
+
     start: int
     done: int
-    status: int                # the driver's: 0 chunk finished, 1 converged, 2 non-finite
+    status: int  # the driver's: 0 chunk finished, 1 converged, 2 non-finite
     hist_res: np.ndarray
     hist_ke: np.ndarray
     resets: int
     outer: int
-    last_outer: int            # step of the last multiplier update in the chunk, -1: none
-    fref: float                # at the start (the chunk's tolerance was tol x fref)
+    last_outer: int  # step of the last multiplier update in the chunk, -1: none
+    fref: float  # at the start (the chunk's tolerance was tol x fref)
     fref_end: float
-    constraint_error: float    # at the end (length constraints; 0 without)
-    size: float                # bounding-box size at the end (m)
-    res_end: float             # residual at the last step (absolute)
+    constraint_error: float  # at the end (length constraints; 0 without)
+    size: float  # bounding-box size at the end (m)
+    res_end: float  # residual at the last step (absolute)
 
     @property
     def end(self) -> int:
@@ -73,13 +82,14 @@ class Chunk:
 
 @dataclass
 class Stop:
-    kind: str                  # converged, diverged, cap, stalled, oscillating, callback
+    kind: str  # converged, diverged, cap, stalled, oscillating, callback
     reason: str
 
 
 @dataclass
 class Best:
     """The best state so far: chunk start, steps into the chunk, its (approximate) combined residual."""
+
     start: int = -1
     steps: int = 0
     value: float = np.inf
@@ -99,11 +109,17 @@ class Monitor:
     size0: float
     window: int = 0
     best: Best = field(default_factory=Best)
-    progress: float = np.inf         # best relative residual since the last multiplier update
+    progress: float = np.inf  # best relative residual since the last multiplier update
     progress_it: int = 0
-    summaries: deque = field(default_factory=deque)   # per block: (end, log10 max rel, min, max, ke peak, resets)
-    pending: list = field(default_factory=lambda: [0, np.inf, 0.0, 0.0, 0])   # the open block: count, min, max, ke, resets
-    updates: list = field(default_factory=list)       # (updates so far, iteration, constraint error) per chunk with some
+    summaries: deque = field(
+        default_factory=deque
+    )  # per block: (end, log10 max rel, min, max, ke peak, resets)
+    pending: list = field(
+        default_factory=lambda: [0, np.inf, 0.0, 0.0, 0]
+    )  # the open block: count, min, max, ke, resets
+    updates: list = field(
+        default_factory=list
+    )  # (updates so far, iteration, constraint error) per chunk with some
     n_updates: int = 0
     last_update: int = 0
     last_cerr: float = np.inf
@@ -115,7 +131,7 @@ class Monitor:
     def update(self, c: Chunk) -> tuple[Stop | None, bool]:
         """(a stop or None, whether this chunk holds a new best state)."""
         p = self.policy
-        rel = c.hist_res[:c.done] / c.fref
+        rel = c.hist_res[: c.done] / c.fref
         # the constraint error of each step: the chunk's end value after its last multiplier update, the
         # previous chunk's end value before it (the lengths hardly move within an inner relaxation)
         new_best = False
@@ -125,7 +141,9 @@ class Monitor:
             if hi <= lo:
                 continue
             k = int(np.argmin(seg_))
-            if not np.isfinite(seg_[k]):      # argmin stops at a NaN: the finite ones only (after a failure)
+            if not np.isfinite(
+                seg_[k]
+            ):  # argmin stops at a NaN: the finite ones only (after a failure)
                 fin = np.flatnonzero(np.isfinite(seg_))
                 if not len(fin):
                     continue
@@ -140,26 +158,40 @@ class Monitor:
             if c.res_end <= self.tol * c.fref_end:
                 return Stop("converged", "converged"), new_best
         if c.status == 2:
-            return Stop("diverged", f"diverged: a force or position became non-finite at iteration {c.end}"), new_best
+            return Stop(
+                "diverged", f"diverged: a force or position became non-finite at iteration {c.end}"
+            ), new_best
         if c.size > p.growth * self.size0:
-            return Stop("diverged", f"diverged: the net grew {c.size / self.size0:.3g}-fold (from {self.size0:.3g} m to "
-                                    f"{c.size:.3g} m) by iteration {c.end}: no equilibrium holds it"), new_best
+            return Stop(
+                "diverged",
+                f"diverged: the net grew {c.size / self.size0:.3g}-fold (from {self.size0:.3g} m to "
+                f"{c.size:.3g} m) by iteration {c.end}: no equilibrium holds it",
+            ), new_best
         # progress since the last multiplier update: only residuals measured after it count
-        seg = rel[c.last_outer + 1:] if c.outer else rel
+        seg = rel[c.last_outer + 1 :] if c.outer else rel
         if c.outer:
-            self.progress, self.progress_it, self.last_update = np.inf, c.start + c.last_outer + 1, c.start + c.last_outer + 1
+            self.progress, self.progress_it, self.last_update = (
+                np.inf,
+                c.start + c.last_outer + 1,
+                c.start + c.last_outer + 1,
+            )
             self.summaries.clear()
             self.n_updates += c.outer
             self.updates.append((self.n_updates, c.end, c.constraint_error))
         rel_end = c.res_end / c.fref_end if np.isfinite(c.res_end) else np.inf
         if len(seg) and np.isfinite(self.progress) and rel_end > p.blow_up * self.progress:
-            return Stop("diverged", f"diverged: residual {rel_end:.3e} grew a million-fold from its best "
-                                    f"{self.progress:.3e}"), new_best
+            return Stop(
+                "diverged",
+                f"diverged: residual {rel_end:.3e} grew a million-fold from its best "
+                f"{self.progress:.3e}",
+            ), new_best
         if len(seg):
             m = float(np.min(seg))
             if m < self.progress * (1 - p.improvement):
                 self.progress = m
-                self.progress_it = c.start + (c.last_outer + 1 if c.outer else 0) + int(np.argmin(seg))
+                self.progress_it = (
+                    c.start + (c.last_outer + 1 if c.outer else 0) + int(np.argmin(seg))
+                )
         self._blocks(c, rel)
         stop = self._constraints_not_approaching()
         if stop is None and c.end - self.progress_it > self.window:
@@ -175,12 +207,12 @@ class Monitor:
         """Fold this chunk's iterations into fixed blocks of ``policy.block`` iterations (whatever the chunk
         size): the points of the trend and of the oscillation test."""
         b = self.policy.block
-        ke = c.hist_ke[:c.done]
+        ke = c.hist_ke[: c.done]
         pos, it = 0, c.start
         resets_left = c.resets
         while pos < c.done:
             take = min(b - self.pending[0], c.done - pos)
-            r, k = rel[pos:pos + take], ke[pos:pos + take]
+            r, k = rel[pos : pos + take], ke[pos : pos + take]
             fin = r[np.isfinite(r)]
             pb = self.pending
             pb[0] += take
@@ -193,7 +225,9 @@ class Monitor:
                 pb[4] += resets_left
                 resets_left = 0
                 if np.isfinite(pb[1]):
-                    self.summaries.append((it, np.log10(max(pb[2], 1e-300)), pb[1], pb[2], pb[3], pb[4]))
+                    self.summaries.append(
+                        (it, np.log10(max(pb[2], 1e-300)), pb[1], pb[2], pb[3], pb[4])
+                    )
                 self.pending = [0, np.inf, 0.0, 0.0, 0]
         self.pending[4] += resets_left
 
@@ -210,9 +244,12 @@ class Monitor:
             return None
         n0, it0, e0 = before[-1]
         if e1 > 0.5 * e0:
-            return Stop("diverged", f"diverged: the length constraints cannot be met: after {n1 - n0} multiplier updates "
-                                    f"(iterations {it0}-{it1}) the largest relative length error is still {e1:.3e} "
-                                    f"(it was {e0:.3e})")
+            return Stop(
+                "diverged",
+                f"diverged: the length constraints cannot be met: after {n1 - n0} multiplier updates "
+                f"(iterations {it0}-{it1}) the largest relative length error is still {e1:.3e} "
+                f"(it was {e0:.3e})",
+            )
         return None
 
     def trend(self, end: int):
@@ -233,7 +270,7 @@ class Monitor:
         if tr is not None and tr[0] < 0 and -tr[0] * tr[2] >= p.trend_decades:
             need = (np.log10(self.tol) - tr[1]) / tr[0]
             if c.end + need <= self.max_iterations:
-                self.progress_it = c.end            # still falling fast enough: look again in a window
+                self.progress_it = c.end  # still falling fast enough: look again in a window
                 return None
         recent = [s for s in self.summaries if s[0] > c.end - self.window]
         if not recent:
@@ -243,19 +280,34 @@ class Monitor:
         quarter = max(1, len(recent) // 4)
         ke_first = max(s[4] for s in recent[:quarter])
         ke_last = max(s[4] for s in recent[-quarter:])
-        slope = "no fitted trend" if tr is None else f"trend {tr[0] * 1000:+.3g} decades per 1000 iterations"
-        head = (f"in the last {self.window} iterations the residual swung between {lo:.3e} and {hi:.3e} and its best "
-                f"{self.progress:.3e} did not improve by {p.improvement:.0%} ({slope}: tol is not reached within the "
-                f"iteration cap)")
+        slope = (
+            "no fitted trend"
+            if tr is None
+            else f"trend {tr[0] * 1000:+.3g} decades per 1000 iterations"
+        )
+        head = (
+            f"in the last {self.window} iterations the residual swung between {lo:.3e} and {hi:.3e} and its best "
+            f"{self.progress:.3e} did not improve by {p.improvement:.0%} ({slope}: tol is not reached within the "
+            f"iteration cap)"
+        )
         if not self.kinetic:
             if ke_last >= p.ke_decay * ke_first > 0.0:
-                return Stop("oscillating", f"oscillating: {head}; the kinetic energy did not decay (peaks "
-                                           f"{ke_first:.3e} then {ke_last:.3e} J): add damping (a larger viscous "
-                                           f"coefficient, or damping='kinetic')")
+                return Stop(
+                    "oscillating",
+                    f"oscillating: {head}; the kinetic energy did not decay (peaks "
+                    f"{ke_first:.3e} then {ke_last:.3e} J): add damping (a larger viscous "
+                    f"coefficient, or damping='kinetic')",
+                )
             return Stop("stalled", f"stalled: {head}, although the viscous damping removes energy")
         if resets == 0:
-            return Stop("stalled", f"stalled: {head}; the kinetic energy rose without a peak throughout (a slow "
-                                   f"drift along a soft mode, such as film nodes sliding in their surface)")
-        return Stop("stalled", f"stalled: best residual {self.progress:.3e} not improved by {p.improvement:.0%} in "
-                               f"{self.window} iterations ({slope}), although kinetic damping removed energy "
-                               f"({resets} resets)")
+            return Stop(
+                "stalled",
+                f"stalled: {head}; the kinetic energy rose without a peak throughout (a slow "
+                f"drift along a soft mode, such as film nodes sliding in their surface)",
+            )
+        return Stop(
+            "stalled",
+            f"stalled: best residual {self.progress:.3e} not improved by {p.improvement:.0%} in "
+            f"{self.window} iterations ({slope}), although kinetic damping removed energy "
+            f"({resets} resets)",
+        )
