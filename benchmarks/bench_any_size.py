@@ -1,23 +1,26 @@
 """Any net at any size: its benchmark table rerun with the new columns, in one process, every method
-to the same tolerance (1e-10 of the residual), errors against CHOLMOD (SuperLU where scikit-sparse is missing).
+to the same tolerance (1e-10 of the residual), errors against CHOLMOD (SuperLU where scikit-sparse
+is missing).
 
-Springs-only n x n grids (q = 1, saddle boundary held), per method the minimum of the repeats after a warm-up
-(a method whose warm-up took over SLOW seconds is timed by that run alone):
+Springs-only n x n grids (q = 1, saddle boundary held), per method the minimum of the repeats after
+a warm-up (a method whose warm-up took over SLOW seconds is timed by that run alone):
 
-  cholmod            scikit-sparse's CHOLMOD: one factorisation of L_FF, the three coordinates together
+  cholmod            scikit-sparse's CHOLMOD: one factorisation of L_FF, the three coordinates
+                     together
   superlu once       scipy's SuperLU, the same
   solve_linear       weingarten.solve_linear (its backend recorded)
-  pyamg SA-CG        solve_multilevel(backend='pyamg'): pyamg's smoothed aggregation preconditioning CG
+  pyamg SA-CG        solve_multilevel(backend='pyamg'): pyamg's smoothed aggregation preconditioning
+                     CG
   weingarten SA-CG   solve_multilevel(): our own (weingarten.solvers.amg), the coordinates together
   relax dr           dynamic relaxation (relax(method='dr'))
   relax nested       relax_nested on the grid hierarchy (prolong_grid)
 
-then a random Delaunay net of q over 3 decades (--delaunay points; cholmod against our multigrid), and the
-catenoid film (scene catenoid-film, n_around = --film, 16,640 nodes at 320): dynamic relaxation, Newton with a
-factorisation per step, Newton's Krylov steps on an earlier factorisation and Newton-Krylov with the multigrid
-preconditioner (weingarten.solvers.krylov); the catenoid film of 250,000 nodes alone and with cables along every
-10th meridian (--large-film); our multigrid's iterations from 101^2 to 2001^2 (--refine); and the multilevel
-solver's memory at the largest grid
+then a random Delaunay net of q over 3 decades (--delaunay points; cholmod against our multigrid),
+and the catenoid film (scene catenoid-film, n_around = --film, 16,640 nodes at 320): dynamic
+relaxation, Newton with a factorisation per step, Newton's Krylov steps on an earlier factorisation
+and Newton-Krylov with the multigrid preconditioner (weingarten.solvers.krylov); the catenoid film
+of 250,000 nodes alone and with cables along every 10th meridian (--large-film); our multigrid's
+iterations from 101^2 to 2001^2 (--refine); and the multilevel solver's memory at the largest grid
 (tracemalloc peak of solve_multilevel against 400 bytes per node plus 60 per spring).
 
 Prints the tables and writes reports/benchmarks/any_size.json (the report's section 6 reads it).
@@ -54,7 +57,8 @@ PARTS = ("grid", "memory", "iterations", "film", "film250k", "delaunay")
 
 
 def timed(fn, repeats):
-    """(best seconds, output, number of timed runs): the warm-up run, then the repeats unless it was slow."""
+    """(best seconds, output, number of timed runs): the warm-up run, then the repeats unless it was
+    slow."""
     t0 = time.perf_counter()
     out = fn()
     first = time.perf_counter() - t0
@@ -135,8 +139,9 @@ def grids(sizes, repeats):
             r["over_best"] = r["seconds"] / best
             r["over_direct"] = r["seconds"] / out_rows[0]["seconds"]
             print(
-                f"{n:5d}^2 {r['method']:17s} {r['seconds']:9.3f} s  error {r['error']:.1e}  x{r['over_direct']:.2f} "
-                f"of {direct}" + (f"  ({r['iterations']} iterations)" if "iterations" in r else ""),
+                f"{n:5d}^2 {r['method']:17s} {r['seconds']:9.3f} s  error {r['error']:.1e}  "
+                f"x{r['over_direct']:.2f} of {direct}"
+                + (f"  ({r['iterations']} iterations)" if "iterations" in r else ""),
                 flush=True,
             )
         rows += out_rows
@@ -144,7 +149,8 @@ def grids(sizes, repeats):
 
 
 def memory(n):
-    """tracemalloc peak (bytes) of solve_multilevel on the n x n grid, against 400 B/node + 60 B/spring."""
+    """tracemalloc peak (bytes) of solve_multilevel on the n x n grid, against 400 B/node + 60
+    B/spring."""
     net, _ = grid(n)
     solve_multilevel(grid(21)[0])  # compiled, untimed, outside the trace
     tracemalloc.start()
@@ -164,8 +170,8 @@ def memory(n):
         "over_budget": peak / budget,
     }
     print(
-        f"memory {n}^2: peak {peak / 1e6:.1f} MB = {row['bytes_per_node']:.0f} B/node; budget {budget / 1e6:.1f} MB "
-        f"(x{row['over_budget']:.2f})",
+        f"memory {n}^2: peak {peak / 1e6:.1f} MB = {row['bytes_per_node']:.0f} B/node; budget "
+        f"{budget / 1e6:.1f} MB (x{row['over_budget']:.2f})",
         flush=True,
     )
     return [row]
@@ -250,18 +256,18 @@ def film(n_around, repeats):
         }
         rows.append(r)
         print(
-            f"catenoid film {net.n_nodes} nodes {name:14s} {t:8.3f} s  {r['iterations']} iterations  residual "
-            f"{r['residual']:.1e}  |x - relax| {r['difference']:.1e}",
+            f"catenoid film {net.n_nodes} nodes {name:14s} {t:8.3f} s  {r['iterations']} "
+            f"iterations  residual {r['residual']:.1e}  |x - relax| {r['difference']:.1e}",
             flush=True,
         )
     return rows
 
 
 def iterations_under_refinement(sizes):
-    """Our multigrid's CG iterations to 1e-10 on the saddle grid's L_FF from 101^2 to 2001^2 (4 M unknowns; built
-    as the 5-point Laplacian directly, without a Net, to keep the largest in memory), the held boundary's right-
-    hand side, its error against the exact discrete solution x, y, x^2 - y^2, and the setup and solve times
-    (one run each)."""
+    """Our multigrid's CG iterations to 1e-10 on the saddle grid's L_FF from 101^2 to 2001^2 (4 M
+    unknowns; built as the 5-point Laplacian directly, without a Net, to keep the largest in
+    memory), the held boundary's right- hand side, its error against the exact discrete solution x,
+    y, x^2 - y^2, and the setup and solve times (one run each)."""
     import scipy.sparse as sps
 
     from weingarten.solvers import amg
@@ -301,8 +307,8 @@ def iterations_under_refinement(sizes):
         }
         rows.append(r)
         print(
-            f"refinement {n}^2: {r['iterations']} iterations, {r['levels']} levels, setup {ts:.2f} s, solve "
-            f"{tsol:.2f} s, error {r['error']:.1e}",
+            f"refinement {n}^2: {r['iterations']} iterations, {r['levels']} levels, setup {ts:.2f} "
+            f"s, solve {tsol:.2f} s, error {r['error']:.1e}",
             flush=True,
         )
         del A, B, h, sol
@@ -313,11 +319,11 @@ LARGE_CASES = ("film", "film with cables", "film on a spring net")
 
 
 def large_films(n_around, repeats, which=LARGE_CASES):
-    """The catenoid film of n_around x (n_around / 2pi + 1) nodes (250,000 at 1250): alone; with zero-length
-    springs (q = T = 1 N/m) along every 10th meridian (a film and cable net, whose cable nodes have next to no
-    stiffness around the rings); and on a net of zero-length springs on every mesh edge (q = T = 1 N/m: a
-    membrane over a cable net); dynamic relaxation against Newton-Krylov with the multigrid preconditioner, to
-    1e-10."""
+    """The catenoid film of n_around x (n_around / 2pi + 1) nodes (250,000 at 1250): alone; with
+    zero-length springs (q = T = 1 N/m) along every 10th meridian (a film and cable net, whose cable
+    nodes have next to no stiffness around the rings); and on a net of zero-length springs on every
+    mesh edge (q = T = 1 N/m: a membrane over a cable net); dynamic relaxation against Newton-Krylov
+    with the multigrid preconditioner, to 1e-10."""
     from weingarten.gallery.nets import tube
 
     nl = int(round(n_around / (2 * np.pi)))
@@ -359,7 +365,8 @@ def large_films(n_around, repeats, which=LARGE_CASES):
             rows.append(r)
             print(
                 f"{case} {net.n_nodes} nodes {name:24s} {t:8.2f} s  {r['iterations']} iterations "
-                f"({r['krylov_iterations']} GMRES)  residual {r['residual']:.1e}  |x - nk| {r['difference']:.1e}",
+                f"({r['krylov_iterations']} GMRES)  residual {r['residual']:.1e}  |x - nk| "
+                f"{r['difference']:.1e}",
                 flush=True,
             )
     return rows
@@ -383,8 +390,8 @@ def main(argv=None):
         nargs="+",
         default=list(PARTS),
         choices=list(PARTS),
-        help="run these tables only, replacing them in an existing --out (the others kept, with the "
-        "run each came from)",
+        help="run these tables only, replacing them in an existing --out (the others kept, with "
+        "the run each came from)",
     )
     ap.add_argument("--out", default=str(ROOT / "reports" / "benchmarks" / "any_size.json"))
     a = ap.parse_args(argv)

@@ -1,15 +1,18 @@
-"""Springs-only n x n grids (q = 1, saddle boundary): weingarten against compas_dr at the same residual.
+"""Springs-only n x n grids (q = 1, saddle boundary): weingarten against compas_dr at the same
+residual.
 
-compas_dr (the COMPAS dynamic relaxation, numpy + scipy, Runge-Kutta steps) stops when the 2-norm of its
-free residual vector falls below tol1; we set tol1 = target x the largest member force and then measure
-the residual it actually reached in our definition (the largest out-of-balance force at a node over the
-largest member force), and run weingarten.relax to that same residual.  After an untimed warm-up on a
-small grid (so numba's compile time is not counted) every solver is timed as the minimum of --repeats
-runs (the same count for both, so machine noise favours neither); compas_dr gets an iteration cap (a
-capped run is recorded with its residual, not dropped).  Needs the `bench` extra: pip install -e ".[bench]".
+compas_dr (the COMPAS dynamic relaxation, numpy + scipy, Runge-Kutta steps) stops when the 2-norm of
+its free residual vector falls below tol1; we set tol1 = target x the largest member force and then
+measure the residual it actually reached in our definition (the largest out-of-balance force at a
+node over the largest member force), and run weingarten.relax to that same residual.  After an
+untimed warm-up on a small grid (so numba's compile time is not counted) every solver is timed as
+the minimum of --repeats runs (the same count for both, so machine noise favours neither); compas_dr
+gets an iteration cap (a capped run is recorded with its residual, not dropped).  Needs the `bench`
+extra: pip install -e ".[bench]".
 
 Prints a table and writes reports/benchmarks/compas_dr.json.
-Odd sizes (51, 101, 201) also get the nested relaxation (weingarten.solvers.nested) to the same residual.
+Odd sizes (51, 101, 201) also get the nested relaxation (weingarten.solvers.nested) to the same
+residual.
 Usage: python benchmarks/bench_compas.py [--sizes 51 101 201] [--target 1e-6] [--kmax 200000] [--repeats 3]
 """
 
@@ -109,14 +112,15 @@ def main(argv=None):
             }
         )
     print(
-        f"{'grid':>7} {'compas_dr s':>11} {'its':>7} {'residual':>9} {'weingarten s':>12} {'its':>6} "
-        f"{'residual':>9} {'speedup':>8} {'nested s':>9} {'speedup':>8}"
+        f"{'grid':>7} {'compas_dr s':>11} {'its':>7} {'residual':>9} {'weingarten s':>12} "
+        f"{'its':>6} {'residual':>9} {'speedup':>8} {'nested s':>9} {'speedup':>8}"
     )
     for row in rows:
         c, w = row["compas_dr"], row["weingarten"]
         print(
-            f"{row['n']:>5}^2 {c['seconds']:>11.2f} {c['iterations']:>7}{'*' if c['capped'] else ' '}"
-            f"{c['residual']:>9.1e} {w['seconds']:>12.3f} {w['iterations']:>6} {w['residual']:>9.1e} "
+            f"{row['n']:>5}^2 {c['seconds']:>11.2f} "
+            f"{c['iterations']:>7}{'*' if c['capped'] else ' '}{c['residual']:>9.1e} "
+            f"{w['seconds']:>12.3f} {w['iterations']:>6} {w['residual']:>9.1e} "
             f"{row['speedup']:>8.0f}"
             + (
                 f" {row['nested']['seconds']:>9.3f} {row['speedup_nested']:>8.0f}"

@@ -1,17 +1,19 @@
 """Inverse design: weingarten.design against the closed forms and against jax_fdm.
 
-1. Liew's arch (span 10 m, rho = 1 N/m, one shared force density, least load path): for each number of
-   vertices, the optimum's rise and load path against the continuum (sqrt(3) d/4, rho d^2/sqrt(3)) and the exact
-   discrete optimum (derivations/design.py), with both lumpings of the load (ours: rho d/(nv - 1) on each
-   interior node; jax_fdm's test_arch_benchmark: rho d/nv on every node); jax_fdm's constrained_fdm (L-BFGS-B,
-   tol 1e-9, as its test) on the same problem, first call (a fresh process: import, build and compilation
-   included) and warm call (the same call again), against ours (first and warm in one process).
-2. The cost of a gradient on springs-only grids up to 100k nodes: the direct solve (solve_linear), the
-   equilibrium with its factorisation (design.solve), the gradient of a scalar goal given it (adjoint + chain),
-   and from scratch (design.gradient), minimum of --repeats.
-3. A shape fit: a grid relaxed with random q (one per spring), its shape the target, q = 1 to start: ours by
-   equilibrium_fit + L-BFGS-B, ours by L-BFGS-B alone, jax_fdm by L-BFGS-B (the same goal: every free node to its
-   target point, the same bounds and iteration cap), each with its time, iterations and the shape and q errors.
+1. Liew's arch (span 10 m, rho = 1 N/m, one shared force density, least load path): for each number
+   of vertices, the optimum's rise and load path against the continuum (sqrt(3) d/4, rho
+   d^2/sqrt(3)) and the exact discrete optimum (derivations/design.py), with both lumpings of the
+   load (ours: rho d/(nv - 1) on each interior node; jax_fdm's test_arch_benchmark: rho d/nv on
+   every node); jax_fdm's constrained_fdm (L-BFGS-B, tol 1e-9, as its test) on the same problem,
+   first call (a fresh process: import, build and compilation included) and warm call (the same call
+   again), against ours (first and warm in one process).
+2. The cost of a gradient on springs-only grids up to 100k nodes: the direct solve (solve_linear),
+   the equilibrium with its factorisation (design.solve), the gradient of a scalar goal given it
+   (adjoint + chain), and from scratch (design.gradient), minimum of --repeats.
+3. A shape fit: a grid relaxed with random q (one per spring), its shape the target, q = 1 to start:
+   ours by equilibrium_fit + L-BFGS-B, ours by L-BFGS-B alone, jax_fdm by L-BFGS-B (the same goal:
+   every free node to its target point, the same bounds and iteration cap), each with its time,
+   iterations and the shape and q errors.
 
 Needs the `bench` extra (jax_fdm).  Writes reports/benchmarks/design.json and prints tables.
 Usage: python benchmarks/bench_design.py [--arch 5 10 20 50 100 200 500] [--grad 101 317] [--fit 30 100]
@@ -37,7 +39,8 @@ from weingarten.gallery.design_cases import RHO, SPAN  # noqa: E402
 
 # ---------------------------------------------------------------------- jax_fdm, in its own process
 def _jax_arch(nvs):
-    """jax_fdm's test_arch_benchmark problem for each nv: (rise, load path, seconds) of each call."""
+    """jax_fdm's test_arch_benchmark problem for each nv: (rise, load path, seconds) of each
+    call."""
     from math import fabs
 
     t0 = time.perf_counter()
@@ -131,22 +134,26 @@ def _jax_fit(n, iterations, seed):
 
 
 def _our_first(nv):
-    """Our first call in a fresh process (its wall time, imports included, is the parent's process_seconds)."""
+    """Our first call in a fresh process (its wall time, imports included, is the parent's
+    process_seconds)."""
     t0 = time.perf_counter()
     r, _ = our_arch(nv, "jax_fdm", 1e-12)
     return {"nv": nv, "seconds": time.perf_counter() - t0, "load_path": r.objective}
 
 
 def _jax_arch_first(nv):
-    """jax_fdm's first call alone in a fresh process (the parent's process_seconds: imports and compilation)."""
+    """jax_fdm's first call alone in a fresh process (the parent's process_seconds: imports and
+    compilation)."""
     return {"nv": nv, **_jax_arch([nv])["rows"][0]}
 
 
 def _peer(kind, *args) -> dict | None:
-    """Run a jax_fdm part in a fresh process (its first call then includes import and compilation)."""
+    """Run a jax_fdm part in a fresh process (its first call then includes import and
+    compilation)."""
     code = (
-        f"import json, sys; sys.path.insert(0, {str(ROOT)!r}); sys.path.insert(0, {str(ROOT / 'benchmarks')!r}); "
-        f"import bench_design as b; print('RESULT' + json.dumps(b.{kind}(*{list(args)!r})))"
+        f"import json, sys; sys.path.insert(0, {str(ROOT)!r}); sys.path.insert(0, "
+        f"{str(ROOT / 'benchmarks')!r}); import bench_design as b; print('RESULT' + "
+        f"json.dumps(b.{kind}(*{list(args)!r})))"
     )
     t0 = time.perf_counter()
     p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
@@ -202,8 +209,9 @@ def our_fit(n, iterations, seed, start):
 
 
 def gradient_cost(n, repeats):
-    """Seconds of a direct solve, of the equilibrium with its factorisation, of a gradient given it and from
-    scratch, on an n x n springs-only grid (q random per spring, the goal sum |x - t|^2 of every node)."""
+    """Seconds of a direct solve, of the equilibrium with its factorisation, of a gradient given it
+    and from scratch, on an n x n springs-only grid (q random per spring, the goal sum |x - t|^2 of
+    every node)."""
     from tests.nets import grid
     from weingarten.design import goals as G
     from weingarten.design import gradient, solve
@@ -257,8 +265,8 @@ def main(argv=None):
         nargs="+",
         default=["arch", "grad", "fit"],
         choices=["arch", "grad", "fit"],
-        help="the parts to run; the others are kept from the existing --out file (the 10k-node jax_fdm "
-        "fit takes about 27 minutes)",
+        help="the parts to run; the others are kept from the existing --out file (the 10k-node "
+        "jax_fdm fit takes about 27 minutes)",
     )
     ap.add_argument("--out", default=str(ROOT / "reports" / "benchmarks" / "design.json"))
     a = ap.parse_args(argv)
@@ -283,9 +291,10 @@ def main(argv=None):
         out["gradient_cost"] = [gradient_cost(n, a.repeats) for n in a.grad]
     for r in out.get("gradient_cost") or []:
         print(
-            f"grid {r['n']}^2: direct {r['direct_seconds']:.3f} s, solve+factors {r['solve_seconds']:.3f} s, "
-            f"gradient given it {r['gradient_given_seconds']:.3f} s, from scratch {r['gradient_scratch_seconds']:.3f} s "
-            f"({r['gradient_over_direct']:.2f}x the direct solve)"
+            f"grid {r['n']}^2: direct {r['direct_seconds']:.3f} s, solve+factors "
+            f"{r['solve_seconds']:.3f} s, gradient given it {r['gradient_given_seconds']:.3f} s, "
+            f"from scratch {r['gradient_scratch_seconds']:.3f} s ({r['gradient_over_direct']:.2f}x "
+            f"the direct solve)"
         )
     if "fit" in a.sections:
         fits = []
@@ -300,8 +309,8 @@ def main(argv=None):
             print(f"  failed: {r['failed']}")
             continue
         print(
-            f"fit {r['n']}^2 {r['solver']:>36}: {r['seconds']:8.2f} s, shape error {r['shape_error']:.2e} m, "
-            f"q error {r['q_error']:.2e}"
+            f"fit {r['n']}^2 {r['solver']:>36}: {r['seconds']:8.2f} s, shape error "
+            f"{r['shape_error']:.2e} m, q error {r['q_error']:.2e}"
         )
     Path(a.out).parent.mkdir(parents=True, exist_ok=True)
     Path(a.out).write_text(json.dumps(out, indent=1, default=float))
@@ -327,7 +336,8 @@ def _arch(a, out):
         None if a.no_peer else _peer("_jax_arch", [nv for nv in a.arch if nv <= 200])
     )
     print(
-        f"{'nv':>5} {'lumping':>10} {'rise err':>10} {'LP err':>10} {'vs discrete':>11} {'its':>4} {'warm s':>8}"
+        f"{'nv':>5} {'lumping':>10} {'rise err':>10} {'LP err':>10} "
+        f"{'vs discrete':>11} {'its':>4} {'warm s':>8}"
     )
     for r in rows:
         print(
@@ -337,17 +347,20 @@ def _arch(a, out):
     if out["arch_jax_fdm"] and "rows" in out["arch_jax_fdm"]:
         for r in out["arch_jax_fdm"]["rows"]:
             print(
-                f"  jax_fdm nv={r['nv']} {r['call']}: {r['seconds']:.3f} s, rise {r['rise']:.9f}, LP {r['load_path']:.9f}"
+                f"  jax_fdm nv={r['nv']} {r['call']}: {r['seconds']:.3f} "
+                f"s, rise {r['rise']:.9f}, LP {r['load_path']:.9f}"
             )
     for r in out["arch_first_call"]:
         print(
-            f"  weingarten first call (fresh process) nv={r.get('nv')}: {r.get('seconds', float('nan')):.3f} s, "
-            f"the process {r.get('process_seconds', float('nan')):.3f} s"
+            f"  weingarten first call (fresh process) nv={r.get('nv')}: "
+            f"{r.get('seconds', float('nan')):.3f} s, the process "
+            f"{r.get('process_seconds', float('nan')):.3f} s"
         )
     for r in out["arch_jax_fdm_first_call"] or []:
         print(
-            f"  jax_fdm first call (fresh process) nv={r.get('nv')}: {r.get('seconds', float('nan')):.3f} s, "
-            f"the process {r.get('process_seconds', float('nan')):.3f} s"
+            f"  jax_fdm first call (fresh process) nv={r.get('nv')}: "
+            f"{r.get('seconds', float('nan')):.3f} s, the process "
+            f"{r.get('process_seconds', float('nan')):.3f} s"
         )
 
 

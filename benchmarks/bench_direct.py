@@ -1,12 +1,15 @@
 """The direct reference at its best: springs-only n x n grids (q = 1, saddle boundary held
-in all three coordinates), one process, the minimum of repeats after a warm-up, errors against CHOLMOD:
+in all three coordinates), one process, the minimum of repeats after a warm-up, errors against
+CHOLMOD:
 
-  cholmod        scikit-sparse's CHOLMOD: one factorisation of L_FF, the three coordinates solved together
+  cholmod        scikit-sparse's CHOLMOD: one factorisation of L_FF, the three coordinates solved
+                 together
   superlu once   scipy's SuperLU: one factorisation, the three coordinates together
-  per coordinate SuperLU once per coordinate (what solve_linear did before: three factorisations of one matrix)
+  per coordinate SuperLU once per coordinate (what solve_linear did before: three factorisations of
+  one matrix)
   solve_linear   weingarten.solve_linear now (its backend and factorisations recorded)
-  pyamg SA-CG    weingarten.solvers.multilevel.solve_multilevel to 1e-10 relative residual per coordinate
-                 (smoothed aggregation preconditioning CG; its iterations recorded)
+  pyamg SA-CG    weingarten.solvers.multilevel.solve_multilevel to 1e-10 relative residual per
+                 coordinate (smoothed aggregation preconditioning CG; its iterations recorded)
 
 Prints a table and writes reports/benchmarks/direct.json (read by the report).
 Usage: python benchmarks/bench_direct.py [--sizes 101 301 1001] [--repeats 3]
@@ -43,8 +46,8 @@ def _system(net):
 
 
 def per_coordinate(net):
-    """solve_linear as it was before one factorisation served all coordinates: SuperLU of L_FF once per
-    coordinate."""
+    """solve_linear as it was before one factorisation served all coordinates: SuperLU of L_FF once
+    per coordinate."""
     Lp = laplacian(net).tocsc()
     X = net.nodes.copy()
     for c in range(3):
@@ -116,7 +119,8 @@ def run(sizes, repeats):
             )
             rows.append(row)
             print(
-                f"{n:5d}^2 {name:15s} {r['seconds']:9.3f} s  error {row['error']:.1e}  x{row['over_best']:.2f}"
+                f"{n:5d}^2 {name:15s} {r['seconds']:9.3f} s  "
+                f"error {row['error']:.1e}  x{row['over_best']:.2f}"
                 + (
                     f"  ({r['backend']}, {r['factorisations']} factorisation)"
                     if "backend" in r

@@ -1,6 +1,7 @@
 """Post-processing against the relaxation: the catenoid scene at about 33k and 250k nodes,
-in one process: the relaxation's time, then the scene's checks, its output fields (quadric-fit curvature,
-homogenised stresses) and the .vtu written.  Goal: post-processing at most the relaxation's own time.
+in one process: the relaxation's time, then the scene's checks, its output fields (quadric-fit
+curvature, homogenised stresses) and the .vtu written.  Goal: post-processing at most the
+relaxation's own time.
 
 Prints a table and writes reports/benchmarks/postprocess.json.
 Usage: python benchmarks/bench_postprocess.py [--sizes 256x129 720x347]
@@ -58,15 +59,17 @@ def main(argv=None):
     a = ap.parse_args(argv)
     rows = []
     print(
-        f"{'nodes':>8s} {'relax s':>9s} {'checks s':>9s} {'fields+vtu s':>13s} {'post/relax':>11s}  goal"
+        f"{'nodes':>8s} {'relax s':>9s} {'checks s':>9s} "
+        f"{'fields+vtu s':>13s} {'post/relax':>11s}  goal"
     )
     for s in a.sizes:
         na, nl = map(int, s.split("x"))
         r = measure(na, nl)
         rows.append(r)
         print(
-            f"{r['nodes']:8d} {r['relax_s']:9.2f} {r['checks_s']:9.2f} {r['fields_and_write_s']:13.2f} "
-            f"{r['post_over_relax']:11.2f}  {'met' if r['ok'] else 'MISSED'}",
+            f"{r['nodes']:8d} {r['relax_s']:9.2f} {r['checks_s']:9.2f} "
+            f"{r['fields_and_write_s']:13.2f} {r['post_over_relax']:11.2f}  "
+            f"{'met' if r['ok'] else 'MISSED'}",
             flush=True,
         )
     out = ROOT / "reports" / "benchmarks" / "postprocess.json"

@@ -1,15 +1,16 @@
 """The same relaxations on two revisions of the code, interleaved in one run: is a redesign slower?
 
-Each case (a springs-only grid, and scenes covering films with the own-weight law, folds with a prescribed
-volume, length constraints, sliding nodes) is relaxed in a fresh process per revision and round, with a warm
-numba cache; a process times ``--repeats`` relaxations after one untimed warm-up and keeps the minimum.  The
-rounds alternate old, new, old, new, ... so that the machine's noise falls on both alike; the table gives
-each revision's best time over the rounds, iterations, and the ratio new/old.
+Each case (a springs-only grid, and scenes covering films with the own-weight law, folds with a
+prescribed volume, length constraints, sliding nodes) is relaxed in a fresh process per revision and
+round, with a warm numba cache; a process times ``--repeats`` relaxations after one untimed warm-up
+and keeps the minimum.  The rounds alternate old, new, old, new, ... so that the machine's noise
+falls on both alike; the table gives each revision's best time over the rounds, iterations, and the
+ratio new/old.
 
 A case 'SOLVER/CASE' times solve_linear or newton (tol 1e-10) instead of relax.
 Usage: python benchmarks/bench_revisions.py [--base REV] [--rounds 3] [--repeats 3] [--cases grid-301 ...]
-``--base`` (default HEAD~1) is checked out into a temporary worktree; the new side is the working tree.
-Writes reports/benchmarks/revisions.json.
+``--base`` (default HEAD~1) is checked out into a temporary worktree; the new side is the working
+tree. Writes reports/benchmarks/revisions.json.
 """
 
 from __future__ import annotations
@@ -156,9 +157,10 @@ def main(argv=None):
                 rows.append(row)
                 o, n = row["old"], row["new"]
                 print(
-                    f"{case:36s} old {o.get('seconds', float('nan')):8.4f} s ({o.get('iterations', '-')} it)   "
-                    f"new {n.get('seconds', float('nan')):8.4f} s ({n.get('iterations', '-')} it)   "
-                    f"new/old {row.get('ratio', float('nan')):.3f}",
+                    f"{case:36s} old {o.get('seconds', float('nan')):8.4f} s "
+                    f"({o.get('iterations', '-')} it)   new {n.get('seconds', float('nan')):8.4f} "
+                    f"s ({n.get('iterations', '-')} it)   new/old "
+                    f"{row.get('ratio', float('nan')):.3f}",
                     flush=True,
                 )
         finally:

@@ -95,7 +95,11 @@ def main(argv=None):
             row = run_child(n, a.repeats, cache)  # warm cache, fresh process
             row["cold_first_call_20x20"] = cold.get("first_call")
             rows.append(row)
-    hdr = f"{'grid':>7} {'nodes':>8} {'its':>6} {'ms/it':>7} {'M upd/s':>8} {'DR s':>7} {'nested s':>8} {'direct s':>8} {'warm start s':>12} {'RSS relax MB':>12} {'RSS+direct':>10} {'|DR-direct|':>11}"
+    hdr = (
+        f"{'grid':>7} {'nodes':>8} {'its':>6} {'ms/it':>7} {'M upd/s':>8} {'DR s':>7} "
+        f"{'nested s':>8} {'direct s':>8} {'warm start s':>12} {'RSS relax MB':>12} "
+        f"{'RSS+direct':>10} {'|DR-direct|':>11}"
+    )
     print(hdr)
     for r in rows:
         if "failed" in r:
@@ -103,17 +107,21 @@ def main(argv=None):
             continue
         print(
             f"{r['n']:>5}^2 {r['nodes']:>8} {r['iterations']:>6} {r['ms_per_iteration']:>7.2f} "
-            f"{r['spring_updates_per_s'] / 1e6:>8.0f} {r['seconds']:>7.2f} {r['nested_seconds']:>8.2f} {r['direct_seconds']:>8.2f} "
-            f"{r['process_first']:>12.2f} {r['peak_rss_relax_mb']:>12.0f} {r['peak_rss_mb']:>10.0f} {r['max_diff_vs_direct']:>11.1e}"
+            f"{r['spring_updates_per_s'] / 1e6:>8.0f} {r['seconds']:>7.2f} "
+            f"{r['nested_seconds']:>8.2f} {r['direct_seconds']:>8.2f} {r['process_first']:>12.2f} "
+            f"{r['peak_rss_relax_mb']:>12.0f} {r['peak_rss_mb']:>10.0f} "
+            f"{r['max_diff_vs_direct']:>11.1e}"
         )
     for r in rows:
         if "failed" not in r:
             print(
-                f"{r['n']}^2: relax allocates at most {r['relax_traced_peak_mb']:.1f} MB (tracemalloc): "
-                f"{r['bytes_per_node_plus_40_per_spring']:.0f} B per node beyond 40 B per spring"
+                f"{r['n']}^2: relax allocates at most {r['relax_traced_peak_mb']:.1f} MB "
+                f"(tracemalloc): {r['bytes_per_node_plus_40_per_spring']:.0f} B per node beyond 40 "
+                f"B per spring"
             )
     print(
-        f"cold compile (first relax, empty cache, 20^2 grid): {rows[0].get('cold_first_call_20x20', float('nan')):.2f} s"
+        f"cold compile (first relax, empty cache, 20^2 grid): "
+        f"{rows[0].get('cold_first_call_20x20', float('nan')):.2f} s"
     )
     out = Path(a.out)
     out.parent.mkdir(parents=True, exist_ok=True)

@@ -1,26 +1,27 @@
 """Mutation score: plant one fault at a time and see whether the tests (and `weingarten verify`) notice.
 
-A small AST mutator (mutmut and cosmic-ray mutate whole files by their own rules and do not know that a numba
-kernel's compiled cache or a claim's verdict is what must react; ours plants faults at chosen functions, by
-text, so the rest of each file stays byte-identical -- the generated file's staleness check sees only the
-fault).  Operators, the faults the issue names:
+A small AST mutator (mutmut and cosmic-ray mutate whole files by their own rules and do not know
+that a numba kernel's compiled cache or a claim's verdict is what must react; ours plants faults at
+chosen functions, by text, so the rest of each file stays byte-identical -- the generated file's
+staleness check sees only the fault).  Operators, the faults the issue names:
 
   sign     a + b <-> a - b, -x -> x                 factor   a number c -> 2c (a lost or extra factor)
   swap     f(a, b, ...) -> f(b, a, ...)             drop     a + b -> a, a - b -> a (a dropped term)
   index    x[k] -> x[k + 1], range(n) -> range(n - 1) (off by one)
   compare  < <-> <=, > <-> >=                        (a boundary moved)
 
-Each target is a file, the functions in it to mutate, and what must catch a fault there: test files (run with
-pytest -x, so a killed mutant stops at its first failure) and, for derivations, the claims of that module
-(derivations.runner.run_claim: a claim not reaching its expected verdict fails `verify`).  Sites are enumerated,
-shuffled with a fixed seed and taken round-robin over the operators, so the sample is reproducible and mixes the
-kinds.  Each mutant runs in a copy of the repository (PYTHONPATH points at it), with a time limit; numba's cache
-follows the sources by hash (weingarten/_numba.py), so a mutated kernel is compiled afresh.
+Each target is a file, the functions in it to mutate, and what must catch a fault there: test files
+(run with pytest -x, so a killed mutant stops at its first failure) and, for derivations, the claims
+of that module (derivations.runner.run_claim: a claim not reaching its expected verdict fails
+`verify`).  Sites are enumerated, shuffled with a fixed seed and taken round-robin over the
+operators, so the sample is reproducible and mixes the kinds.  Each mutant runs in a copy of the
+repository (PYTHONPATH points at it), with a time limit; numba's cache follows the sources by hash
+(weingarten/_numba.py), so a mutated kernel is compiled afresh.
 
-Results are data (reports/mutation.json: every mutant with its file, function, line, operator, the text
-before and after, status killed / survived / timeout / error, the seconds and what killed it); the report's
-mutation section is written from it.  Survivors are listed with the reason each is equivalent, from
-EQUIVALENT below (keyed by the mutant's id), or they count against the score.
+Results are data (reports/mutation.json: every mutant with its file, function, line, operator, the
+text before and after, status killed / survived / timeout / error, the seconds and what killed it);
+the report's mutation section is written from it.  Survivors are listed with the reason each is
+equivalent, from EQUIVALENT below (keyed by the mutant's id), or they count against the score.
 
 Usage: python benchmarks/mutation.py [--per-target N] [--workers 2] [--timeout 300] [--only SUBSTRING]
        weingarten bench mutation
@@ -137,32 +138,41 @@ TARGETS = [
     ),
 ]
 
-#: survivors shown to be equivalent (the mutant computes the same function), by mutant id, with the reason
+#: survivors shown to be equivalent (the mutant computes the same function), by mutant id, with the
+#: reason
 EQUIVALENT: dict[str, str] = {
     # (the survivors of the runs so far, each read and found to compute the same thing)
-    "74f6077f7a": "a running maximum: t >= out and t > out give the same maximum (a tie changes nothing)",
-    "697075928b": "a running maximum: v >= out and v > out give the same maximum (a tie changes nothing)",
-    "c5955633fd": "the line search accepts a step whose merit equals m0 exactly: a tie of two floats, measure zero; "
-    "with any decrease (the only case that occurs) both accept the same step",
-    "ce90c186de": "zls-projection's map Pr made 6 x 3 instead of 3 x 3: the claim (a linear map commutes with the "
-    "scalar q) holds for any linear map, of any shape",
-    "4729d526c1": "the free-edge condition at rho = r0: T + S s(rho; r0)/rho with r0 -> rho instead of rho -> r0 is the "
-    "same expression, s being symmetric under the exchange at the edge (both give T + S s/r0 = 0)",
-    "e8794da7db": "discrete-schlafli's non-convex octahedron pushes coordinate 15 instead of 14 inward: another embedded "
-    "polyhedron, for which the claim holds as well (it is stated for any closed polyhedron)",
-    "8f40282fc7": "the duplicate-spring key lo n - hi instead of lo n + hi: still one integer per node pair (injective "
-    "for 0 <= hi < n), so the same duplicates are found",
-    "c00b895c01": "a sliding node's gap compared with >= instead of > its tolerance 1e-9 size: differs only when the "
-    "gap equals the tolerance to the last bit",
-    "9734185db4": "the plane offset n.x_i - c with c -> -c: c is the node's gap from its surface, which validate() "
-    "requires to be below 1e-9 of the net's size, so both offsets agree to that tolerance",
-    "cb0c7cb8cf": "LW-diagonal-curvature's direction (1, +-1) read as d[1] for d[0]: both are +-1 and enter squared",
-    "2c891ee039": "rhombus_shear_form(k, D, l) = k D / (2 l) with k and D exchanged: the product is the same",
-    "72b02fe584": "Newton's convergence test node_res < tol instead of <=: differs only when the residual equals tol "
-    "to the last bit",
-    "95399d1f04": "after a multiplier update progress_it is set to c.start - c.last_outer + 1 instead of + ...: progress "
-    "is reset to inf on the same line, so the first residual after the update sets progress_it again a "
-    "few lines below, from the same chunk (the same text sets last_update, which a test pins)",
+    "74f6077f7a": "a running maximum: t >= out and t > out "
+    "give the same maximum (a tie changes nothing)",
+    "697075928b": "a running maximum: v >= out and v > out "
+    "give the same maximum (a tie changes nothing)",
+    "c5955633fd": "the line search accepts a step whose merit equals m0 exactly: a tie of two "
+    "floats, measure zero; with any decrease (the only case that occurs) both accept the same step",
+    "ce90c186de": "zls-projection's map Pr made 6 x 3 instead of 3 x 3: the claim (a linear map "
+    "commutes with the scalar q) holds for any linear map, of any shape",
+    "4729d526c1": "the free-edge condition at rho = r0: T + S s(rho; r0)/rho with r0 -> rho "
+    "instead of rho -> r0 is the same expression, s being symmetric under the exchange at the "
+    "edge (both give T + S s/r0 = 0)",
+    "e8794da7db": "discrete-schlafli's non-convex octahedron pushes coordinate 15 instead of 14 "
+    "inward: another embedded polyhedron, for which the claim holds as well (it is stated for any "
+    "closed polyhedron)",
+    "8f40282fc7": "the duplicate-spring key lo n - hi instead of lo n + hi: still one integer per "
+    "node pair (injective for 0 <= hi < n), so the same duplicates are found",
+    "c00b895c01": "a sliding node's gap compared with >= instead of > its tolerance 1e-9 size: "
+    "differs only when the gap equals the tolerance to the last bit",
+    "9734185db4": "the plane offset n.x_i - c with c -> -c: c is the node's gap from its surface, "
+    "which validate() requires to be below 1e-9 of the net's size, so both offsets agree to that "
+    "tolerance",
+    "cb0c7cb8cf": "LW-diagonal-curvature's direction (1, +-1) "
+    "read as d[1] for d[0]: both are +-1 and enter squared",
+    "2c891ee039": "rhombus_shear_form(k, D, l) = k D / (2 l) "
+    "with k and D exchanged: the product is the same",
+    "72b02fe584": "Newton's convergence test node_res < tol instead of <=: differs only when the "
+    "residual equals tol to the last bit",
+    "95399d1f04": "after a multiplier update progress_it is set to c.start - c.last_outer + 1 "
+    "instead of + ...: progress is reset to inf on the same line, so the first residual after the "
+    "update sets progress_it again a few lines below, from the same chunk (the same text sets "
+    "last_update, which a test pins)",
 }
 
 
@@ -205,8 +215,8 @@ def _enclosing(tree):
     return out
 
 
-#: calls whose first two arguments commute (a swap would be equivalent) or are a value and its type (a swap would
-#: only raise, which says nothing about the tests)
+#: calls whose first two arguments commute (a swap would be equivalent) or are a value and its type
+#: (a swap would only raise, which says nothing about the tests)
 _NO_SWAP = {
     "min",
     "max",
@@ -247,8 +257,8 @@ _NO_SWAP = {
 
 
 def _quiet(tree):
-    """ids of nodes whose mutation would say nothing: inside error messages and raise statements, f-strings, timing
-    (perf_counter) and logging."""
+    """ids of nodes whose mutation would say nothing: inside error messages and raise statements,
+    f-strings, timing (perf_counter) and logging."""
     out = set()
     for n in ast.walk(tree):
         if isinstance(
@@ -373,7 +383,8 @@ def sites(target: Target) -> list[Mutant]:
                 continue
             if same:
                 continue
-            # the id names the fault by its text, not its offset, so that it survives edits elsewhere in the file
+            # the id names the fault by its text, not its offset, so that it survives edits
+            # elsewhere in the file
             h = hashlib.sha1(f"{target.path}:{fn}:{op}:{before}:{after}".encode()).hexdigest()[:10]
             if h not in seen:
                 seen.add(h)
@@ -534,7 +545,8 @@ def main(argv=None) -> int:
     if args.list:
         for m, _ in plan:
             print(
-                f"{m.id}  {m.path}:{m.line} {m.function} [{m.operator}] {m.before[:50]!r} -> {m.after[:50]!r}"
+                f"{m.id}  {m.path}:{m.line} {m.function} "
+                f"[{m.operator}] {m.before[:50]!r} -> {m.after[:50]!r}"
             )
         print(f"{len(plan)} mutants")
         return 0
@@ -559,8 +571,9 @@ def main(argv=None) -> int:
                 r = run_mutant(m, t, repo, cache, args.timeout)
                 results.append(r)
                 print(
-                    f"[{len(results):3d}/{len(plan)}] {r.status:10s} {r.seconds:6.1f}s  {r.path}:{r.line} "
-                    f"{r.function} [{r.operator}] {r.before[:40]!r} -> {r.after[:40]!r}  {r.killed_by[:70]}",
+                    f"[{len(results):3d}/{len(plan)}] {r.status:10s} {r.seconds:6.1f}s  "
+                    f"{r.path}:{r.line} {r.function} [{r.operator}] {r.before[:40]!r} -> "
+                    f"{r.after[:40]!r}  {r.killed_by[:70]}",
                     flush=True,
                 )
 
@@ -573,8 +586,8 @@ def main(argv=None) -> int:
         for s in ("killed", "survived", "equivalent", "timeout", "error")
     }
     scored = counts["killed"] + counts["survived"] + counts["timeout"] + counts["error"]
-    # a timeout is a fault that makes the tests hang (each run has the full time limit): the test run does not pass,
-    # so it is detected; an error (pytest could not run) counts against the score
+    # a timeout is a fault that makes the tests hang (each run has the full time limit): the test
+    # run does not pass, so it is detected; an error (pytest could not run) counts against the score
     score = (counts["killed"] + counts["timeout"]) / scored if scored else 0.0
     data = {
         "mutants": [{k: v for k, v in asdict(m).items() if not k.startswith("_")} for m in results],
@@ -594,13 +607,14 @@ def main(argv=None) -> int:
     print(
         f"\n{len(results)} mutants in {data['seconds']:.0f} s: "
         + ", ".join(f"{v} {k}" for k, v in counts.items())
-        + f"; score {100 * score:.1f} % ((killed + timeout) / (killed + survived + timeout + error); equivalent "
-        f"ones left out)"
+        + f"; score {100 * score:.1f} % ((killed + timeout) / (killed + survived + timeout + "
+        f"error); equivalent ones left out)"
     )
     for m in results:
         if m.status in ("survived", "timeout", "error"):
             print(
-                f"  {m.status}: {m.id} {m.path}:{m.line} {m.function} [{m.operator}] {m.before!r} -> {m.after!r}"
+                f"  {m.status}: {m.id} {m.path}:{m.line} {m.function} "
+                f"[{m.operator}] {m.before!r} -> {m.after!r}"
             )
     return 0
 

@@ -51,7 +51,8 @@ def _():
     "A5-dual-basis",
     "(A5)",
     SEC,
-    r"\mathbf{a}_\beta\cdot\mathbf{a}^\alpha = \delta^\alpha_\beta \text{ with } \mathbf{a}^\alpha = a^{\alpha\beta}\mathbf{a}_\beta",
+    r"\mathbf{a}_\beta\cdot\mathbf{a}^\alpha = \delta^\alpha_\beta \text{ with } \mathbf{a}^\alpha "
+    r"= a^{\alpha\beta}\mathbf{a}_\beta",
     assumptions="independent a_1, a_2",
 )
 def _():
@@ -64,7 +65,8 @@ def _():
     "A6-eps-delta",
     "(A6)",
     SEC,
-    r"\epsilon_{\alpha\beta}\epsilon^{\lambda\mu} = \delta^\lambda_\alpha\delta^\mu_\beta - \delta^\mu_\alpha\delta^\lambda_\beta",
+    r"\epsilon_{\alpha\beta}\epsilon^{\lambda\mu} = \delta^\lambda_\alpha\delta^\mu_\beta - "
+    r"\delta^\mu_\alpha\delta^\lambda_\beta",
 )
 def _():
     S = Surface(sym_matrix("a"))
@@ -85,12 +87,14 @@ def _():
     "A6-eps-eps-metric",
     "(A6)",
     SEC,
-    r"\epsilon_{\alpha\beta}\epsilon_{\lambda\mu} = a_{\alpha\lambda}a_{\beta\mu} - a_{\alpha\mu}a_{\beta\lambda}",
+    r"\epsilon_{\alpha\beta}\epsilon_{\lambda\mu} = a_{\alpha\lambda}a_{\beta\mu} - "
+    r"a_{\alpha\mu}a_{\beta\lambda}",
     expected="erratum",
-    printed=r"\epsilon_{\alpha\beta}\epsilon^{\lambda\mu} = a_{\alpha\lambda}a_{\beta\mu} - a_{\alpha\mu}a_{\beta\lambda}",
-    corrected=r"\epsilon_{\alpha\beta}\epsilon_{\lambda\mu} = a_{\alpha\lambda}a_{\beta\mu} - a_{\alpha\mu}a_{\beta\lambda}"
-    r"\quad(\text{both } \epsilon \text{ covariant; with } \epsilon^{\lambda\mu} \text{ the right side is }"
-    r"\delta\delta-\delta\delta)",
+    printed=r"\epsilon_{\alpha\beta}\epsilon^{\lambda\mu} = a_{\alpha\lambda}a_{\beta\mu} - "
+    r"a_{\alpha\mu}a_{\beta\lambda}",
+    corrected=r"\epsilon_{\alpha\beta}\epsilon_{\lambda\mu} = a_{\alpha\lambda}a_{\beta\mu} - "
+    r"a_{\alpha\mu}a_{\beta\lambda}\quad(\text{both } \epsilon \text{ covariant; with } "
+    r"\epsilon^{\lambda\mu} \text{ the right side is }\delta\delta-\delta\delta)",
     assumptions="any metric a_ab",
     kind="notation",
 )
@@ -110,7 +114,8 @@ def _():
     "A6-inverse-metric-eps",
     "(A6)",
     SEC,
-    r"a^{\alpha\beta} = a^{\alpha\lambda}a_{\lambda\mu}a^{\beta\mu} = \epsilon^{\alpha\lambda}a_{\lambda\mu}\epsilon^{\beta\mu}",
+    r"a^{\alpha\beta} = a^{\alpha\lambda}a_{\lambda\mu}a^{\beta\mu} = "
+    r"\epsilon^{\alpha\lambda}a_{\lambda\mu}\epsilon^{\beta\mu}",
 )
 def _():
     A = sym_matrix("a")
@@ -125,8 +130,9 @@ def _():
     "A6-eps-tensor",
     "(A6)",
     SEC,
-    r"\boldsymbol{\epsilon} = \epsilon^{\alpha\beta}\mathbf{a}_\alpha\mathbf{a}_\beta = \epsilon_{\alpha\beta}\mathbf{a}^\alpha\mathbf{a}^\beta,"
-    r"\quad \epsilon_{\alpha\beta} = (\mathbf{a}_\alpha\times\mathbf{a}_\beta)\cdot\mathbf{n}",
+    r"\boldsymbol{\epsilon} = \epsilon^{\alpha\beta}\mathbf{a}_\alpha\mathbf{a}_\beta = "
+    r"\epsilon_{\alpha\beta}\mathbf{a}^\alpha\mathbf{a}^\beta,\quad \epsilon_{\alpha\beta} = "
+    r"(\mathbf{a}_\alpha\times\mathbf{a}_\beta)\cdot\mathbf{n}",
     assumptions="any two independent vectors a_1, a_2; n = a_1 x a_2 / sqrt(a)",
 )
 def _():
@@ -140,7 +146,7 @@ def _():
     return identity(lhs - rhs, *r2)
 
 
-# ---------------------------------------------------------------- Christoffel symbols and b (A7, A8)
+# --------------------------------------------------------------- Christoffel symbols and b (A7, A8)
 @claim(
     "A7-christoffel",
     "(A7)",
@@ -164,7 +170,8 @@ def _():
     "A7-gauss-formula",
     "(A7)",
     SEC,
-    r"\mathbf{a}_{\alpha,\beta} = \Gamma^\eta_{\alpha\beta}\mathbf{a}_\eta + b_{\alpha\beta}\mathbf{n}",
+    r"\mathbf{a}_{\alpha,\beta} = "
+    r"\Gamma^\eta_{\alpha\beta}\mathbf{a}_\eta + b_{\alpha\beta}\mathbf{n}",
     assumptions="generic surface r(theta1, theta2)",
 )
 def _():
@@ -185,7 +192,8 @@ def _():
     "A7-b-two-forms",
     "(A7)",
     SEC,
-    r"b_{\alpha\beta} = b_{\beta\alpha} = \mathbf{n}\cdot\mathbf{a}_{\alpha,\beta} = -\mathbf{n}_{,\beta}\cdot\mathbf{a}_\alpha",
+    r"b_{\alpha\beta} = b_{\beta\alpha} = \mathbf{n}\cdot\mathbf{a}_{\alpha,\beta} = "
+    r"-\mathbf{n}_{,\beta}\cdot\mathbf{a}_\alpha",
     assumptions="generic surface r(theta1, theta2)",
 )
 def _():
@@ -200,7 +208,8 @@ def _():
     "A8-weingarten-equations",
     "(A8)",
     SEC,
-    r"\mathbf{b} = -\nabla\mathbf{n}:\quad \mathbf{n}_{,\beta} = -b^\alpha_\beta\,\mathbf{a}_\alpha",
+    r"\mathbf{b} = -\nabla\mathbf{n}:\quad \mathbf{n}_{,\beta} = "
+    r"-b^\alpha_\beta\,\mathbf{a}_\alpha",
     assumptions="generic surface r(theta1, theta2)",
 )
 def _():
@@ -216,10 +225,11 @@ def _():
 
 
 def _christoffel_change():
-    """The Christoffel symbols under a change of coordinates, at one point theta' = 0: a generic metric a_ab(theta)
-    (order-1 jets: the law needs a_ab's first derivatives) and a generic change theta(theta') (order-2 jets: the
-    law needs its second derivatives, theta(0) = 0).  Returns ([(Gamma'^z_lm, law (the tensor part), inhom (the
-    theta_{,l'm'} part)) for the 8 components], the metric's jet coefficients)."""
+    """The Christoffel symbols under a change of coordinates, at one point theta' = 0: a generic
+    metric a_ab(theta) (order-1 jets: the law needs a_ab's first derivatives) and a generic change
+    theta(theta') (order-2 jets: the law needs its second derivatives, theta(0) = 0).  Returns
+    ([(Gamma'^z_lm, law (the tensor part), inhom (the theta_{,l'm'} part)) for the 8 components],
+    the metric's jet coefficients)."""
     u, v = sp.symbols("u v", real=True)
     new = (u, v)
     from derivations.prove import jet
@@ -258,10 +268,12 @@ def _christoffel_change():
     "A7-christoffel-transformation",
     "(A7)",
     SEC,
-    r"\Gamma^{\zeta'}_{\lambda'\mu'} = \Gamma^\eta_{\beta\alpha}\theta^{\zeta'}_{,\eta}\theta^\alpha_{,\lambda'}\theta^\beta_{,\mu'}"
-    r" + \theta^{\zeta'}_{,\alpha}\theta^\alpha_{,\lambda'\mu'}",
-    assumptions="generic metric a_ab(theta) and a generic change of coordinates theta(theta'), reduced at a "
-    "generic point: the jets of a_ab up to order 1 and of theta(theta') up to order 2 are free symbols",
+    r"\Gamma^{\zeta'}_{\lambda'\mu'} = \Gamma^\eta_{\beta\alpha}\theta^{\zeta'}_{,\eta}"
+    r"\theta^\alpha_{,\lambda'}\theta^\beta_{,\mu'} + \theta^{\zeta'}_{,\alpha}"
+    r"\theta^\alpha_{,\lambda'\mu'}",
+    assumptions="generic metric a_ab(theta) and a generic change of coordinates theta(theta'), "
+    "reduced at a generic point: the jets of a_ab up to order 1 and of theta(theta') up to order "
+    "2 are free symbols",
 )
 def _():
     comps, _ = _christoffel_change()
@@ -272,21 +284,25 @@ def _():
     "A7-christoffel-rate-tensor",
     "(A7), Appendix A",
     SEC,
-    r"\text{if } a_{\alpha\beta} \text{ depends on time, } \frac{\partial\Gamma^{\zeta'}_{\lambda'\mu'}}{\partial t} = "
-    r"\frac{\partial\Gamma^\eta_{\beta\alpha}}{\partial t}\theta^{\zeta'}_{,\eta}\theta^\alpha_{,\lambda'}\theta^\beta_{,\mu'}"
-    r"\ \text{(the components of a tensor: the offending } \theta^\alpha_{,\lambda'\mu'} \text{ term is removed)}",
-    assumptions="generic order-1 jets c of a_ab at one point moving in time (c + t c'), a generic time-independent "
-    "change theta(theta') with order-2 jets; at the point d/dt is the (linear) derivative along c'. Proven as: "
-    "Gamma' = law(Gamma) + inhom for every metric (A7-christoffel-transformation's statement, re-proved "
-    "here) and inhom has rate 0 (it holds no metric jet), so rate(Gamma') = law(rate(Gamma))",
+    r"\text{if } a_{\alpha\beta} \text{ depends on time, } "
+    r"\frac{\partial\Gamma^{\zeta'}_{\lambda'\mu'}}{\partial t} = "
+    r"\frac{\partial\Gamma^\eta_{\beta\alpha}}{\partial t}\theta^{\zeta'}_{,\eta}"
+    r"\theta^\alpha_{,\lambda'}\theta^\beta_{,\mu'}\ \text{(the components of a tensor: the "
+    r"offending } \theta^\alpha_{,\lambda'\mu'} \text{ term is removed)}",
+    assumptions="generic order-1 jets c of a_ab at one point moving in time (c + t c'), a generic "
+    "time-independent change theta(theta') with order-2 jets; at the point d/dt is the (linear) "
+    "derivative along c'. Proven as: Gamma' = law(Gamma) + inhom for every metric "
+    "(A7-christoffel-transformation's statement, re-proved here) and inhom has rate 0 (it holds "
+    "no metric jet), so rate(Gamma') = law(rate(Gamma))",
 )
 def _():
     comps, coeffs = _christoffel_change()
     t = sp.Symbol("t", real=True)
     move = {c: c + t * sp.Symbol(c.name + "_t", real=True) for c in coeffs}
     rate = lambda e: sp.diff(sp.sympify(e).subs(move, simultaneous=True), t).subs(t, 0)  # noqa: E731
-    # rate is linear, and law's coefficients (theta's jets) do not move: rate(Gamma') - law(rate(Gamma)) =
-    # rate(Gamma' - law(Gamma) - inhom) + rate(inhom) = 0 + 0 by the two statements per component
+    # rate is linear, and law's coefficients (theta's jets) do not move: rate(Gamma') -
+    # law(rate(Gamma)) = rate(Gamma' - law(Gamma) - inhom) + rate(inhom) = 0 + 0 by the two
+    # statements per component
     res = []
     for new, law, inhom in comps:
         res += [eq(new, law + inhom), eq(rate(inhom), 0)]
@@ -297,8 +313,8 @@ def _():
     "A7-vector-gradient",
     "(A7)",
     SEC,
-    r"\nabla\mathbf{v} = \mathbf{a}^\alpha\big((v^\beta|_\alpha - v\,b^\beta_\alpha)\mathbf{a}_\beta"
-    r" + (v^\beta b_{\alpha\beta} + v|_\alpha)\mathbf{n}\big)",
+    r"\nabla\mathbf{v} = \mathbf{a}^\alpha\big((v^\beta|_\alpha - "
+    r"v\,b^\beta_\alpha)\mathbf{a}_\beta + (v^\beta b_{\alpha\beta} + v|_\alpha)\mathbf{n}\big)",
     assumptions="generic surface r(theta) and a generic vector field v = v^b a_b + v n",
 )
 def _():
@@ -321,7 +337,8 @@ def _():
     "A7-metric-compatibility",
     "(A7)",
     SEC,
-    r"a_{\alpha\beta}|_\gamma = a^{\alpha\beta}|_\gamma = \epsilon_{\alpha\beta}|_\gamma = \epsilon^{\alpha\beta}|_\gamma = 0",
+    r"a_{\alpha\beta}|_\gamma = a^{\alpha\beta}|_\gamma = \epsilon_{\alpha\beta}|_\gamma = "
+    r"\epsilon^{\alpha\beta}|_\gamma = 0",
     assumptions="generic metric a_ab(theta)",
     cases=32,
 )
@@ -359,7 +376,8 @@ def _():
     "A9-K-eps-form",
     "(A9)",
     SEC,
-    r"K = \frac{b_{11}b_{22}-b_{12}^2}{a_{11}a_{22}-a_{12}^2} = \tfrac12\epsilon^{\alpha\lambda}\epsilon^{\beta\mu}b_{\alpha\beta}b_{\lambda\mu}",
+    r"K = \frac{b_{11}b_{22}-b_{12}^2}{a_{11}a_{22}-a_{12}^2} = "
+    r"\tfrac12\epsilon^{\alpha\lambda}\epsilon^{\beta\mu}b_{\alpha\beta}b_{\lambda\mu}",
 )
 def _():
     S = Surface(sym_matrix("a"), sym_matrix("b"))
@@ -381,7 +399,8 @@ def _():
     "A10-H-forms",
     "(A10)",
     SEC,
-    r"H = \frac{a_{22}b_{11}+a_{11}b_{22}-2a_{12}b_{12}}{2(a_{11}a_{22}-a_{12}^2)} = \tfrac12 a^{\alpha\beta}b_{\alpha\beta} = \tfrac12 b^\alpha_\alpha",
+    r"H = \frac{a_{22}b_{11}+a_{11}b_{22}-2a_{12}b_{12}}{2(a_{11}a_{22}-a_{12}^2)} = \tfrac12 "
+    r"a^{\alpha\beta}b_{\alpha\beta} = \tfrac12 b^\alpha_\alpha",
 )
 def _():
     S = Surface(sym_matrix("a"), sym_matrix("b"))
@@ -393,9 +412,10 @@ def _():
     "A-principal-directions-orthogonal",
     "(A9)",
     SEC,
-    r"\text{the principal directions } d\theta_I, d\theta_{II} \text{ satisfy } a_{\alpha\beta}\,d\theta_I^\alpha d\theta_{II}^\beta = 0",
-    assumptions="kappa_I != kappa_II (away from umbilics); the residual is symmetric in (kappa_I, kappa_II) and is "
-    "rewritten exactly through kappa_I + kappa_II = 2H and kappa_I kappa_II = K",
+    r"\text{the principal directions } d\theta_I, d\theta_{II} \text{ satisfy } "
+    r"a_{\alpha\beta}\,d\theta_I^\alpha d\theta_{II}^\beta = 0",
+    assumptions="kappa_I != kappa_II (away from umbilics); the residual is symmetric in (kappa_I, "
+    "kappa_II) and is rewritten exactly through kappa_I + kappa_II = 2H and kappa_I kappa_II = K",
 )
 def _():
     from sympy.polys.polyfuncs import symmetrize
@@ -418,7 +438,8 @@ def _():
     "A-contravariant-base-derivative",
     "(A11)",
     SEC,
-    r"\mathbf{a}^\beta_{,\alpha} = -\Gamma^\beta_{\eta\alpha}\mathbf{a}^\eta + b^\beta_\alpha\mathbf{n}",
+    r"\mathbf{a}^\beta_{,\alpha} = "
+    r"-\Gamma^\beta_{\eta\alpha}\mathbf{a}^\eta + b^\beta_\alpha\mathbf{n}",
     assumptions="generic surface r(theta)",
 )
 def _():
@@ -440,8 +461,10 @@ def _():
     "A11-eps-grad-grad",
     "(A11)",
     SEC,
-    r"\boldsymbol\epsilon:\nabla\nabla\mathbf{Q} = \epsilon^{\lambda\mu}(-\Gamma^\beta_{\mu\lambda}\mathbf{Q}_{,\beta}+\mathbf{Q}_{,\lambda\mu}) = 0",
-    assumptions="generic surface r(theta) and a generic scalar field Q and vector field Q (componentwise)",
+    r"\boldsymbol\epsilon:\nabla\nabla\mathbf{Q} = \epsilon^{\lambda\mu}(-\Gamma^\beta_{\mu\lambda}"
+    r"\mathbf{Q}_{,\beta}+\mathbf{Q}_{,\lambda\mu}) = 0",
+    assumptions="generic surface r(theta) and a generic "
+    "scalar field Q and vector field Q (componentwise)",
 )
 def _():
     S = generic.position()
@@ -457,7 +480,8 @@ def _():
     "A12-codazzi-generic",
     "(A11), (A12)",
     SEC,
-    r"0 = \epsilon^{\alpha\beta}b_{\alpha\zeta}|_\beta \quad\text{(Peterson-Mainardi-Codazzi) on every surface}",
+    r"0 = \epsilon^{\alpha\beta}b_{\alpha\zeta}|_\beta "
+    r"\quad\text{(Peterson-Mainardi-Codazzi) on every surface}",
     assumptions="generic surface r(theta1, theta2), b_ab = n . a_{a,b}",
 )
 def _():
@@ -497,9 +521,10 @@ def _():
     "A12-codazzi-components",
     "(A12)",
     SEC,
-    r"b_{11,2}-b_{11}\Gamma^1_{12}-b_{12}\Gamma^2_{12} = b_{21,1}-b_{21}\Gamma^1_{11}-b_{22}\Gamma^2_{11}"
-    r"\ \Leftrightarrow\ \epsilon^{\alpha\beta}b_{\alpha 1}|_\beta = 0",
-    assumptions="generic a_ab, b_ab: the printed component equation is sqrt(a) times the zeta = 1 Codazzi residual",
+    r"b_{11,2}-b_{11}\Gamma^1_{12}-b_{12}\Gamma^2_{12} = b_{21,1}-b_{21}\Gamma^1_{11}-b_{22}"
+    r"\Gamma^2_{11}\ \Leftrightarrow\ \epsilon^{\alpha\beta}b_{\alpha 1}|_\beta = 0",
+    assumptions="generic a_ab, b_ab: the printed component "
+    "equation is sqrt(a) times the zeta = 1 Codazzi residual",
 )
 def _():
     S = generic.forms()
@@ -517,7 +542,8 @@ def _():
     r" = b_{12,1}-\tfrac{b_{12}}{2}\big(\tfrac{a_{11,1}}{a_{11}}-\tfrac{a_{22,1}}{a_{22}}\big)"
     r" = b_{12,1}-b_{12}\big(\log\tfrac{\sqrt{a_{11}}}{\sqrt{a_{22}}}\big)_{,1}"
     r"\ \text{and the same with 1 and 2 interchanged}",
-    assumptions="orthogonal coordinates a_12 = 0; each printed difference equals +-sqrt(a) times a Codazzi residual",
+    assumptions="orthogonal coordinates a_12 = 0; each printed "
+    "difference equals +-sqrt(a) times a Codazzi residual",
     cases=6,
 )
 def _():
@@ -548,8 +574,10 @@ def _():
     "A13-principal-codazzi",
     "(A13)",
     SEC,
-    r"b_{11,2} = H a_{11,2},\quad b_{22,1} = H a_{22,1}\quad(\text{principal-curvature coordinates})",
-    assumptions="a_12 = b_12 = 0, otherwise generic: the residuals equal -+sqrt(a) times the Codazzi residuals",
+    r"b_{11,2} = H a_{11,2},\quad b_{22,1} = H "
+    r"a_{22,1}\quad(\text{principal-curvature coordinates})",
+    assumptions="a_12 = b_12 = 0, otherwise generic: the "
+    "residuals equal -+sqrt(a) times the Codazzi residuals",
 )
 def _():
     a11, a22, b11, b22 = fun("a11"), fun("a22"), fun("b11"), fun("b22")
@@ -577,8 +605,10 @@ def _gauss_rhs(S, l, m, al, be):
     "A14-gauss-general",
     "(A14)",
     SEC,
-    r"b_{\lambda\mu}b_{\alpha\beta}-b_{\beta\mu}b_{\alpha\lambda} = \Gamma_{\mu\alpha\beta,\lambda}-a^{\eta\zeta}\Gamma_{\eta\lambda\mu}\Gamma_{\zeta\alpha\beta}"
-    r" - (\Gamma_{\mu\alpha\lambda,\beta}-a^{\eta\zeta}\Gamma_{\eta\beta\mu}\Gamma_{\zeta\alpha\lambda})",
+    r"b_{\lambda\mu}b_{\alpha\beta}-b_{\beta\mu}b_{\alpha\lambda} = "
+    r"\Gamma_{\mu\alpha\beta,\lambda}-a^{\eta\zeta}\Gamma_{\eta\lambda\mu}"
+    r"\Gamma_{\zeta\alpha\beta} - (\Gamma_{\mu\alpha\lambda,\beta}-a^{\eta\zeta}"
+    r"\Gamma_{\eta\beta\mu}\Gamma_{\zeta\alpha\lambda})",
     assumptions="generic surface r(theta); all 16 index values",
 )
 def _():
@@ -598,7 +628,8 @@ def _():
     "A14-theorema-egregium",
     "(A14)",
     SEC,
-    r"b_{11}b_{22}-b_{12}^2 = \Gamma_{122,1}-a^{\eta\zeta}\Gamma_{\eta11}\Gamma_{\zeta22}-(\Gamma_{121,2}-a^{\eta\zeta}\Gamma_{\eta21}\Gamma_{\zeta21})",
+    r"b_{11}b_{22}-b_{12}^2 = \Gamma_{122,1}-a^{\eta\zeta}\Gamma_{\eta11}\Gamma_{\zeta22}-("
+    r"\Gamma_{121,2}-a^{\eta\zeta}\Gamma_{\eta21}\Gamma_{\zeta21})",
     assumptions="generic surface r(theta): K = (b11 b22 - b12^2)/a depends on a_ab alone",
 )
 def _():
@@ -613,10 +644,13 @@ def _():
     SEC,
     r"\mathbf{a}_{\mu,\lambda} = \Gamma_{\eta\lambda\mu}\mathbf{a}^\eta + b_{\lambda\mu}\mathbf{n}",
     expected="erratum",
-    printed=r"\mathbf{a}_{\mu,\lambda} = \Gamma_{\eta\lambda\mu}\mathbf{a}^\eta + b_\lambda^{\ \mu}\mathbf{n}",
-    corrected=r"\mathbf{a}_{\mu,\lambda} = \Gamma_{\eta\lambda\mu}\mathbf{a}^\eta + b_{\lambda\mu}\mathbf{n}"
-    r"\quad(\text{covariant } b_{\lambda\mu}, \text{ as the next line of the derivation uses})",
-    assumptions="printed form refuted on r = (2t1 + t2, t2, t1^2 + t2^2) at (1/3, -1/2); corrected proven on a generic surface",
+    printed=r"\mathbf{a}_{\mu,\lambda} = "
+    r"\Gamma_{\eta\lambda\mu}\mathbf{a}^\eta + b_\lambda^{\ \mu}\mathbf{n}",
+    corrected=r"\mathbf{a}_{\mu,\lambda} = \Gamma_{\eta\lambda\mu}\mathbf{a}^\eta + "
+    r"b_{\lambda\mu}\mathbf{n}\quad(\text{covariant } b_{\lambda\mu}, "
+    r"\text{ as the next line of the derivation uses})",
+    assumptions="printed form refuted on r = (2t1 + t2, t2, t1^2 + "
+    "t2^2) at (1/3, -1/2); corrected proven on a generic surface",
     kind="notation",
 )
 def _():
@@ -644,8 +678,9 @@ def _():
     "A14-orthogonal",
     "(A14)",
     SEC,
-    r"b_{11}b_{22}-b_{12}^2 = -\tfrac{a_{22,11}}{2}+\tfrac{a_{11,1}a_{22,1}}{4a_{11}}+\tfrac{a_{22,2}a_{11,2}}{4a_{22}}"
-    r"-\big(\tfrac{a_{11,22}}{2}-\tfrac{a_{11,2}^2}{4a_{11}}-\tfrac{a_{22,1}^2}{4a_{22}}\big)",
+    r"b_{11}b_{22}-b_{12}^2 = -\tfrac{a_{22,11}}{2}+\tfrac{a_{11,1}a_{22,1}}{4a_{11}}+"
+    r"\tfrac{a_{22,2}a_{11,2}}{4a_{22}}-\big(\tfrac{a_{11,22}}{2}-\tfrac{a_{11,2}^2}{4a_{11}}-"
+    r"\tfrac{a_{22,1}^2}{4a_{22}}\big)",
     assumptions="orthogonal coordinates a_12 = 0; the right side of (A14) written out (intrinsic)",
 )
 def _():
@@ -675,13 +710,18 @@ def _K_orthogonal_witness():
     "A14-K-orthogonal-first-form",
     "(A14)",
     SEC,
-    r"K = -\frac{1}{\sqrt{a_{11}a_{22}}}\Big[\frac{\partial}{\partial\theta^1}\Big(\frac{1}{\sqrt{a_{11}}}\frac{\partial\sqrt{a_{22}}}{\partial\theta^1}\Big)"
-    r"+\frac{\partial}{\partial\theta^2}\Big(\frac{1}{\sqrt{a_{22}}}\frac{\partial\sqrt{a_{11}}}{\partial\theta^2}\Big)\Big]",
+    r"K = -\frac{1}{\sqrt{a_{11}a_{22}}}\Big[\frac{\partial}{\partial\theta^1}\Big("
+    r"\frac{1}{\sqrt{a_{11}}}\frac{\partial\sqrt{a_{22}}}{\partial\theta^1}\Big)+"
+    r"\frac{\partial}{\partial\theta^2}\Big(\frac{1}{\sqrt{a_{22}}}"
+    r"\frac{\partial\sqrt{a_{11}}}{\partial\theta^2}\Big)\Big]",
     expected="erratum",
-    printed=r"K = -\frac{1}{\sqrt{a_{11}a_{22}}}\frac{\partial}{\partial\theta^1}\Big(\frac{1}{\sqrt{a_{11}}}\frac{\partial\sqrt{a_{22}}}{\partial\theta^1}\Big)"
-    r"+\frac{1}{\sqrt{a_{11}a_{22}}}\frac{\partial}{\partial\theta^2}\Big(\frac{1}{\sqrt{a_{22}}}\frac{\partial\sqrt{a_{11}}}{\partial\theta^1}\Big)",
+    printed=r"K = -\frac{1}{\sqrt{a_{11}a_{22}}}\frac{\partial}{\partial\theta^1}\Big("
+    r"\frac{1}{\sqrt{a_{11}}}\frac{\partial\sqrt{a_{22}}}{\partial\theta^1}\Big)+"
+    r"\frac{1}{\sqrt{a_{11}a_{22}}}\frac{\partial}{\partial\theta^2}\Big(\frac{1}{\sqrt{a_{22}}}"
+    r"\frac{\partial\sqrt{a_{11}}}{\partial\theta^1}\Big)",
     corrected=r"\text{second term with a minus sign and } \partial\sqrt{a_{11}}/\partial\theta^2:\ "
-    r"K = -\frac{1}{\sqrt{a_{11}a_{22}}}\Big[\big(\tfrac{(\sqrt{a_{22}})_{,1}}{\sqrt{a_{11}}}\big)_{,1}+\big(\tfrac{(\sqrt{a_{11}})_{,2}}{\sqrt{a_{22}}}\big)_{,2}\Big]",
+    r"K = -\frac{1}{\sqrt{a_{11}a_{22}}}\Big[\big(\tfrac{(\sqrt{a_{22}})_{,1}}{\sqrt{a_{11}}}"
+    r"\big)_{,1}+\big(\tfrac{(\sqrt{a_{11}})_{,2}}{\sqrt{a_{22}}}\big)_{,2}\Big]",
     assumptions="orthogonal coordinates; K from (A14) divided by a = a11 a22",
     kind="typesetting",
     slip="A14-K-second-term",
@@ -705,11 +745,13 @@ def _():
     "A14-K-orthogonal-second-form",
     "(A14)",
     SEC,
-    r"K = -\frac{1}{\sqrt{a_{11}a_{22}}}\Big[\frac{\partial}{\partial\theta^1}\Big(\frac{a_{22,1}}{2\sqrt{a_{11}a_{22}}}\Big)"
-    r"+\frac{\partial}{\partial\theta^2}\Big(\frac{a_{11,2}}{2\sqrt{a_{11}a_{22}}}\Big)\Big]",
+    r"K = -\frac{1}{\sqrt{a_{11}a_{22}}}\Big[\frac{\partial}{\partial\theta^1}\Big("
+    r"\frac{a_{22,1}}{2\sqrt{a_{11}a_{22}}}\Big)+\frac{\partial}{\partial\theta^2}\Big("
+    r"\frac{a_{11,2}}{2\sqrt{a_{11}a_{22}}}\Big)\Big]",
     expected="erratum",
-    printed=r"K = -\frac{1}{\sqrt{a_{11}a_{22}}}\frac{\partial}{\partial\theta^1}\Big(\frac{a_{22,1}}{2\sqrt{a_{11}a_{22}}}\Big)"
-    r"+\frac{1}{\sqrt{a_{11}a_{22}}}\frac{\partial}{\partial\theta^2}\Big(\frac{a_{11,2}}{2\sqrt{a_{11}a_{22}}}\Big)",
+    printed=r"K = -\frac{1}{\sqrt{a_{11}a_{22}}}\frac{\partial}{\partial\theta^1}\Big("
+    r"\frac{a_{22,1}}{2\sqrt{a_{11}a_{22}}}\Big)+\frac{1}{\sqrt{a_{11}a_{22}}}"
+    r"\frac{\partial}{\partial\theta^2}\Big(\frac{a_{11,2}}{2\sqrt{a_{11}a_{22}}}\Big)",
     corrected=r"\text{the second term with a minus sign}",
     assumptions="orthogonal coordinates; K from (A14) divided by a = a11 a22",
     kind="typesetting",
@@ -745,8 +787,11 @@ def _():
     "A15-key-step",
     "(A15)",
     SEC,
-    r"(\mathbf{a}^\alpha\sqrt{a})_{,\alpha} = \Big(-\Gamma^\alpha_{\alpha\beta}\mathbf{a}^\beta + \frac{(\sqrt a)_{,\alpha}}{\sqrt a}\mathbf{a}^\alpha\Big) + 2H\sqrt{a}\,\mathbf{n} = 2H\sqrt{a}\,\mathbf{n}",
-    assumptions="generic surface r(theta); the bracket vanishes (so the printed omission of a factor sqrt(a) on it is harmless)",
+    r"(\mathbf{a}^\alpha\sqrt{a})_{,\alpha} = \Big(-\Gamma^\alpha_{\alpha\beta}\mathbf{a}^\beta + "
+    r"\frac{(\sqrt a)_{,\alpha}}{\sqrt a}\mathbf{a}^\alpha\Big) "
+    r"+ 2H\sqrt{a}\,\mathbf{n} = 2H\sqrt{a}\,\mathbf{n}",
+    assumptions="generic surface r(theta); the bracket vanishes (so the printed omission of a "
+    "factor sqrt(a) on it is harmless)",
 )
 def _():
     S = generic.position()
@@ -781,16 +826,21 @@ def _():
     "A15-divergence-pointwise",
     "(A15)",
     SEC,
-    r"\int_R\nabla\cdot\mathbf{Q}\,dR + 2\int_R H\,\mathbf{n}\cdot\mathbf{Q}\,dR = \oint_{\partial R}(d\mathbf{r}\times\mathbf{n})\cdot\mathbf{Q}"
-    r"\quad\text{pointwise: } \sqrt{a}(\nabla\cdot\mathbf{Q} + 2H\mathbf{n}\cdot\mathbf{Q}) = (\mathbf{a}^\alpha\cdot\mathbf{Q}\sqrt{a})_{,\alpha}",
+    r"\int_R\nabla\cdot\mathbf{Q}\,dR + 2\int_R H\,\mathbf{n}\cdot\mathbf{Q}\,dR = "
+    r"\oint_{\partial R}(d\mathbf{r}\times\mathbf{n})\cdot\mathbf{Q}\quad\text{pointwise: } "
+    r"\sqrt{a}(\nabla\cdot\mathbf{Q} + 2H\mathbf{n}\cdot\mathbf{Q}) = "
+    r"(\mathbf{a}^\alpha\cdot\mathbf{Q}\sqrt{a})_{,\alpha}",
     expected="erratum",
-    printed=r"\int_R\nabla\cdot\mathbf{Q}\,dR - 2\int_R H\,\mathbf{n}\cdot\mathbf{Q}\,dR = \oint_{\partial R}(d\mathbf{r}\times\mathbf{n})\cdot\mathbf{Q}",
-    corrected=r"\int_R\nabla\cdot\mathbf{Q}\,dR + 2\int_R H\,\mathbf{n}\cdot\mathbf{Q}\,dR = \oint_{\partial R}(d\mathbf{r}\times\mathbf{n})\cdot\mathbf{Q}"
-    r"\ (\text{from } (\mathbf{a}^\alpha\sqrt a)_{,\alpha} = 2H\sqrt a\,\mathbf{n}); \text{ (A15) itself, with } \mathbf{n}\cdot\mathbf{Q}=0, \text{ is unaffected}",
-    assumptions="generic surface r(theta) and a generic vector field Q(theta); the integral form follows from the "
-    "pointwise form by the fundamental theorem of calculus on the coordinate region and "
-    "A15-boundary-integrand.  Printed form refuted with Q = n on the witness Monge patch "
-    "(on a closed sphere it would give -4HA = 0)",
+    printed=r"\int_R\nabla\cdot\mathbf{Q}\,dR - 2\int_R H\,\mathbf{n}\cdot\mathbf{Q}\,dR = "
+    r"\oint_{\partial R}(d\mathbf{r}\times\mathbf{n})\cdot\mathbf{Q}",
+    corrected=r"\int_R\nabla\cdot\mathbf{Q}\,dR + 2\int_R H\,\mathbf{n}\cdot\mathbf{Q}\,dR = "
+    r"\oint_{\partial R}(d\mathbf{r}\times\mathbf{n})\cdot\mathbf{Q}\ (\text{from } "
+    r"(\mathbf{a}^\alpha\sqrt a)_{,\alpha} = 2H\sqrt a\,\mathbf{n}); \text{ (A15) itself, with } "
+    r"\mathbf{n}\cdot\mathbf{Q}=0, \text{ is unaffected}",
+    assumptions="generic surface r(theta) and a generic vector field Q(theta); the integral form "
+    "follows from the pointwise form by the fundamental theorem of calculus on the coordinate "
+    "region and A15-boundary-integrand.  Printed form refuted with Q = n on the witness Monge "
+    "patch (on a closed sphere it would give -4HA = 0)",
     kind="typesetting",
 )
 def _():
@@ -807,12 +857,13 @@ def _():
     return erratum(printed, corrected, generic.THETA0, pointwise=True)
 
 
-# ---------------------------------------------------------------- introduction: geodesic coordinates
+# --------------------------------------------------------------- introduction: geodesic coordinates
 @claim(
     "intro-geodesic-identity",
     "(intro, Gamma^2_11)",
     "Introduction",
-    r"\mathbf{a}_{1,1}\cdot\mathbf{a}_2 = (\mathbf{a}_1\cdot\mathbf{a}_2)_{,1}-\mathbf{a}_1\cdot\mathbf{a}_{2,1} = a_{12,1}-\tfrac{a_{11,2}}{2}",
+    r"\mathbf{a}_{1,1}\cdot\mathbf{a}_2 = (\mathbf{a}_1\cdot\mathbf{a}_2)_{,1}-\mathbf{a}_1\cdot"
+    r"\mathbf{a}_{2,1} = a_{12,1}-\tfrac{a_{11,2}}{2}",
     assumptions="generic surface r(theta)",
 )
 def _():
@@ -829,11 +880,12 @@ def _():
     "intro-geodesic-condition",
     "(intro, Gamma^2_11)",
     "Introduction",
-    r"a_{12} = 0,\ a_{11} = \text{const} \Rightarrow \Gamma^2_{11} = 0\ (\theta^2 = \text{const are geodesics})",
-    assumptions="a_11 = c constant, a_12 = 0, a_22(theta) generic.  The geodesic conclusion is proven, not "
-    "assumed: the geodesic curvature of a theta^1 curve of any surface is kappa_g = "
-    "a_{1,1}.(n x a_1)/|a_1|^3 = Gamma^2_11 sqrt(a)/a_11^(3/2) (generic r(theta), at a generic point), "
-    "and Gamma^2_11 = 0 under the conditions",
+    r"a_{12} = 0,\ a_{11} = \text{const} \Rightarrow "
+    r"\Gamma^2_{11} = 0\ (\theta^2 = \text{const are geodesics})",
+    assumptions="a_11 = c constant, a_12 = 0, a_22(theta) generic.  The geodesic conclusion is "
+    "proven, not assumed: the geodesic curvature of a theta^1 curve of any surface is kappa_g = "
+    "a_{1,1}.(n x a_1)/|a_1|^3 = Gamma^2_11 sqrt(a)/a_11^(3/2) (generic r(theta), at a generic "
+    "point), and Gamma^2_11 = 0 under the conditions",
 )
 def _():
     Sg = generic.position()
@@ -857,7 +909,8 @@ def _():
     "intro-soap-film-normal",
     "(intro)",
     "Introduction",
-    r"\sigma^{\alpha\beta} = Ta^{\alpha\beta}\Rightarrow \sigma^{\alpha\beta}b_{\alpha\beta} = Tb^\alpha_\alpha = 2TH",
+    r"\sigma^{\alpha\beta} = Ta^{\alpha\beta}\Rightarrow "
+    r"\sigma^{\alpha\beta}b_{\alpha\beta} = Tb^\alpha_\alpha = 2TH",
     assumptions="any a_ab, b_ab, T",
 )
 def _():

@@ -49,9 +49,10 @@ def forms_sym():
 
 # ---------------------------------------------------------------- Appendix B
 def _frame_and_gradient():
-    """A normalised frame a_1 = (p1, 0, 0), a_2 = (q1, q2, 0) (rotation-covariant identities lose nothing), generic
-    velocity derivatives v_,1, v_,2 (3-vectors), grad v = a^g (x) v_,g as a 3 x 3 matrix, J = I - nn, the surface
-    permutation tensor E = eps_ab a^a (x) a^b (3 x 3) and the normal n."""
+    """A normalised frame a_1 = (p1, 0, 0), a_2 = (q1, q2, 0) (rotation-covariant identities lose
+    nothing), generic velocity derivatives v_,1, v_,2 (3-vectors), grad v = a^g (x) v_,g as a 3 x 3
+    matrix, J = I - nn, the surface permutation tensor E = eps_ab a^a (x) a^b (3 x 3) and the
+    normal n."""
     p1, q2 = sp.symbols("p1 q2", positive=True)
     q1 = sp.Symbol("q1", real=True)
     a1, a2 = sp.Matrix([p1, 0, 0]), sp.Matrix([q1, q2, 0])
@@ -72,10 +73,13 @@ def _frame_and_gradient():
     "B-strain-rate",
     "Appendix B",
     SB,
-    r"\Upsilon_{\alpha\beta} = \mathbf{a}_\alpha\cdot\Upsilon\cdot\mathbf{a}_\beta = \tfrac12\frac{\partial a_{\alpha\beta}}{\partial t},\ "
-    r"\Upsilon = \tfrac12(\nabla\mathbf{v}\cdot\mathbf{J}+(\nabla\mathbf{v}\cdot\mathbf{J})^T),\ \mathbf{J} = \mathbf{I}-\mathbf{nn}",
-    assumptions="any base vectors a_1, a_2 (rotated, without loss of generality, to a_1 = (p1, 0, 0), "
-    "a_2 = (q1, q2, 0)) and any velocity gradients v_{,1}, v_{,2} (da_a/dt = v_{,a}); grad v = a^g (x) v_{,g}",
+    r"\Upsilon_{\alpha\beta} = \mathbf{a}_\alpha\cdot\Upsilon\cdot\mathbf{a}_\beta = "
+    r"\tfrac12\frac{\partial a_{\alpha\beta}}{\partial t},\ \Upsilon = "
+    r"\tfrac12(\nabla\mathbf{v}\cdot\mathbf{J}+(\nabla\mathbf{v}\cdot\mathbf{J})^T),\ \mathbf{J} = "
+    r"\mathbf{I}-\mathbf{nn}",
+    assumptions="any base vectors a_1, a_2 (rotated, without loss of generality, to a_1 = (p1, 0, "
+    "0), a_2 = (q1, q2, 0)) and any velocity gradients v_{,1}, v_{,2} (da_a/dt = v_{,a}); grad v "
+    "= a^g (x) v_{,g}",
 )
 def _():
     base, up, dv, gv, J, E, n = _frame_and_gradient()
@@ -94,11 +98,14 @@ def _():
     "B-velocity-gradient-decomposition",
     "Appendix B, before (B1)",
     SB,
-    r"\nabla\mathbf{v} = \nabla\mathbf{v}\cdot\mathbf{J}+\nabla\mathbf{v}\cdot\mathbf{nn} = \Upsilon+\Omega\boldsymbol\epsilon+\mathbf{Nn}:"
-    r"\ \text{the antisymmetric part of } \nabla\mathbf{v}\cdot\mathbf{J} \text{ is a multiple } \Omega \text{ of } \boldsymbol\epsilon,"
-    r"\ \Omega = \tfrac12\boldsymbol\epsilon:\nabla\mathbf{v},\ \mathbf{N} = \nabla\mathbf{v}\cdot\mathbf{n}",
-    assumptions="any base vectors (normalised frame) and any velocity derivatives v_,a; eps = eps_ab a^a a^b with "
-    "eps_12 = sqrt(a); Upsilon the symmetric part of grad v . J (claim B-strain-rate)",
+    r"\nabla\mathbf{v} = \nabla\mathbf{v}\cdot\mathbf{J}+\nabla\mathbf{v}\cdot\mathbf{nn} = "
+    r"\Upsilon+\Omega\boldsymbol\epsilon+\mathbf{Nn}:\ \text{the antisymmetric part of } "
+    r"\nabla\mathbf{v}\cdot\mathbf{J} \text{ is a multiple } \Omega \text{ of } "
+    r"\boldsymbol\epsilon,\ \Omega = \tfrac12\boldsymbol\epsilon:\nabla\mathbf{v},\ \mathbf{N} = "
+    r"\nabla\mathbf{v}\cdot\mathbf{n}",
+    assumptions="any base vectors (normalised frame) and any velocity derivatives v_,a; eps = "
+    "eps_ab a^a a^b with eps_12 = sqrt(a); Upsilon the symmetric part of grad v . J (claim "
+    "B-strain-rate)",
 )
 def _():
     base, up, dv, gv, J, E, n = _frame_and_gradient()
@@ -117,11 +124,12 @@ def _():
     "B-moment-interchange",
     "Appendix B, (B1)-(B5)",
     SB,
-    r"\mathbf{m}:(\mathbf{b}\cdot\mathbf{X}) = (\mathbf{b}\cdot\mathbf{m}):\mathbf{X} \text{ for a symmetric } \mathbf{b} "
-    r"\text{ and any } \mathbf{m},\ \mathbf{X}\ (\mathbf{X} = \boldsymbol\epsilon,\ \Upsilon):\ m^{\alpha\beta}b_\alpha^{\ \lambda}X_{\lambda\beta}"
-    r" = b^\lambda_{\ \eta}m^{\eta\beta}X_{\lambda\beta}",
-    assumptions="any metric a_ab (positive definite), b_ab symmetric, m^ab and X_ab any components; "
-    "b_a^l = b_ag a^gl, b^l_h = a^lg b_gh",
+    r"\mathbf{m}:(\mathbf{b}\cdot\mathbf{X}) = (\mathbf{b}\cdot\mathbf{m}):\mathbf{X} "
+    r"\text{ for a symmetric } \mathbf{b} \text{ and any } \mathbf{m},\ \mathbf{X}\ (\mathbf{X} = "
+    r"\boldsymbol\epsilon,\ \Upsilon):\ m^{\alpha\beta}b_\alpha^{\ \lambda}X_{\lambda\beta} = "
+    r"b^\lambda_{\ \eta}m^{\eta\beta}X_{\lambda\beta}",
+    assumptions="any metric a_ab (positive definite), b_ab symmetric, m^ab and X_ab any "
+    "components; b_a^l = b_ag a^gl, b^l_h = a^lg b_gh",
 )
 def _():
     Sf = Surface(sym_matrix("a"), sym_matrix("b"))
@@ -139,11 +147,13 @@ def _():
     "(B1), (B5)",
     SB,
     r"\boldsymbol\sigma:(\Upsilon+\Omega\boldsymbol\epsilon)+\mathbf{m}:(\boldsymbol\beta-\mathbf{b}\cdot\Upsilon+\Omega\,\mathbf{b}\cdot\boldsymbol\epsilon)"
-    r" = (\boldsymbol\sigma-\mathbf{b}\cdot\mathbf{m}):\Upsilon+\Omega(\boldsymbol\sigma+\mathbf{b}\cdot\mathbf{m}):\boldsymbol\epsilon+\mathbf{m}:\boldsymbol\beta",
-    assumptions="the tangential parts of sigma : grad v + m : grad N with grad v . J = Upsilon + Omega eps and "
-    "grad N = beta - b . (Upsilon - Omega eps) (the form of beta before (B1)); components in any metric, "
-    "sigma and m not necessarily symmetric; the product rule P = (div sigma + p).v + sigma : grad v + "
-    "(div m + C).N + m : grad N is the divergence of (B1)'s integrand",
+    r" = (\boldsymbol\sigma-\mathbf{b}\cdot\mathbf{m}):\Upsilon+\Omega(\boldsymbol\sigma+"
+    r"\mathbf{b}\cdot\mathbf{m}):\boldsymbol\epsilon+\mathbf{m}:\boldsymbol\beta",
+    assumptions="the tangential parts of sigma : grad v + m : grad N with grad v . J = Upsilon + "
+    "Omega eps and grad N = beta - b . (Upsilon - Omega eps) (the form of beta before (B1)); "
+    "components in any metric, sigma and m not necessarily symmetric; the product rule P = (div "
+    "sigma + p).v + sigma : grad v + (div m + C).N + m : grad N is the divergence of (B1)'s "
+    "integrand",
 )
 def _():
     Sf = Surface(sym_matrix("a"), sym_matrix("b"))
@@ -164,9 +174,10 @@ def _():
     "B-normal-rate",
     "Appendix B",
     SB,
-    r"\mathbf{N} = -\frac{\partial\mathbf{n}}{\partial t} = \nabla\mathbf{v}\cdot\mathbf{n} = \mathbf{b}\cdot\mathbf{v}+\nabla v,\ \mathbf{N}\cdot\mathbf{n}=0",
-    assumptions="generic surface r(theta) moving with a generic velocity field v = v^b a_b + v n (the surface at time "
-    "t is r + t v); at t = 0",
+    r"\mathbf{N} = -\frac{\partial\mathbf{n}}{\partial t} = \nabla\mathbf{v}\cdot\mathbf{n} = "
+    r"\mathbf{b}\cdot\mathbf{v}+\nabla v,\ \mathbf{N}\cdot\mathbf{n}=0",
+    assumptions="generic surface r(theta) moving with a generic velocity field v = v^b a_b + v n "
+    "(the surface at time t is r + t v); at t = 0",
 )
 def _():
     Sg = generic.position()
@@ -192,9 +203,12 @@ def _():
     "B5-power",
     "(B5)",
     SB,
-    r"P = \boldsymbol\sigma:\Upsilon+\mathbf{m}:(\boldsymbol\beta-\mathbf{b}\cdot\Upsilon) = (\boldsymbol\sigma-\mathbf{b}\cdot\mathbf{m}):\Upsilon+\mathbf{m}:\boldsymbol\beta"
-    r" = \tfrac12\frac{\partial a_{\alpha\beta}}{\partial t}(\sigma^{\alpha\beta}-b^\alpha_\eta m^{\eta\beta})+m^{\alpha\beta}\frac{\partial b_{\alpha\beta}}{\partial t}",
-    assumptions="components in any metric; sigma and m not necessarily symmetric; Upsilon_ab = da_ab/dt / 2, beta_ab = db_ab/dt",
+    r"P = \boldsymbol\sigma:\Upsilon+\mathbf{m}:(\boldsymbol\beta-\mathbf{b}\cdot\Upsilon) = "
+    r"(\boldsymbol\sigma-\mathbf{b}\cdot\mathbf{m}):\Upsilon+\mathbf{m}:\boldsymbol\beta = "
+    r"\tfrac12\frac{\partial a_{\alpha\beta}}{\partial t}(\sigma^{\alpha\beta}-b^\alpha_\eta "
+    r"m^{\eta\beta})+m^{\alpha\beta}\frac{\partial b_{\alpha\beta}}{\partial t}",
+    assumptions="components in any metric; sigma and m not necessarily symmetric; Upsilon_ab = "
+    "da_ab/dt / 2, beta_ab = db_ab/dt",
 )
 def _():
     Sf = Surface(sym_matrix("a"), sym_matrix("b"))
@@ -216,9 +230,11 @@ def _():
     "B6-symmetric-derivative",
     "(B6)",
     SB,
-    r"\phi \text{ written symmetric in } a_{12}=a_{21}: \frac{1}{\sqrt a}\frac{\partial(\phi\sqrt a)}{\partial a_{\alpha\beta}}+\frac{1}{\sqrt a}\frac{\partial(\phi\sqrt a)}{\partial a_{\beta\alpha}}"
-    r" = \frac{2}{\sqrt a}\frac{\partial(\phi\sqrt a)}{\partial a_{\alpha\beta}}",
-    assumptions="phi any function of a_11, a_22 and the symmetric combinations a_12 + a_21, a_12 a_21",
+    r"\phi \text{ written symmetric in } a_{12}=a_{21}: \frac{1}{\sqrt a}\frac{\partial(\phi\sqrt "
+    r"a)}{\partial a_{\alpha\beta}}+\frac{1}{\sqrt a}\frac{\partial(\phi\sqrt a)}{\partial "
+    r"a_{\beta\alpha}} = \frac{2}{\sqrt a}\frac{\partial(\phi\sqrt a)}{\partial a_{\alpha\beta}}",
+    assumptions="phi any function of a_11, a_22 and the "
+    "symmetric combinations a_12 + a_21, a_12 a_21",
 )
 def _():
     g = sp.Function("g")
@@ -231,8 +247,10 @@ def _():
     "B7-det-derivative",
     "(B7)",
     SB,
-    r"\frac{\partial a}{\partial a_{\alpha\beta}} = a\,a^{\alpha\beta},\ a = a_{11}a_{22}-a_{12}a_{21}",
-    assumptions="four independent components; compared once a_21 = a_12 (the paper's a^12 = -a_21/a)",
+    r"\frac{\partial a}{\partial a_{\alpha\beta}} = "
+    r"a\,a^{\alpha\beta},\ a = a_{11}a_{22}-a_{12}a_{21}",
+    assumptions="four independent components; compared "
+    "once a_21 = a_12 (the paper's a^12 = -a_21/a)",
 )
 def _():
     return identity(
@@ -244,8 +262,9 @@ def _():
     "B8-inverse-derivative",
     "(B8)",
     SB,
-    r"\frac{\partial a^{\lambda\mu}}{\partial a_{\alpha\beta}} = -a^{\alpha\beta}\epsilon^{\lambda\xi}\epsilon^{\mu\zeta}a_{\xi\zeta}+\epsilon^{\lambda\alpha}\epsilon^{\mu\beta}"
-    r" = -a^{\mu\alpha}a^{\beta\lambda}",
+    r"\frac{\partial a^{\lambda\mu}}{\partial a_{\alpha\beta}} = "
+    r"-a^{\alpha\beta}\epsilon^{\lambda\xi}\epsilon^{\mu\zeta}a_{\xi\zeta}+"
+    r"\epsilon^{\lambda\alpha}\epsilon^{\mu\beta} = -a^{\mu\alpha}a^{\beta\lambda}",
     assumptions="a^lm = eps^lx eps^mz a_xz with eps^12 = 1/sqrt(a); four independent components",
 )
 def _():
@@ -267,11 +286,13 @@ def _():
     "B10-stress-from-energy",
     "(B4), (B6), (B10)",
     SB,
-    r"(\sigma^{\alpha\beta}+b^\alpha_\eta m^{\eta\beta})\epsilon_{\alpha\beta} = 0 \text{ and (B6) } \Rightarrow "
-    r"\sigma^{\alpha\beta}-b^\beta_\eta m^{\eta\alpha} = 2\frac{\partial\phi}{\partial a_{\alpha\beta}}+\phi a^{\alpha\beta}",
-    assumptions="any (non-symmetric) sigma, m and b^a_h m^hb = X^ab, R = 2 dphi/da + phi a^ab symmetric: sigma "
-    "is unknown, the symmetric-part relation (B6) and the antisymmetric-part relation (B4) are solved "
-    "for it (four linear equations), and the one solution is sigma^ab = R^ab + X^ba, i.e. (B10)",
+    r"(\sigma^{\alpha\beta}+b^\alpha_\eta m^{\eta\beta})\epsilon_{\alpha\beta} = 0 "
+    r"\text{ and (B6) } \Rightarrow \sigma^{\alpha\beta}-b^\beta_\eta m^{\eta\alpha} = "
+    r"2\frac{\partial\phi}{\partial a_{\alpha\beta}}+\phi a^{\alpha\beta}",
+    assumptions="any (non-symmetric) sigma, m and b^a_h m^hb = X^ab, R = 2 dphi/da + phi a^ab "
+    "symmetric: sigma is unknown, the symmetric-part relation (B6) and the antisymmetric-part "
+    "relation (B4) are solved for it (four linear equations), and the one solution is sigma^ab = "
+    "R^ab + X^ba, i.e. (B10)",
 )
 def _():
     from derivations.claims import Evidence
@@ -306,9 +327,11 @@ def _():
     "B11-shear-force",
     "(B4), (B11)",
     SB,
-    r"\mathbf{C} = 0:\ m^{\alpha\beta}|_\alpha+\sigma^\beta+C^\beta = 0 \Rightarrow \sigma^\beta = -m^{\alpha\beta}|_\alpha",
-    assumptions="generic metric, generic m^ab(theta), sigma^b unknown: the first equation of (B4) with C = 0 is "
-    "solved for sigma^b (not written down as the answer), and the solution compared with (B11)",
+    r"\mathbf{C} = 0:\ m^{\alpha\beta}|_\alpha+\sigma^\beta+C^\beta "
+    r"= 0 \Rightarrow \sigma^\beta = -m^{\alpha\beta}|_\alpha",
+    assumptions="generic metric, generic m^ab(theta), sigma^b unknown: the first equation of (B4) "
+    "with C = 0 is solved for sigma^b (not written down as the answer), and the solution compared "
+    "with (B11)",
 )
 def _():
     Sf = generic.forms()
@@ -336,8 +359,9 @@ def phi_D():
     "D-moment",
     "(B9), (D1)",
     SD,
-    r"\phi = T+2SH = T+Sa^{\lambda\mu}b_{\lambda\mu}:\ m^{\alpha\beta} = \frac{\partial\phi}{\partial b_{\alpha\beta}} = Sa^{\alpha\beta},\ "
-    r"\sigma^\beta = -m^{\alpha\beta}|_\alpha = 0",
+    r"\phi = T+2SH = T+Sa^{\lambda\mu}b_{\lambda\mu}:\ m^{\alpha\beta} = "
+    r"\frac{\partial\phi}{\partial b_{\alpha\beta}} = Sa^{\alpha\beta},\ \sigma^\beta = "
+    r"-m^{\alpha\beta}|_\alpha = 0",
     assumptions="T, S constants; second part on a generic metric",
 )
 def _():
@@ -350,7 +374,9 @@ def _():
     "D-energy-metric-derivative",
     "(B8), (D2)",
     SD,
-    r"\frac{\partial\phi}{\partial a_{\alpha\beta}} = S\frac{\partial a^{\lambda\mu}}{\partial a_{\alpha\beta}}b_{\lambda\mu} = -Sa^{\mu\alpha}a^{\beta\lambda}b_{\lambda\mu} = -Sb^{\alpha\beta}",
+    r"\frac{\partial\phi}{\partial a_{\alpha\beta}} = S\frac{\partial a^{\lambda\mu}}{\partial "
+    r"a_{\alpha\beta}}b_{\lambda\mu} = "
+    r"-Sa^{\mu\alpha}a^{\beta\lambda}b_{\lambda\mu} = -Sb^{\alpha\beta}",
 )
 def _():
     Sf = forms_sym()
@@ -361,8 +387,9 @@ def _():
     "D2-stress",
     "(D2)",
     SD,
-    r"\sigma^{\alpha\beta} = 2\frac{\partial\phi}{\partial a_{\alpha\beta}}+\phi a^{\alpha\beta}+b^\beta_\eta m^{\eta\alpha} = (T+2SH)a^{\alpha\beta}-Sb^{\alpha\beta}"
-    r" = Ta^{\alpha\beta}+S\epsilon^{\alpha\lambda}\epsilon^{\beta\mu}b_{\lambda\mu}",
+    r"\sigma^{\alpha\beta} = 2\frac{\partial\phi}{\partial a_{\alpha\beta}}+\phi "
+    r"a^{\alpha\beta}+b^\beta_\eta m^{\eta\alpha} = (T+2SH)a^{\alpha\beta}-Sb^{\alpha\beta} = "
+    r"Ta^{\alpha\beta}+S\epsilon^{\alpha\lambda}\epsilon^{\beta\mu}b_{\lambda\mu}",
     assumptions="(B10) with m^ab = S a^ab",
 )
 def _():
@@ -386,7 +413,8 @@ D_ARGS = {
 
 
 def principal_stresses_form(kI, kII):
-    """(sigma_I, sigma_II) = (T + S kappa_II, T + S kappa_I) of (D3): exported as appD_principal_stresses."""
+    """(sigma_I, sigma_II) = (T + S kappa_II, T + S kappa_I) of (D3): exported as
+    appD_principal_stresses."""
     return [T + S * kII, T + S * kI]
 
 
@@ -396,8 +424,8 @@ def lw_residual_form(H, K):
 
 
 def sphere_pressure_form(R):
-    """The pressure holding a sphere of radius R under (D4), outward normal (H = -1/R, K = 1/R^2): 2T/R - 2S/R^2,
-    as 2 (R T - S)/R^2 (one subtraction)."""
+    """The pressure holding a sphere of radius R under (D4), outward normal (H = -1/R, K = 1/R^2):
+    2T/R - 2S/R^2, as 2 (R T - S)/R^2 (one subtraction)."""
     return 2 * (R * T - S) / R**2
 
 
@@ -405,9 +433,10 @@ def sphere_pressure_form(R):
     "D3-principal-stresses",
     "(D3)",
     SD,
-    r"\sigma_I = T+S\kappa_{II},\ \sigma_{II} = T+S\kappa_I,\ \text{in the principal curvature directions}",
-    assumptions="the mixed tensor of (D2) acting on the direction of a root kappa of |b - kappa a| = 0 returns "
-    "(T + S(2H - kappa)) times it, up to a multiple of det(b - kappa a)",
+    r"\sigma_I = T+S\kappa_{II},\ \sigma_{II} = "
+    r"T+S\kappa_I,\ \text{in the principal curvature directions}",
+    assumptions="the mixed tensor of (D2) acting on the direction of a root kappa of |b - kappa a| "
+    "= 0 returns (T + S(2H - kappa)) times it, up to a multiple of det(b - kappa a)",
 )
 def _():
     Sf = Surface(sym_matrix("a"), sym_matrix("b"))
@@ -415,7 +444,8 @@ def _():
     kap = sp.Symbol("kappa")
     d = Sf.principal_direction(kap)
     detM = (Sf.b - kap * Sf.a).det()
-    # with kap = kappa_I the other root is 2H - kappa_I = kappa_II: T + S(2H - kap) is sigma_I of the form
+    # with kap = kappa_I the other root is 2H - kappa_I = kappa_II: T + S(2H - kap) is sigma_I of
+    # the form
     kI_, kII_ = D_ARGS["kI"], D_ARGS["kII"]
     form = principal_stresses_form(kI_, kII_)
     sig_I = (T + S * (2 * Sf.H - kap)).subs(kap, kI_) - form[0].subs(kII_, 2 * Sf.H - kI_)
@@ -432,7 +462,8 @@ def _():
     "D-mean-product",
     "(D3)",
     SD,
-    r"M = T+SH,\ P = \sigma_I\sigma_{II} = T^2+TS(\kappa_I+\kappa_{II})+S^2\kappa_I\kappa_{II} = T^2+2TSH+S^2K",
+    r"M = T+SH,\ P = \sigma_I\sigma_{II} = "
+    r"T^2+TS(\kappa_I+\kappa_{II})+S^2\kappa_I\kappa_{II} = T^2+2TSH+S^2K",
     assumptions="M and P computed directly from the stress (D2)",
 )
 def _():
@@ -449,7 +480,8 @@ def _():
     "(D2), (A12)",
     SD,
     r"\sigma^{\alpha\beta}|_\alpha = 0 \text{ for (D2) with constant } T, S",
-    assumptions="generic surface r(theta): the divergence of T a^ab vanishes and that of eps eps b is Codazzi",
+    assumptions="generic surface r(theta): the divergence of "
+    "T a^ab vanishes and that of eps eps b is Codazzi",
 )
 def _():
     Sg = generic.position()
@@ -462,7 +494,8 @@ def _():
     sig = T * Sf.a_inv + S * Sf.eps_eps_b()
     H_, K_, R_ = D_ARGS["H"], D_ARGS["K"], D_ARGS["R"]
     normal = sum(sig[i, j] * Sf.b[i, j] for i in R2 for j in R2) + p - lw_residual_form(Sf.H, Sf.K)
-    # a sphere of radius R with its outward normal: H = -1/R, K = 1/R^2 (conventions) is in equilibrium at
+    # a sphere of radius R with its outward normal: H = -1/R, K = 1/R^2 (conventions) is in
+    # equilibrium at
     sphere = lw_residual_form(-1 / R_, 1 / R_**2).subs(p, sphere_pressure_form(R_))
     return identity(
         normal,
@@ -487,8 +520,10 @@ def willmore_fields(Sf):
     "E-willmore-stress",
     "Appendix E, (B8)-(B10)",
     SE,
-    r"\phi = H^2:\ m^{\alpha\beta} = Ha^{\alpha\beta},\ \frac{\partial\phi}{\partial a_{\alpha\beta}} = -Hb^{\alpha\beta},\ "
-    r"\sigma^{\alpha\beta} = -2Hb^{\alpha\beta}+H^2a^{\alpha\beta}+b^\beta_\eta Ha^{\eta\alpha} = H^2a^{\alpha\beta}-Hb^{\alpha\beta}",
+    r"\phi = H^2:\ m^{\alpha\beta} = Ha^{\alpha\beta},\ \frac{\partial\phi}{\partial "
+    r"a_{\alpha\beta}} = -Hb^{\alpha\beta},\ \sigma^{\alpha\beta} = "
+    r"-2Hb^{\alpha\beta}+H^2a^{\alpha\beta}+b^\beta_\eta Ha^{\eta\alpha} = "
+    r"H^2a^{\alpha\beta}-Hb^{\alpha\beta}",
     assumptions="the printed reference '(D8)' is read as (B8); four independent components",
 )
 def _():
@@ -508,7 +543,8 @@ def _():
     "E-willmore-tangential",
     "Appendix E",
     SE,
-    r"\sigma^{\alpha\beta}|_\alpha-\sigma^\alpha b^\beta_\alpha = 0 \text{ for the Willmore stresses}",
+    r"\sigma^{\alpha\beta}|_\alpha-\sigma^\alpha b^\beta_\alpha = 0 "
+    r"\text{ for the Willmore stresses}",
     assumptions="generic a_ab, b_ab: the residual equals -H times the Codazzi combination "
     "b^ab|_a - 2 a^ab H_{,a} = eps^bm C_m, which vanishes on every surface (A12)",
 )
@@ -548,14 +584,18 @@ def clifford_torus():
     "E-willmore-equation",
     "Appendix E",
     SE,
-    r"\sigma^{\alpha\beta}b_{\alpha\beta}+\sigma^\alpha|_\alpha = -(\nabla^2H+2H(H^2-K)):\ \text{Willmore surface } \nabla^2H+2H(H^2-K) = 0",
+    r"\sigma^{\alpha\beta}b_{\alpha\beta}+\sigma^\alpha|_\alpha = "
+    r"-(\nabla^2H+2H(H^2-K)):\ \text{Willmore surface } \nabla^2H+2H(H^2-K) = 0",
     expected="erratum",
-    printed=r"\sigma^{\alpha\beta}b_{\alpha\beta}+\sigma^\alpha|_\alpha = 2H^3+2HK-4H^3-a^{\alpha\beta}H|_{\alpha\beta} = -(a^{\alpha\beta}H|_{\alpha\beta}-2H(H^2-K)),"
-    r"\ \nabla^2H-2H(H^2-K) = 0",
-    corrected=r"2H^3+2HK-4H^3-\nabla^2H = -(\nabla^2H+2H(H^2-K)),\ \text{so the Willmore equation is } \nabla^2H+2H(H^2-K) = 0"
-    r"\ (\text{the sign is independent of the orientation of } \mathbf{n}, \text{ both terms being odd in } H)",
-    assumptions="generic a_ab, b_ab for the identity; the printed equation is refuted on the Clifford torus "
-    "(R = sqrt(2) rho, a Willmore surface), where the corrected one holds identically",
+    printed=r"\sigma^{\alpha\beta}b_{\alpha\beta}+\sigma^\alpha|_\alpha = "
+    r"2H^3+2HK-4H^3-a^{\alpha\beta}H|_{\alpha\beta} = -(a^{\alpha\beta}H|_{\alpha\beta}-2H(H^2-K))"
+    r",\ \nabla^2H-2H(H^2-K) = 0",
+    corrected=r"2H^3+2HK-4H^3-\nabla^2H = -(\nabla^2H+2H(H^2-K)),\ \text{so the Willmore equation "
+    r"is } \nabla^2H+2H(H^2-K) = 0\ (\text{the sign is independent of the orientation of } "
+    r"\mathbf{n}, \text{ both terms being odd in } H)",
+    assumptions="generic a_ab, b_ab for the identity; the printed equation is refuted on the "
+    "Clifford torus (R = sqrt(2) rho, a Willmore surface), where the corrected one holds "
+    "identically",
     kind="substantive",
 )
 def _():
@@ -609,9 +649,12 @@ def _():
     "F-gauss-curvature-energy",
     "Appendix F",
     SF,
-    r"\phi = K:\ m^{\alpha\beta} = \epsilon^{\alpha\lambda}\epsilon^{\beta\mu}b_{\lambda\mu},\ \frac{\partial\phi}{\partial a_{\alpha\beta}} = aK\frac{\partial(1/a)}{\partial a_{\alpha\beta}} = -Ka^{\alpha\beta},\ "
-    r"\sigma^{\alpha\beta} = -Ka^{\alpha\beta}+b^\beta_\eta\epsilon^{\eta\lambda}\epsilon^{\alpha\mu}b_{\lambda\mu} = 0",
-    assumptions="four independent components; K = det(b)/a written as (b11 b22 - b12 b21)/(a11 a22 - a12 a21)",
+    r"\phi = K:\ m^{\alpha\beta} = \epsilon^{\alpha\lambda}\epsilon^{\beta\mu}b_{\lambda\mu},\ "
+    r"\frac{\partial\phi}{\partial a_{\alpha\beta}} = aK\frac{\partial(1/a)}{\partial "
+    r"a_{\alpha\beta}} = -Ka^{\alpha\beta},\ \sigma^{\alpha\beta} = "
+    r"-Ka^{\alpha\beta}+b^\beta_\eta\epsilon^{\eta\lambda}\epsilon^{\alpha\mu}b_{\lambda\mu} = 0",
+    assumptions="four independent components; K = det(b)/a "
+    "written as (b11 b22 - b12 b21)/(a11 a22 - a12 a21)",
 )
 def _():
     K = (b11 * b22 - b12 * b21) / det4
@@ -625,7 +668,8 @@ def _():
     "F-shear-force",
     "Appendix F, (A12)",
     SF,
-    r"\sigma^\beta = -(\epsilon^{\alpha\lambda}\epsilon^{\beta\mu}b_{\lambda\mu})|_\alpha = 0 \text{ (Codazzi): minimising } \int K\,dR \text{ gives a shell in equilibrium with no load}",
+    r"\sigma^\beta = -(\epsilon^{\alpha\lambda}\epsilon^{\beta\mu}b_{\lambda\mu})|_\alpha = 0 "
+    r"\text{ (Codazzi): minimising } \int K\,dR \text{ gives a shell in equilibrium with no load}",
     assumptions="generic surface r(theta)",
 )
 def _():
@@ -633,10 +677,11 @@ def _():
     return identity(*Sg.divergence_up(Sg.eps_eps_b()), pointwise=True)
 
 
-# ---------------------------------------------------------------- Euler-Lagrange equations, derived independently
+# -------------------------------------------------- Euler-Lagrange equations, derived independently
 def _graph():
-    """A graph surface (x, y, h(x, y)) with the upward normal: W = sqrt(1 + h_x^2 + h_y^2), H, K, the inverse metric
-    and the Laplace-Beltrami operator, for sympy's euler_equations (independent of the tensor machinery above)."""
+    """A graph surface (x, y, h(x, y)) with the upward normal: W = sqrt(1 + h_x^2 + h_y^2), H, K,
+    the inverse metric and the Laplace-Beltrami operator, for sympy's euler_equations (independent
+    of the tensor machinery above)."""
     x, y = sp.symbols("x y", real=True)
     h = sp.Function("h")(x, y)
     hx, hy = h.diff(x), h.diff(y)
@@ -666,8 +711,9 @@ def _euler_lagrange(density):
 
 
 def _at_point(e):
-    """The residual at one point with every derivative of h a free symbol (a generic jet: no frame is normalised,
-    the graph coordinates are not covariant), so that normalisation to 0 proves it for every h."""
+    """The residual at one point with every derivative of h a free symbol (a generic jet: no frame
+    is normalised, the graph coordinates are not covariant), so that normalisation to 0 proves it
+    for every h."""
     from derivations.prove import at_generic_point
 
     X, *_ = _graph()
@@ -678,11 +724,12 @@ def _at_point(e):
     "D-euler-lagrange",
     "Appendix D, (D4)",
     SD,
-    r"\text{minimising } \int_R(T+2SH)\,dR \text{ at fixed volume (the pressure } p \text{ the multiplier): the Euler-Lagrange "
-    r"equation is } 2TH+2SK+p = 0",
-    assumptions="a graph h(x, y) with the upward normal (H = div(grad h / W)/2); the functional int (T + 2SH) W dx dy - "
-    "p int h dx dy; sympy's euler_equations on that density (fourth derivatives of h cancel); "
-    "its Euler-Lagrange expression is -(2TH + 2SK + p) per unit plan area",
+    r"\text{minimising } \int_R(T+2SH)\,dR \text{ at fixed volume (the pressure } p "
+    r"\text{ the multiplier): the Euler-Lagrange equation is } 2TH+2SK+p = 0",
+    assumptions="a graph h(x, y) with the upward normal (H = div(grad h / W)/2); the functional "
+    "int (T + 2SH) W dx dy - p int h dx dy; sympy's euler_equations on that density (fourth "
+    "derivatives of h cancel); its Euler-Lagrange expression is -(2TH + 2SK + p) per unit plan "
+    "area",
 )
 def _():
     _, h, W, H, K, _ = _graph()
@@ -694,10 +741,11 @@ def _():
     "E-euler-lagrange",
     "Appendix E",
     SE,
-    r"\text{minimising } \int_R H^2\,dR:\ \text{the Euler-Lagrange equation is } \nabla^2H+2H(H^2-K) = 0 "
-    r"\text{ (the corrected sign of E-willmore-equation)}",
-    assumptions="a graph h(x, y) with the upward normal; the density H^2 W; nabla^2 the Laplace-Beltrami operator of "
-    "the graph's metric; euler_equations' expression equals nabla^2 H + 2H(H^2 - K) exactly",
+    r"\text{minimising } \int_R H^2\,dR:\ \text{the Euler-Lagrange equation is } "
+    r"\nabla^2H+2H(H^2-K) = 0 \text{ (the corrected sign of E-willmore-equation)}",
+    assumptions="a graph h(x, y) with the upward normal; the density H^2 W; nabla^2 the "
+    "Laplace-Beltrami operator of the graph's metric; euler_equations' expression equals nabla^2 "
+    "H + 2H(H^2 - K) exactly",
 )
 def _():
     _, h, W, H, K, lap = _graph()
@@ -709,8 +757,8 @@ def _():
     "F-null-lagrangian",
     "Appendix F",
     SF,
-    r"\int_R K\,dR \text{ has an identically vanishing Euler-Lagrange expression (Gauss-Bonnet): every surface is "
-    r"'automatically in equilibrium'}",
+    r"\int_R K\,dR \text{ has an identically vanishing Euler-Lagrange expression (Gauss-Bonnet): "
+    r"every surface is 'automatically in equilibrium'}",
     assumptions="a graph h(x, y); the density K W",
 )
 def _():

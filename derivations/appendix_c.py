@@ -62,12 +62,15 @@ def mean_product_form(s11, s12, s22, a11_, a12_, a22_):
     "C9-product-determinant",
     "(C9), (A6)",
     SEC,
-    r"P = \tfrac12\epsilon_{\alpha\beta}\epsilon_{\lambda\mu}\sigma^{\alpha\lambda}\sigma^{\beta\mu} = \det(\sigma^{\alpha\beta})\det(a_{\alpha\beta})"
-    r" = \det\sigma^\alpha_{\ \beta} = \sigma_I\sigma_{II},\ M = \tfrac12\sigma^{\alpha\beta}a_{\alpha\beta} = \tfrac12\sigma^\alpha_{\ \alpha}"
-    r" = \tfrac{\sigma_I+\sigma_{II}}{2}",
-    assumptions="a symmetric sigma^ab and a positive-definite a_ab (sqrt a taken positive); the principal stresses are "
-    "the eigenvalues of the mixed tensor sigma^a_b = sigma^ag a_gb, so their product is its determinant and "
-    "their mean half its trace (the characteristic polynomial)",
+    r"P = \tfrac12\epsilon_{\alpha\beta}\epsilon_{\lambda\mu}\sigma^{\alpha\lambda}"
+    r"\sigma^{\beta\mu} = \det(\sigma^{\alpha\beta})\det(a_{\alpha\beta}) = "
+    r"\det\sigma^\alpha_{\ \beta} = \sigma_I\sigma_{II},\ M = "
+    r"\tfrac12\sigma^{\alpha\beta}a_{\alpha\beta} = \tfrac12\sigma^\alpha_{\ \alpha} = "
+    r"\tfrac{\sigma_I+\sigma_{II}}{2}",
+    assumptions="a symmetric sigma^ab and a positive-definite a_ab (sqrt a taken positive); the "
+    "principal stresses are the eigenvalues of the mixed tensor sigma^a_b = sigma^ag a_gb, so "
+    "their product is its determinant and their mean half its trace (the characteristic "
+    "polynomial)",
 )
 def _():
     s11, s12, s22, a11_, a12_, a22_ = MP_ARGS
@@ -92,7 +95,9 @@ def _():
     "C1-strain",
     "(C1)",
     SEC,
-    r"\gamma_{\alpha\beta} = \tfrac12(a_{\alpha\beta}-A_{\alpha\beta}):\ \frac{ds^2-dS^2}{2\,dS^2} = \frac{\gamma_{\alpha\beta}d\theta^\alpha d\theta^\beta}{A_{\lambda\mu}d\theta^\lambda d\theta^\mu}",
+    r"\gamma_{\alpha\beta} = \tfrac12(a_{\alpha\beta}-A_{\alpha\beta}):\ \frac{ds^2-dS^2}{2\,dS^2} "
+    r"= \frac{\gamma_{\alpha\beta}d\theta^\alpha d\theta^\beta}{A_{\lambda\mu}d\theta^\lambda "
+    r"d\theta^\mu}",
 )
 def _():
     d1, d2 = sp.symbols("d1 d2", real=True)
@@ -106,8 +111,9 @@ def _():
     "C1-small-shear",
     "(C1)",
     SEC,
-    r"A_{\alpha\beta} = \delta_{\alpha\beta}:\ \gamma_{12} = \tfrac12\sqrt{a_{11}a_{22}}\cos(\tfrac\pi2-\gamma_{xy}) = \tfrac{\gamma_{xy}}{2}+O(\gamma_{xy}^3)"
-    r"\ (\text{mathematical shear strain is half the engineering shear strain})",
+    r"A_{\alpha\beta} = \delta_{\alpha\beta}:\ \gamma_{12} = \tfrac12\sqrt{a_{11}a_{22}}\cos(\tfrac"
+    r"\pi2-\gamma_{xy}) = \tfrac{\gamma_{xy}}{2}+O(\gamma_{xy}^3)\ (\text{mathematical shear "
+    r"strain is half the engineering shear strain})",
     assumptions="unit stretches a_11 = a_22 = 1 (small strain), series in gamma_xy",
 )
 def _():
@@ -120,8 +126,9 @@ def _():
     "C2-O-is-inverse",
     "(C2)",
     SEC,
-    r"\mathcal{O}^{\alpha\beta} = \frac{a}{A}\epsilon^{\alpha\lambda}\epsilon^{\beta\mu}A_{\lambda\mu} \text{ is the inverse of } A_{\alpha\beta}"
-    r" \text{ (independent of the current metric)}",
+    r"\mathcal{O}^{\alpha\beta} = \frac{a}{A}\epsilon^{\alpha\lambda}\epsilon^{\beta\mu}"
+    r"A_{\lambda\mu} \text{ is the inverse of } A_{\alpha\beta} "
+    r"\text{ (independent of the current metric)}",
 )
 def _():
     return identity(O * Am - sp.eye(2), *[sp.diff(O, x) for x in (a11, a12, a21, a22)])
@@ -139,8 +146,8 @@ def _():
 def _():
     diff = sym(O - a_inv * Am * a_inv.T).subs(W_METRIC)
     if diff != sp.zeros(2, 2):
-        # the twin: the equality it refutes does hold for the raised metric itself (a a a = a^-1), which the same
-        # exact evaluation must see as equal
+        # the twin: the equality it refutes does hold for the raised metric itself (a a a = a^-1),
+        # which the same exact evaluation must see as equal
         same = sym(a_inv - a_inv * A4 * a_inv.T).subs(W_METRIC)
         return Evidence(
             "holds",
@@ -158,13 +165,19 @@ def _():
     "C3-Y",
     "(C3)",
     SEC,
-    r"\mathcal{Y} = \gamma_I\gamma_{II} = \frac{\gamma_{11}\gamma_{22}-\gamma_{12}^2}{a} = \frac{a+A-A_{11}a_{22}-a_{11}A_{22}+2a_{12}A_{12}}{4a}"
-    r" = \tfrac14\big(1+\tfrac{A}{a}-a^{\alpha\beta}A_{\alpha\beta}\big)",
+    r"\mathcal{Y} = \gamma_I\gamma_{II} = \frac{\gamma_{11}\gamma_{22}-\gamma_{12}^2}{a} = "
+    r"\frac{a+A-A_{11}a_{22}-a_{11}A_{22}+2a_{12}A_{12}}{4a} = "
+    r"\tfrac14\big(1+\tfrac{A}{a}-a^{\alpha\beta}A_{\alpha\beta}\big)",
     expected="erratum",
-    printed=r"\mathcal{Y} = \frac{(a+A-A_{11}a_{22}-a_{11}A_{22})+2a_{12}A_{12}}{a} = \frac{a+A}{a}-(A_{11}a^{11}+a^{22}A_{22}-2a^{12}A_{12}) = 1+\frac{A}{a}-a^{\alpha\beta}A_{\alpha\beta}",
-    corrected=r"\mathcal{Y} = \frac{a+A-A_{11}a_{22}-a_{11}A_{22}+2a_{12}A_{12}}{4a} = \tfrac14\big(1+\tfrac{A}{a}-a^{\alpha\beta}A_{\alpha\beta}\big)"
-    r"\ (\text{a factor } \tfrac14 \text{ from } \gamma = (a-A)/2 \text{ is missing, and the middle form needs } +2a^{12}A_{12})",
-    assumptions="gamma_I, gamma_II eigenvalues of gamma^a_b = a^ag gamma_gb; witness a = [[2,1/2],[1/2,3]], A = I",
+    printed=r"\mathcal{Y} = \frac{(a+A-A_{11}a_{22}-a_{11}A_{22})+2a_{12}A_{12}}{a} = "
+    r"\frac{a+A}{a}-(A_{11}a^{11}+a^{22}A_{22}-2a^{12}A_{12}) = "
+    r"1+\frac{A}{a}-a^{\alpha\beta}A_{\alpha\beta}",
+    corrected=r"\mathcal{Y} = \frac{a+A-A_{11}a_{22}-a_{11}A_{22}+2a_{12}A_{12}}{4a} = "
+    r"\tfrac14\big(1+\tfrac{A}{a}-a^{\alpha\beta}A_{\alpha\beta}\big)\ (\text{a factor } \tfrac14 "
+    r"\text{ from } \gamma = (a-A)/2 \text{ is missing, and the middle form needs } "
+    r"+2a^{12}A_{12})",
+    assumptions="gamma_I, gamma_II eigenvalues of gamma^a_b = "
+    "a^ag gamma_gb; witness a = [[2,1/2],[1/2,3]], A = I",
     kind="substantive",
 )
 def _():
@@ -199,7 +212,9 @@ def _():
     "C4-X",
     "(C4)",
     SEC,
-    r"\mathcal{X} = \frac{\gamma_I+\gamma_{II}}{2} = \frac{a^{\alpha\beta}\gamma_{\alpha\beta}}{2} = \frac{a^{\alpha\beta}}{4}(a_{\alpha\beta}-A_{\alpha\beta}) = \tfrac14(2-a^{\alpha\beta}A_{\alpha\beta})",
+    r"\mathcal{X} = \frac{\gamma_I+\gamma_{II}}{2} = \frac{a^{\alpha\beta}\gamma_{\alpha\beta}}{2} "
+    r"= \frac{a^{\alpha\beta}}{4}(a_{\alpha\beta}-A_{\alpha\beta}) = "
+    r"\tfrac14(2-a^{\alpha\beta}A_{\alpha\beta})",
 )
 def _():
     aA = sum(a_inv[i, j] * Am[i, j] for i in R2 for j in R2)
@@ -211,8 +226,11 @@ def _():
     "C5-area-ratio",
     "(C5)",
     SEC,
-    r"\mathcal{A} = \sqrt{a/A} = \Big(\tfrac12\epsilon^{\alpha\lambda}\epsilon^{\beta\mu}(a_{\alpha\beta}-2\gamma_{\alpha\beta})(a_{\lambda\mu}-2\gamma_{\lambda\mu})\Big)^{-1/2}"
-    r" = (1-2a^{\alpha\beta}\gamma_{\alpha\beta}+2\epsilon^{\alpha\lambda}\epsilon^{\beta\mu}\gamma_{\alpha\beta}\gamma_{\lambda\mu})^{-1/2} = (1-4\mathcal{X}+4\mathcal{Y})^{-1/2}",
+    r"\mathcal{A} = \sqrt{a/A} = \Big(\tfrac12\epsilon^{\alpha\lambda}"
+    r"\epsilon^{\beta\mu}(a_{\alpha\beta}-2\gamma_{\alpha\beta})(a_{\lambda\mu}-2"
+    r"\gamma_{\lambda\mu})\Big)^{-1/2} = (1-2a^{\alpha\beta}\gamma_{\alpha\beta}+2"
+    r"\epsilon^{\alpha\lambda}\epsilon^{\beta\mu}\gamma_{\alpha\beta}\gamma_{\lambda\mu})^{-1/2} = "
+    r"(1-4\mathcal{X}+4\mathcal{Y})^{-1/2}",
     assumptions="compared through 1/cal_A^2 = A/a (all forms positive)",
 )
 def _():
@@ -245,8 +263,11 @@ def _():
     "C6-B",
     "(C6)",
     SEC,
-    r"\mathcal{B} = \tfrac12\tfrac{a}{A}a^{\alpha\beta}A_{\alpha\beta} = \tfrac12\tfrac aA a_{\alpha\beta}\epsilon^{\alpha\lambda}\epsilon^{\beta\mu}A_{\lambda\mu}"
-    r" = \tfrac12 a_{\alpha\beta}\mathcal{O}^{\alpha\beta} = \tfrac12\mathcal{A}^2a^{\alpha\beta}(a_{\alpha\beta}-2\gamma_{\alpha\beta}) = \mathcal{A}^2(1-2\mathcal{X})",
+    r"\mathcal{B} = \tfrac12\tfrac{a}{A}a^{\alpha\beta}A_{\alpha\beta} = \tfrac12\tfrac aA "
+    r"a_{\alpha\beta}\epsilon^{\alpha\lambda}\epsilon^{\beta\mu}A_{\lambda\mu} = \tfrac12 "
+    r"a_{\alpha\beta}\mathcal{O}^{\alpha\beta} = \tfrac12"
+    r"\mathcal{A}^2a^{\alpha\beta}(a_{\alpha\beta}-2\gamma_{\alpha\beta}) = "
+    r"\mathcal{A}^2(1-2\mathcal{X})",
 )
 def _():
     f2 = (
@@ -269,7 +290,8 @@ def _():
     "C7-derivatives",
     "(C7), (B7)",
     SEC,
-    r"\frac{\partial\mathcal{A}}{\partial a_{\alpha\beta}} = \frac{1}{2\sqrt{aA}}\frac{\partial a}{\partial a_{\alpha\beta}} = \tfrac12\mathcal{A}a^{\alpha\beta},\quad"
+    r"\frac{\partial\mathcal{A}}{\partial a_{\alpha\beta}} = \frac{1}{2\sqrt{aA}}\frac{\partial "
+    r"a}{\partial a_{\alpha\beta}} = \tfrac12\mathcal{A}a^{\alpha\beta},\quad"
     r"\frac{\partial\mathcal{B}}{\partial a_{\alpha\beta}} = \frac{\mathcal{O}^{\alpha\beta}}{2}",
     assumptions="four independent components, then a_21 = a_12",
 )
@@ -292,10 +314,13 @@ def _():
     "C8-isotropic-stress",
     "(C7), (C8)",
     SEC,
-    r"\sigma^{\alpha\beta} = 2\frac{\partial\phi}{\partial a_{\alpha\beta}}+\phi a^{\alpha\beta} = \frac{2}{\sqrt a}\frac{\partial(\sqrt a\phi)}{\partial a_{\alpha\beta}}"
-    r" = \frac{\partial(\mathcal{A}\phi)}{\partial\mathcal{A}}a^{\alpha\beta}+\frac{\partial\phi}{\partial\mathcal{B}}\mathcal{O}^{\alpha\beta}",
-    assumptions="phi(cal_A, cal_B) any strain energy per unit area; phi, phi_A, phi_B its value and partials at the "
-    "current invariants (chain rule); d(sqrt a)/d a_ab = sqrt(a) a^ab / 2 from (B7)",
+    r"\sigma^{\alpha\beta} = 2\frac{\partial\phi}{\partial a_{\alpha\beta}}+\phi a^{\alpha\beta} = "
+    r"\frac{2}{\sqrt a}\frac{\partial(\sqrt a\phi)}{\partial a_{\alpha\beta}} = "
+    r"\frac{\partial(\mathcal{A}\phi)}{\partial\mathcal{A}}a^{\alpha\beta}+"
+    r"\frac{\partial\phi}{\partial\mathcal{B}}\mathcal{O}^{\alpha\beta}",
+    assumptions="phi(cal_A, cal_B) any strain energy per unit area; phi, phi_A, phi_B its value "
+    "and partials at the current invariants (chain rule); d(sqrt a)/d a_ab = sqrt(a) a^ab / 2 "
+    "from (B7)",
 )
 def _():
     c7, c8 = stress_C8()
@@ -317,7 +342,9 @@ def _():
     "C9-mean-stress",
     "(C9)",
     SEC,
-    r"M = \tfrac12\sigma^{\alpha\beta}a_{\alpha\beta} = \frac{\partial(\mathcal{A}\phi)}{\partial\mathcal{A}}+\mathcal{B}\frac{\partial\phi}{\partial\mathcal{B}}",
+    r"M = \tfrac12\sigma^{\alpha\beta}a_{\alpha\beta} = "
+    r"\frac{\partial(\mathcal{A}\phi)}{\partial\mathcal{A}}+\mathcal{B}"
+    r"\frac{\partial\phi}{\partial\mathcal{B}}",
 )
 def _():
     _, c8 = stress_C8()
@@ -329,9 +356,12 @@ def _():
     "C9-product-stress",
     "(C9), (C10)",
     SEC,
-    r"P = \tfrac12\epsilon_{\alpha\beta}\epsilon_{\lambda\mu}\sigma^{\alpha\lambda}\sigma^{\beta\mu} = \Big(\frac{\partial(\mathcal{A}\phi)}{\partial\mathcal{A}}\Big)^2"
-    r"+2\mathcal{B}\frac{\partial(\mathcal{A}\phi)}{\partial\mathcal{A}}\frac{\partial\phi}{\partial\mathcal{B}}+\Big(\frac{\partial\phi}{\partial\mathcal{B}}\Big)^2\mathcal{A}^2,"
-    r"\ \tfrac12\epsilon_{\alpha\beta}\epsilon_{\lambda\mu}\mathcal{O}^{\alpha\lambda}\mathcal{O}^{\beta\mu} = \tfrac aA",
+    r"P = \tfrac12\epsilon_{\alpha\beta}\epsilon_{\lambda\mu}\sigma^{\alpha\lambda}"
+    r"\sigma^{\beta\mu} = \Big(\frac{\partial(\mathcal{A}\phi)}{\partial\mathcal{A}}\Big)^2+2"
+    r"\mathcal{B}\frac{\partial(\mathcal{A}\phi)}{\partial\mathcal{A}}"
+    r"\frac{\partial\phi}{\partial\mathcal{B}}+\Big(\frac{\partial\phi}{\partial\mathcal{B}}\Big)^2"
+    r"\mathcal{A}^2,\ \tfrac12\epsilon_{\alpha\beta}\epsilon_{\lambda\mu}"
+    r"\mathcal{O}^{\alpha\lambda}\mathcal{O}^{\beta\mu} = \tfrac aA",
 )
 def _():
     _, c8 = stress_C8()
@@ -360,8 +390,11 @@ def _():
     "C10-B2-A2",
     "(C10)",
     SEC,
-    r"\mathcal{B}^2-\mathcal{A}^2 = \mathcal{A}^4(1-2\mathcal{X})^2-\mathcal{A}^4(1-4\mathcal{X}+4\mathcal{Y}) = 4\mathcal{A}^4(\mathcal{X}^2-\mathcal{Y}) = \mathcal{A}^4(\gamma_I-\gamma_{II})^2",
-    assumptions="gamma_I, gamma_II the eigenvalues of gamma^a_b (so (gamma_I - gamma_II)^2 = (2X)^2 - 4Y)",
+    r"\mathcal{B}^2-\mathcal{A}^2 = \mathcal{A}^4(1-2\mathcal{X})^2-\mathcal{A}^4(1-4\mathcal{X}+4"
+    r"\mathcal{Y}) = 4\mathcal{A}^4(\mathcal{X}^2-\mathcal{Y}) = "
+    r"\mathcal{A}^4(\gamma_I-\gamma_{II})^2",
+    assumptions="gamma_I, gamma_II the eigenvalues of "
+    "gamma^a_b (so (gamma_I - gamma_II)^2 = (2X)^2 - 4Y)",
 )
 def _():
     A2 = sym(cA) ** 2
@@ -379,7 +412,8 @@ def _():
     "C10-mohr-ratio",
     "(C10)",
     SEC,
-    r"\frac{(\text{radius of Mohr's circle of stress})^2}{(\text{radius of Mohr's circle of strain})^2} = 4\mathcal{A}^4\Big(\frac{\partial\phi}{\partial\mathcal{B}}\Big)^2",
+    r"\frac{(\text{radius of Mohr's circle of stress})^2}{(\text{radius of Mohr's circle of "
+    r"strain})^2} = 4\mathcal{A}^4\Big(\frac{\partial\phi}{\partial\mathcal{B}}\Big)^2",
     assumptions="stress radius^2 = M^2 - P; strain radius = (gamma_I - gamma_II)/2",
 )
 def _():
@@ -399,8 +433,9 @@ SEC_SOAP = "A soap film subject to its own weight"
     "soap-isotropic-stress",
     "(C8), soap film",
     SEC_SOAP,
-    r"\frac{\partial\phi}{\partial\mathcal{B}} = 0 \Rightarrow \sigma^{\alpha\beta} = Ta^{\alpha\beta},\ T = \phi+\mathcal{A}\frac{\partial\phi}{\partial\mathcal{A}},"
-    r"\ \boldsymbol\sigma = T(\mathbf{I}-\mathbf{nn})",
+    r"\frac{\partial\phi}{\partial\mathcal{B}} = 0 \Rightarrow \sigma^{\alpha\beta} = "
+    r"Ta^{\alpha\beta},\ T = \phi+\mathcal{A}\frac{\partial\phi}{\partial\mathcal{A}},\ "
+    r"\boldsymbol\sigma = T(\mathbf{I}-\mathbf{nn})",
     assumptions="the dyadic identity a^ab a_a a_b = I - nn for any two independent base vectors",
 )
 def _():
@@ -419,7 +454,9 @@ def _():
     "soap-divergence",
     "soap film",
     SEC_SOAP,
-    r"\nabla\cdot(T(\mathbf{I}-\mathbf{nn})) = T_{,\alpha}\mathbf{a}^\alpha - T\mathbf{a}^\alpha\cdot\mathbf{n}_{,\alpha}\mathbf{n} = T_{,\alpha}\mathbf{a}^\alpha+2TH\mathbf{n}",
+    r"\nabla\cdot(T(\mathbf{I}-\mathbf{nn})) = T_{,\alpha}\mathbf{a}^\alpha - "
+    r"T\mathbf{a}^\alpha\cdot\mathbf{n}_{,\alpha}\mathbf{n} = "
+    r"T_{,\alpha}\mathbf{a}^\alpha+2TH\mathbf{n}",
     assumptions="generic surface r(theta), generic T(theta); div Q = a^a . Q_{,a}",
 )
 def _():
@@ -437,9 +474,11 @@ def _():
     "soap-own-weight-equilibrium",
     "soap film",
     SEC_SOAP,
-    r"0 = T_{,\alpha}\mathbf{a}^\alpha+2TH\mathbf{n}-w\mathbf{k}:\ 2TH = w\,\mathbf{n}\cdot\mathbf{k},\ T_{,\beta} = w\,z_{,\beta}",
-    assumptions="generic surface r = (x, y, z)(theta), generic T(theta), w(theta); k the vertical unit vector: the "
-    "normal and a_beta components of the load balance are the two printed equations",
+    r"0 = T_{,\alpha}\mathbf{a}^\alpha+2TH\mathbf{n}-w\mathbf{k}:\ 2TH = "
+    r"w\,\mathbf{n}\cdot\mathbf{k},\ T_{,\beta} = w\,z_{,\beta}",
+    assumptions="generic surface r = (x, y, z)(theta), generic T(theta), w(theta); k the vertical "
+    "unit vector: the normal and a_beta components of the load balance are the two printed "
+    "equations",
 )
 def _():
     S = generic.position()
@@ -455,8 +494,9 @@ def _():
     r += [
         F.dot(S.base[be]) - (sp.diff(Tf, THETA[be]) - wf * sp.diff(S.r[2], THETA[be])) for be in R2
     ]
-    # the full reduction: k is a fixed direction, so the pointwise one (which puts n along k) would prove
-    # nothing -- and refuses (prove.NotCovariant) a residual that depends on k otherwise than covariantly
+    # the full reduction: k is a fixed direction, so the pointwise one (which puts n along k) would
+    # prove nothing -- and refuses (prove.NotCovariant) a residual that depends on k otherwise than
+    # covariantly
     return identity(*r)
 
 
@@ -496,14 +536,18 @@ def _():
     "C5-with-printed-Y",
     "(C5), (C3)",
     SEC,
-    r"\mathcal{A} = (1-4\mathcal{X}+4\mathcal{Y})^{-1/2} \text{ holds with } \mathcal{Y} = \gamma_I\gamma_{II} "
-    r"= \tfrac14(1+\tfrac Aa-a^{\alpha\beta}A_{\alpha\beta}) \text{ and fails with the printed } 1+\tfrac Aa-a^{\alpha\beta}A_{\alpha\beta}",
+    r"\mathcal{A} = (1-4\mathcal{X}+4\mathcal{Y})^{-1/2} \text{ holds with } \mathcal{Y} = "
+    r"\gamma_I\gamma_{II} = \tfrac14(1+\tfrac Aa-a^{\alpha\beta}A_{\alpha\beta}) "
+    r"\text{ and fails with the printed } 1+\tfrac Aa-a^{\alpha\beta}A_{\alpha\beta}",
     expected="erratum",
-    printed=r"\mathcal{A}^{-2} = 1-4\mathcal{X}+4\mathcal{Y},\ \mathcal{Y} = 1+\tfrac Aa-a^{\alpha\beta}A_{\alpha\beta}",
-    corrected=r"\mathcal{A}^{-2} = 1-4\mathcal{X}+4\mathcal{Y},\ \mathcal{Y} = \tfrac14\big(1+\tfrac Aa-a^{\alpha\beta}A_{\alpha\beta}\big)"
-    r"\ (\text{the } \tfrac14 \text{ of (C3)})",
-    assumptions="(C5)'s last form with X of (C4); the printed Y of (C3) (its last form) and the corrected one; "
-    "witness a = [[2,1/2],[1/2,3]], A = I; a > 0, A > 0 (cal_A^-2 = A/a needs no root)",
+    printed=r"\mathcal{A}^{-2} = 1-4\mathcal{X}+4\mathcal{Y},\ \mathcal{Y} = 1+\tfrac "
+    r"Aa-a^{\alpha\beta}A_{\alpha\beta}",
+    corrected=r"\mathcal{A}^{-2} = 1-4\mathcal{X}+4\mathcal{Y},\ \mathcal{Y} = "
+    r"\tfrac14\big(1+\tfrac Aa-a^{\alpha\beta}A_{\alpha\beta}\big)\ (\text{the } \tfrac14 "
+    r"\text{ of (C3)})",
+    assumptions="(C5)'s last form with X of (C4); the printed Y of (C3) (its last form) and the "
+    "corrected one; witness a = [[2,1/2],[1/2,3]], A = I; a > 0, A > 0 (cal_A^-2 = A/a needs no "
+    "root)",
     kind="substantive",
     slip="C3-Y",
 )
@@ -526,14 +570,16 @@ def _():
     "C2-rate-symbol",
     "after (C2)",
     SEC,
-    r"\Upsilon_{\alpha\beta} = \frac{\partial\gamma_{\alpha\beta}}{\partial t} = \tfrac12\frac{\partial a_{\alpha\beta}}{\partial t}"
-    r"\ (A_{\alpha\beta} \text{ independent of time})",
+    r"\Upsilon_{\alpha\beta} = \frac{\partial\gamma_{\alpha\beta}}{\partial t} = "
+    r"\tfrac12\frac{\partial a_{\alpha\beta}}{\partial t}\ (A_{\alpha\beta} "
+    r"\text{ independent of time})",
     expected="erratum",
     printed=r"\gamma_{\alpha\beta} = \frac{\partial\gamma_{\alpha\beta}}{\partial t}",
-    corrected=r"\Upsilon_{\alpha\beta} = \frac{\partial\gamma_{\alpha\beta}}{\partial t}\ (\Upsilon \text{ of (B1), the rate of "
-    r"membrane strain; the strain itself is not its rate})",
-    assumptions="a_ab(t) generic functions of time, A_ab constant; Upsilon_ab = a_a . v_,b symmetrised = "
-    "(1/2) d a_ab/dt (claim B-strain-rate); witness a_11 = e^(2t), t = 0, A_11 = 1/2",
+    corrected=r"\Upsilon_{\alpha\beta} = \frac{\partial\gamma_{\alpha\beta}}{\partial "
+    r"t}\ (\Upsilon \text{ of (B1), the rate of membrane strain; the strain itself is not its "
+    r"rate})",
+    assumptions="a_ab(t) generic functions of time, A_ab constant; Upsilon_ab = a_a . v_,b "
+    "symmetrised = (1/2) d a_ab/dt (claim B-strain-rate); witness a_11 = e^(2t), t = 0, A_11 = 1/2",
     kind="notation",
 )
 def _():
@@ -558,11 +604,12 @@ def _():
     "C5-C6-invariants",
     "(C5), (C6)",
     SEC,
-    r"\mathcal{A} = \sqrt{a/A} \text{ and } \mathcal{B} = \tfrac12\tfrac aA a^{\alpha\beta}A_{\alpha\beta} \text{ are invariants: "
-    r"unchanged by a change of coordinates } a' = J^TaJ,\ A' = J^TAJ \text{ (\"} \sqrt{a/A} \text{ is a scalar, even though "
-    r"neither } a \text{ nor } A \text{ is\")}",
-    assumptions="any invertible Jacobian J = d theta / d theta' (2 x 2 symbols); a, A positive definite; cal_A is compared "
-    "squared (a/A), whose square root is positive on both sides",
+    r"\mathcal{A} = \sqrt{a/A} \text{ and } \mathcal{B} = \tfrac12\tfrac aA "
+    r"a^{\alpha\beta}A_{\alpha\beta} \text{ are invariants: unchanged by a change of coordinates } "
+    r"a' = J^TaJ,\ A' = J^TAJ \text{ (\"} \sqrt{a/A} \text{ is a scalar, even though neither } a "
+    r"\text{ nor } A \text{ is\")}",
+    assumptions="any invertible Jacobian J = d theta / d theta' (2 x 2 symbols); a, A positive "
+    "definite; cal_A is compared squared (a/A), whose square root is positive on both sides",
 )
 def _():
     J = sp.Matrix(2, 2, sp.symbols("J11 J12 J21 J22", real=True))
@@ -581,12 +628,13 @@ def _():
     "soap-T-w-functions-of-z-necessary",
     "soap film",
     SEC_SOAP,
-    r"T_{,\beta} = w\,z_{,\beta}\ (\beta = 1, 2) \Rightarrow \nabla T\times\nabla z = 0 \text{ and } \nabla w\times\nabla z = 0:"
-    r"\ T \text{ and } w \text{ must be functions of } z \text{ (the necessary direction)}",
-    assumptions="T, w, z generic functions of theta; the tangential equations are written as residuals E_b = T_,b - w z_,b; "
-    "the cross products are the theta^1 theta^2 Jacobians, which are combinations of E_b and of the "
-    "integrability condition E_1,2 - E_2,1; where grad z != 0 a vanishing Jacobian with z makes T and w "
-    "functions of z locally",
+    r"T_{,\beta} = w\,z_{,\beta}\ (\beta = 1, 2) \Rightarrow \nabla T\times\nabla z = 0 "
+    r"\text{ and } \nabla w\times\nabla z = 0:\ T \text{ and } w \text{ must be functions of } z "
+    r"\text{ (the necessary direction)}",
+    assumptions="T, w, z generic functions of theta; the tangential equations are written as "
+    "residuals E_b = T_,b - w z_,b; the cross products are the theta^1 theta^2 Jacobians, which "
+    "are combinations of E_b and of the integrability condition E_1,2 - E_2,1; where grad z != 0 a "
+    "vanishing Jacobian with z makes T and w functions of z locally",
 )
 def _():
     Tf, wf, zf = fun("T"), fun("w"), fun("z")

@@ -1,4 +1,5 @@
-"""The Claim type, its verdicts and methods, and the evidence builders (the ways a claim is checked).
+"""The Claim type, its verdicts and methods, and the evidence builders (the ways a claim is
+checked).
 
 Every checkable statement of the paper is a :class:`Claim`: an id, the paper
 reference (equation label), the statement, its assumptions, the method, the verdict
@@ -36,7 +37,8 @@ from derivations import prove
 
 
 class _StrEnum(str, Enum):
-    """An enum whose members are their strings (in f-strings, JSON and comparisons), on Python 3.10 too."""
+    """An enum whose members are their strings (in f-strings, JSON and comparisons), on Python 3.10
+    too."""
 
     __str__ = str.__str__
     __format__ = str.__format__
@@ -56,12 +58,14 @@ class Method(_StrEnum):
     NUMERIC = "numeric"
 
 
-#: the kinds of erratum: a result or conclusion of the paper changes; a printed formula is wrong where the paper's use
-#: of it is not affected; an index placement or symbol is wrong where the intended object is clear from context
+#: the kinds of erratum: a result or conclusion of the paper changes; a printed formula is wrong
+#: where the paper's use of it is not affected; an index placement or symbol is wrong where the
+#: intended object is clear from context
 ERRATUM_KINDS = {
     "substantive": "changes a stated result or conclusion",
     "typesetting": "a printed formula is wrong; nothing the paper concludes from it changes",
-    "notation": "an index placement or a symbol is wrong; the intended object is clear from context",
+    "notation": "an index placement or a symbol is wrong; "
+    "the intended object is clear from context",
 }
 
 #: the verdicts a claim may be expected to reach (unproven never is)
@@ -71,9 +75,9 @@ METHODS = tuple(Method)
 
 @dataclass
 class Evidence:
-    """A check's outcome.  ``proved`` hands over the expressions the check proved, by the name of the closed form
-    they are exported as (derivations/export.py takes them from the same functions, and tests/test_generated.py
-    holds every generated function to an expression a claim proved)."""
+    """A check's outcome.  ``proved`` hands over the expressions the check proved, by the name of
+    the closed form they are exported as (derivations/export.py takes them from the same functions,
+    and tests/test_generated.py holds every generated function to an expression a claim proved)."""
 
     verdict: Verdict
     method: Method
@@ -185,9 +189,10 @@ def _proved(proves) -> dict:
 # ---------------------------------------------------------------------- statements and twins
 @dataclass(frozen=True)
 class eq:
-    """The statement lhs = rhs, for the evidence builders: its residual is lhs - rhs, and its twin changes the right
-    side (rhs -> 2 rhs, or 0 -> 1), which stays meaningful where sympy cancels lhs - rhs as it builds it (a
-    derivation that sympy's own evaluation completes).  Scalars or matrices."""
+    """The statement lhs = rhs, for the evidence builders: its residual is lhs - rhs, and its twin
+    changes the right side (rhs -> 2 rhs, or 0 -> 1), which stays meaningful where sympy cancels
+    lhs - rhs as it builds it (a derivation that sympy's own evaluation completes).  Scalars or
+    matrices."""
 
     lhs: object
     rhs: object
@@ -216,15 +221,17 @@ def _scalars(residuals):
 
 
 def symbolic_twin(residuals, pointwise: bool = False) -> tuple:
-    """The refuted twins of a symbolic proof, one per statement, every one put to the same method with the same
-    settings; (description, all refuted).  Each statement ``eq`` has its right side changed (rhs -> 2 rhs, 0 -> 1).
-    Another residual that is not 0 as written has, for the full reduction, its first term doubled (a coefficient
-    changed: false, since the residual itself is 0); for the pointwise reduction, which refuses what is not
-    rotation-covariant, a covariant quantity added instead (1 to a scalar or to a matrix of scalars, the unit
-    normal of the generic surface to a spatial 3-vector), so that a twin is refuted by the reduction and never by
-    its refusal (a NotCovariant twin counts as not refuted).  A claim whose residuals are all 0 as written -- a
-    circular check that compares an expression with itself -- has no twin and is vacuous.  Statements 0 as built
-    (sympy's own evaluation completed the derivation) are counted in the description."""
+    """The refuted twins of a symbolic proof, one per statement, every one put to the same method
+    with the same settings; (description, all refuted).  Each statement ``eq`` has its right side
+    changed (rhs -> 2 rhs, 0 -> 1). Another residual that is not 0 as written has, for the full
+    reduction, its first term doubled (a coefficient changed: false, since the residual itself is
+    0); for the pointwise reduction, which refuses what is not rotation-covariant, a covariant
+    quantity added instead (1 to a scalar or to a matrix of scalars, the unit normal of the generic
+    surface to a spatial 3-vector), so that a twin is refuted by the reduction and never by its
+    refusal (a NotCovariant twin counts as not refuted).  A claim whose residuals are all 0 as
+    written -- a circular check that compares an expression with itself -- has no twin and is
+    vacuous.  Statements 0 as built (sympy's own evaluation completed the derivation) are counted in
+    the description."""
     from derivations.conventions import THETA
 
     def refuted(twin):
@@ -293,12 +300,13 @@ def identity(
     """Symbolic proof that every residual is identically zero.
 
     ``pointwise=True`` (for rotation-covariant residuals of a generic position r(theta))
-    reduces at a generic point in a normalised frame (:func:`prove.at_generic_point`); a residual that is
-    not covariant (a fixed direction in it) is refused there (:class:`prove.NotCovariant`, raised, so that
-    the claim ends unproven), since its value in that frame proves nothing about other frames.
-    If normalisation does not reach zero and a witness is given, a non-zero value
+    reduces at a generic point in a normalised frame (:func:`prove.at_generic_point`); a residual
+    that is not covariant (a fixed direction in it) is refused there (:class:`prove.NotCovariant`,
+    raised, so that the claim ends unproven), since its value in that frame proves nothing about
+    other frames. If normalisation does not reach zero and a witness is given, a non-zero value
     there refutes the statement (verdict ``fails``); otherwise ``unproven``.
-    ``proves``: {closed-form name: expressions} the residuals prove (handed over only when they hold).
+    ``proves``: {closed-form name: expressions} the residuals prove (handed over only when they
+    hold).
     """
     from derivations.conventions import THETA
 
@@ -344,10 +352,11 @@ def erratum(
     proves: Mapping | None = None,
     shows: Mapping | None = None,
 ) -> Evidence:
-    """The printed residual is non-zero at ``witness``; the corrected residual is proven zero (``proves``: the
-    expressions of the corrected form, handed over only then).  ``shows``: {"printed": [exprs], "corrected":
-    [exprs]}, the expressions the residuals were built from, rendered (sympy's LaTeX) into the claim's printed and
-    corrected text at its placeholders <<0>>, <<1>>, ..., so that the recorded forms are the checked ones."""
+    """The printed residual is non-zero at ``witness``; the corrected residual is proven zero
+    (``proves``: the expressions of the corrected form, handed over only then).  ``shows``:
+    {"printed": [exprs], "corrected": [exprs]}, the expressions the residuals were built from,
+    rendered (sympy's LaTeX) into the claim's printed and corrected text at its
+    placeholders <<0>>, <<1>>, ..., so that the recorded forms are the checked ones."""
     printed = _residuals(printed if isinstance(printed, (list, tuple)) else [printed])
     statements = corrected if isinstance(corrected, (list, tuple)) else [corrected]
     corrected = _residuals(statements)
@@ -373,7 +382,8 @@ def erratum(
             f"does not reduce to 0 either (at witness {[prove.fmt_value(v) for v in vals_c]})",
         )
     wit = ", ".join(f"{k}={v}" for k, v in witness.items())
-    # the witness must lie in the corrected form's domain: none of the denominators its proof divided by vanish there
+    # the witness must lie in the corrected form's domain: none of the denominators its proof
+    # divided by vanish there
     for den in dv.found:
         try:
             value = prove.evaluate(den, witness)
@@ -410,11 +420,12 @@ def erratum_eq(
     proves: Mapping | None = None,
     show: bool = True,
 ) -> Evidence:
-    """An erratum stated as lhs = printed (false) against lhs = corrected (true), with the slip named: printed -
-    corrected = slip is proven (after ``on``, the substitution that puts the statement on its surface or domain),
-    so that neither form can drift from the other unnoticed, and both are rendered into the claim's text at <<0>>
-    (shows; show=False for a claim whose text writes them in the paper's notation).  The residuals are built here,
-    from the same expressions that are shown."""
+    """An erratum stated as lhs = printed (false) against lhs = corrected (true), with the slip
+    named: printed - corrected = slip is proven (after ``on``, the substitution that puts the
+    statement on its surface or domain), so that neither form can drift from the other unnoticed,
+    and both are rendered into the claim's text at <<0>> (shows; show=False for a claim whose text
+    writes them in the paper's notation).  The residuals are built here, from the same expressions
+    that are shown."""
     on = on or (lambda e: e)
     slip_res = on(printed - corrected - slip)
     if not prove.is_zero([slip_res]):
@@ -440,8 +451,9 @@ PLACEHOLDER = re.compile(r"<<(\d+)>>")
 
 
 def render(text: str | None, exprs) -> str | None:
-    """text with each placeholder <<i>> replaced by the LaTeX of exprs[i]; a placeholder without its expression
-    (or an expression without its placeholder) is an error: the text must show what was checked."""
+    """text with each placeholder <<i>> replaced by the LaTeX of exprs[i]; a placeholder without its
+    expression (or an expression without its placeholder) is an error: the text must show what was
+    checked."""
     if text is None:
         return None
     exprs = list(exprs or [])
@@ -495,7 +507,10 @@ def numeric(residuals, scale=1, tol_digits: int = 40, note: str = "") -> Evidenc
         return Evidence(
             "holds",
             "numeric",
-            f"max |residual| = {mpmath.nstr(worst, 3)} <= {mpmath.nstr(tol, 3)} at 50 digits. {note}".strip(),
+            (
+                f"max |residual| = {mpmath.nstr(worst, 3)} <= "
+                f"{mpmath.nstr(tol, 3)} at 50 digits. {note}"
+            ).strip(),
             twin=("the first residual plus 100 x the tolerance", bumped > tol),
         )
     return Evidence("fails", "numeric", f"max |residual| = {mpmath.nstr(worst, 5)}; {note}")

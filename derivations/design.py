@@ -1,12 +1,12 @@
 """Beyond the paper: inverse design (issue 15).  The closed forms the optimiser is held to.
 
-The analytical arch (Liew, Structures 28 (2020); Pastrana et al., CMAME 458 (2026), Appendix A.1): a planar
-arch of zero-length springs with one shared force density q = -Q (compression, Q > 0 in N/m), span d (m) in
-N equal segments (the horizontal spacing is d/N whatever Q: the horizontal equilibrium is Q times a second
-difference), a load P (N) downwards on each of the N - 1 interior nodes.  Its equilibrium, its load path
-sum |q| L^2 as a function of Q, the Q that minimises it, and their limits as N grows (the continuous arch of a
-uniform load rho = P N/d per unit span: rise sqrt(3) d/4, load path rho d^2/sqrt(3)) are proved here and
-exported for the tests and the benchmark.
+The analytical arch (Liew, Structures 28 (2020); Pastrana et al., CMAME 458 (2026), Appendix A.1): a
+planar arch of zero-length springs with one shared force density q = -Q (compression, Q > 0 in N/m),
+span d (m) in N equal segments (the horizontal spacing is d/N whatever Q: the horizontal equilibrium
+is Q times a second difference), a load P (N) downwards on each of the N - 1 interior nodes.  Its
+equilibrium, its load path sum |q| L^2 as a function of Q, the Q that minimises it, and their limits
+as N grows (the continuous arch of a uniform load rho = P N/d per unit span: rise sqrt(3) d/4, load
+path rho d^2/sqrt(3)) are proved here and exported for the tests and the benchmark.
 """
 
 from __future__ import annotations
@@ -53,7 +53,8 @@ def arch_rise_even(n=N, d=D):
 
 
 def arch_rise_odd(n=N, d=D):
-    """The rise z_{(N-1)/2} = z_{(N+1)/2} at the optimum for odd N: (sqrt(3) d/4) sqrt(N^2 - 1)/N (m)."""
+    """The rise z_{(N-1)/2} = z_{(N+1)/2} at the optimum for odd N: (sqrt(3) d/4) sqrt(N^2 - 1)/N
+    (m)."""
     return sp.sqrt(3) * d / 4 * sp.sqrt(n**2 - 1) / n
 
 
@@ -62,9 +63,9 @@ def arch_rise_odd(n=N, d=D):
     "Inverse design: Liew's arch",
     SEC,
     r"-Q(z_{i-1}-2z_i+z_{i+1}) - P = 0,\ z_0 = z_N = 0 \Leftarrow z_i = \frac{P\,i(N-i)}{2Q}",
-    assumptions="zero-length springs of force density q = -Q < 0 between consecutive nodes, a load P downwards "
-    "on each interior node; the vertical equilibrium of node i (the horizontal one holds for equal "
-    "spacing d/N)",
+    assumptions="zero-length springs of force density q = -Q < 0 between consecutive nodes, a load "
+    "P downwards on each interior node; the vertical equilibrium of node i (the horizontal one "
+    "holds for equal spacing d/N)",
 )
 def _():
     z = lambda i: arch_heights(i)  # noqa: E731
@@ -78,12 +79,13 @@ def _():
     "design-arch-load-path",
     "Inverse design: Liew's arch",
     SEC,
-    r"\sum|q|L^2 = \frac{Qd^2}{N} + \frac{P^2N(N^2-1)}{12Q},\ \text{least at } Q^* = \frac{PN\sqrt{N^2-1}}{2\sqrt3\,d}"
-    r":\ \Omega^* = \frac{Pd\sqrt{N^2-1}}{\sqrt3},\ \text{rise } \frac{\sqrt3 d}{4}\frac{N}{\sqrt{N^2-1}}\ (N \text{ even}),"
-    r"\ \frac{\sqrt3 d}{4}\frac{\sqrt{N^2-1}}{N}\ (N \text{ odd})",
-    assumptions="the arch of design-arch-equilibrium; the sum of the squared height steps is done by sympy's "
-    "summation over k = 1..N; the optimum is where the derivative in Q vanishes (the second "
-    "derivative P^2 N (N^2 - 1)/(6 Q^3) is positive)",
+    r"\sum|q|L^2 = \frac{Qd^2}{N} + \frac{P^2N(N^2-1)}{12Q},\ \text{least at } Q^* = "
+    r"\frac{PN\sqrt{N^2-1}}{2\sqrt3\,d}:\ \Omega^* = \frac{Pd\sqrt{N^2-1}}{\sqrt3},\ \text{rise } "
+    r"\frac{\sqrt3 d}{4}\frac{N}{\sqrt{N^2-1}}\ (N \text{ even}),\ \frac{\sqrt3 "
+    r"d}{4}\frac{\sqrt{N^2-1}}{N}\ (N \text{ odd})",
+    assumptions="the arch of design-arch-equilibrium; the sum of the squared height steps is done "
+    "by sympy's summation over k = 1..N; the optimum is where the derivative in Q vanishes (the "
+    "second derivative P^2 N (N^2 - 1)/(6 Q^3) is positive)",
 )
 def _():
     z = lambda i: arch_heights(i)  # noqa: E731
@@ -115,12 +117,12 @@ def _():
     "design-arch-continuum",
     "Inverse design: Liew's arch; Pastrana et al. (A.2), (A.3)",
     SEC,
-    r"\Omega(h) = \frac{\rho d^3}{8h} + \frac{2\rho d h}{3}\ \text{least at } h^* = \frac{\sqrt3 d}{4},\ "
-    r"\Omega^* = \frac{\rho d^2}{\sqrt3};\ \text{the discrete optimum tends to it: } \Omega^*_N = \frac{\rho d^2}{\sqrt3}"
-    r"\sqrt{1-N^{-2}}",
-    assumptions="the continuous arch of a uniform load rho per unit span: the parabola z = 4h x(d - x)/d^2 with "
-    "horizontal thrust rho d^2/(8h); its load path is the integral of the thrust times (1 + z'^2); the "
-    "discrete arch with P = rho d/N",
+    r"\Omega(h) = \frac{\rho d^3}{8h} + \frac{2\rho d h}{3}\ \text{least at } h^* = "
+    r"\frac{\sqrt3 d}{4},\ \Omega^* = \frac{\rho d^2}{\sqrt3};\ \text{the discrete optimum tends "
+    r"to it: } \Omega^*_N = \frac{\rho d^2}{\sqrt3}\sqrt{1-N^{-2}}",
+    assumptions="the continuous arch of a uniform load rho per unit span: the parabola z = 4h x(d "
+    "- x)/d^2 with horizontal thrust rho d^2/(8h); its load path is the integral of the thrust "
+    "times (1 + z'^2); the discrete arch with P = rho d/N",
 )
 def _():
     z = 4 * H * X * (D - X) / D**2
@@ -139,8 +141,9 @@ def _():
     )
 
 
-# ---------------------------------------------------------------------- the element groups' derivatives
-#: the arguments of the exported fold_angle_gradient: the fold's four nodes i, j (its edge), k, l (m)
+# ------------------------------------------------------------------ the element groups' derivatives
+#: the arguments of the exported fold_angle_gradient: the fold's four nodes i, j (its edge), k,
+#: l (m)
 FOLD_ARGS = sp.symbols("xi yi zi xj yj zj xk yk zk xl yl zl", real=True)
 #: an elastic bar's length L, rest length L0 (m) and axial stiffness EA (N)
 EB_L, EB_L0, EB_EA = sp.symbols("L L0 EA", positive=True)
@@ -152,15 +155,16 @@ def elastic_bar_tension(L=EB_L, L0=EB_L0, EA=EB_EA):
 
 
 def elastic_bar_tension_derivatives(L=EB_L, L0=EB_L0, EA=EB_EA):
-    """(d t/d L0, d t/d EA) = (-EA L/L0^2, (L - L0)/L0): what weingarten.elements.elastic_bars.force_derivative
-    multiplies the unit vector by."""
+    """(d t/d L0, d t/d EA) = (-EA L/L0^2, (L - L0)/L0): what
+    weingarten.elements.elastic_bars.force_derivative multiplies the unit vector by."""
     return [-EA * L / L0**2, (L - L0) / L0]
 
 
 def fold_angle_gradient(xi, xj, xk, xl):
-    """d theta/d x at i, j, k, l of the fold [i, j, k, l] (weingarten.elements.folds.fold_angle_gradient): with
-    e = x_j - x_i, n1 = e x (x_k - x_i), n2 = (-e) x (x_l - x_j): g_k = |e| n1/|n1|^2, g_l = |e| n2/|n2|^2,
-    g_i = e x r/|e|^2 with r = -(x_k - x_j) x g_k - (x_l - x_j) x g_l, g_j = -(g_i + g_k + g_l)."""
+    """d theta/d x at i, j, k, l of the fold [i, j, k, l]
+    (weingarten.elements.folds.fold_angle_gradient): with e = x_j - x_i, n1 = e x (x_k - x_i), n2 =
+    (-e) x (x_l - x_j): g_k = |e| n1/|n1|^2, g_l = |e| n2/|n2|^2, g_i = e x r/|e|^2 with r = -(x_k -
+    x_j) x g_k - (x_l - x_j) x g_l, g_j = -(g_i + g_k + g_l)."""
     e = xj - xi
     le = sp.sqrt(e.dot(e))
     n1 = e.cross(xk - xi)
@@ -176,18 +180,19 @@ def fold_angle_gradient(xi, xj, xk, xl):
     "design-parameter-derivatives",
     "Inverse design: issue 15, section 1 (d f/d theta of every element group)",
     SEC,
-    r"\frac{\partial\mathbf f}{\partial\theta}:\ q \to \mathbf x_j-\mathbf x_i;\ T_c \to \mathbf e/L;\ "
-    r"L_0 \to -\tfrac{EA\,L}{L_0^2}\mathbf e/L,\ EA \to \tfrac{L-L_0}{L_0}\mathbf e/L;\ T \to -\nabla A;\ "
-    r"w \to -\tfrac A3\mathbf e_z;\ p \to \tfrac{\mathbf c}6;\ T_0,\ w_T,\ p_0,\ \gamma \to \text{the same times } 1 "
-    r"\text{ or } (z_c - z_0);\ S \to \theta\,\mathbf e/l;\ \partial c/\partial L_0 = \partial c/\partial V_0 = -1",
-    assumptions="the force on node i of each group, as its module states it: a spring q (x_j - x_i); a cable of "
-    "tension T_c: T_c e/L, e = x_j - x_i; an elastic bar t e/L with t = EA (L - L0)/L0; a film "
-    "triangle's vertex a: -T(z_c) g_a - w A/3 e_z + p(z_c) c/6 (g_a the area gradient, c the doubled "
-    "area vector, T(z) = T0 + w_T (z_c - z0), p(z) = p0 + gamma (z_c - z0)); a fold S theta e/l; the "
-    "constraints c = L - L0 of a bar and c = V - V0 of an enclosed volume. Most are linear in their "
-    "parameter and sympy's differentiation completes them (counted as 0 as built); the elastic bar's "
-    "is a quotient; the force derivatives of weingarten.elements.* are held to these and to central "
-    "differences in tests/test_design.py",
+    r"\frac{\partial\mathbf f}{\partial\theta}:\ q \to \mathbf x_j-\mathbf x_i;\ T_c \to \mathbf "
+    r"e/L;\ L_0 \to -\tfrac{EA\,L}{L_0^2}\mathbf e/L,\ EA \to \tfrac{L-L_0}{L_0}\mathbf e/L;\ T "
+    r"\to -\nabla A;\ w \to -\tfrac A3\mathbf e_z;\ p \to \tfrac{\mathbf "
+    r"c}6;\ T_0,\ w_T,\ p_0,\ \gamma \to \text{the same times } 1 \text{ or } (z_c - z_0);\ S \to "
+    r"\theta\,\mathbf e/l;\ \partial c/\partial L_0 = \partial c/\partial V_0 = -1",
+    assumptions="the force on node i of each group, as its module states it: a spring q (x_j - "
+    "x_i); a cable of tension T_c: T_c e/L, e = x_j - x_i; an elastic bar t e/L with t = EA (L - "
+    "L0)/L0; a film triangle's vertex a: -T(z_c) g_a - w A/3 e_z + p(z_c) c/6 (g_a the area "
+    "gradient, c the doubled area vector, T(z) = T0 + w_T (z_c - z0), p(z) = p0 + gamma (z_c - "
+    "z0)); a fold S theta e/l; the constraints c = L - L0 of a bar and c = V - V0 of an enclosed "
+    "volume. Most are linear in their parameter and sympy's differentiation completes them "
+    "(counted as 0 as built); the elastic bar's is a quotient; the force derivatives of "
+    "weingarten.elements.* are held to these and to central differences in tests/test_design.py",
 )
 def _():
     xi, xj = vec("i"), vec("j")
@@ -225,20 +230,22 @@ def _():
     "design-fold-angle-gradient",
     "Inverse design: issue 15, section 1; Appendix D's folds",
     SEC,
-    r"\nabla_k\theta = \frac{|\mathbf e|\,\mathbf n_1}{|\mathbf n_1|^2},\ \nabla_l\theta = \frac{|\mathbf e|\,"
-    r"\mathbf n_2}{|\mathbf n_2|^2},\ \nabla_i\theta = \frac{\mathbf e\times\mathbf r}{|\mathbf e|^2},\ "
-    r"\nabla_j\theta = -(\nabla_i+\nabla_k+\nabla_l)\theta;\ \frac{\partial(\mathbf e/l)}{\partial\mathbf x_j} = "
+    r"\nabla_k\theta = \frac{|\mathbf e|\,\mathbf n_1}{|\mathbf n_1|^2},\ \nabla_l\theta = "
+    r"\frac{|\mathbf e|\,\mathbf n_2}{|\mathbf n_2|^2},\ \nabla_i\theta = "
+    r"\frac{\mathbf e\times\mathbf r}{|\mathbf e|^2},\ \nabla_j\theta = "
+    r"-(\nabla_i+\nabla_k+\nabla_l)\theta;\ \frac{\partial(\mathbf e/l)}{\partial\mathbf x_j} = "
     r"\frac{I-\mathbf u\mathbf u^T}{l}",
-    assumptions="the fold [i, j, k, l] of weingarten.elements.folds: e = x_j - x_i, a = x_k - x_i, b = x_l - x_j, "
-    "n1 = e x a, n2 = (-e) x b, theta = atan2(sign((x_l - x_i).n1) |n1 x n2|, n1.n2) (the factor "
-    "1/(|n1||n2|) > 0 dropped). Proved: n1 x n2 = -det(e, a, b) e and (x_l - x_i).n1 = det(e, a, b) "
-    "(polynomial identities), so the signed sine is det(e, a, b)|e| and theta = atan2(det(e, a, b)|e|, "
-    "n1.n2) on the whole non-degenerate range; its derivative, by the quotient rule of atan2, equals "
-    "the stated gradient at x_i = 0, x_j = (L, 0, 0), L > 0, with x_k, x_l generic: both sides are "
-    "invariant under translations and covariant under rotations, so this frame is general. The "
-    "Jacobian of the unit vector e/l is checked in general position. Exported as "
-    "fold_angle_gradient; weingarten.elements.folds.fold_angle_gradient and fold_jacobian are held "
-    "to it and to central differences in the tests",
+    assumptions="the fold [i, j, k, l] of weingarten.elements.folds: e = x_j - x_i, a = x_k - x_i, "
+    "b = x_l - x_j, n1 = e x a, n2 = (-e) x b, theta = atan2(sign((x_l - x_i).n1) |n1 x n2|, "
+    "n1.n2) (the factor 1/(|n1||n2|) > 0 dropped). Proved: n1 x n2 = -det(e, a, b) e and (x_l - "
+    "x_i).n1 = det(e, a, b) (polynomial identities), so the signed sine is det(e, a, b)|e| and "
+    "theta = atan2(det(e, a, b)|e|, n1.n2) on the whole non-degenerate range; its derivative, by "
+    "the quotient rule of atan2, equals the stated gradient at x_i = 0, x_j = (L, 0, 0), L > 0, "
+    "with x_k, x_l generic: both sides are invariant under translations and covariant under "
+    "rotations, so this frame is general. The Jacobian of the unit vector e/l is checked in "
+    "general position. Exported as fold_angle_gradient; "
+    "weingarten.elements.folds.fold_angle_gradient and fold_jacobian are held to it and to "
+    "central differences in the tests",
 )
 def _():
     X = [sp.Matrix(FOLD_ARGS[3 * m : 3 * m + 3]) for m in range(4)]

@@ -27,7 +27,8 @@ AREA_ARGS = sp.symbols("xi yi zi xj yj zj xk yk zk", real=True)
 
 
 def triangle_area_gradient(xi, xj, xk):
-    """grad_{x_i} of the triangle's area: c x (x_k - x_j) / (2 |c|), c = (x_j - x_i) x (x_k - x_i)."""
+    """grad_{x_i} of the triangle's area: c x (x_k - x_j) / (2 |c|), c = (x_j - x_i) x (x_k -
+    x_i)."""
     c = (xj - xi).cross(xk - xi)
     return c.cross(xk - xj) / (2 * sp.sqrt(c.dot(c)))
 
@@ -36,7 +37,8 @@ def triangle_area_gradient(xi, xj, xk):
     "discrete-spring-force",
     "Numerical strategy",
     SEC,
-    r"f_x = \frac{T}{L}\delta x,\ \dots:\ \text{the force } q(\mathbf{x}_j-\mathbf{x}_i) \text{ on node } i \text{ is } -\nabla_i\tfrac12 q|\mathbf{x}_j-\mathbf{x}_i|^2",
+    r"f_x = \frac{T}{L}\delta x,\ \dots:\ \text{the force } q(\mathbf{x}_j-\mathbf{x}_i) "
+    r"\text{ on node } i \text{ is } -\nabla_i\tfrac12 q|\mathbf{x}_j-\mathbf{x}_i|^2",
     assumptions="a zero-length spring of constant tension coefficient q = T/L",
 )
 def _():
@@ -51,10 +53,12 @@ def _():
     "discrete-triangle-force",
     "Numerical strategy, (a)",
     SEC,
-    r"\mathbf{f}_i = -T\nabla_i(\text{area}) = -\tfrac T2\,\mathbf{n}\times(\mathbf{x}_k-\mathbf{x}_j):\ "
-    r"\text{magnitude } \tfrac T2|\mathbf{x}_k-\mathbf{x}_j|, \text{ perpendicular to the opposite side, in the triangle's plane}",
-    assumptions="a flat triangle (x_i, x_j, x_k) with c = (x_j - x_i) x (x_k - x_i) != 0; the gradient of |c|^2 is "
-    "checked as a polynomial identity; the forces sum to zero and have zero moment",
+    r"\mathbf{f}_i = -T\nabla_i(\text{area}) = -\tfrac T2\,\mathbf{n}\times(\mathbf{x}_k-"
+    r"\mathbf{x}_j):\ \text{magnitude } \tfrac T2|\mathbf{x}_k-\mathbf{x}_j|, "
+    r"\text{ perpendicular to the opposite side, in the triangle's plane}",
+    assumptions="a flat triangle (x_i, x_j, x_k) with c = (x_j - x_i) x (x_k - x_i) != 0; the "
+    "gradient of |c|^2 is checked as a polynomial identity; the forces sum to zero and have zero "
+    "moment",
 )
 def _():
     xi, xj, xk = vec("i"), vec("j"), vec("k")
@@ -96,17 +100,19 @@ R3 = range(3)
     "discrete-triangle-stiffness",
     "Numerical strategy, (a); issue 15 (derivatives)",
     SEC,
-    r"\frac{\partial \mathbf{g}_a}{\partial \mathbf{x}_b} = \frac{-[\mathbf{e}_a]_\times[\mathbf{e}_b]_\times + "
-    r"\delta_{ab}[\mathbf{c}]_\times - 2\mathbf{g}_a\,\mathbf{c}^T[\mathbf{e}_b]_\times/|\mathbf{c}|}{2|\mathbf{c}|},\ "
-    r"\frac{\partial\mathbf{c}}{\partial\mathbf{x}_b} = [\mathbf{e}_b]_\times:\ \text{the exact stiffness of a film triangle}",
-    assumptions="g_a = grad_a(area) = N_a/(2|c|), N_a = c x e_a, c = (x_j - x_i) x (x_k - x_i) != 0, e_a the side "
-    "opposite a in cyclic order. Proved: the polynomial identities d c/d x_b = [e_b]x, d N_a/d x_b = "
-    "-[e_a]x [e_b]x + delta_ab [c]x and d|c|^2/d x_b = 2 c^T [e_b]x; the block is then the quotient rule "
-    "d(N_a/(2|c|)) = dN_a/(2|c|) - N_a d|c|^2/(4|c|^3) (the expansion with the radical left in, 81 "
-    "entries, exceeds sympy's normalisation in reasonable time). The stiffness of the stress -T g_a, of "
-    "the weight -w (area/3) e_z and of the pressure p c/6 follows: the Jacobian of the Newton reference "
-    "and inverse design (weingarten.elements.films.triangle_jacobian, held to central differences in "
-    "the tests)",
+    r"\frac{\partial \mathbf{g}_a}{\partial \mathbf{x}_b} = "
+    r"\frac{-[\mathbf{e}_a]_\times[\mathbf{e}_b]_\times + \delta_{ab}[\mathbf{c}]_\times - "
+    r"2\mathbf{g}_a\,\mathbf{c}^T[\mathbf{e}_b]_\times/|\mathbf{c}|}{2|\mathbf{c}|},\ "
+    r"\frac{\partial\mathbf{c}}{\partial\mathbf{x}_b} = [\mathbf{e}_b]_\times:\ \text{the exact "
+    r"stiffness of a film triangle}",
+    assumptions="g_a = grad_a(area) = N_a/(2|c|), N_a = c x e_a, c = (x_j - x_i) x (x_k - x_i) != "
+    "0, e_a the side opposite a in cyclic order. Proved: the polynomial identities d c/d x_b = "
+    "[e_b]x, d N_a/d x_b = -[e_a]x [e_b]x + delta_ab [c]x and d|c|^2/d x_b = 2 c^T [e_b]x; the "
+    "block is then the quotient rule d(N_a/(2|c|)) = dN_a/(2|c|) - N_a d|c|^2/(4|c|^3) (the "
+    "expansion with the radical left in, 81 entries, exceeds sympy's normalisation in reasonable "
+    "time). The stiffness of the stress -T g_a, of the weight -w (area/3) e_z and of the pressure "
+    "p c/6 follows: the Jacobian of the Newton reference and inverse design "
+    "(weingarten.elements.films.triangle_jacobian, held to central differences in the tests)",
 )
 def _():
     xs = [vec("i"), vec("j"), vec("k")]
@@ -126,11 +132,12 @@ def _():
     "discrete-pressure-lumping",
     "Numerical strategy, Appendix D",
     SEC,
-    r"\nabla_i V = \sum_{t\ni i}\tfrac16\mathbf{x}_j\times\mathbf{x}_k = \sum_{t\ni i}\tfrac13 A_t\mathbf{n}_t\ \text{on a closed surface:}"
-    r"\ \text{a pressure lumped as } pA_t\mathbf{n}_t/3 \text{ per node is exactly } p\nabla V",
+    r"\nabla_i V = \sum_{t\ni i}\tfrac16\mathbf{x}_j\times\mathbf{x}_k = \sum_{t\ni i}\tfrac13 "
+    r"A_t\mathbf{n}_t\ \text{on a closed surface:}\ \text{a pressure lumped as } "
+    r"pA_t\mathbf{n}_t/3 \text{ per node is exactly } p\nabla V",
     assumptions="V = sum_t x_i . (x_j x x_k)/6 over consistently oriented triangles; per triangle "
-    "x_j x x_k = c_t + x_i x (x_k - x_j), and the second terms telescope around a closed fan (shown for "
-    "a fan of five triangles with generic vertices)",
+    "x_j x x_k = c_t + x_i x (x_k - x_j), and the second terms telescope around a closed fan "
+    "(shown for a fan of five triangles with generic vertices)",
 )
 def _():
     xi, xj, xk = vec("i"), vec("j"), vec("k")
@@ -216,13 +223,14 @@ def _polyhedra():
     "discrete-schlafli",
     "Appendix D (fold forces), (b)",
     SEC,
-    r"\sum_e l_e\,d\theta_e = 0 \text{ for a closed polyhedron (Schl\"afli), so } \nabla\big(S\sum_e l_e\theta_e\big) = S\sum_e\theta_e\nabla l_e:"
-    r"\ \text{a tension } S\theta_e \text{ along each edge}",
+    r"\sum_e l_e\,d\theta_e = 0 \text{ for a closed polyhedron (Schl\"afli), so } "
+    r"\nabla\big(S\sum_e l_e\theta_e\big) = S\sum_e\theta_e\nabla l_e:\ \text{a tension } "
+    r"S\theta_e \text{ along each edge}",
     method="numeric",
-    why_method="the fold angles are arctangents of the vertex coordinates; a symbolic proof for a general closed "
-    "polyhedron needs the vertex-cone argument, so the gradient identity is checked with mpmath at 50 digits "
-    "(numerical differentiation at raised precision) on a perturbed tetrahedron, a perturbed octahedron and a "
-    "non-convex octahedron with random rational vertices",
+    why_method="the fold angles are arctangents of the vertex coordinates; a symbolic proof for a "
+    "general closed polyhedron needs the vertex-cone argument, so the gradient identity is checked "
+    "with mpmath at 50 digits (numerical differentiation at raised precision) on a perturbed "
+    "tetrahedron, a perturbed octahedron and a non-convex octahedron with random rational vertices",
     assumptions="theta_e the signed fold angle between outward normals of the faces at edge e",
 )
 def _():
@@ -255,11 +263,13 @@ def _():
     "discrete-fold-prism",
     "Appendix D (fold forces)",
     SEC,
-    r"\tfrac12\sum_e l_e\theta_e = \int H\,dA \text{ exactly for a prism inscribed in a cylinder (any number of sides)}",
-    assumptions="a regular n-gon prism of length l inscribed in a cylinder of radius R (n >= 3): the fold angle "
-    "at an axial edge is computed from the geometry -- the outward normals of the two faces that meet "
-    "there have cos = cos(2 pi/n) and |cross| = sin(2 pi/n), so the angle is 2 pi/n -- the n axial edges "
-    "have length l and the end edges none (open prism); the cylinder has |H| = 1/(2R) and area 2 pi R l",
+    r"\tfrac12\sum_e l_e\theta_e = \int H\,dA "
+    r"\text{ exactly for a prism inscribed in a cylinder (any number of sides)}",
+    assumptions="a regular n-gon prism of length l inscribed in a cylinder of radius R (n >= 3): "
+    "the fold angle at an axial edge is computed from the geometry -- the outward normals of the "
+    "two faces that meet there have cos = cos(2 pi/n) and |cross| = sin(2 pi/n), so the angle is 2 "
+    "pi/n -- the n axial edges have length l and the end edges none (open prism); the cylinder "
+    "has |H| = 1/(2R) and area 2 pi R l",
 )
 def _():
     from derivations.prove import is_zero_trig
@@ -287,8 +297,8 @@ def _():
     theta = 2 * sp.pi / n
     return identity(
         eq(sp.Rational(1, 2) * n * l * theta, (1 / (2 * R)) * 2 * sp.pi * R * l),
-        note="fold angle 2 pi/n from the face normals (cos and sin of the angle by exact trigonometric "
-        "reduction in t = pi/n)",
+        note="fold angle 2 pi/n from the face normals (cos and sin of the angle by exact "
+        "trigonometric reduction in t = pi/n)",
     )
 
 
@@ -296,15 +306,18 @@ def _():
     "discrete-zls-cell-product",
     "P = k^2, (c)",
     SEC,
-    r"\text{a quadrilateral cell of zero-length springs of tension coefficient } q\text{: } \sigma = \frac{q(\bar{\mathbf{a}}_1\bar{\mathbf{a}}_1+\bar{\mathbf{a}}_2\bar{\mathbf{a}}_2)}{|\bar{\mathbf{a}}_1\times\bar{\mathbf{a}}_2|}"
-    r" \text{ has } P = \sigma_I\sigma_{II} = q^2 \text{ exactly, whatever the deformation}",
-    assumptions="four arbitrary vertices in space (the cell may be skew); a1, a2 the mid-line vectors, generic; P is the product "
-    "of the two non-zero eigenvalues, (tr^2 sigma - tr sigma^2)/2; the traction across each mid-line "
-    "equals the mean force of the springs it cuts",
+    r"\text{a quadrilateral cell of zero-length springs of tension coefficient } q\text{: } \sigma "
+    r"= "
+    r"\frac{q(\bar{\mathbf{a}}_1\bar{\mathbf{a}}_1+\bar{\mathbf{a}}_2\bar{\mathbf{a}}_2)}{|\bar{\mathbf{a}}_1\times\bar{\mathbf{a}}_2|} "
+    r"\text{ has } P = \sigma_I\sigma_{II} = q^2 \text{ exactly, whatever the deformation}",
+    assumptions="four arbitrary vertices in space (the cell may be skew); a1, a2 the mid-line "
+    "vectors, generic; P is the product of the two non-zero eigenvalues, (tr^2 sigma - tr "
+    "sigma^2)/2; the traction across each mid-line equals the mean force of the springs it cuts",
 )
 def _():
-    # the identities involve the vertices only through the mid-line vectors, and every pair of vectors
-    # is the mid-line pair of some quadrilateral (take p0 = 0, p1 = a1, p3 = a2, p2 = a1 + a2 + d, any d)
+    # the identities involve the vertices only through the mid-line vectors, and every pair of
+    # vectors is the mid-line pair of some quadrilateral (take p0 = 0, p1 = a1, p3 = a2, p2 = a1 +
+    # a2 + d, any d)
     a1, a2 = vec("u"), vec("v")
     c = a1.cross(a2)
     cc = c.dot(c)
@@ -317,21 +330,24 @@ def _():
     return identity(r1, r2, r3, Mm * c)
 
 
-# ---------------------------------------------------------------------- the exact discrete radial solution of (8)
+# -------------------------------------------------------- the exact discrete radial solution of (8)
 def ring_radius_two_point(s, J, r0, rJ, mu):
-    """r_s = (r0 sinh(mu (J - s)) + rJ sinh(mu s)) / sinh(mu J): the solution of r_{s+1} + r_{s-1} = 2 cosh(mu) r_s
-    through r_0 = r0 and r_J = rJ (the exact radii of the rings of a discretised radial solution of (8))."""
+    """r_s = (r0 sinh(mu (J - s)) + rJ sinh(mu s)) / sinh(mu J): the solution of r_{s+1} + r_{s-1} =
+    2 cosh(mu) r_s through r_0 = r0 and r_J = rJ (the exact radii of the rings of a discretised
+    radial solution of (8))."""
     return (r0 * sp.sinh(mu * (J - s)) + rJ * sp.sinh(mu * s)) / sp.sinh(mu * J)
 
 
 def ring_mu(rho, h):
-    """mu with cosh(mu) = 1 + rho (1 - cos h) for rings of N = 2 pi/h nodes, rho = q1/q2 (around / along), in the
-    form 2 asinh(sqrt(rho) sin(h/2)) that loses nothing to 1 - cos h or acosh(1 + small)."""
+    """mu with cosh(mu) = 1 + rho (1 - cos h) for rings of N = 2 pi/h nodes, rho = q1/q2 (around /
+    along), in the form 2 asinh(sqrt(rho) sin(h/2)) that loses nothing to 1 - cos h or acosh(1 +
+    small)."""
     return 2 * sp.asinh(sp.sqrt(rho) * sp.sin(h / 2))
 
 
 def rhombi_mu(h):
-    """mu with cosh(mu) = sec h: the diagonal (rhombi) net of rings, where r_{j+1} + r_{j-1} = 2 r_j / cos h."""
+    """mu with cosh(mu) = sec h: the diagonal (rhombi) net of rings, where r_{j+1} + r_{j-1} = 2 r_j
+    / cos h."""
     return sp.asinh(sp.tan(h))
 
 
@@ -346,10 +362,12 @@ def _rational_trig(h):
     "(8), radial symmetry (discrete)",
     SEC,
     r"x_{ij} = r_j(\cos i h, \sin i h),\ z_j = V j:\ \text{the spring forces vanish iff } "
-    r"r_{j+1}+r_{j-1} = 2 c\,r_j,\ c = 1 + \tfrac{q_1}{q_2}(1-\cos h)\ \text{(rings);}\ c = \sec h\ \text{(rhombi)}",
-    assumptions="N-fold rings, h = 2 pi/N; ring net: springs q1 around each ring and q2 along theta2; rhombi net: "
-    "springs q from (i, j) to (i +- 1, j + 1), the diagonals of the ring net (Figure 14); the force at a "
-    "node is exactly [radial term] (cos ih, sin ih, 0) + [axial term] e_z",
+    r"r_{j+1}+r_{j-1} = 2 c\,r_j,\ c = 1 + \tfrac{q_1}{q_2}(1-\cos h)\ \text{(rings);}\ c = \sec "
+    r"h\ \text{(rhombi)}",
+    assumptions="N-fold rings, h = 2 pi/N; ring net: springs q1 around each ring and q2 along "
+    "theta2; rhombi net: springs q from (i, j) to (i +- 1, j + 1), the diagonals of the ring net "
+    "(Figure 14); the force at a node is exactly [radial term] (cos ih, sin ih, 0) + [axial term] "
+    "e_z",
 )
 def _():
     th, h = sp.symbols("theta h", real=True)
@@ -376,12 +394,13 @@ def _():
     "discrete-ring-solution",
     "(8), radial symmetry (discrete)",
     SEC,
-    r"r_s = \frac{r_0\sinh\mu(J-s) + r_J\sinh\mu s}{\sinh\mu J} \text{ solves } r_{s+1}+r_{s-1}=2\cosh\mu\, r_s"
-    r"\text{ through } r_0, r_J;\ \cosh\big(2\,\mathrm{asinh}(\sqrt{q_1/q_2}\sin\tfrac h2)\big) = 1+\tfrac{q_1}{q_2}(1-\cos h),"
-    r"\ \cosh\mathrm{asinh}(\tan h) = \sec h",
-    assumptions="mu > 0, J > 0; 0 < h < pi/2 for the rhombi form; the hyperbolic functions as exponentials "
-    "a = e^mu, b = e^(mu s), A = e^(mu J) (independent positive generators) and the trigonometric ones "
-    "rationally in t = tan(h/2)",
+    r"r_s = \frac{r_0\sinh\mu(J-s) + r_J\sinh\mu s}{\sinh\mu J} \text{ solves } "
+    r"r_{s+1}+r_{s-1}=2\cosh\mu\, r_s\text{ through } r_0, r_J;\ \cosh\big(2\,\mathrm{asinh}("
+    r"\sqrt{q_1/q_2}\sin\tfrac h2)\big) = 1+\tfrac{q_1}{q_2}(1-\cos h),\ \cosh\mathrm{asinh}(\tan "
+    r"h) = \sec h",
+    assumptions="mu > 0, J > 0; 0 < h < pi/2 for the rhombi form; the hyperbolic functions as "
+    "exponentials a = e^mu, b = e^(mu s), A = e^(mu J) (independent positive generators) and the "
+    "trigonometric ones rationally in t = tan(h/2)",
 )
 def _():
     s, J, mu, r0, rJ, rho = sp.symbols("s J mu r0 rJ rho", positive=True)
@@ -403,7 +422,8 @@ def _():
     r7 = sp.expand_trig(sp.cosh(2 * sp.asinh(sp.Symbol("u", positive=True)))) - (
         1 + 2 * sp.Symbol("u", positive=True) ** 2
     )
-    # the exported mu forms themselves: cosh(ring_mu) = 1 + rho (1 - cos h) with h = 2g, cosh^2(rhombi_mu) = sec^2 h
+    # the exported mu forms themselves: cosh(ring_mu) = 1 + rho (1 - cos h) with h = 2g,
+    # cosh^2(rhombi_mu) = sec^2 h
     from derivations.prove import is_zero_trig
 
     g = sp.Symbol("g", positive=True)

@@ -6,9 +6,9 @@ function per closed form (numba ``cache=True``, compiled lazily on first call), 
 header naming the derivation modules it came from and the SHA-256 of the exported
 expressions.  Every expression's free symbols must be among the declared arguments.
 
-The expressions are built by the derivation modules' own functions, the same ones the claims' checks use and
-hand over (``Evidence.proved``); ``traced()`` holds every exported expression to one a cited claim proved, so a
-claim and the generated code share one source (tests/test_generated.py).
+The expressions are built by the derivation modules' own functions, the same ones the claims' checks
+use and hand over (``Evidence.proved``); ``traced()`` holds every exported expression to one a cited
+claim proved, so a claim and the generated code share one source (tests/test_generated.py).
 """
 
 from __future__ import annotations
@@ -68,9 +68,10 @@ class _Printer(PythonCodePrinter):
 
 
 def closed_forms() -> list[ClosedForm]:
-    """The registry of exported closed forms.  Every expression is the one a claim proved: built by the same
-    function of a derivation module that the claim's check uses and hands over (``Evidence.proved``), never typed
-    in here; tests/test_generated.py holds each generated function to it."""
+    """The registry of exported closed forms.  Every expression is the one a claim proved: built by
+    the same function of a derivation module that the claim's check uses and hands over
+    (``Evidence.proved``), never typed in here; tests/test_generated.py holds each generated
+    function to it."""
     from derivations import appendix_bdef as bd
     from derivations import appendix_c as ac
     from derivations import discrete as dc
@@ -88,9 +89,10 @@ def closed_forms() -> list[ClosedForm]:
             "zls_stress",
             [strain.a11, strain.a12, strain.a22, strain.A11, strain.A12, strain.A22, k, T],
             springs.zls_stress_form(),
-            "Contravariant membrane stress (sigma^11, sigma^12, sigma^22) in N/m of a zero-length-spring membrane "
-            "with an added isotropic stress T: sigma^ab = T a^ab + (k/cal_A) O^ab (zls-stress, (6), (12)). "
-            "a_ab current metric, A_ab reference metric (dimensionless when theta is in metres), k in N/m.",
+            "Contravariant membrane stress (sigma^11, sigma^12, sigma^22) in N/m of a "
+            "zero-length-spring membrane with an added isotropic stress T: sigma^ab = T a^ab + "
+            "(k/cal_A) O^ab (zls-stress, (6), (12)). a_ab current metric, A_ab reference metric "
+            "(dimensionless when theta is in metres), k in N/m.",
             ["zls-stress", "zls-6-stress", "12-mean"],
         )
     )
@@ -99,8 +101,8 @@ def closed_forms() -> list[ClosedForm]:
             "stress_mean_product",
             list(ac.MP_ARGS),
             ac.mean_product_form(*ac.MP_ARGS),
-            "Mean M = sigma^ab a_ab / 2 and product P = det(sigma^ab) det(a_ab) of the principal membrane stresses "
-            "(C9, C10), in N/m and N^2/m^2.",
+            "Mean M = sigma^ab a_ab / 2 and product P = det(sigma^ab) det(a_ab) of the principal "
+            "membrane stresses (C9, C10), in N/m and N^2/m^2.",
             ["C9-product-determinant", "C9-mean-stress", "C9-product-stress"],
         )
     )
@@ -109,8 +111,8 @@ def closed_forms() -> list[ClosedForm]:
             "zls_product",
             [k, T, springs.M_S],
             springs.zls_product_form(),
-            "Product of principal stresses of zero-length springs (P_springs = k^2) plus an isotropic stress T: "
-            "P = k^2 + 2 M_springs T + T^2 ((12)); for T = 0 this is P = k^2.",
+            "Product of principal stresses of zero-length springs (P_springs = k^2) plus an "
+            "isotropic stress T: P = k^2 + 2 M_springs T + T^2 ((12)); for T = 0 this is P = k^2.",
             ["zls-product-isotropic", "12-product", "zls-P-equals-k2"],
         )
     )
@@ -130,8 +132,9 @@ def closed_forms() -> list[ClosedForm]:
             "lw_a11",
             [kI, T, S, p, L],
             [lw.a11_stable()],
-            "a_11 = L/((2S kI + T)(kI - kII)) = L/(2S kI^2 + 2T kI + p) of principal-curvature coordinates "
-            "on a linear Weingarten surface (sign choice +); take the absolute value for the metric.",
+            "a_11 = L/((2S kI + T)(kI - kII)) = L/(2S kI^2 + 2T kI + p) of principal-curvature "
+            "coordinates on a linear Weingarten surface (sign choice +); take the absolute value "
+            "for the metric.",
             ["LW-a11-a22-stable", "LW-a11-a22"],
         )
     )
@@ -140,8 +143,8 @@ def closed_forms() -> list[ClosedForm]:
             "lw_a22",
             [kI, T, S, p, L],
             [lw.a22_stable()],
-            "a_22 = L/((2S kII + T)(kI - kII)) (sign choice +), evaluated as L (2S kI + T)^2/((T^2 - 2Sp) "
-            "(2S kI^2 + 2T kI + p)) (no cancellation of T against 2S kII).",
+            "a_22 = L/((2S kII + T)(kI - kII)) (sign choice +), evaluated as L (2S kI + T)^2/((T^2 "
+            "- 2Sp) (2S kI^2 + 2T kI + p)) (no cancellation of T against 2S kII).",
             ["LW-a11-a22-stable", "LW-a11-a22"],
         )
     )
@@ -150,9 +153,9 @@ def closed_forms() -> list[ClosedForm]:
             "free_edge_sin_phi",
             [mb.RHO, mb.R0, mb.TR, mb.SP, mb.PR],
             [mb.free_edge_sin_phi()],
-            "sin(phi) of the profile z(rho) of the axisymmetric linear Weingarten surface with a free "
-            "circular edge at rho = r0 (m), where T + S kappa_I = 0 (upward normal; dz/drho = s / "
-            "sqrt(1 - s^2)); the stable edge: T < 0 (N/m), S > 0 (N), p < 0 (N/m^2).",
+            "sin(phi) of the profile z(rho) of the axisymmetric linear Weingarten surface with a "
+            "free circular edge at rho = r0 (m), where T + S kappa_I = 0 (upward normal; dz/drho = "
+            "s / sqrt(1 - s^2)); the stable edge: T < 0 (N/m), S > 0 (N), p < 0 (N/m^2).",
             ["free-edge-axisymmetric-profile"],
         )
     )
@@ -161,8 +164,9 @@ def closed_forms() -> list[ClosedForm]:
             "free_edge_meridional_stress",
             [mb.RHO, mb.R0, mb.TR, mb.SP, mb.PR],
             [mb.free_edge_meridional_stress()],
-            "Meridional membrane stress T + S kappa_p (N/m) of that surface, zero at the free edge, as "
-            "-S p (1 - r0^2/rho^2)/(sqrt(T^2 - 2Sp(1 - r0^2/rho^2)) - T) (no cancellation near the edge).",
+            "Meridional membrane stress T + S kappa_p (N/m) of that surface, zero at the free "
+            "edge, as -S p (1 - r0^2/rho^2)/(sqrt(T^2 - 2Sp(1 - r0^2/rho^2)) - T) (no "
+            "cancellation near the edge).",
             ["free-edge-axisymmetric-profile"],
         )
     )
@@ -180,8 +184,8 @@ def closed_forms() -> list[ClosedForm]:
             "lw_diagonal_constant",
             [T, S, p, L],
             [lw.diagonal_constant()],
-            "The constant a_11 - s1 s2 a_22 = -2 s1 S L/(T^2 - 2Sp) of (3) (corrected: factor 2), for "
-            "s1 = +1: a_11 - a_22 when P > 0, a_11 + a_22 when P < 0.",
+            "The constant a_11 - s1 s2 a_22 = -2 s1 S L/(T^2 - 2Sp) of (3) (corrected: factor 2), "
+            "for s1 = +1: a_11 - a_22 when P > 0, a_11 + a_22 when P < 0.",
             ["LW-P-sign-rule", "LW-3-difference"],
         )
     )
@@ -193,8 +197,8 @@ def closed_forms() -> list[ClosedForm]:
             [th1, th2, U, V, W],
             springs.radial_position_form(),
             "Position (x, y, z) in m of the unloaded zero-length-spring surface of revolution: "
-            "r = U cosh t2 + W sinh t2, z = V t2 ((8)); U, V, W in m; r evaluated as ((U + W) e^t2 + "
-            "(U - W) e^-t2)/2.",
+            "r = U cosh t2 + W sinh t2, z = V t2 ((8)); U, V, W in m; r evaluated as ((U + W) e^t2 "
+            "+ (U - W) e^-t2)/2.",
             ["unloaded-radial-stable-form", "unloaded-radial-solution"],
         )
     )
@@ -203,8 +207,8 @@ def closed_forms() -> list[ClosedForm]:
             "radial_radius",
             [th2, U, W],
             [springs.radial_radius_stable()],
-            "Radius r(theta2) = U cosh theta2 + W sinh theta2 of the radial solution of (8), m, evaluated "
-            "as ((U + W) e^t2 + (U - W) e^-t2)/2 (no cancellation when W ~ -U).",
+            "Radius r(theta2) = U cosh theta2 + W sinh theta2 of the radial solution of (8), m, "
+            "evaluated as ((U + W) e^t2 + (U - W) e^-t2)/2 (no cancellation when W ~ -U).",
             ["unloaded-radial-stable-form", "unloaded-radial-solution"],
         )
     )
@@ -213,8 +217,8 @@ def closed_forms() -> list[ClosedForm]:
             "radial_D",
             [U, V, W],
             [springs.radial_D_form()],
-            "The constant D = (a_11 - a_22)/2 of (9) for the radial solution of (8) (a_12 = 0 there), m^2; "
-            "D = 0 for the catenoid U = V, W = 0.",
+            "The constant D = (a_11 - a_22)/2 of (9) for the radial solution of (8) (a_12 = 0 "
+            "there), m^2; D = 0 for the catenoid U = V, W = 0.",
             ["unloaded-radial-D", "unloaded-9"],
         )
     )
@@ -224,8 +228,8 @@ def closed_forms() -> list[ClosedForm]:
             "catenoid_ring_radius",
             [springs.CAT_A, springs.CAT_H],
             [springs.catenoid_ring_radius_form()],
-            "Ring radius R = a cosh(h/(2a)) (m) of the catenoid r = a cosh(z/a) (neck radius a, m) cut by "
-            "the planes z = +-h/2 (separation h, m).",
+            "Ring radius R = a cosh(h/(2a)) (m) of the catenoid r = a cosh(z/a) (neck radius a, m) "
+            "cut by the planes z = +-h/2 (separation h, m).",
             ["catenoid-film-area-separation"],
         )
     )
@@ -234,8 +238,8 @@ def closed_forms() -> list[ClosedForm]:
             "catenoid_area",
             [springs.CAT_A, springs.CAT_H],
             [springs.catenoid_area_form()],
-            "Area pi a (h + a sinh(h/a)) (m^2) of that catenoid between its rings: the soap film between "
-            "two coaxial rings.",
+            "Area pi a (h + a sinh(h/a)) (m^2) of that catenoid between its rings: the soap film "
+            "between two coaxial rings.",
             ["catenoid-film-area-separation"],
         )
     )
@@ -245,8 +249,8 @@ def closed_forms() -> list[ClosedForm]:
             "rhombus_shear",
             list(springs.SHEAR_ARGS),
             [springs.rhombus_shear_form(*springs.SHEAR_ARGS)],
-            "Shear force f cos(lambda) = k D/(2 l) (N) on a node of a boundary parallel to the rhombi (11); "
-            "k tension coefficient N/m, D = 2 l^2 cos(lambda) m^2, l spring length m.",
+            "Shear force f cos(lambda) = k D/(2 l) (N) on a node of a boundary parallel to the "
+            "rhombi (11); k tension coefficient N/m, D = 2 l^2 cos(lambda) m^2, l spring length m.",
             ["unloaded-11-shear"],
         )
     )
@@ -255,8 +259,8 @@ def closed_forms() -> list[ClosedForm]:
             "soap_T",
             list(ac.SOAP_ARGS),
             [ac.soap_T_form(*ac.SOAP_ARGS)],
-            "Isotropic stress T(z) = T0 + w (z - z0) of a soap film of uniform weight w (N/m^2) per unit "
-            "area, T in N/m, z in m (T(z) = T0 + integral of w dz).",
+            "Isotropic stress T(z) = T0 + w (z - z0) of a soap film of uniform weight w (N/m^2) "
+            "per unit area, T in N/m, z in m (T(z) = T0 + integral of w dz).",
             ["soap-T-of-z"],
         )
     )
@@ -265,8 +269,8 @@ def closed_forms() -> list[ClosedForm]:
             "appD_principal_stresses",
             [kI, kII, T, S],
             bd.principal_stresses_form(kI, kII),
-            "Principal stresses (sigma_I, sigma_II) = (T + S kII, T + S kI) of the Appendix D membrane "
-            "(D3), N/m; S in N.",
+            "Principal stresses (sigma_I, sigma_II) = (T + S kII, T + S kI) of the Appendix D "
+            "membrane (D3), N/m; S in N.",
             ["D3-principal-stresses"],
         )
     )
@@ -286,8 +290,8 @@ def closed_forms() -> list[ClosedForm]:
             "sphere_pressure",
             [Rs, T, S],
             [bd.sphere_pressure_form(Rs)],
-            "Pressure p (N/m^2) that holds a sphere of radius R (m) in equilibrium under (D4), with the "
-            "outward normal (H = -1/R, K = 1/R^2): p = 2T/R - 2S/R^2.",
+            "Pressure p (N/m^2) that holds a sphere of radius R (m) in equilibrium under (D4), "
+            "with the outward normal (H = -1/R, K = 1/R^2): p = 2T/R - 2S/R^2.",
             ["D4-normal-equilibrium"],
         )
     )
@@ -301,8 +305,8 @@ def closed_forms() -> list[ClosedForm]:
             list(xs),
             list(g),
             "Gradient (m) of a triangle's area with respect to its first vertex x_i: "
-            "c x (x_k - x_j)/(2|c|), c = (x_j - x_i) x (x_k - x_i). The isotropic-stress force on node i "
-            "is -T times this (discrete-triangle-force).",
+            "c x (x_k - x_j)/(2|c|), c = (x_j - x_i) x (x_k - x_i). The isotropic-stress force on "
+            "node i is -T times this (discrete-triangle-force).",
             ["discrete-triangle-force"],
         )
     )
@@ -333,8 +337,8 @@ def closed_forms() -> list[ClosedForm]:
             "rhombi_mu",
             [hh],
             [dc.rhombi_mu(hh)],
-            "mu of ring_radius for the rhombi (diagonal) net of rings, h = 2 pi/N: cosh mu = sec h, "
-            "as asinh(tan h).",
+            "mu of ring_radius for the rhombi (diagonal) net of rings, h = 2 pi/N: cosh mu = sec "
+            "h, as asinh(tan h).",
             ["discrete-ring-solution", "discrete-ring-recurrence"],
         )
     )
@@ -348,9 +352,9 @@ def closed_forms() -> list[ClosedForm]:
             "arch_load_path",
             [QA, NA, PA, DA],
             [dg.arch_load_path()],
-            "Load path sum |q| L^2 (N m) of the planar arch of N equal segments over span d (m), one "
-            "force density q = -Q (N/m), a load P (N) on each interior node: Q d^2/N + P^2 N (N^2 - 1)/"
-            "(12 Q).",
+            "Load path sum |q| L^2 (N m) of the planar arch of N equal segments over span d (m), "
+            "one force density q = -Q (N/m), a load P (N) on each interior node: Q d^2/N + P^2 N "
+            "(N^2 - 1)/(12 Q).",
             ["design-arch-load-path"],
         )
     )
@@ -359,8 +363,8 @@ def closed_forms() -> list[ClosedForm]:
             "arch_optimum_Q",
             [NA, PA, DA],
             [dg.arch_optimum_Q()],
-            "The force density Q = -q (N/m) of least load path of that arch: P N sqrt(N^2 - 1)/(2 sqrt(3) "
-            "d).",
+            "The force density Q = -q (N/m) of least load path of that arch: P N sqrt(N^2 - 1)/(2 "
+            "sqrt(3) d).",
             ["design-arch-load-path"],
         )
     )
@@ -369,8 +373,8 @@ def closed_forms() -> list[ClosedForm]:
             "arch_optimum_load_path",
             [NA, PA, DA],
             [dg.arch_optimum_load_path()],
-            "The least load path (N m) of that arch: P d sqrt(N^2 - 1)/sqrt(3) (rho d^2/sqrt(3) sqrt(1 - "
-            "1/N^2) for P = rho d/N).",
+            "The least load path (N m) of that arch: P d sqrt(N^2 - 1)/sqrt(3) (rho d^2/sqrt(3) "
+            "sqrt(1 - 1/N^2) for P = rho d/N).",
             ["design-arch-load-path"],
         )
     )
@@ -408,9 +412,9 @@ def closed_forms() -> list[ClosedForm]:
             "fold_angle_gradient",
             list(dg.FOLD_ARGS),
             [c for g in dg.fold_angle_gradient(*fx) for c in g],
-            "d theta/d x (1/m) of the fold [i, j, k, l]'s angle at x_i, x_j, x_k, x_l (12 components, "
-            "node by node): g_k = |e| n1/|n1|^2, g_l = |e| n2/|n2|^2, g_i = e x r/|e|^2, "
-            "g_j = -(g_i + g_k + g_l).",
+            "d theta/d x (1/m) of the fold [i, j, k, l]'s angle at x_i, x_j, x_k, x_l (12 "
+            "components, node by node): g_k = |e| n1/|n1|^2, g_l = |e| n2/|n2|^2, g_i = e x "
+            "r/|e|^2, g_j = -(g_i + g_k + g_l).",
             ["design-fold-angle-gradient"],
         )
     )
@@ -418,8 +422,9 @@ def closed_forms() -> list[ClosedForm]:
 
 
 def traced(forms=None, results=None) -> dict:
-    """For every closed form: the id of a cited claim that reached its expected verdict and proved exactly these
-    expressions (structurally: sympy's srepr), or None.  results: {claim id: ClaimResult} (run here if absent)."""
+    """For every closed form: the id of a cited claim that reached its expected verdict and proved
+    exactly these expressions (structurally: sympy's srepr), or None.  results: {claim id:
+    ClaimResult} (run here if absent)."""
     from derivations.runner import load_all, run_claim
 
     forms = forms if forms is not None else closed_forms()
@@ -478,8 +483,8 @@ def expressions_hash(forms) -> str:
 def render(forms=None) -> str:
     forms = forms if forms is not None else closed_forms()
     modules = (
-        "derivations.strain, derivations.springs, derivations.linear_weingarten, derivations.membrane, "
-        "derivations.discrete, derivations.design"
+        "derivations.strain, derivations.springs, derivations.linear_weingarten, "
+        "derivations.membrane, derivations.discrete, derivations.design"
     )
     head = [
         '"""Closed forms of the paper, generated from the sympy derivations. DO NOT EDIT.',

@@ -41,7 +41,8 @@ P_CONSTANT = T**2 - 2 * S * p
 
 
 def diagonal_constant():
-    """The constant a_11 - s1 s2 a_22 = -2 s1 S L/(T^2 - 2Sp) of (3) for s1 = +1 (corrected: factor 2)."""
+    """The constant a_11 - s1 s2 a_22 = -2 s1 S L/(T^2 - 2Sp) of (3) for s1 = +1 (corrected: factor
+    2)."""
     return -2 * S * L / P_CONSTANT
 
 
@@ -51,8 +52,8 @@ def a11_stable():
 
 
 def a22_stable():
-    """a_22 = L (2S kI + T)^2 / ((T^2 - 2Sp) Q), using 2S kII + T = (T^2 - 2Sp)/(2S kI + T): no cancellation of T
-    against 2S kII."""
+    """a_22 = L (2S kI + T)^2 / ((T^2 - 2Sp) Q), using 2S kII + T = (T^2 - 2Sp)/(2S kI + T): no
+    cancellation of T against 2S kII."""
     return L * (2 * S * kI + T) ** 2 / ((T**2 - 2 * S * p) * (2 * S * kI**2 + 2 * T * kI + p))
 
 
@@ -79,7 +80,8 @@ def _():
     "LW-2-kappa-II",
     "(2)",
     SEC,
-    r"\kappa_{II} = -\frac{T\kappa_I+p}{2S\kappa_I+T},\quad -\kappa_I+\kappa_{II} = -\frac{2S\kappa_I^2+2T\kappa_I+p}{2S\kappa_I+T}",
+    r"\kappa_{II} = -\frac{T\kappa_I+p}{2S\kappa_I+T},\quad -\kappa_I+\kappa_{II} = "
+    r"-\frac{2S\kappa_I^2+2T\kappa_I+p}{2S\kappa_I+T}",
     assumptions="2 S kI + T != 0",
 )
 def _():
@@ -92,7 +94,8 @@ def _():
     "LW-log-a11",
     "(1), (2)",
     SEC,
-    r"\log\sqrt{a_{11}} = -\int\frac{(2S\kappa_I+T)\,d\kappa_I}{2S\kappa_I^2+2T\kappa_I+p} = -\tfrac12\log(2S\kappa_I^2+2T\kappa_I+p)+\text{const}",
+    r"\log\sqrt{a_{11}} = -\int\frac{(2S\kappa_I+T)\,d\kappa_I}{2S\kappa_I^2+2T\kappa_I+p} = "
+    r"-\tfrac12\log(2S\kappa_I^2+2T\kappa_I+p)+\text{const}",
     assumptions="the integrand of (1), 1/(-kI + kII), on a linear Weingarten surface",
 )
 def _():
@@ -106,9 +109,11 @@ def _():
     "LW-a11-a22",
     "(1), (2)",
     SEC,
-    r"a_{11} = \pm\frac{L}{2S\kappa_I^2+2T\kappa_I+p} = \pm\frac{L}{(2S\kappa_I+T)(\kappa_I-\kappa_{II})},\ "
-    r"a_{22} = \pm\frac{L}{(2S\kappa_{II}+T)(\kappa_I-\kappa_{II})}",
-    assumptions="kappa_I(theta) arbitrary, kappa_II from (2): a_11 and a_22 satisfy Eisenhart's (45)",
+    r"a_{11} = \pm\frac{L}{2S\kappa_I^2+2T\kappa_I+p} = \pm"
+    r"\frac{L}{(2S\kappa_I+T)(\kappa_I-\kappa_{II})},\ a_{22} = "
+    r"\pm\frac{L}{(2S\kappa_{II}+T)(\kappa_I-\kappa_{II})}",
+    assumptions="kappa_I(theta) arbitrary, kappa_II from "
+    "(2): a_11 and a_22 satisfy Eisenhart's (45)",
 )
 def _():
     Q = 2 * S * kI**2 + 2 * T * kI + p
@@ -140,13 +145,16 @@ def _():
     "LW-3-difference",
     "(3)",
     SEC,
-    r"a_{11}-a_{22} = \mp\frac{2SL}{(2S\kappa_{II}+T)(2S\kappa_I+T)} = \mp\frac{2SL}{T^2-2Sp} = \text{constant}",
+    r"a_{11}-a_{22} = \mp\frac{2SL}{(2S\kappa_{II}+T)(2S\kappa_I+T)} "
+    r"= \mp\frac{2SL}{T^2-2Sp} = \text{constant}",
     expected="erratum",
-    printed=r"a_{11}-a_{22} = \pm\frac{2SL}{(2S\kappa_{II}+T)(2S\kappa_I+T)} = \pm\frac{SL}{2S(2SK+2TH)+T^2} = \pm <<0>>",
-    corrected=r"a_{11}-a_{22} = \mp <<0>>\quad(\text{the factor 2 is lost between the first and second lines; "
-    r"the conclusion 'constant' stands})",
-    assumptions="(2S kI + T) and (2S kII + T) of the same sign, a_11, a_22 with the same sign choice; the printed "
-    "magnitude is tested squared so that neither sign rescues it; witness T=3, S=1, p=1, kI=1, L=1",
+    printed=r"a_{11}-a_{22} = \pm\frac{2SL}{(2S\kappa_{II}+T)(2S\kappa_I+T)} = "
+    r"\pm\frac{SL}{2S(2SK+2TH)+T^2} = \pm <<0>>",
+    corrected=r"a_{11}-a_{22} = \mp <<0>>\quad(\text{the factor 2 is lost between the first and "
+    r"second lines; the conclusion 'constant' stands})",
+    assumptions="(2S kI + T) and (2S kII + T) of the same sign, a_11, a_22 with the same sign "
+    "choice; the printed magnitude is tested squared so that neither sign rescues it; witness "
+    "T=3, S=1, p=1, kI=1, L=1",
     kind="substantive",
     slip="3-lost-factor-2",
 )
@@ -190,7 +198,8 @@ def _():
     "LW-P-constant",
     "(3), product P",
     SEC,
-    r"\mathcal{P} = T^2-2Sp \text{ on a linear Weingarten surface: } \mathcal{P} \text{ is constant}",
+    r"\mathcal{P} = T^2-2Sp \text{ on a linear Weingarten surface: } "
+    r"\mathcal{P} \text{ is constant}",
     expected="erratum",
     printed=r"\mathcal{P} = <<0>>",
     corrected=r"\mathcal{P} = <<0>>",
@@ -219,7 +228,8 @@ def _():
     r"\mathcal{P} = T^2-2Sp",
     expected="erratum",
     printed=r"\mathcal{P} = <<0>>",
-    corrected=r"\mathcal{P} = <<0>>\quad(\text{eliminating } H \text{ instead of } K \text{ gives the same constant})",
+    corrected=r"\mathcal{P} = <<0>>\quad(\text{eliminating } H \text{ instead of } K "
+    r"\text{ gives the same constant})",
     assumptions="linear Weingarten surface (2); witness T=3, S=1, p=1, kI=1",
     kind="substantive",
     slip="P-8TSH",
@@ -242,11 +252,11 @@ def _():
     "LW-P-sign-rule",
     "(3)",
     SEC,
-    r"\mathcal{P}>0 \Rightarrow a_{11}-a_{22} = \text{const};\ \mathcal{P}<0 \Rightarrow a_{11}+a_{22} = \text{const}"
-    r"\ (\text{diagonals of the principal net form a Tchebychev net})",
-    assumptions="a_11 = s1 L/((2S kI+T)(kI-kII)) > 0, a_22 = s2 L/((2S kII+T)(kI-kII)) > 0 with s1, s2 the signs "
-    "of the two factors, so s1 s2 = sign(P); then a_11 - s1 s2 a_22 = -2 s1 S L/(T^2 - 2Sp) for all four "
-    "sign pairs",
+    r"\mathcal{P}>0 \Rightarrow a_{11}-a_{22} = \text{const};\ \mathcal{P}<0 \Rightarrow "
+    r"a_{11}+a_{22} = \text{const}\ (\text{diagonals of the principal net form a Tchebychev net})",
+    assumptions="a_11 = s1 L/((2S kI+T)(kI-kII)) > 0, a_22 = s2 L/((2S kII+T)(kI-kII)) > 0 with "
+    "s1, s2 the signs of the two factors, so s1 s2 = sign(P); then a_11 - s1 s2 a_22 = -2 s1 S "
+    "L/(T^2 - 2Sp) for all four sign pairs",
     cases=4,
 )
 def _():
@@ -265,7 +275,8 @@ def _():
     expected="erratum",
     printed=r"a_{11}+a_{22} = \pm <<0>>",
     corrected=r"a_{11}+a_{22} = \mp <<0>>",
-    assumptions="(2S kI + T) and (2S kII + T) of opposite signs; witness T=1, S=1, p=2, kI=1 (kII=-1), L=1",
+    assumptions="(2S kI + T) and (2S kII + T) of opposite "
+    "signs; witness T=1, S=1, p=2, kI=1 (kII=-1), L=1",
     kind="substantive",
     slip="3-lost-factor-2",
 )
@@ -284,7 +295,8 @@ def _():
     "LW-S0-curvilinear-squares",
     "(3), S = 0",
     SEC,
-    r"S=0 \Rightarrow \mathcal{P}=T^2>0,\ a_{11}=a_{22}\ (\text{constant mean curvature, curvilinear squares})",
+    r"S=0 \Rightarrow \mathcal{P}=T^2>0,\ a_{11}=a_{22}\ (\text{constant mean curvature, "
+    r"curvilinear squares})",
     assumptions="S = 0, T != 0",
 )
 def _():
@@ -296,9 +308,11 @@ def _():
     "LW-T0-constant-K",
     "(3), T = 0",
     SEC,
-    r"T=0:\ a_{11} = \pm\frac{L}{2S\kappa_I(\kappa_I-\kappa_{II})},\ a_{22} = \pm\frac{L}{2S\kappa_{II}(\kappa_I-\kappa_{II})},\ "
-    r"b_{11} = a_{11}\kappa_I = \pm\frac{L}{2S(\kappa_I-\kappa_{II})} = \pm b_{22}",
-    assumptions="T = 0 (constant Gaussian curvature K = -p/(2S)); b_ab = kappa a_ab in principal coordinates",
+    r"T=0:\ a_{11} = \pm\frac{L}{2S\kappa_I(\kappa_I-\kappa_{II})},\ a_{22} = "
+    r"\pm\frac{L}{2S\kappa_{II}(\kappa_I-\kappa_{II})},\ b_{11} = a_{11}\kappa_I = "
+    r"\pm\frac{L}{2S(\kappa_I-\kappa_{II})} = \pm b_{22}",
+    assumptions="T = 0 (constant Gaussian curvature K = "
+    "-p/(2S)); b_ab = kappa a_ab in principal coordinates",
 )
 def _():
     a11, a22 = a11_lw().subs(T, 0), a22_lw().subs(T, 0)
@@ -322,8 +336,10 @@ def _diag_principal():
     "LW-diagonal-curvature",
     "(3), diagonal curvature",
     SEC,
-    r"\kappa = \frac{b_{\alpha\beta}d\theta^\alpha d\theta^\beta}{a_{\alpha\beta}d\theta^\alpha d\theta^\beta} = \frac{b_{11}+b_{22}}{a_{11}+a_{22}}",
-    assumptions="principal coordinates (a_12 = b_12 = 0), diagonal direction dtheta = (1, 1) (and (1, -1))",
+    r"\kappa = \frac{b_{\alpha\beta}d\theta^\alpha d\theta^\beta}{a_{\alpha\beta}d\theta^\alpha "
+    r"d\theta^\beta} = \frac{b_{11}+b_{22}}{a_{11}+a_{22}}",
+    assumptions="principal coordinates (a_12 = b_12 = 0), "
+    "diagonal direction dtheta = (1, 1) (and (1, -1))",
     cases=2,
 )
 def _():
@@ -340,8 +356,10 @@ def _():
     "LW-diagonal-twist",
     "(3), diagonal twist",
     SEC,
-    r"\tau = \frac{b_{\alpha\lambda}a^{\lambda\mu}\epsilon_{\mu\beta}d\theta^\alpha d\theta^\beta}{a_{\alpha\beta}d\theta^\alpha d\theta^\beta}"
-    r" = \frac{(b_{11}a^{11}-b_{22}a^{22})\sqrt{a_{11}a_{22}}}{a_{11}+a_{22}} = \frac{(\kappa_I-\kappa_{II})\sqrt{a_{11}a_{22}}}{a_{11}+a_{22}}",
+    r"\tau = \frac{b_{\alpha\lambda}a^{\lambda\mu}\epsilon_{\mu\beta}d\theta^\alpha "
+    r"d\theta^\beta}{a_{\alpha\beta}d\theta^\alpha d\theta^\beta} = "
+    r"\frac{(b_{11}a^{11}-b_{22}a^{22})\sqrt{a_{11}a_{22}}}{a_{11}+a_{22}} = "
+    r"\frac{(\kappa_I-\kappa_{II})\sqrt{a_{11}a_{22}}}{a_{11}+a_{22}}",
     assumptions="principal coordinates, diagonal dtheta = (1, 1)",
 )
 def _():
@@ -360,9 +378,11 @@ def _():
     "LW-diagonal-twist-constant-K",
     "(3), diagonal twist",
     SEC,
-    r"\tau = \frac{\kappa_I-\kappa_{II}}{\sqrt{|\kappa_{II}/\kappa_I|}+\sqrt{|\kappa_I/\kappa_{II}|}}",
-    assumptions="T = 0 (constant K, the paragraph it follows), where a_11/a_22 = |kII/kI|; shown for both sign "
-    "cases with kI > kII.  For T != 0 the last form does not follow (a_11/a_22 = |(2S kII+T)/(2S kI+T)|)",
+    r"\tau = "
+    r"\frac{\kappa_I-\kappa_{II}}{\sqrt{|\kappa_{II}/\kappa_I|}+\sqrt{|\kappa_I/\kappa_{II}|}}",
+    assumptions="T = 0 (constant K, the paragraph it follows), where a_11/a_22 = |kII/kI|; shown "
+    "for both sign cases with kI > kII.  For T != 0 the last form does not follow (a_11/a_22 = "
+    "|(2S kII+T)/(2S kI+T)|)",
     cases=2,
 )
 def _():
@@ -386,12 +406,15 @@ def _():
     "LW-K-negative",
     "(3), K < 0",
     SEC,
-    r"K<0:\ a_{11}+a_{22} = \text{constant and } \kappa = 0\ (\text{asymptotic lines form a Tchebychev net})",
+    r"K<0:\ a_{11}+a_{22} = \text{constant and } \kappa = "
+    r"0\ (\text{asymptotic lines form a Tchebychev net})",
     expected="erratum",
     printed=r"\text{If } K \text{ is negative } a_{11}-a_{22} = \text{constant and } \kappa = 0",
-    corrected=r"K<0 \Rightarrow \mathcal{P} = 4S^2K < 0 \Rightarrow a_{11}+a_{22} = \text{constant},\ \kappa = 0",
-    assumptions="T = 0, so P = 4 S^2 K; a_11, a_22 > 0 force opposite sign choices.  The printed 'a11 - a22 "
-    "constant' is refuted by its non-zero derivative along kI at the witness S=1, p=2 (K=-1), kI=2, L=1",
+    corrected=r"K<0 \Rightarrow \mathcal{P} = 4S^2K < 0 \Rightarrow a_{11}+a_{22} = "
+    r"\text{constant},\ \kappa = 0",
+    assumptions="T = 0, so P = 4 S^2 K; a_11, a_22 > 0 force opposite sign choices.  The printed "
+    "'a11 - a22 constant' is refuted by its non-zero derivative along kI at the witness S=1, p=2 "
+    "(K=-1), kI=2, L=1",
     kind="substantive",
     slip="3-K-cases-swapped",
 )
@@ -407,14 +430,16 @@ def _():
     "LW-K-positive",
     "(3), K > 0",
     SEC,
-    r"K>0:\ a_{11}-a_{22} = \text{constant},\ \kappa = \frac{2}{1/\kappa_I+1/\kappa_{II}} = \frac{K}{H},\ "
-    r"\tau = \frac{\sqrt{H^2-K}\sqrt{K}}{H},\ \frac{\kappa}{\tau} = \frac{\sqrt K}{\sqrt{H^2-K}}",
+    r"K>0:\ a_{11}-a_{22} = \text{constant},\ \kappa = \frac{2}{1/\kappa_I+1/\kappa_{II}} = "
+    r"\frac{K}{H},\ \tau = \frac{\sqrt{H^2-K}\sqrt{K}}{H},\ \frac{\kappa}{\tau} = "
+    r"\frac{\sqrt K}{\sqrt{H^2-K}}",
     expected="erratum",
-    printed=r"\text{If } K \text{ is positive } a_{11}+a_{22} = \text{constant and } \kappa = \frac{K}{H},\ \tau = \frac{\sqrt{H^2-K}\sqrt K}{H}",
+    printed=r"\text{If } K \text{ is positive } a_{11}+a_{22} = \text{constant and } \kappa = "
+    r"\frac{K}{H},\ \tau = \frac{\sqrt{H^2-K}\sqrt K}{H}",
     corrected=r"K>0 \Rightarrow \mathcal{P} = 4S^2K > 0 \Rightarrow a_{11}-a_{22} = \text{constant}"
     r"\ (\kappa,\ \tau,\ \kappa/\tau \text{ as printed})",
-    assumptions="T = 0, same sign choices; kappa and tau for kI > kII > 0 (H > 0).  The printed 'a11 + a22 "
-    "constant' is refuted at S=1, p=-2 (K=1), kI=2, L=1",
+    assumptions="T = 0, same sign choices; kappa and tau for kI > kII > 0 (H > 0).  The printed "
+    "'a11 + a22 constant' is refuted at S=1, p=-2 (K=1), kI=2, L=1",
     kind="substantive",
     slip="3-K-cases-swapped",
 )
@@ -441,8 +466,9 @@ def _():
     "LW-mohr-tangency",
     "(3), Mohr's circle",
     SEC,
-    r"(\kappa,\tau) = \big(\tfrac{K}{H}, \tfrac{\sqrt{H^2-K}\sqrt{K}}{H}\big) \text{ lies on Mohr's circle } (\kappa-H)^2+\tau^2 = H^2-K"
-    r"\text{ and the line through the origin is tangent there: } \kappa(\kappa-H)+\tau^2 = 0",
+    r"(\kappa,\tau) = \big(\tfrac{K}{H}, \tfrac{\sqrt{H^2-K}\sqrt{K}}{H}\big) "
+    r"\text{ lies on Mohr's circle } (\kappa-H)^2+\tau^2 = H^2-K\text{ and the line through the "
+    r"origin is tangent there: } \kappa(\kappa-H)+\tau^2 = 0",
     assumptions="K > 0, H^2 > K",
 )
 def _():
@@ -456,11 +482,13 @@ def _():
     "LW-a11-a22-stable",
     "(1), (2), (3)",
     SEC,
-    r"a_{11} = \frac{L}{2S\kappa_I^2+2T\kappa_I+p},\ a_{22} = \frac{L\,(2S\kappa_I+T)^2}{(T^2-2Sp)(2S\kappa_I^2+2T\kappa_I+p)}"
-    r"\quad(2S\kappa_{II}+T = \frac{T^2-2Sp}{2S\kappa_I+T})",
-    assumptions="the sign choice + of LW-a11-a22 with kII from (2). These are the arrangements the generated code "
-    "evaluates: the direct form of a_22 cancels T against 2S kII (float64 relative error 1.5e-10 at inputs "
-    "scaled by 1e6, 2e5 times its condition number x eps; weingarten.report.numerics)",
+    r"a_{11} = \frac{L}{2S\kappa_I^2+2T\kappa_I+p},\ a_{22} = "
+    r"\frac{L\,(2S\kappa_I+T)^2}{(T^2-2Sp)(2S\kappa_I^2+2T\kappa_I+p)}\quad(2S\kappa_{II}+T = "
+    r"\frac{T^2-2Sp}{2S\kappa_I+T})",
+    assumptions="the sign choice + of LW-a11-a22 with kII from (2). These are the arrangements the "
+    "generated code evaluates: the direct form of a_22 cancels T against 2S kII (float64 relative "
+    "error 1.5e-10 at inputs scaled by 1e6, 2e5 times its condition number x eps; "
+    "weingarten.report.numerics)",
 )
 def _():
     return identity(
@@ -476,12 +504,14 @@ def _():
     "LW-diagonals-tchebychev",
     "(3)",
     SEC,
-    r"a_{12}=0,\ a_{11}+a_{22} = \text{const} \Rightarrow \text{in the diagonal coordinates } u = \theta^1+\theta^2,\ "
-    r"v = \theta^1-\theta^2:\ \bar a_{uu} = \bar a_{vv} = \tfrac14(a_{11}+a_{22}) = \text{const},\ \partial_v\bar a_{uu} = "
-    r"\partial_u\bar a_{vv} = 0 \text{ (a Tchebychev net)}",
-    assumptions="principal coordinates (a_12 = 0) with a_11(theta) generic and a_22 = c - a_11 (the case P < 0 of "
-    "LW-P-sign-rule); the change theta^1 = (u + v)/2, theta^2 = (u - v)/2, a-bar = J^T a J; then the diagonal "
-    "metric has a-bar_uv = (a_11 - a_22)/4, which is not constant: the diagonals are not orthogonal",
+    r"a_{12}=0,\ a_{11}+a_{22} = \text{const} \Rightarrow \text{in the diagonal coordinates } u = "
+    r"\theta^1+\theta^2,\ v = \theta^1-\theta^2:\ \bar a_{uu} = \bar a_{vv} = "
+    r"\tfrac14(a_{11}+a_{22}) = \text{const},\ \partial_v\bar a_{uu} = \partial_u\bar a_{vv} = 0 "
+    r"\text{ (a Tchebychev net)}",
+    assumptions="principal coordinates (a_12 = 0) with a_11(theta) generic and a_22 = c - a_11 "
+    "(the case P < 0 of LW-P-sign-rule); the change theta^1 = (u + v)/2, theta^2 = (u - v)/2, "
+    "a-bar = J^T a J; then the diagonal metric has a-bar_uv = (a_11 - a_22)/4, which is not "
+    "constant: the diagonals are not orthogonal",
 )
 def _():
     u, v, c = sp.symbols("u v c", real=True)
@@ -502,7 +532,8 @@ def _():
 
 
 def _direction_forms():
-    """Generic first and second forms (a positive definite), a direction d and the paper's kappa and tau of it."""
+    """Generic first and second forms (a positive definite), a direction d and the paper's kappa and
+    tau of it."""
     from derivations.conventions import sym_matrix
     from derivations.surface import Surface
 
@@ -518,11 +549,14 @@ def _direction_forms():
     "LW-mohr-circle",
     "(3), diagonal curvature and twist",
     SEC,
-    r"(\kappa-H)^2+\tau^2 = H^2-K \text{ for every direction } d\theta \text{ (the Mohr's circle of curvature), with } "
-    r"\kappa = \frac{b_{\alpha\beta}d\theta^\alpha d\theta^\beta}{a_{\alpha\beta}d\theta^\alpha d\theta^\beta},\ "
-    r"\tau = \frac{b_{\alpha\lambda}a^{\lambda\mu}\epsilon_{\mu\beta}d\theta^\alpha d\theta^\beta}{a_{\alpha\beta}d\theta^\alpha d\theta^\beta}",
-    assumptions="any a_ab (positive definite, eps_12 = sqrt a), any b_ab, any direction d != 0: in general, not only "
-    "on the diagonals of a principal net",
+    r"(\kappa-H)^2+\tau^2 = H^2-K \text{ for every direction } d\theta "
+    r"\text{ (the Mohr's circle of curvature), with } \kappa = "
+    r"\frac{b_{\alpha\beta}d\theta^\alpha d\theta^\beta}{a_{\alpha\beta}d\theta^\alpha "
+    r"d\theta^\beta},\ \tau = "
+    r"\frac{b_{\alpha\lambda}a^{\lambda\mu}\epsilon_{\mu\beta}d\theta^\alpha "
+    r"d\theta^\beta}{a_{\alpha\beta}d\theta^\alpha d\theta^\beta}",
+    assumptions="any a_ab (positive definite, eps_12 = sqrt a), any b_ab, any direction d != 0: in "
+    "general, not only on the diagonals of a principal net",
 )
 def _():
     Sf, d, kap, tau = _direction_forms()
@@ -533,11 +567,14 @@ def _():
     "LW-tau-geodesic-torsion",
     "(3), diagonal twist",
     SEC,
-    r"\tau = \frac{b_{\alpha\lambda}a^{\lambda\mu}\epsilon_{\mu\beta}d\theta^\alpha d\theta^\beta}{a_{\alpha\beta}d\theta^\alpha d\theta^\beta}"
-    r" = \frac{d\mathbf{n}}{ds}\cdot(\mathbf{n}\times\mathbf{t}) \text{ is the geodesic torsion of the direction}",
-    assumptions="a generic surface r(theta) (reduced at a generic point in a normalised frame: the residual is a scalar "
-    "of r's derivatives, dot and cross products), a direction d; t = a_a d^a / |a_b d^b|, dn/ds = n_,a d^a "
-    "/ |a_b d^b|; the sign is the paper's orientation eps_12 = +sqrt a with n = a_1 x a_2 / |a_1 x a_2|",
+    r"\tau = \frac{b_{\alpha\lambda}a^{\lambda\mu}\epsilon_{\mu\beta}d\theta^\alpha "
+    r"d\theta^\beta}{a_{\alpha\beta}d\theta^\alpha d\theta^\beta} = "
+    r"\frac{d\mathbf{n}}{ds}\cdot(\mathbf{n}\times\mathbf{t}) "
+    r"\text{ is the geodesic torsion of the direction}",
+    assumptions="a generic surface r(theta) (reduced at a generic point in a normalised frame: the "
+    "residual is a scalar of r's derivatives, dot and cross products), a direction d; t = a_a d^a "
+    "/ |a_b d^b|, dn/ds = n_,a d^a / |a_b d^b|; the sign is the paper's orientation eps_12 = "
+    "+sqrt a with n = a_1 x a_2 / |a_1 x a_2|",
 )
 def _():
     Sg = generic.position()
@@ -551,10 +588,11 @@ def _():
 
 
 def _profile_checks(r, rp, rpp, zp, zpp, v, T_, S_, p_, var):
-    """A surface of revolution given by its profile's t-derivatives (rational in var, t = log var so d/dt = var d/dvar):
-    [v^2 = r'^2 + z'^2 (v the positive speed), 2TH + 2SK + p = 0, d/dt of r^2 (2S kII + T)(kI - kII) = 0] with
-    kI = (z' r'' - r' z'')/v^3 (meridian), kII = -z'/(r v) (parallel), the normal (z' cos, z' sin, -r')/v; the last is
-    (3): a_22 = L/((2S kII + T)(kI - kII)) is r^2 c^2 with one constant c along the meridian."""
+    """A surface of revolution given by its profile's t-derivatives (rational in var, t = log var so
+    d/dt = var d/dvar): [v^2 = r'^2 + z'^2 (v the positive speed), 2TH + 2SK + p = 0, d/dt of r^2
+    (2S kII + T)(kI - kII) = 0] with kI = (z' r'' - r' z'')/v^3 (meridian), kII = -z'/(r v)
+    (parallel), the normal (z' cos, z' sin, -r')/v; the last is (3): a_22 = L/((2S kII + T)(kI -
+    kII)) is r^2 c^2 with one constant c along the meridian."""
     kI_ = (zp * rpp - rp * zpp) / v**3
     kII_ = -zp / (r * v)
     H, K = (kI_ + kII_) / 2, kI_ * kII_
@@ -570,10 +608,11 @@ def _profile_checks(r, rp, rpp, zp, zpp, v, T_, S_, p_, var):
     "LW-3-pseudosphere",
     "(3), T = 0",
     SEC,
-    r"\text{pseudosphere } r = R\,\mathrm{sech}\,t,\ z = R(t-\tanh t):\ 2SK+p = 0 \text{ with } S = 1,\ p = 2/R^2, "
-    r"\text{ and (3)'s } a_{22} = r^2c^2 \text{ with one } c:\ r^2\,2S\kappa_{II}(\kappa_I-\kappa_{II}) = \text{const}",
-    assumptions="t > 0 written as rho = e^t > 1 (sech t = 2 rho/(rho^2+1), tanh t = (rho^2-1)/(rho^2+1)), speed "
-    "v = R tanh t > 0; T = 0",
+    r"\text{pseudosphere } r = R\,\mathrm{sech}\,t,\ z = R(t-\tanh t):\ 2SK+p = 0 \text{ with } S "
+    r"= 1,\ p = 2/R^2, \text{ and (3)'s } a_{22} = r^2c^2 \text{ with one } "
+    r"c:\ r^2\,2S\kappa_{II}(\kappa_I-\kappa_{II}) = \text{const}",
+    assumptions="t > 0 written as rho = e^t > 1 (sech t = 2 rho/(rho^2+1), tanh t = "
+    "(rho^2-1)/(rho^2+1)), speed v = R tanh t > 0; T = 0",
 )
 def _():
     R, rho = sp.symbols("R rho", positive=True)
@@ -587,10 +626,11 @@ def _():
     "LW-3-spindle",
     "(3), T = 0",
     SEC,
-    r"\text{a } K = 1/R^2 \text{ surface of revolution } r = C\cos(s/R),\ z' = \sqrt{1-r'^2}:\ 2SK+p = 0 \text{ with } "
-    r"S = 1,\ p = -2/R^2, \text{ and } r^2\,2S\kappa_{II}(\kappa_I-\kappa_{II}) = 2C^2/R^2-2 = \text{const}",
-    assumptions="unit speed in the meridian arc length s, written with w = tan(s/(2R)) (cos(s/R) = (1-w^2)/(1+w^2)); "
-    "|C| < R so that z' is real; T = 0",
+    r"\text{a } K = 1/R^2 \text{ surface of revolution } r = C\cos(s/R),\ z' = "
+    r"\sqrt{1-r'^2}:\ 2SK+p = 0 \text{ with } S = 1,\ p = -2/R^2, \text{ and } "
+    r"r^2\,2S\kappa_{II}(\kappa_I-\kappa_{II}) = 2C^2/R^2-2 = \text{const}",
+    assumptions="unit speed in the meridian arc length s, written with w = tan(s/(2R)) (cos(s/R) = "
+    "(1-w^2)/(1+w^2)); |C| < R so that z' is real; T = 0",
 )
 def _():
     R, C, w = sp.symbols("R C w", positive=True)
@@ -608,9 +648,11 @@ def _():
     "LW-3-parallel-minimal",
     "(3), a parallel surface of a minimal surface",
     SEC,
-    r"\text{the surface at distance } h \text{ from the catenoid } r = c\cosh t,\ z = ct \text{ along its normal is linear "
-    r"Weingarten with } T = 1,\ S = h,\ p = 0\ (H + hK = 0), \text{ and } r^2(2h\kappa_{II}+1)(\kappa_I-\kappa_{II}) = \text{const}",
-    assumptions="0 < h < c (the parallel surface is regular, its speed v = (c - h sech^2 t) cosh t > 0); t = log rho",
+    r"\text{the surface at distance } h \text{ from the catenoid } r = c\cosh t,\ z = ct "
+    r"\text{ along its normal is linear Weingarten with } T = 1,\ S = h,\ p = 0\ (H + hK = 0), "
+    r"\text{ and } r^2(2h\kappa_{II}+1)(\kappa_I-\kappa_{II}) = \text{const}",
+    assumptions="0 < h < c (the parallel surface is regular, its "
+    "speed v = (c - h sech^2 t) cosh t > 0); t = log rho",
 )
 def _():
     c, h, rho = sp.symbols("c h rho", positive=True)

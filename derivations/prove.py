@@ -41,14 +41,15 @@ def is_zero(expr) -> bool:
     return all(_is_zero_one(e) for e in _flatten(expr))
 
 
-#: while a list (see divisors()), each normalisation appends the factors of the denominator it divided by
+#: while a list (see divisors()), each normalisation appends the factors of the denominator it
+#: divided by
 _DIVISORS: list | None = None
 
 
 class divisors:
-    """Context manager collecting the denominators a proof divides by (the factors of each residual's common
-    denominator that are not numbers or positive by their symbols' assumptions): the assumptions its
-    simplification needs (they must not vanish), named in the claim's result."""
+    """Context manager collecting the denominators a proof divides by (the factors of each
+    residual's common denominator that are not numbers or positive by their symbols' assumptions):
+    the assumptions its simplification needs (they must not vanish), named in the claim's result."""
 
     def __enter__(self):
         global _DIVISORS
@@ -182,14 +183,14 @@ def at_generic_point(expr, theta, frame_funcs=("x", "y", "z")):
 
 
 class NotCovariant(ValueError):
-    """A residual the pointwise reduction cannot reduce soundly: it is not rotation-covariant (it contains a
-    fixed direction, such as the vertical of own weight), so its value in the normalised frame says nothing
-    about other frames."""
+    """A residual the pointwise reduction cannot reduce soundly: it is not rotation-covariant (it
+    contains a fixed direction, such as the vertical of own weight), so its value in the normalised
+    frame says nothing about other frames."""
 
 
 def _rotation():
-    """A proper rotation with rational entries and none of them zero (from the quaternion (1, 2, 3, 4)/sqrt 30):
-    generic enough that no fixed direction survives it."""
+    """A proper rotation with rational entries and none of them zero (from the quaternion (1, 2, 3,
+    4)/sqrt 30): generic enough that no fixed direction survives it."""
     a, b, c, d = 1, 2, 3, 4
     n = a * a + b * b + c * c + d * d
     return (
@@ -208,7 +209,8 @@ Q_GENERIC = _rotation()
 
 
 def _jets(expr, theta):
-    """expr with every derivative of an undefined function replaced by its jet symbol (no frame normalisation)."""
+    """expr with every derivative of an undefined function replaced by its jet symbol (no frame
+    normalisation)."""
     e = sp.sympify(expr)
     t1, t2 = theta
 
@@ -237,8 +239,8 @@ def _normalise(e, frame_funcs):
 
 
 def _rotate_jets(e, frame_funcs=("x", "y", "z"), Q=None):
-    """The jet expression e of a surface rotated by Q: each jet triple (x_ij, y_ij, z_ij) -> Q (x_ij, y_ij, z_ij)
-    (differentiation commutes with a constant rotation)."""
+    """The jet expression e of a surface rotated by Q: each jet triple (x_ij, y_ij, z_ij) -> Q
+    (x_ij, y_ij, z_ij) (differentiation commutes with a constant rotation)."""
     Q = Q_GENERIC if Q is None else Q
     orders = set()
     for sym in e.free_symbols:
@@ -257,10 +259,11 @@ def _rotate_jets(e, frame_funcs=("x", "y", "z"), Q=None):
 
 
 def check_covariant(item, theta, frame_funcs=("x", "y", "z")):
-    """Raise NotCovariant unless item (a 3 x 1 Matrix: a spatial vector; anything else: scalars) transforms as
-    it must when the surface is rotated: R(Q r) = Q R(r) for a vector, R(Q r) = R(r) for scalars.  Tested at
-    the generic point (normalised frame) with one generic rational rotation Q: an expression with a fixed
-    direction cannot pass, because Q moves the frame off the normalised slice."""
+    """Raise NotCovariant unless item (a 3 x 1 Matrix: a spatial vector; anything else: scalars)
+    transforms as it must when the surface is rotated: R(Q r) = Q R(r) for a vector, R(Q r) = R(r)
+    for scalars.  Tested at the generic point (normalised frame) with one generic rational rotation
+    Q: an expression with a fixed direction cannot pass, because Q moves the frame off the
+    normalised slice."""
     vector = isinstance(item, sp.MatrixBase) and item.shape == (3, 1)
     entries = list(item) if isinstance(item, sp.MatrixBase) else [sp.sympify(item)]
     jets = [_jets(e, theta) for e in entries]
@@ -278,9 +281,10 @@ def check_covariant(item, theta, frame_funcs=("x", "y", "z")):
 
 
 def is_zero_at_point(exprs, theta, frame_funcs=("x", "y", "z")) -> bool:
-    """True when every residual vanishes at a generic point in the normalised frame; a residual that is not
-    rotation-covariant (check_covariant) raises NotCovariant instead, since its reduction would prove nothing.
-    exprs: residuals, each a scalar, a 3 x 1 Matrix (a spatial vector) or another Matrix (of scalars)."""
+    """True when every residual vanishes at a generic point in the normalised frame; a residual that
+    is not rotation-covariant (check_covariant) raises NotCovariant instead, since its reduction
+    would prove nothing. exprs: residuals, each a scalar, a 3 x 1 Matrix (a spatial vector) or
+    another Matrix (of scalars)."""
     items = list(exprs) if isinstance(exprs, (list, tuple)) else [exprs]
     for item in items:
         check_covariant(item, theta, frame_funcs)

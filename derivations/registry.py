@@ -1,7 +1,7 @@
 """The claim registry: :func:`claim` registers a part's check functions as they are imported.
 
-Only the parts of the paper (appendix_a, ..., discrete) use it; :mod:`derivations.runner` imports them in the
-paper's order and runs what they registered.
+Only the parts of the paper (appendix_a, ..., discrete) use it; :mod:`derivations.runner` imports
+them in the paper's order and runs what they registered.
 """
 
 from __future__ import annotations

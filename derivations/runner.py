@@ -1,5 +1,5 @@
-"""Running the claims: the paper's parts in their order, loading them (registration is on import) and running
-each claim into a :class:`~derivations.claims.ClaimResult`."""
+"""Running the claims: the paper's parts in their order, loading them (registration is on import)
+and running each claim into a :class:`~derivations.claims.ClaimResult`."""
 
 from __future__ import annotations
 
@@ -13,8 +13,8 @@ from derivations import prove
 from derivations.claims import Claim, ClaimResult, Evidence, Verdict, render
 from derivations.registry import REGISTRY
 
-#: True: a proof whose twin is not refuted gets the verdict 'vacuous' (and so fails verify and its test); False
-#: only reports it (ClaimResult.vacuous), for auditing a new batch of claims
+#: True: a proof whose twin is not refuted gets the verdict 'vacuous' (and so fails verify and its
+#: test); False only reports it (ClaimResult.vacuous), for auditing a new batch of claims
 STRICT_TWINS = True
 
 #: the parts of the paper, in its order (each a module of claims)
@@ -32,7 +32,8 @@ PARTS = (
 
 
 def load_all() -> dict[str, Claim]:
-    """Import every part (its claims register themselves) and return the registry, in the paper's order."""
+    """Import every part (its claims register themselves) and return the registry, in the paper's
+    order."""
     for part in PARTS:
         importlib.import_module(f"{__package__}.{part}")
     return REGISTRY

@@ -52,8 +52,8 @@ def c8_stress(phi_fn):
 
 
 def zls_stress_form():
-    """(sigma^11, sigma^12, sigma^22) of (C8) for phi = T + k cal_B/cal_A (zero-length springs plus T): exported
-    as zls_stress."""
+    """(sigma^11, sigma^12, sigma^22) of (C8) for phi = T + k cal_B/cal_A (zero-length springs plus
+    T): exported as zls_stress."""
     sig = c8_stress(zls_phi)
     return [sig[0, 0], sig[0, 1], sig[1, 1]]
 
@@ -63,7 +63,8 @@ M_S = sp.Symbol("M_s", real=True)
 
 
 def zls_product_form():
-    """P = k^2 + 2 M_springs T + T^2 of springs (P_springs = k^2) plus an isotropic T ((12)): exported as zls_product."""
+    """P = k^2 + 2 M_springs T + T^2 of springs (P_springs = k^2) plus an isotropic T ((12)):
+    exported as zls_product."""
     return [k**2 + 2 * M_S * T + T**2]
 
 
@@ -86,7 +87,8 @@ def mean_M(sig):
     "zls-stress",
     "(C8), zero-length springs",
     SEC,
-    r"\phi = T+k\frac{\mathcal{B}}{\mathcal{A}} \Rightarrow \sigma^{\alpha\beta} = Ta^{\alpha\beta}+\frac{k}{\mathcal{A}}\mathcal{O}^{\alpha\beta}",
+    r"\phi = T+k\frac{\mathcal{B}}{\mathcal{A}} \Rightarrow \sigma^{\alpha\beta} = "
+    r"Ta^{\alpha\beta}+\frac{k}{\mathcal{A}}\mathcal{O}^{\alpha\beta}",
     assumptions="T, k independent of time (T may vary with position)",
 )
 def _():
@@ -101,8 +103,11 @@ def _():
     "zls-M-P",
     "(C9), (C10), zero-length springs",
     SEC,
-    r"M = T+k\frac{\mathcal{B}}{\mathcal{A}},\ P = \Big(T+k\frac{\mathcal{B}}{\mathcal{A}}\Big)^2-\frac{k^2}{\mathcal{A}^2}(\mathcal{B}^2-\mathcal{A}^2) = T^2+2Tk\frac{\mathcal{B}}{\mathcal{A}}+k^2",
-    assumptions="P computed directly as (1/2) eps_ab eps_lm sigma^al sigma^bm of the stress zls-stress",
+    r"M = T+k\frac{\mathcal{B}}{\mathcal{A}},\ P = \Big(T+k\frac{\mathcal{B}}{\mathcal{A}}\Big)^2-"
+    r"\frac{k^2}{\mathcal{A}^2}(\mathcal{B}^2-\mathcal{A}^2) = "
+    r"T^2+2Tk\frac{\mathcal{B}}{\mathcal{A}}+k^2",
+    assumptions="P computed directly as (1/2) eps_ab eps_lm "
+    "sigma^al sigma^bm of the stress zls-stress",
 )
 def _():
     sig = c8_stress(zls_phi)
@@ -120,7 +125,8 @@ def _():
     "zero-length springs",
     SEC,
     r"2TM-P = T^2-k^2",
-    assumptions="the linear relation between mean and product of principal stresses (cf. (2) with K for P, H for M)",
+    assumptions="the linear relation between mean and product "
+    "of principal stresses (cf. (2) with K for P, H for M)",
 )
 def _():
     sig = c8_stress(zls_phi)
@@ -131,11 +137,15 @@ def _():
     "zls-5-energy",
     "(5)",
     SEC,
-    r"T=0:\ \phi = k\frac{\mathcal{B}}{\mathcal{A}} = \frac{k}{2\mathcal{A}}a_{\alpha\beta}\mathcal{O}^{\alpha\beta} = \frac k2\sqrt{\frac{A}{a}}\,a_{\alpha\beta}\mathcal{O}^{\alpha\beta}",
+    r"T=0:\ \phi = k\frac{\mathcal{B}}{\mathcal{A}} = \frac{k}{2\mathcal{A}}a_{\alpha\beta}"
+    r"\mathcal{O}^{\alpha\beta} = \frac "
+    r"k2\sqrt{\frac{A}{a}}\,a_{\alpha\beta}\mathcal{O}^{\alpha\beta}",
     expected="erratum",
-    printed=r"\phi = \frac{k}{2\mathcal{A}}a_{\alpha\beta}\mathcal{O}^{\alpha\beta} = \frac k2\sqrt{\frac{\mathcal{A}}{a}}\,a_{\alpha\beta}\mathcal{O}^{\alpha\beta}",
-    corrected=r"\phi = \frac k2\sqrt{\frac{A}{a}}\,a_{\alpha\beta}\mathcal{O}^{\alpha\beta}\quad(1/\mathcal{A} = \sqrt{A/a}: "
-    r"\text{the reference determinant } A, \text{ not the invariant } \mathcal{A}; \text{ possibly a typesetting slip})",
+    printed=r"\phi = \frac{k}{2\mathcal{A}}a_{\alpha\beta}\mathcal{O}^{\alpha\beta} = \frac "
+    r"k2\sqrt{\frac{\mathcal{A}}{a}}\,a_{\alpha\beta}\mathcal{O}^{\alpha\beta}",
+    corrected=r"\phi = \frac k2\sqrt{\frac{A}{a}}\,a_{\alpha\beta}\mathcal{O}^{\alpha\beta}\quad(1/"
+    r"\mathcal{A} = \sqrt{A/a}: \text{the reference determinant } A, \text{ not the invariant } "
+    r"\mathcal{A}; \text{ possibly a typesetting slip})",
     assumptions="witness a = [[2,1/2],[1/2,3]], A = I",
     kind="typesetting",
     slip="5-calA-for-A",
@@ -155,12 +165,16 @@ def _():
     "zls-det-O",
     "(5)",
     SEC,
-    r"\mathcal{O}^{11}\mathcal{O}^{22}-(\mathcal{O}^{12})^2 = \frac1A\ \text{ so } \phi \text{ depends only on the ratios of the } \mathcal{O}^{\alpha\beta}",
+    r"\mathcal{O}^{11}\mathcal{O}^{22}-(\mathcal{O}^{12})^2 = \frac1A\ \text{ so } \phi "
+    r"\text{ depends only on the ratios of the } \mathcal{O}^{\alpha\beta}",
     expected="erratum",
     printed=r"\mathcal{O}^{11}\mathcal{O}^{22}-\mathcal{O}^{12\,2} = \frac{1}{\mathcal{A}}",
-    corrected=r"\mathcal{O}^{11}\mathcal{O}^{22}-(\mathcal{O}^{12})^2 = \frac{1}{A}\ (A = \det A_{\alpha\beta}); "
-    r"\phi = \frac{k\,a_{\alpha\beta}\mathcal{O}^{\alpha\beta}}{2\sqrt{a\det\mathcal{O}}} \text{ is homogeneous of degree 0 in } \mathcal{O}",
-    assumptions="witness a = [[2,1/2],[1/2,3]], A = I; the ratio statement: phi(lambda O) = phi(O) for lambda > 0",
+    corrected=r"\mathcal{O}^{11}\mathcal{O}^{22}-(\mathcal{O}^{12})^2 = \frac{1}{A}\ (A = \det "
+    r"A_{\alpha\beta}); \phi = "
+    r"\frac{k\,a_{\alpha\beta}\mathcal{O}^{\alpha\beta}}{2\sqrt{a\det\mathcal{O}}} "
+    r"\text{ is homogeneous of degree 0 in } \mathcal{O}",
+    assumptions="witness a = [[2,1/2],[1/2,3]], A = I; the ratio "
+    "statement: phi(lambda O) = phi(O) for lambda > 0",
     kind="typesetting",
     slip="5-calA-for-A",
 )
@@ -183,7 +197,8 @@ def _():
     "zls-6-stress",
     "(6)",
     SEC,
-    r"T=0:\ \sigma^{\alpha\beta} = k\mathcal{A}\epsilon^{\alpha\lambda}\epsilon^{\beta\mu}A_{\lambda\mu}",
+    r"T=0:\ \sigma^{\alpha\beta} = "
+    r"k\mathcal{A}\epsilon^{\alpha\lambda}\epsilon^{\beta\mu}A_{\lambda\mu}",
 )
 def _():
     sig = c8_stress(lambda X, Y: k * Y / X)
@@ -195,7 +210,8 @@ def _():
     "(6), P = k^2",
     SEC,
     r"T=0:\ P = k^2 \text{ however the membrane is deformed}",
-    assumptions="any current metric a_ab and reference metric A_ab (positive definite); P of the stress (6)",
+    assumptions="any current metric a_ab and reference metric "
+    "A_ab (positive definite); P of the stress (6)",
 )
 def _():
     sig = stress_6()
@@ -206,9 +222,10 @@ def _():
     "zls-product-isotropic",
     "(6), (12)",
     SEC_12,
-    r"\sigma^{\alpha\beta} = \sigma^{\alpha\beta}_{springs} + Ta^{\alpha\beta}:\ P = k^2 + 2M_{springs}T + T^2",
-    assumptions="the stress (6) of zero-length springs (P_springs = k^2) plus an isotropic T; any current and "
-    "reference metrics; M_springs = sigma_springs^ab a_ab / 2",
+    r"\sigma^{\alpha\beta} = \sigma^{\alpha\beta}_{springs} "
+    r"+ Ta^{\alpha\beta}:\ P = k^2 + 2M_{springs}T + T^2",
+    assumptions="the stress (6) of zero-length springs (P_springs = k^2) plus an isotropic T; any "
+    "current and reference metrics; M_springs = sigma_springs^ab a_ab / 2",
 )
 def _():
     sig_s = stress_6()
@@ -223,7 +240,8 @@ def _():
     "zls-reference-isotropic",
     "(6)",
     SEC_U,
-    r"A_{\alpha\beta} = a_{\alpha\beta} \Rightarrow \mathcal{A} = 1,\ \sigma^{\alpha\beta} = k\epsilon^{\alpha\lambda}\epsilon^{\beta\mu}A_{\lambda\mu} = ka^{\alpha\beta}",
+    r"A_{\alpha\beta} = a_{\alpha\beta} \Rightarrow \mathcal{A} = 1,\ \sigma^{\alpha\beta} = "
+    r"k\epsilon^{\alpha\lambda}\epsilon^{\beta\mu}A_{\lambda\mu} = ka^{\alpha\beta}",
     assumptions="in the reference configuration",
 )
 def _():
@@ -236,7 +254,8 @@ def _():
     "zls-curvilinear-squares",
     "(6)",
     SEC_U,
-    r"A_{11}=A_{22},\ A_{12}=0:\ \sigma^{11} = k\sqrt{\tfrac aA}\tfrac{A_{22}}{a} = \frac{kA_{22}}{\sqrt{aA_{11}A_{22}}} = \frac{k}{\sqrt a} = \sigma^{22},\ \sigma^{12}=0",
+    r"A_{11}=A_{22},\ A_{12}=0:\ \sigma^{11} = k\sqrt{\tfrac aA}\tfrac{A_{22}}{a} = "
+    r"\frac{kA_{22}}{\sqrt{aA_{11}A_{22}}} = \frac{k}{\sqrt a} = \sigma^{22},\ \sigma^{12}=0",
     assumptions="reference curvilinear squares, A_11 = A_22 = A_0 > 0",
 )
 def _():
@@ -256,7 +275,8 @@ def _():
     "zls-projection",
     "zero-length springs",
     SEC,
-    r"\text{a constant-tension-coefficient member projected onto a plane has the same tension coefficient}",
+    r"\text{a constant-tension-coefficient member projected onto a plane has the same tension "
+    r"coefficient}",
     assumptions="any linear projection Pr: the projected force Pr(q d) = q Pr(d)",
 )
 def _():
@@ -270,10 +290,13 @@ def _():
     "zls-energy-grid",
     "(5), spring energy",
     SEC,
-    r"\phi\sqrt a\,\delta\theta^1\delta\theta^2 = \frac k2\sqrt A\,a_{\alpha\beta}\mathcal{O}^{\alpha\beta}\delta\theta^1\delta\theta^2"
-    r" = \sum_{\text{springs}}\tfrac12 k_{spring}(a_{\alpha\beta}d\theta^\alpha d\theta^\beta) \text{ for a square grid with } k = q",
-    assumptions="the printed symbol C^ab is read as O^ab; square grid of spacing h along theta^1, theta^2 with "
-    "reference A_ab = delta_ab, one spring of each family per cell of area h^2, tension coefficient q",
+    r"\phi\sqrt a\,\delta\theta^1\delta\theta^2 = \frac k2\sqrt "
+    r"A\,a_{\alpha\beta}\mathcal{O}^{\alpha\beta}\delta\theta^1\delta\theta^2 = "
+    r"\sum_{\text{springs}}\tfrac12 k_{spring}(a_{\alpha\beta}d\theta^\alpha d\theta^\beta) "
+    r"\text{ for a square grid with } k = q",
+    assumptions="the printed symbol C^ab is read as O^ab; square grid of spacing h along theta^1, "
+    "theta^2 with reference A_ab = delta_ab, one spring of each family per cell of area h^2, "
+    "tension coefficient q",
 )
 def _():
     h, q = sp.symbols("h q", positive=True)
@@ -290,13 +313,15 @@ def _():
     "zls-any-lattice",
     "P = k^2, Figure 12",
     SEC,
-    r"\text{any periodic spring lattice (square, triangular, hexagonal, random): the homogenised product of principal stresses is unchanged by an affine deformation}",
-    assumptions="a periodic cell of reference area A0 holding three spring families of tension coefficients q_s and "
-    "reference vectors d_s (any lattice: generic), deformed by an affine F with det F > 0.  The homogenised "
-    "stress is derived from the spring forces, not assumed: each spring's force q_s F d_s acts along its "
-    "current vector F d_s, and the cell's stress is their virial over the current cell area, "
-    "sigma = sum_s (q_s F d_s)(F d_s)^T / (A0 det F); it equals F M F^T / det F with the reference "
-    "M = sum_s q_s d_s d_s^T / A0, and P = det(sigma) = det(M) whatever F",
+    r"\text{any periodic spring lattice (square, triangular, hexagonal, random): the homogenised "
+    r"product of principal stresses is unchanged by an affine deformation}",
+    assumptions="a periodic cell of reference area A0 holding three spring families of tension "
+    "coefficients q_s and reference vectors d_s (any lattice: generic), deformed by an affine F "
+    "with det F > 0.  The homogenised stress is derived from the spring forces, not assumed: each "
+    "spring's force q_s F d_s acts along its current vector F d_s, and the cell's stress is their "
+    "virial over the current cell area, sigma = sum_s (q_s F d_s)(F d_s)^T / (A0 det F); it equals "
+    "F M F^T / det F with the reference M = sum_s q_s d_s d_s^T / A0, and P = det(sigma) = det(M) "
+    "whatever F",
 )
 def _():
     F = sp.Matrix(2, 2, sp.symbols("F11 F12 F21 F22", real=True))
@@ -315,7 +340,8 @@ def _():
     "unloaded-equilibrium-form",
     "(B2), (7)",
     SEC_U,
-    r"\nabla\cdot\boldsymbol\sigma+\mathbf{p} = 0 \Leftrightarrow (\sigma^{\alpha\beta}\sqrt a\,\mathbf{a}_\beta)_{,\alpha}+\sqrt a\,\mathbf{p} = 0",
+    r"\nabla\cdot\boldsymbol\sigma+\mathbf{p} = 0 \Leftrightarrow (\sigma^{\alpha\beta}\sqrt "
+    r"a\,\mathbf{a}_\beta)_{,\alpha}+\sqrt a\,\mathbf{p} = 0",
     assumptions="generic surface r(theta) and generic symmetric membrane stress sigma^ab(theta): "
     "sqrt(a) div sigma = (sigma^ab sqrt(a) a_b)_{,a}",
 )
@@ -336,8 +362,9 @@ def _():
     "unloaded-7-laplace",
     "(7), (8)",
     SEC_U,
-    r"\sqrt a\sigma^{11} = \sqrt a\sigma^{22} = k,\ \sigma^{12}=0,\ \mathbf{p}=0 \Rightarrow \mathbf{a}_{1,1}+\mathbf{a}_{2,2} = 0,"
-    r"\ x_{,11}+x_{,22} = y_{,11}+y_{,22} = z_{,11}+z_{,22} = 0",
+    r"\sqrt a\sigma^{11} = \sqrt a\sigma^{22} = k,\ \sigma^{12}=0,\ \mathbf{p}=0 \Rightarrow "
+    r"\mathbf{a}_{1,1}+\mathbf{a}_{2,2} = 0,\ x_{,11}+x_{,22} = y_{,11}+y_{,22} = z_{,11}+z_{,22} "
+    r"= 0",
     assumptions="generic r(theta): (sigma^ab sqrt(a) a_b)_{,a} = k (r_{,11} + r_{,22}) exactly",
 )
 def _():
@@ -359,7 +386,8 @@ def radial(Uv=U, Vv=V, Wv=W):
     "unloaded-radial-solution",
     "(8)",
     SEC_U,
-    r"r = U\cosh\theta^2+W\sinh\theta^2,\ x = r\cos\theta^1,\ y = r\sin\theta^1,\ z = V\theta^2 \text{ satisfy (8)}",
+    r"r = U\cosh\theta^2+W\sinh\theta^2,\ x = r\cos\theta^1,\ y "
+    r"= r\sin\theta^1,\ z = V\theta^2 \text{ satisfy (8)}",
     assumptions="any constants U, V, W",
 )
 def _():
@@ -368,7 +396,8 @@ def _():
 
 
 def radial_radius_stable(Uv=U, Wv=W):
-    """r(theta2) of the radial solution in the form the solver evaluates: no cancellation when W ~ -U."""
+    """r(theta2) of the radial solution in the form the solver evaluates: no cancellation when
+    W ~ -U."""
     return ((Uv + Wv) * sp.exp(th2) + (Uv - Wv) * sp.exp(-th2)) / 2
 
 
@@ -379,11 +408,13 @@ def radial_position_form():
 
 
 def radial_D_form():
-    """D = (a_11 - a_22)/2 = (U^2 - V^2 - W^2)/2 of the radial solution (9): exported as radial_D."""
+    """D = (a_11 - a_22)/2 = (U^2 - V^2 - W^2)/2 of the radial solution (9): exported as
+    radial_D."""
     return (U**2 - V**2 - W**2) / 2
 
 
-#: the arguments of rhombus_shear: tension coefficient k (N/m), D of (9)/(10) (m^2), spring length l (m)
+#: the arguments of rhombus_shear: tension coefficient k (N/m), D of (9)/(10) (m^2), spring length
+#: l (m)
 SHEAR_ARGS = (k, sp.Symbol("D", positive=True), sp.Symbol("l", positive=True))
 
 
@@ -397,9 +428,10 @@ def rhombus_shear_form(kk, D, l):
     "(8)",
     SEC_U,
     r"U\cosh\theta^2+W\sinh\theta^2 = \tfrac12\big((U+W)e^{\theta^2}+(U-W)e^{-\theta^2}\big)",
-    assumptions="cosh and sinh by their exponential definitions. The right side is the arrangement the generated "
-    "code evaluates: at W = -U, theta2 = 30 the left side loses every digit in float64 (relative error 1 "
-    "against mpmath at 50 digits), the right side none (weingarten.report.numerics)",
+    assumptions="cosh and sinh by their exponential definitions. The right side is the arrangement "
+    "the generated code evaluates: at W = -U, theta2 = 30 the left side loses every digit in "
+    "float64 (relative error 1 against mpmath at 50 digits), the right side none "
+    "(weingarten.report.numerics)",
 )
 def _():
     return identity(
@@ -416,9 +448,10 @@ def _():
     "unloaded-radial-D",
     "(8), (9)",
     SEC_U,
-    r"\text{the radial solution has } a_{12} = 0 \text{ and } \frac{a_{11}-a_{22}}{2} = D = \frac{U^2-V^2-W^2}{2} \text{ (constant, as (9) requires); } D = 0 \text{ for the catenoid}",
-    assumptions="a_11 = |r_{,1}|^2, a_22 = |r_{,2}|^2 with cos^2 + sin^2 = 1 and cosh^2 - sinh^2 = 1 applied by exact "
-    "polynomial reduction",
+    r"\text{the radial solution has } a_{12} = 0 \text{ and } \frac{a_{11}-a_{22}}{2} = D = "
+    r"\frac{U^2-V^2-W^2}{2} \text{ (constant, as (9) requires); } D = 0 \text{ for the catenoid}",
+    assumptions="a_11 = |r_{,1}|^2, a_22 = |r_{,2}|^2 with cos^2 + sin^2 = 1 and cosh^2 - sinh^2 = "
+    "1 applied by exact polynomial reduction",
 )
 def _():
     from derivations.prove import is_zero_trig
@@ -450,9 +483,10 @@ def _():
     "unloaded-catenoid",
     "(8), catenoid",
     SEC_U,
-    r"W=0,\ U=V:\ \text{the catenoid, a minimal surface } (H=0) \text{ in curvilinear squares } a_{11}=a_{22},\ a_{12}=0",
-    assumptions="written with exponentials (cosh = (e^t + e^-t)/2) so that the identity is rational in e^theta2, "
-    "cos theta1, sin theta1 with cos^2 + sin^2 = 1 substituted",
+    r"W=0,\ U=V:\ \text{the catenoid, a minimal surface } (H=0) "
+    r"\text{ in curvilinear squares } a_{11}=a_{22},\ a_{12}=0",
+    assumptions="written with exponentials (cosh = (e^t + e^-t)/2) so that the identity is "
+    "rational in e^theta2, cos theta1, sin theta1 with cos^2 + sin^2 = 1 substituted",
 )
 def _():
     Uv = sp.Symbol("U", positive=True)
@@ -478,7 +512,8 @@ def _():
     "unloaded-cone-peak",
     "(8), U = 0",
     SEC_U,
-    r"U = 0:\ r = W\sinh\theta^2,\ z = V\theta^2 \text{ has a cone-like peak: } r\to 0 \text{ with } dr/dz \to W/V \ne 0 \text{ at } \theta^2\to 0",
+    r"U = 0:\ r = W\sinh\theta^2,\ z = V\theta^2 \text{ has a cone-like peak: } r\to 0 "
+    r"\text{ with } dr/dz \to W/V \ne 0 \text{ at } \theta^2\to 0",
 )
 def _():
     rr = W * sp.sinh(th2)
@@ -489,8 +524,9 @@ def _():
     "unloaded-7-components",
     "(7)",
     SEC_U,
-    r"\mathbf{a}_1\cdot(\mathbf{a}_{1,1}+\mathbf{a}_{2,2}) = \tfrac{a_{11,1}}{2}+a_{12,2}-\tfrac{a_{22,1}}{2},\ "
-    r"\mathbf{a}_2\cdot(\mathbf{a}_{1,1}+\mathbf{a}_{2,2}) = a_{12,1}-\tfrac{a_{11,2}}{2}+\tfrac{a_{22,2}}{2}",
+    r"\mathbf{a}_1\cdot(\mathbf{a}_{1,1}+\mathbf{a}_{2,2}) = \tfrac{a_{11,1}}{2}+a_{12,2}-"
+    r"\tfrac{a_{22,1}}{2},\ \mathbf{a}_2\cdot(\mathbf{a}_{1,1}+\mathbf{a}_{2,2}) = "
+    r"a_{12,1}-\tfrac{a_{11,2}}{2}+\tfrac{a_{22,2}}{2}",
     assumptions="generic r(theta)",
 )
 def _():
@@ -508,10 +544,11 @@ def _():
     "unloaded-harmonic",
     "(7), (9)",
     SEC_U,
-    r"a_{12,2}+\tfrac12(a_{11}-a_{22})_{,1} = 0,\ a_{12,1}-\tfrac12(a_{11}-a_{22})_{,2}=0 \Rightarrow "
-    r"(a_{11}-a_{22})_{,11}+(a_{11}-a_{22})_{,22} = 0,\ a_{12,11}+a_{12,22}=0",
-    assumptions="generic a_ab(theta): with E1, E2 the two left sides, Laplace(a11 - a22) = 2(E1_{,1} - E2_{,2}) and "
-    "Laplace(a12) = E1_{,2} + E2_{,1} identically; also checked on r = Re of random holomorphic polynomials",
+    r"a_{12,2}+\tfrac12(a_{11}-a_{22})_{,1} = 0,\ a_{12,1}-\tfrac12(a_{11}-a_{22})_{,2}=0 "
+    r"\Rightarrow (a_{11}-a_{22})_{,11}+(a_{11}-a_{22})_{,22} = 0,\ a_{12,11}+a_{12,22}=0",
+    assumptions="generic a_ab(theta): with E1, E2 the two left sides, Laplace(a11 - a22) = "
+    "2(E1_{,1} - E2_{,2}) and Laplace(a12) = E1_{,2} + E2_{,1} identically; also checked on r = "
+    "Re of random holomorphic polynomials",
 )
 def _():
     a11, a12, a22 = fun("a11"), fun("a12"), fun("a22")
@@ -538,9 +575,10 @@ def _():
     "(9)",
     SEC_U,
     r"a_{12} = 0 \Rightarrow \frac{a_{11}-a_{22}}{2} = D = \text{constant}",
-    assumptions="E_b = a_b . (r_,11 + r_,22), the two tangential components of (7), computed from a generic "
-    "r(theta) (not typed in): D_,1 = E_1 - a_12,2 and D_,2 = -E_2 + a_12,1 with D = (a_11 - a_22)/2 hold on "
-    "every surface (at a generic point), so where (7) holds (E = 0) and a_12 = 0 identically, D is constant",
+    assumptions="E_b = a_b . (r_,11 + r_,22), the two tangential components of (7), computed from "
+    "a generic r(theta) (not typed in): D_,1 = E_1 - a_12,2 and D_,2 = -E_2 + a_12,1 with D = "
+    "(a_11 - a_22)/2 hold on every surface (at a generic point), so where (7) holds (E = 0) and "
+    "a_12 = 0 identically, D is constant",
 )
 def _():
     Sg = generic.position()
@@ -555,10 +593,10 @@ def _():
     "unloaded-10",
     "(10)",
     SEC_U,
-    r"a_{11}=a_{22}=l^2,\ a_{12} = l^2\cos\lambda = l^2\big(\cos^2\tfrac\lambda2-\sin^2\tfrac\lambda2\big) = \tfrac D2,"
-    r"\text{ with } D \text{ of (9) in the diagonal coordinates}",
-    assumptions="springs of length l at angle lambda; diagonal coordinates phi with theta'1 = phi1 + phi2, "
-    "theta'2 = phi1 - phi2 have a_12 = 0 and (a_11 - a_22)/2 = D = 2 l^2 cos(lambda)",
+    r"a_{11}=a_{22}=l^2,\ a_{12} = l^2\cos\lambda = l^2\big(\cos^2\tfrac\lambda2-\sin^2\tfrac"
+    r"\lambda2\big) = \tfrac D2,\text{ with } D \text{ of (9) in the diagonal coordinates}",
+    assumptions="springs of length l at angle lambda; diagonal coordinates phi with theta'1 = phi1 "
+    "+ phi2, theta'2 = phi1 - phi2 have a_12 = 0 and (a_11 - a_22)/2 = D = 2 l^2 cos(lambda)",
 )
 def _():
     l, mu = sp.symbols("l mu", positive=True)  # mu = lambda / 2
@@ -577,9 +615,12 @@ def _():
     SEC_U,
     r"D = \tfrac12(d_1^2-d_2^2) \text{ for the diagonals } d_1, d_2 \text{ of a spring rhombus}",
     expected="erratum",
-    printed=r"D \text{ is the difference between the squares of the diagonals of a rhombus formed by the springs}",
-    corrected=r"D = \tfrac12(d_1^2-d_2^2) = 2l^2\cos\lambda\ \ (d_1^2-d_2^2 = 4l^2\cos\lambda = 2D, \text{ given } a_{12} = l^2\cos\lambda = D/2)",
-    assumptions="rhombus of side l and angle lambda: d1 = |a_1 + a_2|, d2 = |a_1 - a_2|; witness l = 1, cos(lambda) = 1/3",
+    printed=r"D \text{ is the difference between the squares of the diagonals of a rhombus formed "
+    r"by the springs}",
+    corrected=r"D = \tfrac12(d_1^2-d_2^2) = 2l^2\cos\lambda\ \ (d_1^2-d_2^2 = 4l^2\cos\lambda = "
+    r"2D, \text{ given } a_{12} = l^2\cos\lambda = D/2)",
+    assumptions="rhombus of side l and angle lambda: d1 = |a_1 + "
+    "a_2|, d2 = |a_1 - a_2|; witness l = 1, cos(lambda) = 1/3",
     kind="substantive",
 )
 def _():
@@ -594,8 +635,10 @@ def _():
     "unloaded-11-shear",
     "(11)",
     SEC_U,
-    r"f = kl,\ \text{shear force on a node of an edge parallel to the rhombi: } f\cos\lambda = kl\cos\lambda = \frac{kD}{2l}",
-    assumptions="a_12 = l^2 cos(lambda) = D/2 (10); the interior spring's force component along the edge",
+    r"f = kl,\ \text{shear force on a node of an edge parallel to the rhombi: } f\cos\lambda = "
+    r"kl\cos\lambda = \frac{kD}{2l}",
+    assumptions="a_12 = l^2 cos(lambda) = D/2 (10); the "
+    "interior spring's force component along the edge",
 )
 def _():
     l, lam, kk = sp.symbols("l lambda k", positive=True)
@@ -614,7 +657,8 @@ CAT_A, CAT_H = sp.symbols("a h", positive=True)
 
 
 def catenoid_ring_radius_form(a=CAT_A, h=CAT_H):
-    """R = a cosh(h/(2a)): the ring radius of the catenoid r = a cosh(z/a) cut at z = +-h/2 (exported)."""
+    """R = a cosh(h/(2a)): the ring radius of the catenoid r = a cosh(z/a) cut at z = +-h/2
+    (exported)."""
     return a * sp.cosh(h / (2 * a))
 
 
@@ -627,11 +671,12 @@ def catenoid_area_form(a=CAT_A, h=CAT_H):
     "catenoid-film-area-separation",
     "(8), catenoid; soap film between two rings",
     SEC_U,
-    r"r = a\cosh(z/a),\ |z| \le h/2:\ R = a\cosh\tfrac{h}{2a},\ A = \pi a\,(h + a\sinh\tfrac{h}{a}),\ "
-    r"\tfrac{d}{dt}\tfrac{h}{R} = \tfrac{2(1 - t\tanh t)}{\cosh t}\ (t = \tfrac{h}{2a})",
-    assumptions="the area integral of 2 pi r sqrt(1 + r'^2) dz evaluated by sympy and reduced with cosh, sinh, tanh "
-    "written as exponentials; h/R = 2t/cosh t is largest where t tanh t = 1 (t = 1.19967864...), "
-    "h/R = 1.32548683...: rings further apart hold no catenoid (the film pinches)",
+    r"r = a\cosh(z/a),\ |z| \le h/2:\ R = a\cosh\tfrac{h}{2a},\ A = \pi a\,(h + "
+    r"a\sinh\tfrac{h}{a}),\ \tfrac{d}{dt}\tfrac{h}{R} = \tfrac{2(1 - t\tanh t)}{\cosh t}\ (t = "
+    r"\tfrac{h}{2a})",
+    assumptions="the area integral of 2 pi r sqrt(1 + r'^2) dz evaluated by sympy and reduced with "
+    "cosh, sinh, tanh written as exponentials; h/R = 2t/cosh t is largest where t tanh t = 1 (t = "
+    "1.19967864...), h/R = 1.32548683...: rings further apart hold no catenoid (the film pinches)",
 )
 def _():
     a, h, z, t = CAT_A, CAT_H, sp.Symbol("z", real=True), sp.Symbol("t", positive=True)
@@ -661,10 +706,11 @@ def _():
     "unloaded-D0-minimal",
     "(9), (10)",
     SEC_U,
-    r"D=0 \text{ (curvilinear squares } a_{11}=a_{22},\ a_{12}=0) \text{ and (7) } \Rightarrow H = 0:\ "
-    r"\mathbf{r}_{,11}+\mathbf{r}_{,22} = 2a_{11}H\mathbf{n}",
-    assumptions="a_11 = a_22 = lambda(theta), a_12 = 0, generic b_ab: the tangential parts Gamma^e_11 + Gamma^e_22 vanish "
-    "and b_11 + b_22 = 2 lambda H, so by (A7) r_11 + r_22 = 2 lambda H n",
+    r"D=0 \text{ (curvilinear squares } a_{11}=a_{22},\ a_{12}=0) \text{ and (7) } \Rightarrow H = "
+    r"0:\ \mathbf{r}_{,11}+\mathbf{r}_{,22} = 2a_{11}H\mathbf{n}",
+    assumptions="a_11 = a_22 = lambda(theta), a_12 = 0, generic b_ab: the tangential parts "
+    "Gamma^e_11 + Gamma^e_22 vanish and b_11 + b_22 = 2 lambda H, so by (A7) r_11 + r_22 = 2 "
+    "lambda H n",
 )
 def _():
     lam = fun("lambda")
@@ -681,7 +727,8 @@ def _():
     "fig15-rotated-principal",
     "Figure 15",
     SEC_U,
-    r"\text{asymptotic curvilinear squares } (b_{11}=b_{22}=0,\ a_{11}=a_{22},\ a_{12}=0)\text{: the } 45^\circ \text{ directions are principal}",
+    r"\text{asymptotic curvilinear squares } (b_{11}=b_{22}=0,\ a_{11}=a_{22},\ a_{12}=0)\text{: "
+    r"the } 45^\circ \text{ directions are principal}",
     assumptions="the spring grid of Figure 13 rotated by 45 degrees",
     cases=2,
 )
@@ -699,10 +746,12 @@ def _():
     "fig13-edge-cable-asymptotic",
     "Figure 13",
     SEC_U,
-    r"\mathbf{n}\cdot\mathbf{r}'' = b_{\alpha\beta}\theta'^\alpha\theta'^\beta \text{ along a curve on the surface: a cable of constant tension "
-    r"balanced by tangential spring forces has } b_{\alpha\beta}\theta'^\alpha\theta'^\beta = 0 \text{ (an asymptotic line)}",
-    assumptions="generic surface r(theta) and a generic curve theta(s) on it; the cable's normal force is tension times "
-    "n . r''(s), the springs meeting it contribute nothing normal",
+    r"\mathbf{n}\cdot\mathbf{r}'' = b_{\alpha\beta}\theta'^\alpha\theta'^\beta "
+    r"\text{ along a curve on the surface: a cable of constant tension balanced by tangential "
+    r"spring forces has } b_{\alpha\beta}\theta'^\alpha\theta'^\beta = 0 "
+    r"\text{ (an asymptotic line)}",
+    assumptions="generic surface r(theta) and a generic curve theta(s) on it; the cable's normal "
+    "force is tension times n . r''(s), the springs meeting it contribute nothing normal",
 )
 def _():
     s = sp.Symbol("s")
@@ -721,7 +770,8 @@ def _():
     "12-mean",
     "(12)",
     SEC_12,
-    r"M = \tfrac12a_{\alpha\beta}(\sigma^{\alpha\beta}_{springs}+T_{iso}a^{\alpha\beta}) = M_{springs}+T_{iso}",
+    r"M = \tfrac12a_{\alpha\beta}(\sigma^{\alpha\beta}_{springs}+T_{iso}a^{\alpha\beta}) = "
+    r"M_{springs}+T_{iso}",
 )
 def _():
     Sf = Surface(sym_matrix("a"))
@@ -735,7 +785,9 @@ def _():
     "12-product",
     "(12)",
     SEC_12,
-    r"P = \tfrac12\epsilon_{\alpha\lambda}\epsilon_{\beta\mu}(\sigma_s^{\alpha\beta}+T a^{\alpha\beta})(\sigma_s^{\lambda\mu}+Ta^{\lambda\mu}) = P_{springs}+2M_{springs}T_{iso}+T_{iso}^2",
+    r"P = \tfrac12\epsilon_{\alpha\lambda}\epsilon_{\beta\mu}(\sigma_s^{\alpha\beta}+T "
+    r"a^{\alpha\beta})(\sigma_s^{\lambda\mu}+Ta^{\lambda\mu}) = "
+    r"P_{springs}+2M_{springs}T_{iso}+T_{iso}^2",
 )
 def _():
     A = sym_matrix("a")
@@ -762,7 +814,8 @@ def _():
     "(12)",
     SEC_12,
     r"T_{iso}a^{\alpha\beta} \text{ does not change the principal stress directions}",
-    assumptions="the mixed tensors sigma_s^a_g and sigma_s^a_g + T delta^a_g commute (share eigenvectors)",
+    assumptions="the mixed tensors sigma_s^a_g and sigma_s^a_g "
+    "+ T delta^a_g commute (share eigenvectors)",
 )
 def _():
     A = sym_matrix("a")
@@ -777,7 +830,8 @@ def _():
     "12-tangential-load",
     "(12)",
     SEC_12,
-    r"\sigma^{\alpha\beta}_{springs}|_\alpha = 0,\ T_{iso}|_\alpha a^{\alpha\beta}+p^\beta = 0 \Rightarrow \sigma^{\alpha\beta}|_\alpha+p^\beta = 0",
+    r"\sigma^{\alpha\beta}_{springs}|_\alpha = 0,\ T_{iso}|_\alpha a^{\alpha\beta}+p^\beta = 0 "
+    r"\Rightarrow \sigma^{\alpha\beta}|_\alpha+p^\beta = 0",
     assumptions="generic metric and T(theta): (T a^ab)|_a = T_{,a} a^ab by metric compatibility",
 )
 def _():
@@ -793,19 +847,23 @@ def _():
     "9-10-same-stress",
     "(9), (10)",
     SEC_U,
-    r"\text{springs along the diagonals } \mathbf{r}_u = (\mathbf{r}_1+\mathbf{r}_2)/2,\ \mathbf{r}_v = (\mathbf{r}_1-\mathbf{r}_2)/2 "
-    r"\text{ of a net carry the same homogenised stress } q\frac{\mathbf{r}_u\mathbf{r}_u+\mathbf{r}_v\mathbf{r}_v}{|\mathbf{r}_u\times\mathbf{r}_v|}"
-    r" = q\frac{\mathbf{r}_1\mathbf{r}_1+\mathbf{r}_2\mathbf{r}_2}{|\mathbf{r}_1\times\mathbf{r}_2|}"
+    r"\text{springs along the diagonals } \mathbf{r}_u = (\mathbf{r}_1+\mathbf{r}_2)/2,\ "
+    r"\mathbf{r}_v = (\mathbf{r}_1-\mathbf{r}_2)/2 \text{ of a net carry the same homogenised "
+    r"stress } q"
+    r"\frac{\mathbf{r}_u\mathbf{r}_u+\mathbf{r}_v\mathbf{r}_v}{|\mathbf{r}_u\times\mathbf{r}_v|} "
+    r"= q\frac{\mathbf{r}_1\mathbf{r}_1+\mathbf{r}_2\mathbf{r}_2}{|\mathbf{r}_1\times\mathbf{r}_2|}"
     r"\ \text{((9) and (10) are the same state of stress)}",
-    assumptions="r_1, r_2 any independent 3-vectors (the coordinate steps of the (9) net; the (10) net's springs are "
-    "its cell diagonals, u = theta^1 + theta^2, v = theta^1 - theta^2); zero-length springs of the same q "
-    "in both nets, one spring of each family per cell; the areas compared squared (both positive)",
+    assumptions="r_1, r_2 any independent 3-vectors (the coordinate steps of the (9) net; the (10) "
+    "net's springs are its cell diagonals, u = theta^1 + theta^2, v = theta^1 - theta^2); "
+    "zero-length springs of the same q in both nets, one spring of each family per cell; the "
+    "areas compared squared (both positive)",
 )
 def _():
     r1, r2 = sp.Matrix(sp.symbols("x1:4", real=True)), sp.Matrix(sp.symbols("y1:4", real=True))
     ru, rv = (r1 + r2) / 2, (r1 - r2) / 2
     c12, cuv = r1.cross(r2), ru.cross(rv)
-    # |r_u x r_v| = |r_1 x r_2| / 2 (r_u x r_v = -r_1 x r_2 / 2), so the stresses agree when the numerators do up to 1/2
+    # |r_u x r_v| = |r_1 x r_2| / 2 (r_u x r_v = -r_1 x r_2 / 2), so the stresses agree when the
+    # numerators do up to 1/2
     return identity(eq(cuv, -c12 / 2), eq(ru * ru.T + rv * rv.T, (r1 * r1.T + r2 * r2.T) / 2))
 
 
@@ -813,13 +871,15 @@ def _():
     "fig16-joachimsthal",
     "Figure 16",
     SEC_U,
-    r"\text{(Joachimsthal) two surfaces meeting along a curve at a constant angle } \theta \neq 0, \pi: \text{ if the curve is "
-    r"a line of curvature of one } (\mathbf{n}_1' = -\kappa_1\mathbf{t}), \text{ then } \mathbf{n}_2' \parallel \mathbf{t}: "
-    r"\text{ it is one of the other; a film meeting a sliding plane or sphere (every curve a line of curvature) at a right "
-    r"angle has its boundary along a principal direction}",
-    assumptions="a frame along the curve: t = e1, n1 = e3, n2 = cos(theta) e3 + sin(theta) e2 (both normals orthogonal "
-    "to t); n2' = (u, v, w) unknown, constrained by |n2| = 1 (n2 . n2' = 0) and the constant angle "
-    "(n1 . n2)' = n1' . n2 + n1 . n2' = 0 with n1' = -kappa1 t; sin(theta) != 0; the solution is unique",
+    r"\text{(Joachimsthal) two surfaces meeting along a curve at a constant angle } \theta \neq 0, "
+    r"\pi: \text{ if the curve is a line of curvature of one } (\mathbf{n}_1' = "
+    r"-\kappa_1\mathbf{t}), \text{ then } \mathbf{n}_2' \parallel \mathbf{t}: "
+    r"\text{ it is one of the other; a film meeting a sliding plane or sphere (every curve a line "
+    r"of curvature) at a right angle has its boundary along a principal direction}",
+    assumptions="a frame along the curve: t = e1, n1 = e3, n2 = cos(theta) e3 + sin(theta) e2 "
+    "(both normals orthogonal to t); n2' = (u, v, w) unknown, constrained by |n2| = 1 (n2 . n2' = "
+    "0) and the constant angle (n1 . n2)' = n1' . n2 + n1 . n2' = 0 with n1' = -kappa1 t; "
+    "sin(theta) != 0; the solution is unique",
 )
 def _():
     th, k1 = sp.symbols("theta kappa_1", real=True)
@@ -829,7 +889,8 @@ def _():
     dn1, dn2 = -k1 * t, sp.Matrix([u, v, w])
     # the two conditions are linear in (v, w) (u, along t, is free): A (v, w) = b
     A, b = sp.linear_eq_to_matrix([n2.dot(dn2), dn1.dot(n2) + n1.dot(dn2)], [v, w])
-    # with sin(theta) != 0, A is invertible (det A = sin theta) and b = 0: the only solution is v = w = 0
+    # with sin(theta) != 0, A is invertible (det A = sin theta) and b = 0: the only solution is v =
+    # w = 0
     return identity(
         eq(A.det(), sp.sin(th)), eq(b, sp.zeros(2, 1)), eq(A.adjugate() * b, sp.zeros(2, 1))
     )
@@ -839,12 +900,14 @@ def _():
     "9-is-3",
     "(9), (3)",
     SEC_U,
-    r"\text{(9) } a_{12}=0,\ \tfrac12(a_{11}-a_{22}) = D \text{ is exactly (3): on the principal net of a linear Weingarten "
-    r"surface } a_{12}=0 \text{ and } a_{11}-a_{22} \text{ does not vary } (\partial/\partial\kappa_I = 0), \text{ so } D = "
+    r"\text{(9) } a_{12}=0,\ \tfrac12(a_{11}-a_{22}) = D \text{ is exactly (3): on the principal "
+    r"net of a linear Weingarten surface } a_{12}=0 \text{ and } a_{11}-a_{22} "
+    r"\text{ does not vary } (\partial/\partial\kappa_I = 0), \text{ so } D = "
     r"\mp\frac{SL}{T^2-2Sp}",
-    assumptions="the (9) side is unloaded-9 (a12 = 0 makes grad(a11 - a22) = 0 by the springs' equilibrium); the (3) side: "
-    "a11, a22 of (3) depend on the surface only through kappa_I (kappa_II = kappa_II(kappa_I) by (2)); "
-    "(2S kI + T), (2S kII + T) of the same sign (P > 0); kI != kII",
+    assumptions="the (9) side is unloaded-9 (a12 = 0 makes grad(a11 - a22) = 0 by the springs' "
+    "equilibrium); the (3) side: a11, a22 of (3) depend on the surface only through kappa_I "
+    "(kappa_II = kappa_II(kappa_I) by (2)); (2S kI + T), (2S kII + T) of the same sign (P > 0); "
+    "kI != kII",
 )
 def _():
     from derivations.conventions import L, S, T, kI, p

@@ -1,8 +1,9 @@
-"""The finite-strain algebra of Appendix C, shared by its claims and by the zero-length-spring sections: the
-current metric with four independent components (the paper's convention before (B7): derivatives with respect
-to a_ab are taken with a_11, a_12, a_21, a_22 independent, then a_21 = a_12 is set), the reference metric,
-O^ab of (C2), the invariants cal_A, cal_B of (C5), (C6) and X, Y of (C3), (C4), the stress (C7)/(C8) of a
-strain energy phi(cal_A, cal_B) and the product P of principal stresses.  Importing it registers no claims.
+"""The finite-strain algebra of Appendix C, shared by its claims and by the zero-length-spring
+sections: the current metric with four independent components (the paper's convention before (B7):
+derivatives with respect to a_ab are taken with a_11, a_12, a_21, a_22 independent, then a_21 = a_12
+is set), the reference metric, O^ab of (C2), the invariants cal_A, cal_B of (C5), (C6) and X, Y of
+(C3), (C4), the stress (C7)/(C8) of a strain energy phi(cal_A, cal_B) and the product P of principal
+stresses.  Importing it registers no claims.
 """
 
 from __future__ import annotations

@@ -261,7 +261,8 @@ class Surface:
         return [sum(e[al, be] * Db[al][z][be] for al in R2 for be in R2) for z in R2]
 
     def eps_eps_b(self) -> sp.Matrix:
-        """The tensor eps^{al} eps^{bm} b_{lm} of the section 'The membrane equilibrium equations'."""
+        """The tensor eps^{al} eps^{bm} b_{lm} of the section 'The membrane equilibrium
+        equations'."""
         self._need_b()
         E = self.eps_upper_pair
         return sp.Matrix(

@@ -25,8 +25,8 @@ def _principal():
     r"b_{11,2}-\tfrac{a_{11,2}}{2}\big(\tfrac{b_{11}}{a_{11}}+\tfrac{b_{22}}{a_{22}}\big)=0,\ "
     r"\big(\tfrac{b_{11}}{a_{11}}\big)_{,2}-\tfrac{a_{11,2}}{2a_{11}}\big(-\tfrac{b_{11}}{a_{11}}+\tfrac{b_{22}}{a_{22}}\big)=0"
     r"\ \text{(and 1<->2)}",
-    assumptions="principal-curvature coordinates a_12 = b_12 = 0; each residual is an explicit multiple of a "
-    "Codazzi residual (A12), which vanishes on every surface",
+    assumptions="principal-curvature coordinates a_12 = b_12 = 0; each residual is an explicit "
+    "multiple of a Codazzi residual (A12), which vanishes on every surface",
 )
 def _():
     S, a11, a22, k1, k2 = _principal()
@@ -43,8 +43,10 @@ def _():
     "eisenhart-45",
     "Eisenhart (45)",
     SEC,
-    r"(\log\sqrt{a_{11}})_{,2} = \frac{\kappa_{I,2}}{-\kappa_I+\kappa_{II}},\quad (\log\sqrt{a_{22}})_{,1} = \frac{\kappa_{II,1}}{\kappa_I-\kappa_{II}}",
-    assumptions="principal-curvature coordinates, kappa_I != kappa_II; residual = multiple of the Codazzi residuals",
+    r"(\log\sqrt{a_{11}})_{,2} = \frac{\kappa_{I,2}}{-\kappa_I+\kappa_{II}},\quad "
+    r"(\log\sqrt{a_{22}})_{,1} = \frac{\kappa_{II,1}}{\kappa_I-\kappa_{II}}",
+    assumptions="principal-curvature coordinates, kappa_I != "
+    "kappa_II; residual = multiple of the Codazzi residuals",
 )
 def _():
     S, a11, a22, k1, k2 = _principal()
@@ -63,8 +65,9 @@ def _():
     SEC,
     r"\sqrt{a_{11}} = U(\theta^1)\exp\Big(\int\frac{d\kappa_I}{-\kappa_I+\kappa_{II}}\Big),\quad"
     r"\sqrt{a_{22}} = V(\theta^2)\exp\Big(\int\frac{d\kappa_{II}}{\kappa_I-\kappa_{II}}\Big)",
-    assumptions="a Weingarten relation kappa_II = f(kappa_I) (and kappa_I = g(kappa_II)); the integrals are "
-    "antiderivatives; the forms satisfy Eisenhart's (45) for arbitrary U(theta1), V(theta2)",
+    assumptions="a Weingarten relation kappa_II = f(kappa_I) (and kappa_I = g(kappa_II)); the "
+    "integrals are antiderivatives; the forms satisfy Eisenhart's (45) for arbitrary U(theta1), "
+    "V(theta2)",
 )
 def _():
     s = sp.Symbol("s", real=True)
@@ -84,9 +87,10 @@ def _():
     "minimal-a11-a22",
     "(1), Eisenhart art. 109",
     SEC,
-    r"\kappa_{II}=-\kappa_I:\ \sqrt{a_{11}} = U\exp(-\tfrac12\log|\kappa_I|) = \frac{U}{\sqrt{|\kappa_I|}},\ a_{11}=a_{22}=U^2\rho",
-    assumptions="minimal surface, kappa_I = 1/rho > 0; U = V constant; a_11 = a_22 = U^2/kappa_I satisfies (45) "
-    "with kappa_II = -kappa_I",
+    r"\kappa_{II}=-\kappa_I:\ \sqrt{a_{11}} = U\exp(-\tfrac12\log|\kappa_I|) = "
+    r"\frac{U}{\sqrt{|\kappa_I|}},\ a_{11}=a_{22}=U^2\rho",
+    assumptions="minimal surface, kappa_I = 1/rho > 0; U = V constant; a_11 = a_22 = U^2/kappa_I "
+    "satisfies (45) with kappa_II = -kappa_I",
 )
 def _():
     kap = fun("kappa1")
@@ -107,9 +111,10 @@ def _():
     "minimal-enneper-example",
     "(1), a11 = a22 = U^2 rho",
     SEC,
-    r"\text{Enneper's surface } (u-\tfrac{u^3}{3}+uv^2,\ v-\tfrac{v^3}{3}+vu^2,\ u^2-v^2)\text{: } a_{12}=b_{12}=0,\ "
-    r"a_{11}=a_{22}=(1+u^2+v^2)^2 = U^2\rho \text{ with } U^2 = 2,\ H = 0",
-    assumptions="a concrete minimal surface in principal-curvature coordinates (checked as an identity in u, v)",
+    r"\text{Enneper's surface } (u-\tfrac{u^3}{3}+uv^2,\ v-\tfrac{v^3}{3}+vu^2,\ u^2-v^2)\text{: } "
+    r"a_{12}=b_{12}=0,\ a_{11}=a_{22}=(1+u^2+v^2)^2 = U^2\rho \text{ with } U^2 = 2,\ H = 0",
+    assumptions="a concrete minimal surface in principal-curvature "
+    "coordinates (checked as an identity in u, v)",
 )
 def _():
     r = sp.Matrix(

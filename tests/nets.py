@@ -8,8 +8,8 @@ from weingarten.gallery import nets as _nets
 
 
 def grid(n, saddle=True, q=1.0):
-    """An n x n square grid of zero-length springs on [-1, 1]^2 (weingarten.gallery.nets.quad_grid), boundary fixed on
-    z = x^2 - y^2: (net, quads)."""
+    """An n x n square grid of zero-length springs on [-1, 1]^2 (weingarten.gallery.nets.quad_grid),
+    boundary fixed on z = x^2 - y^2: (net, quads)."""
     m = _nets.quad_grid(n, n)
     net = m.spring_net(q)
     if saddle:
@@ -20,7 +20,8 @@ def grid(n, saddle=True, q=1.0):
 
 
 def delaunay(n_points, seed=0, q_decades=6):
-    """Random points in the unit square joined by their Delaunay triangulation; hull fixed on a saddle."""
+    """Random points in the unit square joined by their Delaunay triangulation; hull fixed on a
+    saddle."""
     rng = np.random.default_rng(seed)
     pts = np.concatenate([rng.random((n_points, 2)), [[0, 0], [1, 0], [1, 1], [0, 1]]])
     tri = Delaunay(pts)
@@ -38,11 +39,12 @@ def delaunay(n_points, seed=0, q_decades=6):
 
 
 def ring(n_around, n_along, q1, q2, U=1.0, W=0.3, V=0.4):
-    """Rings of zero-length springs between two fixed rings (the radial solution of (8), discretised).
+    """Rings of zero-length springs between two fixed rings (the radial solution of (8),
+    discretised).
 
     Returns (net, exact) where exact is the exact solution of the discrete equations:
-    R_j = U cosh(mu j') + W sinh(mu j'), z_j = V j', j' = j - n_along/2, cosh(mu) = 1 + (q1/q2)(1 - cos(2 pi/N))
-    (the closed forms ring_mu and ring_radius through the two end rings)."""
+    R_j = U cosh(mu j') + W sinh(mu j'), z_j = V j', j' = j - n_along/2, cosh(mu) = 1 + (q1/q2)(1 -
+    cos(2 pi/N)) (the closed forms ring_mu and ring_radius through the two end rings)."""
     from weingarten.closed_forms import ring_mu
     from weingarten.scenes.catenoid import ring_radii
 
@@ -74,7 +76,8 @@ def ring(n_around, n_along, q1, q2, U=1.0, W=0.3, V=0.4):
 
 
 def disk_film(n_rings, a=1.0):
-    """A triangulated disk of radius a, boundary fixed: (nodes, triangles, boundary) of weingarten.gallery.nets.disk_film."""
+    """A triangulated disk of radius a, boundary fixed: (nodes, triangles, boundary) of
+    weingarten.gallery.nets.disk_film."""
     m = _nets.disk_film(n_rings, a)
     return m.nodes, m.triangles, m.boundary
 
@@ -86,8 +89,9 @@ def icosphere(subdivisions=1, R=1.0):
 
 
 def degenerating_bubble():
-    """A pure film bubble at prescribed volume started inflated and rough: the mesh degenerates and the
-    residual stops falling although kinetic damping keeps removing energy (a stall; see test_constraints)."""
+    """A pure film bubble at prescribed volume started inflated and rough: the mesh degenerates and
+    the residual stops falling although kinetic damping keeps removing energy (a stall; see
+    test_constraints)."""
     from weingarten.elements.volume import volume_ref
 
     X, F = icosphere(3)
@@ -99,9 +103,10 @@ def degenerating_bubble():
 
 
 def irregular_disk(n_rings: int, a: float = 1.0, jitter: float = 0.4, seed: int = 0):
-    """A disk of radius a (m) meshed irregularly: the equilateral lattice of spacing a/n_rings, each interior node
-    moved at random by up to jitter/2 of a spacing, 6 n_rings nodes evenly on the rim, Delaunay-triangulated
-    counter-clockwise (normals +z).  (nodes (n, 3), triangles (t, 3), rim node indices)."""
+    """A disk of radius a (m) meshed irregularly: the equilateral lattice of spacing a/n_rings, each
+    interior node moved at random by up to jitter/2 of a spacing, 6 n_rings nodes evenly on the rim,
+    Delaunay-triangulated counter-clockwise (normals +z).  (nodes (n, 3), triangles (t, 3), rim node
+    indices)."""
     from scipy.spatial import Delaunay
 
     rng = np.random.default_rng(seed)

@@ -1,7 +1,8 @@
 """weingarten.design.alignment: the per-triangle second fundamental form against quadrics
-(exact Hessians) and spheres (-I/R), the misalignment's closed form (s1 - s2)(k1 - k2) sin(2 phi)/2 on tensors of
-known directions, its derivative against central differences, and the optimisation of a hanging shell's q
-towards stress directions along curvature directions (the paper's closing question)."""
+(exact Hessians) and spheres (-I/R), the misalignment's closed form (s1 - s2)(k1 - k2) sin(2 phi)/2
+on tensors of known directions, its derivative against central differences, and the optimisation of
+a hanging shell's q towards stress directions along curvature directions (the paper's closing
+question)."""
 
 import numpy as np
 import pytest
@@ -16,8 +17,9 @@ from weingarten.gallery.nets import icosphere, quad_grid
 
 @pytest.mark.parametrize("n", [11, 21])
 def test_second_fundamental_form_is_the_quadric_hessian(n):
-    """z = a x^2/2 + b x y + c y^2/2 on a quad grid: at the centre the fit tends to the Hessian at second order
-    (the error falls by 3.5 or more when h halves; 0.039 at 11 x 11, 0.0097 at 21 x 21)."""
+    """z = a x^2/2 + b x y + c y^2/2 on a quad grid: at the centre the fit tends to the Hessian at
+    second order (the error falls by 3.5 or more when h halves; 0.039 at 11 x 11, 0.0097 at 21 x
+    21)."""
     H = np.array([[0.6, 0.2], [0.2, -1.2]])
     errs = []
     for m_ in (n, 2 * n - 1):
@@ -35,7 +37,8 @@ def test_second_fundamental_form_is_the_quadric_hessian(n):
 
 
 def test_second_fundamental_form_of_a_sphere():
-    """Outward normals: b = -I/R on every triangle of an icosphere, to 2 % at 1280 triangles (the folds' sign)."""
+    """Outward normals: b = -I/R on every triangle of an icosphere, to 2 % at 1280 triangles (the
+    folds' sign)."""
     m = icosphere(3, 2.0)
     st, w, _, _ = stencils(m.triangles, np.zeros((0, 2), int), len(m.nodes))
     _, b, n, _ = tensors(m.nodes[st], w, np.zeros((len(st), 3)))
@@ -44,8 +47,9 @@ def test_second_fundamental_form_of_a_sphere():
 
 
 def test_misalignment_is_its_closed_form():
-    """c = n . axial(sigma b - b sigma) = (s1 - s2)(k1 - k2) sin(2 phi)/2 for tangent tensors, phi from the first
-    curvature direction d to the first stress direction t1 about n (here d is t1 turned by psi: phi = -psi)."""
+    """c = n . axial(sigma b - b sigma) = (s1 - s2)(k1 - k2) sin(2 phi)/2 for tangent tensors, phi
+    from the first curvature direction d to the first stress direction t1 about n (here d is t1
+    turned by psi: phi = -psi)."""
     rng = np.random.default_rng(0)
     k = 50
     n = rng.normal(size=(k, 3))
@@ -104,10 +108,10 @@ def test_alignment_derivative_matches_central_differences():
 
 
 def test_hanging_shell_stress_turns_towards_curvature():
-    """Figures 1-5's shell (9 x 9, no openings): adjusting q (bounds 0.5..2 q0) lowers the area-weighted mean
-    angle between the springs' principal stress and the principal curvature directions at least threefold in 40
-    iterations (measured 17.4 to 4.8 degrees; the shape moves by 18 % of its sag: the report shows both), at an
-    equilibrium, the springs still in tension."""
+    """Figures 1-5's shell (9 x 9, no openings): adjusting q (bounds 0.5..2 q0) lowers the
+    area-weighted mean angle between the springs' principal stress and the principal curvature
+    directions at least threefold in 40 iterations (measured 17.4 to 4.8 degrees; the shape moves by
+    18 % of its sag: the report shows both), at an equilibrium, the springs still in tension."""
     net = _shell()
     eq = solve(net)
     a0 = angles(eq.X, net.triangles, net.springs, net.q)
@@ -130,10 +134,12 @@ def test_hanging_shell_stress_turns_towards_curvature():
 
 
 def test_saddle_spring_and_film_net_turns_towards_curvature():
-    """The doubly-curved (anticlastic) spring-and-film net (cases.saddle_net, 9 x 9): its one-way diagonals put
-    the springs' stress directions near 45 degrees off the curvature directions; q within 0.1..10 q0 turns them
-    (the mean angle falls at least fivefold in 40 iterations; measured 41 to 6 degrees at 13 x 13), P and M of
-    (12) stay positive, and the triangles left with the largest angles have springs' stress more nearly isotropic
+    """The doubly-curved (anticlastic) spring-and-film net (cases.saddle_net, 9 x 9): its one-way
+    diagonals put the springs' stress directions near 45 degrees off the curvature directions; q
+    within 0.1..10 q0 turns them (the mean angle falls at least fivefold in 40 iterations; measured
+    41 to 6 degrees at 13 x 13), P and M of
+    (12) stay positive, and the triangles left with the largest angles have springs' stress more
+         nearly isotropic
     than the net's median (the measure's way out)."""
     from weingarten.gallery.design_cases import alignment_study
 

@@ -1,8 +1,8 @@
 """weingarten.solvers.amg: our own smoothed-aggregation multigrid.  Each numba kernel against
-its plain reference (aggregation's three passes in Python, Gauss-Seidel as a triangular solve, the products and
-residual against scipy), on ordinary and degenerate matrices (an isolated node, a 1 x 1 matrix, positive
-off-diagonals of a coarse level); the V-cycle a symmetric preconditioner; the solve against the direct solve;
-iterations roughly constant under refinement; refusals."""
+its plain reference (aggregation's three passes in Python, Gauss-Seidel as a triangular solve, the
+products and residual against scipy), on ordinary and degenerate matrices (an isolated node, a 1 x 1
+matrix, positive off-diagonals of a coarse level); the V-cycle a symmetric preconditioner; the solve
+against the direct solve; iterations roughly constant under refinement; refusals."""
 
 import numpy as np
 import pytest
@@ -92,8 +92,8 @@ def test_vcycle_is_a_symmetric_positive_definite_preconditioner():
 
 @pytest.mark.parametrize("k", [1, 2, 3])
 def test_solve_meets_the_direct_solve(k):
-    """1, 2 or 3 right-hand sides (the coordinates) on a Delaunay net of q over 3 decades: each column to 1e-12
-    agrees with spsolve to 1e-9 relative."""
+    """1, 2 or 3 right-hand sides (the coordinates) on a Delaunay net of q over 3 decades: each
+    column to 1e-12 agrees with spsolve to 1e-9 relative."""
     A = _free_laplacian(delaunay(3000, q_decades=3)[0])
     B = np.random.default_rng(3).standard_normal((A.shape[0], k))
     s = amg.solve(A, B[:, 0] if k == 1 else B, tol=1e-12)
@@ -104,9 +104,9 @@ def test_solve_meets_the_direct_solve(k):
 
 
 def test_iterations_stay_roughly_constant_under_refinement():
-    """Grids 41^2 to 321^2 (64 x the nodes): the CG iterations to 1e-10 within a factor 1.5 (measured 11, 11, 12,
-    12 with one Gauss-Seidel sweep each way; pyamg's, two each way, 7, 8, 8, 10; a one-level method's would grow
-    8x)."""
+    """Grids 41^2 to 321^2 (64 x the nodes): the CG iterations to 1e-10 within a factor 1.5
+    (measured 11, 11, 12, 12 with one Gauss-Seidel sweep each way; pyamg's, two each way, 7, 8, 8,
+    10; a one-level method's would grow 8x)."""
     its = []
     for n in (41, 81, 161, 321):
         A = _free_laplacian(grid(n)[0])

@@ -1,5 +1,6 @@
 """The bad-input corpus: every broken net gets a ValueError naming the element and what is wrong,
-before any kernel runs; the CLI prints one line, exits non-zero, never a traceback, and writes nothing."""
+before any kernel runs; the CLI prints one line, exits non-zero, never a traceback, and writes
+nothing."""
 
 import subprocess
 import sys
@@ -153,8 +154,9 @@ def test_bad_input_raises_a_value_error_naming_it(name):
 
 
 def test_a_compression_nothing_balances_stops_as_diverged_not_converged():
-    """A compressed triangle pushes its free node away for ever; the residual relative to the growing member
-    force once looked converged (node at 1e10 m). The run now stops when the net has grown 1e4-fold."""
+    """A compressed triangle pushes its free node away for ever; the residual relative to the
+    growing member force once looked converged (node at 1e10 m). The run now stops when the net has
+    grown 1e4-fold."""
     net = wg.Net(
         nodes=[[0, 0, 0], [1, 0, 0], [0, 1, 0.1]], triangles=[[0, 1, 2]], triangle_stress=-1.0
     ).fix([0, 1])
@@ -169,8 +171,8 @@ def test_a_compression_nothing_balances_stops_as_diverged_not_converged():
         ("not json at all", "weingarten relax:"),
         ('{"format": "weingarten-net", "version": 1}', "missing key 'nodes'"),
         (
-            '{"format": "weingarten-net", "version": 1, "nodes": [[0, 0, 0], [1, 0, 0]], "springs": [[0, 1, -1]], '
-            '"fixed": [0]}',
+            '{"format": "weingarten-net", "version": 1, "nodes": [[0, 0, 0], [1, 0, 0]], '
+            '"springs": [[0, 1, -1]], "fixed": [0]}',
             "spring 0 has tension coefficient",
         ),
     ],
@@ -200,7 +202,8 @@ def test_cli_bad_input_is_one_line_without_traceback_and_writes_nothing(tmp_path
 
 
 def test_volume_triangle_with_a_node_one_past_the_end_is_refused():
-    """Off by one: a volume triangle naming node n of an n-node net (the first index out of range)."""
+    """Off by one: a volume triangle naming node n of an n-node net (the first index out of
+    range)."""
     from .nets import icosphere
 
     X, F = icosphere(1)

@@ -40,7 +40,8 @@ def test_two_bar_chain_under_a_central_load():
 
 
 def test_equal_mesh_net_hangs_with_every_bar_at_its_length():
-    """An equal-mesh (Tchebychev) net of bars under nodal weights, boundary fixed: all lengths equal."""
+    """An equal-mesh (Tchebychev) net of bars under nodal weights, boundary fixed: all lengths
+    equal."""
     net0, _ = grid(7, saddle=False)
     h = 2 / 6
     held = net0.fixed.all(axis=1)

@@ -1,7 +1,7 @@
 """weingarten.certify: the bound on a state's distance from the exact equilibrium from its
-residual, held to the true error (the direct solve for a linear net, Newton at 1e-13 for a nonlinear one), its
-smallest eigenvalue to the closed form of the grid Laplacian, and the stability verdict (the stiffness's inertia)
-to dense eigenvalues."""
+residual, held to the true error (the direct solve for a linear net, Newton at 1e-13 for a nonlinear
+one), its smallest eigenvalue to the closed form of the grid Laplacian, and the stability verdict
+(the stiffness's inertia) to dense eigenvalues."""
 
 import numpy as np
 import pytest
@@ -15,8 +15,9 @@ from weingarten.certificate import inertia
 
 @pytest.mark.parametrize("n,q", [(21, 1.0), (51, 2.5)])
 def test_lambda_min_is_the_grid_laplacian_closed_form(n, q):
-    """A grid of n x n zero-length springs held on its edge: K = q L (x) I_3 on the free nodes, whose smallest
-    eigenvalue is 8 q sin^2(pi / (2 (n - 1))) (the discrete Dirichlet Laplacian's first mode)."""
+    """A grid of n x n zero-length springs held on its edge: K = q L (x) I_3 on the free nodes,
+    whose smallest eigenvalue is 8 q sin^2(pi / (2 (n - 1))) (the discrete Dirichlet Laplacian's
+    first mode)."""
     net = grid(n, q=q)[0]
     X = wg.solve_linear(net)[0]
     c = wg.certify(net, X, np.zeros_like(X))
@@ -27,8 +28,8 @@ def test_lambda_min_is_the_grid_laplacian_closed_form(n, q):
 @pytest.mark.parametrize("n", [21, 51])
 @pytest.mark.parametrize("tol", [1e-6, 1e-9])
 def test_bound_holds_and_is_within_ten_of_the_error_on_a_linear_net(n, tol):
-    """Relaxed to tol, the distance from the direct solve is at most the bound, and the bound at most 10 times it
-    (measured 1.5 to 6.6 times at 21^2 to 101^2 from 1e-6 to 1e-8)."""
+    """Relaxed to tol, the distance from the direct solve is at most the bound, and the bound at
+    most 10 times it (measured 1.5 to 6.6 times at 21^2 to 101^2 from 1e-6 to 1e-8)."""
     net = grid(n)[0]
     exact = wg.solve_linear(net)[0]
     r = wg.relax(net, tol=tol)
@@ -39,8 +40,8 @@ def test_bound_holds_and_is_within_ten_of_the_error_on_a_linear_net(n, tol):
 
 
 def test_bound_holds_to_first_order_on_a_cable_net():
-    """Springs with a constant-tension cable (nonlinear): the bound from the stiffness at the relaxed state holds
-    against Newton's equilibrium at 1e-13 and is within 10 of the error."""
+    """Springs with a constant-tension cable (nonlinear): the bound from the stiffness at the
+    relaxed state holds against Newton's equilibrium at 1e-13 and is within 10 of the error."""
     net = NETS["cables"]()
     ref = wg.newton(net, tol=1e-13)
     r = wg.relax(net, tol=1e-7)
@@ -51,8 +52,8 @@ def test_bound_holds_to_first_order_on_a_cable_net():
 
 
 def test_inertia_counts_the_negative_eigenvalues():
-    """The pivot signs of the symmetric factorisation against dense eigenvalues of a random sparse symmetric
-    matrix with known negative eigenvalues (a shifted Laplacian)."""
+    """The pivot signs of the symmetric factorisation against dense eigenvalues of a random sparse
+    symmetric matrix with known negative eigenvalues (a shifted Laplacian)."""
     n = 12
     L = sps.diags([-np.ones(n - 1), 2 * np.ones(n), -np.ones(n - 1)], [-1, 0, 1])
     A = (sps.kron(sps.identity(n), L) + sps.kron(L, sps.identity(n))).tocsc()
@@ -64,8 +65,8 @@ def test_inertia_counts_the_negative_eigenvalues():
 
 
 def test_unstable_is_said_and_has_no_bound():
-    """A grid of struts (q < 0: the stiffness negative definite) is no stable equilibrium and gets no bound; a
-    constrained net (bars) is judged on the tangent space of its constraints."""
+    """A grid of struts (q < 0: the stiffness negative definite) is no stable equilibrium and gets
+    no bound; a constrained net (bars) is judged on the tangent space of its constraints."""
     net = grid(11, q=-1.0)[0]
     X = wg.solve_linear(net)[0]
     c = wg.certify(net, X, np.zeros_like(X))
@@ -83,9 +84,10 @@ def test_unstable_is_said_and_has_no_bound():
 )
 @pytest.mark.parametrize("tol", [1e-4, 1e-6])
 def test_bound_holds_on_constrained_and_non_symmetric_nets(name, tol):
-    """Constrained nets (the KKT system's mode split) and a net whose stiffness is not symmetric ('everything': a
-    height law; the split over singular values, stability not known): relaxed to tol, the distance from Newton's
-    equilibrium at 1e-13 is at most the bound and the bound at most 10 times it (measured 1.00 to 1.47)."""
+    """Constrained nets (the KKT system's mode split) and a net whose stiffness is not symmetric
+    ('everything': a height law; the split over singular values, stability not known): relaxed to
+    tol, the distance from Newton's equilibrium at 1e-13 is at most the bound and the bound at most
+    10 times it (measured 1.00 to 1.47)."""
     net = NETS[name]()
     ref = wg.newton(net, tol=1e-13)
     r = wg.relax(net, tol=tol)
@@ -111,9 +113,9 @@ def _split_cases():
 
 @pytest.mark.parametrize("case", range(4))
 def test_mode_split_bounds_the_solve(case):
-    """_split_bound against the dense solve ||A^-1 b||: at least it, and within 10 of it, for definite,
-    indefinite (the KKT case: |lambda| nearest 0) and non-symmetric matrices (singular values) of 144 unknowns
-    (shift-invert Lanczos) and a small one (dense), b random."""
+    """_split_bound against the dense solve ||A^-1 b||: at least it, and within 10 of it, for
+    definite, indefinite (the KKT case: |lambda| nearest 0) and non-symmetric matrices (singular
+    values) of 144 unknowns (shift-invert Lanczos) and a small one (dense), b random."""
     from weingarten.certificate import _split_bound
 
     cases, rng = _split_cases()
@@ -126,8 +128,9 @@ def test_mode_split_bounds_the_solve(case):
 
 
 def _normal_newton(net, X0, iterations=8):
-    """The equilibrium reached from X0 with film nodes moving along their normals at X0 only (certify's
-    reduction): Newton on T^T f(X0 + T y) = 0, a dense-free sparse solve per step; (X, ||T y||)."""
+    """The equilibrium reached from X0 with film nodes moving along their normals at X0 only
+    (certify's reduction): Newton on T^T f(X0 + T y) = 0, a dense-free sparse solve per step;
+    (X, ||T y||)."""
     from scipy.sparse.linalg import spsolve
 
     from weingarten.certificate import _reduction
@@ -160,12 +163,13 @@ def _normal_newton(net, X0, iterations=8):
     ],
 )
 def test_every_result_has_a_bound_within_ten_of_the_error_on_the_scenes(name):
-    """The scenes relaxed to 1e-5 (not their tolerance: an error well above rounding): Result.certificate (made on
-    first use) bounds the distance from Newton's equilibrium reached from the relaxed state at 1e-13, within a
-    factor 10 (measured 1.0 to 1.9).  For film scenes the distance is along the normals from the equilibrium
-    reached with the film nodes moving along them (the certified error: the tangential place of a film node is
-    the regularisation's; measured 1.0 to 1.8).  weingarten-sphere is left out here (a volume: the normal-only
-    reference would need its KKT system); its stability is tested above."""
+    """The scenes relaxed to 1e-5 (not their tolerance: an error well above rounding):
+    Result.certificate (made on first use) bounds the distance from Newton's equilibrium reached
+    from the relaxed state at 1e-13, within a factor 10 (measured 1.0 to 1.9).  For film scenes the
+    distance is along the normals from the equilibrium reached with the film nodes moving along them
+    (the certified error: the tangential place of a film node is the regularisation's; measured 1.0
+    to 1.8).  weingarten-sphere is left out here (a volume: the normal-only reference would need its
+    KKT system); its stability is tested above."""
     from weingarten import scenes
 
     run = scenes.run(name, relax_options={"tol": 1e-5})
@@ -188,8 +192,8 @@ def test_every_result_has_a_bound_within_ten_of_the_error_on_the_scenes(name):
 
 
 def _film_sphere(volume: bool):
-    """Film triangles (T = 1 N/m) on an icosphere of radius 1 m, node 0 held: at the pressure 2T/R (given), or at
-    the sphere's volume (the pressure its multiplier)."""
+    """Film triangles (T = 1 N/m) on an icosphere of radius 1 m, node 0 held: at the pressure 2T/R
+    (given), or at the sphere's volume (the pressure its multiplier)."""
     from weingarten.gallery.nets import icosphere
 
     m = icosphere(2, 1.0)
@@ -207,8 +211,9 @@ def _film_sphere(volume: bool):
 
 def test_sphere_unstable_at_a_prescribed_pressure_stable_at_a_prescribed_volume():
     """Appendix D's sphere: T area - p V has, at p = 2T/R, a negative second variation along the
-    inflation (d^2/dR^2 (4 pi T R^2 - 4/3 pi p R^3) = -8 pi T), so the film sphere at a given pressure is a
-    saddle; at a given volume the inflation is constrained away and it is stable. Both from Newton's equilibrium."""
+    inflation (d^2/dR^2 (4 pi T R^2 - 4/3 pi p R^3) = -8 pi T), so the film sphere at a given
+    pressure is a saddle; at a given volume the inflation is constrained away and it is stable. Both
+    from Newton's equilibrium."""
     for volume in (False, True):
         net = _film_sphere(volume)
         r = wg.newton(net, tol=1e-11)
@@ -233,8 +238,9 @@ def test_sphere_unstable_at_a_prescribed_pressure_stable_at_a_prescribed_volume(
     ],
 )
 def test_scenes_are_stable_and_their_bounds_cover_the_tolerance(name):
-    """Every scene named here relaxes to a stable equilibrium; where a bound exists it is small (the relaxation
-    met its tolerance; 1e-8 m covers every one measured, the largest 3.9e-11 m at these defaults)."""
+    """Every scene named here relaxes to a stable equilibrium; where a bound exists it is small (the
+    relaxation met its tolerance; 1e-8 m covers every one measured, the largest 3.9e-11 m at these
+    defaults)."""
     from weingarten import scenes
 
     run = scenes.run(name)
@@ -244,8 +250,8 @@ def test_scenes_are_stable_and_their_bounds_cover_the_tolerance(name):
 
 
 def _catenoid_start(n_around, a, R=1.0, h=1.0):
-    """A soap film on a tube between rings of radius R at separation h, its nodes placed on the catenoid
-    r = a cosh(z/a) of neck a."""
+    """A soap film on a tube between rings of radius R at separation h, its nodes placed on the
+    catenoid r = a cosh(z/a) of neck a."""
     from weingarten.gallery.nets import tube
 
     m = tube(n_around, n_around // 4, R, h)
@@ -257,10 +263,10 @@ def _catenoid_start(n_around, a, R=1.0, h=1.0):
 @pytest.mark.parametrize("n_around", [24, 48])
 def test_catenoid_branches_stable_and_unstable(n_around):
     """Between rings of radius 1 at separation 1 two catenoids R = a cosh(h/2a) exist (claim
-    catenoid-film-area-separation): the larger neck (a = 0.848) stable, the smaller (a = 0.235) a saddle of index
-    1 (its axisymmetric mode).  Newton started on each converges to it (the regularised film), and the certificate
-    tells them apart: no negative pivot on the stable one, exactly one on the other; the discrete necks approach
-    the two roots."""
+    catenoid-film-area-separation): the larger neck (a = 0.848) stable, the smaller (a = 0.235) a
+    saddle of index 1 (its axisymmetric mode).  Newton started on each converges to it (the
+    regularised film), and the certificate tells them apart: no negative pivot on the stable one,
+    exactly one on the other; the discrete necks approach the two roots."""
     from scipy.optimize import brentq, minimize_scalar
 
     from weingarten._generated.closed_forms import catenoid_ring_radius
@@ -282,10 +288,11 @@ def test_catenoid_branches_stable_and_unstable(n_around):
 
 
 def test_flat_membrane_spectrum_is_the_laplacian_s_at_second_order():
-    """A flat square soap film (T = 2 N/m on [-1, 1]^2, edges held), certified along its normals: its stiffness is
-    T times the cotangent Laplacian, on this right-triangle mesh the 5-point one, so lambda_min is exactly
-    8 T sin^2(pi / (2 (n - 1))) (to 1e-10); divided by the area per node h^2 it tends to the continuum's first
-    Dirichlet mode T (pi^2/4 + pi^2/4) = T pi^2 / 2, at the observed order 2 (fitted, log error against log h)."""
+    """A flat square soap film (T = 2 N/m on [-1, 1]^2, edges held), certified along its normals:
+    its stiffness is T times the cotangent Laplacian, on this right-triangle mesh the 5-point one,
+    so lambda_min is exactly 8 T sin^2(pi / (2 (n - 1))) (to 1e-10); divided by the area per node
+    h^2 it tends to the continuum's first Dirichlet mode T (pi^2/4 + pi^2/4) = T pi^2 / 2, at the
+    observed order 2 (fitted, log error against log h)."""
     from weingarten.gallery.nets import quad_grid
 
     T, hs, errs = 2.0, [], []
@@ -305,9 +312,10 @@ def test_flat_membrane_spectrum_is_the_laplacian_s_at_second_order():
 
 @pytest.mark.parametrize("n", [31, 51])
 def test_lobpcg_path_matches_the_closed_form_and_bounds_the_error(n):
-    """certify(eigen='lobpcg'), the path taken from LOBPCG_FROM free coordinates (no factorisation: LOBPCG with
-    our multigrid's V-cycle as preconditioner): lambda_min of the springs grid is 8 q sin^2(pi / (2 (n - 1))) to
-    1e-8, and the bound holds against the direct solve within a factor 10, as the factorised path's."""
+    """certify(eigen='lobpcg'), the path taken from LOBPCG_FROM free coordinates (no factorisation:
+    LOBPCG with our multigrid's V-cycle as preconditioner): lambda_min of the springs grid is 8 q
+    sin^2(pi / (2 (n - 1))) to 1e-8, and the bound holds against the direct solve within a factor
+    10, as the factorised path's."""
     net = grid(n)[0]
     exact = wg.solve_linear(net)[0]
     r = wg.relax(net, tol=1e-6, method="dr")
@@ -321,11 +329,12 @@ def test_lobpcg_path_matches_the_closed_form_and_bounds_the_error(n):
 
 
 def test_a_straight_free_film_edge_is_not_stable():
-    """A flat square film (T = 1 N/m) held on three edges, its fourth a free edge balanced by the in-plane loads T h
-    at its nodes (an equilibrium to 3e-17), the edge nodes held in x: moving an edge node in the film's plane changes
-    the area linearly, so those motions have no stiffness at all, one per edge node (the free-edge note of the
-    scenes issue: a free edge with T > 0 is no stable equilibrium).  The certificate says so (9 zero pivots, no
-    bound), as the dense eigenvalues of the same stiffness do (9 zeros, no negative)."""
+    """A flat square film (T = 1 N/m) held on three edges, its fourth a free edge balanced by the
+    in-plane loads T h at its nodes (an equilibrium to 3e-17), the edge nodes held in x: moving an
+    edge node in the film's plane changes the area linearly, so those motions have no stiffness at
+    all, one per edge node (the free-edge note of the scenes issue: a free edge with T > 0 is no
+    stable equilibrium).  The certificate says so (9 zero pivots, no bound), as the dense
+    eigenvalues of the same stiffness do (9 zeros, no negative)."""
     from weingarten.certificate import _reduction
     from weingarten.gallery.nets import quad_grid
     from weingarten.system import forces_ref, jacobian
@@ -352,8 +361,9 @@ def test_a_straight_free_film_edge_is_not_stable():
         int((np.abs(ev) < 1e-10 * np.abs(ev).max()).sum()) == 9
         and ev.min() > -1e-10 * np.abs(ev).max()
     )
-    # free in x too (still an equilibrium): the in-plane motions couple and the edge is a saddle; the pivots of a
-    # diagonal-pivoting factorisation read 2 negative and 100 zero there, so inertia() takes the dense eigenvalues
+    # free in x too (still an equilibrium): the in-plane motions couple and the edge is a saddle;
+    # the pivots of a diagonal-pivoting factorisation read 2 negative and 100 zero there, so
+    # inertia() takes the dense eigenvalues
     net.fixed[top, 0] = False
     f = np.where(net.fixed, 0.0, forces_ref(net, net.nodes))
     c = wg.certify(net, net.nodes, f)
@@ -361,8 +371,9 @@ def test_a_straight_free_film_edge_is_not_stable():
 
 
 def test_lobpcg_path_on_an_unstable_state_falls_back_to_the_inertia():
-    """(An independent review's finding.)  On the unstable catenoid (a = 0.235) the multigrid of an indefinite
-    stiffness cannot be built; certify(eigen='lobpcg') then factorises, and says: 1 unstable mode."""
+    """(An independent review's finding.)  On the unstable catenoid (a = 0.235) the multigrid of an
+    indefinite stiffness cannot be built; certify(eigen='lobpcg') then factorises, and says: 1
+    unstable mode."""
     from scipy.optimize import brentq, minimize_scalar
 
     from weingarten._generated.closed_forms import catenoid_ring_radius

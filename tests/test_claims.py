@@ -20,8 +20,9 @@ def test_claim(cid):
             r.printed,
             r.corrected,
         )
-    # (no time limit here: speed is measured by `weingarten verify`, whose table and report give each claim's
-    # seconds; a timed test fails on a loaded machine -- B-normal-rate took 12.9 s beside a benchmark)
+    # (no time limit here: speed is measured by `weingarten verify`, whose table and report give
+    # each claim's seconds; a timed test fails on a loaded machine -- B-normal-rate took 12.9 s
+    # beside a benchmark)
 
 
 def test_registry_is_complete_and_well_formed():
@@ -103,8 +104,9 @@ def test_codazzi_equals_equilibrium_is_present():
 
 
 def test_errata_say_their_kind_and_a_shared_slip_has_one_kind():
-    """Each erratum is substantive, typesetting or notation; claims inheriting one slip (the 8TSH of P in three
-    printed lines) share its id, so the slip is counted once, and they agree on its kind."""
+    """Each erratum is substantive, typesetting or notation; claims inheriting one slip (the 8TSH of
+    P in three printed lines) share its id, so the slip is counted once, and they agree on its
+    kind."""
     from derivations.claims import ERRATUM_KINDS
 
     errata = [c for c in CLAIMS.values() if c.expected == "erratum"]
@@ -133,8 +135,9 @@ def test_errata_say_their_kind_and_a_shared_slip_has_one_kind():
 
 
 def test_claim_texts_hold_no_control_characters():
-    """A LaTeX string typed without its r prefix loses its backslashes to escapes (\\t, \\a, \\b became a tab, a bell
-    and a backspace in C9-product-determinant's statement): no claim text may hold a control character."""
+    """A LaTeX string typed without its r prefix loses its backslashes to escapes (\\t, \\a, \\b
+    became a tab, a bell and a backspace in C9-product-determinant's statement): no claim text may
+    hold a control character."""
     for c in CLAIMS.values():
         for text in (c.statement, c.printed, c.corrected, c.assumptions):
             assert not any(ord(ch) < 32 for ch in text or ""), (c.id, text)

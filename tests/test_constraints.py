@@ -74,9 +74,9 @@ def test_bubble_at_prescribed_volume_satisfies_2TH_2SK_p(S):
     (the multiplier) satisfy 2TH + 2SK + p = 0 with H = -1/R, K = 1/R^2 (outward normal), i.e.
     p = 2T/R - 2S/R^2; the error falls under refinement.
 
-    Refinement stops at two levels: from three subdivisions on, the pure isotropic-stress mesh degenerates
-    (zero in-plane stiffness lets triangles collapse; minimum area 7e-8 after 40000 iterations), a known
-    open problem of the solver (see the CHANGELOG)."""
+    Refinement stops at two levels: from three subdivisions on, the pure isotropic-stress mesh
+    degenerates (zero in-plane stiffness lets triangles collapse; minimum area 7e-8 after 40000
+    iterations), a known open problem of the solver (see the CHANGELOG)."""
     T, R0 = 1.0, 1.0
     errs = []
     for sub in (1, 2):
@@ -138,7 +138,8 @@ def _square():
 def test_slides_given_by_keyword_are_sorted_normalised_and_checked():
     X = _square()
     # node 3 on two planes, the entries out of node order and the normals not of unit length
-    # (node 3 on the planes z = 0.3 and x = 1, node 1 on z = 0): y3 = (y0 + y1 + y2)/3 and node 1 under node 3
+    # (node 3 on the planes z = 0.3 and x = 1, node 1 on z = 0): y3 = (y0 + y1 + y2)/3 and node 1
+    # under node 3
     X[3, 2] = 0.3
     net = wg.Net(
         nodes=X,
@@ -192,7 +193,8 @@ def test_volume_fields_given_by_keyword_are_checked():
 
 
 def test_a_film_of_zero_stress_beside_springs_and_a_volume_relaxes():
-    """Triangles that carry no stress compile no film code, but still enclose the volume: a spring balloon."""
+    """Triangles that carry no stress compile no film code, but still enclose the volume: a spring
+    balloon."""
     X, F = icosphere(1)
     e = np.unique(
         np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1), axis=0
@@ -204,9 +206,9 @@ def test_a_film_of_zero_stress_beside_springs_and_a_volume_relaxes():
 
 
 def test_direct_solve_with_sliding_nodes_matches_relaxation():
-    """solve_linear's sliding branch (planes of general normal and lines) against dynamic relaxation with the same
-    constraints projected step by step, under nodal loads and springs of varied q (each node starts on its surface:
-    validate() requires it)."""
+    """solve_linear's sliding branch (planes of general normal and lines) against dynamic relaxation
+    with the same constraints projected step by step, under nodal loads and springs of varied q
+    (each node starts on its surface: validate() requires it)."""
     net, _ = grid(10)
     X = net.nodes
     rng = np.random.default_rng(5)

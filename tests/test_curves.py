@@ -1,7 +1,7 @@
 """Nodes sliding on curves (compas_fd's constrained-on-curve example).  Held to
-the exact answer: a node held by one zero-length spring to a fixed point settles at the curve's point nearest
-that point (found here by dense sampling of every segment), and Newton's KKT solution of a net whose rim slides on
-a closed curve agrees with relax."""
+the exact answer: a node held by one zero-length spring to a fixed point settles at the curve's
+point nearest that point (found here by dense sampling of every segment), and Newton's KKT solution
+of a net whose rim slides on a closed curve agrees with relax."""
 
 import numpy as np
 import pytest
@@ -10,8 +10,8 @@ import weingarten as wg
 
 
 def test_a_bead_on_a_bent_curve_settles_at_the_nearest_point():
-    """An L-shaped polyline: the bead starts on the first leg and must pass the corner to reach the only point of
-    the curve where the distance to the anchor is stationary (on the second leg)."""
+    """An L-shaped polyline: the bead starts on the first leg and must pass the corner to reach the
+    only point of the curve where the distance to the anchor is stationary (on the second leg)."""
     P = np.array([[0, 0, 0], [2, 0, 0], [2, 2, 0.0]])
     anchor = np.array([2.6, 0.7, 0.4])
     t = np.linspace(0, 1, 200001)[:, None]
@@ -29,8 +29,9 @@ def test_a_bead_on_a_bent_curve_settles_at_the_nearest_point():
 
 
 def test_rim_sliding_on_a_closed_curve_relax_agrees_with_newton():
-    """A triangulated disk of zero-length springs with a weight load; its rim nodes slide on a closed polygon of
-    the rim circle lifted on a saddle (z = 0.3 (x^2 - y^2)): relax and Newton reach the same equilibrium."""
+    """A triangulated disk of zero-length springs with a weight load; its rim nodes slide on a
+    closed polygon of the rim circle lifted on a saddle (z = 0.3 (x^2 - y^2)): relax and Newton
+    reach the same equilibrium."""
     from weingarten.gallery.nets import disk_film
 
     m = disk_film(5, 1.0)
@@ -75,7 +76,8 @@ def test_curve_input_is_checked():
 
 
 def test_three_curves_keep_their_nodes_through_json():
-    """Each curve keeps its own nodes when more are added (a second curve's nodes once slid on the first)."""
+    """Each curve keeps its own nodes when more are added (a second curve's nodes once slid on the
+    first)."""
     X = np.array([[0.5, 0, 0], [0.2, 0, 0], [0.5, 2, 0], [0.7, 2, 0], [0.5, 4, 0], [0.1, 4, 0]])
     net = wg.Net(nodes=X)
     for k in range(3):

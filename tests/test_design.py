@@ -1,8 +1,9 @@
 """weingarten.design: the equilibrium's derivatives over every element group held to central
-differences of re-solved equilibria and by their Taylor remainder (order 2); the springs-only case to the
-closed-form derivative of the direct solve (weingarten.design.springs_adjoint); refusals; the optimiser on Liew's arch against
-the exact discrete optimum and the continuum closed form (derivations/design.py), with a constraint, and the
-recovery of known force densities and film stresses from a shape."""
+differences of re-solved equilibria and by their Taylor remainder (order 2); the springs-only case
+to the closed-form derivative of the direct solve (weingarten.design.springs_adjoint); refusals; the
+optimiser on Liew's arch against the exact discrete optimum and the continuum closed form
+(derivations/design.py), with a constraint, and the recovery of known force densities and film
+stresses from a shape."""
 
 import numpy as np
 import pytest
@@ -23,8 +24,8 @@ RNG_SEED = 11
 
 
 def _fields(net):
-    """Every differentiable field of the net's groups that its laws use (pressures and weights only where the
-    net has them: a random pressure on a closed film flips sign between triangles)."""
+    """Every differentiable field of the net's groups that its laws use (pressures and weights only
+    where the net has them: a random pressure on a closed film flips sign between triangles)."""
     out = []
     for g in net.groups.values():
         if not (len(g) or g.features()):
@@ -81,7 +82,8 @@ def _params(net, name):
 
 
 def _goals(net, rng):
-    """A mix of quantities: positions, lengths, forces and the load path, reactions (where springs meet a support)."""
+    """A mix of quantities: positions, lengths, forces and the load path, reactions (where springs
+    meet a support)."""
     X = net.nodes
     out = [G.Target(G.Positions(), 1.0, "positions", X.reshape(-1) + 0.1 * rng.normal(size=X.size))]
     if len(net.springs):
@@ -107,9 +109,9 @@ def _problem(name):
 
 @pytest.mark.parametrize("name", list(CASES))
 def test_gradient_matches_central_differences_on_every_group(name):
-    """d/d eps of the objective along a random direction of every parameter at once: adjoint against central
-    differences of re-solved equilibria (Newton to 1e-13, Richardson-extrapolated from steps 1e-4 and 5e-5: a
-    truncation error of order h^4), 1e-6 relative."""
+    """d/d eps of the objective along a random direction of every parameter at once: adjoint against
+    central differences of re-solved equilibria (Newton to 1e-13, Richardson-extrapolated from steps
+    1e-4 and 5e-5: a truncation error of order h^4), 1e-6 relative."""
     prob, theta, d = _problem(name)
     f, g = prob.objective(theta)
 
@@ -122,8 +124,8 @@ def test_gradient_matches_central_differences_on_every_group(name):
 
 @pytest.mark.parametrize("name", ["linear", "everything", "laws"])
 def test_taylor_remainder_falls_at_order_two(name):
-    """|f(theta + eps d) - f(theta) - eps grad f . d| over four decades of eps: fitted slope 2; the same with a
-    gradient 1 % wrong levels off at slope 1."""
+    """|f(theta + eps d) - f(theta) - eps grad f . d| over four decades of eps: fitted slope 2; the
+    same with a gradient 1 % wrong levels off at slope 1."""
     prob, theta, d = _problem(name)
     f0, g = prob.objective(theta)
     eps = np.logspace(-2, -5, 7)
@@ -149,7 +151,8 @@ def test_springs_only_gradient_is_the_derivative_of_the_direct_solve():
     S = gradients.sensitivities(net, X)
     dx, _ = eq.sensitivity("q")
     assert np.allclose(dx.T.reshape(S.shape), S, atol=1e-12 * np.abs(S).max())
-    # a load moves the free coordinates by L_FF^-1; a support by -L_FF^-1 L_FH: both columns of the direct solve
+    # a load moves the free coordinates by L_FF^-1; a support by -L_FF^-1 L_FH: both columns of the
+    # direct solve
     held = np.flatnonzero(net.fixed[:, 2])[:3]
     free = np.flatnonzero(~net.fixed[:, 2])
     dxs, _ = eq.sensitivity("nodes", 3 * held + 2)
@@ -166,7 +169,8 @@ def test_springs_only_gradient_is_the_derivative_of_the_direct_solve():
 
 
 def test_quantities_derivatives_match_differences_at_fixed_state():
-    """Each quantity's dh/dx against central differences of its own values (the state moved by hand)."""
+    """Each quantity's dh/dx against central differences of its own values (the state moved by
+    hand)."""
     net = _linear_net()
     eq = solve(net)
     quads = np.array([[7, 8, 14, 13], [14, 15, 21, 20]])
@@ -229,7 +233,8 @@ def test_refusals_name_the_reason():
         optimise(net, [P.force_densities(lower=5.0)], [G.load_path()])
     with pytest.raises(ValueError, match="vary the same value"):
         Problem(net, [P.force_densities([0, 1]), P.force_densities([1, 2])], [G.load_path()])
-    # a flat film: the in-plane motions of its interior nodes change no area, so nothing determines them
+    # a flat film: the in-plane motions of its interior nodes change no area, so nothing determines
+    # them
     from tests.nets import disk_film
 
     nodes, tris, rim = disk_film(2)
@@ -245,7 +250,8 @@ def _optimise_arch(nv, lumping="consistent", **kw):
 
 @pytest.mark.parametrize("nv", [6, 11, 100])
 def test_arch_meets_the_exact_discrete_optimum(nv):
-    """The optimiser's q, load path and rise against the exact discrete optimum (design-arch-load-path)."""
+    """The optimiser's q, load path and rise against the exact discrete optimum
+    (design-arch-load-path)."""
     r, rise = _optimise_arch(nv)
     N, d = nv - 1, 10.0
     Pn = d / N
@@ -257,11 +263,12 @@ def test_arch_meets_the_exact_discrete_optimum(nv):
 
 
 def test_arch_converges_to_the_continuum_at_order_two():
-    """Rise and load path errors against sqrt(3) d/4 and rho d^2/sqrt(3) (Pastrana et al. (A.2), (A.3)) fall as
-    N^-2 (fitted slope over N = 10..160).  With jax_fdm's lumping (rho d/nv on every node, supports too, so the
-    interior carries (nv - 2)/nv of the load) the load path is the exact discrete optimum for P = rho d/nv, 1.005 %
-    below the continuum's at 100 vertices (jax_fdm's test allows 1.1 %; its optimiser returns 57.1547606649 on this
-    machine), and the rise is within 0.1 % (it does not depend on P)."""
+    """Rise and load path errors against sqrt(3) d/4 and rho d^2/sqrt(3) (Pastrana et al. (A.2),
+    (A.3)) fall as N^-2 (fitted slope over N = 10..160).  With jax_fdm's lumping (rho d/nv on every
+    node, supports too, so the interior carries (nv - 2)/nv of the load) the load path is the exact
+    discrete optimum for P = rho d/nv, 1.005 % below the continuum's at 100 vertices (jax_fdm's test
+    allows 1.1 %; its optimiser returns 57.1547606649 on this machine), and the rise is within 0.1 %
+    (it does not depend on P)."""
     ns = np.array([11, 21, 41, 81, 161])
     errs_lp, errs_rise = [], []
     for nv in ns:
@@ -279,8 +286,8 @@ def test_arch_converges_to_the_continuum_at_order_two():
 
 @pytest.mark.parametrize("method", ["SLSQP", "trust-constr"])
 def test_arch_with_its_rise_bounded(method):
-    """Least load path with the rise held to at most 3 m (the free optimum is 4.33 m): the bound is active and
-    the load path is the closed form's at that rise, Q = P N^2/(8 rise) (N even)."""
+    """Least load path with the rise held to at most 3 m (the free optimum is 4.33 m): the bound is
+    active and the load path is the closed form's at that rise, Q = P N^2/(8 rise) (N even)."""
     nv, d = 21, 10.0
     N, Pn = nv - 1, d / (nv - 1)
     net = arch(nv)
@@ -302,8 +309,8 @@ def test_arch_with_its_rise_bounded(method):
 
 # ---------------------------------------------------------------------- recovering known parameters
 def test_recovers_force_densities_from_the_shape():
-    """A net relaxed with random q; its shape the target; from a start 50 % off, q to 1e-8 relative (the springs
-    with both ends held do not act on the shape and are left out)."""
+    """A net relaxed with random q; its shape the target; from a start 50 % off, q to 1e-8 relative
+    (the springs with both ends held do not act on the shape and are left out)."""
     rng = np.random.default_rng(4)
     net, _ = grid(8)
     net.q[:] = rng.uniform(0.5, 2.0, len(net.q))
@@ -322,8 +329,8 @@ def test_recovers_force_densities_from_the_shape():
 
 
 def test_recovers_force_densities_and_film_stress():
-    """Springs and film triangles (four stress groups) relaxed with random q and T; from a start 50 % off, both
-    to 1e-8 relative."""
+    """Springs and film triangles (four stress groups) relaxed with random q and T; from a start
+    50 % off, both to 1e-8 relative."""
     rng = np.random.default_rng(5)
     m, X, tri = _grid(7)
     net = wg.Net(nodes=X, springs=m.edges, q=rng.uniform(0.5, 2, len(m.edges)), triangles=tri).fix(
@@ -353,8 +360,8 @@ def test_recovers_force_densities_and_film_stress():
 
 # ---------------------------------------------------------------------- the command line
 def test_design_command_writes_the_optimised_net(tmp_path, capsys):
-    """`weingarten design` on the rise-bounded arch: the net written with the closed form's q, the history, the
-    relaxed .vtu; a misspelt key is an error naming the nearest one."""
+    """`weingarten design` on the rise-bounded arch: the net written with the closed form's q, the
+    history, the relaxed .vtu; a misspelt key is an error naming the nearest one."""
     import json
 
     from weingarten.cli.main import main
@@ -393,8 +400,9 @@ def test_design_command_writes_the_optimised_net(tmp_path, capsys):
 
 
 def test_equilibrium_fit_is_the_exact_shape_fit():
-    """The parameters that balance the net at a shape it reached with random q and film T: found by one sparse
-    linear solve (force-linear fields), to 1e-10; optimise(start='equilibrium') starts there and stops."""
+    """The parameters that balance the net at a shape it reached with random q and film T: found by
+    one sparse linear solve (force-linear fields), to 1e-10; optimise(start='equilibrium') starts
+    there and stops."""
     rng = np.random.default_rng(6)
     m, X, tri = _grid(7)
     net = wg.Net(
@@ -427,7 +435,8 @@ def test_equilibrium_fit_is_the_exact_shape_fit():
 
 
 def test_matrix_free_jacobian_matches_the_matrix():
-    """The least-squares Jacobian as a LinearOperator (forward and adjoint solves) against the dense one."""
+    """The least-squares Jacobian as a LinearOperator (forward and adjoint solves) against the dense
+    one."""
     net = _linear_net()
     goals = [G.Target(G.Positions(), 1.0, "", 0.0), G.Target(G.Forces(np.arange(6)), 2.0, "", 0.0)]
     prob = Problem(
@@ -449,9 +458,9 @@ def test_matrix_free_jacobian_matches_the_matrix():
 
 @pytest.mark.parametrize("name", ["laws", "everything", "volume", "folds"])
 def test_film_jacobian_is_exact(name):
-    """films.triangle_jacobian (claim discrete-triangle-stiffness) against central differences of the numpy
-    reference forces, on perturbed states of nets with stress, weight, pressure and both height laws (2e-8 of
-    the largest entry: the differences' own accuracy)."""
+    """films.triangle_jacobian (claim discrete-triangle-stiffness) against central differences of
+    the numpy reference forces, on perturbed states of nets with stress, weight, pressure and both
+    height laws (2e-8 of the largest entry: the differences' own accuracy)."""
     net = CASES[name]()
     g = net.group("films")
     X = net.nodes + 0.05 * np.random.default_rng(0).normal(size=net.nodes.shape)
@@ -460,8 +469,9 @@ def test_film_jacobian_is_exact(name):
 
 
 def test_design_inputs_are_refused_with_the_reason():
-    """A pinned parameter, conflicting goal keys, a bound in a goal, redundant constraints: each a ValueError
-    naming it; Reactions() defaults to every held node; a Net does not alias the caller's arrays."""
+    """A pinned parameter, conflicting goal keys, a bound in a goal, redundant constraints: each a
+    ValueError naming it; Reactions() defaults to every held node; a Net does not alias the caller's
+    arrays."""
     from weingarten.io import design_problem as dp
 
     with pytest.raises(ValueError, match="a value held fixed is not a parameter"):
@@ -501,8 +511,8 @@ def test_design_inputs_are_refused_with_the_reason():
 
 @pytest.mark.parametrize("name", ["folds", "everything"])
 def test_fold_jacobian_is_exact(name):
-    """folds.fold_jacobian and fold_angle_gradient against central differences of the numpy reference (forces and
-    angles) on perturbed states (2e-8 of the largest entry)."""
+    """folds.fold_jacobian and fold_angle_gradient against central differences of the numpy
+    reference (forces and angles) on perturbed states (2e-8 of the largest entry)."""
     from weingarten.elements.folds import fold_angle_gradient, fold_angle_ref
 
     net = CASES[name]()
@@ -523,8 +533,9 @@ def test_fold_jacobian_is_exact(name):
 
 
 def test_fold_angle_gradient_is_the_generated_closed_form():
-    """weingarten.elements.folds.fold_angle_gradient (numpy, vectorised) against the generated fold_angle_gradient
-    that the claim design-fold-angle-gradient proves, on every fold of a perturbed net (to 1e-12 relative)."""
+    """weingarten.elements.folds.fold_angle_gradient (numpy, vectorised) against the generated
+    fold_angle_gradient that the claim design-fold-angle-gradient proves, on every fold of a
+    perturbed net (to 1e-12 relative)."""
     from weingarten._generated.closed_forms import fold_angle_gradient as generated
     from weingarten.elements.folds import fold_angle_gradient
 
@@ -538,8 +549,9 @@ def test_fold_angle_gradient_is_the_generated_closed_form():
 
 
 def test_elastic_bar_force_derivative_is_the_generated_closed_form():
-    """elastic_bars.force_derivative (elastic_length, elastic_EA) is the generated elastic_bar_tension_derivatives
-    (claim design-parameter-derivatives) times the unit vector, bar by bar."""
+    """elastic_bars.force_derivative (elastic_length, elastic_EA) is the generated
+    elastic_bar_tension_derivatives (claim design-parameter-derivatives) times the unit vector, bar
+    by bar."""
     from weingarten._generated.closed_forms import elastic_bar_tension_derivatives as generated
 
     net = CASES["elastic-bars"]()

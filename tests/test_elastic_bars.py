@@ -1,5 +1,6 @@
-"""Elastic bars (weingarten/elements/elastic_bars.py, tension EA (L - L0)/L0): the exact two-bar truss, a space
-truss against the direct linearised solve, the kernels against their numpy reference, and bad input."""
+"""Elastic bars (weingarten/elements/elastic_bars.py, tension EA (L - L0)/L0): the exact two-bar
+truss, a space truss against the direct linearised solve, the kernels against their numpy reference,
+and bad input."""
 
 import mpmath as mp
 import numpy as np
@@ -14,7 +15,8 @@ from .test_newton import space_truss
 
 
 def two_bar_truss(a, h0, EA, P):
-    """Supports at (-a, 0, 0), (a, 0, 0), apex at (0, 0, h0), bars at rest, a load P (N) down on the apex."""
+    """Supports at (-a, 0, 0), (a, 0, 0), apex at (0, 0, h0), bars at rest, a load P (N) down on the
+    apex."""
     L0 = float(np.hypot(a, h0))
     net = wg.Net(
         nodes=[[-a, 0, 0], [0, 0, h0], [a, 0, 0]],
@@ -28,7 +30,8 @@ def two_bar_truss(a, h0, EA, P):
 
 def apex_height(a, h0, EA, P):
     """The apex height z of the loaded truss at 50 digits: vertical balance -2 t z / L - P = 0 with
-    t = EA (L - L0)/L0, L = sqrt(a^2 + z^2), on the branch that starts at z = h0 (mpmath findroot)."""
+    t = EA (L - L0)/L0, L = sqrt(a^2 + z^2), on the branch that starts at z = h0 (mpmath
+    findroot)."""
     with mp.workdps(50):
         a_, h_, EA_, P_ = (mp.mpf(v) for v in (a, h0, EA, P))
         L0 = mp.sqrt(a_**2 + h_**2)
@@ -42,8 +45,9 @@ def apex_height(a, h0, EA, P):
 
 @pytest.mark.parametrize("P", [0.01, 0.5, 2.0])
 def test_two_bar_truss_matches_the_exact_apex_height(P):
-    """Loads below the snap-through load (about 3.8 N here): the apex stays on the branch it started on.
-    tol 1e-11: t = EA (L - L0)/L0 loses log10(L0/(L - L0)) digits to the difference, 4 at P = 0.01."""
+    """Loads below the snap-through load (about 3.8 N here): the apex stays on the branch it started
+    on. tol 1e-11: t = EA (L - L0)/L0 loses log10(L0/(L - L0)) digits to the difference, 4 at P =
+    0.01."""
     a, h0, EA = 1.0, 0.5, 100.0
     net = two_bar_truss(a, h0, EA, P)
     z = apex_height(a, h0, EA, P)
@@ -59,9 +63,9 @@ def test_two_bar_truss_matches_the_exact_apex_height(P):
 
 
 def test_space_truss_approaches_the_linearised_solve_at_first_order_in_the_load():
-    """u from relax against u_lin = K^-1 P with K = sum (EA/L0) e e^T at the unloaded geometry (the bars at
-    rest carry no tension, so there is no geometric stiffness): the difference is the geometric nonlinearity,
-    O(P) relative to u -- it halves when the load halves."""
+    """u from relax against u_lin = K^-1 P with K = sum (EA/L0) e e^T at the unloaded geometry (the
+    bars at rest carry no tension, so there is no geometric stiffness): the difference is the
+    geometric nonlinearity, O(P) relative to u -- it halves when the load halves."""
     errs, loads = [], (0.04, 0.02, 0.01)
     for P in loads:
         net = space_truss(5, EA=100.0, P=P)

@@ -2,11 +2,13 @@
 
 - its Jacobian d f/d x against central finite differences, and by its Taylor remainder
   |f(x + e d) - f(x) - e J d| falling at order 2 over four decades of e;
-- a constraint group's gradient dc/dx and Hessian sum mu d2c against finite differences and Taylor remainders;
+- a constraint group's gradient dc/dx and Hessian sum mu d2c against finite differences and Taylor
+  remainders;
 - the generated driver's forces (numba kernels) against the group's numpy reference forces;
 - JSON out and back in giving the same fields.
 
-EXAMPLES must hold one builder per registered group: a new group fails here until it brings its example."""
+EXAMPLES must hold one builder per registered group: a new group fails here until it brings its
+example."""
 
 import numpy as np
 import pytest
@@ -127,12 +129,14 @@ def test_every_group_has_an_example():
 
 
 def _groups(forces_only=False):
-    """The examples as test parameters; forces_only: the groups with forces of their own (a constraint's force is
-    its multiplier's, and its projection kernels are held to their references in test_kernels_more)."""
+    """The examples as test parameters; forces_only: the groups with forces of their own (a
+    constraint's force is its multiplier's, and its projection kernels are held to their references
+    in test_kernels_more)."""
     out = []
     for name in GROUPS:
         if issubclass(GROUPS[name], ProjectionGroup) and not forces_only == "json":
-            continue  # no forces or Jacobian of its own: test_kernels_more holds it to its reference
+            # no forces or Jacobian of its own: test_kernels_more holds it to its reference
+            continue
         if not (forces_only is True and issubclass(GROUPS[name], ConstraintGroup)):
             out.append(pytest.param(name, EXAMPLES[name], id=name))
     out.append(pytest.param("films", lambda: _films(law=True), id="films-laws"))
@@ -153,7 +157,8 @@ def _fd_jacobian(fun, X, h):
 
 
 def _taylor_order(fun, J, X, d):
-    """Slope of log |f(x + e d) - f(x) - e J d| against log e over e = 1e-2 .. 1e-5 (four decades)."""
+    """Slope of log |f(x + e d) - f(x) - e J d| against log e over e = 1e-2 .. 1e-5 (four
+    decades)."""
     eps = 10.0 ** -np.arange(2, 6)
     f0 = fun(X).ravel()
     rem = [np.linalg.norm(fun(X + e * d).ravel() - f0 - e * (J @ d.ravel())) for e in eps]
@@ -219,9 +224,10 @@ def test_json_round_trip_keeps_every_field(name, make):
 
 
 def _stiffness_ratio(net, name, X=None):
-    """Largest |eigenvalue| of D^-1/2 J D^-1/2, J = df/dx of group `name` (exact), D = the driver's stiffness bound
-    kd per node (masses m = (dt^2/2) kd safety at dt = 1, safety = 1).  Leapfrog with these masses is stable
-    while dt^2 lambda_max(M^-1 K) < 4, i.e. while this ratio stays below 2."""
+    """Largest |eigenvalue| of D^-1/2 J D^-1/2, J = df/dx of group `name` (exact), D = the driver's
+    stiffness bound kd per node (masses m = (dt^2/2) kd safety at dt = 1, safety = 1).  Leapfrog
+    with these masses is stable while dt^2 lambda_max(M^-1 K) < 4, i.e. while this ratio stays
+    below 2."""
     X = net.nodes if X is None else X
     drv = driver(net.features)
     n = len(X)
@@ -234,9 +240,10 @@ def _stiffness_ratio(net, name, X=None):
 
 @pytest.mark.parametrize("name, make", _groups(forces_only=True))
 def test_masses_satisfy_the_leapfrog_stability_condition(name, make):
-    """The exact Jacobian against the stiffness bound the masses are built from: ratio <= 2 (the leapfrog limit).
-    Zero-length springs sit at the limit (lambda_max of q [[I, -I], [-I, I]] is 2q, the bound q per node: the
-    relaxation's safety 1.1 is the margin), so a spring bound any lower fails here."""
+    """The exact Jacobian against the stiffness bound the masses are built from: ratio <= 2 (the
+    leapfrog limit). Zero-length springs sit at the limit (lambda_max of q [[I, -I], [-I, I]] is 2q,
+    the bound q per node: the relaxation's safety 1.1 is the margin), so a spring bound any lower
+    fails here."""
     net = make()
     assert _stiffness_ratio(net, name) <= 2.0 * (1 + 1e-9)
 
@@ -251,9 +258,10 @@ def test_masses_satisfy_the_leapfrog_stability_condition(name, make):
     ids=["T", "T-p", "T-w"],
 )
 def test_film_stiffness_bound_covers_its_triangle_with_a_margin_of_two(kw):
-    """One triangle at a time, ordinary, needle-like and nearly collapsed: lambda_max of the triangle's exact
-    Jacobian is at most its bound |T| (l0^2 + l1^2 + l2^2)/(4A) + |p| (l0 + l1 + l2)/3 + |w| lmax/2 per node
-    (measured sup 1.001 of it, on needles), half the leapfrog limit: a film bound halved fails here."""
+    """One triangle at a time, ordinary, needle-like and nearly collapsed: lambda_max of the
+    triangle's exact Jacobian is at most its bound |T| (l0^2 + l1^2 + l2^2)/(4A) + |p| (l0 + l1 +
+    l2)/3 + |w| lmax/2 per node (measured sup 1.001 of it, on needles), half the leapfrog limit: a
+    film bound halved fails here."""
     rng = np.random.default_rng(7)
     worst = 0.0
     for k in range(300):
@@ -269,7 +277,8 @@ def test_film_stiffness_bound_covers_its_triangle_with_a_margin_of_two(kw):
 
 @pytest.mark.parametrize("name, make", _groups(forces_only=True))
 def test_driver_largest_member_force_matches_numpy_reference(name, make):
-    """The residual's scale: the driver's max_member_force (numba) against the group's max_force_ref (numpy)."""
+    """The residual's scale: the driver's max_member_force (numba) against the group's max_force_ref
+    (numpy)."""
     net = make()
     drv = driver(net.features)
     got = drv.max_member_force(net.nodes.reshape(-1).copy(), *pack(net).values())
@@ -279,8 +288,9 @@ def test_driver_largest_member_force_matches_numpy_reference(name, make):
     assert ref > 0 and abs(got - ref) <= 1e-12 * ref, (got, ref)
 
 
-#: the leapfrog ratio measured on each example (test_masses_satisfy_the_leapfrog_stability_condition): a bound
-#: made twice as conservative halves it, and DR needs sqrt(2) times the iterations
+#: the leapfrog ratio measured on each example
+#: (test_masses_satisfy_the_leapfrog_stability_condition): a bound made twice as conservative halves
+#: it, and DR needs sqrt(2) times the iterations
 MEASURED_RATIO = {
     "springs": 2.0,
     "films": 0.365,
@@ -292,16 +302,17 @@ MEASURED_RATIO = {
 
 @pytest.mark.parametrize("name, make", _groups(forces_only=True))
 def test_masses_are_not_needlessly_heavy(name, make):
-    """The stiffness bound is not wasteful either: the ratio stays within 25 % of the value measured when the
-    bounds were last reviewed (a bound doubled, or a term counted twice, drops it by half)."""
+    """The stiffness bound is not wasteful either: the ratio stays within 25 % of the value measured
+    when the bounds were last reviewed (a bound doubled, or a term counted twice, drops it by
+    half)."""
     net = make()
     assert _stiffness_ratio(net, name) >= 0.75 * MEASURED_RATIO[name]
 
 
 def test_a_group_lacking_what_its_kind_requires_fails_when_defined():
     """The kinds are base classes with the methods they need: a force group without its Jacobian, a
-    constraint group without its gradient, a group with driver code but no snippets are refused when the class
-    is defined, naming what is missing."""
+    constraint group without its gradient, a group with driver code but no snippets are refused when
+    the class is defined, naming what is missing."""
     from weingarten.elements.base import ForceGroup, ReactionGroup
 
     with pytest.raises(

@@ -1,6 +1,6 @@
 """weingarten.solvers.factor and solve_linear's factorisations: CHOLMOD where installed and
-the matrix definite, SuperLU otherwise, each against scipy's spsolve; one factorisation per distinct set of free
-coordinates."""
+the matrix definite, SuperLU otherwise, each against scipy's spsolve; one factorisation per distinct
+set of free coordinates."""
 
 import numpy as np
 import pytest
@@ -30,7 +30,8 @@ def _laplacian_2d(n):
 )
 @pytest.mark.parametrize("sign", [1.0, -1.0])
 def test_factor_solves_definite_matrices(backend, sign):
-    """A definite Laplacian (and its negative: a net of struts) with three right-hand sides, against spsolve."""
+    """A definite Laplacian (and its negative: a net of struts) with three right-hand sides, against
+    spsolve."""
     A = sign * _laplacian_2d(30)
     b = np.random.default_rng(0).normal(size=(A.shape[0], 3))
     f = factorise(A, symmetric=True, backend=backend)
@@ -59,7 +60,8 @@ def test_indefinite_matrix_goes_to_superlu():
 
 
 def test_non_symmetric_matrix_is_not_given_to_cholmod():
-    """By default a matrix is not taken to be symmetric: CHOLMOD, which reads one triangle, never sees it."""
+    """By default a matrix is not taken to be symmetric: CHOLMOD, which reads one triangle, never
+    sees it."""
     A = sps.csc_matrix(np.array([[4.0, 1, 0], [3, 5, 1], [0, 1, 6]]))
     f = factorise(A)
     assert f.backend == "superlu"
@@ -67,7 +69,8 @@ def test_non_symmetric_matrix_is_not_given_to_cholmod():
 
 
 def test_singular_matrix_is_refused_or_flagged():
-    """A Laplacian with no held node (a floating net) is singular: SuperLU raises, or the pivot ratio says so."""
+    """A Laplacian with no held node (a floating net) is singular: SuperLU raises, or the pivot
+    ratio says so."""
     n = 20
     A = sps.diags(
         [-np.ones(n - 1), np.r_[1, 2 * np.ones(n - 2), 1], -np.ones(n - 1)], [-1, 0, 1]
@@ -81,8 +84,9 @@ def test_singular_matrix_is_refused_or_flagged():
 
 @pytest.mark.parametrize("held", ["all", "z-only"])
 def test_solve_linear_factorises_once_per_set_of_free_coordinates(held):
-    """The grid held on its boundary in all three coordinates: one factorisation for x, y and z; some interior nodes
-    held in z only as well: two (x and y share one). The positions equal a per-coordinate spsolve."""
+    """The grid held on its boundary in all three coordinates: one factorisation for x, y and z;
+    some interior nodes held in z only as well: two (x and y share one). The positions equal a
+    per-coordinate spsolve."""
     net = grid(21)[0]
     if held == "z-only":
         net.fixed[[100, 150, 220], 2] = True

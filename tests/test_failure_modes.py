@@ -1,6 +1,7 @@
 """Solver failure modes: nets built to diverge, stall, oscillate or hit the iteration cap each
-stop by themselves with converged = False, a reason naming the mode, finite positions and the worst node;
-through the CLI each exits 1 with one line on stderr, no traceback, and nothing written to --out."""
+stop by themselves with converged = False, a reason naming the mode, finite positions and the worst
+node; through the CLI each exits 1 with one line on stderr, no traceback, and nothing written
+to --out."""
 
 import subprocess
 import sys
@@ -21,14 +22,16 @@ def line_net():
 
 
 def compression_net():
-    """A compressed film triangle with one free node: it is pushed away for ever (nothing balances it)."""
+    """A compressed film triangle with one free node: it is pushed away for ever (nothing balances
+    it)."""
     return wg.Net(
         nodes=[[0, 0, 0], [1, 0, 0], [0, 1, 0.1]], triangles=[[0, 1, 2]], triangle_stress=-1.0
     ).fix([0, 1])
 
 
 def test_undamped_relaxation_stops_as_oscillating():
-    """With viscous damping c = 0 the leapfrog conserves energy: the free node swings about the midpoint."""
+    """With viscous damping c = 0 the leapfrog conserves energy: the free node swings about the
+    midpoint."""
     r = wg.relax(line_net(), damping="viscous", viscous=0.0, stall_window=2000)
     assert not r.converged and r.reason.startswith("oscillating"), r.reason
     assert r.worst_node == 1 and np.all(np.isfinite(r.nodes))
@@ -45,14 +48,16 @@ def test_nearly_undamped_grid_oscillates(c):
 
 
 def test_a_stall_under_kinetic_damping_is_not_called_an_oscillation():
-    """Kinetic damping removes energy at every peak, so a run that does not improve is a stall (the bubble's
-    film unregularised, film_tangent='off': regularised, it converges, test_film_tangent)."""
+    """Kinetic damping removes energy at every peak, so a run that does not improve is a stall (the
+    bubble's film unregularised, film_tangent='off': regularised, it converges,
+    test_film_tangent)."""
     r = wg.relax(degenerating_bubble(), tol=1e-10, stall_window=3000, film_tangent="off")
     assert not r.converged and r.reason.startswith("stalled") and r.resets > 0, r.reason
 
 
 def test_the_same_nets_converge_with_damping():
-    """The failures are the damping's and the tolerance's, not the nets': with damping they converge."""
+    """The failures are the damping's and the tolerance's, not the nets': with damping they
+    converge."""
     for net in (line_net(), grid(10)[0]):
         r = wg.relax(net, tol=1e-12)
         assert r.converged, r.summary()
@@ -138,8 +143,8 @@ def test_cli_bad_option_values_are_one_line_errors(tmp_path):
 
 
 def test_springs_diagnose_names_a_collapsed_spring():
-    """The springs group's failure note: a spring whose length fell below 1e-9 of its start is named with its
-    nodes and both lengths (the message a diverged relaxation appends)."""
+    """The springs group's failure note: a spring whose length fell below 1e-9 of its start is named
+    with its nodes and both lengths (the message a diverged relaxation appends)."""
     import weingarten as wg
 
     X0 = np.array([[0.0, 0, 0], [1.0, 0, 0], [2.0, 0, 0], [3.0, 1, 0]])

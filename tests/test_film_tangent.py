@@ -1,15 +1,17 @@
 """Soap films on any mesh: the tangential regularisation of weingarten.elements.tangent
-(film nodes move along their normals only; zero-length springs in the tangent planes keep the triangles sound),
-held to outside results measured by mesh-independent quantities (area, the polyhedral neck radius, the volume
-under a cap), since the nodes slide:
+(film nodes move along their normals only; zero-length springs in the tangent planes keep the
+triangles sound), held to outside results measured by mesh-independent quantities (area, the
+polyhedral neck radius, the volume under a cap), since the nodes slide:
 
-- the catenoid film between two coaxial rings (R = a cosh(h/2a), the larger root; A = pi a (h + a sinh(h/a)),
-  the closed forms of claim catenoid-film-area-separation) at h/R = 0.6, 1.0, 1.2, the area and the neck radius
-  at the observed order 2 (fitted on log error against log h), every run converged at the scene's settings;
-  on a jittered mesh the neck radius at order 2;
+- the catenoid film between two coaxial rings (R = a cosh(h/2a), the larger root; A = pi a (h + a
+  sinh(h/a)), the closed forms of claim catenoid-film-area-separation) at h/R = 0.6, 1.0, 1.2, the
+  area and the neck radius at the observed order 2 (fitted on log error against log h), every run
+  converged at the scene's settings; on a jittered mesh the neck radius at order 2;
 - beyond h/R = 1.3255 no catenoid exists: the run reports that the film pinches, never converged;
-- the pressurised cap (Laplace: radius 2T/p) on an irregular Delaunay mesh: volume and area at order 2;
-- the inflated, rough bubble that stalls unregularised converges to the sphere of its volume, 2T/R = p."""
+- the pressurised cap (Laplace: radius 2T/p) on an irregular Delaunay mesh: volume and area at order
+  2;
+- the inflated, rough bubble that stalls unregularised converges to the sphere of its volume,
+  2T/R = p."""
 
 import numpy as np
 import pytest
@@ -45,8 +47,9 @@ def test_catenoid_film_area_and_neck_at_second_order(h_over_R, n_along, levels):
 
 
 def test_catenoid_film_on_a_jittered_mesh_neck_at_second_order():
-    """Nodes moved at random by up to 0.2 of a spacing: the neck radius keeps order 2; the area error stays within
-    the scene's O(h^2) bound (its sign changes with the mesh, so its fitted slope is not a rate)."""
+    """Nodes moved at random by up to 0.2 of a spacing: the neck radius keeps order 2; the area
+    error stays within the scene's O(h^2) bound (its sign changes with the mesh, so its fitted slope
+    is not a rate)."""
     neck, h = [], []
     for k, n in enumerate((12, 24, 48, 96)):
         run = scenes.run("catenoid-film", n_around=n, n_along=2 * 2**k, h_over_R=1.2, jitter=0.4)
@@ -57,8 +60,8 @@ def test_catenoid_film_on_a_jittered_mesh_neck_at_second_order():
 
 
 def test_the_fold_separation_matches_mpmath():
-    """h/R = 2t/cosh t is largest where t tanh t = 1 (claim catenoid-film-area-separation): at 50 digits
-    1.3254868...; catenoid_neck finds the stable root just below it and none just above."""
+    """h/R = 2t/cosh t is largest where t tanh t = 1 (claim catenoid-film-area-separation): at 50
+    digits 1.3254868...; catenoid_neck finds the stable root just below it and none just above."""
     import mpmath as mp
 
     mp.mp.dps = 50
@@ -84,8 +87,9 @@ def test_the_fold_separation_matches_mpmath():
     ],
 )
 def test_beyond_the_fold_the_film_pinches(h_over_R, n, n_along):
-    """Whether the neck's triangles collapse, its nodes' normals turn over (the film passing through itself) or a
-    node loses its normal (a non-finite step), the run stops as diverged and says that the film pinches."""
+    """Whether the neck's triangles collapse, its nodes' normals turn over (the film passing through
+    itself) or a node loses its normal (a non-finite step), the run stops as diverged and says that
+    the film pinches."""
     from weingarten.gallery.nets import tube
 
     m = tube(n, n_along, 1.0, h_over_R)
@@ -97,8 +101,9 @@ def test_beyond_the_fold_the_film_pinches(h_over_R, n, n_along):
 
 
 def test_pressurised_cap_on_an_irregular_mesh_at_second_order():
-    """A disk film (T, p) on a jittered Delaunay mesh, rim fixed at z = 0: the cap of Laplace's sphere R = 2T/p
-    through the rim; volume under it pi H^2 (3R - H)/3 and area 2 pi R H (H = R - sqrt(R^2 - a^2))."""
+    """A disk film (T, p) on a jittered Delaunay mesh, rim fixed at z = 0: the cap of Laplace's
+    sphere R = 2T/p through the rim; volume under it pi H^2 (3R - H)/3 and area 2 pi R H (H = R -
+    sqrt(R^2 - a^2))."""
     T, p, a = 1.0, 1.0, 1.0
     R = 2 * T / p
     H = R - np.sqrt(R * R - a * a)
@@ -121,9 +126,9 @@ def test_pressurised_cap_on_an_irregular_mesh_at_second_order():
 
 
 def test_the_bubble_that_stalls_unregularised_converges_to_its_sphere():
-    """degenerating_bubble (icosphere(3), inflated 20-25 % and rough, volume held at the unit sphere's
-    polyhedron): with the default regularisation it converges; the nodes sit on a sphere of the prescribed
-    volume and the pressure is Laplace's 2T/R to O(h^2) (as weingarten-sphere)."""
+    """degenerating_bubble (icosphere(3), inflated 20-25 % and rough, volume held at the unit
+    sphere's polyhedron): with the default regularisation it converges; the nodes sit on a sphere of
+    the prescribed volume and the pressure is Laplace's 2T/R to O(h^2) (as weingarten-sphere)."""
     from weingarten.elements.volume import volume_ref
 
     net = degenerating_bubble()
@@ -140,8 +145,8 @@ def test_the_bubble_that_stalls_unregularised_converges_to_its_sphere():
 
 
 def test_auto_leaves_nets_with_springs_and_film_edges_alone():
-    """Nodes with springs keep their full force balance (their tangential position is part of the answer), as do
-    free film edges and compressed films; film_tangent='off' regularises nothing."""
+    """Nodes with springs keep their full force balance (their tangential position is part of the
+    answer), as do free film edges and compressed films; film_tangent='off' regularises nothing."""
     from weingarten.elements.tangent import film_only_nodes
 
     X, F, rim = irregular_disk(4)
@@ -161,10 +166,10 @@ def test_auto_leaves_nets_with_springs_and_film_edges_alone():
 
 
 def test_auto_leaves_loaded_partly_held_and_compressed_nodes_alone():
-    """A node with a load keeps its full balance (the load's tangential part is its own), as does a node held in
-    some coordinates (a support sliding on a plane) and a node on triangles whose own-weight stress T(z) is
-    compressive where they are; a constant-T film under weight is not regularised either (its weight's tangential
-    part has no T(z) to balance it)."""
+    """A node with a load keeps its full balance (the load's tangential part is its own), as does a
+    node held in some coordinates (a support sliding on a plane) and a node on triangles whose
+    own-weight stress T(z) is compressive where they are; a constant-T film under weight is not
+    regularised either (its weight's tangential part has no T(z) to balance it)."""
     from weingarten.elements.tangent import film_only_nodes
 
     X, F, rim = irregular_disk(4)
@@ -184,8 +189,9 @@ def test_auto_leaves_loaded_partly_held_and_compressed_nodes_alone():
 
 
 def test_pressure_orientation_is_judged_with_the_pressure_sign():
-    """A triangle flipped and given the opposite pressure pushes the same way as its neighbours (accepted); flipped
-    with the same pressure it is refused by name; with no pressure on it, it is not judged."""
+    """A triangle flipped and given the opposite pressure pushes the same way as its neighbours
+    (accepted); flipped with the same pressure it is refused by name; with no pressure on it, it is
+    not judged."""
     X, F, rim = irregular_disk(4)
     F2 = F.copy()
     F2[5] = F2[5][[0, 2, 1]]
@@ -200,19 +206,21 @@ def test_pressure_orientation_is_judged_with_the_pressure_sign():
         wg.Net(nodes=X, triangles=F2, triangle_stress=1.0, triangle_pressure=p).fix(rim).validate()
 
 
-# ---------------------------------------------------------------------- Newton on the regularised film
+# ------------------------------------------------------------------- Newton on the regularised film
 def _projected(net):
-    """Newton's projected residual of a regularised net, flat (3n,), as a function of the positions."""
+    """Newton's projected residual of a regularised net, flat (3n,), as a function of the
+    positions."""
     from weingarten.system import forces_ref, project
 
     return lambda X: project(net, X, forces_ref(net, X).reshape(-1))
 
 
 def test_projected_jacobian_against_differences_and_its_taylor_remainder():
-    """tangent_project_jacobian (the derivative of the normal film force plus the tangential springs' force,
-    the normals' turning included) against central differences (fd_jacobian, colouring by triangles: the
-    residual at a node depends on its 1-ring only) to 1e-7, and the Taylor remainder of a random direction
-    falling at order 2, on a catenoid film displaced off its equilibrium by 1 % of its size."""
+    """tangent_project_jacobian (the derivative of the normal film force plus the tangential
+    springs' force, the normals' turning included) against central differences (fd_jacobian,
+    colouring by triangles: the residual at a node depends on its 1-ring only) to 1e-7, and the
+    Taylor remainder of a random direction falling at order 2, on a catenoid film displaced off its
+    equilibrium by 1 % of its size."""
     from weingarten.elements.base import fd_jacobian
     from weingarten.system import forces_ref, jacobian, project
 
@@ -230,8 +238,9 @@ def test_projected_jacobian_against_differences_and_its_taylor_remainder():
 
 
 def test_projected_multiplier_columns_against_differences():
-    """With a prescribed volume the projected residual is that of f + (dc/dx)^T mu: its derivative in mu is
-    project_columns of (dc/dx)^T (at a regularised node the normal part only), exactly (it is linear in mu)."""
+    """With a prescribed volume the projected residual is that of f + (dc/dx)^T mu: its derivative
+    in mu is project_columns of (dc/dx)^T (at a regularised node the normal part only), exactly (it
+    is linear in mu)."""
     from weingarten.system import forces_ref, project
 
     net = degenerating_bubble().regularise_film()
@@ -247,9 +256,10 @@ def test_projected_multiplier_columns_against_differences():
 
 @pytest.mark.parametrize("linear", ["direct", "krylov"])
 def test_newton_reaches_the_relaxation_s_film_equilibrium(linear):
-    """Newton on the catenoid film (film_tangent='auto': the same regularised nodes as the relaxation) converges
-    quadratically, in a handful of steps, to the relaxation's equilibrium (1e-9 of the size); the Krylov steps
-    (GMRES preconditioned by an earlier factorisation) reach it with fewer factorisations than steps."""
+    """Newton on the catenoid film (film_tangent='auto': the same regularised nodes as the
+    relaxation) converges quadratically, in a handful of steps, to the relaxation's equilibrium
+    (1e-9 of the size); the Krylov steps (GMRES preconditioned by an earlier factorisation) reach it
+    with fewer factorisations than steps."""
     run = scenes.run("catenoid-film", n_around=24)
     r = wg.newton(run.setup.net, tol=1e-12, linear=linear)
     assert r.converged and r.iterations <= 8, r.summary()

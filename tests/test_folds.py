@@ -34,7 +34,8 @@ def test_fold_kernel_matches_reference(flatness):
 
 @pytest.mark.parametrize("sub", [0, 1])
 def test_fold_forces_are_minus_gradient_on_a_closed_polyhedron(sub):
-    """By Schlafli, S theta_e (x_j - x_i)/l_e is exactly -grad(S sum l_e theta_e) on a closed surface."""
+    """By Schlafli, S theta_e (x_j - x_i)/l_e is exactly -grad(S sum l_e theta_e) on a closed
+    surface."""
     X, F = icosphere(sub)
     rng = np.random.default_rng(2)
     X = X * (1 + 0.1 * rng.random((len(X), 1)))  # not a regular polyhedron
@@ -107,10 +108,11 @@ def test_springs_triangles_folds_match_newton():
 
 
 def test_fold_angles_integrate_the_mean_curvature_at_second_order_on_an_ellipsoid():
-    """The fold forces' content on a general smooth surface (not a sphere): sum_e S theta_e l_e -> 2 S int H dA on
-    the ellipsoid of semi-axes (1, 1.3, 0.7), triangulated by the icosphere mapped onto it; int H dA (outward
-    normal, H < 0) by scipy's dblquad of H |r_phi x r_theta| over the parametrisation at 1e-13.  Observed order
-    2.00 (errors 0.31, 0.080, 0.020, 0.0051 at mean edge 0.59, 0.30, 0.15, 0.077 m)."""
+    """The fold forces' content on a general smooth surface (not a sphere): sum_e S theta_e l_e -> 2
+    S int H dA on the ellipsoid of semi-axes (1, 1.3, 0.7), triangulated by the icosphere mapped
+    onto it; int H dA (outward normal, H < 0) by scipy's dblquad of H |r_phi x r_theta| over the
+    parametrisation at 1e-13.  Observed order 2.00 (errors 0.31, 0.080, 0.020, 0.0051 at mean edge
+    0.59, 0.30, 0.15, 0.077 m)."""
     from scipy.integrate import dblquad
 
     from weingarten import scenes

@@ -106,15 +106,17 @@ def test_zero_length_spring_product_is_k_squared_in_float64():
 
 
 def test_every_generated_function_is_an_expression_a_claim_proved():
-    """One source for every closed form: each exported expression is structurally identical (sympy srepr) to the
-    one a cited claim proved and handed over (Evidence.proved), not typed in again in export.py."""
+    """One source for every closed form: each exported expression is structurally identical (sympy
+    srepr) to the one a cited claim proved and handed over (Evidence.proved), not typed in again in
+    export.py."""
     traced = export.traced(FORMS)
     assert all(traced.values()), [name for name, cid in traced.items() if cid is None]
 
 
 def test_a_fault_planted_in_an_exported_form_is_caught():
-    """The paper's lost factor 2 planted back into lw_diagonal_constant: the export no longer matches the claim
-    (it did before: only two scene tests noticed); planted at its source instead, the claim itself fails."""
+    """The paper's lost factor 2 planted back into lw_diagonal_constant: the export no longer
+    matches the claim (it did before: only two scene tests noticed); planted at its source instead,
+    the claim itself fails."""
     import dataclasses
 
     from derivations import linear_weingarten as lw
@@ -138,9 +140,10 @@ def test_a_fault_planted_in_an_exported_form_is_caught():
 
 
 def _callers():
-    """{generated function: [files of weingarten/ and tests/ that reference it]}, by the names their ASTs use;
-    the generator's own checks (this file, test_numerics.py, weingarten/report/numerics.py, the re-export
-    weingarten/closed_forms.py and the generated file itself) do not count as users."""
+    """{generated function: [files of weingarten/ and tests/ that reference it]}, by the names their
+    ASTs use; the generator's own checks (this file, test_numerics.py,
+    weingarten/report/numerics.py, the re-export weingarten/closed_forms.py and the generated file
+    itself) do not count as users."""
     import ast
     from pathlib import Path
 
@@ -172,8 +175,9 @@ def _callers():
 
 
 def test_every_generated_function_is_used_by_a_scene_check_or_a_test():
-    """Each closed form exported from a proof is held against the solver somewhere: a scene check or a test
-    calls the generated function (not a retyped formula).  The table of users is the assertion's message."""
+    """Each closed form exported from a proof is held against the solver somewhere: a scene check or
+    a test calls the generated function (not a retyped formula).  The table of users is the
+    assertion's message."""
     users = _callers()
     table = "\n".join(f"{n}: {', '.join(f) or 'NOBODY'}" for n, f in sorted(users.items()))
     assert all(users.values()), table

@@ -1,7 +1,7 @@
 """weingarten.design.springs_adjoint (springs-only nets): the adjoint dg/dq held to central finite
-differences of the direct solve, to the forward (direct-differentiation) derivative of the direct solve, and by
-its Taylor remainder falling at order 2; a state that is not an equilibrium, a mechanism and an unsupported net
-are refused with the reason."""
+differences of the direct solve, to the forward (direct-differentiation) derivative of the direct
+solve, and by its Taylor remainder falling at order 2; a state that is not an equilibrium, a
+mechanism and an unsupported net are refused with the reason."""
 
 import numpy as np
 import pytest
@@ -51,8 +51,8 @@ def test_adjoint_matches_central_differences_and_the_forward_derivative():
 
 
 def test_taylor_remainder_falls_at_order_two():
-    """|g(q + eps d) - g(q) - eps dg/dq . d| over eps = 1e-1 .. 1e-4: fitted slope 2 (a wrong gradient leaves a
-    first-order remainder, slope 1)."""
+    """|g(q + eps d) - g(q) - eps dg/dq . d| over eps = 1e-1 .. 1e-4: fitted slope 2 (a wrong
+    gradient leaves a first-order remainder, slope 1)."""
     net, rng = _net(seed=3)
     X, _ = solve_linear(net)
     g, dg = _goal(X + rng.normal(scale=0.1, size=X.shape))
@@ -90,7 +90,8 @@ def test_refuses_what_it_cannot_differentiate():
         gradients.adjoint(net, bad, np.zeros_like(X))
     with pytest.raises(ValueError, match="shape"):
         gradients.adjoint(net, X, np.zeros((3, 3)))
-    # a node whose springs all have q = 0 is held by nothing in the coordinates it is free in: a mechanism
+    # a node whose springs all have q = 0 is held by nothing in the coordinates it is free in: a
+    # mechanism
     lonely = 21
     touching = np.any(net.springs == lonely, axis=1)
     net.q[touching] = 0.0

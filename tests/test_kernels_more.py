@@ -1,4 +1,5 @@
-"""Cables, bars, sliding and volume kernels against their numpy references (ordinary and degenerate)."""
+"""Cables, bars, sliding and volume kernels against their numpy references (ordinary and
+degenerate)."""
 
 import numpy as np
 import pytest
@@ -80,8 +81,9 @@ def test_volume_gradient_matches_reference_and_finite_differences():
 
 
 def test_slide_correction_matches_reference_for_general_normals():
-    """Planes with normals having all three components, spheres off the origin and skew lines: the numba
-    correction (closest point, normal velocity removed) against slide_correct_ref, and every gap closed."""
+    """Planes with normals having all three components, spheres off the origin and skew lines: the
+    numba correction (closest point, normal velocity removed) against slide_correct_ref, and every
+    gap closed."""
     n = 12
     X, v = RNG.normal(size=(n, 3)), RNG.normal(size=(n, 3))
     nodes = np.arange(n)
@@ -108,9 +110,10 @@ def test_slide_correction_matches_reference_for_general_normals():
 
 @pytest.mark.parametrize("case", ["ordinary", "collapsed-node"])
 def test_film_tangent_projection_matches_reference(case):
-    """tangent_project (numba) against tangent_project_ref (numpy): the normal part of the film force plus the
-    tangential part of the regularising springs at the regularised nodes, the other nodes untouched; a node whose
-    triangles have all collapsed has no normal, and the kernel marks it non-finite (a failure the driver sees)."""
+    """tangent_project (numba) against tangent_project_ref (numpy): the normal part of the film
+    force plus the tangential part of the regularising springs at the regularised nodes, the other
+    nodes untouched; a node whose triangles have all collapsed has no normal, and the kernel marks
+    it non-finite (a failure the driver sees)."""
     from weingarten.elements import tangent as kt
 
     X, F = icosphere(1)
@@ -139,7 +142,8 @@ def test_film_tangent_projection_matches_reference(case):
         -X.ravel().copy(),
         flag,
     )
-    # start normals given opposite (outward, then inward): the first regularised node with a normal is flagged
+    # start normals given opposite (outward, then inward): the first regularised node with a normal
+    # is flagged
     assert flag[0] - 1 == np.flatnonzero(mask & np.isfinite(ref).all(axis=1))[0]
     g = g.reshape(-1, 3)
     ok = np.isfinite(ref).all(axis=1)
@@ -156,11 +160,12 @@ def test_film_tangent_projection_matches_reference(case):
 
 @pytest.mark.parametrize("case", ["ordinary", "at-a-vertex", "off-the-ends", "closed-wrap"])
 def test_curve_kernels_match_reference(case):
-    """curve_project_forces and curve_correct (numba) against the numpy references that try every segment: the
-    tangential part of the force at the nearest segment, the nearest point and the tangential velocity; a node
-    exactly at a polyline vertex (two segments equally near), nodes beyond the curve's ends (clamped to them), and
-    on a second, closed curve (offsets co[1] != 0) a node at its first vertex, where the last segment meets the
-    first (the wrap-around), pushed either way."""
+    """curve_project_forces and curve_correct (numba) against the numpy references that try every
+    segment: the tangential part of the force at the nearest segment, the nearest point and the
+    tangential velocity; a node exactly at a polyline vertex (two segments equally near), nodes
+    beyond the curve's ends (clamped to them), and on a second, closed curve (offsets co[1] != 0) a
+    node at its first vertex, where the last segment meets the first (the wrap-around), pushed
+    either way."""
     from weingarten.elements import curves as kc
 
     P = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [2, 1.5, 0.5]])

@@ -1,7 +1,9 @@
-"""The package's layers: every import of a weingarten module points down the layers, and no import circle.
+"""The package's layers: every import of a weingarten module points down the layers, and no import
+circle.
 
-The import graph is read from the sources (every ``import`` statement, at module level or in a function body,
-except those under ``if TYPE_CHECKING:``), so a circle hidden in a function body fails here as an open one does.
+The import graph is read from the sources (every ``import`` statement, at module level or in a
+function body, except those under ``if TYPE_CHECKING:``), so a circle hidden in a function body
+fails here as an open one does.
 """
 
 from __future__ import annotations
@@ -13,7 +15,8 @@ import pytest
 
 ROOT = Path(__file__).resolve().parent.parent / "weingarten"
 
-#: the layers, from the foundation up: a module may import modules of its own layer or of the layers before it
+#: the layers, from the foundation up: a module may import modules of its own layer or of the layers
+#: before it
 LAYERS = [
     (
         "foundation",
@@ -75,8 +78,8 @@ def _type_checking_nodes(tree) -> set[int]:
 
 
 def imports_of(module: str) -> set[str]:
-    """The weingarten modules ``module`` imports (a name imported from a package is the submodule of that
-    name where there is one, else the package itself)."""
+    """The weingarten modules ``module`` imports (a name imported from a package is the submodule of
+    that name where there is one, else the package itself)."""
     path = MODULES[module]
     tree = ast.parse(path.read_text())
     skip = _type_checking_nodes(tree)
@@ -155,8 +158,8 @@ def _circles(graph) -> list[list[str]]:
 
 
 def test_no_import_circle():
-    # a package's __init__ importing its own submodules is the package's face, not a circle: only imports of
-    # modules outside a module's own package __init__ chain count both ways
+    # a package's __init__ importing its own submodules is the package's face, not a circle: only
+    # imports of modules outside a module's own package __init__ chain count both ways
     graph = {
         m: {t for t in ts if not (m.startswith(t + ".") and MODULES[t].name == "__init__.py")}
         for m, ts in GRAPH.items()
@@ -175,8 +178,8 @@ def test_the_checks_see_a_circle_and_a_wrong_layer():
 
 
 def test_no_function_level_import_of_the_package():
-    """Function-level imports of the package's own modules: none (an optional dependency imported late on
-    purpose is a third-party import and is not counted)."""
+    """Function-level imports of the package's own modules: none (an optional dependency imported
+    late on purpose is a third-party import and is not counted)."""
     late = []
     for m, path in sorted(MODULES.items()):
         tree = ast.parse(path.read_text())

@@ -1,8 +1,9 @@
 """weingarten.design.linear_weingarten (Appendix D): the surface with 2TH + 2SK + p = 0 found
-by minimising the relation's residual over the shape, held to the cap of (D4) (cap_radius), to the sphere's
-pressure 2T/R - 2S/R^2 (sphere_pressure), to the fold-element relaxation of the weingarten-patch and
-weingarten-sphere scenes, and, on a patch without symmetry, to itself refined (observed order 2) and to the
-relaxation; its Jacobian against central differences and by its Taylor remainder; its refusals."""
+by minimising the relation's residual over the shape, held to the cap of (D4) (cap_radius), to the
+sphere's pressure 2T/R - 2S/R^2 (sphere_pressure), to the fold-element relaxation of the
+weingarten-patch and weingarten-sphere scenes, and, on a patch without symmetry, to itself refined
+(observed order 2) and to the relaxation; its Jacobian against central differences and by its Taylor
+remainder; its refusals."""
 
 import numpy as np
 import pytest
@@ -22,8 +23,9 @@ def _solve(rings, boundary):
 
 
 def test_cap_converges_at_second_order():
-    """The rim held on the cap of p R^2 - 2TR + 2S = 0: the heights tend to the cap's at order 2 (measured
-    5.0e-4, 1.4e-4, 3.7e-5 m at 4, 8, 16 rings), in at most 6 Newton steps, to a residual of rounding."""
+    """The rim held on the cap of p R^2 - 2TR + 2S = 0: the heights tend to the cap's at order 2
+    (measured 5.0e-4, 1.4e-4, 3.7e-5 m at 4, 8, 16 rings), in at most 6 Newton steps, to a residual
+    of rounding."""
     hs, errs = [], []
     for r in (4, 8, 16):
         out, m, exact = _solve(r, "cap")
@@ -34,8 +36,9 @@ def test_cap_converges_at_second_order():
 
 
 def test_residual_is_the_generated_closed_form():
-    """lw_residuals is (D4)'s lw_residual of the fitted H and K, and the fit is measure.curvature's (the same
-    quadric, the same 1-ring, the normal given as the direction of motion): two implementations agree."""
+    """lw_residuals is (D4)'s lw_residual of the fitted H and K, and the fit is measure.curvature's
+    (the same quadric, the same 1-ring, the normal given as the direction of motion): two
+    implementations agree."""
     m = equilateral_disk(6, 1.0)
     X = m.nodes.copy()
     X[:, 2] = 0.3 * X[:, 0] ** 2 - 0.2 * X[:, 0] * X[:, 1] + 0.1 * X[:, 1] ** 3
@@ -55,8 +58,9 @@ def test_residual_is_the_generated_closed_form():
 
 @pytest.mark.parametrize("boundary,closed", [("skew", False), ("sphere", True)])
 def test_jacobian_against_central_differences_and_taylor(boundary, closed):
-    """The complex-step Jacobian against Richardson-extrapolated central differences (to 1e-7 relative), and
-    the Taylor remainder |r(z + e v) - r(z) - e J v| falling at order 2 over three decades of e."""
+    """The complex-step Jacobian against Richardson-extrapolated central differences (to 1e-7
+    relative), and the Taylor remainder |r(z + e v) - r(z) - e J v| falling at order 2 over three
+    decades of e."""
     if closed:
         m = icosphere(2, 1.0)
         u = m.nodes / np.linalg.norm(m.nodes, axis=1)[:, None]
@@ -88,9 +92,9 @@ def test_jacobian_against_central_differences_and_taylor(boundary, closed):
 
 
 def test_agrees_with_the_fold_relaxation_on_the_patch_scene():
-    """On the weingarten-patch scene (4 and 8 rings) the optimised and the relaxed surfaces differ by O(h^2)
-    (measured 3.3e-4 and 8.9e-5 m), both within O(h^2) of the cap, and the residual measured the scene's way
-    (2-ring fits) falls at order 2 for both."""
+    """On the weingarten-patch scene (4 and 8 rings) the optimised and the relaxed surfaces differ
+    by O(h^2) (measured 3.3e-4 and 8.9e-5 m), both within O(h^2) of the cap, and the residual
+    measured the scene's way (2-ring fits) falls at order 2 for both."""
     rows = lw_study((4, 8), ("cap",))
     d = [r["difference"] for r in rows]
     assert d[1] < d[0] / 3.3 and d[1] < 0.01 * (1 / 8) ** 2, d
@@ -102,10 +106,11 @@ def test_agrees_with_the_fold_relaxation_on_the_patch_scene():
 
 
 def test_skew_patch_converges_at_second_order_and_meets_the_relaxation():
-    """Without symmetry (a skewed round plan, a twisted rim): no closed form, so the surface is held to itself on
-    a finer net (32 rings) at its nodes, where it converges at order 2 (measured 7.6e-4, 1.6e-4, 3.7e-5 m), and to
-    the fold relaxation (its nodes regularised along the normals: with the full tangential balance it stalls
-    there), whose difference falls at order 2 between 8 and 16 rings."""
+    """Without symmetry (a skewed round plan, a twisted rim): no closed form, so the surface is held
+    to itself on a finer net (32 rings) at its nodes, where it converges at order 2 (measured
+    7.6e-4, 1.6e-4, 3.7e-5 m), and to the fold relaxation (its nodes regularised along the normals:
+    with the full tangential balance it stalls there), whose difference falls at order 2 between 8
+    and 16 rings."""
     fine, _, _ = _solve(32, "skew")
     ref = CloughTocher2DInterpolator(fine.nodes[:, :2], fine.nodes[:, 2])
     hs, errs = [], []
@@ -123,9 +128,9 @@ def test_skew_patch_converges_at_second_order_and_meets_the_relaxation():
 
 
 def test_sphere_pressure_at_second_order_and_the_relaxation():
-    """At a prescribed volume the pressure tends to 2T/R - 2S/R^2 at order 2 (measured 8.9e-2, 2.2e-2, 5.5e-3,
-    1.4e-3 for 1..4 subdivisions); with one and two subdivisions it meets the scene's fold relaxation's
-    pressure (difference 2.7e-2, 7.1e-3: order 2)."""
+    """At a prescribed volume the pressure tends to 2T/R - 2S/R^2 at order 2 (measured 8.9e-2,
+    2.2e-2, 5.5e-3, 1.4e-3 for 1..4 subdivisions); with one and two subdivisions it meets the
+    scene's fold relaxation's pressure (difference 2.7e-2, 7.1e-3: order 2)."""
     rows = lw_sphere_study((1, 2, 3, 4), relax_up_to=2)
     e = [r["lw_error"] for r in rows]
     assert 1.9 < scenes.observed_order([r["h"] for r in rows], e) < 2.1, e

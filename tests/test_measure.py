@@ -9,9 +9,9 @@ from weingarten.measure import principal
 
 @pytest.mark.parametrize("given_normals", [False, True])
 def test_principal_values_and_directions_of_tangent_tensors_with_compression(given_normals):
-    """sigma = R diag(a, b, 0) R^T with a, b of either sign (a compressive stress is negative): principal returns
-    (max(a, b), min(a, b)) and the matching columns of R up to sign, dropping the normal R e3 whatever the
-    magnitudes; diag(2, -1, 0) gives (2, -1)."""
+    """sigma = R diag(a, b, 0) R^T with a, b of either sign (a compressive stress is negative):
+    principal returns (max(a, b), min(a, b)) and the matching columns of R up to sign, dropping the
+    normal R e3 whatever the magnitudes; diag(2, -1, 0) gives (2, -1)."""
     rng = np.random.default_rng(11)
     R = Rotation.random(40, random_state=rng).as_matrix()
     ab = rng.choice([-1.0, 1.0], (40, 2)) * rng.uniform(0.1, 3, (40, 2))  # away from the normal's 0
@@ -31,12 +31,13 @@ def test_principal_values_and_directions_of_tangent_tensors_with_compression(giv
 
 @pytest.mark.parametrize("case", ["saddle-irregular", "tube", "sphere-umbilic", "tiny", "strip"])
 def test_vectorised_curvature_matches_the_loop(case):
-    """measure.curvature (blocks of nodes, padded neighbourhoods, batched normal equations) against curvature_ref
-    (the loop with lstsq per node): H, K, kappa to 1e-12 relative; directions up to sign where the principal
-    curvatures differ (at an umbilic, a sphere, any direction is principal); the same nodes without a fit (fewer than
-    6 neighbours: the 'tiny' mesh); a strip two nodes wide, whose fits are rank-deficient (neighbours on two lines:
-    both take lstsq's minimum-norm solution, equal to 1e-9, the rounding amplified by the conditioning).  The
-    uncached curvature_fit in blocks of 37 nodes, so that the blocks' seams are crossed."""
+    """measure.curvature (blocks of nodes, padded neighbourhoods, batched normal equations) against
+    curvature_ref (the loop with lstsq per node): H, K, kappa to 1e-12 relative; directions up to
+    sign where the principal curvatures differ (at an umbilic, a sphere, any direction is
+    principal); the same nodes without a fit (fewer than 6 neighbours: the 'tiny' mesh); a strip two
+    nodes wide, whose fits are rank-deficient (neighbours on two lines: both take lstsq's
+    minimum-norm solution, equal to 1e-9, the rounding amplified by the conditioning).  The uncached
+    curvature_fit in blocks of 37 nodes, so that the blocks' seams are crossed."""
     from weingarten.gallery.nets import icosphere, tube
     from weingarten.measure import curvature_fit, curvature_ref
 

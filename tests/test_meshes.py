@@ -1,9 +1,10 @@
 """A user's own mesh: reading OBJ with quads and n-gons, Net.from_mesh and its
-rules (springs on edges, quad edges or diagonals; film triangles fanned or about centroids; q by length), the
-selections (boundary, loops, plane, box, nearest), loads per area and length, orientation, the strict formats
-(unknown keys refused by name with the nearest known one), problem files and the CLI from a mesh to a .vtu that
-carries forces, reactions and flags.  Each result is held to an independent value: the direct sparse solve,
-exact areas and lengths, the loads' totals."""
+rules (springs on edges, quad edges or diagonals; film triangles fanned or about centroids; q by
+length), the selections (boundary, loops, plane, box, nearest), loads per area and length,
+orientation, the strict formats (unknown keys refused by name with the nearest known one), problem
+files and the CLI from a mesh to a .vtu that carries forces, reactions and flags.  Each result is
+held to an independent value: the direct sparse solve, exact areas and lengths, the loads'
+totals."""
 
 import json
 import subprocess
@@ -62,7 +63,8 @@ def test_obj_reader_keeps_quads_and_ngons_and_lines(tmp_path):
 def test_meshio_formats_read_the_same_faces(tmp_path):
     meshio = pytest.importorskip(
         "meshio",
-        reason="meshio is optional (the plots and test extras): without it .vtu cannot be read or written",
+        reason="meshio is optional (the plots and test "
+        "extras): without it .vtu cannot be read or written",
     )
     V, F = _rectangle_with_hole()
     V, F, _, _ = meshes.drop_unused(V, F)
@@ -197,8 +199,9 @@ class _Run:
 
 
 def _cli(*args):
-    """`weingarten ARGS` in this process (the CLI's main, stdout and stderr captured): an exception main does not
-    turn into its one-line message propagates and fails the test, as a traceback would."""
+    """`weingarten ARGS` in this process (the CLI's main, stdout and stderr captured): an exception
+    main does not turn into its one-line message propagates and fails the test, as a traceback
+    would."""
     import contextlib
     import io
 
@@ -216,7 +219,8 @@ def _cli(*args):
 def test_cli_from_an_obj_to_a_vtu_with_forces(tmp_path):
     meshio = pytest.importorskip(
         "meshio",
-        reason="meshio is optional (the plots and test extras): without it .vtu cannot be read or written",
+        reason="meshio is optional (the plots and test "
+        "extras): without it .vtu cannot be read or written",
     )
     V, F = _rectangle_with_hole()
     obj = _write_obj(tmp_path / "roof.obj", V, F)
@@ -322,7 +326,8 @@ def test_keep_partial_writes_the_best_state_under_a_name_that_says_so(tmp_path):
     assert json.loads(part.read_text())["converged"] is False
     pytest.importorskip(
         "meshio",
-        reason="meshio is optional (the plots and test extras): without it .vtu cannot be read or written",
+        reason="meshio is optional (the plots and test "
+        "extras): without it .vtu cannot be read or written",
     )
     import meshio
 
@@ -344,8 +349,9 @@ def test_keep_partial_writes_the_best_state_under_a_name_that_says_so(tmp_path):
 
 
 def test_problem_slides_move_nodes_onto_their_curve_and_relax(tmp_path):
-    """compas_fd's constrained-on-curve case, from the command line: the outer boundary slides on a closed polyline
-    (moved onto it first), the hole's rim is held; the result's rim nodes lie on the curve."""
+    """compas_fd's constrained-on-curve case, from the command line: the outer boundary slides on a
+    closed polyline (moved onto it first), the hole's rim is held; the result's rim nodes lie on the
+    curve."""
     V, F = _rectangle_with_hole()
     obj = _write_obj(tmp_path / "roof.obj", V, F)
     curve = np.array([[-1.2, -1.2, 0], [1.2, -1.2, 0.5], [1.2, 1.2, 0], [-1.2, 1.2, 0.5]])
@@ -378,7 +384,8 @@ def test_problem_slides_move_nodes_onto_their_curve_and_relax(tmp_path):
 
 
 def test_a_plain_install_names_the_plots_extra(tmp_path):
-    """Without matplotlib (simulated), --picture, report and scenes --pictures say which extra to install."""
+    """Without matplotlib (simulated), --picture, report and scenes --pictures say which extra to
+    install."""
     code = (
         "import sys; sys.modules['matplotlib'] = None; from weingarten.cli.main import main; "
         "sys.exit(main(sys.argv[1:]))"
@@ -417,11 +424,12 @@ def test_compas_mesh_json_reads_the_same_vertices_and_faces(tmp_path):
 
 
 def test_a_scene_vtu_carries_member_forces_on_its_line_cells(tmp_path):
-    """The line cells of a scene's .vtu hold each member's force, length and q (they held NaN): springs of the
-    hanging shell, q = force / length read back equal to the net's q."""
+    """The line cells of a scene's .vtu hold each member's force, length and q (they held NaN):
+    springs of the hanging shell, q = force / length read back equal to the net's q."""
     meshio = pytest.importorskip(
         "meshio",
-        reason="meshio is optional (the plots and test extras): without it .vtu cannot be read or written",
+        reason="meshio is optional (the plots and test "
+        "extras): without it .vtu cannot be read or written",
     )
     from weingarten import scenes
 
@@ -435,8 +443,8 @@ def test_a_scene_vtu_carries_member_forces_on_its_line_cells(tmp_path):
 
 
 def test_face_values_by_group_and_by_attribute(tmp_path):
-    """Film stress by the OBJ's groups, and weight by a meshio face attribute: each triangle of a face carries its
-    face's value; a missing group or attribute is named."""
+    """Film stress by the OBJ's groups, and weight by a meshio face attribute: each triangle of a
+    face carries its face's value; a missing group or attribute is named."""
     V, F = _rectangle_with_hole()
     V, F, _, _ = meshes.drop_unused(V, F)
     obj = tmp_path / "g.obj"
@@ -463,7 +471,8 @@ def test_face_values_by_group_and_by_attribute(tmp_path):
     assert sorted(set(np.round(net.triangle_stress, 12))) == [1.0, 2.0]
     meshio = pytest.importorskip(
         "meshio",
-        reason="meshio is optional (the plots and test extras): without it .vtu cannot be read or written",
+        reason="meshio is optional (the plots and test "
+        "extras): without it .vtu cannot be read or written",
     )
     meshio.write(
         tmp_path / "a.vtu",
@@ -505,8 +514,8 @@ def test_mesh_rules_refuse_bad_input_by_name(call, message):
 
 
 def test_orient_applies_to_the_selections_of_a_problem(tmp_path):
-    """A mesh with one quad reversed: 'orient = true' orients the faces before the boundary rules see them (else
-    the boundary loops are refused, naming the inconsistent orientation)."""
+    """A mesh with one quad reversed: 'orient = true' orients the faces before the boundary rules
+    see them (else the boundary loops are refused, naming the inconsistent orientation)."""
     V, F = _rectangle_with_hole()
     V, F, _, _ = meshes.drop_unused(V, F)
     F = [list(f) for f in F]
@@ -531,7 +540,8 @@ def test_mesh_flags_without_a_mesh_are_refused(tmp_path):
 
 
 def test_picture_of_a_mesh_run(tmp_path):
-    """--picture draws a --mesh run (it was silently ignored outside scenes): a PNG and an SVG, non-empty."""
+    """--picture draws a --mesh run (it was silently ignored outside scenes): a PNG and an SVG,
+    non-empty."""
     pytest.importorskip(
         "matplotlib", reason="matplotlib is optional (the plots and test extras): pictures need it"
     )
@@ -561,8 +571,9 @@ def test_picture_of_a_mesh_run(tmp_path):
 
 
 def test_cli_certifies_a_user_s_mesh_and_takes_a_method(tmp_path):
-    """`weingarten relax --mesh ... --certify` prints the certificate (a springs net on the user's mesh: stable, a
-    bound); `--method direct` reaches the same equilibrium as the default, its written state within 1e-9 m."""
+    """`weingarten relax --mesh ... --certify` prints the certificate (a springs net on the user's
+    mesh: stable, a bound); `--method direct` reaches the same equilibrium as the default, its
+    written state within 1e-9 m."""
     V, F = _rectangle_with_hole()
     obj = _write_obj(tmp_path / "roof.obj", V, F)
     runs = {}

@@ -1,6 +1,6 @@
 """relax(method=...): dynamic relaxation, the multilevel solve, the direct solve and Newton
-reach one equilibrium (to 1e-9 of the net's size) and each reports the residual relax measures, at or below tol;
-the automatic choice by size and features."""
+reach one equilibrium (to 1e-9 of the net's size) and each reports the residual relax measures, at
+or below tol; the automatic choice by size and features."""
 
 import numpy as np
 import pytest
@@ -43,8 +43,8 @@ def test_newton_method_on_a_film_is_the_relaxation_s_equilibrium():
 
 
 def test_the_automatic_choice():
-    """From MULTILEVEL_FROM nodes multilevel for springs-only nets of ties, the direct solve for struts (a linear
-    net multigrid's CG cannot take); dynamic relaxation below that size."""
+    """From MULTILEVEL_FROM nodes multilevel for springs-only nets of ties, the direct solve for
+    struts (a linear net multigrid's CG cannot take); dynamic relaxation below that size."""
     n = int(np.ceil(np.sqrt(MULTILEVEL_FROM))) + 2
     big = grid(n)[0]
     assert choose_method(big) == "multilevel"
@@ -76,8 +76,8 @@ def test_refusals():
 
 
 def _film_with_cables(n_around=48, every=6):
-    """A catenoid film between rings (h/R = 1) with zero-length springs (q = T = 1 N/m) along every 6th
-    meridian: a film and cable net, its cable nodes keeping their full balance."""
+    """A catenoid film between rings (h/R = 1) with zero-length springs (q = T = 1 N/m) along every
+    6th meridian: a film and cable net, its cable nodes keeping their full balance."""
     from weingarten.gallery.nets import tube
 
     nl = n_around // 6
@@ -91,9 +91,10 @@ def _film_with_cables(n_around=48, every=6):
 
 @pytest.mark.parametrize("case", ["catenoid-film", "film-with-cables", "soap-weight"])
 def test_newton_krylov_reaches_the_relaxation_s_equilibrium(case):
-    """Jacobian-free Newton-Krylov with the multigrid preconditioner: a pure film, a film with cables (nodes on
-    the cables in full balance) and a film under its own weight (the T(z) law) reach dynamic relaxation's
-    equilibrium to 1e-9 of the size, in few Newton steps (measured 6 to 10)."""
+    """Jacobian-free Newton-Krylov with the multigrid preconditioner: a pure film, a film with
+    cables (nodes on the cables in full balance) and a film under its own weight (the T(z) law)
+    reach dynamic relaxation's equilibrium to 1e-9 of the size, in few Newton steps (measured 6 to
+    10)."""
     from weingarten import scenes
 
     if case == "film-with-cables":
@@ -126,8 +127,8 @@ def test_newton_krylov_refusals_and_the_automatic_choice():
 
 
 def test_the_preconditioner_is_the_net_s_laplacian():
-    """For springs alone it is the q-weighted Laplacian solve_linear factorises (to rounding); a film's edges add
-    their mean |T|; the rows sum to zero."""
+    """For springs alone it is the q-weighted Laplacian solve_linear factorises (to rounding); a
+    film's edges add their mean |T|; the rows sum to zero."""
     from weingarten.solvers.direct import laplacian
     from weingarten.solvers.krylov import _preconditioner_laplacian
 
@@ -141,17 +142,19 @@ def test_the_preconditioner_is_the_net_s_laplacian():
 
 
 def test_a_tolerance_out_of_reach_is_said_not_raised():
-    """relax(method='multilevel') at a tolerance below rounding returns the state it reached, converged False,
-    with the residual in its reason (the multigrid's own tolerance was tightened until it could go no further)."""
+    """relax(method='multilevel') at a tolerance below rounding returns the state it reached,
+    converged False, with the residual in its reason (the multigrid's own tolerance was tightened
+    until it could go no further)."""
     r = wg.relax(grid(41)[0], tol=1e-16, method="multilevel")
     assert not r.converged and "above tol 1e-16" in r.reason and r.residual < 1e-12
 
 
 def test_the_automatic_choice_falls_back_and_knows_its_limits(monkeypatch):
-    """(An independent review's findings.)  With the size threshold lowered so that small nets take the automatic
-    paths: slides go to dynamic relaxation, and method='direct' on them gives Newton's multipliers at the exact
-    state; elastic bars (outside the Krylov preconditioner) go to dynamic relaxation; a tolerance the multigrid
-    cannot reach falls back to dynamic relaxation, which reaches it."""
+    """(An independent review's findings.)  With the size threshold lowered so that small nets take
+    the automatic paths: slides go to dynamic relaxation, and method='direct' on them gives Newton's
+    multipliers at the exact state; elastic bars (outside the Krylov preconditioner) go to dynamic
+    relaxation; a tolerance the multigrid cannot reach falls back to dynamic relaxation, which
+    reaches it."""
     import importlib
 
     from tests.test_newton import NETS

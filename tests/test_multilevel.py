@@ -1,6 +1,6 @@
 """weingarten.solvers.multilevel: smoothed-aggregation AMG-preconditioned CG
-on springs-only nets, held to the direct solve, with iteration counts that stay roughly constant under refinement
-(multigrid's h-independence) and refusals."""
+on springs-only nets, held to the direct solve, with iteration counts that stay roughly constant
+under refinement (multigrid's h-independence) and refusals."""
 
 import numpy as np
 import pytest
@@ -29,8 +29,9 @@ def test_multilevel_meets_the_direct_solve(make):
 
 
 def test_iterations_stay_roughly_constant_under_refinement():
-    """Grids 41^2 to 321^2 (64x the nodes): the CG iterations to 1e-10 grow by at most 2x (measured 11, 11, 12, 12
-    with our multigrid, 7, 8, 8, 10 with pyamg's; a one-level method's grow like the diameter, 8x here)."""
+    """Grids 41^2 to 321^2 (64x the nodes): the CG iterations to 1e-10 grow by at most 2x (measured
+    11, 11, 12, 12 with our multigrid, 7, 8, 8, 10 with pyamg's; a one-level method's grow like the
+    diameter, 8x here)."""
     its = [max(solve_multilevel(grid(n)[0], tol=1e-10).iterations) for n in (41, 81, 161, 321)]
     assert max(its) <= 2 * min(its), its
 

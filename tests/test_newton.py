@@ -1,6 +1,7 @@
-"""Newton's method (weingarten.solvers.newton) over every element group, against dynamic relaxation: each net
-holds one group (with springs to hold it where needed) and one holds all of them; both solvers go to 1e-12
-and must agree to 1e-9 of the net's size.  Newton refuses a group it cannot handle, naming it."""
+"""Newton's method (weingarten.solvers.newton) over every element group, against dynamic relaxation:
+each net holds one group (with springs to hold it where needed) and one holds all of them; both
+solvers go to 1e-12 and must agree to 1e-9 of the net's size.  Newton refuses a group it cannot
+handle, naming it."""
 
 import numpy as np
 import pytest
@@ -38,14 +39,16 @@ def cables_net():
 
 
 def bars_net():
-    """A hanging chain of bars of fixed length between two supports (x held: the plane of the chain)."""
+    """A hanging chain of bars of fixed length between two supports (x held: the plane of the
+    chain)."""
     m = 24
     L0 = 1.0 / m
     y = np.linspace(0, 0.8, m + 1)
     X = np.stack(
         [np.zeros(m + 1), y, -0.5 * y * (0.8 - y)], 1
     )  # started sagging: Newton's linearised
-    # constraints of a straight chain shorter than its links have no solution (a singular KKT matrix)
+    # constraints of a straight chain shorter than its links have no solution (a singular KKT
+    # matrix)
     loads = np.zeros((m + 1, 3))
     loads[1:-1, 2] = -L0
     net = wg.Net(
@@ -55,7 +58,8 @@ def bars_net():
 
 
 def elastic_net():
-    """A pin-jointed two-layer space truss of elastic bars under vertical loads, its top rim held."""
+    """A pin-jointed two-layer space truss of elastic bars under vertical loads, its top rim
+    held."""
     return space_truss(4, EA=50.0, P=0.5)
 
 
@@ -124,7 +128,8 @@ def sphere_slides_net():
 
 
 def volume_net():
-    """A closed net of springs and a film enclosing a prescribed volume: the pressure is the multiplier."""
+    """A closed net of springs and a film enclosing a prescribed volume: the pressure is the
+    multiplier."""
     X, F = icosphere(2)
     e = np.unique(
         np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1), axis=0
@@ -158,8 +163,8 @@ def folds_net():
 
 
 def everything_net():
-    """Springs, films under own weight and pressure, folds, a cable edge, bars, elastic bars, plane and line
-    slides and nodal loads on one net."""
+    """Springs, films under own weight and pressure, folds, a cable edge, bars, elastic bars, plane
+    and line slides and nodal loads on one net."""
     m, X, tri = _grid(11)
     top = np.flatnonzero(np.isclose(X[:, 1], 1.0))
     top = top[np.argsort(X[top, 0])]
@@ -242,7 +247,8 @@ def test_newton_matches_relax_on_every_group(name):
 def test_newton_reactions_balance_the_loads():
     net = everything_net()
     rn = wg.newton(net, tol=1e-12)
-    # every external force: loads, weight, pressure -- all in the members' total; supports and slides balance it
+    # every external force: loads, weight, pressure -- all in the members' total; supports and
+    # slides balance it
     total = rn.reactions.sum(axis=0) + rn.residuals.sum(axis=0)
     f_ext = net.loads.sum(axis=0)
     films = net.group("films")
@@ -284,8 +290,9 @@ def test_newton_and_relax_share_one_residual_scale_with_oblique_loads():
 
 @pytest.mark.parametrize("name", ["cables", "volume", "everything"])
 def test_newton_stops_on_the_residual_it_reports(name):
-    """The stopping test and the result measure one residual: the history's last value is the returned residual
-    (recomputed in _result from the group references), at most tol, and equal to the per-node maximum computed here."""
+    """The stopping test and the result measure one residual: the history's last value is the
+    returned residual (recomputed in _result from the group references), at most tol, and equal to
+    the per-node maximum computed here."""
 
     net = NETS[name]()
     rn = wg.newton(net, tol=1e-11)
@@ -299,8 +306,8 @@ def test_newton_stops_on_the_residual_it_reports(name):
 
 
 def test_newton_load_steps_solve_each_fraction_of_the_load():
-    """load_steps = 4 ramps the load through 1/4, 1/2, 3/4 (each solved) to the full load; the answer is the same as
-    in one step."""
+    """load_steps = 4 ramps the load through 1/4, 1/2, 3/4 (each solved) to the full load; the
+    answer is the same as in one step."""
     net = NETS["everything"]()
     r1 = wg.newton(net, tol=1e-11)
     r4 = wg.newton(net, tol=1e-11, load_steps=4)
@@ -310,7 +317,8 @@ def test_newton_load_steps_solve_each_fraction_of_the_load():
 
 
 def test_newton_iteration_cap_is_exact():
-    """max_iterations = k takes exactly k Newton steps and then stops, saying so (a run that needs more)."""
+    """max_iterations = k takes exactly k Newton steps and then stops, saying so (a run that needs
+    more)."""
     net = NETS["everything"]()
     full = wg.newton(net, tol=1e-12)
     assert full.converged and full.iterations > 2
@@ -322,8 +330,9 @@ def test_newton_iteration_cap_is_exact():
 
 
 def test_newton_line_search_tries_every_halving_before_it_gives_up():
-    """At round-off (tol = 0, started on the solution) no step reduces the merit any more: Newton stops saying the
-    line search failed after trying the step at 1, 1/2, ..., 2^-19 under each of the 7 regularisations."""
+    """At round-off (tol = 0, started on the solution) no step reduces the merit any more: Newton
+    stops saying the line search failed after trying the step at 1, 1/2, ..., 2^-19 under each of
+    the 7 regularisations."""
     from weingarten.solvers.newton import HALVINGS, REGULARISATIONS
 
     net = NETS["cables"]()
@@ -336,8 +345,9 @@ def test_newton_line_search_tries_every_halving_before_it_gives_up():
 
 
 def test_newton_start_multipliers_are_the_same_least_squares_either_way(monkeypatch):
-    """The multipliers that best balance the start, min ||f_F + G_F^T mu||, come from the normal equations (splu)
-    or, where those cannot be factored, from lsqr: forced down the second path here, the first residual is the same."""
+    """The multipliers that best balance the start, min ||f_F + G_F^T mu||, come from the normal
+    equations (splu) or, where those cannot be factored, from lsqr: forced down the second path
+    here, the first residual is the same."""
     import importlib
 
     nw = importlib.import_module(

@@ -1,6 +1,6 @@
-"""The generated closed forms in float64 against mpmath at 50 digits, ordinary and near their singular or
-cancelling regimes: every error is below 1e-12 relative or within 10 x (condition number x eps), i.e. the
-generated arrangement adds no rounding beyond the inputs' own sensitivity."""
+"""The generated closed forms in float64 against mpmath at 50 digits, ordinary and near their
+singular or cancelling regimes: every error is below 1e-12 relative or within 10 x (condition number
+x eps), i.e. the generated arrangement adds no rounding beyond the inputs' own sensitivity."""
 
 import numpy as np
 
@@ -22,8 +22,8 @@ def test_every_closed_form_is_accurate_to_its_conditioning():
 
 
 def test_stable_rearrangements_fix_the_printed_forms():
-    """The printed arrangements, evaluated in float64, against the generated ones at the two points that
-    showed the loss: a_22 at inputs x 1e6 and r at W = -U, theta2 = 30."""
+    """The printed arrangements, evaluated in float64, against the generated ones at the two points
+    that showed the loss: a_22 at inputs x 1e6 and r at W = -U, theta2 = 30."""
     import mpmath as mp
 
     kI, T, S, p, L = 1.2e6, 0.9e6, 1.7e6, 1.1e6, 1.4e6

@@ -1,6 +1,7 @@
-"""The report pages (weingarten.report.pages: Markdown to HTML with MathML), the pictures' units and scale
-(weingarten.io.plot, weingarten.fields), the plots' ticks (weingarten.report.figures) and the residual progress bar
-(weingarten.progress).  The rendered pages are checked in headless Chromium in tests/test_report.py."""
+"""The report pages (weingarten.report.pages: Markdown to HTML with MathML), the pictures' units and
+scale (weingarten.io.plot, weingarten.fields), the plots' ticks (weingarten.report.figures) and the
+residual progress bar (weingarten.progress).  The rendered pages are checked in headless Chromium in
+tests/test_report.py."""
 
 import io
 import re
@@ -13,7 +14,8 @@ from weingarten.report import pages
 
 @pytest.fixture
 def saved(monkeypatch):
-    """The figures written through Figure.savefig, in order (to read their labels after the call)."""
+    """The figures written through Figure.savefig, in order (to read their labels after the
+    call)."""
     pytest.importorskip(
         "matplotlib", reason="matplotlib is optional (the plots and test extras): plots need it"
     )
@@ -34,14 +36,18 @@ def saved(monkeypatch):
 
 
 def test_slugs_are_githubs():
-    # GitHub's anchors (lower case, punctuation dropped, spaces to '-'), so the contents links work there too
+    # GitHub's anchors (lower case, punctuation dropped, spaces to '-'), so the contents links work
+    # there too
     assert pages.slug("1. Claims") == "1-claims"
     assert pages.slug("catenoid (Figure 14)") == "catenoid-figure-14"
     assert pages.slug("Appendix D: 2TH + 2SK + p = 0") == "appendix-d-2th--2sk--p--0"
 
 
 def test_long_formulas_split_at_top_level_relations_only():
-    tex = r"a_{11}-a_{22} = \mp \frac{2 L S}{- 2 S p + T^{2}}\quad(\text{the factor 2 = lost}) = \left(x = y\right)"
+    tex = (
+        r"a_{11}-a_{22} = \mp \frac{2 L S}{- 2 S p + T^{2}}\quad(\text{the factor 2 = lost}) = "
+        r"\left(x = y\right)"
+    )
     parts = pages.split_formula(tex)
     assert "".join(parts) == tex and len(parts) == 4, parts
     assert (
@@ -55,8 +61,8 @@ def test_long_formulas_split_at_top_level_relations_only():
 
 
 def test_every_claim_formula_becomes_mathml():
-    """latex2mathml converts every statement, printed and corrected form of the registry (none falls back to
-    LaTeX source), and long \\text groups come out as plain text that can wrap."""
+    """latex2mathml converts every statement, printed and corrected form of the registry (none falls
+    back to LaTeX source), and long \\text groups come out as plain text that can wrap."""
     from derivations.runner import load_all
 
     n = 0
@@ -103,8 +109,9 @@ def test_markdown_renders_tables_math_contents_and_folds():
 
 
 def test_a_scene_field_without_a_unit_is_refused(monkeypatch):
-    """scenes.run refuses a field that weingarten.fields does not describe (so every scene test holds its
-    fields to the table: a picture's colour bar and a .vtu need what the field is and its unit)."""
+    """scenes.run refuses a field that weingarten.fields does not describe (so every scene test
+    holds its fields to the table: a picture's colour bar and a .vtu need what the field is and its
+    unit)."""
     from weingarten import scenes
     from weingarten.fields import FIELDS, label
 
@@ -147,9 +154,10 @@ def _shallow_square(n=9, rise=0.02):
 
 
 def test_picture_has_scale_units_and_an_exaggerated_view_when_shallow(tmp_path, saved):
-    """A 2 m square with a 2 cm rise: axes in metres on every panel, the colour bar labelled with the given
-    quantity and unit, a third panel with its vertical exaggeration in the title (20: 2 / (3 x 0.02) = 33 rounded
-    down to 1-2-5), the two line families in different colours and dashes; a non-finite node is refused."""
+    """A 2 m square with a 2 cm rise: axes in metres on every panel, the colour bar labelled with
+    the given quantity and unit, a third panel with its vertical exaggeration in the title (20: 2 /
+    (3 x 0.02) = 33 rounded down to 1-2-5), the two line families in different colours and dashes; a
+    non-finite node is refused."""
     from weingarten.io import plot
 
     X, tri, k = _shallow_square()
@@ -175,7 +183,8 @@ def test_picture_has_scale_units_and_an_exaggerated_view_when_shallow(tmp_path, 
     assert len(axes) == 3 and all(
         a.get_xlabel() == "x (m)" and a.get_ylabel() == "y (m)" for a in axes
     )
-    # the true-scale box is too shallow for heights: the exaggerated view carries them (true values on its ticks)
+    # the true-scale box is too shallow for heights: the exaggerated view carries them (true values
+    # on its ticks)
     assert [a.get_zlabel() for a in axes if hasattr(a, "get_zlabel")] == ["", "z (m, x 20)"]
     assert len(axes[0].get_zticks()) == 0
     assert [float(t.get_text()) for t in axes[2].get_zticklabels()] == pytest.approx(
@@ -239,10 +248,10 @@ def test_log_ticks_are_distinct_and_few():
 
 
 def test_work_precision_ticks_do_not_overlap_and_lines_follow_the_tolerance(tmp_path, saved):
-    """A narrow error range (7.32e-4 .. 7.49e-4, the quick report's) over times 2.1-2.9 ms (where matplotlib's own
-    log labels overlap: 8 pairs) and a wide one: tick labels never overlap, are distinct and at least two; a line
-    joins its points in tolerance order, each with a bar from its fastest to its slowest repeat; the title counts
-    failures only when there are some."""
+    """A narrow error range (7.32e-4 .. 7.49e-4, the quick report's) over times 2.1-2.9 ms (where
+    matplotlib's own log labels overlap: 8 pairs) and a wide one: tick labels never overlap, are
+    distinct and at least two; a line joins its points in tolerance order, each with a bar from its
+    fastest to its slowest repeat; the title counts failures only when there are some."""
     from weingarten.report import figures
 
     pts = [

@@ -1,4 +1,5 @@
-"""The peer solvers (weingarten.solvers.peers) against the direct sparse solve, when the bench extra installs them."""
+"""The peer solvers (weingarten.solvers.peers) against the direct sparse solve, when the bench extra
+installs them."""
 
 import numpy as np
 import pytest
@@ -55,11 +56,13 @@ def test_compas_dr_reaches_the_residual_asked_for():
 
 
 def test_dual_area_load_is_compas_fds_selfweight():
-    """meshes.area_load(lumping='dual') against compas_fd's SelfweightCalculator (tributary areas) on a curved,
-    irregular quad mesh: the same nodal weights to 1e-12; the 'equal' lumping has the same total."""
+    """meshes.area_load(lumping='dual') against compas_fd's SelfweightCalculator (tributary areas)
+    on a curved, irregular quad mesh: the same nodal weights to 1e-12; the 'equal' lumping has the
+    same total."""
     pytest.importorskip(
         "compas_fd",
-        reason="compas_fd is a peer, installed only with the bench extra: the reference this test compares with",
+        reason="compas_fd is a peer, installed only with the "
+        "bench extra: the reference this test compares with",
     )
     from compas.datastructures import Mesh
     from compas_fd.loads import SelfweightCalculator

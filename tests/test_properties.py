@@ -25,8 +25,8 @@ def _affine(seed):
 @SETTINGS
 @given(seeds)
 def test_homogenised_P_of_a_spring_lattice_is_invariant_under_affine_maps(seed):
-    """P = k^2 (zls-any-lattice): the patch stress sum(q l l)/A of a triangular lattice, mapped by a random
-    affine F, keeps its principal-stress product exactly (both mapped into a plane)."""
+    """P = k^2 (zls-any-lattice): the patch stress sum(q l l)/A of a triangular lattice, mapped by a
+    random affine F, keeps its principal-stress product exactly (both mapped into a plane)."""
     m = nets.triangular_net(8, 8, 0.3)
     interior = np.flatnonzero(np.all(np.isin(m.triangles, m.interior()), axis=1))
     F, t = _affine(seed)
@@ -38,8 +38,8 @@ def test_homogenised_P_of_a_spring_lattice_is_invariant_under_affine_maps(seed):
 
 
 def _mixed_net(seed, tmin=-0.05):
-    """A perturbed triangular lattice: springs on every edge (q over 2 decades) plus film triangles of random
-    stress in [tmin, 0.2] N/m, the boundary fixed at random heights."""
+    """A perturbed triangular lattice: springs on every edge (q over 2 decades) plus film triangles
+    of random stress in [tmin, 0.2] N/m, the boundary fixed at random heights."""
     rng = np.random.default_rng(seed)
     m = nets.triangular_net(8, 8, 1.0 / 7)
     X = (
@@ -117,9 +117,10 @@ def test_dr_agrees_with_the_direct_solve_on_random_spring_nets(seed):
 @SETTINGS
 @given(st.lists(st.integers(-6, 6), min_size=5, max_size=5), st.integers(1, 6))
 def test_random_monge_patches_satisfy_gauss_with_the_library_curvature(c, d):
-    """A Monge patch z = (c0 x^2 + c1 xy + c2 y^2)/d + (c3 x^3 + c4 y^3)/(3d) with random rational coefficients:
-    the library's quadric-fit K and H at the origin against Gauss's K = (z_xx z_yy - z_xy^2)/(1 + |grad z|^2)^2
-    (theorema egregium evaluated exactly) and H = (z_xx + z_yy)/2 there (grad z = 0 at the origin)."""
+    """A Monge patch z = (c0 x^2 + c1 xy + c2 y^2)/d + (c3 x^3 + c4 y^3)/(3d) with random rational
+    coefficients: the library's quadric-fit K and H at the origin against Gauss's K = (z_xx z_yy -
+    z_xy^2)/(1 + |grad z|^2)^2 (theorema egregium evaluated exactly) and H = (z_xx + z_yy)/2 there
+    (grad z = 0 at the origin)."""
     a, b, cc, e, f = (ci / d for ci in c)
     g = np.linspace(-0.05, 0.05, 11)
     X, Y = np.meshgrid(g, g, indexing="ij")
@@ -132,8 +133,8 @@ def test_random_monge_patches_satisfy_gauss_with_the_library_curvature(c, d):
     K = zxx * zyy - zxy**2
     H = (zxx + zyy) / 2
     scale = max(abs(zxx), abs(zyy), abs(zxy), 1.0)
-    # quadric fit over a two-ring of spacing 0.01: O(h^2) errors from the cubic terms; measured at most 1.8e-6 (K)
-    # and 7.5e-7 (H) over 300 random patches, so 1e-4 leaves a margin of 50
+    # quadric fit over a two-ring of spacing 0.01: O(h^2) errors from the cubic terms; measured at
+    # most 1.8e-6 (K) and 7.5e-7 (H) over 300 random patches, so 1e-4 leaves a margin of 50
     assert abs(cu["K"][centre] - K) < 1e-4 * scale**2
     assert abs(cu["H"][centre] - H) < 1e-4 * scale
 
@@ -170,12 +171,12 @@ def _monge(c, d):
 )  # the two patches hypothesis found against the former scale
 @example([3, 0, -5, 0, 0, 0, 0], 1, 0, 2)
 def test_random_monge_patches_satisfy_gauss_and_codazzi_with_the_derivations_geometry(c, d, px, py):
-    """The derivations' own Surface (christoffels, covariant derivatives, (A12), (A14)) on a Monge patch with
-    random rational coefficients, at a random rational point, evaluated at 50 digits: both Codazzi residuals
-    eps^{ab} b_{az}|b and the theorema egregium (b11 b22 - b12^2 against the metric-only right side of (A14))
-    vanish; and the library's numerical quadric-fit K and H of a sampled grid there agree with the same
-    Surface's K and H within the fit's O(h^2) error.  A perturbed b (not the patch's) must fail Codazzi, so the
-    check can fail."""
+    """The derivations' own Surface (christoffels, covariant derivatives, (A12), (A14)) on a Monge
+    patch with random rational coefficients, at a random rational point, evaluated at 50 digits:
+    both Codazzi residuals eps^{ab} b_{az}|b and the theorema egregium (b11 b22 - b12^2 against the
+    metric-only right side of (A14)) vanish; and the library's numerical quadric-fit K and H of a
+    sampled grid there agree with the same Surface's K and H within the fit's O(h^2) error.  A
+    perturbed b (not the patch's) must fail Codazzi, so the check can fail."""
     import sympy as sp
 
     from derivations.appendix_a import _gauss_rhs
@@ -200,18 +201,20 @@ def test_random_monge_patches_satisfy_gauss_and_codazzi_with_the_derivations_geo
         S.a, S.b + sp.Matrix([[y, 0], [0, 0]])
     )  # adds b11,2 = 1 to one Codazzi residual
     assert max(abs(num(C)) for C in bad.codazzi()) > 0.1
-    # the library's numerical curvature of a sampled 11 x 11 grid (spacing 0.01) centred on the point
+    # the library's numerical curvature of a sampled 11 x 11 grid (spacing 0.01) centred on the
+    # point
     fz = sp.lambdify((x, y), z, "numpy")
     g = np.linspace(-0.05, 0.05, 11)
     X, Y = np.meshgrid(g + px / 40, g + py / 40, indexing="ij")
     pts = np.stack([X.ravel(), Y.ravel(), (fz(X, Y) + 0.0 * X).ravel()], 1)
     cu = measure.curvature(pts, nets.quad_grid(11, 11).triangles)
     K, H = float(num(S.K)), float(num(S.H))
-    # the quadric fit is held to 1e-3 (scaled) where the patch is gentle at the point, |grad z| <= 0.25: measured at
-    # most 0.28 (K) and 0.40 (H) of that over 2500 random patches.  On steep, strongly curved points it is not that
-    # accurate (z = 5 y^2 at (0, 0.05), slope 0.5: K off by 0.038 of 36, which hypothesis found), so the fit is not
-    # compared there -- a limit of measure.curvature noted for the issue on meshes and curvature, not hidden by a
-    # looser tolerance; the exact checks above run at every point
+    # the quadric fit is held to 1e-3 (scaled) where the patch is gentle at the point, |grad z| <=
+    # 0.25: measured at most 0.28 (K) and 0.40 (H) of that over 2500 random patches.  On steep,
+    # strongly curved points it is not that accurate (z = 5 y^2 at (0, 0.05), slope 0.5: K off by
+    # 0.038 of 36, which hypothesis found), so the fit is not compared there -- a limit of
+    # measure.curvature noted for the issue on meshes and curvature, not hidden by a looser
+    # tolerance; the exact checks above run at every point
     slope = float(num(sp.sqrt(sp.diff(z, x) ** 2 + sp.diff(z, y) ** 2)))
     if slope <= 0.25:
         assert abs(cu["K"][60] - K) < 1e-3 * scale**2

@@ -56,7 +56,7 @@ def test_crashing_check_is_a_defect():
     assert r.verdict == "unproven" and "RuntimeError" in r.detail
 
 
-# ---------------------------------------------------------------------- the pointwise reduction's soundness
+# -------------------------------------------------------------- the pointwise reduction's soundness
 def _soap_force():
     import sympy as sp
 
@@ -75,8 +75,9 @@ def _soap_force():
 
 
 def test_pointwise_reduction_refuses_a_fixed_direction():
-    """In the normalised frame n = (0, 0, 1), so n.k = 1 there: the soap film's normal balance with n.k replaced
-    by 1 'reduced to 0' before.  It is not rotation-covariant (k stays put when the surface turns): refused."""
+    """In the normalised frame n = (0, 0, 1), so n.k = 1 there: the soap film's normal balance with
+    n.k replaced by 1 'reduced to 0' before.  It is not rotation-covariant (k stays put when the
+    surface turns): refused."""
     import pytest
 
     from derivations.conventions import THETA
@@ -91,8 +92,9 @@ def test_pointwise_reduction_refuses_a_fixed_direction():
 
 
 def test_pointwise_reduction_refuses_identities_true_only_in_special_coordinates():
-    """a_1 . a_2 = 0 holds only in orthogonal coordinates, z_,1 = 0 only where the tangent plane is horizontal:
-    the normalised frame must prove neither (it fixes the tangent plane, not the coordinates)."""
+    """a_1 . a_2 = 0 holds only in orthogonal coordinates, z_,1 = 0 only where the tangent plane is
+    horizontal: the normalised frame must prove neither (it fixes the tangent plane, not the
+    coordinates)."""
     import pytest
 
     from derivations import generic
@@ -110,9 +112,9 @@ def test_pointwise_reduction_refuses_identities_true_only_in_special_coordinates
 
 
 def test_a_check_that_compares_an_expression_with_itself_is_vacuous():
-    """Every proof has a refuted twin: a residual that is 0 as written (an expression compared with itself, so
-    the check cannot fail) has none, and the claim is vacuous; written as a statement eq(lhs, rhs), the twin
-    changes its right side and the same method refutes it."""
+    """Every proof has a refuted twin: a residual that is 0 as written (an expression compared with
+    itself, so the check cannot fail) has none, and the claim is vacuous; written as a statement
+    eq(lhs, rhs), the twin changes its right side and the same method refutes it."""
     from derivations.claims import eq
 
     circular = Claim(
@@ -131,8 +133,9 @@ def test_a_check_that_compares_an_expression_with_itself_is_vacuous():
 
 
 def test_a_check_covering_fewer_cases_than_its_statement_is_unproven():
-    """A claim that states four sign pairs (cases=4) and proves two does not hold: the runner counts the
-    statements its evidence covered; and each statement has its own twin, so one the method cannot refute shows."""
+    """A claim that states four sign pairs (cases=4) and proves two does not hold: the runner counts
+    the statements its evidence covered; and each statement has its own twin, so one the method
+    cannot refute shows."""
     from derivations.claims import eq
 
     two = lambda: identity(*[eq(s * x * x, s * x**2) for s in (1, -1)])  # noqa: E731
@@ -144,7 +147,8 @@ def test_a_check_covering_fewer_cases_than_its_statement_is_unproven():
         ).verdict
         == "holds"
     )
-    # the second residual is 0 as written (nothing to perturb), the first is not: the proof is not vacuous
+    # the second residual is 0 as written (nothing to perturb), the first is not: the proof is not
+    # vacuous
     live = lambda: identity((x + 1) ** 2 - x**2 - 2 * x - 1, 0)  # noqa: E731
     assert (
         run_claim(Claim(id="d", paper_ref="(0)", section="t", statement="", check=live)).verdict
@@ -153,9 +157,9 @@ def test_a_check_covering_fewer_cases_than_its_statement_is_unproven():
 
 
 def test_recorded_forms_show_the_checked_expressions():
-    """An erratum's printed and corrected text takes its formula from the expressions its residuals were built
-    from (<<0>> is sympy's LaTeX of shows[...][0]): the factor 2 of (3)'s corrected form cannot be lost in the text
-    alone; a placeholder with no expression behind it is unproven."""
+    """An erratum's printed and corrected text takes its formula from the expressions its residuals
+    were built from (<<0>> is sympy's LaTeX of shows[...][0]): the factor 2 of (3)'s corrected form
+    cannot be lost in the text alone; a placeholder with no expression behind it is unproven."""
     from derivations.claims import render
 
     w = {x: 1}
@@ -197,8 +201,9 @@ def test_recorded_forms_show_the_checked_expressions():
 
 
 def test_an_erratum_names_its_slip_and_the_slip_is_proven():
-    """erratum_eq: lhs = printed (false at the witness) against lhs = corrected (proven), and printed - corrected =
-    slip proven too, so a printed form that drifts (a term dropped in the claim's code) is caught."""
+    """erratum_eq: lhs = printed (false at the witness) against lhs = corrected (proven), and
+    printed - corrected = slip proven too, so a printed form that drifts (a term dropped in the
+    claim's code) is caught."""
     from derivations.claims import erratum_eq
 
     lhs = (x + 1) ** 2
@@ -209,8 +214,9 @@ def test_an_erratum_names_its_slip_and_the_slip_is_proven():
 
 
 def test_a_proof_names_what_it_divides_by_and_an_erratum_witness_must_avoid_it():
-    """The denominators a normalisation divides by are the proof's assumptions (they must not vanish): recorded on
-    the result; an erratum whose witness makes one of them vanish is outside the corrected form's domain."""
+    """The denominators a normalisation divides by are the proof's assumptions (they must not
+    vanish): recorded on the result; an erratum whose witness makes one of them vanish is outside
+    the corrected form's domain."""
     y0 = sp.Symbol("y0", positive=True)
     r = run_claim(
         Claim(

@@ -19,8 +19,8 @@ def test_readme_has_the_two_commands():
     text = (Path(__file__).parent.parent / "README.md").read_text()
     ci = (Path(__file__).parent.parent / ".ci" / "run").read_text()
     assert (
-        'pip install -e ".[test]" && weingarten verify --report --outdir reports/quick && weingarten report --quick'
-        in text
+        'pip install -e ".[test]" && weingarten verify --report '
+        "--outdir reports/quick && weingarten report --quick" in text
     )
     assert "python -m pytest -q" in text
     for part in (
@@ -33,7 +33,8 @@ def test_readme_has_the_two_commands():
 
 
 def test_readme_counts_are_the_registrys():
-    """The README's claim and erratum counts are the registry's (they said 146 while verify checked 148)."""
+    """The README's claim and erratum counts are the registry's (they said 146 while verify checked
+    148)."""
     from derivations.runner import load_all
 
     text = (Path(__file__).parent.parent / "README.md").read_text()
@@ -43,8 +44,8 @@ def test_readme_counts_are_the_registrys():
     assert n == len(claims)
     assert e == sum(c.expected == "erratum" for c in claims.values())
     m = re.search(
-        r"(\d+) distinct slips once inherited lines count once: (\d+) substantive,\s+(\d+) typesetting, "
-        r"(\d+) notation",
+        r"(\d+) distinct slips once inherited lines count once: (\d+) substantive,\s+(\d+) "
+        r"typesetting, (\d+) notation",
         text,
     )
     errata = [c for c in claims.values() if c.expected == "erratum"]

@@ -123,11 +123,12 @@ def test_springs_only_scene_compiles_no_triangle_code(tmp_path):
         "r = wg.relax(net)\n"
         "assert r.converged\n"
         "from weingarten.elements import films\n"
-        "assert not any(k.signatures for k in (films.triangle_stress_forces, films.triangle_stiffness,\n"
-        "                                      films.triangle_max_force)), 'triangle kernels were compiled'\n"
-        "from weingarten import closed_forms as cf\n"
-        "assert cf.triangle_area_gradient.signatures == [], 'triangle gradient was compiled'\n"
-        "print('ok', r.features)\n".format(str(__import__("pathlib").Path(__file__).parent))
+        "assert not any(k.signatures for k in (films.triangle_stress_forces, "
+        "films.triangle_stiffness,\n                                      "
+        "films.triangle_max_force)), 'triangle kernels were compiled'\nfrom weingarten import "
+        "closed_forms as cf\nassert cf.triangle_area_gradient.signatures == [], 'triangle gradient "
+        "was compiled'\nprint('ok', "
+        "r.features)\n".format(str(__import__("pathlib").Path(__file__).parent))
     )
     p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert p.returncode == 0 and "ok ('springs',)" in p.stdout, p.stdout + p.stderr
@@ -188,7 +189,8 @@ def test_nonlinear_nets_match_newton(kw):
 
 
 def test_divergence_stops_with_the_last_finite_state():
-    """A closed film under a pressure larger than its tension can hold (p = 4 > 2T/R = 2) inflates without bound."""
+    """A closed film under a pressure larger than its tension can hold (p = 4 > 2T/R = 2) inflates
+    without bound."""
     from .nets import icosphere
 
     X, F = icosphere(1)
@@ -200,9 +202,9 @@ def test_divergence_stops_with_the_last_finite_state():
 
 
 def test_stall_stops_with_a_reason():
-    """An inflated pure soap-film bubble at prescribed volume whose mesh degenerates (see test_constraints) when
-    every node keeps its full force balance (film_tangent='off': the regularised film converges,
-    test_film_tangent)."""
+    """An inflated pure soap-film bubble at prescribed volume whose mesh degenerates (see
+    test_constraints) when every node keeps its full force balance (film_tangent='off': the
+    regularised film converges, test_film_tangent)."""
     from .nets import degenerating_bubble
 
     net = degenerating_bubble()
@@ -244,15 +246,17 @@ def test_nested_relaxation_reaches_the_direct_solution_with_fewer_fine_iteration
     X, _ = wg.solve_linear(nets[-1])
     cold = wg.relax(nets[-1], tol=1e-12)
     assert r.converged and np.abs(r.nodes - X).max() < 1e-9 * size(nets[-1])
-    # measured: 259 fine iterations against 475 from a cold start (0.55); 0.33 at 301^2 with tol 1e-10
+    # measured: 259 fine iterations against 475 from a cold start (0.55); 0.33 at 301^2 with tol
+    # 1e-10
     assert r.history["levels"][-1][1] < 0.7 * cold.iterations
 
 
 @pytest.mark.parametrize("stretch", [10.0, 100.0])
 def test_a_start_far_from_equilibrium_converges_to_the_tolerance_it_was_given(stretch):
-    """Free nodes started 10x and 100x out (the member forces at the start are 10-100x those at equilibrium): the
-    reported residual and one recomputed here with numpy (largest free-node force over the largest spring force,
-    both at the returned positions) are at most tol, and the positions are the direct solve's."""
+    """Free nodes started 10x and 100x out (the member forces at the start are 10-100x those at
+    equilibrium): the reported residual and one recomputed here with numpy (largest free-node force
+    over the largest spring force, both at the returned positions) are at most tol, and the
+    positions are the direct solve's."""
     net, _ = grid(20)
     X, _ = wg.solve_linear(net)
     free = ~net.fixed.any(axis=1)
@@ -271,8 +275,8 @@ def test_a_start_far_from_equilibrium_converges_to_the_tolerance_it_was_given(st
 
 
 def test_result_spring_lengths_and_forces_are_those_of_the_returned_positions():
-    """r.spring_lengths (the numba kernel, from the driver's arrays) against numpy lengths of r.nodes, and
-    r.spring_forces = q L (zero-length springs), on a net of varied q."""
+    """r.spring_lengths (the numba kernel, from the driver's arrays) against numpy lengths of
+    r.nodes, and r.spring_forces = q L (zero-length springs), on a net of varied q."""
     net, _ = delaunay(60, seed=3, q_decades=2)
     r = wg.relax(net, tol=1e-12)
     s = net.springs

@@ -1,5 +1,5 @@
-"""`weingarten report --quick`: every section, every figure, every scene's checks, the environment footer;
-failed runs recorded, not dropped; the sweeps through a given executor."""
+"""`weingarten report --quick`: every section, every figure, every scene's checks, the environment
+footer; failed runs recorded, not dropped; the sweeps through a given executor."""
 
 import json
 import re
@@ -19,9 +19,9 @@ pytestmark = pytest.mark.xdist_group(
 
 
 def _main_jobs_report():
-    """The quick report the README's main job wrote into reports/quick/, when it was built from this very revision
-    with no uncommitted change (CI: the clean clone): the tests read that artefact instead of building the same
-    report a second time (about 2.5 minutes of CI).  None otherwise."""
+    """The quick report the README's main job wrote into reports/quick/, when it was built from this
+    very revision with no uncommitted change (CI: the clean clone): the tests read that artefact
+    instead of building the same report a second time (about 2.5 minutes of CI).  None otherwise."""
     from weingarten.report.environment import git_revision
 
     q = ROOT / "reports" / "quick"
@@ -87,8 +87,9 @@ def test_report_scenes_pass_and_orders_match_theory(built):
     assert all(r["ok"] for r in data["scenes"]), [r["scene"] for r in data["scenes"] if not r["ok"]]
     for st in data["refinement"]:
         if st["theory"]:
-            # two levels in quick mode: observed 1.84-2.29 (soap-weight's sag is slightly superconvergent at
-            # coarse rings: 2.2 over three levels), so 0.35 about the theoretical 2
+            # two levels in quick mode: observed 1.84-2.29 (soap-weight's sag is slightly
+            # superconvergent at coarse rings: 2.2 over three levels), so 0.35 about the theoretical
+            # 2
             assert abs(st["observed"] - st["theory"]) < 0.35, (st["scene"], st["observed"])
 
 
@@ -111,9 +112,9 @@ def test_sweeps_run_through_any_executor():
     assert all(r["error"] < 1e-9 for r in recs)
 
 
-# Appended to a copy of a page (the pages ship no script): measures the page as Chromium laid it out at 1280 px,
-# first as shipped (details folded), then with every <details> opened, and writes the figures to a body attribute
-# that --dump-dom prints.
+# Appended to a copy of a page (the pages ship no script): measures the page as Chromium laid it out
+# at 1280 px, first as shipped (details folded), then with every <details> opened, and writes the
+# figures to a body attribute that --dump-dom prints.
 PROBE = r"""<script>window.addEventListener('load', function () {
   var root = document.documentElement, d = {};
   d.width = window.innerWidth; d.folded_height = root.scrollHeight;
@@ -149,14 +150,16 @@ PROBE = r"""<script>window.addEventListener('load', function () {
 
 
 def _render(page: Path) -> dict:
-    """The probe's figures for page, rendered by headless Chromium at 1280 px (skips without Chromium)."""
+    """The probe's figures for page, rendered by headless Chromium at 1280 px (skips without
+    Chromium)."""
     import html
     import subprocess
 
     exe = shutil.which("chromium") or shutil.which("chromium-browser")
     if exe is None:
-        # The browser is a system package, not a Python dependency: .ci/run apt-installs Debian's chromium, so CI
-        # runs this test; a developer machine without it (or without apt) cannot render the page at all.
+        # The browser is a system package, not a Python dependency: .ci/run apt-installs Debian's
+        # chromium, so CI runs this test; a developer machine without it (or without apt) cannot
+        # render the page at all.
         pytest.skip(
             "no chromium on this machine (.ci/run installs Debian's chromium when apt-get can)"
         )
@@ -205,9 +208,10 @@ def rendered(built):
 
 
 def test_pages_render_mathematics_in_headless_chromium(rendered):
-    """Both pages at 1280 px: every formula of the data (the claims' statements, printed and corrected forms; the
-    report shows the errata's) is a MathML element the browser laid out, no LaTeX source is visible in the page's
-    text (every <details> opened), and latex2mathml failed on none."""
+    """Both pages at 1280 px: every formula of the data (the claims' statements, printed and
+    corrected forms; the report shows the errata's) is a MathML element the browser laid out, no
+    LaTeX source is visible in the page's text (every <details> opened), and latex2mathml failed on
+    none."""
     _, results, pages = rendered
     expect = {
         "verification": _formulas(results, ("statement", "printed", "corrected")),
@@ -232,9 +236,11 @@ def test_pages_render_mathematics_in_headless_chromium(rendered):
 
 
 def test_pages_have_contents_anchors_and_fit_1280_px(rendered, built):
-    """A table of contents whose every link lands on an element of the page (sections, every scene, every errata
-    kind); nothing wider than the window, and every table wraps inside its box (none scrolls); the report's claim links land on the verification page's rows and the pages link to each other;
-    every figure loaded; folding the long tables takes a fifth or more off the report's height."""
+    """A table of contents whose every link lands on an element of the page (sections, every scene,
+    every errata kind); nothing wider than the window, and every table wraps inside its box (none
+    scrolls); the report's claim links land on the verification page's rows and the pages link to
+    each other; every figure loaded; folding the long tables takes a fifth or more off the report's
+    height."""
     out, results, pages = rendered
     _, data = built
     for name, d in pages.items():
@@ -283,9 +289,10 @@ def test_pages_have_contents_anchors_and_fit_1280_px(rendered, built):
 
 
 def test_sweeps_run_on_a_dask_local_cluster():
-    """The --scheduler path: a dask.distributed client's executor runs the same tasks (a LocalCluster here)."""
-    # distributed is in the `test` extra, so the README's install (and CI) always has it; the skip only spares a
-    # bare environment that installed the package without its test extra.
+    """The --scheduler path: a dask.distributed client's executor runs the same tasks (a
+    LocalCluster here)."""
+    # distributed is in the `test` extra, so the README's install (and CI) always has it; the skip
+    # only spares a bare environment that installed the package without its test extra.
     distributed = pytest.importorskip(
         "distributed", reason="dask.distributed is not installed (the test extra has it)"
     )
@@ -309,9 +316,10 @@ def test_sweeps_run_on_a_dask_local_cluster():
 
 
 def test_a_size_study_spreads_over_a_dask_local_cluster():
-    """The refinement study of large nets (sweeps.size_study) on a LocalCluster of 2 worker processes: each level
-    is built and solved in the worker that runs it (records only come back), the levels land on both workers, and
-    every level meets the exact discrete solution x^2 - y^2 of the saddle grid (multilevel: to 1e-8 m)."""
+    """The refinement study of large nets (sweeps.size_study) on a LocalCluster of 2 worker
+    processes: each level is built and solved in the worker that runs it (records only come back),
+    the levels land on both workers, and every level meets the exact discrete solution x^2 - y^2 of
+    the saddle grid (multilevel: to 1e-8 m)."""
     distributed = pytest.importorskip(
         "distributed",
         reason="dask.distributed is not installed: the test extra has "
@@ -349,8 +357,9 @@ def test_weingarten_bench_runs_a_benchmark_and_writes_its_data(tmp_path, capsys)
 
 
 def test_verification_json_keeps_what_the_main_report_reads(tmp_path):
-    """The main report reads reports/verification.json: the errata's kind and slip and the proofs' divisors must
-    survive the file (they were dropped, and the report called all 19 errata 19 substantive slips)."""
+    """The main report reads reports/verification.json: the errata's kind and slip and the proofs'
+    divisors must survive the file (they were dropped, and the report called all 19 errata 19
+    substantive slips)."""
     import json
 
     from derivations.runner import load_all, run_claim

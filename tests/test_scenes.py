@@ -1,5 +1,5 @@
-"""The paper's scenes, each held to its oracle (weingarten.scenes), plus refinement studies that fit the
-observed order of convergence (log error against log h) and assert it against theory."""
+"""The paper's scenes, each held to its oracle (weingarten.scenes), plus refinement studies that fit
+the observed order of convergence (log error against log h) and assert it against theory."""
 
 import json
 
@@ -37,7 +37,8 @@ def _order(name, param, values, err_of, h_of):
 
 
 def test_catenoid_continuum_error_is_second_order():
-    """(8) discretised with q1/q2 = (h2/h1)^2: the discrete solution is a second-order approximation."""
+    """(8) discretised with q1/q2 = (h2/h1)^2: the discrete solution is a second-order
+    approximation."""
 
     def err(run):
         return float(np.abs(run.result.nodes - run.setup.data["continuum"]).max())
@@ -73,8 +74,8 @@ def _sag(run):
 
 
 def test_soap_weight_sag_oracle_matches_a_shallow_film_limit():
-    """The shooting oracle against an independent limit: for a light film (w a / T0 -> 0), 2T0 H = w gives
-    the shallow membrane T0 lap z = w, z = w (r^2 - a^2)/(4 T0), so z_c -> -w a^2 / (4 T0)."""
+    """The shooting oracle against an independent limit: for a light film (w a / T0 -> 0), 2T0 H = w
+    gives the shallow membrane T0 lap z = w, z = w (r^2 - a^2)/(4 T0), so z_c -> -w a^2 / (4 T0)."""
     from weingarten.scenes.films import soap_weight_sag
 
     w = 1e-4
@@ -129,7 +130,8 @@ def test_triangle_stress_of_a_film_and_of_springs():
     m = nets.triangular_net(6, 6, 1.0)
     sig = measure.triangle_stress(m.nodes, m.triangles, T=2.0)
     assert np.allclose(sig[:, :2, :2], 2.0 * np.eye(2)) and np.allclose(sig[:, 2], 0.0)
-    # an equilateral spring lattice: sum over a cell q l l / A = isotropic with M = sqrt(3) q (interior)
+    # an equilateral spring lattice: sum over a cell q l l / A = isotropic with M = sqrt(3) q
+    # (interior)
     sig = measure.triangle_stress(m.nodes, m.triangles, m.edges, 1.0)
     interior = np.all(np.isin(m.triangles, m.interior()), axis=1)
     Mv, P = measure.invariants(sig[interior])
@@ -218,16 +220,16 @@ def test_cli_scenes_and_outputs(tmp_path, capsys):
 
 
 def test_pure_own_weight_film_masses_use_the_current_stress():
-    """Regression: the masses of a film whose stress follows T(z) were computed with T = 0 (the law is
-    evaluated in the force pass) and the run diverged at iteration 9."""
+    """Regression: the masses of a film whose stress follows T(z) were computed with T = 0 (the law
+    is evaluated in the force pass) and the run diverged at iteration 9."""
     run = scenes.run("soap-weight", rings=4)
     assert run.result.converged and run.result.iterations < 5000, run.result.summary()
 
 
 @pytest.mark.parametrize("name", ["asymptotic-minimal", "principal-minimal"])
 def test_minimal_scenes_on_enneper_are_exact_and_second_order(name):
-    """Enneper's surface in curvature-line coordinates is a harmonic cubic: the spring grid relaxes onto it
-    exactly; the measured H (estimator error only) then falls at second order."""
+    """Enneper's surface in curvature-line coordinates is a harmonic cubic: the spring grid relaxes
+    onto it exactly; the measured H (estimator error only) then falls at second order."""
     hs, eh = [], []
     for n in (21, 41, 81):
         run = scenes.run(name, n=n, frame="enneper")
@@ -240,7 +242,8 @@ def test_minimal_scenes_on_enneper_are_exact_and_second_order(name):
 @pytest.mark.parametrize("name", ["asymptotic-minimal", "principal-minimal"])
 def test_minimal_scenes_with_cables_converge_under_refinement(name):
     """The cable frames of Figures 13 and 15: a12, a11 - a22 and H in the central region fall under
-    refinement; the observed orders (0.4-0.9) are below the 2 of a smooth problem (the fixed corners)."""
+    refinement; the observed orders (0.4-0.9) are below the 2 of a smooth problem (the fixed
+    corners)."""
     hs, errs = [], []
     for n in (21, 41, 81):
         run = scenes.run(name, n=n)
@@ -263,7 +266,8 @@ def test_tchebychev_diagonals_errors_fall_at_second_order():
 
 @pytest.mark.parametrize("openings,beta", [(0, 0.0), (4, 0.0), (4, 1.0)])
 def test_hanging_shell_variants(openings, beta):
-    """Two and four openings (the default has two), constant and position-dependent tension coefficients."""
+    """Two and four openings (the default has two), constant and position-dependent tension
+    coefficients."""
     run = scenes.run("hanging-shell", openings=openings, beta=beta)
     assert run.ok, run.table()
 
@@ -274,8 +278,8 @@ def test_cable_net_with_a_point_load_matches_the_direct_solve():
 
 
 def test_hydrostatic_pressure_law_matches_newton_and_is_re_evaluated():
-    """The pressure law p(z) = p0 + gamma (z - z0) (kernel hydrostatic_pressure) against the numpy reference
-    forces of the Newton solve, and round-tripped through JSON."""
+    """The pressure law p(z) = p0 + gamma (z - z0) (kernel hydrostatic_pressure) against the numpy
+    reference forces of the Newton solve, and round-tripped through JSON."""
     import weingarten as wg
 
     run = scenes.run("hanging-bridge", n_span=11, n_width=5)
@@ -296,16 +300,16 @@ def test_hydrostatic_pressure_law_matches_newton_and_is_re_evaluated():
 
 
 def test_hanging_bridge_beyond_the_compression_limit_stops_with_a_reason():
-    """w = 1.5 N/m^2: the film's compression exceeds the springs' tension (net principal stress < 0): no stable
-    equilibrium, and the relaxation stops by itself saying so."""
+    """w = 1.5 N/m^2: the film's compression exceeds the springs' tension (net principal stress <
+    0): no stable equilibrium, and the relaxation stops by itself saying so."""
     run = scenes.run("hanging-bridge", w=1.5, gamma=0.0)
     assert not run.result.converged and "diverged" in run.result.reason
     assert np.all(np.isfinite(run.result.nodes))
 
 
 def test_weingarten_patch_residual_and_shape_fall_at_second_order():
-    """On an equilateral mesh the quadric-fit residual of 2TH + 2SK + p and the distance to the exact cap's
-    sphere both fall at the second order (measured 1.9-2.0)."""
+    """On an equilateral mesh the quadric-fit residual of 2TH + 2SK + p and the distance to the
+    exact cap's sphere both fall at the second order (measured 1.9-2.0)."""
     hs, e_shape, e_res = [], [], []
     for rings in (4, 8, 16):
         run = scenes.run("weingarten-patch", rings=rings)
@@ -318,10 +322,10 @@ def test_weingarten_patch_residual_and_shape_fall_at_second_order():
 
 
 def test_sliding_vault_meets_the_walls_at_90_degrees_along_lines_of_curvature_at_first_order():
-    """Joachimsthal on the walls of sliding-vault: the angle between the spring leaving a sliding node and
-    the wall normal, and the geodesic torsion of the boundary, both fall at first order (the discrete
-    sliding condition is first-order accurate: the springs along the wall add the boundary's curvature);
-    the positions equal the direct solve at every size."""
+    """Joachimsthal on the walls of sliding-vault: the angle between the spring leaving a sliding
+    node and the wall normal, and the geodesic torsion of the boundary, both fall at first order
+    (the discrete sliding condition is first-order accurate: the springs along the wall add the
+    boundary's curvature); the positions equal the direct solve at every size."""
     hs, errs = [], []
     for nu, nv in ((13, 9), (25, 17), (49, 33)):
         run = scenes.run("sliding-vault", n_along=nu, n_across=nv)
@@ -335,8 +339,9 @@ def test_sliding_vault_meets_the_walls_at_90_degrees_along_lines_of_curvature_at
 
 
 def test_direct_solve_with_plane_slides_matches_relaxation_and_rejects_spheres():
-    """solve_linear's reduced coordinates (x = x0 + s e1 + t e2 on a plane; a line where two planes meet)
-    against dynamic relaxation on a grid whose edges slide on two planes meeting at the corner."""
+    """solve_linear's reduced coordinates (x = x0 + s e1 + t e2 on a plane; a line where two planes
+    meet) against dynamic relaxation on a grid whose edges slide on two planes meeting at the
+    corner."""
     import weingarten as wg
 
     m = nets.quad_grid(9, 9)
@@ -358,8 +363,9 @@ def test_direct_solve_with_plane_slides_matches_relaxation_and_rejects_spheres()
 
 
 def _free_edge_net(n_rings, T, S, p, r0, a, S_sign=1.0):
-    """The annulus r0 <= rho <= a placed on the closed-form free-edge surface (free_edge_sin_phi, z(a) = 0,
-    the profile integrated by mpmath at 30 digits), with film triangles T, folds S and pressure p."""
+    """The annulus r0 <= rho <= a placed on the closed-form free-edge surface (free_edge_sin_phi,
+    z(a) = 0, the profile integrated by mpmath at 30 digits), with film triangles T, folds S and
+    pressure p."""
     import mpmath
 
     import weingarten as wg
@@ -404,16 +410,18 @@ def _free_edge_net(n_rings, T, S, p, r0, a, S_sign=1.0):
 
 
 def test_free_edge_T_plus_S_kappa_I_zero_is_a_discrete_equilibrium_at_first_order():
-    """The free edge of Appendix D (T + S kappa_I = 0) in the solver's own element forces: on the exact
-    axisymmetric free-edge surface (claims free-edge-axisymmetric-*), the net force of triangles (T), folds (S)
-    and pressure (p) is O(h^2) at interior nodes and O(h) at the unsupported edge nodes: the free edge is in
-    equilibrium to the discretisation's order, with nothing applied to it.  Control: with S of the wrong
-    sign the same geometry is out of balance at O(1) T h.
+    """The free edge of Appendix D (T + S kappa_I = 0) in the solver's own element forces: on the
+    exact axisymmetric free-edge surface (claims free-edge-axisymmetric-*), the net force of
+    triangles (T), folds (S) and pressure (p) is O(h^2) at interior nodes and O(h) at the
+    unsupported edge nodes: the free edge is in equilibrium to the discretisation's order, with
+    nothing applied to it.  Control: with S of the wrong sign the same geometry is out of balance at
+    O(1) T h.
 
-    Not relaxed: with T > 0 an edge moved outward feels a tension that opens the hole (as in a soap film),
-    with T < 0 the compressed film has in-plane mesh modes; dynamic relaxation diverges and Newton stalls
-    from the closed form itself even with both rims fixed (measured at 8 rings).  The paper: 'For stability
-    sigma_I and sigma_II have to be positive', and at a free edge sigma_II = 0."""
+    Not relaxed: with T > 0 an edge moved outward feels a tension that opens the hole (as in a soap
+    film), with T < 0 the compressed film has in-plane mesh modes; dynamic relaxation diverges and
+    Newton stalls from the closed form itself even with both rims fixed (measured at 8 rings).  The
+    paper: 'For stability sigma_I and sigma_II have to be positive', and at a free edge
+    sigma_II = 0."""
     from weingarten.system import forces_ref
 
     T, S, p = -1.0, 1.5, -0.1  # the stable-edge signs of free_edge_sin_phi
@@ -435,10 +443,11 @@ def test_free_edge_T_plus_S_kappa_I_zero_is_a_discrete_equilibrium_at_first_orde
 
 
 def test_free_edge_meridional_stress_read_across_ring_cuts_converges_at_second_order():
-    """The meridional stress resultant T + S kappa_p of the free-edge surface (free_edge_meridional_stress, zero at
-    the free edge) against the force that the net's triangles (T, pressure left out: it acts on the nodes, not
-    across the cut) and folds (S) transmit across each ring cut: F_z / (2 pi rho sin(phi)) at the cut's mid-radius.
-    The worst error over the cuts falls at order 2 (measured 1.1e-3, 2.9e-4, 7.4e-5 at 4, 8, 16 rings)."""
+    """The meridional stress resultant T + S kappa_p of the free-edge surface
+    (free_edge_meridional_stress, zero at the free edge) against the force that the net's triangles
+    (T, pressure left out: it acts on the nodes, not across the cut) and folds (S) transmit across
+    each ring cut: F_z / (2 pi rho sin(phi)) at the cut's mid-radius. The worst error over the cuts
+    falls at order 2 (measured 1.1e-3, 2.9e-4, 7.4e-5 at 4, 8, 16 rings)."""
     from weingarten._generated.closed_forms import free_edge_meridional_stress, free_edge_sin_phi
     from weingarten.measure import cut_force
 

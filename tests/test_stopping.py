@@ -1,7 +1,7 @@
 """A stop that always tells the truth: the outcome does not depend on the chunk size, a run
-that stops short returns its best state with that state's residual (constraint error included), slow but
-steady progress is not a stall, advice is given only where it is right, and a divergence says what broke.
-Through the library and the CLI."""
+that stops short returns its best state with that state's residual (constraint error included), slow
+but steady progress is not a stall, advice is given only where it is right, and a divergence says
+what broke. Through the library and the CLI."""
 
 import json
 import subprocess
@@ -18,9 +18,10 @@ from .nets import disk_film, grid, icosphere
 
 
 def chain(m=200, span=0.8, P=None):
-    """m equal links of total length 1 m between supports at equal height, span `span` m, under loads P at the
-    interior nodes (default L0 N each); and its exact discrete catenary: the horizontal tension H (N) and the
-    node heights, from sum_k L0 H / sqrt(H^2 + V_k^2) = span (brentq at 1e-15)."""
+    """m equal links of total length 1 m between supports at equal height, span `span` m, under
+    loads P at the interior nodes (default L0 N each); and its exact discrete catenary: the
+    horizontal tension H (N) and the node heights, from sum_k L0 H / sqrt(H^2 + V_k^2) = span
+    (brentq at 1e-15)."""
     from scipy.optimize import brentq
 
     L0 = 1.0 / m
@@ -48,10 +49,11 @@ def horizontal_tension(r, net):
     return np.abs(r.nodes[b[:, 1], 1] - r.nodes[b[:, 0], 1]) / net.bar_length * r.bar_forces
 
 
-# ---------------------------------------------------------------------------------------------- chunk size
+# --------------------------------------------------------------------------------------- chunk size
 def test_chain_of_200_links_converges_at_every_chunk_size():
-    """Found on an outside case: with a multiplier update on a chunk's last iteration the jump it causes was
-    compared with the residual before it and called a million-fold blow-up (chunk=1 puts every update there)."""
+    """Found on an outside case: with a multiplier update on a chunk's last iteration the jump it
+    causes was compared with the residual before it and called a million-fold blow-up (chunk=1 puts
+    every update there)."""
     net, H, z = chain()
     runs = {c: wg.relax(net, tol=1e-11, chunk=c) for c in (1, 7, 255, 256, 1000)}
     for c, r in runs.items():
@@ -111,7 +113,7 @@ def test_cli_chain_converges_with_chunk_one(tmp_path):
     assert d["converged"] and np.abs(np.array(d["nodes"])[:, 2] - z).max() < 1e-9
 
 
-# ---------------------------------------------------------------------------------------------- the best state
+# ----------------------------------------------------------------------------------- the best state
 def test_a_capped_run_returns_its_best_state_and_that_states_residual():
     net, _ = grid(30)
     r = wg.relax(net, tol=1e-12, max_iterations=100)
@@ -129,8 +131,8 @@ def test_a_capped_run_returns_its_best_state_and_that_states_residual():
 
 
 def test_a_run_with_lengths_far_off_does_not_report_a_tiny_residual():
-    """Stopped after the first inner relaxation (forces balanced for the first multipliers), the bars are still
-    about 25 % short of the span they must hang across: the residual says so."""
+    """Stopped after the first inner relaxation (forces balanced for the first multipliers), the
+    bars are still about 25 % short of the span they must hang across: the residual says so."""
     net, _, _ = chain(40)
     r = wg.relax(net, tol=1e-11, max_iterations=600)
     assert not r.converged
@@ -141,9 +143,10 @@ def test_a_run_with_lengths_far_off_does_not_report_a_tiny_residual():
     )
 
 
-# ---------------------------------------------------------------------------------------------- stalls
+# ------------------------------------------------------------------------------------------- stalls
 def _feed(mon, residual, ke, resets_per_chunk=1, chunk=256, start=0):
-    """Feed the monitor chunks whose per-iteration residuals follow residual(it) (relative, fref = 1)."""
+    """Feed the monitor chunks whose per-iteration residuals follow residual(it) (relative, fref =
+    1)."""
     it = start
     while True:
         its = np.arange(it, it + chunk)
@@ -169,8 +172,9 @@ def _feed(mon, residual, ke, resets_per_chunk=1, chunk=256, start=0):
 
 
 def test_slow_steady_progress_with_long_plateaus_is_not_a_stall():
-    """An envelope falling one decade per 10000 iterations in steps with plateaus of 6000 (longer than the 5000
-    window), as the film of soap-weight at 28 rings does: kept going until the cap, never called stalled."""
+    """An envelope falling one decade per 10000 iterations in steps with plateaus of 6000 (longer
+    than the 5000 window), as the film of soap-weight at 28 rings does: kept going until the cap,
+    never called stalled."""
     mon = Monitor(StopPolicy(stall_window=5000), 1000, 1e-10, 200000, True, 1.0)
     env = lambda it: 10.0 ** (-np.floor((it + 4500) / 6000) * 0.6)  # noqa: E731
     stop, it = _feed(
@@ -200,18 +204,20 @@ def test_a_flat_residual_is_a_stall_and_under_viscous_damping_an_oscillation():
 
 
 def test_soap_film_at_28_rings_converges_with_the_default_window():
-    """Stopped as 'oscillating ... add damping' after 18944 iterations before (and viscous damping then ran into
-    the iteration cap); the log-residual falls about a decade per 10000 iterations: 62927 iterations."""
+    """Stopped as 'oscillating ... add damping' after 18944 iterations before (and viscous damping
+    then ran into the iteration cap); the log-residual falls about a decade per 10000 iterations:
+    62927 iterations."""
     from weingarten import scenes
 
     run = scenes.run("soap-weight", rings=28)
     assert run.result.converged and run.ok, run.table()
 
 
-# ---------------------------------------------------------------------------------------------- what broke
+# --------------------------------------------------------------------------------------- what broke
 def test_divergence_names_the_inverted_triangles_and_keeps_the_last_finite_state():
-    """A pressure the film cannot hold: the last finite state (final_nodes) is the one just before the failure,
-    far out, and the reason names the triangles that turned inside out; nodes is the best state."""
+    """A pressure the film cannot hold: the last finite state (final_nodes) is the one just before
+    the failure, far out, and the reason names the triangles that turned inside out; nodes is the
+    best state."""
     X, F = icosphere(1)
     net = wg.Net(nodes=X, triangles=F, triangle_stress=1.0, triangle_pressure=4.0).fix(0)
     r = wg.relax(net, tol=1e-10)
@@ -221,7 +227,8 @@ def test_divergence_names_the_inverted_triangles_and_keeps_the_last_finite_state
 
 
 def test_a_film_pinching_at_its_neck_says_so():
-    """A film between two rings too far apart for a catenoid (separation 1.6 R > 1.33 R): the neck closes."""
+    """A film between two rings too far apart for a catenoid (separation 1.6 R > 1.33 R): the neck
+    closes."""
     from weingarten.gallery.nets import ring_net
 
     m = ring_net(24, 13, 1.0)
@@ -304,8 +311,9 @@ def test_cli_says_what_broke(tmp_path, make, expected):
 
 
 def test_the_returned_state_is_never_worse_than_the_last():
-    """Around a multiplier update the best-state estimate is approximate (the lengths are measured per chunk):
-    whichever state relax returns, its residual (force and length error together) is at most the last one's."""
+    """Around a multiplier update the best-state estimate is approximate (the lengths are measured
+    per chunk): whichever state relax returns, its residual (force and length error together) is at
+    most the last one's."""
     net, _, _ = chain(40)
     for cap in (1050, 1200, 1650):
         r = wg.relax(net, tol=1e-11, max_iterations=cap)
@@ -321,10 +329,11 @@ def test_the_returned_state_is_never_worse_than_the_last():
 
 
 def test_blocks_summarise_fixed_blocks_whatever_the_chunk_and_the_trend_is_their_envelope_slope():
-    """The monitor's blocks against numbers worked out by hand: 3 chunks of 100 iterations (block 128) fold into
-    two full blocks; each holds (its last iteration, log10 of its largest residual, smallest, largest, the largest
-    kinetic energy, the resets in it).  With a residual 10^(-it/1000) the trend over >= 4 blocks (the fewest it
-    fits, StopPolicy.trend_windows) is -1e-3 decades per iteration."""
+    """The monitor's blocks against numbers worked out by hand: 3 chunks of 100 iterations
+    (block 128) fold into two full blocks; each holds (its last iteration, log10 of its largest
+    residual, smallest, largest, the largest kinetic energy, the resets in it).  With a residual
+    10^(-it/1000) the trend over >= 4 blocks (the fewest it fits, StopPolicy.trend_windows) is -1e-3
+    decades per iteration."""
     mon = Monitor(StopPolicy(block=128), 1000, 1e-10, 10**6, True, 1.0)
     res = lambda it: 10.0 ** (-it / 1000.0)  # noqa: E731
     ke = lambda it: 1e-3 * (1 + (it % 7 == 3))  # noqa: E731  a peak 2e-3 now and then
@@ -360,8 +369,8 @@ def test_blocks_summarise_fixed_blocks_whatever_the_chunk_and_the_trend_is_their
 
 
 def test_a_non_finite_force_is_reported_as_such():
-    """A driver chunk that ends with status 2 (a force or position became NaN or inf) stops at once as diverged,
-    saying so, before any other rule looks at the numbers."""
+    """A driver chunk that ends with status 2 (a force or position became NaN or inf) stops at once
+    as diverged, saying so, before any other rule looks at the numbers."""
     mon = Monitor(StopPolicy(), 1000, 1e-10, 10**6, True, 1.0)
     np.arange(0, 50)
     stop, _ = mon.update(
@@ -375,8 +384,9 @@ def test_a_non_finite_force_is_reported_as_such():
 
 
 def test_a_multiplier_update_restarts_progress_from_the_iteration_after_it():
-    """After a chunk whose multiplier update came at its step 100 (chunk start 1000), progress and the trend count
-    only from iteration 1101 on: the residuals before the update belong to another problem."""
+    """After a chunk whose multiplier update came at its step 100 (chunk start 1000), progress and
+    the trend count only from iteration 1101 on: the residuals before the update belong to another
+    problem."""
     mon = Monitor(StopPolicy(), 1000, 1e-10, 10**6, True, 1.0)
     rel = np.full(256, 1e-3)
     mon.update(Chunk(1000, 256, 0, rel, np.full(256, 1e-6), 0, 1, 100, 1.0, 1.0, 1e-2, 1.0, 1e-3))
@@ -384,7 +394,8 @@ def test_a_multiplier_update_restarts_progress_from_the_iteration_after_it():
 
 
 def test_default_stall_window_grows_with_the_square_root_of_the_nodes():
-    """StopPolicy.window: 5000 iterations, or 50 sqrt(n) on nets of more than 10^4 nodes; an explicit one wins."""
+    """StopPolicy.window: 5000 iterations, or 50 sqrt(n) on nets of more than 10^4 nodes; an
+    explicit one wins."""
     p = StopPolicy()
     assert p.window(100) == 5000 and p.window(10**4) == 5000 and p.window(4 * 10**4) == 10000
     assert StopPolicy(stall_window=300).window(10**6) == 300

@@ -1,8 +1,9 @@
 """Compression members: springs with q < 0 are struts, as force-density peers accept them (jax_fdm's
-arch).  solve_linear and newton take them; relax takes them where the net's stiffness is positive definite and
-otherwise refuses, naming the strut and the solvers that can do it.  Held to the exact discrete arch: with equal
-loads P at the interior nodes of a chain of n segments with one q < 0, q (z_{i+1} - 2 z_i + z_{i-1}) = P gives
-z_i = -P/(2q) i (n - i), a parabola rising (q < 0) above its supports."""
+arch).  solve_linear and newton take them; relax takes them where the net's stiffness is positive
+definite and otherwise refuses, naming the strut and the solvers that can do it.  Held to the exact
+discrete arch: with equal loads P at the interior nodes of a chain of n segments with one q < 0, q
+(z_{i+1} - 2 z_i + z_{i-1}) = P gives z_i = -P/(2q) i (n - i), a parabola rising (q < 0) above its
+supports."""
 
 import numpy as np
 import pytest
@@ -48,8 +49,8 @@ def test_relax_refuses_an_arch_and_names_the_solvers_that_can():
 
 
 def test_relax_accepts_struts_where_the_stiffness_stays_positive_definite():
-    """A saddle grid of ties (q = 1) with every tenth spring a weak strut (q = -0.2): the stiffness stays positive
-    definite, relax converges (its masses bound |q|) and matches the direct solve."""
+    """A saddle grid of ties (q = 1) with every tenth spring a weak strut (q = -0.2): the stiffness
+    stays positive definite, relax converges (its masses bound |q|) and matches the direct solve."""
     net, _ = grid(12)
     q = net.q.copy()
     q[::10] = -0.2

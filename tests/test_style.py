@@ -1,5 +1,5 @@
-"""Code a reader can take in: ruff's lint rules and its formatter (configured in pyproject.toml, 100 columns)
-pass on the package, the derivations, the benchmarks and the tests."""
+"""Code a reader can take in: ruff's lint rules and its formatter (configured in pyproject.toml, 100
+columns) pass on the package, the derivations, the benchmarks and the tests."""
 
 from __future__ import annotations
 

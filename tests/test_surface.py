@@ -16,7 +16,8 @@ def sphere():
 
 
 def test_sphere_sign_convention():
-    """H = -1/R where the normal points outward (n . r = +R), K = 1/R^2: H (n . r) = -1 either way."""
+    """H = -1/R where the normal points outward (n . r = +R), K = 1/R^2: H (n . r) = -1 either
+    way."""
     S = sphere()
     assert is_zero(S.normal.dot(S.normal) - 1)
     assert is_zero(S.H * S.normal.dot(S.r) + 1)

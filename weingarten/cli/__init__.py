@@ -1,5 +1,5 @@
-"""The command line, ``weingarten`` (:mod:`~weingarten.cli.main`): verify, export, relax, scenes, report, design,
-bench."""
+"""The command line, ``weingarten`` (:mod:`~weingarten.cli.main`): verify, export, relax, scenes,
+report, design, bench."""
 
 from weingarten.cli.main import main
 

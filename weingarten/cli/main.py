@@ -51,7 +51,8 @@ def _cmd_verify(args) -> int:
         if args.quiet
         else (
             lambda r: print(
-                f"{r['id']:42s} {r['paper_ref'][:26]:26s} {r['method']:12s} {r['verdict']:9s} {r['seconds']:6.2f}"
+                f"{r['id']:42s} {r['paper_ref'][:26]:26s} "
+                f"{r['method']:12s} {r['verdict']:9s} {r['seconds']:6.2f}"
                 + ("" if r["ok"] else f"   <-- expected {r['expected']}: {r['detail'][:160]}"),
                 flush=True,
             )
@@ -80,8 +81,8 @@ def _cmd_verify(args) -> int:
         print(f"wrote {md} and {ht}")
     if s["mismatches"]:
         print(
-            f"weingarten verify: {len(s['mismatches'])} claim(s) did not reach their expected verdict: "
-            + ", ".join(s["mismatches"]),
+            f"weingarten verify: {len(s['mismatches'])} "
+            f"claim(s) did not reach their expected verdict: " + ", ".join(s["mismatches"]),
             file=sys.stderr,
         )
         return 1
@@ -129,8 +130,8 @@ def _need_plots(what: str):
 
 
 def _need_pages():
-    """Before a long run: the page renderer's packages (markdown-it-py, latex2mathml), or one line naming the
-    extra."""
+    """Before a long run: the page renderer's packages (markdown-it-py, latex2mathml), or one line
+    naming the extra."""
     try:
         require()
     except ImportError as exc:
@@ -219,7 +220,8 @@ def _cmd_relax(args) -> int:
         )
     if not given:
         raise ValueError(
-            "give a SCENE (see `weingarten scenes`), --net IN.json, --mesh IN.obj or --problem P.toml"
+            "give a SCENE (see `weingarten scenes`), --net "
+            "IN.json, --mesh IN.obj or --problem P.toml"
         )
     stray = [f for f in MESH_FLAGS if getattr(args, f) not in (None, False)]
     if stray and not args.mesh:
@@ -254,8 +256,8 @@ def _cmd_relax(args) -> int:
             if keep_partial:
                 where = f"its best state written to {scenes.write(run, _partial_path(out))}"
             print(
-                f"weingarten relax: did not converge: {r.reason} (iteration {r.iterations}, residual "
-                f"{r.residual:.3e}, worst node {r.worst_node}); {where}",
+                f"weingarten relax: did not converge: {r.reason} (iteration {r.iterations}, "
+                f"residual {r.residual:.3e}, worst node {r.worst_node}); {where}",
                 file=sys.stderr,
             )
             return 1
@@ -264,8 +266,8 @@ def _cmd_relax(args) -> int:
             print("wrote " + " and ".join(map(str, scenes.picture(run, picture))))
         if not run.ok:
             print(
-                f"weingarten relax: scene {sc.name}: a check failed (the output was written; the table above "
-                f"gives each check's value, limit and oracle): "
+                f"weingarten relax: scene {sc.name}: a check failed (the output was written; the "
+                f"table above gives each check's value, limit and oracle): "
                 + ", ".join(c.name for c in run.checks if not c.ok),
                 file=sys.stderr,
             )
@@ -304,8 +306,8 @@ def _cmd_relax(args) -> int:
             net.triangles if len(net.triangles) else None,
             r.triangle_stress if len(net.triangles) else None,
             label("T") if len(net.triangles) else "",
-            title=f"{Path(args.mesh or args.problem or args.net).name}: relaxed ({r.iterations} iterations, "
-            f"residual {r.residual:.1e})",
+            title=f"{Path(args.mesh or args.problem or args.net).name}: relaxed ({r.iterations} "
+            f"iterations, residual {r.residual:.1e})",
         )
         print("wrote " + " and ".join(map(str, paths)))
     return 0
@@ -379,7 +381,8 @@ BENCHMARKS = {
 
 
 def _cmd_design(args) -> int:
-    """Optimise a design problem file: print the history's ends and the goals, write the relaxed net."""
+    """Optimise a design problem file: print the history's ends and the goals, write the relaxed
+    net."""
     d = dp.read(args.problem)
     out = args.out or d.get("out")
     if not out:
@@ -425,8 +428,8 @@ def _cmd_design(args) -> int:
     print(f"wrote {output.write_result(out, r.net, res)}")
     if not r.success:
         print(
-            f"weingarten design: the optimiser stopped without converging ({r.message}); the last state was "
-            f"written",
+            f"weingarten design: the optimiser stopped without converging ({r.message}); the last "
+            f"state was written",
             file=sys.stderr,
         )
         return 1
@@ -534,8 +537,8 @@ def build_parser() -> argparse.ArgumentParser:
         action="append",
         metavar="RULE=SURFACE",
         help="nodes sliding on plane:nx,ny,nz,"
-        "px,py,pz, sphere:cx,cy,cz,r, line:px,py,pz,dx,dy,dz or curve:x,y,z;x,y,z;...[;closed] (moved "
-        "onto it first)",
+        "px,py,pz, sphere:cx,cy,cz,r, line:px,py,pz,dx,dy,dz or curve:x,y,z;x,y,z;...[;closed] "
+        "(moved onto it first)",
     )
     mg.add_argument(
         "--point-load",
@@ -583,8 +586,9 @@ def build_parser() -> argparse.ArgumentParser:
         choices=("auto", "off"),
         default=None,
         help="auto (default): interior nodes of "
-        "a film in tension and nothing else move along their normals only, kept apart by tangential "
-        "springs (the film's surface unchanged); off: every node keeps its full force balance",
+        "a film in tension and nothing else move along their normals only, kept apart by "
+        "tangential springs (the film's surface unchanged); off: every node keeps its full force "
+        "balance",
     )
     r.add_argument(
         "--method",

@@ -1,23 +1,28 @@
 """The paper's closing question: principal membrane stress directions along principal
-curvature directions.  "In general the principal curvature and principal membrane stress directions will differ,
-but in principle they could be made to coincide by adjusting the 'cutting pattern' of the zero-length spring net."
+curvature directions.  "In general the principal curvature and principal membrane stress directions
+will differ, but in principle they could be made to coincide by adjusting the 'cutting pattern' of
+the zero-length spring net."
 
 Per triangle t of a surface (n the triangle's unit normal):
 
-- the membrane stress sigma_t (3 x 3, tangent, N/m) homogenised from the springs on its edges (each shared among
-  the triangles on that edge, as :func:`weingarten.measure.triangle_stress`); an isotropic stress T (I - n n) is
-  left out: it commutes with every tangent tensor, so it changes no principal direction;
-- the second fundamental form b_t (3 x 3, tangent, 1/m) of the quadric fitted by least squares to the nodes of
-  the 1-rings of its vertices, in its own frame (second-order accurate: the fold angles with centroid offsets are
-  not, they see a quad's two triangles as coplanar on any separable quadric, a bias that does not fall with h);
-- the misalignment c_t = n . axial(sigma b - b sigma) (N/m^2).  For tangent tensors with principal values
-  s1 > s2, k1 > k2 and phi the angle from the first principal curvature direction to the first principal stress
-  direction (positive about n), c = (s1 - s2)(k1 - k2) sin(2 phi) / 2: zero when the directions coincide, and (the measure's point) zero too
-  where either tensor is isotropic, so umbilics and isotropic stress need no special case.
+- the membrane stress sigma_t (3 x 3, tangent, N/m) homogenised from the springs on its edges (each
+  shared among the triangles on that edge, as :func:`weingarten.measure.triangle_stress`); an
+  isotropic stress T (I - n n) is left out: it commutes with every tangent tensor, so it changes no
+  principal direction;
+- the second fundamental form b_t (3 x 3, tangent, 1/m) of the quadric fitted by least squares to
+  the nodes of the 1-rings of its vertices, in its own frame (second-order accurate: the fold angles
+  with centroid offsets are not, they see a quad's two triangles as coplanar on any separable
+  quadric, a bias that does not fall with h);
+- the misalignment c_t = n . axial(sigma b - b sigma) (N/m^2).  For tangent tensors with principal
+  values s1 > s2, k1 > k2 and phi the angle from the first principal curvature direction to the
+  first principal stress direction (positive about n), c = (s1 - s2)(k1 - k2) sin(2 phi) / 2: zero
+  when the directions coincide, and (the measure's point) zero too where either tensor is isotropic,
+  so umbilics and isotropic stress need no special case.
 
 :class:`Alignment` is the quantity sqrt(A_t) c_t over the triangles (a Target of 0 is the
-area-weighted sum of c^2), differentiated by the complex step over each triangle's stencil (its vertices'
-1-rings) and, directly, in its three springs' q (c is linear in them).  :func:`angles` reports phi itself, with the triangles where a direction is undefined.
+area-weighted sum of c^2), differentiated by the complex step over each triangle's stencil (its
+vertices' 1-rings) and, directly, in its three springs' q (c is linear in them).  :func:`angles`
+reports phi itself, with the triangles where a direction is undefined.
 """
 
 from __future__ import annotations
@@ -32,10 +37,10 @@ from weingarten.measure import principal
 
 
 def stencils(tris, springs, n_nodes, rings: int = 1):
-    """Per triangle: its stencil of nodes (t, m) (its vertices i, j, k first, then every other node of the
-    ``rings``-rings of its vertices, padded with repeats of i), the weights (t, m) (1, 0 on the padding), its three
-    edges' springs (t, 3) (edges jk, ki, ij; -1: none) and their shares (t, 3) (1 / the number of triangles on
-    that edge)."""
+    """Per triangle: its stencil of nodes (t, m) (its vertices i, j, k first, then every other node
+    of the ``rings``-rings of its vertices, padded with repeats of i), the weights (t, m) (1, 0 on
+    the padding), its three edges' springs (t, 3) (edges jk, ki, ij; -1: none) and their shares
+    (t, 3) (1 / the number of triangles on that edge)."""
     tris = np.asarray(tris, np.int64)
     t = len(tris)
     rows = np.repeat(np.arange(t), 3)
@@ -95,14 +100,15 @@ def _norm(a):
 
 
 def tensors(P, w, qe):
-    """(sigma (t, 3, 3), b (t, 3, 3), n (t, 3), A (t,)) of triangles from their stencils P (t, m, 3) (the vertices
-    first), the stencils' weights w (t, m) and the q times share of their edges' springs qe (t, 3) (0: none).
+    """(sigma (t, 3, 3), b (t, 3, 3), n (t, 3), A (t,)) of triangles from their stencils P (t, m, 3)
+    (the vertices first), the stencils' weights w (t, m) and the q times share of their edges'
+    springs qe (t, 3) (0: none).
 
-    b is the second fundamental form of the quadric h = h0 + d u + e v + (A u^2 + 2 B u v + C v^2)/2 fitted by
-    least squares to the stencil in the triangle's frame (origin its centroid, axes e1 along its first edge, e2,
-    n): [[A, B], [B, C]]/sqrt(1 + d^2 + e^2) in (e1, e2) (second order: the slopes d, e are O(h) in the
-    triangle's own plane, so the metric's correction is O(h^2) and left out).  Complex inputs are carried
-    through (the complex step)."""
+    b is the second fundamental form of the quadric h = h0 + d u + e v + (A u^2 + 2 B u v + C v^2)/2
+    fitted by least squares to the stencil in the triangle's frame (origin its centroid, axes e1
+    along its first edge, e2, n): [[A, B], [B, C]]/sqrt(1 + d^2 + e^2) in (e1, e2) (second order:
+    the slopes d, e are O(h) in the triangle's own plane, so the metric's correction is O(h^2) and
+    left out).  Complex inputs are carried through (the complex step)."""
     x = [P[:, a] for a in range(3)]
     c = _cross(x[1] - x[0], x[2] - x[0])
     cn = _norm(c)
@@ -137,8 +143,8 @@ def tensors(P, w, qe):
 
 
 def misalignment(sig, b, n):
-    """c = n . axial(sigma b - b sigma) (t,) (N/m^2): (s1 - s2)(k1 - k2) sin(2 phi)/2, phi from the first principal
-    curvature direction to the first principal stress direction about n."""
+    """c = n . axial(sigma b - b sigma) (t,) (N/m^2): (s1 - s2)(k1 - k2) sin(2 phi)/2, phi from the
+    first principal curvature direction to the first principal stress direction about n."""
     C = sig @ b - b @ sig
     w = np.stack([C[:, 2, 1] - C[:, 1, 2], C[:, 0, 2] - C[:, 2, 0], C[:, 1, 0] - C[:, 0, 1]], 1) / 2
     return (w * n).sum(-1)
@@ -146,9 +152,9 @@ def misalignment(sig, b, n):
 
 @dataclass
 class Alignment(Quantity):
-    """sqrt(A_t) c_t (N/m) over the triangles (default: the net's film triangles; ``triangles``: a subset by
-    index): the misalignment of the springs' principal stress directions and the principal curvature
-    directions, area-weighted (a Target of 0 is (1/2) sum A c^2)."""
+    """sqrt(A_t) c_t (N/m) over the triangles (default: the net's film triangles; ``triangles``: a
+    subset by index): the misalignment of the springs' principal stress directions and the principal
+    curvature directions, area-weighted (a Target of 0 is (1/2) sum A c^2)."""
 
     tris: object = None
     triangles: object = None
@@ -221,10 +227,10 @@ class Alignment(Quantity):
 
 
 def angles(X, tris, springs, q, anisotropy: float = 1e-2, rings: int = 1) -> dict:
-    """Per triangle whose stencil has 9 nodes or more: the angle phi (rad, 0..pi/4) between the springs' principal
-    stress directions and the nearest principal curvature direction, its area, and where a direction is undefined
-    (|s1 - s2| or |k1 - k2| below ``anisotropy`` times its median over the surface: isotropic stress or an
-    umbilic): phi is NaN there."""
+    """Per triangle whose stencil has 9 nodes or more: the angle phi (rad, 0..pi/4) between the
+    springs' principal stress directions and the nearest principal curvature direction, its area,
+    and where a direction is undefined (|s1 - s2| or |k1 - k2| below ``anisotropy`` times its median
+    over the surface: isotropic stress or an umbilic): phi is NaN there."""
     X = np.asarray(X, float)
     st, w, es, sh = stencils(tris, springs, len(X), rings)
     keep = w.sum(1) >= 9

@@ -1,25 +1,29 @@
-"""The equilibrium as a function of its parameters, and its exact derivatives by the implicit-function theorem.
+"""The equilibrium as a function of its parameters, and its exact derivatives by the
+implicit-function theorem.
 
-Equilibrium (the Newton reference's equations, :mod:`weingarten.solvers.newton`): on the free coordinates F,
+Equilibrium (the Newton reference's equations, :mod:`weingarten.solvers.newton`): on the free
+coordinates F,
 
     R_F(x, mu, theta) = f_F(x, theta) + G_F(x)^T mu = 0,      c(x, theta) = 0,
 
-with f the nodal forces of every element group plus the loads, c the constraint groups' equations (bars of fixed
-length, slides, a prescribed volume) and mu their multipliers.  Its Jacobian in z = (x_F, mu),
+with f the nodal forces of every element group plus the loads, c the constraint groups' equations
+(bars of fixed length, slides, a prescribed volume) and mu their multipliers.  Its Jacobian in z =
+(x_F, mu),
 
     K = [[J_FF + H_FF(mu), G_F^T], [G_F, 0]],     J = d f/d x,  H = sum_k mu_k d^2 c_k/d x^2,
 
-is factorised once at the converged state.  For a quantity h(x, mu, theta) the derivative with respect to a
-field theta of the net (q of springs, T of film triangles, S of folds, p, cable tensions, bar lengths, loads,
-held coordinates) is
+is factorised once at the converged state.  For a quantity h(x, mu, theta) the derivative with
+respect to a field theta of the net (q of springs, T of film triangles, S of folds, p, cable
+tensions, bar lengths, loads, held coordinates) is
 
     dh/dtheta = dh/dtheta|_direct - a^T B,    K^T a = (dh/dz)^T,    B = [d R_F/d theta; d c/d theta]
 
-(the adjoint: one solve per row of h, any number of parameters), or dz/dtheta = -K^{-1} B (forward: one solve
-per parameter).  The groups supply d f/d x (``jacobian``, exact for every group), d f/d theta
-(``force_derivative``) and d c/d theta (``constraint_derivative``).  A springs-only net with fixed loads and held coordinates is linear: K = -L_FF per
-coordinate (L the q-weighted graph Laplacian), factorised once per coordinate, shared by the forward solve
-(the force density method) and every derivative.
+(the adjoint: one solve per row of h, any number of parameters), or dz/dtheta = -K^{-1} B (forward:
+one solve per parameter).  The groups supply d f/d x (``jacobian``, exact for every group), d f/d
+theta (``force_derivative``) and d c/d theta (``constraint_derivative``).  A springs-only net with
+fixed loads and held coordinates is linear: K = -L_FF per coordinate (L the q-weighted graph
+Laplacian), factorised once per coordinate, shared by the forward solve (the force density method)
+and every derivative.
 
 Units: x in m, f in N; a derivative has the unit of h over that of the field.
 """
@@ -37,20 +41,21 @@ from weingarten.solvers.newton import newton
 from weingarten.solvers.relax import relax
 from weingarten.system import Constraints, forces_ref, jacobian, unsupported
 
-#: the net's own fields besides the element groups': the nodal loads (N) and the held coordinates (m), both
-#: (n, 3) flattened to 3n values
+#: the net's own fields besides the element groups': the nodal loads (N) and the held coordinates
+#: (m), both (n, 3) flattened to 3n values
 NET_FIELDS = {"loads": "N", "nodes": "m"}
 #: a pivot of the factorised Jacobian smaller than this times the largest is a mechanism
 PIVOT_RATIO = 1e-13
 
 
 class Mechanism(ValueError):
-    """The equilibrium's Jacobian is singular at the state: the state does not determine the parameters' effect."""
+    """The equilibrium's Jacobian is singular at the state: the state does not determine the
+    parameters' effect."""
 
 
 def field_owner(net: Net, name: str):
-    """The group that owns field ``name`` (or None for 'loads' and 'nodes'); ValueError when no group of the net
-    has a derivative with respect to it."""
+    """The group that owns field ``name`` (or None for 'loads' and 'nodes'); ValueError when no
+    group of the net has a derivative with respect to it."""
     if name in NET_FIELDS:
         return None
     for g in net.groups.values():
@@ -83,12 +88,14 @@ def set_field_values(net: Net, name: str, values) -> None:
 
 
 class Equilibrium:
-    """A converged state of a net with its factorised Jacobian: the derivatives of any quantity of it.
+    """A converged state of a net with its factorised Jacobian: the derivatives of any quantity of
+    it.
 
-    ``Equilibrium(net, X, tol=1e-8)`` checks that X (n, 3) is an equilibrium (the largest out-of-balance force at
-    a free coordinate below tol times the largest member force, every constraint met to tol), finds the
-    multipliers (least squares: exact at an equilibrium), and factorises K; it raises ValueError when X is not an
-    equilibrium (naming the node) and :class:`Mechanism` when K is singular."""
+    ``Equilibrium(net, X, tol=1e-8)`` checks that X (n, 3) is an equilibrium (the largest
+    out-of-balance force at a free coordinate below tol times the largest member force, every
+    constraint met to tol), finds the multipliers (least squares: exact at an equilibrium), and
+    factorises K; it raises ValueError when X is not an equilibrium (naming the node) and
+    :class:`Mechanism` when K is singular."""
 
     def __init__(self, net: Net, X, tol: float = 1e-8, _linear_lu=None):
         self.net = net
@@ -106,8 +113,9 @@ class Equilibrium:
         bad = unsupported(net)
         if bad:
             raise ValueError(
-                f"design: the element group{'s' if len(bad) > 1 else ''} {', '.join(map(repr, bad))} "
-                f"supplies no reference forces or Jacobian, so it has no derivatives"
+                f"design: the element group{'s' if len(bad) > 1 else ''} "
+                f"{', '.join(map(repr, bad))} supplies no reference forces or Jacobian, so it has "
+                f"no derivatives"
             )
         self._C = Constraints(net)
         self._sizes = self._C.sizes(X)
@@ -143,8 +151,8 @@ class Equilibrium:
                 else f"constraint error {self.constraint_error:.3e}"
             )
             raise ValueError(
-                f"design: the state is not an equilibrium ({what}, above {tol:g}): relax or solve it "
-                f"first; a derivative there would be the derivative of nothing"
+                f"design: the state is not an equilibrium ({what}, above {tol:g}): relax or solve "
+                f"it first; a derivative there would be the derivative of nothing"
             )
         self._lu = _linear_lu if _linear_lu is not None else self._factorise()
 
@@ -164,7 +172,8 @@ class Equilibrium:
 
     @property
     def J(self) -> sps.csr_matrix:
-        """d(f + G^T mu)/dx (3n x 3n) at the state: the groups' Jacobians and the constraints' Hessians."""
+        """d(f + G^T mu)/dx (3n x 3n) at the state: the groups' Jacobians and the constraints'
+        Hessians."""
         if self._J is None:
             if self.linear:
                 self._J = -sps.kron(laplacian(self.net), sps.identity(3), format="csr")
@@ -201,9 +210,9 @@ class Equilibrium:
                 else f"constraint row {worst - len(F)}"
             )
             raise Mechanism(
-                f"design: the Jacobian of the equilibrium is singular to working precision (pivot ratio "
-                f"{d.min() / d.max():.1e}, near {where}): a mechanism, the state does not determine "
-                f"the parameters' effect"
+                f"design: the Jacobian of the equilibrium is singular to working precision (pivot "
+                f"ratio {d.min() / d.max():.1e}, near {where}): a mechanism, the state does not "
+                f"determine the parameters' effect"
             )
         return lu
 
@@ -221,9 +230,10 @@ class Equilibrium:
             return out
         return self._lu.solve(rhs, trans="T" if transpose else "N")
 
-    # ------------------------------------------------------------------ derivatives of the equations
+    # ----------------------------------------------------------------- derivatives of the equations
     def B(self, name: str) -> tuple:
-        """(d(f + G^T mu)/d theta (3n x m), d c/d theta (k x m)) for the field ``name`` (m values); computed once."""
+        """(d(f + G^T mu)/d theta (3n x m), d c/d theta (k x m)) for the field ``name`` (m values);
+        computed once."""
         cache = self.__dict__.setdefault("_B", {})
         if name not in cache:
             dF, dc = self._B_of(name)
@@ -253,8 +263,8 @@ class Equilibrium:
         return dF, dc
 
     def adjoint(self, hx, hmu=None) -> np.ndarray:
-        """a = K^{-T} (dh/dz)^T ((|F| + k) x r) for r quantities with dh/dx = hx (r x 3n, or (3n,) for one) and
-        dh/dmu = hmu (r x k): r solves with the factorised Jacobian."""
+        """a = K^{-T} (dh/dz)^T ((|F| + k) x r) for r quantities with dh/dx = hx (r x 3n, or (3n,)
+        for one) and dh/dmu = hmu (r x k): r solves with the factorised Jacobian."""
         hx = _rows(hx, self.n3)
         rhs = np.zeros((len(self.F) + self.k, hx.shape[0]))
         rhs[: len(self.F)] = hx[:, self.F].T
@@ -263,8 +273,9 @@ class Equilibrium:
         return self._solve(rhs, transpose=True)
 
     def chain(self, name: str, a, hx, htheta=None) -> np.ndarray:
-        """dh/d theta (r x m) for the field ``name`` from the adjoint a of those r quantities (``adjoint``), their
-        dh/dx (for held coordinates as parameters) and their direct derivative htheta (r x m)."""
+        """dh/d theta (r x m) for the field ``name`` from the adjoint a of those r quantities
+        (``adjoint``), their dh/dx (for held coordinates as parameters) and their direct derivative
+        htheta (r x m)."""
         dF, dc = self.B(name)
         out = np.asarray(-(self._BF(name)[1] @ a[: len(self.F)]).T)
         if self.k:
@@ -279,13 +290,14 @@ class Equilibrium:
         return out
 
     def gradient(self, name: str, hx, hmu=None, htheta=None) -> np.ndarray:
-        """dh/d theta (r x m) of r quantities with partial derivatives hx = dh/dx (r x 3n, or (3n,) for one),
-        hmu = dh/dmu (r x k), htheta = dh/dtheta|_direct (r x m), by the adjoint (r solves)."""
+        """dh/d theta (r x m) of r quantities with partial derivatives hx = dh/dx (r x 3n, or (3n,)
+        for one), hmu = dh/dmu (r x k), htheta = dh/dtheta|_direct (r x m), by the adjoint (r
+        solves)."""
         return self.chain(name, self.adjoint(hx, hmu), hx, htheta)
 
     def forward(self, name: str, v) -> tuple:
-        """(dx (3n,), dmu (k,)) = the change of the state for a change v (m,) of the field ``name``: one solve (the
-        Jacobian-vector product of the equilibrium)."""
+        """(dx (3n,), dmu (k,)) = the change of the state for a change v (m,) of the field ``name``:
+        one solve (the Jacobian-vector product of the equilibrium)."""
         dF, dc = self.B(name)
         rhs = np.zeros(len(self.F) + self.k)
         rhs[: len(self.F)] = self._BF(name)[0] @ v
@@ -299,8 +311,8 @@ class Equilibrium:
         return dx, z[len(self.F) :]
 
     def sensitivity(self, name: str, columns=None) -> tuple:
-        """(dx/d theta (3n x p), dmu/d theta (k x p)) for the given columns of field ``name`` (default: all), by
-        forward solves (p of them): the direct derivative of the equilibrium."""
+        """(dx/d theta (3n x p), dmu/d theta (k x p)) for the given columns of field ``name``
+        (default: all), by forward solves (p of them): the direct derivative of the equilibrium."""
         dF, dc = self.B(name)
         if columns is not None:
             dF, dc = dF[:, columns], dc[:, columns]
@@ -323,13 +335,14 @@ def _rows(a, width) -> np.ndarray:
 
 
 def linear_factors(net: Net, Lp=None) -> list:
-    """[(free rows, factor of L_FF)] per coordinate of a springs-only net (None where every node is held; the
-    coordinates with the same free nodes share one factorisation), or :class:`Mechanism` naming the node a free
-    coordinate of which nothing holds.  Lp: the net's Laplacian, when the caller has it.
+    """[(free rows, factor of L_FF)] per coordinate of a springs-only net (None where every node is
+    held; the coordinates with the same free nodes share one factorisation), or :class:`Mechanism`
+    naming the node a free coordinate of which nothing holds.  Lp: the net's Laplacian, when the
+    caller has it.
 
-    SuperLU, not CHOLMOD: an optimiser stopping at a flat minimum sees the objective's rounding, and on Liew's arch
-    (100 vertices) CHOLMOD's (its fill-reducing ordering's) rounding moved L-BFGS-B's stop from 8e-12 to 1.2e-7 of
-    the optimal q, where the solves themselves agree to 1.5e-14."""
+    SuperLU, not CHOLMOD: an optimiser stopping at a flat minimum sees the objective's rounding, and
+    on Liew's arch (100 vertices) CHOLMOD's (its fill-reducing ordering's) rounding moved L-BFGS-B's
+    stop from 8e-12 to 1.2e-7 of the optimal q, where the solves themselves agree to 1.5e-14."""
     Lp = (laplacian(net) if Lp is None else Lp).tocsc()
     out = [(np.zeros(0, np.int64), None)] * 3
     for F, cs in coordinate_groups(net.fixed):
@@ -361,11 +374,12 @@ def linear_factors(net: Net, Lp=None) -> list:
 
 
 def solve(net: Net, x0=None, tol: float = 1e-12) -> Equilibrium:
-    """The equilibrium of ``net`` (starting from x0, default its nodes) with its factorised Jacobian.
+    """The equilibrium of ``net`` (starting from x0, default its nodes) with its factorised
+    Jacobian.
 
     A springs-only net is solved directly (the force density method, the factorisation kept for the
-    derivatives); any other by Newton (tol relative to the largest member force), after a relaxation when Newton
-    from x0 fails.  ValueError when neither converges."""
+    derivatives); any other by Newton (tol relative to the largest member force), after a relaxation
+    when Newton from x0 fails.  ValueError when neither converges."""
     if is_linear(net) and not len(net.slide_nodes):
         net.validate()
         Lp = laplacian(net).tocsr()

@@ -1,20 +1,23 @@
 """Goals and constraints of inverse design: small composable objects, each with its exact
 derivative.
 
-A *quantity* is a vector h (r,) of the equilibrium state: node positions, spring lengths and forces, length
-ratios, the load path, support reactions, the planarity of quads, smoothness, the distance to a target point
-cloud.  ``q.evaluate(eq)`` returns an :class:`Evaluation`: h, dh/dx (r x 3n), dh/dmu (r x k, or None) and, by
-``direct(eq, field)``, its direct derivative with respect to a field of the net (the force of a spring, q L,
-depends on q directly as well as through x).  Quantities of a few nodes each (ratios, planarity) are
-differentiated by the complex step (exact to rounding for these analytic functions).
+A *quantity* is a vector h (r,) of the equilibrium state: node positions, spring lengths and forces,
+length ratios, the load path, support reactions, the planarity of quads, smoothness, the distance to
+a target point cloud.  ``q.evaluate(eq)`` returns an :class:`Evaluation`: h, dh/dx (r x 3n), dh/dmu
+(r x k, or None) and, by ``direct(eq, field)``, its direct derivative with respect to a field of the
+net (the force of a spring, q L, depends on q directly as well as through x).  Quantities of a few
+nodes each (ratios, planarity) are differentiated by the complex step (exact to rounding for these
+analytic functions).
 
 A *goal* turns a quantity into a term of the objective:
 
-- :class:`Target`    w/2 sum (h - t)^2   (positions, lengths, forces, reactions: "this shape", "these lengths")
+- :class:`Target`    w/2 sum (h - t)^2   (positions, lengths, forces, reactions: "this shape",
+  "these lengths")
 - :class:`Minimise`  w sum h             (the load path sum |F| L, "the least material")
 
-and a :class:`Bound` keeps a quantity within [lower, upper] (a constraint for SLSQP or trust-constr).  Every
-goal's value is in the square of its quantity's unit (Target) or its unit (Minimise), times its weight.
+and a :class:`Bound` keeps a quantity within [lower, upper] (a constraint for SLSQP or
+trust-constr).  Every goal's value is in the square of its quantity's unit (Target) or its unit
+(Minimise), times its weight.
 """
 
 from __future__ import annotations
@@ -66,8 +69,9 @@ def _nodes_or_free(eq, nodes) -> np.ndarray:
 
 
 def complex_step(fun, X, nodes, h=1e-30):
-    """(values (r,), d values / d x (r x 3n)) of r functions each of the positions of k nodes, fun(P) with P
-    (r, k, 3) complex -> (r,), nodes (r, k): the complex-step derivative, exact to rounding (no cancellation)."""
+    """(values (r,), d values / d x (r x 3n)) of r functions each of the positions of k nodes,
+    fun(P) with P (r, k, 3) complex -> (r,), nodes (r, k): the complex-step derivative, exact to
+    rounding (no cancellation)."""
     nodes = np.asarray(nodes, np.int64)
     r, k = nodes.shape
     P = X[nodes].astype(complex)
@@ -84,7 +88,8 @@ def complex_step(fun, X, nodes, h=1e-30):
 
 
 class Quantity:
-    """A vector quantity of the equilibrium state (subclasses: evaluate, and direct where it depends on a field)."""
+    """A vector quantity of the equilibrium state (subclasses: evaluate, and direct where it depends
+    on a field)."""
 
     unit = ""
 
@@ -174,7 +179,8 @@ class Forces(Quantity):
 
 @dataclass
 class LoadPath(Quantity):
-    """The load path sum |F| L = sum |q| L^2 of the springs (N m): the material of a funicular structure."""
+    """The load path sum |F| L = sum |q| L^2 of the springs (N m): the material of a funicular
+    structure."""
 
     unit = "N m"
 
@@ -195,8 +201,8 @@ class LoadPath(Quantity):
 
 @dataclass
 class Reactions(Quantity):
-    """Support reactions (N) at held coordinates ``coords`` of ``nodes`` (default: every node held in all of
-    them): -(f + G^T mu) there (the force the support exerts on the net)."""
+    """Support reactions (N) at held coordinates ``coords`` of ``nodes`` (default: every node held
+    in all of them): -(f + G^T mu) there (the force the support exerts on the net)."""
 
     nodes: object = None
     coords: str = "xyz"
@@ -213,7 +219,8 @@ class Reactions(Quantity):
         if free.any():
             i = int(rows[np.argmax(free)])
             raise ValueError(
-                f"Reactions: node {i // 3} is not held in {'xyz'[i % 3]}, so it has no reaction there"
+                f"Reactions: node {i // 3} is not held in "
+                f"{'xyz'[i % 3]}, so it has no reaction there"
             )
         return rows
 
@@ -232,7 +239,8 @@ class Reactions(Quantity):
 
 @dataclass
 class Planarity(Quantity):
-    """The distance (m) between the diagonals of quads (a, b, c, d): zero when the quad is planar."""
+    """The distance (m) between the diagonals of quads (a, b, c, d): zero when the quad is
+    planar."""
 
     quads: object = None
     unit = "m"
@@ -258,7 +266,8 @@ class Planarity(Quantity):
 
 @dataclass
 class Smoothness(Quantity):
-    """x_i minus the mean of its spring neighbours (m, per coordinate) at ``nodes`` (default the free nodes)."""
+    """x_i minus the mean of its spring neighbours (m, per coordinate) at ``nodes`` (default the
+    free nodes)."""
 
     nodes: object = None
     unit = "m"
@@ -270,7 +279,8 @@ class Smoothness(Quantity):
         nodes = _nodes_or_free(eq, self.nodes)
         if np.any(deg[nodes] == 0):
             raise ValueError(
-                f"Smoothness: node {int(nodes[np.argmax(deg[nodes] == 0)])} has no spring neighbours"
+                f"Smoothness: node {int(nodes[np.argmax(deg[nodes] == 0)])} has no spring "
+                f"neighbours"
             )
         M = sps.diags(1.0 / deg[nodes]) @ A[nodes]  # (D^-1 L) rows: x_i - mean of neighbours
         K = sps.kron(M, sps.identity(3), format="csr")
@@ -279,8 +289,9 @@ class Smoothness(Quantity):
 
 @dataclass
 class DistanceToPoints(Quantity):
-    """x_i minus the nearest point of a target point cloud (m, per coordinate), for ``nodes`` (default all free).
-    The nearest point is held fixed in the derivative (exact away from the cloud's Voronoi faces)."""
+    """x_i minus the nearest point of a target point cloud (m, per coordinate), for ``nodes``
+    (default all free). The nearest point is held fixed in the derivative (exact away from the
+    cloud's Voronoi faces)."""
 
     points: object = None
     nodes: object = None
@@ -317,8 +328,8 @@ class Goal:
     def __post_init__(self):
         if not np.isfinite(self.weight) or self.weight < 0:
             raise ValueError(
-                f"goal {self.name or type(self.quantity).__name__}: weight must be finite and >= 0, "
-                f"got {self.weight}"
+                f"goal {self.name or type(self.quantity).__name__}: weight must be finite and >= "
+                f"0, got {self.weight}"
             )
         self.name = self.name or f"{type(self).__name__.lower()} {type(self.quantity).__name__}"
 

@@ -1,26 +1,28 @@
 """Linear Weingarten form-finding by optimisation (Appendix D).
 
-Appendix D: triangles of isotropic stress T (N/m), folds of tension coefficient S (N) and a pressure p (N/m^2)
-are in equilibrium on a surface with 2TH + 2SK + p = 0, and "the practicalities of linear Weingarten form-finding"
-are left "for further research".  The fold-element relaxation (scenes ``weingarten-patch``,
-``weingarten-sphere``) is one way; this module is the other: the shape that minimises the residual of the
-relation itself.
+Appendix D: triangles of isotropic stress T (N/m), folds of tension coefficient S (N) and a pressure
+p (N/m^2) are in equilibrium on a surface with 2TH + 2SK + p = 0, and "the practicalities of linear
+Weingarten form-finding" are left "for further research".  The fold-element relaxation (scenes
+``weingarten-patch``, ``weingarten-sphere``) is one way; this module is the other: the shape that
+minimises the residual of the relation itself.
 
-Each free node i moves along a fixed unit direction d_i (the vertical over a plan, the radius of a sphere):
-x_i = x0_i + s_i d_i, so the shape has one unknown per node and no tangential gauge.  At each free node a quadric
-h = a u + b v + (A u^2 + 2 B u v + C v^2)/2 is fitted by least squares to its stencil (its 1-ring; its 2-ring where
-the 1-ring has fewer than 5 other nodes) in the frame (t1, t2, d_i), the node's own offset held at 0, as
-:func:`weingarten.measure.curvature_fit` does with d_i for the normal; then (Monge patch, normal along +d_i)
+Each free node i moves along a fixed unit direction d_i (the vertical over a plan, the radius of a
+sphere): x_i = x0_i + s_i d_i, so the shape has one unknown per node and no tangential gauge.  At
+each free node a quadric h = a u + b v + (A u^2 + 2 B u v + C v^2)/2 is fitted by least squares to
+its stencil (its 1-ring; its 2-ring where the 1-ring has fewer than 5 other nodes) in the frame (t1,
+t2, d_i), the node's own offset held at 0, as :func:`weingarten.measure.curvature_fit` does with d_i
+for the normal; then (Monge patch, normal along +d_i)
 
     H = ((1 + b^2) A - 2 a b B + (1 + a^2) C) / (2 W^3),   K = (A C - B^2) / W^4,   W^2 = 1 + a^2 + b^2,
 
-and the residual r_i = 2T H_i + 2S K_i + p (the generated ``lw_residual``).  The residuals (and, at a prescribed
-enclosed volume V0, (V - V0)/V0 with p an unknown) are driven to zero by Newton's method (the system is square:
-one residual per unknown) with a backtracking line search on their sum of squares (Levenberg-Marquardt's step
-where J is exactly singular), the steps by sparse LU.  The Jacobian is exact: the complex step over each node's
-stencil (the fit's normal equations are solved without conjugation, so the step is analytic).  The fitted H and K
-are second-order accurate where a node's stencil is symmetric to O(h) (a lattice, or its smooth image), first-order
-where it is not (a mesh's seams); the shapes of the tests converge at the observed order 2.
+and the residual r_i = 2T H_i + 2S K_i + p (the generated ``lw_residual``).  The residuals (and, at
+a prescribed enclosed volume V0, (V - V0)/V0 with p an unknown) are driven to zero by Newton's
+method (the system is square: one residual per unknown) with a backtracking line search on their sum
+of squares (Levenberg-Marquardt's step where J is exactly singular), the steps by sparse LU.  The
+Jacobian is exact: the complex step over each node's stencil (the fit's normal equations are solved
+without conjugation, so the step is analytic).  The fitted H and K are second-order accurate where a
+node's stencil is symmetric to O(h) (a lattice, or its smooth image), first-order where it is not (a
+mesh's seams); the shapes of the tests converge at the observed order 2.
 """
 
 from __future__ import annotations
@@ -42,9 +44,10 @@ _STEP = 1e-30  # the complex step (m): f(x + i h) = f(x) + i h f'(x) + O(h^2), n
 class LWResult:
     """The shape of a linear Weingarten form-finding.
 
-    nodes (n, 3) m; residual (n,) 2TH + 2SK + p (N/m^2) at the free nodes, NaN at the held ones; pressure p
-    (N/m^2, the multiplier of the volume when the volume is prescribed); volume (m^3, closed surfaces); iterations
-    (Newton steps), seconds, history (max |residual| after each step, N/m^2) and how it stopped."""
+    nodes (n, 3) m; residual (n,) 2TH + 2SK + p (N/m^2) at the free nodes, NaN at the held ones;
+    pressure p (N/m^2, the multiplier of the volume when the volume is prescribed); volume (m^3,
+    closed surfaces); iterations (Newton steps), seconds, history (max |residual| after each step,
+    N/m^2) and how it stopped."""
 
     nodes: np.ndarray
     residual: np.ndarray
@@ -61,8 +64,9 @@ class LWResult:
 
 
 def lw_stencils(tris, n, free):
-    """Per free node: its stencil (the node first, then its 1-ring; its 2-ring where the 1-ring has fewer than 5
-    other nodes), padded with repeats of the node, and the weights (1, 0 on the padding)."""
+    """Per free node: its stencil (the node first, then its 1-ring; its 2-ring where the 1-ring has
+    fewer than 5 other nodes), padded with repeats of the node, and the weights (1, 0 on the
+    padding)."""
     tris = np.asarray(tris, np.int64)
     R1 = _rings(tris, n, 1)
     R2 = _rings(tris, n, 2)
@@ -75,7 +79,8 @@ def lw_stencils(tris, n, free):
             nb = nb[nb != i]
         if len(nb) < 5:
             raise ValueError(
-                f"lw_form_find: free node {i} has {len(nb)} nodes in its 2-ring; the quadric fit needs 5"
+                f"lw_form_find: free node {i} has {len(nb)} "
+                f"nodes in its 2-ring; the quadric fit needs 5"
             )
         rows.append(np.r_[i, np.sort(nb)])
     m = max(len(r) for r in rows)
@@ -92,8 +97,8 @@ def _frames(d):
 
 
 def _design(Xg, w, t1, t2, scale):
-    """(M (N, m, 5), D (N, m, 3)): the weighted least-squares design matrix of the quadric over each stencil's
-    plane (u, v scaled by ``scale``) and the stencil's offsets from its node."""
+    """(M (N, m, 5), D (N, m, 3)): the weighted least-squares design matrix of the quadric over each
+    stencil's plane (u, v scaled by ``scale``) and the stencil's offsets from its node."""
     D = Xg - Xg[:, :1]
     u = np.einsum("nmk,nk->nm", D, t1) / scale[:, None]
     v = np.einsum("nmk,nk->nm", D, t2) / scale[:, None]
@@ -101,7 +106,8 @@ def _design(Xg, w, t1, t2, scale):
 
 
 def _fit_HK(Xg, w, d, t1, t2, scale):
-    """H, K of the quadric fitted to the gathered stencils Xg (N, m, 3) (real or complex) in the frames."""
+    """H, K of the quadric fitted to the gathered stencils Xg (N, m, 3) (real or complex) in the
+    frames."""
     M, D = _design(Xg, w, t1, t2, scale)
     h = np.einsum("nmk,nk->nm", D, d)
     Mt = M.transpose(0, 2, 1)
@@ -115,22 +121,23 @@ def _fit_HK(Xg, w, d, t1, t2, scale):
 
 
 def _check_fits(X, st, w, t1, t2, scale, fi):
-    """ValueError naming the first free node whose quadric fit is singular (its stencil's nodes on two lines, say)."""
+    """ValueError naming the first free node whose quadric fit is singular (its stencil's nodes on
+    two lines, say)."""
     M, _ = _design(X[st], w, t1, t2, scale)
     sv = np.linalg.svd(M.transpose(0, 2, 1) @ M, compute_uv=False)
     bad = np.flatnonzero(~(sv[:, -1] > 1e-10 * sv[:, 0]))
     if len(bad):
         raise ValueError(
             f"lw_form_find: the quadric fit at free node {fi[bad[0]]} is singular (its stencil of "
-            f"{int(w[bad[0]].sum())} nodes does not determine a quadric over its plane: nodes on two "
-            f"lines, or the direction of motion in the surface's plane)"
+            f"{int(w[bad[0]].sum())} nodes does not determine a quadric over its plane: nodes on "
+            f"two lines, or the direction of motion in the surface's plane)"
         )
 
 
 def lw_residuals(X, tris, free, directions, T, S, p, stencil=None):
-    """r_i = 2T H_i + 2S K_i + p (N/m^2) at the free nodes (in order; ``free`` a mask or indices), H and K from
-    the quadric fits in the frames of the (normalised) directions.  Real positions (the Jacobian's complex step
-    goes through :class:`LWSystem`)."""
+    """r_i = 2T H_i + 2S K_i + p (N/m^2) at the free nodes (in order; ``free`` a mask or indices), H
+    and K from the quadric fits in the frames of the (normalised) directions.  Real positions (the
+    Jacobian's complex step goes through :class:`LWSystem`)."""
     X = np.asarray(X, float)
     fr = np.asarray(free)
     if fr.dtype != bool:
@@ -155,9 +162,10 @@ def _scale(X, st, w, t1, t2):
 
 
 class LWSystem:
-    """The residuals of :func:`lw_form_find` as functions of the unknowns z (the free nodes' offsets s along their
-    directions, m, then p at a prescribed volume), scaled by ``ref`` (N/m^2): :meth:`residual` and its exact sparse
-    :meth:`jacobian` (complex step).  Built (and its input checked) by :func:`lw_form_find`."""
+    """The residuals of :func:`lw_form_find` as functions of the unknowns z (the free nodes' offsets
+    s along their directions, m, then p at a prescribed volume), scaled by ``ref`` (N/m^2):
+    :meth:`residual` and its exact sparse :meth:`jacobian` (complex step).  Built (and its input
+    checked) by :func:`lw_form_find`."""
 
     def __init__(self, nodes, triangles, fixed, T, S, p, directions=None, volume=None):
         X0 = np.array(nodes, float)
@@ -223,7 +231,8 @@ class LWSystem:
         _check_fits(X0, self.st, self.w, self.t1, self.t2, self.scale, self.fi)
         self.closed = volume is not None
         size = float(np.ptp(X0, axis=0).max())
-        # the residuals' scale: |p| counts where p is given, not where it is the volume's unknown (its start)
+        # the residuals' scale: |p| counts where p is given, not where it is the volume's unknown
+        # (its start)
         self.ref = (0.0 if volume is not None else abs(p)) + abs(T) / size + abs(S) / size**2
         if not self.ref > 0:
             raise ValueError(
@@ -292,16 +301,18 @@ def lw_form_find(
     tol: float = 1e-10,
     max_iterations: int = 100,
 ) -> LWResult:
-    """The surface through the held nodes with 2TH + 2SK + p = 0 at every free node, by least squares.
+    """The surface through the held nodes with 2TH + 2SK + p = 0 at every free node, by least
+    squares.
 
-    nodes (n, 3) m: the start (the free nodes move along ``directions`` from there); triangles (t, 3); fixed: bool
-    mask (n,) or indices of the held nodes; T (N/m), S (N), p (N/m^2): Appendix D's stress, fold tension
-    coefficient and pressure; directions (n, 3): each free node's direction of motion (default +z: the surface
-    a graph over its plan; H is signed with the normal along it); volume (m^3): a prescribed enclosed volume (a
-    closed, outward-oriented surface), p then being found as its multiplier (the ``p`` given is the start).
-    Stops when the largest |residual| is at most ``tol`` relative to |p| + |T| / L + |S| / L^2 (L the net's
-    largest extent; |p| left out where p is the volume's unknown; the volume's gap relative to V0); raises
-    RuntimeError with the evaluations, the residual and the worst node when it does not."""
+    nodes (n, 3) m: the start (the free nodes move along ``directions`` from there); triangles (t,
+    3); fixed: bool mask (n,) or indices of the held nodes; T (N/m), S (N), p (N/m^2): Appendix D's
+    stress, fold tension coefficient and pressure; directions (n, 3): each free node's direction of
+    motion (default +z: the surface a graph over its plan; H is signed with the normal along it);
+    volume (m^3): a prescribed enclosed volume (a closed, outward-oriented surface), p then being
+    found as its multiplier (the ``p`` given is the start). Stops when the largest |residual| is at
+    most ``tol`` relative to |p| + |T| / L + |S| / L^2 (L the net's largest extent; |p| left out
+    where p is the volume's unknown; the volume's gap relative to V0); raises RuntimeError with the
+    evaluations, the residual and the worst node when it does not."""
     import time
 
     from scipy.sparse.linalg import splu

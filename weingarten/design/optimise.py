@@ -1,12 +1,12 @@
 """Inverse design by optimisation: scipy.optimize over the parameters, each objective
 evaluation an equilibrium solve and its gradient one adjoint solve with the same factorisation.
 
-``optimise(net, parameters, goals, constraints=(), method=None, ...) -> DesignResult``.  The method defaults
-to least squares (every goal a Target, no constraints, up to 200 parameters solved exactly), L-BFGS-B (bounds
-only) or SLSQP (with constraints); 'trust-constr' is accepted too.  Every objective
-evaluation and every iteration is recorded (objective, gradient norm, constraint violation, time; for
-'least-squares' one row per evaluation of the residuals), so the history can be plotted like the
-work-precision data.
+``optimise(net, parameters, goals, constraints=(), method=None, ...) -> DesignResult``.  The method
+defaults to least squares (every goal a Target, no constraints, up to 200 parameters solved
+exactly), L-BFGS-B (bounds only) or SLSQP (with constraints); 'trust-constr' is accepted too.  Every
+objective evaluation and every iteration is recorded (objective, gradient norm, constraint
+violation, time; for 'least-squares' one row per evaluation of the residuals), so the history can be
+plotted like the work-precision data.
 """
 
 from __future__ import annotations
@@ -25,17 +25,18 @@ from weingarten.elements.base import ConstraintGroup
 from weingarten.net import Net
 from weingarten.system import forces_ref
 
-#: above this many entries (residuals x parameters) the least-squares Jacobian is a LinearOperator (forward and
-#: adjoint solves with the equilibrium's factorisation; scipy's trust-region reflective method with LSMR)
+#: above this many entries (residuals x parameters) the least-squares Jacobian is a LinearOperator
+#: (forward and adjoint solves with the equilibrium's factorisation; scipy's trust-region reflective
+#: method with LSMR)
 MATRIX_FREE = 4_000_000
-#: up to this many parameters the trust-region subproblem is solved exactly (an SVD of the Jacobian: 4.7 s for
-#: 2523 x 1624, the 30 x 30 grid's shape fit); above, by LSMR
+#: up to this many parameters the trust-region subproblem is solved exactly (an SVD of the Jacobian:
+#: 4.7 s for 2523 x 1624, the 30 x 30 grid's shape fit); above, by LSMR
 EXACT_TR = 200
 
 
 class Problem:
-    """The objective (sum of goals) and constraints as functions of theta, with exact gradients; the last
-    equilibrium is kept and reused as the next solve's start."""
+    """The objective (sum of goals) and constraints as functions of theta, with exact gradients; the
+    last equilibrium is kept and reused as the next solve's start."""
 
     def __init__(self, net: Net, parameters, goals, constraints=(), tol: float = 1e-12):
         net.validate()
@@ -114,7 +115,8 @@ class Problem:
 
     @staticmethod
     def evaluate(eq, q):
-        """q.evaluate(eq), once per state: the objective, the residuals, the constraints and their sizes all ask."""
+        """q.evaluate(eq), once per state: the objective, the residuals, the constraints and their
+        sizes all ask."""
         memo = eq.__dict__.setdefault("_evaluations", {})
         if id(q) not in memo:
             memo[id(q)] = (q, q.evaluate(eq))  # q kept: its id stays its own while the state lives
@@ -129,8 +131,8 @@ class Problem:
         return memo[id(q), name][1]
 
     def _partials(self, eq, quantities) -> tuple:
-        """(h (r,), dh/dx (r x 3n), dh/dmu (r x k) or None, {field: direct dh/dfield (r x m)}) of the quantities
-        concatenated."""
+        """(h (r,), dh/dx (r x 3n), dh/dmu (r x k) or None, {field: direct dh/dfield (r x m)}) of
+        the quantities concatenated."""
         evs = [self.evaluate(eq, q) for q in quantities]
         h = np.concatenate([ev.value for ev in evs])
         hx = sps.vstack([ev.dx for ev in evs]).tocsr()
@@ -153,8 +155,9 @@ class Problem:
         return h, hx, hmu, direct
 
     def jacobian(self, eq, quantities) -> tuple:
-        """(the quantities' values concatenated (r,), d/d theta (r x p)): by the adjoint when they have fewer
-        rows than there are parameters (r solves), else by forward sensitivities (one solve per parameter)."""
+        """(the quantities' values concatenated (r,), d/d theta (r x p)): by the adjoint when they
+        have fewer rows than there are parameters (r solves), else by forward sensitivities (one
+        solve per parameter)."""
         h, hx, hmu, direct = self._partials(eq, quantities)
         if len(h) <= self.params.size:
             a = eq.adjoint(hx, hmu)
@@ -180,8 +183,9 @@ class Problem:
         return h, jac
 
     def jacobian_operator(self, eq, quantities, scale=None) -> tuple:
-        """(h (r,), its Jacobian d h/d theta as a scipy LinearOperator): J v by one forward solve per field, J^T u
-        by one adjoint solve, never the r x p matrix (for large nets with a parameter per element)."""
+        """(h (r,), its Jacobian d h/d theta as a scipy LinearOperator): J v by one forward solve
+        per field, J^T u by one adjoint solve, never the r x p matrix (for large nets with a
+        parameter per element)."""
         from scipy.sparse.linalg import LinearOperator
 
         h, hx, hmu, direct = self._partials(eq, quantities)
@@ -223,8 +227,8 @@ class Problem:
         return e["constraints"]
 
     def residuals(self, theta) -> tuple:
-        """(sqrt(w) (h - t) of every Target goal concatenated, its Jacobian): the least-squares form of the
-        objective (its value is half the sum of squares)."""
+        """(sqrt(w) (h - t) of every Target goal concatenated, its Jacobian): the least-squares form
+        of the objective (its value is half the sum of squares)."""
         e = self._entry(theta)
         if "residuals" not in e:
             eq = e["eq"]
@@ -306,10 +310,10 @@ class Problem:
 
 @dataclass
 class DesignResult:
-    """What ``optimise`` returns: the net with the parameters found and its nodes at their equilibrium (``net``;
-    ``nodes`` (n, 3) m, the same positions), theta
-    and its names, the goals' final values, the history (one row per iteration: objective, gradient norm,
-    constraint violation, seconds, equilibrium solves), and scipy's verdict."""
+    """What ``optimise`` returns: the net with the parameters found and its nodes at their
+    equilibrium (``net``; ``nodes`` (n, 3) m, the same positions), theta
+    and its names, the goals' final values, the history (one row per iteration: objective, gradient
+    norm, constraint violation, seconds, equilibrium solves), and scipy's verdict."""
 
     net: Net
     nodes: np.ndarray
@@ -332,14 +336,15 @@ class DesignResult:
     def summary(self) -> str:
         state = "converged" if self.success else "stopped"
         return (
-            f"{state} ({self.method}: {self.message}) after {self.iterations} iterations, {self.solves} "
-            f"equilibrium solves, {self.seconds:.3f} s: objective {self.objective:.10g}, gradient norm "
-            f"{self.gradient_norm:.3e}, constraint violation {self.violation:.3e}"
+            f"{state} ({self.method}: {self.message}) after {self.iterations} iterations, "
+            f"{self.solves} equilibrium solves, {self.seconds:.3f} s: objective "
+            f"{self.objective:.10g}, gradient norm {self.gradient_norm:.3e}, constraint violation "
+            f"{self.violation:.3e}"
         )
 
 
-#: the optimisers' tolerance by default: SLSQP's line search fails below about 1e-10 ("positive directional
-#: derivative") on the rise-bounded arch
+#: the optimisers' tolerance by default: SLSQP's line search fails below about 1e-10 ("positive
+#: directional derivative") on the rise-bounded arch
 DEFAULT_TOL = {"least-squares": 1e-12, "L-BFGS-B": 1e-12, "SLSQP": 1e-10, "trust-constr": 1e-10}
 
 
@@ -356,21 +361,24 @@ def optimise(
     callback=None,
     start=None,
 ) -> DesignResult:
-    """Find the parameters that minimise the sum of ``goals`` subject to ``constraints`` (Bound) and the
-    parameters' bounds, at equilibrium.
+    """Find the parameters that minimise the sum of ``goals`` subject to ``constraints`` (Bound) and
+    the parameters' bounds, at equilibrium.
 
     net         the net as it is (its values are the start)
     parameters  a Parameter or a list of them (:mod:`weingarten.design.parameters`)
     goals       a Goal or a list (:mod:`weingarten.design.goals`); constraints: Bound or a list
-    method      'least-squares' (scipy's trust-region reflective Gauss-Newton, the default when every goal is a
-                Target and there are no constraints: a shape fit converges quadratically), 'L-BFGS-B' (the
-                default otherwise), 'SLSQP' (the default with constraints), 'trust-constr'
-    tol         the optimiser's tolerance (default DEFAULT_TOL of the method; L-BFGS-B: ftol and gtol; SLSQP: ftol; trust-constr: gtol and xtol;
-                least-squares: xtol, ftol and gtol; trust-constr's barrier_tol too)
+    method      'least-squares' (scipy's trust-region reflective Gauss-Newton, the default when
+                every goal is a Target and there are no constraints: a shape fit converges
+                quadratically), 'L-BFGS-B' (the default otherwise), 'SLSQP' (the default with
+                constraints), 'trust-constr'
+    tol         the optimiser's tolerance (default DEFAULT_TOL of the method; L-BFGS-B: ftol and
+                gtol; SLSQP: ftol; trust-constr: gtol and xtol; least-squares: xtol, ftol and gtol;
+                trust-constr's barrier_tol too)
     solve_tol   each equilibrium's residual relative to its largest member force
-    start       None (the net's values), theta itself, or 'equilibrium': the parameters that best balance the
-                net at the shape its position goals ask for (``equilibrium_fit``; the exact answer of a shape fit
-                whose target is an equilibrium, found by one sparse linear solve)"""
+    start       None (the net's values), theta itself, or 'equilibrium': the parameters that best
+                balance the net at the shape its position goals ask for (``equilibrium_fit``; the
+                exact answer of a shape fit whose target is an equilibrium, found by one sparse
+                linear solve)"""
     t0 = time.perf_counter()
     prob = Problem(net, parameters, goals, constraints, tol=solve_tol)
     theta0 = prob.params.values(net)
@@ -415,9 +423,9 @@ def optimise(
         opts.setdefault("gtol", tol)
         opts.setdefault("xtol", tol)
         opts.setdefault("barrier_tol", tol)
-        # scipy's interior point stops when the barrier subproblem meets gtol, the barrier still at its start
-        # (0.1 by default): started there the rise-bounded arch stopped 2.2e-5 m short of its bound, from 1e-6
-        # 2.2e-10 m
+        # scipy's interior point stops when the barrier subproblem meets gtol, the barrier still at
+        # its start (0.1 by default): started there the rise-bounded arch stopped 2.2e-5 m short of
+        # its bound, from 1e-6 2.2e-10 m
         opts.setdefault("initial_barrier_parameter", 1e-6)
     elif method == "least-squares":
         bad = [g.name for g in prob.goals if not isinstance(g, Target)]
@@ -524,8 +532,8 @@ def optimise(
     )
 
 
-#: fields the nodal forces are linear in (at fixed positions): the equilibrium residual at a target shape is then
-#: linear in them, the basis of ``equilibrium_fit``
+#: fields the nodal forces are linear in (at fixed positions): the equilibrium residual at a target
+#: shape is then linear in them, the basis of ``equilibrium_fit``
 FORCE_LINEAR = {
     "q",
     "triangle_stress",
@@ -543,13 +551,15 @@ FORCE_LINEAR = {
 
 
 def equilibrium_fit(net: Net, parameters, target, tol: float = 1e-12) -> np.ndarray:
-    """theta that best balances the net at the shape ``target`` (n, 3) m: the least-squares solution of
-    R_F(target, theta) = 0 within the parameters' bounds (scipy lsq_linear on the sparse d R_F/d theta).
+    """theta that best balances the net at the shape ``target`` (n, 3) m: the least-squares solution
+    of R_F(target, theta) = 0 within the parameters' bounds (scipy lsq_linear on the sparse d R_F/d
+    theta).
 
-    The nodal forces are linear in force densities, film stresses, fold S, pressures, cable tensions, EA and
-    loads, so this is a linear problem, solved directly; when the target is an equilibrium of some theta it is
-    that theta (a shape fit's exact answer), otherwise the start of a fit by ``optimise``.  Nets with constraints
-    (bars, slides, volume) and other parameters are refused."""
+    The nodal forces are linear in force densities, film stresses, fold S, pressures, cable
+    tensions, EA and loads, so this is a linear problem, solved directly; when the target is an
+    equilibrium of some theta it is that theta (a shape fit's exact answer), otherwise the start of
+    a fit by ``optimise``.  Nets with constraints (bars, slides, volume) and other parameters are
+    refused."""
     prm = parameters if isinstance(parameters, Parameters) else Parameters(parameters, net)
     bad = [p.field for p in prm.items if p.field not in FORCE_LINEAR]
     if bad:
@@ -576,8 +586,8 @@ def equilibrium_fit(net: Net, parameters, target, tol: float = 1e-12) -> np.ndar
     theta0 = prm.values(net)
     lo = np.array([-np.inf if b[0] is None else b[0] for b in prm.bounds(net)])
     hi = np.array([np.inf if b[1] is None else b[1] for b in prm.bounds(net)])
-    # R(theta) = R(theta0) + A (theta - theta0) = 0: the normal equations, factorised (sparse LU; A has a few
-    # nonzeros per column), then lsq_linear from there only when a bound is violated
+    # R(theta) = R(theta0) + A (theta - theta0) = 0: the normal equations, factorised (sparse LU; A
+    # has a few nonzeros per column), then lsq_linear from there only when a bound is violated
     b = A @ theta0 - R
     from scipy.sparse.linalg import splu
 
@@ -585,9 +595,9 @@ def equilibrium_fit(net: Net, parameters, target, tol: float = 1e-12) -> np.ndar
     zero = np.flatnonzero(AtA.diagonal() == 0)
     if len(zero):
         raise ValueError(
-            f"equilibrium_fit: {prm.labels()[int(zero[0])]} acts on no free coordinate at this shape "
-            f"(its elements join held nodes only, or their force vanishes there: a flat fold, a bar at "
-            f"its rest length): nothing determines it"
+            f"equilibrium_fit: {prm.labels()[int(zero[0])]} acts on no free coordinate at this "
+            f"shape (its elements join held nodes only, or their force vanishes there: a flat "
+            f"fold, a bar at its rest length): nothing determines it"
         )
     try:
         theta = splu(AtA).solve(A.T @ b)
@@ -627,7 +637,8 @@ def _target_shape(net, goals) -> np.ndarray:
 
 
 def _projected(g, theta, bounds):
-    """The gradient with the components pushing against an active bound removed (the KKT measure for bounds)."""
+    """The gradient with the components pushing against an active bound removed (the KKT measure for
+    bounds)."""
     g = np.asarray(g, float).copy()
     for k, (lo, hi) in enumerate(bounds):
         if lo is not None and theta[k] <= lo and g[k] > 0:
@@ -638,7 +649,8 @@ def _projected(g, theta, bounds):
 
 
 def gradient(net: Net, parameters, goals, tol: float = 1e-12) -> tuple:
-    """(objective, d objective / d theta (p,), the equilibrium) of ``goals`` at the net's current parameters."""
+    """(objective, d objective / d theta (p,), the equilibrium) of ``goals`` at the net's current
+    parameters."""
     prob = Problem(net, parameters, goals, tol=tol)
     theta = prob.params.values(net)
     f, g = prob.objective(theta)

@@ -1,14 +1,16 @@
 """Design parameters: which values of a net an optimiser may change.
 
 A :class:`Parameter` is a field of the net (``"q"`` of springs, ``"triangle_stress"``, ``"fold_S"``,
-``"triangle_pressure"``, ``"cable_tension"``, ``"bar_length"``, ``"elastic_length"``, a law's ``"stress_law.T0"``,
-..., the nodal ``"loads"`` or the held coordinates ``"nodes"``), the elements of it that vary, and how they are
-grouped: elements with the same group label share one value (one shared force density for a whole arch, one per
-family of cables, ...).  Its values theta are the field's values themselves (N/m for q, N/m for T, N for S, m
-for positions and lengths, N for loads), bounded by ``lower`` and ``upper``.
+``"triangle_pressure"``, ``"cable_tension"``, ``"bar_length"``, ``"elastic_length"``, a law's
+``"stress_law.T0"``, ..., the nodal ``"loads"`` or the held coordinates ``"nodes"``), the elements
+of it that vary, and how they are grouped: elements with the same group label share one value (one
+shared force density for a whole arch, one per family of cables, ...).  Its values theta are the
+field's values themselves (N/m for q, N/m for T, N for S, m for positions and lengths, N for loads),
+bounded by ``lower`` and ``upper``.
 
-Constructors named after what they vary: :func:`force_densities`, :func:`film_stress`, :func:`fold_stress`,
-:func:`pressures`, :func:`cable_tensions`, :func:`bar_lengths`, :func:`loads`, :func:`supports`, :func:`field`.
+Constructors named after what they vary: :func:`force_densities`, :func:`film_stress`,
+:func:`fold_stress`, :func:`pressures`, :func:`cable_tensions`, :func:`bar_lengths`, :func:`loads`,
+:func:`supports`, :func:`field`.
 """
 
 from __future__ import annotations
@@ -28,9 +30,10 @@ class Parameter:
     """Values of one field of a net that an optimiser varies.
 
     field     the field's name (see the module docstring)
-    elements  the indices of the elements (or, for 'nodes' and 'loads', of the nodes) that vary; None: all
-    groups    one label per element (elements sharing a label share a value); None: one value per element;
-              'shared': one value for them all
+    elements  the indices of the elements (or, for 'nodes' and 'loads', of the nodes) that vary;
+              None: all
+    groups    one label per element (elements sharing a label share a value); None: one value per
+              element; 'shared': one value for them all
     coords    for 'nodes' and 'loads': the coordinates that vary ('xyz', 'z', ...)
     lower, upper  bounds on the values (None: unbounded)"""
 
@@ -60,7 +63,7 @@ class Parameter:
             )
         self.name = self.name or self.field
 
-    # ------------------------------------------------------------------ the map theta -> field values
+    # ---------------------------------------------------------------- the map theta -> field values
     def indices(self, net: Net) -> np.ndarray:
         """The flat indices into the field's values that vary (m_sel,)."""
         m = len(field_values(net, self.field))
@@ -105,8 +108,8 @@ class Parameter:
         if isinstance(self.groups, str):
             if self.groups != "shared":
                 raise ValueError(
-                    f"parameter {self.name!r}: groups is 'shared', None or one label per element, got "
-                    f"{self.groups!r}"
+                    f"parameter {self.name!r}: groups is 'shared', None or one label per element, "
+                    f"got {self.groups!r}"
                 )
             return np.zeros(len(idx), np.int64)
         g = np.asarray(self.groups)
@@ -151,7 +154,8 @@ class Parameter:
 
 
 def field(name, elements=None, groups=None, lower=None, upper=None) -> Parameter:
-    """Any differentiable field of the net's element groups (``type(group).DERIVATIVES`` lists them)."""
+    """Any differentiable field of the net's element groups (``type(group).DERIVATIVES`` lists
+    them)."""
     return Parameter(name, elements, groups, lower=lower, upper=upper)
 
 

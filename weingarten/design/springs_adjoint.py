@@ -1,19 +1,21 @@
-"""Exact gradients of a springs-only net's equilibrium with respect to its force densities, written out for the
-linear case alone: the closed-form derivative of the direct solve that :mod:`weingarten.design` (every element
-group, by the implicit-function theorem) is held to in the tests.
+"""Exact gradients of a springs-only net's equilibrium with respect to its force densities, written
+out for the linear case alone: the closed-form derivative of the direct solve that
+:mod:`weingarten.design` (every element group, by the implicit-function theorem) is held to in the
+tests.
 
 The equilibrium of a linear net is, per coordinate c and on the free rows F,
 
     R_F(x, q) = (L(q) x)_F - f_F = 0,      L(q) = sum_e q_e C_e^T C_e   (the q-weighted graph Laplacian),
 
-so dR_i/dq_e = (x_i - x_j) at an end i of spring e = (i, j) and -(x_i - x_j) at j.  For a scalar goal g(x), the
-adjoint lambda solves L_FF lambda_F = (dg/dx)_F (L is symmetric), lambda = 0 on held coordinates, and
+so dR_i/dq_e = (x_i - x_j) at an end i of spring e = (i, j) and -(x_i - x_j) at j.  For a scalar
+goal g(x), the adjoint lambda solves L_FF lambda_F = (dg/dx)_F (L is symmetric), lambda = 0 on held
+coordinates, and
 
     dg/dq_e = - sum_c (lambda_i - lambda_j)(x_i - x_j)          (one extra solve per coordinate, any number of q).
 
-``sensitivities`` is the forward (direct-differentiation) form of the same derivative, dx/dq_e = -L_FF^{-1}
-(dR/dq_e)_F, one solve per spring: the closed-form derivative of the direct solve the tests hold the adjoint to.
-Units: q in N/m, x in m, so dg/dq is in (unit of g) m/N.
+``sensitivities`` is the forward (direct-differentiation) form of the same derivative,
+dx/dq_e = -L_FF^{-1} (dR/dq_e)_F, one solve per spring: the closed-form derivative of the direct
+solve the tests hold the adjoint to. Units: q in N/m, x in m, so dg/dq is in (unit of g) m/N.
 """
 
 from __future__ import annotations
@@ -28,13 +30,13 @@ GRADIENT_FEATURES = {"springs", "loads"}
 
 
 def _check(net: Net, X: np.ndarray, tol: float) -> np.ndarray:
-    """The net's shape and state checked: springs and loads only, X finite and at equilibrium (the out-of-balance
-    force on every free coordinate below tol times the largest member force)."""
+    """The net's shape and state checked: springs and loads only, X finite and at equilibrium (the
+    out-of-balance force on every free coordinate below tol times the largest member force)."""
     extra = set(net.features) - GRADIENT_FEATURES
     if extra or len(net.slide_nodes):
         raise ValueError(
-            f"gradients: springs-only nets with fixed loads and held coordinates (weingarten.design "
-            f"differentiates every element group), not "
+            f"gradients: springs-only nets with fixed loads and held coordinates "
+            f"(weingarten.design differentiates every element group), not "
             f"{sorted(extra | ({'slide'} if len(net.slide_nodes) else set()))}"
         )
     X = np.asarray(X, float)
@@ -57,16 +59,17 @@ def _check(net: Net, X: np.ndarray, tol: float) -> np.ndarray:
     if res > tol:
         raise ValueError(
             f"gradients: the state is not an equilibrium (residual {res:.3e} of the largest member "
-            f"force at node {worst}, above {tol:g}): relax or solve_linear it first; a gradient there "
-            f"would be the gradient of nothing"
+            f"force at node {worst}, above {tol:g}): relax or solve_linear it first; a gradient "
+            f"there would be the gradient of nothing"
         )
     return X
 
 
 def adjoint(net: Net, X, dgdx, tol: float = 1e-8) -> np.ndarray:
-    """dg/dq (m,) of a scalar goal g(x) at the equilibrium X (n, 3) of a springs-only net, given dg/dx (n, 3)
-    (its entries on held coordinates are ignored: those do not move with q).  Raises ValueError when X is not an
-    equilibrium (tol relative to the largest member force) or a free coordinate is a mechanism."""
+    """dg/dq (m,) of a scalar goal g(x) at the equilibrium X (n, 3) of a springs-only net, given
+    dg/dx (n, 3) (its entries on held coordinates are ignored: those do not move with q).  Raises
+    ValueError when X is not an equilibrium (tol relative to the largest member force) or a free
+    coordinate is a mechanism."""
     X = _check(net, X, tol)
     G = np.asarray(dgdx, float)
     if G.shape != X.shape or not np.isfinite(G).all():
@@ -80,8 +83,8 @@ def adjoint(net: Net, X, dgdx, tol: float = 1e-8) -> np.ndarray:
 
 
 def sensitivities(net: Net, X, tol: float = 1e-8) -> np.ndarray:
-    """dx/dq_e (m, n, 3) by direct differentiation of the equilibrium, one solve per spring and coordinate (a
-    reference for small nets; held coordinates have zero sensitivity)."""
+    """dx/dq_e (m, n, 3) by direct differentiation of the equilibrium, one solve per spring and
+    coordinate (a reference for small nets; held coordinates have zero sensitivity)."""
     X = _check(net, X, tol)
     m, n = len(net.springs), net.n_nodes
     S = np.zeros((m, n, 3))

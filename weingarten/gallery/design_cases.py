@@ -1,8 +1,10 @@
 """The design problems the tests, the benchmark and the report share.
 
-- :func:`arch`: Liew's arch (Structures 28 (2020); Pastrana et al., CMAME 458 (2026), Appendix A.1, jax_fdm's
-  test_arch_benchmark): span d (m), a uniform load rho (N/m) lumped on the nodes, one shared force density.
-- :func:`fit_problem`: a springs-only grid relaxed with random q, whose shape is the target of a shape fit.
+- :func:`arch`: Liew's arch (Structures 28 (2020); Pastrana et al., CMAME 458 (2026), Appendix A.1,
+  jax_fdm's test_arch_benchmark): span d (m), a uniform load rho (N/m) lumped on the nodes, one
+  shared force density.
+- :func:`fit_problem`: a springs-only grid relaxed with random q, whose shape is the target of a
+  shape fit.
 - :func:`arch_study`: the arch's optimum for several numbers of vertices against the closed forms.
 """
 
@@ -35,9 +37,10 @@ SPAN, RHO = 10.0, 1.0
 def arch(
     nv: int, lumping: str = "consistent", q0: float = -10.0, d: float = SPAN, rho: float = RHO
 ) -> Net:
-    """nv nodes over span d (m) in the plane y = 0, the ends held, one force density q0 (N/m) to start; the load
-    rho d/(nv - 1) (N) on each interior node ('consistent': the uniform load's share) or rho d/nv on every node
-    ('jax_fdm', as its test: the supports' share goes to the reactions, the interior carries (nv - 2)/nv)."""
+    """nv nodes over span d (m) in the plane y = 0, the ends held, one force density q0 (N/m) to
+    start; the load rho d/(nv - 1) (N) on each interior node ('consistent': the uniform load's
+    share) or rho d/nv on every node ('jax_fdm', as its test: the supports' share goes to the
+    reactions, the interior carries (nv - 2)/nv)."""
     if lumping not in ("consistent", "jax_fdm"):
         raise ValueError(f"arch: lumping is 'consistent' or 'jax_fdm', not {lumping!r}")
     x = np.linspace(-d / 2, d / 2, nv)
@@ -58,7 +61,8 @@ def arch(
 
 
 def optimise_arch(nv: int, lumping: str = "consistent", **kw):
-    """(DesignResult, rise (m)) of the arch's least load path over one shared q in [-1000, -1e-3] N/m."""
+    """(DesignResult, rise (m)) of the arch's least load path over one shared q in [-1000, -1e-3]
+    N/m."""
     r = optimise(
         arch(nv, lumping),
         [P.force_densities(groups="shared", lower=-1000.0, upper=-1e-3)],
@@ -69,8 +73,8 @@ def optimise_arch(nv: int, lumping: str = "consistent", **kw):
 
 
 def arch_study(nvs=(5, 11, 21, 41, 81, 161), lumpings=("consistent", "jax_fdm")) -> list[dict]:
-    """One record per (nv, lumping): rise and load path, their errors against the continuum and the exact discrete
-    optimum (derivations/design.py), q, iterations, solves, seconds."""
+    """One record per (nv, lumping): rise and load path, their errors against the continuum and the
+    exact discrete optimum (derivations/design.py), q, iterations, solves, seconds."""
     rows = []
     for nv in nvs:
         for lumping in lumpings:
@@ -104,10 +108,10 @@ def arch_study(nvs=(5, 11, 21, 41, 81, 161), lumpings=("consistent", "jax_fdm"))
 
 
 def fit_problem(n: int, seed: int = 4):
-    """A springs-only n x n grid on [-1, 1]^2 (its rim held on z = x^2 - y^2, -0.2 N on each free node) relaxed
-    with random q in [0.5, 2] N/m:
-    (the net with q = 1 on the springs that act on a free node, the target shape (n^2, 3) m, the true q, the
-    indices of those springs)."""
+    """A springs-only n x n grid on [-1, 1]^2 (its rim held on z = x^2 - y^2, -0.2 N on each free
+    node) relaxed with random q in [0.5, 2] N/m:
+    (the net with q = 1 on the springs that act on a free node, the target shape (n^2, 3) m, the
+    true q, the indices of those springs)."""
     rng = np.random.default_rng(seed)
     m = quad_grid(n, n)
     X = m.nodes.copy()
@@ -123,10 +127,11 @@ def fit_problem(n: int, seed: int = 4):
 
 
 def saddle_net(n: int = 13, c: float = 0.3, T: float = 0.5, q: float = 1.0) -> Net:
-    """A doubly-curved (anticlastic) spring-and-film net: the n x n grid on the square [-1, 1]^2 (m), each quad
-    split along one diagonal, a spring of q (N/m) on every triangle edge and film triangles of stress T (N/m), the
-    rim held on the hyperbolic paraboloid z = c (x^2 - y^2).  The diagonal springs all run one way, so the springs'
-    stress directions start off the curvature directions (which run along x and y at the centre)."""
+    """A doubly-curved (anticlastic) spring-and-film net: the n x n grid on the square [-1, 1]^2
+    (m), each quad split along one diagonal, a spring of q (N/m) on every triangle edge and film
+    triangles of stress T (N/m), the rim held on the hyperbolic paraboloid z = c (x^2 - y^2).  The
+    diagonal springs all run one way, so the springs' stress directions start off the curvature
+    directions (which run along x and y at the centre)."""
     g = quad_grid(n, n)
     X = g.nodes.copy()
     X[:, 2] = c * (X[:, 0] ** 2 - X[:, 1] ** 2)
@@ -138,7 +143,8 @@ def saddle_net(n: int = 13, c: float = 0.3, T: float = 0.5, q: float = 1.0) -> N
 
 ALIGNMENT_CASES = {
     "hanging-shell": "the paper's hanging shell (Figures 1-5): springs and film triangles of T(z)",
-    "saddle": "a doubly-curved anticlastic spring-and-film net (saddle_net): springs and triangles of T",
+    "saddle": "a doubly-curved anticlastic spring-and-film "
+    "net (saddle_net): springs and triangles of T",
 }
 
 
@@ -149,12 +155,13 @@ def alignment_study(
     bounds=(0.5, 2.0),
     case: str = "hanging-shell",
 ) -> dict:
-    """The paper's closing question: adjust the springs' q (each spring its own, within bounds times q0) so that
-    the principal stress directions of the springs (the total stress's: T is isotropic) follow the principal
-    curvature directions, on ``case`` (ALIGNMENT_CASES: the hanging-shell scene with ``openings``, or
-    :func:`saddle_net`).  Returns the angle per triangle before and after (rad; NaN where a direction is
-    undefined), areas, the shape change, q, the mean M and product P of the total principal stresses ((12)) per
-    triangle before and after, the optimiser's history, and where the largest angles stay."""
+    """The paper's closing question: adjust the springs' q (each spring its own, within bounds times
+    q0) so that the principal stress directions of the springs (the total stress's: T is isotropic)
+    follow the principal curvature directions, on ``case`` (ALIGNMENT_CASES: the hanging-shell scene
+    with ``openings``, or :func:`saddle_net`).  Returns the angle per triangle before and after
+    (rad; NaN where a direction is undefined), areas, the shape change, q, the mean M and product P
+    of the total principal stresses ((12)) per triangle before and after, the optimiser's history,
+    and where the largest angles stay."""
     if case == "hanging-shell":
         sc = scenes.get("hanging-shell")
         p = {k: v.default for k, v in sc.params.items()}
@@ -201,8 +208,8 @@ def alignment_study(
         "height_change": float(np.abs(r.nodes[:, 2] - eq0.X[:, 2]).max()),
         "plan_change": float(np.linalg.norm(r.nodes[:, :2] - eq0.X[:, :2], axis=1).max()),
     }
-    # where the largest angles stay: the share of the worst 5 % (by angle) within 1.5 spacings of a held node,
-    # and of a free rim (an opening's edge: boundary nodes that are not held)
+    # where the largest angles stay: the share of the worst 5 % (by angle) within 1.5 spacings of a
+    # held node, and of a free rim (an opening's edge: boundary nodes that are not held)
     h = 2.0 / (n - 1)
     held = np.flatnonzero(net.fixed.all(axis=1))
     rim = np.setdiff1d(boundary(net.triangles), held)
@@ -257,8 +264,9 @@ def alignment_study(
 
 
 def skew_map(P):
-    """The plan map of the patch without symmetry: (x, y) -> (x + 0.2 y^2, y + 0.15 x^2 + 0.1 x y) (m, on the unit
-    disk; its Jacobian determinant stays above 0.7 there, so the mesh stays valid and smooth)."""
+    """The plan map of the patch without symmetry: (x, y) -> (x + 0.2 y^2, y + 0.15 x^2 + 0.1 x y)
+    (m, on the unit disk; its Jacobian determinant stays above 0.7 there, so the mesh stays valid
+    and smooth)."""
     x, y = P[:, 0], P[:, 1]
     return np.stack([x + 0.2 * y * y, y + 0.15 * x * x + 0.1 * x * y], 1)
 
@@ -273,12 +281,14 @@ LW_T, LW_S, LW_P = 1.0, 0.1, 0.8  # the weingarten-patch scene's defaults (N/m, 
 
 
 def lw_patch(rings: int, boundary: str = "cap", T=LW_T, S=LW_S, p=LW_P):
-    """(net, mesh, exact heights or None) for the linear Weingarten patch (Appendix D): the equilateral disk of
-    radius 1 m, triangles of stress T, folds S, pressure p.  'cap': the rim held on the spherical cap of
-    2TH + 2SK + p = 0 (the weingarten-patch scene's mesh and start: the free nodes half way up); 'skew': the
-    concentric-ring disk (:func:`~weingarten.gallery.nets.disk_film`, a round rim: a jagged one would put corner
+    """(net, mesh, exact heights or None) for the linear Weingarten patch (Appendix D): the
+    equilateral disk of radius 1 m, triangles of stress T, folds S, pressure p.  'cap': the rim held
+    on the spherical cap of 2TH + 2SK + p = 0 (the weingarten-patch scene's mesh and start: the free
+    nodes half way up); 'skew': the concentric-ring disk
+    (:func:`~weingarten.gallery.nets.disk_film`, a round rim: a jagged one would put corner
     singularities into a rim that is not on a solution) mapped by :func:`skew_map`, the rim held at
-    :func:`skew_rim_height` and the free nodes starting on that function (no symmetry, no closed form)."""
+    :func:`skew_rim_height` and the free nodes starting on that function (no symmetry, no closed
+    form)."""
     if boundary not in ("cap", "skew"):
         raise ValueError(f"lw_patch: boundary is 'cap' or 'skew', not {boundary!r}")
     exact = None
@@ -305,18 +315,20 @@ def lw_patch(rings: int, boundary: str = "cap", T=LW_T, S=LW_S, p=LW_P):
 def lw_study(
     rings=(4, 8, 16), boundaries=("cap", "skew"), T=LW_T, S=LW_S, p=LW_P, tol=1e-11
 ) -> list[dict]:
-    """The two ways of Appendix D's form-finding side by side on each patch and grid: the fold-element relaxation
-    (triangles T, folds S, pressure p) and :func:`~weingarten.design.linear_weingarten.lw_form_find` (the
-    residual of 2TH + 2SK + p minimised over the heights).  Per row: the largest height difference between them
-    (the relaxed nodes slide along the surface, so the optimised surface is interpolated (Clough-Tocher) at their
-    plan positions), both shapes' interior residual measured the same independent way (2-ring quadric fits,
-    :func:`weingarten.measure.curvature`, the scene's check), each one's own residual, the error against the cap
-    (distance to its sphere) where there is one, times and iterations.
+    """The two ways of Appendix D's form-finding side by side on each patch and grid: the
+    fold-element relaxation (triangles T, folds S, pressure p) and
+    :func:`~weingarten.design.linear_weingarten.lw_form_find` (the residual of 2TH + 2SK + p
+    minimised over the heights).  Per row: the largest height difference between them (the relaxed
+    nodes slide along the surface, so the optimised surface is interpolated (Clough-Tocher) at their
+    plan positions), both shapes' interior residual measured the same independent way (2-ring
+    quadric fits, :func:`weingarten.measure.curvature`, the scene's check), each one's own residual,
+    the error against the cap (distance to its sphere) where there is one, times and iterations.
 
-    Where the relaxation with the nodes' full force balance does not converge (on the skew patch it stalls: off a
-    symmetric layout the nodes drift along the surface, whose triangles of isotropic stress and folds give their
-    tangential motion next to no stiffness), the free nodes are regularised (:meth:`~weingarten.net.Net.regularise_film`: they
-    move along their normals, the surface is unchanged) and the row says so, with the stalled run's reason."""
+    Where the relaxation with the nodes' full force balance does not converge (on the skew patch it
+    stalls: off a symmetric layout the nodes drift along the surface, whose triangles of isotropic
+    stress and folds give their tangential motion next to no stiffness), the free nodes are
+    regularised (:meth:`~weingarten.net.Net.regularise_film`: they move along their normals, the
+    surface is unchanged) and the row says so, with the stalled run's reason."""
     from scipy.interpolate import CloughTocher2DInterpolator
 
     rows = []
@@ -380,11 +392,12 @@ def lw_sphere_study(
     S: float = 0.05,
     R0: float = 1.0,
 ) -> list[dict]:
-    """Appendix D's closed surface at a prescribed volume 4/3 pi R0^3 (the weingarten-sphere scene): the pressure
-    p found by :func:`~weingarten.design.linear_weingarten.lw_form_find` (the nodes moving along their radii from
-    a smooth start r = R0 (1 + 0.05 (x y + z^2)/R0^2): a random start of a fixed amplitude is rough on a fine mesh,
-    and from it Newton finds buckled roots) against (D4)'s 2T/R - 2S/R^2 at the mean radius R, and, up to
-    ``relax_up_to`` subdivisions (from 3 the relaxation's pure film mesh degenerates), the scene's fold relaxation."""
+    """Appendix D's closed surface at a prescribed volume 4/3 pi R0^3 (the weingarten-sphere scene):
+    the pressure p found by :func:`~weingarten.design.linear_weingarten.lw_form_find` (the nodes
+    moving along their radii from a smooth start r = R0 (1 + 0.05 (x y + z^2)/R0^2): a random start
+    of a fixed amplitude is rough on a fine mesh, and from it Newton finds buckled roots) against
+    (D4)'s 2T/R - 2S/R^2 at the mean radius R, and, up to ``relax_up_to`` subdivisions (from 3 the
+    relaxation's pure film mesh degenerates), the scene's fold relaxation."""
     V0 = 4.0 / 3.0 * np.pi * R0**3
     rows = []
     for sub in subdivisions:

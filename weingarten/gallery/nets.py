@@ -5,8 +5,9 @@ cells used by the measurements (quadrilaterals of a coordinate net, triangles fo
 film), the boundary nodes and, for coordinate nets, the surface coordinates (theta1, theta2) of each
 node and the family (0: a theta1 line, 1: a theta2 line) of each edge.
 
-    quad_grid         n1 x n2 grid of a rectangle in (theta1, theta2), with optional holes, optionally
-                      rotated by 45 degrees (the springs along the rectangle's diagonals, Figure 15)
+    quad_grid         n1 x n2 grid of a rectangle in (theta1, theta2), with optional holes,
+                      optionally rotated by 45 degrees (the springs along the rectangle's diagonals,
+                      Figure 15)
     triangular_net    equilateral triangles (three spring families)
     hexagonal_net     the honeycomb (the dual of the triangular net)
     gabriel_net       random points joined by their Gabriel graph (Figure 12)
@@ -14,7 +15,8 @@ node and the family (0: a theta1 line, 1: a theta2 line) of each edge.
     disk_film         a triangulated disk (soap films)
     equilateral_disk  the equilateral lattice clipped to a disk
     icosphere         a geodesic sphere (closed films, Appendix D)
-    tube              a triangulated cylinder between two rings (the catenoid film), optionally jittered
+    tube              a triangulated cylinder between two rings (the catenoid film), optionally
+                      jittered
 """
 
 from __future__ import annotations
@@ -29,7 +31,8 @@ from weingarten.net import Net
 
 @dataclass
 class Mesh:
-    """Topology and geometry of a generated net (shape aliases: Nodes (n, 3) m, Edges (e, 2) int)."""
+    """Topology and geometry of a generated net (shape aliases: Nodes (n, 3) m, Edges (e, 2)
+    int)."""
 
     nodes: np.ndarray
     edges: np.ndarray
@@ -49,8 +52,8 @@ class Mesh:
         return np.flatnonzero(mask)
 
     def near_boundary(self, rings: int) -> np.ndarray:
-        """Mask (n,) of the boundary nodes and of every node within ``rings`` edges of one (where one-sided
-        stencils, such as the quadric-fit curvature, lose their order)."""
+        """Mask (n,) of the boundary nodes and of every node within ``rings`` edges of one (where
+        one-sided stencils, such as the quadric-fit curvature, lose their order)."""
         nb = np.zeros(self.n_nodes, bool)
         nb[self.boundary] = True
         for _ in range(rings):
@@ -58,7 +61,8 @@ class Mesh:
         return nb
 
     def spring_net(self, q=1.0) -> Net:
-        """A Net of zero-length springs on the edges, q (N/m) scalar or per edge; nothing fixed yet."""
+        """A Net of zero-length springs on the edges, q (N/m) scalar or per edge; nothing fixed
+        yet."""
         q = np.broadcast_to(np.asarray(q, float), (len(self.edges),)).copy()
         return Net(nodes=self.nodes.copy(), springs=self.edges.copy(), q=q)
 
@@ -88,7 +92,8 @@ def _compact(nodes, keep, edges, quads, tris, uv, family):
 
 
 def _boundary_from_edges(n, edges, cells):
-    """Nodes on an edge used by exactly one cell (cells: (c, k) polygons), or unused edges' nodes."""
+    """Nodes on an edge used by exactly one cell (cells: (c, k) polygons), or unused edges'
+    nodes."""
     k = cells.shape[1]
     ce = np.concatenate([cells[:, [a, (a + 1) % k]] for a in range(k)])
     ce = np.sort(ce, axis=1)
@@ -102,8 +107,8 @@ def quad_grid(
 ) -> Mesh:
     """A grid of n1 x n2 nodes on the rectangle extent = ((x0, x1), (y0, y1)) (m), z = 0.
 
-    holes: callables hole(x, y) -> bool mask of points inside an opening; the nodes inside are removed
-    (with their springs and cells) and the rim of each opening joins the boundary.
+    holes: callables hole(x, y) -> bool mask of points inside an opening; the nodes inside are
+    removed (with their springs and cells) and the rim of each opening joins the boundary.
     rotate45: the same rectangle covered by a grid whose lines run at +-45 degrees (node spacing
     h sqrt 2 along the lines for a grid of spacing h), the coordinate lines theta1 = (x + y)/sqrt 2,
     theta2 = (y - x)/sqrt 2 (Figure 15's "spring grid rotated by 45 degrees")."""
@@ -231,8 +236,8 @@ def triangular_net(n1: int, n2: int, h: float = 1.0) -> Mesh:
 
 
 def equilateral_disk(rings: int, a: float = 1.0) -> Mesh:
-    """The equilateral triangular lattice of side a/rings clipped to the disk r <= a (m), centred on a node;
-    its (jagged) rim is the boundary."""
+    """The equilateral triangular lattice of side a/rings clipped to the disk r <= a (m), centred on
+    a node; its (jagged) rim is the boundary."""
     h = a / rings
     k = 2 * rings + 3
     t = triangular_net(k, int(np.ceil(k * 2 / np.sqrt(3))) + 1, h)
@@ -245,7 +250,8 @@ def equilateral_disk(rings: int, a: float = 1.0) -> Mesh:
 
 
 def hexagonal_net(n1: int, n2: int, h: float = 1.0) -> Mesh:
-    """A honeycomb of side h (m): the centroids of a triangular net's triangles, joined across its edges."""
+    """A honeycomb of side h (m): the centroids of a triangular net's triangles, joined across its
+    edges."""
     t = triangular_net(n1, n2, h * np.sqrt(3))
     c = t.nodes[t.triangles].mean(axis=1)
     te = np.sort(np.concatenate([t.triangles[:, [a, (a + 1) % 3]] for a in range(3)]), axis=1)
@@ -259,8 +265,9 @@ def hexagonal_net(n1: int, n2: int, h: float = 1.0) -> Mesh:
 
 
 def gabriel_edges(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(Gabriel graph edges, Delaunay triangles) of 2-D points: a Delaunay edge is kept when no point
-    lies inside the circle on it as diameter, i.e. when the angles opposite it are all < 90 degrees."""
+    """(Gabriel graph edges, Delaunay triangles) of 2-D points: a Delaunay edge is kept when no
+    point lies inside the circle on it as diameter, i.e. when the angles opposite it are all < 90
+    degrees."""
     tri = Delaunay(pts).simplices
     keep = {}
     for t in tri:
@@ -342,13 +349,15 @@ def ring_net(n_around: int, n_along: int, theta2_max: float = 1.0) -> Mesh:
 
 
 def annulus(n_rings: int, r0: float, a: float) -> Mesh:
-    """A triangulated annulus r0 <= r <= a (m), z = 0: n_rings + 1 concentric rings of spacing h = (a - r0)/n_rings,
-    about 2 pi r / h nodes on ring r, alternate rings turned by half a step (near-equilateral triangles),
-    Delaunay-triangulated, counter-clockwise (normals +z).  ``uv`` holds each node's (angle, ring index);
-    the boundary is both rims (ring 0 inside, ring n_rings outside)."""
+    """A triangulated annulus r0 <= r <= a (m), z = 0: n_rings + 1 concentric rings of spacing h =
+    (a - r0)/n_rings, about 2 pi r / h nodes on ring r, alternate rings turned by half a step
+    (near-equilateral triangles), Delaunay-triangulated, counter-clockwise (normals +z).  ``uv``
+    holds each node's (angle, ring index); the boundary is both rims (ring 0 inside, ring n_rings
+    outside)."""
     if not (0 < r0 < a) or n_rings < 1:
         raise ValueError(
-            f"annulus needs 0 < r0 < a and n_rings >= 1, got r0 = {r0}, a = {a}, n_rings = {n_rings}"
+            f"annulus needs 0 < r0 < a and n_rings >= 1, "
+            f"got r0 = {r0}, a = {a}, n_rings = {n_rings}"
         )
     h = (a - r0) / n_rings
     pts, ring, ang = [], [], []
@@ -386,7 +395,8 @@ def disk_film(n_rings: int, a: float = 1.0) -> Mesh:
 
 
 def icosphere(subdivisions: int = 1, R: float = 1.0) -> Mesh:
-    """A geodesic sphere of radius R (m): outward-oriented triangles ((x_j - x_i) x (x_k - x_i) outward)."""
+    """A geodesic sphere of radius R (m): outward-oriented triangles ((x_j - x_i) x (x_k - x_i)
+    outward)."""
     t = (1 + 5**0.5) / 2
     V = [
         [-1, t, 0],
@@ -460,14 +470,14 @@ def icosphere(subdivisions: int = 1, R: float = 1.0) -> Mesh:
 def tube(
     n_around: int, n_along: int, R: float = 1.0, h: float = 1.0, jitter: float = 0.0, seed: int = 0
 ) -> Mesh:
-    """A cylinder of radius R (m) between the rings z = -h/2 and z = h/2: n_along + 1 rings of n_around nodes,
-    each quad split along the same diagonal; triangles oriented outward.  ``jitter`` in [0, 1) moves each node
-    by up to jitter/2 of a spacing around and along at random (the rings' nodes only around): an irregular mesh.
-    The boundary is both rings."""
+    """A cylinder of radius R (m) between the rings z = -h/2 and z = h/2: n_along + 1 rings of
+    n_around nodes, each quad split along the same diagonal; triangles oriented outward.  ``jitter``
+    in [0, 1) moves each node by up to jitter/2 of a spacing around and along at random (the rings'
+    nodes only around): an irregular mesh. The boundary is both rings."""
     if n_around < 3 or n_along < 1 or not (0 <= jitter < 1) or not (R > 0 and h > 0):
         raise ValueError(
-            f"tube needs n_around >= 3, n_along >= 1, 0 <= jitter < 1, R > 0, h > 0; got {n_around}, "
-            f"{n_along}, {jitter}, {R}, {h}"
+            f"tube needs n_around >= 3, n_along >= 1, 0 <= jitter < 1, R > 0, h > 0; got "
+            f"{n_around}, {n_along}, {jitter}, {R}, {h}"
         )
     rng = np.random.default_rng(seed)
     th = 2 * np.pi * np.arange(n_around) / n_around

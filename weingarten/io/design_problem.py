@@ -1,5 +1,5 @@
-"""A design problem file (JSON): the net, what may vary, the goals and constraints, the optimiser's options
-(``weingarten design PROBLEM.json --out OUT.vtu``).  Paths in it are relative to the file::
+"""A design problem file (JSON): the net, what may vary, the goals and constraints, the optimiser's
+options (``weingarten design PROBLEM.json --out OUT.vtu``).  Paths in it are relative to the file::
 
     {
       "net": "arch.json",                      a weingarten-net file, or the net object itself, or
@@ -104,7 +104,8 @@ def _parameter(item, k) -> Parameter:
         groups, list
     ):
         raise ValueError(
-            f"parameters[{k}]: groups is 'shared', 'each' or one label per element, got {groups!r:.60}"
+            f"parameters[{k}]: groups is 'shared', 'each' "
+            f"or one label per element, got {groups!r:.60}"
         )
     p = Parameter(
         item["field"],
@@ -151,12 +152,14 @@ def _quantity(item, where, base):
 
 
 def build(d: dict):
-    """(net, parameters, goals, constraints, options) of a design problem dict (see the module docstring)."""
+    """(net, parameters, goals, constraints, options) of a design problem dict (see the module
+    docstring)."""
     check_keys({k: v for k, v in d.items() if k != "_dir"}, KEYS, "design problem: ")
     base = d.get("_dir", ".")
     if ("net" in d) == ("problem" in d):
         raise ValueError(
-            "design problem: give 'net' (a net file or object) or 'problem' (a mesh problem), one of them"
+            "design problem: give 'net' (a net file or "
+            "object) or 'problem' (a mesh problem), one of them"
         )
     if "net" in d:
         net = (
@@ -178,8 +181,8 @@ def build(d: dict):
         check_keys(item, GOAL_KEYS, f"goals[{k}]: ")
         if item.get("minimise") and "target" in item:
             raise ValueError(
-                f"goals[{k}]: 'minimise' and 'target' together: a goal either minimises its quantity or "
-                f"moves it to a target"
+                f"goals[{k}]: 'minimise' and 'target' together: a goal either minimises its "
+                f"quantity or moves it to a target"
             )
         q = _quantity(item, f"goals[{k}]", base)
         w = float(item.get("weight", 1.0))

@@ -6,15 +6,17 @@
     net.fix(boundary(mesh.faces))
 
 Faces are polygons (lists of vertex indices, 3 or more, in order).  Film triangles come from them
-(:func:`triangulate`): a triangle is kept, a quad is split along its shorter diagonal, an n-gon (n > 4) is fanned
-from its first vertex (``"fan"``, the default), or every face of 4 or more vertices gets a new node at its centroid
-joined to each side (``"centroid"``, which keeps a non-convex n-gon's triangles inside it).  Springs go on the
-edges of the faces (``"edges"``), on those of the quads only (``"quad-edges"``), on the quads' diagonals
-(``"diagonals"``: the 45-degree net of Figure 15) or nowhere (``"none"``).  Units are those of the file (m).
+(:func:`triangulate`): a triangle is kept, a quad is split along its shorter diagonal, an n-gon
+(n > 4) is fanned from its first vertex (``"fan"``, the default), or every face of 4 or more
+vertices gets a new node at its centroid joined to each side (``"centroid"``, which keeps a
+non-convex n-gon's triangles inside it).  Springs go on the edges of the faces (``"edges"``), on
+those of the quads only (``"quad-edges"``), on the quads' diagonals (``"diagonals"``: the 45-degree
+net of Figure 15) or nowhere (``"none"``).  Units are those of the file (m).
 
-Selections (node indices, for ``Net.fix``, loads and slides): :func:`boundary`, :func:`boundary_loops`,
-:func:`on_plane`, :func:`in_box`, :func:`nearest`.  Loads (N per node, (n, 3)): :func:`area_load` (per unit area,
-lumped from the faces: own weight on a springs-only net), :func:`length_load` (per unit length of given edges).
+Selections (node indices, for ``Net.fix``, loads and slides): :func:`boundary`,
+:func:`boundary_loops`, :func:`on_plane`, :func:`in_box`, :func:`nearest`.  Loads (N per node, (n,
+3)): :func:`area_load` (per unit area, lumped from the faces: own weight on a springs-only net),
+:func:`length_load` (per unit length of given edges).
 """
 
 from __future__ import annotations
@@ -46,9 +48,10 @@ from weingarten.topology import (
 
 @dataclass
 class SurfaceMesh:
-    """vertices (n, 3) m; faces: polygons (each an int64 array of 3 or more vertex indices); lines (m, 2): edges
-    given as such (OBJ ``l`` records, meshio line cells); face_data: per-face attributes by name, (f,) arrays
-    (meshio's cell data of the face cells; an OBJ's ``g`` / ``o`` group of each face as ``"group"``, strings)."""
+    """vertices (n, 3) m; faces: polygons (each an int64 array of 3 or more vertex indices); lines
+    (m, 2): edges given as such (OBJ ``l`` records, meshio line cells); face_data: per-face
+    attributes by name, (f,) arrays (meshio's cell data of the face cells; an OBJ's ``g`` / ``o``
+    group of each face as ``"group"``, strings)."""
 
     vertices: np.ndarray
     faces: list
@@ -137,7 +140,8 @@ def _meshio(path: Path) -> SurfaceMesh:
             L.append(np.asarray(block.data, np.int64))
         elif block.type != "vertex":
             raise ValueError(
-                f"{path}: cells of type {block.type!r} are not a surface (triangles, quads, polygons, lines)"
+                f"{path}: cells of type {block.type!r} are not "
+                f"a surface (triangles, quads, polygons, lines)"
             )
     X = np.asarray(m.points, float)
     if X.shape[1] == 2:
@@ -149,9 +153,9 @@ def _meshio(path: Path) -> SurfaceMesh:
 
 
 def read_mesh(path) -> SurfaceMesh:
-    """Read a surface mesh: ``.obj`` (v, f and l records; quads and n-gons; ``v/vt/vn`` and negative indices),
-    ``.json`` (a COMPAS mesh, through ``compas``), anything else through meshio.  ValueError naming the file
-    (and the line) when it cannot be read or holds no surface."""
+    """Read a surface mesh: ``.obj`` (v, f and l records; quads and n-gons; ``v/vt/vn`` and negative
+    indices), ``.json`` (a COMPAS mesh, through ``compas``), anything else through meshio.
+    ValueError naming the file (and the line) when it cannot be read or holds no surface."""
     path = Path(path)
     if not path.is_file():
         raise ValueError(f"{path}: no such file")
@@ -173,8 +177,9 @@ def read_mesh(path) -> SurfaceMesh:
 
 
 def face_values(mesh: SurfaceMesh, name: str, value):
-    """Per-face values for ``name`` (film, weight, ...): a number; "attribute:KEY" (the mesh's numeric face data
-    KEY); or a mapping {group: value} over the faces' ``group`` (an OBJ's g / o names), every group named."""
+    """Per-face values for ``name`` (film, weight, ...): a number; "attribute:KEY" (the mesh's
+    numeric face data KEY); or a mapping {group: value} over the faces' ``group`` (an OBJ's g / o
+    names), every group named."""
     len(mesh.faces)
     if isinstance(value, str):
         kind, _, key = value.partition(":")
@@ -194,7 +199,8 @@ def face_values(mesh: SurfaceMesh, name: str, value):
         v = np.asarray(mesh.face_data[key])
         if v.dtype == object:
             raise ValueError(
-                f"{name}: face attribute {key!r} is not numeric (a table {{group: value}} maps names)"
+                f"{name}: face attribute {key!r} is not "
+                f"numeric (a table {{group: value}} maps names)"
             )
         return v.astype(float)
     if isinstance(value, dict):
@@ -218,7 +224,8 @@ def face_values(mesh: SurfaceMesh, name: str, value):
 
 # ---------------------------------------------------------------------- selections
 def on_plane(X, normal, point, tol: float = 1e-9) -> np.ndarray:
-    """Nodes within tol (relative to the mesh size) of the plane through point with the given normal."""
+    """Nodes within tol (relative to the mesh size) of the plane through point with the given
+    normal."""
     X = np.asarray(X, float)
     n = np.asarray(normal, float)
     if n.shape != (3,) or not np.linalg.norm(n) > 0:
@@ -258,12 +265,13 @@ def _direction(d, what):
 
 
 def area_load(X, faces, w: float, direction=(0.0, 0.0, -1.0), lumping: str = "equal") -> np.ndarray:
-    """Nodal forces (n, 3) N of a load w (N/m^2) per unit area of the faces along ``direction`` (default
-    downwards: own weight).  ``lumping="equal"``: each face's share w A / k on its k vertices (A the area of the
-    triangles joining its sides to its centroid); ``"dual"``: each vertex takes the part of each face nearer to it
-    (the quadrilateral of the vertex, its two side midpoints and the centroid: the tributary area compas_fd's
-    self-weight calculator lumps).  Both sum to w times the area.  Fixed loads at these positions; a film group's
-    ``triangle_weight`` follows the geometry instead."""
+    """Nodal forces (n, 3) N of a load w (N/m^2) per unit area of the faces along ``direction``
+    (default downwards: own weight).  ``lumping="equal"``: each face's share w A / k on its k
+    vertices (A the area of the triangles joining its sides to its centroid); ``"dual"``: each
+    vertex takes the part of each face nearer to it (the quadrilateral of the vertex, its two side
+    midpoints and the centroid: the tributary area compas_fd's self-weight calculator lumps).  Both
+    sum to w times the area.  Fixed loads at these positions; a film group's ``triangle_weight``
+    follows the geometry instead."""
     X = np.asarray(X, float)
     d = _direction(direction, "area_load")
     if lumping not in ("equal", "dual"):
@@ -275,7 +283,9 @@ def area_load(X, faces, w: float, direction=(0.0, 0.0, -1.0), lumping: str = "eq
         if lumping == "equal":
             A = 0.5 * np.linalg.norm(np.cross(P - c, Q - c), axis=1).sum()
             np.add.at(out, f, (w * A / len(f)) * d)
-        else:  # each side's half of its centroid triangle to each of its two ends (the barycentric dual cell)
+        else:
+            # each side's half of its centroid triangle to each of its two ends (the barycentric
+            # dual cell)
             half = 0.25 * np.linalg.norm(np.cross(Q - P, c - P), axis=1)
             np.add.at(out, f, (w * half)[:, None] * d)
             np.add.at(out, np.roll(f, -1), (w * half)[:, None] * d)
@@ -283,7 +293,8 @@ def area_load(X, faces, w: float, direction=(0.0, 0.0, -1.0), lumping: str = "eq
 
 
 def length_load(X, edges, w: float, direction=(0.0, 0.0, -1.0)) -> np.ndarray:
-    """Nodal forces (n, 3) N of a load w (N/m) per unit length of the given edges ((m, 2)), half on each end."""
+    """Nodal forces (n, 3) N of a load w (N/m) per unit length of the given edges ((m, 2)), half on
+    each end."""
     X = np.asarray(X, float)
     e = np.asarray(edges, np.int64).reshape(-1, 2)
     d = _direction(direction, "length_load")
@@ -303,8 +314,8 @@ __all__ = [
     "nearest",
     "area_load",
     "length_load",
-    # the topology and the mesh rules, offered here beside the readers (defined in weingarten.topology and
-    # weingarten.net)
+    # the topology and the mesh rules, offered here beside the readers (defined in
+    # weingarten.topology and weingarten.net)
     "SPRING_RULES",
     "as_faces",
     "boundary",

@@ -1,7 +1,7 @@
 """Writing relaxed nets: ``.json`` (the solver's result format plus measured fields), ``.obj``
-(nodes, springs as ``l`` lines, triangles as ``f`` faces) and ``.vtu`` (via meshio, with per-node and
-per-cell data for ParaView).  Every writer goes through a temporary file and a rename, so a failed
-write never leaves a half-written file at the destination."""
+(nodes, springs as ``l`` lines, triangles as ``f`` faces) and ``.vtu`` (via meshio, with per-node
+and per-cell data for ParaView).  Every writer goes through a temporary file and a rename, so a
+failed write never leaves a half-written file at the destination."""
 
 from __future__ import annotations
 
@@ -48,13 +48,14 @@ def result_dict(result, net) -> dict:
 
 
 def check_path(path) -> Path:
-    """Refuse an output path before any work is done: an unknown suffix, a directory that does not exist (or is not
-    a directory), or .vtu without meshio."""
+    """Refuse an output path before any work is done: an unknown suffix, a directory that does not
+    exist (or is not a directory), or .vtu without meshio."""
     path = Path(path)
     suffix = path.suffix.lower()
     if suffix not in FORMATS:
         raise ValueError(
-            f"{path}: unknown output format {suffix or '(no suffix)'!r}; use one of {', '.join(FORMATS)}"
+            f"{path}: unknown output format {suffix or '(no suffix)'!r}; "
+            f"use one of {', '.join(FORMATS)}"
         )
     parent = path.parent if str(path.parent) else Path(".")
     if not parent.is_dir():
@@ -100,10 +101,10 @@ def write(
 ) -> Path:
     """Write a net to path (.json, .obj or .vtu by suffix).
 
-    node_data: {name: (n,) or (n, 3)}; cell_data: {name: (t,) per triangle}; line_data: {name: (s,) per line
-    (spring)}; doc: a JSON-able dict merged into the .json output (e.g. result_dict plus a scene's checks).  In a
-    .vtu a triangle field reads NaN on the lines and a line field NaN on the triangles (a VTU field covers every
-    cell)."""
+    node_data: {name: (n,) or (n, 3)}; cell_data: {name: (t,) per triangle}; line_data: {name: (s,)
+    per line (spring)}; doc: a JSON-able dict merged into the .json output (e.g. result_dict plus a
+    scene's checks).  In a .vtu a triangle field reads NaN on the lines and a line field NaN on the
+    triangles (a VTU field covers every cell)."""
     path = Path(path)
     suffix = path.suffix.lower()
     if suffix not in FORMATS:
@@ -171,10 +172,11 @@ def write(
 
 
 def net_fields(net, result) -> tuple:
-    """(line blocks, triangles, node data, line cell data, triangle cell data) of a relaxed net for a .vtu:
-    per node the residual, reaction and load (N, vectors), the fixed flags (0/1 per coordinate) and |residual|;
-    per line element (springs, cables, bars, elastic bars, in that order, one block each) its kind, force (N),
-    length (m) and q = force/length (N/m); per triangle its isotropic stress T (N/m) and area (m^2)."""
+    """(line blocks, triangles, node data, line cell data, triangle cell data) of a relaxed net for
+    a .vtu: per node the residual, reaction and load (N, vectors), the fixed flags (0/1 per
+    coordinate) and |residual|; per line element (springs, cables, bars, elastic bars, in that
+    order, one block each) its kind, force (N), length (m) and q = force/length (N/m); per triangle
+    its isotropic stress T (N/m) and area (m^2)."""
     X = result.nodes
     node = {
         "residual": result.residuals,
@@ -219,9 +221,10 @@ def net_fields(net, result) -> tuple:
 
 
 def write_result(path, net, result, extra_node=None) -> Path:
-    """Write a relaxed net: .json (the weingarten-result object), .obj (geometry) or .vtu (net_fields: every
-    per-node and per-element field: each line field is defined on every line cell, each triangle field on every
-    triangle; a VTU field covers every cell, so a line field reads NaN on the triangles and the other way round)."""
+    """Write a relaxed net: .json (the weingarten-result object), .obj (geometry) or .vtu
+    (net_fields: every per-node and per-element field: each line field is defined on every line
+    cell, each triangle field on every triangle; a VTU field covers every cell, so a line field
+    reads NaN on the triangles and the other way round)."""
     path = check_path(path)
     suffix = path.suffix.lower()
     if suffix == ".json":
@@ -245,7 +248,8 @@ def write_result(path, net, result, extra_node=None) -> Path:
     if not cells:
         cells = [("vertex", np.arange(len(result.nodes))[:, None])]
         cdata = {}
-    # meshio's VTU writer drops field data: the run's state is a constant point field (1 converged, 0 not)
+    # meshio's VTU writer drops field data: the run's state is a constant point field (1 converged,
+    # 0 not)
     node["converged"] = np.full(len(result.nodes), int(result.converged), np.int8)
     mesh = meshio.Mesh(
         result.nodes, cells, point_data={k: _clean(v) for k, v in node.items()}, cell_data=cdata

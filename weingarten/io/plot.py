@@ -1,10 +1,11 @@
-"""Pictures of relaxed nets (matplotlib, PNG and SVG), in the manner of the paper's figures: an axonometric view
-of the surface, shaded by a light so that its relief reads, with axes in metres; a plan with its scale in metres;
-where the true-to-scale relief is shallow, a third view with the vertical scale exaggerated (the factor in its
-title).  The faces are coloured by a measured field, whose colour bar names the quantity and its unit
-(``weingarten.fields``); polylines (principal-stress trajectories) are drawn over the surface in two colours
-of different lightness and dash, with a white edge, so that both families and their spacing read on any colour
-and in greyscale.
+"""Pictures of relaxed nets (matplotlib, PNG and SVG), in the manner of the paper's figures: an
+axonometric view of the surface, shaded by a light so that its relief reads, with axes in metres; a
+plan with its scale in metres; where the true-to-scale relief is shallow, a third view with the
+vertical scale exaggerated (the factor in its title).  The faces are coloured by a measured field,
+whose colour bar names the quantity and its unit (``weingarten.fields``); polylines
+(principal-stress trajectories) are drawn over the surface in two colours of different lightness and
+dash, with a white edge, so that both families and their spacing read on any colour and in
+greyscale.
 """
 
 from __future__ import annotations
@@ -13,7 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
-# (colour, dash pattern) per family of lines: dark navy solid and orange dashed differ in lightness too
+# (colour, dash pattern) per family of lines: dark navy solid and orange dashed differ in lightness
+# too
 LINE_STYLES = (("#1b1464", "-"), ("#f28e2b", (0, (5, 2.5))), ("#7f7f7f", ":"))
 _BASE = np.array([0.80, 0.84, 0.90])  # faces without a field
 _LIGHT = np.array([-0.45, -0.55, 0.70])  # from the upper left, as matplotlib's LightSource(315, 45)
@@ -21,15 +23,17 @@ _FLAT = 0.15  # relief / plan extent below which a vertical-exaggeration view is
 
 
 def _shade(X, tri):
-    """Per-face brightness 0.45..1 from the angle to the light (two-sided: both faces of a film are lit)."""
+    """Per-face brightness 0.45..1 from the angle to the light (two-sided: both faces of a film are
+    lit)."""
     n = np.cross(X[tri[:, 1]] - X[tri[:, 0]], X[tri[:, 2]] - X[tri[:, 0]])
     n /= np.maximum(np.linalg.norm(n, axis=1), 1e-300)[:, None]
     return 0.45 + 0.55 * np.abs(n @ (_LIGHT / np.linalg.norm(_LIGHT)))
 
 
 def _face_values(field, n_nodes, tri, on=None):
-    """A per-face array from a per-face or per-node field (node values averaged over each face, NaN ignored);
-    ``on`` ('node' or 'cell') settles a field whose length is both the nodes' and the faces'."""
+    """A per-face array from a per-face or per-node field (node values averaged over each face, NaN
+    ignored); ``on`` ('node' or 'cell') settles a field whose length is both the nodes' and the
+    faces'."""
     if field is None:
         return None
     f = np.asarray(field, float)
@@ -81,7 +85,8 @@ def _lines(ax, lines, three_d, scale_z=1.0):
 
 
 def _view3d(ax, X, tri, colours, springs, lines, elev, azim, scale_z=1.0):
-    """The axonometric panel: shaded faces (or nodes), springs, lines on top; true scale unless scale_z != 1."""
+    """The axonometric panel: shaded faces (or nodes), springs, lines on top; true scale unless
+    scale_z != 1."""
     from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
 
     Y = X * np.array([1.0, 1.0, scale_z])
@@ -130,7 +135,8 @@ def _view3d(ax, X, tri, colours, springs, lines, elev, azim, scale_z=1.0):
 
 
 def _plan(ax, X, tri, colours, springs, lines):
-    """The plan: faces painted from the lowest up (the top of a closed surface shows), lines over them."""
+    """The plan: faces painted from the lowest up (the top of a closed surface shows), lines over
+    them."""
     from matplotlib.collections import LineCollection, PolyCollection
 
     if tri is not None:
@@ -156,8 +162,8 @@ def _plan(ax, X, tri, colours, springs, lines):
 
 
 def exaggeration(X) -> float:
-    """The vertical scale factor of the extra view: 1 when the relief is at least 15 % of the plan extent (no
-    extra view), else a round factor (1, 2, 5 x 10^k) that brings it to about a third."""
+    """The vertical scale factor of the extra view: 1 when the relief is at least 15 % of the plan
+    extent (no extra view), else a round factor (1, 2, 5 x 10^k) that brings it to about a third."""
     ext = np.ptp(X[:, :2], axis=0).max()
     rel = np.ptp(X[:, 2])
     if ext <= 0 or rel <= 0 or rel >= _FLAT * ext:
@@ -182,12 +188,12 @@ def picture(
     before=None,
     field_on=None,
 ):
-    """Draw the net (nodes in m) and write path (.png or .svg; both when the suffix is omitted): an axonometric
-    view, a plan and, for a shallow net, an exaggerated view.  ``field``: per triangle or per node (``field_on``
-    'cell' or 'node' where both have its length), its colour
-    bar labelled ``field_name`` (give the unit: ``quantities.label``); ``lines``: families of polylines, one
-    style each, labelled by ``line_labels``; ``before``: the nodes as built, drawn in plan first (the paper's
-    "before and after relaxation").  Returns the paths."""
+    """Draw the net (nodes in m) and write path (.png or .svg; both when the suffix is omitted): an
+    axonometric view, a plan and, for a shallow net, an exaggerated view.  ``field``: per triangle
+    or per node (``field_on`` 'cell' or 'node' where both have its length), its colour
+    bar labelled ``field_name`` (give the unit: ``quantities.label``); ``lines``: families of
+    polylines, one style each, labelled by ``line_labels``; ``before``: the nodes as built, drawn in
+    plan first (the paper's "before and after relaxation").  Returns the paths."""
     import matplotlib
 
     matplotlib.use("Agg")

@@ -1,5 +1,5 @@
-"""A problem: a mesh and the rules that make it a net, with the run's options (the CLI's ``--mesh`` flags and the
-``--problem`` file are the same dictionary).
+"""A problem: a mesh and the rules that make it a net, with the run's options (the CLI's ``--mesh``
+flags and the ``--problem`` file are the same dictionary).
 
 A problem file is TOML (``.toml``) or JSON (``.json``); paths in it are relative to the file::
 
@@ -25,11 +25,11 @@ A problem file is TOML (``.toml``) or JSON (``.json``); paths in it are relative
     [relax]                            # relax() options: tol, max_iterations, damping, viscous, stall_window,
     tol = 1e-10                        # chunk, film_tangent
 
-Vertices of the file on no face or line are dropped (``nodes:`` rules still count the file's vertices).
-Node rules: ``boundary`` (every boundary node), ``loop:K`` (the K-th boundary loop, 0 the longest),
-``box:x0,y0,z0,x1,y1,z1``, ``plane:nx,ny,nz,px,py,pz`` (nodes on the plane through p with normal n),
-``nearest:x,y,z[;x,y,z...]``, ``nodes:i,j,...``.  Every key and rule is checked: a misspelt one is an error that
-names it and the nearest known one.
+Vertices of the file on no face or line are dropped (``nodes:`` rules still count the file's
+vertices). Node rules: ``boundary`` (every boundary node), ``loop:K`` (the K-th boundary loop, 0 the
+longest), ``box:x0,y0,z0,x1,y1,z1``, ``plane:nx,ny,nz,px,py,pz`` (nodes on the plane through p with
+normal n), ``nearest:x,y,z[;x,y,z...]``, ``nodes:i,j,...``.  Every key and rule is checked: a
+misspelt one is an error that names it and the nearest known one.
 """
 
 from __future__ import annotations
@@ -78,7 +78,8 @@ RULES = ("boundary", "loop", "box", "plane", "nearest", "nodes")
 
 
 def read(path) -> dict:
-    """A problem file as a dict (TOML or JSON by suffix), its mesh path made relative to the file's directory."""
+    """A problem file as a dict (TOML or JSON by suffix), its mesh path made relative to the file's
+    directory."""
     path = Path(path)
     if not path.is_file():
         raise ValueError(f"{path}: no such file")
@@ -111,8 +112,8 @@ def _numbers(text, count, rule):
 
 
 def select(rule: str, X, faces, renumber=None) -> np.ndarray:
-    """The nodes a rule names (module docstring); ``renumber[i]``: the net's node of the file's vertex i (-1 where the
-    vertex was dropped, being on no face or line), for ``nodes:``."""
+    """The nodes a rule names (module docstring); ``renumber[i]``: the net's node of the file's
+    vertex i (-1 where the vertex was dropped, being on no face or line), for ``nodes:``."""
     import difflib
 
     name, _, arg = str(rule).partition(":")
@@ -156,7 +157,8 @@ def select(rule: str, X, faces, renumber=None) -> np.ndarray:
         if renumber is not None:
             if np.any(renumber[out] < 0):
                 raise ValueError(
-                    f"rule {rule!r}: vertex {int(out[np.argmax(renumber[out] < 0)])} is on no face or line"
+                    f"rule {rule!r}: vertex {int(out[np.argmax(renumber[out] < 0)])} is on no face "
+                    f"or line"
                 )
             out = renumber[out]
     if not len(out):
@@ -257,7 +259,8 @@ def build(d: dict):
         rule, _, T = str(item).partition("=")
         if not rule.startswith("loop:") or not T:
             raise ValueError(
-                f"cables: expected 'loop:K=T' (a boundary loop as a cable of tension T N), got {item!r}"
+                f"cables: expected 'loop:K=T' (a boundary "
+                f"loop as a cable of tension T N), got {item!r}"
             )
         loop = select(rule, X, faces)
         edges.append(np.stack([loop, np.roll(loop, -1)], 1))

@@ -1,13 +1,14 @@
-"""``weingarten report``: index.md and index.html in its folder (``reports/`` for the full report, committed;
-``reports/quick/`` for the quick one CI runs), one page to read instead of the code.
+"""``weingarten report``: index.md and index.html in its folder (``reports/`` for the full report,
+committed; ``reports/quick/`` for the quick one CI runs), one page to read instead of the code.
 
-Sections: 1 claims (the verification summary and errata), 2 scenes (picture, oracle, measured checks),
-3 error against run time (work-precision diagrams: iteration error and discretisation error on separate
-axes), 4 convergence under refinement (observed orders against theory), 5 numerical stability on stiff and
-extreme cases, 6 cost growth (the springs-grid benchmark's data).  The sweeps run through an executor
-(weingarten.report.sweeps); their records go to report-data.json, the figures to figures/ (in the same folder); the
-pages are rendered by weingarten.report.pages (MathML formulas, contents, folded tables).  Every
-page ends with the environment footer.  ``quick`` is the reduced version CI runs.
+Sections: 1 claims (the verification summary and errata), 2 scenes (picture, oracle, measured
+checks), 3 error against run time (work-precision diagrams: iteration error and discretisation error
+on separate axes), 4 convergence under refinement (observed orders against theory), 5 numerical
+stability on stiff and extreme cases, 6 cost growth (the springs-grid benchmark's data).  The sweeps
+run through an executor (weingarten.report.sweeps); their records go to report-data.json, the
+figures to figures/ (in the same folder); the pages are rendered by weingarten.report.pages (MathML
+formulas, contents, folded tables).  Every page ends with the environment footer.  ``quick`` is the
+reduced version CI runs.
 """
 
 from __future__ import annotations
@@ -48,19 +49,21 @@ ROOT = Path(__file__).resolve().parent.parent
 
 def _any_size_section(d) -> list:
     """Section 6's tables (benchmarks/bench_any_size.py): every method on the springs grids and the
-    Delaunay net, the catenoid films, the multigrid under refinement and its memory, in one process; each table
-    folded under a line that gives its headline."""
+    Delaunay net, the catenoid films, the multigrid under refinement and its memory, in one process;
+    each table folded under a line that gives its headline."""
     if not d or not d.get("rows"):
         return ["", "No any-size benchmark: run `python benchmarks/bench_any_size.py`."]
     rows = d["rows"]
     ref = "CHOLMOD" if d.get("cholmod") else "SuperLU"
     out = [
         "",
-        f"**Any net at any size** (benchmarks/bench_any_size.py, one process, every method to the residual "
-        f"tolerance {d['tolerance']:g}; the minimum of {d['repeats']} repeats after a warm-up, or the warm-up alone "
-        f"where it took over {d['slow']:g} s ('runs' 1); errors against {ref}). 'weingarten SA-CG' is our own "
-        "smoothed-aggregation multigrid (`weingarten.solvers.amg`, the coordinates together), the default of "
-        "`solve_multilevel` and of `relax(method='auto')` for springs-only nets from 20,000 nodes. Runs: "
+        f"**Any net at any size** (benchmarks/bench_any_size.py, one process, every method to the "
+        f"residual tolerance {d['tolerance']:g}; the minimum of {d['repeats']} repeats after a "
+        f"warm-up, or the warm-up alone where it took over {d['slow']:g} s ('runs' 1); errors "
+        f"against {ref}). 'weingarten SA-CG' is our own "
+        "smoothed-aggregation multigrid (`weingarten.solvers.amg`, the coordinates together), the "
+        "default of `solve_multilevel` and of `relax(method='auto')` for springs-only nets from "
+        "20,000 nodes. Runs: "
         + ", ".join(
             f"{t} {sorted({r.get('run', '-') for r in rows if r['table'] == t})[0]}"
             for t in ("grid", "memory", "iterations", "film", "film250k", "delaunay")
@@ -76,23 +79,24 @@ def _any_size_section(d) -> list:
     for r in rows:
         if r["table"] == "grid":
             table.append(
-                f"| grid {r['n']}^2 | {r['nodes']} | {r['method']} | {r['seconds']:.3f} | {r['runs']} | "
-                f"{_fmt(r['error'])} | {r['over_direct']:.2f} | {r.get('iterations', '-')} | "
-                f"{_fmt(r.get('setup_seconds'))} |"
+                f"| grid {r['n']}^2 | {r['nodes']} | {r['method']} | {r['seconds']:.3f} | "
+                f"{r['runs']} | {_fmt(r['error'])} | {r['over_direct']:.2f} | "
+                f"{r.get('iterations', '-')} | {_fmt(r.get('setup_seconds'))} |"
             )
     dl = [r for r in rows if r["table"] == "delaunay"]
     first = next((x for x in dl if "seconds" in x), None)
     for r in dl:
         if "failed" in r:
             table.append(
-                f"| Delaunay, q over 3 decades | {r['nodes']} | {r['method']} | failed: {cell(r['failed'])} "
+                f"| Delaunay, q over 3 decades | {r['nodes']} | {r['method']} | failed: "
+                f"{cell(r['failed'])} "
                 "| | | | | |"
             )
             continue
         table.append(
-            f"| Delaunay, q over 3 decades | {r['nodes']} | {r['method']} | {r['seconds']:.3f} | {r['runs']} | "
-            f"{_fmt(r['error'])} | {r['seconds'] / first['seconds']:.2f} | {r.get('iterations', '-')} | "
-            f"{_fmt(r.get('setup_seconds'))} |"
+            f"| Delaunay, q over 3 decades | {r['nodes']} | {r['method']} | {r['seconds']:.3f} | "
+            f"{r['runs']} | {_fmt(r['error'])} | {r['seconds'] / first['seconds']:.2f} | "
+            f"{r.get('iterations', '-')} | {_fmt(r.get('setup_seconds'))} |"
         )
     head = "every method on the springs grids and the Delaunay net"
     big_grid = (
@@ -107,8 +111,8 @@ def _any_size_section(d) -> list:
     ours = [r for r in big_grid if r["method"] == "weingarten SA-CG"]
     if ours:
         head += (
-            f": at {ours[0]['n']}^2 our multigrid {ours[0]['seconds']:.2f} s, {ours[0]['over_direct']:.2f} of "
-            f"the direct solve's time"
+            f": at {ours[0]['n']}^2 our multigrid {ours[0]['seconds']:.2f} s, "
+            f"{ours[0]['over_direct']:.2f} of the direct solve's time"
         )
     out += details(head, table)
     films = [r for r in rows if r["table"] == "film"]
@@ -120,21 +124,21 @@ def _any_size_section(d) -> list:
         ]
         for r in films:
             t.append(
-                f"| {r['nodes']} | {r['method']} | {r['seconds']:.3f} | {r['runs']} | {r['iterations']} | "
-                f"{r['factorisations']} | {r['krylov_iterations']} | {_fmt(r['residual'])} | "
-                f"{_fmt(r['difference'])} |"
+                f"| {r['nodes']} | {r['method']} | {r['seconds']:.3f} | {r['runs']} | "
+                f"{r['iterations']} | {r['factorisations']} | {r['krylov_iterations']} | "
+                f"{_fmt(r['residual'])} | {_fmt(r['difference'])} |"
             )
         out += details(
-            f"the catenoid film of {films[0]['nodes']} nodes (tol 1e-11; before the film nodes' tangential "
-            "regularisation, dynamic relaxation took 272 s): "
+            f"the catenoid film of {films[0]['nodes']} nodes (tol 1e-11; before the film nodes' "
+            "tangential regularisation, dynamic relaxation took 272 s): "
             + ", ".join(f"{r['method']} {r['seconds']:.2f} s" for r in films),
             t,
         )
     its = [r for r in rows if r["table"] == "iterations"]
     if its:
         out += [
-            "Our multigrid under refinement (the saddle grid's L_FF, CG to 1e-10, the three coordinates "
-            "together): "
+            "Our multigrid under refinement (the saddle grid's L_FF, CG to 1e-10, the three "
+            "coordinates together): "
             + ", ".join(f"{r['n']}^2: {r['iterations']}" for r in its)
             + " iterations; setup "
             + ", ".join(f"{r['setup_seconds']:.2f}" for r in its)
@@ -147,29 +151,31 @@ def _any_size_section(d) -> list:
     big = [r for r in rows if r["table"] == "film250k"]
     if big:
         t = [
-            "| case | nodes | method | s | runs | steps / iterations | GMRES iterations | residual | "
-            "largest difference from Newton-Krylov (m) |",
+            "| case | nodes | method | s | runs | steps / iterations | GMRES iterations | residual "
+            "| largest difference from Newton-Krylov (m) |",
             "|---|---|---|---|---|---|---|---|---|",
         ]
         for r in big:
             t.append(
-                f"| {r['case']} | {r['nodes']} | {r['method']} | {r['seconds']:.2f} | {r['runs']} | "
-                f"{r['iterations']} | {r['krylov_iterations']} | {_fmt(r['residual'])} | "
+                f"| {r['case']} | {r['nodes']} | {r['method']} | {r['seconds']:.2f} | {r['runs']} "
+                f"| {r['iterations']} | {r['krylov_iterations']} | {_fmt(r['residual'])} | "
                 f"{_fmt(r['difference'])} |"
             )
         out += details(
-            "large films (tol 1e-10): the catenoid film alone; with zero-length springs along every 10th "
-            "meridian (the cable nodes keep their full force balance, whose part around the rings has next "
-            "to no stiffness); on a net of zero-length springs on every edge (a membrane over a cable "
-            "net): " + ", ".join(f"{r['case']}, {r['method']} {r['seconds']:.1f} s" for r in big),
+            "large films (tol 1e-10): the catenoid film alone; with zero-length springs along "
+            "every 10th meridian (the cable nodes keep their full force balance, whose part around "
+            "the rings has next to no stiffness); on a net of zero-length springs on every edge (a "
+            "membrane over a cable net): "
+            + ", ".join(f"{r['case']}, {r['method']} {r['seconds']:.1f} s" for r in big),
             t,
         )
     for r in rows:
         if r["table"] == "memory":
             out += [
-                f"Memory of `solve_multilevel` at {r['n']}^2 (tracemalloc peak of its numpy allocations): "
-                f"{r['peak_bytes'] / 1e6:.1f} MB, {r['bytes_per_node']:.0f} bytes per node, against the goal of "
-                f"400 per node plus 60 per spring ({r['budget_bytes'] / 1e6:.1f} MB): x{r['over_budget']:.2f}.",
+                f"Memory of `solve_multilevel` at {r['n']}^2 (tracemalloc peak of its numpy "
+                f"allocations): {r['peak_bytes'] / 1e6:.1f} MB, {r['bytes_per_node']:.0f} bytes "
+                f"per node, against the goal of 400 per node plus 60 per spring "
+                f"({r['budget_bytes'] / 1e6:.1f} MB): x{r['over_budget']:.2f}.",
                 "",
             ]
     return out
@@ -186,8 +192,9 @@ def _fmt(v, spec=".3g"):
 
 
 def claims_section(outdir: Path, rerun: bool):
-    """The verification results: outdir/verification.json when present (written by `weingarten verify --report
-    --outdir OUTDIR`), otherwise the claims are run now (and the verification page written beside the report)."""
+    """The verification results: outdir/verification.json when present (written by
+    `weingarten verify --report --outdir OUTDIR`), otherwise the claims are run now (and the
+    verification page written beside the report)."""
     path = outdir / "verification.json"
     if path.exists() and not rerun:
         results = json.loads(path.read_text())
@@ -367,12 +374,13 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
     out = [
         "# weingarten: the report",
         "",
-        "Adiels & Williams, *Weingarten surfaces, the Codazzi equations and the membrane theory for the formfinding "
-        "of tension structures, shells and vaults*: every claim checked, every scene relaxed and measured against "
-        f"its closed form, the solvers timed. Mode: **{data['mode']}** (built in {data['seconds']:.0f} s"
+        "Adiels & Williams, *Weingarten surfaces, the Codazzi equations and the membrane theory "
+        "for the formfinding of tension structures, shells and vaults*: every claim checked, every "
+        f"scene relaxed and measured against its closed form, the solvers timed. Mode: "
+        f"**{data['mode']}** (built in {data['seconds']:.0f} s"
         + (
-            "; the quick report CI runs: two or three meshes per study, one repeat per timing. The full report is "
-            f"the committed one, [reports/index.html]({_full_link(outdir)})"
+            "; the quick report CI runs: two or three meshes per study, one repeat per timing. The "
+            f"full report is the committed one, [reports/index.html]({_full_link(outdir)})"
             if data["mode"] == "quick"
             else ""
         )
@@ -406,16 +414,16 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
         for slip, rs in slips.items():
             for r in rs:
                 out.append(
-                    f"| {kind} | `{slip}` | {_claim(r['id'])} | {cell(r['paper_ref'])} | {cell_math(r['printed'])} | "
-                    f"{cell_math(r['corrected'])} |"
+                    f"| {kind} | `{slip}` | {_claim(r['id'])} | {cell(r['paper_ref'])} | "
+                    f"{cell_math(r['printed'])} | {cell_math(r['corrected'])} |"
                 )
     # 2 scenes
     out += [
         "",
         "## 2. Scenes",
         "",
-        "Each scene reproduces a figure or a special case of the paper and is held to a closed form "
-        "(`weingarten scenes`, `weingarten relax SCENE`).",
+        "Each scene reproduces a figure or a special case of the paper and is held to a closed "
+        "form (`weingarten scenes`, `weingarten relax SCENE`).",
         "",
     ]
     for r in data["scenes"]:
@@ -429,7 +437,8 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
         out += [
             f"{r.get('summary', '')}. Oracle: {r.get('oracle', '')}. {status}"
             + (
-                f"; relaxed in {rl['iterations']} iterations, {rl['seconds']:.3f} s, residual {rl['residual']:.1e}"
+                f"; relaxed in {rl['iterations']} iterations, "
+                f"{rl['seconds']:.3f} s, residual {rl['residual']:.1e}"
                 if rl
                 else "; no relaxation (built from the closed forms)"
             )
@@ -460,8 +469,8 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
                 else (("<= " if c["kind"] == "max" else ">= ") + f"{c['limit']:.3g}")
             )
             rows.append(
-                f"| {cell(c['name'])} | {c['value']:.4g} | {lim} | {'yes' if c['ok'] else '**no**'} | "
-                f"{cell(c['oracle'])} |"
+                f"| {cell(c['name'])} | {c['value']:.4g} | {lim} | "
+                f"{'yes' if c['ok'] else '**no**'} | {cell(c['oracle'])} |"
             )
         head = (
             f"{r['scene']}: {len(checks)} checks "
@@ -473,19 +482,21 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
     out += [
         "## 3. Error against run time",
         "",
-        "Work-precision: for each scene with an oracle, the error against the exact discrete solution (the "
-        "iteration error) and against the continuum closed form (the discretisation error), on separate "
-        "plots, against wall time as the stopping tolerance and the mesh vary, per solver. Timings: one "
-        "untimed warm-up (its time, with the JIT compile when numba's cache is cold, in the warm-up column; "
-        "the springs benchmark of section 6 gives the cold compile on an empty cache), then the minimum of the "
-        "repeats. Dotted, with open markers: the certificate's error bound from the residual alone "
-        "(`Result.certificate`, `weingarten.certify`), which a user without the exact solution is given; the "
-        "table gives it beside the 2-norm error it bounds. Failed runs are marked x "
-        "and listed. Peers (springs-only scenes; compas_dr on each scene's first "
-        f"{sweeps.PEER_MESHES} meshes and down to tol {sweeps.PEER_MIN_TOL:g}): "
+        "Work-precision: for each scene with an oracle, the error against the exact discrete "
+        "solution (the iteration error) and against the continuum closed form (the discretisation "
+        "error), on separate plots, against wall time as the stopping tolerance and the mesh vary, "
+        "per solver. Timings: one untimed warm-up (its time, with the JIT compile when numba's "
+        "cache is cold, in the warm-up column; the springs benchmark of section 6 gives the cold "
+        "compile on an empty cache), then the minimum of the repeats. Dotted, with open markers: "
+        "the certificate's error bound from the residual alone (`Result.certificate`, "
+        "`weingarten.certify`), which a user without the exact solution is given; the table gives "
+        "it beside the 2-norm error it bounds. Failed runs are marked x and listed. Peers "
+        f"(springs-only scenes; compas_dr on each scene's first {sweeps.PEER_MESHES} meshes and "
+        f"down to tol {sweeps.PEER_MIN_TOL:g}): "
         + (", ".join(data["peers"]["installed"]) or "none installed")
         + (
-            f'; not installed here: {", ".join(data["peers"]["missing"])} (pip install -e ".[bench]")'
+            f"; not installed here: {', '.join(data['peers']['missing'])} "
+            f'(pip install -e ".[bench]")'
             if data["peers"]["missing"]
             else ""
         )
@@ -495,8 +506,8 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
     for sc, pngs in wp_pngs.items():
         out += [f"### {sc}", "", " ".join(f"![{sc}]({_rel(p, outdir)})" for p in pngs), ""]
         rows = [
-            "| solver | nodes | tol | s (min) | s (max) | warm-up s | iterations | iteration error | "
-            "error bound (2-norm) / 2-norm error | discretisation error | ok |",
+            "| solver | nodes | tol | s (min) | s (max) | warm-up s | iterations | iteration error "
+            "| error bound (2-norm) / 2-norm error | discretisation error | ok |",
             "|---|---|---|---|---|---|---|---|---|---|---|",
         ]
         runs = [r for r in data["work_precision"] if r["scene"] == sc]
@@ -505,7 +516,8 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
             ratio = f"{_fmt(eb)} / {_fmt(be)}" if eb is not None else "-"
             rows.append(
                 f"| {r['solver']} | {r.get('nodes', '-')} | {_fmt(r['tol'], '.0e')} | "
-                f"{_fmt(r.get('seconds'))} | {_fmt(max(r['repeat_seconds']) if r.get('repeat_seconds') else None)} | "
+                f"{_fmt(r.get('seconds'))} | "
+                f"{_fmt(max(r['repeat_seconds']) if r.get('repeat_seconds') else None)} | "
                 f"{_fmt(r.get('first_seconds'))} | {r.get('iterations', '-')} | "
                 f"{_fmt(r.get('iteration_error'))} | {ratio} | "
                 f"{_fmt(r.get('discretisation_error'))} | {_fmt(r['ok'])}"
@@ -526,8 +538,9 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
         for r in compas:
             nest = r.get("nested") or {}
             out.append(
-                f"| {r['n']}^2 | {r['compas_dr']['seconds']:.2f} | {r['weingarten']['seconds']:.3f} | "
-                f"{r['speedup']:.0f} | {_fmt(nest.get('seconds'))} | {_fmt(r.get('speedup_nested'), '.0f')} |"
+                f"| {r['n']}^2 | {r['compas_dr']['seconds']:.2f} | "
+                f"{r['weingarten']['seconds']:.3f} | {r['speedup']:.0f} | "
+                f"{_fmt(nest.get('seconds'))} | {_fmt(r.get('speedup_nested'), '.0f')} |"
             )
         out.append("")
     # 4 convergence
@@ -552,17 +565,18 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
             out += [
                 "",
                 f"{st['scene']}: no theoretical order (the cable frame's fixed corners limit it: "
-                f"{_fmt(st['observed'], '.2f')} measured here); the exact Enneper frame of the same scene "
-                "converges at 2 (tests/test_scenes.py).",
+                f"{_fmt(st['observed'], '.2f')} measured here); the exact Enneper frame of the "
+                "same scene converges at 2 (tests/test_scenes.py).",
             ]
     out += [
         "",
-        "Soap films on any mesh (scene `catenoid-film`: a pure film between rings of radius R at separation h, "
-        "its nodes moving along their normals only, film_tangent='auto'): the area and the polyhedral neck radius "
-        "against the catenoid R = a cosh(h/2a), A = pi a (h + a sinh(h/a)); beyond h/R = 1.3255 the run must "
-        "report that the film pinches.",
+        "Soap films on any mesh (scene `catenoid-film`: a pure film between rings of radius R at "
+        "separation h, its nodes moving along their normals only, film_tangent='auto'): the area "
+        "and the polyhedral neck radius against the catenoid R = a cosh(h/2a), A = pi a (h + a "
+        "sinh(h/a)); beyond h/R = 1.3255 the run must report that the film pinches.",
         "",
-        "| h/R | jitter | n_around | converged | iterations | area error | neck error | order (area, neck) |",
+        "| h/R | jitter | n_around | converged | iterations "
+        "| area error | neck error | order (area, neck) |",
         "|---|---|---|---|---|---|---|---|",
     ]
     films = data.get("films", [])
@@ -590,26 +604,29 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
             )
             out.append(
                 f"| {hR} | {jit} | {r['n_around']} | {conv} | {r.get('iterations', '-')} | "
-                f"{_fmt(r.get('area_error'))} | {_fmt(r.get('neck_error'))} | {orders if k == 0 else ''} |"
+                f"{_fmt(r.get('area_error'))} | {_fmt(r.get('neck_error'))} | "
+                f"{orders if k == 0 else ''} |"
             )
     out.append("")
     # 5 stability
     out += [
         "## 5. Numerical stability on stiff and extreme cases",
         "",
-        "Each case is relaxed and held to its reference (a direct solve or Newton); a case that must fail (beyond "
-        "the compression limit) is listed with the reason the solver gave.",
+        "Each case is relaxed and held to its reference (a direct solve or Newton); a case that "
+        "must fail (beyond the compression limit) is listed with the reason the solver gave.",
         "",
     ]
     rows = [
-        "| case | parameters | converged | iterations | s | error vs reference | worst node | reason |",
+        "| case | parameters | converged | iterations | "
+        "s | error vs reference | worst node | reason |",
         "|---|---|---|---|---|---|---|---|",
     ]
     for r in data["stability"]:
         rows.append(
-            f"| {r['case']} | {cell(r.get('parameters', ''))} | {_fmt(r['ok'])} | {r.get('iterations', '-')} | "
-            f"{_fmt(r.get('seconds'))} | {_fmt(r.get('error'))} ({r.get('reference', '')}) | "
-            f"{r.get('worst_node', '-')} | {cell(r.get('reason', ''))} |"
+            f"| {r['case']} | {cell(r.get('parameters', ''))} | {_fmt(r['ok'])} | "
+            f"{r.get('iterations', '-')} | {_fmt(r.get('seconds'))} | {_fmt(r.get('error'))} "
+            f"({r.get('reference', '')}) | {r.get('worst_node', '-')} | "
+            f"{cell(r.get('reason', ''))} |"
         )
     n_ok = sum(bool(r["ok"]) for r in data["stability"])
     out += details(
@@ -622,11 +639,12 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
         "",
         "### The closed forms in float64 against mpmath at 50 digits",
         "",
-        "Relative error of each generated closed form (as the solver evaluates it) at ordinary inputs, inputs "
-        "scaled by 1e-6 and 1e6, and near its singular or cancelling regime; cond is the condition number "
-        "sum |x_i df/dx_i| / |f| of the function itself, so an error up to about cond x 1.1e-16 is the inputs' own "
-        "sensitivity. Rows with an error above 1e-12 are listed (all points: report-data.json). Where a printed "
-        "arrangement lost more than its conditioning ("
+        "Relative error of each generated closed form (as the solver evaluates it) at ordinary "
+        "inputs, inputs scaled by 1e-6 and 1e6, and near its singular or cancelling regime; cond "
+        "is the condition number sum |x_i df/dx_i| / |f| of the function itself, so an error up to "
+        "about cond x 1.1e-16 is the inputs' own sensitivity. Rows with an error above 1e-12 are "
+        "listed (all points: report-data.json). Where a printed arrangement lost more than its "
+        "conditioning ("
         + "; ".join(
             f"{a['printed']}: {_fmt(a['printed_error'])} at {a['point']}"
             + (
@@ -638,7 +656,8 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
             for a in data.get("printed_arrangements", [])
         )
         + "), the derivations give a rearrangement proven equal "
-        f"({', '.join(a['claim'] for a in data.get('printed_arrangements', []))}) and the generated code uses it.",
+        f"({', '.join(a['claim'] for a in data.get('printed_arrangements', []))}) and the "
+        f"generated code uses it.",
         "",
     ]
     rows = [
@@ -650,7 +669,8 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
         if r.get("error") is None or r["error"] > 1e-12:
             rows.append(
                 f"| {r['form']} | {cell(r['point'])} | {r['output']} | {_fmt(r.get('error'))} | "
-                f"{_fmt(r.get('condition'))} | {_fmt(r.get('error_over_cond_eps'))} | {r.get('note', '')} |"
+                f"{_fmt(r.get('condition'))} | {_fmt(r.get('error_over_cond_eps'))} | "
+                f"{r.get('note', '')} |"
             )
     worst = max(
         (r["error_over_cond_eps"] for r in acc if r.get("error_over_cond_eps") is not None),
@@ -678,14 +698,15 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
         out += [
             f"![cost growth]({_rel(cost['png'], outdir)})",
             "",
-            f"Cold start (first relax of a 20 x 20 springs grid on an empty numba cache, compile included): "
-            f"{_fmt(cold)} s.",
+            f"Cold start (first relax of a 20 x 20 springs grid on an empty numba cache, compile "
+            f"included): {_fmt(cold)} s.",
             "",
             "Fitted exponents (time or memory against nodes): "
             + ", ".join(f"{k} {v:.2f}" for k, v in cost["fits"].items())
             + ".",
             "",
-            "| grid | nodes | DR s | nested s | direct s | ms/iteration | M spring-updates/s | relax MB |",
+            "| grid | nodes | DR s | nested s | direct s | "
+            "ms/iteration | M spring-updates/s | relax MB |",
             "|---|---|---|---|---|---|---|---|",
         ]
         for r in cost["rows"]:
@@ -694,8 +715,8 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
                 continue
             out.append(
                 f"| {r['n']}^2 | {r['nodes']} | {r['seconds']:.3f} | {r['nested_seconds']:.3f} | "
-                f"{r['direct_seconds']:.3f} | {r['ms_per_iteration']:.2f} | {r['spring_updates_per_s'] / 1e6:.0f} | "
-                f"{r['relax_traced_peak_mb']:.1f} |"
+                f"{r['direct_seconds']:.3f} | {r['ms_per_iteration']:.2f} | "
+                f"{r['spring_updates_per_s'] / 1e6:.0f} | {r['relax_traced_peak_mb']:.1f} |"
             )
     else:
         out.append("No benchmark data: run `python benchmarks/bench_springs.py`.")
@@ -703,17 +724,19 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
     if direct and direct.get("rows"):
         out += [
             "",
-            "**The direct reference** (benchmarks/bench_direct.py; springs-only grids held on their boundary in "
-            "all three coordinates, one process, the minimum of "
+            "**The direct reference** (benchmarks/bench_direct.py; springs-only grids held on "
+            "their boundary in all three coordinates, one process, the minimum of "
             + str(direct["repeats"])
             + " repeats after a "
-            "warm-up; errors against CHOLMOD). `solve_linear` factorises L_FF once per distinct set of free "
-            "coordinates and solves those coordinates together, with CHOLMOD where scikit-sparse is installed "
-            "(`weingarten.solvers.factor`); 'per coordinate' is what it did before (SuperLU three times); 'pyamg SA-CG' is "
-            "`weingarten.solvers.multilevel` (smoothed-aggregation AMG preconditioning CG, to 1e-10 relative "
-            "residual per coordinate: the first step of the O(N) solver).",
+            "warm-up; errors against CHOLMOD). `solve_linear` factorises L_FF once per distinct "
+            "set of free coordinates and solves those coordinates together, with CHOLMOD where "
+            "scikit-sparse is installed (`weingarten.solvers.factor`); 'per coordinate' is what it "
+            "did before (SuperLU three times); 'pyamg SA-CG' is `weingarten.solvers.multilevel` "
+            "(smoothed-aggregation AMG preconditioning CG, to 1e-10 relative residual per "
+            "coordinate: the first step of the O(N) solver).",
             "",
-            "| grid | nodes | method | s | error (m) | over the fastest | backend, factorisations / iterations |",
+            "| grid | nodes | method | s | error (m) | over the "
+            "fastest | backend, factorisations / iterations |",
             "|---|---|---|---|---|---|---|",
         ]
         for r in direct["rows"]:
@@ -725,16 +748,17 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
                 else ""
             )
             out.append(
-                f"| {r['n']}^2 | {r['nodes']} | {r['method']} | {r['seconds']:.3f} | {_fmt(r['error'])} | "
-                f"{r['over_best']:.2f} | {extra} |"
+                f"| {r['n']}^2 | {r['nodes']} | {r['method']} | {r['seconds']:.3f} | "
+                f"{_fmt(r['error'])} | {r['over_best']:.2f} | {extra} |"
             )
     out += _any_size_section(data.get("any_size"))
     sc_cost = data.get("scene_cost", {})
     if sc_cost.get("fits"):
         out += [
             "",
-            "The scenes' relaxations along their refinement studies (section 4): wall time of `relax` and, in the "
-            "full report, the peak of its numpy allocations (a second, untimed run under tracemalloc), against nodes.",
+            "The scenes' relaxations along their refinement studies (section 4): wall time of "
+            "`relax` and, in the full report, the peak of its numpy allocations (a second, "
+            "untimed run under tracemalloc), against nodes.",
             "",
             f"![scene cost growth]({_rel(sc_cost['png'], outdir)})",
             "",
@@ -765,17 +789,19 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
         rows = json.loads(post.read_text())["rows"]
         out += [
             "",
-            "Post-processing against the relaxation (benchmarks/bench_postprocess.py, the catenoid scene, one "
-            "process): the scene's checks, then its output fields (quadric-fit curvature, homogenised stresses) and "
-            "the .vtu; the goal is post-processing within the relaxation's own time.",
+            "Post-processing against the relaxation (benchmarks/bench_postprocess.py, the catenoid "
+            "scene, one process): the scene's checks, then its output fields (quadric-fit "
+            "curvature, homogenised stresses) and the .vtu; the goal is post-processing within "
+            "the relaxation's own time.",
             "",
             "| nodes | relax s | checks s | fields + .vtu s | post / relax | goal |",
             "|---|---|---|---|---|---|",
         ]
         for r in rows:
             out.append(
-                f"| {r['nodes']} | {r['relax_s']:.2f} | {r['checks_s']:.2f} | {r['fields_and_write_s']:.2f} | "
-                f"{r['post_over_relax']:.2f} | {'met' if r['ok'] else 'missed'} |"
+                f"| {r['nodes']} | {r['relax_s']:.2f} | {r['checks_s']:.2f} | "
+                f"{r['fields_and_write_s']:.2f} | {r['post_over_relax']:.2f} | "
+                f"{'met' if r['ok'] else 'missed'} |"
             )
     out += design_section(data.get("design"), outdir)
     out += mutation_section(outdir)
@@ -784,9 +810,9 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
 
 
 def design_study(figdir, quick: bool) -> dict:
-    """Inverse design, run for the report: Liew's arch over a range of vertices (the optimum against the exact
-    discrete and the continuum closed forms), a rise-bounded arch (SLSQP), a shape fit (least squares), and their
-    histories and figures."""
+    """Inverse design, run for the report: Liew's arch over a range of vertices (the optimum against
+    the exact discrete and the continuum closed forms), a rise-bounded arch (SLSQP), a shape fit
+    (least squares), and their histories and figures."""
 
     nvs = (5, 11, 21, 41, 81) if quick else (5, 11, 21, 41, 81, 161, 321)
     rows = cases.arch_study(nvs)
@@ -889,30 +915,31 @@ def design_study(figdir, quick: bool) -> dict:
 
 
 def lw_section(lw, outdir) -> list[str]:
-    """Section 7's linear Weingarten form-finding: by minimising the residual of 2TH + 2SK + p and by the fold
-    relaxation, on the cap, a skew patch and the sphere."""
+    """Section 7's linear Weingarten form-finding: by minimising the residual of 2TH + 2SK + p and
+    by the fold relaxation, on the cap, a skew patch and the sphere."""
     if not lw:
         return []
     out = [
         "### Linear Weingarten form-finding by optimisation (Appendix D)",
         "",
-        'Appendix D leaves "the practicalities of linear Weingarten form-finding" open. Two ways, side by side: the '
-        "fold-element relaxation (triangles of stress T, folds S theta, pressure p; the scenes weingarten-patch and "
-        "weingarten-sphere) and `weingarten.design.lw_form_find`, which minimises the residual 2TH + 2SK + p at "
-        "every free node over the shape (each node moving along a fixed direction: the vertical over a plan, the "
-        "radius of a sphere; H and K from a quadric fitted to its 1-ring; Newton's method with the exact "
-        "complex-step Jacobian). T = 1 N/m, S = 0.1 N, p = 0.8 N/m^2 on the patches (the scene's), T = 1, "
-        "S = 0.05 and the volume of the unit sphere on the sphere. The skew patch: a round plan mapped by "
-        "(x + 0.2 y^2, y + 0.15 x^2 + 0.1 x y) and its rim held at 0.1 x - 0.15 y^2 + 0.1 x y: no symmetry and no "
-        "closed form.",
+        'Appendix D leaves "the practicalities of linear Weingarten form-finding" open. Two ways, '
+        "side by side: the fold-element relaxation (triangles of stress T, folds S theta, pressure "
+        "p; the scenes weingarten-patch and weingarten-sphere) and "
+        "`weingarten.design.lw_form_find`, which minimises the residual 2TH + 2SK + p at every "
+        "free node over the shape (each node moving along a fixed direction: the vertical over a "
+        "plan, the radius of a sphere; H and K from a quadric fitted to its 1-ring; Newton's "
+        "method with the exact complex-step Jacobian). T = 1 N/m, S = 0.1 N, p = 0.8 N/m^2 on the "
+        "patches (the scene's), T = 1, S = 0.05 and the volume of the unit sphere on the sphere. "
+        "The skew patch: a round plan mapped by (x + 0.2 y^2, y + 0.15 x^2 + 0.1 x y) and its rim "
+        "held at 0.1 x - 0.15 y^2 + 0.1 x y: no symmetry and no closed form.",
         "",
         f"![linear Weingarten convergence]({_rel(lw['png'], outdir)})",
         "",
         "Fitted slopes: " + ", ".join(f"{k} {v:.2f}" for k, v in lw["fits"].items()) + ".",
         "",
-        "| patch | rings | nodes | optimised - relaxed (m) | distance to the cap: optimised, relaxed (m) | "
-        "max / median residual (D4) / p, optimised | max / median, relaxed | optimised: Newton steps, s | "
-        "relaxed: iterations, s |",
+        "| patch | rings | nodes | optimised - relaxed (m) | distance to the cap: optimised, "
+        "relaxed (m) | max / median residual (D4) / p, optimised | max / median, relaxed | "
+        "optimised: Newton steps, s | relaxed: iterations, s |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
     for r in lw["patch"]:
@@ -932,25 +959,27 @@ def lw_section(lw, outdir) -> list[str]:
     skew = [r for r in lw["patch"] if r["boundary"] == "skew" and r["relax_regularised"]]
     out += [
         "",
-        "The residual columns measure both shapes the same independent way (the scene's 2-ring quadric fits, "
-        "interior nodes). On the skew patch's concentric-ring mesh the largest value sits on the mesh's six seams "
-        "(where the rings' node counts step) and falls slowly; the median falls at order 2.",
+        "The residual columns measure both shapes the same independent way (the scene's 2-ring "
+        "quadric fits, interior nodes). On the skew patch's concentric-ring mesh the largest value "
+        "sits on the mesh's six seams (where the rings' node counts step) and falls slowly; the "
+        "median falls at order 2.",
     ]
     if skew:
         out += [
             "",
-            f"On the skew patch the relaxation with every node's full force balance does not converge "
-            f"({skew[0]['relax_full_balance']}): off a symmetric layout the nodes drift along the surface "
-            "(triangles of isotropic stress and folds give their tangential motion next to no stiffness) and the "
-            "residual stops falling. With the free nodes moving "
-            "along their normals (`Net.regularise_film`: the surface and its normal balance unchanged) it converges "
-            "in a few hundred iterations, and the two ways meet at order 2. Minimising the residual has no "
-            "tangential freedom to begin with.",
+            f"On the skew patch the relaxation with every node's full force balance does not "
+            f"converge ({skew[0]['relax_full_balance']}): off a symmetric layout the nodes drift "
+            "along the surface (triangles of isotropic stress and folds give their tangential "
+            "motion next to no stiffness) and the residual stops falling. With the free nodes "
+            "moving along their normals (`Net.regularise_film`: the surface and its normal balance "
+            "unchanged) it converges in a few hundred iterations, and the two ways meet at order "
+            "2. Minimising the residual has no tangential freedom to begin with.",
         ]
     out += [
         "",
-        "| sphere subdivisions | nodes | pressure, optimised (N/m^2) | its error against 2T/R - 2S/R^2 | "
-        "relaxed | its error | difference | optimised: Newton steps, s | relaxed: iterations, s |",
+        "| sphere subdivisions | nodes | pressure, optimised (N/m^2) | its error against 2T/R - "
+        "2S/R^2 | relaxed | its error | difference | optimised: Newton steps, s | relaxed: "
+        "iterations, s |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
     for r in lw["sphere"]:
@@ -961,14 +990,14 @@ def lw_section(lw, outdir) -> list[str]:
         )
         rs = f"{r['relax_iterations']}, {r['relax_seconds']:.2f}" if "relax_pressure" in r else ""
         out.append(
-            f"| {r['subdivisions']} | {r['nodes']} | {r['lw_pressure']:.8f} | {_fmt(r['lw_error'])} | {rel} | "
-            f"{r['lw_iterations']}, {r['lw_seconds']:.2f} | {rs} |"
+            f"| {r['subdivisions']} | {r['nodes']} | {r['lw_pressure']:.8f} | "
+            f"{_fmt(r['lw_error'])} | {rel} | {r['lw_iterations']}, {r['lw_seconds']:.2f} | {rs} |"
         )
     out += [
         "",
-        "The sphere's optimisation starts from a smooth perturbation (radius times 1 + 0.05 (x y + z^2)); from "
-        "a random start of fixed amplitude, rough on a fine mesh, Newton found buckled roots of the discrete "
-        "equations at 10,242 nodes.",
+        "The sphere's optimisation starts from a smooth perturbation (radius times 1 + 0.05 (x y + "
+        "z^2)); from a random start of fixed amplitude, rough on a fine mesh, Newton found buckled "
+        "roots of the discrete equations at 10,242 nodes.",
         "",
     ]
     return out
@@ -981,16 +1010,17 @@ def design_section(d, outdir) -> list[str]:
     if not d:
         return out + ["Not run."]
     out += [
-        "`weingarten.design` differentiates the equilibrium exactly (the adjoint of its equations; tests hold it "
-        "to finite differences, its Taylor remainder and, for springs-only nets, the direct solve's derivative). "
-        "**Liew's arch** (span 10 m, load 1 N/m, one shared force density, least load path): the optimum "
-        "against the exact discrete optimum and the continuum's rise sqrt(3) d/4 = 4.330127 m and load path "
-        "rho d^2/sqrt(3) = 57.735 N m (Pastrana et al. (A.2), (A.3); claims "
+        "`weingarten.design` differentiates the equilibrium exactly (the adjoint of its equations; "
+        "tests hold it to finite differences, its Taylor remainder and, for springs-only nets, the "
+        "direct solve's derivative). **Liew's arch** (span 10 m, load 1 N/m, one shared force "
+        "density, least load path): the optimum against the exact discrete optimum and the "
+        "continuum's rise sqrt(3) d/4 = 4.330127 m and load path rho d^2/sqrt(3) = 57.735 N m "
+        "(Pastrana et al. (A.2), (A.3); claims "
         + ", ".join(_claim(c) for c in ("design-arch-load-path", "design-arch-continuum"))
         + "). Two lumpings of "
-        "the load: rho d/(nv - 1) on each interior node (the uniform load's share; the error falls as N^-2) and "
-        "jax_fdm's rho d/nv on every node (the supports' share is lost to the reactions: a load-path error of "
-        "about 1/N).",
+        "the load: rho d/(nv - 1) on each interior node (the uniform load's share; the error falls "
+        "as N^-2) and jax_fdm's rho d/nv on every node (the supports' share is lost to the "
+        "reactions: a load-path error of about 1/N).",
         "",
         f"![arch convergence]({_rel(d['arch_png'], outdir)})",
         "",
@@ -998,30 +1028,32 @@ def design_section(d, outdir) -> list[str]:
         "",
     ]
     rows = [
-        "| vertices | load | rise (m) | rise error | load path (N m) | load path error | against the discrete "
-        "optimum (load path, q) | iterations | s |",
+        "| vertices | load | rise (m) | rise error | load path (N m) | load path error | against "
+        "the discrete optimum (load path, q) | iterations | s |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
     for r in d["arch"]:
         rows.append(
-            f"| {r['nv']} | {r['lumping']} | {r['rise']:.6f} | {_fmt(r['rise_error'])} | {r['load_path']:.6f} | "
-            f"{_fmt(r['load_path_error'])} | {_fmt(r['load_path_vs_discrete'])}, {_fmt(r['q_vs_discrete'])} | "
-            f"{r['iterations']} | {r['seconds']:.3f} |"
+            f"| {r['nv']} | {r['lumping']} | {r['rise']:.6f} | {_fmt(r['rise_error'])} | "
+            f"{r['load_path']:.6f} | {_fmt(r['load_path_error'])} | "
+            f"{_fmt(r['load_path_vs_discrete'])}, {_fmt(r['q_vs_discrete'])} | {r['iterations']} | "
+            f"{r['seconds']:.3f} |"
         )
     worst = max(abs(r["load_path_vs_discrete"]) for r in d["arch"])
     out += details(
-        f"{len(d['arch'])} optimisations, the largest relative difference from the exact discrete optimum's "
-        f"load path {_fmt(worst)}",
+        f"{len(d['arch'])} optimisations, the largest relative difference from the exact discrete "
+        f"optimum's load path {_fmt(worst)}",
         rows,
     )
     b, f = d["bounded"], d["fit"]
     out += [
         "",
-        f"With the rise held to at most 3 m (a constraint, SLSQP): rise {b['rise']:.10f} m, q {b['q']:.10f} N/m "
-        f"(closed form {b['q_closed_form']:.10f}), load path {b['load_path']:.10f} N m (closed form "
-        f"{b['load_path_closed_form']:.10f}), {b['iterations']} iterations. A **shape fit** (a 12 x 12 grid relaxed "
-        f"with random q, its shape the target, each of {f['parameters']} force densities started 50 % off): "
-        f"least squares recovers q to {_fmt(f['q_error'])} relative in {f['iterations']} iterations "
+        f"With the rise held to at most 3 m (a constraint, SLSQP): rise {b['rise']:.10f} m, q "
+        f"{b['q']:.10f} N/m (closed form {b['q_closed_form']:.10f}), load path "
+        f"{b['load_path']:.10f} N m (closed form {b['load_path_closed_form']:.10f}), "
+        f"{b['iterations']} iterations. A **shape fit** (a 12 x 12 grid relaxed with random q, its "
+        f"shape the target, each of {f['parameters']} force densities started 50 % off): least "
+        f"squares recovers q to {_fmt(f['q_error'])} relative in {f['iterations']} iterations "
         f"({f['seconds']:.2f} s).",
         "",
         f"![optimiser histories]({_rel(d['history_png'], outdir)})",
@@ -1033,44 +1065,48 @@ def design_section(d, outdir) -> list[str]:
         out += [
             "### Stress directions along curvature directions",
             "",
-            "The paper's closing question: \"in general the principal curvature and principal membrane stress "
-            "directions will differ, but in principle they could be made to coincide by adjusting the 'cutting "
-            "pattern' of the zero-length spring net\". On its hanging shell (Figures 1-5: "
-            f"{a['n']} x {a['n']} springs, {a['openings']} openings, film triangles carrying T(z)), each spring's q "
-            f"was adjusted within {a['bounds'][0]:g}..{a['bounds'][1]:g} q0 to minimise the area-weighted "
-            "misalignment sum A c^2, c = (s1 - s2)(k1 - k2) sin(2 phi)/2 (the springs' stress against the second "
-            "fundamental form of a quadric fitted per triangle; T is isotropic and changes no direction; "
-            "weingarten.design.alignment).",
+            "The paper's closing question: \"in general the principal curvature and principal "
+            "membrane stress directions will differ, but in principle they could be made to "
+            "coincide by adjusting the 'cutting pattern' of the zero-length spring net\". On its "
+            f"hanging shell (Figures 1-5: {a['n']} x {a['n']} springs, {a['openings']} openings, "
+            f"film triangles carrying T(z)), each spring's q was adjusted within "
+            f"{a['bounds'][0]:g}..{a['bounds'][1]:g} q0 to minimise the area-weighted "
+            "misalignment sum A c^2, c = (s1 - s2)(k1 - k2) sin(2 phi)/2 (the springs' stress "
+            "against the second fundamental form of a quadric fitted per triangle; T is isotropic "
+            "and changes no direction; weingarten.design.alignment).",
             "",
-            "| | mean angle (area-weighted) | 90th percentile | largest | directions undefined | M of (12) (N/m) | "
-            "P of (12) (N^2/m^2) |",
+            "| | mean angle (area-weighted) | 90th percentile | largest | directions undefined | M "
+            "of (12) (N/m) | P of (12) (N^2/m^2) |",
             "|---|---|---|---|---|---|---|",
         ]
         for key, v in (("before", b0), ("after", b1)):
             out.append(
-                f"| {key} | {v['mean_deg']:.2f} deg | {v['p90_deg']:.2f} deg | {v['max_deg']:.2f} deg | "
-                f"{v['undefined']} triangles | {v['M'][0]:.3g} .. {v['M'][1]:.3g} | {v['P'][0]:.3g} .. "
-                f"{v['P'][1]:.3g} |"
+                f"| {key} | {v['mean_deg']:.2f} deg | {v['p90_deg']:.2f} deg | {v['max_deg']:.2f} "
+                f"deg | {v['undefined']} triangles | {v['M'][0]:.3g} .. {v['M'][1]:.3g} | "
+                f"{v['P'][0]:.3g} .. {v['P'][1]:.3g} |"
             )
         w = a["worst"]
         positive = min(b1["P"][0], b1["M"][0]) > 0
         out += [
             "",
-            f"{a['iterations']} iterations of L-BFGS-B ({a['message']}) in {a['seconds']:.1f} s; q now "
-            f"{a['q_range'][0]:.3g}..{a['q_range'][1]:.3g} q0, {a['at_bounds']} of {a['springs']} springs at a "
-            f"bound. The surface moved by up to {a['height_change']:.3g} m in height (its sag is {a['sag']:.3g} "
-            f"m) and the nodes by up to {a['plan_change']:.3g} m in plan (the net sliding over the surface). "
+            f"{a['iterations']} iterations of L-BFGS-B ({a['message']}) in {a['seconds']:.1f} s; q "
+            f"now {a['q_range'][0]:.3g}..{a['q_range'][1]:.3g} q0, {a['at_bounds']} of "
+            f"{a['springs']} springs at a bound. The surface moved by up to "
+            f"{a['height_change']:.3g} m in height (its sag is {a['sag']:.3g} m) and the nodes by "
+            f"up to {a['plan_change']:.3g} m in plan (the net sliding over the surface). "
             "P and M of the total stress "
             + (
                 "stay positive (the membrane in biaxial tension: controlled)"
                 if positive
                 else "do not stay positive (a principal stress turned compressive)"
             )
-            + f". The directions do not coincide everywhere: of the {w['count']} triangles with the largest 5 % "
-            f"of angles after, {100 * w['near_held']:.0f} % lie within 1.5 spacings of a held node and "
-            f"{100 * w['near_rim']:.0f} % of an opening's free rim ({100 * w['near_either']:.0f} % of either): "
-            "there the support or the rim fixes the curvature directions (a free rim is a principal stress "
-            "trajectory, and meets the held edge at its own angle), and the bounds on q bind.",
+            + f". The directions do not coincide everywhere: of the {w['count']} triangles with "
+            f"the largest 5 % of angles after, {100 * w['near_held']:.0f} % lie within 1.5 "
+            f"spacings of a held node and {100 * w['near_rim']:.0f} % of an opening's free rim "
+            f"({100 * w['near_either']:.0f} % of either): "
+            "there the support or the rim fixes the curvature directions (a free rim is a "
+            "principal stress trajectory, and meets the held edge at its own angle), and the "
+            "bounds on q bind.",
             "",
             f"![angle distribution]({_rel(a['png']['hist'], outdir)})",
             "",
@@ -1085,36 +1121,41 @@ def design_section(d, outdir) -> list[str]:
         w = a["worst"]
         positive = min(b1["P"][0], b1["M"][0]) > 0
         out += [
-            f"**A doubly-curved spring-and-film net** (anticlastic): a {a['n']} x {a['n']} grid on the square "
-            "[-1, 1]^2 m, each quad split along one diagonal, a spring of q0 = 1 N/m on every triangle edge and film "
-            "triangles of T = 0.5 N/m, the rim held on the hyperbolic paraboloid z = 0.3 (x^2 - y^2) "
-            "(`weingarten.gallery.design_cases.saddle_net`). The diagonals all run one way, so the springs' principal "
-            "stress directions start near 45 degrees from the curvature directions, which run close to x and y. "
-            f"q was adjusted within {a['bounds'][0]:g}..{a['bounds'][1]:g} q0.",
+            f"**A doubly-curved spring-and-film net** (anticlastic): a {a['n']} x {a['n']} grid on "
+            "the square [-1, 1]^2 m, each quad split along one diagonal, a spring of q0 = 1 N/m on "
+            "every triangle edge and film triangles of T = 0.5 N/m, the rim held on the hyperbolic "
+            "paraboloid z = 0.3 (x^2 - y^2) (`weingarten.gallery.design_cases.saddle_net`). The "
+            "diagonals all run one way, so the springs' principal stress directions start near 45 "
+            f"degrees from the curvature directions, which run close to x and y. q was adjusted "
+            f"within {a['bounds'][0]:g}..{a['bounds'][1]:g} q0.",
             "",
-            "| | mean angle (area-weighted) | 90th percentile | largest | M of (12) (N/m) | P of (12) (N^2/m^2) |",
+            "| | mean angle (area-weighted) | 90th percentile | "
+            "largest | M of (12) (N/m) | P of (12) (N^2/m^2) |",
             "|---|---|---|---|---|---|",
         ]
         for key, v in (("before", b0), ("after", b1)):
             out.append(
-                f"| {key} | {v['mean_deg']:.2f} deg | {v['p90_deg']:.2f} deg | {v['max_deg']:.2f} deg | "
-                f"{v['M'][0]:.3g} .. {v['M'][1]:.3g} | {v['P'][0]:.3g} .. {v['P'][1]:.3g} |"
+                f"| {key} | {v['mean_deg']:.2f} deg | {v['p90_deg']:.2f} deg | {v['max_deg']:.2f} "
+                f"deg | {v['M'][0]:.3g} .. {v['M'][1]:.3g} | {v['P'][0]:.3g} .. {v['P'][1]:.3g} |"
             )
         out += [
             "",
-            f"{a['iterations']} iterations of L-BFGS-B ({a['message']}) in {a['seconds']:.1f} s; q now "
-            f"{a['q_range'][0]:.3g}..{a['q_range'][1]:.3g} q0, {a['at_bounds']} of {a['springs']} springs at a "
-            f"bound; the surface moved by up to {a['height_change']:.3g} m in height and {a['plan_change']:.3g} m "
+            f"{a['iterations']} iterations of L-BFGS-B ({a['message']}) in {a['seconds']:.1f} s; q "
+            f"now {a['q_range'][0]:.3g}..{a['q_range'][1]:.3g} q0, {a['at_bounds']} of "
+            f"{a['springs']} springs at a bound; the surface moved by up to "
+            f"{a['height_change']:.3g} m in height and {a['plan_change']:.3g} m "
             "in plan. P and M "
             + ("stay positive" if positive else "do not stay positive")
             + ". Where the "
-            f"largest angles stay ({w['count']} triangles, the largest 5 %; {100 * w['near_either']:.0f} % of them "
-            f"near a held node, {100 * w.get('on_ruling', float('nan')):.0f} % within half a spacing of the straight "
-            "line x + y = 0 of the hyperbolic paraboloid, across the diagonal springs): the springs' stress there "
-            "is nearly isotropic (median (s1 - s2)/(s1 + s2) "
-            f"{w['anisotropy']:.3f}, against {w['anisotropy_all']:.3f} over the net), so its directions are barely "
-            "defined. The measure c vanishes with either s1 - s2 or sin 2 phi, and the optimiser took the first way "
-            "out there: those angles are not a failure to align a direction that exists.",
+            f"largest angles stay ({w['count']} triangles, the largest 5 %; "
+            f"{100 * w['near_either']:.0f} % of them near a held node, "
+            f"{100 * w.get('on_ruling', float('nan')):.0f} % within half a spacing of the straight "
+            "line x + y = 0 of the hyperbolic paraboloid, across the diagonal springs): the "
+            "springs' stress there is nearly isotropic (median (s1 - s2)/(s1 + s2) "
+            f"{w['anisotropy']:.3f}, against {w['anisotropy_all']:.3f} over the net), so its "
+            "directions are barely defined. The measure c vanishes with either s1 - s2 or sin 2 "
+            "phi, and the optimiser took the first way out there: those angles are not a failure "
+            "to align a direction that exists.",
             "",
             f"![angle distribution, saddle]({_rel(a['png']['hist'], outdir)})",
             "",
@@ -1127,7 +1168,8 @@ def design_section(d, outdir) -> list[str]:
     bench = d.get("bench")
     if not bench:
         return out + [
-            "No benchmark data: run `python benchmarks/bench_design.py` (the `bench` extra, jax_fdm)."
+            "No benchmark data: run `python "
+            "benchmarks/bench_design.py` (the `bench` extra, jax_fdm)."
         ]
     jf = bench.get("arch_jax_fdm") or {}
     first = {r["nv"]: r for r in bench.get("arch_first_call") or [] if "nv" in r}
@@ -1135,13 +1177,13 @@ def design_section(d, outdir) -> list[str]:
     ours = {r["nv"]: r for r in bench["arch"] if r["lumping"] == "jax_fdm"}
     if jf.get("rows"):
         out += [
-            "Side by side with jax_fdm (benchmarks/bench_design.py, one machine; the same problem: jax_fdm's "
-            "lumping, L-BFGS-B; jax_fdm's tolerance 1e-9 as in its test, ours 1e-12). First: a fresh process "
-            "doing the one call, its whole wall time (start, imports, build, compilation); warm: the same call "
-            "again in a process that has made it.",
+            "Side by side with jax_fdm (benchmarks/bench_design.py, one machine; the same problem: "
+            "jax_fdm's lumping, L-BFGS-B; jax_fdm's tolerance 1e-9 as in its test, ours 1e-12). "
+            "First: a fresh process doing the one call, its whole wall time (start, imports, "
+            "build, compilation); warm: the same call again in a process that has made it.",
             "",
-            "| vertices | jax_fdm first s | weingarten first s | jax_fdm warm s | weingarten warm s | warm ratio | "
-            "jax_fdm load path | weingarten load path |",
+            "| vertices | jax_fdm first s | weingarten first s | jax_fdm warm s | weingarten warm "
+            "s | warm ratio | jax_fdm load path | weingarten load path |",
             "|---|---|---|---|---|---|---|---|",
         ]
         by = {}
@@ -1156,15 +1198,15 @@ def design_section(d, outdir) -> list[str]:
                     f"| {nv} | {jfo.get('process_seconds', float('nan')):.2f} | "
                     f"{fo.get('process_seconds', float('nan')):.2f} | "
                     f"{c['warm']['seconds']:.3f} | {o['warm_seconds']:.4f} | "
-                    f"{c['warm']['seconds'] / o['warm_seconds']:.0f} | {c['warm']['load_path']:.10f} | "
-                    f"{o['load_path']:.10f} |"
+                    f"{c['warm']['seconds'] / o['warm_seconds']:.0f} | "
+                    f"{c['warm']['load_path']:.10f} | {o['load_path']:.10f} |"
                 )
         out += [""]
     if bench.get("gradient_cost"):
         out += [
-            "The cost of a gradient (springs-only grids, q random per spring, goal sum |x - t|^2; minimum of "
-            "repeats): from scratch it is the forward solve with its factorisation plus one back-substitution "
-            "per coordinate; the goal is at most 2x the direct solve.",
+            "The cost of a gradient (springs-only grids, q random per spring, goal sum |x - t|^2; "
+            "minimum of repeats): from scratch it is the forward solve with its factorisation plus "
+            "one back-substitution per coordinate; the goal is at most 2x the direct solve.",
             "",
             "| nodes | springs | direct solve s | equilibrium + factors s | gradient given it s | "
             "gradient from scratch s | from scratch / direct |",
@@ -1172,15 +1214,15 @@ def design_section(d, outdir) -> list[str]:
         ]
         for r in bench["gradient_cost"]:
             out.append(
-                f"| {r['nodes']} | {r['springs']} | {r['direct_seconds']:.3f} | {r['solve_seconds']:.3f} | "
-                f"{r['gradient_given_seconds']:.3f} | {r['gradient_scratch_seconds']:.3f} | "
-                f"{r['gradient_over_direct']:.2f} |"
+                f"| {r['nodes']} | {r['springs']} | {r['direct_seconds']:.3f} | "
+                f"{r['solve_seconds']:.3f} | {r['gradient_given_seconds']:.3f} | "
+                f"{r['gradient_scratch_seconds']:.3f} | {r['gradient_over_direct']:.2f} |"
             )
         out += [""]
     if bench.get("shape_fit"):
         out += [
-            "A shape fit (a grid relaxed with random q, one parameter per spring, q = 1 to start, every free node "
-            "to its target point, the same bounds and iteration cap):",
+            "A shape fit (a grid relaxed with random q, one parameter per spring, q = 1 to start, "
+            "every free node to its target point, the same bounds and iteration cap):",
             "",
             "| nodes | parameters | solver | s | iterations | shape error (m) | q error |",
             "|---|---|---|---|---|---|---|",
@@ -1191,15 +1233,15 @@ def design_section(d, outdir) -> list[str]:
                 continue
             its = r.get("iterations", f"cap {r.get('iterations_cap')}")
             out.append(
-                f"| {r['nodes']} | {r['parameters']} | {r['solver']} | {r['seconds']:.2f} | {its} | "
-                f"{_fmt(r['shape_error'])} | {_fmt(r['q_error'])} |"
+                f"| {r['nodes']} | {r['parameters']} | {r['solver']} | {r['seconds']:.2f} | {its} "
+                f"| {_fmt(r['shape_error'])} | {_fmt(r['q_error'])} |"
             )
     return out
 
 
 def mutation_section(outdir) -> list[str]:
-    """Section 7 from reports/mutation.json (benchmarks/mutation.py): the score, per target, and every mutant that
-    was not killed with the reason it is equivalent, or listed as a gap."""
+    """Section 7 from reports/mutation.json (benchmarks/mutation.py): the score, per target, and
+    every mutant that was not killed with the reason it is equivalent, or listed as a gap."""
     path = Path(outdir) / "mutation.json"
     path = path if path.exists() else ROOT / "reports" / "mutation.json"
     out = ["", "## 8. Mutation score", ""]
@@ -1208,14 +1250,14 @@ def mutation_section(outdir) -> list[str]:
     d = json.loads(path.read_text())
     c = d["counts"]
     out += [
-        f"{len(d['mutants'])} faults planted one at a time (sign flips, lost factors, swapped arguments, dropped "
-        f"terms, off-by-one indices, moved boundaries) in {len(d['settings']['targets'])} files, each run against "
-        f"the tests that cover its file and, for derivations, its claims: **{c['killed']} killed**, "
-        f"{c['survived']} survived, {c['equivalent']} equivalent (shown to compute the same thing), "
-        f"{c.get('error', 0)} could not run, {c['timeout']} "
-        f"timed out (the fault made the tests hang: detected): score **{100 * d['score']:.1f} %** ((killed + timed "
-        f"out) / (killed + survived + timed out + could not run)) in "
-        f"{d['seconds']:.0f} s with {d['settings']['workers']} workers.",
+        f"{len(d['mutants'])} faults planted one at a time (sign flips, lost factors, swapped "
+        f"arguments, dropped terms, off-by-one indices, moved boundaries) in "
+        f"{len(d['settings']['targets'])} files, each run against the tests that cover its file "
+        f"and, for derivations, its claims: **{c['killed']} killed**, {c['survived']} survived, "
+        f"{c['equivalent']} equivalent (shown to compute the same thing), {c.get('error', 0)} "
+        f"could not run, {c['timeout']} timed out (the fault made the tests hang: detected): score "
+        f"**{100 * d['score']:.1f} %** ((killed + timed out) / (killed + survived + timed out + "
+        f"could not run)) in {d['seconds']:.0f} s with {d['settings']['workers']} workers.",
         "",
         "| file | mutants | killed | survived | equivalent |",
         "|---|---|---|---|---|",
@@ -1225,8 +1267,8 @@ def mutation_section(outdir) -> list[str]:
         by.setdefault(m["path"], []).append(m["status"])
     for f, st in by.items():
         out.append(
-            f"| `{f}` | {len(st)} | {st.count('killed')} | {st.count('survived') + st.count('timeout')} | "
-            f"{st.count('equivalent')} |"
+            f"| `{f}` | {len(st)} | {st.count('killed')} | "
+            f"{st.count('survived') + st.count('timeout')} | {st.count('equivalent')} |"
         )
     rest = [m for m in d["mutants"] if m["status"] != "killed"]
     if rest:
@@ -1236,8 +1278,8 @@ def mutation_section(outdir) -> list[str]:
                 f"{cell_code(m['before'][:50])} -> {cell_code(m['after'][:50])} ({m['operator']})"
             )
             rows.append(
-                f"| `{m['id']}` | `{m['path']}:{m['line']}` {m['function']} | {fault} | {m['status']} | "
-                f"{cell(m.get('reason') or 'a gap: no test notices')} |"
+                f"| `{m['id']}` | `{m['path']}:{m['line']}` {m['function']} | {fault} | "
+                f"{m['status']} | {cell(m.get('reason') or 'a gap: no test notices')} |"
             )
         kinds = Counter(m["status"] for m in rest)
         out += [""] + details(
@@ -1250,5 +1292,6 @@ def mutation_section(outdir) -> list[str]:
 
 
 def to_html(md: str) -> str:
-    """The report page: weingarten.report.pages renders the Markdown (tables, MathML formulas, anchors, contents)."""
+    """The report page: weingarten.report.pages renders the Markdown (tables, MathML formulas,
+    anchors, contents)."""
     return html_page(md, "weingarten: the report")

@@ -1,4 +1,5 @@
-"""The environment footer printed under every report: date, machine, CPUs, versions, git revision."""
+"""The environment footer printed under every report: date, machine, CPUs, versions, git
+revision."""
 
 from __future__ import annotations
 
@@ -67,6 +68,6 @@ def footer_markdown(env: dict | None = None) -> str:
     env = env or environment()
     pk = ", ".join(f"{k} {v}" for k, v in env["packages"].items())
     return (
-        f"---\n*Environment:* {env['date']}; {env['machine']} ({env['processor']}), {env['cpu_count']} CPUs; "
-        f"Python {env['python']}; {pk}; git {env['git_revision']}.\n"
+        f"---\n*Environment:* {env['date']}; {env['machine']} ({env['processor']}), "
+        f"{env['cpu_count']} CPUs; Python {env['python']}; {pk}; git {env['git_revision']}.\n"
     )

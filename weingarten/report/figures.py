@@ -1,6 +1,6 @@
-"""Plots of sweep data (matplotlib, PNG): convergence under refinement, work-precision diagrams and cost
-growth.  Functions take the JSON-ready records of weingarten.report.sweeps and a path; failed runs are drawn as
-marked points (a cross at the top of the axis), never dropped."""
+"""Plots of sweep data (matplotlib, PNG): convergence under refinement, work-precision diagrams and
+cost growth.  Functions take the JSON-ready records of weingarten.report.sweeps and a path; failed
+runs are drawn as marked points (a cross at the top of the axis), never dropped."""
 
 from __future__ import annotations
 
@@ -19,9 +19,10 @@ def _plt():
 
 
 def log_ticks(lo: float, hi: float) -> tuple[list[float], list[str]]:
-    """Ticks and labels for a log axis from lo to hi that are distinct and few: the decades where the range
-    holds two or more, else 1-2-5 of each decade, else 1..9, else (a range inside one such step) three evenly
-    spaced values, each labelled with as many significant digits as it takes to tell them apart."""
+    """Ticks and labels for a log axis from lo to hi that are distinct and few: the decades where
+    the range holds two or more, else 1-2-5 of each decade, else 1..9, else (a range inside one such
+    step) three evenly spaced values, each labelled with as many significant digits as it takes to
+    tell them apart."""
     lo, hi = float(lo), float(hi)
     if not (np.isfinite(lo) and np.isfinite(hi) and 0 < lo < hi):
         return [], []
@@ -73,8 +74,8 @@ def _tidy(ax):
 
 
 def _finish(plt, fig, ax, path, xlabel, ylabel, title, legend_size=7) -> Path:
-    """Labels, grid, legend, tidy log ticks and title; write the PNG (making its folder) and close the figure.
-    ax may be a list of axes (the labels are then lists too)."""
+    """Labels, grid, legend, tidy log ticks and title; write the PNG (making its folder) and close
+    the figure. ax may be a list of axes (the labels are then lists too)."""
     axes = ax if isinstance(ax, (list, tuple)) else [ax]
     xl = xlabel if isinstance(xlabel, (list, tuple)) else [xlabel] * len(axes)
     yl = ylabel if isinstance(ylabel, (list, tuple)) else [ylabel] * len(axes)
@@ -126,10 +127,10 @@ def convergence(studies: list[dict], path) -> Path:
 
 
 def work_precision(points: list[dict], scene: str, path, key: str = "iteration_error") -> Path:
-    """Error (key) against wall time, one line per (solver, mesh), log-log.  A line joins its points in the
-    order of the tolerance (each point is the minimum over the repeats, the horizontal bar spans the repeats'
-    minimum to maximum: timing noise shows as a bar, not as a zigzag); failed runs are marked x at the top and
-    counted in the title."""
+    """Error (key) against wall time, one line per (solver, mesh), log-log.  A line joins its points
+    in the order of the tolerance (each point is the minimum over the repeats, the horizontal bar
+    spans the repeats' minimum to maximum: timing noise shows as a bar, not as a zigzag); failed
+    runs are marked x at the top and counted in the title."""
     plt = _plt()
     fig, ax = plt.subplots(figsize=(7, 5))
     pts = [p for p in points if p["scene"] == scene]
@@ -207,8 +208,8 @@ def work_precision(points: list[dict], scene: str, path, key: str = "iteration_e
 
 
 def cost_growth(rows: list[dict], path) -> tuple[Path, dict]:
-    """Time against nodes (springs grid benchmark) and, on a panel of its own, the relaxation's memory where it
-    was measured, with fitted exponents."""
+    """Time against nodes (springs grid benchmark) and, on a panel of its own, the relaxation's
+    memory where it was measured, with fitted exponents."""
     plt = _plt()
     rows = [r for r in rows if "failed" not in r]
     n = np.array([r["nodes"] for r in rows], float)
@@ -255,9 +256,9 @@ def cost_growth(rows: list[dict], path) -> tuple[Path, dict]:
 
 
 def scene_cost(studies: list[dict], path) -> tuple[Path, dict]:
-    """Relaxation time (and, on its own panel, peak memory where it was measured: the full report) against nodes
-    along each refinement study, log-log, with the fitted exponents; scenes without a relaxation (built by
-    quadrature) are left out."""
+    """Relaxation time (and, on its own panel, peak memory where it was measured: the full report)
+    against nodes along each refinement study, log-log, with the fitted exponents; scenes without a
+    relaxation (built by quadrature) are left out."""
     plt = _plt()
     series = []
     for k, st in enumerate(studies):
@@ -300,14 +301,16 @@ def scene_cost(studies: list[dict], path) -> tuple[Path, dict]:
         path,
         ["nodes", "nodes"],
         ["relax wall time (s)", "peak memory of the relaxation (MB)"],
-        "Cost of the scenes along their refinement studies: time (left), memory (right), fitted exponents",
+        "Cost of the scenes along their refinement studies: "
+        "time (left), memory (right), fitted exponents",
         7,
     ), fits
 
 
 def arch_convergence(rows: list[dict], path) -> tuple[Path, dict]:
-    """Liew's arch (benchmarks/bench_design.py): |error| of the optimum's rise and load path against the continuum
-    closed forms, against the number of segments N, log-log, per lumping of the load, with fitted slopes."""
+    """Liew's arch (benchmarks/bench_design.py): |error| of the optimum's rise and load path against
+    the continuum closed forms, against the number of segments N, log-log, per lumping of the load,
+    with fitted slopes."""
     plt = _plt()
     fig, ax = plt.subplots(figsize=(7, 5))
     fits = {}
@@ -325,7 +328,9 @@ def arch_convergence(rows: list[dict], path) -> tuple[Path, dict]:
                 N[ok],
                 e[ok],
                 marker + ls,
-                label=f"{what}, load {'rho d/(nv-1) inside' if lumping == 'consistent' else 'rho d/nv everywhere (jax_fdm)'} ({slope:.2f})",
+                label=f"{what}, load "
+                f"{'rho d/(nv-1) inside' if lumping == 'consistent' else 'rho d/nv everywhere (jax_fdm)'} "
+                f"({slope:.2f})",
             )
     return _finish(
         plt,
@@ -339,8 +344,8 @@ def arch_convergence(rows: list[dict], path) -> tuple[Path, dict]:
 
 
 def design_history(histories: dict, path) -> Path:
-    """Optimiser histories (weingarten.design DesignResult.history): objective minus its final value (left) and
-    the projected gradient norm (right) against the iteration, log scale."""
+    """Optimiser histories (weingarten.design DesignResult.history): objective minus its final
+    value (left) and the projected gradient norm (right) against the iteration, log scale."""
     plt = _plt()
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
     for name, h in histories.items():
@@ -367,8 +372,9 @@ def design_history(histories: dict, path) -> Path:
 
 
 def angle_histogram(before: dict, after: dict, path) -> Path:
-    """Area-weighted distribution of the angle between principal stress and principal curvature directions
-    (degrees), before and after the optimisation (weingarten.gallery.design_cases.alignment_study)."""
+    """Area-weighted distribution of the angle between principal stress and principal curvature
+    directions (degrees), before and after the optimisation
+    (weingarten.gallery.design_cases.alignment_study)."""
     plt = _plt()
     fig, ax = plt.subplots(figsize=(7, 4.5))
     bins = np.linspace(0, 45, 19)
@@ -397,9 +403,10 @@ def angle_histogram(before: dict, after: dict, path) -> Path:
 
 
 def lw_convergence(patch: list[dict], sphere: list[dict], path) -> tuple[Path, dict]:
-    """Appendix D's form-finding two ways (weingarten.gallery.design_cases.lw_study, lw_sphere_study): errors against the
-    grid spacing h, log-log, with fitted slopes: the cap's distance to its sphere (optimised and relaxed), the
-    difference between the two (cap and skew patch) and the sphere's pressure error."""
+    """Appendix D's form-finding two ways (weingarten.gallery.design_cases.lw_study,
+    lw_sphere_study): errors against the grid spacing h, log-log, with fitted slopes: the cap's
+    distance to its sphere (optimised and relaxed), the difference between the two (cap and skew
+    patch) and the sphere's pressure error."""
     plt = _plt()
     fig, ax = plt.subplots(figsize=(7, 5))
     fits = {}

@@ -1,12 +1,13 @@
-"""Numerics of the generated closed forms: float64 against mpmath at 50 digits, on ordinary inputs and near
-each form's singular or cancelling regime (kappa_I -> kappa_II, T^2 -> 2Sp, a -> 0, r -> 0 at large theta2,
-a needle triangle, ...).
+"""Numerics of the generated closed forms: float64 against mpmath at 50 digits, on ordinary inputs
+and near each form's singular or cancelling regime (kappa_I -> kappa_II, T^2 -> 2Sp, a -> 0, r -> 0
+at large theta2, a needle triangle, ...).
 
-For each point: the relative error of the float64 function (the generated numba code, evaluated exactly
-as the solver evaluates it) against the same sympy expression evaluated by mpmath at 50 digits at the same
-(exactly converted) inputs, and the condition number cond = sum_i |x_i df/dx_i| / |f| of the mathematical
-function there, so that an error of order cond x 1e-16 is the input's own sensitivity (no formula does
-better) while an error far above it is the formula's rounding (a rearrangement can do better).
+For each point: the relative error of the float64 function (the generated numba code, evaluated
+exactly as the solver evaluates it) against the same sympy expression evaluated by mpmath at 50
+digits at the same (exactly converted) inputs, and the condition number cond = sum_i |x_i df/dx_i|
+/ |f| of the mathematical function there, so that an error of order cond x 1e-16 is the input's own
+sensitivity (no formula does better) while an error far above it is the formula's rounding (a
+rearrangement can do better).
 """
 
 from __future__ import annotations
@@ -23,7 +24,8 @@ EPS = float(np.finfo(float).eps)
 
 
 def _points(name, args):
-    """(label, {arg name: value}) points for a closed form: ordinary, scaled and near its singular regimes."""
+    """(label, {arg name: value}) points for a closed form: ordinary, scaled and near its singular
+    regimes."""
     import zlib
 
     rng = np.random.default_rng(zlib.crc32(name.encode()))
@@ -147,7 +149,8 @@ def _points(name, args):
 
 
 def accuracy(dps: int = 50) -> list[dict]:
-    """One record per (closed form, point, output): float64, the 50-digit value, relative error, condition."""
+    """One record per (closed form, point, output): float64, the 50-digit value, relative error,
+    condition."""
     from derivations.export import closed_forms
 
     out = []
@@ -236,9 +239,10 @@ def accuracy(dps: int = 50) -> list[dict]:
 
 
 def printed_arrangements() -> list[dict]:
-    """The two printed arrangements that lose more than their conditioning, against the generated ones at the
-    points that show the loss (mpmath at 50 digits as the reference): a_22 of (3) at inputs x 1e6, and r of (8),
-    U cosh t + W sinh t, at W = -U, t = 30 (r = U e^-30: the printed sum cancels to its last digit)."""
+    """The two printed arrangements that lose more than their conditioning, against the generated
+    ones at the points that show the loss (mpmath at 50 digits as the reference): a_22 of (3) at
+    inputs x 1e6, and r of (8), U cosh t + W sinh t, at W = -U, t = 30 (r = U e^-30: the printed sum
+    cancels to its last digit)."""
     out = []
     kI, T, S, p, L = 1.2e6, 0.9e6, 1.7e6, 1.1e6, 1.4e6
     kII = -(T * kI + p) / (2 * S * kI + T)

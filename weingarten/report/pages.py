@@ -1,14 +1,16 @@
-"""Markdown to a self-contained HTML page: markdown-it-py (CommonMark plus tables) renders both reports, so
-tables, code and headings come out the same in the .md and the .html; ``$...$`` formulas become MathML at build
-time (latex2mathml), which Chromium and Firefox render natively, so a page needs no network and no script.
+"""Markdown to a self-contained HTML page: markdown-it-py (CommonMark plus tables) renders both
+reports, so tables, code and headings come out the same in the .md and the .html; ``$...$`` formulas
+become MathML at build time (latex2mathml), which Chromium and Firefox render natively, so a page
+needs no network and no script.
 
     html = pages.html_page(markdown_text, title="weingarten: the report")
 
-Headings get GitHub's anchors (the same links work on GitHub and in the HTML page); ``<!-- contents -->`` in the
-Markdown is replaced by a table of contents of its sections (``with_contents``); tables sit in a box of their own
-that scrolls when a table is wider than the page; a long formula is split at its top-level relations and spaces so
-that it wraps inside its cell.  A formula latex2mathml cannot convert is shown as LaTeX source in an element of
-class ``tex-failed`` (the browser test counts them: none today).
+Headings get GitHub's anchors (the same links work on GitHub and in the HTML page); ``<!--
+contents -->`` in the Markdown is replaced by a table of contents of its sections
+(``with_contents``); tables sit in a box of their own that scrolls when a table is wider than the
+page; a long formula is split at its top-level relations and spaces so that it wraps inside its
+cell.  A formula latex2mathml cannot convert is shown as LaTeX source in an element of class
+``tex-failed`` (the browser test counts them: none today).
 """
 
 from __future__ import annotations
@@ -35,8 +37,8 @@ footer{margin-top:3em;font-size:12px;color:#555;border-top:1px solid #ccc;paddin
 
 
 def cell(text) -> str:
-    """Plain text for a Markdown table cell: one line; pipes, emphasis stars, dollars (no stray formula) and tag
-    openers escaped."""
+    """Plain text for a Markdown table cell: one line; pipes, emphasis stars, dollars (no stray
+    formula) and tag openers escaped."""
     return (
         str(text)
         .replace("\n", " ")
@@ -48,8 +50,8 @@ def cell(text) -> str:
 
 
 def cell_math(tex) -> str:
-    """A formula for a Markdown table cell: $...$ on one line with the table's pipes escaped (LaTeX's | comes back
-    inside the formula), or nothing."""
+    """A formula for a Markdown table cell: $...$ on one line with the table's pipes escaped
+    (LaTeX's | comes back inside the formula), or nothing."""
     return "$" + str(tex).replace("\n", " ").replace("|", "\\|") + "$" if tex else ""
 
 
@@ -59,7 +61,8 @@ def cell_code(text) -> str:
 
 
 def require():
-    """Raise at once (before a long run) when the page renderer's packages are missing, naming the extra."""
+    """Raise at once (before a long run) when the page renderer's packages are missing, naming the
+    extra."""
     try:
         import latex2mathml  # noqa: F401
         import markdown_it  # noqa: F401
@@ -76,14 +79,16 @@ def _missing(exc):
 
 
 def slug(text: str) -> str:
-    """GitHub's heading anchor: lower case, punctuation dropped (hyphens and underscores kept), spaces to '-'."""
+    """GitHub's heading anchor: lower case, punctuation dropped (hyphens and underscores kept),
+    spaces to '-'."""
     return re.sub(r"[^\w\- ]", "", text.strip().lower()).replace(" ", "-")
 
 
 def split_formula(tex: str) -> list[str]:
-    """A long formula cut at its top-level relations (before '=', '<', '\\le', '\\Leftrightarrow', ...) and
-    spaces ('\\quad', ',\\ ', ':\\ '): the pieces, each balanced in braces and \\left/\\right, render one after
-    the other and the line may break between them.  Short formulas come back whole."""
+    """A long formula cut at its top-level relations (before '=', '<', '\\le',
+    '\\Leftrightarrow', ...) and spaces ('\\quad', ',\\ ', ':\\ '): the pieces, each balanced in
+    braces and \\left/\\right, render one after the other and the line may break between them.
+    Short formulas come back whole."""
     if len(tex) <= _WIDE:
         return [tex]
     cuts, depth, i = [], 0, 0
@@ -131,8 +136,8 @@ def split_formula(tex: str) -> list[str]:
 
 
 def _split_sums(tex: str) -> list[str]:
-    """A piece cut before each + or - outside braces, parentheses and \\left..\\right (not a leading sign, not
-    an exponent's or a subscript's), into parts of at least 20 characters."""
+    """A piece cut before each + or - outside braces, parentheses and \\left..\\right (not a leading
+    sign, not an exponent's or a subscript's), into parts of at least 20 characters."""
     cuts, depth, i = [], 0, 0
     while i < len(tex):
         c = tex[i]
@@ -166,8 +171,8 @@ def _split_sums(tex: str) -> list[str]:
 
 
 def _text_runs(tex: str) -> list[tuple[bool, str]]:
-    """A formula cut into (is_text, piece): the top-level \\text{...} groups longer than a few words become
-    plain text (which wraps; MathML's mtext does not), the rest stays LaTeX."""
+    """A formula cut into (is_text, piece): the top-level \\text{...} groups longer than a few words
+    become plain text (which wraps; MathML's mtext does not), the rest stays LaTeX."""
     out, i, start = [], 0, 0
     for m in re.finditer(r"\\text\{", tex):
         if m.start() < i:
@@ -201,8 +206,9 @@ def _plain(text: str) -> str:
 
 
 def mathml(tex: str, display: bool = False) -> str:
-    """One formula as MathML (a span of class 'formula' holding one math element per piece of split_formula),
-    or, where latex2mathml cannot convert it, as LaTeX source in a code element of class 'tex-failed'."""
+    """One formula as MathML (a span of class 'formula' holding one math element per piece of
+    split_formula), or, where latex2mathml cannot convert it, as LaTeX source in a code element of
+    class 'tex-failed'."""
     try:
         from latex2mathml.converter import convert
     except ImportError as exc:  # pragma: no cover - an install without the extra
@@ -218,7 +224,8 @@ def mathml(tex: str, display: bool = False) -> str:
                     else convert(seg, display=mode)
                 )
         if not any(p.startswith("<math") for p in parts):
-            # all words (a statement in prose): mtext in math elements of a few words each, so that it wraps
+            # all words (a statement in prose): mtext in math elements of a few words each, so that
+            # it wraps
             words = " ".join(seg for _, seg in _text_runs(tex)).split()
             chunks = [" ".join(words[k : k + 4]) for k in range(0, len(words), 4)] or [tex]
             parts = [
@@ -271,8 +278,9 @@ def headings(md_text: str) -> list[tuple[int, str, str]]:
 
 
 def with_contents(md_text: str, levels=(2, 3)) -> str:
-    """Replace the CONTENTS marker by a table of contents: one item per section (level levels[0]) with its
-    subsections (level levels[1]: every scene, every errata kind) as links on the same line."""
+    """Replace the CONTENTS marker by a table of contents: one item per section (level levels[0])
+    with its subsections (level levels[1]: every scene, every errata kind) as links on the same
+    line."""
     if CONTENTS not in md_text:
         return md_text
     items = []
@@ -288,8 +296,8 @@ def with_contents(md_text: str, levels=(2, 3)) -> str:
 
 
 def details(summary: str, body: list[str], open_: bool = False) -> list[str]:
-    """Markdown lines of a folded block (HTML <details>, which GitHub renders too): the one-line summary stays
-    visible, the body (Markdown: a table, paragraphs) opens on click."""
+    """Markdown lines of a folded block (HTML <details>, which GitHub renders too): the one-line
+    summary stays visible, the body (Markdown: a table, paragraphs) opens on click."""
     return (
         [f"<details{' open' if open_ else ''}><summary>{html.escape(summary)}</summary>", ""]
         + list(body)
@@ -298,15 +306,16 @@ def details(summary: str, body: list[str], open_: bool = False) -> list[str]:
 
 
 def html_page(md_text: str, title: str) -> str:
-    """The whole page: the Markdown rendered, the CSS inline, the environment footer (the Markdown after its
-    last horizontal rule) in a <footer id='environment'>."""
+    """The whole page: the Markdown rendered, the CSS inline, the environment footer (the Markdown
+    after its last horizontal rule) in a <footer id='environment'>."""
     md_text = with_contents(md_text)
     body, sep, foot = md_text.rpartition("\n---\n")
     if not sep:
         body, foot = md_text, ""
     md = _parser()
     out = [
-        f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>{html.escape(title)}</title>",
+        f"<!DOCTYPE html><html lang='en'><head><meta "
+        f"charset='utf-8'><title>{html.escape(title)}</title>",
         "<meta name='viewport' content='width=device-width, initial-scale=1'>",
         f"<style>{_CSS}</style></head><body>",
         md.render(body),

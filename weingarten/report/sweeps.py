@@ -1,11 +1,11 @@
 """Sweeps behind the reports: scenes, refinement studies and work-precision points, as data.
 
 Every sweep is a list of tasks (a function of this module and its keyword arguments) run through a
-``concurrent.futures.Executor``: a process pool on this machine's cores by default, or any executor the
-caller passes (a dask.distributed client's ``get_executor()`` for sweeps that outgrow one machine).  A task
-never raises: a failed or diverged run comes back as a record with ``ok = False`` and its reason, so the
-report can mark it instead of dropping it.  Results are plain dicts (JSON-ready); plotting is elsewhere
-(weingarten.report.figures).
+``concurrent.futures.Executor``: a process pool on this machine's cores by default, or any executor
+the caller passes (a dask.distributed client's ``get_executor()`` for sweeps that outgrow one
+machine).  A task never raises: a failed or diverged run comes back as a record with ``ok = False``
+and its reason, so the report can mark it instead of dropping it.  Results are plain dicts
+(JSON-ready); plotting is elsewhere (weingarten.report.figures).
 """
 
 from __future__ import annotations
@@ -28,9 +28,10 @@ from weingarten.solvers.newton import newton
 from weingarten.solvers.relax import relax
 
 
-# ------------------------------------------------------------------ the refinement studies (section 4)
+# --------------------------------------------------------------- the refinement studies (section 4)
 def refinements() -> list:
-    """(scene name, Refinement) of every scene that declares a refinement study, in the registry's order."""
+    """(scene name, Refinement) of every scene that declares a refinement study, in the registry's
+    order."""
     return [
         (name, scenes.get(name).refinement)
         for name in scenes.names()
@@ -38,7 +39,8 @@ def refinements() -> list:
     ]
 
 
-#: the catenoid-film study of the report (section 4): (h/R, jitter, levels of n_around); n_along = 2 n_around / 12
+#: the catenoid-film study of the report (section 4): (h/R, jitter, levels of n_around); n_along = 2
+#: n_around / 12
 FILM_CASES = (
     (0.6, 0.0, (24, 48, 96)),
     (1.0, 0.0, (12, 24, 48)),
@@ -49,8 +51,9 @@ FILM_CASES = (
 
 
 def film_point(h_over_R: float, jitter: float, n_around: int) -> dict:
-    """One run of the catenoid film (scene catenoid-film, default settings) at a ring separation and mesh: its
-    area and neck-radius errors against the catenoid (or, beyond h/R = 1.3255, how the run stopped)."""
+    """One run of the catenoid film (scene catenoid-film, default settings) at a ring separation and
+    mesh: its area and neck-radius errors against the catenoid (or, beyond h/R = 1.3255, how the run
+    stopped)."""
     t0 = time.perf_counter()
     rec = {
         "h_over_R": h_over_R,
@@ -98,9 +101,10 @@ def film_point(h_over_R: float, jitter: float, n_around: int) -> dict:
 
 
 def refinement_point(scene: str, value, memory: bool = False) -> dict:
-    """One level of a scene's refinement study (``Scene.refinement``): the error measured by the check it names,
-    the scene's mesh size h, its nodes and the time of its relaxation (section 6's cost growth); with ``memory``,
-    a second, untimed run under tracemalloc gives the peak of the numpy allocations of build + relax (MB)."""
+    """One level of a scene's refinement study (``Scene.refinement``): the error measured by the
+    check it names, the scene's mesh size h, its nodes and the time of its relaxation (section 6's
+    cost growth); with ``memory``, a second, untimed run under tracemalloc gives the peak of the
+    numpy allocations of build + relax (MB)."""
     t0 = time.perf_counter()
     param = None
     try:
@@ -158,8 +162,9 @@ def refinement_point(scene: str, value, memory: bool = False) -> dict:
 
 
 def scene_point(scene: str, picture_dir: str | None = None) -> dict:
-    """A scene at its default parameters: the checks, the relaxation summary, its certificate (weingarten.certify:
-    the error bound and the stability verdict) and a picture (PNG) in picture_dir."""
+    """A scene at its default parameters: the checks, the relaxation summary, its certificate
+    (weingarten.certify: the error bound and the stability verdict) and a picture (PNG) in
+    picture_dir."""
     t0 = time.perf_counter()
     try:
         run = scenes.run(scene)
@@ -194,9 +199,10 @@ def scene_point(scene: str, picture_dir: str | None = None) -> dict:
 
 # ------------------------------------------------------------------ work-precision (section 3)
 def _timed(fn, repeats, warm_up=True, times=None):
-    """(minimum wall time of ``repeats`` calls, the last result, the warm-up's time or None): one untimed
-    warm-up first (it compiles and fills caches: its time includes the JIT compile when numba's cache is cold).
-    Every repeat's time is appended to ``times`` when given (the spread the work-precision plots draw)."""
+    """(minimum wall time of ``repeats`` calls, the last result, the warm-up's time or None): one
+    untimed warm-up first (it compiles and fills caches: its time includes the JIT compile when
+    numba's cache is cold). Every repeat's time is appended to ``times`` when given (the spread the
+    work-precision plots draw)."""
     first = None
     times = [] if times is None else times
     if warm_up:
@@ -215,11 +221,13 @@ def _timed(fn, repeats, warm_up=True, times=None):
 def work_precision_point(
     scene: str, params: dict, solver: str, tol: float, repeats: int = 3
 ) -> dict:
-    """One (scene, mesh, solver, tolerance) point: wall time (min of repeats after a warm-up), the iteration
-    error against the exact discrete solution and the discretisation error against the continuum closed
-    form (when the scene has one), and for the relaxation and Newton the certificate's error bound (what a user
-    without the exact solution is told; ``error_bound``, with the 2-norm error it bounds, ``bounded_error``).  solver: 'dr-kinetic', 'dr-viscous', 'newton', 'direct', and the peers
-    'compas-dr', 'compas-fd' (weingarten.peers; springs-only scenes, when the bench extra is installed)."""
+    """One (scene, mesh, solver, tolerance) point: wall time (min of repeats after a warm-up), the
+    iteration error against the exact discrete solution and the discretisation error against the
+    continuum closed form (when the scene has one), and for the relaxation and Newton the
+    certificate's error bound (what a user without the exact solution is told; ``error_bound``, with
+    the 2-norm error it bounds, ``bounded_error``).  solver: 'dr-kinetic', 'dr-viscous', 'newton',
+    'direct', and the peers 'compas-dr', 'compas-fd' (weingarten.peers; springs-only scenes, when
+    the bench extra is installed)."""
     rec = {
         "scene": scene,
         "params": params,
@@ -279,8 +287,8 @@ def work_precision_point(
         rec["nodes"] = net.n_nodes
         rec["iteration_error"] = float(np.abs(X - exact).max()) / size
         if solver.startswith("dr-") or solver == "newton":
-            # the certificate's bound from the residual alone (untimed; ||.||_2 >= the max norm of the error), and
-            # the error it bounds (2-norm over the free coordinates)
+            # the certificate's bound from the residual alone (untimed; ||.||_2 >= the max norm of
+            # the error), and the error it bounds (2-norm over the free coordinates)
             rec["error_bound"] = float(r.certificate.bound) / size
             rec["bounded_error"] = bounded_error(r.net, X, exact) / size
         if "continuum" in d:
@@ -293,7 +301,8 @@ def work_precision_point(
 
 WORK_PRECISION = {
     # scene: (meshes (quick), meshes (full), solvers)
-    # quick: three meshes where the discretisation error is plotted (one mesh would show a flat line)
+    # quick: three meshes where the discretisation error is plotted (one mesh would show a flat
+    # line)
     "catenoid": (
         [
             {"n_around": 24, "n_along": 9},
@@ -336,13 +345,14 @@ WORK_PRECISION = {
         ("dr-kinetic", "dr-viscous", "direct"),
     ),
 }
-# not here: the film scenes (weingarten-patch, soap-weight, weingarten-sphere): a film's nodes may slide along
-# its surface at no cost, so the discrete solution is not unique in position (Newton stalls on those modes) and
-# an "iteration error" against it is not defined; their errors are measured against the closed forms in
-# section 2 and under refinement in section 4
-#: peers whose points are skipped (not recorded as failures) when their package is not installed; compas_dr
-#: (numpy, about 100x slower per iteration) is run down to PEER_MIN_TOL and on each scene's first PEER_MESHES
-#: meshes only, so that the full report stays short (its largest meshes alone took 24 CPU-minutes)
+# not here: the film scenes (weingarten-patch, soap-weight, weingarten-sphere): a film's nodes may
+# slide along its surface at no cost, so the discrete solution is not unique in position (Newton
+# stalls on those modes) and an "iteration error" against it is not defined; their errors are
+# measured against the closed forms in section 2 and under refinement in section 4
+#: peers whose points are skipped (not recorded as failures) when their package is not installed;
+#: compas_dr (numpy, about 100x slower per iteration) is run down to PEER_MIN_TOL and on each
+#: scene's first PEER_MESHES meshes only, so that the full report stays short (its largest meshes
+#: alone took 24 CPU-minutes)
 PEER_SOLVERS = ("compas-dr", "compas-fd")
 PEER_MIN_TOL = 1e-8
 PEER_MESHES = 2
@@ -352,13 +362,13 @@ TOLERANCES = {
 }
 
 
-# ------------------------------------------------------------------ a refinement study of the largest nets
+# ----------------------------------------------------------- a refinement study of the largest nets
 def size_point(n: int, method: str = "multilevel", tol: float = 1e-10) -> dict:
-    """One level of a refinement study of large nets, built and solved inside the worker that runs it (the net
-    never crosses the wire: a record of figures comes back): the n x n springs-only grid on [-1, 1]^2 held on the
-    saddle z = x^2 - y^2, whose exact discrete equilibrium is x, y, x^2 - y^2 at the nodes (the second differences
-    of x^2 are exact), solved by relax(method=...); its error against that, the time, the iterations and which
-    process ran it (pid, host)."""
+    """One level of a refinement study of large nets, built and solved inside the worker that runs
+    it (the net never crosses the wire: a record of figures comes back): the n x n springs-only grid
+    on [-1, 1]^2 held on the saddle z = x^2 - y^2, whose exact discrete equilibrium is x, y, x^2 -
+    y^2 at the nodes (the second differences of x^2 are exact), solved by relax(method=...); its
+    error against that, the time, the iterations and which process ran it (pid, host)."""
     import socket
 
     rec = {
@@ -402,9 +412,9 @@ def size_study(
     executor: Executor | None = None,
     progress: bool | None = None,
 ):
-    """size_point at each size, spread over the executor's workers (a process pool here, or a dask cluster's
-    ``client.get_executor()``: each worker builds and holds its own net, so the largest nets need no more
-    memory on the caller than their records)."""
+    """size_point at each size, spread over the executor's workers (a process pool here, or a dask
+    cluster's ``client.get_executor()``: each worker builds and holds its own net, so the largest
+    nets need no more memory on the caller than their records)."""
     return run_tasks(
         [(size_point, {"n": int(n), "method": method}) for n in sizes],
         executor=executor,
@@ -421,8 +431,8 @@ def default_executor(workers: int | None = None) -> Executor:
 def run_tasks(
     tasks, executor: Executor | None = None, progress: bool | None = None, desc: str = "sweep"
 ):
-    """Run [(function, kwargs), ...] through the executor (functions of this module: they pickle by reference);
-    results in task order.  A progress bar (tqdm) on a terminal."""
+    """Run [(function, kwargs), ...] through the executor (functions of this module: they pickle by
+    reference); results in task order.  A progress bar (tqdm) on a terminal."""
     import sys
 
     own = executor is None
@@ -447,14 +457,15 @@ def _call(fn, kw):
     return fn(**kw)
 
 
-# ------------------------------------------------------------------ stability on stiff and extreme cases (section 5)
+# ------------------------------------------------- stability on stiff and extreme cases (section 5)
 def _saddle_grid(n=41):
     m = quad_grid(n, n)
     return m, m.spring_net(1.0)
 
 
 def _against_direct(m, net, parameters):
-    """Relax a springs-only grid (its boundary on a saddle, fixed) and hold it to the direct sparse solve."""
+    """Relax a springs-only grid (its boundary on a saddle, fixed) and hold it to the direct sparse
+    solve."""
     b = m.boundary
     L = float(np.ptp(net.nodes[:, 0]))
     net.nodes[b, 2] = (net.nodes[b, 0] ** 2 - net.nodes[b, 1] ** 2) / L
@@ -507,7 +518,8 @@ def _against_newton(net, parameters):
 
 
 def _near_degenerate():
-    """The hanging shell with one column of cells squashed to 1e-3 of its width (aspect ratio ~1e3)."""
+    """The hanging shell with one column of cells squashed to 1e-3 of its width (aspect
+    ratio ~1e3)."""
     sc = scenes.get("hanging-shell")
     net = sc.build(sc.resolve({"n": 17, "openings": 0})).net
     X0 = net.nodes.copy()
@@ -532,7 +544,8 @@ def _bridge(w):
 
 
 def _weingarten_denominator(e):
-    """T^2 - 2Sp = e T^2: the denominator of (3) towards zero; the cap radius R = (T + sqrt(.))/p."""
+    """T^2 - 2Sp = e T^2: the denominator of (3) towards zero; the cap radius R = (T +
+    sqrt(.))/p."""
 
     def build():
         T, S = 1.0, 1.0
@@ -541,7 +554,8 @@ def _weingarten_denominator(e):
         return (
             run,
             "cap",
-            f"weingarten-patch, T^2 - 2Sp = {e:g} T^2 (S = 1 N, p = {pp:.4g}, R = {run.setup.data['R']:.4g} m)",
+            f"weingarten-patch, T^2 - 2Sp = {e:g} T^2 (S = 1 N, p = {pp:.4g}, R = "
+            f"{run.setup.data['R']:.4g} m)",
             0,
         )
 
@@ -558,9 +572,10 @@ def _umbilic_sphere():
     )
 
 
-#: the stiff and extreme cases: name -> builder.  A builder returns (net, result, reference positions or None,
-#: the reference's name, a description) for a relaxation held to a reference, or (scene run, the reference's
-#: name, a description, the index of the check that measures the error) for a scene
+#: the stiff and extreme cases: name -> builder.  A builder returns (net, result, reference
+#: positions or None, the reference's name, a description) for a relaxation held to a reference, or
+#: (scene run, the reference's name, a description, the index of the check that measures the error)
+#: for a scene
 STABILITY = {
     "q-contrast-1e0": _q_contrast(0),
     "q-contrast-1e6": _q_contrast(6),
@@ -580,9 +595,9 @@ STABILITY_CASES = tuple(STABILITY)
 
 
 def stability_point(case: str) -> dict:
-    """One stiff or extreme case: converged?, iterations, time, error against an independent reference,
-    worst node.  Linear nets are held to the direct sparse solve, nonlinear ones to the Newton reference, the
-    Appendix D scenes to their closed forms."""
+    """One stiff or extreme case: converged?, iterations, time, error against an independent
+    reference, worst node.  Linear nets are held to the direct sparse solve, nonlinear ones to the
+    Newton reference, the Appendix D scenes to their closed forms."""
     rec = {"case": case, "ok": False, "reason": ""}
     t0 = time.perf_counter()
     try:

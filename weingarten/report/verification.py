@@ -1,5 +1,5 @@
-"""Running the paper's claims and writing the verification report (``weingarten verify``, ``--workers N`` in
-parallel).
+"""Running the paper's claims and writing the verification report (``weingarten verify``,
+``--workers N`` in parallel).
 
 sympy and the derivations are imported here, lazily: ``import weingarten`` does not load them.
 """
@@ -24,16 +24,18 @@ REPORTS = Path("reports")
 
 
 def _run_one(claim_id: str) -> dict:
-    """One claim by id, in this process (a worker of ``run``: the registry is loaded once per process)."""
+    """One claim by id, in this process (a worker of ``run``: the registry is loaded once per
+    process)."""
     from derivations.runner import load_all, run_claim
 
     return run_claim(load_all()[claim_id]).to_dict()
 
 
 def run(pattern: str | None = None, progress=None, workers: int = 1) -> list[dict]:
-    """Run every claim (or those whose id or reference contains ``pattern``); list of result dicts, in the
-    registry's order.  ``workers`` > 1 runs them in that many processes (each claim's ``seconds`` is then its own
-    time in its worker); ``progress`` is called with each result as it arrives."""
+    """Run every claim (or those whose id or reference contains ``pattern``); list of result dicts,
+    in the registry's order.  ``workers`` > 1 runs them in that many processes (each claim's
+    ``seconds`` is then its own time in its worker); ``progress`` is called with each result as it
+    arrives."""
     from derivations.runner import load_all
 
     claims = load_all()
@@ -90,8 +92,9 @@ def summary(results: list[dict]) -> dict:
 
 
 def write_json(results: list[dict], path: Path) -> Path:
-    # every field of ClaimResult.to_dict (a list of kept keys here dropped the errata's kind and slip and the
-    # proofs' divisors, so the main report, which reads this file, called every erratum its own substantive slip)
+    # every field of ClaimResult.to_dict (a list of kept keys here dropped the errata's kind and
+    # slip and the proofs' divisors, so the main report, which reads this file, called every erratum
+    # its own substantive slip)
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(list(results), indent=1))
@@ -99,7 +102,8 @@ def write_json(results: list[dict], path: Path) -> Path:
 
 
 def errata_groups(results: list[dict]) -> dict:
-    """{kind: {slip: [erratum results showing it]}}: a slip that several printed lines inherit is one entry."""
+    """{kind: {slip: [erratum results showing it]}}: a slip that several printed lines inherit is
+    one entry."""
     from derivations.claims import ERRATUM_KINDS
 
     out: dict = {k: {} for k in ERRATUM_KINDS}
@@ -113,16 +117,16 @@ def errata_summary(results: list[dict]) -> str:
     g = errata_groups(results)
     n_claims = sum(len(rs) for slips in g.values() for rs in slips.values())
     return (
-        f"{sum(len(s) for s in g.values())} distinct slips in {n_claims} erratum claims (a slip that several "
-        "printed lines inherit is counted once): "
+        f"{sum(len(s) for s in g.values())} distinct slips in {n_claims} erratum claims (a slip "
+        "that several printed lines inherit is counted once): "
         + ", ".join(f"{len(s)} {k}" for k, s in g.items())
         + "."
     )
 
 
 def _errata_rows(results: list[dict]):
-    """(kind, its description, the slip or None where the row repeats the slip above, result) for the errata
-    tables, grouped by kind and slip (both pages)."""
+    """(kind, its description, the slip or None where the row repeats the slip above, result) for
+    the errata tables, grouped by kind and slip (both pages)."""
     from derivations.claims import ERRATUM_KINDS
 
     for kind, slips in errata_groups(results).items():
@@ -155,19 +159,21 @@ def _anchor(cid: str) -> str:
 
 
 def markdown(results: list[dict], env: dict) -> str:
-    """The verification page's Markdown (weingarten.report.pages renders the HTML from it): the errata with printed and
-    corrected formulas, then every claim by section, each with an anchor."""
+    """The verification page's Markdown (weingarten.report.pages renders the HTML from it): the
+    errata with printed and corrected formulas, then every claim by section, each with an anchor."""
     s = summary(results)
     out = [
         "# Verification of the paper's claims",
         "",
-        "Adiels & Williams, *Weingarten surfaces, the Codazzi equations and the membrane theory for the "
-        "formfinding of tension structures, shells and vaults*. Every checkable statement is a claim; "
-        "`weingarten verify` re-runs them all. Methods: **symbolic** (the residual is reduced to 0 by rational "
-        "normalisation: a proof), **exact-sample** (exact rational witnesses), **numeric** (mpmath at 50 digits, "
-        "used only where no closed form exists). Every proof has a **twin**: a perturbed statement (its right side "
-        "changed, or a term doubled) that the same method, with the same settings, must refute; a claim whose twin "
-        "is not refuted is *vacuous* and fails. Back to [the report](index.html): scenes, solvers, convergence.",
+        "Adiels & Williams, *Weingarten surfaces, the Codazzi equations and the membrane theory "
+        "for the formfinding of tension structures, shells and vaults*. Every checkable statement "
+        "is a claim; `weingarten verify` re-runs them all. Methods: **symbolic** (the residual is "
+        "reduced to 0 by rational normalisation: a proof), **exact-sample** (exact rational "
+        "witnesses), **numeric** (mpmath at 50 digits, used only where no closed form exists). "
+        "Every proof has a **twin**: a perturbed statement (its right side changed, or a term "
+        "doubled) that the same method, with the same settings, must refute; a claim whose twin "
+        "is not refuted is *vacuous* and fails. Back to [the report](index.html): scenes, solvers, "
+        "convergence.",
         "",
         f"**{s['claims']} claims** in {s['seconds']} s: "
         + ", ".join(f"{v} {k}" for k, v in sorted(s["by_verdict"].items()))
@@ -226,8 +232,8 @@ def markdown(results: list[dict], env: dict) -> str:
 
 
 def html_page(results: list[dict], env: dict) -> str:
-    """A self-contained page (no network, no script): the Markdown rendered by weingarten.report.pages, formulas as
-    MathML."""
+    """A self-contained page (no network, no script): the Markdown rendered by
+    weingarten.report.pages, formulas as MathML."""
     return render(markdown(results, env), "Verification of the paper's claims")
 
 

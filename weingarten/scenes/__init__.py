@@ -3,15 +3,15 @@
 A :class:`Scene` names the figure (or special case) it reproduces, declares its parameters
 (``--set name=value`` on the command line), builds a :class:`Setup` (the Net to relax plus what the
 oracle needs: the generated mesh, exact solutions, parameter steps) and measures the relaxed result
-against its oracle, returning :class:`Check` rows (measured value, limit, pass/fail, the oracle it is
-held to) and per-node / per-cell fields for output files and pictures.
+against its oracle, returning :class:`Check` rows (measured value, limit, pass/fail, the oracle it
+is held to) and per-node / per-cell fields for output files and pictures.
 
     from weingarten import scenes
     run = scenes.run("catenoid", n_around=48)
     print(run.table())
 
-Scenes that need no relaxation (``tchebychev-diagonals``: nets built by integrating the closed forms)
-return ``result = None``.
+Scenes that need no relaxation (``tchebychev-diagonals``: nets built by integrating the closed
+forms) return ``result = None``.
 """
 
 from __future__ import annotations

@@ -1,4 +1,5 @@
-"""The scene machinery: parameters, checks, setups, the registry and a scene's run, fields and pictures."""
+"""The scene machinery: parameters, checks, setups, the registry and a scene's run, fields and
+pictures."""
 
 from __future__ import annotations
 
@@ -80,9 +81,9 @@ def _data_h(run) -> float:
 
 @dataclass(frozen=True)
 class Refinement:
-    """A scene's refinement study (the report's section 4): the parameter refined and its values (quick and
-    full), the check whose value is the error, the theoretical order, the scene's other parameters at each
-    level, and the scene's mesh-size rule h(run)."""
+    """A scene's refinement study (the report's section 4): the parameter refined and its values
+    (quick and full), the check whose value is the error, the theoretical order, the scene's other
+    parameters at each level, and the scene's mesh-size rule h(run)."""
 
     param: str
     quick: tuple
@@ -107,8 +108,8 @@ class Scene:
     relax_options: dict = field(default_factory=dict)
     oracle: str = ""
     refinement: Refinement | None = None
-    #: how the picture matches the paper's figure: elev, azim (degrees) of the axonometric view; before=True adds
-    #: the net as built, in plan (Figure 12: "before and after relaxation")
+    #: how the picture matches the paper's figure: elev, azim (degrees) of the axonometric view;
+    #: before=True adds the net as built, in plan (Figure 12: "before and after relaxation")
     view: dict = field(default_factory=dict)
 
     def resolve(self, overrides=None) -> dict:
@@ -129,9 +130,9 @@ class Scene:
                 p[k] = prm.parse(v) if isinstance(v, str) else type(prm.default)(v)
             except (TypeError, ValueError):
                 raise ValueError(
-                    f"scene {self.name!r}: parameter {k} = {v!r} is not {'an' if kind == 'int' else 'a'} "
-                    f"{ {'int': 'integer', 'float': 'number', 'bool': 'true/false', 'str': 'text'}[kind] } "
-                    f"({prm.doc})"
+                    f"scene {self.name!r}: parameter {k} = {v!r} is not "
+                    f"{'an' if kind == 'int' else 'a'} "
+                    f"{ {'int': 'integer', 'float': 'number', 'bool': 'true/false', 'str': 'text'}[kind] } ({prm.doc})"
                 ) from None
         return p
 
@@ -215,7 +216,8 @@ def names() -> list[str]:
 
 
 def run(name: str, relax_options: dict | None = None, **overrides) -> SceneRun:
-    """Build, relax and measure one scene; overrides are scene parameters (see ``get(name).params``)."""
+    """Build, relax and measure one scene; overrides are scene parameters (see
+    ``get(name).params``)."""
     sc = get(name)
     p = sc.resolve(overrides)
     t0 = time.perf_counter()
@@ -253,8 +255,8 @@ def _net_elements(run: SceneRun):
 
 
 def standard_fields(run: SceneRun) -> dict:
-    """Per-node residual, H, K and per-triangle principal stresses sigma_I >= sigma_II, M and P of the
-    homogenised stress (springs plus film), for output files."""
+    """Per-node residual, H, K and per-triangle principal stresses sigma_I >= sigma_II, M and P of
+    the homogenised stress (springs plus film), for output files."""
     springs, tris = _net_elements(run)
     node, cell = {}, {}
     X = run.nodes
@@ -288,8 +290,8 @@ def standard_fields(run: SceneRun) -> dict:
 
 
 def write(run: SceneRun, path):
-    """Write a scene run to path (.json, .obj, .vtu): the relaxed nodes, the elements, the standard measured
-    fields (residual, H, K, principal stresses, M, P) and the scene's own fields."""
+    """Write a scene run to path (.json, .obj, .vtu): the relaxed nodes, the elements, the standard
+    measured fields (residual, H, K, principal stresses, M, P) and the scene's own fields."""
     springs, tris = _net_elements(run)
     std = standard_fields(run)
     node = {**std["node"], **run.fields.get("node", {})}
@@ -315,7 +317,8 @@ def write(run: SceneRun, path):
 
 
 def _spread_seeds(C, k):
-    """k indices of points C (t, 3) spread over them: greedy farthest-point sampling from the first."""
+    """k indices of points C (t, 3) spread over them: greedy farthest-point sampling from the
+    first."""
     k = min(k, len(C))
     chosen = [int(np.argmin(np.linalg.norm(C - C.mean(axis=0), axis=1)))]
     d = np.linalg.norm(C - C[chosen[0]], axis=1)
@@ -327,9 +330,10 @@ def _spread_seeds(C, k):
 
 
 def trajectories(run: SceneRun, n_seeds: int = 16, families=(0, 1)):
-    """Principal-stress trajectories of the homogenised stress (springs plus film) of each triangle: for each
-    family (0 the major principal direction sigma_I, 1 the minor sigma_II) a list of polylines traced from
-    n_seeds triangles spread evenly over the net (farthest-point sampling of the centroids)."""
+    """Principal-stress trajectories of the homogenised stress (springs plus film) of each triangle:
+    for each family (0 the major principal direction sigma_I, 1 the minor sigma_II) a list of
+    polylines traced from n_seeds triangles spread evenly over the net (farthest-point sampling of
+    the centroids)."""
     springs, tris = _net_elements(run)
     if not len(tris):
         return [[] for _ in families]
@@ -359,9 +363,9 @@ def trajectories(run: SceneRun, n_seeds: int = 16, families=(0, 1)):
 
 
 def picture(run: SceneRun, path, field: str | None = None, lines: bool = True):
-    """A picture of the relaxed scene (PNG and SVG): axonometric view, plan and, when shallow, an exaggerated view,
-    coloured by a measured field (the scene's first unless named) with its unit, the principal-stress
-    trajectories over it."""
+    """A picture of the relaxed scene (PNG and SVG): axonometric view, plan and, when shallow, an
+    exaggerated view, coloured by a measured field (the scene's first unless named) with its unit,
+    the principal-stress trajectories over it."""
     springs, tris = _net_elements(run)
     fields = {**run.fields.get("cell", {}), **run.fields.get("node", {})}
     if (
@@ -370,8 +374,8 @@ def picture(run: SceneRun, path, field: str | None = None, lines: bool = True):
         field = next((k for k, v in fields.items() if len(v) in (len(run.nodes), len(tris))), None)
     f = fields.get(field) if field else None
     tl = trajectories(run) if lines and len(springs) else []
-    # stubs (a line whose extent is under a tenth of the net's, however long its zig-zag) are where the stress
-    # is isotropic to within trace_lines' threshold but for noise: not drawn
+    # stubs (a line whose extent is under a tenth of the net's, however long its zig-zag) are where
+    # the stress is isotropic to within trace_lines' threshold but for noise: not drawn
     ext = float(np.ptp(run.nodes, axis=0).max()) or 1.0
     tl = [
         [L for L in fam if len(L) > 2 and np.linalg.norm(np.ptp(np.asarray(L), axis=0)) > 0.1 * ext]
@@ -385,8 +389,8 @@ def picture(run: SceneRun, path, field: str | None = None, lines: bool = True):
         title += "; lines = principal-stress trajectories"
     elif tl:
         title += (
-            "; no principal-stress trajectory longer than a tenth of the net: the directions are undefined "
-            "(isotropic stress) or change from triangle to triangle"
+            "; no principal-stress trajectory longer than a tenth of the net: the directions are "
+            "undefined (isotropic stress) or change from triangle to triangle"
         )
     view = run.scene.view
     before = run.setup.net.nodes if view.get("before") and run.setup.net is not None else None

@@ -1,10 +1,10 @@
-"""``cable-net`` (Figure 17): a prestressed cable net of constant tension coefficients: a square grid of
-cables (q1 along x, q2 along y) inside a circle of radius a, its rim nodes fixed on the saddle ring
-z = c (x^2 - y^2) and, optionally, a point load at the centre.
+"""``cable-net`` (Figure 17): a prestressed cable net of constant tension coefficients: a square
+grid of cables (q1 along x, q2 along y) inside a circle of radius a, its rim nodes fixed on the
+saddle ring z = c (x^2 - y^2) and, optionally, a point load at the centre.
 
 Constant tension coefficients make the net linear (the force density method) and separate it by
-coordinate, so: the relaxed positions equal a direct sparse solve (weingarten.direct.solve_linear); the
-plan (x, y) equals the relaxed plan of the same net with the ring projected onto z = 0 (claim
+coordinate, so: the relaxed positions equal a direct sparse solve (weingarten.direct.solve_linear);
+the plan (x, y) equals the relaxed plan of the same net with the ring projected onto z = 0 (claim
 zls-projection: a constant-tension-coefficient member projected onto a plane keeps its q); and every
 quadrilateral cell has the principal-stress product P = q1 q2 (the discrete P = k^2, claim
 discrete-zls-cell-product with unequal families)."""

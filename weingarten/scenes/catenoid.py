@@ -1,16 +1,16 @@
-"""``catenoid`` and ``cone``: rings of zero-length springs between two fixed rings, the radial solution
-of (8): r = U cosh theta2 + W sinh theta2, z = V theta2 (catenoid for W = 0, U = V; a cone-like peak for
-U = 0).
+"""``catenoid`` and ``cone``: rings of zero-length springs between two fixed rings, the radial
+solution of (8): r = U cosh theta2 + W sinh theta2, z = V theta2 (catenoid for W = 0, U = V; a
+cone-like peak for U = 0).
 
-Tension coefficients: q2 = q along the theta2 lines and q1 = q (h2/h1)^2 around, so that the discrete
-equations q1 (x_{i+1} - 2 x_i + x_{i-1}) + q2 (x_{j+1} - 2 x_j + x_{j-1}) = 0 are h2^2 q times a
-consistent (second-order) approximation of x_,11 + x_,22 = 0 whatever the two spacings.
+Tension coefficients: q2 = q along the theta2 lines and q1 = q (h2/h1)^2 around, so that the
+discrete equations q1 (x_{i+1} - 2 x_i + x_{i-1}) + q2 (x_{j+1} - 2 x_j + x_{j-1}) = 0 are h2^2 q
+times a consistent (second-order) approximation of x_,11 + x_,22 = 0 whatever the two spacings.
 
-Exact discrete solution (the oracle to solver tolerance): x = r_j cos theta1_i, y = r_j sin theta1_i,
-z_j = V theta2_j, with r_{j+1} + r_{j-1} = 2 c r_j, c = 1 + (h2/h1)^2 (1 - cos h1), so
-r_j = (r_0 sinh(mu (J - 1 - j)) + r_{J-1} sinh(mu j))/sinh(mu (J - 1)), cosh mu = c, through the two end rings
-(placed on the continuum solution): the closed form ring_radius (claims discrete-ring-recurrence and
-discrete-ring-solution)."""
+Exact discrete solution (the oracle to solver tolerance): x = r_j cos theta1_i, y = r_j sin
+theta1_i, z_j = V theta2_j, with r_{j+1} + r_{j-1} = 2 c r_j, c = 1 + (h2/h1)^2 (1 - cos h1), so
+r_j = (r_0 sinh(mu (J - 1 - j)) + r_{J-1} sinh(mu j))/sinh(mu (J - 1)), cosh mu = c, through the two
+end rings (placed on the continuum solution): the closed form ring_radius (claims
+discrete-ring-recurrence and discrete-ring-solution)."""
 
 from __future__ import annotations
 
@@ -43,13 +43,14 @@ PARAMS = {
 
 
 def ring_radii(J, r_first, r_last, mu):
-    """Radii of the J rings of the exact discrete radial solution of (8) through the end rings (closed form
-    ring_radius, claim discrete-ring-solution)."""
+    """Radii of the J rings of the exact discrete radial solution of (8) through the end rings
+    (closed form ring_radius, claim discrete-ring-solution)."""
     return np.array([ring_radius(float(j), float(J - 1), r_first, r_last, mu) for j in range(J)])
 
 
 def continuum_8(t1, t2, p):
-    """Positions (n, 3) m of the radial solution of (8) at coordinates (t1, t2): the closed form radial_position."""
+    """Positions (n, 3) m of the radial solution of (8) at coordinates (t1, t2): the closed form
+    radial_position."""
     return np.array([radial_position(a, b, p["U"], p["V"], p["W"]) for a, b in zip(t1, t2)])
 
 
@@ -108,13 +109,15 @@ def check(setup, result, p):
             "|x - exact discrete| / size",
             e_discrete,
             1e-8,
-            "exact solution of the discrete equations (closed form ring_radius, claim discrete-ring-solution)",
+            "exact solution of the discrete equations (closed "
+            "form ring_radius, claim discrete-ring-solution)",
         ),
         Check(
             "|x - continuum (8)| / size",
             e_cont,
             0.1 * max(d["h1"], d["h2"]) ** 2,
-            "radial solution of (8): r = U cosh t2 + W sinh t2, z = V t2 (O(h^2), see the refinement test)",
+            "radial solution of (8): r = U cosh t2 + W sinh "
+            "t2, z = V t2 (O(h^2), see the refinement test)",
         ),
         Check("max |a12| / size^2", a12, 1e-8, "(9): a12 = 0 (rings and meridians orthogonal)"),
         Check(
@@ -129,10 +132,11 @@ def check(setup, result, p):
         "cell": {"a12": met["a12"], "D": D},
     }
     if p["W"] == 0.0 and p["U"] == p["V"]:
-        # H of the coordinate net itself (grid_forms: central differences along each family, a12 = 0 here so
-        # H = (k1 + k2)/2), second order in both spacings: max |H| U <= 0.15 (h1^2 + h2^2) measured over aspect
-        # ratios 1/8 to 8 (n_around 16..512, n_along 9..65); the quadric fit's error grows with the aspect ratio
-        # (0.03 at 256 x 17 against 0.0017 at 64 x 17) and is kept as an output field only
+        # H of the coordinate net itself (grid_forms: central differences along each family, a12 = 0
+        # here so H = (k1 + k2)/2), second order in both spacings: max |H| U <= 0.15 (h1^2 + h2^2)
+        # measured over aspect ratios 1/8 to 8 (n_around 16..512, n_along 9..65); the quadric fit's
+        # error grows with the aspect ratio (0.03 at 256 x 17 against 0.0017 at 64 x 17) and is kept
+        # as an output field only
         J, N = p["n_along"], p["n_around"]
         idx = np.arange(J * N).reshape(J, N)
         g = grid_forms(X, np.c_[idx, idx[:, :1]])
@@ -142,7 +146,8 @@ def check(setup, result, p):
                 "max |H| U (interior)",
                 float(np.abs(Hg).max()) * abs(p["U"]),
                 0.3 * (d["h1"] ** 2 + d["h2"] ** 2),
-                "catenoid: minimal surface, H = 0 (the net's own forms, grid_forms; O(h1^2 + h2^2))",
+                "catenoid: minimal surface, H = 0 (the net's "
+                "own forms, grid_forms; O(h1^2 + h2^2))",
             )
         )
         fields["node"]["H"] = curvature(X, mesh.triangles)["H"]
@@ -189,12 +194,13 @@ register(
 )
 
 
-# --- rhombi (Figure 14) -----------------------------------------------------------------------------
+# --- rhombi (Figure 14) ---------------------------------------------------------------------------
 
 
 def _build_rhombi(p):
-    """Springs along the diagonals theta1 +- theta2 of the radial solution of (8) (equal spacings h, equal q):
-    a rhombus net of (10).  Nodes (k, j) with k + j even, theta1 = k h, theta2 = (j - (J - 1)/2) h."""
+    """Springs along the diagonals theta1 +- theta2 of the radial solution of (8) (equal spacings h,
+    equal q): a rhombus net of (10).  Nodes (k, j) with k + j even, theta1 = k h, theta2 = (j - (J -
+    1)/2) h."""
     N, J = p["n_around"], p["n_along"]
     if N % 2 or N < 8 or J < 4:
         raise ValueError("rhombi: n_around must be even and >= 8, n_along >= 4")
@@ -257,7 +263,8 @@ def _check_rhombi(setup, result, p):
         met["d02"] ** 2 - met["d13"] ** 2
     )  # half the difference of the squared diagonals (10)
     h = d["h"]
-    # continuum: the steps h (r_1 + r_2) and h (r_2 - r_1) of the radial net give a12 = h^2 (a22 - a11) = -2 h^2 radial_D
+    # continuum: the steps h (r_1 + r_2) and h (r_2 - r_1) of the radial net give a12 = h^2 (a22 -
+    # a11) = -2 h^2 radial_D
     a12c = -2 * h * h * radial_D(p["U"], p["V"], p["W"])
     L = result.spring_lengths
     cosl = met["a12"] / np.sqrt(met["a11"] * met["a22"])
@@ -299,7 +306,8 @@ def _check_rhombi(setup, result, p):
             "max |a12 + 2 h^2 D(8)| / |a12|",
             float(np.abs(met["a12"] - a12c).max() / abs(a12c)),
             10.0 * h * h,
-            "(10) from (9) by the diagonals: a12 = h^2 (a22 - a11) of the radial net = -2 h^2 radial_D",
+            "(10) from (9) by the diagonals: a12 = h^2 (a22 "
+            "- a11) of the radial net = -2 h^2 radial_D",
         ),
         Check(
             "max |q l cos(lambda) - kD/(2l)| / (q l)",

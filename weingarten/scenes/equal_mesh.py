@@ -1,14 +1,14 @@
-"""``equal-mesh``: a hanging equal-mesh (Tchebychev) net held by length constraints (bars of length L0
-whose tensions are Lagrange multipliers: 'if a cable is too long we increase the tension').
+"""``equal-mesh``: a hanging equal-mesh (Tchebychev) net held by length constraints (bars of length
+L0 whose tensions are Lagrange multipliers: 'if a cable is too long we increase the tension').
 
-The net of (n_x + 1) x (m + 1) nodes hangs under nodal loads P = w L0^2 between two horizontal support
-lines a span S apart (y = 0 and y = S, z = 0), its two end arches fixed on the exact solution: a
-cylindrical vault whose every cross-section is the discrete catenary of m equal links of length L0 under
-equal loads P.  That chain has a constant horizontal tension H and link k carries the vertical force
-V_k = V_0 - k P, V_0 = (m - 1) P / 2, so its link directions are
+The net of (n_x + 1) x (m + 1) nodes hangs under nodal loads P = w L0^2 between two horizontal
+support lines a span S apart (y = 0 and y = S, z = 0), its two end arches fixed on the exact
+solution: a cylindrical vault whose every cross-section is the discrete catenary of m equal links of
+length L0 under equal loads P.  That chain has a constant horizontal tension H and link k carries
+the vertical force V_k = V_0 - k P, V_0 = (m - 1) P / 2, so its link directions are
 (H, -V_k)/sqrt(H^2 + V_k^2); H solves sum_k L0 H / sqrt(H^2 + V_k^2) = S (mpmath, 50 digits): the
-independent oracle.  The theta1 links (along x) are horizontal and straight; between the fixed arches
-each row can only carry a constant self-stress; the net's cells are
+independent oracle.  The theta1 links (along x) are horizontal and straight; between the fixed
+arches each row can only carry a constant self-stress; the net's cells are
 squares of side L0 (a Tchebychev net, sqrt(a11) = sqrt(a22) = L0) and each family carries force only
 along itself (sigma^12 = 0 in the net's coordinates)."""
 
@@ -24,8 +24,8 @@ from weingarten.scenes.base import Check, Param, Scene, Setup, register
 
 
 def discrete_catenary(m, L0, S, P, dps=50):
-    """(y, z) of the m + 1 nodes of a chain of m links of length L0 between (0, 0) and (S, 0) under loads P
-    at its m - 1 interior nodes, and the horizontal tension H (N); mpmath at dps digits."""
+    """(y, z) of the m + 1 nodes of a chain of m links of length L0 between (0, 0) and (S, 0) under
+    loads P at its m - 1 interior nodes, and the horizontal tension H (N); mpmath at dps digits."""
     if not 0 < S < m * L0:
         raise ValueError(
             f"equal-mesh: the span S = {S} m must be shorter than the chain m L0 = {m * L0} m"
@@ -122,8 +122,9 @@ def check(setup, result, p):
             "max spread of t_x along a row / H",
             row_spread / d["H"],
             1e-7,
-            "the x links (straight, horizontal) carry one force per row: a self-stress between the fixed arches, "
-            "no share of the load (sigma^12 = 0: each family carries force only along itself)",
+            "the x links (straight, horizontal) carry one force per row: a self-stress between the "
+            "fixed arches, no share of the load (sigma^12 = 0: each family carries force only "
+            "along itself)",
         ),
         Check(
             "min t_y / H",

@@ -1,14 +1,14 @@
 """Soap-film scenes.
 
-``soap-weight``: a soap film of weight w (N/m^2, downwards) hanging from a horizontal ring of radius a;
-its isotropic stress follows T(z) = T0 + integral of w dz = T0 + w (z - z0) (tangential equilibrium,
-closed form soap_T) and its normal equilibrium is 2TH = w n.k (H from derivations' convention, n the
-upward film normal), measured at interior nodes with the quadric-fit curvature.
+``soap-weight``: a soap film of weight w (N/m^2, downwards) hanging from a horizontal ring of radius
+a; its isotropic stress follows T(z) = T0 + integral of w dz = T0 + w (z - z0) (tangential
+equilibrium, closed form soap_T) and its normal equilibrium is 2TH = w n.k (H from derivations'
+convention, n the upward film normal), measured at interior nodes with the quadric-fit curvature.
 
-``weingarten-sphere`` (Appendix D): a closed film of triangles (stress T) and folds (tension S theta)
-enclosing a prescribed volume V0 = 4/3 pi R0^3; the pressure is the volume's Lagrange multiplier.  The
-relaxed surface is a sphere whose radius and pressure satisfy 2TH + 2SK + p = 0, i.e.
-p = 2T/R - 2S/R^2 (closed form sphere_pressure, outward normal: H = -1/R, K = 1/R^2)."""
+``weingarten-sphere`` (Appendix D): a closed film of triangles (stress T) and folds (tension S
+theta) enclosing a prescribed volume V0 = 4/3 pi R0^3; the pressure is the volume's Lagrange
+multiplier.  The relaxed surface is a sphere whose radius and pressure satisfy 2TH + 2SK + p = 0,
+i.e. p = 2T/R - 2S/R^2 (closed form sphere_pressure, outward normal: H = -1/R, K = 1/R^2)."""
 
 from __future__ import annotations
 
@@ -31,11 +31,11 @@ from weingarten.scenes.base import Check, Param, Refinement, Scene, Setup, regis
 
 
 def soap_weight_sag(a, T0, w, rtol=1e-13):
-    """Height z_c (m) of the lowest point of the axisymmetric film of weight w hanging from a ring of
-    radius a at z = 0, the independent oracle of ``soap-weight``: the meridian (r(s), z(s), psi(s)) by arc
-    length from the centre solves r' = cos psi, z' = sin psi, T (psi' + sin psi / r) = w cos psi
-    (2TH = w n.k for a surface of revolution) with T = T0 + w z, psi'(0) = w/(2 T(z_c)); z_c is shot for
-    (scipy DOP853 at rtol 1e-13, brentq) so that z = 0 where r = a."""
+    """Height z_c (m) of the lowest point of the axisymmetric film of weight w hanging from a ring
+    of radius a at z = 0, the independent oracle of ``soap-weight``: the meridian (r(s), z(s),
+    psi(s)) by arc length from the centre solves r' = cos psi, z' = sin psi, T (psi' + sin psi
+    / r) = w cos psi (2TH = w n.k for a surface of revolution) with T = T0 + w z, psi'(0) = w/(2
+    T(z_c)); z_c is shot for (scipy DOP853 at rtol 1e-13, brentq) so that z = 0 where r = a."""
     from scipy.integrate import solve_ivp
     from scipy.optimize import brentq
 
@@ -187,8 +187,9 @@ def _check_sphere(setup, result, p):
         ),
         Check("(max - min radius) / R", float(rad.max() - rad.min()) / R, 0.05, "a sphere"),
     ]
-    # the stress resultant across the equator, from the member forces there, against (D3)'s principal stresses
-    # sigma_I = T + S kII = sigma_II (kappa = -1/R with the outward normal): F_z = -2 pi R sigma
+    # the stress resultant across the equator, from the member forces there, against (D3)'s
+    # principal stresses sigma_I = T + S kII = sigma_II (kappa = -1/R with the outward normal):
+    # F_z = -2 pi R sigma
     Fz = cut_force(setup.net, X, X[:, 2] > c[2])[2]
     sig_D3 = appD_principal_stresses(-1.0 / R, -1.0 / R, p["T"], p["S"])[0]
     checks.append(
@@ -196,8 +197,8 @@ def _check_sphere(setup, result, p):
             "|sigma(equator cut) - (T + S kII)| / sigma",
             abs(-Fz / (2 * np.pi * R) / sig_D3 - 1),
             0.15 / 4 ** (p["subdivisions"] - 1),
-            "(D3): the membrane force per length transmitted across the equator by the triangles and "
-            "folds is sigma_I = T + S kII (appD_principal_stresses); O(h^2) (a zig-zag cut)",
+            "(D3): the membrane force per length transmitted across the equator by the triangles "
+            "and folds is sigma_I = T + S kII (appD_principal_stresses); O(h^2) (a zig-zag cut)",
         )
     )
     return checks, {"node": {"radius_error": rad - R}}
@@ -233,9 +234,9 @@ register(
 
 
 def cap_radius(T, S, p):
-    """Radius of the spherical cap solving 2TH + 2SK + p = 0 with H = -1/R, K = 1/R^2 (upward normal, the
-    cap bulging up): p R^2 - 2 T R + 2 S = 0, the root R = (T + sqrt(T^2 - 2Sp))/p that tends to Laplace's
-    2T/p as S -> 0 (needs T^2 - 2Sp > 0: the denominator of (3))."""
+    """Radius of the spherical cap solving 2TH + 2SK + p = 0 with H = -1/R, K = 1/R^2 (upward
+    normal, the cap bulging up): p R^2 - 2 T R + 2 S = 0, the root R = (T + sqrt(T^2 - 2Sp))/p that
+    tends to Laplace's 2T/p as S -> 0 (needs T^2 - 2Sp > 0: the denominator of (3))."""
     disc = T * T - 2 * S * p
     if disc <= 0 or p == 0:
         raise ValueError(
@@ -294,14 +295,16 @@ def _check_patch(setup, result, p):
             "max | |x - c| - R | / a",
             float(np.abs(np.linalg.norm(X - d["centre_xyz"], axis=1) - d["R"]).max()) / p["a"],
             0.01 * h * h,
-            "the sphere of the cap with p R^2 - 2TR + 2S = 0 (cap_radius), its rim held on it; O(h^2) "
-            "(the film's nodes also slide along the surface: distances to the sphere, not heights, are compared)",
+            "the sphere of the cap with p R^2 - 2TR + 2S = 0 (cap_radius), its rim held on it; "
+            "O(h^2) (the film's nodes also slide along the surface: distances to the sphere, not "
+            "heights, are compared)",
         ),
         Check(
             "max |2TH + 2SK + p| / p (interior)",
             float(np.nanmax(np.abs(res[inner]))) / p["p"],
             0.3 * h * h,
-            "(D4): 2TH + 2SK + p = 0 at every interior node (lw_residual of the quadric-fit H, K); O(h^2)",
+            "(D4): 2TH + 2SK + p = 0 at every interior node "
+            "(lw_residual of the quadric-fit H, K); O(h^2)",
         ),
     ]
     return checks, {"node": {"residual_D4": np.where(inner, res, np.nan), "H": c["H"]}}
@@ -311,7 +314,8 @@ register(
     Scene(
         "weingarten-patch",
         "Appendix D: 2TH + 2SK + p = 0 on an open patch",
-        "triangles (T), folds (S) and pressure (p) on a disk held on the cap at its rim relax to the cap",
+        "triangles (T), folds (S) and pressure (p) on a "
+        "disk held on the cap at its rim relax to the cap",
         {
             "rings": Param(8, "grid spacing a / rings"),
             "a": Param(1.0, "rim radius (m)"),
@@ -329,8 +333,9 @@ register(
 
 
 def catenoid_neck(R, h):
-    """Neck radius a (m) of the stable catenoid R = a cosh(h/(2a)) between rings of radius R at separation h (the
-    larger root, brentq to 1e-15 between the fold a* and R), or None beyond the fold h/R > 1.3255 (no catenoid)."""
+    """Neck radius a (m) of the stable catenoid R = a cosh(h/(2a)) between rings of radius R at
+    separation h (the larger root, brentq to 1e-15 between the fold a* and R), or None beyond the
+    fold h/R > 1.3255 (no catenoid)."""
     from scipy.optimize import brentq, minimize_scalar
 
     f = lambda a: catenoid_ring_radius(a, h) - R  # noqa: E731
@@ -364,13 +369,15 @@ def _check_catenoid_film(setup, result, p):
             "|A - A_catenoid| / A",
             abs(A - A0) / A0,
             0.05 * h * h,
-            "area pi a (h + a sinh(h/a)) of the catenoid R = a cosh(h/2a), larger root (catenoid_area); O(h^2)",
+            "area pi a (h + a sinh(h/a)) of the catenoid R = "
+            "a cosh(h/2a), larger root (catenoid_area); O(h^2)",
         ),
         Check(
             "|neck - a| / a",
             abs(neck - d["a"]) / d["a"],
             0.3 * h * h,
-            "neck radius a of that catenoid: the polyhedral surface cut by z = 0 (equal-area radius); O(h^2)",
+            "neck radius a of that catenoid: the polyhedral "
+            "surface cut by z = 0 (equal-area radius); O(h^2)",
         ),
         Check(
             "regularised film nodes",
@@ -388,8 +395,8 @@ register(
     Scene(
         "catenoid-film",
         "the catenoid of (8) as a soap film between two rings (T constant, 2TH = 0)",
-        "a pure soap film (triangles, T) between two coaxial rings relaxes to the catenoid; beyond h/R = 1.3255 "
-        "it pinches",
+        "a pure soap film (triangles, T) between two coaxial rings relaxes to the catenoid; beyond "
+        "h/R = 1.3255 it pinches",
         {
             "n_around": Param(24, "nodes around each ring"),
             "h_over_R": Param(1.0, "ring separation / ring radius"),

@@ -7,9 +7,9 @@ equilibrium: the discrete harmonic map of the boundary); the scene moves the bou
 ``stretch`` in x and a saddle of height ``saddle``) and relaxes again.  Patches are the triangles of
 the Delaunay triangulation whose reference centroids lie within ``patch`` of a grid of centres; each
 patch's stress is sum(q l l)/area (measure.triangle_stress).  Because the equilibrium of
-zero-length springs is linear in the boundary positions, an affine boundary motion (saddle = 0) moves
-every node affinely and P is unchanged exactly; the saddle makes the deformation non-affine on the
-patch scale, so P_after/P_before - 1 scatters by the patch's strain variation."""
+zero-length springs is linear in the boundary positions, an affine boundary motion (saddle = 0)
+moves every node affinely and P is unchanged exactly; the saddle makes the deformation non-affine on
+the patch scale, so P_after/P_before - 1 scatters by the patch's strain variation."""
 
 from __future__ import annotations
 
@@ -67,12 +67,12 @@ def build(p):
 
 
 def closed_form_stress(X0, X1, nodes, M0):
-    """The stress (6) of a patch: its affine fit x1 = c + F (x0 - x0_mean) over its nodes (F 3 x 2, least
-    squares) gives the current metric a = F^T F in the reference coordinates theta = (x0, y0); the reference metric
-    A = k M0^-1 with k = sqrt(det M0) is the one for which (6) returns the patch's reference stress M0 (so a
-    lattice with any reference stress is covered, claim zls-any-lattice).  Returns (sigma spatial (3, 3) = F
-    sigma^ab F^T, (M, P) of (C9, C10) from sigma^ab and a_ab, k) through the generated zls_stress and
-    stress_mean_product."""
+    """The stress (6) of a patch: its affine fit x1 = c + F (x0 - x0_mean) over its nodes (F 3 x 2,
+    least squares) gives the current metric a = F^T F in the reference coordinates theta = (x0, y0);
+    the reference metric A = k M0^-1 with k = sqrt(det M0) is the one for which (6) returns the
+    patch's reference stress M0 (so a lattice with any reference stress is covered, claim
+    zls-any-lattice).  Returns (sigma spatial (3, 3) = F sigma^ab F^T, (M, P) of (C9, C10) from
+    sigma^ab and a_ab, k) through the generated zls_stress and stress_mean_product."""
     Y0 = X0[nodes, :2] - X0[nodes, :2].mean(axis=0)
     coef = np.linalg.lstsq(np.c_[np.ones(len(nodes)), Y0], X1[nodes], rcond=None)[0]
     F = coef[1:].T
@@ -108,8 +108,9 @@ def check(setup, result, p):
             float(dP.max()),
             1e-8 if affine else 0.8 * d["rho"],
             "P = k^2 (zls-P-equals-k2, zls_product): exact for an affine motion; "
-            "otherwise a scatter first order in the patch radius rho (the strain varies across a patch; "
-            "bounds 0.8 rho max, 0.3 rho mean, from the measured 0.4 rho and 0.15-0.19 rho at rho = 0.05-0.16)",
+            "otherwise a scatter first order in the patch radius rho (the strain varies across a "
+            "patch; bounds 0.8 rho max, 0.3 rho mean, from the measured 0.4 rho and 0.15-0.19 rho "
+            "at rho = 0.05-0.16)",
         ),
         Check(
             "mean |P_after/P_before - 1|",
@@ -128,8 +129,9 @@ def check(setup, result, p):
             "max |sigma - sigma(6)| / |sigma| (patches)",
             float(max(e_sig)),
             1e-8 if affine else 1.0 * rho,
-            "(6) (zls_stress) at the patch's fitted affine map, the reference metric read from its reference stress: "
-            "exact for an affine motion, otherwise first order in rho (measured 0.51 rho max at rho = 0.05)",
+            "(6) (zls_stress) at the patch's fitted affine map, the reference metric read from its "
+            "reference stress: exact for an affine motion, otherwise first order in rho (measured "
+            "0.51 rho max at rho = 0.05)",
         ),
         Check(
             "mean |sigma - sigma(6)| / |sigma|",

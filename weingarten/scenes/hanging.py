@@ -1,24 +1,28 @@
 """``hanging-shell`` (Figures 1-5): the inverted hanging model of a shell with openings: zero-length
-springs (q, tension) plus soap-film triangles whose isotropic stress T(z) = T0 + w (z - z0) (compression
-below the supports, increasing downwards) carries the tangential part of the own weight w, (12).
+springs (q, tension) plus soap-film triangles whose isotropic stress T(z) = T0 + w (z - z0)
+(compression below the supports, increasing downwards) carries the tangential part of the own weight
+w, (12).
 
-A square plan [-1, 1]^2 of springs, its outer edge fixed at z = 0, with 0, 2 or 4 circular openings whose
-rims are free (the rim springs act as edge cables); q constant or growing towards the edges,
-q = q0 (1 + beta (x^2 + y^2)).  Each triangle of the split quadrilaterals carries T(z) and the weight w.
+A square plan [-1, 1]^2 of springs, its outer edge fixed at z = 0, with 0, 2 or 4 circular openings
+whose rims are free (the rim springs act as edge cables); q constant or growing towards the edges,
+q = q0 (1 + beta (x^2 + y^2)).  Each triangle of the split quadrilaterals carries T(z) and the
+weight w.
 
-Oracles: the Newton reference (a sparse-Jacobian Newton solve from the numpy reference kernels) to 1e-9
-of the size; with T_isotropic|_a a^ab + p^b = 0 the springs must carry no tangential load of their own
-(sigma_springs^ab|_a = 0, (12)): the tangential part of the springs' resultant at interior nodes is a
-small fraction of the nodal weight; the total stress sigma_springs + T a^ab has the principal directions of the springs'
-stress alone (T is isotropic), so the springs set the principal-stress trajectories; and the net
-principal stresses stay tensile (the limit on the isotropic compression).
+Oracles: the Newton reference (a sparse-Jacobian Newton solve from the numpy reference kernels) to
+1e-9 of the size; with T_isotropic|_a a^ab + p^b = 0 the springs must carry no tangential load of
+their own (sigma_springs^ab|_a = 0, (12)): the tangential part of the springs' resultant at interior
+nodes is a small fraction of the nodal weight; the total stress sigma_springs + T a^ab has the
+principal directions of the springs' stress alone (T is isotropic), so the springs set the
+principal-stress trajectories; and the net principal stresses stay tensile (the limit on the
+isotropic compression).
 
-``hanging-bridge`` (Figures 9-10): the inverted hanging model of a bridge vault: a strip of span L held at
-its two ends (the abutments, z = 0), free along its long sides (the rim springs act as edge cables),
-under its own weight (carried tangentially by T(z) as above) plus a hydrostatic pressure for the fill,
-p(z) = gamma (z - z0) along the upward normal (a fill of unit weight gamma over the datum z0 = 0 pushes the
-hanging model down the deeper it hangs).  The same oracles: the Newton reference, (12) and tensile net
-principal stresses.  A pressure is normal to the surface, so the tangential balance of (12) is unchanged."""
+``hanging-bridge`` (Figures 9-10): the inverted hanging model of a bridge vault: a strip of span L
+held at its two ends (the abutments, z = 0), free along its long sides (the rim springs act as edge
+cables), under its own weight (carried tangentially by T(z) as above) plus a hydrostatic pressure
+for the fill, p(z) = gamma (z - z0) along the upward normal (a fill of unit weight gamma over the
+datum z0 = 0 pushes the hanging model down the deeper it hangs).  The same oracles: the Newton
+reference, (12) and tensile net principal stresses.  A pressure is normal to the surface, so the
+tangential balance of (12) is unchanged."""
 
 from __future__ import annotations
 

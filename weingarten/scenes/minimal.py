@@ -1,21 +1,22 @@
 """Minimal surfaces of zero-length springs bounded by constant-tension edge cables.
 
-``asymptotic-minimal`` (Figure 13): a square grid of zero-length springs (q) between four edge cables of
-constant tension T_c strung between the fixed corners of a skew quadrilateral (corner heights +-c).
-The springs end on the cable nodes, which slide along the cables, so the springs meet the cables at
-90 degrees: a_12 = 0 on the boundary, hence everywhere (a_12 satisfies Laplace's equation), and D = 0 by
-the frame's symmetry; so (9) with D = 0: curvilinear squares with an isotropic stress, a minimal
-surface (H -> 0 under refinement), the springs along the asymptotic directions (45 degrees from the
-principal curvature directions) and the cables asymptotic lines.
+``asymptotic-minimal`` (Figure 13): a square grid of zero-length springs (q) between four edge
+cables of constant tension T_c strung between the fixed corners of a skew quadrilateral (corner
+heights +-c). The springs end on the cable nodes, which slide along the cables, so the springs meet
+the cables at 90 degrees: a_12 = 0 on the boundary, hence everywhere (a_12 satisfies Laplace's
+equation), and D = 0 by the frame's symmetry; so (9) with D = 0: curvilinear squares with an
+isotropic stress, a minimal surface (H -> 0 under refinement), the springs along the asymptotic
+directions (45 degrees from the principal curvature directions) and the cables asymptotic lines.
 
-``principal-minimal`` (Figure 15): the same frame with the spring grid rotated by 45 degrees: each cable
-node holds two springs at +-45 degrees, whose tangential components cancel only when they are equally
-long, so a_11 = a_22 on the boundary, hence everywhere, and a_12 = D/2 is constant, zero by symmetry; the
-springs then follow the principal curvature directions.
+``principal-minimal`` (Figure 15): the same frame with the spring grid rotated by 45 degrees: each
+cable node holds two springs at +-45 degrees, whose tangential components cancel only when they are
+equally long, so a_11 = a_22 on the boundary, hence everywhere, and a_12 = D/2 is constant, zero by
+symmetry; the springs then follow the principal curvature directions.
 
-Measured: a_12 and a_11 - a_22 (quad_metric, relative to a_11), H (quadric fit, times the frame's half
-width, interior nodes two rows in from the cables) and the angle between each interior spring and the
-nearest principal curvature direction (0 for principal, 45 degrees for asymptotic springs)."""
+Measured: a_12 and a_11 - a_22 (quad_metric, relative to a_11), H (quadric fit, times the frame's
+half width, interior nodes two rows in from the cables) and the angle between each interior spring
+and the nearest principal curvature direction (0 for principal, 45 degrees for asymptotic
+springs)."""
 
 from __future__ import annotations
 
@@ -46,8 +47,9 @@ PARAMS = {
 
 def enneper(u, v):
     """Enneper's minimal surface in its isothermal curvature-line coordinates (u, v): harmonic cubic
-    polynomials, so the 5-point discrete Laplacian is exact and a zero-length spring grid along u, v (or
-    along u +- v, the asymptotic lines) with its boundary fixed on the surface relaxes onto it exactly."""
+    polynomials, so the 5-point discrete Laplacian is exact and a zero-length spring grid along u, v
+    (or along u +- v, the asymptotic lines) with its boundary fixed on the surface relaxes onto it
+    exactly."""
     return np.stack([u - u**3 / 3 + u * v**2, -v + v**3 / 3 - u * u * v, u * u - v * v], -1)
 
 
@@ -104,7 +106,8 @@ def build(p, rotate):
         raise ValueError(f"frame must be 'cables' or 'enneper', got {p['frame']!r}")
     zc = {corners[0]: p["c"], corners[1]: -p["c"], corners[2]: p["c"], corners[3]: -p["c"]}
     start = X.copy()
-    # straight edges between the corners, bilinear interior (the hyperbolic paraboloid through the frame)
+    # straight edges between the corners, bilinear interior (the hyperbolic paraboloid through the
+    # frame)
     start[:, 2] = p["c"] * X[:, 0] * X[:, 1]
     cables = np.concatenate([np.stack([ch[:-1], ch[1:]], 1) for ch in chains])
     net = Net(
@@ -129,8 +132,9 @@ def check(setup, result, p):
     h, principal = d["h"], d["rotate"]
     met = quad_metric(X, m.quads, h, h)
     c = curvature(X, m.triangles)
-    # the central region |x|, |y| < 1/2 of the reference square: away from the cables' one-sided quadric
-    # fits and from the fixed corners, whose singularities limit the order of convergence elsewhere
+    # the central region |x|, |y| < 1/2 of the reference square: away from the cables' one-sided
+    # quadric fits and from the fixed corners, whose singularities limit the order of convergence
+    # elsewhere
     cn = np.max(np.abs(m.nodes[:, :2]), axis=1) < 0.5
     cc = np.max(np.abs(m.nodes[m.quads].mean(axis=1)[:, :2]), axis=1) < 0.5
     a = float(np.mean(met["a11"][cc]))
@@ -146,9 +150,10 @@ def check(setup, result, p):
     ang = np.minimum(direction_angle(dirs, mid(c["d1"])), direction_angle(dirs, mid(c["d2"])))
     kscale = float(np.nanmax(np.abs(c["k1"][cn])))
     exact = "exact" in d
-    # limits: second order for the exact Enneper frame (the estimators' own error); for the cable frame a
-    # fixed 5 % / 10 % / 3 degrees at any n: there the errors fall slowly (observed orders 0.4-0.9 from
-    # n = 21 to 81, see tests/test_scenes.py), presumably polluted by the fixed corners' singularities
+    # limits: second order for the exact Enneper frame (the estimators' own error); for the cable
+    # frame a fixed 5 % / 10 % / 3 degrees at any n: there the errors fall slowly (observed orders
+    # 0.4-0.9 from n = 21 to 81, see tests/test_scenes.py), presumably polluted by the fixed
+    # corners' singularities
     lim = (lambda k: k * h * h) if exact else (lambda k: {0.3: 0.05, 2.0: 0.1, 60.0: 3.0}[k])
     checks = []
     if exact:
@@ -190,7 +195,8 @@ def check(setup, result, p):
             lim(60.0),
             "springs along the principal curvature directions (Figure 15)"
             if principal
-            else "springs along the asymptotic directions, 45 degrees from the principal ones (Figure 13)",
+            else "springs along the asymptotic directions, 45 "
+            "degrees from the principal ones (Figure 13)",
         ),
         Check(
             "max |kappa| x half width",

@@ -1,15 +1,15 @@
-"""``sliding-vault`` (the principle of Figure 16): a vault of zero-length springs whose two long sides
-slide on inclined planes (walls leaning out by ``lean`` from the vertical) between two end arches
-fixed in the vertical planes x = -+L.
+"""``sliding-vault`` (the principle of Figure 16): a vault of zero-length springs whose two long
+sides slide on inclined planes (walls leaning out by ``lean`` from the vertical) between two end
+arches fixed in the vertical planes x = -+L.
 
-The paper: "If a minimal surface or soap film is bounded by a rigid surface, it slides sideways so that
-it is normal to the surfaces. If the bounding surface is a sphere or plane, then all directions are
-principal curvature directions with no twist. It follows from the Joachimsthal theorem that the boundary
-curve ... must be a principal curvature direction" (used for Figure 16).  A sliding node carries no
-force in its plane, so the spring leaving it into the net is normal to the plane (to O(h): the springs
-along the boundary add the boundary curve's curvature); the net meets the wall at 90 degrees, a
-constant angle, so by Joachimsthal the boundary is a line of curvature: its geodesic torsion
-tau_g = b_12 / sqrt(a_11 a_22) vanishes.  Neither needs the surface to be minimal.
+The paper: "If a minimal surface or soap film is bounded by a rigid surface, it slides sideways so
+that it is normal to the surfaces. If the bounding surface is a sphere or plane, then all directions
+are principal curvature directions with no twist. It follows from the Joachimsthal theorem that the
+boundary curve ... must be a principal curvature direction" (used for Figure 16).  A sliding node
+carries no force in its plane, so the spring leaving it into the net is normal to the plane (to
+O(h): the springs along the boundary add the boundary curve's curvature); the net meets the wall at
+90 degrees, a constant angle, so by Joachimsthal the boundary is a line of curvature: its geodesic
+torsion tau_g = b_12 / sqrt(a_11 a_22) vanishes.  Neither needs the surface to be minimal.
 
 Oracles: the exact discrete equilibrium by a direct sparse solve with the plane constraints (linear:
 ``weingarten.direct.solve_linear``), the 90-degree meeting angle and tau_g -> 0 on the walls (both
@@ -18,9 +18,10 @@ quarter of the way across (the coordinate lines are not principal everywhere, so
 the walls is the theorem's and not the net's).
 
 Why not Figure 16 itself: the paper gives no geometry, and a net of zero-length springs held only by
-sliding planes has a convex quadratic energy on an affine set whose minimiser is flat or collapsed (the
-cross-section shrinks to the walls' common line, or to a straight segment between parallel walls); the
-figure's bridge must be held by something the text does not describe.  Here the end arches are fixed."""
+sliding planes has a convex quadratic energy on an affine set whose minimiser is flat or collapsed
+(the cross-section shrinks to the walls' common line, or to a straight segment between parallel
+walls); the figure's bridge must be held by something the text does not describe.  Here the end
+arches are fixed."""
 
 from __future__ import annotations
 
@@ -90,7 +91,8 @@ def check(setup, result, p):
     g = grid_forms(X, idx)
     tau, k1, k2 = g["tau"], g["k1"], g["k2"]
     kscale = float(max(np.abs(k1[mid][:, [0, -1]]).max(), np.abs(k2[mid][:, [0, -1]]).max()))
-    # tau_g on the walls, extrapolated from the first two cell rows (distances h/2, 3h/2) to the wall
+    # tau_g on the walls, extrapolated from the first two cell rows (distances h/2, 3h/2) to the
+    # wall
     tw = np.concatenate(
         [1.5 * tau[mid, 0] - 0.5 * tau[mid, 1], 1.5 * tau[mid, -1] - 0.5 * tau[mid, -2]]
     )
@@ -101,25 +103,29 @@ def check(setup, result, p):
             "max |x - direct sparse solve| / size",
             float(np.abs(X - d["direct"]).max()) / size,
             1e-8,
-            "the linear equilibrium with the plane constraints, by a sparse LU in reduced coordinates",
+            "the linear equilibrium with the plane "
+            "constraints, by a sparse LU in reduced coordinates",
         ),
         Check(
             "max angle(spring off the wall, wall normal)",
             angle,
             0.3 * h,
-            "the film meets a rigid plane at 90 degrees (no force in the plane at a sliding node); O(h)",
+            "the film meets a rigid plane at 90 degrees (no "
+            "force in the plane at a sliding node); O(h)",
         ),
         Check(
             "max |tau_g| / |kappa| on the walls",
             t_wall,
             3.0 * h,
-            "Joachimsthal: a curve meeting a plane at a constant angle is a line of curvature, tau_g = 0; O(h)",
+            "Joachimsthal: a curve meeting a plane at a constant "
+            "angle is a line of curvature, tau_g = 0; O(h)",
         ),
         Check(
             "max |tau_g| / |kappa| a quarter across",
             t_quarter,
             0.3,
-            "control: the coordinate lines are not principal everywhere (tau_g is not small inside)",
+            "control: the coordinate lines are not principal "
+            "everywhere (tau_g is not small inside)",
             kind="min",
         ),
     ]

@@ -1,25 +1,28 @@
 """``tchebychev-diagonals``: principal-curvature nets with the closed-form spacing of the section
 'Linear Weingarten surface', on three explicit linear Weingarten surfaces of revolution:
 
-    cmc           a Delaunay unduloid, H constant (S = 0, T = 1, p = -2TH): a_11 = a_22, curvilinear squares
+    cmc           a Delaunay unduloid, H constant (S = 0, T = 1, p = -2TH): a_11 = a_22, curvilinear
+                  squares
     pseudosphere  the tractrix surface, K = -1/R^2 (T = 0, p = 2S/R^2): P = 4 S^2 K < 0
     positive-K    a barrel of K = 1/R^2, r = C cos(s/R) (T = 0, p = -2S/R^2): P > 0
 
-The net has theta1 along the meridians (kappa_I the meridian curvature) and theta2 around: the closed
-forms (lw_a11, lw_a22; claim LW-a11-a22) give a_11(s) = |L/((2S kI + T)(kI - kII))| and a_22(s); the
-meridian coordinate is u = integral ds / sqrt(a_11) (scipy DOP853 at rtol 1e-13) and the angle is
-theta = c theta2 with c = sqrt(a_22)/r, which must be constant along the meridian for the closed forms
-to describe a principal net at all (checked).  Nodes sit at theta1 = i h, theta2 = j h.
+The net has theta1 along the meridians (kappa_I the meridian curvature) and theta2 around: the
+closed forms (lw_a11, lw_a22; claim LW-a11-a22) give a_11(s) = |L/((2S kI + T)(kI - kII))| and
+a_22(s); the meridian coordinate is u = integral ds / sqrt(a_11) (scipy DOP853 at rtol 1e-13) and
+the angle is theta = c theta2 with c = sqrt(a_22)/r, which must be constant along the meridian for
+the closed forms to describe a principal net at all (checked).  Nodes sit at theta1 = i h, theta2 =
+j h.
 
 Checks on the discrete net (quad_metric, second order in h): the combination the derivations prove
 constant (a_11 - a_22 when P = T^2 - 2Sp > 0, a_11 + a_22 when P < 0; lw_diagonal_constant) is
-constant and equals the closed form; the combination the paper prints for the case (its 'K < 0: a_11 -
-a_22 constant', 'K > 0: a_11 + a_22 constant', errata LW-K-negative and LW-K-positive) is not; on the
-pseudosphere every diagonal segment has the same length (a Tchebychev net; the two diagonals of one cell
-are equal on any surface of revolution by symmetry, so that is not checked); the diagonals' normal curvature kappa = (b11 + b22)/(a11 + a22)
-(0 on the pseudosphere: asymptotic lines; K/H on the barrel) and geodesic twist
-|tau| = |kI - kII| sqrt(a11 a22)/(a11 + a22) (claims LW-diagonal-curvature, LW-diagonal-twist),
-measured by finite differences along the diagonal node rows."""
+constant and equals the closed form; the combination the paper prints for the case (its 'K < 0:
+a_11 - a_22 constant', 'K > 0: a_11 + a_22 constant', errata LW-K-negative and LW-K-positive) is
+not; on the pseudosphere every diagonal segment has the same length (a Tchebychev net; the two
+diagonals of one cell are equal on any surface of revolution by symmetry, so that is not checked);
+the diagonals' normal curvature kappa = (b11 + b22)/(a11 + a22) (0 on the pseudosphere: asymptotic
+lines; K/H on the barrel) and geodesic twist |tau| = |kI - kII| sqrt(a11 a22)/(a11 + a22) (claims
+LW-diagonal-curvature, LW-diagonal-twist), measured by finite differences along the diagonal node
+rows."""
 
 from __future__ import annotations
 
@@ -194,8 +197,9 @@ def _span_event(geo, metric, y0, span, kind):
 
 
 def diagonal_measures(X, N, idx):
-    """Normal curvature and |geodesic twist| of both diagonals at interior nodes, by central differences
-    along the node rows (i-1, j-1), (i, j), (i+1, j+1) and (i-1, j+1), (i, j), (i+1, j-1)."""
+    """Normal curvature and |geodesic twist| of both diagonals at interior nodes, by central
+    differences along the node rows (i-1, j-1), (i, j), (i+1, j+1) and (i-1, j+1), (i, j), (i+1,
+    j-1)."""
     out = []
     n = idx.shape[0]
     for dj in (1, -1):
@@ -219,7 +223,8 @@ def build(p):
     for s in surfaces:
         if s not in SURFACES:
             raise ValueError(
-                f"tchebychev-diagonals: surface must be one of {', '.join(SURFACES)} or all, got {s!r}"
+                f"tchebychev-diagonals: surface must be one "
+                f"of {', '.join(SURFACES)} or all, got {s!r}"
             )
     built = {s: build_surface(s, p["n"], p["span"]) for s in surfaces}
     first = built[surfaces[0]][0]
@@ -253,8 +258,9 @@ def check(setup, result, p):
                 f"{s}: max |kII - kII(kI) of (2)| / |k|",
                 float(np.abs(d["kII"] - kII_lw).max() / np.abs(d["kI"]).max()),
                 1e-9,
-                "the profile (integrated on its own ODE) is the linear Weingarten surface 2TH + 2SK + p = 0: "
-                "its parallel curvature is lw_kappa_II of its meridian curvature (LW-2-kappa-II)",
+                "the profile (integrated on its own ODE) is the linear Weingarten surface 2TH + "
+                "2SK + p = 0: its parallel curvature is lw_kappa_II of its meridian curvature "
+                "(LW-2-kappa-II)",
             )
         )
         checks.append(
@@ -262,7 +268,8 @@ def check(setup, result, p):
                 f"{s}: spread of sqrt(a22)/r along the meridian",
                 d["c_spread"],
                 1e-9,
-                "lw_a22 is the metric of the parallels r^2 c^2 (the closed forms give a principal net)",
+                "lw_a22 is the metric of the parallels r^2 "
+                "c^2 (the closed forms give a principal net)",
             )
         )
         checks.append(
@@ -278,10 +285,12 @@ def check(setup, result, p):
             case = "K < 0" if P < 0 else "K > 0"
             checks.append(
                 Check(
-                    f"{s}: spread of the printed {'a11 - a22' if P < 0 else 'a11 + a22'} ({case}) / scale",
+                    f"{s}: spread of the printed "
+                    f"{'a11 - a22' if P < 0 else 'a11 + a22'} ({case}) / scale",
                     float(np.ptp(printed)) / scale,
                     0.05,
-                    f"the paper's printed {case} case is refuted (erratum LW-K-{'negative' if P < 0 else 'positive'})",
+                    f"the paper's printed {case} case is refuted (erratum "
+                    f"LW-K-{'negative' if P < 0 else 'positive'})",
                     kind="min",
                 )
             )
@@ -292,8 +301,8 @@ def check(setup, result, p):
                     f"{s}: spread of the diagonal lengths / mean",
                     float(np.ptp(dl) / dl.mean()),
                     2.0 * hh,
-                    "a11 + a22 constant: the diagonals (asymptotic lines) form a Tchebychev net of equal "
-                    "segments (LW-K-negative)",
+                    "a11 + a22 constant: the diagonals (asymptotic lines) form a Tchebychev net of "
+                    "equal segments (LW-K-negative)",
                 )
             )
         (k1, t1), (k2, t2) = diagonal_measures(mesh.nodes, d["normals"], d["idx"])
@@ -335,7 +344,8 @@ register(
     Scene(
         "tchebychev-diagonals",
         "section 'Linear Weingarten surface': (3), the K < 0 and K > 0 cases",
-        "principal-curvature nets with the closed-form spacing on CMC, K < 0 and K > 0 surfaces of revolution",
+        "principal-curvature nets with the closed-form spacing "
+        "on CMC, K < 0 and K > 0 surfaces of revolution",
         {
             "surface": Param("all", "cmc, pseudosphere, positive-K or all"),
             "n": Param(21, "nodes per side of each net"),
