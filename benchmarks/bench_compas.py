@@ -13,7 +13,8 @@ extra: pip install -e ".[bench]".
 Prints a table and writes reports/benchmarks/compas_dr.json.
 Odd sizes (51, 101, 201) also get the nested relaxation (weingarten.solvers.nested) to the same
 residual.
-Usage: python benchmarks/bench_compas.py [--sizes 51 101 201] [--target 1e-6] [--kmax 200000] [--repeats 3]
+Usage: python benchmarks/bench_compas.py [--sizes 51 101 201] [--target 1e-6] [--kmax 200000]
+       [--repeats 3]
 """
 
 from __future__ import annotations

@@ -16,7 +16,8 @@
    iterations and the shape and q errors.
 
 Needs the `bench` extra (jax_fdm).  Writes reports/benchmarks/design.json and prints tables.
-Usage: python benchmarks/bench_design.py [--arch 5 10 20 50 100 200 500] [--grad 101 317] [--fit 30 100]
+Usage: python benchmarks/bench_design.py [--arch 5 10 20 50 100 200 500] [--grad 101 317]
+       [--fit 30 100]
        [--fit-iterations 200] [--repeats 3]
 """
 

@@ -8,7 +8,8 @@ falls on both alike; the table gives each revision's best time over the rounds, 
 ratio new/old.
 
 A case 'SOLVER/CASE' times solve_linear or newton (tol 1e-10) instead of relax.
-Usage: python benchmarks/bench_revisions.py [--base REV] [--rounds 3] [--repeats 3] [--cases grid-301 ...]
+Usage: python benchmarks/bench_revisions.py [--base REV] [--rounds 3] [--repeats 3]
+       [--cases grid-301 ...]
 ``--base`` (default HEAD~1) is checked out into a temporary worktree; the new side is the working
 tree. Writes reports/benchmarks/revisions.json.
 """
@@ -46,7 +47,8 @@ else:
     net = setup.net
     opts = {{**sc.relax_options, **setup.data.get("relax_options", {{}})}}
 if solver == "relax":
-    import inspect                     # dynamic relaxation itself, on revisions that have other methods too
+    # dynamic relaxation itself, on revisions that have other methods too
+    import inspect
     if "method" in inspect.signature(wg.relax).parameters:
         opts["method"] = "dr"
     call = lambda: wg.relax(net, **opts)
@@ -64,7 +66,8 @@ for _ in range(repeats):
     best = min(best, time.perf_counter() - t0)
 its = int(r.iterations) if hasattr(r, "iterations") else 1
 conv = bool(r.converged) if hasattr(r, "converged") else True
-print(json.dumps({{"seconds": best, "iterations": its, "converged": conv, "nodes": int(net.n_nodes)}}))
+print(json.dumps({{"seconds": best, "iterations": its, "converged": conv,
+                  "nodes": int(net.n_nodes)}}))
 """
 
 CASES = [

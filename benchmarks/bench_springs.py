@@ -32,11 +32,15 @@ import weingarten as wg
 from nets import grid
 n, repeats = {n}, {repeats}
 net, _ = grid(n)
-t0 = time.perf_counter(); r = wg.relax(net, tol=1e-10, method="dr"); first = time.perf_counter() - t0
+t0 = time.perf_counter()
+r = wg.relax(net, tol=1e-10, method="dr")
+first = time.perf_counter() - t0
 process_first = time.perf_counter() - t_start
 times = []
 for _ in range(repeats):
-    t0 = time.perf_counter(); r = wg.relax(net, tol=1e-10, method="dr"); times.append(time.perf_counter() - t0)
+    t0 = time.perf_counter()
+    r = wg.relax(net, tol=1e-10, method="dr")
+    times.append(time.perf_counter() - t0)
 best = min(times)
 import tracemalloc
 tracemalloc.start()
@@ -55,18 +59,21 @@ pro = lambda k, X: prolong_grid(X, sizes[k - 1])
 relax_nested(nets, pro, tol=1e-10)
 nested = min(relax_nested(nets, pro, tol=1e-10).seconds for _ in range(max(1, repeats)))
 rn = relax_nested(nets, pro, tol=1e-10)
-rss_relax = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024   # peak before the direct solve
+# peak before the direct solve
+rss_relax = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 tref = []
 for _ in range(max(1, repeats)):
     X, td = wg.solve_linear(net); tref.append(td)
 err = float(np.abs(r.nodes - X).max())
 print(json.dumps(dict(n=n, nodes=net.n_nodes, springs=len(net.springs), iterations=r.iterations,
-    converged=r.converged, residual=r.residual, seconds=best, first_call=first, process_first=process_first,
-    ms_per_iteration=1e3 * best / r.iterations, spring_updates_per_s=len(net.springs) * r.iterations / best,
+    converged=r.converged, residual=r.residual, seconds=best, first_call=first,
+    process_first=process_first, ms_per_iteration=1e3 * best / r.iterations,
+    spring_updates_per_s=len(net.springs) * r.iterations / best,
     direct_seconds=min(tref), max_diff_vs_direct=err, peak_rss_relax_mb=rss_relax,
     relax_traced_peak_mb=traced_peak / 2**20,
     bytes_per_node_plus_40_per_spring=(traced_peak - 40 * len(net.springs)) / net.n_nodes,
-    nested_seconds=nested, nested_levels=rn.history["levels"], nested_diff_vs_direct=float(np.abs(rn.nodes - X).max()),
+    nested_seconds=nested, nested_levels=rn.history["levels"],
+    nested_diff_vs_direct=float(np.abs(rn.nodes - X).max()),
     peak_rss_mb=resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)))
 """
 

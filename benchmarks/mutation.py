@@ -1,14 +1,16 @@
-"""Mutation score: plant one fault at a time and see whether the tests (and `weingarten verify`) notice.
+"""Mutation score: plant one fault at a time; do the tests (and `weingarten verify`) notice?
 
 A small AST mutator (mutmut and cosmic-ray mutate whole files by their own rules and do not know
 that a numba kernel's compiled cache or a claim's verdict is what must react; ours plants faults at
 chosen functions, by text, so the rest of each file stays byte-identical -- the generated file's
 staleness check sees only the fault).  Operators, the faults the issue names:
 
-  sign     a + b <-> a - b, -x -> x                 factor   a number c -> 2c (a lost or extra factor)
-  swap     f(a, b, ...) -> f(b, a, ...)             drop     a + b -> a, a - b -> a (a dropped term)
+  sign     a + b <-> a - b, -x -> x
+  factor   a number c -> 2c (a lost or extra factor)
+  swap     f(a, b, ...) -> f(b, a, ...)
+  drop     a + b -> a, a - b -> a (a dropped term)
   index    x[k] -> x[k + 1], range(n) -> range(n - 1) (off by one)
-  compare  < <-> <=, > <-> >=                        (a boundary moved)
+  compare  < <-> <=, > <-> >= (a boundary moved)
 
 Each target is a file, the functions in it to mutate, and what must catch a fault there: test files
 (run with pytest -x, so a killed mutant stops at its first failure) and, for derivations, the claims
@@ -23,7 +25,8 @@ text before and after, status killed / survived / timeout / error, the seconds a
 the report's mutation section is written from it.  Survivors are listed with the reason each is
 equivalent, from EQUIVALENT below (keyed by the mutant's id), or they count against the score.
 
-Usage: python benchmarks/mutation.py [--per-target N] [--workers 2] [--timeout 300] [--only SUBSTRING]
+Usage: python benchmarks/mutation.py [--per-target N] [--workers 2] [--timeout 300]
+       [--only SUBSTRING]
        weingarten bench mutation
 """
 
@@ -422,7 +425,8 @@ claims = [c for c in load_all().values() if c.check.__module__ == {module!r}]
 def spans(c):
     lines, start = inspect.getsourcelines(c.check)
     return start <= {line} < start + len(lines)
-# a fault inside a claim's own check is run by that claim; one in a helper by every claim of the module
+# a fault inside a claim's own check is run by that claim; one in a helper by every claim of the
+# module
 chosen = [c for c in claims if spans(c)] or claims
 bad = []
 for c in chosen:

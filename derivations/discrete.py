@@ -308,7 +308,8 @@ def _():
     SEC,
     r"\text{a quadrilateral cell of zero-length springs of tension coefficient } q\text{: } \sigma "
     r"= "
-    r"\frac{q(\bar{\mathbf{a}}_1\bar{\mathbf{a}}_1+\bar{\mathbf{a}}_2\bar{\mathbf{a}}_2)}{|\bar{\mathbf{a}}_1\times\bar{\mathbf{a}}_2|} "
+    r"\frac{q(\bar{\mathbf{a}}_1\bar{\mathbf{a}}_1+\bar{\mathbf{a}}_2\bar{\mathbf{a}}_2)}"
+    r"{|\bar{\mathbf{a}}_1\times\bar{\mathbf{a}}_2|} "
     r"\text{ has } P = \sigma_I\sigma_{II} = q^2 \text{ exactly, whatever the deformation}",
     assumptions="four arbitrary vertices in space (the cell may be skew); a1, a2 the mid-line "
     "vectors, generic; P is the product of the two non-zero eigenvalues, (tr^2 sigma - tr "

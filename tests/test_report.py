@@ -129,7 +129,8 @@ PROBE = r"""<script>window.addEventListener('load', function () {
   d.tex_failed = document.querySelectorAll('.tex-failed').length;
   d.math = document.querySelectorAll('math').length;
   d.math_unrendered = [].filter.call(document.querySelectorAll('math'),
-      function (m) { var r = m.getBoundingClientRect(); return !(r.width > 0 && r.height > 0); }).length;
+      function (m) { var r = m.getBoundingClientRect();
+                     return !(r.width > 0 && r.height > 0); }).length;
   var links = [].slice.call(document.querySelectorAll('nav.contents a'));
   d.contents_links = links.length;
   d.contents_broken = links.filter(function (a) {
@@ -138,12 +139,14 @@ PROBE = r"""<script>window.addEventListener('load', function () {
   d.tables_scrolling = [].filter.call(document.querySelectorAll('.table-wrap'),
       function (w) { return w.scrollWidth > w.clientWidth + 1; }).length;
   d.errata_scrolling = [].filter.call(document.querySelectorAll('.table-wrap'), function (w) {
-      return /printed/.test(w.querySelector('tr').innerText) && w.scrollWidth > w.clientWidth + 1; }).length;
+      return /printed/.test(w.querySelector('tr').innerText)
+          && w.scrollWidth > w.clientWidth + 1; }).length;
   d.out_of_page = [].filter.call(document.querySelectorAll('body *'), function (e) {
       var r = e.getBoundingClientRect(); return r.width > 0 && r.right > window.innerWidth + 1
           && !e.closest('.table-wrap'); }).length;
   var im = [].slice.call(document.images);
-  d.images = im.length; d.images_loaded = im.filter(function (i) { return i.complete && i.naturalWidth > 0; }).length;
+  d.images = im.length;
+  d.images_loaded = im.filter(function (i) { return i.complete && i.naturalWidth > 0; }).length;
   d.headings = [].map.call(document.querySelectorAll('h2'), function (h) { return h.textContent; });
   document.body.setAttribute('data-probe', JSON.stringify(d));
 });</script>"""

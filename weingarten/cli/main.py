@@ -2,13 +2,17 @@
 
     weingarten verify [-k PATTERN] [--json FILE] [--report] [--outdir DIR]
     weingarten export [--check]
-    weingarten relax --net IN.json --out OUT.json [--tol 1e-12] [--max-iterations N] [--damping kinetic|viscous]
+    weingarten relax --net IN.json --out OUT.json [--tol 1e-12] [--max-iterations N]
+                     [--damping kinetic|viscous]
     weingarten relax SCENE [--set name=value ...] --out OUT.{json,obj,vtu} [--picture PIC.png]
-    weingarten relax --mesh IN.obj --fix boundary [--q 1] [--film T] [--weight w] [--pressure p] --out OUT.vtu
+    weingarten relax --mesh IN.obj --fix boundary [--q 1] [--film T] [--weight w] [--pressure p]
+                     --out OUT.vtu
     weingarten relax --problem PROBLEM.toml
     weingarten scenes [-v] [--pictures DIR]
-    weingarten report [--quick] [--outdir reports | reports/quick] [--workers N] [--scheduler ADDRESS]
-    weingarten design PROBLEM.json --out OUT.{json,obj,vtu} [--method M] [--history H.json] [--save-net N.json]
+    weingarten report [--quick] [--outdir reports | reports/quick] [--workers N]
+                      [--scheduler ADDRESS]
+    weingarten design PROBLEM.json --out OUT.{json,obj,vtu} [--method M] [--history H.json]
+                      [--save-net N.json]
     weingarten bench [springs] [compas] [mutation] [--args ...]
 
 Exit status: 0 when every claim reaches its expected verdict (or the generated file is

@@ -13,7 +13,8 @@ its stencil (its 1-ring; its 2-ring where the 1-ring has fewer than 5 other node
 t2, d_i), the node's own offset held at 0, as :func:`weingarten.measure.curvature_fit` does with d_i
 for the normal; then (Monge patch, normal along +d_i)
 
-    H = ((1 + b^2) A - 2 a b B + (1 + a^2) C) / (2 W^3),   K = (A C - B^2) / W^4,   W^2 = 1 + a^2 + b^2,
+    H = ((1 + b^2) A - 2 a b B + (1 + a^2) C) / (2 W^3),
+    K = (A C - B^2) / W^4,   W^2 = 1 + a^2 + b^2,
 
 and the residual r_i = 2T H_i + 2S K_i + p (the generated ``lw_residual``).  The residuals (and, at
 a prescribed enclosed volume V0, (V - V0)/V0 with p an unknown) are driven to zero by Newton's

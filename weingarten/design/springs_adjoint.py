@@ -5,13 +5,16 @@ tests.
 
 The equilibrium of a linear net is, per coordinate c and on the free rows F,
 
-    R_F(x, q) = (L(q) x)_F - f_F = 0,      L(q) = sum_e q_e C_e^T C_e   (the q-weighted graph Laplacian),
+    R_F(x, q) = (L(q) x)_F - f_F = 0,
+    L(q) = sum_e q_e C_e^T C_e   (the q-weighted graph Laplacian),
 
 so dR_i/dq_e = (x_i - x_j) at an end i of spring e = (i, j) and -(x_i - x_j) at j.  For a scalar
 goal g(x), the adjoint lambda solves L_FF lambda_F = (dg/dx)_F (L is symmetric), lambda = 0 on held
 coordinates, and
 
-    dg/dq_e = - sum_c (lambda_i - lambda_j)(x_i - x_j)          (one extra solve per coordinate, any number of q).
+    dg/dq_e = - sum_c (lambda_i - lambda_j)(x_i - x_j)
+
+(one extra solve per coordinate, for any number of q).
 
 ``sensitivities`` is the forward (direct-differentiation) form of the same derivative,
 dx/dq_e = -L_FF^{-1} (dR/dq_e)_F, one solve per spring: the closed-form derivative of the direct

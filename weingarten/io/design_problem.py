@@ -2,15 +2,16 @@
 options (``weingarten design PROBLEM.json --out OUT.vtu``).  Paths in it are relative to the file::
 
     {
-      "net": "arch.json",                      a weingarten-net file, or the net object itself, or
-      "problem": "roof.toml",                  a mesh problem (weingarten relax --problem) that builds the net
+      "net": "arch.json",                a weingarten-net file, or the net object itself, or
+      "problem": "roof.toml",            a mesh problem (weingarten relax --problem) for the net
       "parameters": [
         {"field": "q", "elements": "all", "groups": "shared", "lower": -1000, "upper": -0.001},
-        {"field": "nodes", "nodes": [0, 12], "coords": "z"}          held coordinates (supports), m
-      ],                                       field: q, triangle_stress, fold_S, triangle_pressure, cable_tension,
-                                               bar_length, elastic_length, elastic_EA, stress_law.T0, ..., loads,
-                                               nodes; elements: "all" or indices; groups: "shared" (one value),
-                                               "each" (default) or one label per element
+        {"field": "nodes", "nodes": [0, 12], "coords": "z"}     held coordinates (supports), m
+      ],                                 field: q, triangle_stress, fold_S, triangle_pressure,
+                                         cable_tension, bar_length, elastic_length, elastic_EA,
+                                         stress_law.T0, ..., loads, nodes; elements: "all" or
+                                         indices; groups: "shared" (one value), "each" (default)
+                                         or one label per element
       "goals": [
         {"kind": "load_path", "weight": 1.0},
         {"kind": "positions", "nodes": [5], "coords": "z", "target": [3.0]},
@@ -21,10 +22,11 @@ options (``weingarten design PROBLEM.json --out OUT.vtu``).  Paths in it are rel
         {"kind": "planarity", "quads": [[0, 1, 2, 3]]},           target 0 by default
         {"kind": "smoothness", "weight": 0.01},
         {"kind": "shape", "points": [[x, y, z], ...]}             distance to a point cloud
-      ],                                       "kind" names a quantity; with "target" (default 0) the goal is
-                                               weight/2 sum (h - target)^2, with "minimise": true it is weight sum h
-      "constraints": [{"kind": "forces", "upper": 10.0}, {"kind": "positions", "nodes": [5], "coords": "z",
-                       "upper": 3.0}],
+      ],                                 "kind" names a quantity; with "target" (default 0) the
+                                         goal is weight/2 sum (h - target)^2, with "minimise": true
+                                         it is weight sum h
+      "constraints": [{"kind": "forces", "upper": 10.0},
+                      {"kind": "positions", "nodes": [5], "coords": "z", "upper": 3.0}],
       "method": "L-BFGS-B", "tol": 1e-12, "max_iterations": 1000
     }
 """

@@ -1,7 +1,7 @@
 """A user's own mesh: reading it, and the rules that turn it into a :class:`~weingarten.net.Net`.
 
-    mesh = read_mesh("roof.obj")                  # OBJ (quads, n-gons, lines), COMPAS mesh JSON, or any format
-                                                  # meshio reads (PLY, OFF, STL, VTU, Gmsh, ...)
+    mesh = read_mesh("roof.obj")        # OBJ (quads, n-gons, lines), COMPAS mesh JSON, or any
+                                        # format meshio reads (PLY, OFF, STL, VTU, Gmsh, ...)
     net = Net.from_mesh(mesh.vertices, mesh.faces, springs="edges", q=1.0)
     net.fix(boundary(mesh.faces))
 

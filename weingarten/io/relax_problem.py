@@ -6,24 +6,28 @@ A problem file is TOML (``.toml``) or JSON (``.json``); paths in it are relative
     mesh = "roof.obj"                  # OBJ, COMPAS mesh JSON, or any format meshio reads
     springs = "edges"                  # edges | quad-edges | diagonals | none
     q = 1.0                            # N/m, or "length:1.0" (q0 L / mean L)
-    film = 1.0                         # isotropic stress T of film triangles on the faces (N/m); film, weight and
-                                       # pressure may also be "attribute:KEY" (the mesh's face data KEY) or a
-                                       # table {group = value} over an OBJ's g / o groups
-    weight = 0.2                       # own weight per unit area (N/m^2), downwards, following the geometry
+    film = 1.0                         # isotropic stress T of film triangles on the faces (N/m);
+                                       # film, weight and pressure may also be "attribute:KEY"
+                                       # (the mesh's face data KEY) or a table {group = value}
+                                       # over an OBJ's g / o groups
+    weight = 0.2                       # own weight per unit area (N/m^2), downwards, following the
+                                       # geometry
     pressure = 0.5                     # along each face's normal (N/m^2)
     folds = 0.1                        # S (N) on the interior edges (Appendix D)
     triangulation = "fan"              # fan | centroid
     orient = false                     # orient the faces consistently first
     fix = ["boundary"]                 # rules (below); "RULE@xz" holds only those coordinates
     cables = ["loop:1=0.5"]            # a boundary loop as an edge cable of tension 0.5 N
-    slide = ["loop:0=plane:0,0,1,0,0,0"]  # nodes sliding (moved onto it first): plane:n;p as 6 numbers,
-                                       # sphere:cx,cy,cz,r, line:px,py,pz,dx,dy,dz, curve:x,y,z;x,y,z;...[;closed]
+    slide = ["loop:0=plane:0,0,1,0,0,0"]  # nodes sliding (moved onto it first): plane:n;p as 6
+                                       # numbers, sphere:cx,cy,cz,r, line:px,py,pz,dx,dy,dz,
+                                       # curve:x,y,z;x,y,z;...[;closed]
     point_loads = [[0, 0, 1, 0, 0, -2]]   # at the node nearest to (x, y, z): force (fx, fy, fz) N
-    area_load = 0.1                    # a fixed load per unit area (N/m^2, -z), lumped at the mesh's positions
+    area_load = 0.1                    # a fixed load per unit area (N/m^2, -z), lumped at the
+                                       # mesh's positions
     out = "roof.vtu"                   # .json, .obj or .vtu
     picture = "roof"                   # roof.png and roof.svg
-    [relax]                            # relax() options: tol, max_iterations, damping, viscous, stall_window,
-    tol = 1e-10                        # chunk, film_tangent
+    [relax]                            # relax() options: tol, max_iterations, damping, viscous,
+    tol = 1e-10                        # stall_window, chunk, film_tangent
 
 Vertices of the file on no face or line are dropped (``nodes:`` rules still count the file's
 vertices). Node rules: ``boundary`` (every boundary node), ``loop:K`` (the K-th boundary loop, 0 the

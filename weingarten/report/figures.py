@@ -329,8 +329,12 @@ def arch_convergence(rows: list[dict], path) -> tuple[Path, dict]:
                 e[ok],
                 marker + ls,
                 label=f"{what}, load "
-                f"{'rho d/(nv-1) inside' if lumping == 'consistent' else 'rho d/nv everywhere (jax_fdm)'} "
-                f"({slope:.2f})",
+                + (
+                    "rho d/(nv-1) inside"
+                    if lumping == "consistent"
+                    else "rho d/nv everywhere (jax_fdm)"
+                )
+                + f" ({slope:.2f})",
             )
     return _finish(
         plt,

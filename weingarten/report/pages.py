@@ -22,16 +22,22 @@ import re
 CONTENTS = "<!-- contents -->"
 _WIDE = 60  # formulas longer than this many LaTeX characters are split where they may wrap
 
-_CSS = """body{font-family:system-ui,sans-serif;max-width:1200px;margin:1.5em auto;padding:0 1em;color:#222;
-line-height:1.45}h1{margin-bottom:.3em}h2{border-bottom:1px solid #ddd;padding-bottom:.2em;margin-top:1.8em}
-.table-wrap{max-width:100%;overflow-x:auto;margin:.8em 0}table{border-collapse:collapse;font-size:13px}
-th,td{border:1px solid #ccc;padding:3px 6px;text-align:left;vertical-align:top;overflow-wrap:break-word}
-th{background:#f0f0f0;overflow-wrap:normal}img{max-width:100%;max-height:480px;height:auto}p>img:not(:only-child){max-width:49.5%}code{font-size:12px}
+_CSS = """body{font-family:system-ui,sans-serif;max-width:1200px;margin:1.5em auto;padding:0 1em;
+color:#222;line-height:1.45}h1{margin-bottom:.3em}
+h2{border-bottom:1px solid #ddd;padding-bottom:.2em;margin-top:1.8em}
+.table-wrap{max-width:100%;overflow-x:auto;margin:.8em 0}
+table{border-collapse:collapse;font-size:13px}
+th,td{border:1px solid #ccc;padding:3px 6px;text-align:left;vertical-align:top;
+overflow-wrap:break-word}
+th{background:#f0f0f0;overflow-wrap:normal}img{max-width:100%;max-height:480px;height:auto}
+p>img:not(:only-child){max-width:49.5%}code{font-size:12px}
 details{margin:.6em 0;border:1px solid #e2e2e2;border-radius:4px;padding:.2em .6em}
 summary{cursor:pointer;font-weight:600;padding:.2em 0}details[open]>summary{margin-bottom:.3em}
-math{font-size:1.05em}.formula{display:inline}.formula>math{display:inline-block;margin-right:.3em}.mtext{margin-right:.3em}
+math{font-size:1.05em}.formula{display:inline}
+.formula>math{display:inline-block;margin-right:.3em}.mtext{margin-right:.3em}
 .tex-failed{font-family:ui-monospace,monospace;color:#a00}
-nav.contents{background:#f7f7f9;border:1px solid #e2e2e2;border-radius:4px;padding:.4em 1em;font-size:14px}
+nav.contents{background:#f7f7f9;border:1px solid #e2e2e2;border-radius:4px;padding:.4em 1em;
+font-size:14px}
 nav.contents ul{margin:.2em 0;padding-left:1.2em}
 footer{margin-top:3em;font-size:12px;color:#555;border-top:1px solid #ccc;padding-top:.5em}"""
 

@@ -19,6 +19,10 @@ from weingarten.net import Net
 from weingarten.solvers.relax import relax
 
 
+#: a parameter's kind in words (for messages)
+KIND_WORDS = {"int": "integer", "float": "number", "bool": "true/false", "str": "text"}
+
+
 @dataclass(frozen=True)
 class Param:
     default: float | int | str
@@ -132,7 +136,7 @@ class Scene:
                 raise ValueError(
                     f"scene {self.name!r}: parameter {k} = {v!r} is not "
                     f"{'an' if kind == 'int' else 'a'} "
-                    f"{ {'int': 'integer', 'float': 'number', 'bool': 'true/false', 'str': 'text'}[kind] } ({prm.doc})"
+                    f"{KIND_WORDS[kind]} ({prm.doc})"
                 ) from None
         return p
 
