@@ -18,7 +18,6 @@ from weingarten.measure import curvature, invariants, principal, trace_lines, tr
 from weingarten.net import Net
 from weingarten.solvers.relax import relax
 
-
 #: a parameter's kind in words (for messages)
 KIND_WORDS = {"int": "integer", "float": "number", "bool": "true/false", "str": "text"}
 
