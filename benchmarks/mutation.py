@@ -134,6 +134,12 @@ TARGETS = [
         (),
         ("tests/test_newton.py", "tests/test_relax.py", "tests/test_constraints.py"),
     ),
+    # the equilibrium system Newton shares (moved out of solvers/newton.py)
+    Target(
+        "weingarten/system.py",
+        (),
+        ("tests/test_newton.py", "tests/test_relax.py", "tests/test_constraints.py"),
+    ),
     Target(
         "weingarten/solvers/stopping.py",
         (),
