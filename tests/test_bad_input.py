@@ -185,7 +185,7 @@ def test_cli_bad_input_is_one_line_without_traceback_and_writes_nothing(tmp_path
         [
             sys.executable,
             "-m",
-            "weingarten.cli.main",
+            "weingarten.cli",
             "relax",
             "--net",
             str(src),

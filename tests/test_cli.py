@@ -7,7 +7,7 @@ import sys
 
 def run(*args, cwd=None):
     return subprocess.run(
-        [sys.executable, "-m", "weingarten.cli.main", *args],
+        [sys.executable, "-m", "weingarten.cli", *args],
         capture_output=True,
         text=True,
         cwd=cwd,

@@ -91,7 +91,7 @@ def test_cli_exits_non_zero_for_each_failure_mode_and_writes_nothing(tmp_path, m
         [
             sys.executable,
             "-m",
-            "weingarten.cli.main",
+            "weingarten.cli",
             "relax",
             "--net",
             str(src),
@@ -122,7 +122,7 @@ def test_cli_bad_option_values_are_one_line_errors(tmp_path):
             [
                 sys.executable,
                 "-m",
-                "weingarten.cli.main",
+                "weingarten.cli",
                 "relax",
                 "--net",
                 str(src),

@@ -139,7 +139,7 @@ def test_cli_relax_round_trip_and_bad_input(tmp_path):
     inp = net.to_json(tmp_path / "in.json")
     out = tmp_path / "out.json"
     run = lambda *a: subprocess.run(
-        [sys.executable, "-m", "weingarten.cli.main", "relax", *a],  # noqa: E731
+        [sys.executable, "-m", "weingarten.cli", "relax", *a],  # noqa: E731
         capture_output=True,
         text=True,
     )

@@ -94,7 +94,7 @@ def test_cli_chain_converges_with_chunk_one(tmp_path):
         [
             sys.executable,
             "-m",
-            "weingarten.cli.main",
+            "weingarten.cli",
             "relax",
             "--net",
             str(src),
@@ -293,7 +293,7 @@ def test_cli_says_what_broke(tmp_path, make, expected):
         [
             sys.executable,
             "-m",
-            "weingarten.cli.main",
+            "weingarten.cli",
             "relax",
             "--net",
             str(src),

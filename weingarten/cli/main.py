@@ -677,6 +677,3 @@ def main(argv=None) -> int:
         print(f"weingarten {args.command}: {exc}", file=sys.stderr)
         return 1
 
-
-if __name__ == "__main__":
-    sys.exit(main())
