@@ -1,31 +1,49 @@
-"""Answers that come with a certificate: how far a relaxed state is from the exact
-equilibrium, from its residual alone, and whether that equilibrium is stable.
+"""Answers that come with a certificate: how far a relaxed state is from the exact equilibrium.
 
-At a state X with out-of-balance forces r (N) on the free coordinates, the stiffness K = -d f/d x restricted to
-them (N/m) relates the error to the residual: K (x* - x) = r exactly for a linear net (springs, fixed loads), to
-first order otherwise.  For symmetric positive definite K,
+The distance is bounded from the state's residual alone, and the certificate says whether that
+equilibrium is stable.
 
-    ||x - x*||_2 = ||K^-1 r||_2 <= sqrt(sum_{i<=k} (v_i . r)^2 / lambda_i^2 + (||r||^2 - sum_{i<=k} (v_i . r)^2) /
-                                     lambda_{k+1}^2) <= ||r||_2 / lambda_min(K),
+At a state X with out-of-balance forces r (N) on the free coordinates, the stiffness K = -d f/d x
+restricted to them (N/m) relates the error to the residual: K (x* - x) = r exactly for a linear net
+(springs, fixed loads), to first order otherwise.  For symmetric positive definite K::
 
-with the k = MODES lowest eigenpairs.
-The eigenpairs are found by shift-invert Lanczos about 0 (scipy's eigsh, with one sparse factorisation of K), and
-held to a safety check: with v a unit eigenvector and eta = ||K v - lambda v||, a symmetric K has an eigenvalue
-within eta of lambda (so lambda - eta is used), and the factorisation's inertia (the signs of the pivots of a symmetric
-LDL^T: SuperLU with diagonal pivoting in symmetric mode) must show no negative or zero pivot, so that the
-eigenvalue nearest 0 is the smallest.  The mode split assumes that Lanczos found the k + 1 smallest eigenvalues
-(the extreme ones of K^-1, which it converges to first; one it missed between them would make the split bound, not
-||r|| / lambda_min, optimistic).  Where K has negative pivots the state is a saddle: :func:`inertia` counts
-its unstable modes (the stability verdict) and the bound is infinite.
+    ||x - x*||_2 = ||K^-1 r||_2
+                <= sqrt(sum_{i<=k} (v_i . r)^2 / lambda_i^2
+                        + (||r||^2 - sum_{i<=k} (v_i . r)^2) / lambda_{k+1}^2)
+                <= ||r||_2 / lambda_min(K),
 
-Constrained nets (bars, volumes, slides): the stability on the constraints' tangent space, from the inertia of
-K + rho G^T G (the Lagrangian's Hessian with the least-squares multipliers; rho large: a penalty turning the
-constrained directions positive), and the error bound of the linearised KKT system [[K, G^T], [G, 0]] by the same
-mode split over its eigenvalues nearest 0 (the constraint rows scaled to the stiffness).  Nets whose stiffness is
-not symmetric (height laws of stress or pressure, pressure on an open surface) have no energy and no inertia to
-read a stability from (``stable`` is None); their bound splits over the smallest singular values instead.
-Film nodes (free, touched by film triangles and folds alone) are certified along their normals only: their
+with the k = MODES lowest eigenpairs.  The eigenpairs are found by shift-invert Lanczos about 0
+(scipy's eigsh, with one sparse factorisation of K), and held to a safety check: with v a unit
+eigenvector and eta = ||K v - lambda v||, a symmetric K has an eigenvalue within eta of lambda (so
+lambda - eta is used), and the factorisation's inertia (the signs of the pivots of a symmetric
+LDL^T: SuperLU with diagonal pivoting in symmetric mode) must show no negative or zero pivot, so
+that the eigenvalue nearest 0 is the smallest.  The mode split assumes that Lanczos found the
+k + 1 smallest eigenvalues (the extreme ones of K^-1, which it converges to first; one it missed
+between them would make the split bound, not ||r|| / lambda_min, optimistic).  Where K has
+negative pivots the state is a saddle: :func:`inertia` counts its unstable modes (the stability
+verdict) and the bound is infinite.
+
+Constrained nets (bars, volumes, slides): the stability on the constraints' tangent space, from the
+inertia of K + rho G^T G (the Lagrangian's Hessian with the least-squares multipliers; rho large: a
+penalty turning the constrained directions positive), and the error bound of the linearised KKT
+system [[K, G^T], [G, 0]] by the same mode split over its eigenvalues nearest 0 (the constraint
+rows scaled to the stiffness).  Nets whose stiffness is not symmetric (height laws of stress or
+pressure, pressure on an open surface) have no energy and no inertia to read a stability from
+(``stable`` is None); their bound splits over the smallest singular values instead.  Film nodes
+(free, touched by film triangles and folds alone) are certified along their normals only: their
 tangential motion changes the mesh, not the surface, and has next to no stiffness of its own.
+
+Examples
+--------
+>>> import weingarten as wg
+>>> from weingarten.certificate import certify
+>>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, -0.24]]  # exact: z4 = -0.25 m
+>>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0).fix([0, 1, 2, 3])
+>>> net.loads[4] = [0, 0, -1.0]
+>>> r = [[0, 0, 0]] * 4 + [[0, 0, -0.04]]  # its out-of-balance force (N)
+>>> c = certify(net, X, r)
+>>> round(c.bound, 6), bool(c.stable), c.linear  # |r| / 4 q: the error itself (a linear net)
+(0.01, True, True)
 """
 
 from __future__ import annotations
@@ -43,8 +61,9 @@ from weingarten.solvers import amg
 from weingarten.solvers.direct import is_linear
 from weingarten.system import Constraints, forces_ref, jacobian, unsupported
 
-#: the lowest modes resolved: r's components along them are divided by their own eigenvalues, the rest of r by the
-#: next eigenvalue (a rigorous bound, tighter than ||r|| / lambda_min when r is not along the lowest mode)
+#: the lowest modes resolved: r's components along them are divided by their own eigenvalues, the
+#: rest of r by the next eigenvalue (a rigorous bound, tighter than ||r|| / lambda_min when r is not
+#: along the lowest mode)
 MODES = 16
 #: certify(eigen='auto') takes LOBPCG instead of a factorisation from this many free coordinates
 LOBPCG_FROM = 300_000
@@ -54,11 +73,36 @@ LOBPCG_ITERATIONS = 200
 
 @dataclass
 class Certificate:
-    """bound (m): ||x - x*||_2 is at most this (inf: K is not positive definite; NaN: not available, see note);
-    lambda_min (N/m), eigen_residual (N/m): the smallest eigenvalue of K found and its residual (lambda_min -
-    eigen_residual was divided by); residual_norm (N): ||r||_2 over the free coordinates; negative, zero: K's
-    negative and zero pivots (its inertia: 0 and 0 for a stable equilibrium); linear: the bound is exact (a linear
-    net) rather than first order; note: how it was found, or why not."""
+    """A bound on a state's distance from the exact equilibrium, and the stiffness's inertia.
+
+    Attributes
+    ----------
+    bound : float
+        ||x - x*||_2 (m) is at most this (inf: K is not positive definite; NaN: not available, see
+        note).
+    lambda_min : float
+        The smallest eigenvalue of K found (N/m): the bound divided by lambda_min - eigen_residual.
+    eigen_residual : float
+        That eigenvalue's residual ||K v - lambda v|| (N/m).
+    residual_norm : float
+        ||r||_2 over the free coordinates (N).
+    negative : int
+        K's negative pivots (its inertia; 0 for a stable equilibrium; -1: not known).
+    zero : int
+        K's zero pivots (0 for a stable equilibrium; -1: not known).
+    linear : bool
+        Whether the bound is exact (a linear net) rather than first order.
+    note : str
+        How it was found, or why not.
+
+    Examples
+    --------
+    >>> from weingarten.certificate import Certificate
+    >>> c = Certificate(bound=0.01, lambda_min=4.0, eigen_residual=0.0, residual_norm=0.04,
+    ...                 negative=0, zero=0, linear=True)
+    >>> c.stable, c.note
+    (True, '')
+    """
 
     bound: float
     lambda_min: float
@@ -71,26 +115,79 @@ class Certificate:
 
     @property
     def stable(self) -> bool | None:
-        """True for a positive definite stiffness, False with unstable (or zero) modes, None when not known."""
+        """The stability verdict, from the stiffness's inertia.
+
+        Returns
+        -------
+        bool or None
+            True for a positive definite stiffness, False with unstable (or zero) modes, None when
+            not known (``negative`` is -1).
+
+        Examples
+        --------
+        >>> from weingarten.certificate import Certificate
+        >>> nan, inf = float("nan"), float("inf")
+        >>> Certificate(inf, nan, nan, 0.0, negative=2, zero=0, linear=False).stable  # a saddle
+        False
+        >>> print(Certificate(nan, nan, nan, 0.0, negative=-1, zero=-1, linear=False).stable)
+        None
+        """
         if self.negative < 0:
             return None
         return self.negative == 0 and self.zero == 0
 
 
-#: inertia(): a factorisation with zero or non-finite pivots is checked by dense eigenvalues up to this size
+#: inertia(): a factorisation with zero or non-finite pivots is checked by dense eigenvalues up to
+#: this size
 DENSE_INERTIA = 2500
 
 
 def inertia(K, zero_tol: float = 1e-12):
-    """(negative, zero, positive) counts of a symmetric sparse K's eigenvalues (Sylvester's law of inertia) from
-    SuperLU's LU with diagonal pivots in symmetric mode (L D L^T, D = U's diagonal); 'zero' counts those below
-    zero_tol times the largest.  Returns the factorisation too.
+    """Return the counts of a symmetric sparse K's negative, zero and positive eigenvalues.
 
-    Diagonal pivoting without 2 x 2 blocks (no Bunch-Kaufman in scipy's sparse solvers) is not reliable once a
-    pivot vanishes: an indefinite K with zero diagonal entries (a film's free edge moving in its plane: the
-    dense eigenvalues 8 negative, 2 zero, 98 positive) read 2 negative and 100 zero pivots.  So a factorisation
-    with a zero or non-finite pivot is replaced by K's dense eigenvalues up to DENSE_INERTIA unknowns (lu is then
-    None), and refused (RuntimeError) above."""
+    Sylvester's law of inertia, from SuperLU's LU with diagonal pivots in symmetric mode (L D L^T, D
+    = U's diagonal); 'zero' counts those below zero_tol times the largest.  Returns the
+    factorisation too.
+
+    Diagonal pivoting without 2 x 2 blocks (no Bunch-Kaufman in scipy's sparse solvers) is not
+    reliable once a pivot vanishes: an indefinite K with zero diagonal entries (a film's free edge
+    moving in its plane: the dense eigenvalues 8 negative, 2 zero, 98 positive) read 2 negative and
+    100 zero pivots. So a factorisation with a zero or non-finite pivot is replaced by K's dense
+    eigenvalues up to DENSE_INERTIA unknowns (lu is then None), and refused (RuntimeError) above.
+
+    Parameters
+    ----------
+    K : scipy.sparse matrix, shape (m, m)
+        The symmetric matrix.
+    zero_tol : float, default 1e-12
+        Pivots (or eigenvalues) at most this times the largest in magnitude count as zero.
+
+    Returns
+    -------
+    negative : int
+        The number of negative eigenvalues.
+    zero : int
+        The number of zero eigenvalues (always 0 when read from the pivots).
+    positive : int
+        The number of positive eigenvalues.
+    lu : scipy.sparse.linalg.SuperLU or None
+        The factorisation, or None where the dense eigenvalues were counted.
+
+    Raises
+    ------
+    RuntimeError
+        Where SuperLU pivoted off the diagonal, finds K exactly singular, or gives zero or
+        non-finite pivots for more than DENSE_INERTIA unknowns.
+
+    Examples
+    --------
+    >>> import scipy.sparse as sps
+    >>> from weingarten.certificate import inertia
+    >>> inertia(sps.diags([2.0, -1.0, 3.0]))[:3]
+    (1, 0, 2)
+    >>> inertia(sps.csr_matrix([[1.0, 1.0], [1.0, 1.0 + 1e-14]]))  # a zero pivot: dense eigenvalues
+    (0, 1, 1, None)
+    """
     K = sps.csc_matrix(K)
     lu = splu(K, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options={"SymmetricMode": True})
     if not (np.array_equal(lu.perm_r, lu.perm_c)):
@@ -113,10 +210,12 @@ def inertia(K, zero_tol: float = 1e-12):
 
 
 def _reduction(net, X, free):
-    """(T, count): the basis of the motions certified, (free coordinates) x (reduced): every free coordinate,
-    except that film nodes (elements.tangent.film_only_nodes: free, touched by film triangles and folds alone,
-    unloaded) move along their vertex normals only: Appendix D's T area + S sum l theta, like a film's area, does
-    not see how the mesh lies in the surface."""
+    """Return (T, count): the basis of the motions certified, (free coordinates) x (reduced).
+
+    Every free coordinate, except that film nodes (elements.tangent.film_only_nodes: free, touched
+    by film triangles and folds alone, unloaded) move along their vertex normals only: Appendix D's
+    T area + S sum l theta, like a film's area, does not see how the mesh lies in the surface.
+    """
     nf = int(free.sum())
     fo = film_only_nodes(net, allow=("folds",)) if len(net.triangles) else np.zeros(0, np.int64)
     if not len(fo):
@@ -145,9 +244,39 @@ def _reduction(net, X, free):
 
 
 def bounded_error(net, X, X_exact) -> float:
-    """The error (m) that :func:`certify`'s bound bounds, against a known equilibrium X_exact: the 2-norm over the
-    free coordinates of X - X_exact, where at film nodes (certified along their normals) only the normal component
-    counts (their tangential place in the surface is the regularisation's, not the answer's)."""
+    """Return the error (m) that :func:`certify` bounds, against a known equilibrium X_exact.
+
+    The 2-norm over the free coordinates of X - X_exact, where at film nodes (certified along their
+    normals) only the normal component counts (their tangential place in the surface is the
+    regularisation's, not the answer's).
+
+    Parameters
+    ----------
+    net : Net
+        The net.
+    X : array_like, shape (n, 3)
+        The state certified (m).
+    X_exact : array_like, shape (n, 3)
+        The exact equilibrium (m).
+
+    Returns
+    -------
+    float
+        The error (m).
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> from weingarten.certificate import certify
+    >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, -0.24]]  # exact: z4 = -0.25 m
+    >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0).fix([0, 1, 2, 3])
+    >>> net.loads[4] = [0, 0, -1.0]
+    >>> r = [[0, 0, 0]] * 4 + [[0, 0, -0.04]]  # its out-of-balance force (N)
+    >>> from weingarten.certificate import bounded_error
+    >>> exact = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, -0.25]]
+    >>> round(bounded_error(net, X, exact), 6) <= round(certify(net, X, r).bound, 6)
+    True
+    """
     X, X_exact = np.asarray(X, float), np.asarray(X_exact, float)
     free = ~net.fixed.reshape(-1)
     T, _ = _reduction(net, X, free)
@@ -155,15 +284,58 @@ def bounded_error(net, X, X_exact) -> float:
 
 
 def certify(net, X, residuals=None, eigen: str = "auto") -> Certificate:
-    """The certificate of the state X (n, 3) m of ``net`` with out-of-balance forces ``residuals`` (n, 3) N (zero
-    at held coordinates).  X may be a :class:`~weingarten.result.Result` (its nodes and residuals; its
-    ``certificate`` is set).
+    """Return the certificate of the state X of ``net`` with out-of-balance forces ``residuals``.
 
-    eigen: how the lowest eigenpairs of a symmetric stiffness are found: 'shift-invert' (one sparse factorisation,
-    whose pivots also give the inertia), 'lobpcg' (no factorisation: LOBPCG preconditioned by a V-cycle of our
-    multigrid, :mod:`weingarten.solvers.amg`; stability then read from its smallest eigenvalue, resolved from 0 by
-    its residual), or 'auto': 'lobpcg' from LOBPCG_FROM free coordinates, where a factorisation would cost more
-    than the multigrid solve it certifies."""
+    X may be a :class:`~weingarten.result.Result` (its nodes and residuals; its ``certificate`` is
+    set). A net with a group Newton cannot handle gets a certificate of NaNs that says so; a
+    symmetric stiffness that is not positive definite, an infinite bound; a stiffness that is not
+    symmetric, a first-order bound from its singular values and no stability verdict; a constrained
+    net, the stability on the constraints' tangent space and the bound of the KKT system (module
+    docstring).
+
+    Parameters
+    ----------
+    net : Net
+        The net.
+    X : array_like, shape (n, 3), or Result
+        The state (m), or a solver's Result.
+    residuals : array_like, shape (n, 3), optional
+        The out-of-balance forces (N), zero at held coordinates; needed unless X is a Result.
+    eigen : {'auto', 'shift-invert', 'lobpcg'}, default 'auto'
+        How the lowest eigenpairs of a symmetric stiffness are found: 'shift-invert' (one sparse
+        factorisation, whose pivots also give the inertia), 'lobpcg' (no factorisation: LOBPCG
+        preconditioned by a V-cycle of our multigrid, :mod:`weingarten.solvers.amg`; stability then
+        read from its smallest eigenvalue, resolved from 0 by its residual), or 'auto': 'lobpcg'
+        from LOBPCG_FROM free coordinates, where a factorisation would cost more than the multigrid
+        solve it certifies.
+
+    Returns
+    -------
+    Certificate
+        The bound, the eigenvalue it used, the inertia and a note on how it was found.
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``eigen``, or no residuals with X not a Result.
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> from weingarten.certificate import certify
+    >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, -0.24]]  # exact: z4 = -0.25 m
+    >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0).fix([0, 1, 2, 3])
+    >>> net.loads[4] = [0, 0, -1.0]
+    >>> r = [[0, 0, 0]] * 4 + [[0, 0, -0.04]]  # its out-of-balance force (N)
+    >>> c = certify(net, X, r)
+    >>> round(c.bound, 6), c.lambda_min, round(c.residual_norm, 6), c.negative, c.zero
+    (0.01, 4.0, 0.04, 0, 0)
+    >>> c.note
+    'exact (a linear net); the 2 lowest eigenvalues resolved'
+    >>> result = wg.newton(net)
+    >>> certify(net, result) is result.certificate
+    True
+    """
     if eigen not in ("auto", "shift-invert", "lobpcg"):
         raise ValueError(
             f"certify: eigen must be 'auto', 'shift-invert' or 'lobpcg', got {eigen!r}"
@@ -265,11 +437,14 @@ def certify(net, X, residuals=None, eigen: str = "auto") -> Certificate:
 
 
 def _lobpcg_certificate(K, r, rn, linear, where):
-    """The certificate of a symmetric K from LOBPCG (k = MODES + 1 lowest eigenpairs, preconditioned by a
-    V-cycle of our multigrid on K, applied three columns at a time): positive definite when the smallest
-    eigenvalue less its residual is positive (the inertia is not counted: LOBPCG is trusted to have found the
-    smallest, which a factorisation would prove); None where K has a non-positive diagonal entry (then no
-    multigrid: the caller factorises)."""
+    """Return the certificate of a symmetric K from LOBPCG, or None where the caller must factorise.
+
+    k = MODES + 1 lowest eigenpairs, preconditioned by a V-cycle of our multigrid on K, applied
+    three columns at a time: positive definite when the smallest eigenvalue less its residual is
+    positive (the inertia is not counted: LOBPCG is trusted to have found the smallest, which a
+    factorisation would prove); None where K has a non-positive diagonal entry, or its multigrid
+    hierarchy fails (then no multigrid: the caller factorises).
+    """
     from scipy.sparse.linalg import lobpcg
 
     K = sps.csr_matrix(K)
@@ -319,8 +494,8 @@ def _lobpcg_certificate(K, r, rn, linear, where):
             -1,
             -1,
             linear,
-            f"LOBPCG's smallest eigenvalue {w[0]:.3g} is not resolved from 0 (residual {eta[0]:.2g})"
-            f"{where}: stability not known, no bound",
+            f"LOBPCG's smallest eigenvalue {w[0]:.3g} is not resolved from 0 (residual "
+            f"{eta[0]:.2g}){where}: stability not known, no bound",
         )
     kk = k - 1
     c = V[:, :kk].T @ r
@@ -341,12 +516,15 @@ def _lobpcg_certificate(K, r, rn, linear, where):
 
 
 def _split_bound(A, b, symmetric: bool, lu):
-    """(bound, lambda_min, eta, k, note): ||A^-1 b||_2 bounded by the mode split over the k = MODES modes of A
-    nearest singular.  Symmetric A (definite, or a KKT matrix): its eigenpairs nearest 0 (shift-invert Lanczos),
-    each |lambda| lowered by its residual eta = ||A v - lambda v|| (Bauer-Fike); otherwise the singular triplets:
-    the right singular vectors v from A^T A (shift-invert by A^-1 A^-T, one LU), u = A v / sigma, sigma^2 lowered
-    by the residual of A^T A.  A^-1 b = sum v_i (u_i . b) / sigma_i; the k modes exactly, the rest of b over the
-    (k+1)-th value's lower bound.  lambda_min: the smallest |lambda| or sigma found."""
+    """Return (bound, lambda_min, eta, k, note): ||A^-1 b||_2 bounded by the mode split.
+
+    The split is over the k = MODES modes of A nearest singular.  Symmetric A (definite, or a KKT
+    matrix): its eigenpairs nearest 0 (shift-invert Lanczos), each |lambda| lowered by its residual
+    eta = ||A v - lambda v|| (Bauer-Fike); otherwise the singular triplets: the right singular
+    vectors v from A^T A (shift-invert by A^-1 A^-T, one LU), u = A v / sigma, sigma^2 lowered by
+    the residual of A^T A.  A^-1 b = sum v_i (u_i . b) / sigma_i; the k modes exactly, the rest of b
+    over the (k+1)-th value's lower bound.  lambda_min: the smallest |lambda| or sigma found.
+    """
     m = A.shape[0]
     k = min(MODES, m - 1)
     nb = float(np.linalg.norm(b))
@@ -416,14 +594,18 @@ def _split_bound(A, b, symmetric: bool, lu):
 
 
 def _constrained(C, X, K, G, T, f, GF, mu, symmetric, where):
-    """The certificate of a constrained net: the stability on the constraints' tangent space (the inertia of
-    K + rho G^T G) and the error bound of the linearised KKT system
+    """Return the certificate of a constrained net.
 
-        [[K, G^T], [G, 0]] [dx; -dmu] = [R; -c]      (R = f + G^T mu, least-squares mu; c the constraints' values)
+    The stability on the constraints' tangent space (the inertia of K + rho G^T G) and the error
+    bound of the linearised KKT system::
 
-    whose solution bounds ||dx||_2 <= ||(dx, dmu)||_2 by the mode split (:func:`_split_bound`); G's rows scaled
-    to the stiffness (the constraints in units of force, the multipliers' steps in metres), which changes dmu's
-    units but not dx."""
+        [[K, G^T], [G, 0]] [dx; -dmu] = [R; -c]      (R = f + G^T mu, least-squares mu;
+                                                      c the constraints' values)
+
+    whose solution bounds ||dx||_2 <= ||(dx, dmu)||_2 by the mode split (:func:`_split_bound`); G's
+    rows scaled to the stiffness (the constraints in units of force, the multipliers' steps in
+    metres), which changes dmu's units but not dx.
+    """
     nan = float("nan")
     names = ", ".join(g.NAME for g in C.groups)
     R = T.T @ (f + GF.T @ mu)
@@ -468,8 +650,9 @@ def _constrained(C, X, K, G, T, f, GF, mu, symmetric, where):
     if neg > 0 or zero > 0:
         bound = float("inf")
     elif not np.isfinite(bound):
-        # stable on the tangent space, yet the KKT matrix is singular: G is rank deficient (redundant constraints,
-        # e.g. every side of a closed chain of equal bars); dx is still determined, the split over (dx, dmu) is not
+        # stable on the tangent space, yet the KKT matrix is singular: G is rank deficient
+        # (redundant constraints, e.g. every side of a closed chain of equal bars); dx is still
+        # determined, the split over (dx, dmu) is not
         return Certificate(
             nan,
             low,
@@ -478,8 +661,8 @@ def _constrained(C, X, K, G, T, f, GF, mu, symmetric, where):
             neg,
             zero,
             False,
-            f"{verdict}{where}; not available: the KKT matrix is singular to rounding (smallest |lambda| "
-            f"{low:.2g}: redundant constraints?)",
+            f"{verdict}{where}; not available: the KKT matrix is singular to rounding (smallest "
+            f"|lambda| {low:.2g}: redundant constraints?)",
         )
     return Certificate(
         bound,
@@ -493,5 +676,6 @@ def _constrained(C, X, K, G, T, f, GF, mu, symmetric, where):
     )
 
 
-# Result.certificate computes this module's certificate (weingarten.result cannot import it: see result.CERTIFY)
+# Result.certificate computes this module's certificate (weingarten.result cannot import it: see
+# result.CERTIFY)
 set_certifier(certify)

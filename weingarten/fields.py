@@ -1,9 +1,17 @@
-"""The measured fields a scene or a result carries, with what each is and its SI unit: the colour bars of the
-pictures and the field names of output files read from here.  Lengths in m, stresses (membrane forces per length)
-in N/m, pressures and loads per area in N/m^2, curvatures in 1/m.  A net's metric a_ab = r_,a . r_,b is per unit
-step of the net's coordinates (one spring), so in m^2.
+r"""The measured fields a scene or a result carries, with what each is and its SI unit.
 
-    quantities.label("sigma_II")   # 'minor principal stress $\\sigma_{II}$ (N/m)'
+The colour bars of the pictures and the field names of output files read from here.  Lengths in m,
+stresses (membrane forces per length) in N/m, pressures and loads per area in N/m^2, curvatures in
+1/m.  A net's metric a_ab = r_,a . r_,b is per unit step of the net's coordinates (one spring), so
+in m^2.  :data:`FIELDS` maps each name to (what it is, in matplotlib's mathtext; unit).
+
+Examples
+--------
+>>> from weingarten import fields
+>>> print(fields.label("sigma_II"))
+minor principal stress $\sigma_{II}$ (N/m)
+>>> fields.FIELDS["H"]
+('mean curvature $H$', '1/m')
 """
 
 from __future__ import annotations
@@ -41,7 +49,30 @@ FIELDS = {
 
 
 def label(name: str) -> str:
-    """The colour-bar label of a field: what it is and its unit.  KeyError for a field nobody described (the
-    tests hold every scene's fields to this table)."""
+    """Return the colour-bar label of a field: what it is and its unit.
+
+    Parameters
+    ----------
+    name : str
+        The field's name, a key of :data:`FIELDS`.
+
+    Returns
+    -------
+    str
+        ``"<what it is> (<unit>)"``, with ``(dimensionless)`` for a unit of ``"1"``.
+
+    Raises
+    ------
+    KeyError
+        For a field nobody described (the tests hold every scene's fields to this table).
+
+    Examples
+    --------
+    >>> from weingarten.fields import label
+    >>> label("residual")
+    'out-of-balance force at the node (N)'
+    >>> label("patch_dP")
+    '$|P_{after}/P_{before} - 1|$ per patch (dimensionless)'
+    """
     what, unit = FIELDS[name]
     return f"{what} ({unit})" if unit != "1" else f"{what} (dimensionless)"

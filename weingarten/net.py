@@ -1,43 +1,66 @@
 """Net: nodes, supports and loads, plus the element groups present; validation; JSON in and out.
 
-Units: positions in m, tension coefficients q in N/m, isotropic stress T in N/m, weight w and pressure p in
-N/m^2, nodal loads in N.
+Units: positions in m, tension coefficients q in N/m, isotropic stress T in N/m, weight w and
+pressure p in N/m^2, nodal loads in N.
 
-The element groups (:mod:`weingarten.elements`: springs, films, folds, cables, bars, slides, volume, ...)
-each own their fields; ``Net(nodes, springs=..., q=..., triangles=..., triangle_stress=...)`` hands every
-keyword to the group that owns it, and ``net.q`` or ``net.triangles`` read (and set) the group's field
-(an empty array where the group is absent).
+The element groups (:mod:`weingarten.elements`: springs, films, folds, cables, bars, slides,
+volume, ...) each own their fields; ``Net(nodes, springs=..., q=..., triangles=...,
+triangle_stress=...)`` hands every keyword to the group that owns it, and ``net.q`` or
+``net.triangles`` read (and set) the group's field (an empty array where the group is absent).
 
 JSON format (``"format": "weingarten-net"``, ``"version": 1``)::
 
     {
       "format": "weingarten-net", "version": 1,
       "nodes": [[x, y, z], ...],
-      "fixed": [i, ...] or [[i, "xz"], ...],       fully fixed nodes, or fixed in some coordinates
-      "loads": [[i, fx, fy, fz], ...],             prescribed nodal forces
-      "springs": [[i, j, q], ...],                 zero-length springs, q > 0 (ties) or q < 0 (struts)
-      "triangles": [[i, j, k], ...],               soap-film triangles
-      "triangle_stress": T or [T, ...],            isotropic stress per triangle (tension +)
-      "triangle_weight": w or [w, ...],            own weight per unit area (downwards, -z)
-      "triangle_pressure": p or [p, ...],          pressure along the triangle normal (x_j-x_i) x (x_k-x_i)
-      "stress_law": {"kind": "constant"}           or {"kind": "own-weight", "T0": .., "w": .., "z0": ..}:
-                                                   T(z) = T0 + w (z - z0) at the triangle's centroid
-      "pressure_law": {"kind": "constant"}         or {"kind": "hydrostatic", "p0": .., "gamma": .., "z0": ..}:
-                                                   p(z) = p0 + gamma (z - z0) at the centroid (a fill, Figures 9-10)
-      "folds": [[i, j, k, l], ...],                Appendix D folds: edge i-j between triangles (i,j,k), (j,i,l)
-      "fold_S": S or [S, ...],                     tension S theta along each fold (N)
-      "cables": [[i, j, T], ...],                  constant-tension cable segments (N), nodes slide along them
-      "bars": [[i, j, L0], ...],                   length constraints (m), tension a multiplier
-      "bar_stiffness": kb or [kb, ...]             augmented-Lagrangian penalty (N/m), default 100 x max q;
-                                                   raised to 10 |t|/L0 as the multiplier t grows
-      "elastic_bars": [[i, j, L0, EA], ...],       elastic bars: tension EA (L - L0)/L0 (N)
-      "slide": [{"node": i, "plane": [nx, ny, nz, d]}, {"node": i, "sphere": [cx, cy, cz, r]},
+      "fixed": [i, ...] or [[i, "xz"], ...],   fully fixed nodes, or fixed in some coordinates
+      "loads": [[i, fx, fy, fz], ...],         prescribed nodal forces
+      "springs": [[i, j, q], ...],             zero-length springs, q > 0 (ties) or q < 0 (struts)
+      "triangles": [[i, j, k], ...],           soap-film triangles
+      "triangle_stress": T or [T, ...],        isotropic stress per triangle (tension +)
+      "triangle_weight": w or [w, ...],        own weight per unit area (downwards, -z)
+      "triangle_pressure": p or [p, ...],      pressure along the triangle normal
+                                               (x_j-x_i) x (x_k-x_i)
+      "stress_law": {"kind": "constant"} or
+                    {"kind": "own-weight", "T0": .., "w": .., "z0": ..}:
+                                               T(z) = T0 + w (z - z0) at the triangle's centroid
+      "pressure_law": {"kind": "constant"} or
+                      {"kind": "hydrostatic", "p0": .., "gamma": .., "z0": ..}:
+                                               p(z) = p0 + gamma (z - z0) at the centroid
+                                               (a fill, Figures 9-10)
+      "folds": [[i, j, k, l], ...],            Appendix D folds: edge i-j between triangles
+                                               (i,j,k), (j,i,l)
+      "fold_S": S or [S, ...],                 tension S theta along each fold (N)
+      "cables": [[i, j, T], ...],              constant-tension cable segments (N), nodes slide
+                                               along them
+      "bars": [[i, j, L0], ...],               length constraints (m), tension a multiplier
+      "bar_stiffness": kb or [kb, ...],        augmented-Lagrangian penalty (N/m), default
+                                               100 x max q; raised to 10 |t|/L0 as the
+                                               multiplier t grows
+      "elastic_bars": [[i, j, L0, EA], ...],   elastic bars: tension EA (L - L0)/L0 (N)
+      "slide": [{"node": i, "plane": [nx, ny, nz, d]},
+                {"node": i, "sphere": [cx, cy, cz, r]},
                 {"node": i, "line": [px, py, pz, dx, dy, dz]}, ...],
       "curves": [{"points": [[x, y, z], ...], "nodes": [i, ...]}, ...],
-                                                   nodes sliding on polylines (closed ones repeat the first point)
+                                               nodes sliding on polylines (closed ones repeat
+                                               the first point)
       "volume": {"triangles": [[i, j, k], ...] or "all", "target": V0}
-                                                   prescribed enclosed volume (m^3); the pressure is its multiplier
+                                               prescribed enclosed volume (m^3); the pressure
+                                               is its multiplier
     }
+
+Examples
+--------
+>>> import weingarten as wg
+>>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+>>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0)
+>>> net.fix([0, 1, 2, 3])
+<Net: 5 nodes, 4 springs>
+>>> d = net.to_dict()
+>>> d["fixed"], d["springs"][0]
+([0, 1, 2, 3], [0, 4, 1.0])
+>>> wg.Net.from_dict(d).fixed.sum()  # held coordinates
+np.int64(12)
 """
 
 from __future__ import annotations
@@ -59,7 +82,8 @@ from weingarten.topology import as_faces, orient_faces, spring_edges, triangulat
 
 FORMAT = "weingarten-net"
 VERSION = 1
-#: every key a net's JSON object may hold (the groups' JSON_KEYS and the net's own); any other is an error
+#: every key a net's JSON object may hold (the groups' JSON_KEYS and the net's own); any other is an
+#: error
 JSON_KEYS = ("format", "version", "nodes", "fixed", "loads") + tuple(
     k for g in GROUPS.values() for k in g.JSON_KEYS
 )
@@ -77,8 +101,53 @@ def _empty(owner: str):
 class Net:
     """A form-finding model: nodes, supports (fixed coordinates) and loads, plus its element groups.
 
-    ``Net(nodes, fixed=None, loads=None, groups=(), **fields)``: ``fields`` are the groups' fields by name
-    (``springs``, ``q``, ``triangles``, ``triangle_stress``, ``folds``, ``cables``, ``bars``, ...)."""
+    The groups' fields are given by name as keywords (``springs``, ``q``, ``triangles``,
+    ``triangle_stress``, ``folds``, ``cables``, ``bars``, ...: :mod:`weingarten.elements`), and read
+    and set as attributes; a field of a group the net does not have reads as that group's empty
+    value. A group is kept when it has elements or features.
+
+    Parameters
+    ----------
+    nodes : array_like, shape (n, 3)
+        The node positions (m).
+    fixed : array_like of bool, shape (n, 3), optional
+        The held coordinates (copied; default: none).
+    loads : array_like, shape (n, 3), optional
+        Prescribed nodal forces (N; default: zero).
+    groups : iterable of Group, default ()
+        Element groups already built (as :meth:`from_dict` builds them).
+    **fields
+        The groups' fields by name.
+
+    Attributes
+    ----------
+    nodes : numpy.ndarray, shape (n, 3)
+        The node positions (m).
+    fixed : numpy.ndarray of bool, shape (n, 3)
+        The held coordinates.
+    loads : numpy.ndarray, shape (n, 3)
+        The nodal loads (N).
+    groups : dict
+        The element groups present, by name, in driver order.
+
+    Raises
+    ------
+    ValueError
+        For nodes, fixed or loads that are not numbers of shape (n, 3), or a group's field that is
+        malformed.
+    TypeError
+        For a keyword that is no group's field (with the nearest field's name).
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+    >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0)
+    >>> net
+    <Net: 5 nodes, 4 springs>
+    >>> net.q, net.triangles.shape  # a field of an absent group: its empty value
+    (array([1., 1., 1., 1.]), (0, 3))
+    """
 
     def __init__(self, nodes, fixed=None, loads=None, groups=(), **fields):
         d = self.__dict__
@@ -121,6 +190,13 @@ class Net:
 
     # ------------------------------------------------------------------ the groups' fields
     def __getattr__(self, name):
+        """Return a group's field, or a copy of its empty value where the group is absent.
+
+        Raises
+        ------
+        AttributeError
+            For a name that is no group's field.
+        """
         groups = self.__dict__.get("groups")
         owner = FIELD_OWNER.get(name)
         if groups is None or owner is None:
@@ -132,6 +208,7 @@ class Net:
         return getattr(g, name)
 
     def __setattr__(self, name, value):
+        """Set a group's field (creating the group where it is absent), or an ordinary attribute."""
         owner = FIELD_OWNER.get(name)
         if owner is None:
             object.__setattr__(self, name, value)
@@ -139,7 +216,37 @@ class Net:
         self.group(owner, create=True).set(name, value)
 
     def group(self, name: str, create: bool = False):
-        """The group of that name (None when absent; a new, empty one with ``create``)."""
+        """Return the element group of that name.
+
+        Parameters
+        ----------
+        name : str
+            The group's name (``"springs"``, ``"films"``, ``"bars"``, ...).
+        create : bool, default False
+            Create a new, empty group when the net has none.
+
+        Returns
+        -------
+        Group or None
+            The group; None when absent and not created.
+
+        Raises
+        ------
+        KeyError
+            With ``create``, for a name that is no group's.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0)
+        >>> net.group("springs")
+        <Springs: 4 springs>
+        >>> print(net.group("films"))
+        None
+        >>> net.group("bars", create=True)
+        <Bars: 0 bars>
+        """
         g = self.groups.get(name)
         if g is None and create:
             g = GROUPS[name](self.n_nodes)
@@ -149,7 +256,31 @@ class Net:
         return g
 
     def update(self, **fields) -> Net:
-        """Set fields of one or more groups together (e.g. ``folds=F, fold_S=S``)."""
+        """Set fields of one or more groups together (e.g. ``folds=F, fold_S=S``).
+
+        Parameters
+        ----------
+        **fields
+            The fields by name, as for :class:`Net`.
+
+        Returns
+        -------
+        Net
+            The net itself.
+
+        Raises
+        ------
+        TypeError
+            For a name that is no group's field (before any field is set).
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0)
+        >>> net.update(q=[1.0, 2.0, 3.0, 4.0]).q
+        array([1., 2., 3., 4.])
+        """
         for k in fields:
             if k not in FIELD_OWNER:
                 raise TypeError(f"update: unknown field {k!r}")
@@ -160,10 +291,51 @@ class Net:
     # ------------------------------------------------------------------ construction helpers
     @property
     def n_nodes(self) -> int:
+        """The number of nodes.
+
+        Returns
+        -------
+        int
+            The number of rows of ``nodes``.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0)
+        >>> net.n_nodes
+        5
+        """
         return len(self.nodes)
 
     def fix(self, nodes, coords: str = "xyz") -> Net:
-        """Hold the given nodes in the given coordinates ('xyz', 'z', 'xy', ...)."""
+        """Hold the given nodes in the given coordinates ('xyz', 'z', 'xy', ...).
+
+        Parameters
+        ----------
+        nodes : int or array_like of int
+            The nodes to hold.
+        coords : str, default 'xyz'
+            The coordinates held, from 'x', 'y' and 'z'.
+
+        Returns
+        -------
+        Net
+            The net itself.
+
+        Raises
+        ------
+        ValueError
+            For a node out of range, or a letter in ``coords`` other than x, y and z.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0)
+        >>> net.fix([0, 1, 2, 3]).fix(4, "z").fixed[4].tolist()
+        [False, False, True]
+        """
         cols = ["xyz".index(c) for c in coords]
         idx = np.atleast_1d(np.asarray(nodes, dtype=np.int64))
         self._check_nodes("fixed", idx)
@@ -178,11 +350,70 @@ class Net:
         return self
 
     def slide_on_plane(self, nodes, normal, point) -> Net:
-        """Let the nodes slide on the plane through ``point`` with normal ``normal`` (Figure 16)."""
+        """Let the nodes slide on the plane through ``point`` with normal ``normal`` (Figure 16).
+
+        Parameters
+        ----------
+        nodes : int or array_like of int
+            The sliding nodes.
+        normal : array_like, shape (3,)
+            The plane's normal (any non-zero length).
+        point : array_like, shape (3,)
+            A point on the plane (m).
+
+        Returns
+        -------
+        Net
+            The net itself.
+
+        Raises
+        ------
+        ValueError
+            For a node out of range, or a normal that is not a finite non-zero 3-vector.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0)
+        >>> net.slide_on_plane([0, 1], normal=[0, 0, 2], point=[0, 0, 0])
+        <Net: 5 nodes, 4 springs, 2 slide constraints>
+        >>> net.features
+        ('springs', 'slide')
+        """
         return self._slide(nodes, "plane", plane_params(normal, point))
 
     def slide_on_sphere(self, nodes, centre, radius) -> Net:
-        """Let the nodes slide on the sphere |x - centre| = radius."""
+        """Let the nodes slide on the sphere |x - centre| = radius.
+
+        Parameters
+        ----------
+        nodes : int or array_like of int
+            The sliding nodes.
+        centre : array_like, shape (3,)
+            The sphere's centre (m).
+        radius : float
+            Its radius (m), > 0.
+
+        Returns
+        -------
+        Net
+            The net itself.
+
+        Raises
+        ------
+        ValueError
+            For a centre that is not a finite 3-vector, a radius that is not finite and positive, or
+            a node out of range.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0)
+        >>> net.slide_on_sphere(4, centre=[0.5, 0.5, 1.0], radius=1.0)
+        <Net: 5 nodes, 4 springs, 1 slide constraints>
+        """
         c = np.asarray(centre, float)
         if (
             c.shape != (3,)
@@ -190,19 +421,78 @@ class Net:
             or not (np.isfinite(radius) and radius > 0)
         ):
             raise ValueError(
-                f"slide_on_sphere: need a finite centre and a radius > 0, got {centre!r}, {radius!r}"
+                f"slide_on_sphere: need a finite centre and "
+                f"a radius > 0, got {centre!r}, {radius!r}"
             )
         return self._slide(nodes, "sphere", [*c, float(radius)])
 
     def slide_on_curve(self, nodes, points, closed: bool = False) -> Net:
-        """Let the nodes slide along the polyline through ``points`` ((k, 3) m; ``closed``: back to the first)."""
+        """Let the nodes slide along the polyline through ``points``.
+
+        Parameters
+        ----------
+        nodes : int or array_like of int
+            The sliding nodes.
+        points : array_like, shape (k, 3)
+            The polyline's points (m), k >= 2.
+        closed : bool, default False
+            Close the polyline back to its first point.
+
+        Returns
+        -------
+        Net
+            The net itself.
+
+        Raises
+        ------
+        ValueError
+            For a node out of range, points that are not (k, 3) finite numbers with k >= 2, or a
+            segment of zero length.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0)
+        >>> net.slide_on_curve([0, 1], [[0, 0, 0], [1, 0, 0], [1, 1, 0]])
+        <Net: 5 nodes, 4 springs, 2 curve constraints>
+        """
         idx = np.atleast_1d(np.asarray(nodes, dtype=np.int64))
         self._check_nodes("slide_on_curve", idx)
         self.group("curves", create=True).add(idx, points, closed)
         return self
 
     def slide_on_line(self, nodes, point, direction) -> Net:
-        """Let the nodes slide along the straight line through ``point`` along ``direction``."""
+        """Let the nodes slide along the straight line through ``point`` along ``direction``.
+
+        Parameters
+        ----------
+        nodes : int or array_like of int
+            The sliding nodes.
+        point : array_like, shape (3,)
+            A point on the line (m).
+        direction : array_like, shape (3,)
+            The line's direction (any non-zero length).
+
+        Returns
+        -------
+        Net
+            The net itself.
+
+        Raises
+        ------
+        ValueError
+            For a point or direction that is not a 3-vector (or not finite, or a zero direction), or
+            a node out of range.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0)
+        >>> net.slide_on_line(4, point=[0.5, 0.5, 0], direction=[0, 0, 1]).slide_nodes
+        array([4])
+        """
         p, d = np.asarray(point, float), np.asarray(direction, float)
         if p.shape != (3,) or d.shape != (3,):
             raise ValueError(
@@ -225,31 +515,114 @@ class Net:
         lines=None,
         orient: bool = False,
     ) -> Net:
-        """A net from a polygon mesh (vertices (n, 3) m; faces: sequences of 3 or more vertex indices), nothing held
-        yet (:mod:`weingarten.io.meshes` for the selections and loads).
+        """Return a net from a polygon mesh, nothing held yet.
 
-        springs        'edges' (every side of a face, once), 'quad-edges', 'diagonals' (of the quads) or 'none'
-        q              tension coefficient (N/m): a number, one per spring (in ``meshes.spring_edges`` order) or
-                       ("length", q0): q0 L / mean L
-        film           isotropic stress T (N/m) of film triangles on the faces, one number or one per face
-        weight         own weight w (N/m^2) per unit area, downwards, following the geometry (film triangles with
-                       T = 0 where ``film`` is not given: own weight on a springs-only net)
-        pressure       p (N/m^2) along each face's normal (its vertex order)
-        folds          S (N) of Appendix D folds on every interior edge of the triangles
-        triangulation  'fan' (quads along the shorter diagonal, n-gons fanned from their first vertex) or
-                       'centroid' (faces of 4 or more vertices split about a new node at their centroid)
-        lines          extra spring edges (m, 2) (OBJ ``l`` records)
-        orient         orient the faces consistently first (each connected part following its first face)"""
+        Nothing is held: :mod:`weingarten.io.meshes` has the selections and loads.  The springs join
+        the faces' vertices by rule; film, weight, pressure and folds put triangles on the faces
+        (:func:`weingarten.topology.triangulate`).
+
+        Parameters
+        ----------
+        vertices : array_like, shape (n, 3)
+            The mesh's vertices (m).
+        faces : array_like
+            Sequences of 3 or more vertex indices (or an (f, k) array of faces of one size).
+        springs : {'edges', 'quad-edges', 'diagonals', 'none'}, default 'edges'
+            Which springs: every side of a face, once; the sides of the quads; the quads' diagonals;
+            none (:func:`weingarten.topology.spring_edges`).
+        q : float, array_like or tuple, default 1.0
+            Tension coefficient (N/m): a number, one per spring (in
+            :func:`~weingarten.topology.spring_edges` order; with ``lines``, the sorted union), or
+            ``("length", q0)``: q0 L / mean L.
+        film : float or array_like, optional
+            Isotropic stress T (N/m) of film triangles on the faces, one number or one per face.
+        weight : float or array_like, optional
+            Own weight w (N/m^2) per unit area, downwards, following the geometry, one number or one
+            per face (film triangles with T = 0 where ``film`` is not given: own weight on a
+            springs-only net).
+        pressure : float or array_like, optional
+            Pressure p (N/m^2) along each face's normal (its vertex order), one number or one per
+            face.
+        folds : float or array_like, optional
+            Tension S (N) of Appendix D folds on every interior edge of the triangles, one number or
+            one per fold.
+        triangulation : {'fan', 'centroid'}, default 'fan'
+            'fan': quads along the shorter diagonal, n-gons fanned from their first vertex;
+            'centroid': faces of 4 or more vertices split about a new node at their centroid (needs
+            ``film``).
+        lines : array_like, shape (l, 2), optional
+            Extra spring edges (OBJ ``l`` records).
+        orient : bool, default False
+            Orient the faces consistently first (each connected part following its first face).
+
+        Returns
+        -------
+        Net
+            The net (its nodes: the vertices, then any centroid nodes).
+
+        Raises
+        ------
+        ValueError
+            For vertices not of shape (n, 3); a face of fewer than 3 vertices, or referring to a
+            vertex the mesh does not have (lines too); vertices on no face or line (nothing would
+            hold them: drop them first, :func:`weingarten.topology.drop_unused`);
+            ``triangulation='centroid'`` without ``film`` (the centroid nodes would be held by
+            nothing); a value per item of the wrong count (:func:`per_item`); an unknown spring
+            rule, or an unknown triangulation where triangles are made. With ``orient``: faces that
+            cannot be oriented consistently (:func:`weingarten.topology.orient`).
+
+        Examples
+        --------
+        >>> from weingarten.net import Net
+        >>> V = [[0, 0, 0], [1, 0, 0], [2, 0, 0], [0, 1, 0], [1, 1, 0], [2, 1, 0]]
+        >>> quads = [[0, 1, 4, 3], [1, 2, 5, 4]]
+        >>> Net.from_mesh(V, quads)
+        <Net: 6 nodes, 7 springs>
+        >>> Net.from_mesh(V, quads, springs="none", film=1.0, folds=0.1)
+        <Net: 6 nodes, 4 triangles, 3 folds>
+        """
         faces = orient_faces(faces) if orient else as_faces(faces)
         return net_from_mesh(
             vertices, faces, springs, q, film, weight, pressure, folds, triangulation, lines
         )
 
     def regularise_film(self, nodes=None, q: float = 0.0) -> Net:
-        """Move these film nodes along their normals only, with zero-length springs of tension coefficient q (N/m;
-        0: the films' mean stress) acting in their tangent planes to keep the triangles sound
-        (:mod:`weingarten.elements.tangent`).  Default nodes: those ``relax(film_tangent="auto")`` picks (touched by
-        film triangles and nothing else, free, not sliding)."""
+        """Move these film nodes along their normals only, held in their tangent planes by springs.
+
+        Zero-length springs of tension coefficient q act in the nodes' tangent planes to keep the
+        triangles sound (:mod:`weingarten.elements.tangent`); the net's ``film_tangent`` group is
+        replaced.
+
+        Parameters
+        ----------
+        nodes : array_like of int, optional
+            The nodes; default: those ``relax(film_tangent="auto")`` picks (touched by film
+            triangles and nothing else, free, not sliding:
+            :func:`weingarten.elements.tangent.film_only_nodes`).
+        q : float, default 0.0
+            The tangent springs' tension coefficient (N/m); 0: the films' mean stress.
+
+        Returns
+        -------
+        Net
+            The net itself.
+
+        Raises
+        ------
+        ValueError
+            For a node out of range.
+
+        Examples
+        --------
+        >>> from weingarten.net import Net
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0.2]]
+        >>> T = [[0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]]
+        >>> film = Net(X, triangles=T, triangle_stress=1.0)
+        >>> film.fix([0, 1, 2, 3]).regularise_film()
+        <Net: 5 nodes, 4 triangles, 1 regularised film nodes>
+        >>> film.tangent_nodes
+        array([4])
+        """
         idx = (
             film_only_nodes(self)
             if nodes is None
@@ -264,14 +637,55 @@ class Net:
         return self
 
     def copy(self) -> Net:
-        """A deep copy (nodes, supports, loads and every group)."""
+        """Return a deep copy (nodes, supports, loads and every group).
+
+        Returns
+        -------
+        Net
+            The copy.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0)
+        >>> other = net.copy().update(q=[2.0, 2.0, 2.0, 2.0])
+        >>> net.q, other.q
+        (array([1., 1., 1., 1.]), array([2., 2., 2., 2.]))
+        """
         import copy
 
         return copy.deepcopy(self)
 
     def enclose_volume(self, triangles=None, target=None) -> Net:
-        """Prescribe the volume enclosed by ``triangles`` (default: all, consistently oriented); the
-        pressure becomes its Lagrange multiplier. ``target`` defaults to the current volume (m^3)."""
+        """Prescribe the volume enclosed by ``triangles``; the pressure is its Lagrange multiplier.
+
+        Parameters
+        ----------
+        triangles : array_like, shape (t, 3), optional
+            The enclosing triangles (default: the net's film triangles, consistently oriented).
+        target : float, optional
+            The volume (m^3); default: the current volume.
+
+        Returns
+        -------
+        Net
+            The net itself.
+
+        Raises
+        ------
+        ValueError
+            When there are no triangles, or the target is not finite or is zero.
+
+        Examples
+        --------
+        >>> from weingarten.net import Net
+        >>> X = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]]
+        >>> T = [[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]]  # a tetrahedron, outward normals
+        >>> net = Net(X, triangles=T, triangle_stress=1.0).enclose_volume()
+        >>> round(float(net.volume_target), 6)  # m^3
+        0.166667
+        """
         tri = self.triangles if triangles is None else triangles
         self.groups["volume"] = Volume.enclose(self.n_nodes, self.nodes, tri, target)
         self._sort()
@@ -281,24 +695,88 @@ class Net:
         bad = (idx < 0) | (idx >= self.n_nodes)
         if np.any(bad):
             raise ValueError(
-                f"{what}: node {int(idx[np.argmax(bad)])} is out of range (the net has {self.n_nodes} nodes)"
+                f"{what}: node {int(idx[np.argmax(bad)])} is "
+                f"out of range (the net has {self.n_nodes} nodes)"
             )
 
     @property
     def features(self) -> tuple[str, ...]:
-        """The element groups and loads present: the solver compiles code for these only."""
+        """The element groups and loads present: the solver compiles code for these only.
+
+        Returns
+        -------
+        tuple of str
+            The features of the groups, plus ``"loads"`` when a nodal load is not zero, in driver
+            order.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0)
+        >>> net.features
+        ('springs',)
+        >>> net.loads[4] = [0, 0, -1.0]
+        >>> net.features
+        ('springs', 'loads')
+        """
         present = {f for g in self.groups.values() for f in g.features()}
         if np.any(self.loads != 0):
             present.add("loads")
         return tuple(f for f in FEATURES if f in present)
 
     def active_groups(self) -> list:
-        """The groups that need driver code (in driver order)."""
+        """Return the groups that need driver code (in driver order).
+
+        Returns
+        -------
+        list of Group
+            The groups with features.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0)
+        >>> net.active_groups()
+        [<Springs: 4 springs>]
+        """
         return [g for g in self.groups.values() if g.features()]
 
     # ------------------------------------------------------------------ validation
     def validate(self) -> Net:
-        """Raise ValueError naming the element and what is wrong; return self when the net is sound."""
+        """Check the net: raise ValueError naming what is wrong; return the net when sound.
+
+        The groups' defaults that need the rest of the net (fields set after construction) are
+        filled in first.  Every connected part of the net must be held in every direction it moves
+        in, by fixed coordinates or by constraints (otherwise it is a mechanism).
+
+        Returns
+        -------
+        Net
+            The net itself.
+
+        Raises
+        ------
+        ValueError
+            For a net without nodes, a non-finite coordinate or load, an element out of range or
+            unsound (the groups' own checks), or a part of the net that nothing holds (in some
+            direction).
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0)
+        >>> try:
+        ...     net.validate()
+        ... except ValueError as exc:
+        ...     print(exc)
+        nodes [0, 1, 2, 3, 4] form a part of the net that nothing holds it (a mechanism):
+        fix at least one of its nodes
+        >>> net.fix([0, 1, 2, 3]).validate()
+        <Net: 5 nodes, 4 springs>
+        """
         n = self.n_nodes
         if n == 0:
             raise ValueError("the net has no nodes")
@@ -321,7 +799,7 @@ class Net:
         return self
 
     def _check_support(self):
-        """Every connected part must have a support, in each free direction it moves in."""
+        """Check that every connected part has a support, in each free direction it moves in."""
         from scipy.sparse import coo_matrix
         from scipy.sparse.csgraph import connected_components
 
@@ -334,7 +812,8 @@ class Net:
         else:
             ncomp, label = n, np.arange(n)
         # A part is held in every direction when its fixed coordinates cover x, y and z (vectorised:
-        # a per-part count of fixed coordinates); only the others need the directions their constraints hold.
+        # a per-part count of fixed coordinates); only the others need the directions their
+        # constraints hold.
         held = np.stack(
             [np.bincount(label, weights=self.fixed[:, c], minlength=ncomp) > 0 for c in range(3)],
             axis=1,
@@ -356,8 +835,8 @@ class Net:
             more = "" if len(members) <= 5 else f" and {len(members) - 5} more"
             if not dirs:
                 raise ValueError(
-                    f"nodes {head}{more} form a part of the net that nothing holds it (a mechanism): "
-                    f"fix at least one of its nodes"
+                    f"nodes {head}{more} form a part of the net that nothing holds it (a "
+                    f"mechanism): fix at least one of its nodes"
                 )
             M = np.einsum("ki,kj->ij", np.array(dirs), np.array(dirs))
             w_, vec = np.linalg.eigh(M)
@@ -369,12 +848,29 @@ class Net:
                     else f"direction {np.round(e, 3).tolist()}"
                 )
                 raise ValueError(
-                    f"nodes {head}{more} form a part of the net that nothing holds it in {where} (a mechanism): "
-                    f"fix at least one of its nodes in {where}"
+                    f"nodes {head}{more} form a part of the net that nothing holds it in {where} "
+                    f"(a mechanism): fix at least one of its nodes in {where}"
                 )
 
     # ------------------------------------------------------------------ JSON
     def to_dict(self) -> dict:
+        """Return the net as a JSON object (the module docstring's format).
+
+        Returns
+        -------
+        dict
+            ``format``, ``version``, ``nodes`` and ``fixed``; ``loads`` where there are any; and the
+            fields of every group that has elements or features.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0)
+        >>> d = net.fix(0).to_dict()
+        >>> d["format"], d["version"], d["fixed"], d["springs"][1]
+        ('weingarten-net', 1, [0], [1, 4, 1.0])
+        """
         d = {"format": FORMAT, "version": VERSION, "nodes": self.nodes.tolist()}
         fixed = []
         for i in np.flatnonzero(self.fixed.any(axis=1)):
@@ -390,12 +886,68 @@ class Net:
         return d
 
     def to_json(self, path) -> Path:
+        """Write the net to a JSON file (:meth:`to_dict`).
+
+        Parameters
+        ----------
+        path : str or os.PathLike
+            The file to write.
+
+        Returns
+        -------
+        pathlib.Path
+            The path written.
+
+        Examples
+        --------
+        >>> import tempfile
+        >>> from pathlib import Path
+        >>> import weingarten as wg
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0)
+        >>> with tempfile.TemporaryDirectory() as tmp:
+        ...     path = net.fix([0, 1, 2, 3]).to_json(Path(tmp) / "net.json")
+        ...     print(path.name, wg.load_net(path))
+        net.json <Net: 5 nodes, 4 springs>
+        """
         path = Path(path)
         path.write_text(json.dumps(self.to_dict()))
         return path
 
     @classmethod
     def from_dict(cls, d: dict) -> Net:
+        """Return the net of a JSON object (the module docstring's format).
+
+        Parameters
+        ----------
+        d : dict
+            The object; ``format`` and ``version`` may be left out.
+
+        Returns
+        -------
+        Net
+            The net (not validated: :meth:`validate`).
+
+        Raises
+        ------
+        ValueError
+            For an object that is not a dict, another format, a version that is not a positive
+            integer or is newer than this library reads, an unknown key, no ``nodes``, or malformed
+            ``fixed``, ``loads`` or group rows.
+
+        Examples
+        --------
+        >>> from weingarten.net import Net
+        >>> net = Net.from_dict({"nodes": [[0, 0, 0], [1, 0, 0]], "fixed": [0, [1, "yz"]],
+        ...                      "springs": [[0, 1, 2.0]], "loads": [[1, 1.0, 0, 0]]})
+        >>> net, net.fixed[1].tolist(), net.loads[1].tolist()
+        (<Net: 2 nodes, 1 springs>, [False, True, True], [1.0, 0.0, 0.0])
+        >>> try:
+        ...     Net.from_dict({"nodes": [[0, 0, 0]], "spring": []})
+        ... except ValueError as exc:
+        ...     print(exc)
+        unknown key 'spring' (did you mean 'springs'?)
+        """
         if not isinstance(d, dict):
             raise ValueError(f"a net is a JSON object, got {type(d).__name__}")
         if d.get("format", FORMAT) != FORMAT:
@@ -432,12 +984,42 @@ class Net:
         return net
 
     def __repr__(self):
+        """Return ``<Net: n nodes, ...>`` with the size of each group."""
         parts = ", ".join(f"{len(g)} {g.LABEL}s" for g in self.groups.values())
         return f"<Net: {self.n_nodes} nodes{', ' + parts if parts else ''}>"
 
 
 def load_net(path) -> Net:
-    """Read a net from a JSON file (ValueError with the reason when it is not a valid net)."""
+    """Read a net from a JSON file (the format of :mod:`weingarten.net`).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file.
+
+    Returns
+    -------
+    Net
+        The net (not validated).
+
+    Raises
+    ------
+    ValueError
+        When the file is not JSON, or not a valid net (with the reason).
+    OSError
+        When the file cannot be read.
+
+    Examples
+    --------
+    >>> import json, tempfile
+    >>> from pathlib import Path
+    >>> import weingarten as wg
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     path = Path(tmp) / "net.json"
+    ...     _ = path.write_text(json.dumps({"nodes": [[0, 0, 0], [1, 0, 0]], "fixed": [0, 1]}))
+    ...     print(wg.load_net(path))
+    <Net: 2 nodes>
+    """
     try:
         d = json.loads(Path(path).read_text())
     except json.JSONDecodeError as exc:
@@ -446,7 +1028,39 @@ def load_net(path) -> Net:
 
 
 def per_item(name, value, count, lengths=None):
-    """A scalar, an array of count values, or ``("length", v0)`` (v0 times length / mean length) as count values."""
+    """Return one value per item from a scalar, an array of count values, or ``("length", v0)``.
+
+    Parameters
+    ----------
+    name : str
+        The quantity's name, for the error messages.
+    value : float, array_like or tuple
+        One number for every item, ``count`` numbers, or ``("length", v0)``: v0 times each item's
+        length over the mean length.
+    count : int
+        The number of items.
+    lengths : numpy.ndarray, shape (count,), optional
+        The items' lengths (m), needed by ``("length", v0)``.
+
+    Returns
+    -------
+    numpy.ndarray, shape (count,)
+        The values (a new array).
+
+    Raises
+    ------
+    ValueError
+        For ``("length", v0)`` without lengths, or an array of another shape than (count,).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.net import per_item
+    >>> per_item("q", 2.0, 3)
+    array([2., 2., 2.])
+    >>> per_item("q", ("length", 1.0), 2, lengths=np.array([1.0, 3.0]))
+    array([0.5, 1.5])
+    """
     if isinstance(value, (tuple, list)) and len(value) == 2 and value[0] == "length":
         if lengths is None:
             raise ValueError(f"{name}: 'length' applies to edges only")
@@ -471,7 +1085,63 @@ def net_from_mesh(
     triangulation: str = "fan",
     lines=None,
 ):
-    """The Net of ``Net.from_mesh`` (see there)."""
+    """Return the net of :meth:`Net.from_mesh` (see there), from faces already oriented.
+
+    Parameters
+    ----------
+    vertices : array_like, shape (n, 3)
+        The mesh's vertices (m).
+    faces : array_like
+        Sequences of 3 or more vertex indices (or an (f, k) array of faces of one size).
+    springs : {'edges', 'quad-edges', 'diagonals', 'none'}, default 'edges'
+        Which springs: every side of a face, once; the sides of the quads; the quads' diagonals;
+        none (:func:`weingarten.topology.spring_edges`).
+    q : float, array_like or tuple, default 1.0
+        Tension coefficient (N/m): a number, one per spring (in
+        :func:`~weingarten.topology.spring_edges` order; with ``lines``, the sorted union), or
+        ``("length", q0)``: q0 L / mean L.
+    film : float or array_like, optional
+        Isotropic stress T (N/m) of film triangles on the faces, one number or one per face.
+    weight : float or array_like, optional
+        Own weight w (N/m^2) per unit area, downwards, following the geometry, one number or one per
+        face (film triangles with T = 0 where ``film`` is not given: own weight on a springs-only
+        net).
+    pressure : float or array_like, optional
+        Pressure p (N/m^2) along each face's normal (its vertex order), one number or one per face.
+    folds : float or array_like, optional
+        Tension S (N) of Appendix D folds on every interior edge of the triangles, one number or one
+        per fold.
+    triangulation : {'fan', 'centroid'}, default 'fan'
+        'fan': quads along the shorter diagonal, n-gons fanned from their first vertex; 'centroid':
+        faces of 4 or more vertices split about a new node at their centroid (needs ``film``).
+    lines : array_like, shape (l, 2), optional
+        Extra spring edges (OBJ ``l`` records).
+
+    Returns
+    -------
+    Net
+        The net (its nodes: the vertices, then any centroid nodes), nothing held.
+
+    Raises
+    ------
+    ValueError
+        For vertices not of shape (n, 3); a face of fewer than 3 vertices, or referring to a vertex
+        the mesh does not have (lines too); vertices on no face or line (nothing would hold them:
+        drop them first, :func:`weingarten.topology.drop_unused`); ``triangulation='centroid'``
+        without ``film`` (the centroid nodes would be held by nothing); a value per item of the
+        wrong count (:func:`per_item`); an unknown spring rule, or an unknown triangulation where
+        triangles are made.
+
+    Examples
+    --------
+    >>> from weingarten.net import Net
+    >>> V = [[0, 0, 0], [1, 0, 0], [2, 0, 0], [0, 1, 0], [1, 1, 0], [2, 1, 0]]
+    >>> quads = [[0, 1, 4, 3], [1, 2, 5, 4]]
+    >>> from weingarten.net import net_from_mesh
+    >>> net = net_from_mesh(V, quads, springs="diagonals", q=("length", 2.0), weight=0.5)
+    >>> net, net.q, net.triangle_stress
+    (<Net: 6 nodes, 4 springs, 4 triangles>, array([2., 2., 2., 2.]), array([0., 0., 0., 0.]))
+    """
     X = np.asarray(vertices, float)
     if X.ndim != 2 or X.shape[1] != 3:
         raise ValueError(f"vertices: expected shape (n, 3), got {X.shape}")
@@ -481,8 +1151,8 @@ def net_from_mesh(
             raise ValueError(f"face {k} has {len(f)} vertices (a face needs 3 or more)")
         if f.min() < 0 or f.max() >= len(X):
             raise ValueError(
-                f"face {k} refers to vertex {int(f.max() if f.max() >= len(X) else f.min())} but the mesh "
-                f"has {len(X)} vertices"
+                f"face {k} refers to vertex {int(f.max() if f.max() >= len(X) else f.min())} but "
+                f"the mesh has {len(X)} vertices"
             )
     if lines is not None and len(lines):
         lines = as_index_array("lines", lines, 2)
@@ -490,7 +1160,8 @@ def net_from_mesh(
         if out.any():
             k = int(np.argmax(out.any(axis=1)))
             raise ValueError(
-                f"line {k} refers to vertex {int(lines[k][out[k]][0])} but the mesh has {len(X)} vertices"
+                f"line {k} refers to vertex {int(lines[k][out[k]][0])} "
+                f"but the mesh has {len(X)} vertices"
             )
     used = np.zeros(len(X), bool)
     for f in faces:
@@ -500,8 +1171,9 @@ def net_from_mesh(
     if not used.all():
         bad = np.flatnonzero(~used)
         raise ValueError(
-            f"vertices {bad[:5].tolist()}{f' and {len(bad) - 5} more' if len(bad) > 5 else ''} are on no "
-            f"face or line (nothing would hold them); drop them first: weingarten.io.meshes.drop_unused"
+            f"vertices {bad[:5].tolist()}{f' and {len(bad) - 5} more' if len(bad) > 5 else ''} are "
+            f"on no face or line (nothing would hold them); drop them first: "
+            f"weingarten.io.meshes.drop_unused"
         )
     E = spring_edges(faces, springs)
     if lines is not None and len(lines):
@@ -515,8 +1187,9 @@ def net_from_mesh(
     need_tri = film is not None or weight is not None or pressure is not None or folds is not None
     if need_tri and triangulation == "centroid" and film is None:
         raise ValueError(
-            "triangulation='centroid' needs film: its new centroid nodes are held by the film's triangles "
-            "alone (with weight or pressure only, nothing would hold them); use 'fan' or give film=T"
+            "triangulation='centroid' needs film: its new centroid nodes are held by the film's "
+            "triangles alone (with weight or pressure only, nothing would hold them); use 'fan' or "
+            "give film=T"
         )
     if need_tri:
         X, tri, owner = triangulate(X, faces, triangulation)
