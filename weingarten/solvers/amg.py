@@ -1,27 +1,40 @@
-"""Smoothed-aggregation algebraic multigrid of our own: the coarsening built from the
-matrix's own graph, no grid from the caller, for symmetric positive definite M-matrices such as a springs-only
-net's L_FF (q > 0), with every coordinate (or any k right-hand sides) iterated together.
+"""Smoothed-aggregation algebraic multigrid of our own, coarsened on the matrix's own graph.
 
-Three layers, as elsewhere: :func:`hierarchy` and :func:`solve` validate and drive; the serial ``@njit`` kernels
-(:func:`aggregate`, :func:`gauss_seidel`, :func:`spmm`, :func:`residual`) do the work on flat CSR arrays
-(int32 indices where they fit, float64 values) and (n, 3) blocks of vectors (the three coordinates); each kernel has a numpy reference (``*_ref``)
-that the tests compare it with.
+No grid from the caller: the coarsening is built from the matrix's own graph, for symmetric
+positive definite M-matrices such as a springs-only net's L_FF (q > 0), with every coordinate (or
+any k right-hand sides) iterated together.
+
+Three layers, as elsewhere: :func:`hierarchy` and :func:`solve` validate and drive; the serial
+``@njit`` kernels (:func:`aggregate`, :func:`gauss_seidel`, :func:`spmm`, :func:`residual`) do the
+work on flat CSR arrays (int32 indices where they fit, float64 values) and (n, 3) blocks of
+vectors (the three coordinates); each kernel has a numpy reference (``*_ref``) that the tests
+compare it with.
 
 The method (Vanek, Mandel and Brezina's smoothed aggregation, as pyamg builds it):
 
 - strength: j is a strong neighbour of i when |a_ij| >= theta sqrt(a_ii a_jj) (theta = THETA);
-- aggregation (:func:`aggregate`, pyamg's "standard" three passes): a node none of whose strong neighbours is
-  aggregated yet starts an aggregate of itself and them; the rest join the aggregate of a strong neighbour; what
-  is left (isolated) forms aggregates of its own;
-- the tentative prolongator T: one column per aggregate, 1 on its nodes (the constant vector: a Laplacian's near
-  null space; no normalisation needed for the product below);
-- the smoothed prolongator P = (I - omega D^-1 A) T, omega = (4/3) / rho, rho <= max_i sum_j |a_ij| / a_ii (the
-  Gershgorin bound of D^-1 A: 2 for a Laplacian);
-- the coarse matrix A_c = P^T A P (scipy's sparse products), down to at most MAX_COARSE unknowns, solved there by
-  a dense Cholesky factorisation;
-- the cycle: a V-cycle with a forward Gauss-Seidel sweep before the coarse correction and a backward one after,
-  a symmetric positive definite preconditioner, accelerating conjugate gradients
-  run on up to 3 columns at once (each with its own step lengths).
+- aggregation (:func:`aggregate`, pyamg's "standard" three passes): a node none of whose strong
+  neighbours is aggregated yet starts an aggregate of itself and them; the rest join the aggregate
+  of a strong neighbour; what is left (isolated) forms aggregates of its own;
+- the tentative prolongator T: one column per aggregate, 1 on its nodes (the constant vector: a
+  Laplacian's near null space; no normalisation needed for the product below);
+- the smoothed prolongator P = (I - omega D^-1 A) T, omega = (4/3) / rho,
+  rho <= max_i sum_j |a_ij| / a_ii (the Gershgorin bound of D^-1 A: 2 for a Laplacian);
+- the coarse matrix A_c = P^T A P (scipy's sparse products), down to at most MAX_COARSE unknowns,
+  solved there by a dense Cholesky factorisation;
+- the cycle: a V-cycle with a forward Gauss-Seidel sweep before the coarse correction and a
+  backward one after, a symmetric positive definite preconditioner, accelerating conjugate
+  gradients run on up to 3 columns at once (each with its own step lengths).
+
+Examples
+--------
+>>> import numpy as np
+>>> import scipy.sparse as sps
+>>> from weingarten.solvers import amg
+>>> A = sps.diags([-1.0, 2.0, -1.0], [-1, 0, 1], shape=(50, 50), format="csr")
+>>> sol = amg.solve(A, np.ones(50), h=amg.hierarchy(A, max_coarse=5))
+>>> sol.levels, bool(sol.relative_residual <= 1e-9)
+(4, True)
 """
 
 from __future__ import annotations
@@ -41,7 +54,8 @@ THETA = 0.0
 MAX_COARSE = 500
 #: Lanczos steps estimating rho(D^-1 A) for the prolongator smoothing
 LANCZOS_STEPS = 15
-#: symmetric Gauss-Seidel sweeps improving the candidate vector before the tentative prolongator (pyamg: 4)
+#: symmetric Gauss-Seidel sweeps improving the candidate vector before the tentative prolongator
+#: (pyamg: 4)
 CANDIDATE_SWEEPS = 4
 #: a level whose coarsening keeps more than this fraction of the unknowns stops the hierarchy
 MIN_RATIO = 0.8
@@ -50,13 +64,44 @@ MIN_RATIO = 0.8
 # ---------------------------------------------------------------------- kernels (serial, flat CSR)
 @jit
 def aggregate(indptr, indices, data, diag, theta, agg):
-    """Standard aggregation: agg[i] <- the aggregate of node i (0..m-1); returns m.  Strong neighbours j of i:
-    j != i and |a_ij| >= theta sqrt(a_ii a_jj)."""
+    """Aggregate the nodes of a CSR matrix (standard aggregation): agg[i] <- node i's aggregate.
+
+    Strong neighbours j of i: j != i and |a_ij| >= theta sqrt(a_ii a_jj).  The three passes of the
+    module docstring: seeds whose strong neighbours are all unaggregated, then the rest joining a
+    strong neighbour's aggregate, then what is left seeding aggregates of its own.
+
+    Parameters
+    ----------
+    indptr, indices, data : numpy.ndarray
+        The CSR arrays of the n x n matrix A.
+    diag : numpy.ndarray, shape (n,)
+        A's diagonal.
+    theta : float
+        The strength threshold.
+    agg : numpy.ndarray of int64, shape (n,)
+        Output: the aggregate of each node, 0..m-1 (overwritten).
+
+    Returns
+    -------
+    int
+        The number of aggregates, m.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import scipy.sparse as sps
+    >>> from weingarten.solvers import amg
+    >>> A = sps.diags([-1.0, 2.0, -1.0], [-1, 0, 1], shape=(4, 4), format="csr")
+    >>> agg = np.empty(4, np.int64)
+    >>> amg.aggregate(A.indptr, A.indices, A.data, A.diagonal(), 0.0, agg), agg.tolist()
+    (2, [0, 0, 1, 1])
+    """
     n = indptr.shape[0] - 1
     for i in range(n):
         agg[i] = -1
     m = 0
-    # pass 1: a node whose strong neighbours are all unaggregated seeds an aggregate of itself and them
+    # pass 1: a node whose strong neighbours are all unaggregated seeds an aggregate of itself and
+    # them
     for i in range(n):
         if agg[i] >= 0:
             continue
@@ -78,7 +123,8 @@ def aggregate(indptr, indices, data, diag, theta, agg):
             if j != i and abs(data[p]) >= theta * np.sqrt(diag[i] * diag[j]):
                 agg[j] = m
         m += 1
-    # pass 2: the rest join a strong neighbour's aggregate (one made in pass 1: marked by agg >= 0 now)
+    # pass 2: the rest join a strong neighbour's aggregate (one made in pass 1: marked by agg >= 0
+    # now)
     joined = np.full(n, -1, np.int64)
     for i in range(n):
         if agg[i] >= 0:
@@ -106,7 +152,29 @@ def aggregate(indptr, indices, data, diag, theta, agg):
 
 @jit
 def spmm(indptr, indices, data, X, Y):
-    """Y <- A X for CSR A (rows x cols), X (cols, 3), Y (rows, 3)."""
+    """Multiply: Y <- A X for CSR A (rows x cols), X (cols, 3), Y (rows, 3).
+
+    Parameters
+    ----------
+    indptr, indices, data : numpy.ndarray
+        The CSR arrays of A.
+    X : numpy.ndarray, shape (cols, 3)
+        The block of vectors.
+    Y : numpy.ndarray, shape (rows, 3)
+        Output: A X (overwritten).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import scipy.sparse as sps
+    >>> from weingarten.solvers import amg
+    >>> A = sps.diags([-1.0, 2.0, -1.0], [-1, 0, 1], shape=(4, 4), format="csr")
+    >>> X = np.arange(12.0).reshape(4, 3)
+    >>> Y = np.empty((4, 3))
+    >>> amg.spmm(A.indptr, A.indices, A.data, X, Y)
+    >>> bool(np.array_equal(Y, A @ X))
+    True
+    """
     for i in range(indptr.shape[0] - 1):
         s0 = 0.0
         s1 = 0.0
@@ -124,7 +192,29 @@ def spmm(indptr, indices, data, X, Y):
 
 @jit
 def spmm_add(indptr, indices, data, X, Y):
-    """Y <- Y + A X (the prolongation of a coarse correction)."""
+    """Multiply and add: Y <- Y + A X (the prolongation of a coarse correction).
+
+    Parameters
+    ----------
+    indptr, indices, data : numpy.ndarray
+        The CSR arrays of A (rows x cols).
+    X : numpy.ndarray, shape (cols, 3)
+        The block of vectors.
+    Y : numpy.ndarray, shape (rows, 3)
+        Input and output: A X is added to it.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import scipy.sparse as sps
+    >>> from weingarten.solvers import amg
+    >>> A = sps.diags([-1.0, 2.0, -1.0], [-1, 0, 1], shape=(4, 4), format="csr")
+    >>> X = np.arange(12.0).reshape(4, 3)
+    >>> Y = np.ones((4, 3))
+    >>> amg.spmm_add(A.indptr, A.indices, A.data, X, Y)
+    >>> bool(np.array_equal(Y, 1.0 + A @ X))
+    True
+    """
     for i in range(indptr.shape[0] - 1):
         s0 = Y[i, 0]
         s1 = Y[i, 1]
@@ -142,7 +232,31 @@ def spmm_add(indptr, indices, data, X, Y):
 
 @jit
 def residual(indptr, indices, data, X, B, R):
-    """R <- B - A X."""
+    """Compute the residual: R <- B - A X.
+
+    Parameters
+    ----------
+    indptr, indices, data : numpy.ndarray
+        The CSR arrays of A (n x n).
+    X : numpy.ndarray, shape (n, 3)
+        The approximate solutions.
+    B : numpy.ndarray, shape (n, 3)
+        The right-hand sides.
+    R : numpy.ndarray, shape (n, 3)
+        Output: B - A X (overwritten).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import scipy.sparse as sps
+    >>> from weingarten.solvers import amg
+    >>> A = sps.diags([-1.0, 2.0, -1.0], [-1, 0, 1], shape=(4, 4), format="csr")
+    >>> X = np.arange(12.0).reshape(4, 3)
+    >>> R = np.empty((4, 3))
+    >>> amg.residual(A.indptr, A.indices, A.data, X, np.ones((4, 3)), R)
+    >>> R[0].tolist(), R[3].tolist()
+    ([4.0, 3.0, 2.0], [-11.0, -12.0, -13.0])
+    """
     for i in range(indptr.shape[0] - 1):
         s0 = B[i, 0]
         s1 = B[i, 1]
@@ -160,8 +274,32 @@ def residual(indptr, indices, data, X, B, R):
 
 @jit
 def gauss_seidel(indptr, indices, data, diag, X, B, forward):
-    """One Gauss-Seidel sweep on A X = B in place (X, B (n, 3)), rows in increasing order (forward) or
-    decreasing."""
+    """Sweep once by Gauss-Seidel on A X = B, in place, rows forward or backward.
+
+    Parameters
+    ----------
+    indptr, indices, data : numpy.ndarray
+        The CSR arrays of A (n x n).
+    diag : numpy.ndarray, shape (n,)
+        A's diagonal (nonzero).
+    X : numpy.ndarray, shape (n, 3)
+        Input and output: the approximate solutions, updated row by row.
+    B : numpy.ndarray, shape (n, 3)
+        The right-hand sides.
+    forward : bool
+        True: rows in increasing order; False: decreasing.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import scipy.sparse as sps
+    >>> from weingarten.solvers import amg
+    >>> A = sps.diags([-1.0, 2.0, -1.0], [-1, 0, 1], shape=(4, 4), format="csr")
+    >>> X = np.zeros((4, 3))
+    >>> amg.gauss_seidel(A.indptr, A.indices, A.data, A.diagonal(), X, np.ones((4, 3)), True)
+    >>> X[:, 0].tolist()
+    [0.5, 0.75, 0.875, 0.9375]
+    """
     n = indptr.shape[0] - 1
     for t in range(n):
         i = t if forward else n - 1 - t
@@ -183,7 +321,32 @@ def gauss_seidel(indptr, indices, data, diag, X, B, forward):
 
 @jit
 def gauss_seidel_homogeneous(indptr, indices, data, diag, x, forward):
-    """One Gauss-Seidel sweep on A x = 0 in place for a single vector x (n,) (the candidate's improvement)."""
+    """Sweep once by Gauss-Seidel on A x = 0, in place, for a single vector x.
+
+    The sweep improves the candidate vector of the tentative prolongator (:func:`hierarchy`).
+
+    Parameters
+    ----------
+    indptr, indices, data : numpy.ndarray
+        The CSR arrays of A (n x n).
+    diag : numpy.ndarray, shape (n,)
+        A's diagonal (nonzero).
+    x : numpy.ndarray, shape (n,)
+        Input and output: the vector, updated row by row.
+    forward : bool
+        True: rows in increasing order; False: decreasing.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import scipy.sparse as sps
+    >>> from weingarten.solvers import amg
+    >>> A = sps.diags([-1.0, 2.0, -1.0], [-1, 0, 1], shape=(4, 4), format="csr")
+    >>> x = np.ones(4)
+    >>> amg.gauss_seidel_homogeneous(A.indptr, A.indices, A.data, A.diagonal(), x, True)
+    >>> x.tolist()
+    [0.5, 0.75, 0.875, 0.4375]
+    """
     n = indptr.shape[0] - 1
     for t in range(n):
         i = t if forward else n - 1 - t
@@ -197,7 +360,32 @@ def gauss_seidel_homogeneous(indptr, indices, data, diag, x, forward):
 
 @jit
 def cg_update(X, R, P, Q, alpha, rn2):
-    """X += P alpha, R -= Q alpha (per column), rn2 <- the columns' ||R||^2."""
+    """Update a CG iterate: X += P alpha, R -= Q alpha (per column), rn2 <- the columns' ||R||^2.
+
+    Parameters
+    ----------
+    X : numpy.ndarray, shape (n, 3)
+        Input and output: the iterates.
+    R : numpy.ndarray, shape (n, 3)
+        Input and output: the residuals.
+    P : numpy.ndarray, shape (n, 3)
+        The search directions.
+    Q : numpy.ndarray, shape (n, 3)
+        A P.
+    alpha : numpy.ndarray, shape (3,)
+        The step length of each column.
+    rn2 : numpy.ndarray, shape (3,)
+        Output: the squared 2-norm of each column of the new R.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.solvers import amg
+    >>> X, R, rn2 = np.zeros((2, 3)), np.ones((2, 3)), np.empty(3)
+    >>> amg.cg_update(X, R, np.ones((2, 3)), np.full((2, 3), 2.0), np.array([0.5, 0.25, 0.0]), rn2)
+    >>> X[0].tolist(), R[0].tolist(), rn2.tolist()
+    ([0.5, 0.25, 0.0], [0.0, 0.5, 1.0], [0.0, 0.5, 2.0])
+    """
     for c in range(3):
         rn2[c] = 0.0
     for i in range(X.shape[0]):
@@ -210,7 +398,26 @@ def cg_update(X, R, P, Q, alpha, rn2):
 
 @jit
 def cg_direction(P, Z, beta):
-    """P <- Z + P beta (per column)."""
+    """Update the CG search directions: P <- Z + P beta (per column).
+
+    Parameters
+    ----------
+    P : numpy.ndarray, shape (n, 3)
+        Input and output: the search directions.
+    Z : numpy.ndarray, shape (n, 3)
+        The preconditioned residuals.
+    beta : numpy.ndarray, shape (3,)
+        The factor of each column.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.solvers import amg
+    >>> P = np.ones((2, 3))
+    >>> amg.cg_direction(P, np.zeros((2, 3)), np.array([2.0, 0.0, 1.0]))
+    >>> P[0].tolist()
+    [2.0, 0.0, 1.0]
+    """
     for i in range(P.shape[0]):
         for c in range(3):
             P[i, c] = Z[i, c] + beta[c] * P[i, c]
@@ -218,7 +425,24 @@ def cg_direction(P, Z, beta):
 
 @jit
 def column_dots(X, Y, out):
-    """out[c] <- X[:, c] . Y[:, c]."""
+    """Compute the dot products of the columns: out[c] <- X[:, c] . Y[:, c].
+
+    Parameters
+    ----------
+    X, Y : numpy.ndarray, shape (n, 3)
+        The blocks of vectors.
+    out : numpy.ndarray, shape (3,)
+        Output: the dot products (overwritten).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.solvers import amg
+    >>> out = np.empty(3)
+    >>> amg.column_dots(np.ones((2, 3)), np.arange(6.0).reshape(2, 3), out)
+    >>> out.tolist()
+    [3.0, 5.0, 7.0]
+    """
     for c in range(3):
         out[c] = 0.0
     for i in range(X.shape[0]):
@@ -228,7 +452,32 @@ def column_dots(X, Y, out):
 
 # ---------------------------------------------------------------------- numpy references
 def aggregate_ref(A, theta):
-    """numpy/Python reference of :func:`aggregate` (the same three passes, written plainly)."""
+    """Aggregate as :func:`aggregate` does, in numpy and Python: its reference.
+
+    The same three passes, written plainly.
+
+    Parameters
+    ----------
+    A : scipy.sparse matrix or array_like, shape (n, n)
+        The matrix.
+    theta : float
+        The strength threshold.
+
+    Returns
+    -------
+    agg : numpy.ndarray of int64, shape (n,)
+        The aggregate of each node, 0..m-1.
+    m : int
+        The number of aggregates.
+
+    Examples
+    --------
+    >>> import scipy.sparse as sps
+    >>> from weingarten.solvers.amg import aggregate_ref
+    >>> agg, m = aggregate_ref(sps.diags([-1.0, 2.0, -1.0], [-1, 0, 1], shape=(4, 4)), 0.0)
+    >>> agg.tolist(), m
+    ([0, 0, 1, 1], 2)
+    """
     A = sps.csr_matrix(A)
     d = A.diagonal()
     n = A.shape[0]
@@ -263,7 +512,35 @@ def aggregate_ref(A, theta):
 
 
 def gauss_seidel_ref(A, X, B, forward=True):
-    """The sweep of :func:`gauss_seidel` as a triangular solve: (D + L) X_new = B - U X (forward)."""
+    """Sweep as :func:`gauss_seidel` does, by a triangular solve: (D + L) X_new = B - U X (forward).
+
+    Backward, the upper triangle is solved: (D + U) X_new = B - L X.
+
+    Parameters
+    ----------
+    A : scipy.sparse matrix or array_like, shape (n, n)
+        The matrix.
+    X : numpy.ndarray, shape (n, 3)
+        The approximate solutions (not modified).
+    B : numpy.ndarray, shape (n, 3)
+        The right-hand sides.
+    forward : bool, default True
+        The sweep's direction.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n, 3)
+        X after the sweep.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import scipy.sparse as sps
+    >>> from weingarten.solvers.amg import gauss_seidel_ref
+    >>> A = sps.diags([-1.0, 2.0, -1.0], [-1, 0, 1], shape=(4, 4), format="csr")
+    >>> gauss_seidel_ref(A, np.zeros((4, 3)), np.ones((4, 3)))[:, 0].tolist()
+    [0.5, 0.75, 0.875, 0.9375]
+    """
     A = sps.csr_matrix(A)
     if forward:
         M, N = sps.tril(A, 0).tocsr(), sps.triu(A, 1)
@@ -277,8 +554,32 @@ def gauss_seidel_ref(A, X, B, forward=True):
 # ---------------------------------------------------------------------- the hierarchy
 @dataclass
 class Level:
-    """One level: A (CSR, its arrays), its diagonal, and the prolongator P to it from the next coarser level
-    with its transpose R = P^T (None on the coarsest)."""
+    """One level of a hierarchy: A, its diagonal, and the prolongator from the next coarser level.
+
+    The dataclass's fields are the arguments of its constructor, in the order listed.
+
+    Attributes
+    ----------
+    A : scipy.sparse.csr_matrix, shape (n, n)
+        The level's matrix (CSR; the kernels take its arrays).
+    diag : numpy.ndarray, shape (n,)
+        A's diagonal.
+    P : scipy.sparse.csr_matrix, shape (n, m), optional
+        The prolongator to this level from the next coarser one (None on the coarsest).
+    R : scipy.sparse.csr_matrix, shape (m, n), optional
+        Its transpose, the restriction R = P^T (None on the coarsest).
+    work : dict
+        The level's (n, 3) work blocks, made on first use by the V-cycle.
+
+    Examples
+    --------
+    >>> import scipy.sparse as sps
+    >>> from weingarten.solvers import amg
+    >>> A = sps.diags([-1.0, 2.0, -1.0], [-1, 0, 1], shape=(50, 50), format="csr")
+    >>> h = amg.hierarchy(A, max_coarse=5)
+    >>> h.levels[0].P.shape, h.levels[-1].P is None
+    ((50, 17), True)
+    """
 
     A: sps.csr_matrix
     diag: np.ndarray
@@ -289,22 +590,77 @@ class Level:
 
 @dataclass
 class Hierarchy:
+    """A smoothed-aggregation hierarchy: its levels, finest first, and the coarsest's factorisation.
+
+    Made by :func:`hierarchy`; the dataclass's fields are the arguments of its constructor, in the
+    order listed.
+
+    Attributes
+    ----------
+    levels : list of Level
+        The levels, finest first.
+    coarse_factor : object
+        The coarsest A's factorisation: cho_factor's tuple (dense) or a SuperLU.
+    seconds : float
+        The setup time (s).
+
+    Examples
+    --------
+    >>> import scipy.sparse as sps
+    >>> from weingarten.solvers import amg
+    >>> A = sps.diags([-1.0, 2.0, -1.0], [-1, 0, 1], shape=(50, 50), format="csr")
+    >>> amg.hierarchy(A, max_coarse=5).sizes
+    [50, 17, 6, 2]
+    """
+
     levels: list
     coarse_factor: object  # the coarsest A's factorisation: cho_factor's tuple (dense) or a SuperLU
     seconds: float
 
     @property
     def operator_complexity(self) -> float:
-        """sum of the levels' nonzeros over the finest's."""
+        """The operator complexity: the sum of the levels' nonzeros over the finest's.
+
+        Returns
+        -------
+        float
+            The ratio sum_levels nnz(A) / nnz(A_finest), at least 1.
+
+        Examples
+        --------
+        >>> import scipy.sparse as sps
+        >>> from weingarten.solvers import amg
+        >>> A = sps.diags([-1.0, 2.0, -1.0], [-1, 0, 1], shape=(50, 50), format="csr")
+        >>> round(amg.hierarchy(A, max_coarse=5).operator_complexity, 6)
+        1.466216
+        """
         return sum(lv.A.nnz for lv in self.levels) / self.levels[0].A.nnz
 
     @property
     def sizes(self) -> list:
+        """The number of unknowns of each level, finest first.
+
+        Returns
+        -------
+        list of int
+            The levels' sizes.
+
+        Examples
+        --------
+        >>> import scipy.sparse as sps
+        >>> from weingarten.solvers import amg
+        >>> A = sps.diags([-1.0, 2.0, -1.0], [-1, 0, 1], shape=(4, 4), format="csr")
+        >>> amg.hierarchy(A).sizes
+        [4]
+        """
         return [lv.A.shape[0] for lv in self.levels]
 
 
 def _csr(A):
-    """A as CSR with sorted, contiguous arrays: float64 values, int32 indices where nnz < 2^31 (else int64)."""
+    """Return A as CSR with sorted, contiguous arrays: float64 values, int32 indices where they fit.
+
+    The indices are int32 where nnz < 2^31 (else int64).
+    """
     A = sps.csr_matrix(A)
     A.sort_indices()
     it = np.int32 if A.nnz < 2**31 - 1 and A.shape[1] < 2**31 - 1 else np.int64
@@ -324,10 +680,14 @@ def _csr(A):
 
 
 def _spectral_radius(A, d, steps: int = LANCZOS_STEPS) -> float:
-    """rho(D^-1 A), the prolongator smoothing's scale: the largest Ritz value of the symmetric D^-1/2 A D^-1/2
-    after ``steps`` Lanczos steps from a fixed random start (as pyamg's approximate_spectral_radius; an estimate
-    from below, the measured best: the Gershgorin bound, 2 for a Laplacian against 1.996 estimated at 299^2,
-    took 16 CG iterations instead of 11 at 999^2), capped by the Gershgorin bound max_i sum_j |a_ij| / a_ii."""
+    """Return rho(D^-1 A), the prolongator smoothing's scale, estimated by Lanczos steps.
+
+    It is the largest Ritz value of the symmetric D^-1/2 A D^-1/2 after ``steps`` Lanczos steps from
+    a fixed random start (as pyamg's approximate_spectral_radius; an estimate from below, the
+    measured best: the Gershgorin bound, 2 for a Laplacian against 1.996 estimated at 299^2, took 16
+    CG iterations instead of 11 at 999^2), capped by the Gershgorin bound
+    max_i sum_j |a_ij| / a_ii.
+    """
     gersh = float(np.max(abs(A).sum(axis=1).A.ravel() / d))
     n = A.shape[0]
     if n < 3:
@@ -353,8 +713,44 @@ def _spectral_radius(A, d, steps: int = LANCZOS_STEPS) -> float:
 
 
 def hierarchy(A, theta: float = THETA, max_coarse: int = MAX_COARSE) -> Hierarchy:
-    """The smoothed-aggregation hierarchy of a symmetric positive definite sparse A (module docstring).
-    ValueError for a non-square A or a non-positive diagonal entry (naming the row)."""
+    """Return the smoothed-aggregation hierarchy of a symmetric positive definite sparse A.
+
+    The levels are built as the module docstring says until a level has at most ``max_coarse``
+    unknowns, or its aggregation keeps more than :data:`MIN_RATIO` of them; the coarsest level is
+    factorised densely (Cholesky) up to 4 ``max_coarse`` unknowns, by SuperLU beyond.
+
+    Parameters
+    ----------
+    A : scipy.sparse matrix or array_like, shape (n, n)
+        The matrix (symmetric positive definite, e.g. a springs-only net's L_FF, N/m).
+    theta : float, default THETA
+        The strength-of-connection threshold (:data:`THETA`, 0).
+    max_coarse : int, default MAX_COARSE
+        The coarsest level has at most this many unknowns (:data:`MAX_COARSE`, 500), unless the
+        coarsening stalls first.
+
+    Returns
+    -------
+    Hierarchy
+        The levels, finest first, and the coarsest one's factorisation.
+
+    Raises
+    ------
+    ValueError
+        For a non-square A, or a non-positive diagonal entry on any level (naming the row).
+
+    Examples
+    --------
+    >>> import scipy.sparse as sps
+    >>> from weingarten.solvers import amg
+    >>> A = sps.diags([-1.0, 2.0, -1.0], [-1, 0, 1], shape=(50, 50), format="csr")
+    >>> amg.hierarchy(A, max_coarse=5).sizes
+    [50, 17, 6, 2]
+    >>> amg.hierarchy(sps.diags([1.0, 0.0]))
+    Traceback (most recent call last):
+    ...
+    ValueError: amg.hierarchy: row 1 has diagonal 0.0 <= 0 (not positive definite)
+    """
     t0 = time.perf_counter()
     A = _csr(A)
     if A.shape[0] != A.shape[1]:
@@ -377,8 +773,8 @@ def hierarchy(A, theta: float = THETA, max_coarse: int = MAX_COARSE) -> Hierarch
         m = aggregate(A.indptr, A.indices, A.data, lv.diag, float(theta), agg)
         if m >= MIN_RATIO * n or m < 1:
             break
-        # the candidate (the constant vector) improved by a few Gauss-Seidel sweeps on A b = 0: near held nodes
-        # the smooth error falls to zero, and the prolongator should too
+        # the candidate (the constant vector) improved by a few Gauss-Seidel sweeps on A b = 0: near
+        # held nodes the smooth error falls to zero, and the prolongator should too
         # (on the coarser levels the candidate is its restriction: the norms over the aggregates)
         b = cand.copy()
         for _ in range(CANDIDATE_SWEEPS):
@@ -407,7 +803,7 @@ def hierarchy(A, theta: float = THETA, max_coarse: int = MAX_COARSE) -> Hierarch
 
 
 def _work(lv):
-    """The level's (n, 3) work blocks, made on first use."""
+    """Return the level's (n, 3) work blocks, made on first use."""
     if not lv.work:
         n = lv.A.shape[0]
         lv.work.update(x=np.zeros((n, 3)), b=np.zeros((n, 3)), r=np.zeros((n, 3)))
@@ -415,10 +811,39 @@ def _work(lv):
 
 
 def vcycle(h: Hierarchy, B: np.ndarray, out: np.ndarray) -> np.ndarray:
-    """out <- the V-cycle's approximation of A^-1 B for B (n, 3) from a zero start: a forward Gauss-Seidel sweep
-    before the coarse correction and a backward one after (its adjoint), so that the cycle is a symmetric positive
-    definite preconditioner.  (A symmetric sweep on each side took 11 iterations instead of 15 at 999^2, each 2x
-    as dear: 1.47x slower in all.)"""
+    """Apply one V-cycle: out <- its approximation of A^-1 B, from a zero start.
+
+    A forward Gauss-Seidel sweep before the coarse correction and a backward one after (its
+    adjoint), so that the cycle is a symmetric positive definite preconditioner.  (A symmetric
+    sweep on each side took 11 iterations instead of 15 at 999^2, each 2x as dear: 1.47x slower in
+    all.)
+
+    Parameters
+    ----------
+    h : Hierarchy
+        The hierarchy of A.
+    B : numpy.ndarray, shape (n, 3)
+        The right-hand sides (float64, C-contiguous; not modified).
+    out : numpy.ndarray, shape (n, 3)
+        Output: the approximation (overwritten; float64, C-contiguous).
+
+    Returns
+    -------
+    numpy.ndarray, shape (n, 3)
+        ``out``.
+
+    Examples
+    --------
+    On a single level the cycle is the coarse solve itself:
+
+    >>> import numpy as np
+    >>> import scipy.sparse as sps
+    >>> from weingarten.solvers import amg
+    >>> A = sps.diags([-1.0, 2.0, -1.0], [-1, 0, 1], shape=(4, 4), format="csr")
+    >>> Z = amg.vcycle(amg.hierarchy(A), np.ones((4, 3)), np.empty((4, 3)))
+    >>> Z[:, 0].round(12).tolist()
+    [2.0, 3.0, 3.0, 2.0]
+    """
     L = h.levels
     xs = [out] + [_work(lv)["x"] for lv in L[1:]]  # the finest level works in B and out themselves
     bs = [B] + [_work(lv)["b"] for lv in L[1:]]
@@ -443,8 +868,37 @@ def vcycle(h: Hierarchy, B: np.ndarray, out: np.ndarray) -> np.ndarray:
 
 @dataclass
 class Solution:
-    """X (n, k); iterations (per column); relative_residual (the largest ||b - A x|| / ||b|| over the columns);
-    levels and operator complexity of the hierarchy; setup and solve seconds."""
+    """The solution of :func:`solve`: X, iterations, residual, the hierarchy's figures and times.
+
+    The dataclass's fields are the arguments of its constructor, in the order listed.
+
+    Attributes
+    ----------
+    X : numpy.ndarray, shape (n,) or (n, k)
+        The solution, of the right-hand side's shape.
+    iterations : list of int
+        The CG iterations per column.
+    relative_residual : float
+        The largest ||b - A x|| / ||b|| over the columns.
+    levels : int
+        The number of levels of the hierarchy.
+    operator_complexity : float
+        Its operator complexity.
+    setup_seconds : float
+        The hierarchy's setup time (s).
+    solve_seconds : float
+        The time of the solve (s).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import scipy.sparse as sps
+    >>> from weingarten.solvers import amg
+    >>> A = sps.diags([-1.0, 2.0, -1.0], [-1, 0, 1], shape=(4, 4), format="csr")
+    >>> sol = amg.solve(A, np.ones((4, 2)))
+    >>> sol.X.shape, sol.iterations, sol.levels
+    ((4, 2), [1, 1], 1)
+    """
 
     X: np.ndarray
     iterations: list
@@ -458,9 +912,56 @@ class Solution:
 def solve(
     A, B, tol: float = 1e-10, max_iterations: int = 500, h: Hierarchy | None = None, labels=None
 ) -> Solution:
-    """Conjugate gradients preconditioned by the V-cycle on A X = B (B (n,) or (n, k), k <= 3: the columns
-    iterated together), each column to ||b - A x|| <= tol ||b||.  RuntimeError naming the column (``labels[c]``,
-    default 'column c') and its residual when max_iterations do not reach tol."""
+    """Solve A X = B by conjugate gradients preconditioned by the V-cycle, the columns together.
+
+    Each column is iterated from X = 0 until its (recurred) residual is at most tol ||b||; the
+    true residual ||b - A x|| / ||b|| at the end must then be at most 10 tol.
+
+    Parameters
+    ----------
+    A : scipy.sparse matrix, shape (n, n)
+        The symmetric positive definite matrix (unused where ``h`` is given: its finest level's is
+        taken).
+    B : array_like, shape (n,) or (n, k)
+        The right-hand sides, k <= 3 columns.
+    tol : float, default 1e-10
+        The relative tolerance of each column.
+    max_iterations : int, default 500
+        The cap on CG iterations.
+    h : Hierarchy, optional
+        A's hierarchy (default: made by :func:`hierarchy`).
+    labels : list of str, optional
+        The columns' names in the error message (default 'column c').
+
+    Returns
+    -------
+    Solution
+        X, of B's shape, with the iterations per column, the largest relative residual, the
+        hierarchy's levels and operator complexity, and the setup and solve times.
+
+    Raises
+    ------
+    ValueError
+        When B has more than 3 columns.
+    RuntimeError
+        Naming the column (``labels[c]``, default 'column c') and its residual, when
+        ``max_iterations`` do not bring its true relative residual to at most 10 ``tol``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import scipy.sparse as sps
+    >>> from weingarten.solvers import amg
+    >>> A = sps.diags([-1.0, 2.0, -1.0], [-1, 0, 1], shape=(50, 50), format="csr")
+    >>> h = amg.hierarchy(A, max_coarse=5)
+    >>> sol = amg.solve(A, np.ones(50), h=h)
+    >>> bool(np.allclose(A @ sol.X, 1.0)), sol.levels
+    (True, 4)
+    >>> amg.solve(A, np.ones(50), max_iterations=1, h=h, labels=["coordinate x"])
+    Traceback (most recent call last):
+    ...
+    RuntimeError: coordinate x stopped after 1 iterations at relative residual ...
+    """
     B = np.asarray(B, float)
     one = B.ndim == 1
     B = B.reshape(len(B), -1)

@@ -1,16 +1,28 @@
-"""Direct sparse solve of a linear net (the force density method) — the reference for springs-only nets.
+"""Direct sparse solve of a linear net (force density method), the reference for springs-only nets.
 
 With zero-length springs of fixed tension coefficients q and fixed loads, equilibrium
 sum_j q_ij (x_j - x_i) + f_i = 0 is linear and separates into the three coordinates: for each
 coordinate c, with F the free and X the held nodes, L_FF x_F = f_F - L_FX x_X where L is the
 q-weighted graph Laplacian.  Solved once per distinct set of free nodes
-(:func:`coordinate_groups`), by CHOLMOD where it is installed and the matrix definite, by scipy's SuperLU otherwise
-(:mod:`weingarten.solvers.factor`).
+(:func:`coordinate_groups`), by CHOLMOD where it is installed and the matrix definite, by scipy's
+SuperLU otherwise (:mod:`weingarten.solvers.factor`).
 
-Nodes sliding on planes or lines (``Net.slide_on_plane``, ``slide_on_line``; Figure 16) keep the problem linear
-but couple the coordinates: such a node is x = x_0 + s e_1 + t e_2 with e_1, e_2 an orthonormal basis of its
-plane (two planes, or a line: x = x_0 + s e along it), and the total potential 1/2 x^T (L (x) I_3) x - f.x is
-minimised over the reduced coordinates, x = T y + x_0:  T^T K T y = T^T (f - K x_0), K = L (x) I_3.
+Nodes sliding on planes or lines (``Net.slide_on_plane``, ``slide_on_line``; Figure 16) keep the
+problem linear but couple the coordinates: such a node is x = x_0 + s e_1 + t e_2 with e_1, e_2 an
+orthonormal basis of its plane (two planes, or a line: x = x_0 + s e along it), and the total
+potential 1/2 x^T (L (x) I_3) x - f.x is minimised over the reduced coordinates, x = T y + x_0:
+T^T K T y = T^T (f - K x_0), K = L (x) I_3.
+
+Examples
+--------
+A load of 1 N (-z) on the middle node of a chain of two springs (q = 1 N/m) between held ends:
+
+>>> import weingarten as wg
+>>> net = wg.Net([[0, 0, 0], [0.3, 0.2, 0.5], [2, 0, 0]], springs=[[0, 1], [1, 2]],
+...              q=[1.0, 1.0], loads=[[0, 0, 0], [0, 0, -1], [0, 0, 0]]).fix([0, 2])
+>>> X, seconds = wg.solve_linear(net)
+>>> X[1].round(12).tolist()
+[1.0, 0.0, -0.5]
 """
 
 from __future__ import annotations
@@ -29,22 +41,107 @@ LINEAR = {"springs", "loads", "slide"}
 
 
 def laplacian(net: Net) -> sps.csr_matrix:
-    """The q-weighted graph Laplacian of the net's springs (n x n)."""
+    """Return the q-weighted graph Laplacian of the net's springs.
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        The net (its ``springs`` and tension coefficients ``q``, N/m).
+
+    Returns
+    -------
+    scipy.sparse.csr_matrix, shape (n, n)
+        L with L_ij = -q_ij for each spring i-j and L_ii = sum_j q_ij (N/m); n = ``net.n_nodes``.
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> from weingarten.solvers.direct import laplacian
+    >>> net = wg.Net([[0, 0, 0], [1, 0, 0], [2, 0, 0]], springs=[[0, 1], [1, 2]], q=[1.0, 2.0])
+    >>> laplacian(net).toarray().tolist()
+    [[1.0, -1.0, 0.0], [-1.0, 3.0, -2.0], [0.0, -2.0, 2.0]]
+    """
     return _laplacian(net.n_nodes, net.springs, net.q)
 
 
 def is_linear(net: Net) -> bool:
-    """True when solve_linear can take the net: every group in it linear (springs, and slides on planes and
-    lines; :meth:`~weingarten.elements.base.Group.linear`), with fixed loads."""
+    """Return whether :func:`solve_linear` can take the net.
+
+    It can when every group in it is linear (springs, and slides on planes and lines;
+    :meth:`~weingarten.elements.base.Group.linear`), with fixed loads.
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        The net.
+
+    Returns
+    -------
+    bool
+        True when every active element group of the net is linear.
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> springs = wg.Net([[0, 0, 0], [1, 0, 0]], springs=[[0, 1]], q=[1.0])
+    >>> wg.solvers.is_linear(springs)
+    True
+    >>> film = wg.Net([[0, 0, 0], [1, 0, 0], [0, 1, 0]], triangles=[[0, 1, 2]], triangle_stress=1.0)
+    >>> wg.solvers.is_linear(film)
+    False
+    """
     return all(g.linear() for g in net.active_groups())
 
 
 class LinearSolution(tuple):
-    """What :func:`solve_linear` returns: it unpacks as (positions (n, 3) m, seconds), and carries ``backend``
-    ('cholmod' or 'superlu': the factorisation used, :mod:`weingarten.solvers.factor`) and ``factorisations``
-    (how many: one per distinct set of free coordinates)."""
+    """The solution of a linear net: what :func:`solve_linear` returns.
+
+    A tuple that unpacks as (positions (n, 3) m, seconds), and carries ``backend`` and
+    ``factorisations``.  Its constructor, ``LinearSolution(X, seconds, backend, factorisations)``,
+    takes the attributes below in that order (``X`` is stored as ``nodes``).
+
+    Attributes
+    ----------
+    nodes : numpy.ndarray, shape (n, 3)
+        The equilibrium positions (m); also the tuple's first item.
+    seconds : float
+        The wall-clock time of the solve (s); also the tuple's second item.
+    backend : str
+        The factorisation used ('cholmod' or 'superlu', :mod:`weingarten.solvers.factor`; joined by
+        '+' where the groups of coordinates used both, 'none' where no coordinate was free).
+    factorisations : int
+        How many factorisations: one per distinct set of free coordinates.
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> net = wg.Net([[0, 0, 0], [0.3, 0.2, 0.5], [2, 0, 0]], springs=[[0, 1], [1, 2]],
+    ...              q=[1.0, 1.0], loads=[[0, 0, 0], [0, 0, -1], [0, 0, 0]]).fix([0, 2])
+    >>> sol = wg.solve_linear(net)
+    >>> X, seconds = sol
+    >>> X is sol.nodes, sol.factorisations
+    (True, 1)
+    """
 
     def __new__(cls, X, seconds, backend, factorisations):
+        """Create the solution: the tuple (X, seconds) with its attributes.
+
+        Parameters
+        ----------
+        X : numpy.ndarray, shape (n, 3)
+            The equilibrium positions (m).
+        seconds : float
+            The time of the solve (s).
+        backend : str
+            The factorisation used.
+        factorisations : int
+            The number of factorisations.
+
+        Returns
+        -------
+        LinearSolution
+            The new solution.
+        """
         self = super().__new__(cls, (X, seconds))
         self.nodes, self.seconds, self.backend, self.factorisations = (
             X,
@@ -55,12 +152,43 @@ class LinearSolution(tuple):
         return self
 
     def __getnewargs__(self):  # pickle and copy (a process pool's result, a cache)
+        """Return the constructor's arguments, for pickle and copy (a process pool's result).
+
+        Returns
+        -------
+        tuple
+            (nodes, seconds, backend, factorisations).
+        """
         return self.nodes, self.seconds, self.backend, self.factorisations
 
 
 def coordinate_groups(fixed) -> list:
-    """The coordinates (0, 1, 2) grouped by their set of free nodes: [(free node indices, [coordinates])], the
-    coordinates that every node holds left out.  One factorisation of L_FF serves each group."""
+    """Return the coordinates (0, 1, 2) grouped by their set of free nodes.
+
+    One factorisation of L_FF serves each group.  The coordinates that every node holds are left
+    out.
+
+    Parameters
+    ----------
+    fixed : numpy.ndarray of bool, shape (n, 3)
+        The held coordinates (``Net.fixed``).
+
+    Returns
+    -------
+    list of tuple
+        [(free node indices, [coordinates])]: per group, the indices of its free nodes (an int
+        array) and the coordinates (0, 1, 2) that share them, in order of first appearance.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.solvers.direct import coordinate_groups
+    >>> fixed = np.zeros((3, 3), bool)
+    >>> fixed[0] = True
+    >>> fixed[2, 2] = True
+    >>> [(F.tolist(), cs) for F, cs in coordinate_groups(fixed)]
+    [([1, 2], [0, 1]), ([1], [2])]
+    """
     groups = []
     for c in range(3):
         free = ~fixed[:, c]
@@ -76,15 +204,55 @@ def coordinate_groups(fixed) -> list:
 
 
 def solve_linear(net: Net, backend: str = "auto") -> LinearSolution:
-    """Exact equilibrium of a springs-only net with fixed loads, and nodes sliding on planes or lines:
-    (positions (n, 3), seconds), with the factorisation used (``backend``: 'auto': CHOLMOD when scikit-sparse is
-    installed and L_FF is definite, SuperLU otherwise; 'cholmod'; 'superlu') and the number of factorisations:
-    L_FF is factorised once per distinct set of free coordinates (once where every node is held in all three or
-    none) and the coordinates sharing it are solved together."""
+    """Return the exact equilibrium of a springs-only net with fixed loads and plane or line slides.
+
+    L_FF is factorised once per distinct set of free coordinates (once where every node is held in
+    all three or none) and the coordinates sharing it are solved together.  A net with sliding nodes
+    is solved in its reduced coordinates (module docstring) by one factorisation.
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        A net whose features are springs, loads and plane or line slides only.
+    backend : {'auto', 'cholmod', 'superlu'}, default 'auto'
+        The factorisation: 'auto': CHOLMOD when scikit-sparse is installed and L_FF is definite,
+        SuperLU otherwise (:func:`~weingarten.solvers.factor.factorise`).
+
+    Returns
+    -------
+    LinearSolution
+        Unpacks as (positions, shape (n, 3), m; seconds, s); carries the factorisation used
+        (``backend``) and the number of factorisations (``factorisations``).
+
+    Raises
+    ------
+    ValueError
+        When the net has features other than springs, loads and slides, or a node sliding on a
+        sphere (nonlinear: use relax or newton); when ``net.validate()`` finds the net invalid; or
+        from :func:`~weingarten.solvers.factor.factorise` (an unknown ``backend``, or 'cholmod'
+        that cannot be used).
+    RuntimeError
+        SuperLU's, when L_FF is exactly singular.
+
+    Examples
+    --------
+    A load of 1 N (-z) on the middle node of a chain of two springs (q = 1 N/m) between held ends,
+    then the same node sliding on the plane z = 0.5 m:
+
+    >>> import weingarten as wg
+    >>> net = wg.Net([[0, 0, 0], [0.3, 0.2, 0.5], [2, 0, 0]], springs=[[0, 1], [1, 2]],
+    ...              q=[1.0, 1.0], loads=[[0, 0, 0], [0, 0, -1], [0, 0, 0]]).fix([0, 2])
+    >>> sol = wg.solve_linear(net)
+    >>> sol.nodes[1].round(12).tolist(), sol.factorisations
+    ([1.0, 0.0, -0.5], 1)
+    >>> sliding = net.copy().slide_on_plane(1, [0, 0, 1], [0, 0, 0.5])
+    >>> wg.solve_linear(sliding).nodes[1].round(12).tolist()
+    [1.0, 0.0, 0.5]
+    """
     if set(net.features) - LINEAR:
         raise ValueError(
-            f"solve_linear handles springs-only nets with fixed loads and plane or line slides, not "
-            f"{net.features} (use relax or newton)"
+            f"solve_linear handles springs-only nets with fixed loads and plane or line slides, "
+            f"not {net.features} (use relax or newton)"
         )
     if np.any(net.slide_kind == SPHERE):
         raise ValueError(
@@ -112,8 +280,11 @@ def solve_linear(net: Net, backend: str = "auto") -> LinearSolution:
 
 
 def _plane_basis(normals, point_offsets, x_start):
-    """A point on the intersection of the planes n_k . x = d_k nearest x_start, and an orthonormal basis of
-    the directions left free (3 - rank of the normals)."""
+    """Return the point of the planes n_k . x = d_k nearest x_start and a basis of free directions.
+
+    The point is on the intersection of the planes; the basis is orthonormal, of the directions
+    left free (3 - rank of the normals).
+    """
     N = np.asarray(normals, float)
     x0 = x_start + np.linalg.lstsq(N, point_offsets - N @ x_start, rcond=None)[0]
     _, sv, vt = np.linalg.svd(N)
@@ -129,7 +300,8 @@ def _solve_sliding(net: Net, backend: str = "auto"):
         for row, cv in zip(N, c):
             planes.setdefault(int(i), []).append(np.array([*row, row @ net.nodes[i] - cv]))
     x0 = net.nodes.copy()
-    # unconstrained nodes keep their three coordinates; only held or sliding nodes need a basis of their own
+    # unconstrained nodes keep their three coordinates; only held or sliding nodes need a basis of
+    # their own
     constrained = net.fixed.any(axis=1)
     constrained[list(planes)] = True
     bases = {}

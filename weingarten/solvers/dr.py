@@ -1,16 +1,27 @@
 """Dynamic relaxation: the relaxation engine behind :func:`weingarten.relax` (``method='dr'``).
 
-Three layers (as in stumpy): :func:`dynamic_relaxation` validates the net and packs flat arrays (the groups'
-``pack``, by name); the generated ``@njit`` driver (:mod:`weingarten.solvers.driver`) runs chunks of
-iterations; serial ``@njit`` kernels (the element groups, :mod:`weingarten.elements`) compute forces.
+Three layers (as in stumpy): :func:`dynamic_relaxation` validates the net and packs flat arrays
+(the groups' ``pack``, by name); the generated ``@njit`` driver (:mod:`weingarten.solvers.driver`)
+runs chunks of iterations; serial ``@njit`` kernels (the element groups, :mod:`weingarten.elements`)
+compute forces.
 
-Convergence is on the residual: the largest out-of-balance force at a node (over its free coordinates),
-relative to the largest member force (spring tension, triangle nodal force, bar tension or applied load),
-below ``tol``, with every length constraint met to ``tol``.  The run stops by itself and says why
-(:mod:`weingarten.solvers.stopping`).  A run that stops without converging returns the best state it reached
-(``Result.best_iteration``; where it stopped is ``Result.final_nodes``): each chunk starts from a snapshot,
-and a state inside a chunk is recovered by replaying the deterministic driver from that snapshot -- the best
-state, and after a divergence the last finite state, which the element groups then examine for what broke.
+Convergence is on the residual: the largest out-of-balance force at a node (over its free
+coordinates), relative to the largest member force (spring tension, triangle nodal force, bar
+tension or applied load), below ``tol``, with every length constraint met to ``tol``.  The run stops
+by itself and says why (:mod:`weingarten.solvers.stopping`).  A run that stops without converging
+returns the best state it reached (``Result.best_iteration``; where it stopped is
+``Result.final_nodes``): each chunk starts from a snapshot, and a state inside a chunk is recovered
+by replaying the deterministic driver from that snapshot -- the best state, and after a divergence
+the last finite state, which the element groups then examine for what broke.
+
+Examples
+--------
+>>> import weingarten as wg
+>>> from weingarten.solvers.dr import dynamic_relaxation
+>>> net = wg.Net([[0, 0, 0], [0.3, 0.2, 0.5], [2, 0, 0]], springs=[[0, 1], [1, 2]],
+...              q=[1.0, 1.0], loads=[[0, 0, 0], [0, 0, -1], [0, 0, 0]]).fix([0, 2])
+>>> dynamic_relaxation(net).converged
+True
 """
 
 from __future__ import annotations
@@ -30,7 +41,53 @@ from weingarten.solvers.stopping import Chunk, Monitor, Stop, StopPolicy
 
 
 class Work:
-    """The relaxation's work arrays (flat (3n,) x, v, f; per-node masses) and the driver's arguments."""
+    """The relaxation's work arrays (flat (3n,) x, v, f; per-node masses) and driver arguments.
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        The net to relax.
+    x0 : array_like, shape (n, 3), or None
+        Start positions (m) instead of ``net.nodes``; held coordinates are taken from the net.
+
+    Attributes
+    ----------
+    x, v, f : numpy.ndarray, shape (3 n,)
+        Positions (m), velocities and forces (N), flat; v and f start at zero.
+    m : numpy.ndarray, shape (n,)
+        The nodal masses (zero until the driver's ``masses`` sets them).
+    im : numpy.ndarray, shape (3 n,)
+        free / m per coordinate (zero at held coordinates once set).
+    free : numpy.ndarray of uint8, shape (3 n,)
+        1 at free coordinates, 0 at held ones.
+    args : dict of str to numpy.ndarray
+        The driver's arguments by name (:func:`~weingarten.solvers.driver.pack`).
+    A : tuple of numpy.ndarray
+        The same arguments, in order.
+    state : list of str
+        The names of the groups' mutable arguments (``Group.STATE``), saved by snapshots.
+    ke_prev : float
+        The previous step's kinetic energy.
+    restart : bool
+        Whether the next step restarts from rest (a half step under kinetic damping).
+
+    Raises
+    ------
+    ValueError
+        When ``x0`` is not of the shape of ``net.nodes`` or has a non-finite coordinate.
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> from weingarten.solvers.dr import Work
+    >>> net = wg.Net([[0, 0, 0], [0.3, 0.2, 0.5], [2, 0, 0]], springs=[[0, 1], [1, 2]],
+    ...              q=[1.0, 1.0]).fix([0, 2])
+    >>> w = Work(net, [[5, 5, 5], [1, 0, 0], [5, 5, 5]])
+    >>> w.x.reshape(-1, 3).tolist()
+    [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0]]
+    >>> w.free.tolist(), list(w.args)
+    ([0, 0, 0, 1, 1, 1, 0, 0, 0], ['si', 'sj', 'q', 'loads'])
+    """
 
     def __init__(self, net: Net, x0):
         n = net.n_nodes
@@ -41,7 +98,8 @@ class Work:
                 raise ValueError(f"x0: expected shape {net.nodes.shape}, got {X0.shape}")
             if not np.all(np.isfinite(X0)):
                 raise ValueError(
-                    f"x0: node {int(np.argmax(~np.isfinite(X0).all(axis=1)))} has a non-finite coordinate"
+                    f"x0: node {int(np.argmax(~np.isfinite(X0).all(axis=1)))} "
+                    f"has a non-finite coordinate"
                 )
             x = np.where(net.fixed, net.nodes, X0).reshape(-1).copy()
         self.x, self.v, self.f = x, np.zeros_like(x), np.zeros_like(x)
@@ -54,8 +112,31 @@ class Work:
 
 
 class Snapshot:
-    """A chunk's starting state: enough to replay the chunk exactly (x, v, masses, the driver's scalars and the
-    groups' mutable arguments)."""
+    """A chunk's starting state: enough to replay the chunk exactly.
+
+    It keeps x, v, the masses, the driver's scalars and the groups' mutable arguments, in buffers
+    allocated once for the work arrays ``w``.
+
+    Parameters
+    ----------
+    w : Work
+        The work arrays whose state it will keep.
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> from weingarten.solvers.dr import Snapshot, Work
+    >>> net = wg.Net([[0, 0, 0], [0.3, 0.2, 0.5], [2, 0, 0]], springs=[[0, 1], [1, 2]],
+    ...              q=[1.0, 1.0]).fix([0, 2])
+    >>> w = Work(net, None)
+    >>> w.m[:] = 1.0
+    >>> snap = Snapshot(w)
+    >>> snap.save(w, 0, 0.0)
+    >>> w.x[3] = 9.0
+    >>> snap.restore(w)
+    >>> float(w.x[3])
+    0.3
+    """
 
     def __init__(self, w: Work):
         self.x, self.v, self.m = np.empty_like(w.x), np.empty_like(w.v), np.empty_like(w.m)
@@ -63,12 +144,55 @@ class Snapshot:
         self.it, self.ke_prev, self.restart, self.tol_abs = 0, 0.0, True, 0.0
 
     def save(self, w: Work, it: int, tol_abs: float):
+        """Save the state of ``w`` (copied into the snapshot's buffers).
+
+        Parameters
+        ----------
+        w : Work
+            The work arrays.
+        it : int
+            The iteration the chunk starts at.
+        tol_abs : float
+            The chunk's absolute tolerance (N), tol x the reference force.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> from weingarten.solvers.dr import Snapshot, Work
+        >>> net = wg.Net([[0, 0, 0], [1, 0, 0]], springs=[[0, 1]], q=[1.0]).fix(0)
+        >>> w = Work(net, None)
+        >>> snap = Snapshot(w)
+        >>> snap.save(w, 256, 1e-10)
+        >>> snap.it, snap.tol_abs, snap.x.tolist()
+        (256, 1e-10, [0.0, 0.0, 0.0, 1.0, 0.0, 0.0])
+        """
         self.x[:], self.v[:], self.m[:] = w.x, w.v, w.m
         for a, buf in self.state.items():
             buf[:] = w.args[a]
         self.it, self.ke_prev, self.restart, self.tol_abs = it, w.ke_prev, w.restart, tol_abs
 
     def restore(self, w: Work):
+        """Restore the saved state into ``w`` (and recompute its ``im`` = free / m).
+
+        Parameters
+        ----------
+        w : Work
+            The work arrays.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> from weingarten.solvers.dr import Snapshot, Work
+        >>> net = wg.Net([[0, 0, 0], [1, 0, 0]], springs=[[0, 1]], q=[1.0]).fix(0)
+        >>> w = Work(net, None)
+        >>> w.m[:] = 2.0
+        >>> snap = Snapshot(w)
+        >>> snap.save(w, 0, 0.0)
+        >>> w.x[:] = 7.0
+        >>> snap.restore(w)
+        >>> w.x.tolist(), w.im.tolist()
+        ([0.0, 0.0, 0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.5, 0.5, 0.5])
+        """
         w.x[:], w.v[:], w.m[:] = self.x, self.v, self.m
         for a, buf in self.state.items():
             w.args[a][:] = buf
@@ -94,10 +218,14 @@ def _check_options(net, tol, viscous, damping, safety, max_iterations, chunk, hi
 
 
 def _check_struts(net: Net):
-    """Springs with q < 0 (struts, compression) are relaxed only where the net's stiffness -df/dx (over the free
-    coordinates, at the start) is positive definite: elsewhere dynamic relaxation runs away from the equilibrium.
-    Its inertia is read off a sparse LU with diagonal pivots in a symmetric ordering (Sylvester's law of inertia:
-    the signs of the pivots).  A ValueError names the first strut and the solvers that can do it."""
+    """Refuse struts unless the net's stiffness is positive definite.
+
+    Springs with q < 0 (struts, compression) are relaxed only where the net's stiffness -df/dx
+    (over the free coordinates, at the start) is positive definite: elsewhere dynamic relaxation
+    runs away from the equilibrium.  Its inertia is read off a sparse LU with diagonal pivots in a
+    symmetric ordering (Sylvester's law of inertia: the signs of the pivots).  A ValueError names
+    the first strut and the solvers that can do it.
+    """
     q = net.q
     if not len(q) or not np.any(q < 0):
         return
@@ -116,8 +244,8 @@ def _check_struts(net: Net):
             J = Jg if J is None else J + Jg
     except NotImplementedError:
         raise ValueError(
-            f"{head}: relax takes struts only where it can check that the net's stiffness is positive "
-            f"definite, which needs every group's Jacobian; use weingarten.newton"
+            f"{head}: relax takes struts only where it can check that the net's stiffness is "
+            f"positive definite, which needs every group's Jacobian; use weingarten.newton"
         ) from None
     free = np.flatnonzero(~net.fixed.reshape(-1))
     if J is None or not len(free):
@@ -136,12 +264,13 @@ def _check_struts(net: Net):
         what = (
             "singular"
             if negative < 0
-            else f"not positive definite ({negative} negative or zero pivot{'s' if negative > 1 else ''})"
+            else f"not positive definite ({negative} negative or zero "
+            f"pivot{'s' if negative > 1 else ''})"
         )
         raise ValueError(
             f"{head}: the net's stiffness is {what}, so dynamic relaxation would run away from its "
-            f"equilibrium; solve it with weingarten.solve_linear (springs, loads, planes and lines) or "
-            f"weingarten.newton"
+            f"equilibrium; solve it with weingarten.solve_linear (springs, loads, planes and "
+            f"lines) or weingarten.newton"
         )
 
 
@@ -171,9 +300,80 @@ def dynamic_relaxation(
 ) -> Result:
     """Relax ``net`` to equilibrium by dynamic relaxation with kinetic (or viscous) damping.
 
-    The options are :func:`weingarten.relax`'s (its docstring describes each); ``relax(net, method='dr')`` calls
-    this function.  Returns the :class:`~weingarten.result.Result` of the converged state or, for a run that
-    stopped without converging, of the best state it reached.
+    The options are :func:`weingarten.relax`'s (its docstring describes each); ``relax(net,
+    method='dr')`` calls this function.  Springs with q < 0 (struts) are taken only where the net's
+    stiffness at the start is positive definite.
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        The net.
+    tol : float, default 1e-10
+        Stop when max residual <= tol x largest member force (and every length constraint is met
+        to tol).
+    max_iterations : int, default 1_000_000
+        The iteration cap.
+    damping : {'kinetic', 'viscous'}, default 'kinetic'
+        Barnes kinetic damping, or viscous damping of coefficient ``viscous``.
+    viscous : float, default 0.05
+        The viscous damping coefficient, in [0, 1).
+    safety : float, default 1.1
+        The mass factor over the stability bound (>= 1).
+    chunk : int, default 256
+        Iterations per call of the compiled driver.
+    callback : callable, optional
+        ``callback(iteration, x, residual)`` after each chunk, x of shape (n, 3) (m); True stops.
+    stall_window : int, optional
+        Shorthand for ``policy.stall_window`` (iterations).
+    progress : bool, optional
+        Show a progress bar (default: when stderr is a terminal).
+    history_every : int, default 1
+        Keep every k-th iteration in ``Result.history``.
+    progress_after : float, default 2.0
+        The seconds (s) before the progress bar is shown.
+    x0 : array_like, shape (n, 3), optional
+        Start positions (m) instead of ``net.nodes`` (held coordinates are taken from the net).
+    policy : weingarten.solvers.stopping.StopPolicy, optional
+        The stopping thresholds (default ``StopPolicy()``).
+    film_tangent : {'auto', 'off'}, default 'auto'
+        'auto' regularises the film nodes that nothing else touches (``Net.regularise_film`` on a
+        copy of the net); 'off' adds no regularisation.
+
+    Returns
+    -------
+    weingarten.result.Result
+        The result of the converged state or, for a run that stopped without converging, of the
+        best state it reached (``best_iteration``; where it stopped is ``final_nodes``); ``reason``
+        says why it stopped.
+
+    Raises
+    ------
+    TypeError
+        When ``net`` is not a :class:`weingarten.Net`.
+    ValueError
+        When an option is out of range (``tol`` not finite and > 0, ``viscous`` not in [0, 1),
+        ``damping`` or ``film_tangent`` not one of its values, ``safety`` < 1, ``max_iterations``,
+        ``chunk`` or ``history_every`` < 1); when ``net.validate()`` finds the net invalid; when
+        the net has struts and its stiffness is not positive definite (or cannot be checked); or
+        when ``x0`` has the wrong shape or a non-finite coordinate.
+
+    Examples
+    --------
+    A load of 1 N (-z) on the middle node of a chain of two springs (q = 1 N/m) between held ends:
+
+    >>> import weingarten as wg
+    >>> from weingarten.solvers.dr import dynamic_relaxation
+    >>> net = wg.Net([[0, 0, 0], [0.3, 0.2, 0.5], [2, 0, 0]], springs=[[0, 1], [1, 2]],
+    ...              q=[1.0, 1.0], loads=[[0, 0, 0], [0, 0, -1], [0, 0, 0]]).fix([0, 2])
+    >>> r = dynamic_relaxation(net, tol=1e-12)
+    >>> r.converged, [round(float(v), 6) for v in r.nodes[1]]
+    (True, [1.0, 0.0, -0.5])
+    >>> dynamic_relaxation(net, damping="viscous", viscous=0.2).converged
+    True
+    >>> dynamic_relaxation(net, damping="none")
+    Traceback (most recent call last):
+    ...
+    ValueError: damping must be 'kinetic' or 'viscous', got 'none'
     """
     _check_options(net, tol, viscous, damping, safety, max_iterations, chunk, history_every)
     if film_tangent not in ("auto", "off"):
@@ -320,8 +520,9 @@ def dynamic_relaxation(
             if why:
                 stop = Stop("diverged", "diverged: " + "; ".join(why))
         if stop is not None and stop.kind == "converged" and constrained:
-            # the driver judged the lengths at the state it then stepped back from: every constraint is judged
-            # again where the residual was measured, and the relaxation goes on if one is off by more than tol
+            # the driver judged the lengths at the state it then stepped back from: every constraint
+            # is judged again where the residual was measured, and the relaxation goes on if one is
+            # off by more than tol
             if max(g.constraint_error(w.x.reshape(-1, 3)) for g in constrained) > tol:
                 stop = (
                     None
@@ -388,8 +589,11 @@ def dynamic_relaxation(
 
 
 def _combined(net, drv, w, groups) -> float:
-    """The residual of the current state in the Result's definition: max(force residual, constraint error), with
-    the constraint reactions removed from the forces (on copies: the work arrays are left as they are)."""
+    """Return the residual of the current state in the Result's definition.
+
+    That is max(force residual, constraint error), with the constraint reactions removed from the
+    forces (on copies: the work arrays are left as they are).
+    """
     x = w.x
     if not np.all(np.isfinite(x)):
         return np.inf
@@ -410,8 +614,10 @@ def _combined(net, drv, w, groups) -> float:
 
 
 def _finish(net, drv, w, groups, stop, converged, it, resets, t0, H, best_it, final) -> Result:
-    """Forces at the returned state, then the constraint reactions removed from them (in place: the result
-    arrays are the work arrays, so relax allocates little beyond its inputs)."""
+    """Return the Result: forces at the returned state, the constraint reactions removed from them.
+
+    In place: the result arrays are the work arrays, so relax allocates little beyond its inputs.
+    """
     x, f = w.x, w.f
     drv.forces(x, f, *w.A)
     reactions = -f.reshape(-1, 3)  # at held coordinates: minus the total force

@@ -1,19 +1,27 @@
-"""Generate one relaxation driver per scene from the element groups it uses.
+"""One relaxation driver per scene, generated from the element groups it uses.
 
-A scene's driver is Python source generated from the net's ``features``: each element group present
-(:mod:`weingarten.elements`) contributes its driver snippets (force, stiffness, largest-force, projection,
-correction and multiplier-update lines) and its arguments (``Group.ARGS``), so a springs-only net compiles
-no triangle, pressure or weight code.  The argument list is derived from the groups, never written twice:
-``pack(net)`` returns the arrays in the order of ``arg_names(features)``.  The source is written once to a
-cache directory (``$WEINGARTEN_KERNEL_DIR``, default ``~/.cache/weingarten/kernels``) under a name derived
-from its hash, and imported from there, so numba's on-disk cache (``cache=True``) works across processes.
+A scene's driver is Python source generated from the net's ``features``: each element group
+present (:mod:`weingarten.elements`) contributes its driver snippets (force, stiffness,
+largest-force, projection, correction and multiplier-update lines) and its arguments
+(``Group.ARGS``), so a springs-only net compiles no triangle, pressure or weight code.  The argument
+list is derived from the groups, never written twice: ``pack(net)`` returns the arrays in the order
+of ``arg_names(features)``.  The source is written once to a cache directory
+(``$WEINGARTEN_KERNEL_DIR``, default ``~/.cache/weingarten/kernels``) under a name derived from its
+hash, and imported from there, so numba's on-disk cache (``cache=True``) works across processes.
 
 The driver (``run``) is dynamic relaxation with kinetic damping (Barnes): leapfrog steps of
 dt = 1 with fictitious masses m_i = (dt^2/2) K_i safety from a bound K_i of the stiffness at node i
 (the elements' sum: half a spring's Gershgorin row sum, a triangle's eigenvalue bound), so that
-dt^2 lambda_max(M^-1 K) <= 4 / safety (held against the exact Jacobians in tests/test_elements.py); when the kinetic energy falls, the peak is estimated at
-x* = x - 1.5 dt v + dt^2 f/(2m) (Barnes), the velocities are zeroed and the masses recomputed.  With
-``kinetic = False`` it is viscous damping v <- (1 - c) v + dt f/m.
+dt^2 lambda_max(M^-1 K) <= 4 / safety (held against the exact Jacobians in
+tests/test_elements.py); when the kinetic energy falls, the peak is estimated at
+x* = x - 1.5 dt v + dt^2 f/(2m) (Barnes), the velocities are zeroed and the masses recomputed.
+With ``kinetic = False`` it is viscous damping v <- (1 - c) v + dt f/m.
+
+Examples
+--------
+>>> from weingarten.solvers.driver import arg_names
+>>> arg_names(("springs", "loads"))
+('si', 'sj', 'q', 'loads')
 """
 
 from __future__ import annotations
@@ -27,7 +35,10 @@ from pathlib import Path
 from weingarten.elements import FEATURE_OWNER, FEATURES, GROUPS
 from weingarten.elements.base import Snippets
 
-_TEMPLATE = '''"""Generated relaxation driver for features {features}. DO NOT EDIT (weingarten.kernels.assemble)."""
+_TEMPLATE = '''"""Generated relaxation driver for features {features}.
+
+DO NOT EDIT: written by weingarten.solvers.driver from the element groups' snippets.
+"""
 import numpy as np
 
 from weingarten._numba import jit
@@ -44,7 +55,8 @@ def forces(x, f, {args}):
 
 @jit{masses_inline}
 def masses(x, m, im, free, dt, safety, {args}):
-    """Nodal masses m_i = (dt^2/2) K_i safety from the stiffness bound K_i; im = free / m per coordinate."""
+    """Nodal masses m_i = (dt^2/2) K_i safety from the stiffness bound K_i; im = free / m per
+    coordinate."""
     kd = np.zeros(m.shape[0])
 {stiffness}
     for i in range(m.shape[0]):
@@ -65,11 +77,11 @@ def max_member_force(x, {args}):
 
 
 @jit
-def run(x, v, f, m, im, free, dt, safety, n_iter, tol_abs, tol_len, ke_prev, restart, kinetic, c_visc,
-        hist_res, hist_ke, {args}):
-    """Up to n_iter steps. Returns (iterations done, status, residual, worst node, ke_prev, restart, resets,
-    outer multiplier updates, the step of the last one or -1).  hist_res[k] is the residual of the state
-    after k steps of this call (measured before step k + 1 moves it).
+def run(x, v, f, m, im, free, dt, safety, n_iter, tol_abs, tol_len, ke_prev, restart, kinetic,
+        c_visc, hist_res, hist_ke, {args}):
+    """Up to n_iter steps. Returns (iterations done, status, residual, worst node, ke_prev, restart,
+    resets, outer multiplier updates, the step of the last one or -1).  hist_res[k] is the residual
+    of the state after k steps of this call (measured before step k + 1 moves it).
 
     One pass over the nodes per step computes the residual (largest |f| over free coordinates at a
     node), the new velocities, the kinetic energy and the new positions; on convergence that step is
@@ -139,7 +151,34 @@ def run(x, v, f, m, im, free, dt, safety, n_iter, tol_abs, tol_len, ke_prev, res
 
 
 def groups_of(features) -> list:
-    """The group classes that contribute code for these features, in driver order."""
+    """Return the group classes that contribute code for these features, in driver order.
+
+    Parameters
+    ----------
+    features : iterable of str
+        Feature names (``Net.features``; any order).
+
+    Returns
+    -------
+    list of type
+        The element group classes owning the features, in the order of
+        :data:`weingarten.elements.GROUPS` (the driver order).
+
+    Raises
+    ------
+    ValueError
+        When a feature is not one of :data:`weingarten.elements.FEATURES`.
+
+    Examples
+    --------
+    >>> from weingarten.solvers.driver import groups_of
+    >>> [cls.NAME for cls in groups_of(("loads", "springs"))]
+    ['springs']
+    >>> groups_of(("spring",))
+    Traceback (most recent call last):
+    ...
+    ValueError: unknown element groups ['spring']
+    """
     unknown = set(features) - set(FEATURES)
     if unknown:
         raise ValueError(f"unknown element groups {sorted(unknown)}")
@@ -148,7 +187,30 @@ def groups_of(features) -> list:
 
 
 def arg_names(features) -> tuple:
-    """The driver's element arguments: each contributing group's ARGS in driver order, then the loads."""
+    """Return the driver's element arguments: each group's ARGS in driver order, then the loads.
+
+    Parameters
+    ----------
+    features : iterable of str
+        Feature names (``Net.features``).
+
+    Returns
+    -------
+    tuple of str
+        The argument names: the ``ARGS`` of each contributing group (:func:`groups_of`), then
+        'loads'.
+
+    Raises
+    ------
+    ValueError
+        When two element groups use the same argument name, or a feature is unknown.
+
+    Examples
+    --------
+    >>> from weingarten.solvers.driver import arg_names
+    >>> arg_names(("loads", "springs"))
+    ('si', 'sj', 'q', 'loads')
+    """
     names = tuple(a for cls in groups_of(features) for a in cls.ARGS) + ("loads",)
     if len(set(names)) != len(names):
         raise ValueError(f"two element groups use the same driver argument name: {names}")
@@ -156,14 +218,44 @@ def arg_names(features) -> tuple:
 
 
 def pack(net, features=None) -> dict:
-    """The driver's arguments of ``net`` by name, in the order of ``arg_names`` (dicts keep order)."""
+    """Return the driver's arguments of ``net`` by name, in the order of ``arg_names``.
+
+    Each contributing group's ``pack()`` supplies its arrays; the loads are flattened to (3n,).
+    Dicts keep their order, so ``tuple(pack(net).values())`` is the driver's argument tuple.
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        The net.
+    features : iterable of str, optional
+        The features to pack for (default ``net.features``).
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        The arrays by argument name, in the order of :func:`arg_names`.
+
+    Raises
+    ------
+    ValueError
+        When a group's ``pack()`` returns other names than its ``ARGS``, or a feature is unknown.
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> from weingarten.solvers.driver import pack
+    >>> net = wg.Net([[0, 0, 0], [1, 0, 0], [2, 0, 0]], springs=[[0, 1], [1, 2]], q=[1.0, 2.0])
+    >>> {name: a.tolist() for name, a in pack(net).items() if name != "loads"}
+    {'si': [0, 1], 'sj': [1, 2], 'q': [1.0, 2.0]}
+    """
     features = net.features if features is None else features
     out = {}
     for cls in groups_of(features):
         packed = net.groups[cls.NAME].pack()
         if set(packed) != set(cls.ARGS):
             raise ValueError(
-                f"group {cls.NAME}: pack() returned {sorted(packed)}, its ARGS are {sorted(cls.ARGS)}"
+                f"group {cls.NAME}: pack() returned "
+                f"{sorted(packed)}, its ARGS are {sorted(cls.ARGS)}"
             )
         out.update((a, packed[a]) for a in cls.ARGS)
     out["loads"] = net.loads.reshape(-1)
@@ -171,6 +263,35 @@ def pack(net, features=None) -> dict:
 
 
 def source(features) -> str:
+    """Return the Python source of the relaxation driver for these features.
+
+    The module template is filled with the contributing groups' snippets (:func:`groups_of`) and the
+    argument list (:func:`arg_names`); the features are taken in the order of
+    :data:`weingarten.elements.FEATURES`.  The module defines ``forces``, ``masses``,
+    ``max_member_force`` and ``run`` (module docstring).
+
+    Parameters
+    ----------
+    features : iterable of str
+        Feature names (``Net.features``; any order).
+
+    Returns
+    -------
+    str
+        The source of the driver module.
+
+    Raises
+    ------
+    ValueError
+        As :func:`groups_of` and :func:`arg_names` raise.
+
+    Examples
+    --------
+    >>> from weingarten.solvers.driver import source
+    >>> src = source(("loads", "springs"))
+    >>> "FEATURES = ('springs', 'loads')" in src, "def run(" in src
+    (True, True)
+    """
     features = tuple(f for f in FEATURES if f in features)
     classes = groups_of(features)
     sn = Snippets()
@@ -186,15 +307,17 @@ def source(features) -> str:
     )
     if sn.outer:
         check = "\n".join(sn.outer) + (
-            "\n            if not ok:\n                outer += 1\n                last_outer = it\n"
+            "\n            if not ok:\n                outer += 1\n                last_outer = "
+            "it\n"
             f"                masses(x, m, im, free, dt, safety, {args})"
         )
     else:
         check = "            pass"
-    # masses is called inside run's loop (at each kinetic-energy peak).  LLVM inlines it when it takes many
-    # arguments (its cost model credits each) and leaves a call when it takes few -- which made a springs-only
-    # net's loop about 5 % slower (benchmarks/bench_revisions.py); so it is inlined at numba's level instead,
-    # which numba 0.68 can do up to 30 arguments (beyond, its inliner fails and LLVM inlines it anyway)
+    # masses is called inside run's loop (at each kinetic-energy peak).  LLVM inlines it when it
+    # takes many arguments (its cost model credits each) and leaves a call when it takes few --
+    # which made a springs-only net's loop about 5 % slower (benchmarks/bench_revisions.py); so it
+    # is inlined at numba's level instead, which numba 0.68 can do up to 30 arguments (beyond, its
+    # inliner fails and LLVM inlines it anyway)
     n_masses_args = 6 + len(arg_names(features))
     masses_inline = '(inline="always")' if n_masses_args <= 30 else ""
     return _TEMPLATE.format(
@@ -213,6 +336,19 @@ def source(features) -> str:
 
 
 def kernel_dir() -> Path:
+    """Return the directory of the generated drivers' source, creating it where it is missing.
+
+    Returns
+    -------
+    pathlib.Path
+        ``$WEINGARTEN_KERNEL_DIR`` when set, else ``~/.cache/weingarten/kernels``.
+
+    Examples
+    --------
+    >>> from weingarten.solvers.driver import kernel_dir
+    >>> kernel_dir().is_dir()
+    True
+    """
     d = Path(
         os.environ.get("WEINGARTEN_KERNEL_DIR", Path.home() / ".cache" / "weingarten" / "kernels")
     )
@@ -227,7 +363,41 @@ _BY_FEATURES: dict[tuple, object] = {}
 
 
 def driver(features):
-    """The compiled-on-demand driver module for these features (cached in memory and on disk)."""
+    """Return the compiled-on-demand driver module for these features.
+
+    The module is cached in memory (by the features as given) and on disk: its source
+    (:func:`source`) is written to :func:`kernel_dir` under a name derived from its hash and
+    imported from there; numba compiles its functions on their first call (cached on disk too).
+
+    Parameters
+    ----------
+    features : iterable of str
+        Feature names (``Net.features``).
+
+    Returns
+    -------
+    module
+        The driver module: ``FEATURES``, and the numba functions ``forces(x, f, *args)``,
+        ``masses(x, m, im, free, dt, safety, *args)``, ``max_member_force(x, *args)`` and ``run``
+        (the relaxation's chunk of iterations), ``args`` those of :func:`pack`.
+
+    Raises
+    ------
+    ValueError
+        As :func:`source` raises.
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> from weingarten.solvers.driver import driver, pack
+    >>> net = wg.Net([[0, 0, 0], [0.3, 0.2, 0.5], [2, 0, 0]], springs=[[0, 1], [1, 2]],
+    ...              q=[1.0, 1.0], loads=[[0, 0, 0], [0, 0, -1], [0, 0, 0]]).fix([0, 2])
+    >>> drv = driver(net.features)
+    >>> drv.FEATURES
+    ('springs', 'loads')
+    >>> round(drv.max_member_force(net.nodes.reshape(-1), *pack(net).values()), 6)
+    1.783255
+    """
     key = tuple(features)
     if key in _BY_FEATURES:
         return _BY_FEATURES[key]

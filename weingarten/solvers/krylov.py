@@ -1,22 +1,35 @@
-"""Newton-Krylov with a multigrid preconditioner for large nonlinear nets: films (with the
-relaxation's regularised film nodes), folds, pressure, own weight and springs together, at sizes where a sparse
-factorisation of the Jacobian is too dear.
+"""Newton-Krylov with a multigrid preconditioner for large nonlinear nets.
 
-The residual is the relaxation's own: the generated numba driver's forces (:mod:`weingarten.solvers.driver`),
-projected at the regularised film nodes (:mod:`weingarten.elements.tangent`), zero at held coordinates.  Each
-Newton step solves J d = -r inexactly by GMRES, right-preconditioned (so that GMRES minimises the true residual),
-with
+Films (with the relaxation's regularised film nodes), folds, pressure, own weight and springs
+together, at sizes where a sparse factorisation of the Jacobian is too dear.
 
-- J v by a forward difference of the residual, (r(x + eps v) - r(x)) / eps, eps = sqrt(machine epsilon)
-  (1 + |x|) / |v| (Jacobian-free: no assembly, one residual per GMRES iteration);
+The residual is the relaxation's own: the generated numba driver's forces
+(:mod:`weingarten.solvers.driver`), projected at the regularised film nodes
+(:mod:`weingarten.elements.tangent`), zero at held coordinates.  Each Newton step solves J d = -r
+inexactly by GMRES, right-preconditioned (so that GMRES minimises the true residual), with
+
+- J v by a forward difference of the residual, (r(x + eps v) - r(x)) / eps,
+  eps = sqrt(machine epsilon) (1 + |x|) / |v| (Jacobian-free: no assembly, one residual per GMRES
+  iteration);
 - the preconditioner -(L (x) I3)^-1 applied by one V-cycle of our smoothed-aggregation multigrid
-  (:mod:`weingarten.solvers.amg`) to the three coordinates at once, L the graph Laplacian of the net's own edges
-  weighted by the springs' q and, on film triangles' edges, the films' mean |T| (a film's area Hessian is T times
-  a surface Laplacian to leading order, its tangential part there the regularising springs');
+  (:mod:`weingarten.solvers.amg`) to the three coordinates at once, L the graph Laplacian of the
+  net's own edges weighted by the springs' q and, on film triangles' edges, the films' mean |T| (a
+  film's area Hessian is T times a surface Laplacian to leading order, its tangential part there
+  the regularising springs');
 - the forcing term min(0.1, sqrt(|r| / |r_0|)) and a backtracking line search on |r|.
 
-Refused (ValueError, naming it): constraints (bars, slides, a prescribed volume: use newton or relax), and nodes
-held in some coordinates but not all (the preconditioner is one scalar Laplacian for the three coordinates).
+Refused (ValueError, naming it): constraints (bars, slides, a prescribed volume: use newton or
+relax), and nodes held in some coordinates but not all (the preconditioner is one scalar Laplacian
+for the three coordinates).
+
+Examples
+--------
+>>> import weingarten as wg
+>>> from weingarten.solvers.krylov import newton_krylov
+>>> net = wg.Net([[0, 0, 0], [0.3, 0.2, 0.5], [2, 0, 0]], springs=[[0, 1], [1, 2]],
+...              q=[1.0, 1.0], loads=[[0, 0, 0], [0, 0, -1], [0, 0, 0]]).fix([0, 2])
+>>> newton_krylov(net).converged
+True
 """
 
 from __future__ import annotations
@@ -38,8 +51,11 @@ from weingarten.system import Constraints, result_of_state
 
 
 def _preconditioner_laplacian(net: Net) -> sps.csr_matrix:
-    """L (n x n): the groups' shares (:meth:`~weingarten.elements.base.Group.laplacian_weights`: springs by |q|,
-    film triangles' edges by the films' mean |T|, cables by |T|/L) as one weighted graph Laplacian."""
+    """Return the preconditioner's L (n x n): the groups' shares as one weighted graph Laplacian.
+
+    The shares are :meth:`~weingarten.elements.base.Group.laplacian_weights`: springs by |q|, film
+    triangles' edges by the films' mean |T|, cables by |T|/L.
+    """
     parts = [
         w
         for w in (g.laplacian_weights(net.nodes) for g in net.groups.values() if len(g))
@@ -58,23 +74,74 @@ def newton_krylov(
     film_tangent: str = "auto",
     gmres_iterations: int = 80,
 ) -> Result:
-    """Equilibrium of ``net`` by Jacobian-free Newton-Krylov with a multigrid preconditioner (module docstring):
-    the residual relax measures, to ``tol``.  RuntimeError-free: a run that does not converge returns its best
-    state with converged False and the reason (iteration cap, or a line search that found no decrease)."""
+    """Solve for the equilibrium of ``net`` by Jacobian-free Newton-Krylov with a multigrid cycle.
+
+    The multigrid V-cycle is the preconditioner (module docstring); the residual is the one relax
+    measures, to ``tol``.
+    RuntimeError-free: a run that does not converge returns its best state with converged False
+    and the reason (iteration cap, or a line search that found no decrease).
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        A net without constraints whose nodes are held in all coordinates or none, every free node
+        on a spring, cable or film triangle.
+    tol : float, default 1e-10
+        The relative tolerance: max residual <= tol x largest member force.
+    max_iterations : int, default 40
+        The cap on Newton steps.
+    x0 : array_like, shape (n, 3), optional
+        Start positions (m) instead of ``net.nodes`` (held coordinates are taken from the net).
+    film_tangent : {'auto', 'off'}, default 'auto'
+        As in :func:`~weingarten.solvers.relax.relax`: 'auto' regularises the film nodes that
+        nothing else touches; 'off' does not.
+    gmres_iterations : int, default 80
+        The most GMRES iterations per Newton step (one cycle, no restart).
+
+    Returns
+    -------
+    weingarten.result.Result
+        The result (``solver`` 'newton-krylov'); ``krylov_iterations`` counts the GMRES iterations
+        and ``linear_solver`` is 'gmres + multigrid (k levels)'.
+
+    Raises
+    ------
+    ValueError
+        When ``tol`` is not positive; the net has constraint groups (they need multipliers: use
+        newton or relax) or a node held in some coordinates but not all; ``film_tangent`` is not
+        'auto' or 'off'; a free node is on no spring, cable or film triangle; ``x0`` has the wrong
+        shape or a non-finite coordinate; or ``net.validate()`` finds the net invalid.
+
+    Examples
+    --------
+    A load of 1 N (-z) on the middle node of a chain of two springs (q = 1 N/m) between held ends:
+
+    >>> import weingarten as wg
+    >>> from weingarten.solvers.krylov import newton_krylov
+    >>> net = wg.Net([[0, 0, 0], [0.3, 0.2, 0.5], [2, 0, 0]], springs=[[0, 1], [1, 2]],
+    ...              q=[1.0, 1.0], loads=[[0, 0, 0], [0, 0, -1], [0, 0, 0]]).fix([0, 2])
+    >>> r = newton_krylov(net)
+    >>> r.solver, r.converged, [round(float(v), 6) for v in r.nodes[1]]
+    ('newton-krylov', True, [1.0, 0.0, -0.5])
+    >>> newton_krylov(net.copy().fix(1, "z"))
+    Traceback (most recent call last):
+    ...
+    ValueError: newton_krylov: node 1 is held in some coordinates but not all (use newton or relax)
+    """
     if not tol > 0:
         raise ValueError(f"newton_krylov: tol must be > 0, got {tol}")
     net.validate()
     bad = [g.NAME for g in net.groups.values() if isinstance(g, ConstraintGroup) and g.features()]
     if bad:
         raise ValueError(
-            f"newton_krylov: the constraint group{'s' if len(bad) > 1 else ''} {', '.join(bad)} need "
-            f"multipliers (use newton or relax)"
+            f"newton_krylov: the constraint group{'s' if len(bad) > 1 else ''} {', '.join(bad)} "
+            f"need multipliers (use newton or relax)"
         )
     part = net.fixed.any(axis=1) & ~net.fixed.all(axis=1)
     if part.any():
         raise ValueError(
-            f"newton_krylov: node {int(np.flatnonzero(part)[0])} is held in some coordinates but not "
-            "all (use newton or relax)"
+            f"newton_krylov: node {int(np.flatnonzero(part)[0])} is held in some coordinates but "
+            "not all (use newton or relax)"
         )
     if film_tangent not in ("auto", "off"):
         raise ValueError(f"film_tangent must be 'auto' or 'off', got {film_tangent!r}")
@@ -178,7 +245,10 @@ def newton_krylov(
                 break
             step *= 0.5
         if not moved:
-            reason = f"line search failed at step {it + 1}: no step along the Krylov direction reduces the residual"
+            reason = (
+                f"line search failed at step {it + 1}: no step "
+                f"along the Krylov direction reduces the residual"
+            )
             break
         fr = max(float(drv.max_member_force(x, *w.A)), np.finfo(float).tiny)
     X = x.reshape(-1, 3)

@@ -1,14 +1,27 @@
-"""A multilevel solve of linear nets: smoothed-aggregation algebraic multigrid as the
-preconditioner of conjugate gradients on L_FF X = B, the coarsening built from the net's own graph (no grid
-hierarchy from the caller).
+"""A multilevel solve of linear nets: smoothed-aggregation algebraic multigrid and CG.
 
-Two backends: 'weingarten' (the default, :mod:`weingarten.solvers.amg`: numba kernels, the three coordinates
-iterated together through one hierarchy) and 'pyamg' (pyamg's smoothed_aggregation_solver, the optional extra
-``multilevel``: the comparison, each coordinate iterated alone).  For a springs-only net (fixed loads, no slides)
-each group of coordinates with the same free nodes (:func:`weingarten.solvers.direct.coordinate_groups`) shares
-one hierarchy; each coordinate is iterated until its residual is at most ``tol`` times its right-hand side
-(relative, 2-norm).  The iteration counts, which multigrid keeps roughly constant as a net is refined, are
-returned with the positions.  Nonlinear nets take Newton's Krylov steps instead (``newton(linear='krylov')``).
+Smoothed-aggregation algebraic multigrid is the preconditioner of conjugate gradients on
+L_FF X = B, the coarsening built from the net's own graph (no grid hierarchy from the caller).
+
+Two backends: 'weingarten' (the default, :mod:`weingarten.solvers.amg`: numba kernels, the three
+coordinates iterated together through one hierarchy) and 'pyamg' (pyamg's
+smoothed_aggregation_solver, the optional extra ``multilevel``: the comparison, each coordinate
+iterated alone).  For a springs-only net (fixed loads, no slides) each group of coordinates with
+the same free nodes (:func:`weingarten.solvers.direct.coordinate_groups`) shares one hierarchy;
+each coordinate is iterated until its residual is at most ``tol`` times its right-hand side
+(relative, 2-norm).  The iteration counts, which multigrid keeps roughly constant as a net is
+refined, are returned with the positions.  Nonlinear nets take Newton's Krylov steps instead
+(``newton(linear='krylov')``).
+
+Examples
+--------
+>>> import weingarten as wg
+>>> from weingarten.solvers.multilevel import solve_multilevel
+>>> net = wg.Net([[0, 0, 0], [0.3, 0.2, 0.5], [2, 0, 0]], springs=[[0, 1], [1, 2]],
+...              q=[1.0, 1.0], loads=[[0, 0, 0], [0, 0, -1], [0, 0, 0]]).fix([0, 2])
+>>> X, seconds = solve_multilevel(net)
+>>> X[1].round(10).tolist()
+[1.0, 0.0, -0.5]
 """
 
 from __future__ import annotations
@@ -23,9 +36,41 @@ from weingarten.solvers.direct import LINEAR, coordinate_groups, laplacian
 
 
 class MultilevelSolution(tuple):
-    """(positions (n, 3) m, seconds), with ``iterations`` (per coordinate), ``relative_residual`` (the largest
-    ||b - L_FF x|| / ||b||), ``levels``, ``backend`` ('weingarten-sa-cg' or 'pyamg-sa-cg') and
-    ``setup_seconds`` (the hierarchies' share of ``seconds``)."""
+    """The solution of a multilevel solve: what :func:`solve_multilevel` returns.
+
+    A tuple that unpacks as (positions (n, 3) m, seconds), and carries the attributes below.  Its
+    constructor, ``MultilevelSolution(X, seconds, iterations, relative_residual, levels,
+    backend='weingarten-sa-cg', setup_seconds=0.0)``, takes them in that order (``X`` is stored as
+    ``nodes``).
+
+    Attributes
+    ----------
+    nodes : numpy.ndarray, shape (n, 3)
+        The equilibrium positions (m); also the tuple's first item.
+    seconds : float
+        The wall-clock time of the solve (s); also the tuple's second item.
+    iterations : list of int
+        The conjugate-gradient iterations per coordinate (x, y, z; 0 for a coordinate every node
+        holds).
+    relative_residual : float
+        The largest ||b - L_FF x|| / ||b|| over the coordinates.
+    levels : int
+        The number of levels of the (largest) hierarchy.
+    backend : str
+        'weingarten-sa-cg' or 'pyamg-sa-cg'.
+    setup_seconds : float
+        The hierarchies' share of ``seconds`` (s).
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> from weingarten.solvers.multilevel import solve_multilevel
+    >>> net = wg.Net([[0, 0, 0], [0.3, 0.2, 0.5], [2, 0, 0]], springs=[[0, 1], [1, 2]],
+    ...              q=[1.0, 1.0], loads=[[0, 0, 0], [0, 0, -1], [0, 0, 0]]).fix([0, 2])
+    >>> sol = solve_multilevel(net)
+    >>> sol.backend, sol.levels, sol.iterations
+    ('weingarten-sa-cg', 1, [1, 0, 1])
+    """
 
     def __new__(
         cls,
@@ -37,6 +82,30 @@ class MultilevelSolution(tuple):
         backend="weingarten-sa-cg",
         setup_seconds=0.0,
     ):
+        """Create the solution: the tuple (X, seconds) with its attributes.
+
+        Parameters
+        ----------
+        X : numpy.ndarray, shape (n, 3)
+            The equilibrium positions (m).
+        seconds : float
+            The time of the solve (s).
+        iterations : list of int
+            The iterations per coordinate.
+        relative_residual : float
+            The largest relative residual.
+        levels : int
+            The number of levels.
+        backend : str, default 'weingarten-sa-cg'
+            The backend.
+        setup_seconds : float, default 0.0
+            The hierarchies' share of ``seconds`` (s).
+
+        Returns
+        -------
+        MultilevelSolution
+            The new solution.
+        """
         self = super().__new__(cls, (X, seconds))
         self.nodes, self.seconds, self.iterations = X, seconds, iterations
         self.relative_residual, self.levels, self.backend = relative_residual, levels, backend
@@ -44,6 +113,13 @@ class MultilevelSolution(tuple):
         return self
 
     def __getnewargs__(self):
+        """Return the constructor's arguments, for pickle and copy.
+
+        Returns
+        -------
+        tuple
+            (nodes, seconds, iterations, relative_residual, levels, backend, setup_seconds).
+        """
         return (
             self.nodes,
             self.seconds,
@@ -56,10 +132,13 @@ class MultilevelSolution(tuple):
 
 
 def _locality_order(A):
-    """A reverse Cuthill-McKee order of A's rows where its bandwidth exceeds 4 sqrt(n) (a net numbered at random,
-    as a Delaunay triangulation of random points: its kernels then miss the cache on every neighbour; at 200,000
-    nodes the order made a CG iteration 2.4 x faster and the aggregation better, 36 iterations instead of 43);
-    None where the numbering is already local (a grid's rows)."""
+    """Return a reverse Cuthill-McKee order of A's rows where its bandwidth exceeds 4 sqrt(n).
+
+    Such a net is numbered at random, as a Delaunay triangulation of random points: its kernels then
+    miss the cache on every neighbour; at 200,000 nodes the order made a CG iteration 2.4 x faster
+    and the aggregation better, 36 iterations instead of 43.  None where the numbering is already
+    local (a grid's rows).
+    """
     from scipy.sparse.csgraph import reverse_cuthill_mckee
 
     Ac = A.tocoo()
@@ -72,9 +151,53 @@ def _locality_order(A):
 def solve_multilevel(
     net: Net, tol: float = 1e-10, max_iterations: int = 500, backend: str = "weingarten"
 ) -> MultilevelSolution:
-    """The equilibrium of a springs-only net with fixed loads by smoothed-aggregation AMG-preconditioned CG
-    (backend 'weingarten' or 'pyamg', module docstring).  RuntimeError, naming the coordinate and its residual,
-    when ``max_iterations`` do not reach ``tol``."""
+    """Return the equilibrium of a springs-only net with fixed loads by AMG-preconditioned CG.
+
+    Smoothed-aggregation AMG preconditions conjugate gradients on L_FF X = B (module docstring),
+    one hierarchy per group of coordinates with the same free nodes.
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        A net of springs (every q > 0, N/m) and fixed loads, without slides.
+    tol : float, default 1e-10
+        Each coordinate is iterated to ||b - L_FF x|| <= tol ||b|| (2-norm).
+    max_iterations : int, default 500
+        The cap on CG iterations per coordinate (group).
+    backend : {'weingarten', 'pyamg'}, default 'weingarten'
+        'weingarten': :mod:`weingarten.solvers.amg`, the coordinates iterated together; 'pyamg':
+        pyamg's smoothed_aggregation_solver (the optional extra ``multilevel``), each coordinate
+        alone.
+
+    Returns
+    -------
+    MultilevelSolution
+        Unpacks as (positions, shape (n, 3), m; seconds, s); carries the iterations per coordinate,
+        the largest relative residual, the levels, the backend and the setup time.
+
+    Raises
+    ------
+    ValueError
+        When ``backend`` is not 'weingarten' or 'pyamg'; the net has features other than springs
+        and loads, or slides; ``tol`` is not positive; a spring has q <= 0 (use solve_linear for
+        struts); or ``net.validate()`` finds the net invalid.
+    ImportError
+        When ``backend='pyamg'`` and pyamg is not installed.
+    RuntimeError
+        Naming the coordinate and its residual, when ``max_iterations`` do not reach ``tol``.
+
+    Examples
+    --------
+    A load of 1 N (-z) on the middle node of a chain of two springs (q = 1 N/m) between held ends:
+
+    >>> import weingarten as wg
+    >>> from weingarten.solvers.multilevel import solve_multilevel
+    >>> net = wg.Net([[0, 0, 0], [0.3, 0.2, 0.5], [2, 0, 0]], springs=[[0, 1], [1, 2]],
+    ...              q=[1.0, 1.0], loads=[[0, 0, 0], [0, 0, -1], [0, 0, 0]]).fix([0, 2])
+    >>> sol = solve_multilevel(net, tol=1e-12)
+    >>> sol.nodes[1].round(10).tolist(), sol.relative_residual <= 1e-11
+    ([1.0, 0.0, -0.5], True)
+    """
     if backend not in ("weingarten", "pyamg"):
         raise ValueError(
             f"solve_multilevel: backend must be 'weingarten' or 'pyamg', got {backend!r}"
@@ -84,7 +207,8 @@ def solve_multilevel(
             import pyamg
         except ImportError:
             raise ImportError(
-                "solve_multilevel(backend='pyamg') needs pyamg: pip install 'weingarten[multilevel]'"
+                "solve_multilevel(backend='pyamg') needs "
+                "pyamg: pip install 'weingarten[multilevel]'"
             ) from None
     if set(net.features) - LINEAR or len(net.slide_nodes):
         raise ValueError(
@@ -97,8 +221,8 @@ def solve_multilevel(
     if np.any(net.q <= 0):
         e = int(np.flatnonzero(net.q <= 0)[0])
         raise ValueError(
-            f"solve_multilevel: spring {e} has q = {net.q[e]} <= 0; conjugate gradients need a positive "
-            "definite stiffness (use solve_linear for struts)"
+            f"solve_multilevel: spring {e} has q = {net.q[e]} <= 0; conjugate gradients need a "
+            "positive definite stiffness (use solve_linear for struts)"
         )
     t0 = time.perf_counter()
     Lp = laplacian(net).tocsr()
@@ -156,8 +280,8 @@ def solve_multilevel(
             iterations[c] = len(res) - 1
             if not rel <= 10 * tol:
                 raise RuntimeError(
-                    f"solve_multilevel: coordinate {'xyz'[c]} stopped after {len(res) - 1} iterations "
-                    f"at relative residual {rel:.2e} (tol {tol:g})"
+                    f"solve_multilevel: coordinate {'xyz'[c]} stopped after {len(res) - 1} "
+                    f"iterations at relative residual {rel:.2e} (tol {tol:g})"
                 )
             worst = max(worst, rel)
             X[F, c] = x

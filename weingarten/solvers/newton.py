@@ -1,19 +1,28 @@
-"""The Newton reference: equilibrium by Newton's method with a sparse Jacobian, over every element group.
+"""The Newton reference: equilibrium by Newton's method with a sparse Jacobian, over every group.
 
-Independent of the numba solver: each element group supplies its numpy reference forces and its Jacobian
-d f/d x (exact for every group: springs, cables, bars, elastic bars, film triangles (claim
-discrete-triangle-stiffness) and folds (the fold angle's gradient); ``elements.base.fd_jacobian``, central
-differences grouped by a distance-2 colouring of the element stencils, is the reference the tests hold the
-films' and folds' to), and each constraint group (bars of fixed
-length, slides, a prescribed volume) its equations c(x) = 0, their gradient and Hessian.  The unknowns are the
-free coordinates and the multipliers mu; equilibrium is
+Independent of the numba solver: each element group supplies its numpy reference forces and its
+Jacobian d f/d x (exact for every group: springs, cables, bars, elastic bars, film triangles (claim
+discrete-triangle-stiffness) and folds (the fold angle's gradient); ``elements.base.fd_jacobian``,
+central differences grouped by a distance-2 colouring of the element stencils, is the reference
+the tests hold the films' and folds' to), and each constraint group (bars of fixed length, slides,
+a prescribed volume) its equations c(x) = 0, their gradient and Hessian.  The unknowns are the free
+coordinates and the multipliers mu; equilibrium is
+
+::
 
     R = f(x) + (dc/dx)^T mu = 0,   c(x) = 0,
 
-solved by Newton steps on the KKT system [[J + sum mu d2c - lam I, G^T], [G, 0]] (sparse LU) with a
-backtracking line search on ||R/f_ref||^2 + ||c/scale||^2; lam = 0 unless that step fails (then lam grows from
-1e-10 of the largest diagonal entry), which regularises the zero-stiffness in-plane mechanisms of soap films.
-A group that supplies no reference forces or Jacobian makes ``newton`` refuse the net, naming the group.
+solved by Newton steps on the KKT system [[J + sum mu d2c - lam I, G^T], [G, 0]] (sparse LU) with
+a backtracking line search on ||R/f_ref||^2 + ||c/scale||^2; lam = 0 unless that step fails (then
+lam grows from 1e-10 of the largest diagonal entry), which regularises the zero-stiffness in-plane
+mechanisms of soap films.  A group that supplies no reference forces or Jacobian makes ``newton``
+refuse the net, naming the group.
+
+Examples
+--------
+>>> from weingarten.solvers.newton import HALVINGS, REGULARISATIONS
+>>> HALVINGS, REGULARISATIONS[0]
+(20, 0.0)
 """
 
 from __future__ import annotations
@@ -41,16 +50,16 @@ from weingarten.system import (
     unsupported,
 )
 
-#: the backtracking line search: each Newton step is tried at 1, 1/2, ... (HALVINGS steps) with the Jacobian
-#: regularised by each of REGULARISATIONS (times its largest diagonal entry) in turn
+#: the backtracking line search: each Newton step is tried at 1, 1/2, ... (HALVINGS steps) with the
+#: Jacobian regularised by each of REGULARISATIONS (times its largest diagonal entry) in turn
 HALVINGS = 20
 REGULARISATIONS = (0.0, 1e-10, 1e-8, 1e-6, 1e-4, 1e-2, 1.0)
 
 
 #: linear='auto' takes Krylov steps from this many unknowns (free coordinates and multipliers) on
 KRYLOV_FROM = 20_000
-#: the GMRES iterations a Krylov step may take before the Jacobian is factorised afresh (each costs one solve
-#: with the old factors: a failed attempt should cost less than a factorisation)
+#: the GMRES iterations a Krylov step may take before the Jacobian is factorised afresh (each costs
+#: one solve with the old factors: a failed attempt should cost less than a factorisation)
 GMRES_ITERATIONS = 12
 
 
@@ -63,23 +72,73 @@ def newton(
     film_tangent: str = "auto",
     linear: str = "auto",
 ) -> Result:
-    """Newton's method to max residual <= tol x largest member force (and every constraint met to tol).
+    """Solve for equilibrium by Newton's method, to max residual <= tol x largest member force.
 
-    load_steps > 1 ramps pressure, weight and nodal loads up in equal increments (each increment solved by
-    Newton from the previous one): a continuation for starts far from equilibrium.
+    Every constraint is met to ``tol`` too.  The start multipliers are those that best balance the
+    start (least squares).  Each step is tried at full length and halved up to :data:`HALVINGS`
+    times, with the Jacobian regularised by each of :data:`REGULARISATIONS` in turn (module
+    docstring).
 
-    film_tangent: as in :func:`relax`: 'auto' regularises the film nodes that nothing else touches (their
-    tangential balance is that of zero-length springs in their tangent planes,
-    :mod:`weingarten.elements.tangent`; the residual and its exact Jacobian are the projected ones,
-    :func:`~weingarten.elements.tangent.tangent_project_jacobian`), so that Newton and the relaxation reach the
-    same equilibrium; 'off' keeps every node's full balance (a pure film's tangential stiffness is then nearly
-    zero, and Newton may not converge).
+    Parameters
+    ----------
+    net : weingarten.Net
+        The net; every element group in it must supply reference forces and a Jacobian.
+    tol : float, default 1e-12
+        The relative tolerance on the residual (and the constraint error).
+    max_iterations : int, default 60
+        The cap on Newton steps.
+    x0 : array_like, shape (n, 3), optional
+        Start positions (m) instead of ``net.nodes``.
+    load_steps : int, default 1
+        More than 1 ramps pressure, weight and nodal loads up in equal increments (each increment
+        solved by Newton from the previous one, the intermediate ones to max(tol, 1e-8)): a
+        continuation for starts far from equilibrium.
+    film_tangent : {'auto', 'off'}, default 'auto'
+        As in :func:`~weingarten.solvers.relax.relax`: 'auto' regularises the film nodes that
+        nothing else touches (their tangential balance is that of zero-length springs in their
+        tangent planes, :mod:`weingarten.elements.tangent`; the residual and its exact Jacobian are
+        the projected ones, :func:`~weingarten.elements.tangent.tangent_project_jacobian`), so that
+        Newton and the relaxation reach the same equilibrium; 'off' keeps every node's full
+        balance (a pure film's tangential stiffness is then nearly zero, and Newton may not
+        converge).
+    linear : {'auto', 'direct', 'krylov'}, default 'auto'
+        'direct': every step a sparse factorisation of the Jacobian (CHOLMOD where symmetric and
+        installed, SuperLU otherwise); 'krylov': an inexact Newton-Krylov step, GMRES on the
+        current Jacobian preconditioned by the factorisation of an earlier one (refactorised only
+        when GMRES does not reach the forcing term min(0.1, |R|/f_ref) in
+        :data:`GMRES_ITERATIONS`), so that one factorisation serves several steps; 'auto':
+        'krylov' from :data:`KRYLOV_FROM` unknowns (free coordinates and multipliers).
 
-    linear: 'direct': every step a sparse factorisation of the Jacobian (CHOLMOD where symmetric and installed,
-    SuperLU otherwise); 'krylov': an inexact Newton-Krylov step, GMRES on the current Jacobian preconditioned by
-    the factorisation of an earlier one (refactorised only when GMRES does not reach the forcing term
-    min(0.1, |R|/f_ref) in GMRES_ITERATIONS), so that one factorisation serves several steps; 'auto' (default):
-    'krylov' from KRYLOV_FROM unknowns.  ``Result.factorisations`` counts the factorisations."""
+    Returns
+    -------
+    weingarten.result.Result
+        The result (``solver`` 'newton'); ``factorisations`` counts the factorisations,
+        ``krylov_iterations`` the GMRES iterations and ``linear_solver`` names the linear solvers
+        used.  ``reason`` is 'converged', 'iteration cap' or the line search's failure.  With
+        ``load_steps`` > 1, ``history['load_fractions']`` lists the load fractions solved; should an
+        intermediate increment not converge, its result is returned.
+
+    Raises
+    ------
+    ValueError
+        When ``linear`` or ``film_tangent`` is not one of its values, when an element group of the
+        net supplies no reference forces or Jacobian (naming it), or when ``net.validate()`` finds
+        the net invalid.
+
+    Examples
+    --------
+    A load of 1 N (-z) on the middle node of a chain of two springs (q = 1 N/m) between held ends:
+    the net is linear, and one Newton step solves it.
+
+    >>> import weingarten as wg
+    >>> net = wg.Net([[0, 0, 0], [0.3, 0.2, 0.5], [2, 0, 0]], springs=[[0, 1], [1, 2]],
+    ...              q=[1.0, 1.0], loads=[[0, 0, 0], [0, 0, -1], [0, 0, 0]]).fix([0, 2])
+    >>> r = wg.newton(net)
+    >>> r.converged, r.iterations, [round(float(v), 6) for v in r.nodes[1]]
+    (True, 1, [1.0, 0.0, -0.5])
+    >>> wg.newton(net, load_steps=2).history["load_fractions"].tolist()
+    [0.5, 1.0]
+    """
     if linear not in ("auto", "direct", "krylov"):
         raise ValueError(f"linear must be 'auto', 'direct' or 'krylov', got {linear!r}")
     if film_tangent not in ("auto", "off"):
@@ -94,8 +153,8 @@ def newton(
     bad = unsupported(net)
     if bad:
         raise ValueError(
-            f"newton: the element group{'s' if len(bad) > 1 else ''} {', '.join(repr(b) for b in bad)} "
-            f"supplies no reference forces or Jacobian; use relax"
+            f"newton: the element group{'s' if len(bad) > 1 else ''} "
+            f"{', '.join(repr(b) for b in bad)} supplies no reference forces or Jacobian; use relax"
         )
     if load_steps > 1:
         X = None if x0 is None else np.asarray(x0, float)
@@ -195,8 +254,8 @@ def newton(
         GTF = GT[F].tocsc()
         sc = C.scale(X)
         m0 = merit(R, c, fr, sc)
-        # the regularisation's scale: the stiffness, or where there is none yet (a straight chain of bars with
-        # no tension) a member force over the net's size
+        # the regularisation's scale: the stiffness, or where there is none yet (a straight chain of
+        # bars with no tension) a member force over the net's size
         diag = max(
             np.abs(J.diagonal()).max() if J.nnz else 0.0,
             fr / max(float(np.ptp(X, axis=0).max()), 1e-300),
@@ -246,9 +305,9 @@ def newton(
                     best = (mt, step, (Xt, mut, Rt, Gt, ct))
                     break
                 step *= 0.5
-            # a halved step may be a nearly singular Jacobian's (rigid rotations of a film held at one node: the
-            # null direction's step is rounding over a tiny pivot); the next regularisation's full step is tried
-            # too and the better kept
+            # a halved step may be a nearly singular Jacobian's (rigid rotations of a film held at
+            # one node: the null direction's step is rounding over a tiny pivot); the next
+            # regularisation's full step is tried too and the better kept
             if best is not None and (best[1] == 1.0 or second):
                 break
             second = best is not None
@@ -268,9 +327,12 @@ def newton(
 
 
 def _splu_structural(K):
-    """SuperLU with the minimum-degree ordering of K + K^T and diagonal pivots preferred (threshold 0.1): for
-    the structurally symmetric Jacobians of nets, two thirds of COLAMD's fill and time (48,000 unknowns of the
-    catenoid film: 9.7 M against 15.1 M factor entries, 1.0 s against 1.5 s)."""
+    """Factorise K by SuperLU: the minimum-degree ordering of K + K^T, diagonal pivots preferred.
+
+    The diagonal pivot threshold is 0.1.  For the structurally symmetric Jacobians of nets this
+    takes two thirds of COLAMD's fill and time (48,000 unknowns of the catenoid film: 9.7 M against
+    15.1 M factor entries, 1.0 s against 1.5 s).
+    """
     from scipy.sparse.linalg import splu as superlu
 
     return superlu(
@@ -279,9 +341,12 @@ def _splu_structural(K):
 
 
 def _gmres(K, rhs, pre, eta):
-    """GMRES on K d = rhs right-preconditioned by the factorisation ``pre`` (its ``solve``; GMRES then minimises
-    the true residual) to the relative residual eta: (d, iterations), or (None, iterations) when
-    GMRES_ITERATIONS do not reach it (then a new factorisation)."""
+    """Solve K d = rhs by GMRES right-preconditioned by the factorisation ``pre``, to residual eta.
+
+    ``pre.solve`` is the preconditioner (right: GMRES then minimises the true residual), eta the
+    relative residual.  Returns (d, iterations), or (None, iterations) when GMRES_ITERATIONS do not
+    reach it (then a new factorisation).
+    """
     from scipy.sparse.linalg import LinearOperator, gmres
 
     n = K.shape[0]

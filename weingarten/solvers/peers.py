@@ -1,16 +1,27 @@
-"""The peer solvers of the report's work-precision diagrams and of benchmarks/bench_compas.py: COMPAS's
-dynamic relaxation (compas_dr) and force density method (compas_fd), installed by the ``bench`` extra
-(pip install -e ".[bench]").  Both take springs-only nets with fixed nodes and loads (a zero-length spring
-of tension coefficient q is an edge of force density q); anything else is a ValueError.
+"""The peer solvers: COMPAS's dynamic relaxation (compas_dr) and force density method (compas_fd).
 
-    available()                  names of the installed peers
-    compas_dr_solve(net, tol)    -> (positions (n, 3), iterations, capped)  compas_dr.solvers.dr_numpy
-    compas_fd_solve(net)         -> positions (n, 3)                         compas_fd.solvers.fd_numpy
+They are the peers of the report's work-precision diagrams and of benchmarks/bench_compas.py,
+installed by the ``bench`` extra (pip install -e ".[bench]").  Both take springs-only nets with
+fixed nodes and loads (a zero-length spring of tension coefficient q is an edge of force density
+q); anything else is a ValueError.
 
-compas_dr stops on the 2-norm of its free residual vector (tol1, in N) and on the node displacement
-(tol2); it is given tol1 = tol x the largest member force and tol2 = 0, so that it stops on forces, like
-weingarten.relax.  The residual it then reaches in our definition (largest out-of-balance force at a node
-over the largest member force) is what its points are plotted against.
+::
+
+    available()                names of the installed peers
+    compas_dr_solve(net, tol)  -> (positions (n, 3), iterations, capped)  compas_dr.solvers.dr_numpy
+    compas_fd_solve(net)       -> positions (n, 3)                        compas_fd.solvers.fd_numpy
+
+compas_dr stops on the 2-norm of its free residual vector (tol1, in N) and on the node
+displacement (tol2); it is given tol1 = tol x the largest member force and tol2 = 0, so that it
+stops on forces, like weingarten.relax.  The residual it then reaches in our definition (largest
+out-of-balance force at a node over the largest member force) is what its points are plotted
+against (:func:`residual_of`).
+
+Examples
+--------
+>>> from weingarten.solvers import peers
+>>> set(peers.available()) <= set(peers.PEERS)
+True
 """
 
 from __future__ import annotations
@@ -26,6 +37,20 @@ PEERS = ("compas-dr", "compas-fd")
 
 
 def available() -> list[str]:
+    """Return the names of the installed peers.
+
+    Returns
+    -------
+    list of str
+        The names in :data:`PEERS` ('compas-dr', 'compas-fd') whose package (compas_dr, compas_fd)
+        can be imported, in that order.
+
+    Examples
+    --------
+    >>> from weingarten.solvers.peers import available
+    >>> [p for p in available() if p not in ("compas-dr", "compas-fd")]
+    []
+    """
     mods = {"compas-dr": "compas_dr", "compas-fd": "compas_fd"}
     return [p for p in PEERS if importlib.util.find_spec(mods[p]) is not None]
 
@@ -44,7 +69,34 @@ def _springs_only(net: Net, who: str):
 
 
 def residual_of(net: Net, X) -> float:
-    """Our residual of positions X: largest |f| at a free node over the largest spring tension q L."""
+    """Return our residual of positions X: the largest |f| at a free node over the largest q L.
+
+    f is the nodal load plus the spring forces, zero at held coordinates; q L is a spring's tension
+    (N) at X.  The peers' results are plotted against this residual.
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        A springs-only net with loads.
+    X : array_like, shape (n, 3)
+        The positions (m).
+
+    Returns
+    -------
+    float
+        The ratio max_i |f_i| / max q L over the springs (dimensionless).
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> from weingarten.solvers.peers import residual_of
+    >>> net = wg.Net([[0, 0, 0], [0.3, 0.2, 0.5], [2, 0, 0]], springs=[[0, 1], [1, 2]],
+    ...              q=[1.0, 1.0], loads=[[0, 0, 0], [0, 0, -1], [0, 0, 0]]).fix([0, 2])
+    >>> residual_of(net, [[0, 0, 0], [1, 0, -0.5], [2, 0, 0]])
+    0.0
+    >>> round(residual_of(net, net.nodes), 6)
+    1.387274
+    """
     X = np.asarray(X, float)
     d = X[net.springs[:, 1]] - X[net.springs[:, 0]]
     f = net.loads + spring_forces_ref(X, net.springs, net.q)
@@ -53,6 +105,48 @@ def residual_of(net: Net, X) -> float:
 
 
 def compas_dr_solve(net: Net, tol: float, kmax: int = 20000):
+    """Relax a springs-only net by the dynamic relaxation of compas_dr (``dr_numpy``).
+
+    ``compas_dr.solvers.dr_numpy`` is given tol1 = ``tol`` x the largest member force (q L at the
+    net's positions, N) and tol2 = 0, so that it stops on forces.
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        A springs-only net with loads whose held nodes are held in all three coordinates.
+    tol : float
+        The relative tolerance on forces.
+    kmax : int, default 20000
+        The iteration cap of compas_dr.
+
+    Returns
+    -------
+    positions : numpy.ndarray, shape (n, 3)
+        The positions compas_dr reached (m).
+    iterations : int
+        The iterations it took.
+    capped : bool
+        True when it stopped at the cap ``kmax``.
+
+    Raises
+    ------
+    ValueError
+        When the net has features other than springs and loads, holds a node in some coordinates
+        but not all, or fails ``net.validate()`` (checked before compas_dr is imported).
+    ImportError
+        When compas_dr is not installed.
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> from weingarten.solvers.peers import compas_dr_solve
+    >>> net = wg.Net([[0, 0, 0], [0.3, 0.2, 0.5], [2, 0, 0]], springs=[[0, 1], [1, 2]],
+    ...              q=[1.0, 1.0]).fix([0, 2]).fix(1, "z")
+    >>> compas_dr_solve(net, 1e-6)
+    Traceback (most recent call last):
+    ...
+    ValueError: compas_dr fixes whole nodes only; this net has nodes held in some ...
+    """
     fixed = _springs_only(
         net, "compas_dr"
     )  # before the import: a bad net is a ValueError either way
@@ -82,6 +176,40 @@ def compas_dr_solve(net: Net, tol: float, kmax: int = 20000):
 
 
 def compas_fd_solve(net: Net):
+    """Solve a springs-only net by the force density method of compas_fd (``fd_numpy``).
+
+    The positions are those of ``compas_fd.solvers.fd_numpy``.
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        A springs-only net with loads whose held nodes are held in all three coordinates; each
+        spring's q (N/m) is its edge's force density.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n, 3)
+        The equilibrium positions compas_fd computes (m).
+
+    Raises
+    ------
+    ValueError
+        When the net has features other than springs and loads, holds a node in some coordinates
+        but not all, or fails ``net.validate()`` (checked before compas_fd is imported).
+    ImportError
+        When compas_fd is not installed.
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> from weingarten.solvers.peers import compas_fd_solve
+    >>> film = wg.Net([[0, 0, 0], [1, 0, 0], [0, 1, 0]], triangles=[[0, 1, 2]],
+    ...               triangle_stress=1.0).fix([0, 1, 2])
+    >>> compas_fd_solve(film)
+    Traceback (most recent call last):
+    ...
+    ValueError: compas_fd takes springs-only nets with fixed nodes and loads, not ...
+    """
     fixed = _springs_only(net, "compas_fd")
     from compas_fd.solvers import fd_numpy
 

@@ -1,10 +1,17 @@
-"""relax(): one front door to every solver of a net's equilibrium, chosen by ``method``.
+"""The front door :func:`relax`: one entry to every solver of a net's equilibrium, by ``method``.
 
-Each solver in :data:`SOLVERS` takes the net and keyword options ``tol``, ``max_iterations``, ``x0`` and
-``film_tangent`` (dynamic relaxation takes more: :func:`~weingarten.solvers.dr.dynamic_relaxation`) and returns a
+Each solver in :data:`SOLVERS` takes the net and keyword options ``tol``, ``max_iterations``,
+``x0`` and ``film_tangent`` (dynamic relaxation takes more:
+:func:`~weingarten.solvers.dr.dynamic_relaxation`) and returns a
 :class:`~weingarten.result.Result` whose residual is measured as dynamic relaxation measures it.
-``method='auto'`` picks one by :func:`choose_method`, falling back to dynamic relaxation from the state reached
-should the chosen solver fail or not converge.
+``method='auto'`` picks one by :func:`choose_method`, falling back to dynamic relaxation from the
+state reached should the chosen solver fail or not converge.
+
+Examples
+--------
+>>> from weingarten.solvers.relax import METHODS, SOLVERS
+>>> [m for m in METHODS if m not in SOLVERS]
+['auto']
 """
 
 from __future__ import annotations
@@ -26,18 +33,41 @@ from weingarten.system import evaluate
 
 #: relax's methods ('auto': choose_method)
 METHODS = ("auto", "dr", "multilevel", "direct", "newton", "newton-krylov")
-#: method='auto' takes the multilevel solver for springs-only nets from this many nodes (below it dynamic
-#: relaxation is as fast: 0.07 s at 101^2, where a hierarchy's setup alone is comparable)
+#: method='auto' takes the multilevel solver for springs-only nets from this many nodes (below it
+#: dynamic relaxation is as fast: 0.07 s at 101^2, where a hierarchy's setup alone is comparable)
 MULTILEVEL_FROM = 20_000
 
 
 def choose_method(net: Net) -> str:
-    """relax's automatic method, from MULTILEVEL_FROM nodes: 'multilevel' for a springs-only net (fixed loads, no
-    slides, every q > 0); 'newton-krylov' for other nets without constraints whose nodes are held in all
-    coordinates or none (the catenoid film of 16,640 nodes in 0.75 s against dynamic relaxation's 2.9 s, of
-    250,000 nodes in 10.9 s; relax falls back to dynamic relaxation from its state should it not converge);
-    'direct' for the other linear nets without slides (struts); 'dr' otherwise (elastic bars, constraints) and
-    below that size.  Should the chosen solver fail or not converge, relax goes on by dynamic relaxation."""
+    """Return relax's automatic method for the net (``method='auto'``).
+
+    From :data:`MULTILEVEL_FROM` nodes: 'multilevel' for a springs-only net (fixed loads, no slides,
+    every q > 0); 'newton-krylov' for other nets without constraints whose nodes are held in all
+    coordinates or none and whose groups the preconditioner knows (springs, cables, films; the
+    catenoid film of 16,640 nodes in 0.75 s against dynamic relaxation's 2.9 s, of 250,000 nodes in
+    10.9 s; relax falls back to dynamic relaxation from its state should it not converge); 'direct'
+    for the other linear nets without slides (struts); 'dr' otherwise (elastic bars, constraints)
+    and below that size.  Should the chosen solver fail or not converge, relax goes on by dynamic
+    relaxation.
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        The net.
+
+    Returns
+    -------
+    str
+        One of 'dr', 'multilevel', 'direct' and 'newton-krylov'.
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> from weingarten.solvers.relax import choose_method
+    >>> net = wg.Net([[0, 0, 0], [1, 0, 0], [2, 0, 0]], springs=[[0, 1], [1, 2]], q=[1.0, 1.0])
+    >>> choose_method(net)
+    'dr'
+    """
     if net.n_nodes < MULTILEVEL_FROM:
         return "dr"
     if (
@@ -51,7 +81,8 @@ def choose_method(net: Net) -> str:
         return "direct"  # struts: one factorisation, exact
     constrained = any(isinstance(g, ConstraintGroup) and g.features() for g in net.groups.values())
     partly = np.any(net.fixed.any(axis=1) & ~net.fixed.all(axis=1))
-    # the preconditioner knows springs, cables and films (folds ride on the films); elastic bars and the rest: DR
+    # the preconditioner knows springs, cables and films (folds ride on the films); elastic bars and
+    # the rest: DR
     known = all(g.LAPLACIAN for g in net.active_groups())
     return "dr" if constrained or partly or not known else "newton-krylov"
 
@@ -65,7 +96,7 @@ def _checked_tol(tol: float) -> float:
 def _newton(
     net: Net, *, tol: float, max_iterations: int, x0=None, film_tangent: str = "auto"
 ) -> Result:
-    """Newton's method (:func:`~weingarten.solvers.newton.newton`), at most 60 steps."""
+    """Solve by Newton's method (:func:`~weingarten.solvers.newton.newton`), at most 60 steps."""
     return newton(
         net,
         tol=_checked_tol(tol),
@@ -78,7 +109,10 @@ def _newton(
 def _newton_krylov(
     net: Net, *, tol: float, max_iterations: int, x0=None, film_tangent: str = "auto"
 ) -> Result:
-    """Jacobian-free Newton-Krylov (:func:`~weingarten.solvers.krylov.newton_krylov`), at most 40 steps."""
+    """Solve by Jacobian-free Newton-Krylov, at most 40 steps.
+
+    The solver is :func:`~weingarten.solvers.krylov.newton_krylov`.
+    """
     return newton_krylov(
         net,
         tol=_checked_tol(tol),
@@ -91,8 +125,11 @@ def _newton_krylov(
 def _direct(
     net: Net, *, tol: float, max_iterations: int, x0=None, film_tangent: str = "auto"
 ) -> Result:
-    """One sparse factorisation of a linear net (:func:`~weingarten.solvers.direct.solve_linear`), then the
-    Result at its positions (:func:`weingarten.system.evaluate`: the residual as relax measures it)."""
+    """Solve a linear net by one sparse factorisation, then return the Result at its positions.
+
+    The factorisation is :func:`~weingarten.solvers.direct.solve_linear`'s; the Result is
+    :func:`weingarten.system.evaluate`'s (the residual as relax measures it).
+    """
     _checked_tol(tol)
     t0 = time.perf_counter()
     sol = solve_linear(net)
@@ -107,12 +144,16 @@ def _direct(
 def _multilevel(
     net: Net, *, tol: float, max_iterations: int, x0=None, film_tangent: str = "auto"
 ) -> Result:
-    """Smoothed-aggregation multigrid and conjugate gradients on a springs-only net
-    (:func:`~weingarten.solvers.multilevel.solve_multilevel`), then the Result at its positions."""
+    """Solve a springs-only net by multigrid and CG, then return the Result at its positions.
+
+    Smoothed-aggregation multigrid and conjugate gradients:
+    :func:`~weingarten.solvers.multilevel.solve_multilevel`.
+    """
     _checked_tol(tol)
     t0 = time.perf_counter()
-    # the multilevel tolerance is on ||b - A x|| / ||b||; relax's on the largest node residual over the largest
-    # member force: tightened until the second is met (||b|| grows like the square root of the held nodes)
+    # the multilevel tolerance is on ||b - A x|| / ||b||; relax's on the largest node residual over
+    # the largest member force: tightened until the second is met (||b|| grows like the square root
+    # of the held nodes)
     inner, r = tol, None
     for _ in range(4):
         inner *= 0.01
@@ -159,41 +200,102 @@ def relax(
     film_tangent: str = "auto",
     method: str = "auto",
 ) -> Result:
-    """Relax ``net`` to equilibrium by dynamic relaxation (or, by ``method``, another solver to the same
-    equilibrium and the same residual).
+    """Relax ``net`` to equilibrium by dynamic relaxation, or by the solver ``method`` names.
 
-    tol            stop when max residual <= tol x largest member force (1e-10 default; 1e-13 reachable)
-    max_iterations iteration cap (stops with converged=False, reason 'iteration cap')
-    damping        'kinetic' (Barnes kinetic damping, default) or 'viscous' (coefficient ``viscous``)
-    safety         mass factor over the Gershgorin bound m = (dt^2/2) K (>= 1)
-    chunk          iterations per call of the compiled driver (callbacks and progress run between chunks;
-                   the outcome does not depend on it)
-    callback       callback(iteration, x (n, 3), residual) -> True to stop; called after each chunk
-                   (chunk=1 for every iteration)
-    stall_window   iterations without a 1 % improvement of the best residual before a stall is judged
-                   (default max(5000, 50 sqrt(n))); shorthand for ``policy.stall_window``
-    progress       a bar of the residual on a log scale from its start to tol (weingarten.progress), with
-                   the rate over a window; default: on when stderr is a terminal (shown once the run passes
-                   ``progress_after`` seconds, 2 s by default); silent otherwise
-    history_every  keep every k-th iteration in ``history`` (residual, kinetic energy, time)
-    x0             start positions (n, 3) m instead of ``net.nodes`` (held coordinates are taken from the
-                   net); e.g. a solution interpolated from a coarser net, or a previous load step
-    policy         the stopping thresholds (:class:`~weingarten.solvers.stopping.StopPolicy`)
-    film_tangent   'auto' (default): the interior nodes of a film in tension that nothing else touches or loads
-                   and that are free move along their normals only, kept apart by zero-length springs in their
-                   tangent planes (the film's surface is unchanged; :mod:`weingarten.elements.tangent`,
-                   ``film_only_nodes``), reported as ``Result.film_tangent_nodes``; 'off': no regularisation is
-                   added (nodes a net regularises itself, ``Net.regularise_film``, stay regularised)
-    method         'dr' (dynamic relaxation: everything above); 'multilevel' (springs-only nets with fixed loads
-                   and q > 0: smoothed-aggregation multigrid and conjugate gradients,
-                   :func:`~weingarten.solvers.multilevel.solve_multilevel`); 'direct' (linear nets: one sparse
-                   factorisation, :func:`~weingarten.solvers.direct.solve_linear`); 'newton' (any net Newton
-                   takes: :func:`~weingarten.solvers.newton.newton`, its Krylov steps on large ones);
-                   'newton-krylov' (nets without constraints: Jacobian-free Newton-Krylov preconditioned by
-                   multigrid, :func:`~weingarten.solvers.krylov.newton_krylov`); 'auto' (default):
-                   :func:`choose_method`.  Each returns a Result whose residual is measured as here and
-                   meets ``tol`` (``Result.solver`` names the method); the options of dynamic relaxation
-                   (damping, chunk, callback, ...) apply to 'dr' only.
+    Every method reaches the same equilibrium, to the same residual: the largest out-of-balance
+    force at a node over the largest member force.  With ``method='auto'``, should the chosen
+    solver fail (RuntimeError or ValueError) or not converge, dynamic relaxation goes on from the
+    state it reached (where finite).
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        The net.
+    tol : float, default 1e-10
+        Stop when max residual <= tol x largest member force (1e-13 reachable).
+    max_iterations : int, default 1_000_000
+        The iteration cap (stops with converged=False, reason 'iteration cap ... reached').
+    damping : {'kinetic', 'viscous'}, default 'kinetic'
+        'kinetic': Barnes kinetic damping; 'viscous': viscous damping of coefficient ``viscous``.
+    viscous : float, default 0.05
+        The viscous damping coefficient c in [0, 1): v <- (1 - c) v + dt f/m.
+    safety : float, default 1.1
+        The mass factor over the Gershgorin bound m = (dt^2/2) K (>= 1).
+    chunk : int, default 256
+        Iterations per call of the compiled driver (callbacks and progress run between chunks;
+        the outcome does not depend on it).
+    callback : callable, optional
+        ``callback(iteration, x, residual)``, x of shape (n, 3) (m), residual relative; return
+        True to stop.  Called after each chunk (chunk=1 for every iteration).
+    stall_window : int, optional
+        Iterations without a 1 % improvement of the best residual before a stall is judged
+        (default max(5000, 50 sqrt(n))); shorthand for ``policy.stall_window``.
+    progress : bool, optional
+        A bar of the residual on a log scale from its start to tol (:mod:`weingarten.progress`),
+        with the rate over a window.  Default: on when stderr is a terminal (shown once the run
+        passes ``progress_after`` seconds); silent otherwise.
+    history_every : int, default 1
+        Keep every k-th iteration in ``Result.history`` (residual, kinetic energy, time).
+    progress_after : float, default 2.0
+        The seconds (s) a run takes before its progress bar is shown.
+    x0 : array_like, shape (n, 3), optional
+        Start positions (m) instead of ``net.nodes`` (held coordinates are taken from the net);
+        e.g. a solution interpolated from a coarser net, or a previous load step.
+    policy : weingarten.solvers.stopping.StopPolicy, optional
+        The stopping thresholds (:class:`~weingarten.solvers.stopping.StopPolicy`; default
+        ``StopPolicy()``).
+    film_tangent : {'auto', 'off'}, default 'auto'
+        'auto': the interior nodes of a film in tension that nothing else touches or loads and that
+        are free move along their normals only, kept apart by zero-length springs in their tangent
+        planes (the film's surface is unchanged; :mod:`weingarten.elements.tangent`,
+        ``film_only_nodes``), reported as ``Result.film_tangent_nodes``; 'off': no regularisation
+        is added (nodes a net regularises itself, ``Net.regularise_film``, stay regularised).
+    method : {'auto', 'dr', 'multilevel', 'direct', 'newton', 'newton-krylov'}, default 'auto'
+        'dr': dynamic relaxation (everything above); 'multilevel': springs-only nets with fixed
+        loads and q > 0, smoothed-aggregation multigrid and conjugate gradients
+        (:func:`~weingarten.solvers.multilevel.solve_multilevel`); 'direct': linear nets, one
+        sparse factorisation (:func:`~weingarten.solvers.direct.solve_linear`); 'newton': any net
+        Newton takes (:func:`~weingarten.solvers.newton.newton`, its Krylov steps on large ones);
+        'newton-krylov': nets without constraints, Jacobian-free Newton-Krylov preconditioned by
+        multigrid (:func:`~weingarten.solvers.krylov.newton_krylov`); 'auto':
+        :func:`choose_method`.  The options of dynamic relaxation (damping, chunk, callback, ...)
+        apply to 'dr' only.
+
+    Returns
+    -------
+    weingarten.result.Result
+        The result, whose residual is measured as dynamic relaxation measures it and meets ``tol``
+        when ``converged``; ``Result.solver`` names the method.  A dynamic relaxation that stops
+        without converging returns the best state it reached.
+
+    Raises
+    ------
+    ValueError
+        When ``method`` is not one of :data:`METHODS`; for an invalid option or net (as
+        :func:`~weingarten.solvers.dr.dynamic_relaxation` raises); and, for a method other than
+        'auto' and 'dr', as that solver raises.
+    TypeError
+        When ``net`` is not a :class:`weingarten.Net` (dynamic relaxation).
+    RuntimeError
+        As the chosen solver raises, for a method other than 'auto' and 'dr' (e.g.
+        'multilevel' not reaching its tolerance).
+
+    Examples
+    --------
+    A load of 1 N (-z) on the middle node of a chain of two springs (q = 1 N/m) between held ends:
+
+    >>> import weingarten as wg
+    >>> net = wg.Net([[0, 0, 0], [0.3, 0.2, 0.5], [2, 0, 0]], springs=[[0, 1], [1, 2]],
+    ...              q=[1.0, 1.0], loads=[[0, 0, 0], [0, 0, -1], [0, 0, 0]]).fix([0, 2])
+    >>> r = wg.relax(net, tol=1e-12)
+    >>> r.converged, r.reason, [round(float(v), 6) for v in r.nodes[1]]
+    (True, 'converged', [1.0, 0.0, -0.5])
+    >>> r = wg.relax(net, method="newton")
+    >>> r.solver, r.converged
+    ('newton', True)
+    >>> r = wg.relax(net, chunk=10, callback=lambda it, x, res: True)
+    >>> r.converged, r.reason, r.iterations
+    (False, 'stopped by callback', 10)
     """
     if method not in METHODS:
         raise ValueError(

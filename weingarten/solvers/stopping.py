@@ -1,26 +1,38 @@
-"""When a relaxation stops, and what it says: the stopping policy (named thresholds) and the monitor that
-reads each chunk's record and returns a stop or nothing.
+"""When a relaxation stops, and what it says: the stopping policy and the monitor.
 
-The monitor sees every iteration's residual (the driver's history), so its verdicts do not depend on the
-chunk size: a multiplier update of the length constraints restarts the inner relaxation, and only the
-residuals measured after the update are compared with what follows (a jump caused by the update is not a
-blow-up), and the best state is tracked per iteration, not per chunk.
+The stopping policy (:class:`StopPolicy`, named thresholds) and the monitor (:class:`Monitor`)
+that reads each chunk's record and returns a stop or nothing.
+
+The monitor sees every iteration's residual (the driver's history), so its verdicts do not depend
+on the chunk size: a multiplier update of the length constraints restarts the inner relaxation,
+and only the residuals measured after the update are compared with what follows (a jump caused by
+the update is not a blow-up), and the best state is tracked per iteration, not per chunk.
 
 Stops, in the order they are checked
-    converged     largest residual <= tol x largest member force (and every length constraint met to tol)
+    converged     largest residual <= tol x largest member force (and every length constraint met to
+                  tol)
     diverged      a non-finite force or position; the net grown ``growth``-fold; the residual grown
-                  ``blow_up``-fold over its best since the last multiplier update; or the length constraints
-                  not approaching (``outer_stall`` multiplier updates without their error halving)
+                  ``blow_up``-fold over its best since the last multiplier update; or the length
+                  constraints not approaching (``outer_stall`` multiplier updates without their
+                  error halving)
     iteration cap ``max_iterations`` reached
-    stalled /     no ``improvement`` of the best residual over ``stall_window`` iterations, *and* the trend of
-    oscillating   the log-residual (least squares over the last ``trend_windows`` windows) does not reach tol
-                  within the iteration cap: slow but steady progress is not a stall.  The trend is that of the
-                  envelope (the largest residual of each block of ``block`` iterations), which decays steadily
-                  under damping whatever the oscillation, and is fitted on blocks, not chunks.  It is *oscillating* only
-                  under viscous damping with kinetic-energy peaks that do not decay (``ke_decay``): energy is not
-                  being removed, and the advice is to damp more.  Under kinetic damping a window without a single
-                  kinetic-energy peak is a slow drift along a soft mode (film nodes sliding in their surface, say)
-                  and is reported as a stall that says so.
+    stalled /     no ``improvement`` of the best residual over ``stall_window`` iterations, *and*
+    oscillating   the trend of the log-residual (least squares over the last ``trend_windows``
+                  windows) does not reach tol within the iteration cap: slow but steady progress
+                  is not a stall.  The trend is that of the envelope (the largest residual of each
+                  block of ``block`` iterations), which decays steadily under damping whatever the
+                  oscillation, and is fitted on blocks, not chunks.  It is *oscillating* only under
+                  viscous damping with kinetic-energy peaks that do not decay (``ke_decay``):
+                  energy is not being removed, and the advice is to damp more.  Under kinetic
+                  damping a window without a single kinetic-energy peak is a slow drift along a
+                  soft mode (film nodes sliding in their surface, say) and is reported as a stall
+                  that says so.
+
+Examples
+--------
+>>> from weingarten.solvers.stopping import StopPolicy
+>>> StopPolicy().window(10_000), StopPolicy(stall_window=300).window(10_000)
+(5000, 300)
 """
 
 from __future__ import annotations
@@ -33,7 +45,46 @@ import numpy as np
 
 @dataclass(frozen=True)
 class StopPolicy:
-    """The thresholds of the stopping rules (see the module docstring)."""
+    """The thresholds of the stopping rules (see the module docstring).
+
+    A frozen dataclass: its fields, all with defaults, are the keyword arguments of its
+    constructor, in the order listed.
+
+    Attributes
+    ----------
+    improvement : float, default 0.01
+        A new best residual must be this much smaller (relative) to count as progress.
+    stall_window : int or None, default None
+        Iterations without progress before a stall is judged; None: max(5000, 50 sqrt(n))
+        (:meth:`window`).
+    growth : float, default 1e4
+        Diverged when the net grows this many times its starting size.
+    blow_up : float, default 1e6
+        Diverged when the residual grows this many times its best since a multiplier update.
+    ke_decay : float, default 0.5
+        Viscous damping: oscillating when the late kinetic-energy peaks are at least ``ke_decay``
+        times the early ones.
+    trend_windows : int, default 4
+        The log-residual trend is fitted over this many stall windows.
+    trend_decades : float, default 0.25
+        ... and counts only when it falls at least this many decades over them.
+    block : int, default 256
+        Iterations per point of the trend (independent of the chunk size).
+    outer_stall : int, default 8
+        Multiplier updates without the constraint error halving after which the length
+        constraints are judged unattainable (diverged).
+    film_collapse : float, default 1e-2
+        Diverged when a regularised film triangle shrinks below this fraction of its starting
+        area (a film pinching at a neck: no equilibrium surface; checked by the film-tangent
+        group, :mod:`weingarten.elements.tangent`).
+
+    Examples
+    --------
+    >>> from weingarten.solvers.stopping import StopPolicy
+    >>> p = StopPolicy(stall_window=2000)
+    >>> p.stall_window, p.improvement, p.block
+    (2000, 0.01, 256)
+    """
 
     improvement: float = (
         0.01  # a new best must be this much smaller (relative) to count as progress
@@ -54,12 +105,72 @@ class StopPolicy:
     # its starting area (a film pinching at a neck: no equilibrium surface)
 
     def window(self, n_nodes: int) -> int:
+        """Return the stall window: ``stall_window``, or max(5000, 50 sqrt(n)) when it is None.
+
+        Parameters
+        ----------
+        n_nodes : int
+            The number of nodes n of the net.
+
+        Returns
+        -------
+        int
+            The stall window (iterations).
+
+        Examples
+        --------
+        >>> from weingarten.solvers.stopping import StopPolicy
+        >>> StopPolicy().window(9), StopPolicy().window(1_000_000)
+        (5000, 50000)
+        """
         return int(self.stall_window or max(5000, 50 * int(np.sqrt(n_nodes))))
 
 
 @dataclass
 class Chunk:
-    """What one call of the driver did (residuals absolute, N; fref the reference force it used)."""
+    """The record of what one call of the driver did (one chunk of iterations).
+
+    Residuals are absolute (N); ``fref`` is the reference force the chunk used.  The dataclass's
+    fields are the arguments of its constructor, in the order listed.
+
+    Attributes
+    ----------
+    start : int
+        The iteration the chunk started at.
+    done : int
+        The iterations it did.
+    status : int
+        The driver's: 0 chunk finished, 1 converged, 2 non-finite.
+    hist_res : numpy.ndarray, shape (>= done,)
+        The residual (N) of the state after k steps of the chunk, for k < ``done``.
+    hist_ke : numpy.ndarray, shape (>= done,)
+        The kinetic energy after each step (J).
+    resets : int
+        Kinetic-energy peaks (velocity resets) in the chunk.
+    outer : int
+        Multiplier updates of the length constraints in the chunk.
+    last_outer : int
+        The step of the last multiplier update in the chunk, -1: none.
+    fref : float
+        The reference force (largest member force, N) at the start (the chunk's tolerance was
+        tol x fref).
+    fref_end : float
+        The reference force at the end (N).
+    constraint_error : float
+        The largest length-constraint error at the end (relative; 0 without constraints).
+    size : float
+        The bounding-box size at the end (m).
+    res_end : float
+        The residual at the last step (absolute, N).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.solvers.stopping import Chunk
+    >>> c = Chunk(256, 100, 1, np.zeros(256), np.zeros(256), 3, 0, -1, 2.0, 2.0, 0.0, 1.0, 1e-11)
+    >>> c.end
+    356
+    """
 
     start: int
     done: int
@@ -77,18 +188,69 @@ class Chunk:
 
     @property
     def end(self) -> int:
+        """The iteration the chunk ended at, ``start + done``.
+
+        Returns
+        -------
+        int
+            The iteration count after the chunk.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from weingarten.solvers.stopping import Chunk
+        >>> Chunk(0, 3, 0, np.zeros(3), np.zeros(3), 0, 0, -1, 1.0, 1.0, 0.0, 1.0, 0.5).end
+        3
+        """
         return self.start + self.done
 
 
 @dataclass
 class Stop:
+    """A verdict of the monitor: why a relaxation stops.
+
+    The dataclass's fields are the arguments of its constructor, in the order listed.
+
+    Attributes
+    ----------
+    kind : str
+        'converged', 'diverged', 'cap', 'stalled', 'oscillating' or 'callback'.
+    reason : str
+        The message that says why (``Result.reason``).
+
+    Examples
+    --------
+    >>> from weingarten.solvers.stopping import Stop
+    >>> Stop("cap", "iteration cap 1000 reached").kind
+    'cap'
+    """
+
     kind: str  # converged, diverged, cap, stalled, oscillating, callback
     reason: str
 
 
 @dataclass
 class Best:
-    """The best state so far: chunk start, steps into the chunk, its (approximate) combined residual."""
+    """The best state so far: chunk start, steps into the chunk, its (approximate) residual.
+
+    The residual is the combined one, max(relative residual, constraint error).  The dataclass's
+    fields are the arguments of its constructor, in the order listed.
+
+    Attributes
+    ----------
+    start : int, default -1
+        The iteration its chunk started at (-1: none yet).
+    steps : int, default 0
+        The steps into that chunk.
+    value : float, default inf
+        Its (approximate) combined residual: max(relative residual, constraint error).
+
+    Examples
+    --------
+    >>> from weingarten.solvers.stopping import Best
+    >>> Best(512, 7, 1e-9).iteration
+    519
+    """
 
     start: int = -1
     steps: int = 0
@@ -96,11 +258,81 @@ class Best:
 
     @property
     def iteration(self) -> int:
+        """The iteration of the best state, ``start + steps``.
+
+        Returns
+        -------
+        int
+            The iteration count at the best state.
+
+        Examples
+        --------
+        >>> from weingarten.solvers.stopping import Best
+        >>> Best(0, 2).iteration
+        2
+        """
         return self.start + self.steps
 
 
 @dataclass
 class Monitor:
+    """The monitor of a relaxation: reads each chunk's record and returns a stop or nothing.
+
+    It applies the stopping rules of the module docstring with the thresholds of ``policy``, and
+    tracks the best state per iteration.  The dataclass's fields are the arguments of its
+    constructor, in the order listed; only the first six are given in use, the others are its
+    running state (``window`` is set from the policy after construction).
+
+    Attributes
+    ----------
+    policy : StopPolicy
+        The thresholds.
+    n_nodes : int
+        The number of nodes of the net (for the stall window).
+    tol : float
+        The relative tolerance.
+    max_iterations : int
+        The iteration cap.
+    kinetic : bool
+        True under kinetic damping, False under viscous.
+    size0 : float
+        The net's starting bounding-box size (m).
+    window : int
+        The stall window, ``policy.window(n_nodes)`` (iterations).
+    best : Best
+        The best state so far.
+    progress : float
+        The best relative residual since the last multiplier update.
+    progress_it : int
+        The iteration of the last progress.
+    summaries : collections.deque
+        Per block: (end, log10 max rel, min, max, ke peak, resets).
+    pending : list
+        The open block: count, min, max, ke, resets.
+    updates : list
+        (updates so far, iteration, constraint error) per chunk with some multiplier update.
+    n_updates : int
+        Multiplier updates so far.
+    last_update : int
+        The iteration of the last multiplier update.
+    last_cerr : float
+        The constraint error at the end of the previous chunk.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.solvers.stopping import Chunk, Monitor, StopPolicy
+    >>> mon = Monitor(StopPolicy(), n_nodes=9, tol=1e-10, max_iterations=1000, kinetic=True,
+    ...               size0=1.0)
+    >>> mon.window
+    5000
+    >>> res = np.array([1.0, 0.5, 1e-11])
+    >>> c = Chunk(0, 3, 1, res, np.zeros(3), 0, 0, -1, 1.0, 1.0, 0.0, 1.0, 1e-11)
+    >>> stop, new_best = mon.update(c)
+    >>> stop.kind, new_best, mon.best.iteration
+    ('converged', True, 2)
+    """
+
     policy: StopPolicy
     n_nodes: int
     tol: float
@@ -125,15 +357,46 @@ class Monitor:
     last_cerr: float = np.inf
 
     def __post_init__(self):
+        """Set the stall window from the policy and the number of nodes."""
         self.window = self.policy.window(self.n_nodes)
 
     # ------------------------------------------------------------------ per chunk
     def update(self, c: Chunk) -> tuple[Stop | None, bool]:
-        """(a stop or None, whether this chunk holds a new best state)."""
+        """Read one chunk's record: return a stop or None, and whether it holds a new best state.
+
+        The stops are checked in the order of the module docstring: converged (the driver's status
+        1 and the residual at the end within tol x ``fref_end``), a non-finite state, growth, a
+        blow-up of the residual since the last multiplier update, length constraints not
+        approaching, a stall or oscillation (once ``window`` iterations passed without progress),
+        the iteration cap.
+
+        Parameters
+        ----------
+        c : Chunk
+            The chunk's record (after the previous chunks', in order).
+
+        Returns
+        -------
+        stop : Stop or None
+            The verdict, or None to go on.
+        new_best : bool
+            Whether this chunk holds a new best state (``best`` is then updated).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from weingarten.solvers.stopping import Chunk, Monitor, StopPolicy
+        >>> mon = Monitor(StopPolicy(), 9, 1e-10, 3, True, 1.0)
+        >>> c = Chunk(0, 3, 0, np.array([1.0, 0.5, 0.25]), np.zeros(3), 0, 0, -1, 1.0, 1.0, 0.0,
+        ...           1.0, 0.2)
+        >>> mon.update(c)
+        (Stop(kind='cap', reason='iteration cap 3 reached'), True)
+        """
         p = self.policy
         rel = c.hist_res[: c.done] / c.fref
-        # the constraint error of each step: the chunk's end value after its last multiplier update, the
-        # previous chunk's end value before it (the lengths hardly move within an inner relaxation)
+        # the constraint error of each step: the chunk's end value after its last multiplier update,
+        # the previous chunk's end value before it (the lengths hardly move within an inner
+        # relaxation)
         new_best = False
         cut = c.last_outer + 1 if c.outer else 0
         for lo, hi, err in ((0, cut, self.last_cerr), (cut, c.done, c.constraint_error)):
@@ -164,8 +427,8 @@ class Monitor:
         if c.size > p.growth * self.size0:
             return Stop(
                 "diverged",
-                f"diverged: the net grew {c.size / self.size0:.3g}-fold (from {self.size0:.3g} m to "
-                f"{c.size:.3g} m) by iteration {c.end}: no equilibrium holds it",
+                f"diverged: the net grew {c.size / self.size0:.3g}-fold (from {self.size0:.3g} m "
+                f"to {c.size:.3g} m) by iteration {c.end}: no equilibrium holds it",
             ), new_best
         # progress since the last multiplier update: only residuals measured after it count
         seg = rel[c.last_outer + 1 :] if c.outer else rel
@@ -204,8 +467,11 @@ class Monitor:
         return stop, new_best
 
     def _blocks(self, c: Chunk, rel):
-        """Fold this chunk's iterations into fixed blocks of ``policy.block`` iterations (whatever the chunk
-        size): the points of the trend and of the oscillation test."""
+        """Fold this chunk's iterations into fixed blocks of ``policy.block`` iterations.
+
+        The blocks (whatever the chunk size) are the points of the trend and of the oscillation
+        test.
+        """
         b = self.policy.block
         ke = c.hist_ke[: c.done]
         pos, it = 0, c.start
@@ -233,8 +499,11 @@ class Monitor:
 
     # ------------------------------------------------------------------ the rules
     def _constraints_not_approaching(self) -> Stop | None:
-        """``outer_stall`` multiplier updates (counted one by one, whatever the chunk) without the length error
-        halving: the lengths cannot be met."""
+        """Return a stop when ``outer_stall`` multiplier updates did not halve the length error.
+
+        The updates are counted one by one, whatever the chunk; without the length error halving,
+        the lengths cannot be met.
+        """
         k = self.policy.outer_stall
         if not self.updates:
             return None
@@ -246,16 +515,42 @@ class Monitor:
         if e1 > 0.5 * e0:
             return Stop(
                 "diverged",
-                f"diverged: the length constraints cannot be met: after {n1 - n0} multiplier updates "
-                f"(iterations {it0}-{it1}) the largest relative length error is still {e1:.3e} "
-                f"(it was {e0:.3e})",
+                f"diverged: the length constraints cannot be met: after {n1 - n0} multiplier "
+                f"updates (iterations {it0}-{it1}) the largest relative length error is still "
+                f"{e1:.3e} (it was {e0:.3e})",
             )
         return None
 
     def trend(self, end: int):
-        """Slope of log10 of the per-block largest residual (the envelope) against iteration (decades per
-        iteration) over the blocks kept, the fitted log10 residual now, and the span (iterations); None when
-        there are too few blocks."""
+        """Return the trend of the residual's envelope: slope, fitted log10 residual now, and span.
+
+        The trend is the least-squares line of log10 of the per-block largest residual (the
+        envelope) against iteration, over the blocks kept since the last multiplier update.
+
+        Parameters
+        ----------
+        end : int
+            The current iteration: "now", where the fitted log10 residual is evaluated.
+
+        Returns
+        -------
+        tuple of float or None
+            (slope in decades per iteration, the fitted log10 relative residual at ``end``, the
+            span of the blocks in iterations); None when there are fewer than 4 blocks.
+
+        Examples
+        --------
+        Residuals falling 0.1 decade per iteration, in blocks of 2 iterations:
+
+        >>> import numpy as np
+        >>> from weingarten.solvers.stopping import Chunk, Monitor, StopPolicy
+        >>> mon = Monitor(StopPolicy(block=2), 9, 1e-10, 100, True, 1.0)
+        >>> res = 10.0 ** (-0.1 * np.arange(10))
+        >>> stop, _ = mon.update(Chunk(0, 10, 0, res, np.ones(10), 0, 0, -1, 1.0, 1.0, 0.0, 1.0,
+        ...                            0.1))
+        >>> [round(v, 6) for v in mon.trend(10)]
+        [-0.1, -0.8, 8.0]
+        """
         s = [r for r in self.summaries if r[0] > self.last_update]
         if len(s) < 4:
             return None
@@ -286,9 +581,9 @@ class Monitor:
             else f"trend {tr[0] * 1000:+.3g} decades per 1000 iterations"
         )
         head = (
-            f"in the last {self.window} iterations the residual swung between {lo:.3e} and {hi:.3e} and its best "
-            f"{self.progress:.3e} did not improve by {p.improvement:.0%} ({slope}: tol is not reached within the "
-            f"iteration cap)"
+            f"in the last {self.window} iterations the residual swung between {lo:.3e} and "
+            f"{hi:.3e} and its best {self.progress:.3e} did not improve by {p.improvement:.0%} "
+            f"({slope}: tol is not reached within the iteration cap)"
         )
         if not self.kinetic:
             if ke_last >= p.ke_decay * ke_first > 0.0:
