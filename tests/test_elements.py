@@ -356,3 +356,25 @@ def test_every_group_is_of_a_kind_the_solvers_take():
     assert [c.NAME for c in ORDERED] == list(GROUPS)
     assert all(issubclass(c, KNOWN_KINDS) for c in ORDERED)
     assert {c.NAME: c.kind() for c in ORDERED}["volume"] == "ReactionGroup"
+
+
+def test_a_group_whose_driver_snippets_miss_their_holes_fails_when_defined():
+    """The driver's holes keep their contract: a forces line at the wrong indentation is refused when the
+    group class is defined, not when a scene's driver is generated."""
+    from weingarten.elements.base import ForceGroup, Snippets
+
+    with pytest.raises(
+        TypeError, match="'bad_indent': its forces snippet starts at column 8, not 4"
+    ):
+
+        class BadIndent(ForceGroup):
+            NAME = "bad_indent"
+            FEATURES = ("bad-indent",)
+            forces_ref = jacobian = max_force_ref = lambda self, X: None
+
+            def pack(self):
+                return {}
+
+            @classmethod
+            def snippets(cls, features):
+                return Snippets(forces=["        spring_forces(x, si, sj, q, f)"])

@@ -1,9 +1,21 @@
-"""Element groups: one module each (springs, films, folds, cables, bars, elastic bars, slides, volume, ...).
+"""Element groups: one module each (springs, films, folds, cables, bars, elastic bars, slides, ...).
 
-:data:`ORDERED` lists the group classes explicitly, in the driver's force summation order (and the order of
-listings); the registry knows which group owns which field (the keyword arguments of
-:class:`~weingarten.net.Net` and its attributes) and which features each contributes.  Adding a group is a
-new module and one line in :data:`ORDERED`.
+:data:`ORDERED` lists the group classes explicitly, in the driver's force summation order (and the
+order of listings); the registry knows which group owns which field (the keyword arguments of
+:class:`~weingarten.net.Net` and its attributes) and which features each contributes.  Adding a
+group is a new module and one line in :data:`ORDERED`.
+
+The registry, built from :data:`ORDERED` when the package is imported: ``GROUPS`` (group name ->
+class, in that order), ``FIELD_OWNER`` (field name -> group name), ``FEATURE_OWNER`` (feature ->
+group name), ``FEATURES`` (every feature in driver order: the groups' features, then the nodal
+loads) and ``RESULT_DEFAULTS`` (the Result fields the groups add, with their value when the group
+is absent).  A group name, field or feature defined twice is a ValueError at import.
+
+Examples
+--------
+>>> from weingarten.elements import FIELD_OWNER, GROUPS
+>>> FIELD_OWNER["q"], GROUPS["springs"].__name__
+('springs', 'Springs')
 """
 
 from __future__ import annotations
@@ -20,8 +32,8 @@ from weingarten.elements.springs import Springs
 from weingarten.elements.tangent import FilmTangent
 from weingarten.elements.volume import Volume
 
-#: the groups, in the driver's order: the force-producing groups, then the film nodes' tangential projection
-#: (after every force, before the slides' projection), then the constraints
+#: the groups, in the driver's order: the force-producing groups, then the film nodes' tangential
+#: projection (after every force, before the slides' projection), then the constraints
 ORDERED: tuple[type[Group], ...] = (
     Springs,
     Films,

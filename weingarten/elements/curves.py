@@ -1,12 +1,18 @@
-"""Nodes sliding on curves: polylines (m) given by their vertices, open or closed; a node on a curve moves along it
-freely (a frictionless bead), its reaction normal to the curve.
+"""Nodes sliding on curves: polylines (m) given by their vertices, open or closed.
 
-At every step the node's force is reduced to its component along the tangent t of the curve's segment nearest to
-the node (the reaction is the rest), and after the position update the node is put back on the curve at its
-nearest point (every segment of its curve searched: the bead passes polyline vertices).  For Newton the constraint
-rows are the two normals of that segment, N (x - p) = 0 (a polyline is piecewise straight: no Hessian).
-``Net.slide_on_curve(nodes, points, closed=False)`` adds them; a node may be on one curve only, and not also on a
-plane, line or sphere (:mod:`weingarten.elements.slides`).
+A node on a curve moves along it freely (a frictionless bead), its reaction normal to the curve.
+
+At every step the node's force is reduced to its component along the tangent t of the curve's
+segment nearest to the node (the reaction is the rest), and after the position update the node is
+put back on the curve at its nearest point (every segment of its curve searched: the bead passes
+polyline vertices).  For Newton the constraint rows are the two normals of that segment,
+N (x - p) = 0 (a polyline is piecewise straight: no Hessian).
+``Net.slide_on_curve(nodes, points, closed=False)`` adds them; a node may be on one curve only, and
+not also on a plane, line or sphere (:mod:`weingarten.elements.slides`).
+
+The kernels take the curves flat: ``cp`` the vertices of every curve, one after the other (3p,),
+``co`` (c + 1,) the offsets of each curve's first vertex, ``cn`` (k,) the nodes, ``cc`` (k,) the
+curve of each node and ``cr`` (k,) their reactions (N).
 """
 
 from __future__ import annotations
@@ -27,7 +33,10 @@ from weingarten.elements.base import (
 
 @jit
 def _nearest(x, i3, c, cp, co):
-    """(segment start index s, parameter u in [0, 1], squared distance) of the point of curve c nearest x_i."""
+    """Return the point of curve c nearest x_i.
+
+    As (segment start s, parameter u in [0, 1], squared distance).
+    """
     best, bs, bu = np.inf, co[c], 0.0
     for s in range(co[c], co[c + 1] - 1):
         a3, b3 = 3 * s, 3 * (s + 1)
@@ -53,9 +62,12 @@ def _tangent(cp, s):
 
 @jit
 def _segment_for(x, i3, c, cp, co, fx, fy, fz):
-    """(segment, hold) the bead at x_i moves along under the force f: its nearest segment, except at a vertex of the
-    polyline, where it is the segment the force points into (hold = True when it points out of both: the bead
-    rests at the corner, the whole force a reaction)."""
+    """Return (segment, hold): the segment the bead at x_i moves along under the force f.
+
+    It is the nearest segment, except at a vertex of the polyline, where it is the segment the force
+    points into (hold = True when it points out of both: the bead rests at the corner, the whole
+    force a reaction).
+    """
     s, u, d2 = _nearest(x, i3, c, cp, co)
     first, last = co[c], co[c + 1] - 2  # the curve's first and last segment
     closed = True
@@ -82,8 +94,45 @@ def _segment_for(x, i3, c, cp, co, fx, fy, fz):
 
 @jit
 def curve_project_forces(x, cn, cc, cp, co, cr, f):
-    """Keep the tangential part (f . t) t of each curve node's force (t: the direction of the segment it moves
-    along, _segment_for); cr[e] receives the size of the removed (normal) part, the reaction."""
+    """Keep the tangential part (f . t) t of each curve node's force.
+
+    t is the direction of the segment the node moves along (the nearest one; at a vertex the one the
+    force points into, none when it points out of both).
+
+    Parameters
+    ----------
+    x : numpy.ndarray, shape (3n,)
+        Flat nodal positions (m).
+    cn : numpy.ndarray of int64, shape (k,)
+        The curve nodes.
+    cc : numpy.ndarray of int64, shape (k,)
+        The curve of each node.
+    cp : numpy.ndarray, shape (3p,)
+        The curves' vertices, flat (m).
+    co : numpy.ndarray of int64, shape (c + 1,)
+        The offset of each curve's first vertex in cp (in vertices), and the total.
+    cr : numpy.ndarray, shape (k,)
+        The reactions (N), written in place: the size of the removed (normal) part.
+    f : numpy.ndarray, shape (3n,)
+        Flat nodal forces (N), projected in place.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.elements.curves import Curves
+    >>> g = Curves(1).add(0, [[0, 0, 0], [1, 0, 0], [1, 1, 0]])
+    >>> p = g.pack()
+    >>> from weingarten.elements.curves import curve_project_forces
+    >>> a = (p["cn"], p["cc"], p["cp"], p["co"], p["cr"])
+    >>> x, f = np.array([0.5, 0.2, 0.0]), np.array([1.0, 2.0, 3.0])
+    >>> curve_project_forces(x, *a, f)
+    >>> f.tolist(), np.round(p["cr"], 6).tolist()
+    ([1.0, 0.0, 0.0], [3.605551])
+    >>> x, f = np.array([1.0, 0.0, 0.0]), np.array([1.0, -1.0, 0.0])
+    >>> curve_project_forces(x, *a, f)
+    >>> f.tolist()
+    [0.0, 0.0, 0.0]
+    """
     for e in range(cn.shape[0]):
         i3 = 3 * cn[e]
         s, hold = _segment_for(x, i3, cc[e], cp, co, f[i3], f[i3 + 1], f[i3 + 2])
@@ -96,7 +145,35 @@ def curve_project_forces(x, cn, cc, cp, co, cr, f):
 
 @jit
 def curve_correct(x, v, cn, cc, cp, co):
-    """Move each curve node to its nearest point on the curve and keep only the tangential part of its velocity."""
+    """Move each curve node to its nearest point on the curve; keep its velocity's tangential part.
+
+    Parameters
+    ----------
+    x : numpy.ndarray, shape (3n,)
+        Flat nodal positions (m), corrected in place.
+    v : numpy.ndarray, shape (3n,)
+        Flat nodal velocities (m/s), projected in place.
+    cn : numpy.ndarray of int64, shape (k,)
+        The curve nodes.
+    cc : numpy.ndarray of int64, shape (k,)
+        The curve of each node.
+    cp : numpy.ndarray, shape (3p,)
+        The curves' vertices, flat (m).
+    co : numpy.ndarray of int64, shape (c + 1,)
+        The offset of each curve's first vertex in cp (in vertices), and the total.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.elements.curves import Curves
+    >>> g = Curves(1).add(0, [[0, 0, 0], [1, 0, 0], [1, 1, 0]])
+    >>> p = g.pack()
+    >>> from weingarten.elements.curves import curve_correct
+    >>> x, v = np.array([0.5, 0.2, 0.1]), np.array([1.0, 1.0, 1.0])
+    >>> curve_correct(x, v, p["cn"], p["cc"], p["cp"], p["co"])
+    >>> x.tolist(), v.tolist()
+    ([0.5, 0.0, 0.0], [1.0, 0.0, 0.0])
+    """
     for e in range(cn.shape[0]):
         i3 = 3 * cn[e]
         s, u, d2 = _nearest(x, i3, cc[e], cp, co)
@@ -109,7 +186,35 @@ def curve_correct(x, v, cn, cc, cp, co):
 
 
 def nearest_ref(xi, P):
-    """numpy reference: (segment s, parameter u, point) of the polyline P ((k, 3)) nearest xi, by every segment."""
+    """Return the segment, parameter and point of the polyline P nearest xi, by every segment.
+
+    The numpy reference of the kernels' search.
+
+    Parameters
+    ----------
+    xi : numpy.ndarray, shape (3,)
+        The point (m).
+    P : numpy.ndarray, shape (k, 3)
+        The polyline's vertices (m).
+
+    Returns
+    -------
+    s : int
+        The nearest segment (from vertex s to s + 1).
+    u : float
+        The parameter of the nearest point along it, in [0, 1].
+    point : numpy.ndarray, shape (3,)
+        The nearest point (m).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.elements.curves import nearest_ref
+    >>> P = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0]])
+    >>> s, u, q = nearest_ref(np.array([1.5, 0.25, 0.0]), P)
+    >>> s, u, q.tolist()
+    (1, 0.25, [1.0, 0.25, 0.0])
+    """
     A, B = P[:-1], P[1:]
     d = B - A
     dd = np.einsum("ij,ij->i", d, d)
@@ -139,8 +244,36 @@ def _segment_for_ref(xi, fi, P):
 
 
 def curve_project_ref(X, f, nodes, curves):
-    """numpy reference of curve_project_forces: f with each curve node's force reduced to its tangential part along
-    its nearest segment (at a vertex: the segment the force points into; none when it points out of both)."""
+    """Return f with each curve node's force reduced to its tangential part.
+
+    The numpy reference of :func:`curve_project_forces`: along the nearest segment (at a vertex: the
+    segment the force points into; none when it points out of both).
+
+    Parameters
+    ----------
+    X : numpy.ndarray, shape (n, 3)
+        Nodal positions (m).
+    f : array_like, shape (n, 3)
+        Nodal forces (N).
+    nodes : sequence of int
+        The curve nodes.
+    curves : sequence of numpy.ndarray, shape (k, 3)
+        The polyline of each node (m).
+
+    Returns
+    -------
+    numpy.ndarray, shape (n, 3)
+        The projected forces (N), a new array.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.elements.curves import curve_project_ref
+    >>> P = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0]])
+    >>> X = np.array([[1.0, 0.0, 0.0]])
+    >>> curve_project_ref(X, [[-1.0, -1.0, 0.0]], [0], [P]).tolist()
+    [[-1.0, 0.0, 0.0]]
+    """
     f = np.array(f, float)
     for i, P in zip(nodes, curves):
         s, hold = _segment_for_ref(X[i], f[i], P)
@@ -150,7 +283,37 @@ def curve_project_ref(X, f, nodes, curves):
 
 
 def curve_correct_ref(X, v, nodes, curves):
-    """numpy reference of curve_correct: (X, v) with each curve node at its nearest point, its velocity tangential."""
+    """Return the curve nodes at their nearest points and their velocities tangential.
+
+    The numpy reference of :func:`curve_correct`.
+
+    Parameters
+    ----------
+    X : array_like, shape (n, 3)
+        Nodal positions (m).
+    v : array_like, shape (n, 3)
+        Nodal velocities (m/s).
+    nodes : sequence of int
+        The curve nodes.
+    curves : sequence of numpy.ndarray, shape (k, 3)
+        The polyline of each node (m).
+
+    Returns
+    -------
+    X : numpy.ndarray, shape (n, 3)
+        The corrected positions (m), a new array.
+    v : numpy.ndarray, shape (n, 3)
+        The projected velocities (m/s), a new array.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.elements.curves import curve_correct_ref
+    >>> P = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0]])
+    >>> X, v = curve_correct_ref([[1.5, 0.25, 0.0]], [[1.0, 1.0, 0.0]], [0], [P])
+    >>> X.tolist(), v.tolist()
+    ([[1.0, 0.25, 0.0]], [[0.0, 1.0, 0.0]])
+    """
     X, v = np.array(X, float), np.array(v, float)
     for i, P in zip(nodes, curves):
         s, _, Q = nearest_ref(X[i], P)
@@ -161,11 +324,38 @@ def curve_correct_ref(X, v, nodes, curves):
 
 
 def _normals(t):
-    """Two unit normals of the unit direction t: those of a straight line (:func:`~weingarten.elements._common.line_normals`)."""
+    """Return two unit normals of the unit direction t.
+
+    Those of a straight line (:func:`~weingarten.elements._common.line_normals`).
+    """
     return np.array(line_normals.py_func(*t)).reshape(2, 3)
 
 
 class Curves(ReactionGroup):
+    """Nodes sliding on polylines: a reaction group.
+
+    Usually built by ``Net.slide_on_curve`` (through :meth:`add`); constructed as
+    ``Curves(n_nodes, curve_nodes=..., curve_id=..., curve_points=...)``
+    (:class:`~weingarten.elements.base.Group`).
+
+    Attributes
+    ----------
+    curve_nodes : numpy.ndarray of int64, shape (k,)
+        The nodes on curves.
+    curve_id : numpy.ndarray of int64, shape (k,)
+        The curve each node slides on (an index into curve_points).
+    curve_points : tuple of numpy.ndarray
+        One (m, 3) polyline (m) per curve, m >= 2; closed ones repeat the first vertex.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.elements.curves import Curves
+    >>> g = Curves(2).add([0, 1], [[0, 0, 0], [1, 0, 0], [1, 1, 0]])
+    >>> g, g.curve_id.tolist()
+    (<Curves: 2 curve constraints>, [0, 0])
+    """
+
     NAME = "curves"
     LABEL = "curve constraint"
     INDEX = ("curve_nodes", 0)
@@ -187,6 +377,38 @@ class Curves(ReactionGroup):
             )
 
     def add(self, nodes, points, closed=False):
+        """Put nodes on a new curve through the given points.
+
+        Parameters
+        ----------
+        nodes : int or array_like of int
+            The nodes.
+        points : array_like, shape (m, 3)
+            The polyline's vertices (m), m >= 2.
+        closed : bool, default False
+            Close the polyline (back to the first vertex).
+
+        Returns
+        -------
+        Curves
+            The group itself.
+
+        Raises
+        ------
+        ValueError
+            When the points are not (m, 3) finite numbers with m >= 2, or a segment has zero length.
+
+        Examples
+        --------
+        >>> from weingarten.elements.curves import Curves
+        >>> g = Curves(1).add(0, [[0, 0, 0], [1, 0, 0], [0, 1, 0]], closed=True)
+        >>> len(g.curve_points[0])
+        4
+        >>> Curves(1).add(0, [[0, 0, 0], [0, 0, 0]])
+        Traceback (most recent call last):
+        ...
+        ValueError: slide_on_curve: segment 0 of the curve has zero length
+        """
         try:
             P = np.asarray(points, float)
         except (TypeError, ValueError):
@@ -219,6 +441,26 @@ class Curves(ReactionGroup):
         return cp, co
 
     def gaps(self, X):
+        """Return the distance of each curve node from its curve.
+
+        Parameters
+        ----------
+        X : numpy.ndarray, shape (n, 3)
+            Nodal positions (m).
+
+        Returns
+        -------
+        numpy.ndarray, shape (k,)
+            The distances (m).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from weingarten.elements.curves import Curves
+        >>> g = Curves(1).add(0, [[0, 0, 0], [1, 0, 0]])
+        >>> g.gaps(np.array([[0.5, 0.0, 2.0]])).tolist()
+        [2.0]
+        """
         return np.array(
             [
                 np.linalg.norm(X[i] - nearest_ref(X[i], self.curve_points[c])[2])
@@ -227,6 +469,29 @@ class Curves(ReactionGroup):
         )
 
     def validate(self, net):
+        """Check the curve nodes: one valid curve each, free, not sliding otherwise, on it.
+
+        Parameters
+        ----------
+        net : weingarten.net.Net
+            The net (its nodes, supports and slides).
+
+        Raises
+        ------
+        ValueError
+            For a node on two curves, a curve index out of range, a node both fixed and sliding, a
+            node also sliding on a plane, line or sphere, or a node off its curve by more than 1e-9
+            of the net's size.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> net = wg.Net([[0, 0, 1], [1, 0, 0]]).slide_on_curve(0, [[0, 0, 0], [1, 0, 0]])
+        >>> net.group("curves").validate(net)
+        Traceback (most recent call last):
+        ...
+        ValueError: node 0 is 1 m off the curve it slides on (curve constraint 0); ...
+        """
         if len(np.unique(self.curve_nodes)) != len(self.curve_nodes):
             u, c = np.unique(self.curve_nodes, return_counts=True)
             raise ValueError(
@@ -235,20 +500,23 @@ class Curves(ReactionGroup):
         bad = (self.curve_id < 0) | (self.curve_id >= len(self.curve_points))
         if bad.any():
             raise ValueError(
-                f"curve constraint {first_bad(bad)} names curve {int(self.curve_id[first_bad(bad)])}, but "
-                f"there are {len(self.curve_points)} curves"
+                f"curve constraint {first_bad(bad)} names curve "
+                f"{int(self.curve_id[first_bad(bad)])}, but there are {len(self.curve_points)} "
+                f"curves"
             )
         both = net.fixed[self.curve_nodes].any(axis=1)
         if both.any():
             raise ValueError(
-                f"node {int(self.curve_nodes[first_bad(both)])} is both fixed and sliding on a curve"
+                f"node {int(self.curve_nodes[first_bad(both)])} "
+                f"is both fixed and sliding on a curve"
             )
         sl = net.group("slides")
         if sl is not None and len(sl):
             common = np.intersect1d(sl.slide_nodes, self.curve_nodes)
             if len(common):
                 raise ValueError(
-                    f"node {int(common[0])} slides on a curve and on a plane, line or sphere: one of them"
+                    f"node {int(common[0])} slides on a curve "
+                    f"and on a plane, line or sphere: one of them"
                 )
         size = max(float(np.ptp(net.nodes, axis=0).max()), 1.0)
         gap = self.gaps(net.nodes)
@@ -256,11 +524,30 @@ class Curves(ReactionGroup):
         if off.any():
             e = first_bad(off)
             raise ValueError(
-                f"node {int(self.curve_nodes[e])} is {gap[e]:.3g} m off the curve it slides on (curve "
-                f"constraint {e}); place it on the curve"
+                f"node {int(self.curve_nodes[e])} is {gap[e]:.3g} m off the curve it slides on "
+                f"(curve constraint {e}); place it on the curve"
             )
 
     def held_directions(self, net):
+        """Return the two normals of each node's nearest segment, the directions it is held in.
+
+        Parameters
+        ----------
+        net : weingarten.net.Net
+            The net (its nodes).
+
+        Returns
+        -------
+        list of tuple of (int, numpy.ndarray)
+            ``(node, normal (3,))`` pairs, two per node.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> net = wg.Net([[0, 0, 0], [1, 0, 0]]).slide_on_curve(0, [[0, 0, -1], [0, 0, 1]])
+        >>> [(i, d.tolist()) for i, d in net.group("curves").held_directions(net)]
+        [(0, [0.0, 1.0, 0.0]), (0, [-1.0, 0.0, 0.0])]
+        """
         out = []
         for i, c in zip(self.curve_nodes, self.curve_id):
             P = self.curve_points[c]
@@ -270,6 +557,19 @@ class Curves(ReactionGroup):
         return out
 
     def to_json(self):
+        """Return the curves as the JSON key ``curves``: their points and nodes.
+
+        Returns
+        -------
+        dict
+            ``{"curves": [{"points": [[x, y, z], ...], "nodes": [i, ...]}, ...]}``.
+
+        Examples
+        --------
+        >>> from weingarten.elements.curves import Curves
+        >>> Curves(1).add(0, [[0, 0, 0], [1, 0, 0]]).to_json()
+        {'curves': [{'points': [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]], 'nodes': [0]}]}
+        """
         return {
             "curves": [
                 {"points": P.tolist(), "nodes": self.curve_nodes[self.curve_id == k].tolist()}
@@ -279,6 +579,34 @@ class Curves(ReactionGroup):
 
     @classmethod
     def from_json(cls, d, nodes):
+        """Return the curves of a net's JSON object, or None without any.
+
+        Parameters
+        ----------
+        d : dict
+            The net's JSON object (``curves``: a list of ``{"points": ..., "nodes": ...}``).
+        nodes : numpy.ndarray, shape (n, 3)
+            The net's nodal positions (m) (their number is used).
+
+        Returns
+        -------
+        Curves or None
+            The group, or None when ``curves`` is absent or empty.
+
+        Raises
+        ------
+        ValueError
+            For an entry that is not a dict of ``points`` and ``nodes``, or whose points are not a
+            polyline (:meth:`add`).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from weingarten.elements.curves import Curves
+        >>> d = {"curves": [{"points": [[0, 0, 0], [1, 0, 0]], "nodes": [1]}]}
+        >>> Curves.from_json(d, np.zeros((2, 3))).curve_nodes.tolist()
+        [1]
+        """
         items = d.get("curves", [])
         if not len(items):
             return None
@@ -293,6 +621,22 @@ class Curves(ReactionGroup):
         return g
 
     def pack(self):
+        """Return the driver's arrays: ``cn``, ``cc``, ``cp``, ``co`` and ``cr`` (zeros).
+
+        Returns
+        -------
+        dict of str to numpy.ndarray
+            The arrays of ``ARGS`` (the kernels' arguments, module docstring).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from weingarten.elements.curves import Curves
+        >>> g = Curves(1).add(0, [[0, 0, 0], [1, 0, 0], [1, 1, 0]])
+        >>> p = g.pack()
+        >>> p["co"].tolist(), p["cp"].shape
+        ([0, 3], (9,))
+        """
         cp, co = self._flat()
         return {
             "cn": self.curve_nodes,
@@ -304,6 +648,24 @@ class Curves(ReactionGroup):
 
     @classmethod
     def snippets(cls, features):
+        """Return the driver lines: the projection of each step and the correction after it.
+
+        Parameters
+        ----------
+        features : tuple of str
+            The net's features (the curves have one code path).
+
+        Returns
+        -------
+        weingarten.elements.base.Snippets
+            Calls of :func:`curve_project_forces` and :func:`curve_correct`.
+
+        Examples
+        --------
+        >>> from weingarten.elements.curves import Curves
+        >>> Curves.snippets(("curve",)).correct
+        ['        curve_correct(x, v, cn, cc, cp, co)']
+        """
         return Snippets(
             imports=["from weingarten.elements.curves import curve_project_forces, curve_correct"],
             project=["        curve_project_forces(x, cn, cc, cp, co, cr, f)"],
@@ -311,6 +673,36 @@ class Curves(ReactionGroup):
         )
 
     def project_final(self, x, f, packed, im):
+        """Remove the reactions from the forces at the returned state.
+
+        The reactions are written into ``cr`` (:func:`curve_project_forces`).
+
+        Parameters
+        ----------
+        x : numpy.ndarray, shape (3n,)
+            Flat nodal positions (m).
+        f : numpy.ndarray, shape (3n,)
+            Flat total nodal forces (N), projected in place.
+        packed : dict of str to numpy.ndarray
+            The driver's arrays (``cr`` is written).
+        im : numpy.ndarray, shape (3n,)
+            Inverse masses per coordinate (not used).
+
+        Returns
+        -------
+        dict
+            {}.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from weingarten.elements.curves import Curves
+        >>> g = Curves(1).add(0, [[0, 0, 0], [1, 0, 0], [1, 1, 0]])
+        >>> p = g.pack()
+        >>> f = np.array([1.0, 2.0, 3.0])
+        >>> g.project_final(np.array([0.5, 0.0, 0.0]), f, p, np.ones(3)), f.tolist()
+        ({}, [1.0, 0.0, 0.0])
+        """
         curve_project_forces(
             x, packed["cn"], packed["cc"], packed["cp"], packed["co"], packed["cr"], f
         )
@@ -333,16 +725,104 @@ class Curves(ReactionGroup):
         return np.concatenate(vals), np.concatenate(grads), np.array(nodes, np.int64)
 
     def constraint_values(self, X):
+        """Return the rows N (x - p_s): two per node, the normals of its nearest segment.
+
+        Parameters
+        ----------
+        X : numpy.ndarray, shape (n, 3)
+            Nodal positions (m).
+
+        Returns
+        -------
+        numpy.ndarray, shape (2k,)
+            The rows' values (m).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from weingarten.elements.curves import Curves
+        >>> g = Curves(1).add(0, [[0, 0, 0], [0, 0, 2]])
+        >>> X = np.array([[0.5, 0.0, 1.0]])
+        >>> (g.constraint_values(X) + 0.0).tolist()
+        [0.0, -0.5]
+        """
         return self._rows(X)[0]
 
     def constraint_gradient(self, X):
+        """Return dc/dx of the rows: the segments' normals at their nodes.
+
+        Parameters
+        ----------
+        X : numpy.ndarray, shape (n, 3)
+            Nodal positions (m).
+
+        Returns
+        -------
+        scipy.sparse.csr_matrix, shape (2k, 3n)
+            Two rows per node.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from weingarten.elements.curves import Curves
+        >>> g = Curves(1).add(0, [[0, 0, 0], [0, 0, 2]])
+        >>> X = np.array([[0.5, 0.0, 1.0]])
+        >>> g.constraint_gradient(X).toarray().tolist()
+        [[0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]]
+        """
         _, G, nodes = self._rows(X)
         return point_rows_gradient(G, nodes, self.n_nodes)
 
     def constraint_hessian(self, X, mu):
-        """Zero: a polyline is straight between its vertices (its rows' normals do not turn with x)."""
+        """Return zero: a polyline is straight between its vertices.
+
+        Its rows' normals do not turn with x.
+
+        Parameters
+        ----------
+        X : numpy.ndarray, shape (n, 3)
+            Nodal positions (m).
+        mu : numpy.ndarray, shape (2k,)
+            The multipliers (not used).
+
+        Returns
+        -------
+        scipy.sparse.csr_matrix, shape (3n, 3n)
+            Zero.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from weingarten.elements.curves import Curves
+        >>> g = Curves(1).add(0, [[0, 0, 0], [0, 0, 2]])
+        >>> X = np.array([[0.5, 0.0, 1.0]])
+        >>> g.constraint_hessian(X, np.ones(2)).nnz
+        0
+        """
         return sps.csr_matrix((3 * self.n_nodes, 3 * self.n_nodes))
 
     def constraint_error(self, X):
+        """Return the largest distance of a node from its curve, relative to the net's extent.
+
+        Parameters
+        ----------
+        X : numpy.ndarray, shape (n, 3)
+            Nodal positions (m).
+
+        Returns
+        -------
+        float
+            The largest gap over the largest extent of X (dimensionless); 0.0 without curve nodes.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from weingarten.elements.curves import Curves
+        >>> g = Curves(1).add(0, [[0, 0, 0], [0, 0, 2]])
+        >>> X = np.array([[0.5, 0.0, 1.0]])
+        >>> g = Curves(2).add(0, [[0, 0, 0], [0, 0, 2]])
+        >>> round(g.constraint_error(np.array([[0.5, 0.0, 1.0], [0.0, 0.0, 2.0]])), 6)
+        0.5
+        """
         size = max(float(np.ptp(X, axis=0).max()), np.finfo(float).tiny)
         return float(self.gaps(X).max()) / size if len(self) else 0.0
