@@ -39,13 +39,21 @@ def test_the_readme_stays_short():
 
 
 def test_the_site_builds_offline_with_warnings_as_errors(tmp_path):
-    """mkdocs.yml: the pages and the API reference from the docstrings (mkdocstrings, numpy style), strict."""
+    """mkdocs.yml: the pages and the API reference from the docstrings (mkdocstrings, numpy style),
+    strict."""
     import subprocess
     import sys
 
-    pytest.importorskip("mkdocs", reason="the docs extra is not installed: pip install -e '.[docs]'")
+    pytest.importorskip(
+        "mkdocs", reason="the docs extra is not installed: pip install -e '.[docs]'"
+    )
     env = {**os.environ, "NO_MKDOCS_2_WARNING": "1"}
-    out = subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict", "-q", "-d", str(tmp_path)],
-                         cwd=ROOT, capture_output=True, text=True, env=env)
+    out = subprocess.run(
+        [sys.executable, "-m", "mkdocs", "build", "--strict", "-q", "-d", str(tmp_path)],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        env=env,
+    )
     assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-3000:]
     assert (tmp_path / "api" / "system.html").exists()

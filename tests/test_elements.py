@@ -359,8 +359,8 @@ def test_every_group_is_of_a_kind_the_solvers_take():
 
 
 def test_a_group_whose_driver_snippets_miss_their_holes_fails_when_defined():
-    """The driver's holes keep their contract: a forces line at the wrong indentation is refused when the
-    group class is defined, not when a scene's driver is generated."""
+    """The driver's holes keep their contract: a forces line at the wrong indentation is refused
+    when the group class is defined, not when a scene's driver is generated."""
     from weingarten.elements.base import ForceGroup, Snippets
 
     with pytest.raises(

@@ -676,4 +676,3 @@ def main(argv=None) -> int:
     except (ValueError, OSError, TypeError) as exc:
         print(f"weingarten {args.command}: {exc}", file=sys.stderr)
         return 1
-
