@@ -443,7 +443,7 @@ def _cmd_design(args) -> int:
 def _cmd_bench(args) -> int:
     import runpy
 
-    root = Path(__file__).resolve().parent.parent / "benchmarks"
+    root = Path(__file__).resolve().parents[2] / "benchmarks"
     names = args.names or ["springs"]
     for name in names:
         if name not in BENCHMARKS:

@@ -44,7 +44,7 @@ from weingarten.report.pages import (
 from weingarten.report.verification import errata_groups, errata_summary
 from weingarten.solvers.peers import available
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]  # the repository (weingarten/report/assemble.py)
 
 
 def _any_size_section(d) -> list:

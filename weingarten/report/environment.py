@@ -25,7 +25,7 @@ PACKAGES = (
 
 
 def git_revision(root: Path | None = None) -> str:
-    root = root or Path(__file__).resolve().parent.parent
+    root = root or Path(__file__).resolve().parents[2]
     try:
         rev = subprocess.run(
             ["git", "rev-parse", "--short", "HEAD"],
