@@ -54,3 +54,6 @@ nav:
       - Solvers: api/solvers.md
       - Element groups: api/elements.md
       - Certificates: api/certificate.md
+      - Inverse design: api/design.md
+      - Files in and out: api/io.md
+      - Gallery and command line: api/gallery.md

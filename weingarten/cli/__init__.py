@@ -1,5 +1,8 @@
-"""The command line, ``weingarten`` (:mod:`~weingarten.cli.main`): verify, export, relax, scenes,
-report, design, bench."""
+"""The command line, ``weingarten``: verify, export, relax, scenes, report, design, bench.
+
+The commands are defined in :mod:`~weingarten.cli.main`, whose :func:`main` is the console
+script's entry point.
+"""
 
 from weingarten.cli.main import main
 

@@ -134,8 +134,10 @@ def _need_plots(what: str):
 
 
 def _need_pages():
-    """Before a long run: the page renderer's packages (markdown-it-py, latex2mathml), or one line
-    naming the extra."""
+    """Check, before a long run, for the page renderer's packages (markdown-it-py, latex2mathml).
+
+    A missing one is one line naming the extra (a ValueError), not a traceback.
+    """
     try:
         require()
     except ImportError as exc:
@@ -163,7 +165,7 @@ MESH_FLAGS = (
 
 
 def _mesh_problem(args) -> dict:
-    """The problem dict of a --mesh run (the same keys as a --problem file)."""
+    """Return the problem dict of a --mesh run (the same keys as a --problem file)."""
     d = {
         "mesh": args.mesh,
         "springs": args.springs or "edges",
@@ -187,7 +189,31 @@ def _mesh_problem(args) -> dict:
 
 
 def certificate_line(c) -> str:
-    """One line of a Result's certificate for the terminal."""
+    """Return one line of a result's certificate for the terminal.
+
+    Parameters
+    ----------
+    c : weingarten.certificate.Certificate
+        The certificate (``Result.certificate``).
+
+    Returns
+    -------
+    str
+        ``"certificate: VERDICT; BOUND (NOTE)"``: the verdict ``stable``,
+        ``NOT stable (k unstable, z zero modes)`` or ``stability not known``; the bound
+        ``|x - x*| <= B m`` (3 significant digits) or ``no error bound`` where it is not finite;
+        the certificate's note.
+
+    Examples
+    --------
+    >>> from weingarten.certificate import Certificate
+    >>> from weingarten.cli.main import certificate_line
+    >>> certificate_line(Certificate(0.0123, 4.0, 0.0, 0.04, 0, 0, True, "exact"))
+    'certificate: stable; |x - x*| <= 0.0123 m (exact)'
+    >>> inf = float("inf")
+    >>> certificate_line(Certificate(inf, -1.0, 0.0, 0.0, 2, 0, False, "a saddle"))
+    'certificate: NOT stable (2 unstable, 0 zero modes); no error bound (a saddle)'
+    """
     verdict = {
         True: "stable",
         False: f"NOT stable ({c.negative} unstable, {c.zero} zero modes)",
@@ -385,8 +411,10 @@ BENCHMARKS = {
 
 
 def _cmd_design(args) -> int:
-    """Optimise a design problem file: print the history's ends and the goals, write the relaxed
-    net."""
+    """Optimise a design problem file and write the relaxed net.
+
+    The history's ends and the goals are printed.
+    """
     d = dp.read(args.problem)
     out = args.out or d.get("out")
     if not out:
@@ -466,6 +494,27 @@ def _cmd_bench(args) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """Return the argument parser of the ``weingarten`` command.
+
+    Its subcommands are ``verify``, ``export``, ``relax``, ``scenes``, ``report``, ``design`` and
+    ``bench`` (the module docstring's synopsis); one is required, and each sets ``func``, the
+    function that runs it with the parsed arguments, and ``command``, its name.  The
+    description is the module docstring's first paragraph.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        The parser.
+
+    Examples
+    --------
+    >>> from weingarten.cli.main import build_parser
+    >>> args = build_parser().parse_args(["relax", "--net", "in.json", "--out", "out.vtu"])
+    >>> args.command, args.net, args.out, args.tol, args.damping, args.certify
+    ('relax', 'in.json', 'out.vtu', None, None, False)
+    >>> build_parser().parse_args(["scenes", "-v"]).verbose
+    True
+    """
     p = argparse.ArgumentParser(prog="weingarten", description=__doc__.split("\n\n")[0])
     sub = p.add_subparsers(dest="command", required=True)
     v = sub.add_parser("verify", help="run every claim of the paper and print a table")
@@ -670,6 +719,42 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv=None) -> int:
+    """Run the ``weingarten`` command line.
+
+    A ValueError, OSError or TypeError of the command is printed as one line on stderr,
+    ``weingarten COMMAND: MESSAGE``, never a traceback, and the status is then 1.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The arguments (without the program's name); default ``sys.argv[1:]``.
+
+    Returns
+    -------
+    int
+        The exit status: 0 on success (every claim reaches its expected verdict, the run
+        converges and its checks pass, the generated file is current, ...), 1 otherwise (for
+        ``bench``, a benchmark's own non-zero status).
+
+    Raises
+    ------
+    SystemExit
+        From argparse: status 2 for bad usage (an unknown command or option), 0 for ``--help``.
+
+    Examples
+    --------
+    >>> import contextlib, io
+    >>> from weingarten.cli.main import main
+    >>> out = io.StringIO()
+    >>> with contextlib.redirect_stdout(out):
+    ...     status = main(["scenes"])
+    >>> status, "hanging-shell" in out.getvalue()
+    (0, True)
+    >>> with contextlib.redirect_stderr(io.StringIO()) as err:
+    ...     status = main(["relax"])
+    >>> status, err.getvalue().startswith("weingarten relax: give a SCENE")
+    (1, True)
+    """
     args = build_parser().parse_args(argv)
     try:
         return args.func(args)

@@ -1,5 +1,6 @@
-"""Inverse design: the parameters of a net that make its equilibrium meet goals, with exact
-gradients of the equilibrium by the adjoint of its equations.
+"""Inverse design: the parameters of a net that make its equilibrium meet goals.
+
+The gradients of the equilibrium are exact, by the adjoint of its equations.
 
 - :mod:`.equilibrium`: :class:`Equilibrium` (a converged state, its factorised Jacobian, adjoint and
   forward derivatives), :func:`solve`.
@@ -13,6 +14,24 @@ gradients of the equilibrium by the adjoint of its equations.
   question).
 - :mod:`.linear_weingarten`: :func:`lw_form_find`, the surface with 2TH + 2SK + p = 0 by minimising
   the residual of the relation over the shape (Appendix D).
+
+Examples
+--------
+The force density of four springs that hangs their node 0.2 m below its supports under 1 N, and
+the gradient of that goal at the start (q = 1 N/m):
+
+>>> import weingarten as wg
+>>> from weingarten import design
+>>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+>>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
+...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+>>> q = design.parameters.force_densities(groups="shared", lower=0.1)
+>>> goal = design.goals.target_heights([4], [-0.2])
+>>> f, g, eq = design.gradient(net, q, goal)
+>>> round(f, 12), g.round(12).tolist()  # 1/2 (z + 0.2)^2 with z = -1 / (4 q)
+(0.00125, [-0.0125])
+>>> round(float(design.optimise(net, q, goal).theta[0]), 9)
+1.25
 """
 
 from __future__ import annotations

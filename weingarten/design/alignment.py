@@ -1,5 +1,6 @@
-"""The paper's closing question: principal membrane stress directions along principal
-curvature directions.  "In general the principal curvature and principal membrane stress directions
+"""The paper's closing question: principal stress directions along principal curvature directions.
+
+"In general the principal curvature and principal membrane stress directions
 will differ, but in principle they could be made to coincide by adjusting the 'cutting pattern' of
 the zero-length spring net."
 
@@ -23,6 +24,25 @@ Per triangle t of a surface (n the triangle's unit normal):
 area-weighted sum of c^2), differentiated by the complex step over each triangle's stencil (its
 vertices' 1-rings) and, directly, in its three springs' q (c is linear in them).  :func:`angles`
 reports phi itself, with the triangles where a direction is undefined.
+
+Examples
+--------
+A hyperbolic paraboloid of springs twice as stiff along x as along y: the principal stress
+directions are x and y, the principal curvature directions the diagonals, so phi is near 45 degrees:
+
+>>> import numpy as np
+>>> import weingarten as wg
+>>> from weingarten.design import solve
+>>> from weingarten.gallery.nets import quad_grid
+>>> m = quad_grid(5, 5)  # the square [-1, 1]^2, springs along x (family 0) and y (family 1)
+>>> X = m.nodes.copy()
+>>> X[:, 2] = 0.3 * X[:, 0] * X[:, 1]  # the hyperbolic paraboloid z = 0.3 x y
+>>> net = wg.Net(X, springs=m.edges, q=np.where(m.family == 0, 2.0, 1.0)).fix(m.boundary)
+>>> eq = solve(net)  # the hypar is the equilibrium; its curvature directions: the diagonals
+>>> from weingarten.design.alignment import angles
+>>> phi = angles(eq.X, m.triangles, m.edges, net.q)["phi"]
+>>> round(float(np.degrees(np.nanmedian(phi))), 1)
+44.7
 """
 
 from __future__ import annotations
@@ -37,10 +57,42 @@ from weingarten.measure import principal
 
 
 def stencils(tris, springs, n_nodes, rings: int = 1):
-    """Per triangle: its stencil of nodes (t, m) (its vertices i, j, k first, then every other node
-    of the ``rings``-rings of its vertices, padded with repeats of i), the weights (t, m) (1, 0 on
-    the padding), its three edges' springs (t, 3) (edges jk, ki, ij; -1: none) and their shares
-    (t, 3) (1 / the number of triangles on that edge)."""
+    """Return each triangle's stencil of nodes, their weights, its edges' springs and their shares.
+
+    Parameters
+    ----------
+    tris : array_like of int, shape (t, 3)
+        The triangles (i, j, k).
+    springs : array_like of int, shape (m, 2)
+        The springs' nodes.
+    n_nodes : int
+        The number of nodes.
+    rings : int, default 1
+        The stencil: the ``rings``-rings of the triangle's vertices.
+
+    Returns
+    -------
+    stencil : numpy.ndarray of int, shape (t, m_st)
+        Per triangle: its vertices i, j, k first, then every other node of the ``rings``-rings of
+        its vertices, padded with repeats of i (m_st the largest stencil).
+    weights : numpy.ndarray, shape (t, m_st)
+        1, and 0 on the padding.
+    edge_springs : numpy.ndarray of int, shape (t, 3)
+        The springs on its edges jk, ki, ij (-1: none).
+    shares : numpy.ndarray, shape (t, 3)
+        1 / the number of triangles on that edge (0 where there is no spring).
+
+    Examples
+    --------
+    Two triangles sharing the edge 1-2 (spring 1):
+
+    >>> from weingarten.design.alignment import stencils
+    >>> st, w, es, sh = stencils([[0, 1, 2], [1, 3, 2]], [[0, 1], [1, 2], [2, 0], [1, 3]], 4)
+    >>> st.tolist(), w.tolist()
+    ([[0, 1, 2, 3], [1, 3, 2, 0]], [[1.0, 1.0, 1.0, 1.0], [1.0, 1.0, 1.0, 1.0]])
+    >>> es.tolist(), sh.tolist()
+    ([[1, 2, 0], [-1, 1, 3]], [[0.5, 1.0, 1.0], [0.0, 0.5, 1.0]])
+    """
     tris = np.asarray(tris, np.int64)
     t = len(tris)
     rows = np.repeat(np.arange(t), 3)
@@ -100,15 +152,54 @@ def _norm(a):
 
 
 def tensors(P, w, qe):
-    """(sigma (t, 3, 3), b (t, 3, 3), n (t, 3), A (t,)) of triangles from their stencils P (t, m, 3)
-    (the vertices first), the stencils' weights w (t, m) and the q times share of their edges'
-    springs qe (t, 3) (0: none).
+    """Return the stress, second fundamental form, normal and area of triangles from their stencils.
 
-    b is the second fundamental form of the quadric h = h0 + d u + e v + (A u^2 + 2 B u v + C v^2)/2
-    fitted by least squares to the stencil in the triangle's frame (origin its centroid, axes e1
-    along its first edge, e2, n): [[A, B], [B, C]]/sqrt(1 + d^2 + e^2) in (e1, e2) (second order:
-    the slopes d, e are O(h) in the triangle's own plane, so the metric's correction is O(h^2) and
-    left out).  Complex inputs are carried through (the complex step)."""
+    sigma = sum over the edges of qe l l^T / A (l the edge's vector).  b is the second fundamental
+    form of the quadric h = h0 + d u + e v + (A u^2 + 2 B u v + C v^2)/2 fitted by least squares to
+    the stencil in the triangle's frame (origin its centroid, axes e1 along its first edge, e2, n):
+    [[A, B], [B, C]]/sqrt(1 + d^2 + e^2) in (e1, e2) (second order: the slopes d, e are O(h) in the
+    triangle's own plane, so the metric's correction is O(h^2) and left out).  Complex inputs are
+    carried through (the complex step).
+
+    Parameters
+    ----------
+    P : numpy.ndarray, shape (t, m, 3)
+        The stencils' positions (m), each triangle's vertices first (real or complex).
+    w : numpy.ndarray, shape (t, m)
+        The stencils' weights (0 on padding).
+    qe : numpy.ndarray, shape (t, 3)
+        The force density times the share of the springs on the edges jk, ki, ij (N/m; 0:
+        none).
+
+    Returns
+    -------
+    sigma : numpy.ndarray, shape (t, 3, 3)
+        The membrane stress (N/m), tangent.
+    b : numpy.ndarray, shape (t, 3, 3)
+        The second fundamental form (1/m), tangent.
+    n : numpy.ndarray, shape (t, 3)
+        The unit normals, along (x_j - x_i) x (x_k - x_i).
+    A : numpy.ndarray, shape (t,)
+        The areas (m^2).
+
+    Examples
+    --------
+    A level equilateral triangle of circumradius 0.1 m and six more nodes on the paraboloid
+    z = (x^2 + y^2) / 2, whose b is the identity on the tangent plane; equal qe give an isotropic
+    stress 2 sqrt(3) qe:
+
+    >>> import numpy as np
+    >>> from weingarten.design.alignment import tensors
+    >>> a = np.radians([90, 210, 330])
+    >>> a6 = np.arange(6) * np.pi / 3
+    >>> uv = np.r_[0.1 * np.c_[np.cos(a), np.sin(a)], 0.2 * np.c_[np.cos(a6), np.sin(a6)]]
+    >>> P = np.c_[uv, 0.5 * (uv**2).sum(1)][None]
+    >>> sig, b, n, A = tensors(P, np.ones((1, 9)), np.ones((1, 3)))
+    >>> np.abs(b[0]).round(9).tolist()
+    [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 0.0]]
+    >>> np.diag(sig[0]).round(6).tolist(), n[0].round(9).tolist()
+    ([3.464102, 3.464102, 0.0], [0.0, 0.0, 1.0])
+    """
     x = [P[:, a] for a in range(3)]
     c = _cross(x[1] - x[0], x[2] - x[0])
     cn = _norm(c)
@@ -143,8 +234,38 @@ def tensors(P, w, qe):
 
 
 def misalignment(sig, b, n):
-    """c = n . axial(sigma b - b sigma) (t,) (N/m^2): (s1 - s2)(k1 - k2) sin(2 phi)/2, phi from the
-    first principal curvature direction to the first principal stress direction about n."""
+    """Return the misalignment c = n . axial(sigma b - b sigma) of stress and curvature.
+
+    c = (s1 - s2)(k1 - k2) sin(2 phi)/2, phi from the first principal curvature direction to the
+    first principal stress direction about n.
+
+    Parameters
+    ----------
+    sig : numpy.ndarray, shape (t, 3, 3)
+        The membrane stresses (N/m), tangent.
+    b : numpy.ndarray, shape (t, 3, 3)
+        The second fundamental forms (1/m), tangent.
+    n : numpy.ndarray, shape (t, 3)
+        The unit normals.
+
+    Returns
+    -------
+    numpy.ndarray, shape (t,)
+        The misalignment c (N/m^2).
+
+    Examples
+    --------
+    Principal stresses 2 and 1 N/m along x and y, principal curvatures 1 and 0 1/m along the
+    diagonals: phi = -45 degrees, so c = (2 - 1)(1 - 0) sin(-90 degrees) / 2:
+
+    >>> import numpy as np
+    >>> from weingarten.design.alignment import misalignment
+    >>> sig = np.diag([2.0, 1.0, 0.0])[None]
+    >>> d = np.array([1.0, 1.0, 0.0]) / np.sqrt(2)
+    >>> b = np.outer(d, d)[None]
+    >>> misalignment(sig, b, np.array([[0.0, 0.0, 1.0]])).round(12).tolist()
+    [-0.5]
+    """
     C = sig @ b - b @ sig
     w = np.stack([C[:, 2, 1] - C[:, 1, 2], C[:, 0, 2] - C[:, 2, 0], C[:, 1, 0] - C[:, 0, 1]], 1) / 2
     return (w * n).sum(-1)
@@ -152,9 +273,45 @@ def misalignment(sig, b, n):
 
 @dataclass
 class Alignment(Quantity):
-    """sqrt(A_t) c_t (N/m) over the triangles (default: the net's film triangles; ``triangles``: a
-    subset by index): the misalignment of the springs' principal stress directions and the principal
-    curvature directions, area-weighted (a Target of 0 is (1/2) sum A c^2)."""
+    """The area-weighted misalignment sqrt(A_t) c_t (N/m) of stress and curvature directions.
+
+    Over the triangles whose stencil has 9 nodes or more: the misalignment of the springs'
+    principal stress directions and the principal curvature directions (a Target of 0 is
+    (1/2) sum A c^2).
+
+    Attributes
+    ----------
+    tris : array_like of int, shape (t, 3), or None, default None
+        The surface's triangles (None: the net's film triangles).
+    triangles : array_like of int or None, default None
+        A subset of them by index (None: all).
+    rings : int, default 1
+        The stencils: the ``rings``-rings of each triangle's vertices.
+    unit : str
+        'N/m'.
+
+    Raises
+    ------
+    ValueError
+        On evaluation, when there are no triangles, or no selected triangle has a stencil of 9
+        nodes or more.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import weingarten as wg
+    >>> from weingarten.design import solve
+    >>> from weingarten.gallery.nets import quad_grid
+    >>> m = quad_grid(5, 5)  # the square [-1, 1]^2, springs along x (family 0) and y (family 1)
+    >>> X = m.nodes.copy()
+    >>> X[:, 2] = 0.3 * X[:, 0] * X[:, 1]  # the hyperbolic paraboloid z = 0.3 x y
+    >>> net = wg.Net(X, springs=m.edges, q=np.where(m.family == 0, 2.0, 1.0)).fix(m.boundary)
+    >>> eq = solve(net)  # the hypar is the equilibrium; its curvature directions: the diagonals
+    >>> from weingarten.design.alignment import Alignment
+    >>> h = Alignment(tris=m.triangles).evaluate(eq).value
+    >>> len(h), round(float(0.5 * h @ h), 6)  # 24 of the 32 triangles; (1/2) sum A c^2
+    (24, 0.31144)
+    """
 
     tris: object = None
     triangles: object = None
@@ -194,6 +351,39 @@ class Alignment(Quantity):
         return self._data
 
     def evaluate(self, eq):
+        """Return sqrt(A) c per triangle, differentiated by the complex step over each stencil.
+
+        Parameters
+        ----------
+        eq : weingarten.design.Equilibrium
+            The state.
+
+        Returns
+        -------
+        Evaluation
+            The values (N/m), one per triangle kept (in index order); dmu None.
+
+        Raises
+        ------
+        ValueError
+            When there are no triangles, or no selected triangle has a stencil of 9 nodes or more.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import weingarten as wg
+        >>> from weingarten.design import solve
+        >>> from weingarten.gallery.nets import quad_grid
+        >>> m = quad_grid(5, 5)  # the square [-1, 1]^2, springs along x (family 0) and y (family 1)
+        >>> X = m.nodes.copy()
+        >>> X[:, 2] = 0.3 * X[:, 0] * X[:, 1]  # the hyperbolic paraboloid z = 0.3 x y
+        >>> net = wg.Net(X, springs=m.edges, q=np.where(m.family == 0, 2.0, 1.0)).fix(m.boundary)
+        >>> eq = solve(net)  # the hypar is the equilibrium; its curvature directions: the diagonals
+        >>> from weingarten.design.alignment import Alignment
+        >>> ev = Alignment(tris=m.triangles, triangles=[6]).evaluate(eq)
+        >>> ev.value.shape, ev.dx.shape
+        ((1,), (1, 75))
+        """
         st, w, es, sh = self._setup(eq)
         qe = np.where(es >= 0, eq.net.q[np.maximum(es, 0)] * sh, 0.0)
 
@@ -205,7 +395,37 @@ class Alignment(Quantity):
         return Evaluation(v, dx)
 
     def direct(self, eq, field):
-        """d/dq: c is linear in each spring's q (its stress is)."""
+        """Return d(sqrt(A) c)/dq at fixed x: c is linear in each spring's q (its stress is).
+
+        Parameters
+        ----------
+        eq : weingarten.design.Equilibrium
+            The state.
+        field : str
+            The field's name.
+
+        Returns
+        -------
+        scipy.sparse.csr_matrix, shape (r, m), or None
+            The derivative (one row per triangle kept, nonzero in the springs on its edges); None
+            for any field but 'q'.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import weingarten as wg
+        >>> from weingarten.design import solve
+        >>> from weingarten.gallery.nets import quad_grid
+        >>> m = quad_grid(5, 5)  # the square [-1, 1]^2, springs along x (family 0) and y (family 1)
+        >>> X = m.nodes.copy()
+        >>> X[:, 2] = 0.3 * X[:, 0] * X[:, 1]  # the hyperbolic paraboloid z = 0.3 x y
+        >>> net = wg.Net(X, springs=m.edges, q=np.where(m.family == 0, 2.0, 1.0)).fix(m.boundary)
+        >>> eq = solve(net)  # the hypar is the equilibrium; its curvature directions: the diagonals
+        >>> from weingarten.design.alignment import Alignment
+        >>> d = Alignment(tris=m.triangles).direct(eq, "q")
+        >>> d.shape, Alignment(tris=m.triangles).direct(eq, "loads") is None
+        ((24, 40), True)
+        """
         if field != "q":
             return None
         st, w, es, sh = self._setup(eq)
@@ -227,10 +447,54 @@ class Alignment(Quantity):
 
 
 def angles(X, tris, springs, q, anisotropy: float = 1e-2, rings: int = 1) -> dict:
-    """Per triangle whose stencil has 9 nodes or more: the angle phi (rad, 0..pi/4) between the
+    """Return the angle phi between principal stress and curvature directions per triangle.
+
+    Per triangle whose stencil has 9 nodes or more: the angle phi (rad, 0..pi/4) between the
     springs' principal stress directions and the nearest principal curvature direction, its area,
     and where a direction is undefined (|s1 - s2| or |k1 - k2| below ``anisotropy`` times its median
-    over the surface: isotropic stress or an umbilic): phi is NaN there."""
+    over the surface: isotropic stress or an umbilic): phi is NaN there.
+
+    Parameters
+    ----------
+    X : array_like, shape (n, 3)
+        The positions (m).
+    tris : array_like of int, shape (t, 3)
+        The surface's triangles.
+    springs : array_like of int, shape (m, 2)
+        The springs.
+    q : array_like, shape (m,)
+        Their force densities (N/m).
+    anisotropy : float, default 1e-2
+        The relative principal gap below which a direction is undefined.
+    rings : int, default 1
+        The stencils: the ``rings``-rings of each triangle's vertices.
+
+    Returns
+    -------
+    dict
+        Over the triangles kept: 'triangles' (their indices), 'phi' (rad, NaN where undefined),
+        'area' (m^2), 'undefined' (bool), 'c' (the misalignment, N/m^2), 'stress_gap' (|s1 - s2|,
+        N/m), 'curvature_gap' (|k1 - k2|, 1/m), 'stress' (N/m) and 'curvature' (1/m) (the
+        principal values, shape (r, 2)).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import weingarten as wg
+    >>> from weingarten.design import solve
+    >>> from weingarten.gallery.nets import quad_grid
+    >>> m = quad_grid(5, 5)  # the square [-1, 1]^2, springs along x (family 0) and y (family 1)
+    >>> X = m.nodes.copy()
+    >>> X[:, 2] = 0.3 * X[:, 0] * X[:, 1]  # the hyperbolic paraboloid z = 0.3 x y
+    >>> net = wg.Net(X, springs=m.edges, q=np.where(m.family == 0, 2.0, 1.0)).fix(m.boundary)
+    >>> eq = solve(net)  # the hypar is the equilibrium; its curvature directions: the diagonals
+    >>> from weingarten.design.alignment import angles
+    >>> out = angles(eq.X, m.triangles, m.edges, net.q)
+    >>> len(out["triangles"]), bool(out["undefined"].any())
+    (24, False)
+    >>> round(float(np.degrees(out["phi"][out["triangles"] == 6][0])), 6)
+    45.0
+    """
     X = np.asarray(X, float)
     st, w, es, sh = stencils(tris, springs, len(X), rings)
     keep = w.sum(1) >= 9

@@ -1,8 +1,7 @@
-"""The equilibrium as a function of its parameters, and its exact derivatives by the
-implicit-function theorem.
+"""The equilibrium as a function of its parameters, and its exact derivatives.
 
-Equilibrium (the Newton reference's equations, :mod:`weingarten.solvers.newton`): on the free
-coordinates F,
+The derivatives are those of the implicit-function theorem.  Equilibrium (the Newton reference's
+equations, :mod:`weingarten.solvers.newton`): on the free coordinates F,
 
     R_F(x, mu, theta) = f_F(x, theta) + G_F(x)^T mu = 0,      c(x, theta) = 0,
 
@@ -26,6 +25,25 @@ Laplacian), factorised once per coordinate, shared by the forward solve (the for
 and every derivative.
 
 Units: x in m, f in N; a derivative has the unit of h over that of the field.
+
+Examples
+--------
+A node hung from four corners by springs of q = 1, 2, 3, 4 N/m under 1 N: its height is
+z = -1 / sum q = -0.1 m, and dz/dq_e = 1 / (sum q)^2 = 0.01 m^2/N for every spring:
+
+>>> import numpy as np
+>>> import weingarten as wg
+>>> from weingarten.design import solve
+>>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+>>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=[1.0, 2.0, 3.0, 4.0],
+...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+>>> eq = solve(net)
+>>> round(float(eq.X[4, 2]), 12)
+-0.1
+>>> hx = np.zeros(15)
+>>> hx[14] = 1.0  # h = z of node 4: dh/dx
+>>> eq.gradient("q", hx).round(12).tolist()
+[[0.01, 0.01, 0.01, 0.01]]
 """
 
 from __future__ import annotations
@@ -49,13 +67,61 @@ PIVOT_RATIO = 1e-13
 
 
 class Mechanism(ValueError):
-    """The equilibrium's Jacobian is singular at the state: the state does not determine the
-    parameters' effect."""
+    """The error of an equilibrium whose Jacobian is singular at the state.
+
+    The state then does not determine the parameters' effect (a mechanism: a free motion with no
+    stiffness).  A subclass of ValueError.
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> from weingarten.design import Mechanism
+    >>> from weingarten.design.equilibrium import linear_factors
+    >>> net = wg.Net([[0, 0, 0], [1, 0, 0], [2, 0, 0]], springs=[[0, 1]], q=[1.0]).fix([0])
+    >>> try:
+    ...     linear_factors(net)
+    ... except Mechanism as exc:
+    ...     print(exc)
+    design: node 2 is free in x and no spring holds it: a mechanism (the equilibrium does not
+    determine it, so it has no derivative)
+    """
 
 
 def field_owner(net: Net, name: str):
-    """The group that owns field ``name`` (or None for 'loads' and 'nodes'); ValueError when no
-    group of the net has a derivative with respect to it."""
+    """Return the element group that owns the parameter field ``name``.
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        The net.
+    name : str
+        A field of an element group's ``DERIVATIVES``, or one of the net's own fields 'loads'
+        and 'nodes' (``NET_FIELDS``).
+
+    Returns
+    -------
+    weingarten.elements.base.Group or None
+        The first group of the net (with elements or features) that has a derivative with respect
+        to the field; None for 'loads' and 'nodes'.
+
+    Raises
+    ------
+    ValueError
+        When no group of the net has a derivative with respect to the field (naming the fields it
+        has).
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+    >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=[1.0, 2.0, 3.0, 4.0],
+    ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+    >>> from weingarten.design.equilibrium import field_owner
+    >>> field_owner(net, "q")
+    <Springs: 4 springs>
+    >>> field_owner(net, "loads") is None
+    True
+    """
     if name in NET_FIELDS:
         return None
     for g in net.groups.values():
@@ -71,6 +137,38 @@ def field_owner(net: Net, name: str):
 
 
 def field_values(net: Net, name: str) -> np.ndarray:
+    """Return the current values of the parameter field ``name`` of the net (a copy).
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        The net.
+    name : str
+        The field (see :func:`field_owner`).
+
+    Returns
+    -------
+    numpy.ndarray, shape (m,)
+        The values, in the field's unit; for 'loads' (N) and 'nodes' (m) the (n, 3) array
+        flattened (m = 3n).
+
+    Raises
+    ------
+    ValueError
+        When the net has no such field.
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+    >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=[1.0, 2.0, 3.0, 4.0],
+    ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+    >>> from weingarten.design.equilibrium import field_values
+    >>> field_values(net, "q").tolist()
+    [1.0, 2.0, 3.0, 4.0]
+    >>> field_values(net, "loads")[12:].tolist()
+    [0.0, 0.0, -1.0]
+    """
     g = field_owner(net, name)
     if g is None:
         return (net.loads if name == "loads" else net.nodes).reshape(-1).copy()
@@ -78,6 +176,34 @@ def field_values(net: Net, name: str) -> np.ndarray:
 
 
 def set_field_values(net: Net, name: str, values) -> None:
+    """Set the values of the parameter field ``name`` of the net, in place.
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        The net to change.
+    name : str
+        The field (see :func:`field_owner`).
+    values : array_like
+        The new values, in the field's unit (3n of them for 'loads' and 'nodes', the (n, 3) array
+        flattened).
+
+    Raises
+    ------
+    ValueError
+        When the net has no such field.
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+    >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=[1.0, 2.0, 3.0, 4.0],
+    ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+    >>> from weingarten.design.equilibrium import set_field_values
+    >>> set_field_values(net, "q", [5.0, 5.0, 5.0, 5.0])
+    >>> net.q.tolist()
+    [5.0, 5.0, 5.0, 5.0]
+    """
     values = np.asarray(values, float)
     g = field_owner(net, name)
     if g is None:
@@ -88,14 +214,81 @@ def set_field_values(net: Net, name: str, values) -> None:
 
 
 class Equilibrium:
-    """A converged state of a net with its factorised Jacobian: the derivatives of any quantity of
-    it.
+    """A converged state of a net with its factorised Jacobian: any quantity's derivatives.
 
-    ``Equilibrium(net, X, tol=1e-8)`` checks that X (n, 3) is an equilibrium (the largest
-    out-of-balance force at a free coordinate below tol times the largest member force, every
-    constraint met to tol), finds the multipliers (least squares: exact at an equilibrium), and
-    factorises K; it raises ValueError when X is not an equilibrium (naming the node) and
-    :class:`Mechanism` when K is singular."""
+    ``Equilibrium(net, X, tol=1e-8)`` checks that X is an equilibrium (the largest out-of-balance
+    force at a free coordinate below tol times the largest member force, every constraint met to
+    tol), finds the multipliers mu (least squares: exact at an equilibrium), and factorises
+    K = [[J_FF + H_FF(mu), G_F^T], [G_F, 0]] (for a linear net, L_FF per coordinate).
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        The net (not copied).
+    X : array_like, shape (n, 3)
+        The equilibrium positions (m).
+    tol : float, default 1e-8
+        The tolerance of the check: on the residual relative to the largest member force, and on
+        the constraint error.
+    _linear_lu : list, optional
+        Internal: the factors of :func:`linear_factors` of a linear net, when the caller
+        (:func:`solve`) has them.
+
+    Attributes
+    ----------
+    net : weingarten.Net
+        The net.
+    X : numpy.ndarray, shape (n, 3)
+        The positions (m).
+    n3 : int
+        3n, the number of coordinates.
+    free : numpy.ndarray of bool, shape (3n,)
+        The free coordinates, flattened.
+    F : numpy.ndarray of int, shape (|F|,)
+        The indices of the free coordinates.
+    linear : bool
+        Whether the net is linear (springs and fixed loads only, no slides: K = -L_FF per
+        coordinate).
+    k : int
+        The number of constraint equations (bars, slides, a volume).
+    G : scipy.sparse matrix, shape (k, 3n)
+        The constraints' gradient dc/dx.
+    mu : numpy.ndarray, shape (k,)
+        The constraints' multipliers (N for a bar's).
+    reference_force : float
+        The largest member force (N): the largest load, element force and multiplier force.
+    residual : float
+        The largest out-of-balance force at a free coordinate, relative to ``reference_force``.
+    constraint_error : float
+        The largest constraint error of the constraint groups.
+
+    Raises
+    ------
+    ValueError
+        When X is not a finite (n, 3) array, an element group supplies no reference forces or
+        Jacobian, or X is not an equilibrium to ``tol`` (naming the node).
+    Mechanism
+        When K is singular (to working precision), or the constraints' multipliers are not
+        determined (a constraint acting on no free coordinate, redundant constraints).
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> from weingarten.design import Equilibrium
+    >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+    >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
+    ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+    >>> X, _ = wg.solve_linear(net)
+    >>> eq = Equilibrium(net, X)
+    >>> eq.linear, eq.k, eq.F.tolist()
+    (True, 0, [12, 13, 14])
+    >>> Equilibrium(net, net.nodes)
+    Traceback (most recent call last):
+    ...
+    ValueError: design: the state is not an equilibrium (residual 1.000e+00 of the largest member
+    force at node 4, above 1e-08): relax or solve it first; a derivative there would be the
+    derivative of nothing
+    """
 
     def __init__(self, net: Net, X, tol: float = 1e-8, _linear_lu=None):
         self.net = net
@@ -158,6 +351,34 @@ class Equilibrium:
 
     # ------------------------------------------------------------------ state
     def forces(self, X=None) -> np.ndarray:
+        """Return the nodal forces f of every element group plus the loads.
+
+        The constraints' multiplier forces G^T mu are not included.
+
+        Parameters
+        ----------
+        X : array_like, shape (n, 3), optional
+            The positions (m); default the state's.
+
+        Returns
+        -------
+        numpy.ndarray, shape (n, 3)
+            The force on each node (N), held coordinates included.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import weingarten as wg
+        >>> from weingarten.design import solve
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=[1.0, 2.0, 3.0, 4.0],
+        ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+        >>> eq = solve(net)
+        >>> eq.forces()[4].round(12).tolist()  # balanced at the free node
+        [0.0, 0.0, 0.0]
+        >>> eq.forces(net.nodes)[4].tolist()  # the flat start is not
+        [0.0, 2.0, -1.0]
+        """
         return forces_ref(self.net, self.X if X is None else X)
 
     def _reference_force(self) -> float:
@@ -172,8 +393,29 @@ class Equilibrium:
 
     @property
     def J(self) -> sps.csr_matrix:
-        """d(f + G^T mu)/dx (3n x 3n) at the state: the groups' Jacobians and the constraints'
-        Hessians."""
+        """The Jacobian d(f + G^T mu)/dx at the state, computed once.
+
+        The groups' Jacobians and the constraints' Hessians; for a linear net -L (x) I.
+
+        Returns
+        -------
+        scipy.sparse.csr_matrix, shape (3n, 3n)
+            The Jacobian (N/m).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import weingarten as wg
+        >>> from weingarten.design import solve
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=[1.0, 2.0, 3.0, 4.0],
+        ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+        >>> eq = solve(net)
+        >>> eq.J.shape
+        (15, 15)
+        >>> eq.J.diagonal()[12:].tolist()  # -sum q at the free node
+        [-10.0, -10.0, -10.0]
+        """
         if self._J is None:
             if self.linear:
                 self._J = -sps.kron(laplacian(self.net), sps.identity(3), format="csr")
@@ -217,7 +459,7 @@ class Equilibrium:
         return lu
 
     def _solve(self, rhs: np.ndarray, transpose: bool = False) -> np.ndarray:
-        """K^{-1} rhs (or K^{-T} rhs) for rhs of shape (|F| + k,) or (|F| + k, r)."""
+        """Return K^{-1} rhs (or K^{-T} rhs) for rhs of shape (|F| + k,) or (|F| + k, r)."""
         if self._lu is None:
             return np.zeros_like(rhs)
         if self.linear:  # K = -L_FF (x) I: symmetric, per coordinate
@@ -232,8 +474,43 @@ class Equilibrium:
 
     # ----------------------------------------------------------------- derivatives of the equations
     def B(self, name: str) -> tuple:
-        """(d(f + G^T mu)/d theta (3n x m), d c/d theta (k x m)) for the field ``name`` (m values);
-        computed once."""
+        """Return the derivatives of the equations with respect to the field ``name``.
+
+        Computed once per field (the net's own fields: d f/d loads = I, and for the held
+        coordinates 'nodes' the Jacobian J and G).
+
+        Parameters
+        ----------
+        name : str
+            The field (see :func:`field_owner`), of m values.
+
+        Returns
+        -------
+        dF : scipy.sparse.csr_matrix, shape (3n, m)
+            The derivative d(f + G^T mu)/d theta (N per unit of the field).
+        dc : scipy.sparse.csr_matrix, shape (k, m)
+            The derivative d c/d theta.
+
+        Raises
+        ------
+        ValueError
+            When the net has no such field.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import weingarten as wg
+        >>> from weingarten.design import solve
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=[1.0, 2.0, 3.0, 4.0],
+        ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+        >>> eq = solve(net)
+        >>> dF, dc = eq.B("q")
+        >>> dF.shape, dc.shape
+        ((15, 4), (0, 4))
+        >>> dF[14].toarray().round(12).tolist()  # d f_z / d q_e at node 4 = z_e - z_4
+        [[0.1, 0.1, 0.1, 0.1]]
+        """
         cache = self.__dict__.setdefault("_B", {})
         if name not in cache:
             dF, dc = self._B_of(name)
@@ -241,7 +518,7 @@ class Equilibrium:
         return cache[name][:2]
 
     def _BF(self, name: str) -> tuple:
-        """(d R_F/d theta, its transpose), cached."""
+        """Return (d R_F/d theta, its transpose), cached."""
         self.B(name)
         return self._B[name][2:]
 
@@ -263,8 +540,36 @@ class Equilibrium:
         return dF, dc
 
     def adjoint(self, hx, hmu=None) -> np.ndarray:
-        """a = K^{-T} (dh/dz)^T ((|F| + k) x r) for r quantities with dh/dx = hx (r x 3n, or (3n,)
-        for one) and dh/dmu = hmu (r x k): r solves with the factorised Jacobian."""
+        """Return the adjoint a = K^{-T} (dh/dz)^T of r quantities h.
+
+        r solves with the factorised Jacobian, z = (x_F, mu).
+
+        Parameters
+        ----------
+        hx : array_like or scipy.sparse matrix, shape (r, 3n) or (3n,)
+            The partial derivative dh/dx (unit of h per m); a vector for one quantity.
+        hmu : array_like, shape (r, k), optional
+            The partial derivative dh/dmu (None: zero).
+
+        Returns
+        -------
+        numpy.ndarray, shape (|F| + k, r)
+            The adjoint, the rows of the free coordinates first, then the constraints'.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import weingarten as wg
+        >>> from weingarten.design import solve
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=[1.0, 2.0, 3.0, 4.0],
+        ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+        >>> eq = solve(net)
+        >>> hx = np.zeros(15)
+        >>> hx[14] = 1.0  # h = z of node 4 (m)
+        >>> eq.adjoint(hx).round(12).ravel().tolist()  # -L_FF^{-1} e_z, per coordinate
+        [0.0, 0.0, -0.1]
+        """
         hx = _rows(hx, self.n3)
         rhs = np.zeros((len(self.F) + self.k, hx.shape[0]))
         rhs[: len(self.F)] = hx[:, self.F].T
@@ -273,9 +578,49 @@ class Equilibrium:
         return self._solve(rhs, transpose=True)
 
     def chain(self, name: str, a, hx, htheta=None) -> np.ndarray:
-        """dh/d theta (r x m) for the field ``name`` from the adjoint a of those r quantities
-        (``adjoint``), their dh/dx (for held coordinates as parameters) and their direct derivative
-        htheta (r x m)."""
+        """Return dh/d theta for the field ``name`` from the adjoint of r quantities.
+
+        dh/d theta = htheta - a^T B, plus hx itself on the held coordinates when the field is
+        'nodes' (held coordinates move the quantity directly too; only they are inputs).
+
+        Parameters
+        ----------
+        name : str
+            The field (see :func:`field_owner`), of m values.
+        a : numpy.ndarray, shape (|F| + k, r)
+            The adjoint of the quantities (:meth:`adjoint`).
+        hx : array_like or scipy.sparse matrix, shape (r, 3n) or (3n,)
+            Their partial derivative dh/dx (used for 'nodes' only).
+        htheta : array_like, shape (r, m), optional
+            Their direct derivative dh/dtheta at fixed x and mu (None: zero).
+
+        Returns
+        -------
+        numpy.ndarray, shape (r, m)
+            The total derivative (unit of h per unit of the field).
+
+        Raises
+        ------
+        ValueError
+            When the net has no such field.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import weingarten as wg
+        >>> from weingarten.design import solve
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=[1.0, 2.0, 3.0, 4.0],
+        ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+        >>> eq = solve(net)
+        >>> hx = np.zeros(15)
+        >>> hx[14] = 1.0  # h = z of node 4 (m)
+        >>> a = eq.adjoint(hx)
+        >>> eq.chain("q", a, hx).round(12).tolist()
+        [[0.01, 0.01, 0.01, 0.01]]
+        >>> eq.chain("loads", a, hx).round(12)[0, 12:].tolist()  # dz/df at node 4 (m/N)
+        [0.0, 0.0, 0.1]
+        """
         dF, dc = self.B(name)
         out = np.asarray(-(self._BF(name)[1] @ a[: len(self.F)]).T)
         if self.k:
@@ -290,14 +635,87 @@ class Equilibrium:
         return out
 
     def gradient(self, name: str, hx, hmu=None, htheta=None) -> np.ndarray:
-        """dh/d theta (r x m) of r quantities with partial derivatives hx = dh/dx (r x 3n, or (3n,)
-        for one), hmu = dh/dmu (r x k), htheta = dh/dtheta|_direct (r x m), by the adjoint (r
-        solves)."""
+        """Return dh/d theta of r quantities for the field ``name``, by the adjoint (r solves).
+
+        :meth:`adjoint` followed by :meth:`chain`.
+
+        Parameters
+        ----------
+        name : str
+            The field (see :func:`field_owner`), of m values.
+        hx : array_like or scipy.sparse matrix, shape (r, 3n) or (3n,)
+            The partial derivative dh/dx (unit of h per m); a vector for one quantity.
+        hmu : array_like, shape (r, k), optional
+            The partial derivative dh/dmu (None: zero).
+        htheta : array_like, shape (r, m), optional
+            The direct derivative dh/dtheta at fixed x and mu (None: zero).
+
+        Returns
+        -------
+        numpy.ndarray, shape (r, m)
+            The total derivative (unit of h per unit of the field).
+
+        Raises
+        ------
+        ValueError
+            When the net has no such field.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import weingarten as wg
+        >>> from weingarten.design import solve
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=[1.0, 2.0, 3.0, 4.0],
+        ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+        >>> eq = solve(net)
+        >>> hx = np.zeros(15)
+        >>> hx[14] = 1.0  # h = z of node 4 (m)
+        >>> eq.gradient("q", hx).round(12).tolist()  # dz/dq_e = 1 / (sum q)^2 (m^2/N)
+        [[0.01, 0.01, 0.01, 0.01]]
+        >>> eq.gradient("nodes", hx).round(12)[0, [2, 5, 8, 11]].tolist()  # dz/dz_e = q_e / sum q
+        [0.1, 0.2, 0.3, 0.4]
+        """
         return self.chain(name, self.adjoint(hx, hmu), hx, htheta)
 
     def forward(self, name: str, v) -> tuple:
-        """(dx (3n,), dmu (k,)) = the change of the state for a change v (m,) of the field ``name``:
-        one solve (the Jacobian-vector product of the equilibrium)."""
+        """Return the change of the state for a change v of the field ``name``.
+
+        One solve: the Jacobian-vector product of the equilibrium, dz = -K^{-1} B v.
+
+        Parameters
+        ----------
+        name : str
+            The field (see :func:`field_owner`), of m values.
+        v : array_like, shape (m,)
+            The change of the field's values (its unit).
+
+        Returns
+        -------
+        dx : numpy.ndarray, shape (3n,)
+            The change of the positions (m), flattened; for 'nodes' it includes v on the held
+            coordinates.
+        dmu : numpy.ndarray, shape (k,)
+            The change of the multipliers.
+
+        Raises
+        ------
+        ValueError
+            When the net has no such field.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import weingarten as wg
+        >>> from weingarten.design import solve
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=[1.0, 2.0, 3.0, 4.0],
+        ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+        >>> eq = solve(net)
+        >>> dx, dmu = eq.forward("q", np.array([1.0, 0.0, 0.0, 0.0]))
+        >>> dx[12:].round(12).tolist(), dmu.shape
+        ([-0.05, -0.07, 0.01], (0,))
+        """
         dF, dc = self.B(name)
         rhs = np.zeros(len(self.F) + self.k)
         rhs[: len(self.F)] = self._BF(name)[0] @ v
@@ -311,8 +729,43 @@ class Equilibrium:
         return dx, z[len(self.F) :]
 
     def sensitivity(self, name: str, columns=None) -> tuple:
-        """(dx/d theta (3n x p), dmu/d theta (k x p)) for the given columns of field ``name``
-        (default: all), by forward solves (p of them): the direct derivative of the equilibrium."""
+        """Return the sensitivities of the state to the field ``name``, by forward solves.
+
+        One solve per column (p of them): the direct derivative of the equilibrium.
+
+        Parameters
+        ----------
+        name : str
+            The field (see :func:`field_owner`).
+        columns : array_like of int, optional
+            The field's values to differentiate with respect to (default: all).
+
+        Returns
+        -------
+        dx : numpy.ndarray, shape (3n, p)
+            The derivative dx/d theta (m per unit of the field); for 'nodes' the held
+            coordinates' own columns have a 1.
+        dmu : numpy.ndarray, shape (k, p)
+            The derivative dmu/d theta.
+
+        Raises
+        ------
+        ValueError
+            When the net has no such field.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import weingarten as wg
+        >>> from weingarten.design import solve
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=[1.0, 2.0, 3.0, 4.0],
+        ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+        >>> eq = solve(net)
+        >>> dx, dmu = eq.sensitivity("q", [0, 3])
+        >>> dx[14].round(12).tolist()  # dz_4/dq_0, dz_4/dq_3
+        [0.01, 0.01]
+        """
         dF, dc = self.B(name)
         if columns is not None:
             dF, dc = dF[:, columns], dc[:, columns]
@@ -335,14 +788,47 @@ def _rows(a, width) -> np.ndarray:
 
 
 def linear_factors(net: Net, Lp=None) -> list:
-    """[(free rows, factor of L_FF)] per coordinate of a springs-only net (None where every node is
-    held; the coordinates with the same free nodes share one factorisation), or :class:`Mechanism`
-    naming the node a free coordinate of which nothing holds.  Lp: the net's Laplacian, when the
-    caller has it.
+    """Return the factorisations of L_FF per coordinate of a springs-only net.
 
     SuperLU, not CHOLMOD: an optimiser stopping at a flat minimum sees the objective's rounding, and
     on Liew's arch (100 vertices) CHOLMOD's (its fill-reducing ordering's) rounding moved L-BFGS-B's
-    stop from 8e-12 to 1.2e-7 of the optimal q, where the solves themselves agree to 1.5e-14."""
+    stop from 8e-12 to 1.2e-7 of the optimal q, where the solves themselves agree to 1.5e-14.
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        A springs-only net (L its q-weighted graph Laplacian).
+    Lp : scipy.sparse matrix, shape (n, n), optional
+        The net's Laplacian, when the caller has it.
+
+    Returns
+    -------
+    list of tuple
+        For x, y and z: (the free nodes F, numpy.ndarray of int; the factor of L_FF,
+        :class:`weingarten.solvers.factor.Factor`), the factor None where every node is held;
+        the coordinates with the same free nodes share one factorisation.
+
+    Raises
+    ------
+    Mechanism
+        Naming the node a free coordinate of which nothing holds, or when L_FF is singular (to
+        working precision: pivot ratio at most ``PIVOT_RATIO``).
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+    >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=[1.0, 2.0, 3.0, 4.0],
+    ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+    >>> from weingarten.design.equilibrium import linear_factors
+    >>> factors = linear_factors(net)
+    >>> [F.tolist() for F, _ in factors]
+    [[4], [4], [4]]
+    >>> factors[0][1] is factors[2][1]  # one factorisation for all three
+    True
+    >>> float(factors[0][1].solve(np.array([1.0]))[0])  # 1 / sum q
+    0.1
+    """
     Lp = (laplacian(net) if Lp is None else Lp).tocsc()
     out = [(np.zeros(0, np.int64), None)] * 3
     for F, cs in coordinate_groups(net.fixed):
@@ -374,12 +860,52 @@ def linear_factors(net: Net, Lp=None) -> list:
 
 
 def solve(net: Net, x0=None, tol: float = 1e-12) -> Equilibrium:
-    """The equilibrium of ``net`` (starting from x0, default its nodes) with its factorised
-    Jacobian.
+    """Return the equilibrium of ``net`` with its factorised Jacobian.
 
     A springs-only net is solved directly (the force density method, the factorisation kept for the
     derivatives); any other by Newton (tol relative to the largest member force), after a relaxation
-    when Newton from x0 fails.  ValueError when neither converges."""
+    when Newton from x0 fails.  The state is then checked as :class:`Equilibrium` does, to
+    max(1000 tol, 1e-9).
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        The net.
+    x0 : array_like, shape (n, 3), optional
+        The start of Newton's method (m), default the net's nodes; the net's own held coordinates
+        are kept (supports move).  A linear net ignores it.
+    tol : float, default 1e-12
+        Newton's tolerance, relative to the largest member force.
+
+    Returns
+    -------
+    Equilibrium
+        The converged state.
+
+    Raises
+    ------
+    ValueError
+        When neither Newton nor Newton after a relaxation converges, or a linear net fails
+        :meth:`weingarten.Net.validate`.
+    Mechanism
+        When the Jacobian is singular at the state.
+
+    Examples
+    --------
+    A bar of length 0.8 m from a corner to the hung node adds a constraint and its multiplier
+    (the bar's tension, N), so Newton solves it:
+
+    >>> import weingarten as wg
+    >>> from weingarten.design import solve
+    >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+    >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0, bars=[[0, 4]],
+    ...              bar_length=[0.8], loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+    >>> eq = solve(net)
+    >>> eq.linear, eq.k, round(float(eq.mu[0]), 9)
+    (False, 1, 0.2)
+    >>> eq.X[4].round(9).tolist()
+    [0.533333333, 0.533333333, -0.266666667]
+    """
     if is_linear(net) and not len(net.slide_nodes):
         net.validate()
         Lp = laplacian(net).tocsr()

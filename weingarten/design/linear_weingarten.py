@@ -24,6 +24,19 @@ Jacobian is exact: the complex step over each node's stencil (the fit's normal e
 without conjugation, so the step is analytic).  The fitted H and K are second-order accurate where a
 node's stencil is symmetric to O(h) (a lattice, or its smooth image), first-order where it is not (a
 mesh's seams); the shapes of the tests converge at the observed order 2.
+
+Examples
+--------
+A flat square film held at its edges under T = 1 N/m and p = 1 N/m^2 bulges to a surface of mean
+curvature -p/(2T) (along +z):
+
+>>> import numpy as np
+>>> from weingarten.gallery.nets import quad_grid
+>>> m = quad_grid(5, 5)  # the square [-1, 1]^2 (z = 0), 25 nodes, 16 held on its edges
+>>> from weingarten.design.linear_weingarten import lw_form_find
+>>> res = lw_form_find(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
+>>> res.message, round(float(res.nodes[12, 2]), 6)  # the centre's rise (m)
+('converged', 0.295887)
 """
 
 from __future__ import annotations
@@ -45,10 +58,35 @@ _STEP = 1e-30  # the complex step (m): f(x + i h) = f(x) + i h f'(x) + O(h^2), n
 class LWResult:
     """The shape of a linear Weingarten form-finding.
 
-    nodes (n, 3) m; residual (n,) 2TH + 2SK + p (N/m^2) at the free nodes, NaN at the held ones;
-    pressure p (N/m^2, the multiplier of the volume when the volume is prescribed); volume (m^3,
-    closed surfaces); iterations (Newton steps), seconds, history (max |residual| after each step,
-    N/m^2) and how it stopped."""
+    Attributes
+    ----------
+    nodes : numpy.ndarray, shape (n, 3)
+        The shape (m).
+    residual : numpy.ndarray, shape (n,)
+        2TH + 2SK + p (N/m^2) at the free nodes, NaN at the held ones.
+    pressure : float
+        p (N/m^2): the multiplier of the volume when the volume is prescribed.
+    volume : float or None
+        The enclosed volume (m^3) of a closed surface (a prescribed volume); None otherwise.
+    iterations : int
+        The Newton steps.
+    seconds : float
+        The wall-clock time (s).
+    message : str
+        How it stopped ('converged', ...).
+    history : list of float
+        The largest |residual| after each step (N/m^2).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.gallery.nets import quad_grid
+    >>> m = quad_grid(5, 5)  # the square [-1, 1]^2 (z = 0), 25 nodes, 16 held on its edges
+    >>> from weingarten.design.linear_weingarten import lw_form_find
+    >>> res = lw_form_find(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
+    >>> res.iterations, len(res.history), res.volume is None, int(np.isnan(res.residual).sum())
+    (4, 4, True, 16)
+    """
 
     nodes: np.ndarray
     residual: np.ndarray
@@ -61,13 +99,64 @@ class LWResult:
 
     @property
     def max_residual(self) -> float:
+        """The largest |2TH + 2SK + p| over the free nodes (N/m^2).
+
+        Returns
+        -------
+        float
+            The largest |residual|, the held nodes' NaN left out.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from weingarten.gallery.nets import quad_grid
+        >>> m = quad_grid(5, 5)  # the square [-1, 1]^2 (z = 0), 25 nodes, 16 held on its edges
+        >>> from weingarten.design.linear_weingarten import lw_form_find
+        >>> res = lw_form_find(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
+        >>> bool(res.max_residual <= 1e-10 * 1.5)  # tol times |p| + |T| / L
+        True
+        """
         return float(np.nanmax(np.abs(self.residual)))
 
 
 def lw_stencils(tris, n, free):
-    """Per free node: its stencil (the node first, then its 1-ring; its 2-ring where the 1-ring has
-    fewer than 5 other nodes), padded with repeats of the node, and the weights (1, 0 on the
-    padding)."""
+    """Return each free node's stencil and its weights.
+
+    The stencil: the node first, then its 1-ring (its 2-ring where the 1-ring has fewer than 5 other
+    nodes), sorted, padded with repeats of the node.
+
+    Parameters
+    ----------
+    tris : array_like of int, shape (t, 3)
+        The triangles.
+    n : int
+        The number of nodes.
+    free : numpy.ndarray of bool, shape (n,)
+        The free nodes.
+
+    Returns
+    -------
+    stencil : numpy.ndarray of int, shape (N, m)
+        One row per free node, in order (m the largest stencil).
+    weights : numpy.ndarray, shape (N, m)
+        1, and 0 on the padding.
+
+    Raises
+    ------
+    ValueError
+        When a free node has fewer than 5 other nodes in its 2-ring (the quadric fit needs 5).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.gallery.nets import quad_grid
+    >>> m = quad_grid(5, 5)  # the square [-1, 1]^2 (z = 0), 25 nodes, 16 held on its edges
+    >>> from weingarten.design.linear_weingarten import lw_stencils
+    >>> free = ~np.isin(np.arange(25), m.boundary)
+    >>> st, w = lw_stencils(m.triangles, 25, free)
+    >>> st.shape, st[0].tolist()  # node 6 and its six neighbours
+    ((9, 7), [6, 0, 1, 5, 7, 11, 12])
+    """
     tris = np.asarray(tris, np.int64)
     R1 = _rings(tris, n, 1)
     R2 = _rings(tris, n, 2)
@@ -98,8 +187,11 @@ def _frames(d):
 
 
 def _design(Xg, w, t1, t2, scale):
-    """(M (N, m, 5), D (N, m, 3)): the weighted least-squares design matrix of the quadric over each
-    stencil's plane (u, v scaled by ``scale``) and the stencil's offsets from its node."""
+    """Return (M (N, m, 5), D (N, m, 3)): the quadric's design matrix and the stencils' offsets.
+
+    M is the weighted least-squares design matrix of the quadric over each stencil's plane (u, v
+    scaled by ``scale``), D the stencil's offsets from its node.
+    """
     D = Xg - Xg[:, :1]
     u = np.einsum("nmk,nk->nm", D, t1) / scale[:, None]
     v = np.einsum("nmk,nk->nm", D, t2) / scale[:, None]
@@ -107,8 +199,10 @@ def _design(Xg, w, t1, t2, scale):
 
 
 def _fit_HK(Xg, w, d, t1, t2, scale):
-    """H, K of the quadric fitted to the gathered stencils Xg (N, m, 3) (real or complex) in the
-    frames."""
+    """Return H, K of the quadric fitted to the gathered stencils Xg (N, m, 3) in the frames.
+
+    Xg real or complex.
+    """
     M, D = _design(Xg, w, t1, t2, scale)
     h = np.einsum("nmk,nk->nm", D, d)
     Mt = M.transpose(0, 2, 1)
@@ -122,8 +216,10 @@ def _fit_HK(Xg, w, d, t1, t2, scale):
 
 
 def _check_fits(X, st, w, t1, t2, scale, fi):
-    """ValueError naming the first free node whose quadric fit is singular (its stencil's nodes on
-    two lines, say)."""
+    """Raise ValueError naming the first free node whose quadric fit is singular.
+
+    Its stencil's nodes on two lines, say.
+    """
     M, _ = _design(X[st], w, t1, t2, scale)
     sv = np.linalg.svd(M.transpose(0, 2, 1) @ M, compute_uv=False)
     bad = np.flatnonzero(~(sv[:, -1] > 1e-10 * sv[:, 0]))
@@ -136,9 +232,57 @@ def _check_fits(X, st, w, t1, t2, scale, fi):
 
 
 def lw_residuals(X, tris, free, directions, T, S, p, stencil=None):
-    """r_i = 2T H_i + 2S K_i + p (N/m^2) at the free nodes (in order; ``free`` a mask or indices), H
-    and K from the quadric fits in the frames of the (normalised) directions.  Real positions (the
-    Jacobian's complex step goes through :class:`LWSystem`)."""
+    """Return the residuals r_i = 2T H_i + 2S K_i + p (N/m^2) at the free nodes.
+
+    H and K from the quadric fits in the frames of the (normalised) directions.  Real positions (the
+    Jacobian's complex step goes through :class:`LWSystem`).
+
+    Parameters
+    ----------
+    X : array_like, shape (n, 3)
+        The positions (m).
+    tris : array_like of int, shape (t, 3)
+        The triangles.
+    free : array_like of bool, shape (n,), or array_like of int
+        The free nodes: a mask or indices.
+    directions : array_like, shape (n, 3)
+        Each node's direction (the fit's normal; H is signed with the normal along it).
+    T : float
+        The isotropic stress (N/m).
+    S : float
+        The fold tension coefficient (N).
+    p : float
+        The pressure (N/m^2).
+    stencil : tuple of numpy.ndarray, optional
+        The stencils and weights of :func:`lw_stencils`, when the caller has them.
+
+    Returns
+    -------
+    numpy.ndarray, shape (N,)
+        The residuals (N/m^2) at the free nodes, in order.
+
+    Raises
+    ------
+    ValueError
+        When a free node's stencil is too small (:func:`lw_stencils`).
+
+    Examples
+    --------
+    On the paraboloid z = (x^2 + y^2)/2 the apex has H = 1 and K = 1 (1/m, 1/m^2):
+
+    >>> import numpy as np
+    >>> from weingarten.gallery.nets import quad_grid
+    >>> m = quad_grid(5, 5)  # the square [-1, 1]^2 (z = 0), 25 nodes, 16 held on its edges
+    >>> from weingarten.design.linear_weingarten import lw_residuals
+    >>> X = m.nodes.copy()
+    >>> X[:, 2] = 0.5 * (X[:, 0] ** 2 + X[:, 1] ** 2)
+    >>> free = ~np.isin(np.arange(25), m.boundary)
+    >>> up = np.tile([0.0, 0.0, 1.0], (25, 1))
+    >>> r_H = lw_residuals(X, m.triangles, free, up, T=1.0, S=0.0, p=0.0)  # 2 H
+    >>> r_K = lw_residuals(X, m.triangles, free, up, T=0.0, S=1.0, p=0.0)  # 2 K
+    >>> round(float(r_H[4]), 9), round(float(r_K[4]), 9)  # node 12, the apex
+    (2.0, 2.0)
+    """
     X = np.asarray(X, float)
     fr = np.asarray(free)
     if fr.dtype != bool:
@@ -156,17 +300,77 @@ def lw_residuals(X, tris, free, directions, T, S, p, stencil=None):
 
 
 def _scale(X, st, w, t1, t2):
-    """Each stencil's rms distance from its node over the plane (m): the fit's unit of length."""
+    """Return each stencil's rms distance from its node over the plane (m): the fit's unit."""
     M, _ = _design(X[st], w, t1, t2, np.ones(len(st)))
     u, v = M[:, :, 0], M[:, :, 1]
     return np.sqrt((u * u + v * v).sum(axis=1) / w[:, 1:].sum(axis=1))
 
 
 class LWSystem:
-    """The residuals of :func:`lw_form_find` as functions of the unknowns z (the free nodes' offsets
-    s along their directions, m, then p at a prescribed volume), scaled by ``ref`` (N/m^2):
-    :meth:`residual` and its exact sparse :meth:`jacobian` (complex step).  Built (and its input
-    checked) by :func:`lw_form_find`."""
+    """The residuals of :func:`lw_form_find` as functions of the unknowns z.
+
+    z: the free nodes' offsets s along their directions (m), then p at a prescribed volume.  The
+    residuals are scaled by ``ref`` (N/m^2): :meth:`residual` and its exact sparse :meth:`jacobian`
+    (complex step).  Built (and its input checked) by :func:`lw_form_find`.
+
+    Parameters
+    ----------
+    nodes : array_like, shape (n, 3)
+        The start (m).
+    triangles : array_like of int, shape (t, 3)
+        The triangles.
+    fixed : array_like of bool, shape (n,), or array_like of int
+        The held nodes: a mask or indices.
+    T : float
+        The isotropic stress (N/m).
+    S : float
+        The fold tension coefficient (N).
+    p : float
+        The pressure (N/m^2); the start of the unknown p at a prescribed volume.
+    directions : array_like, shape (n, 3), optional
+        Each free node's direction of motion (default +z), normalised.
+    volume : float, optional
+        A prescribed enclosed volume V0 (m^3).
+
+    Attributes
+    ----------
+    X0 : numpy.ndarray, shape (n, 3)
+        The start (m).
+    free : numpy.ndarray of bool, shape (n,)
+        The free nodes.
+    fi : numpy.ndarray of int, shape (nf,)
+        Their indices.
+    nf : int
+        Their number.
+    d : numpy.ndarray, shape (nf, 3)
+        Their unit directions.
+    closed : bool
+        Whether the volume is prescribed (p then the last unknown).
+    ref : float
+        The residuals' scale (N/m^2): |p| (where p is given) + |T| / L + |S| / L^2, L the largest
+        extent of the start.
+    z0 : numpy.ndarray, shape (nf,) or (nf + 1,)
+        The start of the unknowns: zero offsets (and p).
+
+    Raises
+    ------
+    ValueError
+        When the nodes are not a finite (n, 3) array, T, S or p is not finite, the triangles are
+        not (t, 3) indices of the nodes, the fixed mask has the wrong shape, every node is held, no
+        node is held and no volume is prescribed, the volume is not positive, the directions are
+        not (n, 3) or a free node's is zero or not finite, a stencil is too small or its quadric
+        fit singular, or T = S = 0 (and p = 0 where p is given).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.gallery.nets import quad_grid
+    >>> m = quad_grid(5, 5)  # the square [-1, 1]^2 (z = 0), 25 nodes, 16 held on its edges
+    >>> from weingarten.design.linear_weingarten import LWSystem
+    >>> sysm = LWSystem(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
+    >>> sysm.nf, sysm.ref, sysm.closed  # ref = |p| + |T| / 2 m
+    (9, 1.5, False)
+    """
 
     def __init__(self, nodes, triangles, fixed, T, S, p, directions=None, volume=None):
         X0 = np.array(nodes, float)
@@ -244,18 +448,108 @@ class LWSystem:
         self.z0 = np.r_[np.zeros(self.nf), [p] if self.closed else []]
 
     def shape(self, z):
+        """Return the positions at z: the start plus each free node's offset along its direction.
+
+        Parameters
+        ----------
+        z : numpy.ndarray, shape (nf,) or (nf + 1,)
+            The unknowns.
+
+        Returns
+        -------
+        numpy.ndarray, shape (n, 3)
+            The positions (m).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from weingarten.gallery.nets import quad_grid
+        >>> m = quad_grid(5, 5)  # the square [-1, 1]^2 (z = 0), 25 nodes, 16 held on its edges
+        >>> from weingarten.design.linear_weingarten import LWSystem
+        >>> sysm = LWSystem(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
+        >>> sysm.shape(np.full(9, 0.1))[12].tolist()
+        [0.0, 0.0, 0.1]
+        """
         X = self.X0.copy()
         X[self.fi] += z[: self.nf, None] * self.d
         return X
 
     def curvatures(self, z):
-        """(H, K) at the free nodes (1/m, 1/m^2)."""
+        """Return the fitted mean and Gaussian curvatures at the free nodes.
+
+        Parameters
+        ----------
+        z : numpy.ndarray, shape (nf,) or (nf + 1,)
+            The unknowns.
+
+        Returns
+        -------
+        H : numpy.ndarray, shape (nf,)
+            The mean curvatures (1/m), signed with the normal along the direction.
+        K : numpy.ndarray, shape (nf,)
+            The Gaussian curvatures (1/m^2).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from weingarten.gallery.nets import quad_grid
+        >>> m = quad_grid(5, 5)  # the square [-1, 1]^2 (z = 0), 25 nodes, 16 held on its edges
+        >>> from weingarten.design.linear_weingarten import LWSystem
+        >>> sysm = LWSystem(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
+        >>> H, K = sysm.curvatures(np.zeros(9))  # the flat start
+        >>> float(np.abs(H).max()), float(np.abs(K).max())
+        (0.0, 0.0)
+        """
         return _fit_HK(self.shape(z)[self.st], self.w, self.d, self.t1, self.t2, self.scale)
 
     def pressure(self, z) -> float:
+        """Return p at z: its unknown at a prescribed volume, else the given p.
+
+        Parameters
+        ----------
+        z : numpy.ndarray, shape (nf,) or (nf + 1,)
+            The unknowns.
+
+        Returns
+        -------
+        float
+            The pressure (N/m^2).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from weingarten.gallery.nets import quad_grid
+        >>> m = quad_grid(5, 5)  # the square [-1, 1]^2 (z = 0), 25 nodes, 16 held on its edges
+        >>> from weingarten.design.linear_weingarten import LWSystem
+        >>> sysm = LWSystem(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
+        >>> sysm.pressure(sysm.z0)
+        1.0
+        """
         return float(z[self.nf]) if self.closed else self.p
 
     def residual(self, z):
+        """Return the scaled residuals (2TH + 2SK + p) / ref at z, and (V - V0)/V0 when closed.
+
+        Parameters
+        ----------
+        z : numpy.ndarray, shape (nf,) or (nf + 1,)
+            The unknowns.
+
+        Returns
+        -------
+        numpy.ndarray, shape (nf,) or (nf + 1,)
+            The residuals (dimensionless), one per unknown.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from weingarten.gallery.nets import quad_grid
+        >>> m = quad_grid(5, 5)  # the square [-1, 1]^2 (z = 0), 25 nodes, 16 held on its edges
+        >>> from weingarten.design.linear_weingarten import LWSystem
+        >>> sysm = LWSystem(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
+        >>> (sysm.residual(sysm.z0) * sysm.ref).round(12).tolist()  # flat: p everywhere
+        [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
+        """
         X = self.shape(z)
         H, K = _fit_HK(X[self.st], self.w, self.d, self.t1, self.t2, self.scale)
         r = (2 * self.T * H + 2 * self.S * K + self.pressure(z)) / self.ref
@@ -264,6 +558,29 @@ class LWSystem:
         return np.r_[r, (volume_ref(X, self.tris) - self.volume) / self.volume]
 
     def jacobian(self, z) -> sps.csr_matrix:
+        """Return the exact Jacobian of :meth:`residual`, by the complex step over each stencil.
+
+        Parameters
+        ----------
+        z : numpy.ndarray, shape (nf,) or (nf + 1,)
+            The unknowns.
+
+        Returns
+        -------
+        scipy.sparse.csr_matrix, shape (nf, nf) or (nf + 1, nf + 1)
+            The derivative of the residuals with respect to z (1/m, and 1/(N/m^2) in p's column).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from weingarten.gallery.nets import quad_grid
+        >>> m = quad_grid(5, 5)  # the square [-1, 1]^2 (z = 0), 25 nodes, 16 held on its edges
+        >>> from weingarten.design.linear_weingarten import LWSystem
+        >>> sysm = LWSystem(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
+        >>> J = sysm.jacobian(sysm.z0)
+        >>> J.shape, J.nnz
+        ((9, 9), 41)
+        """
         st, w, nf = self.st, self.w, self.nf
         X = self.shape(z)
         Xg = X[st].astype(complex)
@@ -302,18 +619,65 @@ def lw_form_find(
     tol: float = 1e-10,
     max_iterations: int = 100,
 ) -> LWResult:
-    """The surface through the held nodes with 2TH + 2SK + p = 0 at every free node, by least
-    squares.
+    """Find the surface through the held nodes with 2TH + 2SK + p = 0 at every free node.
 
-    nodes (n, 3) m: the start (the free nodes move along ``directions`` from there); triangles (t,
-    3); fixed: bool mask (n,) or indices of the held nodes; T (N/m), S (N), p (N/m^2): Appendix D's
-    stress, fold tension coefficient and pressure; directions (n, 3): each free node's direction of
-    motion (default +z: the surface a graph over its plan; H is signed with the normal along it);
-    volume (m^3): a prescribed enclosed volume (a closed, outward-oriented surface), p then being
-    found as its multiplier (the ``p`` given is the start). Stops when the largest |residual| is at
-    most ``tol`` relative to |p| + |T| / L + |S| / L^2 (L the net's largest extent; |p| left out
-    where p is the volume's unknown; the volume's gap relative to V0); raises RuntimeError with the
-    evaluations, the residual and the worst node when it does not."""
+    Newton's method on the residuals (one per free node, and the volume's gap at a prescribed
+    volume) with a backtracking line search on their sum of squares.  Stops when the largest
+    |residual| is at most ``tol`` relative to |p| + |T| / L + |S| / L^2 (L the net's largest extent;
+    |p| left out where p is the volume's unknown; the volume's gap relative to V0).
+
+    Parameters
+    ----------
+    nodes : array_like, shape (n, 3)
+        The start (m): the free nodes move along ``directions`` from there.
+    triangles : array_like of int, shape (t, 3)
+        The triangles.
+    fixed : array_like of bool, shape (n,), or array_like of int
+        The held nodes: a mask or indices.
+    T : float
+        Appendix D's isotropic stress (N/m).
+    S : float
+        Appendix D's fold tension coefficient (N).
+    p : float, default 0.0
+        The pressure (N/m^2); at a prescribed volume its start.
+    directions : array_like, shape (n, 3), optional
+        Each free node's direction of motion (default +z: the surface a graph over its plan; H is
+        signed with the normal along it).
+    volume : float, optional
+        A prescribed enclosed volume (m^3) of a closed, outward-oriented surface, p then being
+        found as its multiplier.
+    tol : float, default 1e-10
+        The tolerance on the largest |residual|, relative to the scale above.
+    max_iterations : int, default 100
+        The most Newton steps.
+
+    Returns
+    -------
+    LWResult
+        The shape, its residuals, p, the volume and how it converged.
+
+    Raises
+    ------
+    ValueError
+        When the input is not valid (see :class:`LWSystem`).
+    RuntimeError
+        When it does not converge, with the evaluations, the residual and the worst node.
+
+    Examples
+    --------
+    A closed icosphere (42 nodes, radius 1 m) inflated to 1.2 times its volume under T = 1 N/m,
+    each node moving along its radius; p is found:
+
+    >>> from weingarten.gallery.nets import icosphere
+    >>> from weingarten.design.linear_weingarten import lw_form_find
+    >>> from weingarten.elements.volume import volume_ref
+    >>> ico = icosphere(1)
+    >>> V0 = 1.2 * volume_ref(ico.nodes, ico.triangles)
+    >>> res = lw_form_find(ico.nodes, ico.triangles, [], T=1.0, S=0.0, directions=ico.nodes,
+    ...                    volume=V0)
+    >>> res.message, round(res.volume / V0, 9), round(res.pressure, 6)
+    ('converged', 1.0, 2.05871)
+    """
     import time
 
     from scipy.sparse.linalg import splu

@@ -1,12 +1,27 @@
-"""Inverse design by optimisation: scipy.optimize over the parameters, each objective
-evaluation an equilibrium solve and its gradient one adjoint solve with the same factorisation.
+"""Inverse design by optimisation: scipy.optimize over the parameters.
 
-``optimise(net, parameters, goals, constraints=(), method=None, ...) -> DesignResult``.  The method
-defaults to least squares (every goal a Target, no constraints, up to 200 parameters solved
-exactly), L-BFGS-B (bounds only) or SLSQP (with constraints); 'trust-constr' is accepted too.  Every
-objective evaluation and every iteration is recorded (objective, gradient norm, constraint
-violation, time; for 'least-squares' one row per evaluation of the residuals), so the history can be
-plotted like the work-precision data.
+Each objective evaluation is an equilibrium solve and its gradient one adjoint solve with the same
+factorisation.  ``optimise(net, parameters, goals, constraints=(), method=None, ...) ->
+DesignResult``.  The method defaults to least squares (every goal a Target, no constraints, up to
+200 parameters solved exactly), L-BFGS-B (bounds only) or SLSQP (with constraints); 'trust-constr'
+is accepted too.  Every objective evaluation and every iteration is recorded (objective, gradient
+norm, constraint violation, time; for 'least-squares' one row per evaluation of the residuals), so
+the history can be plotted like the work-precision data.
+
+Examples
+--------
+The one force density of four springs that hangs their node 0.2 m below its supports under 1 N
+(z = -1 / (4 q), so q = 1.25 N/m):
+
+>>> import weingarten as wg
+>>> from weingarten.design import goals, optimise, parameters
+>>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+>>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
+...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+>>> res = optimise(net, parameters.force_densities(groups="shared", lower=0.1),
+...                goals.target_heights([4], [-0.2]))
+>>> res.method, res.success, round(float(res.theta[0]), 9)
+('least-squares', True, 1.25)
 """
 
 from __future__ import annotations
@@ -35,8 +50,66 @@ EXACT_TR = 200
 
 
 class Problem:
-    """The objective (sum of goals) and constraints as functions of theta, with exact gradients; the
-    last equilibrium is kept and reused as the next solve's start."""
+    """The objective (sum of goals) and constraints as functions of theta, with exact gradients.
+
+    The last equilibrium is kept (with what was computed of it) and reused as the next solve's
+    start.
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        The net (validated); its values are theta's start.
+    parameters : Parameter or list of Parameter or Parameters
+        What varies (:mod:`weingarten.design.parameters`).
+    goals : Goal or list of Goal
+        The objective's terms (:mod:`weingarten.design.goals`).
+    constraints : Bound or list of Bound, default ()
+        The constraints.
+    tol : float, default 1e-12
+        Each equilibrium's residual relative to its largest member force (:func:`solve`).
+
+    Attributes
+    ----------
+    net : weingarten.Net
+        The net.
+    params : Parameters
+        The parameters.
+    goals : list of Goal
+        The goals.
+    constraints : list of Bound
+        The constraints.
+    tol : float
+        The equilibrium solves' tolerance.
+    solves : int
+        The number of equilibrium solves so far.
+    evaluations : list of dict
+        One row per objective evaluation: objective, gradient_norm, time (s since the problem was
+        made), solves.
+    t0 : float
+        The time the problem was made (``time.perf_counter``, s).
+
+    Raises
+    ------
+    ValueError
+        When there are no goals, a goal is not a :class:`~weingarten.design.goals.Goal`, a
+        constraint is not a :class:`~weingarten.design.goals.Bound`, the net is invalid, or the
+        parameters do not fit it.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import weingarten as wg
+    >>> from weingarten.design import goals, parameters
+    >>> from weingarten.design.optimise import Problem
+    >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+    >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
+    ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+    >>> prob = Problem(net, parameters.force_densities(groups="shared"),
+    ...                goals.target_heights([4], [-0.2]),
+    ...                goals.Bound(goals.Positions([4], "z"), upper=-0.3))
+    >>> prob.params.size, [g.name for g in prob.goals], prob.solves
+    (1, ['target heights'], 0)
+    """
 
     def __init__(self, net: Net, parameters, goals, constraints=(), tol: float = 1e-12):
         net.validate()
@@ -64,6 +137,42 @@ class Problem:
 
     # ------------------------------------------------------------------ the state at theta
     def state(self, theta) -> Equilibrium:
+        """Return the equilibrium at theta, solved once (from the last state).
+
+        Parameters
+        ----------
+        theta : array_like, shape (p,)
+            The parameters' values.
+
+        Returns
+        -------
+        weingarten.design.Equilibrium
+            The equilibrium of the net with theta applied (a copy of the net).
+
+        Raises
+        ------
+        ValueError
+            When no equilibrium is found for theta.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import weingarten as wg
+        >>> from weingarten.design import goals, parameters
+        >>> from weingarten.design.optimise import Problem
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
+        ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+        >>> prob = Problem(net, parameters.force_densities(groups="shared"),
+        ...                goals.target_heights([4], [-0.2]),
+        ...                goals.Bound(goals.Positions([4], "z"), upper=-0.3))
+        >>> theta = np.array([1.0])  # the shared q (N/m): z = -1 / (4 q) = -0.25 m
+        >>> eq = prob.state(theta)
+        >>> eq.X[4].round(12).tolist(), prob.solves
+        ([0.5, 0.5, -0.25], 1)
+        >>> prob.state(theta) is eq  # the same theta: no new solve
+        True
+        """
         key = np.asarray(theta, float).tobytes()
         if key not in self._cache:
             net = self.params.apply(self.net, np.asarray(theta, float))
@@ -78,7 +187,39 @@ class Problem:
         return self._cache[np.asarray(theta, float).tobytes()]
 
     def objective(self, theta) -> tuple:
-        """(sum of the goals, its gradient (p,)) at theta."""
+        """Return the objective (the sum of the goals) and its gradient at theta.
+
+        The gradient by one adjoint solve; each new evaluation adds a row to ``evaluations``.
+
+        Parameters
+        ----------
+        theta : array_like, shape (p,)
+            The parameters' values.
+
+        Returns
+        -------
+        value : float
+            The objective.
+        gradient : numpy.ndarray, shape (p,)
+            Its gradient with respect to theta.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import weingarten as wg
+        >>> from weingarten.design import goals, parameters
+        >>> from weingarten.design.optimise import Problem
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
+        ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+        >>> prob = Problem(net, parameters.force_densities(groups="shared"),
+        ...                goals.target_heights([4], [-0.2]),
+        ...                goals.Bound(goals.Positions([4], "z"), upper=-0.3))
+        >>> theta = np.array([1.0])  # the shared q (N/m): z = -1 / (4 q) = -0.25 m
+        >>> value, grad = prob.objective(theta)  # 1/2 (z + 0.2)^2, dz/dq = 1 / (4 q^2)
+        >>> round(value, 12), grad.round(12).tolist()
+        (0.00125, [-0.0125])
+        """
         e = self._entry(theta)
         if "objective" not in e:
             eq = e["eq"]
@@ -115,8 +256,41 @@ class Problem:
 
     @staticmethod
     def evaluate(eq, q):
-        """q.evaluate(eq), once per state: the objective, the residuals, the constraints and their
-        sizes all ask."""
+        """Return ``q.evaluate(eq)``, evaluated once per state.
+
+        The objective, the residuals, the constraints and their sizes all ask.
+
+        Parameters
+        ----------
+        eq : weingarten.design.Equilibrium
+            The state.
+        q : weingarten.design.goals.Quantity
+            The quantity.
+
+        Returns
+        -------
+        weingarten.design.goals.Evaluation
+            The quantity's values and partial derivatives at the state.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import weingarten as wg
+        >>> from weingarten.design import goals, parameters
+        >>> from weingarten.design.optimise import Problem
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
+        ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+        >>> prob = Problem(net, parameters.force_densities(groups="shared"),
+        ...                goals.target_heights([4], [-0.2]),
+        ...                goals.Bound(goals.Positions([4], "z"), upper=-0.3))
+        >>> eq = prob.state(np.array([1.0]))
+        >>> quantity = prob.goals[0].quantity
+        >>> Problem.evaluate(eq, quantity).value.round(12).tolist()
+        [-0.25]
+        >>> Problem.evaluate(eq, quantity) is Problem.evaluate(eq, quantity)
+        True
+        """
         memo = eq.__dict__.setdefault("_evaluations", {})
         if id(q) not in memo:
             memo[id(q)] = (q, q.evaluate(eq))  # q kept: its id stays its own while the state lives
@@ -124,15 +298,48 @@ class Problem:
 
     @staticmethod
     def direct(eq, q, name):
-        """q.direct(eq, name), once per state."""
+        """Return ``q.direct(eq, name)``, evaluated once per state.
+
+        Parameters
+        ----------
+        eq : weingarten.design.Equilibrium
+            The state.
+        q : weingarten.design.goals.Quantity
+            The quantity.
+        name : str
+            The field.
+
+        Returns
+        -------
+        scipy.sparse matrix or None
+            The quantity's direct derivative with respect to the field (r x m), or None.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import weingarten as wg
+        >>> from weingarten.design import goals, parameters
+        >>> from weingarten.design.optimise import Problem
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
+        ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+        >>> prob = Problem(net, parameters.force_densities(groups="shared"),
+        ...                goals.target_heights([4], [-0.2]),
+        ...                goals.Bound(goals.Positions([4], "z"), upper=-0.3))
+        >>> eq = prob.state(np.array([1.0]))
+        >>> Problem.direct(eq, goals.Forces([0]), "q").toarray().round(12).tolist()  # L (m)
+        [[0.75, 0.0, 0.0, 0.0]]
+        """
         memo = eq.__dict__.setdefault("_directs", {})
         if (id(q), name) not in memo:
             memo[id(q), name] = (q, q.direct(eq, name))
         return memo[id(q), name][1]
 
     def _partials(self, eq, quantities) -> tuple:
-        """(h (r,), dh/dx (r x 3n), dh/dmu (r x k) or None, {field: direct dh/dfield (r x m)}) of
-        the quantities concatenated."""
+        """Return the quantities' values and partial derivatives, concatenated.
+
+        (h (r,), dh/dx (r x 3n), dh/dmu (r x k) or None, {field: direct dh/dfield (r x m)}).
+        """
         evs = [self.evaluate(eq, q) for q in quantities]
         h = np.concatenate([ev.value for ev in evs])
         hx = sps.vstack([ev.dx for ev in evs]).tocsr()
@@ -155,9 +362,42 @@ class Problem:
         return h, hx, hmu, direct
 
     def jacobian(self, eq, quantities) -> tuple:
-        """(the quantities' values concatenated (r,), d/d theta (r x p)): by the adjoint when they
-        have fewer rows than there are parameters (r solves), else by forward sensitivities (one
-        solve per parameter)."""
+        """Return the quantities' values and their Jacobian with respect to theta.
+
+        By the adjoint when they have no more rows than there are parameters (r solves), else by
+        forward sensitivities (one solve per parameter).
+
+        Parameters
+        ----------
+        eq : weingarten.design.Equilibrium
+            The state.
+        quantities : list of weingarten.design.goals.Quantity
+            The quantities.
+
+        Returns
+        -------
+        h : numpy.ndarray, shape (r,)
+            Their values, concatenated.
+        jacobian : numpy.ndarray, shape (r, p)
+            The derivative dh/d theta.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import weingarten as wg
+        >>> from weingarten.design import goals, parameters
+        >>> from weingarten.design.optimise import Problem
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
+        ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+        >>> prob = Problem(net, parameters.force_densities(groups="shared"),
+        ...                goals.target_heights([4], [-0.2]),
+        ...                goals.Bound(goals.Positions([4], "z"), upper=-0.3))
+        >>> eq = prob.state(np.array([1.0]))
+        >>> h, jac = prob.jacobian(eq, [goals.Positions([4])])
+        >>> h.round(12).tolist(), jac.round(12).tolist()  # dz/dq = 1 / (4 q^2)
+        ([0.5, 0.5, -0.25], [[0.0], [0.0], [0.25]])
+        """
         h, hx, hmu, direct = self._partials(eq, quantities)
         if len(h) <= self.params.size:
             a = eq.adjoint(hx, hmu)
@@ -183,9 +423,46 @@ class Problem:
         return h, jac
 
     def jacobian_operator(self, eq, quantities, scale=None) -> tuple:
-        """(h (r,), its Jacobian d h/d theta as a scipy LinearOperator): J v by one forward solve
-        per field, J^T u by one adjoint solve, never the r x p matrix (for large nets with a
-        parameter per element)."""
+        """Return the quantities' values and their Jacobian as a scipy LinearOperator.
+
+        J v by one forward solve per :class:`Parameter`, J^T u by one adjoint solve, never the
+        r x p matrix (for large nets with a parameter per element).
+
+        Parameters
+        ----------
+        eq : weingarten.design.Equilibrium
+            The state.
+        quantities : list of weingarten.design.goals.Quantity
+            The quantities.
+        scale : array_like, shape (r,), optional
+            A factor for each row of the Jacobian (default 1).
+
+        Returns
+        -------
+        h : numpy.ndarray, shape (r,)
+            Their values, concatenated (not scaled).
+        operator : scipy.sparse.linalg.LinearOperator, shape (r, p)
+            The Jacobian diag(scale) dh/d theta.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import weingarten as wg
+        >>> from weingarten.design import goals, parameters
+        >>> from weingarten.design.optimise import Problem
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
+        ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+        >>> prob = Problem(net, parameters.force_densities(groups="shared"),
+        ...                goals.target_heights([4], [-0.2]),
+        ...                goals.Bound(goals.Positions([4], "z"), upper=-0.3))
+        >>> eq = prob.state(np.array([1.0]))
+        >>> h, op = prob.jacobian_operator(eq, [goals.Positions([4])])
+        >>> (op @ np.array([1.0])).round(12).tolist()  # J v
+        [0.0, 0.0, 0.25]
+        >>> (op.T @ np.array([0.0, 0.0, 1.0])).round(12).tolist()  # J^T u
+        [0.25]
+        """
         from scipy.sparse.linalg import LinearOperator
 
         h, hx, hmu, direct = self._partials(eq, quantities)
@@ -220,15 +497,78 @@ class Problem:
         return h, op
 
     def constraint_values(self, theta) -> tuple:
-        """(h of every constraint concatenated, its Jacobian (r x p))."""
+        """Return the constraints' quantities at theta and their Jacobian, computed once.
+
+        Parameters
+        ----------
+        theta : array_like, shape (p,)
+            The parameters' values.
+
+        Returns
+        -------
+        h : numpy.ndarray, shape (r,)
+            The values of every constraint's quantity, concatenated.
+        jacobian : numpy.ndarray, shape (r, p)
+            The derivative dh/d theta.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import weingarten as wg
+        >>> from weingarten.design import goals, parameters
+        >>> from weingarten.design.optimise import Problem
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
+        ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+        >>> prob = Problem(net, parameters.force_densities(groups="shared"),
+        ...                goals.target_heights([4], [-0.2]),
+        ...                goals.Bound(goals.Positions([4], "z"), upper=-0.3))
+        >>> theta = np.array([1.0])  # the shared q (N/m): z = -1 / (4 q) = -0.25 m
+        >>> h, jac = prob.constraint_values(theta)
+        >>> h.round(12).tolist(), jac.round(12).tolist()
+        ([-0.25], [[0.25]])
+        """
         e = self._entry(theta)
         if "constraints" not in e:
             e["constraints"] = self.jacobian(e["eq"], [c.quantity for c in self.constraints])
         return e["constraints"]
 
     def residuals(self, theta) -> tuple:
-        """(sqrt(w) (h - t) of every Target goal concatenated, its Jacobian): the least-squares form
-        of the objective (its value is half the sum of squares)."""
+        """Return the residuals sqrt(w) (h - t) of every Target goal and their Jacobian.
+
+        The least-squares form of the objective (its value is half the sum of squares); the
+        Jacobian is a LinearOperator (:meth:`jacobian_operator`) above ``MATRIX_FREE`` entries.
+        Computed once per theta.
+
+        Parameters
+        ----------
+        theta : array_like, shape (p,)
+            The parameters' values.
+
+        Returns
+        -------
+        residuals : numpy.ndarray, shape (r,)
+            The residuals, concatenated over the goals.
+        jacobian : numpy.ndarray or scipy.sparse.linalg.LinearOperator, shape (r, p)
+            Their derivative with respect to theta.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import weingarten as wg
+        >>> from weingarten.design import goals, parameters
+        >>> from weingarten.design.optimise import Problem
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
+        ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+        >>> prob = Problem(net, parameters.force_densities(groups="shared"),
+        ...                goals.target_heights([4], [-0.2]),
+        ...                goals.Bound(goals.Positions([4], "z"), upper=-0.3))
+        >>> theta = np.array([1.0])  # the shared q (N/m): z = -1 / (4 q) = -0.25 m
+        >>> r, jac = prob.residuals(theta)
+        >>> r.round(12).tolist(), jac.round(12).tolist()
+        ([-0.05], [[0.25]])
+        """
         e = self._entry(theta)
         if "residuals" not in e:
             eq = e["eq"]
@@ -257,6 +597,35 @@ class Problem:
         return e["residuals"]
 
     def violation(self, theta) -> float:
+        """Return the largest violation of a constraint at theta.
+
+        Parameters
+        ----------
+        theta : array_like, shape (p,)
+            The parameters' values.
+
+        Returns
+        -------
+        float
+            The largest :meth:`~weingarten.design.goals.Bound.violation` over the constraints (0
+            without constraints).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import weingarten as wg
+        >>> from weingarten.design import goals, parameters
+        >>> from weingarten.design.optimise import Problem
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
+        ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+        >>> prob = Problem(net, parameters.force_densities(groups="shared"),
+        ...                goals.target_heights([4], [-0.2]),
+        ...                goals.Bound(goals.Positions([4], "z"), upper=-0.3))
+        >>> theta = np.array([1.0])  # the shared q (N/m): z = -1 / (4 q) = -0.25 m
+        >>> round(prob.violation(theta), 12)  # z = -0.25 m, above its bound -0.3 m
+        0.05
+        """
         if not self.constraints:
             return 0.0
         h = self.constraint_values(theta)[0]
@@ -268,6 +637,40 @@ class Problem:
         return out
 
     def scipy_constraints(self, method):
+        """Return the constraints in the form scipy.optimize.minimize takes for ``method``.
+
+        Each Bound's lower and upper are broadcast to its quantity's size at the start theta.
+
+        Parameters
+        ----------
+        method : str
+            'trust-constr', or another (SLSQP's form).
+
+        Returns
+        -------
+        list or tuple
+            For 'trust-constr' one NonlinearConstraint (lower <= h <= upper, with its Jacobian);
+            otherwise one 'ineq' dict for the finite lower bounds (h - lower >= 0) and one for the
+            finite upper bounds (upper - h >= 0); () without constraints.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> import weingarten as wg
+        >>> from weingarten.design import goals, parameters
+        >>> from weingarten.design.optimise import Problem
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
+        ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+        >>> prob = Problem(net, parameters.force_densities(groups="shared"),
+        ...                goals.target_heights([4], [-0.2]),
+        ...                goals.Bound(goals.Positions([4], "z"), upper=-0.3))
+        >>> (upper,) = prob.scipy_constraints("SLSQP")
+        >>> upper["type"], upper["fun"](np.array([1.0])).round(12).tolist()  # -0.3 - z
+        ('ineq', [-0.05])
+        >>> type(prob.scipy_constraints("trust-constr")[0]).__name__
+        'NonlinearConstraint'
+        """
         if not self.constraints:
             return ()
         lo = np.concatenate([self._side(c, "lower") for c in self.constraints])
@@ -310,10 +713,62 @@ class Problem:
 
 @dataclass
 class DesignResult:
-    """What ``optimise`` returns: the net with the parameters found and its nodes at their
-    equilibrium (``net``; ``nodes`` (n, 3) m, the same positions), theta
-    and its names, the goals' final values, the history (one row per iteration: objective, gradient
-    norm, constraint violation, seconds, equilibrium solves), and scipy's verdict."""
+    """What ``optimise`` returns: the net found, theta, the history and scipy's verdict.
+
+    Attributes
+    ----------
+    net : weingarten.Net
+        The net with the parameters found and its nodes at their equilibrium.
+    nodes : numpy.ndarray, shape (n, 3)
+        The same positions (m).
+    theta : numpy.ndarray, shape (p,)
+        The parameters found.
+    theta_names : list of str
+        Their names (:meth:`Parameters.labels`).
+    objective : float
+        The objective at theta.
+    goal_values : dict
+        Each goal's final value, by name.
+    gradient_norm : float
+        The norm of the objective's gradient, less its components pushing against an active bound
+        (the KKT measure for bounds).
+    violation : float
+        The largest constraint violation.
+    success : bool
+        scipy's verdict.
+    message : str
+        scipy's message.
+    iterations : int
+        The optimiser's iterations (for 'least-squares' its evaluations of the residuals).
+    solves : int
+        The equilibrium solves.
+    seconds : float
+        The wall-clock time (s).
+    method : str
+        The method used.
+    history : dict
+        One row per iteration (for 'least-squares' per evaluation of the residuals): iteration,
+        objective, gradient_norm (projected on the bounds), violation, seconds, solves, each a
+        numpy array.
+    evaluations : list of dict
+        One row per objective evaluation (:attr:`Problem.evaluations`).
+    equilibrium : weingarten.design.Equilibrium or None
+        The equilibrium at theta.
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> from weingarten.design import goals, optimise, parameters
+    >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+    >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
+    ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+    >>> res = optimise(net, parameters.force_densities(groups="shared", lower=0.1),
+    ...                goals.target_heights([4], [-0.2]))
+    >>> res.theta_names, res.nodes[4].round(9).tolist()
+    (['q[0]'], [0.5, 0.5, -0.2])
+    >>> sorted(res.history)
+    ['gradient_norm', 'iteration', 'objective', 'seconds', 'solves', 'violation']
+    """
 
     net: Net
     nodes: np.ndarray
@@ -334,6 +789,26 @@ class DesignResult:
     equilibrium: Equilibrium | None = None
 
     def summary(self) -> str:
+        """Return a one-line account of the run.
+
+        Returns
+        -------
+        str
+            Converged or stopped (method: message) after the iterations, the solves and the
+            seconds, with the objective, gradient norm and constraint violation.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> from weingarten.design import goals, optimise, parameters
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
+        ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+        >>> res = optimise(net, parameters.force_densities(groups="shared", lower=0.1),
+        ...                goals.target_heights([4], [-0.2]))
+        >>> res.summary()
+        'converged (least-squares: ...) after ... iterations, ... equilibrium solves, ... s: ...'
+        """
         state = "converged" if self.success else "stopped"
         return (
             f"{state} ({self.method}: {self.message}) after {self.iterations} iterations, "
@@ -361,24 +836,78 @@ def optimise(
     callback=None,
     start=None,
 ) -> DesignResult:
-    """Find the parameters that minimise the sum of ``goals`` subject to ``constraints`` (Bound) and
-    the parameters' bounds, at equilibrium.
+    """Find the parameters that minimise the sum of ``goals`` at equilibrium.
 
-    net         the net as it is (its values are the start)
-    parameters  a Parameter or a list of them (:mod:`weingarten.design.parameters`)
-    goals       a Goal or a list (:mod:`weingarten.design.goals`); constraints: Bound or a list
-    method      'least-squares' (scipy's trust-region reflective Gauss-Newton, the default when
-                every goal is a Target and there are no constraints: a shape fit converges
-                quadratically), 'L-BFGS-B' (the default otherwise), 'SLSQP' (the default with
-                constraints), 'trust-constr'
-    tol         the optimiser's tolerance (default DEFAULT_TOL of the method; L-BFGS-B: ftol and
-                gtol; SLSQP: ftol; trust-constr: gtol and xtol; least-squares: xtol, ftol and gtol;
-                trust-constr's barrier_tol too)
-    solve_tol   each equilibrium's residual relative to its largest member force
-    start       None (the net's values), theta itself, or 'equilibrium': the parameters that best
-                balance the net at the shape its position goals ask for (``equilibrium_fit``; the
-                exact answer of a shape fit whose target is an equilibrium, found by one sparse
-                linear solve)"""
+    Subject to ``constraints`` (Bound) and the parameters' bounds.  Each objective evaluation is an
+    equilibrium solve (from the last state) and its gradient one adjoint solve.
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        The net as it is (its values are the start; not changed).
+    parameters : Parameter or list of Parameter
+        What varies (:mod:`weingarten.design.parameters`).
+    goals : Goal or list of Goal
+        The objective's terms (:mod:`weingarten.design.goals`).
+    constraints : Bound or list of Bound, default ()
+        The constraints.
+    method : str, optional
+        'least-squares' (scipy's trust-region reflective Gauss-Newton, the default when every goal
+        is a Target and there are no constraints: a shape fit converges quadratically), 'L-BFGS-B'
+        (the default otherwise), 'SLSQP' (the default with constraints), 'trust-constr'.
+    tol : float, optional
+        The optimiser's tolerance (default ``DEFAULT_TOL`` of the method; L-BFGS-B: ftol and gtol;
+        SLSQP: ftol; trust-constr: gtol and xtol, and its barrier_tol too; least-squares: xtol, ftol
+        and gtol).
+    max_iterations : int, default 1000
+        The most iterations (scipy.optimize.minimize's maxiter); for 'least-squares' the most
+        evaluations (max_nfev).
+    options : dict, optional
+        Further options of scipy.optimize.minimize (they take precedence over those set from
+        ``tol`` and ``max_iterations``; 'least-squares' does not use them).
+    solve_tol : float, default 1e-12
+        Each equilibrium's residual relative to its largest member force.
+    callback : callable, optional
+        Called as callback(theta, objective) at every recorded iteration.
+    start : None or array_like or str, optional
+        None (the net's values), theta itself (shape (p,)), or 'equilibrium': the parameters that
+        best balance the net at the shape its position goals ask for (``equilibrium_fit``; the
+        exact answer of a shape fit whose target is an equilibrium, found by one sparse linear
+        solve).
+
+    Returns
+    -------
+    DesignResult
+        The net found at its equilibrium, theta, the goals' values, the history and scipy's
+        verdict.
+
+    Raises
+    ------
+    ValueError
+        When the goals, constraints or parameters are not valid (:class:`Problem`), ``start`` is a
+        string other than 'equilibrium' or has the wrong size, the start is outside the bounds,
+        the method is unknown, 'least-squares' is asked for with a goal that is not a Target or
+        with constraints, or an equilibrium is not found.
+
+    Examples
+    --------
+    The least material (load path 0.5 S + 1/S, S the sum of q) with the hung node no lower than
+    0.5 m below its supports (z = -1/S >= -0.5): S = 2, q = 0.5 N/m each, by SLSQP:
+
+    >>> import numpy as np
+    >>> import weingarten as wg
+    >>> from weingarten.design import goals, parameters
+    >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+    >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
+    ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+    >>> from weingarten.design import optimise
+    >>> res = optimise(net, parameters.force_densities(lower=0.1), goals.load_path(),
+    ...                constraints=goals.Bound(goals.Positions([4], "z"), lower=-0.5))
+    >>> res.method, res.success, res.theta.round(6).tolist()
+    ('SLSQP', True, [0.5, 0.5, 0.5, 0.5])
+    >>> round(res.objective, 6), round(float(res.nodes[4, 2]), 6)
+    (1.5, -0.5)
+    """
     t0 = time.perf_counter()
     prob = Problem(net, parameters, goals, constraints, tol=solve_tol)
     theta0 = prob.params.values(net)
@@ -551,15 +1080,55 @@ FORCE_LINEAR = {
 
 
 def equilibrium_fit(net: Net, parameters, target, tol: float = 1e-12) -> np.ndarray:
-    """theta that best balances the net at the shape ``target`` (n, 3) m: the least-squares solution
-    of R_F(target, theta) = 0 within the parameters' bounds (scipy lsq_linear on the sparse d R_F/d
-    theta).
+    """Return the theta that best balances the net at the shape ``target``.
 
-    The nodal forces are linear in force densities, film stresses, fold S, pressures, cable
-    tensions, EA and loads, so this is a linear problem, solved directly; when the target is an
-    equilibrium of some theta it is that theta (a shape fit's exact answer), otherwise the start of
-    a fit by ``optimise``.  Nets with constraints (bars, slides, volume) and other parameters are
-    refused."""
+    The least-squares solution of R_F(target, theta) = 0 within the parameters' bounds (the normal
+    equations by sparse LU, then scipy lsq_linear on the sparse d R_F/d theta where a bound is
+    violated).  The nodal forces are linear in force densities, film stresses, fold S, pressures,
+    cable tensions, EA and loads, so this is a linear problem, solved directly; when the target is
+    an equilibrium of some theta it is that theta (a shape fit's exact answer), otherwise the start
+    of a fit by ``optimise``.  Nets with constraints (bars, slides, volume) and other parameters are
+    refused.
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        The net (its held coordinates are kept).
+    parameters : Parameter or list of Parameter or Parameters
+        What varies: fields the forces are linear in (``FORCE_LINEAR``).
+    target : array_like, shape (n, 3)
+        The shape (m).
+    tol : float, default 1e-12
+        The tolerances of lsq_linear, where it is needed.
+
+    Returns
+    -------
+    numpy.ndarray, shape (p,)
+        The parameters' values.
+
+    Raises
+    ------
+    ValueError
+        When a parameter's field is not one the forces are linear in, the net has constraints, the
+        target is not a finite (n, 3) array, or the shape does not determine the parameters (one
+        acts on no free coordinate there, or SuperLU finds the normal equations exactly
+        singular; a rank deficiency it does not detect gives one of the balancing theta).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import weingarten as wg
+    >>> from weingarten.design import goals, parameters
+    >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+    >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
+    ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+    >>> from weingarten.design import equilibrium_fit
+    >>> target = net.nodes.copy()
+    >>> target[4, 2] = -0.2
+    >>> theta = equilibrium_fit(net, parameters.force_densities(groups="shared"), target)
+    >>> theta.round(9).tolist()  # z = -1 / (4 q)
+    [1.25]
+    """
     prm = parameters if isinstance(parameters, Parameters) else Parameters(parameters, net)
     bad = [p.field for p in prm.items if p.field not in FORCE_LINEAR]
     if bad:
@@ -611,7 +1180,7 @@ def equilibrium_fit(net: Net, parameters, target, tol: float = 1e-12) -> np.ndar
 
 
 def _target_shape(net, goals) -> np.ndarray:
-    """The positions the goals' Target(Positions) ask for, the net's nodes elsewhere."""
+    """Return the positions the goals' Target(Positions) ask for, the net's nodes elsewhere."""
     X = net.nodes.copy().reshape(-1)
     found = False
     for g in goals:
@@ -637,8 +1206,10 @@ def _target_shape(net, goals) -> np.ndarray:
 
 
 def _projected(g, theta, bounds):
-    """The gradient with the components pushing against an active bound removed (the KKT measure for
-    bounds)."""
+    """Return the gradient less its components pushing against an active bound.
+
+    The KKT measure for bounds.
+    """
     g = np.asarray(g, float).copy()
     for k, (lo, hi) in enumerate(bounds):
         if lo is not None and theta[k] <= lo and g[k] > 0:
@@ -649,8 +1220,47 @@ def _projected(g, theta, bounds):
 
 
 def gradient(net: Net, parameters, goals, tol: float = 1e-12) -> tuple:
-    """(objective, d objective / d theta (p,), the equilibrium) of ``goals`` at the net's current
-    parameters."""
+    """Return the objective of ``goals`` at the net's current parameters, its gradient, the state.
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        The net (its values are theta).
+    parameters : Parameter or list of Parameter or Parameters
+        What varies.
+    goals : Goal or list of Goal
+        The objective's terms.
+    tol : float, default 1e-12
+        The equilibrium's residual relative to its largest member force.
+
+    Returns
+    -------
+    objective : float
+        The sum of the goals.
+    gradient : numpy.ndarray, shape (p,)
+        The derivative d objective / d theta, by the adjoint.
+    equilibrium : weingarten.design.Equilibrium
+        The state.
+
+    Raises
+    ------
+    ValueError
+        When the goals or parameters are not valid (:class:`Problem`) or no equilibrium is found.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import weingarten as wg
+    >>> from weingarten.design import goals, parameters
+    >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+    >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
+    ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+    >>> from weingarten.design import gradient
+    >>> f, g, eq = gradient(net, parameters.force_densities(groups="shared"),
+    ...                     goals.target_heights([4], [-0.2]))
+    >>> round(f, 12), g.round(12).tolist(), eq.X[4].round(12).tolist()
+    (0.00125, [-0.0125], [0.5, 0.5, -0.25])
+    """
     prob = Problem(net, parameters, goals, tol=tol)
     theta = prob.params.values(net)
     f, g = prob.objective(theta)

@@ -1,7 +1,8 @@
-"""Exact gradients of a springs-only net's equilibrium with respect to its force densities, written
-out for the linear case alone: the closed-form derivative of the direct solve that
-:mod:`weingarten.design` (every element group, by the implicit-function theorem) is held to in the
-tests.
+"""Closed-form force-density gradients of a springs-only net's equilibrium.
+
+The gradients are written out for the linear case alone: the closed-form derivative of the direct
+solve that :mod:`weingarten.design` (every element group, by the implicit-function theorem) is held
+to in the tests.
 
 The equilibrium of a linear net is, per coordinate c and on the free rows F,
 
@@ -19,6 +20,23 @@ coordinates, and
 ``sensitivities`` is the forward (direct-differentiation) form of the same derivative,
 dx/dq_e = -L_FF^{-1} (dR/dq_e)_F, one solve per spring: the closed-form derivative of the direct
 solve the tests hold the adjoint to. Units: q in N/m, x in m, so dg/dq is in (unit of g) m/N.
+
+Examples
+--------
+The height of a node hung from four corners by springs of q = 1 N/m under 1 N is
+z = -1 / sum q, so dz/dq_e = 1 / (sum q)^2 = 1/16 m^2/N for each spring:
+
+>>> import numpy as np
+>>> import weingarten as wg
+>>> from weingarten.design.springs_adjoint import adjoint
+>>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+>>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
+...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+>>> X, _ = wg.solve_linear(net)
+>>> dgdx = np.zeros((5, 3))
+>>> dgdx[4, 2] = 1.0
+>>> adjoint(net, X, dgdx).tolist()
+[0.0625, 0.0625, 0.0625, 0.0625]
 """
 
 from __future__ import annotations
@@ -33,8 +51,11 @@ GRADIENT_FEATURES = {"springs", "loads"}
 
 
 def _check(net: Net, X: np.ndarray, tol: float) -> np.ndarray:
-    """The net's shape and state checked: springs and loads only, X finite and at equilibrium (the
-    out-of-balance force on every free coordinate below tol times the largest member force)."""
+    """Check the net's shape and state: springs and loads only, X finite and at equilibrium.
+
+    At equilibrium: the out-of-balance force on every free coordinate below tol times the largest
+    member force.
+    """
     extra = set(net.features) - GRADIENT_FEATURES
     if extra or len(net.slide_nodes):
         raise ValueError(
@@ -69,10 +90,53 @@ def _check(net: Net, X: np.ndarray, tol: float) -> np.ndarray:
 
 
 def adjoint(net: Net, X, dgdx, tol: float = 1e-8) -> np.ndarray:
-    """dg/dq (m,) of a scalar goal g(x) at the equilibrium X (n, 3) of a springs-only net, given
-    dg/dx (n, 3) (its entries on held coordinates are ignored: those do not move with q).  Raises
-    ValueError when X is not an equilibrium (tol relative to the largest member force) or a free
-    coordinate is a mechanism."""
+    """Return dg/dq of a scalar goal g(x) at an equilibrium of a springs-only net, by the adjoint.
+
+    One solve with L_FF per coordinate (L the q-weighted graph Laplacian, the factorisation of
+    :func:`weingarten.design.equilibrium.linear_factors`), for any number of springs:
+    dg/dq_e = - sum_c (lambda_i - lambda_j)(x_i - x_j) with L_FF lambda_F = (dg/dx)_F.
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        A net of springs and fixed loads only (no other element group, no slides).
+    X : array_like, shape (n, 3)
+        Its equilibrium positions (m).
+    dgdx : array_like, shape (n, 3)
+        The derivative dg/dx (unit of g per m); its entries on held coordinates are ignored
+        (those do not move with q).
+    tol : float, default 1e-8
+        The largest out-of-balance force allowed at a free coordinate, relative to the largest
+        member force.
+
+    Returns
+    -------
+    numpy.ndarray, shape (m,)
+        The derivative dg/dq_e per spring ((unit of g) m/N).
+
+    Raises
+    ------
+    ValueError
+        When the net has other element groups or slides, X is not a finite (n, 3) array or not an
+        equilibrium (to ``tol``), or dgdx is not a finite (n, 3) array.
+    weingarten.design.Mechanism
+        When a free coordinate is a mechanism (nothing holds it).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import weingarten as wg
+    >>> from weingarten.design.springs_adjoint import adjoint
+    >>> net = wg.Net([[0, 0, 0], [1, 0, 0], [2, 0, 0]], springs=[[0, 1], [1, 2]],
+    ...              q=[1.0, 3.0], loads=[[0, 0, 0], [0, 0, -1], [0, 0, 0]]).fix([0, 2])
+    >>> X, _ = wg.solve_linear(net)
+    >>> float(X[1, 2])  # z = -1 / (q_0 + q_1)
+    -0.25
+    >>> dgdx = np.zeros((3, 3))
+    >>> dgdx[1, 2] = 1.0
+    >>> adjoint(net, X, dgdx).tolist()  # dz/dq_e = 1 / (q_0 + q_1)^2
+    [0.0625, 0.0625]
+    """
     X = _check(net, X, tol)
     G = np.asarray(dgdx, float)
     if G.shape != X.shape or not np.isfinite(G).all():
@@ -86,8 +150,49 @@ def adjoint(net: Net, X, dgdx, tol: float = 1e-8) -> np.ndarray:
 
 
 def sensitivities(net: Net, X, tol: float = 1e-8) -> np.ndarray:
-    """dx/dq_e (m, n, 3) by direct differentiation of the equilibrium, one solve per spring and
-    coordinate (a reference for small nets; held coordinates have zero sensitivity)."""
+    """Return dx/dq_e of a springs-only net's equilibrium by direct differentiation.
+
+    One solve per spring and coordinate, dx/dq_e = -L_FF^{-1} (dR/dq_e)_F: a reference for small
+    nets.
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        A net of springs and fixed loads only (no other element group, no slides).
+    X : array_like, shape (n, 3)
+        Its equilibrium positions (m).
+    tol : float, default 1e-8
+        The largest out-of-balance force allowed at a free coordinate, relative to the largest
+        member force.
+
+    Returns
+    -------
+    numpy.ndarray, shape (m, n, 3)
+        The derivative dx/dq_e for each spring e (m^2/N); held coordinates have zero sensitivity.
+
+    Raises
+    ------
+    ValueError
+        When the net has other element groups or slides, or X is not a finite (n, 3) array or not
+        an equilibrium (to ``tol``).
+    weingarten.design.Mechanism
+        When a free coordinate is a mechanism (nothing holds it).
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> from weingarten.design.springs_adjoint import sensitivities
+    >>> net = wg.Net([[0, 0, 0], [1, 0, 0], [2, 0, 0]], springs=[[0, 1], [1, 2]],
+    ...              q=[1.0, 3.0], loads=[[0, 0, 0], [0, 0, -1], [0, 0, 0]]).fix([0, 2])
+    >>> X, _ = wg.solve_linear(net)
+    >>> S = sensitivities(net, X)
+    >>> S.shape
+    (2, 3, 3)
+    >>> S[:, 1, 0].tolist()  # the middle node's x = (q_0 x_0 + q_1 x_2) / (q_0 + q_1)
+    [-0.375, 0.125]
+    >>> S[:, 1, 2].tolist()  # its z = -1 / (q_0 + q_1)
+    [0.0625, 0.0625]
+    """
     X = _check(net, X, tol)
     m, n = len(net.springs), net.n_nodes
     S = np.zeros((m, n, 3))

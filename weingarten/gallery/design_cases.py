@@ -37,10 +37,46 @@ SPAN, RHO = 10.0, 1.0
 def arch(
     nv: int, lumping: str = "consistent", q0: float = -10.0, d: float = SPAN, rho: float = RHO
 ) -> Net:
-    """nv nodes over span d (m) in the plane y = 0, the ends held, one force density q0 (N/m) to
-    start; the load rho d/(nv - 1) (N) on each interior node ('consistent': the uniform load's
-    share) or rho d/nv on every node ('jax_fdm', as its test: the supports' share goes to the
-    reactions, the interior carries (nv - 2)/nv)."""
+    """Return Liew's arch: nv nodes over a span in the plane y = 0, the ends held.
+
+    The nodes start evenly on the line z = 0, every node is held in y, and the springs join
+    neighbours with one force density q0 to start.
+
+    Parameters
+    ----------
+    nv : int
+        The number of nodes.
+    lumping : {"consistent", "jax_fdm"}, default "consistent"
+        How the uniform load rho is lumped: ``"consistent"``, rho d/(nv - 1) (N, downwards) on
+        each interior node (the uniform load's share); ``"jax_fdm"``, rho d/nv on every node (as
+        jax_fdm's test: the supports' share goes to the reactions, the interior carries
+        (nv - 2)/nv).
+    q0 : float, default -10.0
+        The force density of every spring to start (N/m; negative: compression).
+    d : float, default SPAN (10 m)
+        The span (m).
+    rho : float, default RHO (1 N/m)
+        The load per unit span (N/m).
+
+    Returns
+    -------
+    weingarten.net.Net
+        The arch.
+
+    Raises
+    ------
+    ValueError
+        If ``lumping`` is neither ``"consistent"`` nor ``"jax_fdm"``.
+
+    Examples
+    --------
+    >>> from weingarten.gallery.design_cases import arch
+    >>> net = arch(5)
+    >>> net.nodes[:, 0].tolist(), net.loads[:, 2].tolist(), net.q.tolist()
+    ([-5.0, -2.5, 0.0, 2.5, 5.0], [0.0, -2.5, -2.5, -2.5, 0.0], [-10.0, -10.0, -10.0, -10.0])
+    >>> arch(5, "jax_fdm").loads[:, 2].tolist()
+    [-2.0, -2.0, -2.0, -2.0, -2.0]
+    """
     if lumping not in ("consistent", "jax_fdm"):
         raise ValueError(f"arch: lumping is 'consistent' or 'jax_fdm', not {lumping!r}")
     x = np.linspace(-d / 2, d / 2, nv)
@@ -61,8 +97,32 @@ def arch(
 
 
 def optimise_arch(nv: int, lumping: str = "consistent", **kw):
-    """(DesignResult, rise (m)) of the arch's least load path over one shared q in [-1000, -1e-3]
-    N/m."""
+    """Optimise the arch's load path over one shared force density q in [-1000, -1e-3] N/m.
+
+    Parameters
+    ----------
+    nv : int
+        The arch's number of nodes (:func:`arch`).
+    lumping : {"consistent", "jax_fdm"}, default "consistent"
+        The load's lumping (:func:`arch`).
+    **kw
+        Options of :func:`~weingarten.design.optimise.optimise` (``method``, ``tol``,
+        ``max_iterations``, ...).
+
+    Returns
+    -------
+    result : weingarten.design.optimise.DesignResult
+        The optimiser's result (the least load path, q, the optimised net and nodes).
+    rise : float
+        The optimised arch's rise, the largest |z| of its nodes (m).
+
+    Examples
+    --------
+    >>> from weingarten.gallery.design_cases import optimise_arch
+    >>> result, rise = optimise_arch(5)
+    >>> bool(result.success), round(float(result.theta[0]), 6), round(rise, 6)
+    (True, -1.118034, 4.472136)
+    """
     r = optimise(
         arch(nv, lumping),
         [P.force_densities(groups="shared", lower=-1000.0, upper=-1e-3)],
@@ -73,8 +133,37 @@ def optimise_arch(nv: int, lumping: str = "consistent", **kw):
 
 
 def arch_study(nvs=(5, 11, 21, 41, 81, 161), lumpings=("consistent", "jax_fdm")) -> list[dict]:
-    """One record per (nv, lumping): rise and load path, their errors against the continuum and the
-    exact discrete optimum (derivations/design.py), q, iterations, solves, seconds."""
+    """Optimise the arch for several numbers of nodes and compare with the closed forms.
+
+    Each arch is optimised by :func:`optimise_arch` (``tol=1e-12``); the continuum optimum has
+    the rise sqrt(3) d/4 and the load path rho d^2/sqrt(3); the exact discrete optimum is that
+    of ``derivations/design.py`` (:mod:`weingarten.closed_forms`).
+
+    Parameters
+    ----------
+    nvs : sequence of int, default (5, 11, 21, 41, 81, 161)
+        The numbers of nodes.
+    lumpings : sequence of str, default ("consistent", "jax_fdm")
+        The load's lumpings (:func:`arch`).
+
+    Returns
+    -------
+    list of dict
+        One record per (nv, lumping): ``nv``, ``lumping``, ``rise`` (m), ``load_path`` (N m),
+        their relative errors against the continuum (``rise_error``, ``load_path_error``) and
+        against the exact discrete optimum (``rise_vs_discrete``, ``load_path_vs_discrete``),
+        ``q`` (N/m) and ``q_vs_discrete``, ``iterations``, ``solves``, ``seconds`` (s),
+        ``success`` and the optimiser's ``history``.
+
+    Examples
+    --------
+    >>> from weingarten.gallery.design_cases import arch_study
+    >>> row = arch_study(nvs=(5,), lumpings=("consistent",))[0]
+    >>> row["nv"], round(row["rise"], 6), round(float(row["rise_error"]), 6)
+    (5, 4.472136, 0.032796)
+    >>> abs(row["rise_vs_discrete"]) < 1e-9, abs(row["load_path_vs_discrete"]) < 1e-9
+    (True, True)
+    """
     rows = []
     for nv in nvs:
         for lumping in lumpings:
@@ -108,10 +197,37 @@ def arch_study(nvs=(5, 11, 21, 41, 81, 161), lumpings=("consistent", "jax_fdm"))
 
 
 def fit_problem(n: int, seed: int = 4):
-    """A springs-only n x n grid on [-1, 1]^2 (its rim held on z = x^2 - y^2, -0.2 N on each free
-    node) relaxed with random q in [0.5, 2] N/m:
-    (the net with q = 1 on the springs that act on a free node, the target shape (n^2, 3) m, the
-    true q, the indices of those springs)."""
+    """Return a shape fit's problem: a springs-only grid relaxed with random q, and its shape.
+
+    The n x n grid on [-1, 1]^2 (m) has its rim held on z = x^2 - y^2 and a load of -0.2 N (z) on
+    each node (the held nodes' go to the reactions); it is solved with q drawn uniformly in
+    [0.5, 2] N/m, and that shape is the target.
+
+    Parameters
+    ----------
+    n : int
+        The nodes per side.
+    seed : int, default 4
+        The seed of :func:`numpy.random.default_rng` for q.
+
+    Returns
+    -------
+    net : weingarten.net.Net
+        The net to fit: q = 1 N/m on the springs that act on a free node, the true q on the others.
+    target : numpy.ndarray, shape (n^2, 3)
+        The target shape (m).
+    q_true : numpy.ndarray, shape (s,)
+        The true force densities (N/m).
+    active : numpy.ndarray, shape (k,)
+        The indices of the springs that act on a free node.
+
+    Examples
+    --------
+    >>> from weingarten.gallery.design_cases import fit_problem
+    >>> net, target, q_true, active = fit_problem(4)
+    >>> target.shape, q_true.shape, active.shape, bool((net.q[active] == 1).all())
+    ((16, 3), (24,), (12,), True)
+    """
     rng = np.random.default_rng(seed)
     m = quad_grid(n, n)
     X = m.nodes.copy()
@@ -127,11 +243,38 @@ def fit_problem(n: int, seed: int = 4):
 
 
 def saddle_net(n: int = 13, c: float = 0.3, T: float = 0.5, q: float = 1.0) -> Net:
-    """A doubly-curved (anticlastic) spring-and-film net: the n x n grid on the square [-1, 1]^2
-    (m), each quad split along one diagonal, a spring of q (N/m) on every triangle edge and film
-    triangles of stress T (N/m), the rim held on the hyperbolic paraboloid z = c (x^2 - y^2).  The
-    diagonal springs all run one way, so the springs' stress directions start off the curvature
-    directions (which run along x and y at the centre)."""
+    """Return a doubly-curved (anticlastic) spring-and-film net on a hyperbolic paraboloid.
+
+    The n x n grid on the square [-1, 1]^2 (m), each quad split along one diagonal, a spring on
+    every triangle edge and film triangles; every node starts on z = c (x^2 - y^2) and the rim
+    is held there.  The diagonal springs all run one way, so the springs' stress directions start
+    off the curvature directions (which run along x and y at the centre).
+
+    Parameters
+    ----------
+    n : int, default 13
+        The nodes per side.
+    c : float, default 0.3
+        The paraboloid's coefficient (1/m).
+    T : float, default 0.5
+        The film triangles' isotropic stress (N/m).
+    q : float, default 1.0
+        The springs' force density (N/m).
+
+    Returns
+    -------
+    weingarten.net.Net
+        The net, its rim held.
+
+    Examples
+    --------
+    >>> from weingarten.gallery.design_cases import saddle_net
+    >>> net = saddle_net(3)
+    >>> net.n_nodes, len(net.springs), len(net.triangles), int(net.fixed.all(axis=1).sum())
+    (9, 16, 8, 8)
+    >>> net.nodes[:, 2].round(6).tolist()
+    [0.0, 0.3, 0.0, -0.3, 0.0, -0.3, 0.0, 0.3, 0.0]
+    """
     g = quad_grid(n, n)
     X = g.nodes.copy()
     X[:, 2] = c * (X[:, 0] ** 2 - X[:, 1] ** 2)
@@ -155,13 +298,54 @@ def alignment_study(
     bounds=(0.5, 2.0),
     case: str = "hanging-shell",
 ) -> dict:
-    """The paper's closing question: adjust the springs' q (each spring its own, within bounds times
-    q0) so that the principal stress directions of the springs (the total stress's: T is isotropic)
-    follow the principal curvature directions, on ``case`` (ALIGNMENT_CASES: the hanging-shell scene
-    with ``openings``, or :func:`saddle_net`).  Returns the angle per triangle before and after
-    (rad; NaN where a direction is undefined), areas, the shape change, q, the mean M and product P
-    of the total principal stresses ((12)) per triangle before and after, the optimiser's history,
-    and where the largest angles stay."""
+    """Align the springs' stress directions with the curvature directions.
+
+    The paper's closing question: the springs' q (each spring its own, within ``bounds`` times
+    q0) are adjusted (L-BFGS-B) so that the principal stress directions of the springs (the
+    total stress's: T is isotropic) follow the principal curvature directions, on ``case``.
+
+    Parameters
+    ----------
+    n : int, default 13
+        The grid's nodes per side.
+    openings : int, default 2
+        The hanging-shell scene's circular openings with free rims, 0, 2 or 4 (0 for the
+        saddle).
+    iterations : int, default 150
+        The optimiser's largest number of iterations.
+    bounds : tuple of float, default (0.5, 2.0)
+        The bounds of each q, as multiples of the starting q0.
+    case : str, default "hanging-shell"
+        One of :data:`ALIGNMENT_CASES`: the hanging-shell scene with ``openings``, or
+        :func:`saddle_net` (``"saddle"``).
+
+    Returns
+    -------
+    dict
+        The run (``case``, ``n``, ``openings``, ``nodes``, ``springs``, ``triangles``,
+        ``seconds``, ``iterations``, ``message``, ``history``, ``bounds``), the shapes
+        (``X_before``, ``X_after``, m) and their change (``sag``, ``height_change``,
+        ``plan_change``, m), q (``q_before``, ``q_after``, N/m), ``tris`` and ``springs_index``;
+        ``"before"`` and ``"after"``: per triangle the angle ``phi`` (rad; NaN where a direction
+        is undefined), ``area``, ``triangles``, the count ``undefined``, the area-weighted mean,
+        90th percentile and largest angle (``mean_deg``, ``p90_deg``, ``max_deg``, degrees), the
+        ranges of the mean ``M`` and product ``P`` of the total principal stresses ((12)) and the
+        springs' ``anisotropy``; ``"worst"``: where the largest 5 % of the angles stay (the
+        shares within 1.5 spacings of a held node, of a free rim, of either, their median
+        anisotropy; for the saddle the share on its straight line x + y = 0).
+
+    Raises
+    ------
+    ValueError
+        If ``case`` is not one of :data:`ALIGNMENT_CASES`.
+
+    Examples
+    --------
+    >>> from weingarten.gallery.design_cases import alignment_study
+    >>> out = alignment_study(n=5, iterations=1, case="saddle")
+    >>> out["nodes"], out["iterations"], out["after"]["mean_deg"] < out["before"]["mean_deg"]
+    (25, 1, True)
+    """
     if case == "hanging-shell":
         sc = scenes.get("hanging-shell")
         p = {k: v.default for k, v in sc.params.items()}
@@ -264,15 +448,53 @@ def alignment_study(
 
 
 def skew_map(P):
-    """The plan map of the patch without symmetry: (x, y) -> (x + 0.2 y^2, y + 0.15 x^2 + 0.1 x y)
-    (m, on the unit disk; its Jacobian determinant stays above 0.7 there, so the mesh stays valid
-    and smooth)."""
+    """Map the plan of the patch without symmetry: (x, y) -> (x + 0.2 y^2, y + 0.15 x^2 + 0.1 x y).
+
+    On the unit disk its Jacobian determinant stays above 0.7, so the mesh stays valid and smooth.
+
+    Parameters
+    ----------
+    P : numpy.ndarray, shape (n, 2) or (n, 3)
+        The points (m); only x and y are read.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n, 2)
+        The mapped plan positions (m).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.gallery.design_cases import skew_map
+    >>> skew_map(np.array([[0, 0], [1, 0], [0, 1.0]])).tolist()
+    [[0.0, 0.0], [1.0, 0.15], [0.2, 1.0]]
+    """
     x, y = P[:, 0], P[:, 1]
     return np.stack([x + 0.2 * y * y, y + 0.15 * x * x + 0.1 * x * y], 1)
 
 
 def skew_rim_height(P):
-    """The held rim's heights (m) of the patch without symmetry: a tilted, twisted curve."""
+    """Return the held rim's heights of the patch without symmetry: a tilted, twisted curve.
+
+    z = 0.1 x - 0.15 y^2 + 0.1 x y.
+
+    Parameters
+    ----------
+    P : numpy.ndarray, shape (n, 2) or (n, 3)
+        The points (m); only x and y are read.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n,)
+        The heights (m).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.gallery.design_cases import skew_rim_height
+    >>> skew_rim_height(np.array([[0, 0], [1, 0], [0, 1.0]])).tolist()
+    [0.0, 0.1, -0.15]
+    """
     x, y = P[:, 0], P[:, 1]
     return 0.1 * x - 0.15 * y * y + 0.1 * x * y
 
@@ -281,14 +503,58 @@ LW_T, LW_S, LW_P = 1.0, 0.1, 0.8  # the weingarten-patch scene's defaults (N/m, 
 
 
 def lw_patch(rings: int, boundary: str = "cap", T=LW_T, S=LW_S, p=LW_P):
-    """(net, mesh, exact heights or None) for the linear Weingarten patch (Appendix D): the
-    equilateral disk of radius 1 m, triangles of stress T, folds S, pressure p.  'cap': the rim held
-    on the spherical cap of 2TH + 2SK + p = 0 (the weingarten-patch scene's mesh and start: the free
-    nodes half way up); 'skew': the concentric-ring disk
-    (:func:`~weingarten.gallery.nets.disk_film`, a round rim: a jagged one would put corner
-    singularities into a rim that is not on a solution) mapped by :func:`skew_map`, the rim held at
-    :func:`skew_rim_height` and the free nodes starting on that function (no symmetry, no closed
-    form)."""
+    """Return the linear Weingarten patch (Appendix D): a disk of triangles, folds and pressure.
+
+    A disk of radius 1 m (before any mapping) with triangles of stress T and pressure p, folds of
+    tension S on its interior edges and its rim held.  ``"cap"``: the equilateral disk
+    (:func:`~weingarten.gallery.nets.equilateral_disk`), the rim held on the spherical cap of
+    2TH + 2SK + p = 0 (the weingarten-patch scene's mesh and start: the free nodes half way up).
+    ``"skew"``: the concentric-ring disk (:func:`~weingarten.gallery.nets.disk_film`, a round
+    rim: a jagged one would put corner singularities into a rim that is not on a solution)
+    mapped by :func:`skew_map`, the rim held at :func:`skew_rim_height` and the free nodes
+    starting on that function (no symmetry, no closed form).
+
+    Parameters
+    ----------
+    rings : int
+        The disk's rings (:func:`~weingarten.gallery.nets.equilateral_disk`,
+        :func:`~weingarten.gallery.nets.disk_film`).
+    boundary : {"cap", "skew"}, default "cap"
+        The rim and start.
+    T : float, default LW_T (1 N/m)
+        The triangles' isotropic stress (N/m).
+    S : float, default LW_S (0.1 N)
+        The folds' tension (N).
+    p : float, default LW_P (0.8 N/m^2)
+        The pressure (N/m^2).
+
+    Returns
+    -------
+    net : weingarten.net.Net
+        The patch, its rim held.
+    mesh : weingarten.gallery.nets.Mesh
+        The disk's mesh.
+    exact : numpy.ndarray, shape (n,) or None
+        For ``"cap"``, the cap's height at each node (m); None for ``"skew"``.
+
+    Raises
+    ------
+    ValueError
+        If ``boundary`` is neither ``"cap"`` nor ``"skew"``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.gallery.design_cases import lw_patch
+    >>> net, mesh, exact = lw_patch(2)
+    >>> net.n_nodes, len(net.folds), float(net.fold_S[0])
+    (19, 30, 0.1)
+    >>> free = mesh.interior()
+    >>> bool(np.allclose(net.nodes[free, 2], exact[free] / 2))
+    True
+    >>> lw_patch(2, "skew")[2] is None
+    True
+    """
     if boundary not in ("cap", "skew"):
         raise ValueError(f"lw_patch: boundary is 'cap' or 'skew', not {boundary!r}")
     exact = None
@@ -315,20 +581,64 @@ def lw_patch(rings: int, boundary: str = "cap", T=LW_T, S=LW_S, p=LW_P):
 def lw_study(
     rings=(4, 8, 16), boundaries=("cap", "skew"), T=LW_T, S=LW_S, p=LW_P, tol=1e-11
 ) -> list[dict]:
-    """The two ways of Appendix D's form-finding side by side on each patch and grid: the
-    fold-element relaxation (triangles T, folds S, pressure p) and
+    """Compare the two ways of Appendix D's form-finding on each patch and grid.
+
+    The two: the fold-element relaxation (triangles T, folds S, pressure p) and
     :func:`~weingarten.design.linear_weingarten.lw_form_find` (the residual of 2TH + 2SK + p
-    minimised over the heights).  Per row: the largest height difference between them (the relaxed
-    nodes slide along the surface, so the optimised surface is interpolated (Clough-Tocher) at their
-    plan positions), both shapes' interior residual measured the same independent way (2-ring
-    quadric fits, :func:`weingarten.measure.curvature`, the scene's check), each one's own residual,
-    the error against the cap (distance to its sphere) where there is one, times and iterations.
+    minimised over the heights), both from :func:`lw_patch`'s start.  The relaxed nodes slide
+    along the surface, so the optimised surface is interpolated (Clough-Tocher) at their plan
+    positions for the height difference; both shapes' interior residual is measured the same
+    independent way (2-ring quadric fits, :func:`weingarten.measure.curvature`, the scene's
+    check) away from the nodes within 2 edges of the rim.
 
     Where the relaxation with the nodes' full force balance does not converge (on the skew patch it
     stalls: off a symmetric layout the nodes drift along the surface, whose triangles of isotropic
     stress and folds give their tangential motion next to no stiffness), the free nodes are
     regularised (:meth:`~weingarten.net.Net.regularise_film`: they move along their normals, the
-    surface is unchanged) and the row says so, with the stalled run's reason."""
+    surface is unchanged) and the row says so, with the stalled run's reason.
+
+    Parameters
+    ----------
+    rings : sequence of int, default (4, 8, 16)
+        The disks' rings (:func:`lw_patch`); enough for nodes more than 2 edges from the rim,
+        where the residuals are measured (3 or more).
+    boundaries : sequence of str, default ("cap", "skew")
+        The patches (:func:`lw_patch`).
+    T : float, default LW_T (1 N/m)
+        The triangles' isotropic stress (N/m).
+    S : float, default LW_S (0.1 N)
+        The folds' tension (N).
+    p : float, default LW_P (0.8 N/m^2)
+        The pressure (N/m^2).
+    tol : float, default 1e-11
+        The relaxation's tolerance.
+
+    Returns
+    -------
+    list of dict
+        One row per (boundary, rings): ``boundary``, ``rings``, ``h`` (m), ``nodes``; the
+        largest height difference between the two (``difference``, m); the relaxation's
+        ``relax_seconds``, ``relax_iterations``, ``relax_regularised``, the full balance's
+        stop reason ``relax_full_balance`` and ``relax_residual``; the form-finding's
+        ``lw_seconds``, ``lw_iterations``, ``lw_own_residual``; for each (``relax_``, ``lw_``)
+        the largest and median interior residual of (D4) relative to p (``*_residual_D4``,
+        ``*_residual_D4_median``) and, for the cap, ``*_error``, the largest distance to the
+        cap's sphere (m).
+
+    Raises
+    ------
+    RuntimeError
+        If the relaxation does not converge even with the free nodes regularised.
+
+    Examples
+    --------
+    >>> from weingarten.gallery.design_cases import lw_study
+    >>> row = lw_study(rings=(3,), boundaries=("cap",), tol=1e-8)[0]
+    >>> row["nodes"], row["relax_regularised"], row["difference"] < 1e-3
+    (37, False, True)
+    >>> row["relax_error"] < 1e-3, row["lw_error"] < 1e-3
+    (True, True)
+    """
     from scipy.interpolate import CloughTocher2DInterpolator
 
     rows = []
@@ -392,12 +702,45 @@ def lw_sphere_study(
     S: float = 0.05,
     R0: float = 1.0,
 ) -> list[dict]:
-    """Appendix D's closed surface at a prescribed volume 4/3 pi R0^3 (the weingarten-sphere scene):
-    the pressure p found by :func:`~weingarten.design.linear_weingarten.lw_form_find` (the nodes
-    moving along their radii from a smooth start r = R0 (1 + 0.05 (x y + z^2)/R0^2): a random start
-    of a fixed amplitude is rough on a fine mesh, and from it Newton finds buckled roots) against
-    (D4)'s 2T/R - 2S/R^2 at the mean radius R, and, up to ``relax_up_to`` subdivisions (from 3 the
-    relaxation's pure film mesh degenerates), the scene's fold relaxation."""
+    """Compare the pressure of Appendix D's closed surface at a prescribed volume with (D4).
+
+    The surface is the weingarten-sphere scene's, of volume 4/3 pi R0^3.  The pressure p found by
+    :func:`~weingarten.design.linear_weingarten.lw_form_find` (the nodes moving along their radii
+    from a smooth start r = R0 (1 + 0.05 (x y + z^2)/R0^2): a random start of a fixed amplitude
+    is rough on a fine mesh, and from it Newton finds buckled roots) is compared with (D4)'s
+    2T/R - 2S/R^2 at the mean radius R, and, up to ``relax_up_to`` subdivisions (from 3 the
+    relaxation's pure film mesh degenerates), so is the scene's fold relaxation.
+
+    Parameters
+    ----------
+    subdivisions : sequence of int, default (1, 2, 3, 4)
+        The icospheres' subdivisions (:func:`~weingarten.gallery.nets.icosphere`).
+    relax_up_to : int, default 2
+        The finest subdivision at which the scene's relaxation also runs.
+    T : float, default 1.0
+        The triangles' isotropic stress (N/m).
+    S : float, default 0.05
+        The folds' tension (N).
+    R0 : float, default 1.0
+        The radius of the prescribed volume (m).
+
+    Returns
+    -------
+    list of dict
+        One row per subdivision: ``subdivisions``, ``nodes``, ``h``; the form-finding's
+        ``lw_pressure`` (N/m^2), its relative error against (D4) ``lw_error``, ``lw_roundness``
+        (the radii's range over their mean), ``lw_iterations``, ``lw_seconds`` and
+        ``lw_own_residual``; up to ``relax_up_to``, also the relaxation's ``relax_pressure``,
+        ``relax_error``, ``relax_seconds``, ``relax_iterations`` and ``difference`` (the relative
+        difference of the two pressures).
+
+    Examples
+    --------
+    >>> from weingarten.gallery.design_cases import lw_sphere_study
+    >>> row = lw_sphere_study(subdivisions=(1,), relax_up_to=0)[0]
+    >>> row["nodes"], round(row["lw_pressure"], 3), round(row["lw_error"], 3)
+    (42, 1.982, 0.089)
+    """
     V0 = 4.0 / 3.0 * np.pi * R0**3
     rows = []
     for sub in subdivisions:

@@ -31,8 +31,32 @@ from weingarten.net import Net
 
 @dataclass
 class Mesh:
-    """Topology and geometry of a generated net (shape aliases: Nodes (n, 3) m, Edges (e, 2)
-    int)."""
+    """Topology and geometry of a generated net.
+
+    Attributes
+    ----------
+    nodes : numpy.ndarray, shape (n, 3)
+        The node positions (m).
+    edges : numpy.ndarray, shape (e, 2)
+        The edges that become springs (node indices, int64).
+    triangles : numpy.ndarray, shape (t, 3)
+        Triangles for curvature and soap film (int64); default none.
+    quads : numpy.ndarray, shape (c, 4)
+        The quadrilaterals of a coordinate net (int64); default none.
+    boundary : numpy.ndarray, shape (b,)
+        The boundary nodes (int64); default none.
+    uv : numpy.ndarray, shape (n, 2) or None
+        For coordinate nets, the surface coordinates (theta1, theta2) of each node.
+    family : numpy.ndarray, shape (e,) or None
+        For coordinate nets, the family of each edge: 0 a theta1 line, 1 a theta2 line.
+
+    Examples
+    --------
+    >>> from weingarten.gallery.nets import quad_grid
+    >>> m = quad_grid(3, 3)
+    >>> m.nodes.shape, m.edges.shape, m.quads.shape, m.triangles.shape, m.boundary.shape
+    ((9, 3), (12, 2), (4, 4), (8, 3), (8,))
+    """
 
     nodes: np.ndarray
     edges: np.ndarray
@@ -44,16 +68,62 @@ class Mesh:
 
     @property
     def n_nodes(self) -> int:
+        """The number of nodes.
+
+        Returns
+        -------
+        int
+            The number of rows of ``nodes``.
+
+        Examples
+        --------
+        >>> from weingarten.gallery.nets import quad_grid
+        >>> quad_grid(3, 4).n_nodes
+        12
+        """
         return len(self.nodes)
 
     def interior(self) -> np.ndarray:
+        """Return the nodes that are not on the boundary.
+
+        Returns
+        -------
+        numpy.ndarray, shape (k,)
+            Their indices, ascending.
+
+        Examples
+        --------
+        >>> from weingarten.gallery.nets import quad_grid
+        >>> quad_grid(3, 4).interior().tolist()
+        [5, 6]
+        """
         mask = np.ones(self.n_nodes, bool)
         mask[self.boundary] = False
         return np.flatnonzero(mask)
 
     def near_boundary(self, rings: int) -> np.ndarray:
-        """Mask (n,) of the boundary nodes and of every node within ``rings`` edges of one (where
-        one-sided stencils, such as the quadric-fit curvature, lose their order)."""
+        """Return the mask of the nodes on or near the boundary.
+
+        Near: within ``rings`` edges of a boundary node, where one-sided stencils, such as the
+        quadric-fit curvature, lose their order.
+
+        Parameters
+        ----------
+        rings : int
+            How many edges away from the boundary a node may be (0: the boundary only).
+
+        Returns
+        -------
+        numpy.ndarray, shape (n,)
+            True at the boundary nodes and at every node within ``rings`` edges of one.
+
+        Examples
+        --------
+        >>> from weingarten.gallery.nets import quad_grid
+        >>> m = quad_grid(5, 5)
+        >>> int(m.near_boundary(0).sum()), int(m.near_boundary(1).sum())
+        (16, 24)
+        """
         nb = np.zeros(self.n_nodes, bool)
         nb[self.boundary] = True
         for _ in range(rings):
@@ -61,8 +131,25 @@ class Mesh:
         return nb
 
     def spring_net(self, q=1.0) -> Net:
-        """A Net of zero-length springs on the edges, q (N/m) scalar or per edge; nothing fixed
-        yet."""
+        """Return a net of zero-length springs on the edges; nothing fixed yet.
+
+        Parameters
+        ----------
+        q : float or array_like, shape (e,), default 1.0
+            The springs' tension coefficient (N/m), one for all or one per edge.
+
+        Returns
+        -------
+        weingarten.net.Net
+            The net: a copy of the nodes, a spring on each edge.
+
+        Examples
+        --------
+        >>> from weingarten.gallery.nets import quad_grid
+        >>> net = quad_grid(3, 3).spring_net(q=2.0)
+        >>> net.n_nodes, len(net.springs), float(net.q[0]), bool(net.fixed.any())
+        (9, 12, 2.0, False)
+        """
         q = np.broadcast_to(np.asarray(q, float), (len(self.edges),)).copy()
         return Net(nodes=self.nodes.copy(), springs=self.edges.copy(), q=q)
 
@@ -92,8 +179,10 @@ def _compact(nodes, keep, edges, quads, tris, uv, family):
 
 
 def _boundary_from_edges(n, edges, cells):
-    """Nodes on an edge used by exactly one cell (cells: (c, k) polygons), or unused edges'
-    nodes."""
+    """Return the nodes on an edge used by exactly one cell.
+
+    ``cells`` are (c, k) polygons.
+    """
     k = cells.shape[1]
     ce = np.concatenate([cells[:, [a, (a + 1) % k]] for a in range(k)])
     ce = np.sort(ce, axis=1)
@@ -105,13 +194,52 @@ def _boundary_from_edges(n, edges, cells):
 def quad_grid(
     n1: int, n2: int, extent=((-1.0, 1.0), (-1.0, 1.0)), holes=(), rotate45: bool = False
 ) -> Mesh:
-    """A grid of n1 x n2 nodes on the rectangle extent = ((x0, x1), (y0, y1)) (m), z = 0.
+    """Return a grid of n1 x n2 nodes on a rectangle, z = 0.
 
-    holes: callables hole(x, y) -> bool mask of points inside an opening; the nodes inside are
-    removed (with their springs and cells) and the rim of each opening joins the boundary.
-    rotate45: the same rectangle covered by a grid whose lines run at +-45 degrees (node spacing
-    h sqrt 2 along the lines for a grid of spacing h), the coordinate lines theta1 = (x + y)/sqrt 2,
-    theta2 = (y - x)/sqrt 2 (Figure 15's "spring grid rotated by 45 degrees")."""
+    The coordinate lines are theta1 = x and theta2 = y (family 0 the edges along x, 1 along y);
+    each quad is also split into two triangles.  The boundary is the rim of the cells (every node
+    where there are no cells) plus every node on the rectangle's sides.
+
+    Parameters
+    ----------
+    n1, n2 : int
+        The numbers of nodes along x and y (at least 2 each).
+    extent : tuple, default ((-1.0, 1.0), (-1.0, 1.0))
+        The rectangle ((x0, x1), (y0, y1)) (m).
+    holes : sequence of callable, default ()
+        Each ``hole(x, y)`` returns the bool mask of the points inside an opening; the nodes
+        inside are removed (with their springs and cells), and so are the springs then on no
+        cell and the nodes on no spring; the rim of each opening joins the boundary.
+    rotate45 : bool, default False
+        Cover the same rectangle by a grid whose lines run at +-45 degrees: the nodes of the
+        n1 x n2 grid with i + j even (node spacing h sqrt 2 along the lines for a grid of
+        spacing h), the coordinate lines theta1 = (x + y)/sqrt 2, theta2 = (y - x)/sqrt 2
+        (Figure 15's "spring grid rotated by 45 degrees").
+
+    Returns
+    -------
+    Mesh
+        The nodes, edges, quads, triangles, boundary, ``uv`` (theta1, theta2) and ``family``.
+
+    Raises
+    ------
+    ValueError
+        If n1 or n2 is less than 2.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.gallery.nets import quad_grid
+    >>> m = quad_grid(3, 3)
+    >>> m.nodes[4].tolist(), m.quads[0].tolist(), m.family.tolist()
+    ([0.0, 0.0, 0.0], [0, 3, 4, 1], [0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1])
+    >>> r = quad_grid(5, 5, rotate45=True)
+    >>> r.n_nodes, len(r.edges), len(r.quads), len(r.boundary)
+    (13, 16, 4, 12)
+    >>> h = quad_grid(5, 5, holes=[lambda x, y: np.hypot(x, y) < 0.1])
+    >>> h.n_nodes, len(h.quads), len(h.boundary)
+    (24, 12, 24)
+    """
     if n1 < 2 or n2 < 2:
         raise ValueError(f"quad_grid needs at least 2 x 2 nodes, got {n1} x {n2}")
     (x0, x1), (y0, y1) = extent
@@ -218,7 +346,39 @@ def _from_triangulation(pts, tris):
 
 
 def triangular_net(n1: int, n2: int, h: float = 1.0) -> Mesh:
-    """Equilateral triangles of side h (m): n1 nodes per row, n2 rows (rows offset by h/2)."""
+    """Return a net of equilateral triangles: n1 nodes per row, n2 rows, odd rows offset by h/2.
+
+    Three spring families; the triangles are counter-clockwise (normals +z), z = 0, and the
+    boundary is the nodes on an edge of one triangle.
+
+    Parameters
+    ----------
+    n1 : int
+        The nodes per row (at least 2).
+    n2 : int
+        The rows (at least 2).
+    h : float, default 1.0
+        The triangles' side (m).
+
+    Returns
+    -------
+    Mesh
+        The nodes, the triangles' edges, the triangles and the boundary.
+
+    Raises
+    ------
+    ValueError
+        If n1 or n2 is less than 2.
+
+    Examples
+    --------
+    >>> from weingarten.gallery.nets import triangular_net
+    >>> t = triangular_net(3, 2)
+    >>> t.n_nodes, len(t.edges), len(t.triangles)
+    (6, 9, 4)
+    >>> t.nodes[3].round(6).tolist()
+    [1.5, 0.866025, 0.0]
+    """
     if n1 < 2 or n2 < 2:
         raise ValueError(f"triangular_net needs at least 2 x 2 nodes, got {n1} x {n2}")
     I, J = np.meshgrid(np.arange(n1), np.arange(n2), indexing="ij")
@@ -236,8 +396,29 @@ def triangular_net(n1: int, n2: int, h: float = 1.0) -> Mesh:
 
 
 def equilateral_disk(rings: int, a: float = 1.0) -> Mesh:
-    """The equilateral triangular lattice of side a/rings clipped to the disk r <= a (m), centred on
-    a node; its (jagged) rim is the boundary."""
+    """Return the equilateral triangular lattice clipped to a disk, centred on a node.
+
+    Its (jagged) rim is the boundary.
+
+    Parameters
+    ----------
+    rings : int
+        The number of lattice spacings in the radius: the side is a/rings.
+    a : float, default 1.0
+        The disk's radius (m): the nodes with r <= a are kept.
+
+    Returns
+    -------
+    Mesh
+        The nodes (z = 0), edges, triangles and boundary.
+
+    Examples
+    --------
+    >>> from weingarten.gallery.nets import equilateral_disk
+    >>> d = equilateral_disk(1)
+    >>> d.n_nodes, len(d.triangles), d.nodes[2].tolist(), d.boundary.tolist()
+    (7, 6, [0.0, 0.0, 0.0], [0, 1, 3, 4, 5, 6])
+    """
     h = a / rings
     k = 2 * rings + 3
     t = triangular_net(k, int(np.ceil(k * 2 / np.sqrt(3))) + 1, h)
@@ -250,8 +431,39 @@ def equilateral_disk(rings: int, a: float = 1.0) -> Mesh:
 
 
 def hexagonal_net(n1: int, n2: int, h: float = 1.0) -> Mesh:
-    """A honeycomb of side h (m): the centroids of a triangular net's triangles, joined across its
-    edges."""
+    """Return a honeycomb: the centroids of a triangular net's triangles, joined across its edges.
+
+    The honeycomb is the dual of :func:`triangular_net` (n1, n2, h sqrt 3); its boundary is the
+    nodes of fewer than 3 edges.  It has no triangles or quads.
+
+    Parameters
+    ----------
+    n1, n2 : int
+        The size of the triangular net (nodes per row, rows; at least 2 each).
+    h : float, default 1.0
+        The hexagons' side (m).
+
+    Returns
+    -------
+    Mesh
+        The nodes (z = 0), edges and boundary.
+
+    Raises
+    ------
+    ValueError
+        If n1 or n2 is less than 2 (from :func:`triangular_net`).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.gallery.nets import hexagonal_net
+    >>> m = hexagonal_net(3, 3)
+    >>> m.n_nodes, len(m.edges), m.boundary.tolist()
+    (8, 8, [0, 1, 2, 4, 6, 7])
+    >>> L = np.linalg.norm(m.nodes[m.edges[:, 1]] - m.nodes[m.edges[:, 0]], axis=1)
+    >>> bool(np.allclose(L, 1.0))
+    True
+    """
     t = triangular_net(n1, n2, h * np.sqrt(3))
     c = t.nodes[t.triangles].mean(axis=1)
     te = np.sort(np.concatenate([t.triangles[:, [a, (a + 1) % 3]] for a in range(3)]), axis=1)
@@ -265,9 +477,33 @@ def hexagonal_net(n1: int, n2: int, h: float = 1.0) -> Mesh:
 
 
 def gabriel_edges(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(Gabriel graph edges, Delaunay triangles) of 2-D points: a Delaunay edge is kept when no
-    point lies inside the circle on it as diameter, i.e. when the angles opposite it are all < 90
-    degrees."""
+    """Return the Gabriel graph's edges and the Delaunay triangles of 2-D points.
+
+    A Delaunay edge is kept when no point lies inside the circle on it as diameter, i.e. when the
+    angles opposite it are all < 90 degrees.
+
+    Parameters
+    ----------
+    pts : numpy.ndarray, shape (n, 2)
+        The points (m).
+
+    Returns
+    -------
+    edges : numpy.ndarray, shape (e, 2)
+        The Gabriel graph's edges (int64, i < j, sorted).
+    triangles : numpy.ndarray, shape (t, 3)
+        The Delaunay triangles (scipy's simplices, in its orientation).
+
+    Examples
+    --------
+    The unit square's diagonal is opposite two right angles: it is dropped.
+
+    >>> import numpy as np
+    >>> from weingarten.gallery.nets import gabriel_edges
+    >>> edges, triangles = gabriel_edges(np.array([[0, 0], [1, 0], [0, 1], [1, 1.0]]))
+    >>> edges.tolist(), len(triangles)
+    ([[0, 1], [0, 2], [1, 3], [2, 3]], 2)
+    """
     tri = Delaunay(pts).simplices
     keep = {}
     for t in tri:
@@ -283,10 +519,36 @@ def gabriel_edges(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 def gabriel_net(
     n_points: int, seed: int = 0, extent=((0.0, 1.0), (0.0, 1.0)), boundary_per_side: int = 0
 ) -> Mesh:
-    """Random points (uniform in extent, m) joined by their Gabriel graph (Figure 12).
+    """Return random points joined by their Gabriel graph (Figure 12).
 
-    boundary_per_side points are placed evenly on each side of the rectangle (so that the net has a
-    clean boundary to hold); default about sqrt(n_points)."""
+    Points are placed evenly on each side of the rectangle, so that the net has a clean boundary
+    to hold; they come first and are the boundary.  The random points are uniform in the
+    rectangle's middle 96 % in each direction.
+
+    Parameters
+    ----------
+    n_points : int
+        The number of random points.
+    seed : int, default 0
+        The seed of :func:`numpy.random.default_rng`.
+    extent : tuple, default ((0.0, 1.0), (0.0, 1.0))
+        The rectangle ((x0, x1), (y0, y1)) (m).
+    boundary_per_side : int, default 0
+        The points on each side; 0: max(4, int(sqrt(n_points))).
+
+    Returns
+    -------
+    Mesh
+        The nodes (z = 0), the Gabriel edges, the Delaunay triangles (counter-clockwise) and the
+        boundary.
+
+    Examples
+    --------
+    >>> from weingarten.gallery.nets import gabriel_net
+    >>> g = gabriel_net(5, boundary_per_side=2)
+    >>> g.n_nodes, g.boundary.tolist()
+    (13, [0, 1, 2, 3, 4, 5, 6, 7])
+    """
     rng = np.random.default_rng(seed)
     (x0, x1), (y0, y1) = extent
     m = boundary_per_side or max(4, int(np.sqrt(n_points)))
@@ -313,10 +575,41 @@ def gabriel_net(
 
 
 def ring_net(n_around: int, n_along: int, theta2_max: float = 1.0) -> Mesh:
-    """Rings around the z axis: n_around nodes per ring, n_along rings at theta2 in
-    [-theta2_max, theta2_max] (theta1 = 2 pi k / n_around around); placed on the unit cylinder.
+    """Return rings around the z axis, placed on the unit cylinder.
+
+    For a surface of revolution (the radial solution of (8)): node k of a ring is at theta1 =
+    2 pi k / n_around around, the rings at theta2 (= z) evenly in [-theta2_max, theta2_max].
     Family 0 edges run around (theta1 lines), family 1 along (theta2 lines); the first and last
-    rings are the boundary."""
+    rings are the boundary.
+
+    Parameters
+    ----------
+    n_around : int
+        The nodes per ring (at least 3).
+    n_along : int
+        The rings (at least 3).
+    theta2_max : float, default 1.0
+        The last ring's theta2 (m on the unit cylinder).
+
+    Returns
+    -------
+    Mesh
+        The nodes, edges, quads, triangles (each quad split), boundary, ``uv`` and ``family``.
+
+    Raises
+    ------
+    ValueError
+        If n_around or n_along is less than 3.
+
+    Examples
+    --------
+    >>> from weingarten.gallery.nets import ring_net
+    >>> r = ring_net(4, 3, theta2_max=0.5)
+    >>> r.n_nodes, len(r.edges), len(r.quads), r.boundary.tolist()
+    (12, 20, 8, [0, 1, 2, 3, 8, 9, 10, 11])
+    >>> r.nodes[1].round(6).tolist(), r.uv[1].round(6).tolist()
+    ([0.0, 1.0, -0.5], [1.570796, -0.5])
+    """
     if n_around < 3 or n_along < 3:
         raise ValueError(
             f"ring_net needs n_around >= 3 and n_along >= 3, got {n_around}, {n_along}"
@@ -349,11 +642,42 @@ def ring_net(n_around: int, n_along: int, theta2_max: float = 1.0) -> Mesh:
 
 
 def annulus(n_rings: int, r0: float, a: float) -> Mesh:
-    """A triangulated annulus r0 <= r <= a (m), z = 0: n_rings + 1 concentric rings of spacing h =
-    (a - r0)/n_rings, about 2 pi r / h nodes on ring r, alternate rings turned by half a step
-    (near-equilateral triangles), Delaunay-triangulated, counter-clockwise (normals +z).  ``uv``
-    holds each node's (angle, ring index); the boundary is both rims (ring 0 inside, ring n_rings
-    outside)."""
+    """Return a triangulated annulus r0 <= r <= a, z = 0.
+
+    n_rings + 1 concentric rings of spacing h = (a - r0)/n_rings, about 2 pi r / h nodes (at least
+    6) on ring r, alternate rings turned by half a step (near-equilateral triangles),
+    Delaunay-triangulated, counter-clockwise (normals +z).
+
+    Parameters
+    ----------
+    n_rings : int
+        The number of ring spacings (at least 1).
+    r0 : float
+        The inner radius (m).
+    a : float
+        The outer radius (m).
+
+    Returns
+    -------
+    Mesh
+        The nodes, edges, triangles, the boundary (both rims: ring 0 inside, ring n_rings
+        outside) and ``uv``, each node's (angle (rad), ring index).
+
+    Raises
+    ------
+    ValueError
+        Unless 0 < r0 < a and n_rings >= 1.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.gallery.nets import annulus
+    >>> m = annulus(2, 0.5, 1.0)
+    >>> m.n_nodes, len(m.triangles), len(m.boundary)
+    (57, 76, 38)
+    >>> np.unique(np.linalg.norm(m.nodes, axis=1).round(6)).tolist()
+    [0.5, 0.75, 1.0]
+    """
     if not (0 < r0 < a) or n_rings < 1:
         raise ValueError(
             f"annulus needs 0 < r0 < a and n_rings >= 1, "
@@ -382,7 +706,28 @@ def annulus(n_rings: int, r0: float, a: float) -> Mesh:
 
 
 def disk_film(n_rings: int, a: float = 1.0) -> Mesh:
-    """A triangulated disk of radius a (m): concentric rings, 6 k nodes on ring k; z = 0."""
+    """Return a triangulated disk: concentric rings, 6 k nodes on ring k, z = 0.
+
+    Parameters
+    ----------
+    n_rings : int
+        The number of rings around the centre node.
+    a : float, default 1.0
+        The disk's radius (m).
+
+    Returns
+    -------
+    Mesh
+        The 1 + 3 n_rings (n_rings + 1) nodes, the edges, the Delaunay triangles
+        (counter-clockwise) and the boundary (the nodes at radius a).
+
+    Examples
+    --------
+    >>> from weingarten.gallery.nets import disk_film
+    >>> d = disk_film(2)
+    >>> d.n_nodes, len(d.triangles), len(d.boundary)
+    (19, 24, 12)
+    """
     pts = [[0.0, 0.0]]
     for k in range(1, n_rings + 1):
         m = 6 * k
@@ -395,8 +740,33 @@ def disk_film(n_rings: int, a: float = 1.0) -> Mesh:
 
 
 def icosphere(subdivisions: int = 1, R: float = 1.0) -> Mesh:
-    """A geodesic sphere of radius R (m): outward-oriented triangles ((x_j - x_i) x (x_k - x_i)
-    outward)."""
+    """Return a geodesic sphere: the icosahedron, each triangle split in four per subdivision.
+
+    The new nodes are projected onto the sphere; the triangles are oriented outward
+    ((x_j - x_i) x (x_k - x_i) outward).  There is no boundary.
+
+    Parameters
+    ----------
+    subdivisions : int, default 1
+        The number of subdivisions: 10 4^s + 2 nodes and 20 4^s triangles.
+    R : float, default 1.0
+        The sphere's radius (m).
+
+    Returns
+    -------
+    Mesh
+        The nodes, edges and triangles.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.gallery.nets import icosphere
+    >>> m = icosphere(1, R=2.0)
+    >>> m.n_nodes, len(m.edges), len(m.triangles)
+    (42, 120, 80)
+    >>> bool(np.allclose(np.linalg.norm(m.nodes, axis=1), 2.0))
+    True
+    """
     t = (1 + 5**0.5) / 2
     V = [
         [-1, t, 0],
@@ -470,10 +840,49 @@ def icosphere(subdivisions: int = 1, R: float = 1.0) -> Mesh:
 def tube(
     n_around: int, n_along: int, R: float = 1.0, h: float = 1.0, jitter: float = 0.0, seed: int = 0
 ) -> Mesh:
-    """A cylinder of radius R (m) between the rings z = -h/2 and z = h/2: n_along + 1 rings of
-    n_around nodes, each quad split along the same diagonal; triangles oriented outward.  ``jitter``
-    in [0, 1) moves each node by up to jitter/2 of a spacing around and along at random (the rings'
-    nodes only around): an irregular mesh. The boundary is both rings."""
+    """Return a triangulated cylinder between the rings z = -h/2 and z = h/2 (the catenoid film).
+
+    n_along + 1 rings of n_around nodes, each quad split along the same diagonal; the triangles
+    are oriented outward.  The boundary is both end rings.
+
+    Parameters
+    ----------
+    n_around : int
+        The nodes per ring (at least 3).
+    n_along : int
+        The spacings along the axis (at least 1).
+    R : float, default 1.0
+        The radius (m).
+    h : float, default 1.0
+        The length (m).
+    jitter : float, default 0.0
+        In [0, 1): moves each node by up to jitter/2 of a spacing around and along at random (the
+        end rings' nodes only around): an irregular mesh.
+    seed : int, default 0
+        The seed of :func:`numpy.random.default_rng` for the jitter.
+
+    Returns
+    -------
+    Mesh
+        The nodes, edges, triangles and boundary.
+
+    Raises
+    ------
+    ValueError
+        Unless n_around >= 3, n_along >= 1, 0 <= jitter < 1, R > 0 and h > 0.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.gallery.nets import tube
+    >>> t = tube(6, 2, jitter=0.3)
+    >>> t.n_nodes, len(t.triangles), len(t.boundary)
+    (18, 24, 12)
+    >>> bool(np.allclose(np.hypot(t.nodes[:, 0], t.nodes[:, 1]), 1.0))
+    True
+    >>> sorted(set(t.nodes[t.boundary, 2].tolist()))
+    [-0.5, 0.5]
+    """
     if n_around < 3 or n_along < 1 or not (0 <= jitter < 1) or not (R > 0 and h > 0):
         raise ValueError(
             f"tube needs n_around >= 3, n_along >= 1, 0 <= jitter < 1, R > 0, h > 0; got "

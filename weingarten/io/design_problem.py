@@ -1,5 +1,7 @@
-"""A design problem file (JSON): the net, what may vary, the goals and constraints, the optimiser's
-options (``weingarten design PROBLEM.json --out OUT.vtu``).  Paths in it are relative to the file::
+"""The design problem file (JSON) of ``weingarten design PROBLEM.json --out OUT.vtu``.
+
+A design problem holds the net, what may vary, the goals and constraints, and the optimiser's
+options.  Paths in it are relative to the file::
 
     {
       "net": "arch.json",                a weingarten-net file, or the net object itself, or
@@ -74,6 +76,45 @@ QUANTITIES = {
 
 
 def read(path) -> dict:
+    """Read a design problem file (JSON) into a dict.
+
+    The file is not checked beyond being a JSON object; :func:`build` checks its keys.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The design problem file (JSON; the keys in the module docstring).
+
+    Returns
+    -------
+    dict
+        The file's object, with one more key, ``"_dir"``: the file's directory (absolute, as a
+        string), against which :func:`build` resolves the paths in it.
+
+    Raises
+    ------
+    ValueError
+        If the file does not exist, is not JSON (the message gives the line), or holds something
+        other than a JSON object.
+
+    Examples
+    --------
+    >>> import json, tempfile
+    >>> from pathlib import Path
+    >>> from weingarten.io import design_problem
+    >>> tmp = tempfile.TemporaryDirectory()
+    >>> path = Path(tmp.name) / "problem.json"
+    >>> _ = path.write_text(json.dumps({"net": "arch.json", "goals": [{"kind": "load_path"}]}))
+    >>> d = design_problem.read(path)
+    >>> sorted(d), d["_dir"] == str(path.resolve().parent)
+    (['_dir', 'goals', 'net'], True)
+    >>> _ = path.write_text("[1, 2]")
+    >>> design_problem.read(path)
+    Traceback (most recent call last):
+    ...
+    ValueError: ...: a design problem is a JSON object
+    >>> tmp.cleanup()
+    """
     path = Path(path)
     if not path.is_file():
         raise ValueError(f"{path}: no such file")
@@ -154,8 +195,71 @@ def _quantity(item, where, base):
 
 
 def build(d: dict):
-    """(net, parameters, goals, constraints, options) of a design problem dict (see the module
-    docstring)."""
+    """Build the net, parameters, goals, constraints and options of a design problem dict.
+
+    The dict is that of :func:`read` (or the same keys given directly; see the module docstring).
+    Every key of the problem, of each parameter, goal and constraint is checked.  A goal with
+    ``"minimise": true`` (the default for ``load_path``) becomes a
+    :class:`~weingarten.design.goals.Minimise` (weight sum h); any other a
+    :class:`~weingarten.design.goals.Target` (weight/2 sum (h - target)^2, target 0 by default);
+    the weight is 1 and the name the kind unless given.  A constraint becomes a
+    :class:`~weingarten.design.goals.Bound` (lower <= h <= upper).
+
+    Parameters
+    ----------
+    d : dict
+        The design problem: exactly one of ``"net"`` (a weingarten-net file, relative to
+        ``d["_dir"]``, or the net's dict) and ``"problem"`` (a mesh problem file of
+        :mod:`weingarten.io.relax_problem`), ``"parameters"``, ``"goals"``, and optionally
+        ``"constraints"``, ``"method"``, ``"tol"``, ``"max_iterations"``, ``"out"``; ``"_dir"``
+        (default ``"."``) is the directory of the relative paths.
+
+    Returns
+    -------
+    net : weingarten.net.Net
+        The net to optimise.
+    parameters : list of weingarten.design.parameters.Parameter
+        What may vary, one per item of ``"parameters"`` (``groups`` ``"each"`` by default).
+    goals : list of weingarten.design.goals.Goal
+        The goals (``Minimise`` or ``Target``), one per item of ``"goals"``.
+    constraints : list of weingarten.design.goals.Bound
+        The constraints, one per item of ``"constraints"`` (possibly none).
+    options : dict
+        The optimiser's options given: ``method``, ``tol``, ``max_iterations``.
+
+    Raises
+    ------
+    ValueError
+        For an unknown key (naming the nearest known one), both or neither of ``"net"`` and
+        ``"problem"``, no parameters or no goals, an item that is not an object (a parameter
+        without a ``"field"``), ``groups`` other than ``"shared"``, ``"each"`` or a list, an
+        unknown goal kind, indices that are neither ``"all"`` nor a list, or a goal with both
+        ``"minimise"`` and ``"target"``.
+
+    Examples
+    --------
+    >>> from weingarten.gallery.design_cases import arch
+    >>> from weingarten.io import design_problem
+    >>> d = {
+    ...     "net": arch(5).to_dict(),
+    ...     "parameters": [{"field": "q", "groups": "shared", "lower": -1000, "upper": -0.001}],
+    ...     "goals": [{"kind": "load_path"}, {"kind": "positions", "nodes": [2], "coords": "z",
+    ...                                       "target": [3.0], "weight": 0.5}],
+    ...     "constraints": [{"kind": "forces", "upper": 10.0}],
+    ...     "method": "L-BFGS-B",
+    ... }
+    >>> net, params, goals, constraints, options = design_problem.build(d)
+    >>> net.n_nodes, params[0].field, params[0].groups
+    (5, 'q', 'shared')
+    >>> [(type(g).__name__, g.name, g.weight) for g in goals]
+    [('Minimise', 'load_path', 1.0), ('Target', 'positions', 0.5)]
+    >>> type(constraints[0]).__name__, constraints[0].upper, options
+    ('Bound', 10.0, {'method': 'L-BFGS-B'})
+    >>> design_problem.build({"parameters": [], "goals": []})
+    Traceback (most recent call last):
+    ...
+    ValueError: design problem: give 'net' (a net file or object) or 'problem' ..., one of them
+    """
     check_keys({k: v for k, v in d.items() if k != "_dir"}, KEYS, "design problem: ")
     base = d.get("_dir", ".")
     if ("net" in d) == ("problem" in d):

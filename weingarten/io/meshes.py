@@ -48,10 +48,31 @@ from weingarten.topology import (
 
 @dataclass
 class SurfaceMesh:
-    """vertices (n, 3) m; faces: polygons (each an int64 array of 3 or more vertex indices); lines
-    (m, 2): edges given as such (OBJ ``l`` records, meshio line cells); face_data: per-face
-    attributes by name, (f,) arrays (meshio's cell data of the face cells; an OBJ's ``g`` / ``o``
-    group of each face as ``"group"``, strings)."""
+    """A surface mesh as read from a file: vertices, polygon faces, lines and per-face data.
+
+    Attributes
+    ----------
+    vertices : numpy.ndarray, shape (n, 3)
+        The vertex positions (m: the units of the file).
+    faces : list of numpy.ndarray
+        The faces: polygons, each an int64 array of 3 or more vertex indices, in order.
+    lines : numpy.ndarray, shape (m, 2)
+        Edges given as such (OBJ ``l`` records, meshio line cells), int64; default none.
+    source : str
+        The file the mesh was read from; default ``""``.
+    face_data : dict
+        Per-face attributes by name, (f,) arrays: meshio's cell data of the face cells; an OBJ's
+        ``g`` / ``o`` group of each face as ``"group"`` (strings).  Default empty.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.io.meshes import SurfaceMesh
+    >>> X = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0.0]])
+    >>> mesh = SurfaceMesh(X, [np.array([0, 1, 2, 3])])
+    >>> mesh.n_vertices, mesh.lines.shape, mesh.face_data
+    (4, (0, 2), {})
+    """
 
     vertices: np.ndarray
     faces: list
@@ -61,6 +82,20 @@ class SurfaceMesh:
 
     @property
     def n_vertices(self) -> int:
+        """The number of vertices.
+
+        Returns
+        -------
+        int
+            The number of rows of ``vertices``.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from weingarten.io.meshes import SurfaceMesh
+        >>> SurfaceMesh(np.zeros((5, 3)), []).n_vertices
+        5
+        """
         return len(self.vertices)
 
 
@@ -153,9 +188,61 @@ def _meshio(path: Path) -> SurfaceMesh:
 
 
 def read_mesh(path) -> SurfaceMesh:
-    """Read a surface mesh: ``.obj`` (v, f and l records; quads and n-gons; ``v/vt/vn`` and negative
-    indices), ``.json`` (a COMPAS mesh, through ``compas``), anything else through meshio.
-    ValueError naming the file (and the line) when it cannot be read or holds no surface."""
+    """Read a surface mesh from a file.
+
+    The format follows the suffix: ``.obj`` (``v``, ``f`` and ``l`` records; quads and n-gons;
+    ``v/vt/vn`` and negative indices; ``g`` / ``o`` groups as the face data ``"group"``),
+    ``.json`` (a COMPAS mesh, through ``compas``), anything else through meshio (PLY, OFF, STL,
+    VTU, Gmsh, ...: its triangle, quad and polygon cells are the faces, its line cells the lines,
+    its numeric per-cell data of the faces the face data; 2-D points get z = 0).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The mesh file.
+
+    Returns
+    -------
+    SurfaceMesh
+        The vertices, faces, lines and face data, ``source`` the path.
+
+    Raises
+    ------
+    ValueError
+        Naming the file (and for an OBJ the line) when it does not exist, cannot be read (a
+        malformed record, an index to no vertex, a missing ``compas`` or ``meshio``, cells that
+        are not a surface), is a weingarten net (read it with :func:`~weingarten.net.load_net`),
+        or holds no vertices or no faces and lines.  A ``.json`` file that is not JSON raises
+        :class:`json.JSONDecodeError`, a ValueError.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from weingarten.io.meshes import read_mesh
+    >>> tmp = tempfile.TemporaryDirectory()
+    >>> path = Path(tmp.name) / "roof.obj"
+    >>> _ = path.write_text('''
+    ... v 0 0 0
+    ... v 1 0 0
+    ... v 1 1 0
+    ... v 0 1 0
+    ... g roof
+    ... f 1/1 2/2 3/3 4/4
+    ... l -4 -2
+    ... ''')
+    >>> mesh = read_mesh(path)
+    >>> mesh.n_vertices, [f.tolist() for f in mesh.faces], mesh.lines.tolist()
+    (4, [[0, 1, 2, 3]], [[0, 2]])
+    >>> mesh.face_data["group"].tolist()
+    ['roof']
+    >>> _ = path.write_text("f 1 2 3")
+    >>> read_mesh(path)
+    Traceback (most recent call last):
+    ...
+    ValueError: ...roof.obj, line 1: an index refers to no vertex defined before it ('f 1 2 3')
+    >>> tmp.cleanup()
+    """
     path = Path(path)
     if not path.is_file():
         raise ValueError(f"{path}: no such file")
@@ -177,9 +264,45 @@ def read_mesh(path) -> SurfaceMesh:
 
 
 def face_values(mesh: SurfaceMesh, name: str, value):
-    """Per-face values for ``name`` (film, weight, ...): a number; "attribute:KEY" (the mesh's
-    numeric face data KEY); or a mapping {group: value} over the faces' ``group`` (an OBJ's g / o
-    names), every group named."""
+    """Return the per-face values a problem gives for ``name`` (film, weight, pressure, ...).
+
+    Parameters
+    ----------
+    mesh : SurfaceMesh
+        The mesh whose faces take the values.
+    name : str
+        The quantity's name, for the messages.
+    value : float, str, dict or array_like
+        A number (returned as a float); ``"attribute:KEY"``, the mesh's numeric face data KEY;
+        a mapping ``{group: value}`` over the faces' ``"group"`` (an OBJ's ``g`` / ``o`` names),
+        every group named; or an array (returned as it is).
+
+    Returns
+    -------
+    float or numpy.ndarray, shape (f,)
+        The number, or one float per face.
+
+    Raises
+    ------
+    ValueError
+        For a string other than ``"attribute:KEY"``, an attribute the mesh does not have (naming
+        the nearest one) or that is not numeric, a table on a mesh without groups, or a table
+        that misses a group or names one the mesh does not have.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.io.meshes import SurfaceMesh, face_values
+    >>> X = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0.2]])
+    >>> faces = [np.array(f) for f in ([0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4])]
+    >>> mesh = SurfaceMesh(X, faces, face_data={"group": np.array(["a", "a", "b", "b"], object)})
+    >>> face_values(mesh, "film", 0.5), face_values(mesh, "film", {"a": 1, "b": 2}).tolist()
+    (0.5, [1.0, 1.0, 2.0, 2.0])
+    >>> face_values(mesh, "film", {"a": 1})
+    Traceback (most recent call last):
+    ...
+    ValueError: film: no value for the faces of group 'b' (the groups: a, b)
+    """
     len(mesh.faces)
     if isinstance(value, str):
         kind, _, key = value.partition(":")
@@ -224,8 +347,37 @@ def face_values(mesh: SurfaceMesh, name: str, value):
 
 # ---------------------------------------------------------------------- selections
 def on_plane(X, normal, point, tol: float = 1e-9) -> np.ndarray:
-    """Nodes within tol (relative to the mesh size) of the plane through point with the given
-    normal."""
+    """Return the nodes on a plane, within a tolerance relative to the mesh's size.
+
+    Parameters
+    ----------
+    X : array_like, shape (n, 3)
+        The node positions (m).
+    normal : array_like, shape (3,)
+        The plane's normal (any non-zero length).
+    point : array_like, shape (3,)
+        A point of the plane (m).
+    tol : float, default 1e-9
+        The largest distance from the plane, as a fraction of the largest extent of the nodes'
+        bounding box.
+
+    Returns
+    -------
+    numpy.ndarray, shape (k,)
+        The indices of the nodes on the plane, ascending.
+
+    Raises
+    ------
+    ValueError
+        If the normal is not a non-zero 3-vector.
+
+    Examples
+    --------
+    >>> from weingarten.io.meshes import on_plane
+    >>> X = [[0, 0, 0], [3, 0, 0], [2, 1, 0], [1, 1, 0]]
+    >>> on_plane(X, [0, 1, 0], [0, 1, 0]).tolist()
+    [2, 3]
+    """
     X = np.asarray(X, float)
     n = np.asarray(normal, float)
     if n.shape != (3,) or not np.linalg.norm(n) > 0:
@@ -236,7 +388,34 @@ def on_plane(X, normal, point, tol: float = 1e-9) -> np.ndarray:
 
 
 def in_box(X, lo, hi) -> np.ndarray:
-    """Nodes with lo <= x <= hi in every coordinate (m)."""
+    """Return the nodes inside an axis-aligned box, its faces included.
+
+    Parameters
+    ----------
+    X : array_like, shape (n, 3)
+        The node positions (m).
+    lo : array_like, shape (3,)
+        The box's lowest corner (m).
+    hi : array_like, shape (3,)
+        The box's highest corner (m).
+
+    Returns
+    -------
+    numpy.ndarray, shape (k,)
+        The indices of the nodes with lo <= x <= hi in every coordinate, ascending.
+
+    Raises
+    ------
+    ValueError
+        If ``lo`` or ``hi`` is not a 3-vector.
+
+    Examples
+    --------
+    >>> from weingarten.io.meshes import in_box
+    >>> X = [[0, 0, 0], [3, 0, 0], [2, 1, 0], [1, 1, 0]]
+    >>> in_box(X, [0.5, -1, -1], [2.5, 2, 1]).tolist()
+    [2, 3]
+    """
     X = np.asarray(X, float)
     lo, hi = np.asarray(lo, float), np.asarray(hi, float)
     if lo.shape != (3,) or hi.shape != (3,):
@@ -245,7 +424,32 @@ def in_box(X, lo, hi) -> np.ndarray:
 
 
 def nearest(X, points) -> np.ndarray:
-    """The node nearest to each given point ((k, 3) m), in the order given."""
+    """Return the node nearest to each given point, in the order given.
+
+    Parameters
+    ----------
+    X : array_like, shape (n, 3)
+        The node positions (m).
+    points : array_like, shape (k, 3) or (3,)
+        The points (m); one point may be given as a 3-vector.
+
+    Returns
+    -------
+    numpy.ndarray, shape (k,)
+        The index (int64) of the node nearest to each point.
+
+    Raises
+    ------
+    ValueError
+        If the points are not 3-vectors.
+
+    Examples
+    --------
+    >>> from weingarten.io.meshes import nearest
+    >>> X = [[0, 0, 0], [3, 0, 0], [2, 1, 0], [1, 1, 0]]
+    >>> nearest(X, [[2.9, 0.1, 0], [0, 0.2, 0]]).tolist(), nearest(X, [1, 1, 1]).tolist()
+    ([1, 0], [3])
+    """
     from scipy.spatial import cKDTree
 
     P = np.atleast_2d(np.asarray(points, float))
@@ -265,13 +469,49 @@ def _direction(d, what):
 
 
 def area_load(X, faces, w: float, direction=(0.0, 0.0, -1.0), lumping: str = "equal") -> np.ndarray:
-    """Nodal forces (n, 3) N of a load w (N/m^2) per unit area of the faces along ``direction``
-    (default downwards: own weight).  ``lumping="equal"``: each face's share w A / k on its k
-    vertices (A the area of the triangles joining its sides to its centroid); ``"dual"``: each
-    vertex takes the part of each face nearer to it (the quadrilateral of the vertex, its two side
-    midpoints and the centroid: the tributary area compas_fd's self-weight calculator lumps).  Both
-    sum to w times the area.  Fixed loads at these positions; a film group's ``triangle_weight``
-    follows the geometry instead."""
+    """Return the nodal forces of a load per unit area of the faces.
+
+    These are fixed loads at these positions; a film group's ``triangle_weight`` follows the
+    geometry instead.  Both lumpings sum to w times the area.
+
+    Parameters
+    ----------
+    X : array_like, shape (n, 3)
+        The node positions (m).
+    faces : array_like
+        The faces: an (f, k) integer array or a sequence of vertex-index sequences.
+    w : float
+        The load per unit area (N/m^2).
+    direction : array_like, shape (3,), default (0, 0, -1)
+        The load's direction (normalised; default downwards: own weight).
+    lumping : {"equal", "dual"}, default "equal"
+        ``"equal"``: each face's share w A / k on its k vertices (A the area of the triangles
+        joining its sides to its centroid); ``"dual"``: each vertex takes the part of each face
+        nearer to it (the quadrilateral of the vertex, its two side midpoints and the centroid:
+        the tributary area compas_fd's self-weight calculator lumps).
+
+    Returns
+    -------
+    numpy.ndarray, shape (n, 3)
+        The nodal forces (N).
+
+    Raises
+    ------
+    ValueError
+        If the direction is not a finite, non-zero 3-vector or ``lumping`` is unknown.
+
+    Examples
+    --------
+    A trapezoid of area 2 m^2 under 1 N/m^2:
+
+    >>> from weingarten.io.meshes import area_load
+    >>> X = [[0, 0, 0], [3, 0, 0], [2, 1, 0], [1, 1, 0]]
+    >>> area_load(X, [[0, 1, 2, 3]], 1.0)[:, 2].tolist()
+    [-0.5, -0.5, -0.5, -0.5]
+    >>> F = area_load(X, [[0, 1, 2, 3]], 1.0, lumping="dual")
+    >>> F[:, 2].round(6).tolist(), round(float(F[:, 2].sum()), 6)
+    ([-0.625, -0.625, -0.375, -0.375], -2.0)
+    """
     X = np.asarray(X, float)
     d = _direction(direction, "area_load")
     if lumping not in ("equal", "dual"):
@@ -293,8 +533,36 @@ def area_load(X, faces, w: float, direction=(0.0, 0.0, -1.0), lumping: str = "eq
 
 
 def length_load(X, edges, w: float, direction=(0.0, 0.0, -1.0)) -> np.ndarray:
-    """Nodal forces (n, 3) N of a load w (N/m) per unit length of the given edges ((m, 2)), half on
-    each end."""
+    """Return the nodal forces of a load per unit length of the given edges, half on each end.
+
+    Parameters
+    ----------
+    X : array_like, shape (n, 3)
+        The node positions (m).
+    edges : array_like, shape (m, 2)
+        The loaded edges (node indices).
+    w : float
+        The load per unit length (N/m).
+    direction : array_like, shape (3,), default (0, 0, -1)
+        The load's direction (normalised; default downwards).
+
+    Returns
+    -------
+    numpy.ndarray, shape (n, 3)
+        The nodal forces (N).
+
+    Raises
+    ------
+    ValueError
+        If the direction is not a finite, non-zero 3-vector.
+
+    Examples
+    --------
+    >>> from weingarten.io.meshes import length_load
+    >>> X = [[0, 0, 0], [3, 0, 0], [2, 1, 0], [1, 1, 0]]
+    >>> length_load(X, [[0, 1], [1, 2]], 2.0, direction=(0, -1, 0))[:, 1].round(6).tolist()
+    [-3.0, -4.414214, -1.414214, 0.0]
+    """
     X = np.asarray(X, float)
     e = np.asarray(edges, np.int64).reshape(-1, 2)
     d = _direction(direction, "length_load")

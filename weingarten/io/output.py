@@ -1,7 +1,10 @@
-"""Writing relaxed nets: ``.json`` (the solver's result format plus measured fields), ``.obj``
-(nodes, springs as ``l`` lines, triangles as ``f`` faces) and ``.vtu`` (via meshio, with per-node
-and per-cell data for ParaView).  Every writer goes through a temporary file and a rename, so a
-failed write never leaves a half-written file at the destination."""
+"""Writers of relaxed nets: ``.json``, ``.obj`` and ``.vtu``.
+
+``.json`` holds the solver's result format plus measured fields, ``.obj`` the nodes, springs as
+``l`` lines and triangles as ``f`` faces, and ``.vtu`` (via meshio) per-node and per-cell data for
+ParaView.  Every writer goes through a temporary file and a rename, so a failed write never leaves
+a half-written file at the destination.
+"""
 
 from __future__ import annotations
 
@@ -15,7 +18,35 @@ FORMATS = (".json", ".obj", ".vtu")
 
 
 def result_dict(result, net) -> dict:
-    """The ``weingarten-result`` JSON object of a relax() result (format version 1)."""
+    """Return the ``weingarten-result`` JSON object of a solver's result (format version 1).
+
+    Parameters
+    ----------
+    result : weingarten.result.Result
+        The result of :func:`~weingarten.solvers.relax.relax` (or another solver).
+    net : weingarten.net.Net
+        The net that was solved, stored under ``"net"`` (:meth:`~weingarten.net.Net.to_dict`).
+
+    Returns
+    -------
+    dict
+        JSON-able: ``format``, ``version``, the run's stop (``converged``, ``reason``,
+        ``iterations``, ``seconds``, ``residual``, ...), the state and its fields as lists
+        (``nodes``, ``residuals``, ``reactions``, ``spring_forces``, ...), the groups'
+        ``members`` and the ``net``.
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+    >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0).fix([0, 1, 2, 3])
+    >>> net.loads[4] = [0, 0, -1.0]
+    >>> result = wg.newton(net)
+    >>> from weingarten.io.output import result_dict
+    >>> d = result_dict(result, net)
+    >>> d["format"], d["version"], d["converged"], d["spring_forces"]
+    ('weingarten-result', 1, True, [0.75, 0.75, 0.75, 0.75])
+    """
     r = result
     return {
         "format": "weingarten-result",
@@ -48,8 +79,38 @@ def result_dict(result, net) -> dict:
 
 
 def check_path(path) -> Path:
-    """Refuse an output path before any work is done: an unknown suffix, a directory that does not
-    exist (or is not a directory), or .vtu without meshio."""
+    """Check an output path before any work is done.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The output file: ``.json``, ``.obj`` or ``.vtu``.
+
+    Returns
+    -------
+    pathlib.Path
+        The path.
+
+    Raises
+    ------
+    ValueError
+        For an unknown suffix, a parent directory that does not exist (or is not a directory), a
+        path that is a directory, or ``.vtu`` without meshio.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from weingarten.io.output import check_path
+    >>> tmp = tempfile.TemporaryDirectory()
+    >>> check_path(Path(tmp.name) / "out.json").name
+    'out.json'
+    >>> check_path(Path(tmp.name) / "out.txt")
+    Traceback (most recent call last):
+    ...
+    ValueError: ...out.txt: unknown output format '.txt'; use one of .json, .obj, .vtu
+    >>> tmp.cleanup()
+    """
     path = Path(path)
     suffix = path.suffix.lower()
     if suffix not in FORMATS:
@@ -99,12 +160,69 @@ def write(
     doc=None,
     line_data=None,
 ) -> Path:
-    """Write a net to path (.json, .obj or .vtu by suffix).
+    """Write a net to a file, ``.json``, ``.obj`` or ``.vtu`` by its suffix.
 
-    node_data: {name: (n,) or (n, 3)}; cell_data: {name: (t,) per triangle}; line_data: {name: (s,)
-    per line (spring)}; doc: a JSON-able dict merged into the .json output (e.g. result_dict plus a
-    scene's checks).  In a .vtu a triangle field reads NaN on the lines and a line field NaN on the
-    triangles (a VTU field covers every cell)."""
+    ``.json``: ``doc`` with ``"nodes"`` (unless ``doc`` has them) and ``"fields"``:
+    ``{"node": node_data, "cell": cell_data}``, each flattened, non-finite values as null.
+    ``.obj``: the nodes (``v``, 17 significant digits), the springs (``l``) and the triangles
+    (``f``).  ``.vtu``: the springs as line cells and the triangles as triangle cells (vertex
+    cells when there are neither), ``node_data`` as point data, ``cell_data`` and ``line_data``
+    as cell data, non-finite values as NaN; a VTU field covers every cell, so a triangle field
+    reads NaN on the lines and a line field NaN on the triangles.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The output file.
+    nodes : array_like, shape (n, 3)
+        The node positions (m).
+    springs : array_like, shape (s, 2), optional
+        The lines (node indices); default none.
+    triangles : array_like, shape (t, 3), optional
+        The triangles (node indices); default none.
+    node_data : dict, optional
+        ``{name: (n,) or (n, 3) array}``, per node.
+    cell_data : dict, optional
+        ``{name: (t,) array}``, per triangle.
+    doc : dict, optional
+        A JSON-able dict merged into the ``.json`` output (e.g. :func:`result_dict` plus a
+        scene's checks).
+    line_data : dict, optional
+        ``{name: (s,) array}``, per line (spring); ``.vtu`` only.
+
+    Returns
+    -------
+    pathlib.Path
+        The path written.
+
+    Raises
+    ------
+    ValueError
+        For an unknown suffix, or ``.vtu`` without meshio.
+    OSError
+        If the file cannot be written (the message names the destination).
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from weingarten.io.output import write
+    >>> tmp = tempfile.TemporaryDirectory()
+    >>> X = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]
+    >>> path = write(Path(tmp.name) / "net.obj", X, springs=[[0, 1]], triangles=[[0, 1, 2]])
+    >>> print(path.read_text())
+    # weingarten relaxed net
+    v 0 0 0
+    v 1 0 0
+    v 0 1 0
+    l 1 2
+    f 1 2 3
+    >>> import json
+    >>> path = write(Path(tmp.name) / "net.json", X, node_data={"z": [0.0, 0.5, float("nan")]})
+    >>> json.loads(path.read_text())["fields"]
+    {'node': {'z': [0.0, 0.5, None]}, 'cell': {}}
+    >>> tmp.cleanup()
+    """
     path = Path(path)
     suffix = path.suffix.lower()
     if suffix not in FORMATS:
@@ -172,11 +290,46 @@ def write(
 
 
 def net_fields(net, result) -> tuple:
-    """(line blocks, triangles, node data, line cell data, triangle cell data) of a relaxed net for
-    a .vtu: per node the residual, reaction and load (N, vectors), the fixed flags (0/1 per
-    coordinate) and |residual|; per line element (springs, cables, bars, elastic bars, in that
-    order, one block each) its kind, force (N), length (m) and q = force/length (N/m); per triangle
-    its isotropic stress T (N/m) and area (m^2)."""
+    """Return the fields of a relaxed net for a ``.vtu``: per node, line element and triangle.
+
+    Parameters
+    ----------
+    net : weingarten.net.Net
+        The net that was solved.
+    result : weingarten.result.Result
+        Its result (positions, residuals, reactions, member forces).
+
+    Returns
+    -------
+    blocks : list of numpy.ndarray
+        One (e, 2) block of node indices per kind of line element present: springs, cables,
+        bars, elastic bars, in that order.
+    triangles : numpy.ndarray, shape (t, 3)
+        The net's triangles.
+    node_data : dict
+        Per node: ``residual``, ``reaction`` and ``load`` ((n, 3), N), ``residual_norm``
+        (|residual|, N) and ``fixed`` (0/1 per coordinate, (n, 3)).
+    line_data : dict
+        ``kind`` (0 springs, 1 cables, 2 bars, 3 elastic bars), ``force`` (N, NaN where not
+        known), ``length`` (m) and ``q`` = force/length (N/m): each a list of one array per block.
+    triangle_data : dict
+        Per triangle: ``T``, the isotropic stress (N/m; NaN where not known), and ``area``
+        (m^2); empty without triangles.
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+    >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0).fix([0, 1, 2, 3])
+    >>> net.loads[4] = [0, 0, -1.0]
+    >>> result = wg.newton(net)
+    >>> from weingarten.io.output import net_fields
+    >>> blocks, triangles, node, lines, tris = net_fields(net, result)
+    >>> [b.tolist() for b in blocks], triangles.shape, tris
+    ([[[0, 4], [1, 4], [2, 4], [3, 4]]], (0, 3), {})
+    >>> node["reaction"][0].round(6).tolist(), lines["length"][0].round(6).tolist()
+    ([-0.5, -0.5, 0.25], [0.75, 0.75, 0.75, 0.75])
+    """
     X = result.nodes
     node = {
         "residual": result.residuals,
@@ -221,10 +374,57 @@ def net_fields(net, result) -> tuple:
 
 
 def write_result(path, net, result, extra_node=None) -> Path:
-    """Write a relaxed net: .json (the weingarten-result object), .obj (geometry) or .vtu
-    (net_fields: every per-node and per-element field: each line field is defined on every line
-    cell, each triangle field on every triangle; a VTU field covers every cell, so a line field
-    reads NaN on the triangles and the other way round)."""
+    """Write a relaxed net: ``.json``, ``.obj`` or ``.vtu`` by the path's suffix.
+
+    ``.json``: the weingarten-result object (:func:`result_dict`).  ``.obj``: the geometry (the
+    line elements as ``l`` lines, the triangles as ``f`` faces).  ``.vtu``: every per-node and
+    per-element field of :func:`net_fields` and a point field ``converged`` (1 or 0: meshio's
+    VTU writer drops field data); each line field is defined on every line cell, each triangle
+    field on every triangle; a VTU field covers every cell, so a line field reads NaN on the
+    triangles and the other way round.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The output file (checked by :func:`check_path`).
+    net : weingarten.net.Net
+        The net that was solved.
+    result : weingarten.result.Result
+        Its result.
+    extra_node : dict, optional
+        More point fields for a ``.vtu``, ``{name: (n,) or (n, 3) array}``.
+
+    Returns
+    -------
+    pathlib.Path
+        The path written.
+
+    Raises
+    ------
+    ValueError
+        From :func:`check_path`: an unknown suffix, a missing directory, ``.vtu`` without meshio.
+    OSError
+        If the file cannot be written.
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+    >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0).fix([0, 1, 2, 3])
+    >>> net.loads[4] = [0, 0, -1.0]
+    >>> result = wg.newton(net)
+    >>> import json, tempfile
+    >>> from pathlib import Path
+    >>> from weingarten.io.output import write_result
+    >>> tmp = tempfile.TemporaryDirectory()
+    >>> path = write_result(Path(tmp.name) / "hung.json", net, result)
+    >>> d = json.loads(path.read_text())
+    >>> d["format"], d["converged"], d["nodes"][4]
+    ('weingarten-result', True, [0.5, 0.5, -0.25])
+    >>> print(write_result(Path(tmp.name) / "hung.obj", net, result).read_text().splitlines()[5:7])
+    ['v 0.5 0.5 -0.25', 'l 1 5']
+    >>> tmp.cleanup()
+    """
     path = check_path(path)
     suffix = path.suffix.lower()
     if suffix == ".json":

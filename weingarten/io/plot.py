@@ -1,11 +1,12 @@
-"""Pictures of relaxed nets (matplotlib, PNG and SVG), in the manner of the paper's figures: an
-axonometric view of the surface, shaded by a light so that its relief reads, with axes in metres; a
-plan with its scale in metres; where the true-to-scale relief is shallow, a third view with the
-vertical scale exaggerated (the factor in its title).  The faces are coloured by a measured field,
-whose colour bar names the quantity and its unit (``weingarten.fields``); polylines
-(principal-stress trajectories) are drawn over the surface in two colours of different lightness and
-dash, with a white edge, so that both families and their spacing read on any colour and in
-greyscale.
+"""Pictures of relaxed nets (matplotlib, PNG and SVG), in the manner of the paper's figures.
+
+Each picture has an axonometric view of the surface, shaded by a light so that its relief reads,
+with axes in metres; a plan with its scale in metres; where the true-to-scale relief is shallow, a
+third view with the vertical scale exaggerated (the factor in its title).  The faces are coloured
+by a measured field, whose colour bar names the quantity and its unit (``weingarten.fields``);
+polylines (principal-stress trajectories) are drawn over the surface in two colours of different
+lightness and dash, with a white edge, so that both families and their spacing read on any colour
+and in greyscale.
 """
 
 from __future__ import annotations
@@ -23,17 +24,21 @@ _FLAT = 0.15  # relief / plan extent below which a vertical-exaggeration view is
 
 
 def _shade(X, tri):
-    """Per-face brightness 0.45..1 from the angle to the light (two-sided: both faces of a film are
-    lit)."""
+    """Return the per-face brightness, 0.45..1, from the angle to the light.
+
+    Two-sided: both faces of a film are lit.
+    """
     n = np.cross(X[tri[:, 1]] - X[tri[:, 0]], X[tri[:, 2]] - X[tri[:, 0]])
     n /= np.maximum(np.linalg.norm(n, axis=1), 1e-300)[:, None]
     return 0.45 + 0.55 * np.abs(n @ (_LIGHT / np.linalg.norm(_LIGHT)))
 
 
 def _face_values(field, n_nodes, tri, on=None):
-    """A per-face array from a per-face or per-node field (node values averaged over each face, NaN
-    ignored); ``on`` ('node' or 'cell') settles a field whose length is both the nodes' and the
-    faces'."""
+    """Return a per-face array from a per-face or per-node field.
+
+    Node values are averaged over each face, NaN ignored; ``on`` ('node' or 'cell') settles a
+    field whose length is both the nodes' and the faces'.
+    """
     if field is None:
         return None
     f = np.asarray(field, float)
@@ -85,8 +90,10 @@ def _lines(ax, lines, three_d, scale_z=1.0):
 
 
 def _view3d(ax, X, tri, colours, springs, lines, elev, azim, scale_z=1.0):
-    """The axonometric panel: shaded faces (or nodes), springs, lines on top; true scale unless
-    scale_z != 1."""
+    """Draw the axonometric panel: shaded faces (or nodes), springs, lines on top.
+
+    True scale unless scale_z != 1.
+    """
     from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
 
     Y = X * np.array([1.0, 1.0, scale_z])
@@ -135,8 +142,10 @@ def _view3d(ax, X, tri, colours, springs, lines, elev, azim, scale_z=1.0):
 
 
 def _plan(ax, X, tri, colours, springs, lines):
-    """The plan: faces painted from the lowest up (the top of a closed surface shows), lines over
-    them."""
+    """Draw the plan: faces painted from the lowest up (the top of a closed surface shows).
+
+    The lines are drawn over them.
+    """
     from matplotlib.collections import LineCollection, PolyCollection
 
     if tri is not None:
@@ -162,8 +171,29 @@ def _plan(ax, X, tri, colours, springs, lines):
 
 
 def exaggeration(X) -> float:
-    """The vertical scale factor of the extra view: 1 when the relief is at least 15 % of the plan
-    extent (no extra view), else a round factor (1, 2, 5 x 10^k) that brings it to about a third."""
+    """Return the vertical scale factor of the extra, exaggerated view.
+
+    Parameters
+    ----------
+    X : numpy.ndarray, shape (n, 3)
+        The node positions (m).
+
+    Returns
+    -------
+    float
+        1 when the relief (the range of z) is at least 15 % of the plan extent (the larger range
+        of x and y), or either is zero: no extra view.  Otherwise the largest round factor (1, 2
+        or 5 times a power of 10) that brings the relief to at most a third of the plan extent.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.io.plot import exaggeration
+    >>> exaggeration(np.array([[0, 0, 0], [10, 0, 0], [0, 10, 0.1]]))
+    20.0
+    >>> exaggeration(np.array([[0, 0, 0], [10, 0, 0], [0, 10, 2.0]]))
+    1.0
+    """
     ext = np.ptp(X[:, :2], axis=0).max()
     rel = np.ptp(X[:, 2])
     if ext <= 0 or rel <= 0 or rel >= _FLAT * ext:
@@ -188,12 +218,73 @@ def picture(
     before=None,
     field_on=None,
 ):
-    """Draw the net (nodes in m) and write path (.png or .svg; both when the suffix is omitted): an
-    axonometric view, a plan and, for a shallow net, an exaggerated view.  ``field``: per triangle
-    or per node (``field_on`` 'cell' or 'node' where both have its length), its colour
-    bar labelled ``field_name`` (give the unit: ``quantities.label``); ``lines``: families of
-    polylines, one style each, labelled by ``line_labels``; ``before``: the nodes as built, drawn in
-    plan first (the paper's "before and after relaxation").  Returns the paths."""
+    """Draw a net and write the picture, PNG or SVG (both when the suffix is omitted).
+
+    The panels: an axonometric view (true scale), a plan and, for a shallow net
+    (:func:`exaggeration` > 1), a view with the vertical scale exaggerated; with ``before``, a
+    plan of the net as built comes first (the paper's "before and after relaxation").  Faces are
+    shaded by a light and coloured by ``field`` (a per-node field is averaged over each face,
+    NaN ignored), with a colour bar; without triangles a field colours the nodes, drawn as dots.
+    matplotlib is switched to its Agg backend.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The picture: ``.png`` or ``.svg``, or without either suffix for both (parent
+        directories are made).
+    nodes : array_like, shape (n, 3)
+        The node positions (m).
+    springs : array_like, shape (s, 2), optional
+        Lines drawn between nodes (springs, cables, ...); with triangles they are drawn only
+        when there are at most 4000 of them.
+    triangles : array_like, shape (t, 3), optional
+        The faces.
+    field : array_like, shape (t,) or (n,), optional
+        The colouring field, per triangle or per node.
+    field_name : str, default ""
+        The colour bar's label: give the unit (``weingarten.fields.label``).
+    lines : sequence, default ()
+        Families of polylines (each polyline an (k, 3) array, m), e.g. principal-stress
+        trajectories, one style per family (:data:`LINE_STYLES`), drawn over the surface.
+    title : str, default ""
+        The picture's title (wrapped at 130 characters).
+    elev : float, default 25.0
+        The axonometric view's elevation (degrees).
+    azim : float, default -60.0
+        The axonometric view's azimuth (degrees).
+    line_labels : sequence of str, default ()
+        The legend's label of each family of ``lines``.
+    before : array_like, shape (n, 3), optional
+        The node positions as built (m), drawn in plan first.
+    field_on : {"cell", "node"}, optional
+        Whether ``field`` is per triangle or per node, where the numbers of nodes and triangles
+        are equal; default per triangle then.
+
+    Returns
+    -------
+    list of pathlib.Path
+        The files written.
+
+    Raises
+    ------
+    ValueError
+        If a node has a non-finite coordinate, or, with triangles, the field's length is neither
+        the number of nodes nor that of the triangles.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from weingarten.io.plot import picture
+    >>> tmp = tempfile.TemporaryDirectory()
+    >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, -0.25]]
+    >>> tris = [[0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]]
+    >>> paths = picture(Path(tmp.name) / "hung.svg", X, triangles=tris, field=[1, 2, 3, 4],
+    ...                 field_name="T (N/m)", title="a hung square")
+    >>> [p.name for p in paths], paths[0].stat().st_size > 0
+    (['hung.svg'], True)
+    >>> tmp.cleanup()
+    """
     import matplotlib
 
     matplotlib.use("Agg")

@@ -1,5 +1,6 @@
-"""A problem: a mesh and the rules that make it a net, with the run's options (the CLI's ``--mesh``
-flags and the ``--problem`` file are the same dictionary).
+"""The relaxation problem: a mesh, the rules that make it a net, and the run's options.
+
+The CLI's ``--mesh`` flags and the ``--problem`` file are the same dictionary.
 
 A problem file is TOML (``.toml``) or JSON (``.json``); paths in it are relative to the file::
 
@@ -82,8 +83,49 @@ RULES = ("boundary", "loop", "box", "plane", "nearest", "nodes")
 
 
 def read(path) -> dict:
-    """A problem file as a dict (TOML or JSON by suffix), its mesh path made relative to the file's
-    directory."""
+    """Read a problem file (TOML or JSON, by its suffix) into a dict.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The problem file, ``.toml`` or ``.json`` (the keys in the module docstring).
+
+    Returns
+    -------
+    dict
+        The problem, its keys checked; a relative ``mesh``, ``out`` or ``picture`` path is made
+        relative to the file's directory (the path joined to it).
+
+    Raises
+    ------
+    ValueError
+        If the file does not exist, its suffix is neither ``.toml`` nor ``.json``, it does not
+        parse, it is not a table, or a key is unknown (the message names the nearest known one).
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from weingarten.io import relax_problem
+    >>> tmp = tempfile.TemporaryDirectory()
+    >>> path = Path(tmp.name) / "roof.toml"
+    >>> _ = path.write_text('''
+    ... mesh = "roof.obj"
+    ... q = 2.0
+    ... fix = ["boundary"]
+    ... [relax]
+    ... tol = 1e-9
+    ... ''')
+    >>> d = relax_problem.read(path)
+    >>> d["mesh"] == str(Path(tmp.name) / "roof.obj"), d["q"], d["fix"], d["relax"]
+    (True, 2.0, ['boundary'], {'tol': 1e-09})
+    >>> _ = path.write_text('fixed = ["boundary"]')
+    >>> relax_problem.read(path)
+    Traceback (most recent call last):
+    ...
+    ValueError: ...roof.toml: unknown key 'fixed' (did you mean 'fix'?)
+    >>> tmp.cleanup()
+    """
     path = Path(path)
     if not path.is_file():
         raise ValueError(f"{path}: no such file")
@@ -116,8 +158,51 @@ def _numbers(text, count, rule):
 
 
 def select(rule: str, X, faces, renumber=None) -> np.ndarray:
-    """The nodes a rule names (module docstring); ``renumber[i]``: the net's node of the file's
-    vertex i (-1 where the vertex was dropped, being on no face or line), for ``nodes:``."""
+    """Return the nodes a node rule names.
+
+    The rules (module docstring): ``boundary``, ``loop:K`` (the K-th boundary loop, 0 the
+    longest), ``box:x0,y0,z0,x1,y1,z1``, ``plane:nx,ny,nz,px,py,pz``,
+    ``nearest:x,y,z[;x,y,z...]`` and ``nodes:i,j,...``.
+
+    Parameters
+    ----------
+    rule : str
+        The rule, ``NAME`` or ``NAME:ARGUMENTS``.
+    X : numpy.ndarray, shape (n, 3)
+        The node positions (m).
+    faces : list of array_like
+        The faces (polygons of node indices), for ``boundary`` and ``loop:K``.
+    renumber : numpy.ndarray, shape (v,), optional
+        For ``nodes:``: ``renumber[i]`` is the net's node of the file's vertex i (-1 where the
+        vertex was dropped, being on no face or line); the indices of ``nodes:`` are then the
+        file's.  Default: the indices are the nodes'.
+
+    Returns
+    -------
+    numpy.ndarray, shape (k,)
+        The selected nodes (int64), at least one.
+
+    Raises
+    ------
+    ValueError
+        For an unknown rule (naming the nearest one), malformed arguments, a loop or a node out
+        of range, a ``nodes:`` vertex that was dropped, or a rule that selects no node.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.io.relax_problem import select
+    >>> X = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0.2]])
+    >>> faces = [[0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]]
+    >>> select("boundary", X, faces).tolist(), select("nearest:0.6,0.5,0", X, faces).tolist()
+    ([0, 1, 2, 3], [4])
+    >>> select("box:0,0,0,1,0,0", X, faces).tolist(), select("nodes:0,2", X, faces).tolist()
+    ([0, 1], [0, 2])
+    >>> select("boundry", X, faces)
+    Traceback (most recent call last):
+    ...
+    ValueError: unknown node rule 'boundry' (did you mean 'boundary'?); the rules are ...
+    """
     import difflib
 
     name, _, arg = str(rule).partition(":")
@@ -213,7 +298,65 @@ def _slide(net, nodes, kind, arg, item):
 
 
 def build(d: dict):
-    """(net, relax options) of a problem dict."""
+    """Build the net and the relaxation options of a problem dict.
+
+    The mesh is read (:func:`~weingarten.io.meshes.read_mesh`), the vertices on no face or line
+    dropped and, with ``orient``, the faces oriented consistently; the net is made by
+    :meth:`~weingarten.net.Net.from_mesh` (``springs``, ``q``, ``film``, ``weight``,
+    ``pressure``, ``folds``, ``triangulation``, the mesh's lines).  Then, in this order: the
+    ``fix`` rules (``RULE@xz`` holds only those coordinates), the ``cables`` (``loop:K=T``: the
+    K-th boundary loop as an edge cable of tension T, N), the ``slide`` rules (the nodes moved
+    onto the surface first), the ``point_loads`` (each added to the node nearest to its point)
+    and the ``area_load`` (N/m^2 along -z, lumped at the nodes' positions, a fixed load).
+
+    Parameters
+    ----------
+    d : dict
+        The problem (the keys in the module docstring, as :func:`read` returns them); ``mesh``
+        is required.
+
+    Returns
+    -------
+    net : weingarten.net.Net
+        The net.
+    options : dict
+        The ``[relax]`` table: keyword arguments of :func:`~weingarten.solvers.relax.relax`.
+
+    Raises
+    ------
+    ValueError
+        For an unknown key or ``[relax]`` option, no ``mesh``, a mesh that cannot be read, a
+        ``q`` string other than ``"length:q0"``, coordinates other than x, y, z in a ``fix``
+        rule, a malformed cable, slide or point load, an unknown surface, or a rule that fails
+        (:func:`select`).
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from weingarten.io import relax_problem
+    >>> tmp = tempfile.TemporaryDirectory()
+    >>> mesh = Path(tmp.name) / "square.obj"
+    >>> _ = mesh.write_text('''
+    ... v 0 0 0
+    ... v 1 0 0
+    ... v 1 1 0
+    ... v 0 1 0
+    ... v 0.5 0.5 0.2
+    ... f 1 2 5
+    ... f 2 3 5
+    ... f 3 4 5
+    ... f 4 1 5
+    ... ''')
+    >>> d = {"mesh": str(mesh), "q": 1.0, "fix": ["boundary"],
+    ...      "point_loads": [[0.5, 0.5, 0, 0, 0, -1.0]], "relax": {"tol": 1e-9}}
+    >>> net, options = relax_problem.build(d)
+    >>> net.n_nodes, len(net.springs), net.fixed.all(axis=1).tolist()
+    (5, 8, [True, True, True, True, False])
+    >>> net.loads[4].tolist(), options
+    ([0.0, 0.0, -1.0], {'tol': 1e-09})
+    >>> tmp.cleanup()
+    """
     check_keys(d, KEYS)
     if "mesh" not in d:
         raise ValueError("a problem needs a mesh")
