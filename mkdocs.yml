@@ -57,3 +57,5 @@ nav:
       - Inverse design: api/design.md
       - Files in and out: api/io.md
       - Gallery and command line: api/gallery.md
+      - The paper's scenes: api/scenes.md
+      - The report pipeline: api/report.md

@@ -1,5 +1,7 @@
-"""``weingarten report``: index.md and index.html in its folder (``reports/`` for the full report,
-committed; ``reports/quick/`` for the quick one CI runs), one page to read instead of the code.
+"""``weingarten report``: index.md and index.html, one page to read instead of the code.
+
+The pages go in the report's folder: ``reports/`` for the full report, committed; ``reports/quick/``
+for the quick one CI runs.
 
 Sections: 1 claims (the verification summary and errata), 2 scenes (picture, oracle, measured
 checks), 3 error against run time (work-precision diagrams: iteration error and discretisation error
@@ -48,9 +50,12 @@ ROOT = Path(__file__).resolve().parents[2]  # the repository (weingarten/report/
 
 
 def _any_size_section(d) -> list:
-    """Section 6's tables (benchmarks/bench_any_size.py): every method on the springs grids and the
-    Delaunay net, the catenoid films, the multigrid under refinement and its memory, in one process;
-    each table folded under a line that gives its headline."""
+    """Return section 6's tables of benchmarks/bench_any_size.py as Markdown lines.
+
+    Every method on the springs grids and the Delaunay net, the catenoid films, the multigrid under
+    refinement and its memory, in one process; each table folded under a line that gives its
+    headline.
+    """
     if not d or not d.get("rows"):
         return ["", "No any-size benchmark: run `python benchmarks/bench_any_size.py`."]
     rows = d["rows"]
@@ -192,9 +197,38 @@ def _fmt(v, spec=".3g"):
 
 
 def claims_section(outdir: Path, rerun: bool):
-    """The verification results: outdir/verification.json when present (written by
-    `weingarten verify --report --outdir OUTDIR`), otherwise the claims are run now (and the
-    verification page written beside the report)."""
+    """Return the verification results and their summary.
+
+    Read from outdir/verification.json when present (written by ``weingarten verify --report
+    --outdir OUTDIR``); otherwise, or with ``rerun``, the claims are run now and the verification
+    page written beside the report.
+
+    Parameters
+    ----------
+    outdir : pathlib.Path
+        The report's folder.
+    rerun : bool
+        Whether to run the claims even when outdir/verification.json exists.
+
+    Returns
+    -------
+    results : list of dict
+        The claims' results (:func:`weingarten.report.verification.run`).
+    summary : dict
+        Their :func:`weingarten.report.verification.summary`.
+
+    Examples
+    --------
+    >>> import json, tempfile
+    >>> from pathlib import Path
+    >>> from weingarten.report import assemble, verification
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     path = Path(tmp) / "verification.json"
+    ...     _ = path.write_text(json.dumps(verification.run("LW-P-expanded")))
+    ...     results, summary = assemble.claims_section(Path(tmp), rerun=False)
+    >>> [r["id"] for r in results], summary["by_verdict"]
+    (['LW-P-expanded'], {'erratum': 1})
+    """
     path = outdir / "verification.json"
     if path.exists() and not rerun:
         results = json.loads(path.read_text())
@@ -207,6 +241,45 @@ def claims_section(outdir: Path, rerun: bool):
 def build(
     outdir="reports", quick: bool = True, executor=None, progress=None, rerun_claims: bool = False
 ) -> dict:
+    """Build the report: run its sweeps, draw its figures and write its pages.
+
+    The claims (:func:`claims_section`); every scene, the refinement studies, the work-precision
+    points, the stability cases and the catenoid films as one list of tasks through the executor
+    (:func:`weingarten.report.sweeps.run_tasks`); the figures; the benchmarks' data where
+    ``outdir/benchmarks`` (else the repository's reports/benchmarks) has it; the inverse design
+    (:func:`design_study`); the closed forms against mpmath.  Writes report-data.json, index.md and
+    index.html in outdir and the figures in outdir/figures.
+
+    Parameters
+    ----------
+    outdir : str or pathlib.Path, default 'reports'
+        The report's folder (made if missing).
+    quick : bool, default True
+        The reduced report CI runs (two or three meshes per study, one repeat per timing, fewer
+        tolerances), rather than the full one.
+    executor : concurrent.futures.Executor or None, default None
+        Where the sweeps run; None: a process pool on this machine's cores.
+    progress : bool or None, default None
+        Progress bars and one line per phase; None: on a terminal.
+    rerun_claims : bool, default False
+        Run the claims even when outdir/verification.json exists.
+
+    Returns
+    -------
+    dict
+        The report's data (as written to report-data.json): ``mode``, ``claims``, ``peers``,
+        ``films``, ``direct``, ``any_size``, ``design``, ``numerics``, ``printed_arrangements``,
+        ``scenes``, ``refinement``, ``work_precision``, ``stability``, ``cost_fits``,
+        ``scene_cost``, ``seconds`` and ``environment``.
+
+    Examples
+    --------
+    >>> from weingarten.report import assemble
+    >>> # skipped: the quick report takes minutes (every scene, study, solver and claim)
+    >>> data = assemble.build("reports/quick", quick=True)  # doctest: +SKIP
+    >>> data["mode"]  # doctest: +SKIP
+    'quick'
+    """
     outdir = Path(outdir)
     figdir = outdir / "figures"
     figdir.mkdir(parents=True, exist_ok=True)
@@ -352,7 +425,7 @@ def build(
 
 
 def _full_link(outdir) -> str:
-    """The committed full report, relative to a quick report's folder."""
+    """Return the committed full report's path, relative to a quick report's folder."""
     import os
 
     return os.path.relpath(ROOT / "reports" / "index.html", Path(outdir).resolve()).replace(
@@ -361,7 +434,7 @@ def _full_link(outdir) -> str:
 
 
 def _claim(cid: str) -> str:
-    """A claim's id linking to its row in the verification page."""
+    """Return a claim's id linking to its row in the verification page."""
     return f"[`{cid}`](verification.html#claim-{cid})"
 
 
@@ -370,6 +443,59 @@ def _rel(p, outdir):
 
 
 def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdir) -> str:
+    """Return the report's Markdown: its eight sections and the environment footer.
+
+    1 claims (the summary and the errata), 2 scenes (picture, oracle, certificate, checks), 3 error
+    against run time, 4 convergence under refinement and the soap films, 5 numerical stability and
+    the closed forms against mpmath, 6 cost growth (benchmarks), 7 inverse design, 8 mutation score.
+    Figures are linked relative to outdir.
+
+    Parameters
+    ----------
+    data : dict
+        The report's data (as :func:`build` collects it).
+    results : list of dict
+        The claims' results.
+    studies : list of dict
+        The refinement studies (``scene``, ``param``, ``theory``, ``observed``, ``points``,
+        ``measure``).
+    conv_png : pathlib.Path
+        The convergence figure.
+    wp_pngs : dict
+        {scene: [work-precision figures]}.
+    cost : dict or None
+        The springs-grid benchmark: ``rows``, ``fits``, ``png``.
+    compas : list of dict or None
+        The rows of benchmarks/bench_compas.py.
+    env : dict
+        The environment (:func:`weingarten.report.environment.environment`).
+    outdir : pathlib.Path
+        The report's folder.
+
+    Returns
+    -------
+    str
+        The Markdown (with the contents marker: :func:`weingarten.report.pages.with_contents`).
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from weingarten.report import assemble, verification
+    >>> data = {"mode": "quick", "seconds": 12.0, "claims": verification.summary([]),
+    ...         "scenes": [], "peers": {"installed": [], "missing": []}, "work_precision": [],
+    ...         "stability": [], "films": []}  # an empty report
+    >>> env = {"date": "2026-01-01", "machine": "M", "processor": "P", "cpu_count": 2,
+    ...        "python": "3.11", "packages": {}, "git_revision": "c6da62d"}
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     png = Path(tmp) / "figures" / "convergence.png"
+    ...     md = assemble.markdown(data, [], [], png, {}, None, None, env, Path(tmp))
+    >>> print(md.splitlines()[0])
+    # weingarten: the report
+    >>> [line for line in md.splitlines() if line.startswith("## ")][:4]
+    ['## 1. Claims', '## 2. Scenes', '## 3. Error against run time',
+     '## 4. Convergence under refinement']
+    """
     s = data["claims"]
     out = [
         "# weingarten: the report",
@@ -810,10 +936,36 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
 
 
 def design_study(figdir, quick: bool) -> dict:
-    """Inverse design, run for the report: Liew's arch over a range of vertices (the optimum against
-    the exact discrete and the continuum closed forms), a rise-bounded arch (SLSQP), a shape fit
-    (least squares), and their histories and figures."""
+    """Run the inverse design for the report and draw its figures.
 
+    Liew's arch over a range of vertices (the optimum against the exact discrete and the continuum
+    closed forms), a rise-bounded arch (SLSQP), a shape fit (least squares), and their histories
+    and figures; the alignment of stress and curvature directions on the hanging shell and on a
+    saddle; the linear Weingarten form-finding on patches and spheres.
+
+    Parameters
+    ----------
+    figdir : pathlib.Path
+        The figures' folder.
+    quick : bool
+        Fewer vertices, iterations and meshes (the quick report).
+
+    Returns
+    -------
+    dict
+        ``alignment``, ``alignment_saddle``, ``linear_weingarten``, ``arch`` (the rows without
+        their histories), ``arch_png``, ``arch_fits``, ``history_png``, ``bounded`` (the
+        rise-bounded arch against its closed forms) and ``fit`` (the shape fit).
+
+    Examples
+    --------
+    >>> from pathlib import Path
+    >>> from weingarten.report import assemble
+    >>> # skipped: minutes of optimisation (the arches, the shape fit, two alignments, Appendix D)
+    >>> d = assemble.design_study(Path("reports/quick/figures"), quick=True)  # doctest: +SKIP
+    >>> sorted(d["bounded"])  # doctest: +SKIP
+    ['iterations', 'load_path', 'load_path_closed_form', 'q', 'q_closed_form', 'rise', 'success']
+    """
     nvs = (5, 11, 21, 41, 81) if quick else (5, 11, 21, 41, 81, 161, 321)
     rows = cases.arch_study(nvs)
     png, fits = figures.arch_convergence(rows, figdir / "design-arch.png")
@@ -915,8 +1067,38 @@ def design_study(figdir, quick: bool) -> dict:
 
 
 def lw_section(lw, outdir) -> list[str]:
-    """Section 7's linear Weingarten form-finding: by minimising the residual of 2TH + 2SK + p and
-    by the fold relaxation, on the cap, a skew patch and the sphere."""
+    """Return section 7's linear Weingarten form-finding as Markdown lines.
+
+    By minimising the residual of 2TH + 2SK + p and by the fold relaxation, on the cap, a skew patch
+    and the sphere: the figure, the fitted slopes and a table each for the patches and the spheres.
+
+    Parameters
+    ----------
+    lw : dict or None
+        ``patch`` and ``sphere`` (the studies' rows), ``png`` (the figure) and ``fits``; None: not
+        run.
+    outdir : pathlib.Path
+        The report's folder (the figure is linked relative to it).
+
+    Returns
+    -------
+    list of str
+        The lines (none when not run).
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from weingarten.report.assemble import lw_section
+    >>> lw_section(None, ".")
+    []
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     lw = {"patch": [], "sphere": [], "png": Path(tmp) / "lw.png", "fits": {"cap": 2.0}}
+    ...     lines = lw_section(lw, tmp)
+    >>> lines[0], [line for line in lines if line.startswith("Fitted")]
+    ('### Linear Weingarten form-finding by optimisation (Appendix D)',
+     ['Fitted slopes: cap 2.00.'])
+    """
     if not lw:
         return []
     out = [
@@ -1004,8 +1186,30 @@ def lw_section(lw, outdir) -> list[str]:
 
 
 def design_section(d, outdir) -> list[str]:
-    """Section 7: inverse design (weingarten.design) against the closed forms and, from
-    benchmarks/bench_design.py, against jax_fdm and the cost of a gradient."""
+    """Return section 7, inverse design (weingarten.design), as Markdown lines.
+
+    Against the closed forms and, from benchmarks/bench_design.py, against jax_fdm and the cost of a
+    gradient; the alignment studies and the linear Weingarten form-finding (:func:`lw_section`).
+
+    Parameters
+    ----------
+    d : dict or None
+        What :func:`design_study` returns, with ``bench`` (the benchmark's data or None); None: not
+        run.
+    outdir : pathlib.Path
+        The report's folder (the figures are linked relative to it).
+
+    Returns
+    -------
+    list of str
+        The lines.
+
+    Examples
+    --------
+    >>> from weingarten.report.assemble import design_section
+    >>> design_section(None, ".")
+    ['', '## 7. Inverse design', '', 'Not run.']
+    """
     out = ["", "## 7. Inverse design", ""]
     if not d:
         return out + ["Not run."]
@@ -1240,8 +1444,39 @@ def design_section(d, outdir) -> list[str]:
 
 
 def mutation_section(outdir) -> list[str]:
-    """Section 7 from reports/mutation.json (benchmarks/mutation.py): the score, per target, and
-    every mutant that was not killed with the reason it is equivalent, or listed as a gap."""
+    """Return section 8, the mutation score (benchmarks/mutation.py), as Markdown lines.
+
+    From outdir/mutation.json, else the repository's reports/mutation.json: the score, per target,
+    and every mutant that was not killed with the reason it is equivalent, or listed as a gap.
+
+    Parameters
+    ----------
+    outdir : str or pathlib.Path
+        The report's folder.
+
+    Returns
+    -------
+    list of str
+        The lines (a note when there is no mutation data).
+
+    Examples
+    --------
+    >>> import json, tempfile
+    >>> from pathlib import Path
+    >>> from weingarten.report.assemble import mutation_section
+    >>> mutant = {"id": "m1", "path": "weingarten/net.py", "line": 12, "function": "fix",
+    ...           "status": "survived", "before": "x", "after": "y", "operator": "swap"}
+    >>> d = {"counts": {"killed": 3, "survived": 1, "equivalent": 0, "timeout": 0},
+    ...      "mutants": [{**mutant, "status": "killed"}] * 3 + [mutant], "score": 0.75,
+    ...      "settings": {"targets": ["weingarten/net.py"], "workers": 2}, "seconds": 60.0}
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     _ = (Path(tmp) / "mutation.json").write_text(json.dumps(d))
+    ...     lines = mutation_section(tmp)
+    >>> lines[1], "score **75.0 %**" in lines[3]
+    ('## 8. Mutation score', True)
+    >>> lines[7]
+    '| `weingarten/net.py` | 4 | 3 | 1 | 0 |'
+    """
     path = Path(outdir) / "mutation.json"
     path = path if path.exists() else ROOT / "reports" / "mutation.json"
     out = ["", "## 8. Mutation score", ""]
@@ -1292,6 +1527,25 @@ def mutation_section(outdir) -> list[str]:
 
 
 def to_html(md: str) -> str:
-    """The report page: weingarten.report.pages renders the Markdown (tables, MathML formulas,
-    anchors, contents)."""
+    r"""Return the report page: weingarten.report.pages renders the Markdown.
+
+    Tables, MathML formulas, anchors, contents; the title 'weingarten: the report'.
+
+    Parameters
+    ----------
+    md : str
+        The report's Markdown (:func:`markdown`).
+
+    Returns
+    -------
+    str
+        The HTML page.
+
+    Examples
+    --------
+    >>> from weingarten.report.assemble import to_html
+    >>> page = to_html("# weingarten: the report\n\nText.\n")
+    >>> "<title>weingarten: the report</title>" in page, '<h1 id="weingarten-the-report">' in page
+    (True, True)
+    """
     return html_page(md, "weingarten: the report")

@@ -1,6 +1,9 @@
-"""Plots of sweep data (matplotlib, PNG): convergence under refinement, work-precision diagrams and
-cost growth.  Functions take the JSON-ready records of weingarten.report.sweeps and a path; failed
-runs are drawn as marked points (a cross at the top of the axis), never dropped."""
+"""Plots of sweep data (matplotlib, PNG): convergence, work-precision diagrams and cost growth.
+
+Functions take the JSON-ready records of weingarten.report.sweeps and a path; failed runs are drawn
+as marked points (a cross at the top of the axis), never dropped.  Each writes its PNG (making its
+folder) and returns the path.
+"""
 
 from __future__ import annotations
 
@@ -19,10 +22,38 @@ def _plt():
 
 
 def log_ticks(lo: float, hi: float) -> tuple[list[float], list[str]]:
-    """Ticks and labels for a log axis from lo to hi that are distinct and few: the decades where
-    the range holds two or more, else 1-2-5 of each decade, else 1..9, else (a range inside one such
-    step) three evenly spaced values, each labelled with as many significant digits as it takes to
-    tell them apart."""
+    """Return ticks and labels for a log axis from lo to hi that are distinct and few.
+
+    The decades where the range holds two or more (at most 8: every k-th decade over a wide range),
+    else 1-2-5 of each decade, else 1..9, else (a range inside one such step) three evenly spaced
+    values (geometrically), each labelled with as many significant digits as it takes to tell them
+    apart.
+
+    Parameters
+    ----------
+    lo, hi : float
+        The axis' limits, 0 < lo < hi.
+
+    Returns
+    -------
+    ticks : list of float
+        The ticks.
+    labels : list of str
+        Their labels ('2e-3', '0.5', '20'); both lists empty for limits that are not finite,
+        positive and increasing.
+
+    Examples
+    --------
+    >>> from weingarten.report.figures import log_ticks
+    >>> log_ticks(1e-6, 1e-2)
+    ([1e-06, 1e-05, 0.0001, 0.001, 0.01], ['1e-6', '1e-5', '1e-4', '1e-3', '0.01'])
+    >>> log_ticks(0.15, 0.9)
+    ([0.2, 0.5], ['0.2', '0.5'])
+    >>> log_ticks(2.1, 2.9)[1]
+    ['2.3', '2.5', '2.7']
+    >>> log_ticks(-1.0, 2.0)
+    ([], [])
+    """
     lo, hi = float(lo), float(hi)
     if not (np.isfinite(lo) and np.isfinite(hi) and 0 < lo < hi):
         return [], []
@@ -74,8 +105,10 @@ def _tidy(ax):
 
 
 def _finish(plt, fig, ax, path, xlabel, ylabel, title, legend_size=7) -> Path:
-    """Labels, grid, legend, tidy log ticks and title; write the PNG (making its folder) and close
-    the figure. ax may be a list of axes (the labels are then lists too)."""
+    """Set labels, grid, legend, tidy log ticks and title; write the PNG and close the figure.
+
+    The PNG's folder is made.  ax may be a list of axes (the labels are then lists too).
+    """
     axes = ax if isinstance(ax, (list, tuple)) else [ax]
     xl = xlabel if isinstance(xlabel, (list, tuple)) else [xlabel] * len(axes)
     yl = ylabel if isinstance(ylabel, (list, tuple)) else [ylabel] * len(axes)
@@ -100,7 +133,36 @@ def _finish(plt, fig, ax, path, xlabel, ylabel, title, legend_size=7) -> Path:
 
 
 def convergence(studies: list[dict], path) -> Path:
-    """Log error against log h for every refinement study, with its fitted order in the legend."""
+    """Plot log error against log h for every refinement study, its fitted order in the legend.
+
+    Only the ok points with a finite positive error are drawn (a study with fewer than two is left
+    out); failed points are marked x.
+
+    Parameters
+    ----------
+    studies : list of dict
+        The studies: ``scene``, ``observed`` (the fitted order), ``theory`` (or None) and
+        ``points``, each with ``ok``, ``h`` and ``error``.
+    path : str or pathlib.Path
+        The PNG to write.
+
+    Returns
+    -------
+    pathlib.Path
+        The PNG.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from weingarten.report.figures import convergence
+    >>> pts = [{"ok": True, "h": 0.1, "error": 0.01}, {"ok": True, "h": 0.05, "error": 0.0025}]
+    >>> study = {"scene": "demo", "observed": 2.0, "theory": 2.0, "points": pts}
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     png = convergence([study], Path(tmp) / "convergence.png")
+    ...     png.name, png.stat().st_size > 0
+    ('convergence.png', True)
+    """
     plt = _plt()
     fig, ax = plt.subplots(figsize=(7, 5))
     for st in studies:
@@ -127,10 +189,45 @@ def convergence(studies: list[dict], path) -> Path:
 
 
 def work_precision(points: list[dict], scene: str, path, key: str = "iteration_error") -> Path:
-    """Error (key) against wall time, one line per (solver, mesh), log-log.  A line joins its points
-    in the order of the tolerance (each point is the minimum over the repeats, the horizontal bar
-    spans the repeats' minimum to maximum: timing noise shows as a bar, not as a zigzag); failed
-    runs are marked x at the top and counted in the title."""
+    """Plot the error (key) against wall time, one line per (solver, mesh), log-log.
+
+    A line joins its points in the order of the tolerance (each point is the minimum over the
+    repeats, the horizontal bar spans the repeats' minimum to maximum: timing noise shows as a bar,
+    not as a zigzag); failed runs are marked x at the top and counted in the title.  For the
+    iteration error the certificate's bound is drawn beside it (open markers, dotted).  One colour
+    per solver, one marker and line style per mesh.
+
+    Parameters
+    ----------
+    points : list of dict
+        Records of :func:`weingarten.report.sweeps.work_precision_point`: ``scene``, ``solver``,
+        ``nodes``, ``ok``, ``tol``, ``seconds``, ``repeat_seconds``, the key and ``error_bound``.
+    scene : str
+        The scene whose points are drawn.
+    path : str or pathlib.Path
+        The PNG to write.
+    key : {'iteration_error', 'discretisation_error'}, default 'iteration_error'
+        The error drawn.
+
+    Returns
+    -------
+    pathlib.Path
+        The PNG.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from weingarten.report.figures import work_precision
+    >>> pts = [{"scene": "demo", "solver": "newton", "nodes": 24, "ok": True, "tol": tol,
+    ...         "seconds": s, "repeat_seconds": [s, 1.2 * s], "iteration_error": e,
+    ...         "error_bound": 2 * e} for tol, s, e in ((1e-4, 0.01, 1e-5), (1e-8, 0.02, 1e-9))]
+    >>> pts.append({"scene": "demo", "solver": "newton", "nodes": 24, "ok": False, "tol": 1e-12,
+    ...             "seconds": 0.05})
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     work_precision(pts, "demo", Path(tmp) / "wp.png").name
+    'wp.png'
+    """
     plt = _plt()
     fig, ax = plt.subplots(figsize=(7, 5))
     pts = [p for p in points if p["scene"] == scene]
@@ -208,8 +305,40 @@ def work_precision(points: list[dict], scene: str, path, key: str = "iteration_e
 
 
 def cost_growth(rows: list[dict], path) -> tuple[Path, dict]:
-    """Time against nodes (springs grid benchmark) and, on a panel of its own, the relaxation's
-    memory where it was measured, with fitted exponents."""
+    """Plot time against nodes (springs grid benchmark) and the relaxation's memory, log-log.
+
+    The memory on a panel of its own where it was measured (two rows or more), each series with its
+    fitted exponent; failed rows are left out.
+
+    Parameters
+    ----------
+    rows : list of dict
+        The benchmark's rows: ``nodes``, ``seconds``, ``nested_seconds``, ``direct_seconds`` (s)
+        and ``relax_traced_peak_mb``.
+    path : str or pathlib.Path
+        The PNG to write.
+
+    Returns
+    -------
+    png : pathlib.Path
+        The PNG.
+    fits : dict
+        The fitted exponents: ``seconds``, ``nested_seconds``, ``direct_seconds``, ``memory``
+        (those with two points or more).
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from weingarten.report.figures import cost_growth
+    >>> rows = [{"nodes": n, "seconds": 1e-4 * n, "nested_seconds": 2e-4 * n,
+    ...          "direct_seconds": 1e-6 * n**1.5, "relax_traced_peak_mb": 1e-3 * n}
+    ...         for n in (100, 400, 1600)]
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     png, fits = cost_growth(rows, Path(tmp) / "cost.png")
+    >>> {k: round(v, 6) for k, v in fits.items()}
+    {'seconds': 1.0, 'nested_seconds': 1.0, 'direct_seconds': 1.5, 'memory': 1.0}
+    """
     plt = _plt()
     rows = [r for r in rows if "failed" not in r]
     n = np.array([r["nodes"] for r in rows], float)
@@ -256,9 +385,39 @@ def cost_growth(rows: list[dict], path) -> tuple[Path, dict]:
 
 
 def scene_cost(studies: list[dict], path) -> tuple[Path, dict]:
-    """Relaxation time (and, on its own panel, peak memory where it was measured: the full report)
-    against nodes along each refinement study, log-log, with the fitted exponents; scenes without a
-    relaxation (built by quadrature) are left out."""
+    """Plot relaxation time against nodes along each refinement study, log-log, with exponents.
+
+    The peak memory goes on its own panel where it was measured (the full report); scenes without a
+    relaxation (built by quadrature) are left out, as are studies with fewer than two relaxed
+    points.
+
+    Parameters
+    ----------
+    studies : list of dict
+        The refinement studies: ``scene`` and ``points``, each with ``ok``, ``nodes``,
+        ``relax_seconds`` and ``peak_mb`` (or None).
+    path : str or pathlib.Path
+        The PNG to write.
+
+    Returns
+    -------
+    png : pathlib.Path
+        The PNG.
+    fits : dict
+        {scene: {"time": exponent, "memory": exponent (when measured)}}.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from weingarten.report.figures import scene_cost
+    >>> pts = [{"ok": True, "nodes": n, "relax_seconds": 1e-3 * n**1.5, "peak_mb": None}
+    ...        for n in (100, 400, 1600)]
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     png, fits = scene_cost([{"scene": "demo", "points": pts}], Path(tmp) / "cost.png")
+    >>> round(fits["demo"]["time"], 6)
+    1.5
+    """
     plt = _plt()
     series = []
     for k, st in enumerate(studies):
@@ -308,9 +467,38 @@ def scene_cost(studies: list[dict], path) -> tuple[Path, dict]:
 
 
 def arch_convergence(rows: list[dict], path) -> tuple[Path, dict]:
-    """Liew's arch (benchmarks/bench_design.py): |error| of the optimum's rise and load path against
-    the continuum closed forms, against the number of segments N, log-log, per lumping of the load,
-    with fitted slopes."""
+    """Plot Liew's arch's errors against the number of segments N, log-log, with fitted slopes.
+
+    The |error| of the optimum's rise and load path against the continuum closed forms
+    (benchmarks/bench_design.py), per lumping of the load ('consistent' and 'jax_fdm').
+
+    Parameters
+    ----------
+    rows : list of dict
+        The optimisations: ``lumping``, ``nv`` (the vertices, N + 1), ``rise_error`` and
+        ``load_path_error``.
+    path : str or pathlib.Path
+        The PNG to write.
+
+    Returns
+    -------
+    png : pathlib.Path
+        The PNG.
+    fits : dict
+        {"lumping rise" or "lumping load path": slope} of each lumping with two rows or more.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from weingarten.report.figures import arch_convergence
+    >>> rows = [{"lumping": "consistent", "nv": nv, "rise_error": 1.0 / (nv - 1) ** 2,
+    ...          "load_path_error": 2.0 / (nv - 1) ** 2} for nv in (5, 11, 21)]
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     png, fits = arch_convergence(rows, Path(tmp) / "arch.png")
+    >>> {k: round(v, 6) for k, v in fits.items()}
+    {'consistent rise': -2.0, 'consistent load path': -2.0}
+    """
     plt = _plt()
     fig, ax = plt.subplots(figsize=(7, 5))
     fits = {}
@@ -348,8 +536,33 @@ def arch_convergence(rows: list[dict], path) -> tuple[Path, dict]:
 
 
 def design_history(histories: dict, path) -> Path:
-    """Optimiser histories (weingarten.design DesignResult.history): objective minus its final
-    value (left) and the projected gradient norm (right) against the iteration, log scale."""
+    """Plot optimiser histories against the iteration, log scale.
+
+    The objective minus its smallest value (left) and the projected gradient norm (right) of each
+    history (weingarten.design DesignResult.history); zeros are not drawn.
+
+    Parameters
+    ----------
+    histories : dict
+        {name: {"objective": sequence, "gradient_norm": sequence}}.
+    path : str or pathlib.Path
+        The PNG to write.
+
+    Returns
+    -------
+    pathlib.Path
+        The PNG.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from weingarten.report.figures import design_history
+    >>> h = {"demo": {"objective": [3.0, 2.0, 1.5, 1.0], "gradient_norm": [1.0, 0.1, 0.01, 1e-3]}}
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     design_history(h, Path(tmp) / "history.png").name
+    'history.png'
+    """
     plt = _plt()
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
     for name, h in histories.items():
@@ -376,9 +589,39 @@ def design_history(histories: dict, path) -> Path:
 
 
 def angle_histogram(before: dict, after: dict, path) -> Path:
-    """Area-weighted distribution of the angle between principal stress and principal curvature
-    directions (degrees), before and after the optimisation
-    (weingarten.gallery.design_cases.alignment_study)."""
+    """Plot the area-weighted distribution of the angle between stress and curvature directions.
+
+    The angle between principal stress and principal curvature directions (degrees, 0 to 45 in
+    2.5-degree bins), before and after the optimisation
+    (weingarten.gallery.design_cases.alignment_study); undefined (NaN) angles are left out.
+
+    Parameters
+    ----------
+    before, after : dict
+        ``phi`` (rad) and ``area`` (m^2) per triangle, ``mean_deg`` and ``p90_deg`` (the legend's
+        area-weighted mean and 90th percentile, degrees).
+    path : str or pathlib.Path
+        The PNG to write.
+
+    Returns
+    -------
+    pathlib.Path
+        The PNG.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> import numpy as np
+    >>> from pathlib import Path
+    >>> from weingarten.report.figures import angle_histogram
+    >>> b = {"phi": np.radians([10.0, 20.0, 30.0]), "area": [1.0, 1.0, 2.0], "mean_deg": 22.5,
+    ...      "p90_deg": 30.0}
+    >>> a = {"phi": np.radians([1.0, 2.0, 5.0]), "area": [1.0, 1.0, 2.0], "mean_deg": 3.25,
+    ...      "p90_deg": 5.0}
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     angle_histogram(b, a, Path(tmp) / "angles.png").name
+    'angles.png'
+    """
     plt = _plt()
     fig, ax = plt.subplots(figsize=(7, 4.5))
     bins = np.linspace(0, 45, 19)
@@ -407,10 +650,45 @@ def angle_histogram(before: dict, after: dict, path) -> Path:
 
 
 def lw_convergence(patch: list[dict], sphere: list[dict], path) -> tuple[Path, dict]:
-    """Appendix D's form-finding two ways (weingarten.gallery.design_cases.lw_study,
-    lw_sphere_study): errors against the grid spacing h, log-log, with fitted slopes: the cap's
+    """Plot Appendix D's form-finding two ways: errors against the grid spacing h, log-log.
+
+    From weingarten.gallery.design_cases.lw_study and lw_sphere_study, with fitted slopes: the cap's
     distance to its sphere (optimised and relaxed), the difference between the two (cap and skew
-    patch) and the sphere's pressure error."""
+    patch) and the sphere's pressure error (optimised and relaxed).  A series with fewer than two
+    positive errors is left out.
+
+    Parameters
+    ----------
+    patch : list of dict
+        The patches: ``boundary`` ('cap' or 'skew'), ``h``, ``lw_error``, ``relax_error`` (the
+        cap's, m) and ``difference`` (m).
+    sphere : list of dict
+        The spheres: ``h``, ``lw_error`` and, where relaxed, ``relax_error`` (relative pressure
+        errors).
+    path : str or pathlib.Path
+        The PNG to write.
+
+    Returns
+    -------
+    png : pathlib.Path
+        The PNG.
+    fits : dict
+        {series label: slope}.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from weingarten.report.figures import lw_convergence
+    >>> patch = [{"boundary": "cap", "h": h, "lw_error": h**2, "relax_error": 2 * h**2,
+    ...           "difference": h**2} for h in (0.25, 0.125)]
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     png, fits = lw_convergence(patch, [], Path(tmp) / "lw.png")
+    >>> [round(v, 6) for v in fits.values()]
+    [2.0, 2.0, 2.0]
+    >>> list(fits)[0]
+    'cap, optimised: distance to the sphere (m)'
+    """
     plt = _plt()
     fig, ax = plt.subplots(figsize=(7, 5))
     fits = {}

@@ -1,6 +1,7 @@
-"""Numerics of the generated closed forms: float64 against mpmath at 50 digits, on ordinary inputs
-and near each form's singular or cancelling regime (kappa_I -> kappa_II, T^2 -> 2Sp, a -> 0, r -> 0
-at large theta2, a needle triangle, ...).
+"""Numerics of the generated closed forms: float64 against mpmath at 50 digits.
+
+On ordinary inputs and near each form's singular or cancelling regime (kappa_I -> kappa_II, T^2 ->
+2Sp, a -> 0, r -> 0 at large theta2, a needle triangle, ...).
 
 For each point: the relative error of the float64 function (the generated numba code, evaluated
 exactly as the solver evaluates it) against the same sympy expression evaluated by mpmath at 50
@@ -24,8 +25,10 @@ EPS = float(np.finfo(float).eps)
 
 
 def _points(name, args):
-    """(label, {arg name: value}) points for a closed form: ordinary, scaled and near its singular
-    regimes."""
+    """Return the (label, {arg name: value}) points for a closed form.
+
+    Ordinary, scaled and near its singular regimes.
+    """
     import zlib
 
     rng = np.random.default_rng(zlib.crc32(name.encode()))
@@ -149,8 +152,34 @@ def _points(name, args):
 
 
 def accuracy(dps: int = 50) -> list[dict]:
-    """One record per (closed form, point, output): float64, the 50-digit value, relative error,
-    condition."""
+    """Return one record per (closed form, point, output): float64 against mpmath.
+
+    Each generated closed form (as the solver evaluates it) at its points (ordinary, inputs scaled
+    by 1e-6 and 1e6, near its singular or cancelling regimes), against the same sympy expression
+    evaluated by mpmath at the same (exactly converted) inputs; cond = sum_i |x_i df/dx_i| / |f|
+    from the expression's derivatives.
+
+    Parameters
+    ----------
+    dps : int, default 50
+        The working digits of mpmath.
+
+    Returns
+    -------
+    list of dict
+        ``form``, ``point`` (its label), ``output`` (the index of the form's output), ``float64``,
+        ``mpmath``, ``error`` (relative), ``condition`` and ``error_over_cond_eps``; a point where
+        float64 raised, or whose value is complex or beyond float64's range, has ``error`` inf or
+        None and a ``note``.
+
+    Examples
+    --------
+    >>> from weingarten.report.numerics import accuracy
+    >>> # skipped: about a minute (every closed form at every point, mpmath at 50 digits)
+    >>> rows = accuracy()  # doctest: +SKIP
+    >>> sorted(rows[0])  # doctest: +SKIP
+    ['condition', 'error', 'error_over_cond_eps', 'float64', 'form', 'mpmath', 'output', 'point']
+    """
     from derivations.export import closed_forms
 
     out = []
@@ -239,10 +268,28 @@ def accuracy(dps: int = 50) -> list[dict]:
 
 
 def printed_arrangements() -> list[dict]:
-    """The two printed arrangements that lose more than their conditioning, against the generated
-    ones at the points that show the loss (mpmath at 50 digits as the reference): a_22 of (3) at
-    inputs x 1e6, and r of (8), U cosh t + W sinh t, at W = -U, t = 30 (r = U e^-30: the printed sum
-    cancels to its last digit)."""
+    """Return the two printed arrangements that lose more than their conditioning.
+
+    Each against the generated one at the point that shows the loss (mpmath at 50 digits as the
+    reference): a_22 of (3) at inputs x 1e6, and r of (8), U cosh t + W sinh t, at W = -U, t = 30
+    (r = U e^-30: the printed sum cancels to its last digit).
+
+    Returns
+    -------
+    list of dict
+        ``form``, ``printed``, ``point``, ``printed_error``, ``generated_error`` (relative) and the
+        ``claim`` proving the rearrangement; for a_22 also ``condition`` and
+        ``printed_over_cond_eps``.
+
+    Examples
+    --------
+    >>> from weingarten.report.numerics import printed_arrangements
+    >>> a22, r = printed_arrangements()
+    >>> a22["form"], bool(a22["printed_error"] > 1e-12 > a22["generated_error"])
+    ('lw_a22', True)
+    >>> r["claim"], r["printed_error"], bool(r["generated_error"] < 1e-15)
+    ('unloaded-radial-stable-form', 1.0, True)
+    """
     out = []
     kI, T, S, p, L = 1.2e6, 0.9e6, 1.7e6, 1.1e6, 1.4e6
     kII = -(T * kI + p) / (2 * S * kI + T)

@@ -1,7 +1,8 @@
-"""Markdown to a self-contained HTML page: markdown-it-py (CommonMark plus tables) renders both
-reports, so tables, code and headings come out the same in the .md and the .html; ``$...$`` formulas
-become MathML at build time (latex2mathml), which Chromium and Firefox render natively, so a page
-needs no network and no script.
+"""Markdown to a self-contained HTML page, formulas as MathML.
+
+markdown-it-py (CommonMark plus tables) renders both reports, so tables, code and headings come out
+the same in the .md and the .html; ``$...$`` formulas become MathML at build time (latex2mathml),
+which Chromium and Firefox render natively, so a page needs no network and no script.
 
     html = pages.html_page(markdown_text, title="weingarten: the report")
 
@@ -43,8 +44,26 @@ footer{margin-top:3em;font-size:12px;color:#555;border-top:1px solid #ccc;paddin
 
 
 def cell(text) -> str:
-    """Plain text for a Markdown table cell: one line; pipes, emphasis stars, dollars (no stray
-    formula) and tag openers escaped."""
+    r"""Return plain text for a Markdown table cell.
+
+    One line; pipes, emphasis stars, dollars (no stray formula) and tag openers escaped.
+
+    Parameters
+    ----------
+    text : object
+        The text (``str`` of it).
+
+    Returns
+    -------
+    str
+        The cell's text.
+
+    Examples
+    --------
+    >>> from weingarten.report.pages import cell
+    >>> print(cell("a | b, *c*, $x$ <br>\nnext line"))
+    a \| b, \*c\*, \$x\$ &lt;br> next line
+    """
     return (
         str(text)
         .replace("\n", " ")
@@ -56,19 +75,71 @@ def cell(text) -> str:
 
 
 def cell_math(tex) -> str:
-    """A formula for a Markdown table cell: $...$ on one line with the table's pipes escaped
-    (LaTeX's | comes back inside the formula), or nothing."""
+    r"""Return a formula for a Markdown table cell.
+
+    $...$ on one line with the table's pipes escaped (LaTeX's | comes back inside the formula), or
+    nothing.
+
+    Parameters
+    ----------
+    tex : str or None
+        The formula (LaTeX), or None or empty for none.
+
+    Returns
+    -------
+    str
+        ``$tex$``, or the empty string.
+
+    Examples
+    --------
+    >>> from weingarten.report.pages import cell_math
+    >>> print(cell_math("|x| = 1"))
+    $\|x\| = 1$
+    >>> cell_math(None)
+    ''
+    """
     return "$" + str(tex).replace("\n", " ").replace("|", "\\|") + "$" if tex else ""
 
 
 def cell_code(text) -> str:
-    """A code span for a Markdown table cell (only the table's pipes are escaped inside it)."""
+    r"""Return a code span for a Markdown table cell.
+
+    One line; backticks inside become ' and only the table's pipes are escaped.
+
+    Parameters
+    ----------
+    text : object
+        The code (``str`` of it).
+
+    Returns
+    -------
+    str
+        The code span.
+
+    Examples
+    --------
+    >>> from weingarten.report.pages import cell_code
+    >>> print(cell_code("a | `b`"))
+    `a \| 'b'`
+    """
     return "`" + str(text).replace("\n", " ").replace("`", "'").replace("|", "\\|") + "`"
 
 
 def require():
-    """Raise at once (before a long run) when the page renderer's packages are missing, naming the
-    extra."""
+    """Raise at once (before a long run) when the page renderer's packages are missing.
+
+    The packages are markdown-it-py, mdit-py-plugins and latex2mathml (the ``report`` extra).
+
+    Raises
+    ------
+    ImportError
+        When one of them is not installed; the message names the extra to install.
+
+    Examples
+    --------
+    >>> from weingarten.report.pages import require
+    >>> require()  # installed here: nothing happens
+    """
     try:
         import latex2mathml  # noqa: F401
         import markdown_it  # noqa: F401
@@ -85,16 +156,61 @@ def _missing(exc):
 
 
 def slug(text: str) -> str:
-    """GitHub's heading anchor: lower case, punctuation dropped (hyphens and underscores kept),
-    spaces to '-'."""
+    """Return GitHub's anchor of a heading.
+
+    Lower case, punctuation dropped (hyphens and underscores kept), spaces to '-'.
+
+    Parameters
+    ----------
+    text : str
+        The heading's text.
+
+    Returns
+    -------
+    str
+        The anchor.
+
+    Examples
+    --------
+    >>> from weingarten.report.pages import slug
+    >>> slug("2. Scenes: (8) & more_x")
+    '2-scenes-8--more_x'
+    """
     return re.sub(r"[^\w\- ]", "", text.strip().lower()).replace(" ", "-")
 
 
 def split_formula(tex: str) -> list[str]:
-    """A long formula cut at its top-level relations (before '=', '<', '\\le',
-    '\\Leftrightarrow', ...) and spaces ('\\quad', ',\\ ', ':\\ '): the pieces, each balanced in
-    braces and \\left/\\right, render one after the other and the line may break between them.
-    Short formulas come back whole."""
+    r"""Return a long formula cut at its top-level relations and spaces.
+
+    The cuts fall before the relations ('=', '<', '\le', '\Leftrightarrow', ...) and after the
+    spaces ('\quad', ',\ ', ':\ '): the pieces, each balanced in braces and \left/\right, render one
+    after the other and the line may break between them.  A piece still too long is cut before its
+    top-level + and - as well.  Short formulas (up to 60 characters) come back whole.
+
+    Parameters
+    ----------
+    tex : str
+        The formula (LaTeX).
+
+    Returns
+    -------
+    list of str
+        The pieces, in order (joined, the formula).
+
+    Examples
+    --------
+    >>> from weingarten.report.pages import split_formula
+    >>> split_formula(r"a + b \le c")
+    ['a + b \\le c']
+    >>> tex = (r"\sigma^{11} + \sigma^{22} = \frac{2 T}{\kappa_I - \kappa_{II}} \quad"
+    ...        r" \text{and}\ P = T^2")
+    >>> for piece in split_formula(tex):
+    ...     print(piece)
+    \sigma^{11} + \sigma^{22}
+    = \frac{2 T}{\kappa_I - \kappa_{II}} \quad
+     \text{and}\ P
+    = T^2
+    """
     if len(tex) <= _WIDE:
         return [tex]
     cuts, depth, i = [], 0, 0
@@ -142,8 +258,11 @@ def split_formula(tex: str) -> list[str]:
 
 
 def _split_sums(tex: str) -> list[str]:
-    """A piece cut before each + or - outside braces, parentheses and \\left..\\right (not a leading
-    sign, not an exponent's or a subscript's), into parts of at least 20 characters."""
+    r"""Return a piece cut before each + or - outside braces, parentheses and \left..\right.
+
+    Not before a leading sign, nor an exponent's or a subscript's; into parts of at least 20
+    characters.
+    """
     cuts, depth, i = [], 0, 0
     while i < len(tex):
         c = tex[i]
@@ -177,8 +296,11 @@ def _split_sums(tex: str) -> list[str]:
 
 
 def _text_runs(tex: str) -> list[tuple[bool, str]]:
-    """A formula cut into (is_text, piece): the top-level \\text{...} groups longer than a few words
-    become plain text (which wraps; MathML's mtext does not), the rest stays LaTeX."""
+    r"""Return a formula cut into (is_text, piece).
+
+    The top-level \text{...} groups longer than a few words become plain text (which wraps;
+    MathML's mtext does not), the rest stays LaTeX.
+    """
     out, i, start = [], 0, 0
     for m in re.finditer(r"\\text\{", tex):
         if m.start() < i:
@@ -200,21 +322,54 @@ def _text_runs(tex: str) -> list[tuple[bool, str]]:
 
 
 def _depth(tex: str) -> int:
-    """Brace, \\left/\\right and \\begin/\\end depth at the end of tex (escaped braces ignored)."""
+    r"""Return the brace, \left/\right and \begin/\end depth at the end of tex.
+
+    Escaped braces are ignored.
+    """
     t = re.sub(r"\\[{}]", "", tex)
     opened = len(re.findall(r"\\(?:left|begin)\b", t)) - len(re.findall(r"\\(?:right|end)\b", t))
     return t.count("{") - t.count("}") + opened
 
 
 def _plain(text: str) -> str:
-    """LaTeX text-mode escapes as the characters they stand for."""
+    """Return LaTeX text-mode escapes as the characters they stand for."""
     return re.sub(r"\\([%_&$#{}])", r"\1", text).replace("~", "\u00a0")
 
 
 def mathml(tex: str, display: bool = False) -> str:
-    """One formula as MathML (a span of class 'formula' holding one math element per piece of
-    split_formula), or, where latex2mathml cannot convert it, as LaTeX source in a code element of
-    class 'tex-failed'."""
+    r"""Return one formula as MathML.
+
+    A span (a div when displayed) of class 'formula' holding one math element per piece of
+    :func:`split_formula` (a displayed formula is not split), long \text{...} groups as plain text
+    in spans of class 'mtext'; a formula of words only becomes math elements of a few words each,
+    so that it wraps.  Where latex2mathml cannot convert it, the LaTeX source in a code element of
+    class 'tex-failed'.
+
+    Parameters
+    ----------
+    tex : str
+        The formula (LaTeX).
+    display : bool, default False
+        A displayed (block) formula rather than an inline one.
+
+    Returns
+    -------
+    str
+        The HTML.
+
+    Raises
+    ------
+    ImportError
+        When latex2mathml is not installed.
+
+    Examples
+    --------
+    >>> from weingarten.report.pages import mathml
+    >>> print(mathml("x^2"))
+    <span class='formula' data-tex='x^2'><math display="inline">...<msup>...</math></span>
+    >>> print(mathml(r"\frac{"))
+    <code class='tex-failed'>\frac{</code>
+    """
     try:
         from latex2mathml.converter import convert
     except ImportError as exc:  # pragma: no cover - an install without the extra
@@ -271,7 +426,25 @@ def _parser():
 
 
 def headings(md_text: str) -> list[tuple[int, str, str]]:
-    """(level, plain text, anchor) of every heading, as the HTML page will have them."""
+    r"""Return the (level, plain text, anchor) of every heading, as the HTML page will have them.
+
+    Parameters
+    ----------
+    md_text : str
+        The Markdown.
+
+    Returns
+    -------
+    list of tuple
+        (level, text, anchor) of each heading, in order.
+
+    Examples
+    --------
+    >>> from weingarten.report.pages import headings
+    >>> headings("# The report\n\n## 2. Scenes\n\ntext\n\n### `catenoid`\n")
+    [(1, 'The report', 'the-report'), (2, '2. Scenes', '2-scenes'),
+     (3, 'catenoid', 'catenoid')]
+    """
     tokens = _parser().parse(md_text)
     out = []
     for k, t in enumerate(tokens):
@@ -284,9 +457,42 @@ def headings(md_text: str) -> list[tuple[int, str, str]]:
 
 
 def with_contents(md_text: str, levels=(2, 3)) -> str:
-    """Replace the CONTENTS marker by a table of contents: one item per section (level levels[0])
-    with its subsections (level levels[1]: every scene, every errata kind) as links on the same
-    line."""
+    r"""Replace the CONTENTS marker by a table of contents.
+
+    One item per section (level levels[0]) with its subsections (level levels[1]: every scene,
+    every errata kind) as links on the same line, in a ``<nav class='contents'>``.
+
+    Parameters
+    ----------
+    md_text : str
+        The Markdown.
+    levels : tuple of int, default (2, 3)
+        The heading levels of the sections and of their subsections.
+
+    Returns
+    -------
+    str
+        The Markdown with its contents (unchanged without the marker).
+
+    Examples
+    --------
+    >>> from weingarten.report.pages import CONTENTS, with_contents
+    >>> md = f"# Report\n\n{CONTENTS}\n\n## One\n\n### A\n\n### B\n\n## Two\n"
+    >>> print(with_contents(md))
+    # Report
+    <BLANKLINE>
+    <nav class='contents'>
+    <BLANKLINE>
+    **Contents**
+    <BLANKLINE>
+    - [One](#one): [A](#a), [B](#b)
+    - [Two](#two)
+    <BLANKLINE>
+    </nav>
+    <BLANKLINE>
+    ## One
+    ...
+    """
     if CONTENTS not in md_text:
         return md_text
     items = []
@@ -302,8 +508,31 @@ def with_contents(md_text: str, levels=(2, 3)) -> str:
 
 
 def details(summary: str, body: list[str], open_: bool = False) -> list[str]:
-    """Markdown lines of a folded block (HTML <details>, which GitHub renders too): the one-line
-    summary stays visible, the body (Markdown: a table, paragraphs) opens on click."""
+    """Return the Markdown lines of a folded block (HTML <details>, which GitHub renders too).
+
+    The one-line summary stays visible, the body (Markdown: a table, paragraphs) opens on click.
+
+    Parameters
+    ----------
+    summary : str
+        The summary line (plain text, escaped).
+    body : list of str
+        The body's Markdown lines.
+    open_ : bool, default False
+        Whether the block starts open.
+
+    Returns
+    -------
+    list of str
+        The lines.
+
+    Examples
+    --------
+    >>> from weingarten.report.pages import details
+    >>> details("3 checks pass", ["| a |", "|---|", "| 1 |"])
+    ['<details><summary>3 checks pass</summary>', '', '| a |', '|---|', '| 1 |', '',
+     '</details>', '']
+    """
     return (
         [f"<details{' open' if open_ else ''}><summary>{html.escape(summary)}</summary>", ""]
         + list(body)
@@ -312,8 +541,41 @@ def details(summary: str, body: list[str], open_: bool = False) -> list[str]:
 
 
 def html_page(md_text: str, title: str) -> str:
-    """The whole page: the Markdown rendered, the CSS inline, the environment footer (the Markdown
-    after its last horizontal rule) in a <footer id='environment'>."""
+    r"""Return the whole page: the Markdown rendered, the CSS inline, the environment footer.
+
+    The contents marker is replaced first (:func:`with_contents`); the footer is the Markdown after
+    its last horizontal rule, in a <footer id='environment'>.
+
+    Parameters
+    ----------
+    md_text : str
+        The Markdown.
+    title : str
+        The page's title.
+
+    Returns
+    -------
+    str
+        The HTML page.
+
+    Raises
+    ------
+    ImportError
+        When the renderer's packages are missing (:func:`require`).
+
+    Examples
+    --------
+    >>> from weingarten.report.pages import html_page
+    >>> page = html_page("# T\n\nSome $x^2$.\n\n---\n*Environment:* here.\n", "a title")
+    >>> page.startswith("<!DOCTYPE html>"), "<title>a title</title>" in page
+    (True, True)
+    >>> print(page[page.index("<h1"):])
+    <h1 id="t">T</h1>
+    <p>Some <span class="math inline"><span class='formula' data-tex='x^2'>...</span></span>.</p>
+    <BLANKLINE>
+    <footer id='environment'><em>Environment:</em> here.</footer>
+    </body></html>
+    """
     md_text = with_contents(md_text)
     body, sep, foot = md_text.rpartition("\n---\n")
     if not sep:

@@ -30,8 +30,19 @@ from weingarten.solvers.relax import relax
 
 # --------------------------------------------------------------- the refinement studies (section 4)
 def refinements() -> list:
-    """(scene name, Refinement) of every scene that declares a refinement study, in the registry's
-    order."""
+    """Return the (scene name, Refinement) of every scene that declares a refinement study.
+
+    Returns
+    -------
+    list of tuple
+        (name, :class:`weingarten.scenes.Refinement`), in the registry's order.
+
+    Examples
+    --------
+    >>> from weingarten.report.sweeps import refinements
+    >>> [name for name, ref in refinements()][:4]
+    ['catenoid', 'rhombi', 'soap-weight', 'weingarten-sphere']
+    """
     return [
         (name, scenes.get(name).refinement)
         for name in scenes.names()
@@ -51,9 +62,36 @@ FILM_CASES = (
 
 
 def film_point(h_over_R: float, jitter: float, n_around: int) -> dict:
-    """One run of the catenoid film (scene catenoid-film, default settings) at a ring separation and
-    mesh: its area and neck-radius errors against the catenoid (or, beyond h/R = 1.3255, how the run
-    stopped)."""
+    """Run the catenoid film at a ring separation and mesh, and return its errors as a record.
+
+    The scene catenoid-film at its default settings (R = 1 m) with n_along = n_around // 6 (at
+    least 1): its area and neck-radius errors against the catenoid; beyond h/R = 1.3255 (no
+    catenoid) the bare film is relaxed to 1e-11 and how it stopped is recorded, ok only when it
+    diverged reporting that the film pinches.  A failed run is recorded, never raised.
+
+    Parameters
+    ----------
+    h_over_R : float
+        The rings' separation over their radius.
+    jitter : float
+        Random node offsets, a fraction of a spacing.
+    n_around : int
+        Nodes around each ring.
+
+    Returns
+    -------
+    dict
+        ``h_over_R``, ``jitter``, ``n_around``, ``n_along``, ``converged``, ``iterations``,
+        ``reason``, ``ok``, ``seconds``; with a catenoid also ``area_error``, ``neck_error`` and
+        ``h`` = 1 / n_around; ``error`` when the run raised.
+
+    Examples
+    --------
+    >>> from weingarten.report.sweeps import film_point
+    >>> rec = film_point(1.0, 0.0, 6)
+    >>> rec["ok"], rec["n_along"], round(rec["area_error"], 6)
+    (True, 1, 0.001369)
+    """
     t0 = time.perf_counter()
     rec = {
         "h_over_R": h_over_R,
@@ -101,10 +139,38 @@ def film_point(h_over_R: float, jitter: float, n_around: int) -> dict:
 
 
 def refinement_point(scene: str, value, memory: bool = False) -> dict:
-    """One level of a scene's refinement study (``Scene.refinement``): the error measured by the
-    check it names, the scene's mesh size h, its nodes and the time of its relaxation (section 6's
-    cost growth); with ``memory``, a second, untimed run under tracemalloc gives the peak of the
-    numpy allocations of build + relax (MB)."""
+    """Run one level of a scene's refinement study (``Scene.refinement``) and return its record.
+
+    The error measured by the check it names, the scene's mesh size h, its nodes and the time of
+    its relaxation (section 6's cost growth); with ``memory``, a second, untimed run under
+    tracemalloc gives the peak of the numpy allocations of build + relax (MB).  A failed run is
+    recorded (``ok`` False, its reason), never raised.
+
+    Parameters
+    ----------
+    scene : str
+        The scene's name.
+    value : int or float
+        The refined parameter's value at this level.
+    memory : bool, default False
+        Whether to measure the peak memory too.
+
+    Returns
+    -------
+    dict
+        ``scene``, ``param``, ``value``, ``h``, ``error``, ``measure`` (the check's name), ``ok``
+        (the relaxation converged), ``reason``, ``seconds``, ``nodes``, ``relax_seconds``,
+        ``iterations`` and ``peak_mb`` (None without ``memory``).
+
+    Examples
+    --------
+    >>> from weingarten.report.sweeps import refinement_point
+    >>> rec = refinement_point("weingarten-sphere", 1)
+    >>> rec["ok"], rec["param"], rec["h"], rec["nodes"], rec["measure"]
+    (True, 'subdivisions', 0.5, 42, '|p - (2T/R - 2S/R^2)| / p')
+    >>> refinement_point("cone", 24)["reason"]
+    "ValueError: scene 'cone' has no refinement study"
+    """
     t0 = time.perf_counter()
     param = None
     try:
@@ -162,9 +228,35 @@ def refinement_point(scene: str, value, memory: bool = False) -> dict:
 
 
 def scene_point(scene: str, picture_dir: str | None = None) -> dict:
-    """A scene at its default parameters: the checks, the relaxation summary, its certificate
-    (weingarten.certify: the error bound and the stability verdict) and a picture (PNG) in
-    picture_dir."""
+    """Run a scene at its default parameters and return its record.
+
+    The checks, the relaxation summary, its certificate (weingarten.certify: the error bound and
+    the stability verdict) and a picture (PNG) in picture_dir.  A failed run is recorded (``ok``
+    False, its reason and traceback), never raised.
+
+    Parameters
+    ----------
+    scene : str
+        The scene's name.
+    picture_dir : str or None, default None
+        Where to write ``scene-NAME.png``; None: no picture.
+
+    Returns
+    -------
+    dict
+        :meth:`weingarten.scenes.SceneRun.as_dict` with the scene's ``oracle`` and ``summary``,
+        when relaxed its ``certificate`` (``bound``, ``stable``, ``negative``, ``zero``,
+        ``lambda_min``, ``note``) and the ``picture``'s path.
+
+    Examples
+    --------
+    >>> from weingarten.report.sweeps import scene_point
+    >>> d = scene_point("cone")
+    >>> d["ok"], d["certificate"]["stable"], d["oracle"]
+    (True, True, '(8), (9)')
+    >>> scene_point("cones")["ok"]
+    False
+    """
     t0 = time.perf_counter()
     try:
         run = scenes.run(scene)
@@ -199,10 +291,12 @@ def scene_point(scene: str, picture_dir: str | None = None) -> dict:
 
 # ------------------------------------------------------------------ work-precision (section 3)
 def _timed(fn, repeats, warm_up=True, times=None):
-    """(minimum wall time of ``repeats`` calls, the last result, the warm-up's time or None): one
-    untimed warm-up first (it compiles and fills caches: its time includes the JIT compile when
+    """Return (minimum wall time of ``repeats`` calls, the last result, the warm-up's time or None).
+
+    One untimed warm-up first (it compiles and fills caches: its time includes the JIT compile when
     numba's cache is cold). Every repeat's time is appended to ``times`` when given (the spread the
-    work-precision plots draw)."""
+    work-precision plots draw).
+    """
     first = None
     times = [] if times is None else times
     if warm_up:
@@ -221,13 +315,48 @@ def _timed(fn, repeats, warm_up=True, times=None):
 def work_precision_point(
     scene: str, params: dict, solver: str, tol: float, repeats: int = 3
 ) -> dict:
-    """One (scene, mesh, solver, tolerance) point: wall time (min of repeats after a warm-up), the
-    iteration error against the exact discrete solution and the discretisation error against the
-    continuum closed form (when the scene has one), and for the relaxation and Newton the
-    certificate's error bound (what a user without the exact solution is told; ``error_bound``, with
-    the 2-norm error it bounds, ``bounded_error``).  solver: 'dr-kinetic', 'dr-viscous', 'newton',
-    'direct', and the peers 'compas-dr', 'compas-fd' (weingarten.peers; springs-only scenes, when
-    the bench extra is installed)."""
+    """Time one (scene, mesh, solver, tolerance) point and return its errors as a record.
+
+    Wall time (min of repeats after a warm-up; the peers without one), the iteration error against
+    the exact discrete solution (the scene's ``exact``, else the direct solve of a linear net, else
+    Newton to 1e-14) and the discretisation error against the continuum closed form (when the scene
+    has one), and for the relaxation and Newton the certificate's error bound (what a user without
+    the exact solution is told; ``error_bound``, with the 2-norm error it bounds,
+    ``bounded_error``); errors relative to the net's size.  A failed run is recorded, never raised.
+
+    Parameters
+    ----------
+    scene : str
+        The scene's name.
+    params : dict
+        The scene's parameters (the mesh).
+    solver : {'dr-kinetic', 'dr-viscous', 'newton', 'direct', 'compas-dr', 'compas-fd'}
+        The solver; the peers 'compas-dr', 'compas-fd' (weingarten.peers) for springs-only scenes,
+        when the bench extra is installed.
+    tol : float
+        The stopping tolerance (ignored by 'direct' and 'compas-fd').
+    repeats : int, default 3
+        The timed repeats.
+
+    Returns
+    -------
+    dict
+        ``scene``, ``params``, ``solver``, ``tol``, ``ok``, ``reason``, ``repeat_seconds``,
+        ``seconds``, ``iterations``, ``residual``, ``nodes``, ``iteration_error``, and where they
+        apply ``first_seconds`` (the warm-up's), ``error_bound``, ``bounded_error`` and
+        ``discretisation_error``.
+
+    Examples
+    --------
+    >>> from weingarten.report.sweeps import work_precision_point
+    >>> mesh = {"n_around": 6, "n_along": 4}
+    >>> rec = work_precision_point("catenoid", mesh, "direct", 0.0, repeats=1)
+    >>> rec["ok"], rec["nodes"], bool(rec["iteration_error"] < 1e-12)
+    (True, 24, True)
+    >>> rec = work_precision_point("catenoid", mesh, "newton", 1e-10, repeats=1)
+    >>> rec["ok"], bool(rec["error_bound"] < 1e-10), round(rec["discretisation_error"], 6)
+    (True, True, 0.013604)
+    """
     rec = {
         "scene": scene,
         "params": params,
@@ -364,11 +493,37 @@ TOLERANCES = {
 
 # ----------------------------------------------------------- a refinement study of the largest nets
 def size_point(n: int, method: str = "multilevel", tol: float = 1e-10) -> dict:
-    """One level of a refinement study of large nets, built and solved inside the worker that runs
-    it (the net never crosses the wire: a record of figures comes back): the n x n springs-only grid
-    on [-1, 1]^2 held on the saddle z = x^2 - y^2, whose exact discrete equilibrium is x, y, x^2 -
-    y^2 at the nodes (the second differences of x^2 are exact), solved by relax(method=...); its
-    error against that, the time, the iterations and which process ran it (pid, host)."""
+    """Build and solve one level of a refinement study of large nets, and return its record.
+
+    The net is built and solved inside the worker that runs it (the net never crosses the wire: a
+    record of figures comes back): the n x n springs-only grid on [-1, 1]^2 held on the saddle z =
+    x^2 - y^2, whose exact discrete equilibrium is x, y, x^2 - y^2 at the nodes (the second
+    differences of x^2 are exact), solved by relax(method=...); its error against that, the time,
+    the iterations and which process ran it (pid, host).  A failed run is recorded, never raised.
+
+    Parameters
+    ----------
+    n : int
+        Grid nodes per side.
+    method : str, default 'multilevel'
+        The method of :func:`weingarten.solvers.relax.relax`.
+    tol : float, default 1e-10
+        The residual tolerance.
+
+    Returns
+    -------
+    dict
+        ``n``, ``method``, ``tol``, ``pid``, ``host``, ``ok``, ``nodes``, ``springs``, ``solver``,
+        ``iterations``, ``residual``, ``converged``, ``error`` (m), ``solve_seconds`` and
+        ``seconds``; ``reason`` when it raised.
+
+    Examples
+    --------
+    >>> from weingarten.report.sweeps import size_point
+    >>> rec = size_point(5, method="dr")
+    >>> rec["ok"], rec["nodes"], rec["springs"], bool(rec["error"] < 1e-9)
+    (True, 25, 40, True)
+    """
     import socket
 
     rec = {
@@ -412,9 +567,36 @@ def size_study(
     executor: Executor | None = None,
     progress: bool | None = None,
 ):
-    """size_point at each size, spread over the executor's workers (a process pool here, or a dask
-    cluster's ``client.get_executor()``: each worker builds and holds its own net, so the largest
-    nets need no more memory on the caller than their records)."""
+    """Run :func:`size_point` at each size, spread over the executor's workers.
+
+    A process pool here, or a dask cluster's ``client.get_executor()``: each worker builds and holds
+    its own net, so the largest nets need no more memory on the caller than their records.
+
+    Parameters
+    ----------
+    sizes : iterable of int
+        The grid sizes n.
+    method : str, default 'multilevel'
+        The method of :func:`weingarten.solvers.relax.relax`.
+    executor : concurrent.futures.Executor or None, default None
+        Where to run; None: a process pool on this machine's cores (:func:`default_executor`).
+    progress : bool or None, default None
+        A progress bar; None: on a terminal.
+
+    Returns
+    -------
+    list of dict
+        The records of :func:`size_point`, in the order of the sizes.
+
+    Examples
+    --------
+    >>> from concurrent.futures import ThreadPoolExecutor
+    >>> from weingarten.report.sweeps import size_study
+    >>> with ThreadPoolExecutor(2) as ex:
+    ...     recs = size_study([5, 9], method="dr", executor=ex, progress=False)
+    >>> [(r["n"], r["nodes"], r["ok"]) for r in recs]
+    [(5, 25, True), (9, 81, True)]
+    """
     return run_tasks(
         [(size_point, {"n": int(n), "method": method}) for n in sizes],
         executor=executor,
@@ -425,14 +607,62 @@ def size_study(
 
 # ------------------------------------------------------------------ running
 def default_executor(workers: int | None = None) -> Executor:
+    """Return a process pool for the sweeps.
+
+    Parameters
+    ----------
+    workers : int or None, default None
+        Its processes; None: this machine's cores.
+
+    Returns
+    -------
+    concurrent.futures.ProcessPoolExecutor
+        The pool (the caller shuts it down).
+
+    Examples
+    --------
+    >>> from weingarten.report.sweeps import default_executor
+    >>> ex = default_executor(1)
+    >>> type(ex).__name__
+    'ProcessPoolExecutor'
+    >>> ex.shutdown()
+    """
     return ProcessPoolExecutor(max_workers=workers or os.cpu_count() or 1)
 
 
 def run_tasks(
     tasks, executor: Executor | None = None, progress: bool | None = None, desc: str = "sweep"
 ):
-    """Run [(function, kwargs), ...] through the executor (functions of this module: they pickle by
-    reference); results in task order.  A progress bar (tqdm) on a terminal."""
+    """Run [(function, kwargs), ...] through the executor; return the results in task order.
+
+    The functions are this module's (they pickle by reference); a progress bar (tqdm) on a
+    terminal.  An executor made here is shut down afterwards; one passed in is left running.
+
+    Parameters
+    ----------
+    tasks : list of tuple
+        (function, keyword arguments) of each task.
+    executor : concurrent.futures.Executor or None, default None
+        Where to run; None: :func:`default_executor`.
+    progress : bool or None, default None
+        A progress bar; None: when stderr is a terminal.
+    desc : str, default 'sweep'
+        The progress bar's label.
+
+    Returns
+    -------
+    list
+        Each task's result.
+
+    Examples
+    --------
+    >>> from concurrent.futures import ThreadPoolExecutor
+    >>> from weingarten.report.sweeps import run_tasks, size_point
+    >>> with ThreadPoolExecutor(1) as ex:
+    ...     out = run_tasks([(size_point, {"n": 5, "method": "dr"})], executor=ex, progress=False)
+    >>> out[0]["converged"]
+    True
+    """
     import sys
 
     own = executor is None
@@ -464,8 +694,10 @@ def _saddle_grid(n=41):
 
 
 def _against_direct(m, net, parameters):
-    """Relax a springs-only grid (its boundary on a saddle, fixed) and hold it to the direct sparse
-    solve."""
+    """Relax a springs-only grid (its boundary fixed on a saddle), with the direct sparse solve.
+
+    Returns (net, result, the direct solve's positions, 'direct', parameters).
+    """
     b = m.boundary
     L = float(np.ptp(net.nodes[:, 0]))
     net.nodes[b, 2] = (net.nodes[b, 0] ** 2 - net.nodes[b, 1] ** 2) / L
@@ -518,8 +750,10 @@ def _against_newton(net, parameters):
 
 
 def _near_degenerate():
-    """The hanging shell with one column of cells squashed to 1e-3 of its width (aspect
-    ratio ~1e3)."""
+    """Build the hanging shell with one column of cells squashed to 1e-3 of its width.
+
+    The cells' aspect ratio is ~1e3; held to the Newton reference.
+    """
     sc = scenes.get("hanging-shell")
     net = sc.build(sc.resolve({"n": 17, "openings": 0})).net
     X0 = net.nodes.copy()
@@ -544,8 +778,10 @@ def _bridge(w):
 
 
 def _weingarten_denominator(e):
-    """T^2 - 2Sp = e T^2: the denominator of (3) towards zero; the cap radius R = (T +
-    sqrt(.))/p."""
+    """Return the builder of weingarten-patch at T^2 - 2Sp = e T^2.
+
+    The denominator of (3) towards zero; the cap radius R = (T + sqrt(.))/p.
+    """
 
     def build():
         T, S = 1.0, 1.0
@@ -595,9 +831,33 @@ STABILITY_CASES = tuple(STABILITY)
 
 
 def stability_point(case: str) -> dict:
-    """One stiff or extreme case: converged?, iterations, time, error against an independent
-    reference, worst node.  Linear nets are held to the direct sparse solve, nonlinear ones to the
-    Newton reference, the Appendix D scenes to their closed forms."""
+    """Run one stiff or extreme case and return its record.
+
+    Converged?, iterations, time, error against an independent reference, worst node.  Linear nets
+    are held to the direct sparse solve, nonlinear ones to the Newton reference, the Appendix D
+    scenes to their closed forms.  A failed case is recorded, never raised.
+
+    Parameters
+    ----------
+    case : str
+        A name of :data:`STABILITY` (``STABILITY_CASES``).
+
+    Returns
+    -------
+    dict
+        ``case``, ``ok``, ``reason``, ``parameters``, ``iterations``, ``seconds``, ``residual``,
+        ``worst_node``, ``reference`` and ``error`` (relative to the net's size; None without a
+        reference).
+
+    Examples
+    --------
+    >>> from weingarten.report.sweeps import stability_point
+    >>> rec = stability_point("scale-1e6")
+    >>> rec["ok"], rec["reference"], rec["parameters"], bool(rec["error"] < 1e-9)
+    (True, 'direct', '41 x 41 grid scaled to 1e+06 m', True)
+    >>> stability_point("no-such-case")["reason"]
+    "KeyError: 'no-such-case'"
+    """
     rec = {"case": case, "ok": False, "reason": ""}
     t0 = time.perf_counter()
     try:

@@ -1,5 +1,6 @@
-"""Running the paper's claims and writing the verification report (``weingarten verify``,
-``--workers N`` in parallel).
+"""Running the paper's claims and writing the verification report (``weingarten verify``).
+
+``--workers N`` runs the claims in parallel.
 
 sympy and the derivations are imported here, lazily: ``import weingarten`` does not load them.
 """
@@ -24,18 +25,45 @@ REPORTS = Path("reports")
 
 
 def _run_one(claim_id: str) -> dict:
-    """One claim by id, in this process (a worker of ``run``: the registry is loaded once per
-    process)."""
+    """Run one claim by id, in this process, and return its result dict.
+
+    A worker of ``run``: the registry is loaded once per process.
+    """
     from derivations.runner import load_all, run_claim
 
     return run_claim(load_all()[claim_id]).to_dict()
 
 
 def run(pattern: str | None = None, progress=None, workers: int = 1) -> list[dict]:
-    """Run every claim (or those whose id or reference contains ``pattern``); list of result dicts,
-    in the registry's order.  ``workers`` > 1 runs them in that many processes (each claim's
-    ``seconds`` is then its own time in its worker); ``progress`` is called with each result as it
-    arrives."""
+    """Run every claim, or those whose id or reference contains ``pattern``.
+
+    ``workers`` > 1 runs them in that many processes (forked: they inherit the loaded registry;
+    each claim's ``seconds`` is then its own time in its worker); ``progress`` is called with each
+    result as it arrives.
+
+    Parameters
+    ----------
+    pattern : str or None, default None
+        A part of the claims' id or paper reference (any case); None: every claim.
+    progress : callable or None, default None
+        Called with each result dict as it arrives.
+    workers : int, default 1
+        The processes.
+
+    Returns
+    -------
+    list of dict
+        The results (``ClaimResult.to_dict``: ``id``, ``paper_ref``, ``section``, ``statement``,
+        ``method``, ``verdict``, ``expected``, ``ok``, ``seconds``, ...), in the registry's order.
+
+    Examples
+    --------
+    >>> from weingarten.report import verification
+    >>> results = verification.run("LW-P-")
+    >>> [(r["id"], r["verdict"], r["ok"]) for r in results]  # doctest: +NORMALIZE_WHITESPACE
+    [('LW-P-expanded', 'erratum', True), ('LW-P-constant', 'erratum', True),
+     ('LW-P-third-form', 'erratum', True), ('LW-P-sign-rule', 'holds', True)]
+    """
     from derivations.runner import load_all
 
     claims = load_all()
@@ -70,6 +98,28 @@ def run(pattern: str | None = None, progress=None, workers: int = 1) -> list[dic
 
 
 def table(results: list[dict]) -> str:
+    """Return the results as a text table, a mismatch with the expected verdict flagged.
+
+    Parameters
+    ----------
+    results : list of dict
+        What :func:`run` returns.
+
+    Returns
+    -------
+    str
+        A header and one row per claim: id, paper reference, method, verdict, expected verdict,
+        seconds, and ``<-- MISMATCH`` where the verdict is not the expected one.
+
+    Examples
+    --------
+    >>> from weingarten.report import verification
+    >>> lines = verification.table(verification.run("LW-P-expanded")).splitlines()
+    >>> lines[0].split()
+    ['id', 'paper', 'ref', 'method', 'verdict', 'expected', 's']
+    >>> lines[1].split()[:6]
+    ['LW-P-expanded', '(3),', 'product', 'P', 'symbolic', 'erratum']
+    """
     rows = [f"{'id':42s} {'paper ref':28s} {'method':12s} {'verdict':9s} {'expected':9s} {'s':>6s}"]
     for r in results:
         flag = "" if r["ok"] else "  <-- MISMATCH"
@@ -81,6 +131,28 @@ def table(results: list[dict]) -> str:
 
 
 def summary(results: list[dict]) -> dict:
+    """Return the counts of a run: claims, verdicts, methods, mismatches, time.
+
+    Parameters
+    ----------
+    results : list of dict
+        What :func:`run` returns.
+
+    Returns
+    -------
+    dict
+        ``claims``, ``by_verdict`` and ``by_method`` (counts), ``mismatches`` (the ids whose verdict
+        is not the expected one), ``seconds`` (the sum, s) and ``slowest`` (an id, or None).
+
+    Examples
+    --------
+    >>> from weingarten.report import verification
+    >>> s = verification.summary(verification.run("LW-P-"))
+    >>> s["claims"], s["by_verdict"], s["by_method"], s["mismatches"]
+    (4, {'erratum': 3, 'holds': 1}, {'symbolic': 4}, [])
+    >>> verification.summary([])["slowest"] is None
+    True
+    """
     return {
         "claims": len(results),
         "by_verdict": dict(Counter(r["verdict"] for r in results)),
@@ -92,6 +164,31 @@ def summary(results: list[dict]) -> dict:
 
 
 def write_json(results: list[dict], path: Path) -> Path:
+    """Write the results to a JSON file (making its folder): every field of each result.
+
+    Parameters
+    ----------
+    results : list of dict
+        What :func:`run` returns.
+    path : str or pathlib.Path
+        The file.
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
+
+    Examples
+    --------
+    >>> import json, tempfile
+    >>> from pathlib import Path
+    >>> from weingarten.report import verification
+    >>> results = verification.run("LW-P-expanded")
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     path = verification.write_json(results, Path(tmp) / "out" / "verification.json")
+    ...     json.loads(path.read_text()) == results
+    True
+    """
     # every field of ClaimResult.to_dict (a list of kept keys here dropped the errata's kind and
     # slip and the proofs' divisors, so the main report, which reads this file, called every erratum
     # its own substantive slip)
@@ -102,8 +199,29 @@ def write_json(results: list[dict], path: Path) -> Path:
 
 
 def errata_groups(results: list[dict]) -> dict:
-    """{kind: {slip: [erratum results showing it]}}: a slip that several printed lines inherit is
-    one entry."""
+    """Return the erratum results grouped by kind and slip.
+
+    A slip that several printed lines inherit is one entry; a result without a kind counts as
+    substantive, one without a slip as its own.
+
+    Parameters
+    ----------
+    results : list of dict
+        What :func:`run` returns.
+
+    Returns
+    -------
+    dict
+        {kind: {slip: [erratum results showing it]}} of the kinds (derivations.claims.ERRATUM_KINDS,
+        in its order) that have any.
+
+    Examples
+    --------
+    >>> from weingarten.report import verification
+    >>> g = verification.errata_groups(verification.run("LW-P-"))
+    >>> {kind: {slip: [r["id"] for r in rs] for slip, rs in s.items()} for kind, s in g.items()}
+    {'substantive': {'P-8TSH': ['LW-P-expanded', 'LW-P-constant', 'LW-P-third-form']}}
+    """
     from derivations.claims import ERRATUM_KINDS
 
     out: dict = {k: {} for k in ERRATUM_KINDS}
@@ -114,6 +232,25 @@ def errata_groups(results: list[dict]) -> dict:
 
 
 def errata_summary(results: list[dict]) -> str:
+    """Return one sentence counting the distinct slips, the erratum claims and the slips by kind.
+
+    Parameters
+    ----------
+    results : list of dict
+        What :func:`run` returns.
+
+    Returns
+    -------
+    str
+        The sentence.
+
+    Examples
+    --------
+    >>> from weingarten.report import verification
+    >>> print(verification.errata_summary(verification.run("LW-P-")))
+    1 distinct slips in 3 erratum claims (a slip that several printed lines inherit is counted
+    once): 1 substantive.
+    """
     g = errata_groups(results)
     n_claims = sum(len(rs) for slips in g.values() for rs in slips.values())
     return (
@@ -125,8 +262,10 @@ def errata_summary(results: list[dict]) -> str:
 
 
 def _errata_rows(results: list[dict]):
-    """(kind, its description, the slip or None where the row repeats the slip above, result) for
-    the errata tables, grouped by kind and slip (both pages)."""
+    """Yield (kind, its description, the slip or None, result) for the errata tables.
+
+    The slip is None where the row repeats the slip above; grouped by kind and slip (both pages).
+    """
     from derivations.claims import ERRATUM_KINDS
 
     for kind, slips in errata_groups(results).items():
@@ -136,7 +275,7 @@ def _errata_rows(results: list[dict]):
 
 
 def _claim_notes(r: dict) -> list[tuple[str, str]]:
-    """(label, text) of the notes shown under a claim's statement (both pages)."""
+    """Return the (label, text) of the notes shown under a claim's statement (both pages)."""
     notes = [
         ("assumptions", r["assumptions"]),
         (f"why {r['method']}", r.get("why_method")),
@@ -154,13 +293,41 @@ def _by_section(results: list[dict]) -> dict[str, list]:
 
 
 def _anchor(cid: str) -> str:
-    """The claim's id with an anchor (verification.html#claim-ID), as the report links to it."""
+    """Return the claim's id with an anchor (verification.html#claim-ID), as the report links it."""
     return f'<a id="claim-{cid}"></a>`{cid}`'
 
 
 def markdown(results: list[dict], env: dict) -> str:
-    """The verification page's Markdown (weingarten.report.pages renders the HTML from it): the
-    errata with printed and corrected formulas, then every claim by section, each with an anchor."""
+    """Return the verification page's Markdown (weingarten.report.pages renders the HTML from it).
+
+    The summary, the errata with printed and corrected formulas (a table per kind, grouped by
+    slip), then every claim by section (a folded table, open where a claim missed its expected
+    verdict), each with an anchor; the environment footer last.
+
+    Parameters
+    ----------
+    results : list of dict
+        What :func:`run` returns.
+    env : dict
+        The environment (:func:`weingarten.report.environment.environment`).
+
+    Returns
+    -------
+    str
+        The Markdown (with the contents marker: :func:`weingarten.report.pages.with_contents`).
+
+    Examples
+    --------
+    >>> from weingarten.report import verification
+    >>> from weingarten.report.environment import environment
+    >>> md = verification.markdown(verification.run("LW-P-"), environment())
+    >>> [line for line in md.splitlines() if line.startswith("#")]
+    ["# Verification of the paper's claims", '## Errata: printed and corrected forms',
+     '### Substantive (changes a stated result or conclusion)', '## All claims',
+     '### Linear Weingarten surface']
+    >>> '<a id="claim-LW-P-constant"></a>' in md
+    True
+    """
     s = summary(results)
     out = [
         "# Verification of the paper's claims",
@@ -232,12 +399,63 @@ def markdown(results: list[dict], env: dict) -> str:
 
 
 def html_page(results: list[dict], env: dict) -> str:
-    """A self-contained page (no network, no script): the Markdown rendered by
-    weingarten.report.pages, formulas as MathML."""
+    """Return the verification page as a self-contained HTML page (no network, no script).
+
+    The Markdown of :func:`markdown` rendered by weingarten.report.pages, formulas as MathML.
+
+    Parameters
+    ----------
+    results : list of dict
+        What :func:`run` returns.
+    env : dict
+        The environment (:func:`weingarten.report.environment.environment`).
+
+    Returns
+    -------
+    str
+        The HTML.
+
+    Examples
+    --------
+    >>> from weingarten.report import verification
+    >>> from weingarten.report.environment import environment
+    >>> page = verification.html_page(verification.run("LW-P-expanded"), environment())
+    >>> page.startswith("<!DOCTYPE html>"), "<title>Verification of the paper" in page
+    (True, True)
+    """
     return render(markdown(results, env), "Verification of the paper's claims")
 
 
 def write_report(results: list[dict], outdir: Path = REPORTS) -> tuple[Path, Path]:
+    """Write the verification page (.md and .html) and verification.json into a folder.
+
+    The JSON is written first (``weingarten report`` reads it), so that it survives a failure of
+    the pages; the .md gets the same contents as the page.
+
+    Parameters
+    ----------
+    results : list of dict
+        What :func:`run` returns.
+    outdir : str or pathlib.Path, default Path('reports')
+        The folder (made if missing).
+
+    Returns
+    -------
+    md : pathlib.Path
+        The file verification.md.
+    html : pathlib.Path
+        The file verification.html.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from weingarten.report import verification
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     md, html = verification.write_report(verification.run("LW-P-expanded"), tmp)
+    ...     sorted(p.name for p in Path(tmp).iterdir())
+    ['verification.html', 'verification.json', 'verification.md']
+    """
     outdir = Path(outdir)
     outdir.mkdir(parents=True, exist_ok=True)
     env = environment()

@@ -6,12 +6,20 @@ oracle needs: the generated mesh, exact solutions, parameter steps) and measures
 against its oracle, returning :class:`Check` rows (measured value, limit, pass/fail, the oracle it
 is held to) and per-node / per-cell fields for output files and pictures.
 
-    from weingarten import scenes
-    run = scenes.run("catenoid", n_around=48)
-    print(run.table())
-
 Scenes that need no relaxation (``tchebychev-diagonals``: nets built by integrating the closed
 forms) return ``result = None``.
+
+Examples
+--------
+>>> from weingarten import scenes
+>>> run = scenes.run("catenoid", n_around=48)
+>>> run.ok, len(run.checks)
+(True, 5)
+>>> print(run.table())
+scene catenoid (radial solution of (8), catenoid (W = 0, U = V)) U=1.0, V=1.0, W=0.0,
+theta2_max=1.0, n_around=48, n_along=17, q=1.0
+  converged (converged) after ...
+  ok   |x - exact discrete| / size ...
 """
 
 from __future__ import annotations

@@ -1,5 +1,8 @@
-"""The scene machinery: parameters, checks, setups, the registry and a scene's run, fields and
-pictures."""
+"""The scene machinery: parameters, checks, setups, the registry and a scene's run.
+
+Also a run's fields, output files and pictures: :func:`standard_fields`, :func:`write`,
+:func:`trajectories` and :func:`picture`.
+"""
 
 from __future__ import annotations
 
@@ -24,10 +27,59 @@ KIND_WORDS = {"int": "integer", "float": "number", "bool": "true/false", "str": 
 
 @dataclass(frozen=True)
 class Param:
+    """A scene parameter: its default (which also gives its kind) and what it means.
+
+    Attributes
+    ----------
+    default : float or int or str or bool
+        The default value; its type is the parameter's kind (``--set name=value`` is parsed to it).
+    doc : str
+        What the parameter is, with its unit.
+
+    Examples
+    --------
+    >>> from weingarten.scenes import Param
+    >>> n = Param(31, "grid nodes across the diameter")
+    >>> n.default, n.parse("41")
+    (31, 41)
+    """
+
     default: float | int | str
     doc: str
 
     def parse(self, text):
+        """Return a value given as text, converted to the kind of the default.
+
+        A bool default accepts 1, true, yes and 0, false, no (any case); an int, a float or a str
+        default converts the text with ``int``, ``float`` or ``str``.
+
+        Parameters
+        ----------
+        text : str
+            The value as given (``--set name=value``).
+
+        Returns
+        -------
+        bool or int or float or str
+            The value, of the default's type.
+
+        Raises
+        ------
+        ValueError
+            When the text is not a value of that kind.
+
+        Examples
+        --------
+        >>> from weingarten.scenes import Param
+        >>> Param(0.3, "saddle height (m)").parse("0.5")
+        0.5
+        >>> Param(True, "a switch").parse("No")
+        False
+        >>> Param(31, "grid nodes").parse("many")
+        Traceback (most recent call last):
+        ...
+        ValueError: invalid literal for int() with base 10: 'many'
+        """
         if isinstance(self.default, bool):
             t = str(text).lower()
             if t not in ("1", "true", "yes", "0", "false", "no"):
@@ -42,6 +94,39 @@ class Param:
 
 @dataclass
 class Check:
+    """One measured check of a scene: a value held to a limit, and the oracle it is held to.
+
+    ``ok`` is set on construction: a finite value within the limit.
+
+    Attributes
+    ----------
+    name : str
+        What is measured (``"|x - exact discrete| / size"``).
+    value : float
+        The measured value.
+    limit : float or tuple of float
+        The limit, or ``(lo, hi)`` for ``kind='range'``.
+    oracle : str
+        The closed form, claim or reference the value is held to.
+    kind : {'max', 'min', 'range'}, default 'max'
+        'max': value <= limit; 'min': value >= limit (a value that must be large, e.g. that a test
+        is not vacuous); 'range': lo <= value <= hi.
+    ok : bool
+        Whether the check passes (not an argument: computed from the others).
+
+    Examples
+    --------
+    >>> from weingarten.scenes import Check
+    >>> Check("max |x - exact| / size", 3e-11, 1e-8, "the exact discrete solution").ok
+    True
+    >>> Check("sag / a", 2e-4, 1e-3, "the film does hang", kind="min").ok
+    False
+    >>> Check("ratio", 0.5, (0.4, 0.6), "a band", kind="range").ok
+    True
+    >>> Check("error", float("nan"), 1.0, "a failed measurement").ok
+    False
+    """
+
     name: str
     value: float
     limit: float
@@ -50,6 +135,7 @@ class Check:
     ok: bool = field(init=False)
 
     def __post_init__(self):
+        """Set ``ok``: the value is finite and within the limit of its kind."""
         v = float(self.value)
         if self.kind == "max":
             self.ok = bool(np.isfinite(v) and v <= self.limit)
@@ -60,6 +146,21 @@ class Check:
             self.ok = bool(np.isfinite(v) and lo <= v <= hi)
 
     def as_dict(self):
+        """Return the check as a JSON-ready dict.
+
+        Returns
+        -------
+        dict
+            ``name``, ``value`` (float), ``limit`` (a list for a range), ``kind``, ``ok`` and
+            ``oracle``.
+
+        Examples
+        --------
+        >>> from weingarten.scenes import Check
+        >>> Check("ratio", 0.5, (0.4, 0.6), "a band", kind="range").as_dict()
+        {'name': 'ratio', 'value': 0.5, 'limit': [0.4, 0.6], 'kind': 'range', 'ok': True,
+         'oracle': 'a band'}
+        """
         lim = list(self.limit) if isinstance(self.limit, tuple) else self.limit
         return {
             "name": self.name,
@@ -73,6 +174,28 @@ class Check:
 
 @dataclass
 class Setup:
+    """What a scene's build returns: the net to relax and what its oracle needs.
+
+    Attributes
+    ----------
+    net : Net or None
+        The net to relax; None for a scene that needs no relaxation (built from the closed forms).
+    mesh : Mesh
+        The generated mesh (nodes, edges, triangles, quads, boundary, parameter coordinates).
+    data : dict
+        What the check needs: exact solutions, parameter steps, ...; its ``relax_options`` (a dict),
+        when present, are passed to the relaxation.
+
+    Examples
+    --------
+    >>> from weingarten.gallery.nets import quad_grid
+    >>> from weingarten.scenes import Setup
+    >>> m = quad_grid(3, 3)
+    >>> s = Setup(m.spring_net(1.0).fix(m.boundary), m, {"h": 1.0})
+    >>> s.net.n_nodes, s.data
+    (9, {'h': 1.0})
+    """
+
     net: Net | None
     mesh: Mesh
     data: dict = field(default_factory=dict)
@@ -84,9 +207,34 @@ def _data_h(run) -> float:
 
 @dataclass(frozen=True)
 class Refinement:
-    """A scene's refinement study (the report's section 4): the parameter refined and its values
-    (quick and full), the check whose value is the error, the theoretical order, the scene's other
-    parameters at each level, and the scene's mesh-size rule h(run)."""
+    """A scene's refinement study (the report's section 4).
+
+    The parameter refined and its values (quick and full), the check whose value is the error, the
+    theoretical order, the scene's other parameters at each level, and the scene's mesh-size rule
+    h(run).
+
+    Attributes
+    ----------
+    param : str
+        The parameter refined.
+    quick, full : tuple
+        Its values in the quick report and in the full one.
+    check : str
+        The name of the :class:`Check` whose value is the error.
+    theory : float or None, default 2.0
+        The theoretical order of convergence (None: none is claimed).
+    level : callable or None, default None
+        value -> the scene's parameters at that level (a dict); None: ``{param: value}``.
+    mesh_size : callable
+        SceneRun -> the mesh size h; by default ``run.setup.data["h"]``.
+
+    Examples
+    --------
+    >>> from weingarten import scenes
+    >>> ref = scenes.get("catenoid").refinement
+    >>> ref.param, ref.quick, ref.theory
+    ('n_around', (24, 48), 2.0)
+    """
 
     param: str
     quick: tuple
@@ -97,11 +245,69 @@ class Refinement:
     mesh_size: Callable = _data_h  # SceneRun -> h
 
     def params(self, value) -> dict:
+        """Return the scene's parameters at one level of the study.
+
+        Parameters
+        ----------
+        value : int or float
+            The refined parameter's value.
+
+        Returns
+        -------
+        dict
+            The parameter overrides: ``level(value)``, or ``{param: value}`` without a level rule.
+
+        Examples
+        --------
+        >>> from weingarten.scenes import Refinement
+        >>> Refinement("rings", (4, 8), (4, 8, 16), "error").params(8)
+        {'rings': 8}
+        >>> grow = Refinement("n", (24,), (24,), "error", level=lambda v: {"n": v, "m": v // 3 + 1})
+        >>> grow.params(24)
+        {'n': 24, 'm': 9}
+        """
         return self.level(value) if self.level else {self.param: value}
 
 
 @dataclass
 class Scene:
+    """A scene: the figure (or special case) of the paper it reproduces, its build and its check.
+
+    Attributes
+    ----------
+    name : str
+        The registry's name (``weingarten relax NAME``).
+    figure : str
+        The figure or special case reproduced.
+    summary : str
+        One line on what is built and what it relaxes to.
+    params : dict
+        {name: :class:`Param`}: the parameters (``--set name=value``).
+    build : callable
+        params (a dict) -> :class:`Setup`.
+    check : callable
+        (setup, result, params) -> (checks, fields): a list of :class:`Check` and
+        ``{"node": {...}, "cell": {...}}`` of per-node and per-cell arrays (named in
+        weingarten.fields.FIELDS).
+    relax_options : dict
+        Keyword arguments of the relaxation (``tol``, ...).
+    oracle : str, default ''
+        The closed forms the scene is held to, in short.
+    refinement : Refinement or None, default None
+        Its refinement study, if any.
+    view : dict
+        How the picture matches the paper's figure: ``elev``, ``azim`` (degrees) of the axonometric
+        view; ``before=True`` adds the net as built, in plan (Figure 12: "before and after
+        relaxation").
+
+    Examples
+    --------
+    >>> from weingarten import scenes
+    >>> sc = scenes.get("cable-net")
+    >>> sc.figure, sc.relax_options, sorted(sc.params)[:3]
+    ('Figure 17', {'tol': 1e-12}, ['a', 'c', 'load'])
+    """
+
     name: str
     figure: str
     summary: str
@@ -116,6 +322,39 @@ class Scene:
     view: dict = field(default_factory=dict)
 
     def resolve(self, overrides=None) -> dict:
+        """Return the scene's parameters: the defaults, updated by the overrides.
+
+        A text value is parsed by :meth:`Param.parse`, any other converted by the default's type.
+
+        Parameters
+        ----------
+        overrides : dict or None, default None
+            {name: value} of the parameters to change.
+
+        Returns
+        -------
+        dict
+            {name: value} of every parameter, in the order of ``params``.
+
+        Raises
+        ------
+        ValueError
+            For a name the scene has no parameter of (naming the closest one and all of them), or a
+            value that is not of the parameter's kind.
+
+        Examples
+        --------
+        >>> from weingarten import scenes
+        >>> sc = scenes.get("catenoid")
+        >>> p = sc.resolve({"n_around": "12", "q": 2})
+        >>> p["n_around"], p["n_along"], p["q"]
+        (12, 17, 2.0)
+        >>> sc.resolve({"n_aroud": 12})
+        Traceback (most recent call last):
+        ...
+        ValueError: scene 'catenoid' has no parameter 'n_aroud' (did you mean 'n_around'?); it has:
+        U, V, W, theta2_max, n_around, n_along, q
+        """
         p = {k: v.default for k, v in self.params.items()}
         for k, v in (overrides or {}).items():
             if k not in self.params:
@@ -142,6 +381,33 @@ class Scene:
 
 @dataclass
 class SceneRun:
+    """A scene built, relaxed and measured (what :func:`run` returns).
+
+    Attributes
+    ----------
+    scene : Scene
+        The scene.
+    params : dict
+        Its parameters, resolved.
+    setup : Setup
+        What its build returned.
+    result : Result or None
+        The relaxation's result (None for a scene without a relaxation).
+    checks : list of Check
+        The measured checks.
+    fields : dict
+        ``{"node": {name: array}, "cell": {name: array}}``: the scene's own fields.
+    seconds : float
+        Wall time of build, relaxation and check (s).
+
+    Examples
+    --------
+    >>> from weingarten import scenes
+    >>> run = scenes.run("catenoid", n_around=6, n_along=4)
+    >>> run.ok, run.result.converged, len(run.checks)
+    (True, True, 5)
+    """
+
     scene: Scene
     params: dict
     setup: Setup
@@ -152,13 +418,58 @@ class SceneRun:
 
     @property
     def ok(self) -> bool:
+        """Whether every check passes and the relaxation (if any) converged.
+
+        Returns
+        -------
+        bool
+            True when all checks are ok and the result is None or converged.
+
+        Examples
+        --------
+        >>> from weingarten import scenes
+        >>> scenes.run("tchebychev-diagonals", n=5).ok  # no relaxation: the checks alone
+        True
+        """
         return all(c.ok for c in self.checks) and (self.result is None or self.result.converged)
 
     @property
     def nodes(self):
+        """The relaxed positions, or the mesh's for a scene without a relaxation.
+
+        Returns
+        -------
+        numpy.ndarray, shape (n, 3)
+            The positions (m).
+
+        Examples
+        --------
+        >>> from weingarten import scenes
+        >>> scenes.run("catenoid", n_around=6, n_along=4).nodes.shape
+        (24, 3)
+        """
         return self.result.nodes if self.result is not None else self.setup.mesh.nodes
 
     def table(self) -> str:
+        """Return the run as a text table: the scene and its parameters, the relaxation, the checks.
+
+        Returns
+        -------
+        str
+            One line naming the scene, its figure and parameters; the result's summary (when
+            relaxed); one line per check: ok or FAIL, name, value, limit and oracle.
+
+        Examples
+        --------
+        >>> from weingarten import scenes
+        >>> run = scenes.run("catenoid", n_around=6, n_along=4)
+        >>> lines = run.table().splitlines()
+        >>> print(lines[0])
+        scene catenoid (radial solution of (8), catenoid (W = 0, U = V)) U=1.0, V=1.0, W=0.0,
+        theta2_max=1.0, n_around=6, n_along=4, q=1.0
+        >>> len(lines), lines[2].split()[:2]
+        (7, ['ok', '|x'])
+        """
         rows = [
             f"scene {self.scene.name} ({self.scene.figure}) "
             + ", ".join(f"{k}={v}" for k, v in self.params.items())
@@ -177,6 +488,22 @@ class SceneRun:
         return "\n".join(rows)
 
     def as_dict(self) -> dict:
+        """Return the run as a JSON-ready dict (the checks and the relaxation's summary).
+
+        Returns
+        -------
+        dict
+            ``scene``, ``figure``, ``params``, ``ok``, ``seconds``, ``checks`` (each
+            :meth:`Check.as_dict`) and, when relaxed, ``relax``: ``converged``, ``reason``,
+            ``iterations``, ``seconds``, ``residual``, ``worst_node``.
+
+        Examples
+        --------
+        >>> from weingarten import scenes
+        >>> d = scenes.run("catenoid", n_around=6, n_along=4).as_dict()
+        >>> d["scene"], d["ok"], d["relax"]["converged"], len(d["checks"])
+        ('catenoid', True, True, 5)
+        """
         d = {
             "scene": self.scene.name,
             "figure": self.scene.figure,
@@ -202,6 +529,35 @@ REGISTRY: dict[str, Scene] = {}
 
 
 def register(scene: Scene) -> Scene:
+    """Add a scene to the registry (each scene module registers its scenes when imported).
+
+    Parameters
+    ----------
+    scene : Scene
+        The scene; its name must be new.
+
+    Returns
+    -------
+    Scene
+        The same scene.
+
+    Raises
+    ------
+    ValueError
+        When a scene of that name is registered already.
+
+    Examples
+    --------
+    >>> from weingarten import scenes
+    >>> demo = scenes.Scene("demo", "none", "a demonstration", {}, None, None)
+    >>> scenes.register(demo) is scenes.get("demo")
+    True
+    >>> scenes.register(demo)
+    Traceback (most recent call last):
+    ...
+    ValueError: scene 'demo' registered twice
+    >>> del scenes.REGISTRY["demo"]
+    """
     if scene.name in REGISTRY:
         raise ValueError(f"scene {scene.name!r} registered twice")
     REGISTRY[scene.name] = scene
@@ -209,18 +565,90 @@ def register(scene: Scene) -> Scene:
 
 
 def get(name: str) -> Scene:
+    """Return a registered scene by name.
+
+    Parameters
+    ----------
+    name : str
+        The scene's name (:func:`names`).
+
+    Returns
+    -------
+    Scene
+        The scene.
+
+    Raises
+    ------
+    ValueError
+        For an unknown name (the message lists the scenes).
+
+    Examples
+    --------
+    >>> from weingarten import scenes
+    >>> scenes.get("gabriel").figure
+    'Figure 12'
+    >>> scenes.get("gabriels")
+    Traceback (most recent call last):
+    ...
+    ValueError: unknown scene 'gabriels'; the scenes are: ...
+    """
     if name not in REGISTRY:
         raise ValueError(f"unknown scene {name!r}; the scenes are: {', '.join(sorted(REGISTRY))}")
     return REGISTRY[name]
 
 
 def names() -> list[str]:
+    """Return the registered scenes' names, in the registry's order.
+
+    Returns
+    -------
+    list of str
+        The names.
+
+    Examples
+    --------
+    >>> from weingarten import scenes
+    >>> scenes.names()[:4]
+    ['cable-net', 'catenoid', 'cone', 'rhombi']
+    """
     return list(REGISTRY)
 
 
 def run(name: str, relax_options: dict | None = None, **overrides) -> SceneRun:
-    """Build, relax and measure one scene; overrides are scene parameters (see
-    ``get(name).params``)."""
+    """Build, relax and measure one scene.
+
+    The relaxation's options are the scene's ``relax_options``, updated by ``relax_options`` and
+    then by the setup's own (``setup.data["relax_options"]``); a scene whose setup has no net is
+    not relaxed.
+
+    Parameters
+    ----------
+    name : str
+        The scene's name.
+    relax_options : dict or None, default None
+        Keyword arguments of :func:`weingarten.solvers.relax.relax` on top of the scene's.
+    **overrides
+        Scene parameters (see ``get(name).params``).
+
+    Returns
+    -------
+    SceneRun
+        The parameters, setup, result, checks, fields and wall time.
+
+    Raises
+    ------
+    ValueError
+        For an unknown scene or parameter, a value of the wrong kind, or a field of the scene's
+        check that weingarten.fields.FIELDS does not describe (a picture's colour bar and an output
+        file need what the field is and its unit); a scene's build may raise its own.
+
+    Examples
+    --------
+    >>> from weingarten import scenes
+    >>> run = scenes.run("cable-net", n=5, relax_options={"tol": 1e-10})
+    >>> run.ok, run.result.converged, run.nodes.shape
+    (True, True, (9, 3))
+    """
     sc = get(name)
     p = sc.resolve(overrides)
     t0 = time.perf_counter()
@@ -241,7 +669,28 @@ def run(name: str, relax_options: dict | None = None, **overrides) -> SceneRun:
 
 
 def observed_order(h, err) -> float:
-    """Slope of log err against log h (least squares): the observed order of convergence."""
+    """Return the observed order of convergence: the slope of log err against log h.
+
+    A least-squares fit over all the points.
+
+    Parameters
+    ----------
+    h : array_like, shape (k,)
+        The mesh sizes (positive).
+    err : array_like, shape (k,)
+        The errors at them (positive).
+
+    Returns
+    -------
+    float
+        The slope.
+
+    Examples
+    --------
+    >>> from weingarten.scenes import observed_order
+    >>> round(observed_order([0.1, 0.05, 0.025], [3e-2, 7.5e-3, 1.875e-3]), 6)
+    2.0
+    """
     h, err = np.log(np.asarray(h, float)), np.log(np.asarray(err, float))
     return float(np.polyfit(h, err, 1)[0])
 
@@ -258,8 +707,30 @@ def _net_elements(run: SceneRun):
 
 
 def standard_fields(run: SceneRun) -> dict:
-    """Per-node residual, H, K and per-triangle principal stresses sigma_I >= sigma_II, M and P of
-    the homogenised stress (springs plus film), for output files."""
+    """Return the measured fields every scene's output files carry.
+
+    Per node: the residual (when relaxed), H and K (quadric fit); per triangle: the principal
+    stresses sigma_I >= sigma_II, M and P of the homogenised stress (springs plus film), when the
+    net has springs or (relaxed) film triangles.  A net without triangles gets the residual only.
+
+    Parameters
+    ----------
+    run : SceneRun
+        The scene run.
+
+    Returns
+    -------
+    dict
+        ``{"node": {name: (n,)}, "cell": {name: (t,)}}``: residual (N), H (1/m), K (1/m^2);
+        sigma_I, sigma_II, M (N/m) and P (N^2/m^2).
+
+    Examples
+    --------
+    >>> from weingarten import scenes
+    >>> f = scenes.standard_fields(scenes.run("catenoid", n_around=6, n_along=4))
+    >>> sorted(f["node"]), sorted(f["cell"])
+    (['H', 'K', 'residual'], ['M', 'P', 'sigma_I', 'sigma_II'])
+    """
     springs, tris = _net_elements(run)
     node, cell = {}, {}
     X = run.nodes
@@ -293,8 +764,42 @@ def standard_fields(run: SceneRun) -> dict:
 
 
 def write(run: SceneRun, path):
-    """Write a scene run to path (.json, .obj, .vtu): the relaxed nodes, the elements, the standard
-    measured fields (residual, H, K, principal stresses, M, P) and the scene's own fields."""
+    """Write a scene run to path (.json, .obj, .vtu).
+
+    The relaxed nodes, the elements, the standard measured fields (residual, H, K, principal
+    stresses, M, P) and the scene's own fields (its cell fields only where they are per triangle);
+    when relaxed, the members' forces, lengths and q on the line cells.  A .json also holds the
+    result object and the run's :meth:`SceneRun.as_dict` under ``scene``.
+
+    Parameters
+    ----------
+    run : SceneRun
+        The scene run.
+    path : str or pathlib.Path
+        The file; its suffix picks the format.
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
+
+    Raises
+    ------
+    ValueError
+        For a suffix other than .json, .obj and .vtu.
+
+    Examples
+    --------
+    >>> import json, tempfile
+    >>> from pathlib import Path
+    >>> from weingarten import scenes
+    >>> run = scenes.run("catenoid", n_around=6, n_along=4)
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     out = scenes.write(run, Path(tmp) / "catenoid.json")
+    ...     doc = json.loads(out.read_text())
+    >>> doc["scene"]["scene"], len(doc["nodes"])
+    ('catenoid', 24)
+    """
     springs, tris = _net_elements(run)
     std = standard_fields(run)
     node = {**std["node"], **run.fields.get("node", {})}
@@ -320,8 +825,10 @@ def write(run: SceneRun, path):
 
 
 def _spread_seeds(C, k):
-    """k indices of points C (t, 3) spread over them: greedy farthest-point sampling from the
-    first."""
+    """Return k indices of points C (t, 3) spread over them.
+
+    Greedy farthest-point sampling from the point nearest the centroid.
+    """
     k = min(k, len(C))
     chosen = [int(np.argmin(np.linalg.norm(C - C.mean(axis=0), axis=1)))]
     d = np.linalg.norm(C - C[chosen[0]], axis=1)
@@ -333,10 +840,36 @@ def _spread_seeds(C, k):
 
 
 def trajectories(run: SceneRun, n_seeds: int = 16, families=(0, 1)):
-    """Principal-stress trajectories of the homogenised stress (springs plus film) of each triangle:
-    for each family (0 the major principal direction sigma_I, 1 the minor sigma_II) a list of
-    polylines traced from n_seeds triangles spread evenly over the net (farthest-point sampling of
-    the centroids)."""
+    """Return the principal-stress trajectories of the homogenised stress of each triangle.
+
+    The stress is that of the springs plus the film; for each family (0 the major principal
+    direction sigma_I, 1 the minor sigma_II) a list of polylines traced from n_seeds triangles
+    spread evenly over the net (farthest-point sampling of the centroids).  A line stops where the
+    stress is nearly isotropic (no principal directions): where (sigma_I - sigma_II) over the
+    largest |principal stress| falls below trace_lines' threshold.
+
+    Parameters
+    ----------
+    run : SceneRun
+        The scene run.
+    n_seeds : int, default 16
+        The seed triangles.
+    families : tuple of int, default (0, 1)
+        The families traced: 0 along sigma_I, 1 along sigma_II.
+
+    Returns
+    -------
+    list of list
+        For each family, its polylines (each a sequence of points (m)); empty lists for a net
+        without triangles.
+
+    Examples
+    --------
+    >>> from weingarten import scenes
+    >>> lines = scenes.trajectories(scenes.run("catenoid", n_around=6, n_along=4), n_seeds=4)
+    >>> len(lines), [len(fam) for fam in lines]
+    (2, [4, 4])
+    """
     springs, tris = _net_elements(run)
     if not len(tris):
         return [[] for _ in families]
@@ -366,9 +899,40 @@ def trajectories(run: SceneRun, n_seeds: int = 16, families=(0, 1)):
 
 
 def picture(run: SceneRun, path, field: str | None = None, lines: bool = True):
-    """A picture of the relaxed scene (PNG and SVG): axonometric view, plan and, when shallow, an
-    exaggerated view, coloured by a measured field (the scene's first unless named) with its unit,
-    the principal-stress trajectories over it."""
+    """Draw the relaxed scene and write it (PNG and SVG).
+
+    An axonometric view, a plan and, when shallow, an exaggerated view, coloured by a measured field
+    (the scene's first that lives on the nodes or the triangles drawn, unless named) with its unit,
+    the principal-stress trajectories over it (those shorter than a tenth of the net's extent are
+    not drawn); the view and a plan of the net as built come from the scene's ``view``.
+
+    Parameters
+    ----------
+    run : SceneRun
+        The scene run.
+    path : str or pathlib.Path
+        The file: .png or .svg, or no suffix for both.
+    field : str or None, default None
+        The field to colour by (one of the run's ``fields``).
+    lines : bool, default True
+        Whether to draw the principal-stress trajectories (nets with springs).
+
+    Returns
+    -------
+    list of pathlib.Path
+        The files written.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from weingarten import scenes
+    >>> run = scenes.run("catenoid", n_around=6, n_along=4)
+    >>> # skipped: matplotlib takes over a second to draw the three views
+    >>> with tempfile.TemporaryDirectory() as tmp:  # doctest: +SKIP
+    ...     [p.name for p in scenes.picture(run, Path(tmp) / "catenoid.png")]
+    ['catenoid.png']
+    """
     springs, tris = _net_elements(run)
     fields = {**run.fields.get("cell", {}), **run.fields.get("node", {})}
     if (

@@ -1,13 +1,15 @@
-"""``cable-net`` (Figure 17): a prestressed cable net of constant tension coefficients: a square
-grid of cables (q1 along x, q2 along y) inside a circle of radius a, its rim nodes fixed on the
-saddle ring z = c (x^2 - y^2) and, optionally, a point load at the centre.
+"""``cable-net`` (Figure 17): a prestressed cable net of constant tension coefficients.
+
+A square grid of cables (q1 along x, q2 along y) inside a circle of radius a, its rim nodes fixed on
+the saddle ring z = c (x^2 - y^2) / a and, optionally, a point load at the centre.
 
 Constant tension coefficients make the net linear (the force density method) and separate it by
 coordinate, so: the relaxed positions equal a direct sparse solve (weingarten.direct.solve_linear);
 the plan (x, y) equals the relaxed plan of the same net with the ring projected onto z = 0 (claim
 zls-projection: a constant-tension-coefficient member projected onto a plane keeps its q); and every
 quadrilateral cell has the principal-stress product P = q1 q2 (the discrete P = k^2, claim
-discrete-zls-cell-product with unequal families)."""
+discrete-zls-cell-product with unequal families).
+"""
 
 from __future__ import annotations
 
@@ -53,12 +55,69 @@ def _net(p, plan=False):
 
 
 def build(p):
+    """Build the cable net in its saddle ring, and its direct sparse solve.
+
+    The grid's nodes inside the circle of radius a, the x cables of q1 and the y cables of q2; the
+    rim nodes fixed on z = c (x^2 - y^2) / a, the inner nodes started at 0.8 of their plan position
+    in the plane z = 0, the optional load downwards at the node nearest the centre.
+
+    Parameters
+    ----------
+    p : dict
+        The scene's parameters (``PARAMS``, resolved by ``Scene.resolve``): n, a (m), c (m),
+        q1, q2 (N/m), load (N).
+
+    Returns
+    -------
+    Setup
+        The net, its mesh and ``data``: ``direct``, the equilibrium (n, 3) by
+        :func:`weingarten.solvers.direct.solve_linear` (m), and ``direct_seconds``, its time (s).
+
+    Examples
+    --------
+    >>> from weingarten import scenes
+    >>> from weingarten.scenes import cable_net
+    >>> setup = cable_net.build(scenes.get("cable-net").resolve({"n": 5}))
+    >>> setup.net.n_nodes, len(setup.net.springs), sorted(setup.data)
+    (9, 12, ['direct', 'direct_seconds'])
+    """
     m, net = _net(p)
     X_direct, t_direct = solve_linear(net)
     return Setup(net, m, {"direct": X_direct, "direct_seconds": t_direct})
 
 
 def check(setup, result, p):
+    """Hold the relaxed cable net to the direct solve, its relaxed plan net and P = q1 q2.
+
+    The plan net (the same net with the ring projected onto z = 0) is relaxed here to 1e-12 (claim
+    zls-projection); each cell's stress is (q1 a1 a1 + q2 a2 a2) / |a1 x a2| from its mid-line
+    vectors (claim discrete-zls-cell-product); a last check asks that the net be curved.
+
+    Parameters
+    ----------
+    setup : Setup
+        What :func:`build` returned.
+    result : Result
+        The relaxation's result.
+    p : dict
+        The scene's parameters.
+
+    Returns
+    -------
+    checks : list of Check
+        The four checks.
+    fields : dict
+        ``{"node": {"z": (n,)}, "cell": {}}``: the relaxed heights (m).
+
+    Examples
+    --------
+    >>> from weingarten import scenes
+    >>> from weingarten.scenes import cable_net
+    >>> run = scenes.run("cable-net", n=5)
+    >>> checks, fields = cable_net.check(run.setup, run.result, run.params)
+    >>> [c.ok for c in checks], fields["node"]["z"].shape
+    ([True, True, True, True], (9,))
+    """
     m, d = setup.mesh, setup.data
     X = result.nodes
     size = float(np.abs(d["direct"]).max())

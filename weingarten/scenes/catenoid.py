@@ -1,6 +1,9 @@
-"""``catenoid`` and ``cone``: rings of zero-length springs between two fixed rings, the radial
+"""``catenoid``, ``cone`` and ``rhombi``: nets of zero-length springs on the radial solution of (8).
+
+``catenoid`` and ``cone``: rings of zero-length springs between two fixed rings, the radial
 solution of (8): r = U cosh theta2 + W sinh theta2, z = V theta2 (catenoid for W = 0, U = V; a
-cone-like peak for U = 0).
+cone-like peak for U = 0).  ``rhombi`` (Figure 14): springs along the diagonals of the same net, a
+rhombus net of (10).
 
 Tension coefficients: q2 = q along the theta2 lines and q1 = q (h2/h1)^2 around, so that the
 discrete equations q1 (x_{i+1} - 2 x_i + x_{i-1}) + q2 (x_{j+1} - 2 x_j + x_{j-1}) = 0 are h2^2 q
@@ -10,7 +13,8 @@ Exact discrete solution (the oracle to solver tolerance): x = r_j cos theta1_i, 
 theta1_i, z_j = V theta2_j, with r_{j+1} + r_{j-1} = 2 c r_j, c = 1 + (h2/h1)^2 (1 - cos h1), so
 r_j = (r_0 sinh(mu (J - 1 - j)) + r_{J-1} sinh(mu j))/sinh(mu (J - 1)), cosh mu = c, through the two
 end rings (placed on the continuum solution): the closed form ring_radius (claims
-discrete-ring-recurrence and discrete-ring-solution)."""
+discrete-ring-recurrence and discrete-ring-solution).
+"""
 
 from __future__ import annotations
 
@@ -43,18 +47,91 @@ PARAMS = {
 
 
 def ring_radii(J, r_first, r_last, mu):
-    """Radii of the J rings of the exact discrete radial solution of (8) through the end rings
-    (closed form ring_radius, claim discrete-ring-solution)."""
+    """Return the radii of the J rings of the exact discrete radial solution of (8).
+
+    The solution through the end rings: r_j = (r_0 sinh(mu (J - 1 - j)) + r_{J-1} sinh(mu j)) /
+    sinh(mu (J - 1)) (closed form ring_radius, claim discrete-ring-solution).
+
+    Parameters
+    ----------
+    J : int
+        The number of rings.
+    r_first, r_last : float
+        The radii of the end rings (m).
+    mu : float
+        The recurrence's exponent: cosh mu = c of r_{j+1} + r_{j-1} = 2 c r_j.
+
+    Returns
+    -------
+    numpy.ndarray, shape (J,)
+        The radii (m).
+
+    Examples
+    --------
+    >>> from weingarten.scenes.catenoid import ring_radii
+    >>> ring_radii(3, 1.0, 1.0, 0.5).round(6)  # the middle ring: 1 / cosh(mu)
+    array([1.      , 0.886819, 1.      ])
+    """
     return np.array([ring_radius(float(j), float(J - 1), r_first, r_last, mu) for j in range(J)])
 
 
 def continuum_8(t1, t2, p):
-    """Positions (n, 3) m of the radial solution of (8) at coordinates (t1, t2): the closed form
-    radial_position."""
+    """Return the positions of the radial solution of (8) at coordinates (t1, t2).
+
+    x = r cos theta1, y = r sin theta1, z = V theta2 with r = U cosh theta2 + W sinh theta2: the
+    closed form radial_position.
+
+    Parameters
+    ----------
+    t1, t2 : array_like, shape (n,)
+        The coordinates theta1 (rad, around) and theta2 (along).
+    p : dict
+        ``U``, ``V``, ``W`` (m).
+
+    Returns
+    -------
+    numpy.ndarray, shape (n, 3)
+        The positions (m).
+
+    Examples
+    --------
+    >>> from weingarten.scenes.catenoid import continuum_8
+    >>> continuum_8([0.0, 0.0], [0.0, 1.0], {"U": 1.0, "V": 1.0, "W": 0.0}).round(6)
+    array([[1.      , 0.      , 0.      ],
+           [1.543081, 0.      , 1.      ]])
+    """
     return np.array([radial_position(a, b, p["U"], p["V"], p["W"]) for a, b in zip(t1, t2)])
 
 
 def discrete_exact(p):
+    """Return the ring radii of the exact discrete solution, and the two parameter steps.
+
+    h1 = 2 pi / n_around around, h2 = 2 theta2_max / (n_along - 1) along; with q1/q2 = (h2/h1)^2,
+    cosh mu = 1 + (h2/h1)^2 (1 - cos h1) (closed form ring_mu); the end rings are the continuum's
+    at theta2 = -+theta2_max.
+
+    Parameters
+    ----------
+    p : dict
+        The scene's parameters: U, W (m), theta2_max, n_around, n_along.
+
+    Returns
+    -------
+    radii : numpy.ndarray, shape (n_along,)
+        The rings' radii (m), by :func:`ring_radii`.
+    h1 : float
+        The step of theta1 (rad).
+    h2 : float
+        The step of theta2.
+
+    Examples
+    --------
+    >>> from weingarten import scenes
+    >>> from weingarten.scenes.catenoid import discrete_exact
+    >>> r, h1, h2 = discrete_exact(scenes.get("catenoid").resolve({"n_around": 6, "n_along": 4}))
+    >>> r.round(6), round(h1, 6), round(h2, 6)
+    (array([1.543081, 1.098056, 1.098056, 1.543081]), 1.047198, 0.666667)
+    """
     N, J = p["n_around"], p["n_along"]
     h1 = 2 * np.pi / N
     h2 = 2 * p["theta2_max"] / (J - 1)
@@ -65,6 +142,41 @@ def discrete_exact(p):
 
 
 def build(p):
+    """Build the rings of zero-length springs between the two fixed end rings.
+
+    q2 = q along theta2, q1 = q (h2/h1)^2 around; the end rings are fixed on the continuum
+    solution, the others start on a cylinder of the end rings' mean radius plus 0.2 max(|U|, |W|),
+    their heights at 0.7 of the continuum's.
+
+    Parameters
+    ----------
+    p : dict
+        The scene's parameters (``PARAMS``, resolved by ``Scene.resolve``).
+
+    Returns
+    -------
+    Setup
+        The net, its mesh (``ring_net``) and ``data``: ``exact`` (n, 3) and ``continuum`` (n, 3),
+        the exact discrete and the continuum positions (m); ``h1``, ``h2``, the steps; ``ring``
+        (n,), each node's ring.
+
+    Raises
+    ------
+    ValueError
+        When n_around < 6 or n_along < 4.
+
+    Examples
+    --------
+    >>> from weingarten import scenes
+    >>> from weingarten.scenes import catenoid
+    >>> setup = catenoid.build(scenes.get("catenoid").resolve({"n_around": 6, "n_along": 4}))
+    >>> setup.net.n_nodes, sorted(setup.data)
+    (24, ['continuum', 'exact', 'h1', 'h2', 'ring'])
+    >>> catenoid.build(scenes.get("catenoid").resolve({"n_around": 4}))
+    Traceback (most recent call last):
+    ...
+    ValueError: catenoid: n_around >= 6 and n_along >= 4 are needed
+    """
     if p["n_around"] < 6 or p["n_along"] < 4:
         raise ValueError("catenoid: n_around >= 6 and n_along >= 4 are needed")
     mesh = ring_net(p["n_around"], p["n_along"], p["theta2_max"])
@@ -92,6 +204,39 @@ def build(p):
 
 
 def check(setup, result, p):
+    """Hold the relaxed rings to the exact discrete solution, to (8) and to (9).
+
+    The positions against the exact discrete solution (to solver tolerance) and the continuum (8)
+    (O(h^2)); a_12 = 0 and D = (a_11 - a_22)/2 = (U^2 - V^2 - W^2)/2 of (9) (radial_D) from the
+    cells' metric; for the catenoid (W = 0, U = V) also H = 0 at the interior rings, from the net's
+    own forms (grid_forms; O(h1^2 + h2^2)).
+
+    Parameters
+    ----------
+    setup : Setup
+        What :func:`build` returned.
+    result : Result
+        The relaxation's result.
+    p : dict
+        The scene's parameters.
+
+    Returns
+    -------
+    checks : list of Check
+        Four checks, five for the catenoid.
+    fields : dict
+        ``node``: ``error``, the distance to the continuum (m) (and ``H`` (1/m), quadric fit, for
+        the catenoid); ``cell``: ``a12`` and ``D`` (m^2).
+
+    Examples
+    --------
+    >>> from weingarten import scenes
+    >>> from weingarten.scenes import catenoid
+    >>> run = scenes.run("cone", n_around=6, n_along=4)
+    >>> checks, fields = catenoid.check(run.setup, run.result, run.params)
+    >>> [c.ok for c in checks], sorted(fields["node"]), sorted(fields["cell"])
+    ([True, True, True, True], ['error'], ['D', 'a12'])
+    """
     d = setup.data
     X = result.nodes
     size = float(np.abs(d["continuum"]).max())
@@ -198,9 +343,11 @@ register(
 
 
 def _build_rhombi(p):
-    """Springs along the diagonals theta1 +- theta2 of the radial solution of (8) (equal spacings h,
-    equal q): a rhombus net of (10).  Nodes (k, j) with k + j even, theta1 = k h, theta2 = (j - (J -
-    1)/2) h."""
+    """Build springs along the diagonals theta1 +- theta2 of the radial solution of (8).
+
+    Equal spacings h, equal q: a rhombus net of (10).  Nodes (k, j) with k + j even, theta1 = k h,
+    theta2 = (j - (J - 1)/2) h.
+    """
     N, J = p["n_around"], p["n_along"]
     if N % 2 or N < 8 or J < 4:
         raise ValueError("rhombi: n_around must be even and >= 8, n_along >= 4")

@@ -1,5 +1,7 @@
-"""``equal-mesh``: a hanging equal-mesh (Tchebychev) net held by length constraints (bars of length
-L0 whose tensions are Lagrange multipliers: 'if a cable is too long we increase the tension').
+"""``equal-mesh``: a hanging equal-mesh (Tchebychev) net held by length constraints.
+
+Bars of length L0 whose tensions are Lagrange multipliers: 'if a cable is too long we increase the
+tension'.
 
 The net of (n_x + 1) x (m + 1) nodes hangs under nodal loads P = w L0^2 between two horizontal
 support lines a span S apart (y = 0 and y = S, z = 0), its two end arches fixed on the exact
@@ -10,7 +12,8 @@ the vertical force V_k = V_0 - k P, V_0 = (m - 1) P / 2, so its link directions 
 independent oracle.  The theta1 links (along x) are horizontal and straight; between the fixed
 arches each row can only carry a constant self-stress; the net's cells are
 squares of side L0 (a Tchebychev net, sqrt(a11) = sqrt(a22) = L0) and each family carries force only
-along itself (sigma^12 = 0 in the net's coordinates)."""
+along itself (sigma^12 = 0 in the net's coordinates).
+"""
 
 from __future__ import annotations
 
@@ -24,8 +27,46 @@ from weingarten.scenes.base import Check, Param, Scene, Setup, register
 
 
 def discrete_catenary(m, L0, S, P, dps=50):
-    """(y, z) of the m + 1 nodes of a chain of m links of length L0 between (0, 0) and (S, 0) under
-    loads P at its m - 1 interior nodes, and the horizontal tension H (N); mpmath at dps digits."""
+    """Return the discrete catenary of m equal links under equal loads, and its horizontal tension.
+
+    The chain of m links of length L0 between (0, 0) and (S, 0) under loads P at its m - 1 interior
+    nodes: link k carries the vertical force V_k = (m - 1) P / 2 - k P and the constant horizontal
+    tension H, which solves sum_k L0 H / sqrt(H^2 + V_k^2) = S (mpmath's findroot at dps digits).
+
+    Parameters
+    ----------
+    m : int
+        The links.
+    L0 : float
+        The link length (m).
+    S : float
+        The span (m), 0 < S < m L0.
+    P : float
+        The load at each interior node (N).
+    dps : int, default 50
+        The working digits of mpmath.
+
+    Returns
+    -------
+    y : numpy.ndarray, shape (m + 1,)
+        The nodes' horizontal positions (m).
+    z : numpy.ndarray, shape (m + 1,)
+        Their heights (m), downwards negative.
+    H : float
+        The horizontal tension (N).
+
+    Raises
+    ------
+    ValueError
+        When the span is not between 0 and the chain's length m L0.
+
+    Examples
+    --------
+    >>> from weingarten.scenes.equal_mesh import discrete_catenary
+    >>> y, z, H = discrete_catenary(2, 1.0, 1.6, 1.0)  # one load: a 3-4-5 triangle
+    >>> y.round(6), z.round(6), round(H, 6)
+    (array([0. , 0.8, 1.6]), array([ 0. , -0.6,  0. ]), 0.666667)
+    """
     if not 0 < S < m * L0:
         raise ValueError(
             f"equal-mesh: the span S = {S} m must be shorter than the chain m L0 = {m * L0} m"
@@ -57,6 +98,39 @@ PARAMS = {
 
 
 def build(p):
+    """Build the hanging equal-mesh net of bars of length L0 between its fixed arches.
+
+    The (n_x + 1) x (m + 1) grid of bars (length L0, stiffness 100 P / L0) under nodal loads P = w
+    L0^2; the two end arches and the two support lines fixed on the exact solution (every
+    cross-section the discrete catenary of span S = span_ratio m L0), the other nodes started flat
+    (z = 0, spread evenly over the span).
+
+    Parameters
+    ----------
+    p : dict
+        The scene's parameters (``PARAMS``, resolved by ``Scene.resolve``): n_x, m, L0 (m),
+        span_ratio, w (N/m^2).
+
+    Returns
+    -------
+    Setup
+        The net, its mesh and ``data``: ``exact`` (n, 3), the exact positions (m); ``H``, the
+        chain's horizontal tension (N); ``S``, the span (m); ``P``, the nodal load (N); ``fam``,
+        each bar's family (0 along x, 1 across).
+
+    Raises
+    ------
+    ValueError
+        When span_ratio is not between 0 and 1 (the span not shorter than the chain).
+
+    Examples
+    --------
+    >>> from weingarten import scenes
+    >>> from weingarten.scenes import equal_mesh
+    >>> setup = equal_mesh.build(scenes.get("equal-mesh").resolve({"n_x": 2, "m": 4}))
+    >>> setup.net.n_nodes, len(setup.net.bars), round(setup.data["P"], 6)
+    (15, 22, 0.1)
+    """
     nx, m, L0 = p["n_x"], p["m"], p["L0"]
     S = p["span_ratio"] * m * L0
     P = p["w"] * L0 * L0
@@ -78,6 +152,38 @@ def build(p):
 
 
 def check(setup, result, p):
+    """Hold the relaxed net to the discrete catenary, its length constraints and sigma^12 = 0.
+
+    The positions against the exact solution; every bar of length L0; square cells (a_12 = 0); the
+    horizontal component of the y links' tensions equal to the chain's H; one force per row of x
+    links (a self-stress, no share of the load); and the net in tension.  Only bars with a free end
+    are measured (fixed-fixed bars keep t = 0).
+
+    Parameters
+    ----------
+    setup : Setup
+        What :func:`build` returned.
+    result : Result
+        The relaxation's result.
+    p : dict
+        The scene's parameters.
+
+    Returns
+    -------
+    checks : list of Check
+        The six checks.
+    fields : dict
+        ``{"node": {"error": (n,)}, "cell": {}}``: the distance to the exact solution (m).
+
+    Examples
+    --------
+    >>> from weingarten import scenes
+    >>> from weingarten.scenes import equal_mesh
+    >>> run = scenes.run("equal-mesh", n_x=2, m=4)
+    >>> checks, fields = equal_mesh.check(run.setup, run.result, run.params)
+    >>> [c.ok for c in checks]
+    [True, True, True, True, True, True]
+    """
     d, m = setup.data, setup.mesh
     X = result.nodes
     L0 = p["L0"]

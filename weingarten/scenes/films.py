@@ -8,7 +8,15 @@ convention, n the upward film normal), measured at interior nodes with the quadr
 ``weingarten-sphere`` (Appendix D): a closed film of triangles (stress T) and folds (tension S
 theta) enclosing a prescribed volume V0 = 4/3 pi R0^3; the pressure is the volume's Lagrange
 multiplier.  The relaxed surface is a sphere whose radius and pressure satisfy 2TH + 2SK + p = 0,
-i.e. p = 2T/R - 2S/R^2 (closed form sphere_pressure, outward normal: H = -1/R, K = 1/R^2)."""
+i.e. p = 2T/R - 2S/R^2 (closed form sphere_pressure, outward normal: H = -1/R, K = 1/R^2).
+
+``weingarten-patch`` (Appendix D on an open patch): triangles (T), folds (S) and a pressure p on a
+disk whose rim is held on the spherical cap of :func:`cap_radius` relax to that cap.
+
+``catenoid-film``: a pure soap film (triangles, T) between two coaxial rings of radius R at
+separation h relaxes to the catenoid R = a cosh(h/2a) (:func:`catenoid_neck`); beyond h/R = 1.3255
+it pinches.
+"""
 
 from __future__ import annotations
 
@@ -31,11 +39,36 @@ from weingarten.scenes.base import Check, Param, Refinement, Scene, Setup, regis
 
 
 def soap_weight_sag(a, T0, w, rtol=1e-13):
-    """Height z_c (m) of the lowest point of the axisymmetric film of weight w hanging from a ring
-    of radius a at z = 0, the independent oracle of ``soap-weight``: the meridian (r(s), z(s),
-    psi(s)) by arc length from the centre solves r' = cos psi, z' = sin psi, T (psi' + sin psi
-    / r) = w cos psi (2TH = w n.k for a surface of revolution) with T = T0 + w z, psi'(0) = w/(2
-    T(z_c)); z_c is shot for (scipy DOP853 at rtol 1e-13, brentq) so that z = 0 where r = a."""
+    """Return the height z_c of the lowest point of a soap film of weight w hanging from a ring.
+
+    The axisymmetric film hangs from a ring of radius a at z = 0; this is the independent oracle of
+    ``soap-weight``: the meridian (r(s), z(s), psi(s)) by arc length from the centre solves r' =
+    cos psi, z' = sin psi, T (psi' + sin psi / r) = w cos psi (2TH = w n.k for a surface of
+    revolution) with T = T0 + w z, psi'(0) = w/(2 T(z_c)); z_c is shot for (scipy DOP853 at rtol
+    1e-13, brentq) so that z = 0 where r = a.
+
+    Parameters
+    ----------
+    a : float
+        The ring radius (m).
+    T0 : float
+        The film stress at the ring's height z = 0 (N/m).
+    w : float
+        The film's weight per unit area (N/m^2).
+    rtol : float, default 1e-13
+        The ODE solver's relative tolerance.
+
+    Returns
+    -------
+    float
+        The height z_c (m), negative: below the ring.
+
+    Examples
+    --------
+    >>> from weingarten.scenes.films import soap_weight_sag
+    >>> round(soap_weight_sag(1.0, 1.0, 0.5), 6)
+    -0.132683
+    """
     from scipy.integrate import solve_ivp
     from scipy.optimize import brentq
 
@@ -234,9 +267,43 @@ register(
 
 
 def cap_radius(T, S, p):
-    """Radius of the spherical cap solving 2TH + 2SK + p = 0 with H = -1/R, K = 1/R^2 (upward
-    normal, the cap bulging up): p R^2 - 2 T R + 2 S = 0, the root R = (T + sqrt(T^2 - 2Sp))/p that
-    tends to Laplace's 2T/p as S -> 0 (needs T^2 - 2Sp > 0: the denominator of (3))."""
+    """Return the radius of the spherical cap solving 2TH + 2SK + p = 0.
+
+    With H = -1/R, K = 1/R^2 (upward normal, the cap bulging up): p R^2 - 2 T R + 2 S = 0, the root
+    R = (T + sqrt(T^2 - 2Sp))/p that tends to Laplace's 2T/p as S -> 0 (needs T^2 - 2Sp > 0: the
+    denominator of (3)).
+
+    Parameters
+    ----------
+    T : float
+        The isotropic film stress (N/m).
+    S : float
+        The fold tension coefficient (N).
+    p : float
+        The pressure (N/m^2).
+
+    Returns
+    -------
+    float
+        The radius R (m).
+
+    Raises
+    ------
+    ValueError
+        When T^2 - 2Sp <= 0 or p = 0 (no such cap).
+
+    Examples
+    --------
+    >>> from weingarten.scenes.films import cap_radius
+    >>> float(cap_radius(1.0, 0.0, 0.5))  # Laplace: 2T/p
+    4.0
+    >>> round(float(cap_radius(1.0, 0.1, 0.8)), 6)
+    2.395644
+    >>> cap_radius(1.0, 1.0, 0.8)
+    Traceback (most recent call last):
+    ...
+    ValueError: weingarten-patch: no spherical cap for T^2 - 2Sp = -0.6 (needs > 0) and p = 0.8
+    """
     disc = T * T - 2 * S * p
     if disc <= 0 or p == 0:
         raise ValueError(
@@ -246,7 +313,7 @@ def cap_radius(T, S, p):
 
 
 def _build_patch(p):
-    """The equilateral lattice clipped to the disk r <= a, its rim nodes fixed on the cap."""
+    """Build the equilateral lattice clipped to the disk r <= a, its rim nodes fixed on the cap."""
     a = p["a"]
     h = a / p["rings"]
     m = equilateral_disk(p["rings"], a)
@@ -333,9 +400,31 @@ register(
 
 
 def catenoid_neck(R, h):
-    """Neck radius a (m) of the stable catenoid R = a cosh(h/(2a)) between rings of radius R at
-    separation h (the larger root, brentq to 1e-15 between the fold a* and R), or None beyond the
-    fold h/R > 1.3255 (no catenoid)."""
+    """Return the neck radius a of the stable catenoid R = a cosh(h/(2a)) between two rings.
+
+    The rings have radius R and separation h; a is the larger root (brentq to 1e-15 between the fold
+    a* and R); beyond the fold, h/R > 1.3255, there is no catenoid.
+
+    Parameters
+    ----------
+    R : float
+        The rings' radius (m).
+    h : float
+        Their separation (m).
+
+    Returns
+    -------
+    float or None
+        The neck radius a (m), or None when no catenoid spans the rings.
+
+    Examples
+    --------
+    >>> from weingarten.scenes.films import catenoid_neck
+    >>> round(catenoid_neck(1.0, 1.0), 6)
+    0.848338
+    >>> print(catenoid_neck(1.0, 1.4))
+    None
+    """
     from scipy.optimize import brentq, minimize_scalar
 
     f = lambda a: catenoid_ring_radius(a, h) - R  # noqa: E731

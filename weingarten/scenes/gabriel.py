@@ -1,5 +1,6 @@
-"""``gabriel`` (Figure 12): random points joined by a Gabriel graph of zero-length springs; the
-homogenised product of principal stresses over patches is unchanged by the deformation (P = k^2,
+"""``gabriel`` (Figure 12): random points joined by a Gabriel graph of zero-length springs.
+
+The homogenised product of principal stresses over patches is unchanged by the deformation (P = k^2,
 claims zls-P-equals-k2 and zls-any-lattice).
 
 The reference is the net relaxed flat inside its fixed square boundary (zero-length springs in
@@ -9,7 +10,8 @@ the Delaunay triangulation whose reference centroids lie within ``patch`` of a g
 patch's stress is sum(q l l)/area (measure.triangle_stress).  Because the equilibrium of
 zero-length springs is linear in the boundary positions, an affine boundary motion (saddle = 0)
 moves every node affinely and P is unchanged exactly; the saddle makes the deformation non-affine on
-the patch scale, so P_after/P_before - 1 scatters by the patch's strain variation."""
+the patch scale, so P_after/P_before - 1 scatters by the patch's strain variation.
+"""
 
 from __future__ import annotations
 
@@ -36,6 +38,40 @@ PARAMS = {
 
 
 def build(p):
+    """Build the Gabriel net, its flat reference and the patches.
+
+    The reference is relaxed here (to 1e-12) inside the fixed unit square; the net to relax starts
+    from it with its boundary moved: x stretched by ``stretch`` about x = 1/2 and z = 2 saddle (x -
+    1/2)(y - 1/2).  Each of the 25 patches is the ``patch`` triangles whose reference centroids are
+    nearest a centre of the grid 0.25, 0.375, ..., 0.75 in x and y.
+
+    Parameters
+    ----------
+    p : dict
+        The scene's parameters (``PARAMS``, resolved by ``Scene.resolve``).
+
+    Returns
+    -------
+    Setup
+        The net, its mesh and ``data``: ``reference`` (n, 3), the flat equilibrium (m);
+        ``groups``, the patches' triangles; ``rho``, the mean patch radius (m);
+        ``reference_seconds``, the reference's relaxation time (s).
+
+    Raises
+    ------
+    RuntimeError
+        When the flat reference does not relax.
+    ValueError
+        When ``patch`` is not between 3 and a quarter of the triangles.
+
+    Examples
+    --------
+    >>> from weingarten import scenes
+    >>> from weingarten.scenes import gabriel
+    >>> setup = gabriel.build(scenes.get("gabriel").resolve({"n_points": 30, "patch": 3}))
+    >>> setup.net.n_nodes, len(setup.data["groups"]), round(setup.data["rho"], 6)
+    (50, 25, 0.127111)
+    """
     m = gabriel_net(p["n_points"], seed=p["seed"])
     ref = m.spring_net(p["q"])
     ref.fix(m.boundary)
@@ -67,12 +103,44 @@ def build(p):
 
 
 def closed_form_stress(X0, X1, nodes, M0):
-    """The stress (6) of a patch: its affine fit x1 = c + F (x0 - x0_mean) over its nodes (F 3 x 2,
-    least squares) gives the current metric a = F^T F in the reference coordinates theta = (x0, y0);
-    the reference metric A = k M0^-1 with k = sqrt(det M0) is the one for which (6) returns the
-    patch's reference stress M0 (so a lattice with any reference stress is covered, claim
-    zls-any-lattice).  Returns (sigma spatial (3, 3) = F sigma^ab F^T, (M, P) of (C9, C10) from
-    sigma^ab and a_ab, k) through the generated zls_stress and stress_mean_product."""
+    """Return the stress (6) of a patch from its affine fit.
+
+    The affine fit x1 = c + F (x0 - x0_mean) over the patch's nodes (F 3 x 2, least squares) gives
+    the current metric a = F^T F in the reference coordinates theta = (x0, y0); the reference metric
+    A = k M0^-1 with k = sqrt(det M0) is the one for which (6) returns the patch's reference stress
+    M0 (so a lattice with any reference stress is covered, claim zls-any-lattice).  Through the
+    generated zls_stress and stress_mean_product.
+
+    Parameters
+    ----------
+    X0 : numpy.ndarray, shape (n, 3)
+        The reference (flat) positions (m).
+    X1 : numpy.ndarray, shape (n, 3)
+        The current positions (m).
+    nodes : numpy.ndarray of int, shape (k,)
+        The patch's nodes.
+    M0 : numpy.ndarray, shape (2, 2)
+        The patch's reference stress in the plane (N/m).
+
+    Returns
+    -------
+    sigma : numpy.ndarray, shape (3, 3)
+        The spatial stress F sigma^ab F^T (N/m).
+    MP : tuple of float
+        The invariants (M, P) of (C9, C10) from sigma^ab and a_ab (N/m, N^2/m^2).
+    k : float
+        The stress scale k = sqrt(det M0) (N/m).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.scenes.gabriel import closed_form_stress
+    >>> X0 = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]], float)
+    >>> X1 = X0 * [2.0, 1.0, 0.0]  # stretched twice in x
+    >>> sigma, (M, P), k = closed_form_stress(X0, X1, np.arange(4), np.eye(2))
+    >>> np.diag(sigma).round(6), round(float(M), 6), round(float(P), 6), k  # P = k^2
+    (array([2. , 0.5, 0. ]), 1.25, 1.0, 1.0)
+    """
     Y0 = X0[nodes, :2] - X0[nodes, :2].mean(axis=0)
     coef = np.linalg.lstsq(np.c_[np.ones(len(nodes)), Y0], X1[nodes], rcond=None)[0]
     F = coef[1:].T
@@ -85,6 +153,42 @@ def closed_form_stress(X0, X1, nodes, M0):
 
 
 def check(setup, result, p):
+    """Hold the patches' stresses before and after the deformation to P = k^2 and to (6).
+
+    Each patch's homogenised stress (measure.triangle_stress) on the reference and on the relaxed
+    net: P_after against zls_product(k, 0, M) = k^2 (zls-P-equals-k2), the stress against (6) at
+    the patch's affine fit (:func:`closed_form_stress`) and M against (C9).  The limits are 1e-8
+    for an affine motion (saddle = 0), otherwise multiples of the patch radius rho; the mean stress
+    must change (the test is not vacuous).
+
+    Parameters
+    ----------
+    setup : Setup
+        What :func:`build` returned.
+    result : Result
+        The relaxation's result.
+    p : dict
+        The scene's parameters.
+
+    Returns
+    -------
+    checks : list of Check
+        The six checks.
+    fields : dict
+        ``{"cell": {"patch_dP": (t,)}}``: |P_after/P_before - 1| on each patch's triangles (0
+        elsewhere).
+
+    Examples
+    --------
+    >>> from weingarten import scenes
+    >>> from weingarten.scenes import gabriel
+    >>> run = scenes.run("gabriel", n_points=60, patch=3, saddle=0.0)  # an affine motion
+    >>> checks, fields = gabriel.check(run.setup, run.result, run.params)
+    >>> [c.ok for c in checks]
+    [True, True, True, True, True, True]
+    >>> bool(checks[0].value < 1e-8)  # P unchanged
+    True
+    """
     m, d = setup.mesh, setup.data
     s0 = triangle_stress(d["reference"], m.triangles, m.edges, p["q"], groups=d["groups"])
     s1 = triangle_stress(result.nodes, m.triangles, m.edges, p["q"], groups=d["groups"])

@@ -1,4 +1,6 @@
-"""``hanging-shell`` (Figures 1-5): the inverted hanging model of a shell with openings: zero-length
+"""``hanging-shell`` and ``hanging-bridge``: inverted hanging models of a shell and a bridge vault.
+
+``hanging-shell`` (Figures 1-5): the inverted hanging model of a shell with openings: zero-length
 springs (q, tension) plus soap-film triangles whose isotropic stress T(z) = T0 + w (z - z0)
 (compression below the supports, increasing downwards) carries the tangential part of the own weight
 w, (12).
@@ -22,7 +24,8 @@ cables), under its own weight (carried tangentially by T(z) as above) plus a hyd
 for the fill, p(z) = gamma (z - z0) along the upward normal (a fill of unit weight gamma over the
 datum z0 = 0 pushes the hanging model down the deeper it hangs).  The same oracles: the Newton
 reference, (12) and tensile net principal stresses.  A pressure is normal to the surface, so the
-tangential balance of (12) is unchanged."""
+tangential balance of (12) is unchanged.
+"""
 
 from __future__ import annotations
 
@@ -52,6 +55,37 @@ PARAMS = {
 
 
 def build(p):
+    """Build the hanging shell: springs and own-weight film triangles on the square plan.
+
+    The quad grid on [-1, 1]^2 without the openings' nodes, springs on its edges (q at each
+    spring's midpoint), the triangles of T(z) = T0 + w z carrying the weight w; the outer edge
+    fixed at z = 0, the rest started on z = -0.1 (1 - x^2)(1 - y^2).
+
+    Parameters
+    ----------
+    p : dict
+        The scene's parameters (``PARAMS``, resolved by ``Scene.resolve``): n, openings, q (N/m),
+        beta, w (N/m^2), T0 (N/m).
+
+    Returns
+    -------
+    Setup
+        The net, its mesh and ``data``: ``outer``, the fixed nodes; ``h``, the grid spacing 2 / (n
+        - 1) (m); ``q_edges``, each spring's q (N/m).
+
+    Raises
+    ------
+    ValueError
+        When openings is not 0, 2 or 4.
+
+    Examples
+    --------
+    >>> from weingarten import scenes
+    >>> from weingarten.scenes import hanging
+    >>> setup = hanging.build(scenes.get("hanging-shell").resolve({"n": 5, "openings": 0}))
+    >>> setup.net.n_nodes, len(setup.data["outer"]), setup.data["h"]
+    (25, 16, 0.5)
+    """
     if p["openings"] not in OPENINGS:
         raise ValueError(f"hanging-shell: openings must be 0, 2 or 4, got {p['openings']}")
     holes = [
@@ -78,6 +112,39 @@ def build(p):
 
 
 def check(setup, result, p):
+    """Hold the relaxed hanging model to the Newton reference and to (12).
+
+    The positions against Newton (to 1e-13); the springs' tangential resultant at interior nodes
+    (two rings in from any boundary) against the nodal weight w h^2 ((12): sigma_springs|_a = 0);
+    the principal directions of the total stress against those of the springs alone (T is
+    isotropic); tensile net principal stresses; and a compressive film.
+
+    Parameters
+    ----------
+    setup : Setup
+        What :func:`build` (or :func:`build_bridge`) returned.
+    result : Result
+        The relaxation's result.
+    p : dict
+        The scene's parameters.
+
+    Returns
+    -------
+    checks : list of Check
+        The five checks.
+    fields : dict
+        ``cell``: ``sigma_II``, the minor net principal stress, and ``T``, the film stress (N/m);
+        ``node``: ``z`` (m).
+
+    Examples
+    --------
+    >>> from weingarten import scenes
+    >>> from weingarten.scenes import hanging
+    >>> run = scenes.run("hanging-shell", n=5, openings=0)
+    >>> checks, fields = hanging.check(run.setup, run.result, run.params)
+    >>> [c.ok for c in checks], sorted(fields["cell"])
+    ([True, True, True, True, True], ['T', 'sigma_II'])
+    """
     m, d = setup.mesh, setup.data
     X = result.nodes
     rn = newton(setup.net, tol=1e-13)
@@ -159,6 +226,33 @@ register(
 
 
 def build_bridge(p):
+    """Build the hanging bridge: a strip of springs and film between its two abutments.
+
+    The quad grid on [-L/2, L/2] x [-W/2, W/2] with springs of q on its edges, triangles of T(z) =
+    T0 + w z carrying the weight w and the fill's pressure p(z) = gamma z; the two ends fixed at z
+    = 0, the rest started on z = -0.05 L (1 - (2x/L)^2).
+
+    Parameters
+    ----------
+    p : dict
+        The scene's parameters: span, width (m), n_span, n_width, q (N/m), w (N/m^2), gamma
+        (N/m^3), T0 (N/m).
+
+    Returns
+    -------
+    Setup
+        The net, its mesh and ``data``: ``outer``, the fixed nodes; ``h``, the larger grid spacing
+        (m); ``q_edges``, each spring's q (N/m).
+
+    Examples
+    --------
+    >>> from weingarten import scenes
+    >>> from weingarten.scenes import hanging
+    >>> p = scenes.get("hanging-bridge").resolve({"n_span": 5, "n_width": 3})
+    >>> setup = hanging.build_bridge(p)
+    >>> setup.net.n_nodes, len(setup.data["outer"]), setup.data["h"]
+    (15, 6, 0.75)
+    """
     L, W, n1, n2 = p["span"], p["width"], p["n_span"], p["n_width"]
     m = quad_grid(n1, n2, extent=((-L / 2, L / 2), (-W / 2, W / 2)))
     X = m.nodes
@@ -179,6 +273,36 @@ def build_bridge(p):
 
 
 def check_bridge(setup, result, p):
+    """Hold the relaxed bridge to the checks of :func:`check`, and its fill pressure to p(z).
+
+    One check more: the fill pressure at the crown (the films' pressure law, as the kernels
+    evaluate it) is at least 0.9 gamma times the sag.
+
+    Parameters
+    ----------
+    setup : Setup
+        What :func:`build_bridge` returned.
+    result : Result
+        The relaxation's result.
+    p : dict
+        The scene's parameters.
+
+    Returns
+    -------
+    checks : list of Check
+        The six checks.
+    fields : dict
+        Those of :func:`check` and ``cell`` ``p``, the pressure (N/m^2).
+
+    Examples
+    --------
+    >>> from weingarten import scenes
+    >>> from weingarten.scenes import hanging
+    >>> run = scenes.run("hanging-bridge", n_span=7, n_width=3)
+    >>> checks, fields = hanging.check_bridge(run.setup, run.result, run.params)
+    >>> all(c.ok for c in checks), round(checks[-1].value, 2), sorted(fields["cell"])
+    (True, 0.94, ['T', 'p', 'sigma_II'])
+    """
     checks, fields = check(setup, result, p)
     pt = setup.net.group("films").pressure(result.nodes)  # the law p(z), as the kernels evaluate it
     sag = float(-result.nodes[:, 2].min())

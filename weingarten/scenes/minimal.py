@@ -13,10 +13,12 @@ cable node holds two springs at +-45 degrees, whose tangential components cancel
 equally long, so a_11 = a_22 on the boundary, hence everywhere, and a_12 = D/2 is constant, zero by
 symmetry; the springs then follow the principal curvature directions.
 
-Measured: a_12 and a_11 - a_22 (quad_metric, relative to a_11), H (quadric fit, times the frame's
-half width, interior nodes two rows in from the cables) and the angle between each interior spring
-and the nearest principal curvature direction (0 for principal, 45 degrees for asymptotic
-springs)."""
+Measured, in the central region |x|, |y| < 1/2 of the reference square: a_12 and a_11 - a_22
+(quad_metric, relative to a_11), H (quadric fit, relative to the largest |kappa| there) and the
+angle between each spring and the nearest principal curvature direction (0 for principal, 45
+degrees for asymptotic springs).  ``frame='enneper'`` instead fixes the boundary on Enneper's
+surface, an exact discrete solution (:func:`enneper`).
+"""
 
 from __future__ import annotations
 
@@ -46,15 +48,35 @@ PARAMS = {
 
 
 def enneper(u, v):
-    """Enneper's minimal surface in its isothermal curvature-line coordinates (u, v): harmonic cubic
-    polynomials, so the 5-point discrete Laplacian is exact and a zero-length spring grid along u, v
-    (or along u +- v, the asymptotic lines) with its boundary fixed on the surface relaxes onto it
-    exactly."""
+    """Return the points of Enneper's minimal surface at isothermal curvature-line coordinates.
+
+    x = u - u^3/3 + u v^2, y = -v + v^3/3 - u^2 v, z = u^2 - v^2: harmonic cubic polynomials, so the
+    5-point discrete Laplacian is exact and a zero-length spring grid along u, v (or along u +- v,
+    the asymptotic lines) with its boundary fixed on the surface relaxes onto it exactly.
+
+    Parameters
+    ----------
+    u, v : numpy.ndarray, shape (n,)
+        The coordinates.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n, 3)
+        The points (m).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.scenes.minimal import enneper
+    >>> enneper(np.array([0.0, 1.0]), np.array([0.0, 0.0])).round(6)
+    array([[0.      , 0.      , 0.      ],
+           [0.666667, 0.      , 1.      ]])
+    """
     return np.stack([u - u**3 / 3 + u * v**2, -v + v**3 / 3 - u * u * v, u * u - v * v], -1)
 
 
 def _side_chains(X, nodes, tol=1e-9):
-    """The boundary nodes on each side of [-1, 1]^2, sorted along the side."""
+    """Return the boundary nodes on each side of [-1, 1]^2, sorted along the side."""
     chains = []
     for ax, val in ((1, -1.0), (0, 1.0), (1, 1.0), (0, -1.0)):
         on = nodes[np.abs(X[nodes, ax] - val) < tol]
@@ -64,6 +86,46 @@ def _side_chains(X, nodes, tol=1e-9):
 
 
 def build(p, rotate):
+    """Build the spring grid in its frame: sliding edge cables, or fixed on Enneper's surface.
+
+    The n x n grid on [-1, 1]^2, rotated by 45 degrees for the principal net.  Frame 'cables': the
+    springs along a side at ``boundary_springs`` q/2 (the half strip; 0 drops them), four edge
+    cables of tension ``cable_tension`` q along the sides, the corners fixed at heights +c, -c, +c,
+    -c (from (-1, -1) counter-clockwise), the start the hyperbolic paraboloid z = c x y.  Frame
+    'enneper': springs of q on every edge, the boundary fixed on Enneper's surface at (u, v) = a (x,
+    y) rotated, a = c + 1/2, the interior started at 0.7 of it.
+
+    Parameters
+    ----------
+    p : dict
+        The scene's parameters (``PARAMS``, resolved by ``Scene.resolve``).
+    rotate : bool
+        True for ``principal-minimal`` (the grid rotated by 45 degrees), False for
+        ``asymptotic-minimal``.
+
+    Returns
+    -------
+    Setup
+        The net, its mesh (for the cables, its edges those kept) and ``data``: ``h``, the grid's
+        spacing (m); ``rotate``; and, for Enneper's frame, ``exact`` (n, 3), the surface (m).
+
+    Raises
+    ------
+    ValueError
+        When n is even or below 5, or the frame is neither 'cables' nor 'enneper'.
+
+    Examples
+    --------
+    >>> from weingarten import scenes
+    >>> from weingarten.scenes import minimal
+    >>> setup = minimal.build(scenes.get("asymptotic-minimal").resolve({"n": 5}), False)
+    >>> setup.net.n_nodes, len(setup.net.cables), sorted(setup.data)
+    (25, 16, ['h', 'rotate'])
+    >>> minimal.build(scenes.get("asymptotic-minimal").resolve({"n": 6}), False)
+    Traceback (most recent call last):
+    ...
+    ValueError: asymptotic-minimal: n must be odd and >= 5, got 6
+    """
     n = p["n"]
     if n < 5 or n % 2 == 0:
         raise ValueError(
@@ -127,6 +189,40 @@ def build(p, rotate):
 
 
 def check(setup, result, p):
+    """Hold the relaxed net to (9) or (10) with D = 0, H = 0 and its springs' directions.
+
+    Measured in the central region |x|, |y| < 1/2 of the reference square (away from the cables'
+    one-sided quadric fits and the fixed corners): a_12 and a_11 - a_22 relative to a_11, H relative
+    to the largest |kappa|, and the angle of each spring from the nearest principal curvature
+    direction (0 or 45 degrees); the surface must be curved.  Limits: second order (k h^2) for
+    Enneper's frame, which is also held to the exact surface (1e-9 of its size); fixed ones (5 %,
+    10 %, 3 degrees) for the cable frame, whose errors fall slowly.
+
+    Parameters
+    ----------
+    setup : Setup
+        What :func:`build` returned.
+    result : Result
+        The relaxation's result.
+    p : dict
+        The scene's parameters.
+
+    Returns
+    -------
+    checks : list of Check
+        Five checks, six for Enneper's frame.
+    fields : dict
+        ``{"node": {"H": (n,)}, "cell": {}}``: the quadric-fit mean curvature (1/m).
+
+    Examples
+    --------
+    >>> from weingarten import scenes
+    >>> from weingarten.scenes import minimal
+    >>> run = scenes.run("principal-minimal", n=7, frame="enneper")
+    >>> checks, fields = minimal.check(run.setup, run.result, run.params)
+    >>> [c.ok for c in checks]
+    [True, True, True, True, True, True]
+    """
     m, d = setup.mesh, setup.data
     X = result.nodes
     h, principal = d["h"], d["rotate"]

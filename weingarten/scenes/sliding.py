@@ -1,6 +1,7 @@
-"""``sliding-vault`` (the principle of Figure 16): a vault of zero-length springs whose two long
-sides slide on inclined planes (walls leaning out by ``lean`` from the vertical) between two end
-arches fixed in the vertical planes x = -+L.
+"""``sliding-vault`` (the principle of Figure 16): a vault of springs sliding on two leaning walls.
+
+A vault of zero-length springs whose two long sides slide on inclined planes (walls leaning out by
+``lean`` from the vertical) between two end arches fixed in the vertical planes x = -+L.
 
 The paper: "If a minimal surface or soap film is bounded by a rigid surface, it slides sideways so
 that it is normal to the surfaces. If the bounding surface is a sphere or plane, then all directions
@@ -21,7 +22,8 @@ Why not Figure 16 itself: the paper gives no geometry, and a net of zero-length 
 sliding planes has a convex quadratic energy on an affine set whose minimiser is flat or collapsed
 (the cross-section shrinks to the walls' common line, or to a straight segment between parallel
 walls); the figure's bridge must be held by something the text does not describe.  Here the end
-arches are fixed."""
+arches are fixed.
+"""
 
 from __future__ import annotations
 
@@ -44,7 +46,29 @@ PARAMS = {
 
 
 def walls(p):
-    """(normal, point) of the two walls y = +w and y = -w (at z = 0), leaning out by p['lean']."""
+    """Return the (normal, point) of the two walls y = +w and y = -w (at z = 0), leaning out.
+
+    The walls lean out by p['lean'] degrees from the vertical; their unit normals point into the
+    vault and up.
+
+    Parameters
+    ----------
+    p : dict
+        ``lean`` (degrees) and ``w``, the half span at z = 0 (m).
+
+    Returns
+    -------
+    tuple of tuple
+        ((normal, point) of the wall at y = +w, (normal, point) of the wall at y = -w), each a
+        numpy.ndarray, shape (3,) (the points in m).
+
+    Examples
+    --------
+    >>> from weingarten.scenes.sliding import walls
+    >>> (nA, pA), (nB, pB) = walls({"lean": 0.0, "w": 1.0})  # vertical walls
+    >>> nA.tolist(), pA.tolist(), nB.tolist(), pB.tolist()
+    ([0.0, -1.0, 0.0], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0], [0.0, -1.0, 0.0])
+    """
     g = np.radians(p["lean"])
     return (
         (np.array([0.0, -np.cos(g), np.sin(g)]), np.array([0.0, p["w"], 0.0])),
@@ -53,6 +77,38 @@ def walls(p):
 
 
 def build(p):
+    """Build the vault: springs between the fixed end arches, its long sides sliding on the walls.
+
+    The n_along x n_across grid of springs of q over (x, phi) in [-L, L] x [0, pi], started on the
+    cylinder (x, w cos phi, H sin phi) (the end arches elliptical); the end arches fixed, the other
+    nodes of the two long sides sliding on the walls (:func:`walls`); and the direct sparse solve
+    with the plane constraints.
+
+    Parameters
+    ----------
+    p : dict
+        The scene's parameters (``PARAMS``, resolved by ``Scene.resolve``).
+
+    Returns
+    -------
+    Setup
+        The net, its mesh and ``data``: ``idx`` (n_along, n_across), the nodes' grid; ``direct``
+        (n, 3), the equilibrium by :func:`weingarten.solvers.direct.solve_linear` (m);
+        ``direct_seconds``, its time (s); ``h``, the step of phi, pi / (n_across - 1) (rad).
+
+    Raises
+    ------
+    ValueError
+        When n_along < 7 or n_across < 5, or unless 0 <= lean < 80 degrees and L, w, H, q > 0.
+
+    Examples
+    --------
+    >>> from weingarten import scenes
+    >>> from weingarten.scenes import sliding
+    >>> setup = sliding.build(scenes.get("sliding-vault").resolve({"n_along": 7, "n_across": 5}))
+    >>> setup.net.n_nodes, setup.data["idx"].shape, round(setup.data["h"], 6)
+    (35, (7, 5), 0.785398)
+    """
     nu, nv = p["n_along"], p["n_across"]
     if nu < 7 or nv < 5:
         raise ValueError(
@@ -77,6 +133,40 @@ def build(p):
 
 
 def check(setup, result, p):
+    """Hold the relaxed vault to the direct solve, the 90-degree meeting angle and Joachimsthal.
+
+    In the middle half of the vault (away from the fixed arches' corners): the angle between the
+    spring leaving each wall node and the wall's normal (O(h)); the geodesic torsion tau_g on the
+    walls, extrapolated from the first two cell rows, relative to the largest principal curvature
+    there (Joachimsthal: tau_g = 0; O(h)); and, as a control, tau_g a quarter of the way across,
+    which must not be small.
+
+    Parameters
+    ----------
+    setup : Setup
+        What :func:`build` returned.
+    result : Result
+        The relaxation's result.
+    p : dict
+        The scene's parameters.
+
+    Returns
+    -------
+    checks : list of Check
+        The four checks.
+    fields : dict
+        ``node``: ``z`` (m); ``cell``: ``tau_g`` (1/m), grid_forms' cell (i, j) being quad_grid's
+        quad i (n_across - 1) + j.
+
+    Examples
+    --------
+    >>> from weingarten import scenes
+    >>> from weingarten.scenes import sliding
+    >>> run = scenes.run("sliding-vault", n_along=9, n_across=7)
+    >>> checks, fields = sliding.check(run.setup, run.result, run.params)
+    >>> [c.ok for c in checks], fields["cell"]["tau_g"].shape
+    ([True, True, True, True], (48,))
+    """
     d = setup.data
     X, idx, h = result.nodes, d["idx"], d["h"]
     nu, nv = idx.shape

@@ -1,5 +1,7 @@
-"""``tchebychev-diagonals``: principal-curvature nets with the closed-form spacing of the section
-'Linear Weingarten surface', on three explicit linear Weingarten surfaces of revolution:
+"""``tchebychev-diagonals``: principal-curvature nets with the closed-form spacing of (3).
+
+The spacing is that of the section 'Linear Weingarten surface', on three explicit linear Weingarten
+surfaces of revolution::
 
     cmc           a Delaunay unduloid, H constant (S = 0, T = 1, p = -2TH): a_11 = a_22, curvilinear
                   squares
@@ -22,7 +24,8 @@ diagonals of one cell are equal on any surface of revolution by symmetry, so tha
 the diagonals' normal curvature kappa = (b11 + b22)/(a11 + a22) (0 on the pseudosphere: asymptotic
 lines; K/H on the barrel) and geodesic twist |tau| = |kI - kII| sqrt(a11 a22)/(a11 + a22) (claims
 LW-diagonal-curvature, LW-diagonal-twist), measured by finite differences along the diagonal node
-rows."""
+rows.
+"""
 
 from __future__ import annotations
 
@@ -44,8 +47,12 @@ SURFACES = ("cmc", "pseudosphere", "positive-K")
 
 
 def _profile_state(kind, R, C):
-    """(rhs, y0, t-range, kappas) for the profile as an ODE in a parameter t, plus a function giving
-    (r, z, dr, dz, kappa_m, kappa_p, speed) from the state; normal n = (z' cos, z' sin, -r')/|v|."""
+    """Return the profile of one surface as an ODE in a parameter t: (geo, deriv, y0, {T, S, p}).
+
+    geo gives (r, z, dr, dz, kappa_m, kappa_p, speed) from the state, deriv the state's derivative
+    (None for the pseudosphere, whose state is t itself), y0 the start (None for the pseudosphere);
+    normal n = (z' cos, z' sin, -r')/|v|.
+    """
     if kind == "cmc":
         H = -1.0 / (2 * R)  # the unduloid between the cylinder of radius R and its neck C
 
@@ -89,7 +96,46 @@ def _profile_state(kind, R, C):
 
 
 def build_surface(kind, n, span, R=1.0, C=None, L=1.0):
-    """The principal net of n x n nodes on one surface; span = meridian length covered (m)."""
+    """Build the principal net of n x n nodes on one surface, with the closed-form spacing.
+
+    The meridian coordinate u = integral ds / sqrt(a_11) is integrated (scipy DOP853 at rtol
+    1e-13) until the meridian's chord from its start reaches span; the n nodes along it are evenly
+    spaced in u (step h), the n around at theta = c h (j - (n - 1)/2) with c the mean of
+    sqrt(a_22)/r (whose spread is returned: the closed forms give a principal net only if it is
+    constant).
+
+    Parameters
+    ----------
+    kind : {'cmc', 'pseudosphere', 'positive-K'}
+        The surface.
+    n : int
+        Nodes per side.
+    span : float
+        The meridian chord covered (m).
+    R : float, default 1.0
+        The surface's radius (m): the cylinder of the unduloid, the tractrix's, K = 1/R^2 of the
+        barrel.
+    C : float or None, default None
+        The unduloid's neck, the barrel's equator radius (m); None: 0.5 R, R and 0.8 R.
+    L : float, default 1.0
+        The constant of the closed forms lw_a11, lw_a22.
+
+    Returns
+    -------
+    mesh : Mesh
+        The net: nodes (n^2, 3) (m), edges, quads, triangles, uv, boundary.
+    data : dict
+        ``h``; ``c_spread``; ``normals`` (n^2, 3); per meridian node (n,): ``kI``, ``kII`` (1/m),
+        ``a11``, ``a22``; the surface's ``T``, ``S``, ``p`` and ``L``; ``n``; ``idx`` (n, n), the
+        nodes' grid.
+
+    Examples
+    --------
+    >>> from weingarten.scenes.tchebychev import build_surface
+    >>> mesh, d = build_surface("pseudosphere", 5, 1.2)
+    >>> mesh.nodes.shape, round(float(d["h"]), 6), (d["T"], d["S"], d["p"]), d["c_spread"] < 1e-9
+    ((25, 3), 0.520916, (0.0, 1.0, 2.0), True)
+    """
     C = {"cmc": 0.5 * R, "pseudosphere": R, "positive-K": 0.8 * R}[kind] if C is None else C
     geo, deriv, y0, TSp = _profile_state(kind, R, C)
     T, S, p = TSp["T"], TSp["S"], TSp["p"]
@@ -197,9 +243,35 @@ def _span_event(geo, metric, y0, span, kind):
 
 
 def diagonal_measures(X, N, idx):
-    """Normal curvature and |geodesic twist| of both diagonals at interior nodes, by central
-    differences along the node rows (i-1, j-1), (i, j), (i+1, j+1) and (i-1, j+1), (i, j), (i+1,
-    j-1)."""
+    """Return the normal curvature and |geodesic twist| of both diagonals at the interior nodes.
+
+    By central differences along the node rows (i-1, j-1), (i, j), (i+1, j+1) and (i-1, j+1), (i,
+    j), (i+1, j-1): the curvature of the circle through the three points projected on the normal,
+    and the change of the normal across them.
+
+    Parameters
+    ----------
+    X : numpy.ndarray, shape (n^2, 3)
+        The positions (m).
+    N : numpy.ndarray, shape (n^2, 3)
+        The unit normals.
+    idx : numpy.ndarray of int, shape (n, n)
+        The nodes' grid.
+
+    Returns
+    -------
+    list of tuple
+        For each diagonal, (kappa, |tau|): numpy.ndarray, shape ((n - 2)^2,) each (1/m), the
+        interior nodes row by row.
+
+    Examples
+    --------
+    >>> from weingarten.scenes.tchebychev import build_surface, diagonal_measures
+    >>> mesh, d = build_surface("pseudosphere", 5, 1.2)
+    >>> (k1, t1), (k2, t2) = diagonal_measures(mesh.nodes, d["normals"], d["idx"])
+    >>> k1.shape, bool(abs(k1).max() < 0.05)  # the asymptotic lines: kappa = 0 to O(h^2)
+    ((9,), True)
+    """
     out = []
     n = idx.shape[0]
     for dj in (1, -1):
@@ -219,6 +291,34 @@ def diagonal_measures(X, N, idx):
 
 
 def build(p):
+    """Build the principal nets of the surfaces asked for (no net to relax).
+
+    Parameters
+    ----------
+    p : dict
+        The scene's parameters: ``surface`` (cmc, pseudosphere, positive-K or all), ``n``,
+        ``span`` (m).
+
+    Returns
+    -------
+    Setup
+        No net (``None``); the first surface's mesh; ``data["built"]``: {surface: (mesh, data)} of
+        :func:`build_surface`.
+
+    Raises
+    ------
+    ValueError
+        For an unknown surface.
+
+    Examples
+    --------
+    >>> from weingarten import scenes
+    >>> from weingarten.scenes import tchebychev
+    >>> sc = scenes.get("tchebychev-diagonals")
+    >>> setup = tchebychev.build(sc.resolve({"n": 5, "surface": "pseudosphere"}))
+    >>> setup.net is None, list(setup.data["built"])
+    (True, ['pseudosphere'])
+    """
     surfaces = SURFACES if p["surface"] == "all" else (p["surface"],)
     for s in surfaces:
         if s not in SURFACES:
@@ -232,6 +332,42 @@ def build(p):
 
 
 def check(setup, result, p):
+    """Hold each principal net to the closed forms: its constant combination and its diagonals.
+
+    Per surface: the profile's parallel curvature against lw_kappa_II of its meridian curvature;
+    the spread of sqrt(a_22)/r; the combination the derivations prove constant (a_11 - a_22, or
+    a_11 + a_22 when P < 0) against lw_diagonal_constant (O(h^2)); the combination the paper prints
+    for the case, which must not be constant (errata LW-K-negative, LW-K-positive); on the
+    pseudosphere equal diagonal segments; the diagonals' normal curvature and geodesic twist
+    (:func:`diagonal_measures`) against the closed forms.
+
+    Parameters
+    ----------
+    setup : Setup
+        What :func:`build` returned.
+    result : None
+        No relaxation (ignored).
+    p : dict
+        The scene's parameters.
+
+    Returns
+    -------
+    checks : list of Check
+        Five to seven checks per surface.
+    fields : dict
+        ``{"cell": {"a11_minus_a22": (c,)}}``: the metric's a_11 - a_22 at each cell of the first
+        surface.
+
+    Examples
+    --------
+    >>> from weingarten import scenes
+    >>> from weingarten.scenes import tchebychev
+    >>> sc = scenes.get("tchebychev-diagonals")
+    >>> p = sc.resolve({"n": 5, "surface": "pseudosphere"})
+    >>> checks, fields = tchebychev.check(tchebychev.build(p), None, p)
+    >>> len(checks), all(c.ok for c in checks)
+    (7, True)
+    """
     checks = []
     fields = {}
     for s, (mesh, d) in setup.data["built"].items():
