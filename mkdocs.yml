@@ -44,6 +44,7 @@ nav:
   - What is in the toolkit: overview.md
   - Inverse design: inverse-design.md
   - The paper's scenes and claims: scenes-and-claims.md
+  - File formats: file-formats.md
   - Errors and guarantees: errors.md
   - Layout: layout.md
   - Conventions: conventions.md
