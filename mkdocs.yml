@@ -42,8 +42,11 @@ nav:
   - Home: index.md
   - Getting started: getting-started.md
   - What is in the toolkit: overview.md
+  - 'How to: element groups and solvers': how-to.md
   - Inverse design: inverse-design.md
   - The paper's scenes and claims: scenes-and-claims.md
+  - Gallery of the scenes: gallery.md
+  - The claims and their derivations: theory.md
   - File formats: file-formats.md
   - Errors and guarantees: errors.md
   - Layout: layout.md

@@ -114,16 +114,17 @@ def grids(sizes, repeats):
             if ref is None:
                 ref = X
             extra = {"n": n, "nodes": net.n_nodes}
-            if hasattr(out, "iterations") and not hasattr(out, "converged"):
+            stats = getattr(out, "stats", {})
+            if "cg_iterations" in stats:
                 extra.update(
-                    iterations=max(out.iterations),
-                    levels=out.levels,
-                    setup_seconds=getattr(out, "setup_seconds", None),
+                    iterations=max(stats["cg_iterations"]),
+                    levels=stats["levels"],
+                    setup_seconds=stats["setup_seconds"],
                 )
             elif hasattr(out, "converged"):
                 extra.update(iterations=int(out.iterations), converged=bool(out.converged))
-            if hasattr(out, "backend"):
-                extra["backend"] = out.backend
+            if "backend" in stats:
+                extra["backend"] = stats["backend"]
             out_rows.append(
                 {
                     "table": "grid",
@@ -201,7 +202,7 @@ def delaunay_net(points, repeats):
             )
             print(f"delaunay {name}: FAILED {exc}", flush=True)
             continue
-        X = out[0] if isinstance(out, tuple) else out
+        X = out.nodes if hasattr(out, "stats") else (out[0] if isinstance(out, tuple) else out)
         ref = X if ref is None else ref
         r = {
             "table": "delaunay",
@@ -212,9 +213,11 @@ def delaunay_net(points, repeats):
             "runs": runs,
             "error": float(np.abs(X - ref).max()),
         }
-        if hasattr(out, "iterations"):
+        if "cg_iterations" in getattr(out, "stats", {}):
             r.update(
-                iterations=max(out.iterations), levels=out.levels, setup_seconds=out.setup_seconds
+                iterations=max(out.stats["cg_iterations"]),
+                levels=out.stats["levels"],
+                setup_seconds=out.stats["setup_seconds"],
             )
         rows.append(r)
         print(
@@ -250,8 +253,8 @@ def film(n_around, repeats):
             "iterations": int(out.iterations),
             "converged": bool(out.converged),
             "residual": float(out.residual),
-            "factorisations": int(out.factorisations),
-            "krylov_iterations": int(out.krylov_iterations),
+            "factorisations": int(out.stats["factorisations"]),
+            "krylov_iterations": int(out.stats["krylov_iterations"]),
             "difference": float(np.abs(out.nodes - ref).max()),
         }
         rows.append(r)
@@ -359,7 +362,7 @@ def large_films(n_around, repeats, which=LARGE_CASES):
                 "iterations": int(out.iterations),
                 "converged": bool(out.converged),
                 "residual": float(out.residual),
-                "krylov_iterations": int(out.krylov_iterations),
+                "krylov_iterations": int(out.stats["krylov_iterations"]),
                 "difference": float(np.abs(out.nodes - ref).max()),
             }
             rows.append(r)

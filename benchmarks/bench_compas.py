@@ -68,7 +68,7 @@ def main(argv=None):
             t0 = time.perf_counter()
             r = wg.relax(net, tol=max(c["residual"], 1e-15), method="dr")
             ours = min(ours, time.perf_counter() - t0)
-        X, _ = wg.solve_linear(net)
+        X = wg.solve_linear(net).nodes
         nested = None
         if (n - 1) % 2 == 0:  # coarse-to-fine starts on the (2^k + 1)-halving hierarchy
             from weingarten.solvers.nested import prolong_grid, relax_nested

@@ -94,12 +94,16 @@ def run(sizes, repeats):
         res = {}
         for name, fn in methods.items():
             t, out = timed(fn, repeats)
-            X = out[0] if isinstance(out, tuple) else out
+            X = out.nodes if hasattr(out, "stats") else (out[0] if isinstance(out, tuple) else out)
             res[name] = {"seconds": t, "X": X}
             if name == "solve_linear":
-                res[name].update(backend=out.backend, factorisations=out.factorisations)
+                res[name].update(
+                    backend=out.stats["backend"], factorisations=out.stats["factorisations"]
+                )
             if name == "pyamg SA-CG":
-                res[name].update(iterations=max(out.iterations), levels=out.levels)
+                res[name].update(
+                    iterations=max(out.stats["cg_iterations"]), levels=out.stats["levels"]
+                )
         ref = res["cholmod" if "cholmod" in res else "superlu once"]["X"]
         for name, r in res.items():
             row = {

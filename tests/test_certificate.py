@@ -19,7 +19,7 @@ def test_lambda_min_is_the_grid_laplacian_closed_form(n, q):
     whose smallest eigenvalue is 8 q sin^2(pi / (2 (n - 1))) (the discrete Dirichlet Laplacian's
     first mode)."""
     net = grid(n, q=q)[0]
-    X = wg.solve_linear(net)[0]
+    X = wg.solve_linear(net).nodes
     c = wg.certify(net, X, np.zeros_like(X))
     assert abs(c.lambda_min / (8 * q * np.sin(np.pi / (2 * (n - 1))) ** 2) - 1) < 1e-10
     assert c.bound == 0.0 and c.stable and c.linear
@@ -31,7 +31,7 @@ def test_bound_holds_and_is_within_ten_of_the_error_on_a_linear_net(n, tol):
     """Relaxed to tol, the distance from the direct solve is at most the bound, and the bound at
     most 10 times it (measured 1.5 to 6.6 times at 21^2 to 101^2 from 1e-6 to 1e-8)."""
     net = grid(n)[0]
-    exact = wg.solve_linear(net)[0]
+    exact = wg.solve_linear(net).nodes
     r = wg.relax(net, tol=tol)
     c = wg.certify(net, r)
     err = np.linalg.norm((r.nodes - exact).ravel())
@@ -68,7 +68,7 @@ def test_unstable_is_said_and_has_no_bound():
     """A grid of struts (q < 0: the stiffness negative definite) is no stable equilibrium and gets
     no bound; a constrained net (bars) is judged on the tangent space of its constraints."""
     net = grid(11, q=-1.0)[0]
-    X = wg.solve_linear(net)[0]
+    X = wg.solve_linear(net).nodes
     c = wg.certify(net, X, np.zeros_like(X))
     assert c.stable is False and c.bound == np.inf and c.negative == 3 * 81
     b = NETS["bars"]()
@@ -317,7 +317,7 @@ def test_lobpcg_path_matches_the_closed_form_and_bounds_the_error(n):
     sin^2(pi / (2 (n - 1))) to 1e-8, and the bound holds against the direct solve within a factor
     10, as the factorised path's."""
     net = grid(n)[0]
-    exact = wg.solve_linear(net)[0]
+    exact = wg.solve_linear(net).nodes
     r = wg.relax(net, tol=1e-6, method="dr")
     c = wg.certify(net, r.nodes, r.residuals, eigen="lobpcg")
     assert "LOBPCG" in c.note and c.stable

@@ -48,7 +48,7 @@ def test_sliding_on_planes_equals_fixing_the_normal_coordinate(rotated):
         else np.eye(3)
     )
     ref, slid = _plane_sliding_net(R)
-    X, _ = wg.solve_linear(ref)
+    X = wg.solve_linear(ref).nodes
     r = wg.relax(slid, tol=1e-13)
     assert r.converged, r.summary()
     assert np.abs(r.nodes - X @ R.T).max() < 1e-9
@@ -234,7 +234,7 @@ def test_direct_solve_with_sliding_nodes_matches_relaxation():
         "loads",
         "slide",
     }  # every linear feature at once
-    Xd, _ = wg.solve_linear(s)
+    Xd = wg.solve_linear(s).nodes
     r = wg.relax(s, tol=1e-13)
     assert r.converged, r.summary()
     assert np.abs(Xd - r.nodes).max() < 1e-9

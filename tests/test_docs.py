@@ -14,6 +14,7 @@ PAGES = sorted((ROOT / "docs").glob("*.md"))
 BLOCKS = [
     (p.name, k, code)
     for p in PAGES
+    if p.name != "gallery.md"  # its examples are tests/test_scenes.py's (checked below)
     for k, code in enumerate(re.findall(r"```python\n(.*?)```", p.read_text(), re.S))
 ]
 
@@ -32,6 +33,30 @@ def test_every_relative_link_resolves():
             if not (page.parent / target).exists():
                 missing.append(f"{page.relative_to(ROOT)} -> {target}")
     assert not missing, missing
+
+
+def test_the_gallery_examples_are_the_scene_tests():
+    """Each scene's example in docs/gallery.md is the code tests/test_scenes.py runs for it (at its
+    defaults, asserting run.ok), so the gallery's output is checked there, once."""
+    from weingarten import scenes
+
+    text = (ROOT / "docs" / "gallery.md").read_text()
+    runs = re.findall(r"```python\n(.*?)```", text, re.S)
+    assert runs == [
+        f"from weingarten import scenes\n\nrun = scenes.run({n!r})\nassert run.ok, run.table()\n"
+        for n in scenes.names()
+    ]
+    source = (ROOT / "tests" / "test_scenes.py").read_text()
+    assert '@pytest.mark.parametrize("name", sorted(scenes.names()))' in source
+    assert "    run = scenes.run(name)\n" in source
+
+
+def test_the_generated_pages_are_current():
+    """docs/theory.md and docs/gallery.md are what docs/generate.py writes from the registries."""
+    import runpy
+
+    gen = runpy.run_path(str(ROOT / "docs" / "generate.py"), run_name="generate")
+    assert gen["main"](["--check"]) == 0, "run: python docs/generate.py"
 
 
 def test_the_readme_stays_short():

@@ -92,17 +92,17 @@ def test_solve_linear_factorises_once_per_set_of_free_coordinates(held):
         net.fixed[[100, 150, 220], 2] = True
         net.nodes[[100, 150, 220], 2] = 0.3
     r = wg.solve_linear(net)
-    X, seconds = r
-    assert r.factorisations == (1 if held == "all" else 2)
-    assert r.backend == ("cholmod" if have_cholmod() else "superlu")
+    X = r.nodes
+    assert r.stats["factorisations"] == (1 if held == "all" else 2)
+    assert r.stats["backend"] == ("cholmod" if have_cholmod() else "superlu")
     import copy
     import pickle
 
     r2 = pickle.loads(pickle.dumps(r))
     assert (
-        r2.backend == r.backend
-        and np.array_equal(r2[0], X)
-        and copy.deepcopy(r).factorisations == r.factorisations
+        r2.stats["backend"] == r.stats["backend"]
+        and np.array_equal(r2.nodes, X)
+        and copy.deepcopy(r).stats["factorisations"] == r.stats["factorisations"]
     )
     Lp = laplacian(net).tocsc()
     for c in range(3):
@@ -110,5 +110,5 @@ def test_solve_linear_factorises_once_per_set_of_free_coordinates(held):
         H = np.flatnonzero(net.fixed[:, c])
         ref = spsolve(Lp[F][:, F].tocsc(), net.loads[F, c] - Lp[F][:, H] @ net.nodes[H, c])
         assert np.abs(X[F, c] - ref).max() < 1e-12
-    Xs = wg.solve_linear(net, backend="superlu")[0]
+    Xs = wg.solve_linear(net, backend="superlu").nodes
     assert np.abs(X - Xs).max() < 1e-12

@@ -271,6 +271,6 @@ def test_newton_reaches_the_relaxation_s_film_equilibrium(linear):
         res[-2] <= 10 * res[-3] ** 2 and res[-3] <= 10 * res[-4] ** 2
     )  # quadratic (measured: 0.9-1.9 res^2)
     if linear == "krylov":
-        assert r.krylov_iterations > 0 and r.factorisations < r.iterations
+        assert r.stats["krylov_iterations"] > 0 and r.stats["factorisations"] < r.iterations
     else:
-        assert r.factorisations == r.iterations
+        assert r.stats["factorisations"] == r.iterations

@@ -27,7 +27,7 @@ def _goal(T):
 
 def test_adjoint_matches_central_differences_and_the_forward_derivative():
     net, rng = _net()
-    X, _ = solve_linear(net)
+    X = solve_linear(net).nodes
     g, dg = _goal(X + rng.normal(scale=0.1, size=X.shape))
     G = gradients.adjoint(net, X, dg(X))
     S = gradients.sensitivities(net, X)
@@ -37,9 +37,9 @@ def test_adjoint_matches_central_differences_and_the_forward_derivative():
     for e in rng.choice(len(net.q), 12, replace=False):
         q0 = net.q[e]
         net.q[e] = q0 + h
-        gp = g(solve_linear(net)[0])
+        gp = g(solve_linear(net).nodes)
         net.q[e] = q0 - h
-        gm = g(solve_linear(net)[0])
+        gm = g(solve_linear(net).nodes)
         net.q[e] = q0
         assert abs((gp - gm) / (2 * h) - G[e]) <= 1e-6 * max(1.0, abs(G[e])), (
             e,
@@ -54,7 +54,7 @@ def test_taylor_remainder_falls_at_order_two():
     """|g(q + eps d) - g(q) - eps dg/dq . d| over eps = 1e-1 .. 1e-4: fitted slope 2 (a wrong
     gradient leaves a first-order remainder, slope 1)."""
     net, rng = _net(seed=3)
-    X, _ = solve_linear(net)
+    X = solve_linear(net).nodes
     g, dg = _goal(X + rng.normal(scale=0.1, size=X.shape))
     G = gradients.adjoint(net, X, dg(X))
     q0, d = net.q.copy(), net.q * rng.normal(scale=0.5, size=len(net.q))
@@ -63,12 +63,14 @@ def test_taylor_remainder_falls_at_order_two():
     rem = []
     for ep in eps:
         net.q[:] = q0 + ep * d
-        rem.append(abs(g(solve_linear(net)[0]) - g0 - ep * G @ d))
+        rem.append(abs(g(solve_linear(net).nodes) - g0 - ep * G @ d))
     net.q[:] = q0
     slope = np.polyfit(np.log(eps), np.log(rem), 1)[0]
     assert abs(slope - 2.0) < 0.1, (slope, rem)
     wrong = G * 1.01  # the same test sees a 1 % error in the gradient
-    rem_w = [abs(g(solve_linear(_with_q(net, q0 + ep * d))[0]) - g0 - ep * wrong @ d) for ep in eps]
+    rem_w = [
+        abs(g(solve_linear(_with_q(net, q0 + ep * d)).nodes) - g0 - ep * wrong @ d) for ep in eps
+    ]
     assert np.polyfit(np.log(eps[-3:]), np.log(rem_w[-3:]), 1)[0] < 1.2
 
 
@@ -79,7 +81,7 @@ def _with_q(net, q):
 
 def test_refuses_what_it_cannot_differentiate():
     net, _ = _net()
-    X, _ = solve_linear(net)
+    X = solve_linear(net).nodes
     off = X.copy()
     off[20, 2] += 0.05
     with pytest.raises(ValueError, match="not an equilibrium .* at node 20"):

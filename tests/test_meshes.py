@@ -93,7 +93,7 @@ def test_from_mesh_springs_match_the_direct_solve_and_the_rules_count_right():
     net.nodes[outer, 2] = net.nodes[outer, 0] ** 2 - net.nodes[outer, 1] ** 2
     net.fix(meshes.boundary(F))
     r = wg.relax(net, tol=1e-12)
-    assert r.converged and np.abs(r.nodes - wg.solve_linear(net)[0]).max() < 1e-10
+    assert r.converged and np.abs(r.nodes - wg.solve_linear(net).nodes).max() < 1e-10
     ql = wg.Net.from_mesh(V, F, q=("length", 2.0))
     L = np.linalg.norm(V[ql.springs[:, 1]] - V[ql.springs[:, 0]], axis=1)
     assert np.allclose(ql.q, 2.0 * L / L.mean())

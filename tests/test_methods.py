@@ -21,7 +21,7 @@ def _size(net):
 )
 def test_every_method_reaches_the_direct_solve(make):
     net = make()
-    exact = wg.solve_linear(net)[0]
+    exact = wg.solve_linear(net).nodes
     for method in ("dr", "multilevel", "direct", "newton"):
         r = wg.relax(
             net, tol=1e-12, method=method
@@ -60,7 +60,7 @@ def test_the_automatic_choice():
     )
     r = wg.relax(big, tol=1e-10)
     assert r.solver == "multilevel" and r.converged
-    assert np.abs(r.nodes - wg.solve_linear(big)[0]).max() < 1e-9 * _size(big)
+    assert np.abs(r.nodes - wg.solve_linear(big).nodes).max() < 1e-9 * _size(big)
 
 
 def test_refusals():
@@ -104,7 +104,7 @@ def test_newton_krylov_reaches_the_relaxation_s_equilibrium(case):
     ref = wg.relax(net, tol=1e-12, method="dr")
     r = wg.relax(net, tol=1e-12, method="newton-krylov")
     assert ref.converged and r.converged and r.solver == "newton-krylov", r.summary()
-    assert r.iterations <= 15 and r.krylov_iterations > 0
+    assert r.iterations <= 15 and r.stats["krylov_iterations"] > 0
     assert np.abs(r.nodes - ref.nodes).max() < 1e-9 * _size(net)
 
 

@@ -23,16 +23,19 @@ def test_multilevel_meets_the_direct_solve(make):
     """To tol 1e-12 the positions agree with solve_linear to 1e-9 of the net's size."""
     net = make()
     r = solve_multilevel(net, tol=1e-12)
-    X, seconds = r
-    assert np.abs(X - wg.solve_linear(net)[0]).max() < 1e-9 * _size(net)
-    assert r.relative_residual <= 1e-11 and r.levels >= 2
+    X = r.nodes
+    assert np.abs(X - wg.solve_linear(net).nodes).max() < 1e-9 * _size(net)
+    assert r.stats["relative_residual"] <= 1e-11 and r.stats["levels"] >= 2
 
 
 def test_iterations_stay_roughly_constant_under_refinement():
     """Grids 41^2 to 321^2 (64x the nodes): the CG iterations to 1e-10 grow by at most 2x (measured
     11, 11, 12, 12 with our multigrid, 7, 8, 8, 10 with pyamg's; a one-level method's grow like the
     diameter, 8x here)."""
-    its = [max(solve_multilevel(grid(n)[0], tol=1e-10).iterations) for n in (41, 81, 161, 321)]
+    its = [
+        max(solve_multilevel(grid(n)[0], tol=1e-10).stats["cg_iterations"])
+        for n in (41, 81, 161, 321)
+    ]
     assert max(its) <= 2 * min(its), its
 
 
@@ -54,6 +57,6 @@ def test_pyamg_backend_meets_the_same_direct_solve():
     )
     net = grid(81)[0]
     r = solve_multilevel(net, tol=1e-12, backend="pyamg")
-    assert r.backend == "pyamg-sa-cg" and np.abs(
-        r[0] - wg.solve_linear(net)[0]
+    assert r.stats["backend"] == "pyamg-sa-cg" and np.abs(
+        r.nodes - wg.solve_linear(net).nodes
     ).max() < 1e-9 * _size(net)

@@ -29,7 +29,7 @@ def test_peers_refuse_nets_they_cannot_model():
 
 def test_residual_of_the_direct_solution_is_round_off():
     net, _ = grid(15)
-    X, _ = wg.solve_linear(net)
+    X = wg.solve_linear(net).nodes
     assert peers.residual_of(net, X) < 1e-13
     assert peers.residual_of(net, net.nodes) > 1e-3
 
@@ -40,7 +40,7 @@ def test_compas_fd_equals_the_direct_solve():
     )
     net, _ = grid(21)
     net.loads[220] = [0.0, 0.0, -0.5]
-    X, _ = wg.solve_linear(net)
+    X = wg.solve_linear(net).nodes
     assert np.abs(peers.compas_fd_solve(net) - X).max() < 1e-12
 
 
@@ -49,7 +49,7 @@ def test_compas_dr_reaches_the_residual_asked_for():
         "compas_dr", reason="compas_dr is not installed (pip install -e '.[bench]')"
     )
     net, _ = grid(21)
-    X, _ = wg.solve_linear(net)
+    X = wg.solve_linear(net).nodes
     Xc, its, capped = peers.compas_dr_solve(net, 1e-8)
     assert not capped and its > 10
     assert peers.residual_of(net, Xc) < 1e-7 and np.abs(Xc - X).max() < 1e-6

@@ -109,7 +109,7 @@ def test_dr_agrees_with_the_direct_solve_on_random_spring_nets(seed):
     net = m.spring_net(10 ** rng.uniform(0, 4, len(m.edges)))
     net.nodes[m.boundary, 2] = rng.uniform(-0.5, 0.5, len(m.boundary))
     net.fix(m.boundary)
-    X, _ = wg.solve_linear(net)
+    X = wg.solve_linear(net).nodes
     r = wg.relax(net, tol=1e-12)
     assert r.converged and np.abs(r.nodes - X).max() < 1e-8
 

@@ -23,7 +23,7 @@ def size(net):
 def test_grid_matches_direct_solve(n):
     net, _ = grid(n)
     r = wg.relax(net, tol=1e-12)
-    X, _ = wg.solve_linear(net)
+    X = wg.solve_linear(net).nodes
     assert r.converged, r.summary()
     assert np.abs(r.nodes - X).max() < 1e-9 * size(net)
 
@@ -33,7 +33,7 @@ def test_random_delaunay_six_decades_of_q_matches_direct_solve(seed):
     net, _ = delaunay(150, seed=seed, q_decades=6)
     assert net.q.max() / net.q.min() > 1e5
     r = wg.relax(net, tol=1e-13)
-    X, _ = wg.solve_linear(net)
+    X = wg.solve_linear(net).nodes
     assert r.converged, r.summary()
     assert np.abs(r.nodes - X).max() < 1e-9 * size(net)
 
@@ -41,7 +41,7 @@ def test_random_delaunay_six_decades_of_q_matches_direct_solve(seed):
 def test_viscous_damping_reaches_the_same_equilibrium():
     net, _ = grid(12)
     r = wg.relax(net, tol=1e-11, damping="viscous", viscous=0.1)
-    X, _ = wg.solve_linear(net)
+    X = wg.solve_linear(net).nodes
     assert r.converged and np.abs(r.nodes - X).max() < 1e-9 * size(net)
 
 
@@ -146,7 +146,7 @@ def test_cli_relax_round_trip_and_bad_input(tmp_path):
     p = run("--net", str(inp), "--out", str(out), "--tol", "1e-12")
     assert p.returncode == 0, p.stderr
     d = json.loads(out.read_text())
-    X, _ = wg.solve_linear(net)
+    X = wg.solve_linear(net).nodes
     assert d["converged"] and np.abs(np.array(d["nodes"]) - X).max() < 1e-9
     bad = tmp_path / "bad.json"
     bad.write_text('{"nodes": [[0, 0, 0], [1, 0, 0]], "springs": [[0, 1, -1]], "fixed": [0]}')
@@ -223,7 +223,7 @@ def test_progress_bar_on_request_and_silent_otherwise(capsys):
 
 def test_start_positions_reach_the_same_equilibrium_faster():
     net, _ = grid(30)
-    X, _ = wg.solve_linear(net)
+    X = wg.solve_linear(net).nodes
     cold = wg.relax(net, tol=1e-12)
     rng = np.random.default_rng(4)
     warm = wg.relax(net, tol=1e-12, x0=X + 1e-6 * rng.normal(size=X.shape))
@@ -243,7 +243,7 @@ def test_nested_relaxation_reaches_the_direct_solution_with_fewer_fine_iteration
     sizes = [21, 41, 81]
     nets = [grid(s)[0] for s in sizes]
     r = relax_nested(nets, lambda k, X: prolong_grid(X, sizes[k - 1]), tol=1e-12)
-    X, _ = wg.solve_linear(nets[-1])
+    X = wg.solve_linear(nets[-1]).nodes
     cold = wg.relax(nets[-1], tol=1e-12)
     assert r.converged and np.abs(r.nodes - X).max() < 1e-9 * size(nets[-1])
     # measured: 259 fine iterations against 475 from a cold start (0.55); 0.33 at 301^2 with tol
@@ -258,7 +258,7 @@ def test_a_start_far_from_equilibrium_converges_to_the_tolerance_it_was_given(st
     over the largest spring force, both at the returned positions) are at most tol, and the
     positions are the direct solve's."""
     net, _ = grid(20)
-    X, _ = wg.solve_linear(net)
+    X = wg.solve_linear(net).nodes
     free = ~net.fixed.any(axis=1)
     x0 = X.copy()
     x0[free] *= stretch

@@ -352,7 +352,7 @@ def test_direct_solve_with_plane_slides_matches_relaxation_and_rejects_spheres()
     net.nodes[idx[0], 2] = net.nodes[idx[:, 0], 2] = 0.0  # the sliding edges start on their planes
     net.slide_on_plane(idx[0, :-1], [1.0, 0.0, 0.2], [-1.0, 0.0, 0.0])
     net.slide_on_plane(idx[:-1, 0], [0.0, 1.0, -0.3], [0.0, -1.0, 0.0])  # node idx[0, 0] is on both
-    X, _ = wg.solve_linear(net)
+    X = wg.solve_linear(net).nodes
     r = wg.relax(net, tol=1e-13)
     assert r.converged and np.abs(r.nodes - X).max() < 1e-10
     n1 = np.array([1.0, 0.0, 0.2]) / np.linalg.norm([1.0, 0.0, 0.2])

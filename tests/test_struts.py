@@ -26,7 +26,7 @@ def arch(n=10, q=-2.0, P=1.0):
 
 def test_solve_linear_gives_the_exact_funicular_arch():
     n, q, P = 10, -2.0, 1.0
-    X, _ = wg.solve_linear(arch(n, q, P))
+    X = wg.solve_linear(arch(n, q, P)).nodes
     i = np.arange(n + 1)
     assert np.abs(X[:, 2] - (-P / (2 * q)) * i * (n - i)).max() < 1e-13
     assert X[n // 2, 2] > 0  # it rises: a compression arch
@@ -35,7 +35,7 @@ def test_solve_linear_gives_the_exact_funicular_arch():
 def test_newton_agrees_with_the_direct_solve_on_struts():
     net = arch()
     r = wg.newton(net, tol=1e-12)
-    assert r.converged and np.abs(r.nodes - wg.solve_linear(net)[0]).max() < 1e-12
+    assert r.converged and np.abs(r.nodes - wg.solve_linear(net).nodes).max() < 1e-12
     assert np.all(r.spring_forces < 0)  # every member in compression
 
 
@@ -57,5 +57,5 @@ def test_relax_accepts_struts_where_the_stiffness_stays_positive_definite():
     net.q = q
     r = wg.relax(net, tol=1e-12)
     assert r.converged, r.summary()
-    assert np.abs(r.nodes - wg.solve_linear(net)[0]).max() < 1e-10
+    assert np.abs(r.nodes - wg.solve_linear(net).nodes).max() < 1e-10
     assert np.all(r.spring_forces[::10] < 0)

@@ -3,11 +3,11 @@
 Common to every solver: positions, residuals, reactions, the stop (converged, reason, iterations,
 seconds) and the residual in the one definition used everywhere -- the largest out-of-balance force
 at a node (over its free coordinates) relative to the largest member force, or the largest relative
-constraint violation if that is larger.  Each element group adds its own fields (``members``), read
-as attributes: ``spring_forces``, ``spring_lengths`` (springs), ``triangle_stress`` (films),
-``bar_forces``, ``bar_lengths`` (bars), ``pressure`` (volume), ``elastic_bar_forces`` (elastic
-bars), ...; a field of a group the net does not have reads as that group's empty value (an empty
-array, or None).
+constraint violation if that is larger.  What only one solver knows is in its ``stats`` mapping.
+Each element group adds its own fields (``members``), read as properties: ``spring_forces``,
+``spring_lengths`` (springs), ``triangle_stress`` (films), ``bar_forces``, ``bar_lengths`` (bars),
+``pressure`` (volume), ``elastic_bar_forces`` (elastic bars), ...; a field of a group the net does
+not have reads as that group's empty value (an empty array, or None).
 
 Examples
 --------
@@ -26,11 +26,16 @@ True
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from weingarten.elements import RESULT_DEFAULTS
+
+#: the element groups' Result fields (``weingarten.elements.RESULT_DEFAULTS``), each a property of
+#: :class:`Result` (a test checks that the two agree)
+MEMBER_FIELDS = tuple(RESULT_DEFAULTS)
 
 #: the function ``Result.certificate`` calls, ``certify(net, X, residuals)``: set by
 #: :mod:`weingarten.certificate` when it is imported (the certificates sit a layer above the results
@@ -70,8 +75,10 @@ class Result:
 
     ``nodes`` is the returned state -- the converged one, or for a run that stopped without
     converging the best state it reached (``best_iteration``; the state where it stopped is
-    ``final_nodes``). Fields of the element groups (``members``) read as attributes (see the module
-    docstring).
+    ``final_nodes``). Fields of the element groups (``members``) read as properties (see the module
+    docstring); what only one solver knows is in ``stats``.  The element groups' fields are the
+    properties ``spring_forces`` ... ``pressure`` (:data:`MEMBER_FIELDS`), each the empty value of
+    its group (an empty array, None or 0) where the net does not have the group.
 
     Attributes
     ----------
@@ -116,12 +123,13 @@ class Result:
         The solver that produced the result ('relax', 'newton', ...).
     net : Net or None
         The net solved (with any regularisation the solver added).
-    linear_solver : str
-        Newton's factorisations: 'cholmod', 'superlu' or both (:mod:`weingarten.solvers.factor`).
-    factorisations : int
-        Newton's sparse factorisations (linear='krylov': fewer than its steps).
-    krylov_iterations : int
-        Newton's GMRES iterations in all (linear='krylov').
+    stats : dict
+        What only one solver knows, by name: Newton's ``linear_solver`` (its factorisations,
+        'cholmod', 'superlu' or both, :mod:`weingarten.solvers.factor`, '+gmres' where it used
+        GMRES), ``factorisations`` (its sparse factorisations) and ``krylov_iterations`` (its GMRES
+        iterations in all); the direct solve's ``backend`` and ``factorisations``; the multilevel
+        solve's ``cg_iterations`` (per coordinate), ``relative_residual``, ``levels``, ``backend``
+        and ``setup_seconds`` (s).
 
     Examples
     --------
@@ -163,30 +171,329 @@ class Result:
         default=None, repr=False
     )  # the net solved (with any regularisation the solver added)
     _certificate: object = field(default=None, repr=False)
-    linear_solver: str = (
-        ""  # Newton's factorisations: 'cholmod', 'superlu' or both (weingarten.solvers.factor)
-    )
-    factorisations: int = (
-        0  # Newton's sparse factorisations (linear='krylov': fewer than its steps)
-    )
-    krylov_iterations: int = 0  # Newton's GMRES iterations in all (linear='krylov')
+    stats: dict = field(default_factory=dict)
+    # solve_linear and solve_multilevel returned (positions, seconds) tuples before they returned a
+    # Result: such a Result still unpacks, with a DeprecationWarning (CHANGELOG)
+    _unpacks: bool = field(default=False, repr=False)
 
-    def __getattr__(self, name):
-        """Return an element group's field (``members``), or its empty value where it is absent.
+    def member(self, name: str):
+        """Return the element groups' field ``name``, or its group's empty value where it is absent.
+
+        The fields are also the properties of the same names (:data:`MEMBER_FIELDS`).
+
+        Parameters
+        ----------
+        name : str
+            The field (a key of ``weingarten.elements.RESULT_DEFAULTS``).
+
+        Returns
+        -------
+        object
+            The field: an array, a float, an int or None.
 
         Raises
         ------
-        AttributeError
+        KeyError
             For a name that is no group's field.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0).fix([0, 1, 2, 3])
+        >>> net.loads[4] = [0, 0, -1.0]
+        >>> result = wg.newton(net)
+        >>> result.member("spring_lengths").round(6).tolist()
+        [0.75, 0.75, 0.75, 0.75]
+        >>> result.member("fold_angles").shape  # no folds
+        (0,)
         """
-        members = self.__dict__.get("members")
-        if members is not None:
-            if name in members:
-                return members[name]
-            if name in RESULT_DEFAULTS:
-                v = RESULT_DEFAULTS[name]
-                return v.copy() if isinstance(v, np.ndarray) else v
-        raise AttributeError(f"'Result' object has no attribute {name!r}")
+        if name in self.members:
+            return self.members[name]
+        if name not in RESULT_DEFAULTS:
+            known = ", ".join(sorted(RESULT_DEFAULTS))
+            raise KeyError(f"{name!r} is no element group's Result field ({known})")
+        v = RESULT_DEFAULTS[name]
+        return v.copy() if isinstance(v, np.ndarray) else v
+
+    @property
+    def spring_forces(self):
+        """The springs' forces q L (N); empty without springs.
+
+        Returns
+        -------
+        numpy.ndarray, shape (m,)
+            :meth:`member` ``('spring_forces')``.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0).fix([0, 1, 2, 3])
+        >>> net.loads[4] = [0, 0, -1.0]
+        >>> result = wg.newton(net)
+        >>> result.spring_forces.round(6).tolist()
+        [0.75, 0.75, 0.75, 0.75]
+        """
+        return self.member("spring_forces")
+
+    @property
+    def spring_lengths(self):
+        """The springs' lengths L (m); empty without springs.
+
+        Returns
+        -------
+        numpy.ndarray, shape (m,)
+            :meth:`member` ``('spring_lengths')``.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0).fix([0, 1, 2, 3])
+        >>> net.loads[4] = [0, 0, -1.0]
+        >>> result = wg.newton(net)
+        >>> result.spring_lengths.round(6).tolist()
+        [0.75, 0.75, 0.75, 0.75]
+        """
+        return self.member("spring_lengths")
+
+    @property
+    def triangle_stress(self):
+        """The films' surface stress per triangle (N/m); empty without films.
+
+        Returns
+        -------
+        numpy.ndarray, shape (t,)
+            :meth:`member` ``('triangle_stress')``.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0).fix([0, 1, 2, 3])
+        >>> net.loads[4] = [0, 0, -1.0]
+        >>> result = wg.newton(net)
+        >>> result.triangle_stress.shape  # no films
+        (0,)
+        """
+        return self.member("triangle_stress")
+
+    @property
+    def fold_angles(self):
+        """The folds' dihedral angles (rad); empty without folds.
+
+        Returns
+        -------
+        numpy.ndarray, shape (f,)
+            :meth:`member` ``('fold_angles')``.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0).fix([0, 1, 2, 3])
+        >>> net.loads[4] = [0, 0, -1.0]
+        >>> result = wg.newton(net)
+        >>> result.fold_angles.shape  # no folds
+        (0,)
+        """
+        return self.member("fold_angles")
+
+    @property
+    def bar_forces(self):
+        """The bars' axial forces, the multipliers of their lengths (N); None without bars.
+
+        Returns
+        -------
+        numpy.ndarray, shape (b,), or None
+            :meth:`member` ``('bar_forces')``.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0).fix([0, 1, 2, 3])
+        >>> net.loads[4] = [0, 0, -1.0]
+        >>> result = wg.newton(net)
+        >>> result.bar_forces is None  # no bars
+        True
+        """
+        return self.member("bar_forces")
+
+    @property
+    def bar_lengths(self):
+        """The bars' lengths (m); None without bars.
+
+        Returns
+        -------
+        numpy.ndarray, shape (b,), or None
+            :meth:`member` ``('bar_lengths')``.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0).fix([0, 1, 2, 3])
+        >>> net.loads[4] = [0, 0, -1.0]
+        >>> result = wg.newton(net)
+        >>> result.bar_lengths is None  # no bars
+        True
+        """
+        return self.member("bar_lengths")
+
+    @property
+    def elastic_bar_forces(self):
+        """The elastic bars' axial forces (N); empty without elastic bars.
+
+        Returns
+        -------
+        numpy.ndarray, shape (e,)
+            :meth:`member` ``('elastic_bar_forces')``.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0).fix([0, 1, 2, 3])
+        >>> net.loads[4] = [0, 0, -1.0]
+        >>> result = wg.newton(net)
+        >>> result.elastic_bar_forces.shape  # no elastic bars
+        (0,)
+        """
+        return self.member("elastic_bar_forces")
+
+    @property
+    def elastic_bar_lengths(self):
+        """The elastic bars' lengths (m); empty without elastic bars.
+
+        Returns
+        -------
+        numpy.ndarray, shape (e,)
+            :meth:`member` ``('elastic_bar_lengths')``.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0).fix([0, 1, 2, 3])
+        >>> net.loads[4] = [0, 0, -1.0]
+        >>> result = wg.newton(net)
+        >>> result.elastic_bar_lengths.shape  # no elastic bars
+        (0,)
+        """
+        return self.member("elastic_bar_lengths")
+
+    @property
+    def film_tangent_nodes(self):
+        """The film nodes held to their normal lines (the film-tangent regularisation); 0 without.
+
+        Returns
+        -------
+        int
+            :meth:`member` ``('film_tangent_nodes')``.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0).fix([0, 1, 2, 3])
+        >>> net.loads[4] = [0, 0, -1.0]
+        >>> result = wg.newton(net)
+        >>> result.film_tangent_nodes  # no films
+        0
+        """
+        return self.member("film_tangent_nodes")
+
+    @property
+    def pressure(self):
+        """The pressure that holds a prescribed volume, its multiplier (N/m^2); None without one.
+
+        Returns
+        -------
+        float or None
+            :meth:`member` ``('pressure')``.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0).fix([0, 1, 2, 3])
+        >>> net.loads[4] = [0, 0, -1.0]
+        >>> result = wg.newton(net)
+        >>> result.pressure is None  # no prescribed volume
+        True
+        """
+        return self.member("pressure")
+
+    def __iter__(self):
+        """Unpack a direct or multilevel solve's Result as (positions, seconds), deprecated.
+
+        Returns
+        -------
+        iterator
+            ``nodes`` (n, 3) m, then ``seconds`` (s).
+
+        Raises
+        ------
+        TypeError
+            For a Result of any other solver (it never unpacked).
+
+        Examples
+        --------
+        >>> import warnings
+        >>> import weingarten as wg
+        >>> net = wg.Net([[0, 0, 0], [0.3, 0.2, 0.5], [2, 0, 0]], springs=[[0, 1], [1, 2]],
+        ...              q=[1.0, 1.0], loads=[[0, 0, 0], [0, 0, -1], [0, 0, 0]]).fix([0, 2])
+        >>> with warnings.catch_warnings(record=True) as w:
+        ...     warnings.simplefilter("always")
+        ...     X, seconds = wg.solve_linear(net)
+        >>> w[0].category.__name__, X[1].round(12).tolist()
+        ('DeprecationWarning', [1.0, 0.0, -0.5])
+        """
+        return iter((self[0], self[1]))
+
+    def __getitem__(self, i):
+        """Return ``nodes`` (i = 0) or ``seconds`` (i = 1) of a direct solve (deprecated).
+
+        Parameters
+        ----------
+        i : int
+            0 or 1.
+
+        Returns
+        -------
+        numpy.ndarray or float
+            The positions (n, 3) m, or the seconds (s).
+
+        Raises
+        ------
+        TypeError
+            For a Result of any other solver.
+        IndexError
+            For i other than 0, 1 (and -2, -1).
+
+        Examples
+        --------
+        >>> import warnings
+        >>> import weingarten as wg
+        >>> net = wg.Net([[0, 0, 0], [0.3, 0.2, 0.5], [2, 0, 0]], springs=[[0, 1], [1, 2]],
+        ...              q=[1.0, 1.0], loads=[[0, 0, 0], [0, 0, -1], [0, 0, 0]]).fix([0, 2])
+        >>> with warnings.catch_warnings():
+        ...     warnings.simplefilter("ignore")
+        ...     X = wg.solve_linear(net)[0]  # now: wg.solve_linear(net).nodes
+        >>> X[1].round(12).tolist()
+        [1.0, 0.0, -0.5]
+        """
+        if not self._unpacks:
+            raise TypeError(f"a Result of {self.solver!r} is not a tuple: read .nodes, .seconds")
+        warnings.warn(
+            f"{self.solver}: the Result is no longer a (positions, seconds) tuple; read .nodes "
+            f"and .seconds (unpacking goes in the next release)",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        return (self.nodes, self.seconds)[i]
 
     @property
     def certificate(self):

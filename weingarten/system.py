@@ -32,6 +32,7 @@ import time
 
 import numpy as np
 import scipy.sparse as sps
+from scipy.sparse.linalg import splu
 
 from weingarten.elements.base import ConstraintGroup, ForceGroup, ProjectionGroup, ReactionGroup
 from weingarten.net import Net
@@ -501,12 +502,68 @@ class Constraints:
         )
 
 
-def evaluate(net: Net, X, tol: float, solver: str, iterations: int, t0: float) -> Result:
+def least_squares_multipliers(C: Constraints, X, f, free) -> np.ndarray:
+    """Return the constraints' multipliers that best balance the forces f: G_F G_F^T mu = -G_F f_F.
+
+    At an equilibrium the free forces lie in the span of the constraints' gradients, and these are
+    its multipliers exactly.
+
+    Parameters
+    ----------
+    C : Constraints
+        The net's constraints.
+    X : array_like, shape (n, 3)
+        The positions (m).
+    f : numpy.ndarray, shape (n, 3)
+        The nodal forces at X without the constraints' (:func:`forces_ref`, N).
+    free : numpy.ndarray of bool, shape (3n,)
+        The free coordinates.
+
+    Returns
+    -------
+    numpy.ndarray, shape (k,)
+        The multipliers (N for a bar's and a slide's).
+
+    Raises
+    ------
+    ValueError
+        When they are not determined: a constraint acting on no free coordinate, or constraints
+        whose gradients are linearly dependent.
+
+    Examples
+    --------
+    A node pulled by 1 N in x and held to the plane x = 0 (a slide): the plane's reaction balances
+    the pull.
+
+    >>> import numpy as np
+    >>> from weingarten.net import Net
+    >>> from weingarten.system import Constraints, least_squares_multipliers
+    >>> net = Net([[0.0, 0, 0]]).slide_on_plane(0, [1, 0, 0], [0, 0, 0])
+    >>> C = Constraints(net)
+    >>> mu = least_squares_multipliers(C, net.nodes, np.array([[1.0, 0, 0]]), np.ones(3, bool))
+    >>> mu.round(12).tolist()
+    [-1.0]
+    """
+    GF = C.gradient(X)[:, free]
+    try:
+        return -splu((GF @ GF.T).tocsc()).solve(np.asarray(GF @ f.reshape(-1)[free]).ravel())
+    except RuntimeError as err:
+        raise ValueError(
+            "the constraints' multipliers are not determined (a constraint on no free "
+            "coordinate, or redundant constraints)"
+        ) from err
+
+
+def evaluate(
+    net: Net, X, tol: float, solver: str, iterations: int, t0: float, *, multipliers=None
+) -> Result:
     """Return the Result of positions X found by another solver (a direct or multilevel solve).
 
     Its residuals, reactions, members and the residual measured as relax and newton measure it; it
-    has converged when the residual meets tol.  Nets with constraints or projections are not taken
-    (their multipliers come from their own solvers).
+    has converged when the residual meets tol.  A net with constraint groups (slides, bars, a
+    volume) is taken with the constraints' multipliers from its solver, or as 'least-squares'
+    (:func:`least_squares_multipliers`, exact at an equilibrium); nets with projections
+    (regularised film nodes) are not taken.
 
     Parameters
     ----------
@@ -522,6 +579,8 @@ def evaluate(net: Net, X, tol: float, solver: str, iterations: int, t0: float) -
         Its iterations.
     t0 : float
         Its start time (``time.perf_counter()``, s): the Result's seconds run from it.
+    multipliers : numpy.ndarray of shape (k,), or 'least-squares', optional
+        The constraints' multipliers, for a net with constraint groups.
 
     Returns
     -------
@@ -531,7 +590,9 @@ def evaluate(net: Net, X, tol: float, solver: str, iterations: int, t0: float) -
     Raises
     ------
     ValueError
-        For a net with regularised film nodes (projections) or constraint groups.
+        For a net with regularised film nodes (projections), or constraints without
+        ``multipliers``, or multipliers 'least-squares' that are not determined
+        (:func:`least_squares_multipliers`).
 
     Examples
     --------
@@ -552,9 +613,8 @@ def evaluate(net: Net, X, tol: float, solver: str, iterations: int, t0: float) -
     >>> bool(evaluate(net, X, 1e-9, "direct", 1, time.perf_counter()).converged)
     False
     """
-    if projections(net) or any(
-        isinstance(g, ConstraintGroup) and g.features() for g in net.groups.values()
-    ):
+    constrained = any(isinstance(g, ConstraintGroup) and g.features() for g in net.groups.values())
+    if projections(net) or (constrained and multipliers is None):
         raise ValueError(
             "evaluate: a net with constraints or regularised "
             "film nodes needs its solver's multipliers"
@@ -562,24 +622,36 @@ def evaluate(net: Net, X, tol: float, solver: str, iterations: int, t0: float) -
     C = Constraints(net)
     free = ~net.fixed.reshape(-1)
     X = np.asarray(X, float)
-    fr = reference_force(net, X)
-    R = forces_ref(net, X).reshape(-1)
+    f = forces_ref(net, X)
+    sizes = C.sizes(X)
+    mu = np.zeros(int(sum(sizes)))
+    if len(mu):
+        if isinstance(multipliers, str) and multipliers == "least-squares":
+            mu = least_squares_multipliers(C, X, f, free)
+        else:
+            mu = np.asarray(multipliers, float).reshape(len(mu))
+    fr = reference_force(net, X, C, mu, sizes)
+    R = (f.reshape(-1) + C.gradient(X).T @ mu) if len(mu) else f.reshape(-1)
     res = float(np.sqrt((np.where(free, R, 0.0).reshape(-1, 3) ** 2).sum(1)).max()) / fr
-    ok = res <= tol
+    cerr = max((g.constraint_error(X) for g in C.groups), default=0.0)
+    ok = max(res, cerr) <= tol
     hist = {"iteration": [iterations], "residual": [res], "time": [time.perf_counter() - t0]}
     r = result_of_state(
         net,
         C,
         X,
-        np.zeros(0),
-        [],
+        mu,
+        sizes,
         free,
         ok,
-        "converged" if ok else f"the {solver} solve's residual {res:.2e} is above tol {tol:g}",
+        "converged"
+        if ok
+        else f"the {solver} solve's residual {max(res, cerr):.2e} is above tol {tol:g}",
         iterations,
         t0,
         hist,
         fr,
+        forces=f,
     )
     r.solver = solver
     return r
@@ -615,7 +687,9 @@ def is_symmetric(A) -> bool:
     return d.nnz == 0 or d.max() <= 1e-12 * abs(A).max()
 
 
-def result_of_state(net, C, X, mu, sizes, free, ok, reason, it, t0, hist, fr) -> Result:
+def result_of_state(
+    net, C, X, mu, sizes, free, ok, reason, it, t0, hist, fr, forces=None
+) -> Result:
     """Return the Result of state X with multipliers mu of the constraints C.
 
     Forces, reactions (held coordinates and reaction constraints), the groups' member fields and the
@@ -650,6 +724,8 @@ def result_of_state(net, C, X, mu, sizes, free, ok, reason, it, t0, hist, fr) ->
         Its history (lists by name, stored as arrays).
     fr : float
         The reference force (N).
+    forces : numpy.ndarray, shape (n, 3), optional
+        :func:`forces_ref` at X, where the caller has it (N).
 
     Returns
     -------
@@ -674,7 +750,7 @@ def result_of_state(net, C, X, mu, sizes, free, ok, reason, it, t0, hist, fr) ->
     >>> r.force_residual, round(r.constraint_error, 6), round(r.residual, 6)
     (0.0, 0.105573, 0.105573)
     """
-    f = forces_ref(net, X)
+    f = forces_ref(net, X) if forces is None else forces
     held = net.fixed
     members = {}
     member_f = f.copy()

@@ -239,7 +239,7 @@ class Equilibrium:
     net : weingarten.Net
         The net.
     X : numpy.ndarray, shape (n, 3)
-        The positions (m).
+        The positions (m); also read as ``nodes``, as a Result's.
     n3 : int
         3n, the number of coordinates.
     free : numpy.ndarray of bool, shape (3n,)
@@ -278,7 +278,7 @@ class Equilibrium:
     >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
     >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
     ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
-    >>> X, _ = wg.solve_linear(net)
+    >>> X = wg.solve_linear(net).nodes
     >>> eq = Equilibrium(net, X)
     >>> eq.linear, eq.k, eq.F.tolist()
     (True, 0, [12, 13, 14])
@@ -289,6 +289,28 @@ class Equilibrium:
     force at node 4, above 1e-08): relax or solve it first; a derivative there would be the
     derivative of nothing
     """
+
+    @property
+    def nodes(self) -> np.ndarray:
+        """The positions X (m), named as a :class:`~weingarten.result.Result` names them.
+
+        Returns
+        -------
+        numpy.ndarray, shape (n, 3)
+            The equilibrium positions.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> from weingarten.design import Equilibrium
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
+        ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+        >>> eq = Equilibrium(net, wg.solve_linear(net).nodes)
+        >>> eq.nodes is eq.X, eq.nodes[4].round(6).tolist()
+        (True, [0.5, 0.5, -0.25])
+        """
+        return self.X
 
     def __init__(self, net: Net, X, tol: float = 1e-8, _linear_lu=None):
         self.net = net

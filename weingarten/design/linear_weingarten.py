@@ -41,41 +41,39 @@ curvature -p/(2T) (along +z):
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sps
 
 from weingarten.elements.volume import volume_gradient_ref, volume_ref
 from weingarten.measure import _rings
+from weingarten.result import Result
 
 __all__ = ["LWResult", "LWSystem", "lw_stencils", "lw_residuals", "lw_form_find"]
 
 _STEP = 1e-30  # the complex step (m): f(x + i h) = f(x) + i h f'(x) + O(h^2), no cancellation
 
 
-@dataclass
-class LWResult:
-    """The shape of a linear Weingarten form-finding.
+@dataclass(kw_only=True)
+class LWResult(Result):
+    """The shape of a linear Weingarten form-finding: a :class:`~weingarten.result.Result`.
+
+    The relation 2TH + 2SK + p = 0 is the membrane's normal equilibrium per unit area (Appendix D),
+    so this Result's residuals are pressures, not nodal forces: ``residuals`` is (2TH + 2SK + p)
+    d_i (N/m^2) at each free node (d_i its direction of motion; zero at the held nodes),
+    ``reference_force`` the scale |p| + |T| / L + |S| / L^2 (N/m^2) that ``residual`` (the largest
+    |2TH + 2SK + p| over it, or the volume's relative gap where larger) is measured against, and
+    ``reactions`` is None: the relation has no support forces.  ``pressure`` is p, found as the
+    volume's multiplier at a prescribed volume; ``reason`` ('converged', ...) also reads as
+    ``message``; ``history['residual']`` is the largest |residual| after each step (N/m^2).
 
     Attributes
     ----------
-    nodes : numpy.ndarray, shape (n, 3)
-        The shape (m).
-    residual : numpy.ndarray, shape (n,)
+    curvature_residual : numpy.ndarray, shape (n,)
         2TH + 2SK + p (N/m^2) at the free nodes, NaN at the held ones.
-    pressure : float
-        p (N/m^2): the multiplier of the volume when the volume is prescribed.
     volume : float or None
         The enclosed volume (m^3) of a closed surface (a prescribed volume); None otherwise.
-    iterations : int
-        The Newton steps.
-    seconds : float
-        The wall-clock time (s).
-    message : str
-        How it stopped ('converged', ...).
-    history : list of float
-        The largest |residual| after each step (N/m^2).
 
     Examples
     --------
@@ -84,18 +82,34 @@ class LWResult:
     >>> m = quad_grid(5, 5)  # the square [-1, 1]^2 (z = 0), 25 nodes, 16 held on its edges
     >>> from weingarten.design.linear_weingarten import lw_form_find
     >>> res = lw_form_find(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
-    >>> res.iterations, len(res.history), res.volume is None, int(np.isnan(res.residual).sum())
-    (4, 4, True, 16)
+    >>> res.iterations, len(res.history["residual"]), res.volume is None
+    (4, 4, True)
+    >>> int(np.isnan(res.curvature_residual).sum()), res.reactions is None, res.pressure
+    (16, True, 1.0)
     """
 
-    nodes: np.ndarray
-    residual: np.ndarray
-    pressure: float
-    volume: float | None
-    iterations: int
-    seconds: float
-    message: str
-    history: list = field(default_factory=list)
+    curvature_residual: np.ndarray
+    volume: float | None = None
+    solver: str = "lw_form_find"
+
+    @property
+    def message(self) -> str:
+        """How the Newton iteration stopped: ``reason``.
+
+        Returns
+        -------
+        str
+            'converged', 'iteration cap' or why it stalled.
+
+        Examples
+        --------
+        >>> from weingarten.gallery.nets import quad_grid
+        >>> from weingarten.design.linear_weingarten import lw_form_find
+        >>> m = quad_grid(5, 5)
+        >>> lw_form_find(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0).message
+        'converged'
+        """
+        return self.reason
 
     @property
     def max_residual(self) -> float:
@@ -116,7 +130,7 @@ class LWResult:
         >>> bool(res.max_residual <= 1e-10 * 1.5)  # tol times |p| + |T| / L
         True
         """
-        return float(np.nanmax(np.abs(self.residual)))
+        return float(np.nanmax(np.abs(self.curvature_residual)))
 
 
 def lw_stencils(tris, n, free):
@@ -732,8 +746,30 @@ def lw_form_find(
     res[sysm.fi] = r[:nf] * ref
     worst = int(sysm.fi[np.argmax(np.abs(res[sysm.fi]))])
     vol = volume_ref(X, sysm.tris) if sysm.closed else None
-    out = LWResult(X, res, pp, vol, its, seconds, message, history)
     gap = abs(vol - volume) / volume if sysm.closed else 0.0
+    residuals = np.zeros_like(X)
+    residuals[sysm.fi] = res[sysm.fi, None] * sysm.d
+    relative = float(np.abs(res[sysm.fi]).max()) / ref
+    out = LWResult(
+        nodes=X,
+        residuals=residuals,
+        reactions=None,
+        converged=message == "converged",
+        reason=message,
+        iterations=its,
+        seconds=seconds,
+        residual=max(relative, gap),
+        reference_force=ref,
+        worst_node=worst,
+        resets=0,
+        features=(),
+        history={"iteration": np.arange(1, len(history) + 1), "residual": np.asarray(history)},
+        members={"pressure": pp},
+        force_residual=relative,
+        constraint_error=gap,
+        curvature_residual=res,
+        volume=vol,
+    )
     if not (out.max_residual <= tol * ref) or gap > tol:
         raise RuntimeError(
             f"lw_form_find: not converged after {its} Newton iterations: max |2TH + 2SK + p| = "

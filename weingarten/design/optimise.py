@@ -27,7 +27,7 @@ The one force density of four springs that hangs their node 0.2 m below its supp
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 
 import numpy as np
 import scipy.optimize as so
@@ -38,7 +38,8 @@ from weingarten.design.goals import Bound, Goal, Positions, Target
 from weingarten.design.parameters import Parameter, Parameters
 from weingarten.elements.base import ConstraintGroup
 from weingarten.net import Net
-from weingarten.system import forces_ref
+from weingarten.result import Result
+from weingarten.system import evaluate, forces_ref
 
 #: above this many entries (residuals x parameters) the least-squares Jacobian is a LinearOperator
 #: (forward and adjoint solves with the equilibrium's factorisation; scipy's trust-region reflective
@@ -711,9 +712,15 @@ class Problem:
         return np.full(r, fill) if v is None else np.broadcast_to(np.asarray(v, float), (r,)).copy()
 
 
-@dataclass
-class DesignResult:
-    """What ``optimise`` returns: the net found, theta, the history and scipy's verdict.
+@dataclass(kw_only=True)
+class DesignResult(Result):
+    """What ``optimise`` returns: a :class:`~weingarten.result.Result` of the net found, with theta.
+
+    The Result's fields describe the equilibrium at theta (its residuals, reactions and members, as
+    :func:`weingarten.system.evaluate` measures them, with the multipliers of the design's
+    equilibrium); ``converged`` and ``reason`` are scipy's verdict and message (also read as
+    ``success`` and ``message``), ``iterations`` the optimiser's, ``seconds`` the whole run's, and
+    ``history`` one row per iteration.  The attributes below are the design's own.
 
     Attributes
     ----------
@@ -734,10 +741,6 @@ class DesignResult:
         (the KKT measure for bounds).
     violation : float
         The largest constraint violation.
-    success : bool
-        scipy's verdict.
-    message : str
-        scipy's message.
     iterations : int
         The optimiser's iterations (for 'least-squares' its evaluations of the residuals).
     solves : int
@@ -770,23 +773,63 @@ class DesignResult:
     ['gradient_norm', 'iteration', 'objective', 'seconds', 'solves', 'violation']
     """
 
-    net: Net
-    nodes: np.ndarray
     theta: np.ndarray
     theta_names: list
     objective: float
     goal_values: dict
     gradient_norm: float
     violation: float
-    success: bool
-    message: str
-    iterations: int
     solves: int
-    seconds: float
     method: str
-    history: dict = field(default_factory=dict)
     evaluations: list = field(default_factory=list)
     equilibrium: Equilibrium | None = None
+    solver: str = "design"
+
+    @property
+    def success(self) -> bool:
+        """The optimiser's verdict (scipy's ``success``): ``converged``.
+
+        Returns
+        -------
+        bool
+            Whether the optimiser converged.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> from weingarten.design import goals, optimise, parameters
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
+        ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+        >>> res = optimise(net, parameters.force_densities(groups="shared", lower=0.1),
+        ...                goals.target_heights([4], [-0.2]))
+        >>> res.success == res.converged
+        True
+        """
+        return self.converged
+
+    @property
+    def message(self) -> str:
+        """The optimiser's message (scipy's): ``reason``.
+
+        Returns
+        -------
+        str
+            Why the optimiser stopped.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> from weingarten.design import goals, optimise, parameters
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
+        ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+        >>> res = optimise(net, parameters.force_densities(groups="shared", lower=0.1),
+        ...                goals.target_heights([4], [-0.2]))
+        >>> res.message == res.reason
+        True
+        """
+        return self.reason
 
     def summary(self) -> str:
         """Return a one-line account of the run.
@@ -1040,22 +1083,25 @@ def optimise(
         record(theta)
     found = eq.net.copy()
     found.nodes[...] = eq.X
+    state = evaluate(found, eq.X.copy(), np.inf, "design", 0, t0, multipliers=eq.mu)
+    kept = {f.name: getattr(state, f.name) for f in fields(Result) if f.init and f.name != "solver"}
+    kept.update(
+        converged=bool(res.success),
+        reason=str(res.message),
+        iterations=int(getattr(res, "nit", len(hist["iteration"]) - 1)),
+        seconds=time.perf_counter() - t0,
+        history={k: np.asarray(v) for k, v in hist.items()},
+    )
     return DesignResult(
-        net=found,
-        nodes=eq.X.copy(),
+        **kept,
         theta=theta,
         theta_names=prob.params.labels(),
         objective=f,
         goal_values=dict(prob._entry(theta)["goal_values"]),
         gradient_norm=float(np.linalg.norm(_projected(g, theta, bounds))),
         violation=prob.violation(theta),
-        success=bool(res.success),
-        message=str(res.message),
-        iterations=int(getattr(res, "nit", len(hist["iteration"]) - 1)),
         solves=prob.solves,
-        seconds=time.perf_counter() - t0,
         method=method,
-        history={k: np.asarray(v) for k, v in hist.items()},
         evaluations=prob.evaluations,
         equilibrium=eq,
     )

@@ -32,7 +32,7 @@ z = -1 / sum q, so dz/dq_e = 1 / (sum q)^2 = 1/16 m^2/N for each spring:
 >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
 >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
 ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
->>> X, _ = wg.solve_linear(net)
+>>> X = wg.solve_linear(net).nodes
 >>> dgdx = np.zeros((5, 3))
 >>> dgdx[4, 2] = 1.0
 >>> adjoint(net, X, dgdx).tolist()
@@ -129,7 +129,7 @@ def adjoint(net: Net, X, dgdx, tol: float = 1e-8) -> np.ndarray:
     >>> from weingarten.design.springs_adjoint import adjoint
     >>> net = wg.Net([[0, 0, 0], [1, 0, 0], [2, 0, 0]], springs=[[0, 1], [1, 2]],
     ...              q=[1.0, 3.0], loads=[[0, 0, 0], [0, 0, -1], [0, 0, 0]]).fix([0, 2])
-    >>> X, _ = wg.solve_linear(net)
+    >>> X = wg.solve_linear(net).nodes
     >>> float(X[1, 2])  # z = -1 / (q_0 + q_1)
     -0.25
     >>> dgdx = np.zeros((3, 3))
@@ -184,7 +184,7 @@ def sensitivities(net: Net, X, tol: float = 1e-8) -> np.ndarray:
     >>> from weingarten.design.springs_adjoint import sensitivities
     >>> net = wg.Net([[0, 0, 0], [1, 0, 0], [2, 0, 0]], springs=[[0, 1], [1, 2]],
     ...              q=[1.0, 3.0], loads=[[0, 0, 0], [0, 0, -1], [0, 0, 0]]).fix([0, 2])
-    >>> X, _ = wg.solve_linear(net)
+    >>> X = wg.solve_linear(net).nodes
     >>> S = sensitivities(net, X)
     >>> S.shape
     (2, 3, 3)

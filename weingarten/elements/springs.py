@@ -184,9 +184,12 @@ def spring_forces_ref(x, springs, q):
     """
     x = np.asarray(x, float).reshape(-1, 3)
     d = (x[springs[:, 1]] - x[springs[:, 0]]) * np.asarray(q)[:, None]
-    f = np.zeros_like(x)
-    np.add.at(f, springs[:, 0], d)
-    np.add.at(f, springs[:, 1], -d)
+    n = len(x)
+    f = np.empty_like(x)
+    for c in range(3):  # bincount sums in element order, as np.add.at does, several times faster
+        f[:, c] = np.bincount(springs[:, 0], d[:, c], minlength=n) - np.bincount(
+            springs[:, 1], d[:, c], minlength=n
+        )
     return f
 
 

@@ -33,7 +33,7 @@ def result_dict(result, net) -> dict:
         JSON-able: ``format``, ``version``, the run's stop (``converged``, ``reason``,
         ``iterations``, ``seconds``, ``residual``, ...), the state and its fields as lists
         (``nodes``, ``residuals``, ``reactions``, ``spring_forces``, ...), the groups'
-        ``members`` and the ``net``.
+        ``members``, the ``solver`` and its ``stats``, and the ``net``.
 
     Examples
     --------
@@ -60,7 +60,7 @@ def result_dict(result, net) -> dict:
         "worst_node": r.worst_node,
         "nodes": r.nodes.tolist(),
         "residuals": r.residuals.tolist(),
-        "reactions": r.reactions.tolist(),
+        "reactions": None if r.reactions is None else r.reactions.tolist(),
         "spring_forces": r.spring_forces.tolist(),
         "spring_lengths": r.spring_lengths.tolist(),
         "triangle_stress": r.triangle_stress.tolist(),
@@ -74,6 +74,8 @@ def result_dict(result, net) -> dict:
         "members": {
             k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in r.members.items()
         },
+        "solver": r.solver,
+        "stats": {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in r.stats.items()},
         "net": net.to_dict(),
     }
 

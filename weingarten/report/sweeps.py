@@ -375,12 +375,13 @@ def work_precision_point(
         if "exact" in d:
             exact = d["exact"]
         elif solver == "direct" or is_linear(net):
-            exact = solve_linear(net)[0]
+            exact = solve_linear(net).nodes
         else:
             exact = newton(net, tol=1e-14).nodes
         size = float(np.ptp(exact, axis=0).max())
         if solver == "direct":
-            t, (X, _), _ = _timed(lambda: solve_linear(net), repeats, times=times)
+            t, sol, _ = _timed(lambda: solve_linear(net), repeats, times=times)
+            X = sol.nodes
             rec.update(ok=True, iterations=1, residual=0.0)
         elif solver in ("compas-dr", "compas-fd"):
             # no JIT to warm up: the peers' first run is timed like the rest
@@ -705,7 +706,7 @@ def _against_direct(m, net, parameters):
     return (
         net,
         relax(net, tol=1e-10, max_iterations=400000),
-        solve_linear(net)[0],
+        solve_linear(net).nodes,
         "direct",
         parameters,
     )

@@ -82,7 +82,8 @@ def build(p):
     (9, 12, ['direct', 'direct_seconds'])
     """
     m, net = _net(p)
-    X_direct, t_direct = solve_linear(net)
+    direct = solve_linear(net)
+    X_direct, t_direct = direct.nodes, direct.seconds
     return Setup(net, m, {"direct": X_direct, "direct_seconds": t_direct})
 
 

@@ -126,7 +126,8 @@ def build(p):
     net.fix(np.concatenate([idx[0], idx[-1]]))
     (nA, pA), (nB, pB) = walls(p)
     net.slide_on_plane(idx[1:-1, 0], nA, pA).slide_on_plane(idx[1:-1, -1], nB, pB)
-    X_direct, t_direct = solve_linear(net)
+    direct = solve_linear(net)
+    X_direct, t_direct = direct.nodes, direct.seconds
     return Setup(
         net, m, {"idx": idx, "direct": X_direct, "direct_seconds": t_direct, "h": np.pi / (nv - 1)}
     )

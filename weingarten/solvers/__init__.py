@@ -13,7 +13,7 @@ dynamic relaxation and Newton's method reach the exact solution of the direct so
 >>> import weingarten as wg
 >>> net = wg.Net([[0, 0, 0], [0.3, 0.2, 0.5], [2, 0, 0]], springs=[[0, 1], [1, 2]],
 ...              q=[1.0, 1.0], loads=[[0, 0, 0], [0, 0, -1], [0, 0, 0]]).fix([0, 2])
->>> X, seconds = wg.solvers.solve_linear(net)
+>>> X = wg.solvers.solve_linear(net).nodes
 >>> X[1].round(12).tolist()
 [1.0, 0.0, -0.5]
 >>> r = wg.solvers.relax(net, tol=1e-12)

@@ -20,7 +20,7 @@ A load of 1 N (-z) on the middle node of a chain of two springs (q = 1 N/m) betw
 >>> import weingarten as wg
 >>> net = wg.Net([[0, 0, 0], [0.3, 0.2, 0.5], [2, 0, 0]], springs=[[0, 1], [1, 2]],
 ...              q=[1.0, 1.0], loads=[[0, 0, 0], [0, 0, -1], [0, 0, 0]]).fix([0, 2])
->>> X, seconds = wg.solve_linear(net)
+>>> X = wg.solve_linear(net).nodes
 >>> X[1].round(12).tolist()
 [1.0, 0.0, -0.5]
 """
@@ -35,7 +35,9 @@ import scipy.sparse as sps
 from weingarten.elements.slides import BY_CODE, SPHERE
 from weingarten.elements.springs import laplacian as _laplacian
 from weingarten.net import Net
+from weingarten.result import Result
 from weingarten.solvers.factor import factorise
+from weingarten.system import evaluate
 
 LINEAR = {"springs", "loads", "slide"}
 
@@ -93,75 +95,6 @@ def is_linear(net: Net) -> bool:
     return all(g.linear() for g in net.active_groups())
 
 
-class LinearSolution(tuple):
-    """The solution of a linear net: what :func:`solve_linear` returns.
-
-    A tuple that unpacks as (positions (n, 3) m, seconds), and carries ``backend`` and
-    ``factorisations``.  Its constructor, ``LinearSolution(X, seconds, backend, factorisations)``,
-    takes the attributes below in that order (``X`` is stored as ``nodes``).
-
-    Attributes
-    ----------
-    nodes : numpy.ndarray, shape (n, 3)
-        The equilibrium positions (m); also the tuple's first item.
-    seconds : float
-        The wall-clock time of the solve (s); also the tuple's second item.
-    backend : str
-        The factorisation used ('cholmod' or 'superlu', :mod:`weingarten.solvers.factor`; joined by
-        '+' where the groups of coordinates used both, 'none' where no coordinate was free).
-    factorisations : int
-        How many factorisations: one per distinct set of free coordinates.
-
-    Examples
-    --------
-    >>> import weingarten as wg
-    >>> net = wg.Net([[0, 0, 0], [0.3, 0.2, 0.5], [2, 0, 0]], springs=[[0, 1], [1, 2]],
-    ...              q=[1.0, 1.0], loads=[[0, 0, 0], [0, 0, -1], [0, 0, 0]]).fix([0, 2])
-    >>> sol = wg.solve_linear(net)
-    >>> X, seconds = sol
-    >>> X is sol.nodes, sol.factorisations
-    (True, 1)
-    """
-
-    def __new__(cls, X, seconds, backend, factorisations):
-        """Create the solution: the tuple (X, seconds) with its attributes.
-
-        Parameters
-        ----------
-        X : numpy.ndarray, shape (n, 3)
-            The equilibrium positions (m).
-        seconds : float
-            The time of the solve (s).
-        backend : str
-            The factorisation used.
-        factorisations : int
-            The number of factorisations.
-
-        Returns
-        -------
-        LinearSolution
-            The new solution.
-        """
-        self = super().__new__(cls, (X, seconds))
-        self.nodes, self.seconds, self.backend, self.factorisations = (
-            X,
-            seconds,
-            backend,
-            factorisations,
-        )
-        return self
-
-    def __getnewargs__(self):  # pickle and copy (a process pool's result, a cache)
-        """Return the constructor's arguments, for pickle and copy (a process pool's result).
-
-        Returns
-        -------
-        tuple
-            (nodes, seconds, backend, factorisations).
-        """
-        return self.nodes, self.seconds, self.backend, self.factorisations
-
-
 def coordinate_groups(fixed) -> list:
     """Return the coordinates (0, 1, 2) grouped by their set of free nodes.
 
@@ -203,7 +136,7 @@ def coordinate_groups(fixed) -> list:
     return [(np.flatnonzero(free), cs) for free, cs in groups]
 
 
-def solve_linear(net: Net, backend: str = "auto") -> LinearSolution:
+def solve_linear(net: Net, *, backend: str = "auto", tol: float = 1e-10) -> Result:
     """Return the exact equilibrium of a springs-only net with fixed loads and plane or line slides.
 
     L_FF is factorised once per distinct set of free coordinates (once where every node is held in
@@ -217,12 +150,19 @@ def solve_linear(net: Net, backend: str = "auto") -> LinearSolution:
     backend : {'auto', 'cholmod', 'superlu'}, default 'auto'
         The factorisation: 'auto': CHOLMOD when scikit-sparse is installed and L_FF is definite,
         SuperLU otherwise (:func:`~weingarten.solvers.factor.factorise`).
+    tol : float, default 1e-10
+        The Result has converged when its residual (relative to the largest member force, as
+        relax measures it) meets tol: the solve is exact but for rounding.
 
     Returns
     -------
-    LinearSolution
-        Unpacks as (positions, shape (n, 3), m; seconds, s); carries the factorisation used
-        (``backend``) and the number of factorisations (``factorisations``).
+    Result
+        The equilibrium (``solver`` 'linear'; :func:`weingarten.system.evaluate` measures its
+        residuals, reactions and members); ``stats`` holds the factorisation used (``backend``:
+        'cholmod' or 'superlu', joined by '+' where the groups of coordinates used both, 'none'
+        where no coordinate was free) and the number of factorisations (``factorisations``: one
+        per distinct set of free coordinates).  ``seconds`` is the solve's time; unpacking it as
+        (positions, seconds) still works, with a DeprecationWarning.
 
     Raises
     ------
@@ -243,8 +183,10 @@ def solve_linear(net: Net, backend: str = "auto") -> LinearSolution:
     >>> net = wg.Net([[0, 0, 0], [0.3, 0.2, 0.5], [2, 0, 0]], springs=[[0, 1], [1, 2]],
     ...              q=[1.0, 1.0], loads=[[0, 0, 0], [0, 0, -1], [0, 0, 0]]).fix([0, 2])
     >>> sol = wg.solve_linear(net)
-    >>> sol.nodes[1].round(12).tolist(), sol.factorisations
-    ([1.0, 0.0, -0.5], 1)
+    >>> sol.nodes[1].round(12).tolist(), sol.stats["factorisations"], bool(sol.converged)
+    ([1.0, 0.0, -0.5], 1, True)
+    >>> sol.reactions[0].round(12).tolist()  # the support's share of the load
+    [-1.0, -0.0, 0.5]
     >>> sliding = net.copy().slide_on_plane(1, [0, 0, 1], [0, 0, 0.5])
     >>> wg.solve_linear(sliding).nodes[1].round(12).tolist()
     [1.0, 0.0, 0.5]
@@ -263,7 +205,7 @@ def solve_linear(net: Net, backend: str = "auto") -> LinearSolution:
     t0 = time.perf_counter()
     if len(net.slide_nodes):
         X, used = _solve_sliding(net, backend)
-        return LinearSolution(X, time.perf_counter() - t0, used, 1)
+        return _result(net, X, tol, t0, used, 1)
     Lp = laplacian(net).tocsc()
     X = net.nodes.copy()
     used = []
@@ -274,9 +216,16 @@ def solve_linear(net: Net, backend: str = "auto") -> LinearSolution:
         f = factorise(LF[:, F], symmetric=True, backend=backend)
         X[np.ix_(F, cs)] = f.solve(rhs).reshape(len(F), len(cs))
         used.append(f.backend)
-    return LinearSolution(
-        X, time.perf_counter() - t0, "+".join(sorted(set(used))) or "none", len(used)
-    )
+    return _result(net, X, tol, t0, "+".join(sorted(set(used))) or "none", len(used))
+
+
+def _result(net: Net, X, tol: float, t0: float, backend: str, factorisations: int) -> Result:
+    """Return the Result of the direct solve's positions X: seconds the solve's, stats its own."""
+    seconds = time.perf_counter() - t0
+    r = evaluate(net, X, tol, "linear", factorisations, t0, multipliers="least-squares")
+    r.seconds, r._unpacks = seconds, True
+    r.stats.update(backend=backend, factorisations=factorisations)
+    return r
 
 
 def _plane_basis(normals, point_offsets, x_start):

@@ -101,8 +101,8 @@ def newton_krylov(
     Returns
     -------
     weingarten.result.Result
-        The result (``solver`` 'newton-krylov'); ``krylov_iterations`` counts the GMRES iterations
-        and ``linear_solver`` is 'gmres + multigrid (k levels)'.
+        The result (``solver`` 'newton-krylov'); ``stats['krylov_iterations']`` counts the GMRES
+        iterations and ``stats['linear_solver']`` is 'gmres + multigrid (k levels)'.
 
     Raises
     ------
@@ -267,6 +267,9 @@ def newton_krylov(
         max(float(drv.max_member_force(x, *w.A)), np.finfo(float).tiny),
     )
     res.solver = "newton-krylov"
-    res.krylov_iterations = n_gmres
-    res.linear_solver = f"gmres + multigrid ({len(h.levels)} levels)"
+    res.stats.update(
+        krylov_iterations=n_gmres,
+        linear_solver=f"gmres + multigrid ({len(h.levels)} levels)",
+        factorisations=0,
+    )
     return res

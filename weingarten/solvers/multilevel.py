@@ -19,7 +19,7 @@ Examples
 >>> from weingarten.solvers.multilevel import solve_multilevel
 >>> net = wg.Net([[0, 0, 0], [0.3, 0.2, 0.5], [2, 0, 0]], springs=[[0, 1], [1, 2]],
 ...              q=[1.0, 1.0], loads=[[0, 0, 0], [0, 0, -1], [0, 0, 0]]).fix([0, 2])
->>> X, seconds = solve_multilevel(net)
+>>> X = solve_multilevel(net).nodes
 >>> X[1].round(10).tolist()
 [1.0, 0.0, -0.5]
 """
@@ -31,104 +31,10 @@ import time
 import numpy as np
 
 from weingarten.net import Net
+from weingarten.result import Result
 from weingarten.solvers import amg
 from weingarten.solvers.direct import LINEAR, coordinate_groups, laplacian
-
-
-class MultilevelSolution(tuple):
-    """The solution of a multilevel solve: what :func:`solve_multilevel` returns.
-
-    A tuple that unpacks as (positions (n, 3) m, seconds), and carries the attributes below.  Its
-    constructor, ``MultilevelSolution(X, seconds, iterations, relative_residual, levels,
-    backend='weingarten-sa-cg', setup_seconds=0.0)``, takes them in that order (``X`` is stored as
-    ``nodes``).
-
-    Attributes
-    ----------
-    nodes : numpy.ndarray, shape (n, 3)
-        The equilibrium positions (m); also the tuple's first item.
-    seconds : float
-        The wall-clock time of the solve (s); also the tuple's second item.
-    iterations : list of int
-        The conjugate-gradient iterations per coordinate (x, y, z; 0 for a coordinate every node
-        holds).
-    relative_residual : float
-        The largest ||b - L_FF x|| / ||b|| over the coordinates.
-    levels : int
-        The number of levels of the (largest) hierarchy.
-    backend : str
-        'weingarten-sa-cg' or 'pyamg-sa-cg'.
-    setup_seconds : float
-        The hierarchies' share of ``seconds`` (s).
-
-    Examples
-    --------
-    >>> import weingarten as wg
-    >>> from weingarten.solvers.multilevel import solve_multilevel
-    >>> net = wg.Net([[0, 0, 0], [0.3, 0.2, 0.5], [2, 0, 0]], springs=[[0, 1], [1, 2]],
-    ...              q=[1.0, 1.0], loads=[[0, 0, 0], [0, 0, -1], [0, 0, 0]]).fix([0, 2])
-    >>> sol = solve_multilevel(net)
-    >>> sol.backend, sol.levels, sol.iterations
-    ('weingarten-sa-cg', 1, [1, 0, 1])
-    """
-
-    def __new__(
-        cls,
-        X,
-        seconds,
-        iterations,
-        relative_residual,
-        levels,
-        backend="weingarten-sa-cg",
-        setup_seconds=0.0,
-    ):
-        """Create the solution: the tuple (X, seconds) with its attributes.
-
-        Parameters
-        ----------
-        X : numpy.ndarray, shape (n, 3)
-            The equilibrium positions (m).
-        seconds : float
-            The time of the solve (s).
-        iterations : list of int
-            The iterations per coordinate.
-        relative_residual : float
-            The largest relative residual.
-        levels : int
-            The number of levels.
-        backend : str, default 'weingarten-sa-cg'
-            The backend.
-        setup_seconds : float, default 0.0
-            The hierarchies' share of ``seconds`` (s).
-
-        Returns
-        -------
-        MultilevelSolution
-            The new solution.
-        """
-        self = super().__new__(cls, (X, seconds))
-        self.nodes, self.seconds, self.iterations = X, seconds, iterations
-        self.relative_residual, self.levels, self.backend = relative_residual, levels, backend
-        self.setup_seconds = setup_seconds
-        return self
-
-    def __getnewargs__(self):
-        """Return the constructor's arguments, for pickle and copy.
-
-        Returns
-        -------
-        tuple
-            (nodes, seconds, iterations, relative_residual, levels, backend, setup_seconds).
-        """
-        return (
-            self.nodes,
-            self.seconds,
-            self.iterations,
-            self.relative_residual,
-            self.levels,
-            self.backend,
-            self.setup_seconds,
-        )
+from weingarten.system import evaluate
 
 
 def _locality_order(A):
@@ -149,8 +55,8 @@ def _locality_order(A):
 
 
 def solve_multilevel(
-    net: Net, tol: float = 1e-10, max_iterations: int = 500, backend: str = "weingarten"
-) -> MultilevelSolution:
+    net: Net, *, tol: float = 1e-10, max_iterations: int = 500, backend: str = "weingarten"
+) -> Result:
     """Return the equilibrium of a springs-only net with fixed loads by AMG-preconditioned CG.
 
     Smoothed-aggregation AMG preconditions conjugate gradients on L_FF X = B (module docstring),
@@ -171,9 +77,15 @@ def solve_multilevel(
 
     Returns
     -------
-    MultilevelSolution
-        Unpacks as (positions, shape (n, 3), m; seconds, s); carries the iterations per coordinate,
-        the largest relative residual, the levels, the backend and the setup time.
+    Result
+        The equilibrium (``solver`` 'multilevel', converged: every coordinate met ``tol``;
+        :func:`weingarten.system.evaluate` measures its residuals, reactions, members and the
+        residual as relax does).  ``iterations`` is the largest count of CG iterations of a
+        coordinate; ``stats`` holds ``cg_iterations`` (per coordinate x, y, z; 0 for a coordinate
+        every node holds), ``relative_residual`` (the largest ||b - L_FF x|| / ||b||), ``levels``
+        (of the largest hierarchy), ``backend`` ('weingarten-sa-cg' or 'pyamg-sa-cg') and
+        ``setup_seconds`` (the hierarchies' share of ``seconds``, s).  ``seconds`` is the solve's
+        time; unpacking it as (positions, seconds) still works, with a DeprecationWarning.
 
     Raises
     ------
@@ -195,8 +107,10 @@ def solve_multilevel(
     >>> net = wg.Net([[0, 0, 0], [0.3, 0.2, 0.5], [2, 0, 0]], springs=[[0, 1], [1, 2]],
     ...              q=[1.0, 1.0], loads=[[0, 0, 0], [0, 0, -1], [0, 0, 0]]).fix([0, 2])
     >>> sol = solve_multilevel(net, tol=1e-12)
-    >>> sol.nodes[1].round(10).tolist(), sol.relative_residual <= 1e-11
+    >>> sol.nodes[1].round(10).tolist(), sol.stats["relative_residual"] <= 1e-11
     ([1.0, 0.0, -0.5], True)
+    >>> sol.stats["backend"], sol.stats["levels"], sol.stats["cg_iterations"]
+    ('weingarten-sa-cg', 1, [1, 0, 1])
     """
     if backend not in ("weingarten", "pyamg"):
         raise ValueError(
@@ -285,12 +199,15 @@ def solve_multilevel(
                 )
             worst = max(worst, rel)
             X[F, c] = x
-    return MultilevelSolution(
-        X,
-        time.perf_counter() - t0,
-        iterations,
-        worst,
-        levels,
-        "weingarten-sa-cg" if backend == "weingarten" else "pyamg-sa-cg",
-        setup,
+    seconds = time.perf_counter() - t0
+    r = evaluate(net, X, np.inf, "multilevel", max(iterations), t0)
+    r.seconds, r._unpacks = seconds, True
+    r.reason = f"converged: ||b - L_FF x|| <= {tol:g} ||b|| in every coordinate"
+    r.stats.update(
+        cg_iterations=iterations,
+        relative_residual=worst,
+        levels=levels,
+        backend="weingarten-sa-cg" if backend == "weingarten" else "pyamg-sa-cg",
+        setup_seconds=setup,
     )
+    return r

@@ -112,7 +112,7 @@ def newton(
     Returns
     -------
     weingarten.result.Result
-        The result (``solver`` 'newton'); ``factorisations`` counts the factorisations,
+        The result (``solver`` 'newton'); ``stats['factorisations']`` counts the factorisations,
         ``krylov_iterations`` the GMRES iterations and ``linear_solver`` names the linear solvers
         used.  ``reason`` is 'converged', 'iteration cap' or the line search's failure.  With
         ``load_steps`` > 1, ``history['load_fractions']`` lists the load fractions solved; should an
@@ -321,8 +321,11 @@ def newton(
             break
         X, mu, R, G, c = best
     r = result_of_state(net, C, X, mu, sizes, free, ok, reason, it, t0, hist, fref_of(X, mu))
-    r.linear_solver = "+".join(sorted(backends)) + ("+gmres" if n_krylov else "")
-    r.factorisations, r.krylov_iterations = n_factor, n_krylov
+    r.stats.update(
+        linear_solver="+".join(sorted(backends)) + ("+gmres" if n_krylov else ""),
+        factorisations=n_factor,
+        krylov_iterations=n_krylov,
+    )
     return r
 
 

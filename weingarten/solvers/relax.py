@@ -130,15 +130,14 @@ def _direct(
     The factorisation is :func:`~weingarten.solvers.direct.solve_linear`'s; the Result is
     :func:`weingarten.system.evaluate`'s (the residual as relax measures it).
     """
-    _checked_tol(tol)
     t0 = time.perf_counter()
-    sol = solve_linear(net)
+    sol = solve_linear(net, tol=_checked_tol(tol))
     if any(isinstance(g, ConstraintGroup) and g.features() for g in net.groups.values()):
         # slides: their reactions (multipliers) from Newton at the exact state (0 or 1 steps)
-        r = newton(net, tol=tol, x0=sol[0], film_tangent=film_tangent)
+        r = newton(net, tol=tol, x0=sol.nodes, film_tangent=film_tangent)
         r.solver = "direct"
         return r
-    return evaluate(net, sol[0], tol, "direct", 1, t0)
+    return evaluate(net, sol.nodes, tol, "direct", 1, t0)
 
 
 def _multilevel(
@@ -165,7 +164,7 @@ def _multilevel(
             if r is None:  # not even the first tolerance: say so, as relax says a stop
                 raise
             return r  # a tighter one out of reach (rounding): the last state, as measured
-        r = evaluate(net, sol[0], tol, "multilevel", max(sol.iterations), t0)
+        r = evaluate(net, sol.nodes, tol, "multilevel", sol.iterations, t0)
         if r.converged or inner <= 1e-15:
             return r
     return r
