@@ -217,7 +217,7 @@ def gradient_cost(n, repeats):
     from weingarten.design import goals as G
     from weingarten.design import gradient, solve
     from weingarten.design import parameters as P
-    from weingarten.design.optimise import Problem
+    from weingarten.design.optimise import Objective
     from weingarten.solvers.direct import solve_linear
 
     rng = np.random.default_rng(1)
@@ -233,7 +233,7 @@ def gradient_cost(n, repeats):
         t = time.perf_counter()
         eq = solve(net)
         best["solve"] = min(best["solve"], time.perf_counter() - t)
-        prob = Problem(net, [P.force_densities()], [goal])
+        prob = Objective(net, [P.force_densities()], [goal])
         theta = prob.params.values(net)
         prob._cache = {theta.tobytes(): {"eq": eq}}
         t = time.perf_counter()

@@ -418,8 +418,8 @@ def principal_stresses_form(kI, kII):
     return [T + S * kII, T + S * kI]
 
 
-def lw_residual_form(H, K):
-    """2TH + 2SK + p of (2), (D4): exported as lw_residual."""
+def linear_weingarten_residual_form(H, K):
+    """2TH + 2SK + p of (2), (D4): exported as linear_weingarten_residual."""
     return 2 * T * H + 2 * S * K + p
 
 
@@ -493,15 +493,19 @@ def _():
     Sf = Surface(sym_matrix("a"), sym_matrix("b"))
     sig = T * Sf.a_inv + S * Sf.eps_eps_b()
     H_, K_, R_ = D_ARGS["H"], D_ARGS["K"], D_ARGS["R"]
-    normal = sum(sig[i, j] * Sf.b[i, j] for i in R2 for j in R2) + p - lw_residual_form(Sf.H, Sf.K)
+    normal = (
+        sum(sig[i, j] * Sf.b[i, j] for i in R2 for j in R2)
+        + p
+        - linear_weingarten_residual_form(Sf.H, Sf.K)
+    )
     # a sphere of radius R with its outward normal: H = -1/R, K = 1/R^2 (conventions) is in
     # equilibrium at
-    sphere = lw_residual_form(-1 / R_, 1 / R_**2).subs(p, sphere_pressure_form(R_))
+    sphere = linear_weingarten_residual_form(-1 / R_, 1 / R_**2).subs(p, sphere_pressure_form(R_))
     return identity(
         normal,
         sphere,
         proves={
-            "lw_residual": [lw_residual_form(H_, K_)],
+            "linear_weingarten_residual": [linear_weingarten_residual_form(H_, K_)],
             "sphere_pressure": [sphere_pressure_form(R_)],
         },
     )

@@ -86,9 +86,9 @@ def closed_forms() -> list[ClosedForm]:
     # ---- zero-length springs (6) + isotropic stress (12): sigma^ab = T a^ab + k cal_A eps eps A
     forms.append(
         ClosedForm(
-            "zls_stress",
+            "zero_length_spring_stress",
             [strain.a11, strain.a12, strain.a22, strain.A11, strain.A12, strain.A22, k, T],
-            springs.zls_stress_form(),
+            springs.zero_length_spring_stress_form(),
             "Contravariant membrane stress (sigma^11, sigma^12, sigma^22) in N/m of a "
             "zero-length-spring membrane with an added isotropic stress T: sigma^ab = T a^ab + "
             "(k/cal_A) O^ab (zls-stress, (6), (12)). a_ab current metric, A_ab reference metric "
@@ -108,9 +108,9 @@ def closed_forms() -> list[ClosedForm]:
     )
     forms.append(
         ClosedForm(
-            "zls_product",
+            "zero_length_spring_product",
             [k, T, springs.M_S],
-            springs.zls_product_form(),
+            springs.zero_length_spring_product_form(),
             "Product of principal stresses of zero-length springs (P_springs = k^2) plus an "
             "isotropic stress T: P = k^2 + 2 M_springs T + T^2 ((12)); for T = 0 this is P = k^2.",
             ["zls-product-isotropic", "12-product", "zls-P-equals-k2"],
@@ -120,7 +120,7 @@ def closed_forms() -> list[ClosedForm]:
     # ---- linear Weingarten surface (2), (3)
     forms.append(
         ClosedForm(
-            "lw_kappa_II",
+            "linear_weingarten_kappa_II",
             [kI, T, S, p],
             [lw.KII],
             "kappa_II on the linear Weingarten surface 2TH + 2SK + p = 0 given kappa_I (2).",
@@ -129,7 +129,7 @@ def closed_forms() -> list[ClosedForm]:
     )
     forms.append(
         ClosedForm(
-            "lw_a11",
+            "linear_weingarten_a11",
             [kI, T, S, p, L],
             [lw.a11_stable()],
             "a_11 = L/((2S kI + T)(kI - kII)) = L/(2S kI^2 + 2T kI + p) of principal-curvature "
@@ -140,7 +140,7 @@ def closed_forms() -> list[ClosedForm]:
     )
     forms.append(
         ClosedForm(
-            "lw_a22",
+            "linear_weingarten_a22",
             [kI, T, S, p, L],
             [lw.a22_stable()],
             "a_22 = L/((2S kII + T)(kI - kII)) (sign choice +), evaluated as L (2S kI + T)^2/((T^2 "
@@ -172,7 +172,7 @@ def closed_forms() -> list[ClosedForm]:
     )
     forms.append(
         ClosedForm(
-            "lw_P",
+            "linear_weingarten_P",
             [T, S, p],
             [lw.P_CONSTANT],
             "P = (2S kI + T)(2S kII + T) = T^2 - 2Sp, constant on the surface (corrected (3)).",
@@ -181,7 +181,7 @@ def closed_forms() -> list[ClosedForm]:
     )
     forms.append(
         ClosedForm(
-            "lw_diagonal_constant",
+            "linear_weingarten_diagonal_constant",
             [T, S, p, L],
             [lw.diagonal_constant()],
             "The constant a_11 - s1 s2 a_22 = -2 s1 S L/(T^2 - 2Sp) of (3) (corrected: factor 2), "
@@ -277,9 +277,9 @@ def closed_forms() -> list[ClosedForm]:
     H, K = bd.D_ARGS["H"], bd.D_ARGS["K"]
     forms.append(
         ClosedForm(
-            "lw_residual",
+            "linear_weingarten_residual",
             [H, K, T, S, p],
-            [bd.lw_residual_form(H, K)],
+            [bd.linear_weingarten_residual_form(H, K)],
             "Residual 2TH + 2SK + p of the linear Weingarten equation (2), (D4), N/m^2.",
             ["D4-normal-equilibrium"],
         )

@@ -36,7 +36,7 @@ def a22_lw(sign=1):
     return sign * L / ((2 * S * kII + T) * (kI - kII))
 
 
-#: the constant product of (3) on the surface (corrected): exported as lw_P
+#: the constant product of (3) on the surface (corrected): exported as linear_weingarten_P
 P_CONSTANT = T**2 - 2 * S * p
 
 
@@ -87,7 +87,7 @@ def _():
 def _():
     r1 = on_lw(T * (kI + kII) + 2 * S * kI * kII + p)
     r2 = on_lw(-kI + kII) + (2 * S * kI**2 + 2 * T * kI + p) / (2 * S * kI + T)
-    return identity(r1, r2, proves={"lw_kappa_II": [KII]})
+    return identity(r1, r2, proves={"linear_weingarten_kappa_II": [KII]})
 
 
 @claim(
@@ -217,7 +217,7 @@ def _():
         W_SAME,
         slip=4 * T * S * H,
         on=on,
-        proves={"lw_P": [P_CONSTANT]},
+        proves={"linear_weingarten_P": [P_CONSTANT]},
     )
 
 
@@ -264,7 +264,7 @@ def _():
     for s1 in (1, -1):
         for s2 in (1, -1):
             res.append(on_lw(a11_lw(s1) - s1 * s2 * a22_lw(s2)) - s1 * diagonal_constant())
-    return identity(*res, proves={"lw_diagonal_constant": [diagonal_constant()]})
+    return identity(*res, proves={"linear_weingarten_diagonal_constant": [diagonal_constant()]})
 
 
 @claim(
@@ -495,7 +495,7 @@ def _():
         on_lw(a11_lw()) - a11_stable(),
         on_lw(a22_lw()) - a22_stable(),
         on_lw(2 * S * kII + T) - (T**2 - 2 * S * p) / (2 * S * kI + T),
-        proves={"lw_a11": [a11_stable()], "lw_a22": [a22_stable()]},
+        proves={"linear_weingarten_a11": [a11_stable()], "linear_weingarten_a22": [a22_stable()]},
     )
 
 

@@ -36,7 +36,7 @@ T, k = sp.symbols("T k", real=True)
 XA, XB = sp.symbols("X_A X_B", positive=True)  # stand-ins for cal_A, cal_B when differentiating phi
 
 
-def zls_phi(XA, XB):
+def zero_length_spring_phi(XA, XB):
     return T + k * XB / XA
 
 
@@ -51,10 +51,10 @@ def c8_stress(phi_fn):
     )
 
 
-def zls_stress_form():
+def zero_length_spring_stress_form():
     """(sigma^11, sigma^12, sigma^22) of (C8) for phi = T + k cal_B/cal_A (zero-length springs plus
-    T): exported as zls_stress."""
-    sig = c8_stress(zls_phi)
+    T): exported as zero_length_spring_stress."""
+    sig = c8_stress(zero_length_spring_phi)
     return [sig[0, 0], sig[0, 1], sig[1, 1]]
 
 
@@ -62,9 +62,9 @@ def zls_stress_form():
 M_S = sp.Symbol("M_s", real=True)
 
 
-def zls_product_form():
+def zero_length_spring_product_form():
     """P = k^2 + 2 M_springs T + T^2 of springs (P_springs = k^2) plus an isotropic T ((12)):
-    exported as zls_product."""
+    exported as zero_length_spring_product."""
     return [k**2 + 2 * M_S * T + T**2]
 
 
@@ -92,10 +92,10 @@ def mean_M(sig):
     assumptions="T, k independent of time (T may vary with position)",
 )
 def _():
-    sig = c8_stress(zls_phi)
+    sig = c8_stress(zero_length_spring_phi)
     return identity(
         eq(sig, sp.Matrix(2, 2, lambda al, be: sym(T * a_inv[al, be] + k / cA * O[al, be]))),
-        proves={"zls_stress": zls_stress_form()},
+        proves={"zero_length_spring_stress": zero_length_spring_stress_form()},
     )
 
 
@@ -110,7 +110,7 @@ def _():
     "sigma^al sigma^bm of the stress zls-stress",
 )
 def _():
-    sig = c8_stress(zls_phi)
+    sig = c8_stress(zero_length_spring_phi)
     M, P = mean_M(sig), product_P(sig, sym(A4))
     BA = sym(cB) / sym(cA)
     return identity(
@@ -129,7 +129,7 @@ def _():
     "of principal stresses (cf. (2) with K for P, H for M)",
 )
 def _():
-    sig = c8_stress(zls_phi)
+    sig = c8_stress(zero_length_spring_phi)
     return identity(2 * T * mean_M(sig) - product_P(sig, sym(A4)) - (T**2 - k**2))
 
 
@@ -230,9 +230,10 @@ def _():
 def _():
     sig_s = stress_6()
     sig = sig_s + T * sym(a_inv)
-    form = zls_product_form()[0]
+    form = zero_length_spring_product_form()[0]
     return identity(
-        product_P(sig, sym(A4)) - form.subs(M_S, mean_M(sig_s)), proves={"zls_product": [form]}
+        product_P(sig, sym(A4)) - form.subs(M_S, mean_M(sig_s)),
+        proves={"zero_length_spring_product": [form]},
     )
 
 

@@ -16,7 +16,7 @@ from weingarten.design import Equilibrium, Mechanism, optimise, solve
 from weingarten.design import goals as G
 from weingarten.design import parameters as P
 from weingarten.design import springs_adjoint as gradients
-from weingarten.design.optimise import Problem
+from weingarten.design.optimise import Objective
 from weingarten.gallery import design_cases as cases
 from weingarten.gallery.design_cases import arch
 
@@ -101,7 +101,7 @@ def _goals(net, rng):
 def _problem(name):
     net = CASES[name]()
     rng = np.random.default_rng(RNG_SEED)
-    prob = Problem(net, _params(net, name), _goals(net, rng), tol=1e-13)
+    prob = Objective(net, _params(net, name), _goals(net, rng), tol=1e-13)
     theta = prob.params.values(net)
     d = rng.normal(size=len(theta)) * np.maximum(np.abs(theta), 1e-2)
     return prob, theta, d
@@ -203,7 +203,7 @@ def test_quantities_derivatives_match_differences_at_fixed_state():
 
 def test_vector_jacobian_by_adjoint_and_by_forward_agree():
     net = _linear_net()
-    prob = Problem(net, [P.force_densities(groups=np.arange(len(net.q)) % 4)], [G.load_path()])
+    prob = Objective(net, [P.force_densities(groups=np.arange(len(net.q)) % 4)], [G.load_path()])
     theta = prob.params.values(net)
     eq = prob.state(theta)
     few = [G.Lengths(np.arange(3))]  # 3 rows < 4 parameters: adjoint
@@ -225,14 +225,14 @@ def test_refusals_name_the_reason():
     with pytest.raises(ValueError, match="node 3 has a non-finite"):
         Equilibrium(net, bad)
     with pytest.raises(ValueError, match="no parameter field 'triangle_stress'"):
-        Problem(net, [P.film_stress()], [G.load_path()])
+        Objective(net, [P.film_stress()], [G.load_path()])
     free = int(np.flatnonzero(~net.fixed[:, 2])[0])
     with pytest.raises(ValueError, match=f"node {free} is free in z; only held coordinates"):
-        Problem(net, [P.supports([free], "z")], [G.load_path()])
+        Objective(net, [P.supports([free], "z")], [G.load_path()])
     with pytest.raises(ValueError, match="outside its bounds"):
         optimise(net, [P.force_densities(lower=5.0)], [G.load_path()])
     with pytest.raises(ValueError, match="vary the same value"):
-        Problem(net, [P.force_densities([0, 1]), P.force_densities([1, 2])], [G.load_path()])
+        Objective(net, [P.force_densities([0, 1]), P.force_densities([1, 2])], [G.load_path()])
     # a flat film: the in-plane motions of its interior nodes change no area, so nothing determines
     # them
     from tests.nets import disk_film
@@ -439,7 +439,7 @@ def test_matrix_free_jacobian_matches_the_matrix():
     one."""
     net = _linear_net()
     goals = [G.Target(G.Positions(), 1.0, "", 0.0), G.Target(G.Forces(np.arange(6)), 2.0, "", 0.0)]
-    prob = Problem(
+    prob = Objective(
         net, [P.force_densities(), P.loads(np.flatnonzero(~net.fixed[:, 2])[:4], "z")], goals
     )
     theta = prob.params.values(net)

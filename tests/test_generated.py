@@ -100,7 +100,7 @@ def test_generated_functions_are_numba_with_project_flags():
 def test_zero_length_spring_product_is_k_squared_in_float64():
     # the generated stress of (6) has P = k^2 for a strongly sheared, stretched metric
     for a in [(2.0, 0.5, 3.0), (10.0, -9.0, 8.5), (1e-3, 0.0, 1e3)]:
-        s = gen.zls_stress(*a, 1.0, 0.0, 1.0, 2.5, 0.0)
+        s = gen.zero_length_spring_stress(*a, 1.0, 0.0, 1.0, 2.5, 0.0)
         M, P = gen.stress_mean_product(*s, *a)
         assert abs(P - 6.25) < 1e-12 * 6.25
 
@@ -114,8 +114,9 @@ def test_every_generated_function_is_an_expression_a_claim_proved():
 
 
 def test_a_fault_planted_in_an_exported_form_is_caught():
-    """The paper's lost factor 2 planted back into lw_diagonal_constant: the export no longer
-    matches the claim (it did before: only two scene tests noticed); planted at its source instead,
+    """The paper's lost factor 2 planted back into linear_weingarten_diagonal_constant: the export
+    no longer matches the claim (it did before: only two scene tests noticed); planted at its
+    source instead,
     the claim itself fails."""
     import dataclasses
 
@@ -125,10 +126,12 @@ def test_a_fault_planted_in_an_exported_form_is_caught():
 
     printed = -S * L / (T**2 - 2 * S * p)
     planted = [
-        dataclasses.replace(cf, exprs=[printed]) if cf.name == "lw_diagonal_constant" else cf
+        dataclasses.replace(cf, exprs=[printed])
+        if cf.name == "linear_weingarten_diagonal_constant"
+        else cf
         for cf in FORMS
     ]
-    assert export.traced(planted)["lw_diagonal_constant"] is None
+    assert export.traced(planted)["linear_weingarten_diagonal_constant"] is None
     claim = load_all()["LW-P-sign-rule"]
     original = lw.diagonal_constant
     try:

@@ -10,8 +10,13 @@ import pytest
 from scipy.interpolate import CloughTocher2DInterpolator
 
 from weingarten import scenes
-from weingarten._generated.closed_forms import lw_residual, sphere_pressure
-from weingarten.design.linear_weingarten import LWSystem, lw_form_find, lw_residuals, lw_stencils
+from weingarten._generated.closed_forms import linear_weingarten_residual, sphere_pressure
+from weingarten.design.linear_weingarten import (
+    LinearWeingartenSystem,
+    form_find_linear_weingarten,
+    linear_weingarten_residuals,
+    linear_weingarten_stencils,
+)
 from weingarten.gallery.design_cases import LW_P, LW_S, LW_T, lw_patch, lw_sphere_study, lw_study
 from weingarten.gallery.nets import equilateral_disk, icosphere
 from weingarten.measure import curvature
@@ -19,7 +24,11 @@ from weingarten.measure import curvature
 
 def _solve(rings, boundary):
     net, m, exact = lw_patch(rings, boundary)
-    return lw_form_find(net.nodes, m.triangles, m.boundary, LW_T, LW_S, LW_P), m, exact
+    return (
+        form_find_linear_weingarten(net.nodes, m.triangles, m.boundary, LW_T, LW_S, LW_P),
+        m,
+        exact,
+    )
 
 
 def test_cap_converges_at_second_order():
@@ -36,21 +45,26 @@ def test_cap_converges_at_second_order():
 
 
 def test_residual_is_the_generated_closed_form():
-    """lw_residuals is (D4)'s lw_residual of the fitted H and K, and the fit is measure.curvature's
-    (the same quadric, the same 1-ring, the normal given as the direction of motion): two
+    """linear_weingarten_residuals is (D4)'s linear_weingarten_residual of the fitted H and K, and
+    the fit is measure.curvature's (the same quadric, the same 1-ring, the normal given as the
+    direction of motion): two
     implementations agree."""
     m = equilateral_disk(6, 1.0)
     X = m.nodes.copy()
     X[:, 2] = 0.3 * X[:, 0] ** 2 - 0.2 * X[:, 0] * X[:, 1] + 0.1 * X[:, 1] ** 3
     free = np.ones(len(X), bool)
     free[m.boundary] = False
-    st, w = lw_stencils(m.triangles, len(X), free)
+    st, w = linear_weingarten_stencils(m.triangles, len(X), free)
     one_ring = w.sum(axis=1) == np.array(
         [len(np.unique(m.triangles[(m.triangles == i).any(axis=1)])) for i in np.flatnonzero(free)]
     )
-    r = lw_residuals(X, m.triangles, free, np.tile([0.0, 0, 1], (len(X), 1)), 1.3, 0.2, 0.7)
+    r = linear_weingarten_residuals(
+        X, m.triangles, free, np.tile([0.0, 0, 1], (len(X), 1)), 1.3, 0.2, 0.7
+    )
     c = curvature(X, m.triangles, rings=1, normals=np.tile([0.0, 0, 1], (len(X), 1)))
-    ref = np.array([lw_residual(H, K, 1.3, 0.2, 0.7) for H, K in zip(c["H"], c["K"])])[free]
+    ref = np.array(
+        [linear_weingarten_residual(H, K, 1.3, 0.2, 0.7) for H, K in zip(c["H"], c["K"])]
+    )[free]
     both = one_ring & np.isfinite(ref)
     assert both.sum() > 0.8 * len(both)
     np.testing.assert_allclose(r[both], ref[both], rtol=1e-12, atol=1e-12)
@@ -65,12 +79,12 @@ def test_jacobian_against_central_differences_and_taylor(boundary, closed):
         m = icosphere(2, 1.0)
         u = m.nodes / np.linalg.norm(m.nodes, axis=1)[:, None]
         X = m.nodes * (1 + 0.05 * (u[:, 0] * u[:, 1] + u[:, 2] ** 2))[:, None]
-        s = LWSystem(
+        s = LinearWeingartenSystem(
             X, m.triangles, np.zeros(len(X), bool), 1.0, 0.05, 1.5, directions=u, volume=4.0
         )
     else:
         net, m, _ = lw_patch(6, "skew")
-        s = LWSystem(net.nodes, m.triangles, m.boundary, LW_T, LW_S, LW_P)
+        s = LinearWeingartenSystem(net.nodes, m.triangles, m.boundary, LW_T, LW_S, LW_P)
     rng = np.random.default_rng(3)
     z = s.z0 + 0.02 * rng.standard_normal(len(s.z0))
     J = s.jacobian(z).toarray()
@@ -147,33 +161,37 @@ def test_refusals():
     m = equilateral_disk(4, 1.0)
     X = m.nodes.copy()
     with pytest.raises(ValueError, match="every node is held"):
-        lw_form_find(X, m.triangles, np.ones(len(X), bool), 1, 0, 1)
+        form_find_linear_weingarten(X, m.triangles, np.ones(len(X), bool), 1, 0, 1)
     with pytest.raises(ValueError, match="needs a prescribed volume"):
-        lw_form_find(X, m.triangles, np.zeros(len(X), bool), 1, 0, 1)
+        form_find_linear_weingarten(X, m.triangles, np.zeros(len(X), bool), 1, 0, 1)
     Y = X.copy()
     Y[5, 1] = np.nan
     with pytest.raises(ValueError, match="node 5 has a non-finite"):
-        lw_form_find(Y, m.triangles, m.boundary, 1, 0, 1)
+        form_find_linear_weingarten(Y, m.triangles, m.boundary, 1, 0, 1)
     d = np.tile([0.0, 0, 1], (len(X), 1))
     free = np.setdiff1d(np.arange(len(X)), m.boundary)
     d[free[0]] = 0
     with pytest.raises(ValueError, match=f"free node {free[0]} has a zero"):
-        lw_form_find(X, m.triangles, m.boundary, 1, 0, 1, directions=d)
+        form_find_linear_weingarten(X, m.triangles, m.boundary, 1, 0, 1, directions=d)
     with pytest.raises(ValueError, match="S = nan"):
-        lw_form_find(X, m.triangles, m.boundary, 1, np.nan, 1)
+        form_find_linear_weingarten(X, m.triangles, m.boundary, 1, np.nan, 1)
     with pytest.raises(ValueError, match="nothing determines the surface"):
-        lw_form_find(X, m.triangles, m.boundary, 0, 0, 0)
+        form_find_linear_weingarten(X, m.triangles, m.boundary, 0, 0, 0)
     with pytest.raises(ValueError, match=r"quadric fit at free node \d+ is singular"):
-        lw_form_find(
+        form_find_linear_weingarten(
             X, m.triangles, m.boundary, 1, 0, 1, directions=np.tile([1.0, 0, 0], (len(X), 1))
         )
     net, mc, _ = lw_patch(4, "cap")
     with pytest.raises(
         RuntimeError, match=r"not converged after 1 Newton iterations: .* at node \d+"
     ):
-        lw_form_find(net.nodes, mc.triangles, mc.boundary, LW_T, LW_S, LW_P, max_iterations=1)
-    steps = lw_form_find(net.nodes, mc.triangles, mc.boundary, LW_T, LW_S, LW_P).iterations
-    last = lw_form_find(
+        form_find_linear_weingarten(
+            net.nodes, mc.triangles, mc.boundary, LW_T, LW_S, LW_P, max_iterations=1
+        )
+    steps = form_find_linear_weingarten(
+        net.nodes, mc.triangles, mc.boundary, LW_T, LW_S, LW_P
+    ).iterations
+    last = form_find_linear_weingarten(
         net.nodes, mc.triangles, mc.boundary, LW_T, LW_S, LW_P, max_iterations=steps
     )
     assert last.message == "converged"  # converging on the last step allowed is converging

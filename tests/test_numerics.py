@@ -37,7 +37,7 @@ def test_stable_rearrangements_fix_the_printed_forms():
             / ((Tm**2 - 2 * Sm * Pm) * (2 * Sm * K**2 + 2 * Tm * K + Pm))
         )
         e_printed = float(abs(printed - ref) / abs(ref))
-        e_generated = float(abs(cf.lw_a22(kI, T, S, p, L) - ref) / abs(ref))
+        e_generated = float(abs(cf.linear_weingarten_a22(kI, T, S, p, L) - ref) / abs(ref))
     assert e_generated < 1e-14 < e_printed, (e_generated, e_printed)
     U, W, t = 1.0, -1.0, 30.0
     printed_r = U * np.cosh(t) + W * np.sinh(t)

@@ -14,7 +14,7 @@ import scipy.sparse as sps
 
 import weingarten as wg
 from tests.nets import grid
-from weingarten.design import goals, lw_form_find, optimise, parameters
+from weingarten.design import form_find_linear_weingarten, goals, optimise, parameters
 from weingarten.elements import RESULT_DEFAULTS
 from weingarten.gallery.nets import quad_grid
 from weingarten.result import MEMBER_FIELDS, Result
@@ -130,7 +130,7 @@ def test_design_and_linear_weingarten_results_extend_result():
     # the supports carry the 1 N load
     assert abs(res.reactions[:4, 2].sum() - 1.0) <= 1e-9
     m = quad_grid(5, 5)
-    lw = lw_form_find(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
+    lw = form_find_linear_weingarten(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
     assert isinstance(lw, Result) and lw.converged and lw.reactions is None
     free = np.ones(len(m.nodes), bool)
     free[m.boundary] = False

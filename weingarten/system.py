@@ -555,7 +555,15 @@ def least_squares_multipliers(C: Constraints, X, f, free) -> np.ndarray:
 
 
 def evaluate(
-    net: Net, X, tol: float, solver: str, iterations: int, t0: float, *, multipliers=None
+    net: Net,
+    X,
+    tol: float,
+    solver: str,
+    iterations: int,
+    t0: float,
+    *,
+    multipliers=None,
+    forces=None,
 ) -> Result:
     """Return the Result of positions X found by another solver (a direct or multilevel solve).
 
@@ -581,6 +589,9 @@ def evaluate(
         Its start time (``time.perf_counter()``, s): the Result's seconds run from it.
     multipliers : numpy.ndarray of shape (k,), or 'least-squares', optional
         The constraints' multipliers, for a net with constraint groups.
+    forces : numpy.ndarray, shape (n, 3), optional
+        :func:`forces_ref` at X where the caller has it another way (N): a linear net's
+        loads - L X from the Laplacian it factorised.
 
     Returns
     -------
@@ -622,7 +633,7 @@ def evaluate(
     C = Constraints(net)
     free = ~net.fixed.reshape(-1)
     X = np.asarray(X, float)
-    f = forces_ref(net, X)
+    f = forces_ref(net, X) if forces is None else np.asarray(forces, float)
     sizes = C.sizes(X)
     mu = np.zeros(int(sum(sizes)))
     if len(mu):

@@ -12,7 +12,8 @@ The gradients of the equilibrium are exact, by the adjoint of its equations.
 - :mod:`.optimise`: :func:`optimise` -> :class:`DesignResult` (scipy L-BFGS-B, SLSQP, trust-constr).
 - :mod:`.alignment`: principal stress directions against principal curvature directions (the paper's
   question).
-- :mod:`.linear_weingarten`: :func:`lw_form_find`, the surface with 2TH + 2SK + p = 0 by minimising
+- :mod:`.linear_weingarten`: :func:`form_find_linear_weingarten`, the surface with 2TH + 2SK + p =
+0 by minimising
   the residual of the relation over the shape (Appendix D).
 
 Examples
@@ -38,7 +39,7 @@ from __future__ import annotations
 
 from weingarten.design import goals, parameters  # noqa: F401
 from weingarten.design.equilibrium import Equilibrium, Mechanism, solve  # noqa: F401
-from weingarten.design.linear_weingarten import LWResult, lw_form_find  # noqa: F401
+from weingarten.design.linear_weingarten import LinearWeingartenResult, form_find_linear_weingarten  # noqa: F401
 from weingarten.design.optimise import DesignResult, equilibrium_fit, gradient, optimise  # noqa: F401
 from weingarten.design.parameters import Parameter  # noqa: F401
 
@@ -52,7 +53,7 @@ __all__ = [
     "DesignResult",
     "Parameter",
     "goals",
-    "lw_form_find",
-    "LWResult",
+    "form_find_linear_weingarten",
+    "LinearWeingartenResult",
     "parameters",
 ]

@@ -16,7 +16,8 @@ for the normal; then (Monge patch, normal along +d_i)
     H = ((1 + b^2) A - 2 a b B + (1 + a^2) C) / (2 W^3),
     K = (A C - B^2) / W^4,   W^2 = 1 + a^2 + b^2,
 
-and the residual r_i = 2T H_i + 2S K_i + p (the generated ``lw_residual``).  The residuals (and, at
+and the residual r_i = 2T H_i + 2S K_i + p (the generated ``linear_weingarten_residual``).  The
+residuals (and, at
 a prescribed enclosed volume V0, (V - V0)/V0 with p an unknown) are driven to zero by Newton's
 method (the system is square: one residual per unknown) with a backtracking line search on their sum
 of squares (Levenberg-Marquardt's step where J is exactly singular), the steps by sparse LU.  The
@@ -33,8 +34,8 @@ curvature -p/(2T) (along +z):
 >>> import numpy as np
 >>> from weingarten.gallery.nets import quad_grid
 >>> m = quad_grid(5, 5)  # the square [-1, 1]^2 (z = 0), 25 nodes, 16 held on its edges
->>> from weingarten.design.linear_weingarten import lw_form_find
->>> res = lw_form_find(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
+>>> from weingarten.design.linear_weingarten import form_find_linear_weingarten
+>>> res = form_find_linear_weingarten(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
 >>> res.message, round(float(res.nodes[12, 2]), 6)  # the centre's rise (m)
 ('converged', 0.295887)
 """
@@ -50,13 +51,19 @@ from weingarten.elements.volume import volume_gradient_ref, volume_ref
 from weingarten.measure import _rings
 from weingarten.result import Result
 
-__all__ = ["LWResult", "LWSystem", "lw_stencils", "lw_residuals", "lw_form_find"]
+__all__ = [
+    "LinearWeingartenResult",
+    "LinearWeingartenSystem",
+    "linear_weingarten_stencils",
+    "linear_weingarten_residuals",
+    "form_find_linear_weingarten",
+]
 
 _STEP = 1e-30  # the complex step (m): f(x + i h) = f(x) + i h f'(x) + O(h^2), no cancellation
 
 
 @dataclass(kw_only=True)
-class LWResult(Result):
+class LinearWeingartenResult(Result):
     """The shape of a linear Weingarten form-finding: a :class:`~weingarten.result.Result`.
 
     The relation 2TH + 2SK + p = 0 is the membrane's normal equilibrium per unit area (Appendix D),
@@ -80,8 +87,8 @@ class LWResult(Result):
     >>> import numpy as np
     >>> from weingarten.gallery.nets import quad_grid
     >>> m = quad_grid(5, 5)  # the square [-1, 1]^2 (z = 0), 25 nodes, 16 held on its edges
-    >>> from weingarten.design.linear_weingarten import lw_form_find
-    >>> res = lw_form_find(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
+    >>> from weingarten.design.linear_weingarten import form_find_linear_weingarten
+    >>> res = form_find_linear_weingarten(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
     >>> res.iterations, len(res.history["residual"]), res.volume is None
     (4, 4, True)
     >>> int(np.isnan(res.curvature_residual).sum()), res.reactions is None, res.pressure
@@ -90,7 +97,7 @@ class LWResult(Result):
 
     curvature_residual: np.ndarray
     volume: float | None = None
-    solver: str = "lw_form_find"
+    solver: str = "form_find_linear_weingarten"
 
     @property
     def message(self) -> str:
@@ -104,9 +111,10 @@ class LWResult(Result):
         Examples
         --------
         >>> from weingarten.gallery.nets import quad_grid
-        >>> from weingarten.design.linear_weingarten import lw_form_find
+        >>> from weingarten.design.linear_weingarten import form_find_linear_weingarten
         >>> m = quad_grid(5, 5)
-        >>> lw_form_find(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0).message
+        >>> form_find_linear_weingarten(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0,
+        p=1.0).message
         'converged'
         """
         return self.reason
@@ -125,15 +133,15 @@ class LWResult(Result):
         >>> import numpy as np
         >>> from weingarten.gallery.nets import quad_grid
         >>> m = quad_grid(5, 5)  # the square [-1, 1]^2 (z = 0), 25 nodes, 16 held on its edges
-        >>> from weingarten.design.linear_weingarten import lw_form_find
-        >>> res = lw_form_find(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
+        >>> from weingarten.design.linear_weingarten import form_find_linear_weingarten
+        >>> res = form_find_linear_weingarten(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
         >>> bool(res.max_residual <= 1e-10 * 1.5)  # tol times |p| + |T| / L
         True
         """
         return float(np.nanmax(np.abs(self.curvature_residual)))
 
 
-def lw_stencils(tris, n, free):
+def linear_weingarten_stencils(tris, n, free):
     """Return each free node's stencil and its weights.
 
     The stencil: the node first, then its 1-ring (its 2-ring where the 1-ring has fewer than 5 other
@@ -165,9 +173,9 @@ def lw_stencils(tris, n, free):
     >>> import numpy as np
     >>> from weingarten.gallery.nets import quad_grid
     >>> m = quad_grid(5, 5)  # the square [-1, 1]^2 (z = 0), 25 nodes, 16 held on its edges
-    >>> from weingarten.design.linear_weingarten import lw_stencils
+    >>> from weingarten.design.linear_weingarten import linear_weingarten_stencils
     >>> free = ~np.isin(np.arange(25), m.boundary)
-    >>> st, w = lw_stencils(m.triangles, 25, free)
+    >>> st, w = linear_weingarten_stencils(m.triangles, 25, free)
     >>> st.shape, st[0].tolist()  # node 6 and its six neighbours
     ((9, 7), [6, 0, 1, 5, 7, 11, 12])
     """
@@ -183,7 +191,7 @@ def lw_stencils(tris, n, free):
             nb = nb[nb != i]
         if len(nb) < 5:
             raise ValueError(
-                f"lw_form_find: free node {i} has {len(nb)} "
+                f"form_find_linear_weingarten: free node {i} has {len(nb)} "
                 f"nodes in its 2-ring; the quadric fit needs 5"
             )
         rows.append(np.r_[i, np.sort(nb)])
@@ -239,17 +247,18 @@ def _check_fits(X, st, w, t1, t2, scale, fi):
     bad = np.flatnonzero(~(sv[:, -1] > 1e-10 * sv[:, 0]))
     if len(bad):
         raise ValueError(
-            f"lw_form_find: the quadric fit at free node {fi[bad[0]]} is singular (its stencil of "
+            f"form_find_linear_weingarten: the quadric fit at free node {fi[bad[0]]} is singular "
+            "(its stencil of "
             f"{int(w[bad[0]].sum())} nodes does not determine a quadric over its plane: nodes on "
             f"two lines, or the direction of motion in the surface's plane)"
         )
 
 
-def lw_residuals(X, tris, free, directions, T, S, p, stencil=None):
+def linear_weingarten_residuals(X, tris, free, directions, T, S, p, stencil=None):
     """Return the residuals r_i = 2T H_i + 2S K_i + p (N/m^2) at the free nodes.
 
     H and K from the quadric fits in the frames of the (normalised) directions.  Real positions (the
-    Jacobian's complex step goes through :class:`LWSystem`).
+    Jacobian's complex step goes through :class:`LinearWeingartenSystem`).
 
     Parameters
     ----------
@@ -268,7 +277,7 @@ def lw_residuals(X, tris, free, directions, T, S, p, stencil=None):
     p : float
         The pressure (N/m^2).
     stencil : tuple of numpy.ndarray, optional
-        The stencils and weights of :func:`lw_stencils`, when the caller has them.
+        The stencils and weights of :func:`linear_weingarten_stencils`, when the caller has them.
 
     Returns
     -------
@@ -278,7 +287,7 @@ def lw_residuals(X, tris, free, directions, T, S, p, stencil=None):
     Raises
     ------
     ValueError
-        When a free node's stencil is too small (:func:`lw_stencils`).
+        When a free node's stencil is too small (:func:`linear_weingarten_stencils`).
 
     Examples
     --------
@@ -287,13 +296,13 @@ def lw_residuals(X, tris, free, directions, T, S, p, stencil=None):
     >>> import numpy as np
     >>> from weingarten.gallery.nets import quad_grid
     >>> m = quad_grid(5, 5)  # the square [-1, 1]^2 (z = 0), 25 nodes, 16 held on its edges
-    >>> from weingarten.design.linear_weingarten import lw_residuals
+    >>> from weingarten.design.linear_weingarten import linear_weingarten_residuals
     >>> X = m.nodes.copy()
     >>> X[:, 2] = 0.5 * (X[:, 0] ** 2 + X[:, 1] ** 2)
     >>> free = ~np.isin(np.arange(25), m.boundary)
     >>> up = np.tile([0.0, 0.0, 1.0], (25, 1))
-    >>> r_H = lw_residuals(X, m.triangles, free, up, T=1.0, S=0.0, p=0.0)  # 2 H
-    >>> r_K = lw_residuals(X, m.triangles, free, up, T=0.0, S=1.0, p=0.0)  # 2 K
+    >>> r_H = linear_weingarten_residuals(X, m.triangles, free, up, T=1.0, S=0.0, p=0.0)  # 2 H
+    >>> r_K = linear_weingarten_residuals(X, m.triangles, free, up, T=0.0, S=1.0, p=0.0)  # 2 K
     >>> round(float(r_H[4]), 9), round(float(r_K[4]), 9)  # node 12, the apex
     (2.0, 2.0)
     """
@@ -304,7 +313,7 @@ def lw_residuals(X, tris, free, directions, T, S, p, stencil=None):
         mask[fr.astype(np.int64)] = True
         fr = mask
     free = fr
-    st, w = lw_stencils(tris, len(X), free) if stencil is None else stencil
+    st, w = linear_weingarten_stencils(tris, len(X), free) if stencil is None else stencil
     d = np.asarray(directions, float)[free]
     d = d / np.linalg.norm(d, axis=1)[:, None]
     t1, t2 = _frames(d)
@@ -320,12 +329,12 @@ def _scale(X, st, w, t1, t2):
     return np.sqrt((u * u + v * v).sum(axis=1) / w[:, 1:].sum(axis=1))
 
 
-class LWSystem:
-    """The residuals of :func:`lw_form_find` as functions of the unknowns z.
+class LinearWeingartenSystem:
+    """The residuals of :func:`form_find_linear_weingarten` as functions of the unknowns z.
 
     z: the free nodes' offsets s along their directions (m), then p at a prescribed volume.  The
     residuals are scaled by ``ref`` (N/m^2): :meth:`residual` and its exact sparse :meth:`jacobian`
-    (complex step).  Built (and its input checked) by :func:`lw_form_find`.
+    (complex step).  Built (and its input checked) by :func:`form_find_linear_weingarten`.
 
     Parameters
     ----------
@@ -380,8 +389,8 @@ class LWSystem:
     >>> import numpy as np
     >>> from weingarten.gallery.nets import quad_grid
     >>> m = quad_grid(5, 5)  # the square [-1, 1]^2 (z = 0), 25 nodes, 16 held on its edges
-    >>> from weingarten.design.linear_weingarten import LWSystem
-    >>> sysm = LWSystem(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
+    >>> from weingarten.design.linear_weingarten import LinearWeingartenSystem
+    >>> sysm = LinearWeingartenSystem(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
     >>> sysm.nf, sysm.ref, sysm.closed  # ref = |p| + |T| / 2 m
     (9, 1.5, False)
     """
@@ -390,56 +399,66 @@ class LWSystem:
         X0 = np.array(nodes, float)
         n = len(X0)
         if X0.ndim != 2 or X0.shape[1] != 3:
-            raise ValueError(f"lw_form_find: nodes must be (n, 3), got {X0.shape}")
+            raise ValueError(f"form_find_linear_weingarten: nodes must be (n, 3), got {X0.shape}")
         bad = np.flatnonzero(~np.isfinite(X0).all(axis=1))
         if len(bad):
             raise ValueError(
-                f"lw_form_find: node {bad[0]} has a non-finite coordinate {X0[bad[0]]}"
+                f"form_find_linear_weingarten: node {bad[0]} has a non-finite coordinate "
+                f"{X0[bad[0]]}"
             )
         for name, val in (("T", T), ("S", S), ("p", p)):
             if not np.isfinite(val):
-                raise ValueError(f"lw_form_find: {name} = {val} is not finite")
+                raise ValueError(f"form_find_linear_weingarten: {name} = {val} is not finite")
         tris = np.asarray(triangles, np.int64)
         if (
             tris.ndim != 2
             or tris.shape[1] != 3
             or (len(tris) and (tris.min() < 0 or tris.max() >= n))
         ):
-            raise ValueError(f"lw_form_find: triangles must be (t, 3) indices of the {n} nodes")
+            raise ValueError(
+                f"form_find_linear_weingarten: triangles must be (t, 3) indices of the {n} nodes"
+            )
         mask = np.zeros(n, bool)
         fx = np.asarray(fixed)
         if fx.dtype == bool:
             if fx.shape != (n,):
                 raise ValueError(
-                    f"lw_form_find: the fixed mask has shape {fx.shape}, the net {n} nodes"
+                    f"form_find_linear_weingarten: the fixed mask has shape {fx.shape}, the net "
+                    f"{n} nodes"
                 )
             mask[:] = fx
         else:
             mask[fx.astype(np.int64)] = True
         free = ~mask
         if not free.any():
-            raise ValueError("lw_form_find: every node is held; nothing to find")
+            raise ValueError("form_find_linear_weingarten: every node is held; nothing to find")
         if volume is None and not mask.any():
-            raise ValueError("lw_form_find: a surface with no held node needs a prescribed volume")
+            raise ValueError(
+                "form_find_linear_weingarten: a surface with no held node needs a prescribed volume"
+            )
         if volume is not None and not volume > 0:
-            raise ValueError(f"lw_form_find: the prescribed volume {volume} must be positive")
+            raise ValueError(
+                f"form_find_linear_weingarten: the prescribed volume {volume} must be positive"
+            )
         dirs = (
             np.tile([0.0, 0.0, 1.0], (n, 1)) if directions is None else np.array(directions, float)
         )
         if dirs.shape != (n, 3):
             raise ValueError(
-                f"lw_form_find: directions must be (n, 3) = ({n}, 3), got {dirs.shape}"
+                f"form_find_linear_weingarten: directions must be (n, 3) = ({n}, 3), got "
+                f"{dirs.shape}"
             )
         nd = np.linalg.norm(dirs, axis=1)
         if np.any(~(nd[free] > 0)):
             i = np.flatnonzero(free & ~(nd > 0))[0]
             raise ValueError(
-                f"lw_form_find: free node {i} has a zero or non-finite direction {dirs[i]}"
+                f"form_find_linear_weingarten: free node {i} has a zero or non-finite direction "
+                f"{dirs[i]}"
             )
         dirs[free] /= nd[free, None]
         self.X0, self.tris, self.free, self.dirs = X0, tris, free, dirs
         self.T, self.S, self.p, self.volume = float(T), float(S), float(p), volume
-        self.st, self.w = lw_stencils(tris, n, free)
+        self.st, self.w = linear_weingarten_stencils(tris, n, free)
         self.fi = np.flatnonzero(free)
         self.col = -np.ones(n, np.int64)
         self.col[self.fi] = np.arange(len(self.fi))
@@ -455,7 +474,7 @@ class LWSystem:
         self.ref = (0.0 if volume is not None else abs(p)) + abs(T) / size + abs(S) / size**2
         if not self.ref > 0:
             raise ValueError(
-                "lw_form_find: T = S = 0"
+                "form_find_linear_weingarten: T = S = 0"
                 + ("" if volume is not None else " and p = 0")
                 + ": nothing determines the surface"
             )
@@ -479,8 +498,8 @@ class LWSystem:
         >>> import numpy as np
         >>> from weingarten.gallery.nets import quad_grid
         >>> m = quad_grid(5, 5)  # the square [-1, 1]^2 (z = 0), 25 nodes, 16 held on its edges
-        >>> from weingarten.design.linear_weingarten import LWSystem
-        >>> sysm = LWSystem(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
+        >>> from weingarten.design.linear_weingarten import LinearWeingartenSystem
+        >>> sysm = LinearWeingartenSystem(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
         >>> sysm.shape(np.full(9, 0.1))[12].tolist()
         [0.0, 0.0, 0.1]
         """
@@ -508,8 +527,8 @@ class LWSystem:
         >>> import numpy as np
         >>> from weingarten.gallery.nets import quad_grid
         >>> m = quad_grid(5, 5)  # the square [-1, 1]^2 (z = 0), 25 nodes, 16 held on its edges
-        >>> from weingarten.design.linear_weingarten import LWSystem
-        >>> sysm = LWSystem(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
+        >>> from weingarten.design.linear_weingarten import LinearWeingartenSystem
+        >>> sysm = LinearWeingartenSystem(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
         >>> H, K = sysm.curvatures(np.zeros(9))  # the flat start
         >>> float(np.abs(H).max()), float(np.abs(K).max())
         (0.0, 0.0)
@@ -534,8 +553,8 @@ class LWSystem:
         >>> import numpy as np
         >>> from weingarten.gallery.nets import quad_grid
         >>> m = quad_grid(5, 5)  # the square [-1, 1]^2 (z = 0), 25 nodes, 16 held on its edges
-        >>> from weingarten.design.linear_weingarten import LWSystem
-        >>> sysm = LWSystem(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
+        >>> from weingarten.design.linear_weingarten import LinearWeingartenSystem
+        >>> sysm = LinearWeingartenSystem(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
         >>> sysm.pressure(sysm.z0)
         1.0
         """
@@ -559,8 +578,8 @@ class LWSystem:
         >>> import numpy as np
         >>> from weingarten.gallery.nets import quad_grid
         >>> m = quad_grid(5, 5)  # the square [-1, 1]^2 (z = 0), 25 nodes, 16 held on its edges
-        >>> from weingarten.design.linear_weingarten import LWSystem
-        >>> sysm = LWSystem(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
+        >>> from weingarten.design.linear_weingarten import LinearWeingartenSystem
+        >>> sysm = LinearWeingartenSystem(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
         >>> (sysm.residual(sysm.z0) * sysm.ref).round(12).tolist()  # flat: p everywhere
         [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]
         """
@@ -589,8 +608,8 @@ class LWSystem:
         >>> import numpy as np
         >>> from weingarten.gallery.nets import quad_grid
         >>> m = quad_grid(5, 5)  # the square [-1, 1]^2 (z = 0), 25 nodes, 16 held on its edges
-        >>> from weingarten.design.linear_weingarten import LWSystem
-        >>> sysm = LWSystem(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
+        >>> from weingarten.design.linear_weingarten import LinearWeingartenSystem
+        >>> sysm = LinearWeingartenSystem(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0, p=1.0)
         >>> J = sysm.jacobian(sysm.z0)
         >>> J.shape, J.nnz
         ((9, 9), 41)
@@ -621,7 +640,7 @@ class LWSystem:
         return sps.vstack([sps.hstack([J, Jp]), sps.csr_matrix(np.c_[gv, 0.0])]).tocsr()
 
 
-def lw_form_find(
+def form_find_linear_weingarten(
     nodes,
     triangles,
     fixed,
@@ -632,7 +651,7 @@ def lw_form_find(
     volume: float | None = None,
     tol: float = 1e-10,
     max_iterations: int = 100,
-) -> LWResult:
+) -> LinearWeingartenResult:
     """Find the surface through the held nodes with 2TH + 2SK + p = 0 at every free node.
 
     Newton's method on the residuals (one per free node, and the volume's gap at a prescribed
@@ -667,13 +686,13 @@ def lw_form_find(
 
     Returns
     -------
-    LWResult
+    LinearWeingartenResult
         The shape, its residuals, p, the volume and how it converged.
 
     Raises
     ------
     ValueError
-        When the input is not valid (see :class:`LWSystem`).
+        When the input is not valid (see :class:`LinearWeingartenSystem`).
     RuntimeError
         When it does not converge, with the evaluations, the residual and the worst node.
 
@@ -683,11 +702,12 @@ def lw_form_find(
     each node moving along its radius; p is found:
 
     >>> from weingarten.gallery.nets import icosphere
-    >>> from weingarten.design.linear_weingarten import lw_form_find
+    >>> from weingarten.design.linear_weingarten import form_find_linear_weingarten
     >>> from weingarten.elements.volume import volume_ref
     >>> ico = icosphere(1)
     >>> V0 = 1.2 * volume_ref(ico.nodes, ico.triangles)
-    >>> res = lw_form_find(ico.nodes, ico.triangles, [], T=1.0, S=0.0, directions=ico.nodes,
+    >>> res = form_find_linear_weingarten(ico.nodes, ico.triangles, [], T=1.0, S=0.0,
+    directions=ico.nodes,
     ...                    volume=V0)
     >>> res.message, round(res.volume / V0, 9), round(res.pressure, 6)
     ('converged', 1.0, 2.05871)
@@ -696,7 +716,7 @@ def lw_form_find(
 
     from scipy.sparse.linalg import splu
 
-    sysm = LWSystem(nodes, triangles, fixed, T, S, p, directions, volume)
+    sysm = LinearWeingartenSystem(nodes, triangles, fixed, T, S, p, directions, volume)
     nf, ref = sysm.nf, sysm.ref
     history = []
     z = sysm.z0.copy()
@@ -750,7 +770,7 @@ def lw_form_find(
     residuals = np.zeros_like(X)
     residuals[sysm.fi] = res[sysm.fi, None] * sysm.d
     relative = float(np.abs(res[sysm.fi]).max()) / ref
-    out = LWResult(
+    out = LinearWeingartenResult(
         nodes=X,
         residuals=residuals,
         reactions=None,
@@ -772,7 +792,8 @@ def lw_form_find(
     )
     if not (out.max_residual <= tol * ref) or gap > tol:
         raise RuntimeError(
-            f"lw_form_find: not converged after {its} Newton iterations: max |2TH + 2SK + p| = "
+            f"form_find_linear_weingarten: not converged after {its} Newton iterations: max |2TH + "
+            "2SK + p| = "
             f"{out.max_residual:.3g} N/m^2 at node {worst} (tolerance {tol * ref:.3g}), volume "
             f"gap {gap:.3g}; {message}"
         )

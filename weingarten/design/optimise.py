@@ -50,7 +50,7 @@ MATRIX_FREE = 4_000_000
 EXACT_TR = 200
 
 
-class Problem:
+class Objective:
     """The objective (sum of goals) and constraints as functions of theta, with exact gradients.
 
     The last equilibrium is kept (with what was computed of it) and reused as the next solve's
@@ -101,11 +101,11 @@ class Problem:
     >>> import numpy as np
     >>> import weingarten as wg
     >>> from weingarten.design import goals, parameters
-    >>> from weingarten.design.optimise import Problem
+    >>> from weingarten.design.optimise import Objective
     >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
     >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
     ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
-    >>> prob = Problem(net, parameters.force_densities(groups="shared"),
+    >>> prob = Objective(net, parameters.force_densities(groups="shared"),
     ...                goals.target_heights([4], [-0.2]),
     ...                goals.Bound(goals.Positions([4], "z"), upper=-0.3))
     >>> prob.params.size, [g.name for g in prob.goals], prob.solves
@@ -160,11 +160,11 @@ class Problem:
         >>> import numpy as np
         >>> import weingarten as wg
         >>> from weingarten.design import goals, parameters
-        >>> from weingarten.design.optimise import Problem
+        >>> from weingarten.design.optimise import Objective
         >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
         >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
         ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
-        >>> prob = Problem(net, parameters.force_densities(groups="shared"),
+        >>> prob = Objective(net, parameters.force_densities(groups="shared"),
         ...                goals.target_heights([4], [-0.2]),
         ...                goals.Bound(goals.Positions([4], "z"), upper=-0.3))
         >>> theta = np.array([1.0])  # the shared q (N/m): z = -1 / (4 q) = -0.25 m
@@ -209,11 +209,11 @@ class Problem:
         >>> import numpy as np
         >>> import weingarten as wg
         >>> from weingarten.design import goals, parameters
-        >>> from weingarten.design.optimise import Problem
+        >>> from weingarten.design.optimise import Objective
         >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
         >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
         ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
-        >>> prob = Problem(net, parameters.force_densities(groups="shared"),
+        >>> prob = Objective(net, parameters.force_densities(groups="shared"),
         ...                goals.target_heights([4], [-0.2]),
         ...                goals.Bound(goals.Positions([4], "z"), upper=-0.3))
         >>> theta = np.array([1.0])  # the shared q (N/m): z = -1 / (4 q) = -0.25 m
@@ -278,18 +278,18 @@ class Problem:
         >>> import numpy as np
         >>> import weingarten as wg
         >>> from weingarten.design import goals, parameters
-        >>> from weingarten.design.optimise import Problem
+        >>> from weingarten.design.optimise import Objective
         >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
         >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
         ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
-        >>> prob = Problem(net, parameters.force_densities(groups="shared"),
+        >>> prob = Objective(net, parameters.force_densities(groups="shared"),
         ...                goals.target_heights([4], [-0.2]),
         ...                goals.Bound(goals.Positions([4], "z"), upper=-0.3))
         >>> eq = prob.state(np.array([1.0]))
         >>> quantity = prob.goals[0].quantity
-        >>> Problem.evaluate(eq, quantity).value.round(12).tolist()
+        >>> Objective.evaluate(eq, quantity).value.round(12).tolist()
         [-0.25]
-        >>> Problem.evaluate(eq, quantity) is Problem.evaluate(eq, quantity)
+        >>> Objective.evaluate(eq, quantity) is Objective.evaluate(eq, quantity)
         True
         """
         memo = eq.__dict__.setdefault("_evaluations", {})
@@ -320,15 +320,15 @@ class Problem:
         >>> import numpy as np
         >>> import weingarten as wg
         >>> from weingarten.design import goals, parameters
-        >>> from weingarten.design.optimise import Problem
+        >>> from weingarten.design.optimise import Objective
         >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
         >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
         ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
-        >>> prob = Problem(net, parameters.force_densities(groups="shared"),
+        >>> prob = Objective(net, parameters.force_densities(groups="shared"),
         ...                goals.target_heights([4], [-0.2]),
         ...                goals.Bound(goals.Positions([4], "z"), upper=-0.3))
         >>> eq = prob.state(np.array([1.0]))
-        >>> Problem.direct(eq, goals.Forces([0]), "q").toarray().round(12).tolist()  # L (m)
+        >>> Objective.direct(eq, goals.Forces([0]), "q").toarray().round(12).tolist()  # L (m)
         [[0.75, 0.0, 0.0, 0.0]]
         """
         memo = eq.__dict__.setdefault("_directs", {})
@@ -387,11 +387,11 @@ class Problem:
         >>> import numpy as np
         >>> import weingarten as wg
         >>> from weingarten.design import goals, parameters
-        >>> from weingarten.design.optimise import Problem
+        >>> from weingarten.design.optimise import Objective
         >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
         >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
         ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
-        >>> prob = Problem(net, parameters.force_densities(groups="shared"),
+        >>> prob = Objective(net, parameters.force_densities(groups="shared"),
         ...                goals.target_heights([4], [-0.2]),
         ...                goals.Bound(goals.Positions([4], "z"), upper=-0.3))
         >>> eq = prob.state(np.array([1.0]))
@@ -450,11 +450,11 @@ class Problem:
         >>> import numpy as np
         >>> import weingarten as wg
         >>> from weingarten.design import goals, parameters
-        >>> from weingarten.design.optimise import Problem
+        >>> from weingarten.design.optimise import Objective
         >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
         >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
         ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
-        >>> prob = Problem(net, parameters.force_densities(groups="shared"),
+        >>> prob = Objective(net, parameters.force_densities(groups="shared"),
         ...                goals.target_heights([4], [-0.2]),
         ...                goals.Bound(goals.Positions([4], "z"), upper=-0.3))
         >>> eq = prob.state(np.array([1.0]))
@@ -517,11 +517,11 @@ class Problem:
         >>> import numpy as np
         >>> import weingarten as wg
         >>> from weingarten.design import goals, parameters
-        >>> from weingarten.design.optimise import Problem
+        >>> from weingarten.design.optimise import Objective
         >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
         >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
         ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
-        >>> prob = Problem(net, parameters.force_densities(groups="shared"),
+        >>> prob = Objective(net, parameters.force_densities(groups="shared"),
         ...                goals.target_heights([4], [-0.2]),
         ...                goals.Bound(goals.Positions([4], "z"), upper=-0.3))
         >>> theta = np.array([1.0])  # the shared q (N/m): z = -1 / (4 q) = -0.25 m
@@ -558,11 +558,11 @@ class Problem:
         >>> import numpy as np
         >>> import weingarten as wg
         >>> from weingarten.design import goals, parameters
-        >>> from weingarten.design.optimise import Problem
+        >>> from weingarten.design.optimise import Objective
         >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
         >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
         ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
-        >>> prob = Problem(net, parameters.force_densities(groups="shared"),
+        >>> prob = Objective(net, parameters.force_densities(groups="shared"),
         ...                goals.target_heights([4], [-0.2]),
         ...                goals.Bound(goals.Positions([4], "z"), upper=-0.3))
         >>> theta = np.array([1.0])  # the shared q (N/m): z = -1 / (4 q) = -0.25 m
@@ -616,11 +616,11 @@ class Problem:
         >>> import numpy as np
         >>> import weingarten as wg
         >>> from weingarten.design import goals, parameters
-        >>> from weingarten.design.optimise import Problem
+        >>> from weingarten.design.optimise import Objective
         >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
         >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
         ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
-        >>> prob = Problem(net, parameters.force_densities(groups="shared"),
+        >>> prob = Objective(net, parameters.force_densities(groups="shared"),
         ...                goals.target_heights([4], [-0.2]),
         ...                goals.Bound(goals.Positions([4], "z"), upper=-0.3))
         >>> theta = np.array([1.0])  # the shared q (N/m): z = -1 / (4 q) = -0.25 m
@@ -659,11 +659,11 @@ class Problem:
         >>> import numpy as np
         >>> import weingarten as wg
         >>> from weingarten.design import goals, parameters
-        >>> from weingarten.design.optimise import Problem
+        >>> from weingarten.design.optimise import Objective
         >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
         >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
         ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
-        >>> prob = Problem(net, parameters.force_densities(groups="shared"),
+        >>> prob = Objective(net, parameters.force_densities(groups="shared"),
         ...                goals.target_heights([4], [-0.2]),
         ...                goals.Bound(goals.Positions([4], "z"), upper=-0.3))
         >>> (upper,) = prob.scipy_constraints("SLSQP")
@@ -754,7 +754,7 @@ class DesignResult(Result):
         objective, gradient_norm (projected on the bounds), violation, seconds, solves, each a
         numpy array.
     evaluations : list of dict
-        One row per objective evaluation (:attr:`Problem.evaluations`).
+        One row per objective evaluation (:attr:`Objective.evaluations`).
     equilibrium : weingarten.design.Equilibrium or None
         The equilibrium at theta.
 
@@ -927,7 +927,7 @@ def optimise(
     Raises
     ------
     ValueError
-        When the goals, constraints or parameters are not valid (:class:`Problem`), ``start`` is a
+        When the goals, constraints or parameters are not valid (:class:`Objective`), ``start`` is a
         string other than 'equilibrium' or has the wrong size, the start is outside the bounds,
         the method is unknown, 'least-squares' is asked for with a goal that is not a Target or
         with constraints, or an equilibrium is not found.
@@ -952,7 +952,7 @@ def optimise(
     (1.5, -0.5)
     """
     t0 = time.perf_counter()
-    prob = Problem(net, parameters, goals, constraints, tol=solve_tol)
+    prob = Objective(net, parameters, goals, constraints, tol=solve_tol)
     theta0 = prob.params.values(net)
     if isinstance(start, str):
         if start != "equilibrium":
@@ -1291,7 +1291,7 @@ def gradient(net: Net, parameters, goals, tol: float = 1e-12) -> tuple:
     Raises
     ------
     ValueError
-        When the goals or parameters are not valid (:class:`Problem`) or no equilibrium is found.
+        When the goals or parameters are not valid (:class:`Objective`) or no equilibrium is found.
 
     Examples
     --------
@@ -1307,10 +1307,10 @@ def gradient(net: Net, parameters, goals, tol: float = 1e-12) -> tuple:
     >>> round(f, 12), g.round(12).tolist(), eq.X[4].round(12).tolist()
     (0.00125, [-0.0125], [0.5, 0.5, -0.25])
     """
-    prob = Problem(net, parameters, goals, tol=tol)
+    prob = Objective(net, parameters, goals, tol=tol)
     theta = prob.params.values(net)
     f, g = prob.objective(theta)
     return f, g, prob.state(theta)
 
 
-__all__ = ["optimise", "gradient", "equilibrium_fit", "DesignResult", "Problem", "Parameter"]
+__all__ = ["optimise", "gradient", "equilibrium_fit", "DesignResult", "Objective", "Parameter"]

@@ -21,7 +21,7 @@ from weingarten.design import goals as G
 from weingarten.design import parameters as P
 from weingarten.design.alignment import Alignment, angles
 from weingarten.design.equilibrium import solve
-from weingarten.design.linear_weingarten import lw_form_find
+from weingarten.design.linear_weingarten import form_find_linear_weingarten
 from weingarten.design.optimise import optimise
 from weingarten.elements.folds import folds_from_triangles
 from weingarten.gallery.nets import disk_film, equilateral_disk, icosphere, quad_grid
@@ -584,7 +584,8 @@ def lw_study(
     """Compare the two ways of Appendix D's form-finding on each patch and grid.
 
     The two: the fold-element relaxation (triangles T, folds S, pressure p) and
-    :func:`~weingarten.design.linear_weingarten.lw_form_find` (the residual of 2TH + 2SK + p
+    :func:`~weingarten.design.linear_weingarten.form_find_linear_weingarten` (the residual of 2TH +
+    2SK + p
     minimised over the heights), both from :func:`lw_patch`'s start.  The relaxed nodes slide
     along the surface, so the optimised surface is interpolated (Clough-Tocher) at their plan
     positions for the height difference; both shapes' interior residual is measured the same
@@ -661,7 +662,7 @@ def lw_study(
                     raise RuntimeError(
                         f"lw_study: the fold relaxation of the {b} patch at {r} rings: {rel.reason}"
                     )
-            opt = lw_form_find(start, m.triangles, m.boundary, T, S, p)
+            opt = form_find_linear_weingarten(start, m.triangles, m.boundary, T, S, p)
             Xr, Xo = rel.nodes, opt.nodes
             zi = CloughTocher2DInterpolator(Xo[:, :2], Xo[:, 2])(Xr[:, :2])
             inner = ~m.near_boundary(2)
@@ -705,7 +706,8 @@ def lw_sphere_study(
     """Compare the pressure of Appendix D's closed surface at a prescribed volume with (D4).
 
     The surface is the weingarten-sphere scene's, of volume 4/3 pi R0^3.  The pressure p found by
-    :func:`~weingarten.design.linear_weingarten.lw_form_find` (the nodes moving along their radii
+    :func:`~weingarten.design.linear_weingarten.form_find_linear_weingarten` (the nodes moving
+    along their radii
     from a smooth start r = R0 (1 + 0.05 (x y + z^2)/R0^2): a random start of a fixed amplitude
     is rough on a fine mesh, and from it Newton finds buckled roots) is compared with (D4)'s
     2T/R - 2S/R^2 at the mean radius R, and, up to ``relax_up_to`` subdivisions (from 3 the
@@ -747,7 +749,9 @@ def lw_sphere_study(
         m = icosphere(sub, R0)
         u = m.nodes / np.linalg.norm(m.nodes, axis=1)[:, None]
         X = m.nodes * (1 + 0.05 * (u[:, 0] * u[:, 1] + u[:, 2] ** 2))[:, None]
-        o = lw_form_find(X, m.triangles, np.zeros(len(X), bool), T, S, 1.0, directions=u, volume=V0)
+        o = form_find_linear_weingarten(
+            X, m.triangles, np.zeros(len(X), bool), T, S, 1.0, directions=u, volume=V0
+        )
         rad = np.linalg.norm(o.nodes, axis=1)
         R = float(rad.mean())
         row = {

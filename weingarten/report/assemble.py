@@ -1107,7 +1107,8 @@ def lw_section(lw, outdir) -> list[str]:
         'Appendix D leaves "the practicalities of linear Weingarten form-finding" open. Two ways, '
         "side by side: the fold-element relaxation (triangles of stress T, folds S theta, pressure "
         "p; the scenes weingarten-patch and weingarten-sphere) and "
-        "`weingarten.design.lw_form_find`, which minimises the residual 2TH + 2SK + p at every "
+        "`weingarten.design.form_find_linear_weingarten`, which minimises the residual 2TH + 2SK + "
+        "p at every "
         "free node over the shape (each node moving along a fixed direction: the vertical over a "
         "plan, the radius of a sphere; H and K from a quadric fitted to its 1-ring; Newton's "
         "method with the exact complex-step Jacobian). T = 1 N/m, S = 0.1 N, p = 0.8 N/m^2 on the "

@@ -56,7 +56,7 @@ def _points(name, args):
             )
         )
     b = dict(base)
-    if name in ("lw_kappa_II", "lw_a11", "lw_a22"):
+    if name in ("linear_weingarten_kappa_II", "linear_weingarten_a11", "linear_weingarten_a22"):
         T, S, p = 3.0, 1.0, 1.0  # 2S k^2 + 2T k + p = 0 at the umbilic kI = kII
         root = (-T + math.sqrt(T * T - 2 * S * p)) / (2 * S)
         for e in (1e-4, 1e-8):
@@ -72,7 +72,7 @@ def _points(name, args):
                 {**b, "kappa_I": -T / (2 * S) * (1 + 1e-8), "T": T, "S": S, "p": p},
             )
         )
-    if name in ("lw_P", "lw_diagonal_constant"):
+    if name in ("linear_weingarten_P", "linear_weingarten_diagonal_constant"):
         for e in (1e-4, 1e-8):
             S, p = 1.3, 0.7
             pts.append(
@@ -81,7 +81,7 @@ def _points(name, args):
                     {**b, "T": math.sqrt(2 * S * p * (1 + e)), "S": S, "p": p},
                 )
             )
-    if name in ("zls_stress", "stress_mean_product"):
+    if name in ("zero_length_spring_stress", "stress_mean_product"):
         for e in (1e-6, 1e-10):
             pts.append(
                 (
@@ -114,7 +114,7 @@ def _points(name, args):
                 {"kappa_I": -1.0 + 1e-10, "kappa_II": -1.0 + 1e-10, "T": 1.0, "S": 1.0},
             )
         )
-    if name == "lw_residual":
+    if name == "linear_weingarten_residual":
         pts.append(
             (
                 "2TH + 2SK + p = 1e-10 (on the surface)",
@@ -286,7 +286,7 @@ def printed_arrangements() -> list[dict]:
     >>> from weingarten.report.numerics import printed_arrangements
     >>> a22, r = printed_arrangements()
     >>> a22["form"], bool(a22["printed_error"] > 1e-12 > a22["generated_error"])
-    ('lw_a22', True)
+    ('linear_weingarten_a22', True)
     >>> r["claim"], r["printed_error"], bool(r["generated_error"] < 1e-15)
     ('unloaded-radial-stable-form', 1.0, True)
     """
@@ -302,7 +302,7 @@ def printed_arrangements() -> list[dict]:
             / ((Tm**2 - 2 * Sm * Pm) * (2 * Sm * K**2 + 2 * Tm * K + Pm))
         )
         e_p = float(abs(printed - ref) / abs(ref))
-        e_g = float(abs(cfm.lw_a22(kI, T, S, p, L) - ref) / abs(ref))
+        e_g = float(abs(cfm.linear_weingarten_a22(kI, T, S, p, L) - ref) / abs(ref))
 
         def a22(*v):
             K, Tm, Sm, Pm, Lm = v
@@ -322,7 +322,7 @@ def printed_arrangements() -> list[dict]:
         )
     out.append(
         {
-            "form": "lw_a22",
+            "form": "linear_weingarten_a22",
             "printed": "a_22 of (3)",
             "point": "inputs x 1e6",
             "printed_error": e_p,

@@ -26,7 +26,7 @@ from weingarten._generated.closed_forms import (
     appD_principal_stresses,
     catenoid_area,
     catenoid_ring_radius,
-    lw_residual,
+    linear_weingarten_residual,
     soap_T,
     sphere_pressure,
 )
@@ -355,7 +355,9 @@ def _check_patch(setup, result, p):
     X = result.nodes
     c = curvature(X, m.triangles)
     inner = ~m.near_boundary(2)
-    res = np.array([lw_residual(H, K, p["T"], p["S"], p["p"]) for H, K in zip(c["H"], c["K"])])
+    res = np.array(
+        [linear_weingarten_residual(H, K, p["T"], p["S"], p["p"]) for H, K in zip(c["H"], c["K"])]
+    )
     h = d["h"]
     checks = [
         Check(
@@ -371,7 +373,7 @@ def _check_patch(setup, result, p):
             float(np.nanmax(np.abs(res[inner]))) / p["p"],
             0.3 * h * h,
             "(D4): 2TH + 2SK + p = 0 at every interior node "
-            "(lw_residual of the quadric-fit H, K); O(h^2)",
+            "(linear_weingarten_residual of the quadric-fit H, K); O(h^2)",
         ),
     ]
     return checks, {"node": {"residual_D4": np.where(inner, res, np.nan), "H": c["H"]}}

@@ -17,7 +17,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from weingarten._generated.closed_forms import stress_mean_product, zls_product, zls_stress
+from weingarten._generated.closed_forms import (
+    stress_mean_product,
+    zero_length_spring_product,
+    zero_length_spring_stress,
+)
 from weingarten.gallery.nets import gabriel_net
 from weingarten.measure import invariants, triangle_stress
 from weingarten.scenes.base import Check, Param, Scene, Setup, register
@@ -109,7 +113,7 @@ def closed_form_stress(X0, X1, nodes, M0):
     the current metric a = F^T F in the reference coordinates theta = (x0, y0); the reference metric
     A = k M0^-1 with k = sqrt(det M0) is the one for which (6) returns the patch's reference stress
     M0 (so a lattice with any reference stress is covered, claim zls-any-lattice).  Through the
-    generated zls_stress and stress_mean_product.
+    generated zero_length_spring_stress and stress_mean_product.
 
     Parameters
     ----------
@@ -147,7 +151,9 @@ def closed_form_stress(X0, X1, nodes, M0):
     a = F.T @ F
     k = float(np.sqrt(np.linalg.det(M0)))
     A = k * np.linalg.inv(M0)
-    s11, s12, s22 = zls_stress(a[0, 0], a[0, 1], a[1, 1], A[0, 0], A[0, 1], A[1, 1], k, 0.0)
+    s11, s12, s22 = zero_length_spring_stress(
+        a[0, 0], a[0, 1], a[1, 1], A[0, 0], A[0, 1], A[1, 1], k, 0.0
+    )
     sig = np.array([[s11, s12], [s12, s22]])
     return F @ sig @ F.T, stress_mean_product(s11, s12, s22, a[0, 0], a[0, 1], a[1, 1]), k
 
@@ -156,7 +162,8 @@ def check(setup, result, p):
     """Hold the patches' stresses before and after the deformation to P = k^2 and to (6).
 
     Each patch's homogenised stress (measure.triangle_stress) on the reference and on the relaxed
-    net: P_after against zls_product(k, 0, M) = k^2 (zls-P-equals-k2), the stress against (6) at
+    net: P_after against zero_length_spring_product(k, 0, M) = k^2 (zls-P-equals-k2), the stress
+    against (6) at
     the patch's affine fit (:func:`closed_form_stress`) and M against (C9).  The limits are 1e-8
     for an affine motion (saddle = 0), otherwise multiples of the patch radius rho; the mean stress
     must change (the test is not vacuous).
@@ -201,7 +208,7 @@ def check(setup, result, p):
         )
         e_sig.append(np.abs(s1[gi] - sig).max() / np.abs(s1[gi]).max())
         e_M.append(abs(M1[gi] / Mc - 1))
-        Pk.append(zls_product(k, 0.0, Mc))  # (12) with T = 0: P = k^2, whatever M
+        Pk.append(zero_length_spring_product(k, 0.0, Mc))  # (12) with T = 0: P = k^2, whatever M
     dP = np.abs(P1 / np.array(Pk) - 1)
     dM = np.abs(M1 / M0 - 1)
     affine = p["saddle"] == 0.0
@@ -211,7 +218,7 @@ def check(setup, result, p):
             "max |P_after/P_before - 1| (patches)",
             float(dP.max()),
             1e-8 if affine else 0.8 * d["rho"],
-            "P = k^2 (zls-P-equals-k2, zls_product): exact for an affine motion; "
+            "P = k^2 (zls-P-equals-k2, zero_length_spring_product): exact for an affine motion; "
             "otherwise a scatter first order in the patch radius rho (the strain varies across a "
             "patch; bounds 0.8 rho max, 0.3 rho mean, from the measured 0.4 rho and 0.15-0.19 rho "
             "at rho = 0.05-0.16)",
@@ -233,7 +240,8 @@ def check(setup, result, p):
             "max |sigma - sigma(6)| / |sigma| (patches)",
             float(max(e_sig)),
             1e-8 if affine else 1.0 * rho,
-            "(6) (zls_stress) at the patch's fitted affine map, the reference metric read from its "
+            "(6) (zero_length_spring_stress) at the patch's fitted affine map, the reference "
+            "metric read from its "
             "reference stress: exact for an affine motion, otherwise first order in rho (measured "
             "0.51 rho max at rho = 0.05)",
         ),
@@ -241,7 +249,7 @@ def check(setup, result, p):
             "mean |sigma - sigma(6)| / |sigma|",
             float(np.mean(e_sig)),
             1e-8 if affine else 0.5 * rho,
-            "(6) (zls_stress); measured 0.23 rho",
+            "(6) (zero_length_spring_stress); measured 0.23 rho",
         ),
         Check(
             "max |M - M(C9)| / M (patches)",

@@ -9,14 +9,16 @@ surfaces of revolution::
     positive-K    a barrel of K = 1/R^2, r = C cos(s/R) (T = 0, p = -2S/R^2): P > 0
 
 The net has theta1 along the meridians (kappa_I the meridian curvature) and theta2 around: the
-closed forms (lw_a11, lw_a22; claim LW-a11-a22) give a_11(s) = |L/((2S kI + T)(kI - kII))| and
+closed forms (linear_weingarten_a11, linear_weingarten_a22; claim LW-a11-a22) give a_11(s) =
+|L/((2S kI + T)(kI - kII))| and
 a_22(s); the meridian coordinate is u = integral ds / sqrt(a_11) (scipy DOP853 at rtol 1e-13) and
 the angle is theta = c theta2 with c = sqrt(a_22)/r, which must be constant along the meridian for
 the closed forms to describe a principal net at all (checked).  Nodes sit at theta1 = i h, theta2 =
 j h.
 
 Checks on the discrete net (quad_metric, second order in h): the combination the derivations prove
-constant (a_11 - a_22 when P = T^2 - 2Sp > 0, a_11 + a_22 when P < 0; lw_diagonal_constant) is
+constant (a_11 - a_22 when P = T^2 - 2Sp > 0, a_11 + a_22 when P < 0;
+linear_weingarten_diagonal_constant) is
 constant and equals the closed form; the combination the paper prints for the case (its 'K < 0:
 a_11 - a_22 constant', 'K > 0: a_11 + a_22 constant', errata LW-K-negative and LW-K-positive) is
 not; on the pseudosphere every diagonal segment has the same length (a Tchebychev net; the two
@@ -33,11 +35,11 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from weingarten._generated.closed_forms import (
-    lw_a11,
-    lw_a22,
-    lw_diagonal_constant,
-    lw_kappa_II,
-    lw_P,
+    linear_weingarten_a11,
+    linear_weingarten_a22,
+    linear_weingarten_diagonal_constant,
+    linear_weingarten_kappa_II,
+    linear_weingarten_P,
 )
 from weingarten.gallery.nets import Mesh
 from weingarten.measure import quad_metric
@@ -118,7 +120,7 @@ def build_surface(kind, n, span, R=1.0, C=None, L=1.0):
     C : float or None, default None
         The unduloid's neck, the barrel's equator radius (m); None: 0.5 R, R and 0.8 R.
     L : float, default 1.0
-        The constant of the closed forms lw_a11, lw_a22.
+        The constant of the closed forms linear_weingarten_a11, linear_weingarten_a22.
 
     Returns
     -------
@@ -142,8 +144,8 @@ def build_surface(kind, n, span, R=1.0, C=None, L=1.0):
 
     def metric(t, y):
         r, z, dr, dz, km, kp, v = geo(t, y)
-        a11 = abs(lw_a11(km, T, S, p, L))
-        a22 = abs(lw_a22(km, T, S, p, L))
+        a11 = abs(linear_weingarten_a11(km, T, S, p, L))
+        a22 = abs(linear_weingarten_a22(km, T, S, p, L))
         return a11, a22, r, v
 
     # the state as a function of u: d(state)/du = sqrt(a11)/|v| d(state)/dt
@@ -188,7 +190,10 @@ def build_surface(kind, n, span, R=1.0, C=None, L=1.0):
     kp_ = np.empty(n)
     for i in range(n):
         ri, zi, dr, dz, km, kp, v = geo(U[i], Y[:, i])
-        a11[i], a22[i] = abs(lw_a11(km, T, S, p, L)), abs(lw_a22(km, T, S, p, L))
+        a11[i], a22[i] = (
+            abs(linear_weingarten_a11(km, T, S, p, L)),
+            abs(linear_weingarten_a22(km, T, S, p, L)),
+        )
         r[i], z[i], nr[i], nz[i], km_[i], kp_[i] = ri, zi, dz / v, -dr / v, km, kp
     c = np.sqrt(a22) / r
     theta = c.mean() * h * (np.arange(n) - (n - 1) / 2)
@@ -334,9 +339,11 @@ def build(p):
 def check(setup, result, p):
     """Hold each principal net to the closed forms: its constant combination and its diagonals.
 
-    Per surface: the profile's parallel curvature against lw_kappa_II of its meridian curvature;
+    Per surface: the profile's parallel curvature against linear_weingarten_kappa_II of its
+    meridian curvature;
     the spread of sqrt(a_22)/r; the combination the derivations prove constant (a_11 - a_22, or
-    a_11 + a_22 when P < 0) against lw_diagonal_constant (O(h^2)); the combination the paper prints
+    a_11 + a_22 when P < 0) against linear_weingarten_diagonal_constant (O(h^2)); the combination
+    the paper prints
     for the case, which must not be constant (errata LW-K-negative, LW-K-positive); on the
     pseudosphere equal diagonal segments; the diagonals' normal curvature and geodesic twist
     (:func:`diagonal_measures`) against the closed forms.
@@ -373,8 +380,10 @@ def check(setup, result, p):
     for s, (mesh, d) in setup.data["built"].items():
         h = d["h"]
         met = quad_metric(mesh.nodes, mesh.quads, h, h)
-        P = lw_P(d["T"], d["S"], d["p"])
-        const = lw_diagonal_constant(d["T"], d["S"], d["p"], d["L"])  # a11 - s1 s2 a22, s1 = +1
+        P = linear_weingarten_P(d["T"], d["S"], d["p"])
+        const = linear_weingarten_diagonal_constant(
+            d["T"], d["S"], d["p"], d["L"]
+        )  # a11 - s1 s2 a22, s1 = +1
         if s == "cmc":
             proven, printed = met["a11"] - met["a22"], None
             target, pname = 0.0, "a11 - a22"
@@ -388,14 +397,15 @@ def check(setup, result, p):
             target = -const if np.mean(proven) * const < 0 else const
             scale = abs(target)
         hh = h * h
-        kII_lw = np.array([lw_kappa_II(k, d["T"], d["S"], d["p"]) for k in d["kI"]])
+        kII_lw = np.array([linear_weingarten_kappa_II(k, d["T"], d["S"], d["p"]) for k in d["kI"]])
         checks.append(
             Check(
                 f"{s}: max |kII - kII(kI) of (2)| / |k|",
                 float(np.abs(d["kII"] - kII_lw).max() / np.abs(d["kI"]).max()),
                 1e-9,
                 "the profile (integrated on its own ODE) is the linear Weingarten surface 2TH + "
-                "2SK + p = 0: its parallel curvature is lw_kappa_II of its meridian curvature "
+                "2SK + p = 0: its parallel curvature is linear_weingarten_kappa_II of its meridian "
+                "curvature "
                 "(LW-2-kappa-II)",
             )
         )
@@ -404,7 +414,7 @@ def check(setup, result, p):
                 f"{s}: spread of sqrt(a22)/r along the meridian",
                 d["c_spread"],
                 1e-9,
-                "lw_a22 is the metric of the parallels r^2 "
+                "linear_weingarten_a22 is the metric of the parallels r^2 "
                 "c^2 (the closed forms give a principal net)",
             )
         )
@@ -413,7 +423,8 @@ def check(setup, result, p):
                 f"{s}: max |{pname} - closed form| / scale",
                 float(np.abs(proven - target).max()) / scale,
                 2.0 * hh,
-                "LW-3-difference / LW-3-sum / LW-S0-curvilinear-squares (lw_diagonal_constant); "
+                "LW-3-difference / LW-3-sum / LW-S0-curvilinear-squares "
+                "(linear_weingarten_diagonal_constant); "
                 "O(h^2) of the cell-centre metric",
             )
         )

@@ -216,13 +216,19 @@ def solve_linear(net: Net, *, backend: str = "auto", tol: float = 1e-10) -> Resu
         f = factorise(LF[:, F], symmetric=True, backend=backend)
         X[np.ix_(F, cs)] = f.solve(rhs).reshape(len(F), len(cs))
         used.append(f.backend)
-    return _result(net, X, tol, t0, "+".join(sorted(set(used))) or "none", len(used))
+    # the out-of-balance forces from the Laplacian just factorised: one sparse product
+    f = net.loads - Lp @ X
+    return _result(net, X, tol, t0, "+".join(sorted(set(used))) or "none", len(used), f)
 
 
-def _result(net: Net, X, tol: float, t0: float, backend: str, factorisations: int) -> Result:
+def _result(
+    net: Net, X, tol: float, t0: float, backend: str, factorisations: int, forces=None
+) -> Result:
     """Return the Result of the direct solve's positions X: seconds the solve's, stats its own."""
     seconds = time.perf_counter() - t0
-    r = evaluate(net, X, tol, "linear", factorisations, t0, multipliers="least-squares")
+    r = evaluate(
+        net, X, tol, "linear", factorisations, t0, multipliers="least-squares", forces=forces
+    )
     r.seconds, r._unpacks = seconds, True
     r.stats.update(backend=backend, factorisations=factorisations)
     return r
