@@ -31,7 +31,7 @@ METHOD_WORDS = {
 EXAMPLE = """```python
 from weingarten import scenes
 
-run = scenes.run({name!r})
+run = scenes.run("{name}")
 assert run.ok, run.table()
 ```"""
 

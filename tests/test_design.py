@@ -569,3 +569,69 @@ def test_elastic_bar_force_derivative_is_the_generated_closed_form():
             np.testing.assert_allclose(
                 D[name][3 * j : 3 * j + 3, e], -dt * d / L, rtol=1e-12, atol=1e-15
             )
+
+
+def test_a_misspelt_coordinate_is_refused_where_it_is_written():
+    """'coords': 'zz' in a design file was accepted and named z once: a silent no-op of the typo.
+    Every place that takes coords (files, goals, parameters, Net.fix) refuses it by name."""
+    from weingarten.io import design_problem as dp
+
+    net = _linear_net()
+    base = {"net": net.to_dict(), "parameters": [{"field": "q"}], "goals": [{"kind": "load_path"}]}
+    bad = {"kind": "positions", "nodes": [2], "coords": "zz", "upper": 1.0}
+    with pytest.raises(ValueError, match=r"constraints\[0\]: coords 'zz' names z twice"):
+        dp.build({**base, "constraints": [bad]})
+    with pytest.raises(ValueError, match=r"parameters\[0\]: coords 'xw' has 'w'"):
+        dp.build({**base, "parameters": [{"field": "nodes", "nodes": [2], "coords": "xw"}]})
+    with pytest.raises(ValueError, match="positions: coords 'zz'"):
+        G.Positions([2], "zz")
+    with pytest.raises(ValueError, match="reactions: coords must be letters"):
+        G.Reactions([0], "")
+    with pytest.raises(ValueError, match="fix: coords 'yy'"):
+        net.copy().fix([2], "yy")
+
+
+@pytest.mark.parametrize("method", ["L-BFGS-B", "SLSQP", "trust-constr"])
+def test_a_trial_point_without_an_equilibrium_is_stepped_back(method):
+    """Four springs of one shared q >= 0 hung from a square's corners, the load path 2q + 1/(4q)
+    minimised: the optimiser's first step tries q = 0, where no spring holds the node. That point
+    is given a value far above any seen and the optimiser steps back to the optimum 1/(2 sqrt 2)
+    N/m (before, the whole run raised)."""
+    X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+    net = wg.Net(
+        X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0, loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]
+    ).fix([0, 1, 2, 3])
+    res = optimise(net, P.force_densities(groups="shared", lower=0.0), G.load_path(), method=method)
+    assert res.success and abs(res.theta[0] - 1 / (2 * np.sqrt(2))) < 1e-6, res.summary()
+    assert abs(res.objective - np.sqrt(2)) < 1e-10  # 2q + 1/(4q) at its minimum
+    if res.stats["failed_trial_points"]:
+        assert "q = 0" in res.stats["first_failure"]
+    assert all(np.isfinite(res.history["objective"]))
+
+
+def test_refinement_recovers_the_digits_an_inexact_factorisation_loses():
+    """The stiffness L_FF of a 41^2 grid whose tension coefficients span 1e-6 to 5 N/m, factorised
+    in single precision: alone its solution misses by 1e-6 of the right-hand side or more;
+    refined (as the design's direct solve refines every solution) it meets 1e-12, measured
+    against the double-precision product A x."""
+    from scipy.sparse.linalg import splu
+
+    from weingarten.design.equilibrium import refined_solve
+    from weingarten.solvers.direct import laplacian
+
+    net = grid(41)[0]
+    rng = np.random.default_rng(3)
+    net.q = 10.0 ** rng.uniform(-6, np.log10(5.0), len(net.q))
+    F = np.flatnonzero(~net.fixed[:, 2])
+    A = laplacian(net).tocsc()[F][:, F].tocsc()
+    b = rng.standard_normal(len(F))
+
+    class Single:
+        lu = splu(A.astype(np.float32))
+
+        def solve(self, r):
+            return self.lu.solve(r.astype(np.float32)).astype(float)
+
+    scale = np.abs(b).max()
+    assert np.abs(b - A @ Single().solve(b)).max() > 1e-6 * scale
+    assert np.abs(b - A @ refined_solve(Single(), A, b)).max() <= 1e-12 * scale

@@ -43,7 +43,7 @@ def test_the_gallery_examples_are_the_scene_tests():
     text = (ROOT / "docs" / "gallery.md").read_text()
     runs = re.findall(r"```python\n(.*?)```", text, re.S)
     assert runs == [
-        f"from weingarten import scenes\n\nrun = scenes.run({n!r})\nassert run.ok, run.table()\n"
+        f'from weingarten import scenes\n\nrun = scenes.run("{n}")\nassert run.ok, run.table()\n'
         for n in scenes.names()
     ]
     source = (ROOT / "tests" / "test_scenes.py").read_text()

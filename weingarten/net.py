@@ -92,6 +92,54 @@ JSON_KEYS = ("format", "version", "nodes", "fixed", "loads") + tuple(
 _EMPTY: dict = {}  # one empty instance per group class: the value of a field of an absent group
 
 
+def coordinate_indices(coords, where: str) -> list[int]:
+    """Return the columns (0, 1, 2) of the coordinates named by ``coords``, checked.
+
+    Parameters
+    ----------
+    coords : str
+        Letters of 'xyz', each at most once (e.g. 'z', 'xy').
+    where : str
+        What the coordinates belong to, for the error message.
+
+    Returns
+    -------
+    list of int
+        The columns, in the order given.
+
+    Raises
+    ------
+    ValueError
+        For coords that are not a string, empty, with a letter other than x, y and z, or with a
+        letter twice (a typo: 'zz' would otherwise name z once and say nothing).
+
+    Examples
+    --------
+    >>> from weingarten.net import coordinate_indices
+    >>> coordinate_indices("zx", "fix")
+    [2, 0]
+    >>> coordinate_indices("zz", "goal 'positions'")
+    Traceback (most recent call last):
+    ...
+    ValueError: goal 'positions': coords 'zz' names z twice; give each of x, y, z at most once
+    """
+    if not isinstance(coords, str) or not coords:
+        raise ValueError(f"{where}: coords must be letters of 'xyz', got {coords!r}")
+    bad = sorted(set(coords) - set("xyz"))
+    if bad:
+        raise ValueError(
+            f"{where}: coords {coords!r} has {', '.join(map(repr, bad))}; only x, y and z are "
+            f"coordinates"
+        )
+    twice = sorted({c for c in coords if coords.count(c) > 1})
+    if twice:
+        raise ValueError(
+            f"{where}: coords {coords!r} names {', '.join(twice)} twice; give each of x, y, z at "
+            f"most once"
+        )
+    return ["xyz".index(c) for c in coords]
+
+
 def _empty(owner: str):
     if owner not in _EMPTY:
         _EMPTY[owner] = GROUPS[owner](0)
@@ -326,7 +374,8 @@ class Net:
         Raises
         ------
         ValueError
-            For a node out of range, or a letter in ``coords`` other than x, y and z.
+            For a node out of range, or ``coords`` not letters of 'xyz' each at most once
+            (:func:`coordinate_indices`).
 
         Examples
         --------
@@ -336,7 +385,7 @@ class Net:
         >>> net.fix([0, 1, 2, 3]).fix(4, "z").fixed[4].tolist()
         [False, False, True]
         """
-        cols = ["xyz".index(c) for c in coords]
+        cols = coordinate_indices(coords, "fix")
         idx = np.atleast_1d(np.asarray(nodes, dtype=np.int64))
         self._check_nodes("fixed", idx)
         for c in cols:

@@ -881,6 +881,67 @@ def linear_factors(net: Net, Lp=None) -> list:
     return out
 
 
+#: the most steps of iterative refinement of a linear solve (:func:`refined_solve`)
+REFINEMENTS = 4
+
+
+def refined_solve(lu, A, b) -> np.ndarray:
+    """Return the solution of A x = b by the factors ``lu``, refined while its residual falls.
+
+    Iterative refinement: x <- x + lu.solve(b - A x), at most :data:`REFINEMENTS` times, kept
+    while the residual's largest entry at least halves: the digits a factorisation loses to an
+    ill-conditioned A (tension coefficients spanning 1e-6 to 5 N/m) come back at the cost of a
+    solve and a product each.
+
+    Parameters
+    ----------
+    lu : object
+        Factors of A (or of an approximation of it) with a ``solve(b)`` method.
+    A : scipy.sparse matrix, shape (m, m)
+        The matrix.
+    b : numpy.ndarray, shape (m,)
+        The right-hand side.
+
+    Returns
+    -------
+    numpy.ndarray, shape (m,)
+        The solution.
+
+    Examples
+    --------
+    Factors of A rounded to single precision leave a residual of about 1e-7; refinement brings it
+    to double precision:
+
+    >>> import numpy as np
+    >>> import scipy.sparse as sps
+    >>> from scipy.sparse.linalg import splu
+    >>> from weingarten.design.equilibrium import refined_solve
+    >>> A = sps.diags([-1.0, 2.1, -1.0], [-1, 0, 1], shape=(50, 50), format="csc")
+    >>> b = np.ones(50)
+    >>> class Single:
+    ...     lu = splu(A.astype(np.float32))
+    ...     def solve(self, r):
+    ...         return self.lu.solve(r.astype(np.float32)).astype(float)
+    >>> bool(np.abs(b - A @ Single().solve(b)).max() > 1e-8)
+    True
+    >>> bool(np.abs(b - A @ refined_solve(Single(), A, b)).max() < 1e-13)
+    True
+    """
+    x = lu.solve(b)
+    r = b - A @ x
+    rn = float(np.abs(r).max()) if r.size else 0.0
+    for _ in range(REFINEMENTS):
+        if rn == 0.0:
+            break
+        x2 = x + lu.solve(r)
+        r2 = b - A @ x2
+        rn2 = float(np.abs(r2).max())
+        if not rn2 <= 0.5 * rn:
+            break
+        x, r, rn = x2, r2, rn2
+    return x
+
+
 def solve(net: Net, x0=None, tol: float = 1e-12) -> Equilibrium:
     """Return the equilibrium of ``net`` with its factorised Jacobian.
 
@@ -938,7 +999,7 @@ def solve(net: Net, x0=None, tol: float = 1e-12) -> Equilibrium:
                 continue
             H = np.flatnonzero(net.fixed[:, c])
             rhs = net.loads[F, c] - Lp[F][:, H] @ net.nodes[H, c]
-            X[F, c] = lu.solve(rhs)
+            X[F, c] = refined_solve(lu, Lp[F][:, F], rhs)
         return Equilibrium(net, X, tol=max(1e3 * tol, 1e-9), _linear_lu=factors)
     if (
         x0 is not None

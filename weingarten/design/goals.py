@@ -46,6 +46,7 @@ import numpy as np
 import scipy.sparse as sps
 
 from weingarten.elements.springs import laplacian
+from weingarten.net import coordinate_indices
 
 
 @dataclass
@@ -274,6 +275,10 @@ class Positions(Quantity):
     nodes: object = None
     coords: str = "xyz"
     unit = "m"
+
+    def __post_init__(self):
+        """Check ``coords``: letters of 'xyz', each at most once."""
+        coordinate_indices(self.coords, "positions")
 
     def evaluate(self, eq):
         """Return the coordinates and their derivative (one 1 per row).
@@ -660,6 +665,10 @@ class Reactions(Quantity):
     nodes: object = None
     coords: str = "xyz"
     unit = "N"
+
+    def __post_init__(self):
+        """Check ``coords``: letters of 'xyz', each at most once."""
+        coordinate_indices(self.coords, "reactions")
 
     def _rows(self, eq):
         cols = np.array(["xyz".index(c) for c in self.coords])

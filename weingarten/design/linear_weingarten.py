@@ -114,7 +114,7 @@ class LinearWeingartenResult(Result):
         >>> from weingarten.design.linear_weingarten import form_find_linear_weingarten
         >>> m = quad_grid(5, 5)
         >>> form_find_linear_weingarten(m.nodes, m.triangles, m.boundary, T=1.0, S=0.0,
-        p=1.0).message
+        ...                             p=1.0).message
         'converged'
         """
         return self.reason
@@ -707,8 +707,7 @@ def form_find_linear_weingarten(
     >>> ico = icosphere(1)
     >>> V0 = 1.2 * volume_ref(ico.nodes, ico.triangles)
     >>> res = form_find_linear_weingarten(ico.nodes, ico.triangles, [], T=1.0, S=0.0,
-    directions=ico.nodes,
-    ...                    volume=V0)
+    ...                                   directions=ico.nodes, volume=V0)
     >>> res.message, round(res.volume / V0, 9), round(res.pressure, 6)
     ('converged', 1.0, 2.05871)
     """

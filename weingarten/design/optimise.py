@@ -88,6 +88,12 @@ class Objective:
         made), solves.
     t0 : float
         The time the problem was made (``time.perf_counter``, s).
+    trial_failures : list of dict or None
+        None (the default): a theta without an equilibrium raises.  A list (``optimise`` sets
+        one): such a theta is recorded in it (``theta``, ``error``) and its objective is
+        :meth:`failed_value`, far above any seen, with a zero gradient, its residuals as large, its
+        constraints those of the last theta solved: the optimiser's line search or trust region
+        steps back from it.
 
     Raises
     ------
@@ -135,6 +141,9 @@ class Objective:
         self.solves = 0
         self.evaluations: list = []
         self.t0 = time.perf_counter()
+        self.trial_failures = None
+        self._failed: set = set()
+        self._last_good = None
 
     # ------------------------------------------------------------------ the state at theta
     def state(self, theta) -> Equilibrium:
@@ -187,6 +196,79 @@ class Objective:
         self.state(theta)
         return self._cache[np.asarray(theta, float).tobytes()]
 
+    def _trial(self, theta):
+        """Return the entry of theta, or None where its solve failed and failures are recorded."""
+        key = np.asarray(theta, float).tobytes()
+        try:
+            e = self._entry(theta)
+        except ValueError as exc:
+            if self.trial_failures is None or self._last_good is None:
+                raise
+            if key not in self._failed:
+                self._failed.add(key)
+                self.trial_failures.append({"theta": np.array(theta, float), "error": str(exc)})
+            return None
+        self._last_good = np.array(theta, float)
+        return e
+
+    def failed(self, theta) -> bool:
+        """Return whether theta is a recorded trial point without an equilibrium.
+
+        Parameters
+        ----------
+        theta : array_like, shape (p,)
+            The parameters' values.
+
+        Returns
+        -------
+        bool
+            True for a theta in :attr:`trial_failures`.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> from weingarten.design import goals, parameters
+        >>> from weingarten.design.optimise import Objective
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
+        ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+        >>> prob = Objective(net, parameters.force_densities(groups="shared"), goals.load_path())
+        >>> prob.trial_failures = []
+        >>> prob.objective([1.0])[0]  # 4 q L^2 with L^2 = 0.5 + 1 / 16 (m^2)
+        2.25
+        >>> value, grad = prob.objective([0.0])  # q = 0: no spring holds the node
+        >>> prob.failed([0.0]), value == prob.failed_value(), grad.tolist()
+        (True, True, [0.0])
+        >>> prob.trial_failures[0]["error"][:32]
+        'spring 0 has tension coefficient'
+        """
+        return np.asarray(theta, float).tobytes() in self._failed
+
+    def failed_value(self) -> float:
+        """Return the objective given to a trial point without an equilibrium.
+
+        Returns
+        -------
+        float
+            1e6 (1 + the largest |objective| evaluated so far): above any value the optimiser has
+            seen, so that its line search or trust region steps back.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> from weingarten.design import goals, parameters
+        >>> from weingarten.design.optimise import Objective
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0,
+        ...              loads=[[0, 0, 0]] * 4 + [[0, 0, -1]]).fix([0, 1, 2, 3])
+        >>> prob = Objective(net, parameters.force_densities(groups="shared"), goals.load_path())
+        >>> _ = prob.objective([1.0])
+        >>> prob.failed_value()  # 1e6 (1 + 2.25)
+        3250000.0
+        """
+        seen = max((abs(r["objective"]) for r in self.evaluations), default=0.0)
+        return 1e6 * (1.0 + seen)
+
     def objective(self, theta) -> tuple:
         """Return the objective (the sum of the goals) and its gradient at theta.
 
@@ -221,7 +303,9 @@ class Objective:
         >>> round(value, 12), grad.round(12).tolist()
         (0.00125, [-0.0125])
         """
-        e = self._entry(theta)
+        e = self._trial(theta)
+        if e is None:
+            return self.failed_value(), np.zeros(self.params.size)
         if "objective" not in e:
             eq = e["eq"]
             total, gx = 0.0, np.zeros(eq.n3)
@@ -529,7 +613,9 @@ class Objective:
         >>> h.round(12).tolist(), jac.round(12).tolist()
         ([-0.25], [[0.25]])
         """
-        e = self._entry(theta)
+        e = self._trial(theta)
+        if e is None:  # a failed trial point: the constraints of the last theta solved
+            e = self._entry(self._last_good)
         if "constraints" not in e:
             e["constraints"] = self.jacobian(e["eq"], [c.quantity for c in self.constraints])
         return e["constraints"]
@@ -570,7 +656,10 @@ class Objective:
         >>> r.round(12).tolist(), jac.round(12).tolist()
         ([-0.05], [[0.25]])
         """
-        e = self._entry(theta)
+        e = self._trial(theta)
+        if e is None:  # a failed trial point: residuals as large as its objective
+            r, jac = self.residuals(self._last_good)
+            return np.full(len(r), np.sqrt(2.0 * self.failed_value() / max(len(r), 1))), jac
         if "residuals" not in e:
             eq = e["eq"]
             quantities = [g.quantity for g in self.goals]
@@ -861,6 +950,10 @@ class DesignResult(Result):
         )
 
 
+#: a state counts as feasible for the best-so-far record when its largest constraint violation is at
+#: most this (in the constraints' own units)
+FEASIBLE = 1e-8
+
 #: the optimisers' tolerance by default: SLSQP's line search fails below about 1e-10 ("positive
 #: directional derivative") on the rise-bounded arch
 DEFAULT_TOL = {"least-squares": 1e-12, "L-BFGS-B": 1e-12, "SLSQP": 1e-10, "trust-constr": 1e-10}
@@ -1019,18 +1112,27 @@ def optimise(
         "solves": [],
     }
 
+    best = {}  # the best feasible state recorded: returned should a trial point's solve fail
+
     def record(theta):
+        if prob.failed(theta):  # a trial point without an equilibrium: not a state of the run
+            return
         f, g = prob.objective(theta)
+        v = prob.violation(theta)
+        rank = (v > FEASIBLE, f)
+        if not best or rank < best["rank"]:
+            best.update(rank=rank, theta=np.array(theta, float), iteration=len(hist["iteration"]))
         hist["iteration"].append(len(hist["iteration"]))
         hist["objective"].append(f)
         hist["gradient_norm"].append(float(np.linalg.norm(_projected(g, theta, bounds))))
-        hist["violation"].append(prob.violation(theta))
+        hist["violation"].append(v)
         hist["seconds"].append(time.perf_counter() - t0)
         hist["solves"].append(prob.solves)
         if callback is not None:
             callback(theta, f)
 
     record(theta0)
+    prob.trial_failures = []  # from here on a trial point without an equilibrium is stepped back
 
     def cb(xk, *args):
         record(np.asarray(xk if not hasattr(xk, "x") else xk.x, float))
@@ -1077,6 +1179,13 @@ def optimise(
             callback=cb,
         )
     theta = np.asarray(res.x, float)
+    if prob.failed(theta):  # the optimiser stopped on a point without an equilibrium
+        theta = best["theta"]
+        res.success = False
+        res.message = (
+            f"{res.message}; it stopped at a trial point without an equilibrium: returned the "
+            f"best state so far (iteration {best['iteration']})"
+        )
     f, g = prob.objective(theta)
     eq = prob.state(theta)
     if hist["objective"][-1] != f:
@@ -1091,6 +1200,10 @@ def optimise(
         iterations=int(getattr(res, "nit", len(hist["iteration"]) - 1)),
         seconds=time.perf_counter() - t0,
         history={k: np.asarray(v) for k, v in hist.items()},
+        stats={
+            "failed_trial_points": len(prob.trial_failures),
+            "first_failure": prob.trial_failures[0]["error"] if prob.trial_failures else "",
+        },
     )
     return DesignResult(
         **kept,

@@ -34,7 +34,7 @@ import numpy as np
 import scipy.sparse as sps
 
 from weingarten.design.equilibrium import field_owner, field_values, set_field_values
-from weingarten.net import Net
+from weingarten.net import Net, coordinate_indices
 
 
 @dataclass
@@ -90,10 +90,7 @@ class Parameter:
 
     def __post_init__(self):
         """Check ``coords`` and the bounds, and name the parameter after its field by default."""
-        if set(self.coords) - set("xyz") or not self.coords:
-            raise ValueError(
-                f"parameter {self.field!r}: coords must be letters of 'xyz', got {self.coords!r}"
-            )
+        coordinate_indices(self.coords, f"parameter {self.field!r}")
         if self.lower is not None and self.upper is not None and not self.lower < self.upper:
             raise ValueError(
                 f"parameter {self.field!r}: lower bound {self.lower} is not below the upper bound "

@@ -824,10 +824,7 @@ class FilmTangent(ProjectionGroup):
         )
         return {}
 
-    PINCH = (
-        "the film pinches: {what}; no equilibrium surface spans these supports nearby (e.g. a "
-        "catenoid between rings further apart than h/R = 1.3255)"
-    )
+    PINCH = "the film pinches: {what}"
 
     def _areas(self, X):
         t = self._tri.reshape(-1, 3)

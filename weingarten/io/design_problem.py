@@ -45,7 +45,7 @@ from weingarten.design.parameters import Parameter
 from weingarten.elements.base import check_keys
 from weingarten.io import relax_problem as pb
 from weingarten.io.meshes import read_mesh
-from weingarten.net import Net, load_net
+from weingarten.net import Net, coordinate_indices, load_net
 
 KEYS = (
     "net",
@@ -142,6 +142,7 @@ def _parameter(item, k) -> Parameter:
         raise ValueError(f"parameters[{k}]: expected an object with a 'field'")
     check_keys(item, PARAMETER_KEYS, f"parameters[{k}]: ")
     elements = _indices(item.get("nodes", item.get("elements")), f"parameters[{k}]")
+    coordinate_indices(item.get("coords", "xyz"), f"parameters[{k}]")
     groups = item.get("groups", "each")
     if not (isinstance(groups, str) and groups in ("shared", "each")) and not isinstance(
         groups, list
@@ -172,6 +173,8 @@ def _quantity(item, where, base):
             f"{where}: unknown kind {kind!r}"
             + (f" (did you mean {near[0]!r}?)" if near else f" (known: {', '.join(QUANTITIES)})")
         )
+    if "coords" in item:  # checked here, so that the message says where
+        coordinate_indices(item["coords"], where)
     if kind == "positions":
         return G.Positions(_indices(item.get("nodes"), where), item.get("coords", "xyz"))
     if kind == "lengths":

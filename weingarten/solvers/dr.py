@@ -344,7 +344,8 @@ def dynamic_relaxation(
     weingarten.result.Result
         The result of the converged state or, for a run that stopped without converging, of the
         best state it reached (``best_iteration``; where it stopped is ``final_nodes``); ``reason``
-        says why it stopped.
+        says why it stopped, ``stats['stop']`` its kind (:class:`~weingarten.solvers.stopping.Stop`)
+        and ``stats['watched']`` whether a group's watch (a film pinching) stopped it.
 
     Raises
     ------
@@ -518,7 +519,7 @@ def dynamic_relaxation(
                 if m
             ]
             if why:
-                stop = Stop("diverged", "diverged: " + "; ".join(why))
+                stop = Stop("diverged", "diverged: " + "; ".join(why), watched=True)
         if stop is not None and stop.kind == "converged" and constrained:
             # the driver judged the lengths at the state it then stepped back from: every constraint
             # is judged again where the residual was measured, and the relaxation goes on if one is
@@ -673,4 +674,5 @@ def _finish(net, drv, w, groups, stop, converged, it, resets, t0, H, best_it, fi
         best_iteration=best_it,
         final_nodes=final,
         net=net,
+        stats={"stop": stop.kind, "watched": stop.watched},
     )

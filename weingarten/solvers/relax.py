@@ -29,8 +29,10 @@ from weingarten.solvers.krylov import newton_krylov
 from weingarten.solvers.multilevel import solve_multilevel
 from weingarten.solvers.newton import newton
 from weingarten.solvers.stopping import StopPolicy
-from weingarten.system import evaluate
+from weingarten.system import evaluate, unsupported
 
+#: how many times relax restarts a relaxation a film's watch stopped (:func:`recover`)
+RESTARTS = 2
 #: relax's methods ('auto': choose_method)
 METHODS = ("auto", "dr", "multilevel", "direct", "newton", "newton-krylov")
 #: method='auto' takes the multilevel solver for springs-only nets from this many nodes (below it
@@ -316,10 +318,8 @@ def relax(
             return r
         if r is not None and np.all(np.isfinite(r.nodes)):
             x0 = r.nodes  # ... from the state it reached
-    return dynamic_relaxation(
-        net,
+    options = dict(
         tol=tol,
-        max_iterations=max_iterations,
         damping=damping,
         viscous=viscous,
         safety=safety,
@@ -329,7 +329,89 @@ def relax(
         progress=progress,
         history_every=history_every,
         progress_after=progress_after,
-        x0=x0,
         policy=policy,
         film_tangent=film_tangent,
     )
+    r = dynamic_relaxation(net, max_iterations=max_iterations, x0=x0, **options)
+    return recover(net, r, max_iterations=max_iterations, newton_step=auto, **options)
+
+
+def recover(
+    net: Net, r: Result, *, max_iterations: int, newton_step: bool = True, **options
+) -> Result:
+    """Go on from a relaxation that a film's watch stopped (the film pinching): a transient.
+
+    A film started far from its shape (flat, on a saddle frame) may fold over for a moment, and the
+    watch (:meth:`weingarten.elements.tangent.FilmTangent.watch`) stops the run.  That is a
+    property of the run, not of the problem: the relaxation is restarted from the state it returned
+    (velocities zero, the start reference the new state) up to :data:`RESTARTS` times, and then,
+    with ``newton_step``, Newton is tried from it; Newton's equilibrium is taken only where its
+    certificate proves it stable (the relaxation's own kind of equilibrium).  A run that still
+    fails says what was tried and does not say that no equilibrium exists: the relaxation shows no
+    such thing (the catenoid-film scene says where none does, h/R > 1.3255, by its closed form).
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        The net.
+    r : weingarten.Result
+        The relaxation's result; returned as it is unless a watch stopped it.
+    max_iterations : int
+        The iteration cap of each restart.
+    newton_step : bool, default True
+        Whether to try Newton once the restarts fail.
+    **options
+        The other options of :func:`~weingarten.solvers.dr.dynamic_relaxation` (tol, ...).
+
+    Returns
+    -------
+    weingarten.Result
+        The first converged result (``stats['recovered']`` lists what it took); or the last
+        relaxation's, its reason saying what was tried.
+
+    Examples
+    --------
+    A relaxation that converged is returned as it is:
+
+    >>> import weingarten as wg
+    >>> net = wg.Net([[0, 0, 0], [0.3, 0.2, 0.5], [2, 0, 0]], springs=[[0, 1], [1, 2]],
+    ...              q=[1.0, 1.0], loads=[[0, 0, 0], [0, 0, -1], [0, 0, 0]]).fix([0, 2])
+    >>> r = wg.relax(net, method="dr")
+    >>> recover(net, r, max_iterations=1000) is r
+    True
+    """
+    if r.converged or not r.stats.get("watched"):
+        return r
+    tried, first = [], r.reason
+    iterations, seconds = r.iterations, r.seconds
+    for _ in range(RESTARTS):
+        if not np.all(np.isfinite(r.nodes)):
+            break
+        tried.append(f"restarted from the state at iteration {iterations}")
+        r = dynamic_relaxation(net, max_iterations=max_iterations, x0=r.nodes, **options)
+        iterations, seconds = iterations + r.iterations, seconds + r.seconds
+        if r.converged:
+            break
+        if not r.stats.get("watched"):  # a different stop: no longer a film's transient
+            break
+    if not r.converged and newton_step and not unsupported(net) and np.all(np.isfinite(r.nodes)):
+        try:
+            rn = newton(net, tol=options["tol"], x0=r.nodes, film_tangent=options["film_tangent"])
+        except (RuntimeError, ValueError) as exc:
+            tried.append(f"Newton from its state failed ({exc})")
+        else:
+            if rn.converged and rn.stable:
+                tried.append(f"Newton from the state at iteration {iterations}")
+                rn.stats["recovered"] = [first, *tried]
+                rn.seconds += seconds
+                return rn
+            tried.append(
+                f"Newton from its state: {rn.reason}"
+                if not rn.converged
+                else "Newton from its state reached an equilibrium that is not proved stable"
+            )
+    r.iterations, r.seconds = iterations, seconds
+    r.stats["recovered"] = [first, *tried]
+    if not r.converged:
+        r.reason = f"{r.reason}; {'; '.join(tried)}: no equilibrium found from this start"
+    return r

@@ -75,8 +75,8 @@ class StopPolicy:
         constraints are judged unattainable (diverged).
     film_collapse : float, default 1e-2
         Diverged when a regularised film triangle shrinks below this fraction of its starting
-        area (a film pinching at a neck: no equilibrium surface; checked by the film-tangent
-        group, :mod:`weingarten.elements.tangent`).
+        area (a film pinching at a neck; checked by the film-tangent group,
+        :mod:`weingarten.elements.tangent`; :func:`weingarten.relax` restarts such a run).
 
     Examples
     --------
@@ -102,7 +102,7 @@ class StopPolicy:
     film_collapse: float = (
         1e-2  # diverged when a regularised film triangle shrinks below this fraction of
     )
-    # its starting area (a film pinching at a neck: no equilibrium surface)
+    # its starting area (a film pinching at a neck, or a transient relax restarts from)
 
     def window(self, n_nodes: int) -> int:
         """Return the stall window: ``stall_window``, or max(5000, 50 sqrt(n)) when it is None.
@@ -217,6 +217,9 @@ class Stop:
         'converged', 'diverged', 'cap', 'stalled', 'oscillating' or 'callback'.
     reason : str
         The message that says why (``Result.reason``).
+    watched : bool, default False
+        Whether an element group's watch (a film pinching) gave the verdict, not the monitor: a
+        transient of the relaxation that :func:`weingarten.relax` tries to recover from.
 
     Examples
     --------
@@ -227,6 +230,7 @@ class Stop:
 
     kind: str  # converged, diverged, cap, stalled, oscillating, callback
     reason: str
+    watched: bool = False
 
 
 @dataclass
