@@ -888,10 +888,12 @@ REFINEMENTS = 4
 def refined_solve(lu, A, b) -> np.ndarray:
     """Return the solution of A x = b by the factors ``lu``, refined while its residual falls.
 
-    Iterative refinement: x <- x + lu.solve(b - A x), at most :data:`REFINEMENTS` times, kept
-    while the residual's largest entry at least halves: the digits a factorisation loses to an
-    ill-conditioned A (tension coefficients spanning 1e-6 to 5 N/m) come back at the cost of a
-    solve and a product each.
+    Iterative refinement: x <- x + lu.solve(b - A x), at most :data:`REFINEMENTS` times, while
+    the residual's largest entry is above 1e-12 of the larger of |b| and |A x| (digits lost) and
+    each step at least halves it: the digits a factorisation loses to an ill-conditioned A
+    (tension coefficients spanning 1e-6 to 5 N/m) come back at the cost of a solve and a product
+    each, and a solution that lost none is returned as the factors give it (an optimiser's
+    objective stays the smooth function of theta it was).
 
     Parameters
     ----------
@@ -928,10 +930,13 @@ def refined_solve(lu, A, b) -> np.ndarray:
     True
     """
     x = lu.solve(b)
+    if not len(b):
+        return x
     r = b - A @ x
-    rn = float(np.abs(r).max()) if r.size else 0.0
+    rn = float(np.abs(r).max())
+    floor = 1e-12 * max(float(np.abs(b).max()), float(np.abs(A @ x).max()))
     for _ in range(REFINEMENTS):
-        if rn == 0.0:
+        if rn <= floor:
             break
         x2 = x + lu.solve(r)
         r2 = b - A @ x2

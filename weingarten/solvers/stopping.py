@@ -230,7 +230,7 @@ class Stop:
 
     kind: str  # converged, diverged, cap, stalled, oscillating, callback
     reason: str
-    watched: bool = False
+    watched: bool = field(default=False, repr=False)
 
 
 @dataclass
