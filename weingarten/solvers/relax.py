@@ -206,7 +206,9 @@ def relax(
     Every method reaches the same equilibrium, to the same residual: the largest out-of-balance
     force at a node over the largest member force.  With ``method='auto'``, should the chosen
     solver fail (RuntimeError or ValueError) or not converge, dynamic relaxation goes on from the
-    state it reached (where finite).
+    state it reached (where finite).  A relaxation that a film's watch stops (the film folding
+    over for a moment, as it may from a flat start) is restarted, and with ``method='auto'``
+    Newton is tried after the restarts (:func:`recover`).
 
     Parameters
     ----------
