@@ -176,3 +176,26 @@ def test_the_automatic_choice_falls_back_and_knows_its_limits(monkeypatch):
     assert rx.choose_method(net) == "multilevel"
     r = wg.relax(net, tol=1e-13)
     assert r.converged and r.residual <= 1e-13, r.summary()
+
+
+def test_auto_keeps_the_digits_of_a_net_of_great_contrast():
+    """A 41^2 grid whose left half has springs and loads scaled by 1e-12: the residual relative to
+    the largest member force says nothing of the weak half, where dynamic relaxation stopped
+    'converged' 3.6e-4 m off. relax's automatic choice is the direct solve, which meets an
+    independent per-coordinate spsolve to 1e-12 of the sag."""
+    from scipy.sparse.linalg import spsolve
+
+    from weingarten.solvers.direct import laplacian
+    from weingarten.solvers.relax import CONTRAST, choose_method
+
+    net, _ = grid(41)
+    mid = net.nodes[net.springs].mean(axis=1)
+    net.q = np.where(mid[:, 0] < 0, 1e-12, 1.0)
+    net.loads[:, 2] = np.where(net.nodes[:, 0] < 0, -1e-12, 0.0)
+    assert net.q.max() / net.q.min() > CONTRAST and choose_method(net) == "direct"
+    r = wg.relax(net)
+    L = laplacian(net).tocsc()
+    F = np.flatnonzero(~net.fixed[:, 2])
+    H = np.flatnonzero(net.fixed[:, 2])
+    z = spsolve(L[F][:, F].tocsc(), net.loads[F, 2] - L[F][:, H] @ net.nodes[H, 2])
+    assert r.converged and np.abs(r.nodes[F, 2] - z).max() <= 1e-12 * np.abs(z).max()

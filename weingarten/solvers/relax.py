@@ -38,6 +38,11 @@ METHODS = ("auto", "dr", "multilevel", "direct", "newton", "newton-krylov")
 #: method='auto' takes the multilevel solver for springs-only nets from this many nodes (below it
 #: dynamic relaxation is as fast: 0.07 s at 101^2, where a hierarchy's setup alone is comparable)
 MULTILEVEL_FROM = 20_000
+#: method='auto' takes the direct solve for a linear net whose tension coefficients span more than
+#: this (max |q| / min |q|): on a 41^2 grid with half its springs and its loads scaled by 1/contrast
+#: (a sag of 45 m), dynamic relaxation reported convergence 7.9e-8 m from the direct solve at a
+#: contrast of 1e6, 1.7e-6 m at 1e9 and 3.6e-4 m at 1e12
+CONTRAST = 1e6
 
 
 def choose_method(net: Net) -> str:
@@ -49,8 +54,11 @@ def choose_method(net: Net) -> str:
     catenoid film of 16,640 nodes in 0.75 s against dynamic relaxation's 2.9 s, of 250,000 nodes in
     10.9 s; relax falls back to dynamic relaxation from its state should it not converge); 'direct'
     for the other linear nets without slides (struts); 'dr' otherwise (elastic bars, constraints)
-    and below that size.  Should the chosen solver fail or not converge, relax goes on by dynamic
-    relaxation.
+    and below that size.  At any size, 'direct' for a linear net whose tension coefficients span
+    more than :data:`CONTRAST` (the largest |q| over the smallest): its residual relative to the
+    largest member force says nothing of the weak springs' nodes, which an iterative method leaves
+    far from their place while it reports convergence; the factorisation keeps their digits.
+    Should the chosen solver fail or not converge, relax goes on by dynamic relaxation.
 
     Parameters
     ----------
@@ -70,6 +78,8 @@ def choose_method(net: Net) -> str:
     >>> choose_method(net)
     'dr'
     """
+    if is_linear(net) and len(net.q) and _contrast(net.q) > CONTRAST:
+        return "direct"
     if net.n_nodes < MULTILEVEL_FROM:
         return "dr"
     if (
@@ -87,6 +97,13 @@ def choose_method(net: Net) -> str:
     # the rest: DR
     known = all(g.LAPLACIAN for g in net.active_groups())
     return "dr" if constrained or partly or not known else "newton-krylov"
+
+
+def _contrast(q) -> float:
+    """Return the largest |q| over the smallest (inf where a q is 0)."""
+    a = np.abs(np.asarray(q, float))
+    lo = float(a.min())
+    return float(a.max()) / lo if lo > 0 else float("inf")
 
 
 def _checked_tol(tol: float) -> float:
