@@ -1568,6 +1568,42 @@ class Group:
         """
         return False
 
+    def stiffness_weights(self):
+        """Return a linear group's stiffness as a weighted graph, or None.
+
+        The group's nodal forces are -L X (per coordinate) for the graph Laplacian L of these
+        edges and weights: what the direct and multilevel solves assemble.
+
+        Returns
+        -------
+        tuple of numpy.ndarray or None
+            ``(edges (e, 2), weights (e,))``, the weights in N/m, signed (a strut's negative);
+            None in the base class (a group without such a stiffness: nonlinear, or constraints).
+
+        Examples
+        --------
+        >>> from weingarten.elements.bars import Bars
+        >>> Bars(2, bars=[[0, 1]], bar_length=1.0).stiffness_weights() is None
+        True
+        """
+        return None
+
+    def why_nonlinear(self) -> str | None:
+        """Return why the direct solve cannot take this group, where more can be said than that.
+
+        Returns
+        -------
+        str or None
+            The reason (e.g. slides: a sphere); None: the direct solve's general message.
+
+        Examples
+        --------
+        >>> from weingarten.elements.cables import Cables
+        >>> Cables(2, cables=[[0, 1]]).why_nonlinear() is None
+        True
+        """
+        return None
+
     def result_fields(self, X, packed: dict | None) -> dict:
         """Return the Result fields this group adds at the final positions X.
 

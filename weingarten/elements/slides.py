@@ -553,6 +553,24 @@ class Slides(ReactionGroup):
         """
         return not np.any(self.slide_kind == SPHERE)
 
+    def why_nonlinear(self) -> str | None:
+        """Return why the direct solve cannot take these slides: a sphere among them.
+
+        Returns
+        -------
+        str or None
+            The reason, or None where every slide is on a plane or a line.
+
+        Examples
+        --------
+        >>> from weingarten.elements.slides import Slides
+        >>> Slides(2).add(0, "sphere", [0, 0, 0, 1]).why_nonlinear()
+        'sliding on a sphere is nonlinear; only plane and line slides are linear'
+        """
+        if self.linear():
+            return None
+        return "sliding on a sphere is nonlinear; only plane and line slides are linear"
+
     def __init__(self, n_nodes, **kw):
         if "slide_params" in kw:  # widen narrower parameter rows (4 columns for planes and spheres)
             prm = np.asarray(kw["slide_params"], float)

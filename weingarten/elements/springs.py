@@ -608,6 +608,23 @@ class Springs(ForceGroup):
         """
         return True
 
+    def stiffness_weights(self):
+        """Return the springs and their tension coefficients: forces -L X for their Laplacian.
+
+        Returns
+        -------
+        tuple of numpy.ndarray
+            ``(springs (m, 2), q (m,))``, q in N/m (negative for a strut).
+
+        Examples
+        --------
+        >>> from weingarten.elements.springs import Springs
+        >>> e, w = Springs(2, springs=[[0, 1]], q=-2.0).stiffness_weights()
+        >>> e.tolist(), w.tolist()
+        ([[0, 1]], [-2.0])
+        """
+        return self.springs, self.q
+
     def result_fields(self, X, packed):
         """Return the springs' forces q L (N) and lengths L (m) at X.
 

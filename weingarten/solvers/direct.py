@@ -32,23 +32,58 @@ import time
 import numpy as np
 import scipy.sparse as sps
 
-from weingarten.elements.slides import BY_CODE, SPHERE
+from weingarten.elements.slides import BY_CODE
 from weingarten.elements.springs import laplacian as _laplacian
 from weingarten.net import Net
 from weingarten.result import Result
 from weingarten.solvers.factor import factorise
 from weingarten.system import evaluate
 
-LINEAR = {"springs", "loads", "slide"}
 
+def stiffness(net: Net) -> tuple:
+    """Return the net's linear stiffness as one weighted graph: every group's share.
 
-def laplacian(net: Net) -> sps.csr_matrix:
-    """Return the q-weighted graph Laplacian of the net's springs.
+    Each element group supplies its share
+    (:meth:`~weingarten.elements.base.Group.stiffness_weights`: the springs, by their tension
+    coefficients); the solvers know no group.
 
     Parameters
     ----------
     net : weingarten.Net
-        The net (its ``springs`` and tension coefficients ``q``, N/m).
+        The net.
+
+    Returns
+    -------
+    edges : numpy.ndarray of int, shape (e, 2)
+        The edges.
+    weights : numpy.ndarray, shape (e,)
+        Their weights (N/m), signed.
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> from weingarten.solvers.direct import stiffness
+    >>> net = wg.Net([[0, 0, 0], [1, 0, 0], [2, 0, 0]], springs=[[0, 1], [1, 2]], q=[1.0, -2.0])
+    >>> e, w = stiffness(net)
+    >>> e.tolist(), w.tolist()
+    ([[0, 1], [1, 2]], [1.0, -2.0])
+    """
+    shares = [s for s in (g.stiffness_weights() for g in net.groups.values() if len(g)) if s]
+    if not shares:
+        return np.zeros((0, 2), np.int64), np.zeros(0)
+    return (
+        np.concatenate([np.asarray(e).reshape(-1, 2) for e, _ in shares]),
+        np.concatenate([np.asarray(w, float).reshape(-1) for _, w in shares]),
+    )
+
+
+def laplacian(net: Net) -> sps.csr_matrix:
+    """Return the weighted graph Laplacian of the net's linear stiffness (:func:`stiffness`).
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        The net (for springs: their tension coefficients ``q``, N/m).
 
     Returns
     -------
@@ -63,7 +98,7 @@ def laplacian(net: Net) -> sps.csr_matrix:
     >>> laplacian(net).toarray().tolist()
     [[1.0, -1.0, 0.0], [-1.0, 3.0, -2.0], [0.0, -2.0, 2.0]]
     """
-    return _laplacian(net.n_nodes, net.springs, net.q)
+    return _laplacian(net.n_nodes, *stiffness(net))
 
 
 def is_linear(net: Net) -> bool:
@@ -191,16 +226,15 @@ def solve_linear(net: Net, *, backend: str = "auto", tol: float = 1e-10) -> Resu
     >>> wg.solve_linear(sliding).nodes[1].round(12).tolist()
     [1.0, 0.0, 0.5]
     """
-    if set(net.features) - LINEAR:
+    bad = [g for g in net.active_groups() if not g.linear()]
+    why = [w for w in (g.why_nonlinear() for g in bad) if w]
+    if len(why) < len(bad):
         raise ValueError(
             f"solve_linear handles springs-only nets with fixed loads and plane or line slides, "
             f"not {net.features} (use relax or newton)"
         )
-    if np.any(net.slide_kind == SPHERE):
-        raise ValueError(
-            "solve_linear: sliding on a sphere is nonlinear; only plane and line slides are linear "
-            "(use relax or newton)"
-        )
+    if why:
+        raise ValueError(f"solve_linear: {'; '.join(why)} (use relax or newton)")
     net.validate()
     t0 = time.perf_counter()
     if len(net.slide_nodes):

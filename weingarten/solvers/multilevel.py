@@ -30,10 +30,11 @@ import time
 
 import numpy as np
 
+from weingarten.elements.base import ConstraintGroup
 from weingarten.net import Net
 from weingarten.result import Result
 from weingarten.solvers import amg
-from weingarten.solvers.direct import LINEAR, coordinate_groups, laplacian
+from weingarten.solvers.direct import coordinate_groups, is_linear, laplacian
 from weingarten.system import evaluate
 
 
@@ -124,7 +125,7 @@ def solve_multilevel(
                 "solve_multilevel(backend='pyamg') needs "
                 "pyamg: pip install 'weingarten[multilevel]'"
             ) from None
-    if set(net.features) - LINEAR or len(net.slide_nodes):
+    if not is_linear(net) or any(isinstance(g, ConstraintGroup) for g in net.active_groups()):
         raise ValueError(
             f"solve_multilevel handles springs-only nets with fixed loads (no slides yet), not "
             f"{net.features} (use solve_linear, relax or newton)"

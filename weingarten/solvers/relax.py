@@ -23,7 +23,7 @@ import numpy as np
 from weingarten.elements.base import ConstraintGroup
 from weingarten.net import Net
 from weingarten.result import Result
-from weingarten.solvers.direct import LINEAR, is_linear, solve_linear
+from weingarten.solvers.direct import is_linear, solve_linear, stiffness
 from weingarten.solvers.dr import dynamic_relaxation
 from weingarten.solvers.krylov import newton_krylov
 from weingarten.solvers.multilevel import solve_multilevel
@@ -78,20 +78,17 @@ def choose_method(net: Net) -> str:
     >>> choose_method(net)
     'dr'
     """
-    if is_linear(net) and len(net.q) and _contrast(net.q) > CONTRAST:
+    linear = is_linear(net)
+    constrained = any(isinstance(g, ConstraintGroup) and g.features() for g in net.groups.values())
+    w = stiffness(net)[1] if linear else np.zeros(0)
+    if linear and len(w) and _contrast(w) > CONTRAST:
         return "direct"
     if net.n_nodes < MULTILEVEL_FROM:
         return "dr"
-    if (
-        set(net.features) <= LINEAR - {"slide"}
-        and not len(net.slide_nodes)
-        and len(net.q)
-        and np.all(net.q > 0)
-    ):
+    if linear and not constrained and len(w) and np.all(w > 0):
         return "multilevel"
-    if is_linear(net) and not len(net.slide_nodes):
+    if linear and not constrained:
         return "direct"  # struts: one factorisation, exact
-    constrained = any(isinstance(g, ConstraintGroup) and g.features() for g in net.groups.values())
     partly = np.any(net.fixed.any(axis=1) & ~net.fixed.all(axis=1))
     # the preconditioner knows springs, cables and films (folds ride on the films); elastic bars and
     # the rest: DR
