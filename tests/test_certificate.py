@@ -384,3 +384,12 @@ def test_lobpcg_path_on_an_unstable_state_falls_back_to_the_inertia():
     r = wg.newton(net, tol=1e-12)
     c = wg.certify(r.net, r.nodes, r.residuals, eigen="lobpcg")
     assert c.stable is False and c.negative == 1, c.note
+
+
+def test_every_certificate_says_it_is_an_estimate_and_which():
+    """No certificate is a proof yet: a linear net's says 'exact but for rounding', a net of films
+    and folds 'first order'; neither says proved (the README and the docs call it an estimate)."""
+    lin = wg.relax(grid(11)[0])
+    film = wg.newton(NETS["folds"]())
+    assert not lin.certificate.proved and "exact but for rounding" in lin.certificate.kind
+    assert not film.certificate.proved and "first order" in film.certificate.kind

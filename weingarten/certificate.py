@@ -73,13 +73,17 @@ LOBPCG_ITERATIONS = 200
 
 @dataclass
 class Certificate:
-    """A bound on a state's distance from the exact equilibrium, and the stiffness's inertia.
+    """An estimate of a state's distance from the exact equilibrium, and the stiffness's inertia.
+
+    No certificate is a proof yet (:attr:`proved` is False): the bound ||r|| / lambda_min is
+    computed in floating point, its residual and eigenvalue without bounds on their rounding, and
+    for a nonlinear net it is first order in the residual.  :attr:`kind` says which estimate.
 
     Attributes
     ----------
     bound : float
-        ||x - x*||_2 (m) is at most this (inf: K is not positive definite; NaN: not available, see
-        note).
+        ||x - x*||_2 (m) is estimated to be at most this (inf: K is not positive definite; NaN:
+        not available, see note).
     lambda_min : float
         The smallest eigenvalue of K found (N/m): the bound divided by lambda_min - eigen_residual.
     eigen_residual : float
@@ -135,6 +139,45 @@ class Certificate:
         if self.negative < 0:
             return None
         return self.negative == 0 and self.zero == 0
+
+    @property
+    def proved(self) -> bool:
+        """Whether the bound and the stability verdict are proved: not yet, for any certificate.
+
+        Returns
+        -------
+        bool
+            False: the bound is an estimate (:attr:`kind`), the inertia read from a floating-point
+            factorisation.
+
+        Examples
+        --------
+        >>> from weingarten.certificate import Certificate
+        >>> Certificate(0.01, 4.0, 0.0, 0.04, negative=0, zero=0, linear=True).proved
+        False
+        """
+        return False
+
+    @property
+    def kind(self) -> str:
+        """Which estimate the bound is.
+
+        Returns
+        -------
+        str
+            For a linear net, 'estimate: exact but for rounding (||r|| / lambda_min, neither
+            bounded)'; otherwise 'estimate: first order in the residual (||r|| / lambda_min at
+            the state)'.
+
+        Examples
+        --------
+        >>> from weingarten.certificate import Certificate
+        >>> Certificate(0.01, 4.0, 0.0, 0.04, negative=0, zero=0, linear=False).kind
+        'estimate: first order in the residual (||r|| / lambda_min at the state)'
+        """
+        if self.linear:
+            return "estimate: exact but for rounding (||r|| / lambda_min, neither bounded)"
+        return "estimate: first order in the residual (||r|| / lambda_min at the state)"
 
 
 #: inertia(): a factorisation with zero or non-finite pivots is checked by dense eigenvalues up to

@@ -535,12 +535,14 @@ class Result:
 
     @property
     def error_bound(self) -> float:
-        """A bound on ||x - x*||_2 (m): the certificate's bound (NaN where none is available).
+        """An estimated bound on ||x - x*||_2 (m): the certificate's (NaN where none is available).
+
+        Not proved (``certificate.proved`` is False; ``certificate.kind`` says which estimate).
 
         Returns
         -------
         float
-            ||x - x*||_2 (m) is at most this.
+            ||x - x*||_2 (m) is estimated to be at most this.
 
         Examples
         --------
