@@ -62,7 +62,7 @@ def test_the_flat_saddle_film_converges_to_a_stable_equilibrium_newton_agrees_wi
     """The case of the report: a film on the saddle frame z = (x^2 - y^2)/2, started flat, n = 64.
     It stopped 'diverged: the film pinches ... no equilibrium surface spans these supports'; relax
     now restarts from the state reached and converges, and Newton from that state stays there and
-    proves it stable."""
+    finds it stable (its certificate: the inertia of its stiffness)."""
     net = _flat_start(64, (-1, 1, -1, 1), lambda x, y: 0.5 * (x**2 - y**2))
     r = wg.relax(net)
     assert r.converged and r.stats["recovered"][0].startswith("diverged: the film pinches")

@@ -362,7 +362,7 @@ def recover(
     property of the run, not of the problem: the relaxation is restarted from the state it returned
     (velocities zero, the start reference the new state) up to :data:`RESTARTS` times, and then,
     with ``newton_step``, Newton is tried from it; Newton's equilibrium is taken only where its
-    certificate proves it stable (the relaxation's own kind of equilibrium).  A run that still
+    certificate finds it stable (the relaxation's own kind of equilibrium).  A run that still
     fails says what was tried and does not say that no equilibrium exists: the relaxation shows no
     such thing (the catenoid-film scene says where none does, h/R > 1.3255, by its closed form).
 
@@ -424,7 +424,7 @@ def recover(
             tried.append(
                 f"Newton from its state: {rn.reason}"
                 if not rn.converged
-                else "Newton from its state reached an equilibrium that is not proved stable"
+                else "Newton from its state reached an equilibrium not found stable"
             )
     r.iterations, r.seconds = iterations, seconds
     r.stats["recovered"] = [first, *tried]
