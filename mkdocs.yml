@@ -1,11 +1,13 @@
 site_name: weingarten
 site_description: >-
-  A symbolic-plus-numeric verification toolkit for the membrane theory of shells, vaults and tension
-  structures (Adiels & Williams, Weingarten surfaces, the Codazzi equations and the membrane theory).
+  A symbolic-plus-numeric verification toolkit for the membrane theory of shells, vaults and
+  tension structures (Adiels & Williams, Weingarten surfaces, the Codazzi equations and the
+  membrane theory).
 docs_dir: docs
 site_dir: build/site
 strict: true
-# the pages link to the report and the changelog beside the docs (tests/test_docs.py checks they exist)
+# the pages link to the report and the changelog beside the docs (tests/test_docs.py checks they
+# exist)
 validation:
   links:
     not_found: info

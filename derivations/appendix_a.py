@@ -7,7 +7,8 @@ import sympy as sp
 
 from derivations import generic
 from derivations.claims import Evidence, eq, erratum, identity
-from derivations.conventions import THETA, fun, sym_matrix, th1, th2, vec_symbols
+from derivations.conventions import THETA, T, fun, sym_matrix, th1, th2, vec_symbols
+from derivations.prove import jet
 from derivations.registry import claim
 from derivations.surface import Surface
 
@@ -232,7 +233,6 @@ def _christoffel_change():
     the metric's jet coefficients)."""
     u, v = sp.symbols("u v", real=True)
     new = (u, v)
-    from derivations.prove import jet
 
     th_of = [jet(f"t{al + 1}", new, 2, {(0, 0): 0}) for al in R2]
     A_old = sp.Matrix(2, 2, lambda i, j: jet(f"a{min(i, j) + 1}{max(i, j) + 1}", (th1, th2), 1))
@@ -299,7 +299,11 @@ def _():
     comps, coeffs = _christoffel_change()
     t = sp.Symbol("t", real=True)
     move = {c: c + t * sp.Symbol(c.name + "_t", real=True) for c in coeffs}
-    rate = lambda e: sp.diff(sp.sympify(e).subs(move, simultaneous=True), t).subs(t, 0)  # noqa: E731
+
+    def rate(e):
+        moved = sp.sympify(e).subs(move, simultaneous=True)
+        return sp.diff(moved, t).subs(t, 0)
+
     # rate is linear, and law's coefficients (theta's jets) do not move: rate(Gamma') -
     # law(rate(Gamma)) = rate(Gamma' - law(Gamma) - inhom) + rate(inhom) = 0 + 0 by the two
     # statements per component
@@ -493,7 +497,8 @@ def _():
     "A12-codazzi-two-forms",
     "(A12)",
     SEC,
-    r"\epsilon^{\alpha\beta}(b_{\alpha\zeta,\beta}-b_{\eta\zeta}\Gamma^\eta_{\alpha\beta}-b_{\alpha\eta}\Gamma^\eta_{\zeta\beta})"
+    r"\epsilon^{\alpha\beta}(b_{\alpha\zeta,\beta}-b_{\eta\zeta}\Gamma^\eta_{\alpha\beta}"
+    r"-b_{\alpha\eta}\Gamma^\eta_{\zeta\beta})"
     r" = \epsilon^{\alpha\beta}(b_{\alpha\zeta,\beta}-b_{\alpha\eta}\Gamma^\eta_{\zeta\beta})",
     assumptions="generic a_ab, b_ab (the middle term vanishes by the symmetry of Gamma)",
 )
@@ -914,7 +919,6 @@ def _():
     assumptions="any a_ab, b_ab, T",
 )
 def _():
-    from derivations.conventions import T
 
     S = Surface(sym_matrix("a"), sym_matrix("b"))
     sig = T * S.a_inv

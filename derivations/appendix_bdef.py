@@ -10,8 +10,9 @@ from __future__ import annotations
 import sympy as sp
 
 from derivations import generic
-from derivations.claims import eq, erratum, identity
+from derivations.claims import Evidence, eq, erratum, identity
 from derivations.conventions import LEVI, THETA, fun, p, sym_matrix, th1, th2
+from derivations.prove import at_generic_point, is_zero_trig
 from derivations.registry import claim
 from derivations.surface import Surface
 
@@ -146,7 +147,9 @@ def _():
     "B1-regrouping",
     "(B1), (B5)",
     SB,
-    r"\boldsymbol\sigma:(\Upsilon+\Omega\boldsymbol\epsilon)+\mathbf{m}:(\boldsymbol\beta-\mathbf{b}\cdot\Upsilon+\Omega\,\mathbf{b}\cdot\boldsymbol\epsilon)"
+    r"\boldsymbol\sigma:(\Upsilon+\Omega\boldsymbol\epsilon)"
+    r"+\mathbf{m}:(\boldsymbol\beta-\mathbf{b}\cdot\Upsilon"
+    r"+\Omega\,\mathbf{b}\cdot\boldsymbol\epsilon)"
     r" = (\boldsymbol\sigma-\mathbf{b}\cdot\mathbf{m}):\Upsilon+\Omega(\boldsymbol\sigma+"
     r"\mathbf{b}\cdot\mathbf{m}):\boldsymbol\epsilon+\mathbf{m}:\boldsymbol\beta",
     assumptions="the tangential parts of sigma : grad v + m : grad N with grad v . J = Upsilon + "
@@ -295,7 +298,6 @@ def _():
     "R^ab + X^ba, i.e. (B10)",
 )
 def _():
-    from derivations.claims import Evidence
 
     X = sp.Matrix(2, 2, sp.symbols("x11 x12 x21 x22"))
     Rm = sym_matrix("r")
@@ -342,8 +344,6 @@ def _():
     b4 = [div[be] + sig_b[be] + C[be] for be in R2]  # (B4), first equation
     sol = sp.solve(b4, sig_b, dict=True)
     if len(sol) != 1:
-        from derivations.claims import Evidence
-
         return Evidence(
             "unproven", "symbolic", f"(B4) with C = 0 has {len(sol)} solutions for sigma^b"
         )
@@ -614,8 +614,6 @@ def _():
     tor, tor_checks = clifford_torus()
     wt_printed = tor.laplacian(tor.H) - 2 * tor.H * (tor.H**2 - tor.K)
     wt_corrected = tor.laplacian(tor.H) + 2 * tor.H * (tor.H**2 - tor.K)
-    from derivations.claims import Evidence
-    from derivations.prove import is_zero_trig
 
     if not is_zero_trig([*tor_checks, wt_corrected][0], (th1, th2)) or not all(
         is_zero_trig(x, (th1, th2)) for x in [*tor_checks, wt_corrected]
@@ -718,7 +716,6 @@ def _at_point(e):
     """The residual at one point with every derivative of h a free symbol (a generic jet: no frame
     is normalised, the graph coordinates are not covariant), so that normalisation to 0 proves it
     for every h."""
-    from derivations.prove import at_generic_point
 
     X, *_ = _graph()
     return at_generic_point(e, X, frame_funcs=())

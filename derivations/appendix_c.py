@@ -531,7 +531,7 @@ def _():
     )
 
 
-# ---------------------------------------------------------------- statements checked since issue 12
+# ---------------------------------------------------------------- further statements of this part
 @claim(
     "C5-with-printed-Y",
     "(C5), (C3)",

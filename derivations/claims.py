@@ -33,7 +33,8 @@ from enum import Enum
 import mpmath
 import sympy as sp
 
-from derivations import prove
+from derivations import generic, prove
+from derivations.conventions import THETA
 
 
 class _StrEnum(str, Enum):
@@ -232,7 +233,6 @@ def symbolic_twin(residuals, pointwise: bool = False) -> tuple:
     written -- a circular check that compares an expression with itself -- has no twin and is
     vacuous.  Statements 0 as built (sympy's own evaluation completed the derivation) are counted in
     the description."""
-    from derivations.conventions import THETA
 
     def refuted(twin):
         try:
@@ -254,8 +254,6 @@ def symbolic_twin(residuals, pointwise: bool = False) -> tuple:
         if pointwise:
             if isinstance(it, sp.MatrixBase) and it.shape == (3, 1):
                 if normal is None:
-                    from derivations import generic
-
                     normal = generic.position().normal
                 twins.append((f"residual {idx} plus the unit normal", it + normal))
             elif isinstance(it, sp.MatrixBase):
@@ -308,7 +306,6 @@ def identity(
     ``proves``: {closed-form name: expressions} the residuals prove (handed over only when they
     hold).
     """
-    from derivations.conventions import THETA
 
     statements, residuals = residuals, _residuals(residuals)
     with prove.divisors() as dv:
@@ -369,7 +366,6 @@ def erratum(
             "symbolic",
             f"printed form not refuted at the witness (values {vals}); {note}",
         )
-    from derivations.conventions import THETA
 
     with prove.divisors() as dv:
         ok = prove.is_zero_at_point(corrected, THETA) if pointwise else prove.is_zero(corrected)

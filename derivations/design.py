@@ -1,4 +1,4 @@
-"""Beyond the paper: inverse design (issue 15).  The closed forms the optimiser is held to.
+"""Beyond the paper: inverse design.  The closed forms the optimiser is held to.
 
 The analytical arch (Liew, Structures 28 (2020); Pastrana et al., CMAME 458 (2026), Appendix A.1): a
 planar arch of zero-length springs with one shared force density q = -Q (compression, Q > 0 in N/m),
@@ -178,7 +178,7 @@ def fold_angle_gradient(xi, xj, xk, xl):
 
 @claim(
     "design-parameter-derivatives",
-    "Inverse design: issue 15, section 1 (d f/d theta of every element group)",
+    "Inverse design (beyond the paper): d f/d theta of every element group",
     SEC,
     r"\frac{\partial\mathbf f}{\partial\theta}:\ q \to \mathbf x_j-\mathbf x_i;\ T_c \to \mathbf "
     r"e/L;\ L_0 \to -\tfrac{EA\,L}{L_0^2}\mathbf e/L,\ EA \to \tfrac{L-L_0}{L_0}\mathbf e/L;\ T "
@@ -228,7 +228,7 @@ def _():
 
 @claim(
     "design-fold-angle-gradient",
-    "Inverse design: issue 15, section 1; Appendix D's folds",
+    "Inverse design (beyond the paper); Appendix D's folds",
     SEC,
     r"\nabla_k\theta = \frac{|\mathbf e|\,\mathbf n_1}{|\mathbf n_1|^2},\ \nabla_l\theta = "
     r"\frac{|\mathbf e|\,\mathbf n_2}{|\mathbf n_2|^2},\ \nabla_i\theta = "

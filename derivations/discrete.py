@@ -16,6 +16,7 @@ import sympy as sp
 
 from derivations.claims import Evidence, eq, identity, numeric
 from derivations.conventions import vec_symbols as vec
+from derivations.prove import is_zero_trig
 from derivations.registry import claim
 
 SEC = "Numerical strategy (discrete forms)"
@@ -98,7 +99,7 @@ R3 = range(3)
 
 @claim(
     "discrete-triangle-stiffness",
-    "Numerical strategy, (a); issue 15 (derivatives)",
+    "Numerical strategy, (a); inverse design (derivatives)",
     SEC,
     r"\frac{\partial \mathbf{g}_a}{\partial \mathbf{x}_b} = "
     r"\frac{-[\mathbf{e}_a]_\times[\mathbf{e}_b]_\times + \delta_{ab}[\mathbf{c}]_\times - "
@@ -272,7 +273,6 @@ def _():
     "has |H| = 1/(2R) and area 2 pi R l",
 )
 def _():
-    from derivations.prove import is_zero_trig
 
     n, l, R = sp.symbols("n l R", positive=True)
     t = sp.Symbol("t", positive=True)  # t = pi/n: vertices at angles 2 k t, faces between them
@@ -407,7 +407,10 @@ def _():
     s, J, mu, r0, rJ, rho = sp.symbols("s J mu r0 rJ rho", positive=True)
     a, b, A = sp.symbols("a b A", positive=True)
     sh = lambda E: (E - 1 / E) / 2  # noqa: E731
-    f = lambda bb: (r0 * sh(A / bb) + rJ * sh(bb)) / sh(A)  # noqa: E731  the two-point form in exponentials
+
+    def f(bb):  # the two-point form in exponentials
+        return (r0 * sh(A / bb) + rJ * sh(bb)) / sh(A)
+
     r1 = f(b * a) + f(b / a) - 2 * (a + 1 / a) / 2 * f(b)
     r2, r3 = f(sp.Integer(1)) - r0, f(A) - rJ
     # the exponential form is the closed form: sinh(mu (J - s)) = sh(A/b) etc.
@@ -425,7 +428,6 @@ def _():
     )
     # the exported mu forms themselves: cosh(ring_mu) = 1 + rho (1 - cos h) with h = 2g,
     # cosh^2(rhombi_mu) = sec^2 h
-    from derivations.prove import is_zero_trig
 
     g = sp.Symbol("g", positive=True)
     h = sp.Symbol("h", positive=True)

@@ -10,8 +10,9 @@ import sympy as sp
 
 from derivations import generic
 from derivations.claims import eq, erratum, erratum_eq, identity
-from derivations.conventions import L, S, T, fun, kI, kII, p, th1, th2
+from derivations.conventions import L, S, T, fun, kI, kII, p, sym_matrix, th1, th2
 from derivations.registry import claim
+from derivations.surface import Surface
 
 SEC = "Linear Weingarten surface"
 
@@ -363,7 +364,6 @@ def _():
     assumptions="principal coordinates, diagonal dtheta = (1, 1)",
 )
 def _():
-    from derivations.surface import Surface
 
     a11, a22, b11, b22 = _diag_principal()
     Sf = Surface.from_forms(sp.Matrix([[a11, 0], [0, a22]]), sp.Matrix([[b11, 0], [0, b22]]))
@@ -499,7 +499,7 @@ def _():
     )
 
 
-# ---------------------------------------------------------------- statements checked since issue 12
+# ---------------------------------------------------------------- further statements of this part
 @claim(
     "LW-diagonals-tchebychev",
     "(3)",
@@ -534,8 +534,6 @@ def _():
 def _direction_forms():
     """Generic first and second forms (a positive definite), a direction d and the paper's kappa and
     tau of it."""
-    from derivations.conventions import sym_matrix
-    from derivations.surface import Surface
 
     Sf = Surface(sym_matrix("a"), sym_matrix("b"))
     d = sp.Matrix(sp.symbols("d1 d2", real=True))

@@ -6,8 +6,8 @@ from __future__ import annotations
 import sympy as sp
 
 from derivations import generic
-from derivations.claims import eq, identity
-from derivations.conventions import THETA, fun, fun_matrix, sym_matrix, th1, th2
+from derivations.claims import Evidence, eq, identity
+from derivations.conventions import THETA, S, T, fun, fun_matrix, p, sym_matrix, th1, th2
 from derivations.registry import claim
 from derivations.surface import Surface
 
@@ -67,7 +67,6 @@ def _():
     div = F.divergence_up(F.eps_eps_b())
     C = F.codazzi()
     r2 = [div[be] + sum(F.eps_upper[be, m] * C[m] for m in R2) for be in R2]
-    from derivations.claims import Evidence
 
     part2 = identity(*r2)
     if part2.verdict != "holds":
@@ -178,7 +177,6 @@ def _():
     "the edge along the principal direction of sigma_I",
 )
 def _():
-    from derivations.conventions import S, T
 
     Sf = Surface(sym_matrix("a"), sym_matrix("b"))
     sig_mixed = (T * Sf.a_inv + S * Sf.eps_eps_b()) * Sf.a  # (D2) as a mixed tensor
@@ -237,7 +235,6 @@ def free_edge_meridional_stress():
     "rho0) + g2 (rho - rho0)^2/2 at a generic point (rho0, g, g2)",
 )
 def _():
-    from derivations.conventions import S, T, p
 
     t = sp.Symbol("t", real=True)
     rho0 = sp.Symbol("rho0", positive=True)

@@ -6,9 +6,12 @@ from __future__ import annotations
 
 import sympy as sp
 
+from derivations import conventions as cv
 from derivations import generic
 from derivations.claims import Evidence, eq, erratum, identity
-from derivations.conventions import LEVI, THETA, U, V, W, fun, sym_matrix, th1, th2
+from derivations.conventions import LEVI, THETA, U, V, W, fun, fun_matrix, sym_matrix, th1, th2
+from derivations.linear_weingarten import a11_lw, a22_lw, on_lw
+from derivations.prove import is_zero_trig
 from derivations.registry import claim
 from derivations.strain import (
     A4,
@@ -455,7 +458,6 @@ def _():
     "1 applied by exact polynomial reduction",
 )
 def _():
-    from derivations.prove import is_zero_trig
 
     R = radial()
     Sf = Surface.from_forms(Surface.from_position(R).a)
@@ -715,7 +717,6 @@ def _():
 )
 def _():
     lam = fun("lambda")
-    from derivations.conventions import fun_matrix
 
     Sf = Surface.from_forms(sp.Matrix([[lam, 0], [0, lam]]), fun_matrix("b"))
     G = Sf.christoffel2
@@ -911,8 +912,7 @@ def _():
     "kI != kII",
 )
 def _():
-    from derivations.conventions import L, S, T, kI, p
-    from derivations.linear_weingarten import a11_lw, a22_lw, on_lw
+    L, S, T, kI, p = cv.L, cv.S, cv.T, cv.kI, cv.p  # the conventions' symbols, not this module's T
 
     diff = on_lw(a11_lw() - a22_lw())
     return identity(eq(sp.diff(diff, kI), 0), eq(diff / 2, -S * L / (T**2 - 2 * S * p)))

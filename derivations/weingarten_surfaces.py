@@ -23,7 +23,8 @@ def _principal():
     "(A13), Eisenhart art. 123",
     SEC,
     r"b_{11,2}-\tfrac{a_{11,2}}{2}\big(\tfrac{b_{11}}{a_{11}}+\tfrac{b_{22}}{a_{22}}\big)=0,\ "
-    r"\big(\tfrac{b_{11}}{a_{11}}\big)_{,2}-\tfrac{a_{11,2}}{2a_{11}}\big(-\tfrac{b_{11}}{a_{11}}+\tfrac{b_{22}}{a_{22}}\big)=0"
+    r"\big(\tfrac{b_{11}}{a_{11}}\big)_{,2}"
+    r"-\tfrac{a_{11,2}}{2a_{11}}\big(-\tfrac{b_{11}}{a_{11}}+\tfrac{b_{22}}{a_{22}}\big)=0"
     r"\ \text{(and 1<->2)}",
     assumptions="principal-curvature coordinates a_12 = b_12 = 0; each residual is an explicit "
     "multiple of a Codazzi residual (A12), which vanishes on every surface",

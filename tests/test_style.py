@@ -18,7 +18,8 @@ def _ruff() -> list[str]:
     if shutil.which("ruff"):
         return ["ruff"]
     try:
-        import ruff  # noqa: F401  (the test extra installs it; its binary is found through the module)
+        # the test extra installs ruff; its binary is found through the module
+        import ruff  # noqa: F401
     except ImportError:
         pytest.fail("ruff is not installed: pip install -e '.[test]'")
     return [sys.executable, "-m", "ruff"]

@@ -74,7 +74,9 @@ import numpy as np
 from weingarten.elements import FEATURES, FIELD_OWNER, GROUPS
 from weingarten.elements.base import as_float_array, as_index_array, check_keys
 from weingarten.elements.folds import folds_from_triangles
-from weingarten.elements.laws import PressureLaw, StressLaw  # noqa: F401  (public names: weingarten.StressLaw, ...)
+
+# public names too: weingarten.StressLaw, weingarten.PressureLaw
+from weingarten.elements.laws import PressureLaw, StressLaw  # noqa: F401
 from weingarten.elements.slides import normalise, plane_params
 from weingarten.elements.tangent import FilmTangent, film_only_nodes
 from weingarten.elements.volume import Volume

@@ -94,6 +94,7 @@ def _cmd_verify(args) -> int:
 
 
 def _cmd_export(args) -> int:
+    # the derivations import sympy (0.3-0.5 s): only this command needs them
     from derivations import export
 
     text = export.render()

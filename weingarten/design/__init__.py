@@ -39,8 +39,16 @@ from __future__ import annotations
 
 from weingarten.design import goals, parameters  # noqa: F401
 from weingarten.design.equilibrium import Equilibrium, Mechanism, solve  # noqa: F401
-from weingarten.design.linear_weingarten import LinearWeingartenResult, form_find_linear_weingarten  # noqa: F401
-from weingarten.design.optimise import DesignResult, equilibrium_fit, gradient, optimise  # noqa: F401
+from weingarten.design.linear_weingarten import (  # noqa: F401
+    LinearWeingartenResult,
+    form_find_linear_weingarten,
+)
+from weingarten.design.optimise import (  # noqa: F401
+    DesignResult,
+    equilibrium_fit,
+    gradient,
+    optimise,
+)
 from weingarten.design.parameters import Parameter  # noqa: F401
 
 __all__ = [

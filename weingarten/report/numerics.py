@@ -180,6 +180,7 @@ def accuracy(dps: int = 50) -> list[dict]:
     >>> sorted(rows[0])  # doctest: +SKIP
     ['condition', 'error', 'error_over_cond_eps', 'float64', 'form', 'mpmath', 'output', 'point']
     """
+    # the derivations import sympy (0.3-0.5 s): loaded when the accuracy is measured
     from derivations.export import closed_forms
 
     out = []

@@ -215,7 +215,8 @@ def split_formula(tex: str) -> list[str]:
         return [tex]
     cuts, depth, i = [], 0, 0
     rel = re.compile(
-        r"(=|<|>|\\le\b|\\ge\b|\\leq\b|\\geq\b|\\Leftrightarrow|\\Rightarrow|\\approx|\\quad|\\qquad"
+        r"(=|<|>|\\le\b|\\ge\b|\\leq\b|\\geq\b"
+        r"|\\Leftrightarrow|\\Rightarrow|\\approx|\\quad|\\qquad"
         r"|,\\ |:\\ |\\;)"
     )
     while i < len(tex):

@@ -29,6 +29,7 @@ def _run_one(claim_id: str) -> dict:
 
     A worker of ``run``: the registry is loaded once per process.
     """
+    # the claims import sympy (0.3-0.5 s): loaded when claims are run or listed, not on import
     from derivations.runner import load_all, run_claim
 
     return run_claim(load_all()[claim_id]).to_dict()
@@ -64,6 +65,7 @@ def run(pattern: str | None = None, progress=None, workers: int = 1) -> list[dic
     [('LW-P-expanded', 'erratum', True), ('LW-P-constant', 'erratum', True),
      ('LW-P-third-form', 'erratum', True), ('LW-P-sign-rule', 'holds', True)]
     """
+    # the claims import sympy (0.3-0.5 s): loaded when claims are run or listed, not on import
     from derivations.runner import load_all
 
     claims = load_all()
@@ -222,6 +224,7 @@ def errata_groups(results: list[dict]) -> dict:
     >>> {kind: {slip: [r["id"] for r in rs] for slip, rs in s.items()} for kind, s in g.items()}
     {'substantive': {'P-8TSH': ['LW-P-expanded', 'LW-P-constant', 'LW-P-third-form']}}
     """
+    # the claims import sympy (0.3-0.5 s): loaded when claims are run or listed, not on import
     from derivations.claims import ERRATUM_KINDS
 
     out: dict = {k: {} for k in ERRATUM_KINDS}
@@ -266,6 +269,7 @@ def _errata_rows(results: list[dict]):
 
     The slip is None where the row repeats the slip above; grouped by kind and slip (both pages).
     """
+    # the claims import sympy (0.3-0.5 s): loaded when claims are run or listed, not on import
     from derivations.claims import ERRATUM_KINDS
 
     for kind, slips in errata_groups(results).items():
