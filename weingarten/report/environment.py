@@ -30,7 +30,8 @@ def git_revision(root: Path | None = None) -> str:
     """Return the short git revision of a working copy, marked when it has uncommitted changes.
 
     ``git rev-parse --short HEAD`` and ``git status --porcelain --untracked-files=no`` in root
-    (5 s each at most); a change to a tracked file appends ``+dirty``.
+    (5 s each at most); a change to a tracked file outside ``reports/`` (the
+    report's own output) appends ``+dirty``.
 
     Parameters
     ----------
@@ -61,7 +62,8 @@ def git_revision(root: Path | None = None) -> str:
             timeout=5,
         ).stdout.strip()
         dirty = subprocess.run(
-            ["git", "status", "--porcelain", "--untracked-files=no"],
+            # reports/ is what the report writes, not what it is built from
+            ["git", "status", "--porcelain", "--untracked-files=no", "--", ":(exclude)reports"],
             cwd=root,
             capture_output=True,
             text=True,
