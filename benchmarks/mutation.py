@@ -51,13 +51,13 @@ ROOT = Path(__file__).resolve().parent.parent
 OUT = ROOT / "reports" / "mutation.json"
 
 KERNEL_TESTS = [
-    "tests/test_elements.py",
-    "tests/test_kernels.py",
-    "tests/test_kernels_more.py",
-    "tests/test_relax.py",
-    "tests/test_failure_modes.py",
-    "tests/test_constraints.py",
-    "tests/test_folds.py",
+    "tests/elements/test_base.py",
+    "tests/elements/test_elements_kernels.py",
+    "tests/elements/test_elements_kernels_constraints.py",
+    "tests/solvers/test_relax.py",
+    "tests/solvers/test_stopping_failure_modes.py",
+    "tests/elements/test_elements_constraints.py",
+    "tests/elements/test_folds.py",
 ]
 
 
@@ -74,25 +74,27 @@ TARGETS = [
     Target(
         "derivations/linear_weingarten.py",
         ("a11_lw", "a22_lw", "diagonal_constant", "on_lw", "_"),
-        ("tests/test_generated.py",),
+        ("tests/test_closed_forms.py",),
         "derivations.linear_weingarten",
     ),
-    Target("derivations/springs.py", (), ("tests/test_generated.py",), "derivations.springs"),
-    Target("derivations/appendix_c.py", (), ("tests/test_generated.py",), "derivations.appendix_c"),
-    Target("derivations/membrane.py", (), ("tests/test_generated.py",), "derivations.membrane"),
-    Target("derivations/discrete.py", (), ("tests/test_generated.py",), "derivations.discrete"),
+    Target("derivations/springs.py", (), ("tests/test_closed_forms.py",), "derivations.springs"),
+    Target(
+        "derivations/appendix_c.py", (), ("tests/test_closed_forms.py",), "derivations.appendix_c"
+    ),
+    Target("derivations/membrane.py", (), ("tests/test_closed_forms.py",), "derivations.membrane"),
+    Target("derivations/discrete.py", (), ("tests/test_closed_forms.py",), "derivations.discrete"),
     Target(
         "derivations/appendix_bdef.py",
         (),
-        ("tests/test_generated.py",),
+        ("tests/test_closed_forms.py",),
         "derivations.appendix_bdef",
     ),
-    Target("derivations/export.py", ("closed_forms",), ("tests/test_generated.py",)),
+    Target("derivations/export.py", ("closed_forms",), ("tests/test_closed_forms.py",)),
     # the generated closed forms (numba)
     Target(
         "weingarten/_generated/closed_forms.py",
         (),
-        ("tests/test_generated.py", "tests/test_numerics.py"),
+        ("tests/test_closed_forms.py", "tests/report/test_numerics.py"),
     ),
     # kernels and their numpy references
     Target("weingarten/elements/springs.py", (), tuple(KERNEL_TESTS)),
@@ -114,36 +116,48 @@ TARGETS = [
         ),
         (
             "tests/test_measure.py",
-            "tests/test_relax.py",
+            "tests/solvers/test_relax.py",
             "tests/test_properties.py",
-            "tests/test_scenes.py",
+            "tests/scenes/test_scenes.py",
         ),
     ),
     Target(
         "weingarten/solvers/direct.py",
         (),
         (
-            "tests/test_relax.py",
-            "tests/test_constraints.py",
-            "tests/test_newton.py",
+            "tests/solvers/test_relax.py",
+            "tests/elements/test_elements_constraints.py",
+            "tests/solvers/test_newton.py",
             "tests/test_net.py",
         ),
     ),
     Target(
         "weingarten/solvers/newton.py",
         (),
-        ("tests/test_newton.py", "tests/test_relax.py", "tests/test_constraints.py"),
+        (
+            "tests/solvers/test_newton.py",
+            "tests/solvers/test_relax.py",
+            "tests/elements/test_elements_constraints.py",
+        ),
     ),
     # the equilibrium system Newton shares (moved out of solvers/newton.py)
     Target(
         "weingarten/system.py",
         (),
-        ("tests/test_newton.py", "tests/test_relax.py", "tests/test_constraints.py"),
+        (
+            "tests/solvers/test_newton.py",
+            "tests/solvers/test_relax.py",
+            "tests/elements/test_elements_constraints.py",
+        ),
     ),
     Target(
         "weingarten/solvers/stopping.py",
         (),
-        ("tests/test_stopping.py", "tests/test_failure_modes.py", "tests/test_relax.py"),
+        (
+            "tests/solvers/test_stopping.py",
+            "tests/solvers/test_stopping_failure_modes.py",
+            "tests/solvers/test_relax.py",
+        ),
     ),
 ]
 

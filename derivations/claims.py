@@ -78,7 +78,8 @@ METHODS = tuple(Method)
 class Evidence:
     """A check's outcome.  ``proved`` hands over the expressions the check proved, by the name of
     the closed form they are exported as (derivations/export.py takes them from the same functions,
-    and tests/test_generated.py holds every generated function to an expression a claim proved)."""
+    and tests/test_closed_forms.py holds every generated function to an expression a claim
+    proved)."""
 
     verdict: Verdict
     method: Method

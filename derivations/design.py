@@ -192,7 +192,8 @@ def fold_angle_gradient(xi, xj, xk, xl):
     "z0)); a fold S theta e/l; the constraints c = L - L0 of a bar and c = V - V0 of an enclosed "
     "volume. Most are linear in their parameter and sympy's differentiation completes them "
     "(counted as 0 as built); the elastic bar's is a quotient; the force derivatives of "
-    "weingarten.elements.* are held to these and to central differences in tests/test_design.py",
+    "weingarten.elements.* are held to these and to central differences in "
+    "tests/design/test_design.py",
 )
 def _():
     xi, xj = vec("i"), vec("j")

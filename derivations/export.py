@@ -8,7 +8,7 @@ expressions.  Every expression's free symbols must be among the declared argumen
 
 The expressions are built by the derivation modules' own functions, the same ones the claims' checks
 use and hand over (``Evidence.proved``); ``traced()`` holds every exported expression to one a cited
-claim proved, so a claim and the generated code share one source (tests/test_generated.py).
+claim proved, so a claim and the generated code share one source (tests/test_closed_forms.py).
 """
 
 from __future__ import annotations
@@ -80,7 +80,7 @@ class _Printer(PythonCodePrinter):
 def closed_forms() -> list[ClosedForm]:
     """The registry of exported closed forms.  Every expression is the one a claim proved: built by
     the same function of a derivation module that the claim's check uses and hands over
-    (``Evidence.proved``), never typed in here; tests/test_generated.py holds each generated
+    (``Evidence.proved``), never typed in here; tests/test_closed_forms.py holds each generated
     function to it."""
 
     k = springs.k

@@ -26,7 +26,7 @@ METHOD_WORDS = {
     "numeric": "estimate: mpmath at 50 digits (not a proof)",
 }
 
-#: the example of each scene in the gallery: exactly what ``tests/test_scenes.py``
+#: the example of each scene in the gallery: exactly what ``tests/scenes/test_scenes.py``
 #: (``test_scene_meets_its_oracle``) runs for it, so the tests check the gallery's output once
 EXAMPLE = """```python
 from weingarten import scenes
@@ -97,7 +97,7 @@ def gallery_page() -> str:
         "Each scene rebuilds a figure or special case of the paper, relaxes it and holds the "
         "result to "
         "the paper's closed forms. Each example below is what the tests run for its scene "
-        "(`tests/test_scenes.py`), asserting that every check of the scene passes; `run.table()` "
+        "(`tests/scenes/test_scenes.py`), asserting that every check of the scene passes; `run.table()` "
         "lists the checks, their measured values and limits. From the command line: "
         "`weingarten relax NAME --set key=value`.",
         "",

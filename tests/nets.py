@@ -91,7 +91,7 @@ def icosphere(subdivisions=1, R=1.0):
 def degenerating_bubble():
     """A pure film bubble at prescribed volume started inflated and rough: the mesh degenerates and
     the residual stops falling although kinetic damping keeps removing energy (a stall; see
-    test_constraints)."""
+    test_elements_constraints)."""
     from weingarten.elements.volume import volume_ref
 
     X, F = icosphere(3)

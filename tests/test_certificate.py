@@ -9,7 +9,7 @@ import scipy.sparse as sps
 
 import weingarten as wg
 from tests.nets import grid
-from tests.test_newton import NETS
+from tests.solvers.test_newton import NETS
 from weingarten.certificate import inertia
 
 
@@ -17,12 +17,16 @@ from weingarten.certificate import inertia
 def test_lambda_min_is_the_grid_laplacian_closed_form(n, q):
     """A grid of n x n zero-length springs held on its edge: K = q L (x) I_3 on the free nodes,
     whose smallest eigenvalue is 8 q sin^2(pi / (2 (n - 1))) (the discrete Dirichlet Laplacian's
-    first mode)."""
+    first mode).  The bound is the proved one (weingarten.proof), which takes the residual from X
+    itself, not from the zeros given: the direct solve's rounding (max below 1e-13 m); the proof's
+    lower bound on lambda_min is below the closed form and within 1e-3 of it."""
     net = grid(n, q=q)[0]
     X = wg.solve_linear(net).nodes
     c = wg.certify(net, X, np.zeros_like(X))
-    assert abs(c.lambda_min / (8 * q * np.sin(np.pi / (2 * (n - 1))) ** 2) - 1) < 1e-10
-    assert c.bound == 0.0 and c.stable and c.linear
+    exact = 8 * q * np.sin(np.pi / (2 * (n - 1))) ** 2
+    assert abs(c.lambda_min / exact - 1) < 1e-10
+    assert c.proved and 0.0 < c.bound < 1e-10 and c.max_error < 1e-13 and c.stable and c.linear
+    assert exact * (1 - 1e-3) <= c.proof.lambda_low <= exact * (1 + 1e-12)
 
 
 @pytest.mark.parametrize("n", [21, 51])
@@ -113,17 +117,17 @@ def _split_cases():
 
 @pytest.mark.parametrize("case", range(4))
 def test_mode_split_bounds_the_solve(case):
-    """_split_bound against the dense solve ||A^-1 b||: at least it, and within 10 of it, for
+    """mode_split_bound against the dense solve ||A^-1 b||: at least it, and within 10 of it, for
     definite, indefinite (the KKT case: |lambda| nearest 0) and non-symmetric matrices (singular
     values) of 144 unknowns (shift-invert Lanczos) and a small one (dense), b random."""
-    from weingarten.certificate import _split_bound
+    from weingarten.certificate import mode_split_bound
 
     cases, rng = _split_cases()
     name, A, sym = cases[case]
     for _ in range(3):
         b = rng.standard_normal(A.shape[0])
         exact = np.linalg.norm(np.linalg.solve(A.toarray(), b))
-        bound = _split_bound(A, b, sym, None)[0]
+        bound = mode_split_bound(A, b, sym, None)[0]
         assert exact * (1 - 1e-9) <= bound <= 10 * exact, (name, exact, bound)
 
 
@@ -133,11 +137,11 @@ def _normal_newton(net, X0, iterations=8):
     (X, ||T y||)."""
     from scipy.sparse.linalg import spsolve
 
-    from weingarten.certificate import _reduction
+    from weingarten.certificate import normal_reduction
     from weingarten.system import forces_ref, jacobian
 
     free = ~net.fixed.reshape(-1)
-    T, _ = _reduction(net, X0, free)
+    T, _ = normal_reduction(net, X0, free)
     y = np.zeros(T.shape[1])
     for _ in range(iterations):
         X = X0.reshape(-1).copy()
@@ -175,9 +179,9 @@ def test_every_result_has_a_bound_within_ten_of_the_error_on_the_scenes(name):
     run = scenes.run(name, relax_options={"tol": 1e-5})
     r = run.result
     net = r.net
-    from weingarten.certificate import _reduction
+    from weingarten.certificate import normal_reduction
 
-    if _reduction(net, r.nodes, ~net.fixed.reshape(-1))[
+    if normal_reduction(net, r.nodes, ~net.fixed.reshape(-1))[
         1
     ]:  # film nodes, certified along their normals
         err = _normal_newton(net, r.nodes)[1]
@@ -335,7 +339,7 @@ def test_a_straight_free_film_edge_is_not_stable():
     all, one per edge node (the free-edge note of the scenes issue: a free edge with T > 0 is no
     stable equilibrium).  The certificate says so (9 zero pivots, no bound), as the dense
     eigenvalues of the same stiffness do (9 zeros, no negative)."""
-    from weingarten.certificate import _reduction
+    from weingarten.certificate import normal_reduction
     from weingarten.gallery.nets import quad_grid
     from weingarten.system import forces_ref, jacobian
 
@@ -354,7 +358,7 @@ def test_a_straight_free_film_edge_is_not_stable():
         c.stable is False and c.zero == len(top) == 9 and c.negative == 0 and c.bound == np.inf
     ), c.note
     free = ~net.fixed.reshape(-1)
-    T, _ = _reduction(net, net.nodes, free)
+    T, _ = normal_reduction(net, net.nodes, free)
     K = -(T.T @ jacobian(net, net.nodes)[free][:, free] @ T).toarray()
     ev = np.linalg.eigvalsh(0.5 * (K + K.T))
     assert (
@@ -386,10 +390,16 @@ def test_lobpcg_path_on_an_unstable_state_falls_back_to_the_inertia():
     assert c.stable is False and c.negative == 1, c.note
 
 
-def test_every_certificate_says_it_is_an_estimate_and_which():
-    """No certificate is a proof yet: a linear net's says 'exact but for rounding', a net of films
-    and folds 'first order'; neither says proved (the README and the docs call it an estimate)."""
+def test_every_certificate_says_proved_or_estimated_and_which():
+    """A springs net's certificate is proved (weingarten.proof) and says so; a linear net outside
+    the proof (a strut) says 'exact but for rounding' and why it is not proved; a net of films and
+    folds 'first order'."""
     lin = wg.relax(grid(11)[0])
+    assert lin.certificate.proved and lin.certificate.kind.startswith("proved")
+    net = grid(11)[0]
+    net.q[0] = -0.05
+    strut = wg.solve_linear(net)
+    assert not strut.certificate.proved and "exact but for rounding" in strut.certificate.kind
+    assert "not proved: spring 0 has q = -0.05 < 0 (a strut)" in strut.certificate.note
     film = wg.newton(NETS["folds"]())
-    assert not lin.certificate.proved and "exact but for rounding" in lin.certificate.kind
     assert not film.certificate.proved and "first order" in film.certificate.kind

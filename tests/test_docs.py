@@ -14,7 +14,7 @@ PAGES = sorted((ROOT / "docs").glob("*.md"))
 BLOCKS = [
     (p.name, k, code)
     for p in PAGES
-    if p.name != "gallery.md"  # its examples are tests/test_scenes.py's (checked below)
+    if p.name != "gallery.md"  # its examples are tests/scenes/test_scenes.py's (checked below)
     for k, code in enumerate(re.findall(r"```python\n(.*?)```", p.read_text(), re.S))
 ]
 
@@ -36,8 +36,8 @@ def test_every_relative_link_resolves():
 
 
 def test_the_gallery_examples_are_the_scene_tests():
-    """Each scene's example in docs/gallery.md is the code tests/test_scenes.py runs for it (at its
-    defaults, asserting run.ok), so the gallery's output is checked there, once."""
+    """Each scene's example in docs/gallery.md is the code tests/scenes/test_scenes.py runs for it
+    (at its defaults, asserting run.ok), so the gallery's output is checked there, once."""
     from weingarten import scenes
 
     text = (ROOT / "docs" / "gallery.md").read_text()
@@ -46,7 +46,7 @@ def test_the_gallery_examples_are_the_scene_tests():
         f'from weingarten import scenes\n\nrun = scenes.run("{n}")\nassert run.ok, run.table()\n'
         for n in scenes.names()
     ]
-    source = (ROOT / "tests" / "test_scenes.py").read_text()
+    source = (ROOT / "tests" / "scenes" / "test_scenes.py").read_text()
     assert '@pytest.mark.parametrize("name", sorted(scenes.names()))' in source
     assert "    run = scenes.run(name)\n" in source
 

@@ -27,13 +27,14 @@ LAYERS = [
             "weingarten.fields",
             "weingarten.topology",
             "weingarten.progress",
+            "weingarten.rounding",
         ],
     ),
     ("elements", ["weingarten.elements"]),
     ("model", ["weingarten.net", "weingarten.result", "weingarten.measure"]),
     ("system", ["weingarten.system"]),
     ("solvers", ["weingarten.solvers"]),
-    ("certificates", ["weingarten.certificate"]),
+    ("certificates", ["weingarten.certificate", "weingarten.proof"]),
     ("design", ["weingarten.design"]),
     ("io", ["weingarten.io"]),
     ("gallery", ["weingarten.gallery", "weingarten.scenes"]),
@@ -196,3 +197,94 @@ def test_no_function_level_import_of_the_package():
                     if own:
                         late.append(f"{m}:{node.lineno} {ast.unparse(node)}")
     assert not late, "function-level imports of weingarten modules:\n" + "\n".join(late)
+
+
+#: tests at the top that check the house (the layers, the style, the README, the docs) or
+#: properties across the package, rather than one module
+HOUSE = {"test_layers", "test_style", "test_readme", "test_docs", "test_properties"}
+TESTS = ROOT.parent / "tests"
+
+
+def _mirrored(name: str, modules: set[str]) -> bool:
+    """Whether the test module ``name`` is test_<module>, test_<module>_<aspect> of ``modules``."""
+    stem = name.removeprefix("test_")
+    return any(stem == m or stem.startswith(m + "_") for m in modules)
+
+
+def test_the_tests_mirror_the_package():
+    """Every test module sits in the folder of the room it tests (tests/solvers/ for
+    weingarten/solvers/, tests/derivations/ for derivations/) and is named after a module of that
+    room, or after the room itself; the top holds the package-level modules' tests and the
+    house's.  Every room has its folder of tests."""
+    rooms = {p.name for p in ROOT.iterdir() if (p / "__init__.py").exists()} - {"_generated"}
+    rooms |= {"derivations"}
+    wrong = []
+    for path in sorted(TESTS.rglob("test_*.py")):
+        rel = path.relative_to(TESTS)
+        if len(rel.parts) == 1:
+            tops = {p.stem for p in ROOT.glob("*.py") if not p.stem.startswith("__")}
+            if path.stem not in HOUSE and not _mirrored(path.stem, tops):
+                wrong.append(f"{rel}: names no top-level module of weingarten/")
+            continue
+        room = rel.parts[0]
+        src = ROOT.parent / "derivations" if room == "derivations" else ROOT / room
+        if room not in rooms or len(rel.parts) != 2:
+            wrong.append(f"{rel}: tests/{room}/ mirrors no room of the package")
+            continue
+        mods = {p.stem for p in src.glob("*.py") if p.stem != "__init__"} | {room}
+        if not _mirrored(path.stem, mods):
+            wrong.append(f"{rel}: names no module of {src.relative_to(ROOT.parent)}/")
+    missing = sorted(r for r in rooms if not any((TESTS / r).glob("test_*.py")))
+    assert not wrong and not missing, (wrong, f"rooms without tests: {missing}")
+
+
+def _private_imports(tree: ast.AST) -> list[str]:
+    """The private names of weingarten a test module imports or reaches by attribute."""
+    out, aliases = [], {}
+    for node in ast.walk(tree):
+        if (
+            isinstance(node, ast.ImportFrom)
+            and node.module
+            and node.module.startswith("weingarten")
+        ):
+            parts = node.module.split(".")
+            out += [f"{node.module} ({p})" for p in parts if p.startswith("_")]
+            out += [f"{node.module}.{a.name}" for a in node.names if a.name.startswith("_")]
+            aliases.update({a.asname or a.name: node.module for a in node.names})
+        elif isinstance(node, ast.Import):
+            for a in node.names:
+                if a.name.startswith("weingarten"):
+                    out += [a.name for p in a.name.split(".") if p.startswith("_")]
+                    aliases[a.asname or a.name.split(".")[0]] = a.name
+    for node in ast.walk(tree):
+        if (
+            isinstance(node, ast.Attribute)
+            and isinstance(node.value, ast.Name)
+            and node.value.id in aliases
+            and node.attr.startswith("_")
+            and not node.attr.startswith("__")
+        ):
+            out.append(f"{aliases[node.value.id]}.{node.attr} (line {node.lineno})")
+    return out
+
+
+#: the private modules the tests may reach: the generated closed forms (their staleness and
+#: compilation tests hold the generated source itself) and the numba flags (the kernels'
+#: compilation settings, which the tests check every kernel against)
+PRIVATE_ALLOWED = ("weingarten._generated", "weingarten._numba")
+
+
+def test_tests_import_public_names_only():
+    """No test module imports a private name of the package (``_x``) or reaches one through a
+    module it imported (``amg._csr``): a test holds the public behaviour, which a refactoring of
+    private helpers keeps."""
+    wrong = {}
+    for path in sorted(TESTS.rglob("*.py")):
+        hits = [
+            h
+            for h in _private_imports(ast.parse(path.read_text()))
+            if not h.startswith(PRIVATE_ALLOWED)
+        ]
+        if hits:
+            wrong[str(path.relative_to(TESTS))] = hits
+    assert not wrong, wrong

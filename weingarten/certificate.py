@@ -56,6 +56,7 @@ from scipy.sparse.linalg import LinearOperator, eigsh, splu
 
 from weingarten.elements.tangent import film_only_nodes
 from weingarten.measure import vertex_normals
+from weingarten.proof import LinearProof, prove_linear, why_not_proved
 from weingarten.result import Result, set_certifier
 from weingarten.solvers import amg
 from weingarten.solvers.direct import is_linear
@@ -98,6 +99,9 @@ class Certificate:
         Whether the bound is exact (a linear net) rather than first order.
     note : str
         How it was found, or why not.
+    proof : weingarten.proof.LinearProof or None
+        The proved bounds, where :func:`weingarten.proof.prove_linear` proved them: then
+        ``bound`` is the proved ``proof.error_2`` and the stability verdict is proved too.
 
     Examples
     --------
@@ -116,6 +120,7 @@ class Certificate:
     zero: int
     linear: bool
     note: str = ""
+    proof: LinearProof | None = None
 
     @property
     def stable(self) -> bool | None:
@@ -142,13 +147,14 @@ class Certificate:
 
     @property
     def proved(self) -> bool:
-        """Whether the bound and the stability verdict are proved: not yet, for any certificate.
+        """Whether the bound and the stability verdict are proved (:attr:`proof` is set).
 
         Returns
         -------
         bool
-            False: the bound is an estimate (:attr:`kind`), the inertia read from a floating-point
-            factorisation.
+            True where :func:`weingarten.proof.prove_linear` proved them (a springs-only net with
+            tension coefficients >= 0: a theorem checked with its rounding bounded); False where
+            the bound is an estimate (:attr:`kind` says which).
 
         Examples
         --------
@@ -156,18 +162,35 @@ class Certificate:
         >>> Certificate(0.01, 4.0, 0.0, 0.04, negative=0, zero=0, linear=True).proved
         False
         """
-        return False
+        return self.proof is not None
+
+    @property
+    def max_error(self) -> float:
+        """The proved bound on max |x - x*| over the free coordinates (m), or NaN if not proved.
+
+        Returns
+        -------
+        float
+            ``proof.error_max``, or NaN.
+
+        Examples
+        --------
+        >>> from weingarten.certificate import Certificate
+        >>> Certificate(0.01, 4.0, 0.0, 0.04, negative=0, zero=0, linear=True).max_error
+        nan
+        """
+        return self.proof.error_max if self.proof is not None else float("nan")
 
     @property
     def kind(self) -> str:
-        """Which estimate the bound is.
+        """Whether the bound is proved, and if it is an estimate, which.
 
         Returns
         -------
         str
-            For a linear net, 'estimate: exact but for rounding (||r|| / lambda_min, neither
-            bounded)'; otherwise 'estimate: first order in the residual (||r|| / lambda_min at
-            the state)'.
+            'proved: ...' with the theorem (:data:`weingarten.proof.THEOREM`); for a linear net
+            not proved, 'estimate: exact but for rounding (||r|| / lambda_min, neither bounded)';
+            otherwise 'estimate: first order in the residual (||r|| / lambda_min at the state)'.
 
         Examples
         --------
@@ -175,6 +198,8 @@ class Certificate:
         >>> Certificate(0.01, 4.0, 0.0, 0.04, negative=0, zero=0, linear=False).kind
         'estimate: first order in the residual (||r|| / lambda_min at the state)'
         """
+        if self.proof is not None:
+            return self.proof.theorem
         if self.linear:
             return "estimate: exact but for rounding (||r|| / lambda_min, neither bounded)"
         return "estimate: first order in the residual (||r|| / lambda_min at the state)"
@@ -252,12 +277,39 @@ def inertia(K, zero_tol: float = 1e-12):
     return int(np.sum(d < 0)), 0, int(np.sum(d > 0)), lu
 
 
-def _reduction(net, X, free):
-    """Return (T, count): the basis of the motions certified, (free coordinates) x (reduced).
+def normal_reduction(net, X, free):
+    """Return the basis of the motions a certificate bounds, and how many film nodes it reduces.
 
     Every free coordinate, except that film nodes (elements.tangent.film_only_nodes: free, touched
     by film triangles and folds alone, unloaded) move along their vertex normals only: Appendix D's
     T area + S sum l theta, like a film's area, does not see how the mesh lies in the surface.
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        The net.
+    X : numpy.ndarray, shape (n, 3)
+        The state (m) whose vertex normals the film nodes move along.
+    free : numpy.ndarray of bool, shape (3n,)
+        The free coordinates.
+
+    Returns
+    -------
+    T : scipy.sparse.csr_matrix, shape (free.sum(), m)
+        The basis: a unit column per free coordinate, and per film node its unit normal.
+    count : int
+        The number of film nodes moving along their normals.
+
+    Examples
+    --------
+    A springs net: every free coordinate is its own column.
+
+    >>> import weingarten as wg
+    >>> from weingarten.certificate import normal_reduction
+    >>> net = wg.Net([[0, 0, 0], [1, 0, 0], [2, 0, 0]], springs=[[0, 1], [1, 2]]).fix([0, 2])
+    >>> T, count = normal_reduction(net, net.nodes, ~net.fixed.reshape(-1))
+    >>> T.shape, count
+    ((3, 3), 0)
     """
     nf = int(free.sum())
     fo = film_only_nodes(net, allow=("folds",)) if len(net.triangles) else np.zeros(0, np.int64)
@@ -322,7 +374,7 @@ def bounded_error(net, X, X_exact) -> float:
     """
     X, X_exact = np.asarray(X, float), np.asarray(X_exact, float)
     free = ~net.fixed.reshape(-1)
-    T, _ = _reduction(net, X, free)
+    T, _ = normal_reduction(net, X, free)
     return float(np.linalg.norm(T.T @ (X - X_exact).reshape(-1)[free]))
 
 
@@ -373,8 +425,11 @@ def certify(net, X, residuals=None, eigen: str = "auto") -> Certificate:
     >>> c = certify(net, X, r)
     >>> round(c.bound, 6), c.lambda_min, round(c.residual_norm, 6), c.negative, c.zero
     (0.01, 4.0, 0.04, 0, 0)
-    >>> c.note
-    'exact (a linear net); the 2 lowest eigenvalues resolved'
+    >>> c.proved, round(c.max_error, 12)  # a springs-only net, q > 0: proved, |z4 + 0.25| <= 0.01
+    (True, 0.01)
+    >>> c.note.split("; ")
+    ['exact (a linear net)', 'the 2 lowest eigenvalues resolved',
+     'proved (M-matrix and Collatz-Wielandt, rounding enclosed)']
     >>> result = wg.newton(net)
     >>> certify(net, result) is result.certificate
     True
@@ -405,7 +460,7 @@ def certify(net, X, residuals=None, eigen: str = "auto") -> Certificate:
             False,
             f"not available: no Jacobian for {', '.join(bad)}",
         )
-    T, film = _reduction(net, X, free)
+    T, film = normal_reduction(net, X, free)
     r = T.T @ rfull[free]
     rn = float(np.linalg.norm(r))
     C = Constraints(net)
@@ -431,7 +486,7 @@ def certify(net, X, residuals=None, eigen: str = "auto") -> Certificate:
         return _constrained(C, X, K, G, T, f, GF, mu, symmetric, where)
     if not symmetric:
         # no energy: no inertia to read a stability from; the error still obeys K dx = r
-        bound, low, eta, k, note = _split_bound(K, r, False, None)
+        bound, low, eta, k, note = mode_split_bound(K, r, False, None)
         return Certificate(
             bound,
             low,
@@ -446,7 +501,7 @@ def certify(net, X, residuals=None, eigen: str = "auto") -> Certificate:
     if eigen == "lobpcg" or (eigen == "auto" and K.shape[0] >= LOBPCG_FROM):
         c = _lobpcg_certificate(K, r, rn, linear, where)
         if c is not None:
-            return c
+            return _proved(net, X, c)
     try:
         neg, zero, pos, lu = inertia(K)
     except RuntimeError as exc:
@@ -465,18 +520,41 @@ def certify(net, X, residuals=None, eigen: str = "auto") -> Certificate:
             f"the stiffness has {neg} negative and {zero} zero eigenvalues{where}: not a stable "
             "equilibrium, no bound",
         )
-    bound, low, eta, k, note = _split_bound(K, r, True, lu)
-    return Certificate(
-        bound,
-        low,
-        eta,
-        rn,
-        neg,
-        zero,
-        linear,
-        ("exact (a linear net)" if linear else "first order (the stiffness at the state)")
-        + f"; {note}{where}",
+    bound, low, eta, k, note = mode_split_bound(K, r, True, lu)
+    return _proved(
+        net,
+        X,
+        Certificate(
+            bound,
+            low,
+            eta,
+            rn,
+            neg,
+            zero,
+            linear,
+            ("exact (a linear net)" if linear else "first order (the stiffness at the state)")
+            + f"; {note}{where}",
+        ),
     )
+
+
+def _proved(net, X, c: Certificate) -> Certificate:
+    """Return c with the proved bounds of a linear net where they can be proved.
+
+    The estimate's figures stay (lambda_min, the note); the bound becomes the proved one, and the
+    note says why a linear net was not proved.
+    """
+    if not c.linear:
+        return c
+    why = why_not_proved(net)
+    p = prove_linear(net, X) if why is None else None
+    if p is None:
+        why = why or "the M-matrix checks did not pass in float64 (K v > 0 not shown)"
+        c.note += f"; not proved: {why}"
+        return c
+    c.bound, c.proof = p.error_2, p
+    c.note += "; proved (M-matrix and Collatz-Wielandt, rounding enclosed)"
+    return c
 
 
 def _lobpcg_certificate(K, r, rn, linear, where):
@@ -558,8 +636,8 @@ def _lobpcg_certificate(K, r, rn, linear, where):
     )
 
 
-def _split_bound(A, b, symmetric: bool, lu):
-    """Return (bound, lambda_min, eta, k, note): ||A^-1 b||_2 bounded by the mode split.
+def mode_split_bound(A, b, symmetric: bool, lu):
+    """Return an estimate of ||A^-1 b||_2 by the split over A's modes nearest singular.
 
     The split is over the k = MODES modes of A nearest singular.  Symmetric A (definite, or a KKT
     matrix): its eigenpairs nearest 0 (shift-invert Lanczos), each |lambda| lowered by its residual
@@ -567,6 +645,41 @@ def _split_bound(A, b, symmetric: bool, lu):
     vectors v from A^T A (shift-invert by A^-1 A^-T, one LU), u = A v / sigma, sigma^2 lowered by
     the residual of A^T A.  A^-1 b = sum v_i (u_i . b) / sigma_i; the k modes exactly, the rest of b
     over the (k+1)-th value's lower bound.  lambda_min: the smallest |lambda| or sigma found.
+    It is an estimate: the eigenpairs are floating-point approximations, and the modes beyond the
+    (k+1)-th are assumed no nearer singular than it (Lanczos converges to the extreme ones).
+
+    Parameters
+    ----------
+    A : scipy.sparse matrix, shape (m, m)
+        The matrix (a stiffness in N/m, or a KKT matrix).
+    b : numpy.ndarray, shape (m,)
+        The right-hand side (N).
+    symmetric : bool
+        Whether A is symmetric (eigenpairs) or not (singular triplets).
+    lu : scipy.sparse.linalg.SuperLU or None
+        A factorisation of A to reuse, or None to make one.
+
+    Returns
+    -------
+    bound : float
+        The estimate of ||A^-1 b||_2 (m); inf when the smallest mode is not resolved from 0.
+    lambda_min : float
+        The smallest |eigenvalue| or singular value found (N/m).
+    eta : float
+        Its residual (N/m).
+    k : int
+        The number of modes split off exactly.
+    note : str
+        What was resolved.
+
+    Examples
+    --------
+    >>> import numpy as np, scipy.sparse as sps
+    >>> from weingarten.certificate import mode_split_bound
+    >>> A = sps.diags([1.0, 2.0, 4.0]).tocsc()
+    >>> bound, lam, eta, k, note = mode_split_bound(A, np.array([1.0, 2.0, 4.0]), True, None)
+    >>> round(bound, 12), lam, k  # A^-1 b = (1, 1, 1)
+    (1.732050807569, 1.0, 2)
     """
     m = A.shape[0]
     k = min(MODES, m - 1)
@@ -645,9 +758,9 @@ def _constrained(C, X, K, G, T, f, GF, mu, symmetric, where):
         [[K, G^T], [G, 0]] [dx; -dmu] = [R; -c]      (R = f + G^T mu, least-squares mu;
                                                       c the constraints' values)
 
-    whose solution bounds ||dx||_2 <= ||(dx, dmu)||_2 by the mode split (:func:`_split_bound`); G's
-    rows scaled to the stiffness (the constraints in units of force, the multipliers' steps in
-    metres), which changes dmu's units but not dx.
+    whose solution bounds ||dx||_2 <= ||(dx, dmu)||_2 by the mode split
+    (:func:`mode_split_bound`); G's rows scaled to the stiffness (the constraints in units of
+    force, the multipliers' steps in metres), which changes dmu's units but not dx.
     """
     nan = float("nan")
     names = ", ".join(g.NAME for g in C.groups)
@@ -677,7 +790,7 @@ def _constrained(C, X, K, G, T, f, GF, mu, symmetric, where):
             )
     S = sps.bmat([[K, Gs.T], [Gs, None]], format="csc")
     try:
-        bound, low, eta, k, note = _split_bound(S, b, symmetric, None)
+        bound, low, eta, k, note = mode_split_bound(S, b, symmetric, None)
     except RuntimeError as exc:
         return Certificate(
             nan,

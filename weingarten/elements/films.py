@@ -278,8 +278,9 @@ def triangle_stiffness(x, ti, tj, tk, T, w, p, kd):
     is the geometric stiffness of the isotropic stress (sqrt(3)|T| on an equilateral triangle,
     growing as the triangle flattens), the second that of a follower pressure, the third that of the
     own-weight stress law dT/dz = w.  It bounds the largest eigenvalue of the triangle's exact
-    Jacobian (measured sup 1.001 of it, on needles: tests/test_elements.py), half the leapfrog limit
-    of 2; it is not a Gershgorin row sum, which it exceeds 1.5 times on an equilateral triangle.
+    Jacobian (measured sup 1.001 of it, on needles: tests/elements/test_base.py), half the
+    leapfrog limit of 2; it is not a Gershgorin row sum, which it exceeds 1.5 times on an
+    equilateral triangle.
 
     Parameters
     ----------

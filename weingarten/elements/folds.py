@@ -239,7 +239,7 @@ def fold_angle_gradient(X, folds):
     along the edge changes no plane, so their gradients are perpendicular to e, and the angle's
     invariance under translations and rotations gives them: grad_i = (e x r)/|e|^2, r = -(x_k - x_j)
     x grad_k - (x_l - x_j) x grad_l, grad_j = -(grad_i + grad_k + grad_l).  Held to central
-    differences of fold_angle_ref in tests/test_design.py.
+    differences of fold_angle_ref in tests/design/test_design.py.
 
     Parameters
     ----------

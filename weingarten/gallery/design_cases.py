@@ -499,10 +499,20 @@ def skew_rim_height(P):
     return 0.1 * x - 0.15 * y * y + 0.1 * x * y
 
 
-LW_T, LW_S, LW_P = 1.0, 0.1, 0.8  # the weingarten-patch scene's defaults (N/m, N, N/m^2)
+LINEAR_WEINGARTEN_T, LINEAR_WEINGARTEN_S, LINEAR_WEINGARTEN_P = (
+    1.0,
+    0.1,
+    0.8,
+)  # the weingarten-patch scene's defaults (N/m, N, N/m^2)
 
 
-def lw_patch(rings: int, boundary: str = "cap", T=LW_T, S=LW_S, p=LW_P):
+def linear_weingarten_patch(
+    rings: int,
+    boundary: str = "cap",
+    T=LINEAR_WEINGARTEN_T,
+    S=LINEAR_WEINGARTEN_S,
+    p=LINEAR_WEINGARTEN_P,
+):
     """Return the linear Weingarten patch (Appendix D): a disk of triangles, folds and pressure.
 
     A disk of radius 1 m (before any mapping) with triangles of stress T and pressure p, folds of
@@ -521,11 +531,11 @@ def lw_patch(rings: int, boundary: str = "cap", T=LW_T, S=LW_S, p=LW_P):
         :func:`~weingarten.gallery.nets.disk_film`).
     boundary : {"cap", "skew"}, default "cap"
         The rim and start.
-    T : float, default LW_T (1 N/m)
+    T : float, default LINEAR_WEINGARTEN_T (1 N/m)
         The triangles' isotropic stress (N/m).
-    S : float, default LW_S (0.1 N)
+    S : float, default LINEAR_WEINGARTEN_S (0.1 N)
         The folds' tension (N).
-    p : float, default LW_P (0.8 N/m^2)
+    p : float, default LINEAR_WEINGARTEN_P (0.8 N/m^2)
         The pressure (N/m^2).
 
     Returns
@@ -545,18 +555,18 @@ def lw_patch(rings: int, boundary: str = "cap", T=LW_T, S=LW_S, p=LW_P):
     Examples
     --------
     >>> import numpy as np
-    >>> from weingarten.gallery.design_cases import lw_patch
-    >>> net, mesh, exact = lw_patch(2)
+    >>> from weingarten.gallery.design_cases import linear_weingarten_patch
+    >>> net, mesh, exact = linear_weingarten_patch(2)
     >>> net.n_nodes, len(net.folds), float(net.fold_S[0])
     (19, 30, 0.1)
     >>> free = mesh.interior()
     >>> bool(np.allclose(net.nodes[free, 2], exact[free] / 2))
     True
-    >>> lw_patch(2, "skew")[2] is None
+    >>> linear_weingarten_patch(2, "skew")[2] is None
     True
     """
     if boundary not in ("cap", "skew"):
-        raise ValueError(f"lw_patch: boundary is 'cap' or 'skew', not {boundary!r}")
+        raise ValueError(f"linear_weingarten_patch: boundary is 'cap' or 'skew', not {boundary!r}")
     exact = None
     if boundary == "cap":
         m = equilateral_disk(rings, 1.0)
@@ -578,19 +588,24 @@ def lw_patch(rings: int, boundary: str = "cap", T=LW_T, S=LW_S, p=LW_P):
     return net, m, exact
 
 
-def lw_study(
-    rings=(4, 8, 16), boundaries=("cap", "skew"), T=LW_T, S=LW_S, p=LW_P, tol=1e-11
+def linear_weingarten_study(
+    rings=(4, 8, 16),
+    boundaries=("cap", "skew"),
+    T=LINEAR_WEINGARTEN_T,
+    S=LINEAR_WEINGARTEN_S,
+    p=LINEAR_WEINGARTEN_P,
+    tol=1e-11,
 ) -> list[dict]:
     """Compare the two ways of Appendix D's form-finding on each patch and grid.
 
     The two: the fold-element relaxation (triangles T, folds S, pressure p) and
-    :func:`~weingarten.design.linear_weingarten.form_find_linear_weingarten` (the residual of 2TH +
-    2SK + p
-    minimised over the heights), both from :func:`lw_patch`'s start.  The relaxed nodes slide
-    along the surface, so the optimised surface is interpolated (Clough-Tocher) at their plan
-    positions for the height difference; both shapes' interior residual is measured the same
-    independent way (2-ring quadric fits, :func:`weingarten.measure.curvature`, the scene's
-    check) away from the nodes within 2 edges of the rim.
+    :func:`~weingarten.design.linear_weingarten.form_find_linear_weingarten` (the residual of
+    2TH + 2SK + p minimised over the heights), both from :func:`linear_weingarten_patch`'s start.
+    The relaxed nodes slide along the surface, so the optimised surface is interpolated
+    (Clough-Tocher) at their plan positions for the height difference; both shapes' interior
+    residual is measured the same independent way (2-ring quadric fits,
+    :func:`weingarten.measure.curvature`, the scene's check) away from the nodes within 2 edges
+    of the rim.
 
     Where the relaxation with the nodes' full force balance does not converge (on the skew patch it
     stalls: off a symmetric layout the nodes drift along the surface, whose triangles of isotropic
@@ -601,15 +616,15 @@ def lw_study(
     Parameters
     ----------
     rings : sequence of int, default (4, 8, 16)
-        The disks' rings (:func:`lw_patch`); enough for nodes more than 2 edges from the rim,
-        where the residuals are measured (3 or more).
+        The disks' rings (:func:`linear_weingarten_patch`); enough for nodes more than 2 edges
+        from the rim, where the residuals are measured (3 or more).
     boundaries : sequence of str, default ("cap", "skew")
-        The patches (:func:`lw_patch`).
-    T : float, default LW_T (1 N/m)
+        The patches (:func:`linear_weingarten_patch`).
+    T : float, default LINEAR_WEINGARTEN_T (1 N/m)
         The triangles' isotropic stress (N/m).
-    S : float, default LW_S (0.1 N)
+    S : float, default LINEAR_WEINGARTEN_S (0.1 N)
         The folds' tension (N).
-    p : float, default LW_P (0.8 N/m^2)
+    p : float, default LINEAR_WEINGARTEN_P (0.8 N/m^2)
         The pressure (N/m^2).
     tol : float, default 1e-11
         The relaxation's tolerance.
@@ -633,8 +648,8 @@ def lw_study(
 
     Examples
     --------
-    >>> from weingarten.gallery.design_cases import lw_study
-    >>> row = lw_study(rings=(3,), boundaries=("cap",), tol=1e-8)[0]
+    >>> from weingarten.gallery.design_cases import linear_weingarten_study
+    >>> row = linear_weingarten_study(rings=(3,), boundaries=("cap",), tol=1e-8)[0]
     >>> row["nodes"], row["relax_regularised"], row["difference"] < 1e-3
     (37, False, True)
     >>> row["relax_error"] < 1e-3, row["lw_error"] < 1e-3
@@ -645,7 +660,7 @@ def lw_study(
     rows = []
     for b in boundaries:
         for r in rings:
-            net, m, exact = lw_patch(r, b, T, S, p)
+            net, m, exact = linear_weingarten_patch(r, b, T, S, p)
             start = net.nodes.copy()
             t0 = time.perf_counter()
             rel = relax(net, tol=tol)
@@ -660,7 +675,8 @@ def lw_study(
                 t_relax = time.perf_counter() - t0
                 if not rel.converged:
                     raise RuntimeError(
-                        f"lw_study: the fold relaxation of the {b} patch at {r} rings: {rel.reason}"
+                        f"linear_weingarten_study: the fold relaxation of the {b} patch at {r} "
+                        f"rings: {rel.reason}"
                     )
             opt = form_find_linear_weingarten(start, m.triangles, m.boundary, T, S, p)
             Xr, Xo = rel.nodes, opt.nodes
@@ -696,7 +712,7 @@ def lw_study(
     return rows
 
 
-def lw_sphere_study(
+def linear_weingarten_sphere_study(
     subdivisions=(1, 2, 3, 4),
     relax_up_to: int = 2,
     T: float = 1.0,
@@ -738,8 +754,8 @@ def lw_sphere_study(
 
     Examples
     --------
-    >>> from weingarten.gallery.design_cases import lw_sphere_study
-    >>> row = lw_sphere_study(subdivisions=(1,), relax_up_to=0)[0]
+    >>> from weingarten.gallery.design_cases import linear_weingarten_sphere_study
+    >>> row = linear_weingarten_sphere_study(subdivisions=(1,), relax_up_to=0)[0]
     >>> row["nodes"], round(row["lw_pressure"], 3), round(row["lw_error"], 3)
     (42, 1.982, 0.089)
     """

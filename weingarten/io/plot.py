@@ -33,11 +33,40 @@ def _shade(X, tri):
     return 0.45 + 0.55 * np.abs(n @ (_LIGHT / np.linalg.norm(_LIGHT)))
 
 
-def _face_values(field, n_nodes, tri, on=None):
+def per_face(field, n_nodes, tri, on=None):
     """Return a per-face array from a per-face or per-node field.
 
     Node values are averaged over each face, NaN ignored; ``on`` ('node' or 'cell') settles a
     field whose length is both the nodes' and the faces'.
+
+    Parameters
+    ----------
+    field : array_like, shape (n_nodes,) or (len(tri),), or None
+        The field's values.
+    n_nodes : int
+        The number of nodes.
+    tri : numpy.ndarray of int, shape (t, 3)
+        The faces.
+    on : {'node', 'cell'} or None
+        Where the values sit, when their number is both the nodes' and the faces'.
+
+    Returns
+    -------
+    numpy.ndarray, shape (t,), or None
+        One value per face (NaN where all its nodes' values are), or None for no field.
+
+    Raises
+    ------
+    ValueError
+        When the field has neither a value per node nor one per face.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.io.plot import per_face
+    >>> tri = np.array([[0, 1, 2], [1, 3, 2]])
+    >>> per_face([0.0, 3.0, 6.0, np.nan], 4, tri).tolist()
+    [3.0, 4.5]
     """
     if field is None:
         return None
@@ -305,7 +334,7 @@ def picture(
 
         cmap = ListedColormap(0.72 * cmap(np.linspace(0, 1, 256))[:, :3] + 0.28)
     vals = (
-        _face_values(field, len(X), tri, field_on)
+        per_face(field, len(X), tri, field_on)
         if tri is not None
         else (None if field is None else np.asarray(field, float))
     )

@@ -692,7 +692,7 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
                 "",
                 f"{st['scene']}: no theoretical order (the cable frame's fixed corners limit it: "
                 f"{_fmt(st['observed'], '.2f')} measured here); the exact Enneper frame of the "
-                "same scene converges at 2 (tests/test_scenes.py).",
+                "same scene converges at 2 (tests/scenes/test_scenes.py).",
             ]
     out += [
         "",
@@ -1031,12 +1031,17 @@ def design_study(figdir, quick: bool) -> dict:
             )
         )
         alignments[case] = alignment
-    lw_patch = cases.lw_study((4, 8) if quick else (4, 8, 16))
-    lw_sphere = cases.lw_sphere_study((1, 2, 3) if quick else (1, 2, 3, 4, 5))
+    linear_weingarten_patch = cases.linear_weingarten_study((4, 8) if quick else (4, 8, 16))
+    lw_sphere = cases.linear_weingarten_sphere_study((1, 2, 3) if quick else (1, 2, 3, 4, 5))
     lw_png, lw_fits = figures.lw_convergence(
-        lw_patch, lw_sphere, figdir / "design-linear-weingarten.png"
+        linear_weingarten_patch, lw_sphere, figdir / "design-linear-weingarten.png"
     )
-    lw = {"patch": lw_patch, "sphere": lw_sphere, "png": str(lw_png), "fits": lw_fits}
+    lw = {
+        "patch": linear_weingarten_patch,
+        "sphere": lw_sphere,
+        "png": str(lw_png),
+        "fits": lw_fits,
+    }
     return {
         "alignment": alignments["hanging-shell"],
         "alignment_saddle": alignments["saddle"],

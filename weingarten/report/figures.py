@@ -652,9 +652,10 @@ def angle_histogram(before: dict, after: dict, path) -> Path:
 def lw_convergence(patch: list[dict], sphere: list[dict], path) -> tuple[Path, dict]:
     """Plot Appendix D's form-finding two ways: errors against the grid spacing h, log-log.
 
-    From weingarten.gallery.design_cases.lw_study and lw_sphere_study, with fitted slopes: the cap's
-    distance to its sphere (optimised and relaxed), the difference between the two (cap and skew
-    patch) and the sphere's pressure error (optimised and relaxed).  A series with fewer than two
+    From weingarten.gallery.design_cases.linear_weingarten_study and
+    linear_weingarten_sphere_study, with fitted slopes: the cap's distance to its sphere
+    (optimised and relaxed), the difference between the two (cap and skew patch) and the sphere's
+    pressure error (optimised and relaxed).  A series with fewer than two
     positive errors is left out.
 
     Parameters

@@ -248,7 +248,7 @@ def check(setup, result, p):
     exact = "exact" in d
     # limits: second order for the exact Enneper frame (the estimators' own error); for the cable
     # frame a fixed 5 % / 10 % / 3 degrees at any n: there the errors fall slowly (observed orders
-    # 0.4-0.9 from n = 21 to 81, see tests/test_scenes.py), presumably polluted by the fixed
+    # 0.4-0.9 from n = 21 to 81, see tests/scenes/test_scenes.py), presumably polluted by the fixed
     # corners' singularities
     lim = (lambda k: k * h * h) if exact else (lambda k: {0.3: 0.05, 2.0: 0.1, 60.0: 3.0}[k])
     checks = []

@@ -14,9 +14,9 @@ torsion tau_g = b_12 / sqrt(a_11 a_22) vanishes.  Neither needs the surface to b
 
 Oracles: the exact discrete equilibrium by a direct sparse solve with the plane constraints (linear:
 ``weingarten.direct.solve_linear``), the 90-degree meeting angle and tau_g -> 0 on the walls (both
-first order under refinement, tests/test_scenes.py), and, as a control, tau_g clearly non-zero a
-quarter of the way across (the coordinate lines are not principal everywhere, so the small value on
-the walls is the theorem's and not the net's).
+first order under refinement, tests/scenes/test_scenes.py), and, as a control, tau_g clearly
+non-zero a quarter of the way across (the coordinate lines are not principal everywhere, so the
+small value on the walls is the theorem's and not the net's).
 
 Why not Figure 16 itself: the paper gives no geometry, and a net of zero-length springs held only by
 sliding planes has a convex quadratic energy on an affine set whose minimiser is flat or collapsed

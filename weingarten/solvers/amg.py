@@ -656,10 +656,29 @@ class Hierarchy:
         return [lv.A.shape[0] for lv in self.levels]
 
 
-def _csr(A):
+def as_csr(A):
     """Return A as CSR with sorted, contiguous arrays: float64 values, int32 indices where they fit.
 
-    The indices are int32 where nnz < 2^31 (else int64).
+    The indices are int32 where nnz < 2^31 (else int64): the arrays the kernels take.
+
+    Parameters
+    ----------
+    A : scipy.sparse matrix or numpy.ndarray, shape (n, m)
+        The matrix.
+
+    Returns
+    -------
+    scipy.sparse.csr_matrix
+        A with its arrays shared when they already are so, else copied.
+
+    Examples
+    --------
+    >>> import numpy as np, scipy.sparse as sps
+    >>> from weingarten.solvers.amg import as_csr
+    >>> A = as_csr(sps.coo_matrix(np.array([[2.0, -1.0], [-1.0, 2.0]])))
+    >>> B = as_csr(A)
+    >>> A.indices.dtype, A.data.dtype, np.shares_memory(B.data, A.data)  # already so
+    (dtype('int32'), dtype('float64'), True)
     """
     A = sps.csr_matrix(A)
     A.sort_indices()
@@ -752,7 +771,7 @@ def hierarchy(A, theta: float = THETA, max_coarse: int = MAX_COARSE) -> Hierarch
     ValueError: amg.hierarchy: row 1 has diagonal 0.0 <= 0 (not positive definite)
     """
     t0 = time.perf_counter()
-    A = _csr(A)
+    A = as_csr(A)
     if A.shape[0] != A.shape[1]:
         raise ValueError(f"amg.hierarchy: A must be square, got {A.shape}")
     levels = []
@@ -788,10 +807,10 @@ def hierarchy(A, theta: float = THETA, max_coarse: int = MAX_COARSE) -> Hierarch
         rho = _spectral_radius(A, d)
         AT = (A @ T).tocsr()
         AT.data *= np.repeat((4.0 / 3.0 / rho) / d, np.diff(AT.indptr))  # omega D^-1 A T, by rows
-        P = _csr(T - AT)
+        P = as_csr(T - AT)
         del T, AT  # (the setup's peak memory)
-        lv.P, lv.R = P, _csr(P.T)
-        A = _csr(lv.R @ (A @ P))
+        lv.P, lv.R = P, as_csr(P.T)
+        A = as_csr(lv.R @ (A @ P))
     last = levels[-1].A
     if last.shape[0] <= 4 * max_coarse:
         factor = sla.cho_factor(last.toarray())
@@ -869,6 +888,10 @@ def vcycle(h: Hierarchy, B: np.ndarray, out: np.ndarray) -> np.ndarray:
 @dataclass
 class Solution:
     """The solution of :func:`solve`: X, iterations, residual, the hierarchy's figures and times.
+
+    This is a matrix's solution, not a net's: :func:`solve` is linear algebra (A x = b, as
+    pyamg's and scipy's Krylov methods are) below the solvers of nets, which all return
+    :class:`weingarten.Result` (:func:`weingarten.solve_multilevel` wraps this one).
 
     The dataclass's fields are the arguments of its constructor, in the order listed.
 

@@ -32,7 +32,7 @@ import time
 import numpy as np
 import scipy.sparse as sps
 
-from weingarten.elements.slides import BY_CODE
+from weingarten.elements.base import ConstraintGroup
 from weingarten.elements.springs import laplacian as _laplacian
 from weingarten.net import Net
 from weingarten.result import Result
@@ -237,8 +237,9 @@ def solve_linear(net: Net, *, backend: str = "auto", tol: float = 1e-10) -> Resu
         raise ValueError(f"solve_linear: {'; '.join(why)} (use relax or newton)")
     net.validate()
     t0 = time.perf_counter()
-    if len(net.slide_nodes):
-        X, used = _solve_sliding(net, backend)
+    planes = _node_planes(net)
+    if planes:
+        X, used = _solve_sliding(net, planes, backend)
         return _result(net, X, tol, t0, used, 1)
     Lp = laplacian(net).tocsc()
     X = net.nodes.copy()
@@ -281,13 +282,36 @@ def _plane_basis(normals, point_offsets, x_start):
     return x0, vt[rank:]
 
 
-def _solve_sliding(net: Net, backend: str = "auto"):
-    n = net.n_nodes
+def _node_planes(net: Net) -> dict:
+    """Return the planes the net's linear constraint rows hold its nodes on, by node.
+
+    Each row of a constraint group (linear here: a plane or a line slide) acts on one node i:
+    g . x_i = g . x_i(start) - c(start), stored as (gx, gy, gz, d).  A ValueError names a row
+    that couples nodes (the direct solve's reduction is node by node).
+    """
     planes = {}
-    for i, code, prm in zip(net.slide_nodes, net.slide_kind, net.slide_params):
-        c, N, _ = BY_CODE[int(code)].constraints(net.nodes[i], prm)  # linear rows N x = N x_i - c
-        for row, cv in zip(N, c):
-            planes.setdefault(int(i), []).append(np.array([*row, row @ net.nodes[i] - cv]))
+    for g in net.active_groups():
+        if not isinstance(g, ConstraintGroup):
+            continue
+        c = g.constraint_values(net.nodes)
+        C = sps.csr_matrix(g.constraint_gradient(net.nodes))
+        for k in range(C.shape[0]):
+            cols = C.indices[C.indptr[k] : C.indptr[k + 1]]
+            nodes = np.unique(cols // 3)
+            if len(nodes) != 1:
+                raise ValueError(
+                    f"solve_linear: row {k} of the {g.NAME} constraints couples nodes "
+                    f"{nodes.tolist()}; the direct solve holds each node on its own planes"
+                )
+            i = int(nodes[0])
+            row = np.zeros(3)
+            row[cols % 3] = C.data[C.indptr[k] : C.indptr[k + 1]]
+            planes.setdefault(i, []).append(np.array([*row, row @ net.nodes[i] - c[k]]))
+    return planes
+
+
+def _solve_sliding(net: Net, planes: dict, backend: str = "auto"):
+    n = net.n_nodes
     x0 = net.nodes.copy()
     # unconstrained nodes keep their three coordinates; only held or sliding nodes need a basis of
     # their own

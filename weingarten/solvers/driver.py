@@ -13,7 +13,7 @@ The driver (``run``) is dynamic relaxation with kinetic damping (Barnes): leapfr
 dt = 1 with fictitious masses m_i = (dt^2/2) K_i safety from a bound K_i of the stiffness at node i
 (the elements' sum: half a spring's Gershgorin row sum, a triangle's eigenvalue bound), so that
 dt^2 lambda_max(M^-1 K) <= 4 / safety (held against the exact Jacobians in
-tests/test_elements.py); when the kinetic energy falls, the peak is estimated at
+tests/elements/test_base.py); when the kinetic energy falls, the peak is estimated at
 x* = x - 1.5 dt v + dt^2 f/(2m) (Barnes), the velocities are zeroed and the masses recomputed.
 With ``kinetic = False`` it is viscous damping v <- (1 - c) v + dt f/m.
 

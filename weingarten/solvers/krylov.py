@@ -50,11 +50,29 @@ from weingarten.solvers.driver import driver
 from weingarten.system import Constraints, result_of_state
 
 
-def _preconditioner_laplacian(net: Net) -> sps.csr_matrix:
+def preconditioner_laplacian(net: Net) -> sps.csr_matrix:
     """Return the preconditioner's L (n x n): the groups' shares as one weighted graph Laplacian.
 
     The shares are :meth:`~weingarten.elements.base.Group.laplacian_weights`: springs by |q|, film
     triangles' edges by the films' mean |T|, cables by |T|/L.
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        The net.
+
+    Returns
+    -------
+    scipy.sparse.csr_matrix, shape (n, n)
+        The Laplacian (N/m).
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> from weingarten.solvers.krylov import preconditioner_laplacian
+    >>> net = wg.Net([[0, 0, 0], [1, 0, 0], [2, 0, 0]], springs=[[0, 1], [1, 2]], q=[1.0, -2.0])
+    >>> preconditioner_laplacian(net).toarray().tolist()
+    [[1.0, -1.0, 0.0], [-1.0, 3.0, -2.0], [0.0, -2.0, 2.0]]
     """
     parts = [
         w
@@ -171,7 +189,7 @@ def newton_krylov(
         f[held] = 0.0
         return f
 
-    L = _preconditioner_laplacian(net)
+    L = preconditioner_laplacian(net)
     A = L[free_nodes][:, free_nodes].tocsr()
     if np.any(A.diagonal() <= 0):
         i = int(free_nodes[np.flatnonzero(A.diagonal() <= 0)[0]])

@@ -34,7 +34,7 @@ from weingarten.elements.base import ConstraintGroup
 from weingarten.net import Net
 from weingarten.result import Result
 from weingarten.solvers import amg
-from weingarten.solvers.direct import coordinate_groups, is_linear, laplacian
+from weingarten.solvers.direct import coordinate_groups, is_linear, laplacian, stiffness
 from weingarten.system import evaluate
 
 
@@ -133,10 +133,12 @@ def solve_multilevel(
     if not tol > 0:
         raise ValueError(f"solve_multilevel: tol must be positive, got {tol}")
     net.validate()
-    if np.any(net.q <= 0):
-        e = int(np.flatnonzero(net.q <= 0)[0])
+    edges, weights = stiffness(net)
+    if np.any(weights <= 0):
+        e = int(np.flatnonzero(weights <= 0)[0])
         raise ValueError(
-            f"solve_multilevel: spring {e} has q = {net.q[e]} <= 0; conjugate gradients need a "
+            f"solve_multilevel: edge {e} (nodes {edges[e].tolist()}) has tension "
+            f"coefficient q = {weights[e]} <= 0 (N/m); conjugate gradients need a "
             "positive definite stiffness (use solve_linear for struts)"
         )
     t0 = time.perf_counter()

@@ -459,7 +459,7 @@ class Monitor:
                 self.progress_it = (
                     c.start + (c.last_outer + 1 if c.outer else 0) + int(np.argmin(seg))
                 )
-        self._blocks(c, rel)
+        self.fold_blocks(c, rel)
         stop = self._constraints_not_approaching()
         if stop is None and c.end - self.progress_it > self.window:
             stop = self._stall(c)
@@ -470,11 +470,30 @@ class Monitor:
             self.summaries.popleft()
         return stop, new_best
 
-    def _blocks(self, c: Chunk, rel):
+    def fold_blocks(self, c: Chunk, rel):
         """Fold this chunk's iterations into fixed blocks of ``policy.block`` iterations.
 
         The blocks (whatever the chunk size) are the points of the trend and of the oscillation
-        test.
+        test.  Each full block is appended to ``summaries`` as (its last iteration, log10 of its
+        largest residual, its smallest, its largest, the largest kinetic energy, the resets in it);
+        a part-filled block waits in ``pending``.
+
+        Parameters
+        ----------
+        c : Chunk
+            The chunk's record.
+        rel : numpy.ndarray, shape (c.done,)
+            Its relative residual per iteration.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from weingarten.solvers.stopping import Chunk, Monitor, StopPolicy
+        >>> mon = Monitor(StopPolicy(block=4), 1000, 1e-10, 10**6, True, 1.0)
+        >>> r = 10.0 ** -np.arange(6.0)
+        >>> mon.fold_blocks(Chunk(0, 6, 0, r, np.ones(6), 0, 0, -1, 1, 1, 0, 1, r[-1]), r)
+        >>> [(int(e), float(lg)) for e, lg, *_ in mon.summaries], int(mon.pending[0])
+        ([(4, 0.0)], 2)
         """
         b = self.policy.block
         ke = c.hist_ke[: c.done]

@@ -14,12 +14,11 @@ import numpy as np
 import pytest
 
 import weingarten as wg
+from tests.nets import icosphere
 from weingarten.elements import GROUPS
 from weingarten.elements.base import ConstraintGroup, ProjectionGroup
 from weingarten.elements.folds import folds_from_triangles
 from weingarten.solvers.driver import driver, pack
-
-from .nets import icosphere
 
 RNG = np.random.default_rng(2026)
 
@@ -131,11 +130,12 @@ def test_every_group_has_an_example():
 def _groups(forces_only=False):
     """The examples as test parameters; forces_only: the groups with forces of their own (a
     constraint's force is its multiplier's, and its projection kernels are held to their references
-    in test_kernels_more)."""
+    in test_elements_kernels_constraints)."""
     out = []
     for name in GROUPS:
         if issubclass(GROUPS[name], ProjectionGroup) and not forces_only == "json":
-            # no forces or Jacobian of its own: test_kernels_more holds it to its reference
+            # no forces or Jacobian of its own: test_elements_kernels_constraints holds it to its
+            # reference
             continue
         if not (forces_only is True and issubclass(GROUPS[name], ConstraintGroup)):
             out.append(pytest.param(name, EXAMPLES[name], id=name))

@@ -9,10 +9,9 @@ import numpy as np
 import pytest
 
 import weingarten as wg
+from tests.nets import delaunay, disk_film, grid, ring
 from weingarten.measure import quad_cell_stress
 from weingarten.solvers.driver import source
-
-from .nets import delaunay, disk_film, grid, ring
 
 
 def size(net):
@@ -128,7 +127,7 @@ def test_springs_only_scene_compiles_no_triangle_code(tmp_path):
         "films.triangle_max_force)), 'triangle kernels were compiled'\nfrom weingarten import "
         "closed_forms as cf\nassert cf.triangle_area_gradient.signatures == [], 'triangle gradient "
         "was compiled'\nprint('ok', "
-        "r.features)\n".format(str(__import__("pathlib").Path(__file__).parent))
+        "r.features)\n".format(str(__import__("pathlib").Path(__file__).parents[1]))
     )
     p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert p.returncode == 0 and "ok ('springs',)" in p.stdout, p.stdout + p.stderr
@@ -191,7 +190,7 @@ def test_nonlinear_nets_match_newton(kw):
 def test_divergence_stops_with_the_last_finite_state():
     """A closed film under a pressure larger than its tension can hold (p = 4 > 2T/R = 2) inflates
     without bound."""
-    from .nets import icosphere
+    from tests.nets import icosphere
 
     X, F = icosphere(1)
     net = wg.Net(nodes=X, triangles=F, triangle_stress=1.0, triangle_pressure=4.0).fix(0)
@@ -203,9 +202,9 @@ def test_divergence_stops_with_the_last_finite_state():
 
 def test_stall_stops_with_a_reason():
     """An inflated pure soap-film bubble at prescribed volume whose mesh degenerates (see
-    test_constraints) when every node keeps its full force balance (film_tangent='off': the
-    regularised film converges, test_film_tangent)."""
-    from .nets import degenerating_bubble
+    test_elements_constraints) when every node keeps its full force balance (film_tangent='off': the
+    regularised film converges, tests/elements/test_tangent.py)."""
+    from tests.nets import degenerating_bubble
 
     net = degenerating_bubble()
     r = wg.relax(net, tol=1e-10, stall_window=3000, film_tangent="off")

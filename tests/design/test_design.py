@@ -10,7 +10,7 @@ import pytest
 
 import weingarten as wg
 from tests.nets import grid
-from tests.test_newton import NETS, _grid
+from tests.solvers.test_newton import NETS, _grid
 from weingarten import closed_forms as cf
 from weingarten.design import Equilibrium, Mechanism, optimise, solve
 from weingarten.design import goals as G

@@ -1,7 +1,7 @@
 """The report pages (weingarten.report.pages: Markdown to HTML with MathML), the pictures' units and
 scale (weingarten.io.plot, weingarten.fields), the plots' ticks (weingarten.report.figures) and the
 residual progress bar (weingarten.progress).  The rendered pages are checked in headless Chromium in
-tests/test_report.py."""
+tests/report/test_report.py."""
 
 import io
 import re
@@ -165,7 +165,7 @@ def test_picture_has_scale_units_and_an_exaggerated_view_when_shallow(tmp_path, 
     assert (
         plot.exaggeration(_shallow_square(rise=1.0)[0]) == 1.0
     )  # 1 m rise over 2 m: true scale is enough
-    faces = plot._face_values(X[:, 2], len(X), tri)
+    faces = plot.per_face(X[:, 2], len(X), tri)
     assert np.allclose(faces, X[tri, 2].mean(axis=1))
     [png] = plot.picture(
         tmp_path / "p.png",

@@ -66,7 +66,7 @@ def test_the_automatic_choice():
 def test_refusals():
     with pytest.raises(ValueError, match="method must be one of"):
         wg.relax(grid(5)[0], method="cg")
-    from tests.test_newton import NETS
+    from tests.solvers.test_newton import NETS
     from weingarten.system import evaluate
 
     with pytest.raises(ValueError, match="constraints"):
@@ -109,7 +109,7 @@ def test_newton_krylov_reaches_the_relaxation_s_equilibrium(case):
 
 
 def test_newton_krylov_refusals_and_the_automatic_choice():
-    from tests.test_newton import NETS
+    from tests.solvers.test_newton import NETS
     from weingarten.solvers.krylov import newton_krylov
 
     with pytest.raises(ValueError, match="constraint group bars"):
@@ -130,14 +130,14 @@ def test_the_preconditioner_is_the_net_s_laplacian():
     """For springs alone it is the q-weighted Laplacian solve_linear factorises (to rounding); a
     film's edges add their mean |T|; the rows sum to zero."""
     from weingarten.solvers.direct import laplacian
-    from weingarten.solvers.krylov import _preconditioner_laplacian
+    from weingarten.solvers.krylov import preconditioner_laplacian
 
     net = delaunay(500, q_decades=3)[0]
     assert (
-        abs(_preconditioner_laplacian(net) - laplacian(net)).max()
+        abs(preconditioner_laplacian(net) - laplacian(net)).max()
         < 1e-12 * abs(laplacian(net)).max()
     )
-    L = _preconditioner_laplacian(_film_with_cables())
+    L = preconditioner_laplacian(_film_with_cables())
     assert np.abs(np.asarray(L.sum(axis=1)).ravel()).max() < 1e-12 and (L.diagonal() > 0).all()
 
 
@@ -157,7 +157,7 @@ def test_the_automatic_choice_falls_back_and_knows_its_limits(monkeypatch):
     reaches it."""
     import importlib
 
-    from tests.test_newton import NETS
+    from tests.solvers.test_newton import NETS
 
     rx = importlib.import_module(
         "weingarten.solvers.relax"

@@ -12,7 +12,7 @@ import pytest
 from weingarten.report import assemble as report
 from weingarten.report import sweeps
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 pytestmark = pytest.mark.xdist_group(
     "report"
 )  # one worker builds the report once for every test here

@@ -9,9 +9,8 @@ import scipy.sparse as sps
 from scipy.sparse.linalg import spsolve
 
 import weingarten as wg
+from tests.solvers.test_newton import space_truss
 from weingarten.elements import elastic_bars as eb
-
-from .test_newton import space_truss
 
 
 def two_bar_truss(a, h0, EA, P):

@@ -130,7 +130,7 @@ def test_selections():
 
 
 def test_pressure_on_inconsistent_triangles_is_refused_and_orient_mends_it():
-    from .nets import irregular_disk
+    from tests.nets import irregular_disk
 
     X, T, rim = irregular_disk(4)
     T2 = T.copy()
@@ -183,10 +183,9 @@ def test_net_json_refuses_unknown_keys_and_newer_versions(d, message):
 
 def test_every_group_json_key_is_declared():
     """A key a group writes must be one the reader accepts (else a round trip would be refused)."""
+    from tests.elements.test_base import EXAMPLES
     from weingarten.elements import GROUPS
     from weingarten.net import JSON_KEYS
-
-    from .test_elements import EXAMPLES
 
     for name, make in EXAMPLES.items():
         d = make().groups[name].to_json()

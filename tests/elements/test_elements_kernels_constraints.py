@@ -4,12 +4,11 @@ degenerate)."""
 import numpy as np
 import pytest
 
+from tests.nets import icosphere
 from weingarten.elements import bars as kb
 from weingarten.elements import cables as kc
 from weingarten.elements import slides as kk
 from weingarten.elements import volume as kv
-
-from .nets import icosphere
 
 RNG = np.random.default_rng(11)
 

@@ -5,9 +5,8 @@ import numpy as np
 import pytest
 
 import weingarten as wg
+from tests.nets import grid
 from weingarten.solvers import peers
-
-from .nets import grid
 
 
 def test_available_lists_only_installed_peers():

@@ -4,9 +4,8 @@ import numpy as np
 import pytest
 
 import weingarten as wg
+from tests.nets import grid, icosphere
 from weingarten.elements import folds as kf
-
-from .nets import grid, icosphere
 
 
 def _random_folds(rng, n=30, flatness=1.0):

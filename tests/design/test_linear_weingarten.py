@@ -17,15 +17,29 @@ from weingarten.design.linear_weingarten import (
     linear_weingarten_residuals,
     linear_weingarten_stencils,
 )
-from weingarten.gallery.design_cases import LW_P, LW_S, LW_T, lw_patch, lw_sphere_study, lw_study
+from weingarten.gallery.design_cases import (
+    LINEAR_WEINGARTEN_P,
+    LINEAR_WEINGARTEN_S,
+    LINEAR_WEINGARTEN_T,
+    linear_weingarten_patch,
+    linear_weingarten_sphere_study,
+    linear_weingarten_study,
+)
 from weingarten.gallery.nets import equilateral_disk, icosphere
 from weingarten.measure import curvature
 
 
 def _solve(rings, boundary):
-    net, m, exact = lw_patch(rings, boundary)
+    net, m, exact = linear_weingarten_patch(rings, boundary)
     return (
-        form_find_linear_weingarten(net.nodes, m.triangles, m.boundary, LW_T, LW_S, LW_P),
+        form_find_linear_weingarten(
+            net.nodes,
+            m.triangles,
+            m.boundary,
+            LINEAR_WEINGARTEN_T,
+            LINEAR_WEINGARTEN_S,
+            LINEAR_WEINGARTEN_P,
+        ),
         m,
         exact,
     )
@@ -38,7 +52,7 @@ def test_cap_converges_at_second_order():
     hs, errs = [], []
     for r in (4, 8, 16):
         out, m, exact = _solve(r, "cap")
-        assert out.iterations <= 6 and out.max_residual < 1e-10 * LW_P
+        assert out.iterations <= 6 and out.max_residual < 1e-10 * LINEAR_WEINGARTEN_P
         hs.append(1 / r)
         errs.append(np.abs(out.nodes[:, 2] - exact).max())
     assert 1.8 < scenes.observed_order(hs, errs) < 2.3, errs
@@ -83,8 +97,15 @@ def test_jacobian_against_central_differences_and_taylor(boundary, closed):
             X, m.triangles, np.zeros(len(X), bool), 1.0, 0.05, 1.5, directions=u, volume=4.0
         )
     else:
-        net, m, _ = lw_patch(6, "skew")
-        s = LinearWeingartenSystem(net.nodes, m.triangles, m.boundary, LW_T, LW_S, LW_P)
+        net, m, _ = linear_weingarten_patch(6, "skew")
+        s = LinearWeingartenSystem(
+            net.nodes,
+            m.triangles,
+            m.boundary,
+            LINEAR_WEINGARTEN_T,
+            LINEAR_WEINGARTEN_S,
+            LINEAR_WEINGARTEN_P,
+        )
     rng = np.random.default_rng(3)
     z = s.z0 + 0.02 * rng.standard_normal(len(s.z0))
     J = s.jacobian(z).toarray()
@@ -109,7 +130,7 @@ def test_agrees_with_the_fold_relaxation_on_the_patch_scene():
     """On the weingarten-patch scene (4 and 8 rings) the optimised and the relaxed surfaces differ
     by O(h^2) (measured 3.3e-4 and 8.9e-5 m), both within O(h^2) of the cap, and the residual
     measured the scene's way (2-ring fits) falls at order 2 for both."""
-    rows = lw_study((4, 8), ("cap",))
+    rows = linear_weingarten_study((4, 8), ("cap",))
     d = [r["difference"] for r in rows]
     assert d[1] < d[0] / 3.3 and d[1] < 0.01 * (1 / 8) ** 2, d
     for name in ("relax", "lw"):
@@ -133,7 +154,7 @@ def test_skew_patch_converges_at_second_order_and_meets_the_relaxation():
         hs.append(1 / r)
         errs.append(float(np.nanmax(np.abs(out.nodes[:, 2] - ref(out.nodes[:, :2])))))
     assert 1.8 < scenes.observed_order(hs, errs) < 2.4, errs
-    rows = lw_study((8, 16), ("skew",))
+    rows = linear_weingarten_study((8, 16), ("skew",))
     d = [r["difference"] for r in rows]
     assert 1.7 < np.log2(d[0] / d[1]) < 2.3, d
     assert all(
@@ -145,7 +166,7 @@ def test_sphere_pressure_at_second_order_and_the_relaxation():
     """At a prescribed volume the pressure tends to 2T/R - 2S/R^2 at order 2 (measured 8.9e-2,
     2.2e-2, 5.5e-3, 1.4e-3 for 1..4 subdivisions); with one and two subdivisions it meets the
     scene's fold relaxation's pressure (difference 2.7e-2, 7.1e-3: order 2)."""
-    rows = lw_sphere_study((1, 2, 3, 4), relax_up_to=2)
+    rows = linear_weingarten_sphere_study((1, 2, 3, 4), relax_up_to=2)
     e = [r["lw_error"] for r in rows]
     assert 1.9 < scenes.observed_order([r["h"] for r in rows], e) < 2.1, e
     d = [r["difference"] for r in rows[:2]]
@@ -181,17 +202,34 @@ def test_refusals():
         form_find_linear_weingarten(
             X, m.triangles, m.boundary, 1, 0, 1, directions=np.tile([1.0, 0, 0], (len(X), 1))
         )
-    net, mc, _ = lw_patch(4, "cap")
+    net, mc, _ = linear_weingarten_patch(4, "cap")
     with pytest.raises(
         RuntimeError, match=r"not converged after 1 Newton iterations: .* at node \d+"
     ):
         form_find_linear_weingarten(
-            net.nodes, mc.triangles, mc.boundary, LW_T, LW_S, LW_P, max_iterations=1
+            net.nodes,
+            mc.triangles,
+            mc.boundary,
+            LINEAR_WEINGARTEN_T,
+            LINEAR_WEINGARTEN_S,
+            LINEAR_WEINGARTEN_P,
+            max_iterations=1,
         )
     steps = form_find_linear_weingarten(
-        net.nodes, mc.triangles, mc.boundary, LW_T, LW_S, LW_P
+        net.nodes,
+        mc.triangles,
+        mc.boundary,
+        LINEAR_WEINGARTEN_T,
+        LINEAR_WEINGARTEN_S,
+        LINEAR_WEINGARTEN_P,
     ).iterations
     last = form_find_linear_weingarten(
-        net.nodes, mc.triangles, mc.boundary, LW_T, LW_S, LW_P, max_iterations=steps
+        net.nodes,
+        mc.triangles,
+        mc.boundary,
+        LINEAR_WEINGARTEN_T,
+        LINEAR_WEINGARTEN_S,
+        LINEAR_WEINGARTEN_P,
+        max_iterations=steps,
     )
     assert last.message == "converged"  # converging on the last step allowed is converging

@@ -9,8 +9,7 @@ import numpy as np
 import pytest
 
 import weingarten as wg
-
-from .nets import grid
+from tests.nets import grid
 
 
 def arch(n=10, q=-2.0, P=1.0):

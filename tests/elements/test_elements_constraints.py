@@ -4,11 +4,10 @@ import numpy as np
 import pytest
 
 import weingarten as wg
+from tests.nets import grid, icosphere
 from weingarten.elements.folds import folds_from_triangles
 from weingarten.elements.slides import BY_CODE
 from weingarten.elements.volume import volume_ref
-
-from .nets import grid, icosphere
 
 
 def test_constant_tension_cable_under_a_point_load():

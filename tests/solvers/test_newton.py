@@ -7,11 +7,10 @@ import numpy as np
 import pytest
 
 import weingarten as wg
+from tests.nets import icosphere
 from weingarten.elements.base import Group
 from weingarten.elements.folds import folds_from_triangles
 from weingarten.gallery.nets import quad_grid
-
-from .nets import icosphere
 
 
 def size(net):

@@ -10,8 +10,7 @@ import numpy as np
 import pytest
 
 import weingarten as wg
-
-from .nets import degenerating_bubble, grid
+from tests.nets import degenerating_bubble, grid
 
 
 def line_net():
@@ -50,7 +49,7 @@ def test_nearly_undamped_grid_oscillates(c):
 def test_a_stall_under_kinetic_damping_is_not_called_an_oscillation():
     """Kinetic damping removes energy at every peak, so a run that does not improve is a stall (the
     bubble's film unregularised, film_tangent='off': regularised, it converges,
-    test_film_tangent)."""
+    tests/elements/test_tangent.py)."""
     r = wg.relax(degenerating_bubble(), tol=1e-10, stall_window=3000, film_tangent="off")
     assert not r.converged and r.reason.startswith("stalled") and r.resets > 0, r.reason
 

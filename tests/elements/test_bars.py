@@ -3,8 +3,7 @@
 import numpy as np
 
 import weingarten as wg
-
-from .nets import grid
+from tests.nets import grid
 
 
 def test_bar_and_spring_reach_the_exact_position_and_tension():

@@ -11,10 +11,9 @@ import numpy as np
 import pytest
 
 import weingarten as wg
+from tests.nets import disk_film, grid, icosphere
 from weingarten.solvers.stopping import Chunk, Monitor, StopPolicy
 from weingarten.system import forces_ref
-
-from .nets import disk_film, grid, icosphere
 
 
 def chain(m=200, span=0.8, P=None):
@@ -339,7 +338,7 @@ def test_blocks_summarise_fixed_blocks_whatever_the_chunk_and_the_trend_is_their
     ke = lambda it: 1e-3 * (1 + (it % 7 == 3))  # noqa: E731  a peak 2e-3 now and then
     for start in (0, 100, 200):
         its = np.arange(start, start + 100)
-        mon._blocks(
+        mon.fold_blocks(
             Chunk(
                 start, 100, 0, res(its), ke(its), 1, 0, -1, 1.0, 1.0, 0.0, 1.0, float(res(its)[-1])
             ),
@@ -354,7 +353,7 @@ def test_blocks_summarise_fixed_blocks_whatever_the_chunk_and_the_trend_is_their
     mon = Monitor(StopPolicy(block=100), 1000, 1e-10, 10**6, True, 1.0)
     for start in range(0, 400, 100):
         its = np.arange(start, start + 100)
-        mon._blocks(
+        mon.fold_blocks(
             Chunk(
                 start, 100, 0, res(its), ke(its), 0, 0, -1, 1.0, 1.0, 0.0, 1.0, float(res(its)[-1])
             ),

@@ -144,7 +144,7 @@ def test_a_fault_planted_in_an_exported_form_is_caught():
 
 def _callers():
     """{generated function: [files of weingarten/ and tests/ that reference it]}, by the names their
-    ASTs use; the generator's own checks (this file, test_numerics.py,
+    ASTs use; the generator's own checks (this file, report/test_numerics.py,
     weingarten/report/numerics.py, the re-export weingarten/closed_forms.py and the generated file
     itself) do not count as users."""
     import ast
@@ -152,15 +152,15 @@ def _callers():
 
     root = Path(__file__).resolve().parents[1]
     skip = {
-        "tests/test_generated.py",
-        "tests/test_numerics.py",
+        "tests/test_closed_forms.py",
+        "tests/report/test_numerics.py",
         "weingarten/report/numerics.py",
         "weingarten/closed_forms.py",
         "weingarten/_generated/closed_forms.py",
     }
     names = {cf.name for cf in export.closed_forms()}
     out = {n: [] for n in names}
-    for path in sorted([*root.glob("weingarten/**/*.py"), *root.glob("tests/*.py")]):
+    for path in sorted([*root.glob("weingarten/**/*.py"), *root.glob("tests/**/*.py")]):
         rel = path.relative_to(root).as_posix()
         if rel in skip:
             continue

@@ -18,10 +18,9 @@ import pytest
 import scipy.sparse as sps
 
 import weingarten as wg
+from tests.nets import degenerating_bubble, irregular_disk
 from weingarten import scenes
 from weingarten.measure import film_area
-
-from .nets import degenerating_bubble, irregular_disk
 
 
 def _order(h, err):

@@ -39,7 +39,7 @@ def _matrices():
 @pytest.mark.parametrize("name", ["grid", "delaunay", "isolated node", "coarse level", "1x1"])
 @pytest.mark.parametrize("theta", [0.0, 0.25])
 def test_aggregate_matches_its_reference(name, theta):
-    A = amg._csr(_matrices()[name])
+    A = amg.as_csr(_matrices()[name])
     agg = np.empty(A.shape[0], np.int64)
     m = amg.aggregate(A.indptr, A.indices, A.data, A.diagonal(), theta, agg)
     ref, mref = amg.aggregate_ref(A, theta)
@@ -51,7 +51,7 @@ def test_aggregate_matches_its_reference(name, theta):
 
 @pytest.mark.parametrize("name", ["grid", "delaunay", "isolated node", "coarse level", "1x1"])
 def test_kernels_match_their_references(name):
-    A = amg._csr(_matrices()[name])
+    A = amg.as_csr(_matrices()[name])
     n = A.shape[0]
     rng = np.random.default_rng(1)
     X, B = rng.standard_normal((n, 3)), rng.standard_normal((n, 3))
