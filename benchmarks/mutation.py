@@ -11,6 +11,9 @@ staleness check sees only the fault).  Operators, the faults the issue names:
   drop     a + b -> a, a - b -> a (a dropped term)
   index    x[k] -> x[k + 1], range(n) -> range(n - 1) (off by one)
   compare  < <-> <=, > <-> >= (a boundary moved)
+  flip     < <-> > (a count of the wrong sign: an inertia read backwards)
+  halve    a / b -> a / (2 b) (a bound halved)
+  round    up(x) -> x, down(x) -> x (a rounding step of a proof dropped)
 
 Each target is a file, the functions in it to mutate, and what must catch a fault there: test files
 (run with pytest -x, so a killed mutant stops at its first failure) and, for derivations, the claims
@@ -149,6 +152,15 @@ TARGETS = [
             "tests/solvers/test_relax.py",
             "tests/elements/test_elements_constraints.py",
         ),
+    ),
+    # the certificates and the proofs: a bound halved, a rounding term or step dropped, an inertia
+    # count flipped must each fail a test
+    Target("weingarten/rounding.py", (), ("tests/test_rounding.py", "tests/test_proof.py")),
+    Target("weingarten/proof.py", (), ("tests/test_proof.py",)),
+    Target(
+        "weingarten/certificate.py",
+        ("inertia", "certify", "_proved", "mode_split_bound", "normal_reduction"),
+        ("tests/test_certificate.py",),
     ),
     Target(
         "weingarten/solvers/stopping.py",
@@ -306,6 +318,17 @@ def _call_name(node):
 
 def _variants(node, in_subscript):
     """(operator, replacement node) for one AST node."""
+    if isinstance(node, ast.BinOp) and isinstance(node.op, ast.Div):
+        yield "halve", ast.BinOp(
+            node.left, ast.Div(), ast.BinOp(ast.Constant(2), ast.Mult(), node.right)
+        )
+    if (
+        isinstance(node, ast.Call)
+        and isinstance(node.func, ast.Name)
+        and node.func.id in ("up", "down")
+        and node.args
+    ):
+        yield "round", node.args[0]
     if isinstance(node, ast.BinOp) and isinstance(node.op, (ast.Add, ast.Sub)):
         flip = ast.BinOp(
             node.left, ast.Sub() if isinstance(node.op, ast.Add) else ast.Add(), node.right
@@ -365,6 +388,9 @@ def _variants(node, in_subscript):
         swap = {ast.Lt: ast.LtE, ast.LtE: ast.Lt, ast.Gt: ast.GtE, ast.GtE: ast.Gt}
         if type(node.ops[0]) in swap:
             yield "compare", ast.Compare(node.left, [swap[type(node.ops[0])]()], node.comparators)
+        flip = {ast.Lt: ast.Gt, ast.Gt: ast.Lt}
+        if type(node.ops[0]) in flip:
+            yield "flip", ast.Compare(node.left, [flip[type(node.ops[0])]()], node.comparators)
 
 
 def sites(target: Target) -> list[Mutant]:

@@ -86,7 +86,8 @@ def test_the_exact_equilibrium_is_inside_the_proved_bounds_and_they_are_tight(na
     p = prove_linear(net, X)
     err = _error(X, exact)
     assert np.all(err <= p.errors) and err.max() <= p.error_max
-    assert np.linalg.norm(err) <= p.error_2
+    assert np.linalg.norm(err) <= p.error_2 <= p.error_2_spectral * (1 + 1e-12)
+    assert np.linalg.norm(err) <= p.residual_2 / p.lambda_low
     assert p.error_max <= 1.01 * err.max() and p.error_2 <= 1.01 * np.linalg.norm(err), (
         p.error_max / err.max(),
         p.error_2 / np.linalg.norm(err),

@@ -84,7 +84,10 @@ class LinearProof:
     Attributes
     ----------
     error_2 : float
-        ||X - x*||_2 over the free coordinates is at most this (m).
+        ||X - x*||_2 over the free coordinates is at most this (m): the norm of ``errors``.
+    error_2_spectral : float
+        The same by the spectral route, ||r||_2 / lambda_low (m): looser where the residual is
+        not in the lowest mode, independent of ``errors``.
     error_max : float
         max |X - x*| over the free coordinates is at most this (m).
     errors : numpy.ndarray, shape (n, 3)
@@ -101,12 +104,13 @@ class LinearProof:
     --------
     >>> import numpy as np
     >>> from weingarten.proof import THEOREM, LinearProof
-    >>> p = LinearProof(1e-3, 1e-3, np.zeros((2, 3)), 1.0, 1e-3, THEOREM)
+    >>> p = LinearProof(1e-3, 1e-3, 1e-3, np.zeros((2, 3)), 1.0, 1e-3, THEOREM)
     >>> p.theorem.startswith("proved")
     True
     """
 
     error_2: float
+    error_2_spectral: float
     error_max: float
     errors: np.ndarray
     lambda_low: float
@@ -270,7 +274,8 @@ def prove_linear(net: Net, X, backend: str = "auto") -> LinearProof | None:
             errors[F, c] = up(np.abs(delta) + y)
     r2 = norm2_up(r_up[free])
     return LinearProof(
-        error_2=min(up(r2 / lam), norm2_up(errors[free])),
+        error_2=norm2_up(errors[free]),
+        error_2_spectral=up(r2 / lam),
         error_max=float(errors.max()),
         errors=errors,
         lambda_low=lam,

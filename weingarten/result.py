@@ -535,9 +535,10 @@ class Result:
 
     @property
     def error_bound(self) -> float:
-        """An estimated bound on ||x - x*||_2 (m): the certificate's (NaN where none is available).
+        """The bound on ||x - x*||_2 (m): the certificate's (NaN where none is available).
 
-        Not proved (``certificate.proved`` is False; ``certificate.kind`` says which estimate).
+        Proved where ``certificate.proved`` (a springs net: :mod:`weingarten.proof`), an estimate
+        elsewhere (``certificate.kind`` says which).
 
         Returns
         -------
@@ -551,8 +552,8 @@ class Result:
         >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0).fix([0, 1, 2, 3])
         >>> net.loads[4] = [0, 0, -1.0]
         >>> result = wg.newton(net)
-        >>> result.error_bound  # a linear net solved exactly
-        0.0
+        >>> result.error_bound < 1e-14  # a linear net solved exactly: its rounding, proved
+        True
         """
         c = self.certificate
         return float("nan") if c is None else c.bound
@@ -578,6 +579,39 @@ class Result:
         """
         c = self.certificate
         return None if c is None else c.stable
+
+    @property
+    def verdict(self) -> str:
+        """The run's verdict with its certified error and stability, each proved or estimated.
+
+        Computes the certificate where it is not yet (:attr:`certificate`).
+
+        Returns
+        -------
+        str
+            'converged' (or 'not converged' and the reason); the bound on ||x - x*||_2 and
+            whether it is proved or estimated; the stability verdict, likewise.
+
+        Examples
+        --------
+        >>> import weingarten as wg
+        >>> X = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 0.5, 0]]
+        >>> net = wg.Net(X, springs=[[0, 4], [1, 4], [2, 4], [3, 4]], q=1.0).fix([0, 1, 2, 3])
+        >>> net.loads[4] = [0, 0, -1.0]
+        >>> print(wg.relax(net, tol=1e-3).verdict)
+        converged; ||x - x*|| <= ... m (proved); stable (proved)
+        """
+        c = self.certificate
+        state = "converged" if self.converged else f"not converged ({self.reason})"
+        if c is None:
+            return f"{state}; no certificate (the Result carries no net)"
+        how = "proved" if c.proved else "estimated"
+        if np.isfinite(c.bound):
+            err = f"||x - x*|| <= {c.bound:.2e} m ({how})"
+        else:
+            err = f"no error bound ({c.note})"
+        stab = {True: "stable", False: "unstable", None: "stability not known"}[c.stable]
+        return f"{state}; {err}; {stab}" + (f" ({how})" if c.stable is not None else "")
 
     def summary(self) -> str:
         """Return a one-line account of the run: the stop, the residual and the worst node.

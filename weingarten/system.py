@@ -37,6 +37,7 @@ from scipy.sparse.linalg import splu
 from weingarten.elements.base import ConstraintGroup, ForceGroup, ProjectionGroup, ReactionGroup
 from weingarten.net import Net
 from weingarten.result import Result
+from weingarten.rounding import U, edge_forces_enclosure
 
 
 def unsupported(net: Net) -> list[str]:
@@ -500,6 +501,55 @@ class Constraints:
             if self.groups
             else np.zeros(0)
         )
+
+
+#: the roundings a non-spring group's nodal force takes, for the floor's estimate of its share
+ROUNDINGS_PER_FORCE = 32
+
+
+def residual_floor(net: Net, X) -> float:
+    """Return the relative residual below which float64 cannot show the state X in equilibrium.
+
+    The residual relax measures (the largest out-of-balance force over the reference force) is
+    itself computed in float64: below its own rounding, a smaller value is noise, and a tolerance
+    there cannot be shown to be met.  The springs' share is proved (the largest rounding radius of
+    their forces at a free coordinate, :func:`weingarten.rounding.edge_forces_enclosure`); any
+    other force group adds an estimate, ROUNDINGS_PER_FORCE roundings of the reference force.
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        The net.
+    X : array_like, shape (n, 3)
+        The state (m).
+
+    Returns
+    -------
+    float
+        The floor, relative to :func:`reference_force`.
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> from weingarten.system import residual_floor
+    >>> net = wg.Net([[0, 0, 0], [1, 0, 0], [2, 0, 0]], springs=[[0, 1], [1, 2]],
+    ...              q=1.0).fix([0, 2])
+    >>> 1e-17 < residual_floor(net, net.nodes) < 1e-14
+    True
+    """
+    X = np.asarray(X, float)
+    fref = reference_force(net, X)
+    floor = 0.0
+    for g in net.active_groups():
+        share = g.stiffness_weights()
+        if share and g.linear():
+            e, w = share
+            _, rad = edge_forces_enclosure(X, np.asarray(e), np.asarray(w, float), net.loads)
+            free = ~net.fixed
+            floor = max(floor, float(rad[free].max()) / fref if free.any() else 0.0)
+        elif isinstance(g, ForceGroup):
+            floor = max(floor, ROUNDINGS_PER_FORCE * U)
+    return floor
 
 
 def least_squares_multipliers(C: Constraints, X, f, free) -> np.ndarray:

@@ -199,3 +199,30 @@ def test_auto_keeps_the_digits_of_a_net_of_great_contrast():
     H = np.flatnonzero(net.fixed[:, 2])
     z = spsolve(L[F][:, F].tocsc(), net.loads[F, 2] - L[F][:, H] @ net.nodes[H, 2])
     assert r.converged and np.abs(r.nodes[F, 2] - z).max() <= 1e-12 * np.abs(z).max()
+
+
+@pytest.mark.parametrize("method", ["dr", "direct", "newton", "multilevel"])
+def test_a_tolerance_below_the_rounding_floor_is_said_to_be_out_of_reach(method):
+    """tol = 1e-18 on a springs grid: no method reports it met; each says the tolerance is below
+    the floor float64 can show (stats['below_floor']), and that floor bounds the rounding of the
+    computed residual, held to the exact residual in rational arithmetic."""
+    from fractions import Fraction as Fr
+
+    from weingarten.system import forces_ref, reference_force, residual_floor
+
+    net, _ = grid(6)
+    r = wg.relax(net, tol=1e-18, method=method)
+    assert not r.converged and r.stats.get("below_floor") and "rounding floor" in r.reason
+    floor = residual_floor(net, r.nodes) * reference_force(net, r.nodes)
+    f = forces_ref(net, r.nodes)
+    X = r.nodes
+    exact = [[Fr(float(net.loads[i, c])) for c in range(3)] for i in range(net.n_nodes)]
+    for (a, b), q in zip(net.springs.tolist(), net.q.tolist()):
+        for c in range(3):
+            t = Fr(q) * (Fr(float(X[b, c])) - Fr(float(X[a, c])))
+            exact[a][c] += t
+            exact[b][c] -= t
+    free = ~net.fixed
+    worst = max(abs(Fr(float(f[i, c])) - exact[i][c]) for i, c in zip(*np.nonzero(free)))
+    assert worst <= Fr(floor)
+    assert wg.relax(net, tol=1e-6, method=method).stats.get("below_floor") is None

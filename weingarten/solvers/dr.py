@@ -36,6 +36,7 @@ from weingarten.elements.tangent import film_only_nodes
 from weingarten.net import Net
 from weingarten.progress import ResidualBar
 from weingarten.result import Result
+from weingarten.solvers.direct import stiffness
 from weingarten.solvers.driver import driver, pack
 from weingarten.solvers.stopping import Chunk, Monitor, Stop, StopPolicy
 
@@ -226,7 +227,7 @@ def _check_struts(net: Net):
     symmetric ordering (Sylvester's law of inertia: the signs of the pivots).  A ValueError names
     the first strut and the solvers that can do it.
     """
-    q = net.q
+    _, q = stiffness(net)  # every group's share of the linear stiffness: struts are q < 0
     if not len(q) or not np.any(q < 0):
         return
     import scipy.sparse as sps

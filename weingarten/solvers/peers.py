@@ -32,6 +32,7 @@ import numpy as np
 
 from weingarten.elements.springs import spring_forces_ref
 from weingarten.net import Net
+from weingarten.solvers.direct import stiffness
 
 PEERS = ("compas-dr", "compas-fd")
 
@@ -98,10 +99,11 @@ def residual_of(net: Net, X) -> float:
     1.387274
     """
     X = np.asarray(X, float)
-    d = X[net.springs[:, 1]] - X[net.springs[:, 0]]
-    f = net.loads + spring_forces_ref(X, net.springs, net.q)
+    edges, q = stiffness(net)  # a springs-only net's: its springs and their q
+    d = X[edges[:, 1]] - X[edges[:, 0]]
+    f = net.loads + spring_forces_ref(X, edges, q)
     f[net.fixed] = 0.0
-    return float(np.linalg.norm(f, axis=1).max() / (net.q * np.linalg.norm(d, axis=1)).max())
+    return float(np.linalg.norm(f, axis=1).max() / (q * np.linalg.norm(d, axis=1)).max())
 
 
 def compas_dr_solve(net: Net, tol: float, kmax: int = 20000):
@@ -153,18 +155,16 @@ def compas_dr_solve(net: Net, tol: float, kmax: int = 20000):
     from compas_dr.numdata import InputData
     from compas_dr.solvers import dr_numpy
 
+    edges, q = stiffness(net)
     fmax = float(
-        (
-            net.q
-            * np.linalg.norm(net.nodes[net.springs[:, 1]] - net.nodes[net.springs[:, 0]], axis=1)
-        ).max()
+        (q * np.linalg.norm(net.nodes[edges[:, 1]] - net.nodes[edges[:, 0]], axis=1)).max()
     )
     data = InputData(
         vertices=net.nodes.tolist(),
-        edges=[tuple(map(int, e)) for e in net.springs],
+        edges=[tuple(map(int, e)) for e in edges],
         fixed=fixed,
         loads=net.loads.tolist(),
-        qpre=net.q.tolist(),
+        qpre=q.tolist(),
     )
     its = [0]
 
@@ -213,11 +213,12 @@ def compas_fd_solve(net: Net):
     fixed = _springs_only(net, "compas_fd")
     from compas_fd.solvers import fd_numpy
 
+    edges, q = stiffness(net)
     res = fd_numpy(
         vertices=net.nodes.tolist(),
         fixed=fixed,
-        edges=[tuple(map(int, e)) for e in net.springs],
-        forcedensities=net.q.tolist(),
+        edges=[tuple(map(int, e)) for e in edges],
+        forcedensities=q.tolist(),
         loads=net.loads.tolist(),
     )
     return np.asarray(res.vertices, float)

@@ -29,7 +29,7 @@ from weingarten.solvers.krylov import newton_krylov
 from weingarten.solvers.multilevel import solve_multilevel
 from weingarten.solvers.newton import newton
 from weingarten.solvers.stopping import StopPolicy
-from weingarten.system import evaluate, unsupported
+from weingarten.system import evaluate, residual_floor, unsupported
 
 #: how many times relax restarts a relaxation a film's watch stopped (:func:`recover`)
 RESTARTS = 2
@@ -331,7 +331,7 @@ def relax(
                 raise
             r = None  # the automatic choice falls back to dynamic relaxation
         if r is not None and (r.converged or not auto):
-            return r
+            return _say_floor(net, r, tol)
         if r is not None and np.all(np.isfinite(r.nodes)):
             x0 = r.nodes  # ... from the state it reached
     options = dict(
@@ -349,7 +349,26 @@ def relax(
         film_tangent=film_tangent,
     )
     r = dynamic_relaxation(net, max_iterations=max_iterations, x0=x0, **options)
-    return recover(net, r, max_iterations=max_iterations, newton_step=auto, **options)
+    return _say_floor(
+        net, recover(net, r, max_iterations=max_iterations, newton_step=auto, **options), tol
+    )
+
+
+def _say_floor(net: Net, r: Result, tol: float) -> Result:
+    """Return r, its reason saying so where tol is below the residual's rounding floor.
+
+    A tolerance below :func:`~weingarten.system.residual_floor` cannot be shown to be met in
+    float64: a run that stopped short of it was not at fault, and one whose computed residual
+    met it met it by the luck of its rounding (``stats['below_floor']`` is then True).
+    """
+    floor = residual_floor(net, r.nodes) if np.all(np.isfinite(r.nodes)) else 0.0
+    if tol < floor:
+        r.stats["below_floor"] = True
+        r.reason += (
+            f"; tol {tol:.1e} is below the rounding floor of this net's residual in float64 "
+            f"({floor:.1e} of the reference force): no state can be shown to meet it"
+        )
+    return r
 
 
 def recover(
