@@ -155,11 +155,17 @@ TARGETS = [
     ),
     # the certificates and the proofs: a bound halved, a rounding term or step dropped, an inertia
     # count flipped must each fail a test
-    Target("weingarten/rounding.py", (), ("tests/test_rounding.py", "tests/test_proof.py")),
-    Target("weingarten/proof.py", (), ("tests/test_proof.py",)),
+    Target("weingarten/rounding.py", (), ("tests/test_rounding.py", "tests/proofs")),
+    Target("weingarten/proofs/linear.py", (), ("tests/proofs/test_linear.py",)),
+    Target(
+        "weingarten/proofs/equilibrium.py",
+        (),
+        ("tests/proofs/test_equilibrium.py", "tests/proofs/test_linear.py"),
+    ),
+    Target("weingarten/proofs/cholesky.py", (), ("tests/proofs/test_cholesky.py",)),
     Target(
         "weingarten/certificate.py",
-        ("inertia", "certify", "_proved", "mode_split_bound", "normal_reduction"),
+        ("inertia", "certify", "_proved", "mode_split_bound"),
         ("tests/test_certificate.py",),
     ),
     Target(
@@ -319,8 +325,9 @@ def _call_name(node):
 def _variants(node, in_subscript):
     """(operator, replacement node) for one AST node."""
     if isinstance(node, ast.BinOp) and isinstance(node.op, ast.Div):
-        yield "halve", ast.BinOp(
-            node.left, ast.Div(), ast.BinOp(ast.Constant(2), ast.Mult(), node.right)
+        yield (
+            "halve",
+            ast.BinOp(node.left, ast.Div(), ast.BinOp(ast.Constant(2), ast.Mult(), node.right)),
         )
     if (
         isinstance(node, ast.Call)

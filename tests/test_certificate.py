@@ -17,7 +17,7 @@ from weingarten.certificate import inertia
 def test_lambda_min_is_the_grid_laplacian_closed_form(n, q):
     """A grid of n x n zero-length springs held on its edge: K = q L (x) I_3 on the free nodes,
     whose smallest eigenvalue is 8 q sin^2(pi / (2 (n - 1))) (the discrete Dirichlet Laplacian's
-    first mode).  The bound is the proved one (weingarten.proof), which takes the residual from X
+    first mode).  The bound is the proved one (weingarten.proofs), which takes the residual from X
     itself, not from the zeros given: the direct solve's rounding (max below 1e-13 m); the proof's
     lower bound on lambda_min is below the closed form and within 1e-3 of it."""
     net = grid(n, q=q)[0]
@@ -296,7 +296,9 @@ def test_flat_membrane_spectrum_is_the_laplacian_s_at_second_order():
     its stiffness is T times the cotangent Laplacian, on this right-triangle mesh the 5-point one,
     so lambda_min is exactly 8 T sin^2(pi / (2 (n - 1))) (to 1e-10); divided by the area per node
     h^2 it tends to the continuum's first Dirichlet mode T (pi^2/4 + pi^2/4) = T pi^2 / 2, at the
-    observed order 2 (fitted, log error against log h)."""
+    observed order 2 (fitted, log error against log h).  The flat state is an exact equilibrium
+    (every normal force exactly 0): its proved bound is the proof's underflow margin, a few
+    subnormals (weingarten.rounding.ETA)."""
     from weingarten.gallery.nets import quad_grid
 
     T, hs, errs = 2.0, [], []
@@ -305,7 +307,7 @@ def test_flat_membrane_spectrum_is_the_laplacian_s_at_second_order():
         tri = np.concatenate([m.quads[:, [0, 1, 2]], m.quads[:, [0, 2, 3]]])
         net = wg.Net(nodes=m.nodes.copy(), triangles=tri, triangle_stress=T).fix(m.boundary)
         c = wg.certify(net, net.nodes, np.zeros_like(net.nodes))
-        assert c.stable and c.bound == 0.0
+        assert c.stable and (c.bound == 0.0 or (c.proved and c.bound < 1e-300))
         h = 2.0 / (n - 1)
         assert abs(c.lambda_min / (8 * T * np.sin(np.pi / (2 * (n - 1))) ** 2) - 1) < 1e-10
         hs.append(h)
@@ -391,15 +393,24 @@ def test_lobpcg_path_on_an_unstable_state_falls_back_to_the_inertia():
 
 
 def test_every_certificate_says_proved_or_estimated_and_which():
-    """A springs net's certificate is proved (weingarten.proof) and says so; a linear net outside
-    the proof (a strut) says 'exact but for rounding' and why it is not proved; a net of films and
-    folds 'first order'."""
+    """A springs net's certificate is proved by the M-matrix route and says so; a stable net with a
+    strut by Newton-Kantorovich (weingarten.proofs.equilibrium); a net with a plane slide (a
+    constraint, certified through its KKT system) says 'first order' and why it is not proved; a net
+    of films and folds 'first order'."""
     lin = wg.relax(grid(11)[0])
     assert lin.certificate.proved and lin.certificate.kind.startswith("proved")
+    assert "M-matrix" in lin.certificate.note
     net = grid(11)[0]
     net.q[0] = -0.05
     strut = wg.solve_linear(net)
-    assert not strut.certificate.proved and "exact but for rounding" in strut.certificate.kind
-    assert "not proved: spring 0 has q = -0.05 < 0 (a strut)" in strut.certificate.note
+    assert strut.certificate.proved and "Newton-Kantorovich" in strut.certificate.kind
+    net = grid(11)[0]
+    free = int(np.flatnonzero(~net.fixed[:, 0])[0])
+    net.slide_on_plane(free, [0, 0, 1], net.nodes[free])
+    slide = wg.solve_linear(net)
+    assert not slide.certificate.proved and "first order" in slide.certificate.kind
+    assert "not proved: the proof covers springs and films; this net has slides" in (
+        slide.certificate.note
+    )
     film = wg.newton(NETS["folds"]())
     assert not film.certificate.proved and "first order" in film.certificate.kind

@@ -34,7 +34,7 @@ LAYERS = [
     ("model", ["weingarten.net", "weingarten.result", "weingarten.measure"]),
     ("system", ["weingarten.system"]),
     ("solvers", ["weingarten.solvers"]),
-    ("certificates", ["weingarten.certificate", "weingarten.proof"]),
+    ("certificates", ["weingarten.certificate", "weingarten.proofs"]),
     ("design", ["weingarten.design"]),
     ("io", ["weingarten.io"]),
     ("gallery", ["weingarten.gallery", "weingarten.scenes"]),

@@ -11,7 +11,19 @@ from fractions import Fraction as Fr
 import numpy as np
 import pytest
 
-from weingarten.rounding import ETA, U, down, edge_forces_enclosure, gamma, norm2_up, up
+from weingarten.rounding import (
+    ETA,
+    Ball,
+    U,
+    ball_cross,
+    ball_dot,
+    ball_scatter,
+    down,
+    edge_forces_enclosure,
+    gamma,
+    norm2_up,
+    up,
+)
 
 
 def test_gamma_bounds_its_rational_value_and_refuses_what_it_cannot_bound():
@@ -98,3 +110,79 @@ def test_edge_forces_enclosure_covers_a_force_that_computes_to_zero():
             assert abs(exact) <= Fr(rad[1, 0])
             return
     pytest.fail("no case found where the computed force is 0 and the exact one is not")
+
+
+def _points(b, k=5, rng=None):
+    """Rational points of the ball b (scalar): its ends, its midpoint and random ones."""
+    m, r = Fr(float(b.mid)), Fr(float(b.rad))
+    out = [m - r, m, m + r]
+    for t in (rng or np.random.default_rng(0)).uniform(-1, 1, k):
+        out.append(m + Fr(float(t)) * r)
+    return out
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_ball_arithmetic_encloses_every_exact_result_of_points_in_its_balls(seed):
+    """+, -, *, / of scalar balls, and a cancelling expression: every exact result of rational
+    points of the input balls lies within the output ball (checked in Fractions)."""
+    rng = np.random.default_rng(seed)
+    a = Ball(rng.uniform(-2, 2), abs(rng.uniform(0, 1e-6)) * (seed % 2))
+    b = Ball(rng.uniform(0.5, 2), abs(rng.uniform(0, 1e-6)) * (seed % 2))
+    for op, f in (
+        ("+", lambda x, y: x + y),
+        ("-", lambda x, y: x - y),
+        ("*", lambda x, y: x * y),
+        ("/", lambda x, y: x / y),
+    ):
+        c = {"+": a + b, "-": a - b, "*": a * b, "/": a / b}[op]
+        for x in _points(a, rng=rng):
+            for y in _points(b, rng=rng):
+                assert abs(f(x, y) - Fr(float(c.mid))) <= Fr(float(c.rad)), op
+
+
+def test_ball_rounding_is_enclosed_where_the_inputs_are_exact():
+    """Radius-0 inputs whose float result is inexact: 0.1 * 3 - 0.3 and 1 / 3; a radius of 0
+    (the rounding term dropped) would fail here."""
+    c = Ball(0.1) * Ball(3.0) - Ball(0.3)
+    exact = Fr(0.1) * 3 - Fr(0.3)
+    assert exact != Fr(float(c.mid)) and abs(exact - Fr(float(c.mid))) <= Fr(float(c.rad))
+    d = Ball(1.0) / Ball(3.0)
+    assert abs(Fr(1, 3) - Fr(float(d.mid))) <= Fr(float(d.rad)) and Fr(float(d.mid)) != Fr(1, 3)
+
+
+@pytest.mark.parametrize("mid, rad", [(4.0, 0.0), (2.0, 1e-3), (1e-8, 1e-9), (7.0, 6.9)])
+def test_ball_sqrt_encloses_the_root_of_every_point(mid, rad):
+    s = Ball(mid, rad).sqrt()
+    lo, hi = Fr(float(s.mid)) - Fr(float(s.rad)), Fr(float(s.mid)) + Fr(float(s.rad))
+    for x in _points(Ball(mid, rad)):
+        assert max(lo, Fr(0)) ** 2 <= x <= hi**2
+
+
+def test_ball_refuses_a_divisor_or_radicand_it_cannot_bound():
+    with pytest.raises(ZeroDivisionError):
+        Ball(1.0) / Ball(0.0, 1e-3)
+    with pytest.raises(ValueError):
+        Ball(1e-3, 1e-2).sqrt()
+
+
+def test_ball_cross_dot_and_scatter_enclose_the_exact_values():
+    rng = np.random.default_rng(4)
+    u, v = rng.standard_normal((5, 3)), rng.standard_normal((5, 3))
+    c = ball_cross(Ball(u), Ball(v))
+    d = ball_dot(Ball(u), Ball(v))
+    for k in range(5):
+        U_, V_ = [Fr(float(t)) for t in u[k]], [Fr(float(t)) for t in v[k]]
+        ex = [
+            U_[1] * V_[2] - U_[2] * V_[1],
+            U_[2] * V_[0] - U_[0] * V_[2],
+            U_[0] * V_[1] - U_[1] * V_[0],
+        ]
+        assert all(abs(ex[i] - Fr(float(c.mid[k, i]))) <= Fr(float(c.rad[k, i])) for i in range(3))
+        dot = sum(a * b for a, b in zip(U_, V_))
+        assert abs(dot - Fr(float(d.mid[k]))) <= Fr(float(d.rad[k]))
+    vals = rng.standard_normal(40) * 10.0 ** rng.integers(-8, 8, 40)
+    idx = rng.integers(0, 3, 40)
+    s = ball_scatter(idx, Ball(vals), 3)
+    for i in range(3):
+        exact = sum(Fr(float(x)) for x, j in zip(vals, idx) if j == i)
+        assert abs(exact - Fr(float(s.mid[i]))) <= Fr(float(s.rad[i]))

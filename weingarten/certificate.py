@@ -54,9 +54,15 @@ import numpy as np
 import scipy.sparse as sps
 from scipy.sparse.linalg import LinearOperator, eigsh, splu
 
-from weingarten.elements.tangent import film_only_nodes
-from weingarten.measure import vertex_normals
-from weingarten.proof import LinearProof, prove_linear, why_not_proved
+from weingarten.proofs import (
+    EquilibriumProof,
+    LinearProof,
+    normal_reduction,
+    prove_equilibrium,
+    prove_linear,
+    why_not_proved,
+    why_not_proved_equilibrium,
+)
 from weingarten.result import Result, set_certifier
 from weingarten.solvers import amg
 from weingarten.solvers.direct import is_linear
@@ -99,9 +105,10 @@ class Certificate:
         Whether the bound is exact (a linear net) rather than first order.
     note : str
         How it was found, or why not.
-    proof : weingarten.proof.LinearProof or None
-        The proved bounds, where :func:`weingarten.proof.prove_linear` proved them: then
-        ``bound`` is the proved ``proof.error_2`` and the stability verdict is proved too.
+    proof : weingarten.proofs.LinearProof or weingarten.proofs.EquilibriumProof or None
+        The proved bounds, where :func:`weingarten.proofs.prove_linear` (springs, q >= 0) or
+        :func:`weingarten.proofs.prove_equilibrium` (springs and films of constant stress) proved
+        them: then ``bound`` is the proved ``proof.error_2`` and the stability verdict is proved.
 
     Examples
     --------
@@ -120,7 +127,7 @@ class Certificate:
     zero: int
     linear: bool
     note: str = ""
-    proof: LinearProof | None = None
+    proof: LinearProof | EquilibriumProof | None = None
 
     @property
     def stable(self) -> bool | None:
@@ -152,7 +159,7 @@ class Certificate:
         Returns
         -------
         bool
-            True where :func:`weingarten.proof.prove_linear` proved them (a springs-only net with
+            True where :func:`weingarten.proofs.prove_linear` proved them (a springs-only net with
             tension coefficients >= 0: a theorem checked with its rounding bounded); False where
             the bound is an estimate (:attr:`kind` says which).
 
@@ -188,7 +195,7 @@ class Certificate:
         Returns
         -------
         str
-            'proved: ...' with the theorem (:data:`weingarten.proof.THEOREM`); for a linear net
+            'proved: ...' with the theorem (:data:`weingarten.proofs.THEOREM`); for a linear net
             not proved, 'estimate: exact but for rounding (||r|| / lambda_min, neither bounded)';
             otherwise 'estimate: first order in the residual (||r|| / lambda_min at the state)'.
 
@@ -275,67 +282,6 @@ def inertia(K, zero_tol: float = 1e-12):
         tol = zero_tol * max(np.abs(ev).max(), 1e-300)
         return int((ev < -tol).sum()), int((np.abs(ev) <= tol).sum()), int((ev > tol).sum()), None
     return int(np.sum(d < 0)), 0, int(np.sum(d > 0)), lu
-
-
-def normal_reduction(net, X, free):
-    """Return the basis of the motions a certificate bounds, and how many film nodes it reduces.
-
-    Every free coordinate, except that film nodes (elements.tangent.film_only_nodes: free, touched
-    by film triangles and folds alone, unloaded) move along their vertex normals only: Appendix D's
-    T area + S sum l theta, like a film's area, does not see how the mesh lies in the surface.
-
-    Parameters
-    ----------
-    net : weingarten.Net
-        The net.
-    X : numpy.ndarray, shape (n, 3)
-        The state (m) whose vertex normals the film nodes move along.
-    free : numpy.ndarray of bool, shape (3n,)
-        The free coordinates.
-
-    Returns
-    -------
-    T : scipy.sparse.csr_matrix, shape (free.sum(), m)
-        The basis: a unit column per free coordinate, and per film node its unit normal.
-    count : int
-        The number of film nodes moving along their normals.
-
-    Examples
-    --------
-    A springs net: every free coordinate is its own column.
-
-    >>> import weingarten as wg
-    >>> from weingarten.certificate import normal_reduction
-    >>> net = wg.Net([[0, 0, 0], [1, 0, 0], [2, 0, 0]], springs=[[0, 1], [1, 2]]).fix([0, 2])
-    >>> T, count = normal_reduction(net, net.nodes, ~net.fixed.reshape(-1))
-    >>> T.shape, count
-    ((3, 3), 0)
-    """
-    nf = int(free.sum())
-    fo = film_only_nodes(net, allow=("folds",)) if len(net.triangles) else np.zeros(0, np.int64)
-    if not len(fo):
-        return sps.identity(nf, format="csr"), 0
-    col_of = -np.ones(free.size, np.int64)
-    col_of[free] = np.arange(nf)
-    N = vertex_normals(X, net.triangles)
-    is_fo = np.zeros(net.n_nodes, bool)
-    is_fo[fo] = True
-    rows, cols, vals = [], [], []
-    m = 0
-    for i in range(net.n_nodes):
-        idx = col_of[3 * i : 3 * i + 3]
-        if is_fo[i]:
-            rows += list(idx)
-            cols += [m] * 3
-            vals += list(N[i])
-            m += 1
-        else:
-            for c in idx[idx >= 0]:
-                rows.append(c)
-                cols.append(m)
-                vals.append(1.0)
-                m += 1
-    return sps.csr_matrix((vals, (rows, cols)), shape=(nf, m)), len(fo)
 
 
 def bounded_error(net, X, X_exact) -> float:
@@ -483,7 +429,7 @@ def certify(net, X, residuals=None, eigen: str = "auto") -> Certificate:
     linear = is_linear(net) and not C.groups
     where = f" ({film} film nodes along their normals only)" if film else ""
     if G.shape[0]:
-        return _constrained(C, X, K, G, T, f, GF, mu, symmetric, where)
+        return _proved(net, X, _constrained(C, X, K, G, T, f, GF, mu, symmetric, where))
     if not symmetric:
         # no energy: no inertia to read a stability from; the error still obeys K dx = r
         bound, low, eta, k, note = mode_split_bound(K, r, False, None)
@@ -539,21 +485,33 @@ def certify(net, X, residuals=None, eigen: str = "auto") -> Certificate:
 
 
 def _proved(net, X, c: Certificate) -> Certificate:
-    """Return c with the proved bounds of a linear net where they can be proved.
+    """Return c with proved bounds where they can be proved.
 
-    The estimate's figures stay (lambda_min, the note); the bound becomes the proved one, and the
-    note says why a linear net was not proved.
+    A springs net with q >= 0: :func:`weingarten.proofs.prove_linear` (per coordinate); a net of
+    springs and films of constant stress found stable:
+    :func:`weingarten.proofs.prove_equilibrium` (a ball holding exactly one equilibrium).  The
+    estimate's figures stay (lambda_min, the note); the bound becomes the proved one, and the note
+    says why a net was not proved.
     """
-    if not c.linear:
-        return c
-    why = why_not_proved(net)
-    p = prove_linear(net, X) if why is None else None
-    if p is None:
-        why = why or "the M-matrix checks did not pass in float64 (K v > 0 not shown)"
-        c.note += f"; not proved: {why}"
-        return c
-    c.bound, c.proof = p.error_2, p
-    c.note += "; proved (M-matrix and Collatz-Wielandt, rounding enclosed)"
+    why = why_not_proved(net) if c.linear else None
+    if c.linear and why is None:
+        p = prove_linear(net, X)
+        if p is not None:
+            c.bound, c.proof = p.error_2, p
+            c.note += "; proved (M-matrix and Collatz-Wielandt, rounding enclosed)"
+            return c
+        why = "the M-matrix checks did not pass in float64 (K v > 0 not shown)"
+    why_eq = why_not_proved_equilibrium(net, X)
+    if why_eq is None and not c.stable:
+        why_eq = "the stiffness is not found positive definite"
+    if why_eq is None:
+        q = prove_equilibrium(net, X)
+        if q is not None:
+            c.bound, c.proof = q.error_2, q
+            c.note += "; proved (Newton-Kantorovich, the Jacobian enclosed over the ball)"
+            return c
+        why_eq = "the Newton-Kantorovich ball did not close (relax further: a smaller residual)"
+    c.note += "; not proved: " + "; ".join(w for w in (why, why_eq) if w)
     return c
 
 

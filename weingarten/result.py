@@ -537,7 +537,7 @@ class Result:
     def error_bound(self) -> float:
         """The bound on ||x - x*||_2 (m): the certificate's (NaN where none is available).
 
-        Proved where ``certificate.proved`` (a springs net: :mod:`weingarten.proof`), an estimate
+        Proved where ``certificate.proved`` (a springs net: :mod:`weingarten.proofs`), an estimate
         elsewhere (``certificate.kind`` says which).
 
         Returns

@@ -217,3 +217,272 @@ def edge_forces_enclosure(X, edges, weights, loads):
     terms = np.bincount(a, minlength=n) + np.bincount(b, minlength=n) + 1
     g = gamma(3 * terms + 6)[:, None]
     return f, up(g * mag + (terms * ETA)[:, None])
+
+
+def _upper(x, roundings: int = 8):
+    """Return an upper bound on a sum of nonnegative terms computed with ``roundings`` roundings."""
+    return up(np.asarray(x, float) * (1.0 + 2 * roundings * U) + ETA)
+
+
+class Ball:
+    """Arrays of balls (midpoint, radius): each entry encloses every value an exact input gives.
+
+    Midpoint-radius arithmetic in round-to-nearest (Rump, *Fast and parallel interval arithmetic*,
+    BIT 39, 1999): the midpoint is the floating-point result, the radius bounds both the inputs'
+    spread and the rounding of the midpoint's own operation (``u |mid| + eta``), and is itself
+    computed with a margin and stepped up (:func:`up`).  Broadcasting as numpy's.  Used to enclose
+    the forces and the Jacobian of a film over a ball of states (:mod:`weingarten.proofs`).
+
+    Parameters
+    ----------
+    mid : array_like
+        The midpoints.
+    rad : array_like, default 0.0
+        The radii (>= 0), broadcast to mid's shape.
+
+    Examples
+    --------
+    >>> from fractions import Fraction as Fr
+    >>> from weingarten.rounding import Ball
+    >>> b = Ball(0.1) * Ball(3.0) - Ball(0.3)
+    >>> abs(Fr(0.1) * 3 - Fr(0.3) - Fr(float(b.mid))) <= Fr(float(b.rad))
+    True
+    """
+
+    __array_priority__ = 100
+
+    def __init__(self, mid, rad=0.0):
+        self.mid = np.asarray(mid, float)
+        self.rad = np.broadcast_to(np.asarray(rad, float), self.mid.shape).copy()
+
+    @staticmethod
+    def of(x) -> Ball:
+        """Return x as a Ball (a float array: radius 0).
+
+        Parameters
+        ----------
+        x : Ball or array_like
+            The value.
+
+        Returns
+        -------
+        Ball
+            The value itself, or a ball of radius 0 about it.
+
+        Examples
+        --------
+        >>> from weingarten.rounding import Ball
+        >>> float(Ball.of(2.0).rad)
+        0.0
+        """
+        return x if isinstance(x, Ball) else Ball(x)
+
+    def __getitem__(self, k) -> Ball:
+        """Return the balls at index k (numpy indexing)."""
+        return Ball(self.mid[k], self.rad[k])
+
+    @property
+    def shape(self) -> tuple:
+        """The arrays' shape.
+
+        Returns
+        -------
+        tuple
+            ``mid.shape``.
+
+        Examples
+        --------
+        >>> from weingarten.rounding import Ball
+        >>> Ball([1.0, 2.0]).shape
+        (2,)
+        """
+        return self.mid.shape
+
+    def __neg__(self) -> Ball:
+        """Return -self (exact)."""
+        return Ball(-self.mid, self.rad)
+
+    def __add__(self, other) -> Ball:
+        """Return an enclosure of every x + y, x in self and y in other."""
+        o = Ball.of(other)
+        m = self.mid + o.mid
+        return Ball(m, _upper(self.rad + o.rad + U * np.abs(m)))
+
+    __radd__ = __add__
+
+    def __sub__(self, other) -> Ball:
+        """Return an enclosure of every x - y."""
+        return self + (-Ball.of(other))
+
+    def __rsub__(self, other) -> Ball:
+        """Return an enclosure of every y - x."""
+        return Ball.of(other) + (-self)
+
+    def __mul__(self, other) -> Ball:
+        """Return an enclosure of every x y."""
+        o = Ball.of(other)
+        m = self.mid * o.mid
+        r = np.abs(self.mid) * o.rad + self.rad * np.abs(o.mid) + self.rad * o.rad
+        return Ball(m, _upper(r + U * np.abs(m) + ETA))
+
+    __rmul__ = __mul__
+
+    def __truediv__(self, other) -> Ball:
+        """Return an enclosure of every x / y (ZeroDivisionError where y's ball holds 0)."""
+        o = Ball.of(other)
+        den = down(np.abs(o.mid) - o.rad)  # the divisor's smallest magnitude
+        if not np.all(np.asarray(den) > 0):
+            raise ZeroDivisionError("Ball: a divisor's ball contains 0")
+        m = self.mid / o.mid
+        num = _upper(self.rad * np.abs(o.mid) + np.abs(self.mid) * o.rad)
+        r = up(num / down(den * np.abs(o.mid)))
+        return Ball(m, _upper(r + U * np.abs(m) + ETA))
+
+    def __rtruediv__(self, other) -> Ball:
+        """Return an enclosure of every y / x."""
+        return Ball.of(other) / self
+
+    def sqrt(self) -> Ball:
+        """Return the balls' square roots (the radicands' balls within [0, inf)).
+
+        Returns
+        -------
+        Ball
+            Enclosures of sqrt(x) for every x in each ball.
+
+        Raises
+        ------
+        ValueError
+            Where a ball reaches below 0.
+
+        Examples
+        --------
+        >>> from weingarten.rounding import Ball
+        >>> r = Ball(4.0, 1e-3).sqrt()
+        >>> float(r.mid), bool(2.5e-4 <= r.rad < 2.6e-4)
+        (2.0, True)
+        """
+        low = down(self.mid - self.rad)
+        if np.any(low < 0):
+            raise ValueError("Ball.sqrt: a ball reaches below 0")
+        m = np.sqrt(self.mid)
+        # |sqrt x - sqrt m| = |x - m| / (sqrt x + sqrt m) <= rad / (sqrt(low) + sqrt(m)) on the ball
+        r = up(self.rad / down(np.sqrt(low) + down(m)), 2) if np.any(self.rad) else 0 * m
+        r = np.where(self.rad > 0, r, 0.0)
+        return Ball(m, _upper(r + U * np.abs(m) + ETA))
+
+    def sum(self, axis) -> Ball:
+        """Return the balls summed along ``axis``, the sum's rounding included.
+
+        Parameters
+        ----------
+        axis : int
+            The axis.
+
+        Returns
+        -------
+        Ball
+            The sums.
+
+        Examples
+        --------
+        >>> from weingarten.rounding import Ball
+        >>> s = Ball([[1.0, 2.0], [3.0, 4.0]], 0.5).sum(axis=1)
+        >>> s.mid.tolist(), bool((s.rad >= 1.0).all())
+        ([3.0, 7.0], True)
+        """
+        m = self.mid.sum(axis=axis)
+        k = self.mid.shape[axis]
+        r = self.rad.sum(axis=axis) + gamma(k) * np.abs(self.mid).sum(axis=axis)
+        return Ball(m, _upper(r, 2 * k + 4))
+
+
+def ball_cross(a: Ball, b: Ball) -> Ball:
+    """Return the cross products of the 3-vectors of two Balls (last axis 3).
+
+    Parameters
+    ----------
+    a, b : Ball
+        Balls of shape (..., 3).
+
+    Returns
+    -------
+    Ball
+        The cross products a x b, of shape (..., 3).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.rounding import Ball, ball_cross
+    >>> ball_cross(Ball(np.eye(3)[0]), Ball(np.eye(3)[1])).mid.tolist()
+    [0.0, 0.0, 1.0]
+    """
+    comps = []
+    for i, j in ((1, 2), (2, 0), (0, 1)):
+        comps.append(a[..., i] * b[..., j] - a[..., j] * b[..., i])
+    return Ball(np.stack([c.mid for c in comps], -1), np.stack([c.rad for c in comps], -1))
+
+
+def ball_dot(a: Ball, b: Ball) -> Ball:
+    """Return the dot products over the last axis of two Balls.
+
+    Parameters
+    ----------
+    a, b : Ball
+        Balls of the same shape (..., k).
+
+    Returns
+    -------
+    Ball
+        Shape (...,).
+
+    Examples
+    --------
+    >>> from weingarten.rounding import Ball, ball_dot
+    >>> float(ball_dot(Ball([1.0, 2.0]), Ball([3.0, 4.0])).mid)
+    11.0
+    """
+    return (a * b).sum(axis=-1)
+
+
+def ball_scatter(index, values: Ball, n: int) -> Ball:
+    """Return the balls of ``values`` summed into n slots by ``index``, the sums' rounding included.
+
+    Parameters
+    ----------
+    index : numpy.ndarray of int, shape (k,)
+        The slot of each value.
+    values : Ball
+        Shape (k,) or (k, d).
+    n : int
+        The number of slots.
+
+    Returns
+    -------
+    Ball
+        Shape (n,) or (n, d).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from weingarten.rounding import Ball, ball_scatter
+    >>> s = ball_scatter(np.array([0, 0, 1]), Ball([1.0, 2.0, 3.0], 0.1), 2)
+    >>> s.mid.tolist(), bool(s.rad[0] >= 0.2)
+    ([3.0, 3.0], True)
+    """
+    index = np.asarray(index, np.int64)
+    count = np.bincount(index, minlength=n)
+    mid2 = values.mid.reshape(len(index), -1)
+    rad2 = values.rad.reshape(len(index), -1)
+    d = mid2.shape[1]
+    mid = np.zeros((n, d))
+    rad = np.zeros((n, d))
+    mag = np.zeros((n, d))
+    for c in range(d):
+        mid[:, c] = np.bincount(index, mid2[:, c], n)
+        rad[:, c] = np.bincount(index, rad2[:, c], n)
+        mag[:, c] = np.bincount(index, np.abs(mid2[:, c]), n)
+    g = gamma(2 * count + 4)[:, None]
+    r = up(rad * up(1.0 + gamma(count + 1))[:, None] + g * mag + ETA)
+    shape = (n,) + values.mid.shape[1:]
+    return Ball(mid.reshape(shape), r.reshape(shape))

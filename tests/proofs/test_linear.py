@@ -1,4 +1,4 @@
-"""weingarten.proof: the proved bounds of linear nets against 50-digit mpmath solutions.
+"""weingarten.proofs: the proved bounds of linear nets against 50-digit mpmath solutions.
 
 The reference is the exact equilibrium of the net's float64 data, solved by mpmath at 50 digits
 (``mp.lu_solve`` of L_FF x = b_F - L_FH x_H): every proved bound must hold against it, entry by
@@ -13,7 +13,7 @@ import pytest
 
 import weingarten as wg
 from tests.nets import delaunay, grid
-from weingarten.proof import prove_linear, why_not_proved
+from weingarten.proofs import prove_linear, why_not_proved
 from weingarten.solvers.direct import laplacian
 
 mp.mp.dps = 50

@@ -40,7 +40,7 @@ A chain of three springs between held ends, its two free nodes at their exact eq
 
 >>> import numpy as np
 >>> import weingarten as wg
->>> from weingarten.proof import prove_linear
+>>> from weingarten.proofs import prove_linear
 >>> X = np.array([[0, 0, 0], [1, 0, 0], [2, 0, 0], [3, 0, 0.0]])
 >>> net = wg.Net(X, springs=[[0, 1], [1, 2], [2, 3]], q=1.0).fix([0, 3])
 >>> Y = X.copy()
@@ -103,7 +103,7 @@ class LinearProof:
     Examples
     --------
     >>> import numpy as np
-    >>> from weingarten.proof import THEOREM, LinearProof
+    >>> from weingarten.proofs import THEOREM, LinearProof
     >>> p = LinearProof(1e-3, 1e-3, 1e-3, np.zeros((2, 3)), 1.0, 1e-3, THEOREM)
     >>> p.theorem.startswith("proved")
     True
@@ -134,7 +134,7 @@ def why_not_proved(net: Net) -> str | None:
     Examples
     --------
     >>> import weingarten as wg
-    >>> from weingarten.proof import why_not_proved
+    >>> from weingarten.proofs import why_not_proved
     >>> net = wg.Net([[0, 0, 0], [1, 0, 0], [2, 0, 0]], springs=[[0, 1], [1, 2]], q=[1.0, -1.0])
     >>> why_not_proved(net.fix([0, 2]))
     'spring 1 has q = -1.0 < 0 (a strut): K is no Z-matrix, the M-matrix proof does not apply'
@@ -211,7 +211,7 @@ def prove_linear(net: Net, X, backend: str = "auto") -> LinearProof | None:
     --------
     >>> import numpy as np
     >>> import weingarten as wg
-    >>> from weingarten.proof import prove_linear
+    >>> from weingarten.proofs import prove_linear
     >>> net = wg.Net([[0, 0, 0], [1, 0, 0], [2, 0, 0]], springs=[[0, 1], [1, 2]],
     ...              q=1.0, loads=[[0, 0, 0], [0, 0, -1.0], [0, 0, 0]]).fix([0, 2])
     >>> p = prove_linear(net, wg.solve_linear(net).nodes)

@@ -1,0 +1,148 @@
+"""weingarten.proofs.equilibrium: the proved ball against 50-digit mpmath equilibria.
+
+The reference is the equilibrium of the reduced problem the proof is about (film nodes along their
+normals at the state, weingarten.proofs.normal_reduction), solved at 50 digits by mpmath: a chord
+iteration y <- y + A G(y) with A the float inverse of the reduced stiffness and G the film's
+forces written here from the textbook area gradient (grad_i area = n x (x_k - x_j) / 2), in
+mpmath.  The proved equilibrium must lie inside the proved ball, the bound within 1 % of the true
+distance; a state moved beyond its bound is not certified as closer than it is; a film in
+compression (unstable) is not proved.
+"""
+
+import mpmath as mp
+import numpy as np
+import pytest
+
+import weingarten as wg
+from weingarten.gallery.nets import quad_grid
+from weingarten.proofs import normal_reduction, prove_equilibrium, why_not_proved_equilibrium
+from weingarten.system import jacobian
+
+mp.mp.dps = 50
+
+
+def _saddle(n, T=1.0, rise=0.3):
+    m = quad_grid(n, n)
+    X = m.nodes.copy()
+    X[m.boundary, 2] = rise * (X[m.boundary, 0] ** 2 - X[m.boundary, 1] ** 2)
+    return wg.Net(X, triangles=m.triangles, triangle_stress=T).fix(m.boundary)
+
+
+def _forces_mp(X, tri, T, springs=(), q=()):
+    """The film's forces at X (lists of mpf), -T grad(area) per triangle, and the springs'."""
+    f = [[mp.mpf(0)] * 3 for _ in range(len(X))]
+    for (a, b), qq in zip(springs, q):
+        for k in range(3):
+            t = mp.mpf(qq) * (X[b][k] - X[a][k])
+            f[a][k] += t
+            f[b][k] -= t
+    for a, b, c in tri.tolist():
+        xa, xb, xc = (mp.matrix(X[i]) for i in (a, b, c))
+        u, v = xb - xa, xc - xa
+        cr = mp.matrix(
+            [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
+        )
+        nrm = mp.sqrt(sum(cr[k] ** 2 for k in range(3)))
+        nn = cr / nrm
+        for i, (j, k) in ((a, (b, c)), (b, (c, a)), (c, (a, b))):
+            e = mp.matrix(X[k]) - mp.matrix(X[j])
+            g = (
+                mp.matrix(
+                    [
+                        nn[1] * e[2] - nn[2] * e[1],
+                        nn[2] * e[0] - nn[0] * e[2],
+                        nn[0] * e[1] - nn[1] * e[0],
+                    ]
+                )
+                / 2
+            )
+            for q in range(3):
+                f[i][q] -= mp.mpf(T) * g[q]
+    return f
+
+
+def _exact(net, X, iterations=12):
+    """The reduced problem's equilibrium at 50 digits: (T, y*) with x* = X + T y*."""
+    free = ~net.fixed.reshape(-1)
+    T, _ = normal_reduction(net, X, free)
+    Td = T.toarray()
+    K = Td.T @ (-jacobian(net, X).toarray()[np.ix_(free, free)]) @ Td
+    A = mp.matrix(np.linalg.inv(0.5 * (K + K.T)).tolist())
+    Tm = mp.matrix(Td.tolist())
+    Xf = [mp.mpf(float(v)) for v in X.reshape(-1)]
+    idx = np.flatnonzero(free)
+    y = mp.matrix([0] * Td.shape[1])
+    for _ in range(iterations):
+        ty = Tm * y
+        Xy = list(Xf)
+        for k, i in enumerate(idx):
+            Xy[i] = Xf[i] + ty[k]
+        Xy3 = [Xy[3 * i : 3 * i + 3] for i in range(net.n_nodes)]
+        f = _forces_mp(Xy3, net.triangles, 1.0, net.springs.tolist(), net.q.tolist())
+        ff = mp.matrix([f[i // 3][i % 3] for i in idx])
+        G = Tm.T * ff
+        y = y + A * G
+    return Td, y, mp.norm(G)
+
+
+@pytest.mark.parametrize("n", [5, 7])
+@pytest.mark.parametrize("tol", [1e-4, 1e-7])
+def test_the_50_digit_equilibrium_is_inside_the_proved_ball_and_the_bound_is_tight(n, tol):
+    net = _saddle(n)
+    X = wg.relax(net, tol=tol).nodes
+    p = prove_equilibrium(net, X)
+    assert p is not None and p.stable and p.kappa < 1
+    Td, y, res = _exact(net, X)
+    assert res < mp.mpf(10) ** -40  # the reference converged
+    dist = float(mp.norm(mp.matrix(Td.tolist()) * y))
+    assert dist <= p.error_2 <= 1.01 * dist, (dist, p.error_2)
+    assert p.unique_within >= p.radius
+
+
+def test_a_state_moved_beyond_its_bound_is_not_certified_closer_than_it_is():
+    """X moved by 3 times its proved bound in a random direction: the new proof's bound is at
+    least the new state's true distance from the 50-digit equilibrium (it does not certify the
+    moved state inside the old bound).  The film carries springs on every edge (q = 0.05 N/m), so
+    no node is reduced to its normal and both states share one exact equilibrium."""
+    net = _saddle(5)
+    m = quad_grid(5, 5)
+    net = wg.Net(net.nodes, triangles=m.triangles, triangle_stress=1.0, springs=m.edges, q=0.05)
+    net = net.fix(m.boundary)
+    X = wg.relax(net, tol=1e-6).nodes
+    p = prove_equilibrium(net, X)
+    Td, y, _ = _exact(net, X)
+    rng = np.random.default_rng(0)
+    v = Td @ rng.standard_normal(Td.shape[1])
+    free = ~net.fixed.reshape(-1)
+    Y = X.reshape(-1).copy()
+    Y[free] += 3 * p.error_2 * v / np.linalg.norm(v)
+    Y = Y.reshape(-1, 3)
+    q = prove_equilibrium(net, Y)
+    ystar = np.array([float(t) for t in (mp.matrix(Td.tolist()) * y)])
+    moved = np.linalg.norm(X.reshape(-1)[free] + ystar - Y.reshape(-1)[free])
+    assert q is not None and q.error_2 >= moved * (1 - 1e-6) and moved > 2 * p.error_2
+
+
+def test_a_film_in_compression_is_not_proved_stable():
+    """T = -1 N/m on the saddle: the reduced stiffness is negative definite, so no ball closes
+    and the certificate says unstable."""
+    net = _saddle(5, T=-1.0)
+    X = wg.relax(_saddle(5), tol=1e-8).nodes
+    assert prove_equilibrium(net, X) is None
+    assert wg.certify(net, X, np.zeros_like(X)).stable is False
+
+
+def test_nets_outside_the_proof_say_why():
+    X = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]
+    net = wg.Net(X, triangles=[[0, 1, 2]], triangle_stress=1.0, triangle_pressure=2.0)
+    assert "pressure" in why_not_proved_equilibrium(net)
+    net = wg.Net(X, springs=[[0, 1]], q=1.0).slide_on_plane(2, [0, 0, 1], [0, 0, 0])
+    assert "slides" in why_not_proved_equilibrium(net)
+
+
+def test_certificates_of_film_scenes_are_proved():
+    """A relaxed saddle film's Result: proved, stable, its bound the proof's."""
+    r = wg.relax(_saddle(9), tol=1e-8)
+    c = r.certificate
+    assert c.proved and c.stable and "Newton-Kantorovich" in c.kind
+    assert c.bound == c.proof.error_2 and r.verdict.endswith("stable (proved)")

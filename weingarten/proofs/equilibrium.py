@@ -1,0 +1,492 @@
+"""Proved existence, uniqueness and stability of a film's equilibrium near a state.
+
+The problem is the one the certificates bound (:func:`normal_reduction`): the free coordinates of
+the net move freely, except that film nodes move along their vertex normals at the state X only,
+x(y) = X + T y; its equations are G(y) = T^T f(x(y)) = 0, f the out-of-balance forces of the
+net's springs (any q) and films (a constant stress T per triangle; no weight, pressure or stress
+law) and its fixed loads.  The reduced stiffness K(y) = -T^T (df/dx) T is symmetric: the Hessian of
+the energy sum T A + sum q L^2 / 2 - loads . x in y.
+
+The proof, a Newton-Kantorovich argument in the form of Banach's fixed-point theorem:
+
+1. delta, a floating-point Newton step from y = 0 (K~ delta = G(0), K~ the floating-point reduced
+   stiffness at X, symmetrised);
+2. lambda, a proved lower bound on lambda_min(K~)
+   (:func:`~weingarten.proofs.cholesky.lambda_min_lower`);
+3. for a radius rho about delta, the Jacobian of f over the whole box of states x(y),
+   ||y - delta|| <= rho, enclosed entry by entry in ball arithmetic
+   (:class:`weingarten.rounding.Ball`, the film's exact second derivatives of area, claim
+   discrete-triangle-stiffness), so that
+   ||K(y) - K~||_2 <= d(rho) on the ball, every rounding included;
+4. with kappa = d(rho) / lambda < 1 and eta an upper bound on ||K~^-1 G(delta)|| (G(delta) enclosed
+   in ball arithmetic), the Newton map N(y) = y + K~^-1 G(y) is a contraction of factor kappa on
+   the ball and maps it into itself when eta + kappa rho <= rho: exactly one equilibrium y* lies
+   within rho of delta, none other within the largest radius where kappa < 1 (``unique_within``),
+   and K(y*) >= (lambda - d) I > 0: the equilibrium is stable, proved.
+
+The state's distance from it is then at most ||delta|| + rho (||T y|| = ||y||: T's columns are
+unit vectors on distinct coordinates).  The bound is tight: delta is the error to first order, rho
+of the order of kappa ||delta|| plus the rounding.
+
+Examples
+--------
+A square film (T = 1 N/m) on a saddle frame, relaxed to 1e-6, its equilibrium proved:
+
+>>> import numpy as np
+>>> import weingarten as wg
+>>> from weingarten.gallery.nets import quad_grid
+>>> from weingarten.proofs import prove_equilibrium
+>>> m = quad_grid(7, 7)
+>>> X = m.nodes.copy()
+>>> X[m.boundary, 2] = 0.3 * (X[m.boundary, 0] ** 2 - X[m.boundary, 1] ** 2)
+>>> net = wg.Net(X, triangles=m.triangles, triangle_stress=1.0).fix(m.boundary)
+>>> r = wg.relax(net, tol=1e-6)
+>>> p = prove_equilibrium(net, r.nodes)
+>>> p.stable, bool(p.error_2 < 1e-4), bool(p.unique_within > 10 * p.error_2)
+(True, True, True)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sps
+from scipy.sparse.linalg import eigsh, splu
+
+from weingarten.elements.films import Films
+from weingarten.elements.springs import Springs
+from weingarten.elements.tangent import FilmTangent, film_only_nodes
+from weingarten.measure import vertex_normals
+from weingarten.net import Net
+from weingarten.proofs.cholesky import lambda_min_lower
+from weingarten.rounding import (
+    ETA,
+    Ball,
+    U,
+    ball_cross,
+    ball_dot,
+    ball_scatter,
+    down,
+    gamma,
+    norm2_up,
+    up,
+)
+from weingarten.system import forces_ref, jacobian
+
+#: the radii tried about delta: rho = eta / (1 - kappa) iterated at most this often
+RADIUS_STEPS = 12
+#: the radii tried for uniqueness: unique_within grows by this factor while kappa < 1
+UNIQUE_GROWTH = 4.0
+#: ... at most this often
+UNIQUE_STEPS = 12
+
+THEOREM = (
+    "proved: a unique equilibrium (film nodes along their normals) within the bound, by "
+    "Newton-Kantorovich (Banach's fixed-point theorem for the Newton map with the stiffness's "
+    "proved lambda_min and its ball-arithmetic enclosure over the ball); stable, the reduced "
+    "stiffness positive definite on the ball"
+)
+
+
+@dataclass
+class EquilibriumProof:
+    """A proved ball about a state that holds exactly one equilibrium, and its stability.
+
+    Attributes
+    ----------
+    error_2 : float
+        ||X - x*||_2 over the free coordinates is at most this (m), x* the equilibrium proved.
+    error_max : float
+        max |X - x*| is at most this (m) (the 2-norm bound: no finer one is proved).
+    radius : float
+        rho: x* lies within rho of the Newton-corrected state (m).
+    unique_within : float
+        No other equilibrium of the reduced problem lies within this of it (m).
+    lambda_low : float
+        A proved lower bound on the reduced stiffness's smallest eigenvalue at the state (N/m).
+    kappa : float
+        The Newton map's contraction factor on the ball.
+    residual_2 : float
+        A proved upper bound on ||T^T f(X)||_2 (N).
+    stable : bool
+        True: K > 0 on the whole ball, so x* is a strict local minimum of the energy.
+    theorem : str
+        What was proved.
+    how : str
+        The factorisation that proved lambda_low.
+
+    Examples
+    --------
+    >>> from weingarten.proofs.equilibrium import THEOREM, EquilibriumProof
+    >>> p = EquilibriumProof(1e-6, 1e-6, 1e-9, 1e-2, 0.5, 1e-3, 1e-7, True, THEOREM, "")
+    >>> p.theorem.startswith("proved")
+    True
+    """
+
+    error_2: float
+    error_max: float
+    radius: float
+    unique_within: float
+    lambda_low: float
+    kappa: float
+    residual_2: float
+    stable: bool
+    theorem: str
+    how: str
+
+
+def normal_reduction(net, X, free):
+    """Return the basis of the motions a certificate bounds, and how many film nodes it reduces.
+
+    Every free coordinate, except that film nodes (elements.tangent.film_only_nodes: free, touched
+    by film triangles and folds alone, unloaded) move along their vertex normals only: Appendix D's
+    T area + S sum l theta, like a film's area, does not see how the mesh lies in the surface.
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        The net.
+    X : numpy.ndarray, shape (n, 3)
+        The state (m) whose vertex normals the film nodes move along.
+    free : numpy.ndarray of bool, shape (3n,)
+        The free coordinates.
+
+    Returns
+    -------
+    T : scipy.sparse.csr_matrix, shape (free.sum(), m)
+        The basis: a unit column per free coordinate, and per film node its unit normal.
+    count : int
+        The number of film nodes moving along their normals.
+
+    Examples
+    --------
+    A springs net: every free coordinate is its own column.
+
+    >>> import weingarten as wg
+    >>> from weingarten.proofs.equilibrium import normal_reduction
+    >>> net = wg.Net([[0, 0, 0], [1, 0, 0], [2, 0, 0]], springs=[[0, 1], [1, 2]]).fix([0, 2])
+    >>> T, count = normal_reduction(net, net.nodes, ~net.fixed.reshape(-1))
+    >>> T.shape, count
+    ((3, 3), 0)
+    """
+    nf = int(free.sum())
+    fo = film_only_nodes(net, allow=("folds",)) if len(net.triangles) else np.zeros(0, np.int64)
+    if not len(fo):
+        return sps.identity(nf, format="csr"), 0
+    col_of = -np.ones(free.size, np.int64)
+    col_of[free] = np.arange(nf)
+    N = vertex_normals(X, net.triangles)
+    is_fo = np.zeros(net.n_nodes, bool)
+    is_fo[fo] = True
+    rows, cols, vals = [], [], []
+    m = 0
+    for i in range(net.n_nodes):
+        idx = col_of[3 * i : 3 * i + 3]
+        if is_fo[i]:
+            rows += list(idx)
+            cols += [m] * 3
+            vals += list(N[i])
+            m += 1
+        else:
+            for c in idx[idx >= 0]:
+                rows.append(c)
+                cols.append(m)
+                vals.append(1.0)
+                m += 1
+    return sps.csr_matrix((vals, (rows, cols)), shape=(nf, m)), len(fo)
+
+
+def why_not_proved(net: Net, X=None) -> str | None:
+    """Return why :func:`prove_equilibrium` cannot prove the net, or None where it may.
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        The net.
+    X : array_like, shape (n, 3), optional
+        The state (for a film's stress law; default the net's nodes).
+
+    Returns
+    -------
+    str or None
+        The reason (a group other than springs and films, a film with weight, pressure or a
+        varying stress), or None.
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> from weingarten.proofs.equilibrium import why_not_proved
+    >>> X = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]
+    >>> net = wg.Net(X, triangles=[[0, 1, 2]], triangle_stress=1.0, triangle_weight=2.0)
+    >>> why_not_proved(net)
+    'the proof covers films of constant stress; this film has weight'
+    """
+    X = net.nodes if X is None else np.asarray(X, float)
+    for g in net.active_groups():
+        if isinstance(g, (Springs, FilmTangent)):
+            continue
+        if not isinstance(g, Films):
+            return f"the proof covers springs and films; this net has {g.NAME}"
+        if np.any(g.triangle_weight != 0):
+            return "the proof covers films of constant stress; this film has weight"
+        if g.stress_law.varies or g.pressure_law.varies or np.any(g.pressure(X) != 0):
+            return "the proof covers films of constant stress without pressure"
+    return None
+
+
+def _skew(v: Ball) -> Ball:
+    z = np.zeros(v.shape[:-1])
+    m, r = v.mid, v.rad
+
+    def mat(a):
+        return np.stack(
+            [
+                np.stack([z, -a[..., 2], a[..., 1]], -1),
+                np.stack([a[..., 2], z, -a[..., 0]], -1),
+                np.stack([-a[..., 1], a[..., 0], z], -1),
+            ],
+            -2,
+        )
+
+    return Ball(mat(m), np.abs(mat(r)))
+
+
+def _matmul(A: Ball, B: Ball) -> Ball:
+    return (A[..., :, :, None] * B[..., None, :, :]).sum(axis=-2)
+
+
+def _films(Xb: Ball, tri, T):
+    """Return the film's forces (n, 3) and Jacobian entries (rows, cols, Ball) over the box Xb."""
+    n = Xb.shape[0]
+    Tb = Ball(T)
+    x = [Xb[tri[:, a]] for a in range(3)]
+    c = ball_cross(x[1] - x[0], x[2] - x[0])
+    cn = ball_dot(c, c).sqrt()
+    two_cn = cn * 2.0
+    e = [x[(a + 2) % 3] - x[(a + 1) % 3] for a in range(3)]
+    g = [ball_cross(c, e[a]) / two_cn[:, None] for a in range(3)]
+    idx = np.concatenate([tri[:, a] for a in range(3)])
+    vals = [g[a] * (-Tb)[:, None] for a in range(3)]
+    forces = ball_scatter(
+        idx,
+        Ball(np.concatenate([v.mid for v in vals]), np.concatenate([v.rad for v in vals])),
+        n,
+    )
+    Se = [_skew(v) for v in e]
+    Sc = _skew(c)
+    rows, cols, mids, rads = [], [], [], []
+    for a in range(3):
+        for b in range(3):
+            de = 1.0 if b == (a + 2) % 3 else (-1.0 if b == (a + 1) % 3 else 0.0)
+            cb = (c[:, :, None] * Se[b]).sum(axis=1)  # c^T [e_b]x
+            inner = -_matmul(Se[a], Se[b]) + Sc * de
+            inner = inner - (g[a][:, :, None] * cb[:, None, :]) * 2.0 / cn[:, None, None]
+            blk = (inner / two_cn[:, None, None]) * (-Tb)[:, None, None]
+            r = 3 * tri[:, a][:, None, None] + np.arange(3)[None, :, None]
+            cc = 3 * tri[:, b][:, None, None] + np.arange(3)[None, None, :]
+            rows.append(np.broadcast_to(r, blk.shape).ravel())
+            cols.append(np.broadcast_to(cc, blk.shape).ravel())
+            mids.append(blk.mid.ravel())
+            rads.append(blk.rad.ravel())
+    return (
+        forces,
+        (np.concatenate(rows), np.concatenate(cols)),
+        Ball(np.concatenate(mids), np.concatenate(rads)),
+    )
+
+
+def _springs(Xb: Ball, springs, q):
+    """Return the springs' forces (n, 3) and their (constant) Jacobian entries."""
+    n = Xb.shape[0]
+    a, b = springs[:, 0], springs[:, 1]
+    t = (Xb[b] - Xb[a]) * Ball(q)[:, None]
+    forces = ball_scatter(
+        np.concatenate([a, b]),
+        Ball(np.concatenate([t.mid, -t.mid]), np.concatenate([t.rad] * 2)),
+        n,
+    )
+    rows, cols, vals = [], [], []
+    for c in range(3):
+        for i, j, s in ((a, a, -1.0), (b, b, -1.0), (a, b, 1.0), (b, a, 1.0)):
+            rows.append(3 * i + c)
+            cols.append(3 * j + c)
+            vals.append(s * q)
+    return forces, (np.concatenate(rows), np.concatenate(cols)), Ball(np.concatenate(vals))
+
+
+def _enclose(net: Net, Xb: Ball):
+    """Return the net's forces (n, 3) as a Ball, and its Jacobian over Xb as (mid, rad) CSR."""
+    n = net.n_nodes
+    parts = []
+    for g in net.active_groups():
+        if isinstance(g, Films):
+            parts.append(_films(Xb, g.triangles, g.stress(net.nodes)))
+        elif isinstance(g, Springs):
+            parts.append(_springs(Xb, g.springs, g.q))
+    f = Ball(net.loads)
+    for fp, _, _ in parts:
+        f = f + fp
+    rows = np.concatenate([rc[0] for _, rc, _ in parts])
+    cols = np.concatenate([rc[1] for _, rc, _ in parts])
+    mid = np.concatenate([v.mid for _, _, v in parts])
+    rad = np.concatenate([v.rad for _, _, v in parts])
+    shape = (3 * n, 3 * n)
+    M = sps.csr_matrix((mid, (rows, cols)), shape=shape)  # duplicates summed: rounded
+    R = sps.csr_matrix((rad, (rows, cols)), shape=shape)
+    A = sps.csr_matrix((np.abs(mid), (rows, cols)), shape=shape)
+    k = int(sps.csr_matrix((np.ones_like(mid), (rows, cols)), shape=shape).max())
+    R = R * up(1.0 + gamma(k + 1)) + A * gamma(2 * k + 4)
+    R.data = up(R.data + ETA)
+    return f, M, R
+
+
+def _norm2_upper(D) -> float:
+    """Return an upper bound on ||D||_2 (D >= 0): sqrt(||D||_1 ||D||_inf), rounding included."""
+    D = sps.csr_matrix(D)
+    if D.nnz == 0:
+        return 0.0
+    k = int(np.diff(D.indptr).max())
+    rows = up(np.asarray(D.sum(axis=1)).ravel() * up(1.0 + gamma(k + 1)))
+    Dc = sps.csc_matrix(D)
+    kc = int(np.diff(Dc.indptr).max())
+    cols = up(np.asarray(Dc.sum(axis=0)).ravel() * up(1.0 + gamma(kc + 1)))
+    return up(np.sqrt(up(float(rows.max()) * float(cols.max()))))
+
+
+def prove_equilibrium(net: Net, X) -> EquilibriumProof | None:
+    """Return a proved ball about X holding exactly one stable equilibrium, or None.
+
+    See the module docstring.  None where the net is outside the proof (:func:`why_not_proved`),
+    where the reduced stiffness is not proved positive definite, or where no radius closes the
+    argument (a residual too large for the stiffness's curvature: relax further).
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        A net of springs and films of constant stress, with fixed loads.
+    X : array_like, shape (n, 3)
+        The state (m).
+
+    Returns
+    -------
+    EquilibriumProof or None
+        The proof.
+
+    Raises
+    ------
+    ValueError
+        When X has not the net's shape or is not finite.
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> from weingarten.proofs import prove_equilibrium
+    >>> X = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]
+    >>> net = wg.Net(X, triangles=[[0, 1, 2]], triangle_stress=1.0).fix([0, 1, 2])
+    >>> print(prove_equilibrium(net, net.nodes))  # nothing free: nothing to prove
+    None
+    """
+    X = np.asarray(X, float)
+    if X.shape != net.nodes.shape or not np.isfinite(X).all():
+        raise ValueError(f"prove_equilibrium: X must be finite, of shape {net.nodes.shape}")
+    if why_not_proved(net, X) is not None:
+        return None
+    free = ~net.fixed.reshape(-1)
+    if not free.any():
+        return None
+    T, _ = normal_reduction(net, X, free)
+    T = sps.csr_matrix(T)
+    absT = abs(T)
+    Jt = jacobian(net, X)[free][:, free]
+    K = (T.T @ (-Jt) @ T).tocsc()
+    Ks = ((K + K.T) * 0.5).tocsc()
+    # the deviation of Ks from the exact reduced stiffness's parts it was formed from: the
+    # products' rounding (<= 9 terms per entry) and the symmetrisation
+    K_dev = (absT.T @ abs(Jt) @ absT) * gamma(24) + abs(Ks - K) + abs(Ks) * (2 * U)
+    try:
+        lu = splu(
+            Ks, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options={"SymmetricMode": True}
+        )
+        m = Ks.shape[0]
+        if m <= 3:
+            est = float(np.linalg.eigvalsh(Ks.toarray())[0])
+        else:
+            op = sps.linalg.LinearOperator((m, m), matvec=lu.solve, dtype=float)
+            est = float(eigsh(Ks, k=1, sigma=0.0, which="LM", OPinv=op, tol=1e-8)[0][0])
+    except RuntimeError:
+        return None
+    lam, how = lambda_min_lower(Ks, est)
+    if not lam > 0:
+        return None
+    r0 = T.T @ forces_ref(net, X).reshape(-1)[free]
+    delta = lu.solve(r0)  # the Newton step: K delta = G(0)
+    nfree = int(free.sum())
+    Tcoo = T.tocoo()
+
+    def state(y, rho):
+        # x(y') for ||y' - y|| <= rho, as a Ball over the full net (held coordinates exact)
+        ty = Ball(np.zeros(nfree))
+        prod = Ball(Tcoo.data) * Ball(y[Tcoo.col], rho)  # per entry of T: T_ik (y_k +- rho)
+        ty = ball_scatter(Tcoo.row, prod, nfree)
+        x = Ball(X.reshape(-1))
+        xf = x[free] + ty
+        mid, rad = X.reshape(-1).copy(), np.zeros(X.size)
+        mid[free], rad[free] = xf.mid, xf.rad
+        return Ball(mid.reshape(-1, 3), rad.reshape(-1, 3))
+
+    def reduced_residual(fb: Ball) -> Ball:
+        ff = Ball(fb.mid.reshape(-1)[free], fb.rad.reshape(-1)[free])
+        prod = Ball(Tcoo.data) * ff[Tcoo.row]
+        return ball_scatter(Tcoo.col, prod, T.shape[1])
+
+    def kappa(rho):
+        _, M, R = _enclose(net, state(delta, rho))
+        D = absT.T @ (R[free][:, free] + abs(M[free][:, free] - Jt)) @ absT
+        D = D * up(1.0 + gamma(24)) + K_dev
+        return up(_norm2_upper(D) / lam)
+
+    fd, _, _ = _enclose(net, state(delta, 0.0))
+    g = reduced_residual(fd)
+    eta = up(norm2_up(np.abs(g.mid) + g.rad) / lam)
+    fx, _, _ = _enclose(net, state(np.zeros_like(delta), 0.0))
+    g0 = reduced_residual(fx)
+    residual_2 = norm2_up(np.abs(g0.mid) + g0.rad)
+    rho, k_rho = None, None
+    trial = up(2 * eta + ETA)
+    for _ in range(RADIUS_STEPS):
+        try:
+            k = kappa(trial)
+        except (ZeroDivisionError, ValueError):
+            break  # a triangle degenerates within the ball
+        if not k < 1:
+            break
+        need = up(eta / down(1.0 - k))
+        if need <= trial:
+            rho, k_rho = trial, k
+            break
+        trial = up(need * 1.05)
+    if rho is None:
+        return None
+    unique = rho
+    for _ in range(UNIQUE_STEPS):
+        nxt = unique * UNIQUE_GROWTH
+        try:
+            if not kappa(nxt) < 1:
+                break
+        except (ZeroDivisionError, ValueError):
+            break
+        unique = nxt
+    error_2 = up(up(norm2_up(delta) + rho) * (1 + 8 * U))
+    return EquilibriumProof(
+        error_2=error_2,
+        error_max=error_2,
+        radius=rho,
+        unique_within=unique,
+        lambda_low=lam,
+        kappa=k_rho,
+        residual_2=residual_2,
+        stable=True,
+        theorem=THEOREM,
+        how=how,
+    )
