@@ -100,8 +100,8 @@ TARGETS = [
         ("tests/test_closed_forms.py", "tests/report/test_numerics.py"),
     ),
     # kernels and their numpy references
-    Target("weingarten/elements/springs.py", (), tuple(KERNEL_TESTS)),
-    Target("weingarten/elements/films.py", (), tuple(KERNEL_TESTS)),
+    Target("weingarten/elements/springs.py", (), (*KERNEL_TESTS, "tests/test_result.py")),
+    Target("weingarten/elements/films.py", (), (*KERNEL_TESTS, "tests/design/test_design.py")),
     Target("weingarten/elements/folds.py", (), tuple(KERNEL_TESTS)),
     Target("weingarten/elements/slides.py", (), tuple(KERNEL_TESTS)),
     Target("weingarten/elements/volume.py", (), tuple(KERNEL_TESTS)),
@@ -151,6 +151,8 @@ TARGETS = [
             "tests/solvers/test_newton.py",
             "tests/solvers/test_relax.py",
             "tests/elements/test_elements_constraints.py",
+            "tests/test_result.py",
+            "tests/design/test_design.py",
         ),
     ),
     # the certificates and the proofs: a bound halved, a rounding term or step dropped, an inertia
@@ -210,6 +212,22 @@ EQUIVALENT: dict[str, str] = {
     "with k and D exchanged: the product is the same",
     "72b02fe584": "Newton's convergence test node_res < tol instead of <=: differs only when the "
     "residual equals tol to the last bit",
+    "5b7356d2c7": "B5-power's ddot(sig, X) -> ddot(X, sig): the double dot product A:B = sum A_ij "
+    "B_ij is symmetric in its arguments",
+    "66e94a48d7": "the direct solve's plane offset g.x_i - c with c dropped: c is the node's gap from "
+    "its surface at the start, which validate() requires to be below 1e-9 of the net's size (as "
+    "9734185db4)",
+    "4c7dfa3b52": "GMRES's restart test > -> >=: differs only when the residual equals eta ||rhs|| to "
+    "the last bit",
+    "2a4c17d73b": "is_symmetric's d.max() <= tol -> <: differs only at an exact tie (an exactly "
+    "symmetric matrix has d.nnz == 0 and is caught before)",
+    "b22f01f734": "edge_forces_enclosure's last up() dropped: the radius gamma(3N + 6) fl(mag) exceeds "
+    "the gamma(3N + 2) fl(mag) it must bound by at least 4u fl(mag), far more than the two "
+    "roundings (<= 1 ulp) the up covers",
+    "c1c8184bbf": "the mode split's SuperLU pivot threshold 0.1 -> 0.2: another valid partial "
+    "pivoting, the same solves to rounding",
+    "41457bdc54": "the mode split's low > 0 -> >= 0: differs only when a lower bound is exactly 0 "
+    "(then the bound is infinite either way: the split divides by it)",
     "95399d1f04": "after a multiplier update progress_it is set to c.start - c.last_outer + 1 "
     "instead of + ...: progress is reset to inf on the same line, so the first residual after the "
     "update sets progress_it again a few lines below, from the same chunk (the same text sets "

@@ -81,3 +81,15 @@ def test_vectorised_curvature_matches_the_loop(case):
     if case not in ("sphere-umbilic", "strip"):
         for k in ("d1", "d2"):
             assert np.abs(np.abs(np.einsum("ij,ij->i", a[k][ok], b[k][ok])) - 1).max() < 1e-9, k
+
+
+def test_quad_cell_stress_of_a_trapezoid_uses_the_mean_of_its_opposite_sides():
+    """Corners (0,0), (2,0), (1.5,1), (0.5,1): a1 = ((p1 - p0) + (p2 - p3)) / 2 = (1.5, 0, 0),
+    a2 = ((p3 - p0) + (p2 - p1)) / 2 = (0, 1, 0), |a1 x a2| = 1.5, so sigma = q (a1 a1 + a2 a2) /
+    1.5 = q diag(1.5, 2/3, 0), and P = q^2 (P = k^2 for zero-length springs)."""
+    from weingarten.measure import quad_cell_stress
+
+    X = np.array([[0, 0, 0], [2, 0, 0], [1.5, 1, 0], [0.5, 1, 0]], float)
+    sigma, P = quad_cell_stress(X, np.array([[0, 1, 2, 3]]), 3.0)
+    assert np.allclose(sigma[0], 3.0 * np.diag([1.5, 2 / 3, 0.0]), rtol=1e-14, atol=1e-15)
+    assert np.isclose(P[0], 9.0, rtol=1e-14)

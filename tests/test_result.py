@@ -141,3 +141,16 @@ def test_design_and_linear_weingarten_results_extend_result():
         atol=1e-15,
     )
     assert lw.residual == lw.max_residual / lw.reference_force and lw.pressure == 1.0
+
+
+@pytest.mark.parametrize("method", ["direct", "newton", "dr"])
+def test_spring_lengths_and_forces_are_the_springs_of_the_returned_state(method):
+    """Every solver's spring_lengths are |x_j - x_i| of its returned nodes and its spring_forces
+    q times them (computed here from the nodes)."""
+    net, _ = grid(7)
+    net.q[:] = np.linspace(0.5, 2.0, len(net.q))
+    r = wg.relax(net, method=method, tol=1e-10)
+    s = net.springs
+    L = np.linalg.norm(r.nodes[s[:, 1]] - r.nodes[s[:, 0]], axis=1)
+    assert np.allclose(r.spring_lengths, L, rtol=1e-12, atol=0)
+    assert np.allclose(r.spring_forces, net.q * L, rtol=1e-12, atol=0)

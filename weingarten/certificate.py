@@ -433,16 +433,20 @@ def certify(net, X, residuals=None, eigen: str = "auto") -> Certificate:
     if not symmetric:
         # no energy: no inertia to read a stability from; the error still obeys K dx = r
         bound, low, eta, k, note = mode_split_bound(K, r, False, None)
-        return Certificate(
-            bound,
-            low,
-            eta,
-            rn,
-            -1,
-            -1,
-            linear,
-            "first order (the stiffness at the state, not symmetric: a height law of stress or "
-            f"pressure, or pressure on an open surface); {note}{where}; stability not known",
+        return _proved(
+            net,
+            X,
+            Certificate(
+                bound,
+                low,
+                eta,
+                rn,
+                -1,
+                -1,
+                linear,
+                "first order (the stiffness at the state, not symmetric: a height law of stress or "
+                f"pressure, or pressure on an open surface); {note}{where}; stability not known",
+            ),
         )
     if eigen == "lobpcg" or (eigen == "auto" and K.shape[0] >= LOBPCG_FROM):
         c = _lobpcg_certificate(K, r, rn, linear, where)
@@ -502,13 +506,19 @@ def _proved(net, X, c: Certificate) -> Certificate:
             return c
         why = "the M-matrix checks did not pass in float64 (K v > 0 not shown)"
     why_eq = why_not_proved_equilibrium(net, X)
-    if why_eq is None and not c.stable:
-        why_eq = "the stiffness is not found positive definite"
+    if why_eq is None and c.stable is False:
+        why_eq = "the stiffness is not positive definite"
     if why_eq is None:
         q = prove_equilibrium(net, X)
         if q is not None:
             c.bound, c.proof = q.error_2, q
             c.note += "; proved (Newton-Kantorovich, the Jacobian enclosed over the ball)"
+            if c.negative < 0 and q.stable:  # not symmetric: the symmetric part proved > 0
+                c.negative, c.zero = 0, 0
+                c.note += (
+                    "; stable: the stiffness's symmetric part is positive definite (every "
+                    "eigenvalue with a positive real part)"
+                )
             return c
         why_eq = "the Newton-Kantorovich ball did not close (relax further: a smaller residual)"
     c.note += "; not proved: " + "; ".join(w for w in (why, why_eq) if w)

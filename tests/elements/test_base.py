@@ -378,3 +378,13 @@ def test_a_group_whose_driver_snippets_miss_their_holes_fails_when_defined():
             @classmethod
             def snippets(cls, features):
                 return Snippets(forces=["        spring_forces(x, si, sj, q, f)"])
+
+
+def test_a_derivative_a_group_has_not_is_refused_by_name():
+    """force_derivative with respect to a field the group has no derivative for names the group
+    and the field (springs: only q)."""
+    from weingarten.elements.springs import Springs
+
+    g = Springs(2, springs=[[0, 1]], q=1.0)
+    with pytest.raises(ValueError, match="'springs' has no derivative with respect to 'bogus'"):
+        g.force_derivative(np.eye(2, 3), "bogus")

@@ -28,8 +28,9 @@ def _saddle(n, T=1.0, rise=0.3):
     return wg.Net(X, triangles=m.triangles, triangle_stress=T).fix(m.boundary)
 
 
-def _forces_mp(X, tri, T, springs=(), q=()):
-    """The film's forces at X (lists of mpf), -T grad(area) per triangle, and the springs'."""
+def _forces_mp(X, tri, T, springs=(), q=(), w=0.0, p=0.0):
+    """The film's forces at X (lists of mpf): -T grad(area), the weight -w area / 3 e_z and the
+    pressure p c / 6 at each vertex of each triangle (c the doubled area vector); the springs'."""
     f = [[mp.mpf(0)] * 3 for _ in range(len(X))]
     for (a, b), qq in zip(springs, q):
         for k in range(3):
@@ -44,6 +45,10 @@ def _forces_mp(X, tri, T, springs=(), q=()):
         )
         nrm = mp.sqrt(sum(cr[k] ** 2 for k in range(3)))
         nn = cr / nrm
+        for i in (a, b, c):
+            f[i][2] -= mp.mpf(w) * nrm / 6
+            for q3 in range(3):
+                f[i][q3] += mp.mpf(p) * cr[q3] / 6
         for i, (j, k) in ((a, (b, c)), (b, (c, a)), (c, (a, b))):
             e = mp.matrix(X[k]) - mp.matrix(X[j])
             g = (
@@ -61,13 +66,13 @@ def _forces_mp(X, tri, T, springs=(), q=()):
     return f
 
 
-def _exact(net, X, iterations=12):
+def _exact(net, X, iterations=12, w=0.0, p=0.0):
     """The reduced problem's equilibrium at 50 digits: (T, y*) with x* = X + T y*."""
     free = ~net.fixed.reshape(-1)
     T, _ = normal_reduction(net, X, free)
     Td = T.toarray()
     K = Td.T @ (-jacobian(net, X).toarray()[np.ix_(free, free)]) @ Td
-    A = mp.matrix(np.linalg.inv(0.5 * (K + K.T)).tolist())
+    A = mp.matrix(np.linalg.inv(K).tolist())
     Tm = mp.matrix(Td.tolist())
     Xf = [mp.mpf(float(v)) for v in X.reshape(-1)]
     idx = np.flatnonzero(free)
@@ -78,7 +83,7 @@ def _exact(net, X, iterations=12):
         for k, i in enumerate(idx):
             Xy[i] = Xf[i] + ty[k]
         Xy3 = [Xy[3 * i : 3 * i + 3] for i in range(net.n_nodes)]
-        f = _forces_mp(Xy3, net.triangles, 1.0, net.springs.tolist(), net.q.tolist())
+        f = _forces_mp(Xy3, net.triangles, 1.0, net.springs.tolist(), net.q.tolist(), w, p)
         ff = mp.matrix([f[i // 3][i % 3] for i in idx])
         G = Tm.T * ff
         y = y + A * G
@@ -97,6 +102,31 @@ def test_the_50_digit_equilibrium_is_inside_the_proved_ball_and_the_bound_is_tig
     dist = float(mp.norm(mp.matrix(Td.tolist()) * y))
     assert dist <= p.error_2 <= 1.01 * dist, (dist, p.error_2)
     assert p.unique_within >= p.radius
+
+
+@pytest.mark.parametrize("w, p", [(0.3, 0.0), (0.0, 0.4), (0.3, 0.4)])
+def test_a_film_with_weight_and_pressure_is_proved_around_its_50_digit_equilibrium(w, p):
+    """Weight and pressure make the stiffness non-symmetric (no potential): the proof then
+    inverts K itself (sigma_min from K^T K); the 50-digit equilibrium lies inside the ball, the
+    bound within 1 % of the distance.  A weighted film gets no tangential regularisation, so
+    springs on its edges (q = 0.2 N/m) hold its nodes in the surface."""
+    m = quad_grid(5, 5)
+    net = wg.Net(
+        _saddle(5).nodes,
+        triangles=m.triangles,
+        triangle_stress=1.0,
+        triangle_weight=w,
+        triangle_pressure=p,
+        springs=m.edges,
+        q=0.2,
+    ).fix(m.boundary)
+    X = wg.relax(net, tol=1e-6).nodes
+    q = prove_equilibrium(net, X)
+    assert q is not None and q.stable
+    Td, y, res = _exact(net, X, w=w, p=p)
+    assert res < mp.mpf(10) ** -40
+    dist = float(mp.norm(mp.matrix(Td.tolist()) * y))
+    assert dist <= q.error_2 <= 1.01 * dist, (dist, q.error_2)
 
 
 def test_a_state_moved_beyond_its_bound_is_not_certified_closer_than_it_is():
@@ -134,8 +164,8 @@ def test_a_film_in_compression_is_not_proved_stable():
 
 def test_nets_outside_the_proof_say_why():
     X = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]
-    net = wg.Net(X, triangles=[[0, 1, 2]], triangle_stress=1.0, triangle_pressure=2.0)
-    assert "pressure" in why_not_proved_equilibrium(net)
+    net = wg.Net(X, triangles=[[0, 1, 2]], triangle_stress=1.0, bars=[[0, 1]], bar_length=1.0)
+    assert "bars" in why_not_proved_equilibrium(net)
     net = wg.Net(X, springs=[[0, 1]], q=1.0).slide_on_plane(2, [0, 0, 1], [0, 0, 0])
     assert "slides" in why_not_proved_equilibrium(net)
 

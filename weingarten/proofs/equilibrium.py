@@ -3,9 +3,13 @@
 The problem is the one the certificates bound (:func:`normal_reduction`): the free coordinates of
 the net move freely, except that film nodes move along their vertex normals at the state X only,
 x(y) = X + T y; its equations are G(y) = T^T f(x(y)) = 0, f the out-of-balance forces of the
-net's springs (any q) and films (a constant stress T per triangle; no weight, pressure or stress
-law) and its fixed loads.  The reduced stiffness K(y) = -T^T (df/dx) T is symmetric: the Hessian of
-the energy sum T A + sum q L^2 / 2 - loads . x in y.
+net's springs (any q), cables (constant tensions) and films (a constant stress, weight and pressure
+per triangle, or the laws of stress and pressure linear in the centroid's height) and its fixed
+loads.  The reduced stiffness
+K(y) = -T^T (df/dx) T is symmetric where the forces have a potential (springs, cables, the film's
+stress: the Hessian of sum T A + sum q L^2 / 2 + sum T_c L - loads . x in y); a film's weight and
+an open film's pressure add a part that is not, which the proof carries as a deviation from the
+symmetric K~ it inverts.
 
 The proof, a Newton-Kantorovich argument in the form of Banach's fixed-point theorem:
 
@@ -22,7 +26,9 @@ The proof, a Newton-Kantorovich argument in the form of Banach's fixed-point the
    in ball arithmetic), the Newton map N(y) = y + K~^-1 G(y) is a contraction of factor kappa on
    the ball and maps it into itself when eta + kappa rho <= rho: exactly one equilibrium y* lies
    within rho of delta, none other within the largest radius where kappa < 1 (``unique_within``),
-   and K(y*) >= (lambda - d) I > 0: the equilibrium is stable, proved.
+   and the symmetric part of K(y*) >= (lambda - d) I > 0: the equilibrium is stable, proved (a
+   strict local minimum of the energy where K is symmetric; every eigenvalue of K with a positive
+   real part where it is not).
 
 The state's distance from it is then at most ||delta|| + rho (||T y|| = ||y||: T's columns are
 unit vectors on distinct coordinates).  The bound is tight: delta is the error to first order, rho
@@ -54,6 +60,7 @@ import numpy as np
 import scipy.sparse as sps
 from scipy.sparse.linalg import eigsh, splu
 
+from weingarten.elements.cables import Cables
 from weingarten.elements.films import Films
 from weingarten.elements.springs import Springs
 from weingarten.elements.tangent import FilmTangent, film_only_nodes
@@ -210,28 +217,23 @@ def why_not_proved(net: Net, X=None) -> str | None:
     Returns
     -------
     str or None
-        The reason (a group other than springs and films, a film with weight, pressure or a
-        varying stress), or None.
+        The reason (a group other than springs, cables and films), or None.
 
     Examples
     --------
     >>> import weingarten as wg
     >>> from weingarten.proofs.equilibrium import why_not_proved
     >>> X = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]
-    >>> net = wg.Net(X, triangles=[[0, 1, 2]], triangle_stress=1.0, triangle_weight=2.0)
+    >>> net = wg.Net(X, triangles=[[0, 1, 2]], triangle_stress=1.0, bars=[[0, 1]], bar_length=1.0)
     >>> why_not_proved(net)
-    'the proof covers films of constant stress; this film has weight'
+    'the proof covers springs, cables and films; this net has bars'
     """
     X = net.nodes if X is None else np.asarray(X, float)
     for g in net.active_groups():
-        if isinstance(g, (Springs, FilmTangent)):
+        if isinstance(g, (Springs, Cables, FilmTangent)):
             continue
         if not isinstance(g, Films):
-            return f"the proof covers springs and films; this net has {g.NAME}"
-        if np.any(g.triangle_weight != 0):
-            return "the proof covers films of constant stress; this film has weight"
-        if g.stress_law.varies or g.pressure_law.varies or np.any(g.pressure(X) != 0):
-            return "the proof covers films of constant stress without pressure"
+            return f"the proof covers springs, cables and films; this net has {g.NAME}"
     return None
 
 
@@ -256,18 +258,34 @@ def _matmul(A: Ball, B: Ball) -> Ball:
     return (A[..., :, :, None] * B[..., None, :, :]).sum(axis=-2)
 
 
-def _films(Xb: Ball, tri, T):
-    """Return the film's forces (n, 3) and Jacobian entries (rows, cols, Ball) over the box Xb."""
+def _films(Xb: Ball, tri, T, w, p, stress_law, pressure_law):
+    """Return the film's forces (n, 3) and Jacobian entries (rows, cols, Ball) over the box Xb.
+
+    T and p are the constant per-triangle values, or the laws T(z) = T0 + w_T (z_c - z0) and
+    p(z) = p0 + gamma (z_c - z0) at the centroid's height z_c, evaluated over the box.
+    """
     n = Xb.shape[0]
-    Tb = Ball(T)
+    ez = np.array([0.0, 0.0, 1.0])
     x = [Xb[tri[:, a]] for a in range(3)]
+    zc = (x[0][:, 2] + x[1][:, 2] + x[2][:, 2]) / 3.0
+    law_w = stress_law.w if stress_law.varies else 0.0
+    law_gamma = pressure_law.gamma if pressure_law.varies else 0.0
+    Tb = (Ball(stress_law.T0) + (zc - stress_law.z0) * law_w) if stress_law.varies else Ball(T)
+    pb = (
+        (Ball(pressure_law.p0) + (zc - pressure_law.z0) * law_gamma)
+        if pressure_law.varies
+        else Ball(p)
+    )
+    wb = Ball(w)
     c = ball_cross(x[1] - x[0], x[2] - x[0])
     cn = ball_dot(c, c).sqrt()
     two_cn = cn * 2.0
     e = [x[(a + 2) % 3] - x[(a + 1) % 3] for a in range(3)]
     g = [ball_cross(c, e[a]) / two_cn[:, None] for a in range(3)]
     idx = np.concatenate([tri[:, a] for a in range(3)])
-    vals = [g[a] * (-Tb)[:, None] for a in range(3)]
+    # -T g_a, the weight -w |c| / 6 e_z and the pressure p c / 6 at each vertex
+    own = (c * pb[:, None]) / 6.0 - Ball(ez)[None, :] * ((cn * wb) / 6.0)[:, None]
+    vals = [g[a] * (-Tb)[:, None] + own for a in range(3)]
     forces = ball_scatter(
         idx,
         Ball(np.concatenate([v.mid for v in vals]), np.concatenate([v.rad for v in vals])),
@@ -283,12 +301,51 @@ def _films(Xb: Ball, tri, T):
             inner = -_matmul(Se[a], Se[b]) + Sc * de
             inner = inner - (g[a][:, :, None] * cb[:, None, :]) * 2.0 / cn[:, None, None]
             blk = (inner / two_cn[:, None, None]) * (-Tb)[:, None, None]
+            # the weight's -(w/3) e_z g_b^T and the pressure's (p/6) [e_b]x
+            blk = blk - Ball(ez)[None, :, None] * (g[b] * (wb / 3.0)[:, None])[:, None, :]
+            blk = blk + Se[b] * (pb / 6.0)[:, None, None]
+            if law_w:  # dT/dz_b = w / 3: -(w/3) g_a e_z^T
+                blk = blk - (g[a] * (law_w / 3.0))[:, :, None] * Ball(ez)[None, None, :]
+            if law_gamma:  # dp/dz_b = gamma / 3: (gamma / 18) c e_z^T
+                blk = blk + (c * (law_gamma / 18.0))[:, :, None] * Ball(ez)[None, None, :]
             r = 3 * tri[:, a][:, None, None] + np.arange(3)[None, :, None]
             cc = 3 * tri[:, b][:, None, None] + np.arange(3)[None, None, :]
             rows.append(np.broadcast_to(r, blk.shape).ravel())
             cols.append(np.broadcast_to(cc, blk.shape).ravel())
             mids.append(blk.mid.ravel())
             rads.append(blk.rad.ravel())
+    return (
+        forces,
+        (np.concatenate(rows), np.concatenate(cols)),
+        Ball(np.concatenate(mids), np.concatenate(rads)),
+    )
+
+
+def _cables(Xb: Ball, cables, tension):
+    """Return the cables' forces (n, 3) and Jacobian entries: T_c e / L, (T_c / L)(I - u u^T)."""
+    n = Xb.shape[0]
+    a, b = cables[:, 0], cables[:, 1]
+    e = Xb[b] - Xb[a]
+    L = ball_dot(e, e).sqrt()
+    Tc = Ball(tension)
+    t = e * (Tc / L)[:, None]
+    forces = ball_scatter(
+        np.concatenate([a, b]),
+        Ball(np.concatenate([t.mid, -t.mid]), np.concatenate([t.rad] * 2)),
+        n,
+    )
+    u = e / L[:, None]
+    P = Ball(np.broadcast_to(np.eye(3), (len(a), 3, 3))) - u[:, :, None] * u[:, None, :]
+    S = P * (Tc / L)[:, None, None]
+    rows, cols, mids, rads = [], [], [], []
+    for i, j, sign in ((a, a, -1.0), (b, b, -1.0), (a, b, 1.0), (b, a, 1.0)):
+        blk = S * sign
+        r = 3 * i[:, None, None] + np.arange(3)[None, :, None]
+        cc = 3 * j[:, None, None] + np.arange(3)[None, None, :]
+        rows.append(np.broadcast_to(r, blk.shape).ravel())
+        cols.append(np.broadcast_to(cc, blk.shape).ravel())
+        mids.append(blk.mid.ravel())
+        rads.append(blk.rad.ravel())
     return (
         forces,
         (np.concatenate(rows), np.concatenate(cols)),
@@ -321,7 +378,20 @@ def _enclose(net: Net, Xb: Ball):
     parts = []
     for g in net.active_groups():
         if isinstance(g, Films):
-            parts.append(_films(Xb, g.triangles, g.stress(net.nodes)))
+            t = len(g.triangles)
+            parts.append(
+                _films(
+                    Xb,
+                    g.triangles,
+                    g.stress(net.nodes),
+                    np.broadcast_to(g.triangle_weight, (t,)),
+                    g.pressure(net.nodes),
+                    g.stress_law,
+                    g.pressure_law,
+                )
+            )
+        elif isinstance(g, Cables):
+            parts.append(_cables(Xb, g.cables, np.broadcast_to(g.cable_tension, (len(g.cables),))))
         elif isinstance(g, Springs):
             parts.append(_springs(Xb, g.springs, g.q))
     f = Ball(net.loads)
@@ -352,6 +422,40 @@ def _norm2_upper(D) -> float:
     kc = int(np.diff(Dc.indptr).max())
     cols = up(np.asarray(Dc.sum(axis=0)).ravel() * up(1.0 + gamma(kc + 1)))
     return up(np.sqrt(up(float(rows.max()) * float(cols.max()))))
+
+
+def _factor(A, symmetric: bool):
+    """Return a solve with A (SuperLU), or None where A is singular to it."""
+    try:
+        if symmetric:
+            lu = splu(
+                sps.csc_matrix(A),
+                permc_spec="MMD_AT_PLUS_A",
+                diag_pivot_thresh=0.0,
+                options={"SymmetricMode": True},
+            )
+        else:
+            lu = splu(sps.csc_matrix(A))
+    except RuntimeError:
+        return None
+    return lu.solve
+
+
+def _lambda_low(A) -> tuple[float, str]:
+    """Return a proved lower bound on the symmetric A's lambda_min (-inf if none), and how."""
+    m = A.shape[0]
+    try:
+        if m <= 3:
+            est = float(np.linalg.eigvalsh(A.toarray())[0])
+        else:
+            solve = _factor(A, symmetric=True)
+            if solve is None:
+                return float("-inf"), "singular"
+            op = sps.linalg.LinearOperator((m, m), matvec=solve, dtype=float)
+            est = float(eigsh(A, k=1, sigma=0.0, which="LM", OPinv=op, tol=1e-8)[0][0])
+    except (RuntimeError, sps.linalg.ArpackError):
+        return float("-inf"), "no estimate of lambda_min"
+    return lambda_min_lower(A, est)
 
 
 def prove_equilibrium(net: Net, X) -> EquilibriumProof | None:
@@ -401,26 +505,32 @@ def prove_equilibrium(net: Net, X) -> EquilibriumProof | None:
     Jt = jacobian(net, X)[free][:, free]
     K = (T.T @ (-Jt) @ T).tocsc()
     Ks = ((K + K.T) * 0.5).tocsc()
-    # the deviation of Ks from the exact reduced stiffness's parts it was formed from: the
-    # products' rounding (<= 9 terms per entry) and the symmetrisation
-    K_dev = (absT.T @ abs(Jt) @ absT) * gamma(24) + abs(Ks - K) + abs(Ks) * (2 * U)
-    try:
-        lu = splu(
-            Ks, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options={"SymmetricMode": True}
-        )
-        m = Ks.shape[0]
-        if m <= 3:
-            est = float(np.linalg.eigvalsh(Ks.toarray())[0])
-        else:
-            op = sps.linalg.LinearOperator((m, m), matvec=lu.solve, dtype=float)
-            est = float(eigsh(Ks, k=1, sigma=0.0, which="LM", OPinv=op, tol=1e-8)[0][0])
-    except RuntimeError:
-        return None
-    lam, how = lambda_min_lower(Ks, est)
-    if not lam > 0:
+    product = (absT.T @ abs(Jt) @ absT) * gamma(24)  # the rounding of K's products
+    asym = abs(Ks - K)
+    symmetric = not asym.nnz or asym.max() <= 1e-12 * abs(Ks).max()
+    lam_s, how = _lambda_low(Ks)  # the symmetric part: stability
+    if symmetric:
+        # the Newton map inverts Ks; it deviates from K by the symmetrisation and the rounding
+        K_dev = product + asym + abs(Ks) * (2 * U)
+        lam = lam_s
+        solve = _factor(Ks, symmetric=True)
+    else:
+        # the Newton map inverts K itself: ||K^-1|| = 1 / sigma_min(K), sigma_min^2 the smallest
+        # eigenvalue of K^T K, proved from its float product and the product's rounding
+        K_dev = product
+        M = (K.T @ K).tocsc()
+        Ms = ((M + M.T) * 0.5).tocsc()
+        nk = int(np.diff(sps.csc_matrix(K).indptr).max())
+        M_dev = abs(K).T @ abs(K) * gamma(nk + 2) + abs(Ms - M) + abs(Ms) * (2 * U)
+        mu, how_m = _lambda_low(Ms)
+        mu = down(mu - _norm2_upper(M_dev)) if mu > 0 else mu
+        lam = down(np.sqrt(mu)) if mu > 0 else mu
+        how = f"{how_m} (K^T K: sigma_min of the non-symmetric K); symmetric part: {how}"
+        solve = _factor(K, symmetric=False)
+    if not (lam > 0) or solve is None:
         return None
     r0 = T.T @ forces_ref(net, X).reshape(-1)[free]
-    delta = lu.solve(r0)  # the Newton step: K delta = G(0)
+    delta = solve(r0)  # the Newton step: K delta = G(0)
     nfree = int(free.sum())
     Tcoo = T.tocoo()
 
@@ -478,6 +588,9 @@ def prove_equilibrium(net: Net, X) -> EquilibriumProof | None:
             break
         unique = nxt
     error_2 = up(up(norm2_up(delta) + rho) * (1 + 8 * U))
+    # stable: the symmetric part of K(y) >= lam_s - d on the ball (d = kappa lam bounds
+    # ||K(y) - K~||, and the symmetric part of K~ is Ks)
+    stable = bool(lam_s > up(k_rho * lam)) if not symmetric else True
     return EquilibriumProof(
         error_2=error_2,
         error_max=error_2,
@@ -486,7 +599,7 @@ def prove_equilibrium(net: Net, X) -> EquilibriumProof | None:
         lambda_low=lam,
         kappa=k_rho,
         residual_2=residual_2,
-        stable=True,
+        stable=stable,
         theorem=THEOREM,
         how=how,
     )
