@@ -214,15 +214,15 @@ EQUIVALENT: dict[str, str] = {
     "residual equals tol to the last bit",
     "5b7356d2c7": "B5-power's ddot(sig, X) -> ddot(X, sig): the double dot product A:B = sum A_ij "
     "B_ij is symmetric in its arguments",
-    "66e94a48d7": "the direct solve's plane offset g.x_i - c with c dropped: c is the node's gap from "
-    "its surface at the start, which validate() requires to be below 1e-9 of the net's size (as "
-    "9734185db4)",
-    "4c7dfa3b52": "GMRES's restart test > -> >=: differs only when the residual equals eta ||rhs|| to "
-    "the last bit",
+    "66e94a48d7": "the direct solve's plane offset g.x_i - c with c dropped: c is the node's gap "
+    "from its surface at the start, which validate() requires to be below 1e-9 of the net's size "
+    "(as 9734185db4)",
+    "4c7dfa3b52": "GMRES's restart test > -> >=: differs only when the residual equals eta ||rhs|| "
+    "to the last bit",
     "2a4c17d73b": "is_symmetric's d.max() <= tol -> <: differs only at an exact tie (an exactly "
     "symmetric matrix has d.nnz == 0 and is caught before)",
-    "b22f01f734": "edge_forces_enclosure's last up() dropped: the radius gamma(3N + 6) fl(mag) exceeds "
-    "the gamma(3N + 2) fl(mag) it must bound by at least 4u fl(mag), far more than the two "
+    "b22f01f734": "edge_forces_enclosure's last up() dropped: the radius gamma(3N + 6) fl(mag) "
+    "exceeds the gamma(3N + 2) fl(mag) it must bound by at least 4u fl(mag), far more than the two "
     "roundings (<= 1 ulp) the up covers",
     "c1c8184bbf": "the mode split's SuperLU pivot threshold 0.1 -> 0.2: another valid partial "
     "pivoting, the same solves to rounding",

@@ -552,6 +552,21 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
         "form (`weingarten scenes`, `weingarten relax SCENE`).",
         "",
     ]
+    certs = [(r["scene"], r["certificate"]) for r in data["scenes"] if r.get("certificate")]
+    if certs:
+        proved = [s for s, c in certs if c.get("proved")]
+        others = [
+            f"{s} ({c['note'].split('not proved: ')[-1]})"
+            for s, c in certs
+            if not c.get("proved") and "not proved: " in c["note"]
+        ]
+        out += [
+            f"Certificates: the error bound and the stability are **proved** on {len(proved)} of "
+            f"{len(certs)} scenes (`weingarten.proofs`: every rounding bounded); estimated on "
+            + ("; ".join(others) if others else "none")
+            + ".",
+            "",
+        ]
     for r in data["scenes"]:
         checks = r.get("checks", [])
         n_bad = sum(not c["ok"] for c in checks)
@@ -577,10 +592,11 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
                 cert["stable"]
             ]
             bound = cert["bound"]
+            how = "proved" if cert.get("proved") else "estimated"
             out += [
-                f"Certificate (`weingarten.certify`): {verdict}"
+                f"Certificate (`weingarten.certify`): {verdict} ({how})"
                 + (
-                    f", the relaxed state within {_fmt(bound)} m of the exact equilibrium"
+                    f", the relaxed state within {_fmt(bound)} m of the exact equilibrium ({how})"
                     if np.isfinite(bound)
                     else ""
                 )
@@ -744,15 +760,17 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
     ]
     rows = [
         "| case | parameters | converged | iterations | "
-        "s | error vs reference | worst node | reason |",
-        "|---|---|---|---|---|---|---|---|",
+        "s | error vs reference | certified error | worst node | reason |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for r in data["stability"]:
+        how = "proved" if r.get("proved") else "estimated"
         rows.append(
             f"| {r['case']} | {cell(r.get('parameters', ''))} | {_fmt(r['ok'])} | "
             f"{r.get('iterations', '-')} | {_fmt(r.get('seconds'))} | {_fmt(r.get('error'))} "
-            f"({r.get('reference', '')}) | {r.get('worst_node', '-')} | "
-            f"{cell(r.get('reason', ''))} |"
+            f"({r.get('reference', '')}) | "
+            + (f"{_fmt(r.get('bound'))} ({how})" if r.get("bound") is not None else "-")
+            + f" | {r.get('worst_node', '-')} | {cell(r.get('reason', ''))} |"
         )
     n_ok = sum(bool(r["ok"]) for r in data["stability"])
     out += details(

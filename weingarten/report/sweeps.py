@@ -272,6 +272,8 @@ def scene_point(scene: str, picture_dir: str | None = None) -> dict:
                 "zero": c.zero,
                 "lambda_min": c.lambda_min,
                 "note": c.note,
+                "proved": c.proved,
+                "kind": c.kind,
             }
         if picture_dir:
             from pathlib import Path
@@ -831,6 +833,21 @@ STABILITY = {
 STABILITY_CASES = tuple(STABILITY)
 
 
+def _certified(net, r) -> dict:
+    """Return the certificate's figures for a stability record: the bound relative to the net's
+    size, whether it is proved, and the note (where a certificate cannot be made, why).
+    """
+    if net is None or r is None:
+        return {"bound": None, "proved": False, "certificate": "no relaxed state"}
+    size = float(np.ptp(net.nodes, axis=0).max()) or 1.0
+    try:
+        c = r.certificate
+    except Exception as exc:  # a record, never a raise (the report's rule for its sweeps)
+        return {"bound": None, "proved": False, "certificate": f"{type(exc).__name__}: {exc}"}
+    bound = float(c.bound) / size if np.isfinite(c.bound) else None
+    return {"bound": bound, "proved": bool(c.proved), "certificate": c.note}
+
+
 def stability_point(case: str) -> dict:
     """Run one stiff or extreme case and return its record.
 
@@ -848,7 +865,9 @@ def stability_point(case: str) -> dict:
     dict
         ``case``, ``ok``, ``reason``, ``parameters``, ``iterations``, ``seconds``, ``residual``,
         ``worst_node``, ``reference`` and ``error`` (relative to the net's size; None without a
-        reference).
+        reference), and the certificate's ``bound`` (relative to the net's size, None where there
+        is none), whether it is ``proved``, and its note (``certificate``): a certified error even
+        where the reference fails.
 
     Examples
     --------
@@ -876,6 +895,7 @@ def stability_point(case: str) -> dict:
                 reference=ref,
                 error=float(run.checks[check].value),
             )
+            rec.update(_certified(run.setup.net if r is not None else None, r))
             return rec
         net, r, X_ref, ref, rec["parameters"] = out
         size = float(np.ptp(net.nodes, axis=0).max())
@@ -889,6 +909,7 @@ def stability_point(case: str) -> dict:
             reference=ref,
             error=float(np.abs(r.nodes - X_ref).max()) / size if X_ref is not None else None,
         )
+        rec.update(_certified(net, r))
     except Exception as exc:
         rec.update(reason=f"{type(exc).__name__}: {exc}", seconds=time.perf_counter() - t0)
     return rec
