@@ -834,8 +834,10 @@ STABILITY_CASES = tuple(STABILITY)
 
 
 def _certified(net, r) -> dict:
-    """Return the certificate's figures for a stability record: the bound relative to the net's
-    size, whether it is proved, and the note (where a certificate cannot be made, why).
+    """Return the certificate's figures for a stability record.
+
+    The bound relative to the net's size, whether it is proved, and the note (where a
+    certificate cannot be made, why).
     """
     if net is None or r is None:
         return {"bound": None, "proved": False, "certificate": "no relaxed state"}
