@@ -153,6 +153,7 @@ TARGETS = [
             "tests/elements/test_elements_constraints.py",
             "tests/test_result.py",
             "tests/design/test_design.py",
+            "tests/elements/test_tangent.py",
         ),
     ),
     # the certificates and the proofs: a bound halved, a rounding term or step dropped, an inertia
@@ -228,6 +229,14 @@ EQUIVALENT: dict[str, str] = {
     "pivoting, the same solves to rounding",
     "41457bdc54": "the mode split's low > 0 -> >= 0: differs only when a lower bound is exactly 0 "
     "(then the bound is infinite either way: the split divides by it)",
+    "6b134683c4": "Ball.sum's margin counts 4k + 4 roundings instead of 2k + 4: a larger margin "
+    "that still covers the k + 1 roundings of the sum (looser by 4u relative: no figure sees it)",
+    "e6a066d5ea": "Ball.sum's margin counts 2k roundings instead of 2k + 4: still at least the "
+    "k + 1 roundings the sum takes",
+    "80465758a9": "prove_linear's first Collatz-Wielandt value halved: the starting value of a "
+    "running maximum that the inverse iterations' values exceed",
+    "9d6fd8eb18": "why_not_proved's strut test q < 0 -> q <= 0: a spring of q = 0 is refused by "
+    "the springs' validation before any proof (a spring of no force)",
     "95399d1f04": "after a multiplier update progress_it is set to c.start - c.last_outer + 1 "
     "instead of + ...: progress is reset to inf on the same line, so the first residual after the "
     "update sets progress_it again a few lines below, from the same chunk (the same text sets "

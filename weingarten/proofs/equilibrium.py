@@ -122,6 +122,8 @@ class EquilibriumProof:
         What was proved.
     how : str
         The factorisation that proved lambda_low.
+    center : numpy.ndarray, shape (n, 3)
+        The Newton-corrected state X + T delta (m), the ball's centre (rounded to float64).
 
     Examples
     --------
@@ -141,6 +143,7 @@ class EquilibriumProof:
     stable: bool
     theorem: str
     how: str
+    center: np.ndarray | None = None
 
 
 def normal_reduction(net, X, free):
@@ -602,4 +605,5 @@ def prove_equilibrium(net: Net, X) -> EquilibriumProof | None:
         stable=stable,
         theorem=THEOREM,
         how=how,
+        center=state(delta, 0.0).mid.copy(),
     )
