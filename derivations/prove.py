@@ -81,14 +81,29 @@ def _note_divisors(den):
         _DIVISORS.append(base)
 
 
+def _rational_polynomial(e) -> bool:
+    """Whether e is a polynomial in its symbols with rational coefficients (no radicals, floats,
+    constants such as pi, functions or derivatives): then sympy's expanded form is canonical."""
+    if e.atoms(sp.Float, sp.NumberSymbol, sp.Function, sp.Derivative, sp.Subs):
+        return False
+    if e.has(sp.I, sp.zoo, sp.oo, sp.nan):
+        return False
+    return all(p.exp.is_Integer and p.exp > 0 and not p.base.is_number for p in e.atoms(sp.Pow))
+
+
 def _is_zero_one(e) -> bool:
     if e == 0:
         return True
     e = e.doit() if e.has(sp.Derivative, sp.Subs) else e
     num, _den = sp.fraction(sp.together(e))
     _note_divisors(_den)
-    if sp.expand(num) == 0:
+    expanded = sp.expand(num)
+    if expanded == 0:
         return True
+    if _rational_polynomial(expanded):
+        # an expanded polynomial with rational coefficients is in canonical form: not 0 here, it
+        # is not 0 (cancel and radsimp below could not make it so); this ends a refuted twin
+        return False
     if sp.cancel(num) == 0:
         return True
     if sp.expand(sp.radsimp(num)) == 0:

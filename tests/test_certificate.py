@@ -409,8 +409,32 @@ def test_every_certificate_says_proved_or_estimated_and_which():
     net.slide_on_plane(free, [0, 0, 1], net.nodes[free])
     slide = wg.solve_linear(net)
     assert not slide.certificate.proved and "first order" in slide.certificate.kind
-    assert "not proved: the proof covers springs and films; this net has slides" in (
+    assert "not proved: the proof covers springs, cables and films; this net has slides" in (
         slide.certificate.note
     )
     film = wg.newton(NETS["folds"]())
     assert not film.certificate.proved and "first order" in film.certificate.kind
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_bunch_kaufman_inertia_matches_the_eigenvalue_counts(seed):
+    """Random symmetric matrices Q diag(lambda) Q^T with k negative eigenvalues (|lambda| in
+    [1e-3, 1e3]), some with zero diagonal entries (no 1 x 1 pivot there): the Bunch-Kaufman count
+    equals the count of the dense eigenvalues, and so does inertia()'s on the sparse matrix."""
+    from weingarten.certificate import bunch_kaufman_inertia
+
+    rng = np.random.default_rng(seed)
+    m = 40
+    k = int(rng.integers(1, m - 1))
+    lam = 10.0 ** rng.uniform(-3, 3, m) * np.where(np.arange(m) < k, -1.0, 1.0)
+    Q, _ = np.linalg.qr(rng.standard_normal((m, m)))
+    A = (Q * lam) @ Q.T
+    A = 0.5 * (A + A.T)
+    if seed % 2:  # a saddle block with zero diagonal entries
+        A[:2, :] = 0.0
+        A[:, :2] = 0.0
+        A[0, 1] = A[1, 0] = 1.0
+    ev = np.linalg.eigvalsh(A)
+    expect = (int((ev < 0).sum()), 0, int((ev > 0).sum()))
+    assert bunch_kaufman_inertia(A) == expect
+    assert inertia(sps.csc_matrix(A))[:3] == expect

@@ -52,6 +52,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sps
+from scipy.linalg import ldl
 from scipy.sparse.linalg import LinearOperator, eigsh, splu
 
 from weingarten.proofs import (
@@ -227,8 +228,10 @@ def inertia(K, zero_tol: float = 1e-12):
     Diagonal pivoting without 2 x 2 blocks (no Bunch-Kaufman in scipy's sparse solvers) is not
     reliable once a pivot vanishes: an indefinite K with zero diagonal entries (a film's free edge
     moving in its plane: the dense eigenvalues 8 negative, 2 zero, 98 positive) read 2 negative and
-    100 zero pivots. So a factorisation with a zero or non-finite pivot is replaced by K's dense
-    eigenvalues up to DENSE_INERTIA unknowns (lu is then None), and refused (RuntimeError) above.
+    100 zero pivots. So a factorisation with a zero or non-finite pivot, or with a negative one (an
+    indefinite K, whose pivots may grow), is recounted by :func:`bunch_kaufman_inertia` up to
+    DENSE_INERTIA unknowns (lu is None where a pivot vanished), and refused (RuntimeError) above
+    where a pivot vanished.
 
     Parameters
     ----------
@@ -251,8 +254,8 @@ def inertia(K, zero_tol: float = 1e-12):
     Raises
     ------
     RuntimeError
-        Where SuperLU pivoted off the diagonal, finds K exactly singular, or gives zero or
-        non-finite pivots for more than DENSE_INERTIA unknowns.
+        Where SuperLU pivots off the diagonal, finds K exactly singular, or gives zero or
+        non-finite pivots, for more than DENSE_INERTIA unknowns.
 
     Examples
     --------
@@ -264,10 +267,18 @@ def inertia(K, zero_tol: float = 1e-12):
     (0, 1, 1, None)
     """
     K = sps.csc_matrix(K)
-    lu = splu(K, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options={"SymmetricMode": True})
-    if not (np.array_equal(lu.perm_r, lu.perm_c)):
+    try:
+        lu = splu(
+            K, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options={"SymmetricMode": True}
+        )
+    except RuntimeError:  # exactly singular to SuperLU
+        lu = None
+    if lu is None or not np.array_equal(lu.perm_r, lu.perm_c):
+        if K.shape[0] <= DENSE_INERTIA:  # a zero pivot: Bunch-Kaufman's 2 x 2 blocks take it
+            return (*bunch_kaufman_inertia(K, zero_tol), None)
         raise RuntimeError(
-            "inertia: SuperLU pivoted off the diagonal; the inertia is not read from its pivots"
+            "inertia: SuperLU pivoted off the diagonal or found K singular; the inertia is not "
+            "read from its pivots"
         )
     d = lu.U.diagonal()
     big = np.abs(d[np.isfinite(d)]).max() if np.isfinite(d).any() else 1.0
@@ -278,10 +289,58 @@ def inertia(K, zero_tol: float = 1e-12):
                 f"inertia: {int(z.sum() + (~np.isfinite(d)).sum())} zero or non-finite pivots of "
                 f"{K.shape[0]} without 2 x 2 pivoting: the inertia is not read from them"
             )
-        ev = np.linalg.eigvalsh(K.toarray())
-        tol = zero_tol * max(np.abs(ev).max(), 1e-300)
-        return int((ev < -tol).sum()), int((np.abs(ev) <= tol).sum()), int((ev > tol).sum()), None
+        return (*bunch_kaufman_inertia(K, zero_tol), None)
+    if np.any(d < 0) and K.shape[0] <= DENSE_INERTIA:
+        # indefinite: diagonal pivots without 2 x 2 blocks may grow and lose their signs; the
+        # count is read from a Bunch-Kaufman factorisation (LAPACK sytrf: backward stable)
+        return (*bunch_kaufman_inertia(K, zero_tol), lu)
     return int(np.sum(d < 0)), 0, int(np.sum(d > 0)), lu
+
+
+def bunch_kaufman_inertia(K, zero_tol: float = 1e-12) -> tuple[int, int, int]:
+    """Return the counts of a symmetric K's negative, zero and positive eigenvalues (dense).
+
+    Sylvester's law of inertia on the block-diagonal D of K = L D L^T from the Bunch-Kaufman
+    factorisation with symmetric pivoting (scipy.linalg.ldl, LAPACK sytrf): 1 x 1 blocks by their
+    sign, 2 x 2 blocks by their eigenvalues; 'zero' counts those at most zero_tol times the
+    largest in magnitude.
+
+    Parameters
+    ----------
+    K : scipy.sparse matrix or numpy.ndarray, shape (m, m)
+        The symmetric matrix.
+    zero_tol : float, default 1e-12
+        The relative threshold of a zero.
+
+    Returns
+    -------
+    negative, zero, positive : int
+        The counts.
+
+    Examples
+    --------
+    A matrix with zeros on its diagonal (no 1 x 1 pivot without a 2 x 2 block): one negative, one
+    positive eigenvalue (+-1), and a positive one.
+
+    >>> import numpy as np
+    >>> from weingarten.certificate import bunch_kaufman_inertia
+    >>> bunch_kaufman_inertia(np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 2.0]]))
+    (1, 0, 2)
+    """
+    A = K.toarray() if sps.issparse(K) else np.asarray(K, float)
+    _, D, _ = ldl(A, lower=True)
+    ev = []
+    i, m = 0, len(D)
+    while i < m:
+        if i + 1 < m and D[i + 1, i] != 0.0:
+            ev += list(np.linalg.eigvalsh(D[i : i + 2, i : i + 2]))
+            i += 2
+        else:
+            ev.append(D[i, i])
+            i += 1
+    ev = np.asarray(ev)
+    tol = zero_tol * max(np.abs(ev).max(initial=0.0), 1e-300)
+    return int((ev < -tol).sum()), int((np.abs(ev) <= tol).sum()), int((ev > tol).sum())
 
 
 def bounded_error(net, X, X_exact) -> float:
