@@ -314,8 +314,12 @@ def bunch_kaufman_inertia(K, zero_tol: float = 1e-12) -> tuple[int, int, int]:
 
     Returns
     -------
-    negative, zero, positive : int
-        The counts.
+    negative : int
+        The number of negative eigenvalues.
+    zero : int
+        The number of zero eigenvalues.
+    positive : int
+        The number of positive eigenvalues.
 
     Examples
     --------
