@@ -30,6 +30,14 @@ U = 2.0**-53
 ETA = 2.0**-1074
 
 
+def _step(x, steps: int, towards: float):
+    """Return x stepped ``steps`` floating-point numbers towards ``towards`` (x's type)."""
+    out = np.asarray(x, float)
+    for _ in range(steps):
+        out = np.nextafter(out, towards)
+    return float(out) if np.ndim(x) == 0 else out
+
+
 def up(x, steps: int = 2):
     """Return x stepped ``steps`` floating-point numbers towards +inf.
 
@@ -54,10 +62,7 @@ def up(x, steps: int = 2):
     >>> up(1.0) == 1.0 + 2 * 2.0**-52
     True
     """
-    out = np.asarray(x, float)
-    for _ in range(steps):
-        out = np.nextafter(out, np.inf)
-    return float(out) if np.ndim(x) == 0 else out
+    return _step(x, steps, np.inf)
 
 
 def down(x, steps: int = 2):
@@ -81,10 +86,7 @@ def down(x, steps: int = 2):
     >>> down(1.0) == 1.0 - 2 * 2.0**-53
     True
     """
-    out = np.asarray(x, float)
-    for _ in range(steps):
-        out = np.nextafter(out, -np.inf)
-    return float(out) if np.ndim(x) == 0 else out
+    return _step(x, steps, -np.inf)
 
 
 def gamma(n):

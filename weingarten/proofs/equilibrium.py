@@ -261,6 +261,24 @@ def _matmul(A: Ball, B: Ball) -> Ball:
     return (A[..., :, :, None] * B[..., None, :, :]).sum(axis=-2)
 
 
+def _entries(blocks):
+    """Return the sparse entries of 3 x 3 blocks: ((rows, cols), Ball of values).
+
+    Each block is (row nodes (k,), column nodes (k,), Ball (k, 3, 3)): node i's block from node j.
+    """
+    rows, cols, mids, rads = [], [], [], []
+    for i, j, blk in blocks:
+        r = 3 * i[:, None, None] + np.arange(3)[None, :, None]
+        cc = 3 * j[:, None, None] + np.arange(3)[None, None, :]
+        rows.append(np.broadcast_to(r, blk.shape).ravel())
+        cols.append(np.broadcast_to(cc, blk.shape).ravel())
+        mids.append(blk.mid.ravel())
+        rads.append(blk.rad.ravel())
+    return (np.concatenate(rows), np.concatenate(cols)), Ball(
+        np.concatenate(mids), np.concatenate(rads)
+    )
+
+
 def _films(Xb: Ball, tri, T, w, p, stress_law, pressure_law):
     """Return the film's forces (n, 3) and Jacobian entries (rows, cols, Ball) over the box Xb.
 
@@ -296,7 +314,7 @@ def _films(Xb: Ball, tri, T, w, p, stress_law, pressure_law):
     )
     Se = [_skew(v) for v in e]
     Sc = _skew(c)
-    rows, cols, mids, rads = [], [], [], []
+    blocks = []
     for a in range(3):
         for b in range(3):
             de = 1.0 if b == (a + 2) % 3 else (-1.0 if b == (a + 1) % 3 else 0.0)
@@ -311,17 +329,8 @@ def _films(Xb: Ball, tri, T, w, p, stress_law, pressure_law):
                 blk = blk - (g[a] * (law_w / 3.0))[:, :, None] * Ball(ez)[None, None, :]
             if law_gamma:  # dp/dz_b = gamma / 3: (gamma / 18) c e_z^T
                 blk = blk + (c * (law_gamma / 18.0))[:, :, None] * Ball(ez)[None, None, :]
-            r = 3 * tri[:, a][:, None, None] + np.arange(3)[None, :, None]
-            cc = 3 * tri[:, b][:, None, None] + np.arange(3)[None, None, :]
-            rows.append(np.broadcast_to(r, blk.shape).ravel())
-            cols.append(np.broadcast_to(cc, blk.shape).ravel())
-            mids.append(blk.mid.ravel())
-            rads.append(blk.rad.ravel())
-    return (
-        forces,
-        (np.concatenate(rows), np.concatenate(cols)),
-        Ball(np.concatenate(mids), np.concatenate(rads)),
-    )
+            blocks.append((tri[:, a], tri[:, b], blk))
+    return (forces, *_entries(blocks))
 
 
 def _cables(Xb: Ball, cables, tension):
@@ -340,20 +349,8 @@ def _cables(Xb: Ball, cables, tension):
     u = e / L[:, None]
     P = Ball(np.broadcast_to(np.eye(3), (len(a), 3, 3))) - u[:, :, None] * u[:, None, :]
     S = P * (Tc / L)[:, None, None]
-    rows, cols, mids, rads = [], [], [], []
-    for i, j, sign in ((a, a, -1.0), (b, b, -1.0), (a, b, 1.0), (b, a, 1.0)):
-        blk = S * sign
-        r = 3 * i[:, None, None] + np.arange(3)[None, :, None]
-        cc = 3 * j[:, None, None] + np.arange(3)[None, None, :]
-        rows.append(np.broadcast_to(r, blk.shape).ravel())
-        cols.append(np.broadcast_to(cc, blk.shape).ravel())
-        mids.append(blk.mid.ravel())
-        rads.append(blk.rad.ravel())
-    return (
-        forces,
-        (np.concatenate(rows), np.concatenate(cols)),
-        Ball(np.concatenate(mids), np.concatenate(rads)),
-    )
+    pairs = ((a, a, -1.0), (b, b, -1.0), (a, b, 1.0), (b, a, 1.0))
+    return (forces, *_entries([(i, j, S * sign) for i, j, sign in pairs]))
 
 
 def _springs(Xb: Ball, springs, q):
