@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 
 import weingarten as wg
+from tests.nets import grid
 from weingarten.gallery.nets import quad_grid
 from weingarten.proofs import normal_reduction, prove_equilibrium, why_not_proved_equilibrium
 from weingarten.system import jacobian
@@ -166,8 +167,8 @@ def test_nets_outside_the_proof_say_why():
     X = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]
     net = wg.Net(X, triangles=[[0, 1, 2]], triangle_stress=1.0, bars=[[0, 1]], bar_length=1.0)
     assert "bars" in why_not_proved_equilibrium(net)
-    net = wg.Net(X, springs=[[0, 1]], q=1.0).slide_on_plane(2, [0, 0, 1], [0, 0, 0])
-    assert "slides" in why_not_proved_equilibrium(net)
+    net = wg.Net(X, springs=[[0, 1]], q=1.0).slide_on_sphere(2, [0, 0, 0], 1.0)
+    assert "sphere slides" in why_not_proved_equilibrium(net)
 
 
 def test_certificates_of_film_scenes_are_proved():
@@ -194,3 +195,68 @@ def test_kappa_bounds_the_stiffness_change_from_the_state_to_the_ball_s_centre()
     change = np.linalg.norm(K1 - 0.5 * (K0 + K0.T), 2)
     assert change > 1e-6 * np.linalg.norm(K0, 2)  # the centre is not the state
     assert change <= p.kappa * p.lambda_low * (1 + 1e-9)
+
+
+def _kkt_exact(net):
+    """The exact equilibrium of a springs net with plane slides at 50 digits: the linear KKT system
+    [[-K, G^T], [G, 0]] [x; mu] = [-b; d] over the free coordinates, in mpmath."""
+    from weingarten.solvers.direct import laplacian
+
+    n = net.n_nodes
+    L = laplacian(net).toarray()
+    free = np.flatnonzero(~net.fixed.reshape(-1))
+    g = net.group("slides")
+    m, k = len(free), len(g.slide_nodes)
+    A = mp.zeros(m + k, m + k)
+    rhs = mp.zeros(m + k, 1)
+    pos = {int(v): a for a, v in enumerate(free)}
+    X = net.nodes
+    for a, v in enumerate(free):
+        i, c = divmod(int(v), 3)
+        rhs[a] = -mp.mpf(float(net.loads[i, c]))
+        for j in range(n):
+            if L[i, j] == 0:
+                continue
+            w = 3 * j + c
+            if w in pos:
+                A[a, pos[w]] += mp.mpf(float(L[i, j]))
+            else:
+                rhs[a] -= mp.mpf(float(L[i, j])) * mp.mpf(float(X[j, c]))
+    for r, (i, prm) in enumerate(zip(g.slide_nodes.tolist(), g.slide_params)):
+        for c in range(3):
+            A[pos[3 * i + c], m + r] = -mp.mpf(float(prm[c]))
+            A[m + r, pos[3 * i + c]] = mp.mpf(float(prm[c]))
+        rhs[m + r] = mp.mpf(float(prm[3]))
+    sol = mp.lu_solve(A, rhs)
+    out = [[mp.mpf(float(v)) for v in row] for row in X]
+    for a, v in enumerate(free):
+        out[int(v) // 3][int(v) % 3] = sol[a]
+    return out
+
+
+def test_nodes_sliding_on_planes_are_proved_around_the_50_digit_kkt_solution():
+    """A 6 x 6 springs grid on a saddle, one side's inner nodes sliding on the inclined plane
+    0.6 y + 0.8 z = d through their start instead of held: the proof moves them in the plane
+    (two exact in-plane directions, the start shifted onto the plane in ball arithmetic); the
+    50-digit solution of the KKT system lies inside the bound, within 1 % of it."""
+    net, _ = grid(6)
+    side = [i for i in range(net.n_nodes) if np.isclose(net.nodes[i, 0], 1.0)]
+    inner = [i for i in side if abs(net.nodes[i, 1]) < 0.99]
+    net.fixed[inner] = False
+    n = np.array([0.0, 0.6, 0.8])
+    for i in inner:
+        net.slide_on_plane(i, n, net.nodes[i])
+    X = wg.relax(net, tol=1e-6).nodes
+    p = prove_equilibrium(net, X)
+    assert p is not None and p.stable
+    exact = _kkt_exact(net)
+    dist = float(
+        mp.sqrt(
+            mp.fsum(
+                (mp.mpf(float(X[i, c])) - exact[i][c]) ** 2
+                for i in range(net.n_nodes)
+                for c in range(3)
+            )
+        )
+    )
+    assert dist <= p.error_2 <= 1.01 * dist, (dist, p.error_2)

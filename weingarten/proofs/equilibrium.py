@@ -1,15 +1,15 @@
-"""Proved existence, uniqueness and stability of a film's equilibrium near a state.
+"""Proved existence, uniqueness and stability of a net's equilibrium near a state.
 
-The problem is the one the certificates bound (:func:`normal_reduction`): the free coordinates of
-the net move freely, except that film nodes move along their vertex normals at the state X only,
-x(y) = X + T y; its equations are G(y) = T^T f(x(y)) = 0, f the out-of-balance forces of the
-net's springs (any q), cables (constant tensions) and films (a constant stress, weight and pressure
-per triangle, or the laws of stress and pressure linear in the centroid's height) and its fixed
-loads.  The reduced stiffness
-K(y) = -T^T (df/dx) T is symmetric where the forces have a potential (springs, cables, the film's
-stress: the Hessian of sum T A + sum q L^2 / 2 + sum T_c L - loads . x in y); a film's weight and
-an open film's pressure add a part that is not, which the proof carries as a deviation from the
-symmetric K~ it inverts.
+The problem is the one the certificates bound (:func:`normal_reduction`, :func:`reduction`): the
+free coordinates of the net move freely, except that film nodes move along their vertex normals at
+the state X only and nodes sliding on a plane move in it, x(y) = X + s + T y (s the shift of the
+sliding nodes onto their planes); its equations are G(y) = T^T f(x(y)) = 0, f the out-of-balance
+forces of the net's springs (any q), cables (constant tensions) and films (a constant stress, weight
+and pressure per triangle, or the laws of stress and pressure linear in the centroid's height) and
+its fixed loads.  The reduced stiffness K(y) = -T^T (df/dx) T is symmetric where the forces have a
+potential (springs, cables, the film's stress: the Hessian of sum T A + sum q L^2 / 2 + sum T_c L -
+loads . x in y); a film's weight and an open film's pressure add a part that is not, which the proof
+carries as a deviation from the symmetric K~ it inverts.
 
 The proof, a Newton-Kantorovich argument in the form of Banach's fixed-point theorem:
 
@@ -62,6 +62,7 @@ from scipy.sparse.linalg import eigsh, splu
 
 from weingarten.elements.cables import Cables
 from weingarten.elements.films import Films
+from weingarten.elements.slides import PLANE, Slides
 from weingarten.elements.springs import Springs
 from weingarten.elements.tangent import FilmTangent, film_only_nodes
 from weingarten.measure import vertex_normals
@@ -235,9 +236,119 @@ def why_not_proved(net: Net, X=None) -> str | None:
     for g in net.active_groups():
         if isinstance(g, (Springs, Cables, FilmTangent)):
             continue
+        if isinstance(g, Slides):
+            why = _slides_why_not(net, g)
+            if why:
+                return why
+            continue
         if not isinstance(g, Films):
             return f"the proof covers springs, cables and films; this net has {g.NAME}"
     return None
+
+
+def _slides_why_not(net: Net, g: Slides) -> str | None:
+    """Return why the slides are outside the proof (not planes, two at a node, a held one)."""
+    if np.any(g.slide_kind != PLANE):
+        return "the proof covers nodes sliding on planes; this net has line or sphere slides"
+    nodes = np.asarray(g.slide_nodes)
+    if len(np.unique(nodes)) < len(nodes):
+        return "the proof covers one plane per sliding node; a node here slides on two"
+    if net.fixed[nodes].any():
+        return "the proof covers sliding nodes with no held coordinate"
+    return None
+
+
+def _in_plane(n) -> np.ndarray:
+    """Return two vectors exactly orthogonal to the float normal n (3 x 2), exact floats.
+
+    With k the largest component of n, b_j = n_k e_j - n_j e_k for the two other j: n . b_j =
+    n_j n_k - n_k n_j = 0 exactly, and the two are independent (n_k != 0).
+    """
+    k = int(np.argmax(np.abs(n)))
+    B = np.zeros((3, 2))
+    for c, j in enumerate(c for c in range(3) if c != k):
+        B[j, c] = n[k]
+        B[k, c] = -n[j]
+    return B
+
+
+def reduction(net: Net, X, free):
+    """Return the basis of the motions the proof is about, and the shift onto the slides' planes.
+
+    :func:`normal_reduction`'s basis (film nodes along their vertex normals, other free
+    coordinates their own), except that a node sliding on a plane n . x = d moves in the plane:
+    along two vectors exactly orthogonal to n (:func:`_in_plane`), about X shifted onto the plane
+    by t n, t = (d - n . X) / (n . n) enclosed in ball arithmetic (X is on the plane only to
+    rounding).
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        The net.
+    X : numpy.ndarray, shape (n, 3)
+        The state (m).
+    free : numpy.ndarray of bool, shape (3n,)
+        The free coordinates.
+
+    Returns
+    -------
+    T : scipy.sparse.csr_matrix, shape (free.sum(), m)
+        The basis.
+    shift : weingarten.rounding.Ball, shape (free.sum(),)
+        The shift of the free coordinates onto the planes (m): zero but at sliding nodes.
+
+    Examples
+    --------
+    A node sliding on the plane z = 1 from z = 1 + 2^-40: its two columns are in the plane, and
+    the shift takes it back.
+
+    >>> import numpy as np
+    >>> import weingarten as wg
+    >>> from weingarten.proofs.equilibrium import reduction
+    >>> X = np.array([[0, 0, 0], [1, 0, 1 + 2.0**-40], [2, 0, 0]])
+    >>> net = wg.Net(X, springs=[[0, 1], [1, 2]], q=1.0).fix([0, 2])
+    >>> net = net.slide_on_plane(1, [0, 0, 1], [0, 0, 1.0])
+    >>> T, shift = reduction(net, net.nodes, ~net.fixed.reshape(-1))
+    >>> T.toarray().tolist(), float(shift.mid[2]) == -(2.0**-40)
+    ([[1.0, 0.0], [0.0, 1.0], [0.0, 0.0]], True)
+    """
+    T, _ = normal_reduction(net, X, free)
+    T = sps.csr_matrix(T)
+    nf = int(free.sum())
+    g = net.groups.get("slides")
+    if g is None or not len(g):
+        return T, Ball(np.zeros(nf))
+    col_of = -np.ones(free.size, np.int64)
+    col_of[free] = np.arange(nf)
+    sliding = {int(i): k for k, i in enumerate(g.slide_nodes)}
+    T = T.tolil()
+    # a sliding node's three coordinate columns are replaced by its two in-plane ones
+    rows, cols, vals = [], [], []
+    keep = np.ones(T.shape[1], bool)
+    smid, srad = np.zeros(nf), np.zeros(nf)
+    extra = 0
+    for i, k in sliding.items():
+        r = col_of[3 * i : 3 * i + 3]
+        old = sorted({int(c) for row in r for c in T.rows[row]})
+        keep[old] = False
+        prm = g.slide_params[k]
+        n, d = prm[:3], prm[3]
+        B = _in_plane(n)
+        for c in range(2):
+            for a in range(3):
+                if B[a, c] != 0.0:
+                    rows.append(int(r[a]))
+                    cols.append(extra)
+                    vals.append(B[a, c])
+            extra += 1
+        xi = Ball(X[i])
+        t = (Ball(d) - ball_dot(Ball(n), xi)) / ball_dot(Ball(n), Ball(n))
+        s = Ball(n) * t
+        smid[r], srad[r] = s.mid, s.rad
+    T = sps.hstack([T.tocsr(), sps.csr_matrix((vals, (rows, cols)), shape=(nf, extra))]).tocsc()
+    return sps.csr_matrix(T[:, np.flatnonzero(np.concatenate([keep, np.ones(extra, bool)]))]), Ball(
+        smid, srad
+    )
 
 
 def _skew(v: Ball) -> Ball:
@@ -499,8 +610,7 @@ def prove_equilibrium(net: Net, X) -> EquilibriumProof | None:
     free = ~net.fixed.reshape(-1)
     if not free.any():
         return None
-    T, _ = normal_reduction(net, X, free)
-    T = sps.csr_matrix(T)
+    T, shift = reduction(net, X, free)
     absT = abs(T)
     Jt = jacobian(net, X)[free][:, free]
     K = (T.T @ (-Jt) @ T).tocsc()
@@ -540,7 +650,7 @@ def prove_equilibrium(net: Net, X) -> EquilibriumProof | None:
         prod = Ball(Tcoo.data) * Ball(y[Tcoo.col], rho)  # per entry of T: T_ik (y_k +- rho)
         ty = ball_scatter(Tcoo.row, prod, nfree)
         x = Ball(X.reshape(-1))
-        xf = x[free] + ty
+        xf = x[free] + shift + ty
         mid, rad = X.reshape(-1).copy(), np.zeros(X.size)
         mid[free], rad[free] = xf.mid, xf.rad
         return Ball(mid.reshape(-1, 3), rad.reshape(-1, 3))
@@ -587,7 +697,9 @@ def prove_equilibrium(net: Net, X) -> EquilibriumProof | None:
         except (ZeroDivisionError, ValueError):
             break
         unique = nxt
-    error_2 = up(up(norm2_up(delta) + rho) * (1 + 8 * U))
+    # ||x* - X|| <= ||shift + T delta|| + ||T|| rho (x* = X + shift + T y*, ||y* - delta|| <= rho)
+    moved = state(delta, 0.0) - Ball(X)
+    error_2 = up(norm2_up(np.abs(moved.mid) + moved.rad) + up(_norm2_upper(absT) * rho))
     # stable: the symmetric part of K(y) >= lam_s - d on the ball (d = kappa lam bounds
     # ||K(y) - K~||, and the symmetric part of K~ is Ks)
     stable = bool(lam_s > up(k_rho * lam)) if not symmetric else True
