@@ -394,9 +394,9 @@ def test_lobpcg_path_on_an_unstable_state_falls_back_to_the_inertia():
 
 def test_every_certificate_says_proved_or_estimated_and_which():
     """A springs net's certificate is proved by the M-matrix route and says so; a stable net with a
-    strut by Newton-Kantorovich (weingarten.proofs.equilibrium); a net with a plane slide (a
-    constraint, certified through its KKT system) says 'first order' and why it is not proved; a net
-    of films and folds 'first order'."""
+    strut by Newton-Kantorovich (weingarten.proofs.equilibrium), and so is a net with a plane slide;
+    a net with a sphere slide (a constraint, certified through its KKT system) says 'first order'
+    and why it is not proved; a net of films and folds 'first order'."""
     lin = wg.relax(grid(11)[0])
     assert lin.certificate.proved and lin.certificate.kind.startswith("proved")
     assert "M-matrix" in lin.certificate.note
@@ -406,12 +406,12 @@ def test_every_certificate_says_proved_or_estimated_and_which():
     assert strut.certificate.proved and "Newton-Kantorovich" in strut.certificate.kind
     net = grid(11)[0]
     free = int(np.flatnonzero(~net.fixed[:, 0])[0])
-    net.slide_on_plane(free, [0, 0, 1], net.nodes[free])
-    slide = wg.solve_linear(net)
+    plane = net.copy().slide_on_plane(free, [0, 0, 1], net.nodes[free])
+    assert wg.solve_linear(plane).certificate.proved
+    net.slide_on_sphere(free, [0, 0, -3.0], float(np.linalg.norm(net.nodes[free] - [0, 0, -3.0])))
+    slide = wg.relax(net, method="newton")
     assert not slide.certificate.proved and "first order" in slide.certificate.kind
-    assert "not proved: the proof covers springs, cables and films; this net has slides" in (
-        slide.certificate.note
-    )
+    assert "not proved: the proof covers nodes sliding on planes" in slide.certificate.note
     film = wg.newton(NETS["folds"]())
     assert not film.certificate.proved and "first order" in film.certificate.kind
 

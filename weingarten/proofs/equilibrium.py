@@ -698,7 +698,7 @@ def prove_equilibrium(net: Net, X) -> EquilibriumProof | None:
             break
         unique = nxt
     # ||x* - X|| <= ||shift + T delta|| + ||T|| rho (x* = X + shift + T y*, ||y* - delta|| <= rho)
-    moved = state(delta, 0.0) - Ball(X)
+    moved = shift + ball_scatter(Tcoo.row, Ball(Tcoo.data) * Ball(delta[Tcoo.col]), nfree)
     error_2 = up(norm2_up(np.abs(moved.mid) + moved.rad) + up(_norm2_upper(absT) * rho))
     # stable: the symmetric part of K(y) >= lam_s - d on the ball (d = kappa lam bounds
     # ||K(y) - K~||, and the symmetric part of K~ is Ks)
