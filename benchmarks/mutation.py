@@ -624,6 +624,9 @@ def main(argv=None) -> int:
     ap.add_argument("--list", action="store_true", help="list the sampled mutants and stop")
     ap.add_argument("--out", default=str(OUT))
     args = ap.parse_args(argv)
+    # the machine and the revision the mutants are made from: recorded now, before the run (the
+    # tree may move on while it runs)
+    env = _environment()
     targets = [t for t in TARGETS if args.only is None or args.only in t.path]
     plan = [(m, t) for t in targets for m in sample(t, args.per_target)]
     if args.list:
@@ -684,7 +687,7 @@ def main(argv=None) -> int:
             "timeout": args.timeout,
             "targets": [asdict(t) for t in targets],
         },
-        "environment": _environment(),
+        "environment": env,
     }
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(data, indent=1))
