@@ -707,6 +707,8 @@ def main(argv=None) -> int:
 
 
 def _environment():
+    # imported late on purpose: the tool runs as a script from benchmarks/, so the repository root
+    # goes on the path first (the package need not be installed)
     sys.path.insert(0, str(ROOT))
     from weingarten.report.environment import environment
 

@@ -10,7 +10,16 @@ import scipy.sparse as sps
 import weingarten as wg
 from tests.nets import grid
 from tests.solvers.test_newton import NETS
-from weingarten.certificate import inertia
+from weingarten import scenes
+from weingarten._generated.closed_forms import catenoid_ring_radius
+from weingarten.certificate import (
+    bunch_kaufman_inertia,
+    inertia,
+    mode_split_bound,
+    normal_reduction,
+)
+from weingarten.gallery.nets import icosphere, quad_grid, tube
+from weingarten.system import forces_ref, jacobian
 
 
 @pytest.mark.parametrize("n,q", [(21, 1.0), (51, 2.5)])
@@ -120,7 +129,6 @@ def test_mode_split_bounds_the_solve(case):
     """mode_split_bound against the dense solve ||A^-1 b||: at least it, and within 10 of it, for
     definite, indefinite (the KKT case: |lambda| nearest 0) and non-symmetric matrices (singular
     values) of 144 unknowns (shift-invert Lanczos) and a small one (dense), b random."""
-    from weingarten.certificate import mode_split_bound
 
     cases, rng = _split_cases()
     name, A, sym = cases[case]
@@ -136,9 +144,6 @@ def _normal_newton(net, X0, iterations=8):
     (certify's reduction): Newton on T^T f(X0 + T y) = 0, a dense-free sparse solve per step;
     (X, ||T y||)."""
     from scipy.sparse.linalg import spsolve
-
-    from weingarten.certificate import normal_reduction
-    from weingarten.system import forces_ref, jacobian
 
     free = ~net.fixed.reshape(-1)
     T, _ = normal_reduction(net, X0, free)
@@ -174,12 +179,10 @@ def test_every_result_has_a_bound_within_ten_of_the_error_on_the_scenes(name):
     (the certified error: the tangential place of a film node is the regularisation's; measured 1.0
     to 1.8).  weingarten-sphere is left out here (a volume: the normal-only reference would need its
     KKT system); its stability is tested above."""
-    from weingarten import scenes
 
     run = scenes.run(name, relax_options={"tol": 1e-5})
     r = run.result
     net = r.net
-    from weingarten.certificate import normal_reduction
 
     if normal_reduction(net, r.nodes, ~net.fixed.reshape(-1))[
         1
@@ -198,7 +201,6 @@ def test_every_result_has_a_bound_within_ten_of_the_error_on_the_scenes(name):
 def _film_sphere(volume: bool):
     """Film triangles (T = 1 N/m) on an icosphere of radius 1 m, node 0 held: at the pressure 2T/R
     (given), or at the sphere's volume (the pressure its multiplier)."""
-    from weingarten.gallery.nets import icosphere
 
     m = icosphere(2, 1.0)
     net = wg.Net(
@@ -245,7 +247,6 @@ def test_scenes_are_stable_and_their_bounds_cover_the_tolerance(name):
     """Every scene named here relaxes to a stable equilibrium; where a bound exists it is small (the
     relaxation met its tolerance; 1e-8 m covers every one measured, the largest 3.9e-11 m at these
     defaults)."""
-    from weingarten import scenes
 
     run = scenes.run(name)
     c = wg.certify(run.setup.net, run.result)
@@ -256,7 +257,6 @@ def test_scenes_are_stable_and_their_bounds_cover_the_tolerance(name):
 def _catenoid_start(n_around, a, R=1.0, h=1.0):
     """A soap film on a tube between rings of radius R at separation h, its nodes placed on the
     catenoid r = a cosh(z/a) of neck a."""
-    from weingarten.gallery.nets import tube
 
     m = tube(n_around, n_around // 4, R, h)
     X = m.nodes.copy()
@@ -272,8 +272,6 @@ def test_catenoid_branches_stable_and_unstable(n_around):
     regularised film), and the certificate tells them apart: no negative pivot on the stable one,
     exactly one on the other; the discrete necks approach the two roots."""
     from scipy.optimize import brentq, minimize_scalar
-
-    from weingarten._generated.closed_forms import catenoid_ring_radius
 
     f = lambda a: catenoid_ring_radius(a, 1.0) - 1.0  # noqa: E731
     fold = minimize_scalar(f, bounds=(1e-3, 1.0), method="bounded", options={"xatol": 1e-14}).x
@@ -299,7 +297,6 @@ def test_flat_membrane_spectrum_is_the_laplacian_s_at_second_order():
     observed order 2 (fitted, log error against log h).  The flat state is an exact equilibrium
     (every normal force exactly 0): its proved bound is the proof's underflow margin, a few
     subnormals (weingarten.rounding.ETA)."""
-    from weingarten.gallery.nets import quad_grid
 
     T, hs, errs = 2.0, [], []
     for n in (11, 21, 41, 81):
@@ -341,9 +338,6 @@ def test_a_straight_free_film_edge_is_not_stable():
     all, one per edge node (the free-edge note of the scenes issue: a free edge with T > 0 is no
     stable equilibrium).  The certificate says so (9 zero pivots, no bound), as the dense
     eigenvalues of the same stiffness do (9 zeros, no negative)."""
-    from weingarten.certificate import normal_reduction
-    from weingarten.gallery.nets import quad_grid
-    from weingarten.system import forces_ref, jacobian
 
     n = 11
     m = quad_grid(n, n, extent=((0, 1), (0, 1)))
@@ -382,8 +376,6 @@ def test_lobpcg_path_on_an_unstable_state_falls_back_to_the_inertia():
     unstable mode."""
     from scipy.optimize import brentq, minimize_scalar
 
-    from weingarten._generated.closed_forms import catenoid_ring_radius
-
     f = lambda a: catenoid_ring_radius(a, 1.0) - 1.0  # noqa: E731
     fold = minimize_scalar(f, bounds=(1e-3, 1.0), method="bounded", options={"xatol": 1e-14}).x
     net, _ = _catenoid_start(24, brentq(f, 1e-3, fold))
@@ -421,7 +413,6 @@ def test_bunch_kaufman_inertia_matches_the_eigenvalue_counts(seed):
     """Random symmetric matrices Q diag(lambda) Q^T with k negative eigenvalues (|lambda| in
     [1e-3, 1e3]), some with zero diagonal entries (no 1 x 1 pivot there): the Bunch-Kaufman count
     equals the count of the dense eigenvalues, and so does inertia()'s on the sparse matrix."""
-    from weingarten.certificate import bunch_kaufman_inertia
 
     rng = np.random.default_rng(seed)
     m = 40

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from weingarten.measure import principal
+from weingarten.gallery.nets import icosphere, tube
+from weingarten.measure import curvature_fit, curvature_ref, principal, quad_cell_stress
 
 
 @pytest.mark.parametrize("given_normals", [False, True])
@@ -38,8 +39,6 @@ def test_vectorised_curvature_matches_the_loop(case):
     nodes wide, whose fits are rank-deficient (neighbours on two lines: both take lstsq's
     minimum-norm solution, equal to 1e-9, the rounding amplified by the conditioning).  The uncached
     curvature_fit in blocks of 37 nodes, so that the blocks' seams are crossed."""
-    from weingarten.gallery.nets import icosphere, tube
-    from weingarten.measure import curvature_fit, curvature_ref
 
     from .nets import irregular_disk
 
@@ -87,7 +86,6 @@ def test_quad_cell_stress_of_a_trapezoid_uses_the_mean_of_its_opposite_sides():
     """Corners (0,0), (2,0), (1.5,1), (0.5,1): a1 = ((p1 - p0) + (p2 - p3)) / 2 = (1.5, 0, 0),
     a2 = ((p3 - p0) + (p2 - p1)) / 2 = (0, 1, 0), |a1 x a2| = 1.5, so sigma = q (a1 a1 + a2 a2) /
     1.5 = q diag(1.5, 2/3, 0), and P = q^2 (P = k^2 for zero-length springs)."""
-    from weingarten.measure import quad_cell_stress
 
     X = np.array([[0, 0, 0], [2, 0, 0], [1.5, 1, 0], [0.5, 1, 0]], float)
     sigma, P = quad_cell_stress(X, np.array([[0, 1, 2, 3]]), 3.0)

@@ -37,7 +37,7 @@ from scipy.sparse.linalg import splu
 from weingarten.elements.base import ConstraintGroup, ForceGroup, ProjectionGroup, ReactionGroup
 from weingarten.net import Net
 from weingarten.result import Result
-from weingarten.rounding import U, edge_forces_enclosure
+from weingarten.rounding import U, edge_forces_enclosure, gamma
 
 
 def unsupported(net: Net) -> list[str]:
@@ -550,6 +550,46 @@ def residual_floor(net: Net, X) -> float:
         elif isinstance(g, ForceGroup):
             floor = max(floor, ROUNDINGS_PER_FORCE * U)
     return floor
+
+
+def residual_floor_ceiling(net: Net) -> float:
+    """Return a cheap upper bound on :func:`residual_floor`, from the net's connectivity alone.
+
+    A spring's term at a node, |q (x_j - x_i)_c|, is at most its member force q L, and a load's
+    entry at most the load: each is at most the reference force.  So node i's terms sum to at most
+    N_i of it, and the springs' share of the floor is at most gamma(3 N + 6) N, N the most terms
+    at a node (its springs and its load), doubled for the underflow terms' margin; other force
+    groups add their estimate, ROUNDINGS_PER_FORCE u.  A tolerance above it needs no closer look.
+
+    Parameters
+    ----------
+    net : weingarten.Net
+        The net.
+
+    Returns
+    -------
+    float
+        The bound, relative to the reference force.
+
+    Examples
+    --------
+    >>> import weingarten as wg
+    >>> from weingarten.system import residual_floor, residual_floor_ceiling
+    >>> net = wg.Net([[0, 0, 0], [1, 0, 0], [2, 0, 0]], springs=[[0, 1], [1, 2]],
+    ...              q=1.0).fix([0, 2])
+    >>> residual_floor(net, net.nodes) <= residual_floor_ceiling(net) < 1e-13
+    True
+    """
+    ceiling = 0.0
+    for g in net.active_groups():
+        share = g.stiffness_weights()
+        if share and g.linear():
+            e = np.asarray(share[0]).reshape(-1)
+            terms = int(np.bincount(e, minlength=net.n_nodes).max(initial=0)) + 1
+            ceiling = max(ceiling, 2 * float(gamma(3 * terms + 6)) * terms)
+        elif isinstance(g, ForceGroup):
+            ceiling = max(ceiling, ROUNDINGS_PER_FORCE * U)
+    return ceiling
 
 
 def least_squares_multipliers(C: Constraints, X, f, free) -> np.ndarray:

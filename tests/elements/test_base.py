@@ -15,10 +15,18 @@ import pytest
 
 import weingarten as wg
 from tests.nets import icosphere
-from weingarten.elements import GROUPS
-from weingarten.elements.base import ConstraintGroup, ProjectionGroup
+from weingarten.elements import GROUPS, ORDERED
+from weingarten.elements.base import (
+    ConstraintGroup,
+    ForceGroup,
+    ProjectionGroup,
+    ReactionGroup,
+    Snippets,
+)
 from weingarten.elements.folds import folds_from_triangles
+from weingarten.elements.springs import Springs
 from weingarten.solvers.driver import driver, pack
+from weingarten.system import KNOWN_KINDS
 
 RNG = np.random.default_rng(2026)
 
@@ -313,7 +321,6 @@ def test_a_group_lacking_what_its_kind_requires_fails_when_defined():
     """The kinds are base classes with the methods they need: a force group without its Jacobian, a
     constraint group without its gradient, a group with driver code but no snippets are refused when
     the class is defined, naming what is missing."""
-    from weingarten.elements.base import ForceGroup, ReactionGroup
 
     with pytest.raises(
         TypeError, match=r"'no_jacobian' \(NoJacobian, a ForceGroup\) does not implement jacobian"
@@ -350,8 +357,6 @@ def test_a_group_lacking_what_its_kind_requires_fails_when_defined():
 
 
 def test_every_group_is_of_a_kind_the_solvers_take():
-    from weingarten.elements import ORDERED
-    from weingarten.system import KNOWN_KINDS
 
     assert [c.NAME for c in ORDERED] == list(GROUPS)
     assert all(issubclass(c, KNOWN_KINDS) for c in ORDERED)
@@ -361,7 +366,6 @@ def test_every_group_is_of_a_kind_the_solvers_take():
 def test_a_group_whose_driver_snippets_miss_their_holes_fails_when_defined():
     """The driver's holes keep their contract: a forces line at the wrong indentation is refused
     when the group class is defined, not when a scene's driver is generated."""
-    from weingarten.elements.base import ForceGroup, Snippets
 
     with pytest.raises(
         TypeError, match="'bad_indent': its forces snippet starts at column 8, not 4"
@@ -383,7 +387,6 @@ def test_a_group_whose_driver_snippets_miss_their_holes_fails_when_defined():
 def test_a_derivative_a_group_has_not_is_refused_by_name():
     """force_derivative with respect to a field the group has no derivative for names the group
     and the field (springs: only q)."""
-    from weingarten.elements.springs import Springs
 
     g = Springs(2, springs=[[0, 1]], q=1.0)
     with pytest.raises(ValueError, match="'springs' has no derivative with respect to 'bogus'"):

@@ -21,7 +21,12 @@ def test_the_path_laplacian_s_lambda_min_is_bounded_below_and_within_the_shift(n
     """tridiag(-1, 2, -1): lambda_min = 2 - 2 cos(pi / (n + 1)); above DENSE, CHOLMOD (where it is
     installed: a skip says so otherwise)."""
     if n > DENSE:
-        pytest.importorskip("sksparse.cholmod", reason="CHOLMOD proves matrices above DENSE")
+        pytest.importorskip(
+            "sksparse.cholmod",
+            reason="scikit-sparse (the cholmod extra) is not installed: above DENSE unknowns the "
+            "proof factorises with CHOLMOD only (without it lambda_min_lower proves nothing there, "
+            "by design, and says so), so this size has no factorisation to check",
+        )
     A = sps.diags([-1.0, 2.0, -1.0], [-1, 0, 1], shape=(n, n), format="csc")
     exact = 2 - 2 * mp.cos(mp.pi / (n + 1))
     low, how = lambda_min_lower(A, float(exact))

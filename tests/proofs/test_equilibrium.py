@@ -17,6 +17,7 @@ import weingarten as wg
 from tests.nets import grid
 from weingarten.gallery.nets import quad_grid
 from weingarten.proofs import normal_reduction, prove_equilibrium, why_not_proved_equilibrium
+from weingarten.solvers.direct import laplacian
 from weingarten.system import jacobian
 
 mp.mp.dps = 50
@@ -200,7 +201,6 @@ def test_kappa_bounds_the_stiffness_change_from_the_state_to_the_ball_s_centre()
 def _kkt_exact(net):
     """The exact equilibrium of a springs net with plane slides at 50 digits: the linear KKT system
     [[-K, G^T], [G, 0]] [x; mu] = [-b; d] over the free coordinates, in mpmath."""
-    from weingarten.solvers.direct import laplacian
 
     n = net.n_nodes
     L = laplacian(net).toarray()

@@ -7,7 +7,19 @@ import pytest
 
 import weingarten as wg
 from tests.nets import delaunay, grid
-from weingarten.solvers.relax import MULTILEVEL_FROM, choose_method
+from tests.solvers.test_newton import NETS
+from weingarten import scenes
+from weingarten.gallery.nets import tube
+from weingarten.solvers.direct import laplacian
+from weingarten.solvers.krylov import newton_krylov, preconditioner_laplacian
+from weingarten.solvers.relax import CONTRAST, MULTILEVEL_FROM, choose_method
+from weingarten.system import (
+    evaluate,
+    forces_ref,
+    reference_force,
+    residual_floor,
+    residual_floor_ceiling,
+)
 
 
 def _size(net):
@@ -34,7 +46,6 @@ def test_every_method_reaches_the_direct_solve(make):
 
 
 def test_newton_method_on_a_film_is_the_relaxation_s_equilibrium():
-    from weingarten import scenes
 
     run = scenes.run("catenoid-film", n_around=24)
     r = wg.relax(run.setup.net, tol=1e-11, method="newton")
@@ -50,7 +61,6 @@ def test_the_automatic_choice():
     assert choose_method(big) == "multilevel"
     assert choose_method(grid(21)[0]) == "dr"
     assert choose_method(grid(n, q=-1.0)[0]) == "direct"
-    from weingarten import scenes
 
     assert (
         choose_method(
@@ -66,8 +76,6 @@ def test_the_automatic_choice():
 def test_refusals():
     with pytest.raises(ValueError, match="method must be one of"):
         wg.relax(grid(5)[0], method="cg")
-    from tests.solvers.test_newton import NETS
-    from weingarten.system import evaluate
 
     with pytest.raises(ValueError, match="constraints"):
         evaluate(NETS["bars"](), NETS["bars"]().nodes, 1e-10, "direct", 1, 0.0)
@@ -78,7 +86,6 @@ def test_refusals():
 def _film_with_cables(n_around=48, every=6):
     """A catenoid film between rings (h/R = 1) with zero-length springs (q = T = 1 N/m) along every
     6th meridian: a film and cable net, its cable nodes keeping their full balance."""
-    from weingarten.gallery.nets import tube
 
     nl = n_around // 6
     m = tube(n_around, nl, 1.0, 1.0)
@@ -95,7 +102,6 @@ def test_newton_krylov_reaches_the_relaxation_s_equilibrium(case):
     cables (nodes on the cables in full balance) and a film under its own weight (the T(z) law)
     reach dynamic relaxation's equilibrium to 1e-9 of the size, in few Newton steps (measured 6 to
     10)."""
-    from weingarten import scenes
 
     if case == "film-with-cables":
         net = _film_with_cables()
@@ -109,8 +115,6 @@ def test_newton_krylov_reaches_the_relaxation_s_equilibrium(case):
 
 
 def test_newton_krylov_refusals_and_the_automatic_choice():
-    from tests.solvers.test_newton import NETS
-    from weingarten.solvers.krylov import newton_krylov
 
     with pytest.raises(ValueError, match="constraint group bars"):
         newton_krylov(NETS["bars"]())
@@ -118,7 +122,6 @@ def test_newton_krylov_refusals_and_the_automatic_choice():
     net.fix([4], "z")  # an interior node of the first meridian
     with pytest.raises(ValueError, match="held in some coordinates but not all"):
         newton_krylov(net)
-    from weingarten.gallery.nets import tube
 
     m = tube(200, 100, 1.0, 1.0)  # 20,200 nodes: a film from the automatic size
     big = wg.Net(nodes=m.nodes.copy(), triangles=m.triangles, triangle_stress=1.0).fix(m.boundary)
@@ -129,8 +132,6 @@ def test_newton_krylov_refusals_and_the_automatic_choice():
 def test_the_preconditioner_is_the_net_s_laplacian():
     """For springs alone it is the q-weighted Laplacian solve_linear factorises (to rounding); a
     film's edges add their mean |T|; the rows sum to zero."""
-    from weingarten.solvers.direct import laplacian
-    from weingarten.solvers.krylov import preconditioner_laplacian
 
     net = delaunay(500, q_decades=3)[0]
     assert (
@@ -156,8 +157,6 @@ def test_the_automatic_choice_falls_back_and_knows_its_limits(monkeypatch):
     relaxation; a tolerance the multigrid cannot reach falls back to dynamic relaxation, which
     reaches it."""
     import importlib
-
-    from tests.solvers.test_newton import NETS
 
     rx = importlib.import_module(
         "weingarten.solvers.relax"
@@ -185,9 +184,6 @@ def test_auto_keeps_the_digits_of_a_net_of_great_contrast():
     independent per-coordinate spsolve to 1e-12 of the sag."""
     from scipy.sparse.linalg import spsolve
 
-    from weingarten.solvers.direct import laplacian
-    from weingarten.solvers.relax import CONTRAST, choose_method
-
     net, _ = grid(41)
     mid = net.nodes[net.springs].mean(axis=1)
     net.q = np.where(mid[:, 0] < 0, 1e-12, 1.0)
@@ -208,8 +204,6 @@ def test_a_tolerance_below_the_rounding_floor_is_said_to_be_out_of_reach(method)
     computed residual, held to the exact residual in rational arithmetic."""
     from fractions import Fraction as Fr
 
-    from weingarten.system import forces_ref, reference_force, residual_floor
-
     net, _ = grid(6)
     r = wg.relax(net, tol=1e-18, method=method)
     assert not r.converged and r.stats.get("below_floor") and "rounding floor" in r.reason
@@ -225,4 +219,5 @@ def test_a_tolerance_below_the_rounding_floor_is_said_to_be_out_of_reach(method)
     free = ~net.fixed
     worst = max(abs(Fr(float(f[i, c])) - exact[i][c]) for i, c in zip(*np.nonzero(free)))
     assert worst <= Fr(floor)
+    assert residual_floor(net, r.nodes) <= residual_floor_ceiling(net)
     assert wg.relax(net, tol=1e-6, method=method).stats.get("below_floor") is None

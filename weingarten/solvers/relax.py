@@ -29,7 +29,7 @@ from weingarten.solvers.krylov import newton_krylov
 from weingarten.solvers.multilevel import solve_multilevel
 from weingarten.solvers.newton import newton
 from weingarten.solvers.stopping import StopPolicy
-from weingarten.system import evaluate, residual_floor, unsupported
+from weingarten.system import evaluate, residual_floor, residual_floor_ceiling, unsupported
 
 #: how many times relax restarts a relaxation a film's watch stopped (:func:`recover`)
 RESTARTS = 2
@@ -361,7 +361,9 @@ def _say_floor(net: Net, r: Result, tol: float) -> Result:
     float64: a run that stopped short of it was not at fault, and one whose computed residual
     met it met it by the luck of its rounding (``stats['below_floor']`` is then True).
     """
-    floor = residual_floor(net, r.nodes) if np.all(np.isfinite(r.nodes)) else 0.0
+    if tol >= residual_floor_ceiling(net) or not np.all(np.isfinite(r.nodes)):
+        return r  # the usual case, from the connectivity alone: no forces evaluated
+    floor = residual_floor(net, r.nodes)
     if tol < floor:
         r.stats["below_floor"] = True
         r.reason += (
