@@ -58,7 +58,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sps
-from scipy.sparse.linalg import eigsh, splu
+from scipy.sparse.linalg import eigsh
 
 from weingarten.elements.cables import Cables
 from weingarten.elements.films import Films
@@ -80,6 +80,7 @@ from weingarten.rounding import (
     norm2_up,
     up,
 )
+from weingarten.solvers.factor import factorise
 from weingarten.system import forces_ref, jacobian
 
 #: the radii tried about delta: rho = eta / (1 - kappa) iterated at most this often
@@ -536,20 +537,12 @@ def _norm2_upper(D) -> float:
 
 
 def _factor(A, symmetric: bool):
-    """Return a solve with A (SuperLU), or None where A is singular to it."""
+    """Return a solve with A (:func:`~weingarten.solvers.factor.factorise`), or None if singular."""
     try:
-        if symmetric:
-            lu = splu(
-                sps.csc_matrix(A),
-                permc_spec="MMD_AT_PLUS_A",
-                diag_pivot_thresh=0.0,
-                options={"SymmetricMode": True},
-            )
-        else:
-            lu = splu(sps.csc_matrix(A))
+        f = factorise(sps.csc_matrix(A), symmetric=symmetric)
     except RuntimeError:
         return None
-    return lu.solve
+    return lambda b: f.solve(b).reshape(-1)
 
 
 def _lambda_low(A) -> tuple[float, str]:
