@@ -15,6 +15,7 @@ import pytest
 
 import weingarten as wg
 from tests.nets import grid
+from weingarten import scenes
 from weingarten.gallery.nets import quad_grid
 from weingarten.proofs import normal_reduction, prove_equilibrium, why_not_proved_equilibrium
 from weingarten.solvers.direct import laplacian
@@ -68,7 +69,35 @@ def _forces_mp(X, tri, T, springs=(), q=(), w=0.0, p=0.0):
     return f
 
 
-def _exact(net, X, iterations=12, w=0.0, p=0.0):
+def _fold_forces_mp(X, folds, S):
+    """The folds' forces at X (lists of mpf): S theta (x_j - x_i) / l on i, the opposite on j, with
+    theta the angle between the two triangles' unit normals, signed by the side of n1 the far
+    vertex l lies on."""
+    f = [[mp.mpf(0)] * 3 for _ in range(len(X))]
+
+    def cross(a, b):
+        return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+    def dot(a, b):
+        return mp.fsum(a[k] * b[k] for k in range(3))
+
+    for i, j, k, m in folds.tolist():
+        e = [X[j][c] - X[i][c] for c in range(3)]
+        n1 = cross(e, [X[k][c] - X[i][c] for c in range(3)])
+        n2 = cross([-v for v in e], [X[m][c] - X[j][c] for c in range(3)])
+        r = mp.sqrt(dot(n1, n1)) * mp.sqrt(dot(n2, n2))
+        c12 = cross(n1, n2)
+        sin = mp.sqrt(dot(c12, c12)) / r
+        if dot([X[m][c] - X[i][c] for c in range(3)], n1) < 0:
+            sin = -sin
+        t = mp.mpf(S) * mp.atan2(sin, dot(n1, n2) / r) / mp.sqrt(dot(e, e))
+        for c in range(3):
+            f[i][c] += t * e[c]
+            f[j][c] -= t * e[c]
+    return f
+
+
+def _exact(net, X, iterations=12, w=0.0, p=0.0, T_film=1.0):
     """The reduced problem's equilibrium at 50 digits: (T, y*) with x* = X + T y*."""
     free = ~net.fixed.reshape(-1)
     T, _ = normal_reduction(net, X, free)
@@ -85,7 +114,11 @@ def _exact(net, X, iterations=12, w=0.0, p=0.0):
         for k, i in enumerate(idx):
             Xy[i] = Xf[i] + ty[k]
         Xy3 = [Xy[3 * i : 3 * i + 3] for i in range(net.n_nodes)]
-        f = _forces_mp(Xy3, net.triangles, 1.0, net.springs.tolist(), net.q.tolist(), w, p)
+        f = _forces_mp(Xy3, net.triangles, T_film, net.springs.tolist(), net.q.tolist(), w, p)
+        if "folds" in net.groups:
+            g = net.group("folds")
+            ff = _fold_forces_mp(Xy3, g.folds, float(g.fold_S[0]))
+            f = [[a + b for a, b in zip(u, v)] for u, v in zip(f, ff)]
         ff = mp.matrix([f[i // 3][i % 3] for i in idx])
         G = Tm.T * ff
         y = y + A * G
@@ -126,6 +159,22 @@ def test_a_film_with_weight_and_pressure_is_proved_around_its_50_digit_equilibri
     q = prove_equilibrium(net, X)
     assert q is not None and q.stable
     Td, y, res = _exact(net, X, w=w, p=p)
+    assert res < mp.mpf(10) ** -40
+    dist = float(mp.norm(mp.matrix(Td.tolist()) * y))
+    assert dist <= q.error_2 <= 1.01 * dist, (dist, q.error_2)
+
+
+def test_a_film_with_folds_and_pressure_is_proved_around_its_50_digit_equilibrium():
+    """Appendix D's open patch (triangles T = 1 N/m, folds S = 0.1 N, pressure 0.8 N/m^2): the
+    folds' stiffness is not symmetric, and their angle is enclosed by mpmath's interval atan2; the
+    50-digit equilibrium (the folds' forces written here from the angle between unit normals) lies
+    inside the ball, the bound within 1 % of the distance."""
+    run = scenes.run("weingarten-patch", rings=3, relax_options={"tol": 1e-7})
+    net, X = run.setup.net, run.result.nodes
+    assert set(net.groups) == {"films", "folds"}
+    q = prove_equilibrium(net, X)
+    assert q is not None and q.stable
+    Td, y, res = _exact(net, X, p=0.8)
     assert res < mp.mpf(10) ** -40
     dist = float(mp.norm(mp.matrix(Td.tolist()) * y))
     assert dist <= q.error_2 <= 1.01 * dist, (dist, q.error_2)

@@ -58,10 +58,12 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sps
+from mpmath import iv
 from scipy.sparse.linalg import eigsh
 
 from weingarten.elements.cables import Cables
 from weingarten.elements.films import Films
+from weingarten.elements.folds import Folds
 from weingarten.elements.slides import PLANE, Slides
 from weingarten.elements.springs import Springs
 from weingarten.elements.tangent import FilmTangent, film_only_nodes
@@ -222,7 +224,7 @@ def why_not_proved(net: Net, X=None) -> str | None:
     Returns
     -------
     str or None
-        The reason (a group other than springs, cables and films), or None.
+        The reason (a group other than springs, cables, films and folds), or None.
 
     Examples
     --------
@@ -231,11 +233,11 @@ def why_not_proved(net: Net, X=None) -> str | None:
     >>> X = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]
     >>> net = wg.Net(X, triangles=[[0, 1, 2]], triangle_stress=1.0, bars=[[0, 1]], bar_length=1.0)
     >>> why_not_proved(net)
-    'the proof covers springs, cables and films; this net has bars'
+    'the proof covers springs, cables, films and folds; this net has bars'
     """
     X = net.nodes if X is None else np.asarray(X, float)
     for g in net.active_groups():
-        if isinstance(g, (Springs, Cables, FilmTangent)):
+        if isinstance(g, (Springs, Cables, Folds, FilmTangent)):
             continue
         if isinstance(g, Slides):
             why = _slides_why_not(net, g)
@@ -243,7 +245,7 @@ def why_not_proved(net: Net, X=None) -> str | None:
                 return why
             continue
         if not isinstance(g, Films):
-            return f"the proof covers springs, cables and films; this net has {g.NAME}"
+            return f"the proof covers springs, cables, films and folds; this net has {g.NAME}"
     return None
 
 
@@ -445,6 +447,74 @@ def _films(Xb: Ball, tri, T, w, p, stress_law, pressure_law):
     return (forces, *_entries(blocks))
 
 
+def _fold_angles(s: Ball, c: Ball) -> Ball:
+    """Return the fold angles atan2(s, c) over the balls of s and c, by mpmath's intervals.
+
+    mpmath's interval atan2 rounds its endpoints outwards (at 53 bits they are floats); a ball
+    that reaches the angle's cut (c <= 0 and s about 0: a fold closed flat) raises ValueError.
+    """
+    s_lo, s_hi = down(s.mid - s.rad), up(s.mid + s.rad)
+    c_lo, c_hi = down(c.mid - c.rad), up(c.mid + c.rad)
+    mid, rad = np.zeros(s.shape), np.zeros(s.shape)
+    prec, iv.prec = iv.prec, 53
+    try:
+        for e in range(s.shape[0]):
+            if c_lo[e] <= 0 and s_lo[e] <= 0 <= s_hi[e]:
+                raise ValueError(f"fold {e}: its angle reaches pi within the ball")
+            r = iv.atan2(iv.mpf([s_lo[e], s_hi[e]]), iv.mpf([c_lo[e], c_hi[e]]))
+            a, b = down(float(r.a), 1), up(float(r.b), 1)
+            mid[e] = (a + b) / 2
+            rad[e] = up(max(b - mid[e], mid[e] - a))
+    finally:
+        iv.prec = prec
+    return Ball(mid, rad)
+
+
+def _folds(Xb: Ball, folds, S):
+    """Return the folds' forces (n, 3) and Jacobian entries over the box Xb.
+
+    The force S theta e / l on i (the opposite on j) and its derivative S u grad(theta)^T
+    -+ S theta (I - u u^T) / l (:func:`~weingarten.elements.folds.fold_jacobian`), with the
+    angle's gradients of :func:`~weingarten.elements.folds.fold_angle_gradient` and the angle
+    atan2((n2 x n1) . e / (l |n1| |n2|), n1 . n2 / (|n1| |n2|)) enclosed by :func:`_fold_angles`
+    (positive where the far vertex l lies on n1's side: :func:`~weingarten.elements.folds.fold_angle_ref`).
+    """
+    n = Xb.shape[0]
+    i, j, k, l = (folds[:, a] for a in range(4))
+    e = Xb[j] - Xb[i]
+    le2 = ball_dot(e, e)
+    le = le2.sqrt()
+    n1 = ball_cross(e, Xb[k] - Xb[i])
+    n2 = ball_cross(-e, Xb[l] - Xb[j])
+    n1n1, n2n2 = ball_dot(n1, n1), ball_dot(n2, n2)
+    nn = n1n1.sqrt() * n2n2.sqrt()
+    theta = _fold_angles(ball_dot(ball_cross(n2, n1), e) / (nn * le), ball_dot(n1, n2) / nn)
+    Sb = Ball(S)
+    u = e / le[:, None]
+    t = u * (Sb * theta)[:, None]
+    forces = ball_scatter(
+        np.concatenate([i, j]),
+        Ball(np.concatenate([t.mid, -t.mid]), np.concatenate([t.rad] * 2)),
+        n,
+    )
+    gk = n1 * (le / n1n1)[:, None]
+    gl = n2 * (le / n2n2)[:, None]
+    r = -ball_cross(Xb[k] - Xb[j], gk) - ball_cross(Xb[l] - Xb[j], gl)
+    gi = ball_cross(e, r) / le2[:, None]
+    gj = -(gi + gk + gl)
+    P = Ball(np.broadcast_to(np.eye(3), (len(folds), 3, 3))) - u[:, :, None] * u[:, None, :]
+    StP = P * ((Sb * theta) / le)[:, None, None]
+    blocks = []
+    for a, (node, g) in enumerate(zip((i, j, k, l), (gi, gj, gk, gl))):
+        blk = (u[:, :, None] * g[:, None, :]) * Sb[:, None, None]
+        if a == 0:
+            blk = blk - StP
+        elif a == 1:
+            blk = blk + StP
+        blocks += [(i, node, blk), (j, node, -blk)]
+    return (forces, *_entries(blocks))
+
+
 def _cables(Xb: Ball, cables, tension):
     """Return the cables' forces (n, 3) and Jacobian entries: T_c e / L, (T_c / L)(I - u u^T)."""
     n = Xb.shape[0]
@@ -502,6 +572,8 @@ def _enclose(net: Net, Xb: Ball):
                     g.pressure_law,
                 )
             )
+        elif isinstance(g, Folds):
+            parts.append(_folds(Xb, g.folds, np.broadcast_to(g.fold_S, (len(g.folds),))))
         elif isinstance(g, Cables):
             parts.append(_cables(Xb, g.cables, np.broadcast_to(g.cable_tension, (len(g.cables),))))
         elif isinstance(g, Springs):
