@@ -388,7 +388,8 @@ def test_every_certificate_says_proved_or_estimated_and_which():
     """A springs net's certificate is proved by the M-matrix route and says so; a stable net with a
     strut by Newton-Kantorovich (weingarten.proofs.equilibrium), and so is a net with a plane slide;
     a net with a sphere slide (a constraint, certified through its KKT system) says 'first order'
-    and why it is not proved; a net of films and folds 'first order'."""
+    and why it is not proved; a net of films and folds is proved by Newton-Kantorovich (the folds'
+    enclosure; until the folds were covered it said 'first order')."""
     lin = wg.relax(grid(11)[0])
     assert lin.certificate.proved and lin.certificate.kind.startswith("proved")
     assert "M-matrix" in lin.certificate.note
@@ -405,7 +406,7 @@ def test_every_certificate_says_proved_or_estimated_and_which():
     assert not slide.certificate.proved and "first order" in slide.certificate.kind
     assert "not proved: the proof covers nodes sliding on planes" in slide.certificate.note
     film = wg.newton(NETS["folds"]())
-    assert not film.certificate.proved and "first order" in film.certificate.kind
+    assert film.certificate.proved and "Newton-Kantorovich" in film.certificate.kind
 
 
 @pytest.mark.parametrize("seed", range(5))

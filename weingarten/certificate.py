@@ -58,7 +58,9 @@ from scipy.sparse.linalg import LinearOperator, eigsh, splu
 from weingarten.proofs import (
     EquilibriumProof,
     LinearProof,
+    constraint_groups,
     normal_reduction,
+    prove_constrained,
     prove_equilibrium,
     prove_linear,
     why_not_proved,
@@ -568,22 +570,35 @@ def _proved(net, X, c: Certificate) -> Certificate:
             c.note += "; proved (M-matrix and Collatz-Wielandt, rounding enclosed)"
             return c
         why = "the M-matrix checks did not pass in float64 (K v > 0 not shown)"
-    why_eq = why_not_proved_equilibrium(net, X)
+    constrained = bool(constraint_groups(net))
+    why_eq = why_not_proved_equilibrium(net, X, constraints=constrained)
     if why_eq is None and c.stable is False:
         why_eq = "the stiffness is not positive definite"
     if why_eq is None:
-        q = prove_equilibrium(net, X)
+        reasons: list[str] = []
+        q = prove_constrained(net, X, why=reasons) if constrained else prove_equilibrium(net, X)
         if q is not None:
             c.bound, c.proof = q.error_2, q
-            c.note += "; proved (Newton-Kantorovich, the Jacobian enclosed over the ball)"
-            if c.negative < 0 and q.stable:  # not symmetric: the symmetric part proved > 0
+            c.note += (
+                "; proved (Newton-Kantorovich on the KKT system, the Jacobian enclosed over the "
+                "ball)"
+                if constrained
+                else "; proved (Newton-Kantorovich, the Jacobian enclosed over the ball)"
+            )
+            if not q.stable:
+                c.note += "; its stability not proved (K + r B^T B not shown positive definite)"
+            elif c.negative < 0:  # not symmetric: the symmetric part proved > 0
                 c.negative, c.zero = 0, 0
                 c.note += (
                     "; stable: the stiffness's symmetric part is positive definite (every "
                     "eigenvalue with a positive real part)"
                 )
             return c
-        why_eq = "the Newton-Kantorovich ball did not close (relax further: a smaller residual)"
+        why_eq = (
+            reasons[0]
+            if reasons
+            else "the Newton-Kantorovich ball did not close (relax further: a smaller residual)"
+        )
     c.note += "; not proved: " + "; ".join(w for w in (why, why_eq) if w)
     return c
 

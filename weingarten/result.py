@@ -611,7 +611,8 @@ class Result:
         else:
             err = f"no error bound ({c.note})"
         stab = {True: "stable", False: "unstable", None: "stability not known"}[c.stable]
-        return f"{state}; {err}; {stab}" + (f" ({how})" if c.stable is not None else "")
+        stab_how = "proved" if c.proved and getattr(c.proof, "stable", True) else "estimated"
+        return f"{state}; {err}; {stab}" + (f" ({stab_how})" if c.stable is not None else "")
 
     def summary(self) -> str:
         """Return a one-line account of the run: the stop, the residual and the worst node.

@@ -2,9 +2,11 @@
 
 - :mod:`weingarten.proofs.linear`: springs nets (q >= 0): the stiffness an M-matrix, lambda_min by
   Collatz-Wielandt, the error per coordinate by a verified solve.
-- :mod:`weingarten.proofs.equilibrium`: springs and films of constant stress: a ball about the
+- :mod:`weingarten.proofs.equilibrium`: springs, cables, films and folds: a ball about the
   state holding exactly one equilibrium, stable, by Newton-Kantorovich with the Jacobian enclosed
   over the ball in ball arithmetic.
+- :mod:`weingarten.proofs.kkt`: the same with bars and enclosed volumes, held by multipliers: a
+  ball holding exactly one KKT point, its stability by the second-order sufficient condition.
 - :mod:`weingarten.proofs.cholesky`: a proved lower bound on a symmetric matrix's smallest
   eigenvalue (Rump's floating-point Cholesky test).
 
@@ -21,11 +23,14 @@ True
 from weingarten.proofs.cholesky import lambda_min_lower
 from weingarten.proofs.equilibrium import EquilibriumProof, normal_reduction, prove_equilibrium
 from weingarten.proofs.equilibrium import why_not_proved as why_not_proved_equilibrium
+from weingarten.proofs.kkt import constraint_groups, prove_constrained
 from weingarten.proofs.linear import THEOREM, LinearProof, prove_linear, why_not_proved
 
 __all__ = [
     "THEOREM",
     "EquilibriumProof",
+    "constraint_groups",
+    "prove_constrained",
     "LinearProof",
     "lambda_min_lower",
     "normal_reduction",

@@ -61,12 +61,14 @@ import scipy.sparse as sps
 from mpmath import iv
 from scipy.sparse.linalg import eigsh
 
+from weingarten.elements.bars import Bars
 from weingarten.elements.cables import Cables
 from weingarten.elements.films import Films
 from weingarten.elements.folds import Folds
 from weingarten.elements.slides import PLANE, Slides
 from weingarten.elements.springs import Springs
 from weingarten.elements.tangent import FilmTangent, film_only_nodes
+from weingarten.elements.volume import Volume
 from weingarten.measure import vertex_normals
 from weingarten.net import Net
 from weingarten.proofs.cholesky import lambda_min_lower
@@ -128,6 +130,11 @@ class EquilibriumProof:
         The factorisation that proved lambda_low.
     center : numpy.ndarray, shape (n, 3)
         The Newton-corrected state X + T delta (m), the ball's centre (rounded to float64).
+    multipliers : numpy.ndarray, shape (k,), optional
+        A constrained net's multipliers at the ball's centre (:mod:`weingarten.proofs.kkt`: bars'
+        negated tensions in N, a volume's pressure in N/m^2).
+    multiplier_error : float, optional
+        The exact multipliers lie within this of ``multipliers`` (max norm, their units).
 
     Examples
     --------
@@ -148,6 +155,8 @@ class EquilibriumProof:
     theorem: str
     how: str
     center: np.ndarray | None = None
+    multipliers: np.ndarray | None = None
+    multiplier_error: float | None = None
 
 
 def normal_reduction(net, X, free):
@@ -211,7 +220,7 @@ def normal_reduction(net, X, free):
     return sps.csr_matrix((vals, (rows, cols)), shape=(nf, m)), len(fo)
 
 
-def why_not_proved(net: Net, X=None) -> str | None:
+def why_not_proved(net: Net, X=None, constraints: bool = False) -> str | None:
     """Return why :func:`prove_equilibrium` cannot prove the net, or None where it may.
 
     Parameters
@@ -220,11 +229,15 @@ def why_not_proved(net: Net, X=None) -> str | None:
         The net.
     X : array_like, shape (n, 3), optional
         The state (for a film's stress law; default the net's nodes).
+    constraints : bool, default False
+        Whether bars and enclosed volumes are covered too (the KKT proof,
+        :func:`weingarten.proofs.kkt.prove_constrained`).
 
     Returns
     -------
     str or None
-        The reason (a group other than springs, cables, films and folds), or None.
+        The reason (a group other than springs, cables, films and folds, and, with
+        ``constraints``, bars and volumes), or None.
 
     Examples
     --------
@@ -244,8 +257,13 @@ def why_not_proved(net: Net, X=None) -> str | None:
             if why:
                 return why
             continue
+        if constraints and isinstance(g, (Bars, Volume)):
+            continue
         if not isinstance(g, Films):
-            return f"the proof covers springs, cables, films and folds; this net has {g.NAME}"
+            covers = "springs, cables, films, folds, bars and volumes" if constraints else (
+                "springs, cables, films and folds"
+            )
+            return f"the proof covers {covers}; this net has {g.NAME}"
     return None
 
 
@@ -477,7 +495,8 @@ def _folds(Xb: Ball, folds, S):
     -+ S theta (I - u u^T) / l (:func:`~weingarten.elements.folds.fold_jacobian`), with the
     angle's gradients of :func:`~weingarten.elements.folds.fold_angle_gradient` and the angle
     atan2((n2 x n1) . e / (l |n1| |n2|), n1 . n2 / (|n1| |n2|)) enclosed by :func:`_fold_angles`
-    (positive where the far vertex l lies on n1's side: :func:`~weingarten.elements.folds.fold_angle_ref`).
+    (positive where the far vertex l lies on n1's side:
+    :func:`~weingarten.elements.folds.fold_angle_ref`).
     """
     n = Xb.shape[0]
     i, j, k, l = (folds[:, a] for a in range(4))
@@ -554,6 +573,18 @@ def _springs(Xb: Ball, springs, q):
     return forces, (np.concatenate(rows), np.concatenate(cols)), Ball(np.concatenate(vals))
 
 
+def _assemble(rows, cols, vals: Ball, shape):
+    """Return the sparse matrix of summed entries as (mid, rad) CSR, the sums' rounding included."""
+    mid, rad = vals.mid, vals.rad
+    M = sps.csr_matrix((mid, (rows, cols)), shape=shape)  # duplicates summed: rounded
+    R = sps.csr_matrix((rad, (rows, cols)), shape=shape)
+    A = sps.csr_matrix((np.abs(mid), (rows, cols)), shape=shape)
+    k = int(sps.csr_matrix((np.ones_like(mid), (rows, cols)), shape=shape).max()) if len(mid) else 0
+    R = R * up(1.0 + gamma(k + 1)) + A * gamma(2 * k + 4)
+    R.data = up(R.data + ETA)
+    return M, R
+
+
 def _enclose(net: Net, Xb: Ball):
     """Return the net's forces (n, 3) as a Ball, and its Jacobian over Xb as (mid, rad) CSR."""
     n = net.n_nodes
@@ -581,17 +612,14 @@ def _enclose(net: Net, Xb: Ball):
     f = Ball(net.loads)
     for fp, _, _ in parts:
         f = f + fp
+    if not parts:  # loads alone (a net of bars): no force depends on the state
+        Z = sps.csr_matrix((3 * n, 3 * n))
+        return f, Z, Z.copy()
     rows = np.concatenate([rc[0] for _, rc, _ in parts])
     cols = np.concatenate([rc[1] for _, rc, _ in parts])
     mid = np.concatenate([v.mid for _, _, v in parts])
     rad = np.concatenate([v.rad for _, _, v in parts])
-    shape = (3 * n, 3 * n)
-    M = sps.csr_matrix((mid, (rows, cols)), shape=shape)  # duplicates summed: rounded
-    R = sps.csr_matrix((rad, (rows, cols)), shape=shape)
-    A = sps.csr_matrix((np.abs(mid), (rows, cols)), shape=shape)
-    k = int(sps.csr_matrix((np.ones_like(mid), (rows, cols)), shape=shape).max())
-    R = R * up(1.0 + gamma(k + 1)) + A * gamma(2 * k + 4)
-    R.data = up(R.data + ETA)
+    M, R = _assemble(rows, cols, Ball(mid, rad), (3 * n, 3 * n))
     return f, M, R
 
 
