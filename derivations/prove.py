@@ -1,7 +1,12 @@
 """Deciding zero: rigorous symbolic normalisation, exact witnesses, high-precision numerics.
 
-``is_zero`` is a proof, not a sample: it brings the expression over one common
-denominator (``together``) and expands the numerator.  A numerator that expands to
+``is_zero`` is a proof, not a sample.  Its first way computes the numerator of the
+expression over one common denominator as a sparse polynomial over the rationals
+(``sympy.polys.rings``: no expression trees, no gcd), a square root standing for a
+generator r with r^2 replaced by its radicand; the zero polynomial proves the
+identity.  Where that does not reach 0 (or the expression has a float or an
+elementary function), it brings the expression over one common denominator
+(``together``) and expands the numerator.  A numerator that expands to
 the zero polynomial in the generators (symbols, undefined functions and their
 derivatives, square roots as independent generators) proves the identity wherever
 the denominator is non-zero.  When that fails the expression may still be zero
@@ -20,6 +25,9 @@ from collections.abc import Iterable, Mapping
 
 import mpmath
 import sympy as sp
+from sympy.core.function import AppliedUndef
+from sympy.polys.domains import QQ
+from sympy.polys.rings import ring
 
 DPS = 50
 #: a numeric value below this (relative to 1) at 50 digits is treated as zero
@@ -91,10 +99,199 @@ def _rational_polynomial(e) -> bool:
     return all(p.exp.is_Integer and p.exp > 0 and not p.base.is_number for p in e.atoms(sp.Pow))
 
 
+#: the ring path gives up (to the ordinary one) where a polynomial grows beyond this many terms
+RING_TERMS = 200_000
+
+
+class _NotRational(Exception):
+    """The expression has an atom the ring normalisation does not take (a float, an elementary
+    function, an algebraic number other than a square root of a rational function)."""
+
+
+def _ring_numerator(e):
+    """Return (N, bases, independent): e = N / D exactly, D a product of the divisors ``bases``.
+
+    N is a polynomial over QQ (sympy.polys.rings: sparse dictionaries, no gcd and no expression
+    trees; the denominators kept as products of the bases divided by, so that a sum multiplies a
+    term by the factors it lacks only) in the expression's symbols, undefined functions and
+    their derivatives, and one generator r per square root sqrt(k) (k a rational function, keyed
+    by its expanded form; where sympy's own sqrt of k takes a root by its symbols' positivity,
+    that root is used instead), with r^2 replaced by k after the products. N the zero polynomial
+    proves e = 0 wherever every base is non-zero. ``independent`` is True when no square root
+    occurs: the generators are then algebraically independent, and N != 0 proves e != 0. Raises
+    _NotRational for anything else.
+    """
+    expanded: dict = {}
+    roots: dict = {}
+    gens: dict = {}
+    bases: list = []
+
+    def key(b):
+        k = expanded.get(b)
+        if k is None:
+            k = expanded[b] = sp.expand(b)
+        return k
+
+    def collect(x):
+        if x.is_Rational:
+            return
+        if (
+            x.is_Symbol
+            or isinstance(x, AppliedUndef)
+            or (isinstance(x, sp.Derivative) and isinstance(x.expr, AppliedUndef))
+        ):
+            gens.setdefault(x, None)
+            return
+        if x.is_Add or x.is_Mul:
+            for a in x.args:
+                collect(a)
+            return
+        if x.is_Pow:
+            b, q = x.args
+            if q.is_Integer:
+                collect(b)
+                return
+            if q.is_Rational and q.q == 2 and not b.is_number:
+                k = key(b)
+                root = sp.sqrt(k)
+                if not (root.is_Pow and root.args[0] == k):  # sympy takes the root (positivity)
+                    collect(root)
+                    return
+                if k not in roots:
+                    roots[k] = sp.Dummy("r")
+                    gens.setdefault(roots[k], None)
+                    collect(k)
+                return
+        raise _NotRational
+
+    collect(e)
+    if not gens:
+        raise _NotRational  # a number: the ordinary path decides it
+    order = list(gens)
+    R, *G = ring(order, QQ)
+    gen = dict(zip(order, G))
+    one = R.one
+    memo: dict = {}
+    powers: dict = {}
+
+    def power(key, p, k):
+        # p^k of the denominator factor ``key``, cached
+        hit = powers.get((key, k))
+        if hit is None:
+            hit = powers[(key, k)] = p**k
+        return hit
+
+    def check(n):
+        if len(n) > RING_TERMS:
+            raise _NotRational  # too large for the ring's products: the ordinary path decides
+        return n
+
+    def conv(x):
+        # (numerator, {factor key: (factor, exponent)}): x = numerator / prod factor^exponent
+        if x.is_Rational:
+            return R(x), {}
+        if x in gen:
+            return gen[x], {}
+        hit = memo.get(x)
+        if hit is not None:
+            return hit
+        if x.is_Add:
+            parts = [conv(a) for a in x.args]
+            lcm: dict = {}
+            for _, D in parts:
+                for k, (p, e) in D.items():
+                    if e > lcm.get(k, (p, 0))[1]:
+                        lcm[k] = (p, e)
+            n = R.zero
+            for na, D in parts:
+                for k, (p, e) in lcm.items():
+                    miss = e - D.get(k, (p, 0))[1]
+                    if miss:
+                        na = na * power(k, p, miss)
+                n = check(n + na)
+            out = (n, lcm)
+        elif x.is_Mul:
+            n, D = one, {}
+            for a in x.args:
+                na, Da = conv(a)
+                n = check(n * na)
+                for k, (p, e) in Da.items():
+                    D[k] = (p, D.get(k, (p, 0))[1] + e)
+            out = (n, D)
+        else:
+            b, q = x.args
+            if q.is_Integer and q >= 0:
+                nb, Db = conv(b)
+                k = int(q)
+                out = (check(nb**k), {key_: (p, e * k) for key_, (p, e) in Db.items()})
+            elif q.is_Integer:
+                nb, Db = conv(b)
+                k = -int(q)
+                if nb == 0:
+                    raise _NotRational  # a division by zero as written
+                bases.append(b)
+                n = one
+                for key_, (p, e) in Db.items():
+                    n = check(n * power(key_, p, e * k))
+                if nb.is_ground:
+                    out = (n * (1 / nb.LC) ** k, {})
+                else:
+                    out = (n, {b: (nb, k)})
+            elif key(b) not in roots:
+                out = conv(sp.sqrt(key(b)) ** int(q.p))
+            else:
+                r = gen[roots[key(b)]]
+                p = int(q.p)
+                if p >= 0:
+                    out = (r**p, {})
+                else:
+                    bases.append(x.base)
+                    out = (one, {("root", key(b)): (r, -p)})
+        memo[x] = out
+        return out
+
+    n, _ = conv(e)
+    for k, sym in roots.items():  # r^2 -> k = nk / dk: N dk^K with r^(2j) -> nk^j dk^(K - j)
+        if n == 0:
+            break
+        i = order.index(sym)
+        top = max(m[i] for m in n.itermonoms()) // 2
+        if top == 0:
+            continue
+        nk, Dk = conv(k)
+        dk = one
+        for key_, (p, ex) in Dk.items():
+            dk = dk * power(key_, p, ex)
+        pn, pd = [one], [one]
+        for _ in range(top):
+            pn.append(pn[-1] * nk)
+            pd.append(pd[-1] * dk)
+        out = R.zero
+        for m, c in n.iterterms():
+            j = m[i] // 2
+            mm = list(m)
+            mm[i] = m[i] % 2
+            out += R({tuple(mm): c}) * pn[j] * pd[top - j]
+        n = check(out)
+    return n, bases, not roots
+
+
 def _is_zero_one(e) -> bool:
     if e == 0:
         return True
     e = e.doit() if e.has(sp.Derivative, sp.Subs) else e
+    try:
+        n, bases, independent = _ring_numerator(e)
+    except _NotRational:
+        pass
+    else:
+        if _DIVISORS is not None:
+            for b in dict.fromkeys(bases):  # each in a canonical form, its numeric factor dropped
+                _note_divisors(sp.factor_terms(sp.expand(b)).as_coeff_Mul()[1])
+        if n == 0:
+            return True
+        if independent:
+            return False  # a non-zero polynomial in independent generators: e is not 0
     num, _den = sp.fraction(sp.together(e))
     _note_divisors(_den)
     expanded = sp.expand(num)

@@ -17,6 +17,18 @@ def test_is_zero_proves_and_refuses():
     assert not prove.is_zero(sp.sin(x) ** 2 + sp.cos(x) ** 2)  # not 0: it is 1
 
 
+def test_the_ring_numerator_replaces_squared_roots_and_takes_roots_as_sympy_does():
+    """The ring path: sqrt(k)^3 / k - sqrt(k) needs r^2 -> k; a radicand whose expanded form is a
+    square of positive symbols (a (b + c) - a c)^2 = a^2 b^2 has the root sympy takes, a b; a false
+    identity with roots is not proved, and a non-zero polynomial is refused at once."""
+    a, b, c = sp.symbols("a b c", positive=True)
+    k = x**2 + y**2
+    assert prove.is_zero(sp.sqrt(k) ** 3 / k - sp.sqrt(k))
+    assert prove.is_zero(a**3 * b**3 / sp.sqrt((a * (b + c) - a * c) ** 2) ** 3 - 1)
+    assert not prove.is_zero(sp.sqrt(x**2 + 1) - x - 1)
+    assert not prove.is_zero(sp.sqrt(k) ** 3 / k - 2 * sp.sqrt(k))
+
+
 def test_trig_reduction():
     assert prove.is_zero_trig(sp.sin(x) ** 2 + sp.cos(x) ** 2 - 1, (x,))
     assert not prove.is_zero_trig(sp.sin(x) ** 2 - sp.cos(x) ** 2, (x,))
