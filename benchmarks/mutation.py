@@ -165,6 +165,11 @@ TARGETS = [
         (),
         ("tests/proofs/test_equilibrium.py", "tests/proofs/test_linear.py"),
     ),
+    Target(
+        "weingarten/proofs/kkt.py",
+        (),
+        ("tests/proofs/test_kkt.py", "tests/proofs/test_equilibrium.py"),
+    ),
     Target("weingarten/proofs/cholesky.py", (), ("tests/proofs/test_cholesky.py",)),
     Target(
         "weingarten/certificate.py",

@@ -164,13 +164,16 @@ def test_certificates_of_film_scenes_are_proved():
     assert c.bound == c.proof.error_2 and r.verdict.endswith("stable (proved)")
 
 
-def test_kappa_bounds_the_stiffness_change_from_the_state_to_the_ball_s_centre():
-    """A state far from its equilibrium (relaxed to 1e-2), so that the Newton step delta is not
-    small: the stiffness at the ball's centre X + T delta, computed here in float64, differs from
-    the one at X by at most kappa lambda_low, as the proof's enclosure says (the enclosure holds the
-    Jacobian over the whole ball, the centre included)."""
+@pytest.mark.parametrize("tol, least", [(1e-2, 1e-6), (1e-6, 1e-10)])
+def test_kappa_bounds_the_stiffness_change_from_the_state_to_the_ball_s_centre(tol, least):
+    """A state off its equilibrium, so that the Newton step delta is not 0: the stiffness at the
+    ball's centre X + T delta, computed here in float64, differs from the one at X by at most
+    kappa lambda_low, as the proof's enclosure says (the enclosure holds the Jacobian over the
+    whole ball, the centre included).  Relaxed to 1e-2 the ball's own radius dominates the change;
+    relaxed to 1e-6 the radius is about delta^2 and the change from X to the centre (about delta)
+    dominates: the enclosure must add it, not cancel it."""
     net = _saddle(7)
-    X = wg.relax(net, tol=1e-2).nodes
+    X = wg.relax(net, tol=tol).nodes
     p = prove_equilibrium(net, X)
     assert p is not None
     free = ~net.fixed.reshape(-1)
@@ -178,7 +181,7 @@ def test_kappa_bounds_the_stiffness_change_from_the_state_to_the_ball_s_centre()
     K0 = (T.T @ (-jacobian(net, X)[free][:, free]) @ T).toarray()
     K1 = (T.T @ (-jacobian(net, p.center)[free][:, free]) @ T).toarray()
     change = np.linalg.norm(K1 - 0.5 * (K0 + K0.T), 2)
-    assert change > 1e-6 * np.linalg.norm(K0, 2)  # the centre is not the state
+    assert change > least * np.linalg.norm(K0, 2)  # the centre is not the state
     assert change <= p.kappa * p.lambda_low * (1 + 1e-9)
 
 

@@ -628,6 +628,8 @@ def _norm2_upper(D) -> float:
     D = sps.csr_matrix(D)
     if D.nnz == 0:
         return 0.0
+    if not D.data.min() >= 0:  # not an entrywise bound: the sums below would bound nothing
+        raise RuntimeError("_norm2_upper: D has a negative or NaN entry (a defect of the caller)")
     k = int(np.diff(D.indptr).max())
     rows = up(np.asarray(D.sum(axis=1)).ravel() * up(1.0 + gamma(k + 1)))
     Dc = sps.csc_matrix(D)
