@@ -46,7 +46,7 @@ sys.path.insert(0, str(ROOT))
 import weingarten as wg  # noqa: E402
 from benchmarks.bench_direct import once  # noqa: E402
 from tests.nets import delaunay, grid  # noqa: E402
-from weingarten.report.environment import environment  # noqa: E402
+from weingarten.report.environment import environment, linear_algebra_line  # noqa: E402
 from weingarten.solvers.factor import have_cholmod  # noqa: E402
 from weingarten.solvers.multilevel import solve_multilevel  # noqa: E402
 from weingarten.solvers.nested import prolong_grid, relax_nested  # noqa: E402
@@ -434,6 +434,7 @@ def main(argv=None):
     Path(a.out).parent.mkdir(parents=True, exist_ok=True)
     Path(a.out).write_text(json.dumps(data, indent=1, default=str))
     print(f"wrote {a.out}")
+    print(linear_algebra_line())  # the BLAS the peers ran on, and its threads
 
 
 if __name__ == "__main__":

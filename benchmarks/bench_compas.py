@@ -130,7 +130,7 @@ def main(argv=None):
             )
         )
     print("* iteration cap reached")
-    from weingarten.report.environment import environment
+    from weingarten.report.environment import environment, linear_algebra_line
 
     out = Path(a.out)
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -147,6 +147,7 @@ def main(argv=None):
         )
     )
     print(f"wrote {out}")
+    print(linear_algebra_line())  # the BLAS the peers ran on, and its threads
     return 0
 
 

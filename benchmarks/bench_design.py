@@ -271,7 +271,7 @@ def main(argv=None):
     )
     ap.add_argument("--out", default=str(ROOT / "reports" / "benchmarks" / "design.json"))
     a = ap.parse_args(argv)
-    from weingarten.report.environment import environment
+    from weingarten.report.environment import environment, linear_algebra_line
 
     out = {"settings": vars(a), "environment": environment()}
     old = json.loads(Path(a.out).read_text()) if Path(a.out).exists() else {}
@@ -316,6 +316,7 @@ def main(argv=None):
     Path(a.out).parent.mkdir(parents=True, exist_ok=True)
     Path(a.out).write_text(json.dumps(out, indent=1, default=float))
     print(f"wrote {a.out}")
+    print(linear_algebra_line())  # the BLAS the peers ran on, and its threads
     return 0
 
 

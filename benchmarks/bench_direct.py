@@ -31,7 +31,7 @@ sys.path.insert(0, str(ROOT))
 
 import weingarten as wg  # noqa: E402
 from tests.nets import grid  # noqa: E402
-from weingarten.report.environment import environment  # noqa: E402
+from weingarten.report.environment import environment, linear_algebra_line  # noqa: E402
 from weingarten.solvers.direct import laplacian  # noqa: E402
 from weingarten.solvers.factor import factorise, have_cholmod  # noqa: E402
 
@@ -156,6 +156,7 @@ def main(argv=None):
     Path(a.out).parent.mkdir(parents=True, exist_ok=True)
     Path(a.out).write_text(json.dumps(data, indent=1, default=str))
     print(f"wrote {a.out}")
+    print(linear_algebra_line())  # the BLAS the peers ran on, and its threads
 
 
 if __name__ == "__main__":

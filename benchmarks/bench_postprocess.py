@@ -74,10 +74,11 @@ def main(argv=None):
         )
     out = ROOT / "reports" / "benchmarks" / "postprocess.json"
     out.parent.mkdir(parents=True, exist_ok=True)
-    from weingarten.report.environment import environment
+    from weingarten.report.environment import environment, linear_algebra_line
 
     out.write_text(json.dumps({"rows": rows, "environment": environment()}, indent=1, default=str))
     print(f"wrote {out}")
+    print(linear_algebra_line())  # the BLAS the peers ran on, and its threads
 
 
 if __name__ == "__main__":

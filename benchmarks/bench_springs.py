@@ -132,7 +132,7 @@ def main(argv=None):
     )
     out = Path(a.out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    from weingarten.report.environment import environment
+    from weingarten.report.environment import environment, linear_algebra_line
 
     out.write_text(
         json.dumps(
@@ -140,6 +140,7 @@ def main(argv=None):
         )
     )
     print(f"wrote {out}")
+    print(linear_algebra_line())  # the BLAS the peers ran on, and its threads
 
 
 if __name__ == "__main__":

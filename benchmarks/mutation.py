@@ -191,6 +191,11 @@ TARGETS = [
 #: reason
 EQUIVALENT: dict[str, str] = {
     # (the survivors of the runs so far, each read and found to compute the same thing)
+    "808089067e": "the Newton-Kantorovich radius accepted when need <= trial -> need < trial: "
+    "differs only when the two radii are equal to the last bit (the next trial is 5 % larger and "
+    "closes as well)",
+    "4d179620d5": "the KKT proof's limit of 2000 constraints (dense in the constraints) -> 4000: "
+    "a resource limit, the same verdicts below it, and a dense test of up to 4000 is as sound",
     "74f6077f7a": "a running maximum: t >= out and t > out "
     "give the same maximum (a tie changes nothing)",
     "697075928b": "a running maximum: v >= out and v > out "

@@ -1,6 +1,8 @@
 """The environment footer printed under every report: date, machine, CPUs, versions, git revision.
 
-:data:`PACKAGES` are the packages whose versions it lists.
+:data:`PACKAGES` are the packages whose versions it lists; :func:`linear_algebra` the BLAS
+libraries loaded and their threads (a benchmark's peers run at their best only on an optimised
+BLAS: CHOLMOD's supernodal factorisation on the reference BLAS is three times slower).
 """
 
 from __future__ import annotations
@@ -24,6 +26,114 @@ PACKAGES = (
     "meshio",
     "tqdm",
 )
+
+
+#: a shared library the process has loaded, by the name a BLAS goes by, and what it is
+_BLAS_NAMES = (
+    ("openblas", "OpenBLAS"),
+    ("mkl_rt", "MKL"),
+    ("libmkl", "MKL"),
+    ("blis", "BLIS"),
+    ("flexiblas", "FlexiBLAS"),
+    ("libblas.so", "libblas"),
+)
+
+
+def linear_algebra() -> list[dict]:
+    """Return the BLAS libraries this process has loaded, each with its threads.
+
+    Read from the process's memory map (Linux: ``/proc/self/maps``, so that a BLAS another
+    library links, such as CHOLMOD's, is seen), and from threadpoolctl where installed (threads,
+    version).  A ``libblas.so`` that resolves to Debian's ``blas/`` directory is the netlib
+    reference BLAS: ``reference`` True, a fallback a fair benchmark must not run its peers on.
+
+    Returns
+    -------
+    list of dict
+        One per library: ``library`` (OpenBLAS, MKL, BLIS, FlexiBLAS, libblas), ``path``,
+        ``threads`` (None where not known), ``version`` (None where not known) and
+        ``reference``.
+
+    Examples
+    --------
+    >>> import numpy  # numpy's wheel loads its own OpenBLAS
+    >>> from weingarten.report.environment import linear_algebra
+    >>> libs = linear_algebra()
+    >>> all(set(d) == {"library", "path", "threads", "version", "reference"} for d in libs)
+    True
+    """
+    paths: list[str] = []
+    try:
+        with open("/proc/self/maps") as fh:
+            for line in fh:
+                part = line.split()
+                if len(part) >= 6 and part[5] not in paths and ".so" in part[5]:
+                    paths.append(part[5])
+    except OSError:
+        pass
+    pools = {}
+    try:
+        from threadpoolctl import threadpool_info  # optional (the bench extra)
+
+        pools = {os.path.realpath(i["filepath"]): i for i in threadpool_info()}
+    except ImportError:
+        pass
+    out = []
+    for path in paths:
+        name = os.path.basename(path)
+        kind = next((k for key, k in _BLAS_NAMES if key in name), None)
+        if kind is None or "lapack" in name:
+            continue
+        real = os.path.realpath(path)
+        info = pools.get(real, {})
+        if kind == "libblas" and "openblas" in real:
+            kind = "OpenBLAS"
+        out.append(
+            {
+                "library": kind,
+                "path": real,
+                "threads": info.get("num_threads"),
+                "version": info.get("version"),
+                "reference": kind == "libblas" and "/blas/" in real,
+            }
+        )
+    return out
+
+
+def linear_algebra_line(libs: list[dict] | None = None) -> str:
+    """Return the loaded BLAS libraries in one line, a reference BLAS marked as a fallback.
+
+    Parameters
+    ----------
+    libs : list of dict or None, default None
+        :func:`linear_algebra`'s list; None: this process's.
+
+    Returns
+    -------
+    str
+        ``"BLAS: OpenBLAS 0.3.21 (2 threads, libopenblasp-r0.3.21.so); ..."``.
+
+    Examples
+    --------
+    >>> from weingarten.report.environment import linear_algebra_line
+    >>> linear_algebra_line([{"library": "libblas", "path": "/usr/lib/x86_64-linux-gnu/blas/"
+    ...                       "libblas.so.3", "threads": None, "version": None, "reference": True}])
+    'BLAS: libblas (libblas.so.3) -- REFERENCE BLAS, a fallback: not at its best'
+    """
+    libs = linear_algebra() if libs is None else libs
+    if not libs:
+        return "BLAS: none loaded"
+    parts = []
+    for d in libs:
+        what = d["library"] + (f" {d['version']}" if d["version"] else "")
+        extra = ([f"{d['threads']} threads"] if d["threads"] else []) + [
+            os.path.basename(d["path"])
+        ]
+        parts.append(
+            f"{what} ({', '.join(extra)})"
+            + (" -- REFERENCE BLAS, a fallback: not at its best" if d["reference"] else "")
+        )
+    return "BLAS: " + "; ".join(parts)
 
 
 def git_revision(root: Path | None = None) -> str:
@@ -82,14 +192,15 @@ def environment() -> dict:
     dict
         ``date`` (UTC), ``machine`` (system, release, architecture), ``processor``,
         ``cpu_count``, ``python`` (its version), ``packages`` ({name: version, or "not installed"}
-        of :data:`PACKAGES`) and ``git_revision`` (:func:`git_revision`).
+        of :data:`PACKAGES`), ``git_revision`` (:func:`git_revision`) and ``blas``
+        (:func:`linear_algebra`: the BLAS libraries loaded when it is called, their threads).
 
     Examples
     --------
     >>> from weingarten.report.environment import PACKAGES, environment
     >>> env = environment()
     >>> sorted(env)
-    ['cpu_count', 'date', 'git_revision', 'machine', 'packages', 'processor', 'python']
+    ['blas', 'cpu_count', 'date', 'git_revision', 'machine', 'packages', 'processor', 'python']
     >>> list(env["packages"]) == list(PACKAGES)
     True
     """
@@ -107,6 +218,7 @@ def environment() -> dict:
         "python": sys.version.split()[0],
         "packages": versions,
         "git_revision": git_revision(),
+        "blas": linear_algebra(),
     }
 
 
