@@ -260,8 +260,10 @@ def why_not_proved(net: Net, X=None, constraints: bool = False) -> str | None:
         if constraints and isinstance(g, (Bars, Volume)):
             continue
         if not isinstance(g, Films):
-            covers = "springs, cables, films, folds, bars and volumes" if constraints else (
-                "springs, cables, films and folds"
+            covers = (
+                "springs, cables, films, folds, bars and volumes"
+                if constraints
+                else ("springs, cables, films and folds")
             )
             return f"the proof covers {covers}; this net has {g.NAME}"
     return None

@@ -158,8 +158,10 @@ def _volume(Xb: Ball, tris, V0, mu: Ball):
     for a, b, c in cyc:
         blocks.append((tris[:, a], tris[:, b], _skew(x[c]) * (-mu / 6.0)))
         blocks.append((tris[:, a], tris[:, c], _skew(x[b]) * (mu / 6.0)))
-    return Ball(np.atleast_1d(V.mid), np.atleast_1d(V.rad)) - V0, (rows, cols, grad), _entries(
-        blocks
+    return (
+        Ball(np.atleast_1d(V.mid), np.atleast_1d(V.rad)) - V0,
+        (rows, cols, grad),
+        _entries(blocks),
     )
 
 
@@ -449,10 +451,9 @@ def _stable(Ks, Bs, DK, DB, kscale) -> bool:
         low, _ = _lambda_low(P)
         if not low > 0:
             continue
-        loss = up(dk + r * up(BtB_dev + up(2 * nb * beta + beta * beta)) + _norm2_upper(
-            abs(P) * (2 * U)
-        ))
+        loss = up(
+            dk + r * up(BtB_dev + up(2 * nb * beta + beta * beta)) + _norm2_upper(abs(P) * (2 * U))
+        )
         if low > loss:
             return True
     return False
-
