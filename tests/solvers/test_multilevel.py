@@ -28,6 +28,22 @@ def test_multilevel_meets_the_direct_solve(make):
     assert r.stats["relative_residual"] <= 1e-11 and r.stats["levels"] >= 2
 
 
+@pytest.mark.parametrize("n", [41, 121])
+def test_a_residual_tolerance_continues_cg_from_its_state_to_the_direct_solve(n):
+    """residual_tol: CG started loose (1e-3 relative) continues from its state, its tolerance
+    tightened through the same hierarchy, until relax's measure of the residual (largest node
+    residual over the largest member force) is below 1e-12; the positions then agree with
+    solve_linear to 1e-10 of the size, and the CG iterations add up over the passes (more than
+    one loose pass alone).  Without it the loose pass stops where it is."""
+    net = grid(n)[0]
+    loose = solve_multilevel(net, tol=1e-3)
+    r = solve_multilevel(net, tol=1e-3, residual_tol=1e-12)
+    assert r.converged and r.residual <= 1e-12 < loose.residual
+    assert max(r.stats["cg_iterations"]) > max(loose.stats["cg_iterations"])
+    assert np.abs(r.nodes - wg.solve_linear(net).nodes).max() < 1e-10 * _size(net)
+    assert not solve_multilevel(net, tol=1e-3, residual_tol=1e-300).converged
+
+
 def test_iterations_stay_roughly_constant_under_refinement():
     """Grids 41^2 to 321^2 (64x the nodes): the CG iterations to 1e-10 grow by at most 2x (measured
     11, 11, 12, 12 with our multigrid, 7, 8, 8, 10 with pyamg's; a one-level method's grow like the

@@ -31,11 +31,68 @@ import time
 import numpy as np
 
 from weingarten.elements.base import ConstraintGroup
+from weingarten.elements.springs import spring_forces
 from weingarten.net import Net
 from weingarten.result import Result
 from weingarten.solvers import amg
 from weingarten.solvers.direct import coordinate_groups, is_linear, laplacian, stiffness
 from weingarten.system import evaluate
+
+#: solve_multilevel(residual_tol=...) tightens CG's tolerance by 100 at a time down to this
+TIGHTEST = 1e-15
+
+
+def _forces(net: Net, X, edges, weights) -> np.ndarray:
+    """Return the loads plus the springs' forces at X (N), by the compiled springs kernel."""
+    f = net.loads.astype(float).reshape(-1).copy()
+    spring_forces(
+        np.ascontiguousarray(X, dtype=float).reshape(-1),
+        np.ascontiguousarray(edges[:, 0], dtype=np.int64),
+        np.ascontiguousarray(edges[:, 1], dtype=np.int64),
+        np.ascontiguousarray(weights, dtype=float),
+        f,
+    )
+    return f.reshape(-1, 3)
+
+
+def _cg(system, X, tol, max_iterations, iterations, first: bool) -> float:
+    """Iterate one coordinate group's CG from X's current values, writing X; return ||r|| / ||b||.
+
+    The first pass starts from 0; a later one solves for the correction A c = B - A x to
+    ``tol`` ||B|| (its own tolerance scaled by ||B|| / ||B - A x||, the smallest over the
+    coordinates), through the same hierarchy.  The iterations are added to ``iterations``.
+    """
+    F, cs, perm, A, B, h = system
+    inv = np.argsort(perm) if perm is not None else None
+    x = X[np.ix_(F, cs)]
+    if perm is not None:
+        x = x[perm]
+    nb = np.linalg.norm(B, axis=0)
+    rhs = B if first else B - A @ x
+    nr = np.linalg.norm(rhs, axis=0)
+    live = nr > 0
+    if not first and not live.any():
+        return 0.0
+    scale = float(np.min(nb[live] / nr[live])) if not first else 1.0
+    try:
+        sol = amg.solve(
+            A,
+            rhs,
+            tol=tol * scale,
+            max_iterations=max_iterations,
+            h=h,
+            labels=[f"coordinate {'xyz'[c]}" for c in cs],
+        )
+    except RuntimeError as exc:
+        raise RuntimeError(f"solve_multilevel: {exc}") from None
+    xs = sol.X.reshape(len(F), -1) + (0.0 if first else x)
+    rel = np.linalg.norm(B - A @ xs, axis=0) / np.where(nb > 0, nb, 1.0)
+    if inv is not None:
+        xs = xs[inv]
+    X[np.ix_(F, cs)] = xs
+    for c, its in zip(cs, sol.iterations):
+        iterations[c] += its
+    return float(rel.max())
 
 
 def _locality_order(A):
@@ -56,7 +113,12 @@ def _locality_order(A):
 
 
 def solve_multilevel(
-    net: Net, *, tol: float = 1e-10, max_iterations: int = 500, backend: str = "weingarten"
+    net: Net,
+    *,
+    tol: float = 1e-10,
+    max_iterations: int = 500,
+    backend: str = "weingarten",
+    residual_tol: float | None = None,
 ) -> Result:
     """Return the equilibrium of a springs-only net with fixed loads by AMG-preconditioned CG.
 
@@ -75,6 +137,11 @@ def solve_multilevel(
         'weingarten': :mod:`weingarten.solvers.amg`, the coordinates iterated together; 'pyamg':
         pyamg's smoothed_aggregation_solver (the optional extra ``multilevel``), each coordinate
         alone.
+    residual_tol : float, optional
+        Also iterate until the Result's residual (as relax measures it: the largest node residual
+        over the largest member force) is at most this: CG continues from its state with ``tol``
+        divided by 100 at a time, down to TIGHTEST, through the same hierarchies (the 'weingarten'
+        backend only).  The Result's ``converged`` then says whether it was met.
 
     Returns
     -------
@@ -146,6 +213,7 @@ def solve_multilevel(
     X = net.nodes.copy()
     iterations, worst, levels, setup = [0, 0, 0], 0.0, 0, 0.0
     groups = coordinate_groups(net.fixed)
+    systems = []  # (F, cs, perm, A, B, hierarchy): kept for a tightened pass
     for gi, (F, cs) in enumerate(groups):
         H = np.flatnonzero(np.isin(np.arange(net.n_nodes), F, invert=True))
         LF = Lp[F]
@@ -163,24 +231,8 @@ def solve_multilevel(
             h = amg.hierarchy(A)
             setup += time.perf_counter() - t1
             levels = max(levels, len(h.levels))
-            try:
-                sol = amg.solve(
-                    A,
-                    B,
-                    tol=tol,
-                    max_iterations=max_iterations,
-                    h=h,
-                    labels=[f"coordinate {'xyz'[c]}" for c in cs],
-                )
-            except RuntimeError as exc:
-                raise RuntimeError(f"solve_multilevel: {exc}") from None
-            Xs = sol.X.reshape(len(F), -1)
-            if perm is not None:
-                Xs = Xs[np.argsort(perm)]
-            X[np.ix_(F, cs)] = Xs
-            for c, its in zip(cs, sol.iterations):
-                iterations[c] = its
-            worst = max(worst, sol.relative_residual)
+            systems.append((F, cs, perm, A, B, h))
+            worst = max(worst, _cg(systems[-1], X, tol, max_iterations, iterations, first=True))
             continue
         t1 = time.perf_counter()
         ml = pyamg.smoothed_aggregation_solver(A, symmetry="symmetric", max_coarse=500)
@@ -202,10 +254,30 @@ def solve_multilevel(
                 )
             worst = max(worst, rel)
             X[F, c] = x
+    measure = residual_tol if residual_tol is not None else np.inf
+    r = evaluate(
+        net, X, measure, "multilevel", max(iterations), t0, forces=_forces(net, X, edges, weights)
+    )
+    inner = tol
+    while residual_tol is not None and systems and not r.converged and inner > TIGHTEST:
+        inner = max(inner * 0.01, TIGHTEST)
+        try:
+            worst = max([_cg(sm, X, inner, max_iterations, iterations, False) for sm in systems])
+        except RuntimeError:
+            break  # a tighter tolerance out of reach (rounding): the state as measured
+        r = evaluate(
+            net,
+            X,
+            measure,
+            "multilevel",
+            max(iterations),
+            t0,
+            forces=_forces(net, X, edges, weights),
+        )
     seconds = time.perf_counter() - t0
-    r = evaluate(net, X, np.inf, "multilevel", max(iterations), t0)
     r.seconds, r._unpacks = seconds, True
-    r.reason = f"converged: ||b - L_FF x|| <= {tol:g} ||b|| in every coordinate"
+    if r.converged:
+        r.reason = f"converged: ||b - L_FF x|| <= {inner:g} ||b|| in every coordinate"
     r.stats.update(
         cg_iterations=iterations,
         relative_residual=worst,

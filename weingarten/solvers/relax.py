@@ -165,25 +165,15 @@ def _multilevel(
     :func:`~weingarten.solvers.multilevel.solve_multilevel`.
     """
     _checked_tol(tol)
-    t0 = time.perf_counter()
     # the multilevel tolerance is on ||b - A x|| / ||b||; relax's on the largest node residual over
-    # the largest member force: tightened until the second is met (||b|| grows like the square root
-    # of the held nodes)
-    inner, r = tol, None
-    for _ in range(4):
-        inner *= 0.01
-        try:
-            sol = solve_multilevel(
-                net, tol=max(inner, 1e-15), max_iterations=max(int(min(max_iterations, 10_000)), 1)
-            )
-        except RuntimeError:
-            if r is None:  # not even the first tolerance: say so, as relax says a stop
-                raise
-            return r  # a tighter one out of reach (rounding): the last state, as measured
-        r = evaluate(net, sol.nodes, tol, "multilevel", sol.iterations, t0)
-        if r.converged or inner <= 1e-15:
-            return r
-    return r
+    # the largest member force: CG continues, its tolerance tightened, until the second is met
+    # (||b|| grows like the square root of the held nodes), through the same hierarchies
+    return solve_multilevel(
+        net,
+        tol=max(tol * 0.01, 1e-15),
+        max_iterations=max(int(min(max_iterations, 10_000)), 1),
+        residual_tol=tol,
+    )
 
 
 #: relax's solvers other than 'auto', by method name; each takes (net, *, tol, max_iterations, x0,
