@@ -430,3 +430,18 @@ def test_bunch_kaufman_inertia_matches_the_eigenvalue_counts(seed):
     expect = (int((ev < 0).sum()), 0, int((ev > 0).sum()))
     assert bunch_kaufman_inertia(A) == expect
     assert inertia(sps.csc_matrix(A))[:3] == expect
+
+
+def test_a_non_symmetric_stiffness_proved_stable_by_its_symmetric_part():
+    """A saddle film under its own weight (w = 0.3 N/m^2, no potential: the stiffness is not
+    symmetric, so the estimate knows no stability): the proof shows the symmetric part positive
+    definite on the ball, and the certificate then says stable (every eigenvalue with a positive
+    real part), proved."""
+    m = quad_grid(5, 5)
+    X = m.nodes.copy()
+    X[m.boundary, 2] = 0.3 * (X[m.boundary, 0] ** 2 - X[m.boundary, 1] ** 2)
+    net = wg.Net(
+        X, triangles=m.triangles, triangle_stress=1.0, triangle_weight=0.3, springs=m.edges, q=0.2
+    ).fix(m.boundary)
+    c = wg.relax(net, tol=1e-8).certificate
+    assert c.proved and c.stable is True and "symmetric part is positive definite" in c.note
