@@ -191,12 +191,12 @@ TARGETS = [
 #: reason
 EQUIVALENT: dict[str, str] = {
     # (the survivors of the runs so far, each read and found to compute the same thing)
-    "11ac64586b": "the mode split's k = min(MODES, m - 1) -> min(MODES, m): k differs only for m <= "
-    "MODES, where the remainder over the (k+1)-th eigenvalue is exactly the last mode's own term: the "
-    "same bound to rounding",
-    "8f86ef2a8a": "residual_floor_ceiling's factor 6 -> 12 in gamma(3 terms + 6): a larger ceiling is "
-    "still an upper bound on the floor; relax then evaluates the floor itself more often, with the "
-    "same verdicts",
+    "11ac64586b": "the mode split's k = min(MODES, m - 1) -> min(MODES, m): k differs only "
+    "for m <= MODES, where the remainder over the (k+1)-th eigenvalue is exactly the last mode's "
+    "own term: the same bound to rounding",
+    "8f86ef2a8a": "residual_floor_ceiling's factor 6 -> 12 in gamma(3 terms + 6): a larger "
+    "ceiling is still an upper bound on the floor; relax then evaluates the floor itself more "
+    "often, with the same verdicts",
     "f6e3987673": "Ball.sqrt's radius stepped up by 4 ulp instead of 2: a larger radius that still "
     "encloses (as 6b134683c4, looser by 2 ulp: no figure sees it)",
     "808089067e": "the Newton-Kantorovich radius accepted when need <= trial -> need < trial: "
