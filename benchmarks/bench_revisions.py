@@ -7,7 +7,8 @@ and keeps the minimum.  The rounds alternate old, new, old, new, ... so that the
 falls on both alike; the table gives each revision's best time over the rounds, iterations, and the
 ratio new/old.
 
-A case 'SOLVER/CASE' times solve_linear or newton (tol 1e-10) instead of relax.
+A case 'SOLVER/CASE' times solve_linear, newton (tol 1e-10) or relax(method='multilevel') instead
+of dynamic relaxation.
 Usage: python benchmarks/bench_revisions.py [--base REV] [--rounds 3] [--repeats 3]
        [--cases grid-301 ...]
 ``--base`` (default HEAD~1) is checked out into a temporary worktree; the new side is the working
@@ -52,6 +53,8 @@ if solver == "relax":
     if "method" in inspect.signature(wg.relax).parameters:
         opts["method"] = "dr"
     call = lambda: wg.relax(net, **opts)
+elif solver == "multilevel":
+    call = lambda: wg.relax(net, method="multilevel", tol=opts["tol"])
 elif solver == "newton":
     call = lambda: wg.newton(net, tol=1e-10)
 elif solver == "solve_linear":
