@@ -82,6 +82,20 @@ def test_report_has_every_section_and_figure(built):
     assert d["mode"] == "quick" and d["claims"]["mismatches"] == []
 
 
+def test_report_opens_with_its_conclusions_counted_from_its_own_data(built):
+    out, data = built
+    md = (out / "index.md").read_text()
+    head = md.split("## 1. Claims")[0]
+    assert "## At a glance" in head
+    c = data["claims"]
+    assert f"**Claims**: {c['claims']} checked, {c['by_verdict'].get('holds', 0)} hold" in head
+    certs = [r["certificate"] for r in data["scenes"] if r.get("certificate")]
+    proved = sum(1 for x in certs if x.get("proved"))
+    assert f"proved on {proved} of {len(certs)} relaxed scenes" in head
+    dirty = data["environment"]["git_revision"].endswith("+dirty")
+    assert ("uncommitted changes" in head) == dirty
+
+
 def test_report_scenes_pass_and_orders_match_theory(built):
     _, data = built
     assert all(r["ok"] for r in data["scenes"]), [r["scene"] for r in data["scenes"] if not r["ok"]]

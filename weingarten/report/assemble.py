@@ -442,6 +442,100 @@ def _rel(p, outdir):
     return str(Path(p).resolve().relative_to(Path(outdir).resolve()))
 
 
+def glance(data, env, outdir) -> list[str]:
+    """Return the report's first lines after its title: one conclusion per line, with its numbers.
+
+    A tree with uncommitted changes is said first, in bold; then the claims (how many hold, the
+    errata), the certificates (on how many relaxed scenes the bound is proved, and which not), the
+    largest direct benchmark (CHOLMOD, the direct and multilevel solves, on which BLAS), and the
+    mutation score with its commit, each where the data has it.
+
+    Parameters
+    ----------
+    data : dict
+        The report's data (:func:`build`): ``claims``, ``scenes``, ``direct``.
+    env : dict
+        The environment (its ``git_revision``).
+    outdir : str or pathlib.Path
+        The report's folder (for the mutation data, as :func:`mutation_section`).
+
+    Returns
+    -------
+    list of str
+        Markdown lines: a heading and a bullet list.
+
+    Examples
+    --------
+    >>> from weingarten.report.assemble import glance
+    >>> data = {"claims": {"claims": 3, "by_verdict": {"holds": 2, "erratum": 1},
+    ...         "mismatches": []}, "scenes": [], "direct": None}
+    >>> lines = glance(data, {"git_revision": "c6da62d+dirty"}, "/nonexistent")
+    >>> lines[2].startswith("**Built from a tree with uncommitted changes")
+    True
+    >>> lines[4]
+    '- **Claims**: 3 checked, 2 hold and 1 erratum, each at its expected verdict.'
+    """
+    out = ["## At a glance", ""]
+    rev = str(env.get("git_revision", "unknown"))
+    if rev.endswith("+dirty"):
+        out += [
+            f"**Built from a tree with uncommitted changes (git {rev}): its numbers are not "
+            "those of any commit.**",
+            "",
+        ]
+    s = data.get("claims") or {}
+    if s.get("claims"):
+        v = s.get("by_verdict", {})
+        miss = s.get("mismatches") or []
+        out.append(
+            f"- **Claims**: {s['claims']} checked, {v.get('holds', 0)} hold and "
+            f"{v.get('erratum', 0)} erratum"
+            + ("" if v.get("erratum", 0) == 1 else "s")
+            + (
+                f"; **{len(miss)} not at their expected verdict** ({', '.join(miss)})."
+                if miss
+                else ", each at its expected verdict."
+            )
+        )
+    certs = [(r["scene"], r["certificate"]) for r in data.get("scenes", []) if r.get("certificate")]
+    if certs:
+        bad = [sc for sc, c in certs if not c.get("proved")]
+        out.append(
+            f"- **Certificates**: the error bound and the stability are proved on "
+            f"{len(certs) - len(bad)} of {len(certs)} relaxed scenes"
+            + (f"; estimated on {', '.join(bad)} (section 2 says why)." if bad else ".")
+        )
+    d = data.get("direct")
+    if d and d.get("rows"):
+        n = max(r["n"] for r in d["rows"])
+        t = {r["method"]: r["seconds"] for r in d["rows"] if r["n"] == n}
+        blas = d.get("environment", {}).get("blas")
+        ref = any(b.get("reference") for b in blas or [])
+        parts = [f"{k} {t[k]:.2f} s" for k in ("cholmod", "solve_linear", "pyamg SA-CG") if k in t]
+        out.append(
+            f"- **Linear nets, {n}² grid**: "
+            + ", ".join(parts)
+            + (
+                " (CHOLMOD on the reference BLAS: a fallback, not at its best)."
+                if ref
+                else (" (on an optimised BLAS)." if blas else ".")
+            )
+        )
+    path = Path(outdir) / "mutation.json"
+    if not path.exists():
+        path = Path(__file__).resolve().parents[2] / "reports" / "mutation.json"
+    if path.exists():
+        m = json.loads(path.read_text())
+        c = m.get("counts", {})
+        out.append(
+            f"- **Mutation score**: {100 * m.get('score', 0):.1f} % of planted faults caught "
+            f"({c.get('killed', 0)} killed, {c.get('survived', 0)} survived, "
+            f"{c.get('equivalent', 0)} equivalent; run at "
+            f"{m.get('environment', {}).get('git_revision', 'unknown')})."
+        )
+    return out + [""]
+
+
 def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdir) -> str:
     """Return the report's Markdown: its eight sections and the environment footer.
 
@@ -493,8 +587,7 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
     >>> print(md.splitlines()[0])
     # weingarten: the report
     >>> [line for line in md.splitlines() if line.startswith("## ")][:4]
-    ['## 1. Claims', '## 2. Scenes', '## 3. Error against run time',
-     '## 4. Convergence under refinement']
+    ['## At a glance', '## 1. Claims', '## 2. Scenes', '## 3. Error against run time']
     """
     s = data["claims"]
     out = [
@@ -514,6 +607,7 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
         "Every claim, its proof method and its twin: [the verification report](verification.html) "
         "([Markdown](verification.md)).",
         "",
+        *glance(data, env, outdir),
         CONTENTS,
         "",
     ]
