@@ -201,9 +201,16 @@ def test_quantities_derivatives_match_differences_at_fixed_state():
         assert np.allclose(ev.dx @ v, fd, rtol=1e-6, atol=1e-8), type(q).__name__
 
 
-def test_vector_jacobian_by_adjoint_and_by_forward_agree():
+@pytest.mark.parametrize("what", ["q", "supports"])
+def test_vector_jacobian_by_adjoint_and_by_forward_agree(what):
     net = _linear_net()
-    prob = Objective(net, [P.force_densities(groups=np.arange(len(net.q)) % 4)], [G.load_path()])
+    held = np.flatnonzero(net.fixed.all(axis=1))
+    par = (
+        P.force_densities(groups=np.arange(len(net.q)) % 4)
+        if what == "q"  # the forward solves take one column per group, not per spring
+        else P.supports(held, "z", groups=np.arange(len(held)) % 4)
+    )
+    prob = Objective(net, [par], [G.load_path()])
     theta = prob.params.values(net)
     eq = prob.state(theta)
     few = [G.Lengths(np.arange(3))]  # 3 rows < 4 parameters: adjoint

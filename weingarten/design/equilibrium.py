@@ -750,7 +750,7 @@ class Equilibrium:
             dx += np.where(self.free, 0.0, v)
         return dx, z[len(self.F) :]
 
-    def sensitivity(self, name: str, columns=None) -> tuple:
+    def sensitivity(self, name: str, columns=None, combine=None) -> tuple:
         """Return the sensitivities of the state to the field ``name``, by forward solves.
 
         One solve per column (p of them): the direct derivative of the equilibrium.
@@ -761,6 +761,9 @@ class Equilibrium:
             The field (see :func:`field_owner`).
         columns : array_like of int, optional
             The field's values to differentiate with respect to (default: all).
+        combine : scipy.sparse matrix or numpy.ndarray, shape (m or len(columns), p), optional
+            The derivative of the field's (selected) values with respect to p parameters (e.g.
+            a grouping); the solves then have p columns, not one per value.
 
         Returns
         -------
@@ -791,6 +794,9 @@ class Equilibrium:
         dF, dc = self.B(name)
         if columns is not None:
             dF, dc = dF[:, columns], dc[:, columns]
+        C = None if combine is None else sps.csr_matrix(combine)
+        if C is not None:
+            dF, dc = (dF @ C).tocsr(), (dc @ C).tocsr()
         rhs = np.zeros((len(self.F) + self.k, dF.shape[1]))
         rhs[: len(self.F)] = dF[self.F].toarray()
         if self.k:
@@ -800,7 +806,9 @@ class Equilibrium:
         dx[self.F] = z[: len(self.F)]
         if name == "nodes":
             cols = np.arange(self.n3) if columns is None else np.asarray(columns)
-            dx[cols, np.arange(len(cols))] += np.where(self.free[cols], 0.0, 1.0)
+            held = sps.diags(np.where(self.free[cols], 0.0, 1.0))
+            own = held if C is None else held @ C
+            dx[cols] += own.toarray()
         return dx, z[len(self.F) :]
 
 

@@ -497,14 +497,14 @@ class Objective:
             self.params.offsets[:-1],
             self.params.offsets[1:],
         ):
-            cols = np.flatnonzero(np.asarray(P.sum(axis=1)).ravel())
-            dx, dmu = eq.sensitivity(p.field, cols)
-            dh = (
+            cols = np.flatnonzero(np.asarray(abs(P).sum(axis=1)).ravel())
+            Pc = P[cols]
+            dx, dmu = eq.sensitivity(p.field, cols, combine=Pc)  # b - a solves, one per parameter
+            jac[:, a:b] = (
                 hx @ dx
                 + (hmu @ dmu if hmu is not None else 0.0)
-                + direct[p.field][:, cols].toarray()
+                + np.asarray((direct[p.field][:, cols] @ Pc).todense())
             )
-            jac[:, a:b] = dh @ P[cols].toarray()
         return h, jac
 
     def jacobian_operator(self, eq, quantities, scale=None) -> tuple:
