@@ -85,9 +85,11 @@ LOBPCG_ITERATIONS = 200
 class Certificate:
     """An estimate of a state's distance from the exact equilibrium, and the stiffness's inertia.
 
-    No certificate is a proof yet (:attr:`proved` is False): the bound ||r|| / lambda_min is
-    computed in floating point, its residual and eigenvalue without bounds on their rounding, and
-    for a nonlinear net it is first order in the residual.  :attr:`kind` says which estimate.
+    A certificate is proved (:attr:`proved`) where :mod:`weingarten.proofs` proved its bound and
+    its stability verdict (the bound then the proof's, rounding included).  Otherwise it is an
+    estimate: ||r|| / lambda_min computed in floating point, its residual and eigenvalue without
+    bounds on their rounding, and for a nonlinear net first order in the residual.  :attr:`kind`
+    says which.
 
     Attributes
     ----------
@@ -109,9 +111,11 @@ class Certificate:
     note : str
         How it was found, or why not.
     proof : weingarten.proofs.LinearProof or weingarten.proofs.EquilibriumProof or None
-        The proved bounds, where :func:`weingarten.proofs.prove_linear` (springs, q >= 0) or
-        :func:`weingarten.proofs.prove_equilibrium` (springs and films of constant stress) proved
-        them: then ``bound`` is the proved ``proof.error_2`` and the stability verdict is proved.
+        The proved bounds, where :func:`weingarten.proofs.prove_linear` (springs, q >= 0),
+        :func:`weingarten.proofs.prove_equilibrium` (springs, films of constant stress, folds) or
+        :func:`weingarten.proofs.kkt.prove_constrained` (with bars and enclosed volumes) proved
+        them: then ``bound`` is the proved ``proof.error_2`` and the stability verdict is proved
+        where the proof says so.
 
     Examples
     --------
@@ -162,9 +166,9 @@ class Certificate:
         Returns
         -------
         bool
-            True where :func:`weingarten.proofs.prove_linear` proved them (a springs-only net with
-            tension coefficients >= 0: a theorem checked with its rounding bounded); False where
-            the bound is an estimate (:attr:`kind` says which).
+            True where a proof of :mod:`weingarten.proofs` proved them (a theorem checked with its
+            rounding bounded: :attr:`proof` says which); False where the bound is an estimate
+            (:attr:`kind` says which).
 
         Examples
         --------

@@ -16,6 +16,7 @@ reduced version CI runs.
 from __future__ import annotations
 
 import json
+import os
 import time
 from collections import Counter
 from pathlib import Path
@@ -489,8 +490,8 @@ def glance(data, env, outdir) -> list[str]:
         miss = s.get("mismatches") or []
         out.append(
             f"- **Claims**: {s['claims']} checked, {v.get('holds', 0)} hold and "
-            f"{v.get('erratum', 0)} erratum"
-            + ("" if v.get("erratum", 0) == 1 else "s")
+            f"{v.get('erratum', 0)} "
+            + ("erratum" if v.get("erratum", 0) == 1 else "errata")
             + (
                 f"; **{len(miss)} not at their expected verdict** ({', '.join(miss)})."
                 if miss
@@ -504,6 +505,22 @@ def glance(data, env, outdir) -> list[str]:
             f"- **Certificates**: the error bound and the stability are proved on "
             f"{len(certs) - len(bad)} of {len(certs)} relaxed scenes"
             + (f"; estimated on {', '.join(bad)} (section 2 says why)." if bad else ".")
+        )
+    bad = [r for r in data.get("stability", []) if not r.get("ok")]
+    if data.get("stability"):
+        limit = [r["case"] for r in bad if r["case"] in sweeps.BEYOND_THE_PROBLEMS_LIMIT]
+        ours = [r["case"] for r in bad if r["case"] not in sweeps.BEYOND_THE_PROBLEMS_LIMIT]
+        out.append(
+            f"- **Stiff and extreme cases** (section 5): {len(data['stability']) - len(bad)} of "
+            f"{len(data['stability'])} converge"
+            + (f"; beyond the problem's own limit: {', '.join(limit)}" if limit else "")
+            + (
+                f"; **the relaxation fails on {', '.join(ours)}** (no other solver tried on them "
+                "yet)"
+                if ours
+                else ""
+            )
+            + "."
         )
     d = data.get("direct")
     if d and d.get("rows"):
@@ -521,6 +538,26 @@ def glance(data, env, outdir) -> list[str]:
                 else (" (on an optimised BLAS)." if blas else ".")
             )
         )
+    dome = Path(__file__).resolve().parents[2] / "reports" / "benchmarks" / "dome.json"
+    if dome.exists():
+        rows = {r["solver"]: r for r in json.loads(dome.read_text()).get("rows", [])}
+        ours, peer = rows.get("weingarten SLSQP"), rows.get("jax_fdm SLSQP")
+        if ours and "seconds" in ours:
+            line = (
+                f"- **Inverse design, Liew's 613-node dome** (jax_fdm's test case, 1,154 "
+                f"constraints): ours {ours['seconds']:.1f} s to load path "
+                f"{ours['load_path']:.2f} (paper: 283), "
+                + ("converged" if ours["success"] else f"not converged ({ours['message']})")
+            )
+            if peer and "seconds" in peer:
+                line += (
+                    f"; jax_fdm's SLSQP {peer['seconds']:.1f} s to "
+                    f"{peer.get('load_path', float('nan')):.2f}, "
+                    + ("converged" if peer["success"] else f"stopped: {peer['message']}")
+                    + f" (constraints violated by up to {peer.get('band_violation', 0):.1e} m)"
+                )
+            rel = os.path.relpath(dome, Path(outdir).resolve()).replace(os.sep, "/")
+            out.append(line + f" ([data]({rel})).")
     path = Path(outdir) / "mutation.json"
     if not path.exists():
         path = Path(__file__).resolve().parents[2] / "reports" / "mutation.json"
@@ -596,7 +633,7 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
         "Adiels & Williams, *Weingarten surfaces, the Codazzi equations and the membrane theory "
         "for the formfinding of tension structures, shells and vaults*: every claim checked, every "
         f"scene relaxed and measured against its closed form, the solvers timed. Mode: "
-        f"**{data['mode']}** (built in {data['seconds']:.0f} s"
+        f"**{data['mode']}** (built in {data['seconds']:.0f} s wall"
         + (
             "; the quick report CI runs: two or three meshes per study, one repeat per timing. The "
             f"full report is the committed one, [reports/index.html]({_full_link(outdir)})"

@@ -188,13 +188,51 @@ def convergence(studies: list[dict], path) -> Path:
     )
 
 
+#: one colour per solver across the whole report (matplotlib's tab10, by name)
+SOLVER_COLOURS = {
+    "dr-kinetic": "tab:red",
+    "dr-viscous": "tab:orange",
+    "newton": "tab:blue",
+    "direct": "tab:green",
+    "multilevel": "tab:purple",
+    "newton-krylov": "tab:cyan",
+    "compas-dr": "tab:brown",
+    "compas-fd": "tab:pink",
+    "jax_fdm": "tab:olive",
+}
+
+
+def solver_colour(solver: str) -> str:
+    """Return the colour of a solver in every figure of the report.
+
+    Parameters
+    ----------
+    solver : str
+        The solver's name (as the records name it).
+
+    Returns
+    -------
+    str
+        A matplotlib colour: :data:`SOLVER_COLOURS`'s, grey for a solver it does not name.
+
+    Examples
+    --------
+    >>> from weingarten.report.figures import solver_colour
+    >>> solver_colour("newton"), solver_colour("something else")
+    ('tab:blue', 'tab:gray')
+    """
+    return SOLVER_COLOURS.get(solver, "tab:gray")
+
+
 def work_precision(points: list[dict], scene: str, path, key: str = "iteration_error") -> Path:
     """Plot the error (key) against wall time, one line per (solver, mesh), log-log.
 
     A line joins its points in the order of the tolerance (each point is the minimum over the
     repeats, the horizontal bar spans the repeats' minimum to maximum: timing noise shows as a bar,
-    not as a zigzag); failed runs are marked x at the top and counted in the title.  For the
-    iteration error the certificate's bound is drawn beside it (open markers, dotted).  One colour
+    not as a zigzag); failed runs are marked x at the top and counted in the title.  The iteration
+    error is drawn in the certificate's norm (``bounded_error``, the 2-norm) where every run has it,
+    and the certificate's bound beside it (open markers, dotted; its label says whether it is
+    proved and its median ratio to the error); else in the max norm, without the bound.  One colour
     per solver, one marker and line style per mesh.
 
     Parameters
@@ -231,6 +269,9 @@ def work_precision(points: list[dict], scene: str, path, key: str = "iteration_e
     plt = _plt()
     fig, ax = plt.subplots(figsize=(7, 5))
     pts = [p for p in points if p["scene"] == scene]
+    if key == "iteration_error" and all("bounded_error" in p for p in pts if p["ok"]):
+        # the error in the certificate's norm, so that error and bound compare like with like
+        key = "bounded_error"
     groups = {}
     for p in pts:
         groups.setdefault((p["solver"], p.get("nodes", 0)), []).append(p)
@@ -238,7 +279,7 @@ def work_precision(points: list[dict], scene: str, path, key: str = "iteration_e
     # one colour per solver, one marker and line style per mesh, so that no two lines look alike
     solvers = sorted({k[0] for k in groups})
     meshes = sorted({k[1] for k in groups})
-    colour = {sv: plt.cm.tab10(i % 10) for i, sv in enumerate(solvers)}
+    colour = {sv: solver_colour(sv) for sv in solvers}
     style = {nd: (m, ls) for nd, m, ls in zip(meshes, "os^Dv", ("-", "--", ":", "-.", "-"))}
     failed = 0
     for (solver, nodes), g in sorted(groups.items()):
@@ -263,12 +304,18 @@ def work_precision(points: list[dict], scene: str, path, key: str = "iteration_e
                 label=f"{solver}, {nodes} nodes",
             )
             bounds = [
-                (p["seconds"], p["error_bound"])
+                (p["seconds"], p["error_bound"], p[key], p.get("bound_proved"))
                 for p in good
-                if key == "iteration_error" and np.isfinite(p.get("error_bound", np.nan))
+                if key == "bounded_error" and np.isfinite(p.get("error_bound", np.nan))
             ]
             if bounds:  # the certificate's bound beside the error it bounds: open markers, thin
-                bt, bb = zip(*bounds)
+                bt, bb, be, proved = zip(*bounds)
+                ratio = np.median([b / e for b, e in zip(bb, be) if e > 0] or [np.nan])
+                how = (
+                    "proved"
+                    if all(proved)
+                    else ("estimated" if not any(proved) else "proved or estimated")
+                )
                 ax.plot(
                     bt,
                     [max(b, 1e-17) for b in bb],
@@ -278,7 +325,7 @@ def work_precision(points: list[dict], scene: str, path, key: str = "iteration_e
                     markerfacecolor="none",
                     markersize=5,
                     linewidth=0.8,
-                    label=f"{solver}, {nodes} nodes: error bound",
+                    label=f"{solver}, {nodes} nodes: {how} bound, median {ratio:.2g}x the error",
                 )
         for p in g:
             if not p["ok"]:
@@ -287,11 +334,12 @@ def work_precision(points: list[dict], scene: str, path, key: str = "iteration_e
                     ax.plot([p["seconds"]], [top * 3], "rx")
     ax.set_xscale("log")
     ax.set_yscale("log")
-    what = (
-        "discretisation error (against the continuum closed form)"
-        if key == "discretisation_error"
-        else "iteration error (against the exact discrete solution)"
-    )
+    what = {
+        "discretisation_error": "discretisation error (against the continuum closed form)",
+        "iteration_error": "iteration error, max norm (against the exact discrete solution)",
+        "bounded_error": "iteration error, 2-norm over the free coordinates (the certificate's "
+        "norm; against the exact discrete solution)",
+    }[key]
     return _finish(
         plt,
         fig,

@@ -322,9 +322,10 @@ def work_precision_point(
     Wall time (min of repeats after a warm-up; the peers without one), the iteration error against
     the exact discrete solution (the scene's ``exact``, else the direct solve of a linear net, else
     Newton to 1e-14) and the discretisation error against the continuum closed form (when the scene
-    has one), and for the relaxation and Newton the certificate's error bound (what a user without
-    the exact solution is told; ``error_bound``, with the 2-norm error it bounds,
-    ``bounded_error``); errors relative to the net's size.  A failed run is recorded, never raised.
+    has one), the error in the certificate's norm (``bounded_error``: the 2-norm over the free
+    coordinates, film nodes along their normals), and for the relaxation and Newton the
+    certificate's error bound (what a user without the exact solution is told; ``error_bound``,
+    ``bound_proved``); errors relative to the net's size.  A failed run is recorded, never raised.
 
     Parameters
     ----------
@@ -344,9 +345,9 @@ def work_precision_point(
     -------
     dict
         ``scene``, ``params``, ``solver``, ``tol``, ``ok``, ``reason``, ``repeat_seconds``,
-        ``seconds``, ``iterations``, ``residual``, ``nodes``, ``iteration_error``, and where they
-        apply ``first_seconds`` (the warm-up's), ``error_bound``, ``bounded_error`` and
-        ``discretisation_error``.
+        ``seconds``, ``iterations``, ``residual``, ``nodes``, ``iteration_error`` (max norm),
+        ``bounded_error`` (2-norm), and where they apply ``first_seconds`` (the warm-up's),
+        ``error_bound``, ``bound_proved`` and ``discretisation_error``.
 
     Examples
     --------
@@ -418,11 +419,13 @@ def work_precision_point(
         rec["seconds"] = t
         rec["nodes"] = net.n_nodes
         rec["iteration_error"] = float(np.abs(X - exact).max()) / size
+        # the error in the certificate's norm (2-norm over the free coordinates, film nodes along
+        # their normals) for every solver, so that a plot of errors and bounds uses one norm
+        rec["bounded_error"] = bounded_error(net, X, exact) / size
         if solver.startswith("dr-") or solver == "newton":
-            # the certificate's bound from the residual alone (untimed; ||.||_2 >= the max norm of
-            # the error), and the error it bounds (2-norm over the free coordinates)
+            # the certificate's bound from the residual alone (untimed), and whether it is proved
             rec["error_bound"] = float(r.certificate.bound) / size
-            rec["bounded_error"] = bounded_error(r.net, X, exact) / size
+            rec["bound_proved"] = bool(r.certificate.proved)
         if "continuum" in d:
             rec["discretisation_error"] = float(np.abs(X - d["continuum"]).max()) / size
 
@@ -446,7 +449,7 @@ WORK_PRECISION = {
             {"n_around": 96, "n_along": 33},
             {"n_around": 192, "n_along": 65},
         ],
-        ("dr-kinetic", "dr-viscous", "direct", "compas-dr", "compas-fd"),
+        ("dr-kinetic", "dr-viscous", "newton", "direct", "compas-dr", "compas-fd"),
     ),
     "hanging-shell": ([{"n": 25}], [{"n": 25}, {"n": 49}], ("dr-kinetic", "dr-viscous", "newton")),
     "rhombi": (
@@ -460,12 +463,12 @@ WORK_PRECISION = {
             {"n_around": 96, "n_along": 33},
             {"n_around": 192, "n_along": 65},
         ],
-        ("dr-kinetic", "dr-viscous", "direct", "compas-dr", "compas-fd"),
+        ("dr-kinetic", "dr-viscous", "newton", "direct", "compas-dr", "compas-fd"),
     ),
     "cable-net": (
         [{"n": 31}],
         [{"n": 31}, {"n": 61}, {"n": 121}],
-        ("dr-kinetic", "dr-viscous", "direct", "compas-dr", "compas-fd"),
+        ("dr-kinetic", "dr-viscous", "newton", "direct", "compas-dr", "compas-fd"),
     ),
     "sliding-vault": (
         [{"n_along": 25, "n_across": 17}],
@@ -474,7 +477,7 @@ WORK_PRECISION = {
             {"n_along": 49, "n_across": 33},
             {"n_along": 97, "n_across": 65},
         ],
-        ("dr-kinetic", "dr-viscous", "direct"),
+        ("dr-kinetic", "dr-viscous", "newton", "direct"),
     ),
 }
 # not here: the film scenes (weingarten-patch, soap-weight, weingarten-sphere): a film's nodes may
@@ -810,6 +813,13 @@ def _umbilic_sphere():
         1,
     )
 
+
+#: the stiff and extreme cases that fail by the problem's own nature, with why (the others' failures
+#: are the solver's until another solver is shown to do them)
+BEYOND_THE_PROBLEMS_LIMIT = {
+    "compression-beyond-limit": "the own weight w = 1.5 N/m^2 is past w = 1, where the net's "
+    "principal stress reaches zero: a membrane in compression has no equilibrium",
+}
 
 #: the stiff and extreme cases: name -> builder.  A builder returns (net, result, reference
 #: positions or None, the reference's name, a description) for a relaxation held to a reference, or

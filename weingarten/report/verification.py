@@ -346,7 +346,8 @@ def markdown(results: list[dict], env: dict) -> str:
         "is not refuted is *vacuous* and fails. Back to [the report](index.html): scenes, solvers, "
         "convergence.",
         "",
-        f"**{s['claims']} claims** in {s['seconds']} s: "
+        f"**{s['claims']} claims**, {s['seconds']} s of computing (summed over the claims; the "
+        "wall time is shorter when `weingarten verify` runs them on several cores): "
         + ", ".join(f"{v} {k}" for k, v in sorted(s["by_verdict"].items()))
         + "; by method "
         + ", ".join(f"{v} {k}" for k, v in sorted(s["by_method"].items()))

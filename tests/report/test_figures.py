@@ -1,0 +1,26 @@
+"""weingarten.report.figures and the records they draw: the error and the certificate's bound in one
+norm, one colour per solver."""
+
+import numpy as np
+import pytest
+
+from weingarten.report import figures, sweeps
+
+
+@pytest.mark.parametrize("solver", ["dr-kinetic", "newton", "direct"])
+def test_every_point_has_the_error_in_the_certificates_norm(solver):
+    mesh = {"n_around": 12, "n_along": 5}
+    rec = sweeps.work_precision_point("catenoid", mesh, solver, 1e-8, repeats=1)
+    assert rec["ok"], rec["reason"]
+    # a springs-only net: the 2-norm over the free coordinates is at least the max norm, at most
+    # sqrt(3 n) times it
+    e2, emax = rec["bounded_error"], rec["iteration_error"]
+    assert emax <= e2 * (1 + 1e-12) + 1e-300 <= np.sqrt(3 * rec["nodes"]) * emax + 1e-300
+    if solver != "direct":
+        assert rec["bound_proved"] and rec["bounded_error"] <= rec["error_bound"]
+
+
+def test_one_colour_per_solver_whatever_the_plot():
+    assert len(set(figures.SOLVER_COLOURS.values())) == len(figures.SOLVER_COLOURS)
+    for solver in sweeps.WORK_PRECISION["catenoid"][2]:
+        assert figures.solver_colour(solver) == figures.SOLVER_COLOURS[solver]
