@@ -168,6 +168,7 @@ class ClaimResult:
     divides_by: list = field(
         default_factory=list
     )  # what the proof assumed nonzero (its normalisation's denominators)
+    source: str = ""  # the check's file (relative to the repository) and line, 'path#Lnn'
 
     @property
     def ok(self) -> bool:

@@ -4,8 +4,10 @@ and running each claim into a :class:`~derivations.claims.ClaimResult`."""
 from __future__ import annotations
 
 import importlib
+import inspect
 import time
 from collections.abc import Callable
+from pathlib import Path
 
 import mpmath
 
@@ -104,7 +106,30 @@ def run_claim(c: Claim) -> ClaimResult:
         kind=c.kind,
         slip=c.slip,
         divides_by=ev.divides_by if ev.verdict in (Verdict.HOLDS, Verdict.ERRATUM) else [],
+        source=source_of(c.check),
     )
+
+
+def source_of(fn) -> str:
+    """Return where a check function is defined: 'derivations/FILE.py#Lnn', its ``def`` line
+    (relative to the repository), or '' when it has no source file.
+
+    >>> from derivations.runner import source_of
+    >>> source_of(source_of).startswith("derivations/runner.py#L")
+    True
+    """
+    fn = inspect.unwrap(fn)
+    try:
+        path = Path(inspect.getsourcefile(fn) or "").resolve()
+        lines, line = inspect.getsourcelines(fn)  # from its first decorator: find the def
+        line += next((i for i, t in enumerate(lines) if t.lstrip().startswith("def ")), 0)
+    except (OSError, TypeError):
+        return ""
+    root = Path(__file__).resolve().parent.parent
+    try:
+        return f"{path.relative_to(root).as_posix()}#L{line}"
+    except ValueError:
+        return ""
 
 
 def run_all(select: Callable[[Claim], bool] | None = None) -> list[ClaimResult]:

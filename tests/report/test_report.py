@@ -391,3 +391,20 @@ def test_verification_json_keeps_what_the_main_report_reads(tmp_path):
     assert errata_summary(back) == errata_summary(results)
     assert errata_summary(back).startswith("2 distinct slips in 3 erratum claims")
     assert back[3]["divides_by"] == results[3]["divides_by"] and back[3]["divides_by"]
+
+
+def test_every_claim_links_to_the_line_of_its_check(tmp_path):
+    """Each claim's row on the verification page links to its check function's definition."""
+    from derivations.runner import load_all, run_claim
+    from weingarten.report.verification import write_report
+
+    claims = load_all()
+    results = [run_claim(claims[i]).to_dict() for i in ("LW-P-expanded", "zls-P-equals-k2")]
+    md, _ = write_report(results, tmp_path / "pages")
+    links = re.findall(r"\(\[source\]\(([^)#]+)#L(\d+)\)\)", md.read_text())
+    assert len(links) == len(results)
+    for (path, line), r in zip(links, results):
+        target = (md.parent / path).resolve()
+        src = target.read_text().splitlines()
+        assert target.is_relative_to(ROOT / "derivations"), path
+        assert src[int(line) - 1].lstrip().startswith(f"def {claims[r['id']].check.__name__}(")

@@ -104,7 +104,7 @@ def _tidy(ax):
         _log_ticks(ax.yaxis, *ax.get_ylim())
 
 
-def _finish(plt, fig, ax, path, xlabel, ylabel, title, legend_size=7) -> Path:
+def _finish(plt, fig, ax, path, xlabel, ylabel, title, legend_size=9) -> Path:
     """Set labels, grid, legend, tidy log ticks and title; write the PNG and close the figure.
 
     The PNG's folder is made.  ax may be a list of axes (the labels are then lists too).
@@ -116,13 +116,19 @@ def _finish(plt, fig, ax, path, xlabel, ylabel, title, legend_size=7) -> Path:
         a.set_xlabel(x)
         a.set_ylabel(y)
         a.grid(True, which="both", alpha=0.3)
-        handles = a.get_legend_handles_labels()[0]
+        # proxy entries a plot set up itself (a legend already made), else the labelled lines
+        own = a.get_legend()
+        handles = list(own.legend_handles) if own is not None else a.get_legend_handles_labels()[0]
         if len(handles) > 6:  # many lines: the legend beside the axes, not over the data
             a.legend(
-                fontsize=legend_size, loc="center left", bbox_to_anchor=(1.01, 0.5), frameon=False
+                handles=handles,
+                fontsize=legend_size,
+                loc="center left",
+                bbox_to_anchor=(1.01, 0.5),
+                frameon=False,
             )
         elif handles:
-            a.legend(fontsize=legend_size)
+            a.legend(handles=handles, fontsize=legend_size)
         _tidy(a)
     fig.suptitle(title) if len(axes) > 1 else axes[0].set_title(title)
     path = Path(path)
@@ -282,6 +288,7 @@ def work_precision(points: list[dict], scene: str, path, key: str = "iteration_e
     colour = {sv: solver_colour(sv) for sv in solvers}
     style = {nd: (m, ls) for nd, m, ls in zip(meshes, "os^Dv", ("-", "--", ":", "-.", "-"))}
     failed = 0
+    ratios, provedness = [], []
     for (solver, nodes), g in sorted(groups.items()):
         good = sorted(
             [p for p in g if p["ok"] and p.get(key) is not None],
@@ -301,7 +308,6 @@ def work_precision(points: list[dict], scene: str, path, key: str = "iteration_e
                 markersize=4,
                 capsize=2,
                 elinewidth=0.8,
-                label=f"{solver}, {nodes} nodes",
             )
             bounds = [
                 (p["seconds"], p["error_bound"], p[key], p.get("bound_proved"))
@@ -310,12 +316,8 @@ def work_precision(points: list[dict], scene: str, path, key: str = "iteration_e
             ]
             if bounds:  # the certificate's bound beside the error it bounds: open markers, thin
                 bt, bb, be, proved = zip(*bounds)
-                ratio = np.median([b / e for b, e in zip(bb, be) if e > 0] or [np.nan])
-                how = (
-                    "proved"
-                    if all(proved)
-                    else ("estimated" if not any(proved) else "proved or estimated")
-                )
+                ratios += [b / e for b, e in zip(bb, be) if e > 0]
+                provedness += list(proved)
                 ax.plot(
                     bt,
                     [max(b, 1e-17) for b in bb],
@@ -325,20 +327,54 @@ def work_precision(points: list[dict], scene: str, path, key: str = "iteration_e
                     markerfacecolor="none",
                     markersize=5,
                     linewidth=0.8,
-                    label=f"{solver}, {nodes} nodes: {how} bound, median {ratio:.2g}x the error",
                 )
         for p in g:
             if not p["ok"]:
                 failed += 1
                 if "seconds" in p:
                     ax.plot([p["seconds"]], [top * 3], "rx")
+    # two short legends' worth of entries, not one per (solver, mesh): colour = solver,
+    # marker and line = mesh, open and dotted = the certificate's bound
+    from matplotlib.lines import Line2D
+
+    handles = [Line2D([], [], color=colour[sv], lw=2, label=sv) for sv in solvers]
+    handles += [
+        Line2D([], [], color="k", marker=style[nd][0], linestyle=style[nd][1], label=f"{nd} nodes")
+        for nd in meshes
+    ]
+    if ratios:
+        how = (
+            "proved"
+            if all(provedness)
+            else (
+                "estimated" if not any(provedness) else "proved on some runs, estimated on others"
+            )
+        )
+        handles.append(
+            Line2D(
+                [],
+                [],
+                color="k",
+                marker="o",
+                markerfacecolor="none",
+                linestyle=":",
+                label=f"certificate's bound ({how}): median {np.median(ratios):.2g}x the error",
+            )
+        )
+    ax.legend(handles=handles)
     ax.set_xscale("log")
     ax.set_yscale("log")
-    what = {
-        "discretisation_error": "discretisation error (against the continuum closed form)",
-        "iteration_error": "iteration error, max norm (against the exact discrete solution)",
-        "bounded_error": "iteration error, 2-norm over the free coordinates (the certificate's "
-        "norm; against the exact discrete solution)",
+    short, detail = {
+        "discretisation_error": (
+            "discretisation error",
+            "max norm, against the continuum closed form",
+        ),
+        "iteration_error": ("iteration error", "max norm, against the exact discrete solution"),
+        "bounded_error": (
+            "iteration error",
+            "2-norm over the free coordinates, the certificate's norm; against the exact discrete "
+            "solution",
+        ),
     }[key]
     return _finish(
         plt,
@@ -346,9 +382,10 @@ def work_precision(points: list[dict], scene: str, path, key: str = "iteration_e
         ax,
         path,
         "wall time (s): minimum of the repeats, bar to their maximum",
-        what.split(" (")[0] + " / size of the net",
-        f"{scene}: {what} against run time"
-        + (f"; {failed} failed run{'s' if failed > 1 else ''} (x)" if failed else ""),
+        f"{short} / size of the net",
+        f"{scene}: {short} against run time"
+        + (f"; {failed} failed run{'s' if failed > 1 else ''} (x)" if failed else "")
+        + f"\n({detail})",
     )
 
 

@@ -8,6 +8,7 @@ sympy and the derivations are imported here, lazily: ``import weingarten`` does 
 from __future__ import annotations
 
 import json
+import os
 from collections import Counter
 from pathlib import Path
 
@@ -301,7 +302,7 @@ def _anchor(cid: str) -> str:
     return f'<a id="claim-{cid}"></a>`{cid}`'
 
 
-def markdown(results: list[dict], env: dict) -> str:
+def markdown(results: list[dict], env: dict, source_root: str = "..") -> str:
     """Return the verification page's Markdown (weingarten.report.pages renders the HTML from it).
 
     The summary, the errata with printed and corrected formulas (a table per kind, grouped by
@@ -314,6 +315,9 @@ def markdown(results: list[dict], env: dict) -> str:
         What :func:`run` returns.
     env : dict
         The environment (:func:`weingarten.report.environment.environment`).
+    source_root : str, default '..'
+        The repository's root relative to the page's folder: each claim links to its check's
+        source line there (``source_root/derivations/FILE.py#Lnn``).
 
     Returns
     -------
@@ -389,7 +393,9 @@ def markdown(results: list[dict], env: dict) -> str:
             rows.append(
                 f"| {_anchor(r['id'])} | {cell(r['paper_ref'])} | {cell_math(r['statement'])}"
                 + "".join(f"<br>*{k}:* {cell(v)}" for k, v in _claim_notes(r))
-                + f" | {r['method']} | **{r['verdict']}** | {r['seconds']:.2f} |"
+                + f" | {r['method']}"
+                + (f" ([source]({source_root}/{r['source']}))" if r.get("source") else "")
+                + f" | **{r['verdict']}** | {r['seconds']:.2f} |"
             )
         # folded (a link to a claim opens its block: browsers expand a <details> holding the target)
         out += [f"### {sec}", ""] + details(
@@ -469,7 +475,8 @@ def write_report(results: list[dict], outdir: Path = REPORTS) -> tuple[Path, Pat
     write_json(
         results, outdir / "verification.json"
     )  # read by `weingarten report`; first, so it survives
-    text = with_contents(markdown(results, env))  # the .md gets the same contents as the page
+    root = os.path.relpath(Path(__file__).resolve().parents[2], outdir.resolve())
+    text = with_contents(markdown(results, env, Path(root).as_posix()))  # .md: the page's contents
     md.write_text(text)
     ht.write_text(render(text, "Verification of the paper's claims"))
     return md, ht
