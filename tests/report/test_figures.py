@@ -24,3 +24,12 @@ def test_one_colour_per_solver_whatever_the_plot():
     assert len(set(figures.SOLVER_COLOURS.values())) == len(figures.SOLVER_COLOURS)
     for solver in sweeps.WORK_PRECISION["catenoid"][2]:
         assert figures.solver_colour(solver) == figures.SOLVER_COLOURS[solver]
+
+
+def test_each_point_names_its_reference_and_a_newton_reference_is_proved():
+    rec = sweeps.work_precision_point("hanging-shell", {"n": 9}, "newton", 1e-10, repeats=1)
+    assert rec["ok"], rec["reason"]
+    assert rec["reference"].startswith("Newton to 1e-14, proved within") and rec["reference_proved"]
+    assert 0 < rec["reference_bound"] < 1e-9  # within a proved 1e-9 m of the exact equilibrium
+    lin = sweeps.work_precision_point("cable-net", {"n": 11}, "direct", 0.0, 1)
+    assert lin["reference"] == "the direct sparse solve of the linear equilibrium"

@@ -96,6 +96,13 @@ def test_report_opens_with_its_conclusions_counted_from_its_own_data(built):
     assert ("uncommitted changes" in head) == dirty
 
 
+def test_error_against_run_time_opens_with_its_conclusion(built):
+    out, _ = built
+    sec = (out / "index.md").read_text().split("## 3. Error against run time")[1].split("\n## ")[0]
+    assert "**Conclusion**: over" in sec and "never below the error" in sec
+    assert sec.count("Reference: ") >= 3
+
+
 def test_report_scenes_pass_and_orders_match_theory(built):
     _, data = built
     assert all(r["ok"] for r in data["scenes"]), [r["scene"] for r in data["scenes"] if not r["ok"]]

@@ -756,14 +756,17 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
         "## 3. Error against run time",
         "",
         "Work-precision: for each scene with an oracle, the error against the exact discrete "
-        "solution (the iteration error) and against the continuum closed form (the discretisation "
-        "error), on separate plots, against wall time as the stopping tolerance and the mesh vary, "
+        "solution (the iteration error; each scene names its reference) and against the continuum "
+        "closed form (the discretisation error), on separate plots, against wall time as the "
+        "stopping tolerance and the mesh vary, "
         "per solver. Timings: one untimed warm-up (its time, with the JIT compile when numba's "
         "cache is cold, in the warm-up column; the springs benchmark of section 6 gives the cold "
-        "compile on an empty cache), then the minimum of the repeats. Dotted, with open markers: "
-        "the certificate's error bound from the residual alone (`Result.certificate`, "
+        "compile on an empty cache), then the minimum of the repeats. The iteration error is drawn "
+        "in the certificate's norm (the 2-norm over the free coordinates) and, dotted with open "
+        "markers, the certificate's error bound from the residual alone (`Result.certificate`, "
         "`weingarten.certify`), which a user without the exact solution is given; the table gives "
-        "it beside the 2-norm error it bounds. Failed runs are marked x and listed. Peers "
+        "the max-norm error, and the bound beside the 2-norm error it bounds. Failed runs are "
+        "marked x and listed. Peers "
         f"(springs-only scenes; compas_dr on each scene's first {sweeps.PEER_MESHES} meshes and "
         f"down to tol {sweeps.PEER_MIN_TOL:g}): "
         + (", ".join(data["peers"]["installed"]) or "none installed")
@@ -776,10 +779,41 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
         + ".",
         "",
     ]
+    pairs = [
+        (r["error_bound"] / r["bounded_error"], bool(r.get("bound_proved")))
+        for r in data["work_precision"]
+        if r.get("ok") and r.get("error_bound") is not None and (r.get("bounded_error") or 0) > 0
+    ]
+    if pairs:
+        ratio = np.array([a for a, _ in pairs])
+        at = out.index("## 3. Error against run time") + 2  # the section opens with it
+        out[at:at] = [
+            f"**Conclusion**: over {len(pairs)} runs, the certificate's bound is a median "
+            f"{np.median(ratio):.2g}x the error it bounds (in the same norm; from "
+            f"{ratio.min():.2g}x to {ratio.max():.2g}x), proved on "
+            f"{sum(p for _, p in pairs)} of them"
+            + (
+                "; **on " + str(int((ratio < 1).sum())) + " runs the bound is below the error**"
+                if (ratio < 1).any()
+                else ", and never below the error"
+            )
+            + ".",
+            "",
+        ]
     for sc, pngs in wp_pngs.items():
+        refs = sorted(
+            {
+                r["reference"]
+                for r in data["work_precision"]
+                if r["scene"] == sc and r.get("reference")
+            }
+        )
         out += [f"### {sc}", "", " ".join(f"![{sc}]({_rel(p, outdir)})" for p in pngs), ""]
+        if refs:
+            out += ["Reference: " + "; ".join(refs) + ".", ""]
         rows = [
             "| solver | nodes | tol | s (min) | s (max) | warm-up s | iterations | iteration error "
+            "(max norm) "
             "| error bound (2-norm) / 2-norm error | discretisation error | ok |",
             "|---|---|---|---|---|---|---|---|---|---|---|",
         ]

@@ -347,7 +347,9 @@ def work_precision_point(
         ``scene``, ``params``, ``solver``, ``tol``, ``ok``, ``reason``, ``repeat_seconds``,
         ``seconds``, ``iterations``, ``residual``, ``nodes``, ``iteration_error`` (max norm),
         ``bounded_error`` (2-norm), and where they apply ``first_seconds`` (the warm-up's),
-        ``error_bound``, ``bound_proved`` and ``discretisation_error``.
+        ``error_bound``, ``bound_proved``, ``discretisation_error``, ``reference`` (what the
+        iteration error is measured against) and for a Newton reference ``reference_bound`` (m)
+        and ``reference_proved``.
 
     Examples
     --------
@@ -377,10 +379,23 @@ def work_precision_point(
         d = setup.data
         if "exact" in d:
             exact = d["exact"]
+            rec["reference"] = "the scene's exact discrete solution"
         elif solver == "direct" or is_linear(net):
             exact = solve_linear(net).nodes
+            rec["reference"] = "the direct sparse solve of the linear equilibrium"
         else:
-            exact = newton(net, tol=1e-14).nodes
+            ref = newton(net, tol=1e-14)
+            exact = ref.nodes
+            c = ref.certificate
+            # the reference is Newton's, but its distance from the exact equilibrium is bounded by
+            # the certificate (proved: a theorem), so a solver, Newton too, is judged against it
+            # down to that bound, not against itself
+            rec["reference"] = (
+                f"Newton to 1e-14, {'proved' if c.proved else 'estimated'} within "
+                f"{float(c.bound):.1e} m of the exact equilibrium"
+            )
+            rec["reference_bound"] = float(c.bound)
+            rec["reference_proved"] = bool(c.proved)
         size = float(np.ptp(exact, axis=0).max())
         if solver == "direct":
             t, sol, _ = _timed(lambda: solve_linear(net), repeats, times=times)
