@@ -99,7 +99,7 @@ def test_report_opens_with_its_conclusions_counted_from_its_own_data(built):
 def test_error_against_run_time_opens_with_its_conclusion(built):
     out, _ = built
     sec = (out / "index.md").read_text().split("## 3. Error against run time")[1].split("\n## ")[0]
-    assert "**Conclusion**: over" in sec and "never below the error" in sec
+    assert "**Conclusion**: over" in sec and "bound holds on every one" in sec
     assert sec.count("Reference: ") >= 3
 
 

@@ -780,24 +780,30 @@ def markdown(data, results, studies, conv_png, wp_pngs, cost, compas, env, outdi
         "",
     ]
     pairs = [
-        (r["error_bound"] / r["bounded_error"], bool(r.get("bound_proved")))
+        (r["solver"], r["error_bound"] / r["bounded_error"], bool(r.get("bound_proved")))
         for r in data["work_precision"]
         if r.get("ok") and r.get("error_bound") is not None and (r.get("bounded_error") or 0) > 0
     ]
     if pairs:
-        ratio = np.array([a for a, _ in pairs])
+        ratio = np.array([a for _, a, _ in pairs])
+        per = {}
+        for sv, a, _ in pairs:
+            per.setdefault(sv, []).append(a)
         at = out.index("## 3. Error against run time") + 2  # the section opens with it
         out[at:at] = [
-            f"**Conclusion**: over {len(pairs)} runs, the certificate's bound is a median "
-            f"{np.median(ratio):.2g}x the error it bounds (in the same norm; from "
-            f"{ratio.min():.2g}x to {ratio.max():.2g}x), proved on "
-            f"{sum(p for _, p in pairs)} of them"
+            f"**Conclusion**: over {len(pairs)} runs the certificate's bound holds "
             + (
-                "; **on " + str(int((ratio < 1).sum())) + " runs the bound is below the error**"
-                if (ratio < 1).any()
-                else ", and never below the error"
+                "on every one"
+                if (ratio >= 1).all()
+                else f"on {int((ratio >= 1).sum())}; **on {int((ratio < 1).sum())} it is below "
+                "the error**"
             )
-            + ".",
+            + f" (in the same norm), proved on {sum(p for _, _, p in pairs)} of them. Its median "
+            "ratio to the error: "
+            + ", ".join(f"{sv} {np.median(v):.3g}x" for sv, v in sorted(per.items()))
+            + " (the relaxations' residual is the slowest mode's, which the bound ||r|| / "
+            "lambda_min measures exactly; Newton's error is at the rounding level, below what a "
+            "residual can resolve).",
             "",
         ]
     for sc, pngs in wp_pngs.items():

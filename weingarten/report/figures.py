@@ -119,7 +119,7 @@ def _finish(plt, fig, ax, path, xlabel, ylabel, title, legend_size=9) -> Path:
         # proxy entries a plot set up itself (a legend already made), else the labelled lines
         own = a.get_legend()
         handles = list(own.legend_handles) if own is not None else a.get_legend_handles_labels()[0]
-        if len(handles) > 6:  # many lines: the legend beside the axes, not over the data
+        if len(handles) > 4:  # many lines: the legend beside the axes, not over the data
             a.legend(
                 handles=handles,
                 fontsize=legend_size,
@@ -358,7 +358,24 @@ def work_precision(points: list[dict], scene: str, path, key: str = "iteration_e
                 marker="o",
                 markerfacecolor="none",
                 linestyle=":",
-                label=f"certificate's bound ({how}): median {np.median(ratios):.2g}x the error",
+                label=f"certificate's bound ({how}): median {np.median(ratios):.3g}x the error",
+            )
+        )
+    floors = [
+        p["reference_bound"] / p["size"]
+        for p in pts
+        if p.get("ok") and p.get("reference_bound") and p.get("size")
+    ]
+    if floors and key != "discretisation_error":
+        # the reference is known only within its proved ball: errors below are not resolved
+        ax.axhline(max(floors), color="0.45", linestyle="--", linewidth=0.9)
+        handles.append(
+            Line2D(
+                [],
+                [],
+                color="0.45",
+                linestyle="--",
+                label="the reference's proved distance from the exact equilibrium",
             )
         )
     ax.legend(handles=handles)
@@ -376,6 +393,9 @@ def work_precision(points: list[dict], scene: str, path, key: str = "iteration_e
             "solution",
         ),
     }[key]
+    refs = {p["reference"].split(",")[0] for p in pts if p.get("ok") and p.get("reference")}
+    if key != "discretisation_error" and len(refs) == 1:  # the reference each scene names
+        detail = detail.replace("the exact discrete solution", refs.pop())
     return _finish(
         plt,
         fig,

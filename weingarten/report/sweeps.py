@@ -396,7 +396,7 @@ def work_precision_point(
             )
             rec["reference_bound"] = float(c.bound)
             rec["reference_proved"] = bool(c.proved)
-        size = float(np.ptp(exact, axis=0).max())
+        size = rec["size"] = float(np.ptp(exact, axis=0).max())  # m: the errors are relative to it
         if solver == "direct":
             t, sol, _ = _timed(lambda: solve_linear(net), repeats, times=times)
             X = sol.nodes
