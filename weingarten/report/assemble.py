@@ -509,16 +509,27 @@ def glance(data, env, outdir) -> list[str]:
     bad = [r for r in data.get("stability", []) if not r.get("ok")]
     if data.get("stability"):
         limit = [r["case"] for r in bad if r["case"] in sweeps.BEYOND_THE_PROBLEMS_LIMIT]
-        ours = [r["case"] for r in bad if r["case"] not in sweeps.BEYOND_THE_PROBLEMS_LIMIT]
+        ours = [
+            (r["case"], r.get("newton") or {})
+            for r in bad
+            if r["case"] not in sweeps.BEYOND_THE_PROBLEMS_LIMIT
+        ]
         out.append(
             f"- **Stiff and extreme cases** (section 5): {len(data['stability']) - len(bad)} of "
             f"{len(data['stability'])} converge"
             + (f"; beyond the problem's own limit: {', '.join(limit)}" if limit else "")
-            + (
-                f"; **the relaxation fails on {', '.join(ours)}** (no other solver tried on them "
-                "yet)"
-                if ours
-                else ""
+            + "".join(
+                f"; **the relaxation fails on {case}**, "
+                + (
+                    "Newton solves it from the same start (a limit of the relaxation)"
+                    if nw.get("converged")
+                    else (
+                        f"and so does Newton ({nw['reason']})"
+                        if nw
+                        else "no other solver tried on it"
+                    )
+                )
+                for case, nw in ours
             )
             + "."
         )

@@ -875,6 +875,15 @@ def _certified(net, r) -> dict:
     return {"bound": bound, "proved": bool(c.proved), "certificate": c.note}
 
 
+def _other_solver(net) -> dict:
+    """Newton from the same start, where the relaxation failed: whether another solver does it."""
+    try:
+        r = newton(net, tol=1e-10)
+        return {"converged": bool(r.converged), "reason": r.reason, "iterations": r.iterations}
+    except Exception as exc:  # recorded, never raised: the failure is what is measured
+        return {"converged": False, "reason": f"{type(exc).__name__}: {exc}", "iterations": None}
+
+
 def stability_point(case: str) -> dict:
     """Run one stiff or extreme case and return its record.
 
@@ -891,6 +900,7 @@ def stability_point(case: str) -> dict:
     -------
     dict
         ``case``, ``ok``, ``reason``, ``parameters``, ``iterations``, ``seconds``, ``residual``,
+        (for a scene whose relaxation failed) ``newton``: Newton's verdict from the same start,
         ``worst_node``, ``reference`` and ``error`` (relative to the net's size; None without a
         reference), and the certificate's ``bound`` (relative to the net's size, None where there
         is none), whether it is ``proved``, and its note (``certificate``): a certified error even
@@ -923,6 +933,8 @@ def stability_point(case: str) -> dict:
                 error=float(run.checks[check].value),
             )
             rec.update(_certified(run.setup.net if r is not None else None, r))
+            if not rec["ok"] and run.setup.net is not None:
+                rec["newton"] = _other_solver(run.setup.net)  # the problem's failure, or ours?
             return rec
         net, r, X_ref, ref, rec["parameters"] = out
         size = float(np.ptp(net.nodes, axis=0).max())
