@@ -97,8 +97,8 @@ def gallery_page() -> str:
         "Each scene rebuilds a figure or special case of the paper, relaxes it and holds the "
         "result to "
         "the paper's closed forms. Each example below is what the tests run for its scene "
-        "(`tests/scenes/test_scenes.py`), asserting that every check of the scene passes; `run.table()` "
-        "lists the checks, their measured values and limits. From the command line: "
+        "(`tests/scenes/test_scenes.py`), asserting that every check of the scene passes; "
+        "`run.table()` lists the checks, their measured values and limits. From the command line: "
         "`weingarten relax NAME --set key=value`.",
         "",
     ]

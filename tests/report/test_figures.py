@@ -37,7 +37,7 @@ def test_each_point_names_its_reference_and_a_newton_reference_is_proved():
 
 def test_a_failed_stiff_case_records_what_newton_does_from_the_same_start():
     # near the denominator of (3) the relaxation diverges (triangles turn inside out); the record
-    # says whether another solver does better, so the report can tell the problem's failure from ours
+    # says whether another solver does better: the report tells the problem's failure from ours
     rec = sweeps.stability_point("T2-2Sp-0.01")
     assert not rec["ok"] and "diverged" in rec["reason"]
     assert set(rec["newton"]) == {"converged", "reason", "iterations"} and rec["newton"]["reason"]
