@@ -64,6 +64,8 @@ def metrics(X, X0, free, edges, q) -> dict:
 
 def ours(path, method) -> dict:
     """weingarten.design.optimise on the dome: the row of the table."""
+    # imported here, not at the top: the jax_fdm child process imports this module and must not
+    # pay for weingarten's import and compilation (no import cycle is involved)
     from weingarten.design import goals, optimise, parameters
     from weingarten.io.networks import read_network
 

@@ -72,7 +72,11 @@ def test_a_file_that_is_not_json_is_refused(tmp_path):
 
 
 def test_a_jax_fdm_network_solves_as_jax_fdm_solves_it(tmp_path):
-    pytest.importorskip("jax_fdm", reason="jax_fdm (the bench extra) writes the file compared here")
+    pytest.importorskip(
+        "jax_fdm",
+        reason="jax_fdm is in the bench extra, not the test extra (CI): it writes the file and "
+        "solves it independently here; the chain test above holds the reader without it",
+    )
     from jax_fdm.datastructures import FDNetwork
     from jax_fdm.equilibrium import fdm
 
